@@ -1,0 +1,29 @@
+"""cdpr_design: design 6-DOF cable-driven parallel robots around their exact
+wrench-closure workspace.
+
+Nothing heavy is imported here: cvxpy, casadi, optuna and matplotlib load only in the
+modules that need them.
+"""
+
+from .closure import closure_margin, wrench_closure
+from .errors import CdprError, InputError, RobotFileError, StudyFileError
+from .robot import Robot
+from .rotation import matrix_to_quaternion, matrix_to_rpy, quaternion_to_matrix, rpy
+from .wrench import wrench_matrix
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Robot",
+    "rpy",
+    "matrix_to_rpy",
+    "quaternion_to_matrix",
+    "matrix_to_quaternion",
+    "wrench_matrix",
+    "wrench_closure",
+    "closure_margin",
+    "CdprError",
+    "InputError",
+    "RobotFileError",
+    "StudyFileError",
+]

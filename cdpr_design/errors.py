@@ -1,0 +1,23 @@
+"""Exceptions raised at the public boundary.
+
+Every error a user can cause with a file or a command-line value derives from
+:class:`CdprError`; the CLI turns it into one line on stderr and exit code 2.
+"""
+
+__all__ = ["CdprError", "RobotFileError", "StudyFileError", "InputError"]
+
+
+class CdprError(Exception):
+    """Base class of the errors that describe bad input, not a bug."""
+
+
+class InputError(CdprError, ValueError):
+    """A value passed to the API or the CLI does not satisfy its contract."""
+
+
+class RobotFileError(CdprError, ValueError):
+    """A robot file cannot be read: names the file, the cable and the field."""
+
+
+class StudyFileError(CdprError, ValueError):
+    """A study file cannot be read: names the file and the key."""

@@ -1,0 +1,339 @@
+"""The robot model: an immutable value with base anchors and platform attachments.
+
+A :class:`Robot` holds, per cable i, the base anchor ``A_i`` (world frame) and the
+platform attachment ``b_i`` (platform frame), both in metres (GUIDE §2).  Robots are
+read from and written to TOML files; CASPR XML and WireX ``.wcrfx`` files are imported
+by :mod:`cdpr_design.io`; bundled robots are found by name in :mod:`cdpr_design.library`.
+
+TOML layout::
+
+    name = "IPAnema 2"
+    units = "m"                      # or "mm" (converted to m on load)
+    source = "where the numbers come from"
+    suspended = false                # optional: true marks a design with an empty WCW
+    notes = "..."                    # optional
+    [frame]                          # optional box [m]
+    min = [-4.0, -3.0, 0.0]
+    max = [4.0, 3.0, 5.0]
+    [[cable]]
+    name = "c1"                      # optional
+    base = [-4.0, 3.0, 5.0]          # A_i, world frame
+    platform = [-0.65, 0.125, 0.25]  # b_i, platform frame
+    tension = [0.0, 200.0]           # optional [N]: min, max
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import RobotFileError
+
+__all__ = ["Robot", "MIN_CABLES"]
+
+#: A 6-DOF platform needs at least 7 cables for wrench closure (m >= n + 1 = 7).
+MIN_CABLES = 7
+
+_TOP_KEYS = {"name", "units", "source", "suspended", "notes", "frame", "cable"}
+_CABLE_KEYS = {"name", "base", "platform", "tension"}
+_UNITS = {"m": 1.0, "mm": 1e-3}
+
+
+def _frozen(a) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class Robot:
+    """A cable robot: ``m`` cables, base anchors and platform attachments [m].
+
+    Parameters
+    ----------
+    base : array_like, shape (m, 3) [m]
+        Base anchors ``A_i`` in the world frame.
+    platform : array_like, shape (m, 3) [m]
+        Platform attachments ``b_i`` in the platform frame.
+    name, source, notes : str
+    cable_names : tuple of str, optional
+    tension_limits : array_like, shape (m, 2) [N], optional
+    frame : array_like, shape (2, 3) [m], optional
+        Frame box ``[min, max]``; defaults to the bounding box of the base anchors.
+    suspended : bool
+        Marks a design known to have an empty wrench-closure workspace.
+    """
+
+    base: np.ndarray
+    platform: np.ndarray
+    name: str = "robot"
+    source: str = ""
+    notes: str = ""
+    cable_names: tuple[str, ...] | None = None
+    tension_limits: np.ndarray | None = None
+    frame: np.ndarray | None = None
+    suspended: bool = False
+    origin: str = field(default="<memory>", compare=False)
+
+    def __post_init__(self):
+        where = self.origin
+        base, platform = _points(self.base, "base", where), _points(self.platform, "platform", where)
+        if base.shape != platform.shape:
+            raise RobotFileError(f"{where}: 'base' has {len(base)} cables but 'platform' has {len(platform)}")
+        m = len(base)
+        if m < MIN_CABLES:
+            raise RobotFileError(
+                f"{where}: {m} cables given; the wrench-closure workspace of a 6-DOF platform "
+                f"needs at least {MIN_CABLES} cables"
+            )
+        key = np.concatenate([base, platform], axis=1)
+        for i in range(m):
+            same = np.flatnonzero(np.all(key[i + 1 :] == key[i], axis=1))
+            if same.size:
+                raise RobotFileError(
+                    f"{where}: cable {i + 2 + same[0]} is identical to cable {i + 1} "
+                    "(same base anchor and same platform attachment)"
+                )
+        object.__setattr__(self, "base", _frozen(base))
+        object.__setattr__(self, "platform", _frozen(platform))
+        if self.cable_names is not None:
+            names = tuple(str(n) for n in self.cable_names)
+            if len(names) != m:
+                raise RobotFileError(f"{where}: {len(names)} cable names for {m} cables")
+            object.__setattr__(self, "cable_names", names)
+        if self.tension_limits is not None:
+            t = np.asarray(self.tension_limits, dtype=float)
+            if t.shape != (m, 2) or not np.all(np.isfinite(t)) or np.any(t[:, 0] > t[:, 1]) or np.any(t < 0):
+                raise RobotFileError(f"{where}: tension limits must be (m, 2) finite [min, max] with 0 <= min <= max")
+            object.__setattr__(self, "tension_limits", _frozen(t))
+        if self.frame is not None:
+            f = np.asarray(self.frame, dtype=float)
+            if f.shape != (2, 3) or not np.all(np.isfinite(f)) or np.any(f[0] > f[1]):
+                raise RobotFileError(f"{where}: field 'frame': expected min and max of 3 finite numbers with min <= max")
+            object.__setattr__(self, "frame", _frozen(f))
+
+    # -- derived values ---------------------------------------------------------------
+    @property
+    def m(self) -> int:
+        """Number of cables."""
+        return len(self.base)
+
+    @property
+    def frame_box(self) -> np.ndarray:
+        """Frame box, shape (2, 3) [m]: the given frame or the base anchors' bounding box."""
+        if self.frame is not None:
+            return self.frame
+        return np.stack([self.base.min(axis=0), self.base.max(axis=0)])
+
+    @property
+    def frame_size(self) -> np.ndarray:
+        """Edge lengths (3,) [m] of the frame box."""
+        box = self.frame_box
+        return box[1] - box[0]
+
+    @property
+    def length_scale(self) -> float:
+        """Characteristic length [m]: half the largest extent of the base anchors (> 0)."""
+        extent = float(np.ptp(self.base, axis=0).max()) / 2.0
+        return extent if extent > 0 else max(float(np.abs(self.platform).max()), 1.0)
+
+    @property
+    def platform_scale(self) -> float:
+        """Characteristic platform length [m]: largest |b_i|, or the frame scale if all b_i = 0."""
+        r = float(np.linalg.norm(self.platform, axis=1).max())
+        return r if r > 1e-9 * self.length_scale else self.length_scale
+
+    def __eq__(self, other):
+        if not isinstance(other, Robot):
+            return NotImplemented
+        def same(a, b):
+            if a is None or b is None:
+                return a is b
+            return np.array_equal(a, b)
+        return (
+            self.name == other.name and self.source == other.source and self.notes == other.notes
+            and self.cable_names == other.cable_names and self.suspended == other.suspended
+            and np.array_equal(self.base, other.base) and np.array_equal(self.platform, other.platform)
+            and same(self.tension_limits, other.tension_limits) and same(self.frame, other.frame)
+        )
+
+    def __hash__(self):
+        return hash((self.name, self.base.tobytes(), self.platform.tobytes()))
+
+    def __repr__(self):
+        size = " x ".join(f"{s:g}" for s in self.frame_size)
+        return f"Robot({self.name!r}, m={self.m}, frame {size} m{', suspended' if self.suspended else ''})"
+
+    def replace(self, **changes) -> "Robot":
+        """A copy with some fields changed (validated again)."""
+        fields = dict(
+            base=self.base, platform=self.platform, name=self.name, source=self.source, notes=self.notes,
+            cable_names=self.cable_names, tension_limits=self.tension_limits, frame=self.frame,
+            suspended=self.suspended,
+        )
+        fields.update(changes)
+        return Robot(**fields)
+
+    # -- files ------------------------------------------------------------------------
+    @classmethod
+    def from_toml(cls, path) -> "Robot":
+        """Read a robot TOML file; raises :class:`RobotFileError` naming file, cable and field."""
+        path = Path(path)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise RobotFileError(f"{path}: cannot read robot file ({exc.strerror or exc})") from None
+        try:
+            data = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as exc:
+            raise RobotFileError(f"{path}: not valid TOML ({exc})") from None
+        return cls.from_dict(data, origin=str(path))
+
+    @classmethod
+    def from_dict(cls, data: dict, origin: str = "<dict>") -> "Robot":
+        """Build a robot from the parsed TOML layout (see the module docstring)."""
+        unknown = sorted(set(data) - _TOP_KEYS)
+        if unknown:
+            raise RobotFileError(f"{origin}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(_TOP_KEYS))})")
+        units = data.get("units", "m")
+        if units not in _UNITS:
+            raise RobotFileError(f"{origin}: field 'units': expected 'm' or 'mm', got {units!r}")
+        scale = _UNITS[units]
+        for key in ("name", "source", "notes"):
+            if key in data and not isinstance(data[key], str):
+                raise RobotFileError(f"{origin}: field {key!r}: expected a string, got {type(data[key]).__name__}")
+        if "suspended" in data and not isinstance(data["suspended"], bool):
+            raise RobotFileError(f"{origin}: field 'suspended': expected true or false")
+        cables = data.get("cable")
+        if not isinstance(cables, list) or not all(isinstance(c, dict) for c in cables):
+            raise RobotFileError(f"{origin}: expected [[cable]] tables with 'base' and 'platform'")
+        base, platform, names, tension = [], [], [], []
+        for i, cable in enumerate(cables, start=1):
+            unknown = sorted(set(cable) - _CABLE_KEYS)
+            if unknown:
+                raise RobotFileError(f"{origin}: cable {i}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(_CABLE_KEYS))})")
+            for key in ("base", "platform"):
+                if key not in cable:
+                    raise RobotFileError(f"{origin}: cable {i}: missing field {key!r}")
+            base.append(_vector(cable["base"], f"{origin}: cable {i}: field 'base'", 3))
+            platform.append(_vector(cable["platform"], f"{origin}: cable {i}: field 'platform'", 3))
+            names.append(cable.get("name"))
+            if "tension" in cable:
+                t = _vector(cable["tension"], f"{origin}: cable {i}: field 'tension'", 2)
+                if t[0] < 0 or t[0] > t[1]:
+                    raise RobotFileError(f"{origin}: cable {i}: field 'tension': expected 0 <= min <= max, got {list(t)}")
+                tension.append(t)
+            for n in names[-1:]:
+                if n is not None and not isinstance(n, str):
+                    raise RobotFileError(f"{origin}: cable {i}: field 'name': expected a string")
+        if any(n is None for n in names) and not all(n is None for n in names):
+            raise RobotFileError(f"{origin}: field 'name': give a name to every cable or to none")
+        if tension and len(tension) != len(cables):
+            raise RobotFileError(f"{origin}: field 'tension': give limits for every cable or for none")
+        frame = None
+        if "frame" in data:
+            f = data["frame"]
+            if not isinstance(f, dict) or set(f) != {"min", "max"}:
+                raise RobotFileError(f"{origin}: field 'frame': expected a table with exactly 'min' and 'max'")
+            frame = np.stack([_vector(f["min"], f"{origin}: field 'frame.min'", 3),
+                              _vector(f["max"], f"{origin}: field 'frame.max'", 3)]) * scale
+        return cls(
+            base=np.array(base) * scale,
+            platform=np.array(platform) * scale,
+            name=data.get("name", Path(origin).stem),
+            source=data.get("source", ""),
+            notes=data.get("notes", ""),
+            cable_names=None if names[0] is None else tuple(names),
+            tension_limits=np.array(tension) if tension else None,
+            frame=frame,
+            suspended=data.get("suspended", False),
+            origin=origin,
+        )
+
+    def to_dict(self) -> dict:
+        """The TOML layout of this robot (units "m"); floats round-trip exactly."""
+        data: dict = {"name": self.name, "units": "m", "source": self.source}
+        if self.suspended:
+            data["suspended"] = True
+        if self.notes:
+            data["notes"] = self.notes
+        if self.frame is not None:
+            data["frame"] = {"min": self.frame[0].tolist(), "max": self.frame[1].tolist()}
+        cables = []
+        for i in range(self.m):
+            c: dict = {}
+            if self.cable_names is not None:
+                c["name"] = self.cable_names[i]
+            c["base"] = self.base[i].tolist()
+            c["platform"] = self.platform[i].tolist()
+            if self.tension_limits is not None:
+                c["tension"] = self.tension_limits[i].tolist()
+            cables.append(c)
+        data["cable"] = cables
+        return data
+
+    def to_toml(self, path=None) -> str:
+        """TOML text of this robot; written atomically to ``path`` when given."""
+        import tomli_w
+
+        text = tomli_w.dumps(self.to_dict())
+        if path is not None:
+            from ._files import write_text_atomic
+
+            write_text_atomic(Path(path), text)
+        return text
+
+    @classmethod
+    def named(cls, name: str) -> "Robot":
+        """A bundled library robot by name (case, spaces, '-' and '_' ignored)."""
+        from .library import load
+
+        return load(name)
+
+    @classmethod
+    def load(cls, spec) -> "Robot":
+        """A robot from a path (.toml, CASPR .xml, WireX .wcrfx) or a library name."""
+        path = Path(spec)
+        suffix = path.suffix.lower()
+        if suffix in {".toml", ".xml", ".wcrfx"} or path.exists():
+            if not path.exists():
+                raise RobotFileError(f"{path}: no such robot file")
+            if suffix == ".xml":
+                from .io.caspr_xml import read_caspr_xml
+
+                return read_caspr_xml(path)
+            if suffix == ".wcrfx":
+                from .io.wcrfx import read_wcrfx
+
+                return read_wcrfx(path)
+            return cls.from_toml(path)
+        return cls.named(str(spec))
+
+
+def _points(a, field_name: str, where: str) -> np.ndarray:
+    try:
+        arr = np.asarray(a, dtype=float)
+    except (TypeError, ValueError):
+        raise RobotFileError(f"{where}: field {field_name!r}: expected numbers") from None
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise RobotFileError(f"{where}: field {field_name!r}: expected shape (m, 3), got {arr.shape}")
+    bad = np.flatnonzero(~np.all(np.isfinite(arr), axis=1))
+    if bad.size:
+        raise RobotFileError(f"{where}: cable {bad[0] + 1}: field {field_name!r}: expected finite numbers, got {arr[bad[0]].tolist()}")
+    return arr
+
+
+def _vector(value, what: str, n: int) -> np.ndarray:
+    if (
+        not isinstance(value, list)
+        or len(value) != n
+        or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+    ):
+        raise RobotFileError(f"{what}: expected a list of {n} numbers, got {value!r}")
+    if not all(math.isfinite(v) for v in value):
+        raise RobotFileError(f"{what}: expected finite numbers, got {value!r}")
+    return np.array(value, dtype=float)
