@@ -1,0 +1,246 @@
+"""Command-line interface: ``cdpr-design COMMAND ...``.
+
+Thin layer: parse arguments, call the library, print.  Bad input (a
+:class:`~cdpr_design.errors.CdprError`) prints one line on stderr and exits with
+code 2, without a traceback and without writing a partial output file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .errors import CdprError, InputError
+
+__all__ = ["main"]
+
+
+def _robot(spec: str):
+    from .robot import Robot
+
+    return Robot.load(spec)
+
+
+def _rotation(rpy_deg):
+    from .rotation import rpy
+
+    if rpy_deg is None:
+        return np.eye(3)
+    return rpy(*rpy_deg)
+
+
+def _finite(values, flag: str):
+    if values is not None and not all(np.isfinite(values)):
+        raise InputError(f"{flag}: expected finite numbers, got {values}")
+    return values
+
+
+def _empty_note(robot) -> str:
+    return f"{robot.name} is a suspended design: its wrench-closure workspace is empty" if robot.suspended else ""
+
+
+# -- robots ---------------------------------------------------------------------------
+def cmd_robots(args) -> int:
+    from .library import entries
+
+    rows = entries()
+    if args.json:
+        print(json.dumps([{"name": n, "m": m, "frame_size": [float(s) for s in size], "suspended": sus}
+                          for n, m, size, sus in rows], indent=1))
+        return 0
+    width = max(len(r[0]) for r in rows)
+    print(f"{'name':<{width}}  {'m':>2}  {'frame x × y × z [m]':<22} note")
+    for name, m, size, suspended in rows:
+        dims = " × ".join(f"{s:.3g}" for s in size)
+        print(f"{name:<{width}}  {m:>2}  {dims:<22} {'suspended: empty WCW' if suspended else ''}")
+    return 0
+
+
+# -- check ----------------------------------------------------------------------------
+_POSE_COLUMNS = ("x", "y", "z", "roll", "pitch", "yaw")
+
+
+def _read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read poses file ({exc.strerror or exc})") from None
+    reader = csv.reader(io.StringIO(text))
+    try:
+        header = [h.strip() for h in next(reader)]
+    except StopIteration:
+        raise InputError(f"{path}: empty file; expected a header with columns x,y,z[,roll,pitch,yaw]") from None
+    missing = [c for c in ("x", "y", "z") if c not in header]
+    if missing:
+        raise InputError(f"{path}: missing column {missing[0]!r}; expected columns x,y,z,roll,pitch,yaw (angles in degrees, optional)")
+    cols = {c: header.index(c) for c in _POSE_COLUMNS if c in header}
+    rows, values = [], []
+    for lineno, row in enumerate(reader, start=2):
+        if not row or all(not v.strip() for v in row):
+            continue
+        if len(row) != len(header):
+            raise InputError(f"{path}: line {lineno}: expected {len(header)} fields, got {len(row)}")
+        pose = []
+        for c in _POSE_COLUMNS:
+            if c not in cols:
+                pose.append(0.0)
+                continue
+            raw = row[cols[c]].strip()
+            try:
+                v = float(raw)
+            except ValueError:
+                raise InputError(f"{path}: line {lineno}: column {c!r}: expected a number, got {raw!r}") from None
+            if not np.isfinite(v):
+                raise InputError(f"{path}: line {lineno}: column {c!r}: expected a finite number, got {raw!r}")
+            pose.append(v)
+        rows.append(row)
+        values.append(pose)
+    return header, rows, np.array(values, dtype=float).reshape(-1, 6)
+
+
+def _check_poses(robot, poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Closure and margin for poses (n, 6) = x, y, z [m], roll, pitch, yaw [deg]."""
+    from .closure import closure_margin, wrench_closure
+    from .rotation import rpy
+
+    inside = np.zeros(len(poses), dtype=bool)
+    margin = np.zeros(len(poses))
+    angles, group = np.unique(poses[:, 3:], axis=0, return_inverse=True)
+    for g, a in enumerate(angles):
+        sel = np.flatnonzero(group.ravel() == g)
+        R = rpy(*a)
+        inside[sel] = wrench_closure(robot, poses[sel, :3], R)
+        margin[sel] = closure_margin(robot, poses[sel, :3], R)
+    return inside, margin
+
+
+def cmd_check(args) -> int:
+    robot = _robot(args.robot)
+    if (args.pose is None) == (args.poses is None):
+        raise InputError("check: give exactly one of --pose X Y Z or --poses FILE.csv")
+    if args.pose is not None:
+        _finite(args.pose, "--pose")
+        _finite(args.rpy, "--rpy")
+        rpy_deg = args.rpy if args.rpy is not None else [0.0, 0.0, 0.0]
+        inside, margin = _check_poses(robot, np.array([list(args.pose) + list(rpy_deg)]))
+        if args.json:
+            print(json.dumps({"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg),
+                              "wrench_closure": bool(inside[0]), "margin": float(margin[0]),
+                              "suspended": robot.suspended}))
+        else:
+            state = "inside" if inside[0] else "outside"
+            print(f"{robot.name}: pose {tuple(args.pose)} m, rpy {tuple(rpy_deg)} deg: {state} "
+                  f"the wrench-closure workspace (closure margin {margin[0]:.6g})")
+            if robot.suspended:
+                print(_empty_note(robot))
+        return 0
+    if args.rpy is not None:
+        raise InputError("check: --rpy goes with --pose; with --poses the angles are the file's roll,pitch,yaw columns")
+    path = Path(args.poses)
+    header, rows, poses = _read_poses(path)
+    inside, margin = _check_poses(robot, poses) if len(poses) else (np.zeros(0, bool), np.zeros(0))
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    extra = [c for c in ("wrench_closure", "margin") if c not in header]
+    writer.writerow(header + extra)
+    for row, ins, mar in zip(rows, inside, margin):
+        row = list(row)
+        for name, value in (("wrench_closure", str(bool(ins)).lower()), ("margin", repr(float(mar)))):
+            if name in header:
+                row[header.index(name)] = value
+            else:
+                row.append(value)
+        writer.writerow(row)
+    if args.out:
+        from ._files import write_text_atomic
+
+        write_text_atomic(Path(args.out), out.getvalue())
+        print(f"{len(rows)} poses, {int(inside.sum())} inside; written to {args.out}", file=sys.stderr)
+    else:
+        sys.stdout.write(out.getvalue())
+    if robot.suspended:
+        print(_empty_note(robot), file=sys.stderr)
+    return 0
+
+
+# -- demo -----------------------------------------------------------------------------
+def cmd_demo(args) -> int:
+    from .closure import closure_margin, wrench_closure
+
+    robot = _robot(args.robot)
+    box = robot.frame_box
+    centre = box.mean(axis=0)
+    half = (box[1] - box[0]) / 2
+    print(f"{robot.name}: {robot.m} cables, frame {' × '.join(f'{s:g}' for s in robot.frame_size)} m")
+    print(f"source: {robot.source}")
+    poses = [centre, centre + 0.5 * half * [1, 0, 0], centre + 0.9 * half * [1, 1, 1], centre + [0, 0, 1.5 * half[2]]]
+    inside = wrench_closure(robot, poses)
+    margin = closure_margin(robot, poses)
+    print("\nwrench closure at identity orientation:")
+    for p, ins, mar in zip(poses, inside, margin):
+        print(f"  p = ({p[0]:7.3f}, {p[1]:7.3f}, {p[2]:7.3f}) m   {'inside ' if ins else 'outside'}   margin {mar:+.4f}")
+    n = 41
+    axes = [np.linspace(lo, hi, n) for lo, hi in zip(box[0], box[1])]
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    t = time.perf_counter()
+    ins = wrench_closure(robot, grid)
+    dt = time.perf_counter() - t
+    print(f"\nwhere the workspace is ({n}³ grid over the frame, {len(grid) / dt:,.0f} poses/s):")
+    if not ins.any():
+        print("  empty: no wrench-closure pose" + (" (suspended design)" if robot.suspended else ""))
+        return 0
+    pts = grid[ins]
+    cell = np.prod((box[1] - box[0]) / (n - 1))
+    print(f"  {ins.mean():.1%} of the frame box; volume ≈ {ins.sum() * cell:.3g} m³ (grid estimate)")
+    print(f"  x {pts[:, 0].min():.3f} .. {pts[:, 0].max():.3f} m, y {pts[:, 1].min():.3f} .. {pts[:, 1].max():.3f} m, "
+          f"z {pts[:, 2].min():.3f} .. {pts[:, 2].max():.3f} m")
+    return 0
+
+
+# -- parser ---------------------------------------------------------------------------
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="cdpr-design", description="Design cable robots around their exact wrench-closure workspace.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("robots", help="list the bundled robot library")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_robots)
+
+    p = sub.add_parser("check", help="wrench closure and margin at poses")
+    p.add_argument("robot", metavar="ROBOT", help="robot file (.toml, CASPR .xml, WireX .wcrfx) or library name")
+    p.add_argument("--pose", nargs=3, type=float, metavar=("X", "Y", "Z"), help="position [m]")
+    p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"), help="roll pitch yaw [deg]")
+    p.add_argument("--poses", metavar="FILE.csv", help="CSV with columns x,y,z[,roll,pitch,yaw]")
+    p.add_argument("--out", metavar="OUT.csv", help="write the poses with wrench_closure and margin columns")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_check)
+
+    p = sub.add_parser("demo", help="closure at a few poses of a bundled robot and where its workspace is")
+    p.add_argument("robot", nargs="?", default="IPAnema 2", metavar="ROBOT")
+    p.set_defaults(func=cmd_demo)
+
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except CdprError as exc:
+        print(f"cdpr-design: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("cdpr-design: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,226 @@
+"""trace_slice: the exact boundary of a constant-orientation WCW cross-section.
+
+The seed paper's five steps (GUIDE §4), in order: curves (:mod:`.curves`),
+intersections (:mod:`.intersect`), arcs and their tests (:mod:`.arrangement`), loops
+and area (:mod:`.loops`).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..closure import wrench_closure
+from ..errors import InputError
+from ..rotation import as_rotation
+from . import poly
+from .arrangement import sweep, special_points
+from .curves import Component, SliceFrame, components, curve_coefficients
+from .loops import chain_loops, follow_piece
+
+__all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
+
+log = logging.getLogger(__name__)
+
+#: Generic sweep angles [rad], tried in turn until no line component is near vertical.
+ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
+#: Default bounds margin, as a fraction of the largest extent of the anchors.
+BOUNDS_MARGIN = 0.05
+
+
+@dataclass(frozen=True)
+class Arc:
+    """A boundary arc: consecutive pieces of one component."""
+
+    points: np.ndarray  # (k, 2) world [m], travel order (WCW on the left)
+    combinations: tuple  # 6-sets (1-based cable numbers) whose curve carries the arc
+    kind: str  # "line", "conic", "cubic" or "bound"
+
+    @property
+    def combination(self) -> tuple:
+        """The first generating 6-set (1-based cable numbers)."""
+        return self.combinations[0] if self.combinations else ()
+
+
+@dataclass(frozen=True)
+class SliceLoop:
+    """A closed boundary loop: counter-clockwise outer boundary, or clockwise hole."""
+
+    points: np.ndarray  # (k, 2) world [m], densified on the exact curves, closed (first != last)
+    hole: bool
+    area: float  # signed area [m^2] (negative for holes)
+    arcs: tuple
+
+
+@dataclass(frozen=True)
+class Arrangement:
+    """Everything the tracer built: curves, special points, classified arc pieces."""
+
+    curves: tuple  # dicts: kind, combinations, coefficients (local)
+    intersections: np.ndarray  # (n, 2) world [m]
+    pieces: tuple  # dicts: curve, slab, classification ("boundary", "inside", "outside")
+    frame: SliceFrame
+    zero_curves: int  # 6-sets whose determinant vanishes identically on the plane
+    fit_residual: float
+
+
+@dataclass(frozen=True)
+class Slice:
+    """A traced cross-section of the constant-orientation WCW at height z."""
+
+    z: float
+    rotation: np.ndarray
+    bounds: tuple  # (xmin, xmax, ymin, ymax) [m]
+    area: float  # [m^2]
+    loops: tuple
+    touches_bounds: bool
+    arrangement: Arrangement
+    seconds: float
+    dangling: int = 0  # boundary pieces that did not close into a loop (0 when consistent)
+
+    @property
+    def empty(self) -> bool:
+        return not self.loops
+
+    @property
+    def n_components(self) -> int:
+        return sum(not lp.hole for lp in self.loops)
+
+    @property
+    def n_holes(self) -> int:
+        return sum(lp.hole for lp in self.loops)
+
+
+def default_bounds(robot, rotation=None) -> tuple:
+    """Bounds containing every cross-section at ``rotation``: xmin, xmax, ymin, ymax [m].
+
+    A WCW position lies in the convex hull of the points ``A_i - R b_i`` (otherwise all
+    cables pull into one open half-space), so their bounding box, grown by a margin,
+    contains the cross-section.
+    """
+    R = as_rotation(rotation)
+    a = robot.base - robot.platform @ R.T
+    lo, hi = a[:, :2].min(axis=0), a[:, :2].max(axis=0)
+    pad = BOUNDS_MARGIN * max(float(np.max(hi - lo)), robot.length_scale)
+    return (float(lo[0] - pad), float(hi[0] + pad), float(lo[1] - pad), float(hi[1] + pad))
+
+
+def _bound_components(frame: SliceFrame, bounds) -> tuple[list, np.ndarray, np.ndarray]:
+    xmin, xmax, ymin, ymax = bounds
+    corners_w = np.array([[xmin, ymin], [xmax, ymin], [xmax, ymax], [xmin, ymax]])
+    corners = frame.to_local(corners_w)
+    comps = []
+    for k in range(4):
+        p, q = corners[k], corners[(k + 1) % 4]
+        n = np.array([-(q - p)[1], (q - p)[0]])
+        n /= np.hypot(*n)
+        L = np.zeros((4, 4))
+        L[0, 0], L[1, 0], L[0, 1] = -n @ p, n[0], n[1]
+        comps.append(Component(C=poly.normalise(L), degree=1, sets=[], bound=True))
+    return comps, corners, corners_w
+
+
+def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
+    """Trace the exact boundary of the COWCW cross-section at height ``z``.
+
+    Parameters
+    ----------
+    robot : Robot
+    z : float [m]
+    rotation : array_like, shape (3, 3), optional
+        Platform orientation (identity by default).
+    bounds : (xmin, xmax, ymin, ymax) [m], optional
+        Region traced; defaults to :func:`default_bounds`, which always contains the
+        cross-section.  When the cross-section reaches the bounds, the result is its
+        part inside them and ``touches_bounds`` is True.
+
+    Returns
+    -------
+    Slice
+    """
+    t0 = time.perf_counter()
+    R = as_rotation(rotation)
+    if not np.isfinite(z):
+        raise InputError(f"z must be finite, got {z}")
+    if bounds is None:
+        bounds = default_bounds(robot, R)
+    bounds = tuple(float(b) for b in bounds)
+    if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
+        raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
+    centre = np.array([(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2])
+    scale = max(bounds[1] - bounds[0], bounds[3] - bounds[2]) / 2
+
+    for angle in ANGLES:
+        frame = SliceFrame(centre=centre, scale=scale, angle=angle, z=float(z))
+        sets, C, zero, residual = curve_coefficients(robot, R, frame)
+        curves = components(sets, C, zero)
+        if all(c.degree != 1 or abs(c.C[0, 1]) > 1e-6 * np.abs(c.C).max() for c in curves):
+            break
+    bound_comps, corners, corners_w = _bound_components(frame, bounds)
+    comps = curves + bound_comps
+    degrees = [poly.degree_in_v(c.C, 1e-12) for c in comps]
+    urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
+    vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
+    n_out = np.array([[-(corners[(k + 1) % 4] - corners[k])[1], (corners[(k + 1) % 4] - corners[k])[0]] for k in range(4)])
+    off = np.einsum("kj,kj->k", n_out, corners)
+
+    def inside_box(pts, pad):
+        pts = np.asarray(pts).reshape(-1, 2)
+        # corners are counter-clockwise: inside is n . p >= off with n the left normal
+        return np.all(pts @ n_out.T - off >= -pad * np.hypot(n_out[:, 0], n_out[:, 1]), axis=1)
+
+    def classify(pts):
+        return wrench_closure(robot, frame.to_world3(pts), R)
+
+    points = special_points(comps, degrees, urange, vrange, inside_box)
+    sw = sweep(comps, degrees, points, corners[:, 0], inside_box, classify)
+    traces = [follow_piece(p, comps, degrees, sw) for p in sw.pieces if p.boundary]
+    loops_local, dangling = chain_loops(traces)
+    if dangling:
+        log.warning("trace_slice: %d boundary pieces did not close into loops (z=%g)", dangling, z)
+
+    area2 = scale * scale
+    loops = []
+    for lp in loops_local:
+        arcs = _arcs(lp.traces, comps, frame)
+        pts = np.concatenate([t.points[:-1] for t in lp.traces])
+        signed = lp.green * area2
+        loops.append(SliceLoop(points=frame.to_world(pts), hole=signed < 0, area=signed, arcs=tuple(arcs)))
+    area = max(0.0, float(sum(lp.area for lp in loops)))
+    touches = any(t.piece.boundary and comps[t.piece.comp].bound for t in traces)
+
+    arrangement = Arrangement(
+        curves=tuple({"kind": c.kind, "combinations": tuple(tuple(i + 1 for i in S) for S in c.sets), "coefficients": c.C}
+                     for c in comps),
+        intersections=frame.to_world(points) if len(points) else np.zeros((0, 2)),
+        pieces=tuple({"curve": p.comp, "slab": p.slab,
+                      "classification": "boundary" if p.boundary else ("inside" if p.above else "outside")}
+                     for p in sw.pieces),
+        frame=frame,
+        zero_curves=int(zero.sum()),
+        fit_residual=float(residual.max()) if len(residual) else 0.0,
+    )
+    return Slice(z=float(z), rotation=R, bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
+                 arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
+
+
+def _arcs(traces, comps, frame) -> list:
+    """Merge consecutive traces of one component into arcs (world coordinates)."""
+    arcs, current, comp = [], [], None
+    for t in traces:
+        if comp is not None and t.piece.comp != comp:
+            arcs.append((comp, current))
+            current = []
+        comp = t.piece.comp
+        current.append(t.points if not current else t.points[1:])
+    if current:
+        arcs.append((comp, current))
+    out = []
+    for c, parts in arcs:
+        comp_ = comps[c]
+        out.append(Arc(points=frame.to_world(np.concatenate(parts)),
+                       combinations=tuple(tuple(i + 1 for i in S) for S in comp_.sets), kind=comp_.kind))
+    return out
