@@ -200,7 +200,7 @@ class Robot:
         if unknown:
             raise RobotFileError(f"{origin}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(_TOP_KEYS))})")
         units = data.get("units", "m")
-        if units not in _UNITS:
+        if not isinstance(units, str) or units not in _UNITS:
             raise RobotFileError(f"{origin}: field 'units': expected 'm' or 'mm', got {units!r}")
         scale = _UNITS[units]
         for key in ("name", "source", "notes"):
@@ -211,6 +211,11 @@ class Robot:
         cables = data.get("cable")
         if not isinstance(cables, list) or not all(isinstance(c, dict) for c in cables):
             raise RobotFileError(f"{origin}: expected [[cable]] tables with 'base' and 'platform'")
+        if not cables:
+            raise RobotFileError(
+                f"{origin}: no cables given; the wrench-closure workspace of a 6-DOF platform "
+                f"needs at least {MIN_CABLES} cables"
+            )
         base, platform, names, tension = [], [], [], []
         for i, cable in enumerate(cables, start=1):
             unknown = sorted(set(cable) - _CABLE_KEYS)
@@ -225,7 +230,7 @@ class Robot:
             if "tension" in cable:
                 t = _vector(cable["tension"], f"{origin}: cable {i}: field 'tension'", 2)
                 if t[0] < 0 or t[0] > t[1]:
-                    raise RobotFileError(f"{origin}: cable {i}: field 'tension': expected 0 <= min <= max, got {list(t)}")
+                    raise RobotFileError(f"{origin}: cable {i}: field 'tension': expected 0 <= min <= max, got {t.tolist()}")
                 tension.append(t)
             for n in names[-1:]:
                 if n is not None and not isinstance(n, str):
@@ -289,7 +294,7 @@ class Robot:
 
     @classmethod
     def named(cls, name: str) -> "Robot":
-        """A bundled library robot by name (case, spaces, '-' and '_' ignored)."""
+        """A bundled library robot by name (case and every non-alphanumeric character ignored)."""
         from .library import load
 
         return load(name)
