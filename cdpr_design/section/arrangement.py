@@ -1,13 +1,18 @@
 """Steps 3–4: split the components into arcs and classify them, by a sweep in u.
 
-Between two consecutive special abscissae (intersection points, critical points,
-box corners) no two components meet and none has a vertical tangent, so the real
-points of the arrangement over that slab are disjoint graphs v = y_k(u), ordered in v:
-the arcs.  The cells between consecutive arcs are classified with the point test at
-their middle — a point strictly between the two arcs, so nearer to them than to any
-other curve — and an arc is a boundary arc iff the cells on its two sides differ
-(the COWCW is open; GUIDE §4 step 4).  Each arc is a branch of one component: the
-r-th real root in v of its polynomial, followed across the slab by root-finding.
+Between two consecutive special abscissae (intersection points in the box, critical
+points of every component, box corners) no two components meet and none has a
+vertical tangent, so over that slab the real points of the arrangement are disjoint
+graphs v = y(u), ordered in v: the arcs.  An arc is the r-th real root in v of its
+component, followed across the slab by root-finding (:mod:`.loops`).
+
+The cells between consecutive arcs are classified with the point test at their middle,
+a point strictly between the two arcs (so nearer to them than to any other curve), and
+an arc is a boundary arc iff the cells on its two sides differ (the COWCW is open;
+GUIDE §4 step 4).  A cell whose two arcs both pass a slab boundary where neither of
+their components has a special point is the continuation of the cell between the
+same arcs in the previous slab: it inherits its classification, so the point test
+runs about once per special point rather than once per cell and slab.
 """
 
 from __future__ import annotations
@@ -17,9 +22,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import poly
-from .intersect import critical_points, intersections, merge_points
+from .intersect import intersect_pairs, merge_points
 
-__all__ = ["Piece", "Sweep", "special_points", "sweep"]
+__all__ = ["Sweep", "special_points", "sweep"]
 
 #: Roots with |imag| below this (local units) are real at a slab's middle.
 REAL_TOL = 1e-7
@@ -28,44 +33,68 @@ U_MERGE = 1e-10
 
 
 @dataclass
-class Piece:
-    """An arc over one slab: branch ``rank`` (among real roots) of component ``comp``."""
+class Sweep:
+    """The swept arrangement.
 
-    slab: int
-    comp: int
-    rank: int
-    below: bool  # the cell below is in the WCW
-    above: bool  # the cell above is in the WCW
+    ``us`` are the slab boundaries (S + 1,); branch arrays (one entry per arc piece):
+    ``slab``, ``comp``, ``rank``, ``v_mid``, ``below``/``above`` (WCW on that side).
+    """
+
+    us: np.ndarray
+    slab: np.ndarray
+    comp: np.ndarray
+    rank: np.ndarray
+    n_real: np.ndarray
+    v_mid: np.ndarray
+    below: np.ndarray
+    above: np.ndarray
+    points: np.ndarray  # (n, 2) special points (local)
+    n_cells: int
+    n_tests: int
 
     @property
-    def boundary(self) -> bool:
+    def boundary(self) -> np.ndarray:
         return self.below != self.above
 
 
-@dataclass
-class Sweep:
-    """The swept arrangement: slab abscissae, every arc piece and the special points."""
+def special_points(comps, degrees, urange, inside_box):
+    """Pairwise intersections in the box and all critical points in the u-range.
 
-    us: np.ndarray  # (S + 1,) slab boundaries
-    pieces: list
-    points: np.ndarray  # (n, 2) special points (local)
-    n_cells: int
-
-
-def special_points(comps, degrees, urange, vrange, inside_box) -> np.ndarray:
-    """All pairwise intersections and critical points inside the box, merged, (n, 2)."""
-    pts = []
+    Returns
+    -------
+    points : ndarray, shape (n, 2)
+    owners : list of sets of component indices through each point
+    """
     n = len(comps)
+    dvs = list(degrees)
+    Cs = [c.C for c in comps]
+    base = list(range(n))
+    for i in range(n):  # derivative polynomials for the critical points
+        if degrees[i] >= 2:
+            Cs.append(poly.d_dv(comps[i].C))
+            dvs.append(degrees[i] - 1)
+            base.append(i)
+    Cs, dvs, base = np.array(Cs), np.array(dvs), np.array(base)
+    pairs = []
     for i in range(n):
-        pts.append(critical_points(comps[i].C, degrees[i], urange, vrange))
+        if dvs[i] < 1:
+            continue
         for j in range(i + 1, n):
-            if comps[i].bound and comps[j].bound:
+            if dvs[j] < 1 or (comps[i].bound and comps[j].bound):
                 continue
-            a, b = (i, j) if degrees[i] >= degrees[j] else (j, i)
-            pts.append(intersections(comps[a].C, degrees[a], comps[b].C, degrees[b], urange, vrange))
-    pts = np.concatenate([p.reshape(-1, 2) for p in pts]) if pts else np.zeros((0, 2))
-    pts = pts[inside_box(pts, 1e-9)]
-    return merge_points(pts)
+            pairs.append((i, j) if dvs[i] >= dvs[j] else (j, i))
+    crit = [(k_base, k) for k, k_base in enumerate(base) if k >= n]
+    pairs = np.array(pairs + crit, dtype=int).reshape(-1, 2)
+    is_crit = np.zeros(len(pairs), dtype=bool)
+    is_crit[len(pairs) - len(crit):] = True
+    pts, owner = intersect_pairs(Cs, dvs, pairs, urange)
+    keep = is_crit[owner] | inside_box(pts, 1e-9)
+    pts, owner = pts[keep], owner[keep]
+    merged, label = merge_points(pts)
+    owners = [set() for _ in range(len(merged))]
+    for lab, p in zip(label, owner):
+        owners[lab].update((int(base[pairs[p, 0]]), int(base[pairs[p, 1]])))
+    return merged, owners
 
 
 def _real_roots(C, u, d):
@@ -75,57 +104,78 @@ def _real_roots(C, u, d):
     return np.sort(real, axis=-1)
 
 
-def sweep(comps, degrees, points, corners_u, inside_box, classify) -> Sweep:
-    """Sweep the arrangement: slabs, arcs, cell classification.
+def sweep(comps, degrees, points, owners, corners_u, inside_box, classify) -> Sweep:
+    """Sweep the arrangement: slabs, arcs, cell classification (see the module docstring).
 
     Parameters
     ----------
     comps : list of Component (bounds included)
     degrees : list of int, degree in v of each component
-    points : ndarray (n, 2), special points
+    points, owners : special points (n, 2) and the components through each
     corners_u : ndarray, u of the box corners
     inside_box : callable (pts (n, 2), pad) -> bool (n,)
     classify : callable (pts (n, 2)) -> bool (n,), the point test
     """
-    us = np.sort(np.concatenate([points[:, 0], corners_u]))
-    keep = np.concatenate([[True], np.diff(us) > U_MERGE])
-    us = us[keep]
     lo, hi = corners_u.min(), corners_u.max()
+    us = np.sort(np.concatenate([points[:, 0], corners_u]))
     us = us[(us >= lo) & (us <= hi)]
+    us = us[np.concatenate([[True], np.diff(us) > U_MERGE])]
     mids = (us[:-1] + us[1:]) / 2
-    S = len(mids)
+    n_comp = len(comps)
+    # which components have a special point at each slab boundary
+    involved = np.zeros((len(us), n_comp), dtype=bool)
+    if len(points):
+        k = np.clip(np.searchsorted(us, points[:, 0]), 0, len(us) - 1)
+        k_left = np.clip(k - 1, 0, len(us) - 1)
+        k = np.where(np.abs(us[k_left] - points[:, 0]) < np.abs(us[k] - points[:, 0]), k_left, k)
+        for kk, own in zip(k, owners):
+            involved[kk, list(own)] = True
+    involved[0] = involved[-1] = True
     # every real root of every component at every slab middle
-    branch_v, branch_c, branch_r, branch_s = [], [], [], []
+    parts = []
     for c, (comp, d) in enumerate(zip(comps, degrees)):
         if d < 1:
             continue
         roots = _real_roots(comp.C, mids, d)  # (S, d)
+        n_real = np.isfinite(roots).sum(axis=1)
         s_idx, r_idx = np.nonzero(np.isfinite(roots))
         v = roots[s_idx, r_idx]
-        pts = np.column_stack([mids[s_idx], v])
-        ok = inside_box(pts, 1e-12) if not comp.bound else inside_box(pts, 1e-9)
-        branch_v.append(v[ok])
-        branch_c.append(np.full(ok.sum(), c))
-        branch_r.append(r_idx[ok])
-        branch_s.append(s_idx[ok])
-    v = np.concatenate(branch_v)
-    c = np.concatenate(branch_c)
-    r = np.concatenate(branch_r)
-    s = np.concatenate(branch_s)
+        ok = inside_box(np.column_stack([mids[s_idx], v]), 1e-9 if comp.bound else -1e-12)
+        parts.append((s_idx[ok], np.full(ok.sum(), c), r_idx[ok], n_real[s_idx[ok]], v[ok]))
+    s, c, r, nr, v = (np.concatenate(x) for x in zip(*parts))
     order = np.lexsort((v, s))
-    v, c, r, s = v[order], c[order], r[order], s[order]
-    # cells: between consecutive branches of one slab
+    s, c, r, nr, v = s[order], c[order], r[order], nr[order], v[order]
+    # cells between consecutive arcs of a slab
     same = s[1:] == s[:-1]
-    cell_pts = np.column_stack([mids[s[:-1]], (v[:-1] + v[1:]) / 2])[same]
-    inside_cells = np.zeros(len(cell_pts), dtype=bool)
+    lo_i = np.flatnonzero(same)
+    hi_i = lo_i + 1
+    cell_s = s[lo_i]
+    cell_pts = np.column_stack([mids[cell_s], (v[lo_i] + v[hi_i]) / 2])
     in_box = inside_box(cell_pts, 0.0)
-    if in_box.any():
-        inside_cells[in_box] = classify(cell_pts[in_box])
-    # cell state below and above each branch
-    above = np.zeros(len(v), dtype=bool)
+    key = c * 4 + r
+    kb = 4 * n_comp
+    code = (cell_s.astype(np.int64) * kb + key[lo_i]) * kb + key[hi_i]
+    # parent: the same pair of arcs in the previous slab, if neither is involved here
+    free = ~involved[cell_s, c[lo_i]] & ~involved[cell_s, c[hi_i]] & (cell_s > 0)
+    prev = code - kb * kb
+    srt = np.argsort(code)
+    pos = np.clip(np.searchsorted(code[srt], prev), 0, len(code) - 1)
+    found = free & (code[srt][pos] == prev)
+    parent = np.where(found, srt[pos], np.arange(len(code)))
+    roots_ = parent == np.arange(len(code))
+    inside = np.zeros(len(code), dtype=bool)
+    test = roots_ & in_box
+    if test.any():
+        inside[test] = classify(cell_pts[test])
+    while True:  # pointer jumping to the root of each chain
+        nxt = parent[parent]
+        if np.array_equal(nxt, parent):
+            break
+        parent = nxt
+    inside = inside[parent] & in_box
     below = np.zeros(len(v), dtype=bool)
-    idx = np.flatnonzero(same)
-    above[idx] = inside_cells
-    below[idx + 1] = inside_cells
-    pieces = [Piece(int(si), int(ci), int(ri), bool(b), bool(a)) for si, ci, ri, b, a in zip(s, c, r, below, above)]
-    return Sweep(us=us, pieces=pieces, points=points, n_cells=len(cell_pts))
+    above = np.zeros(len(v), dtype=bool)
+    above[lo_i] = inside
+    below[hi_i] = inside
+    return Sweep(us=us, slab=s, comp=c, rank=r, n_real=nr, v_mid=v, below=below, above=above,
+                 points=points, n_cells=len(code), n_tests=int(test.sum()))

@@ -1,38 +1,40 @@
 """Step 2: real intersection points of pairs of components, and critical points.
 
-For two components f, g of degrees d1, d2 in v, the resultant in v is a polynomial of
-degree <= d1 d2 <= 9 in u.  It is sampled as the determinant of the Sylvester matrix
-at Chebyshev nodes of the u-range, interpolated (exact: degree known), and its real
-roots found as eigenvalues of the colleague matrix.  For each root, the v's are the
-real roots of f(u, .) where g nearly vanishes; every candidate is polished by Newton's
-method on the pair in 2-D and points closer than a tolerance are merged.
+For two components f, g of degrees d1 >= d2 >= 1 in v, the resultant in v is a
+polynomial of degree <= d1 d2 <= 9 in u.  It is sampled as the determinant of the
+Sylvester matrix at d1 d2 + 1 Chebyshev nodes of the u-range (so the interpolant is
+the resultant itself), and its real roots are the eigenvalues of the colleague matrix.
+For each root, the v's are the real roots of f(u, .) where g nearly vanishes; every
+candidate is polished by Newton's method on the pair in 2-D, and points closer than a
+tolerance are merged.  All pairs are processed together, batched by degree.
 
 Critical points (vertical tangents, singular points) of a component are its
-intersections with its own derivative f_v: every bounded oval has two, so sweeping
-in u never misses one.
+intersections with its own derivative f_v: every bounded oval has two, so a sweep in u
+never misses one.
 """
 
 from __future__ import annotations
 
 import numpy as np
 from numpy.polynomial import chebyshev as cheb
-from numpy.polynomial import polynomial as P
 
 from . import poly
 
-__all__ = ["intersections", "critical_points", "merge_points", "polish"]
+__all__ = ["intersect_pairs", "merge_points"]
 
-#: Candidate roots with |imag| below this (relative) are tried: tangential
+#: Resultant roots with |imag| below this (in [-1, 1] units) are tried: tangential
 #: intersections give near-real complex pairs.
 IMAG_TOL = 1e-5
-#: A polished point is accepted when |f| and |g| (normalised coefficients) are below it.
+#: A polished point is kept when |f| and |g| (coefficients normalised to max 1) are below it.
 RESIDUAL_TOL = 1e-9
-#: Points closer than this (local units, ~1 = half the frame) are one point.
+#: Points closer than this (local units, 1 = half the bounds) are one point.
 MERGE_TOL = 1e-9
+#: Relative size below which a Chebyshev coefficient of a resultant is zero.
+COEF_TOL = 1e-12
 
 
 def _sylvester(af: np.ndarray, ag: np.ndarray) -> np.ndarray:
-    """Sylvester matrices of f, g in v, coefficient stacks (..., d1+1), (..., d2+1), low -> high."""
+    """Sylvester matrices in v: coefficient stacks (..., d1+1), (..., d2+1), low -> high."""
     d1, d2 = af.shape[-1] - 1, ag.shape[-1] - 1
     n = d1 + d2
     S = np.zeros(af.shape[:-1] + (n, n))
@@ -43,108 +45,167 @@ def _sylvester(af: np.ndarray, ag: np.ndarray) -> np.ndarray:
     return S
 
 
-def polish(F: np.ndarray, G: np.ndarray, pts: np.ndarray, iters: int = 12) -> tuple[np.ndarray, np.ndarray]:
-    """Newton on (f, g) = 0 from points (n, 2); returns points and max(|f|, |g|)."""
-    pts = np.array(pts, dtype=float)
-    Fu, Fv, Gu, Gv = P.polyder(F, axis=0), P.polyder(F, axis=1), P.polyder(G, axis=0), P.polyder(G, axis=1)
+def _colleague_roots(c: np.ndarray) -> np.ndarray:
+    """Roots of Chebyshev series c (N, n+1) with c[:, n] != 0, via colleague matrices."""
+    N, n = c.shape[0], c.shape[1] - 1
+    if n == 1:
+        return (-c[:, 0] / c[:, 1]).astype(complex)[:, None]
+    mat = np.zeros((N, n, n))
+    k = np.arange(n - 1)
+    mat[:, k, k + 1] = 0.5
+    mat[:, k + 1, k] = 0.5
+    mat[:, 0, 1] = mat[:, 1, 0] = np.sqrt(0.5)
+    scl = np.r_[1.0, np.full(n - 1, np.sqrt(0.5))]
+    mat[:, :, -1] -= (c[:, :-1] / c[:, -1:]) * (scl / scl[-1]) * 0.5
+    return np.linalg.eigvals(mat)
+
+
+def _resultant_roots(Cs, d1, d2, pi, pj, urange):
+    """u-roots (cand_pair_index, u) of the resultants of pairs (pi, pj), degrees d1, d2."""
+    lo, hi = urange
+    nres = d1 * d2 + 1
+    x = np.cos(np.pi * (np.arange(nres) + 0.5) / nres)
+    u = lo + (hi - lo) * (x + 1) / 2
+    U = poly.powers(u)  # (K, 4)
+    af = np.einsum("pij,ki->pkj", Cs[pi], U)[..., : d1 + 1]
+    ag = np.einsum("pij,ki->pkj", Cs[pj], U)[..., : d2 + 1]
+    res = np.linalg.det(_sylvester(af, ag))  # (P, K)
+    scale = np.abs(res).max(axis=1, keepdims=True)
+    res = res / np.where(scale > 0, scale, 1.0)
+    coef = res @ np.linalg.inv(cheb.chebvander(x, nres - 1)).T  # (P, K)
+    big = np.abs(coef) > COEF_TOL * np.abs(coef).max(axis=1, keepdims=True)
+    deg = np.where(big.any(axis=1), nres - 1 - np.argmax(big[:, ::-1], axis=1), 0)
+    out_p, out_u = [], []
+    for n in np.unique(deg):
+        if n < 1:
+            continue
+        sel = np.flatnonzero(deg == n)
+        r = _colleague_roots(coef[sel, : n + 1])  # (len(sel), n)
+        ok = np.isfinite(r) & (np.abs(r.imag) < IMAG_TOL) & (np.abs(r.real) <= 1 + 1e-6)
+        rows, cols = np.nonzero(ok)
+        out_p.append(sel[rows])
+        out_u.append(lo + (hi - lo) * (r[rows, cols].real + 1) / 2)
+    if not out_p:
+        return np.zeros(0, dtype=int), np.zeros(0)
+    return np.concatenate(out_p), np.concatenate(out_u)
+
+
+def _polish(F, G, pts, iters: int = 10):
+    """Newton on (f_n, g_n) = 0 from pts (N, 2) for stacks F, G (N, 4, 4)."""
+    pts = pts.copy()
+    Fu, Fv, Gu, Gv = poly.d_du(F), poly.d_dv(F), poly.d_du(G), poly.d_dv(G)
+    active = np.ones(len(pts), dtype=bool)
     for _ in range(iters):
-        u, v = pts[:, 0], pts[:, 1]
-        f, g = P.polyval2d(u, v, F), P.polyval2d(u, v, G)
-        a, b, c, d = P.polyval2d(u, v, Fu), P.polyval2d(u, v, Fv), P.polyval2d(u, v, Gu), P.polyval2d(u, v, Gv)
-        det = a * d - b * c
-        ok = np.abs(det) > 1e-300
-        du = np.where(ok, (d * f - b * g) / np.where(ok, det, 1), 0.0)
-        dv = np.where(ok, (a * g - c * f) / np.where(ok, det, 1), 0.0)
-        step = np.hypot(du, dv)
-        # a step longer than 1e-3 means Newton left the basin; keep the candidate as is
-        take = ok & (step < 1e-3)
-        pts[take, 0] -= du[take]
-        pts[take, 1] -= dv[take]
-        if np.all(step[take] < 1e-16) if np.any(take) else True:
+        if not active.any():
             break
+        a = np.flatnonzero(active)
+        u, v = pts[a, 0], pts[a, 1]
+        f, g = poly.evaluate_rows(F[a], u, v), poly.evaluate_rows(G[a], u, v)
+        j11, j12 = poly.evaluate_rows(Fu[a], u, v), poly.evaluate_rows(Fv[a], u, v)
+        j21, j22 = poly.evaluate_rows(Gu[a], u, v), poly.evaluate_rows(Gv[a], u, v)
+        det = j11 * j22 - j12 * j21
+        ok = np.abs(det) > 1e-300
+        det = np.where(ok, det, 1.0)
+        du = np.where(ok, (j22 * f - j12 * g) / det, 0.0)
+        dv = np.where(ok, (j11 * g - j21 * f) / det, 0.0)
+        step = np.hypot(du, dv)
+        take = ok & (step < 1e-2)  # a long step left the basin: keep the candidate
+        pts[a[take], 0] -= du[take]
+        pts[a[take], 1] -= dv[take]
+        active[a[~take | (step < 1e-15)]] = False
     u, v = pts[:, 0], pts[:, 1]
-    res = np.maximum(np.abs(P.polyval2d(u, v, F)), np.abs(P.polyval2d(u, v, G)))
+    res = np.maximum(np.abs(poly.evaluate_rows(F, u, v)), np.abs(poly.evaluate_rows(G, u, v)))
     return pts, res
 
 
-def intersections(F: np.ndarray, dF: int, G: np.ndarray, dG: int, urange: tuple[float, float], vrange: tuple[float, float]) -> np.ndarray:
-    """Real common points of f = 0 and g = 0 with u in urange and v in vrange, shape (n, 2).
+def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, vrange=None):
+    """Real common points of the pairs of polynomials.
 
-    ``dF``, ``dG`` are the degrees in v (>= 1 for f; g may have degree 0 in v).
+    Parameters
+    ----------
+    Cs : ndarray, shape (K, 4, 4)
+        Polynomials (normalised).
+    dvs : ndarray of int, shape (K,)
+        Degree in v of each (>= 1 for the first of a pair, >= 1 for the second).
+    pairs : ndarray of int, shape (P, 2)
+        Index pairs (i, j), dvs[i] >= dvs[j] >= 1.
+    urange : (float, float)
+        Only points with u in this range are returned.
+    vrange : (float, float), optional
+        Only points with v in this range (default: any).
+
+    Returns
+    -------
+    pts : ndarray, shape (n, 2)
+    owner : ndarray of int, shape (n,)
+        Index of the pair each point comes from (before merging).
     """
-    if dF < 1:
-        return np.zeros((0, 2))
-    if dG < 1:
-        # g depends on u only (vertical lines): roots of g(u) then of f(u, .)
-        gu = G[:, 0]
-        deg = int(np.max(np.nonzero(np.abs(gu) > 1e-14)[0], initial=0))
-        us = [r.real for r in np.roots(gu[: deg + 1][::-1]) if abs(r.imag) < IMAG_TOL] if deg else []
-        return _complete(F, dF, G, np.array(us), urange, vrange)
-    lo, hi = urange
-    nres = dF * dG + 1
-    k = np.arange(nres)
-    x = np.cos(np.pi * (k + 0.5) / nres)  # Chebyshev nodes on [-1, 1]
-    u = lo + (hi - lo) * (x + 1) / 2
-    af = np.moveaxis(poly.coefficients_in_v(F, u), 0, -1)[:, : dF + 1]
-    ag = np.moveaxis(poly.coefficients_in_v(G, u), 0, -1)[:, : dG + 1]
-    res = np.linalg.det(_sylvester(af, ag))
-    scale = np.abs(res).max()
-    if scale == 0:
-        return np.zeros((0, 2))
-    coef = cheb.chebfit(x, res / scale, nres - 1)
-    nz = np.nonzero(np.abs(coef) > 1e-13)[0]
-    if nz.size == 0:
-        return np.zeros((0, 2))
-    coef = coef[: nz.max() + 1]
-    if len(coef) < 2:
-        return np.zeros((0, 2))
-    roots = cheb.chebroots(coef)
-    keep = (np.abs(roots.imag) < IMAG_TOL) & (roots.real > -1 - 1e-6) & (roots.real < 1 + 1e-6)
-    us = lo + (hi - lo) * (roots[keep].real + 1) / 2
-    return _complete(F, dF, G, us, urange, vrange)
-
-
-def _complete(F, dF, G, us, urange, vrange) -> np.ndarray:
-    if len(us) == 0:
-        return np.zeros((0, 2))
-    vs = poly.roots_in_v(F, us, dF)  # (n, dF)
-    cand_u = np.repeat(us, dF)
-    cand_v = vs.ravel()
-    ok = np.isfinite(cand_v) & (np.abs(cand_v.imag) < 1e-3)
-    pts = np.column_stack([cand_u[ok], cand_v[ok].real])
+    pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
+    cand_p, cand_u = [], []
+    d1s, d2s = dvs[pairs[:, 0]], dvs[pairs[:, 1]]
+    for d1 in np.unique(d1s):
+        for d2 in np.unique(d2s[d1s == d1]):
+            sel = np.flatnonzero((d1s == d1) & (d2s == d2))
+            p, u = _resultant_roots(Cs, int(d1), int(d2), pairs[sel, 0], pairs[sel, 1], urange)
+            cand_p.append(sel[p])
+            cand_u.append(u)
+    if not cand_p:
+        return np.zeros((0, 2)), np.zeros(0, dtype=int)
+    cp, cu = np.concatenate(cand_p), np.concatenate(cand_u)
+    # v candidates: real roots of f_i(u, .)
+    pts_p, pts = [], []
+    fi = pairs[cp, 0]
+    for d in np.unique(dvs[fi]):
+        sel = np.flatnonzero(dvs[fi] == d)
+        a = poly.coefficients_rows(Cs[fi[sel]], cu[sel])  # (n, 4)
+        r = poly.roots_from_coefficients(a, int(d))  # (n, d)
+        ok = np.isfinite(r) & (np.abs(r.imag) < 1e-3 * (1 + np.abs(r.real)))
+        rows, cols = np.nonzero(ok)
+        pts_p.append(cp[sel[rows]])
+        pts.append(np.column_stack([cu[sel[rows]], r[rows, cols].real]))
+    pp, pts = np.concatenate(pts_p), np.concatenate(pts)
     if len(pts) == 0:
-        return pts
-    gval = np.abs(poly.evaluate(G, pts[:, 0], pts[:, 1]))
-    gu, gv = poly.gradient(G, pts[:, 0], pts[:, 1])
-    near = gval <= 1e-4 * (np.hypot(gu, gv) + 1e-12) + 1e-9
-    pts, resid = polish(F, G, pts[near])
-    ok = resid < RESIDUAL_TOL
+        return pts, pp
+    F, G = Cs[pairs[pp, 0]], Cs[pairs[pp, 1]]
+    g = np.abs(poly.evaluate_rows(G, pts[:, 0], pts[:, 1]))
+    gu = poly.evaluate_rows(poly.d_du(G), pts[:, 0], pts[:, 1])
+    gv = poly.evaluate_rows(poly.d_dv(G), pts[:, 0], pts[:, 1])
+    near = g <= 1e-3 * (np.hypot(gu, gv) + 1e-12) + 1e-9
+    pp, pts = pp[near], pts[near]
+    pts, res = _polish(F[near], G[near], pts)
+    ok = res < RESIDUAL_TOL
     pad = 1e-9
     ok &= (pts[:, 0] >= urange[0] - pad) & (pts[:, 0] <= urange[1] + pad)
-    ok &= (pts[:, 1] >= vrange[0] - pad) & (pts[:, 1] <= vrange[1] + pad)
-    return merge_points(pts[ok])
+    if vrange is not None:
+        ok &= (pts[:, 1] >= vrange[0] - pad) & (pts[:, 1] <= vrange[1] + pad)
+    return pts[ok], pp[ok]
 
 
-def critical_points(F: np.ndarray, dF: int, urange, vrange) -> np.ndarray:
-    """Points where f = 0 and f_v = 0 (vertical tangents and singular points), (n, 2)."""
-    if dF < 2:
-        return np.zeros((0, 2))
-    Fv = P.polyder(F, axis=1)
-    Fv4 = np.zeros((4, 4))
-    Fv4[: Fv.shape[0], : Fv.shape[1]] = Fv
-    return intersections(F, dF, Fv4, dF - 1, urange, vrange)
+def merge_points(pts: np.ndarray, tol: float = MERGE_TOL):
+    """Merge points closer than tol in both coordinates.
 
-
-def merge_points(pts: np.ndarray, tol: float = MERGE_TOL) -> np.ndarray:
-    """Merge points closer than tol (greedy, in order of u), shape (k, 2)."""
+    Returns
+    -------
+    merged : ndarray, shape (k, 2)
+    label : ndarray of int, shape (n,)
+        Index into ``merged`` of each input point.
+    """
     pts = np.asarray(pts, dtype=float).reshape(-1, 2)
-    if len(pts) <= 1:
-        return pts
-    order = np.lexsort((pts[:, 1], pts[:, 0]))
-    pts = pts[order]
-    keep = []
-    for p in pts:
-        if keep and any(abs(p[0] - q[0]) <= tol and abs(p[1] - q[1]) <= tol for q in keep[-8:]):
-            continue
-        keep.append(p)
-    return np.array(keep)
+    n = len(pts)
+    label = np.full(n, -1)
+    if n == 0:
+        return pts, label
+    order = np.argsort(pts[:, 0], kind="stable")
+    groups = np.split(order, np.flatnonzero(np.diff(pts[order, 0]) > tol) + 1)
+    merged = []
+    for g in groups:
+        # within a run of close u, cluster by v (runs are short)
+        gg = g[np.argsort(pts[g, 1], kind="stable")]
+        start = 0
+        for k in range(1, len(gg) + 1):
+            if k == len(gg) or pts[gg[k], 1] - pts[gg[k - 1], 1] > tol:
+                block = gg[start:k]
+                label[block] = len(merged)
+                merged.append(pts[block].mean(axis=0))
+                start = k
+    return np.array(merged), label

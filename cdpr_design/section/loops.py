@@ -20,98 +20,130 @@ import numpy as np
 
 from . import poly
 
-__all__ = ["Trace", "follow_piece", "chain_loops"]
+__all__ = ["Trace", "Loop", "follow_pieces", "chain_loops"]
 
 _GL = {n: np.polynomial.legendre.leggauss(n) for n in (12, 24)}
-#: Absolute tolerance on each piece's integral (local units; area of the frame ~ 4).
+#: Absolute tolerance on each piece's integral (local units; the bounds' area is ~4).
 PIECE_TOL = 1e-13
 MAX_DEPTH = 40
+#: An arc end nearer than this (local units) to a special point is that point.
+SNAP_TOL = 1e-6
 
 
 @dataclass
 class Trace:
     """A followed boundary piece: points from start to end (in travel direction)."""
 
-    piece: object
+    comp: int
     points: np.ndarray  # (k, 2) local, travel order
     green: float  # contribution to -∮ v du (local units)
 
 
-def _nodes(a: float, b: float, n: int):
+def _nodes(a, b, n: int):
+    """Nodes (M, n) and weights of the cos-substituted Gauss–Legendre rule on [a, b]."""
     x, w = _GL[n]
     theta = np.pi * (x + 1) / 2
-    u = a + (b - a) * (1 - np.cos(theta)) / 2
-    wu = w * (np.pi / 2) * (b - a) / 2 * np.sin(theta)
+    half = ((b - a) / 2)[:, None]
+    u = a[:, None] + half * (1 - np.cos(theta))
+    wu = w * (np.pi / 2) * half * np.sin(theta)
     return u, wu
 
 
-def _track(C, d, rank, n_real, u, v_guess):
-    """Branch values at abscissae u (ascending), given the value at the slab middle."""
-    roots = poly.roots_in_v(C, u, d)
+def _nearest_root(roots, ref):
+    re = np.where(np.isfinite(roots), roots.real, np.inf)
+    return np.take_along_axis(re, np.argmin(np.abs(re - ref[..., None]), axis=-1)[..., None], axis=-1)[..., 0]
+
+
+def _track(Cp, d, rank, n_real, U, v_ref):
+    """Branch values at abscissae U (N, K), ascending, of rank-th real roots of Cp (N, 4, 4).
+
+    Where the number of real roots differs from the slab's (only next to a vertical
+    tangent at a slab end, where two roots merge), the nearest root to the value at the
+    nearest regular node is taken: both merging roots are then the same to rounding.
+    """
+    roots = poly.roots_from_coefficients(poly.coefficients_rows(Cp, U), d)  # (N, K, d)
     real = np.isfinite(roots) & (np.abs(roots.imag) < 1e-7)
-    vals = np.sort(np.where(real, roots.real, np.inf), axis=1)
-    count = real.sum(axis=1)
-    out = np.where(count == n_real, vals[:, min(rank, d - 1)], np.nan)
-    bad = np.flatnonzero(~np.isfinite(out))
-    if bad.size:
-        # near a merging pair at a slab end: nearest root (real part) to the neighbour
-        re = np.where(np.isfinite(roots), roots.real, np.inf)
-        mid = len(u) // 2
-        for k in sorted(bad, key=lambda k: abs(k - mid)):
-            nb = k - 1 if k > mid else k + 1
-            ref = out[nb] if 0 <= nb < len(u) and np.isfinite(out[nb]) else v_guess
-            out[k] = re[k][np.argmin(np.abs(re[k] - ref))]
+    vals = np.sort(np.where(real, roots.real, np.inf), axis=-1)
+    valid = real.sum(axis=-1) == n_real[:, None]
+    out = np.take_along_axis(vals, np.minimum(rank, d - 1)[:, None, None].repeat(U.shape[1], 1), axis=-1)[..., 0]
+    valid &= np.isfinite(out)
+    if not valid.all():
+        K = U.shape[1]
+        idx = np.arange(K)
+        left = np.maximum.accumulate(np.where(valid, idx, -1), axis=1)
+        right = np.minimum.accumulate(np.where(valid, idx, K)[:, ::-1], axis=1)[:, ::-1]
+        dl = np.where(left >= 0, idx - left, K + 1)
+        dr = np.where(right < K, right - idx, K + 1)
+        src = np.where(dl <= dr, left, right)
+        has = (dl <= K) | (dr <= K)
+        ref = np.where(has, np.take_along_axis(np.where(valid, out, 0.0), np.clip(src, 0, K - 1), axis=1), v_ref[:, None])
+        near = _nearest_root(roots, ref)
+        out = np.where(valid, out, near)
     return out
 
 
-def _integrate(C, d, rank, n_real, a, b, v_mid, depth=0):
-    u1, w1 = _nodes(a, b, 12)
-    u2, w2 = _nodes(a, b, 24)
-    v1 = _track(C, d, rank, n_real, u1, v_mid)
-    v2 = _track(C, d, rank, n_real, u2, v_mid)
-    i1, i2 = w1 @ v1, w2 @ v2
-    if abs(i1 - i2) <= PIECE_TOL or depth >= MAX_DEPTH or b - a < 1e-13:
-        return i2, u2, v2
-    m = (a + b) / 2
-    vm = _track(C, d, rank, n_real, np.array([m]), v_mid)[0]
-    ia, ua, va = _integrate(C, d, rank, n_real, a, m, vm, depth + 1)
-    ib, ub, vb = _integrate(C, d, rank, n_real, m, b, vm, depth + 1)
-    return ia + ib, np.concatenate([ua, ub]), np.concatenate([va, vb])
+def follow_pieces(sweep, which, comps, degrees) -> list:
+    """Integrate and densify the arc pieces ``which`` of a sweep; returns Traces."""
+    which = np.asarray(which, dtype=int)
+    Call = np.array([c.C for c in comps])
+    deg = np.array(degrees)
+    traces = [None] * len(which)
+    for d in np.unique(deg[sweep.comp[which]]):
+        sel = which[deg[sweep.comp[which]] == d]
+        pos = np.flatnonzero(deg[sweep.comp[which]] == d)
+        Cp = Call[sweep.comp[sel]]
+        rank, n_real, v_mid = sweep.rank[sel], sweep.n_real[sel], sweep.v_mid[sel]
+        integral = np.zeros(len(sel))
+        nodes_u = [[] for _ in sel]
+        nodes_v = [[] for _ in sel]
+        pid = np.arange(len(sel))
+        a, b = sweep.us[sweep.slab[sel]], sweep.us[sweep.slab[sel] + 1]
+        depth = 0
+        while len(pid):
+            U1, W1 = _nodes(a, b, 12)
+            U2, W2 = _nodes(a, b, 24)
+            V1 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U1, v_mid[pid])
+            V2 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U2, v_mid[pid])
+            I1, I2 = np.sum(W1 * V1, axis=1), np.sum(W2 * V2, axis=1)
+            done = (np.abs(I1 - I2) <= PIECE_TOL) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
+            np.add.at(integral, pid[done], I2[done])
+            for k in np.flatnonzero(done):
+                nodes_u[pid[k]].append(U2[k])
+                nodes_v[pid[k]].append(V2[k])
+            rest = ~done
+            m = (a[rest] + b[rest]) / 2
+            pid = np.concatenate([pid[rest], pid[rest]])
+            a, b = np.concatenate([a[rest], m]), np.concatenate([m, b[rest]])
+            depth += 1
+        us = [np.concatenate(x) for x in nodes_u]
+        vs = [np.concatenate(x) for x in nodes_v]
+        order = [np.argsort(x) for x in us]
+        us = [x[o] for x, o in zip(us, order)]
+        vs = [x[o] for x, o in zip(vs, order)]
+        # arc ends: limits at the special abscissae, the nearest root to the end node
+        ua, ub = sweep.us[sweep.slab[sel]], sweep.us[sweep.slab[sel] + 1]
+        ends_u = np.column_stack([ua, ub])
+        ref = np.array([[x[0], x[-1]] for x in vs])
+        roots = poly.roots_from_coefficients(poly.coefficients_rows(Cp, ends_u), int(d))
+        ends_v = _nearest_root(roots, ref)
+        for k in range(len(sel)):
+            pts = np.column_stack([np.r_[ua[k], us[k], ub[k]], np.r_[ends_v[k, 0], vs[k], ends_v[k, 1]]])
+            pts = _snap(pts, sweep.points)
+            if sweep.above[sel[k]]:  # WCW above: travel towards +u
+                traces[pos[k]] = Trace(int(sweep.comp[sel[k]]), pts, -integral[k])
+            else:
+                traces[pos[k]] = Trace(int(sweep.comp[sel[k]]), pts[::-1], integral[k])
+    return traces
 
 
-def follow_piece(piece, comps, degrees, sweep) -> Trace:
-    """Integrate and densify one boundary piece; returns it in travel order."""
-    comp = comps[piece.comp]
-    d = degrees[piece.comp]
-    a, b = sweep.us[piece.slab], sweep.us[piece.slab + 1]
-    mid = np.array([(a + b) / 2])
-    roots = poly.roots_in_v(comp.C, mid, d)[0]
-    real = np.isfinite(roots) & (np.abs(roots.imag) < 1e-7)
-    n_real = int(real.sum())
-    v_mid = np.sort(roots[real].real)[piece.rank]
-    integral, u, v = _integrate(comp.C, d, piece.rank, n_real, a, b, v_mid)
-    ends = _track(comp.C, d, piece.rank, n_real, np.array([a, b]), v_mid)
-    # the ends are limits at special abscissae: take the nearest root to the end node
-    for k, (ue, ref) in enumerate(((a, v[0]), (b, v[-1]))):
-        r = poly.roots_in_v(comp.C, np.array([ue]), d)[0]
-        r = r[np.isfinite(r)]
-        if r.size:
-            ends[k] = r.real[np.argmin(np.abs(r.real - ref))]
-    pts = np.column_stack([np.concatenate([[a], u, [b]]), np.concatenate([ends[:1], v, ends[1:]])])
-    pts = _snap(pts, sweep.points)
-    if piece.above:  # WCW above: travel towards +u
-        return Trace(piece, pts, -integral)
-    return Trace(piece, pts[::-1], integral)
-
-
-def _snap(pts, special, tol=1e-6):
+def _snap(pts, special, tol=SNAP_TOL):
     """Replace each end by the special point it converges to, when one is that near."""
     if len(special) == 0:
         return pts
     for k in (0, -1):
-        d = np.hypot(special[:, 0] - pts[k, 0], special[:, 1] - pts[k, 1])
-        j = int(np.argmin(d))
-        if d[j] < tol:
+        dist = np.hypot(special[:, 0] - pts[k, 0], special[:, 1] - pts[k, 1])
+        j = int(np.argmin(dist))
+        if dist[j] < tol:
             pts[k] = special[j]
     return pts
 

@@ -94,25 +94,85 @@ def coefficients_in_v(C: np.ndarray, u) -> np.ndarray:
 
 
 def roots_in_v(C: np.ndarray, u, dv: int) -> np.ndarray:
-    """All complex roots v of f(u, .) (degree dv in v) at each u: shape u.shape + (dv,).
-
-    Batched companion-matrix eigenvalues; a vanishing leading coefficient gives
-    infinite roots (masked as nan).
-    """
+    """All complex roots v of f(u, .) (degree dv in v) at each u: shape u.shape + (dv,)."""
     u = np.asarray(u, dtype=float)
-    a = np.moveaxis(coefficients_in_v(C, u), 0, -1)[..., : dv + 1]  # (..., dv+1), low -> high
-    if dv == 0:
-        return np.zeros(u.shape + (0,), dtype=complex)
-    lead = a[..., dv]
+    a = np.moveaxis(coefficients_in_v(C, u), 0, -1)
+    return roots_from_coefficients(a, dv)
+
+
+# -- batched helpers: one polynomial per row ------------------------------------------
+_POW = np.arange(4)
+
+
+def powers(x) -> np.ndarray:
+    """x**0..3, shape x.shape + (4,)."""
+    return np.asarray(x, dtype=float)[..., None] ** _POW
+
+
+def d_du(C: np.ndarray) -> np.ndarray:
+    """Coefficients of the u-derivative, same shape (..., 4, 4)."""
+    out = np.zeros_like(C)
+    out[..., :3, :] = C[..., 1:, :] * _POW[1:, None]
+    return out
+
+
+def d_dv(C: np.ndarray) -> np.ndarray:
+    """Coefficients of the v-derivative, same shape (..., 4, 4)."""
+    out = np.zeros_like(C)
+    out[..., :, :3] = C[..., :, 1:] * _POW[1:]
+    return out
+
+
+def evaluate_rows(C: np.ndarray, u, v) -> np.ndarray:
+    """f_n(u_n, v_n) for stacks C (N, 4, 4), u (N, ...), v (N, ...) of matching shape."""
+    U, V = powers(u), powers(v)
+    return np.einsum("nij,n...i,n...j->n...", C, U, V)
+
+
+def coefficients_rows(C: np.ndarray, u) -> np.ndarray:
+    """a_j(u) for stacks C (N, 4, 4) and u (N, ...): shape (N, ..., 4)."""
+    return np.einsum("nij,n...i->n...j", C, powers(u))
+
+
+def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
+    """Roots of sum_j a[..., j] x**j of degree d (a[..., d] != 0): shape (..., d), complex.
+
+    Closed forms, vectorised: the stable quadratic formula for d = 2, Cardano's formula
+    (the larger cube root first, the other from the product) for d = 3, each root then
+    polished by two Newton steps.  A vanishing leading coefficient gives nan.
+    """
+    a = np.asarray(a, dtype=float)
+    if d == 0:
+        return np.zeros(a.shape[:-1] + (0,), dtype=complex)
     with np.errstate(divide="ignore", invalid="ignore"):
-        monic = a[..., :dv] / lead[..., None]
-    if dv == 1:
-        return (-monic).astype(complex)
-    comp = np.zeros(u.shape + (dv, dv))
-    comp[..., 0, :] = -monic[..., ::-1]
-    comp[..., np.arange(1, dv), np.arange(dv - 1)] = 1.0
-    bad = ~np.all(np.isfinite(comp), axis=(-2, -1))
-    comp[bad] = 0.0
-    r = np.linalg.eigvals(comp)
-    r[bad] = np.nan
+        monic = a[..., :d] / a[..., d : d + 1]
+        if d == 1:
+            return (-monic).astype(complex)
+        if d == 2:
+            b, c = monic[..., 1], monic[..., 0]
+            disc = np.sqrt((b * b - 4 * c).astype(complex))
+            s = np.where(b.real >= 0, 1.0, -1.0)
+            q = -(b + s * disc) / 2
+            r = np.stack([q, np.where(q != 0, c / np.where(q != 0, q, 1), 0.0)], axis=-1)
+        elif d == 3:
+            b, c, e = monic[..., 2], monic[..., 1], monic[..., 0]
+            p = c - b * b / 3
+            q = 2 * b ** 3 / 27 - b * c / 3 + e
+            disc = np.sqrt((q * q / 4 + p ** 3 / 27).astype(complex))
+            w = -q / 2 + np.where((-q / 2 * disc.real) >= 0, disc, -disc)
+            A = w ** (1 / 3)
+            B = np.where(A != 0, -p / (3 * np.where(A != 0, A, 1)), 0.0)
+            om = np.exp(2j * np.pi / 3)
+            r = np.stack([A + B, om * A + B / om, A / om + om * B], axis=-1) - (b / 3)[..., None]
+        else:
+            raise ValueError(f"degree {d} > 3")
+        for _ in range(2):
+            val = np.zeros_like(r)
+            der = np.zeros_like(r)
+            for j in range(d, -1, -1):
+                coef = 1.0 if j == d else monic[..., j][..., None]
+                der = der * r + val
+                val = val * r + coef
+            step = np.where(der != 0, val / np.where(der != 0, der, 1), 0.0)
+            r = np.where(np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(r))), r - step, r)
     return r

@@ -19,7 +19,7 @@ from ..rotation import as_rotation
 from . import poly
 from .arrangement import sweep, special_points
 from .curves import Component, SliceFrame, components, curve_coefficients
-from .loops import chain_loops, follow_piece
+from .loops import chain_loops, follow_pieces
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
 
@@ -163,7 +163,6 @@ def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
     comps = curves + bound_comps
     degrees = [poly.degree_in_v(c.C, 1e-12) for c in comps]
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
-    vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
     n_out = np.array([[-(corners[(k + 1) % 4] - corners[k])[1], (corners[(k + 1) % 4] - corners[k])[0]] for k in range(4)])
     off = np.einsum("kj,kj->k", n_out, corners)
 
@@ -175,9 +174,9 @@ def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
     def classify(pts):
         return wrench_closure(robot, frame.to_world3(pts), R)
 
-    points = special_points(comps, degrees, urange, vrange, inside_box)
-    sw = sweep(comps, degrees, points, corners[:, 0], inside_box, classify)
-    traces = [follow_piece(p, comps, degrees, sw) for p in sw.pieces if p.boundary]
+    points, owners = special_points(comps, degrees, urange, inside_box)
+    sw = sweep(comps, degrees, points, owners, corners[:, 0], inside_box, classify)
+    traces = follow_pieces(sw, np.flatnonzero(sw.boundary), comps, degrees)
     loops_local, dangling = chain_loops(traces)
     if dangling:
         log.warning("trace_slice: %d boundary pieces did not close into loops (z=%g)", dangling, z)
@@ -190,15 +189,15 @@ def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
         signed = lp.green * area2
         loops.append(SliceLoop(points=frame.to_world(pts), hole=signed < 0, area=signed, arcs=tuple(arcs)))
     area = max(0.0, float(sum(lp.area for lp in loops)))
-    touches = any(t.piece.boundary and comps[t.piece.comp].bound for t in traces)
+    touches = any(comps[t.comp].bound for t in traces)
 
     arrangement = Arrangement(
         curves=tuple({"kind": c.kind, "combinations": tuple(tuple(i + 1 for i in S) for S in c.sets), "coefficients": c.C}
                      for c in comps),
         intersections=frame.to_world(points) if len(points) else np.zeros((0, 2)),
-        pieces=tuple({"curve": p.comp, "slab": p.slab,
-                      "classification": "boundary" if p.boundary else ("inside" if p.above else "outside")}
-                     for p in sw.pieces),
+        pieces=tuple({"curve": int(c), "slab": int(s),
+                      "classification": "boundary" if b != a else ("inside" if a else "outside")}
+                     for c, s, b, a in zip(sw.comp, sw.slab, sw.below, sw.above)),
         frame=frame,
         zero_curves=int(zero.sum()),
         fit_residual=float(residual.max()) if len(residual) else 0.0,
@@ -211,10 +210,10 @@ def _arcs(traces, comps, frame) -> list:
     """Merge consecutive traces of one component into arcs (world coordinates)."""
     arcs, current, comp = [], [], None
     for t in traces:
-        if comp is not None and t.piece.comp != comp:
+        if comp is not None and t.comp != comp:
             arcs.append((comp, current))
             current = []
-        comp = t.piece.comp
+        comp = t.comp
         current.append(t.points if not current else t.points[1:])
     if current:
         arcs.append((comp, current))
