@@ -17,6 +17,7 @@ runs about once per special point rather than once per cell and slab.
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,7 +25,9 @@ import numpy as np
 from . import poly
 from .intersect import intersect_pairs, merge_points
 
-__all__ = ["Sweep", "special_points", "sweep"]
+log = logging.getLogger(__name__)
+
+__all__ = ["Sweep", "special_points", "sweep", "boundary_runs"]
 
 #: Roots with |imag| below this (local units) are real at a slab's middle.
 REAL_TOL = 1e-7
@@ -49,6 +52,8 @@ class Sweep:
     below: np.ndarray
     above: np.ndarray
     points: np.ndarray  # (n, 2) special points (local)
+    point_slab: np.ndarray  # (n,) index into us of each special point's abscissa
+    involved: np.ndarray  # (S + 1, n_comp): component has a special point at us[k]
     n_cells: int
     n_tests: int
 
@@ -97,13 +102,6 @@ def special_points(comps, degrees, urange, inside_box):
     return merged, owners
 
 
-def _real_roots(C, u, d):
-    """Real roots in v, sorted, (len(u), d) padded with nan."""
-    r = poly.roots_in_v(C, u, d)
-    real = np.where(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL), r.real, np.nan)
-    return np.sort(real, axis=-1)
-
-
 def sweep(comps, degrees, points, owners, corners_u, inside_box, classify) -> Sweep:
     """Sweep the arrangement: slabs, arcs, cell classification (see the module docstring).
 
@@ -124,6 +122,7 @@ def sweep(comps, degrees, points, owners, corners_u, inside_box, classify) -> Sw
     n_comp = len(comps)
     # which components have a special point at each slab boundary
     involved = np.zeros((len(us), n_comp), dtype=bool)
+    k = np.zeros(len(points), dtype=int)
     if len(points):
         k = np.clip(np.searchsorted(us, points[:, 0]), 0, len(us) - 1)
         k_left = np.clip(k - 1, 0, len(us) - 1)
@@ -131,20 +130,32 @@ def sweep(comps, degrees, points, owners, corners_u, inside_box, classify) -> Sw
         for kk, own in zip(k, owners):
             involved[kk, list(own)] = True
     involved[0] = involved[-1] = True
-    # every real root of every component at every slab middle
+    # every real root of every component at every slab middle, batched by degree
     parts = []
-    for c, (comp, d) in enumerate(zip(comps, degrees)):
-        if d < 1:
-            continue
-        roots = _real_roots(comp.C, mids, d)  # (S, d)
-        n_real = np.isfinite(roots).sum(axis=1)
-        s_idx, r_idx = np.nonzero(np.isfinite(roots))
-        v = roots[s_idx, r_idx]
-        ok = inside_box(np.column_stack([mids[s_idx], v]), 1e-9 if comp.bound else -1e-12)
-        parts.append((s_idx[ok], np.full(ok.sum(), c), r_idx[ok], n_real[s_idx[ok]], v[ok]))
+    Call = np.array([comp.C for comp in comps])
+    deg = np.array(degrees)
+    bound = np.array([comp.bound for comp in comps])
+    Um = poly.powers(mids)  # (S, 4)
+    for d in np.unique(deg[deg >= 1]):
+        cs = np.flatnonzero(deg == d)
+        coef = np.einsum("cij,si->csj", Call[cs], Um)  # (nc, S, 4)
+        r = poly.roots_from_coefficients(coef, int(d))  # (nc, S, d)
+        roots = np.sort(np.where(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL), r.real, np.nan), axis=-1)
+        n_real = np.isfinite(roots).sum(axis=-1)  # (nc, S)
+        ci, s_idx, r_idx = np.nonzero(np.isfinite(roots))
+        v = roots[ci, s_idx, r_idx]
+        pts = np.column_stack([mids[s_idx], v])
+        is_b = bound[cs[ci]]
+        ok = np.where(is_b, inside_box(pts, 1e-9), inside_box(pts, -1e-12))
+        parts.append((s_idx[ok], cs[ci[ok]], r_idx[ok], n_real[ci[ok], s_idx[ok]], v[ok]))
     s, c, r, nr, v = (np.concatenate(x) for x in zip(*parts))
-    order = np.lexsort((v, s))
+    order = np.lexsort((c, v, s))
     s, c, r, nr, v = s[order], c[order], r[order], nr[order], v[order]
+    # coincident branches (a component missed by the dedupe) act as one: keep the first
+    dup = np.r_[False, (s[1:] == s[:-1]) & (np.abs(v[1:] - v[:-1]) < 1e-9)]
+    if dup.any():
+        log.warning("sweep: %d coincident branches of distinct components merged", int(dup.sum()))
+        s, c, r, nr, v = s[~dup], c[~dup], r[~dup], nr[~dup], v[~dup]
     # cells between consecutive arcs of a slab
     same = s[1:] == s[:-1]
     lo_i = np.flatnonzero(same)
@@ -178,4 +189,37 @@ def sweep(comps, degrees, points, owners, corners_u, inside_box, classify) -> Sw
     above[lo_i] = inside
     below[hi_i] = inside
     return Sweep(us=us, slab=s, comp=c, rank=r, n_real=nr, v_mid=v, below=below, above=above,
-                 points=points, n_cells=len(code), n_tests=int(test.sum()))
+                 points=points, point_slab=k, involved=involved, n_cells=len(code), n_tests=int(test.sum()))
+
+
+def boundary_runs(sw: Sweep) -> dict:
+    """Maximal runs of boundary pieces along one branch.
+
+    Consecutive boundary pieces of the same branch (component and rank) with the WCW on
+    the same side, joined at slab boundaries where the component has no special point,
+    are one arc over [a, b]: its real roots neither appear nor swap there.
+
+    Returns a dict of arrays: comp, rank, n_real, v_ref, above, a, b and the indices
+    ka, kb of a and b in ``sw.us``.
+    """
+    idx = np.flatnonzero(sw.boundary)
+    if idx.size == 0:
+        empty = np.zeros(0, dtype=int)
+        return {k: empty for k in ("comp", "rank", "n_real", "v_ref", "above", "a", "b", "ka", "kb")}
+    order = np.lexsort((sw.slab[idx], sw.above[idx], sw.rank[idx], sw.comp[idx]))
+    idx = idx[order]
+    c, r, s, up = sw.comp[idx], sw.rank[idx], sw.slab[idx], sw.above[idx]
+    joined = np.zeros(len(idx), dtype=bool)
+    if len(idx) > 1:
+        cont = (c[1:] == c[:-1]) & (r[1:] == r[:-1]) & (up[1:] == up[:-1]) & (s[1:] == s[:-1] + 1)
+        cont &= ~sw.involved[s[1:], c[1:]]
+        joined[1:] = cont
+    start = np.flatnonzero(~joined)
+    end = np.r_[start[1:], len(idx)].astype(int) - 1
+    first, last = idx[start], idx[end]
+    return {
+        "comp": sw.comp[first], "rank": sw.rank[first], "n_real": sw.n_real[first],
+        "v_ref": sw.v_mid[first], "above": sw.above[first],
+        "a": sw.us[sw.slab[first]], "b": sw.us[sw.slab[last] + 1],
+        "ka": sw.slab[first], "kb": sw.slab[last] + 1,
+    }

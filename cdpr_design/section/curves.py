@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from itertools import combinations
 
 import numpy as np
+from numpy.polynomial import polynomial as P
 
 from . import poly
 
@@ -110,13 +111,17 @@ def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame) -> tuple[
     return sets, out, zero, residual
 
 
-def _restrict(C: np.ndarray, origin, direction) -> np.ndarray:
-    """Coefficients G[i, j] of g(s, t) = f(origin + s n + t d), n = d turned by +90°."""
-    d = np.asarray(direction, float)
-    n = np.array([-d[1], d[0]])
+def _restrict(C: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """G[k, i, j]: coefficients of g_k(s, t) = f(s n_k + t d_k), n_k = d_k turned by +90°.
+
+    ``directions`` (K, 2) unit vectors; one batched exact fit.
+    """
+    d = np.asarray(directions, float).reshape(-1, 2)
+    n = np.column_stack([-d[:, 1], d[:, 0]])
     nodes = poly.sample_nodes(1.0)
-    pts = origin + nodes[:, :1] * n + nodes[:, 1:] * d
-    G, _ = poly.fit(nodes, poly.evaluate(C, pts[:, 0], pts[:, 1]))
+    pts = nodes[None, :, :1] * n[:, None, :] + nodes[None, :, 1:] * d[:, None, :]  # (K, 16, 2)
+    vals = poly.evaluate_rows(np.broadcast_to(C, (len(d), 4, 4)), pts[..., 0], pts[..., 1])
+    G, _ = poly.fit(nodes, vals)
     return G
 
 
@@ -127,44 +132,65 @@ def _line(n, s0) -> np.ndarray:
     return poly.normalise(L)
 
 
+def _line_residual(C: np.ndarray, phi: float, s0: float) -> np.ndarray:
+    """f at four points of the line (cos phi, sin phi) . p = s0: all zero iff it is a component."""
+    n = np.array([np.cos(phi), np.sin(phi)])
+    d = np.array([-n[1], n[0]])
+    t = np.array([-1.0, -1 / 3, 1 / 3, 1.0]) * 1.5
+    pts = s0 * n + t[:, None] * d
+    return poly.evaluate(C, pts[:, 0], pts[:, 1])
+
+
+def _refine_line(C: np.ndarray, phi: float, s0: float, iters: int = 8) -> tuple[float, float, float]:
+    """Gauss–Newton on (phi, s0) so that the line lies on the curve; returns residual too."""
+    h = 1e-7
+    for _ in range(iters):
+        r = _line_residual(C, phi, s0)
+        J = np.column_stack([(_line_residual(C, phi + h, s0) - r) / h, (_line_residual(C, phi, s0 + h) - r) / h])
+        step, *_ = np.linalg.lstsq(J, -r, rcond=None)
+        if not np.all(np.isfinite(step)) or np.abs(step).max() > 0.1:
+            break
+        phi, s0 = phi + step[0], s0 + step[1]
+        if np.abs(step).max() < 1e-15:
+            break
+    return phi, s0, float(np.abs(_line_residual(C, phi, s0)).max())
+
+
 def _line_factor(C: np.ndarray, d: int):
-    """One real line dividing C (degree d >= 1), or None."""
+    """One real line dividing C (degree d >= 1), or None.
+
+    Candidate directions are the real (or nearly real: parallel line pairs make double
+    roots) asymptotic directions of the top-degree form; candidate offsets are the real
+    roots of the restriction to the normal line through the origin, which every line
+    component in that direction crosses.  Each candidate is refined in angle and
+    offset and accepted when the curve vanishes on it to rounding.
+    """
     top = np.array([C[d - j, j] for j in range(d + 1)])  # f_d(1, t) = sum top[j] t^j
     dirs = []
-    if abs(top[d]) < FACTOR_TOL:
+    if abs(top[d]) < 1e-6:
         dirs.append(np.array([0.0, 1.0]))
-    tr = top[: int(np.max(np.nonzero(np.abs(top) >= FACTOR_TOL)[0], initial=0)) + 1]
-    if len(tr) > 1:
-        for t in np.roots(tr[::-1]):
-            if abs(t.imag) < 1e-7 * (1 + abs(t)):
+    nz = np.flatnonzero(np.abs(top) >= 1e-14)
+    if nz.size and nz.max() >= 1:
+        for t in np.roots(top[: nz.max() + 1][::-1]):
+            if abs(t.imag) < 1e-4 * (1 + abs(t)):
                 v = np.array([1.0, t.real])
                 dirs.append(v / np.linalg.norm(v))
-    for dvec in dirs:
-        G = _restrict(C, np.zeros(2), dvec)  # g(s, t): s across the direction, t along
-        gmax = np.abs(G).max()
-        cand = None
-        for j in range(d - 1, -1, -1):
-            gj = G[:, j] / gmax
-            if np.all(np.abs(gj) < FACTOR_TOL):
+    if not dirs:
+        return None
+    Gs = _restrict(C, np.array(dirs))
+    scale = np.abs(C).max()
+    for dvec, G in zip(dirs, Gs):
+        g0 = G[:, 0]  # g(s, 0): the normal line through the origin
+        nz = np.flatnonzero(np.abs(g0) > 1e-13 * np.abs(G).max())
+        if not nz.size or nz.max() == 0:
+            continue
+        for s0 in np.roots(g0[: nz.max() + 1][::-1]):
+            if abs(s0.imag) > 1e-4 * (1 + abs(s0)):
                 continue
-            deg = int(np.max(np.nonzero(np.abs(gj) >= FACTOR_TOL)[0]))
-            if deg == 0:
-                break
-            cand = [r.real for r in np.roots(gj[: deg + 1][::-1]) if abs(r.imag) < 1e-6 * (1 + abs(r))]
-            break
-        for s0 in cand or []:
-            # polish s0 on the sum of squares of the restriction's coefficients
-            for _ in range(3):
-                vals = np.array([np.polyval(G[::-1, j], s0) for j in range(4)])
-                ders = np.array([np.polyval(np.polyder(G[::-1, j]), s0) for j in range(4)])
-                den = ders @ ders
-                if den == 0:
-                    break
-                s0 -= (vals @ ders) / den
-            vals = np.array([np.polyval(G[::-1, j], s0) for j in range(4)]) / gmax
-            if np.all(np.abs(vals) < FACTOR_TOL * 10):
-                n = np.array([-dvec[1], dvec[0]])
-                return _line(n, s0)
+            n = np.array([-dvec[1], dvec[0]])
+            phi, s, res = _refine_line(C, float(np.arctan2(n[1], n[0])), float(s0.real))
+            if res < 1e-11 * scale:
+                return _line(np.array([np.cos(phi), np.sin(phi)]), s)
     return None
 
 
@@ -210,14 +236,61 @@ def _canonical(C: np.ndarray) -> np.ndarray:
     return poly.normalise(C).ravel()
 
 
+def _maybe_reducible(C: np.ndarray) -> np.ndarray:
+    """Screen a stack of polynomials (N, 4, 4) for real line factors, vectorised.
+
+    False means certainly no real line factor (the restriction to every line in every
+    real asymptotic direction fails to vanish); True sends the curve to :func:`factor`.
+    """
+    N = len(C)
+    deg = np.array([poly.degree(Ci, FACTOR_TOL) for Ci in C])
+    flag = deg <= 1  # lines (and constants) are handled by factor() directly
+    for d in (2, 3):
+        sel = np.flatnonzero(deg == d)
+        if not sel.size:
+            continue
+        top = np.stack([C[sel, d - j, j] for j in range(d + 1)], axis=1)  # f_d(1, t)
+        vertical = np.abs(top[:, d]) < FACTOR_TOL
+        flag[sel[vertical]] = True  # (0, 1) is an asymptotic direction: slow path
+        rest = sel[~vertical]
+        if not rest.size:
+            continue
+        t = poly.roots_from_coefficients(top[~vertical], d)  # (n, d)
+        near_real = np.isfinite(t) & (np.abs(t.imag) < 1e-4 * (1 + np.abs(t)))
+        gaps = np.abs(t[:, :, None] - t[:, None, :]) + np.eye(d)[None] * 1e9
+        double = np.any(near_real & (gaps.min(axis=2) < 1e-4), axis=1)
+        flag[rest[double]] = True  # parallel line pairs: decided by factor()
+        real = np.isfinite(t) & (np.abs(t.imag) < 1e-7 * (1 + np.abs(t)))
+        rows, cols = np.nonzero(real)
+        dirs = np.column_stack([np.ones(len(rows)), t[rows, cols].real])
+        dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+        owner = rest[rows]
+        n = np.column_stack([-dirs[:, 1], dirs[:, 0]])
+        nodes = poly.sample_nodes(1.0)
+        pts = nodes[None, :, :1] * n[:, None, :] + nodes[None, :, 1:] * dirs[:, None, :]
+        G, _ = poly.fit(nodes, poly.evaluate_rows(C[owner], pts[..., 0], pts[..., 1]))  # (k, 4, 4)
+        G = G / np.abs(G).reshape(len(G), -1).max(axis=1)[:, None, None]
+        g = G[:, :2, d - 1]  # g_{d-1}(s) = g[0] + g[1] s
+        linear = np.abs(g[:, 1]) >= FACTOR_TOL
+        const = ~linear & (np.abs(g[:, 0]) >= FACTOR_TOL)
+        flag[owner[~linear & ~const]] = True  # g_{d-1} vanishes: slow path
+        s0 = np.where(linear, -g[:, 0] / np.where(linear, g[:, 1], 1), 0.0)
+        vals = np.abs(np.einsum("kij,ki->kj", G, poly.powers(s0)))[:, :d].max(axis=1)
+        flag[owner[linear & (vals < 1e-5)]] = True
+    return flag
+
+
 def components(sets: list, C: np.ndarray, zero: np.ndarray) -> list[Component]:
     """Distinct irreducible components of all non-zero curves, with their 6-sets."""
+    live = np.flatnonzero(~zero)
+    slow = np.zeros(len(C), dtype=bool)
+    if live.size:
+        slow[live] = _maybe_reducible(C[live])
     found: list[Component] = []
     keys: list[np.ndarray] = []
-    for S, Ci, z in zip(sets, C, zero):
-        if z:
-            continue
-        for F in factor(Ci):
+    for i in live:
+        S = sets[i]
+        for F in factor(C[i]) if slow[i] else [C[i]]:
             key = _canonical(F)
             match = None
             if keys:

@@ -196,16 +196,22 @@ def merge_points(pts: np.ndarray, tol: float = MERGE_TOL):
     if n == 0:
         return pts, label
     order = np.argsort(pts[:, 0], kind="stable")
-    groups = np.split(order, np.flatnonzero(np.diff(pts[order, 0]) > tol) + 1)
-    merged = []
-    for g in groups:
-        # within a run of close u, cluster by v (runs are short)
+    starts = np.flatnonzero(np.r_[True, np.diff(pts[order, 0]) > tol])
+    sizes = np.diff(np.r_[starts, n])
+    merged = np.empty((0, 2))
+    out = []
+    single = sizes == 1
+    label[order[starts[single]]] = np.arange(single.sum())
+    out.append(pts[order[starts[single]]])
+    count = int(single.sum())
+    for st, sz in zip(starts[~single], sizes[~single]):
+        # a run of close u: cluster by v (runs are short)
+        g = order[st : st + sz]
         gg = g[np.argsort(pts[g, 1], kind="stable")]
-        start = 0
-        for k in range(1, len(gg) + 1):
-            if k == len(gg) or pts[gg[k], 1] - pts[gg[k - 1], 1] > tol:
-                block = gg[start:k]
-                label[block] = len(merged)
-                merged.append(pts[block].mean(axis=0))
-                start = k
-    return np.array(merged), label
+        cut = np.flatnonzero(np.diff(pts[gg, 1]) > tol) + 1
+        for block in np.split(gg, cut):
+            label[block] = count
+            out.append(pts[block].mean(axis=0, keepdims=True))
+            count += 1
+    merged = np.concatenate(out) if out else merged
+    return merged, label

@@ -20,14 +20,14 @@ import numpy as np
 
 from . import poly
 
-__all__ = ["Trace", "Loop", "follow_pieces", "chain_loops"]
+__all__ = ["Trace", "Loop", "follow_runs", "vertex_ids", "chain_loops"]
 
 _GL = {n: np.polynomial.legendre.leggauss(n) for n in (12, 24)}
 #: Absolute tolerance on each piece's integral (local units; the bounds' area is ~4).
 PIECE_TOL = 1e-13
 MAX_DEPTH = 40
 #: An arc end nearer than this (local units) to a special point is that point.
-SNAP_TOL = 1e-6
+SNAP_TOL = 1e-5
 
 
 @dataclass
@@ -37,6 +37,7 @@ class Trace:
     comp: int
     points: np.ndarray  # (k, 2) local, travel order
     green: float  # contribution to -∮ v du (local units)
+    ends: tuple = (-1, -1)  # slab-boundary index of the start and of the end
 
 
 def _nodes(a, b, n: int):
@@ -82,28 +83,26 @@ def _track(Cp, d, rank, n_real, U, v_ref):
     return out
 
 
-def follow_pieces(sweep, which, comps, degrees) -> list:
-    """Integrate and densify the arc pieces ``which`` of a sweep; returns Traces."""
-    which = np.asarray(which, dtype=int)
+def follow_runs(runs: dict, comps, degrees) -> list:
+    """Integrate and densify boundary runs (see ``arrangement.boundary_runs``); Traces."""
     Call = np.array([c.C for c in comps])
-    deg = np.array(degrees)
-    traces = [None] * len(which)
-    for d in np.unique(deg[sweep.comp[which]]):
-        sel = which[deg[sweep.comp[which]] == d]
-        pos = np.flatnonzero(deg[sweep.comp[which]] == d)
-        Cp = Call[sweep.comp[sel]]
-        rank, n_real, v_mid = sweep.rank[sel], sweep.n_real[sel], sweep.v_mid[sel]
-        integral = np.zeros(len(sel))
-        nodes_u = [[] for _ in sel]
-        nodes_v = [[] for _ in sel]
-        pid = np.arange(len(sel))
-        a, b = sweep.us[sweep.slab[sel]], sweep.us[sweep.slab[sel] + 1]
+    deg = np.array(degrees)[runs["comp"]]
+    traces = [None] * len(deg)
+    for d in np.unique(deg):
+        pos = np.flatnonzero(deg == d)
+        Cp = Call[runs["comp"][pos]]
+        rank, n_real, v_ref = runs["rank"][pos], runs["n_real"][pos], runs["v_ref"][pos]
+        integral = np.zeros(len(pos))
+        nodes_u = [[] for _ in pos]
+        nodes_v = [[] for _ in pos]
+        pid = np.arange(len(pos))
+        a, b = runs["a"][pos].astype(float), runs["b"][pos].astype(float)
         depth = 0
         while len(pid):
             U1, W1 = _nodes(a, b, 12)
             U2, W2 = _nodes(a, b, 24)
-            V1 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U1, v_mid[pid])
-            V2 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U2, v_mid[pid])
+            V1 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U1, v_ref[pid])
+            V2 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U2, v_ref[pid])
             I1, I2 = np.sum(W1 * V1, axis=1), np.sum(W2 * V2, axis=1)
             done = (np.abs(I1 - I2) <= PIECE_TOL) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
             np.add.at(integral, pid[done], I2[done])
@@ -120,32 +119,21 @@ def follow_pieces(sweep, which, comps, degrees) -> list:
         order = [np.argsort(x) for x in us]
         us = [x[o] for x, o in zip(us, order)]
         vs = [x[o] for x, o in zip(vs, order)]
-        # arc ends: limits at the special abscissae, the nearest root to the end node
-        ua, ub = sweep.us[sweep.slab[sel]], sweep.us[sweep.slab[sel] + 1]
-        ends_u = np.column_stack([ua, ub])
+        # arc ends: limits at special abscissae, the nearest root to the end node
+        ends_u = np.column_stack([runs["a"][pos], runs["b"][pos]])
         ref = np.array([[x[0], x[-1]] for x in vs])
         roots = poly.roots_from_coefficients(poly.coefficients_rows(Cp, ends_u), int(d))
         ends_v = _nearest_root(roots, ref)
-        for k in range(len(sel)):
-            pts = np.column_stack([np.r_[ua[k], us[k], ub[k]], np.r_[ends_v[k, 0], vs[k], ends_v[k, 1]]])
-            pts = _snap(pts, sweep.points)
-            if sweep.above[sel[k]]:  # WCW above: travel towards +u
-                traces[pos[k]] = Trace(int(sweep.comp[sel[k]]), pts, -integral[k])
+        ends = np.stack([ends_u, ends_v], axis=-1)
+        for k in range(len(pos)):
+            pts = np.concatenate([ends[k, :1], np.column_stack([us[k], vs[k]]), ends[k, 1:]])
+            comp = int(runs["comp"][pos[k]])
+            ka, kb = int(runs["ka"][pos[k]]), int(runs["kb"][pos[k]])
+            if runs["above"][pos[k]]:  # WCW above: travel towards +u
+                traces[pos[k]] = Trace(comp, pts, -integral[k], (ka, kb))
             else:
-                traces[pos[k]] = Trace(int(sweep.comp[sel[k]]), pts[::-1], integral[k])
+                traces[pos[k]] = Trace(comp, pts[::-1], integral[k], (kb, ka))
     return traces
-
-
-def _snap(pts, special, tol=SNAP_TOL):
-    """Replace each end by the special point it converges to, when one is that near."""
-    if len(special) == 0:
-        return pts
-    for k in (0, -1):
-        dist = np.hypot(special[:, 0] - pts[k, 0], special[:, 1] - pts[k, 1])
-        j = int(np.argmin(dist))
-        if dist[j] < tol:
-            pts[k] = special[j]
-    return pts
 
 
 @dataclass
@@ -159,23 +147,42 @@ class Loop:
         return float(sum(t.green for t in self.traces))
 
 
-def _cluster_ends(traces, tol=1e-7):
-    """Vertex ids for each trace's start and end."""
-    ends = np.array([[t.points[0], t.points[-1]] for t in traces]).reshape(-1, 2)
-    order = np.lexsort((ends[:, 1], ends[:, 0]))
-    ids = -np.ones(len(ends), dtype=int)
-    reps: list[np.ndarray] = []
-    for k in order:
-        p = ends[k]
-        for j in range(len(reps) - 1, max(-1, len(reps) - 12), -1):
-            q = reps[j]
-            if abs(p[0] - q[0]) <= tol and abs(p[1] - q[1]) <= tol:
-                ids[k] = j
-                break
-        else:
-            reps.append(p)
-            ids[k] = len(reps) - 1
-    return ids.reshape(-1, 2)
+def vertex_ids(traces, points, point_slab, tol=SNAP_TOL, gap=1e-8) -> np.ndarray:
+    """Vertex id of each trace's start and end, shape (n, 2); ends snapped in place.
+
+    Ends lie on slab boundaries, so vertices are found one boundary at a time, in v:
+    an end within ``tol`` of a special point on its boundary is that point (and takes
+    its coordinates); the other ends are regular points where a branch crosses the
+    boundary, clustered with the ends they coincide with (within ``gap``).
+    """
+    n = len(traces)
+    ids = -np.ones((n, 2), dtype=int)
+    ends = [(k, e, t.ends[e], t.points[0 if e == 0 else -1]) for k, t in enumerate(traces) for e in (0, 1)]
+    by_slab: dict[int, list] = {}
+    for item in ends:
+        by_slab.setdefault(item[2], []).append(item)
+    next_id = len(points)
+    for slab, items in by_slab.items():
+        sp = np.flatnonzero(point_slab == slab)
+        regular = []
+        for k, e, _, p in items:
+            if sp.size:
+                dv = np.abs(points[sp, 1] - p[1])
+                j = int(np.argmin(dv))
+                if dv[j] < tol:
+                    ids[k, e] = sp[j]
+                    pt = traces[k].points
+                    pt[0 if e == 0 else -1] = points[sp[j]]
+                    continue
+            regular.append((p[1], k, e))
+        regular.sort()
+        last = None
+        for v, k, e in regular:
+            if last is None or v - last > gap:
+                next_id += 1
+            ids[k, e] = next_id
+            last = v
+    return ids
 
 
 def _direction(pts, at_end: bool):
@@ -188,11 +195,13 @@ def _direction(pts, at_end: bool):
     return d / n if n > 0 else d
 
 
-def chain_loops(traces: list) -> tuple[list, int]:
-    """Chain traces into closed loops; returns loops and the number of dangling traces."""
+def chain_loops(traces: list, ids: np.ndarray) -> tuple[list, int]:
+    """Chain traces into closed loops given their end vertex ids (n, 2).
+
+    Returns the loops and the number of traces that did not close (0 when consistent).
+    """
     if not traces:
         return [], 0
-    ids = _cluster_ends(traces)
     out_by_vertex: dict[int, list[int]] = {}
     for k, (s, _) in enumerate(ids):
         out_by_vertex.setdefault(int(s), []).append(k)

@@ -6,6 +6,8 @@ functions, batched over leading axes where it matters.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from numpy.polynomial import polynomial as P
 
@@ -18,14 +20,27 @@ __all__ = [
 EXPONENTS = np.array([(i, d - i) for d in range(4) for i in range(d, -1, -1)])
 
 
+@lru_cache(maxsize=8)
+def _fit_matrix(key: bytes, k: int) -> np.ndarray:
+    nodes = np.frombuffer(key).reshape(k, 2)
+    return np.linalg.pinv(_vandermonde(nodes[:, 0], nodes[:, 1]))  # (10, k)
+
+
+@lru_cache(maxsize=8)
+def _sample_nodes(half_width: float) -> np.ndarray:
+    t = half_width * np.cos(np.pi * (np.arange(4) + 0.5) / 4)
+    uu, vv = np.meshgrid(t, t, indexing="ij")
+    out = np.stack([uu.ravel(), vv.ravel()], axis=1)
+    out.setflags(write=False)
+    return out
+
+
 def sample_nodes(half_width: float = 1.25) -> np.ndarray:
     """A 4 x 4 tensor grid of Chebyshev points on [-w, w]^2, shape (16, 2).
 
     Enough to fit a cubic (10 coefficients) by least squares with 6 checks to spare.
     """
-    t = half_width * np.cos(np.pi * (np.arange(4) + 0.5) / 4)
-    uu, vv = np.meshgrid(t, t, indexing="ij")
-    return np.stack([uu.ravel(), vv.ravel()], axis=1)
+    return _sample_nodes(float(half_width))
 
 
 def _vandermonde(u, v) -> np.ndarray:
@@ -46,10 +61,11 @@ def fit(nodes: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     residual : ndarray, shape (...)
         Largest |fit - value| at the nodes, relative to the largest |value|.
     """
+    nodes = np.ascontiguousarray(nodes, dtype=float)
     V = _vandermonde(nodes[:, 0], nodes[:, 1])  # (k, 10)
     vals = np.asarray(values, dtype=float)
     flat = vals.reshape(-1, vals.shape[-1])
-    coef, *_ = np.linalg.lstsq(V, flat.T, rcond=None)  # (10, n)
+    coef = _fit_matrix(nodes.tobytes(), len(nodes)) @ flat.T  # (10, n)
     fitted = (V @ coef).T
     scale = np.abs(flat).max(axis=1)
     residual = np.abs(fitted - flat).max(axis=1) / np.where(scale > 0, scale, 1.0)
@@ -106,7 +122,13 @@ _POW = np.arange(4)
 
 def powers(x) -> np.ndarray:
     """x**0..3, shape x.shape + (4,)."""
-    return np.asarray(x, dtype=float)[..., None] ** _POW
+    x = np.asarray(x, dtype=float)
+    out = np.empty(x.shape + (4,))
+    out[..., 0] = 1.0
+    out[..., 1] = x
+    np.multiply(x, x, out=out[..., 2])
+    np.multiply(out[..., 2], x, out=out[..., 3])
+    return out
 
 
 def d_du(C: np.ndarray) -> np.ndarray:

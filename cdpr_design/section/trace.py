@@ -17,9 +17,9 @@ from ..closure import wrench_closure
 from ..errors import InputError
 from ..rotation import as_rotation
 from . import poly
-from .arrangement import sweep, special_points
+from .arrangement import boundary_runs, special_points, sweep
 from .curves import Component, SliceFrame, components, curve_coefficients
-from .loops import chain_loops, follow_pieces
+from .loops import chain_loops, follow_runs, vertex_ids
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
 
@@ -61,7 +61,7 @@ class Arrangement:
 
     curves: tuple  # dicts: kind, combinations, coefficients (local)
     intersections: np.ndarray  # (n, 2) world [m]
-    pieces: tuple  # dicts: curve, slab, classification ("boundary", "inside", "outside")
+    pieces: dict  # arrays over arc pieces: curve, slab, classification ("boundary", "inside", "outside")
     frame: SliceFrame
     zero_curves: int  # 6-sets whose determinant vanishes identically on the plane
     fit_residual: float
@@ -176,8 +176,8 @@ def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
 
     points, owners = special_points(comps, degrees, urange, inside_box)
     sw = sweep(comps, degrees, points, owners, corners[:, 0], inside_box, classify)
-    traces = follow_pieces(sw, np.flatnonzero(sw.boundary), comps, degrees)
-    loops_local, dangling = chain_loops(traces)
+    traces = follow_runs(boundary_runs(sw), comps, degrees)
+    loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab))
     if dangling:
         log.warning("trace_slice: %d boundary pieces did not close into loops (z=%g)", dangling, z)
 
@@ -195,9 +195,8 @@ def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
         curves=tuple({"kind": c.kind, "combinations": tuple(tuple(i + 1 for i in S) for S in c.sets), "coefficients": c.C}
                      for c in comps),
         intersections=frame.to_world(points) if len(points) else np.zeros((0, 2)),
-        pieces=tuple({"curve": int(c), "slab": int(s),
-                      "classification": "boundary" if b != a else ("inside" if a else "outside")}
-                     for c, s, b, a in zip(sw.comp, sw.slab, sw.below, sw.above)),
+        pieces={"curve": sw.comp, "slab": sw.slab, "classification": np.where(
+            sw.below != sw.above, "boundary", np.where(sw.above, "inside", "outside"))},
         frame=frame,
         zero_curves=int(zero.sum()),
         fit_residual=float(residual.max()) if len(residual) else 0.0,
