@@ -27,12 +27,14 @@ from .intersect import intersect_pairs, merge_points
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Sweep", "special_points", "sweep", "boundary_runs"]
+__all__ = ["Sweep", "special_points", "slab_boundaries", "sweep", "boundary_runs"]
 
 #: Roots with |imag| below this (local units) are real at a slab's middle.
 REAL_TOL = 1e-7
 #: Special abscissae closer than this are one slab boundary.
 U_MERGE = 1e-10
+#: A component within this distance (local units) of a special point passes through it.
+OWNER_TOL = 1e-6
 
 
 @dataclass
@@ -69,6 +71,8 @@ def special_points(comps, degrees, urange, inside_box):
     -------
     points : ndarray, shape (n, 2)
     owners : list of sets of component indices through each point
+    critical : ndarray of bool, shape (n,)
+        The point is a critical point (vertical tangent or singular point).
     """
     n = len(comps)
     dvs = list(degrees)
@@ -92,32 +96,62 @@ def special_points(comps, degrees, urange, inside_box):
     pairs = np.array(pairs + crit, dtype=int).reshape(-1, 2)
     is_crit = np.zeros(len(pairs), dtype=bool)
     is_crit[len(pairs) - len(crit):] = True
-    pts, owner = intersect_pairs(Cs, dvs, pairs, urange)
+    pts, owner, residual = intersect_pairs(Cs, dvs, pairs, urange)
     keep = is_crit[owner] | inside_box(pts, 1e-9)
-    pts, owner = pts[keep], owner[keep]
-    merged, label = merge_points(pts)
+    pts, owner, residual = pts[keep], owner[keep], residual[keep]
+    # a cluster keeps a critical point if it has one (its abscissa must be exact)
+    merged, label = merge_points(pts, score=residual - is_crit[owner])
+    critical = np.zeros(len(merged), dtype=bool)
+    critical[label[is_crit[owner]]] = True
     owners = [set() for _ in range(len(merged))]
     for lab, p in zip(label, owner):
         owners[lab].update((int(base[pairs[p, 0]]), int(base[pairs[p, 1]])))
-    return merged, owners
+    # every component passing (to the merge tolerance) through a point owns it too
+    if len(merged):
+        u, v = merged[:, 0], merged[:, 1]
+        for c, comp in enumerate(comps):
+            f = poly.evaluate(comp.C, u, v)
+            fu, fv = poly.gradient(comp.C, u, v)
+            near = np.abs(f) <= OWNER_TOL * np.hypot(fu, fv) + 1e-15
+            for k in np.flatnonzero(near):
+                owners[k].add(c)
+    return merged, owners, critical
 
 
-def sweep(comps, degrees, points, owners, corners_u, inside_box, classify) -> Sweep:
+def slab_boundaries(points_u, critical, corners_u) -> np.ndarray:
+    """Sorted slab boundaries: special abscissae in the box's u-range, merged within
+    ``U_MERGE``; a merged run takes the abscissa of a critical point when it has one
+    (at a vertical tangent the branches are only exact at the exact abscissa)."""
+    lo, hi = corners_u.min(), corners_u.max()
+    u = np.concatenate([points_u, corners_u])
+    crit = np.concatenate([critical, np.zeros(len(corners_u), dtype=bool)])
+    keep = (u >= lo) & (u <= hi)
+    u, crit = u[keep], crit[keep]
+    order = np.lexsort((~crit, u))
+    u, crit = u[order], crit[order]
+    starts = np.flatnonzero(np.r_[True, np.diff(u) > U_MERGE])
+    out = u[starts].copy()
+    ends = np.r_[starts[1:], len(u)]
+    for k, (a, b) in enumerate(zip(starts, ends)):
+        if b - a > 1 and crit[a:b].any():
+            out[k] = u[a:b][crit[a:b]][0]
+    return out
+
+
+def sweep(comps, degrees, points, owners, critical, corners_u, inside_box, classify) -> Sweep:
     """Sweep the arrangement: slabs, arcs, cell classification (see the module docstring).
 
     Parameters
     ----------
     comps : list of Component (bounds included)
     degrees : list of int, degree in v of each component
-    points, owners : special points (n, 2) and the components through each
+    points, owners, critical : special points (n, 2), the components through each, and
+        whether each is a critical point
     corners_u : ndarray, u of the box corners
     inside_box : callable (pts (n, 2), pad) -> bool (n,)
     classify : callable (pts (n, 2)) -> bool (n,), the point test
     """
-    lo, hi = corners_u.min(), corners_u.max()
-    us = np.sort(np.concatenate([points[:, 0], corners_u]))
-    us = us[(us >= lo) & (us <= hi)]
-    us = us[np.concatenate([[True], np.diff(us) > U_MERGE])]
+    us = slab_boundaries(points[:, 0], critical, corners_u)
     mids = (us[:-1] + us[1:]) / 2
     n_comp = len(comps)
     # which components have a special point at each slab boundary
@@ -149,13 +183,8 @@ def sweep(comps, degrees, points, owners, corners_u, inside_box, classify) -> Sw
         ok = np.where(is_b, inside_box(pts, 1e-9), inside_box(pts, -1e-12))
         parts.append((s_idx[ok], cs[ci[ok]], r_idx[ok], n_real[ci[ok], s_idx[ok]], v[ok]))
     s, c, r, nr, v = (np.concatenate(x) for x in zip(*parts))
-    order = np.lexsort((c, v, s))
+    order = np.lexsort((c, v, s))  # ties (never expected) broken by component
     s, c, r, nr, v = s[order], c[order], r[order], nr[order], v[order]
-    # coincident branches (a component missed by the dedupe) act as one: keep the first
-    dup = np.r_[False, (s[1:] == s[:-1]) & (np.abs(v[1:] - v[:-1]) < 1e-9)]
-    if dup.any():
-        log.warning("sweep: %d coincident branches of distinct components merged", int(dup.sum()))
-        s, c, r, nr, v = s[~dup], c[~dup], r[~dup], nr[~dup], v[~dup]
     # cells between consecutive arcs of a slab
     same = s[1:] == s[:-1]
     lo_i = np.flatnonzero(same)

@@ -27,8 +27,10 @@ __all__ = ["intersect_pairs", "merge_points"]
 IMAG_TOL = 1e-5
 #: A polished point is kept when |f| and |g| (coefficients normalised to max 1) are below it.
 RESIDUAL_TOL = 1e-9
-#: Points closer than this (local units, 1 = half the bounds) are one point.
-MERGE_TOL = 1e-9
+#: Points closer than this (local units, 1 = half the bounds) are one point.  Where many
+#: curves meet (five dependent columns), often tangentially, the pairwise intersections
+#: scatter by up to ~1e-7; features smaller than this are below the tracer's resolution.
+MERGE_TOL = 1e-6
 #: Relative size below which a Chebyshev coefficient of a resultant is zero.
 COEF_TOL = 1e-12
 
@@ -139,6 +141,8 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
     pts : ndarray, shape (n, 2)
     owner : ndarray of int, shape (n,)
         Index of the pair each point comes from (before merging).
+    residual : ndarray, shape (n,)
+        max(|f|, |g|) at each point after polishing.
     """
     pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
     cand_p, cand_u = [], []
@@ -150,7 +154,7 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
             cand_p.append(sel[p])
             cand_u.append(u)
     if not cand_p:
-        return np.zeros((0, 2)), np.zeros(0, dtype=int)
+        return np.zeros((0, 2)), np.zeros(0, dtype=int), np.zeros(0)
     cp, cu = np.concatenate(cand_p), np.concatenate(cand_u)
     # v candidates: real roots of f_i(u, .)
     pts_p, pts = [], []
@@ -165,7 +169,7 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
         pts.append(np.column_stack([cu[sel[rows]], r[rows, cols].real]))
     pp, pts = np.concatenate(pts_p), np.concatenate(pts)
     if len(pts) == 0:
-        return pts, pp
+        return pts, pp, np.zeros(0)
     F, G = Cs[pairs[pp, 0]], Cs[pairs[pp, 1]]
     g = np.abs(poly.evaluate_rows(G, pts[:, 0], pts[:, 1]))
     gu = poly.evaluate_rows(poly.d_du(G), pts[:, 0], pts[:, 1])
@@ -178,11 +182,14 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
     ok &= (pts[:, 0] >= urange[0] - pad) & (pts[:, 0] <= urange[1] + pad)
     if vrange is not None:
         ok &= (pts[:, 1] >= vrange[0] - pad) & (pts[:, 1] <= vrange[1] + pad)
-    return pts[ok], pp[ok]
+    return pts[ok], pp[ok], res[ok]
 
 
-def merge_points(pts: np.ndarray, tol: float = MERGE_TOL):
+def merge_points(pts: np.ndarray, tol: float = MERGE_TOL, score=None):
     """Merge points closer than tol in both coordinates.
+
+    Each cluster is represented by its member of lowest ``score`` (default: the first),
+    not by a mean: a critical point must keep its exact abscissa.
 
     Returns
     -------
@@ -192,6 +199,7 @@ def merge_points(pts: np.ndarray, tol: float = MERGE_TOL):
     """
     pts = np.asarray(pts, dtype=float).reshape(-1, 2)
     n = len(pts)
+    score = np.zeros(n) if score is None else np.asarray(score, dtype=float)
     label = np.full(n, -1)
     if n == 0:
         return pts, label
@@ -211,7 +219,7 @@ def merge_points(pts: np.ndarray, tol: float = MERGE_TOL):
         cut = np.flatnonzero(np.diff(pts[gg, 1]) > tol) + 1
         for block in np.split(gg, cut):
             label[block] = count
-            out.append(pts[block].mean(axis=0, keepdims=True))
+            out.append(pts[block[np.argmin(score[block])]][None])
             count += 1
     merged = np.concatenate(out) if out else merged
     return merged, label

@@ -185,7 +185,26 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
             A = w ** (1 / 3)
             B = np.where(A != 0, -p / (3 * np.where(A != 0, A, 1)), 0.0)
             om = np.exp(2j * np.pi / 3)
-            r = np.stack([A + B, om * A + B / om, A / om + om * B], axis=-1) - (b / 3)[..., None]
+            r3 = np.stack([A + B, om * A + B / om, A / om + om * B], axis=-1) - (b / 3)[..., None]
+            # one real root, the largest in magnitude among the (nearly) real ones, polished;
+            # the other two from the deflated quadratic (backward deflation, stable for the
+            # small roots: a double root next to a large one stays accurate)
+            realish = np.abs(r3.imag) <= 1e-6 * (1 + np.abs(r3.real))
+            pick = np.argmax(np.where(realish, np.abs(r3.real), -1.0), axis=-1)
+            x = np.take_along_axis(r3.real, pick[..., None], axis=-1)[..., 0]
+            for _ in range(3):
+                f = ((x + b) * x + c) * x + e
+                df = (3 * x + 2 * b) * x + c
+                step = np.where(df != 0, f / np.where(df != 0, df, 1), 0.0)
+                x = np.where(np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(x))), x - step, x)
+            big = np.abs(x) > 1e-300
+            qq = np.where(big, -e / np.where(big, x, 1), 0.0)  # x^2 + pp x + qq
+            pp = np.where(big, (qq - c) / np.where(big, x, 1), b)
+            dq = np.sqrt((pp * pp - 4 * qq).astype(complex))
+            sgn = np.where(pp >= 0, 1.0, -1.0)
+            t = -(pp + sgn * dq) / 2
+            r = np.stack([x.astype(complex), t, np.where(t != 0, qq / np.where(t != 0, t, 1), 0.0)], axis=-1)
+            return r
         else:
             raise ValueError(f"degree {d} > 3")
         for _ in range(2):

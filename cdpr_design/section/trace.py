@@ -174,8 +174,8 @@ def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
     def classify(pts):
         return wrench_closure(robot, frame.to_world3(pts), R)
 
-    points, owners = special_points(comps, degrees, urange, inside_box)
-    sw = sweep(comps, degrees, points, owners, corners[:, 0], inside_box, classify)
+    points, owners, critical = special_points(comps, degrees, urange, inside_box)
+    sw = sweep(comps, degrees, points, owners, critical, corners[:, 0], inside_box, classify)
     traces = follow_runs(boundary_runs(sw), comps, degrees)
     loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab))
     if dangling:
