@@ -27,7 +27,7 @@ from .intersect import intersect_pairs, merge_points
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Sweep", "special_points", "slab_boundaries", "sweep", "boundary_runs"]
+__all__ = ["Sweep", "prune_components", "special_points", "slab_boundaries", "sweep", "boundary_runs"]
 
 #: Roots with |imag| below this (local units) are real at a slab's middle.
 REAL_TOL = 1e-7
@@ -116,6 +116,51 @@ def special_points(comps, degrees, urange, inside_box):
             for k in np.flatnonzero(near):
                 owners[k].add(c)
     return merged, owners, critical
+
+
+def prune_components(comps, degrees, u, inside_box, classify) -> np.ndarray:
+    """Components that carry the boundary on at least one of the vertical lines u = u_k.
+
+    Along each line u = u_k the arrangement is exact: the real roots of every component
+    in the box split the line into intervals, each classified at its middle.  A
+    component is kept when one of its roots separates an inside interval from an
+    outside one.  Bounds are always kept.  A boundary arc lying wholly between two
+    lines is missed by one pass; ``trace_slice`` adds lines beside the boundary vertices
+    it finds and checks that the loops close, and ``prune=False`` is the exhaustive
+    reference.
+    """
+    u = np.asarray(u, dtype=float)
+    Um = poly.powers(u)
+    Call = np.array([c.C for c in comps])
+    deg = np.array(degrees)
+    bound = np.array([c.bound for c in comps])
+    parts = []
+    for d in np.unique(deg[deg >= 1]):
+        cs = np.flatnonzero(deg == d)
+        r = poly.roots_from_coefficients(np.einsum("cij,si->csj", Call[cs], Um), int(d))
+        ci, s_idx, r_idx = np.nonzero(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL))
+        v = r[ci, s_idx, r_idx].real
+        ok = inside_box(np.column_stack([u[s_idx], v]), 1e-9)
+        parts.append((s_idx[ok], cs[ci[ok]], v[ok]))
+    keep = bound.copy()
+    if not parts:
+        return keep
+    s, c, v = (np.concatenate(x) for x in zip(*parts))
+    order = np.lexsort((v, s))
+    s, c, v = s[order], c[order], v[order]
+    same = s[1:] == s[:-1]
+    lo = np.flatnonzero(same)
+    mid = np.column_stack([u[s[lo]], (v[lo] + v[lo + 1]) / 2])
+    inside = np.zeros(len(lo), dtype=bool)
+    in_box = inside_box(mid, 0.0)
+    if in_box.any():
+        inside[in_box] = classify(mid[in_box])
+    below = np.zeros(len(v), dtype=bool)
+    above = np.zeros(len(v), dtype=bool)
+    above[lo] = inside
+    below[lo + 1] = inside
+    keep[np.unique(c[below != above])] = True
+    return keep
 
 
 def slab_boundaries(points_u, critical, corners_u) -> np.ndarray:

@@ -17,7 +17,7 @@ from ..closure import wrench_closure
 from ..errors import InputError
 from ..rotation import as_rotation
 from . import poly
-from .arrangement import boundary_runs, special_points, sweep
+from .arrangement import boundary_runs, prune_components, special_points, sweep
 from .curves import Component, SliceFrame, components, curve_coefficients
 from .loops import chain_loops, follow_runs, vertex_ids
 
@@ -64,6 +64,7 @@ class Arrangement:
     pieces: dict  # arrays over arc pieces: curve, slab, classification ("boundary", "inside", "outside")
     frame: SliceFrame
     zero_curves: int  # 6-sets whose determinant vanishes identically on the plane
+    n_components: int  # distinct components before pruning (``curves`` holds those kept)
     fit_residual: float
 
 
@@ -123,7 +124,7 @@ def _bound_components(frame: SliceFrame, bounds) -> tuple[list, np.ndarray, np.n
     return comps, corners, corners_w
 
 
-def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
+def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = False) -> Slice:
     """Trace the exact boundary of the COWCW cross-section at height ``z``.
 
     Parameters
@@ -162,6 +163,7 @@ def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
     bound_comps, corners, corners_w = _bound_components(frame, bounds)
     comps = curves + bound_comps
     degrees = [poly.degree_in_v(c.C, 1e-12) for c in comps]
+    n_components = len(curves)
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     n_out = np.array([[-(corners[(k + 1) % 4] - corners[k])[1], (corners[(k + 1) % 4] - corners[k])[0]] for k in range(4)])
     off = np.einsum("kj,kj->k", n_out, corners)
@@ -174,10 +176,36 @@ def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
     def classify(pts):
         return wrench_closure(robot, frame.to_world3(pts), R)
 
-    points, owners, critical = special_points(comps, degrees, urange, inside_box)
-    sw = sweep(comps, degrees, points, owners, critical, corners[:, 0], inside_box, classify)
-    traces = follow_runs(boundary_runs(sw), comps, degrees)
-    loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab))
+    def arrange(keep):
+        cs = [c for c, k in zip(comps, keep) if k]
+        ds = [d for d, k in zip(degrees, keep) if k]
+        points, owners, critical = special_points(cs, ds, urange, inside_box)
+        sw = sweep(cs, ds, points, owners, critical, corners[:, 0], inside_box, classify)
+        traces = follow_runs(boundary_runs(sw), cs, ds)
+        loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab))
+        return cs, sw, traces, loops_local, dangling
+
+    everything = np.ones(len(comps), dtype=bool)
+    if prune:
+        # pass 1: uniform lines; pass 2: lines just beside every boundary vertex found,
+        # where short arcs missed by pass 1 start; exhaustive if loops still do not close
+        keep = prune_components(comps, degrees, np.linspace(*urange, 66)[1:-1], inside_box, classify)
+        for _ in range(3):
+            cs, sw, traces, loops_local, dangling = arrange(keep)
+            ends = np.array([t.points[[0, -1], 0] for t in traces]).ravel()
+            span = urange[1] - urange[0]
+            near = (ends[:, None] + span * np.array([-1e-2, -1e-3, -1e-4, 1e-4, 1e-3, 1e-2])).ravel()
+            more = keep | prune_components(comps, degrees, near[(near > urange[0]) & (near < urange[1])], inside_box, classify)
+            if np.array_equal(more, keep) and not dangling:
+                break
+            keep = more
+        else:
+            log.warning("trace_slice: pruning did not settle (z=%g); exhaustive arrangement", z)
+            keep = everything
+            cs, sw, traces, loops_local, dangling = arrange(keep)
+    else:
+        cs, sw, traces, loops_local, dangling = arrange(everything)
+    comps, points = cs, sw.points
     if dangling:
         log.warning("trace_slice: %d boundary pieces did not close into loops (z=%g)", dangling, z)
 
@@ -199,6 +227,7 @@ def trace_slice(robot, z: float, rotation=None, bounds=None) -> Slice:
             sw.below != sw.above, "boundary", np.where(sw.above, "inside", "outside"))},
         frame=frame,
         zero_curves=int(zero.sum()),
+        n_components=n_components,
         fit_residual=float(residual.max()) if len(residual) else 0.0,
     )
     return Slice(z=float(z), rotation=R, bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
