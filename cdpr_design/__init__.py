@@ -9,6 +9,7 @@ from .closure import closure_margin, wrench_closure
 from .errors import CdprError, InputError, RobotFileError, StudyFileError
 from .robot import Robot
 from .rotation import matrix_to_quaternion, matrix_to_rpy, quaternion_to_matrix, rpy
+from .section import Slice, trace_slice
 from .wrench import wrench_matrix
 
 __version__ = "0.1.0"
@@ -22,6 +23,8 @@ __all__ = [
     "wrench_matrix",
     "wrench_closure",
     "closure_margin",
+    "trace_slice",
+    "Slice",
     "CdprError",
     "InputError",
     "RobotFileError",

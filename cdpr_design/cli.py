@@ -204,6 +204,73 @@ def cmd_demo(args) -> int:
     return 0
 
 
+# -- slice ----------------------------------------------------------------------------
+def _slice_json(robot, sl) -> dict:
+    return {
+        "robot": robot.name,
+        "z": sl.z,
+        "rpy": [float(a) for a in _rpy_of(sl.rotation)],
+        "bounds": list(sl.bounds),
+        "area": sl.area,
+        "empty": sl.empty,
+        "touches_bounds": sl.touches_bounds,
+        "components": sl.n_components,
+        "holes": sl.n_holes,
+        "loops": [
+            {"hole": lp.hole, "area": lp.area, "points": lp.points.tolist(),
+             "arcs": [{"combination": list(a.combination), "kind": a.kind, "points": len(a.points)} for a in lp.arcs]}
+            for lp in sl.loops
+        ],
+        "curves": len([c for c in sl.arrangement.curves if c["kind"] != "bound"]),
+        "curves_total": sl.arrangement.n_components,
+        "zero_curves": sl.arrangement.zero_curves,
+        "intersections": len(sl.arrangement.intersections),
+        "suspended": robot.suspended,
+        "seconds": sl.seconds,
+    }
+
+
+def _rpy_of(R):
+    from .rotation import matrix_to_rpy
+
+    return matrix_to_rpy(R)
+
+
+def cmd_slice(args) -> int:
+    from .section import trace_slice
+
+    robot = _robot(args.robot)
+    _finite([args.z], "--z")
+    _finite(args.rpy, "--rpy")
+    _finite(args.bounds, "--bounds")
+    if args.bounds is not None and (args.bounds[0] >= args.bounds[1] or args.bounds[2] >= args.bounds[3]):
+        raise InputError(f"--bounds: expected XMIN < XMAX and YMIN < YMAX, got {args.bounds}")
+    if args.plot and Path(args.plot).suffix.lower() not in {".png", ".svg", ".pdf"}:
+        raise InputError(f"--plot: expected a .png, .svg or .pdf file name, got {args.plot!r}")
+    sl = trace_slice(robot, args.z, _rotation(args.rpy), bounds=args.bounds, prune=args.prune)
+    if args.plot:
+        from .report.figures import plot_slice
+
+        plot_slice(sl, args.plot, title=f"{robot.name}, z = {args.z:g} m, rpy = {tuple(args.rpy or (0, 0, 0))}°")
+    if args.json:
+        print(json.dumps(_slice_json(robot, sl)))
+        return 0
+    print(f"{robot.name}: cross-section at z = {args.z:g} m, rpy {tuple(args.rpy or (0.0, 0.0, 0.0))} deg")
+    if sl.empty:
+        print("  empty: no wrench-closure position in this plane" + (" (suspended design)" if robot.suspended else ""))
+    else:
+        print(f"  area {sl.area:.10g} m² in {sl.n_components} component(s), {sl.n_holes} hole(s)")
+        for k, lp in enumerate(sl.loops):
+            combos = ", ".join("".join(str(i) if i < 10 else f"({i})" for i in a.combination) for a in lp.arcs)
+            print(f"  loop {k}: {'hole' if lp.hole else 'outer'}, {len(lp.arcs)} arcs on 6-sets {combos}")
+    if sl.touches_bounds:
+        print("  the cross-section reaches the bounds: the area is that of its part inside them")
+    print(f"  {sl.arrangement.n_components} distinct curves, {len(sl.arrangement.intersections)} special points, {sl.seconds:.3f} s")
+    if args.plot:
+        print(f"  figure written to {args.plot}")
+    return 0
+
+
 # -- parser ---------------------------------------------------------------------------
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cdpr-design", description="Design cable robots around their exact wrench-closure workspace.")
@@ -221,6 +288,16 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="OUT.csv", help="write the poses with wrench_closure and margin columns")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_check)
+
+    p = sub.add_parser("slice", help="trace the exact boundary of a cross-section of the WCW")
+    p.add_argument("robot", metavar="ROBOT", help="robot file (.toml, CASPR .xml, WireX .wcrfx) or library name")
+    p.add_argument("--z", type=float, required=True, help="height of the plane [m]")
+    p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"), help="platform roll pitch yaw [deg]")
+    p.add_argument("--bounds", nargs=4, type=float, metavar=("XMIN", "XMAX", "YMIN", "YMAX"), help="region traced [m]")
+    p.add_argument("--prune", action="store_true", help="prune curves first (faster for m >= 10, see docs)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
+    p.set_defaults(func=cmd_slice)
 
     p = sub.add_parser("demo", help="closure at a few poses of a bundled robot and where its workspace is")
     p.add_argument("robot", nargs="?", default="IPAnema 2", metavar="ROBOT")

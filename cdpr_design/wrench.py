@@ -71,6 +71,9 @@ def wrench_matrix(robot, positions, rotation=None, moment_scale: float = 1.0) ->
     -------
     W : ndarray, shape (n, 6, m)
         Columns ``[u_i ; (R b_i) x u_i]`` (force [-], moment [m] / moment_scale).
+        With one orientation, W is a view of ``(6, m, n)`` memory (poses last, the
+        layout of :mod:`cdpr_design.closure.nullspace`), not C-contiguous; use
+        ``np.ascontiguousarray`` where the memory layout matters.
     """
     p = as_positions(positions)
     R = as_rotations(rotation, len(p))
@@ -84,21 +87,32 @@ def wrench_matrix(robot, positions, rotation=None, moment_scale: float = 1.0) ->
         W[:, :3, :] = np.swapaxes(u, 1, 2)
         W[:, 3:, :] = np.swapaxes(np.cross(rb, u), 1, 2) / moment_scale
         return W
-    # One orientation: component-wise over (n, m) arrays, much faster than cross/einsum.
+    # One orientation: component-wise over (m, n) arrays, poses last (long contiguous
+    # loops, one temporary), much faster than cross/einsum; the result is a (n, 6, m)
+    # view of (6, m, n) memory, the layout of the null-space test.  Each entry is
+    # computed by the same floating-point operations, in the same order, as before
+    # this layout was introduced, so the values are bitwise unchanged.
     rb = robot.platform @ R.T  # (m, 3)
     a = robot.base - rb  # A_i - R b_i
-    W = np.empty((len(p), 6, robot.m))
-    lx = a[:, 0] - p[:, 0:1]
-    ly = a[:, 1] - p[:, 1:2]
-    lz = a[:, 2] - p[:, 2:3]
-    length2 = lx * lx + ly * ly + lz * lz
-    if not np.all(length2 > 0):
+    buf = np.empty((6, robot.m, len(p)))
+    q = p.T
+    lx, ly, lz = buf[0], buf[1], buf[2]
+    np.subtract(a[:, 0:1], q[0], out=lx)
+    np.subtract(a[:, 1:2], q[1], out=ly)
+    np.subtract(a[:, 2:3], q[2], out=lz)
+    t = np.multiply(lx, lx)
+    t += np.multiply(ly, ly, out=buf[3])
+    t += np.multiply(lz, lz, out=buf[3])  # length^2
+    if not np.all(t > 0):
         raise InputError("a position coincides with a cable anchor (zero cable length)")
-    inv = 1.0 / np.sqrt(length2)
-    ux, uy, uz = lx * inv, ly * inv, lz * inv
-    W[:, 0], W[:, 1], W[:, 2] = ux, uy, uz
-    bx, by, bz = rb[:, 0] / moment_scale, rb[:, 1] / moment_scale, rb[:, 2] / moment_scale
-    W[:, 3] = by * uz - bz * uy
-    W[:, 4] = bz * ux - bx * uz
-    W[:, 5] = bx * uy - by * ux
-    return W
+    np.sqrt(t, out=t)
+    np.divide(1.0, t, out=t)
+    ux, uy, uz = np.multiply(lx, t, out=lx), np.multiply(ly, t, out=ly), np.multiply(lz, t, out=lz)
+    bx, by, bz = rb[:, 0:1] / moment_scale, rb[:, 1:2] / moment_scale, rb[:, 2:3] / moment_scale
+    np.multiply(by, uz, out=buf[3])
+    buf[3] -= np.multiply(bz, uy, out=t)
+    np.multiply(bz, ux, out=buf[4])
+    buf[4] -= np.multiply(bx, uz, out=t)
+    np.multiply(bx, uy, out=buf[5])
+    buf[5] -= np.multiply(by, ux, out=t)
+    return buf.transpose(2, 0, 1)

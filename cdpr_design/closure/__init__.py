@@ -19,7 +19,7 @@ from .nullspace import DEFAULT_RANK_TOL, DEFAULT_TOL, nullspace_closure
 __all__ = ["wrench_closure", "closure_margin", "METHODS", "DEFAULT_TOL", "DEFAULT_RANK_TOL"]
 
 METHODS = ("nullspace", "lp", "hyperplane")
-_CHUNK = 4096
+_CHUNK = 16384
 
 
 def _scaled_wrench(robot, positions, rotation):

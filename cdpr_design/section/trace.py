@@ -245,6 +245,9 @@ def _arcs(traces, comps, frame) -> list:
         current.append(t.points if not current else t.points[1:])
     if current:
         arcs.append((comp, current))
+    if len(arcs) > 1 and arcs[0][0] == arcs[-1][0]:  # the loop started inside an arc
+        last = arcs.pop()
+        arcs[0] = (arcs[0][0], last[1] + [arcs[0][1][0][1:]] + arcs[0][1][1:])
     out = []
     for c, parts in arcs:
         comp_ = comps[c]

@@ -1,0 +1,113 @@
+"""The LP reference test and the closure margin (GUIDE §3, form 3), via cvxpy + Clarabel.
+
+For a wrench matrix W (6 x m) with columns normalised to unit length, solve::
+
+    maximise    s
+    subject to  W t = 0,   t_i >= s  (i = 1..m),   sum(t) = 1
+
+and return the **margin** ``m * s*``:
+
+* ``m * s* = 1`` when equal tensions balance (``t = 1/m``), its largest value;
+* ``m * s* > 0`` exactly when some strictly positive ``t`` balances, i.e. (with
+  rank W = 6) inside the wrench-closure workspace;
+* ``m * s* <= 0`` outside.  Where rank W < 6 (below), the margin is ``min(m s*, 0)``:
+  a rank-deficient W cannot give closure even when a positive ``t`` balances.
+* ``-1.0`` when the LP is infeasible: no null vector of W has a non-zero sum, so no
+  positive one exists (outside).
+
+Rank: ``rank W < 6`` when the smallest singular value of the normalised W is at most
+``rank_tol`` (default :data:`DEFAULT_RANK_TOL`) times the largest (numpy SVD).
+
+Clarabel's default tolerances (about 1e-8 on the duality gap and residuals) bound the
+margin's accuracy: its sign is reliable where ``|margin| > 1e-6``.  This is the only
+module that imports cvxpy.  One problem is built per thread and per m, with a cvxpy
+``Parameter`` for W (DPP), and re-solved for each pose.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+
+import cvxpy as cp
+import numpy as np
+
+__all__ = ["lp_margin", "DEFAULT_RANK_TOL", "INFEASIBLE"]
+
+log = logging.getLogger(__name__)
+
+#: Relative singular-value tolerance for rank W = 6.
+DEFAULT_RANK_TOL = 1e-10
+#: Margin returned when the LP is infeasible.
+INFEASIBLE = -1.0
+
+_local = threading.local()
+
+
+def _problem(m: int):
+    """The parametrised LP for m cables (cached per thread): (problem, W, s)."""
+    cache = getattr(_local, "problems", None)
+    if cache is None:
+        cache = _local.problems = {}
+    if m not in cache:
+        W = cp.Parameter((6, m), name="W")
+        t = cp.Variable(m, name="t")
+        s = cp.Variable(name="s")
+        problem = cp.Problem(cp.Maximize(s), [W @ t == 0, t >= s, cp.sum(t) == 1])
+        assert problem.is_dpp()
+        cache[m] = (problem, W, s)
+    return cache[m]
+
+
+def _solve(problem: cp.Problem, s: cp.Variable) -> float:
+    try:
+        problem.solve(solver=cp.CLARABEL)
+    except cp.error.SolverError as exc:  # pragma: no cover - solver breakdown
+        log.warning("Clarabel failed on the closure LP (%s); margin set to NaN", exc)
+        return float("nan")
+    if problem.status in (cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE):
+        return INFEASIBLE
+    if problem.status in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE) and s.value is not None:
+        return float(s.value)
+    log.warning("closure LP ended with status %r; margin set to NaN", problem.status)  # pragma: no cover
+    return float("nan")  # pragma: no cover
+
+
+def lp_margin(W: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL) -> np.ndarray:
+    """Closure margins ``m * s*`` of a stack of wrench matrices (see the module docstring).
+
+    Parameters
+    ----------
+    W : array_like, shape (n, 6, m) or (6, m)
+        Wrench matrices; columns are normalised to unit length here (any positive
+        scaling of the moment rows changes the margin's value, not its sign).
+    rank_tol : float
+        Relative singular-value tolerance of the rank test.
+
+    Returns
+    -------
+    margin : ndarray, shape (n,)
+        In [-1, 1]: > 0 inside the WCW, <= 0 outside, :data:`INFEASIBLE` (-1.0) for
+        an infeasible LP, NaN if the solver breaks down (logged).
+    """
+    W = np.asarray(W, dtype=float)
+    if W.ndim == 2:
+        W = W[None]
+    n, rows, m = W.shape
+    if rows != 6:
+        raise ValueError(f"Expected wrench matrices of shape (n, 6, m), got {W.shape}")
+    norm = np.linalg.norm(W, axis=1, keepdims=True)
+    Wn = W / np.where(norm > 0, norm, 1.0)
+    sv = np.linalg.svd(Wn, compute_uv=False)  # (n, 6), descending
+    full_rank = sv[:, -1] > rank_tol * sv[:, 0]
+    problem, param, s = _problem(m)
+    out = np.empty(n)
+    for i in range(n):
+        param.value = Wn[i]
+        value = _solve(problem, s)
+        if value == INFEASIBLE:
+            out[i] = INFEASIBLE
+            continue
+        margin = m * value
+        out[i] = margin if full_rank[i] else min(margin, 0.0)
+    return out

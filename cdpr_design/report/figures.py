@@ -1,0 +1,77 @@
+"""Figures: the seed paper's Fig. 2 arrangement of a slice, workspace plots.
+
+The only module that imports matplotlib (lazily, with the non-interactive Agg backend).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["plot_slice", "draw_slice"]
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def draw_slice(ax, slice_, title: str | None = None) -> None:
+    """Draw Fig. 2 on ``ax``: every curve (thin), intersections (dots), boundary (thick), inside shaded."""
+    from matplotlib.patches import PathPatch
+    from matplotlib.path import Path as MplPath
+
+    from ..section.draw import curve_polylines
+
+    colours = {"line": "#4c72b0", "conic": "#55a868", "cubic": "#c44e52"}
+    seen = set()
+    for kind, lines in curve_polylines(slice_):
+        for pl in lines:
+            label = f"curve f_S = 0 ({kind})" if kind not in seen else None
+            seen.add(kind)
+            ax.plot(pl[:, 0], pl[:, 1], lw=0.6, color=colours.get(kind, "grey"), alpha=0.7, label=label)
+    if slice_.loops:
+        verts, codes = [], []
+        for lp in slice_.loops:
+            pts = np.vstack([lp.points, lp.points[:1]])
+            verts.append(pts)
+            codes.append([MplPath.MOVETO] + [MplPath.LINETO] * (len(pts) - 2) + [MplPath.CLOSEPOLY])
+        path = MplPath(np.vstack(verts), np.concatenate(codes))
+        ax.add_patch(PathPatch(path, facecolor="#f2c14e", alpha=0.35, edgecolor="none", label="wrench-closure workspace"))
+        for k, lp in enumerate(slice_.loops):
+            pts = np.vstack([lp.points, lp.points[:1]])
+            ax.plot(pts[:, 0], pts[:, 1], lw=2.2, color="black", label="boundary" if k == 0 else None)
+    pts = slice_.arrangement.intersections
+    if len(pts):
+        ax.plot(pts[:, 0], pts[:, 1], ".", ms=2.5, color="#333333", label="intersection points")
+    xmin, xmax, ymin, ymax = slice_.bounds
+    ax.set_xlim(xmin, xmax)
+    ax.set_ylim(ymin, ymax)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    if title is None:
+        title = f"z = {slice_.z:g} m: area {slice_.area:.6g} m²" + (" (empty)" if slice_.empty else "")
+    ax.set_title(title, fontsize=10)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
+
+
+def plot_slice(slice_, path, title: str | None = None) -> None:
+    """Write the Fig. 2 drawing of a slice to ``path`` (PNG/SVG/PDF by suffix), atomically."""
+    from .._files import atomic_path
+
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(9, 6), dpi=130)
+    try:
+        draw_slice(ax, slice_, title)
+        fig.tight_layout()
+        path = Path(path)
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=path.suffix.lstrip(".") or "png")
+    finally:
+        plt.close(fig)
