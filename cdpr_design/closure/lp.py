@@ -10,10 +10,13 @@ and return the **margin** ``m * s*``:
 * ``m * s* = 1`` when equal tensions balance (``t = 1/m``), its largest value;
 * ``m * s* > 0`` exactly when some strictly positive ``t`` balances, i.e. (with
   rank W = 6) inside the wrench-closure workspace;
-* ``m * s* <= 0`` outside.  Where rank W < 6 (below), the margin is ``min(m s*, 0)``:
-  a rank-deficient W cannot give closure even when a positive ``t`` balances.
-* ``-1.0`` when the LP is infeasible: no null vector of W has a non-zero sum, so no
-  positive one exists (outside).
+* ``m * s* <= 0`` outside, with no lower bound (balancing may need large negative
+  tensions: about -100 for CAROCA 5 cm below its anchor plane).  Where rank W < 6
+  (below), the margin is ``min(m s*, 0)``: a rank-deficient W cannot give closure
+  even when a positive ``t`` balances.
+* :data:`INFEASIBLE` (-1.0) when the LP is infeasible: no null vector of W has a
+  non-zero sum, so no positive one exists (outside).  Ordinary outside margins can
+  take the same value; the sign is what matters.
 
 Rank: ``rank W < 6`` when the smallest singular value of the normalised W is at most
 ``rank_tol`` (default :data:`DEFAULT_RANK_TOL`) times the largest (numpy SVD).
@@ -87,7 +90,7 @@ def lp_margin(W: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL) -> np.ndarray:
     Returns
     -------
     margin : ndarray, shape (n,)
-        In [-1, 1]: > 0 inside the WCW, <= 0 outside, :data:`INFEASIBLE` (-1.0) for
+        At most 1; > 0 inside the WCW, <= 0 outside, :data:`INFEASIBLE` (-1.0) for
         an infeasible LP, NaN if the solver breaks down (logged).
     """
     W = np.asarray(W, dtype=float)
