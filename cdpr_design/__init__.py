@@ -10,6 +10,7 @@ from .errors import CdprError, InputError, RobotFileError, StudyFileError
 from .robot import Robot
 from .rotation import matrix_to_quaternion, matrix_to_rpy, quaternion_to_matrix, rpy
 from .section import Slice, trace_slice
+from .workspace import Workspace, evaluate_workspace
 from .wrench import wrench_matrix
 
 __version__ = "0.1.0"
@@ -25,6 +26,8 @@ __all__ = [
     "closure_margin",
     "trace_slice",
     "Slice",
+    "evaluate_workspace",
+    "Workspace",
     "CdprError",
     "InputError",
     "RobotFileError",

@@ -271,6 +271,82 @@ def cmd_slice(args) -> int:
     return 0
 
 
+# -- volume ---------------------------------------------------------------------------
+def cmd_volume(args) -> int:
+    from .workspace import evaluate_workspace
+
+    robot = _robot(args.robot)
+    if args.rpy is not None and args.orientations is not None:
+        raise InputError("volume: give --rpy or --orientations, not both")
+    _finite(args.rpy, "--rpy")
+    _finite(args.task_box, "--task-box")
+    if not (0 < args.tol < 1):
+        raise InputError(f"--tol: expected 0 < T < 1, got {args.tol}")
+    for flag, value, suffixes in (("--slices-out", args.slices_out, {".parquet"}), ("--plot", args.plot, {".png", ".svg", ".pdf"})):
+        if value and Path(value).suffix.lower() not in suffixes:
+            raise InputError(f"{flag}: expected a {' or '.join(sorted(suffixes))} file name, got {value!r}")
+    if args.orientations is not None:
+        from .orientations import orientation_file
+
+        orientations = orientation_file(args.orientations)
+    else:
+        orientations = _rotation(args.rpy)
+    bar = _progress_bar(args.json)
+    try:
+        ws = evaluate_workspace(robot, orientations, tol=args.tol, task_box=args.task_box, workers=args.workers,
+                                margin_samples=args.margin_samples, progress=bar.update if bar else None)
+    finally:
+        if bar:
+            bar.close()
+    if args.slices_out:
+        ws.to_parquet(args.slices_out)
+    if args.plot:
+        from .report.figures import plot_workspace
+
+        plot_workspace(ws, args.plot, title=f"{robot.name}: wrench-closure workspace")
+    summary = ws.summary()
+    summary["suspended"] = robot.suspended
+    if args.json:
+        print(json.dumps(summary))
+        return 0
+    print(f"{robot.name}: {len(ws.orientations)} orientation(s), tol {args.tol:g}")
+    if ws.empty:
+        print("  empty: no wrench-closure position" + (" (suspended design)" if robot.suspended else ""))
+    else:
+        print(f"  volume {ws.volume:.8g} m³ (estimated error {ws.volume_error:.2g} m³)")
+        print(f"  z from {ws.z_range[0]:.6g} to {ws.z_range[1]:.6g} m; {ws.components} component(s), {ws.holes} hole(s)")
+        print(f"  centroid {np.round(ws.centroid, 6).tolist()} m; bounding box {np.round(ws.bbox, 6).tolist()} m")
+        if ws.mean_margin is not None:
+            print(f"  mean closure margin {ws.mean_margin:.4g}")
+    if len(ws.orientations) > 1:
+        for rpy_deg, v in zip(summary["orientations_rpy"], ws.orientation_volumes):
+            print(f"    rpy {tuple(round(a, 6) for a in rpy_deg)} deg: {v:.8g} m³")
+    if ws.task_box is not None:
+        print(f"  task box {'fits' if ws.task_box_fits else 'does not fit'}; largest scale about its centre {ws.task_box_scale:.4g}")
+    print(f"  {ws.evaluations} cross-sections traced in {ws.seconds:.2f} s")
+    for flag, value in (("slices", args.slices_out), ("figure", args.plot)):
+        if value:
+            print(f"  {flag} written to {value}")
+    return 0
+
+
+def _progress_bar(quiet: bool):
+    if quiet or not sys.stderr.isatty():
+        return None
+    from tqdm import tqdm
+
+    bar = tqdm(desc="cross-sections", unit="slice", file=sys.stderr, leave=False)
+
+    class _Bar:
+        def update(self, n):
+            bar.update(n - bar.n)
+
+        def close(self):
+            bar.close()
+
+    return _Bar()
+
+
 # -- parser ---------------------------------------------------------------------------
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cdpr-design", description="Design cable robots around their exact wrench-closure workspace.")
@@ -298,6 +374,19 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
     p.set_defaults(func=cmd_slice)
+
+    p = sub.add_parser("volume", help="volume and shape of the WCW over an orientation set")
+    p.add_argument("robot", metavar="ROBOT", help="robot file (.toml, CASPR .xml, WireX .wcrfx) or library name")
+    p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"), help="one orientation [deg]")
+    p.add_argument("--orientations", metavar="FILE.toml", help="orientation set: tilt = A, [grid] or rpy = [...]")
+    p.add_argument("--tol", type=float, default=1e-4, help="relative tolerance of the volume (default 1e-4)")
+    p.add_argument("--task-box", nargs=6, type=float, metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"))
+    p.add_argument("--workers", type=int, default=1, help="processes tracing cross-sections")
+    p.add_argument("--margin-samples", type=int, default=64, help="positions sampled for the mean closure margin")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--slices-out", metavar="FILE.parquet", help="boundary points of every cross-section")
+    p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
+    p.set_defaults(func=cmd_volume)
 
     p = sub.add_parser("demo", help="closure at a few poses of a bundled robot and where its workspace is")
     p.add_argument("robot", nargs="?", default="IPAnema 2", metavar="ROBOT")

@@ -15,7 +15,10 @@ __all__ = ["wrench_matrix", "cable_vectors", "as_positions", "as_rotations"]
 
 def as_positions(positions) -> np.ndarray:
     """Validate positions: returns float array (n, 3) [m]; a single (3,) becomes (1, 3)."""
-    p = np.asarray(positions, dtype=float)
+    try:
+        p = np.asarray(positions, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError("positions must be numbers of shape (n, 3) [m]") from None
     if p.ndim == 1:
         p = p[None, :]
     if p.ndim != 2 or p.shape[1] != 3:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["plot_slice", "draw_slice"]
+__all__ = ["plot_slice", "draw_slice", "plot_workspace", "draw_workspace"]
 
 
 def _plt():
@@ -69,6 +69,57 @@ def plot_slice(slice_, path, title: str | None = None) -> None:
     fig, ax = plt.subplots(figsize=(9, 6), dpi=130)
     try:
         draw_slice(ax, slice_, title)
+        fig.tight_layout()
+        path = Path(path)
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=path.suffix.lstrip(".") or "png")
+    finally:
+        plt.close(fig)
+
+
+def draw_workspace(fig, ws, title: str | None = None, max_slices: int = 40) -> None:
+    """Stacked cross-section outlines in 3-D (left) beside the area profile A(z) (right)."""
+    ax3 = fig.add_subplot(1, 2, 1, projection="3d")
+    ax2 = fig.add_subplot(1, 2, 2)
+    set_slices = sorted([s for s in ws.slices if s.orientation_id == -1 and s.loops], key=lambda s: s.z)
+    if len(set_slices) > max_slices:
+        idx = np.linspace(0, len(set_slices) - 1, max_slices).round().astype(int)
+        set_slices = [set_slices[i] for i in idx]
+    for rec in set_slices:
+        for pts, hole, _ in rec.loops:
+            p = np.vstack([pts, pts[:1]])
+            ax3.plot(p[:, 0], p[:, 1], np.full(len(p), rec.z), lw=0.7, color="#c44e52" if hole else "#4c72b0")
+    ax3.set_xlabel("x [m]")
+    ax3.set_ylabel("y [m]")
+    ax3.set_zlabel("z [m]")
+    if ws.bbox is not None:
+        lo, hi = ws.bbox
+        c, r = (lo + hi) / 2, max(hi - lo) / 2
+        ax3.set_xlim(c[0] - r, c[0] + r)
+        ax3.set_ylim(c[1] - r, c[1] + r)
+        ax3.set_zlim(c[2] - r, c[2] + r)
+    z = ws.profile["z"]
+    if len(z):
+        ax2.plot(ws.profile["area"], z, "-", color="black", lw=1.6, label="orientation set" if len(ws.orientations) > 1 else "A(z)")
+        if len(ws.orientations) > 1:
+            for j in range(len(ws.orientations)):
+                ax2.plot(ws.profile["orientation_area"][:, j], z, lw=0.7, alpha=0.7, label=f"orientation {j}")
+    ax2.set_xlabel("cross-section area A(z) [m²]")
+    ax2.set_ylabel("z [m]")
+    ax2.grid(alpha=0.3)
+    ax2.legend(fontsize=7, frameon=False)
+    fig.suptitle(title or "wrench-closure workspace", fontsize=11)
+    ax2.set_title(f"volume {ws.volume:.6g} m³", fontsize=10)
+
+
+def plot_workspace(ws, path, title: str | None = None) -> None:
+    """Write the workspace figure to ``path`` (PNG/SVG/PDF by suffix), atomically."""
+    from .._files import atomic_path
+
+    plt = _plt()
+    fig = plt.figure(figsize=(11, 5), dpi=120)
+    try:
+        draw_workspace(fig, ws, title)
         fig.tight_layout()
         path = Path(path)
         with atomic_path(path) as tmp:

@@ -14,18 +14,25 @@ one clockwise from the reversed incoming direction, which keeps touching loops a
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import poly
 
+log = logging.getLogger(__name__)
+
 __all__ = ["Trace", "Loop", "follow_runs", "vertex_ids", "chain_loops"]
 
 _GL = {n: np.polynomial.legendre.leggauss(n) for n in (12, 24)}
-#: Absolute tolerance on each piece's integral (local units; the bounds' area is ~4).
+#: Tolerance on each piece's integral, per unit of its length in u (local units; the
+#: bounds' area is ~4, so the area's relative accuracy is ~1e-13).
 PIECE_TOL = 1e-13
-MAX_DEPTH = 40
+MAX_DEPTH = 30
+#: Bisection stops when this many sub-pieces are pending (noise-level errors near a
+#: singular end must not double the work at every level).
+MAX_PENDING = 20000
 #: An arc end nearer than this (local units) to a special point is that point.
 SNAP_TOL = 1e-5
 
@@ -104,7 +111,10 @@ def follow_runs(runs: dict, comps, degrees) -> list:
             V1 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U1, v_ref[pid])
             V2 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U2, v_ref[pid])
             I1, I2 = np.sum(W1 * V1, axis=1), np.sum(W2 * V2, axis=1)
-            done = (np.abs(I1 - I2) <= PIECE_TOL) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
+            done = (np.abs(I1 - I2) <= PIECE_TOL * np.maximum(b - a, 1e-2)) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
+            if 2 * np.count_nonzero(~done) > MAX_PENDING:
+                log.warning("follow_runs: %d arc pieces not converged at depth %d; accepted", np.count_nonzero(~done), depth)
+                done[:] = True
             np.add.at(integral, pid[done], I2[done])
             for k in np.flatnonzero(done):
                 nodes_u[pid[k]].append(U2[k])
@@ -182,6 +192,47 @@ def vertex_ids(traces, points, point_slab, tol=SNAP_TOL, gap=1e-8) -> np.ndarray
                 next_id += 1
             ids[k, e] = next_id
             last = v
+    return _balance(traces, ids)
+
+
+def _balance(traces, ids) -> np.ndarray:
+    """Join vertices left unbalanced by rounding: a loop cannot jump in v at a slab boundary.
+
+    Where near-degenerate curves (a conic close to a line pair, a near tangency) make an
+    arc end miss its special point by more than the snap tolerance, the vertex has more
+    arriving than leaving traces (or the reverse).  On each slab boundary, such excess
+    ends are joined to excess starts nearest in v.
+    """
+    ids = ids.copy()
+    n_in: dict[int, int] = {}
+    n_out: dict[int, int] = {}
+    for s, e in ids:
+        n_out[int(s)] = n_out.get(int(s), 0) + 1
+        n_in[int(e)] = n_in.get(int(e), 0) + 1
+    verts = set(n_in) | set(n_out)
+    excess = {v: n_in.get(v, 0) - n_out.get(v, 0) for v in verts}
+    if not any(excess.values()):
+        return ids
+    where: dict[int, tuple[int, float]] = {}
+    for k, t in enumerate(traces):
+        where[int(ids[k, 0])] = (t.ends[0], float(t.points[0, 1]))
+        where[int(ids[k, 1])] = (t.ends[1], float(t.points[-1, 1]))
+    by_slab: dict[int, list] = {}
+    for v, x in excess.items():
+        if x:
+            by_slab.setdefault(where[v][0], []).append(v)
+    rename: dict[int, int] = {}
+    for slab, vs in by_slab.items():
+        ins = [v for v in vs if excess[v] > 0]
+        outs = [v for v in vs if excess[v] < 0]
+        for v in sorted(ins, key=lambda v: where[v][1]):
+            if not outs:
+                break
+            j = min(range(len(outs)), key=lambda j: abs(where[outs[j]][1] - where[v][1]))
+            rename[outs.pop(j)] = v
+    if rename:
+        for old, new in rename.items():
+            ids[ids == old] = new
     return ids
 
 

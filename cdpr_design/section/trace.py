@@ -27,6 +27,8 @@ log = logging.getLogger(__name__)
 
 #: Generic sweep angles [rad], tried in turn until no line component is near vertical.
 ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
+#: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
+AREA_RESOLUTION = 1e-11
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
 BOUNDS_MARGIN = 0.05
 
@@ -210,6 +212,9 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         log.warning("trace_slice: %d boundary pieces did not close into loops (z=%g)", dangling, z)
 
     area2 = scale * scale
+    # loops below the area resolution (slivers left by rounding where curves are nearly
+    # degenerate, ~1e-13 of the bounds) are not part of the answer
+    loops_local = [lp for lp in loops_local if abs(lp.green) > AREA_RESOLUTION]
     loops = []
     for lp in loops_local:
         arcs = _arcs(lp.traces, comps, frame)
