@@ -172,9 +172,14 @@ def cmd_check(args) -> int:
 
 # -- demo -----------------------------------------------------------------------------
 def cmd_demo(args) -> int:
+    """The main job until the optimiser lands: closure, one exact slice, the volume."""
     from .closure import closure_margin, wrench_closure
+    from .report.figures import plot_slice, plot_workspace
+    from .section import trace_slice
+    from .workspace import evaluate_workspace
 
     robot = _robot(args.robot)
+    out = Path(args.out)
     box = robot.frame_box
     centre = box.mean(axis=0)
     half = (box[1] - box[0]) / 2
@@ -186,21 +191,24 @@ def cmd_demo(args) -> int:
     print("\nwrench closure at identity orientation:")
     for p, ins, mar in zip(poses, inside, margin):
         print(f"  p = ({p[0]:7.3f}, {p[1]:7.3f}, {p[2]:7.3f}) m   {'inside ' if ins else 'outside'}   margin {mar:+.4f}")
-    n = 41
-    axes = [np.linspace(lo, hi, n) for lo, hi in zip(box[0], box[1])]
-    grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-    t = time.perf_counter()
-    ins = wrench_closure(robot, grid)
-    dt = time.perf_counter() - t
-    print(f"\nwhere the workspace is ({n}³ grid over the frame, {len(grid) / dt:,.0f} poses/s):")
-    if not ins.any():
-        print("  empty: no wrench-closure pose" + (" (suspended design)" if robot.suspended else ""))
-        return 0
-    pts = grid[ins]
-    cell = np.prod((box[1] - box[0]) / (n - 1))
-    print(f"  {ins.mean():.1%} of the frame box; volume ≈ {ins.sum() * cell:.3g} m³ (grid estimate)")
-    print(f"  x {pts[:, 0].min():.3f} .. {pts[:, 0].max():.3f} m, y {pts[:, 1].min():.3f} .. {pts[:, 1].max():.3f} m, "
-          f"z {pts[:, 2].min():.3f} .. {pts[:, 2].max():.3f} m")
+    sl = trace_slice(robot, float(centre[2]))
+    print(f"\nexact cross-section at z = {centre[2]:g} m: area {sl.area:.10g} m², {len(sl.loops)} loop(s), "
+          f"{sl.arrangement.n_components} curves, {sl.seconds * 1e3:.0f} ms")
+    for k, lp in enumerate(sl.loops):
+        print(f"  loop {k}: {'hole' if lp.hole else 'outer'}, arcs on 6-sets "
+              + ", ".join("".join(str(i) for i in a.combination) for a in lp.arcs))
+    ws = evaluate_workspace(robot, None, tol=args.tol, margin_samples=32)
+    if ws.empty:
+        print("\nworkspace: empty" + (" (suspended design)" if robot.suspended else ""))
+    else:
+        print(f"\nworkspace at identity orientation (tol {args.tol:g}): volume {ws.volume:.6g} m³ "
+              f"± {ws.volume_error:.1g}, z {ws.z_range[0]:.4g} .. {ws.z_range[1]:.4g} m, "
+              f"bounding box x {ws.bbox[0, 0]:.3f} .. {ws.bbox[1, 0]:.3f}, y {ws.bbox[0, 1]:.3f} .. {ws.bbox[1, 1]:.3f} m, "
+              f"mean closure margin {ws.mean_margin:.3f}; {ws.evaluations} cross-sections in {ws.seconds:.1f} s")
+    plot_slice(sl, out / "slice.png", title=f"{robot.name}, z = {centre[2]:g} m (identity orientation)")
+    plot_workspace(ws, out / "workspace.png", title=f"{robot.name}: wrench-closure workspace")
+    ws.to_parquet(out / "slices.parquet")
+    print(f"\nwritten: {out / 'slice.png'}, {out / 'workspace.png'}, {out / 'slices.parquet'}")
     return 0
 
 
@@ -388,8 +396,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
     p.set_defaults(func=cmd_volume)
 
-    p = sub.add_parser("demo", help="closure at a few poses of a bundled robot and where its workspace is")
+    p = sub.add_parser("demo", help="closure, an exact cross-section and the workspace of a bundled robot")
     p.add_argument("robot", nargs="?", default="IPAnema 2", metavar="ROBOT")
+    p.add_argument("--tol", type=float, default=1e-4, help="relative tolerance of the volume")
+    p.add_argument("--out", default="results/demo", help="folder for the figures and the slices")
     p.set_defaults(func=cmd_demo)
 
     return parser

@@ -81,7 +81,9 @@ def draw_workspace(fig, ws, title: str | None = None, max_slices: int = 40) -> N
     """Stacked cross-section outlines in 3-D (left) beside the area profile A(z) (right)."""
     ax3 = fig.add_subplot(1, 2, 1, projection="3d")
     ax2 = fig.add_subplot(1, 2, 2)
-    set_slices = sorted([s for s in ws.slices if s.orientation_id == -1 and s.loops], key=lambda s: s.z)
+    which = -1 if len(ws.orientations) > 1 else 0  # the set workspace, or the single orientation
+    nodes = set(np.asarray(ws.profile["z"]).tolist())
+    set_slices = sorted([s for s in ws.slices if s.orientation_id == which and s.loops and s.z in nodes], key=lambda s: s.z)
     if len(set_slices) > max_slices:
         idx = np.linspace(0, len(set_slices) - 1, max_slices).round().astype(int)
         set_slices = [set_slices[i] for i in idx]

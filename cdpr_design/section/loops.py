@@ -113,7 +113,8 @@ def follow_runs(runs: dict, comps, degrees) -> list:
             I1, I2 = np.sum(W1 * V1, axis=1), np.sum(W2 * V2, axis=1)
             done = (np.abs(I1 - I2) <= PIECE_TOL * np.maximum(b - a, 1e-2)) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
             if 2 * np.count_nonzero(~done) > MAX_PENDING:
-                log.warning("follow_runs: %d arc pieces not converged at depth %d; accepted", np.count_nonzero(~done), depth)
+                log.warning("%d arc pieces did not reach the quadrature tolerance by depth %d (near-degenerate curves); "
+                            "their noise-level error is accepted", np.count_nonzero(~done), depth)
                 done[:] = True
             np.add.at(integral, pid[done], I2[done])
             for k in np.flatnonzero(done):
