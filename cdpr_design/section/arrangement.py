@@ -118,48 +118,51 @@ def special_points(comps, degrees, urange, inside_box):
     return merged, owners, critical
 
 
-def prune_components(comps, degrees, u, inside_box, classify) -> np.ndarray:
-    """Components that carry the boundary on at least one of the vertical lines u = u_k.
+def prune_components(comps, degrees, u, inside_box, classify, v=()) -> np.ndarray:
+    """Components that carry the boundary on at least one line u = u_k or v = v_k.
 
-    Along each line u = u_k the arrangement is exact: the real roots of every component
-    in the box split the line into intervals, each classified at its middle.  A
-    component is kept when one of its roots separates an inside interval from an
-    outside one.  Bounds are always kept.  A boundary arc lying wholly between two
-    lines is missed by one pass; ``trace_slice`` adds lines beside the boundary vertices
-    it finds and checks that the loops close, and ``prune=False`` is the exhaustive
-    reference.
+    Along each line the arrangement is exact: the real roots of every component in the
+    box split the line into intervals, each classified at its middle.  A component is
+    kept when one of its roots separates an inside interval from an outside one.
+    Bounds are always kept.  Lines of both directions are used: an arc nearly parallel
+    to one family still crosses the other.  A boundary arc that no line crosses is
+    missed; ``trace_slice`` adds lines beside the boundary vertices it finds and checks
+    that the loops close, and ``prune=False`` is the exhaustive reference.
     """
-    u = np.asarray(u, dtype=float)
-    Um = poly.powers(u)
+    keep = np.array([c.bound for c in comps])
     Call = np.array([c.C for c in comps])
-    deg = np.array(degrees)
-    bound = np.array([c.bound for c in comps])
-    parts = []
-    for d in np.unique(deg[deg >= 1]):
-        cs = np.flatnonzero(deg == d)
-        r = poly.roots_from_coefficients(np.einsum("cij,si->csj", Call[cs], Um), int(d))
-        ci, s_idx, r_idx = np.nonzero(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL))
-        v = r[ci, s_idx, r_idx].real
-        ok = inside_box(np.column_stack([u[s_idx], v]), 1e-9)
-        parts.append((s_idx[ok], cs[ci[ok]], v[ok]))
-    keep = bound.copy()
-    if not parts:
-        return keep
-    s, c, v = (np.concatenate(x) for x in zip(*parts))
-    order = np.lexsort((v, s))
-    s, c, v = s[order], c[order], v[order]
-    same = s[1:] == s[:-1]
-    lo = np.flatnonzero(same)
-    mid = np.column_stack([u[s[lo]], (v[lo] + v[lo + 1]) / 2])
-    inside = np.zeros(len(lo), dtype=bool)
-    in_box = inside_box(mid, 0.0)
-    if in_box.any():
-        inside[in_box] = classify(mid[in_box])
-    below = np.zeros(len(v), dtype=bool)
-    above = np.zeros(len(v), dtype=bool)
-    above[lo] = inside
-    below[lo + 1] = inside
-    keep[np.unique(c[below != above])] = True
+    for transpose, lines in ((False, np.asarray(u, dtype=float)), (True, np.asarray(v, dtype=float))):
+        if lines.size == 0:
+            continue
+        C = np.swapaxes(Call, 1, 2) if transpose else Call  # roots in u at fixed v
+        deg = np.array([poly.degree_in_v(c, 1e-12) for c in C])
+        Um = poly.powers(lines)
+        parts = []
+        for d in np.unique(deg[deg >= 1]):
+            cs = np.flatnonzero(deg == d)
+            r = poly.roots_from_coefficients(np.einsum("cij,si->csj", C[cs], Um), int(d))
+            ci, s_idx, r_idx = np.nonzero(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL))
+            w = r[ci, s_idx, r_idx].real
+            pts = np.column_stack([w, lines[s_idx]] if transpose else [lines[s_idx], w])
+            ok = inside_box(pts, 1e-9)
+            parts.append((s_idx[ok], cs[ci[ok]], w[ok]))
+        if not parts:
+            continue
+        s, c, w = (np.concatenate(x) for x in zip(*parts))
+        order = np.lexsort((w, s))
+        s, c, w = s[order], c[order], w[order]
+        lo = np.flatnonzero(s[1:] == s[:-1])
+        mw = (w[lo] + w[lo + 1]) / 2
+        mid = np.column_stack([mw, lines[s[lo]]] if transpose else [lines[s[lo]], mw])
+        inside = np.zeros(len(lo), dtype=bool)
+        in_box = inside_box(mid, 0.0)
+        if in_box.any():
+            inside[in_box] = classify(mid[in_box])
+        below = np.zeros(len(w), dtype=bool)
+        above = np.zeros(len(w), dtype=bool)
+        above[lo] = inside
+        below[lo + 1] = inside
+        keep[np.unique(c[below != above])] = True
     return keep
 
 

@@ -191,13 +191,17 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     if prune:
         # pass 1: uniform lines; pass 2: lines just beside every boundary vertex found,
         # where short arcs missed by pass 1 start; exhaustive if loops still do not close
-        keep = prune_components(comps, degrees, np.linspace(*urange, 66)[1:-1], inside_box, classify)
+        vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
+        keep = prune_components(comps, degrees, np.linspace(*urange, 66)[1:-1], inside_box, classify,
+                                v=np.linspace(*vrange, 66)[1:-1])
+        offsets = np.array([-1e-2, -1e-3, -1e-4, 1e-4, 1e-3, 1e-2])
         for _ in range(3):
             cs, sw, traces, loops_local, dangling = arrange(keep)
-            ends = np.array([t.points[[0, -1], 0] for t in traces]).ravel()
-            span = urange[1] - urange[0]
-            near = (ends[:, None] + span * np.array([-1e-2, -1e-3, -1e-4, 1e-4, 1e-3, 1e-2])).ravel()
-            more = keep | prune_components(comps, degrees, near[(near > urange[0]) & (near < urange[1])], inside_box, classify)
+            ends = np.concatenate([t.points[[0, -1]] for t in traces]) if traces else np.zeros((0, 2))
+            nu = (ends[:, :1] + (urange[1] - urange[0]) * offsets).ravel()
+            nv = (ends[:, 1:] + (vrange[1] - vrange[0]) * offsets).ravel()
+            more = keep | prune_components(comps, degrees, nu[(nu > urange[0]) & (nu < urange[1])], inside_box, classify,
+                                           v=nv[(nv > vrange[0]) & (nv < vrange[1])])
             if np.array_equal(more, keep) and not dangling:
                 break
             keep = more
