@@ -42,6 +42,15 @@ def _finite(values, flag: str):
     return values
 
 
+_FIGURES = {".png", ".svg", ".pdf"}
+
+
+def _check_suffix(flag: str, value, suffixes) -> None:
+    """Reject an output file name with the wrong suffix before any work is done."""
+    if value and Path(value).suffix.lower() not in suffixes:
+        raise InputError(f"{flag}: expected a {' or '.join(sorted(suffixes))} file name, got {value!r}")
+
+
 def _empty_note(robot) -> str:
     return f"{robot.name} is a suspended design: its wrench-closure workspace is empty" if robot.suspended else ""
 
@@ -253,8 +262,7 @@ def cmd_slice(args) -> int:
     _finite(args.bounds, "--bounds")
     if args.bounds is not None and (args.bounds[0] >= args.bounds[1] or args.bounds[2] >= args.bounds[3]):
         raise InputError(f"--bounds: expected XMIN < XMAX and YMIN < YMAX, got {args.bounds}")
-    if args.plot and Path(args.plot).suffix.lower() not in {".png", ".svg", ".pdf"}:
-        raise InputError(f"--plot: expected a .png, .svg or .pdf file name, got {args.plot!r}")
+    _check_suffix("--plot", args.plot, _FIGURES)
     sl = trace_slice(robot, args.z, _rotation(args.rpy), bounds=args.bounds, prune=args.prune)
     if args.plot:
         from .report.figures import plot_slice
@@ -290,9 +298,8 @@ def cmd_volume(args) -> int:
     _finite(args.task_box, "--task-box")
     if not (0 < args.tol < 1):
         raise InputError(f"--tol: expected 0 < T < 1, got {args.tol}")
-    for flag, value, suffixes in (("--slices-out", args.slices_out, {".parquet"}), ("--plot", args.plot, {".png", ".svg", ".pdf"})):
-        if value and Path(value).suffix.lower() not in suffixes:
-            raise InputError(f"{flag}: expected a {' or '.join(sorted(suffixes))} file name, got {value!r}")
+    _check_suffix("--slices-out", args.slices_out, {".parquet"})
+    _check_suffix("--plot", args.plot, _FIGURES)
     if args.orientations is not None:
         from .orientations import orientation_file
 

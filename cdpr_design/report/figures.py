@@ -61,20 +61,24 @@ def draw_slice(ax, slice_, title: str | None = None) -> None:
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
 
 
-def plot_slice(slice_, path, title: str | None = None) -> None:
-    """Write the Fig. 2 drawing of a slice to ``path`` (PNG/SVG/PDF by suffix), atomically."""
+def _save(fig, path) -> None:
+    """Save and close ``fig`` at ``path`` (format by suffix), atomically."""
     from .._files import atomic_path
 
-    plt = _plt()
-    fig, ax = plt.subplots(figsize=(9, 6), dpi=130)
     try:
-        draw_slice(ax, slice_, title)
         fig.tight_layout()
         path = Path(path)
         with atomic_path(path) as tmp:
             fig.savefig(tmp, format=path.suffix.lstrip(".") or "png")
     finally:
-        plt.close(fig)
+        _plt().close(fig)
+
+
+def plot_slice(slice_, path, title: str | None = None) -> None:
+    """Write the Fig. 2 drawing of a slice to ``path`` (PNG/SVG/PDF by suffix), atomically."""
+    fig, ax = _plt().subplots(figsize=(9, 6), dpi=130)
+    draw_slice(ax, slice_, title)
+    _save(fig, path)
 
 
 def draw_workspace(fig, ws, title: str | None = None, max_slices: int = 40) -> None:
@@ -116,15 +120,6 @@ def draw_workspace(fig, ws, title: str | None = None, max_slices: int = 40) -> N
 
 def plot_workspace(ws, path, title: str | None = None) -> None:
     """Write the workspace figure to ``path`` (PNG/SVG/PDF by suffix), atomically."""
-    from .._files import atomic_path
-
-    plt = _plt()
-    fig = plt.figure(figsize=(11, 5), dpi=120)
-    try:
-        draw_workspace(fig, ws, title)
-        fig.tight_layout()
-        path = Path(path)
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=path.suffix.lstrip(".") or "png")
-    finally:
-        plt.close(fig)
+    fig = _plt().figure(figsize=(11, 5), dpi=120)
+    draw_workspace(fig, ws, title)
+    _save(fig, path)
