@@ -97,8 +97,8 @@ def _geometry_record(z: float, geom) -> SliceRecord:
 
 
 def _trace_task(args):
-    robot, z, R, j = args
-    return j, z, _record(j, trace_slice(robot, z, R))
+    robot, z, R, j, prune = args
+    return j, z, _record(j, trace_slice(robot, z, R, prune=prune))
 
 
 @dataclass
@@ -239,15 +239,15 @@ class Workspace:
 class _Slicer:
     """Traces and caches cross-sections; batches go to worker processes when asked."""
 
-    def __init__(self, robot, rotations, workers: int, progress=None):
-        self.robot, self.R, self.workers, self.progress = robot, rotations, workers, progress
+    def __init__(self, robot, rotations, workers: int, progress=None, prune: bool = False):
+        self.robot, self.R, self.workers, self.progress, self.prune = robot, rotations, workers, progress, prune
         self.cache: dict[tuple[int, float], SliceRecord] = {}
         self.pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
 
     def get(self, tasks):
         """Records for (orientation_id, z) pairs, tracing those not cached."""
         todo = sorted({(j, float(z)) for j, z in tasks if (j, float(z)) not in self.cache})
-        args = [(self.robot, z, self.R[j], j) for j, z in todo]
+        args = [(self.robot, z, self.R[j], j, self.prune) for j, z in todo]
         results = self.pool.map(_trace_task, args, chunksize=max(1, len(args) // (4 * self.workers))) if self.pool else map(_trace_task, args)
         for j, z, rec in results:
             self.cache[(j, z)] = rec
@@ -393,8 +393,12 @@ def _simpson(slicer: _Slicer, n: int, pieces: list, tol: float, integrand, drive
     return total, err, nodes
 
 
+#: Cable counts from which cross-sections are pruned by default (hundreds of curves).
+PRUNE_FROM_M = 10
+
+
 def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=None, task_box=None, workers: int = 1,
-                       margin_samples: int = 64, seed: int = 0, progress=None) -> Workspace:
+                       margin_samples: int = 64, seed: int = 0, progress=None, prune: bool | None = None) -> Workspace:
     """Volume and shape of the wrench-closure workspace over an orientation set.
 
     Parameters
@@ -415,6 +419,11 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
     margin_samples : int
         Positions sampled (seeded) for the mean closure margin; 0 skips it.
     progress : callable(n_traced), optional
+    prune : bool, optional
+        Passed to :func:`~cdpr_design.section.trace_slice`; default True from
+        ``PRUNE_FROM_M`` cables (exhaustive arrangements of hundreds of curves take
+        seconds to minutes per cross-section; pruned ones agreed with them to ~1e-9
+        relative on SEGESTA and a perturbed 10-cable robot).
 
     Returns
     -------
@@ -438,7 +447,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         box = np.asarray(task_box, dtype=float)
         if box.shape != (6,) or not np.all(np.isfinite(box)) or np.any(box[0::2] > box[1::2]):
             raise InputError(f"task_box must be (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}")
-    slicer = _Slicer(robot, Rs, int(workers), progress)
+    slicer = _Slicer(robot, Rs, int(workers), progress, robot.m >= PRUNE_FROM_M if prune is None else bool(prune))
     try:
         if hi <= lo:
             ranges = [[] for _ in range(n)]
