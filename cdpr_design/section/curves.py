@@ -262,6 +262,8 @@ def _maybe_reducible(C: np.ndarray) -> np.ndarray:
         flag[rest[double]] = True  # parallel line pairs: decided by factor()
         real = np.isfinite(t) & (np.abs(t.imag) < 1e-7 * (1 + np.abs(t)))
         rows, cols = np.nonzero(real)
+        if rows.size == 0:
+            continue
         dirs = np.column_stack([np.ones(len(rows)), t[rows, cols].real])
         dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
         owner = rest[rows]
