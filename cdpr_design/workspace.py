@@ -265,50 +265,36 @@ def _z_bounds(robot, R) -> tuple[float, float]:
     return float(a[:, 2].min()), float(a[:, 2].max())
 
 
-def _extent(slicer: _Slicer, n: int, lo: float, hi: float, dz: float) -> list:
-    """Per orientation: sorted z breakpoints where emptiness changes, and the non-empty pieces."""
-    levels = np.linspace(lo, hi, SCAN_LEVELS)
-    recs = slicer.get([(j, z) for j in range(n) for z in levels])
-    out = []
-    for j in range(n):
-        nonempty = np.array([r.area > 0 for r in recs[j * len(levels):(j + 1) * len(levels)]])
-        pieces = []
-        k = 0
-        while k < len(levels):
-            if not nonempty[k]:
-                k += 1
-                continue
+def _pieces(levels: np.ndarray, nonempty: np.ndarray, probe, dz: float) -> list:
+    """Non-empty z-intervals from a scan, each end bisected on emptiness to ``dz``.
+
+    ``probe(zs) -> bool array`` tells which heights are non-empty (one batch per step).
+    """
+    runs, k = [], 0
+    while k < len(levels):
+        if nonempty[k]:
             start = k
             while k + 1 < len(levels) and nonempty[k + 1]:
                 k += 1
-            pieces.append([start, k])
-            k += 1
-        out.append((levels, nonempty, pieces))
-    # bisection of every transition, all orientations and ends at once
-    jobs = []  # [j, piece index, end (0 lo / 1 hi), z_in (non-empty), z_out (empty or None)]
-    for j, (levels, nonempty, pieces) in enumerate(out):
-        for p, (a, b) in enumerate(pieces):
-            jobs.append([j, p, 0, levels[a], levels[a - 1] if a > 0 else None])
-            jobs.append([j, p, 1, levels[b], levels[b + 1] if b + 1 < len(levels) else None])
-    active = [job for job in jobs if job[4] is not None]
+            runs.append((start, k))
+        k += 1
+    # [piece, end, z inside (non-empty), z outside (empty) or None at the scan's edge]
+    jobs = []
+    for p, (a, b) in enumerate(runs):
+        jobs.append([p, 0, levels[a], levels[a - 1] if a > 0 else None])
+        jobs.append([p, 1, levels[b], levels[b + 1] if b + 1 < len(levels) else None])
+    active = [j for j in jobs if j[3] is not None]
     while True:
-        active = [job for job in active if abs(job[3] - job[4]) > dz]
+        active = [j for j in active if abs(j[2] - j[3]) > dz]
         if not active:
             break
-        mids = [(job[0], 0.5 * (job[3] + job[4])) for job in active]
-        for job, rec in zip(active, slicer.get(mids)):
-            if rec.area > 0:
-                job[3] = rec.z
-            else:
-                job[4] = rec.z
-    ranges = []
-    for j in range(n):
-        pieces = [[None, None] for _ in out[j][2]]
-        for job in jobs:
-            if job[0] == j:
-                pieces[job[1]][job[2]] = job[3]
-        ranges.append([tuple(p) for p in pieces])
-    return ranges
+        mids = [0.5 * (j[2] + j[3]) for j in active]
+        for job, z, full in zip(active, mids, probe(mids)):
+            job[2 if full else 3] = z
+    pieces = [[None, None] for _ in runs]
+    for p, end, z_in, _ in jobs:
+        pieces[p][end] = z_in
+    return [tuple(p) for p in pieces]
 
 
 def _simpson(slicer: _Slicer, n: int, pieces: list, tol: float, integrand, drive: int | None = None) -> tuple:
@@ -449,13 +435,6 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
             raise InputError(f"task_box must be (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}")
     slicer = _Slicer(robot, Rs, int(workers), progress, robot.m >= PRUNE_FROM_M if prune is None else bool(prune))
     try:
-        if hi <= lo:
-            ranges = [[] for _ in range(n)]
-        else:
-            ranges = _extent(slicer, n, lo, hi, EXTENT_FRACTION * tol * (hi - lo))
-        breaks = sorted({z for rs in ranges for r in rs for z in r})
-        pieces = [(a, b) for a, b in zip(breaks[:-1], breaks[1:]) if b > a and
-                  any(any(r[0] <= 0.5 * (a + b) <= r[1] for r in rs) for rs in ranges)]
         geoms: dict[float, object] = {}
 
         def set_geometry(z):
@@ -466,6 +445,24 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
                     g = g.intersection(_geometry(r)) if not g.is_empty else g
                 geoms[z] = g
             return geoms[z]
+
+        dz = EXTENT_FRACTION * tol * (hi - lo)
+        levels = np.linspace(lo, hi, SCAN_LEVELS)
+        ranges = []
+        if hi > lo:
+            scan = slicer.get([(j, z) for j in range(n) for z in levels])
+            for j in range(n):
+                full = np.array([r.area > 0 for r in scan[j * len(levels):(j + 1) * len(levels)]])
+                probe = lambda zs, j=j: [r.area > 0 for r in slicer.get([(j, z) for z in zs])]
+                ranges.append(_pieces(levels, full, probe, dz))
+            if n > 1:  # the set can be empty where every orientation is not: its own extent
+                probe = lambda zs: [set_geometry(z).area > 0 for z in zs]
+                ranges.append(_pieces(levels, np.array(probe(levels)), probe, dz))
+        else:
+            ranges = [[] for _ in range(n)]
+        breaks = sorted({z for rs in ranges for r in rs for z in r})
+        pieces = [(a, b) for a, b in zip(breaks[:-1], breaks[1:]) if b > a and
+                  any(any(r[0] <= 0.5 * (a + b) <= r[1] for r in rs) for rs in ranges)]
 
         def integrand(z):
             recs = slicer.get([(j, z) for j in range(n)])
@@ -484,7 +481,6 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
             total, err, nodes = np.zeros(n + 4), np.zeros(n + 4), []
         volume = float(total[n])
         # what the bisection of the z-extent leaves: the area at each end times its step
-        dz = EXTENT_FRACTION * tol * (hi - lo) if hi > lo else 0.0
         ends = {z for rs in ranges for r in rs for z in r}
         end_err = np.zeros(n + 4)
         for z in ends:

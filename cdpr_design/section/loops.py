@@ -196,13 +196,17 @@ def vertex_ids(traces, points, point_slab, tol=SNAP_TOL, gap=1e-8) -> np.ndarray
     return _balance(traces, ids)
 
 
+#: Largest gap in v (local units) that ``_balance`` closes; a wider one stays dangling.
+BALANCE_TOL = 1e-3
+
+
 def _balance(traces, ids) -> np.ndarray:
     """Join vertices left unbalanced by rounding: a loop cannot jump in v at a slab boundary.
 
     Where near-degenerate curves (a conic close to a line pair, a near tangency) make an
     arc end miss its special point by more than the snap tolerance, the vertex has more
     arriving than leaving traces (or the reverse).  On each slab boundary, such excess
-    ends are joined to excess starts nearest in v.
+    ends are joined to excess starts nearest in v, when nearer than ``BALANCE_TOL``.
     """
     ids = ids.copy()
     n_in: dict[int, int] = {}
@@ -230,7 +234,8 @@ def _balance(traces, ids) -> np.ndarray:
             if not outs:
                 break
             j = min(range(len(outs)), key=lambda j: abs(where[outs[j]][1] - where[v][1]))
-            rename[outs.pop(j)] = v
+            if abs(where[outs[j]][1] - where[v][1]) <= BALANCE_TOL:
+                rename[outs.pop(j)] = v
     if rename:
         for old, new in rename.items():
             ids[ids == old] = new
