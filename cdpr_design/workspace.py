@@ -511,7 +511,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         return Workspace(
             robot=robot.name, orientations=Rs, tol=tol, volume=max(volume, 0.0), volume_error=float(err[n]),
             orientation_volumes=np.maximum(total[:n], 0.0),
-            z_range=z_set, orientation_z_ranges=[(min(r[0] for r in rs), max(r[1] for r in rs)) if rs else None for rs in ranges],
+            z_range=z_set, orientation_z_ranges=[(min(r[0] for r in rs), max(r[1] for r in rs)) if rs else None for rs in ranges[:n]],
             profile={"z": np.array(nodes), "area": set_area, "orientation_area": areas},
             centroid=centroid, bbox=bbox, components=components, holes=holes, mean_margin=margin,
             task_box=box, task_box_fits=fits, task_box_scale=scale,
