@@ -52,7 +52,10 @@ def _check_suffix(flag: str, value, suffixes) -> None:
 
 
 def _empty_note(robot) -> str:
-    return f"{robot.name} is a suspended design: its wrench-closure workspace is empty" if robot.suspended else ""
+    if not robot.suspended:
+        return ""
+    return (f"{robot.name} is marked as a suspended design: it has no wrench-closure pose below its anchors "
+            "(a thin layer next to the anchor plane can still be in the WCW)")
 
 
 # -- robots ---------------------------------------------------------------------------

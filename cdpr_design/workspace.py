@@ -137,7 +137,7 @@ class Workspace:
             "volume": self.volume,
             "volume_error": self.volume_error,
             "z_range": list(self.z_range) if self.z_range else None,
-            "slices": len([s for s in self.slices if s.orientation_id == -1]),
+            "slices": len(self.profile["z"]),  # cross-section heights of the quadrature
             "evaluations": self.evaluations,
             "components": self.components,
             "holes": self.holes,
