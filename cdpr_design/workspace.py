@@ -515,7 +515,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
             profile={"z": np.array(nodes), "area": set_area, "orientation_area": areas},
             centroid=centroid, bbox=bbox, components=components, holes=holes, mean_margin=margin,
             task_box=box, task_box_fits=fits, task_box_scale=scale,
-            slices=records + set_records if n > 1 else [r for r in records],
+            slices=sorted(records + set_records, key=lambda r: (r.orientation_id, r.z)) if n > 1 else records,
             evaluations=len(slicer.cache), seconds=time.perf_counter() - t0,
         )
     finally:

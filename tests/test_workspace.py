@@ -1,0 +1,617 @@
+"""evaluate_workspace against references that share no code with the tracer.
+
+Every expected value here comes from the point test (``wrench_closure``, null-space
+form, GUIDE §3) applied to samples, grids or bisections -- never from the evaluator's
+or the tracer's own output:
+
+* Monte Carlo: uniform samples in the box of the points ``A_i - R b_i`` (the WCW lies
+  in their convex hull), with the binomial error bar ``sigma = V_box sqrt(p(1-p)/N)``;
+* a 3-D midpoint grid at h and h/2 with Richardson extrapolation;
+* a closed form: MACARM at identity is a box (rectangular cross-sections of constant
+  area), whose edges are bisected with the point test along axes through its centre;
+* z-extents bisected on "some point of a 2-D grid at this height is inside";
+* task-box scales bisected on "every sampled point of the box's faces is inside";
+* 3-D connected components of a grid (scipy.ndimage.label).
+
+Cost: each cross-section takes 30-150 ms for m = 8, so evaluations are cached per
+module and most run at tol 1e-3 or 1e-4; the whole file takes about three minutes.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import cdpr_design as cd
+from cdpr_design import Robot, Workspace, evaluate_workspace, rpy, wrench_closure
+from cdpr_design.errors import InputError
+from cdpr_design.orientations import orientation_set
+
+OPEN = "open evaluator bug (see the issue 3 note)"
+IDENTITY = (0.0, 0.0, 0.0)
+TILTED = (5.0, -4.0, 8.0)  # roll, pitch, yaw [deg]: no symmetry left, cubic curves
+
+
+# -- robots ---------------------------------------------------------------------------
+def perturbed_robot(seed: int = 7) -> Robot:
+    """The crossed 8-cable example with seeded noise on every anchor and attachment.
+
+    The attachments are no longer an affine image of the anchors, so the determinants
+    are true cubics (checked in ``test_perturbed_robot_has_cubic_boundary``).
+    """
+    ref = Robot.named("Example spatial cross_8_cables")
+    rng = np.random.default_rng(seed)
+    return Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape),
+                 platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape),
+                 name=f"perturbed cross_8 (seed {seed})")
+
+
+@lru_cache(maxsize=None)
+def robot(name: str) -> Robot:
+    return perturbed_robot() if name == "perturbed" else Robot.named(name)
+
+
+@lru_cache(maxsize=None)
+def workspace(name: str, angles=IDENTITY, tol: float = 1e-4, **kw) -> Workspace:
+    """One cached evaluation per (robot, orientation, tol, options)."""
+    orientations = kw.pop("orientations", None)
+    R = orientation_set(orientations) if orientations is not None else rpy(*angles)
+    return evaluate_workspace(robot(name), R, tol=tol, margin_samples=0, **dict(kw))
+
+
+def hull_box(rob: Robot, rotations) -> tuple[np.ndarray, np.ndarray]:
+    """Box containing the WCW of every rotation: the WCW lies in hull(A_i - R b_i)."""
+    boxes = [rob.base - rob.platform @ R.T for R in rotations]
+    lo = np.max([b.min(axis=0) for b in boxes], axis=0)  # the set lies in every hull
+    hi = np.min([b.max(axis=0) for b in boxes], axis=0)
+    return lo, hi
+
+
+def inside_all(rob: Robot, points: np.ndarray, rotations) -> np.ndarray:
+    ok = np.ones(len(points), dtype=bool)
+    for R in rotations:
+        idx = np.flatnonzero(ok)
+        ok[idx] = wrench_closure(rob, points[idx], R)
+    return ok
+
+
+@lru_cache(maxsize=None)
+def monte_carlo(name: str, angles=IDENTITY, n: int = 1_000_000, seed: int = 1, orientations=None):
+    """(volume, sigma, inside samples, box volume) of the WCW (or of an orientation set)."""
+    rob = robot(name)
+    Rs = orientation_set(orientations) if orientations is not None else rpy(*angles)[None]
+    lo, hi = hull_box(rob, Rs)
+    if np.any(hi <= lo):
+        return 0.0, 0.0, np.zeros((0, 3)), 0.0
+    p = np.random.default_rng(seed).uniform(lo, hi, size=(n, 3))
+    inside = inside_all(rob, p, Rs)
+    box = float(np.prod(hi - lo))
+    frac = inside.mean()
+    return frac * box, box * math.sqrt(frac * (1 - frac) / n), p[inside], box
+
+
+def midpoint_grid(rob: Robot, R: np.ndarray, n: int):
+    """Inside flags (n, n, n) of the cell centres of an n^3 grid over the hull box, and the cell (3,)."""
+    lo, hi = hull_box(rob, [R])
+    h = (hi - lo) / n
+    axes = [lo[k] + h[k] * (np.arange(n) + 0.5) for k in range(3)]
+    X, Y = np.meshgrid(axes[0], axes[1], indexing="ij")
+    xy = np.column_stack([X.ravel(), Y.ravel()])
+    planes = [wrench_closure(rob, np.column_stack([xy, np.full(len(xy), z)]), R).reshape(n, n) for z in axes[2]]
+    return np.stack(planes, axis=2), h, axes
+
+
+def plane_nonempty(rob: Robot, R: np.ndarray, z: float, n: int = 100) -> bool:
+    """Whether some point of an n x n midpoint grid over the hull box at height z is inside."""
+    lo, hi = hull_box(rob, [R])
+    x = lo[0] + (hi[0] - lo[0]) / n * (np.arange(n) + 0.5)
+    y = lo[1] + (hi[1] - lo[1]) / n * (np.arange(n) + 0.5)
+    X, Y = np.meshgrid(x, y, indexing="ij")
+    return bool(wrench_closure(rob, np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, z)]), R).any())
+
+
+def grid_z_extent(rob: Robot, R: np.ndarray, n: int = 100, dz: float = 1e-7) -> tuple[float, float]:
+    """Lowest and highest non-empty heights (2-D grid test), bisected to dz from a 21-level scan."""
+    lo, hi = hull_box(rob, [R])
+    levels = np.linspace(lo[2], hi[2], 21)
+    full = np.flatnonzero([plane_nonempty(rob, R, z, n) for z in levels])
+    assert full.size, "the grid finds no inside point"
+    ends = []
+    for k, step in ((full[0], -1), (full[-1], 1)):
+        z_in = levels[k]
+        z_out = levels[k + step] if 0 <= k + step < len(levels) else (lo[2] if step < 0 else hi[2])
+        while abs(z_in - z_out) > dz:
+            mid = 0.5 * (z_in + z_out)
+            if plane_nonempty(rob, R, mid, n):
+                z_in = mid
+            else:
+                z_out = mid
+        ends.append(z_in)
+    return ends[0], ends[1]
+
+
+def box_faces(centre, half, scale: float, k: int = 15) -> np.ndarray:
+    """k x k points on each of the six faces of the box centre ± scale * half."""
+    u = np.linspace(-1.0, 1.0, k)
+    A, B = (g.ravel() for g in np.meshgrid(u, u, indexing="ij"))
+    faces = []
+    for axis in range(3):
+        a, b = (i for i in range(3) if i != axis)
+        for sign in (-1.0, 1.0):
+            P = np.empty((len(A), 3))
+            P[:, axis], P[:, a], P[:, b] = sign, A, B
+            faces.append(P)
+    return np.asarray(centre) + scale * np.asarray(half) * np.vstack(faces)
+
+
+def task_box_scale_bisected(rob: Robot, R: np.ndarray, box, k: int = 15, eps: float = 1e-6) -> float:
+    """Largest scale about the box's centre with every sampled face point inside."""
+    box = np.asarray(box, dtype=float)
+    centre, half = (box[0::2] + box[1::2]) / 2, (box[1::2] - box[0::2]) / 2
+
+    def fits(s):
+        return bool(wrench_closure(rob, box_faces(centre, half, s, k), R).all())
+
+    a, b = 0.0, 1.0
+    while fits(b):
+        a, b = b, 2 * b
+    while b - a > eps:
+        m = 0.5 * (a + b)
+        a, b = (m, b) if fits(m) else (a, m)
+    return a
+
+
+def bisect_axis(rob: Robot, R, centre: np.ndarray, axis: int, sign: float, reach: float, eps: float) -> float:
+    """Coordinate where the ray from the (inside) centre along ±axis leaves the WCW."""
+    def inside(t):
+        p = centre.copy()
+        p[axis] += sign * t
+        return bool(wrench_closure(rob, p, R)[0])
+
+    assert inside(0.0)
+    a, b = 0.0, reach
+    assert not inside(b)
+    while b - a > eps:
+        m = 0.5 * (a + b)
+        a, b = (m, b) if inside(m) else (a, m)
+    return centre[axis] + sign * 0.5 * (a + b)
+
+
+# -- 1. volume against Monte Carlo ------------------------------------------------------
+MC_CASES = [
+    ("IPAnema 2", IDENTITY),
+    ("SeGeSTA (cdpyr)", IDENTITY),
+    ("Example spatial cross_8_cables", IDENTITY),
+    ("MACARM", IDENTITY),
+    ("Example spatial cross_8_cables", TILTED),
+    pytest.param("IPAnema 2", (5.0, 0.0, 0.0), marks=pytest.mark.xfail(
+        reason=f"{OPEN}: rolled 5°, volume 159.22 vs Monte Carlo 154.44 ± 0.06 m³")),  # slanted top and bottom faces
+    ("perturbed", IDENTITY),
+]
+
+
+@pytest.mark.parametrize("name, angles", MC_CASES)
+def test_volume_matches_monte_carlo(name, angles):
+    tol = 1e-4
+    ws = workspace(name, angles, tol)
+    v_mc, sigma, _, _ = monte_carlo(name, angles)
+    assert ws.volume > 0
+    assert abs(ws.volume - v_mc) <= 4 * sigma + tol * ws.volume, (ws.volume, v_mc, sigma)
+
+
+def test_perturbed_robot_has_cubic_boundary():
+    sl = cd.trace_slice(robot("perturbed"), 0.5)
+    kinds = {a.kind for lp in sl.loops for a in lp.arcs}
+    assert kinds == {"cubic"}
+
+
+# -- 2. 3-D grid with Richardson extrapolation ------------------------------------------
+def test_volume_matches_richardson_grid():
+    """Midpoint cells at h and h/2 (64^3 and 128^3) on the perturbed (cubic) robot.
+
+    The count of an indicator converges erratically (its error is not a smooth power of
+    h), so the Richardson value V_R = (4 V_{h/2} - V_h) / 3 is trusted only to
+    |V_{h/2} - V_h|, three times Richardson's own error estimate.
+    """
+    rob, R = robot("perturbed"), np.eye(3)
+    vols = []
+    for n in (64, 128):
+        inside, h, _ = midpoint_grid(rob, R, n)
+        vols.append(inside.sum() * float(np.prod(h)))
+    v_h, v_h2 = vols
+    v_rich = (4 * v_h2 - v_h) / 3
+    ws = workspace("perturbed", IDENTITY, 1e-4)
+    assert abs(ws.volume - v_rich) <= abs(v_h2 - v_h) + 1e-4 * ws.volume, (ws.volume, v_h, v_h2, v_rich)
+
+
+# -- 3. closed form: a box ------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def macarm_box():
+    """MACARM at identity by bisection with the point test: the box's min and max corners.
+
+    The anchors are the corners of a cube and the attachments those of a smaller box with
+    the same orientation, so the WCW is the box of the points A_i - b_i; check it: the
+    faces shrunk by 1e-4 of the size are inside, grown by 1e-6 outside.  (Closer than
+    ~1e-5 to two faces at once, the null-space entries of two cables are both below
+    the point test's tolerance: its decision, not the workspace, changes there.)
+    """
+    rob = robot("MACARM")
+    lo, hi = hull_box(rob, [np.eye(3)])
+    centre = (lo + hi) / 2
+    reach = float(np.max(hi - lo))
+    eps = 1e-10 * reach
+    box_lo = np.array([bisect_axis(rob, None, centre, k, -1.0, reach, eps) for k in range(3)])
+    box_hi = np.array([bisect_axis(rob, None, centre, k, 1.0, reach, eps) for k in range(3)])
+    half = (box_hi - box_lo) / 2
+    mid = (box_lo + box_hi) / 2
+    assert wrench_closure(rob, box_faces(mid, half, 1 - 1e-4, k=21)).all()
+    faces = box_faces(mid, half, 1 + 1e-6, k=21)
+    assert not wrench_closure(rob, faces).any()
+    return box_lo, box_hi
+
+
+@pytest.mark.xfail(reason=f"{OPEN}: MACARM box volume 8.40964 vs closed form 8.42331 (1.6e-3)")
+def test_box_workspace_volume_closed_form(macarm_box):
+    """V = A x height to 1e-6 relative at tol 1e-7."""
+    lo, hi = macarm_box
+    area = (hi[0] - lo[0]) * (hi[1] - lo[1])
+    v_exact = area * (hi[2] - lo[2])
+    ws = workspace("MACARM", IDENTITY, 1e-7)
+    assert abs(ws.volume - v_exact) <= 1e-6 * v_exact, (ws.volume, v_exact, ws.volume_error)
+    # every cross-section is the rectangle
+    inner = ws.profile["area"][1:-1]
+    np.testing.assert_allclose(inner, area, rtol=1e-9)
+
+
+def test_box_workspace_monte_carlo_is_the_box(macarm_box):
+    """Every Monte Carlo sample in the hull box is inside: the box is the workspace."""
+    lo, hi = macarm_box
+    v_mc, sigma, pts, box = monte_carlo("MACARM")
+    assert sigma == 0 and v_mc == box
+    # the bisected edges sit within the point test's decision tolerance of the hull's
+    np.testing.assert_allclose(box, np.prod(hi - lo), rtol=1e-7)
+
+
+# -- 4. tol honoured ---------------------------------------------------------------------
+@pytest.mark.parametrize("name, angles", [
+    ("IPAnema 2", IDENTITY),
+    pytest.param("Example spatial cross_8_cables", TILTED, marks=pytest.mark.xfail(
+        reason=f"{OPEN}: tol 1e-3 gives 0.45816, tol 1e-6 gives 0.44861, beyond the 1e-3 run's error estimate")),
+])
+def test_tolerance_is_honoured(name, angles):
+    coarse, fine = workspace(name, angles, 1e-3), workspace(name, angles, 1e-6)
+    # slack: the 1e-6 run's own error, at most 2e-6 V (asserted next)
+    assert abs(coarse.volume - fine.volume) <= coarse.volume_error + 2e-6 * fine.volume, (
+        coarse.volume, coarse.volume_error, fine.volume)
+    # the estimate includes the area at each end times the z-bisection step: factor 2
+    assert fine.volume_error <= 2 * 1e-6 * fine.volume
+    assert coarse.volume_error <= 2 * 1e-3 * coarse.volume
+
+
+# -- 5. z-extent --------------------------------------------------------------------------
+@pytest.mark.parametrize("name, angles", [("IPAnema 2", IDENTITY), ("Example spatial cross_8_cables", IDENTITY)])
+def test_z_range_matches_grid_bisection_flat_ends(name, angles):
+    """Flat top and bottom faces: the 2-D grid sees the face at once, so both agree to tol x height."""
+    tol = 1e-4
+    ws = workspace(name, angles, tol)
+    rob, R = robot(name), rpy(*angles)
+    lo, hi = hull_box(rob, [R])
+    height = hi[2] - lo[2]
+    z_lo, z_hi = grid_z_extent(rob, R, n=100, dz=1e-7 * height)
+    assert ws.z_range is not None
+    assert abs(ws.z_range[0] - z_lo) <= tol * height + 1e-7 * height
+    assert abs(ws.z_range[1] - z_hi) <= tol * height + 1e-7 * height
+    assert ws.orientation_z_ranges[0] == pytest.approx(ws.z_range, abs=tol * height)
+
+
+def test_z_range_contains_grid_extent_tapered_ends():
+    """Tilted crossed robot: the workspace ends in thin tips, which a grid of cell c only sees
+    once they are wider than c; the grid's extent must lie within the evaluator's, and
+    approach it from inside as the grid is refined."""
+    tol, name, angles = 1e-4, "Example spatial cross_8_cables", TILTED
+    ws = workspace(name, angles, tol)
+    rob, R = robot(name), rpy(*angles)
+    lo, hi = hull_box(rob, [R])
+    height = hi[2] - lo[2]
+    gaps = []
+    for n in (50, 200):
+        z_lo, z_hi = grid_z_extent(rob, R, n=n, dz=1e-6 * height)
+        assert ws.z_range[0] <= z_lo + tol * height
+        assert ws.z_range[1] >= z_hi - tol * height
+        gaps.append(max(z_lo - ws.z_range[0], ws.z_range[1] - z_hi))
+    assert gaps[1] < gaps[0]
+
+
+# -- 6. orientation sets -----------------------------------------------------------------
+TILT = "tilt:5"
+
+
+@pytest.fixture(scope="module")
+def tilt_set_ws():
+    """'tilt:5' on IPAnema 2 at tol 1e-3 (about 500 cross-sections; two worker processes)."""
+    return workspace("IPAnema 2", tol=1e-3, orientations=TILT, workers=2)
+
+
+@pytest.mark.xfail(reason=f"{OPEN}: set orientation volume 154.78 vs single evaluation 159.18 m³ for the rolled orientation")
+def test_orientation_set_volumes_match_single_evaluations(tilt_set_ws):
+    ws = tilt_set_ws
+    Rs = orientation_set(TILT)
+    assert len(ws.orientation_volumes) == len(Rs) == 7
+    np.testing.assert_allclose(ws.orientations, Rs, atol=1e-15)
+    for j, R in enumerate(Rs):
+        single = evaluate_workspace(robot("IPAnema 2"), R, tol=1e-3, margin_samples=0)
+        # both are within tol x V of the true volume
+        assert abs(ws.orientation_volumes[j] - single.volume) <= 2e-3 * single.volume, (j, ws.orientation_volumes[j], single.volume)
+        assert ws.orientation_z_ranges[j] == pytest.approx(single.z_range, abs=1e-3 * 4.5)
+
+
+def test_orientation_set_volume_at_most_each(tilt_set_ws):
+    ws = tilt_set_ws
+    assert 0 < ws.volume <= ws.orientation_volumes.min() * (1 + 1e-3)
+
+
+def test_orientation_set_volume_matches_monte_carlo(tilt_set_ws):
+    """A sample is inside iff inside for all 7 orientations.
+
+    Tolerance: 4 sigma + tol V + densification.  The set's cross-sections are shapely
+    intersections of the loops as polygons (points on the exact curves joined by
+    chords); the relative area lost to the chords is measured here, per cross-section,
+    as |polygon area - exact area| / exact area, and the intersection of 7 of them can
+    be off by at most 7 times the largest.
+    """
+    import shapely
+
+    ws = tilt_set_ws
+    dens = 0.0
+    for rec in ws.slices:
+        if rec.orientation_id >= 0 and rec.area > 0:
+            polys = [shapely.make_valid(shapely.Polygon(p)) for p, hole, _ in rec.loops if not hole]
+            dens = max(dens, abs(shapely.union_all(polys).area - rec.area) / rec.area)
+    assert dens < 1e-4  # the loops are dense on the curves
+    v_mc, sigma, _, _ = monte_carlo("IPAnema 2", n=500_000, seed=3, orientations=TILT)
+    assert abs(ws.volume - v_mc) <= 4 * sigma + (1e-3 + 7 * dens) * ws.volume, (ws.volume, v_mc, sigma, dens)
+
+
+# -- 7. shape descriptors ----------------------------------------------------------------
+SHAPE_CASES = [("IPAnema 2", IDENTITY), ("Example spatial cross_8_cables", TILTED)]
+
+
+@pytest.mark.parametrize("name, angles", SHAPE_CASES)
+def test_centroid_matches_monte_carlo(name, angles):
+    tol = 1e-4
+    ws = workspace(name, angles, tol)
+    _, _, pts, _ = monte_carlo(name, angles)
+    mean, sigma = pts.mean(axis=0), pts.std(axis=0) / math.sqrt(len(pts))
+    size = np.ptp(pts, axis=0)
+    assert np.all(np.abs(ws.centroid - mean) <= 4 * sigma + tol * size), (ws.centroid, mean, sigma)
+
+
+def test_bbox_contains_samples_and_grid_and_is_tight():
+    """IPAnema 2 (flat faces): the bbox holds every Monte Carlo and grid inside point and
+    lies within two cells of the grid's extreme inside cell centres."""
+    tol, name = 1e-4, "IPAnema 2"
+    ws = workspace(name, IDENTITY, tol)
+    _, _, pts, _ = monte_carlo(name, IDENTITY)
+    slack = tol * (ws.bbox[1] - ws.bbox[0])
+    assert np.all(pts >= ws.bbox[0] - slack) and np.all(pts <= ws.bbox[1] + slack)
+    inside, h, axes = midpoint_grid(robot(name), np.eye(3), 80)
+    idx = np.argwhere(inside)
+    g_lo = np.array([axes[k][idx[:, k].min()] for k in range(3)])
+    g_hi = np.array([axes[k][idx[:, k].max()] for k in range(3)])
+    assert np.all(g_lo >= ws.bbox[0] - slack) and np.all(g_hi <= ws.bbox[1] + slack)
+    assert np.all(ws.bbox[0] >= g_lo - 2 * h) and np.all(ws.bbox[1] <= g_hi + 2 * h), (ws.bbox, g_lo, g_hi, h)
+
+
+def test_bbox_tilted_crossed_contains_samples_and_is_tight():
+    """Tilted crossed robot, whose thin tips a grid misses: every Monte Carlo inside sample
+    is in the bbox, and each of its six faces is touched: within 1e-3 of the size of the
+    face's extreme boundary point (found in the slices) a point test finds inside points."""
+    tol, (name, angles) = 1e-4, ("Example spatial cross_8_cables", TILTED)
+    ws = workspace(name, angles, tol)
+    rob, R = robot(name), rpy(*angles)
+    _, _, pts, _ = monte_carlo(name, angles)
+    size = ws.bbox[1] - ws.bbox[0]
+    assert np.all(pts >= ws.bbox[0] - tol * size) and np.all(pts <= ws.bbox[1] + tol * size)
+    boundary = np.concatenate([np.column_stack([p, np.full(len(p), rec.z)])
+                               for rec in ws.slices if rec.area > 0 for p, _, _ in rec.loops])
+    r = 1e-3 * size
+    u = np.linspace(-1.0, 1.0, 9)
+    cube = np.stack(np.meshgrid(u, u, u, indexing="ij"), axis=-1).reshape(-1, 3) * r
+    for axis in range(3):
+        for end, pick in ((0, np.argmin), (1, np.argmax)):
+            q = boundary[pick(boundary[:, axis])]
+            assert q[axis] == pytest.approx(ws.bbox[end, axis], abs=1e-12 * size[axis])
+            assert wrench_closure(rob, q + cube, R).any(), (axis, end, q)
+
+
+@pytest.mark.parametrize("name", ["IPAnema 2", "Example spatial cross_8_cables", "MACARM"])
+def test_one_component_on_convex_like_workspaces(name):
+    ws = workspace(name, IDENTITY, 1e-4)
+    assert ws.components == 1
+    assert ws.holes == 0
+
+
+@pytest.mark.xfail(reason=f"{OPEN}: 3 components from slice connectivity vs 1 by grid labelling")
+def test_components_match_grid_labelling_tilted_crossed():
+    """A tilted crossed robot whose workspace ends in thin tips: still one piece on a grid."""
+    from scipy import ndimage
+
+    name, angles = "Example spatial cross_8_cables", TILTED
+    inside, _, _ = midpoint_grid(robot(name), rpy(*angles), 80)
+    _, n_grid = ndimage.label(inside, structure=np.ones((3, 3, 3)))
+    ws = workspace(name, angles, 1e-4)
+    assert n_grid == 1
+    assert ws.components == n_grid
+
+
+INNER_BOX = (-1.0, 1.0, -1.0, 1.0, 2.0, 3.0)
+OUTER_BOX = (2.0, 4.0, -1.0, 1.0, 2.0, 3.0)  # x up to 4 m; the workspace ends near 3.35 m
+LARGE_BOX = (-3.0, 3.0, -2.5, 2.5, 0.5, 4.5)
+
+
+@pytest.mark.parametrize("box, fits", [
+    (INNER_BOX, True),
+    pytest.param(OUTER_BOX, False, marks=pytest.mark.xfail(reason=f"{{OPEN}}: scale 0.170 vs face bisection 0.163".format(OPEN=OPEN))),
+    pytest.param(LARGE_BOX, True, marks=pytest.mark.xfail(reason=f"{{OPEN}}: scale 1.014 vs face bisection 1.003".format(OPEN=OPEN))),
+])
+def test_task_box_scale_matches_face_bisection(box, fits):
+    """Scale compared with a bisection on 15 x 15 points per face (41 x 41 gives the same on
+    this robot, whose cross-sections are convex quadrilaterals).  Relative 1e-2: the
+    evaluator checks its traced cross-sections only."""
+    ws = workspace("IPAnema 2", IDENTITY, 1e-3, task_box=box)
+    assert ws.task_box_fits is fits
+    assert (ws.task_box_scale > 1) is fits
+    ref = task_box_scale_bisected(robot("IPAnema 2"), np.eye(3), box)
+    assert abs(ws.task_box_scale - ref) <= 1e-2 * ref, (ws.task_box_scale, ref)
+
+
+@pytest.mark.xfail(reason=f"{OPEN}: a box 0.6 % too large is reported to fit (checked on traced slices only)")
+def test_task_box_just_too_large_does_not_fit():
+    """LARGE_BOX grown by 0.8% about its centre: some points of its faces are outside."""
+    box = np.asarray(LARGE_BOX)
+    centre, half = (box[0::2] + box[1::2]) / 2, (box[1::2] - box[0::2]) / 2 * 1.008
+    grown = tuple(np.ravel(np.column_stack([centre - half, centre + half])))
+    rob = robot("IPAnema 2")
+    outside = ~wrench_closure(rob, box_faces(centre, half, 1.0, k=41))
+    assert outside.any()
+    ws = workspace("IPAnema 2", IDENTITY, 1e-3, task_box=grown)
+    assert ws.task_box_fits is False, (ws.task_box_scale, int(outside.sum()))
+
+
+# -- 8. suspended robots and empty workspaces ----------------------------------------------
+@pytest.mark.parametrize("name", ["CoGiRo", "CAROCA", "HRPCables"])
+def test_suspended_robot_matches_monte_carlo(name):
+    """Suspended designs: the exact computation finds a thin layer near the anchors for
+    some of them (confirmed by LP/hyperplane at samples): compare, don't assume zero."""
+    tol = 1e-3
+    ws = workspace(name, IDENTITY, tol)
+    v_mc, sigma, _, _ = monte_carlo(name)
+    assert abs(ws.volume - v_mc) <= 4 * sigma + tol * ws.volume, (ws.volume, v_mc, sigma)
+    assert (ws.z_range is None) == (ws.volume == 0)
+
+
+def point_platform_robot() -> Robot:
+    """All attachments at the platform's origin: rank W <= 3 everywhere, no WCW."""
+    return Robot(base=robot("Example spatial cross_8_cables").base, platform=np.zeros((8, 3)), name="point platform")
+
+
+def flat_robot() -> Robot:
+    """Every A_i - b_i in the plane z = 1: the WCW's hull is flat (zero height)."""
+    rng = np.random.default_rng(0)
+    b = np.column_stack([rng.uniform(-0.1, 0.1, (8, 2)), np.zeros(8)])
+    a = robot("Example spatial cross_8_cables").base.copy()
+    a[:, 2] = 1.0
+    return Robot(base=a + b, platform=b, name="flat")
+
+
+@pytest.mark.parametrize("make", [point_platform_robot, flat_robot, lambda: Robot.named("Segesta (WireX)")],
+                         ids=["point platform", "flat", "Segesta (WireX)"])
+def test_empty_workspace(make):
+    rob = make()
+    lo, hi = hull_box(rob, [np.eye(3)])
+    if np.all(hi > lo):
+        p = np.random.default_rng(0).uniform(lo, hi, (300_000, 3))
+        assert not wrench_closure(rob, p).any(), "Monte Carlo finds inside samples: not an empty workspace"
+    ws = evaluate_workspace(rob, tol=1e-3)
+    assert ws.volume == 0 and ws.empty
+    assert ws.z_range is None and ws.centroid is None and ws.bbox is None
+    assert ws.components == 0 and ws.holes == 0 and ws.mean_margin is None
+    assert ws.summary()["volume"] == 0
+
+
+# -- 9. parquet round trip ----------------------------------------------------------------
+COLUMNS = {"orientation_id": "int32", "z": "float64", "loop_id": "int32", "hole": "bool", "point_index": "int32",
+           "x": "float64", "y": "float64", "combination": "string"}
+
+
+@pytest.mark.parametrize("which", ["single", "set"])
+def test_parquet_round_trip(which, tmp_path, tilt_set_ws):
+    ws = workspace("IPAnema 2", IDENTITY, 1e-4) if which == "single" else tilt_set_ws
+    frame = ws.slices_frame()
+    assert list(frame.columns) == list(COLUMNS)
+    assert {c: str(t) for c, t in frame.dtypes.items()} == COLUMNS
+    assert len(frame) > 0
+    if which == "set":
+        assert set(frame["orientation_id"]) == {-1, *range(7)}
+        assert set(frame.loc[frame["orientation_id"] == -1, "combination"]) == {"set"}
+    path = tmp_path / "ws.parquet"
+    ws.to_parquet(path)
+    pd.testing.assert_frame_equal(pd.read_parquet(path), frame)
+    back = Workspace.from_parquet(path)
+    # no loss; the row order follows the slice order (see test_slices_sorted_as_documented)
+    keys = ["orientation_id", "z", "loop_id", "point_index"]
+    pd.testing.assert_frame_equal(back.slices_frame().sort_values(keys, ignore_index=True),
+                                  frame.sort_values(keys, ignore_index=True))
+    assert back.volume == ws.volume and back.volume_error == ws.volume_error
+    assert back.z_range == ws.z_range
+    np.testing.assert_array_equal(back.orientation_volumes, ws.orientation_volumes)
+    assert back.orientation_z_ranges == ws.orientation_z_ranges
+    np.testing.assert_array_equal(back.orientations, ws.orientations)
+    np.testing.assert_array_equal(back.centroid, ws.centroid)
+    np.testing.assert_array_equal(back.bbox, ws.bbox)
+    assert (back.components, back.holes) == (ws.components, ws.holes)
+    key = lambda r: (r.orientation_id, r.z)  # noqa: E731
+    assert sorted((r.orientation_id, r.z, r.area) for r in back.slices) == sorted((r.orientation_id, r.z, r.area) for r in ws.slices)
+    assert back.summary() == ws.summary()
+    assert [key(r) for r in back.slices] == sorted(key(r) for r in back.slices)
+
+
+def test_slices_sorted_as_documented(tilt_set_ws):
+    """Workspace.slices: 'SliceRecord, sorted by (orientation_id, z)' -- as from_parquet gives them."""
+    keys = [(r.orientation_id, r.z) for r in tilt_set_ws.slices]
+    assert keys == sorted(keys)
+
+
+def test_from_parquet_rejects_other_files(tmp_path):
+    path = tmp_path / "plain.parquet"
+    pd.DataFrame({"x": [1.0]}).to_parquet(path)
+    with pytest.raises(InputError, match="plain.parquet"):
+        Workspace.from_parquet(path)
+
+
+# -- 10. workers ---------------------------------------------------------------------------
+def test_workers_give_identical_results():
+    rob = robot("IPAnema 2")
+    one = evaluate_workspace(rob, rpy(3, 0, 0), tol=1e-3, margin_samples=0, workers=1)
+    two = evaluate_workspace(rob, rpy(3, 0, 0), tol=1e-3, margin_samples=0, workers=2)
+    assert one.volume == two.volume and one.volume_error == two.volume_error
+    assert one.z_range == two.z_range and one.evaluations == two.evaluations
+    assert len(one.slices) == len(two.slices)
+    for a, b in zip(one.slices, two.slices):
+        assert (a.orientation_id, a.z, a.area) == (b.orientation_id, b.z, b.area)
+        assert len(a.loops) == len(b.loops)
+        for (pa, ha, ca), (pb, hb, cb) in zip(a.loops, b.loops):
+            np.testing.assert_array_equal(pa, pb)
+            assert ha == hb and list(ca) == list(cb)
+
+
+def test_summary_counts_slices_for_one_orientation():
+    ws = workspace("IPAnema 2", IDENTITY, 1e-4)
+    assert ws.summary()["slices"] == len(ws.profile["z"]) > 0
+
+
+# -- 11. bad input -----------------------------------------------------------------------
+@pytest.mark.parametrize("kwargs", [
+    {"tol": 0.0}, {"tol": -1e-3}, {"tol": 1.0}, {"tol": 2.0}, {"tol": float("nan")},
+    {"workers": 0}, {"workers": -1}, {"workers": 1.5},
+    {"task_box": (0, 1, 0, 1, 0)}, {"task_box": (1, 0, 0, 1, 0, 1)}, {"task_box": (0, 1, 0, 1, 0, float("nan"))},
+    {"z_range": (2.0, 1.0)}, {"z_range": (0.0,)}, {"z_range": (0.0, float("inf"))},
+    {"orientations": "wobble:5"}, {"orientations": "tilt:abc"}, {"orientations": {"spin": 3}},
+    {"orientations": {"rpy": [[1, 2]]}}, {"orientations": np.ones((2, 2))},
+])
+def test_bad_input_raises_input_error(kwargs):
+    with pytest.raises(InputError):
+        evaluate_workspace(robot("IPAnema 2"), **kwargs)
+
+
+def test_unknown_orientation_file_raises_input_error(tmp_path):
+    bad = tmp_path / "o.toml"
+    bad.write_text("tilt = 'ten'\n")
+    with pytest.raises(InputError, match="o.toml"):
+        evaluate_workspace(robot("IPAnema 2"), str(bad))
+    with pytest.raises(InputError, match="missing.toml"):
+        evaluate_workspace(robot("IPAnema 2"), str(tmp_path / "missing.toml"))
