@@ -1,0 +1,275 @@
+"""Study files: the TOML that defines a design study (design space, objective, optimiser).
+
+Layout (every key is checked; an unknown key or a bad value raises
+:class:`~cdpr_design.errors.StudyFileError` naming the file and the key)::
+
+    name = "quickstart"                  # results/NAME is the default output folder
+    description = "..."                  # optional
+
+    [design]
+    m = 8                                # cable count 7..12, or a list: one branch per m
+    frame = [-4, 4, -3, 3, 0, 5]         # frame box [m]: xmin xmax ymin ymax zmin zmax ...
+    frame_robot = "IPAnema 2"            # ... or the box of a library robot's anchors
+    platform = [-0.5, 0.5, -0.2, 0.2, -0.1, 0.1]   # platform box [m] (default: frame_robot's)
+    base = "posts"                       # posts | faces | free
+    attach = "free"                      # free | corners
+    symmetry = "none"                    # none | x | y | xy
+    frame_scale = [0.7, 1.0]             # optional parameter: frame scaled in x and y
+
+    [orientations]                       # as an orientation file: tilt = A | [grid] | rpy = [...]
+    tilt = 10
+
+    [evaluation]
+    tol = 1e-3                           # relative tolerance of the volume
+    z_range = [0.5, 4.5]                 # optional [m]
+    margin_samples = 32                  # positions for the mean closure margin (0: skip)
+
+    [objective]
+    minimise = ["frame_volume"]          # optional second objectives: frame_volume [m³], cables
+
+    [constraints]                        # all optional; a violated one scores 0 with its reason
+    task_box = [-1, 1, -1, 1, 1, 3]      # must fit in the orientation-set workspace [m]
+    min_anchor_distance = 0.05           # between base anchors, and between attachments [m]
+    min_mean_margin = 0.05               # mean closure margin over the workspace
+
+    [optimiser]
+    sampler = "tpe"                      # tpe | cmaes | nsga2 | random
+    seed = 0
+    trials = 100                         # completed trials in the study (or hours = 10)
+    baselines = ["IPAnema 2"]            # library robots fitted to the frame, enqueued first
+
+    [log]
+    slices = true                        # write every trial's boundary slices to parquet
+"""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import CdprError, StudyFileError
+from .space import DesignSpace, _as_box, _is_numbers
+
+__all__ = ["StudyConfig", "SAMPLERS", "SECOND_OBJECTIVES"]
+
+SAMPLERS = ("tpe", "cmaes", "nsga2", "random")
+SECOND_OBJECTIVES = ("frame_volume", "cables")
+_KEYS = {
+    "": {"name", "description", "design", "orientations", "evaluation", "objective", "constraints", "optimiser", "log"},
+    "design": {"m", "frame", "frame_robot", "platform", "base", "attach", "symmetry", "frame_scale"},
+    "evaluation": {"tol", "z_range", "margin_samples"},
+    "objective": {"minimise"},
+    "constraints": {"task_box", "min_anchor_distance", "min_mean_margin"},
+    "optimiser": {"sampler", "seed", "trials", "hours", "baselines"},
+    "log": {"slices"},
+}
+
+
+@dataclass(frozen=True)
+class StudyConfig:
+    """A parsed study file (see the module docstring)."""
+
+    name: str
+    path: str
+    designs: dict  # m -> DesignSpace
+    orientations: np.ndarray  # (n, 3, 3)
+    tol: float = 1e-3
+    z_range: tuple | None = None
+    margin_samples: int = 32
+    minimise: tuple = ()
+    task_box: np.ndarray | None = None
+    min_anchor_distance: float = 0.0
+    min_mean_margin: float | None = None
+    sampler: str = "tpe"
+    seed: int = 0
+    trials: int | None = None
+    hours: float | None = None
+    baselines: tuple = ()
+    log_slices: bool = True
+    description: str = ""
+    raw: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def cable_counts(self) -> tuple[int, ...]:
+        return tuple(self.designs)
+
+    @property
+    def directions(self) -> list[str]:
+        """optuna directions: volume maximised, then the second objectives minimised."""
+        return ["maximize"] + ["minimize"] * len(self.minimise)
+
+    def design_for_trial(self, number: int, m: int | None = None) -> DesignSpace:
+        """The branch of trial ``number``: cable counts taken in turn (or ``m`` if given)."""
+        ms = self.cable_counts
+        return self.designs[ms[number % len(ms)] if m is None else m]
+
+    def param_prefix(self, m: int) -> str:
+        """Prefix of optuna parameter names of the branch ``m`` ("" for one cable count)."""
+        return f"m{m}_" if len(self.designs) > 1 else ""
+
+    @classmethod
+    def from_toml(cls, path) -> "StudyConfig":
+        path = Path(path)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise StudyFileError(f"{path}: cannot read study file ({exc.strerror or exc})") from None
+        try:
+            data = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as exc:
+            raise StudyFileError(f"{path}: not valid TOML ({exc})") from None
+        return cls.from_dict(data, str(path))
+
+    @classmethod
+    def from_dict(cls, data: dict, where: str = "<study>") -> "StudyConfig":
+        _check_keys(data, "", where)
+        tables = {}
+        for t in _KEYS[""] - {"name", "description", "orientations"}:
+            value = data.get(t, {})
+            if not isinstance(value, dict):
+                raise StudyFileError(f"{where}: '{t}' must be a table")
+            _check_keys(value, t, where)
+            tables[t] = value
+        name = data.get("name")
+        if not isinstance(name, str) or not name or "/" in name or name.startswith("."):
+            raise StudyFileError(f"{where}: 'name': expected a non-empty folder name, got {name!r}")
+        designs = _designs(tables["design"], where)
+        orientations = _orientations(data.get("orientations"), where)
+        ev, ob, co, op = tables["evaluation"], tables["objective"], tables["constraints"], tables["optimiser"]
+        tol = _number(ev, "tol", where, "evaluation", 1e-3, lo=0, hi=1)
+        z_range = ev.get("z_range")
+        if z_range is not None and (not _is_numbers(z_range, 2) or z_range[0] >= z_range[1]):
+            raise StudyFileError(f"{where}: 'evaluation.z_range': expected [zmin, zmax] with zmin < zmax, got {z_range!r}")
+        margin_samples = _integer(ev, "margin_samples", where, "evaluation", 32, lo=0)
+        minimise = ob.get("minimise", [])
+        if isinstance(minimise, str):
+            minimise = [minimise]
+        if not isinstance(minimise, list) or any(o not in SECOND_OBJECTIVES for o in minimise) \
+                or len(set(minimise)) != len(minimise):
+            raise StudyFileError(f"{where}: 'objective.minimise': expected a list of distinct names from "
+                                 f"{', '.join(SECOND_OBJECTIVES)}, got {ob.get('minimise')!r}")
+        if "cables" in minimise and len(designs) < 2:
+            raise StudyFileError(f"{where}: 'objective.minimise': 'cables' needs several cable counts in 'design.m'")
+        task_box = co.get("task_box")
+        if task_box is not None:
+            task_box = _as_box(task_box, "constraints.task_box", where).T.reshape(-1)
+        sampler = op.get("sampler", "tpe")
+        if sampler not in SAMPLERS:
+            raise StudyFileError(f"{where}: 'optimiser.sampler': expected one of {', '.join(SAMPLERS)}, got {sampler!r}")
+        if sampler == "cmaes" and any(p.choices for d in designs.values() for p in d.parameters):
+            raise StudyFileError(f"{where}: 'optimiser.sampler': 'cmaes' handles float parameters only "
+                                 "(design.attach = 'corners' makes categorical ones)")
+        trials = _integer(op, "trials", where, "optimiser", None, lo=1)
+        hours = _number(op, "hours", where, "optimiser", None, lo=0)
+        if trials is None and hours is None:
+            raise StudyFileError(f"{where}: 'optimiser': give 'trials' or 'hours' (or pass --trials / --hours)")
+        baselines = op.get("baselines", [])
+        if not isinstance(baselines, list) or not all(isinstance(b, str) for b in baselines):
+            raise StudyFileError(f"{where}: 'optimiser.baselines': expected a list of library robot names or files")
+        for b in baselines:
+            robot = _library_robot(b, where, "optimiser.baselines")
+            if robot.m not in designs:
+                raise StudyFileError(f"{where}: 'optimiser.baselines': {b!r} has {robot.m} cables, not one of "
+                                     f"design.m = {sorted(designs)}")
+        slices = tables["log"].get("slices", True)
+        if not isinstance(slices, bool):
+            raise StudyFileError(f"{where}: 'log.slices': expected true or false, got {slices!r}")
+        description = data.get("description", "")
+        if not isinstance(description, str):
+            raise StudyFileError(f"{where}: 'description': expected a string")
+        return cls(name=name, path=where, designs=designs, orientations=orientations, tol=tol,
+                   z_range=tuple(map(float, z_range)) if z_range else None, margin_samples=margin_samples,
+                   minimise=tuple(minimise), task_box=task_box,
+                   min_anchor_distance=_number(co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True),
+                   min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None),
+                   sampler=sampler, seed=_integer(op, "seed", where, "optimiser", 0, lo=0), trials=trials, hours=hours,
+                   baselines=tuple(baselines), log_slices=slices, description=description, raw=data)
+
+
+def _check_keys(table: dict, name: str, where: str) -> None:
+    unknown = sorted(set(table) - _KEYS[name])
+    if unknown:
+        prefix = f"{name}." if name else ""
+        raise StudyFileError(f"{where}: unknown key '{prefix}{unknown[0]}'; expected one of "
+                             f"{', '.join(sorted(prefix + k for k in _KEYS[name]))}")
+
+
+def _number(table, key, where, tname, default, lo=None, hi=None, closed=False):
+    """A finite number in (lo, hi), or [lo, hi) when ``closed``."""
+    value = table.get(key, default)
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value) \
+            or (lo is not None and (value < lo if closed else value <= lo)) or (hi is not None and value >= hi):
+        bounds = f" in ({lo}, {hi})" if hi is not None else (f" {'>=' if closed else '>'} {lo}" if lo is not None else "")
+        raise StudyFileError(f"{where}: '{tname}.{key}': expected a number{bounds}, got {value!r}")
+    return float(value)
+
+
+def _integer(table, key, where, tname, default, lo=None):
+    value = table.get(key, default)
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or (lo is not None and value < lo):
+        raise StudyFileError(f"{where}: '{tname}.{key}': expected an integer >= {lo}, got {value!r}")
+    return value
+
+
+def _library_robot(spec: str, where: str, key: str):
+    from ..robot import Robot
+
+    try:
+        return Robot.load(spec)
+    except CdprError as exc:
+        raise StudyFileError(f"{where}: '{key}': {exc}") from None
+
+
+def _designs(d: dict, where: str) -> dict:
+    tw = f"{where}: [design]"
+    ms = d.get("m")
+    ms = [ms] if isinstance(ms, int) and not isinstance(ms, bool) else ms
+    if not isinstance(ms, list) or not ms or len(set(map(repr, ms))) != len(ms):
+        raise StudyFileError(f"{where}: 'design.m': expected a cable count 7..12 or a list of distinct ones, "
+                             f"got {d.get('m')!r}")
+    if "frame" in d and "frame_robot" in d:
+        raise StudyFileError(f"{where}: 'design': give 'frame' or 'frame_robot', not both")
+    if "frame" in d:
+        frame = _as_box(d["frame"], "design.frame", where)
+        if "platform" not in d:
+            raise StudyFileError(f"{where}: 'design.platform': required with 'design.frame'")
+    elif "frame_robot" in d:
+        if not isinstance(d["frame_robot"], str):
+            raise StudyFileError(f"{where}: 'design.frame_robot': expected a library robot name or file")
+        ref = _library_robot(d["frame_robot"], where, "design.frame_robot")
+        frame = np.array([ref.base.min(axis=0), ref.base.max(axis=0)])
+        if np.any(frame[1] - frame[0] <= 0):
+            raise StudyFileError(f"{where}: 'design.frame_robot': the anchors of {ref.name!r} span no box")
+    else:
+        raise StudyFileError(f"{where}: 'design': give 'frame' (a box) or 'frame_robot' (a library robot)")
+    if "platform" in d:
+        platform = _as_box(d["platform"], "design.platform", where)
+    else:
+        platform = np.array([ref.platform.min(axis=0), ref.platform.max(axis=0)])
+        platform[1] = np.maximum(platform[1], platform[0] + 1e-3)  # a flat platform keeps a thin box
+    opts = {k: d[k] for k in ("base", "attach", "symmetry", "frame_scale") if k in d}
+    for k in ("base", "attach", "symmetry"):
+        if k in opts and not isinstance(opts[k], str):
+            raise StudyFileError(f"{where}: 'design.{k}': expected a string, got {opts[k]!r}")
+    return {m: DesignSpace(m, frame, platform, where=tw, **opts) for m in ms}
+
+
+def _orientations(spec, where: str) -> np.ndarray:
+    from ..errors import InputError
+    from ..orientations import orientation_set
+
+    if spec is None:
+        return np.eye(3)[None]
+    if not isinstance(spec, dict):
+        raise StudyFileError(f"{where}: 'orientations' must be a table (tilt = A, [grid] or rpy = [...])")
+    try:
+        return orientation_set(spec)
+    except InputError as exc:
+        raise StudyFileError(f"{where}: {exc}") from None

@@ -1,0 +1,384 @@
+"""Running a design study with optuna: storage, samplers, workers, resume, progress.
+
+The study's results folder (``results/NAME`` by default) holds::
+
+    study.toml          the study file the folder was made with (a resume must match it)
+    orientations.toml   the orientation set, for ``cdpr-design volume --orientations``
+    study.journal       the embedded optuna storage (a journal file; no server needed)
+    trials/, slices/    the parquet trial log (see :mod:`cdpr_design.design.log`)
+
+``--storage postgresql://...`` (any optuna RDB URL) shares one study between workers on
+many machines; ``workers=K`` runs K local processes.  Resume: the same call continues the
+study.  Trials left RUNNING by a dead worker of this machine (its pid is gone) are marked
+failed at start; with an RDB storage, dead workers elsewhere are caught by optuna's
+heartbeat.  Every failed trial is re-enqueued once with its parameters (``retry_of``), and
+parquet files of trials the storage does not call complete are discarded, so storage and
+log agree: each complete trial has exactly one row.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import socket
+import sys
+import time
+import tomllib
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+
+from .._files import write_text_atomic
+from ..errors import InputError, StudyFileError
+from . import log
+from .config import StudyConfig
+from .objective import evaluate_design
+from .space import fit_to_boxes
+
+__all__ = ["run_study", "open_study", "study_status", "format_status", "RunSummary"]
+
+HEARTBEAT_SECONDS = 20  # RDB storages: a trial without a heartbeat for 3x this is failed
+
+
+def _worker_name() -> str:
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+@dataclass
+class RunSummary:
+    """What a call of :func:`run_study` did and where the study stands."""
+
+    out: str
+    storage: str
+    completed: int  # complete trials in the study
+    ran: int  # trials completed by this call
+    best_volume: float
+    best_trial: int | None
+    baseline_volume: float | None
+    interrupted: bool = False
+
+    @property
+    def gain(self) -> float | None:
+        """Best volume over the best baseline's (None without a feasible baseline)."""
+        if not self.baseline_volume:
+            return None
+        return self.best_volume / self.baseline_volume
+
+
+# -- storage and study -------------------------------------------------------------------
+def _storage(url: str | None, out: Path):
+    import optuna
+
+    if url is None:
+        from optuna.storages.journal import JournalFileBackend, JournalFileOpenLock
+
+        path = out / "study.journal"
+        _repair_journal(path)
+        return optuna.storages.JournalStorage(JournalFileBackend(str(path), lock_obj=JournalFileOpenLock(str(path))))
+    if not url.startswith(("postgresql", "mysql", "sqlite")):
+        raise InputError(f"--storage: expected an RDB URL (postgresql://..., mysql://..., sqlite:///...), got {url!r}")
+    try:
+        return optuna.storages.RDBStorage(url, heartbeat_interval=HEARTBEAT_SECONDS, grace_period=3 * HEARTBEAT_SECONDS,
+                                          failed_trial_callback=_retry_failed)
+    except Exception as exc:  # sqlalchemy raises many types for a bad URL or a refused connection
+        raise InputError(f"--storage {url}: cannot open the storage ({type(exc).__name__}: "
+                         f"{str(exc).splitlines()[0] if str(exc) else ''})") from None
+
+
+def _repair_journal(path: Path) -> None:
+    """Cut a last line left unfinished by a killed writer (optuna would reject the file)."""
+    if not path.exists() or path.stat().st_size == 0:
+        return
+    with open(path, "rb+") as fh:
+        data = fh.read()
+        if data.endswith(b"\n"):
+            return
+        cut = data.rfind(b"\n") + 1
+        fh.truncate(cut)
+    print(f"warning: {path}: removed an unfinished last record ({len(data) - cut} bytes)", file=sys.stderr)
+
+
+def _sampler(config: StudyConfig, seed: int):
+    import optuna
+
+    if config.sampler == "random":
+        return optuna.samplers.RandomSampler(seed=seed)
+    if config.sampler == "cmaes":
+        return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False)
+    if config.sampler == "nsga2":
+        return optuna.samplers.NSGAIISampler(seed=seed)
+    return optuna.samplers.TPESampler(seed=seed, n_startup_trials=10)
+
+
+def open_study(config: StudyConfig, out: Path, storage_url: str | None, seed: int | None = None):
+    """The optuna study of ``config`` in ``storage_url`` (default: the journal file in ``out``)."""
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    return optuna.create_study(study_name=config.name, storage=_storage(storage_url, out),
+                               sampler=_sampler(config, config.seed if seed is None else seed),
+                               directions=config.directions, load_if_exists=True)
+
+
+def _retry_failed(study, trial) -> None:
+    """Enqueue a failed trial's parameters again, once (marked ``retry_of``)."""
+    attrs = {k: v for k, v in trial.user_attrs.items() if k in ("m", "baseline", "fit_residual")}
+    study.enqueue_trial(trial.params, user_attrs={**attrs, "retry_of": trial.number})
+
+
+def _prepare_folder(config: StudyConfig, out: Path) -> None:
+    """Create ``out`` with the study file; refuse a folder made by a different study."""
+    out.mkdir(parents=True, exist_ok=True)
+    stored = out / "study.toml"
+    if stored.exists():
+        try:
+            previous = tomllib.loads(stored.read_text(encoding="utf-8"))
+        except (OSError, tomllib.TOMLDecodeError) as exc:
+            raise StudyFileError(f"{stored}: unreadable ({exc}); use another --out") from None
+        if previous != config.raw:
+            raise StudyFileError(f"{out} holds a different study ({stored} differs from {config.path}); "
+                                 "use another --out or the same study file")
+    else:
+        import tomli_w
+
+        write_text_atomic(stored, tomli_w.dumps(config.raw))
+    from ..orientations import describe
+
+    write_text_atomic(out / "orientations.toml", "# the study's orientation set, roll pitch yaw [deg]\nrpy = "
+                      + json.dumps(describe(config.orientations)) + "\n")
+
+
+def _reap(study, out: Path) -> tuple[int, int]:
+    """Fail this machine's dead RUNNING trials, re-enqueue failed ones, drop their parquet files."""
+    from optuna.trial import TrialState
+
+    host = socket.gethostname()
+    failed = 0
+    for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+        worker = t.user_attrs.get("worker", "")
+        whost, _, pid = worker.rpartition(":")
+        if whost == host and pid.isdigit() and not _alive(int(pid)):
+            study._storage.set_trial_state_values(t._trial_id, TrialState.FAIL)
+            failed += 1
+    trials = study.get_trials(deepcopy=False)
+    retried = {t.user_attrs["retry_of"] for t in trials if "retry_of" in t.user_attrs}
+    requeued = 0
+    for t in trials:
+        if t.state == TrialState.FAIL and t.number not in retried:
+            _retry_failed(study, t)
+            requeued += 1
+    finished = {t.number for t in study.get_trials(deepcopy=False) if t.state.is_finished()}
+    complete = {t.number for t in trials if t.state == TrialState.COMPLETE}
+    for tid in (log.logged_ids(out) & finished) - complete:
+        log.discard(out, tid)
+    return failed, requeued
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def _enqueue_baselines(config: StudyConfig, study) -> None:
+    from ..robot import Robot
+
+    have = {t.user_attrs.get("baseline") for t in study.get_trials(deepcopy=False)}
+    for spec in config.baselines:
+        robot = Robot.load(spec)
+        if robot.name in have:
+            continue
+        design = config.designs[robot.m]
+        fitted = fit_to_boxes(robot, design.frame, design.platform)
+        params, residual = design.project(fitted)
+        prefix = config.param_prefix(robot.m)
+        study.enqueue_trial({prefix + k: v for k, v in params.items()},
+                            user_attrs={"baseline": robot.name, "m": robot.m, "fit_residual": residual})
+
+
+# -- the objective ---------------------------------------------------------------------
+def _objective(config: StudyConfig, out: Path):
+    def objective(trial):
+        t0 = time.perf_counter()
+        trial.set_user_attr("worker", _worker_name())
+        m = trial.user_attrs.get("m")
+        design = config.design_for_trial(trial.number, m)
+        trial.set_user_attr("m", design.m)
+        prefix = config.param_prefix(design.m)
+        params = {}
+        for p in design.parameters:
+            if p.choices:
+                params[p.name] = trial.suggest_categorical(prefix + p.name, list(p.choices))
+            else:
+                params[p.name] = trial.suggest_float(prefix + p.name, p.low, p.high)
+        outcome = evaluate_design(config, design, params, name=f"{config.name} trial {trial.number}")
+        row = outcome.row
+        row.update(trial_id=trial.number, state="COMPLETE", values=outcome.values, params_json=json.dumps(trial.params),
+                   baseline=trial.user_attrs.get("baseline"), fit_residual=trial.user_attrs.get("fit_residual"),
+                   seconds_trial=time.perf_counter() - t0, started=trial.datetime_start,
+                   finished=datetime.now(timezone.utc), worker=_worker_name())
+        log.write_trial(out, row, outcome.slices)
+        for key in ("volume", "feasible", "reason", "frame_volume"):
+            trial.set_user_attr(key, row[key])
+        return outcome.values[0] if len(outcome.values) == 1 else tuple(outcome.values)
+
+    return objective
+
+
+# -- running ---------------------------------------------------------------------------
+def _counts(study) -> tuple[int, int]:
+    """(complete, running) trials of the study."""
+    from optuna.trial import TrialState
+
+    states = [t.state for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.RUNNING))]
+    return states.count(TrialState.COMPLETE), states.count(TrialState.RUNNING)
+
+
+def _work(config: StudyConfig, out: Path, storage_url, seed: int, target: int | None, deadline: float | None,
+          on_trial=None) -> None:
+    """One worker: run trials until the study has ``target`` complete ones or ``deadline`` passes.
+
+    Each trial starts only while complete + running trials stay below ``target``, so K
+    workers together run the target (two workers may overshoot it by at most K - 1 when
+    they start in the same instant).
+    """
+    study = open_study(config, out, storage_url, seed)
+    objective = _objective(config, out)
+    callbacks = [on_trial] if on_trial else None
+    while True:
+        if deadline is not None and time.time() >= deadline:
+            return
+        if target is not None and sum(_counts(study)) >= target:
+            return
+        study.optimize(objective, n_trials=1, callbacks=callbacks)
+
+
+def _worker_main(study_path: str, out: str, storage_url, seed: int, target, deadline) -> None:
+    """Entry point of a worker process (spawned): quiet on Ctrl-C, the parent reports."""
+    config = StudyConfig.from_toml(study_path)
+    try:
+        _work(config, Path(out), storage_url, seed, target, deadline)
+    except KeyboardInterrupt:
+        pass
+
+
+def study_status(study, started: float, ran_from: int, target, deadline) -> dict:
+    """Trials done, best volume, trials per minute and time left, for the progress line."""
+    from optuna.trial import TrialState
+
+    trials = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    done = len(trials)
+    best = max((t.values[0] for t in trials), default=0.0)
+    minutes = max((time.time() - started) / 60, 1e-9)
+    rate = (done - ran_from) / minutes
+    if deadline is not None:
+        left = max(deadline - time.time(), 0.0)
+    elif target is not None and rate > 0:
+        left = max(target - done, 0) / rate * 60
+    else:
+        left = math.nan
+    return {"done": done, "target": target, "best_volume": best, "per_minute": rate, "seconds_left": left}
+
+
+def format_status(s: dict) -> str:
+    left = s["seconds_left"]
+    left_txt = "?" if math.isnan(left) else time.strftime("%H:%M:%S", time.gmtime(left))
+    target = f"/{s['target']}" if s["target"] is not None else ""
+    return (f"trials {s['done']}{target}  best volume {s['best_volume']:.6g} m³  "
+            f"{s['per_minute']:.2f} trials/min  left {left_txt}")
+
+
+def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: float | None = None,
+              storage: str | None = None, workers: int = 1, seed: int | None = None, progress=None) -> RunSummary:
+    """Run (or resume) the study of ``config`` until it has ``trials`` complete trials or ``hours`` pass.
+
+    Parameters
+    ----------
+    config : StudyConfig
+    out : path
+        The results folder (created; a resume must use the same study file).
+    trials, hours : the budget; default the study file's ``optimiser.trials`` / ``hours``.
+        ``trials`` counts every complete trial of the study, earlier runs included.
+    storage : optuna RDB URL, optional (default: the journal file in ``out``)
+    workers : local worker processes
+    seed : sampler seed (default the study file's); worker k uses ``seed + k``
+    progress : callable(status dict), optional, called after trials (see :func:`study_status`)
+    """
+    if int(workers) != workers or workers < 1:
+        raise InputError(f"--workers: expected an integer >= 1, got {workers}")
+    if trials is not None and (int(trials) != trials or trials < 1):
+        raise InputError(f"--trials: expected an integer >= 1, got {trials}")
+    if hours is not None and not (math.isfinite(hours) and hours > 0):
+        raise InputError(f"--hours: expected a positive number, got {hours}")
+    if trials is None and hours is None:
+        trials, hours = config.trials, config.hours
+    out = Path(out)
+    _prepare_folder(config, out)
+    seed = config.seed if seed is None else int(seed)
+    study = open_study(config, out, storage, seed)
+    failed, requeued = _reap(study, out)
+    if failed or requeued:
+        print(f"resuming: {failed} interrupted trial(s) marked failed, {requeued} re-enqueued", file=sys.stderr)
+    _enqueue_baselines(config, study)
+    started = time.time()
+    deadline = started + hours * 3600 if hours is not None else None
+    ran_from = _counts(study)[0]
+    interrupted = False
+
+    def report(*_):
+        if progress is not None:
+            progress(study_status(study, started, ran_from, trials, deadline))
+
+    try:
+        if workers == 1:
+            _work(config, out, storage, seed, trials, deadline, on_trial=report)
+        else:
+            _spawn(config, out, storage, seed, trials, deadline, workers, report)
+    except KeyboardInterrupt:
+        interrupted = True
+    return _summary(study, out, storage, ran_from, interrupted)
+
+
+def _spawn(config, out, storage, seed, target, deadline, workers, report) -> None:
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    stored = str(out / "study.toml")
+    procs = [ctx.Process(target=_worker_main, args=(stored, str(out), storage, seed + k, target, deadline),
+                         name=f"cdpr-design worker {k}") for k in range(workers)]
+    for p in procs:
+        p.start()
+    try:
+        while any(p.is_alive() for p in procs):
+            for p in procs:
+                p.join(timeout=2.0 / workers)
+            report()
+    except KeyboardInterrupt:
+        for p in procs:
+            p.join(timeout=30)
+        raise
+    finally:
+        for p in procs:
+            if p.is_alive():
+                p.terminate()
+                p.join()
+    bad = [p.exitcode for p in procs if p.exitcode not in (0, None)]
+    if bad:
+        raise RuntimeError(f"{len(bad)} worker(s) exited with codes {bad}")
+
+
+def _summary(study, out: Path, storage, ran_from: int, interrupted: bool) -> RunSummary:
+    from optuna.trial import TrialState
+
+    trials = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    best = max(trials, key=lambda t: t.values[0], default=None)
+    base = [t.values[0] for t in trials if t.user_attrs.get("baseline")]
+    return RunSummary(out=str(out), storage=storage or str(out / "study.journal"), completed=len(trials),
+                      ran=len(trials) - ran_from, best_volume=best.values[0] if best else 0.0,
+                      best_trial=best.number if best else None, baseline_volume=max(base) if base else None,
+                      interrupted=interrupted)
