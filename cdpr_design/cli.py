@@ -299,6 +299,7 @@ def cmd_volume(args) -> int:
         raise InputError("volume: give --rpy or --orientations, not both")
     _finite(args.rpy, "--rpy")
     _finite(args.task_box, "--task-box")
+    _finite(args.z_range, "--z-range")
     if not (0 < args.tol < 1):
         raise InputError(f"--tol: expected 0 < T < 1, got {args.tol}")
     _check_suffix("--slices-out", args.slices_out, {".parquet"})
@@ -311,7 +312,8 @@ def cmd_volume(args) -> int:
         orientations = _rotation(args.rpy)
     bar = _progress_bar(args.json)
     try:
-        ws = evaluate_workspace(robot, orientations, tol=args.tol, task_box=args.task_box, workers=args.workers,
+        ws = evaluate_workspace(robot, orientations, tol=args.tol, z_range=args.z_range, task_box=args.task_box,
+                                workers=args.workers,
                                 margin_samples=args.margin_samples, progress=bar.update if bar else None)
     finally:
         if bar:
@@ -365,6 +367,63 @@ def _progress_bar(quiet: bool):
     return _Bar()
 
 
+def cmd_optimise(args) -> int:
+    from .design.config import StudyConfig
+    from .design.study import format_status, run_study
+
+    config = StudyConfig.from_toml(args.study)
+    out = Path(args.out) if args.out else Path("results") / config.name
+    tty = sys.stderr.isatty()
+    last = [0.0]
+
+    def progress(status):
+        now = time.time()
+        if tty:
+            print("\r" + format_status(status).ljust(100), end="", file=sys.stderr, flush=True)
+        elif now - last[0] >= 30 or status["done"] == status["target"]:
+            print(format_status(status), file=sys.stderr, flush=True)
+            last[0] = now
+
+    summary = run_study(config, out, trials=args.trials, hours=args.hours, storage=args.storage, workers=args.workers,
+                        seed=args.seed, progress=progress)
+    if tty:
+        print(file=sys.stderr)
+    print(f"{config.name}: {summary.completed} complete trials ({summary.ran} in this run), storage {summary.storage}")
+    if summary.best_trial is not None:
+        print(f"  best volume {summary.best_volume:.6g} m³ (trial {summary.best_trial})")
+    if summary.baseline_volume is not None:
+        gain = f"; gain x{summary.gain:.3f}" if summary.gain else ""
+        print(f"  best baseline volume {summary.baseline_volume:.6g} m³{gain}")
+    print(f"  trial log: {out / 'trials'}, slices: {out / 'slices'}; best design: cdpr-design best {out}")
+    if summary.interrupted:
+        print("interrupted: run the same command to resume", file=sys.stderr)
+        return 130
+    return 0
+
+
+def cmd_best(args) -> int:
+    from .design.best import best_design
+
+    _check_suffix("--out", args.out, {".toml"})
+    best = best_design(args.results)
+    target = Path(args.out) if args.out else Path(args.results) / "best.toml"
+    from ._files import write_text_atomic
+
+    write_text_atomic(target, best["robot_toml"])
+    info = {k: v for k, v in best.items() if k != "robot_toml"}
+    info["robot_file"] = str(target)
+    if args.json:
+        print(json.dumps(info))
+        return 0
+    print(f"trial {info['trial_id']}: volume {info['volume']:.8g} m³ ({info['m']} cables)"
+          + (f", baseline {info['baseline']}" if info["baseline"] else ""))
+    if info["pareto_size"] > 1:
+        print(f"  one of {info['pareto_size']} designs on the Pareto front (the one of largest volume)")
+    print(f"  written to {target}")
+    print(f"  reproduce: {info['reproduce']}")
+    return 0
+
+
 # -- parser ---------------------------------------------------------------------------
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cdpr-design", description="Design cable robots around their exact wrench-closure workspace.")
@@ -399,6 +458,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--orientations", metavar="FILE.toml", help="orientation set: tilt = A, [grid] or rpy = [...]")
     p.add_argument("--tol", type=float, default=1e-4, help="relative tolerance of the volume (default 1e-4)")
     p.add_argument("--task-box", nargs=6, type=float, metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"))
+    p.add_argument("--z-range", nargs=2, type=float, metavar=("ZMIN", "ZMAX"), help="restrict to these heights [m]")
     p.add_argument("--workers", type=int, default=1, help="processes tracing cross-sections")
     p.add_argument("--margin-samples", type=int, default=64, help="positions sampled for the mean closure margin")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -411,6 +471,24 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--tol", type=float, default=1e-4, help="relative tolerance of the volume")
     p.add_argument("--out", default="results/demo", help="folder for the figures and the slices")
     p.set_defaults(func=cmd_demo)
+
+    p = sub.add_parser("optimise", help="run or resume an anchor-layout study (optuna)")
+    p.add_argument("study", metavar="STUDY.toml", help="study file (see studies/README.md)")
+    budget = p.add_mutually_exclusive_group()
+    budget.add_argument("--trials", type=int, help="complete trials in the study, earlier runs included")
+    budget.add_argument("--hours", type=float, help="time budget of this run [h], e.g. 10 for overnight")
+    p.add_argument("--storage", metavar="URL", help="optuna RDB storage, e.g. postgresql://user@host/db "
+                   "(default: a journal file in the results folder)")
+    p.add_argument("--workers", type=int, default=1, help="local worker processes")
+    p.add_argument("--seed", type=int, help="sampler seed (default: the study file's)")
+    p.add_argument("--out", metavar="DIR", help="results folder (default: results/NAME)")
+    p.set_defaults(func=cmd_optimise)
+
+    p = sub.add_parser("best", help="the best design of a study as a robot file")
+    p.add_argument("results", metavar="DIR", help="a study's results folder")
+    p.add_argument("--out", metavar="FILE.toml", help="robot file to write (default: DIR/best.toml)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=cmd_best)
 
     return parser
 

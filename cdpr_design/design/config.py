@@ -23,6 +23,7 @@ Layout (every key is checked; an unknown key or a bad value raises
     tol = 1e-3                           # relative tolerance of the volume
     z_range = [0.5, 4.5]                 # optional [m]
     margin_samples = 32                  # positions for the mean closure margin (0: skip)
+    max_seconds = 900                    # a longer evaluation is stopped and scores 0
 
     [objective]
     minimise = ["frame_volume"]          # optional second objectives: frame_volume [m³], cables
@@ -39,7 +40,8 @@ Layout (every key is checked; an unknown key or a bad value raises
     baselines = ["IPAnema 2"]            # library robots fitted to the frame, enqueued first
 
     [log]
-    slices = true                        # write every trial's boundary slices to parquet
+    slices = "all"                       # boundary slices per trial: "all" orientations, "set"
+                                         # (the orientation-set workspace only) or "none"
 """
 
 from __future__ import annotations
@@ -57,10 +59,11 @@ __all__ = ["StudyConfig", "SAMPLERS", "SECOND_OBJECTIVES"]
 
 SAMPLERS = ("tpe", "cmaes", "nsga2", "random")
 SECOND_OBJECTIVES = ("frame_volume", "cables")
+LOG_SLICES = ("all", "set", "none")
 _KEYS = {
     "": {"name", "description", "design", "orientations", "evaluation", "objective", "constraints", "optimiser", "log"},
     "design": {"m", "frame", "frame_robot", "platform", "base", "attach", "symmetry", "frame_scale"},
-    "evaluation": {"tol", "z_range", "margin_samples"},
+    "evaluation": {"tol", "z_range", "margin_samples", "max_seconds"},
     "objective": {"minimise"},
     "constraints": {"task_box", "min_anchor_distance", "min_mean_margin"},
     "optimiser": {"sampler", "seed", "trials", "hours", "baselines"},
@@ -79,6 +82,7 @@ class StudyConfig:
     tol: float = 1e-3
     z_range: tuple | None = None
     margin_samples: int = 32
+    max_seconds: float | None = 900.0
     minimise: tuple = ()
     task_box: np.ndarray | None = None
     min_anchor_distance: float = 0.0
@@ -88,7 +92,7 @@ class StudyConfig:
     trials: int | None = None
     hours: float | None = None
     baselines: tuple = ()
-    log_slices: bool = True
+    log_slices: str = "all"
     description: str = ""
     raw: dict = field(default_factory=dict, repr=False)
 
@@ -174,14 +178,15 @@ class StudyConfig:
             if robot.m not in designs:
                 raise StudyFileError(f"{where}: 'optimiser.baselines': {b!r} has {robot.m} cables, not one of "
                                      f"design.m = {sorted(designs)}")
-        slices = tables["log"].get("slices", True)
-        if not isinstance(slices, bool):
-            raise StudyFileError(f"{where}: 'log.slices': expected true or false, got {slices!r}")
+        slices = tables["log"].get("slices", "all")
+        if slices not in LOG_SLICES:
+            raise StudyFileError(f"{where}: 'log.slices': expected one of {', '.join(LOG_SLICES)}, got {slices!r}")
         description = data.get("description", "")
         if not isinstance(description, str):
             raise StudyFileError(f"{where}: 'description': expected a string")
         return cls(name=name, path=where, designs=designs, orientations=orientations, tol=tol,
                    z_range=tuple(map(float, z_range)) if z_range else None, margin_samples=margin_samples,
+                   max_seconds=_number(ev, "max_seconds", where, "evaluation", 900.0, lo=0),
                    minimise=tuple(minimise), task_box=task_box,
                    min_anchor_distance=_number(co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True),
                    min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None),

@@ -1,13 +1,21 @@
 """The objective of a design study: one design -> volume, second objectives, a trial row.
 
-A degenerate design (two identical cables), an empty workspace or a violated constraint
-scores a volume of 0 with its reason recorded; it never raises.  Second objectives are
-still reported for such designs so that a Pareto front stays well defined.
+A degenerate design (two identical cables), an empty workspace, a violated constraint,
+an evaluation that fails or exceeds its time limit scores a volume of 0 with its reason
+recorded; it never raises.  Second objectives are still reported for such designs so
+that a Pareto front stays well defined.  The workspace is evaluated in a child
+process (started by a fork server) that is killed at the time limit (a C-level call, such as a polygon boolean on a
+pathological slice, cannot be interrupted otherwise); the warnings the evaluator logs
+are kept in the trial row instead of the terminal.
 """
 
 from __future__ import annotations
 
+import logging
+import multiprocessing as mp
 import time
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,7 +23,7 @@ import numpy as np
 from ..errors import CdprError
 from ..workspace import evaluate_workspace
 
-__all__ = ["Outcome", "evaluate_design", "min_distance"]
+__all__ = ["Outcome", "Sandbox", "evaluate_design", "min_distance"]
 
 
 @dataclass
@@ -36,24 +44,57 @@ def min_distance(points: np.ndarray) -> tuple[float, int, int]:
     return float(d[i, j]), int(min(i, j)) + 1, int(max(i, j)) + 1
 
 
-def evaluate_design(config, design, params: dict, *, name: str = "design") -> Outcome:
+class Sandbox:
+    """Runs evaluations in one child process (forkserver), killed and replaced at a time limit."""
+
+    def __init__(self):
+        self._pool = None
+
+    def run(self, fn, args: tuple, seconds: float | None):
+        if seconds is None:
+            return fn(*args)
+        if self._pool is None:
+            self._pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("forkserver"))
+        future = self._pool.submit(fn, *args)
+        try:
+            return future.result(timeout=seconds)
+        except FutureTimeout:
+            self.close(kill=True)
+            raise TimeoutError(f"evaluation exceeded max_seconds = {seconds:g} s") from None
+
+    def close(self, kill: bool = False) -> None:
+        if self._pool is not None:
+            if kill:
+                for proc in list(getattr(self._pool, "_processes", {}).values()):
+                    proc.kill()
+            self._pool.shutdown(wait=not kill, cancel_futures=True)
+            self._pool = None
+
+
+def evaluate_design(config, design, params: dict, *, name: str = "design", sandbox: Sandbox | None = None) -> Outcome:
     """Evaluate ``params`` of ``design`` (a DesignSpace of ``config``); never raises.
 
-    An unexpected error inside the evaluation (a bug) is recorded as the reason
-    "evaluation failed: ..." with a score of 0, so that it cannot stop a study.
+    With a ``sandbox``, the workspace is evaluated in its child process under
+    ``config.max_seconds``.  An unexpected error inside the evaluation (a bug) is
+    recorded as the reason "evaluation failed: ..." with a score of 0.
     """
     t0 = time.perf_counter()
     row = {"m": design.m, "frame_volume": design.frame_volume(params), "reason": "", "feasible": False,
            "volume": 0.0, "volume_error": 0.0, "z_min": None, "z_max": None, "components": 0, "holes": 0,
            "mean_margin": None, "task_box_fits": None, "task_box_scale": None,
-           "orientation_volumes": [0.0] * len(config.orientations), "robot_toml": "", "seconds_evaluation": 0.0}
+           "orientation_volumes": [0.0] * len(config.orientations), "robot_toml": "", "seconds_evaluation": 0.0,
+           "warnings": ""}
     slices = None
     try:
         robot = design.robot(params, name=name)
         row["robot_toml"] = robot.to_toml()
         row["reason"] = _distance_violation(robot, config.min_anchor_distance)
         if not row["reason"]:
-            slices = _evaluate(config, robot, row)
+            if sandbox is None:
+                found, slices = _evaluate(config, robot)
+            else:
+                found, slices = sandbox.run(_evaluate, (config, robot), config.max_seconds)
+            row.update(found)
     except CdprError as exc:
         row["reason"] = f"degenerate design: {exc}"
     except Exception as exc:  # noqa: BLE001 - recorded, see the docstring
@@ -63,20 +104,51 @@ def evaluate_design(config, design, params: dict, *, name: str = "design") -> Ou
     score = row["volume"] if row["feasible"] else 0.0
     values = [score] + [row["frame_volume"] if o == "frame_volume" else float(design.m) for o in config.minimise]
     row["objective"] = score
-    return Outcome(values=values, row=row, slices=slices if row["feasible"] or row["volume"] > 0 else None)
+    return Outcome(values=values, row=row, slices=slices)
 
 
-def _evaluate(config, robot, row: dict):
-    """Fill ``row`` from the workspace of ``robot``; return its slices frame (or None)."""
-    ws = evaluate_workspace(robot, config.orientations, tol=config.tol, z_range=config.z_range,
-                            task_box=config.task_box, margin_samples=config.margin_samples)
-    row.update(volume=float(ws.volume), volume_error=float(ws.volume_error), components=int(ws.components),
+class _Collect(logging.Handler):
+    def __init__(self):
+        super().__init__(logging.WARNING)
+        self.messages = []
+
+    def emit(self, record):
+        self.messages.append(record.getMessage())
+
+
+def _evaluate(config, robot) -> tuple[dict, object]:
+    """Row fields from the workspace of ``robot`` and its slices frame (or None)."""
+    logger = logging.getLogger("cdpr_design")
+    collect, propagate = _Collect(), logger.propagate
+    logger.addHandler(collect)
+    logger.propagate = False
+    try:
+        ws = evaluate_workspace(robot, config.orientations, tol=config.tol, z_range=config.z_range,
+                                task_box=config.task_box, margin_samples=config.margin_samples)
+    finally:
+        logger.removeHandler(collect)
+        logger.propagate = propagate
+    row = dict(volume=float(ws.volume), volume_error=float(ws.volume_error), components=int(ws.components),
                holes=int(ws.holes), mean_margin=ws.mean_margin, task_box_fits=ws.task_box_fits,
-               task_box_scale=ws.task_box_scale, orientation_volumes=[float(v) for v in ws.orientation_volumes])
+               task_box_scale=ws.task_box_scale, orientation_volumes=[float(v) for v in ws.orientation_volumes],
+               warnings="; ".join(collect.messages)[:2000])
     if ws.z_range is not None:
         row["z_min"], row["z_max"] = map(float, ws.z_range)
-    row["reason"] = _constraint_violation(config, ws)
-    return ws.slices_frame() if config.log_slices else None
+    bound = _hull_bound(robot, config.orientations)
+    row["reason"] = (f"evaluation failed: volume {ws.volume:.4g} m³ exceeds the bound {bound:.4g} m³ of the anchors' "
+                     "box (a tracer defect)" if ws.volume > bound else _constraint_violation(config, ws))
+    if config.log_slices == "none":
+        return row, None
+    frame = ws.slices_frame()
+    if config.log_slices == "set" and len(ws.orientations) > 1:
+        frame = frame[frame["orientation_id"] == -1].reset_index(drop=True)
+    return row, frame
+
+
+def _hull_bound(robot, rotations) -> float:
+    """Volume of the box of the points A_i - R b_i, which holds the WCW of every R [m³]."""
+    pts = robot.base[None] - np.einsum("nij,mj->nmi", np.asarray(rotations), robot.platform)
+    return float(np.min(np.prod(pts.max(axis=1) - pts.min(axis=1), axis=1)))
 
 
 def _distance_violation(robot, limit: float) -> str:

@@ -33,7 +33,7 @@ from .._files import write_text_atomic
 from ..errors import InputError, StudyFileError
 from . import log
 from .config import StudyConfig
-from .objective import evaluate_design
+from .objective import Sandbox, evaluate_design
 from .space import fit_to_boxes
 
 __all__ = ["run_study", "open_study", "study_status", "format_status", "RunSummary"]
@@ -129,6 +129,8 @@ def _retry_failed(study, trial) -> None:
 
 def _prepare_folder(config: StudyConfig, out: Path) -> None:
     """Create ``out`` with the study file; refuse a folder made by a different study."""
+    import tomli_w
+
     out.mkdir(parents=True, exist_ok=True)
     stored = out / "study.toml"
     if stored.exists():
@@ -140,13 +142,9 @@ def _prepare_folder(config: StudyConfig, out: Path) -> None:
             raise StudyFileError(f"{out} holds a different study ({stored} differs from {config.path}); "
                                  "use another --out or the same study file")
     else:
-        import tomli_w
-
         write_text_atomic(stored, tomli_w.dumps(config.raw))
-    from ..orientations import describe
-
-    write_text_atomic(out / "orientations.toml", "# the study's orientation set, roll pitch yaw [deg]\nrpy = "
-                      + json.dumps(describe(config.orientations)) + "\n")
+    spec = config.raw.get("orientations", {"rpy": [[0.0, 0.0, 0.0]]})
+    write_text_atomic(out / "orientations.toml", tomli_w.dumps(spec))
 
 
 def _reap(study, out: Path) -> tuple[int, int]:
@@ -202,7 +200,7 @@ def _enqueue_baselines(config: StudyConfig, study) -> None:
 
 
 # -- the objective ---------------------------------------------------------------------
-def _objective(config: StudyConfig, out: Path):
+def _objective(config: StudyConfig, out: Path, sandbox: Sandbox):
     def objective(trial):
         t0 = time.perf_counter()
         trial.set_user_attr("worker", _worker_name())
@@ -216,7 +214,7 @@ def _objective(config: StudyConfig, out: Path):
                 params[p.name] = trial.suggest_categorical(prefix + p.name, list(p.choices))
             else:
                 params[p.name] = trial.suggest_float(prefix + p.name, p.low, p.high)
-        outcome = evaluate_design(config, design, params, name=f"{config.name} trial {trial.number}")
+        outcome = evaluate_design(config, design, params, name=f"{config.name} trial {trial.number}", sandbox=sandbox)
         row = outcome.row
         row.update(trial_id=trial.number, state="COMPLETE", values=outcome.values, params_json=json.dumps(trial.params),
                    baseline=trial.user_attrs.get("baseline"), fit_residual=trial.user_attrs.get("fit_residual"),
@@ -248,14 +246,18 @@ def _work(config: StudyConfig, out: Path, storage_url, seed: int, target: int | 
     they start in the same instant).
     """
     study = open_study(config, out, storage_url, seed)
-    objective = _objective(config, out)
+    sandbox = Sandbox()
+    objective = _objective(config, out, sandbox)
     callbacks = [on_trial] if on_trial else None
-    while True:
-        if deadline is not None and time.time() >= deadline:
-            return
-        if target is not None and sum(_counts(study)) >= target:
-            return
-        study.optimize(objective, n_trials=1, callbacks=callbacks)
+    try:
+        while True:
+            if deadline is not None and time.time() >= deadline:
+                return
+            if target is not None and sum(_counts(study)) >= target:
+                return
+            study.optimize(objective, n_trials=1, callbacks=callbacks)
+    finally:
+        sandbox.close(kill=True)
 
 
 def _worker_main(study_path: str, out: str, storage_url, seed: int, target, deadline) -> None:
