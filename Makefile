@@ -1,6 +1,6 @@
 # Two entry points, each bootstrapping .venv from pyproject.toml:
 #   make run   — set up and run the main job on the embedded default
-#   make test  — set up and run the test suite
+#   make test  — set up and run the test suite (with a throwaway PostgreSQL server)
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -15,10 +15,11 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(VENV)/bin/cdpr-design demo
+	OPENBLAS_NUM_THREADS=1 $(VENV)/bin/cdpr-design optimise studies/quickstart.toml --workers 2
+	$(VENV)/bin/cdpr-design best results/quickstart
 
 test: $(STAMP)
-	$(PY) -m pytest -q -n 2
+	scripts/run_tests.sh $(PY)
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_point_test.py

@@ -174,13 +174,20 @@ def _reap(study, out: Path) -> tuple[int, int]:
 
 
 def _alive(pid: int) -> bool:
+    """Whether process ``pid`` of this machine runs (a zombie does not)."""
     try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
+        with open(f"/proc/{pid}/stat") as fh:
+            return fh.read().rpartition(")")[2].split()[0] != "Z"
+    except FileNotFoundError:
         return False
-    except PermissionError:
+    except OSError:  # no /proc: ask the kernel
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return False
+        except PermissionError:
+            return True
         return True
-    return True
 
 
 def _enqueue_baselines(config: StudyConfig, study) -> None:
@@ -195,7 +202,7 @@ def _enqueue_baselines(config: StudyConfig, study) -> None:
         fitted = fit_to_boxes(robot, design.frame, design.platform)
         params, residual = design.project(fitted)
         prefix = config.param_prefix(robot.m)
-        study.enqueue_trial({prefix + k: v for k, v in params.items()},
+        study.enqueue_trial({prefix + k: v for k, v in params.items()}, skip_if_exists=True,
                             user_attrs={"baseline": robot.name, "m": robot.m, "fit_residual": residual})
 
 
@@ -308,7 +315,9 @@ def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: flo
         ``trials`` counts every complete trial of the study, earlier runs included.
     storage : optuna RDB URL, optional (default: the journal file in ``out``)
     workers : local worker processes
-    seed : sampler seed (default the study file's); worker k uses ``seed + k``
+    seed : sampler seed (default the study file's); worker k of a call that finds n trials
+        in the study samples with a seed drawn from (seed, k, n), so a resumed run does not
+        repeat the random draws of the first one
     progress : callable(status dict), optional, called after trials (see :func:`study_status`)
     """
     if int(workers) != workers or workers < 1:
@@ -330,6 +339,7 @@ def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: flo
     started = time.time()
     deadline = started + hours * 3600 if hours is not None else None
     ran_from = _counts(study)[0]
+    n_trials = len(study.get_trials(deepcopy=False))
     interrupted = False
 
     def report(*_):
@@ -338,27 +348,34 @@ def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: flo
 
     try:
         if workers == 1:
-            _work(config, out, storage, seed, trials, deadline, on_trial=report)
+            _work(config, out, storage, _worker_seed(seed, 0, n_trials), trials, deadline, on_trial=report)
         else:
-            _spawn(config, out, storage, seed, trials, deadline, workers, report)
+            _spawn(config, out, storage, [_worker_seed(seed, k, n_trials) for k in range(workers)], trials, deadline,
+                   report)
     except KeyboardInterrupt:
         interrupted = True
     return _summary(study, out, storage, ran_from, interrupted)
 
 
-def _spawn(config, out, storage, seed, target, deadline, workers, report) -> None:
+def _worker_seed(seed: int, k: int, n_trials: int) -> int:
+    import numpy as np
+
+    return int(np.random.SeedSequence([seed, k, n_trials]).generate_state(1)[0])
+
+
+def _spawn(config, out, storage, seeds, target, deadline, report) -> None:
     import multiprocessing as mp
 
     ctx = mp.get_context("spawn")
     stored = str(out / "study.toml")
-    procs = [ctx.Process(target=_worker_main, args=(stored, str(out), storage, seed + k, target, deadline),
-                         name=f"cdpr-design worker {k}") for k in range(workers)]
+    procs = [ctx.Process(target=_worker_main, args=(stored, str(out), storage, seed, target, deadline),
+                         name=f"cdpr-design worker {k}") for k, seed in enumerate(seeds)]
     for p in procs:
         p.start()
     try:
         while any(p.is_alive() for p in procs):
             for p in procs:
-                p.join(timeout=2.0 / workers)
+                p.join(timeout=2.0 / len(procs))
             report()
     except KeyboardInterrupt:
         for p in procs:

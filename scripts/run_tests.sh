@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The test suite with its services: a throwaway PostgreSQL server for the distributed
+# study tests (scripts/test_postgres.sh), stopped again however pytest ends.
+#   scripts/run_tests.sh PYTHON [pytest args...]
+set -euo pipefail
+py=${1:?usage: run_tests.sh PYTHON [pytest args]}
+shift
+here=$(cd "$(dirname "$0")" && pwd)
+pgdir=$(mktemp -d -u /tmp/cdpr-test-pg.XXXXXX)
+trap '"$here/test_postgres.sh" stop "$pgdir"' EXIT
+CDPR_TEST_POSTGRES_URL=$("$here/test_postgres.sh" start "$pgdir")
+export CDPR_TEST_POSTGRES_URL CDPR_REQUIRE_POSTGRES=1
+"$py" -m pytest -q -n 2 "$@"

@@ -1,0 +1,513 @@
+"""Design studies: study files, design spaces, the objective, the trial log, resume, workers.
+
+Independent references: anchor placement is checked with plain geometry (posts, faces,
+mirror images computed here), logged volumes against Monte Carlo with the point test,
+logged slices against the point test at sampled positions, and storage against the
+parquet log by trial ids.  The PostgreSQL test uses the server that ``make test``
+starts (``CDPR_TEST_POSTGRES_URL``, see scripts/test_postgres.sh).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cdpr_design import Robot, evaluate_workspace, wrench_closure
+from cdpr_design.cli import main
+from cdpr_design.design import DesignSpace, StudyConfig, fit_to_boxes, log
+from cdpr_design.design.best import pareto_mask
+from cdpr_design.design.objective import Sandbox, evaluate_design, min_distance
+from cdpr_design.errors import StudyFileError
+
+FAST = "Example spatial cross_8_cables"  # a 1 m cube: ~0.3 s per evaluation at tol 1e-2
+REPO = Path(__file__).resolve().parents[1]
+
+
+def tiny_study(**changes) -> dict:
+    data = {
+        "name": "tiny",
+        "design": {"m": 8, "frame_robot": FAST, "base": "posts", "attach": "free", "symmetry": "xy"},
+        "evaluation": {"tol": 1e-2, "margin_samples": 0, "max_seconds": 120},
+        "optimiser": {"sampler": "tpe", "seed": 3, "trials": 4, "baselines": [FAST]},
+    }
+    for key, value in changes.items():
+        table, _, field = key.rpartition(".")
+        target = data.setdefault(table, {}) if table else data
+        if value is None:
+            target.pop(field, None)
+        else:
+            target[field] = value
+    return data
+
+
+def write_study(tmp_path: Path, data: dict, name: str = "study.toml") -> Path:
+    import tomli_w
+
+    path = tmp_path / name
+    path.write_text(tomli_w.dumps(data))
+    return path
+
+
+def run_cli(capsys, *argv):
+    try:
+        code = main([str(a) for a in argv])
+    except SystemExit as exc:
+        code = exc.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def storage_trials(out: Path, study_name: str = "tiny", url: str | None = None):
+    import optuna
+    from optuna.storages.journal import JournalFileBackend
+
+    storage = url or optuna.storages.JournalStorage(JournalFileBackend(str(out / "study.journal")))
+    return optuna.load_study(study_name=study_name, storage=storage).get_trials(deepcopy=False)
+
+
+def assert_log_matches_storage(out: Path, trials) -> set[int]:
+    """Each complete trial has exactly one parquet row and nothing else has one."""
+    complete = {t.number for t in trials if t.state.name == "COMPLETE"}
+    rows = log.read_trials(out)
+    assert sorted(rows["trial_id"]) == sorted(complete)
+    assert rows["trial_id"].is_unique
+    assert not list((out / "trials").glob(".*")), "temporary files left behind"
+    for t in trials:
+        if t.state.name == "COMPLETE":
+            row = rows[rows["trial_id"] == t.number].iloc[0]
+            assert row["objective"] == pytest.approx(t.values[0], rel=0, abs=0)
+            assert json.loads(row["params_json"]) == t.params
+    return complete
+
+
+# -- study files ------------------------------------------------------------------------
+@pytest.mark.parametrize("change, fragment", [
+    ({"colour": "red"}, "unknown key 'colour'"),
+    ({"design.anchors": 3}, "unknown key 'design.anchors'"),
+    ({"optimiser.sampler": "annealing"}, "'optimiser.sampler'"),
+    ({"design.m": 6}, "'m'"),
+    ({"design.m": [8, 8]}, "'design.m'"),
+    ({"design.m": 9}, "'symmetry'"),  # xy ties cables in fours
+    ({"design.base": "ceiling"}, "'base'"),
+    ({"design.frame_robot": None}, "'frame'"),
+    ({"design.frame": [0, 1, 0, 1, 0, 1]}, "not both"),
+    ({"design.frame_robot": None, "design.frame": [0, 1, 0, 1, 1, 0], "design.platform": [0, 1, 0, 1, 0, 1]},
+     "'design.frame'"),
+    ({"design.frame_robot": None, "design.frame": [0, 1, 0, 1, 0, 1]}, "'design.platform'"),
+    ({"evaluation.tol": 2}, "'evaluation.tol'"),
+    ({"evaluation.max_seconds": -1}, "'evaluation.max_seconds'"),
+    ({"constraints.task_box": [0, 1]}, "'constraints.task_box'"),
+    ({"objective.minimise": ["cost"]}, "'objective.minimise'"),
+    ({"objective.minimise": ["cables"]}, "'cables' needs several"),
+    ({"optimiser.baselines": ["SEGESTA"]}, "has 10 cables"),
+    ({"optimiser.baselines": ["No Such Robot"]}, "'optimiser.baselines'"),
+    ({"optimiser.trials": 0}, "'optimiser.trials'"),
+    ({"optimiser.trials": None}, "'trials' or 'hours'"),
+    ({"design.attach": "corners", "optimiser.sampler": "cmaes"}, "'cmaes'"),
+    ({"log.slices": "some"}, "'log.slices'"),
+    ({"name": "../x"}, "'name'"),
+])
+def test_bad_study_file_names_the_key(tmp_path, capsys, change, fragment):
+    path = write_study(tmp_path, tiny_study(**change))
+    with pytest.raises(StudyFileError) as info:
+        StudyConfig.from_toml(path)
+    assert fragment in str(info.value) and str(path) in str(info.value)
+    code, out, err = run_cli(capsys, "optimise", path, "--out", tmp_path / "res")
+    assert code == 2 and out == "" and err.count("\n") == 1 and "Traceback" not in err
+    assert not (tmp_path / "res").exists()
+
+
+def test_not_toml_and_missing_file(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("name = [")
+    for path in (bad, tmp_path / "missing.toml"):
+        code, _, err = run_cli(capsys, "optimise", path)
+        assert code == 2 and str(path) in err
+
+
+def test_shipped_studies_parse():
+    for path in sorted((REPO / "studies").glob("*.toml")):
+        config = StudyConfig.from_toml(path)
+        assert config.trials or config.hours
+    cmp = StudyConfig.from_toml(REPO / "studies" / "compare_cable_counts.toml")
+    assert cmp.cable_counts == (7, 8, 9, 10, 11, 12)
+    night = StudyConfig.from_toml(REPO / "studies" / "overnight_anchor_layout.toml")
+    assert len(night.orientations) == 7 and night.cable_counts == (8,)
+
+
+# -- design spaces --------------------------------------------------------------------
+FRAME = np.array([[-2.0, -1.5, 0.0], [2.0, 1.5, 3.0]])
+PLATFORM = np.array([[-0.2, -0.1, -0.05], [0.2, 0.1, 0.05]])
+
+
+def random_params(space: DesignSpace, rng) -> dict:
+    return {p.name: (int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high)))
+            for p in space.parameters}
+
+
+def mirror(points: np.ndarray, box: np.ndarray, axis: int) -> np.ndarray:
+    out = points.copy()
+    out[:, axis] = box[0, axis] + box[1, axis] - out[:, axis]
+    return out
+
+
+def cable_set(base, platform) -> set:
+    return {tuple(np.round(np.r_[a, b], 9)) for a, b in zip(base, platform)}
+
+
+@pytest.mark.parametrize("m", [7, 8, 9, 10, 11, 12])
+@pytest.mark.parametrize("base", ["posts", "faces", "free"])
+def test_anchors_lie_where_the_layout_says(m, base):
+    space = DesignSpace(m, FRAME, PLATFORM, base=base, attach="free")
+    rng = np.random.default_rng(m)
+    for _ in range(5):
+        robot = space.robot(random_params(space, rng))
+        A, b = robot.base, robot.platform
+        assert robot.m == m
+        assert np.all((A >= FRAME[0] - 1e-12) & (A <= FRAME[1] + 1e-12))
+        assert np.all((b >= PLATFORM[0] - 1e-12) & (b <= PLATFORM[1] + 1e-12))
+        on_x = np.isclose(A[:, 0], FRAME[0, 0]) | np.isclose(A[:, 0], FRAME[1, 0])
+        on_y = np.isclose(A[:, 1], FRAME[0, 1]) | np.isclose(A[:, 1], FRAME[1, 1])
+        if base == "posts":
+            assert np.all(on_x & on_y)
+            posts = {(round(x, 9), round(y, 9)) for x, y in A[:, :2]}
+            assert len(posts) == min(m, 4)  # spread over all four posts
+        elif base == "faces":
+            assert np.all(on_x | on_y)
+
+
+@pytest.mark.parametrize("symmetry, axes", [("x", [0]), ("y", [1]), ("xy", [0, 1])])
+@pytest.mark.parametrize("base, attach", [("posts", "free"), ("faces", "free"), ("free", "corners")])
+def test_mirror_symmetry_maps_the_robot_onto_itself(symmetry, axes, base, attach):
+    space = DesignSpace(8, FRAME, PLATFORM, base=base, attach=attach, symmetry=symmetry)
+    assert len(space.parameters) < len(DesignSpace(8, FRAME, PLATFORM, base=base, attach=attach).parameters)
+    robot = space.robot(random_params(space, np.random.default_rng(1)))
+    cables = cable_set(robot.base, robot.platform)
+    for axis in axes:
+        assert cable_set(mirror(robot.base, FRAME, axis), mirror(robot.platform, PLATFORM, axis)) == cables
+
+
+def test_frame_scale_scales_x_and_y_about_the_centre():
+    space = DesignSpace(8, FRAME, PLATFORM, frame_scale=[0.5, 1.0])
+    params = random_params(space, np.random.default_rng(2)) | {"frame_scale": 0.5}
+    robot = space.robot(params)
+    assert np.allclose(np.abs(robot.base[:, :2]), [1.0, 0.75])
+    assert space.frame_volume(params) == pytest.approx(2.0 * 1.5 * 3.0)
+
+
+@pytest.mark.parametrize("name, base, symmetry", [("IPAnema 2", "posts", "xy"), ("IPAnema 2", "faces", "none"),
+                                                  (FAST, "posts", "xy"), ("MACARM", "free", "none")])
+def test_baseline_projection_is_exact_for_robots_of_the_layout(name, base, symmetry):
+    ref = Robot.named(name)
+    frame = np.array([ref.base.min(0), ref.base.max(0)])
+    plat = np.array([ref.platform.min(0), ref.platform.max(0)])
+    space = DesignSpace(ref.m, frame, plat, base=base, symmetry=symmetry)
+    fitted = fit_to_boxes(ref, frame, plat)
+    assert cable_set(fitted.base, fitted.platform) == cable_set(ref.base, ref.platform)  # already fills its boxes
+    params, rms = space.project(fitted)
+    assert rms < 1e-9
+    robot = space.robot(params)
+    assert cable_set(robot.base, robot.platform) == cable_set(ref.base, ref.platform)
+
+
+def test_fit_to_boxes_maps_the_bounding_boxes():
+    ref = Robot.named("SEGESTA")
+    frame, plat = np.array([[0, 0, 0], [4, 2, 3.0]]), np.array([[-0.1, -0.1, 0], [0.1, 0.1, 0.2]])
+    fitted = fit_to_boxes(ref, frame, plat)
+    assert np.allclose([fitted.base.min(0), fitted.base.max(0)], frame)
+    assert np.allclose([fitted.platform.min(0), fitted.platform.max(0)], plat)
+
+
+# -- the objective --------------------------------------------------------------------
+def config_of(**changes) -> StudyConfig:
+    return StudyConfig.from_dict(tiny_study(**changes), "<test>")
+
+
+def test_degenerate_design_scores_zero_with_its_reason():
+    config = config_of(**{"design.symmetry": "none", "design.base": "posts"})
+    space = config.designs[8]
+    params = random_params(space, np.random.default_rng(0))  # generators 0 and 4 share post (1, 1)
+    params["base4_h"] = params["base0_h"]
+    for c in "xyz":
+        params[f"attach4_{c}"] = params[f"attach0_{c}"]
+    outcome = evaluate_design(config, space, params)
+    assert outcome.values == [0.0] and not outcome.row["feasible"]
+    assert outcome.row["reason"].startswith("degenerate design") and "identical" in outcome.row["reason"]
+
+
+def test_anchor_distance_constraint():
+    config = config_of(**{"constraints.min_anchor_distance": 0.3})
+    space = config.designs[8]
+    params = {n: 0.5 for n in space.names} | {"base0_h": 0.0, "base1_h": 0.1}
+    robot = space.robot(params)
+    d = np.linalg.norm(robot.base[:, None] - robot.base[None], axis=-1)
+    assert 0 < np.min(d[d > 0]) < 0.3  # the cube's posts carry anchors 0.1 m apart
+    outcome = evaluate_design(config, space, params)
+    assert outcome.values[0] == 0.0 and "min_anchor_distance" in outcome.row["reason"]
+    dist, i, j = min_distance(robot.base)
+    assert dist == pytest.approx(np.min(d[d > 0]))
+
+
+@pytest.mark.parametrize("box, feasible", [([0.45, 0.55, 0.45, 0.55, 0.45, 0.55], True),
+                                           ([-0.1, 1.1, -0.1, 1.1, 0.0, 1.0], False)])
+def test_task_box_constraint(box, feasible):
+    config = config_of(**{"constraints.task_box": box, "design.symmetry": "none"})
+    space = config.designs[8]
+    params, _ = space.project(fit_to_boxes(Robot.named(FAST), space.frame, space.platform))
+    outcome = evaluate_design(config, space, params)
+    assert outcome.row["feasible"] is feasible
+    if not feasible:
+        assert "task box" in outcome.row["reason"] and outcome.values[0] == 0.0
+    centre = np.array([[np.mean(box[0:2]), np.mean(box[2:4]), np.mean(box[4:6])]])
+    assert bool(wrench_closure(space.robot(params), centre)[0]) is True  # the box centre is inside either way
+
+
+def test_evaluation_error_is_recorded_not_raised(monkeypatch):
+    import cdpr_design.design.objective as objective
+
+    def broken(*args, **kwargs):
+        raise ZeroDivisionError("boom")
+
+    monkeypatch.setattr(objective, "evaluate_workspace", broken)
+    config = config_of()
+    space = config.designs[8]
+    outcome = evaluate_design(config, space, random_params(space, np.random.default_rng(4)))
+    assert outcome.values == [0.0] and outcome.row["reason"] == "evaluation failed: ZeroDivisionError: boom"
+
+
+def test_sandbox_kills_an_evaluation_at_its_time_limit():
+    sandbox = Sandbox()
+    try:
+        assert sandbox.run(pow, (2, 10), 30) == 1024
+        t0 = time.perf_counter()
+        with pytest.raises(TimeoutError, match="max_seconds"):
+            sandbox.run(time.sleep, (60,), 1.0)
+        assert time.perf_counter() - t0 < 10
+        assert sandbox.run(pow, (3, 3), 30) == 27  # a fresh child after the kill
+    finally:
+        sandbox.close(kill=True)
+
+
+def test_pareto_mask():
+    v = np.array([[10, 5], [8, 4], [9, 6], [10, 4], [1, 1]])  # volume max, frame min
+    assert pareto_mask(v).tolist() == [False, False, False, True, True]
+
+
+# -- running a study ------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def finished_study(tmp_path_factory):
+    from cdpr_design.design.study import run_study
+
+    tmp = tmp_path_factory.mktemp("study")
+    config = StudyConfig.from_toml(write_study(tmp, tiny_study()))
+    statuses = []
+    summary = run_study(config, tmp / "res", progress=statuses.append)
+    return config, tmp / "res", summary, statuses
+
+
+def test_study_runs_and_logs_every_trial(finished_study):
+    config, out, summary, statuses = finished_study
+    trials = storage_trials(out)
+    assert summary.completed == 4 == len([t for t in trials if t.state.name == "COMPLETE"])
+    assert assert_log_matches_storage(out, trials) == {0, 1, 2, 3}
+    assert [s["done"] for s in statuses] == [1, 2, 3, 4] and statuses[-1]["target"] == 4
+    rows = log.read_trials(out)
+    assert rows.loc[0, "baseline"] == FAST and rows.loc[0, "fit_residual"] < 1e-9
+    assert summary.baseline_volume == pytest.approx(rows.loc[0, "volume"])
+    assert summary.best_volume == rows["objective"].max()
+    slices = log.read_slices(out)
+    assert set(slices["trial_id"]) == {int(t) for t in rows.loc[rows["volume"] > 0, "trial_id"]}
+    assert list(slices.columns[:1]) == ["orientation_id"] or "combination" in slices.columns
+
+
+def test_logged_volume_agrees_with_monte_carlo(finished_study):
+    _, out, _, _ = finished_study
+    rows = log.read_trials(out)
+    row = rows.loc[rows["volume"].idxmax()]
+    robot = Robot.from_dict(tomllib.loads(row["robot_toml"]))
+    rng = np.random.default_rng(11)
+    lo, hi = robot.base.min(0) - 0.1, robot.base.max(0) + 0.1  # identity: the WCW lies in the anchors' hull
+    n = 60_000
+    inside = wrench_closure(robot, rng.uniform(lo, hi, (n, 3)))
+    p, vbox = inside.mean(), np.prod(hi - lo)
+    sigma = vbox * np.sqrt(p * (1 - p) / n)
+    assert abs(row["volume"] - p * vbox) < 4 * sigma + 2e-2 * row["volume"]  # MC error + the study's tol
+
+
+def test_logged_slices_agree_with_the_point_test(finished_study):
+    import shapely
+
+    _, out, _, _ = finished_study
+    rows = log.read_trials(out)
+    tid = int(rows.loc[rows["volume"].idxmax(), "trial_id"])
+    robot = Robot.from_dict(tomllib.loads(rows.loc[rows["trial_id"] == tid, "robot_toml"].iloc[0]))
+    slices = log.read_slices(out, tid)
+    rng = np.random.default_rng(5)
+    checked = 0
+    for z, sl in list(slices.groupby("z"))[::4]:
+        polys = [shapely.Polygon(g[["x", "y"]].to_numpy()) for _, g in sl.groupby("loop_id")]
+        holes = [bool(g["hole"].iloc[0]) for _, g in sl.groupby("loop_id")]
+        area = shapely.union_all([p for p, h in zip(polys, holes) if not h])
+        if holes and any(holes):
+            area = area.difference(shapely.union_all([p for p, h in zip(polys, holes) if h]))
+        x0, y0, x1, y1 = area.bounds
+        pts = rng.uniform([x0 - 0.1, y0 - 0.1], [x1 + 0.1, y1 + 0.1], (400, 2))
+        inside = shapely.contains_xy(area, pts[:, 0], pts[:, 1])
+        wc = wrench_closure(robot, np.c_[pts, np.full(len(pts), z)])
+        near = shapely.distance(area.boundary, shapely.points(pts)) < 1e-3
+        assert np.all((inside == wc) | near), f"z = {z}"
+        checked += 1
+    assert checked >= 3
+
+
+def test_best_writes_a_robot_that_reproduces_the_logged_volume(finished_study, tmp_path, capsys):
+    _, out, _, _ = finished_study
+    target = tmp_path / "best.toml"
+    code, stdout, err = run_cli(capsys, "best", out, "--out", target, "--json")
+    assert code == 0, err
+    best = json.loads(stdout)
+    rows = log.read_trials(out)
+    assert best["volume"] == rows["objective"].max() and best["trial_id"] == int(rows.loc[rows["objective"].idxmax(), "trial_id"])
+    robot = Robot.from_toml(target)
+    ws = evaluate_workspace(robot, None, tol=1e-2, margin_samples=0)
+    assert ws.volume == pytest.approx(best["volume"], rel=1e-12)
+    code, stdout, _ = run_cli(capsys, "volume", target, "--orientations", out / "orientations.toml", "--tol", "0.01",
+                              "--json", "--margin-samples", "0")
+    assert code == 0 and json.loads(stdout)["volume"] == pytest.approx(best["volume"], rel=1e-12)
+
+
+def test_best_bad_folder(tmp_path, capsys):
+    code, out, err = run_cli(capsys, "best", tmp_path)
+    assert code == 2 and "not a study results folder" in err
+
+
+def test_resume_with_a_different_study_is_refused(finished_study, tmp_path, capsys):
+    _, out, _, _ = finished_study
+    before = sorted(p.name for p in (out / "trials").iterdir())
+    path = write_study(tmp_path, tiny_study(**{"evaluation.tol": 5e-3}))
+    code, _, err = run_cli(capsys, "optimise", path, "--out", out, "--trials", 6)
+    assert code == 2 and "different study" in err
+    assert sorted(p.name for p in (out / "trials").iterdir()) == before
+
+
+def test_more_trials_continue_the_same_study(tmp_path):
+    from cdpr_design.design.study import run_study
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.baselines": []})))
+    run_study(config, tmp_path / "res", trials=2)
+    summary = run_study(config, tmp_path / "res", trials=3)
+    assert summary.completed == 3 and summary.ran == 1
+    assert assert_log_matches_storage(tmp_path / "res", storage_trials(tmp_path / "res")) == {0, 1, 2}
+
+
+def test_cable_counts_take_turns_with_their_own_parameters(tmp_path):
+    from cdpr_design.design.study import run_study
+
+    data = tiny_study(**{"design.m": [7, 8], "design.symmetry": "none", "optimiser.baselines": [],
+                         "optimiser.trials": 4, "objective.minimise": ["cables"], "optimiser.sampler": "nsga2"})
+    config = StudyConfig.from_toml(write_study(tmp_path, data))
+    run_study(config, tmp_path / "res")
+    rows = log.read_trials(tmp_path / "res")
+    assert rows["m"].tolist() == [7, 8, 7, 8]
+    for _, row in rows.iterrows():
+        params = json.loads(row["params_json"])
+        assert all(k.startswith(f"m{row['m']}_") for k in params)
+        assert len(params) == 4 * row["m"] and len(row["values"]) == 2 and row["values"][1] == row["m"]
+        assert Robot.from_dict(tomllib.loads(row["robot_toml"])).m == row["m"] if row["robot_toml"] else True
+
+
+# -- interruption and resume (real processes) -----------------------------------------
+def cli_process(*argv, cwd) -> subprocess.Popen:
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONUNBUFFERED="1")
+    return subprocess.Popen([sys.executable, "-m", "cdpr_design.cli", *map(str, argv)], cwd=cwd, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+
+
+def wait_for_rows(out: Path, n: int, proc: subprocess.Popen, timeout: float = 240) -> None:
+    t0 = time.time()
+    while len(log.logged_ids(out)) < n:
+        assert proc.poll() is None, proc.communicate()
+        assert time.time() - t0 < timeout, "study made no progress"
+        time.sleep(0.05)
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
+def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig):
+    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 6}))
+    out = tmp_path / "res"
+    proc = cli_process("optimise", path, "--out", out, "--workers", 2, cwd=tmp_path)
+    wait_for_rows(out, 2, proc)
+    time.sleep(0.3)  # let trials be under way
+    os.killpg(proc.pid, sig)
+    code = proc.wait(timeout=60)
+    if sig == signal.SIGINT:
+        assert code == 130
+    before = storage_trials(out)
+    interrupted = [t for t in before if t.state.name in ("RUNNING", "FAIL")]
+    assert interrupted, "the kill should have caught a trial under way"
+    done_before = {t.number for t in before if t.state.name == "COMPLETE"}
+
+    proc = cli_process("optimise", path, "--out", out, cwd=tmp_path)
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 0, err
+    after = storage_trials(out)
+    complete = assert_log_matches_storage(out, after)
+    assert len(complete) == 6 and done_before <= complete
+    assert all(t.state.name in ("COMPLETE", "FAIL") for t in after)
+    retries = {t.user_attrs["retry_of"]: t for t in after if "retry_of" in t.user_attrs}
+    for t in interrupted:
+        assert after[t.number].state.name == "FAIL"
+        assert t.number in retries and retries[t.number].params == t.params  # its work re-done
+        assert retries[t.number].state.name == "COMPLETE"
+
+
+def test_local_workers_share_one_study(tmp_path):
+    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 6, "optimiser.baselines": []}))
+    proc = cli_process("optimise", path, "--out", tmp_path / "res", "--workers", 2, cwd=tmp_path)
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 0, err
+    trials = storage_trials(tmp_path / "res")
+    complete = assert_log_matches_storage(tmp_path / "res", trials)
+    assert 6 <= len(complete) <= 7  # K workers may overshoot by K - 1
+    workers = {t.user_attrs["worker"] for t in trials if t.state.name == "COMPLETE"}
+    assert len(workers) == 2
+
+
+def postgres_url() -> str:
+    url = os.environ.get("CDPR_TEST_POSTGRES_URL")
+    if not url:
+        if os.environ.get("CDPR_REQUIRE_POSTGRES"):
+            pytest.fail("CDPR_REQUIRE_POSTGRES is set but no CDPR_TEST_POSTGRES_URL: the server did not start")
+        pytest.skip("no PostgreSQL test server (run `make test`, which starts one)")
+    return url
+
+
+def test_two_workers_on_postgresql_share_one_study(tmp_path):
+    url = postgres_url()
+    name = f"tiny_pg_{os.getpid()}_{int(time.time())}"
+    path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 8}))
+    out = tmp_path / "res"
+    first = cli_process("optimise", path, "--out", out, "--storage", url, "--seed", 1, cwd=tmp_path)
+    wait_for_rows(out, 1, first)  # the second machine joins a running study
+    procs = [first, cli_process("optimise", path, "--out", out, "--storage", url, "--seed", 2, cwd=tmp_path)]
+    for p in procs:
+        _, err = p.communicate(timeout=300)
+        assert p.returncode == 0, err
+    trials = storage_trials(out, name, url)
+    complete = assert_log_matches_storage(out, trials)
+    assert 8 <= len(complete) <= 9
+    per_worker = {}
+    for t in trials:
+        if t.state.name == "COMPLETE":
+            per_worker[t.user_attrs["worker"]] = per_worker.get(t.user_attrs["worker"], 0) + 1
+    assert len(per_worker) == 2 and sum(per_worker.values()) == len(complete)
+    assert sum(1 for t in trials if t.user_attrs.get("baseline")) == 1  # enqueued once, not per worker
