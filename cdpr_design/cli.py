@@ -424,6 +424,15 @@ def cmd_best(args) -> int:
     return 0
 
 
+def cmd_report(args) -> int:
+    from .report.html import write_report
+
+    written = write_report(args.results, args.out, pdf=args.pdf)
+    for path in written:
+        print(f"report written to {path}")
+    return 0
+
+
 # -- parser ---------------------------------------------------------------------------
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cdpr-design", description="Design cable robots around their exact wrench-closure workspace.")
@@ -489,6 +498,12 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="FILE.toml", help="robot file to write (default: DIR/best.toml)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=cmd_best)
+
+    p = sub.add_parser("report", help="a self-contained HTML (or PDF) report of a study's results folder")
+    p.add_argument("results", metavar="DIR", help="a study's results folder")
+    p.add_argument("--out", metavar="FILE.html", help="report file to write (default: DIR/report.html)")
+    p.add_argument("--pdf", action="store_true", help="also print the report to FILE.pdf with headless Chromium")
+    p.set_defaults(func=cmd_report)
 
     return parser
 

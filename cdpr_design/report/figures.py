@@ -9,7 +9,9 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["plot_slice", "draw_slice", "plot_workspace", "draw_workspace"]
+__all__ = ["plot_slice", "draw_slice", "plot_workspace", "draw_workspace", "png_bytes", "draw_robot", "robots_figure",
+           "workspaces_figure", "slice_figure", "history_figure", "importance_figure", "per_m_figure",
+           "comparison_figure", "trials_figure"]
 
 
 def _plt():
@@ -123,3 +125,232 @@ def plot_workspace(ws, path, title: str | None = None) -> None:
     fig = _plt().figure(figsize=(11, 5), dpi=120)
     draw_workspace(fig, ws, title)
     _save(fig, path)
+
+
+# -- report figures -------------------------------------------------------------------
+_COLOURS = ["#4c72b0", "#dd8452", "#55a868", "#c44e52", "#8172b3", "#937860"]
+
+
+def png_bytes(fig, dpi: int = 100) -> bytes:
+    """The figure as PNG bytes (then closed)."""
+    import io
+
+    try:
+        fig.tight_layout()
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=dpi)
+        return buf.getvalue()
+    finally:
+        _plt().close(fig)
+
+
+def _box_edges(box: np.ndarray) -> list:
+    """The 12 edges of an axis-aligned box (2, 3) as pairs of points."""
+    lo, hi = box
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    return [(corners[i], corners[j]) for i in range(8) for j in range(i + 1, 8)
+            if np.count_nonzero(corners[i] != corners[j]) == 1]
+
+
+def _equal_3d(ax, box: np.ndarray) -> None:
+    c, r = box.mean(axis=0), max(box[1] - box[0]) / 2
+    ax.set_xlim(c[0] - r, c[0] + r)
+    ax.set_ylim(c[1] - r, c[1] + r)
+    ax.set_zlim(c[2] - r, c[2] + r)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+
+
+def draw_robot(ax, robot, frame_box, position, rotation=None, title: str = "") -> None:
+    """Frame box (grey), base anchors A_i (dots, numbered), cables and the platform at ``position`` [m]."""
+    R = np.eye(3) if rotation is None else np.asarray(rotation)
+    frame_box = np.asarray(frame_box, dtype=float)
+    for a, b in _box_edges(frame_box):
+        ax.plot(*np.c_[a, b], color="#999999", lw=0.8)
+    attach = np.asarray(position) + robot.platform @ R.T
+    for i, (A, B) in enumerate(zip(robot.base, attach)):
+        ax.plot(*np.c_[A, B], color="#4c72b0", lw=0.9)
+        ax.text(*A, f" {i + 1}", fontsize=7, color="#333333")
+    ax.scatter(*robot.base.T, s=14, color="black", depthshade=False)
+    pbox = np.array([robot.platform.min(axis=0), robot.platform.max(axis=0)])
+    for a, b in _box_edges(pbox):
+        seg = np.asarray(position) + np.array([a, b]) @ R.T
+        ax.plot(*seg.T, color="#c44e52", lw=1.0)
+    ax.scatter(*attach.T, s=8, color="#c44e52", depthshade=False)
+    _equal_3d(ax, np.array([np.minimum(frame_box[0], robot.base.min(0)), np.maximum(frame_box[1], robot.base.max(0))]))
+    ax.set_title(title, fontsize=10)
+
+
+def robots_figure(designs, frame_box, rotation=None):
+    """One 3-D panel per design: frame, anchors, cables, platform at its workspace centre."""
+    plt = _plt()
+    fig = plt.figure(figsize=(5.2 * len(designs), 5.0))
+    for k, d in enumerate(designs):
+        ax = fig.add_subplot(1, len(designs), k + 1, projection="3d")
+        if d.robot is None:
+            ax.set_title(f"{d.label}: no robot (degenerate trial)", fontsize=10)
+            continue
+        draw_robot(ax, d.robot, frame_box, d.centre, rotation,
+                   title=f"{d.label} (trial {d.trial_id}): {d.robot.m} cables")
+    return fig
+
+
+def _stacked(ax, outlines, colour, max_slices: int = 40) -> None:
+    zs = sorted({z for z, _, _ in outlines})
+    if len(zs) > max_slices:
+        zs = [zs[i] for i in np.linspace(0, len(zs) - 1, max_slices).round().astype(int)]
+    keep = set(zs)
+    for z, pts, hole in outlines:
+        if z in keep:
+            p = np.vstack([pts, pts[:1]])
+            ax.plot(p[:, 0], p[:, 1], np.full(len(p), z), lw=0.7, color="#c44e52" if hole else colour)
+
+
+def workspaces_figure(designs, frame_box, orientation_labels):
+    """Stacked cross-section outlines in 3-D per design, and the area profiles A(z) of all of them."""
+    plt = _plt()
+    n = len(designs)
+    fig = plt.figure(figsize=(4.6 * n + 5.0, 4.8))
+    frame_box = np.asarray(frame_box, dtype=float)
+    for k, d in enumerate(designs):
+        ax = fig.add_subplot(1, n + 1, k + 1, projection="3d")
+        _stacked(ax, d.outlines, _COLOURS[k % len(_COLOURS)])
+        for a, b in _box_edges(frame_box):
+            ax.plot(*np.c_[a, b], color="#bbbbbb", lw=0.6)
+        _equal_3d(ax, frame_box)
+        what = "orientation set" if d.shown_orientation == -1 else orientation_labels[0]
+        ax.set_title(f"{d.label} (trial {d.trial_id})\n{d.row['volume']:.4g} m³, {what}", fontsize=9)
+    ax = fig.add_subplot(1, n + 1, n + 1)
+    for k, d in enumerate(designs):
+        a = d.areas[d.areas["orientation_id"] == d.shown_orientation].sort_values("z")
+        if len(a):
+            ax.plot(a["area"], a["z"], "-", lw=1.6, color=_COLOURS[k % len(_COLOURS)], label=d.label)
+        if d.shown_orientation == -1:
+            for j, label in enumerate(orientation_labels):
+                o = d.areas[d.areas["orientation_id"] == j].sort_values("z")
+                if len(o):
+                    ax.plot(o["area"], o["z"], ":", lw=0.7, color=_COLOURS[k % len(_COLOURS)],
+                            label=f"{d.label}: each orientation" if j == 0 else None)
+    ax.set_xlabel("cross-section area A(z) [m²]")
+    ax.set_ylabel("z [m]")
+    ax.set_xlim(left=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, frameon=False)
+    ax.set_title("area profile from the logged slices", fontsize=10)
+    return fig
+
+
+def slice_figure(slice_, title: str):
+    """The seed paper's Fig. 2 arrangement of one slice."""
+    fig, ax = _plt().subplots(figsize=(8.5, 5.5))
+    draw_slice(ax, slice_, title)
+    return fig
+
+
+def history_figure(history):
+    """Every trial's volume and the best so far against the trial number and against time."""
+    fig, axes = _plt().subplots(1, 2, figsize=(11, 4))
+    for ax, x, xlabel in ((axes[0], "trial_id", "trial number"), (axes[1], "minutes", "time since the study started [min]")):
+        ok, bad = history[history["feasible"]], history[~history["feasible"]]
+        ax.plot(ok[x], ok["score"], ".", color="#4c72b0", ms=5, alpha=0.6, label="feasible trial")
+        ax.plot(bad[x], bad["score"], "x", color="#c44e52", ms=5, alpha=0.7, label="infeasible trial (scores 0)")
+        order = history.sort_values(x)
+        ax.step(order[x], np.maximum.accumulate(order["score"].to_numpy()), where="post", color="black", lw=1.6,
+                label="best so far")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("workspace volume [m³]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8, frameon=False)
+    return fig
+
+
+def importance_figure(importances: dict):
+    """Horizontal bars of parameter importances, one panel per cable count."""
+    n = len(importances)
+    rows = max(len(v) for v in importances.values())
+    fig, axes = _plt().subplots(1, n, figsize=(5.5 * n, 0.28 * rows + 1.4), squeeze=False)
+    for ax, (m, imp) in zip(axes[0], importances.items()):
+        names = list(imp)[::-1]
+        ax.barh(names, [imp[k] for k in names], color="#4c72b0")
+        ax.set_xlabel("importance (PED-ANOVA)")
+        ax.set_title(f"m = {m}", fontsize=10)
+        ax.tick_params(axis="y", labelsize=7)
+        ax.grid(alpha=0.3, axis="x")
+    return fig
+
+
+def per_m_figure(per_m, trials):
+    """Best volume per cable count (bars) over every feasible trial's volume (dots)."""
+    fig, ax = _plt().subplots(figsize=(6, 4))
+    ax.bar(per_m["m"], per_m["best_volume"], color="#4c72b0", alpha=0.7, label="best volume")
+    ok = trials[trials["feasible"]]
+    jitter = np.random.default_rng(0).uniform(-0.15, 0.15, len(ok))
+    ax.plot(ok["m"] + jitter, ok["volume"], ".", color="black", ms=4, alpha=0.6, label="feasible trials")
+    ax.set_xticks(per_m["m"])
+    ax.set_xlabel("cable count m")
+    ax.set_ylabel("workspace volume [m³]")
+    ax.legend(fontsize=8, frameon=False)
+    ax.grid(alpha=0.3, axis="y")
+    return fig
+
+
+def comparison_figure(designs, orientation_labels, frame_z, task_box: bool):
+    """Baselines against the best: volume per orientation, z-range, closure margin, task-box scale."""
+    panels = 4 if task_box else 3
+    fig, axes = _plt().subplots(1, panels, figsize=(3.9 * panels, 3.8))
+    labels = [d.label for d in designs]
+    x = np.arange(len(designs))
+    colours = [_COLOURS[k % len(_COLOURS)] for k in range(len(designs))]
+    ax = axes[0]
+    n_or = len(orientation_labels)
+    width = 0.8 / (n_or + (n_or > 1))
+    for j in range(n_or):
+        vals = [d.row["orientation_volumes"][j] if d.row["orientation_volumes"] is not None else 0 for d in designs]
+        ax.bar(x + (j - (n_or - 1) / 2) * width, vals, width, color=colours, alpha=0.35 + 0.65 / n_or,
+               edgecolor="black", lw=0.3)
+    if n_or > 1:
+        ax.plot(x, [d.row["volume"] for d in designs], "k_", ms=20, mew=2, label="orientation set")
+        ax.legend(fontsize=7, frameon=False)
+    ax.set_title("volume [m³]" + (" per orientation" if n_or > 1 else ""), fontsize=10)
+    ax = axes[1]
+    for k, d in enumerate(designs):
+        if d.row["z_min"] is not None and np.isfinite(d.row["z_min"]):
+            ax.bar(k, d.row["z_max"] - d.row["z_min"], bottom=d.row["z_min"], color=colours[k], width=0.6)
+    ax.axhline(frame_z[0], color="grey", lw=0.8, ls="--")
+    ax.axhline(frame_z[1], color="grey", lw=0.8, ls="--", label="frame box")
+    ax.legend(fontsize=7, frameon=False)
+    ax.set_title("z-range of the workspace [m]", fontsize=10)
+    ax = axes[2]
+    margins = [d.row["mean_margin"] if d.row["mean_margin"] is not None else np.nan for d in designs]
+    ax.bar(x, np.nan_to_num(margins), color=colours)
+    ax.set_title("mean closure margin", fontsize=10)
+    if task_box:
+        ax = axes[3]
+        scales = [d.row["task_box_scale"] if d.row["task_box_scale"] is not None else np.nan for d in designs]
+        ax.bar(x, np.nan_to_num(scales), color=colours)
+        ax.axhline(1.0, color="black", lw=0.8, ls="--", label="task box fits above 1")
+        ax.legend(fontsize=7, frameon=False)
+        ax.set_title("task-box scale (largest that fits)", fontsize=10)
+    for ax in axes:
+        ax.set_xticks(x, labels, rotation=15, fontsize=8)
+        ax.grid(alpha=0.3, axis="y")
+    return fig
+
+
+def trials_figure(trials):
+    """Every feasible trial: volume against mean closure margin, and against z-extent."""
+    fig, axes = _plt().subplots(1, 2, figsize=(10, 3.8))
+    ok = trials[trials["feasible"]]
+    base = ok[ok["baseline"].notna()]
+    for ax, col, xlabel in ((axes[0], "mean_margin", "mean closure margin"),
+                            (axes[1], None, "z-extent of the workspace [m]")):
+        xs = ok[col] if col else ok["z_max"] - ok["z_min"]
+        bx = base[col] if col else base["z_max"] - base["z_min"]
+        ax.plot(xs, ok["volume"], ".", color="#4c72b0", alpha=0.6, label="feasible trials")
+        ax.plot(bx, base["volume"], "s", color="#dd8452", label="baseline")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("volume [m³]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8, frameon=False)
+    return fig

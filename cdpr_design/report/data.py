@@ -1,0 +1,322 @@
+"""The data of a study report, read from a results folder only (no workspace is re-evaluated).
+
+Sources: ``study.toml``, the parquet trial log (``trials/``, ``slices/``) and, when the study
+used the embedded storage, the optuna journal ``study.journal`` (read only: trial states and
+parameter importances).  Every function here is pure apart from reading those files; the
+figures and the HTML are rendered from what they return (:mod:`.figures`, :mod:`.html`).
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import CdprError, InputError
+
+__all__ = ["ReportData", "DesignData", "load_report", "slice_areas", "slice_outlines", "best_so_far",
+           "best_per_m", "reason_summary", "study_progress", "journal_states", "param_importances"]
+
+#: Fewer complete trials (of one cable count) than this give no parameter importances.
+MIN_IMPORTANCE_TRIALS = 10
+#: Parameter importances explain reaching this top fraction of the volumes.
+IMPORTANCE_QUANTILE = 0.25
+
+
+@dataclass
+class DesignData:
+    """One design of the report (a baseline or the best): its trial row, robot and logged workspace."""
+
+    label: str  # "baseline IPAnema 2", "best"
+    trial_id: int
+    row: dict  # the trial log's row
+    robot: object | None  # Robot, or None when the trial has no robot (degenerate)
+    areas: object  # DataFrame orientation_id, z [m], area [m²] of the logged slices
+    outlines: list  # (z [m], points (k, 2) [m], hole) of the displayed workspace, sorted by z
+    shown_orientation: int  # orientation_id of ``outlines``: -1 the orientation set, else one orientation
+    centre: np.ndarray  # (3,) [m]: a point of the workspace at mid-height (the frame centre if empty)
+
+
+@dataclass
+class ReportData:
+    """Everything the report shows (see :func:`load_report`)."""
+
+    folder: Path
+    config: object  # StudyConfig
+    study_text: str  # study.toml as stored
+    trials: object  # DataFrame, the trial log
+    progress: dict  # see study_progress
+    orientations_rpy: list  # [[roll, pitch, yaw] deg]
+    baselines: list = field(default_factory=list)  # DesignData
+    best: DesignData | None = None
+    best_info: dict | None = None  # cdpr_design.design.best.best_design, or None
+    best_note: str = ""  # why there is no best design
+    history: object = None  # DataFrame (best_so_far)
+    importances: dict = field(default_factory=dict)  # m -> {param: importance}
+    importance_note: str = ""
+    per_m: object = None  # DataFrame (best_per_m) when the study has several cable counts
+    reasons: object = None  # DataFrame (reason_summary)
+
+    @property
+    def designs(self) -> list:
+        return self.baselines + ([self.best] if self.best is not None else [])
+
+    @property
+    def baseline_volume(self) -> float | None:
+        """The largest feasible baseline volume [m³], or None."""
+        vols = [d.row["volume"] for d in self.baselines if d.row["feasible"]]
+        return max(vols) if vols else None
+
+
+# -- the logged slices ----------------------------------------------------------------
+def slice_areas(frame):
+    """Area of every logged cross-section: DataFrame orientation_id, z [m], area [m²].
+
+    Outer loops are united and holes subtracted with shapely (the logged loops are the
+    densified exact arcs, so this is the traced area up to the densification).
+    """
+    import pandas as pd
+    import shapely
+
+    rows = []
+    for (j, z), group in frame.groupby(["orientation_id", "z"], sort=True):
+        outer, holes = [], []
+        for _, lp in group.sort_values(["loop_id", "point_index"]).groupby("loop_id", sort=True):
+            if len(lp) < 3:
+                continue
+            poly = shapely.make_valid(shapely.Polygon(lp[["x", "y"]].to_numpy()))
+            (holes if bool(lp["hole"].iloc[0]) else outer).append(poly)
+        geom = shapely.union_all(outer) if outer else shapely.Polygon()
+        if holes:
+            geom = geom.difference(shapely.union_all(holes))
+        rows.append((int(j), float(z), float(geom.area)))
+    return pd.DataFrame(rows, columns=["orientation_id", "z", "area"])
+
+
+def slice_outlines(frame, orientation_id: int) -> list:
+    """Loops of one orientation (or -1: the set) as (z [m], points (k, 2) [m], hole), sorted by z."""
+    sel = frame[frame["orientation_id"] == orientation_id]
+    out = []
+    for (z, _), lp in sel.sort_values(["z", "loop_id", "point_index"]).groupby(["z", "loop_id"], sort=True):
+        out.append((float(z), lp[["x", "y"]].to_numpy(), bool(lp["hole"].iloc[0])))
+    return out
+
+
+def _design(folder: Path, row, label: str) -> DesignData:
+    import pandas as pd
+
+    from ..design import log
+    from ..robot import Robot
+
+    row = row.to_dict()
+    robot = Robot.from_dict(tomllib.loads(row["robot_toml"]), label) if row["robot_toml"] else None
+    slices_dir = folder / "slices" / f"trial_id={int(row['trial_id'])}"
+    if (slices_dir / "part.parquet").is_file():
+        frame = log.read_slices(folder, int(row["trial_id"]))
+    else:
+        frame = pd.DataFrame(columns=["orientation_id", "z", "loop_id", "hole", "point_index", "x", "y"])
+    ids = set(frame["orientation_id"].astype(int))
+    shown = -1 if -1 in ids else 0
+    outlines = slice_outlines(frame, shown)
+    return DesignData(label=label, trial_id=int(row["trial_id"]), row=row, robot=robot, areas=slice_areas(frame),
+                      outlines=outlines, shown_orientation=shown, centre=_centre(outlines, robot))
+
+
+def _centre(outlines: list, robot) -> np.ndarray:
+    """Centroid of the outer loops at the logged height nearest mid-height [m]."""
+    import shapely
+
+    outer = [(z, pts) for z, pts, hole in outlines if not hole and len(pts) >= 3]
+    if not outer:
+        return robot.frame_box.mean(axis=0) if robot is not None else np.zeros(3)
+    zs = np.array([z for z, _ in outer])
+    z = zs[np.argmin(abs(zs - (zs.min() + zs.max()) / 2))]
+    c = shapely.union_all([shapely.make_valid(shapely.Polygon(p)) for zz, p in outer if zz == z]).centroid
+    return np.array([c.x, c.y, z])
+
+
+# -- the trial log --------------------------------------------------------------------
+def best_so_far(trials):
+    """Per complete trial, in trial order: trial_id, score [m³], best score so far [m³], minutes
+    from the study's first start to the trial's end."""
+    import pandas as pd
+
+    t = trials[trials["state"] == "COMPLETE"].sort_values("trial_id")
+    if t.empty:
+        return pd.DataFrame(columns=["trial_id", "score", "best", "minutes", "feasible"])
+    start = trials["started"].min()
+    return pd.DataFrame({
+        "trial_id": t["trial_id"].to_numpy(), "score": t["objective"].to_numpy(),
+        "best": np.maximum.accumulate(t["objective"].to_numpy()),
+        "minutes": ((t["finished"] - start).dt.total_seconds() / 60).to_numpy(),
+        "feasible": t["feasible"].to_numpy(),
+    })
+
+
+def best_per_m(trials):
+    """Per cable count: trials, feasible trials, best volume [m³] and its trial."""
+    import pandas as pd
+
+    rows = []
+    for m, g in trials.groupby("m", sort=True):
+        ok = g[g["feasible"]]
+        best = ok.loc[ok["volume"].idxmax()] if len(ok) else None
+        rows.append({"m": int(m), "trials": len(g), "feasible": len(ok),
+                     "best_volume": float(best["volume"]) if best is not None else 0.0,
+                     "best_trial": int(best["trial_id"]) if best is not None else None})
+    return pd.DataFrame(rows)
+
+
+_NUMBER = re.compile(r"[-+]?\d+(\.\d+)?([eE][-+]?\d+)?")
+
+
+def reason_summary(trials):
+    """Infeasible trials grouped by their reason with the numbers blanked: reason, trials, example."""
+    import pandas as pd
+
+    bad = trials[~trials["feasible"]]
+    if bad.empty:
+        return pd.DataFrame(columns=["reason", "trials", "example"])
+    kinds = bad["reason"].fillna("").map(lambda r: _NUMBER.sub("#", r) or "(no reason recorded)")
+    rows = [{"reason": k, "trials": len(g), "example": g["reason"].iloc[0]}
+            for k, g in bad.groupby(kinds, sort=False)]
+    return pd.DataFrame(rows).sort_values("trials", ascending=False, ignore_index=True)
+
+
+# -- the optuna journal ---------------------------------------------------------------
+def _journal_study(folder: Path, name: str):
+    """The study in ``study.journal`` (read only), or None without a journal."""
+    path = folder / "study.journal"
+    if not path.is_file() or path.stat().st_size == 0:
+        return None
+    import optuna
+    from optuna.storages.journal import JournalFileBackend, JournalFileOpenLock
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    storage = optuna.storages.JournalStorage(JournalFileBackend(str(path), lock_obj=JournalFileOpenLock(str(path))))
+    try:
+        return optuna.load_study(study_name=name, storage=storage)
+    except KeyError:
+        return None
+
+
+def journal_states(study) -> dict:
+    """Trial counts by optuna state name (COMPLETE, RUNNING, FAIL, WAITING, ...)."""
+    counts: dict = {}
+    for t in study.get_trials(deepcopy=False):
+        counts[t.state.name] = counts.get(t.state.name, 0) + 1
+    return counts
+
+
+def param_importances(study, config) -> tuple[dict, str]:
+    """PED-ANOVA importances of the volume per cable count: ({m: {param: importance}}, note).
+
+    How much each parameter decides whether a trial lands in the top
+    :data:`IMPORTANCE_QUANTILE` of volumes (optuna's evaluator; needs no scikit-learn).
+    Parameters of one cable count are named with its prefix, which selects its trials.
+    A cable count with fewer than :data:`MIN_IMPORTANCE_TRIALS` complete trials gets none;
+    the note says why.
+    """
+    if study is None:
+        return {}, ("no optuna journal in the results folder (the study used another storage): "
+                    "importances need the study's parameter distributions")
+    import optuna
+    from optuna.trial import TrialState
+
+    complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    out, notes = {}, []
+    for m in config.cable_counts:
+        prefix = config.param_prefix(m)
+        mine = [t for t in complete if t.user_attrs.get("m") == m]
+        if len(mine) < MIN_IMPORTANCE_TRIALS:
+            notes.append(f"m = {m}: {len(mine)} complete trial(s), importances need at least {MIN_IMPORTANCE_TRIALS}")
+            continue
+        params = sorted(set.intersection(*(set(t.params) for t in mine)))
+        if len({round(t.values[0], 12) for t in mine}) < 2:
+            notes.append(f"m = {m}: every trial scored the same volume, no parameter matters yet")
+            continue
+        evaluator = optuna.importance.PedAnovaImportanceEvaluator(target_quantile=IMPORTANCE_QUANTILE)
+        with warnings.catch_warnings():  # it warns that low targets are good: hence -volume
+            warnings.simplefilter("ignore", UserWarning)
+            imp = optuna.importance.get_param_importances(study, evaluator=evaluator, params=params,
+                                                          target=lambda t: -t.values[0])
+        out[m] = {k[len(prefix):]: float(v) for k, v in imp.items()}
+    return out, "; ".join(notes)
+
+
+def study_progress(config, trials, states: dict | None) -> dict:
+    """How far the study is: complete trials against the study file's target (trials or hours).
+
+    Returns ``complete, target_trials, target_hours, hours (elapsed, first start to last end),
+    fraction (0..1), running, failed, waiting, finished (bool), text``.
+    """
+    complete = int((trials["state"] == "COMPLETE").sum())
+    hours = 0.0
+    if len(trials):
+        hours = float((trials["finished"].max() - trials["started"].min()).total_seconds() / 3600)
+    if config.trials is not None:
+        fraction = min(complete / config.trials, 1.0)
+        target = f"{config.trials} trials"
+    else:
+        fraction = min(hours / config.hours, 1.0) if config.hours else 1.0
+        target = f"{config.hours:g} h"
+    states = states or {}
+    running, failed, waiting = (states.get(s, 0) for s in ("RUNNING", "FAIL", "WAITING"))
+    finished = fraction >= 1.0 and running == 0
+    text = (f"{complete} complete trial(s) in {hours * 60:.1f} min; target {target} "
+            f"({fraction:.0%} done)")
+    if states:
+        text += f"; journal: {running} running, {failed} failed, {waiting} waiting"
+    else:
+        text += "; no optuna journal here, running and failed trials unknown"
+    text = ("finished: " if finished else "in progress: ") + text
+    return {"complete": complete, "target_trials": config.trials, "target_hours": config.hours, "hours": hours,
+            "fraction": fraction, "running": running, "failed": failed, "waiting": waiting,
+            "finished": finished, "text": text}
+
+
+# -- everything -----------------------------------------------------------------------
+def load_report(results) -> ReportData:
+    """Read a study's results folder into a :class:`ReportData`.
+
+    Raises :class:`~cdpr_design.errors.InputError` for a folder without ``study.toml`` or
+    without any complete trial.
+    """
+    from ..design import log
+    from ..design.best import best_design
+    from ..design.config import StudyConfig
+    from ..orientations import describe
+
+    folder = Path(results)
+    if not folder.is_dir():
+        raise InputError(f"{folder}: no such results folder")
+    if not (folder / "study.toml").is_file():
+        raise InputError(f"{folder}: not a study results folder (no study.toml)")
+    config = StudyConfig.from_toml(folder / "study.toml")
+    trials = log.read_trials(folder)
+    trials = trials[trials["state"] == "COMPLETE"].reset_index(drop=True)
+    if trials.empty:
+        raise InputError(f"{folder}: no complete trial yet; run the study first (cdpr-design optimise)")
+    study = _journal_study(folder, config.name)
+    data = ReportData(folder=folder, config=config, study_text=(folder / "study.toml").read_text(encoding="utf-8"),
+                      trials=trials, progress=study_progress(config, trials, journal_states(study) if study else None),
+                      orientations_rpy=describe(config.orientations))
+    for _, row in trials[trials["baseline"].notna()].iterrows():
+        data.baselines.append(_design(folder, row, f"baseline {row['baseline']}"))
+    try:
+        data.best_info = best_design(folder)
+    except CdprError as exc:
+        data.best_note = str(exc)
+    else:
+        row = trials[trials["trial_id"] == data.best_info["trial_id"]].iloc[0]
+        data.best = _design(folder, row, "best")
+    data.history = best_so_far(trials)
+    data.importances, data.importance_note = param_importances(study, config)
+    if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:
+        data.per_m = best_per_m(trials)
+    data.reasons = reason_summary(trials)
+    return data

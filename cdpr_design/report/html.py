@@ -1,0 +1,294 @@
+"""The study report: one self-contained HTML file (figures as base64 PNG, no external URL).
+
+:func:`render` turns a :class:`~.data.ReportData` into HTML text; :func:`write_report`
+reads a results folder, renders it and writes the file atomically (and, with ``pdf``, the
+same report printed to PDF by headless Chromium, see :mod:`.pdf`).
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+
+from .data import ReportData, load_report
+
+__all__ = ["render", "write_report"]
+
+_CSS = """
+body { font-family: system-ui, -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; margin: 2em auto;
+       max-width: 1150px; color: #222; line-height: 1.45; padding: 0 1em; }
+h1 { margin-bottom: 0.1em; } h2 { border-bottom: 1px solid #ccc; margin-top: 2em; }
+table { border-collapse: collapse; margin: 0.6em 0; font-size: 0.9em; }
+th, td { border: 1px solid #ccc; padding: 0.2em 0.6em; text-align: right; }
+th { background: #f3f3f3; } td.l, th.l { text-align: left; }
+img { max-width: 100%; display: block; margin: 0.6em 0; }
+pre { background: #f7f7f7; padding: 0.8em; overflow-x: auto; font-size: 0.85em; }
+.status { padding: 0.6em 1em; border-radius: 4px; background: #eef5ee; border: 1px solid #9c9; }
+.status.running { background: #fff6e0; border-color: #e0b050; }
+.note { color: #555; font-size: 0.9em; }
+.bar { background: #ddd; height: 8px; width: 300px; border-radius: 4px; display: inline-block; vertical-align: middle; }
+.bar span { background: #4c72b0; height: 8px; display: block; border-radius: 4px; }
+figure { margin: 0; page-break-inside: avoid; break-inside: avoid; }
+figcaption { color: #555; font-size: 0.85em; }
+@media print { body { max-width: none; margin: 0; } h2 { page-break-after: avoid; } table { page-break-inside: avoid; } }
+"""
+
+
+def _e(x) -> str:
+    return html.escape(str(x))
+
+
+def _num(x, fmt: str = ".6g", none: str = "–") -> str:
+    if x is None or (isinstance(x, float) and not np.isfinite(x)):
+        return none
+    return format(x, fmt)
+
+
+def _table(header: list, rows: list, left: int = 1) -> str:
+    """An HTML table; the first ``left`` columns left-aligned (text)."""
+    def cells(tag, values):
+        return "".join(f"<{tag}{' class=l' if k < left else ''}>{_e(v)}</{tag}>" for k, v in enumerate(values))
+
+    body = "".join(f"<tr>{cells('td', r)}</tr>" for r in rows)
+    return f"<table><tr>{cells('th', header)}</tr>{body}</table>"
+
+
+def _img(png: bytes, alt: str, caption: str = "") -> str:
+    src = "data:image/png;base64," + base64.b64encode(png).decode("ascii")
+    cap = f"<figcaption>{_e(caption)}</figcaption>" if caption else ""
+    return f'<figure><img alt="{_e(alt)}" src="{src}">{cap}</figure>'
+
+
+# -- sections -------------------------------------------------------------------------
+def _status(d: ReportData) -> str:
+    p = d.progress
+    cls = "status" if p["finished"] else "status running"
+    bar = f'<span class="bar"><span style="width:{100 * p["fraction"]:.0f}%"></span></span>'
+    return f'<p class="{cls}"><b>{_e(p["text"])}</b> {bar}</p>'
+
+
+def _gain(d: ReportData, row) -> str:
+    base = d.baseline_volume
+    return f"×{row['volume'] / base:.3f}" if base and row["feasible"] else "–"
+
+
+def _key_figures(d: ReportData) -> str:
+    rows = []
+    for x in d.designs:
+        r = x.row
+        z = (f"{r['z_min']:.4g} .. {r['z_max']:.4g}" if r["z_min"] is not None and np.isfinite(r["z_min"]) else "–")
+        height = r["z_max"] - r["z_min"] if z != "–" else None
+        if r["task_box_fits"] is None:
+            task = "no task box"
+        else:
+            task = f"{'fits' if r['task_box_fits'] else 'does not fit'} (scale {_num(r['task_box_scale'], '.3g')})"
+        rows.append([x.label, x.trial_id, r["m"], _num(r["volume"], ".6g"), _num(r["volume_error"], ".2g"), _gain(d, r),
+                     z, _num(height, ".4g"), f"{r['components']} / {r['holes']}", _num(r["mean_margin"], ".3g"), task,
+                     _num(r["frame_volume"], ".4g"), "yes" if r["feasible"] else f"no: {r['reason']}"])
+    head = ["design", "trial", "m", "volume [m³]", "± [m³]", "gain over baseline", "z-range [m]", "height [m]",
+            "components / holes", "mean closure margin", "task box", "frame volume [m³]", "feasible"]
+    out = _table(head, rows)
+    if d.best_info:
+        b = d.best_info
+        out += (f"<p>Best design: trial {b['trial_id']}"
+                + (f", one of {b['pareto_size']} designs on the Pareto front (the one of largest volume)"
+                   if b["pareto_size"] > 1 else "")
+                + f". Write it as a robot file with <code>cdpr-design best {_e(d.folder)}</code>, then recompute "
+                f"its volume with <code>{_e(b['reproduce'])}</code>.</p>")
+    else:
+        out += f"<p><b>No best design yet:</b> {_e(d.best_note)}.</p>"
+    if not d.baselines:
+        out += '<p class="note">The study has no baseline trial (optimiser.baselines), so no gain is given.</p>'
+    return out
+
+
+def _definition(d: ReportData) -> str:
+    c = d.config
+    rows = []
+    for m, sp in c.designs.items():
+        rows.append(["design space", f"m = {m}: base anchors '{sp.base_mode}', attachments '{sp.attach_mode}', "
+                     f"symmetry '{sp.symmetry}', {len(sp.parameters)} parameters"
+                     + (f", frame scale {sp.frame_scale}" if sp.frame_scale else "")])
+    fb = next(iter(c.designs.values()))
+    rows.append(["frame box [m]", _box_text(fb.frame)])
+    rows.append(["platform box [m]", _box_text(fb.platform)])
+    rows.append(["orientations (roll, pitch, yaw) [deg]", "; ".join(_rpy_text(r) for r in d.orientations_rpy)])
+    rows.append(["evaluation", f"tol {c.tol:g} (relative volume), z-range {c.z_range or 'whole frame'}, "
+                 f"{c.margin_samples} margin samples, time limit {_num(c.max_seconds, 'g')} s"])
+    rows.append(["objective", "maximise the orientation-set workspace volume"
+                 + (f"; minimise {', '.join(c.minimise)}" if c.minimise else "")])
+    cons = []
+    if c.task_box is not None:
+        cons.append(f"task box {_box_text(np.asarray(c.task_box).reshape(3, 2).T)} must fit")
+    if c.min_anchor_distance:
+        cons.append(f"anchors and attachments at least {c.min_anchor_distance:g} m apart")
+    if c.min_mean_margin is not None:
+        cons.append(f"mean closure margin ≥ {c.min_mean_margin:g}")
+    rows.append(["constraints", "; ".join(cons) or "none"])
+    target = f"{c.trials} trials" if c.trials is not None else f"{c.hours:g} h"
+    rows.append(["optimiser", f"{c.sampler}, seed {c.seed}, target {target}; baselines: {', '.join(c.baselines) or 'none'}"])
+    return (_table(["", ""], rows, left=2)
+            + f"<details><summary>study.toml as stored in the results folder</summary><pre>{_e(d.study_text)}</pre></details>")
+
+
+def _box_text(box) -> str:
+    lo, hi = np.asarray(box, dtype=float)
+    return ", ".join(f"{a} {l:.4g} .. {h:.4g}" for a, l, h in zip("xyz", lo, hi))
+
+
+def _rpy_text(r) -> str:
+    return "(" + ", ".join(f"{a + 0.0:.3g}" for a in r) + ")"  # + 0.0: no "-0"
+
+
+def _anchor_tables(d: ReportData) -> str:
+    out = []
+    for x in d.designs:
+        if x.robot is None:
+            continue
+        rows = [[i + 1, *(f"{v:.4f}" for v in A), *(f"{v:.4f}" for v in b)]
+                for i, (A, b) in enumerate(zip(x.robot.base, x.robot.platform))]
+        out.append(f"<h3>{_e(x.label)} (trial {x.trial_id})</h3>"
+                   + _table(["cable", "A x", "A y", "A z", "b x", "b y", "b z"], rows))
+    return ("<p>Base anchors A<sub>i</sub> in the world frame and platform attachments b<sub>i</sub> in the "
+            "platform frame, metres.</p>" + "".join(out))
+
+
+def _orientation_volumes(d: ReportData) -> str:
+    labels = [_rpy_text(r) for r in d.orientations_rpy]
+    rows = []
+    for k, label in enumerate(labels):
+        rows.append([label] + [_num(x.row["orientation_volumes"][k], ".6g") if x.row["orientation_volumes"] is not None
+                               else "–" for x in d.designs])
+    if len(labels) > 1:
+        rows.append(["orientation set (all at once)"] + [_num(x.row["volume"], ".6g") for x in d.designs])
+    return _table(["orientation (roll, pitch, yaw) [deg]"] + [f"{x.label} [m³]" for x in d.designs], rows)
+
+
+def _importances(d: ReportData, figures) -> str:
+    out = ""
+    if d.importances:
+        out += _img(figures.png_bytes(figures.importance_figure(d.importances)), "parameter importances",
+                    "How much each design parameter decides whether a trial reaches the top quarter of volumes "
+                    "(optuna's PED-ANOVA evaluator over the complete trials). Parameters belong to the "
+                    "generator cable j of each symmetry orbit: base{j}_h is its anchor's height along its post, "
+                    "base{j}_s its position along its face, attach{j}_x/y/z its attachment in the platform box, all "
+                    "normalised to [0, 1] in their box.")
+        for m, imp in d.importances.items():
+            out += _table([f"parameter (m = {m})", "importance"], [[k, f"{v:.3f}"] for k, v in imp.items()])
+    if d.importance_note:
+        out += f'<p class="note">Parameter importances: {_e(d.importance_note)}.</p>'
+    return out
+
+
+def _fig2(d: ReportData, figures) -> str:
+    """The Fig. 2 arrangement of the best design at mid-height (one exact cross-section, traced now)."""
+    from ..section import trace_slice
+
+    x = d.best
+    if x is None or x.robot is None or x.row["z_min"] is None or not np.isfinite(x.row["z_min"]):
+        return '<p class="note">No feasible best design: no cross-section to draw.</p>'
+    z = (x.row["z_min"] + x.row["z_max"]) / 2
+    R = d.config.orientations[0]
+    sl = trace_slice(x.robot, z, R, prune=x.robot.m >= 10)
+    title = f"best design, z = {z:.4g} m, orientation {_rpy_text(d.orientations_rpy[0])}°: area {sl.area:.6g} m²"
+    return _img(figures.png_bytes(figures.slice_figure(sl, title)), "cross-section arrangement",
+                "The seed paper's Fig. 2 for the best design at mid-height: every curve det W_S = 0 of six cables "
+                "(thin), their intersection points (dots), the exact boundary (thick) and the wrench-closure "
+                "cross-section (shaded).")
+
+
+def _reasons(d: ReportData) -> str:
+    r = d.reasons
+    n = len(d.trials)
+    if r is None or r.empty:
+        return f"<p>All {n} complete trials are feasible.</p>"
+    bad = int(r["trials"].sum())
+    return (f"<p>{bad} of {n} complete trials are infeasible and score a volume of 0. Their reasons, with the "
+            "numbers replaced by #:</p>"
+            + _table(["reason", "trials", "example"], [[k, c, e] for k, c, e in r.itertuples(index=False)], left=3))
+
+
+def _per_m(d: ReportData, figures) -> str:
+    if d.per_m is None:
+        return ""
+    rows = [[m, t, f, _num(v, ".6g"), "–" if b is None or b != b else int(b)]
+            for m, t, f, v, b in d.per_m.itertuples(index=False)]
+    return ("<h2>Cable counts</h2>" + _table(["m", "trials", "feasible", "best volume [m³]", "best trial"], rows, left=0)
+            + _img(figures.png_bytes(figures.per_m_figure(d.per_m, d.trials)), "best volume per cable count",
+                   "Best workspace volume per cable count (bars) over the volume of every feasible trial (dots)."))
+
+
+def render(d: ReportData) -> str:
+    """The report of ``d`` as one HTML document (every figure embedded as a data: URI)."""
+    from . import figures
+
+    c = d.config
+    frame_box = next(iter(c.designs.values())).frame
+    labels = [_rpy_text(r) for r in d.orientations_rpy]
+    designs = d.designs
+    parts = [f"<h1>Design report: {_e(c.name)}</h1>",
+             f"<p>{_e(c.description)}</p>" if c.description else "",
+             f'<p class="note">Results folder <code>{_e(d.folder)}</code>; report written '
+             f'{datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC by cdpr-design. Lengths in metres, areas in m², '
+             f"volumes in m³; the workspace is the wrench-closure workspace (WCW) traced exactly.</p>",
+             _status(d), "<h2>Key figures</h2>", _key_figures(d), "<h2>Study definition</h2>", _definition(d)]
+    if designs:
+        parts += ["<h2>Designs</h2>",
+                  _img(figures.png_bytes(figures.robots_figure(designs, frame_box, c.orientations[0])), "designs in 3-D",
+                       "Frame box (grey), base anchors (black, numbered), cables (blue) and the platform (red box of "
+                       "its attachments) placed at the workspace centre, first orientation of the set."),
+                  _anchor_tables(d),
+                  "<h2>Workspaces</h2>",
+                  _img(figures.png_bytes(figures.workspaces_figure(designs, frame_box, labels)), "workspaces",
+                       "Logged cross-section outlines stacked in 3-D (holes in red) and the area profile A(z) "
+                       "computed from the logged loops."),
+                  _fig2(d, figures),
+                  "<h3>Volume per orientation</h3>", _orientation_volumes(d),
+                  "<h2>Baseline against best</h2>",
+                  _img(figures.png_bytes(figures.comparison_figure(designs, labels, frame_box[:, 2],
+                                                                   c.task_box is not None)),
+                       "baseline against best", "Volume, z-range, mean closure margin"
+                       + (" and task-box scale" if c.task_box is not None else "") + " of each design.")]
+    if d.trials["feasible"].any():
+        parts.append(_img(figures.png_bytes(figures.trials_figure(d.trials)), "trials",
+                          "Every feasible trial: volume against the mean closure margin (how deep inside the "
+                          "workspace the cables stay balanced) and against the height of the workspace."))
+    parts += ["<h2>Optimisation history</h2>",
+              _img(figures.png_bytes(figures.history_figure(d.history)), "optimisation history",
+                   "Each complete trial's volume and the best so far, against the trial number and the time."),
+              _importances(d, figures), _per_m(d, figures), "<h2>Infeasible trials</h2>", _reasons(d)]
+    body = "\n".join(p for p in parts if p)
+    return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+            f'<meta name="viewport" content="width=device-width, initial-scale=1">'
+            f'<link rel="icon" href="data:,"><title>{_e(c.name)}: design report</title>'
+            f"<style>{_CSS}</style></head><body>\n{body}\n</body></html>\n")
+
+
+def write_report(results, out=None, pdf: bool = False) -> list[Path]:
+    """Write the report of the results folder ``results``; returns the files written.
+
+    ``out`` is the HTML file (default ``results/report.html``); with ``pdf`` the same report
+    is also printed by headless Chromium to the PDF beside it (``out`` may then name the
+    ``.pdf`` file instead).  Every file is written atomically; nothing is written when
+    reading, rendering or printing fails.
+    """
+    from .._files import write_text_atomic
+    from ..errors import InputError
+    from . import pdf as pdf_mod
+
+    folder = Path(results)
+    target = Path(out) if out else folder / "report.html"
+    allowed = {".html", ".pdf"} if pdf else {".html"}
+    if target.suffix.lower() not in allowed:
+        raise InputError(f"--out: expected a {' or '.join(sorted(allowed))} file name, got {str(target)!r}")
+    html_path, pdf_path = target.with_suffix(".html"), target.with_suffix(".pdf")
+    chromium = pdf_mod.find_chromium() if pdf else None  # fail before any work
+    text = render(load_report(folder))
+    if pdf:
+        pdf_mod.print_pdf(text, pdf_path, chromium)
+    write_text_atomic(html_path, text)
+    return [html_path] + ([pdf_path] if pdf else [])
