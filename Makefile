@@ -17,6 +17,8 @@ $(STAMP): pyproject.toml
 run: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(VENV)/bin/cdpr-design optimise studies/quickstart.toml --workers 2
 	$(VENV)/bin/cdpr-design best results/quickstart
+	OPENBLAS_NUM_THREADS=1 $(VENV)/bin/cdpr-design report results/quickstart
+	@echo "open the report: $(CURDIR)/results/quickstart/report.html"
 
 test: $(STAMP)
 	scripts/run_tests.sh $(PY)

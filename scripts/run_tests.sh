@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # The test suite with its services: a throwaway PostgreSQL server for the distributed
-# study tests (scripts/test_postgres.sh), stopped again however pytest ends.
+# study tests (scripts/test_postgres.sh), stopped again however pytest ends, and headless
+# Chromium for the report's browser test (scripts/install_chromium.sh installs it if missing).
 #   scripts/run_tests.sh PYTHON [pytest args...]
 set -euo pipefail
 py=${1:?usage: run_tests.sh PYTHON [pytest args]}
 shift
 here=$(cd "$(dirname "$0")" && pwd)
+"$here/install_chromium.sh"
+export CDPR_REQUIRE_BROWSER=1
 pgdir=$(mktemp -d -u /tmp/cdpr-test-pg.XXXXXX)
 trap '"$here/test_postgres.sh" stop "$pgdir"' EXIT
 CDPR_TEST_POSTGRES_URL=$("$here/test_postgres.sh" start "$pgdir")

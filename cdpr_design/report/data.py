@@ -63,7 +63,10 @@ class ReportData:
 
     @property
     def designs(self) -> list:
-        return self.baselines + ([self.best] if self.best is not None else [])
+        """The baselines, then the best design (once, when it is a baseline)."""
+        if self.best is None:
+            return list(self.baselines)
+        return [b for b in self.baselines if b.trial_id != self.best.trial_id] + [self.best]
 
     @property
     def baseline_volume(self) -> float | None:
@@ -313,7 +316,8 @@ def load_report(results) -> ReportData:
         data.best_note = str(exc)
     else:
         row = trials[trials["trial_id"] == data.best_info["trial_id"]].iloc[0]
-        data.best = _design(folder, row, "best")
+        label = f"best = baseline {row['baseline']}" if isinstance(row["baseline"], str) else "best"
+        data.best = _design(folder, row, label)
     data.history = best_so_far(trials)
     data.importances, data.importance_note = param_importances(study, config)
     if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:

@@ -131,7 +131,7 @@ def _definition(d: ReportData) -> str:
     rows.append(["constraints", "; ".join(cons) or "none"])
     target = f"{c.trials} trials" if c.trials is not None else f"{c.hours:g} h"
     rows.append(["optimiser", f"{c.sampler}, seed {c.seed}, target {target}; baselines: {', '.join(c.baselines) or 'none'}"])
-    return (_table(["", ""], rows, left=2)
+    return (_table(["what", "setting"], rows, left=2)
             + f"<details><summary>study.toml as stored in the results folder</summary><pre>{_e(d.study_text)}</pre></details>")
 
 

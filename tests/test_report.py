@@ -1,0 +1,255 @@
+"""Design reports: content read back from the HTML, bad input, partial studies, and the page in a browser.
+
+The browser test drives Debian's headless Chromium through its own chromedriver
+(``/usr/bin/chromium``, ``/usr/bin/chromedriver``; scripts/install_chromium.sh installs
+them).  It skips when they are missing unless ``CDPR_REQUIRE_BROWSER=1`` (set by
+``make test``), which turns the skip into a failure.
+"""
+
+from __future__ import annotations
+
+import base64
+import os
+import shutil
+import tempfile
+from html.parser import HTMLParser
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cdpr_design.design import StudyConfig, log
+from cdpr_design.design.study import run_study
+from cdpr_design.report.data import load_report
+
+from test_optimise import REPO, run_cli, tiny_study, write_study
+
+CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
+
+
+class _Page(HTMLParser):
+    """Images, links and table cells of a report."""
+
+    def __init__(self):
+        super().__init__()
+        self.imgs, self.urls, self.cells, self._cell = [], [], [], None
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag == "img":
+            self.imgs.append(attrs.get("src", ""))
+        for key in ("src", "href"):
+            if key in attrs:
+                self.urls.append(attrs[key])
+        if tag in ("td", "th"):
+            self._cell = ""
+
+    def handle_data(self, data):
+        if self._cell is not None:
+            self._cell += data
+
+    def handle_endtag(self, tag):
+        if tag in ("td", "th") and self._cell is not None:
+            self.cells.append(self._cell.strip())
+            self._cell = None
+
+
+def parse(path: Path) -> _Page:
+    page = _Page()
+    page.feed(path.read_text(encoding="utf-8"))
+    return page
+
+
+def make_study(tmp: Path, trials: int | None = None, **changes) -> Path:
+    config = StudyConfig.from_toml(write_study(tmp, tiny_study(**changes)))
+    run_study(config, tmp / "res", trials=trials)
+    return tmp / "res"
+
+
+@pytest.fixture(scope="module")
+def study8(tmp_path_factory):
+    return make_study(tmp_path_factory.mktemp("report8"), **{"optimiser.trials": 5})
+
+
+@pytest.fixture(scope="module")
+def study78(tmp_path_factory):
+    return make_study(tmp_path_factory.mktemp("report78"), **{
+        "design.m": [7, 8], "design.symmetry": "none", "optimiser.baselines": [], "optimiser.trials": 4})
+
+
+@pytest.fixture(scope="module")
+def report8(study8, tmp_path_factory):
+    from cdpr_design.cli import main
+
+    out = tmp_path_factory.mktemp("html") / "report.html"
+    assert main(["report", str(study8), "--out", str(out)]) == 0
+    return out
+
+
+def assert_self_contained(page: _Page) -> None:
+    assert page.imgs, "no figure"
+    for src in page.imgs:
+        assert src.startswith("data:image/png;base64,"), src[:60]
+        assert base64.b64decode(src.split(",", 1)[1])[:8] == b"\x89PNG\r\n\x1a\n"
+    assert all(u.startswith("data:") or u.startswith("#") for u in page.urls), [u[:40] for u in page.urls]
+
+
+# -- content ----------------------------------------------------------------------------
+def test_report_holds_the_best_and_baseline_designs(study8, report8):
+    rows = log.read_trials(study8)
+    page = parse(report8)
+    assert_self_contained(page)
+    text = report8.read_text(encoding="utf-8")
+    best = rows[rows["feasible"]].sort_values("volume").iloc[-1]
+    base = rows[rows["baseline"].notna()].iloc[0]
+    assert f"{best['volume']:.6g}" in page.cells and f"{base['volume']:.6g}" in page.cells
+    assert f"×{best['volume'] / base['volume']:.3f}" in page.cells  # gain over the baseline
+    for heading in ("Key figures", "Study definition", "Designs", "Workspaces", "Volume per orientation",
+                    "Baseline against best", "Optimisation history", "Infeasible trials"):
+        assert f">{heading}<" in text, heading
+    assert "finished: 5 complete trial(s)" in text and "target 5 trials (100% done)" in text
+    # anchor tables: the best robot's base anchors, cable by cable, in metres
+    import tomllib
+
+    from cdpr_design import Robot
+
+    robot = Robot.from_dict(tomllib.loads(best["robot_toml"]))
+    assert f"best{' = baseline ' + best['baseline'] if best['trial_id'] == base['trial_id'] else ''} (trial {best['trial_id']})" in text
+    for k, A in enumerate(robot.base):
+        assert all(f"{v:.4f}" in page.cells for v in A), k
+    assert "importances need at least 10" in text  # 5 trials: too few, and the report says so
+    assert "Cable counts" not in text  # one cable count
+
+
+def test_area_profile_from_the_logged_loops_integrates_to_the_logged_volume(study8):
+    data = load_report(study8)
+    for d in data.designs:
+        a = d.areas[d.areas["orientation_id"] == d.shown_orientation].sort_values("z")
+        if d.row["volume"] > 0:
+            # the logged nodes are the quadrature's: the trapezoid rule on them is close to the volume
+            assert np.trapezoid(a["area"], a["z"]) == pytest.approx(d.row["volume"], rel=3e-2)
+    h = data.history
+    assert np.all(np.diff(h["best"]) >= 0) and h["best"].iloc[-1] == pytest.approx(data.best.row["volume"])
+
+
+def test_cable_count_study_reports_the_best_volume_per_m(study78, tmp_path, capsys):
+    out = tmp_path / "r.html"
+    code, stdout, err = run_cli(capsys, "report", study78, "--out", out)
+    assert code == 0, err
+    assert f"report written to {out}" in stdout
+    page = parse(out)
+    assert_self_contained(page)
+    text = out.read_text(encoding="utf-8")
+    assert ">Cable counts<" in text and "no baseline trial" in text
+    rows = log.read_trials(study78)
+    i = page.cells.index("best volume [m³]")
+    table = page.cells[i + 2:i + 2 + 5 * rows["m"].nunique()]  # after the "best trial" header
+    for m, g in rows.groupby("m"):
+        ok = g[g["feasible"]]
+        best = ok["volume"].max() if len(ok) else 0.0
+        k = table.index(str(m))
+        assert table[k + 3] == f"{best:.6g}", (m, table)
+
+
+# -- progress -------------------------------------------------------------------------
+def test_report_of_an_unfinished_study_says_how_far_it_is(tmp_path, capsys):
+    import optuna
+    from optuna.storages.journal import JournalFileBackend
+
+    res = make_study(tmp_path, trials=2, **{"optimiser.trials": 6, "optimiser.baselines": []})
+    storage = optuna.storages.JournalStorage(JournalFileBackend(str(res / "study.journal")))
+    optuna.load_study(study_name="tiny", storage=storage).ask()  # a trial a worker is running
+    code, _, err = run_cli(capsys, "report", res)
+    assert code == 0, err
+    text = (res / "report.html").read_text(encoding="utf-8")
+    assert "in progress: 2 complete trial(s)" in text and "target 6 trials (33% done)" in text
+    assert "1 running, 0 failed" in text
+
+
+# -- bad input ------------------------------------------------------------------------
+def _one_line_error(code, out, err, fragment):
+    assert code == 2 and not out
+    assert err.count("\n") == 1 and "Traceback" not in err and fragment in err, err
+
+
+def test_not_a_results_folder(tmp_path, capsys):
+    _one_line_error(*run_cli(capsys, "report", tmp_path), "not a study results folder")
+    _one_line_error(*run_cli(capsys, "report", tmp_path / "missing"), "no such results folder")
+    assert not list(tmp_path.iterdir())
+
+
+def test_empty_study(tmp_path, capsys):
+    import tomli_w
+
+    (tmp_path / "study.toml").write_text(tomli_w.dumps(tiny_study()))
+    _one_line_error(*run_cli(capsys, "report", tmp_path), "no complete trial yet")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["study.toml"]
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["--out", "r.txt"], "expected a .html file name"),
+    (["--out", "r.pdf"], "expected a .html file name"),
+    (["--out", "r.png", "--pdf"], "expected a .html or .pdf file name"),
+])
+def test_wrong_output_suffix(study8, tmp_path, capsys, argv, fragment):
+    argv = [a if a.startswith("--") else str(tmp_path / a) for a in argv]
+    _one_line_error(*run_cli(capsys, "report", study8, *argv), fragment)
+    assert not list(tmp_path.iterdir())
+
+
+def test_pdf_without_chromium_is_a_clear_error(study8, tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("CDPR_CHROMIUM", str(tmp_path / "no-chromium"))
+    _one_line_error(*run_cli(capsys, "report", study8, "--out", tmp_path / "r.html", "--pdf"), "needs Chromium")
+    assert not list(tmp_path.iterdir())
+
+
+# -- in the browser -------------------------------------------------------------------
+def need_browser():
+    if os.path.exists(CHROMIUM) and os.path.exists(CHROMEDRIVER):
+        return
+    message = f"{CHROMIUM} and {CHROMEDRIVER} are needed (scripts/install_chromium.sh)"
+    if os.environ.get("CDPR_REQUIRE_BROWSER") == "1":
+        pytest.fail(message)
+    pytest.skip(message)
+
+
+def test_pdf_report(study8, tmp_path, capsys):
+    need_browser()
+    code, stdout, err = run_cli(capsys, "report", study8, "--out", tmp_path / "r.pdf", "--pdf")
+    assert code == 0, err
+    assert (tmp_path / "r.pdf").read_bytes()[:5] == b"%PDF-" and (tmp_path / "r.html").is_file()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.html", "r.pdf"]
+
+
+def test_report_opens_in_headless_chromium(report8):
+    need_browser()
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    profile = tempfile.mkdtemp(prefix="cdpr-chromium-")
+    options = webdriver.ChromeOptions()
+    options.binary_location = CHROMIUM
+    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 "--disable-dev-shm-usage", f"--user-data-dir={profile}", "--window-size=1200,900"):
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    try:
+        driver.set_page_load_timeout(30)
+        driver.get(report8.as_uri())
+        images = driver.execute_script(
+            "return Array.from(document.images).map(i => [i.alt, i.complete, i.naturalWidth]);")
+        assert len(images) >= 6
+        assert all(complete and width > 0 for _, complete, width in images), images
+        assert driver.title.endswith("design report")
+        errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
+        assert not errors, errors
+        height = driver.execute_script("return document.documentElement.scrollHeight;")
+        driver.set_window_size(1200, min(int(height) + 100, 12000))
+        shot = REPO / "results" / "report_screenshot.png"
+        shot.parent.mkdir(exist_ok=True)
+        assert driver.save_screenshot(str(shot)) and shot.stat().st_size > 10_000
+    finally:
+        driver.quit()
+        shutil.rmtree(profile, ignore_errors=True)
