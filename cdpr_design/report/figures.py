@@ -224,8 +224,11 @@ def workspaces_figure(designs, frame_box, orientation_labels):
     ax = fig.add_subplot(1, n + 1, n + 1)
     for k, d in enumerate(designs):
         a = d.areas[d.areas["orientation_id"] == d.shown_orientation].sort_values("z")
-        if len(a):
-            ax.plot(a["area"], a["z"], "-", lw=1.6, color=_COLOURS[k % len(_COLOURS)], label=d.label)
+        if len(a):  # empty below z_min and above z_max: the flat faces close the profile
+            z_lo, z_hi = d.row["z_min"], d.row["z_max"]
+            ends = z_lo is not None and np.isfinite(z_lo)
+            ax.plot(np.r_[0, a["area"], 0] if ends else a["area"], np.r_[z_lo, a["z"], z_hi] if ends else a["z"],
+                    "-", lw=1.6, color=_COLOURS[k % len(_COLOURS)], label=d.label)
         if d.shown_orientation == -1:
             for j, label in enumerate(orientation_labels):
                 o = d.areas[d.areas["orientation_id"] == j].sort_values("z")
@@ -324,6 +327,9 @@ def comparison_figure(designs, orientation_labels, frame_z, task_box: bool):
     ax = axes[2]
     margins = [d.row["mean_margin"] if d.row["mean_margin"] is not None else np.nan for d in designs]
     ax.bar(x, np.nan_to_num(margins), color=colours)
+    if np.all(np.isnan(margins)):
+        ax.text(0.5, 0.5, "not computed\n(evaluation.margin_samples = 0)", ha="center", va="center",
+                transform=ax.transAxes, fontsize=8, color="#555555")
     ax.set_title("mean closure margin", fontsize=10)
     if task_box:
         ax = axes[3]
