@@ -433,6 +433,20 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_refine(args) -> int:
+    from .design.refine import refine_study
+
+    if args.iterations < 1:
+        raise InputError(f"--iterations: expected an integer >= 1, got {args.iterations}")
+    done = refine_study(args.results, args.trials, storage=args.storage, iterations=args.iterations,
+                        progress=lambda msg: print(msg, file=sys.stderr, flush=True))
+    for r in done:
+        status = f"gain x{r.gain:.4f}" if not r.reason else f"infeasible: {r.reason}"
+        print(f"trial {r.from_trial} -> trial {r.trial_id}: volume {r.volume_before:.6g} -> {r.volume_after:.6g} m³ "
+              f"({status}; {r.iterations} iterations, {r.evaluations} evaluations, {r.seconds:.0f} s)")
+    return 0
+
+
 # -- parser ---------------------------------------------------------------------------
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cdpr-design", description="Design cable robots around their exact wrench-closure workspace.")
@@ -504,6 +518,13 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="FILE.html", help="report file to write (default: DIR/report.html)")
     p.add_argument("--pdf", action="store_true", help="also print the report to FILE.pdf with headless Chromium")
     p.set_defaults(func=cmd_report)
+
+    p = sub.add_parser("refine", help="polish a study's best trials with the exact volume gradient (L-BFGS-B)")
+    p.add_argument("results", metavar="DIR", help="a study's results folder")
+    p.add_argument("--trials", type=int, default=1, help="how many of the best trials to refine (default 1)")
+    p.add_argument("--iterations", type=int, default=8, help="L-BFGS-B iterations per trial (default 8)")
+    p.add_argument("--storage", metavar="URL", help="the study's RDB storage, if not the folder's journal")
+    p.set_defaults(func=cmd_refine)
 
     return parser
 

@@ -39,7 +39,7 @@ def _schema():
         ("mean_margin", f64), ("task_box_fits", pa.bool_()), ("task_box_scale", f64),
         ("orientation_volumes", pa.list_(f64)), ("feasible", pa.bool_()), ("reason", s), ("robot_toml", s),
         ("seconds_evaluation", f64), ("seconds_trial", f64), ("started", pa.timestamp("us", tz="UTC")),
-        ("finished", pa.timestamp("us", tz="UTC")), ("worker", s), ("warnings", s),
+        ("finished", pa.timestamp("us", tz="UTC")), ("worker", s), ("warnings", s), ("refined_from", i64),
     ])
 
 

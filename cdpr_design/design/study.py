@@ -123,7 +123,7 @@ def open_study(config: StudyConfig, out: Path, storage_url: str | None, seed: in
 
 def _retry_failed(study, trial) -> None:
     """Enqueue a failed trial's parameters again, once (marked ``retry_of``)."""
-    attrs = {k: v for k, v in trial.user_attrs.items() if k in ("m", "baseline", "fit_residual")}
+    attrs = {k: v for k, v in trial.user_attrs.items() if k in ("m", "baseline", "fit_residual", "refined_from")}
     study.enqueue_trial(trial.params, user_attrs={**attrs, "retry_of": trial.number})
 
 
@@ -225,6 +225,7 @@ def _objective(config: StudyConfig, out: Path, sandbox: Sandbox):
         row = outcome.row
         row.update(trial_id=trial.number, state="COMPLETE", values=outcome.values, params_json=json.dumps(trial.params),
                    baseline=trial.user_attrs.get("baseline"), fit_residual=trial.user_attrs.get("fit_residual"),
+                   refined_from=trial.user_attrs.get("refined_from"),
                    seconds_trial=time.perf_counter() - t0, started=trial.datetime_start,
                    finished=datetime.now(timezone.utc), worker=_worker_name())
         log.write_trial(out, row, outcome.slices)

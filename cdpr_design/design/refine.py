@@ -1,0 +1,125 @@
+"""Gradient-based polish of a study's best trials (scipy L-BFGS-B on the exact volume gradient).
+
+Each of the K best feasible trials is refined within its design space's bounds
+(categorical parameters stay fixed): the objective is the evaluator's volume at the
+study's tolerance and orientation set, its gradient :func:`~cdpr_design.gradient.volume_gradient`
+chained through the design space.  The refined parameters are then run as a new trial of
+the study (enqueued with ``refined_from``), so they are evaluated, constrained and logged
+to parquet exactly like every other trial; the gain is measured on those logged volumes.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError
+from ..gradient import design_gradient, volume_gradient
+from ..workspace import evaluate_workspace
+from . import log
+from .config import StudyConfig
+
+__all__ = ["Refinement", "refine_params", "refine_study"]
+
+
+@dataclass
+class Refinement:
+    """One refined trial: where it started and what the new trial logged."""
+
+    from_trial: int
+    trial_id: int
+    volume_before: float  # logged volume of the unrefined trial [m³]
+    volume_after: float  # logged volume of the refined trial [m³] (0 if infeasible)
+    iterations: int
+    evaluations: int
+    seconds: float
+    reason: str  # why the refined design is infeasible, or ""
+
+    @property
+    def gain(self) -> float:
+        return self.volume_after / self.volume_before if self.volume_before > 0 else float("nan")
+
+
+def refine_params(config: StudyConfig, design, params: dict, *, iterations: int = 8,
+                  gradient_tol: float = 1e-2) -> tuple[dict, int, int]:
+    """L-BFGS-B from ``params`` (unprefixed); returns (best params seen, iterations, evaluations)."""
+    from scipy.optimize import minimize
+
+    free = [p for p in design.parameters if not p.choices]
+    names = [p.name for p in free]
+    x0 = np.array([params[n] for n in names], dtype=float)
+    bounds = [(p.low, p.high) for p in free]
+    best = {"volume": -np.inf, "params": dict(params)}
+    count = [0]
+
+    def full(x):
+        out = dict(params)
+        out.update({n: float(v) for n, v in zip(names, x)})
+        return out
+
+    def f_and_grad(x):
+        count[0] += 1
+        p = full(x)
+        try:
+            robot = design.robot(p)
+        except Exception:  # a degenerate point: no volume, no direction
+            return 0.0, np.zeros_like(x)
+        ws = evaluate_workspace(robot, config.orientations, tol=config.tol, z_range=config.z_range, margin_samples=0)
+        if ws.volume > best["volume"]:
+            best.update(volume=ws.volume, params=p)
+        if ws.empty:
+            return 0.0, np.zeros_like(x)
+        g = volume_gradient(robot, config.orientations, workspace=ws, tol=gradient_tol)
+        dp = design_gradient(design, p, g)
+        return -ws.volume, -np.array([dp[n] for n in names])
+
+    res = minimize(f_and_grad, x0, jac=True, method="L-BFGS-B", bounds=bounds,
+                   options={"maxiter": iterations, "maxfun": 3 * iterations})
+    return best["params"], int(res.nit), count[0]
+
+
+def refine_study(results, trials: int = 1, *, storage: str | None = None, iterations: int = 8,
+                 progress=None) -> list[Refinement]:
+    """Refine the ``trials`` best feasible trials of the study in ``results`` and log them as trials."""
+    from .study import _objective, open_study
+    from .objective import Sandbox
+
+    folder = Path(results)
+    if not (folder / "study.toml").is_file():
+        raise InputError(f"{folder}: not a study results folder (no study.toml)")
+    if int(trials) != trials or trials < 1:
+        raise InputError(f"--trials: expected an integer >= 1, got {trials}")
+    config = StudyConfig.from_toml(folder / "study.toml")
+    rows = log.read_trials(folder)
+    rows = rows[rows["feasible"]].sort_values(["objective", "trial_id"], ascending=[False, True]).head(trials)
+    if rows.empty:
+        raise InputError(f"{folder}: no feasible trial to refine")
+    study = open_study(config, folder, storage)
+    sandbox = Sandbox()
+    objective = _objective(config, folder, sandbox)
+    done = []
+    try:
+        for _, row in rows.iterrows():
+            t0 = time.perf_counter()
+            design = config.designs[int(row["m"])]
+            prefix = config.param_prefix(design.m)
+            params = {k[len(prefix):]: v for k, v in json.loads(row["params_json"]).items()}
+            if progress:
+                progress(f"refining trial {int(row['trial_id'])} (volume {row['volume']:.6g} m³)")
+            new, nit, nev = refine_params(config, design, params, iterations=iterations)
+            study.enqueue_trial({prefix + k: v for k, v in new.items()},
+                                user_attrs={"m": design.m, "refined_from": int(row["trial_id"])})
+            study.optimize(objective, n_trials=1)
+            tid = max(t.number for t in study.get_trials(deepcopy=False)
+                      if t.user_attrs.get("refined_from") == int(row["trial_id"]))
+            logged = log.read_trials(folder)
+            after = logged[logged["trial_id"] == tid].iloc[0]
+            done.append(Refinement(int(row["trial_id"]), tid, float(row["volume"]), float(after["objective"]), nit,
+                                   nev, time.perf_counter() - t0, after["reason"]))
+    finally:
+        sandbox.close(kill=True)
+    return done

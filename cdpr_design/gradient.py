@@ -1,0 +1,352 @@
+"""Exact gradients of cross-section areas and workspace volumes w.r.t. anchor coordinates.
+
+Each boundary arc of a cross-section lies on ``f_S(x, y; theta) = 0``, the determinant of
+the six unnormalised wrench columns ``[l_i ; (R b_i) x l_i]`` of a 6-set S (GUIDE §4),
+where theta are the base anchors ``A_i`` and platform attachments ``b_i``.  When theta
+moves, the arc moves along its normal with velocity ``-(df_S/dtheta) / |grad_xy f_S|``,
+so the area changes by the boundary integral (outward normal ``n``, region on the left)::
+
+    dA/dtheta = - \u222e (df_S/dtheta) (grad_xy f_S . n) / |grad_xy f_S|^2 ds
+
+(invariant to the scale and sign of f_S, so line and conic factors of f_S need no special
+care).  ``df_S/dtheta`` and ``grad_xy f_S`` come from casadi's automatic differentiation
+of the symbolic determinant, JIT-compiled when a C compiler is found.  The integral is a
+midpoint rule on the traced, densified boundary; box-bound arcs do not move.
+
+Where several 6-sets share one boundary component (symmetric robots), the boundary is
+not differentiable: a positive step follows the most restrictive curve and a negative
+step the least, so the area has one-sided derivatives.  We return their mean, the limit
+of central finite differences (and symmetric for symmetric robots).
+
+The volume gradient integrates ``dA/dtheta`` over z by adaptive Simpson quadrature in
+``z = z0 + (z1 - z0)(1 - cos(pi t))/2`` on the evaluator's z-range; for an orientation
+set, each piece of the set's boundary belongs to the orientation whose cross-section
+limits it there.  Where the area vanishes at the ends of the z-range, their motion adds
+nothing; a flat end (area > 0, the plane of k >= 3 horizontal coplanar cables) adds
+``A(z_end) dz_end/dtheta`` (see :func:`_flat_end_motion`).
+"""
+
+from __future__ import annotations
+
+import shutil
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from .orientations import orientation_set
+from .section import trace_slice
+
+__all__ = ["AreaGradient", "VolumeGradient", "area_gradient", "volume_gradient", "design_gradient"]
+
+_CHUNK = 512  # points per call of the mapped casadi function
+#: An end cross-section with area above this fraction of the mean area is a flat end.
+FLAT_END = 1e-3
+#: Cables horizontal within this fraction of the height at a flat end form its plane.
+FLAT_END_CABLES = 1e-3
+
+
+@lru_cache(maxsize=2)
+def _minor_function(jit: bool):
+    """casadi Function (x, y, z, R, A_S, B_S) -> f, grad_xy f, df/dA_S, df/dB_S, mapped over _CHUNK points."""
+    import casadi as ca
+
+    x, y, z = ca.SX.sym("x"), ca.SX.sym("y"), ca.SX.sym("z")
+    R, A, B = ca.SX.sym("R", 3, 3), ca.SX.sym("A", 3, 6), ca.SX.sym("B", 3, 6)
+    p = ca.vertcat(x, y, z)
+    columns = []
+    for i in range(6):
+        rb = R @ B[:, i]
+        l = A[:, i] - p - rb
+        columns.append(ca.vertcat(l, ca.cross(rb, l)))
+    f = ca.det(ca.horzcat(*columns))
+    outputs = [f, ca.gradient(f, ca.vertcat(x, y)), ca.gradient(f, ca.vec(A)), ca.gradient(f, ca.vec(B))]
+    opts = {"jit": True, "compiler": "shell", "jit_options": {"flags": ["-O1"], "verbose": False}} if jit else {}
+    return ca.Function("minor", [x, y, z, R, A, B], outputs, opts).map(_CHUNK)
+
+
+def _have_compiler() -> bool:
+    return shutil.which("gcc") is not None or shutil.which("cc") is not None
+
+
+def minor_derivatives(robot, sets: np.ndarray, points: np.ndarray, z: float, R: np.ndarray):
+    """f_S, grad_xy f_S (k, 2), df_S/dA_S (k, 6, 3) and df_S/db_S (k, 6, 3) at k points.
+
+    ``sets`` (k, 6) holds 0-based cable indices of each point's 6-set; ``points`` (k, 2) [m].
+    """
+    k = len(points)
+    fn = _minor_function(_have_compiler())
+    out = [np.zeros(k), np.zeros((k, 2)), np.zeros((k, 6, 3)), np.zeros((k, 6, 3))]
+    for s in range(0, k, _CHUNK):
+        e = min(s + _CHUNK, k)
+        n = e - s
+        pad = _CHUNK - n
+        S = np.concatenate([sets[s:e], np.repeat(sets[s:s + 1], pad, axis=0)])
+        P = np.concatenate([points[s:e], np.repeat(points[s:s + 1], pad, axis=0)])
+        A = robot.base[S].transpose(2, 0, 1).reshape(3, -1)  # (3, 6 * CHUNK): point-major blocks of 6 columns
+        Bm = robot.platform[S].transpose(2, 0, 1).reshape(3, -1)
+        Rm = np.tile(np.asarray(R, dtype=float), (1, _CHUNK))
+        f, g, dA, dB = fn(P[:, 0][None], P[:, 1][None], np.full((1, _CHUNK), z), Rm, A, Bm)
+        out[0][s:e] = np.asarray(f).ravel()[:n]
+        out[1][s:e] = np.asarray(g).T[:n]
+        out[2][s:e] = np.asarray(dA).T[:n].reshape(n, 6, 3)  # vec(A) is column-major: cable-major blocks of 3
+        out[3][s:e] = np.asarray(dB).T[:n].reshape(n, 6, 3)
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class AreaGradient:
+    """d(area)/d(base anchors) and d(area)/d(platform attachments) of one cross-section."""
+
+    z: float
+    area: float  # [m^2]
+    base: np.ndarray  # (m, 3) [m^2 / m]
+    platform: np.ndarray  # (m, 3) [m^2 / m]
+    singular: int  # boundary segments skipped where grad f_S vanishes (double components)
+
+
+def _set_polygon(slices):
+    """Shapely geometry of the intersection of traced cross-sections (outer loops minus holes)."""
+    import shapely
+
+    geom = None
+    for sl in slices:
+        outers = [shapely.Polygon(lp.points) for lp in sl.loops if not lp.hole and len(lp.points) >= 3]
+        holes = [shapely.Polygon(lp.points) for lp in sl.loops if lp.hole and len(lp.points) >= 3]
+        g = shapely.union_all([shapely.make_valid(o) for o in outers]) if outers else shapely.Polygon()
+        if holes:
+            g = g.difference(shapely.union_all([shapely.make_valid(h) for h in holes]))
+        geom = g if geom is None else geom.intersection(g)
+    return geom
+
+
+def _rings(geom):
+    """Boundary rings of a geometry, oriented with the region on the left: list of (k, 2) closed arrays."""
+    import shapely
+    from shapely.geometry.polygon import orient
+
+    rings = []
+    for poly in shapely.get_parts(geom):
+        if poly.geom_type != "Polygon" or poly.is_empty:
+            continue
+        poly = orient(poly, 1.0)  # exterior counter-clockwise, holes clockwise
+        rings.append(np.asarray(poly.exterior.coords))
+        rings.extend(np.asarray(r.coords) for r in poly.interiors)
+    return rings
+
+
+def area_gradient(robot, z: float, rotations=None, *, slices=None, prune: bool | None = None) -> AreaGradient:
+    """Gradient of the area of the cross-section at height ``z`` [m].
+
+    ``rotations``: one rotation or a set (the cross-section of the orientation-set
+    workspace, the intersection over the set).  ``slices``: the traced cross-sections,
+    if already at hand (one per rotation).
+    """
+    from scipy.spatial import cKDTree
+
+    Rs = orientation_set(rotations)
+    if slices is None:
+        prune = robot.m >= 10 if prune is None else prune
+        slices = [trace_slice(robot, z, R, prune=prune) for R in Rs]
+    m = robot.m
+    gA, gB = np.zeros((m, 3)), np.zeros((m, 3))
+    geom = _set_polygon(slices) if len(slices) > 1 else None
+    rings = _rings(geom) if geom is not None else [np.vstack([lp.points, lp.points[:1]]) for lp in slices[0].loops]
+    area = float(geom.area) if geom is not None else float(sum(lp.area for lp in slices[0].loops))
+    if not rings:
+        return AreaGradient(z, 0.0, gA, gB, 0)
+    # which arc (of which orientation) carries each boundary segment: nearest densified arc point
+    owner_pts, owner_arc = [], []
+    arcs = []
+    for j, sl in enumerate(slices):
+        for lp in sl.loops:
+            for arc in lp.arcs:
+                pts = arc.points
+                mids = 0.5 * (pts[1:] + pts[:-1])
+                owner_pts += [pts, mids]
+                owner_arc += [np.full(len(pts) + len(mids), len(arcs))]
+                arcs.append((j, arc))
+    tree = cKDTree(np.concatenate(owner_pts))
+    owner_arc = np.concatenate(owner_arc)
+    mids = np.concatenate([0.5 * (r[1:] + r[:-1]) for r in rings])
+    normals = np.concatenate([np.c_[r[1:, 1] - r[:-1, 1], r[:-1, 0] - r[1:, 0]] for r in rings])  # n ds, outward
+    _, idx = tree.query(mids)
+    seg_arc = owner_arc[idx]
+    # one evaluation per (segment, 6-set of its arc)
+    seg_ids, sets, which = [], [], []
+    for a in np.unique(seg_arc):
+        j, arc = arcs[a]
+        if arc.kind == "bound" or not arc.combinations:
+            continue
+        segs = np.flatnonzero(seg_arc == a)
+        for c, S in enumerate(arc.combinations):
+            seg_ids.append(segs)
+            sets.append(np.repeat(np.array(S)[None] - 1, len(segs), axis=0))
+            which.append(np.column_stack([np.full(len(segs), j), np.full(len(segs), c), np.full(len(segs), a)]))
+    if not seg_ids:
+        return AreaGradient(z, area, gA, gB, 0)
+    seg_ids = np.concatenate(seg_ids)
+    sets = np.concatenate(sets)
+    which = np.concatenate(which)
+    singular = 0
+    contrib_A = np.zeros((len(seg_ids), 6, 3))  # per (segment, 6-set): d(area)/d(A_S), d(area)/d(b_S)
+    contrib_B = np.zeros((len(seg_ids), 6, 3))
+    for j in np.unique(which[:, 0]):
+        rows = np.flatnonzero(which[:, 0] == j)
+        _, g, dA, dB = minor_derivatives(robot, sets[rows], mids[seg_ids[rows]], z, Rs[j])
+        g2 = np.sum(g * g, axis=1)
+        scale = np.sqrt(g2)
+        ok = scale > 1e-12 * (np.max(scale) if len(scale) else 1.0)
+        singular += int(np.sum(~ok))
+        w = np.where(ok, -np.sum(g * normals[seg_ids[rows]], axis=1) / np.where(ok, g2, 1.0), 0.0)
+        contrib_A[rows] = dA * w[:, None, None]
+        contrib_B[rows] = dB * w[:, None, None]
+    # segments carried by one 6-set add up directly; shared components take the mean of
+    # the smallest and largest velocity per coordinate (see the module docstring)
+    arc_ncomb = {a: len(arcs[a][1].combinations) for a in np.unique(which[:, 2])}
+    single = np.array([arc_ncomb[a] == 1 for a in which[:, 2]])
+    rows = np.flatnonzero(single)
+    np.add.at(gA, sets[rows], contrib_A[rows])
+    np.add.at(gB, sets[rows], contrib_B[rows])
+    multi = np.flatnonzero(~single)
+    if multi.size:
+        full_A = np.zeros((len(multi), m, 3))
+        full_B = np.zeros((len(multi), m, 3))
+        np.add.at(full_A, (np.arange(len(multi))[:, None], sets[multi]), contrib_A[multi])
+        np.add.at(full_B, (np.arange(len(multi))[:, None], sets[multi]), contrib_B[multi])
+        segs = seg_ids[multi]
+        for s in np.unique(segs):
+            rows = np.flatnonzero(segs == s)
+            gA += 0.5 * (full_A[rows].min(axis=0) + full_A[rows].max(axis=0))
+            gB += 0.5 * (full_B[rows].min(axis=0) + full_B[rows].max(axis=0))
+    return AreaGradient(float(z), area, gA, gB, singular)
+
+
+@dataclass(frozen=True)
+class VolumeGradient:
+    """d(volume)/d(base anchors) and d(volume)/d(platform attachments) [m³/m]."""
+
+    volume: float  # by the gradient's own quadrature [m³] (compare with the evaluator's)
+    base: np.ndarray  # (m, 3)
+    platform: np.ndarray  # (m, 3)
+    z_range: tuple | None
+    nodes: int  # cross-sections traced
+    end_area: tuple  # area at the two ends of the z-range [m²]; 0 when the extent's motion is exact
+    singular: int
+    seconds: float
+
+    @property
+    def vector(self) -> np.ndarray:
+        """(6m,): base gradient then platform gradient, row-major."""
+        return np.concatenate([self.base.ravel(), self.platform.ravel()])
+
+
+def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3, max_evaluations: int = 800,
+                    workspace=None, prune: bool | None = None) -> VolumeGradient:
+    """Gradient of the (orientation-set) workspace volume w.r.t. every anchor coordinate.
+
+    Adaptive Simpson quadrature (with Richardson correction) of [A, dA/dtheta] in
+    ``z = z0 + (z1 - z0)(1 - cos(pi t))/2``: a panel is split until its correction is
+    below ``tol`` times the largest component of the integral (times the panel's share of
+    [0, 1]); the area profile's steep parts (nearly horizontal faces of the WCW) need it.
+    ``z_range`` defaults to the one of ``workspace`` (an evaluate_workspace result for the
+    same robot and orientations) or, without one, of a fresh evaluation at tol 1e-4.
+    """
+    import time
+
+    t0 = time.perf_counter()
+    Rs = orientation_set(orientations)
+    m = robot.m
+    if z_range is None:
+        if workspace is None:
+            from .workspace import evaluate_workspace
+
+            workspace = evaluate_workspace(robot, Rs, tol=1e-4, margin_samples=0)
+        z_range = workspace.z_range
+    if z_range is None:
+        return VolumeGradient(0.0, np.zeros((m, 3)), np.zeros((m, 3)), None, 0, (0.0, 0.0), 0,
+                              time.perf_counter() - t0)
+    z0, z1 = map(float, z_range)
+    cache: dict[float, np.ndarray] = {}
+    singular = [0]
+    ends = {}
+
+    def integrand(t: float) -> np.ndarray:
+        if t not in cache:
+            z = z0 + (z1 - z0) * (1 - np.cos(np.pi * t)) / 2
+            ag = area_gradient(robot, z, Rs, prune=prune)
+            singular[0] += ag.singular
+            if t in (0.0, 1.0):
+                ends[t] = ag.area
+            jac = (z1 - z0) * np.pi / 2 * np.sin(np.pi * t)
+            cache[t] = jac * np.concatenate([[ag.area], ag.base.ravel(), ag.platform.ravel()])
+        return cache[t]
+
+    def simpson(a, b):
+        return (b - a) / 6 * (integrand(a) + 4 * integrand((a + b) / 2) + integrand(b))
+
+    edges = np.linspace(0.0, 1.0, 17)
+    panels = [(a, b, simpson(a, b)) for a, b in zip(edges[:-1], edges[1:])]
+    scale = max(np.abs(sum(p[2] for p in panels)).max(), 1e-300)
+    total = np.zeros(1 + 6 * m)
+    while panels:
+        a, b, whole = panels.pop()
+        mid = (a + b) / 2
+        left, right = simpson(a, mid), simpson(mid, b)
+        correction = (left + right - whole) / 15
+        if np.abs(correction).max() <= tol * scale * (b - a) or b - a < 2.0 ** -16 or len(cache) >= max_evaluations:
+            total += left + right + correction
+        else:
+            panels += [(a, mid, left), (mid, b, right)]
+    gA, gB = total[1:1 + 3 * m].reshape(m, 3), total[1 + 3 * m:].reshape(m, 3)
+    end_area = (ends.get(0.0, 0.0), ends.get(1.0, 0.0))
+    for z_end, area, sign in ((z0, end_area[0], -1.0), (z1, end_area[1], 1.0)):
+        if area > FLAT_END * total[0] / (z1 - z0):
+            dzA, dzB = _flat_end_motion(robot, Rs, z_end, z1 - z0)
+            gA = gA + sign * area * dzA
+            gB = gB + sign * area * dzB
+    return VolumeGradient(float(total[0]), gA, gB, (z0, z1), len(cache), end_area, singular[0],
+                          time.perf_counter() - t0)
+
+
+def _flat_end_motion(robot, Rs, z_end: float, height: float) -> tuple[np.ndarray, np.ndarray]:
+    """d(z_end)/d(A), d(z_end)/d(b) of a flat end: the plane of the cables horizontal there.
+
+    A flat top or bottom is the plane where k >= 3 cables lie horizontal and coplanar:
+    ``z_end = A_iz - (R b_i)_z`` for each of them.  Moving the whole group moves the face;
+    moving one cable breaks the coplanarity (a kink), and we give it 1/k of the motion,
+    which is exact along any design space that keeps the group coplanar.
+    """
+    m = robot.m
+    best = None
+    for R in Rs:
+        heights = robot.base[:, 2] - robot.platform @ R[2]  # the platform z that makes cable i horizontal
+        near = np.flatnonzero(np.abs(heights - z_end) < FLAT_END_CABLES * height)
+        if len(near) >= 3 and (best is None or len(near) > len(best[1])):
+            best = (R, near)
+    dzA, dzB = np.zeros((m, 3)), np.zeros((m, 3))
+    if best is None:
+        return dzA, dzB
+    R, group = best
+    dzA[group, 2] = 1.0 / len(group)
+    dzB[group] = -R[2] / len(group)
+    return dzA, dzB
+
+
+def design_gradient(space, params: dict, grad: VolumeGradient, step: float = 1.0) -> dict:
+    """Chain rule: d(volume)/d(parameter) for the float parameters of a DesignSpace.
+
+    The map parameters -> anchors is affine in each parameter (bilinear with
+    ``frame_scale``), so a central difference of it with any step is exact.
+    """
+    out = {}
+    for p in space.parameters:
+        if p.choices:
+            continue
+        hi, lo = dict(params), dict(params)
+        hi[p.name] = params[p.name] + step
+        lo[p.name] = params[p.name] - step
+        bh, ph, _ = space.points(hi)
+        bl, pl, _ = space.points(lo)
+        out[p.name] = float(np.sum(grad.base * (bh - bl)) + np.sum(grad.platform * (ph - pl))) / (2 * step)
+    return out
