@@ -142,8 +142,6 @@ def area_gradient(robot, z: float, rotations=None, *, slices=None, prune: bool |
     workspace, the intersection over the set).  ``slices``: the traced cross-sections,
     if already at hand (one per rotation).
     """
-    from scipy.spatial import cKDTree
-
     Rs = orientation_set(rotations)
     if slices is None:
         prune = robot.m >= 10 if prune is None else prune
@@ -155,23 +153,25 @@ def area_gradient(robot, z: float, rotations=None, *, slices=None, prune: bool |
     area = float(geom.area) if geom is not None else float(sum(lp.area for lp in slices[0].loops))
     if not rings:
         return AreaGradient(z, 0.0, gA, gB, 0)
-    # which arc (of which orientation) carries each boundary segment: nearest densified arc point
-    owner_pts, owner_arc = [], []
-    arcs = []
+    # which arc (of which orientation) carries each boundary segment: the nearest arc segment
+    import shapely
+
+    pieces, piece_arc, arcs = [], [], []
     for j, sl in enumerate(slices):
         for lp in sl.loops:
             for arc in lp.arcs:
                 pts = arc.points
-                mids = 0.5 * (pts[1:] + pts[:-1])
-                owner_pts += [pts, mids]
-                owner_arc += [np.full(len(pts) + len(mids), len(arcs))]
+                pieces.append(np.stack([pts[:-1], pts[1:]], axis=1))
+                piece_arc.append(np.full(len(pts) - 1, len(arcs)))
                 arcs.append((j, arc))
-    tree = cKDTree(np.concatenate(owner_pts))
-    owner_arc = np.concatenate(owner_arc)
+    tree = shapely.STRtree(shapely.linestrings(np.concatenate(pieces)))
+    piece_arc = np.concatenate(piece_arc)
     mids = np.concatenate([0.5 * (r[1:] + r[:-1]) for r in rings])
     normals = np.concatenate([np.c_[r[1:, 1] - r[:-1, 1], r[:-1, 0] - r[1:, 0]] for r in rings])  # n ds, outward
-    _, idx = tree.query(mids)
-    seg_arc = owner_arc[idx]
+    pairs = tree.query_nearest(shapely.points(mids), all_matches=False)
+    nearest = np.empty(len(mids), dtype=int)
+    nearest[pairs[0]] = pairs[1]
+    seg_arc = piece_arc[nearest]
     # one evaluation per (segment, 6-set of its arc)
     seg_ids, sets, which = [], [], []
     for a in np.unique(seg_arc):

@@ -83,7 +83,7 @@ def refine_params(config: StudyConfig, design, params: dict, *, iterations: int 
 
 
 def refine_study(results, trials: int = 1, *, storage: str | None = None, iterations: int = 8,
-                 progress=None) -> list[Refinement]:
+                 gradient_tol: float = 1e-2, progress=None) -> list[Refinement]:
     """Refine the ``trials`` best feasible trials of the study in ``results`` and log them as trials."""
     from .study import _objective, open_study
     from .objective import Sandbox
@@ -110,7 +110,7 @@ def refine_study(results, trials: int = 1, *, storage: str | None = None, iterat
             params = {k[len(prefix):]: v for k, v in json.loads(row["params_json"]).items()}
             if progress:
                 progress(f"refining trial {int(row['trial_id'])} (volume {row['volume']:.6g} m³)")
-            new, nit, nev = refine_params(config, design, params, iterations=iterations)
+            new, nit, nev = refine_params(config, design, params, iterations=iterations, gradient_tol=gradient_tol)
             study.enqueue_trial({prefix + k: v for k, v in new.items()},
                                 user_attrs={"m": design.m, "refined_from": int(row["trial_id"])})
             study.optimize(objective, n_trials=1)

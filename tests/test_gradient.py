@@ -1,0 +1,157 @@
+"""Exact area and volume gradients against central finite differences, symmetry and refinement.
+
+References: central differences of the tracer's area and of the evaluator's volume (which
+never differentiate anything), with their own error estimated from two steps
+(Richardson) plus the evaluator's noise; mirror images of gradients computed here; the
+design-space chain rule against sums over the cables of an orbit.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+import pytest
+
+from cdpr_design import Robot, evaluate_workspace
+from cdpr_design.design import DesignSpace, StudyConfig, log
+from cdpr_design.gradient import area_gradient, design_gradient, volume_gradient
+from cdpr_design.section import trace_slice
+
+from test_optimise import tiny_study, write_study
+from test_workspace import perturbed_robot
+
+
+def moved(robot: Robot, part: str, i: int, c: int, h: float) -> Robot:
+    arr = getattr(robot, part).copy()
+    arr[i, c] += h
+    return robot.replace(**{part: arr})
+
+
+@pytest.mark.parametrize("part, i, c", [("base", 0, 0), ("base", 3, 1), ("platform", 0, 0), ("platform", 5, 2)])
+def test_area_gradient_matches_finite_differences(part, i, c):
+    robot, z, h = perturbed_robot(), 0.5, 1e-5
+    ag = area_gradient(robot, z)
+    fd = (trace_slice(moved(robot, part, i, c, h), z).area - trace_slice(moved(robot, part, i, c, -h), z).area) / (2 * h)
+    fd2 = (trace_slice(moved(robot, part, i, c, 2 * h), z).area
+           - trace_slice(moved(robot, part, i, c, -2 * h), z).area) / (4 * h)
+    fd_error = abs(fd - fd2) / 3 + 2e-12 / h  # truncation (Richardson) + area rounding
+    scale = max(np.abs(ag.base).max(), np.abs(ag.platform).max())
+    # the boundary integral is a midpoint rule on the densified arcs: O(h^2) ~ 1e-4 of the scale
+    assert abs(getattr(ag, part)[i, c] - fd) <= 4 * fd_error + 2e-4 * scale
+    assert ag.area == pytest.approx(trace_slice(robot, z).area, rel=1e-12)
+
+
+def test_area_gradient_of_an_orientation_set_is_limited_by_its_orientations():
+    from cdpr_design.orientations import orientation_set
+
+    robot, z, h = perturbed_robot(), 0.5, 1e-4  # densified polygons: too small an h sees their rounding
+    Rs = orientation_set("tilt:5")
+    ag = area_gradient(robot, z, Rs)
+
+    def set_area(r):
+        import shapely
+
+        g = None
+        for R in Rs:
+            sl = trace_slice(r, z, R)
+            poly = shapely.union_all([shapely.Polygon(lp.points) for lp in sl.loops if not lp.hole])
+            g = poly if g is None else g.intersection(poly)
+        return g.area
+
+    # (platform 0 x is a kink: two orientations limit the set along nearly the same curve)
+    for part, i, c in [("base", 3, 1), ("platform", 5, 2)]:
+        fd = (set_area(moved(robot, part, i, c, h)) - set_area(moved(robot, part, i, c, -h))) / (2 * h)
+        scale = max(np.abs(ag.base).max(), np.abs(ag.platform).max())
+        assert abs(getattr(ag, part)[i, c] - fd) <= 1e-3 * scale
+
+
+@lru_cache(maxsize=None)
+def ipanema_gradient():
+    robot = Robot.named("IPAnema 2")
+    ws = evaluate_workspace(robot, tol=1e-4, margin_samples=0)
+    return robot, ws, volume_gradient(robot, workspace=ws, tol=1e-2)
+
+
+def test_symmetric_robot_has_a_symmetric_gradient():
+    robot, _, g = ipanema_gradient()
+    scale = max(np.abs(g.base).max(), np.abs(g.platform).max())
+    for axis in (0, 1):
+        flip = np.ones(3)
+        flip[axis] = -1
+        for i in range(robot.m):  # the mirror image of cable i is a cable j of the robot
+            j = int(np.argmin(np.linalg.norm(robot.base - robot.base[i] * flip, axis=1)
+                              + np.linalg.norm(robot.platform - robot.platform[i] * flip, axis=1)))
+            assert np.allclose(robot.base[j], robot.base[i] * flip) and j != i
+            assert np.allclose(g.base[j], g.base[i] * flip, atol=2e-3 * scale)
+            assert np.allclose(g.platform[j], g.platform[i] * flip, atol=2e-3 * scale)
+
+
+def test_gradient_quadrature_reproduces_the_volume():
+    _, ws, g = ipanema_gradient()
+    assert g.volume == pytest.approx(ws.volume, rel=3e-3)
+    assert g.end_area[0] > 1 and g.end_area[1] > 1  # IPAnema 2 has flat ends: horizontal cables
+
+
+def test_design_gradient_is_the_chain_rule_over_each_orbit():
+    from dataclasses import replace
+
+    robot, _, g = ipanema_gradient()
+    frame = np.array([robot.base.min(0), robot.base.max(0)])
+    plat = np.array([robot.platform.min(0), robot.platform.max(0)])
+    space = DesignSpace(8, frame, plat, base="posts", symmetry="xy")
+    params, _ = space.project(robot)
+    placed = space.robot(params)  # the same cables as IPAnema 2, in the design's order
+    order = [int(np.argmin(np.linalg.norm(robot.base - a, axis=1) + np.linalg.norm(robot.platform - b, axis=1)))
+             for a, b in zip(placed.base, placed.platform)]
+    g = replace(g, base=g.base[order], platform=g.platform[order])
+    grad = design_gradient(space, params, g)
+    height = frame[1, 2] - frame[0, 2]
+    for j in range(space.n_orbits):  # orbit j: cables 4j..4j+3; base{j}_h moves their z by the frame height
+        assert grad[f"base{j}_h"] == pytest.approx(np.sum(g.base[4 * j:4 * j + 4, 2]) * height, rel=1e-9)
+        # attach{j}_x moves x by +-(platform width), the sign of each mirror image
+        signs = np.sign(placed.platform[4 * j:4 * j + 4, 0])
+        expected = np.sum(g.platform[4 * j:4 * j + 4, 0] * signs) * (plat[1, 0] - plat[0, 0])
+        assert grad[f"attach{j}_x"] == pytest.approx(expected, rel=1e-9)
+
+
+def test_volume_gradient_matches_finite_differences_of_the_evaluator():
+    robot = perturbed_robot()
+    ws = evaluate_workspace(robot, tol=1e-4, margin_samples=0)
+    g = volume_gradient(robot, workspace=ws, tol=3e-3)
+    scale = max(np.abs(g.base).max(), np.abs(g.platform).max())
+    part, i, c, h = "platform", 3, 1, 4e-3
+    vols = {}
+    for k in (-2, -1, 1, 2):
+        w = evaluate_workspace(moved(robot, part, i, c, k * h), tol=1e-5, margin_samples=0)
+        vols[k] = (w.volume, w.volume_error)
+    fd = (vols[1][0] - vols[-1][0]) / (2 * h)
+    fd2 = (vols[2][0] - vols[-2][0]) / (4 * h)
+    noise = (vols[1][1] + vols[-1][1]) / (2 * h)
+    fd_error = abs(fd - fd2) / 3 + noise
+    assert abs(g.platform[i, c] - fd) <= 4 * fd_error + 3e-3 * scale, (g.platform[i, c], fd, fd_error)
+
+
+def test_refine_improves_the_best_trial_of_a_small_study(tmp_path):
+    from cdpr_design.design.refine import refine_study
+    from cdpr_design.design.study import run_study
+
+    data = tiny_study(**{"optimiser.trials": 4, "optimiser.baselines": [], "design.symmetry": "xy"})
+    config = StudyConfig.from_toml(write_study(tmp_path, data))
+    out = tmp_path / "res"
+    run_study(config, out)
+    before = log.read_trials(out)
+    (done,) = refine_study(out, 1, iterations=2, gradient_tol=3e-2)
+    after = log.read_trials(out)
+    assert len(after) == len(before) + 1
+    new = after[after["refined_from"].notna()].iloc[0]
+    best = before.loc[before["objective"].idxmax()]
+    assert int(new["refined_from"]) == int(best["trial_id"]) == done.from_trial and int(new["trial_id"]) == done.trial_id
+    assert new["feasible"] and new["objective"] > best["objective"] and done.gain > 1
+
+
+def test_refine_bad_input(tmp_path, capsys):
+    from cdpr_design.cli import main
+
+    assert main(["refine", str(tmp_path)]) == 2
+    assert "not a study results folder" in capsys.readouterr().err
