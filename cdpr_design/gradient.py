@@ -61,7 +61,15 @@ def _minor_function(jit: bool):
         columns.append(ca.vertcat(l, ca.cross(rb, l)))
     f = ca.det(ca.horzcat(*columns))
     outputs = [f, ca.gradient(f, ca.vertcat(x, y)), ca.gradient(f, ca.vec(A)), ca.gradient(f, ca.vec(B))]
-    opts = {"jit": True, "compiler": "shell", "jit_options": {"flags": ["-O1"], "verbose": False}} if jit else {}
+    opts = {}
+    if jit:  # casadi writes (and removes) its C file and shared object in a temporary folder, not the cwd
+        import os
+        import tempfile
+
+        folder = os.path.join(tempfile.gettempdir(), f"cdpr-design-jit-{os.getuid()}")
+        os.makedirs(folder, exist_ok=True)
+        opts = {"jit": True, "compiler": "shell", "jit_name": "minor",
+                "jit_options": {"flags": ["-O1"], "verbose": False, "directory": folder + "/"}}
     return ca.Function("minor", [x, y, z, R, A, B], outputs, opts).map(_CHUNK)
 
 
