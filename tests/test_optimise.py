@@ -22,11 +22,12 @@ import numpy as np
 import pytest
 
 from cdpr_design import Robot, evaluate_workspace, wrench_closure
-from cdpr_design.cli import main
 from cdpr_design.design import DesignSpace, StudyConfig, fit_to_boxes, log
 from cdpr_design.design.best import pareto_mask
 from cdpr_design.design.objective import Sandbox, evaluate_design, min_distance
 from cdpr_design.errors import StudyFileError
+
+from test_cli import run as run_cli
 
 FAST = "Example spatial cross_8_cables"  # a 1 m cube: ~0.3 s per evaluation at tol 1e-2
 REPO = Path(__file__).resolve().parents[1]
@@ -57,13 +58,6 @@ def write_study(tmp_path: Path, data: dict, name: str = "study.toml") -> Path:
     return path
 
 
-def run_cli(capsys, *argv):
-    try:
-        code = main([str(a) for a in argv])
-    except SystemExit as exc:
-        code = exc.code
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def storage_trials(out: Path, study_name: str = "tiny", url: str | None = None):
