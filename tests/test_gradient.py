@@ -136,7 +136,9 @@ def test_refine_improves_the_best_trial_of_a_small_study(tmp_path):
     from cdpr_design.design.refine import refine_study
     from cdpr_design.design.study import run_study
 
-    data = tiny_study(**{"optimiser.trials": 4, "optimiser.baselines": [], "design.symmetry": "xy"})
+    # the quickstart's design space (IPAnema 2's frame, posts, x-y symmetry) at a coarse tolerance
+    data = tiny_study(**{"optimiser.trials": 4, "optimiser.baselines": [], "design.symmetry": "xy",
+                         "design.frame_robot": "IPAnema 2"})
     config = StudyConfig.from_toml(write_study(tmp_path, data))
     out = tmp_path / "res"
     run_study(config, out)
