@@ -740,7 +740,10 @@ def _edge(robot, z, start, direction, reach):
     return 0.5 * (lo + hi)
 
 
-@pytest.mark.parametrize("name, z", [("IPAnema 2", 3.0), ("WDPSS", 2.0), ("MACARM", 1.17), ("IPAnema 2", 4.6)])
+# MACARM at 0.84: interior lines through the corners (a chain of cells starting in a
+# corner sliver was once classified there: 4 dangling pieces, area 3.4454 vs 3.6783)
+@pytest.mark.parametrize("name, z", [("IPAnema 2", 3.0), ("WDPSS", 2.0), ("MACARM", 1.17), ("MACARM", 0.84),
+                                     ("IPAnema 2", 4.6)])
 def test_rectangle_closed_form(name, z):
     """IPAnema 2 / WDPSS / MACARM at identity: x = const, y = const sides."""
     robot = Robot.named(name)
@@ -1124,13 +1127,11 @@ def test_search_found_no_real_asymptote(name, angles, z):
     assert_grid(s, robot, z, R, n=200)
 
 
-BROKEN_LOOP_BUG = ("tracer bug: Sample IPAnema 3 at rpy(-20.435, 4.182, -15.423), z = -0.082: loop 1 jumps 1.16 m "
-                   "from (0.339, 3.819) (end of arc 2, S=(2,4,5,6,7,8)) to (0.864, 2.788) (start of arc 3, "
-                   "S=(3,4,5,6,7,8)); area 23.44 m^2, grid bracket [26.24, 27.48] m^2; dangling = 0")
-
-
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=BROKEN_LOOP_BUG)
 def test_search_found_broken_loop():
+    """Loop 1 jumped 1.16 m from (0.339, 3.819) (end of arc 2, S=(2,4,5,6,7,8)) to (0.864,
+    2.788) (start of arc 3, S=(3,4,5,6,7,8)); area 23.44 m^2 vs grid bracket [26.24, 27.48].
+    A chain of inherited cells had been classified in its first cell, a sliver at a point
+    where several curves meet; fixed by testing each chain at its widest cell."""
     robot = Robot.named("Sample IPAnema 3")
     R, z = rpy(-20.435181259506855, 4.182083330287249, -15.422662942825362), -0.08203215679592801
     s = trace_slice(robot, z, R)

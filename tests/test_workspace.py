@@ -165,12 +165,18 @@ def task_box_scale_bisected(rob: Robot, R: np.ndarray, box, k: int = 15, eps: fl
     return a
 
 
-def bisect_axis(rob: Robot, R, centre: np.ndarray, axis: int, sign: float, reach: float, eps: float) -> float:
-    """Coordinate where the ray from the (inside) centre along ±axis leaves the WCW."""
+def bisect_axis(rob: Robot, R, centre: np.ndarray, axis: int, sign: float, reach: float, eps: float,
+                tol: float = 1e-13) -> float:
+    """Coordinate where the ray from the (inside) centre along ±axis leaves the WCW.
+
+    The point test decides at ``tol``, far below its default (1e-9), which moves the
+    decided boundary inwards by about 1e-9 of the frame scale: on MACARM's box that
+    shrinks the area by 3.3e-9 relative (3.3e-13 at tol 1e-13).
+    """
     def inside(t):
         p = centre.copy()
         p[axis] += sign * t
-        return bool(wrench_closure(rob, p, R)[0])
+        return bool(wrench_closure(rob, p, R, tol=tol)[0])
 
     assert inside(0.0)
     a, b = 0.0, reach
@@ -254,7 +260,6 @@ def macarm_box():
     return box_lo, box_hi
 
 
-@pytest.mark.xfail(reason=f"{OPEN}: MACARM box volume 8.40964 vs closed form 8.42331 (1.6e-3)")
 def test_box_workspace_volume_closed_form(macarm_box):
     """V = A x height to 1e-6 relative at tol 1e-7."""
     lo, hi = macarm_box

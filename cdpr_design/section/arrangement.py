@@ -11,7 +11,9 @@ a point strictly between the two arcs (so nearer to them than to any other curve
 an arc is a boundary arc iff the cells on its two sides differ (the COWCW is open;
 GUIDE §4 step 4).  A cell whose two arcs both pass a slab boundary where neither of
 their components has a special point is the continuation of the cell between the
-same arcs in the previous slab: it inherits its classification, so the point test
+same arcs in the previous slab.  Such a chain of cells is classified once, at its
+widest cell: a chain often starts in a sliver next to a point where several curves
+meet, where the point test's margin vanishes and its decision is arbitrary.  The test
 runs about once per special point rather than once per cell and slab.
 """
 
@@ -250,23 +252,26 @@ def sweep(comps, degrees, points, owners, critical, corners_u, inside_box, class
     pos = np.clip(np.searchsorted(code[srt], prev), 0, len(code) - 1)
     found = free & (code[srt][pos] == prev)
     parent = np.where(found, srt[pos], np.arange(len(code)))
-    roots_ = parent == np.arange(len(code))
-    inside = np.zeros(len(code), dtype=bool)
-    test = roots_ & in_box
-    if test.any():
-        inside[test] = classify(cell_pts[test])
     while True:  # pointer jumping to the root of each chain
         nxt = parent[parent]
         if np.array_equal(nxt, parent):
             break
         parent = nxt
-    inside = inside[parent] & in_box
+    # each chain is tested once, at its widest cell in the box (see the module docstring)
+    width = np.where(in_box, v[hi_i] - v[lo_i], -1.0)
+    order = np.lexsort((-width, parent))
+    first = order[np.r_[True, parent[order][1:] != parent[order][:-1]]]
+    test = first[in_box[first]]
+    inside_chain = np.zeros(len(code), dtype=bool)
+    if test.size:
+        inside_chain[parent[test]] = classify(cell_pts[test])
+    inside = inside_chain[parent] & in_box
     below = np.zeros(len(v), dtype=bool)
     above = np.zeros(len(v), dtype=bool)
     above[lo_i] = inside
     below[hi_i] = inside
     return Sweep(us=us, slab=s, comp=c, rank=r, n_real=nr, v_mid=v, below=below, above=above,
-                 points=points, point_slab=k, involved=involved, n_cells=len(code), n_tests=int(test.sum()))
+                 points=points, point_slab=k, involved=involved, n_cells=len(code), n_tests=int(test.size))
 
 
 def boundary_runs(sw: Sweep) -> dict:
