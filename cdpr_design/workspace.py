@@ -9,10 +9,19 @@ slice, with polygon booleans (shapely) on the densified exact loops.
 * The z-extent is found, not assumed: a scan of the exact bound on z (the WCW lies in
   the convex hull of the points ``A_i - R b_i``), then bisection on emptiness at every
   empty/non-empty transition, to ``tol`` times that height.
+* A(z) is analytic only while the cross-section keeps its combinatorial type (which
+  6-sets carry its arcs, loop by loop; see :func:`_signature`): where the type changes
+  it has kinks, square-root points or jumps, which fool a quadrature's error estimate
+  (IPAnema 2 rolled 5° came out 3 % too large).  Every change of type between the scan
+  levels, and later between quadrature nodes, is bracketed by bisection (to ``tol``
+  times the height, or until the change of area across it times its width is small),
+  and the quadrature does not cross a bracket: it takes the trapezoid across (also
+  across narrow pieces between brackets where the area barely changes).
 * The volume is ``∫ A(z) dz`` by adaptive Simpson quadrature with Richardson
-  correction on the pieces between those transitions (where A may jump), refined where
-  the error estimate is largest until the estimated error is below ``tol`` times the
-  volume, for every orientation and for the set at once.
+  correction on the pieces between those brackets, refined where the error estimate
+  is largest until the estimated error is below ``tol`` times the volume, for every
+  orientation and for the set at once; each trapezoid adds its change of area times
+  its width to the estimate.
 """
 
 from __future__ import annotations
@@ -42,6 +51,15 @@ MAX_LEVEL = 30
 EXTENT_FRACTION = 0.25
 #: The quadrature stops (with a warning) beyond this many nodes per piece set.
 MAX_EVALUATIONS = 4000
+#: Rounds of quadrature, each followed by a search for changes of type between its nodes.
+MAX_ROUNDS = 8
+#: Pieces narrower than this fraction of the height may join the gaps around them.
+NARROW = 1e-3
+#: Where a bracket is split (fractions of it), in turn while the tracer fails there.
+SPLITS = (0.5, 0.381966, 0.618034, 0.25, 0.75)
+#: A change of cross-section type between non-empty ones is bracketed until the change
+#: of area across it times its width is below this fraction of tol times the volume.
+JUMP_FRACTION = 0.02
 
 
 @dataclass(frozen=True)
@@ -56,6 +74,7 @@ class SliceRecord:
     z: float
     area: float
     loops: tuple
+    dangling: int = 0  # boundary pieces the tracer could not close (0 when consistent)
 
 
 def _record(j: int, sl) -> SliceRecord:
@@ -67,7 +86,7 @@ def _record(j: int, sl) -> SliceRecord:
             label = "-".join(str(c) for c in arc.combination) if arc.kind != "bound" else "bound"
             combos.extend([label] * (len(arc.points) - 1))
         loops.append((np.concatenate(pts), bool(lp.hole), np.array(combos, dtype=object)))
-    return SliceRecord(j, float(sl.z), float(sl.area), tuple(loops))
+    return SliceRecord(j, float(sl.z), float(sl.area), tuple(loops), int(sl.dangling))
 
 
 def _geometry(rec: SliceRecord):
@@ -265,36 +284,99 @@ def _z_bounds(robot, R) -> tuple[float, float]:
     return float(a[:, 2].min()), float(a[:, 2].max())
 
 
-def _pieces(levels: np.ndarray, nonempty: np.ndarray, probe, dz: float) -> list:
-    """Non-empty z-intervals from a scan, each end bisected on emptiness to ``dz``.
+def _signature(rec: SliceRecord) -> tuple:
+    """Combinatorial type of a cross-section: per loop, whether a hole and its arcs' 6-sets.
 
-    ``probe(zs) -> bool array`` tells which heights are non-empty (one batch per step).
+    ``()`` when empty.  Between two heights of one type, A(z) is analytic (its corners
+    are intersections of the same curves); the quadrature does not integrate across a
+    change of type.
     """
-    runs, k = [], 0
-    while k < len(levels):
-        if nonempty[k]:
-            start = k
-            while k + 1 < len(levels) and nonempty[k + 1]:
-                k += 1
-            runs.append((start, k))
-        k += 1
-    # [piece, end, z inside (non-empty), z outside (empty) or None at the scan's edge]
-    jobs = []
-    for p, (a, b) in enumerate(runs):
-        jobs.append([p, 0, levels[a], levels[a - 1] if a > 0 else None])
-        jobs.append([p, 1, levels[b], levels[b + 1] if b + 1 < len(levels) else None])
-    active = [j for j in jobs if j[3] is not None]
-    while True:
-        active = [j for j in active if abs(j[2] - j[3]) > dz]
-        if not active:
-            break
-        mids = [0.5 * (j[2] + j[3]) for j in active]
-        for job, z, full in zip(active, mids, probe(mids)):
-            job[2 if full else 3] = z
-    pieces = [[None, None] for _ in runs]
-    for p, end, z_in, _ in jobs:
-        pieces[p][end] = z_in
-    return [tuple(p) for p in pieces]
+    return tuple(sorted(_loop_type(hole, combos) for _, hole, combos in rec.loops))
+
+
+def _loop_type(hole: bool, combos) -> tuple:
+    """(hole, sorted 6-sets of the loop's arcs) from its points' arc labels."""
+    runs = [c for k, c in enumerate(combos) if k == 0 or c != combos[k - 1]]
+    if len(runs) > 1 and runs[0] == runs[-1]:
+        runs.pop()
+    return bool(hole), tuple(sorted(runs))
+
+
+def _set_signature(geom) -> tuple:
+    """Type of an orientation-set cross-section: (polygons, holes), ``()`` when empty."""
+    if geom.is_empty or geom.area <= 0:
+        return ()
+    polys = [g for g in getattr(geom, "geoms", [geom]) if g.geom_type == "Polygon" and not g.is_empty]
+    return (len(polys), sum(len(g.interiors) for g in polys))
+
+
+def _resolve(known: dict, brackets: list, probe, dz: float, jump: float) -> bool:
+    """Bracket every change of type between consecutive known heights.
+
+    ``known`` maps z [m] to (signature, area [m²]) and gains the bisection's heights;
+    ``probe(zs)`` gives those of a batch, None where the tracer could not close a
+    cross-section (near degenerate heights, erratically): the bracket is then split
+    at the next of ``SPLITS``, and kept as it is when none works.  A bracket (z_a, z_b) is resolved when
+    narrower than ``dz`` [m] or, between two non-empty types, when the change of area
+    across it times its width is below ``jump`` [m³] (what the trapezoid across it can
+    cost); resolved brackets are appended to ``brackets``, and heights later
+    found inside one make no new bracket.  Returns whether a new change was found.
+    """
+    zs = sorted(known)
+    todo = [(a, b, 0) for a, b in zip(zs[:-1], zs[1:])
+            if known[a][0] != known[b][0] and not any(p <= a and b <= q for p, q in brackets)]
+    found = bool(todo)
+    while todo:
+        done = [b - a <= dz or try_ == len(SPLITS) or
+                (known[a][0] and known[b][0] and abs(known[b][1] - known[a][1]) * (b - a) <= jump)
+                for a, b, try_ in todo]
+        brackets += [t[:2] for t, d in zip(todo, done) if d]
+        wide = [t for t, d in zip(todo, done) if not d]
+        mids = [a + SPLITS[try_] * (b - a) for a, b, try_ in wide]
+        todo = []
+        for (a, b, try_), m, got in zip(wide, mids, probe(mids)):
+            if got is None:  # try another height
+                todo.append((a, b, try_ + 1))
+                continue
+            known[m] = got
+            todo += [(a, m, 0)] * (got[0] != known[a][0]) + [(m, b, 0)] * (got[0] != known[b][0])
+    return found
+
+
+def _ranges(known: dict, brackets: list) -> tuple[list, list]:
+    """Non-empty z-intervals and the gaps inside them, from resolved brackets.
+
+    An interval ends on the non-empty side of an empty/non-empty bracket (or at the
+    scan's edge); a bracket between two non-empty types is a gap, which the quadrature
+    does not enter (it takes the trapezoid across).
+    """
+    zs = sorted(known)
+    if not zs:
+        return [], []
+    ranges, gaps = [], []
+    start = zs[0] if known[zs[0]][0] else None
+    for a, b in sorted(brackets):
+        if not known[a][0]:
+            start = b
+        elif not known[b][0]:
+            ranges.append((start, a))
+            start = None
+        else:
+            gaps.append((a, b))
+    if start is not None:
+        ranges.append((start, zs[-1]))
+    return ranges, gaps
+
+
+def _merge(intervals: list) -> list:
+    """Union of sorted (a, b) intervals that overlap or touch, as disjoint intervals."""
+    out = []
+    for a, b in intervals:
+        if out and a <= out[-1][1]:
+            out[-1] = (out[-1][0], max(out[-1][1], b))
+        else:
+            out.append((a, b))
+    return out
 
 
 def _simpson(slicer: _Slicer, n: int, pieces: list, tol: float, integrand, drive: int | None = None) -> tuple:
@@ -399,7 +481,8 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         Restrict to these heights (default: the exact bound, from the anchors).
     task_box : (xmin, xmax, ymin, ymax, zmin, zmax) [m], optional
         Report whether it lies inside the set workspace and the largest scale factor
-        about its centre for which it does (checked on the traced cross-sections).
+        about its centre for which it does (minimised over heights: the traced ones,
+        then a golden-section search around the binding one).
     workers : int
         Cross-sections traced in this many processes (results identical to 1).
     margin_samples : int
@@ -447,22 +530,24 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
             return geoms[z]
 
         dz = EXTENT_FRACTION * tol * (hi - lo)
-        levels = np.linspace(lo, hi, SCAN_LEVELS)
-        ranges = []
-        if hi > lo:
-            scan = slicer.get([(j, z) for j in range(n) for z in levels])
-            for j in range(n):
-                full = np.array([r.area > 0 for r in scan[j * len(levels):(j + 1) * len(levels)]])
-                probe = lambda zs, j=j: [r.area > 0 for r in slicer.get([(j, z) for z in zs])]
-                ranges.append(_pieces(levels, full, probe, dz))
-            if n > 1:  # the set can be empty where every orientation is not: its own extent
-                probe = lambda zs: [set_geometry(z).area > 0 for z in zs]
-                ranges.append(_pieces(levels, np.array(probe(levels)), probe, dz))
-        else:
-            ranges = [[] for _ in range(n)]
-        breaks = sorted({z for rs in ranges for r in rs for z in r})
-        pieces = [(a, b) for a, b in zip(breaks[:-1], breaks[1:]) if b > a and
-                  any(any(r[0] <= 0.5 * (a + b) <= r[1] for r in rs) for rs in ranges)]
+        levels = list(np.linspace(lo, hi, SCAN_LEVELS)) if hi > lo else []
+        slicer.get([(j, z) for j in range(n) for z in levels])  # one batch
+
+        def set_probe(zs):
+            recs = slicer.get([(j, z) for z in zs for j in range(n)])  # one batch
+            bad = {r.z for r in recs if r.dangling}
+            return [None if z in bad else (_set_signature(set_geometry(z)), set_geometry(z).area) for z in zs]
+
+        # the type and area of each orientation's cross-section, and of the set's
+        # (which has changes of its own: it can be empty where no orientation is)
+        probes = [lambda zs, j=j: [None if r.dangling else (_signature(r), r.area) for r in slicer.get([(j, z) for z in zs])]
+                  for j in range(n)]
+        probes += [set_probe] if n > 1 else []
+        known = [{z: got for z, got in zip(levels, probe(levels)) if got is not None} for probe in probes]
+        brackets = [[] for _ in probes]
+        # what a gap may cost: a fraction of tol times the volume the scan sees
+        jumps = [JUMP_FRACTION * tol * (hi - lo) / max(len(levels) - 1, 1) * sum(a for _, a in k.values()) for k in known]
+        jump_of = np.array(jumps[:n] + jumps[-1:])  # of each integrand: orientations, set
 
         def integrand(z):
             recs = slicer.get([(j, z) for j in range(n)])
@@ -475,17 +560,40 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
                 cx = cy = 0.0
             return np.array([r.area for r in recs] + [area, area * cx, area * cy, area * z])
 
-        if pieces:
-            total, err, nodes = _simpson(slicer, n, pieces, tol, integrand, drive=n + 1)
-        else:
-            total, err, nodes = np.zeros(n + 4), np.zeros(n + 4), []
+        # integrate between the changes of type found so far; the nodes may reveal
+        # more (a type that the scan stepped over): bracket them and integrate again
+        total, err, nodes, ranges = np.zeros(n + 4), np.zeros(n + 4), [], [[] for _ in probes]
+        for rounds in range(MAX_ROUNDS + 1):
+            changed = [_resolve(k, b, probe, dz, jump) for k, b, probe, jump in zip(known, brackets, probes, jumps)]
+            if rounds and not any(changed):
+                break
+            if rounds == MAX_ROUNDS:
+                log.warning("volume quadrature: changes of cross-section type still found after %d rounds", rounds)
+                break
+            ranges, gaps = zip(*[_ranges(k, b) for k, b in zip(known, brackets)]) if levels else (ranges, [])
+            gaps = _merge(sorted(g for gs in gaps for g in gs))
+            breaks = sorted({z for rs in ranges for r in rs for z in r} | {z for g in gaps for z in g})
+            pieces = [(a, b) for a, b in zip(breaks[:-1], breaks[1:]) if b > a and (a, b) not in gaps and
+                      any(any(r[0] <= 0.5 * (a + b) <= r[1] for r in rs) for rs in ranges)]
+            # narrow pieces across which the areas barely change join the gaps (clusters of
+            # changes next to degenerate heights): the trapezoid across the whole cluster
+            flat = [(a, b) for a, b in pieces if b - a <= NARROW * (hi - lo) and
+                    np.all(np.abs(integrand(b) - integrand(a))[:n + 1] * (b - a) <= jump_of)]
+            pieces = [p for p in pieces if p not in flat]
+            gaps = _merge(sorted(gaps + flat))
+            if pieces:
+                total, err, nodes = _simpson(slicer, n, pieces, tol, integrand, drive=n + 1)
+            for a, b in gaps:
+                ends = integrand(a), integrand(b)
+                total = total + 0.5 * (b - a) * (ends[0] + ends[1])
+                err = err + np.abs(ends[1] - ends[0]) * (b - a)
+            nodes = sorted(set(nodes) | {z for g in gaps for z in g})
+            for z in nodes:
+                for k in range(len(probes)):
+                    got = probes[k]([z])[0] if z not in known[k] else None  # traced by the quadrature
+                    if got is not None:
+                        known[k][z] = got
         volume = float(total[n])
-        # what the bisection of the z-extent leaves: the area at each end times its step
-        ends = {z for rs in ranges for r in rs for z in r}
-        end_err = np.zeros(n + 4)
-        for z in ends:
-            end_err[:n + 1] += integrand(z)[:n + 1] * dz
-        err = err + end_err
         # set workspace slices (intersections) at every node
         records = sorted(slicer.cache.values(), key=lambda r: (r.orientation_id, r.z))
         set_records = []
@@ -503,11 +611,11 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         if nonempty:
             pts = np.concatenate([p for r in nonempty for p, _, _ in r.loops])
             bbox = np.array([[pts[:, 0].min(), pts[:, 1].min(), z_set[0]], [pts[:, 0].max(), pts[:, 1].max(), z_set[1]]])
-        components, holes = _topology(set_records)
+        components, holes = _topology(set_records, ranges[-1])
         margin = _mean_margin(robot, Rs, set_records, margin_samples, seed) if margin_samples and nonempty else None
         fits = scale = None
         if box is not None:
-            fits, scale = _task_box(box, set_records)
+            fits, scale = _task_box(box, set_geometry, nodes, ranges[-1])
         return Workspace(
             robot=robot.name, orientations=Rs, tol=tol, volume=max(volume, 0.0), volume_error=float(err[n]),
             orientation_volumes=np.maximum(total[:n], 0.0),
@@ -522,8 +630,14 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         slicer.close()
 
 
-def _topology(records) -> tuple[int, int]:
-    """3-D components and holes from slice connectivity (overlap of consecutive slices)."""
+def _topology(records, ranges) -> tuple[int, int]:
+    """3-D components and holes from slice connectivity.
+
+    Loops of consecutive slices are connected when they overlap, or, inside one
+    non-empty z-interval of ``ranges``, when they are of one type that no other loop of
+    either slice has: between heights where the type does not change the loops deform
+    continuously (a thin tip can move sideways by more than its width between them).
+    """
     import shapely
 
     parent: dict = {}
@@ -537,18 +651,21 @@ def _topology(records) -> tuple[int, int]:
     counts = []
     for want_hole in (False, True):
         parent.clear()
-        prev = []
+        prev, z_prev = [], None
         for k, rec in enumerate(sorted(records, key=lambda r: r.z)):
-            polys = [(k, i, shapely.Polygon(p)) for i, (p, hole, _) in enumerate(rec.loops) if hole == want_hole and len(p) >= 3]
+            polys = [(k, i, shapely.Polygon(p), _loop_type(hole, c)) for i, (p, hole, c) in enumerate(rec.loops)
+                     if hole == want_hole and len(p) >= 3]
             for key in polys:
                 parent[key[:2]] = key[:2]
+            kinds = [a[3] for a in polys + prev]
+            along = z_prev is not None and any(lo <= z_prev and rec.z <= hi for lo, hi in ranges)
             for a in polys:
                 for b in prev:
-                    if a[2].intersects(b[2]):
+                    if a[2].intersects(b[2]) or (along and a[3] == b[3] and kinds.count(a[3]) == 2):
                         ra, rb = find(a[:2]), find(b[:2])
                         if ra != rb:
                             parent[ra] = rb
-            prev = polys
+            prev, z_prev = polys, rec.z
         counts.append(len({find(k) for k in parent}))
     return counts[0], counts[1]
 
@@ -582,32 +699,71 @@ def _mean_margin(robot, Rs, set_records, samples: int, seed: int) -> float | Non
     return float(np.mean(margins))
 
 
-def _task_box(box: np.ndarray, set_records) -> tuple[bool, float]:
-    """Whether the task box fits, and the largest scale about its centre that does.
+def _rect_scale(geom, c: np.ndarray, h: np.ndarray) -> float:
+    """Largest t with the rectangle ``c ± t h`` [m] inside ``geom`` (0 if c is not inside).
 
-    Checked on the traced set cross-sections with z inside the (scaled) box.
+    The smallest distance, in the norm ``max(|dx| / h_x, |dy| / h_y)``, from c to the
+    segments of the boundary (a convex piecewise-linear function on each segment:
+    its minimum is at an end or where the two terms are equal).
     """
     import shapely
 
-    recs = sorted(set_records, key=lambda r: r.z)
-    geoms = [(r.z, _geometry(r) if r.loops else shapely.Polygon()) for r in recs]
-    c = np.array([(box[0] + box[1]) / 2, (box[2] + box[3]) / 2, (box[4] + box[5]) / 2])
-    half = np.array([(box[1] - box[0]) / 2, (box[3] - box[2]) / 2, (box[5] - box[4]) / 2])
+    if geom.is_empty or not geom.contains(shapely.Point(*c)):
+        return 0.0
+    rings = [r for poly in getattr(geom, "geoms", [geom]) if poly.geom_type == "Polygon"
+             for r in (poly.exterior, *poly.interiors)]
+    q = [(np.asarray(r.coords) - c) / h for r in rings]
+    p0 = np.concatenate([x[:-1] for x in q])
+    d = np.concatenate([np.diff(x, axis=0) for x in q])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.column_stack([np.zeros(len(d)), np.ones(len(d)),
+                             (p0[:, 1] - p0[:, 0]) / (d[:, 0] - d[:, 1]), (-p0[:, 1] - p0[:, 0]) / (d[:, 0] + d[:, 1])])
+    t = np.clip(np.nan_to_num(t, nan=0.0, posinf=0.0, neginf=0.0), 0.0, 1.0)
+    pts = p0[:, None, :] + t[..., None] * d[:, None, :]
+    return float(np.abs(pts).max(axis=-1).min())
 
-    def fits(s):
-        lo, hi = c - s * half, c + s * half
-        rect = shapely.box(lo[0], lo[1], hi[0], hi[1])
-        inside = [g for z, g in geoms if lo[2] <= z <= hi[2]]
-        if not geoms or lo[2] < geoms[0][0] or hi[2] > geoms[-1][0]:
-            return False
-        return all(g.contains(rect) for g in inside)
 
-    ok = fits(1.0)
-    a, b = 0.0, 1.0
-    if ok:
-        while fits(b) and b < 1e6:
-            a, b = b, 2 * b
-    for _ in range(40):
-        m = 0.5 * (a + b)
-        a, b = (m, b) if fits(m) else (a, m)
-    return bool(ok), float(a)
+#: Golden-section steps refining the task box's binding height (the bracket shrinks
+#: by 0.618 per step).
+GOLDEN_STEPS = 20
+
+
+def _task_box(box: np.ndarray, geometry, heights, ranges) -> tuple[bool, float]:
+    """Whether the task box fits, and the largest scale about its centre that does.
+
+    With f(z) the largest scale of the box's rectangle inside the set cross-section at
+    z (0 outside the workspace), the largest scale is ``inf_z max(f(z), |z - c_z| / h_z)``
+    (c the box's centre, h its half-sizes [m]).  Outside the non-empty ``ranges`` it is
+    the distance term; inside, it is minimised over the traced ``heights``, then by a
+    golden-section search between the neighbours of the best one (``geometry(z)``
+    traces what it needs).
+    """
+    c = (box[0::2] + box[1::2]) / 2
+    h = np.maximum((box[1::2] - box[0::2]) / 2, 1e-12 * max(float(np.abs(box).max()), 1.0))
+    inside = [r for r in ranges if r[0] <= c[2] <= r[1]]
+    if not inside:
+        return False, 0.0
+    lo, hi = inside[0]
+    best = min(c[2] - lo, hi - c[2]) / h[2]  # just outside the workspace
+
+    def psi(z):
+        return max(_rect_scale(geometry(z), c[:2], h[:2]), abs(z - c[2]) / h[2])
+
+    zs = sorted({lo, hi, *(z for z in heights if lo <= z <= hi)})
+    vals = [psi(z) for z in zs]
+    k = int(np.argmin(vals))
+    a, b = zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)]
+    g = (np.sqrt(5) - 1) / 2
+    x1, x2 = b - g * (b - a), a + g * (b - a)
+    f1, f2 = psi(x1), psi(x2)
+    for _ in range(GOLDEN_STEPS):
+        if f1 <= f2:
+            b, x2, f2 = x2, x1, f1
+            x1 = b - g * (b - a)
+            f1 = psi(x1)
+        else:
+            a, x1, f1 = x1, x2, f2
+            x2 = a + g * (b - a)
+            f2 = psi(x2)
+    scale = min(best, vals[k], f1, f2)
+    return bool(scale > 1), float(scale)

@@ -31,7 +31,6 @@ from cdpr_design import Robot, Workspace, evaluate_workspace, rpy, wrench_closur
 from cdpr_design.errors import InputError
 from cdpr_design.orientations import orientation_set
 
-OPEN = "open evaluator bug (see the issue 3 note)"
 IDENTITY = (0.0, 0.0, 0.0)
 TILTED = (5.0, -4.0, 8.0)  # roll, pitch, yaw [deg]: no symmetry left, cubic curves
 
@@ -194,8 +193,7 @@ MC_CASES = [
     ("Example spatial cross_8_cables", IDENTITY),
     ("MACARM", IDENTITY),
     ("Example spatial cross_8_cables", TILTED),
-    pytest.param("IPAnema 2", (5.0, 0.0, 0.0), marks=pytest.mark.xfail(
-        reason=f"{OPEN}: rolled 5°, volume 159.22 vs Monte Carlo 154.44 ± 0.06 m³")),  # slanted top and bottom faces
+    ("IPAnema 2", (5.0, 0.0, 0.0)),  # slanted top and bottom faces: A(z) has kinks near both ends
     ("perturbed", IDENTITY),
 ]
 
@@ -284,8 +282,7 @@ def test_box_workspace_monte_carlo_is_the_box(macarm_box):
 # -- 4. tol honoured ---------------------------------------------------------------------
 @pytest.mark.parametrize("name, angles", [
     ("IPAnema 2", IDENTITY),
-    pytest.param("Example spatial cross_8_cables", TILTED, marks=pytest.mark.xfail(
-        reason=f"{OPEN}: tol 1e-3 gives 0.45816, tol 1e-6 gives 0.44861, beyond the 1e-3 run's error estimate")),
+    ("Example spatial cross_8_cables", TILTED),
 ])
 def test_tolerance_is_honoured(name, angles):
     coarse, fine = workspace(name, angles, 1e-3), workspace(name, angles, 1e-6)
@@ -341,7 +338,6 @@ def tilt_set_ws():
     return workspace("IPAnema 2", tol=1e-3, orientations=TILT, workers=2)
 
 
-@pytest.mark.xfail(reason=f"{OPEN}: set orientation volume 154.78 vs single evaluation 159.18 m³ for the rolled orientation")
 def test_orientation_set_volumes_match_single_evaluations(tilt_set_ws):
     ws = tilt_set_ws
     Rs = orientation_set(TILT)
@@ -440,7 +436,6 @@ def test_one_component_on_convex_like_workspaces(name):
     assert ws.holes == 0
 
 
-@pytest.mark.xfail(reason=f"{OPEN}: 3 components from slice connectivity vs 1 by grid labelling")
 def test_components_match_grid_labelling_tilted_crossed():
     """A tilted crossed robot whose workspace ends in thin tips: still one piece on a grid."""
     from scipy import ndimage
@@ -460,13 +455,12 @@ LARGE_BOX = (-3.0, 3.0, -2.5, 2.5, 0.5, 4.5)
 
 @pytest.mark.parametrize("box, fits", [
     (INNER_BOX, True),
-    pytest.param(OUTER_BOX, False, marks=pytest.mark.xfail(reason=f"{{OPEN}}: scale 0.170 vs face bisection 0.163".format(OPEN=OPEN))),
-    pytest.param(LARGE_BOX, True, marks=pytest.mark.xfail(reason=f"{{OPEN}}: scale 1.014 vs face bisection 1.003".format(OPEN=OPEN))),
+    (OUTER_BOX, False),
+    (LARGE_BOX, True),
 ])
 def test_task_box_scale_matches_face_bisection(box, fits):
     """Scale compared with a bisection on 15 x 15 points per face (41 x 41 gives the same on
-    this robot, whose cross-sections are convex quadrilaterals).  Relative 1e-2: the
-    evaluator checks its traced cross-sections only."""
+    this robot, whose cross-sections are convex quadrilaterals).  Relative 1e-2."""
     ws = workspace("IPAnema 2", IDENTITY, 1e-3, task_box=box)
     assert ws.task_box_fits is fits
     assert (ws.task_box_scale > 1) is fits
@@ -474,7 +468,6 @@ def test_task_box_scale_matches_face_bisection(box, fits):
     assert abs(ws.task_box_scale - ref) <= 1e-2 * ref, (ws.task_box_scale, ref)
 
 
-@pytest.mark.xfail(reason=f"{OPEN}: a box 0.6 % too large is reported to fit (checked on traced slices only)")
 def test_task_box_just_too_large_does_not_fit():
     """LARGE_BOX grown by 0.8% about its centre: some points of its faces are outside."""
     box = np.asarray(LARGE_BOX)
