@@ -594,6 +594,11 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
                     if got is not None:
                         known[k][z] = got
         volume = float(total[n])
+        # what the z-extent's brackets leave: the area on the non-empty side times the width
+        for k, brs in enumerate(brackets):
+            for a, b in brs:
+                if not (known[k][a][0] and known[k][b][0]):
+                    err[[min(k, n), n]] += abs(known[k][b][1] - known[k][a][1]) * (b - a)
         # set workspace slices (intersections) at every node
         records = sorted(slicer.cache.values(), key=lambda r: (r.orientation_id, r.z))
         set_records = []
