@@ -1137,3 +1137,28 @@ def test_search_found_broken_loop():
     s = trace_slice(robot, z, R)
     check_loops(s)
     assert_grid(s, robot, z, R, n=300)
+
+
+# Found by the quickstart study (trial 5 of the first run): a symmetric posts design whose
+# cross-section at this height is traced as one 280k-point loop of 6.9e13 m² (one piece
+# dangling) instead of ~8.9 m² (400 x 300 grid of the point test).  The optimiser survives
+# it (hull bound, time limit); the tracer does not yet.
+QUICKSTART_BLOWUP = {"base0_h": 0.11827442586893322, "attach0_x": 0.6399210213275238, "attach0_y": 0.1433532874090464,
+                     "attach0_z": 0.9446689170495839, "base1_h": 0.5218483217500717, "attach1_x": 0.4146619399905236,
+                     "attach1_y": 0.26455561210462697, "attach1_z": 0.7742336894342167}
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="tracer bug: quickstart design at z = 0.75104 traced as 6.9e13 m² (grid 8.9 m²)")
+def test_quickstart_design_blowup():
+    from pathlib import Path
+
+    from cdpr_design.design import StudyConfig
+
+    config = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "quickstart.toml")
+    robot = config.designs[8].robot(QUICKSTART_BLOWUP)
+    z = 0.7510398584270692
+    x, y = np.linspace(-4, 4, 400), np.linspace(-3, 3, 300)
+    X, Y = np.meshgrid(x, y)
+    grid = wrench_closure(robot, np.c_[X.ravel(), Y.ravel(), np.full(X.size, z)]).mean() * 48.0
+    assert trace_slice(robot, z).area == pytest.approx(grid, rel=0.05)
