@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from itertools import combinations
 
 import numpy as np
-from numpy.polynomial import polynomial as P
 
 from . import poly
 
@@ -242,7 +241,6 @@ def _maybe_reducible(C: np.ndarray) -> np.ndarray:
     False means certainly no real line factor (the restriction to every line in every
     real asymptotic direction fails to vanish); True sends the curve to :func:`factor`.
     """
-    N = len(C)
     deg = np.array([poly.degree(Ci, FACTOR_TOL) for Ci in C])
     flag = deg <= 1  # lines (and constants) are handled by factor() directly
     for d in (2, 3):
