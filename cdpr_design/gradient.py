@@ -114,16 +114,12 @@ class AreaGradient:
 
 
 def _set_polygon(slices):
-    """Shapely geometry of the intersection of traced cross-sections (outer loops minus holes)."""
-    import shapely
+    """Shapely geometry of the intersection of traced cross-sections (the evaluator's own boolean)."""
+    from .workspace import _geometry, _record
 
     geom = None
     for sl in slices:
-        outers = [shapely.Polygon(lp.points) for lp in sl.loops if not lp.hole and len(lp.points) >= 3]
-        holes = [shapely.Polygon(lp.points) for lp in sl.loops if lp.hole and len(lp.points) >= 3]
-        g = shapely.union_all([shapely.make_valid(o) for o in outers]) if outers else shapely.Polygon()
-        if holes:
-            g = g.difference(shapely.union_all([shapely.make_valid(h) for h in holes]))
+        g = _geometry(_record(0, sl))
         geom = g if geom is None else geom.intersection(g)
     return geom
 
