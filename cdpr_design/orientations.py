@@ -18,7 +18,6 @@ Specs accepted by :func:`orientation_set`:
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -104,14 +103,9 @@ def _numeric(x) -> bool:
 
 def orientation_file(path) -> np.ndarray:
     """Read an orientation set from a TOML file (``tilt = 10``, ``[grid]`` or ``rpy``)."""
-    path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read orientations file ({exc.strerror or exc})") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML ({exc})") from None
-    return _from_table(data, str(path))
+    from ._files import read_toml
+
+    return _from_table(read_toml(path, InputError, "orientations file"), str(Path(path)))
 
 
 def describe(R: np.ndarray) -> list[list[float]]:

@@ -25,7 +25,6 @@ TOML layout::
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -182,16 +181,9 @@ class Robot:
     @classmethod
     def from_toml(cls, path) -> "Robot":
         """Read a robot TOML file; raises :class:`RobotFileError` naming file, cable and field."""
-        path = Path(path)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise RobotFileError(f"{path}: cannot read robot file ({exc.strerror or exc})") from None
-        try:
-            data = tomllib.loads(text)
-        except tomllib.TOMLDecodeError as exc:
-            raise RobotFileError(f"{path}: not valid TOML ({exc})") from None
-        return cls.from_dict(data, origin=str(path))
+        from ._files import read_toml
+
+        return cls.from_dict(read_toml(path, RobotFileError, "robot file"), origin=str(path))
 
     @classmethod
     def from_dict(cls, data: dict, origin: str = "<dict>") -> "Robot":

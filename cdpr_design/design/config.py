@@ -46,12 +46,12 @@ Layout (every key is checked; an unknown key or a bad value raises
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from .._files import read_toml
 from ..errors import CdprError, StudyFileError
 from .space import DesignSpace, _as_box, _is_numbers
 
@@ -116,16 +116,7 @@ class StudyConfig:
 
     @classmethod
     def from_toml(cls, path) -> "StudyConfig":
-        path = Path(path)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise StudyFileError(f"{path}: cannot read study file ({exc.strerror or exc})") from None
-        try:
-            data = tomllib.loads(text)
-        except tomllib.TOMLDecodeError as exc:
-            raise StudyFileError(f"{path}: not valid TOML ({exc})") from None
-        return cls.from_dict(data, str(path))
+        return cls.from_dict(read_toml(path, StudyFileError, "study file"), str(Path(path)))
 
     @classmethod
     def from_dict(cls, data: dict, where: str = "<study>") -> "StudyConfig":
