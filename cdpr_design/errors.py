@@ -4,7 +4,7 @@ Every error a user can cause with a file or a command-line value derives from
 :class:`CdprError`; the CLI turns it into one line on stderr and exit code 2.
 """
 
-__all__ = ["CdprError", "RobotFileError", "StudyFileError", "InputError"]
+__all__ = ["CdprError", "RobotFileError", "StudyFileError", "InputError", "TracerError"]
 
 
 class CdprError(Exception):
@@ -21,3 +21,8 @@ class RobotFileError(CdprError, ValueError):
 
 class StudyFileError(CdprError, ValueError):
     """A study file cannot be read: names the file and the key."""
+
+
+class TracerError(RuntimeError):
+    """A bug of the tracer, not of the input (e.g. a non-finite point): names the robot,
+    the orientation and the height so that the case can be reproduced."""

@@ -37,6 +37,7 @@ import numpy as np
 from .errors import InputError
 from .orientations import describe, orientation_set
 from .section import trace_slice
+from .section.minors import face_heights
 
 __all__ = ["evaluate_workspace", "Workspace", "SliceRecord"]
 
@@ -44,6 +45,9 @@ log = logging.getLogger(__name__)
 
 #: Levels of the first scan in z, per orientation.
 SCAN_LEVELS = 13
+#: Flat faces (planes of >= 4 horizontal cables, where the area jumps) are scanned at
+#: their height and this fraction of the z bound's height either side.
+FACE_BRACKET = 1e-9
 #: Deepest bisection of a quadrature piece (2**-MAX_LEVEL of its height).
 MAX_LEVEL = 30
 #: The z-extent is bisected to this fraction of tol times the height of the z bound: a
@@ -531,6 +535,10 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
 
         dz = EXTENT_FRACTION * tol * (hi - lo)
         levels = list(np.linspace(lo, hi, SCAN_LEVELS)) if hi > lo else []
+        if levels:  # flat faces are known events: bracket them at once, FACE_BRACKET either side
+            eps = FACE_BRACKET * (hi - lo)
+            faces = {c for R in Rs for c, _ in face_heights(robot, R) if lo + eps < c < hi - eps}
+            levels = sorted(set(levels) | {c + d for c in faces for d in (-eps, 0.0, eps)})
         slicer.get([(j, z) for j in range(n) for z in levels])  # one batch
 
         def set_probe(zs):

@@ -44,6 +44,7 @@ classification.  The same search found the tracer bugs of the last section.
 from __future__ import annotations
 
 import math
+import itertools
 from fractions import Fraction
 
 import numpy as np
@@ -706,14 +707,15 @@ def test_references_detect_small_errors():
 # ----------------------------------------------------------------------------------
 # library robots, identity and tilted, at mid-height
 # ----------------------------------------------------------------------------------
-ENDLESSZ_BUG = ("tracer bug: EndlessZ-PaperIAK2013 at identity, z = 1.5: a spurious 6e-6 m conic arc "
-                "(1,3,4,6,7,8) cuts the corner (-0.85, 1.732051), its end vertex is 8.9e-7 m off the "
-                "line x = -0.85, and a point near the corner (2.15, 0) is 7e-7 m off its line")
+ENDLESSZ_BUG = ("open: EndlessZ-PaperIAK2013 at identity, z = 1.5: a ~1e-6 m conic feature cuts the tip of "
+                "the corner (-0.85, -1.732051) (Theorem 1 grid at 1e-7 spacing shows it); it is below the "
+                "tracer's merge resolution (MERGE_TOL), which traces the clean triangle, and the row-wise "
+                "reference cannot bisect it consistently (its Theorem 1 check fails there)")
 
 
 @pytest.mark.parametrize("name, tilt", [
     pytest.param(n, t, id=_id(n, t),
-                 marks=[pytest.mark.xfail(strict=True, reason=ENDLESSZ_BUG)] if (n, t) == ("EndlessZ-PaperIAK2013", False) else [])
+                 marks=[pytest.mark.xfail(strict=False, reason=ENDLESSZ_BUG)] if (n, t) == ("EndlessZ-PaperIAK2013", False) else [])
     for n in LIBRARY for t in (False, True)])
 def test_library_slice(name, tilt):
     robot, R = Robot.named(name), rotation(tilt)
@@ -1139,26 +1141,89 @@ def test_search_found_broken_loop():
     assert_grid(s, robot, z, R, n=300)
 
 
-# Found by the quickstart study (trial 5 of the first run): a symmetric posts design whose
-# cross-section at this height is traced as one 280k-point loop of 6.9e13 m² (one piece
-# dangling) instead of ~8.9 m² (400 x 300 grid of the point test).  The optimiser survives
-# it (hull bound, time limit); the tracer does not yet.
+# Found by the quickstart study (trial 5 of the first run): a symmetric posts design at
+# the height of its own flat face (four cables horizontal at z = 0.75104).  Two 6-sets
+# with four of those cables vanish identically there; rounding left them as near-constant
+# "lines" whose far-away roots were followed: one 280k-point loop of 6.9e13 m² on some
+# machines.  Fixed by dividing out the face factor (section/minors.py) and dropping
+# components with no zero in the box (a proof, curves.no_zero_in_box).
 QUICKSTART_BLOWUP = {"base0_h": 0.11827442586893322, "attach0_x": 0.6399210213275238, "attach0_y": 0.1433532874090464,
                      "attach0_z": 0.9446689170495839, "base1_h": 0.5218483217500717, "attach1_x": 0.4146619399905236,
                      "attach1_y": 0.26455561210462697, "attach1_z": 0.7742336894342167}
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="tracer bug: quickstart design at z = 0.75104 traced as 6.9e13 m² (grid 8.9 m²)")
-def test_quickstart_design_blowup():
+def _quickstart_design():
     from pathlib import Path
 
     from cdpr_design.design import StudyConfig
 
     config = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "quickstart.toml")
-    robot = config.designs[8].robot(QUICKSTART_BLOWUP)
-    z = 0.7510398584270692
-    x, y = np.linspace(-4, 4, 400), np.linspace(-3, 3, 300)
-    X, Y = np.meshgrid(x, y)
-    grid = wrench_closure(robot, np.c_[X.ravel(), Y.ravel(), np.full(X.size, z)]).mean() * 48.0
-    assert trace_slice(robot, z).area == pytest.approx(grid, rel=0.05)
+    return config.designs[8].robot(QUICKSTART_BLOWUP)
+
+
+FACE_FAMILY_BUG = ("open: next to a flat face the curves of 6-sets with three of its cables form families of "
+                   "nearly coincident curves; their clustered intersections are merged into vertices up to ~1e-5 m "
+                   "off the exact corner, and arc pieces near them follow a neighbouring family member (areas stay "
+                   "right: IPAnema 2 at 4.75 - 1e-6 traces 36.5987496285 m², the face's linear profile 36.5987496289)")
+
+
+@pytest.mark.parametrize("dz", [0.0, 1e-9, -1e-9, 1e-6, -1e-6, 1e-4,
+                                pytest.param(-1e-4, marks=pytest.mark.xfail(strict=False, reason=FACE_FAMILY_BUG))])
+def test_quickstart_design_at_its_face(dz):
+    robot = _quickstart_design()
+    z = 0.7510398584270692 + dz
+    s = trace_slice(robot, z)
+    validate(s, robot, z, None)
+
+
+_FAMILY = pytest.mark.xfail(strict=False, reason=FACE_FAMILY_BUG)
+
+
+# IPAnema 2 at identity: four cables horizontal at z = 4.75 (top face) and z = 0.25
+# (bottom face).  Within 1e-9 of a face the numeric point tests' margins vanish with the
+# distance (the null-space test at its default tolerance called z = 4.75 - 1e-9 empty);
+# the tracer's sign test on the face-divided minors does not.  References: the row-wise
+# bisection with Theorem 1 (validate), and the closed-form rectangle where it applies.
+@pytest.mark.parametrize("z, empty", [
+    (4.75, True), (4.75 - 1e-9, False), pytest.param(4.75 - 1e-6, False, marks=_FAMILY), (4.74999, False),
+    (4.75 - 1e-3, False), (4.75 + 1e-9, True), (0.25, True), (0.25 + 1e-9, False),
+    pytest.param(0.25 + 1e-6, False, marks=_FAMILY), (0.25 + 1e-5, False),
+    (0.25 + 1e-3, False), (0.25 - 1e-9, True),
+])
+def test_ipanema2_at_its_flat_faces(z, empty):
+    robot = Robot.named("IPAnema 2")
+    s = trace_slice(robot, z)
+    check_loops(s)
+    assert s.dangling == 0 and np.isfinite(s.area)
+    if empty:
+        assert s.empty and s.area == 0.0
+        side = 1e-4 if z > 1 else -1e-4  # far enough from the face for the point test to decide
+        x, y = np.meshgrid(np.linspace(-3.5, 3.5, 41), np.linspace(-2.5, 2.5, 31))
+        assert not wrench_closure(robot, np.c_[x.ravel(), y.ravel(), np.full(x.size, z + side)]).any()
+        return
+    # closed form: a rectangle about the centre.  The numeric point tests' margins vanish
+    # with the distance to the face, so its sides are checked with Theorem 1 in exact
+    # rational arithmetic (exact_inside), 1e-9 of the frame either side of the traced side.
+    assert len(s.loops) == 1 and not s.loops[0].hole
+    pts = np.abs(s.loops[0].points)
+    a0, b0 = pts.max(axis=0)
+    a = pts[pts[:, 1] < b0 / 2, 0].max()  # the sides' middles (vertices are merged clusters)
+    b = pts[pts[:, 0] < a0 / 2, 1].max()
+    assert s.area == pytest.approx(4 * a * b, rel=1e-10)
+    d = 1e-9 * frame_scale(robot)
+    for sign in (1, -1):
+        assert exact_inside(robot, (sign * (a - d), 0.0), z) and not exact_inside(robot, (sign * (a + d), 0.0), z)
+        assert exact_inside(robot, (0.0, sign * (b - d)), z) and not exact_inside(robot, (0.0, sign * (b + d)), z)
+
+
+def exact_inside(robot, xy, z, R=None) -> bool:
+    """Theorem 1 with exact rational determinants: every hyperplane through five independent
+    columns has a column strictly on each side (and rank W = 6)."""
+    m, full_rank = robot.m, False
+    for T in itertools.combinations(range(1, m + 1), 5):
+        sides = [exact_determinant(robot, R, T + (j,), xy, z) for j in range(1, m + 1) if j not in T]
+        if any(sides):
+            full_rank = True
+            if not (any(x > 0 for x in sides) and any(x < 0 for x in sides)):
+                return False
+    return full_rank

@@ -103,6 +103,8 @@ def special_points(comps, degrees, urange, inside_box):
     pts, owner, residual = pts[keep], owner[keep], residual[keep]
     # a cluster keeps a critical point if it has one (its abscissa must be exact)
     merged, label = merge_points(pts, score=residual - is_crit[owner])
+    merged = _representatives(merged, label, pts, [(int(base[pairs[p, 0]]), int(base[pairs[p, 1]])) for p in owner],
+                              is_crit[owner], comps)
     critical = np.zeros(len(merged), dtype=bool)
     critical[label[is_crit[owner]]] = True
     owners = [set() for _ in range(len(merged))]
@@ -118,6 +120,36 @@ def special_points(comps, degrees, urange, inside_box):
             for k in np.flatnonzero(near):
                 owners[k].add(c)
     return merged, owners, critical
+
+
+def _distance(C, u, v) -> np.ndarray:
+    """First-order distance (local units) from points to the curve C = 0; sqrt(|f|) where
+    the gradient vanishes (a singular point), a safe upper estimate there."""
+    f = np.abs(poly.evaluate(C, u, v))
+    fu, fv = poly.gradient(C, u, v)
+    g = np.hypot(fu, fv)
+    return np.where(g > 1e-6, f / np.where(g > 1e-6, g, 1.0), np.sqrt(f))
+
+
+def _representatives(merged, label, pts, pair_comps, is_crit, comps) -> np.ndarray:
+    """One point per cluster: the member nearest to all the cluster's curves at once.
+
+    Where several curves meet, often tangentially, a pair's own residual is tiny over
+    a stretch of ~1e-8 along the tangent; the distance to the cluster's other curves
+    tells the true meeting point.  Critical members (vertical tangents, whose abscissa
+    must be exact) are preferred unless 10x farther than the best.
+    """
+    merged = merged.copy()
+    counts = np.bincount(label, minlength=len(merged))
+    for k in np.flatnonzero(counts > 1):
+        members = np.flatnonzero(label == k)
+        curves = sorted({c for m in members for c in pair_comps[m]})
+        u, v = pts[members, 0], pts[members, 1]
+        dist = np.max([_distance(comps[c].C, u, v) for c in curves], axis=0)
+        crit = is_crit[members] & (dist <= 10 * dist.min() + 1e-14)
+        pick = members[np.flatnonzero(crit)[np.argmin(dist[crit])]] if crit.any() else members[np.argmin(dist)]
+        merged[k] = pts[pick]
+    return merged
 
 
 def prune_components(comps, degrees, u, inside_box, classify, v=()) -> np.ndarray:

@@ -21,12 +21,13 @@ from itertools import combinations
 import numpy as np
 
 from . import poly
+from .minors import ZERO_TOL as ZERO_CURVE_TOL, _columns, minors
 
-__all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components"]
+__all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box"]
 
-#: A determinant below this fraction of the Hadamard bound (product of column norms) at
-#: every node is treated as identically zero on the plane.
-ZERO_CURVE_TOL = 1e-10
+#: Local coordinates of the traced box lie within this of the origin (the box, turned by
+#: the frame's angle, has half-size <= 1): a component with no zero there is dropped.
+BOX_HALF_WIDTH = 2.0 ** 0.5
 #: A restriction g_j(s0) below this (coefficients normalised to max 1) vanishes.
 FACTOR_TOL = 1e-8
 #: Components whose normalised coefficients differ by less than this are the same.
@@ -77,8 +78,12 @@ class Component:
         return {1: "line", 2: "conic", 3: "cubic"}.get(self.degree, "point")
 
 
-def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame) -> tuple[list, np.ndarray, np.ndarray, np.ndarray]:
-    """Coefficients of every f_S in local coordinates.
+def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame):
+    """Coefficients of every f_S on the plane, in local coordinates.
+
+    Substitutes the plane's height into the orientation's trivariate minors
+    (:mod:`.minors`, flat-face factors divided out) and refits them in the slice's
+    local frame (exact for cubics).
 
     Returns
     -------
@@ -89,25 +94,37 @@ def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame) -> tuple[
         f_S vanishes identically on the plane.
     residual : ndarray
         Relative fit residual (~1e-15 when the degree bound holds).
+    sign : ndarray, shape (C(m,6),)
+        sign(f_S) = sign * sign(C) off the curve (0 for zero curves).
     """
+    mn = minors(robot, rotation)
+    G, face_sign, zero = mn.plane(frame.z)
     nodes = poly.sample_nodes()
     p = frame.to_world3(nodes)  # (k, 3)
-    rb = robot.platform @ rotation.T  # (m, 3)
-    l = robot.base[None] - p[:, None, :] - rb[None]  # (k, m, 3)
-    lp = robot.platform_scale
-    cols = np.concatenate([l / frame.scale, np.cross(rb[None], l) / (frame.scale * lp)], axis=2)  # (k, m, 6)
-    norms = np.linalg.norm(cols, axis=2)  # (k, m)
-    sets = list(combinations(range(robot.m), 6))
-    S = np.array(sets)
-    M = np.swapaxes(cols[:, S, :], -1, -2)  # (k, nS, 6, 6)
-    dets = np.linalg.det(M).T  # (nS, k)
-    hadamard = np.prod(norms[:, S], axis=2).T  # (nS, k)
-    zero = np.all(np.abs(dets) <= ZERO_CURVE_TOL * hadamard, axis=1)
-    C, residual = poly.fit(nodes, dets)
+    X = (p - mn.centre) / mn.scale
+    vals = mn.in_plane(G, X[:, 0], X[:, 1]).T  # (nS, k)
+    cols = _columns(robot, rotation, p, mn.scale)
+    S = np.array(mn.sets)
+    hadamard = np.prod(np.linalg.norm(cols, axis=2)[:, S], axis=2).T  # (nS, k)
+    zero = zero | np.all(np.abs(vals) <= ZERO_CURVE_TOL * hadamard, axis=1)
+    C, residual = poly.fit(nodes, vals)
     out = np.zeros_like(C)
+    sign = np.zeros(len(C))
     for i in np.flatnonzero(~zero):
-        out[i] = poly.normalise(C[i])
-    return sets, out, zero, residual
+        flat = C[i].ravel()
+        lead = flat[np.argmax(np.abs(flat))]
+        out[i] = C[i] / lead
+        sign[i] = np.sign(lead) * face_sign[i]
+    residual = np.maximum(residual, mn.residual)
+    return mn.sets, out, zero, residual, sign
+
+
+def no_zero_in_box(C: np.ndarray, half_width: float = BOX_HALF_WIDTH) -> bool:
+    """True when f cannot vanish on the square |u|, |v| <= half_width (a proof, not a test):
+    the constant term outweighs every other term's largest possible magnitude."""
+    i, j = np.nonzero(C)
+    others = sum(abs(C[a, b]) * half_width ** (a + b) for a, b in zip(i, j) if a + b > 0)
+    return abs(C[0, 0]) > (1 + 1e-9) * others
 
 
 def _restrict(C: np.ndarray, directions: np.ndarray) -> np.ndarray:
@@ -291,6 +308,8 @@ def components(sets: list, C: np.ndarray, zero: np.ndarray) -> list[Component]:
     for i in live:
         S = sets[i]
         for F in factor(C[i]) if slow[i] else [C[i]]:
+            if no_zero_in_box(F):
+                continue  # e.g. a near-constant left by rounding: no point of it is traced
             key = _canonical(F)
             match = None
             if keys:

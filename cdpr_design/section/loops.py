@@ -90,6 +90,25 @@ def _track(Cp, d, rank, n_real, U, v_ref):
     return out
 
 
+def _root_noise(Cp, U, V) -> np.ndarray:
+    """Uncertainty of tracked roots v(u) (N, K) from the rounding of f's evaluation.
+
+    f is known to ``e = 8 eps sum |c_ij u^i v^j|``; a simple root moves by e / |f_v|, a
+    near-double one (two branches almost touching: near-degenerate curves) by
+    sqrt(2 e / |f_vv|).  Adaptive quadrature stops refining a piece once its two rules
+    agree to this noise: below it the curve itself is not determined by its coefficients.
+    """
+    PU, PV = poly.powers(U), poly.powers(V)
+    e = 8 * np.finfo(float).eps * np.einsum("nij,nki,nkj->nk", np.abs(Cp), np.abs(PU), np.abs(PV))
+    fv = np.abs(poly.evaluate_rows(poly.d_dv(Cp), U, V))
+    fvv = np.abs(poly.evaluate_rows(poly.d_dv(poly.d_dv(Cp)), U, V))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        simple = e / fv
+        double = np.sqrt(2 * e / fvv)
+    out = np.where(fv * fv > 2 * e * fvv, simple, double)
+    return np.where(np.isfinite(out), out, 0.0)
+
+
 def follow_runs(runs: dict, comps, degrees) -> list:
     """Integrate and densify boundary runs (see ``arrangement.boundary_runs``); Traces."""
     Call = np.array([c.C for c in comps])
@@ -111,7 +130,8 @@ def follow_runs(runs: dict, comps, degrees) -> list:
             V1 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U1, v_ref[pid])
             V2 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U2, v_ref[pid])
             I1, I2 = np.sum(W1 * V1, axis=1), np.sum(W2 * V2, axis=1)
-            done = (np.abs(I1 - I2) <= PIECE_TOL * np.maximum(b - a, 1e-2)) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
+            noise = np.sum(np.abs(W2) * _root_noise(Cp[pid], U2, V2), axis=1)
+            done = (np.abs(I1 - I2) <= np.maximum(PIECE_TOL * np.maximum(b - a, 1e-2), 4 * noise)) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
             if 2 * np.count_nonzero(~done) > MAX_PENDING:
                 log.warning("%d arc pieces did not reach the quadrature tolerance by depth %d (near-degenerate curves); "
                             "their noise-level error is accepted", np.count_nonzero(~done), depth)

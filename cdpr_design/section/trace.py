@@ -13,10 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..closure import wrench_closure
-from ..errors import InputError
-from ..rotation import as_rotation
+from ..errors import InputError, TracerError
+from ..rotation import as_rotation, matrix_to_rpy
 from . import poly
+from .classify import sign_closure
 from .arrangement import boundary_runs, prune_components, special_points, sweep
 from .curves import Component, SliceFrame, components, curve_coefficients
 from .loops import chain_loops, follow_runs, vertex_ids
@@ -27,6 +27,9 @@ log = logging.getLogger(__name__)
 
 #: Generic sweep angles [rad], tried in turn until no line component is near vertical.
 ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
+#: A sweep angle is taken at once when every component's leading coefficient in v is at
+#: least this fraction of its top-degree form (no vertical asymptote or line near the box).
+VERTICAL_MARGIN = 1e-3
 #: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
 AREA_RESOLUTION = 1e-11
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
@@ -111,6 +114,20 @@ def default_bounds(robot, rotation=None) -> tuple:
     return (float(lo[0] - pad), float(hi[0] + pad), float(lo[1] - pad), float(hi[1] + pad))
 
 
+def _vertical_score(curves) -> float:
+    """Smallest |f_d(0, 1)| / max |f_d| over the components (f_d: the top-degree form).
+
+    Near zero, a component has an asymptotic direction (or, for a line, a direction)
+    close to the sweep's vertical: its branches run off to |v| >> 1 within the box.
+    """
+    score = 1.0
+    for c in curves:
+        d = c.degree
+        top = np.array([c.C[d - j, j] for j in range(d + 1)])
+        score = min(score, abs(top[d]) / np.abs(top).max())
+    return score
+
+
 def _bound_components(frame: SliceFrame, bounds) -> tuple[list, np.ndarray, np.ndarray]:
     xmin, xmax, ymin, ymax = bounds
     corners_w = np.array([[xmin, ymin], [xmax, ymin], [xmax, ymax], [xmin, ymax]])
@@ -156,12 +173,17 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     centre = np.array([(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2])
     scale = max(bounds[1] - bounds[0], bounds[3] - bounds[2]) / 2
 
+    best = None
     for angle in ANGLES:
         frame = SliceFrame(centre=centre, scale=scale, angle=angle, z=float(z))
-        sets, C, zero, residual = curve_coefficients(robot, R, frame)
+        sets, C, zero, residual, sign = curve_coefficients(robot, R, frame)
         curves = components(sets, C, zero)
-        if all(c.degree != 1 or abs(c.C[0, 1]) > 1e-6 * np.abs(c.C).max() for c in curves):
+        score = _vertical_score(curves)
+        if best is None or score > best[0]:
+            best = (score, frame, C, zero, residual, sign, curves)
+        if score >= VERTICAL_MARGIN:
             break
+    _, frame, C, zero, residual, sign, curves = best
     bound_comps, corners, corners_w = _bound_components(frame, bounds)
     comps = curves + bound_comps
     degrees = [poly.degree_in_v(c.C, 1e-12) for c in comps]
@@ -175,8 +197,15 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         # corners are counter-clockwise: inside is n . p >= off with n the left normal
         return np.all(pts @ n_out.T - off >= -pad * np.hypot(n_out[:, 0], n_out[:, 1]), axis=1)
 
+    live = np.flatnonzero(sign != 0)
+
     def classify(pts):
-        return wrench_closure(robot, frame.to_world3(pts), R)
+        pts = np.asarray(pts, dtype=float).reshape(-1, 2)
+        signs = np.zeros((len(pts), len(sets)), dtype=np.int8)
+        if live.size:
+            vals = np.einsum("sij,ni,nj->ns", C[live], poly.powers(pts[:, 0]), poly.powers(pts[:, 1]))
+            signs[:, live] = np.sign(vals) * sign[live]
+        return sign_closure(signs, robot.m)
 
     def arrange(keep):
         cs = [c for c, k in zip(comps, keep) if k]
@@ -184,6 +213,10 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         points, owners, critical = special_points(cs, ds, urange, inside_box)
         sw = sweep(cs, ds, points, owners, critical, corners[:, 0], inside_box, classify)
         traces = follow_runs(boundary_runs(sw), cs, ds)
+        bad = [t for t in traces if not (np.all(np.isfinite(t.points)) and np.isfinite(t.green))]
+        if bad:
+            raise TracerError(f"trace_slice: {len(bad)} non-finite boundary pieces for {robot.name!r} at "
+                              f"rpy {np.round(matrix_to_rpy(R), 12).tolist()} deg, z = {z!r} m")
         loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab))
         return cs, sw, traces, loops_local, dangling
 

@@ -1,0 +1,188 @@
+"""The minors f_S(x, y, z) in space, once per orientation, and the flat faces they vanish on.
+
+``f_S`` is the determinant of the six unnormalised columns ``[l_i ; (R b_i) x l_i]``,
+i in S: a polynomial of degree <= 3 in the position (GUIDE §4).  It is fitted once per
+orientation as a trivariate cubic in normalised coordinates ``X = (p - centre) / scale``
+(20 coefficients, least squares on a 4 x 4 x 4 Chebyshev grid; the residual checks the
+degree bound), and every cross-section substitutes its height instead of refitting.
+
+**Flat faces.**  Where k >= 4 cables are horizontal in one plane z = c (cable i is
+horizontal at ``c = A_iz - (R b_i)_z``), their four coplanar lines are linearly
+dependent, so every 6-set containing four of them has ``f_S(x, y, c) = 0`` for all
+(x, y): near the plane ``f_S`` is tiny and its curve is decided by rounding.  Those
+factors are divided out exactly (synthetic division in Z, the remainder is the
+vanishing restriction), ``f_S = (Z - C)^k g_S``: the curve of ``g_S`` at a height near
+the face is computed to full precision, and the sign of ``f_S`` is that of ``g_S``
+times ``sign(Z - C)^k``.  At the face height itself such an ``f_S`` vanishes
+identically on the plane (a zero curve).  The face heights are events of the
+evaluator: the cross-section's area jumps there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from itertools import combinations
+
+import numpy as np
+
+__all__ = ["Minors", "minors", "face_heights", "ZERO_TOL"]
+
+#: A minor whose values stay below this fraction of the Hadamard bound (product of the
+#: column norms) is identically zero (in space, or on a plane).
+ZERO_TOL = 1e-10
+#: Cables horizontal at heights closer than this fraction of the frame scale share a plane.
+FACE_TOL = 1e-12
+
+#: Monomials X^i Y^j Z^k of total degree <= 3.
+EXPONENTS3 = np.array([(i, j, d - i - j) for d in range(4) for i in range(d, -1, -1) for j in range(d - i, -1, -1)])
+
+
+def _vandermonde3(P: np.ndarray) -> np.ndarray:
+    """(n, 3) normalised points -> (n, 20) monomials."""
+    return np.prod(P[:, None, :] ** EXPONENTS3[None], axis=2)
+
+
+@lru_cache(maxsize=1)
+def _nodes3() -> np.ndarray:
+    t = 1.25 * np.cos(np.pi * (np.arange(4) + 0.5) / 4)
+    g = np.stack(np.meshgrid(t, t, t, indexing="ij"), axis=-1).reshape(-1, 3)
+    g.setflags(write=False)
+    return g
+
+
+def _columns(robot, rotation: np.ndarray, positions: np.ndarray, scale: float) -> np.ndarray:
+    """Unnormalised, scaled columns [l / s ; (R b) x l / (s lp)] at world positions, (n, m, 6)."""
+    rb = robot.platform @ rotation.T
+    l = robot.base[None] - positions[:, None, :] - rb[None]
+    lp = robot.platform_scale
+    return np.concatenate([l / scale, np.cross(rb[None], l) / (scale * lp)], axis=2)
+
+
+def _divide_z(c: np.ndarray, root: float) -> tuple[np.ndarray, np.ndarray]:
+    """Divide c[..., i, j, k] (coefficient of X^i Y^j Z^k) by (Z - root): quotient, remainder (..., 4, 4)."""
+    q = np.zeros_like(c)
+    acc = np.zeros(c.shape[:-1])
+    for k in range(3, -1, -1):  # Horner from the top power of Z
+        acc = c[..., k] + root * acc
+        if k > 0:
+            q[..., k - 1] = acc
+    return q, acc
+
+
+def face_heights(robot, rotation: np.ndarray) -> list[tuple[float, tuple]]:
+    """Planes z = c [m] where >= 4 cables are horizontal: [(c, cables (0-based)), ...], sorted."""
+    h = robot.base[:, 2] - (robot.platform @ rotation.T)[:, 2]
+    order = np.argsort(h, kind="stable")
+    tol = FACE_TOL * robot.length_scale
+    groups, cur = [], [order[0]]
+    for i in order[1:]:
+        if h[i] - h[cur[-1]] <= tol:
+            cur.append(i)
+        else:
+            groups.append(cur)
+            cur = [i]
+    groups.append(cur)
+    return [(float(np.mean(h[g])), tuple(sorted(int(i) for i in g))) for g in groups if len(g) >= 4]
+
+
+@dataclass(frozen=True)
+class Minors:
+    """All f_S of one robot at one orientation, as trivariate cubics with face factors removed.
+
+    ``quotient[s]`` holds g_S (coefficients (4, 4, 4) of X^i Y^j Z^k, normalised
+    coordinates ``X = (p - centre) / scale``) with ``f_S = prod_f (Z - C_f)^power[s, f] g_S``.
+    """
+
+    sets: list  # C(m, 6) tuples of 0-based cable indices
+    centre: np.ndarray  # (3,) [m]
+    scale: float  # [m]
+    quotient: np.ndarray  # (nS, 4, 4, 4)
+    zero: np.ndarray  # (nS,) bool: identically zero in space
+    faces: tuple  # face heights [m]
+    face_cables: tuple  # cables horizontal on each face (0-based)
+    power: np.ndarray  # (nS, n_faces) int
+    residual: float  # largest relative fit residual
+
+    def plane(self, z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Restriction to the plane z [m]: g_S(X, Y) coefficients (nS, 4, 4), the sign factor
+        of f_S / g_S there (nS,), and which f_S vanish identically on the plane (nS,)."""
+        Z = (z - self.centre[2]) / self.scale
+        zp = Z ** np.arange(4)
+        G = np.einsum("sijk,k->sij", self.quotient, zp)
+        sign = np.ones(len(self.sets))
+        on_face = np.zeros(len(self.sets), dtype=bool)
+        for f, c in enumerate(self.faces):
+            k = self.power[:, f]
+            if z == c:
+                on_face |= k > 0
+            else:
+                sign *= np.where(k % 2 == 1, np.sign(Z - (c - self.centre[2]) / self.scale), 1.0)
+        return G, sign, self.zero | on_face
+
+    def in_plane(self, G: np.ndarray, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
+        """Evaluate plane polynomials G (nS, 4, 4) at normalised (X, Y) (n,): (n, nS)."""
+        px, py = X[:, None] ** np.arange(4), Y[:, None] ** np.arange(4)
+        return np.einsum("sij,ni,nj->ns", G, px, py)
+
+
+def _key(robot, R):
+    return robot.base.tobytes(), robot.platform.tobytes(), np.ascontiguousarray(R, dtype=float).tobytes()
+
+
+_CACHE: dict = {}
+_CACHE_SIZE = 16
+
+
+def minors(robot, rotation: np.ndarray) -> Minors:
+    """The :class:`Minors` of ``robot`` at ``rotation`` (cached per process: reused along z)."""
+    key = _key(robot, rotation)
+    hit = _CACHE.get(key)
+    if hit is not None:
+        return hit
+    out = _fit_minors(robot, np.asarray(rotation, dtype=float))
+    if len(_CACHE) >= _CACHE_SIZE:
+        _CACHE.pop(next(iter(_CACHE)))
+    _CACHE[key] = out
+    return out
+
+
+def _fit_minors(robot, R: np.ndarray) -> Minors:
+    lo, hi = robot.base.min(axis=0), robot.base.max(axis=0)
+    centre = (lo + hi) / 2
+    scale = robot.length_scale
+    nodes = _nodes3()
+    cols = _columns(robot, R, centre + scale * nodes, scale)  # (64, m, 6)
+    norms = np.linalg.norm(cols, axis=2)
+    sets = list(combinations(range(robot.m), 6))
+    S = np.array(sets)
+    dets = np.linalg.det(np.swapaxes(cols[:, S, :], -1, -2)).T  # (nS, 64)
+    hadamard = np.prod(norms[:, S], axis=2).T  # (nS, 64)
+    zero = np.all(np.abs(dets) <= ZERO_TOL * hadamard, axis=1)
+    V = _vandermonde3(nodes)
+    coef = np.linalg.lstsq(V, dets.T, rcond=None)[0].T  # (nS, 20)
+    fitted = coef @ V.T
+    scl = np.abs(dets).max(axis=1)
+    residual = np.where(zero, 0.0, np.abs(fitted - dets).max(axis=1) / np.where(scl > 0, scl, 1.0))
+    Q = np.zeros((len(sets), 4, 4, 4))
+    Q[:, EXPONENTS3[:, 0], EXPONENTS3[:, 1], EXPONENTS3[:, 2]] = coef
+    Q[zero] = 0.0
+    faces = face_heights(robot, R)
+    power = np.zeros((len(sets), len(faces)), dtype=int)
+    size = hadamard.max(axis=1)  # the minor's scale over the fitted region
+    for f, (c, _) in enumerate(faces):
+        C = (c - centre[2]) / scale
+        for _ in range(3):
+            q, r = _divide_z(Q, C)
+            # r(X, Y) = f_S(X, Y, C): vanishing at 16 plane nodes to ZERO_TOL means it is zero
+            t = 1.25 * np.cos(np.pi * (np.arange(4) + 0.5) / 4)
+            X, Y = np.meshgrid(t, t, indexing="ij")
+            rv = np.einsum("sij,ni,nj->sn", r, X.ravel()[:, None] ** np.arange(4), Y.ravel()[:, None] ** np.arange(4))
+            vanish = ~zero & np.all(np.abs(rv) <= ZERO_TOL * size[:, None], axis=1)
+            if not vanish.any():
+                break
+            Q[vanish] = q[vanish]
+            power[vanish, f] += 1
+    return Minors(sets=sets, centre=centre, scale=float(scale), quotient=Q, zero=zero,
+                  faces=tuple(c for c, _ in faces), face_cables=tuple(g for _, g in faces), power=power,
+                  residual=float(residual.max()) if len(residual) else 0.0)
