@@ -25,10 +25,11 @@ def test_the_subset_covers_the_probed_heights():
     assert {"library", "perturbed", "study"} <= sources
 
 
-#: Open tracer bugs the harness found (also wrong before the flat-face work: 0.0038 m²
-#: with 5 unclosed pieces); each is a case the next fix must turn into a pass.
-OPEN = {("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 2.4890296176018154):
-        "open: traced empty, the point-test grid finds 1.78 ± 0.35 m² (15 zero curves, near the z-extent's end)"}
+#: Open tracer bugs the harness found, (robot name, rpy, z) -> reason: none at present
+#: (EndlessZ tilted at z = 2.48903, traced empty against 1.78 m², was fixed by the
+#: 50-eps zero threshold for minors: cables sharing an attachment point make real
+#: minors ~3e-13 of the Hadamard bound).
+OPEN: dict = {}
 
 
 def _param(c):

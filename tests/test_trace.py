@@ -1161,22 +1161,13 @@ def _quickstart_design():
     return config.designs[8].robot(QUICKSTART_BLOWUP)
 
 
-FACE_FAMILY_BUG = ("open: next to a flat face the curves of 6-sets with three of its cables form families of "
-                   "nearly coincident curves; their clustered intersections are merged into vertices up to ~1e-5 m "
-                   "off the exact corner, and arc pieces near them follow a neighbouring family member (areas stay "
-                   "right: IPAnema 2 at 4.75 - 1e-6 traces 36.5987496285 m², the face's linear profile 36.5987496289)")
-
-
 @pytest.mark.parametrize("dz", [0.0, 1e-9, -1e-9, 1e-6, -1e-6, 1e-4,
-                                pytest.param(-1e-4, marks=pytest.mark.xfail(strict=False, reason=FACE_FAMILY_BUG))])
+                                -1e-4])
 def test_quickstart_design_at_its_face(dz):
     robot = _quickstart_design()
     z = 0.7510398584270692 + dz
     s = trace_slice(robot, z)
     validate(s, robot, z, None)
-
-
-_FAMILY = pytest.mark.xfail(strict=False, reason=FACE_FAMILY_BUG)
 
 
 # IPAnema 2 at identity: four cables horizontal at z = 4.75 (top face) and z = 0.25
@@ -1185,9 +1176,9 @@ _FAMILY = pytest.mark.xfail(strict=False, reason=FACE_FAMILY_BUG)
 # the tracer's sign test on the face-divided minors does not.  References: the row-wise
 # bisection with Theorem 1 (validate), and the closed-form rectangle where it applies.
 @pytest.mark.parametrize("z, empty", [
-    (4.75, True), (4.75 - 1e-9, False), pytest.param(4.75 - 1e-6, False, marks=_FAMILY), (4.74999, False),
+    (4.75, True), (4.75 - 1e-9, False), (4.75 - 1e-6, False), (4.74999, False),
     (4.75 - 1e-3, False), (4.75 + 1e-9, True), (0.25, True), (0.25 + 1e-9, False),
-    pytest.param(0.25 + 1e-6, False, marks=_FAMILY), (0.25 + 1e-5, False),
+    (0.25 + 1e-6, False), (0.25 + 1e-5, False),
     (0.25 + 1e-3, False), (0.25 - 1e-9, True),
 ])
 def test_ipanema2_at_its_flat_faces(z, empty):

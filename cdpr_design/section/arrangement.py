@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import poly
-from .intersect import intersect_pairs, merge_points
+from .intersect import MERGE_TOL, intersect_pairs, merge_points
 
 log = logging.getLogger(__name__)
 
@@ -60,6 +60,7 @@ class Sweep:
     involved: np.ndarray  # (S + 1, n_comp): component has a special point at us[k]
     n_cells: int
     n_tests: int
+    point_owners: list = None  # components truly through each special point (arc ends snap there)
 
     @property
     def boundary(self) -> np.ndarray:
@@ -75,6 +76,8 @@ def special_points(comps, degrees, urange, inside_box):
     owners : list of sets of component indices through each point
     critical : ndarray of bool, shape (n,)
         The point is a critical point (vertical tangent or singular point).
+    strict : list of sets
+        The components passing through each point to its own uncertainty.
     """
     n = len(comps)
     dvs = list(degrees)
@@ -101,10 +104,14 @@ def special_points(comps, degrees, urange, inside_box):
     pts, owner, residual = intersect_pairs(Cs, dvs, pairs, urange)
     keep = is_crit[owner] | inside_box(pts, 1e-9)
     pts, owner, residual = pts[keep], owner[keep], residual[keep]
-    # a cluster keeps a critical point if it has one (its abscissa must be exact)
-    merged, label = merge_points(pts, score=residual - is_crit[owner])
-    merged = _representatives(merged, label, pts, [(int(base[pairs[p, 0]]), int(base[pairs[p, 1]])) for p in owner],
+    # clusters within the merge tolerance, split where their points are distinct beyond
+    # their own uncertainty (families of nearly coincident curves next to a flat face)
+    _, label = merge_points(pts, score=residual - is_crit[owner])
+    radius = _uncertainty(Cs[pairs[owner, 0]], Cs[pairs[owner, 1]], pts)
+    label = _split_clusters(label, pts, radius)
+    chosen = _representatives(label, pts, [(int(base[pairs[p, 0]]), int(base[pairs[p, 1]])) for p in owner],
                               is_crit[owner], comps)
+    merged = pts[chosen]
     critical = np.zeros(len(merged), dtype=bool)
     critical[label[is_crit[owner]]] = True
     owners = [set() for _ in range(len(merged))]
@@ -119,7 +126,15 @@ def special_points(comps, degrees, urange, inside_box):
             near = np.abs(f) <= OWNER_TOL * np.hypot(fu, fv) + 1e-15
             for k in np.flatnonzero(near):
                 owners[k].add(c)
-    return merged, owners, critical
+    # the components that truly pass through each point (to its own uncertainty): where
+    # arc ends are snapped; the broad owners above only stop cells inheriting a class
+    strict = [{int(base[pairs[owner[j], 0]]), int(base[pairs[owner[j], 1]])} for j in chosen]
+    if len(merged):
+        reach = SEPARATION * radius[chosen] + 1e-12
+        for c, comp in enumerate(comps):
+            for k in np.flatnonzero(_distance(comp.C, merged[:, 0], merged[:, 1]) <= reach):
+                strict[k].add(c)
+    return merged, owners, critical, strict
 
 
 def _distance(C, u, v) -> np.ndarray:
@@ -131,25 +146,101 @@ def _distance(C, u, v) -> np.ndarray:
     return np.where(g > 1e-6, f / np.where(g > 1e-6, g, 1.0), np.sqrt(f))
 
 
-def _representatives(merged, label, pts, pair_comps, is_crit, comps) -> np.ndarray:
-    """One point per cluster: the member nearest to all the cluster's curves at once.
+def _uncertainty(F, G, pts) -> np.ndarray:
+    """Position uncertainty (local units) of polished intersections of F and G (N, 4, 4).
+
+    The polynomials are known to their evaluation's rounding ``e`` (a few eps times the sum
+    of the terms' magnitudes); a transversal intersection moves by ``e / sigma_min(J)``
+    (J the Jacobian of (f, g)), a tangential one by up to ~``sqrt(e)``.
+    """
+    u, v = pts[:, 0], pts[:, 1]
+    PU, PV = poly.powers(u), poly.powers(v)
+    eps = 8 * np.finfo(float).eps
+    e = eps * np.maximum(np.einsum("nij,ni,nj->n", np.abs(F), np.abs(PU), np.abs(PV)),
+                         np.einsum("nij,ni,nj->n", np.abs(G), np.abs(PU), np.abs(PV)))
+    J = np.stack([np.stack([poly.evaluate_rows(poly.d_du(F), u, v), poly.evaluate_rows(poly.d_dv(F), u, v)], -1),
+                  np.stack([poly.evaluate_rows(poly.d_du(G), u, v), poly.evaluate_rows(poly.d_dv(G), u, v)], -1)], -2)
+    sv = np.linalg.svd(J, compute_uv=False)[:, -1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        linear = np.where(sv > 0, e / np.where(sv > 0, sv, 1.0), np.inf)
+    return np.minimum(np.where(linear < 1e-9, linear, np.maximum(linear, np.sqrt(e))), MERGE_TOL)
+
+
+def _components(near: np.ndarray) -> np.ndarray:
+    """Connected components of a symmetric boolean adjacency matrix: a label per node."""
+    comp = np.arange(len(near))
+    for _ in range(len(near)):  # label propagation to the smallest index
+        new = np.array([comp[near[i]].min() for i in range(len(near))])
+        if np.array_equal(new, comp):
+            break
+        comp = new
+    return comp
+
+
+def _split_clusters(label, pts, radius) -> np.ndarray:
+    """Refine clusters by the points' own uncertainty; relabelled 0..k-1.
+
+    Well-conditioned members (transversal intersections, radius <= CERTAIN) are one
+    point only when closer than SEPARATION times their uncertainty (plus 1e-12); an
+    ill-conditioned member (a tangency) joins the nearest of them within its own reach
+    and never glues two of them together.
+    """
+    out = label.copy()
+    nxt = label.max() + 1 if len(label) else 0
+    counts = np.bincount(label) if len(label) else np.zeros(0, dtype=int)
+    for k in np.flatnonzero(counts > 1):
+        members = np.flatnonzero(label == k)
+        p, r = pts[members], radius[members]
+        d = np.hypot(*(p[:, None, :] - p[None, :, :]).transpose(2, 0, 1))
+        reach = SEPARATION * np.maximum(r[:, None], r[None, :]) + 1e-12
+        sure = r <= CERTAIN
+        comp = np.full(len(members), -1)
+        if sure.any():
+            s_idx = np.flatnonzero(sure)
+            comp[s_idx] = s_idx[_components((d <= reach)[np.ix_(s_idx, s_idx)])]
+            for i in np.flatnonzero(~sure):
+                j = s_idx[np.argmin(d[i, s_idx])]
+                if d[i, j] <= SEPARATION * r[i] + 1e-12:
+                    comp[i] = comp[j]
+        rest = np.flatnonzero(comp < 0)
+        if rest.size:
+            comp[rest] = len(members) + rest[_components((d <= reach)[np.ix_(rest, rest)])]
+        for j, c in enumerate(np.unique(comp)):
+            if j:
+                out[members[comp == c]] = nxt
+                nxt += 1
+    return np.unique(out, return_inverse=True)[1]
+
+
+#: Intersections with an uncertainty below this (local units) are well-conditioned.
+CERTAIN = 1e-10
+#: Intersections closer than this many times their uncertainty are the same point.
+SEPARATION = 4.0
+
+
+def _representatives(label, pts, pair_comps, is_crit, comps) -> np.ndarray:
+    """Index (into ``pts``) of one point per cluster: the member nearest to all the
+    cluster's curves at once.
 
     Where several curves meet, often tangentially, a pair's own residual is tiny over
     a stretch of ~1e-8 along the tangent; the distance to the cluster's other curves
     tells the true meeting point.  Critical members (vertical tangents, whose abscissa
     must be exact) are preferred unless 10x farther than the best.
     """
-    merged = merged.copy()
-    counts = np.bincount(label, minlength=len(merged))
-    for k in np.flatnonzero(counts > 1):
-        members = np.flatnonzero(label == k)
+    n = label.max() + 1 if len(label) else 0
+    chosen = np.zeros(n, dtype=int)
+    order = np.argsort(label, kind="stable")
+    starts = np.flatnonzero(np.r_[True, np.diff(label[order]) != 0]) if len(label) else np.zeros(0, dtype=int)
+    for k, members in enumerate(np.split(order, starts[1:])):
+        if len(members) == 1:
+            chosen[k] = members[0]
+            continue
         curves = sorted({c for m in members for c in pair_comps[m]})
         u, v = pts[members, 0], pts[members, 1]
         dist = np.max([_distance(comps[c].C, u, v) for c in curves], axis=0)
         crit = is_crit[members] & (dist <= 10 * dist.min() + 1e-14)
-        pick = members[np.flatnonzero(crit)[np.argmin(dist[crit])]] if crit.any() else members[np.argmin(dist)]
-        merged[k] = pts[pick]
-    return merged
+        chosen[k] = members[np.flatnonzero(crit)[np.argmin(dist[crit])]] if crit.any() else members[np.argmin(dist)]
+    return chosen
 
 
 def prune_components(comps, degrees, u, inside_box, classify, v=()) -> np.ndarray:
@@ -220,7 +311,7 @@ def slab_boundaries(points_u, critical, corners_u) -> np.ndarray:
     return out
 
 
-def sweep(comps, degrees, points, owners, critical, corners_u, inside_box, classify) -> Sweep:
+def sweep(comps, degrees, points, owners, critical, corners_u, inside_box, classify, strict=None) -> Sweep:
     """Sweep the arrangement: slabs, arcs, cell classification (see the module docstring).
 
     Parameters
@@ -303,7 +394,8 @@ def sweep(comps, degrees, points, owners, critical, corners_u, inside_box, class
     above[lo_i] = inside
     below[hi_i] = inside
     return Sweep(us=us, slab=s, comp=c, rank=r, n_real=nr, v_mid=v, below=below, above=above,
-                 points=points, point_slab=k, involved=involved, n_cells=len(code), n_tests=int(test.size))
+                 points=points, point_slab=k, involved=involved, n_cells=len(code), n_tests=int(test.size),
+                 point_owners=strict if strict is not None else owners)
 
 
 def boundary_runs(sw: Sweep) -> dict:

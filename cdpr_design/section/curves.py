@@ -21,7 +21,7 @@ from itertools import combinations
 import numpy as np
 
 from . import poly
-from .minors import ZERO_TOL as ZERO_CURVE_TOL, _columns, minors
+from .minors import ZERO_TOL as ZERO_CURVE_TOL, minors, set_values
 
 __all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box"]
 
@@ -103,9 +103,7 @@ def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame):
     p = frame.to_world3(nodes)  # (k, 3)
     X = (p - mn.centre) / mn.scale
     vals = mn.in_plane(G, X[:, 0], X[:, 1]).T  # (nS, k)
-    cols = _columns(robot, rotation, p, mn.scale)
-    S = np.array(mn.sets)
-    hadamard = np.prod(np.linalg.norm(cols, axis=2)[:, S], axis=2).T  # (nS, k)
+    _, hadamard = set_values(robot, rotation, p, mn.scale, mn.sets, mn.references, mn.reference_index)  # (nS, k)
     zero = zero | np.all(np.abs(vals) <= ZERO_CURVE_TOL * hadamard, axis=1)
     C, residual = poly.fit(nodes, vals)
     out = np.zeros_like(C)

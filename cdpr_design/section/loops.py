@@ -23,7 +23,7 @@ from . import poly
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Trace", "Loop", "follow_runs", "vertex_ids", "chain_loops"]
+__all__ = ["Trace", "Loop", "follow_runs", "vertex_ids", "chain_loops", "polish_vertices"]
 
 _GL = {n: np.polynomial.legendre.leggauss(n) for n in (12, 24)}
 #: Tolerance on each piece's integral, per unit of its length in u (local units; the
@@ -178,12 +178,13 @@ class Loop:
         return float(sum(t.green for t in self.traces))
 
 
-def vertex_ids(traces, points, point_slab, tol=SNAP_TOL, gap=1e-8) -> np.ndarray:
+def vertex_ids(traces, points, point_slab, point_owners=None, tol=SNAP_TOL, gap=1e-8) -> np.ndarray:
     """Vertex id of each trace's start and end, shape (n, 2); ends snapped in place.
 
     Ends lie on slab boundaries, so vertices are found one boundary at a time, in v:
-    an end within ``tol`` of a special point on its boundary is that point (and takes
-    its coordinates); the other ends are regular points where a branch crosses the
+    an end within ``tol`` of a special point on its boundary that its component passes
+    through (``point_owners``; any point when not given) is that point (and takes its
+    coordinates); the other ends are regular points where a branch crosses the
     boundary, clustered with the ends they coincide with (within ``gap``).
     """
     n = len(traces)
@@ -197,13 +198,14 @@ def vertex_ids(traces, points, point_slab, tol=SNAP_TOL, gap=1e-8) -> np.ndarray
         sp = np.flatnonzero(point_slab == slab)
         regular = []
         for k, e, _, p in items:
-            if sp.size:
-                dv = np.abs(points[sp, 1] - p[1])
+            own = sp if point_owners is None else np.array([j for j in sp if traces[k].comp in point_owners[j]], dtype=int)
+            if own.size:
+                dv = np.abs(points[own, 1] - p[1])
                 j = int(np.argmin(dv))
                 if dv[j] < tol:
-                    ids[k, e] = sp[j]
+                    ids[k, e] = own[j]
                     pt = traces[k].points
-                    pt[0 if e == 0 else -1] = points[sp[j]]
+                    pt[0 if e == 0 else -1] = points[own[j]]
                     continue
             regular.append((p[1], k, e))
         regular.sort()
@@ -323,3 +325,50 @@ def chain_loops(traces: list, ids: np.ndarray) -> tuple[list, int]:
             k = nxt
         loops.append(loop)
     return loops, dangling
+
+
+#: A vertex is moved onto the exact intersection of its two arcs' curves when that lies
+#: this close (local units) and both curves vanish there to rounding.
+POLISH_REACH = 1e-4
+
+
+def polish_vertices(loops: list, comps) -> None:
+    """Put each loop vertex where two different components meet on their exact intersection.
+
+    A vertex is the representative of a cluster of nearby intersections, which need not
+    lie on both arcs that meet there (next to a flat face, families of nearly coincident
+    curves cross the boundary a little apart).  Newton on the two arcs' own curves from
+    the vertex gives their intersection; both ends move there (in place).  The area is
+    unchanged to second order: arcs end on slab boundaries.
+    """
+    from .intersect import _polish
+
+    ends, F, G = [], [], []
+    for lp in loops:
+        n = len(lp.traces)
+        for i, t in enumerate(lp.traces):
+            nxt = lp.traces[(i + 1) % n]
+            if nxt.comp != t.comp:
+                ends.append((t, nxt))
+                F.append(comps[t.comp].C)
+                G.append(comps[nxt.comp].C)
+            else:  # one arc continuing through a snapped point: back onto its curve
+                C, p = comps[t.comp].C, t.points[-1].copy()
+                for _ in range(3):
+                    fv = poly.gradient(C, p[0], p[1])[1]
+                    if fv == 0:
+                        break
+                    p[1] -= poly.evaluate(C, p[0], p[1]) / fv
+                if np.isfinite(p).all() and abs(p[1] - t.points[-1, 1]) <= POLISH_REACH:
+                    t.points[-1] = p
+                    nxt.points[0] = p
+    if not ends:
+        return
+    start = np.array([t.points[-1] for t, _ in ends])
+    pts, res = _polish(np.array(F), np.array(G), start, iters=12)
+    moved = np.hypot(*(pts - start).T)
+    ok = np.isfinite(moved) & (moved <= POLISH_REACH) & (res < 1e-13)
+    for (t, nxt), p, good in zip(ends, pts, ok):
+        if good:
+            t.points[-1] = p
+            nxt.points[0] = p

@@ -26,11 +26,13 @@ from itertools import combinations
 
 import numpy as np
 
-__all__ = ["Minors", "minors", "face_heights", "ZERO_TOL"]
+__all__ = ["Minors", "minors", "face_heights", "set_values", "ZERO_TOL"]
 
 #: A minor whose values stay below this fraction of the Hadamard bound (product of the
-#: column norms) is identically zero (in space, or on a plane).
-ZERO_TOL = 1e-10
+#: column norms) is identically zero (in space, or on a plane): ~50 eps, the rounding of a
+#: 6 x 6 determinant.  Real minors can be far below the bound but stay above it (cables
+#: sharing an attachment point on a flat platform: ~3e-13; identically zero ones: < 1e-17).
+ZERO_TOL = 1e-14
 #: Cables horizontal at heights closer than this fraction of the frame scale share a plane.
 FACE_TOL = 1e-12
 
@@ -51,12 +53,59 @@ def _nodes3() -> np.ndarray:
     return g
 
 
-def _columns(robot, rotation: np.ndarray, positions: np.ndarray, scale: float) -> np.ndarray:
-    """Unnormalised, scaled columns [l / s ; (R b) x l / (s lp)] at world positions, (n, m, 6)."""
+def _columns(robot, rotation: np.ndarray, positions: np.ndarray, scale: float, reference=None) -> np.ndarray:
+    """Unnormalised, scaled columns [l / s ; (R b - r) x l / (s lp)] at world positions, (n, m, 6).
+
+    Moments are taken about ``P + r`` (``r`` in world axes, default 0): moving the
+    reference point multiplies W by a unimodular matrix, so no 6 x 6 minor changes.
+    """
     rb = robot.platform @ rotation.T
     l = robot.base[None] - positions[:, None, :] - rb[None]
     lp = robot.platform_scale
-    return np.concatenate([l / scale, np.cross(rb[None], l) / (scale * lp)], axis=2)
+    arm = rb if reference is None else rb - reference
+    return np.concatenate([l / scale, np.cross(arm[None], l) / (scale * lp)], axis=2)
+
+
+def _references(robot, rotation: np.ndarray, sets: list) -> tuple[np.ndarray, np.ndarray]:
+    """Moment reference of each 6-set: the attachment point shared by most of its cables.
+
+    Cables pulling on one attachment point have concurrent lines; with moments about that
+    point their moment rows are exactly zero, and their minors (often ~1e-12 of the
+    Hadamard bound about P) are computed to full relative precision.
+    Returns the distinct references (k, 3) [m, world axes] and each set's index (nS,).
+    """
+    rb = robot.platform @ rotation.T
+    key = np.round(robot.platform / (1e-12 * robot.platform_scale)).astype(np.int64)
+    _, point = np.unique(key, axis=0, return_inverse=True)
+    point = point.ravel()
+    refs, index = [np.zeros(3)], []
+    where = {}
+    for S in sets:
+        counts = np.bincount(point[list(S)])
+        j = int(np.argmax(counts))
+        if counts[j] < 2:
+            index.append(0)
+            continue
+        if j not in where:
+            where[j] = len(refs)
+            refs.append(rb[int(np.flatnonzero(point == j)[0])])
+        index.append(where[j])
+    return np.array(refs), np.array(index, dtype=int)
+
+
+def set_values(robot, rotation: np.ndarray, positions: np.ndarray, scale: float, sets: list,
+               refs: np.ndarray, index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """f_S (scaled columns, each set about its own moment reference) and its Hadamard bound
+    at world positions: two arrays (nS, n)."""
+    S = np.array(sets)
+    dets = np.zeros((len(sets), len(positions)))
+    hadamard = np.zeros_like(dets)
+    for k in np.unique(index):
+        sel = np.flatnonzero(index == k)
+        cols = _columns(robot, rotation, positions, scale, refs[k])
+        dets[sel] = np.linalg.det(np.swapaxes(cols[:, S[sel], :], -1, -2)).T
+        hadamard[sel] = np.prod(np.linalg.norm(cols, axis=2)[:, S[sel]], axis=2).T
+    return dets, hadamard
 
 
 def _divide_z(c: np.ndarray, root: float) -> tuple[np.ndarray, np.ndarray]:
@@ -103,6 +152,8 @@ class Minors:
     face_cables: tuple  # cables horizontal on each face (0-based)
     power: np.ndarray  # (nS, n_faces) int
     residual: float  # largest relative fit residual
+    references: np.ndarray  # (k, 3) moment reference points [m, world axes]
+    reference_index: np.ndarray  # (nS,) each set's reference
 
     def plane(self, z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Restriction to the plane z [m]: g_S(X, Y) coefficients (nS, 4, 4), the sign factor
@@ -152,12 +203,9 @@ def _fit_minors(robot, R: np.ndarray) -> Minors:
     centre = (lo + hi) / 2
     scale = robot.length_scale
     nodes = _nodes3()
-    cols = _columns(robot, R, centre + scale * nodes, scale)  # (64, m, 6)
-    norms = np.linalg.norm(cols, axis=2)
     sets = list(combinations(range(robot.m), 6))
-    S = np.array(sets)
-    dets = np.linalg.det(np.swapaxes(cols[:, S, :], -1, -2)).T  # (nS, 64)
-    hadamard = np.prod(norms[:, S], axis=2).T  # (nS, 64)
+    refs, index = _references(robot, R, sets)
+    dets, hadamard = set_values(robot, R, centre + scale * nodes, scale, sets, refs, index)  # (nS, 64)
     zero = np.all(np.abs(dets) <= ZERO_TOL * hadamard, axis=1)
     V = _vandermonde3(nodes)
     coef = np.linalg.lstsq(V, dets.T, rcond=None)[0].T  # (nS, 20)
@@ -185,4 +233,4 @@ def _fit_minors(robot, R: np.ndarray) -> Minors:
             power[vanish, f] += 1
     return Minors(sets=sets, centre=centre, scale=float(scale), quotient=Q, zero=zero,
                   faces=tuple(c for c, _ in faces), face_cables=tuple(g for _, g in faces), power=power,
-                  residual=float(residual.max()) if len(residual) else 0.0)
+                  residual=float(residual.max()) if len(residual) else 0.0, references=refs, reference_index=index)

@@ -19,7 +19,7 @@ from . import poly
 from .classify import sign_closure
 from .arrangement import boundary_runs, prune_components, special_points, sweep
 from .curves import Component, SliceFrame, components, curve_coefficients
-from .loops import chain_loops, follow_runs, vertex_ids
+from .loops import chain_loops, follow_runs, polish_vertices, vertex_ids
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
 
@@ -210,14 +210,15 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     def arrange(keep):
         cs = [c for c, k in zip(comps, keep) if k]
         ds = [d for d, k in zip(degrees, keep) if k]
-        points, owners, critical = special_points(cs, ds, urange, inside_box)
-        sw = sweep(cs, ds, points, owners, critical, corners[:, 0], inside_box, classify)
+        points, owners, critical, strict = special_points(cs, ds, urange, inside_box)
+        sw = sweep(cs, ds, points, owners, critical, corners[:, 0], inside_box, classify, strict)
         traces = follow_runs(boundary_runs(sw), cs, ds)
         bad = [t for t in traces if not (np.all(np.isfinite(t.points)) and np.isfinite(t.green))]
         if bad:
             raise TracerError(f"trace_slice: {len(bad)} non-finite boundary pieces for {robot.name!r} at "
                               f"rpy {np.round(matrix_to_rpy(R), 12).tolist()} deg, z = {z!r} m")
-        loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab))
+        loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab, sw.point_owners))
+        polish_vertices(loops_local, cs)
         return cs, sw, traces, loops_local, dangling
 
     everything = np.ones(len(comps), dtype=bool)
