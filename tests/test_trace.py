@@ -707,15 +707,19 @@ def test_references_detect_small_errors():
 # ----------------------------------------------------------------------------------
 # library robots, identity and tilted, at mid-height
 # ----------------------------------------------------------------------------------
-ENDLESSZ_BUG = ("open: EndlessZ-PaperIAK2013 at identity, z = 1.5: a ~1e-6 m conic feature cuts the tip of "
-                "the corner (-0.85, -1.732051) (Theorem 1 grid at 1e-7 spacing shows it); it is below the "
-                "tracer's merge resolution (MERGE_TOL), which traces the clean triangle, and the row-wise "
-                "reference cannot bisect it consistently (its Theorem 1 check fails there)")
+# EndlessZ-PaperIAK2013 at identity, z = 1.5: the float point tests mis-bisect the tip of
+# the triangle's corner (-0.85, -1.732051): on a row 5e-7 m above it the null-space test
+# puts the slanted edge at 6.1e-7 m from the vertical one, exact rational Theorem 1 at
+# 9.0e-7 m, where the traced line is (test_endlessz_corner_tip_exact); the row-wise
+# reference's own Theorem 1 cross-check then fails.  (The old tracer traced a spurious
+# 6e-6 m conic arc there.)
+ENDLESSZ_REFERENCE = ("reference limit: the float row-wise reference mis-bisects the corner tip (-0.85, -1.732051) "
+                      "within 1e-6 m; test_endlessz_corner_tip_exact checks the traced corner exactly")
 
 
 @pytest.mark.parametrize("name, tilt", [
     pytest.param(n, t, id=_id(n, t),
-                 marks=[pytest.mark.xfail(strict=False, reason=ENDLESSZ_BUG)] if (n, t) == ("EndlessZ-PaperIAK2013", False) else [])
+                 marks=[pytest.mark.xfail(strict=False, reason=ENDLESSZ_REFERENCE)] if (n, t) == ("EndlessZ-PaperIAK2013", False) else [])
     for n in LIBRARY for t in (False, True)])
 def test_library_slice(name, tilt):
     robot, R = Robot.named(name), rotation(tilt)
@@ -1218,3 +1222,23 @@ def exact_inside(robot, xy, z, R=None) -> bool:
             if not (any(x > 0 for x in sides) and any(x < 0 for x in sides)):
                 return False
     return full_rank
+
+
+def test_endlessz_corner_tip_exact():
+    """The traced triangle of EndlessZ at identity, z = 1.5, is right at its corner tip:
+    exact rational Theorem 1 across its two sides 5e-7 m from the vertex."""
+    robot = Robot.named("EndlessZ-PaperIAK2013")
+    s = trace_slice(robot, 1.5)
+    check_loops(s)
+    assert len(s.loops) == 1 and [a.kind for a in s.loops[0].arcs] == ["line"] * 3
+    pts = s.loops[0].points
+    corner = pts[np.argmin(np.hypot(*(pts - [-0.85, -1.732051]).T))]
+    assert np.hypot(*(corner - [-0.85, -1.732051])) < 1e-9
+    y = corner[1] + 5e-7
+    # the slanted side through the corner and (2.15, 0): its abscissa on the row y
+    x_edge = corner[0] + (y - corner[1]) * (2.15 - corner[0]) / (0.0 - corner[1])
+    d = 2e-8
+    assert not exact_inside(robot, (corner[0] - d, y), 1.5)
+    assert exact_inside(robot, (corner[0] + d, y), 1.5)
+    assert exact_inside(robot, (x_edge - d, y), 1.5)
+    assert not exact_inside(robot, (x_edge + d, y), 1.5)
