@@ -613,3 +613,29 @@ def test_unknown_orientation_file_raises_input_error(tmp_path):
         evaluate_workspace(robot("IPAnema 2"), str(bad))
     with pytest.raises(InputError, match="missing.toml"):
         evaluate_workspace(robot("IPAnema 2"), str(tmp_path / "missing.toml"))
+
+
+def _half_side(robot, z, axis, reach):
+    """Half-side [m] of IPAnema 2's rectangular cross-section along an axis, by bisection
+    with Theorem 1 (hyperplane test, tolerance 1e-13)."""
+    lo, hi = 0.0, reach
+    d = np.eye(3)[axis]
+    while hi - lo > 1e-13 * reach:
+        mid = 0.5 * (lo + hi)
+        p = np.array([0.0, 0.0, z]) + mid * d
+        lo, hi = (mid, hi) if wrench_closure(robot, p[None], method="hyperplane", tol=1e-13)[0] else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def test_flat_faces_are_scanned_and_the_volume_matches_the_closed_form():
+    """IPAnema 2 at identity: four cables horizontal at z = 0.25 and 4.75 (its flat bottom and
+    top faces), which the evaluator scans as events.  The volume equals Gauss–Legendre (48 nodes, exact for the smooth A(z) between the faces)
+    of the bisected rectangles 4 a(z) b(z)."""
+    robot = Robot.named("IPAnema 2")
+    ws = evaluate_workspace(robot, None, tol=1e-6)
+    assert ws.z_range[0] == pytest.approx(0.25, abs=1e-6) and ws.z_range[1] == pytest.approx(4.75, abs=1e-6)
+    x, w = np.polynomial.legendre.leggauss(48)
+    zs = 2.5 + 2.25 * x
+    areas = np.array([4 * _half_side(robot, h, 0, 5.0) * _half_side(robot, h, 1, 4.0) for h in zs])
+    reference = 2.25 * float(w @ areas)
+    assert abs(ws.volume - reference) <= max(ws.volume_error, 1e-6 * reference)
