@@ -85,18 +85,19 @@ def _heights(robot: Robot, R: np.ndarray, rng, n_uniform: int) -> list[tuple[flo
     return out
 
 
-def _z_extent(robot, R, lo, hi, n=40, steps=40):
+def _z_extent(robot, R, lo, hi, n=24, steps=32):
     """Lowest and highest heights where an n x n grid of the point test finds the WCW, by
     bisection from the z bound (the heights the evaluator's own z-extent bisection ends at)."""
     a = robot.base - robot.platform @ R.T
-    x = np.linspace(a[:, 0].min(), a[:, 0].max(), n)
-    y = np.linspace(a[:, 1].min(), a[:, 1].max(), n)
+    t = (np.arange(n) + 0.5) / n  # cell centres: never on an anchor's vertical
+    x = a[:, 0].min() + t * np.ptp(a[:, 0])
+    y = a[:, 1].min() + t * np.ptp(a[:, 1])
     X, Y = np.meshgrid(x, y)
 
     def occupied(z):
         return bool(wrench_closure(robot, np.c_[X.ravel(), Y.ravel(), np.full(X.size, z)], R).any())
 
-    zs = np.linspace(lo, hi, 34)[1:-1]
+    zs = np.linspace(lo, hi, 26)[1:-1]
     full = [z for z in zs if occupied(z)]
     if not full:
         return None

@@ -160,7 +160,9 @@ def _uncertainty(F, G, pts) -> np.ndarray:
                          np.einsum("nij,ni,nj->n", np.abs(G), np.abs(PU), np.abs(PV)))
     J = np.stack([np.stack([poly.evaluate_rows(poly.d_du(F), u, v), poly.evaluate_rows(poly.d_dv(F), u, v)], -1),
                   np.stack([poly.evaluate_rows(poly.d_du(G), u, v), poly.evaluate_rows(poly.d_dv(G), u, v)], -1)], -2)
-    sv = np.linalg.svd(J, compute_uv=False)[:, -1]
+    fro = np.sum(J * J, axis=(1, 2))  # smallest singular value of each 2 x 2, in closed form
+    dj = J[:, 0, 0] * J[:, 1, 1] - J[:, 0, 1] * J[:, 1, 0]
+    sv = np.sqrt(np.maximum(0.0, 0.5 * (fro - np.sqrt(np.maximum(0.0, fro * fro - 4 * dj * dj)))))
     with np.errstate(divide="ignore", invalid="ignore"):
         linear = np.where(sv > 0, e / np.where(sv > 0, sv, 1.0), np.inf)
     return np.minimum(np.where(linear < 1e-9, linear, np.maximum(linear, np.sqrt(e))), MERGE_TOL)

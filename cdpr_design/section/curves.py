@@ -50,11 +50,11 @@ class SliceFrame:
 
     def to_world(self, uv) -> np.ndarray:
         """(..., 2) local -> (..., 2) world [m]."""
-        return self.centre + self.scale * np.asarray(uv) @ self.Q.T
+        return self.centre + self.scale * poly.matvec(uv, self.Q)
 
     def to_local(self, xy) -> np.ndarray:
         """(..., 2) world [m] -> (..., 2) local."""
-        return (np.asarray(xy) - self.centre) @ self.Q / self.scale
+        return poly.matvec(np.asarray(xy) - self.centre, self.Q.T) / self.scale
 
     def to_world3(self, uv) -> np.ndarray:
         """(n, 2) local -> (n, 3) world positions on the plane z [m]."""
@@ -105,7 +105,7 @@ def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame):
     vals = mn.in_plane(G, X[:, 0], X[:, 1]).T  # (nS, k)
     _, hadamard = set_values(robot, rotation, p, mn.scale, mn.sets, mn.references, mn.reference_index)  # (nS, k)
     zero = zero | np.all(np.abs(vals) <= ZERO_CURVE_TOL * hadamard, axis=1)
-    C, residual = poly.fit(nodes, vals)
+    C, residual = poly.interpolate_tensor(vals.reshape(len(vals), 4, 4), 2)
     out = np.zeros_like(C)
     sign = np.zeros(len(C))
     for i in np.flatnonzero(~zero):
@@ -135,7 +135,7 @@ def _restrict(C: np.ndarray, directions: np.ndarray) -> np.ndarray:
     nodes = poly.sample_nodes(1.0)
     pts = nodes[None, :, :1] * n[:, None, :] + nodes[None, :, 1:] * d[:, None, :]  # (K, 16, 2)
     vals = poly.evaluate_rows(np.broadcast_to(C, (len(d), 4, 4)), pts[..., 0], pts[..., 1])
-    G, _ = poly.fit(nodes, vals)
+    G, _ = poly.interpolate_tensor(vals.reshape(len(d), 4, 4), 2, half_width=1.0)
     return G
 
 
@@ -161,7 +161,11 @@ def _refine_line(C: np.ndarray, phi: float, s0: float, iters: int = 8) -> tuple[
     for _ in range(iters):
         r = _line_residual(C, phi, s0)
         J = np.column_stack([(_line_residual(C, phi + h, s0) - r) / h, (_line_residual(C, phi, s0 + h) - r) / h])
-        step, *_ = np.linalg.lstsq(J, -r, rcond=None)
+        # least squares by the 2 x 2 normal equations in closed form (no LAPACK)
+        a, b, d = np.sum(J[:, 0] * J[:, 0]), np.sum(J[:, 0] * J[:, 1]), np.sum(J[:, 1] * J[:, 1])
+        g0, g1 = -np.sum(J[:, 0] * r), -np.sum(J[:, 1] * r)
+        den = a * d - b * b
+        step = np.array([(d * g0 - b * g1) / den, (a * g1 - b * g0) / den]) if den != 0 else np.full(2, np.nan)
         if not np.all(np.isfinite(step)) or np.abs(step).max() > 0.1:
             break
         phi, s0 = phi + step[0], s0 + step[1]
@@ -185,10 +189,11 @@ def _line_factor(C: np.ndarray, d: int):
         dirs.append(np.array([0.0, 1.0]))
     nz = np.flatnonzero(np.abs(top) >= 1e-14)
     if nz.size and nz.max() >= 1:
-        for t in np.roots(top[: nz.max() + 1][::-1]):
+        k = int(nz.max())
+        for t in poly.roots_from_coefficients(top[None, : k + 1], k)[0]:
             if abs(t.imag) < 1e-4 * (1 + abs(t)):
                 v = np.array([1.0, t.real])
-                dirs.append(v / np.linalg.norm(v))
+                dirs.append(v / np.hypot(v[0], v[1]))
     if not dirs:
         return None
     Gs = _restrict(C, np.array(dirs))
@@ -198,7 +203,8 @@ def _line_factor(C: np.ndarray, d: int):
         nz = np.flatnonzero(np.abs(g0) > 1e-13 * np.abs(G).max())
         if not nz.size or nz.max() == 0:
             continue
-        for s0 in np.roots(g0[: nz.max() + 1][::-1]):
+        k = int(nz.max())
+        for s0 in poly.roots_from_coefficients(g0[None, : k + 1], k)[0]:
             if abs(s0.imag) > 1e-4 * (1 + abs(s0)):
                 continue
             n = np.array([-dvec[1], dvec[0]])
@@ -209,12 +215,29 @@ def _line_factor(C: np.ndarray, d: int):
 
 
 def _divide(C: np.ndarray, L: np.ndarray) -> np.ndarray:
-    """Quotient of C by the line L (exact division assumed), by fitting values f / l."""
-    nodes = poly.sample_nodes(1.37)
-    lv = poly.evaluate(L, nodes[:, 0], nodes[:, 1])
-    keep = np.abs(lv) > 0.05 * np.abs(lv).max()
-    Q, _ = poly.fit(nodes[keep], poly.evaluate(C, nodes[keep, 0], nodes[keep, 1]) / lv[keep])
-    return Q
+    """Quotient of C by the line L = l0 + lu u + lv v (exact division assumed).
+
+    Synthetic division in the variable with the larger coefficient in L (v, or u by
+    symmetry), whose other coefficients are polynomials in the remaining variable; the
+    remainder (rounding) is dropped.  Elementwise arithmetic only.
+    """
+    swap = abs(L[1, 0]) > abs(L[0, 1])
+    A, M = (C.T, L.T) if swap else (C, L)  # divide in v: A[i, j] u^i v^j by (a(u) + c v)
+    c = M[0, 1]
+    a = np.array([M[0, 0], M[1, 0], 0.0, 0.0])  # a(u) = l0 + lu u
+    Q = np.zeros((4, 4))
+    R = A.copy()  # running remainder, column j = coefficient polynomial of v^j
+    for j in range(3, 0, -1):
+        q = R[:, j] / c  # quotient term q(u) v^(j-1)
+        Q[:, j - 1] = q
+        R[:, j] = 0.0
+        # subtract q(u) a(u) v^(j-1): (q * a) as a polynomial in u, degree <= 3
+        qa = np.zeros(4)
+        for k in range(4):
+            if q[k]:
+                qa[k:] += q[k] * a[: 4 - k]
+        R[:, j - 1] -= qa
+    return Q.T if swap else Q
 
 
 def factor(C: np.ndarray) -> list[np.ndarray]:
@@ -283,7 +306,8 @@ def _maybe_reducible(C: np.ndarray) -> np.ndarray:
         n = np.column_stack([-dirs[:, 1], dirs[:, 0]])
         nodes = poly.sample_nodes(1.0)
         pts = nodes[None, :, :1] * n[:, None, :] + nodes[None, :, 1:] * dirs[:, None, :]
-        G, _ = poly.fit(nodes, poly.evaluate_rows(C[owner], pts[..., 0], pts[..., 1]))  # (k, 4, 4)
+        G, _ = poly.interpolate_tensor(poly.evaluate_rows(C[owner], pts[..., 0], pts[..., 1]).reshape(len(owner), 4, 4),
+                                       2, half_width=1.0)  # (k, 4, 4)
         G = G / np.abs(G).reshape(len(G), -1).max(axis=1)[:, None, None]
         g = G[:, :2, d - 1]  # g_{d-1}(s) = g[0] + g[1] s
         linear = np.abs(g[:, 1]) >= FACTOR_TOL

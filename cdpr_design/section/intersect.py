@@ -3,7 +3,8 @@
 For two components f, g of degrees d1 >= d2 >= 1 in v, the resultant in v is a
 polynomial of degree <= d1 d2 <= 9 in u.  It is sampled as the determinant of the
 Sylvester matrix at d1 d2 + 1 Chebyshev nodes of the u-range (so the interpolant is
-the resultant itself), and its real roots are the eigenvalues of the colleague matrix.
+the resultant itself), and its real roots are found by Aberth–Ehrlich iteration on the
+Chebyshev series (elementwise arithmetic throughout: the same bits on every machine).
 For each root, the v's are the real roots of f(u, .) where g nearly vanishes; every
 candidate is polished by Newton's method on the pair in 2-D, and points closer than a
 tolerance are merged.  All pairs are processed together, batched by degree.
@@ -15,8 +16,10 @@ never misses one.
 
 from __future__ import annotations
 
+import math
+from functools import lru_cache
+
 import numpy as np
-from numpy.polynomial import chebyshev as cheb
 
 from . import poly
 
@@ -47,34 +50,82 @@ def _sylvester(af: np.ndarray, ag: np.ndarray) -> np.ndarray:
     return S
 
 
-def _colleague_roots(c: np.ndarray) -> np.ndarray:
-    """Roots of Chebyshev series c (N, n+1) with c[:, n] != 0, via colleague matrices."""
+def _clenshaw(c: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Chebyshev series c (N, n+1) at complex points x (N, K)."""
+    b1 = np.zeros(x.shape, dtype=complex)
+    b2 = np.zeros(x.shape, dtype=complex)
+    for j in range(c.shape[1] - 1, 0, -1):
+        b1, b2 = 2 * x * b1 - b2 + c[:, j:j + 1], b1
+    return x * b1 - b2 + c[:, :1]
+
+
+def _chebyshev_derivative(c: np.ndarray) -> np.ndarray:
+    """Coefficients (N, n) of the derivative of the Chebyshev series c (N, n+1)."""
+    n = c.shape[1] - 1
+    d = np.zeros((c.shape[0], max(n, 1)))
+    for k in range(n, 0, -1):
+        d[:, k - 1] = 2 * k * c[:, k] + (d[:, k + 1] if k + 1 < n else 0.0)
+    d[:, 0] *= 0.5
+    return d
+
+
+def _chebyshev_roots(c: np.ndarray, iterations: int = 500) -> np.ndarray:
+    """All complex roots of Chebyshev series c (N, n+1), c[:, n] != 0: shape (N, n).
+
+    Aberth–Ehrlich simultaneous iteration on the series itself (Clenshaw), from fixed
+    starting points on a circle around [-1, 1]: elementwise arithmetic only, so the roots
+    are the same bits on every machine (LAPACK's eigenvalue kernels are not).
+    """
     N, n = c.shape[0], c.shape[1] - 1
     if n == 1:
         return (-c[:, 0] / c[:, 1]).astype(complex)[:, None]
-    mat = np.zeros((N, n, n))
-    k = np.arange(n - 1)
-    mat[:, k, k + 1] = 0.5
-    mat[:, k + 1, k] = 0.5
-    mat[:, 0, 1] = mat[:, 1, 0] = np.sqrt(0.5)
-    scl = np.r_[1.0, np.full(n - 1, np.sqrt(0.5))]
-    mat[:, :, -1] -= (c[:, :-1] / c[:, -1:]) * (scl / scl[-1]) * 0.5
-    return np.linalg.eigvals(mat)
+    scale = np.abs(c).max(axis=1, keepdims=True)
+    c = c / scale
+    d = _chebyshev_derivative(c)
+    z = np.broadcast_to(1.2 * np.exp(1j * (2 * np.pi * np.arange(n) / n + 0.4)), (N, n)).copy()
+    active = np.ones(N, dtype=bool)
+    off = ~np.eye(n, dtype=bool)
+    for _ in range(iterations):
+        a = np.flatnonzero(active)
+        if not a.size:
+            break
+        za = z[a]
+        p, dp = _clenshaw(c[a], za), _clenshaw(d[a], za)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            w = p / dp
+            diff = za[:, :, None] - za[:, None, :]
+            s = np.where(off, 1.0 / np.where(off, diff, 1.0), 0.0).sum(axis=2)
+            step = w / (1 - w * s)
+        step = np.where(np.isfinite(step), step, 0.0)
+        z[a] = za - step
+        active[a] = np.abs(step).max(axis=1) > 1e-15 * (1 + np.abs(za).max(axis=1))
+    return z
+
+
+@lru_cache(maxsize=16)
+def _chebyshev_transform(n: int) -> np.ndarray:
+    """T (n, n): Chebyshev coefficients c = T @ y of the interpolant through the values y at
+    the n Chebyshev points of the first kind (the discrete cosine transform, no LAPACK)."""
+    k = np.arange(n) + 0.5
+    T = np.array([[math.cos(math.pi * j * kk / n) for kk in k] for j in range(n)]) * (2.0 / n)
+    T[0] *= 0.5
+    T.setflags(write=False)
+    return T
 
 
 def _resultant_roots(Cs, d1, d2, pi, pj, urange):
     """u-roots (cand_pair_index, u) of the resultants of pairs (pi, pj), degrees d1, d2."""
     lo, hi = urange
     nres = d1 * d2 + 1
-    x = np.cos(np.pi * (np.arange(nres) + 0.5) / nres)
+    x = np.array([math.cos(math.pi * (k + 0.5) / nres) for k in range(nres)])
     u = lo + (hi - lo) * (x + 1) / 2
     U = poly.powers(u)  # (K, 4)
     af = np.einsum("pij,ki->pkj", Cs[pi], U)[..., : d1 + 1]
     ag = np.einsum("pij,ki->pkj", Cs[pj], U)[..., : d2 + 1]
-    res = np.linalg.det(_sylvester(af, ag))  # (P, K)
+    res = poly.det(_sylvester(af, ag))  # (P, K)
     scale = np.abs(res).max(axis=1, keepdims=True)
     res = res / np.where(scale > 0, scale, 1.0)
-    coef = res @ np.linalg.inv(cheb.chebvander(x, nres - 1)).T  # (P, K)
+    coef = poly.matvec(res, _chebyshev_transform(nres))  # (P, K)
     big = np.abs(coef) > COEF_TOL * np.abs(coef).max(axis=1, keepdims=True)
     deg = np.where(big.any(axis=1), nres - 1 - np.argmax(big[:, ::-1], axis=1), 0)
     out_p, out_u = [], []
@@ -82,7 +133,7 @@ def _resultant_roots(Cs, d1, d2, pi, pj, urange):
         if n < 1:
             continue
         sel = np.flatnonzero(deg == n)
-        r = _colleague_roots(coef[sel, : n + 1])  # (len(sel), n)
+        r = _chebyshev_roots(coef[sel, : n + 1])  # (len(sel), n)
         ok = np.isfinite(r) & (np.abs(r.imag) < IMAG_TOL) & (np.abs(r.real) <= 1 + 1e-6)
         rows, cols = np.nonzero(ok)
         out_p.append(sel[rows])

@@ -3,8 +3,8 @@
 ``f_S`` is the determinant of the six unnormalised columns ``[l_i ; (R b_i) x l_i]``,
 i in S: a polynomial of degree <= 3 in the position (GUIDE §4).  It is fitted once per
 orientation as a trivariate cubic in normalised coordinates ``X = (p - centre) / scale``
-(20 coefficients, least squares on a 4 x 4 x 4 Chebyshev grid; the residual checks the
-degree bound), and every cross-section substitutes its height instead of refitting.
+(exact tensor interpolation on a 4 x 4 x 4 Chebyshev grid, elementwise and so the same on
+every machine; the dropped coefficients of degree > 3 check the degree bound), and every cross-section substitutes its height instead of refitting.
 
 **Flat faces.**  Where k >= 4 cables are horizontal in one plane z = c (cable i is
 horizontal at ``c = A_iz - (R b_i)_z``), their four coplanar lines are linearly
@@ -26,6 +26,8 @@ from itertools import combinations
 
 import numpy as np
 
+from . import poly
+
 __all__ = ["Minors", "minors", "face_heights", "set_values", "ZERO_TOL"]
 
 #: A minor whose values stay below this fraction of the Hadamard bound (product of the
@@ -36,18 +38,9 @@ ZERO_TOL = 1e-14
 #: Cables horizontal at heights closer than this fraction of the frame scale share a plane.
 FACE_TOL = 1e-12
 
-#: Monomials X^i Y^j Z^k of total degree <= 3.
-EXPONENTS3 = np.array([(i, j, d - i - j) for d in range(4) for i in range(d, -1, -1) for j in range(d - i, -1, -1)])
-
-
-def _vandermonde3(P: np.ndarray) -> np.ndarray:
-    """(n, 3) normalised points -> (n, 20) monomials."""
-    return np.prod(P[:, None, :] ** EXPONENTS3[None], axis=2)
-
-
 @lru_cache(maxsize=1)
 def _nodes3() -> np.ndarray:
-    t = 1.25 * np.cos(np.pi * (np.arange(4) + 0.5) / 4)
+    t = poly.chebyshev_points(1.25)
     g = np.stack(np.meshgrid(t, t, t, indexing="ij"), axis=-1).reshape(-1, 3)
     g.setflags(write=False)
     return g
@@ -59,7 +52,7 @@ def _columns(robot, rotation: np.ndarray, positions: np.ndarray, scale: float, r
     Moments are taken about ``P + r`` (``r`` in world axes, default 0): moving the
     reference point multiplies W by a unimodular matrix, so no 6 x 6 minor changes.
     """
-    rb = robot.platform @ rotation.T
+    rb = poly.matvec(robot.platform, rotation)
     l = robot.base[None] - positions[:, None, :] - rb[None]
     lp = robot.platform_scale
     arm = rb if reference is None else rb - reference
@@ -74,7 +67,7 @@ def _references(robot, rotation: np.ndarray, sets: list) -> tuple[np.ndarray, np
     Hadamard bound about P) are computed to full relative precision.
     Returns the distinct references (k, 3) [m, world axes] and each set's index (nS,).
     """
-    rb = robot.platform @ rotation.T
+    rb = poly.matvec(robot.platform, rotation)
     key = np.round(robot.platform / (1e-12 * robot.platform_scale)).astype(np.int64)
     _, point = np.unique(key, axis=0, return_inverse=True)
     point = point.ravel()
@@ -103,7 +96,7 @@ def set_values(robot, rotation: np.ndarray, positions: np.ndarray, scale: float,
     for k in np.unique(index):
         sel = np.flatnonzero(index == k)
         cols = _columns(robot, rotation, positions, scale, refs[k])
-        dets[sel] = np.linalg.det(np.swapaxes(cols[:, S[sel], :], -1, -2)).T
+        dets[sel] = poly.det(np.swapaxes(cols[:, S[sel], :], -1, -2)).T
         hadamard[sel] = np.prod(np.linalg.norm(cols, axis=2)[:, S[sel]], axis=2).T
     return dets, hadamard
 
@@ -121,7 +114,7 @@ def _divide_z(c: np.ndarray, root: float) -> tuple[np.ndarray, np.ndarray]:
 
 def face_heights(robot, rotation: np.ndarray) -> list[tuple[float, tuple]]:
     """Planes z = c [m] where >= 4 cables are horizontal: [(c, cables (0-based)), ...], sorted."""
-    h = robot.base[:, 2] - (robot.platform @ rotation.T)[:, 2]
+    h = robot.base[:, 2] - poly.matvec(robot.platform, rotation)[:, 2]
     order = np.argsort(h, kind="stable")
     tol = FACE_TOL * robot.length_scale
     groups, cur = [], [order[0]]
@@ -159,8 +152,8 @@ class Minors:
         """Restriction to the plane z [m]: g_S(X, Y) coefficients (nS, 4, 4), the sign factor
         of f_S / g_S there (nS,), and which f_S vanish identically on the plane (nS,)."""
         Z = (z - self.centre[2]) / self.scale
-        zp = Z ** np.arange(4)
-        G = np.einsum("sijk,k->sij", self.quotient, zp)
+        zp = (1.0, Z, Z * Z, Z * Z * Z)
+        G = self.quotient[..., 0] + self.quotient[..., 1] * zp[1] + self.quotient[..., 2] * zp[2] + self.quotient[..., 3] * zp[3]
         sign = np.ones(len(self.sets))
         on_face = np.zeros(len(self.sets), dtype=bool)
         for f, c in enumerate(self.faces):
@@ -173,8 +166,12 @@ class Minors:
 
     def in_plane(self, G: np.ndarray, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
         """Evaluate plane polynomials G (nS, 4, 4) at normalised (X, Y) (n,): (n, nS)."""
-        px, py = X[:, None] ** np.arange(4), Y[:, None] ** np.arange(4)
-        return np.einsum("sij,ni,nj->ns", G, px, py)
+        px, py = poly.powers(X), poly.powers(Y)
+        out = 0.0
+        for i in range(4):
+            for j in range(4 - i):
+                out = out + G[None, :, i, j] * (px[:, i] * py[:, j])[:, None]
+        return out * np.ones((len(X), len(G)))
 
 
 def _key(robot, R):
@@ -207,13 +204,8 @@ def _fit_minors(robot, R: np.ndarray) -> Minors:
     refs, index = _references(robot, R, sets)
     dets, hadamard = set_values(robot, R, centre + scale * nodes, scale, sets, refs, index)  # (nS, 64)
     zero = np.all(np.abs(dets) <= ZERO_TOL * hadamard, axis=1)
-    V = _vandermonde3(nodes)
-    coef = np.linalg.lstsq(V, dets.T, rcond=None)[0].T  # (nS, 20)
-    fitted = coef @ V.T
-    scl = np.abs(dets).max(axis=1)
-    residual = np.where(zero, 0.0, np.abs(fitted - dets).max(axis=1) / np.where(scl > 0, scl, 1.0))
-    Q = np.zeros((len(sets), 4, 4, 4))
-    Q[:, EXPONENTS3[:, 0], EXPONENTS3[:, 1], EXPONENTS3[:, 2]] = coef
+    Q, residual = poly.interpolate_tensor(dets.reshape(len(sets), 4, 4, 4), 3)
+    residual = np.where(zero, 0.0, residual)
     Q[zero] = 0.0
     faces = face_heights(robot, R)
     power = np.zeros((len(sets), len(faces)), dtype=int)
@@ -225,7 +217,7 @@ def _fit_minors(robot, R: np.ndarray) -> Minors:
             # r(X, Y) = f_S(X, Y, C): vanishing at 16 plane nodes to ZERO_TOL means it is zero
             t = 1.25 * np.cos(np.pi * (np.arange(4) + 0.5) / 4)
             X, Y = np.meshgrid(t, t, indexing="ij")
-            rv = np.einsum("sij,ni,nj->sn", r, X.ravel()[:, None] ** np.arange(4), Y.ravel()[:, None] ** np.arange(4))
+            rv = np.einsum("sij,ni,nj->sn", r, poly.powers(X.ravel()), poly.powers(Y.ravel()))
             vanish = ~zero & np.all(np.abs(rv) <= ZERO_TOL * size[:, None], axis=1)
             if not vanish.any():
                 break

@@ -2,17 +2,25 @@
 
 ``C[i, j]`` is the coefficient of ``u**i * v**j`` (zero where i + j > 3).  Pure array
 functions, batched over leading axes where it matters.
+
+Determinism: the tracer's data path (minors, curve coefficients, roots, areas) uses
+elementwise numpy arithmetic only, never BLAS or LAPACK, whose kernels round differently
+on different CPUs and thread counts: :func:`interpolate_tensor` fits with a constant
+interpolation matrix computed in exact rational arithmetic, :func:`det` eliminates with
+partial pivoting elementwise, :func:`matvec` multiplies small matrices by sums in a fixed
+order.  The same input then gives the same bits on every machine of this class.
 """
 
 from __future__ import annotations
 
+from fractions import Fraction
 from functools import lru_cache
 
 import numpy as np
 from numpy.polynomial import polynomial as P
 
 __all__ = [
-    "EXPONENTS", "fit", "evaluate", "gradient", "degree", "degree_in_v", "normalise",
+    "EXPONENTS", "fit", "interpolate_tensor", "chebyshev_points", "det", "matvec", "evaluate", "gradient", "degree", "degree_in_v", "normalise",
     "coefficients_in_v", "roots_in_v", "sample_nodes",
 ]
 
@@ -41,6 +49,106 @@ def sample_nodes(half_width: float = 1.25) -> np.ndarray:
     Enough to fit a cubic (10 coefficients) by least squares with 6 checks to spare.
     """
     return _sample_nodes(float(half_width))
+
+
+def chebyshev_points(half_width: float = 1.25) -> np.ndarray:
+    """The 4 Chebyshev points of the first kind on [-w, w], descending (the sample grids' axes)."""
+    return half_width * np.cos(np.pi * (np.arange(4) + 0.5) / 4)
+
+
+@lru_cache(maxsize=8)
+def interpolation_matrix(half_width: float = 1.25) -> np.ndarray:
+    """A (4, 4): monomial coefficients c = A @ y of the cubic through (t_k, y_k), t the
+    Chebyshev points; inverted in exact rational arithmetic from the float points, so
+    the constant is the same on every machine."""
+    t = [Fraction(float(x)) for x in chebyshev_points(half_width)]
+    M = [[ti ** j for j in range(4)] + [Fraction(int(i == k)) for k in range(4)] for i, ti in enumerate(t)]
+    for c in range(4):  # Gauss-Jordan
+        piv = next(r for r in range(c, 4) if M[r][c] != 0)
+        M[c], M[piv] = M[piv], M[c]
+        M[c] = [x / M[c][c] for x in M[c]]
+        for r in range(4):
+            if r != c and M[r][c] != 0:
+                f = M[r][c]
+                M[r] = [a - f * b for a, b in zip(M[r], M[c])]
+    A = np.array([[float(M[i][4 + k]) for k in range(4)] for i in range(4)])
+    A.setflags(write=False)
+    return A
+
+
+def _contract(A: np.ndarray, Y: np.ndarray, axis: int) -> np.ndarray:
+    """sum_k A[i, k] Y[..., k, ...] along ``axis``, elementwise in a fixed order."""
+    Y = np.moveaxis(Y, axis, -1)
+    out = A[:, 0] * Y[..., 0:1]
+    for k in range(1, A.shape[1]):
+        out = out + A[:, k] * Y[..., k:k + 1]
+    return np.moveaxis(out, -1, axis)
+
+
+def interpolate_tensor(values: np.ndarray, dims: int, half_width: float = 1.25) -> tuple[np.ndarray, np.ndarray]:
+    """Exact tensor-product interpolation on the 4^dims Chebyshev grid.
+
+    Parameters
+    ----------
+    values : ndarray, shape (..., 4, ..., 4)
+        Samples on the grid of :func:`chebyshev_points` (last ``dims`` axes), e.g. the
+        16 rows of :func:`sample_nodes` reshaped to (4, 4).
+    dims : 2 or 3
+
+    Returns
+    -------
+    C : ndarray, shape (..., 4, ..., 4)
+        Monomial coefficients, those of total degree > 3 set to zero.
+    residual : ndarray
+        Largest dropped coefficient relative to the largest kept one (~1e-15 when the
+        samples come from a polynomial of total degree <= 3).
+    """
+    A = interpolation_matrix(half_width)
+    C = np.asarray(values, dtype=float)
+    for ax in range(C.ndim - dims, C.ndim):
+        C = _contract(A, C, ax)
+    idx = np.indices((4,) * dims).sum(axis=0)
+    high = idx > 3
+    lead = C.shape[:C.ndim - dims]
+    flat = C.reshape(lead + (-1,))
+    big = np.abs(flat[..., ~high.ravel()]).max(axis=-1, initial=0.0)
+    small = np.abs(flat[..., high.ravel()]).max(axis=-1, initial=0.0)
+    residual = np.where(big > 0, small / np.where(big > 0, big, 1.0), 0.0)
+    return np.where(high, 0.0, C), residual
+
+
+def det(M: np.ndarray) -> np.ndarray:
+    """Determinants of a stack of square matrices (..., n, n): Gaussian elimination with
+    partial pivoting, elementwise (no LAPACK)."""
+    M = np.array(M, dtype=float, copy=True)
+    n = M.shape[-1]
+    out = np.ones(M.shape[:-2])
+    for k in range(n):
+        col = np.abs(M[..., k:, k])
+        p = k + np.argmax(col, axis=-1)
+        swap = p != k
+        if swap.any():
+            rows_k = M[..., k, :].copy()
+            rows_p = np.take_along_axis(M, p[..., None, None].repeat(n, -1), axis=-2)[..., 0, :]
+            M[..., k, :] = rows_p
+            np.put_along_axis(M, p[..., None, None].repeat(n, -1), rows_k[..., None, :], axis=-2)
+            out = np.where(swap, -out, out)
+        piv = M[..., k, k]
+        out = out * piv
+        safe = np.where(piv != 0, piv, 1.0)
+        if k + 1 < n:
+            f = M[..., k + 1:, k] / safe[..., None]
+            M[..., k + 1:, k + 1:] = M[..., k + 1:, k + 1:] - f[..., None] * M[..., k, None, k + 1:]
+    return out
+
+
+def matvec(points: np.ndarray, M: np.ndarray) -> np.ndarray:
+    """points (..., k) times M.T (M: (r, k)) -> (..., r), by sums in a fixed order (no BLAS)."""
+    points = np.asarray(points, dtype=float)
+    out = points[..., 0:1] * M[:, 0]
+    for j in range(1, M.shape[1]):
+        out = out + points[..., j:j + 1] * M[:, j]
+    return out
 
 
 def _vandermonde(u, v) -> np.ndarray:
@@ -179,8 +287,8 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
         elif d == 3:
             b, c, e = monic[..., 2], monic[..., 1], monic[..., 0]
             p = c - b * b / 3
-            q = 2 * b ** 3 / 27 - b * c / 3 + e
-            disc = np.sqrt((q * q / 4 + p ** 3 / 27).astype(complex))
+            q = 2 * (b * b * b) / 27 - b * c / 3 + e
+            disc = np.sqrt((q * q / 4 + (p * p * p) / 27).astype(complex))
             w = -q / 2 + np.where((-q / 2 * disc.real) >= 0, disc, -disc)
             A = w ** (1 / 3)
             B = np.where(A != 0, -p / (3 * np.where(A != 0, A, 1)), 0.0)

@@ -108,7 +108,7 @@ def default_bounds(robot, rotation=None) -> tuple:
     contains the cross-section.
     """
     R = as_rotation(rotation)
-    a = robot.base - robot.platform @ R.T
+    a = robot.base - poly.matvec(robot.platform, R)
     lo, hi = a[:, :2].min(axis=0), a[:, :2].max(axis=0)
     pad = BOUNDS_MARGIN * max(float(np.max(hi - lo)), robot.length_scale)
     return (float(lo[0] - pad), float(hi[0] + pad), float(lo[1] - pad), float(hi[1] + pad))
@@ -138,7 +138,7 @@ def _bound_components(frame: SliceFrame, bounds) -> tuple[list, np.ndarray, np.n
         n = np.array([-(q - p)[1], (q - p)[0]])
         n /= np.hypot(*n)
         L = np.zeros((4, 4))
-        L[0, 0], L[1, 0], L[0, 1] = -n @ p, n[0], n[1]
+        L[0, 0], L[1, 0], L[0, 1] = -(n[0] * p[0] + n[1] * p[1]), n[0], n[1]
         comps.append(Component(C=poly.normalise(L), degree=1, sets=[], bound=True))
     return comps, corners, corners_w
 
@@ -195,7 +195,7 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     def inside_box(pts, pad):
         pts = np.asarray(pts).reshape(-1, 2)
         # corners are counter-clockwise: inside is n . p >= off with n the left normal
-        return np.all(pts @ n_out.T - off >= -pad * np.hypot(n_out[:, 0], n_out[:, 1]), axis=1)
+        return np.all(poly.matvec(pts, n_out) - off >= -pad * np.hypot(n_out[:, 0], n_out[:, 1]), axis=1)
 
     live = np.flatnonzero(sign != 0)
 
