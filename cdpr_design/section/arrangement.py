@@ -229,7 +229,9 @@ def _representatives(label, pts, pair_comps, is_crit, comps) -> np.ndarray:
     tells the true meeting point.  Critical members (vertical tangents, whose abscissa
     must be exact) are preferred unless 10x farther than the best.
     """
-    n = label.max() + 1 if len(label) else 0
+    if not len(label):
+        return np.zeros(0, dtype=int)
+    n = label.max() + 1
     chosen = np.zeros(n, dtype=int)
     order = np.argsort(label, kind="stable")
     starts = np.flatnonzero(np.r_[True, np.diff(label[order]) != 0]) if len(label) else np.zeros(0, dtype=int)

@@ -392,5 +392,16 @@ def polish_vertices(loops: list, comps) -> None:
     ok = np.isfinite(moved) & (moved <= POLISH_REACH) & (res < 1e-13)
     for (t, nxt), p, good in zip(ends, pts, ok):
         if good:
-            t.points[-1] = p
-            nxt.points[0] = p
+            t.points = _clip(t.points, p, at_end=True)
+            nxt.points = _clip(nxt.points, p, at_end=False)
+
+
+def _clip(pts: np.ndarray, p: np.ndarray, at_end: bool) -> np.ndarray:
+    """A trace's polyline with its end (or start) moved to p and the nodes past p dropped
+    (a trace is a graph over u: no spike where the exact vertex lies inside the slab)."""
+    direction = np.sign(pts[-1, 0] - pts[0, 0])
+    if at_end:
+        keep = (p[0] - pts[:-1, 0]) * direction > 0
+        return np.vstack([pts[:-1][keep], p])
+    keep = (pts[1:, 0] - p[0]) * direction > 0
+    return np.vstack([p, pts[1:][keep]])
