@@ -20,18 +20,12 @@ import numpy as np
 from numpy.polynomial import polynomial as P
 
 __all__ = [
-    "EXPONENTS", "fit", "interpolate_tensor", "chebyshev_points", "det", "matvec", "evaluate", "gradient", "degree", "degree_in_v", "normalise",
+    "EXPONENTS", "interpolate_tensor", "chebyshev_points", "det", "matvec", "evaluate", "gradient", "degree", "degree_in_v", "normalise",
     "coefficients_in_v", "roots_in_v", "sample_nodes",
 ]
 
 #: Monomials (i, j) of total degree <= 3: u**i v**j.
 EXPONENTS = np.array([(i, d - i) for d in range(4) for i in range(d, -1, -1)])
-
-
-@lru_cache(maxsize=8)
-def _fit_matrix(key: bytes, k: int) -> np.ndarray:
-    nodes = np.frombuffer(key).reshape(k, 2)
-    return np.linalg.pinv(_vandermonde(nodes[:, 0], nodes[:, 1]))  # (10, k)
 
 
 @lru_cache(maxsize=8)
@@ -149,37 +143,6 @@ def matvec(points: np.ndarray, M: np.ndarray) -> np.ndarray:
     for j in range(1, M.shape[1]):
         out = out + points[..., j:j + 1] * M[:, j]
     return out
-
-
-def _vandermonde(u, v) -> np.ndarray:
-    return (np.asarray(u)[..., None] ** EXPONENTS[:, 0]) * (np.asarray(v)[..., None] ** EXPONENTS[:, 1])
-
-
-def fit(nodes: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Least-squares cubic through values at nodes.
-
-    Parameters
-    ----------
-    nodes : ndarray, shape (k, 2), k >= 10
-    values : ndarray, shape (..., k)
-
-    Returns
-    -------
-    C : ndarray, shape (..., 4, 4)
-    residual : ndarray, shape (...)
-        Largest |fit - value| at the nodes, relative to the largest |value|.
-    """
-    nodes = np.ascontiguousarray(nodes, dtype=float)
-    V = _vandermonde(nodes[:, 0], nodes[:, 1])  # (k, 10)
-    vals = np.asarray(values, dtype=float)
-    flat = vals.reshape(-1, vals.shape[-1])
-    coef = _fit_matrix(nodes.tobytes(), len(nodes)) @ flat.T  # (10, n)
-    fitted = (V @ coef).T
-    scale = np.abs(flat).max(axis=1)
-    residual = np.abs(fitted - flat).max(axis=1) / np.where(scale > 0, scale, 1.0)
-    C = np.zeros((flat.shape[0], 4, 4))
-    C[:, EXPONENTS[:, 0], EXPONENTS[:, 1]] = coef.T
-    return C.reshape(vals.shape[:-1] + (4, 4)), residual.reshape(vals.shape[:-1])
 
 
 def evaluate(C: np.ndarray, u, v) -> np.ndarray:
