@@ -383,6 +383,41 @@ def _merge(intervals: list) -> list:
     return out
 
 
+def _join(gaps: list, flat: list, value, jump: np.ndarray) -> list:
+    """Intervals the trapezoid takes: the brackets' gaps and the flat narrow pieces,
+    touching ones joined while the chord across the joined interval passes within
+    ``jump / width`` of the values at its inner ends (so joining adds at most ``jump``
+    [m³] to each integral).  A run of touching intervals that fails is split at its
+    worst inner end: the chord never spans a face or the end of an orientation's
+    z-extent, where an area jumps.  ``value(z) -> (q,)``; ``gaps`` disjoint and sorted.
+    """
+    parts = sorted(gaps + flat)
+    runs: list[list] = []
+    for a, b in parts:
+        if runs and a <= runs[-1][-1][1]:
+            runs[-1].append((a, b))
+        else:
+            runs.append([(a, b)])
+    out = []
+
+    def take(run):
+        a, b = run[0][0], run[-1][1]
+        if len(run) > 1:
+            fa, fb = value(a), value(b)
+            cost = [np.abs(value(q) - fa - (fb - fa) * (q - a) / (b - a)) * (b - a) for _, q in run[:-1]]
+            miss = [np.max(np.where(c > jump, c / np.maximum(jump, 1e-300), 0.0)) for c in cost]
+            k = int(np.argmax(miss))
+            if miss[k] > 0:
+                take(run[:k + 1])
+                take(run[k + 1:])
+                return
+        out.append((a, b))
+
+    for run in runs:
+        take(run)
+    return sorted(out)
+
+
 def _simpson(slicer: _Slicer, n: int, pieces: list, tol: float, integrand, drive: int | None = None) -> tuple:
     """Adaptive Simpson with Richardson correction of a vector integrand over z pieces.
 
@@ -588,7 +623,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
             flat = [(a, b) for a, b in pieces if b - a <= NARROW * (hi - lo) and
                     np.all(np.abs(integrand(b) - integrand(a))[:n + 1] * (b - a) <= jump_of)]
             pieces = [p for p in pieces if p not in flat]
-            gaps = _merge(sorted(gaps + flat))
+            gaps = _join(gaps, flat, lambda z: integrand(z)[:n + 1], jump_of)
             if pieces:
                 total, err, nodes = _simpson(slicer, n, pieces, tol, integrand, drive=n + 1)
             for a, b in gaps:

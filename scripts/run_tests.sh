@@ -13,4 +13,4 @@ pgdir=$(mktemp -d -u /tmp/cdpr-test-pg.XXXXXX)
 trap '"$here/test_postgres.sh" stop "$pgdir"' EXIT
 CDPR_TEST_POSTGRES_URL=$("$here/test_postgres.sh" start "$pgdir")
 export CDPR_TEST_POSTGRES_URL CDPR_REQUIRE_POSTGRES=1
-"$py" -m pytest -q -n 2 "$@"
+"$py" -m pytest -q -n 2 --durations=15 "$@"

@@ -1242,3 +1242,28 @@ def test_endlessz_corner_tip_exact():
     assert exact_inside(robot, (corner[0] + d, y), 1.5)
     assert exact_inside(robot, (x_edge - d, y), 1.5)
     assert not exact_inside(robot, (x_edge + d, y), 1.5)
+
+
+# IPAnema 2 pitched 5° (an orientation of 'tilt:5'): every 6-set that contains the
+# 5-set {2, 3, 6, 7, 8} passes through the points where those five columns are
+# dependent, so three curves meet at one corner of the cross-section.  A line factor
+# left after dividing out two far lines was 3e-10 off its curve, its intersection with a
+# curve at 0.0026 rad moved by 4e-7 m, and a sliver arc on 1-2-3-6-7-8 came and went
+# with the height (181 changes of type between 716 heights: the evaluator bracketed
+# each).  The corner is found here by exact rational Newton-free bounds on the curves.
+PITCHED_HEIGHTS = (4.6608934735565235, 4.663032496964507, 4.670926722473509, 4.68117306793237)
+
+
+@pytest.mark.parametrize("z", PITCHED_HEIGHTS)
+def test_three_curves_through_one_corner_make_one_vertex(z):
+    robot, R = Robot.named("IPAnema 2"), rpy(0.0, 5.0, 0.0)
+    s = trace_slice(robot, z, R)
+    check_loops(s)
+    arcs = [a for lp in s.loops for a in lp.arcs]
+    assert [a.combination for a in arcs].count((1, 2, 3, 6, 7, 8)) == 0  # no sliver
+    # the corner between 2-3-4-6-7-8 and 2-3-5-6-7-8 lies on all three curves
+    k = next(i for i, a in enumerate(arcs) if a.combination == (2, 3, 4, 6, 7, 8))
+    assert arcs[(k + 1) % len(arcs)].combination == (2, 3, 5, 6, 7, 8)
+    corner = arcs[k].points[-1]
+    for S in [(2, 3, 4, 6, 7, 8), (1, 2, 3, 6, 7, 8), (2, 3, 5, 6, 7, 8)]:
+        assert min(exact_distance_along(robot, R, S, corner, nrm, z, 1e-6) for nrm in ((1.0, 0.0), (0.0, 1.0))) < 1e-11

@@ -639,3 +639,26 @@ def test_flat_faces_are_scanned_and_the_volume_matches_the_closed_form():
     areas = np.array([4 * _half_side(robot, h, 0, 5.0) * _half_side(robot, h, 1, 4.0) for h in zs])
     reference = 2.25 * float(w @ areas)
     assert abs(ws.volume - reference) <= max(ws.volume_error, 1e-6 * reference)
+
+
+def test_trapezoid_gaps_never_span_a_jump():
+    """The gaps the quadrature bridges with the trapezoid join only where the chord stays
+    within the jump allowance of every inner value.  The set evaluation of 'tilt:5' once
+    joined 300 narrow gaps of one orientation into one chord from 1.09 m to 4.76 m, across
+    the end of another orientation's z-extent (4.75 m), and lost 40 % of its volume."""
+    from cdpr_design.workspace import _join
+
+    def area(z):  # one orientation ends at 4.752 (area 36 below), the other is linear
+        return np.array([36.0 * (z <= 4.752), 2.0 + z])
+
+    edges = np.linspace(4.70, 4.80, 21)
+    parts = list(zip(edges[:-1], edges[1:]))
+    gaps, flat = parts[::2], parts[1::2]
+    out = _join(gaps, flat, area, np.array([1e-3, 1e-3]))
+    assert out[0][0] == 4.70 and out[-1][1] == pytest.approx(4.80)
+    # the part with the end stays alone, one chord either side (the areas are linear there)
+    assert [(round(a, 9), round(b, 9)) for a, b in out] == [(4.70, 4.75), (4.75, 4.755), (4.755, 4.80)]
+    for a, b in out:  # each chord within the allowance of the values it skips
+        for z in edges[(edges > a) & (edges < b)]:
+            chord = area(a) + (area(b) - area(a)) * (z - a) / (b - a)
+            assert np.all(np.abs(area(z) - chord) * (b - a) <= 1e-3)

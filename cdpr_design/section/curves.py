@@ -247,20 +247,31 @@ def factor(C: np.ndarray) -> list[np.ndarray]:
     is irreducible over the reals as a curve.  Constant factors are dropped.
     """
     out = []
-    C = poly.normalise(C)
+    C = original = poly.normalise(C)
     while True:
         d = poly.degree(C, FACTOR_TOL)
         if d <= 0:
             return out
         if d == 1:
-            out.append(poly.normalise(_clean(C)))
+            out.append(_polish_line(original, poly.normalise(_clean(C))))
             return out
         L = _line_factor(C, d)
         if L is None:
             out.append(poly.normalise(_clean(C)))
             return out
-        out.append(L)
+        out.append(_polish_line(original, L))
         C = poly.normalise(_divide(C, L))
+
+
+def _polish_line(C: np.ndarray, L: np.ndarray) -> np.ndarray:
+    """The line L (a factor of a quotient of C) refined onto C itself: each division
+    loses digits (a line left after dividing out two others was 3e-10 off its curve,
+    which moves its intersection with a curve at a small angle by 1e-7)."""
+    n = np.array([L[1, 0], L[0, 1]])
+    norm = np.hypot(n[0], n[1])
+    phi, s0, res = _refine_line(C, float(np.arctan2(n[1], n[0])), float(-L[0, 0] / norm))
+    before = float(np.abs(_line_residual(C, float(np.arctan2(n[1], n[0])), float(-L[0, 0] / norm))).max())
+    return _line(np.array([np.cos(phi), np.sin(phi)]), s0) if res <= before else L
 
 
 def _clean(C: np.ndarray) -> np.ndarray:

@@ -32,6 +32,13 @@ ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
 VERTICAL_MARGIN = 1e-3
 #: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
 AREA_RESOLUTION = 1e-11
+#: Arcs shorter than this (local units, the bounds' half-size is 1) are dropped from a
+#: loop's arcs: where three or more curves meet at one point (all 6-sets sharing a
+#: degenerate 5-set pass through it, the rule on symmetric robots) their pairwise
+#: intersections agree to rounding only, ~1e-13 over the sine of the angle between two
+#: of them, and a sliver arc between them is not part of the boundary.  The loop's
+#: points keep it.
+ARC_RESOLUTION = 1e-9
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
 BOUNDS_MARGIN = 0.05
 
@@ -278,22 +285,25 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
 
 
 def _arcs(traces, comps, frame) -> list:
-    """Merge consecutive traces of one component into arcs (world coordinates)."""
-    arcs, current, comp = [], [], None
+    """Merge consecutive traces of one component into arcs (world coordinates), without
+    arcs shorter than ``ARC_RESOLUTION``."""
+    arcs = []  # (component, [polylines]) in travel order
     for t in traces:
-        if comp is not None and t.comp != comp:
-            arcs.append((comp, current))
-            current = []
-        comp = t.comp
-        current.append(t.points if not current else t.points[1:])
-    if current:
-        arcs.append((comp, current))
-    if len(arcs) > 1 and arcs[0][0] == arcs[-1][0]:  # the loop started inside an arc
-        last = arcs.pop()
-        arcs[0] = (arcs[0][0], last[1] + [arcs[0][1][0][1:]] + arcs[0][1][1:])
-    out = []
-    for c, parts in arcs:
-        comp_ = comps[c]
-        out.append(Arc(points=frame.to_world(np.concatenate(parts)),
-                       combinations=tuple(tuple(i + 1 for i in S) for S in comp_.sets), kind=comp_.kind))
-    return out
+        if arcs and arcs[-1][0] == t.comp:
+            arcs[-1][1].append(t.points[1:])
+        else:
+            arcs.append((t.comp, [t.points]))
+    arcs = [(c, np.concatenate(parts)) for c, parts in arcs]
+    long = [(c, p) for c, p in arcs if np.sum(np.hypot(*np.diff(p, axis=0).T)) >= ARC_RESOLUTION]
+    arcs = long if long else arcs
+    merged = []
+    for c, p in arcs:  # dropping a sliver can leave one component on both sides of it
+        if merged and merged[-1][0] == c:
+            merged[-1] = (c, np.vstack([merged[-1][1], p[1:]]))
+        else:
+            merged.append((c, p))
+    if len(merged) > 1 and merged[0][0] == merged[-1][0]:  # the loop started inside an arc
+        c, last = merged.pop()
+        merged[0] = (c, np.vstack([last, merged[0][1][1:]]))
+    return [Arc(points=frame.to_world(p), combinations=tuple(tuple(i + 1 for i in S) for S in comps[c].sets),
+                kind=comps[c].kind) for c, p in merged]
