@@ -117,32 +117,31 @@ def special_points(comps, degrees, urange, inside_box):
     owners = [set() for _ in range(len(merged))]
     for lab, p in zip(label, owner):
         owners[lab].update((int(base[pairs[p, 0]]), int(base[pairs[p, 1]])))
-    # every component passing (to the merge tolerance) through a point owns it too
-    if len(merged):
-        u, v = merged[:, 0], merged[:, 1]
-        for c, comp in enumerate(comps):
-            f = poly.evaluate(comp.C, u, v)
-            fu, fv = poly.gradient(comp.C, u, v)
-            near = np.abs(f) <= OWNER_TOL * np.hypot(fu, fv) + 1e-15
-            for k in np.flatnonzero(near):
-                owners[k].add(c)
     # the components that truly pass through each point (to its own uncertainty): where
-    # arc ends are snapped; the broad owners above only stop cells inheriting a class
+    # arc ends are snapped; the broad owners (every component through a point to the
+    # merge tolerance) only stop cells inheriting a class
     strict = [{int(base[pairs[owner[j], 0]]), int(base[pairs[owner[j], 1]])} for j in chosen]
     if len(merged):
+        C = np.array([c.C for c in comps])
+        f, g = _value_and_slope(C, merged[:, 0], merged[:, 1])
+        for c, k in zip(*np.nonzero(f <= OWNER_TOL * g + 1e-15)):
+            owners[k].add(int(c))
         reach = SEPARATION * radius[chosen] + 1e-12
-        for c, comp in enumerate(comps):
-            for k in np.flatnonzero(_distance(comp.C, merged[:, 0], merged[:, 1]) <= reach):
-                strict[k].add(c)
+        for c, k in zip(*np.nonzero(_distance(f, g) <= reach)):
+            strict[k].add(int(c))
     return merged, owners, critical, strict
 
 
-def _distance(C, u, v) -> np.ndarray:
-    """First-order distance (local units) from points to the curve C = 0; sqrt(|f|) where
-    the gradient vanishes (a singular point), a safe upper estimate there."""
-    f = np.abs(poly.evaluate(C, u, v))
-    fu, fv = poly.gradient(C, u, v)
-    g = np.hypot(fu, fv)
+def _value_and_slope(C, u, v) -> tuple[np.ndarray, np.ndarray]:
+    """|f| and |grad f| of a stack C (N, 4, 4) at points (P,): shapes (N, P)."""
+    f = np.abs(poly.evaluate_grid(C, u, v))
+    g = np.hypot(poly.evaluate_grid(poly.d_du(C), u, v), poly.evaluate_grid(poly.d_dv(C), u, v))
+    return f, g
+
+
+def _distance(f, g) -> np.ndarray:
+    """First-order distance (local units) to a curve from |f| and |grad f|; sqrt(|f|)
+    where the gradient vanishes (a singular point), a safe upper estimate there."""
     return np.where(g > 1e-6, f / np.where(g > 1e-6, g, 1.0), np.sqrt(f))
 
 
@@ -232,19 +231,29 @@ def _representatives(label, pts, pair_comps, is_crit, comps) -> np.ndarray:
     if not len(label):
         return np.zeros(0, dtype=int)
     n = label.max() + 1
-    chosen = np.zeros(n, dtype=int)
-    order = np.argsort(label, kind="stable")
-    starts = np.flatnonzero(np.r_[True, np.diff(label[order]) != 0]) if len(label) else np.zeros(0, dtype=int)
-    for k, members in enumerate(np.split(order, starts[1:])):
-        if len(members) == 1:
-            chosen[k] = members[0]
-            continue
-        curves = sorted({c for m in members for c in pair_comps[m]})
-        u, v = pts[members, 0], pts[members, 1]
-        dist = np.max([_distance(comps[c].C, u, v) for c in curves], axis=0)
-        crit = is_crit[members] & (dist <= 10 * dist.min() + 1e-14)
-        chosen[k] = members[np.flatnonzero(crit)[np.argmin(dist[crit])]] if crit.any() else members[np.argmin(dist)]
-    return chosen
+    # the distance of every member of a cluster of several to each of the cluster's curves
+    multi = np.flatnonzero(np.bincount(label, minlength=n)[label] > 1)
+    curves = [set() for _ in range(n)]
+    for m in multi:
+        curves[label[m]].update(pair_comps[m])
+    rows = [(m, c) for m in multi for c in sorted(curves[label[m]])]
+    dist = np.zeros(len(label))
+    if rows:
+        mem, cur = np.array(rows).T
+        C = np.array([comps[c].C for c in cur])
+        u, v = pts[mem, 0], pts[mem, 1]
+        f = np.abs(poly.evaluate_rows(C, u, v))
+        g = np.hypot(poly.evaluate_rows(poly.d_du(C), u, v), poly.evaluate_rows(poly.d_dv(C), u, v))
+        np.maximum.at(dist, mem, _distance(f, g))
+    best = np.full(n, np.inf)
+    np.minimum.at(best, label, dist)
+    eligible = is_crit & (dist <= 10 * best[label] + 1e-14)
+    has_crit = np.zeros(n, dtype=bool)
+    np.logical_or.at(has_crit, label, eligible)
+    rank = np.where(has_crit[label] & ~eligible, 1, 0)  # critical members first, where near
+    order = np.lexsort((np.arange(len(label)), dist, rank, label))
+    first = np.r_[True, np.diff(label[order]) != 0]
+    return order[first]
 
 
 def prune_components(comps, degrees, u, inside_box, classify, v=()) -> np.ndarray:

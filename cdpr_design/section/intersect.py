@@ -74,7 +74,11 @@ def _chebyshev_roots(c: np.ndarray, iterations: int = 500) -> np.ndarray:
 
     Aberth–Ehrlich simultaneous iteration on the series itself (Clenshaw), from fixed
     starting points on a circle around [-1, 1]: elementwise arithmetic only, so the roots
-    are the same bits on every machine (LAPACK's eigenvalue kernels are not).
+    are the same bits on every machine (LAPACK's eigenvalue kernels are not).  Each root
+    stops on its own once its step is below rounding or the series vanishes there to its
+    evaluation's rounding (the root is exact for coefficients perturbed by a few eps): a
+    double root, which Aberth approaches only linearly, stops within ~sqrt(eps) instead
+    of iterating on noise (the 2-D Newton polish that follows settles it).
     """
     N, n = c.shape[0], c.shape[1] - 1
     if n == 1:
@@ -83,22 +87,27 @@ def _chebyshev_roots(c: np.ndarray, iterations: int = 500) -> np.ndarray:
     c = c / scale
     d = _chebyshev_derivative(c)
     z = np.broadcast_to(1.2 * np.exp(1j * (2 * np.pi * np.arange(n) / n + 0.4)), (N, n)).copy()
-    active = np.ones(N, dtype=bool)
+    moving = np.ones((N, n), dtype=bool)
     off = ~np.eye(n, dtype=bool)
+    k = np.arange(n + 1)
+    noise = 4 * (n + 1) * np.finfo(float).eps
     for _ in range(iterations):
-        a = np.flatnonzero(active)
+        a = np.flatnonzero(moving.any(axis=1))
         if not a.size:
             break
         za = z[a]
         p, dp = _clenshaw(c[a], za), _clenshaw(d[a], za)
+        # |T_k(z)| <= rho^k, rho = |z| + sqrt(|z|^2 + 1): a bound on the evaluation's terms
+        rho = np.abs(za) + np.sqrt(np.abs(za) ** 2 + 1)
+        terms = np.einsum("nk,njk->nj", np.abs(c[a]), rho[:, :, None] ** k)
         with np.errstate(divide="ignore", invalid="ignore"):
             w = p / dp
             diff = za[:, :, None] - za[:, None, :]
             s = np.where(off, 1.0 / np.where(off, diff, 1.0), 0.0).sum(axis=2)
             step = w / (1 - w * s)
-        step = np.where(np.isfinite(step), step, 0.0)
+        step = np.where(np.isfinite(step) & moving[a], step, 0.0)
         z[a] = za - step
-        active[a] = np.abs(step).max(axis=1) > 1e-15 * (1 + np.abs(za).max(axis=1))
+        moving[a] &= (np.abs(step) > 1e-15 * (1 + np.abs(za))) & (np.abs(p) > noise * terms)
     return z
 
 

@@ -222,6 +222,11 @@ def evaluate_rows(C: np.ndarray, u, v) -> np.ndarray:
     return np.einsum("nij,n...i,n...j->n...", C, U, V)
 
 
+def evaluate_grid(C: np.ndarray, u, v) -> np.ndarray:
+    """f_c(u_p, v_p) for a stack C (N, 4, 4) at every point (u, v) (P,): shape (N, P)."""
+    return np.einsum("cij,pi,pj->cp", C, powers(u), powers(v))
+
+
 def coefficients_rows(C: np.ndarray, u) -> np.ndarray:
     """a_j(u) for stacks C (N, 4, 4) and u (N, ...): shape (N, ..., 4)."""
     return np.einsum("nij,n...i->n...j", C, powers(u))
