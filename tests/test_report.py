@@ -118,6 +118,9 @@ def test_report_holds_the_best_and_baseline_designs(study8, report8):
     for k, A in enumerate(robot.base):
         assert all(f"{v:.4f}" in page.cells for v in A), k
     assert "importances need at least 10" in text  # 5 trials: too few, and the report says so
+    n_warned = int((rows["warnings"].fillna("") != "").sum())
+    n_failed = int(rows["reason"].fillna("").str.startswith("evaluation failed").sum())
+    assert f"Evaluations: {n_warned} of {len(rows)} trials logged warnings, {n_failed} failed" in text
     assert "Cable counts" not in text  # one cable count
 
 
@@ -253,3 +256,14 @@ def test_report_opens_in_headless_chromium(report8):
     finally:
         driver.quit()
         shutil.rmtree(profile, ignore_errors=True)
+
+
+def test_trial_health_counts_warnings_failures_and_timeouts():
+    import pandas as pd
+
+    from cdpr_design.report.data import trial_health
+
+    trials = pd.DataFrame({"warnings": ["", None, "trace_slice: 1 boundary pieces did not close", ""],
+                           "reason": ["", "evaluation failed: TimeoutError: evaluation exceeded max_seconds = 900 s",
+                                      "", "evaluation failed: TracerError: non-finite"]})
+    assert trial_health(trials) == {"trials": 4, "warnings": 1, "failed": 2, "timed_out": 1}

@@ -19,7 +19,7 @@ import numpy as np
 from ..errors import CdprError, InputError
 
 __all__ = ["ReportData", "DesignData", "load_report", "slice_areas", "slice_outlines", "best_so_far",
-           "best_per_m", "reason_summary", "study_progress", "journal_states", "param_importances"]
+           "best_per_m", "reason_summary", "trial_health", "study_progress", "journal_states", "param_importances"]
 
 #: Fewer complete trials (of one cable count) than this give no parameter importances.
 MIN_IMPORTANCE_TRIALS = 10
@@ -60,6 +60,7 @@ class ReportData:
     importance_note: str = ""
     per_m: object = None  # DataFrame (best_per_m) when the study has several cable counts
     reasons: object = None  # DataFrame (reason_summary)
+    health: dict = field(default_factory=dict)  # trial_health
 
     @property
     def designs(self) -> list:
@@ -188,6 +189,16 @@ def reason_summary(trials):
     rows = [{"reason": k, "trials": len(g), "example": g["reason"].iloc[0]}
             for k, g in bad.groupby(kinds, sort=False)]
     return pd.DataFrame(rows).sort_values("trials", ascending=False, ignore_index=True)
+
+
+def trial_health(trials) -> dict:
+    """Counts of complete trials whose evaluation logged warnings, failed (the reason
+    "evaluation failed: ..."), or ran out of time: all 0 on a clean run."""
+    reason = trials["reason"].fillna("")
+    return {"trials": len(trials),
+            "warnings": int((trials["warnings"].fillna("") != "").sum()),
+            "failed": int(reason.str.startswith("evaluation failed").sum()),
+            "timed_out": int(reason.str.contains("exceeded max_seconds").sum())}
 
 
 # -- the optuna journal ---------------------------------------------------------------
@@ -323,4 +334,5 @@ def load_report(results) -> ReportData:
     if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:
         data.per_m = best_per_m(trials)
     data.reasons = reason_summary(trials)
+    data.health = trial_health(trials)
     return data

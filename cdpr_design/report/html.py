@@ -204,10 +204,13 @@ def _fig2(d: ReportData, figures) -> str:
 def _reasons(d: ReportData) -> str:
     r = d.reasons
     n = len(d.trials)
+    h = d.health
+    health = (f"<p>Evaluations: {h['warnings']} of {n} trials logged warnings, {h['failed']} failed, "
+              f"{h['timed_out']} of them out of time.</p>") if h else ""
     if r is None or r.empty:
-        return f"<p>All {n} complete trials are feasible.</p>"
+        return health + f"<p>All {n} complete trials are feasible.</p>"
     bad = int(r["trials"].sum())
-    return (f"<p>{bad} of {n} complete trials are infeasible and score a volume of 0. Their reasons, with the "
+    return (health + f"<p>{bad} of {n} complete trials are infeasible and score a volume of 0. Their reasons, with the "
             "numbers replaced by #:</p>"
             + _table(["reason", "trials", "example"], [[k, c, e] for k, c, e in r.itertuples(index=False)], left=3))
 
