@@ -9,7 +9,10 @@ IPAnema-2-like robots (m = 7..9), at the heights the evaluator probes on purpose
 faces (planes of >= 4 horizontal cables) at 0 and ±1e-9, 1e-6, 1e-3 m, the ends of the
 z bound (the convex hull of ``A_i - R b_i``) moved inwards by 1e-9 .. 1e-2 of its height,
 the ends of the WCW's z-extent (bisected with a grid of the point test) and 1e-9 .. 1e-3
-of the height inside them, and uniform heights in between.
+of the height inside them, the two ends of brackets around changes of the cross-section's
+type (which 6-sets carry its loops' arcs; bisected with the tracer to ~1e-8 of the scan
+step, as the evaluator brackets them) on a spread subset of the designs, and uniform
+heights in between.
 
 Each case counts as a problem when the tracer raises, emits a warning (logging or
 Python), returns a non-finite area or point, leaves boundary pieces unclosed, or when
@@ -47,6 +50,9 @@ END_OFFSETS = (1e-9, 1e-6, 1e-3, 1e-2)
 #: Reference grid size and point-test tolerance.
 GRID = 120
 REF_TOL = 1e-13
+#: Changes of type: scan levels, bisection steps, changes kept per design, and designs
+#: scanned per 100 cases asked for (none in the 200-case test subset: ~80 traces each).
+CHANGE_SCAN, CHANGE_STEPS, MAX_CHANGES, CHANGE_DESIGNS = 12, 24, 3, 0.4
 #: Cables above which a case is skipped (exhaustive tracing for m >= 10 takes seconds).
 MAX_M = 9
 
@@ -57,7 +63,7 @@ class Case:
     robot: Robot
     rpy: tuple
     z: float
-    kind: str  # "face", "end" (of the z bound), "extent" (ends of the WCW's z-extent), "uniform"
+    kind: str  # "face", "end" (of the z bound), "extent" (ends of the WCW's z-extent), "change", "uniform"
 
 
 def _perturbed(m: int, rng) -> Robot:
@@ -72,16 +78,49 @@ def _perturbed(m: int, rng) -> Robot:
                  name=f"perturbed IPAnema 2 (m={m})")
 
 
-def _heights(robot: Robot, R: np.ndarray, rng, n_uniform: int) -> list[tuple[float, str]]:
+def _z_bound(robot: Robot, R: np.ndarray) -> tuple[float, float]:
     a = robot.base - robot.platform @ R.T
-    lo, hi = float(a[:, 2].min()), float(a[:, 2].max())
+    return float(a[:, 2].min()), float(a[:, 2].max())
+
+
+def _heights(robot: Robot, R: np.ndarray, changes: bool) -> list[tuple[float, str]]:
+    """The probed heights of one design (all but the uniform ones)."""
+    lo, hi = _z_bound(robot, R)
     out = [(c + d, "face") for c, _ in face_heights(robot, R) for d in FACE_OFFSETS if lo < c + d < hi]
     out += [(lo + f * (hi - lo), "end") for f in END_OFFSETS] + [(hi - f * (hi - lo), "end") for f in END_OFFSETS]
-    out += [(float(z), "uniform") for z in rng.uniform(lo, hi, n_uniform)]
     extent = _z_extent(robot, R, lo, hi)
     if extent is not None:
         for end, inward in zip(extent, (1.0, -1.0)):
             out += [(end + inward * f * (hi - lo), "extent") for f in (0.0, 1e-9, 1e-6, 1e-3)]
+    if changes:
+        out += [(z, "change") for bracket in _type_changes(robot, R, lo, hi) for z in bracket]
+    return out
+
+
+def _type(robot, R, z):
+    """The cross-section's type: per loop, hole or not and the 6-sets of its arcs."""
+    try:
+        s = trace_slice(robot, z, R)
+    except Exception:  # noqa: BLE001 - the cases at these heights will report it
+        return ("error",)
+    return tuple(sorted((lp.hole, tuple(sorted({a.combinations for a in lp.arcs}))) for lp in s.loops))
+
+
+def _type_changes(robot, R, lo, hi) -> list[tuple[float, float]]:
+    """Brackets (z_a, z_b) around the first MAX_CHANGES changes of type on a scan."""
+    zs = np.linspace(lo, hi, CHANGE_SCAN + 2)[1:-1]
+    types = [_type(robot, R, z) for z in zs]
+    out = []
+    for a, b, ta, tb in zip(zs[:-1], zs[1:], types[:-1], types[1:]):
+        if ta == tb or len(out) == MAX_CHANGES:
+            continue
+        for _ in range(CHANGE_STEPS):
+            mid = 0.5 * (a + b)
+            if _type(robot, R, mid) == ta:
+                a = mid
+            else:
+                b = mid
+        out.append((float(a), float(b)))
     return out
 
 
@@ -139,12 +178,15 @@ def cases(n_target: int, seed: int = 0) -> list[Case]:
         designs.append(("perturbed", _perturbed(7 + k % 3, rng), tuple(float(x) for x in rng.uniform(-8, 8, 3))))
     per_study = max(4, n_target // 60)
     designs += list(_study_robots(rng, per_study))
-    base = sum(len(_heights(r, rpy(*a), rng, 0)) for _, r, a in designs)
-    n_uniform = max(1, (n_target - base) // max(1, len(designs)) + 1)
+    n_scanned = int(CHANGE_DESIGNS * n_target / 100) if n_target >= 1000 else 0
+    scanned = set(np.linspace(0, len(designs) - 1, n_scanned).round().astype(int))
+    fixed = [_heights(r, rpy(*a), k in scanned) for k, (_, r, a) in enumerate(designs)]
+    n_uniform = max(1, (n_target - sum(map(len, fixed))) // max(1, len(designs)) + 1)
     out = []
-    for source, robot, angles in designs:
-        for z, kind in _heights(robot, rpy(*angles), rng, n_uniform):
-            out.append(Case(source, robot, angles, float(z), kind))
+    for (source, robot, angles), heights in zip(designs, fixed):
+        lo, hi = _z_bound(robot, rpy(*angles))
+        heights = heights + [(float(z), "uniform") for z in rng.uniform(lo, hi, n_uniform)]
+        out += [Case(source, robot, angles, float(z), kind) for z, kind in heights]
     order = rng.permutation(len(out))
     return [out[i] for i in order[:n_target]] if len(out) > n_target else out
 
@@ -239,7 +281,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     all_cases = cases(args.cases, args.seed)
-    kinds = {k: sum(c.kind == k for c in all_cases) for k in ("face", "end", "extent", "uniform")}
+    kinds = {k: sum(c.kind == k for c in all_cases) for k in ("face", "end", "extent", "change", "uniform")}
     sources = {}
     for c in all_cases:
         sources[c.source] = sources.get(c.source, 0) + 1
