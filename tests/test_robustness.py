@@ -41,3 +41,16 @@ def _param(c):
 @pytest.mark.parametrize("case", [_param(c) for c in CASES])
 def test_case(case):
     assert robustness.check(case) == []
+
+
+#: Cases the full run found (5000 cases, seed 0): loops left open by two vertices of one
+#: cluster 3e-11 .. 7e-11 apart (local units), below the tracer's resolution.
+FOUND = [("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 0.02604969178863229, "extent"),
+         ("IPAnema 1 IROS_CASPR_2016", (0.0, 0.0, 0.0), 4.749999999, "face"),
+         ("IPAnema 2 IROS_CASPR_2016", (0.0, 0.0, 0.0), 4.749999999, "face")]
+
+
+@pytest.mark.parametrize("name, angles, z, kind", FOUND)
+def test_found_by_the_full_run(name, angles, z, kind):
+    case = robustness.Case("library", robustness.Robot.named(name), angles, z, kind)
+    assert robustness.check(case) == []

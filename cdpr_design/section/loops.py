@@ -24,7 +24,16 @@ from . import poly
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Trace", "Loop", "follow_runs", "vertex_ids", "chain_loops", "polish_vertices"]
+__all__ = ["Trace", "Loop", "follow_runs", "vertex_ids", "chain_loops", "polish_vertices", "RESOLUTION"]
+
+#: Lengths below this (local units, the bounds' half-size is 1) are below the tracer's
+#: resolution.  Where three or more curves meet at one point (all 6-sets sharing a
+#: degenerate 5-set pass through it, the rule on symmetric robots) or families of
+#: curves nearly coincide (within 1e-9 m of a flat face) their pairwise intersections
+#: agree to rounding only, ~1e-13 over the sine of the angle between two of them: an arc
+#: shorter than this is not listed among a loop's arcs (its points stay in the loop), and
+#: a loop whose last piece ends this close to its first piece's start closes there.
+RESOLUTION = 1e-9
 
 def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
     """Gauss–Legendre nodes and weights by Newton on P_n (elementwise: no LAPACK, the same
@@ -327,7 +336,10 @@ def chain_loops(traces: list, ids: np.ndarray) -> tuple[list, int]:
             if end_v == ids[start, 0]:
                 cands.append(start)
             if not cands:
-                dangling += 1
+                # two vertices of one cluster kept apart (each well conditioned, yet
+                # closer than the resolution) close the loop; anything else dangles
+                gap = traces[k].points[-1] - traces[start].points[0]
+                dangling += int(np.hypot(gap[0], gap[1]) > RESOLUTION)
                 break
             if len(cands) == 1:
                 nxt = cands[0]

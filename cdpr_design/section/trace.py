@@ -19,7 +19,7 @@ from . import poly
 from .classify import sign_closure
 from .arrangement import boundary_runs, prune_components, special_points, sweep
 from .curves import Component, SliceFrame, components, curve_coefficients
-from .loops import chain_loops, follow_runs, polish_vertices, vertex_ids
+from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
 
@@ -32,13 +32,6 @@ ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
 VERTICAL_MARGIN = 1e-3
 #: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
 AREA_RESOLUTION = 1e-11
-#: Arcs shorter than this (local units, the bounds' half-size is 1) are dropped from a
-#: loop's arcs: where three or more curves meet at one point (all 6-sets sharing a
-#: degenerate 5-set pass through it, the rule on symmetric robots) their pairwise
-#: intersections agree to rounding only, ~1e-13 over the sine of the angle between two
-#: of them, and a sliver arc between them is not part of the boundary.  The loop's
-#: points keep it.
-ARC_RESOLUTION = 1e-9
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
 BOUNDS_MARGIN = 0.05
 
@@ -286,7 +279,7 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
 
 def _arcs(traces, comps, frame) -> list:
     """Merge consecutive traces of one component into arcs (world coordinates), without
-    arcs shorter than ``ARC_RESOLUTION``."""
+    arcs shorter than ``RESOLUTION``."""
     arcs = []  # (component, [polylines]) in travel order
     for t in traces:
         if arcs and arcs[-1][0] == t.comp:
@@ -294,7 +287,7 @@ def _arcs(traces, comps, frame) -> list:
         else:
             arcs.append((t.comp, [t.points]))
     arcs = [(c, np.concatenate(parts)) for c, parts in arcs]
-    long = [(c, p) for c, p in arcs if np.sum(np.hypot(*np.diff(p, axis=0).T)) >= ARC_RESOLUTION]
+    long = [(c, p) for c, p in arcs if np.sum(np.hypot(*np.diff(p, axis=0).T)) >= RESOLUTION]
     arcs = long if long else arcs
     merged = []
     for c, p in arcs:  # dropping a sliver can leave one component on both sides of it
