@@ -267,10 +267,9 @@ def _polish_line(C: np.ndarray, L: np.ndarray) -> np.ndarray:
     """The line L (a factor of a quotient of C) refined onto C itself: each division
     loses digits (a line left after dividing out two others was 3e-10 off its curve,
     which moves its intersection with a curve at a small angle by 1e-7)."""
-    n = np.array([L[1, 0], L[0, 1]])
-    norm = np.hypot(n[0], n[1])
-    phi, s0, res = _refine_line(C, float(np.arctan2(n[1], n[0])), float(-L[0, 0] / norm))
-    before = float(np.abs(_line_residual(C, float(np.arctan2(n[1], n[0])), float(-L[0, 0] / norm))).max())
+    phi0, s00 = float(np.arctan2(L[0, 1], L[1, 0])), float(-L[0, 0] / np.hypot(L[1, 0], L[0, 1]))
+    phi, s0, res = _refine_line(C, phi0, s00)
+    before = float(np.abs(_line_residual(C, phi0, s00)).max())
     return _line(np.array([np.cos(phi), np.sin(phi)]), s0) if res <= before else L
 
 

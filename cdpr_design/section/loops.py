@@ -35,6 +35,7 @@ __all__ = ["Trace", "Loop", "follow_runs", "vertex_ids", "chain_loops", "polish_
 #: a loop whose last piece ends this close to its first piece's start closes there.
 RESOLUTION = 1e-9
 
+
 def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
     """Gauss–Legendre nodes and weights by Newton on P_n (elementwise: no LAPACK, the same
     bits on every machine, unlike numpy's eigenvalue-based leggauss)."""
