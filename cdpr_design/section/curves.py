@@ -15,6 +15,7 @@ Components shared by several curves are merged: each carries every 6-set it belo
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from itertools import combinations
 
@@ -148,7 +149,7 @@ def _line(n, s0) -> np.ndarray:
 
 def _line_residual(C: np.ndarray, phi: float, s0: float) -> np.ndarray:
     """f at four points of the line (cos phi, sin phi) . p = s0: all zero iff it is a component."""
-    n = np.array([np.cos(phi), np.sin(phi)])
+    n = np.array([math.cos(phi), math.sin(phi)])
     d = np.array([-n[1], n[0]])
     t = np.array([-1.0, -1 / 3, 1 / 3, 1.0]) * 1.5
     pts = s0 * n + t[:, None] * d
@@ -208,9 +209,9 @@ def _line_factor(C: np.ndarray, d: int):
             if abs(s0.imag) > 1e-4 * (1 + abs(s0)):
                 continue
             n = np.array([-dvec[1], dvec[0]])
-            phi, s, res = _refine_line(C, float(np.arctan2(n[1], n[0])), float(s0.real))
+            phi, s, res = _refine_line(C, math.atan2(n[1], n[0]), float(s0.real))
             if res < 1e-11 * scale:
-                return _line(np.array([np.cos(phi), np.sin(phi)]), s)
+                return _line(np.array([math.cos(phi), math.sin(phi)]), s)
     return None
 
 
@@ -267,10 +268,10 @@ def _polish_line(C: np.ndarray, L: np.ndarray) -> np.ndarray:
     """The line L (a factor of a quotient of C) refined onto C itself: each division
     loses digits (a line left after dividing out two others was 3e-10 off its curve,
     which moves its intersection with a curve at a small angle by 1e-7)."""
-    phi0, s00 = float(np.arctan2(L[0, 1], L[1, 0])), float(-L[0, 0] / np.hypot(L[1, 0], L[0, 1]))
+    phi0, s00 = math.atan2(L[0, 1], L[1, 0]), float(-L[0, 0] / math.hypot(L[1, 0], L[0, 1]))
     phi, s0, res = _refine_line(C, phi0, s00)
     before = float(np.abs(_line_residual(C, phi0, s00)).max())
-    return _line(np.array([np.cos(phi), np.sin(phi)]), s0) if res <= before else L
+    return _line(np.array([math.cos(phi), math.sin(phi)]), s0) if res <= before else L
 
 
 def _clean(C: np.ndarray) -> np.ndarray:

@@ -69,6 +69,12 @@ def _chebyshev_derivative(c: np.ndarray) -> np.ndarray:
     return d
 
 
+def _modulus(z: np.ndarray) -> np.ndarray:
+    """|z| by sqrt(re² + im²), correctly rounded steps only (numpy's complex abs is a
+    hypot whose SIMD variants differ in the last bit: it decides when a root stops)."""
+    return np.sqrt(z.real * z.real + z.imag * z.imag)
+
+
 def _chebyshev_roots(c: np.ndarray, iterations: int = 500) -> np.ndarray:
     """All complex roots of Chebyshev series c (N, n+1), c[:, n] != 0: shape (N, n).
 
@@ -89,7 +95,6 @@ def _chebyshev_roots(c: np.ndarray, iterations: int = 500) -> np.ndarray:
     z = np.broadcast_to(1.2 * np.exp(1j * (2 * np.pi * np.arange(n) / n + 0.4)), (N, n)).copy()
     moving = np.ones((N, n), dtype=bool)
     off = ~np.eye(n, dtype=bool)
-    k = np.arange(n + 1)
     noise = 4 * (n + 1) * np.finfo(float).eps
     for _ in range(iterations):
         a = np.flatnonzero(moving.any(axis=1))
@@ -98,8 +103,11 @@ def _chebyshev_roots(c: np.ndarray, iterations: int = 500) -> np.ndarray:
         za = z[a]
         p, dp = _clenshaw(c[a], za), _clenshaw(d[a], za)
         # |T_k(z)| <= rho^k, rho = |z| + sqrt(|z|^2 + 1): a bound on the evaluation's terms
-        rho = np.abs(za) + np.sqrt(np.abs(za) ** 2 + 1)
-        terms = np.einsum("nk,njk->nj", np.abs(c[a]), rho[:, :, None] ** k)
+        r = _modulus(za)
+        rho = r + np.sqrt(r * r + 1)
+        terms = np.zeros(rho.shape)
+        for j in range(n, -1, -1):  # Horner on |c_j| rho^j: elementwise, a fixed order
+            terms = terms * rho + np.abs(c[a, j:j + 1])
         with np.errstate(divide="ignore", invalid="ignore"):
             w = p / dp
             diff = za[:, :, None] - za[:, None, :]
@@ -107,7 +115,7 @@ def _chebyshev_roots(c: np.ndarray, iterations: int = 500) -> np.ndarray:
             step = w / (1 - w * s)
         step = np.where(np.isfinite(step) & moving[a], step, 0.0)
         z[a] = za - step
-        moving[a] &= (np.abs(step) > 1e-15 * (1 + np.abs(za))) & (np.abs(p) > noise * terms)
+        moving[a] &= (_modulus(step) > 1e-15 * (1 + r)) & (_modulus(p) > noise * terms)
     return z
 
 

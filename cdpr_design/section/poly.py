@@ -223,8 +223,16 @@ def evaluate_rows(C: np.ndarray, u, v) -> np.ndarray:
 
 
 def evaluate_grid(C: np.ndarray, u, v) -> np.ndarray:
-    """f_c(u_p, v_p) for a stack C (N, 4, 4) at every point (u, v) (P,): shape (N, P)."""
-    return np.einsum("cij,pi,pj->cp", C, powers(u), powers(v))
+    """f_c(u_p, v_p) for a stack C (N, 4, 4) at every point (u, v) (P,): shape (N, P).
+
+    The 16 terms are added in a fixed order, elementwise (einsum's reductions group
+    their partial sums by the CPU's SIMD width: other bits without AVX-512)."""
+    U, V = powers(u), powers(v)
+    out = np.zeros((len(C), len(U)))
+    for i in range(4):
+        for j in range(4):
+            out += C[:, i, j][:, None] * (U[:, i] * V[:, j])[None, :]
+    return out
 
 
 def coefficients_rows(C: np.ndarray, u) -> np.ndarray:
