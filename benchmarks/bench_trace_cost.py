@@ -1,0 +1,21 @@
+"""Per-cross-section cost of the tracer (median of 21 heights, per-orientation setup outside the timing).
+
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_trace_cost.py`` (README: cross-section cost table).
+"""
+import time
+
+import numpy as np
+from cdpr_design import Robot, rpy
+from cdpr_design.section import trace_slice
+ip = Robot.named("IPAnema 2")
+ref = Robot.named("Example spatial cross_8_cables")
+rng = np.random.default_rng(7)
+pert = Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape), platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape), name="p")
+for name, robot, R, zs in [("IPAnema 2 rpy(10,0,0)", ip, rpy(10, 0, 0), np.linspace(0.5, 4.5, 21)),
+                           ("IPAnema 2 rpy(0,5,0)", ip, rpy(0, 5, 0), np.linspace(0.5, 4.5, 21)),
+                           ("perturbed cross_8", pert, np.eye(3), np.linspace(-0.8, 0.8, 21))]:
+    trace_slice(robot, float(zs[0]) + 1e-3, R)  # per-orientation setup outside the timing
+    ts = []
+    for z in zs:
+        t0 = time.perf_counter(); trace_slice(robot, float(z), R); ts.append(time.perf_counter() - t0)
+    print(f"{name}: median {np.median(ts)*1e3:.1f} ms, min {np.min(ts)*1e3:.1f}, max {np.max(ts)*1e3:.1f}")
