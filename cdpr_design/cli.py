@@ -313,7 +313,7 @@ def cmd_volume(args) -> int:
     bar = _progress_bar(args.json)
     try:
         ws = evaluate_workspace(robot, orientations, tol=args.tol, z_range=args.z_range, task_box=args.task_box,
-                                workers=args.workers,
+                                workers=args.workers, orientation_volumes=args.orientation_volumes,
                                 margin_samples=args.margin_samples, progress=bar.update if bar else None)
     finally:
         if bar:
@@ -338,7 +338,7 @@ def cmd_volume(args) -> int:
         print(f"  centroid {np.round(ws.centroid, 6).tolist()} m; bounding box {np.round(ws.bbox, 6).tolist()} m")
         if ws.mean_margin is not None:
             print(f"  mean closure margin {ws.mean_margin:.4g}")
-    if len(ws.orientations) > 1:
+    if len(ws.orientations) > 1 and args.orientation_volumes:
         for rpy_deg, v in zip(summary["orientations_rpy"], ws.orientation_volumes):
             print(f"    rpy {tuple(round(a, 6) for a in rpy_deg)} deg: {v:.8g} m³")
     if ws.task_box is not None:
@@ -484,6 +484,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--z-range", nargs=2, type=float, metavar=("ZMIN", "ZMAX"), help="restrict to these heights [m]")
     p.add_argument("--workers", type=int, default=1, help="processes tracing cross-sections")
     p.add_argument("--margin-samples", type=int, default=64, help="positions sampled for the mean closure margin")
+    p.add_argument("--orientation-volumes", action="store_true",
+                   help="also each orientation's own volume (traces every orientation; the set's volume does not need them)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--slices-out", metavar="FILE.parquet", help="boundary points of every cross-section")
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")

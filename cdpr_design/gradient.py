@@ -115,7 +115,7 @@ class AreaGradient:
 
 def _set_polygon(slices):
     """Shapely geometry of the intersection of traced cross-sections (the evaluator's own boolean)."""
-    from .workspace import _geometry, _record
+    from .workspace.records import geometry as _geometry, record as _record
 
     geom = None
     for sl in slices:

@@ -210,13 +210,20 @@ def test_volume_orientations_file_and_task_box(capsys, tmp_path):
     toml = tmp_path / "o.toml"
     toml.write_text("rpy = [[0, 0, 0], [0, 0, 2]]\n")
     code, out, err = run(capsys, "volume", FAST_ROBOT, "--tol", 1e-3, "--json", "--orientations", toml,
-                         "--task-box", 0.4, 0.6, 0.4, 0.6, 0.4, 0.6, "--margin-samples", 0)
+                         "--task-box", 0.4, 0.6, 0.4, 0.6, 0.4, 0.6, "--margin-samples", 0, "--orientation-volumes")
     assert code == 0, err
     data = json.loads(out)
     vols = data["orientation_volumes"]
     assert len(vols) == 2 and all(v > 0 for v in vols)
     assert data["volume"] <= min(vols) * (1 + 1e-3)
     assert data["task_box_fits"] is True and data["task_box_scale"] > 1
+    # without the flag only the set is traced: the same volume, no per-orientation figures
+    code, out, err = run(capsys, "volume", FAST_ROBOT, "--tol", 1e-3, "--json", "--orientations", toml,
+                         "--margin-samples", 0)
+    assert code == 0, err
+    alone = json.loads(out)
+    assert alone["orientation_volumes"] == [None, None] and alone["orientation_z_ranges"] == [None, None]
+    assert alone["volume"] == pytest.approx(data["volume"], rel=2e-3)
 
 
 def test_volume_slices_out_and_plot(capsys, tmp_path):

@@ -67,7 +67,8 @@ TILT = (5.0, -7.0, 12.0)
 # references
 # ----------------------------------------------------------------------------------
 def _inside(robot, xy, z, R, bounds=None, method="nullspace", tol=REF_TOL):
-    """Point test on plane points (n, 2), restricted to ``bounds`` when given."""
+    """Point test on plane points (n, 2), restricted to ``bounds`` when given; for a stack
+    of rotations R (n, 3, 3), inside at all of them (the orientation-set workspace)."""
     xy = np.asarray(xy, dtype=float).reshape(-1, 2)
     out = np.zeros(len(xy), dtype=bool)
     ok = np.ones(len(xy), dtype=bool)
@@ -76,7 +77,8 @@ def _inside(robot, xy, z, R, bounds=None, method="nullspace", tol=REF_TOL):
         ok = (xy[:, 0] >= xmin) & (xy[:, 0] <= xmax) & (xy[:, 1] >= ymin) & (xy[:, 1] <= ymax)
     if ok.any():
         p = np.column_stack([xy[ok], np.full(ok.sum(), float(z))])
-        out[ok] = wrench_closure(robot, p, R, method=method, tol=tol)
+        Rs = [R] if R is None or np.ndim(R) == 2 else list(R)  # a stack: inside at every orientation
+        out[ok] = np.all([wrench_closure(robot, p, Rj, method=method, tol=tol) for Rj in Rs], axis=0)
     return out
 
 
@@ -307,11 +309,12 @@ def tangency_points(s, robot, z, R, frame):
             dv = np.diff(v)
             idx = np.flatnonzero(dv[:-1] * dv[1:] <= 0) + 1
             S = arc.combination
+            Ra = R[arc.orientations[0]] if np.ndim(R) == 3 else R  # an orientation-set slice's arc
             for i in idx:
                 p = arc.points[i].copy()
                 for _ in range(12):
                     def f(q):
-                        return determinant(robot, R, S, np.atleast_2d(q), z)[0]
+                        return determinant(robot, Ra, S, np.atleast_2d(q), z)[0]
                     fu = (f(p + h * eu) - f(p - h * eu)) / (2 * h)
                     fv = (f(p + h * ev) - f(p - h * ev)) / (2 * h)
                     fuu = (f(p + h * eu) - 2 * f(p) + f(p - h * eu)) / h**2
@@ -337,6 +340,8 @@ def slice_hints(s):
 
 def assert_row_area(s, robot, z, R, bounds=None, rel=1e-9, **kw):
     hints, breaks = slice_hints(s)
+    if np.ndim(R) == 3:  # an orientation-set slice: the vertices and tangency points only
+        hints = ()
     breaks = np.concatenate([breaks, tangency_points(s, robot, z, R, RowFrame(bounds if bounds is not None else s.bounds))])
     ref, err = row_area(robot, z, R, bounds if bounds is not None else s.bounds, hints=hints, breaks=breaks, **kw)
     assert err <= 1e-8 * ref + 1e-15, f"the row-wise reference did not converge: {ref!r} +- {err:.3g}"

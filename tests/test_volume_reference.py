@@ -36,11 +36,10 @@ def test_volume_matches_monte_carlo(name, angles):
 
 def test_orientation_set_volume_matches_monte_carlo():
     robot = Robot.named("Example spatial cross_8_cables")
-    ws = evaluate_workspace(robot, "tilt:5", tol=1e-3, margin_samples=0)
+    ws = evaluate_workspace(robot, "tilt:5", tol=1e-3, margin_samples=0, orientation_volumes=True)
     Rs = ws.orientations
     assert len(Rs) == 7
     v_mc, sigma = monte_carlo(robot, Rs, 20_000, seed=1)
-    # the set's cross-sections are shapely intersections of densified loops: chords
-    # shave at most ~1e-4 of the area on these curvatures
-    assert abs(ws.volume - v_mc) <= 4 * sigma + 2e-3 * ws.volume
+    # the set's cross-sections are exact (arcs of the union of the 7 orientations' curves)
+    assert abs(ws.volume - v_mc) <= 4 * sigma + 1e-3 * ws.volume
     assert ws.volume <= ws.orientation_volumes.min() * (1 + 1e-9)

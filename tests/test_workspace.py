@@ -20,6 +20,7 @@ module and most run at tol 1e-3 or 1e-4; the whole file takes about three minute
 from __future__ import annotations
 
 import math
+import re
 from functools import lru_cache
 
 import numpy as np
@@ -334,8 +335,19 @@ TILT = "tilt:5"
 
 @pytest.fixture(scope="module")
 def tilt_set_ws():
-    """'tilt:5' on IPAnema 2 at tol 1e-3 (about 500 cross-sections; two worker processes)."""
-    return workspace("IPAnema 2", tol=1e-3, orientations=TILT, workers=2)
+    """'tilt:5' on IPAnema 2 at tol 1e-3 with each orientation's own volume too (two worker processes)."""
+    return workspace("IPAnema 2", tol=1e-3, orientations=TILT, workers=2, orientation_volumes=True)
+
+
+def test_orientation_set_volume_needs_only_the_set(tilt_set_ws):
+    """Without ``orientation_volumes`` only the set's own cross-sections are traced: the
+    same set volume (within the tolerances), no per-orientation records or volumes."""
+    ws = workspace("IPAnema 2", tol=1e-3, orientations=TILT)
+    assert ws.volume == pytest.approx(tilt_set_ws.volume, rel=2e-3)
+    assert np.all(np.isnan(ws.orientation_volumes)) and ws.orientation_z_ranges == [None] * 7
+    assert {r.orientation_id for r in ws.slices} == {-1}
+    assert ws.evaluations < tilt_set_ws.evaluations / 3
+    assert ws.summary()["orientation_volumes"] == [None] * 7
 
 
 def test_orientation_set_volumes_match_single_evaluations(tilt_set_ws):
@@ -356,25 +368,11 @@ def test_orientation_set_volume_at_most_each(tilt_set_ws):
 
 
 def test_orientation_set_volume_matches_monte_carlo(tilt_set_ws):
-    """A sample is inside iff inside for all 7 orientations.
-
-    Tolerance: 4 sigma + tol V + densification.  The set's cross-sections are shapely
-    intersections of the loops as polygons (points on the exact curves joined by
-    chords); the relative area lost to the chords is measured here, per cross-section,
-    as |polygon area - exact area| / exact area, and the intersection of 7 of them can
-    be off by at most 7 times the largest.
-    """
-    import shapely
-
+    """A sample is inside iff inside for all 7 orientations.  The set's cross-sections are
+    traced exactly (arcs of the union of the curves): tolerance 4 sigma + tol V."""
     ws = tilt_set_ws
-    dens = 0.0
-    for rec in ws.slices:
-        if rec.orientation_id >= 0 and rec.area > 0:
-            polys = [shapely.make_valid(shapely.Polygon(p)) for p, hole, _ in rec.loops if not hole]
-            dens = max(dens, abs(shapely.union_all(polys).area - rec.area) / rec.area)
-    assert dens < 1e-4  # the loops are dense on the curves
     v_mc, sigma, _, _ = monte_carlo("IPAnema 2", n=500_000, seed=3, orientations=TILT)
-    assert abs(ws.volume - v_mc) <= 4 * sigma + (1e-3 + 7 * dens) * ws.volume, (ws.volume, v_mc, sigma, dens)
+    assert abs(ws.volume - v_mc) <= 4 * sigma + 1e-3 * ws.volume, (ws.volume, v_mc, sigma)
 
 
 # -- 7. shape descriptors ----------------------------------------------------------------
@@ -535,7 +533,9 @@ def test_parquet_round_trip(which, tmp_path, tilt_set_ws):
     assert len(frame) > 0
     if which == "set":
         assert set(frame["orientation_id"]) == {-1, *range(7)}
-        assert set(frame.loc[frame["orientation_id"] == -1, "combination"]) == {"set"}
+        # the set's arcs: six cables and the orientation whose curve carries them, e.g. "1-2-3-4-5-7@3"
+        labels = set(frame.loc[frame["orientation_id"] == -1, "combination"])
+        assert labels and all(c == "bound" or re.fullmatch(r"\d+(-\d+){5}@[0-6]", c) for c in labels), labels
     path = tmp_path / "ws.parquet"
     ws.to_parquet(path)
     pd.testing.assert_frame_equal(pd.read_parquet(path), frame)
@@ -646,7 +646,7 @@ def test_trapezoid_gaps_never_span_a_jump():
     within the jump allowance of every inner value.  The set evaluation of 'tilt:5' once
     joined 300 narrow gaps of one orientation into one chord from 1.09 m to 4.76 m, across
     the end of another orientation's z-extent (4.75 m), and lost 40 % of its volume."""
-    from cdpr_design.workspace import _join
+    from cdpr_design.workspace.events import join as _join
 
     def area(z):  # one orientation ends at 4.752 (area 36 below), the other is linear
         return np.array([36.0 * (z <= 4.752), 2.0 + z])

@@ -24,6 +24,7 @@ Layout (every key is checked; an unknown key or a bad value raises
     z_range = [0.5, 4.5]                 # optional [m]
     margin_samples = 32                  # positions for the mean closure margin (0: skip)
     max_seconds = 900                    # a longer evaluation is stopped and scores 0
+    orientation_volumes = false          # also each orientation's own volume (traces each one)
 
     [objective]
     minimise = ["frame_volume"]          # optional second objectives: frame_volume [m³], cables
@@ -40,8 +41,9 @@ Layout (every key is checked; an unknown key or a bad value raises
     baselines = ["IPAnema 2"]            # library robots fitted to the frame, enqueued first
 
     [log]
-    slices = "all"                       # boundary slices per trial: "all" orientations, "set"
-                                         # (the orientation-set workspace only) or "none"
+    slices = "all"                       # boundary slices per trial: "all" traced ones (each
+                                         # orientation's with orientation_volumes), "set" (the
+                                         # orientation-set workspace only) or "none"
 """
 
 from __future__ import annotations
@@ -63,7 +65,7 @@ LOG_SLICES = ("all", "set", "none")
 _KEYS = {
     "": {"name", "description", "design", "orientations", "evaluation", "objective", "constraints", "optimiser", "log"},
     "design": {"m", "frame", "frame_robot", "platform", "base", "attach", "symmetry", "frame_scale"},
-    "evaluation": {"tol", "z_range", "margin_samples", "max_seconds"},
+    "evaluation": {"tol", "z_range", "margin_samples", "max_seconds", "orientation_volumes"},
     "objective": {"minimise"},
     "constraints": {"task_box", "min_anchor_distance", "min_mean_margin"},
     "optimiser": {"sampler", "seed", "trials", "hours", "baselines"},
@@ -83,6 +85,7 @@ class StudyConfig:
     z_range: tuple | None = None
     margin_samples: int = 32
     max_seconds: float | None = 900.0
+    orientation_volumes: bool = False
     minimise: tuple = ()
     task_box: np.ndarray | None = None
     min_anchor_distance: float = 0.0
@@ -139,6 +142,10 @@ class StudyConfig:
         if z_range is not None and (not _is_numbers(z_range, 2) or z_range[0] >= z_range[1]):
             raise StudyFileError(f"{where}: 'evaluation.z_range': expected [zmin, zmax] with zmin < zmax, got {z_range!r}")
         margin_samples = _integer(ev, "margin_samples", where, "evaluation", 32, lo=0)
+        orientation_volumes = ev.get("orientation_volumes", False)
+        if not isinstance(orientation_volumes, bool):
+            raise StudyFileError(f"{where}: 'evaluation.orientation_volumes': expected true or false, "
+                                 f"got {orientation_volumes!r}")
         minimise = ob.get("minimise", [])
         if isinstance(minimise, str):
             minimise = [minimise]
@@ -178,6 +185,7 @@ class StudyConfig:
         return cls(name=name, path=where, designs=designs, orientations=orientations, tol=tol,
                    z_range=tuple(map(float, z_range)) if z_range else None, margin_samples=margin_samples,
                    max_seconds=_number(ev, "max_seconds", where, "evaluation", 900.0, lo=0),
+                   orientation_volumes=orientation_volumes,
                    minimise=tuple(minimise), task_box=task_box,
                    min_anchor_distance=_number(co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True),
                    min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None),

@@ -124,7 +124,8 @@ def _evaluate(config, robot) -> tuple[dict, object]:
     logger.propagate = False
     try:
         ws = evaluate_workspace(robot, config.orientations, tol=config.tol, z_range=config.z_range,
-                                task_box=config.task_box, margin_samples=config.margin_samples)
+                                task_box=config.task_box, margin_samples=config.margin_samples,
+                                orientation_volumes=config.orientation_volumes)
     finally:
         logger.removeHandler(collect)
         logger.propagate = propagate

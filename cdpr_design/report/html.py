@@ -163,9 +163,13 @@ def _orientation_volumes(d: ReportData) -> str:
     for k, label in enumerate(labels):
         rows.append([label] + [_num(x.row["orientation_volumes"][k], ".6g") if x.row["orientation_volumes"] is not None
                                else "–" for x in d.designs])
+    note = ""
     if len(labels) > 1:
         rows.append(["orientation set (all at once)"] + [_num(x.row["volume"], ".6g") for x in d.designs])
-    return _table(["orientation (roll, pitch, yaw) [deg]"] + [f"{x.label} [m³]" for x in d.designs], rows)
+        if not any(v is not None and np.isfinite(v) for x in d.designs for v in (x.row["orientation_volumes"] or [])):
+            note = ("<p>Each orientation's own volume is traced only with <code>[evaluation] orientation_volumes = "
+                    "true</code>: the set's volume is integrated from its own exact cross-sections.</p>")
+    return note + _table(["orientation (roll, pitch, yaw) [deg]"] + [f"{x.label} [m³]" for x in d.designs], rows)
 
 
 def _importances(d: ReportData, figures) -> str:

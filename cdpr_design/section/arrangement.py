@@ -256,12 +256,15 @@ def _representatives(label, pts, pair_comps, is_crit, comps) -> np.ndarray:
     return order[first]
 
 
-def prune_components(comps, degrees, u, inside_box, classify, v=()) -> np.ndarray:
+def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=None, v_window=None,
+                     inside_points: list | None = None) -> np.ndarray:
     """Components that carry the boundary on at least one line u = u_k or v = v_k.
 
     Along each line the arrangement is exact: the real roots of every component in the
-    box split the line into intervals, each classified at its middle.  A component is
-    kept when one of its roots separates an inside interval from an outside one.
+    box (and in the line's window, (k, 2) bounds on v along u = u_k, or on u along
+    v = v_k, when given) split the line into intervals, each classified at its middle.
+    A component is kept when one of its roots separates an inside interval from an
+    outside one.
     Bounds are always kept.  Lines of both directions are used: an arc nearly parallel
     to one family still crosses the other.  A boundary arc that no line crosses is
     missed; ``trace_slice`` adds lines beside the boundary vertices it finds and checks
@@ -269,7 +272,8 @@ def prune_components(comps, degrees, u, inside_box, classify, v=()) -> np.ndarra
     """
     keep = np.array([c.bound for c in comps])
     Call = np.array([c.C for c in comps])
-    for transpose, lines in ((False, np.asarray(u, dtype=float)), (True, np.asarray(v, dtype=float))):
+    for transpose, lines, window in ((False, np.asarray(u, dtype=float), u_window),
+                                     (True, np.asarray(v, dtype=float), v_window)):
         if lines.size == 0:
             continue
         C = np.swapaxes(Call, 1, 2) if transpose else Call  # roots in u at fixed v
@@ -283,6 +287,8 @@ def prune_components(comps, degrees, u, inside_box, classify, v=()) -> np.ndarra
             w = r[ci, s_idx, r_idx].real
             pts = np.column_stack([w, lines[s_idx]] if transpose else [lines[s_idx], w])
             ok = inside_box(pts, 1e-9)
+            if window is not None:
+                ok &= (w >= window[s_idx, 0]) & (w <= window[s_idx, 1])
             parts.append((s_idx[ok], cs[ci[ok]], w[ok]))
         if not parts:
             continue
@@ -296,11 +302,17 @@ def prune_components(comps, degrees, u, inside_box, classify, v=()) -> np.ndarra
         in_box = inside_box(mid, 0.0)
         if in_box.any():
             inside[in_box] = classify(mid[in_box])
+        if inside_points is not None:
+            inside_points.append(mid[inside])
         below = np.zeros(len(w), dtype=bool)
         above = np.zeros(len(w), dtype=bool)
         above[lo] = inside
         below[lo + 1] = inside
-        keep[np.unique(c[below != above])] = True
+        split = below != above
+        if window is not None:  # a window's end is not outside: its first and last roots tell nothing
+            first = np.r_[True, s[1:] != s[:-1]]
+            split &= ~first & ~np.r_[first[1:], True]
+        keep[np.unique(c[split])] = True
     return keep
 
 

@@ -16,7 +16,7 @@ Components shared by several curves are merged: each carries every 6-set it belo
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from itertools import combinations
 
 import numpy as np
@@ -71,6 +71,7 @@ class Component:
     degree: int
     sets: list  # 6-sets (tuples of 0-based cable indices) whose curve contains it
     bound: bool = False  # a side of the bounding box, not a curve
+    orientations: list = field(default_factory=list)  # per 6-set: its orientation's index in the set
 
     @property
     def kind(self) -> str:
@@ -330,14 +331,19 @@ def _maybe_reducible(C: np.ndarray) -> np.ndarray:
     return flag
 
 
-def components(sets: list, C: np.ndarray, zero: np.ndarray) -> list[Component]:
-    """Distinct irreducible components of all non-zero curves, with their 6-sets."""
+def components(sets: list, C: np.ndarray, zero: np.ndarray, orientation: int = 0, found: list | None = None) -> list[Component]:
+    """Distinct irreducible components of all non-zero curves, with their 6-sets.
+
+    ``found`` (components of other orientations' curves on the same plane and frame)
+    is extended in place: a component shared with one of them gains this orientation's
+    6-sets, tagged with ``orientation``.
+    """
+    found = [] if found is None else found
     live = np.flatnonzero(~zero)
     slow = np.zeros(len(C), dtype=bool)
     if live.size:
         slow[live] = _maybe_reducible(C[live])
-    found: list[Component] = []
-    keys: list[np.ndarray] = []
+    keys = [_canonical(c.C) for c in found]
     for i in live:
         S = sets[i]
         for F in factor(C[i]) if slow[i] else [C[i]]:
@@ -352,7 +358,9 @@ def components(sets: list, C: np.ndarray, zero: np.ndarray) -> list[Component]:
                     match = j
             if match is None:
                 keys.append(key)
-                found.append(Component(C=poly.normalise(F), degree=poly.degree(F, FACTOR_TOL), sets=[S]))
-            elif S not in found[match].sets:
+                found.append(Component(C=poly.normalise(F), degree=poly.degree(F, FACTOR_TOL), sets=[S],
+                                       orientations=[orientation]))
+            elif (orientation, S) not in zip(found[match].orientations, found[match].sets):
                 found[match].sets.append(S)
+                found[match].orientations.append(orientation)
     return found

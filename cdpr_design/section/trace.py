@@ -18,7 +18,7 @@ from ..rotation import as_rotation, matrix_to_rpy
 from . import poly
 from .classify import sign_closure
 from .arrangement import boundary_runs, prune_components, special_points, sweep
-from .curves import Component, SliceFrame, components, curve_coefficients
+from .curves import FACTOR_TOL, Component, SliceFrame, components, curve_coefficients
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
@@ -43,6 +43,7 @@ class Arc:
     points: np.ndarray  # (k, 2) world [m], travel order (WCW on the left)
     combinations: tuple  # 6-sets (1-based cable numbers) whose curve carries the arc
     kind: str  # "line", "conic", "cubic" or "bound"
+    orientations: tuple = ()  # per 6-set: the index of its orientation in the traced set (0 for one rotation)
 
     @property
     def combination(self) -> tuple:
@@ -69,16 +70,17 @@ class Arrangement:
     pieces: dict  # arrays over arc pieces: curve, slab, classification ("boundary", "inside", "outside")
     frame: SliceFrame
     zero_curves: int  # 6-sets whose determinant vanishes identically on the plane
-    n_components: int  # distinct components before pruning (``curves`` holds those kept)
+    n_components: int  # curves considered: distinct components, or (pruned) the non-zero curves unfactored
     fit_residual: float
 
 
 @dataclass(frozen=True)
 class Slice:
-    """A traced cross-section of the constant-orientation WCW at height z."""
+    """A traced cross-section at height z: of the constant-orientation WCW, or of the
+    orientation-set workspace (positions in the WCW at every orientation of a stack)."""
 
     z: float
-    rotation: np.ndarray
+    rotation: np.ndarray  # (3, 3), or (n, 3, 3) for an orientation-set cross-section
     bounds: tuple  # (xmin, xmax, ymin, ymax) [m]
     area: float  # [m^2]
     loops: tuple
@@ -105,13 +107,24 @@ def default_bounds(robot, rotation=None) -> tuple:
 
     A WCW position lies in the convex hull of the points ``A_i - R b_i`` (otherwise all
     cables pull into one open half-space), so their bounding box, grown by a margin,
-    contains the cross-section.
+    contains the cross-section.  For a stack of rotations (n, 3, 3), the intersection
+    of their boxes (xmin >= xmax or ymin >= ymax when they do not overlap: the
+    orientation-set workspace is empty).
     """
-    R = as_rotation(rotation)
-    a = robot.base - poly.matvec(robot.platform, R)
-    lo, hi = a[:, :2].min(axis=0), a[:, :2].max(axis=0)
-    pad = BOUNDS_MARGIN * max(float(np.max(hi - lo)), robot.length_scale)
-    return (float(lo[0] - pad), float(hi[0] + pad), float(lo[1] - pad), float(hi[1] + pad))
+    Rs = _rotations(rotation)
+    a = np.stack([robot.base - poly.matvec(robot.platform, R) for R in Rs])
+    lo, hi = a[..., :2].min(axis=1), a[..., :2].max(axis=1)  # (n, 2)
+    pad = BOUNDS_MARGIN * np.maximum(np.max(hi - lo, axis=1), robot.length_scale)
+    lo, hi = (lo - pad[:, None]).max(axis=0), (hi + pad[:, None]).min(axis=0)
+    return (float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1]))
+
+
+def _rotations(rotation) -> np.ndarray:
+    """One rotation (3, 3) or a stack (n, 3, 3), validated: (n, 3, 3)."""
+    R = np.asarray(np.eye(3) if rotation is None else rotation, dtype=float)
+    if R.ndim == 3 and len(R):
+        return np.stack([as_rotation(r) for r in R])
+    return as_rotation(R)[None]
 
 
 def _vertical_score(curves) -> float:
@@ -150,8 +163,11 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     ----------
     robot : Robot
     z : float [m]
-    rotation : array_like, shape (3, 3), optional
-        Platform orientation (identity by default).
+    rotation : array_like, shape (3, 3) or (n, 3, 3), optional
+        Platform orientation (identity by default).  A stack of n rotations traces the
+        cross-section of the orientation-set workspace: bounded by arcs of the union of
+        the orientations' curves, its cells classified by the AND of their point tests
+        (each arc then names the orientation of its 6-sets: :attr:`Arc.orientations`).
     bounds : (xmin, xmax, ymin, ymax) [m], optional
         Region traced; defaults to :func:`default_bounds`, which always contains the
         cross-section.  When the cross-section reaches the bounds, the result is its
@@ -162,11 +178,13 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     Slice
     """
     t0 = time.perf_counter()
-    R = as_rotation(rotation)
+    Rs = _rotations(rotation)
     if not np.isfinite(z):
         raise InputError(f"z must be finite, got {z}")
     if bounds is None:
-        bounds = default_bounds(robot, R)
+        bounds = default_bounds(robot, Rs)
+        if bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:  # the orientations' hulls do not overlap
+            return _empty_slice(float(z), Rs if len(Rs) > 1 else Rs[0], bounds, t0)
     bounds = tuple(float(b) for b in bounds)
     if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
         raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
@@ -176,17 +194,24 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     best = None
     for angle in ANGLES:
         frame = SliceFrame(centre=centre, scale=scale, angle=angle, z=float(z))
-        sets, C, zero, residual, sign = curve_coefficients(robot, R, frame)
-        curves = components(sets, C, zero)
+        fits = [curve_coefficients(robot, R, frame) for R in Rs]  # per orientation: sets, C, zero, residual, sign
+        if prune:  # candidates are whole curves, factored once kept
+            curves = [Component(C=C[i], degree=poly.degree(C[i], FACTOR_TOL), sets=[S[i]], orientations=[j])
+                      for j, (S, C, zero, _, _) in enumerate(fits) for i in np.flatnonzero(~zero)]
+        else:
+            curves = []
+            for j, (S, C, zero, _, _) in enumerate(fits):
+                components(S, C, zero, j, curves)
         score = _vertical_score(curves)
         if best is None or score > best[0]:
-            best = (score, frame, C, zero, residual, sign, curves)
+            best = (score, frame, fits, curves)
         if score >= VERTICAL_MARGIN:
             break
-    _, frame, C, zero, residual, sign, curves = best
+    _, frame, fits, curves = best
+    sets = fits[0][0]
+    zero = np.concatenate([f[2] for f in fits])
+    residual = np.concatenate([f[3] for f in fits])
     bound_comps, corners, corners_w = _bound_components(frame, bounds)
-    comps = curves + bound_comps
-    degrees = [poly.degree_in_v(c.C, 1e-12) for c in comps]
     n_components = len(curves)
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     n_out = np.array([[-(corners[(k + 1) % 4] - corners[k])[1], (corners[(k + 1) % 4] - corners[k])[0]] for k in range(4)])
@@ -197,54 +222,48 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         # corners are counter-clockwise: inside is n . p >= off with n the left normal
         return np.all(poly.matvec(pts, n_out) - off >= -pad * np.hypot(n_out[:, 0], n_out[:, 1]), axis=1)
 
-    live = np.flatnonzero(sign != 0)
-
     def classify(pts):
+        """The point test of every orientation, ANDed: inside the set's cross-section."""
         pts = np.asarray(pts, dtype=float).reshape(-1, 2)
-        signs = np.zeros((len(pts), len(sets)), dtype=np.int8)
-        if live.size:
-            vals = np.einsum("sij,ni,nj->ns", C[live], poly.powers(pts[:, 0]), poly.powers(pts[:, 1]))
-            signs[:, live] = np.sign(vals) * sign[live]
-        return sign_closure(signs, robot.m)
+        inside = np.ones(len(pts), dtype=bool)
+        for _, C, _, _, sign in fits:
+            live = np.flatnonzero(sign != 0)
+            todo = np.flatnonzero(inside)
+            if not todo.size:
+                break
+            signs = np.zeros((todo.size, len(sets)), dtype=np.int8)
+            if live.size:
+                vals = np.einsum("sij,ni,nj->ns", C[live], poly.powers(pts[todo, 0]), poly.powers(pts[todo, 1]))
+                signs[:, live] = np.sign(vals) * sign[live]
+            inside[todo] = sign_closure(signs, robot.m)
+        return inside
 
-    def arrange(keep):
-        cs = [c for c, k in zip(comps, keep) if k]
-        ds = [d for d, k in zip(degrees, keep) if k]
+    def arrange(cs):
+        ds = [poly.degree_in_v(c.C, 1e-12) for c in cs]
         points, owners, critical, strict = special_points(cs, ds, urange, inside_box)
         sw = sweep(cs, ds, points, owners, critical, corners[:, 0], inside_box, classify, strict)
         traces = follow_runs(boundary_runs(sw), cs, ds)
         bad = [t for t in traces if not (np.all(np.isfinite(t.points)) and np.isfinite(t.green))]
         if bad:
+            rpys = [np.round(matrix_to_rpy(R), 12).tolist() for R in Rs]
             raise TracerError(f"trace_slice: {len(bad)} non-finite boundary pieces for {robot.name!r} at "
-                              f"rpy {np.round(matrix_to_rpy(R), 12).tolist()} deg, z = {z!r} m")
+                              f"rpy {rpys[0] if len(rpys) == 1 else rpys} deg, z = {z!r} m")
         loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab, sw.point_owners))
         polish_vertices(loops_local, cs)
         return cs, sw, traces, loops_local, dangling
 
-    everything = np.ones(len(comps), dtype=bool)
     if prune:
-        # pass 1: uniform lines; pass 2: lines just beside every boundary vertex found,
-        # where short arcs missed by pass 1 start; exhaustive if loops still do not close
-        vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
-        keep = prune_components(comps, degrees, np.linspace(*urange, 66)[1:-1], inside_box, classify,
-                                v=np.linspace(*vrange, 66)[1:-1])
-        offsets = np.array([-1e-2, -1e-3, -1e-4, 1e-4, 1e-3, 1e-2])
-        for _ in range(3):
-            cs, sw, traces, loops_local, dangling = arrange(keep)
-            ends = np.concatenate([t.points[[0, -1]] for t in traces]) if traces else np.zeros((0, 2))
-            nu = (ends[:, :1] + (urange[1] - urange[0]) * offsets).ravel()
-            nv = (ends[:, 1:] + (vrange[1] - vrange[0]) * offsets).ravel()
-            more = keep | prune_components(comps, degrees, nu[(nu > urange[0]) & (nu < urange[1])], inside_box, classify,
-                                           v=nv[(nv > vrange[0]) & (nv < vrange[1])])
-            if np.array_equal(more, keep) and not dangling:
-                break
-            keep = more
-        else:
-            log.warning("trace_slice: pruning did not settle (z=%g); exhaustive arrangement", z)
-            keep = everything
-            cs, sw, traces, loops_local, dangling = arrange(keep)
+        def arrange_kept(keep):  # the components of the kept curves, and the bounds
+            found: list[Component] = []
+            for c in (c for c, k in zip(curves, keep) if k):
+                components(c.sets, c.C[None], np.zeros(1, dtype=bool), c.orientations[0], found)
+            return arrange(found + bound_comps)
+
+        candidates = curves + bound_comps
+        degrees = [poly.degree_in_v(c.C, 1e-12) for c in candidates]
+        cs, sw, traces, loops_local, dangling = _pruned(candidates, degrees, corners, inside_box, classify, arrange_kept, z)
     else:
-        cs, sw, traces, loops_local, dangling = arrange(everything)
+        cs, sw, traces, loops_local, dangling = arrange(curves + bound_comps)
     comps, points = cs, sw.points
     if dangling:
         log.warning("trace_slice: %d boundary pieces did not close into loops (z=%g)", dangling, z)
@@ -263,8 +282,8 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     touches = any(comps[t.comp].bound for t in traces)
 
     arrangement = Arrangement(
-        curves=tuple({"kind": c.kind, "combinations": tuple(tuple(i + 1 for i in S) for S in c.sets), "coefficients": c.C}
-                     for c in comps),
+        curves=tuple({"kind": c.kind, "combinations": tuple(tuple(i + 1 for i in S) for S in c.sets),
+                      "orientations": tuple(c.orientations), "coefficients": c.C} for c in comps),
         intersections=frame.to_world(points) if len(points) else np.zeros((0, 2)),
         pieces={"curve": sw.comp, "slab": sw.slab, "classification": np.where(
             sw.below != sw.above, "boundary", np.where(sw.above, "inside", "outside"))},
@@ -273,8 +292,131 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         n_components=n_components,
         fit_residual=float(residual.max()) if len(residual) else 0.0,
     )
-    return Slice(z=float(z), rotation=R, bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
+    return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
                  arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
+
+
+#: Rounds of candidate checks before the pruned arrangement falls back to the exhaustive one.
+PRUNE_ROUNDS = 8
+#: Lines per direction across the box (first pass) and across the traced boundary's extent.
+PRUNE_LINES, PRUNE_LOCAL_LINES = 64, 16
+#: Offsets (local units, the box's half-size ~1) of the lines beside each traced vertex,
+#: and of the two points either side of each traced arc that the point test checks.
+PRUNE_OFFSETS = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6)
+SIDE_OFFSET = 1e-7
+#: Half-length (local units) of the lines beside a vertex or a misplaced point.
+WINDOW = 0.05
+
+
+def _pruned(comps, degrees, corners, inside_box, classify, arrange, z):
+    """The arrangement of the candidate curves only, checked for completeness.
+
+    Candidates are the curves that separate inside from outside on lines across the box
+    (:func:`~.arrangement.prune_components`).  Then, round by round, lines are added
+    where a missed arc would show: across the extent of the traced boundary and of every
+    point found inside so far (a thin cross-section falls between the first lines, and
+    an arrangement of too few curves can miss it whole), short ones beside every traced
+    vertex (short arcs start there) and beside the points where a traced arc stops
+    having the WCW on exactly one side (a missed curve crosses it there:
+    :func:`_misplaced`).  It is complete when a round adds no candidate and every loop
+    closes; otherwise, after ``PRUNE_ROUNDS``, the exhaustive arrangement is returned.
+    """
+    urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
+    vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
+    inside: list[np.ndarray] = []  # points the point test found inside, on the lines
+    keep = prune_components(comps, degrees, np.linspace(*urange, PRUNE_LINES + 2)[1:-1], inside_box, classify,
+                            v=np.linspace(*vrange, PRUNE_LINES + 2)[1:-1], inside_points=inside)
+    offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
+    for _ in range(PRUNE_ROUNDS):
+        result = arrange(keep)
+        traces, dangling = result[2], result[4]
+        more = keep
+        inside = [np.concatenate(inside)] if inside else []
+        pts = np.concatenate([t.points for t in traces] + inside + [np.zeros((0, 2))])
+        if len(pts):
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+            pad = 0.1 * (hi - lo) + 1e-6
+            lines = [np.linspace(lo[k] - pad[k], hi[k] + pad[k], PRUNE_LOCAL_LINES) for k in (0, 1)]
+            windows = [np.tile([lo[1 - k] - pad[1 - k], hi[1 - k] + pad[1 - k]], (PRUNE_LOCAL_LINES, 1)) for k in (0, 1)]
+            near = np.concatenate([t.points[[0, -1]] for t in traces] + [_misplaced(traces, result[0], classify)])
+            near = np.unique(np.round(near, 12), axis=0)
+            for k, rng in enumerate((urange, vrange)):
+                at = (near[:, k:k + 1] + (rng[1] - rng[0]) * offsets).ravel()
+                other = np.repeat(near[:, 1 - k], len(offsets))
+                ok = (at > rng[0]) & (at < rng[1])
+                lines[k] = np.r_[lines[k], at[ok]]
+                windows[k] = np.vstack([windows[k], np.column_stack([other - WINDOW, other + WINDOW])[ok]])
+            more = keep | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
+                                           u_window=windows[0], v_window=windows[1], inside_points=inside)
+        if np.array_equal(more, keep) and not dangling:
+            return result
+        keep = more
+    log.info("trace_slice: candidate curves did not settle (z=%g); exhaustive arrangement", z)
+    return arrange(np.ones(len(comps), dtype=bool))
+
+
+def _misplaced(traces, comps, classify) -> np.ndarray:
+    """Points (local) of the traced arcs beside which the WCW stops being on exactly one side.
+
+    Each polyline is checked at its inner vertices (points of the exact curve).  Between
+    a vertex that passes and one that fails, a missed curve crosses the arc: the
+    crossing is bisected along the curve (midpoints projected onto it by Newton steps)
+    to ``SIDE_OFFSET``.  Of a polyline that fails everywhere, its middle vertex.
+    """
+    rows = [t for t in traces if len(t.points) >= 3]
+    if not rows:
+        return np.zeros((0, 2))
+
+    def one_side(pts, C):
+        d = np.column_stack([poly.evaluate_rows(poly.d_du(C), pts[:, 0], pts[:, 1]),
+                             poly.evaluate_rows(poly.d_dv(C), pts[:, 0], pts[:, 1])])
+        n = d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-300)[:, None]
+        return classify(pts + SIDE_OFFSET * n) != classify(pts - SIDE_OFFSET * n)
+
+    def project(pts, C, steps=3):
+        for _ in range(steps):
+            f = poly.evaluate_rows(C, pts[:, 0], pts[:, 1])
+            g = np.column_stack([poly.evaluate_rows(poly.d_du(C), pts[:, 0], pts[:, 1]),
+                                 poly.evaluate_rows(poly.d_dv(C), pts[:, 0], pts[:, 1])])
+            pts = pts - (f / np.maximum(np.sum(g * g, axis=1), 1e-300))[:, None] * g
+        return pts
+
+    at = np.concatenate([t.points[1:-1] for t in rows])
+    C = np.concatenate([np.repeat(comps[t.comp].C[None], len(t.points) - 2, axis=0) for t in rows])
+    ok = one_side(at, C)
+    out, lo, hi, Cs, good, start = [], [], [], [], [], 0
+    for t in rows:
+        k, q = ok[start:start + len(t.points) - 2], at[start:start + len(t.points) - 2]
+        start += len(t.points) - 2
+        if not k.any():
+            out.append(q[len(q) // 2:len(q) // 2 + 1])
+        elif not k.all():
+            switch = np.flatnonzero(k[1:] != k[:-1])
+            lo.append(q[switch])
+            hi.append(q[switch + 1])
+            good.append(k[switch])
+            Cs.append(np.repeat(comps[t.comp].C[None], len(switch), axis=0))
+    if lo:
+        lo, hi, good, Cs = np.concatenate(lo), np.concatenate(hi), np.concatenate(good), np.concatenate(Cs)
+        for _ in range(40):
+            if np.max(np.hypot(*(hi - lo).T)) <= SIDE_OFFSET:
+                break
+            mid = project(0.5 * (lo + hi), Cs)
+            same = (one_side(mid, Cs) == good)[:, None]
+            lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
+        out.append(0.5 * (lo + hi))
+    return np.concatenate(out) if out else np.zeros((0, 2))
+
+
+def _empty_slice(z: float, rotation, bounds, t0: float) -> Slice:
+    """The cross-section of orientations whose bounds do not overlap: empty."""
+    frame = SliceFrame(centre=np.zeros(2), scale=1.0, angle=ANGLES[0], z=z)
+    nothing = np.zeros(0, dtype=int)
+    arrangement = Arrangement(curves=(), intersections=np.zeros((0, 2)), frame=frame, zero_curves=0, n_components=0,
+                              pieces={"curve": nothing, "slab": nothing, "classification": np.zeros(0, dtype="<U8")},
+                              fit_residual=0.0)
+    return Slice(z=z, rotation=rotation, bounds=tuple(float(b) for b in bounds), area=0.0, loops=(),
+                 touches_bounds=False, arrangement=arrangement, seconds=time.perf_counter() - t0)
 
 
 def _arcs(traces, comps, frame) -> list:
@@ -299,4 +441,4 @@ def _arcs(traces, comps, frame) -> list:
         c, last = merged.pop()
         merged[0] = (c, np.vstack([last, merged[0][1][1:]]))
     return [Arc(points=frame.to_world(p), combinations=tuple(tuple(i + 1 for i in S) for S in comps[c].sets),
-                kind=comps[c].kind) for c, p in merged]
+                kind=comps[c].kind, orientations=tuple(comps[c].orientations)) for c, p in merged]

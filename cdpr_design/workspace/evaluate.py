@@ -1,0 +1,290 @@
+"""The workspace evaluator: volume and shape of the WCW over an orientation set.
+
+The orientation-set workspace (positions in the WCW at every R_j; GUIDE §5: a finite
+set approximates the total-orientation workspace of a continuous range) is cut into
+exact cross-sections (:func:`~cdpr_design.section.trace_slice` of the whole stack: arcs
+of the union of the orientations' curves, classified by the AND of their point tests).
+Each orientation's own workspace is traced only when its volume is asked for.
+
+* The z-extent is found, not assumed: a scan of the exact bound on z (the WCW lies in
+  the convex hull of the points ``A_i - R b_i``), then bisection on emptiness at every
+  empty/non-empty transition, to ``tol`` times that height.
+* A(z) is analytic only while the cross-section keeps its combinatorial type
+  (:mod:`.events`): where the type changes it has kinks, square-root points or jumps,
+  which fool a quadrature's error estimate (IPAnema 2 rolled 5° came out 3 % too
+  large).  Every change of type between the scan levels, and later between quadrature
+  nodes, is bracketed by bisection (to ``tol`` times the height, or until the change of
+  area across it times its width is small), and the quadrature does not cross a
+  bracket: it takes the trapezoid across (also across narrow pieces between brackets
+  where the area barely changes).
+* The volume is ``∫ A(z) dz`` by adaptive Simpson quadrature with Richardson
+  correction (:mod:`.quadrature`) on the pieces between those brackets, refined where
+  the error estimate is largest until the estimated error is below ``tol`` times the
+  volume, for the set and every traced orientation at once; each trapezoid adds its
+  change of area times its width to the estimate.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+
+from ..errors import InputError
+from ..orientations import orientation_set
+from ..section import trace_slice
+from ..section.minors import face_heights
+from .descriptors import mean_margin, task_box_fit, topology
+from .events import join, merge, ranges as z_ranges, resolve, signature
+from .quadrature import simpson
+from .records import SliceRecord, Workspace, geometry, record
+
+__all__ = ["evaluate_workspace"]
+
+log = logging.getLogger(__name__)
+
+#: Levels of the first scan in z.
+SCAN_LEVELS = 13
+#: Flat faces (planes of >= 4 horizontal cables, where the area jumps) are scanned at
+#: their height and this fraction of the z bound's height either side.
+FACE_BRACKET = 1e-9
+#: The z-extent is bisected to this fraction of tol times the height of the z bound: a
+#: flat face of area A_f misplaced by dz changes the volume by A_f dz.
+EXTENT_FRACTION = 0.25
+#: Rounds of quadrature, each followed by a search for changes of type between its nodes.
+MAX_ROUNDS = 8
+#: Pieces narrower than this fraction of the height may join the gaps around them.
+NARROW = 1e-3
+#: A change of cross-section type between non-empty ones is bracketed until the change
+#: of area across it times its width is below this fraction of tol times the volume.
+JUMP_FRACTION = 0.02
+#: Cable counts from which cross-sections are pruned by default (hundreds of curves).
+PRUNE_FROM_M = 10
+#: The orientation id of the set's cross-sections (traced with the whole stack).
+SET = -1
+
+
+def _trace_task(args):
+    robot, z, R, j, prune = args
+    return j, z, record(j, trace_slice(robot, z, R, prune=prune))
+
+
+class _Slicer:
+    """Traces and caches cross-sections of orientation ``j`` (``SET``: the whole stack);
+    batches go to worker processes when asked."""
+
+    def __init__(self, robot, rotations, workers: int, progress=None, prune=(False, False)):
+        self.robot, self.R, self.workers, self.progress = robot, rotations, workers, progress
+        self.prune = prune  # (each orientation's cross-sections, the set's)
+        self.cache: dict[tuple[int, float], SliceRecord] = {}
+        self.pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
+
+    def get(self, tasks):
+        """Records for (orientation_id, z) pairs, tracing those not cached."""
+        todo = sorted({(j, float(z)) for j, z in tasks if (j, float(z)) not in self.cache})
+        args = [(self.robot, z, self.R if j == SET else self.R[j], j, self.prune[j == SET]) for j, z in todo]
+        results = self.pool.map(_trace_task, args, chunksize=max(1, len(args) // (4 * self.workers))) if self.pool else map(_trace_task, args)
+        for j, z, rec in results:
+            self.cache[(j, z)] = rec
+            if self.progress:
+                self.progress(len(self.cache))
+        return [self.cache[(j, float(z))] for j, z in tasks]
+
+    def close(self):
+        if self.pool:
+            self.pool.shutdown()
+
+
+def _z_bounds(robot, R) -> tuple[float, float]:
+    a = robot.base - robot.platform @ R.T
+    return float(a[:, 2].min()), float(a[:, 2].max())
+
+
+def _clipped(a: float, b: float, ranges, q: int) -> list:
+    """(component, (lo, hi)) for the parts of the gap [a, b] inside each integrand's
+    non-empty z-ranges: a gap found by one cross-section can cross where another's area
+    jumps to zero (an orientation's face).  Components 0..q-1 follow their own probe's
+    ranges; the set's moments (q..q+2) follow the set's (the last probe)."""
+    out = []
+    for k in range(q + 3):
+        for lo, hi in ranges[min(k, q - 1)]:
+            lo, hi = max(a, lo), min(b, hi)
+            if hi > lo:
+                out.append((k, (lo, hi)))
+    return out
+
+
+def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=None, task_box=None, workers: int = 1,
+                       margin_samples: int = 64, seed: int = 0, progress=None, prune: bool | None = None,
+                       orientation_volumes: bool = False) -> Workspace:
+    """Volume and shape of the wrench-closure workspace over an orientation set.
+
+    Parameters
+    ----------
+    robot : Robot
+    orientations : rotation (3, 3), stack (n, 3, 3), or a named set (see
+        :mod:`cdpr_design.orientations`, e.g. ``"tilt:10"``); identity by default.
+    tol : float
+        Relative tolerance of the volumes (the quadrature's error estimate) and of the
+        z-extent (times the height of the exact z bound).
+    z_range : (zmin, zmax) [m], optional
+        Restrict to these heights (default: the exact bound, from the anchors).
+    task_box : (xmin, xmax, ymin, ymax, zmin, zmax) [m], optional
+        Report whether it lies inside the set workspace and the largest scale factor
+        about its centre for which it does (minimised over heights: the traced ones,
+        then a golden-section search around the binding one).
+    workers : int
+        Cross-sections traced in this many processes (results identical to 1).
+    margin_samples : int
+        Positions sampled (seeded) for the mean closure margin; 0 skips it.
+    progress : callable(n_traced), optional
+    prune : bool, optional
+        Passed to :func:`~cdpr_design.section.trace_slice`; by default True from
+        ``PRUNE_FROM_M`` cables, and always for the set's cross-sections (the union of
+        the orientations' curves: hundreds, of which the boundary uses ~10).
+    orientation_volumes : bool
+        Also trace each orientation's own workspace and integrate its volume (to the
+        same tolerance, on the same nodes).  Otherwise ``Workspace.orientation_volumes``
+        is NaN for a set of several orientations: the set's volume needs only its own
+        cross-sections.
+
+    Returns
+    -------
+    Workspace
+    """
+    t0 = time.perf_counter()
+    if not (np.isfinite(tol) and 0 < tol < 1):
+        raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
+    if int(workers) != workers or workers < 1:
+        raise InputError(f"workers must be an integer >= 1, got {workers}")
+    Rs = orientation_set(orientations)
+    n = len(Rs)
+    zb = np.array([_z_bounds(robot, R) for R in Rs])
+    lo, hi = float(zb[:, 0].min()), float(zb[:, 1].max())
+    if z_range is not None:
+        if len(z_range) != 2 or not np.all(np.isfinite(z_range)) or z_range[0] >= z_range[1]:
+            raise InputError(f"z_range must be finite (zmin, zmax) with zmin < zmax, got {z_range}")
+        lo, hi = max(lo, float(z_range[0])), min(hi, float(z_range[1]))
+    box = None
+    if task_box is not None:
+        box = np.asarray(task_box, dtype=float)
+        if box.shape != (6,) or not np.all(np.isfinite(box)) or np.any(box[0::2] > box[1::2]):
+            raise InputError(f"task_box must be (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}")
+    # candidate curves for many cables, and for the set (the union of the orientations' curves)
+    prune = (robot.m >= PRUNE_FROM_M, True) if prune is None else (bool(prune), bool(prune))
+    # what is traced: the set (one orientation: itself) and, when asked, each orientation
+    set_id = SET if n > 1 else 0
+    own = list(range(n)) if orientation_volumes or n == 1 else []
+    ids = [j for j in own if j != set_id] + [set_id]  # the integrand's order: orientations, then the set
+    slicer = _Slicer(robot, Rs, int(workers), progress, prune)
+    try:
+        def set_geometry(z):
+            return geometry(slicer.get([(set_id, z)])[0])
+
+        dz = EXTENT_FRACTION * tol * (hi - lo)
+        levels = list(np.linspace(lo, hi, SCAN_LEVELS)) if hi > lo else []
+        if levels:  # flat faces are known events: bracket them at once, FACE_BRACKET either side
+            eps = FACE_BRACKET * (hi - lo)
+            faces = {c for R in Rs for c, _ in face_heights(robot, R) if lo + eps < c < hi - eps}
+            levels = sorted(set(levels) | {c + d for c in faces for d in (-eps, 0.0, eps)})
+        slicer.get([(j, z) for j in ids for z in levels])  # one batch
+
+        # the type and area of each traced cross-section (the set has changes of its
+        # own: it can be empty where no orientation is, and its arcs change owner)
+        probes = [lambda zs, j=j: [None if r.dangling else (signature(r), r.area) for r in slicer.get([(j, z) for z in zs])]
+                  for j in ids]
+        known = [{z: got for z, got in zip(levels, probe(levels)) if got is not None} for probe in probes]
+        brackets = [[] for _ in probes]
+        # what a gap may cost: a fraction of tol times the volume the scan sees
+        jumps = [JUMP_FRACTION * tol * (hi - lo) / max(len(levels) - 1, 1) * sum(a for _, a in k.values()) for k in known]
+        jump_of = np.array(jumps)  # of each driving integrand: orientations, set
+        q = len(ids)  # driving components; the set's moments follow
+
+        def integrand(z):
+            recs = slicer.get([(j, z) for j in ids])
+            area = recs[-1].area
+            if area > 0:
+                c = geometry(recs[-1]).centroid
+                cx, cy = c.x, c.y
+            else:
+                cx = cy = 0.0
+            return np.array([r.area for r in recs] + [area * cx, area * cy, area * z])
+
+        # integrate between the changes of type found so far; the nodes may reveal
+        # more (a type that the scan stepped over): bracket them and integrate again
+        total, err, nodes, ranges = np.zeros(q + 3), np.zeros(q + 3), [], [[] for _ in probes]
+        for rounds in range(MAX_ROUNDS + 1):
+            changed = [resolve(k, b, probe, dz, jump) for k, b, probe, jump in zip(known, brackets, probes, jumps)]
+            if rounds and not any(changed):
+                break
+            if rounds == MAX_ROUNDS:
+                log.warning("volume quadrature: changes of cross-section type still found after %d rounds", rounds)
+                break
+            ranges, gaps = zip(*[z_ranges(k, b) for k, b in zip(known, brackets)]) if levels else (ranges, [])
+            gaps = merge(sorted(g for gs in gaps for g in gs))
+            breaks = sorted({z for rs in ranges for r in rs for z in r} | {z for g in gaps for z in g})
+            pieces = [(a, b) for a, b in zip(breaks[:-1], breaks[1:]) if b > a and
+                      not any(g[0] <= 0.5 * (a + b) <= g[1] for g in gaps) and
+                      any(any(r[0] <= 0.5 * (a + b) <= r[1] for r in rs) for rs in ranges)]
+            # narrow pieces across which the areas barely change join the gaps (clusters of
+            # changes next to degenerate heights): the trapezoid across the whole cluster
+            flat = [(a, b) for a, b in pieces if b - a <= NARROW * (hi - lo) and
+                    np.all(np.abs(integrand(b) - integrand(a))[:q] * (b - a) <= jump_of)]
+            pieces = [p for p in pieces if p not in flat]
+            gaps = join(gaps, flat, lambda z: integrand(z)[:q], jump_of)
+            total, err, nodes = simpson(slicer, ids, pieces, tol, integrand, drive=q) if pieces else \
+                (np.zeros(q + 3), np.zeros(q + 3), [])
+            for a, b in gaps:  # the trapezoid, for each integrand over its own non-empty part
+                for k, (lo_k, hi_k) in _clipped(a, b, ranges, q):
+                    ends = integrand(lo_k), integrand(hi_k)
+                    total[k] += 0.5 * (hi_k - lo_k) * (ends[0][k] + ends[1][k])
+                    err[k] += abs(ends[1][k] - ends[0][k]) * (hi_k - lo_k)
+            nodes = sorted(set(nodes) | {z for g in gaps for z in g})
+            for z in nodes:
+                for k in range(len(probes)):
+                    got = probes[k]([z])[0] if z not in known[k] else None  # traced by the quadrature
+                    if got is not None:
+                        known[k][z] = got
+        volume = float(total[q - 1])
+        # what the z-extent's brackets leave: the area on the non-empty side times the width
+        for k, brs in enumerate(brackets):
+            for a, b in brs:
+                if not (known[k][a][0] and known[k][b][0]):
+                    err[[k, q - 1]] += abs(known[k][b][1] - known[k][a][1]) * (b - a)
+        records = sorted(slicer.cache.values(), key=lambda r: (r.orientation_id, r.z))
+        at_nodes = set(nodes)
+        set_records = [r if r.orientation_id == SET else SliceRecord(SET, r.z, r.area, r.loops)
+                       for r in records if r.orientation_id == set_id and r.z in at_nodes]
+        areas = np.full((len(nodes), n), np.nan)
+        for j in own:
+            areas[:, j] = [slicer.cache[(j, z)].area for z in nodes]
+        vols, z_own = np.full(n, np.nan), [None] * n
+        for k, j in enumerate(ids[:q - 1] if n > 1 else ids):
+            vols[j] = max(float(total[k]), 0.0)
+            z_own[j] = (min(r[0] for r in ranges[k]), max(r[1] for r in ranges[k])) if ranges[k] else None
+        set_area = np.array([r.area for r in set_records])
+        nonempty = [r for r in set_records if r.area > 0]
+        z_set = (min(r.z for r in nonempty), max(r.z for r in nonempty)) if nonempty else None
+        centroid = (total[q:q + 3] / volume) if volume > 0 else None
+        bbox = None
+        if nonempty:
+            pts = np.concatenate([p for r in nonempty for p, _, _ in r.loops])
+            bbox = np.array([[pts[:, 0].min(), pts[:, 1].min(), z_set[0]], [pts[:, 0].max(), pts[:, 1].max(), z_set[1]]])
+        components, holes = topology(set_records, ranges[-1])
+        margin = mean_margin(robot, Rs, set_records, margin_samples, seed) if margin_samples and nonempty else None
+        fits = scale = None
+        if box is not None:
+            fits, scale = task_box_fit(box, set_geometry, nodes, ranges[-1])
+        return Workspace(
+            robot=robot.name, orientations=Rs, tol=tol, volume=max(volume, 0.0), volume_error=float(err[q - 1]),
+            orientation_volumes=vols, z_range=z_set, orientation_z_ranges=z_own,
+            profile={"z": np.array(nodes), "area": set_area, "orientation_area": areas},
+            centroid=centroid, bbox=bbox, components=components, holes=holes, mean_margin=margin,
+            task_box=box, task_box_fits=fits, task_box_scale=scale,
+            slices=set_records + [r for r in records if r.orientation_id != SET] if n > 1 else records,
+            evaluations=len(slicer.cache), seconds=time.perf_counter() - t0,
+        )
+    finally:
+        slicer.close()

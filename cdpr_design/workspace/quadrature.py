@@ -1,0 +1,101 @@
+"""Adaptive Simpson quadrature of A(z) (and its moments) over pieces of one type."""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+__all__ = ["simpson", "MAX_LEVEL", "MAX_EVALUATIONS"]
+
+log = logging.getLogger(__name__)
+
+#: Deepest bisection of a quadrature piece (2**-MAX_LEVEL of its height).
+MAX_LEVEL = 30
+#: The quadrature stops (with a warning) beyond this many nodes per piece set.
+MAX_EVALUATIONS = 4000
+
+
+def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int | None = None) -> tuple:
+    """Adaptive Simpson with Richardson correction of a vector integrand over z pieces.
+
+    Each piece [a, b] is mapped by ``z = a + (b - a)(1 - cos(π t))/2``, t in [0, 1],
+    which smooths the square-root behaviour of A(z) at the ends of a piece (where a
+    face appears or the workspace closes).  The cross-sections ``ids`` (orientation
+    ids, -1 the set) of each new node are traced in one batch by ``slicer``, then
+    ``integrand(z) -> (q,)`` reads them; its first ``drive`` components (default all) drive the refinement, the
+    others (moments) are integrated on the same nodes.  Returns (integral (q,), error
+    estimate (q,), z nodes).
+    """
+    def zt(piece, t):
+        a, b = piece
+        return a + (b - a) * (1 - np.cos(np.pi * t)) / 2
+
+    def jac(piece, t):
+        a, b = piece
+        return (b - a) * np.pi / 2 * np.sin(np.pi * t)
+
+    cache: dict[tuple, np.ndarray] = {}
+
+    def need(keys):
+        keys = [k for k in keys if k not in cache]
+        zs = sorted({zt(pieces[p], t) for p, t in keys})
+        slicer.get([(j, z) for z in zs for j in ids])  # one batch
+        for p, t in keys:
+            cache[(p, t)] = integrand(zt(pieces[p], t)) * jac(pieces[p], t)
+
+    segs = [(p, 0.0, 1.0) for p in range(len(pieces))]
+    level = {s: 0 for s in segs}
+
+    def points(seg):
+        p, a, b = seg
+        return [(p, a + (b - a) * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
+
+    need([k for s in segs for k in points(s)])
+
+    def estimate(seg):
+        f0, f1, f2, f3, f4 = (cache[k] for k in points(seg))
+        h = seg[2] - seg[1]
+        s1 = h / 6 * (f0 + 4 * f2 + f4)
+        s2 = h / 12 * (f0 + 4 * f1 + 2 * f2 + 4 * f3 + f4)
+        return s2 + (s2 - s1) / 15, np.abs(s2 - s1) / 15
+
+    while True:
+        est = {s: estimate(s) for s in segs}
+        total = sum(e[0] for e in est.values())
+        err = sum(e[1] for e in est.values())
+        q = drive if drive is not None else len(total)
+        goal = tol * np.maximum(np.abs(total[:q]), 1e-300)
+        if np.all(err[:q] <= goal):
+            break
+        if len(cache) > MAX_EVALUATIONS:
+            log.warning("volume quadrature stopped at %d nodes (estimated relative error %.2g > tol %.2g)",
+                        len(cache), float(np.max(err[:q] / np.maximum(np.abs(total[:q]), 1e-300))), tol)
+            break
+        # refine the segments carrying the largest errors, until the rest fits the goal
+        order = sorted(segs, key=lambda s: -float(np.max(est[s][1][:q] / goal)))
+        refine, rest = [], err[:q].copy()
+        for s in order:
+            if np.all(rest <= 0.5 * goal):
+                break
+            if level[s] < MAX_LEVEL:
+                refine.append(s)
+            rest = rest - est[s][1][:q]
+        if not refine:
+            break
+        new = []
+        for p, a, b in refine:
+            m = 0.5 * (a + b)
+            new += points((p, a, m)) + points((p, m, b))
+        need(new)
+        for s in refine:
+            p, a, b = s
+            m = 0.5 * (a + b)
+            segs.remove(s)
+            for t in ((p, a, m), (p, m, b)):
+                segs.append(t)
+                level[t] = level[s] + 1
+    nodes = sorted({zt(pieces[p], t) for p, t in cache})
+    return total, err, nodes
+
+

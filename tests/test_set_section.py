@@ -1,0 +1,100 @@
+"""Orientation-set cross-sections traced exactly: ``trace_slice(robot, z, stack)``.
+
+The set's cross-section (positions in the WCW at every orientation of the stack) is
+bounded by arcs of the union of the orientations' curves, classified by the AND of
+their point tests.  References that share no code with the tracer: the row-wise
+bisection and the grid with the AND of the orientations' numeric point tests
+(:mod:`test_trace`), and the exhaustive arrangement of the union against the pruned
+one (candidate curves).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cdpr_design import Robot, rpy
+from cdpr_design.orientations import orientation_set
+from cdpr_design.section import default_bounds, trace_slice
+
+from test_trace import assert_grid, assert_row_area, check_loops, perturbed_ipanema2
+
+
+def _labels(s) -> list:
+    """Per loop: whether a hole and its arcs' (orientation, 6-set) labels, as a sorted tuple."""
+    return sorted((lp.hole, tuple(sorted((a.kind, a.orientations[:1], a.combinations[:1]) for a in lp.arcs)))
+                  for lp in s.loops)
+
+
+def _same(a, b):
+    assert a.area == pytest.approx(b.area, rel=1e-10, abs=1e-14)
+    assert len(a.loops) == len(b.loops)
+    assert [lp.hole for lp in a.loops] == [lp.hole for lp in b.loops]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("z", [0.494392, 0.494235, 2.0, 4.65792])
+def test_ipanema2_tilt5_pruned_equals_exhaustive(z):
+    """The candidate curves give the exhaustive arrangement's cross-section (7 orientations,
+    196 curves; the boundary uses ~10).  0.494 m are ends of the set's z-extent: a strip
+    7.7 mm wide between two parallel lines of a symmetric pair of tilts, closed by caps
+    that no line of the first pass crosses."""
+    robot = Robot.named("IPAnema 2")
+    Rs = orientation_set("tilt:5")
+    pruned, full = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs)
+    check_loops(pruned)
+    assert pruned.dangling == 0 and full.dangling == 0
+    _same(pruned, full)
+    assert _labels(pruned) == _labels(full)
+    assert len(pruned.arrangement.curves) < len(full.arrangement.curves) / 5
+
+
+@pytest.mark.parametrize("z", [2.0, 3.5])
+def test_ipanema2_tilt5_against_the_row_wise_and_test(z):
+    """Area against the row-wise bisection with the AND of the 7 numeric point tests."""
+    robot = Robot.named("IPAnema 2")
+    Rs = orientation_set("tilt:5")
+    s = trace_slice(robot, z, Rs, prune=True)
+    check_loops(s)
+    assert s.area > 1.0
+    assert_row_area(s, robot, z, Rs)
+    # every arc names an orientation of the set and one of its 6-sets
+    for lp in s.loops:
+        for a in lp.arcs:
+            assert a.kind == "bound" or (len(a.orientations) == len(a.combinations) and 0 <= a.orientations[0] < 7)
+
+
+@pytest.mark.parametrize("seed, z", [(0, 2.3), (1, 3.1), (2, 1.2)])
+def test_perturbed_robot_three_orientations(seed, z):
+    """A generic 8-cable robot and three orientations: pruned = exhaustive, and both inside
+    the grid bracket of the AND test; the set's area is below each orientation's."""
+    robot = perturbed_ipanema2(seed)
+    Rs = np.stack([rpy(0, 0, 0), rpy(6, -4, 0), rpy(-3, 5, 10)])
+    pruned, full = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs)
+    check_loops(pruned)
+    _same(pruned, full)
+    assert_grid(pruned, robot, z, Rs, n=200)
+    singles = [trace_slice(robot, z, R).area for R in Rs]
+    assert pruned.area <= min(singles) * (1 + 1e-12)
+
+
+def test_a_repeated_orientation_is_the_orientation():
+    """A stack of one rotation twice has the curves of one (merged): the same cross-section."""
+    robot = Robot.named("IPAnema 2")
+    R = rpy(3, -2, 7)
+    one = trace_slice(robot, 2.5, R)
+    twice = trace_slice(robot, 2.5, np.stack([R, R]))
+    assert twice.area == pytest.approx(one.area, rel=1e-12)
+    assert len(twice.arrangement.curves) == len(one.arrangement.curves)
+    assert all(set(a.orientations) == {0, 1} for lp in twice.loops for a in lp.arcs if a.kind != "bound")
+
+
+def test_orientations_whose_hulls_do_not_overlap_give_an_empty_section():
+    """Bounds are the intersection of the orientations' hull boxes; disjoint boxes: empty."""
+    robot = Robot.named("IPAnema 2")
+    far = Robot(base=robot.base, platform=robot.platform + [[40.0, 0.0, 0.0]], name="shifted")
+    Rs = np.stack([np.eye(3), rpy(0, 0, 180)])
+    b = default_bounds(far, Rs)
+    assert b[0] >= b[1]
+    s = trace_slice(far, 2.0, Rs)
+    assert s.empty and s.area == 0.0 and s.rotation.shape == (2, 3, 3)
