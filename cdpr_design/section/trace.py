@@ -32,6 +32,9 @@ ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
 VERTICAL_MARGIN = 1e-3
 #: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
 AREA_RESOLUTION = 1e-11
+#: Cable counts from which one orientation's own boundary, traced to seed a small set
+#: cross-section, is itself traced from candidate curves.
+PRUNE_FROM_M = 10
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
 BOUNDS_MARGIN = 0.05
 
@@ -262,6 +265,25 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         candidates = curves + bound_comps
         degrees = [poly.degree_in_v(c.C, 1e-12) for c in candidates]
         cs, sw, traces, loops_local, dangling = _pruned(candidates, degrees, corners, inside_box, classify, arrange_kept, z)
+        box_area = (urange[1] - urange[0]) * (float(corners[:, 1].max()) - float(corners[:, 1].min()))
+        small = sum(abs(lp.green) for lp in loops_local) < SMALL * box_area
+        if small and len(Rs) == 1 and robot.m < PRUNE_FROM_M:
+            # a small cross-section (the ends of the z-extent), where lines can miss a piece
+            # whole: every curve, while that is cheap
+            cs, sw, traces, loops_local, dangling = arrange_kept(np.ones(len(candidates), dtype=bool))
+        elif small and len(Rs) > 1:
+            # a small set cross-section: the curves of every orientation's own boundary
+            # (which holds the set's), each traced in full, arranged together
+            own = set()
+            for j, R in enumerate(Rs):
+                loops = trace_slice(robot, z, R, prune=robot.m >= PRUNE_FROM_M).loops
+                if not loops:  # empty at one orientation: the set is empty
+                    own = None
+                    break
+                own |= {(j, tuple(i - 1 for i in S)) for lp in loops for a in lp.arcs for S in a.combinations}
+            keep = np.array([own is not None and (c.orientations[0], c.sets[0]) in own for c in curves]
+                            + [True] * len(bound_comps))
+            cs, sw, traces, loops_local, dangling = arrange_kept(keep)
     else:
         cs, sw, traces, loops_local, dangling = arrange(curves + bound_comps)
     comps, points = cs, sw.points
@@ -300,12 +322,18 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
 PRUNE_ROUNDS = 8
 #: Lines per direction across the box (first pass) and across the traced boundary's extent.
 PRUNE_LINES, PRUNE_LOCAL_LINES = 64, 16
+#: Below this fraction of the box's area, the cross-section is small: one pass of
+#: DENSE_LINES lines per direction looks for other small pieces.
+SMALL, DENSE_LINES = 2e-3, 256
 #: Offsets (local units, the box's half-size ~1) of the lines beside each traced vertex,
 #: and of the two points either side of each traced arc that the point test checks.
 PRUNE_OFFSETS = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6)
 SIDE_OFFSET = 1e-7
 #: Half-length (local units) of the lines beside a vertex or a misplaced point.
 WINDOW = 0.05
+#: Circles (radii, local units) and directions on which each traced vertex is checked.
+VERTEX_RADII = (1e-6, 1e-4)
+VERTEX_DIRECTIONS = 16
 
 
 def _pruned(comps, degrees, corners, inside_box, classify, arrange, z):
@@ -315,8 +343,9 @@ def _pruned(comps, degrees, corners, inside_box, classify, arrange, z):
     (:func:`~.arrangement.prune_components`).  Then, round by round, lines are added
     where a missed arc would show: across the extent of the traced boundary and of every
     point found inside so far (a thin cross-section falls between the first lines, and
-    an arrangement of too few curves can miss it whole), short ones beside every traced
-    vertex (short arcs start there) and beside the points where a traced arc stops
+    an arrangement of too few curves can miss it whole), and short ones beside every
+    traced vertex where the cross-section is not one sector (a missed short arc cuts the
+    corner: :func:`_plain_vertices`) and beside the points where a traced arc stops
     having the WCW on exactly one side (a missed curve crosses it there:
     :func:`_misplaced`).  It is complete when a round adds no candidate and every loop
     closes; otherwise, after ``PRUNE_ROUNDS``, the exhaustive arrangement is returned.
@@ -327,10 +356,17 @@ def _pruned(comps, degrees, corners, inside_box, classify, arrange, z):
     keep = prune_components(comps, degrees, np.linspace(*urange, PRUNE_LINES + 2)[1:-1], inside_box, classify,
                             v=np.linspace(*vrange, PRUNE_LINES + 2)[1:-1], inside_points=inside)
     offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
+    dense = False
     for _ in range(PRUNE_ROUNDS):
         result = arrange(keep)
         traces, dangling = result[2], result[4]
         more = keep
+        if not dense and sum(abs(lp.green) for lp in result[3]) < SMALL * (urange[1] - urange[0]) * (vrange[1] - vrange[0]):
+            # a small cross-section (the ends of the z-extent): others as small may lie
+            # between the first lines anywhere in the box
+            dense = True
+            more = more | prune_components(comps, degrees, np.linspace(*urange, DENSE_LINES + 2)[1:-1], inside_box,
+                                           classify, v=np.linspace(*vrange, DENSE_LINES + 2)[1:-1], inside_points=inside)
         inside = [np.concatenate(inside)] if inside else []
         pts = np.concatenate([t.points for t in traces] + inside + [np.zeros((0, 2))])
         if len(pts):
@@ -338,8 +374,9 @@ def _pruned(comps, degrees, corners, inside_box, classify, arrange, z):
             pad = 0.1 * (hi - lo) + 1e-6
             lines = [np.linspace(lo[k] - pad[k], hi[k] + pad[k], PRUNE_LOCAL_LINES) for k in (0, 1)]
             windows = [np.tile([lo[1 - k] - pad[1 - k], hi[1 - k] + pad[1 - k]], (PRUNE_LOCAL_LINES, 1)) for k in (0, 1)]
-            near = np.concatenate([t.points[[0, -1]] for t in traces] + [_misplaced(traces, result[0], classify)])
-            near = np.unique(np.round(near, 12), axis=0)
+            ends = np.unique(np.round(np.concatenate([t.points[[0, -1]] for t in traces] + [np.zeros((0, 2))]), 12), axis=0)
+            region = lambda q: inside_box(q, 0.0) & classify(q)  # noqa: E731
+            near = np.concatenate([ends[~_plain_vertices(ends, region)], _misplaced(traces, result[0], classify)])
             for k, rng in enumerate((urange, vrange)):
                 at = (near[:, k:k + 1] + (rng[1] - rng[0]) * offsets).ravel()
                 other = np.repeat(near[:, 1 - k], len(offsets))
@@ -353,6 +390,22 @@ def _pruned(comps, degrees, corners, inside_box, classify, arrange, z):
         keep = more
     log.info("trace_slice: candidate curves did not settle (z=%g); exhaustive arrangement", z)
     return arrange(np.ones(len(comps), dtype=bool))
+
+
+def _plain_vertices(points, region) -> np.ndarray:
+    """Whether the cross-section is one sector at each vertex (local (k, 2)): on circles of
+    radii ``VERTEX_RADII`` about it, ``region`` (the point test, in the box) changes
+    exactly twice.  A vertex of too few curves fails: a missed arc cuts the corner."""
+    if not len(points):
+        return np.zeros(0, dtype=bool)
+    angles = 2 * np.pi * (np.arange(VERTEX_DIRECTIONS) + 0.37) / VERTEX_DIRECTIONS
+    ring = np.column_stack([np.cos(angles), np.sin(angles)])
+    ok = np.ones(len(points), dtype=bool)
+    for r in VERTEX_RADII:
+        q = (points[:, None, :] + r * ring[None]).reshape(-1, 2)
+        ins = region(q).reshape(len(points), -1)
+        ok &= np.count_nonzero(ins != np.roll(ins, 1, axis=1), axis=1) == 2
+    return ok
 
 
 def _misplaced(traces, comps, classify) -> np.ndarray:

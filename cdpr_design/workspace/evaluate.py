@@ -35,6 +35,7 @@ import numpy as np
 from ..errors import InputError
 from ..orientations import orientation_set
 from ..section import trace_slice
+from ..section.trace import PRUNE_FROM_M
 from ..section.minors import face_heights
 from .descriptors import mean_margin, task_box_fit, topology
 from .events import join, merge, ranges as z_ranges, resolve, signature
@@ -60,8 +61,6 @@ NARROW = 1e-3
 #: A change of cross-section type between non-empty ones is bracketed until the change
 #: of area across it times its width is below this fraction of tol times the volume.
 JUMP_FRACTION = 0.02
-#: Cable counts from which cross-sections are pruned by default (hundreds of curves).
-PRUNE_FROM_M = 10
 #: The orientation id of the set's cross-sections (traced with the whole stack).
 SET = -1
 
