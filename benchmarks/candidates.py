@@ -3,7 +3,7 @@
 Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/candidates.py [--cases 300] [--sets 40] [--large 12]``
 
 ``trace_slice(..., prune=True)`` arranges only the curves that carry the boundary on test
-lines, checked for completeness (:func:`cdpr_design.section.trace._pruned`); the
+lines, checked for completeness (:func:`cdpr_design.section.candidates.candidate_arrangement`); the
 reference is the arrangement of every curve (``prune=False``).  A case passes when both
 have the same area (to 1e-10 relative), the same loops (count, holes) and the same arcs
 (kind, 6-sets, place) longer than ``SHORT`` of the bounds (see :func:`differences`).

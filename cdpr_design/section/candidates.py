@@ -1,0 +1,166 @@
+"""Candidate curves: the arrangement of the few curves that carry the boundary.
+
+A cross-section's boundary uses ~10 of its curves, while a set of orientations or many
+cables give hundreds (C(m, 6) per orientation).  :func:`candidate_arrangement` finds the
+curves that separate inside from outside on lines across the box, arranges those only,
+and checks the result for completeness (see its docstring), falling back on every curve
+when the checks do not settle.  ``trace_slice(..., prune=True)`` uses it; the exhaustive
+arrangement (``prune=False``) is the reference (benchmarks/candidates.py).
+"""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+from . import poly
+from .arrangement import prune_components
+
+__all__ = ["candidate_arrangement", "SMALL"]
+
+log = logging.getLogger("cdpr_design.section.trace")
+
+#: Rounds of candidate checks before the pruned arrangement falls back to the exhaustive one.
+PRUNE_ROUNDS = 8
+#: Lines per direction across the box (first pass) and across the traced boundary's extent.
+PRUNE_LINES, PRUNE_LOCAL_LINES = 64, 16
+#: Below this fraction of the box's area, the cross-section is small: one pass of
+#: DENSE_LINES lines per direction looks for other small pieces.
+SMALL, DENSE_LINES = 2e-3, 256
+#: Offsets (local units, the box's half-size ~1) of the lines beside each traced vertex,
+#: and of the two points either side of each traced arc that the point test checks.
+PRUNE_OFFSETS = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6)
+SIDE_OFFSET = 1e-7
+#: Half-length (local units) of the lines beside a vertex or a misplaced point.
+WINDOW = 0.05
+#: Circles (radii, local units) and directions on which each traced vertex is checked.
+VERTEX_RADII = (1e-6, 1e-4)
+VERTEX_DIRECTIONS = 16
+
+
+def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z):
+    """The arrangement of the candidate curves only, checked for completeness.
+
+    Candidates are the curves that separate inside from outside on lines across the box
+    (:func:`~.arrangement.prune_components`).  Then, round by round, lines are added
+    where a missed arc would show: across the extent of the traced boundary and of every
+    point found inside so far (a thin cross-section falls between the first lines, and
+    an arrangement of too few curves can miss it whole), and short ones beside every
+    traced vertex where the cross-section is not one sector (a missed short arc cuts the
+    corner: :func:`_plain_vertices`) and beside the points where a traced arc stops
+    having the WCW on exactly one side (a missed curve crosses it there:
+    :func:`_misplaced`).  It is complete when a round adds no candidate and every loop
+    closes; otherwise, after ``PRUNE_ROUNDS``, the exhaustive arrangement is returned.
+    """
+    urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
+    vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
+    inside: list[np.ndarray] = []  # points the point test found inside, on the lines
+    keep = prune_components(comps, degrees, np.linspace(*urange, PRUNE_LINES + 2)[1:-1], inside_box, classify,
+                            v=np.linspace(*vrange, PRUNE_LINES + 2)[1:-1], inside_points=inside)
+    offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
+    dense = False
+    for _ in range(PRUNE_ROUNDS):
+        result = arrange(keep)
+        traces, dangling = result[2], result[4]
+        more = keep
+        if not dense and sum(abs(lp.green) for lp in result[3]) < SMALL * (urange[1] - urange[0]) * (vrange[1] - vrange[0]):
+            # a small cross-section (the ends of the z-extent): others as small may lie
+            # between the first lines anywhere in the box
+            dense = True
+            more = more | prune_components(comps, degrees, np.linspace(*urange, DENSE_LINES + 2)[1:-1], inside_box,
+                                           classify, v=np.linspace(*vrange, DENSE_LINES + 2)[1:-1], inside_points=inside)
+        inside = [np.concatenate(inside)] if inside else []
+        pts = np.concatenate([t.points for t in traces] + inside + [np.zeros((0, 2))])
+        if len(pts):
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+            pad = 0.1 * (hi - lo) + 1e-6
+            lines = [np.linspace(lo[k] - pad[k], hi[k] + pad[k], PRUNE_LOCAL_LINES) for k in (0, 1)]
+            windows = [np.tile([lo[1 - k] - pad[1 - k], hi[1 - k] + pad[1 - k]], (PRUNE_LOCAL_LINES, 1)) for k in (0, 1)]
+            ends = np.unique(np.round(np.concatenate([t.points[[0, -1]] for t in traces] + [np.zeros((0, 2))]), 12), axis=0)
+            region = lambda q: inside_box(q, 0.0) & classify(q)  # noqa: E731
+            near = np.concatenate([ends[~_plain_vertices(ends, region)], _misplaced(traces, result[0], classify)])
+            for k, rng in enumerate((urange, vrange)):
+                at = (near[:, k:k + 1] + (rng[1] - rng[0]) * offsets).ravel()
+                other = np.repeat(near[:, 1 - k], len(offsets))
+                ok = (at > rng[0]) & (at < rng[1])
+                lines[k] = np.r_[lines[k], at[ok]]
+                windows[k] = np.vstack([windows[k], np.column_stack([other - WINDOW, other + WINDOW])[ok]])
+            more = keep | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
+                                           u_window=windows[0], v_window=windows[1], inside_points=inside)
+        if np.array_equal(more, keep) and not dangling:
+            return result
+        keep = more
+    log.info("trace_slice: candidate curves did not settle (z=%g); exhaustive arrangement", z)
+    return arrange(np.ones(len(comps), dtype=bool))
+
+
+def _plain_vertices(points, region) -> np.ndarray:
+    """Whether the cross-section is one sector at each vertex (local (k, 2)): on circles of
+    radii ``VERTEX_RADII`` about it, ``region`` (the point test, in the box) changes
+    exactly twice.  A vertex of too few curves fails: a missed arc cuts the corner."""
+    if not len(points):
+        return np.zeros(0, dtype=bool)
+    angles = 2 * np.pi * (np.arange(VERTEX_DIRECTIONS) + 0.37) / VERTEX_DIRECTIONS
+    ring = np.column_stack([np.cos(angles), np.sin(angles)])
+    ok = np.ones(len(points), dtype=bool)
+    for r in VERTEX_RADII:
+        q = (points[:, None, :] + r * ring[None]).reshape(-1, 2)
+        ins = region(q).reshape(len(points), -1)
+        ok &= np.count_nonzero(ins != np.roll(ins, 1, axis=1), axis=1) == 2
+    return ok
+
+
+def _misplaced(traces, comps, classify) -> np.ndarray:
+    """Points (local) of the traced arcs beside which the WCW stops being on exactly one side.
+
+    Each polyline is checked at its inner vertices (points of the exact curve).  Between
+    a vertex that passes and one that fails, a missed curve crosses the arc: the
+    crossing is bisected along the curve (midpoints projected onto it by Newton steps)
+    to ``SIDE_OFFSET``.  Of a polyline that fails everywhere, its middle vertex.
+    """
+    rows = [t for t in traces if len(t.points) >= 3]
+    if not rows:
+        return np.zeros((0, 2))
+
+    def one_side(pts, C):
+        d = np.column_stack([poly.evaluate_rows(poly.d_du(C), pts[:, 0], pts[:, 1]),
+                             poly.evaluate_rows(poly.d_dv(C), pts[:, 0], pts[:, 1])])
+        n = d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-300)[:, None]
+        return classify(pts + SIDE_OFFSET * n) != classify(pts - SIDE_OFFSET * n)
+
+    def project(pts, C, steps=3):
+        for _ in range(steps):
+            f = poly.evaluate_rows(C, pts[:, 0], pts[:, 1])
+            g = np.column_stack([poly.evaluate_rows(poly.d_du(C), pts[:, 0], pts[:, 1]),
+                                 poly.evaluate_rows(poly.d_dv(C), pts[:, 0], pts[:, 1])])
+            pts = pts - (f / np.maximum(np.sum(g * g, axis=1), 1e-300))[:, None] * g
+        return pts
+
+    at = np.concatenate([t.points[1:-1] for t in rows])
+    C = np.concatenate([np.repeat(comps[t.comp].C[None], len(t.points) - 2, axis=0) for t in rows])
+    ok = one_side(at, C)
+    out, lo, hi, Cs, good, start = [], [], [], [], [], 0
+    for t in rows:
+        k, q = ok[start:start + len(t.points) - 2], at[start:start + len(t.points) - 2]
+        start += len(t.points) - 2
+        if not k.any():
+            out.append(q[len(q) // 2:len(q) // 2 + 1])
+        elif not k.all():
+            switch = np.flatnonzero(k[1:] != k[:-1])
+            lo.append(q[switch])
+            hi.append(q[switch + 1])
+            good.append(k[switch])
+            Cs.append(np.repeat(comps[t.comp].C[None], len(switch), axis=0))
+    if lo:
+        lo, hi, good, Cs = np.concatenate(lo), np.concatenate(hi), np.concatenate(good), np.concatenate(Cs)
+        for _ in range(40):
+            if np.max(np.hypot(*(hi - lo).T)) <= SIDE_OFFSET:
+                break
+            mid = project(0.5 * (lo + hi), Cs)
+            same = (one_side(mid, Cs) == good)[:, None]
+            lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
+        out.append(0.5 * (lo + hi))
+    return np.concatenate(out) if out else np.zeros((0, 2))
+
+
