@@ -39,7 +39,7 @@ VERTEX_RADII = (1e-6, 1e-4)
 VERTEX_DIRECTIONS = 16
 
 
-def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z):
+def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z, fallback=None):
     """The arrangement of the candidate curves only, checked for completeness.
 
     Candidates are the curves that separate inside from outside on lines across the box
@@ -51,7 +51,8 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     corner: :func:`_plain_vertices`) and beside the points where a traced arc stops
     having the WCW on exactly one side (a missed curve crosses it there:
     :func:`_misplaced`).  It is complete when a round adds no candidate and every loop
-    closes; otherwise, after ``PRUNE_ROUNDS``, the exhaustive arrangement is returned.
+    closes.  Otherwise (a round adds nothing while a loop stays open, or after
+    ``PRUNE_ROUNDS``) it returns ``fallback(keep)``, by default the exhaustive arrangement.
     """
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
@@ -88,11 +89,13 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 windows[k] = np.vstack([windows[k], np.column_stack([other - WINDOW, other + WINDOW])[ok]])
             more = keep | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
                                            u_window=windows[0], v_window=windows[1], inside_points=inside)
-        if np.array_equal(more, keep) and not dangling:
-            return result
+        if np.array_equal(more, keep):
+            if not dangling:
+                return result
+            break  # no candidate to add, and a loop stays open
         keep = more
-    log.info("trace_slice: candidate curves did not settle (z=%g); exhaustive arrangement", z)
-    return arrange(np.ones(len(comps), dtype=bool))
+    log.info("trace_slice: candidate curves did not settle (z=%g); fallback arrangement", z)
+    return fallback(keep) if fallback is not None else arrange(np.ones(len(comps), dtype=bool))
 
 
 def _plain_vertices(points, region) -> np.ndarray:

@@ -265,20 +265,28 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
 
         candidates = curves + bound_comps
         degrees = [poly.degree_in_v(c.C, 1e-12) for c in candidates]
+
+        def own_boundaries():  # the curves of every orientation's own boundary, which hold the set's
+            own = _own_boundaries(robot, z, Rs)
+            return np.array([(c.orientations[0], c.sets[0]) in own for c in curves] + [True] * len(bound_comps))
+
+        def fallback(keep):  # a set: the candidates and its orientations' boundaries; then every curve
+            if len(Rs) > 1:
+                result = arrange_kept(keep | own_boundaries())
+                if not result[4]:
+                    return result
+            return arrange_kept(np.ones(len(candidates), dtype=bool))
+
         cs, sw, traces, loops_local, dangling = candidate_arrangement(candidates, degrees, corners, inside_box, classify,
-                                                                      arrange_kept, z)
+                                                                      arrange_kept, z, fallback)
         box_area = (urange[1] - urange[0]) * (float(corners[:, 1].max()) - float(corners[:, 1].min()))
         small = sum(abs(lp.green) for lp in loops_local) < SMALL * box_area
         if small and len(Rs) == 1 and robot.m < PRUNE_FROM_M:
             # a small cross-section (the ends of the z-extent), where lines can miss a piece
             # whole: every curve, while that is cheap
             cs, sw, traces, loops_local, dangling = arrange_kept(np.ones(len(candidates), dtype=bool))
-        elif small and len(Rs) > 1:
-            # a small set cross-section: the curves of every orientation's own boundary
-            # (which holds the set's), arranged together
-            own = _own_boundaries(robot, z, Rs)
-            keep = np.array([(c.orientations[0], c.sets[0]) in own for c in curves] + [True] * len(bound_comps))
-            cs, sw, traces, loops_local, dangling = arrange_kept(keep)
+        elif small and len(Rs) > 1:  # a small set cross-section
+            cs, sw, traces, loops_local, dangling = arrange_kept(own_boundaries())
     else:
         cs, sw, traces, loops_local, dangling = arrange(curves + bound_comps)
     comps, points = cs, sw.points
