@@ -109,7 +109,7 @@ def draw_workspace(fig, ws, title: str | None = None, max_slices: int = 40) -> N
     z = ws.profile["z"]
     if len(z):
         ax2.plot(ws.profile["area"], z, "-", color="black", lw=1.6, label="orientation set" if len(ws.orientations) > 1 else "A(z)")
-        if len(ws.orientations) > 1:
+        if len(ws.orientations) > 1 and np.isfinite(ws.profile["orientation_area"]).any():  # orientation_volumes=True
             for j in range(len(ws.orientations)):
                 ax2.plot(ws.profile["orientation_area"][:, j], z, lw=0.7, alpha=0.7, label=f"orientation {j}")
     ax2.set_xlabel("cross-section area A(z) [m²]")
