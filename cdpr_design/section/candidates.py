@@ -21,7 +21,7 @@ __all__ = ["candidate_arrangement", "SMALL"]
 
 log = logging.getLogger("cdpr_design.section.trace")
 
-#: Rounds of candidate checks before the pruned arrangement falls back to the exhaustive one.
+#: Rounds of candidate checks before the arrangement falls back (``fallback``).
 PRUNE_ROUNDS = 8
 #: Lines per direction across the box (first pass) and across the traced boundary's extent.
 PRUNE_LINES, PRUNE_LOCAL_LINES = 64, 16
@@ -87,7 +87,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 ok = (at > rng[0]) & (at < rng[1])
                 lines[k] = np.r_[lines[k], at[ok]]
                 windows[k] = np.vstack([windows[k], np.column_stack([other - WINDOW, other + WINDOW])[ok]])
-            more = keep | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
+            more = more | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
                                            u_window=windows[0], v_window=windows[1], inside_points=inside)
         if np.array_equal(more, keep):
             if not dangling:
