@@ -99,6 +99,7 @@ def assert_log_matches_storage(out: Path, trials) -> set[int]:
     ({"design.frame_robot": None, "design.frame": [0, 1, 0, 1, 0, 1]}, "'design.platform'"),
     ({"evaluation.tol": 2}, "'evaluation.tol'"),
     ({"evaluation.max_seconds": -1}, "'evaluation.max_seconds'"),
+    ({"evaluation.orientation_volumes": "yes"}, "'evaluation.orientation_volumes'"),
     ({"constraints.task_box": [0, 1]}, "'constraints.task_box'"),
     ({"objective.minimise": ["cost"]}, "'objective.minimise'"),
     ({"objective.minimise": ["cables"]}, "'cables' needs several"),

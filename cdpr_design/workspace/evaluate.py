@@ -201,15 +201,19 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         jump_of = np.array(jumps)  # of each driving integrand: orientations, set
         q = len(ids)  # driving components; the set's moments follow
 
+        values: dict[float, np.ndarray] = {}  # the flat-piece test, joins and gaps ask again
+
         def integrand(z):
-            recs = slicer.get([(j, z) for j in ids])
-            area = recs[-1].area
-            if area > 0:
-                c = geometry(recs[-1]).centroid
-                cx, cy = c.x, c.y
-            else:
-                cx = cy = 0.0
-            return np.array([r.area for r in recs] + [area * cx, area * cy, area * z])
+            if z not in values:
+                recs = slicer.get([(j, z) for j in ids])
+                area = recs[-1].area
+                if area > 0:
+                    c = geometry(recs[-1]).centroid
+                    cx, cy = c.x, c.y
+                else:
+                    cx = cy = 0.0
+                values[z] = np.array([r.area for r in recs] + [area * cx, area * cy, area * z])
+            return values[z].copy()
 
         # integrate between the changes of type found so far; the nodes may reveal
         # more (a type that the scan stepped over): bracket them and integrate again
