@@ -257,7 +257,7 @@ def _representatives(label, pts, pair_comps, is_crit, comps) -> np.ndarray:
 
 
 def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=None, v_window=None,
-                     inside_points: list | None = None) -> np.ndarray:
+                     inside_points: list | None = None, owners=None) -> np.ndarray:
     """Components that carry the boundary on at least one line u = u_k or v = v_k.
 
     Along each line the arrangement is exact: the real roots of every component in the
@@ -269,6 +269,8 @@ def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=Non
     to one family still crosses the other.  A boundary arc that no line crosses is
     missed; ``trace_slice`` adds lines beside the boundary vertices it finds and checks
     that the loops close, and ``prune=False`` is the exhaustive reference.
+    ``owners`` ((n, 2) int: orientation and 6-set index of each component's one curve,
+    -1 for a bound) lets ``classify.along_lines`` update the signs root by root.
     """
     keep = np.array([c.bound for c in comps])
     Call = np.array([c.C for c in comps])
@@ -277,7 +279,7 @@ def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=Non
         if lines.size == 0:
             continue
         C = np.swapaxes(Call, 1, 2) if transpose else Call  # roots in u at fixed v
-        deg = np.array([poly.degree_in_v(c, 1e-12) for c in C])
+        deg = poly.degrees_in_v(C, 1e-12)
         Um = poly.powers(lines)
         parts = []
         for d in np.unique(deg[deg >= 1]):
@@ -300,7 +302,11 @@ def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=Non
         mid = np.column_stack([mw, lines[s[lo]]] if transpose else [lines[s[lo]], mw])
         inside = np.zeros(len(lo), dtype=bool)
         in_box = inside_box(mid, 0.0)
-        if in_box.any():
+        if owners is not None and len(lo):  # neighbouring middles differ by the root between them
+            first = np.r_[True, np.diff(lo) != 1]
+            owner = owners[c[lo]]
+            inside = in_box & classify.along_lines(mid, first, owner[:, 0], owner[:, 1])
+        elif in_box.any():
             inside[in_box] = classify(mid[in_box])
         if inside_points is not None:
             inside_points.append(mid[inside])

@@ -39,7 +39,7 @@ VERTEX_RADII = (1e-6, 1e-4)
 VERTEX_DIRECTIONS = 16
 
 
-def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z, fallback=None):
+def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z, fallback=None, owners=None):
     """The arrangement of the candidate curves only, checked for completeness.
 
     Candidates are the curves that separate inside from outside on lines across the box
@@ -53,12 +53,13 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     :func:`_misplaced`).  It is complete when a round adds no candidate and every loop
     closes.  Otherwise (a round adds nothing while a loop stays open, or after
     ``PRUNE_ROUNDS``) it returns ``fallback(keep)``, by default the exhaustive arrangement.
+    ``owners`` is passed to :func:`~.arrangement.prune_components`.
     """
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
     inside: list[np.ndarray] = []  # points the point test found inside, on the lines
     keep = prune_components(comps, degrees, np.linspace(*urange, PRUNE_LINES + 2)[1:-1], inside_box, classify,
-                            v=np.linspace(*vrange, PRUNE_LINES + 2)[1:-1], inside_points=inside)
+                            v=np.linspace(*vrange, PRUNE_LINES + 2)[1:-1], inside_points=inside, owners=owners)
     offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
     dense = False
     for _ in range(PRUNE_ROUNDS):
@@ -70,7 +71,8 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             # between the first lines anywhere in the box
             dense = True
             more = more | prune_components(comps, degrees, np.linspace(*urange, DENSE_LINES + 2)[1:-1], inside_box,
-                                           classify, v=np.linspace(*vrange, DENSE_LINES + 2)[1:-1], inside_points=inside)
+                                           classify, v=np.linspace(*vrange, DENSE_LINES + 2)[1:-1], inside_points=inside,
+                                           owners=owners)
         inside = [np.concatenate(inside)] if inside else []
         pts = np.concatenate([t.points for t in traces] + inside + [np.zeros((0, 2))])
         if len(pts):
@@ -88,7 +90,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 lines[k] = np.r_[lines[k], at[ok]]
                 windows[k] = np.vstack([windows[k], np.column_stack([other - WINDOW, other + WINDOW])[ok]])
             more = more | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
-                                           u_window=windows[0], v_window=windows[1], inside_points=inside)
+                                           u_window=windows[0], v_window=windows[1], inside_points=inside, owners=owners)
         if np.array_equal(more, keep):
             if not dangling:
                 return result

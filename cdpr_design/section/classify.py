@@ -22,7 +22,10 @@ from itertools import combinations
 
 import numpy as np
 
-__all__ = ["sign_closure"]
+from . import poly
+from . import kernels
+
+__all__ = ["sign_closure", "PointTest"]
 
 #: Entries of the (points, hyperplanes, columns) sign array per chunk (int8: 8 MB).
 _ENTRIES = 2**23
@@ -42,6 +45,62 @@ def _hyperplanes(m: int) -> tuple[np.ndarray, np.ndarray]:
     for a in out:
         a.setflags(write=False)
     return out
+
+
+@lru_cache(maxsize=None)
+def _members(m: int) -> np.ndarray:
+    """For each 6-set s, the 6 (hyperplane, slot) pairs of ``_hyperplanes(m)[0]`` equal to s: (C(m, 6), 6, 2)."""
+    idx = _hyperplanes(m)[0]
+    t, k = np.nonzero(idx >= 0)
+    order = np.argsort(idx[t, k], kind="stable")
+    out = np.column_stack([t[order], k[order]]).reshape(-1, 6, 2).astype(np.int64)
+    out.setflags(write=False)
+    return out
+
+
+class PointTest:
+    """The exact point test of a plane: inside the WCW at every orientation of a stack.
+
+    ``C`` (n_o, C(m, 6), 4, 4) are the curves' coefficients in the plane's local
+    coordinates and ``sign`` (n_o, C(m, 6)) the factor with sign(f_S) = sign * sign(C(u, v))
+    (0 for a curve that vanishes identically).  Calling it on points (n, 2) gives bool (n,).
+    """
+
+    def __init__(self, C: np.ndarray, sign: np.ndarray, m: int, compiled: bool | None = None):
+        self.C = np.ascontiguousarray(C, dtype=float)
+        self.sign = np.ascontiguousarray(np.sign(sign), dtype=np.int8)
+        self.m = m
+        self.compiled = kernels.COMPILED if compiled is None else compiled
+        self.idx, perm = _hyperplanes(m)
+        self.perm = perm.astype(np.int8)
+
+    def __call__(self, pts) -> np.ndarray:
+        pts = np.ascontiguousarray(np.asarray(pts, dtype=float).reshape(-1, 2))
+        if self.compiled:
+            return kernels.closure_points(self.C, self.sign, self.idx, self.perm, pts)
+        inside = np.ones(len(pts), dtype=bool)
+        for C, sign in zip(self.C, self.sign):
+            live = np.flatnonzero(sign != 0)
+            todo = np.flatnonzero(inside)
+            if not todo.size:
+                break
+            signs = np.zeros((todo.size, C.shape[0]), dtype=np.int8)
+            if live.size:
+                vals = np.einsum("sij,ni,nj->ns", C[live], poly.powers(pts[todo, 0]), poly.powers(pts[todo, 1]))
+                signs[:, live] = np.sign(vals) * sign[live]
+            inside[todo] = sign_closure(signs, self.m)
+        return inside
+
+    def along_lines(self, pts, first, owner_o, owner_s) -> np.ndarray:
+        """The test at interval middles along lines (in line order; ``first`` starts a
+        line; ``owner_o``, ``owner_s``: the orientation and 6-set index of the curve whose
+        root lies before each middle, -1 for a bound).  The same answer as calling the
+        test; compiled, each interval costs O(1) (:func:`.kernels.closure_lines`)."""
+        if not self.compiled:
+            return self(pts)
+        return kernels.closure_lines(self.C, self.sign, self.idx, self.perm, _members(self.m),
+                             np.ascontiguousarray(pts, dtype=float), np.asarray(first, dtype=np.bool_),
+                             np.asarray(owner_o, dtype=np.int64), np.asarray(owner_s, dtype=np.int64))
 
 
 def sign_closure(signs: np.ndarray, m: int) -> np.ndarray:

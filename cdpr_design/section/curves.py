@@ -21,7 +21,7 @@ from itertools import combinations
 
 import numpy as np
 
-from . import poly
+from . import kernels, poly
 from .minors import ZERO_TOL as ZERO_CURVE_TOL, minors, set_values
 
 __all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box"]
@@ -158,7 +158,11 @@ def _line_residual(C: np.ndarray, phi: float, s0: float) -> np.ndarray:
 
 
 def _refine_line(C: np.ndarray, phi: float, s0: float, iters: int = 8) -> tuple[float, float, float]:
-    """Gauss–Newton on (phi, s0) so that the line lies on the curve; returns residual too."""
+    """Gauss–Newton on (phi, s0) so that the line lies on the curve; returns residual too
+    (compiled: :func:`.kernels.refine_line`)."""
+    if kernels.COMPILED:
+        phi, s0, res = kernels.refine_line(np.ascontiguousarray(C, dtype=float), float(phi), float(s0), iters)
+        return phi, s0, float(res)
     h = 1e-7
     for _ in range(iters):
         r = _line_residual(C, phi, s0)
@@ -265,6 +269,22 @@ def factor(C: np.ndarray) -> list[np.ndarray]:
         C = poly.normalise(_divide(C, L))
 
 
+#: Factorisations already computed (a pure function of the coefficients): the rounds
+#: of a candidate arrangement arrange the same kept curves again.
+_FACTORS: dict = {}
+_FACTORS_SIZE = 4096
+
+
+def _factored(C: np.ndarray) -> tuple:
+    key = C.tobytes()
+    hit = _FACTORS.get(key)
+    if hit is None:
+        if len(_FACTORS) >= _FACTORS_SIZE:
+            _FACTORS.clear()
+        hit = _FACTORS[key] = tuple(factor(C))
+    return hit
+
+
 def _polish_line(C: np.ndarray, L: np.ndarray) -> np.ndarray:
     """The line L (a factor of a quotient of C) refined onto C itself: each division
     loses digits (a line left after dividing out two others was 3e-10 off its curve,
@@ -346,7 +366,7 @@ def components(sets: list, C: np.ndarray, zero: np.ndarray, orientation: int = 0
     keys = [_canonical(c.C) for c in found]
     for i in live:
         S = sets[i]
-        for F in factor(C[i]) if slow[i] else [C[i]]:
+        for F in _factored(C[i]) if slow[i] else [C[i]]:
             if no_zero_in_box(F):
                 continue  # e.g. a near-constant left by rounding: no point of it is traced
             key = _canonical(F)

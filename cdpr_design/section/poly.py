@@ -19,8 +19,10 @@ from functools import lru_cache
 import numpy as np
 from numpy.polynomial import polynomial as P
 
+from . import kernels
+
 __all__ = [
-    "EXPONENTS", "interpolate_tensor", "chebyshev_points", "det", "matvec", "evaluate", "gradient", "degree", "degree_in_v", "normalise",
+    "EXPONENTS", "interpolate_tensor", "chebyshev_points", "det", "matvec", "evaluate", "gradient", "degree", "degree_in_v", "degrees_in_v", "normalise",
     "coefficients_in_v", "roots_in_v", "sample_nodes",
 ]
 
@@ -162,6 +164,13 @@ def degree(C: np.ndarray, tol: float = 1e-11) -> int:
     return int((i + j).max()) if i.size else -1
 
 
+def degrees_in_v(C: np.ndarray, tol: float = 1e-11) -> np.ndarray:
+    """:func:`degree_in_v` of a stack (n, 4, 4): (n,) int."""
+    C = np.abs(np.asarray(C, dtype=float)).reshape(-1, 4, 4)
+    big = (C > tol * C.max(axis=(1, 2))[:, None, None]).any(axis=1)  # (n, 4): some u^i v^j with this j
+    return np.where(big.any(axis=1), 3 - np.argmax(big[:, ::-1], axis=1), -1)
+
+
 def degree_in_v(C: np.ndarray, tol: float = 1e-11) -> int:
     """Degree in v, ignoring coefficients below tol times the largest."""
     big = np.abs(C) > tol * np.abs(C).max()
@@ -250,6 +259,9 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
     a = np.asarray(a, dtype=float)
     if d == 0:
         return np.zeros(a.shape[:-1] + (0,), dtype=complex)
+    if kernels.COMPILED and d in (1, 2, 3):
+        flat = np.ascontiguousarray(a.reshape(-1, a.shape[-1]))
+        return kernels.roots(flat, d).reshape(a.shape[:-1] + (d,))
     with np.errstate(divide="ignore", invalid="ignore"):
         monic = a[..., :d] / a[..., d : d + 1]
         if d == 1:

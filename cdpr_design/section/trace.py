@@ -16,7 +16,7 @@ import numpy as np
 from ..errors import InputError, TracerError
 from ..rotation import as_rotation, matrix_to_rpy
 from . import poly
-from .classify import sign_closure
+from .classify import PointTest
 from .arrangement import boundary_runs, special_points, sweep
 from .candidates import SMALL, candidate_arrangement
 from .curves import FACTOR_TOL, Component, SliceFrame, components, curve_coefficients
@@ -200,8 +200,8 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         frame = SliceFrame(centre=centre, scale=scale, angle=angle, z=float(z))
         fits = [curve_coefficients(robot, R, frame) for R in Rs]  # per orientation: sets, C, zero, residual, sign
         if prune:  # candidates are whole curves, factored once kept
-            curves = [Component(C=C[i], degree=poly.degree(C[i], FACTOR_TOL), sets=[S[i]], orientations=[j])
-                      for j, (S, C, zero, _, _) in enumerate(fits) for i in np.flatnonzero(~zero)]
+            curves = [Component(C=fits[j][1][i], degree=poly.degree(fits[j][1][i], FACTOR_TOL), sets=[fits[j][0][i]],
+                                orientations=[j]) for j, i in _live(fits)]
         else:
             curves = []
             for j, (S, C, zero, _, _) in enumerate(fits):
@@ -212,7 +212,6 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         if score >= VERTICAL_MARGIN:
             break
     _, frame, fits, curves = best
-    sets = fits[0][0]
     zero = np.concatenate([f[2] for f in fits])
     residual = np.concatenate([f[3] for f in fits])
     bound_comps, corners, corners_w = _bound_components(frame, bounds)
@@ -226,24 +225,11 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         # corners are counter-clockwise: inside is n . p >= off with n the left normal
         return np.all(poly.matvec(pts, n_out) - off >= -pad * np.hypot(n_out[:, 0], n_out[:, 1]), axis=1)
 
-    def classify(pts):
-        """The point test of every orientation, ANDed: inside the set's cross-section."""
-        pts = np.asarray(pts, dtype=float).reshape(-1, 2)
-        inside = np.ones(len(pts), dtype=bool)
-        for _, C, _, _, sign in fits:
-            live = np.flatnonzero(sign != 0)
-            todo = np.flatnonzero(inside)
-            if not todo.size:
-                break
-            signs = np.zeros((todo.size, len(sets)), dtype=np.int8)
-            if live.size:
-                vals = np.einsum("sij,ni,nj->ns", C[live], poly.powers(pts[todo, 0]), poly.powers(pts[todo, 1]))
-                signs[:, live] = np.sign(vals) * sign[live]
-            inside[todo] = sign_closure(signs, robot.m)
-        return inside
+    # the point test of every orientation, ANDed: inside the set's cross-section
+    classify = PointTest(np.stack([f[1] for f in fits]), np.stack([f[4] for f in fits]), robot.m)
 
     def arrange(cs):
-        ds = [poly.degree_in_v(c.C, 1e-12) for c in cs]
+        ds = list(poly.degrees_in_v(np.array([c.C for c in cs]), 1e-12))
         points, owners, critical, strict = special_points(cs, ds, urange, inside_box)
         sw = sweep(cs, ds, points, owners, critical, corners[:, 0], inside_box, classify, strict)
         traces = follow_runs(boundary_runs(sw), cs, ds)
@@ -264,7 +250,8 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
             return arrange(found + bound_comps)
 
         candidates = curves + bound_comps
-        degrees = [poly.degree_in_v(c.C, 1e-12) for c in candidates]
+        owners = np.array(_live(fits) + [(-1, -1)] * len(bound_comps), dtype=np.int64).reshape(-1, 2)
+        degrees = list(poly.degrees_in_v(np.array([c.C for c in candidates]), 1e-12))
 
         def own_boundaries():  # the curves of every orientation's own boundary, which hold the set's
             own = _own_boundaries(robot, z, Rs)
@@ -278,7 +265,7 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
             return arrange_kept(np.ones(len(candidates), dtype=bool))
 
         cs, sw, traces, loops_local, dangling = candidate_arrangement(candidates, degrees, corners, inside_box, classify,
-                                                                      arrange_kept, z, fallback)
+                                                                      arrange_kept, z, fallback, owners)
         box_area = (urange[1] - urange[0]) * (float(corners[:, 1].max()) - float(corners[:, 1].min()))
         small = sum(abs(lp.green) for lp in loops_local) < SMALL * box_area
         if small and len(Rs) == 1 and robot.m < PRUNE_FROM_M:
@@ -321,6 +308,11 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
                  arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
 
 
+def _live(fits) -> list:
+    """(orientation, 6-set index) of every curve that does not vanish on the plane."""
+    return [(j, int(i)) for j, f in enumerate(fits) for i in np.flatnonzero(~f[2])]
+
+
 def _own_boundaries(robot, z: float, Rs) -> set:
     """(orientation, 0-based 6-set) of every curve carrying the boundary of an orientation's
     own cross-section, each traced in full (candidates from m = 10); empty when one
@@ -328,7 +320,7 @@ def _own_boundaries(robot, z: float, Rs) -> set:
     intersection lies on the boundaries of its terms: these curves hold the set's."""
     own = set()
     for j, R in enumerate(Rs):
-        loops = trace_slice(robot, z, R, prune=robot.m >= PRUNE_FROM_M).loops
+        loops = trace_slice(robot, z, R, prune=True).loops
         if not loops:
             return set()
         own |= {(j, tuple(i - 1 for i in S)) for lp in loops for a in lp.arcs for S in a.combinations}
