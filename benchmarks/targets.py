@@ -1,0 +1,148 @@
+"""The evaluator's speed targets (cross-sections, volumes, orientation sets), side by side
+with a baseline checkout in one run.
+
+Each row runs in its own process, ``--repeats`` times, alternating between this checkout
+and the baseline (``--baseline DIR``: a tree with ``cdpr_design/``, e.g. from
+``git archive <rev> | tar -x -C DIR``), so both see the same machine load.  Prints a
+markdown table of median seconds (what a row measures is timed inside the process:
+imports and the first compilation of the kernels are excluded by a warm-up call).
+Run::
+
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/targets.py --baseline /tmp/base [--rows m8,tilt5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+
+#: name: (what it measures, target seconds or None)
+ROWS = {
+    "m8": ("cross-section, perturbed m = 8", 0.010),
+    "m8-pruned": ("cross-section, perturbed m = 8, candidate curves", 0.010),
+    "grid200": ("200 x 200 grid, m = 8, fastest point test", None),
+    "m10": ("cross-section, perturbed m = 10 (candidates)", 0.100),
+    "m12": ("cross-section, perturbed m = 12 (candidates)", 0.300),
+    "ip2-1e-6": ("volume, IPAnema 2, tol 1e-6", 0.5),
+    "cross8-1e-6": ("volume, perturbed crossed 8-cable, tol 1e-6", 0.5),
+    "ip2-1e-4": ("volume, IPAnema 2, tol 1e-4", None),
+    "tilt5": ("volume, IPAnema 2, tilt:5, tol 1e-4", 5.0),
+    "tilt10": ("volume, IPAnema 2, tilt:10, tol 1e-4", 5.0),
+    "m12-volume": ("volume, perturbed m = 12, tol 1e-4", 10.0),
+}
+
+
+def _measure(row: str) -> dict:
+    """Run one row in this process: {"seconds": ..., "value": ...}."""
+    import numpy as np
+
+    sys.path.insert(0, str(HERE))
+    from bench_slice import generic_robot, grid_area
+    from bench_volume import perturbed_robot
+
+    from cdpr_design import Robot, evaluate_workspace, rpy, trace_slice
+
+    R, z = rpy(4.0, -3.0, 8.0), 3.0
+
+    def slice_row(m, prune, repeats):
+        robot = generic_robot(m)
+        trace_slice(robot, z + 0.01, R, prune=prune)  # warm-up: fits and compiled kernels
+        times = []
+        for _ in range(repeats):
+            t = time.perf_counter()
+            s = trace_slice(robot, z, R, prune=prune)
+            times.append(time.perf_counter() - t)
+        return statistics.median(times), s.area
+
+    def volume_row(robot, orientations, tol):
+        trace_slice(robot, float(np.mean(robot.base[:, 2])), prune=True)  # warm-up
+        t = time.perf_counter()
+        w = evaluate_workspace(robot, orientations, tol=tol, margin_samples=0)
+        return time.perf_counter() - t, w.volume
+
+    if row in ("m8", "m8-pruned"):
+        sec, val = slice_row(8, row == "m8-pruned", 9)
+    elif row == "grid200":
+        robot = generic_robot(8)
+        bounds = trace_slice(robot, z, R).bounds
+        grid_area(robot, z, R, bounds, 20)
+        t = time.perf_counter()
+        val = grid_area(robot, z, R, bounds, 200)
+        sec = time.perf_counter() - t
+    elif row == "m10":
+        sec, val = slice_row(10, True, 5)
+    elif row == "m12":
+        sec, val = slice_row(12, True, 3)
+    elif row == "ip2-1e-6":
+        sec, val = volume_row(Robot.named("IPAnema 2"), None, 1e-6)
+    elif row == "ip2-1e-4":
+        sec, val = volume_row(Robot.named("IPAnema 2"), None, 1e-4)
+    elif row == "cross8-1e-6":
+        sec, val = volume_row(perturbed_robot(), None, 1e-6)
+    elif row in ("tilt5", "tilt10"):
+        sec, val = volume_row(Robot.named("IPAnema 2"), "tilt:" + row[4:], 1e-4)
+    elif row == "m12-volume":
+        sec, val = volume_row(generic_robot(12), rpy(4.0, -3.0, 8.0), 1e-4)
+    else:
+        raise SystemExit(f"unknown row {row!r}; rows: {', '.join(ROWS)}")
+    import cdpr_design
+    return {"seconds": sec, "value": float(val), "code": cdpr_design.__file__}
+
+
+def _run(tree: Path, row: str, timeout: float) -> dict | None:
+    env = dict(os.environ, PYTHONPATH=str(tree), OPENBLAS_NUM_THREADS="1")
+    try:
+        out = subprocess.run([sys.executable, str(Path(__file__)), "--child", row], env=env, cwd=tree, capture_output=True,
+                             text=True, timeout=timeout, check=True)
+    except subprocess.TimeoutExpired:
+        return None
+    got = json.loads(out.stdout.strip().splitlines()[-1])
+    if not Path(got["code"]).resolve().is_relative_to(tree):
+        raise SystemExit(f"{row}: ran {got['code']}, not the code in {tree}")
+    return got
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--baseline", type=Path, help="a checkout to compare against")
+    ap.add_argument("--rows", default=",".join(ROWS))
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--timeout", type=float, default=300.0, help="seconds per run (longer: reported as > timeout)")
+    ap.add_argument("--child", help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.child:
+        print(json.dumps(_measure(args.child)))
+        return
+    trees = [("this checkout", ROOT)] + ([("baseline", args.baseline.resolve())] if args.baseline else [])
+    print(f"machine: {os.cpu_count()} cores; {args.repeats} alternating runs per row; medians")
+    header = "| what | target | " + " | ".join(f"{n} [s]" for n, _ in trees) + " | value (this checkout) |"
+    lines = [header, "|" + "---|" * (header.count("|") - 1)]
+    for row in args.rows.split(","):
+        got = {n: [] for n, _ in trees}
+        for _ in range(args.repeats):
+            for name, tree in trees:
+                got[name].append(_run(tree, row, args.timeout))
+        cells = []
+        for name, _ in trees:
+            ok = [g for g in got[name] if g is not None]
+            cells.append(f"> {args.timeout:.0f}" if not ok else f"{statistics.median(g['seconds'] for g in ok):.4g}")
+        ok = [g for g in got[trees[0][0]] if g is not None]
+        value = f"{ok[-1]['value']:.10g}" if ok else "-"
+        what, target = ROWS[row]
+        lines.append(f"| {what} | {'-' if target is None else f'<= {target:g}'} | " + " | ".join(cells) + f" | {value} |")
+        print(lines[-1], flush=True)
+    print()
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
