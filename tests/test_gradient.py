@@ -8,6 +8,8 @@ design-space chain rule against sums over the cables of an orbit.
 
 from __future__ import annotations
 
+import os
+import time
 from functools import lru_cache
 
 import numpy as np
@@ -18,7 +20,7 @@ from cdpr_design.design import DesignSpace, StudyConfig, log
 from cdpr_design.gradient import area_gradient, design_gradient, volume_gradient
 from cdpr_design.section import trace_slice
 
-from test_optimise import tiny_study, write_study
+from test_optimise import assert_log_matches_storage, cli_process, postgres_url, storage_trials, tiny_study, write_study
 from test_workspace import perturbed_robot
 
 
@@ -150,6 +152,52 @@ def test_refine_improves_the_best_trial_of_a_small_study(tmp_path):
     best = before.loc[before["objective"].idxmax()]
     assert int(new["refined_from"]) == int(best["trial_id"]) == done.from_trial and int(new["trial_id"]) == done.trial_id
     assert new["feasible"] and new["objective"] > best["objective"] and done.gain > 1
+
+
+def _polished(out):
+    """(refined row, its source row) pairs of a study's log."""
+    rows = log.read_trials(out)
+    by_id = rows.set_index("trial_id")
+    return [(r, by_id.loc[int(r["refined_from"])]) for _, r in rows[rows["refined_from"].notna()].iterrows()], rows
+
+
+POLISH = {"optimiser.polish_every": 3, "optimiser.polish_top": 1, "optimiser.polish_iterations": 2,
+          "optimiser.baselines": [], "design.symmetry": "xy", "design.frame_robot": "IPAnema 2"}
+
+
+def test_the_study_polishes_its_best_designs_as_it_runs(tmp_path):
+    """``polish_every = 3``: after the third sampled trial, the best of them is refined
+    by the exact gradient and run as a trial (refined_from), which scores at least what
+    it started from (the polish keeps the best design it evaluated, the start included)."""
+    from cdpr_design.design.study import run_study
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.trials": 5}, **POLISH)))
+    out = tmp_path / "res"
+    run_study(config, out)
+    pairs, rows = _polished(out)
+    assert len(rows) == 5 and len(pairs) == 1
+    new, source = pairs[0]
+    first = rows[rows["trial_id"] < new["trial_id"]]
+    assert int(new["refined_from"]) == int(first.loc[first["objective"].idxmax(), "trial_id"])
+    assert new["feasible"] and new["objective"] >= source["objective"] * (1 - 1e-9)
+    assert new["params_json"] != source["params_json"]
+
+
+def test_two_workers_on_postgresql_polish_in_the_shared_study(tmp_path):
+    url = postgres_url()
+    name = f"polish_pg_{os.getpid()}_{int(time.time())}"
+    path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 8}, **POLISH))
+    out = tmp_path / "res"
+    procs = [cli_process("optimise", path, "--out", out, "--storage", url, "--seed", s, cwd=tmp_path) for s in (1, 2)]
+    for p in procs:
+        _, err = p.communicate(timeout=600)
+        assert p.returncode == 0, err
+    trials = storage_trials(out, name, url)
+    assert_log_matches_storage(out, trials)
+    pairs, _ = _polished(out)
+    assert pairs
+    for new, source in pairs:
+        assert new["feasible"] and new["objective"] >= source["objective"] * (1 - 1e-9)
 
 
 def test_refine_bad_input(tmp_path, capsys):

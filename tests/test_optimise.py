@@ -107,6 +107,8 @@ def assert_log_matches_storage(out: Path, trials) -> set[int]:
     ({"optimiser.baselines": ["No Such Robot"]}, "'optimiser.baselines'"),
     ({"optimiser.trials": 0}, "'optimiser.trials'"),
     ({"optimiser.trials": None}, "'trials' or 'hours'"),
+    ({"optimiser.polish_every": 0}, "'optimiser.polish_every'"),
+    ({"optimiser.polish_top": 1.5}, "'optimiser.polish_top'"),
     ({"design.attach": "corners", "optimiser.sampler": "cmaes"}, "'cmaes'"),
     ({"log.slices": "some"}, "'log.slices'"),
     ({"name": "../x"}, "'name'"),

@@ -39,6 +39,9 @@ Layout (every key is checked; an unknown key or a bad value raises
     seed = 0
     trials = 100                         # completed trials in the study (or hours = 10)
     baselines = ["IPAnema 2"]            # library robots fitted to the frame, enqueued first
+    polish_every = 40                    # optional: after every 40 sampled trials, the exact
+    polish_top = 1                       # volume gradient polishes the best 1 not yet polished
+    polish_iterations = 4                # (L-BFGS-B iterations); each polished design is a trial
 
     [log]
     slices = "all"                       # boundary slices per trial: "all" traced ones (each
@@ -68,7 +71,7 @@ _KEYS = {
     "evaluation": {"tol", "z_range", "margin_samples", "max_seconds", "orientation_volumes"},
     "objective": {"minimise"},
     "constraints": {"task_box", "min_anchor_distance", "min_mean_margin"},
-    "optimiser": {"sampler", "seed", "trials", "hours", "baselines"},
+    "optimiser": {"sampler", "seed", "trials", "hours", "baselines", "polish_every", "polish_top", "polish_iterations"},
     "log": {"slices"},
 }
 
@@ -95,6 +98,9 @@ class StudyConfig:
     trials: int | None = None
     hours: float | None = None
     baselines: tuple = ()
+    polish_every: int | None = None
+    polish_top: int = 1
+    polish_iterations: int = 4
     log_slices: str = "all"
     description: str = ""
     raw: dict = field(default_factory=dict, repr=False)
@@ -190,7 +196,10 @@ class StudyConfig:
                    min_anchor_distance=_number(co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True),
                    min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None),
                    sampler=sampler, seed=_integer(op, "seed", where, "optimiser", 0, lo=0), trials=trials, hours=hours,
-                   baselines=tuple(baselines), log_slices=slices, description=description, raw=data)
+                   baselines=tuple(baselines), polish_every=_integer(op, "polish_every", where, "optimiser", None, lo=1),
+                   polish_top=_integer(op, "polish_top", where, "optimiser", 1, lo=1),
+                   polish_iterations=_integer(op, "polish_iterations", where, "optimiser", 4, lo=1),
+                   log_slices=slices, description=description, raw=data)
 
 
 def _check_keys(table: dict, name: str, where: str) -> None:

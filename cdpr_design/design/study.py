@@ -264,8 +264,59 @@ def _work(config: StudyConfig, out: Path, storage_url, seed: int, target: int | 
             if target is not None and sum(_counts(study)) >= target:
                 return
             study.optimize(objective, n_trials=1, callbacks=callbacks)
+            if config.polish_every:
+                _polish(config, study, sandbox, deadline)
     finally:
         sandbox.close(kill=True)
+
+
+def _polish_due(config: StudyConfig, study) -> list:
+    """The trials to polish now: after every ``polish_every`` sampled (not polished)
+    complete trials, the ``polish_top`` best feasible ones not polished yet.
+
+    Each round is claimed by one worker (a study attribute ``polish_round_N`` naming it,
+    read back after writing: two workers that write in the same instant may both polish,
+    which costs time, not correctness)."""
+    from optuna.trial import TrialState
+
+    trials = study.get_trials(deepcopy=False)
+    complete = [t for t in trials if t.state == TrialState.COMPLETE]
+    rounds = sum(t.user_attrs.get("refined_from") is None for t in complete) // config.polish_every
+    key = f"polish_round_{rounds}"
+    if rounds == 0 or key in study.user_attrs:
+        return []
+    study.set_user_attr(key, _worker_name())
+    if study.user_attrs.get(key) != _worker_name():
+        return []
+    polished = {t.user_attrs.get("refined_from") for t in trials}
+    best = sorted((t for t in complete if t.user_attrs.get("feasible") and t.number not in polished),
+                  key=lambda t: (-t.values[0], t.number))
+    return best[:config.polish_top]
+
+
+def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None) -> None:
+    """Polish the trials that are due (:func:`_polish_due`) with the exact volume gradient
+    (:func:`~cdpr_design.design.refine.refine_params`, in the sandbox: at most 3 evaluations
+    per iteration, each under ``max_seconds``) and enqueue each result as a trial with
+    ``refined_from``; the next trials asked for, by any worker, run them."""
+    from functools import partial
+
+    from .refine import refine_params
+
+    for t in _polish_due(config, study):
+        if deadline is not None and time.time() >= deadline:
+            return
+        m = int(t.user_attrs["m"])
+        design, prefix = config.designs[m], config.param_prefix(m)
+        params = {k[len(prefix):]: v for k, v in t.params.items()}
+        limit = None if config.max_seconds is None else 3 * config.polish_iterations * config.max_seconds
+        try:
+            new, _, _ = sandbox.run(partial(refine_params, iterations=config.polish_iterations),
+                                    (config, design, params), limit)
+        except Exception as exc:  # noqa: BLE001 - a polish that fails leaves the study as it was
+            print(f"polish of trial {t.number} skipped: {type(exc).__name__}: {exc}", file=sys.stderr)
+            continue
+        study.enqueue_trial({prefix + k: v for k, v in new.items()}, user_attrs={"m": m, "refined_from": t.number})
 
 
 def _worker_main(study_path: str, out: str, storage_url, seed: int, target, deadline) -> None:
