@@ -69,10 +69,13 @@ def storage_trials(out: Path, study_name: str = "tiny", url: str | None = None):
 
 
 def assert_log_matches_storage(out: Path, trials) -> set[int]:
-    """Each complete trial has exactly one parquet row and nothing else has one."""
+    """Each complete or pruned trial has exactly one parquet row and nothing else has one;
+    returns the complete ones."""
     complete = {t.number for t in trials if t.state.name == "COMPLETE"}
+    pruned = {t.number for t in trials if t.state.name == "PRUNED"}
     rows = log.read_trials(out)
-    assert sorted(rows["trial_id"]) == sorted(complete)
+    assert sorted(rows["trial_id"]) == sorted(complete | pruned)
+    assert set(rows.loc[rows["state"] == "PRUNED", "trial_id"]) == pruned
     assert rows["trial_id"].is_unique
     assert not list((out / "trials").glob(".*")), "temporary files left behind"
     for t in trials:
@@ -108,6 +111,9 @@ def assert_log_matches_storage(out: Path, trials) -> set[int]:
     ({"optimiser.trials": 0}, "'optimiser.trials'"),
     ({"optimiser.trials": None}, "'trials' or 'hours'"),
     ({"optimiser.polish_every": 0}, "'optimiser.polish_every'"),
+    ({"optimiser.pruner": "sometimes"}, "'optimiser.pruner'"),
+    ({"optimiser.pruner": "bound", "objective.minimise": ["frame_volume"]}, "single objective"),
+    ({"optimiser.prune_tol": 0}, "'optimiser.prune_tol'"),
     ({"optimiser.polish_top": 1.5}, "'optimiser.polish_top'"),
     ({"design.attach": "corners", "optimiser.sampler": "cmaes"}, "'cmaes'"),
     ({"log.slices": "some"}, "'log.slices'"),
@@ -477,6 +483,35 @@ def test_local_workers_share_one_study(tmp_path):
     assert 6 <= len(complete) <= 7  # K workers may overshoot by K - 1
     workers = {t.user_attrs["worker"] for t in trials if t.state.name == "COMPLETE"}
     assert len(workers) == 2
+
+
+def test_the_bound_pruner_stops_designs_that_cannot_reach_the_best(tmp_path):
+    """Each sampled trial is first evaluated at prune_tol; those whose optimistic coarse
+    volume is below the best are stopped and logged with their coarse figures.  Honest:
+    evaluated in full at the study's own tolerance, none of them reaches the best."""
+    from cdpr_design import evaluate_workspace
+    from cdpr_design.design.study import run_study
+    from cdpr_design.report.data import load_report
+
+    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 4, "optimiser.pruner": "bound",
+                                               "optimiser.prune_top": 2, "optimiser.sampler": "random"}))
+    config = StudyConfig.from_toml(path)
+    out = tmp_path / "res"
+    run_study(config, out)
+    trials = storage_trials(out)
+    assert len(assert_log_matches_storage(out, trials)) == 4
+    pruned = [t for t in trials if t.state.name == "PRUNED"]
+    assert pruned
+    rows = log.read_trials(out)
+    best = rows.loc[rows["state"] == "COMPLETE", "objective"].max()
+    for t in pruned:
+        row = rows[rows["trial_id"] == t.number].iloc[0]
+        assert not row["feasible"] and row["objective"] == 0 and row["reason"].startswith("pruned: ")
+        assert row["volume"] == t.user_attrs["coarse_volume"] == t.intermediate_values[0]
+        if row["robot_toml"]:
+            robot = Robot.from_dict(tomllib.loads(row["robot_toml"]))
+            assert evaluate_workspace(robot, config.orientations, tol=config.tol, margin_samples=0).volume < best
+    assert f"{len(pruned)} more pruned" in load_report(out).progress["text"]
 
 
 def postgres_url() -> str:

@@ -42,6 +42,10 @@ Layout (every key is checked; an unknown key or a bad value raises
     polish_every = 40                    # optional: after every 40 sampled trials, the exact
     polish_top = 1                       # volume gradient polishes the best 1 not yet polished
     polish_iterations = 4                # (L-BFGS-B iterations); each polished design is a trial
+    pruner = "bound"                     # none | bound | median: each trial first evaluated at
+    prune_tol = 1e-2                     # prune_tol (default 10 x tol); "bound" stops it when that
+    prune_top = 5                        # volume + 3 x its error estimate + prune_tol x volume is
+                                         # below the prune_top-th best score (single objective only)
 
     [log]
     slices = "all"                       # boundary slices per trial: "all" traced ones (each
@@ -60,9 +64,10 @@ from .._files import read_toml
 from ..errors import CdprError, StudyFileError
 from .space import DesignSpace, _as_box, _is_numbers
 
-__all__ = ["StudyConfig", "SAMPLERS", "SECOND_OBJECTIVES"]
+__all__ = ["StudyConfig", "SAMPLERS", "PRUNERS", "SECOND_OBJECTIVES"]
 
 SAMPLERS = ("tpe", "cmaes", "nsga2", "random")
+PRUNERS = ("none", "bound", "median")
 SECOND_OBJECTIVES = ("frame_volume", "cables")
 LOG_SLICES = ("all", "set", "none")
 _KEYS = {
@@ -71,7 +76,8 @@ _KEYS = {
     "evaluation": {"tol", "z_range", "margin_samples", "max_seconds", "orientation_volumes"},
     "objective": {"minimise"},
     "constraints": {"task_box", "min_anchor_distance", "min_mean_margin"},
-    "optimiser": {"sampler", "seed", "trials", "hours", "baselines", "polish_every", "polish_top", "polish_iterations"},
+    "optimiser": {"sampler", "seed", "trials", "hours", "baselines", "polish_every", "polish_top", "polish_iterations",
+                  "pruner", "prune_tol", "prune_top"},
     "log": {"slices"},
 }
 
@@ -101,6 +107,9 @@ class StudyConfig:
     polish_every: int | None = None
     polish_top: int = 1
     polish_iterations: int = 4
+    pruner: str = "none"
+    prune_tol: float = 1e-2
+    prune_top: int = 5
     log_slices: str = "all"
     description: str = ""
     raw: dict = field(default_factory=dict, repr=False)
@@ -182,6 +191,13 @@ class StudyConfig:
             if robot.m not in designs:
                 raise StudyFileError(f"{where}: 'optimiser.baselines': {b!r} has {robot.m} cables, not one of "
                                      f"design.m = {sorted(designs)}")
+        pruner = op.get("pruner", "none")
+        if pruner not in PRUNERS:
+            raise StudyFileError(f"{where}: 'optimiser.pruner': expected one of {', '.join(PRUNERS)}, got {pruner!r}")
+        if pruner != "none" and minimise:
+            raise StudyFileError(f"{where}: 'optimiser.pruner': pruning needs a single objective "
+                                 "(objective.minimise is set)")
+        prune_tol = _number(op, "prune_tol", where, "optimiser", min(10 * tol, 0.05), lo=0, hi=1)
         slices = tables["log"].get("slices", "all")
         if slices not in LOG_SLICES:
             raise StudyFileError(f"{where}: 'log.slices': expected one of {', '.join(LOG_SLICES)}, got {slices!r}")
@@ -199,6 +215,7 @@ class StudyConfig:
                    baselines=tuple(baselines), polish_every=_integer(op, "polish_every", where, "optimiser", None, lo=1),
                    polish_top=_integer(op, "polish_top", where, "optimiser", 1, lo=1),
                    polish_iterations=_integer(op, "polish_iterations", where, "optimiser", 4, lo=1),
+                   pruner=pruner, prune_tol=prune_tol, prune_top=_integer(op, "prune_top", where, "optimiser", 5, lo=1),
                    log_slices=slices, description=description, raw=data)
 
 

@@ -2,7 +2,7 @@
 
 ::
 
-    results/NAME/trials/trial_000012.parquet      one row per completed trial (trial_schema())
+    results/NAME/trials/trial_000012.parquet      one row per complete or pruned trial (trial_schema())
     results/NAME/slices/trial_id=12/part.parquet  the trial's boundary slices (hive partition)
 
 Every file is written atomically (temporary file, fsync, rename).  A trial's slices are

@@ -12,8 +12,10 @@ many machines; ``workers=K`` runs K local processes.  Resume: the same call cont
 study.  Trials left RUNNING by a dead worker of this machine (its pid is gone) are marked
 failed at start; with an RDB storage, dead workers elsewhere are caught by optuna's
 heartbeat.  Every failed trial is re-enqueued once with its parameters (``retry_of``), and
-parquet files of trials the storage does not call complete are discarded, so storage and
-log agree: each complete trial has exactly one row.
+parquet files of trials the storage does not call complete (or pruned) are discarded, so
+storage and log agree: each complete or pruned trial has exactly one row.  With a pruner
+(:mod:`.pruning`) each trial is first evaluated coarsely; a pruned trial's row holds
+those coarse figures.
 """
 
 from __future__ import annotations
@@ -115,10 +117,12 @@ def open_study(config: StudyConfig, out: Path, storage_url: str | None, seed: in
     """The optuna study of ``config`` in ``storage_url`` (default: the journal file in ``out``)."""
     import optuna
 
+    from .pruning import make_pruner
+
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     return optuna.create_study(study_name=config.name, storage=_storage(storage_url, out),
                                sampler=_sampler(config, config.seed if seed is None else seed),
-                               directions=config.directions, load_if_exists=True)
+                               pruner=make_pruner(config), directions=config.directions, load_if_exists=True)
 
 
 def _retry_failed(study, trial) -> None:
@@ -167,7 +171,7 @@ def _reap(study, out: Path) -> tuple[int, int]:
             _retry_failed(study, t)
             requeued += 1
     finished = {t.number for t in study.get_trials(deepcopy=False) if t.state.is_finished()}
-    complete = {t.number for t in trials if t.state == TrialState.COMPLETE}
+    complete = {t.number for t in trials if t.state in (TrialState.COMPLETE, TrialState.PRUNED)}
     for tid in (log.logged_ids(out) & finished) - complete:
         log.discard(out, tid)
     return failed, requeued
@@ -208,6 +212,8 @@ def _enqueue_baselines(config: StudyConfig, study) -> None:
 
 # -- the objective ---------------------------------------------------------------------
 def _objective(config: StudyConfig, out: Path, sandbox: Sandbox):
+    import optuna
+
     def objective(trial):
         t0 = time.perf_counter()
         trial.set_user_attr("worker", _worker_name())
@@ -221,19 +227,65 @@ def _objective(config: StudyConfig, out: Path, sandbox: Sandbox):
                 params[p.name] = trial.suggest_categorical(prefix + p.name, list(p.choices))
             else:
                 params[p.name] = trial.suggest_float(prefix + p.name, p.low, p.high)
-        outcome = evaluate_design(config, design, params, name=f"{config.name} trial {trial.number}", sandbox=sandbox)
-        row = outcome.row
-        row.update(trial_id=trial.number, state="COMPLETE", values=outcome.values, params_json=json.dumps(trial.params),
-                   baseline=trial.user_attrs.get("baseline"), fit_residual=trial.user_attrs.get("fit_residual"),
-                   refined_from=trial.user_attrs.get("refined_from"),
-                   seconds_trial=time.perf_counter() - t0, started=trial.datetime_start,
-                   finished=datetime.now(timezone.utc), worker=_worker_name())
-        log.write_trial(out, row, outcome.slices)
+        name = f"{config.name} trial {trial.number}"
+
+        def write(outcome, state):
+            row = outcome.row
+            row.update(trial_id=trial.number, state=state, values=outcome.values, params_json=json.dumps(trial.params),
+                       baseline=trial.user_attrs.get("baseline"), fit_residual=trial.user_attrs.get("fit_residual"),
+                       refined_from=trial.user_attrs.get("refined_from"),
+                       seconds_trial=time.perf_counter() - t0, started=trial.datetime_start,
+                       finished=datetime.now(timezone.utc), worker=_worker_name())
+            log.write_trial(out, row, outcome.slices)
+            return row
+
+        if config.pruner != "none" and not trial.user_attrs.get("baseline") and "refined_from" not in trial.user_attrs:
+            coarse = _coarse(config, design, params, name, sandbox, trial)
+            if coarse is not None:
+                write(coarse, "PRUNED")
+                raise optuna.TrialPruned(coarse.row["reason"])
+        outcome = evaluate_design(config, design, params, name=name, sandbox=sandbox)
+        row = write(outcome, "COMPLETE")
         for key in ("volume", "feasible", "reason", "frame_volume"):
             trial.set_user_attr(key, row[key])
         return outcome.values[0] if len(outcome.values) == 1 else tuple(outcome.values)
 
     return objective
+
+
+def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandbox, trial):
+    """The first, coarse evaluation of a trial (:mod:`.pruning`): reported to optuna, and
+    its outcome, marked as pruned, when the pruner stops the trial (else None)."""
+    from dataclasses import replace
+
+    from .pruning import kth_best, optimistic
+
+    coarse = evaluate_design(replace(config, tol=config.prune_tol, margin_samples=0, log_slices="none"), design, params,
+                             name=name, sandbox=sandbox)
+    volume, error = float(coarse.row["volume"]), float(coarse.row["volume_error"])
+    trial.set_user_attr("coarse_volume", volume)
+    trial.set_user_attr("coarse_error", error)
+    trial.report(volume, step=0)
+    if not trial.should_prune():
+        return None
+    why = coarse.row["reason"]
+    if config.pruner == "bound":
+        rule = (f"{optimistic(volume, error, config.prune_tol):.6g} m³ at most (coarse volume {volume:.6g} ± "
+                f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top):.6g} m³, the "
+                f"{_ordinal(config.prune_top)}best score")
+    else:
+        rule = f"coarse volume {volume:.6g} m³ at tol {config.prune_tol:g} below the median of the earlier trials"
+    coarse.row.update(feasible=False, objective=0.0, reason=f"pruned: {rule}" + (f" ({why})" if why else ""))
+    coarse.values = [0.0] * len(coarse.values)
+    return coarse
+
+
+def _ordinal(k: int) -> str:
+    """"" for 1, else "2nd ", "3rd ", "4th ", ... (for "the 2nd best")."""
+    if k == 1:
+        return ""
+    suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
+    return f"{k}{suffix} "
 
 
 # -- running ---------------------------------------------------------------------------

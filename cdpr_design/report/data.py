@@ -262,11 +262,11 @@ def param_importances(study, config) -> tuple[dict, str]:
     return out, "; ".join(notes)
 
 
-def study_progress(config, trials, states: dict | None) -> dict:
+def study_progress(config, trials, states: dict | None, pruned: int = 0) -> dict:
     """How far the study is: complete trials against the study file's target (trials or hours).
 
     Returns ``complete, target_trials, target_hours, hours (elapsed, first start to last end),
-    fraction (0..1), running, failed, waiting, finished (bool), text``.
+    fraction (0..1), running, failed, waiting, pruned, finished (bool), text``.
     """
     complete = int((trials["state"] == "COMPLETE").sum())
     hours = 0.0
@@ -283,13 +283,15 @@ def study_progress(config, trials, states: dict | None) -> dict:
     finished = fraction >= 1.0 and running == 0
     text = (f"{complete} complete trial(s) in {hours * 60:.1f} min; target {target} "
             f"({fraction:.0%} done)")
+    if pruned:
+        text += f"; {pruned} more pruned after their coarse evaluation (logged with its figures)"
     if states:
         text += f"; journal: {running} running, {failed} failed, {waiting} waiting"
     else:
         text += "; no optuna journal here, running and failed trials unknown"
     text = ("finished: " if finished else "in progress: ") + text
     return {"complete": complete, "target_trials": config.trials, "target_hours": config.hours, "hours": hours,
-            "fraction": fraction, "running": running, "failed": failed, "waiting": waiting,
+            "fraction": fraction, "running": running, "failed": failed, "waiting": waiting, "pruned": pruned,
             "finished": finished, "text": text}
 
 
@@ -311,13 +313,14 @@ def load_report(results) -> ReportData:
     if not (folder / "study.toml").is_file():
         raise InputError(f"{folder}: not a study results folder (no study.toml)")
     config = StudyConfig.from_toml(folder / "study.toml")
-    trials = log.read_trials(folder)
-    trials = trials[trials["state"] == "COMPLETE"].reset_index(drop=True)
+    logged = log.read_trials(folder)
+    trials = logged[logged["state"] == "COMPLETE"].reset_index(drop=True)
     if trials.empty:
         raise InputError(f"{folder}: no complete trial yet; run the study first (cdpr-design optimise)")
     study = _journal_study(folder, config.name)
     data = ReportData(folder=folder, config=config, study_text=(folder / "study.toml").read_text(encoding="utf-8"),
-                      trials=trials, progress=study_progress(config, trials, journal_states(study) if study else None),
+                      trials=trials, progress=study_progress(config, trials, journal_states(study) if study else None,
+                                                        int((logged["state"] == "PRUNED").sum())),
                       orientations_rpy=describe(config.orientations))
     for _, row in trials[trials["baseline"].notna()].iterrows():
         data.baselines.append(_design(folder, row, f"baseline {row['baseline']}"))

@@ -1,0 +1,62 @@
+"""Multi-fidelity trials: a coarse evaluation first, and a pruner that stops hopeless ones.
+
+With ``[optimiser] pruner`` set, each trial is first evaluated at ``prune_tol`` (default
+10 × the study's tolerance: fewer cross-sections, a shallower search of the z-extent),
+without the margin samples.  Its volume is reported to optuna as the trial's intermediate
+value (step 0), with its error estimate as the user attribute ``coarse_error``.  Then:
+
+* ``"bound"`` (:class:`BoundPruner`): the trial stops when even an optimistic reading of
+  the coarse volume, ``V + 3 * error + prune_tol * V``, is below the ``prune_top``-th best
+  score of the complete trials: such a design cannot enter the top ``prune_top``.
+* ``"median"``: optuna's median rule on the coarse volumes of the earlier trials.
+
+A stopped trial is logged (state ``PRUNED``, its coarse figures, ``feasible`` false and a
+reason starting with "pruned:"); a trial that goes on is evaluated in full and logged as
+usual.  optuna's samplers learn from pruned trials through their intermediate values.
+"""
+
+from __future__ import annotations
+
+import optuna
+from optuna.trial import TrialState
+
+__all__ = ["BoundPruner", "make_pruner", "kth_best", "optimistic"]
+
+#: Error estimates of the coarse volume added to it in the bound rule.
+ERROR_FACTOR = 3.0
+
+
+def optimistic(volume: float, error: float, prune_tol: float) -> float:
+    """The largest volume [m³] a coarse evaluation leaves room for."""
+    return volume + ERROR_FACTOR * error + prune_tol * volume
+
+
+def kth_best(study, k: int) -> float | None:
+    """The k-th best score of the study's complete trials (None with fewer than k)."""
+    scores = sorted((t.values[0] for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))),
+                    reverse=True)
+    return scores[k - 1] if len(scores) >= k else None
+
+
+class BoundPruner(optuna.pruners.BasePruner):
+    """Prune a trial whose optimistic coarse volume is below the ``top``-th best score."""
+
+    def __init__(self, top: int, prune_tol: float):
+        self.top, self.prune_tol = int(top), float(prune_tol)
+
+    def prune(self, study, trial) -> bool:
+        step = trial.last_step
+        if step is None:
+            return False
+        best = kth_best(study, self.top)
+        bound = optimistic(trial.intermediate_values[step], trial.user_attrs.get("coarse_error", 0.0), self.prune_tol)
+        return best is not None and bound < best
+
+
+def make_pruner(config):
+    """The optuna pruner of a study file's ``[optimiser] pruner``."""
+    if config.pruner == "bound":
+        return BoundPruner(config.prune_top, config.prune_tol)
+    if config.pruner == "median":
+        return optuna.pruners.MedianPruner(n_startup_trials=10, n_warmup_steps=0)
+    return optuna.pruners.NopPruner()
