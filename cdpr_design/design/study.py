@@ -41,6 +41,7 @@ from .space import fit_to_boxes
 __all__ = ["run_study", "open_study", "study_status", "format_status", "RunSummary"]
 
 HEARTBEAT_SECONDS = 20  # RDB storages: a trial without a heartbeat for 3x this is failed
+STORAGE_ATTEMPTS = 3  # opening a new RDB storage (its tables are created by the first worker)
 
 
 def _worker_name() -> str:
@@ -80,12 +81,23 @@ def _storage(url: str | None, out: Path):
         return optuna.storages.JournalStorage(JournalFileBackend(str(path), lock_obj=JournalFileOpenLock(str(path))))
     if not url.startswith(("postgresql", "mysql", "sqlite")):
         raise InputError(f"--storage: expected an RDB URL (postgresql://..., mysql://..., sqlite:///...), got {url!r}")
-    try:
-        return optuna.storages.RDBStorage(url, heartbeat_interval=HEARTBEAT_SECONDS, grace_period=3 * HEARTBEAT_SECONDS,
-                                          failed_trial_callback=_retry_failed)
-    except Exception as exc:  # sqlalchemy raises many types for a bad URL or a refused connection
-        raise InputError(f"--storage {url}: cannot open the storage ({type(exc).__name__}: "
-                         f"{str(exc).splitlines()[0] if str(exc) else ''})") from None
+    import warnings
+
+    from sqlalchemy.exc import IntegrityError
+
+    for attempt in range(STORAGE_ATTEMPTS):
+        try:
+            with warnings.catch_warnings():  # heartbeats are "experimental" in optuna, and we rely on them
+                warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+                return optuna.storages.RDBStorage(url, heartbeat_interval=HEARTBEAT_SECONDS,
+                                                  grace_period=3 * HEARTBEAT_SECONDS,
+                                                  heartbeat_stale_trial_callback=_retry_failed)
+        except Exception as exc:  # sqlalchemy raises many types for a bad URL or a refused connection
+            if isinstance(exc, IntegrityError) and attempt + 1 < STORAGE_ATTEMPTS:
+                time.sleep(1.0 + attempt)  # workers creating a new database's tables at the same instant
+                continue
+            raise InputError(f"--storage {url}: cannot open the storage ({type(exc).__name__}: "
+                             f"{str(exc).splitlines()[0] if str(exc) else ''})") from None
 
 
 def _repair_journal(path: Path) -> None:
@@ -316,7 +328,7 @@ def _work(config: StudyConfig, out: Path, storage_url, seed: int, target: int | 
             if target is not None and sum(_counts(study)) >= target:
                 return
             study.optimize(objective, n_trials=1, callbacks=callbacks)
-            if config.polish_every:
+            if config.polish_every and not (target is not None and sum(_counts(study)) >= target):
                 _polish(config, study, sandbox, deadline)
     finally:
         sandbox.close(kill=True)
