@@ -67,3 +67,35 @@ def test_the_known_differences_are_small_and_next_to_faces():
     for c in known:
         a, b = trace_slice(c.robot, c.z, rpy(*c.rpy), prune=True), trace_slice(c.robot, c.z, rpy(*c.rpy))
         assert abs(a.area - b.area) <= 1e-7 * b.area
+
+
+def test_an_open_loop_gains_the_curves_through_its_ends(caplog):
+    """Perturbed m = 12 at z = 4.62708: the lines' candidates leave six loops open; the
+    curves through their open ends close them (before, the exhaustive arrangement of 924
+    curves took minutes).  Checked against a grid of the numeric point test."""
+    import logging
+
+    from bench_slice import generic_robot
+
+    from cdpr_design.section import trace_slice
+    from test_trace import assert_grid, check_loops
+
+    robot, R, z = generic_robot(12), rpy(4.0, -3.0, 8.0), 4.62708
+    with caplog.at_level(logging.INFO, logger="cdpr_design.section.trace"):
+        s = trace_slice(robot, z, R, prune=True)
+    assert "did not settle" not in caplog.text
+    check_loops(s)
+    assert_grid(s, robot, z, R, n=150)
+
+
+def test_a_loop_of_fewer_than_three_points_is_not_part_of_the_answer():
+    """Perturbed m = 12 at z = 4.81694: a sub-resolution loop of two one-point arcs (whose
+    Green integral, 1e-8 m², was rounding) was kept and broke the centroid."""
+    from bench_slice import generic_robot
+
+    from cdpr_design.section import trace_slice
+    from cdpr_design.workspace.records import geometry, record
+
+    s = trace_slice(generic_robot(12), 4.816940174685639, rpy(4.0, -3.0, 8.0), prune=True)
+    assert all(len(lp.points) >= 3 for lp in s.loops)
+    assert s.area == 0.0 or not geometry(record(0, s)).centroid.is_empty

@@ -16,6 +16,7 @@ import numpy as np
 
 from . import poly
 from .arrangement import prune_components
+from .loops import RESOLUTION
 
 __all__ = ["candidate_arrangement", "SMALL"]
 
@@ -50,7 +51,8 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     traced vertex where the cross-section is not one sector (a missed short arc cuts the
     corner: :func:`_plain_vertices`) and beside the points where a traced arc stops
     having the WCW on exactly one side (a missed curve crosses it there:
-    :func:`_misplaced`).  It is complete when a round adds no candidate and every loop
+    :func:`_misplaced`); when a loop stays open and the lines add nothing, every curve
+    through its open ends (the missing arc starts there: :func:`_through`).  It is complete when a round adds no candidate and every loop
     closes.  Otherwise (a round adds nothing while a loop stays open, or after
     ``PRUNE_ROUNDS``) it returns ``fallback(keep)``, by default the exhaustive arrangement.
     ``owners`` is passed to :func:`~.arrangement.prune_components`.
@@ -91,6 +93,8 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 windows[k] = np.vstack([windows[k], np.column_stack([other - WINDOW, other + WINDOW])[ok]])
             more = more | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
                                            u_window=windows[0], v_window=windows[1], inside_points=inside, owners=owners)
+        if np.array_equal(more, keep) and dangling:  # a loop stays open: the curves through its open ends
+            more = more | _through(_open_ends(result[3]), comps)
         if np.array_equal(more, keep):
             if not dangling:
                 return result
@@ -98,6 +102,28 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
         keep = more
     log.info("trace_slice: candidate curves did not settle (z=%g); fallback arrangement", z)
     return fallback(keep) if fallback is not None else arrange(np.ones(len(comps), dtype=bool))
+
+
+#: A curve passes through a point (local units) when its first-order distance is below this.
+THROUGH_TOL = 1e-6
+
+
+def _open_ends(loops) -> np.ndarray:
+    """Where the loops that did not close stop and start (local (k, 2))."""
+    ends = [np.array([lp.traces[-1].points[-1], lp.traces[0].points[0]]) for lp in loops
+            if np.hypot(*(lp.traces[-1].points[-1] - lp.traces[0].points[0])) > RESOLUTION]
+    return np.concatenate(ends) if ends else np.zeros((0, 2))
+
+
+def _through(points, comps) -> np.ndarray:
+    """Which components pass within ``THROUGH_TOL`` of one of the points (|f| / |grad f|)."""
+    if not len(points):
+        return np.zeros(len(comps), dtype=bool)
+    C = np.array([c.C for c in comps])
+    f = poly.evaluate_grid(C, points[:, 0], points[:, 1])
+    g = np.hypot(poly.evaluate_grid(poly.d_du(C), points[:, 0], points[:, 1]),
+                 poly.evaluate_grid(poly.d_dv(C), points[:, 0], points[:, 1]))
+    return np.any(np.abs(f) <= THROUGH_TOL * np.maximum(g, 1e-300), axis=1)
 
 
 def _plain_vertices(points, region) -> np.ndarray:

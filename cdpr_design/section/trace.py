@@ -282,8 +282,10 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
 
     area2 = scale * scale
     # loops below the area resolution (slivers left by rounding where curves are nearly
-    # degenerate, ~1e-13 of the bounds) are not part of the answer
-    loops_local = [lp for lp in loops_local if abs(lp.green) > AREA_RESOLUTION]
+    # degenerate, ~1e-13 of the bounds) are not part of the answer, nor are loops of
+    # fewer than 3 points (arcs below the resolution: their Green integral is rounding)
+    loops_local = [lp for lp in loops_local if abs(lp.green) > AREA_RESOLUTION and
+                   sum(len(t.points) - 1 for t in lp.traces) >= 3]
     loops = []
     for lp in loops_local:
         arcs = _arcs(lp.traces, comps, frame)
