@@ -293,7 +293,7 @@ def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandb
 
 
 def _ordinal(k: int) -> str:
-    """"" for 1, else "2nd ", "3rd ", "4th ", ... (for "the 2nd best")."""
+    """What precedes "best score" for the k-th: nothing for 1, else "2nd ", "3rd ", "4th "..."""
     if k == 1:
         return ""
     suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
