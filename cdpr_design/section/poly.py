@@ -172,10 +172,8 @@ def degrees_in_v(C: np.ndarray, tol: float = 1e-11) -> np.ndarray:
 
 
 def degree_in_v(C: np.ndarray, tol: float = 1e-11) -> int:
-    """Degree in v, ignoring coefficients below tol times the largest."""
-    big = np.abs(C) > tol * np.abs(C).max()
-    j = np.nonzero(big.any(axis=0))[0]
-    return int(j.max()) if j.size else -1
+    """Degree in v, ignoring coefficients below tol times the largest (-1 for zero)."""
+    return int(degrees_in_v(C, tol)[0])
 
 
 def normalise(C: np.ndarray) -> np.ndarray:
