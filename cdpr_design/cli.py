@@ -405,12 +405,14 @@ def cmd_best(args) -> int:
     from .design.best import best_design
 
     _check_suffix("--out", args.out, {".toml"})
-    best = best_design(args.results)
     target = Path(args.out) if args.out else Path(args.results) / "best.toml"
+    best = best_design(args.results, target)
     from ._files import write_text_atomic
 
     write_text_atomic(target, best["robot_toml"])
-    info = {k: v for k, v in best.items() if k != "robot_toml"}
+    if best["orientations_toml"] is not None:
+        write_text_atomic(Path(best["orientations_file"]), best["orientations_toml"])
+    info = {k: v for k, v in best.items() if k not in ("robot_toml", "orientations_toml")}
     info["robot_file"] = str(target)
     if args.json:
         print(json.dumps(info))
@@ -419,7 +421,7 @@ def cmd_best(args) -> int:
           + (f", baseline {info['baseline']}" if info["baseline"] else ""))
     if info["pareto_size"] > 1:
         print(f"  one of {info['pareto_size']} designs on the Pareto front (the one of largest volume)")
-    print(f"  written to {target}")
+    print(f"  written to {target}" + (f" and {best['orientations_file']}" if best["orientations_toml"] else ""))
     print(f"  reproduce: {info['reproduce']}")
     return 0
 

@@ -338,14 +338,14 @@ def _flat_end_motion(robot, Rs, z_end: float, height: float) -> tuple[np.ndarray
 
 
 def design_gradient(space, params: dict, grad: VolumeGradient, step: float = 1.0) -> dict:
-    """Chain rule: d(volume)/d(parameter) for the float parameters of a DesignSpace.
+    """Chain rule: d(volume)/d(parameter) for the float anchor parameters of a DesignSpace.
 
     The map parameters -> anchors is affine in each parameter (bilinear with
     ``frame_scale``), so a central difference of it with any step is exact.
     """
     out = {}
     for p in space.parameters:
-        if p.choices:
+        if p.choices or p.name in space.orientation_names:
             continue
         hi, lo = dict(params), dict(params)
         hi[p.name] = params[p.name] + step

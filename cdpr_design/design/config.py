@@ -17,7 +17,9 @@ Layout (every key is checked; an unknown key or a bad value raises
     frame_scale = [0.7, 1.0]             # optional parameter: frame scaled in x and y
 
     [orientations]                       # as an orientation file: tilt = A | [grid] | rpy = [...]
-    tilt = 10
+    tilt = 10                            # ... or design variables (see .orientation_space):
+                                         # tilt_range = [0, 30], mount_roll/pitch/yaw = [lo, hi],
+                                         # scale = [lo, hi] (with a fixed set) [deg]
 
     [evaluation]
     tol = 1e-3                           # relative tolerance of the volume
@@ -28,6 +30,8 @@ Layout (every key is checked; an unknown key or a bad value raises
 
     [objective]
     minimise = ["frame_volume"]          # optional second objectives: frame_volume [m³], cables
+    maximise = ["tilt"]                  # optional second objectives: tilt [deg] (the set's
+                                         # tilt half-range, with orientations.tilt_range)
 
     [constraints]                        # all optional; a violated one scores 0 with its reason
     task_box = [-1, 1, -1, 1, 1, 3]      # must fit in the orientation-set workspace [m]
@@ -39,6 +43,8 @@ Layout (every key is checked; an unknown key or a bad value raises
     seed = 0
     trials = 100                         # completed trials in the study (or hours = 10)
     baselines = ["IPAnema 2"]            # library robots fitted to the frame, enqueued first
+    baseline_tilts = [0, 10, 20]         # with orientations.tilt_range: each baseline at these
+                                         # tilts [deg] (default: 5 across the range)
     polish_every = 40                    # optional: after every 40 sampled trials, the exact
     polish_top = 1                       # volume gradient polishes the best 1 not yet polished
     polish_iterations = 4                # (L-BFGS-B iterations); each polished design is a trial
@@ -64,20 +70,21 @@ from .._files import read_toml
 from ..errors import CdprError, StudyFileError
 from .space import DesignSpace, _as_box, _is_numbers
 
-__all__ = ["StudyConfig", "SAMPLERS", "PRUNERS", "SECOND_OBJECTIVES"]
+__all__ = ["StudyConfig", "SAMPLERS", "PRUNERS", "SECOND_OBJECTIVES", "MAXIMISED_OBJECTIVES"]
 
 SAMPLERS = ("tpe", "cmaes", "nsga2", "random")
 PRUNERS = ("none", "bound", "median")
 SECOND_OBJECTIVES = ("frame_volume", "cables")
+MAXIMISED_OBJECTIVES = ("tilt",)
 LOG_SLICES = ("all", "set", "none")
 _KEYS = {
     "": {"name", "description", "design", "orientations", "evaluation", "objective", "constraints", "optimiser", "log"},
     "design": {"m", "frame", "frame_robot", "platform", "base", "attach", "symmetry", "frame_scale"},
     "evaluation": {"tol", "z_range", "margin_samples", "max_seconds", "orientation_volumes"},
-    "objective": {"minimise"},
+    "objective": {"minimise", "maximise"},
     "constraints": {"task_box", "min_anchor_distance", "min_mean_margin"},
-    "optimiser": {"sampler", "seed", "trials", "hours", "baselines", "polish_every", "polish_top", "polish_iterations",
-                  "pruner", "prune_tol", "prune_top"},
+    "optimiser": {"sampler", "seed", "trials", "hours", "baselines", "baseline_tilts", "polish_every", "polish_top",
+                  "polish_iterations", "pruner", "prune_tol", "prune_top"},
     "log": {"slices"},
 }
 
@@ -89,13 +96,15 @@ class StudyConfig:
     name: str
     path: str
     designs: dict  # m -> DesignSpace
-    orientations: np.ndarray  # (n, 3, 3)
+    orientations: np.ndarray  # (n, 3, 3): the set, or the nominal one of a variable set
+    orientation_space: object = None  # OrientationSpace (the same in every design)
     tol: float = 1e-3
     z_range: tuple | None = None
     margin_samples: int = 32
     max_seconds: float | None = 900.0
     orientation_volumes: bool = False
     minimise: tuple = ()
+    maximise: tuple = ()
     task_box: np.ndarray | None = None
     min_anchor_distance: float = 0.0
     min_mean_margin: float | None = None
@@ -104,6 +113,7 @@ class StudyConfig:
     trials: int | None = None
     hours: float | None = None
     baselines: tuple = ()
+    baseline_tilts: tuple = ()
     polish_every: int | None = None
     polish_top: int = 1
     polish_iterations: int = 4
@@ -120,8 +130,13 @@ class StudyConfig:
 
     @property
     def directions(self) -> list[str]:
-        """optuna directions: volume maximised, then the second objectives minimised."""
-        return ["maximize"] + ["minimize"] * len(self.minimise)
+        """optuna directions: volume maximised, the second objectives minimised, then maximised."""
+        return ["maximize"] + ["minimize"] * len(self.minimise) + ["maximize"] * len(self.maximise)
+
+    @property
+    def second_objectives(self) -> tuple[str, ...]:
+        """Names of the objectives after the volume, in the order of ``directions``."""
+        return self.minimise + self.maximise
 
     def design_for_trial(self, number: int, m: int | None = None) -> DesignSpace:
         """The branch of trial ``number``: cable counts taken in turn (or ``m`` if given)."""
@@ -149,8 +164,9 @@ class StudyConfig:
         name = data.get("name")
         if not isinstance(name, str) or not name or "/" in name or name.startswith("."):
             raise StudyFileError(f"{where}: 'name': expected a non-empty folder name, got {name!r}")
-        designs = _designs(tables["design"], where)
-        orientations = _orientations(data.get("orientations"), where)
+        space = _orientation_space(data.get("orientations"), where)
+        designs = _designs(tables["design"], where, space)
+        orientations = space.rotations(space.nominal())
         ev, ob, co, op = tables["evaluation"], tables["objective"], tables["constraints"], tables["optimiser"]
         tol = _number(ev, "tol", where, "evaluation", 1e-3, lo=0, hi=1)
         z_range = ev.get("z_range")
@@ -170,6 +186,16 @@ class StudyConfig:
                                  f"{', '.join(SECOND_OBJECTIVES)}, got {ob.get('minimise')!r}")
         if "cables" in minimise and len(designs) < 2:
             raise StudyFileError(f"{where}: 'objective.minimise': 'cables' needs several cable counts in 'design.m'")
+        maximise = ob.get("maximise", [])
+        if isinstance(maximise, str):
+            maximise = [maximise]
+        if not isinstance(maximise, list) or any(o not in MAXIMISED_OBJECTIVES for o in maximise) \
+                or len(set(maximise)) != len(maximise):
+            raise StudyFileError(f"{where}: 'objective.maximise': expected a list of distinct names from "
+                                 f"{', '.join(MAXIMISED_OBJECTIVES)}, got {ob.get('maximise')!r}")
+        if "tilt" in maximise and space.tilt_range is None:
+            raise StudyFileError(f"{where}: 'objective.maximise': 'tilt' needs a variable tilt "
+                                 "(orientations.tilt_range = [low, high])")
         task_box = co.get("task_box")
         if task_box is not None:
             task_box = _as_box(task_box, "constraints.task_box", where).T.reshape(-1)
@@ -194,9 +220,20 @@ class StudyConfig:
         pruner = op.get("pruner", "none")
         if pruner not in PRUNERS:
             raise StudyFileError(f"{where}: 'optimiser.pruner': expected one of {', '.join(PRUNERS)}, got {pruner!r}")
-        if pruner != "none" and minimise:
+        if pruner != "none" and (minimise or maximise):
             raise StudyFileError(f"{where}: 'optimiser.pruner': pruning needs a single objective "
-                                 "(objective.minimise is set)")
+                                 f"(objective.{'minimise' if minimise else 'maximise'} is set)")
+        baseline_tilts = op.get("baseline_tilts")
+        if baseline_tilts is not None:
+            lo, hi = space.tilt_range or (None, None)
+            if lo is None or not isinstance(baseline_tilts, list) or not baseline_tilts or not all(
+                    isinstance(a, (int, float)) and not isinstance(a, bool) and lo <= a <= hi for a in baseline_tilts):
+                raise StudyFileError(f"{where}: 'optimiser.baseline_tilts': expected a list of angles within "
+                                     f"orientations.tilt_range, got {baseline_tilts!r}"
+                                     + ("" if lo is not None else " (no orientations.tilt_range)"))
+        elif space.tilt_range is not None:
+            baseline_tilts = np.linspace(*space.tilt_range, 5).tolist()
+        baseline_tilts = tuple(float(a) for a in baseline_tilts or ())
         prune_tol = _number(op, "prune_tol", where, "optimiser", min(10 * tol, 0.05), lo=0, hi=1)
         slices = tables["log"].get("slices", "all")
         if slices not in LOG_SLICES:
@@ -204,15 +241,15 @@ class StudyConfig:
         description = data.get("description", "")
         if not isinstance(description, str):
             raise StudyFileError(f"{where}: 'description': expected a string")
-        return cls(name=name, path=where, designs=designs, orientations=orientations, tol=tol,
+        return cls(name=name, path=where, designs=designs, orientations=orientations, orientation_space=space, tol=tol,
                    z_range=tuple(map(float, z_range)) if z_range else None, margin_samples=margin_samples,
                    max_seconds=_number(ev, "max_seconds", where, "evaluation", 900.0, lo=0),
                    orientation_volumes=orientation_volumes,
-                   minimise=tuple(minimise), task_box=task_box,
+                   minimise=tuple(minimise), maximise=tuple(maximise), task_box=task_box,
                    min_anchor_distance=_number(co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True),
                    min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None),
                    sampler=sampler, seed=_integer(op, "seed", where, "optimiser", 0, lo=0), trials=trials, hours=hours,
-                   baselines=tuple(baselines), polish_every=_integer(op, "polish_every", where, "optimiser", None, lo=1),
+                   baselines=tuple(baselines), baseline_tilts=baseline_tilts, polish_every=_integer(op, "polish_every", where, "optimiser", None, lo=1),
                    polish_top=_integer(op, "polish_top", where, "optimiser", 1, lo=1),
                    polish_iterations=_integer(op, "polish_iterations", where, "optimiser", 4, lo=1),
                    pruner=pruner, prune_tol=prune_tol, prune_top=_integer(op, "prune_top", where, "optimiser", 5, lo=1),
@@ -257,7 +294,7 @@ def _library_robot(spec: str, where: str, key: str):
         raise StudyFileError(f"{where}: '{key}': {exc}") from None
 
 
-def _designs(d: dict, where: str) -> dict:
+def _designs(d: dict, where: str, orientations) -> dict:
     tw = f"{where}: [design]"
     ms = d.get("m")
     ms = [ms] if isinstance(ms, int) and not isinstance(ms, bool) else ms
@@ -288,18 +325,13 @@ def _designs(d: dict, where: str) -> dict:
     for k in ("base", "attach", "symmetry"):
         if k in opts and not isinstance(opts[k], str):
             raise StudyFileError(f"{where}: 'design.{k}': expected a string, got {opts[k]!r}")
-    return {m: DesignSpace(m, frame, platform, where=tw, **opts) for m in ms}
+    return {m: DesignSpace(m, frame, platform, orientations=orientations, where=tw, **opts) for m in ms}
 
 
-def _orientations(spec, where: str) -> np.ndarray:
-    from ..errors import InputError
-    from ..orientations import orientation_set
+def _orientation_space(spec, where: str):
+    from .orientation_space import OrientationSpace
 
-    if spec is None:
-        return np.eye(3)[None]
-    if not isinstance(spec, dict):
-        raise StudyFileError(f"{where}: 'orientations' must be a table (tilt = A, [grid] or rpy = [...])")
-    try:
-        return orientation_set(spec)
-    except InputError as exc:
-        raise StudyFileError(f"{where}: {exc}") from None
+    if spec is not None and not isinstance(spec, dict):
+        raise StudyFileError(f"{where}: 'orientations' must be a table (tilt = A, [grid] or rpy = [...], "
+                             "or tilt_range / mount_* / scale ranges)")
+    return OrientationSpace(spec, where)

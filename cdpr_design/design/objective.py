@@ -23,7 +23,7 @@ import numpy as np
 from ..errors import CdprError
 from ..workspace import evaluate_workspace
 
-__all__ = ["Outcome", "Sandbox", "evaluate_design", "min_distance"]
+__all__ = ["Outcome", "Sandbox", "evaluate_design", "second_objective", "min_distance"]
 
 
 @dataclass
@@ -79,10 +79,11 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
     recorded as the reason "evaluation failed: ..." with a score of 0.
     """
     t0 = time.perf_counter()
+    rotations = design.rotations(params)
     row = {"m": design.m, "frame_volume": design.frame_volume(params), "reason": "", "feasible": False,
            "volume": 0.0, "volume_error": 0.0, "z_min": None, "z_max": None, "components": 0, "holes": 0,
            "mean_margin": None, "task_box_fits": None, "task_box_scale": None,
-           "orientation_volumes": [0.0] * len(config.orientations), "robot_toml": "", "seconds_evaluation": 0.0,
+           "orientation_volumes": [0.0] * len(rotations), "robot_toml": "", "seconds_evaluation": 0.0,
            "warnings": ""}
     slices = None
     try:
@@ -91,9 +92,9 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
         row["reason"] = _distance_violation(robot, config.min_anchor_distance)
         if not row["reason"]:
             if sandbox is None:
-                found, slices = _evaluate(config, robot)
+                found, slices = _evaluate(config, robot, rotations)
             else:
-                found, slices = sandbox.run(_evaluate, (config, robot), config.max_seconds)
+                found, slices = sandbox.run(_evaluate, (config, robot, rotations), config.max_seconds)
             row.update(found)
     except CdprError as exc:
         row["reason"] = f"degenerate design: {exc}"
@@ -102,9 +103,20 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
     row["feasible"] = not row["reason"]
     row["seconds_evaluation"] = time.perf_counter() - t0
     score = row["volume"] if row["feasible"] else 0.0
-    values = [score] + [row["frame_volume"] if o == "frame_volume" else float(design.m) for o in config.minimise]
+    values = [score] + [second_objective(o, design, params, row) for o in config.second_objectives]
     row["objective"] = score
     return Outcome(values=values, row=row, slices=slices)
+
+
+def second_objective(name: str, design, params: dict, row: dict) -> float:
+    """The value of the second objective ``name`` (see ``StudyConfig``) of a trial."""
+    if name == "frame_volume":
+        return float(row["frame_volume"])
+    if name == "cables":
+        return float(design.m)
+    if name == "tilt":
+        return float(params["tilt"])
+    raise ValueError(f"unknown objective {name!r}")
 
 
 class _Collect(logging.Handler):
@@ -116,14 +128,15 @@ class _Collect(logging.Handler):
         self.messages.append(record.getMessage())
 
 
-def _evaluate(config, robot) -> tuple[dict, object]:
-    """Row fields from the workspace of ``robot`` and its slices frame (or None)."""
+def _evaluate(config, robot, rotations) -> tuple[dict, object]:
+    """Row fields from the workspace of ``robot`` at the orientation set ``rotations`` (n, 3, 3)
+    and its slices frame (or None)."""
     logger = logging.getLogger("cdpr_design")
     collect, propagate = _Collect(), logger.propagate
     logger.addHandler(collect)
     logger.propagate = False
     try:
-        ws = evaluate_workspace(robot, config.orientations, tol=config.tol, z_range=config.z_range,
+        ws = evaluate_workspace(robot, rotations, tol=config.tol, z_range=config.z_range,
                                 task_box=config.task_box, margin_samples=config.margin_samples,
                                 orientation_volumes=config.orientation_volumes)
     finally:
@@ -135,7 +148,7 @@ def _evaluate(config, robot) -> tuple[dict, object]:
                warnings="; ".join(collect.messages)[:2000])
     if ws.z_range is not None:
         row["z_min"], row["z_max"] = map(float, ws.z_range)
-    bound = _hull_bound(robot, config.orientations)
+    bound = _hull_bound(robot, rotations)
     row["reason"] = (f"evaluation failed: volume {ws.volume:.4g} m³ exceeds the bound {bound:.4g} m³ of the anchors' "
                      "box (a tracer defect)" if ws.volume > bound else _constraint_violation(config, ws))
     if config.log_slices == "none":

@@ -49,10 +49,11 @@ def refine_params(config: StudyConfig, design, params: dict, *, iterations: int 
     """L-BFGS-B from ``params`` (unprefixed); returns (best params seen, iterations, evaluations)."""
     from scipy.optimize import minimize
 
-    free = [p for p in design.parameters if not p.choices]
+    free = [p for p in design.parameters if not p.choices and p.name not in design.orientation_names]
     names = [p.name for p in free]
     x0 = np.array([params[n] for n in names], dtype=float)
     bounds = [(p.low, p.high) for p in free]
+    rotations = design.rotations(params)  # the orientation set stays that of ``params``
     best = {"volume": -np.inf, "params": dict(params)}
     count = [0]
 
@@ -68,12 +69,12 @@ def refine_params(config: StudyConfig, design, params: dict, *, iterations: int 
             robot = design.robot(p)
         except Exception:  # a degenerate point: no volume, no direction
             return 0.0, np.zeros_like(x)
-        ws = evaluate_workspace(robot, config.orientations, tol=config.tol, z_range=config.z_range, margin_samples=0)
+        ws = evaluate_workspace(robot, rotations, tol=config.tol, z_range=config.z_range, margin_samples=0)
         if ws.volume > best["volume"]:
             best.update(volume=ws.volume, params=p)
         if ws.empty:
             return 0.0, np.zeros_like(x)
-        g = volume_gradient(robot, config.orientations, workspace=ws, tol=gradient_tol)
+        g = volume_gradient(robot, rotations, workspace=ws, tol=gradient_tol)
         dp = design_gradient(design, p, g)
         return -ws.volume, -np.array([dp[n] for n in names])
 

@@ -101,13 +101,19 @@ class DesignSpace:
         Layout modes, see :data:`BASE_MODES`, :data:`ATTACH_MODES`, :data:`SYMMETRIES`.
     frame_scale : (low, high), optional
         Bounds of a parameter scaling the frame box in x and y about its centre.
+    orientations : OrientationSpace, optional
+        The study's orientation set, whose parameters (if any) follow the anchors'
+        (default: the identity).
     where : str
         Names the study file and table in error messages.
     """
 
     def __init__(self, m: int, frame, platform, *, base: str = "posts", attach: str = "free", symmetry: str = "none",
-                 frame_scale=None, where: str = "design"):
+                 frame_scale=None, orientations=None, where: str = "design"):
+        from .orientation_space import OrientationSpace
+
         self.where = where
+        self.orientations = OrientationSpace(None, where) if orientations is None else orientations
         if isinstance(m, bool) or not isinstance(m, int) or not MIN_CABLES <= m <= 12:
             raise StudyFileError(f"{where}: 'm': expected a cable count from {MIN_CABLES} to 12, got {m!r}")
         for key, value, allowed in (("base", base, BASE_MODES), ("attach", attach, ATTACH_MODES),
@@ -155,11 +161,20 @@ class DesignSpace:
                 out.append(Parameter(f"attach{j}_corner", choices=tuple(range(8))))
         if self.frame_scale is not None:
             out.append(Parameter("frame_scale", *self.frame_scale))
-        return tuple(out)
+        return tuple(out) + self.orientations.parameters
 
     @property
     def names(self) -> tuple[str, ...]:
         return tuple(p.name for p in self.parameters)
+
+    @property
+    def orientation_names(self) -> tuple[str, ...]:
+        """The parameters of the orientation set (none of them moves an anchor)."""
+        return self.orientations.names
+
+    def rotations(self, params: dict) -> np.ndarray:
+        """The orientation set (n, 3, 3) of ``params``."""
+        return self.orientations.rotations(params)
 
     def check(self, params: dict) -> None:
         """Raise :class:`StudyFileError` unless ``params`` holds every parameter within bounds."""
@@ -226,6 +241,9 @@ class DesignSpace:
     def project(self, robot: Robot) -> tuple[dict, float]:
         """Parameters whose robot is near ``robot`` (same m), and the RMS cable distance [m].
 
+        The orientation parameters take their nominal values (no mounting rotation, the
+        largest tilt of the range: :meth:`OrientationSpace.nominal`).
+
         Each orbit takes one of the robot's cables as its generator, chosen by an optimal
         assignment on the cost of the generator's own projection plus the distance of its
         mirror images to the robot's nearest cables; the RMS distance is then measured
@@ -251,6 +269,7 @@ class DesignSpace:
                     + np.sum(((uv[i] - gen) * scale) ** 2)
         rows, cols = linear_sum_assignment(cost)
         params = {key: value for i, j in zip(rows, cols) for key, value in fits[i, j].items()}
+        params.update(self.orientations.nominal())
         if self.frame_scale is not None:
             params["frame_scale"] = float(np.clip(1.0, *self.frame_scale))
         base, plat, _ = self.points(params)

@@ -207,19 +207,24 @@ def _alive(pid: int) -> bool:
 
 
 def _enqueue_baselines(config: StudyConfig, study) -> None:
+    """Enqueue each baseline (fitted to the frame), once; with a variable tilt, once per
+    ``baseline_tilts`` angle, labelled "NAME (tilt A°)"."""
     from ..robot import Robot
 
     have = {t.user_attrs.get("baseline") for t in study.get_trials(deepcopy=False)}
     for spec in config.baselines:
         robot = Robot.load(spec)
-        if robot.name in have:
-            continue
         design = config.designs[robot.m]
         fitted = fit_to_boxes(robot, design.frame, design.platform)
         params, residual = design.project(fitted)
         prefix = config.param_prefix(robot.m)
-        study.enqueue_trial({prefix + k: v for k, v in params.items()}, skip_if_exists=True,
-                            user_attrs={"baseline": robot.name, "m": robot.m, "fit_residual": residual})
+        variants = [(robot.name, {})] if not config.baseline_tilts else \
+            [(f"{robot.name} (tilt {a:g}°)", {"tilt": a}) for a in config.baseline_tilts]
+        for label, extra in variants:
+            if label in have:
+                continue
+            study.enqueue_trial({prefix + k: v for k, v in {**params, **extra}.items()}, skip_if_exists=True,
+                                user_attrs={"baseline": label, "m": robot.m, "fit_residual": residual})
 
 
 # -- the objective ---------------------------------------------------------------------

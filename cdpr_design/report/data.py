@@ -19,7 +19,8 @@ import numpy as np
 from ..errors import CdprError, InputError
 
 __all__ = ["ReportData", "DesignData", "load_report", "slice_areas", "slice_outlines", "best_so_far",
-           "best_per_m", "reason_summary", "trial_health", "study_progress", "journal_states", "param_importances"]
+           "best_per_m", "reason_summary", "trial_health", "study_progress", "journal_states", "param_importances",
+           "pareto_front", "trial_rotations"]
 
 #: Fewer complete trials (of one cable count) than this give no parameter importances.
 MIN_IMPORTANCE_TRIALS = 10
@@ -39,6 +40,7 @@ class DesignData:
     outlines: list  # (z [m], points (k, 2) [m], hole) of the displayed workspace, sorted by z
     shown_orientation: int  # orientation_id of ``outlines``: -1 the orientation set, else one orientation
     centre: np.ndarray  # (3,) [m]: a point of the workspace at mid-height (the frame centre if empty)
+    rotations: np.ndarray | None = None  # (n, 3, 3): the design's orientation set
 
 
 @dataclass
@@ -50,7 +52,7 @@ class ReportData:
     study_text: str  # study.toml as stored
     trials: object  # DataFrame, the trial log
     progress: dict  # see study_progress
-    orientations_rpy: list  # [[roll, pitch, yaw] deg]
+    orientations_rpy: list  # [[roll, pitch, yaw] deg]: the study's set (a varied set: the best design's)
     baselines: list = field(default_factory=list)  # DesignData
     best: DesignData | None = None
     best_info: dict | None = None  # cdpr_design.design.best.best_design, or None
@@ -61,6 +63,7 @@ class ReportData:
     per_m: object = None  # DataFrame (best_per_m) when the study has several cable counts
     reasons: object = None  # DataFrame (reason_summary)
     health: dict = field(default_factory=dict)  # trial_health
+    front: object = None  # DataFrame (pareto_front) of a multi-objective study
 
     @property
     def designs(self) -> list:
@@ -110,7 +113,36 @@ def slice_outlines(frame, orientation_id: int) -> list:
     return out
 
 
-def _design(folder: Path, row, label: str) -> DesignData:
+def trial_rotations(config, row) -> np.ndarray:
+    """The orientation set (n, 3, 3) a trial row was evaluated with."""
+    from ..design import log
+
+    if not config.orientation_space.variable:
+        return config.orientations
+    prefix = config.param_prefix(int(row["m"]))
+    params = {k[len(prefix):]: v for k, v in log.trial_params(row).items()}
+    return config.orientation_space.rotations(params)
+
+
+def pareto_front(config, trials):
+    """Feasible complete trials of a multi-objective study with their objective values and
+    ``on_front`` (non-dominated among them); None for a single objective."""
+    import pandas as pd
+
+    from ..design.best import pareto_mask
+
+    if len(config.directions) == 1:
+        return None
+    ok = trials[trials["feasible"]]
+    values = np.array(ok["values"].tolist(), dtype=float).reshape(len(ok), len(config.directions))
+    front = pd.DataFrame(values, columns=["volume", *config.second_objectives])
+    front.insert(0, "trial_id", ok["trial_id"].to_numpy())
+    front["baseline"] = ok["baseline"].to_numpy()
+    front["on_front"] = pareto_mask(values, config.directions) if len(ok) else np.zeros(0, dtype=bool)
+    return front
+
+
+def _design(folder: Path, row, label: str, rotations=None) -> DesignData:
     import pandas as pd
 
     from ..design import log
@@ -127,7 +159,7 @@ def _design(folder: Path, row, label: str) -> DesignData:
     shown = -1 if -1 in ids else 0
     outlines = slice_outlines(frame, shown)
     return DesignData(label=label, trial_id=int(row["trial_id"]), row=row, robot=robot, areas=slice_areas(frame),
-                      outlines=outlines, shown_orientation=shown, centre=_centre(outlines, robot))
+                      outlines=outlines, shown_orientation=shown, centre=_centre(outlines, robot), rotations=rotations)
 
 
 def _centre(outlines: list, robot) -> np.ndarray:
@@ -323,7 +355,7 @@ def load_report(results) -> ReportData:
                                                         int((logged["state"] == "PRUNED").sum())),
                       orientations_rpy=describe(config.orientations))
     for _, row in trials[trials["baseline"].notna()].iterrows():
-        data.baselines.append(_design(folder, row, f"baseline {row['baseline']}"))
+        data.baselines.append(_design(folder, row, f"baseline {row['baseline']}", trial_rotations(config, row)))
     try:
         data.best_info = best_design(folder)
     except CdprError as exc:
@@ -331,11 +363,13 @@ def load_report(results) -> ReportData:
     else:
         row = trials[trials["trial_id"] == data.best_info["trial_id"]].iloc[0]
         label = f"best = baseline {row['baseline']}" if isinstance(row["baseline"], str) else "best"
-        data.best = _design(folder, row, label)
+        data.best = _design(folder, row, label, trial_rotations(config, row))
+        data.orientations_rpy = describe(data.best.rotations)
     data.history = best_so_far(trials)
     data.importances, data.importance_note = param_importances(study, config)
     if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:
         data.per_m = best_per_m(trials)
     data.reasons = reason_summary(trials)
     data.health = trial_health(trials)
+    data.front = pareto_front(config, trials)
     return data

@@ -183,7 +183,8 @@ def draw_robot(ax, robot, frame_box, position, rotation=None, title: str = "") -
 
 
 def robots_figure(designs, frame_box, rotation=None):
-    """One 3-D panel per design: frame, anchors, cables, platform at its workspace centre."""
+    """One 3-D panel per design: frame, anchors, cables, platform at its workspace centre
+    (at ``rotation``, default the first orientation of each design's set)."""
     plt = _plt()
     fig = plt.figure(figsize=(5.2 * len(designs), 5.0))
     for k, d in enumerate(designs):
@@ -191,8 +192,8 @@ def robots_figure(designs, frame_box, rotation=None):
         if d.robot is None:
             ax.set_title(f"{d.label}: no robot (degenerate trial)", fontsize=10)
             continue
-        draw_robot(ax, d.robot, frame_box, d.centre, rotation,
-                   title=f"{d.label} (trial {d.trial_id}): {d.robot.m} cables")
+        R = rotation if rotation is not None or d.rotations is None else d.rotations[0]
+        draw_robot(ax, d.robot, frame_box, d.centre, R, title=f"{d.label} (trial {d.trial_id}): {d.robot.m} cables")
     return fig
 
 
@@ -341,6 +342,32 @@ def comparison_figure(designs, orientation_labels, frame_z, task_box: bool):
     for ax in axes:
         ax.set_xticks(x, labels, rotation=15, fontsize=8)
         ax.grid(alpha=0.3, axis="y")
+    return fig
+
+
+#: Axis labels of the second objectives.
+_OBJECTIVE_LABELS = {"frame_volume": "frame volume [m³] (minimised)", "cables": "cable count m (minimised)",
+                     "tilt": "tilt half-range of the orientation set [deg] (maximised)"}
+
+
+def front_figure(front):
+    """Volume against each second objective: every feasible trial, the Pareto front
+    (a step line through the non-dominated trials) and the baselines."""
+    seconds = [c for c in front.columns if c not in ("trial_id", "volume", "baseline", "on_front")]
+    fig, axes = _plt().subplots(1, len(seconds), figsize=(6.4 * len(seconds), 4.4), squeeze=False)
+    on = front[front["on_front"]]
+    base = front[front["baseline"].notna()]
+    for ax, col in zip(axes[0], seconds):
+        ax.plot(front[col], front["volume"], ".", color="#4c72b0", alpha=0.5, label="feasible trials")
+        if len(seconds) == 1:
+            line = on.sort_values(col)
+            ax.step(line[col], line["volume"], "-", where="post" if col == "tilt" else "pre", color="black", lw=1.2)
+        ax.plot(on[col], on["volume"], "o", mfc="none", mec="black", label="Pareto front")
+        ax.plot(base[col], base["volume"], "s", color="#dd8452", label="baselines")
+        ax.set_xlabel(_OBJECTIVE_LABELS.get(col, col))
+        ax.set_ylabel("orientation-set workspace volume [m³]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, frameon=False)
     return fig
 
 

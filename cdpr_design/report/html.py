@@ -116,11 +116,20 @@ def _definition(d: ReportData) -> str:
     fb = next(iter(c.designs.values()))
     rows.append(["frame box [m]", _box_text(fb.frame)])
     rows.append(["platform box [m]", _box_text(fb.platform)])
-    rows.append(["orientations (roll, pitch, yaw) [deg]", "; ".join(_rpy_text(r) for r in d.orientations_rpy)])
+    if c.orientation_space.variable:
+        rows.append(["orientations", "design variables: " + ", ".join(
+            f"{p.name} in [{p.low:g}, {p.high:g}]°" if p.name != "orientation_scale" else
+            f"{p.name} in [{p.low:g}, {p.high:g}]" for p in c.orientation_space.parameters)
+            + "; the set is {T_k M}: the base set T_k after the mounting rotation M"])
+        rows.append(["best design's orientations (roll, pitch, yaw) [deg]",
+                     "; ".join(_rpy_text(r) for r in d.orientations_rpy)])
+    else:
+        rows.append(["orientations (roll, pitch, yaw) [deg]", "; ".join(_rpy_text(r) for r in d.orientations_rpy)])
     rows.append(["evaluation", f"tol {c.tol:g} (relative volume), z-range {c.z_range or 'whole frame'}, "
                  f"{c.margin_samples} margin samples, time limit {_num(c.max_seconds, 'g')} s"])
     rows.append(["objective", "maximise the orientation-set workspace volume"
-                 + (f"; minimise {', '.join(c.minimise)}" if c.minimise else "")])
+                 + (f"; minimise {', '.join(c.minimise)}" if c.minimise else "")
+                 + (f"; maximise {', '.join(c.maximise)}" if c.maximise else "")])
     cons = []
     if c.task_box is not None:
         cons.append(f"task box {_box_text(np.asarray(c.task_box).reshape(3, 2).T)} must fit")
@@ -163,11 +172,12 @@ def _orientation_volumes(d: ReportData) -> str:
     for k, label in enumerate(labels):
         rows.append([label] + [_num(x.row["orientation_volumes"][k], ".6g") if x.row["orientation_volumes"] is not None
                                else "–" for x in d.designs])
-    note = ""
+    note = ("<p>The study varies the orientation set: each design has its own, and row k is the k-th orientation "
+            "of each design's set (the labels are the best design's).</p>") if d.config.orientation_space.variable else ""
     if len(labels) > 1:
         rows.append(["orientation set (all at once)"] + [_num(x.row["volume"], ".6g") for x in d.designs])
         if not any(v is not None and np.isfinite(v) for x in d.designs for v in (x.row["orientation_volumes"] or [])):
-            note = ("<p>Each orientation's own volume is traced only with <code>[evaluation] orientation_volumes = "
+            note += ("<p>Each orientation's own volume is traced only with <code>[evaluation] orientation_volumes = "
                     "true</code>: the set's volume is integrated from its own exact cross-sections.</p>")
     return note + _table(["orientation (roll, pitch, yaw) [deg]"] + [f"{x.label} [m³]" for x in d.designs], rows)
 
@@ -196,13 +206,31 @@ def _fig2(d: ReportData, figures) -> str:
     if x is None or x.robot is None or x.row["z_min"] is None or not np.isfinite(x.row["z_min"]):
         return '<p class="note">No feasible best design: no cross-section to draw.</p>'
     z = (x.row["z_min"] + x.row["z_max"]) / 2
-    R = d.config.orientations[0]
+    R = x.rotations[0]
     sl = trace_slice(x.robot, z, R, prune=x.robot.m >= 10)
     title = f"best design, z = {z:.4g} m, orientation {_rpy_text(d.orientations_rpy[0])}°: area {sl.area:.6g} m²"
     return _img(figures.png_bytes(figures.slice_figure(sl, title)), "cross-section arrangement",
                 "The seed paper's Fig. 2 for the best design at mid-height: every curve det W_S = 0 of six cables "
                 "(thin), their intersection points (dots), the exact boundary (thick) and the wrench-closure "
                 "cross-section (shaded).")
+
+
+def _front(d: ReportData, figures) -> str:
+    """The Pareto front of a multi-objective study: figure and table."""
+    f = d.front
+    if f is None:
+        return ""
+    if f.empty:
+        return "<h2>Pareto front</h2><p>No feasible trial yet.</p>"
+    seconds = list(d.config.second_objectives)
+    on = f[f["on_front"]].sort_values(seconds[0])
+    rows = [[int(r.trial_id), _num(r.volume, ".6g"), *(_num(getattr(r, c), ".4g") for c in seconds),
+             r.baseline if isinstance(r.baseline, str) else ""] for r in on.itertuples()]
+    return ("<h2>Pareto front</h2>"
+            + _img(figures.png_bytes(figures.front_figure(f)), "Pareto front",
+                   f"Volume against {', '.join(seconds)} for every feasible trial; the non-dominated ones (circles) "
+                   "form the front, the baselines (squares) are the reference designs.")
+            + _table(["trial", "volume [m³]", *seconds, "baseline"], rows, left=0))
 
 
 def _reasons(d: ReportData) -> str:
@@ -245,7 +273,7 @@ def render(d: ReportData) -> str:
              _status(d), "<h2>Key figures</h2>", _key_figures(d), "<h2>Study definition</h2>", _definition(d)]
     if designs:
         parts += ["<h2>Designs</h2>",
-                  _img(figures.png_bytes(figures.robots_figure(designs, frame_box, c.orientations[0])), "designs in 3-D",
+                  _img(figures.png_bytes(figures.robots_figure(designs, frame_box)), "designs in 3-D",
                        "Frame box (grey), base anchors (black, numbered), cables (blue) and the platform (red box of "
                        "its attachments) placed at the workspace centre, first orientation of the set."),
                   _anchor_tables(d),
@@ -267,7 +295,8 @@ def render(d: ReportData) -> str:
     parts += ["<h2>Optimisation history</h2>",
               _img(figures.png_bytes(figures.history_figure(d.history)), "optimisation history",
                    "Each complete trial's volume and the best so far, against the trial number and the time."),
-              _importances(d, figures), _per_m(d, figures), "<h2>Infeasible trials</h2>", _reasons(d)]
+              _front(d, figures), _importances(d, figures), _per_m(d, figures), "<h2>Infeasible trials</h2>",
+              _reasons(d)]
     body = "\n".join(p for p in parts if p)
     return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
             f'<meta name="viewport" content="width=device-width, initial-scale=1">'
