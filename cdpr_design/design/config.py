@@ -31,7 +31,11 @@ Layout (every key is checked; an unknown key or a bad value raises
     [objective]
     minimise = ["frame_volume"]          # optional second objectives: frame_volume [m³], cables
     maximise = ["tilt"]                  # optional second objectives: tilt [deg] (the set's
-                                         # tilt half-range, with orientations.tilt_range)
+                                         # tilt half-range, with orientations.tilt_range) and
+                                         # tilt_capability [deg]: the largest tilt for which the
+                                         # task box fits (bisection, see workspace.capability)
+    capability_max = 30                  # tilt_capability's range [0, capability_max] [deg]
+    capability_step = 0.25               # and resolution [deg]
 
     [constraints]                        # all optional; a violated one scores 0 with its reason
     task_box = [-1, 1, -1, 1, 1, 3]      # must fit in the orientation-set workspace [m]
@@ -75,13 +79,13 @@ __all__ = ["StudyConfig", "SAMPLERS", "PRUNERS", "SECOND_OBJECTIVES", "MAXIMISED
 SAMPLERS = ("tpe", "cmaes", "nsga2", "random")
 PRUNERS = ("none", "bound", "median")
 SECOND_OBJECTIVES = ("frame_volume", "cables")
-MAXIMISED_OBJECTIVES = ("tilt",)
+MAXIMISED_OBJECTIVES = ("tilt", "tilt_capability")
 LOG_SLICES = ("all", "set", "none")
 _KEYS = {
     "": {"name", "description", "design", "orientations", "evaluation", "objective", "constraints", "optimiser", "log"},
     "design": {"m", "frame", "frame_robot", "platform", "base", "attach", "symmetry", "frame_scale"},
     "evaluation": {"tol", "z_range", "margin_samples", "max_seconds", "orientation_volumes"},
-    "objective": {"minimise", "maximise"},
+    "objective": {"minimise", "maximise", "capability_max", "capability_step"},
     "constraints": {"task_box", "min_anchor_distance", "min_mean_margin"},
     "optimiser": {"sampler", "seed", "trials", "hours", "baselines", "baseline_tilts", "polish_every", "polish_top",
                   "polish_iterations", "pruner", "prune_tol", "prune_top"},
@@ -105,6 +109,8 @@ class StudyConfig:
     orientation_volumes: bool = False
     minimise: tuple = ()
     maximise: tuple = ()
+    capability_max: float = 30.0
+    capability_step: float = 0.25
     task_box: np.ndarray | None = None
     min_anchor_distance: float = 0.0
     min_mean_margin: float | None = None
@@ -199,6 +205,13 @@ class StudyConfig:
         task_box = co.get("task_box")
         if task_box is not None:
             task_box = _as_box(task_box, "constraints.task_box", where).T.reshape(-1)
+        if "tilt_capability" in maximise and task_box is None:
+            raise StudyFileError(f"{where}: 'objective.maximise': 'tilt_capability' needs constraints.task_box")
+        capability_max = _number(ob, "capability_max", where, "objective", 30.0, lo=0, hi=90.000001)
+        capability_step = _number(ob, "capability_step", where, "objective", 0.25, lo=0)
+        if capability_step > capability_max:
+            raise StudyFileError(f"{where}: 'objective.capability_step': expected at most capability_max = "
+                                 f"{capability_max:g}, got {capability_step:g}")
         sampler = op.get("sampler", "tpe")
         if sampler not in SAMPLERS:
             raise StudyFileError(f"{where}: 'optimiser.sampler': expected one of {', '.join(SAMPLERS)}, got {sampler!r}")
@@ -245,7 +258,8 @@ class StudyConfig:
                    z_range=tuple(map(float, z_range)) if z_range else None, margin_samples=margin_samples,
                    max_seconds=_number(ev, "max_seconds", where, "evaluation", 900.0, lo=0),
                    orientation_volumes=orientation_volumes,
-                   minimise=tuple(minimise), maximise=tuple(maximise), task_box=task_box,
+                   minimise=tuple(minimise), maximise=tuple(maximise), capability_max=capability_max,
+                   capability_step=capability_step, task_box=task_box,
                    min_anchor_distance=_number(co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True),
                    min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None),
                    sampler=sampler, seed=_integer(op, "seed", where, "optimiser", 0, lo=0), trials=trials, hours=hours,

@@ -84,17 +84,18 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
            "volume": 0.0, "volume_error": 0.0, "z_min": None, "z_max": None, "components": 0, "holes": 0,
            "mean_margin": None, "task_box_fits": None, "task_box_scale": None,
            "orientation_volumes": [0.0] * len(rotations), "robot_toml": "", "seconds_evaluation": 0.0,
-           "warnings": ""}
+           "warnings": "", "tilt_capability": 0.0}
     slices = None
     try:
         robot = design.robot(params, name=name)
         row["robot_toml"] = robot.to_toml()
         row["reason"] = _distance_violation(robot, config.min_anchor_distance)
         if not row["reason"]:
+            mount = design.orientations.mount(params)
             if sandbox is None:
-                found, slices = _evaluate(config, robot, rotations)
+                found, slices = _evaluate(config, robot, rotations, mount)
             else:
-                found, slices = sandbox.run(_evaluate, (config, robot, rotations), config.max_seconds)
+                found, slices = sandbox.run(_evaluate, (config, robot, rotations, mount), config.max_seconds)
             row.update(found)
     except CdprError as exc:
         row["reason"] = f"degenerate design: {exc}"
@@ -116,6 +117,8 @@ def second_objective(name: str, design, params: dict, row: dict) -> float:
         return float(design.m)
     if name == "tilt":
         return float(params["tilt"])
+    if name == "tilt_capability":
+        return float(row["tilt_capability"])
     raise ValueError(f"unknown objective {name!r}")
 
 
@@ -128,9 +131,10 @@ class _Collect(logging.Handler):
         self.messages.append(record.getMessage())
 
 
-def _evaluate(config, robot, rotations) -> tuple[dict, object]:
+def _evaluate(config, robot, rotations, mount) -> tuple[dict, object]:
     """Row fields from the workspace of ``robot`` at the orientation set ``rotations`` (n, 3, 3)
-    and its slices frame (or None)."""
+    and its slices frame (or None); the tilt capability about the mounting rotation
+    ``mount`` (3, 3) when it is an objective."""
     logger = logging.getLogger("cdpr_design")
     collect, propagate = _Collect(), logger.propagate
     logger.addHandler(collect)
@@ -151,6 +155,11 @@ def _evaluate(config, robot, rotations) -> tuple[dict, object]:
     bound = _hull_bound(robot, rotations)
     row["reason"] = (f"evaluation failed: volume {ws.volume:.4g} m³ exceeds the bound {bound:.4g} m³ of the anchors' "
                      "box (a tracer defect)" if ws.volume > bound else _constraint_violation(config, ws))
+    if "tilt_capability" in config.maximise and not row["reason"]:
+        from ..workspace.capability import tilt_capability
+
+        row["tilt_capability"], _ = tilt_capability(robot, config.task_box, mount=mount, max_angle=config.capability_max,
+                                                    step=config.capability_step)
     if config.log_slices == "none":
         return row, None
     frame = ws.slices_frame()

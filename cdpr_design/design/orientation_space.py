@@ -68,13 +68,13 @@ class OrientationSpace:
             if self.tilt_range is not None or not table:
                 raise StudyFileError(f"{where}: 'orientations.scale': needs a fixed set to scale ([grid], rpy or tilt)")
             self.scale = self._range(ranges["scale"], "scale", lo=0.0, hi=math.inf)
-        self.mount = {}  # axis -> fixed angle or (lo, hi)
+        self.mount_spec = {}  # axis -> fixed angle or (lo, hi)
         for a in MOUNT_AXES:
             value = ranges.get(f"mount_{a}", 0.0)
             if isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value):
-                self.mount[a] = float(value)
+                self.mount_spec[a] = float(value)
             else:
-                self.mount[a] = self._range(value, f"mount_{a}", lo=-180.0, hi=180.0)
+                self.mount_spec[a] = self._range(value, f"mount_{a}", lo=-180.0, hi=180.0)
         self.parameters = self._parameters()
 
     def _range(self, value, key: str, lo: float, hi: float) -> tuple[float, float]:
@@ -91,7 +91,7 @@ class OrientationSpace:
             out.append(Parameter("tilt", *self.tilt_range))
         if self.scale is not None:
             out.append(Parameter("orientation_scale", *self.scale))
-        out += [Parameter(f"mount_{a}", *self.mount[a]) for a in MOUNT_AXES if isinstance(self.mount[a], tuple)]
+        out += [Parameter(f"mount_{a}", *self.mount_spec[a]) for a in MOUNT_AXES if isinstance(self.mount_spec[a], tuple)]
         return tuple(out)
 
     @property
@@ -105,8 +105,12 @@ class OrientationSpace:
 
     def mount_angles(self, params: dict) -> tuple[float, float, float]:
         """Roll, pitch, yaw [deg] of the mounting rotation of ``params``."""
-        return tuple(float(params[f"mount_{a}"]) if isinstance(self.mount[a], tuple) else self.mount[a]
+        return tuple(float(params[f"mount_{a}"]) if isinstance(self.mount_spec[a], tuple) else self.mount_spec[a]
                      for a in MOUNT_AXES)
+
+    def mount(self, params: dict | None = None) -> np.ndarray:
+        """The mounting rotation M (3, 3) of ``params``."""
+        return rpy(*self.mount_angles(params or {}))
 
     def rotations(self, params: dict | None = None, tilt: float | None = None) -> np.ndarray:
         """The orientation set (n, 3, 3) of ``params`` (repeated orientations once); ``tilt``
@@ -120,8 +124,7 @@ class OrientationSpace:
             T = rpy(*(float(params["orientation_scale"]) * matrix_to_rpy(self.base)).T)
         else:
             T = self.base
-        M = rpy(*self.mount_angles(params))
-        R = T @ M
+        R = T @ self.mount(params)
         keep = [k for k in range(len(R)) if not any(np.array_equal(R[k], R[j]) for j in range(k))]
         return R[keep]  # tilt 0: the identity once
 

@@ -122,7 +122,9 @@ def _sampler(config: StudyConfig, seed: int):
         return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False)
     if config.sampler == "nsga2":
         return optuna.samplers.NSGAIISampler(seed=seed)
-    return optuna.samplers.TPESampler(seed=seed, n_startup_trials=10)
+    # multivariate TPE (one joint density over the parameters) with the constant liar, so
+    # parallel workers do not sample next to each other's running trials
+    return optuna.samplers.TPESampler(seed=seed, n_startup_trials=10, multivariate=True, constant_liar=True)
 
 
 def open_study(config: StudyConfig, out: Path, storage_url: str | None, seed: int | None = None):

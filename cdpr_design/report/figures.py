@@ -347,7 +347,8 @@ def comparison_figure(designs, orientation_labels, frame_z, task_box: bool):
 
 #: Axis labels of the second objectives.
 _OBJECTIVE_LABELS = {"frame_volume": "frame volume [m³] (minimised)", "cables": "cable count m (minimised)",
-                     "tilt": "tilt half-range of the orientation set [deg] (maximised)"}
+                     "tilt": "tilt half-range of the orientation set [deg] (maximised)",
+                     "tilt_capability": "largest tilt with the task box inside [deg] (maximised)"}
 
 
 def front_figure(front):

@@ -7,7 +7,7 @@ import numpy as np
 from .events import loop_type
 from .records import geometry
 
-__all__ = ["topology", "mean_margin", "task_box_fit"]
+__all__ = ["topology", "mean_margin", "task_box_fit", "rect_scale"]
 
 
 def topology(records, ranges) -> tuple[int, int]:
@@ -79,7 +79,7 @@ def mean_margin(robot, Rs, set_records, samples: int, seed: int) -> float | None
     return float(np.mean(margins))
 
 
-def _rect_scale(geom, c: np.ndarray, h: np.ndarray) -> float:
+def rect_scale(geom, c: np.ndarray, h: np.ndarray) -> float:
     """Largest t with the rectangle ``c ± t h`` [m] inside ``geom`` (0 if c is not inside).
 
     The smallest distance, in the norm ``max(|dx| / h_x, |dy| / h_y)``, from c to the
@@ -127,7 +127,7 @@ def task_box_fit(box: np.ndarray, geometry, heights, ranges) -> tuple[bool, floa
     best = min(c[2] - lo, hi - c[2]) / h[2]  # just outside the workspace
 
     def psi(z):
-        return max(_rect_scale(geometry(z), c[:2], h[:2]), abs(z - c[2]) / h[2])
+        return max(rect_scale(geometry(z), c[:2], h[:2]), abs(z - c[2]) / h[2])
 
     zs = sorted({lo, hi, *(z for z in heights if lo <= z <= hi)})
     vals = [psi(z) for z in zs]

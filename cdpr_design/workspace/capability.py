@@ -1,0 +1,131 @@
+"""Orientation capability: the largest tilt for which a task box stays in the workspace.
+
+The task box lies in the workspace of an orientation set exactly when it lies in the
+workspace of each orientation.  The set ``tilt_set(a) M`` (the identity and +-a about x,
+y and z, after the mounting rotation ``M``) is six one-parameter families ``Rot(e, +-a) M``
+besides ``M`` itself, so the capability is the smallest over the families of the largest
+angle at which the box fits that family's orientation.  Each family is bisected below the
+smallest angle found so far (one test when it fits there), which assumes that the box, once
+out of a family's workspace, stays out as the angle grows.  The result ``a`` fits, and
+``a + step`` (if within ``max_angle``) does not.
+
+A box fits one orientation when its rectangle lies in the exact cross-section at every
+height of the box: :func:`box_scale` samples the heights, rejects at the first height
+where the rectangle does not fit, and otherwise refines the binding height by a
+golden-section search.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import InputError
+from ..rotation import rpy
+
+__all__ = ["tilt_capability", "box_scale"]
+
+#: Heights of the box sampled before the golden-section search.
+HEIGHTS = 7
+#: Golden-section steps about the binding height (its bracket shrinks by 0.618 per step).
+GOLDEN_STEPS = 12
+#: Cross-sections are traced in the rectangle scaled by this about its centre only: the
+#: scale found is at most this (enough to decide a fit, and 2-4x cheaper to trace).
+WINDOW = 1.25
+#: The six tilt families: (axis, sign).
+FAMILIES = tuple((axis, sign) for axis in range(3) for sign in (1, -1))
+
+
+def box_scale(robot, box, rotation, *, stop_below: float = 1.0) -> float:
+    """Largest scale about its centre of the rectangle of ``box`` inside the cross-sections
+    of the WCW at ``rotation``, minimised over the box's heights, and capped at ``WINDOW``.
+
+    ``box`` is (xmin, xmax, ymin, ymax, zmin, zmax) [m].  Returns as soon as a sampled
+    height gives at most ``stop_below`` (that value, an upper bound of the scale).
+    """
+    from ..section import trace_slice
+    from .descriptors import rect_scale
+    from .records import geometry, record
+
+    box = np.asarray(box, dtype=float)
+    c, h = (box[0::2] + box[1::2]) / 2, np.maximum((box[1::2] - box[0::2]) / 2, 1e-12)
+    R = np.asarray(rotation, dtype=float)
+    window = (c[0] - WINDOW * h[0], c[0] + WINDOW * h[0], c[1] - WINDOW * h[1], c[1] + WINDOW * h[1])
+
+    def scale(z: float) -> float:
+        sl = trace_slice(robot, z, R, bounds=window, prune=True)
+        return rect_scale(geometry(record(0, sl)), c[:2], h[:2])
+
+    zs = np.linspace(box[4], box[5], HEIGHTS) if box[5] > box[4] else np.array([box[4]])
+    vals = []
+    for z in zs:
+        vals.append(scale(float(z)))
+        if vals[-1] <= stop_below:
+            return vals[-1]
+    if len(zs) == 1:
+        return vals[0]
+    k = int(np.argmin(vals))
+    a, b = zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)]
+    g = (np.sqrt(5) - 1) / 2
+    x1, x2 = b - g * (b - a), a + g * (b - a)
+    f1, f2 = scale(x1), scale(x2)
+    for _ in range(GOLDEN_STEPS):
+        if min(f1, f2) <= stop_below:
+            break
+        if f1 <= f2:
+            b, x2, f2 = x2, x1, f1
+            x1 = b - g * (b - a)
+            f1 = scale(x1)
+        else:
+            a, x1, f1 = x1, x2, f2
+            x2 = a + g * (b - a)
+            f2 = scale(x2)
+    return float(min(vals[k], f1, f2))
+
+
+def _tilt(axis: int, sign: int, angle: float) -> np.ndarray:
+    rpy_deg = [0.0, 0.0, 0.0]
+    rpy_deg[axis] = sign * angle
+    return rpy(*rpy_deg)
+
+
+def tilt_capability(robot, box, *, mount=None, max_angle: float = 30.0, step: float = 0.25) -> tuple[float, int]:
+    """Largest tilt [deg] in [0, max_angle], to ``step``, for which ``box`` fits (module docstring).
+
+    Parameters
+    ----------
+    robot : Robot
+    box : (xmin, xmax, ymin, ymax, zmin, zmax) [m]
+    mount : rotation (3, 3), optional
+        The mounting rotation M (default: the identity).
+    max_angle, step : float [deg]
+
+    Returns
+    -------
+    (angle, tests): the angle [deg] (-1 when the box does not fit even at ``M`` itself) and
+    the number of single-orientation box tests made.
+    """
+    if not (np.isfinite(max_angle) and 0 < max_angle <= 90 and np.isfinite(step) and 0 < step <= max_angle):
+        raise InputError(f"tilt capability: expected 0 < step <= max_angle <= 90 deg, got step {step}, "
+                         f"max_angle {max_angle}")
+    M = np.eye(3) if mount is None else np.asarray(mount, dtype=float)
+    tests = [0]
+
+    def fits(R) -> bool:
+        tests[0] += 1
+        return box_scale(robot, box, R) > 1.0
+
+    if not fits(M):
+        return -1.0, tests[0]
+    cap = float(max_angle)
+    for axis, sign in FAMILIES:
+        if fits(_tilt(axis, sign, cap) @ M):
+            continue
+        lo, hi = 0.0, cap  # fits at lo (M itself), not at hi
+        while hi - lo > step:
+            mid = 0.5 * (lo + hi)
+            if fits(_tilt(axis, sign, mid) @ M):
+                lo = mid
+            else:
+                hi = mid
+        cap = lo
+    return cap, tests[0]
