@@ -20,6 +20,16 @@ TOML layout::
     base = [-4.0, 3.0, 5.0]          # A_i, world frame
     platform = [-0.65, 0.125, 0.25]  # b_i, platform frame
     tension = [0.0, 200.0]           # optional [N]: min, max
+    length = [0.5, 9.0]              # optional [m]: L_min, L_max (every cable or none)
+
+Optional bodies for the collision limits (:mod:`cdpr_design.limits.collisions`)::
+
+    [platform_body]                  # box in the platform frame [m]; default: the
+    min = [-0.7, -0.15, 0.2]         # convex hull of the attachments
+    max = [0.7, 0.15, 0.8]
+    [[frame_body]]                   # boxes fixed in the world frame [m] (frame members, obstacles)
+    min = [-4.0, -3.0, 0.0]
+    max = [4.0, -2.8, 0.5]
 """
 
 from __future__ import annotations
@@ -37,8 +47,8 @@ __all__ = ["Robot", "MIN_CABLES"]
 #: A 6-DOF platform needs at least 7 cables for wrench closure (m >= n + 1 = 7).
 MIN_CABLES = 7
 
-_TOP_KEYS = {"name", "units", "source", "suspended", "notes", "frame", "cable"}
-_CABLE_KEYS = {"name", "base", "platform", "tension"}
+_TOP_KEYS = {"name", "units", "source", "suspended", "notes", "frame", "cable", "platform_body", "frame_body"}
+_CABLE_KEYS = {"name", "base", "platform", "tension", "length"}
 _UNITS = {"m": 1.0, "mm": 1e-3}
 
 
@@ -65,6 +75,13 @@ class Robot:
         Frame box ``[min, max]``; defaults to the bounding box of the base anchors.
     suspended : bool
         Marks a design known to have an empty wrench-closure workspace.
+    cable_lengths : array_like, shape (m, 2) [m], optional
+        Length range ``[L_min, L_max]`` of each cable.
+    platform_body : array_like, shape (2, 3) [m], optional
+        Box ``[min, max]`` of the platform's body in the platform frame (default for the
+        collision limits: the convex hull of the attachments).
+    frame_bodies : array_like, shape (k, 2, 3) [m], optional
+        Boxes ``[min, max]`` fixed in the world frame that cables must not cut.
     """
 
     base: np.ndarray
@@ -77,6 +94,9 @@ class Robot:
     frame: np.ndarray | None = None
     suspended: bool = False
     origin: str = field(default="<memory>", compare=False)
+    cable_lengths: np.ndarray | None = None
+    platform_body: np.ndarray | None = None
+    frame_bodies: np.ndarray | None = None
 
     def __post_init__(self):
         where = self.origin
@@ -114,6 +134,7 @@ class Robot:
             if f.shape != (2, 3) or not np.all(np.isfinite(f)) or np.any(f[0] > f[1]):
                 raise RobotFileError(f"{where}: field 'frame': expected min and max of 3 finite numbers with min <= max")
             object.__setattr__(self, "frame", _frozen(f))
+        _check_limits(self, m, where)
 
     # -- derived values ---------------------------------------------------------------
     @property
@@ -158,6 +179,8 @@ class Robot:
             and self.cable_names == other.cable_names and self.suspended == other.suspended
             and np.array_equal(self.base, other.base) and np.array_equal(self.platform, other.platform)
             and same(self.tension_limits, other.tension_limits) and same(self.frame, other.frame)
+            and same(self.cable_lengths, other.cable_lengths) and same(self.platform_body, other.platform_body)
+            and same(self.frame_bodies, other.frame_bodies)
         )
 
     def __hash__(self):
@@ -172,7 +195,8 @@ class Robot:
         fields = dict(
             base=self.base, platform=self.platform, name=self.name, source=self.source, notes=self.notes,
             cable_names=self.cable_names, tension_limits=self.tension_limits, frame=self.frame,
-            suspended=self.suspended,
+            suspended=self.suspended, cable_lengths=self.cable_lengths, platform_body=self.platform_body,
+            frame_bodies=self.frame_bodies,
         )
         fields.update(changes)
         return Robot(**fields)
@@ -208,7 +232,7 @@ class Robot:
                 f"{origin}: no cables given; the wrench-closure workspace of a 6-DOF platform "
                 f"needs at least {MIN_CABLES} cables"
             )
-        base, platform, names, tension = [], [], [], []
+        base, platform, names, tension, length = [], [], [], [], []
         for i, cable in enumerate(cables, start=1):
             unknown = sorted(set(cable) - _CABLE_KEYS)
             if unknown:
@@ -224,6 +248,11 @@ class Robot:
                 if t[0] < 0 or t[0] > t[1]:
                     raise RobotFileError(f"{origin}: cable {i}: field 'tension': expected 0 <= min <= max, got {t.tolist()}")
                 tension.append(t)
+            if "length" in cable:
+                ell = _vector(cable["length"], f"{origin}: cable {i}: field 'length'", 2)
+                if ell[0] < 0 or ell[0] > ell[1]:
+                    raise RobotFileError(f"{origin}: cable {i}: field 'length': expected 0 <= L_min <= L_max [{units}], got {ell.tolist()}")
+                length.append(ell)
             for n in names[-1:]:
                 if n is not None and not isinstance(n, str):
                     raise RobotFileError(f"{origin}: cable {i}: field 'name': expected a string")
@@ -231,6 +260,16 @@ class Robot:
             raise RobotFileError(f"{origin}: field 'name': give a name to every cable or to none")
         if tension and len(tension) != len(cables):
             raise RobotFileError(f"{origin}: field 'tension': give limits for every cable or for none")
+        if length and len(length) != len(cables):
+            raise RobotFileError(f"{origin}: field 'length': give [L_min, L_max] for every cable or for none "
+                                 f"({len(length)} of {len(cables)} cables have one)")
+        platform_body = _box_table(data["platform_body"], f"{origin}: field 'platform_body'") * scale if "platform_body" in data else None
+        frame_bodies = None
+        if "frame_body" in data:
+            fb = data["frame_body"]
+            if not isinstance(fb, list) or not fb:
+                raise RobotFileError(f"{origin}: field 'frame_body': expected [[frame_body]] tables with 'min' and 'max'")
+            frame_bodies = np.stack([_box_table(b, f"{origin}: frame_body {k}") for k, b in enumerate(fb, start=1)]) * scale
         frame = None
         if "frame" in data:
             f = data["frame"]
@@ -249,6 +288,9 @@ class Robot:
             frame=frame,
             suspended=data.get("suspended", False),
             origin=origin,
+            cable_lengths=np.array(length) * scale if length else None,
+            platform_body=platform_body,
+            frame_bodies=frame_bodies,
         )
 
     def to_dict(self) -> dict:
@@ -260,6 +302,10 @@ class Robot:
             data["notes"] = self.notes
         if self.frame is not None:
             data["frame"] = {"min": self.frame[0].tolist(), "max": self.frame[1].tolist()}
+        if self.platform_body is not None:
+            data["platform_body"] = {"min": self.platform_body[0].tolist(), "max": self.platform_body[1].tolist()}
+        if self.frame_bodies is not None:
+            data["frame_body"] = [{"min": b[0].tolist(), "max": b[1].tolist()} for b in self.frame_bodies]
         cables = []
         for i in range(self.m):
             c: dict = {}
@@ -269,6 +315,8 @@ class Robot:
             c["platform"] = self.platform[i].tolist()
             if self.tension_limits is not None:
                 c["tension"] = self.tension_limits[i].tolist()
+            if self.cable_lengths is not None:
+                c["length"] = self.cable_lengths[i].tolist()
             cables.append(c)
         data["cable"] = cables
         return data
@@ -334,3 +382,35 @@ def _vector(value, what: str, n: int) -> np.ndarray:
     if not all(math.isfinite(v) for v in value):
         raise RobotFileError(f"{what}: expected finite numbers, got {value!r}")
     return np.array(value, dtype=float)
+
+
+def _box_table(table, what: str) -> np.ndarray:
+    if not isinstance(table, dict) or set(table) != {"min", "max"}:
+        raise RobotFileError(f"{what}: expected a table with exactly 'min' and 'max'")
+    box = np.stack([_vector(table["min"], f"{what}.min", 3), _vector(table["max"], f"{what}.max", 3)])
+    if np.any(box[0] >= box[1]):
+        raise RobotFileError(f"{what}: expected min < max in x, y and z, got min {box[0].tolist()}, max {box[1].tolist()}")
+    return box
+
+
+def _check_limits(robot: "Robot", m: int, where: str) -> None:
+    """Validate and freeze the optional length ranges and bodies."""
+    if robot.cable_lengths is not None:
+        ell = np.asarray(robot.cable_lengths, dtype=float)
+        if ell.shape != (m, 2):
+            raise RobotFileError(f"{where}: field 'length': expected {m} [L_min, L_max] pairs (one per cable), got shape {ell.shape}")
+        bad = np.flatnonzero(~np.all(np.isfinite(ell), axis=1) | (ell[:, 0] < 0) | (ell[:, 0] > ell[:, 1]))
+        if bad.size:
+            raise RobotFileError(f"{where}: cable {bad[0] + 1}: field 'length': expected finite 0 <= L_min <= L_max, "
+                                 f"got {ell[bad[0]].tolist()}")
+        object.__setattr__(robot, "cable_lengths", _frozen(ell))
+    if robot.platform_body is not None:
+        b = np.asarray(robot.platform_body, dtype=float)
+        if b.shape != (2, 3) or not np.all(np.isfinite(b)) or np.any(b[0] >= b[1]):
+            raise RobotFileError(f"{where}: field 'platform_body': expected min and max of 3 finite numbers with min < max")
+        object.__setattr__(robot, "platform_body", _frozen(b))
+    if robot.frame_bodies is not None:
+        b = np.asarray(robot.frame_bodies, dtype=float)
+        if b.ndim != 3 or b.shape[1:] != (2, 3) or not np.all(np.isfinite(b)) or np.any(b[:, 0] >= b[:, 1]):
+            raise RobotFileError(f"{where}: field 'frame_body': expected boxes of min and max, 3 finite numbers each, min < max")
+        object.__setattr__(robot, "frame_bodies", _frozen(b))

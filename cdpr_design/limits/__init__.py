@@ -1,0 +1,24 @@
+"""The limits of the workspace beyond wrench closure, exact where geometry allows.
+
+The seed paper names four limits: cable lengths, cable-cable interference, cable-platform
+interference and unilateral forces (the WCW).  One module per concept:
+
+* :mod:`.interference`: the positions where two cables touch (planar wedges), their
+  cross-sections (segments) and, with a cable radius, strips.
+* :mod:`.collisions`: cables cutting the platform's body or a frame box (polyhedra).
+* :mod:`.lengths`: length ranges (spherical shells, annuli; exact circle areas).
+* :mod:`.regions`: connected regions of a cut cross-section, the one holding a home pose.
+* :mod:`.section`: a traced cross-section cut by all of them; :mod:`.volume`: over z.
+"""
+
+from .collisions import collides, collision_polyhedra, forbidden_polygons
+from .interference import interference_segments, interference_sets, interference_strips, interfering_pairs, pair_distance
+from .lengths import annuli, cable_lengths, length_ok, limited_area
+from .section import LimitedSection, limit_section
+
+__all__ = [
+    "interference_sets", "interference_segments", "interference_strips", "interfering_pairs", "pair_distance",
+    "collision_polyhedra", "forbidden_polygons", "collides",
+    "annuli", "cable_lengths", "length_ok", "limited_area",
+    "limit_section", "LimitedSection",
+]

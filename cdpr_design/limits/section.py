@@ -1,0 +1,199 @@
+"""A traced cross-section cut by the limits: interference, collisions, cable lengths.
+
+:func:`limit_section` takes an exact WCW cross-section (a :class:`~cdpr_design.section.Slice`
+or the evaluator's :class:`~cdpr_design.workspace.records.SliceRecord`), turns its loops
+into a shapely polygon (as the evaluator does) and cuts it:
+
+* **interference**: without a cable radius the segments cut the cross-section without
+  removing area; the interference-free cross-section is the connected region of
+  ``WCW minus segments`` that holds the home position (:mod:`.regions`).  With a radius
+  the strips are removed, then the same region is chosen.
+* **collisions**: the forbidden polygons are removed, then the region is chosen.
+* **lengths**: the annuli intersected exactly (:func:`.lengths.limited_area`); the
+  whole length-limited set is reported (not a region).
+* **all limits**: the home region of the WCW minus strips and forbidden polygons, split
+  by the segments, then intersected with the annuli exactly.
+
+Areas are the traced (exact) area minus what the limit removes, the removed part
+measured on the polygon of the densified loops; ``area_error`` is the difference
+between the exact and the polygon area, an estimate of the error that attributing the
+chords can leave (0 on polygonal cross-sections, ~1e-5 relative on curved ones).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .collisions import collision_polyhedra, forbidden_polygons
+from .interference import check_radius, interference_segments, interference_sets, interference_strips
+from .lengths import annuli, length_limits, limited_area
+from .regions import pick, split
+
+__all__ = ["LimitedSection", "limit_section"]
+
+
+@dataclass(frozen=True)
+class LimitedSection:
+    """One cross-section and its limits (areas [m²], points [m], cables 0-based)."""
+
+    z: float
+    wcw_area: float
+    area_error: float
+    segments: list  # InterferenceSegment, every orientation, clipped to the bounds
+    touching: tuple  # per segment: whether it meets the WCW cross-section
+    strips: list  # (cables, shapely geometry)
+    forbidden: list  # (Polyhedron, (k, 2) polygon)
+    annuli: list  # Annulus, every orientation
+    interference_free_area: float
+    interference_region: object  # regions.Region
+    collision_free_area: float | None  # None: no collision bodies (a flat platform, no frame body)
+    length_limited_area: float | None  # None: no length limits
+    limited_area: float  # every limit together
+    limited_region: object  # regions.Region before the length cut
+    notes: list = field(default_factory=list)
+
+    @property
+    def inside_segments(self) -> list:
+        """The interference segments that meet the WCW cross-section (the others lie outside it)."""
+        return [s for s, t in zip(self.segments, self.touching) if t]
+
+    def interfering_pairs(self) -> list:
+        """Cable pairs (1-based) whose segments meet the WCW cross-section."""
+        return sorted({tuple(c + 1 for c in s.cables) for s in self.inside_segments})
+
+
+def _geometry(section):
+    """(shapely geometry, exact area, z, rotations (n, 3, 3)) of a Slice or a SliceRecord."""
+    from ..workspace.records import SliceRecord, geometry, record
+
+    if isinstance(section, SliceRecord):
+        return geometry(section), float(section.area), float(section.z), None
+    rec = record(0, section)
+    R = np.asarray(section.rotation, dtype=float)
+    return geometry(rec), float(section.area), float(section.z), R.reshape(-1, 3, 3)
+
+
+def limit_section(robot, section, rotation=None, *, interference: bool = True, radius: float = 0.0,
+                  collisions: bool = True, lengths=None, home=None, bounds=None) -> LimitedSection:
+    """Cut a traced cross-section by the limits.
+
+    Parameters
+    ----------
+    robot : Robot
+    section : Slice or SliceRecord
+        The exact WCW cross-section (one orientation, or an orientation set: the limits
+        of every orientation apply).
+    rotation : array_like, shape (3, 3) or (n, 3, 3), optional
+        Needed with a SliceRecord (a Slice knows its own).
+    interference : bool
+        Cut by the cable-cable interference segments (strips with ``radius`` > 0).
+    radius : float [m]
+        Cable radius; cables interfere closer than ``2 radius``.
+    collisions : bool
+        Remove the cable-platform and cable-frame forbidden polygons.
+    lengths : [L_min, L_max] or (m, 2) [m], optional
+        Length ranges (default: the robot file's ``length`` fields, or none).
+    home : (x, y) [m], optional
+        Home position of the region (default: the WCW cross-section's centroid).
+    bounds : (xmin, xmax, ymin, ymax) [m], optional
+        Where the unbounded pieces are clipped (default: the cross-section's bounds).
+
+    Returns
+    -------
+    LimitedSection
+    """
+    import shapely
+
+    r = check_radius(radius)
+    geom, exact, z, Rs = _geometry(section)
+    if Rs is None:
+        Rs = np.asarray(np.eye(3) if rotation is None else rotation, dtype=float).reshape(-1, 3, 3)
+    if bounds is None:
+        bounds = getattr(section, "bounds", None)
+    if bounds is None:
+        from ..section.trace import default_bounds
+
+        bounds = default_bounds(robot, Rs if len(Rs) > 1 else Rs[0])
+    L = length_limits(robot, lengths)
+    poly_area = float(geom.area)
+    err = abs(exact - poly_area)
+
+    def corrected(kept_poly_area):
+        return max(0.0, exact - (poly_area - kept_poly_area))
+
+    segments, strips, forbidden, rings = [], [], [], []
+    for R in Rs:
+        if interference:
+            sets = interference_sets(robot, R)
+            segments += interference_segments(robot, z, R, bounds, sets)
+            if r > 0:
+                strips += interference_strips(robot, z, r, R, bounds, sets)
+        if collisions:
+            forbidden += forbidden_polygons(robot, z, R, bounds, collision_polyhedra(robot, R))
+        if L is not None:
+            rings += annuli(robot, z, R, L)
+    touching = tuple(bool(s.kind == "everywhere" or (not geom.is_empty and _shape(s).intersects(geom))) for s in segments)
+    everywhere = [s for s in segments if s.kind == "everywhere"]
+    cuts = [s.points for s in segments if s.kind in ("segment",)]
+    flat = [shapely.Polygon(s.points) for s in segments if s.kind == "polygon"]
+    removed_interference = shapely.union_all([g for _, g in strips] + flat) if (strips or flat) else None
+    if everywhere:
+        removed_interference = shapely.box(bounds[0], bounds[2], bounds[1], bounds[3])
+    home_xy = None if home is None else tuple(float(v) for v in home)
+    if home_xy is None and not geom.is_empty:
+        c = geom.centroid
+        home_xy = (c.x, c.y)
+    region = pick(geom, split(geom, cuts, removed_interference), home_xy)
+    free_area = corrected(region.geometry.area) if not region.geometry.is_empty else 0.0
+    removed_bodies = shapely.union_all([shapely.Polygon(p) for _, p in forbidden]) if forbidden else None
+    has_bodies = collisions and bool(collision_polyhedra(robot, Rs[0])) if collisions else False
+    coll_area = None
+    if has_bodies:
+        creg = pick(geom, split(geom, (), removed_bodies), home_xy)
+        coll_area = corrected(creg.geometry.area) if not creg.geometry.is_empty else 0.0
+    disks = [(a.centre, a.outer) for a in rings]
+    holes = [(a.centre, a.inner) for a in rings if a.inner > 0]
+
+    def rings_of(g):
+        out = []
+        for part in getattr(g, "geoms", [g]):
+            if part.geom_type == "Polygon" and not part.is_empty:
+                out.append(np.asarray(part.exterior.coords))
+                out += [np.asarray(h.coords) for h in part.interiors]
+        return out
+
+    length_area = None
+    if L is not None:
+        length_area = corrected(limited_area(rings_of(geom), disks, holes)) if not geom.is_empty else 0.0
+    removed_all = [g for g in (removed_interference, removed_bodies) if g is not None]
+    all_region = pick(geom, split(geom, cuts, shapely.union_all(removed_all) if removed_all else None), home_xy)
+    if all_region.geometry.is_empty:
+        all_area = 0.0
+    elif L is not None:
+        all_area = corrected(limited_area(rings_of(all_region.geometry), disks, holes))
+    else:
+        all_area = corrected(all_region.geometry.area)
+    notes = []
+    if everywhere:
+        pairs = ", ".join(f"{i + 1}-{j + 1}" for i, j in sorted({s.cables for s in everywhere}))
+        notes.append(f"cables {pairs} cross at every position (antiparallel attachment and anchor offsets)")
+    if region.how == "largest" and not region.geometry.is_empty:
+        notes.append("the home position is outside the cut cross-section or on a cut: the largest region is reported")
+    return LimitedSection(
+        z=z, wcw_area=exact, area_error=err, segments=segments, touching=touching, strips=strips, forbidden=forbidden, annuli=rings,
+        interference_free_area=free_area, interference_region=region, collision_free_area=coll_area,
+        length_limited_area=length_area, limited_area=all_area, limited_region=all_region, notes=notes,
+    )
+
+
+def _shape(segment):
+    import shapely
+
+    pts = segment.points
+    if segment.kind == "polygon":
+        return shapely.Polygon(pts)
+    if segment.kind == "point" or np.all(pts[0] == pts[-1]):
+        return shapely.Point(pts[0])
+    return shapely.LineString(pts)
