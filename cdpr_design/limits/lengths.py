@@ -150,9 +150,13 @@ def _circle_circle_x(c1, r1, c2, r2) -> list:
 
 def _arc_integral(cx: float, rho: float, x0: float, x1: float) -> float:
     """∫_{x0}^{x1} sqrt(rho² - (x - cx)²) dx, the abscissae clipped to the circle."""
+    snap = 8 * np.finfo(float).eps * (abs(cx) + rho)  # an extreme c ± rho, rounded, is the extreme
+
     def G(u):
         u = min(max(u, -rho), rho)
-        return 0.5 * (u * np.sqrt(max(rho * rho - u * u, 0.0)) + rho * rho * np.arcsin(u / rho))
+        if rho - abs(u) <= snap:
+            u = float(np.copysign(rho, u))
+        return 0.5 * (u * np.sqrt(max((rho - u) * (rho + u), 0.0)) + rho * rho * np.arcsin(u / rho))
     return G(x1 - cx) - G(x0 - cx)
 
 
