@@ -142,14 +142,20 @@ def cmd_check(args) -> int:
         _finite(args.rpy, "--rpy")
         rpy_deg = args.rpy if args.rpy is not None else [0.0, 0.0, 0.0]
         inside, margin = _check_poses(robot, np.array([list(args.pose) + list(rpy_deg)]))
+        pairs = _check_interference(robot, np.array([list(args.pose) + list(rpy_deg)]), args)
         if args.json:
-            print(json.dumps({"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg),
-                              "wrench_closure": bool(inside[0]), "margin": float(margin[0]),
-                              "suspended": robot.suspended}))
+            out = {"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg),
+                   "wrench_closure": bool(inside[0]), "margin": float(margin[0]), "suspended": robot.suspended}
+            if pairs is not None:
+                out["interference"] = [list(p) for p in pairs[0]]
+            print(json.dumps(out))
         else:
             state = "inside" if inside[0] else "outside"
             print(f"{robot.name}: pose {tuple(args.pose)} m, rpy {tuple(rpy_deg)} deg: {state} "
                   f"the wrench-closure workspace (closure margin {margin[0]:.6g})")
+            if pairs is not None:
+                touching = ", ".join(f"{i}-{j}" for i, j in pairs[0])
+                print(f"  cables touching (radius {args.cable_radius:g} m): {touching or 'none'}")
             if robot.suspended:
                 print(_empty_note(robot))
         return 0
@@ -158,13 +164,18 @@ def cmd_check(args) -> int:
     path = Path(args.poses)
     header, rows, poses = _read_poses(path)
     inside, margin = _check_poses(robot, poses) if len(poses) else (np.zeros(0, bool), np.zeros(0))
+    pairs = _check_interference(robot, poses, args)
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    extra = [c for c in ("wrench_closure", "margin") if c not in header]
+    columns = ("wrench_closure", "margin") + (("interference",) if pairs is not None else ())
+    extra = [c for c in columns if c not in header]
     writer.writerow(header + extra)
-    for row, ins, mar in zip(rows, inside, margin):
+    for k, (row, ins, mar) in enumerate(zip(rows, inside, margin)):
         row = list(row)
-        for name, value in (("wrench_closure", str(bool(ins)).lower()), ("margin", repr(float(mar)))):
+        values = [("wrench_closure", str(bool(ins)).lower()), ("margin", repr(float(mar)))]
+        if pairs is not None:  # the touching pairs, e.g. "4-6;2-8" (empty: none)
+            values.append(("interference", ";".join(f"{i}-{j}" for i, j in pairs[k])))
+        for name, value in values:
             if name in header:
                 row[header.index(name)] = value
             else:
@@ -266,13 +277,28 @@ def cmd_slice(args) -> int:
     if args.bounds is not None and (args.bounds[0] >= args.bounds[1] or args.bounds[2] >= args.bounds[3]):
         raise InputError(f"--bounds: expected XMIN < XMAX and YMIN < YMAX, got {args.bounds}")
     _check_suffix("--plot", args.plot, _FIGURES)
+    _limits_args(args)
     sl = trace_slice(robot, args.z, _rotation(args.rpy), bounds=args.bounds, prune=args.prune)
-    if args.plot:
-        from .report.figures import plot_slice
+    limited = None
+    if args.interference:
+        from .limits import limit_section
 
-        plot_slice(sl, args.plot, title=f"{robot.name}, z = {args.z:g} m, rpy = {tuple(args.rpy or (0, 0, 0))}°")
+        limited = limit_section(robot, sl, radius=args.cable_radius, lengths=args.lengths, home=args.home)
+    if args.plot:
+        title = f"{robot.name}, z = {args.z:g} m, rpy = {tuple(args.rpy or (0, 0, 0))}°"
+        if limited is not None:
+            from .report.limits_figure import plot_limited_section
+
+            plot_limited_section(sl, limited, args.plot, title=title)
+        else:
+            from .report.figures import plot_slice
+
+            plot_slice(sl, args.plot, title=title)
     if args.json:
-        print(json.dumps(_slice_json(robot, sl)))
+        out = _slice_json(robot, sl)
+        if limited is not None:
+            out.update(_limits_json(limited))
+        print(json.dumps(out))
         return 0
     print(f"{robot.name}: cross-section at z = {args.z:g} m, rpy {tuple(args.rpy or (0.0, 0.0, 0.0))} deg")
     if sl.empty:
@@ -284,6 +310,9 @@ def cmd_slice(args) -> int:
             print(f"  loop {k}: {'hole' if lp.hole else 'outer'}, {len(lp.arcs)} arcs on 6-sets {combos}")
     if sl.touches_bounds:
         print("  the cross-section reaches the bounds: the area is that of its part inside them")
+    if limited is not None:
+        for line in _limits_lines(limited):
+            print("  " + line)
     print(f"  {sl.arrangement.n_components} distinct curves, {len(sl.arrangement.intersections)} special points, {sl.seconds:.3f} s")
     if args.plot:
         print(f"  figure written to {args.plot}")
@@ -304,6 +333,9 @@ def cmd_volume(args) -> int:
         raise InputError(f"--tol: expected 0 < T < 1, got {args.tol}")
     _check_suffix("--slices-out", args.slices_out, {".parquet"})
     _check_suffix("--plot", args.plot, _FIGURES)
+    _limits_args(args)
+    if args.interference and args.orientations is not None:
+        raise InputError("volume: --interference takes one orientation (--rpy), not --orientations")
     if args.orientations is not None:
         from .orientations import orientation_file
 
@@ -326,6 +358,13 @@ def cmd_volume(args) -> int:
         plot_workspace(ws, args.plot, title=f"{robot.name}: wrench-closure workspace")
     summary = ws.summary()
     summary["suspended"] = robot.suspended
+    limited = None
+    if args.interference:
+        from .limits.volume import limited_volumes
+
+        limited = limited_volumes(robot, orientations, tol=args.tol, radius=args.cable_radius, lengths=args.lengths,
+                                  home=args.home, workspace=ws)
+        summary.update(limited.summary())
     if args.json:
         print(json.dumps(summary))
         return 0
@@ -344,6 +383,14 @@ def cmd_volume(args) -> int:
     if ws.task_box is not None:
         print(f"  task box {'fits' if ws.task_box_fits else 'does not fit'}; largest scale about its centre {ws.task_box_scale:.4g}")
     print(f"  {ws.evaluations} cross-sections traced in {ws.seconds:.2f} s")
+    if limited is not None:
+        names = {"interference_free": "interference-free", "collision_free": "collision-free",
+                 "length_limited": "length-limited", "limited": "all limits"}
+        for key, name in names.items():
+            v = limited.volumes[key]
+            if v is not None:
+                print(f"  {name} volume {v:.8g} m³ (estimated error {limited.errors[key]:.2g} m³)")
+        print(f"  limits integrated on {limited.heights} cross-sections in {limited.seconds:.2f} s")
     for flag, value in (("slices", args.slices_out), ("figure", args.plot)):
         if value:
             print(f"  {flag} written to {value}")
@@ -447,6 +494,102 @@ def cmd_refine(args) -> int:
     return 0
 
 
+# -- limits (interference, collisions, lengths) ----------------------------------------
+def _limits_flags(p, lengths: bool = True) -> None:
+    p.add_argument("--interference", action="store_true",
+                   help="cable-cable interference" + (", cable-body collisions and cable lengths" if lengths else ""))
+    p.add_argument("--cable-radius", type=float, default=0.0, metavar="R",
+                   help="cable radius [m]: cables interfere closer than 2 R (default 0)")
+    if lengths:
+        p.add_argument("--lengths", nargs=2, type=float, metavar=("LMIN", "LMAX"),
+                       help="cable length range [m] for every cable (default: the robot file's 'length')")
+        p.add_argument("--home", nargs=2, type=float, metavar=("X", "Y"),
+                       help="home position of the interference-free region (default: the cross-section's centroid)")
+
+
+def _limits_args(args) -> None:
+    """Validate the limits flags before any work; they need --interference."""
+    from .limits.interference import check_radius
+
+    _finite([args.cable_radius], "--cable-radius")
+    if args.cable_radius < 0:
+        raise InputError(f"--cable-radius: expected a radius >= 0 [m], got {args.cable_radius:g}")
+    check_radius(args.cable_radius)
+    lengths, home = getattr(args, "lengths", None), getattr(args, "home", None)
+    _finite(lengths, "--lengths")
+    _finite(home, "--home")
+    if lengths is not None and not (0 <= lengths[0] <= lengths[1]):
+        raise InputError(f"--lengths: expected 0 <= LMIN <= LMAX [m], got {lengths}")
+    if not args.interference and (args.cable_radius or lengths is not None or home is not None):
+        raise InputError("--cable-radius, --lengths and --home go with --interference")
+
+
+def _check_interference(robot, poses: np.ndarray, args):
+    """Per pose, the 1-based cable pairs that touch; None without --interference."""
+    if not args.interference:
+        return None
+    _limits_args(args)
+    from itertools import combinations
+
+    from .limits import interfering_pairs
+    from .rotation import rpy
+
+    pairs = list(combinations(range(1, robot.m + 1), 2))
+    out = [[] for _ in range(len(poses))]
+    if not len(poses):
+        return out
+    angles, group = np.unique(poses[:, 3:], axis=0, return_inverse=True)
+    for g, a in enumerate(angles):
+        sel = np.flatnonzero(group.ravel() == g)
+        hit = interfering_pairs(robot, poses[sel, :3], rpy(*a), radius=args.cable_radius)
+        for row, k in zip(hit, sel):
+            out[k] = [pairs[n] for n in np.flatnonzero(row)]
+    return out
+
+
+def _limits_json(limited) -> dict:
+    """The ``--interference`` keys of ``slice --json`` (cables numbered from 1)."""
+    def seg(s):
+        d = {"cables": [s.cables[0] + 1, s.cables[1] + 1], "points": np.round(s.points, 12).tolist()}
+        if s.kind != "segment":
+            d["kind"] = s.kind
+        return d
+
+    out = {
+        "interference": [seg(s) for s in limited.inside_segments],
+        "interference_free_area": limited.interference_free_area,
+        "interference_regions": limited.interference_region.regions,
+        "interference_region": limited.interference_region.how,
+        "interference_home": list(limited.interference_region.home) if limited.interference_region.home else None,
+        "collisions": [{"cable": ph.cable + 1, "body": ph.body, "points": np.round(poly, 12).tolist()}
+                       for ph, poly in limited.forbidden],
+        "collision_free_area": limited.collision_free_area,
+        "length_limited_area": limited.length_limited_area,
+        "limited_area": limited.limited_area,
+        "limits_area_error": limited.area_error,
+    }
+    if limited.strips:
+        out["interference_strips"] = [{"cables": [i + 1, j + 1], "area": g.area} for (i, j), g in limited.strips]
+    if limited.notes:
+        out["limits_notes"] = limited.notes
+    return out
+
+
+def _limits_lines(limited) -> list:
+    pairs = ", ".join(f"{i}-{j}" for i, j in limited.interfering_pairs())
+    lines = [f"interference: cables {pairs or 'none'} meet inside; interference-free area "
+             f"{limited.interference_free_area:.10g} m² ({limited.interference_region.regions} region(s), "
+             f"{limited.interference_region.how})"]
+    if limited.collision_free_area is not None:
+        cables = sorted({ph.cable + 1 for ph, _ in limited.forbidden})
+        lines.append(f"collisions: cables {', '.join(map(str, cables)) or 'none'} can cut a body here; collision-free area "
+                     f"{limited.collision_free_area:.10g} m²")
+    if limited.length_limited_area is not None:
+        lines.append(f"length-limited area {limited.length_limited_area:.10g} m²")
+    lines.append(f"all limits: {limited.limited_area:.10g} m²")
+    return lines + limited.notes
+
+
 # -- parser ---------------------------------------------------------------------------
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cdpr-design", description="Design cable robots around their exact wrench-closure workspace.")
@@ -463,6 +606,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--poses", metavar="FILE.csv", help="CSV with columns x,y,z[,roll,pitch,yaw]")
     p.add_argument("--out", metavar="OUT.csv", help="write the poses with wrench_closure and margin columns")
     p.add_argument("--json", action="store_true")
+    _limits_flags(p, lengths=False)
     p.set_defaults(func=cmd_check)
 
     p = sub.add_parser("slice", help="trace the exact boundary of a cross-section of the WCW")
@@ -473,6 +617,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--prune", action="store_true", help="prune curves first (faster for m >= 10, see docs)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
+    _limits_flags(p)
     p.set_defaults(func=cmd_slice)
 
     p = sub.add_parser("volume", help="volume and shape of the WCW over an orientation set")
@@ -489,6 +634,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--slices-out", metavar="FILE.parquet", help="boundary points of every cross-section")
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
+    _limits_flags(p)
     p.set_defaults(func=cmd_volume)
 
     p = sub.add_parser("demo", help="closure, an exact cross-section and the workspace of a bundled robot")

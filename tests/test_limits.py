@@ -264,9 +264,8 @@ def _flood_reference(robot, R, z, xs, ys, tol):
     Rb, A = robot.platform @ R.T, robot.base
     blocked = {0: np.zeros((len(xs) - 1, len(ys)), bool), 1: np.zeros((len(xs), len(ys) - 1), bool)}
     for i, j in combinations(range(robot.m), 2):
-        def det(p):
-            M = np.stack([np.broadcast_to(A[j] - A[i], p.shape), p + Rb[i] - A[i], p + Rb[j] - A[i]], axis=-1)
-            return np.linalg.det(M)
+        def det(p):  # the triple product of the four end points, expanded here
+            return np.einsum("k,nk->n", A[j] - A[i], np.cross(p + Rb[i] - A[i], p + Rb[j] - A[i]))
         D = det(P).reshape(X.shape)
         for axis in (0, 1):
             a = D[:-1] if axis == 0 else D[:, :-1]
@@ -307,18 +306,18 @@ def test_interference_free_area_against_a_grid_flood_fill():
     sl = trace_slice(robot, z, TILT)
     ls = limit_section(robot, sl)
     hx, hy = 2e-5, 2e-4
-    xs = np.concatenate([np.arange(0.2, 0.955, 1e-3), np.arange(0.955, 0.975, hx)])
-    ys = np.arange(0.8, 0.96, hy)
+    xs = np.concatenate([np.arange(0.2, 0.955, 2e-3), np.arange(0.955, 0.975, hx)])
+    ys = np.arange(0.86, 0.96, hy)
     X, Y, inside, labels = _flood_reference(robot, TILT, z, xs, ys, 1e-9 * robot.length_scale)
     wx = np.gradient(xs)
     cell = wx[:, None] * hy * np.ones_like(X)
-    k = np.unravel_index(np.argmin((X - 0.5) ** 2 + (Y - 0.85) ** 2), X.shape)  # in the main region
+    k = np.unravel_index(np.argmin((X - 0.5) ** 2 + (Y - 0.87) ** 2), X.shape)  # in the main region
     assert inside[k]
     fine = X > 0.956
     lost_ref = (cell * (inside & (labels != labels[k]) & fine)).sum()
     lost = ls.wcw_area - ls.interference_free_area
     slivers = geometry(record(0, sl)).difference(ls.interference_region.geometry)
-    assert slivers.bounds[0] > 0.956 and slivers.bounds[2] < 0.975 and slivers.bounds[1] > 0.8
+    assert slivers.bounds[0] > 0.956 and slivers.bounds[2] < 0.975 and slivers.bounds[1] > 0.86
     # the grid errs by about half a cell across the slivers' boundary: long sides in x, ends in y
     bar = sum(max(hx * abs(b[3] - b[1]), 0) + hy * abs(b[2] - b[0]) for b in
               (p.bounds for p in getattr(slivers, "geoms", [slivers])))
@@ -326,10 +325,10 @@ def test_interference_free_area_against_a_grid_flood_fill():
 
 
 def test_strips_against_brute_force_and_monte_carlo():
-    """Radius 0.5 mm: inside a strip polygon the cables are within 2 r, outside they are not
+    """Radius 1 mm: inside a strip polygon the cables are within 2 r, outside they are not
     (except next to the polygon's boundary); the strip's area against Monte Carlo."""
     robot = Robot.named(CROSS)
-    r, z = 5e-4, 0.8
+    r, z = 1e-3, 0.8
     strips = interference_strips(robot, z, r, TILT)
     assert strips
     from cdpr_design.section.trace import default_bounds
