@@ -71,7 +71,11 @@ def cable_lengths(robot, positions, rotation=None) -> np.ndarray:
     R = as_rotation(np.eye(3) if rotation is None else rotation)
     p = np.atleast_2d(np.asarray(positions, dtype=float))
     a = robot.base - robot.platform @ R.T
-    return np.linalg.norm(a[None] - p[:, None], axis=-1)
+    out = np.empty((len(p), robot.m))
+    for i in range(robot.m):  # one cable at a time: no (n, m, 3) temporary
+        d = p - a[i]
+        out[:, i] = np.sqrt(np.einsum("nk,nk->n", d, d))
+    return out
 
 
 def length_ok(robot, positions, rotation=None, lengths=None) -> np.ndarray:

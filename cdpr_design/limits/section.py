@@ -128,8 +128,11 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
         if interference:
             sets = interference_sets(robot, R)
             segments += interference_segments(robot, z, R, bounds, sets)
-            if r > 0:
-                strips += interference_strips(robot, z, r, R, bounds, sets)
+            if r > 0 and not geom.is_empty:  # only where the WCW is: its bounding box, grown by 4 r
+                gx0, gy0, gx1, gy1 = geom.bounds
+                box = (max(bounds[0], gx0 - 4 * r), min(bounds[1], gx1 + 4 * r),
+                       max(bounds[2], gy0 - 4 * r), min(bounds[3], gy1 + 4 * r))
+                strips += interference_strips(robot, z, r, R, box, sets)
         if collisions:
             forbidden += forbidden_polygons(robot, z, R, bounds, collision_polyhedra(robot, R))
         if L is not None:

@@ -139,21 +139,24 @@ def limited_volumes(robot, rotation=None, *, tol: float = 1e-3, radius: float = 
         if z not in values:
             rec = tracer.get([(0, z)])[0]
             if rec.area <= 0:
-                values[z] = np.zeros(len(KEYS))
+                values[z] = np.zeros(2 * len(KEYS) - 1)
             else:
                 ls = limit_section(robot, rec, R, radius=r, lengths=L, home=home)
                 a = rec.area
-                values[z] = np.array([a, ls.interference_free_area,
-                                      a if ls.collision_free_area is None else ls.collision_free_area,
-                                      a if ls.length_limited_area is None else ls.length_limited_area,
-                                      ls.limited_area])
+                kept = np.array([a, ls.interference_free_area,
+                                 a if ls.collision_free_area is None else ls.collision_free_area,
+                                 a if ls.length_limited_area is None else ls.length_limited_area,
+                                 ls.limited_area])
+                values[z] = np.concatenate([kept, a - kept[1:]])  # areas, then what each limit removes
         return values[z].copy()
 
-    total, err, nodes = simpson(tracer, [0], pieces, tol, integrand)
-    # what each limit removes, on the same nodes, taken from the evaluator's volume (which
-    # brackets the WCW's changes of type): the quadrature's errors at those kinks cancel
+    # the areas drive the refinement (each to tol of its own volume); what each limit
+    # removes is integrated on the same nodes, with its own error estimate
+    total, err, nodes = simpson(tracer, [0], pieces, tol, integrand, drive=len(KEYS))
+    # ... and taken from the evaluator's volume (which brackets the WCW's changes of type,
+    # where a plain quadrature's error estimate fails; the removed areas' kinks remain)
     vols, errs = {"wcw": float(ws.volume)}, {"wcw": float(ws.volume_error)}
-    for k, key in enumerate(KEYS[1:], start=1):
-        vols[key] = max(float(ws.volume - (total[0] - total[k])), 0.0) if applies[key] else None
-        errs[key] = float(ws.volume_error + err[0] + err[k])
+    for k, key in enumerate(KEYS[1:], start=len(KEYS)):
+        vols[key] = max(float(ws.volume - total[k]), 0.0) if applies[key] else None
+        errs[key] = float(ws.volume_error + err[k])
     return LimitedVolumes(float(ws.volume), vols, errs, (lo, hi), len(nodes), r, time.perf_counter() - t0)
