@@ -25,7 +25,7 @@ def draw_limited_section(ax, slice_, limited, title: str | None = None) -> None:
         if part.is_empty:
             continue
         x, y = part.exterior.xy
-        ax.plot(x, y, lw=1.0, ls="--", color="#4c72b0", label="interference-free region (home)" if k == 0 else None)
+        ax.fill(x, y, color="#4c72b0", alpha=0.22, lw=0, label="interference-free region (home)" if k == 0 else None)
     seen = set()
     for (i, j), g in limited.strips:
         for part in getattr(g, "geoms", [g]):
