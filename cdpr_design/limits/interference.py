@@ -377,7 +377,11 @@ def interference_strips(robot, z: float, radius: float, rotation=None, bounds=No
     vertex bisected onto dist = 2 r along its grid edge to 2**-40 of a step.  Between
     vertices the boundary is a chord: its distance to the exact conic pieces is below
     h² κ / 8 for a step h and curvature κ; features narrower than a grid step can be
-    missed.  Pairs with a shared end point are not thickened (they always touch there).
+    missed.  Pairs with a shared end point are not thickened (they always touch there);
+    "rays" pairs (trapezoid legs) are gridded in a window about where their rays cross
+    the plane, doubled until the cables are apart on its border.  A grid holds at most
+    ``STRIP_MAX_POINTS`` points (the step grows beyond): at the one height where a pair's
+    plane is horizontal (a flat face), a long thin strip can then be coarser than r.
 
     Returns
     -------
@@ -421,8 +425,16 @@ def interference_strips(robot, z: float, radius: float, rotation=None, bounds=No
                 across = np.array([n[0], n[1]]) / nxy
                 origin = -level / nxy * across  # n_xy . x + level = 0
                 half = band / nxy
-        else:  # rays: thicken around the whole box
-            origin = None
+        else:  # rays: a window about where they cross this plane, grown until its border is clear
+            window = _ray_window(s, A[i], Rb[i], A[j], Rb[j], float(z), r, bounds)
+            if window is None:
+                continue
+            geom = _strip_grid(robot, A[i], Rb[i], A[j], Rb[j], float(z), r, window, None, None, None, None)
+            if geom is not None and not geom.is_empty:
+                geom = geom.intersection(box)
+                if not geom.is_empty and geom.area > 0:
+                    out.append(((i, j), geom))
+            continue
         geom = _strip_grid(robot, A[i], Rb[i], A[j], Rb[j], float(z), r, bounds, origin,
                            None if origin is None else along, None if origin is None else across,
                            None if origin is None else half)
@@ -431,6 +443,43 @@ def interference_strips(robot, z: float, radius: float, rotation=None, bounds=No
             if not geom.is_empty and geom.area > 0:
                 out.append(((i, j), geom))
     return out
+
+
+def _ray_window(s, Ai, Rbi, Aj, Rbj, z, r, bounds):
+    """Box about the points where a pair's rays cross the plane z (their thickening lies
+    about them), doubled until the distance exceeds 2 r on its border; None when the rays
+    miss the plane (or the bounds) and the cables are apart there."""
+    xmin, xmax, ymin, ymax = bounds
+    size = max(xmax - xmin, ymax - ymin)
+    far = (xmin - 100 * size, xmax + 100 * size, ymin - 100 * size, ymax + 100 * size)
+    pts = []
+    for apex, (e1, e2) in zip(s.apexes, s.edges):
+        piece = _wedge_section(apex, e1, e2, z, far, 0.0)
+        if piece is not None and np.all(np.isfinite(piece.points)):
+            pts.append(piece.points)
+        if xmin <= apex[0] <= xmax and ymin <= apex[1] <= ymax:  # a ray's end just off the plane
+            pts.append(apex[None, :2])
+    if not pts:
+        return None
+    pts = np.concatenate(pts)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    w = 16 * r
+    reach = 2 * max(xmax - xmin, ymax - ymin) + float(np.max(np.abs(pts - [xmin, ymin])))
+    while True:
+        win = (max(xmin, lo[0] - w), min(xmax, hi[0] + w), max(ymin, lo[1] - w), min(ymax, hi[1] + w))
+        if win[0] >= win[1] or win[2] >= win[3]:
+            if w > reach:
+                return None
+            w *= 2
+            continue
+        t = np.linspace(0, 1, 257)
+        border = np.concatenate([np.column_stack([win[0] + t * (win[1] - win[0]), np.full_like(t, y)]) for y in win[2:]] +
+                                [np.column_stack([np.full_like(t, x), win[2] + t * (win[3] - win[2])]) for x in win[:2]])
+        p = np.column_stack([border, np.full(len(border), z)])
+        clear = np.all(segment_distance(Ai, p + Rbi, Aj, p + Rbj) > 2 * r)
+        if clear or win == bounds:
+            return win
+        w *= 2
 
 
 def _strip_grid(robot, Ai, Rbi, Aj, Rbj, z, r, bounds, origin, along, across, half):
