@@ -538,3 +538,40 @@ def test_api_bad_values():
         annuli(robot, 0.5, None, [[0, 1]] * 7)
     with pytest.raises(InputError, match="cable 2: expected finite 0 <= L_min <= L_max"):
         annuli(robot, 0.5, None, [[0, 1], [2, 1]] + [[0, 1]] * 6)
+
+
+# -- task boxes ------------------------------------------------------------------------------
+def test_task_box_limits_against_sampling():
+    """A task box meets a pair's touching set iff sampled points of the wedges fall in it
+    (the brute-force distance confirms they touch there); collisions and lengths against
+    dense samples of the box."""
+    from cdpr_design.limits import length_ok
+    from cdpr_design.limits.taskbox import task_box_limits
+
+    R = rpy(10, -10, 10)
+    rng = np.random.default_rng(13)
+    for box in ([-0.5, 0.5, -0.5, 0.5, 2.5, 3.5], [1.5, 3.0, -1.0, 0.5, 2.0, 3.0], [-3.0, -2.0, 1.5, 2.5, 1.0, 2.0],
+                [-3.6, -2.8, -3.2, -2.4, 2.8, 3.2]):
+        lo, hi = np.array(box[0::2]), np.array(box[1::2])
+        got = task_box_limits(IP2, box, R, lengths=[1.5, 6.5])
+        # the cross-section method at 41 heights through the box, each hit confirmed by the
+        # brute-force distance at a point of the segment inside the box
+        want = set()
+        rect = shapely.box(lo[0], lo[1], hi[0], hi[1])
+        for z in np.linspace(lo[2], hi[2], 41):
+            for g in interference_segments(IP2, z, R):
+                if g.kind != "segment":
+                    continue
+                piece = shapely.LineString(g.points).intersection(rect)
+                if piece.is_empty or piece.length == 0:
+                    continue
+                c = np.array(piece.interpolate(0.5, normalized=True).coords[0])
+                assert cable_gap(IP2, R, *g.cables, np.array([[*c, z]]))[0] < 1e-9 * IP2.length_scale
+                want.add((g.cables[0] + 1, g.cables[1] + 1))
+        assert set(got.interference) == want, (box, got.interference, want)
+        p = rng.uniform(lo, hi, (20000, 3))
+        p = np.vstack([p, [[x, y, z] for x in lo[:1].tolist() + hi[:1].tolist() for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]])
+        bad_len = sorted(set(np.flatnonzero(~np.all(length_ok(IP2, p, R, [1.5, 6.5]), axis=0)) + 1))
+        assert got.lengths == bad_len
+        cut = sorted(set(np.flatnonzero(collides(IP2, p, R).any(axis=0)) + 1))
+        assert sorted({c for c, _ in got.collisions}) == cut

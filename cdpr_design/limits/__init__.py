@@ -9,16 +9,18 @@ interference and unilateral forces (the WCW).  One module per concept:
 * :mod:`.lengths`: length ranges (spherical shells, annuli; exact circle areas).
 * :mod:`.regions`: connected regions of a cut cross-section, the one holding a home pose.
 * :mod:`.section`: a traced cross-section cut by all of them; :mod:`.volume`: over z.
+* :mod:`.taskbox`: whether a task box is free of them (exact LPs and ball tests).
 """
 
 from .collisions import collides, collision_polyhedra, forbidden_polygons
 from .interference import interference_segments, interference_sets, interference_strips, interfering_pairs, pair_distance
 from .lengths import annuli, cable_lengths, length_ok, limited_area
 from .section import LimitedSection, limit_section
+from .taskbox import TaskBoxLimits, task_box_limits
 
 __all__ = [
     "interference_sets", "interference_segments", "interference_strips", "interfering_pairs", "pair_distance",
     "collision_polyhedra", "forbidden_polygons", "collides",
     "annuli", "cable_lengths", "length_ok", "limited_area",
-    "limit_section", "LimitedSection",
+    "limit_section", "LimitedSection", "task_box_limits", "TaskBoxLimits",
 ]
