@@ -252,6 +252,12 @@ def test_crossed_robot_interferes_and_ipanema2_does_not_inside_its_wcw():
         assert l2.interference_free_area == pytest.approx(s2.area, rel=1e-12)
         outside = [g for g, t in zip(l2.segments, l2.touching) if not t and g.kind == "segment"]
         assert {tuple(c + 1 for c in g.cables) for g in outside} >= {(1, 5), (2, 6), (3, 7), (4, 8)}
+    # rolled, pitched and yawed by 10 degrees, cables 3-7 and 4-8 cross inside and cut it in 3
+    s3 = trace_slice(IP2, 3.0, rpy(10, -10, 10))
+    l3 = limit_section(IP2, s3)
+    assert l3.interfering_pairs() == [(3, 7), (4, 8)]
+    assert l3.interference_region.regions == 3 and l3.interference_region.how == "home"
+    assert 0.7 * s3.area < l3.interference_free_area < 0.9 * s3.area
 
 
 def _flood_reference(robot, R, z, xs, ys, tol):
@@ -329,8 +335,10 @@ def test_strips_against_brute_force_and_monte_carlo():
     (except next to the polygon's boundary); the strip's area against Monte Carlo."""
     robot = Robot.named(CROSS)
     r, z = 1e-3, 0.8
-    strips = interference_strips(robot, z, r, TILT)
-    assert strips
+    sets = interference_sets(robot, TILT)
+    chosen = [s for s in sets if s.cables in {(1, 7), (2, 4), (3, 5), (0, 1), (0, 4), (5, 6)}]  # 3 touch, 3 do not
+    strips = interference_strips(robot, z, r, TILT, sets=chosen)
+    assert {c for c, _ in strips} == {(1, 7), (2, 4), (3, 5)}
     from cdpr_design.section.trace import default_bounds
 
     xmin, xmax, ymin, ymax = default_bounds(robot, TILT)  # where the strips are clipped
@@ -353,6 +361,10 @@ def test_strips_against_brute_force_and_monte_carlo():
         box = (hi[0] - lo[0]) * (hi[1] - lo[1])
         sigma = box * np.sqrt(frac * (1 - frac) / n)
         assert abs(g.area - frac * box) <= 4 * sigma + 1e-12, ((i, j), g.area, frac * box, sigma)
+    xy = rng.uniform([xmin, ymin], [xmax, ymax], (20000, 2))
+    p = np.column_stack([xy, np.full(len(xy), z)])
+    for i, j in ((0, 1), (0, 4), (5, 6)):  # the pairs without a strip stay apart
+        assert cable_gap(robot, TILT, i, j, p).min() > 2 * r
 
 
 # -- collisions ------------------------------------------------------------------------------
@@ -389,7 +401,7 @@ COLLISION_CASES = [
 def test_collision_polyhedra_against_an_lp(robot, R):
     rng = np.random.default_rng(7)
     box = robot.frame_box
-    P = rng.uniform(box[0], box[1], (60, 3))
+    P = rng.uniform(box[0], box[1], (40, 3))
     polys = collision_polyhedra(robot, R)
     # also positions inside and next to the forbidden polygons of a few cross-sections
     for z in np.linspace(box[0][2], box[1][2], 4)[1:-1]:

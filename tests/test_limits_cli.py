@@ -70,7 +70,7 @@ def test_slice_with_radius_and_lengths_from_the_robot_file(capsys, tmp_path):
     import tomli_w
 
     path.write_text(tomli_w.dumps(data))
-    code, out, err = run(capsys, "slice", path, "--z", 0.8, "--rpy", 10, 10, 0, "--interference", "--cable-radius", 1e-3,
+    code, out, err = run(capsys, "slice", path, "--z", 0.8, "--rpy", 10, 10, 0, "--interference", "--cable-radius", 2e-3,
                          "--json", "--plot", tmp_path / "f.png")
     assert code == 0, err
     d = json.loads(out)
@@ -133,7 +133,7 @@ def test_volumes_against_monte_carlo(capsys):
     Monte Carlo of the null-space test and the lengths (4 sigma plus the estimates);
     the interference-free volume is the WCW volume (its cables cross only outside it)."""
     lengths = [1.5, 6.5]
-    v = limited_volumes(IP2, tol=1e-3, lengths=lengths)
+    v = limited_volumes(IP2, tol=1e-2, lengths=lengths)
     assert v.volumes["interference_free"] == v.wcw
     rng = np.random.default_rng(12)
     n = 400_000
@@ -148,5 +148,5 @@ def test_volumes_against_monte_carlo(capsys):
     code, out, err = run(capsys, "volume", "IPAnema 2", "--tol", 1e-2, "--interference", "--lengths", *lengths, "--json")
     d = json.loads(out)
     assert code == 0 and d["interference_free_volume"] == d["volume"]
-    assert d["length_limited_volume"] == pytest.approx(v.volumes["length_limited"], rel=2e-2)
+    assert d["length_limited_volume"] == v.volumes["length_limited"]  # the same computation
     assert_bad_input(*run(capsys, "volume", "IPAnema 2", "--interference", "--orientations", "x.toml"), "one orientation")

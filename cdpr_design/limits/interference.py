@@ -505,10 +505,28 @@ def _strip_grid(robot, Ai, Rbi, Aj, Rbj, z, r, bounds, origin, along, across, ha
         nt, ns = max(int(nt / grow), 3), max(int(ns / grow), 3)
     ts, ss = np.linspace(t_lo, t_hi, nt), np.linspace(s_lo, s_hi, ns)
 
+    ai, aj = Ai - Rbi, Aj - Rbj
+    normal = np.cross(Rbj - Rbi, Aj - Ai)
+    offset = float((Aj - Ai) @ np.cross(Rbi - Ai, Rbj - Ai))
+
     def excess(t, s):
+        """dist - 2 r where the lines' distance (a lower bound) allows a touch, else that bound - 2 r
+        (same sign, cheaper)."""
         xy = origin + t[..., None] * along + s[..., None] * across
-        p = np.concatenate([xy, np.full(xy.shape[:-1] + (1,), z)], axis=-1)
-        return segment_distance(Ai, p + Rbi, Aj, p + Rbj) - 2.0 * r
+        p = np.concatenate([xy, np.full(xy.shape[:-1] + (1,), z)], axis=-1).reshape(-1, 3)
+        u, v = p - ai, p - aj
+        cx = u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1]
+        cy = u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2]
+        cz = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            bound = np.abs(p @ normal + offset) / np.sqrt(cx * cx + cy * cy + cz * cz)
+        bound = np.where(np.isfinite(bound), bound, 0.0)
+        out = bound - 2.0 * r
+        near = np.flatnonzero(out <= 0)
+        if len(near):
+            q = p[near]
+            out[near] = segment_distance(Ai, q + Rbi, Aj, q + Rbj) - 2.0 * r
+        return out.reshape(xy.shape[:-1])
 
     T, S = np.meshgrid(ts, ss)
     F = excess(T, S)
