@@ -366,7 +366,7 @@ STRIP_BISECTIONS = 40
 STRIP_MAX_POINTS = 400_000
 
 
-def interference_strips(robot, z: float, radius: float, rotation=None, bounds=None, sets=None) -> list:
+def interference_strips(robot, z: float, radius: float, rotation=None, bounds=None, sets=None, within=None) -> list:
     """Cross-sections at height ``z`` of every pair's thickened touching set
     ``{p : dist(cable_i, cable_j) <= 2 radius}``, as shapely polygons clipped to ``bounds``.
 
@@ -382,6 +382,8 @@ def interference_strips(robot, z: float, radius: float, rotation=None, bounds=No
     the plane, doubled until the cables are apart on its border.  A grid holds at most
     ``STRIP_MAX_POINTS`` points (the step grows beyond): at the one height where a pair's
     plane is horizontal (a flat face), a long thin strip can then be coarser than r.
+    ``within`` (a shapely geometry, e.g. the WCW cross-section) restricts the work to the
+    part of each band that meets it (strips elsewhere are not returned).
 
     Returns
     -------
@@ -410,6 +412,7 @@ def interference_strips(robot, z: float, radius: float, rotation=None, bounds=No
             out.append(((i, j), box))
             continue
         a_i, a_j = A[i] - Rb[i], A[j] - Rb[j]
+        extent = None
         if s.kind == "wedges":
             M = max(float(np.linalg.norm(np.cross(c - a_i, c - a_j))) for c in corners)
             n = s.normal
@@ -419,15 +422,27 @@ def interference_strips(robot, z: float, radius: float, rotation=None, bounds=No
             if nxy <= PARALLEL_TOL * np.linalg.norm(n):
                 if abs(level) > band:
                     continue
-                origin, along, across, half, length = None, None, None, None, None
+                origin, along, across, half = None, None, None, None
             else:
                 along = np.array([-n[1], n[0]]) / nxy
                 across = np.array([n[0], n[1]]) / nxy
                 origin = -level / nxy * across  # n_xy . x + level = 0
                 half = band / nxy
+                if within is not None:  # only the part of the band that meets the region
+                    t = (_box(bounds) - origin) @ along
+                    ends = [origin + t.min() * along, origin + t.max() * along]
+                    strip = shapely.Polygon([ends[0] - half * across, ends[1] - half * across,
+                                             ends[1] + half * across, ends[0] + half * across])
+                    part = strip.intersection(within)
+                    if part.is_empty or part.area == 0:
+                        continue
+                    xy = np.concatenate([np.asarray(g.exterior.coords) for g in getattr(part, "geoms", [part])
+                                         if g.geom_type == "Polygon"])
+                    extent = (float(((xy - origin) @ along).min()), float(((xy - origin) @ along).max()),
+                              max(-half, float(((xy - origin) @ across).min())), min(half, float(((xy - origin) @ across).max())))
         else:  # rays: a window about where they cross this plane, grown until its border is clear
             window = _ray_window(s, A[i], Rb[i], A[j], Rb[j], float(z), r, bounds)
-            if window is None:
+            if window is None or (within is not None and not shapely.box(window[0], window[2], window[1], window[3]).intersects(within)):
                 continue
             geom = _strip_grid(robot, A[i], Rb[i], A[j], Rb[j], float(z), r, window, None, None, None, None)
             if geom is not None and not geom.is_empty:
@@ -437,7 +452,7 @@ def interference_strips(robot, z: float, radius: float, rotation=None, bounds=No
             continue
         geom = _strip_grid(robot, A[i], Rb[i], A[j], Rb[j], float(z), r, bounds, origin,
                            None if origin is None else along, None if origin is None else across,
-                           None if origin is None else half)
+                           None if origin is None else half, extent)
         if geom is not None and not geom.is_empty:
             geom = geom.intersection(box)
             if not geom.is_empty and geom.area > 0:
@@ -482,7 +497,7 @@ def _ray_window(s, Ai, Rbi, Aj, Rbj, z, r, bounds):
         w *= 2
 
 
-def _strip_grid(robot, Ai, Rbi, Aj, Rbj, z, r, bounds, origin, along, across, half):
+def _strip_grid(robot, Ai, Rbi, Aj, Rbj, z, r, bounds, origin, along, across, half, extent=None):
     """The region dist <= 2 r in the plane z on a grid (world box, or a band about a line)."""
     import shapely
     from contourpy import contour_generator
@@ -492,6 +507,8 @@ def _strip_grid(robot, Ai, Rbi, Aj, Rbj, z, r, bounds, origin, along, across, ha
         origin = np.array([xmin, ymin])
         along, across = np.array([1.0, 0.0]), np.array([0.0, 1.0])
         t_lo, t_hi, s_lo, s_hi = 0.0, xmax - xmin, 0.0, ymax - ymin
+    elif extent is not None:  # a given part of the band
+        t_lo, t_hi, s_lo, s_hi = extent
     else:  # the band's extent along the line, inside the box
         rel = _box(bounds) - origin
         t = rel @ along

@@ -124,6 +124,7 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
         return max(0.0, exact - (poly_area - kept_poly_area))
 
     segments, strips, forbidden, rings = [], [], [], []
+    has_bodies = False
     for R in Rs:
         if interference:
             sets = interference_sets(robot, R)
@@ -132,9 +133,11 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
                 gx0, gy0, gx1, gy1 = geom.bounds
                 box = (max(bounds[0], gx0 - 4 * r), min(bounds[1], gx1 + 4 * r),
                        max(bounds[2], gy0 - 4 * r), min(bounds[3], gy1 + 4 * r))
-                strips += interference_strips(robot, z, r, R, box, sets)
+                strips += interference_strips(robot, z, r, R, box, sets, within=geom)
         if collisions:
-            forbidden += forbidden_polygons(robot, z, R, bounds, collision_polyhedra(robot, R))
+            polyhedra = collision_polyhedra(robot, R)
+            has_bodies = has_bodies or bool(polyhedra)
+            forbidden += forbidden_polygons(robot, z, R, bounds, polyhedra)
         if L is not None:
             rings += annuli(robot, z, R, L)
     touching = tuple(bool(s.kind == "everywhere" or (not geom.is_empty and _shape(s).intersects(geom))) for s in segments)
@@ -151,7 +154,6 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
     region = pick(geom, split(geom, cuts, removed_interference), home_xy)
     free_area = corrected(region.geometry.area) if not region.geometry.is_empty else 0.0
     removed_bodies = shapely.union_all([shapely.Polygon(p) for _, p in forbidden]) if forbidden else None
-    has_bodies = collisions and bool(collision_polyhedra(robot, Rs[0])) if collisions else False
     coll_area = None
     if has_bodies:
         creg = pick(geom, split(geom, (), removed_bodies), home_xy)
