@@ -135,6 +135,7 @@ def _check_poses(robot, poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def cmd_check(args) -> int:
     robot = _robot(args.robot)
+    _limits_args(args)
     if (args.pose is None) == (args.poses is None):
         raise InputError("check: give exactly one of --pose X Y Z or --poses FILE.csv")
     if args.pose is not None:
@@ -528,7 +529,6 @@ def _check_interference(robot, poses: np.ndarray, args):
     """Per pose, the 1-based cable pairs that touch; None without --interference."""
     if not args.interference:
         return None
-    _limits_args(args)
     from itertools import combinations
 
     from .limits import interfering_pairs

@@ -114,6 +114,7 @@ def test_bad_limits_input_exit_2_without_output(capsys, tmp_path):
     assert_bad_input(*run(capsys, "slice", CROSS, "--z", 0.5, "--cable-radius", 0.01), "go with --interference")
     assert_bad_input(*run(capsys, "check", CROSS, "--pose", 0.5, 0.5, 0.5, "--interference", "--cable-radius", -1),
                      "--cable-radius")
+    assert_bad_input(*run(capsys, "check", CROSS, "--pose", 0.5, 0.5, 0.5, "--cable-radius", 0.01), "go with --interference")
     data = Robot.named(CROSS).to_dict()
     for c in data["cable"]:
         c["length"] = [0.3, 1.2]
