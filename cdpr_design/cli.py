@@ -298,7 +298,7 @@ def cmd_slice(args) -> int:
     if args.json:
         out = _slice_json(robot, sl)
         if limited is not None:
-            out.update(_limits_json(limited))
+            out.update(limited.summary())
         print(json.dumps(out))
         return 0
     print(f"{robot.name}: cross-section at z = {args.z:g} m, rpy {tuple(args.rpy or (0.0, 0.0, 0.0))} deg")
@@ -312,7 +312,7 @@ def cmd_slice(args) -> int:
     if sl.touches_bounds:
         print("  the cross-section reaches the bounds: the area is that of its part inside them")
     if limited is not None:
-        for line in _limits_lines(limited):
+        for line in limited.lines():
             print("  " + line)
     print(f"  {sl.arrangement.n_components} distinct curves, {len(sl.arrangement.intersections)} special points, {sl.seconds:.3f} s")
     if args.plot:
@@ -545,49 +545,6 @@ def _check_interference(robot, poses: np.ndarray, args):
         for row, k in zip(hit, sel):
             out[k] = [pairs[n] for n in np.flatnonzero(row)]
     return out
-
-
-def _limits_json(limited) -> dict:
-    """The ``--interference`` keys of ``slice --json`` (cables numbered from 1)."""
-    def seg(s):
-        d = {"cables": [s.cables[0] + 1, s.cables[1] + 1], "points": np.round(s.points, 12).tolist()}
-        if s.kind != "segment":
-            d["kind"] = s.kind
-        return d
-
-    out = {
-        "interference": [seg(s) for s in limited.inside_segments],
-        "interference_free_area": limited.interference_free_area,
-        "interference_regions": limited.interference_region.regions,
-        "interference_region": limited.interference_region.how,
-        "interference_home": list(limited.interference_region.home) if limited.interference_region.home else None,
-        "collisions": [{"cable": ph.cable + 1, "body": ph.body, "points": np.round(poly, 12).tolist()}
-                       for ph, poly in limited.forbidden],
-        "collision_free_area": limited.collision_free_area,
-        "length_limited_area": limited.length_limited_area,
-        "limited_area": limited.limited_area,
-        "limits_area_error": limited.area_error,
-    }
-    if limited.strips:
-        out["interference_strips"] = [{"cables": [i + 1, j + 1], "area": g.area} for (i, j), g in limited.strips]
-    if limited.notes:
-        out["limits_notes"] = limited.notes
-    return out
-
-
-def _limits_lines(limited) -> list:
-    pairs = ", ".join(f"{i}-{j}" for i, j in limited.interfering_pairs())
-    lines = [f"interference: cables {pairs or 'none'} meet inside; interference-free area "
-             f"{limited.interference_free_area:.10g} m² ({limited.interference_region.regions} region(s), "
-             f"{limited.interference_region.how})"]
-    if limited.collision_free_area is not None:
-        cables = sorted({ph.cable + 1 for ph, _ in limited.forbidden})
-        lines.append(f"collisions: cables {', '.join(map(str, cables)) or 'none'} can cut a body here; collision-free area "
-                     f"{limited.collision_free_area:.10g} m²")
-    if limited.length_limited_area is not None:
-        lines.append(f"length-limited area {limited.length_limited_area:.10g} m²")
-    lines.append(f"all limits: {limited.limited_area:.10g} m²")
-    return lines + limited.notes
 
 
 # -- parser ---------------------------------------------------------------------------

@@ -63,6 +63,49 @@ class LimitedSection:
         """Cable pairs (1-based) whose segments meet the WCW cross-section."""
         return sorted({tuple(c + 1 for c in s.cables) for s in self.inside_segments})
 
+    def summary(self) -> dict:
+        """JSON-ready keys (``slice --interference --json``; cables numbered from 1)."""
+        def seg(s):
+            d = {"cables": [s.cables[0] + 1, s.cables[1] + 1], "points": np.round(s.points, 12).tolist()}
+            if s.kind != "segment":
+                d["kind"] = s.kind
+            return d
+
+        region = self.interference_region
+        out = {
+            "interference": [seg(s) for s in self.inside_segments],
+            "interference_free_area": self.interference_free_area,
+            "interference_regions": region.regions,
+            "interference_region": region.how,
+            "interference_home": list(region.home) if region.home else None,
+            "collisions": [{"cable": ph.cable + 1, "body": ph.body, "points": np.round(poly, 12).tolist()}
+                           for ph, poly in self.forbidden],
+            "collision_free_area": self.collision_free_area,
+            "length_limited_area": self.length_limited_area,
+            "limited_area": self.limited_area,
+            "limits_area_error": self.area_error,
+        }
+        if self.strips:
+            out["interference_strips"] = [{"cables": [i + 1, j + 1], "area": g.area} for (i, j), g in self.strips]
+        if self.notes:
+            out["limits_notes"] = list(self.notes)
+        return out
+
+    def lines(self) -> list:
+        """Human-readable lines (``slice --interference``)."""
+        pairs = ", ".join(f"{i}-{j}" for i, j in self.interfering_pairs())
+        region = self.interference_region
+        out = [f"interference: cables {pairs or 'none'} meet inside; interference-free area "
+               f"{self.interference_free_area:.10g} m² ({region.regions} region(s), {region.how})"]
+        if self.collision_free_area is not None:
+            cables = sorted({ph.cable + 1 for ph, _ in self.forbidden})
+            out.append(f"collisions: cables {', '.join(map(str, cables)) or 'none'} can cut a body here; "
+                       f"collision-free area {self.collision_free_area:.10g} m²")
+        if self.length_limited_area is not None:
+            out.append(f"length-limited area {self.length_limited_area:.10g} m²")
+        out.append(f"all limits: {self.limited_area:.10g} m²")
+        return out + list(self.notes)
+
 
 def _geometry(section):
     """(shapely geometry, exact area, z, rotations (n, 3, 3)) of a Slice or a SliceRecord."""
