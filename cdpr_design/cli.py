@@ -427,7 +427,7 @@ def cmd_best(args) -> int:
 def cmd_report(args) -> int:
     from .report.html import write_report
 
-    written = write_report(args.results, args.out, pdf=args.pdf)
+    written = write_report(args.results, args.out, pdf=args.pdf, storage=args.storage)
     for path in written:
         print(f"report written to {path}")
     return 0
@@ -519,6 +519,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("results", metavar="DIR", help="a study's results folder")
     p.add_argument("--out", metavar="FILE.html", help="report file to write (default: DIR/report.html)")
     p.add_argument("--pdf", action="store_true", help="also print the report to FILE.pdf with headless Chromium")
+    p.add_argument("--storage", metavar="URL", help="the study's RDB storage (optimise --storage), if not the folder's journal")
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("refine", help="polish a study's best trials with the exact volume gradient (L-BFGS-B)")

@@ -1,8 +1,9 @@
 """The data of a study report, read from a results folder only (no workspace is re-evaluated).
 
-Sources: ``study.toml``, the parquet trial log (``trials/``, ``slices/``) and, when the study
-used the embedded storage, the optuna journal ``study.journal`` (read only: trial states and
-parameter importances).  Every function here is pure apart from reading those files; the
+Sources: ``study.toml``, the parquet trial log (``trials/``, ``slices/``) and the study's
+optuna storage, read only (trial states and parameter importances): the journal
+``study.journal`` of the embedded storage, or the RDB URL (PostgreSQL) the study ran on
+(``load_report(folder, storage=URL)``, ``cdpr-design report DIR --storage URL``).  Every function here is pure apart from reading those files; the
 figures and the HTML are rendered from what they return (:mod:`.figures`, :mod:`.html`).
 """
 
@@ -13,13 +14,15 @@ import tomllib
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
 from ..errors import CdprError, InputError
 
 __all__ = ["ReportData", "DesignData", "load_report", "slice_areas", "slice_outlines", "best_so_far",
-           "best_per_m", "reason_summary", "trial_health", "study_progress", "journal_states", "param_importances"]
+           "best_per_m", "reason_summary", "trial_health", "study_progress", "journal_states", "param_importances",
+           "Importances", "importances", "open_storage_study"]
 
 #: Fewer complete trials (of one cable count) than this give no parameter importances.
 MIN_IMPORTANCE_TRIALS = 10
@@ -58,6 +61,8 @@ class ReportData:
     history: object = None  # DataFrame (best_so_far)
     importances: dict = field(default_factory=dict)  # m -> {param: importance}
     importance_note: str = ""
+    importance_method: str = ""  # "fANOVA" or "PED-ANOVA" (the fallback without scikit-learn), "" if none
+    storage: str = ""  # where the trial states come from: the journal file or the RDB URL (password hidden)
     per_m: object = None  # DataFrame (best_per_m) when the study has several cable counts
     reasons: object = None  # DataFrame (reason_summary)
     health: dict = field(default_factory=dict)  # trial_health
@@ -201,7 +206,7 @@ def trial_health(trials) -> dict:
             "timed_out": int(reason.str.contains("exceeded max_seconds").sum())}
 
 
-# -- the optuna journal ---------------------------------------------------------------
+# -- the optuna storage ---------------------------------------------------------------
 def _journal_study(folder: Path, name: str):
     """The study in ``study.journal`` (read only), or None without a journal."""
     path = folder / "study.journal"
@@ -218,6 +223,40 @@ def _journal_study(folder: Path, name: str):
         return None
 
 
+def _safe_url(url: str) -> str:
+    """The URL with its password replaced by ``***`` (for messages and the report)."""
+    try:
+        from sqlalchemy.engine import make_url
+
+        return make_url(url).render_as_string(hide_password=True)
+    except Exception:  # noqa: BLE001 - not a URL sqlalchemy parses: show it as given
+        return url
+
+
+def open_storage_study(url: str, name: str):
+    """The study ``name`` in the optuna RDB storage at ``url`` (e.g. PostgreSQL), read only.
+
+    Raises :class:`~cdpr_design.errors.InputError` naming ``--storage`` when the URL is not
+    an RDB URL, the database cannot be opened, or it holds no study of that name.
+    """
+    if not isinstance(url, str) or not url.startswith(("postgresql", "mysql", "sqlite")):
+        raise InputError(f"--storage: expected an RDB URL (postgresql://..., mysql://..., sqlite:///...), got {url!r}")
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    shown = _safe_url(url)
+    try:
+        storage = optuna.storages.RDBStorage(url, skip_table_creation=True, skip_compatibility_check=True)
+        names = [s.study_name for s in storage.get_all_studies()]
+    except Exception as exc:  # sqlalchemy raises many types for a bad URL, a refused connection, no tables
+        first = str(exc).splitlines()[0] if str(exc) else ""
+        raise InputError(f"--storage {shown}: cannot read the storage ({type(exc).__name__}: {first})") from None
+    if name not in names:
+        raise InputError(f"--storage {shown}: no study named {name!r} (the results folder's study.toml); "
+                         f"the storage holds {sorted(names) or 'no study'}")
+    return optuna.load_study(study_name=name, storage=storage)
+
+
 def journal_states(study) -> dict:
     """Trial counts by optuna state name (COMPLETE, RUNNING, FAIL, WAITING, ...)."""
     counts: dict = {}
@@ -226,23 +265,60 @@ def journal_states(study) -> dict:
     return counts
 
 
-def param_importances(study, config) -> tuple[dict, str]:
-    """PED-ANOVA importances of the volume per cable count: ({m: {param: importance}}, note).
+class Importances(NamedTuple):
+    """Parameter importances of a study: ``values`` {m: {param: importance}} (each sums to 1),
+    ``note`` (why some cable count has none, or ""), ``method`` ("fANOVA", "PED-ANOVA", or "")."""
 
-    How much each parameter decides whether a trial lands in the top
-    :data:`IMPORTANCE_QUANTILE` of volumes (optuna's evaluator; needs no scikit-learn).
-    Parameters of one cable count are named with its prefix, which selects its trials.
-    A cable count with fewer than :data:`MIN_IMPORTANCE_TRIALS` complete trials gets none;
-    the note says why.
+    values: dict
+    note: str
+    method: str
+
+
+#: Seed of fANOVA's random forest: the same study gives the same report.
+FANOVA_SEED = 0
+
+
+def _evaluator(method: str):
+    """(optuna importance evaluator, its name) for ``method`` "auto", "fanova" or "ped-anova".
+
+    "auto" is fANOVA (optuna's :class:`~optuna.importance.FanovaImportanceEvaluator`, a
+    random forest of scikit-learn) and falls back on PED-ANOVA when scikit-learn is missing.
+    """
+    import optuna
+
+    if method not in ("auto", "fanova", "ped-anova"):
+        raise InputError(f"importance method: expected 'auto', 'fanova' or 'ped-anova', got {method!r}")
+    if method in ("auto", "fanova"):
+        try:
+            import sklearn.ensemble  # noqa: F401 - fANOVA's forest
+        except ImportError:
+            if method == "fanova":
+                raise InputError("importance method 'fanova' needs scikit-learn (pip install scikit-learn)") from None
+        else:
+            return optuna.importance.FanovaImportanceEvaluator(seed=FANOVA_SEED), "fANOVA"
+    return optuna.importance.PedAnovaImportanceEvaluator(target_quantile=IMPORTANCE_QUANTILE), "PED-ANOVA"
+
+
+def importances(study, config, method: str = "auto") -> Importances:
+    """Importances of the design parameters for the volume, per cable count.
+
+    fANOVA (``method="auto"``, the default, or ``"fanova"``): the fraction of the
+    volume's variance over the design space that each parameter explains, from a random
+    forest fitted to the complete trials (needs scikit-learn; seeded by
+    :data:`FANOVA_SEED`).  PED-ANOVA (``"ped-anova"``, and the fallback of ``"auto"``
+    without scikit-learn): how much each parameter decides whether a trial lands in the
+    top :data:`IMPORTANCE_QUANTILE` of volumes.  Parameters of one cable count are named
+    with its prefix, which selects its trials.  A cable count with fewer than
+    :data:`MIN_IMPORTANCE_TRIALS` complete trials gets none; the note says why.
     """
     if study is None:
-        return {}, ("no optuna journal in the results folder (the study used another storage): "
-                    "importances need the study's parameter distributions")
+        return Importances({}, "no optuna journal in the results folder (the study used another storage: "
+                               "give it with --storage URL): importances need the study's parameter distributions", "")
     import optuna
     from optuna.trial import TrialState
 
     complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-    out, notes = {}, []
+    out, notes, used = {}, [], ""
     for m in config.cable_counts:
         prefix = config.param_prefix(m)
         mine = [t for t in complete if t.user_attrs.get("m") == m]
@@ -253,17 +329,27 @@ def param_importances(study, config) -> tuple[dict, str]:
         if len({round(t.values[0], 12) for t in mine}) < 2:
             notes.append(f"m = {m}: every trial scored the same volume, no parameter matters yet")
             continue
-        evaluator = optuna.importance.PedAnovaImportanceEvaluator(target_quantile=IMPORTANCE_QUANTILE)
-        with warnings.catch_warnings():  # it warns that low targets are good: hence -volume
+        evaluator, used = _evaluator(method)
+        # PED-ANOVA warns that low targets are good: hence -volume (fANOVA explains variance: sign-free)
+        target = (lambda t: t.values[0]) if used == "fANOVA" else (lambda t: -t.values[0])
+        with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
-            imp = optuna.importance.get_param_importances(study, evaluator=evaluator, params=params,
-                                                          target=lambda t: -t.values[0])
+            imp = optuna.importance.get_param_importances(study, evaluator=evaluator, params=params, target=target)
         out[m] = {k[len(prefix):]: float(v) for k, v in imp.items()}
-    return out, "; ".join(notes)
+    return Importances(out, "; ".join(notes), used)
 
 
-def study_progress(config, trials, states: dict | None, pruned: int = 0) -> dict:
+def param_importances(study, config) -> tuple[dict, str]:
+    """``(values, note)`` of :func:`importances` with its default method (fANOVA, else PED-ANOVA)."""
+    got = importances(study, config)
+    return got.values, got.note
+
+
+def study_progress(config, trials, states: dict | None, pruned: int = 0, source: str = "journal") -> dict:
     """How far the study is: complete trials against the study file's target (trials or hours).
+
+    ``states`` are the storage's trial counts (:func:`journal_states`) and ``source`` names
+    that storage in the text ("journal", or the RDB URL).
 
     Returns ``complete, target_trials, target_hours, hours (elapsed, first start to last end),
     fraction (0..1), running, failed, waiting, pruned, finished (bool), text``.
@@ -286,9 +372,9 @@ def study_progress(config, trials, states: dict | None, pruned: int = 0) -> dict
     if pruned:
         text += f"; {pruned} more pruned after their coarse evaluation (logged with its figures)"
     if states:
-        text += f"; journal: {running} running, {failed} failed, {waiting} waiting"
+        text += f"; {source}: {running} running, {failed} failed, {waiting} waiting"
     else:
-        text += "; no optuna journal here, running and failed trials unknown"
+        text += "; no optuna journal here (a study on PostgreSQL: --storage URL), running and failed trials unknown"
     text = ("finished: " if finished else "in progress: ") + text
     return {"complete": complete, "target_trials": config.trials, "target_hours": config.hours, "hours": hours,
             "fraction": fraction, "running": running, "failed": failed, "waiting": waiting, "pruned": pruned,
@@ -296,11 +382,13 @@ def study_progress(config, trials, states: dict | None, pruned: int = 0) -> dict
 
 
 # -- everything -----------------------------------------------------------------------
-def load_report(results) -> ReportData:
+def load_report(results, storage: str | None = None) -> ReportData:
     """Read a study's results folder into a :class:`ReportData`.
 
-    Raises :class:`~cdpr_design.errors.InputError` for a folder without ``study.toml`` or
-    without any complete trial.
+    ``storage`` is the optuna RDB URL the study ran on (``optimise --storage``); by
+    default the trial states come from the folder's journal, if any.  Raises
+    :class:`~cdpr_design.errors.InputError` for a folder without ``study.toml`` or without
+    any complete trial, and for a storage that cannot be read or lacks the study.
     """
     from ..design import log
     from ..design.best import best_design
@@ -317,11 +405,16 @@ def load_report(results) -> ReportData:
     trials = logged[logged["state"] == "COMPLETE"].reset_index(drop=True)
     if trials.empty:
         raise InputError(f"{folder}: no complete trial yet; run the study first (cdpr-design optimise)")
-    study = _journal_study(folder, config.name)
+    if storage is not None:
+        study, source = open_storage_study(storage, config.name), f"storage {_safe_url(storage)}"
+    else:
+        study, source = _journal_study(folder, config.name), "journal"
     data = ReportData(folder=folder, config=config, study_text=(folder / "study.toml").read_text(encoding="utf-8"),
                       trials=trials, progress=study_progress(config, trials, journal_states(study) if study else None,
-                                                        int((logged["state"] == "PRUNED").sum())),
-                      orientations_rpy=describe(config.orientations))
+                                                        int((logged["state"] == "PRUNED").sum()), source),
+                      orientations_rpy=describe(config.orientations),
+                      storage=(_safe_url(storage) if storage is not None else
+                               str(folder / "study.journal") if study is not None else ""))
     for _, row in trials[trials["baseline"].notna()].iterrows():
         data.baselines.append(_design(folder, row, f"baseline {row['baseline']}"))
     try:
@@ -333,7 +426,10 @@ def load_report(results) -> ReportData:
         label = f"best = baseline {row['baseline']}" if isinstance(row["baseline"], str) else "best"
         data.best = _design(folder, row, label)
     data.history = best_so_far(trials)
-    data.importances, data.importance_note = param_importances(study, config)
+    data.importances, data.importance_note, data.importance_method = importances(study, config)
+    if storage is not None:  # everything is read: close the database connections
+        study._storage.remove_session()
+        study._storage.engine.dispose()
     if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:
         data.per_m = best_per_m(trials)
     data.reasons = reason_summary(trials)

@@ -268,15 +268,15 @@ def history_figure(history):
     return fig
 
 
-def importance_figure(importances: dict):
-    """Horizontal bars of parameter importances, one panel per cable count."""
+def importance_figure(importances: dict, method: str = "PED-ANOVA"):
+    """Horizontal bars of parameter importances, one panel per cable count (``method`` labels the axis)."""
     n = len(importances)
     rows = max(len(v) for v in importances.values())
     fig, axes = _plt().subplots(1, n, figsize=(5.5 * n, 0.28 * rows + 1.4), squeeze=False)
     for ax, (m, imp) in zip(axes[0], importances.items()):
         names = list(imp)[::-1]
         ax.barh(names, [imp[k] for k in names], color="#4c72b0")
-        ax.set_xlabel("importance (PED-ANOVA)")
+        ax.set_xlabel(f"importance ({method})")
         ax.set_title(f"m = {m}", fontsize=10)
         ax.tick_params(axis="y", labelsize=7)
         ax.grid(alpha=0.3, axis="x")

@@ -172,17 +172,26 @@ def _orientation_volumes(d: ReportData) -> str:
     return note + _table(["orientation (roll, pitch, yaw) [deg]"] + [f"{x.label} [m³]" for x in d.designs], rows)
 
 
+_IMPORTANCE_TEXT = {
+    "fANOVA": ("optuna's fANOVA evaluator: the fraction of the volume's variance over the design space that each "
+               "parameter explains, from a random forest (scikit-learn) fitted to the complete trials"),
+    "PED-ANOVA": ("optuna's PED-ANOVA evaluator, the fallback without scikit-learn: how much each parameter decides "
+                  "whether a trial reaches the top quarter of volumes"),
+}
+
+
 def _importances(d: ReportData, figures) -> str:
     out = ""
     if d.importances:
-        out += _img(figures.png_bytes(figures.importance_figure(d.importances)), "parameter importances",
-                    "How much each design parameter decides whether a trial reaches the top quarter of volumes "
-                    "(optuna's PED-ANOVA evaluator over the complete trials). Parameters belong to the "
-                    "generator cable j of each symmetry orbit: base{j}_h is its anchor's height along its post, "
-                    "base{j}_s its position along its face, attach{j}_x/y/z its attachment in the platform box, all "
-                    "normalised to [0, 1] in their box.")
+        method = d.importance_method or "PED-ANOVA"
+        out += f"<p>Parameter importances by <b>{_e(method)}</b> ({_e(_IMPORTANCE_TEXT.get(method, method))}).</p>"
+        out += _img(figures.png_bytes(figures.importance_figure(d.importances, method)), "parameter importances",
+                    f"Importance of each design parameter for the workspace volume ({method}). Parameters belong "
+                    "to the generator cable j of each symmetry orbit: base{j}_h is its anchor's height along its "
+                    "post, base{j}_s its position along its face, attach{j}_x/y/z its attachment in the platform "
+                    "box, all normalised to [0, 1] in their box.")
         for m, imp in d.importances.items():
-            out += _table([f"parameter (m = {m})", "importance"], [[k, f"{v:.3f}"] for k, v in imp.items()])
+            out += _table([f"parameter (m = {m})", f"importance ({method})"], [[k, f"{v:.3f}"] for k, v in imp.items()])
     if d.importance_note:
         out += f'<p class="note">Parameter importances: {_e(d.importance_note)}.</p>'
     return out
@@ -275,8 +284,11 @@ def render(d: ReportData) -> str:
             f"<style>{_CSS}</style></head><body>\n{body}\n</body></html>\n")
 
 
-def write_report(results, out=None, pdf: bool = False) -> list[Path]:
+def write_report(results, out=None, pdf: bool = False, storage: str | None = None) -> list[Path]:
     """Write the report of the results folder ``results``; returns the files written.
+
+    ``storage`` is the study's optuna RDB URL when it ran on one (``optimise --storage``):
+    trial states (running, failed) and importances come from there instead of the journal.
 
     ``out`` is the HTML file (default ``results/report.html``); with ``pdf`` the same report
     is also printed by headless Chromium to the PDF beside it (``out`` may then name the
@@ -294,7 +306,7 @@ def write_report(results, out=None, pdf: bool = False) -> list[Path]:
         raise InputError(f"--out: expected a {' or '.join(sorted(allowed))} file name, got {str(target)!r}")
     html_path, pdf_path = target.with_suffix(".html"), target.with_suffix(".pdf")
     chromium = pdf_mod.find_chromium() if pdf else None  # fail before any work
-    text = render(load_report(folder))
+    text = render(load_report(folder, storage=storage))
     if pdf:
         pdf_mod.print_pdf(text, pdf_path, chromium)
     write_text_atomic(html_path, text)
