@@ -304,6 +304,10 @@ def cmd_volume(args) -> int:
         raise InputError(f"--tol: expected 0 < T < 1, got {args.tol}")
     _check_suffix("--slices-out", args.slices_out, {".parquet"})
     _check_suffix("--plot", args.plot, _FIGURES)
+    if args.mesh:
+        from .workspace.mesh import MESH_SUFFIXES
+
+        _check_suffix("--mesh", args.mesh, set(MESH_SUFFIXES))
     if args.orientations is not None:
         from .orientations import orientation_file
 
@@ -318,14 +322,29 @@ def cmd_volume(args) -> int:
     finally:
         if bar:
             bar.close()
+    mesh = None
+    if args.mesh:  # before any file is written: an empty workspace has no surface
+        from .workspace.mesh import surface_mesh
+
+        if ws.empty:
+            raise InputError(f"--mesh {args.mesh}: the workspace is empty, there is no surface to write")
+        mesh = surface_mesh(ws, robot)
     if args.slices_out:
         ws.to_parquet(args.slices_out)
     if args.plot:
         from .report.figures import plot_workspace
 
         plot_workspace(ws, args.plot, title=f"{robot.name}: wrench-closure workspace")
+    if mesh is not None:
+        from .workspace.mesh import write_mesh
+
+        write_mesh(mesh, args.mesh)
     summary = ws.summary()
     summary["suspended"] = robot.suspended
+    if mesh is not None:
+        summary["mesh"] = {"file": str(args.mesh), "vertices": int(len(mesh.vertices)), "triangles": int(len(mesh.faces)),
+                           "volume": mesh.volume, "levels": int(len(mesh.levels)), "refined": mesh.refined,
+                           "capped": [list(c) for c in mesh.capped]}
     if args.json:
         print(json.dumps(summary))
         return 0
@@ -347,6 +366,11 @@ def cmd_volume(args) -> int:
     for flag, value in (("slices", args.slices_out), ("figure", args.plot)):
         if value:
             print(f"  {flag} written to {value}")
+    if mesh is not None:
+        print(f"  mesh written to {args.mesh}: {len(mesh.faces)} triangles, {len(mesh.levels)} cross-sections "
+              f"({mesh.refined} added), volume {mesh.volume:.8g} m³ "
+              f"({(mesh.volume / ws.volume - 1):+.2g} relative to the evaluator's)"
+              + (f"; {len(mesh.capped)} change(s) of topology capped" if mesh.capped else ""))
     return 0
 
 
@@ -489,6 +513,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--slices-out", metavar="FILE.parquet", help="boundary points of every cross-section")
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
+    p.add_argument("--mesh", metavar="FILE.stl", help="closed triangulated surface of the workspace (.stl, .ply or .obj) for CAD")
     p.set_defaults(func=cmd_volume)
 
     p = sub.add_parser("demo", help="closure, an exact cross-section and the workspace of a bundled robot")
