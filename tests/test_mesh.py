@@ -192,18 +192,29 @@ def test_circles_with_different_point_counts_are_joined_between_their_polygons()
 # -- the command line -----------------------------------------------------------------
 @pytest.mark.parametrize("suffix", [".stl", ".ply", ".obj"])
 def test_volume_mesh_writes_a_closed_surface(tmp_path, capsys, suffix):
-    out = tmp_path / f"ws{suffix}"
-    code, stdout, err = run_cli(capsys, "volume", "Example spatial cross_8_cables", "--tol", "1e-3", "--mesh", out)
-    assert code == 0, err
-    assert f"mesh written to {out}" in stdout
-    assert sorted(p.name for p in tmp_path.iterdir()) == [out.name]  # no temporary file left
-    loaded = trimesh.load(out, force="mesh")  # trimesh's readers merge STL's per-triangle vertices
-    assert loaded.is_watertight and loaded.is_winding_consistent
-    code, js, err = run_cli(capsys, "volume", "Example spatial cross_8_cables", "--tol", "1e-3", "--json")
+    """Read back by trimesh's own readers (which weld STL's per-triangle vertices by
+    position): still closed, and the evaluator's volume to its tolerance."""
     import json
 
-    volume = json.loads(js)["volume"]
-    assert loaded.volume == pytest.approx(volume, rel=1e-3)
+    out = tmp_path / f"ws{suffix}"
+    code, stdout, err = run_cli(capsys, "volume", "Example spatial cross_8_cables", "--tol", "1e-3", "--mesh", out,
+                                "--json")
+    assert code == 0, err
+    summary = json.loads(stdout)
+    assert summary["mesh"]["file"] == str(out) and summary["mesh"]["triangles"] > 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == [out.name]  # no temporary file left
+    loaded = trimesh.load(out, force="mesh")
+    assert loaded.is_watertight and loaded.is_winding_consistent
+    assert len(loaded.faces) == summary["mesh"]["triangles"]
+    assert loaded.volume == pytest.approx(summary["volume"], rel=1e-3)
+    assert loaded.volume == pytest.approx(summary["mesh"]["volume"], rel=1e-6)  # float32 in STL and PLY
+
+
+def test_volume_mesh_prints_what_it_wrote(tmp_path, capsys):
+    out = tmp_path / "ws.stl"
+    code, stdout, err = run_cli(capsys, "volume", "Example spatial cross_8_cables", "--tol", "1e-2", "--mesh", out)
+    assert code == 0, err
+    assert f"mesh written to {out}: " in stdout and "relative to the evaluator's" in stdout
 
 
 @pytest.mark.parametrize("argv, fragment", [

@@ -40,11 +40,14 @@ __all__ = ["SurfaceMesh", "surface_mesh", "write_mesh", "mesh_volume", "MESH_SUF
 
 #: File types :func:`write_mesh` writes (by suffix).
 MESH_SUFFIXES = (".stl", ".ply", ".obj")
-#: Heights closer than this fraction of the z-extent are one level (the later one is dropped).
-SAME_HEIGHT = 1e-10
-#: Loop points closer than this fraction of the workspace's size are one point (CAD tools
-#: merge STL vertices at about this resolution).
-SAME_POINT = 1e-8
+#: Heights closer than this fraction of the z-extent are one cross-section (the later is dropped).
+SAME_HEIGHT = 1e-12
+#: The mesh's resolution, relative to the largest coordinate [m] of the workspace: loop
+#: points closer than this are one point, and stacked heights are at least this far apart
+#: (closer ones, e.g. either side of a flat face, are moved up to it).  STL and PLY store
+#: float32 (7 digits): 1e-6 keeps every vertex distinct in the file, so that CAD tools
+#: that weld vertices by position get the same closed surface.
+RESOLUTION = 1e-6
 #: Start-point alignment of two loops: arc-length samples per loop (and shifts tried).
 ALIGN_SAMPLES = 256
 #: Refinement stops after this many added cross-sections.
@@ -113,8 +116,8 @@ def _signed_area(p: np.ndarray) -> float:
 def _clean(points: np.ndarray, eps: float) -> list:
     """The loop as simple rings: repeated points dropped (consecutive ones, and the
     closing one), and a point visited twice cut out as its own ring (a pinch) or, when
-    the excursion between the two visits is shorter than ``100 eps`` (1e-6 of the
-    workspace's size), dropped (the spikes that loops keep at near-tangential corners)."""
+    the excursion between the two visits is shorter than ``100 eps``, dropped (the
+    sub-millimetre spikes that loops keep at near-tangential corners)."""
     p = np.asarray(points, dtype=float)
     keep = np.ones(len(p), dtype=bool)
     keep[1:] = np.linalg.norm(np.diff(p, axis=0), axis=1) > eps
@@ -449,7 +452,7 @@ def _refine(levels: list, robot, workspace, tol: float, eps: float) -> list:
 
     def bisect(lo: _Level, hi: _Level) -> list:
         dz = hi.z - lo.z
-        if added[0] >= MAX_REFINE or dz <= 1e3 * SAME_HEIGHT * height:
+        if added[0] >= MAX_REFINE or dz <= 4 * eps:
             return []
         _, _, rec = _trace_task((robot, 0.5 * (lo.z + hi.z), R, j, prune))
         mid = _level(rec, eps)
@@ -489,14 +492,18 @@ def surface_mesh(workspace, robot=None, *, tol: float | None = None) -> SurfaceM
     recs = _levels_of(workspace)
     if not recs:
         return SurfaceMesh(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), np.zeros(0), (), 0, workspace.volume)
-    scale = max(float(np.ptp(np.concatenate([p for r in recs for p, _, _ in r.loops]), axis=0).max()), 1e-300)
-    eps = SAME_POINT * scale
+    xy = np.concatenate([p for r in recs for p, _, _ in r.loops])
+    scale = max(float(np.abs(xy).max()), abs(recs[0].z), abs(recs[-1].z), recs[-1].z - recs[0].z, 1e-300)
+    eps = RESOLUTION * scale
     levels = [_level(r, eps) for r in recs]
     levels = [lv for lv in levels if lv.faces]
     refined = 0
     if robot is not None and len(levels) > 1:
         refined_levels = _refine(levels, robot, workspace, workspace.tol if tol is None else tol, eps)
         refined, levels = len(refined_levels) - len(levels), refined_levels
+    levels = [lv for lv in levels if lv.faces]
+    for lo, hi in zip(levels[:-1], levels[1:]):  # heights at least eps apart (float32 files)
+        hi.z = max(hi.z, lo.z + eps)
     joins = [_matches(levels[k], levels[k + 1]) for k in range(len(levels) - 1)]
     capped = tuple((levels[k].z, levels[k + 1].z) for k, (_, _, changed) in enumerate(joins) if changed)
     _prune(levels, joins)
@@ -534,7 +541,7 @@ def write_mesh(mesh: SurfaceMesh, path) -> None:
     if len(mesh.faces) == 0:
         raise InputError(f"--mesh {path}: the workspace is empty, there is no surface to write")
     tm = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=False, validate=False)
-    data = tm.export(file_type=suffix[1:])
+    data = tm.export(file_type=suffix[1:], **({"digits": 10} if suffix == ".obj" else {}))
     with atomic_path(path) as tmp:
         with open(tmp, "wb") as fh:
             fh.write(data if isinstance(data, bytes) else data.encode("utf-8"))
