@@ -428,8 +428,9 @@ def load_report(results, storage: str | None = None) -> ReportData:
     data.history = best_so_far(trials)
     data.importances, data.importance_note, data.importance_method = importances(study, config)
     if storage is not None:  # everything is read: close the database connections
-        study._storage.remove_session()
-        study._storage.engine.dispose()
+        rdb = getattr(study._storage, "_backend", study._storage)  # optuna wraps it in a cache
+        rdb.remove_session()
+        rdb.engine.dispose()
     if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:
         data.per_m = best_per_m(trials)
     data.reasons = reason_summary(trials)
