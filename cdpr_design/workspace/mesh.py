@@ -49,7 +49,7 @@ SAME_HEIGHT = 1e-12
 #: that weld vertices by position get the same closed surface.
 RESOLUTION = 1e-6
 #: Start-point alignment of two loops: arc-length samples per loop (and shifts tried).
-ALIGN_SAMPLES = 256
+ALIGN_SAMPLES = 512
 #: Refinement stops after this many added cross-sections.
 MAX_REFINE = 400
 
@@ -124,6 +124,9 @@ def _clean(points: np.ndarray, eps: float) -> list:
     p = p[keep]
     while len(p) > 1 and np.linalg.norm(p[-1] - p[0]) <= eps:
         p = p[:-1]
+    grid = np.round(p / eps).astype(np.int64)
+    if len(np.unique(grid, axis=0)) == len(grid):  # the common case: no point visited twice
+        return [p] if len(p) >= 3 else []
     rings, out, seen = [], [], {}
     for q in p:
         key = tuple(np.round(q / eps).astype(np.int64))
@@ -191,12 +194,11 @@ def _shift(a: np.ndarray, ta: np.ndarray, b: np.ndarray, tb: np.ndarray) -> floa
     """The arc-length shift s of ``b`` that brings b(u + s) closest to a(u) (least squares)."""
     k = ALIGN_SAMPLES
     u = np.arange(k) / k
-    pa = _at(a, ta, u)
-    pb = _at(b, tb, u)
-    # d[s, i] = |a(u_i) - b(u_i + s)|², s = j / k: roll b's samples
-    idx = (np.arange(k)[:, None] + np.arange(k)[None, :]) % k
-    d = ((pa[None, :, :] - pb[idx]) ** 2).sum(axis=2).sum(axis=1)
-    return float(np.argmin(d)) / k
+    pa, pb = _at(a, ta, u), _at(b, tb, u)
+    za, zb = pa[:, 0] + 1j * pa[:, 1], pb[:, 0] + 1j * pb[:, 1]
+    # Σ_i |a_i - b_(i+s)|² = const - 2 Re Σ_i conj(a_i) b_(i+s): the circular correlation, by FFT
+    corr = np.fft.ifft(np.conj(np.fft.fft(za)) * np.fft.fft(zb)).real
+    return float(np.argmax(corr)) / k
 
 
 def _band(lo: _Ring, hi: _Ring) -> np.ndarray:
@@ -358,14 +360,15 @@ def _triangles(levels: list, joins: list) -> list:
 def _check_closed(faces: np.ndarray, levels) -> None:
     """Every directed edge once and its reverse once (closed, consistently oriented)."""
     e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    key = e[:, 0] * (int(e.max()) + 1) + e[:, 1]
-    rev = e[:, 1] * (int(e.max()) + 1) + e[:, 0]
-    uniq, counts = np.unique(key, return_counts=True)
-    if counts.max() > 1 or not np.isin(rev, uniq).all():
-        bad = e[np.flatnonzero(~np.isin(rev, uniq))[:1]]
-        raise TracerError(f"workspace mesh not closed ({int((counts > 1).sum())} repeated edges, "
-                          f"{int((~np.isin(rev, uniq)).sum())} unpaired{', e.g. ' + str(bad.tolist()) if len(bad) else ''}) "
-                          f"between heights {float(levels[0]):.6g} and {float(levels[-1]):.6g} m")
+    n = int(e.max()) + 1
+    keys = np.sort(e[:, 0] * n + e[:, 1])
+    repeated = int(np.count_nonzero(keys[1:] == keys[:-1]))
+    rev = e[:, 1] * n + e[:, 0]
+    unpaired = keys[np.minimum(np.searchsorted(keys, rev), len(keys) - 1)] != rev
+    if repeated or unpaired.any():
+        raise TracerError(f"workspace mesh not closed ({repeated} repeated edges, {int(unpaired.sum())} unpaired, "
+                          f"e.g. {e[np.flatnonzero(unpaired)[:1]].tolist()}) between heights {float(levels[0]):.6g} "
+                          f"and {float(levels[-1]):.6g} m")
 
 
 # -- the mesh --------------------------------------------------------------------------
