@@ -3,8 +3,9 @@
 Sources: ``study.toml``, the parquet trial log (``trials/``, ``slices/``) and the study's
 optuna storage, read only (trial states and parameter importances): the journal
 ``study.journal`` of the embedded storage, or the RDB URL (PostgreSQL) the study ran on
-(``load_report(folder, storage=URL)``, ``cdpr-design report DIR --storage URL``).  Every function here is pure apart from reading those files; the
-figures and the HTML are rendered from what they return (:mod:`.figures`, :mod:`.html`).
+(``load_report(folder, storage=URL)``, ``cdpr-design report DIR --storage URL``).  Every
+function here is pure apart from reading those sources; the figures and the HTML are
+rendered from what they return (:mod:`.figures`, :mod:`.html`).
 """
 
 from __future__ import annotations

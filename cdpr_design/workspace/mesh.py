@@ -15,11 +15,13 @@ of each loop) are stacked in z and joined:
   topology that is not one-to-one (a loop splitting or merging) — those are capped on
   both sides, which leaves out the slab between the two heights (the evaluator brackets
   such changes to ``tol`` times the height, so the slab is thin).  A hole that appears
-  or vanishes is capped alone.
-* **Refinement** (with the robot): between two joined heights the band's mid-height
-  section is the average of the two loops; where its area differs from the traced
-  cross-section's there by more than the volume budget allows, that cross-section is
-  added, until the mesh's volume is within ``tol`` of the evaluator's.
+  or vanishes is capped alone; a face or hole seen at one height only is left out (no
+  volume; its two caps would be one doubled sheet).
+* **Refinement** (with the robot): the mesh's section between two heights interpolates
+  the two loops; where its area differs from the traced cross-section's there by more
+  than the volume budget allows (screened first on the evaluator's own heights, each
+  against the mesh between its neighbours), cross-sections are traced and added by
+  bisection, until the mesh's volume is within ``tol`` of the evaluator's.
 
 Outer loops run counter-clockwise and holes clockwise (seen from +z), so every triangle
 is counter-clockwise seen from outside: the normals point out of the workspace.  Every
@@ -255,9 +257,16 @@ def _cap(face: _Face, holes: list, up: bool, with_outer: bool = True) -> np.ndar
     out = np.array(out, dtype=np.int64).reshape(-1, 3)
     # GEOS emits the triangles with one orientation (clockwise seen from +z): orient them all
     # at once by their total signed area, so that flat slivers of collinear points follow
-    pts = np.concatenate([r.points for r in rings])[np.argsort(np.concatenate([r.start + np.arange(len(r.points)) for r in rings]))]
-    first = min(r.start for r in rings)
-    a, b, c = (pts[out[:, k] - first] for k in range(3))
+    rings = sorted(rings, key=lambda r: r.start)
+    starts = np.array([r.start for r in rings])
+    offsets = np.concatenate([[0], np.cumsum([len(r.points) for r in rings])[:-1]])
+    pts = np.concatenate([r.points for r in rings])
+
+    def xy(ids):
+        k = np.searchsorted(starts, ids, side="right") - 1
+        return pts[offsets[k] + ids - starts[k]]
+
+    a, b, c = (xy(out[:, k]) for k in range(3))
     total = np.sum((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1]))
     return out if (total > 0) == up else out[:, ::-1]
 
