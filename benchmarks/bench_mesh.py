@@ -1,20 +1,27 @@
 """The workspace mesh (``volume --mesh``) on library robots: closed, and its volume against
 the evaluator's, without and with the robot (cross-sections added where needed).
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_mesh.py [--quick]
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_mesh.py [--cases 0 1 ...]
+
+The last two cases have holes: IPAnema 2 at an orientation where a cross-section has two
+components and a hole, and the 8-cable box robot of ``tests/test_trace.py::hole_robot``.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 import time
+from pathlib import Path
 
 import trimesh
 
 from cdpr_design import Robot, evaluate_workspace, rpy
 from cdpr_design.workspace.mesh import surface_mesh
 
-CASES = [
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+
+CASES = [  # robot, orientation (None, rpy tuple [deg] or a named set), tol, z_range
     ("IPAnema 2", None, 1e-4),
     ("Example spatial cross_8_cables", None, 1e-4),
     ("Example spatial basic_7_cables", None, 1e-4),
@@ -23,28 +30,39 @@ CASES = [
     ("CoGiRo", None, 1e-3),
     ("EndlessZ-PaperIAK2013", None, 1e-3),
     ("SEGESTA", None, 1e-3),
+    ("IPAnema 2", (20.370550012418754, 34.89912234561929, -1.7014862139951248), 1e-3),
+    ("hole_robot", (5.770370203099288, -5.22532242705698, 6.802844965305856), 1e-3, (2.6, 3.1)),
 ]
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="the first three cases only")
+    ap.add_argument("--cases", type=int, nargs="*", help="indices into CASES (default: all)")
     args = ap.parse_args()
-    print("| robot | orientations | tol | V evaluator m³ | ± rel | mesh/V - 1 (stacked) | mesh/V - 1 (refined) "
+    print("| robot | orientations | tol | components / hole loops | V evaluator m³ | ± rel | mesh/V - 1 (stacked) | mesh/V - 1 (refined) "
           "| added | capped | triangles | closed | mesh s |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
-    for name, orient, tol in CASES[:3] if args.quick else CASES:
-        robot = Robot.load(name)
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
+    for name, orient, tol, *z_range in [CASES[k] for k in args.cases] if args.cases else CASES:
+        if name == "hole_robot":
+            from test_trace import hole_robot
+
+            robot = hole_robot()
+        else:
+            robot = Robot.load(name)
         o = rpy(*orient) if isinstance(orient, tuple) else orient
-        ws = evaluate_workspace(robot, o, tol=tol, margin_samples=0)
+        ws = evaluate_workspace(robot, o, tol=tol, z_range=z_range[0] if z_range else None, margin_samples=0)
         plain = surface_mesh(ws)
         t0 = time.perf_counter()
         mesh = surface_mesh(ws, robot)
         seconds = time.perf_counter() - t0
         tm = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=False)
         closed = tm.is_watertight and tm.is_winding_consistent and tm.volume > 0
-        label = "identity" if orient is None else (orient if isinstance(orient, str) else f"rpy {orient}°")
-        print(f"| {name} | {label} | {tol:g} | {ws.volume:.6f} | {ws.volume_error / ws.volume:.1e} "
+        label = "identity" if orient is None else (orient if isinstance(orient, str) else
+                                                   "rpy (" + ", ".join(f"{a:.3g}" for a in orient) + ")°")
+        if z_range:
+            label += f", z {z_range[0][0]:g}..{z_range[0][1]:g} m"
+        holes = sum(h for r in ws.slices for _, h, _ in r.loops)
+        print(f"| {robot.name} | {label} | {tol:g} | {ws.components} / {holes} | {ws.volume:.6f} | {ws.volume_error / ws.volume:.1e} "
               f"| {plain.volume / ws.volume - 1:+.1e} | {tm.volume / ws.volume - 1:+.1e} | {mesh.refined} "
               f"| {len(mesh.capped)} | {len(mesh.faces)} | {'yes' if closed else 'NO'} | {seconds:.1f} |", flush=True)
 

@@ -171,9 +171,8 @@ def _report_from_storage(tmp_path, capsys, url: str, name: str, trials: int) -> 
     counts = _states(url, name)
     assert counts == {"COMPLETE": trials, "FAIL": 1, "RUNNING": 1}
 
-    code, _, err = run_cli(capsys, "report", out)  # without --storage: no journal, the report says so
-    assert code == 0, err
-    assert "running and failed trials unknown" in (out / "report.html").read_text(encoding="utf-8")
+    without = load_report(out)  # without --storage: no journal, the report says so
+    assert "running and failed trials unknown" in without.progress["text"] and not without.importances
     code, stdout, err = run_cli(capsys, "report", out, "--storage", url)
     assert code == 0, err
     text = (out / "report.html").read_text(encoding="utf-8")
