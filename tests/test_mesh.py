@@ -16,7 +16,7 @@ import pytest
 
 from cdpr_design import Robot, evaluate_workspace, wrench_closure
 from cdpr_design.orientations import orientation_set
-from cdpr_design.workspace.mesh import surface_mesh, write_mesh
+from cdpr_design.workspace.mesh import RESOLUTION, surface_mesh, write_mesh
 from cdpr_design.workspace.records import SliceRecord, Workspace
 
 from test_cli import run as run_cli
@@ -73,9 +73,10 @@ def test_mesh_is_closed_and_holds_the_evaluators_volume(name, rotations, tol, ip
     pad = 0.02 * (hi - lo)
     mc, sigma = monte_carlo_volume(robot, ws.orientations, np.array([lo - pad, hi + pad]), 200_000)
     assert abs(volume - mc) <= 4 * sigma, (volume, mc, sigma)
-    # every vertex is a traced boundary point: it lies within the z-extent and the bounding box
-    assert np.all(mesh.vertices[:, 2] >= ws.z_range[0] - 1e-12) and np.all(mesh.vertices[:, 2] <= ws.z_range[1] + 1e-12)
-    assert np.allclose(lo[:2], ws.bbox[0, :2], atol=1e-9) and np.allclose(hi[:2], ws.bbox[1, :2], atol=1e-9)
+    # the vertices are traced boundary points: the mesh spans the workspace's bounding box, to
+    # the mesh's resolution (RESOLUTION of the largest coordinate: merged points, heights kept apart)
+    atol = 10 * RESOLUTION * np.abs(ws.bbox).max()
+    assert lo == pytest.approx(ws.bbox[0], abs=atol) and hi == pytest.approx(ws.bbox[1], abs=atol)
 
 
 def test_mesh_of_an_orientation_set():

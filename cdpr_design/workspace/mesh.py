@@ -385,8 +385,8 @@ def _levels_of(workspace):
     """The cross-sections that make the workspace's surface: the set's (orientation -1) for
     several orientations, else orientation 0's; non-empty, sorted by z, one per height."""
     want = -1 if len(workspace.orientations) > 1 else 0
-    recs = sorted((r for r in workspace.slices if r.orientation_id == want and r.area > 0 and r.loops),
-                  key=lambda r: r.z)
+    recs = sorted((r for r in workspace.slices if r.orientation_id == want and r.area > 0 and r.loops
+                   and not r.dangling), key=lambda r: r.z)  # a cross-section left open is not stacked
     if not recs:
         return []
     height = max(recs[-1].z - recs[0].z, 1e-300)
