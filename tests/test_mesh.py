@@ -36,6 +36,52 @@ def assert_closed_and_outward(vertices: np.ndarray, faces: np.ndarray) -> None:
     assert tm.volume > 0  # consistent and positive: the normals point outwards
 
 
+def inside_all(robot, rotations, p: np.ndarray) -> np.ndarray:
+    inside = np.ones(len(p), dtype=bool)
+    for R in orientation_set(rotations):
+        inside &= wrench_closure(robot, p, R)
+    return inside
+
+
+def flat_faces(robot, rotations) -> np.ndarray:
+    """Heights [m] where >= 4 cables are horizontal (A_i,z = z + (R b_i)_z): there the
+    float point test's margin vanishes, so it cannot referee points next to them."""
+    out = []
+    for R in orientation_set(rotations):
+        h = np.sort(robot.base[:, 2] - (robot.platform @ R.T)[:, 2])
+        for c in np.unique(np.round(h, 9)):
+            if np.sum(abs(h - c) < 1e-9) >= 4:
+                out.append(c)
+    return np.array(out)
+
+
+def assert_on_the_boundary(robot, rotations, vertices, faces, n: int = 2000, step: float = 1e-4) -> None:
+    """The surface is the WCW's boundary, with outward normals (the point test, away from
+    flat faces and the z-extent's ends, where the float test's margin vanishes): within
+    ``step`` (of the mesh's size) of every sampled vertex, along the axes and its normal
+    (trimesh's vertex normals), lie positions inside and outside; the position along the
+    normal is outside.  Against the normal is not always inside: at the cusps of 7-cable
+    cross-sections the region is thinner than ``step``, so vertices that fail are tried
+    again at ``step / 100``."""
+    tm = trimesh.Trimesh(vertices=vertices, faces=faces, process=False)
+    d = step * float(np.ptp(vertices, axis=0).max())
+    ends = np.concatenate([flat_faces(robot, rotations), [vertices[:, 2].min(), vertices[:, 2].max()]])
+    away = np.all(abs(vertices[:, 2, None] - ends[None, :]) > 2 * d, axis=1)
+    k = np.random.default_rng(2).choice(np.flatnonzero(away), size=min(n, int(away.sum())), replace=False)
+    assert len(k) >= min(n, len(vertices) // 4)
+    v, nrm = vertices[k], tm.vertex_normals[k]
+    moves = [nrm, -nrm] + [np.eye(3)[a] * sign for a in range(3) for sign in (1, -1)]
+
+    def mixed(step):
+        inside = np.array([inside_all(robot, rotations, v + step * m) for m in moves])
+        return inside.any(axis=0) & ~inside.all(axis=0), inside
+
+    on_boundary, inside = mixed(d)
+    assert (~inside[0]).mean() >= 0.99, f"{inside[0].sum()} of {len(k)} normals point inwards"
+    on_boundary |= mixed(d / 100)[0]  # the tips of cusps, thinner than d
+    assert on_boundary.mean() >= 0.995, f"{(~on_boundary).sum()} of {len(k)} vertices not on the boundary"
+
+
 def monte_carlo_volume(robot, rotations, box: np.ndarray, n: int, seed: int = 0) -> tuple[float, float]:
     """Volume [m³] of the positions in the WCW at every rotation, inside ``box`` (2, 3), ± 1 sigma."""
     rng = np.random.default_rng(seed)
@@ -73,6 +119,7 @@ def test_mesh_is_closed_and_holds_the_evaluators_volume(name, rotations, tol, ip
     pad = 0.02 * (hi - lo)
     mc, sigma = monte_carlo_volume(robot, ws.orientations, np.array([lo - pad, hi + pad]), 200_000)
     assert abs(volume - mc) <= 4 * sigma, (volume, mc, sigma)
+    assert_on_the_boundary(robot, ws.orientations, mesh.vertices, mesh.faces)
     # the vertices are traced boundary points: the mesh spans the workspace's bounding box, to
     # the mesh's resolution (RESOLUTION of the largest coordinate: merged points, heights kept apart)
     atol = 10 * RESOLUTION * np.abs(ws.bbox).max()
@@ -91,6 +138,7 @@ def test_mesh_of_an_orientation_set():
     mc, sigma = monte_carlo_volume(robot, ws.orientations, np.array([lo - 0.02 * (hi - lo), hi + 0.02 * (hi - lo)]),
                                    200_000, seed=1)
     assert abs(mesh.volume - mc) <= 4 * sigma, (mesh.volume, mc, sigma)
+    assert_on_the_boundary(robot, ws.orientations, mesh.vertices, mesh.faces)
 
 
 def _rz(deg: float) -> np.ndarray:
