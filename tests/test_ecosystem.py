@@ -138,11 +138,12 @@ def test_dashboard_follows_a_running_study_from_its_journal(tmp_path, capsys):
         assert list(states.values()).count("Complete") == 4 and states[running.number] == "Fail"
 
 
-def test_dashboard_opens_a_study_on_postgresql(tmp_path):
+def test_dashboard_opens_a_study_on_postgresql(tmp_path, capsys):
     url = postgres_url()
     name = f"dash_pg_{os.getpid()}_{int(time.time())}"
-    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 3})))
-    run_study(config, tmp_path / "res", storage=url)
+    path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 3}))
+    code, _, err = run_cli(capsys, "optimise", path, "--out", tmp_path / "res", "--storage", url)
+    assert code == 0, err
     with Dashboard(url) as dash:
         states = assert_served_like_the_log(dash.study(name, complete=3), tmp_path / "res")
         assert list(states.values()).count("Complete") == 3
