@@ -337,6 +337,10 @@ def cmd_volume(args) -> int:
     _limits_args(args)
     if args.interference and args.orientations is not None:
         raise InputError("volume: --interference takes one orientation (--rpy), not --orientations")
+    if args.mesh:
+        from .workspace.mesh import MESH_SUFFIXES
+
+        _check_suffix("--mesh", args.mesh, set(MESH_SUFFIXES))
     if args.orientations is not None:
         from .orientations import orientation_file
 
@@ -351,12 +355,23 @@ def cmd_volume(args) -> int:
     finally:
         if bar:
             bar.close()
+    mesh = None
+    if args.mesh:  # before any file is written: an empty workspace has no surface
+        from .workspace.mesh import surface_mesh
+
+        if ws.empty:
+            raise InputError(f"--mesh {args.mesh}: the workspace is empty, there is no surface to write")
+        mesh = surface_mesh(ws, robot)
     if args.slices_out:
         ws.to_parquet(args.slices_out)
     if args.plot:
         from .report.figures import plot_workspace
 
         plot_workspace(ws, args.plot, title=f"{robot.name}: wrench-closure workspace")
+    if mesh is not None:
+        from .workspace.mesh import write_mesh
+
+        write_mesh(mesh, args.mesh)
     summary = ws.summary()
     summary["suspended"] = robot.suspended
     limited = None
@@ -366,6 +381,10 @@ def cmd_volume(args) -> int:
         limited = limited_volumes(robot, orientations, tol=args.tol, radius=args.cable_radius, lengths=args.lengths,
                                   home=args.home, workspace=ws)
         summary.update(limited.summary())
+    if mesh is not None:
+        summary["mesh"] = {"file": str(args.mesh), "vertices": int(len(mesh.vertices)), "triangles": int(len(mesh.faces)),
+                           "volume": mesh.volume, "levels": int(len(mesh.levels)), "refined": mesh.refined,
+                           "capped": [list(c) for c in mesh.capped]}
     if args.json:
         print(json.dumps(summary))
         return 0
@@ -395,6 +414,11 @@ def cmd_volume(args) -> int:
     for flag, value in (("slices", args.slices_out), ("figure", args.plot)):
         if value:
             print(f"  {flag} written to {value}")
+    if mesh is not None:
+        print(f"  mesh written to {args.mesh}: {len(mesh.faces)} triangles, {len(mesh.levels)} cross-sections "
+              f"({mesh.refined} added), volume {mesh.volume:.8g} m³ "
+              f"({(mesh.volume / ws.volume - 1):+.2g} relative to the evaluator's)"
+              + (f"; {len(mesh.capped)} change(s) of topology capped" if mesh.capped else ""))
     return 0
 
 
@@ -477,7 +501,7 @@ def cmd_best(args) -> int:
 def cmd_report(args) -> int:
     from .report.html import write_report
 
-    written = write_report(args.results, args.out, pdf=args.pdf)
+    written = write_report(args.results, args.out, pdf=args.pdf, storage=args.storage)
     for path in written:
         print(f"report written to {path}")
     return 0
@@ -594,6 +618,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--slices-out", metavar="FILE.parquet", help="boundary points of every cross-section")
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
     _limits_flags(p)
+    p.add_argument("--mesh", metavar="FILE.stl", help="closed triangulated surface of the workspace (.stl, .ply or .obj) for CAD")
     p.set_defaults(func=cmd_volume)
 
     p = sub.add_parser("demo", help="closure, an exact cross-section and the workspace of a bundled robot")
@@ -624,6 +649,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("results", metavar="DIR", help="a study's results folder")
     p.add_argument("--out", metavar="FILE.html", help="report file to write (default: DIR/report.html)")
     p.add_argument("--pdf", action="store_true", help="also print the report to FILE.pdf with headless Chromium")
+    p.add_argument("--storage", metavar="URL", help="the study's RDB storage (optimise --storage), if not the folder's journal")
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("refine", help="polish a study's best trials with the exact volume gradient (L-BFGS-B)")
