@@ -32,14 +32,14 @@ VARIANTS = ("random", "tpe", "cmaes", "tpe+polish")
 FRACTIONS = (0.25, 0.5, 1.0)
 
 
-def study_variant(study: dict, variant: str, seed: int, polish_every: int) -> dict:
-    """The study file of one run: its sampler, seed and polish settings (no trial budget)."""
+def study_variant(study: dict, variant: str, seed: int, polish_every: int, minutes: float) -> dict:
+    """The study file of one run: its sampler, seed, polish settings and time budget."""
     data = json.loads(json.dumps(study))
     op = data.setdefault("optimiser", {})
     sampler, _, extra = variant.partition("+")
     op.update(sampler=sampler, seed=seed)
     op.pop("trials", None)
-    op.pop("hours", None)
+    op["hours"] = minutes / 60
     for key in ("polish_every", "polish_top", "polish_iterations"):
         op.pop(key, None)
     if extra == "polish":
@@ -49,12 +49,13 @@ def study_variant(study: dict, variant: str, seed: int, polish_every: int) -> di
 
 
 def run(study_path: Path, out: Path, minutes: float, workers: int) -> float:
-    """Run one study for ``minutes``; returns the UNIX time it started."""
+    """Run one study for ``minutes`` (its output in ``out``.log); returns the UNIX time it started."""
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
     started = time.time()
-    subprocess.run([sys.executable, "-m", "cdpr_design.cli", "optimise", str(study_path), "--hours", repr(minutes / 60),
-                    "--workers", str(workers), "--out", str(out)], check=True, env=env, cwd=ROOT,
-                   stdout=subprocess.DEVNULL)
+    with open(out.with_suffix(".log"), "w") as log:
+        subprocess.run([sys.executable, "-m", "cdpr_design.cli", "optimise", str(study_path), "--hours",
+                        repr(minutes / 60), "--workers", str(workers), "--out", str(out)], check=True, env=env, cwd=ROOT,
+                       stdout=log, stderr=subprocess.STDOUT)
     return started
 
 
@@ -96,7 +97,7 @@ def main(argv=None) -> int:
 
             name = f"{variant.replace('+', '_')}_seed{seed}"
             path = args.out / f"{name}.toml"
-            path.write_text(tomli_w.dumps(study_variant(study, variant, seed, args.polish_every)))
+            path.write_text(tomli_w.dumps(study_variant(study, variant, seed, args.polish_every, args.minutes)))
             started = run(path, args.out / name, args.minutes, args.workers)
             curve, n = best_curve(args.out / name, started, grid)
             curves[variant].append(curve)
