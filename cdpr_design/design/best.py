@@ -28,9 +28,11 @@ def pareto_mask(values: np.ndarray, directions=None) -> np.ndarray:
 
 
 def best_design(results, robot_file=None) -> dict:
-    """The feasible complete trial of largest volume (on the Pareto front when multi-objective).
+    """The feasible complete trial of largest objective volume (on the Pareto front when
+    multi-objective; the objective is the WCW volume unless ``objective.volume`` says otherwise).
 
-    Returns a dict with ``trial_id, volume, m, baseline, values, pareto_size, robot_toml``,
+    Returns a dict with ``trial_id, volume`` (the WCW's), ``objective, m, baseline, values,
+    pareto_size, robot_toml``,
     ``orientations_toml`` (the trial's orientation set, ``rpy = [...]``, when the study
     varies it; else None) and ``reproduce``: the ``cdpr-design volume`` command that
     recomputes the volume from ``robot_file`` (default ``best.toml`` in the folder) and,
@@ -50,7 +52,7 @@ def best_design(results, robot_file=None) -> dict:
         raise InputError(f"{folder}: no feasible complete trial yet")
     values = np.array(trials["values"].tolist(), dtype=float)
     front = pareto_mask(values, config.directions)
-    pick = trials[front].sort_values(["volume", "trial_id"], ascending=[False, True]).iloc[0]
+    pick = trials[front].sort_values(["objective", "trial_id"], ascending=[False, True]).iloc[0]
     study = tomllib.loads((folder / "study.toml").read_text(encoding="utf-8"))
     ev = study.get("evaluation", {})
     robot_file = Path(robot_file) if robot_file is not None else folder / "best.toml"
@@ -64,7 +66,8 @@ def best_design(results, robot_file=None) -> dict:
            "--tol", repr(ev.get("tol", 1e-3))]
     if "z_range" in ev:
         cmd += ["--z-range", *map(repr, ev["z_range"])]
-    return {"trial_id": int(pick["trial_id"]), "volume": float(pick["volume"]), "m": int(pick["m"]),
+    return {"trial_id": int(pick["trial_id"]), "volume": float(pick["volume"]), "objective": float(pick["objective"]),
+            "m": int(pick["m"]),
             "baseline": pick["baseline"] if isinstance(pick["baseline"], str) else None,
             "values": [float(x) for x in pick["values"]], "pareto_size": int(front.sum()),
             "robot_toml": pick["robot_toml"], "orientations_toml": orientations_toml,

@@ -29,6 +29,10 @@ Layout (every key is checked; an unknown key or a bad value raises
     orientation_volumes = false          # also each orientation's own volume (traces each one)
 
     [objective]
+    volume = "wcw"                       # the volume maximised: wcw | interference_free |
+                                         # collision_free | length_limited | limited (all three)
+                                         # | wfw | limited_wfw (the limited part of the WFW);
+                                         # all but wcw for one orientation only
     minimise = ["frame_volume"]          # optional second objectives: frame_volume [m³], cables
     maximise = ["tilt"]                  # optional second objectives: tilt [deg] (the set's
                                          # tilt half-range, with orientations.tilt_range) and
@@ -41,6 +45,19 @@ Layout (every key is checked; an unknown key or a bad value raises
     task_box = [-1, 1, -1, 1, 1, 3]      # must fit in the orientation-set workspace [m]
     min_anchor_distance = 0.05           # between base anchors, and between attachments [m]
     min_mean_margin = 0.05               # mean closure margin over the workspace
+    task_box_free = true                 # no cable pair meets, no cable cuts a body, every length
+                                         # in range anywhere in the task box ([limits])
+    task_box_in_wfw = true               # the task box lies in the WFW ([limits] wrench_set)
+
+    [limits]                             # what the limited volumes and constraints use
+    cable_radius = 0.005                 # [m]: cables touching within 2 r interfere
+    lengths = [0.5, 9.0]                 # [m]: every cable's length range
+    home = [0.0, 0.0]                    # (x, y) [m] of the region kept in each cross-section
+                                         # (default: the cross-section's centroid)
+    [limits.wrench_set]                  # the WFW's required wrench set (a wrench-set file's keys)
+    force = [[-50, 50], [-50, 50], [-100, 100]]   # [N]
+    moment = [[-5, 5], [-5, 5], [-5, 5]]          # [N m]
+    mass = 5.0                           # [kg]; tension = [t_min, t_max] [N] per cable
 
     [optimiser]
     sampler = "tpe"                      # tpe | cmaes | nsga2 | random
@@ -81,12 +98,16 @@ PRUNERS = ("none", "bound", "median")
 SECOND_OBJECTIVES = ("frame_volume", "cables")
 MAXIMISED_OBJECTIVES = ("tilt", "tilt_capability")
 LOG_SLICES = ("all", "set", "none")
+#: The volumes a study may maximise (``objective.volume``), see the module docstring.
+VOLUMES = ("wcw", "interference_free", "collision_free", "length_limited", "limited", "wfw", "limited_wfw")
 _KEYS = {
-    "": {"name", "description", "design", "orientations", "evaluation", "objective", "constraints", "optimiser", "log"},
+    "": {"name", "description", "design", "orientations", "evaluation", "objective", "constraints", "limits", "optimiser",
+         "log"},
     "design": {"m", "frame", "frame_robot", "platform", "base", "attach", "symmetry", "frame_scale"},
     "evaluation": {"tol", "z_range", "margin_samples", "max_seconds", "orientation_volumes"},
-    "objective": {"minimise", "maximise", "capability_max", "capability_step"},
-    "constraints": {"task_box", "min_anchor_distance", "min_mean_margin"},
+    "objective": {"volume", "minimise", "maximise", "capability_max", "capability_step"},
+    "constraints": {"task_box", "min_anchor_distance", "min_mean_margin", "task_box_free", "task_box_in_wfw"},
+    "limits": {"cable_radius", "lengths", "home", "wrench_set"},
     "optimiser": {"sampler", "seed", "trials", "hours", "baselines", "baseline_tilts", "polish_every", "polish_top",
                   "polish_iterations", "pruner", "prune_tol", "prune_top"},
     "log": {"slices"},
@@ -114,6 +135,13 @@ class StudyConfig:
     task_box: np.ndarray | None = None
     min_anchor_distance: float = 0.0
     min_mean_margin: float | None = None
+    objective_volume: str = "wcw"
+    task_box_free: bool = False
+    task_box_in_wfw: bool = False
+    cable_radius: float = 0.0
+    lengths: tuple | None = None  # (L_min, L_max) [m]
+    home: tuple | None = None  # (x, y) [m]
+    wrench_set: object = None  # cdpr_design.wfw.WrenchSet
     sampler: str = "tpe"
     seed: int = 0
     trials: int | None = None
@@ -138,6 +166,12 @@ class StudyConfig:
     def directions(self) -> list[str]:
         """optuna directions: volume maximised, the second objectives minimised, then maximised."""
         return ["maximize"] + ["minimize"] * len(self.minimise) + ["maximize"] * len(self.maximise)
+
+    @property
+    def limited(self) -> bool:
+        """Whether trials compute the limited volumes (interference, collisions, lengths)."""
+        return self.objective_volume in ("interference_free", "collision_free", "length_limited", "limited",
+                                         "limited_wfw")
 
     @property
     def second_objectives(self) -> tuple[str, ...]:
@@ -230,6 +264,7 @@ class StudyConfig:
             if robot.m not in designs:
                 raise StudyFileError(f"{where}: 'optimiser.baselines': {b!r} has {robot.m} cables, not one of "
                                      f"design.m = {sorted(designs)}")
+        limits = _limits(tables["limits"], ob, co, task_box, space, where)
         pruner = op.get("pruner", "none")
         if pruner not in PRUNERS:
             raise StudyFileError(f"{where}: 'optimiser.pruner': expected one of {', '.join(PRUNERS)}, got {pruner!r}")
@@ -261,13 +296,61 @@ class StudyConfig:
                    minimise=tuple(minimise), maximise=tuple(maximise), capability_max=capability_max,
                    capability_step=capability_step, task_box=task_box,
                    min_anchor_distance=_number(co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True),
-                   min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None),
+                   min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None), **limits,
                    sampler=sampler, seed=_integer(op, "seed", where, "optimiser", 0, lo=0), trials=trials, hours=hours,
                    baselines=tuple(baselines), baseline_tilts=baseline_tilts, polish_every=_integer(op, "polish_every", where, "optimiser", None, lo=1),
                    polish_top=_integer(op, "polish_top", where, "optimiser", 1, lo=1),
                    polish_iterations=_integer(op, "polish_iterations", where, "optimiser", 4, lo=1),
                    pruner=pruner, prune_tol=prune_tol, prune_top=_integer(op, "prune_top", where, "optimiser", 5, lo=1),
                    log_slices=slices, description=description, raw=data)
+
+
+def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
+    """The [limits] table, objective.volume and the limits' task-box constraints, checked."""
+    volume = ob.get("volume", "wcw")
+    if volume not in VOLUMES:
+        raise StudyFileError(f"{where}: 'objective.volume': expected one of {', '.join(VOLUMES)}, got {volume!r}")
+    if volume != "wcw" and (space.tilt_range is not None or space.scale is not None or len(space.rotations(
+            space.nominal())) != 1):
+        raise StudyFileError(f"{where}: 'objective.volume': {volume!r} is computed for one orientation; the study's "
+                             "[orientations] give several")
+    out = {"objective_volume": volume}
+    for key in ("task_box_free", "task_box_in_wfw"):
+        value = co.get(key, False)
+        if not isinstance(value, bool):
+            raise StudyFileError(f"{where}: 'constraints.{key}': expected true or false, got {value!r}")
+        if value and task_box is None:
+            raise StudyFileError(f"{where}: 'constraints.{key}': needs constraints.task_box")
+        out[key] = value
+    out["cable_radius"] = _number(li, "cable_radius", where, "limits", 0.0, lo=0, closed=True)
+    lengths = li.get("lengths")
+    if lengths is not None:
+        if not _is_numbers(lengths, 2) or not 0 <= lengths[0] < lengths[1] or not all(map(np.isfinite, lengths)):
+            raise StudyFileError(f"{where}: 'limits.lengths': expected [L_min, L_max] in metres with "
+                                 f"0 <= L_min < L_max, got {lengths!r}")
+        out["lengths"] = tuple(map(float, lengths))
+    elif volume in ("length_limited",):
+        raise StudyFileError(f"{where}: 'objective.volume': 'length_limited' needs limits.lengths")
+    home = li.get("home")
+    if home is not None:
+        if not _is_numbers(home, 2) or not all(map(np.isfinite, home)):
+            raise StudyFileError(f"{where}: 'limits.home': expected [x, y] in metres, got {home!r}")
+        out["home"] = tuple(map(float, home))
+    spec = li.get("wrench_set")
+    if spec is not None:  # inline, so that the study file (copied to its results folder) stays complete
+        if not isinstance(spec, dict):
+            raise StudyFileError(f"{where}: 'limits.wrench_set': expected a table (force, moment, mass, gravity, "
+                                 "tension: the layout of a wrench-set file)")
+        from ..wfw import WrenchSet
+
+        try:
+            out["wrench_set"] = WrenchSet.from_dict(spec, origin=f"{where}: [limits.wrench_set]")
+        except CdprError as exc:
+            raise StudyFileError(str(exc)) from None
+    elif volume in ("wfw", "limited_wfw") or out["task_box_in_wfw"]:
+        raise StudyFileError(f"{where}: {'objective.volume' if volume in ('wfw', 'limited_wfw') else 'constraints.task_box_in_wfw'}"
+                             ": needs limits.wrench_set")
+    return out
 
 
 def _check_keys(table: dict, name: str, where: str) -> None:

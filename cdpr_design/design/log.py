@@ -40,6 +40,10 @@ def _schema():
         ("orientation_volumes", pa.list_(f64)), ("feasible", pa.bool_()), ("reason", s), ("robot_toml", s),
         ("seconds_evaluation", f64), ("seconds_trial", f64), ("started", pa.timestamp("us", tz="UTC")),
         ("finished", pa.timestamp("us", tz="UTC")), ("worker", s), ("warnings", s), ("refined_from", i64),
+        # the limits (issue 14) and the orientation capability; null in logs written before them
+        ("interference_free_volume", f64), ("collision_free_volume", f64), ("length_limited_volume", f64),
+        ("limited_volume", f64), ("wfw_volume", f64), ("limited_wfw_volume", f64), ("task_box_free", pa.bool_()),
+        ("task_box_in_wfw", pa.bool_()), ("tilt_capability", f64),
     ])
 
 

@@ -84,7 +84,8 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
            "volume": 0.0, "volume_error": 0.0, "z_min": None, "z_max": None, "components": 0, "holes": 0,
            "mean_margin": None, "task_box_fits": None, "task_box_scale": None,
            "orientation_volumes": [0.0] * len(rotations), "robot_toml": "", "seconds_evaluation": 0.0,
-           "warnings": "", "tilt_capability": 0.0}
+           "warnings": "", "tilt_capability": 0.0, **{f"{v}_volume": None for v in LIMITED_VOLUMES},
+           "task_box_free": None, "task_box_in_wfw": None}
     slices = None
     try:
         robot = design.robot(params, name=name)
@@ -103,10 +104,22 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
         row["reason"] = f"evaluation failed: {type(exc).__name__}: {exc}"
     row["feasible"] = not row["reason"]
     row["seconds_evaluation"] = time.perf_counter() - t0
-    score = row["volume"] if row["feasible"] else 0.0
+    score = objective_volume(config, row) if row["feasible"] else 0.0
     values = [score] + [second_objective(o, design, params, row) for o in config.second_objectives]
     row["objective"] = score
     return Outcome(values=values, row=row, slices=slices)
+
+
+#: The volumes besides the WCW's a trial may compute (``objective.volume``), row keys NAME_volume.
+LIMITED_VOLUMES = ("interference_free", "collision_free", "length_limited", "limited", "wfw", "limited_wfw")
+
+
+def objective_volume(config, row: dict) -> float:
+    """The volume the study maximises (``objective.volume``) of a trial row [m³]."""
+    if config.objective_volume == "wcw":
+        return float(row["volume"])
+    value = row[f"{config.objective_volume}_volume"]
+    return 0.0 if value is None else float(value)
 
 
 def second_objective(name: str, design, params: dict, row: dict) -> float:
@@ -155,6 +168,9 @@ def _evaluate(config, robot, rotations, mount) -> tuple[dict, object]:
     bound = _hull_bound(robot, rotations)
     row["reason"] = (f"evaluation failed: volume {ws.volume:.4g} m³ exceeds the bound {bound:.4g} m³ of the anchors' "
                      "box (a tracer defect)" if ws.volume > bound else _constraint_violation(config, ws))
+    if not row["reason"]:
+        fields, row["reason"] = _limits(config, robot, rotations, ws)
+        row.update(fields)
     if "tilt_capability" in config.maximise and not row["reason"]:
         from ..workspace.capability import tilt_capability
 
@@ -166,6 +182,50 @@ def _evaluate(config, robot, rotations, mount) -> tuple[dict, object]:
     if config.log_slices == "set" and len(ws.orientations) > 1:
         frame = frame[frame["orientation_id"] == -1].reset_index(drop=True)
     return row, frame
+
+
+def _limits(config, robot, rotations, ws) -> tuple[dict, str]:
+    """Row fields of the limits the study asks for (limited volumes, WFW, task box) and the
+    constraint they violate ("" if none)."""
+    out, reason = {}, ""
+    R = rotations[0]
+    lim = dict(radius=config.cable_radius, lengths=config.lengths, home=config.home)
+    if config.objective_volume in ("interference_free", "collision_free", "length_limited", "limited"):
+        from ..limits.volume import limited_volumes
+
+        lv = limited_volumes(robot, R, tol=config.tol, workspace=ws, **lim)
+        for key in ("interference_free", "collision_free", "length_limited", "limited"):
+            value = lv.volumes[key]
+            # no body a cable can cut: nothing is lost to collisions
+            out[f"{key}_volume"] = float(ws.volume) if value is None and key == "collision_free" else value
+    if config.objective_volume == "wfw":
+        from ..wfw import wfw_volume
+
+        out["wfw_volume"] = float(wfw_volume(robot, rotations if len(rotations) > 1 else R, config.wrench_set,
+                                             tol=config.tol).volume)
+    if config.objective_volume == "limited_wfw":
+        from ..limits.feasible import limited_wfw_volume
+
+        lw = limited_wfw_volume(robot, R, config.wrench_set, tol=config.tol, **lim)
+        out["wfw_volume"], out["limited_wfw_volume"] = lw.wfw, lw.limited
+    if config.task_box_free:
+        from ..limits.taskbox import task_box_limits
+
+        tb = [task_box_limits(robot, config.task_box, Rk, lengths=config.lengths) for Rk in rotations]
+        bad = next((t for t in tb if not t.free), None)
+        out["task_box_free"] = bad is None
+        if bad is not None:
+            what = ([f"cables {i} and {j} can meet" for i, j in bad.interference]
+                    + [f"cable {c} cuts the {body}" for c, body in bad.collisions]
+                    + [f"cable {c} leaves its length range" for c in bad.lengths])
+            reason = "task box not free of the limits: " + "; ".join(what[:4]) + ("; ..." if len(what) > 4 else "")
+    if config.task_box_in_wfw:
+        from ..limits.feasible import box_in_wfw
+
+        out["task_box_in_wfw"] = all(box_in_wfw(robot, config.task_box, Rk, config.wrench_set) for Rk in rotations)
+        if not out["task_box_in_wfw"] and not reason:
+            reason = "task box not inside the wrench-feasible workspace"
+    return out, reason
 
 
 def _hull_bound(robot, rotations) -> float:

@@ -242,6 +242,56 @@ def _front(d: ReportData, figures) -> str:
             + _table(["trial", "volume [m³]", *seconds, "baseline"], rows, left=0))
 
 
+#: Row keys of the limited volumes and their labels.
+_LIMITED = (("interference_free_volume", "interference-free"), ("collision_free_volume", "collision-free"),
+            ("length_limited_volume", "length-limited"), ("limited_volume", "all three limits"),
+            ("wfw_volume", "wrench-feasible (WFW)"), ("limited_wfw_volume", "WFW within the limits"))
+
+
+def _limits(d: ReportData, figures) -> str:
+    """The limited volumes of each design (what each limit costs) and the best design's
+    cross-section at mid-height cut by the limits (issue 14)."""
+    c = d.config
+    if c.objective_volume == "wcw" and not (c.task_box_free or c.task_box_in_wfw):
+        return ""
+    keys = [(k, label) for k, label in _LIMITED if any(x.row.get(k) is not None and np.isfinite(x.row[k])
+                                                       for x in d.designs)]
+    rows = []
+    for x in d.designs:
+        wcw = x.row["volume"]
+        cells = [x.label, _num(wcw, ".6g")]
+        for k, _ in keys:
+            v = x.row.get(k)
+            ok = v is not None and np.isfinite(v)
+            cells.append(f"{_num(v, '.6g')} (−{_num(wcw - v, '.4g')})" if ok else "–")
+        cells += [{True: "yes", False: "no", None: "–"}[x.row.get("task_box_free")] if c.task_box_free else "",
+                  {True: "yes", False: "no", None: "–"}[x.row.get("task_box_in_wfw")] if c.task_box_in_wfw else ""]
+        rows.append(cells)
+    head = ["design", "WCW volume [m³]"] + [f"{label} [m³] (lost)" for _, label in keys] \
+        + ["task box free of the limits", "task box in the WFW"]
+    out = (f"<h2>Limits</h2><p>The study maximises the <b>{_e(c.objective_volume)}</b> volume"
+           + (f" (cable radius {c.cable_radius:g} m)" if c.cable_radius else "")
+           + (f", cable lengths {c.lengths[0]:g}–{c.lengths[1]:g} m" if c.lengths else "") + ".</p>"
+           + _table(head, rows))
+    x = d.best
+    if x is not None and x.robot is not None and x.row["z_min"] is not None and np.isfinite(x.row["z_min"]):
+        from ..limits.section import limit_section
+        from ..section import trace_slice
+        from .limits_figure import draw_limited_section
+
+        z = (x.row["z_min"] + x.row["z_max"]) / 2
+        sl = trace_slice(x.robot, z, x.rotations[0], prune=x.robot.m >= 10)
+        ls = limit_section(x.robot, sl, radius=c.cable_radius, lengths=c.lengths, home=c.home)
+        fig, ax = figures._plt().subplots(figsize=(6.4, 5.6))
+        draw_limited_section(ax, sl, ls, title=f"best design at z = {z:.4g} m: interference-free area "
+                                               f"{ls.interference_free_area:.6g} of {sl.area:.6g} m²")
+        out += _img(figures.png_bytes(fig), "cross-section cut by the limits",
+                    "The best design's exact cross-section at mid-height with the interference segments of every cable "
+                    "pair, the forbidden collision polygons and the length circles; the shaded blue region is the "
+                    "interference-free region kept.")
+    return out
+
+
 def _reasons(d: ReportData) -> str:
     r = d.reasons
     n = len(d.trials)
@@ -304,7 +354,8 @@ def render(d: ReportData) -> str:
     parts += ["<h2>Optimisation history</h2>",
               _img(figures.png_bytes(figures.history_figure(d.history)), "optimisation history",
                    "Each complete trial's volume and the best so far, against the trial number and the time."),
-              _front(d, figures), _importances(d, figures), _per_m(d, figures), "<h2>Infeasible trials</h2>",
+              _front(d, figures), _limits(d, figures), _importances(d, figures), _per_m(d, figures),
+              "<h2>Infeasible trials</h2>",
               _reasons(d)]
     body = "\n".join(p for p in parts if p)
     return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'

@@ -57,7 +57,7 @@ def geometry(rec: SliceRecord):
     return g
 
 
-def _geometry_record(z: float, geom) -> SliceRecord:
+def geometry_record(z: float, geom) -> SliceRecord:
     import shapely
 
     loops = []

@@ -1,0 +1,125 @@
+"""The limited wrench-feasible workspace: the WFW cut by interference, collisions and lengths.
+
+Each WFW cross-section (:func:`~cdpr_design.wfw.trace_wfw_slice`, whose area is computed to
+its tolerance row by row) is cut like a WCW cross-section (:func:`~.section.limit_section`
+on its polygon): the limited WFW area is the WFW area minus what the limits remove from
+that polygon, so the polygon's own discretisation error cancels in the difference.  The
+areas are integrated over the WFW's z-range by the evaluator's adaptive Simpson
+quadrature, the WFW and limited areas driving the refinement; the volume is the WFW
+volume minus the integral of what the limits remove (as :mod:`.volume` does for the WCW).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError
+from ..rotation import as_rotation
+from .interference import check_radius
+from .lengths import length_limits
+from .section import limit_section
+
+__all__ = ["LimitedWfw", "limited_wfw_volume", "box_in_wfw", "BOX_GRID"]
+
+#: Points per edge of the grid on each face of a task box (and per axis inside it) that
+#: :func:`box_in_wfw` tests.
+BOX_GRID = 9
+
+
+@dataclass(frozen=True)
+class LimitedWfw:
+    """Volumes [m³] of the WFW and of its limited part, with error estimates."""
+
+    wfw: float
+    wfw_error: float
+    limited: float
+    limited_error: float
+    z_range: tuple | None
+    heights: int
+    seconds: float
+
+
+class _WfwSlices:
+    """Cached WFW cross-sections as cross-section records (the ``slicer`` the quadrature asks)."""
+
+    def __init__(self, robot, R, wrench_set, area_tol, known):
+        self.robot, self.R, self.wrench_set, self.area_tol = robot, R, wrench_set, area_tol
+        self.cache = dict(known)
+
+    def get(self, tasks):
+        from ..wfw import trace_wfw_slice
+
+        for _, z in tasks:
+            z = float(z)
+            if z not in self.cache:
+                self.cache[z] = trace_wfw_slice(self.robot, z, self.R, self.wrench_set, tol=self.area_tol)
+        return [self.cache[float(z)] for _, z in tasks]
+
+
+def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e-3, radius: float = 0.0, lengths=None,
+                       home=None) -> LimitedWfw:
+    """Volume of the WFW at one orientation and of its part free of every limit (module docstring).
+
+    Parameters
+    ----------
+    robot : Robot
+    rotation : array_like, shape (3, 3), optional
+    wrench_set : WrenchSet, optional
+    tol : float
+        Relative tolerance of both volumes.
+    radius : float [m]
+        Cable radius (interference strips).
+    lengths : [L_min, L_max] or (m, 2) [m], optional
+    home : (x, y) [m], optional
+        The region kept in each cross-section (default: its centroid).
+    """
+    from ..wfw import wfw_volume
+    from ..workspace.quadrature import simpson
+    from ..workspace.records import geometry_record
+
+    t0 = time.perf_counter()
+    if not (np.isfinite(tol) and 0 < tol < 1):
+        raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
+    r = check_radius(radius)
+    R = as_rotation(np.eye(3) if rotation is None else rotation)
+    L = length_limits(robot, lengths)
+    wv = wfw_volume(robot, R, wrench_set, tol=tol)
+    if wv.empty or wv.z_range is None:
+        return LimitedWfw(0.0, 0.0, 0.0, 0.0, None, 0, time.perf_counter() - t0)
+    slices = _WfwSlices(robot, R, wrench_set, tol / 4, wv.slices)
+
+    def integrand(z):
+        sl = slices.get([(0, z)])[0]
+        if sl.empty or sl.geometry.is_empty:
+            return np.zeros(3)
+        rec = geometry_record(z, sl.geometry)
+        polygon = float(sl.geometry.area)
+        kept = limit_section(robot, rec, R, radius=r, lengths=L, home=home).limited_area
+        return np.array([sl.area, max(sl.area - (polygon - kept), 0.0), polygon - kept])
+
+    total, err, nodes = simpson(slices, [0], [wv.z_range], tol, integrand, drive=2)
+    limited = max(float(wv.volume - total[2]), 0.0)
+    return LimitedWfw(float(wv.volume), float(wv.volume_error), limited, float(wv.volume_error + err[2]),
+                      tuple(wv.z_range), len(nodes), time.perf_counter() - t0)
+
+
+def box_in_wfw(robot, task_box, rotation=None, wrench_set=None, n: int = BOX_GRID) -> bool:
+    """Whether the task box (xmin, xmax, ymin, ymax, zmin, zmax) [m] lies in the WFW.
+
+    Sampled, not exact (the WFW's boundary is not algebraic): every point of an n x n x n
+    grid of the box, its faces included, must be wrench-feasible (capacity margin > 0,
+    :func:`~cdpr_design.wfw.feasibility`); a gap narrower than the grid step (1/(n - 1) of
+    the box) can be missed.
+    """
+    from ..wfw import wrench_feasible
+
+    b = np.asarray(task_box, dtype=float)
+    if b.shape != (6,) or not np.all(np.isfinite(b)) or np.any(b[0::2] > b[1::2]):
+        raise InputError(f"task box: expected (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}")
+    axes = [np.linspace(b[2 * k], b[2 * k + 1], n) for k in range(3)]
+    pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    R = as_rotation(np.eye(3) if rotation is None else rotation)
+    return bool(np.all(wrench_feasible(robot, pts, R, wrench_set)))
