@@ -4,7 +4,7 @@ Every error a user can cause with a file or a command-line value derives from
 :class:`CdprError`; the CLI turns it into one line on stderr and exit code 2.
 """
 
-__all__ = ["CdprError", "RobotFileError", "StudyFileError", "InputError", "TracerError"]
+__all__ = ["CdprError", "RobotFileError", "StudyFileError", "WrenchSetFileError", "InputError", "TracerError"]
 
 
 class CdprError(Exception):
@@ -21,6 +21,10 @@ class RobotFileError(CdprError, ValueError):
 
 class StudyFileError(CdprError, ValueError):
     """A study file cannot be read: names the file and the key."""
+
+
+class WrenchSetFileError(CdprError, ValueError):
+    """A required-wrench-set file cannot be read: names the file and the key."""
 
 
 class TracerError(RuntimeError):

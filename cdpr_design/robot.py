@@ -11,6 +11,8 @@ TOML layout::
     units = "m"                      # or "mm" (converted to m on load)
     source = "where the numbers come from"
     suspended = false                # optional: true marks a design with an empty WCW
+    mass = 12.5                      # optional: platform mass [kg], weight along -z at P
+    gravity = 9.81                   # optional: [m/s^2], default 9.81
     notes = "..."                    # optional
     [frame]                          # optional box [m]
     min = [-4.0, -3.0, 0.0]
@@ -32,12 +34,14 @@ import numpy as np
 
 from .errors import RobotFileError
 
-__all__ = ["Robot", "MIN_CABLES"]
+__all__ = ["Robot", "MIN_CABLES", "GRAVITY"]
 
 #: A 6-DOF platform needs at least 7 cables for wrench closure (m >= n + 1 = 7).
 MIN_CABLES = 7
+#: Gravitational acceleration [m/s^2] of the platform's weight when the file gives none.
+GRAVITY = 9.81
 
-_TOP_KEYS = {"name", "units", "source", "suspended", "notes", "frame", "cable"}
+_TOP_KEYS = {"name", "units", "source", "suspended", "notes", "frame", "cable", "mass", "gravity"}
 _CABLE_KEYS = {"name", "base", "platform", "tension"}
 _UNITS = {"m": 1.0, "mm": 1e-3}
 
@@ -65,6 +69,10 @@ class Robot:
         Frame box ``[min, max]``; defaults to the bounding box of the base anchors.
     suspended : bool
         Marks a design known to have an empty wrench-closure workspace.
+    mass : float, optional [kg]
+        Platform mass; its weight acts along -z at the reference point P.
+    gravity : float, optional [m/s^2]
+        Gravitational acceleration of the weight (:data:`GRAVITY` when not given).
     """
 
     base: np.ndarray
@@ -76,6 +84,8 @@ class Robot:
     tension_limits: np.ndarray | None = None
     frame: np.ndarray | None = None
     suspended: bool = False
+    mass: float | None = None
+    gravity: float | None = None
     origin: str = field(default="<memory>", compare=False)
 
     def __post_init__(self):
@@ -109,6 +119,12 @@ class Robot:
             if t.shape != (m, 2) or not np.all(np.isfinite(t)) or np.any(t[:, 0] > t[:, 1]) or np.any(t < 0):
                 raise RobotFileError(f"{where}: tension limits must be (m, 2) finite [min, max] with 0 <= min <= max")
             object.__setattr__(self, "tension_limits", _frozen(t))
+        for key in ("mass", "gravity"):
+            value = getattr(self, key)
+            if value is not None:
+                if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
+                    raise RobotFileError(f"{where}: field {key!r}: expected a finite number >= 0, got {value!r}")
+                object.__setattr__(self, key, float(value))
         if self.frame is not None:
             f = np.asarray(self.frame, dtype=float)
             if f.shape != (2, 3) or not np.all(np.isfinite(f)) or np.any(f[0] > f[1]):
@@ -158,6 +174,7 @@ class Robot:
             and self.cable_names == other.cable_names and self.suspended == other.suspended
             and np.array_equal(self.base, other.base) and np.array_equal(self.platform, other.platform)
             and same(self.tension_limits, other.tension_limits) and same(self.frame, other.frame)
+            and self.mass == other.mass and self.gravity == other.gravity
         )
 
     def __hash__(self):
@@ -172,7 +189,7 @@ class Robot:
         fields = dict(
             base=self.base, platform=self.platform, name=self.name, source=self.source, notes=self.notes,
             cable_names=self.cable_names, tension_limits=self.tension_limits, frame=self.frame,
-            suspended=self.suspended,
+            suspended=self.suspended, mass=self.mass, gravity=self.gravity,
         )
         fields.update(changes)
         return Robot(**fields)
@@ -248,6 +265,8 @@ class Robot:
             tension_limits=np.array(tension) if tension else None,
             frame=frame,
             suspended=data.get("suspended", False),
+            mass=data.get("mass"),
+            gravity=data.get("gravity"),
             origin=origin,
         )
 
@@ -258,6 +277,9 @@ class Robot:
             data["suspended"] = True
         if self.notes:
             data["notes"] = self.notes
+        for key in ("mass", "gravity"):
+            if getattr(self, key) is not None:
+                data[key] = getattr(self, key)
         if self.frame is not None:
             data["frame"] = {"min": self.frame[0].tolist(), "max": self.frame[1].tolist()}
         cables = []

@@ -23,7 +23,11 @@ Rank: ``rank W < 6`` when the smallest singular value of the normalised W is at 
 
 Clarabel's default tolerances (about 1e-8 on the duality gap and residuals) bound the
 margin's accuracy: its sign is reliable where ``|margin| > 1e-6``.  This is the only
-module that imports cvxpy.  One problem is built per thread and per m, with a cvxpy
+module that imports cvxpy.
+
+:func:`lp_tension_margin` is the LP reference of the wrench-feasibility test
+(:mod:`cdpr_design.wfw.capacity`): the largest ``s`` such that every target wrench
+``v_k`` is ``W t_k`` with ``t_min + s <= t_k <= t_max - s``.  One problem is built per thread and per m, with a cvxpy
 ``Parameter`` for W (DPP), and re-solved for each pose.
 """
 
@@ -35,7 +39,7 @@ import threading
 import cvxpy as cp
 import numpy as np
 
-__all__ = ["lp_margin", "DEFAULT_RANK_TOL", "INFEASIBLE"]
+__all__ = ["lp_margin", "lp_tension_margin", "DEFAULT_RANK_TOL", "INFEASIBLE"]
 
 log = logging.getLogger(__name__)
 
@@ -113,4 +117,58 @@ def lp_margin(W: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL) -> np.ndarray:
             continue
         margin = m * value
         out[i] = margin if full_rank[i] else min(margin, 0.0)
+    return out
+
+
+def _tension_problem(m: int, k: int):
+    """The parametrised feasibility LP for m cables and k targets (cached per thread)."""
+    cache = getattr(_local, "tension_problems", None)
+    if cache is None:
+        cache = _local.tension_problems = {}
+    if (m, k) not in cache:
+        W = cp.Parameter((6, m), name="W")
+        V = cp.Parameter((6, k), name="V")
+        lo = cp.Parameter(m, name="t_min")
+        hi = cp.Parameter(m, name="t_max")
+        T = cp.Variable((m, k), name="T")
+        s = cp.Variable(name="s")
+        cons = [W @ T == V]
+        for j in range(k):
+            cons += [T[:, j] >= lo + s, T[:, j] <= hi - s]
+        problem = cp.Problem(cp.Maximize(s), cons)
+        assert problem.is_dpp()
+        cache[(m, k)] = (problem, W, V, lo, hi, s)
+    return cache[(m, k)]
+
+
+def lp_tension_margin(W: np.ndarray, t_min, t_max, targets) -> np.ndarray:
+    """LP reference of wrench feasibility: the tension slack ``s*`` [N] per pose.
+
+    ``s* = max s`` subject to ``W t_k = v_k`` and ``t_min + s <= t_k <= t_max - s`` for
+    every target ``v_k`` (one tension vector per target, a common slack).  ``s* > 0``
+    exactly when every target is produced by tensions strictly inside the limits (for
+    a box of targets given by its vertices: the box is inside the available wrench
+    set, with full-rank W); ``s* < 0`` when some target needs tensions beyond them;
+    ``-inf`` when some target is not in the range of W.  Reliable in sign where
+    ``|s*| > 1e-6 (t_max - t_min)``.
+
+    Parameters
+    ----------
+    W : array_like, shape (n, 6, m) or (6, m)
+    t_min, t_max : array_like, shape (m,) [N]
+    targets : array_like, shape (k, 6)
+        Wrenches the cables must produce (same row scaling as W).
+    """
+    W = np.asarray(W, dtype=float)
+    if W.ndim == 2:
+        W = W[None]
+    V = np.asarray(targets, dtype=float).T
+    n, _, m = W.shape
+    problem, pw, pv, plo, phi, s = _tension_problem(m, V.shape[1])
+    pv.value, plo.value, phi.value = V, np.asarray(t_min, dtype=float), np.asarray(t_max, dtype=float)
+    out = np.empty(n)
+    for i in range(n):
+        pw.value = W[i]
+        value = _solve(problem, s)
+        out[i] = -np.inf if value == INFEASIBLE and problem.status in (cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE) else value
     return out

@@ -1,0 +1,13 @@
+"""The wrench-feasible workspace (WFW, GUIDE §7): tension limits and a required wrench set.
+
+Modules: :mod:`.wrench_set` (the required box, the weight, tension limits),
+:mod:`.capacity` (the point test by hyperplane shifting and the capacity margin),
+:mod:`.section` (cross-sections: row-wise bisection and adaptive quadrature inside the
+exact WCW cross-section), :mod:`.volume` (volume over z).
+"""
+
+from .capacity import Feasibility, capacity_margin, feasibility, wrench_feasible, zonotope_margin
+from .wrench_set import DEFAULT_TENSION, WrenchSet, tension_limits, weight
+
+__all__ = ["WrenchSet", "DEFAULT_TENSION", "tension_limits", "weight", "capacity_margin", "wrench_feasible",
+           "feasibility", "Feasibility", "zonotope_margin"]

@@ -1,0 +1,481 @@
+"""Cross-sections of the wrench-feasible workspace: row-wise bisection and adaptive quadrature.
+
+The WFW's boundary is made of pieces of the surfaces ``capacity margin = 0``, which
+carry square roots (unit columns) and are not the cubic curves of the WCW.  Its
+cross-section at height z is computed row by row:
+
+1. **Seed.**  When the required box of cable wrenches contains the origin (the
+   external box reaches the weight's opposite in every direction, e.g. no weight),
+   every wrench-feasible pose is in the WCW (a positive margin puts a ball about 0 in
+   Z, so W's columns positively span R^6): the rows are cut from the exact WCW cross-section
+   (:func:`~cdpr_design.section.trace_slice`).  Otherwise (e.g. only the weight, a
+   suspended robot) the WFW can leave the WCW and the rows span the bounds' rectangle
+   (``seed = "bounds"``; ``touches_bounds`` says when the WFW reaches it).
+2. **Rows.**  On a row y = const each chord of the seed is sampled at ``samples``
+   points; sign changes of ``margin - threshold`` are bracketed, and so is every sampled
+   local extremum of the margin close enough to the threshold to hide a pair of roots
+   (a golden-section search decides it); every bracket is solved by Illinois regula
+   falsi with bisection steps to ``1e-12`` of the bounds.  A chord end where the WFW
+   still holds (the seed's polygon lies inside the exact boundary) is pushed outwards.
+3. **Events.**  Heights where the number of intervals on a row changes (a component
+   begins or ends, two merge, a hole opens) are bracketed by bisection to ``1e-11`` of
+   the bounds' height; there the width w(y) has square-root ends or jumps.
+4. **Area.**  ``A = ∫ w(y) dy`` by adaptive Simpson with Richardson correction in a
+   cos-substituted variable on each piece between events
+   (:func:`cdpr_design.workspace.quadrature.simpson`, the WCW evaluator's quadrature),
+   to ``tol`` relative; nodes that reveal a new event start another round.  The error
+   estimate adds the trapezoids across the event brackets.
+
+A piece of the WFW narrower than a chord's sampling step and far below the threshold at
+every sample, or lying between two rows of the initial scan and the quadrature's nodes,
+can be missed; the sampling is dense enough for the library robots (tests).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError
+from ..rotation import as_rotation
+from ..wrench import wrench_matrix
+from .capacity import DEFAULT_RANK_TOL, DEFAULT_TOL, _setup, zonotope_margin
+from .wrench_set import WrenchSet
+
+__all__ = ["WfwSlice", "trace_wfw_slice", "seed_contains_wfw", "DEFAULT_AREA_TOL"]
+
+#: Relative tolerance of a WFW cross-section's area.
+DEFAULT_AREA_TOL = 1e-6
+#: Samples per chord of the seed.
+SAMPLES = 48
+#: Rows of the first scan in y.
+SCAN_ROWS = 41
+#: Row roots are solved to this fraction of the bounds' width.
+X_TOL = 1e-12
+#: Events are bracketed to this fraction of the bounds' height.
+Y_TOL = 1e-11
+#: Golden-section steps deciding whether a sampled extremum hides two roots (0.618^40 ~ 4e-9 of two samples' spacing).
+GOLDEN_STEPS = 40
+#: Intervals narrower than this fraction of the bounds' width are dropped (root pairs at
+#: rounding level where the margin touches the threshold).
+MIN_WIDTH = 1e-9
+#: Event brackets closer than this fraction of the bounds' height are one bracket.
+CLUSTER = 1e-7
+#: Rounds of quadrature, each followed by a search for events between its nodes.
+MAX_ROUNDS = 5
+
+
+@dataclass(frozen=True)
+class WfwSlice:
+    """A WFW cross-section at height z (one orientation)."""
+
+    z: float  # [m]
+    rotation: np.ndarray  # (3, 3)
+    area: float  # [m^2]
+    area_error: float  # estimated absolute error [m^2]
+    geometry: object  # shapely (Multi)Polygon through the computed rows, for drawing [m]
+    seed: str  # "wcw" (inside the exact WCW cross-section) or "bounds"
+    wcw: object  # the WCW Slice (seed "wcw"), else None
+    bounds: tuple  # (xmin, xmax, ymin, ymax) [m]
+    y_range: tuple | None  # (ymin, ymax) of the WFW [m], None when empty
+    events: tuple  # heights y [m] where the number of intervals per row changes
+    rows: dict = field(repr=False)  # y -> (k, 2) intervals [m]
+    touches_bounds: bool = False
+    evaluations: int = 0  # margin evaluations
+    seconds: float = 0.0
+
+    @property
+    def empty(self) -> bool:
+        return self.area <= 0
+
+    @property
+    def wcw_area(self) -> float | None:
+        return None if self.wcw is None else float(self.wcw.area)
+
+
+def seed_contains_wfw(robot, wrench_set=None, *, mass=None, gravity=None) -> bool:
+    """Whether the WCW contains the WFW for this wrench set: the box of cable wrenches
+    (:meth:`~.wrench_set.WrenchSet.cable_box`) contains the origin.
+
+    A feasible pose has a positive margin: a ball about the box, so about the origin,
+    lies in the available wrench set, and W's columns positively span R^6."""
+    centre, half = (wrench_set or WrenchSet()).cable_box(robot, mass, gravity)
+    return bool(np.all(np.abs(centre) <= half))
+
+
+class _Rows:
+    """Computes and caches the WFW intervals of rows y = const (the ``slicer`` of :func:`simpson`)."""
+
+    def __init__(self, robot, z, R, region, bounds, params, samples):
+        self.robot, self.z, self.R, self.region, self.bounds = robot, float(z), R, region, bounds
+        self.t_min, self.t_max, self.centre, self.half, self.L, self.threshold, self.rank_tol = params
+        self.samples = samples
+        self.span = bounds[1] - bounds[0]
+        self.cache: dict[float, np.ndarray] = {}
+        self.evaluations = 0
+        self.touches = False
+
+    # -- the point test along rows ------------------------------------------------------
+    def margin(self, x, y) -> np.ndarray:
+        x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+        shape = x.shape
+        p = np.column_stack([x.ravel(), y.ravel(), np.full(x.size, self.z)])
+        if not len(p):
+            return np.zeros(shape)
+        W = wrench_matrix(self.robot, p, self.R, moment_scale=self.L)
+        m, _ = zonotope_margin(W, self.t_min, self.t_max, self.centre, self.half, self.rank_tol)
+        self.evaluations += len(p)
+        return (m - self.threshold).reshape(shape)
+
+    def chords(self, ys) -> list:
+        """Chords (k, 2) of the seed region on each row."""
+        import shapely
+
+        xmin, xmax = self.bounds[0] - self.span, self.bounds[1] + self.span
+        lines = shapely.linestrings([[[xmin, y], [xmax, y]] for y in ys])
+        out = []
+        for g in shapely.intersection(lines, self.region):
+            segs = []
+            for part in getattr(g, "geoms", [g]):
+                if part.geom_type == "LineString" and not part.is_empty:
+                    xs = np.asarray(part.coords)[:, 0]
+                    if xs.max() > xs.min():
+                        segs.append((xs.min(), xs.max()))
+            segs.sort()
+            merged = []
+            for a, b in segs:  # chords meeting at a vertex of the region are one chord
+                if merged and a <= merged[-1][1]:
+                    merged[-1][1] = max(merged[-1][1], b)
+                else:
+                    merged.append([a, b])
+            out.append(np.array(merged, dtype=float).reshape(-1, 2))
+        return out
+
+    def get(self, tasks):
+        ys = sorted({float(y) for _, y in tasks} - set(self.cache))
+        if ys:
+            for y, iv in zip(ys, self._solve(ys)):
+                self.cache[y] = iv
+        return [self.cache[float(y)] for _, y in tasks]
+
+    def intervals(self, y) -> np.ndarray:
+        return self.get([(0, y)])[0]
+
+    def width(self, y) -> float:
+        iv = self.intervals(y)
+        return float(np.sum(iv[:, 1] - iv[:, 0]))
+
+    # -- one batch of rows ----------------------------------------------------------------
+    def _solve(self, ys) -> list:
+        K = self.samples
+        chords = self.chords(ys)
+        owner = [(r, a, b) for r, ch in enumerate(chords) for a, b in ch]
+        if not owner:
+            return [np.zeros((0, 2)) for _ in ys]
+        rid = np.array([o[0] for o in owner])
+        a = np.array([o[1] for o in owner])
+        b = np.array([o[2] for o in owner])
+        yv = np.asarray(ys)[rid]
+        a, b = self._extend(a, b, yv)
+        xs = self._samples(a, b, yv, K)
+        f = self.margin(xs, yv[:, None])
+        # brackets: sign changes between samples
+        inside = f > 0
+        ci, cj = np.nonzero(inside[:, 1:] != inside[:, :-1])
+        lo, hi = xs[ci, cj], xs[ci, cj + 1]
+        flo, fhi = f[ci, cj], f[ci, cj + 1]
+        chord = ci
+        # hidden pairs of roots next to sampled extrema close to the threshold
+        extra = self._hidden(xs, f, yv)
+        if extra is not None:
+            e_chord, e_lo, e_hi, e_flo, e_fhi = extra
+            chord = np.concatenate([chord, e_chord])
+            lo, hi = np.concatenate([lo, e_lo]), np.concatenate([hi, e_hi])
+            flo, fhi = np.concatenate([flo, e_flo]), np.concatenate([fhi, e_fhi])
+        roots = self._illinois(lo, hi, flo, fhi, yv[chord])
+        entering = flo <= 0  # infeasible on the left: the root starts an interval
+        out = [[] for _ in ys]
+        for c in range(len(a)):
+            sel = np.flatnonzero(chord == c)
+            if not sel.size:
+                continue
+            order = sel[np.argsort(roots[sel], kind="stable")]
+            start = None
+            for k in order:
+                if entering[k]:
+                    start = roots[k]
+                elif start is not None:
+                    if roots[k] - start > MIN_WIDTH * self.span:
+                        out[rid[c]].append((start, roots[k]))
+                    start = None
+        return [np.array(sorted(o), dtype=float).reshape(-1, 2) for o in out]
+
+    def _samples(self, a, b, y, K):
+        """K uniform samples per chord plus, from the nearest computed rows above and below,
+        the middles of their intervals and of the gaps between them (features seen on a
+        neighbouring row are looked for again): (chords, K + extra), sorted."""
+        known = np.array(sorted(self.cache))
+        hints = []
+        for c in range(len(a)):
+            h = []
+            if len(known):
+                k = np.searchsorted(known, y[c])
+                for j in (k - 1, k):
+                    if 0 <= j < len(known):
+                        iv = self.cache[float(known[j])]
+                        if len(iv):
+                            h.extend(0.5 * (iv[:, 0] + iv[:, 1]))
+                            h.extend(0.5 * (iv[1:, 0] + iv[:-1, 1]))
+            h = np.array(h, dtype=float)
+            hints.append(h[(h > a[c]) & (h < b[c])])
+        extra = max((len(h) for h in hints), default=0)
+        xs = np.empty((len(a), K + extra))
+        base = np.linspace(0.0, 1.0, K)
+        for c in range(len(a)):
+            pts = np.concatenate([a[c] + (b[c] - a[c]) * base, hints[c], np.full(extra - len(hints[c]), b[c])])
+            xs[c] = np.sort(pts)
+        return xs
+
+    def _extend(self, a, b, y):
+        """Push chord ends outwards while the margin there is still positive."""
+        xmin, xmax = self.bounds[0], self.bounds[1]
+        for end, sign, limit in ((a, -1.0, xmin), (b, 1.0, xmax)):
+            f = self.margin(end, y)
+            step = np.full(len(end), 1e-9 * self.span)
+            todo = f > 0
+            for _ in range(60):
+                if not todo.any():
+                    break
+                new = np.clip(end[todo] + sign * step[todo], xmin, xmax)
+                end[todo] = new
+                at_limit = new == limit
+                f_new = self.margin(new, y[todo])
+                still = (f_new > 0) & ~at_limit
+                if np.any((f_new > 0) & at_limit):
+                    self.touches = True
+                idx = np.flatnonzero(todo)
+                step[idx] *= 4.0
+                todo[idx[~still]] = False
+        return a, b
+
+    def _hidden(self, xs, f, y):
+        """Brackets around sampled local extrema of the margin that may hide two roots."""
+        left, mid, right = f[:, :-2], f[:, 1:-1], f[:, 2:]
+        slope = np.maximum(np.abs(mid - left), np.abs(right - mid))
+        peak = (mid >= left) & (mid >= right) & (mid <= 0) & (mid > -2.0 * slope)
+        dip = (mid <= left) & (mid <= right) & (mid > 0) & (mid < 2.0 * slope)
+        ci, cj = np.nonzero(peak | dip)
+        if not ci.size:
+            return None
+        sign = np.where(peak[ci, cj], 1.0, -1.0)  # maximise at peaks, minimise at dips
+        lo, hi = xs[ci, cj].copy(), xs[ci, cj + 2].copy()
+        g = (np.sqrt(5.0) - 1) / 2  # golden-section search on sign * margin
+        yc = y[ci]
+        c, d = hi - g * (hi - lo), lo + g * (hi - lo)
+        fc, fd = sign * self.margin(c, yc), sign * self.margin(d, yc)
+        for _ in range(GOLDEN_STEPS):
+            left = fc > fd  # the extremum lies in [lo, d]
+            hi, lo = np.where(left, d, hi), np.where(left, lo, c)
+            new_c = np.where(left, hi - g * (hi - lo), d)
+            new_d = np.where(left, c, lo + g * (hi - lo))
+            x = np.where(left, new_c, new_d)
+            fx = sign * self.margin(x, yc)
+            fc, fd = np.where(left, fx, fd), np.where(left, fc, fx)
+            c, d = new_c, new_d
+        x_best = 0.5 * (lo + hi)
+        f_best = self.margin(x_best, y[ci])
+        hit = np.where(sign > 0, f_best > 0, f_best <= 0)
+        if not hit.any():
+            return None
+        ci, cj, x_best, f_best = ci[hit], cj[hit], x_best[hit], f_best[hit]
+        x0, x2 = xs[ci, cj], xs[ci, cj + 2]
+        f0, f2 = f[ci, cj], f[ci, cj + 2]
+        return (np.concatenate([ci, ci]), np.concatenate([x0, x_best]), np.concatenate([x_best, x2]),
+                np.concatenate([f0, f_best]), np.concatenate([f_best, f2]))
+
+    def _illinois(self, lo, hi, flo, fhi, y):
+        """Roots of margin - threshold in the brackets (sign change), vectorised."""
+        lo, hi, flo, fhi = lo.copy(), hi.copy(), flo.copy(), fhi.copy()
+        wlo, whi = flo.copy(), fhi.copy()  # Illinois-weighted values
+        tol = X_TOL * self.span
+        for it in range(200):
+            active = hi - lo > tol
+            if not active.any():
+                break
+            denom = whi - wlo
+            x = np.where((it % 3 == 2) | (denom == 0), 0.5 * (lo + hi), hi - whi * (hi - lo) / np.where(denom == 0, 1, denom))
+            x = np.clip(x, lo, hi)
+            x = np.where((x <= lo) | (x >= hi), 0.5 * (lo + hi), x)
+            idx = np.flatnonzero(active)
+            fx = np.zeros(len(lo))
+            fx[idx] = self.margin(x[idx], y[idx])
+            same_lo = (fx > 0) == (flo > 0)
+            upd_lo = active & same_lo
+            upd_hi = active & ~same_lo
+            lo[upd_lo], flo[upd_lo], wlo[upd_lo] = x[upd_lo], fx[upd_lo], fx[upd_lo]
+            whi[upd_lo] *= 0.5
+            hi[upd_hi], fhi[upd_hi], whi[upd_hi] = x[upd_hi], fx[upd_hi], fx[upd_hi]
+            wlo[upd_hi] *= 0.5
+        return 0.5 * (lo + hi)
+
+
+def _region(robot, z, R, bounds, wcw, seed):
+    import shapely
+
+    from ..section import trace_slice
+    from ..workspace.records import geometry, record
+
+    if seed == "wcw":
+        sl = wcw if wcw is not None else trace_slice(robot, z, R, bounds=bounds)
+        return sl, geometry(record(0, sl)), tuple(sl.bounds)
+    from ..section.trace import default_bounds
+
+    b = tuple(default_bounds(robot, R) if bounds is None else bounds)
+    return None, shapely.box(b[0], b[2], b[1], b[3]), b
+
+
+def _count(rows, y) -> int:
+    return len(rows.intervals(y))
+
+
+def _events(rows, ys: list, y_tol: float, cluster: float) -> list:
+    """Brackets (lo, hi) of the changes of interval count between consecutive rows ys,
+    bisected to ``y_tol``; brackets closer than ``cluster`` are merged into one."""
+    ys = sorted(ys)
+    pending = [(a, b) for a, b in zip(ys[:-1], ys[1:]) if _count(rows, a) != _count(rows, b)]
+    done: list = []
+    while pending:
+        mids = [0.5 * (a + b) for a, b in pending]
+        rows.get([(0, m) for m in mids])
+        nxt = []
+        for (a, b), m in zip(pending, mids):
+            halves = [(lo, hi) for lo, hi in ((a, m), (m, b)) if _count(rows, lo) != _count(rows, hi)]
+            if len(halves) == 2 and b - a <= cluster:  # a cluster of changes: keep the whole bracket
+                done.append((a, b))
+                continue
+            for lo, hi in halves:
+                (done if hi - lo <= y_tol else nxt).append((lo, hi))
+        pending = nxt
+    return _merge(sorted(done), cluster)
+
+
+def _merge(brackets: list, gap: float) -> list:
+    """Sorted brackets with those closer than ``gap`` joined."""
+    out: list = []
+    for a, b in sorted(brackets):
+        if out and a - out[-1][1] <= gap:
+            out[-1] = (out[-1][0], max(out[-1][1], b))
+        else:
+            out.append((a, b))
+    return out
+
+
+def _polygon(rows, pieces):
+    """Shapely geometry through the computed rows: one polygon per interval index and piece."""
+    import shapely
+
+    ys = np.array(sorted(rows.cache))
+    polys = []
+    for lo, hi in pieces:
+        sel = ys[(ys >= lo) & (ys <= hi)]
+        if len(sel) < 2:
+            continue
+        ivs = [rows.cache[float(y)] for y in sel]
+        count = len(ivs[0])
+        if any(len(iv) != count for iv in ivs):
+            continue
+        for k in range(count):
+            left = np.column_stack([[iv[k, 0] for iv in ivs], sel])
+            right = np.column_stack([[iv[k, 1] for iv in ivs], sel])[::-1]
+            ring = np.vstack([left, right])
+            poly = shapely.Polygon(ring)
+            polys.append(poly if poly.is_valid else shapely.make_valid(poly))
+    return shapely.union_all(polys) if polys else shapely.Polygon()
+
+
+def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None = None, *, tol: float = DEFAULT_AREA_TOL,
+                    bounds=None, wcw=None, tension=None, mass: float | None = None, gravity: float | None = None,
+                    moment_scale: float | None = None, samples: int = SAMPLES, margin_tol: float = DEFAULT_TOL,
+                    rank_tol: float = DEFAULT_RANK_TOL) -> WfwSlice:
+    """The WFW cross-section at height ``z``: area to ``tol`` relative, and a polygon.
+
+    Parameters
+    ----------
+    robot : Robot
+    z : float [m]
+    rotation : array_like, shape (3, 3), optional
+    wrench_set : WrenchSet, optional
+        Required external wrenches (none by default; the weight counts when the robot
+        or the set gives a mass).
+    tol : float
+        Relative tolerance of the area (quadrature error estimate).
+    bounds : (xmin, xmax, ymin, ymax) [m], optional
+        As for :func:`~cdpr_design.section.trace_slice`.
+    wcw : Slice, optional
+        The WCW cross-section at (z, rotation), when already traced.
+    tension, mass, gravity, moment_scale, margin_tol, rank_tol
+        As for :func:`~.capacity.feasibility`.
+    samples : int
+        Samples per chord of the seed (module docstring).
+
+    Returns
+    -------
+    WfwSlice
+    """
+    from ..workspace.quadrature import simpson
+
+    t0 = time.perf_counter()
+    if not np.isfinite(z):
+        raise InputError(f"z must be finite, got {z}")
+    if not (np.isfinite(tol) and 0 < tol < 1):
+        raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
+    if int(samples) != samples or samples < 3:
+        raise InputError(f"samples must be an integer >= 3, got {samples}")
+    R = as_rotation(rotation)
+    ws = wrench_set if wrench_set is not None else WrenchSet()
+    t_min, t_max, centre, half, L = _setup(robot, ws, tension, mass, gravity, moment_scale)
+    threshold = margin_tol * float(max(t_max.max(), 1e-300))
+    seed = "wcw" if seed_contains_wfw(robot, ws, mass=mass, gravity=gravity) else "bounds"
+    sl, region, bnds = _region(robot, float(z), R, bounds, wcw, seed)
+    rows = _Rows(robot, z, R, region, bnds, (t_min, t_max, centre, half, L, threshold, rank_tol), int(samples))
+
+    def done(area, err, y_range, events, pieces):
+        geom = _polygon(rows, pieces) if area > 0 else region.__class__()
+        return WfwSlice(z=float(z), rotation=R, area=float(area), area_error=float(err), geometry=geom, seed=seed,
+                        wcw=sl, bounds=bnds, y_range=y_range, events=tuple(events), rows=dict(rows.cache),
+                        touches_bounds=rows.touches or (seed == "wcw" and bool(sl.touches_bounds)),
+                        evaluations=rows.evaluations, seconds=time.perf_counter() - t0)
+
+    if region.is_empty or region.area <= 0:
+        return done(0.0, 0.0, None, [], [])
+    _, y0, _, y1 = region.bounds
+    height = y1 - y0
+    y_tol = Y_TOL * (bnds[3] - bnds[2])
+    cluster = CLUSTER * (bnds[3] - bnds[2])
+    ys = list(np.linspace(y0, y1, SCAN_ROWS))
+    rows.get([(0, y) for y in ys])
+    brackets = _events(rows, ys, y_tol, cluster)
+    total = err = 0.0
+    pieces: list = []
+    for _ in range(MAX_ROUNDS):
+        cuts = [y0] + [v for br in brackets for v in br] + [y1]
+        pieces = [(a, b) for a, b in zip(cuts[0::2], cuts[1::2]) if b > a and _count(rows, 0.5 * (a + b)) > 0]
+        if not pieces:
+            return done(0.0, 0.0, None, [], [])
+        total, e, nodes = simpson(rows, [0], pieces, tol / 4, lambda y: np.array([rows.width(y)]))
+        total, err = float(total[0]), float(e[0])
+        for lo, hi in brackets:  # the trapezoid across each event's bracket
+            wl, wh = rows.width(lo), rows.width(hi)
+            total += 0.5 * (hi - lo) * (wl + wh)
+            err += abs(wh - wl) * (hi - lo)
+        new = _events(rows, sorted(set(nodes) | {v for br in brackets for v in br} | set(ys)), y_tol, cluster)
+        new = [br for br in new if not any(lo <= 0.5 * (br[0] + br[1]) <= hi for lo, hi in brackets)]
+        if not new:
+            break
+        brackets = _merge(brackets + new, cluster)
+    nonempty = [y for y, iv in rows.cache.items() if len(iv)]
+    y_range = (min(nonempty), max(nonempty)) if nonempty else None
+    events = [0.5 * (a + b) for a, b in brackets]
+    return done(max(total, 0.0), err, y_range, events, pieces)

@@ -1,0 +1,177 @@
+"""Volume of the wrench-feasible workspace: adaptive quadrature of its cross-sections' areas.
+
+The same tolerance logic as the WCW evaluator (:mod:`cdpr_design.workspace.evaluate`):
+
+* the z-extent is found by a scan of the exact z bound (the anchors' heights, as for
+  the WCW; with the seed "bounds" the WFW can reach beyond it: give ``z_range``) and
+  bisection on emptiness to ``tol / 4`` times that height;
+* every change of the cross-section's type (the sequence of interval counts per row
+  between its events: components appearing, merging, holes) is bracketed by bisection
+  (:func:`cdpr_design.workspace.events.resolve`), and so are the WCW's flat faces
+  (planes of >= 4 horizontal cables: with a small required set the WFW's area jumps
+  there too), at and 1e-9 of the height either side;
+* ``V = ∫ A(z) dz`` by adaptive Simpson with Richardson correction on a
+  cos-substituted variable between the brackets (the trapezoid across them) to ``tol``
+  relative, each cross-section's area computed to ``tol / 4``; the error estimate
+  adds the quadrature's, the brackets' and the cross-sections' own.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError
+from ..rotation import as_rotation
+from ..section import trace_slice
+from ..section.minors import face_heights
+from ..workspace.events import ranges as z_ranges
+from ..workspace.events import resolve
+from ..workspace.quadrature import simpson
+from .section import WfwSlice, seed_contains_wfw, trace_wfw_slice
+from .wrench_set import WrenchSet
+
+__all__ = ["WfwVolume", "wfw_volume"]
+
+#: Levels of the first scan in z.
+SCAN_LEVELS = 13
+#: Flat faces are scanned at their height and this fraction of the z bound either side.
+FACE_BRACKET = 1e-9
+
+
+@dataclass(frozen=True)
+class WfwVolume:
+    """Volume and profile of the WFW at one orientation."""
+
+    volume: float  # [m^3]
+    volume_error: float  # estimated absolute error [m^3]
+    z_range: tuple | None  # (zmin, zmax) of the non-empty cross-sections [m]
+    profile: dict = field(repr=False)  # "z" (k,), "area" (k,), "wcw_area" (k,) at the quadrature's nodes
+    slices: dict = field(repr=False)  # z -> WfwSlice
+    seed: str = "wcw"
+    tol: float = 1e-6
+    evaluations: int = 0  # cross-sections computed
+    seconds: float = 0.0
+
+    @property
+    def empty(self) -> bool:
+        return self.volume <= 0
+
+    def summary(self) -> dict:
+        """JSON-ready figures."""
+        return {"wrench_feasible_volume": self.volume, "wrench_feasible_volume_error": self.volume_error,
+                "wrench_feasible_z_range": list(self.z_range) if self.z_range else None,
+                "wrench_feasible_seed": self.seed, "wrench_feasible_cross_sections": self.evaluations,
+                "wrench_feasible_seconds": self.seconds}
+
+
+def signature(sl: WfwSlice) -> tuple:
+    """Type of a WFW cross-section: the interval counts of its rows between events."""
+    if sl.empty:
+        return ()
+    ys = sorted(sl.rows)
+    counts = [len(sl.rows[y]) for y in ys]
+    runs = [c for k, c in enumerate(counts) if k == 0 or c != counts[k - 1]]
+    return tuple(c for c in runs if c) or ()
+
+
+def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol: float = 1e-6, z_range=None,
+               progress=None, **slice_options) -> WfwVolume:
+    """Volume of the wrench-feasible workspace at one orientation, to ``tol`` relative.
+
+    Parameters
+    ----------
+    robot : Robot
+    rotation : array_like, shape (3, 3), optional
+    wrench_set : WrenchSet, optional
+    tol : float
+        Relative tolerance of the volume; each cross-section's area is computed to ``tol / 4``.
+    z_range : (zmin, zmax) [m], optional
+        Restrict to these heights (default: the anchors' z bound).
+    progress : callable(n_cross_sections), optional
+    **slice_options
+        ``tension``, ``mass``, ``gravity``, ``moment_scale``, ``samples``, ``bounds``
+        passed to :func:`~.section.trace_wfw_slice`.
+
+    Returns
+    -------
+    WfwVolume
+    """
+    t0 = time.perf_counter()
+    if not (np.isfinite(tol) and 0 < tol < 1):
+        raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
+    R = as_rotation(rotation)
+    ws = wrench_set if wrench_set is not None else WrenchSet()
+    seed = "wcw" if seed_contains_wfw(robot, ws, mass=slice_options.get("mass"), gravity=slice_options.get("gravity")) else "bounds"
+    a = robot.base - robot.platform @ R.T
+    lo, hi = float(a[:, 2].min()), float(a[:, 2].max())  # the WCW lies in the hull of A_i - R b_i
+    if z_range is not None:
+        if len(z_range) != 2 or not np.all(np.isfinite(z_range)) or z_range[0] >= z_range[1]:
+            raise InputError(f"z_range must be finite (zmin, zmax) with zmin < zmax, got {z_range}")
+        zr = (float(z_range[0]), float(z_range[1]))
+        lo, hi = (max(lo, zr[0]), min(hi, zr[1])) if seed == "wcw" else zr
+    slices: dict[float, WfwSlice] = {}
+    area_tol = tol / 4
+
+    def get(zs):
+        for z in sorted({float(z) for z in zs} - set(slices)):
+            wcw = trace_slice(robot, z, R, bounds=slice_options.get("bounds")) if seed == "wcw" else None
+            slices[z] = trace_wfw_slice(robot, z, R, ws, tol=area_tol, wcw=wcw, **slice_options)
+            if progress:
+                progress(len(slices))
+        return [slices[float(z)] for z in zs]
+
+    class _Slicer:
+        @staticmethod
+        def get(tasks):
+            return get([z for _, z in tasks])
+
+    if not hi > lo:
+        return WfwVolume(0.0, 0.0, None, {"z": np.zeros(0), "area": np.zeros(0), "wcw_area": np.zeros(0)}, {}, seed, tol,
+                         0, time.perf_counter() - t0)
+    eps = FACE_BRACKET * (hi - lo)
+    faces = {c for c, _ in face_heights(robot, R) if lo + eps < c < hi - eps}
+    levels = sorted(set(np.linspace(lo, hi, SCAN_LEVELS)) | {c + d for c in faces for d in (-eps, 0.0, eps)})
+    probe = lambda zs: [(signature(s), s.area) for s in get(zs)]  # noqa: E731
+    known = dict(zip(levels, probe(levels)))
+    brackets: list = []
+    dz = 0.25 * tol * (hi - lo)
+    scan_volume = (hi - lo) / (len(levels) - 1) * sum(v[1] for v in known.values())
+    jump = 0.02 * tol * scan_volume
+    total = err = 0.0
+    nodes: list = []
+    for rounds in range(6):
+        changed = resolve(known, brackets, probe, dz, jump)
+        if rounds and not changed:
+            break
+        rng, gaps = z_ranges(known, brackets)
+        breaks = sorted({z for r in rng for z in r} | {z for g in gaps for z in g})
+        pieces = [(a, b) for a, b in zip(breaks[:-1], breaks[1:]) if b > a
+                  and not any(g[0] <= 0.5 * (a + b) <= g[1] for g in gaps)
+                  and any(r[0] <= 0.5 * (a + b) <= r[1] for r in rng)]
+        if pieces:
+            tot, e, nodes = simpson(_Slicer, [0], pieces, tol / 2, lambda z: np.array([get([z])[0].area]))
+            total, err = float(tot[0]), float(e[0])
+        else:
+            total, err, nodes = 0.0, 0.0, []
+        for a, b in gaps:
+            fa, fb = get([a, b])
+            total += 0.5 * (b - a) * (fa.area + fb.area)
+            err += abs(fb.area - fa.area) * (b - a)
+        nodes = sorted(set(nodes) | {z for g in gaps for z in g})
+        for z in nodes:
+            if z not in known:
+                known[z] = probe([z])[0]
+    for a, b in brackets:  # the z-extent's brackets: the non-empty side's area times the width
+        if not (known[a][0] and known[b][0]):
+            err += abs(known[b][1] - known[a][1]) * (b - a)
+    err += sum(slices[z].area_error for z in nodes) * (hi - lo) / max(len(nodes), 1)
+    nonempty = [z for z, s in slices.items() if s.area > 0]
+    zs = np.array(nodes)
+    profile = {"z": zs, "area": np.array([slices[z].area for z in nodes]),
+               "wcw_area": np.array([np.nan if slices[z].wcw is None else slices[z].wcw_area for z in nodes])}
+    return WfwVolume(volume=max(total, 0.0), volume_error=err,
+                     z_range=(min(nonempty), max(nonempty)) if nonempty else None, profile=profile, slices=slices,
+                     seed=seed, tol=tol, evaluations=len(slices), seconds=time.perf_counter() - t0)
