@@ -45,6 +45,15 @@ def _finite(values, flag: str):
 _FIGURES = {".png", ".svg", ".pdf"}
 
 
+def _wrench_set(path):
+    """The --wrench-set file, or None."""
+    if path is None:
+        return None
+    from .wfw import WrenchSet
+
+    return WrenchSet.from_toml(path)
+
+
 def _check_suffix(flag: str, value, suffixes) -> None:
     """Reject an output file name with the wrong suffix before any work is done."""
     if value and Path(value).suffix.lower() not in suffixes:
@@ -117,39 +126,53 @@ def _read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
     return header, rows, np.array(values, dtype=float).reshape(-1, 6)
 
 
-def _check_poses(robot, poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Closure and margin for poses (n, 6) = x, y, z [m], roll, pitch, yaw [deg]."""
+def _check_poses(robot, poses: np.ndarray, wrench_set=None) -> tuple:
+    """Closure and margin for poses (n, 6) = x, y, z [m], roll, pitch, yaw [deg]; with a
+    wrench set also wrench feasibility and the capacity margin [N] (else None, None)."""
     from .closure import closure_margin, wrench_closure
     from .rotation import rpy
 
     inside = np.zeros(len(poses), dtype=bool)
     margin = np.zeros(len(poses))
+    feasible = np.zeros(len(poses), dtype=bool) if wrench_set is not None else None
+    capacity = np.zeros(len(poses)) if wrench_set is not None else None
     angles, group = np.unique(poses[:, 3:], axis=0, return_inverse=True)
     for g, a in enumerate(angles):
         sel = np.flatnonzero(group.ravel() == g)
         R = rpy(*a)
         inside[sel] = wrench_closure(robot, poses[sel, :3], R)
         margin[sel] = closure_margin(robot, poses[sel, :3], R)
-    return inside, margin
+        if wrench_set is not None:
+            from .wfw import feasibility
+
+            f = feasibility(robot, poses[sel, :3], R, wrench_set)
+            feasible[sel], capacity[sel] = f.feasible, f.margin
+    return inside, margin, feasible, capacity
 
 
 def cmd_check(args) -> int:
     robot = _robot(args.robot)
+    wset = _wrench_set(args.wrench_set)
     if (args.pose is None) == (args.poses is None):
         raise InputError("check: give exactly one of --pose X Y Z or --poses FILE.csv")
     if args.pose is not None:
         _finite(args.pose, "--pose")
         _finite(args.rpy, "--rpy")
         rpy_deg = args.rpy if args.rpy is not None else [0.0, 0.0, 0.0]
-        inside, margin = _check_poses(robot, np.array([list(args.pose) + list(rpy_deg)]))
+        inside, margin, feasible, capacity = _check_poses(robot, np.array([list(args.pose) + list(rpy_deg)]), wset)
         if args.json:
-            print(json.dumps({"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg),
-                              "wrench_closure": bool(inside[0]), "margin": float(margin[0]),
-                              "suspended": robot.suspended}))
+            data = {"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg),
+                    "wrench_closure": bool(inside[0]), "margin": float(margin[0]), "suspended": robot.suspended}
+            if wset is not None:
+                data.update(wrench_feasible=bool(feasible[0]), capacity_margin=float(capacity[0]))
+            print(json.dumps(data))
         else:
             state = "inside" if inside[0] else "outside"
             print(f"{robot.name}: pose {tuple(args.pose)} m, rpy {tuple(rpy_deg)} deg: {state} "
                   f"the wrench-closure workspace (closure margin {margin[0]:.6g})")
+            if wset is not None:
+                print(f"  {'inside' if feasible[0] else 'outside'} the wrench-feasible workspace of {args.wrench_set} "
+                      f"(capacity margin {capacity[0]:.6g} N)")
             if robot.suspended:
                 print(_empty_note(robot))
         return 0
@@ -157,14 +180,19 @@ def cmd_check(args) -> int:
         raise InputError("check: --rpy goes with --pose; with --poses the angles are the file's roll,pitch,yaw columns")
     path = Path(args.poses)
     header, rows, poses = _read_poses(path)
-    inside, margin = _check_poses(robot, poses) if len(poses) else (np.zeros(0, bool), np.zeros(0))
+    empty = (np.zeros(0, bool), np.zeros(0)) + ((np.zeros(0, bool), np.zeros(0)) if wset is not None else (None, None))
+    inside, margin, feasible, capacity = _check_poses(robot, poses, wset) if len(poses) else empty
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    extra = [c for c in ("wrench_closure", "margin") if c not in header]
+    names = ("wrench_closure", "margin") + (("wrench_feasible", "capacity_margin") if wset is not None else ())
+    extra = [c for c in names if c not in header]
     writer.writerow(header + extra)
-    for row, ins, mar in zip(rows, inside, margin):
+    for k, (row, ins, mar) in enumerate(zip(rows, inside, margin)):
         row = list(row)
-        for name, value in (("wrench_closure", str(bool(ins)).lower()), ("margin", repr(float(mar)))):
+        values = [("wrench_closure", str(bool(ins)).lower()), ("margin", repr(float(mar)))]
+        if wset is not None:
+            values += [("wrench_feasible", str(bool(feasible[k])).lower()), ("capacity_margin", repr(float(capacity[k])))]
+        for name, value in values:
             if name in header:
                 row[header.index(name)] = value
             else:
@@ -266,13 +294,24 @@ def cmd_slice(args) -> int:
     if args.bounds is not None and (args.bounds[0] >= args.bounds[1] or args.bounds[2] >= args.bounds[3]):
         raise InputError(f"--bounds: expected XMIN < XMAX and YMIN < YMAX, got {args.bounds}")
     _check_suffix("--plot", args.plot, _FIGURES)
+    wset = _wrench_set(args.wrench_set)
     sl = trace_slice(robot, args.z, _rotation(args.rpy), bounds=args.bounds, prune=args.prune)
+    wfw = None
+    if wset is not None:
+        from .wfw.section import trace_wfw_slice
+
+        wfw = trace_wfw_slice(robot, args.z, _rotation(args.rpy), wset, bounds=args.bounds, wcw=sl, tol=args.wfw_tol)
     if args.plot:
         from .report.figures import plot_slice
 
-        plot_slice(sl, args.plot, title=f"{robot.name}, z = {args.z:g} m, rpy = {tuple(args.rpy or (0, 0, 0))}°")
+        plot_slice(sl, args.plot, title=f"{robot.name}, z = {args.z:g} m, rpy = {tuple(args.rpy or (0, 0, 0))}°", wfw=wfw)
     if args.json:
-        print(json.dumps(_slice_json(robot, sl)))
+        data = _slice_json(robot, sl)
+        if wfw is not None:
+            data.update(wrench_feasible_area=wfw.area, wrench_feasible_area_error=wfw.area_error,
+                        wrench_feasible_seed=wfw.seed, wrench_feasible_touches_bounds=wfw.touches_bounds,
+                        wrench_feasible_seconds=wfw.seconds)
+        print(json.dumps(data))
         return 0
     print(f"{robot.name}: cross-section at z = {args.z:g} m, rpy {tuple(args.rpy or (0.0, 0.0, 0.0))} deg")
     if sl.empty:
@@ -285,6 +324,9 @@ def cmd_slice(args) -> int:
     if sl.touches_bounds:
         print("  the cross-section reaches the bounds: the area is that of its part inside them")
     print(f"  {sl.arrangement.n_components} distinct curves, {len(sl.arrangement.intersections)} special points, {sl.seconds:.3f} s")
+    if wfw is not None:
+        print(f"  wrench-feasible area {wfw.area:.10g} m² (estimated error {wfw.area_error:.2g} m², "
+              f"{len(wfw.rows)} rows, {wfw.seconds:.2f} s)" + (" inside the bounds" if wfw.touches_bounds else ""))
     if args.plot:
         print(f"  figure written to {args.plot}")
     return 0
@@ -304,6 +346,9 @@ def cmd_volume(args) -> int:
         raise InputError(f"--tol: expected 0 < T < 1, got {args.tol}")
     _check_suffix("--slices-out", args.slices_out, {".parquet"})
     _check_suffix("--plot", args.plot, _FIGURES)
+    wset = _wrench_set(args.wrench_set)
+    if wset is not None and args.orientations is not None:
+        raise InputError("volume: --wrench-set takes one orientation (--rpy); orientation sets are not supported yet")
     if args.orientations is not None:
         from .orientations import orientation_file
 
@@ -326,6 +371,12 @@ def cmd_volume(args) -> int:
         plot_workspace(ws, args.plot, title=f"{robot.name}: wrench-closure workspace")
     summary = ws.summary()
     summary["suspended"] = robot.suspended
+    wfw = None
+    if wset is not None:
+        from .wfw.volume import wfw_volume
+
+        wfw = wfw_volume(robot, orientations, wset, tol=args.tol, z_range=args.z_range)
+        summary.update(wfw.summary())
     if args.json:
         print(json.dumps(summary))
         return 0
@@ -344,6 +395,9 @@ def cmd_volume(args) -> int:
     if ws.task_box is not None:
         print(f"  task box {'fits' if ws.task_box_fits else 'does not fit'}; largest scale about its centre {ws.task_box_scale:.4g}")
     print(f"  {ws.evaluations} cross-sections traced in {ws.seconds:.2f} s")
+    if wfw is not None:
+        print(f"  wrench-feasible volume {wfw.volume:.8g} m³ (estimated error {wfw.volume_error:.2g} m³; "
+              f"{wfw.evaluations} cross-sections in {wfw.seconds:.2f} s)")
     for flag, value in (("slices", args.slices_out), ("figure", args.plot)):
         if value:
             print(f"  {flag} written to {value}")
@@ -462,6 +516,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"), help="roll pitch yaw [deg]")
     p.add_argument("--poses", metavar="FILE.csv", help="CSV with columns x,y,z[,roll,pitch,yaw]")
     p.add_argument("--out", metavar="OUT.csv", help="write the poses with wrench_closure and margin columns")
+    p.add_argument("--wrench-set", metavar="FILE.toml", help="required wrench set: adds wrench_feasible, capacity_margin")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_check)
 
@@ -473,6 +528,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--prune", action="store_true", help="prune curves first (faster for m >= 10, see docs)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
+    p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible area for this required wrench set")
+    p.add_argument("--wfw-tol", type=float, default=1e-6, help="relative tolerance of the wrench-feasible area (default 1e-6)")
     p.set_defaults(func=cmd_slice)
 
     p = sub.add_parser("volume", help="volume and shape of the WCW over an orientation set")
@@ -489,6 +546,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--slices-out", metavar="FILE.parquet", help="boundary points of every cross-section")
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
+    p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible volume for this required wrench set")
     p.set_defaults(func=cmd_volume)
 
     p = sub.add_parser("demo", help="closure, an exact cross-section and the workspace of a bundled robot")

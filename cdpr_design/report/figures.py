@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["plot_slice", "draw_slice", "plot_workspace", "draw_workspace", "png_bytes", "draw_robot", "robots_figure",
+__all__ = ["plot_slice", "draw_slice", "draw_wfw", "plot_workspace", "draw_workspace", "png_bytes", "draw_robot", "robots_figure",
            "workspaces_figure", "slice_figure", "history_figure", "importance_figure", "per_m_figure",
            "comparison_figure", "trials_figure"]
 
@@ -76,10 +76,28 @@ def _save(fig, path) -> None:
         _plt().close(fig)
 
 
-def plot_slice(slice_, path, title: str | None = None) -> None:
-    """Write the Fig. 2 drawing of a slice to ``path`` (PNG/SVG/PDF by suffix), atomically."""
+def draw_wfw(ax, wfw) -> None:
+    """Draw a WFW cross-section's boundary (:class:`~cdpr_design.wfw.section.WfwSlice`) on ``ax``."""
+    geoms = getattr(wfw.geometry, "geoms", [wfw.geometry])
+    first = True
+    for g in geoms:
+        if g.is_empty or g.geom_type != "Polygon":
+            continue
+        for ring in [g.exterior, *g.interiors]:
+            xy = np.asarray(ring.coords)
+            ax.plot(xy[:, 0], xy[:, 1], lw=1.8, color="#8e44ad", ls="--",
+                    label="wrench-feasible workspace" if first else None)
+            first = False
+
+
+def plot_slice(slice_, path, title: str | None = None, wfw=None) -> None:
+    """Write the Fig. 2 drawing of a slice to ``path`` (PNG/SVG/PDF by suffix), atomically;
+    with ``wfw`` (a WFW cross-section at the same height), its boundary drawn over it."""
     fig, ax = _plt().subplots(figsize=(9, 6), dpi=130)
     draw_slice(ax, slice_, title)
+    if wfw is not None:
+        draw_wfw(ax, wfw)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
     _save(fig, path)
 
 
