@@ -1,0 +1,290 @@
+"""The wrench-feasible workspace: point test, cross-sections, volume, files and CLI.
+
+References that share no code with what they check: the LP (cvxpy + Clarabel) for the
+point test, a closed form for IPAnema 2's payload on its symmetry axis, the exact WCW
+tracer for the zero-wrench limit, Monte Carlo with its error bar for areas and volumes.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cdpr_design import Robot, RobotFileError, trace_slice, wrench_matrix
+from cdpr_design.cli import main
+from cdpr_design.closure.lp import lp_tension_margin
+from cdpr_design.errors import WrenchSetFileError
+from cdpr_design.wfw import WrenchSet, feasibility, wrench_feasible, zonotope_margin
+from cdpr_design.wfw.section import trace_wfw_slice
+from cdpr_design.wfw.volume import wfw_volume
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "wrench_set.toml"
+ROBOTS = ["IPAnema 2", "Example spatial cross_8_cables", "Example spatial basic_7_cables"]
+
+
+def box(f, m):
+    return WrenchSet(force=[[-f, f]] * 3, moment=[[-m, m]] * 3)
+
+
+def lp_reference(robot, positions, ws, L):
+    """The LP's tension slack at every pose for the box's 64 vertices (scaled like the test)."""
+    t = robot.tension_limits
+    W = wrench_matrix(robot, positions, None, moment_scale=L)
+    V = ws.vertices(robot) * np.array([1, 1, 1, 1 / L, 1 / L, 1 / L])
+    return lp_tension_margin(W, t[:, 0], t[:, 1], V)
+
+
+# -- the point test against the LP ----------------------------------------------------------
+@pytest.mark.parametrize("name", ROBOTS)
+def test_point_test_matches_lp_on_random_and_boundary_poses(name):
+    robot = Robot.named(name)
+    scale = robot.length_scale
+    ws = box(0.06 * robot.tension_limits[:, 1].max(), 0.006 * robot.tension_limits[:, 1].max() * scale)
+    rng = np.random.default_rng(7)
+    lo, hi = robot.frame_box
+    p = lo + (hi - lo) * (0.1 + 0.8 * rng.random((40, 3)))
+    f = feasibility(robot, p, None, ws)
+    s = lp_reference(robot, p, ws, f.moment_scale)
+    clear = np.abs(s) > 1e-6 * robot.tension_limits[:, 1].max()
+    assert clear.sum() >= 35
+    assert np.array_equal(f.feasible[clear], s[clear] > 0)
+    assert f.feasible.any() and (~f.feasible).any(), "the sample must see both sides"
+    # poses next to the boundary: bisect the margin between a feasible and an infeasible pose
+    ins, outs = p[f.feasible][:6], p[~f.feasible][:6]
+    a, b = np.repeat(ins, len(outs), axis=0)[:12], np.tile(outs, (len(ins), 1))[:12]
+    for _ in range(50):
+        mid = 0.5 * (a + b)
+        inside = wrench_feasible(robot, mid, None, ws)
+        a, b = np.where(inside[:, None], mid, a), np.where(inside[:, None], b, mid)
+    d = (b - a) / np.linalg.norm(b - a, axis=1, keepdims=True)
+    near = np.concatenate([a - 1e-4 * scale * d, b + 1e-4 * scale * d])
+    expect = np.concatenate([np.ones(len(a), bool), np.zeros(len(b), bool)])
+    assert np.array_equal(wrench_feasible(robot, near, None, ws), expect)
+    s = lp_reference(robot, near, ws, f.moment_scale)
+    assert np.array_equal(s > 0, expect), s
+
+
+def test_compiled_and_numpy_margins_agree_with_parallel_columns():
+    """Duplicate and parallel columns (rank-deficient 5-subsets) against the LP too."""
+    robot = Robot.named("IPAnema 2")
+    rng = np.random.default_rng(3)
+    p = rng.uniform([-2, -1.5, 2], [2, 1.5, 4], (30, 3))
+    W = wrench_matrix(robot, p, None, moment_scale=robot.platform_scale)
+    W = np.concatenate([W, W[:, :, :1], 0.5 * W[:, :, 1:2]], axis=2)  # cable 1 twice, cable 2 halved
+    t_min, t_max = np.zeros(10), np.full(10, 200.0)
+    centre, half = np.array([0, 0, 50.0, 0, 0, 0]), np.array([20, 20, 20, 2, 2, 2.0])
+    a, sa = zonotope_margin(W, t_min, t_max, centre, half, compiled=True)
+    b, sb = zonotope_margin(W, t_min, t_max, centre, half, compiled=False)
+    assert np.allclose(a, b, rtol=0, atol=1e-9) and np.all(np.isfinite(a))
+    corners = np.array(np.meshgrid(*[[-1, 1]] * 6, indexing="ij")).reshape(6, -1).T * half + centre
+    s = lp_tension_margin(W, t_min, t_max, corners)
+    clear = np.abs(s) > 1e-4
+    assert clear.sum() >= 25 and np.array_equal(a[clear] > 1e-7, s[clear] > 0)
+
+
+def test_rank_deficient_wrench_matrix_has_no_positive_margin():
+    W = np.zeros((1, 6, 8))
+    W[0, :3, :] = np.random.default_rng(0).normal(size=(3, 8))  # forces only: rank 3
+    m, subset = zonotope_margin(W, np.zeros(8), np.ones(8), np.zeros(6), np.zeros(6))
+    assert m[0] == -np.inf and subset[0] == -1
+    W[0, 3:5, :] = np.random.default_rng(1).normal(size=(2, 8))  # rank 5
+    m, _ = zonotope_margin(W, np.zeros(8), np.ones(8), np.zeros(6), np.full(6, 0.1))
+    assert m[0] < 0
+
+
+# -- a closed form: IPAnema 2's payload on its symmetry axis ---------------------------------
+@pytest.mark.parametrize("z", [2.0, 3.0, 4.2])
+def test_payload_on_the_symmetry_axis_matches_the_closed_form(z):
+    """IPAnema 2 is symmetric under the mirrors x -> -x and y -> -y, which exchange its top
+    cables (1-4) and its bottom cables (5-8) among themselves.  On the axis, averaging an
+    optimal tension vector over the mirrors keeps it optimal, and symmetric tensions give
+    the wrench (0, 0, 4 t_top u_top,z + 4 t_bot u_bot,z, 0, 0, 0): the largest vertical
+    force is F = 4 t_max u_top,z + 4 t_min u_bot,z, so the largest mass held is F / g and,
+    with a vertical force range ±f, F - f (and symmetrically the smallest)."""
+    robot = Robot.named("IPAnema 2")
+    p = np.array([0.0, 0.0, z])
+    u = robot.base - p - robot.platform
+    uz = u[:, 2] / np.linalg.norm(u, axis=1)
+    t_min, t_max = robot.tension_limits[0]
+    F = 4 * t_max * uz[0] + 4 * t_min * uz[4]
+    g = 9.81
+    for f in (0.0, 30.0):
+        ws = WrenchSet(force=[[0, 0], [0, 0], [-f, f]])
+        m_star = (F - f) / g
+        hold = [wrench_feasible(robot, p, None, ws, mass=m_star * k)[0] for k in (1 - 1e-6, 1 + 1e-6)]
+        assert hold == [True, False]
+    F_min = 4 * t_min * uz[0] + 4 * t_max * uz[4]  # < 0: the most the cables can pull down
+    ws = WrenchSet(force=[[0, 0], [0, 0], [0, -F_min * (1 - 1e-6)]])  # an upward external force
+    assert wrench_feasible(robot, p, None, ws)[0]
+    ws = WrenchSet(force=[[0, 0], [0, 0], [0, -F_min * (1 + 1e-6)]])
+    assert not wrench_feasible(robot, p, None, ws)[0]
+
+
+# -- cross-sections --------------------------------------------------------------------------
+def monte_carlo_area(robot, z, ws, bounds, n, seed=1, **kw):
+    rng = np.random.default_rng(seed)
+    x = rng.uniform(bounds[0], bounds[1], n)
+    y = rng.uniform(bounds[2], bounds[3], n)
+    hit = wrench_feasible(robot, np.column_stack([x, y, np.full(n, z)]), None, ws, **kw)
+    frac = hit.mean()
+    cell = (bounds[1] - bounds[0]) * (bounds[3] - bounds[2])
+    return frac * cell, np.sqrt(frac * (1 - frac) / n) * cell
+
+
+@pytest.mark.parametrize("name, z, force, moment", [("IPAnema 2", 3.0, 50.0, 5.0),
+                                                    ("Example spatial cross_8_cables", 0.5, 5.0, 0.2)])
+def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, force, moment):
+    robot = Robot.named(name)
+    ws = box(force, moment)
+    wcw = trace_slice(robot, z)
+    sl = trace_wfw_slice(robot, z, None, ws, wcw=wcw, tol=1e-6)
+    assert sl.seed == "wcw" and 0 < sl.area < wcw.area
+    assert sl.area_error < 1e-6 * sl.area
+    xs, ys = sl.geometry.bounds[0::2], sl.geometry.bounds[1::2]
+    pad = 0.02 * (xs[1] - xs[0])
+    bounds = (xs[0] - pad, xs[1] + pad, ys[0] - pad, ys[1] + pad)
+    mc, err = monte_carlo_area(robot, z, ws, bounds, 200_000)
+    assert abs(sl.area - mc) < 4 * err, (sl.area, mc, err)
+    from cdpr_design.workspace.records import geometry, record
+
+    outside = sl.geometry.difference(geometry(record(0, wcw))).area
+    assert outside < 1e-9 * sl.area
+    # every row end is on the boundary: feasible just inside, infeasible just outside
+    y = sorted(sl.rows)[len(sl.rows) // 2]
+    iv = sl.rows[y]
+    eps = 1e-7 * robot.length_scale
+    pts = [[iv[0, 0] + eps, y, z], [iv[-1, 1] - eps, y, z], [iv[0, 0] - eps, y, z], [iv[-1, 1] + eps, y, z]]
+    assert wrench_feasible(robot, pts, None, ws).tolist() == [True, True, False, False]
+
+
+def test_zero_wrench_with_zero_minimum_tension_is_the_wcw():
+    """t_min = 0 and no required wrench: Z contains a ball about 0 exactly inside the WCW,
+    so the WFW is the WCW, whose exact area the cubic tracer gives."""
+    for name, z in (("IPAnema 2", 3.0), ("Example spatial cross_8_cables", 0.5)):
+        robot = Robot.named(name)
+        wcw = trace_slice(robot, z)
+        sl = trace_wfw_slice(robot, z, None, WrenchSet(), wcw=wcw, tension=(0.0, 300.0), tol=1e-7)
+        assert abs(sl.area - wcw.area) < 1e-6 * wcw.area, (name, sl.area, wcw.area)
+
+
+def test_huge_tension_limit_tends_to_the_wcw_and_boxes_shrink_it():
+    robot = Robot.named("Example spatial cross_8_cables")  # t_min = 5 N
+    z = 0.5
+    wcw = trace_slice(robot, z)
+    areas = [trace_wfw_slice(robot, z, None, WrenchSet(), wcw=wcw, tension=(5.0, t), tol=1e-7).area
+             for t in (300.0, 3e4, 3e7)]
+    assert areas[0] < areas[1] < areas[2] <= wcw.area * (1 + 1e-7)
+    assert wcw.area - areas[2] < 1e-5 * wcw.area
+    # a growing box: the cross-sections shrink and nest
+    slices = [trace_wfw_slice(robot, z, None, box(k * 5.0, k * 0.2), wcw=wcw, tol=1e-6) for k in (0.5, 1.0, 2.0)]
+    assert slices[0].area > slices[1].area > slices[2].area > 0
+    for big, small in zip(slices[:-1], slices[1:]):
+        assert small.geometry.difference(big.geometry).area < 1e-6 * small.area
+
+
+def test_required_set_beyond_the_weight_is_seeded_from_the_bounds():
+    """Only the weight: the WFW can leave the WCW (suspended robots hold a weight); the
+    rows then span the bounds rectangle."""
+    robot = Robot.named("IPAnema 2")
+    sl = trace_wfw_slice(robot, 3.0, None, WrenchSet(), mass=20.0, tol=1e-5)
+    assert sl.seed == "bounds" and sl.area > 0
+    b = sl.bounds
+    mc, err = monte_carlo_area(robot, 3.0, WrenchSet(), b, 100_000, mass=20.0)
+    assert abs(sl.area - mc) < 4 * err
+
+
+# -- volume ----------------------------------------------------------------------------------
+def test_volume_against_monte_carlo():
+    robot = Robot.named("IPAnema 2")
+    ws = box(50.0, 5.0)
+    v = wfw_volume(robot, None, ws, tol=1e-4, z_range=(2.5, 3.5))
+    assert v.volume > 0 and v.volume_error < 1e-4 * v.volume
+    rng = np.random.default_rng(5)
+    n = 200_000
+    lo, hi = np.array([-2.5, -2.5, 2.5]), np.array([2.5, 2.5, 3.5])
+    p = lo + (hi - lo) * rng.random((n, 3))
+    frac = wrench_feasible(robot, p, None, ws).mean()
+    cell = np.prod(hi - lo)
+    mc, err = frac * cell, np.sqrt(frac * (1 - frac) / n) * cell
+    assert abs(v.volume - mc) < 4 * err, (v.volume, mc, err)
+
+
+# -- files -----------------------------------------------------------------------------------
+def test_wrench_set_file_errors_name_the_file_and_key(tmp_path):
+    cases = {
+        "force = [[-1, 1], [-1, 1]]": "key 'force'",
+        "moment = [[1, -1], [0, 0], [0, 0]]": "key 'moment'",
+        "mass = -3": "key 'mass'",
+        "tension = [10, 5]": "key 'tension'",
+        "torque = 1": "unknown key 'torque'",
+        "force = [[0, 'a'], [0, 0], [0, 0]]": "key 'force'",
+    }
+    for text, fragment in cases.items():
+        path = tmp_path / "set.toml"
+        path.write_text(text)
+        with pytest.raises(WrenchSetFileError) as exc:
+            WrenchSet.from_toml(path)
+        assert str(path) in str(exc.value) and fragment in str(exc.value)
+    ws = WrenchSet.from_toml(EXAMPLE)
+    assert ws.mass == 5.0 and ws.force[2].tolist() == [-100.0, 100.0]
+
+
+def test_robot_mass_and_gravity_round_trip_and_errors(tmp_path):
+    robot = Robot.named("IPAnema 2").replace(mass=12.5, gravity=9.8)
+    path = tmp_path / "r.toml"
+    robot.to_toml(path)
+    again = Robot.from_toml(path)
+    assert again.mass == 12.5 and again.gravity == 9.8 and again == robot
+    text = path.read_text().replace("mass = 12.5", "mass = -1")
+    path.write_text(text)
+    with pytest.raises(RobotFileError, match="field 'mass'"):
+        Robot.from_toml(path)
+    # the robot's mass comes before the wrench set's
+    ws = WrenchSet(mass=1.0)
+    centre, _ = ws.cable_box(robot)
+    assert centre[2] == pytest.approx(12.5 * 9.8)
+
+
+# -- CLI -------------------------------------------------------------------------------------
+def run(capsys, *argv):
+    try:
+        code = main([str(a) for a in argv])
+    except SystemExit as exc:
+        code = exc.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_cli_check_slice_and_bad_files(capsys, tmp_path):
+    code, out, _ = run(capsys, "check", "IPAnema-2", "--pose", 0, 0, 3, "--wrench-set", EXAMPLE, "--json")
+    data = json.loads(out)
+    assert code == 0 and data["wrench_feasible"] is True and data["capacity_margin"] > 0
+    poses = tmp_path / "p.csv"
+    poses.write_text("x,y,z\n0,0,3\n3,2.5,3\n")
+    code, out, _ = run(capsys, "check", "IPAnema-2", "--poses", poses, "--wrench-set", EXAMPLE)
+    lines = out.strip().splitlines()
+    assert lines[0] == "x,y,z,wrench_closure,margin,wrench_feasible,capacity_margin"
+    assert lines[1].split(",")[5] == "true" and lines[2].split(",")[5] == "false"
+    png = tmp_path / "s.png"
+    code, out, _ = run(capsys, "slice", "Example spatial cross_8_cables", "--z", 0.5, "--wrench-set", EXAMPLE,
+                       "--json", "--plot", png, "--wfw-tol", 1e-4)
+    data = json.loads(out)
+    assert code == 0 and 0 < data["wrench_feasible_area"] < data["area"] and png.read_bytes()[:4] == b"\x89PNG"
+    bad = tmp_path / "bad.toml"
+    bad.write_text("moment = 3")
+    out_png = tmp_path / "never.png"
+    code, out, err = run(capsys, "slice", "IPAnema-2", "--z", 3, "--wrench-set", bad, "--plot", out_png)
+    assert code == 2 and "Traceback" not in err and str(bad) in err and "key 'moment'" in err
+    assert not out_png.exists()
+    code, _, err = run(capsys, "volume", "IPAnema-2", "--wrench-set", tmp_path / "missing.toml")
+    assert code == 2 and "missing.toml" in err
+
+
+def test_cli_volume_json(capsys):
+    code, out, _ = run(capsys, "volume", "IPAnema-2", "--tol", 1e-3, "--z-range", 2.9, 3.1, "--wrench-set", EXAMPLE,
+                       "--json", "--margin-samples", 0)
+    data = json.loads(out)
+    assert code == 0 and 0 < data["wrench_feasible_volume"] < data["volume"]
