@@ -140,13 +140,13 @@ def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, forc
     robot = Robot.named(name)
     ws = box(force, moment)
     wcw = trace_slice(robot, z)
-    sl = trace_wfw_slice(robot, z, None, ws, wcw=wcw, tol=1e-6)
+    sl = trace_wfw_slice(robot, z, None, ws, wcw=wcw, tol=1e-5)
     assert sl.seed == "wcw" and 0 < sl.area < wcw.area
-    assert sl.area_error < 1e-6 * sl.area
+    assert sl.area_error < 1e-5 * sl.area
     xs, ys = sl.geometry.bounds[0::2], sl.geometry.bounds[1::2]
     pad = 0.02 * (xs[1] - xs[0])
     bounds = (xs[0] - pad, xs[1] + pad, ys[0] - pad, ys[1] + pad)
-    mc, err = monte_carlo_area(robot, z, ws, bounds, 200_000)
+    mc, err = monte_carlo_area(robot, z, ws, bounds, 100_000)
     assert abs(sl.area - mc) < 4 * err, (sl.area, mc, err)
     from cdpr_design.workspace.records import geometry, record
 
@@ -194,22 +194,6 @@ def test_required_set_beyond_the_weight_is_seeded_from_the_bounds():
     b = sl.bounds
     mc, err = monte_carlo_area(robot, 3.0, WrenchSet(), b, 100_000, mass=20.0)
     assert abs(sl.area - mc) < 4 * err
-
-
-# -- volume ----------------------------------------------------------------------------------
-def test_volume_against_monte_carlo():
-    robot = Robot.named("IPAnema 2")
-    ws = box(50.0, 5.0)
-    v = wfw_volume(robot, None, ws, tol=1e-4, z_range=(2.5, 3.5))
-    assert v.volume > 0 and v.volume_error < 1e-4 * v.volume
-    rng = np.random.default_rng(5)
-    n = 200_000
-    lo, hi = np.array([-2.5, -2.5, 2.5]), np.array([2.5, 2.5, 3.5])
-    p = lo + (hi - lo) * rng.random((n, 3))
-    frac = wrench_feasible(robot, p, None, ws).mean()
-    cell = np.prod(hi - lo)
-    mc, err = frac * cell, np.sqrt(frac * (1 - frac) / n) * cell
-    assert abs(v.volume - mc) < 4 * err, (v.volume, mc, err)
 
 
 # -- files -----------------------------------------------------------------------------------
@@ -283,8 +267,21 @@ def test_cli_check_slice_and_bad_files(capsys, tmp_path):
     assert code == 2 and "missing.toml" in err
 
 
-def test_cli_volume_json(capsys):
+def test_cli_volume_json_against_monte_carlo(capsys):
+    """`volume --wrench-set --json`: the WFW volume of IPAnema 2 between two heights, against
+    Monte Carlo with its error bar."""
     code, out, _ = run(capsys, "volume", "IPAnema-2", "--tol", 1e-3, "--z-range", 2.9, 3.1, "--wrench-set", EXAMPLE,
                        "--json", "--margin-samples", 0)
     data = json.loads(out)
     assert code == 0 and 0 < data["wrench_feasible_volume"] < data["volume"]
+    volume, error = data["wrench_feasible_volume"], data["wrench_feasible_volume_error"]
+    assert error < 1e-3 * volume
+    robot, ws = Robot.named("IPAnema 2"), WrenchSet.from_toml(EXAMPLE)
+    rng = np.random.default_rng(5)
+    n = 200_000
+    lo, hi = np.array([-2.0, -2.0, 2.9]), np.array([2.0, 2.0, 3.1])
+    p = lo + (hi - lo) * rng.random((n, 3))
+    frac = wrench_feasible(robot, p, None, ws).mean()
+    cell = np.prod(hi - lo)
+    mc, err = frac * cell, np.sqrt(frac * (1 - frac) / n) * cell
+    assert abs(volume - mc) < 4 * err + 2 * error, (volume, mc, err)

@@ -18,8 +18,8 @@ cross-section at height z is computed row by row:
    falsi with bisection steps to ``1e-12`` of the bounds.  A chord end where the WFW
    still holds (the seed's polygon lies inside the exact boundary) is pushed outwards.
 3. **Events.**  Heights where the number of intervals on a row changes (a component
-   begins or ends, two merge, a hole opens) are bracketed by bisection to ``1e-11`` of
-   the bounds' height; there the width w(y) has square-root ends or jumps.
+   begins or ends, two merge, a hole opens) are bracketed by bisection to
+   ``max(1e-11, 1e-3 tol)`` of the bounds' height (brackets within 1e-7 of it are one); there the width w(y) has square-root ends or jumps.
 4. **Area.**  ``A = ∫ w(y) dy`` by adaptive Simpson with Richardson correction in a
    cos-substituted variable on each piece between events
    (:func:`cdpr_design.workspace.quadrature.simpson`, the WCW evaluator's quadrature),
@@ -49,12 +49,13 @@ __all__ = ["WfwSlice", "trace_wfw_slice", "seed_contains_wfw", "DEFAULT_AREA_TOL
 #: Relative tolerance of a WFW cross-section's area.
 DEFAULT_AREA_TOL = 1e-6
 #: Samples per chord of the seed.
-SAMPLES = 48
+SAMPLES = 32
 #: Rows of the first scan in y.
 SCAN_ROWS = 41
 #: Row roots are solved to this fraction of the bounds' width.
 X_TOL = 1e-12
-#: Events are bracketed to this fraction of the bounds' height.
+#: Events are bracketed to this fraction of the bounds' height, or to 1e-3 tol of it if
+#: wider (the trapezoid across a bracket costs at most its width times the row width).
 Y_TOL = 1e-11
 #: Golden-section steps deciding whether a sampled extremum hides two roots (0.618^40 ~ 4e-9 of two samples' spacing).
 GOLDEN_STEPS = 40
@@ -296,28 +297,34 @@ class _Rows:
                 np.concatenate([f0, f_best]), np.concatenate([f_best, f2]))
 
     def _illinois(self, lo, hi, flo, fhi, y):
-        """Roots of margin - threshold in the brackets (sign change), vectorised."""
+        """Roots of margin - threshold in the brackets (sign change), vectorised: regula
+        falsi with the Anderson-Björck weights, a bisection step when a side stalls."""
         lo, hi, flo, fhi = lo.copy(), hi.copy(), flo.copy(), fhi.copy()
-        wlo, whi = flo.copy(), fhi.copy()  # Illinois-weighted values
         tol = X_TOL * self.span
-        for it in range(200):
+        stall = np.zeros(len(lo), dtype=np.int8)  # consecutive updates of the same side (sign)
+        for _ in range(200):
             active = hi - lo > tol
             if not active.any():
                 break
-            denom = whi - wlo
-            x = np.where((it % 3 == 2) | (denom == 0), 0.5 * (lo + hi), hi - whi * (hi - lo) / np.where(denom == 0, 1, denom))
-            x = np.clip(x, lo, hi)
-            x = np.where((x <= lo) | (x >= hi), 0.5 * (lo + hi), x)
             idx = np.flatnonzero(active)
-            fx = np.zeros(len(lo))
-            fx[idx] = self.margin(x[idx], y[idx])
-            same_lo = (fx > 0) == (flo > 0)
-            upd_lo = active & same_lo
-            upd_hi = active & ~same_lo
-            lo[upd_lo], flo[upd_lo], wlo[upd_lo] = x[upd_lo], fx[upd_lo], fx[upd_lo]
-            whi[upd_lo] *= 0.5
-            hi[upd_hi], fhi[upd_hi], whi[upd_hi] = x[upd_hi], fx[upd_hi], fx[upd_hi]
-            wlo[upd_hi] *= 0.5
+            a, b, fa, fb = lo[idx], hi[idx], flo[idx], fhi[idx]
+            denom = fb - fa
+            x = np.where(denom != 0, b - fb * (b - a) / np.where(denom != 0, denom, 1.0), 0.5 * (a + b))
+            x = np.where((np.abs(stall[idx]) >= 3) | ~((x > a) & (x < b)), 0.5 * (a + b), x)
+            # keep each new point at least a tolerance inside the bracket, so that both sides move
+            x = np.clip(x, a + 0.5 * tol, b - 0.5 * tol)
+            fx = self.margin(x, y[idx])
+            left = (fx > 0) == (fa > 0)  # the root lies in [x, b]
+            gone_a = np.where(left, fx, fa)  # Anderson-Björck: scale the kept side's value
+            ratio = np.where(left, 1 - fx / np.where(fa != 0, fa, 1.0), 1 - fx / np.where(fb != 0, fb, 1.0))
+            ratio = np.where(ratio > 0, ratio, 0.5)
+            new_fa = np.where(left, fx, fa * ratio)
+            new_fb = np.where(left, fb * ratio, fx)
+            del gone_a
+            lo[idx], hi[idx] = np.where(left, x, a), np.where(left, b, x)
+            flo[idx], fhi[idx] = new_fa, new_fb
+            s = stall[idx]
+            stall[idx] = np.where(left, np.where(s > 0, s + 1, 1), np.where(s < 0, s - 1, -1))
         return 0.5 * (lo + hi)
 
 
@@ -452,7 +459,7 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
         return done(0.0, 0.0, None, [], [])
     _, y0, _, y1 = region.bounds
     height = y1 - y0
-    y_tol = Y_TOL * (bnds[3] - bnds[2])
+    y_tol = max(Y_TOL, 1e-3 * tol) * (bnds[3] - bnds[2])
     cluster = CLUSTER * (bnds[3] - bnds[2])
     ys = list(np.linspace(y0, y1, SCAN_ROWS))
     rows.get([(0, y) for y in ys])
