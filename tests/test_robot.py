@@ -266,7 +266,10 @@ def test_bad_cable_field_names_file_cable_and_field(tmp_path, key, value, words)
 TOP = 'name = "test robot"\nunits = "m"\nsource = "unit test"\n'
 TOP_ERRORS = {
     # id: (top-level text, words the message must hold)
-    "unknown-top-key": (TOP + "mass = 3.0\n", ["'mass'", "unknown"]),
+    "unknown-top-key": (TOP + "payload = 3.0\n", ["'payload'", "unknown"]),
+    "mass-negative": (TOP + "mass = -3.0\n", ["'mass'", ">= 0"]),
+    "mass-string": (TOP + 'mass = "3 kg"\n', ["'mass'", "number"]),
+    "gravity-nan": (TOP + "gravity = nan\n", ["'gravity'", "finite"]),
     "units-cm": ('units = "cm"\n', ["'units'", "'cm'"]),
     "units-inch": ('units = "inch"\n', ["'units'"]),
     "units-number": ("units = 1\n", ["'units'"]),
