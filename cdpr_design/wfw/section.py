@@ -83,6 +83,7 @@ class WfwSlice:
     y_range: tuple | None  # (ymin, ymax) of the WFW [m], None when empty
     events: tuple  # heights y [m] where the number of intervals per row changes
     rows: dict = field(repr=False)  # y -> (k, 2) intervals [m]
+    pieces: tuple = ()  # (ylo, yhi, intervals per row) between events [m]
     touches_bounds: bool = False
     evaluations: int = 0  # margin evaluations
     seconds: float = 0.0
@@ -452,6 +453,7 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
         geom = _polygon(rows, pieces) if area > 0 else region.__class__()
         return WfwSlice(z=float(z), rotation=R, area=float(area), area_error=float(err), geometry=geom, seed=seed,
                         wcw=sl, bounds=bnds, y_range=y_range, events=tuple(events), rows=dict(rows.cache),
+                        pieces=tuple((a, b, _count(rows, 0.5 * (a + b))) for a, b in pieces),
                         touches_bounds=rows.touches or (seed == "wcw" and bool(sl.touches_bounds)),
                         evaluations=rows.evaluations, seconds=time.perf_counter() - t0)
 

@@ -6,7 +6,7 @@ The same tolerance logic as the WCW evaluator (:mod:`cdpr_design.workspace.evalu
   the WCW; with the seed "bounds" the WFW can reach beyond it: give ``z_range``) and
   bisection on emptiness to ``tol / 4`` times that height;
 * every change of the cross-section's type (the sequence of interval counts per row
-  between its events: components appearing, merging, holes) is bracketed by bisection
+  between its events, :func:`signature`: components appearing, merging, holes) is bracketed by bisection
   (:func:`cdpr_design.workspace.events.resolve`), and so are the WCW's flat faces
   (planes of >= 4 horizontal cables: with a small required set the WFW's area jumps
   there too), at and 1e-9 of the height either side;
@@ -67,14 +67,19 @@ class WfwVolume:
                 "wrench_feasible_seconds": self.seconds}
 
 
+#: Pieces lower than this fraction of a cross-section's height do not count in its type
+#: (rows along a flat edge, where the margin is zero along the whole edge, flicker).
+TYPE_HEIGHT = 1e-3
+
+
 def signature(sl: WfwSlice) -> tuple:
-    """Type of a WFW cross-section: the interval counts of its rows between events."""
-    if sl.empty:
+    """Type of a WFW cross-section: the interval counts per row of its pieces between
+    events, bottom to top (pieces below :data:`TYPE_HEIGHT` of its height left out)."""
+    if sl.empty or not sl.pieces:
         return ()
-    ys = sorted(sl.rows)
-    counts = [len(sl.rows[y]) for y in ys]
-    runs = [c for k, c in enumerate(counts) if k == 0 or c != counts[k - 1]]
-    return tuple(c for c in runs if c) or ()
+    height = sl.pieces[-1][1] - sl.pieces[0][0]
+    counts = [c for a, b, c in sl.pieces if b - a > TYPE_HEIGHT * height]
+    return tuple(c for k, c in enumerate(counts) if k == 0 or c != counts[k - 1])
 
 
 def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol: float = 1e-6, z_range=None,
