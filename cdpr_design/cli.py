@@ -327,6 +327,8 @@ def cmd_slice(args) -> int:
     if wfw is not None:
         print(f"  wrench-feasible area {wfw.area:.10g} m² (estimated error {wfw.area_error:.2g} m², "
               f"{len(wfw.rows)} rows, {wfw.seconds:.2f} s)" + (" inside the bounds" if wfw.touches_bounds else ""))
+        if wfw.seed == "bounds":
+            print("  (the required wrenches do not contain zero: the WFW may leave the WCW; rows span the bounds)")
     if args.plot:
         print(f"  figure written to {args.plot}")
     return 0
@@ -398,6 +400,9 @@ def cmd_volume(args) -> int:
     if wfw is not None:
         print(f"  wrench-feasible volume {wfw.volume:.8g} m³ (estimated error {wfw.volume_error:.2g} m³; "
               f"{wfw.evaluations} cross-sections in {wfw.seconds:.2f} s)")
+        if wfw.seed == "bounds":
+            print("  (the required wrenches do not contain zero: the WFW may leave the WCW; counted within the "
+                  "cross-sections' bounds and the anchors' z bound or --z-range only)")
     for flag, value in (("slices", args.slices_out), ("figure", args.plot)):
         if value:
             print(f"  {flag} written to {value}")
