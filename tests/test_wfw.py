@@ -124,40 +124,48 @@ def test_payload_on_the_symmetry_axis_matches_the_closed_form(z):
 
 
 # -- cross-sections --------------------------------------------------------------------------
-def monte_carlo_area(robot, z, ws, bounds, n, seed=1, **kw):
+def monte_carlo_area(robot, z, ws, bounds, n, seed=1, rotation=None, **kw):
     rng = np.random.default_rng(seed)
     x = rng.uniform(bounds[0], bounds[1], n)
     y = rng.uniform(bounds[2], bounds[3], n)
-    hit = wrench_feasible(robot, np.column_stack([x, y, np.full(n, z)]), None, ws, **kw)
+    hit = wrench_feasible(robot, np.column_stack([x, y, np.full(n, z)]), rotation, ws, **kw)
     frac = hit.mean()
     cell = (bounds[1] - bounds[0]) * (bounds[3] - bounds[2])
     return frac * cell, np.sqrt(frac * (1 - frac) / n) * cell
 
 
-@pytest.mark.parametrize("name, z, force, moment", [("IPAnema 2", 3.0, 50.0, 5.0),
-                                                    ("Example spatial cross_8_cables", 0.5, 5.0, 0.2)])
-def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, force, moment):
+@pytest.mark.parametrize("name, z, angles, force, moment", [
+    ("IPAnema 2", 3.0, (0, 0, 0), 50.0, 5.0),
+    ("IPAnema 2", 3.0, (0, 0, 10), 50.0, 5.0),
+    ("Example spatial cross_8_cables", 0.5, (0, 0, 0), 5.0, 0.2),
+    ("Example spatial cross_8_cables", 0.5, (10, 10, 0), 5.0, 0.2),
+    ("Example spatial basic_7_cables", 0.5, (0, 0, 0), 2.0, 0.1),
+])
+def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, angles, force, moment):
+    from cdpr_design import rpy
+
     robot = Robot.named(name)
+    R = rpy(*angles)
     ws = box(force, moment)
-    wcw = trace_slice(robot, z)
-    sl = trace_wfw_slice(robot, z, None, ws, wcw=wcw, tol=1e-5)
+    wcw = trace_slice(robot, z, R)
+    sl = trace_wfw_slice(robot, z, R, ws, wcw=wcw, tol=1e-5)
     assert sl.seed == "wcw" and 0 < sl.area < wcw.area
     assert sl.area_error < 1e-5 * sl.area
     xs, ys = sl.geometry.bounds[0::2], sl.geometry.bounds[1::2]
     pad = 0.02 * (xs[1] - xs[0])
     bounds = (xs[0] - pad, xs[1] + pad, ys[0] - pad, ys[1] + pad)
-    mc, err = monte_carlo_area(robot, z, ws, bounds, 100_000)
+    mc, err = monte_carlo_area(robot, z, ws, bounds, 100_000, rotation=R)
     assert abs(sl.area - mc) < 4 * err, (sl.area, mc, err)
     from cdpr_design.workspace.records import geometry, record
 
     outside = sl.geometry.difference(geometry(record(0, wcw))).area
     assert outside < 1e-9 * sl.area
-    # every row end is on the boundary: feasible just inside, infeasible just outside
+    # row ends are on the boundary: feasible just inside, infeasible just outside
     y = sorted(sl.rows)[len(sl.rows) // 2]
     iv = sl.rows[y]
     eps = 1e-7 * robot.length_scale
     pts = [[iv[0, 0] + eps, y, z], [iv[-1, 1] - eps, y, z], [iv[0, 0] - eps, y, z], [iv[-1, 1] + eps, y, z]]
-    assert wrench_feasible(robot, pts, None, ws).tolist() == [True, True, False, False]
+    assert wrench_feasible(robot, pts, R, ws).tolist() == [True, True, False, False]
 
 
 def test_zero_wrench_with_zero_minimum_tension_is_the_wcw():
