@@ -153,6 +153,7 @@ def _check_poses(robot, poses: np.ndarray, wrench_set=None) -> tuple:
 def cmd_check(args) -> int:
     robot = _robot(args.robot)
     wset = _wrench_set(args.wrench_set)
+    _limits_args(args)
     if (args.pose is None) == (args.poses is None):
         raise InputError("check: give exactly one of --pose X Y Z or --poses FILE.csv")
     if args.pose is not None:
@@ -160,12 +161,15 @@ def cmd_check(args) -> int:
         _finite(args.rpy, "--rpy")
         rpy_deg = args.rpy if args.rpy is not None else [0.0, 0.0, 0.0]
         inside, margin, feasible, capacity = _check_poses(robot, np.array([list(args.pose) + list(rpy_deg)]), wset)
+        pairs = _check_interference(robot, np.array([list(args.pose) + list(rpy_deg)]), args)
         if args.json:
-            data = {"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg),
-                    "wrench_closure": bool(inside[0]), "margin": float(margin[0]), "suspended": robot.suspended}
+            out = {"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg),
+                   "wrench_closure": bool(inside[0]), "margin": float(margin[0]), "suspended": robot.suspended}
             if wset is not None:
-                data.update(wrench_feasible=bool(feasible[0]), capacity_margin=float(capacity[0]))
-            print(json.dumps(data))
+                out.update(wrench_feasible=bool(feasible[0]), capacity_margin=float(capacity[0]))
+            if pairs is not None:
+                out["interference"] = [list(p) for p in pairs[0]]
+            print(json.dumps(out))
         else:
             state = "inside" if inside[0] else "outside"
             print(f"{robot.name}: pose {tuple(args.pose)} m, rpy {tuple(rpy_deg)} deg: {state} "
@@ -173,6 +177,9 @@ def cmd_check(args) -> int:
             if wset is not None:
                 print(f"  {'inside' if feasible[0] else 'outside'} the wrench-feasible workspace of {args.wrench_set} "
                       f"(capacity margin {capacity[0]:.6g} N)")
+            if pairs is not None:
+                touching = ", ".join(f"{i}-{j}" for i, j in pairs[0])
+                print(f"  cables touching (radius {args.cable_radius:g} m): {touching or 'none'}")
             if robot.suspended:
                 print(_empty_note(robot))
         return 0
@@ -182,16 +189,20 @@ def cmd_check(args) -> int:
     header, rows, poses = _read_poses(path)
     empty = (np.zeros(0, bool), np.zeros(0)) + ((np.zeros(0, bool), np.zeros(0)) if wset is not None else (None, None))
     inside, margin, feasible, capacity = _check_poses(robot, poses, wset) if len(poses) else empty
+    pairs = _check_interference(robot, poses, args)
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    names = ("wrench_closure", "margin") + (("wrench_feasible", "capacity_margin") if wset is not None else ())
-    extra = [c for c in names if c not in header]
+    columns = ("wrench_closure", "margin") + (("wrench_feasible", "capacity_margin") if wset is not None else ()) \
+        + (("interference",) if pairs is not None else ())
+    extra = [c for c in columns if c not in header]
     writer.writerow(header + extra)
     for k, (row, ins, mar) in enumerate(zip(rows, inside, margin)):
         row = list(row)
         values = [("wrench_closure", str(bool(ins)).lower()), ("margin", repr(float(mar)))]
         if wset is not None:
             values += [("wrench_feasible", str(bool(feasible[k])).lower()), ("capacity_margin", repr(float(capacity[k])))]
+        if pairs is not None:  # the touching pairs, e.g. "4-6;2-8" (empty: none)
+            values.append(("interference", ";".join(f"{i}-{j}" for i, j in pairs[k])))
         for name, value in values:
             if name in header:
                 row[header.index(name)] = value
@@ -294,24 +305,38 @@ def cmd_slice(args) -> int:
     if args.bounds is not None and (args.bounds[0] >= args.bounds[1] or args.bounds[2] >= args.bounds[3]):
         raise InputError(f"--bounds: expected XMIN < XMAX and YMIN < YMAX, got {args.bounds}")
     _check_suffix("--plot", args.plot, _FIGURES)
+    _limits_args(args)
     wset = _wrench_set(args.wrench_set)
     sl = trace_slice(robot, args.z, _rotation(args.rpy), bounds=args.bounds, prune=args.prune)
+    limited = None
+    if args.interference:
+        from .limits import limit_section
+
+        limited = limit_section(robot, sl, radius=args.cable_radius, lengths=args.lengths, home=args.home)
     wfw = None
     if wset is not None:
         from .wfw.section import trace_wfw_slice
 
         wfw = trace_wfw_slice(robot, args.z, _rotation(args.rpy), wset, bounds=args.bounds, wcw=sl, tol=args.wfw_tol)
     if args.plot:
-        from .report.figures import plot_slice
+        title = f"{robot.name}, z = {args.z:g} m, rpy = {tuple(args.rpy or (0, 0, 0))}°"
+        if limited is not None:
+            from .report.limits_figure import plot_limited_section
 
-        plot_slice(sl, args.plot, title=f"{robot.name}, z = {args.z:g} m, rpy = {tuple(args.rpy or (0, 0, 0))}°", wfw=wfw)
+            plot_limited_section(sl, limited, args.plot, title=title, wfw=wfw)
+        else:
+            from .report.figures import plot_slice
+
+            plot_slice(sl, args.plot, title=title, wfw=wfw)
     if args.json:
-        data = _slice_json(robot, sl)
+        out = _slice_json(robot, sl)
+        if limited is not None:
+            out.update(limited.summary())
         if wfw is not None:
-            data.update(wrench_feasible_area=wfw.area, wrench_feasible_area_error=wfw.area_error,
-                        wrench_feasible_seed=wfw.seed, wrench_feasible_touches_bounds=wfw.touches_bounds,
-                        wrench_feasible_seconds=wfw.seconds)
-        print(json.dumps(data))
+            out.update(wrench_feasible_area=wfw.area, wrench_feasible_area_error=wfw.area_error,
+                       wrench_feasible_seed=wfw.seed, wrench_feasible_touches_bounds=wfw.touches_bounds,
+                       wrench_feasible_seconds=wfw.seconds)
+        print(json.dumps(out))
         return 0
     print(f"{robot.name}: cross-section at z = {args.z:g} m, rpy {tuple(args.rpy or (0.0, 0.0, 0.0))} deg")
     if sl.empty:
@@ -323,6 +348,9 @@ def cmd_slice(args) -> int:
             print(f"  loop {k}: {'hole' if lp.hole else 'outer'}, {len(lp.arcs)} arcs on 6-sets {combos}")
     if sl.touches_bounds:
         print("  the cross-section reaches the bounds: the area is that of its part inside them")
+    if limited is not None:
+        for line in limited.lines():
+            print("  " + line)
     print(f"  {sl.arrangement.n_components} distinct curves, {len(sl.arrangement.intersections)} special points, {sl.seconds:.3f} s")
     if wfw is not None:
         print(f"  wrench-feasible area {wfw.area:.10g} m² (estimated error {wfw.area_error:.2g} m², "
@@ -348,6 +376,9 @@ def cmd_volume(args) -> int:
         raise InputError(f"--tol: expected 0 < T < 1, got {args.tol}")
     _check_suffix("--slices-out", args.slices_out, {".parquet"})
     _check_suffix("--plot", args.plot, _FIGURES)
+    _limits_args(args)
+    if args.interference and args.orientations is not None:
+        raise InputError("volume: --interference takes one orientation (--rpy), not --orientations")
     wset = _wrench_set(args.wrench_set)
     if wset is not None and args.orientations is not None:
         raise InputError("volume: --wrench-set takes one orientation (--rpy); orientation sets are not supported yet")
@@ -373,6 +404,13 @@ def cmd_volume(args) -> int:
         plot_workspace(ws, args.plot, title=f"{robot.name}: wrench-closure workspace")
     summary = ws.summary()
     summary["suspended"] = robot.suspended
+    limited = None
+    if args.interference:
+        from .limits.volume import limited_volumes
+
+        limited = limited_volumes(robot, orientations, tol=args.tol, radius=args.cable_radius, lengths=args.lengths,
+                                  home=args.home, workspace=ws)
+        summary.update(limited.summary())
     wfw = None
     if wset is not None:
         from .wfw.volume import wfw_volume
@@ -397,6 +435,14 @@ def cmd_volume(args) -> int:
     if ws.task_box is not None:
         print(f"  task box {'fits' if ws.task_box_fits else 'does not fit'}; largest scale about its centre {ws.task_box_scale:.4g}")
     print(f"  {ws.evaluations} cross-sections traced in {ws.seconds:.2f} s")
+    if limited is not None:
+        names = {"interference_free": "interference-free", "collision_free": "collision-free",
+                 "length_limited": "length-limited", "limited": "all limits"}
+        for key, name in names.items():
+            v = limited.volumes[key]
+            if v is not None:
+                print(f"  {name} volume {v:.8g} m³ (estimated error {limited.errors[key]:.2g} m³)")
+        print(f"  limits integrated on {limited.heights} cross-sections in {limited.seconds:.2f} s")
     if wfw is not None:
         print(f"  wrench-feasible volume {wfw.volume:.8g} m³ (estimated error {wfw.volume_error:.2g} m³; "
               f"{wfw.evaluations} cross-sections in {wfw.seconds:.2f} s)")
@@ -464,12 +510,14 @@ def cmd_best(args) -> int:
     from .design.best import best_design
 
     _check_suffix("--out", args.out, {".toml"})
-    best = best_design(args.results)
     target = Path(args.out) if args.out else Path(args.results) / "best.toml"
+    best = best_design(args.results, target)
     from ._files import write_text_atomic
 
     write_text_atomic(target, best["robot_toml"])
-    info = {k: v for k, v in best.items() if k != "robot_toml"}
+    if best["orientations_toml"] is not None:
+        write_text_atomic(Path(best["orientations_file"]), best["orientations_toml"])
+    info = {k: v for k, v in best.items() if k not in ("robot_toml", "orientations_toml")}
     info["robot_file"] = str(target)
     if args.json:
         print(json.dumps(info))
@@ -478,7 +526,7 @@ def cmd_best(args) -> int:
           + (f", baseline {info['baseline']}" if info["baseline"] else ""))
     if info["pareto_size"] > 1:
         print(f"  one of {info['pareto_size']} designs on the Pareto front (the one of largest volume)")
-    print(f"  written to {target}")
+    print(f"  written to {target}" + (f" and {best['orientations_file']}" if best["orientations_toml"] else ""))
     print(f"  reproduce: {info['reproduce']}")
     return 0
 
@@ -506,6 +554,58 @@ def cmd_refine(args) -> int:
     return 0
 
 
+# -- limits (interference, collisions, lengths) ----------------------------------------
+def _limits_flags(p, lengths: bool = True) -> None:
+    p.add_argument("--interference", action="store_true",
+                   help="cable-cable interference" + (", cable-body collisions and cable lengths" if lengths else ""))
+    p.add_argument("--cable-radius", type=float, default=0.0, metavar="R",
+                   help="cable radius [m]: cables interfere closer than 2 R (default 0)")
+    if lengths:
+        p.add_argument("--lengths", nargs=2, type=float, metavar=("LMIN", "LMAX"),
+                       help="cable length range [m] for every cable (default: the robot file's 'length')")
+        p.add_argument("--home", nargs=2, type=float, metavar=("X", "Y"),
+                       help="home position of the interference-free region (default: the cross-section's centroid)")
+
+
+def _limits_args(args) -> None:
+    """Validate the limits flags before any work; they need --interference."""
+    from .limits.interference import check_radius
+
+    _finite([args.cable_radius], "--cable-radius")
+    if args.cable_radius < 0:
+        raise InputError(f"--cable-radius: expected a radius >= 0 [m], got {args.cable_radius:g}")
+    check_radius(args.cable_radius)
+    lengths, home = getattr(args, "lengths", None), getattr(args, "home", None)
+    _finite(lengths, "--lengths")
+    _finite(home, "--home")
+    if lengths is not None and not (0 <= lengths[0] <= lengths[1]):
+        raise InputError(f"--lengths: expected 0 <= LMIN <= LMAX [m], got {lengths}")
+    if not args.interference and (args.cable_radius or lengths is not None or home is not None):
+        raise InputError("--cable-radius, --lengths and --home go with --interference")
+
+
+def _check_interference(robot, poses: np.ndarray, args):
+    """Per pose, the 1-based cable pairs that touch; None without --interference."""
+    if not args.interference:
+        return None
+    from itertools import combinations
+
+    from .limits import interfering_pairs
+    from .rotation import rpy
+
+    pairs = list(combinations(range(1, robot.m + 1), 2))
+    out = [[] for _ in range(len(poses))]
+    if not len(poses):
+        return out
+    angles, group = np.unique(poses[:, 3:], axis=0, return_inverse=True)
+    for g, a in enumerate(angles):
+        sel = np.flatnonzero(group.ravel() == g)
+        hit = interfering_pairs(robot, poses[sel, :3], rpy(*a), radius=args.cable_radius)
+        for row, k in zip(hit, sel):
+            out[k] = [pairs[n] for n in np.flatnonzero(row)]
+    return out
+
+
 # -- parser ---------------------------------------------------------------------------
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cdpr-design", description="Design cable robots around their exact wrench-closure workspace.")
@@ -523,6 +623,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="OUT.csv", help="write the poses with wrench_closure and margin columns")
     p.add_argument("--wrench-set", metavar="FILE.toml", help="required wrench set: adds wrench_feasible, capacity_margin")
     p.add_argument("--json", action="store_true")
+    _limits_flags(p, lengths=False)
     p.set_defaults(func=cmd_check)
 
     p = sub.add_parser("slice", help="trace the exact boundary of a cross-section of the WCW")
@@ -533,6 +634,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--prune", action="store_true", help="prune curves first (faster for m >= 10, see docs)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
+    _limits_flags(p)
     p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible area for this required wrench set")
     p.add_argument("--wfw-tol", type=float, default=1e-6, help="relative tolerance of the wrench-feasible area (default 1e-6)")
     p.set_defaults(func=cmd_slice)
@@ -551,6 +653,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--slices-out", metavar="FILE.parquet", help="boundary points of every cross-section")
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
+    _limits_flags(p)
     p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible volume for this required wrench set")
     p.set_defaults(func=cmd_volume)
 
