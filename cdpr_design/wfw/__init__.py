@@ -7,7 +7,9 @@ exact WCW cross-section), :mod:`.volume` (volume over z).
 """
 
 from .capacity import Feasibility, capacity_margin, feasibility, wrench_feasible, zonotope_margin
+from .section import WfwSlice, trace_wfw_slice
+from .volume import WfwVolume, wfw_volume
 from .wrench_set import DEFAULT_TENSION, WrenchSet, tension_limits, weight
 
 __all__ = ["WrenchSet", "DEFAULT_TENSION", "tension_limits", "weight", "capacity_margin", "wrench_feasible",
-           "feasibility", "Feasibility", "zonotope_margin"]
+           "feasibility", "Feasibility", "zonotope_margin", "trace_wfw_slice", "WfwSlice", "wfw_volume", "WfwVolume"]

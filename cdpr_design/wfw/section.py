@@ -278,13 +278,13 @@ class _Rows:
         c, d = hi - g * (hi - lo), lo + g * (hi - lo)
         fc, fd = sign * self.margin(c, yc), sign * self.margin(d, yc)
         for _ in range(GOLDEN_STEPS):
-            left = fc > fd  # the extremum lies in [lo, d]
-            hi, lo = np.where(left, d, hi), np.where(left, lo, c)
-            new_c = np.where(left, hi - g * (hi - lo), d)
-            new_d = np.where(left, c, lo + g * (hi - lo))
-            x = np.where(left, new_c, new_d)
+            lower = fc > fd  # the extremum lies in [lo, d]
+            hi, lo = np.where(lower, d, hi), np.where(lower, lo, c)
+            new_c = np.where(lower, hi - g * (hi - lo), d)
+            new_d = np.where(lower, c, lo + g * (hi - lo))
+            x = np.where(lower, new_c, new_d)
             fx = sign * self.margin(x, yc)
-            fc, fd = np.where(left, fx, fd), np.where(left, fc, fx)
+            fc, fd = np.where(lower, fx, fd), np.where(lower, fc, fx)
             c, d = new_c, new_d
         x_best = 0.5 * (lo + hi)
         f_best = self.margin(x_best, y[ci])
@@ -316,12 +316,11 @@ class _Rows:
             x = np.clip(x, a + 0.5 * tol, b - 0.5 * tol)
             fx = self.margin(x, y[idx])
             left = (fx > 0) == (fa > 0)  # the root lies in [x, b]
-            gone_a = np.where(left, fx, fa)  # Anderson-Björck: scale the kept side's value
+            # Anderson-Björck: the side that stays has its value scaled
             ratio = np.where(left, 1 - fx / np.where(fa != 0, fa, 1.0), 1 - fx / np.where(fb != 0, fb, 1.0))
             ratio = np.where(ratio > 0, ratio, 0.5)
             new_fa = np.where(left, fx, fa * ratio)
             new_fb = np.where(left, fb * ratio, fx)
-            del gone_a
             lo[idx], hi[idx] = np.where(left, x, a), np.where(left, b, x)
             flo[idx], fhi[idx] = new_fa, new_fb
             s = stall[idx]
