@@ -380,8 +380,6 @@ def cmd_volume(args) -> int:
     if args.interference and args.orientations is not None:
         raise InputError("volume: --interference takes one orientation (--rpy), not --orientations")
     wset = _wrench_set(args.wrench_set)
-    if wset is not None and args.orientations is not None:
-        raise InputError("volume: --wrench-set takes one orientation (--rpy); orientation sets are not supported yet")
     if args.orientations is not None:
         from .orientations import orientation_file
 

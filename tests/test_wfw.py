@@ -168,6 +168,30 @@ def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, angl
     assert wrench_feasible(robot, pts, R, ws).tolist() == [True, True, False, False]
 
 
+def test_orientation_set_cross_section_is_the_and_of_its_orientations():
+    """The set's WFW: feasible at every orientation; against Monte Carlo of the AND of the
+    single-orientation point tests, and inside each orientation's own cross-section."""
+    from cdpr_design.orientations import orientation_set
+
+    robot = Robot.named("IPAnema 2")
+    Rs = orientation_set("tilt:5")
+    ws = box(50.0, 5.0)
+    sl = trace_wfw_slice(robot, 3.0, Rs, ws, tol=1e-5)
+    assert sl.seed == "wcw" and sl.area > 0
+    own = [trace_wfw_slice(robot, 3.0, R, ws, tol=1e-5) for R in Rs[[0, 1, 3]]]
+    for o in own:
+        assert sl.area < o.area and sl.geometry.difference(o.geometry).area < 1e-6 * sl.area
+    x0, y0, x1, y1 = sl.geometry.bounds
+    b = (x0 - 0.05, x1 + 0.05, y0 - 0.05, y1 + 0.05)
+    rng = np.random.default_rng(4)
+    n = 60_000
+    p = np.column_stack([rng.uniform(b[0], b[1], n), rng.uniform(b[2], b[3], n), np.full(n, 3.0)])
+    hit = np.all([wrench_feasible(robot, p, R, ws) for R in Rs], axis=0)
+    frac, cell = hit.mean(), (b[1] - b[0]) * (b[3] - b[2])
+    mc, err = frac * cell, np.sqrt(frac * (1 - frac) / n) * cell
+    assert abs(sl.area - mc) < 4 * err, (sl.area, mc, err)
+
+
 def test_zero_wrench_with_zero_minimum_tension_is_the_wcw():
     """t_min = 0 and no required wrench: Z contains a ball about 0 exactly inside the WCW,
     so the WFW is the WCW, whose exact area the cubic tracer gives."""

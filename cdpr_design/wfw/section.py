@@ -39,7 +39,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
-from ..rotation import as_rotation
+from ..section.trace import _rotations
 from ..wrench import wrench_matrix
 from .capacity import DEFAULT_RANK_TOL, DEFAULT_TOL, _setup, zonotope_margin
 from .wrench_set import WrenchSet
@@ -73,7 +73,7 @@ class WfwSlice:
     """A WFW cross-section at height z (one orientation)."""
 
     z: float  # [m]
-    rotation: np.ndarray  # (3, 3)
+    rotation: np.ndarray  # (3, 3), or (n, 3, 3) for an orientation set
     area: float  # [m^2]
     area_error: float  # estimated absolute error [m^2]
     geometry: object  # shapely (Multi)Polygon through the computed rows, for drawing [m]
@@ -126,9 +126,12 @@ class _Rows:
         p = np.column_stack([x.ravel(), y.ravel(), np.full(x.size, self.z)])
         if not len(p):
             return np.zeros(shape)
-        W = wrench_matrix(self.robot, p, self.R, moment_scale=self.L)
-        m, _ = zonotope_margin(W, self.t_min, self.t_max, self.centre, self.half, self.rank_tol)
-        self.evaluations += len(p)
+        m = None
+        for R in self.R:  # an orientation set: feasible at every orientation
+            W = wrench_matrix(self.robot, p, R, moment_scale=self.L)
+            mj, _ = zonotope_margin(W, self.t_min, self.t_max, self.centre, self.half, self.rank_tol)
+            m = mj if m is None else np.minimum(m, mj)
+        self.evaluations += len(p) * len(self.R)
         return (m - self.threshold).reshape(shape)
 
     def chords(self, ys) -> list:
@@ -328,18 +331,21 @@ class _Rows:
         return 0.5 * (lo + hi)
 
 
-def _region(robot, z, R, bounds, wcw, seed):
+def _region(robot, z, Rs, bounds, wcw, seed):
+    """(WCW slice or None, seed region (shapely), bounds) for one rotation or a set (n, 3, 3)."""
     import shapely
 
     from ..section import trace_slice
+    from ..section.trace import default_bounds
     from ..workspace.records import geometry, record
 
+    R = Rs[0] if len(Rs) == 1 else Rs
     if seed == "wcw":
-        sl = wcw if wcw is not None else trace_slice(robot, z, R, bounds=bounds)
+        sl = wcw if wcw is not None else trace_slice(robot, z, R, bounds=bounds, prune=len(Rs) > 1)
         return sl, geometry(record(0, sl)), tuple(sl.bounds)
-    from ..section.trace import default_bounds
-
     b = tuple(default_bounds(robot, R) if bounds is None else bounds)
+    if b[0] >= b[1] or b[2] >= b[3]:  # the orientations' hulls do not overlap
+        return None, shapely.Polygon(), b
     return None, shapely.box(b[0], b[2], b[1], b[3]), b
 
 
@@ -412,7 +418,9 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
     ----------
     robot : Robot
     z : float [m]
-    rotation : array_like, shape (3, 3), optional
+    rotation : array_like, shape (3, 3) or (n, 3, 3), optional
+        Platform orientation, or an orientation set (GUIDE §5): positions feasible at
+        every orientation, seeded by the set's exact WCW cross-section.
     wrench_set : WrenchSet, optional
         Required external wrenches (none by default; the weight counts when the robot
         or the set gives a mass).
@@ -440,13 +448,14 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
         raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
     if int(samples) != samples or samples < 3:
         raise InputError(f"samples must be an integer >= 3, got {samples}")
-    R = as_rotation(rotation)
+    Rs = _rotations(rotation)
+    R = Rs[0] if len(Rs) == 1 else Rs
     ws = wrench_set if wrench_set is not None else WrenchSet()
     t_min, t_max, centre, half, L = _setup(robot, ws, tension, mass, gravity, moment_scale)
     threshold = margin_tol * float(max(t_max.max(), 1e-300))
     seed = "wcw" if seed_contains_wfw(robot, ws, mass=mass, gravity=gravity) else "bounds"
-    sl, region, bnds = _region(robot, float(z), R, bounds, wcw, seed)
-    rows = _Rows(robot, z, R, region, bnds, (t_min, t_max, centre, half, L, threshold, rank_tol), int(samples))
+    sl, region, bnds = _region(robot, float(z), Rs, bounds, wcw, seed)
+    rows = _Rows(robot, z, Rs, region, bnds, (t_min, t_max, centre, half, L, threshold, rank_tol), int(samples))
 
     def done(area, err, y_range, events, pieces):
         geom = _polygon(rows, pieces) if area > 0 else region.__class__()

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
-from ..rotation import as_rotation
+from ..section.trace import _rotations
 from ..section import trace_slice
 from ..section.minors import face_heights
 from ..workspace.events import ranges as z_ranges
@@ -43,7 +43,7 @@ FACE_BRACKET = 1e-9
 
 @dataclass(frozen=True)
 class WfwVolume:
-    """Volume and profile of the WFW at one orientation."""
+    """Volume and profile of the WFW at one orientation or over an orientation set."""
 
     volume: float  # [m^3]
     volume_error: float  # estimated absolute error [m^3]
@@ -89,7 +89,8 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     Parameters
     ----------
     robot : Robot
-    rotation : array_like, shape (3, 3), optional
+    rotation : array_like, shape (3, 3) or (n, 3, 3), optional
+        One orientation or an orientation set (positions feasible at every orientation).
     wrench_set : WrenchSet, optional
     tol : float
         Relative tolerance of the volume; each cross-section's area is computed to ``tol / 4``.
@@ -107,11 +108,12 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     t0 = time.perf_counter()
     if not (np.isfinite(tol) and 0 < tol < 1):
         raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
-    R = as_rotation(rotation)
+    Rs = _rotations(rotation)
+    R = Rs[0] if len(Rs) == 1 else Rs
     ws = wrench_set if wrench_set is not None else WrenchSet()
     seed = "wcw" if seed_contains_wfw(robot, ws, mass=slice_options.get("mass"), gravity=slice_options.get("gravity")) else "bounds"
-    a = robot.base - robot.platform @ R.T
-    lo, hi = float(a[:, 2].min()), float(a[:, 2].max())  # the WCW lies in the hull of A_i - R b_i
+    a = np.stack([robot.base - robot.platform @ Rj.T for Rj in Rs])
+    lo, hi = float(a[..., 2].min(axis=1).max()), float(a[..., 2].max(axis=1).min())  # the WCW lies in the hull of A_i - R b_i
     if z_range is not None:
         if len(z_range) != 2 or not np.all(np.isfinite(z_range)) or z_range[0] >= z_range[1]:
             raise InputError(f"z_range must be finite (zmin, zmax) with zmin < zmax, got {z_range}")
@@ -122,7 +124,7 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
 
     def get(zs):
         for z in sorted({float(z) for z in zs} - set(slices)):
-            wcw = trace_slice(robot, z, R, bounds=slice_options.get("bounds")) if seed == "wcw" else None
+            wcw = trace_slice(robot, z, R, bounds=slice_options.get("bounds"), prune=len(Rs) > 1) if seed == "wcw" else None
             slices[z] = trace_wfw_slice(robot, z, R, ws, tol=area_tol, wcw=wcw, **slice_options)
             if progress:
                 progress(len(slices))
@@ -137,7 +139,7 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
         return WfwVolume(0.0, 0.0, None, {"z": np.zeros(0), "area": np.zeros(0), "wcw_area": np.zeros(0)}, {}, seed, tol,
                          0, time.perf_counter() - t0)
     eps = FACE_BRACKET * (hi - lo)
-    faces = {c for c, _ in face_heights(robot, R) if lo + eps < c < hi - eps}
+    faces = {c for Rj in Rs for c, _ in face_heights(robot, Rj) if lo + eps < c < hi - eps}
     levels = sorted(set(np.linspace(lo, hi, SCAN_LEVELS)) | {c + d for c in faces for d in (-eps, 0.0, eps)})
     probe = lambda zs: [(signature(s), s.area) for s in get(zs)]  # noqa: E731
     known = dict(zip(levels, probe(levels)))
