@@ -11,6 +11,8 @@ TOML layout::
     units = "m"                      # or "mm" (converted to m on load)
     source = "where the numbers come from"
     suspended = false                # optional: true marks a design with an empty WCW
+    mass = 12.5                      # optional: platform mass [kg], weight along -z at P
+    gravity = 9.81                   # optional: [m/s^2], default 9.81
     notes = "..."                    # optional
     [frame]                          # optional box [m]
     min = [-4.0, -3.0, 0.0]
@@ -42,12 +44,15 @@ import numpy as np
 
 from .errors import RobotFileError
 
-__all__ = ["Robot", "MIN_CABLES"]
+__all__ = ["Robot", "MIN_CABLES", "GRAVITY"]
 
 #: A 6-DOF platform needs at least 7 cables for wrench closure (m >= n + 1 = 7).
 MIN_CABLES = 7
+#: Gravitational acceleration [m/s^2] of the platform's weight when the file gives none.
+GRAVITY = 9.81
 
-_TOP_KEYS = {"name", "units", "source", "suspended", "notes", "frame", "cable", "platform_body", "frame_body"}
+_TOP_KEYS = {"name", "units", "source", "suspended", "notes", "frame", "cable", "platform_body", "frame_body",
+             "mass", "gravity"}
 _CABLE_KEYS = {"name", "base", "platform", "tension", "length"}
 _UNITS = {"m": 1.0, "mm": 1e-3}
 
@@ -82,6 +87,10 @@ class Robot:
         collision limits: the convex hull of the attachments).
     frame_bodies : array_like, shape (k, 2, 3) [m], optional
         Boxes ``[min, max]`` fixed in the world frame that cables must not cut.
+    mass : float, optional [kg]
+        Platform mass; its weight acts along -z at the reference point P.
+    gravity : float, optional [m/s^2]
+        Gravitational acceleration of the weight (:data:`GRAVITY` when not given).
     """
 
     base: np.ndarray
@@ -97,6 +106,8 @@ class Robot:
     cable_lengths: np.ndarray | None = None
     platform_body: np.ndarray | None = None
     frame_bodies: np.ndarray | None = None
+    mass: float | None = None
+    gravity: float | None = None
 
     def __post_init__(self):
         where = self.origin
@@ -129,6 +140,12 @@ class Robot:
             if t.shape != (m, 2) or not np.all(np.isfinite(t)) or np.any(t[:, 0] > t[:, 1]) or np.any(t < 0):
                 raise RobotFileError(f"{where}: tension limits must be (m, 2) finite [min, max] with 0 <= min <= max")
             object.__setattr__(self, "tension_limits", _frozen(t))
+        for key in ("mass", "gravity"):
+            value = getattr(self, key)
+            if value is not None:
+                if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
+                    raise RobotFileError(f"{where}: field {key!r}: expected a finite number >= 0, got {value!r}")
+                object.__setattr__(self, key, float(value))
         if self.frame is not None:
             f = np.asarray(self.frame, dtype=float)
             if f.shape != (2, 3) or not np.all(np.isfinite(f)) or np.any(f[0] > f[1]):
@@ -181,6 +198,7 @@ class Robot:
             and same(self.tension_limits, other.tension_limits) and same(self.frame, other.frame)
             and same(self.cable_lengths, other.cable_lengths) and same(self.platform_body, other.platform_body)
             and same(self.frame_bodies, other.frame_bodies)
+            and self.mass == other.mass and self.gravity == other.gravity
         )
 
     def __hash__(self):
@@ -196,7 +214,7 @@ class Robot:
             base=self.base, platform=self.platform, name=self.name, source=self.source, notes=self.notes,
             cable_names=self.cable_names, tension_limits=self.tension_limits, frame=self.frame,
             suspended=self.suspended, cable_lengths=self.cable_lengths, platform_body=self.platform_body,
-            frame_bodies=self.frame_bodies,
+            frame_bodies=self.frame_bodies, mass=self.mass, gravity=self.gravity,
         )
         fields.update(changes)
         return Robot(**fields)
@@ -287,6 +305,8 @@ class Robot:
             tension_limits=np.array(tension) if tension else None,
             frame=frame,
             suspended=data.get("suspended", False),
+            mass=data.get("mass"),
+            gravity=data.get("gravity"),
             origin=origin,
             cable_lengths=np.array(length) * scale if length else None,
             platform_body=platform_body,
@@ -300,6 +320,9 @@ class Robot:
             data["suspended"] = True
         if self.notes:
             data["notes"] = self.notes
+        for key in ("mass", "gravity"):
+            if getattr(self, key) is not None:
+                data[key] = getattr(self, key)
         if self.frame is not None:
             data["frame"] = {"min": self.frame[0].tolist(), "max": self.frame[1].tolist()}
         if self.platform_body is not None:

@@ -71,8 +71,14 @@ def draw_limited_section(ax, slice_, limited, title: str | None = None) -> None:
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
 
 
-def plot_limited_section(slice_, limited, path, title: str | None = None) -> None:
-    """Write :func:`draw_limited_section` to ``path`` (PNG/SVG/PDF by suffix), atomically."""
+def plot_limited_section(slice_, limited, path, title: str | None = None, wfw=None) -> None:
+    """Write :func:`draw_limited_section` to ``path`` (PNG/SVG/PDF by suffix), atomically;
+    with ``wfw`` (a WFW cross-section at the same height), its boundary drawn over it."""
     fig, ax = _plt().subplots(figsize=(9, 6), dpi=130)
     draw_limited_section(ax, slice_, limited, title)
+    if wfw is not None:
+        from .figures import draw_wfw
+
+        draw_wfw(ax, wfw)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
     _save(fig, path)
