@@ -202,11 +202,11 @@ def _limits(config, robot, rotations, ws) -> tuple[dict, str]:
         from ..wfw import wfw_volume
 
         out["wfw_volume"] = float(wfw_volume(robot, rotations if len(rotations) > 1 else R, config.wrench_set,
-                                             tol=config.tol).volume)
+                                             tol=config.tol, z_range=config.z_range).volume)
     if config.objective_volume == "limited_wfw":
         from ..limits.feasible import limited_wfw_volume
 
-        lw = limited_wfw_volume(robot, R, config.wrench_set, tol=config.tol, **lim)
+        lw = limited_wfw_volume(robot, R, config.wrench_set, tol=config.tol, z_range=config.z_range, **lim)
         out["wfw_volume"], out["limited_wfw_volume"] = lw.wfw, lw.limited
     if config.task_box_free:
         from ..limits.taskbox import task_box_limits

@@ -60,7 +60,7 @@ class _WfwSlices:
 
 
 def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e-3, radius: float = 0.0, lengths=None,
-                       home=None) -> LimitedWfw:
+                       home=None, z_range=None) -> LimitedWfw:
     """Volume of the WFW at one orientation and of its part free of every limit (module docstring).
 
     Parameters
@@ -75,6 +75,8 @@ def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e
     lengths : [L_min, L_max] or (m, 2) [m], optional
     home : (x, y) [m], optional
         The region kept in each cross-section (default: its centroid).
+    z_range : (zmin, zmax) [m], optional
+        Restrict to these heights.
     """
     from ..wfw import wfw_volume
     from ..workspace.quadrature import simpson
@@ -86,7 +88,7 @@ def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e
     r = check_radius(radius)
     R = as_rotation(np.eye(3) if rotation is None else rotation)
     L = length_limits(robot, lengths)
-    wv = wfw_volume(robot, R, wrench_set, tol=tol)
+    wv = wfw_volume(robot, R, wrench_set, tol=tol, z_range=z_range)
     if wv.empty or wv.z_range is None:
         return LimitedWfw(0.0, 0.0, 0.0, 0.0, None, 0, time.perf_counter() - t0)
     slices = _WfwSlices(robot, R, wrench_set, tol / 4, wv.slices)
