@@ -100,3 +100,39 @@ def test_orientations_whose_hulls_do_not_overlap_give_an_empty_section():
     assert b[0] >= b[1]
     s = trace_slice(far, 2.0, Rs)
     assert s.empty and s.area == 0.0 and s.rotation.shape == (2, 3, 3)
+
+
+def test_a_small_set_section_whose_own_boundaries_leave_a_loop_open(caplog):
+    """A design the orientation study produced (studies/orientation_front.toml, trial 328:
+    tilt 21.06°, mounting yaw -17.80°) at z = 3.6479: two slivers of 0.0033 m² at opposite
+    corners.  The arrangement of its orientations' own boundary curves left 7 pieces open
+    (a warning and 0.0079 m²); a loop left open now falls back on every curve."""
+    import logging
+    from pathlib import Path
+
+    from cdpr_design.design import StudyConfig
+    from cdpr_design.closure import wrench_closure
+
+    config = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "orientation_front.toml")
+    design = config.designs[8]
+    params = {"base0_h": 0.7264610225597709, "attach0_x": 0.557364635795037, "attach0_y": 0.7052819393669683,
+              "attach0_z": 0.1574255940938909, "base1_h": 0.907250682352516, "attach1_x": 0.15697092320883899,
+              "attach1_y": 0.6445241865422617, "attach1_z": 0.599197651374689, "tilt": 21.062728153086088,
+              "mount_yaw": -17.796167398916037}
+    robot, Rs, z = design.robot(params), design.rotations(params), 3.6479043256756745
+    with caplog.at_level(logging.WARNING, logger="cdpr_design"):
+        sl = trace_slice(robot, z, Rs, prune=True)
+    assert not [r for r in caplog.records if r.levelno >= logging.WARNING]
+    assert len(sl.loops) == 2 and not any(lp.hole for lp in sl.loops)
+    # each sliver: the exhaustive arrangement about it, and the AND of the orientations'
+    # null-space tests on a fine grid
+    total = 0.0
+    for lp in sl.loops:
+        lo, hi = lp.points.min(axis=0) - 0.01, lp.points.max(axis=0) + 0.01
+        alone = trace_slice(robot, z, Rs, bounds=(lo[0], hi[0], lo[1], hi[1]), prune=False)
+        assert len(alone.loops) == 1 and alone.area == pytest.approx(lp.area, rel=1e-9)
+        X, Y = np.meshgrid(np.linspace(lo[0], hi[0], 600), np.linspace(lo[1], hi[1], 400))
+        P = np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, z)])
+        inside = np.all([wrench_closure(robot, P, R) for R in Rs], axis=0)
+        total += inside.mean() * np.prod(hi - lo)
+    assert sl.area == pytest.approx(total, rel=0.02)

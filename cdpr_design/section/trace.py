@@ -272,8 +272,11 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
             # a small cross-section (the ends of the z-extent), where lines can miss a piece
             # whole: every curve, while that is cheap
             cs, sw, traces, loops_local, dangling = arrange_kept(np.ones(len(candidates), dtype=bool))
-        elif small and len(Rs) > 1:  # a small set cross-section
-            cs, sw, traces, loops_local, dangling = arrange_kept(own_boundaries())
+        elif small and len(Rs) > 1:  # a small set cross-section: its orientations' boundaries hold it
+            result = arrange_kept(own_boundaries())
+            if result[4]:  # ... unless one of them was traced incomplete: a loop stays open
+                result = arrange_kept(np.ones(len(candidates), dtype=bool))
+            cs, sw, traces, loops_local, dangling = result
     else:
         cs, sw, traces, loops_local, dangling = arrange(curves + bound_comps)
     comps, points = cs, sw.points
