@@ -412,6 +412,21 @@ def test_more_trials_continue_the_same_study(tmp_path):
     assert assert_log_matches_storage(tmp_path / "res", storage_trials(tmp_path / "res")) == {0, 1, 2}
 
 
+@pytest.mark.parametrize("sampler", ["cmaes", "random", "nsga2"])
+def test_every_sampler_runs_a_study(tmp_path, sampler):
+    """Each sampler the study files accept runs (its package is a dependency) and samples
+    the design space: trials after the baseline differ from it."""
+    from cdpr_design.design.study import run_study
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.sampler": sampler,
+                                                                       "optimiser.trials": 3})))
+    summary = run_study(config, tmp_path / "res")
+    assert summary.completed == 3
+    rows = log.read_trials(tmp_path / "res")
+    params = [json.loads(p) for p in rows.sort_values("trial_id")["params_json"]]
+    assert params[1] != params[0] and params[2] != params[1]
+
+
 def test_cable_counts_take_turns_with_their_own_parameters(tmp_path):
     from cdpr_design.design.study import run_study
 
