@@ -372,6 +372,8 @@ _OBJECTIVE_LABELS = {"frame_volume": "frame volume [m³] (minimised)", "cables":
 def front_figure(front):
     """Volume against each second objective: every feasible trial, the Pareto front
     (a step line through the non-dominated trials) and the baselines."""
+    from ..design.config import MAXIMISED_OBJECTIVES
+
     seconds = [c for c in front.columns if c not in ("trial_id", "volume", "baseline", "on_front")]
     fig, axes = _plt().subplots(1, len(seconds), figsize=(6.4 * len(seconds), 4.4), squeeze=False)
     on = front[front["on_front"]]
@@ -380,7 +382,10 @@ def front_figure(front):
         ax.plot(front[col], front["volume"], ".", color="#4c72b0", alpha=0.5, label="feasible trials")
         if len(seconds) == 1:
             line = on.sort_values(col)
-            ax.step(line[col], line["volume"], "-", where="post" if col == "tilt" else "pre", color="black", lw=1.2)
+            # the boundary of what the front dominates: a maximised objective's point holds
+            # for every smaller value, a minimised one's for every larger value
+            ax.step(line[col], line["volume"], "-", where="pre" if col in MAXIMISED_OBJECTIVES else "post",
+                    color="black", lw=1.2)
         ax.plot(on[col], on["volume"], "o", mfc="none", mec="black", label="Pareto front")
         ax.plot(base[col], base["volume"], "s", color="#dd8452", label="baselines")
         ax.set_xlabel(_OBJECTIVE_LABELS.get(col, col))
