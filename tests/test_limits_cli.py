@@ -12,31 +12,13 @@ import numpy as np
 import pytest
 
 from cdpr_design import Robot, rpy, wrench_closure
-from cdpr_design.cli import main
 from cdpr_design.limits import length_ok
 from cdpr_design.limits.volume import limited_volumes
 
-from test_limits import CROSS, brute_distance, cable_gap
+from test_cli import assert_bad_input, run
+from test_limits import CROSS, cable_gap
 
 IP2 = Robot.named("IPAnema 2")
-
-
-def run(capsys, *argv):
-    try:
-        code = main([str(a) for a in argv])
-    except SystemExit as exc:
-        code = exc.code
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def assert_bad_input(code, out, err, *fragments):
-    assert code == 2
-    assert "Traceback" not in err + out
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1, err
-    for f in fragments:
-        assert f in lines[0], (f, lines[0])
 
 
 def test_slice_interference_json_contract(capsys):

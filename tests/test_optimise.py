@@ -120,7 +120,13 @@ def assert_log_matches_storage(out: Path, trials) -> set[int]:
     ({"name": "../x"}, "'name'"),
 ])
 def test_bad_study_file_names_the_key(tmp_path, capsys, change, fragment):
-    path = write_study(tmp_path, tiny_study(**change))
+    assert_bad_study(tmp_path, capsys, tiny_study(**change), fragment)
+
+
+def assert_bad_study(tmp_path, capsys, data: dict, fragment: str) -> None:
+    """The study file of ``data`` is refused naming the file and ``fragment``; ``optimise``
+    says so in one line with exit code 2 and makes no results folder."""
+    path = write_study(tmp_path, data)
     with pytest.raises(StudyFileError) as info:
         StudyConfig.from_toml(path)
     assert fragment in str(info.value) and str(path) in str(info.value)

@@ -18,10 +18,9 @@ from cdpr_design import Robot, evaluate_workspace
 from cdpr_design.design import StudyConfig, log
 from cdpr_design.design.objective import evaluate_design
 from cdpr_design.design.orientation_space import OrientationSpace
-from cdpr_design.errors import StudyFileError
 
 from test_cli import run as run_cli
-from test_optimise import FAST, tiny_study, write_study
+from test_optimise import FAST, assert_bad_study, tiny_study, write_study
 
 
 Z_BAND = [0.45, 0.6]  # a slab of FAST's 1 m cube keeps the evaluations fast
@@ -111,12 +110,7 @@ def test_the_mount_rotates_the_attachments():
      "single objective"),
 ])
 def test_bad_orientation_variables_name_the_key(tmp_path, capsys, change, fragment):
-    path = write_study(tmp_path, tiny_study(**change))
-    with pytest.raises(StudyFileError) as info:
-        StudyConfig.from_toml(path)
-    assert fragment in str(info.value) and str(path) in str(info.value)
-    code, out, err = run_cli(capsys, "optimise", path, "--out", tmp_path / "res")
-    assert code == 2 and out == "" and err.count("\n") == 1 and "Traceback" not in err
+    assert_bad_study(tmp_path, capsys, tiny_study(**change), fragment)
 
 
 @pytest.fixture(scope="module")

@@ -13,13 +13,12 @@ import pytest
 from cdpr_design import Robot, wrench_closure
 from cdpr_design.design import StudyConfig
 from cdpr_design.design.objective import evaluate_design
-from cdpr_design.errors import StudyFileError
 from cdpr_design.limits.collisions import collides
 from cdpr_design.rotation import rpy
 from cdpr_design.wfw import WrenchSet, wrench_feasible
 
 from test_cli import run as run_cli
-from test_optimise import FAST, tiny_study, write_study
+from test_optimise import FAST, assert_bad_study, tiny_study, write_study
 
 Z_BAND = [0.45, 0.6]  # a slab of FAST's 1 m cube keeps the evaluations fast
 TILT = [10.0, 10.0, 0.0]  # two cable pairs of FAST cross inside its workspace here
@@ -144,12 +143,7 @@ def test_task_box_in_the_wfw():
     ({"limits.colour": 1}, "unknown key 'limits.colour'"),
 ])
 def test_bad_limits_name_the_key(tmp_path, capsys, change, fragment):
-    path = write_study(tmp_path, limited_study(**change))
-    with pytest.raises(StudyFileError) as info:
-        StudyConfig.from_toml(path)
-    assert fragment in str(info.value) and str(path) in str(info.value)
-    code, out, err = run_cli(capsys, "optimise", path, "--out", tmp_path / "res")
-    assert code == 2 and out == "" and err.count("\n") == 1 and "Traceback" not in err
+    assert_bad_study(tmp_path, capsys, limited_study(**change), fragment)
 
 
 def test_limited_study_and_its_report(tmp_path, capsys):

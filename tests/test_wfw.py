@@ -14,12 +14,12 @@ import numpy as np
 import pytest
 
 from cdpr_design import Robot, RobotFileError, trace_slice, wrench_matrix
-from cdpr_design.cli import main
 from cdpr_design.closure.lp import lp_tension_margin
 from cdpr_design.errors import WrenchSetFileError
 from cdpr_design.wfw import WrenchSet, feasibility, wrench_feasible, zonotope_margin
 from cdpr_design.wfw.section import trace_wfw_slice
-from cdpr_design.wfw.volume import wfw_volume
+
+from test_cli import run
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "wrench_set.toml"
 ROBOTS = ["IPAnema 2", "Example spatial cross_8_cables", "Example spatial basic_7_cables"]
@@ -265,15 +265,6 @@ def test_robot_mass_and_gravity_round_trip_and_errors(tmp_path):
 
 
 # -- CLI -------------------------------------------------------------------------------------
-def run(capsys, *argv):
-    try:
-        code = main([str(a) for a in argv])
-    except SystemExit as exc:
-        code = exc.code
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
 def test_cli_check_slice_and_bad_files(capsys, tmp_path):
     code, out, _ = run(capsys, "check", "IPAnema-2", "--pose", 0, 0, 3, "--wrench-set", EXAMPLE, "--json")
     data = json.loads(out)

@@ -217,22 +217,10 @@ class StudyConfig:
         if not isinstance(orientation_volumes, bool):
             raise StudyFileError(f"{where}: 'evaluation.orientation_volumes': expected true or false, "
                                  f"got {orientation_volumes!r}")
-        minimise = ob.get("minimise", [])
-        if isinstance(minimise, str):
-            minimise = [minimise]
-        if not isinstance(minimise, list) or any(o not in SECOND_OBJECTIVES for o in minimise) \
-                or len(set(minimise)) != len(minimise):
-            raise StudyFileError(f"{where}: 'objective.minimise': expected a list of distinct names from "
-                                 f"{', '.join(SECOND_OBJECTIVES)}, got {ob.get('minimise')!r}")
+        minimise = _names(ob, "minimise", SECOND_OBJECTIVES, where)
         if "cables" in minimise and len(designs) < 2:
             raise StudyFileError(f"{where}: 'objective.minimise': 'cables' needs several cable counts in 'design.m'")
-        maximise = ob.get("maximise", [])
-        if isinstance(maximise, str):
-            maximise = [maximise]
-        if not isinstance(maximise, list) or any(o not in MAXIMISED_OBJECTIVES for o in maximise) \
-                or len(set(maximise)) != len(maximise):
-            raise StudyFileError(f"{where}: 'objective.maximise': expected a list of distinct names from "
-                                 f"{', '.join(MAXIMISED_OBJECTIVES)}, got {ob.get('maximise')!r}")
+        maximise = _names(ob, "maximise", MAXIMISED_OBJECTIVES, where)
         if "tilt" in maximise and space.tilt_range is None:
             raise StudyFileError(f"{where}: 'objective.maximise': 'tilt' needs a variable tilt "
                                  "(orientations.tilt_range = [low, high])")
@@ -351,6 +339,16 @@ def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
         raise StudyFileError(f"{where}: {'objective.volume' if volume in ('wfw', 'limited_wfw') else 'constraints.task_box_in_wfw'}"
                              ": needs limits.wrench_set")
     return out
+
+
+def _names(ob: dict, key: str, allowed: tuple, where: str) -> list:
+    """``objective.KEY``: a name or a list of distinct names from ``allowed``."""
+    names = ob.get(key, [])
+    names = [names] if isinstance(names, str) else names
+    if not isinstance(names, list) or any(o not in allowed for o in names) or len(set(names)) != len(names):
+        raise StudyFileError(f"{where}: 'objective.{key}': expected a list of distinct names from "
+                             f"{', '.join(allowed)}, got {ob.get(key)!r}")
+    return names
 
 
 def _check_keys(table: dict, name: str, where: str) -> None:

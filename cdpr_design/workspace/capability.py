@@ -43,7 +43,7 @@ def box_scale(robot, box, rotation, *, stop_below: float = 1.0) -> float:
     height gives at most ``stop_below`` (that value, an upper bound of the scale).
     """
     from ..section import trace_slice
-    from .descriptors import rect_scale
+    from .descriptors import golden_minimum, rect_scale
     from .records import geometry, record
 
     box = np.asarray(box, dtype=float)
@@ -64,22 +64,8 @@ def box_scale(robot, box, rotation, *, stop_below: float = 1.0) -> float:
     if len(zs) == 1:
         return vals[0]
     k = int(np.argmin(vals))
-    a, b = zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)]
-    g = (np.sqrt(5) - 1) / 2
-    x1, x2 = b - g * (b - a), a + g * (b - a)
-    f1, f2 = scale(x1), scale(x2)
-    for _ in range(GOLDEN_STEPS):
-        if min(f1, f2) <= stop_below:
-            break
-        if f1 <= f2:
-            b, x2, f2 = x2, x1, f1
-            x1 = b - g * (b - a)
-            f1 = scale(x1)
-        else:
-            a, x1, f1 = x1, x2, f2
-            x2 = a + g * (b - a)
-            f2 = scale(x2)
-    return float(min(vals[k], f1, f2))
+    return min(vals[k], golden_minimum(scale, zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)], GOLDEN_STEPS,
+                                       stop_below))
 
 
 def _tilt(axis: int, sign: int, angle: float) -> np.ndarray:

@@ -7,7 +7,7 @@ import numpy as np
 from .events import loop_type
 from .records import geometry
 
-__all__ = ["topology", "mean_margin", "task_box_fit", "rect_scale"]
+__all__ = ["topology", "mean_margin", "task_box_fit", "rect_scale", "golden_minimum"]
 
 
 def topology(records, ranges) -> tuple[int, int]:
@@ -132,18 +132,26 @@ def task_box_fit(box: np.ndarray, geometry, heights, ranges) -> tuple[bool, floa
     zs = sorted({lo, hi, *(z for z in heights if lo <= z <= hi)})
     vals = [psi(z) for z in zs]
     k = int(np.argmin(vals))
-    a, b = zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)]
+    scale = min(best, vals[k], golden_minimum(psi, zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)], GOLDEN_STEPS))
+    return bool(scale > 1), float(scale)
+
+
+def golden_minimum(f, a: float, b: float, steps: int, stop_below: float = -np.inf) -> float:
+    """The smallest value of ``f`` seen by a golden-section search on [a, b] (``steps``
+    steps; the bracket shrinks by 0.618 per step), stopping once a value is at most
+    ``stop_below``."""
     g = (np.sqrt(5) - 1) / 2
     x1, x2 = b - g * (b - a), a + g * (b - a)
-    f1, f2 = psi(x1), psi(x2)
-    for _ in range(GOLDEN_STEPS):
+    f1, f2 = f(x1), f(x2)
+    for _ in range(steps):
+        if min(f1, f2) <= stop_below:
+            break
         if f1 <= f2:
             b, x2, f2 = x2, x1, f1
             x1 = b - g * (b - a)
-            f1 = psi(x1)
+            f1 = f(x1)
         else:
             a, x1, f1 = x1, x2, f2
             x2 = a + g * (b - a)
-            f2 = psi(x2)
-    scale = min(best, vals[k], f1, f2)
-    return bool(scale > 1), float(scale)
+            f2 = f(x2)
+    return float(min(f1, f2))
