@@ -137,6 +137,9 @@ def figure(args, grid, curves) -> None:
         c = np.array(cs)
         line, = ax.plot(grid / 60, np.median(c, axis=0), lw=1.8, label=v)
         ax.fill_between(grid / 60, c.min(axis=0), c.max(axis=0), color=line.get_color(), alpha=0.15)
+    finals = [np.array(c)[:, -1].min() for c in curves.values() if len(c)]
+    if finals and min(finals) > 0:  # from just below the worst final best: the gains are a few %
+        ax.set_ylim(bottom=0.97 * min(finals))
     ax.set_xlabel("wall time [min]")
     ax.set_ylabel("best volume so far [m³]")
     ax.set_title(f"{args.study.name}: median and min–max over {len(args.seeds)} seeds", fontsize=10)
