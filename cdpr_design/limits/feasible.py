@@ -18,9 +18,8 @@ import numpy as np
 
 from ..errors import InputError
 from ..rotation import as_rotation
-from .interference import check_radius
-from .lengths import length_limits
 from .section import limit_section
+from .volume import volume_arguments
 
 __all__ = ["LimitedWfw", "limited_wfw_volume", "box_in_wfw", "BOX_GRID"]
 
@@ -83,11 +82,7 @@ def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e
     from ..workspace.records import geometry_record
 
     t0 = time.perf_counter()
-    if not (np.isfinite(tol) and 0 < tol < 1):
-        raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
-    r = check_radius(radius)
-    R = as_rotation(np.eye(3) if rotation is None else rotation)
-    L = length_limits(robot, lengths)
+    R, r, L = volume_arguments(robot, rotation, tol, radius, lengths)
     wv = wfw_volume(robot, R, wrench_set, tol=tol, z_range=z_range)
     if wv.empty or wv.z_range is None:
         return LimitedWfw(0.0, 0.0, 0.0, 0.0, None, 0, time.perf_counter() - t0)

@@ -31,7 +31,7 @@ from .interference import check_radius
 from .lengths import length_limits
 from .section import limit_section
 
-__all__ = ["LimitedVolumes", "limited_volumes", "KEYS"]
+__all__ = ["LimitedVolumes", "limited_volumes", "volume_arguments", "KEYS"]
 
 #: The integrated areas, in order.
 KEYS = ("wcw", "interference_free", "collision_free", "length_limited", "limited")
@@ -81,6 +81,14 @@ class _Tracer:
         return [self.cache[float(z)] for _, z in tasks]
 
 
+def volume_arguments(robot, rotation, tol: float, radius: float, lengths) -> tuple:
+    """The checked arguments of a limited volume: rotation (3, 3), cable radius [m] and
+    length ranges ((m, 2) [m] or None); raises InputError for a bad ``tol``."""
+    if not (np.isfinite(tol) and 0 < tol < 1):
+        raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
+    return as_rotation(np.eye(3) if rotation is None else rotation), check_radius(radius), length_limits(robot, lengths)
+
+
 def limited_volumes(robot, rotation=None, *, tol: float = 1e-3, radius: float = 0.0, lengths=None, home=None,
                     workspace=None) -> LimitedVolumes:
     """Volumes of the interference-free, collision-free, length-limited and all-limits workspaces.
@@ -111,11 +119,7 @@ def limited_volumes(robot, rotation=None, *, tol: float = 1e-3, radius: float = 
     from ..workspace.quadrature import simpson
 
     t0 = time.perf_counter()
-    if not (np.isfinite(tol) and 0 < tol < 1):
-        raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
-    r = check_radius(radius)
-    R = as_rotation(np.eye(3) if rotation is None else rotation)
-    L = length_limits(robot, lengths)
+    R, r, L = volume_arguments(robot, rotation, tol, radius, lengths)
     ws = evaluate_workspace(robot, R, tol=tol, margin_samples=0) if workspace is None else workspace
     from .collisions import collision_polyhedra
 
