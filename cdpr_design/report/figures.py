@@ -23,6 +23,16 @@ def _plt():
     return plt
 
 
+def plane_axes(ax, bounds) -> None:
+    """A cross-section's axes: its bounds (xmin, xmax, ymin, ymax) [m], equal scales, labels."""
+    xmin, xmax, ymin, ymax = bounds
+    ax.set_xlim(xmin, xmax)
+    ax.set_ylim(ymin, ymax)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+
+
 def draw_slice(ax, slice_, title: str | None = None) -> None:
     """Draw Fig. 2 on ``ax``: every curve (thin), intersections (dots), boundary (thick), inside shaded."""
     from matplotlib.patches import PathPatch
@@ -51,12 +61,7 @@ def draw_slice(ax, slice_, title: str | None = None) -> None:
     pts = slice_.arrangement.intersections
     if len(pts):
         ax.plot(pts[:, 0], pts[:, 1], ".", ms=2.5, color="#333333", label="intersection points")
-    xmin, xmax, ymin, ymax = slice_.bounds
-    ax.set_xlim(xmin, xmax)
-    ax.set_ylim(ymin, ymax)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
+    plane_axes(ax, slice_.bounds)
     if title is None:
         title = f"z = {slice_.z:g} m: area {slice_.area:.6g} m²" + (" (empty)" if slice_.empty else "")
     ax.set_title(title, fontsize=10)

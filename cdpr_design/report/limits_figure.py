@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .figures import _plt, _save
+from .figures import _plt, _save, plane_axes
 
 __all__ = ["draw_limited_section", "plot_limited_section"]
 
@@ -61,12 +61,7 @@ def draw_limited_section(ax, slice_, limited, title: str | None = None) -> None:
                 ax.plot(a.centre[0] + rad * np.cos(t), a.centre[1] + rad * np.sin(t), lw=0.6, color="#55a868",
                         label="cable length limit" if "length" not in seen else None)
                 seen.add("length")
-    xmin, xmax, ymin, ymax = slice_.bounds
-    ax.set_xlim(xmin, xmax)
-    ax.set_ylim(ymin, ymax)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
+    plane_axes(ax, slice_.bounds)
     ax.set_title(title or f"z = {slice_.z:g} m", fontsize=10)
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
 
