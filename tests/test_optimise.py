@@ -535,6 +535,40 @@ def test_the_bound_pruner_stops_designs_that_cannot_reach_the_best(tmp_path):
     assert f"{len(pruned)} more pruned" in load_report(out).progress["text"]
 
 
+def test_the_bound_pruner_bounds_a_set_by_its_first_orientation(tmp_path):
+    """For an orientation set, the coarse step is the volume of the set's first orientation
+    alone (cheaper than the set's): the set's WCW lies in it.  Checked: each pruned trial's
+    logged bound is that orientation's own volume (traced again here at the coarse
+    tolerance), the set's volume never exceeds it, and the set cannot reach the best."""
+    from cdpr_design import evaluate_workspace
+    from cdpr_design.design.study import run_study
+
+    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 5, "optimiser.pruner": "bound",
+                                               "optimiser.prune_top": 2, "optimiser.sampler": "random",
+                                               "orientations": {"rpy": [[0, 0, 0], [8, 0, 0]]}}))
+    config = StudyConfig.from_toml(path)
+    out = tmp_path / "res"
+    run_study(config, out)
+    trials = storage_trials(out)
+    assert len(assert_log_matches_storage(out, trials)) == 5
+    pruned = [t for t in trials if t.state.name == "PRUNED"]
+    assert pruned
+    rows = log.read_trials(out)
+    best = rows.loc[rows["state"] == "COMPLETE", "objective"].max()
+    for t in pruned[:3]:
+        row = rows[rows["trial_id"] == t.number].iloc[0]
+        assert "the first orientation's volume alone" in row["reason"] and np.isnan(row["volume"])
+        bound = t.user_attrs["coarse_volume"]
+        assert row["orientation_volumes"][0] == bound == t.intermediate_values[0]
+        assert np.isnan(row["orientation_volumes"][1])
+        if row["robot_toml"]:
+            robot = Robot.from_dict(tomllib.loads(row["robot_toml"]))
+            first = evaluate_workspace(robot, config.orientations[0], tol=config.prune_tol, margin_samples=0)
+            assert first.volume == pytest.approx(bound, rel=1e-9)
+            whole = evaluate_workspace(robot, config.orientations, tol=config.tol, margin_samples=0).volume
+            assert whole <= first.volume + 3 * first.volume_error and whole < best
+
+
 def postgres_url() -> str:
     url = os.environ.get("CDPR_TEST_POSTGRES_URL")
     if not url:

@@ -136,3 +136,45 @@ def test_a_small_set_section_whose_own_boundaries_leave_a_loop_open(caplog):
         inside = np.all([wrench_closure(robot, P, R) for R in Rs], axis=0)
         total += inside.mean() * np.prod(hi - lo)
     assert sl.area == pytest.approx(total, rel=0.02)
+
+
+def _overnight_design():
+    """The sixth design drawn (numpy seed 1) from the overnight study's space: 8 cables on
+    IPAnema 2's side faces, free attachments, the +-10 deg set (7 orientations): a design
+    the optimiser samples, whose set workspace is ~1 m³ between z = 2.32 and 3.91 m."""
+    from pathlib import Path
+
+    from cdpr_design.design import StudyConfig
+
+    config = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "overnight_anchor_layout.toml")
+    space = config.design_for_trial(0)
+    rng = np.random.default_rng(1)
+    for _ in range(6):
+        params = {p.name: float(rng.uniform(p.low, p.high)) for p in space.parameters}
+    return space.robot(params), space.rotations(params)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case, z", [("overnight", 3.7677), ("ipanema2", 0.72184), ("ipanema2", 4.55063),
+                                     ("ipanema2", 4.5507)])
+def test_small_set_sections_traced_one_orientation_at_a_time(case, z):
+    """Small set cross-sections (the ends of the set's z-extent: two slivers of 0.04 m²
+    in all, 1.8e-4 and 4.6e-8 m², and none at 4.5507 m where every orientation's own is
+    7 m² or more) are intersected one orientation at a time, each in the box of the
+    intersection so far.  References: the exhaustive arrangement of the union of every
+    orientation's curves in the full bounds (area to 1e-10, same loops; 140 s for the
+    overnight design's 196 cubics), and each loop's area inside the bracket of a
+    150 x 150 grid about it classified by the AND of the orientations' numeric point
+    tests."""
+    robot, Rs = _overnight_design() if case == "overnight" else (Robot.named("IPAnema 2"), orientation_set("tilt:10"))
+    fast, ref = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs, prune=False)
+    _same(fast, ref)
+    assert fast.area < 0.05 and not fast.dangling and not ref.dangling
+    check_loops(fast)
+    for lp in fast.loops:
+        lo, hi = lp.points.min(axis=0), lp.points.max(axis=0)
+        pad = 0.2 * (hi - lo)
+        window = (lo[0] - pad[0], hi[0] + pad[0], lo[1] - pad[1], hi[1] + pad[1])
+        alone = trace_slice(robot, z, Rs, bounds=window, prune=True)
+        assert len(alone.loops) == 1 and alone.area == pytest.approx(lp.area, rel=1e-9)
+        assert_grid(alone, robot, z, Rs, n=150)

@@ -38,6 +38,9 @@ AREA_RESOLUTION = 1e-11
 PRUNE_FROM_M = 10
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
 BOUNDS_MARGIN = 0.05
+#: Margin of an orientation's own cross-section's box, as a fraction of its size, when
+#: it bounds the set's.
+OWN_PAD = 0.02
 
 
 @dataclass(frozen=True)
@@ -192,8 +195,19 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     bounds = tuple(float(b) for b in bounds)
     if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
         raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
-    centre = np.array([(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2])
-    scale = max(bounds[1] - bounds[0], bounds[3] - bounds[2]) / 2
+    return _trace(robot, float(z), Rs, bounds, bounds, None, prune, t0, stepwise=len(Rs) > 1 and prune)
+
+
+def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwise: bool) -> Slice:
+    """trace_slice in ``box`` (inside ``bounds``, which the Slice reports).
+
+    ``own``: None, or curves {(orientation, 0-based 6-set)} known to hold the boundary
+    in that box (the orientations' own boundaries' curves), which alone are then
+    arranged.  With ``stepwise``, a small set cross-section is traced one orientation
+    at a time (:func:`_intersect_own`).
+    """
+    centre = np.array([(box[0] + box[1]) / 2, (box[2] + box[3]) / 2])
+    scale = max(box[1] - box[0], box[3] - box[2]) / 2
 
     best = None
     for angle in ANGLES:
@@ -214,7 +228,7 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     _, frame, fits, curves = best
     zero = np.concatenate([f[2] for f in fits])
     residual = np.concatenate([f[3] for f in fits])
-    bound_comps, corners, corners_w = _bound_components(frame, bounds)
+    bound_comps, corners, corners_w = _bound_components(frame, box)
     n_components = len(curves)
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     n_out = np.array([[-(corners[(k + 1) % 4] - corners[k])[1], (corners[(k + 1) % 4] - corners[k])[0]] for k in range(4)])
@@ -254,29 +268,30 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         degrees = list(poly.degrees_in_v(np.array([c.C for c in candidates]), 1e-12))
 
         def own_boundaries():  # the curves of every orientation's own boundary, which hold the set's
-            own = _own_boundaries(robot, z, Rs)
-            return np.array([(c.orientations[0], c.sets[0]) in own for c in curves] + [True] * len(bound_comps))
+            held = own if own is not None else _within_own(robot, z, Rs, box)[1]
+            return np.array([(c.orientations[0], c.sets[0]) in held for c in curves] + [True] * len(bound_comps))
 
-        def fallback(keep):  # a set: the candidates and its orientations' boundaries; then every curve
-            if len(Rs) > 1:
-                result = arrange_kept(keep | own_boundaries())
-                if not result[4]:
-                    return result
-            return arrange_kept(np.ones(len(candidates), dtype=bool))
+        def with_own(keep):  # the kept curves and the orientations' boundaries; then every curve
+            result = arrange_kept(keep | own_boundaries())
+            return arrange_kept(np.ones(len(candidates), dtype=bool)) if result[4] else result
 
-        cs, sw, traces, loops_local, dangling = candidate_arrangement(candidates, degrees, corners, inside_box, classify,
-                                                                      arrange_kept, z, fallback, owners)
-        box_area = (urange[1] - urange[0]) * (float(corners[:, 1].max()) - float(corners[:, 1].min()))
-        small = sum(abs(lp.green) for lp in loops_local) < SMALL * box_area
-        if small and len(Rs) == 1 and robot.m < PRUNE_FROM_M:
-            # a small cross-section (the ends of the z-extent), where lines can miss a piece
-            # whole: every curve, while that is cheap
-            cs, sw, traces, loops_local, dangling = arrange_kept(np.ones(len(candidates), dtype=bool))
-        elif small and len(Rs) > 1:  # a small set cross-section: its orientations' boundaries hold it
-            result = arrange_kept(own_boundaries())
-            if result[4]:  # ... unless one of them was traced incomplete: a loop stays open
+        if own is not None:  # a small set cross-section: its orientations' boundaries hold it
+            result = with_own(np.zeros(len(candidates), dtype=bool))
+        else:
+            fallback = with_own if len(Rs) > 1 else lambda keep: arrange_kept(np.ones(len(candidates), dtype=bool))
+            result = candidate_arrangement(candidates, degrees, corners, inside_box, classify, arrange_kept, z, fallback,
+                                           owners)
+            box_area = (urange[1] - urange[0]) * (float(corners[:, 1].max()) - float(corners[:, 1].min()))
+            small = sum(abs(lp.green) for lp in result[3]) < SMALL * box_area
+            if small and len(Rs) == 1 and robot.m < PRUNE_FROM_M:
+                # a small cross-section (the ends of the z-extent), where lines can miss a piece
+                # whole: every curve, while that is cheap
                 result = arrange_kept(np.ones(len(candidates), dtype=bool))
-            cs, sw, traces, loops_local, dangling = result
+            elif small and len(Rs) > 1 and stepwise:  # intersected one orientation at a time
+                return _intersect_own(robot, z, Rs, bounds, box, prune, t0)
+            elif small and len(Rs) > 1:
+                result = with_own(np.zeros(len(candidates), dtype=bool))
+        cs, sw, traces, loops_local, dangling = result
     else:
         cs, sw, traces, loops_local, dangling = arrange(curves + bound_comps)
     comps, points = cs, sw.points
@@ -318,22 +333,94 @@ def _live(fits) -> list:
     return [(j, int(i)) for j, f in enumerate(fits) for i in np.flatnonzero(~f[2])]
 
 
-def _own_boundaries(robot, z: float, Rs) -> set:
-    """(orientation, 0-based 6-set) of every curve carrying the boundary of an orientation's
-    own cross-section, each traced in full (candidates from m = 10); empty when one
-    orientation's cross-section is empty (so is the set's).  The boundary of an
-    intersection lies on the boundaries of its terms: these curves hold the set's."""
-    own = set()
+def _own(robot, z: float, R, j: int, box) -> tuple:
+    """Orientation ``j``'s own cross-section at ``R``, traced in ``box`` (every curve
+    below ``PRUNE_FROM_M`` cables: candidate lines can miss a small island whole): the
+    box of it (:func:`_box_of`, None when empty) and its boundary's curves
+    {(j, 0-based 6-set)}."""
+    loops = trace_slice(robot, z, R, box, prune=robot.m >= PRUNE_FROM_M).loops
+    if not loops:
+        return None, set()
+    return _box_of(loops, box), {(j, tuple(i - 1 for i in S)) for lp in loops for a in lp.arcs for S in a.combinations}
+
+
+def _box_of(loops, box) -> tuple:
+    """The bounding box of ``loops`` (SliceLoop), padded by ``OWN_PAD`` of its size and
+    twice its longest densified chord (an arc never bulges beyond), inside ``box``."""
+    pts = np.concatenate([lp.points for lp in loops])
+    chord = max(float(np.max(np.hypot(*(np.roll(lp.points, -1, axis=0) - lp.points).T))) for lp in loops)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    pad = OWN_PAD * float(np.max(hi - lo)) + 2 * chord
+    return (max(box[0], lo[0] - pad), min(box[1], hi[0] + pad), max(box[2], lo[1] - pad), min(box[3], hi[1] + pad))
+
+
+def _within_own(robot, z: float, Rs, box) -> tuple:
+    """The curves of the orientations' own boundaries, which hold the set's (the boundary
+    of an intersection lies on its terms' boundaries), each traced in the box of the ones
+    before it: (box, {(orientation, 0-based 6-set)}); box None when one orientation's
+    cross-section is empty (so is the set's)."""
+    held = set()
     for j, R in enumerate(Rs):
-        loops = trace_slice(robot, z, R, prune=True).loops
-        if not loops:
-            return set()
-        own |= {(j, tuple(i - 1 for i in S)) for lp in loops for a in lp.arcs for S in a.combinations}
-    return own
+        box, curves = _own(robot, z, R, j, box)
+        if box is None:
+            return None, set()
+        held |= curves
+    return box, held
+
+
+def _intersect_own(robot, z: float, Rs, bounds, box, prune: bool, t0: float) -> Slice:
+    """A small set cross-section as S_k = S_(k-1) ∩ (the k-th orientation's own), S_0
+    the first's, the orientations taken farthest first (:func:`_spread_order`: the
+    intersection shrinks fast, and so does the box each next one is traced in): each
+    step arranges only the boundary curves of its two terms (~20, where the union of
+    every orientation's holds ~70), in their common box."""
+    order = _spread_order(Rs)
+    box, held = _own(robot, z, Rs[order[0]], order[0], box)
+    got = None
+    for k in range(1, len(Rs)):
+        own_box, curves = _own(robot, z, Rs[order[k]], order[k], box) if box is not None else (None, set())
+        if own_box is None:
+            return _empty_slice(z, Rs, bounds, t0)
+        sel = sorted(order[:k + 1])  # the stack of this step, in the set's order
+        at = {j: p for p, j in enumerate(sel)}
+        got = _trace(robot, z, Rs[sel], bounds, own_box, {(at[j], S) for j, S in held | curves}, prune, t0,
+                     stepwise=False)
+        if not got.loops:
+            return _empty_slice(z, Rs, bounds, t0)
+        box = _box_of(got.loops, own_box)
+        held = {(sel[p], tuple(i - 1 for i in S)) for lp in got.loops for a in lp.arcs
+                for p, S in zip(a.orientations, a.combinations)}
+    if got.touches_bounds and _reaches(got.loops, own_box, bounds):  # a pad too small: never expected
+        log.info("trace_slice: the set's cross-section reaches its orientations' box (z=%g); traced again", z)
+        return _trace(robot, z, Rs, bounds, bounds, None, prune, t0, stepwise=False)
+    return got
+
+
+def _spread_order(Rs) -> list:
+    """Indices of the rotations (n, 3, 3), farthest first: the pair at the largest angle,
+    then each time the one farthest from those taken (ties: the lowest index)."""
+    cos = np.clip((np.einsum("aij,bij->ab", Rs, Rs) - 1) / 2, -1.0, 1.0)  # cos of the angle between each pair
+    np.fill_diagonal(cos, np.inf)
+    a, b = divmod(int(np.argmin(cos)), len(Rs))
+    order = [min(a, b), max(a, b)]
+    while len(order) < len(Rs):
+        near = cos[:, order].max(axis=1)
+        near[order] = np.inf
+        order.append(int(np.argmin(near)))
+    return order
+
+
+def _reaches(loops, box, bounds) -> bool:
+    """Whether ``loops`` (SliceLoop), traced in ``box``, reach an edge of it that lies
+    inside ``bounds``."""
+    pts = np.concatenate([lp.points for lp in loops])
+    tol = 1e-9 * max(box[1] - box[0], box[3] - box[2])
+    near = [np.abs(pts[:, k // 2] - box[k]) <= tol for k in range(4)]
+    return any(box[k] != bounds[k] and near[k].any() for k in range(4))
 
 
 def _empty_slice(z: float, rotation, bounds, t0: float) -> Slice:
-    """The cross-section of orientations whose bounds do not overlap: empty."""
+    """An empty cross-section (the orientations' bounds do not overlap, or one of them has none)."""
     frame = SliceFrame(centre=np.zeros(2), scale=1.0, angle=ANGLES[0], z=z)
     nothing = np.zeros(0, dtype=int)
     arrangement = Arrangement(curves=(), intersections=np.zeros((0, 2)), frame=frame, zero_curves=0, n_components=0,
