@@ -506,25 +506,32 @@ def test_local_workers_share_one_study(tmp_path):
     assert len(workers) == 2
 
 
+def _pruned_study(tmp_path, trials: int, **changes):
+    """Run a tiny random-sampled study with the bound pruner (prune_top 2): its config,
+    folder, log rows, pruned trials and best complete score."""
+    from cdpr_design.design.study import run_study
+
+    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": trials, "optimiser.pruner": "bound",
+                                               "optimiser.prune_top": 2, "optimiser.sampler": "random", **changes}))
+    config = StudyConfig.from_toml(path)
+    out = tmp_path / "res"
+    run_study(config, out)
+    trials_ = storage_trials(out)
+    assert len(assert_log_matches_storage(out, trials_)) == trials
+    pruned = [t for t in trials_ if t.state.name == "PRUNED"]
+    assert pruned
+    rows = log.read_trials(out)
+    return config, out, rows, pruned, rows.loc[rows["state"] == "COMPLETE", "objective"].max()
+
+
 def test_the_bound_pruner_stops_designs_that_cannot_reach_the_best(tmp_path):
     """Each sampled trial is first evaluated at prune_tol; those whose optimistic coarse
     volume is below the best are stopped and logged with their coarse figures.  Honest:
     evaluated in full at the study's own tolerance, none of them reaches the best."""
     from cdpr_design import evaluate_workspace
-    from cdpr_design.design.study import run_study
     from cdpr_design.report.data import load_report
 
-    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 4, "optimiser.pruner": "bound",
-                                               "optimiser.prune_top": 2, "optimiser.sampler": "random"}))
-    config = StudyConfig.from_toml(path)
-    out = tmp_path / "res"
-    run_study(config, out)
-    trials = storage_trials(out)
-    assert len(assert_log_matches_storage(out, trials)) == 4
-    pruned = [t for t in trials if t.state.name == "PRUNED"]
-    assert pruned
-    rows = log.read_trials(out)
-    best = rows.loc[rows["state"] == "COMPLETE", "objective"].max()
+    config, out, rows, pruned, best = _pruned_study(tmp_path, 4)
     for t in pruned:
         row = rows[rows["trial_id"] == t.number].iloc[0]
         assert not row["feasible"] and row["objective"] == 0 and row["reason"].startswith("pruned: ")
@@ -541,20 +548,8 @@ def test_the_bound_pruner_bounds_a_set_by_its_first_orientation(tmp_path):
     logged bound is that orientation's own volume (traced again here at the coarse
     tolerance), the set's volume never exceeds it, and the set cannot reach the best."""
     from cdpr_design import evaluate_workspace
-    from cdpr_design.design.study import run_study
 
-    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 5, "optimiser.pruner": "bound",
-                                               "optimiser.prune_top": 2, "optimiser.sampler": "random",
-                                               "orientations": {"rpy": [[0, 0, 0], [8, 0, 0]]}}))
-    config = StudyConfig.from_toml(path)
-    out = tmp_path / "res"
-    run_study(config, out)
-    trials = storage_trials(out)
-    assert len(assert_log_matches_storage(out, trials)) == 5
-    pruned = [t for t in trials if t.state.name == "PRUNED"]
-    assert pruned
-    rows = log.read_trials(out)
-    best = rows.loc[rows["state"] == "COMPLETE", "objective"].max()
+    config, _, rows, pruned, best = _pruned_study(tmp_path, 5, orientations={"rpy": [[0, 0, 0], [8, 0, 0]]})
     for t in pruned[:3]:
         row = rows[rows["trial_id"] == t.number].iloc[0]
         assert "the first orientation's volume alone" in row["reason"] and np.isnan(row["volume"])

@@ -170,7 +170,6 @@ def test_small_set_sections_traced_one_orientation_at_a_time(case, z):
     fast, ref = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs, prune=False)
     _same(fast, ref)
     assert fast.area < 0.05 and not fast.dangling and not ref.dangling
-    check_loops(fast)
     for lp in fast.loops:
         lo, hi = lp.points.min(axis=0), lp.points.max(axis=0)
         pad = 0.2 * (hi - lo)

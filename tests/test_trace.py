@@ -1272,3 +1272,18 @@ def test_three_curves_through_one_corner_make_one_vertex(z):
     corner = arcs[k].points[-1]
     for S in [(2, 3, 4, 6, 7, 8), (1, 2, 3, 6, 7, 8), (2, 3, 5, 6, 7, 8)]:
         assert min(exact_distance_along(robot, R, S, corner, nrm, z, 1e-6) for nrm in ((1.0, 0.0), (0.0, 1.0))) < 1e-11
+
+
+def test_curves_that_do_not_meet_give_no_intersection():
+    """Pairs whose resultant has no root in the u-range (two parallel lines, and a line
+    beside a circle): no point, and no error (a sampled overnight design's set
+    cross-section, traced one orientation at a time in a box no curve crossed, raised
+    there)."""
+    from cdpr_design.section.intersect import intersect_pairs
+
+    C = np.zeros((3, 4, 4))
+    C[0, 0, 0], C[0, 0, 1] = -0.5, 1.0  # v = 0.5
+    C[1, 0, 0], C[1, 0, 1] = 0.5, 1.0  # v = -0.5
+    C[2, 0, 0], C[2, 2, 0], C[2, 0, 2] = -0.01, 1.0, 1.0  # u² + v² = 0.01
+    pts, owner, residual = intersect_pairs(C, np.array([1, 1, 2]), np.array([[0, 1], [2, 0]]), (-1.0, 1.0))
+    assert pts.shape == (0, 2) and owner.shape == (0,) and residual.shape == (0,)

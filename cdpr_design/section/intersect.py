@@ -221,9 +221,9 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
             p, u = _resultant_roots(Cs, int(d1), int(d2), pairs[sel, 0], pairs[sel, 1], urange)
             cand_p.append(sel[p])
             cand_u.append(u)
-    if not cand_p:
+    cp, cu = (np.concatenate(cand_p), np.concatenate(cand_u)) if cand_p else (np.zeros(0, dtype=int), np.zeros(0))
+    if cp.size == 0:  # no pair, or no resultant root in the u-range (a box no curve crosses)
         return np.zeros((0, 2)), np.zeros(0, dtype=int), np.zeros(0)
-    cp, cu = np.concatenate(cand_p), np.concatenate(cand_u)
     # v candidates: real roots of f_i(u, .)
     pts_p, pts = [], []
     fi = pairs[cp, 0]

@@ -62,10 +62,6 @@ _GL = {n: _gauss_legendre(n) for n in (12, 24)}
 #: bounds' area is ~4, so the area's relative accuracy is ~1e-13).
 PIECE_TOL = 1e-13
 MAX_DEPTH = 30
-#: Widest piece in u (local units: the bounds' half-size is ~1) whose nodes (12 and 24,
-#: the two rules') densify an arc: the polyline keeps ~1e-4 of the exact area on
-#: curved arcs however few special points split them.
-MAX_PIECE = 0.25
 #: Bisection stops when this many sub-pieces are pending (noise-level errors near a
 #: singular end must not double the work at every level).
 MAX_PENDING = 20000
@@ -167,16 +163,15 @@ def follow_runs(runs: dict, comps, degrees) -> list:
             V2 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U2, v_ref[pid])
             I1, I2 = np.sum(W1 * V1, axis=1), np.sum(W2 * V2, axis=1)
             noise = np.sum(np.abs(W2) * _root_noise(Cp[pid], U2, V2), axis=1)
-            converged = np.abs(I1 - I2) <= np.maximum(PIECE_TOL * np.maximum(b - a, 1e-2), 4 * noise)
-            done = (converged & (b - a <= MAX_PIECE)) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
+            done = (np.abs(I1 - I2) <= np.maximum(PIECE_TOL * np.maximum(b - a, 1e-2), 4 * noise)) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
             if 2 * np.count_nonzero(~done) > MAX_PENDING:
                 log.warning("%d arc pieces did not reach the quadrature tolerance by depth %d (near-degenerate curves); "
                             "their noise-level error is accepted", np.count_nonzero(~done), depth)
                 done[:] = True
             np.add.at(integral, pid[done], I2[done])
-            for k in np.flatnonzero(done):  # the polyline: both rules' nodes
-                nodes_u[pid[k]] += [U1[k], U2[k]]
-                nodes_v[pid[k]] += [V1[k], V2[k]]
+            for k in np.flatnonzero(done):
+                nodes_u[pid[k]].append(U2[k])
+                nodes_v[pid[k]].append(V2[k])
             rest = ~done
             m = (a[rest] + b[rest]) / 2
             pid = np.concatenate([pid[rest], pid[rest]])
