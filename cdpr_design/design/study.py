@@ -282,12 +282,12 @@ def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandb
     from .pruning import kth_best, optimistic
 
     rotations = design.rotations(params)
-    one = len(rotations) > 1
+    first_only = len(rotations) > 1
     coarse_config = replace(config, tol=config.prune_tol, margin_samples=0, log_slices="none")
-    if one:
+    if first_only:
         coarse_config = replace(coarse_config, objective_volume="wcw", task_box_free=False, task_box_in_wfw=False)
     coarse = evaluate_design(coarse_config, design, params, name=name, sandbox=sandbox,
-                             rotations=rotations[:1] if one else None)
+                             rotations=rotations[:1] if first_only else rotations)
     volume, error = float(coarse.row["volume"]), float(coarse.row["volume_error"])
     trial.set_user_attr("coarse_volume", volume)
     trial.set_user_attr("coarse_error", error)
@@ -295,14 +295,14 @@ def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandb
     if not trial.should_prune():
         return None
     why = coarse.row["reason"]
-    what = "the first orientation's volume alone" if one else "coarse volume"
+    what = "the first orientation's volume alone" if first_only else "coarse volume"
     if config.pruner == "bound":
         rule = (f"{optimistic(volume, error, config.prune_tol):.6g} m³ at most ({what} {volume:.6g} ± "
                 f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top):.6g} m³, the "
                 f"{_ordinal(config.prune_top)}best score")
     else:
         rule = f"{what} {volume:.6g} m³ at tol {config.prune_tol:g} below the median of the earlier trials"
-    if one:  # the set's own figures were not computed
+    if first_only:  # the set's own figures were not computed
         coarse.row.update(volume=float("nan"), volume_error=float("nan"),
                           orientation_volumes=[volume] + [float("nan")] * (len(rotations) - 1))
     coarse.row.update(feasible=False, objective=0.0, reason=f"pruned: {rule}" + (f" ({why})" if why else ""))
