@@ -154,6 +154,42 @@ def test_refine_improves_the_best_trial_of_a_small_study(tmp_path):
     assert new["feasible"] and new["objective"] > best["objective"] and done.gain > 1
 
 
+def test_the_polish_never_returns_a_design_that_breaks_min_anchor_distance(monkeypatch):
+    """A volume that grows as platform attachments 5 and 8 of the overnight space close in
+    (they start 0.2 m apart, ``min_anchor_distance = 0.1``): the unconstrained polish
+    would bring them together; the polish keeps them at least 0.1 m apart and still
+    gains on the start.  (The overnight run's polish of IPAnema 2 once put them 0.058 m apart.)"""
+    from pathlib import Path
+    from types import SimpleNamespace
+
+    from cdpr_design.design import refine
+    from cdpr_design.design.objective import min_distance
+    from cdpr_design.design.space import fit_to_boxes
+
+    config = StudyConfig.from_toml(Path(__file__).parents[1] / "studies" / "overnight_anchor_layout.toml")
+    design = config.designs[8]
+    params, _ = design.project(fit_to_boxes(Robot.load("IPAnema 2"), design.frame, design.platform))
+    assert min_distance(design.robot(params).platform) == pytest.approx((0.2, 5, 8))
+
+    def gap(robot):
+        return robot.platform[4] - robot.platform[7]
+
+    def volume(robot, *args, **kwargs):  # [m³]; its gradient pulls 5 and 8 together
+        return SimpleNamespace(volume=10.0 - np.linalg.norm(gap(robot)), empty=False)
+
+    def gradient(robot, *args, **kwargs):
+        g = np.zeros_like(robot.platform)
+        g[4] = -gap(robot) / np.linalg.norm(gap(robot))
+        g[7] = -g[4]
+        return SimpleNamespace(base=np.zeros_like(robot.base), platform=g)
+
+    monkeypatch.setattr(refine, "evaluate_workspace", volume)
+    monkeypatch.setattr(refine, "volume_gradient", gradient)
+    new, _, evaluations = refine.refine_params(config, design, params, iterations=4)
+    d, *_ = min_distance(design.robot(new).platform)
+    assert evaluations > 1 and config.min_anchor_distance <= d < 0.2
+
+
 def _polished(out):
     """(refined row, its source row) pairs of a study's log."""
     rows = log.read_trials(out)

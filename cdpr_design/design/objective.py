@@ -23,7 +23,7 @@ import numpy as np
 from ..errors import CdprError
 from ..workspace import evaluate_workspace
 
-__all__ = ["Outcome", "Sandbox", "evaluate_design", "second_objective", "min_distance"]
+__all__ = ["Outcome", "Sandbox", "evaluate_design", "second_objective", "min_distance", "distance_violation"]
 
 
 @dataclass
@@ -92,7 +92,7 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
     try:
         robot = design.robot(params, name=name)
         row["robot_toml"] = robot.to_toml()
-        row["reason"] = _distance_violation(robot, config.min_anchor_distance)
+        row["reason"] = distance_violation(robot, config.min_anchor_distance)
         if not row["reason"]:
             mount = design.orientations.mount(params)
             if sandbox is None:
@@ -236,7 +236,8 @@ def _hull_bound(robot, rotations) -> float:
     return float(np.min(np.prod(pts.max(axis=1) - pts.min(axis=1), axis=1)))
 
 
-def _distance_violation(robot, limit: float) -> str:
+def distance_violation(robot, limit: float) -> str:
+    """Why ``robot`` breaks ``min_anchor_distance = limit`` [m] (its closest pair), or ""."""
     if limit <= 0:
         return ""
     for what, pts in (("base anchors", robot.base), ("platform attachments", robot.platform)):

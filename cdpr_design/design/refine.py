@@ -22,6 +22,7 @@ from ..gradient import design_gradient, volume_gradient
 from ..workspace import evaluate_workspace
 from . import log
 from .config import StudyConfig
+from .objective import distance_violation
 
 __all__ = ["Refinement", "refine_params", "refine_study"]
 
@@ -46,7 +47,12 @@ class Refinement:
 
 def refine_params(config: StudyConfig, design, params: dict, *, iterations: int = 8,
                   gradient_tol: float = 1e-2) -> tuple[dict, int, int]:
-    """L-BFGS-B from ``params`` (unprefixed); returns (best params seen, iterations, evaluations)."""
+    """L-BFGS-B from ``params`` (unprefixed); returns (best params seen, iterations, evaluations).
+
+    A point that violates ``min_anchor_distance`` scores no volume and no direction, so
+    the line search steps back from it and it is never returned: the box bounds are
+    L-BFGS-B's own, the distance constraint is kept this way.
+    """
     from scipy.optimize import minimize
 
     free = [p for p in design.parameters if not p.choices and p.name not in design.orientation_names]
@@ -68,6 +74,8 @@ def refine_params(config: StudyConfig, design, params: dict, *, iterations: int 
         try:
             robot = design.robot(p)
         except Exception:  # a degenerate point: no volume, no direction
+            return 0.0, np.zeros_like(x)
+        if distance_violation(robot, config.min_anchor_distance):  # infeasible: the line search steps back
             return 0.0, np.zeros_like(x)
         ws = evaluate_workspace(robot, rotations, tol=config.tol, z_range=config.z_range, margin_samples=0)
         if ws.volume > best["volume"]:

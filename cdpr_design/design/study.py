@@ -371,6 +371,7 @@ def _polish_due(config: StudyConfig, study) -> list:
     if study.user_attrs.get(key) != _worker_name():
         return []
     polished = {t.user_attrs.get("refined_from") for t in trials}
+    polished |= {int(k.rpartition("_")[2]) for k in study.user_attrs if k.startswith("polish_gained_nothing_")}
     best = sorted((t for t in complete if t.user_attrs.get("feasible") and t.number not in polished),
                   key=lambda t: (-t.values[0], t.number))
     return best[:config.polish_top]
@@ -380,7 +381,8 @@ def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None
     """Polish the trials that are due (:func:`_polish_due`) with the exact volume gradient
     (:func:`~cdpr_design.design.refine.refine_params`, in the sandbox: at most 3 evaluations
     per iteration, each under ``max_seconds``) and enqueue each result as a trial with
-    ``refined_from``; the next trials asked for, by any worker, run them."""
+    ``refined_from``; the next trials asked for, by any worker, run them.  A polish that
+    sees nothing better than its start enqueues nothing, and that trial is not polished again."""
     from functools import partial
 
     from .refine import refine_params
@@ -397,6 +399,9 @@ def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None
                                     (config, design, params), limit)
         except Exception as exc:  # noqa: BLE001 - a polish that fails leaves the study as it was
             print(f"polish of trial {t.number} skipped: {type(exc).__name__}: {exc}", file=sys.stderr)
+            continue
+        if new == params:  # no better design seen: nothing to run, and not polished again
+            study.set_user_attr(f"polish_gained_nothing_{t.number}", _worker_name())
             continue
         study.enqueue_trial({prefix + k: v for k, v in new.items()}, user_attrs={"m": m, "refined_from": t.number})
 
