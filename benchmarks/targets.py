@@ -38,7 +38,23 @@ ROWS = {
     "tilt5": ("volume, IPAnema 2, tilt:5, tol 1e-4", 5.0),
     "tilt10": ("volume, IPAnema 2, tilt:10, tol 1e-4", 5.0),
     "m12-volume": ("volume, perturbed m = 12, tol 1e-4", 10.0),
+    "overnight-23": ("23 set cross-sections, a sampled overnight design (7 orientations)", None),
 }
+
+
+def overnight_design():
+    """The sixth design drawn (numpy seed 1) from the overnight study's space (8 cables on
+    IPAnema 2's side faces, the +-10 deg set): a design the optimiser samples, ~1 m³."""
+    import numpy as np
+
+    from cdpr_design.design import StudyConfig
+
+    config = StudyConfig.from_toml(ROOT / "studies" / "overnight_anchor_layout.toml")
+    space = config.design_for_trial(0)
+    rng = np.random.default_rng(1)
+    for _ in range(6):
+        params = {p.name: float(rng.uniform(p.low, p.high)) for p in space.parameters}
+    return space.robot(params), space.rotations(params)
 
 
 def _measure(row: str) -> dict:
@@ -90,6 +106,13 @@ def _measure(row: str) -> dict:
         sec, val = volume_row(perturbed_robot(), None, 1e-6)
     elif row in ("tilt5", "tilt10"):
         sec, val = volume_row(Robot.named("IPAnema 2"), "tilt:" + row[4:], 1e-4)
+    elif row == "overnight-23":
+        robot, Rs = overnight_design()
+        lo, hi = robot.base[:, 2].min(), robot.base[:, 2].max()
+        trace_slice(robot, float((lo + hi) / 2), Rs)  # warm-up
+        t = time.perf_counter()
+        val = sum(trace_slice(robot, float(z), Rs).area for z in np.linspace(lo, hi, 25)[1:-1])
+        sec = time.perf_counter() - t
     elif row == "m12-volume":
         sec, val = volume_row(generic_robot(12), rpy(4.0, -3.0, 8.0), 1e-4)
     else:

@@ -38,6 +38,10 @@ KNOWN = {
     ("EndlessZ-PaperIAK2013", 2.5e-09): 3e-10,
     ("Example spatial basic_8_cables", 0.949999999): 1e-09,
     ("IPAnema 2 IROS_CASPR_2016", 4.749999): 5e-08,
+    # 4e-10 m below the face at 4.75 m: two arrivals and two departures of one vertex,
+    # split by rounding, are joined again (loops._balance); at the joined vertex the
+    # nearly coincident arcs leave in directions the clockwise rule cannot tell apart
+    ("IPAnema 2 IROS_CASPR_2016", 4.749999999622814): 3e-11,
 }
 
 

@@ -126,6 +126,46 @@ def test_compiled_roots_equal_numpy(d, monkeypatch):
     np.testing.assert_allclose(got[ok], want[ok], rtol=0, atol=1e-11 * (1 + np.abs(want[ok])).max())
 
 
+@pytest.mark.parametrize("n", [2, 4, 6, 9])
+def test_compiled_chebyshev_roots_equal_numpy(n, monkeypatch):
+    """Aberth–Ehrlich on random Chebyshev series of degree n (the resultants' degrees),
+    both paths against the roots of numpy's companion matrix (which share no code with
+    either), and on series with a double root at 0.3 (a tangency), found to the
+    accuracy the stopping rule allows (the 2-D Newton polish that follows settles it;
+    at n = 9 the companion matrix itself is 1.3e-6 off)."""
+    from numpy.polynomial import chebyshev
+
+    from cdpr_design.section.intersect import _chebyshev_roots
+
+    rng = np.random.default_rng(n)
+    c = rng.normal(size=(400, n + 1))
+    double = chebyshev.chebfromroots([0.3, 0.3] + list(rng.uniform(-1, 1, n - 2)))
+    c[:50] = double * rng.uniform(0.5, 2.0, (50, 1))
+    monkeypatch.setattr(kernels, "COMPILED", True)
+    got = _chebyshev_roots(c)
+    monkeypatch.setattr(kernels, "COMPILED", False)
+    want = _chebyshev_roots(c)
+    companion = np.array([chebyshev.chebroots(row) for row in c[50:]])
+    for roots in (got, want):
+        far = np.abs(roots[50:, :, None] - companion[:, None, :]).min(axis=2)
+        assert far.max() < 1e-9 * (1 + np.abs(companion).max())
+        assert np.sort(np.abs(roots[:50] - 0.3), axis=1)[:, :2].max() < (1e-5 if n == 9 else 2e-7)
+    np.testing.assert_allclose(np.abs(got[:, :, None] - want[:, None, :]).min(axis=2)[50:], 0, atol=1e-12)
+
+
+@pytest.mark.parametrize("n", [2, 4, 6])
+def test_compiled_determinants_equal_numpy(n, monkeypatch):
+    """The same elimination in the same order: the same bits; and LAPACK's value to rounding."""
+    M = np.random.default_rng(n).normal(size=(3000, n, n))
+    M[:20, 1] = M[:20, 0]  # singular
+    monkeypatch.setattr(kernels, "COMPILED", True)
+    got = poly.det(M)
+    monkeypatch.setattr(kernels, "COMPILED", False)
+    want = poly.det(M)
+    np.testing.assert_array_equal(got, want)
+    np.testing.assert_allclose(got, np.linalg.det(M), rtol=1e-9, atol=1e-12)
+
+
 def test_compiled_line_refinement_equals_numpy(monkeypatch):
     """A line of a reducible cubic (line times conic), from a start 1e-3 off."""
     L = np.zeros((4, 4))

@@ -1287,3 +1287,25 @@ def test_curves_that_do_not_meet_give_no_intersection():
     C[2, 0, 0], C[2, 2, 0], C[2, 0, 2] = -0.01, 1.0, 1.0  # u² + v² = 0.01
     pts, owner, residual = intersect_pairs(C, np.array([1, 1, 2]), np.array([[0, 1], [2, 0]]), (-1.0, 1.0))
     assert pts.shape == (0, 2) and owner.shape == (0,) and residual.shape == (0,)
+
+
+def test_a_touching_vertex_split_in_three_by_rounding_is_joined_again():
+    """Two loops touching at O (a figure eight), whose two arrivals at O ended on two
+    special points 6e-11 apart and whose two departures start from a third (EndlessZ
+    tilted 10° at z = 0.02605 m, one rounding away from this): the vertex two starts
+    short takes both arrivals, and both loops close."""
+    from cdpr_design.section.loops import Trace, _balance, chain_loops
+
+    O, P1, P2, Q1, Q2 = (0.0, 0.0), (0.2, 0.0), (0.1, 0.2), (-0.2, 0.0), (-0.1, -0.2)  # lobes counter-clockwise
+
+    def piece(a, b, ends):
+        return Trace(0, np.array([a, b]), 0.0, ends)
+
+    traces = [piece(P1, P2, (7, 9)), piece(P2, (0.0, 6e-11), (9, 5)), piece(O, P1, (5, 7)),
+              piece(Q1, Q2, (3, 1)), piece(Q2, (0.0, -4e-11), (1, 5)), piece(O, Q1, (5, 3))]
+    ids = np.array([[1, 2], [2, 11], [10, 1], [3, 4], [4, 12], [10, 3]])
+    assert chain_loops(traces, ids)[1] > 0  # as split, pieces dangle
+    joined = _balance(traces, ids)
+    assert len(set(joined[[2, 5], 0]) | set(joined[[1, 4], 1])) == 1
+    loops, dangling = chain_loops(traces, joined)
+    assert dangling == 0 and sorted(len(lp.traces) for lp in loops) == [3, 3]

@@ -21,7 +21,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import poly
+from . import kernels, poly
 
 __all__ = ["intersect_pairs", "merge_points"]
 
@@ -92,7 +92,10 @@ def _chebyshev_roots(c: np.ndarray, iterations: int = 500) -> np.ndarray:
     scale = np.abs(c).max(axis=1, keepdims=True)
     c = c / scale
     d = _chebyshev_derivative(c)
-    z = np.broadcast_to(1.2 * np.exp(1j * (2 * np.pi * np.arange(n) / n + 0.4)), (N, n)).copy()
+    z0 = 1.2 * np.exp(1j * (2 * np.pi * np.arange(n) / n + 0.4))
+    if kernels.COMPILED:
+        return kernels.chebyshev_roots(np.ascontiguousarray(c), d, z0, iterations)
+    z = np.broadcast_to(z0, (N, n)).copy()
     moving = np.ones((N, n), dtype=bool)
     off = ~np.eye(n, dtype=bool)
     noise = 4 * (n + 1) * np.finfo(float).eps

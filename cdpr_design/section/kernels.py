@@ -15,7 +15,9 @@ The same decision as :func:`.classify.sign_closure` on the signs of
   at its last middle, the whole sign vector evaluated again disagrees (a root missed).
 
 :func:`refine_line` is the Gauss–Newton refinement of a line factor (:mod:`.curves`),
-:func:`roots` the closed-form roots of :func:`.poly.roots_from_coefficients`, row by row.
+:func:`roots` the closed-form roots of :func:`.poly.roots_from_coefficients`, row by row,
+:func:`chebyshev_roots` the Aberth–Ehrlich iteration of the resultants' Chebyshev series,
+:func:`det` the determinants of their Sylvester matrices.
 
 Every operation is in a fixed order, without fast-math (no reassociation, no fused
 multiply-add): the result does not depend on the machine's vector units.
@@ -28,7 +30,7 @@ import os
 import numpy as np
 from numba import njit
 
-__all__ = ["COMPILED", "closure_points", "closure_lines", "refine_line", "roots"]
+__all__ = ["COMPILED", "closure_points", "closure_lines", "refine_line", "roots", "chebyshev_roots", "det"]
 
 #: Use these kernels unless ``CDPR_DESIGN_KERNELS=numpy``: then the pure-numpy paths,
 #: which the tests compare the kernels against.
@@ -298,4 +300,90 @@ def roots(a, d):
             out[k, 0] = x
             out[k, 1] = t
             out[k, 2] = qq / t if t != 0 else 0j
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _clenshaw_at(c, x):
+    """The Chebyshev series c (n+1,) at the complex point x."""
+    b1 = 0j
+    b2 = 0j
+    for j in range(len(c) - 1, 0, -1):
+        b1, b2 = 2 * x * b1 - b2 + c[j], b1
+    return x * b1 - b2 + c[0]
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def chebyshev_roots(c, d, z0, iterations):
+    """:func:`.intersect._chebyshev_roots` of rows c (N, n+1) (scaled to max 1), their
+    derivatives d (N, n), from the start points z0 (n,): the same Aberth–Ehrlich steps
+    and stopping rules, one series at a time: (N, n) complex."""
+    N, n = c.shape[0], c.shape[1] - 1
+    out = np.empty((N, n), dtype=np.complex128)
+    noise = 4 * (n + 1) * np.finfo(np.float64).eps
+    z = np.empty(n, dtype=np.complex128)
+    step = np.empty(n, dtype=np.complex128)
+    moving = np.empty(n, dtype=np.bool_)
+    for row in range(N):
+        cr, dr = c[row], d[row]
+        z[:] = z0
+        moving[:] = True
+        for _ in range(iterations):
+            if not moving.any():
+                break
+            for k in range(n):
+                step[k] = 0j
+                if not moving[k]:
+                    continue
+                zk = z[k]
+                p, dp = _clenshaw_at(cr, zk), _clenshaw_at(dr, zk)
+                r = np.sqrt(zk.real * zk.real + zk.imag * zk.imag)
+                rho = r + np.sqrt(r * r + 1)
+                terms = 0.0
+                for j in range(n, -1, -1):
+                    terms = terms * rho + abs(cr[j])
+                w = p / dp
+                s = 0j
+                for l in range(n):
+                    if l != k:
+                        s += 1.0 / (zk - z[l])
+                st = w / (1 - w * s)
+                if not (np.isfinite(st.real) and np.isfinite(st.imag)):
+                    st = 0j
+                step[k] = st
+                keep = np.sqrt(st.real * st.real + st.imag * st.imag) > 1e-15 * (1 + r)
+                moving[k] = keep and np.sqrt(p.real * p.real + p.imag * p.imag) > noise * terms
+            for k in range(n):
+                z[k] = z[k] - step[k]
+        out[row] = z
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def det(M):
+    """:func:`.poly.det` of a stack M (N, n, n): the same Gaussian elimination with
+    partial pivoting (the first largest pivot), one matrix at a time: (N,)."""
+    N, n = M.shape[0], M.shape[1]
+    out = np.empty(N)
+    A = np.empty((n, n))
+    for q in range(N):
+        A[:, :] = M[q]
+        acc = 1.0
+        for k in range(n):
+            p = k
+            for i in range(k + 1, n):
+                if abs(A[i, k]) > abs(A[p, k]):
+                    p = i
+            if p != k:
+                for j in range(n):
+                    A[k, j], A[p, j] = A[p, j], A[k, j]
+                acc = -acc
+            piv = A[k, k]
+            acc = acc * piv
+            safe = piv if piv != 0 else 1.0
+            for i in range(k + 1, n):
+                f = A[i, k] / safe
+                for j in range(k + 1, n):
+                    A[i, j] = A[i, j] - f * A[k, j]
+        out[q] = acc
     return out

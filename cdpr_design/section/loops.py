@@ -260,7 +260,8 @@ def _balance(traces, ids) -> np.ndarray:
     Where near-degenerate curves (a conic close to a line pair, a near tangency) make an
     arc end miss its special point by more than the snap tolerance, the vertex has more
     arriving than leaving traces (or the reverse).  On each slab boundary, such excess
-    ends are joined to excess starts nearest in v, when nearer than ``BALANCE_TOL``.
+    ends are joined to excess starts nearest in v, when nearer than ``BALANCE_TOL``,
+    until they balance (a vertex two starts short takes two ends).
     """
     ids = ids.copy()
     n_in: dict[int, int] = {}
@@ -280,19 +281,29 @@ def _balance(traces, ids) -> np.ndarray:
     for v, x in excess.items():
         if x:
             by_slab.setdefault(where[v][0], []).append(v)
-    rename: dict[int, int] = {}
+    group = {v: v for v in verts}  # joined vertices: each points towards its group's name
+
+    def name(v):
+        while group[v] != v:
+            v = group[v]
+        return v
+
     for slab, vs in by_slab.items():
-        ins = [v for v in vs if excess[v] > 0]
-        outs = [v for v in vs if excess[v] < 0]
-        for v in sorted(ins, key=lambda v: where[v][1]):
-            if not outs:
-                break
-            j = min(range(len(outs)), key=lambda j: abs(where[outs[j]][1] - where[v][1]))
-            if abs(where[outs[j]][1] - where[v][1]) <= BALANCE_TOL:
-                rename[outs.pop(j)] = v
-    if rename:
-        for old, new in rename.items():
-            ids[ids == old] = new
+        for v in sorted((v for v in vs if excess[v] > 0), key=lambda v: where[v][1]):
+            while excess[name(v)] > 0:  # a vertex may need several: two arrivals, one of -2
+                g = name(v)
+                outs = [w for w in vs if excess[name(w)] < 0]
+                if not outs:
+                    break
+                w = min(outs, key=lambda w: abs(where[w][1] - where[v][1]))
+                if abs(where[w][1] - where[v][1]) > BALANCE_TOL:
+                    break
+                gw = name(w)
+                group[gw] = g
+                excess[g] += excess[gw]
+                excess[gw] = 0
+    for k in range(len(ids)):
+        ids[k] = name(int(ids[k, 0])), name(int(ids[k, 1]))
     return ids
 
 
@@ -378,7 +389,7 @@ def polish_vertices(loops: list, comps) -> None:
     """
     from .intersect import _polish
 
-    ends, F, G = [], [], []
+    ends, F, G, through, H = [], [], [], [], []
     for lp in loops:
         n = len(lp.traces)
         for i, t in enumerate(lp.traces):
@@ -387,16 +398,12 @@ def polish_vertices(loops: list, comps) -> None:
                 ends.append((t, nxt))
                 F.append(comps[t.comp].C)
                 G.append(comps[nxt.comp].C)
-            else:  # one arc continuing through a snapped point: back onto its curve
-                C, p = comps[t.comp].C, t.points[-1].copy()
-                for _ in range(3):
-                    fv = poly.gradient(C, p[0], p[1])[1]
-                    if fv == 0:
-                        break
-                    p[1] -= poly.evaluate(C, p[0], p[1]) / fv
-                if np.isfinite(p).all() and abs(p[1] - t.points[-1, 1]) <= POLISH_REACH:
-                    t.points[-1] = p
-                    nxt.points[0] = p
+            else:  # one arc continuing through a snapped point
+                through.append((t, nxt))
+                H.append(comps[t.comp].C)
+    if through:  # back onto its curve: Newton in v at the point's u
+        start = np.array([t.points[-1] for t, _ in through])
+        _onto_curves(np.array(H), start, through)
     if not ends:
         return
     start = np.array([t.points[-1] for t, _ in ends])
@@ -407,6 +414,22 @@ def polish_vertices(loops: list, comps) -> None:
         if good:
             t.points = _clip(t.points, p, at_end=True)
             nxt.points = _clip(nxt.points, p, at_end=False)
+
+
+def _onto_curves(H: np.ndarray, start: np.ndarray, through: list) -> None:
+    """Three Newton steps in v for f_n(u_n, .) = 0 from ``start`` (n, 2); each arc pair of
+    ``through`` whose point moves at most POLISH_REACH gets the new point (in place)."""
+    Hv = poly.d_dv(H)
+    u, v = start[:, 0], start[:, 1].copy()
+    for _ in range(3):
+        fv = poly.evaluate_rows(Hv, u, v)
+        step = poly.evaluate_rows(H, u, v) / np.where(fv != 0, fv, np.inf)
+        v = v - step
+    ok = np.isfinite(v) & (np.abs(v - start[:, 1]) <= POLISH_REACH)
+    for (t, nxt), ui, vi, good in zip(through, u, v, ok):
+        if good:
+            t.points[-1] = (ui, vi)
+            nxt.points[0] = t.points[-1]
 
 
 def _clip(pts: np.ndarray, p: np.ndarray, at_end: bool) -> np.ndarray:

@@ -22,7 +22,7 @@ from numpy.polynomial import polynomial as P
 from . import kernels
 
 __all__ = [
-    "EXPONENTS", "interpolate_tensor", "chebyshev_points", "det", "matvec", "evaluate", "gradient", "degree", "degree_in_v", "degrees_in_v", "normalise",
+    "EXPONENTS", "interpolate_tensor", "chebyshev_points", "det", "matvec", "evaluate", "degree", "degree_in_v", "degrees_in_v", "normalise",
     "coefficients_in_v", "roots_in_v", "sample_nodes",
 ]
 
@@ -118,6 +118,8 @@ def det(M: np.ndarray) -> np.ndarray:
     partial pivoting, elementwise (no LAPACK)."""
     M = np.array(M, dtype=float, copy=True)
     n = M.shape[-1]
+    if kernels.COMPILED:
+        return kernels.det(M.reshape(-1, n, n)).reshape(M.shape[:-2])
     out = np.ones(M.shape[:-2])
     for k in range(n):
         col = np.abs(M[..., k:, k])
@@ -150,11 +152,6 @@ def matvec(points: np.ndarray, M: np.ndarray) -> np.ndarray:
 def evaluate(C: np.ndarray, u, v) -> np.ndarray:
     """f(u, v) for one polynomial C (4, 4); u, v broadcast."""
     return P.polyval2d(u, v, C)
-
-
-def gradient(C: np.ndarray, u, v) -> tuple[np.ndarray, np.ndarray]:
-    """(f_u, f_v) at (u, v)."""
-    return P.polyval2d(u, v, P.polyder(C, axis=0)), P.polyval2d(u, v, P.polyder(C, axis=1))
 
 
 def degree(C: np.ndarray, tol: float = 1e-11) -> int:
@@ -224,9 +221,13 @@ def d_dv(C: np.ndarray) -> np.ndarray:
 
 
 def evaluate_rows(C: np.ndarray, u, v) -> np.ndarray:
-    """f_n(u_n, v_n) for stacks C (N, 4, 4), u (N, ...), v (N, ...) of matching shape."""
-    U, V = powers(u), powers(v)
-    return np.einsum("nij,n...i,n...j->n...", C, U, V)
+    """f_n(u_n, v_n) for stacks C (N, 4, 4), u (N, ...), v (N, ...) of matching shape.
+
+    Horner in v of the coefficients a_j(u), in a fixed order, elementwise (as
+    :func:`evaluate_grid`: an einsum would group its sums by the CPU's SIMD width)."""
+    a = coefficients_rows(C, u)
+    v = np.asarray(v, dtype=float)
+    return ((a[..., 3] * v + a[..., 2]) * v + a[..., 1]) * v + a[..., 0]
 
 
 def evaluate_grid(C: np.ndarray, u, v) -> np.ndarray:
@@ -243,8 +244,12 @@ def evaluate_grid(C: np.ndarray, u, v) -> np.ndarray:
 
 
 def coefficients_rows(C: np.ndarray, u) -> np.ndarray:
-    """a_j(u) for stacks C (N, 4, 4) and u (N, ...): shape (N, ..., 4)."""
-    return np.einsum("nij,n...i->n...j", C, powers(u))
+    """a_j(u) for stacks C (N, 4, 4) and u (N, ...): shape (N, ..., 4), by Horner in u."""
+    C = np.asarray(C, dtype=float)
+    u = np.asarray(u, dtype=float)
+    c = C.reshape(C.shape[:1] + (1,) * (u.ndim - 1) + (4, 4))  # (N, 1.., 4 [i], 4 [j])
+    x = u[..., None]
+    return ((c[..., 3, :] * x + c[..., 2, :]) * x + c[..., 1, :]) * x + c[..., 0, :]
 
 
 def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
