@@ -109,9 +109,9 @@ def _measure(row: str) -> dict:
     elif row == "overnight-23":
         robot, Rs = overnight_design()
         lo, hi = robot.base[:, 2].min(), robot.base[:, 2].max()
-        trace_slice(robot, float((lo + hi) / 2), Rs)  # warm-up
+        trace_slice(robot, float((lo + hi) / 2), Rs, prune=True)  # warm-up (the evaluator prunes)
         t = time.perf_counter()
-        val = sum(trace_slice(robot, float(z), Rs).area for z in np.linspace(lo, hi, 25)[1:-1])
+        val = sum(trace_slice(robot, float(z), Rs, prune=True).area for z in np.linspace(lo, hi, 25)[1:-1])
         sec = time.perf_counter() - t
     elif row == "m12-volume":
         sec, val = volume_row(generic_robot(12), rpy(4.0, -3.0, 8.0), 1e-4)

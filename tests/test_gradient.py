@@ -219,6 +219,30 @@ def test_the_study_polishes_its_best_designs_as_it_runs(tmp_path):
     assert new["params_json"] != source["params_json"]
 
 
+def test_a_polished_design_enqueued_before_the_budget_was_met_still_runs(tmp_path):
+    """With two workers, one may finish the budget while the other polishes; the polished
+    design it then enqueues runs all the same (here: enqueued by hand into a study whose
+    3 trials are done; resuming it with the same budget runs that trial and no other)."""
+    import json
+
+    from cdpr_design.design.study import open_study, run_study
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.trials": 3}, **POLISH)))
+    out = tmp_path / "res"
+    run_study(config, out)
+    rows = log.read_trials(out)
+    best = rows.loc[rows["objective"].idxmax()]
+    params = json.loads(best["params_json"])
+    study = open_study(config, out, None)
+    study.enqueue_trial(params, user_attrs={"m": 8, "refined_from": int(best["trial_id"])})
+    summary = run_study(config, out)
+    after = log.read_trials(out)
+    assert summary.completed == 4 and len(after) == 4
+    new = after[after["trial_id"] == after["trial_id"].max()].iloc[0]
+    assert int(new["refined_from"]) == int(best["trial_id"]) and new["objective"] == pytest.approx(best["objective"])
+    assert run_study(config, out).completed == 4  # nothing waits: nothing more runs
+
+
 def test_two_workers_on_postgresql_polish_in_the_shared_study(tmp_path):
     url = postgres_url()
     name = f"polish_pg_{os.getpid()}_{int(time.time())}"

@@ -333,7 +333,8 @@ def _work(config: StudyConfig, out: Path, storage_url, seed: int, target: int | 
 
     Each trial starts only while complete + running trials stay below ``target``, so K
     workers together run the target (two workers may overshoot it by at most K - 1 when
-    they start in the same instant).
+    they start in the same instant).  Polished designs enqueued before the target was
+    met still run (their polish is paid for): the study may end past the target by those.
     """
     study = open_study(config, out, storage_url, seed)
     sandbox = Sandbox()
@@ -343,13 +344,20 @@ def _work(config: StudyConfig, out: Path, storage_url, seed: int, target: int | 
         while True:
             if deadline is not None and time.time() >= deadline:
                 return
-            if target is not None and sum(_counts(study)) >= target:
+            if target is not None and sum(_counts(study)) >= target and not _polished_waiting(study):
                 return
             study.optimize(objective, n_trials=1, callbacks=callbacks)
             if config.polish_every and not (target is not None and sum(_counts(study)) >= target):
                 _polish(config, study, sandbox, deadline)
     finally:
         sandbox.close(kill=True)
+
+
+def _polished_waiting(study) -> bool:
+    """Whether a polished design waits in the queue (enqueued, not yet asked for)."""
+    from optuna.trial import TrialState
+
+    return any("refined_from" in t.user_attrs for t in study.get_trials(deepcopy=False, states=(TrialState.WAITING,)))
 
 
 def _polish_due(config: StudyConfig, study) -> list:
