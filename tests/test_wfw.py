@@ -308,3 +308,12 @@ def test_cli_volume_json_against_monte_carlo(capsys):
     cell = np.prod(hi - lo)
     mc, err = frac * cell, np.sqrt(frac * (1 - frac) / n) * cell
     assert abs(volume - mc) < 4 * err + 2 * error, (volume, mc, err)
+
+
+@pytest.mark.parametrize("z_range", [(2.0, 1.0), (0.0,), (0.0, float("inf")), 3.0])
+def test_wfw_volume_rejects_a_bad_z_range(z_range):
+    from cdpr_design.errors import InputError
+    from cdpr_design.wfw import wfw_volume
+
+    with pytest.raises(InputError, match="z_range"):
+        wfw_volume(Robot.named("IPAnema 2"), z_range=z_range)

@@ -597,7 +597,8 @@ def test_summary_counts_slices_for_one_orientation():
     {"tol": 0.0}, {"tol": -1e-3}, {"tol": 1.0}, {"tol": 2.0}, {"tol": float("nan")},
     {"workers": 0}, {"workers": -1}, {"workers": 1.5},
     {"task_box": (0, 1, 0, 1, 0)}, {"task_box": (1, 0, 0, 1, 0, 1)}, {"task_box": (0, 1, 0, 1, 0, float("nan"))},
-    {"z_range": (2.0, 1.0)}, {"z_range": (0.0,)}, {"z_range": (0.0, float("inf"))},
+    {"z_range": (2.0, 1.0)}, {"z_range": (0.0,)}, {"z_range": (0.0, float("inf"))}, {"z_range": 3.0},
+    {"z_range": ("low", 1.0)},
     {"orientations": "wobble:5"}, {"orientations": "tilt:abc"}, {"orientations": {"spin": 3}},
     {"orientations": {"rpy": [[1, 2]]}}, {"orientations": np.ones((2, 2))},
 ])

@@ -27,7 +27,7 @@ from ..errors import InputError
 from ..section.trace import _rotations
 from ..section import trace_slice
 from ..section.minors import face_heights
-from ..workspace.events import ranges as z_ranges
+from ..workspace.events import checked_z_range, ranges as z_ranges
 from ..workspace.events import resolve
 from ..workspace.quadrature import simpson
 from .section import WfwSlice, seed_contains_wfw, trace_wfw_slice
@@ -115,9 +115,7 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     a = np.stack([robot.base - robot.platform @ Rj.T for Rj in Rs])
     lo, hi = float(a[..., 2].min(axis=1).max()), float(a[..., 2].max(axis=1).min())  # the WCW lies in the hull of A_i - R b_i
     if z_range is not None:
-        if len(z_range) != 2 or not np.all(np.isfinite(z_range)) or z_range[0] >= z_range[1]:
-            raise InputError(f"z_range must be finite (zmin, zmax) with zmin < zmax, got {z_range}")
-        zr = (float(z_range[0]), float(z_range[1]))
+        zr = checked_z_range(z_range)
         lo, hi = (max(lo, zr[0]), min(hi, zr[1])) if seed == "wcw" else zr
     slices: dict[float, WfwSlice] = {}
     area_tol = tol / 4

@@ -38,7 +38,7 @@ from ..section import trace_slice
 from ..section.trace import PRUNE_FROM_M
 from ..section.minors import face_heights
 from .descriptors import mean_margin, task_box_fit, topology
-from .events import join, merge, ranges as z_ranges, resolve, signature
+from .events import checked_z_range, join, merge, ranges as z_ranges, resolve, signature
 from .quadrature import simpson
 from .records import SliceRecord, Workspace, geometry, record
 
@@ -163,9 +163,8 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
     zb = np.array([_z_bounds(robot, R) for R in Rs])
     lo, hi = float(zb[:, 0].min()), float(zb[:, 1].max())
     if z_range is not None:
-        if len(z_range) != 2 or not np.all(np.isfinite(z_range)) or z_range[0] >= z_range[1]:
-            raise InputError(f"z_range must be finite (zmin, zmax) with zmin < zmax, got {z_range}")
-        lo, hi = max(lo, float(z_range[0])), min(hi, float(z_range[1]))
+        zr = checked_z_range(z_range)
+        lo, hi = max(lo, zr[0]), min(hi, zr[1])
     box = None
     if task_box is not None:
         box = np.asarray(task_box, dtype=float)

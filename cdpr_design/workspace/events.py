@@ -12,10 +12,23 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["signature", "loop_type", "resolve", "ranges", "merge", "join", "SPLITS"]
+from ..errors import InputError
+
+__all__ = ["signature", "loop_type", "resolve", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
 
 #: Where a bracket is split (fractions of it), in turn while the tracer fails there.
 SPLITS = (0.5, 0.381966, 0.618034, 0.25, 0.75)
+
+
+def checked_z_range(z_range) -> tuple[float, float]:
+    """``z_range`` (zmin, zmax) [m] as floats; InputError unless finite with zmin < zmax."""
+    try:
+        lo, hi = (float(z) for z in z_range)
+    except (TypeError, ValueError):
+        lo = hi = float("nan")
+    if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+        raise InputError(f"z_range must be finite (zmin, zmax) with zmin < zmax, got {z_range}")
+    return lo, hi
 
 
 def signature(rec: SliceRecord) -> tuple:
