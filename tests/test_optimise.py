@@ -306,6 +306,23 @@ def test_sandbox_kills_an_evaluation_at_its_time_limit():
         sandbox.close(kill=True)
 
 
+def test_sandbox_survives_an_evaluation_that_runs_out_of_memory_or_dies():
+    """A 4 GiB allocation under a 3 GiB cap fails alone, with the limit in its message; a
+    child that dies (here by abort: in the 1-hour cable-count run, the system's
+    out-of-memory killer on a 17 GB evaluation) is an error for that evaluation only,
+    and the next one gets a fresh child (that run's worker failed 1,068 trials in a row)."""
+    sandbox = Sandbox(memory_bytes=3 * 2**30)
+    try:
+        with pytest.raises(MemoryError, match="memory limit of 3.0 GiB"):
+            sandbox.run(bytearray, (4 * 2**30,), 60)
+        assert sandbox.run(pow, (2, 5), 30) == 32
+        with pytest.raises(RuntimeError, match="process died"):
+            sandbox.run(os.abort, (), 60)
+        assert sandbox.run(pow, (3, 3), 30) == 27
+    finally:
+        sandbox.close(kill=True)
+
+
 def test_pareto_mask():
     v = np.array([[10, 5], [8, 4], [9, 6], [10, 4], [1, 1]])  # volume max, frame min
     assert pareto_mask(v).tolist() == [False, False, False, True, True]

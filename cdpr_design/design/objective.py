@@ -5,17 +5,20 @@ an evaluation that fails or exceeds its time limit scores a volume of 0 with its
 recorded; it never raises.  Second objectives are still reported for such designs so
 that a Pareto front stays well defined.  The workspace is evaluated in a child
 process (started by a fork server) that is killed at the time limit (a C-level call, such as a polygon boolean on a
-pathological slice, cannot be interrupted otherwise); the warnings the evaluator logs
-are kept in the trial row instead of the terminal.
+pathological slice, cannot be interrupted otherwise) and whose memory is capped (an
+evaluation that needs more fails alone; a child the system kills is replaced); the
+warnings the evaluator logs are kept in the trial row instead of the terminal.
 """
 
 from __future__ import annotations
 
 import logging
 import multiprocessing as mp
+import os
 import time
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
 import numpy as np
@@ -44,23 +47,57 @@ def min_distance(points: np.ndarray) -> tuple[float, int, int]:
     return float(d[i, j]), int(min(i, j)) + 1, int(max(i, j)) + 1
 
 
-class Sandbox:
-    """Runs evaluations in one child process (forkserver), killed and replaced at a time limit."""
+#: The address space an evaluation's child process may use, as a fraction of the machine's
+#: memory: two workers' runaway evaluations fail on their own instead of drawing the
+#: kernel's out-of-memory killer onto the machine's processes.
+MEMORY_FRACTION = 0.4
 
-    def __init__(self):
+
+def _machine_memory() -> int:
+    """Physical memory of this machine [bytes] (0 when the system does not say)."""
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (AttributeError, ValueError, OSError):
+        return 0
+
+
+def _limit_memory(limit: int) -> None:
+    """Child initialiser: cap the address space at ``limit`` bytes (0: no cap)."""
+    if limit > 0:
+        import resource
+
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+class Sandbox:
+    """Runs evaluations in one child process (forkserver), killed and replaced at a time
+    limit, with its memory capped at ``memory_bytes`` (default MEMORY_FRACTION of the
+    machine's); a child that dies (the system's out-of-memory killer, a crash in C) is
+    replaced for the next evaluation.  Without a time limit the evaluation runs in this
+    process, uncapped."""
+
+    def __init__(self, memory_bytes: int | None = None):
         self._pool = None
+        self.memory_bytes = int(MEMORY_FRACTION * _machine_memory()) if memory_bytes is None else int(memory_bytes)
 
     def run(self, fn, args: tuple, seconds: float | None):
         if seconds is None:
             return fn(*args)
         if self._pool is None:
-            self._pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("forkserver"))
+            self._pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("forkserver"),
+                                             initializer=_limit_memory, initargs=(self.memory_bytes,))
         future = self._pool.submit(fn, *args)
         try:
             return future.result(timeout=seconds)
         except FutureTimeout:
             self.close(kill=True)
             raise TimeoutError(f"evaluation exceeded max_seconds = {seconds:g} s") from None
+        except MemoryError:
+            self.close(kill=True)  # what it had allocated goes with it
+            raise MemoryError(f"evaluation exceeded its memory limit of {self.memory_bytes / 2**30:.1f} GiB") from None
+        except BrokenProcessPool:
+            self.close(kill=True)
+            raise RuntimeError("the evaluation's process died (killed by the system: out of memory?)") from None
 
     def close(self, kill: bool = False) -> None:
         if self._pool is not None:
