@@ -3,8 +3,8 @@
 Point tests on real robots (IPAnema 2 under a tilt set, SEGESTA with 10 cables,
 EndlessZ with 9) and a perturbed 12-cable robot, the incremental line test against the
 test at every middle (with a root left out and one counted twice, which it must
-detect), the closed-form roots and the line refinement; then whole cross-sections
-traced both ways.  The compiled point test is also checked against the numeric
+detect), the closed-form roots, the resultants' Aberth roots and Sylvester
+determinants and the line refinement; then whole cross-sections traced both ways.  The compiled point test is also checked against the numeric
 wrench-closure test of :mod:`cdpr_design.closure`, which shares no code with it.
 """
 

@@ -414,13 +414,18 @@ def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None
         study.enqueue_trial({prefix + k: v for k, v in new.items()}, user_attrs={"m": m, "refined_from": t.number})
 
 
+#: Exit code of a worker stopped by Ctrl-C (the shell's 128 + SIGINT).
+INTERRUPTED = 130
+
+
 def _worker_main(study_path: str, out: str, storage_url, seed: int, target, deadline) -> None:
-    """Entry point of a worker process (spawned): quiet on Ctrl-C, the parent reports."""
+    """Entry point of a worker process (spawned): quiet on Ctrl-C, which it reports to the
+    parent by its exit code (the parent may be between two calls that do not see it)."""
     config = StudyConfig.from_toml(study_path)
     try:
         _work(config, Path(out), storage_url, seed, target, deadline)
     except KeyboardInterrupt:
-        pass
+        sys.exit(INTERRUPTED)
 
 
 def study_status(study, started: float, ran_from: int, target, deadline) -> dict:
@@ -533,6 +538,8 @@ def _spawn(config, out, storage, seeds, target, deadline, report) -> None:
             if p.is_alive():
                 p.terminate()
                 p.join()
+    if any(p.exitcode == INTERRUPTED for p in procs):
+        raise KeyboardInterrupt
     bad = [p.exitcode for p in procs if p.exitcode not in (0, None)]
     if bad:
         raise RuntimeError(f"{len(bad)} worker(s) exited with codes {bad}")
