@@ -344,13 +344,18 @@ def _work(config: StudyConfig, out: Path, storage_url, seed: int, target: int | 
         while True:
             if deadline is not None and time.time() >= deadline:
                 return
-            if target is not None and sum(_counts(study)) >= target and not _polished_waiting(study):
+            if _budget_met(study, target) and not _polished_waiting(study):
                 return
             study.optimize(objective, n_trials=1, callbacks=callbacks)
-            if config.polish_every and not (target is not None and sum(_counts(study)) >= target):
+            if config.polish_every and not _budget_met(study, target):
                 _polish(config, study, sandbox, deadline)
     finally:
         sandbox.close(kill=True)
+
+
+def _budget_met(study, target: int | None) -> bool:
+    """Whether complete and running trials reach ``target`` (never without one)."""
+    return target is not None and sum(_counts(study)) >= target
 
 
 def _polished_waiting(study) -> bool:
@@ -358,6 +363,10 @@ def _polished_waiting(study) -> bool:
     from optuna.trial import TrialState
 
     return any("refined_from" in t.user_attrs for t in study.get_trials(deepcopy=False, states=(TrialState.WAITING,)))
+
+
+#: Study attribute NO_GAIN + N: the polish of trial N found nothing better (not polished again).
+NO_GAIN = "polish_gained_nothing_"
 
 
 def _polish_due(config: StudyConfig, study) -> list:
@@ -379,7 +388,7 @@ def _polish_due(config: StudyConfig, study) -> list:
     if study.user_attrs.get(key) != _worker_name():
         return []
     polished = {t.user_attrs.get("refined_from") for t in trials}
-    polished |= {int(k.rpartition("_")[2]) for k in study.user_attrs if k.startswith("polish_gained_nothing_")}
+    polished |= {int(k[len(NO_GAIN):]) for k in study.user_attrs if k.startswith(NO_GAIN)}
     best = sorted((t for t in complete if t.user_attrs.get("feasible") and t.number not in polished),
                   key=lambda t: (-t.values[0], t.number))
     return best[:config.polish_top]
@@ -409,7 +418,7 @@ def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None
             print(f"polish of trial {t.number} skipped: {type(exc).__name__}: {exc}", file=sys.stderr)
             continue
         if new == params:  # no better design seen: nothing to run, and not polished again
-            study.set_user_attr(f"polish_gained_nothing_{t.number}", _worker_name())
+            study.set_user_attr(f"{NO_GAIN}{t.number}", _worker_name())
             continue
         study.enqueue_trial({prefix + k: v for k, v in new.items()}, user_attrs={"m": m, "refined_from": t.number})
 
