@@ -278,23 +278,9 @@ def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=Non
                                      (True, np.asarray(v, dtype=float), v_window)):
         if lines.size == 0:
             continue
-        C = np.swapaxes(Call, 1, 2) if transpose else Call  # roots in u at fixed v
-        deg = poly.degrees_in_v(C, 1e-12)
-        Um = poly.powers(lines)
-        parts = []
-        for d in np.unique(deg[deg >= 1]):
-            cs = np.flatnonzero(deg == d)
-            r = poly.roots_from_coefficients(np.einsum("cij,si->csj", C[cs], Um), int(d))
-            ci, s_idx, r_idx = np.nonzero(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL))
-            w = r[ci, s_idx, r_idx].real
-            pts = np.column_stack([w, lines[s_idx]] if transpose else [lines[s_idx], w])
-            ok = inside_box(pts, 1e-9)
-            if window is not None:
-                ok &= (w >= window[s_idx, 0]) & (w <= window[s_idx, 1])
-            parts.append((s_idx[ok], cs[ci[ok]], w[ok]))
-        if not parts:
+        s, c, w = line_roots(Call, lines, transpose, inside_box, window)
+        if not len(s):
             continue
-        s, c, w = (np.concatenate(x) for x in zip(*parts))
         order = np.lexsort((w, s))
         s, c, w = s[order], c[order], w[order]
         lo = np.flatnonzero(s[1:] == s[:-1])
@@ -320,6 +306,29 @@ def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=Non
             split &= ~first & ~np.r_[first[1:], True]
         keep[np.unique(c[split])] = True
     return keep
+
+
+def line_roots(C, lines, transpose: bool, inside_box, window=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The real roots of the components ``C`` (n, 4, 4) on the lines u = lines[k] (v =
+    lines[k] when ``transpose``) in the box, and in ``window`` ((k, 2) bounds on the
+    other coordinate) when given: line index, component index and the other coordinate."""
+    C = np.swapaxes(C, 1, 2) if transpose else C  # roots in u at fixed v
+    deg = poly.degrees_in_v(C, 1e-12)
+    Um = poly.powers(lines)
+    parts = []
+    for d in np.unique(deg[deg >= 1]):
+        cs = np.flatnonzero(deg == d)
+        r = poly.roots_from_coefficients(np.einsum("cij,si->csj", C[cs], Um), int(d))
+        ci, s_idx, r_idx = np.nonzero(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL))
+        w = r[ci, s_idx, r_idx].real
+        pts = np.column_stack([w, lines[s_idx]] if transpose else [lines[s_idx], w])
+        ok = inside_box(pts, 1e-9)
+        if window is not None:
+            ok &= (w >= window[s_idx, 0]) & (w <= window[s_idx, 1])
+        parts.append((s_idx[ok], cs[ci[ok]], w[ok]))
+    if not parts:
+        return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp), np.zeros(0)
+    return tuple(np.concatenate(x) for x in zip(*parts))
 
 
 def slab_boundaries(points_u, critical, corners_u) -> np.ndarray:

@@ -15,7 +15,7 @@ import logging
 import numpy as np
 
 from . import poly
-from .arrangement import prune_components
+from .arrangement import line_roots, prune_components
 from .loops import RESOLUTION
 
 __all__ = ["candidate_arrangement", "SMALL"]
@@ -23,7 +23,7 @@ __all__ = ["candidate_arrangement", "SMALL"]
 log = logging.getLogger("cdpr_design.section.trace")
 
 #: Rounds of candidate checks before the arrangement falls back (``fallback``).
-PRUNE_ROUNDS = 8
+PRUNE_ROUNDS = 10
 #: Lines per direction across the box (first pass) and across the traced boundary's extent.
 PRUNE_LINES, PRUNE_LOCAL_LINES = 64, 16
 #: Below this fraction of the box's area, the cross-section is small: one pass of
@@ -35,6 +35,9 @@ PRUNE_OFFSETS = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6)
 SIDE_OFFSET = 1e-7
 #: Half-length (local units) of the lines beside a vertex or a misplaced point.
 WINDOW = 0.05
+#: Half-sizes (local units) of the windows about a loop's open ends, tried in turn, in
+#: which every crossing curve becomes a candidate; and the lines per direction across each.
+NEAR_RADII, NEAR_LINES = (0.02, 0.08, 0.3), 9
 #: Circles (radii, local units) and directions on which each traced vertex is checked.
 VERTEX_RADII = (1e-6, 1e-4)
 VERTEX_DIRECTIONS = 16
@@ -64,7 +67,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     keep = prune_components(comps, degrees, np.linspace(*urange, PRUNE_LINES + 2)[1:-1], inside_box, classify,
                             v=np.linspace(*vrange, PRUNE_LINES + 2)[1:-1], inside_points=inside, owners=owners)
     offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
-    dense = False
+    dense, reach = False, 0
     for _ in range(PRUNE_ROUNDS):
         result = arrange(keep)
         traces, dangling = result[2], result[4]
@@ -95,7 +98,13 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             more = more | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
                                            u_window=windows[0], v_window=windows[1], inside_points=inside, owners=owners)
         if np.array_equal(more, keep) and dangling:  # a loop stays open: the curves through its open ends
-            more = more | _through(_open_ends(result[3]), comps)
+            ends = _open_ends(result[3])
+            more = more | _through(ends, comps)
+            # then every curve that crosses a growing window about them: the missed arc
+            # can start at a vertex the open end does not sit on
+            while np.array_equal(more, keep) and reach < len(NEAR_RADII):
+                more = more | _crossing(ends, comps, NEAR_RADII[reach], inside_box)
+                reach += 1
         if np.array_equal(more, keep):
             if not dangling:
                 return result
@@ -125,6 +134,22 @@ def _through(points, comps) -> np.ndarray:
     g = np.hypot(poly.evaluate_grid(poly.d_du(C), points[:, 0], points[:, 1]),
                  poly.evaluate_grid(poly.d_dv(C), points[:, 0], points[:, 1]))
     return np.any(np.abs(f) <= THROUGH_TOL * np.maximum(g, 1e-300), axis=1)
+
+
+def _crossing(points, comps, radius: float, inside_box) -> np.ndarray:
+    """Which components cross the squares of half-size ``radius`` about the points
+    (local (k, 2)): a real root on one of ``NEAR_LINES`` lines per direction across them."""
+    hit = np.zeros(len(comps), dtype=bool)
+    if not len(points):
+        return hit
+    C = np.array([c.C for c in comps])
+    t = np.linspace(-radius, radius, NEAR_LINES)
+    for k in (0, 1):
+        lines = (points[:, k:k + 1] + t).ravel()
+        centre = np.repeat(points[:, 1 - k], NEAR_LINES)
+        _, c, _ = line_roots(C, lines, k == 1, inside_box, np.column_stack([centre - radius, centre + radius]))
+        hit[c] = True
+    return hit
 
 
 def _plain_vertices(points, region) -> np.ndarray:

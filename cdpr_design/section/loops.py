@@ -392,7 +392,8 @@ def polish_vertices(loops: list, comps) -> None:
     ends, F, G, through, H = [], [], [], [], []
     for lp in loops:
         n = len(lp.traces)
-        for i, t in enumerate(lp.traces):
+        closed = np.hypot(*(lp.traces[-1].points[-1] - lp.traces[0].points[0])) <= RESOLUTION
+        for i, t in enumerate(lp.traces[:n if closed else n - 1]):  # an open loop's ends are no vertex
             nxt = lp.traces[(i + 1) % n]
             if nxt.comp != t.comp:
                 ends.append((t, nxt))
