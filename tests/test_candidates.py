@@ -10,7 +10,6 @@ tests/test_set_section.py.
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
@@ -93,46 +92,45 @@ def test_an_open_loop_gains_the_curves_through_its_ends(caplog):
     assert_grid(s, robot, z, R, n=150)
 
 
-#: A 10-cable design drawn at random from studies/compare_cable_counts.toml's space (posts
-#: of IPAnema 2's frame, attachments free in its platform box) [m].
-SAMPLED_10 = dict(
-    base=[[4, 3, 4.030915381233166], [-4, 3, 2.658623397422683], [-4, -3, 1.4597305331236208],
-          [4, -3, 1.0588252198614772], [4, 3, 1.5950560489299916], [-4, 3, 2.9199516952313287],
-          [-4, -3, 2.0645210891691703], [4, -3, 1.1620428447537385], [4, 3, 3.8768790913069613],
-          [-4, 3, 4.716416883188025]],
-    platform=[[-0.003865956768571488, 0.007328040049192602, 0.6428928503569038],
-              [0.3517253576830941, 0.05278571949743746, 0.7160298433066892],
-              [0.34352267561446403, 0.10685598215613998, 0.7339630949623233],
-              [0.5454601353683637, 0.12029876001658607, 0.7286050898054818],
-              [0.7089432207344324, 0.09748388893013016, 0.6611869137715352],
-              [-0.40144062054104424, 0.07547014467957697, 0.7117650798917348],
-              [0.058401611433280376, -0.014311792756367125, 0.7155086579905775],
-              [0.3480092934848411, 0.02859331173724916, 0.26418268255676053],
-              [-0.726012405714642, 0.06448775058910702, 0.506379361631039],
-              [-0.6508762549138879, 0.08532931990309581, 0.2833450043835507]])
+def sampled_design(m: int, k: int):
+    """The k-th (1-based) design of ``m`` cables drawn at random (numpy's default_rng(0),
+    uniform in every parameter, those breaking min_anchor_distance skipped) from
+    studies/compare_cable_counts.toml's space: posts of IPAnema 2's frame, attachments
+    free in its platform box.  benchmarks/cable_count_trials.py draws the same."""
+    from cable_count_trials import sampled_designs
+
+    return sampled_designs(m, k, seed=0)[-1]
 
 
-def test_a_missed_arc_away_from_the_open_ends_is_found_in_a_window_about_them(caplog):
-    """A sampled 10-cable design at z = 1.355933: the lines miss a 4 mm arc of
-    (1, 2, 3, 5, 7, 8) at a point where many curves meet, and the loop's open end lies
-    0.16 m from it, so no curve through the end is the missing one.  The curves crossing
-    a window about the ends close the loop; before, every curve was arranged (36 s, and
-    the 11-cable case of the same kind ran out of memory).  Against the grid of the
-    numeric point test, and the area of the exhaustive arrangement (12.186352159662915 m²,
-    36 s, not repeated here)."""
+@pytest.mark.parametrize("k, z, area, why", [
+    (2, 1.355933, 12.186352159662915, "the open ends were hidden"),
+    (3, 2.239895, 7.19813297657684, "the open ends were hidden"),
+    (5, 3.666881, 1.5654501833977632, "window"),
+    (5, 3.1273, 7.947240663513952, "window"),
+])
+def test_an_open_loop_of_a_sampled_10_cable_design_closes_on_few_curves(k, z, area, why, caplog):
+    """Sampled 10-cable designs where the lines miss a short arc and a loop stays open,
+    which until now made every curve (210) be arranged: 30-70 s per cross-section, and
+    in the 11-cable case of the kind (462 curves) more memory than the machine had.
+
+    "the open ends were hidden": the vertex polish treated an open loop's last and
+    first pieces as meeting and moved them together, so no open end was left to look
+    at.  "window": the loop's ends lie next to a post, where a hundred curves pass
+    within 0.1 m (every 6-set holding a cable whose length vanishes there); the curves
+    crossing a 1e-3 window about the ends close it.  Against the area of the exhaustive
+    arrangement (``area``, 30-70 s each, not repeated here) and the grid of the numeric
+    point test."""
     import logging
 
-    from cdpr_design import Robot
     from cdpr_design.section import trace_slice
     from test_trace import assert_grid, check_loops
 
-    robot, z = Robot(base=np.array(SAMPLED_10["base"], dtype=float), platform=np.array(SAMPLED_10["platform"])), 1.355933
+    robot = sampled_design(10, k)
     with caplog.at_level(logging.INFO, logger="cdpr_design.section.trace"):
         s = trace_slice(robot, z, prune=True)
     assert "did not settle" not in caplog.text
     check_loops(s)
-    assert s.area == pytest.approx(12.186352159662915, rel=1e-10)
-    assert any((1, 2, 3, 5, 7, 8) in a.combinations for lp in s.loops for a in lp.arcs)
+    assert s.area == pytest.approx(area, rel=1e-10)
     assert_grid(s, robot, z, None, n=150)
 
 

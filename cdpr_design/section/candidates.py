@@ -37,7 +37,7 @@ SIDE_OFFSET = 1e-7
 WINDOW = 0.05
 #: Half-sizes (local units) of the windows about a loop's open ends, tried in turn, in
 #: which every crossing curve becomes a candidate; and the lines per direction across each.
-NEAR_RADII, NEAR_LINES = (0.02, 0.08, 0.3), 9
+NEAR_RADII, NEAR_LINES = (1e-3, 1e-2, 0.05, 0.3), 9
 #: Circles (radii, local units) and directions on which each traced vertex is checked.
 VERTEX_RADII = (1e-6, 1e-4)
 VERTEX_DIRECTIONS = 16

@@ -1,0 +1,110 @@
+"""What a compare_cable_counts trial costs, per cable count, on designs drawn at random.
+
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/cable_count_trials.py [--m 10 11 12] [--designs 5]
+[--seed 0] [--limit 300]``
+
+Each design is drawn uniformly in every parameter of studies/compare_cable_counts.toml's
+space (those breaking its min_anchor_distance skipped, as a study scores them 0 at once)
+and evaluated as a trial is (:func:`cdpr_design.design.objective.evaluate_design`, the
+study's tolerance), in a child process stopped after ``--limit`` seconds.  Prints one line
+per trial (seconds, cross-sections, volume, fallbacks to every curve) and the median
+seconds per m.  Exit status 1 when a trial warns, fails or runs out of time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import multiprocessing
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from cdpr_design.design.config import StudyConfig  # noqa: E402
+from cdpr_design.design.objective import distance_violation, evaluate_design  # noqa: E402
+
+STUDY = ROOT / "studies" / "compare_cable_counts.toml"
+
+
+def sampled_params(m: int, n: int, seed: int = 0) -> list[dict]:
+    """The first ``n`` parameter sets of ``m`` cables drawn uniformly (``default_rng(seed)``)
+    that keep min_anchor_distance."""
+    config = StudyConfig.from_toml(STUDY)
+    design, rng, out = config.designs[m], np.random.default_rng(seed), []
+    while len(out) < n:
+        p = {q.name: int(rng.integers(len(q.choices))) if q.choices else float(rng.uniform(q.low, q.high))
+             for q in design.parameters}
+        if not distance_violation(design.robot(p), config.min_anchor_distance):
+            out.append(p)
+    return out
+
+
+def sampled_designs(m: int, n: int, seed: int = 0) -> list:
+    """The robots of :func:`sampled_params`."""
+    design = StudyConfig.from_toml(STUDY).designs[m]
+    return [design.robot(p, name=f"sampled m={m} #{k + 1}") for k, p in enumerate(sampled_params(m, n, seed))]
+
+
+class _Fallbacks(logging.Handler):
+    def __init__(self):
+        super().__init__(logging.INFO)
+        self.count = 0
+
+    def emit(self, record):
+        self.count += "fallback arrangement" in record.getMessage()
+
+
+def _trial(m: int, params: dict, out) -> None:
+    config = StudyConfig.from_toml(STUDY)
+    handler = _Fallbacks()
+    logger = logging.getLogger("cdpr_design.section.trace")
+    logger.addHandler(handler)
+    logger.setLevel(logging.INFO)
+    t0 = time.perf_counter()
+    outcome = evaluate_design(config, config.designs[m], params)
+    row = outcome.row
+    out.put(dict(seconds=time.perf_counter() - t0, volume=row["volume"], reason=row["reason"],
+                 warnings=row["warnings"], fallbacks=handler.count,
+                 slices=0 if outcome.slices is None else int(outcome.slices["z"].nunique())))
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--m", type=int, nargs="+", default=[10, 11, 12])
+    ap.add_argument("--designs", type=int, default=5)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--limit", type=float, default=300.0, help="seconds per trial")
+    args = ap.parse_args(argv)
+    bad = 0
+    for m in args.m:
+        seconds = []
+        for k, params in enumerate(sampled_params(m, args.designs, args.seed)):
+            queue = multiprocessing.Queue()
+            proc = multiprocessing.Process(target=_trial, args=(m, params, queue))
+            t0 = time.perf_counter()
+            proc.start()
+            proc.join(args.limit)
+            if proc.is_alive():
+                proc.kill()
+                proc.join()
+                got = dict(seconds=time.perf_counter() - t0, reason=f"not done after {args.limit:g} s")
+            else:
+                got = queue.get() if not queue.empty() else dict(seconds=time.perf_counter() - t0,
+                                                                   reason=f"exit code {proc.exitcode}")
+            seconds.append(got["seconds"])
+            bad += bool(got.get("warnings")) or got["reason"].startswith(("evaluation failed", "not done", "exit"))
+            print(json.dumps(dict(m=m, design=k + 1, **{key: (round(v, 3) if isinstance(v, float) else v)
+                                                         for key, v in got.items()})), flush=True)
+        print(f"m = {m}: median {np.median(seconds):.2f} s per trial over {len(seconds)} designs "
+              f"(min {min(seconds):.2f}, max {max(seconds):.2f})", flush=True)
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
