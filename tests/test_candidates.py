@@ -107,6 +107,7 @@ def sampled_design(m: int, k: int):
     (3, 2.239895, 7.19813297657684, "the open ends were hidden"),
     (5, 3.666881, 1.5654501833977632, "window"),
     (5, 3.1273, 7.947240663513952, "window"),
+    (1, 3.4049564223025666, 15.535964487922115, "double root"),
 ])
 def test_an_open_loop_of_a_sampled_10_cable_design_closes_on_few_curves(k, z, area, why, caplog):
     """Sampled 10-cable designs where the lines miss a short arc and a loop stays open,
@@ -119,7 +120,10 @@ def test_an_open_loop_of_a_sampled_10_cable_design_closes_on_few_curves(k, z, ar
     within 0.1 m (every 6-set holding a cable whose length vanishes there); the curves
     crossing a 1e-3 window about the ends close it.  Against the area of the exhaustive
     arrangement (``area``, 30-70 s each, not repeated here) and the grid of the numeric
-    point test."""
+    point test.  "double root": a curve's vertical tangent sits on a slab boundary,
+    and the roots there (a double root polished off by 2e-3) left the two branch ends
+    apart: 17 pieces dangled, every curve arranged or not
+    (tests/test_kernels.py::test_a_double_root_stays_where_the_closed_form_puts_it)."""
     import logging
 
     from cdpr_design.section import trace_slice

@@ -126,6 +126,29 @@ def test_compiled_roots_equal_numpy(d, monkeypatch):
     np.testing.assert_allclose(got[ok], want[ok], rtol=0, atol=1e-11 * (1 + np.abs(want[ok])).max())
 
 
+@pytest.mark.parametrize("compiled", [True, False])
+def test_a_double_root_stays_where_the_closed_form_puts_it(compiled, monkeypatch):
+    """The cubic of a curve at its vertical tangent (a sampled 10-cable design at
+    z = 3.40496, where 17 boundary pieces dangled even with every curve arranged):
+    Cardano gives the double root to rounding, where f' is rounding too, and a Newton
+    step of f / f' threw it 9e-3 away (the next steps crept back to 2e-3).  A step is
+    now taken only where it lowers |f|.  Against numpy's companion-matrix roots, and
+    random double roots (x - r)^2 (x - s) and (x - r)^2."""
+    monkeypatch.setattr(kernels, "COMPILED", compiled)
+    a = np.array([-0.014955441732744948, 0.19540503491970837, 0.9505834396316798, 1.0])
+    got = np.sort_complex(poly.roots_from_coefficients(a[None], 3)[0])
+    want = np.sort_complex(np.roots(a[::-1]))
+    np.testing.assert_allclose(got, want, atol=1e-7)
+    rng = np.random.default_rng(5)
+    r, t = rng.uniform(-1, 1, size=(2, 2000))
+    cubic = np.column_stack([-r * r * t, r * r + 2 * r * t, -(2 * r + t), np.ones_like(r)])
+    quadratic = np.column_stack([r * r, -2 * r, np.ones_like(r)])
+    for coeffs, d, roots in ((cubic, 3, np.column_stack([r, r, t])), (quadratic, 2, np.column_stack([r, r]))):
+        got = np.sort(poly.roots_from_coefficients(coeffs, d).real, axis=1)
+        # a double root is known to sqrt(rounding): 1e-7 of the coefficients' size
+        np.testing.assert_allclose(got, np.sort(roots, axis=1), atol=1e-7)
+
+
 @pytest.mark.parametrize("n", [2, 4, 6, 9])
 def test_compiled_chebyshev_roots_equal_numpy(n, monkeypatch):
     """Aberth–Ehrlich on random Chebyshev series of degree n (the resultants' degrees),

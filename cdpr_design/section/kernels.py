@@ -238,7 +238,8 @@ def refine_line(C, phi, s0, iters):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _newton_monic(r, monic, d):
-    """Two Newton steps on a complex root r of the monic polynomial x^d + sum monic[j] x^j."""
+    """Two Newton steps on a complex root r of the monic polynomial x^d + sum monic[j] x^j,
+    each taken only where it lowers |value| (at a double root the derivative is rounding)."""
     for _ in range(2):
         val = 0j
         der = 0j
@@ -248,7 +249,12 @@ def _newton_monic(r, monic, d):
             val = val * r + coef
         step = val / der if der != 0 else 0j
         if np.isfinite(step.real) and np.isfinite(step.imag) and abs(step) < 1e-2 * (1 + abs(r)):
-            r = r - step
+            x = r - step
+            after = 0j
+            for j in range(d, -1, -1):
+                after = after * x + (1.0 if j == d else monic[j])
+            if abs(after) < abs(val):
+                r = x
     return r
 
 
@@ -291,7 +297,9 @@ def roots(a, d):
                 df = (3 * x + 2 * b) * x + c
                 step = f / df if df != 0 else 0.0
                 if np.isfinite(step) and abs(step) < 1e-2 * (1 + abs(x)):
-                    x = x - step
+                    y = x - step
+                    if abs(((y + b) * y + c) * y + e) < abs(f):
+                        x = y
             big = abs(x) > 1e-300
             qq = -e / x if big else 0.0
             pp = (qq - c) / x if big else b

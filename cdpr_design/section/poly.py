@@ -291,11 +291,13 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
             realish = np.abs(r3.imag) <= 1e-6 * (1 + np.abs(r3.real))
             pick = np.argmax(np.where(realish, np.abs(r3.real), -1.0), axis=-1)
             x = np.take_along_axis(r3.real, pick[..., None], axis=-1)[..., 0]
-            for _ in range(3):
+            for _ in range(3):  # a step is taken only where it lowers |f|: at a double root f' is rounding
                 f = ((x + b) * x + c) * x + e
                 df = (3 * x + 2 * b) * x + c
                 step = np.where(df != 0, f / np.where(df != 0, df, 1), 0.0)
-                x = np.where(np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(x))), x - step, x)
+                y = x - step
+                better = np.abs(((y + b) * y + c) * y + e) < np.abs(f)
+                x = np.where(np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(x))) & better, y, x)
             big = np.abs(x) > 1e-300
             qq = np.where(big, -e / np.where(big, x, 1), 0.0)  # x^2 + pp x + qq
             pp = np.where(big, (qq - c) / np.where(big, x, 1), b)
@@ -306,7 +308,7 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
             return r
         else:
             raise ValueError(f"degree {d} > 3")
-        for _ in range(2):
+        for _ in range(2):  # each step taken only where it lowers |value|
             val = np.zeros_like(r)
             der = np.zeros_like(r)
             for j in range(d, -1, -1):
@@ -314,5 +316,10 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
                 der = der * r + val
                 val = val * r + coef
             step = np.where(der != 0, val / np.where(der != 0, der, 1), 0.0)
-            r = np.where(np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(r))), r - step, r)
+            x = r - step
+            after = np.zeros_like(r)
+            for j in range(d, -1, -1):
+                after = after * x + (1.0 if j == d else monic[..., j][..., None])
+            ok = np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(r))) & (np.abs(after) < np.abs(val))
+            r = np.where(ok, x, r)
     return r
