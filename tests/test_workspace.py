@@ -663,3 +663,28 @@ def test_trapezoid_gaps_never_span_a_jump():
         for z in edges[(edges > a) & (edges < b)]:
             chord = area(a) + (area(b) - area(a)) * (z - a) / (b - a)
             assert np.all(np.abs(area(z) - chord) * (b - a) <= 1e-3)
+
+
+def test_the_quadrature_honours_tol_across_kinks_of_the_second_derivative():
+    """A(z) = 1 + sum_k c_k max(0, z - z_k)^2 on [0, 1] (exact integral in closed form):
+    each z_k is where a curve starts cutting a corner, A'' jumps by 2 c_k there (two of
+    them 1e-4 apart).  With the kinks named (``kind``: how many z_k lie below z), the
+    segments across them count twice their Simpson difference: the estimated error
+    bounds the true one at every tol and stays within it (here the true error is 1/10 to
+    1/50 of the estimate, against 1/2 to 1/5 with Richardson's 1/15 across the kinks)."""
+    from cdpr_design.workspace.quadrature import simpson
+
+    kinks = np.array([0.1234, 0.3141, 0.3142, 0.5772, 0.8660])
+    c = np.array([3.0, -5.0, 4.0, 2.5, -1.5])
+    exact = 1.0 + float(np.sum(c * (1 - kinks) ** 3 / 3))
+
+    class Nothing:
+        def get(self, tasks):
+            return []
+
+    def area(z):
+        return np.array([1.0 + float(np.sum(c * np.maximum(0.0, z - kinks) ** 2))])
+
+    for tol in (1e-4, 1e-6, 1e-8):
+        total, err, _ = simpson(Nothing(), [0], [(0.0, 1.0)], tol, area, kind=lambda z: int(np.sum(z > kinks)))
+        assert abs(total[0] - exact) <= err[0] <= 2 * tol * abs(exact), (tol, total[0] - exact, err[0])

@@ -10,13 +10,17 @@ Each orientation's own workspace is traced only when its volume is asked for.
   the convex hull of the points ``A_i - R b_i``), then bisection on emptiness at every
   empty/non-empty transition, to ``tol`` times that height.
 * A(z) is analytic only while the cross-section keeps its combinatorial type
-  (:mod:`.events`): where the type changes it has kinks, square-root points or jumps,
-  which fool a quadrature's error estimate (IPAnema 2 rolled 5° came out 3 % too
-  large).  Every change of type between the scan levels, and later between quadrature
-  nodes, is bracketed by bisection (to ``tol`` times the height, or until the change of
-  area across it times its width is small), and the quadrature does not cross a
-  bracket: it takes the trapezoid across (also across narrow pieces between brackets
-  where the area barely changes).
+  (:mod:`.events`).  Where its topology changes (loops appear, vanish, merge or split,
+  a hole opens) A(z) has square-root points or slope jumps, which fool a quadrature's
+  error estimate (IPAnema 2 rolled 5° came out 3 % too large): every such change between
+  the scan levels, and later between quadrature nodes, is bracketed by bisection (to
+  ``tol`` times the height, or until the change of area across it times its width is
+  small), and the quadrature does not cross a bracket: it takes the trapezoid across
+  (also across narrow pieces between brackets where the area barely changes).  A change
+  of arcs alone (a curve cuts a corner) only makes A'' jump: the quadrature integrates
+  across it, its segments there counted with an error estimate that assumes no
+  smoothness.  With many cables the arcs change every few centimetres (a sampled
+  10-cable design: 68 changes, 612 cross-sections when each was bracketed; 178 now).
 * The volume is ``∫ A(z) dz`` by adaptive Simpson quadrature with Richardson
   correction (:mod:`.quadrature`) on the pieces between those brackets, refined where
   the error estimate is largest until the estimated error is below ``tol`` times the
@@ -38,7 +42,7 @@ from ..section import trace_slice
 from ..section.trace import PRUNE_FROM_M
 from ..section.minors import face_heights
 from .descriptors import mean_margin, task_box_fit, topology
-from .events import checked_z_range, join, merge, ranges as z_ranges, resolve, signature
+from .events import checked_z_range, join, merge, ranges as z_ranges, resolve, signature, topological_type
 from .quadrature import simpson
 from .records import SliceRecord, Workspace, geometry, record
 
@@ -191,8 +195,11 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
 
         # the type and area of each traced cross-section (the set has changes of its
         # own: it can be empty where no orientation is, and its arcs change owner)
-        probes = [lambda zs, j=j: [None if r.dangling else (signature(r), r.area) for r in slicer.get([(j, z) for z in zs])]
-                  for j in ids]
+        probes = [lambda zs, j=j: [None if r.dangling else (topological_type(r), r.area)
+                                   for r in slicer.get([(j, z) for z in zs])] for j in ids]
+
+        def kind(z):  # the arcs of every driving cross-section: where they change, A'' jumps
+            return tuple(signature(r) for r in slicer.get([(j, z) for j in ids]))
         known = [{z: got for z, got in zip(levels, probe(levels)) if got is not None} for probe in probes]
         brackets = [[] for _ in probes]
         # what a gap may cost: a fraction of tol times the volume the scan sees
@@ -236,7 +243,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
                     np.all(np.abs(integrand(b) - integrand(a))[:q] * (b - a) <= jump_of)]
             pieces = [p for p in pieces if p not in flat]
             gaps = join(gaps, flat, lambda z: integrand(z)[:q], jump_of)
-            total, err, nodes = simpson(slicer, ids, pieces, tol, integrand, drive=q) if pieces else \
+            total, err, nodes = simpson(slicer, ids, pieces, tol, integrand, drive=q, kind=kind) if pieces else \
                 (np.zeros(q + 3), np.zeros(q + 3), [])
             for a, b in gaps:  # the trapezoid, for each integrand over its own non-empty part
                 for k, (lo_k, hi_k) in _clipped(a, b, ranges, q):

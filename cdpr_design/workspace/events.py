@@ -14,7 +14,7 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["signature", "loop_type", "resolve", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
+__all__ = ["signature", "topological_type", "loop_type", "resolve", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
 
 #: Where a bracket is split (fractions of it), in turn while the tracer fails there.
 SPLITS = (0.5, 0.381966, 0.618034, 0.25, 0.75)
@@ -35,10 +35,22 @@ def signature(rec: SliceRecord) -> tuple:
     """Combinatorial type of a cross-section: per loop, whether a hole and its arcs' 6-sets.
 
     ``()`` when empty.  Between two heights of one type, A(z) is analytic (its corners
-    are intersections of the same curves); the quadrature does not integrate across a
-    change of type.
+    are intersections of the same curves).
     """
     return tuple(sorted(loop_type(hole, combos) for _, hole, combos in rec.loops))
+
+
+def topological_type(rec: SliceRecord) -> tuple:
+    """Topological type of a cross-section: per loop, whether it is a hole; ``()`` when empty.
+
+    Where it changes (loops appear, vanish, merge or split, a hole opens), A(z) has
+    square-root points or jumps of slope: the quadrature does not integrate across.
+    A change of arcs alone (a curve cuts a corner, an arc shrinks away) cuts or adds a
+    region of area O(dz²): A keeps its slope and only A'' jumps, which the quadrature
+    integrates across with an error estimate that does not assume smoothness
+    (:func:`~.quadrature.simpson`'s ``kind``).
+    """
+    return tuple(sorted(hole for _, hole, _ in rec.loops))
 
 
 def loop_type(hole: bool, combos) -> tuple:

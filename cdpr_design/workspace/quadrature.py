@@ -16,7 +16,7 @@ MAX_LEVEL = 30
 MAX_EVALUATIONS = 4000
 
 
-def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int | None = None) -> tuple:
+def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int | None = None, kind=None) -> tuple:
     """Adaptive Simpson with Richardson correction of a vector integrand over z pieces.
 
     Each piece [a, b] is mapped by ``z = a + (b - a)(1 - cos(π t))/2``, t in [0, 1],
@@ -24,7 +24,11 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
     face appears or the workspace closes).  The cross-sections ``ids`` (orientation
     ids, -1 the set) of each new node are traced in one batch by ``slicer``, then
     ``integrand(z) -> (q,)`` reads them; its first ``drive`` components (default all) drive the refinement, the
-    others (moments) are integrated on the same nodes.  Returns (integral (q,), error
+    others (moments) are integrated on the same nodes.  ``kind(z)``, when given, is the
+    cross-sections' combinatorial type: a segment whose nodes differ in it holds a kink
+    of A'' (jumps of A or A' end pieces), where Richardson's 1/15 assumes a smoothness
+    that is not there; such a segment counts twice the difference of its two Simpson
+    values as its error and contributes the finer value.  Returns (integral (q,), error
     estimate (q,), z nodes).
     """
     def zt(piece, t):
@@ -53,12 +57,20 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
 
     need([k for s in segs for k in points(s)])
 
+    def smooth(seg):
+        if kind is None:
+            return True
+        kinds = [kind(zt(pieces[p], t)) for p, t in points(seg)]
+        return all(k == kinds[0] for k in kinds[1:])
+
     def estimate(seg):
         f0, f1, f2, f3, f4 = (cache[k] for k in points(seg))
         h = seg[2] - seg[1]
         s1 = h / 6 * (f0 + 4 * f2 + f4)
         s2 = h / 12 * (f0 + 4 * f1 + 2 * f2 + 4 * f3 + f4)
-        return s2 + (s2 - s1) / 15, np.abs(s2 - s1) / 15
+        if smooth(seg):
+            return s2 + (s2 - s1) / 15, np.abs(s2 - s1) / 15
+        return s2, 2 * np.abs(s2 - s1)
 
     while True:
         est = {s: estimate(s) for s in segs}
