@@ -55,7 +55,9 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     corner: :func:`_plain_vertices`) and beside the points where a traced arc stops
     having the WCW on exactly one side (a missed curve crosses it there:
     :func:`_misplaced`); when a loop stays open and the lines add nothing, every curve
-    through its open ends (the missing arc starts there: :func:`_through`).  It is
+    through its open ends (the missing arc starts there: :func:`_through`), then every
+    curve crossing windows of growing size about them (``NEAR_RADII``: next to a post a
+    hundred curves meet, and the missing arc may start a little away: :func:`_crossing`).  It is
     complete when a round adds no candidate and every loop closes.  Otherwise (a round
     adds nothing while a loop stays open, or after ``PRUNE_ROUNDS``) it returns
     ``fallback(keep)``, by default the exhaustive arrangement.
