@@ -36,6 +36,7 @@ import numpy as np
 
 from .orientations import orientation_set
 from .section import trace_slice
+from .section.trace import PRUNE_FROM_M
 
 __all__ = ["AreaGradient", "VolumeGradient", "area_gradient", "volume_gradient", "design_gradient"]
 
@@ -148,7 +149,7 @@ def area_gradient(robot, z: float, rotations=None, *, slices=None, prune: bool |
     """
     Rs = orientation_set(rotations)
     if slices is None:
-        prune = robot.m >= 10 if prune is None else prune
+        prune = robot.m >= PRUNE_FROM_M if prune is None else prune
         slices = [trace_slice(robot, z, R, prune=prune) for R in Rs]
     m = robot.m
     gA, gB = np.zeros((m, 3)), np.zeros((m, 3))

@@ -210,13 +210,14 @@ def _importances(d: ReportData, figures) -> str:
 def _fig2(d: ReportData, figures) -> str:
     """The Fig. 2 arrangement of the best design at mid-height (one exact cross-section, traced now)."""
     from ..section import trace_slice
+    from ..section.trace import PRUNE_FROM_M
 
     x = d.best
     if x is None or x.robot is None or x.row["z_min"] is None or not np.isfinite(x.row["z_min"]):
         return '<p class="note">No feasible best design: no cross-section to draw.</p>'
     z = (x.row["z_min"] + x.row["z_max"]) / 2
     R = x.rotations[0]
-    sl = trace_slice(x.robot, z, R, prune=x.robot.m >= 10)
+    sl = trace_slice(x.robot, z, R, prune=x.robot.m >= PRUNE_FROM_M)
     title = f"best design, z = {z:.4g} m, orientation {_rpy_text(d.orientations_rpy[0])}°: area {sl.area:.6g} m²"
     return _img(figures.png_bytes(figures.slice_figure(sl, title)), "cross-section arrangement",
                 "The seed paper's Fig. 2 for the best design at mid-height: every curve det W_S = 0 of six cables "
@@ -277,10 +278,11 @@ def _limits(d: ReportData, figures) -> str:
     if x is not None and x.robot is not None and x.row["z_min"] is not None and np.isfinite(x.row["z_min"]):
         from ..limits.section import limit_section
         from ..section import trace_slice
+        from ..section.trace import PRUNE_FROM_M
         from .limits_figure import draw_limited_section
 
         z = (x.row["z_min"] + x.row["z_max"]) / 2
-        sl = trace_slice(x.robot, z, x.rotations[0], prune=x.robot.m >= 10)
+        sl = trace_slice(x.robot, z, x.rotations[0], prune=x.robot.m >= PRUNE_FROM_M)
         ls = limit_section(x.robot, sl, radius=c.cable_radius, lengths=c.lengths, home=c.home)
         fig, ax = figures._plt().subplots(figsize=(6.4, 5.6))
         draw_limited_section(ax, sl, ls, title=f"best design at z = {z:.4g} m: interference-free area "

@@ -33,9 +33,13 @@ ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
 VERTICAL_MARGIN = 1e-3
 #: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
 AREA_RESOLUTION = 1e-11
-#: Cable counts from which one orientation's own boundary, traced to seed a small set
-#: cross-section, is itself traced from candidate curves.
-PRUNE_FROM_M = 10
+#: Cable counts from which a small cross-section (and one orientation's own boundary,
+#: traced to seed a small set cross-section) is traced from candidate curves too; below,
+#: every curve, while that is cheap (lines can miss a small island whole).
+SMALL_PRUNED_FROM_M = 10
+#: Cable counts from which the evaluators trace from candidate curves by default (a
+#: sampled 9-cable volume at tol 1e-3: 59 s against 242 s with every curve).
+PRUNE_FROM_M = 9
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
 BOUNDS_MARGIN = 0.05
 #: Margin of an orientation's own cross-section's box, as a fraction of its size, when
@@ -283,7 +287,7 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
                                            owners)
             box_area = (urange[1] - urange[0]) * (float(corners[:, 1].max()) - float(corners[:, 1].min()))
             small = sum(abs(lp.green) for lp in result[3]) < SMALL * box_area
-            if small and len(Rs) == 1 and robot.m < PRUNE_FROM_M:
+            if small and len(Rs) == 1 and robot.m < SMALL_PRUNED_FROM_M:
                 # a small cross-section (the ends of the z-extent), where lines can miss a piece
                 # whole: every curve, while that is cheap
                 result = arrange_kept(np.ones(len(candidates), dtype=bool))
@@ -335,10 +339,10 @@ def _live(fits) -> list:
 
 def _own(robot, z: float, R, j: int, box) -> tuple:
     """Orientation ``j``'s own cross-section at ``R``, traced in ``box`` (every curve
-    below ``PRUNE_FROM_M`` cables: candidate lines can miss a small island whole): the
-    box of it (:func:`_box_of`, None when empty) and its boundary's curves
+    below ``SMALL_PRUNED_FROM_M`` cables: candidate lines can miss a small island whole):
+    the box of it (:func:`_box_of`, None when empty) and its boundary's curves
     {(j, 0-based 6-set)}."""
-    loops = trace_slice(robot, z, R, box, prune=robot.m >= PRUNE_FROM_M).loops
+    loops = trace_slice(robot, z, R, box, prune=robot.m >= SMALL_PRUNED_FROM_M).loops
     if not loops:
         return None, set()
     return _box_of(loops, box), {(j, tuple(i - 1 for i in S)) for lp in loops for a in lp.arcs for S in a.combinations}
