@@ -76,7 +76,8 @@ def _trial(m: int, params: dict, out) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--m", type=int, nargs="+", default=[10, 11, 12])
+    ap.add_argument("--m", type=int, nargs="+", default=[10, 11, 12],
+                    choices=StudyConfig.from_toml(STUDY).cable_counts)
     ap.add_argument("--designs", type=int, default=5)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--limit", type=float, default=300.0, help="seconds per trial")

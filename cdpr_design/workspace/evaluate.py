@@ -198,8 +198,12 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         probes = [lambda zs, j=j: [None if r.dangling else (topological_type(r), r.area)
                                    for r in slicer.get([(j, z) for z in zs])] for j in ids]
 
+        kinds: dict[float, tuple] = {}
+
         def kind(z):  # the arcs of every driving cross-section: where they change, A'' jumps
-            return tuple(signature(r) for r in slicer.get([(j, z) for j in ids]))
+            if z not in kinds:
+                kinds[z] = tuple(signature(r) for r in slicer.get([(j, z) for j in ids]))
+            return kinds[z]
         known = [{z: got for z, got in zip(levels, probe(levels)) if got is not None} for probe in probes]
         brackets = [[] for _ in probes]
         # what a gap may cost: a fraction of tol times the volume the scan sees
