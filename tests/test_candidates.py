@@ -42,6 +42,11 @@ KNOWN = {
     # split by rounding, are joined again (loops._balance); at the joined vertex the
     # nearly coincident arcs leave in directions the clockwise rule cannot tell apart
     ("IPAnema 2 IROS_CASPR_2016", 4.749999999622814): 3e-11,
+    # 1e-9 and 2.4e-9 m below MACARM's face at 2.39 m: the rectangle's bottom edge is
+    # carried by curves 1e-9 apart, and which of them the lines see depends on rounding
+    # (they appeared when the line roots' coefficients were summed in a fixed order)
+    ("MACARM (WireX)", 2.3899999989999996): 5e-10,
+    ("MACARM (WireX)", 2.3899999976099995): 1.1e-09,
 }
 
 

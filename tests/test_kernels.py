@@ -108,6 +108,93 @@ def test_incremental_line_test_equals_the_test_at_every_middle(name, edit):
     np.testing.assert_array_equal(ref.along_lines(pts, first, oo, ss), want)
 
 
+def _numpy_roots_on_lines(C, lines, transpose, box, window):
+    """(line, curve, w) of every real root (|imag| < 1e-7) in the box (pad 1e-9) and window, by numpy.roots
+    on each line's restriction evaluated with numpy.polyval (no code of the tracer's)."""
+    out = []
+    for k, x in enumerate(lines):
+        for c in range(len(C)):
+            A = C[c].T if transpose else C[c]
+            a = np.array([np.polyval(A[::-1, j], x) for j in range(4)])
+            nz = np.flatnonzero(np.abs(a) > 1e-12 * np.abs(C[c]).max())
+            if not nz.size or nz.max() == 0:
+                continue
+            for r in np.roots(a[: nz.max() + 1][::-1]):
+                p = np.array([[r.real, x]] if transpose else [[x, r.real]])
+                if abs(r.imag) < 1e-7 and box(p, 1e-9)[0] and window[k, 0] <= r.real <= window[k, 1]:
+                    out.append((k, c, r.real))
+    return sorted(out)
+
+
+@pytest.mark.parametrize("name", ["SEGESTA, identity", "perturbed m = 12"])
+def test_compiled_line_roots_equal_numpy_and_numpy_roots(name, monkeypatch):
+    """The candidate lines' roots: the compiled pass (which skips a curve on a line where
+    it proves no root is near) returns what the numpy path returns, and both what
+    numpy.roots finds, on a turned box, across it, with windows, and on lines that
+    miss it."""
+    from cdpr_design.section.arrangement import Box, line_roots
+
+    _, _, _, fast, _ = _plane(name)
+    C = fast.C[0][fast.sign[0] != 0]
+    turn = np.array([[np.cos(0.3), -np.sin(0.3)], [np.sin(0.3), np.cos(0.3)]])
+    box = Box(np.array([[-0.9, -0.8], [0.9, -0.8], [0.9, 0.8], [-0.9, 0.8]]) @ turn.T)
+    lines = np.r_[np.linspace(-1.3, 1.3, 23), 1.45]
+    rng = np.random.default_rng(2)
+    for transpose in (False, True):
+        for window in (None, np.sort(rng.uniform(-1, 1, (len(lines), 2)), axis=1)):
+            got = {}
+            for compiled in (True, False):
+                monkeypatch.setattr(kernels, "COMPILED", compiled)
+                got[compiled] = line_roots(C, lines, transpose, box, window)
+            for a, b in zip(got[True][:2], got[False][:2]):
+                np.testing.assert_array_equal(a, b)
+            np.testing.assert_allclose(got[True][2], got[False][2], rtol=0, atol=1e-12)
+            s, c, w = got[True]
+            assert np.all(np.diff(s) >= 0) and np.all(np.diff(w)[np.diff(s) == 0] >= 0)  # by line, then w
+            full = np.tile([-np.inf, np.inf], (len(lines), 1)) if window is None else window
+            want = _numpy_roots_on_lines(C[:60], lines, transpose, box, full)
+            mine = sorted((k, j, x) for k, j, x in zip(s, c, w) if j < 60)
+            assert [(k, j) for k, j, _ in mine] == [(k, j) for k, j, _ in want]
+            np.testing.assert_allclose([x for *_, x in mine], [x for *_, x in want], atol=1e-9)
+
+
+def test_a_curve_is_skipped_on_a_segment_only_without_a_root_near_it():
+    """kernels._root_free against numpy.roots on random cubics, many with a root (or a
+    complex pair) near the segment's ends: never True with a root within reach."""
+    rng = np.random.default_rng(11)
+    lo, hi, reach = -0.7, 0.9, 1e-6
+    skipped = 0
+    for k in range(20000):
+        r = rng.uniform(-1.5, 1.5, 3)
+        if k % 3 == 0:
+            r[0] = rng.choice([lo, hi]) + rng.normal(0, 1e-5)
+        roots = r.astype(complex)
+        if k % 4 == 0:  # a complex pair, some just off the real axis
+            roots[1:] = r[1] + np.array([1j, -1j]) * 10.0 ** rng.uniform(-9, 0)
+        a = np.real(np.poly(roots))[::-1] * rng.uniform(0.1, 10)
+        free = kernels._root_free(np.ascontiguousarray(a), lo, hi, reach)
+        near = [z for z in roots if abs(z.imag) <= reach and lo - reach <= z.real <= hi + reach]
+        assert not (free and near), (a, roots)
+        skipped += free
+    assert skipped > 2000  # it does skip
+
+
+def test_a_turned_fit_equals_the_fit_in_the_turned_frame():
+    """trace._turned (the coefficients rotated) against curve_coefficients refitted in the
+    turned frame: the sweep tries further angles without fitting again."""
+    from cdpr_design.section.trace import _turned
+
+    robot, Rs, frame, _, _ = _plane("perturbed m = 12")
+    fit = curve_coefficients(robot, Rs[0], frame)
+    for angle in (0.2903, 0.6151, 0.1337):
+        other = SliceFrame(centre=frame.centre, scale=frame.scale, angle=angle, z=frame.z)
+        want = curve_coefficients(robot, Rs[0], other)
+        got = _turned(fit, angle - frame.angle)
+        np.testing.assert_allclose(got[1], want[1], rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(got[4], want[4])
+        np.testing.assert_array_equal(got[2], want[2])
+
+
 @pytest.mark.parametrize("d", [1, 2, 3])
 def test_compiled_roots_equal_numpy(d, monkeypatch):
     rng = np.random.default_rng(d)
@@ -147,6 +234,33 @@ def test_a_double_root_stays_where_the_closed_form_puts_it(compiled, monkeypatch
         got = np.sort(poly.roots_from_coefficients(coeffs, d).real, axis=1)
         # a double root is known to sqrt(rounding): 1e-7 of the coefficients' size
         np.testing.assert_allclose(got, np.sort(roots, axis=1), atol=1e-7)
+
+
+@pytest.mark.parametrize("compiled", [True, False])
+def test_a_small_real_root_beside_a_complex_pair_leaves_the_pair_complex(compiled, monkeypatch):
+    """SEGESTA's curve 35 on the line u = 0 of a turned box: 0.0385 w^3 + w - 2.3e-17, a
+    real root at 2.3e-17 and a pair at +-5.1i.  Dividing by the tiny root (backward
+    deflation) turned the pair into fake real roots at 0.17 and 152; a real root of 0
+    left the quadratic x^2 + b x.  Now the quadratic comes from the top when the real
+    root is the smaller.  Against numpy's companion-matrix roots, with random cubics of
+    a tiny or zero real root and a complex pair, and random cubics with three real roots."""
+    monkeypatch.setattr(kernels, "COMPILED", compiled)
+    rng = np.random.default_rng(8)
+    n = 3000
+    small = rng.choice([0.0, 1.0], n) * 10.0 ** rng.uniform(-18, -3, n) * rng.choice([-1, 1], n)
+    centre, spread = rng.uniform(-2, 2, n), 10.0 ** rng.uniform(-2, 1, n)
+    cases = [np.column_stack([small, centre + 1j * spread, centre - 1j * spread]),
+             rng.uniform(-3, 3, (n, 3)).astype(complex)]
+    for roots in cases:
+        a = np.array([np.real(np.poly(r))[::-1] for r in roots]) * rng.uniform(0.01, 30, (n, 1))
+        got = np.sort_complex(poly.roots_from_coefficients(a, 3))
+        want = np.sort_complex(np.array([np.roots(row[::-1]) for row in a]))
+        scale = 1 + np.abs(roots).max(axis=1, keepdims=True)
+        np.testing.assert_allclose(got.real, want.real, atol=1e-9 * scale.max(), rtol=0)
+        np.testing.assert_allclose(np.abs(got.imag), np.abs(want.imag), atol=1e-9 * scale.max(), rtol=0)
+    a = np.array([[-2.32854224e-17, 1.0, 0.0, 3.84588827e-02]])
+    r = poly.roots_from_coefficients(a, 3)[0]
+    assert np.sum(np.abs(r.imag) < 1e-7) == 1
 
 
 @pytest.mark.parametrize("n", [2, 4, 6, 9])

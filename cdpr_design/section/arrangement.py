@@ -24,12 +24,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import poly
+from . import kernels, poly
 from .intersect import MERGE_TOL, intersect_pairs, merge_points
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Sweep", "prune_components", "special_points", "slab_boundaries", "sweep", "boundary_runs"]
+__all__ = ["Box", "Sweep", "line_roots", "prune_components", "special_points", "slab_boundaries", "sweep", "boundary_runs"]
 
 #: Roots with |imag| below this (local units) are real at a slab's middle.
 REAL_TOL = 1e-7
@@ -281,8 +281,6 @@ def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=Non
         s, c, w = line_roots(Call, lines, transpose, inside_box, window)
         if not len(s):
             continue
-        order = np.lexsort((w, s))
-        s, c, w = s[order], c[order], w[order]
         lo = np.flatnonzero(s[1:] == s[:-1])
         mw = (w[lo] + w[lo + 1]) / 2
         mid = np.column_stack([mw, lines[s[lo]]] if transpose else [lines[s[lo]], mw])
@@ -308,27 +306,60 @@ def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=Non
     return keep
 
 
-def line_roots(C, lines, transpose: bool, inside_box, window=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def line_roots(C, lines, transpose: bool, inside_box: "Box", window=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The real roots of the components ``C`` (n, 4, 4) on the lines u = lines[k] (v =
-    lines[k] when ``transpose``) in the box, and in ``window`` ((k, 2) bounds on the
-    other coordinate) when given: line index, component index and the other coordinate."""
+    lines[k] when ``transpose``) in the box (pad 1e-9), and in ``window`` ((k, 2) bounds
+    on the other coordinate) when given: line index, component index and the other
+    coordinate, sorted by line, then by that coordinate (ties by degree, then component)."""
     C = np.swapaxes(C, 1, 2) if transpose else C  # roots in u at fixed v
     deg = poly.degrees_in_v(C, 1e-12)
-    Um = poly.powers(lines)
+    lines = np.asarray(lines, dtype=float)
+    if window is None:
+        window = np.tile([-np.inf, np.inf], (len(lines), 1))
+    if kernels.COMPILED:
+        return kernels.line_roots(np.ascontiguousarray(C, dtype=float), deg.astype(np.int64),
+                                  np.ascontiguousarray(lines), bool(transpose),
+                                  inside_box.normals, inside_box.offsets, inside_box.floor(1e-9),
+                                  np.ascontiguousarray(window[:, 0], dtype=float),
+                                  np.ascontiguousarray(window[:, 1], dtype=float), REAL_TOL)
+    x = lines[:, None]
     parts = []
     for d in np.unique(deg[deg >= 1]):
         cs = np.flatnonzero(deg == d)
-        r = poly.roots_from_coefficients(np.einsum("cij,si->csj", C[cs], Um), int(d))
+        Cd = C[cs][:, None, :, :]  # (nc, 1, 4 [i], 4 [j]); the sum over i in a fixed order
+        coef = Cd[..., 0, :] + Cd[..., 1, :] * x + Cd[..., 2, :] * (x * x) + Cd[..., 3, :] * (x * x * x)
+        r = poly.roots_from_coefficients(coef, int(d))
         ci, s_idx, r_idx = np.nonzero(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL))
         w = r[ci, s_idx, r_idx].real
         pts = np.column_stack([w, lines[s_idx]] if transpose else [lines[s_idx], w])
-        ok = inside_box(pts, 1e-9)
-        if window is not None:
-            ok &= (w >= window[s_idx, 0]) & (w <= window[s_idx, 1])
+        ok = inside_box(pts, 1e-9) & (w >= window[s_idx, 0]) & (w <= window[s_idx, 1])
         parts.append((s_idx[ok], cs[ci[ok]], w[ok]))
     if not parts:
         return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp), np.zeros(0)
-    return tuple(np.concatenate(x) for x in zip(*parts))
+    s, c, w = (np.concatenate(x) for x in zip(*parts))
+    order = np.lexsort((w, s))
+    return s[order], c[order], w[order]
+
+
+class Box:
+    """The traced box in local coordinates, a rectangle given by its corners (4, 2),
+    counter-clockwise: ``box(pts, pad)`` tells which points (n, 2) lie in it grown by
+    ``pad`` (local units; negative shrinks it)."""
+
+    def __init__(self, corners):
+        corners = np.asarray(corners, dtype=float)
+        edges = np.roll(corners, -1, axis=0) - corners
+        self.normals = np.ascontiguousarray(np.column_stack([-edges[:, 1], edges[:, 0]]))  # inward (left) normals
+        self.offsets = np.einsum("kj,kj->k", self.normals, corners)
+        self._length = np.hypot(self.normals[:, 0], self.normals[:, 1])
+
+    def floor(self, pad: float) -> np.ndarray:
+        """The least ``normals . p - offsets`` of a point in the box grown by ``pad``."""
+        return -pad * self._length
+
+    def __call__(self, pts, pad: float) -> np.ndarray:
+        pts = np.asarray(pts).reshape(-1, 2)
+        return np.all(poly.matvec(pts, self.normals) - self.offsets >= self.floor(pad), axis=1)
 
 
 def slab_boundaries(points_u, critical, corners_u) -> np.ndarray:

@@ -73,11 +73,15 @@ class PointTest:
         self.compiled = kernels.COMPILED if compiled is None else compiled
         self.idx, perm = _hyperplanes(m)
         self.perm = perm.astype(np.int8)
+        if self.compiled:  # the kernels' layout: one row per monomial, signs as floats, signed 6-set codes
+            self.terms = kernels.terms(self.C)
+            self.fsign = self.sign.astype(float)
+            self.code = np.where(self.perm > 0, self.idx, self.idx + self.C.shape[1]).astype(np.int32)
 
     def __call__(self, pts) -> np.ndarray:
         pts = np.ascontiguousarray(np.asarray(pts, dtype=float).reshape(-1, 2))
         if self.compiled:
-            return kernels.closure_points(self.C, self.sign, self.idx, self.perm, pts)
+            return kernels.closure_points(self.terms, self.fsign, self.code, pts)
         inside = np.ones(len(pts), dtype=bool)
         for C, sign in zip(self.C, self.sign):
             live = np.flatnonzero(sign != 0)
@@ -98,7 +102,7 @@ class PointTest:
         test; compiled, each interval costs O(1) (:func:`.kernels.closure_lines`)."""
         if not self.compiled:
             return self(pts)
-        return kernels.closure_lines(self.C, self.sign, self.idx, self.perm, _members(self.m),
+        return kernels.closure_lines(self.terms, self.fsign, self.idx, self.perm, self.code, _members(self.m),
                              np.ascontiguousarray(pts, dtype=float), np.asarray(first, dtype=np.bool_),
                              np.asarray(owner_o, dtype=np.int64), np.asarray(owner_s, dtype=np.int64))
 

@@ -310,7 +310,7 @@ def _maybe_reducible(C: np.ndarray) -> np.ndarray:
     False means certainly no real line factor (the restriction to every line in every
     real asymptotic direction fails to vanish); True sends the curve to :func:`factor`.
     """
-    deg = np.array([poly.degree(Ci, FACTOR_TOL) for Ci in C])
+    deg = poly.degrees(C, FACTOR_TOL)
     flag = deg <= 1  # lines (and constants) are handled by factor() directly
     for d in (2, 3):
         sel = np.flatnonzero(deg == d)

@@ -3,9 +3,9 @@
 The same decision as :func:`.classify.sign_closure` on the signs of
 ``sign * C(u, v)`` (the pure-numpy path, which the tests compare against), in two forms:
 
-* :func:`closure_points`: every point on its own, with early exits (an outside point
-  stops at its first one-sided hyperplane, and the minors are evaluated only as the
-  hyperplanes ask for them).
+* :func:`closure_points`: every point on its own: its C(m, 6) signs in one vectorised
+  loop (coefficients laid out by :func:`terms`), then the hyperplanes as ORs of two-bit
+  side codes, stopping at the first one-sided hyperplane.
 * :func:`closure_lines`: the middles of consecutive intervals along a line, where two
   neighbours differ only in the curve whose root lies between them.  That curve's sign
   is evaluated again at the new middle and the counts of positive and negative sides of
@@ -30,79 +30,110 @@ import os
 import numpy as np
 from numba import njit
 
-__all__ = ["COMPILED", "closure_points", "closure_lines", "refine_line", "roots", "chebyshev_roots", "det"]
+__all__ = ["COMPILED", "MONOMIALS", "terms", "closure_points", "closure_lines", "refine_line", "roots", "line_roots", "chebyshev_roots",
+           "det"]
 
 #: Use these kernels unless ``CDPR_DESIGN_KERNELS=numpy``: then the pure-numpy paths,
 #: which the tests compare the kernels against.
 COMPILED = os.environ.get("CDPR_DESIGN_KERNELS", "compiled") != "numpy"
 
 
+#: The ten monomials u^i v^j of a cubic, (i, j), in the order of :func:`terms`' rows.
+MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
+
+
+def terms(C: np.ndarray) -> np.ndarray:
+    """The point tests' layout of curve coefficients C (n_o, n_s, 4, 4): (n_o, 10, n_s),
+    one row per monomial (:data:`MONOMIALS`), so that a point's n_s values are one
+    vectorised loop."""
+    i, j = np.array(MONOMIALS).T
+    return np.ascontiguousarray(np.moveaxis(np.asarray(C, dtype=float)[:, :, i, j], 2, 1))
+
+
 @njit(cache=True, nogil=True)
-def _sign(C, sign, o, s, u, v):
-    """sign(f_S) at (u, v): the sign of the polynomial C[o, s] (u^i v^j) times sign[o, s]."""
-    if sign[o, s] == 0:
-        return 0
-    pu1, pv1 = u, v
+def _values(c, u, v, out):
+    """The n_s cubics c (10, n_s) at (u, v) into out (n_s,), each in one fixed order."""
     pu2, pv2 = u * u, v * v
     pu3, pv3 = pu2 * u, pv2 * v
-    c = C[o, s]
-    acc = c[0, 0] + c[0, 1] * pv1 + c[0, 2] * pv2 + c[0, 3] * pv3
-    acc += c[1, 0] * pu1 + c[1, 1] * (pu1 * pv1) + c[1, 2] * (pu1 * pv2)
-    acc += c[2, 0] * pu2 + c[2, 1] * (pu2 * pv1)
-    acc += c[3, 0] * pu3
-    if acc > 0:
-        return sign[o, s]
-    if acc < 0:
-        return -sign[o, s]
-    return 0
+    m1, m2, m3 = u * v, u * pv2, pu2 * v
+    for s in range(c.shape[1]):
+        a = c[0, s] + c[1, s] * v + c[2, s] * pv2 + c[3, s] * pv3
+        a += c[4, s] * u + c[5, s] * m1 + c[6, s] * m2
+        a += c[7, s] * pu2 + c[8, s] * m3
+        a += c[9, s] * pu3
+        out[s] = a
 
 
 @njit(cache=True, nogil=True)
-def closure_points(C, sign, idx, perm, pts):
-    """Inside every orientation's WCW: C (n_o, n_s, 4, 4) local coefficients, sign (n_o, n_s)
-    int8 (0: zero curve), idx / perm (n_t, m - 5) from ``classify._hyperplanes``, pts (n, 2)."""
-    n_o, n_s = sign.shape
-    n_t, k_t = idx.shape
+def _value(c, s, u, v):
+    """:func:`_values` of the one cubic c[:, s]: the same operations."""
+    pu2, pv2 = u * u, v * v
+    a = c[0, s] + c[1, s] * v + c[2, s] * pv2 + c[3, s] * (pv2 * v)
+    a += c[4, s] * u + c[5, s] * (u * v) + c[6, s] * (u * pv2)
+    a += c[7, s] * pu2 + c[8, s] * (pu2 * v)
+    a += c[9, s] * (pu2 * u)
+    return a
+
+
+@njit(cache=True, nogil=True)
+def _sign_of(value, sign):
+    """sign(f_S) from the value of its curve polynomial and the factor sign (0, ±1)."""
+    x = value * sign
+    return np.int8(1) if x > 0 else (np.int8(-1) if x < 0 else np.int8(0))
+
+
+@njit(cache=True, nogil=True)
+def closure_points(T, sign, code, pts):
+    """Inside every orientation's WCW: T (n_o, 10, n_s) from :func:`terms`, sign (n_o, n_s)
+    float (0: zero curve), code (n_t, m - 5) int32 from ``classify._hyperplanes`` (the
+    6-set index s where the permutation sign is +1, n_s + s where it is -1), pts (n, 2).
+
+    Per point and orientation, every sign is evaluated (one vectorised loop), as two bits
+    per 6-set and its negation (1: positive side, 2: negative side); a hyperplane fails
+    when the OR of its columns' bits is 1 or 2 (every column on one side)."""
+    n_o, _, n_s = T.shape
+    n_t, k_t = code.shape
     out = np.zeros(len(pts), dtype=np.bool_)
-    sg = np.empty(n_s, dtype=np.int8)
+    val = np.empty(n_s)
+    bits = np.empty(2 * n_s, dtype=np.uint8)
     for p in range(len(pts)):
         u, v = pts[p, 0], pts[p, 1]
         inside = True
         for o in range(n_o):
-            sg[:] = 2  # not evaluated yet
-            rank = False
+            _values(T[o], u, v, val)
+            some = np.uint8(0)
+            for s in range(n_s):
+                x = val[s] * sign[o, s]
+                bp, bn = np.uint8(x > 0), np.uint8(x < 0)
+                bits[s] = bp | (bn << 1)
+                bits[n_s + s] = bn | (bp << 1)
+                some |= bp | bn
+            if not some:  # every minor vanishes: rank W < 6
+                inside = False
+                break
             for t in range(n_t):
-                pos = neg = False
+                b = np.uint8(0)
                 for k in range(k_t):
-                    s = idx[t, k]
-                    if sg[s] == 2:
-                        sg[s] = _sign(C, sign, o, s, u, v)
-                    side = sg[s] * perm[t, k]
-                    if side > 0:
-                        pos = True
-                    elif side < 0:
-                        neg = True
-                if pos or neg:
-                    rank = True
-                if pos != neg:
+                    b |= bits[code[t, k]]
+                if b == 1 or b == 2:
                     inside = False
                     break
-            if not (inside and rank):
-                inside = False
+            if not inside:
                 break
         out[p] = inside
     return out
 
 
 @njit(cache=True, nogil=True)
-def _full_state(C, sign, idx, perm, u, v, sg, pos, neg, bad, nnz):
+def _full_state(T, sign, idx, perm, u, v, val, sg, pos, neg, bad, nnz):
     """Every sign at (u, v) and the hyperplanes' side counts."""
-    n_o, n_s = sign.shape
+    n_o, _, n_s = T.shape
     n_t, k_t = idx.shape
     for o in range(n_o):
+        _values(T[o], u, v, val)
         nnz[o] = 0
         for s in range(n_s):
-            sg[o, s] = _sign(C, sign, o, s, u, v)
+            sg[o, s] = _sign_of(val[s], sign[o, s])
             if sg[o, s] != 0:
                 nnz[o] += 1
         bad[o] = 0
@@ -128,18 +159,20 @@ def _inside(bad, nnz):
 
 
 @njit(cache=True, nogil=True)
-def closure_lines(C, sign, idx, perm, members, pts, first, owner_o, owner_s):
+def closure_lines(T, sign, idx, perm, code, members, pts, first, owner_o, owner_s):
     """:func:`closure_points` of interval middles along lines, incrementally.
 
     pts (n, 2) are the middles in line order; ``first[p]`` starts a line; ``owner_o[p]``,
     ``owner_s[p]`` name the curve (orientation, 6-set index; -1: a bound of the box) whose
-    root lies between middles p - 1 and p.  ``members[s]`` holds the 6 (hyperplane, slot)
-    pairs of ``idx`` that refer to set s.
+    root lies between middles p - 1 and p.  ``idx`` / ``perm`` (n_t, m - 5) are
+    ``classify._hyperplanes``; ``members[s]`` holds the 6 (hyperplane, slot) pairs of
+    ``idx`` that refer to set s.
     """
-    n_o, n_s = sign.shape
+    n_o, _, n_s = T.shape
     n_t = idx.shape[0]
     n = len(pts)
     out = np.zeros(n, dtype=np.bool_)
+    val = np.empty(n_s)
     sg = np.zeros((n_o, n_s), dtype=np.int8)
     pos = np.zeros((n_o, n_t), dtype=np.int32)
     neg = np.zeros((n_o, n_t), dtype=np.int32)
@@ -150,11 +183,11 @@ def closure_lines(C, sign, idx, perm, members, pts, first, owner_o, owner_s):
         u, v = pts[p, 0], pts[p, 1]
         if first[p]:
             start, consistent = p, True
-            _full_state(C, sign, idx, perm, u, v, sg, pos, neg, bad, nnz)
+            _full_state(T, sign, idx, perm, u, v, val, sg, pos, neg, bad, nnz)
         elif owner_s[p] >= 0:
             o, s = owner_o[p], owner_s[p]
             old = sg[o, s]
-            new = _sign(C, sign, o, s, u, v)
+            new = _sign_of(_value(T[o], s, u, v), sign[o, s])
             if new != -old:  # not a simple sign change: a root counted twice, or one missed before
                 consistent = False
             if new != old:
@@ -178,11 +211,12 @@ def closure_lines(C, sign, idx, perm, members, pts, first, owner_o, owner_s):
         out[p] = _inside(bad, nnz)
         if p == n - 1 or first[p + 1]:  # the line's end: its signs evaluated again
             for o in range(n_o):
+                _values(T[o], u, v, val)
                 for s in range(n_s):
-                    if _sign(C, sign, o, s, u, v) != sg[o, s]:
+                    if _sign_of(val[s], sign[o, s]) != sg[o, s]:
                         consistent = False
             if not consistent:
-                out[start:p + 1] = closure_points(C, sign, idx, perm, pts[start:p + 1])
+                out[start:p + 1] = closure_points(T, sign, code, pts[start:p + 1])
     return out
 
 
@@ -258,6 +292,62 @@ def _newton_monic(r, monic, d):
     return r
 
 
+#: The primitive cube root of unity of Cardano's formula.
+_OMEGA = complex(np.exp(2j * np.pi / 3))
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _roots_into(a, d, monic, out):
+    """The roots of sum_j a[j] x**j (degree d, a[d] != 0) into out[:d]: Cardano's and the
+    stable quadratic formula, polished as :func:`.poly.roots_from_coefficients` does."""
+    for j in range(d):
+        monic[j] = a[j] / a[d]
+    if d == 1:
+        out[0] = -monic[0] + 0j
+    elif d == 2:
+        b, c = monic[1], monic[0]
+        disc = np.sqrt(complex(b * b - 4 * c))
+        q = -(b + (1.0 if b >= 0 else -1.0) * disc) / 2
+        out[0] = _newton_monic(q, monic, 2)
+        out[1] = _newton_monic(c / q if q != 0 else 0j, monic, 2)
+    else:
+        om = _OMEGA
+        b, c, e = monic[2], monic[1], monic[0]
+        p = c - b * b / 3
+        q = 2 * (b * b * b) / 27 - b * c / 3 + e
+        disc = np.sqrt(complex(q * q / 4 + (p * p * p) / 27))
+        w = -q / 2 + (disc if (-q / 2 * disc.real) >= 0 else -disc)
+        A = w ** (1 / 3) if w != 0 else 0j
+        B = -p / (3 * A) if A != 0 else 0j
+        r3 = (A + B - b / 3, om * A + B / om - b / 3, A / om + om * B - b / 3)
+        pick, best = 0, -np.inf
+        for i in range(3):
+            key = abs(r3[i].real) if abs(r3[i].imag) <= 1e-6 * (1 + abs(r3[i].real)) else -1.0
+            if key > best:
+                pick, best = i, key
+        x = r3[pick].real
+        for _ in range(3):
+            f = ((x + b) * x + c) * x + e
+            df = (3 * x + 2 * b) * x + c
+            step = f / df if df != 0 else 0.0
+            if np.isfinite(step) and abs(step) < 1e-2 * (1 + abs(x)):
+                y = x - step
+                if abs(((y + b) * y + c) * y + e) < abs(f):
+                    x = y
+        big = abs(x) > 1e-300  # deflation as in .poly: backward when x is the largest root
+        qq = -e / x if big else 0.0
+        if big and x * x >= abs(qq):
+            pp = (qq - c) / x
+        else:
+            pp = b + x
+            qq = c + (b + x) * x
+        dq = np.sqrt(complex(pp * pp - 4 * qq))
+        t = -(pp + (1.0 if pp >= 0 else -1.0) * dq) / 2
+        out[0] = x
+        out[1] = t
+        out[2] = qq / t if t != 0 else 0j
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def roots(a, d):
     """:func:`.poly.roots_from_coefficients` of rows a (n, >= d + 1): the same closed forms
@@ -265,50 +355,132 @@ def roots(a, d):
     n = a.shape[0]
     out = np.empty((n, d), dtype=np.complex128)
     monic = np.empty(d)
-    om = np.exp(2j * np.pi / 3)
     for k in range(n):
-        for j in range(d):
-            monic[j] = a[k, j] / a[k, d]
-        if d == 1:
-            out[k, 0] = -monic[0] + 0j
-        elif d == 2:
-            b, c = monic[1], monic[0]
-            disc = np.sqrt(complex(b * b - 4 * c))
-            q = -(b + (1.0 if b >= 0 else -1.0) * disc) / 2
-            out[k, 0] = _newton_monic(q, monic, 2)
-            out[k, 1] = _newton_monic(c / q if q != 0 else 0j, monic, 2)
-        else:
-            b, c, e = monic[2], monic[1], monic[0]
-            p = c - b * b / 3
-            q = 2 * (b * b * b) / 27 - b * c / 3 + e
-            disc = np.sqrt(complex(q * q / 4 + (p * p * p) / 27))
-            w = -q / 2 + (disc if (-q / 2 * disc.real) >= 0 else -disc)
-            A = w ** (1 / 3) if w != 0 else 0j
-            B = -p / (3 * A) if A != 0 else 0j
-            r3 = (A + B - b / 3, om * A + B / om - b / 3, A / om + om * B - b / 3)
-            pick, best = 0, -np.inf
-            for i in range(3):
-                key = abs(r3[i].real) if abs(r3[i].imag) <= 1e-6 * (1 + abs(r3[i].real)) else -1.0
-                if key > best:
-                    pick, best = i, key
-            x = r3[pick].real
-            for _ in range(3):
-                f = ((x + b) * x + c) * x + e
-                df = (3 * x + 2 * b) * x + c
-                step = f / df if df != 0 else 0.0
-                if np.isfinite(step) and abs(step) < 1e-2 * (1 + abs(x)):
-                    y = x - step
-                    if abs(((y + b) * y + c) * y + e) < abs(f):
-                        x = y
-            big = abs(x) > 1e-300
-            qq = -e / x if big else 0.0
-            pp = (qq - c) / x if big else b
-            dq = np.sqrt(complex(pp * pp - 4 * qq))
-            t = -(pp + (1.0 if pp >= 0 else -1.0) * dq) / 2
-            out[k, 0] = x
-            out[k, 1] = t
-            out[k, 2] = qq / t if t != 0 else 0j
+        _roots_into(a[k], d, monic, out[k])
     return out
+
+
+#: A curve is skipped on a line only when it has no complex root within ROOT_FREE_IMAG of
+#: the line's part in the box and window grown by ROOT_FREE_PAD at each end (local
+#: units): far beyond what the roots' rounding (~1e-8 at a double root) could move.
+ROOT_FREE_PAD, ROOT_FREE_IMAG = 1e-4, 1e-6
+
+
+@njit(cache=True, nogil=True)
+def _box_range(x, transpose, normals, offsets, floors, lo, hi):
+    """The w with (x, w) (or (w, x) when transposed) in the box grown as ``floors`` say,
+    and in [lo, hi]: an interval (lo > hi when empty)."""
+    for e in range(len(offsets)):
+        cw, cx = (normals[e, 0], normals[e, 1]) if transpose else (normals[e, 1], normals[e, 0])
+        k = cx * x - offsets[e] - floors[e]  # cw * w + k >= 0
+        if cw > 0:
+            lo = max(lo, -k / cw)
+        elif cw < 0:
+            hi = min(hi, -k / cw)
+        elif k < 0:
+            return 1.0, -1.0
+    return lo, hi
+
+
+@njit(cache=True, nogil=True)
+def _root_free(a, lo, hi, reach):
+    """True when the cubic sum_j a[j] w**j (a (4,)) certainly has no complex root within
+    ``reach`` of the segment [lo, hi]: its Bernstein coefficients there are all of one sign
+    and their least magnitude (a lower bound of |p| on the segment) exceeds what the
+    polynomial can change within ``reach`` (its derivatives, bounded by the coefficients)
+    plus a generous rounding allowance."""
+    if not (np.isfinite(lo) and np.isfinite(hi)) or hi < lo:
+        return False
+    h = hi - lo
+    # Taylor coefficients at lo, then scaled to t in [0, 1]: q(t) = p(lo + h t)
+    q0 = ((a[3] * lo + a[2]) * lo + a[1]) * lo + a[0]
+    q1 = ((3 * a[3] * lo + 2 * a[2]) * lo + a[1]) * h
+    q2 = (3 * a[3] * lo + a[2]) * h * h
+    q3 = a[3] * h * h * h
+    b0, b1 = q0, q0 + q1 / 3
+    b2, b3 = q0 + (2 * q1 + q2) / 3, q0 + q1 + q2 + q3
+    least = min(b0, b1, b2, b3)
+    if least <= 0:
+        least = -max(b0, b1, b2, b3)
+        if least <= 0:
+            return False
+    R = max(abs(lo), abs(hi)) + reach
+    size = abs(a[0]) + abs(a[1]) * R + abs(a[2]) * R * R + abs(a[3]) * R * R * R
+    slope = abs(a[1]) + 2 * abs(a[2]) * R + 3 * abs(a[3]) * R * R
+    bend = abs(a[2]) + 3 * abs(a[3]) * R
+    change = slope * reach + bend * reach * reach + abs(a[3]) * reach * reach * reach
+    return least > 2 * change + 1e-12 * size
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def line_roots(C, deg, lines, transpose, normals, offsets, floors, lo, hi, real_tol):
+    """:func:`.arrangement.line_roots` in one pass: the real roots w of every curve C[c]
+    (n, 4, 4), of degree deg[c] >= 1 in its second variable, on each line (first variable
+    = lines[s]), kept in the box (``normals . p - offsets >= floors`` for p = (line, w),
+    (w, line) when ``transpose``) and in [lo[s], hi[s]].  Returns (line, curve, w), by
+    line, then w (ties: by degree, then curve, then root, as a stable sort would).
+
+    A curve is not solved on a line where :func:`_root_free` proves it has no root near
+    the line's part in the box and the window (most curves on most lines): what is
+    returned is what solving every curve returns."""
+    n_c = C.shape[0]
+    order = np.argsort(deg, kind="mergesort")
+    cap = max(64, 4 * len(lines) * n_c // 8)
+    S = np.empty(cap, dtype=np.int64)
+    K = np.empty(cap, dtype=np.int64)
+    W = np.empty(cap)
+    a = np.empty(4)
+    monic = np.empty(3)
+    r = np.empty(3, dtype=np.complex128)
+    line_w = np.empty(3 * n_c)
+    line_c = np.empty(3 * n_c, dtype=np.int64)
+    n = 0
+    for s in range(len(lines)):
+        x = lines[s]
+        x2 = x * x
+        x3 = x2 * x
+        k = 0
+        w_lo, w_hi = _box_range(x, transpose, normals, offsets, floors, lo[s], hi[s])
+        w_lo, w_hi = w_lo - ROOT_FREE_PAD, w_hi + ROOT_FREE_PAD
+        if not w_lo <= w_hi:  # the line misses the box (or the window), by 2 ROOT_FREE_PAD at least
+            continue
+        for c in order:
+            d = deg[c]
+            if d < 1:
+                continue
+            for j in range(4):
+                a[j] = C[c, 0, j] + C[c, 1, j] * x + C[c, 2, j] * x2 + C[c, 3, j] * x3 if j <= d else 0.0
+            if _root_free(a, w_lo, w_hi, ROOT_FREE_IMAG):
+                continue
+            _roots_into(a, d, monic, r)
+            for i in range(d):
+                w = r[i].real
+                if not (np.isfinite(w) and np.isfinite(r[i].imag) and abs(r[i].imag) < real_tol):
+                    continue
+                if not (w >= lo[s] and w <= hi[s]):
+                    continue
+                pu, pv = (w, x) if transpose else (x, w)
+                ok = True
+                for e in range(len(offsets)):
+                    if not (pu * normals[e, 0] + pv * normals[e, 1]) - offsets[e] >= floors[e]:
+                        ok = False
+                        break
+                if ok:
+                    line_w[k] = w
+                    line_c[k] = c
+                    k += 1
+        if n + k > cap:
+            cap = 2 * (n + k)
+            S2, K2, W2 = np.empty(cap, dtype=np.int64), np.empty(cap, dtype=np.int64), np.empty(cap)
+            S2[:n], K2[:n], W2[:n] = S[:n], K[:n], W[:n]
+            S, K, W = S2, K2, W2
+        by_w = np.argsort(line_w[:k], kind="mergesort")
+        for i in range(k):
+            S[n + i] = s
+            K[n + i] = line_c[by_w[i]]
+            W[n + i] = line_w[by_w[i]]
+        n += k
+    return S[:n], K[:n], W[:n]
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

@@ -161,6 +161,55 @@ def degree(C: np.ndarray, tol: float = 1e-11) -> int:
     return int((i + j).max()) if i.size else -1
 
 
+@lru_cache(maxsize=64)
+def _rotation_terms(delta: float) -> np.ndarray:
+    """(4, 4, 4, 4): the coefficients of (c u - s v)^i (s u + c v)^j, c, s = cos, sin delta."""
+    c, s = np.cos(delta), np.sin(delta)
+    a = np.zeros((4, 4))  # c u - s v
+    b = np.zeros((4, 4))  # s u + c v
+    a[1, 0], a[0, 1], b[1, 0], b[0, 1] = c, -s, s, c
+    one = np.zeros((4, 4))
+    one[0, 0] = 1.0
+    out = np.zeros((4, 4, 4, 4))
+    pa = one
+    for i in range(4):
+        t = pa
+        for j in range(4 - i):
+            out[i, j] = t
+            t = _product(t, b)
+        pa = _product(pa, a)
+    out.setflags(write=False)
+    return out
+
+
+def _product(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Product of two bivariate polynomials (4, 4), terms of total degree > 3 dropped."""
+    out = np.zeros((4, 4))
+    for i, j in zip(*np.nonzero(p)):
+        for k, m in zip(*np.nonzero(q)):
+            if i + k + j + m <= 3:
+                out[i + k, j + m] += p[i, j] * q[k, m]
+    return out
+
+
+def rotate(C: np.ndarray, delta: float) -> np.ndarray:
+    """Coefficients (n, 4, 4) of f(c u - s v, s u + c v) for cubics C (n, 4, 4), c, s =
+    cos, sin delta [rad]: the curves in a frame turned by delta.  Sums in a fixed order."""
+    T = _rotation_terms(float(delta))
+    out = np.zeros(C.shape)
+    for i in range(4):
+        for j in range(4 - i):
+            out += C[:, i, j, None, None] * T[i, j]
+    return out
+
+
+def degrees(C: np.ndarray, tol: float = 1e-11) -> np.ndarray:
+    """:func:`degree` of a stack (n, 4, 4): (n,) int."""
+    A = np.abs(np.asarray(C, dtype=float)).reshape(-1, 4, 4)
+    big = A > tol * A.max(axis=(1, 2), initial=0.0)[:, None, None]
+    return np.where(big, np.indices((4, 4)).sum(axis=0), -1).max(axis=(1, 2), initial=-1)
+
+
 def degrees_in_v(C: np.ndarray, tol: float = 1e-11) -> np.ndarray:
     """:func:`degree_in_v` of a stack (n, 4, 4): (n,) int."""
     C = np.abs(np.asarray(C, dtype=float)).reshape(-1, 4, 4)
@@ -286,8 +335,8 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
             om = np.exp(2j * np.pi / 3)
             r3 = np.stack([A + B, om * A + B / om, A / om + om * B], axis=-1) - (b / 3)[..., None]
             # one real root, the largest in magnitude among the (nearly) real ones, polished;
-            # the other two from the deflated quadratic (backward deflation, stable for the
-            # small roots: a double root next to a large one stays accurate)
+            # the other two from the deflated quadratic (a double root next to a large one
+            # stays accurate)
             realish = np.abs(r3.imag) <= 1e-6 * (1 + np.abs(r3.real))
             pick = np.argmax(np.where(realish, np.abs(r3.real), -1.0), axis=-1)
             x = np.take_along_axis(r3.real, pick[..., None], axis=-1)[..., 0]
@@ -298,9 +347,14 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
                 y = x - step
                 better = np.abs(((y + b) * y + c) * y + e) < np.abs(f)
                 x = np.where(np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(x))) & better, y, x)
+            # the quadratic x^2 + pp x + qq left: backward deflation (from the constant term)
+            # when x is the largest root, forward (from the top) when it is smaller than
+            # the other two, where dividing by it would amplify rounding
             big = np.abs(x) > 1e-300
-            qq = np.where(big, -e / np.where(big, x, 1), 0.0)  # x^2 + pp x + qq
-            pp = np.where(big, (qq - c) / np.where(big, x, 1), b)
+            qq = np.where(big, -e / np.where(big, x, 1), 0.0)
+            largest = big & (x * x >= np.abs(qq))
+            pp = np.where(largest, (qq - c) / np.where(largest, x, 1), b + x)
+            qq = np.where(largest, qq, c + (b + x) * x)
             dq = np.sqrt((pp * pp - 4 * qq).astype(complex))
             sgn = np.where(pp >= 0, 1.0, -1.0)
             t = -(pp + sgn * dq) / 2

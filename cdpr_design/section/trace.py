@@ -17,7 +17,7 @@ from ..errors import InputError, TracerError
 from ..rotation import as_rotation, matrix_to_rpy
 from . import poly
 from .classify import PointTest
-from .arrangement import boundary_runs, special_points, sweep
+from .arrangement import Box, boundary_runs, special_points, sweep
 from .candidates import SMALL, candidate_arrangement
 from .curves import FACTOR_TOL, Component, SliceFrame, components, curve_coefficients
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
@@ -214,12 +214,19 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
     scale = max(box[1] - box[0], box[3] - box[2]) / 2
 
     best = None
+    first = None
     for angle in ANGLES:
         frame = SliceFrame(centre=centre, scale=scale, angle=angle, z=float(z))
-        fits = [curve_coefficients(robot, R, frame) for R in Rs]  # per orientation: sets, C, zero, residual, sign
+        if first is None:  # per orientation: sets, C, zero, residual, sign
+            first = frame, [curve_coefficients(robot, R, frame) for R in Rs]
+            fits = first[1]
+        else:  # the same polynomials in the turned frame
+            fits = [_turned(fit, angle - first[0].angle) for fit in first[1]]
         if prune:  # candidates are whole curves, factored once kept
-            curves = [Component(C=fits[j][1][i], degree=poly.degree(fits[j][1][i], FACTOR_TOL), sets=[fits[j][0][i]],
-                                orientations=[j]) for j, i in _live(fits)]
+            C = [fit[1] for fit in fits]
+            degrees = [poly.degrees(c, FACTOR_TOL) for c in C]
+            curves = [Component(C=C[j][i], degree=int(degrees[j][i]), sets=[fits[j][0][i]], orientations=[j])
+                      for j, i in _live(fits)]
         else:
             curves = []
             for j, (S, C, zero, _, _) in enumerate(fits):
@@ -235,13 +242,7 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
     bound_comps, corners, corners_w = _bound_components(frame, box)
     n_components = len(curves)
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
-    n_out = np.array([[-(corners[(k + 1) % 4] - corners[k])[1], (corners[(k + 1) % 4] - corners[k])[0]] for k in range(4)])
-    off = np.einsum("kj,kj->k", n_out, corners)
-
-    def inside_box(pts, pad):
-        pts = np.asarray(pts).reshape(-1, 2)
-        # corners are counter-clockwise: inside is n . p >= off with n the left normal
-        return np.all(poly.matvec(pts, n_out) - off >= -pad * np.hypot(n_out[:, 0], n_out[:, 1]), axis=1)
+    inside_box = Box(corners)
 
     # the point test of every orientation, ANDed: inside the set's cross-section
     classify = PointTest(np.stack([f[1] for f in fits]), np.stack([f[4] for f in fits]), robot.m)
@@ -330,6 +331,18 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
     )
     return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
                  arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
+
+
+def _turned(fit, delta: float) -> tuple:
+    """A :func:`~.curves.curve_coefficients` result in the frame turned by ``delta`` [rad]
+    about its centre: each f(u, v) becomes f(Q(delta) (u, v)), renormalised (its sign factor
+    follows the new leading coefficient)."""
+    sets, C, zero, residual, sign = fit
+    turned = poly.rotate(C, delta)
+    flat = turned.reshape(len(turned), -1)
+    lead = flat[np.arange(len(flat)), np.argmax(np.abs(flat), axis=1)]
+    safe = np.where(lead != 0, lead, 1.0)
+    return sets, turned / safe[:, None, None], zero, residual, sign * np.sign(safe)
 
 
 def _live(fits) -> list:
