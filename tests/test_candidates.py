@@ -8,8 +8,10 @@ tests/test_set_section.py.
 """
 
 import sys
+from itertools import combinations
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
@@ -107,13 +109,18 @@ def sampled_design(m: int, k: int):
     return sampled_designs(m, k, seed=0)[-1]
 
 
-@pytest.mark.parametrize("k, z, area, why", [
+#: Sampled 10-cable cross-sections (design k, z [m]) where a loop stayed open, the area
+#: of their exhaustive arrangement [m^2] and what was wrong.
+OPEN_LOOPS = [
     (2, 1.355933, 12.186352159662915, "the open ends were hidden"),
     (3, 2.239895, 7.19813297657684, "the open ends were hidden"),
     (5, 3.666881, 1.5654501833977632, "window"),
     (5, 3.1273, 7.947240663513952, "window"),
     (1, 3.4049564223025666, 15.535964487922115, "double root"),
-])
+]
+
+
+@pytest.mark.parametrize("k, z, area, why", OPEN_LOOPS)
 def test_an_open_loop_of_a_sampled_10_cable_design_closes_on_few_curves(k, z, area, why, caplog):
     """Sampled 10-cable designs where the lines miss a short arc and a loop stays open,
     which until now made every curve (210) be arranged: 30-70 s per cross-section, and
@@ -141,6 +148,27 @@ def test_an_open_loop_of_a_sampled_10_cable_design_closes_on_few_curves(k, z, ar
     check_loops(s)
     assert s.area == pytest.approx(area, rel=1e-10)
     assert_grid(s, robot, z, None, n=150)
+
+
+@pytest.mark.parametrize("k, z, area", [case[:3] for case in OPEN_LOOPS])
+def test_a_hint_does_not_change_the_cross_section(k, z, area):
+    """The evaluator starts each cross-section from a neighbouring height's boundary
+    curves (``trace_slice(..., hint=...)``).  On the sampled 10-cable cases above, a hint
+    from 0.02 m above, one from 0.02 m below and one of 40 curves drawn at random give
+    the exhaustive arrangement's area (1e-10) and closed loops: the checks decide."""
+    from cdpr_design.section import trace_slice
+    from cdpr_design.workspace.evaluate import _boundary_curves
+    from test_trace import check_loops
+
+    robot = sampled_design(10, k)
+    rng = np.random.default_rng(k)
+    sets = list(combinations(range(10), 6))
+    hints = [_boundary_curves(trace_slice(robot, z + dz, prune=True)) for dz in (0.02, -0.02)]
+    hints.append({(0, sets[i]) for i in rng.choice(len(sets), 40, replace=False)})
+    for hint in hints:
+        s = trace_slice(robot, z, prune=True, hint=hint)
+        check_loops(s)
+        assert s.area == pytest.approx(area, rel=1e-10)
 
 
 def test_a_loop_of_fewer_than_three_points_is_not_part_of_the_answer():

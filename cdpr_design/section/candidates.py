@@ -43,7 +43,8 @@ VERTEX_RADII = (1e-6, 1e-4)
 VERTEX_DIRECTIONS = 16
 
 
-def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z, fallback=None, owners=None):
+def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z, fallback=None, owners=None,
+                          first=None):
     """The arrangement of the candidate curves only, checked for completeness.
 
     Candidates are the curves that separate inside from outside on lines across the box
@@ -61,15 +62,19 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     complete when a round adds no candidate and every loop closes.  Otherwise (a round
     adds nothing while a loop stays open, or after ``PRUNE_ROUNDS``) it returns
     ``fallback(keep)``, by default the exhaustive arrangement.
-    ``owners`` is passed to :func:`~.arrangement.prune_components`.
+    ``owners`` is passed to :func:`~.arrangement.prune_components`; ``first`` (bool per
+    component), when given, are candidates from the first round too (a hint).
     """
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
     inside: list[np.ndarray] = []  # points the point test found inside, on the lines
     keep = prune_components(comps, degrees, np.linspace(*urange, PRUNE_LINES + 2)[1:-1], inside_box, classify,
                             v=np.linspace(*vrange, PRUNE_LINES + 2)[1:-1], inside_points=inside, owners=owners)
+    if first is not None:
+        keep = keep | first
     offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
     dense, reach = False, 0
+    checks = _Checked()  # what earlier rounds checked: the same answers again
     for _ in range(PRUNE_ROUNDS):
         result = arrange(keep)
         traces, dangling = result[2], result[4]
@@ -90,15 +95,18 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             windows = [np.tile([lo[1 - k] - pad[1 - k], hi[1 - k] + pad[1 - k]], (PRUNE_LOCAL_LINES, 1)) for k in (0, 1)]
             ends = np.unique(np.round(np.concatenate([t.points[[0, -1]] for t in traces] + [np.zeros((0, 2))]), 12), axis=0)
             region = lambda q: inside_box(q, 0.0) & classify(q)  # noqa: E731
-            near = np.concatenate([ends[~_plain_vertices(ends, region)], _misplaced(traces, result[0], classify)])
+            near = np.concatenate([ends[~checks.plain(ends, region)], checks.misplaced(traces, result[0], classify)])
             for k, rng in enumerate((urange, vrange)):
                 at = (near[:, k:k + 1] + (rng[1] - rng[0]) * offsets).ravel()
                 other = np.repeat(near[:, 1 - k], len(offsets))
                 ok = (at > rng[0]) & (at < rng[1])
                 lines[k] = np.r_[lines[k], at[ok]]
                 windows[k] = np.vstack([windows[k], np.column_stack([other - WINDOW, other + WINDOW])[ok]])
-            more = more | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
-                                           u_window=windows[0], v_window=windows[1], inside_points=inside, owners=owners)
+                lines[k], windows[k] = checks.new_lines(k, lines[k], windows[k])
+            if len(lines[0]) or len(lines[1]):
+                more = more | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
+                                               u_window=windows[0], v_window=windows[1], inside_points=inside,
+                                               owners=owners)
         if np.array_equal(more, keep) and dangling:  # a loop stays open: the curves through its open ends
             ends = _open_ends(result[3])
             more = more | _through(ends, comps)
@@ -114,6 +122,41 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
         keep = more
     log.info("trace_slice: candidate curves did not settle (z=%g); fallback arrangement", z)
     return fallback(keep) if fallback is not None else arrange(np.ones(len(comps), dtype=bool))
+
+
+class _Checked:
+    """The checks of one cross-section's rounds, remembered: a line, a vertex or an arc
+    that an earlier round checked gives the same answer (the point test and the curves
+    are those of the whole cross-section), so only new ones are checked."""
+
+    def __init__(self):
+        self.lines = (set(), set())  # per direction: (line, window) already run
+        self.vertices: dict = {}  # vertex (rounded) -> the cross-section is one sector there
+        self.arcs: dict = {}  # (curve, polyline) -> misplaced points
+
+    def new_lines(self, k: int, lines: np.ndarray, windows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The lines of direction k (and their windows) not run before, now marked run."""
+        keys = [(a, b, c) for a, (b, c) in zip(lines.tolist(), windows.tolist())]
+        fresh = np.array([key not in self.lines[k] for key in keys], dtype=bool)
+        self.lines[k].update(keys)
+        return lines[fresh], windows[fresh]
+
+    def plain(self, points: np.ndarray, region) -> np.ndarray:
+        """:func:`_plain_vertices`, for the vertices not checked before."""
+        keys = [tuple(p) for p in points.tolist()]
+        todo = [i for i, key in enumerate(keys) if key not in self.vertices]
+        if todo:
+            for i, ok in zip(todo, _plain_vertices(points[todo], region)):
+                self.vertices[keys[i]] = bool(ok)
+        return np.array([self.vertices[key] for key in keys], dtype=bool)
+
+    def misplaced(self, traces, comps, classify) -> np.ndarray:
+        """:func:`_misplaced`, for the arcs not checked before."""
+        keys = [(comps[t.comp].C.tobytes(), t.points.tobytes()) for t in traces]
+        todo = [i for i, key in enumerate(keys) if key not in self.arcs]
+        for i, found in zip(todo, _misplaced([traces[i] for i in todo], comps, classify)):
+            self.arcs[keys[i]] = found
+        return np.concatenate([self.arcs[key] for key in keys] + [np.zeros((0, 2))])
 
 
 #: A curve passes through a point (local units) when its first-order distance is below this.
@@ -170,17 +213,19 @@ def _plain_vertices(points, region) -> np.ndarray:
     return ok
 
 
-def _misplaced(traces, comps, classify) -> np.ndarray:
-    """Points (local) of the traced arcs beside which the WCW stops being on exactly one side.
+def _misplaced(traces, comps, classify) -> list[np.ndarray]:
+    """Points (local) of each traced arc beside which the WCW stops being on exactly one side.
 
     Each polyline is checked at its inner vertices (points of the exact curve).  Between
     a vertex that passes and one that fails, a missed curve crosses the arc: the
     crossing is bisected along the curve (midpoints projected onto it by Newton steps)
     to ``SIDE_OFFSET``.  Of a polyline that fails everywhere, its middle vertex.
+    Returns one (k, 2) array per trace.
     """
-    rows = [t for t in traces if len(t.points) >= 3]
+    out = [np.zeros((0, 2)) for _ in traces]
+    rows = [i for i, t in enumerate(traces) if len(t.points) >= 3]
     if not rows:
-        return np.zeros((0, 2))
+        return out
 
     def one_side(pts, C):
         d = np.column_stack([poly.evaluate_rows(poly.d_du(C), pts[:, 0], pts[:, 1]),
@@ -196,30 +241,32 @@ def _misplaced(traces, comps, classify) -> np.ndarray:
             pts = pts - (f / np.maximum(np.sum(g * g, axis=1), 1e-300))[:, None] * g
         return pts
 
-    at = np.concatenate([t.points[1:-1] for t in rows])
-    C = np.concatenate([np.repeat(comps[t.comp].C[None], len(t.points) - 2, axis=0) for t in rows])
+    at = np.concatenate([traces[i].points[1:-1] for i in rows])
+    C = np.concatenate([np.repeat(comps[traces[i].comp].C[None], len(traces[i].points) - 2, axis=0) for i in rows])
     ok = one_side(at, C)
-    out, lo, hi, Cs, good, start = [], [], [], [], [], 0
-    for t in rows:
+    lo, hi, Cs, good, owner, start = [], [], [], [], [], 0
+    for i in rows:
+        t = traces[i]
         k, q = ok[start:start + len(t.points) - 2], at[start:start + len(t.points) - 2]
         start += len(t.points) - 2
         if not k.any():
-            out.append(q[len(q) // 2:len(q) // 2 + 1])
+            out[i] = q[len(q) // 2:len(q) // 2 + 1]
         elif not k.all():
             switch = np.flatnonzero(k[1:] != k[:-1])
             lo.append(q[switch])
             hi.append(q[switch + 1])
             good.append(k[switch])
+            owner.append(np.full(len(switch), i))
             Cs.append(np.repeat(comps[t.comp].C[None], len(switch), axis=0))
     if lo:
-        lo, hi, good, Cs = np.concatenate(lo), np.concatenate(hi), np.concatenate(good), np.concatenate(Cs)
+        lo, hi, good, Cs, owner = (np.concatenate(x) for x in (lo, hi, good, Cs, owner))
         for _ in range(40):
             if np.max(np.hypot(*(hi - lo).T)) <= SIDE_OFFSET:
                 break
             mid = project(0.5 * (lo + hi), Cs)
             same = (one_side(mid, Cs) == good)[:, None]
             lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
-        out.append(0.5 * (lo + hi))
-    return np.concatenate(out) if out else np.zeros((0, 2))
-
-
+        found = 0.5 * (lo + hi)
+        for i in np.unique(owner):
+            out[i] = np.concatenate([out[i], found[owner == i]])
+    return out

@@ -167,7 +167,7 @@ def _bound_components(frame: SliceFrame, bounds) -> tuple[list, np.ndarray, np.n
     return comps, corners, corners_w
 
 
-def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = False) -> Slice:
+def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = False, hint=None) -> Slice:
     """Trace the exact boundary of the COWCW cross-section at height ``z``.
 
     Parameters
@@ -199,10 +199,11 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     bounds = tuple(float(b) for b in bounds)
     if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
         raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
-    return _trace(robot, float(z), Rs, bounds, bounds, None, prune, t0, stepwise=len(Rs) > 1 and prune)
+    hint = None if hint is None else {(int(o), tuple(int(i) for i in S)) for o, S in hint}
+    return _trace(robot, float(z), Rs, bounds, bounds, None, prune, t0, stepwise=len(Rs) > 1 and prune, hint=hint)
 
 
-def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwise: bool) -> Slice:
+def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwise: bool, hint=None) -> Slice:
     """trace_slice in ``box`` (inside ``bounds``, which the Slice reports).
 
     ``own``: None, or curves {(orientation, 0-based 6-set)} known to hold the boundary
@@ -284,8 +285,10 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
             result = with_own(np.zeros(len(candidates), dtype=bool))
         else:
             fallback = with_own if len(Rs) > 1 else lambda keep: arrange_kept(np.ones(len(candidates), dtype=bool))
+            first = None if not hint else np.array([(c.orientations[0], c.sets[0]) in hint for c in curves] +
+                                                   [False] * len(bound_comps))
             result = candidate_arrangement(candidates, degrees, corners, inside_box, classify, arrange_kept, z, fallback,
-                                           owners)
+                                           owners, first)
             box_area = (urange[1] - urange[0]) * (float(corners[:, 1].max()) - float(corners[:, 1].min()))
             small = sum(abs(lp.green) for lp in result[3]) < SMALL * box_area
             if small and len(Rs) == 1 and robot.m < SMALL_PRUNED_FROM_M:

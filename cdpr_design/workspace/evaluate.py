@@ -70,27 +70,48 @@ SET = -1
 
 
 def _trace_task(args):
-    robot, z, R, j, prune = args
-    return j, z, record(j, trace_slice(robot, z, R, prune=prune))
+    robot, z, R, j, prune, hint = args
+    sl = trace_slice(robot, z, R, prune=prune, hint=hint)
+    return j, z, record(j, sl), _boundary_curves(sl)
+
+
+def _boundary_curves(sl) -> frozenset:
+    """The (orientation index, 0-based 6-set) of every curve carrying a boundary arc."""
+    return frozenset((o, tuple(c - 1 for c in S)) for lp in sl.loops for arc in lp.arcs if arc.kind != "bound"
+                     for o, S in zip(arc.orientations or (0,) * len(arc.combinations), arc.combinations))
 
 
 class _Slicer:
     """Traces and caches cross-sections of orientation ``j`` (``SET``: the whole stack);
-    batches go to worker processes when asked."""
+    batches go to worker processes when asked.
+
+    Traced from candidate curves, a cross-section starts from the curves that carry the
+    boundary of the nearest height traced before its batch (``trace_slice``'s ``hint``):
+    along z the boundary keeps its curves between changes of arcs, and what the hint
+    lacks the candidate checks add.  Hints come from earlier batches only, so the result
+    does not depend on the number of workers."""
 
     def __init__(self, robot, rotations, workers: int, progress=None, prune=(False, False)):
         self.robot, self.R, self.workers, self.progress = robot, rotations, workers, progress
         self.prune = prune  # (each orientation's cross-sections, the set's)
         self.cache: dict[tuple[int, float], SliceRecord] = {}
+        self.curves: dict[tuple[int, float], frozenset] = {}  # the boundary curves of each cached record
         self.pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
+
+    def _hint(self, j: int, z: float):
+        """The boundary curves of orientation j's cached cross-section nearest to z (None if none)."""
+        near = [(abs(zz - z), zz) for jj, zz in self.curves if jj == j]
+        return self.curves[(j, min(near)[1])] if near and self.prune[j == SET] else None
 
     def get(self, tasks):
         """Records for (orientation_id, z) pairs, tracing those not cached."""
         todo = sorted({(j, float(z)) for j, z in tasks if (j, float(z)) not in self.cache})
-        args = [(self.robot, z, self.R if j == SET else self.R[j], j, self.prune[j == SET]) for j, z in todo]
+        args = [(self.robot, z, self.R if j == SET else self.R[j], j, self.prune[j == SET], self._hint(j, z))
+                for j, z in todo]
         results = self.pool.map(_trace_task, args, chunksize=max(1, len(args) // (4 * self.workers))) if self.pool else map(_trace_task, args)
-        for j, z, rec in results:
+        for j, z, rec, curves in results:
             self.cache[(j, z)] = rec
+            self.curves[(j, z)] = curves
             if self.progress:
                 self.progress(len(self.cache))
         return [self.cache[(j, float(z))] for j, z in tasks]

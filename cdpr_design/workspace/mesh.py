@@ -437,7 +437,8 @@ def _refine(levels: list, robot, workspace, tol: float, eps: float) -> list:
     slabs around changes of topology), or :data:`MAX_REFINE` sections were added."""
     from ..orientations import orientation_set
     from ..section.trace import PRUNE_FROM_M
-    from .evaluate import _trace_task
+    from ..section import trace_slice
+    from .records import record
 
     Rs = orientation_set(workspace.orientations)
     j = -1 if len(Rs) > 1 else 0
@@ -466,7 +467,7 @@ def _refine(levels: list, robot, workspace, tol: float, eps: float) -> list:
         dz = hi.z - lo.z
         if added[0] >= MAX_REFINE or dz <= 4 * eps:
             return []
-        _, _, rec = _trace_task((robot, 0.5 * (lo.z + hi.z), R, j, prune))
+        rec = record(j, trace_slice(robot, 0.5 * (lo.z + hi.z), R, prune=prune))
         mid = _level(rec, eps)
         added[0] += 1
         if not bad(abs(_loft_area(lo, hi) - _level_area(mid)) * dz * 2 / 3, dz):
