@@ -156,9 +156,7 @@ def evaluate(C: np.ndarray, u, v) -> np.ndarray:
 
 def degree(C: np.ndarray, tol: float = 1e-11) -> int:
     """Total degree, ignoring coefficients below tol times the largest (-1 for zero)."""
-    big = np.abs(C) > tol * np.abs(C).max() if np.any(C) else np.zeros_like(C, dtype=bool)
-    i, j = np.nonzero(big)
-    return int((i + j).max()) if i.size else -1
+    return int(degrees(C, tol)[0])
 
 
 @lru_cache(maxsize=64)
