@@ -16,6 +16,7 @@ import numpy as np
 
 from . import poly
 from .arrangement import line_roots, prune_components
+from .cover import disagreements
 from .loops import RESOLUTION
 
 __all__ = ["candidate_arrangement", "SMALL"]
@@ -26,9 +27,12 @@ log = logging.getLogger("cdpr_design.section.trace")
 PRUNE_ROUNDS = 10
 #: Lines per direction across the box (first pass) and across the traced boundary's extent.
 PRUNE_LINES, PRUNE_LOCAL_LINES = 64, 16
-#: Below this fraction of the box's area, the cross-section is small: one pass of
-#: DENSE_LINES lines per direction looks for other small pieces.
-SMALL, DENSE_LINES = 2e-3, 256
+#: Below this fraction of the box's area, the cross-section is small: once settled, the
+#: cover of the box (:func:`.cover.disagreements`) looks for pieces between the lines.
+SMALL = 2e-3
+#: The places where the cover finds the loops and the point test disagree are thinned to
+#: one per square of this size (local units) before lines are run through them.
+COVER_SPACING = 1e-2
 #: Offsets (local units, the box's half-size ~1) of the lines beside each traced vertex,
 #: and of the two points either side of each traced arc that the point test checks.
 PRUNE_OFFSETS = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6)
@@ -44,7 +48,7 @@ VERTEX_DIRECTIONS = 16
 
 
 def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z, fallback=None, owners=None,
-                          first=None):
+                          first=None, cover=True):
     """The arrangement of the candidate curves only, checked for completeness.
 
     Candidates are the curves that separate inside from outside on lines across the box
@@ -58,12 +62,16 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     :func:`_misplaced`); when a loop stays open and the lines add nothing, every curve
     through its open ends (the missing arc starts there: :func:`_through`), then every
     curve crossing windows of growing size about them (``NEAR_RADII``: next to a post a
-    hundred curves meet, and the missing arc may start a little away: :func:`_crossing`).  It is
-    complete when a round adds no candidate and every loop closes.  Otherwise (a round
+    hundred curves meet, and the missing arc may start a little away: :func:`_crossing`).
+    When a small cross-section settles (the ends of a z-extent, where a piece can lie
+    between every line), the cover of the box (:func:`.cover.disagreements`) proves
+    where the loops and the point test agree, and lines go through the places where
+    they do not.  It is complete when a round adds no candidate and every loop closes.  Otherwise (a round
     adds nothing while a loop stays open, or after ``PRUNE_ROUNDS``) it returns
     ``fallback(keep)``, by default the exhaustive arrangement.
     ``owners`` is passed to :func:`~.arrangement.prune_components`; ``first`` (bool per
-    component), when given, are candidates from the first round too (a hint).
+    component), when given, are candidates from the first round too (a hint); ``cover``
+    False skips the cover (a caller that traces small cross-sections another way).
     """
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
@@ -73,19 +81,12 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     if first is not None:
         keep = keep | first
     offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
-    dense, reach = False, 0
+    reach = 0
     checks = _Checked()  # what earlier rounds checked: the same answers again
     for _ in range(PRUNE_ROUNDS):
         result = arrange(keep)
         traces, dangling = result[2], result[4]
         more = keep
-        if not dense and sum(abs(lp.green) for lp in result[3]) < SMALL * (urange[1] - urange[0]) * (vrange[1] - vrange[0]):
-            # a small cross-section (the ends of the z-extent): others as small may lie
-            # between the first lines anywhere in the box
-            dense = True
-            more = more | prune_components(comps, degrees, np.linspace(*urange, DENSE_LINES + 2)[1:-1], inside_box,
-                                           classify, v=np.linspace(*vrange, DENSE_LINES + 2)[1:-1], inside_points=inside,
-                                           owners=owners)
         inside = [np.concatenate(inside)] if inside else []
         pts = np.concatenate([t.points for t in traces] + inside + [np.zeros((0, 2))])
         if len(pts):
@@ -115,6 +116,23 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             while np.array_equal(more, keep) and reach < len(NEAR_RADII):
                 more = more | _crossing(ends, comps, NEAR_RADII[reach], inside_box)
                 reach += 1
+        if cover and np.array_equal(more, keep) and not dangling and \
+                sum(abs(lp.green) for lp in result[3]) < SMALL * (urange[1] - urange[0]) * (vrange[1] - vrange[0]):
+            # settled, small (the ends of the z-extent): where the point test and the loops
+            # disagree, a piece lies between every line so far; lines through those places
+            wrong, _ = disagreements(classify, corners, inside_box, [np.concatenate([t.points[:-1] for t in lp.traces])
+                                                                        for lp in result[3]])
+            if len(wrong):
+                wrong = wrong[np.unique(np.round(wrong / COVER_SPACING), axis=0, return_index=True)[1]]
+                more = more | prune_components(comps, degrees, wrong[:, 0], inside_box, classify, v=wrong[:, 1],
+                                               inside_points=inside, owners=owners)
+                # a piece whose ends are cut by curves those lines do not cross (a sliver):
+                # every curve crossing growing windows about the places
+                while np.array_equal(more, keep) and reach < len(NEAR_RADII):
+                    more = more | _crossing(wrong, comps, NEAR_RADII[reach], inside_box)
+                    reach += 1
+                if np.array_equal(more, keep):
+                    break  # the cover disagrees, and no candidate is left to add
         if np.array_equal(more, keep):
             if not dangling:
                 return result

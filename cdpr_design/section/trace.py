@@ -33,10 +33,6 @@ ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
 VERTICAL_MARGIN = 1e-3
 #: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
 AREA_RESOLUTION = 1e-11
-#: Cable counts from which a small cross-section (and one orientation's own boundary,
-#: traced to seed a small set cross-section) is traced from candidate curves too; below,
-#: every curve, while that is cheap (lines can miss a small island whole).
-SMALL_PRUNED_FROM_M = 10
 #: Cable counts from which the evaluators trace from candidate curves by default (a
 #: sampled 9-cable volume at tol 1e-3: 59 s against 242 s with every curve).
 PRUNE_FROM_M = 9
@@ -288,14 +284,10 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
             first = None if not hint else np.array([(c.orientations[0], c.sets[0]) in hint for c in curves] +
                                                    [False] * len(bound_comps))
             result = candidate_arrangement(candidates, degrees, corners, inside_box, classify, arrange_kept, z, fallback,
-                                           owners, first)
+                                           owners, first, cover=len(Rs) == 1)
             box_area = (urange[1] - urange[0]) * (float(corners[:, 1].max()) - float(corners[:, 1].min()))
             small = sum(abs(lp.green) for lp in result[3]) < SMALL * box_area
-            if small and len(Rs) == 1 and robot.m < SMALL_PRUNED_FROM_M:
-                # a small cross-section (the ends of the z-extent), where lines can miss a piece
-                # whole: every curve, while that is cheap
-                result = arrange_kept(np.ones(len(candidates), dtype=bool))
-            elif small and len(Rs) > 1 and stepwise:  # intersected one orientation at a time
+            if small and len(Rs) > 1 and stepwise:  # intersected one orientation at a time
                 return _intersect_own(robot, z, Rs, bounds, box, prune, t0)
             elif small and len(Rs) > 1:
                 result = with_own(np.zeros(len(candidates), dtype=bool))
@@ -354,11 +346,10 @@ def _live(fits) -> list:
 
 
 def _own(robot, z: float, R, j: int, box) -> tuple:
-    """Orientation ``j``'s own cross-section at ``R``, traced in ``box`` (every curve
-    below ``SMALL_PRUNED_FROM_M`` cables: candidate lines can miss a small island whole):
-    the box of it (:func:`_box_of`, None when empty) and its boundary's curves
+    """Orientation ``j``'s own cross-section at ``R``, traced in ``box`` (from candidate
+    curves from ``PRUNE_FROM_M`` cables, as the evaluators): the box of it (:func:`_box_of`, None when empty) and its boundary's curves
     {(j, 0-based 6-set)}."""
-    loops = trace_slice(robot, z, R, box, prune=robot.m >= SMALL_PRUNED_FROM_M).loops
+    loops = trace_slice(robot, z, R, box, prune=robot.m >= PRUNE_FROM_M).loops
     if not loops:
         return None, set()
     return _box_of(loops, box), {(j, tuple(i - 1 for i in S)) for lp in loops for a in lp.arcs for S in a.combinations}
