@@ -113,3 +113,15 @@ def test_the_cover_finds_nothing_on_small_exhaustive_cross_sections():
         assert len(wrong) == 0, (c.robot.name, c.z)
         checked += 1
     assert checked >= 5
+
+
+@pytest.mark.parametrize("name", list(PLANES))
+def test_the_compiled_radius_equals_the_numpy_path(name):
+    robot, R, z = PLANES[name]()
+    _, test, corners, _ = _plane(robot, R, z)
+    ref = PointTest(test.C, test.sign, robot.m, compiled=False)
+    p = np.random.default_rng(8).uniform(corners.min(axis=0), corners.max(axis=0), (3000, 2))
+    extent = float(np.max(np.abs(corners))) + 0.5
+    (a, ra), (b, rb) = certified_radius(test, p, 0.25, extent), certified_radius(ref, p, 0.25, extent)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_allclose(ra, rb, rtol=1e-9, atol=1e-15)  # the values' sums in another order

@@ -34,7 +34,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from . import poly
+from . import kernels, poly
 from .classify import _hyperplanes
 
 __all__ = ["certified_radius", "disagreements", "NEAR", "FINEST"]
@@ -68,7 +68,10 @@ def certified_radius(test, pts, reach: float, extent: float) -> tuple[np.ndarray
     answer is the same, capped at ``reach``; the points' discs lie in |u|, |v| <=
     ``extent`` (where the Hessian is bounded).  ``test`` is a :class:`.classify.PointTest`.
     Returns (inside bool (n,), radius (n,) local units)."""
-    pts = np.asarray(pts, dtype=float).reshape(-1, 2)
+    pts = np.ascontiguousarray(np.asarray(pts, dtype=float).reshape(-1, 2))
+    if test.compiled:
+        return kernels.certified_radius(test.terms, test.fsign, _hessian_bound(test.C, extent), test.idx,
+                                        test.perm, pts, float(reach), ROUNDING)
     inside = np.ones(len(pts), dtype=bool)
     out_r = np.zeros(len(pts))
     in_r = np.full(len(pts), float(reach))
@@ -156,9 +159,12 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR) -> tuple[np.
             break
         spent += len(q)
         inside, r = certified_radius(test, q, reach, extent)
-        wrong = (inside != traced(q)) & (d > diag) & box(q, 0.0)  # the test's answer at the centre is exact
+        held = traced(q)
+        wrong = (inside != held) & (d > diag) & box(q, 0.0)  # the test's answer at the centre is exact
         found.append(q[wrong])
-        q = q[~wrong & (r < diag)]
+        # inside the loops, squares are not split below ``near`` (a hole smaller is not
+        # looked for): nearly coincident curves there make valleys of the inside radius
+        q = q[~wrong & (r < diag) & ~(held & (h <= near))]
         h /= 2
         q = (q[:, None, :] + h * np.array([[-1, -1], [-1, 1], [1, -1], [1, 1]])).reshape(-1, 2)
     return np.concatenate(found), unresolved

@@ -30,7 +30,7 @@ import os
 import numpy as np
 from numba import njit
 
-__all__ = ["COMPILED", "MONOMIALS", "terms", "closure_points", "closure_lines", "refine_line", "roots", "line_roots", "chebyshev_roots",
+__all__ = ["COMPILED", "MONOMIALS", "terms", "closure_points", "closure_lines", "certified_radius", "refine_line", "roots", "line_roots", "chebyshev_roots",
            "det"]
 
 #: Use these kernels unless ``CDPR_DESIGN_KERNELS=numpy``: then the pure-numpy paths,
@@ -122,6 +122,98 @@ def closure_points(T, sign, code, pts):
                 break
         out[p] = inside
     return out
+
+
+@njit(cache=True, nogil=True)
+def _sign_radius(c, s, u, v, hessian, rounding):
+    """The radius about (u, v) on which the cubic c[:, s] keeps its sign: from its value,
+    gradient, a rounding allowance (``rounding`` times the sum of its terms' magnitudes)
+    and the bound ``hessian`` on its second derivatives (:func:`.cover.certified_radius`)."""
+    au, av = abs(u), abs(v)
+    f = _value(c, s, u, v)
+    gu = c[4, s] + c[5, s] * v + c[6, s] * (v * v) + 2 * c[7, s] * u + 2 * c[8, s] * (u * v) + 3 * c[9, s] * (u * u)
+    gv = c[1, s] + 2 * c[2, s] * v + 3 * c[3, s] * (v * v) + c[5, s] * u + 2 * c[6, s] * (u * v) + c[8, s] * (u * u)
+    size = abs(c[0, s]) + abs(c[1, s]) * av + abs(c[2, s]) * (av * av) + abs(c[3, s]) * (av * av * av)
+    size += abs(c[4, s]) * au + abs(c[5, s]) * (au * av) + abs(c[6, s]) * (au * av * av)
+    size += abs(c[7, s]) * (au * au) + abs(c[8, s]) * (au * au * av) + abs(c[9, s]) * (au * au * au)
+    a = max(abs(f) - rounding * size, 0.0)
+    g = np.sqrt(gu * gu + gv * gv)
+    return 2 * a / max(g + np.sqrt(g * g + 2 * hessian * a), 1e-300)
+
+
+@njit(cache=True, nogil=True)
+def certified_radius(T, sign, hessian, idx, perm, pts, reach, rounding):
+    """:func:`.cover.certified_radius` compiled: T (n_o, 10, n_s) from :func:`terms`, sign
+    (n_o, n_s) float, hessian (n_o, n_s) bounds, idx and perm (n_t, m - 5) from
+    ``classify._hyperplanes``, pts (n, 2).  Returns (inside (n,), radius (n,)), the numpy
+    path's rules; a curve's radius is computed only when a hyperplane needs it."""
+    n_o, _, n_s = T.shape
+    n_t, k_t = idx.shape
+    inside = np.ones(len(pts), dtype=np.bool_)
+    radius = np.empty(len(pts))
+    val = np.empty(n_s)
+    r = np.empty(n_s)
+    sg = np.empty(n_s, dtype=np.int8)
+    for p in range(len(pts)):
+        u, v = pts[p, 0], pts[p, 1]
+        r_in, r_out = reach, 0.0
+        for o in range(n_o):
+            c = T[o]
+            _values(c, u, v, val)
+            rank = False
+            for s in range(n_s):
+                x = val[s] * sign[o, s]
+                sg[s] = 1 if x > 0 else (-1 if x < 0 else 0)
+                rank = rank or sg[s] != 0
+                r[s] = np.inf if sign[o, s] == 0 else -1.0  # -1: not computed yet
+            ins, best_out, least_in = rank, 0.0, np.inf
+            for t in range(n_t):  # the test: the first one-sided hyperplane decides
+                pos, neg = False, False
+                for k in range(k_t):
+                    side = sg[idx[t, k]] * perm[t, k]
+                    pos = pos or side > 0
+                    neg = neg or side < 0
+                if (pos or neg) and not (pos and neg):
+                    ins = False
+                    break
+            for t in range(n_t):
+                pos, neg, live = False, False, False
+                for k in range(k_t):
+                    side = sg[idx[t, k]] * perm[t, k]
+                    pos = pos or side > 0
+                    neg = neg or side < 0
+                    live = live or sign[o, idx[t, k]] != 0
+                    if pos and neg and not ins:
+                        break
+                if not ins and (pos or neg) and not (pos and neg):  # one-sided: on the disc of its least radius
+                    lo = np.inf
+                    for k in range(k_t):
+                        s = idx[t, k]
+                        if r[s] < 0:
+                            r[s] = _sign_radius(c, s, u, v, hessian[o, s], rounding)
+                        lo = min(lo, r[s])
+                        if lo <= best_out:
+                            break
+                    best_out = max(best_out, lo)
+                elif ins and live:  # a column on each side, on the disc of each side's largest radius
+                    hp, hn = 0.0, 0.0
+                    for k in range(k_t):
+                        s = idx[t, k]
+                        side = sg[s] * perm[t, k]
+                        if side != 0 and r[s] < 0:
+                            r[s] = _sign_radius(c, s, u, v, hessian[o, s], rounding)
+                        if side > 0:
+                            hp = max(hp, r[s])
+                        elif side < 0:
+                            hn = max(hn, r[s])
+                    least_in = min(least_in, min(hp, hn))
+            if ins:
+                r_in = min(r_in, least_in)
+            else:
+                inside[p] = False
+                r_out = max(r_out, best_out)
+        radius[p] = min(r_in if inside[p] else r_out, reach)
+    return inside, radius
 
 
 @njit(cache=True, nogil=True)
