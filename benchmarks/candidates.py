@@ -1,6 +1,6 @@
 """Candidate curves against the exhaustive arrangement (issue 12): the same cross-sections.
 
-Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/candidates.py [--cases 300] [--sets 40] [--large 12]``
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/candidates.py [--cases 300] [--sets 40] [--large 12] [--ends 4]``
 
 ``trace_slice(..., prune=True)`` arranges only the curves that carry the boundary on test
 lines, checked for completeness (:func:`cdpr_design.section.candidates.candidate_arrangement`); the
@@ -11,7 +11,8 @@ have the same area (to 1e-10 relative), the same loops (count, holes) and the sa
 Cases: the robustness harness's (designs of the three studies' spaces with m <= 9,
 every library robot, perturbed robots m = 7..9, at flat faces, z-bound and z-extent
 ends and uniform heights); ``--large`` cases with m = 10..12 (library and perturbed,
-seconds to minutes each exhaustively); ``--sets`` orientation-set cross-sections
+seconds to minutes each exhaustively) and the z-extent ends of ``--ends`` of them (small
+cross-sections); ``--sets`` orientation-set cross-sections
 (study designs under their study's set and IPAnema 2 under tilt 5 and 10, at uniform
 heights and at the set's z-extent ends, each traced exhaustively over the union of
 the orientations' curves: seconds each).  Exit status 1 when any case differs.
@@ -110,6 +111,19 @@ def large_cases(n: int, seed: int = 0) -> list[tuple]:
     return out
 
 
+def extent_end_cases(n: int, seed: int = 0) -> list[tuple]:
+    """(source, robot, R, z): the ends of the WCW's z-extent, 1e-9 of the z bound inside,
+    of the first ``n`` robots of :func:`large_cases` (small cross-sections, where lines
+    can miss a piece whole and the cover must find it; minutes each exhaustively)."""
+    out = []
+    for source, robot, R, _ in large_cases(n, seed):
+        lo, hi = robustness._z_bound(robot, R)
+        extent = robustness._z_extent(robot, R, lo, hi)
+        if extent is not None:
+            out += [(source, robot, R, float(end + inward * 1e-9 * (hi - lo))) for end, inward in zip(extent, (1.0, -1.0))]
+    return out
+
+
 def set_cases(n: int, seed: int = 0) -> list[tuple]:
     """(source, robot, Rs, z): study designs under their study's orientation set, and
     IPAnema 2 under tilt 5 and 10, at uniform heights and at the set's z-extent ends."""
@@ -156,12 +170,15 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cases", type=int, default=300, help="single-orientation cases with m <= 9")
     ap.add_argument("--large", type=int, default=12, help="cases with m = 10..12")
+    ap.add_argument("--ends", type=int, default=4,
+                    help="m = 10..12 robots whose z-extent ends (small cross-sections, 1e-9 inside) are cases")
     ap.add_argument("--sets", type=int, default=40, help="orientation-set cases")
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args(argv)
     rows = []
     for label, make in (("m <= 9", lambda: [(c.source, c.robot, rpy(*c.rpy), c.z) for c in robustness.cases(args.cases, args.seed)]),
                         ("m = 10..12", lambda: large_cases(args.large, args.seed)),
+                        ("m = 10..12, z-extent ends", lambda: extent_end_cases(args.ends, args.seed)),
                         ("orientation sets", lambda: set_cases(args.sets, args.seed))):
         t0 = time.perf_counter()
         n, failures = run(make())

@@ -182,3 +182,25 @@ def test_a_loop_of_fewer_than_three_points_is_not_part_of_the_answer():
     s = trace_slice(generic_robot(12), 4.816940174685639, rpy(4.0, -3.0, 8.0), prune=True)
     assert all(len(lp.points) >= 3 for lp in s.loops)
     assert s.area == 0.0 or not geometry(record(0, s)).centroid.is_empty
+
+
+def test_a_small_11_cable_cross_section_keeps_its_second_piece():
+    """At the top of a perturbed 11-cable robot's z-extent (1e-9 of the z bound below its
+    end) the cross-section is two pieces, 0.0165 and 0.0076 m^2, 0.3 m apart.  Before
+    the cover, the candidate lines (with 256 more per direction on small cross-sections)
+    missed the second piece whole: 31 % of the area.  The exhaustive arrangement (462
+    curves) runs out of 24 GB here, so the reference is the numeric point test on a
+    grid zoomed onto each piece, and the whole box, which must hold nothing else."""
+    from cdpr_design.section import trace_slice
+
+    _, robot, R, _ = candidates.large_cases(8, seed=1)[1]
+    z = 4.736327870254443
+    s = trace_slice(robot, z, R, prune=True)
+    assert s.dangling == 0 and len(s.loops) == 2 and not any(lp.hole for lp in s.loops)
+    for lp in s.loops:
+        lo, hi = lp.points.min(axis=0), lp.points.max(axis=0)
+        pad = 0.05 * float(np.max(hi - lo))
+        area, error = robustness.reference_area(robot, z, R, (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=400)
+        assert abs(lp.area - area) <= error
+    area, error = robustness.reference_area(robot, z, R, s.bounds, n=600)
+    assert abs(s.area - area) <= error

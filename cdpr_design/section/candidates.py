@@ -65,10 +65,11 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     hundred curves meet, and the missing arc may start a little away: :func:`_crossing`).
     When a small cross-section settles (the ends of a z-extent, where a piece can lie
     between every line), the cover of the box (:func:`.cover.disagreements`) proves
-    where the loops and the point test agree, and lines go through the places where
-    they do not.  It is complete when a round adds no candidate and every loop closes.  Otherwise (a round
-    adds nothing while a loop stays open, or after ``PRUNE_ROUNDS``) it returns
-    ``fallback(keep)``, by default the exhaustive arrangement.
+    where the loops and the point test agree; lines go through the places where they do
+    not, then the curves crossing growing windows about them.  It is complete when a
+    round adds no candidate, every loop closes and the cover agrees.  Otherwise (a round
+    adds nothing while a loop stays open or the cover disagrees, or after
+    ``PRUNE_ROUNDS``) it returns ``fallback(keep)``, by default the exhaustive arrangement.
     ``owners`` is passed to :func:`~.arrangement.prune_components`; ``first`` (bool per
     component), when given, are candidates from the first round too (a hint); ``cover``
     False skips the cover (a caller that traces small cross-sections another way).

@@ -347,8 +347,8 @@ def _live(fits) -> list:
 
 def _own(robot, z: float, R, j: int, box) -> tuple:
     """Orientation ``j``'s own cross-section at ``R``, traced in ``box`` (from candidate
-    curves from ``PRUNE_FROM_M`` cables, as the evaluators): the box of it (:func:`_box_of`, None when empty) and its boundary's curves
-    {(j, 0-based 6-set)}."""
+    curves from ``PRUNE_FROM_M`` cables, as the evaluators trace): the box of it
+    (:func:`_box_of`, None when empty) and its boundary's curves {(j, 0-based 6-set)}."""
     loops = trace_slice(robot, z, R, box, prune=robot.m >= PRUNE_FROM_M).loops
     if not loops:
         return None, set()
