@@ -33,6 +33,9 @@ SMALL = 2e-3
 #: The places where the cover finds the loops and the point test disagree are thinned to
 #: one per square of this size (local units) before lines are run through them.
 COVER_SPACING = 1e-2
+#: The cover's windows add curves while at most this many are kept; the fallback on
+#: every curve is taken only when there are at most this many (m <= 9).
+COVER_CURVES = 160
 #: Offsets (local units, the box's half-size ~1) of the lines beside each traced vertex,
 #: and of the two points either side of each traced arc that the point test checks.
 PRUNE_OFFSETS = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6)
@@ -128,12 +131,21 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 more = more | prune_components(comps, degrees, wrong[:, 0], inside_box, classify, v=wrong[:, 1],
                                                inside_points=inside, owners=owners)
                 # a piece whose ends are cut by curves those lines do not cross (a sliver):
-                # every curve crossing growing windows about the places
+                # every curve crossing growing windows about the places, while they are few
+                # (next to a post, a 1e-3 window holds hundreds, whose arrangement has once
+                # needed more than 10 GB)
                 while np.array_equal(more, keep) and reach < len(NEAR_RADII):
-                    more = more | _crossing(wrong, comps, NEAR_RADII[reach], inside_box)
+                    grown = more | _crossing(wrong, comps, NEAR_RADII[reach], inside_box)
                     reach += 1
+                    if np.count_nonzero(grown) > COVER_CURVES:
+                        break
+                    more = grown
+                if np.array_equal(more, keep) and len(comps) <= COVER_CURVES:
+                    break  # the cover disagrees, no candidate is left to add: every curve, while few
                 if np.array_equal(more, keep):
-                    break  # the cover disagrees, and no candidate is left to add
+                    log.info("trace_slice: the loops leave out %d places of the point test that no candidate "
+                             "settles (z=%g); kept as traced", len(wrong), z)
+                    return result
         if np.array_equal(more, keep):
             if not dangling:
                 return result
