@@ -204,3 +204,26 @@ def test_a_small_11_cable_cross_section_keeps_its_second_piece():
         assert abs(lp.area - area) <= error
     area, error = robustness.reference_area(robot, z, R, s.bounds, n=600)
     assert abs(s.area - area) <= error
+
+
+def test_next_to_a_post_the_cover_does_not_arrange_hundreds_of_curves(caplog):
+    """An 11-cable design of the cable-count study (trial 34) at 0.68 m, next to a post
+    where cable lengths vanish: the cover finds a place of the point test outside the
+    (empty) loops, and the curves crossing a 1e-3 window about it are 253, whose
+    arrangement needed more than 10 GB (the trial failed with MemoryError).  The windows
+    now stop at 160 kept curves and the result is kept, logged; nothing is arranged
+    beyond that (a fraction of a second, not minutes)."""
+    import logging
+    import time
+
+    from cdpr_design import Robot
+    from cdpr_design.section import trace_slice
+
+    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_34.toml")
+    t0 = time.perf_counter()
+    with caplog.at_level(logging.INFO, logger="cdpr_design.section.trace"):
+        s = trace_slice(robot, 0.6800890361581575, prune=True)
+    assert time.perf_counter() - t0 < 20
+    assert s.dangling == 0
+    assert "kept as traced" in caplog.text and "fallback" not in caplog.text
+    assert len(s.arrangement.curves) <= 2 * 160 + 4  # the kept curves (factored) and the bounds
