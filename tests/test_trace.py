@@ -1309,3 +1309,14 @@ def test_a_touching_vertex_split_in_three_by_rounding_is_joined_again():
     assert len(set(joined[[2, 5], 0]) | set(joined[[1, 4], 1])) == 1
     loops, dangling = chain_loops(traces, joined)
     assert dangling == 0 and sorted(len(lp.traces) for lp in loops) == [3, 3]
+
+
+@pytest.mark.xfail(strict=False, reason="open defect: 7 pieces dangle at a 7-cable height of the cable-count study "
+                                        "(every curve arranged; seen at 130649a too)")
+def test_a_7_cable_design_of_the_cable_count_study_closes_its_loops():
+    """Trial 234 of a 1-hour cable-count run (stop 23): the study's only warning."""
+    from pathlib import Path
+
+    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
+    s = trace_slice(robot, 2.2798500597820466)
+    assert s.dangling == 0
