@@ -20,13 +20,16 @@ It is 0 on the boundary of the WCW and grows about linearly with the distance to
 For a stack of orientations (the AND of their tests) it is the largest outside radius
 of an orientation that excludes p, or the least inside radius.
 
-**The check** (:func:`disagreements`).  Squares covering the box are split until each is
-certified (inside a disc, the test's answer is one everywhere in it) or lies within a
-band about the traced boundary, where the tracer's own checks apply.  A certified
-square whose answer is not the traced loops' (or, at the finest size, one not certified
-far from the traced boundary) is returned: a piece of the cross-section or a hole that
-the traced loops miss lies there.  No square is sampled: a square not returned is
-proved to agree, up to the band about the traced boundary (``NEAR`` local units).
+**The check** (:func:`disagreements`).  Squares covering the box are split until a
+disc holds each (the test's answer is one everywhere in it), down to ``FINEST``.
+Squares within two diagonals of the traced boundary stop at ``NEAR``, where the
+tracer's own checks apply, and so do squares inside the loops.  A square whose centre
+the test and the loops classify differently is returned: a piece of the cross-section
+(or a hole) that the loops miss lies there.  Nothing is sampled: a square not returned
+is proved to agree, but for the band about the traced boundary, holes smaller than
+``NEAR`` inside the loops, and the squares left unresolved at ``FINEST`` or by
+``BUDGET`` (valleys where the discs shrink without the answer changing, a double line),
+which are counted.
 """
 
 from __future__ import annotations
@@ -42,11 +45,11 @@ __all__ = ["certified_radius", "disagreements", "NEAR", "FINEST"]
 #: Squares per side of the first cover (over the box's bounding square).
 CELLS = 16
 #: Half-size (local units) at and below which a square within two diagonals of the
-#: traced boundary is left to the tracer's own checks.
+#: traced boundary is left to the tracer's own checks, and one inside the loops is not split.
 NEAR = 2e-3
-#: Half-size (local units) below which a square is not split: returned when uncertified.
+#: Half-size (local units) below which a square is not split: counted as unresolved.
 FINEST = 1e-5
-#: Squares evaluated at most; the ones left are returned as not certified.
+#: Squares evaluated at most; the ones left are counted as unresolved.
 BUDGET = 40_000
 #: Relative rounding allowance of a curve's value (times the sum of its terms' magnitudes).
 ROUNDING = 1e-13
@@ -119,8 +122,8 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR) -> tuple[np.
     polylines, local (n_i, 2): counter-clockwise outer boundaries, clockwise holes) and
     the point test ``test`` disagree, in the box (a :class:`.arrangement.Box` with these
     ``corners``).  Squares are split until certified (:func:`certified_radius`), until
-    within two diagonals of the traced boundary once at most ``near`` in half-size, or
-    down to ``FINEST`` (or ``BUDGET`` squares): a square whose centre's answer is not the
+    within two diagonals of the traced boundary or inside the loops once at most
+    ``near`` in half-size, or down to ``FINEST`` (or ``BUDGET`` squares): a square whose centre's answer is not the
     loops', farther than a diagonal from their boundary, is returned.  Also returns the
     number of squares left unresolved farther than two diagonals from the boundary (along
     curves where the test's answer changes on a set of zero area: a double line)."""
