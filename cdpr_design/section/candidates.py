@@ -19,7 +19,7 @@ from .arrangement import line_roots, prune_components
 from .cover import disagreements
 from .loops import RESOLUTION
 
-__all__ = ["candidate_arrangement", "SMALL"]
+__all__ = ["candidate_arrangement", "is_small", "SMALL"]
 
 log = logging.getLogger("cdpr_design.section.trace")
 
@@ -120,12 +120,10 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             while np.array_equal(more, keep) and reach < len(NEAR_RADII):
                 more = more | _crossing(ends, comps, NEAR_RADII[reach], inside_box)
                 reach += 1
-        if cover and np.array_equal(more, keep) and not dangling and \
-                sum(abs(lp.green) for lp in result[3]) < SMALL * (urange[1] - urange[0]) * (vrange[1] - vrange[0]):
+        if cover and np.array_equal(more, keep) and not dangling and is_small(result[3], corners):
             # settled, small (the ends of the z-extent): where the point test and the loops
             # disagree, a piece lies between every line so far; lines through those places
-            wrong, _ = disagreements(classify, corners, inside_box, [np.concatenate([t.points[:-1] for t in lp.traces])
-                                                                        for lp in result[3]])
+            wrong = checks.cover(result[3], lambda rings: disagreements(classify, corners, inside_box, rings)[0])
             if len(wrong):
                 wrong = wrong[np.unique(np.round(wrong / COVER_SPACING), axis=0, return_index=True)[1]]
                 more = more | prune_components(comps, degrees, wrong[:, 0], inside_box, classify, v=wrong[:, 1],
@@ -155,6 +153,13 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     return fallback(keep) if fallback is not None else arrange(np.ones(len(comps), dtype=bool))
 
 
+def is_small(loops, corners) -> bool:
+    """Whether traced loops (:class:`.loops.Loop`) cover less than ``SMALL`` of the box
+    with these corners (local (4, 2)): the ends of a z-extent."""
+    lo, hi = corners.min(axis=0), corners.max(axis=0)
+    return sum(abs(lp.green) for lp in loops) < SMALL * float(np.prod(hi - lo))
+
+
 class _Checked:
     """The checks of one cross-section's rounds, remembered: a line, a vertex or an arc
     that an earlier round checked gives the same answer (the point test and the curves
@@ -164,6 +169,15 @@ class _Checked:
         self.lines = (set(), set())  # per direction: (line, window) already run
         self.vertices: dict = {}  # vertex (rounded) -> the cross-section is one sector there
         self.arcs: dict = {}  # (curve, polyline) -> misplaced points
+        self.covers: dict = {}  # loops -> the cover's places
+
+    def cover(self, loops, check) -> np.ndarray:
+        """``check(rings)`` of the loops' closed polylines, unless these loops were checked before."""
+        rings = [np.concatenate([t.points[:-1] for t in lp.traces]) for lp in loops]
+        key = tuple(r.tobytes() for r in rings)
+        if key not in self.covers:
+            self.covers[key] = check(rings)
+        return self.covers[key]
 
     def new_lines(self, k: int, lines: np.ndarray, windows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The lines of direction k (and their windows) not run before, now marked run."""

@@ -134,7 +134,7 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR) -> tuple[np.
     rings = [np.asarray(r, dtype=float) for r in rings if len(r) >= 3]
     boundary = shapely.MultiLineString([np.vstack([r, r[:1]]) for r in rings]) if rings else None
     polygons = [shapely.polygons(r) for r in rings]
-    signs = [1 if _signed_area(r) > 0 else -1 for r in rings]
+    signs = [1 if shapely.is_ccw(shapely.linearrings(r)) else -1 for r in rings]
 
     def traced(q):  # inside the traced loops (winding: outer loops +1, holes -1)
         w = np.zeros(len(q), dtype=int)
@@ -172,8 +172,3 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR) -> tuple[np.
         q = (q[:, None, :] + h * np.array([[-1, -1], [-1, 1], [1, -1], [1, 1]])).reshape(-1, 2)
     return np.concatenate(found), unresolved
 
-
-def _signed_area(ring: np.ndarray) -> float:
-    """Shoelace area of a closed polyline (n, 2): positive counter-clockwise."""
-    x, y = ring[:, 0], ring[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))

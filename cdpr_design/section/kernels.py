@@ -125,12 +125,12 @@ def closure_points(T, sign, code, pts):
 
 
 @njit(cache=True, nogil=True)
-def _sign_radius(c, s, u, v, hessian, rounding):
-    """The radius about (u, v) on which the cubic c[:, s] keeps its sign: from its value,
-    gradient, a rounding allowance (``rounding`` times the sum of its terms' magnitudes)
-    and the bound ``hessian`` on its second derivatives (:func:`.cover.certified_radius`)."""
+def _sign_radius(c, s, u, v, f, hessian, rounding):
+    """The radius about (u, v) on which the cubic c[:, s] (value f there) keeps its sign:
+    from its value, gradient, a rounding allowance (``rounding`` times the sum of its
+    terms' magnitudes) and the bound ``hessian`` on its second derivatives
+    (:func:`.cover.certified_radius`)."""
     au, av = abs(u), abs(v)
-    f = _value(c, s, u, v)
     gu = c[4, s] + c[5, s] * v + c[6, s] * (v * v) + 2 * c[7, s] * u + 2 * c[8, s] * (u * v) + 3 * c[9, s] * (u * u)
     gv = c[1, s] + 2 * c[2, s] * v + 3 * c[3, s] * (v * v) + c[5, s] * u + 2 * c[6, s] * (u * v) + c[8, s] * (u * u)
     size = abs(c[0, s]) + abs(c[1, s]) * av + abs(c[2, s]) * (av * av) + abs(c[3, s]) * (av * av * av)
@@ -190,7 +190,7 @@ def certified_radius(T, sign, hessian, idx, perm, pts, reach, rounding):
                     for k in range(k_t):
                         s = idx[t, k]
                         if r[s] < 0:
-                            r[s] = _sign_radius(c, s, u, v, hessian[o, s], rounding)
+                            r[s] = _sign_radius(c, s, u, v, val[s], hessian[o, s], rounding)
                         lo = min(lo, r[s])
                         if lo <= best_out:
                             break
@@ -201,7 +201,7 @@ def certified_radius(T, sign, hessian, idx, perm, pts, reach, rounding):
                         s = idx[t, k]
                         side = sg[s] * perm[t, k]
                         if side != 0 and r[s] < 0:
-                            r[s] = _sign_radius(c, s, u, v, hessian[o, s], rounding)
+                            r[s] = _sign_radius(c, s, u, v, val[s], hessian[o, s], rounding)
                         if side > 0:
                             hp = max(hp, r[s])
                         elif side < 0:

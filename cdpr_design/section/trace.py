@@ -18,7 +18,7 @@ from ..rotation import as_rotation, matrix_to_rpy
 from . import poly
 from .classify import PointTest
 from .arrangement import Box, boundary_runs, special_points, sweep
-from .candidates import SMALL, candidate_arrangement
+from .candidates import candidate_arrangement, is_small
 from .curves import FACTOR_TOL, Component, SliceFrame, components, curve_coefficients
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 
@@ -285,8 +285,7 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
                                                    [False] * len(bound_comps))
             result = candidate_arrangement(candidates, degrees, corners, inside_box, classify, arrange_kept, z, fallback,
                                            owners, first, cover=len(Rs) == 1)
-            box_area = (urange[1] - urange[0]) * (float(corners[:, 1].max()) - float(corners[:, 1].min()))
-            small = sum(abs(lp.green) for lp in result[3]) < SMALL * box_area
+            small = is_small(result[3], corners)
             if small and len(Rs) > 1 and stepwise:  # intersected one orientation at a time
                 return _intersect_own(robot, z, Rs, bounds, box, prune, t0)
             elif small and len(Rs) > 1:
