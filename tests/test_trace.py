@@ -516,8 +516,9 @@ def check_curves(s, robot, z, R):
             )
 
 
-def check_sides(s, robot, z, R, per_arc=12, rel_delta=1e-6):
-    """At points away from the arc ends, the WCW is on the left (travel order), not the right."""
+def check_sides(s, robot, z, R, per_arc=12, rel_delta=1e-6, ends=100):
+    """At points away from the arc ends (``ends`` steps of delta), the WCW is on the left
+    (travel order), not the right."""
     L = frame_scale(robot)
     delta = rel_delta * L
     pts_all, normals, where = [], [], []
@@ -528,7 +529,7 @@ def check_sides(s, robot, z, R, per_arc=12, rel_delta=1e-6):
             p = arc.points
             seg = np.linalg.norm(np.diff(p, axis=0), axis=1)
             arclen = np.concatenate([[0.0], np.cumsum(seg)])
-            ok = (arclen > 100 * delta) & (arclen < arclen[-1] - 100 * delta)
+            ok = (arclen > ends * delta) & (arclen < arclen[-1] - ends * delta)
             idx = np.flatnonzero(ok[1:-1]) + 1
             if not len(idx):
                 continue
@@ -1274,6 +1275,33 @@ def test_three_curves_through_one_corner_make_one_vertex(z):
         assert min(exact_distance_along(robot, R, S, corner, nrm, z, 1e-6) for nrm in ((1.0, 0.0), (0.0, 1.0))) < 1e-11
 
 
+def test_two_crossings_at_nearly_one_abscissa_are_both_found():
+    """The cable-count study's 7-cable height (above): curves 1-2-3-4-5-7 and 1-2-3-5-6-7
+    cross twice 2e-5 apart in u, on two branches.  Their resultant's rounding turns the
+    pair of close roots into a complex pair; both crossings are still tried, and each
+    lies on both curves by the exact determinant."""
+    from pathlib import Path
+    from cdpr_design.section import poly
+    from cdpr_design.section.intersect import intersect_pairs
+
+    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
+    z = 2.2798500597820466
+    s = trace_slice(robot, z)
+    frame = s.arrangement.frame
+    sets = [(1, 2, 3, 4, 5, 7), (1, 2, 3, 5, 6, 7)]
+    C = np.array([next(c["coefficients"] for c in s.arrangement.curves if c["combinations"] == (S,)) for S in sets])
+    corners = frame.to_local(np.array([[s.bounds[i], s.bounds[j]] for i in (0, 1) for j in (2, 3)]))
+    urange = (corners[:, 0].min(), corners[:, 0].max())
+    pts, _, _ = intersect_pairs(C, poly.degrees_in_v(C, 1e-12), np.array([[0, 1]]), urange)
+    close = pts[np.abs(pts[:, 0] - 0.63334) < 1e-4]
+    close = close[np.argsort(close[:, 1])]
+    close = close[np.r_[True, np.hypot(*np.diff(close, axis=0).T) > 1e-6]] if len(close) else close
+    assert len(close) == 2 and abs(close[0, 1] - close[1, 1]) > 0.1
+    for p in frame.to_world(close):
+        for S in sets:
+            assert min(exact_distance_along(robot, None, S, p, nrm, z, 1e-6) for nrm in ((1.0, 0.0), (0.0, 1.0))) < 1e-10
+
+
 def test_curves_that_do_not_meet_give_no_intersection():
     """Pairs whose resultant has no root in the u-range (two parallel lines, and a line
     beside a circle): no point, and no error (a sampled overnight design's set
@@ -1287,6 +1315,31 @@ def test_curves_that_do_not_meet_give_no_intersection():
     C[2, 0, 0], C[2, 2, 0], C[2, 0, 2] = -0.01, 1.0, 1.0  # u² + v² = 0.01
     pts, owner, residual = intersect_pairs(C, np.array([1, 1, 2]), np.array([[0, 1], [2, 0]]), (-1.0, 1.0))
     assert pts.shape == (0, 2) and owner.shape == (0,) and residual.shape == (0,)
+
+
+def test_a_cluster_of_thousands_of_intersections_is_split_in_bounded_memory():
+    """Next to a post, one merge cluster held 26,425 intersections and its distance matrix
+    needed 10 GB.  Three chains of well-conditioned points (3e-10 apart, uncertainty 1e-10:
+    linked below 4e-10) separated by gaps of 1e-9, and tangential points each 2e-10 off
+    one chain: three points, found with numpy's peak allocation far below one dense matrix."""
+    import tracemalloc
+    from cdpr_design.section.arrangement import _split_clusters
+
+    n = 2000  # per chain
+    chains = [np.column_stack([x0 + 3e-10 * np.arange(n), np.zeros(n)]) for x0 in (0.0, 7e-7, 1.4e-6)]
+    sure = np.concatenate(chains)
+    tangential = sure[::50] + [0.0, 2e-10]
+    pts = np.concatenate([sure, tangential])
+    radius = np.r_[np.full(len(sure), 1e-10), np.full(len(tangential), 1e-7)]
+    order = np.random.default_rng(0).permutation(len(pts))
+    tracemalloc.start()
+    label = _split_clusters(np.zeros(len(pts), dtype=int), pts[order], radius[order])
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    chain = np.r_[np.repeat([0, 1, 2], n), np.repeat([0, 1, 2], n // 50)][order]
+    assert label.max() == 2
+    assert all(len(set(label[chain == c])) == 1 for c in range(3))
+    assert peak < len(pts) ** 2 * 8 / 4, f"peak {peak / 1e6:.0f} MB"
 
 
 def test_a_touching_vertex_split_in_three_by_rounding_is_joined_again():
@@ -1311,12 +1364,25 @@ def test_a_touching_vertex_split_in_three_by_rounding_is_joined_again():
     assert dangling == 0 and sorted(len(lp.traces) for lp in loops) == [3, 3]
 
 
-@pytest.mark.xfail(strict=False, reason="open defect: 7 pieces dangle at a 7-cable height of the cable-count study "
-                                        "(every curve arranged; seen at 130649a too)")
 def test_a_7_cable_design_of_the_cable_count_study_closes_its_loops():
-    """Trial 234 of a 1-hour cable-count run (stop 23): the study's only warning."""
+    """Trial 234 of a 1-hour cable-count run (stop 23): the study's only warning.  Two
+    curves sharing five cables cross twice 2e-5 apart in u (on different branches); the
+    resultant's rounding made that pair of close real roots a complex pair (imaginary
+    part 1.2e-5 of the half-range, above the old 1e-5 cut), both crossings were lost,
+    and 7 pieces dangled."""
     from pathlib import Path
 
     robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
-    s = trace_slice(robot, 2.2798500597820466)
+    z = 2.2798500597820466
+    s = trace_slice(robot, z)
     assert s.dangling == 0
+    assert len(s.loops) == 2
+    R = np.eye(3)
+    check_loops(s)
+    check_bound_arcs(s)
+    check_curves(s, robot, z, R)
+    # the large loop ends in a needle of 1.1e-4 rad at the point where all 7 curves meet:
+    # sides are checked 8e-9 m away, from 8e-4 m of the arc ends (the needle is 9e-8 wide there)
+    check_sides(s, robot, z, R, rel_delta=1e-9, ends=1e5)
+    assert_grid(s, robot, z, R, n=200)
+    assert_row_area(s, robot, z, R)

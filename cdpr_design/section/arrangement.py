@@ -23,6 +23,8 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import connected_components
 
 from . import kernels, poly
 from .intersect import MERGE_TOL, intersect_pairs, merge_points
@@ -167,15 +169,41 @@ def _uncertainty(F, G, pts) -> np.ndarray:
     return np.minimum(np.where(linear < 1e-9, linear, np.maximum(linear, np.sqrt(e))), MERGE_TOL)
 
 
-def _components(near: np.ndarray) -> np.ndarray:
-    """Connected components of a symmetric boolean adjacency matrix: a label per node."""
-    comp = np.arange(len(near))
-    for _ in range(len(near)):  # label propagation to the smallest index
-        new = np.array([comp[near[i]].min() for i in range(len(near))])
-        if np.array_equal(new, comp):
-            break
-        comp = new
+def _distances(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Euclidean distances (len(p), len(q)) between two sets of points (., 2)."""
+    return np.hypot(p[:, None, 0] - q[None, :, 0], p[:, None, 1] - q[None, :, 1])
+
+
+def _linked(p: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Connected components of points p (n, 2) linked when closer than SEPARATION times
+    the larger of their uncertainties r (plus 1e-12): the smallest member index of each
+    point's component.  Distances are taken CHUNK rows at a time, so memory stays
+    O(CHUNK n) for the clusters of tens of thousands of points next to a post."""
+    n = len(p)
+    comp = np.arange(n)
+    for a in range(0, n, CHUNK):
+        rows = slice(a, min(n, a + CHUNK))
+        i, j = np.nonzero(_distances(p[rows], p) <= SEPARATION * np.maximum(r[rows, None], r[None, :]) + 1e-12)
+        x, y = comp[i + a], comp[j]
+        if not np.any(x != y):
+            continue
+        graph = csr_matrix((np.ones(len(x), dtype=np.int8), (x, y)), shape=(n, n))
+        group = connected_components(graph, directed=False)[1][comp]
+        first = np.full(n, n)
+        np.minimum.at(first, group, np.arange(n))
+        comp = first[group]
     return comp
+
+
+def _nearest(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For each point of p, the index of the nearest point of q (the first on ties) and
+    its distance, CHUNK rows at a time."""
+    index, dist = np.zeros(len(p), dtype=int), np.zeros(len(p))
+    for a in range(0, len(p), CHUNK):
+        d = _distances(p[a:a + CHUNK], q)
+        index[a:a + CHUNK] = np.argmin(d, axis=1)
+        dist[a:a + CHUNK] = d[np.arange(len(d)), index[a:a + CHUNK]]
+    return index, dist
 
 
 def _split_clusters(label, pts, radius) -> np.ndarray:
@@ -192,20 +220,17 @@ def _split_clusters(label, pts, radius) -> np.ndarray:
     for k in np.flatnonzero(counts > 1):
         members = np.flatnonzero(label == k)
         p, r = pts[members], radius[members]
-        d = np.hypot(*(p[:, None, :] - p[None, :, :]).transpose(2, 0, 1))
-        reach = SEPARATION * np.maximum(r[:, None], r[None, :]) + 1e-12
         sure = r <= CERTAIN
         comp = np.full(len(members), -1)
         if sure.any():
-            s_idx = np.flatnonzero(sure)
-            comp[s_idx] = s_idx[_components((d <= reach)[np.ix_(s_idx, s_idx)])]
-            for i in np.flatnonzero(~sure):
-                j = s_idx[np.argmin(d[i, s_idx])]
-                if d[i, j] <= SEPARATION * r[i] + 1e-12:
-                    comp[i] = comp[j]
+            s_idx, u_idx = np.flatnonzero(sure), np.flatnonzero(~sure)
+            comp[s_idx] = s_idx[_linked(p[s_idx], r[s_idx])]
+            j, d = _nearest(p[u_idx], p[s_idx])
+            near = d <= SEPARATION * r[u_idx] + 1e-12
+            comp[u_idx[near]] = comp[s_idx[j[near]]]
         rest = np.flatnonzero(comp < 0)
         if rest.size:
-            comp[rest] = len(members) + rest[_components((d <= reach)[np.ix_(rest, rest)])]
+            comp[rest] = len(members) + rest[_linked(p[rest], r[rest])]
         for j, c in enumerate(np.unique(comp)):
             if j:
                 out[members[comp == c]] = nxt
@@ -217,6 +242,8 @@ def _split_clusters(label, pts, radius) -> np.ndarray:
 CERTAIN = 1e-10
 #: Intersections closer than this many times their uncertainty are the same point.
 SEPARATION = 4.0
+#: Rows of a cluster's distance matrix taken at once (2 MB per 1,000 columns).
+CHUNK = 256
 
 
 def _representatives(label, pts, pair_comps, is_crit, comps) -> np.ndarray:

@@ -117,9 +117,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             more = more | _through(ends, comps)
             # then every curve that crosses a growing window about them: the missed arc
             # can start at a vertex the open end does not sit on
-            while np.array_equal(more, keep) and reach < len(NEAR_RADII):
-                more = more | _crossing(ends, comps, NEAR_RADII[reach], inside_box)
-                reach += 1
+            more, reach = _grow(more, keep, ends, comps, inside_box, reach)
         if cover and np.array_equal(more, keep) and not dangling and is_small(result[3], corners):
             # settled, small (the ends of the z-extent): where the point test and the loops
             # disagree, a piece lies between every line so far; lines through those places
@@ -130,14 +128,9 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                                                inside_points=inside, owners=owners)
                 # a piece whose ends are cut by curves those lines do not cross (a sliver):
                 # every curve crossing growing windows about the places, while they are few
-                # (next to a post, a 1e-3 window holds hundreds, whose arrangement has once
-                # needed more than 10 GB)
-                while np.array_equal(more, keep) and reach < len(NEAR_RADII):
-                    grown = more | _crossing(wrong, comps, NEAR_RADII[reach], inside_box)
-                    reach += 1
-                    if np.count_nonzero(grown) > COVER_CURVES:
-                        break
-                    more = grown
+                # (next to a post, a 1e-3 window holds hundreds, whose arrangement took
+                # 10 GB before clusters were split in chunks, and takes minutes)
+                more, reach = _grow(more, keep, wrong, comps, inside_box, reach, cap=COVER_CURVES)
                 if np.array_equal(more, keep) and len(comps) <= COVER_CURVES:
                     break  # the cover disagrees, no candidate is left to add: every curve, while few
                 if np.array_equal(more, keep):
@@ -240,6 +233,20 @@ def _crossing(points, comps, radius: float, inside_box) -> np.ndarray:
         _, c, _ = line_roots(C, lines, k == 1, inside_box, np.column_stack([centre - radius, centre + radius]))
         hit[c] = True
     return hit
+
+
+def _grow(more, keep, points, comps, inside_box, reach: int, cap=None) -> tuple[np.ndarray, int]:
+    """While ``more`` adds no candidate to ``keep``: every curve crossing the next window
+    about the points (``NEAR_RADII[reach]``), unless that keeps more than ``cap`` curves.
+    Returns ``more`` and the next window's index (windows are shared by a cross-section's
+    rounds)."""
+    while np.array_equal(more, keep) and reach < len(NEAR_RADII):
+        grown = more | _crossing(points, comps, NEAR_RADII[reach], inside_box)
+        reach += 1
+        if cap is not None and np.count_nonzero(grown) > cap:
+            break
+        more = grown
+    return more, reach
 
 
 def _plain_vertices(points, region) -> np.ndarray:

@@ -25,9 +25,11 @@ from . import kernels, poly
 
 __all__ = ["intersect_pairs", "merge_points"]
 
-#: Resultant roots with |imag| below this (in [-1, 1] units) are tried: tangential
-#: intersections give near-real complex pairs.
-IMAG_TOL = 1e-5
+#: Resultant roots with |imag| below this (in [-1, 1] units) are tried (the 2-D polish
+#: and its residual decide): a tangency, or two crossings at nearly one u on different
+#: branches, gives a close pair of real roots that the resultant's rounding can turn
+#: into a complex pair (1.2e-5 for two crossings 2e-5 apart at a 7-cable height).
+IMAG_TOL = 1e-3
 #: A polished point is kept when |f| and |g| (coefficients normalised to max 1) are below it.
 RESIDUAL_TOL = 1e-9
 #: Points closer than this (local units, 1 = half the bounds) are one point.  Where many
