@@ -19,6 +19,7 @@ import shapely
 from cdpr_design import Robot, rpy, trace_slice, wrench_closure
 from cdpr_design.section import default_bounds
 from cdpr_design.section.arrangement import Box
+from cdpr_design.section.candidates import COARSE_BUDGET, COARSE_NEAR
 from cdpr_design.section.classify import PointTest
 from cdpr_design.section.cover import certified_radius, disagreements
 from cdpr_design.section.curves import SliceFrame, curve_coefficients
@@ -113,6 +114,46 @@ def test_the_cover_finds_nothing_on_small_exhaustive_cross_sections():
         assert len(wrong) == 0, (c.robot.name, c.z)
         checked += 1
     assert checked >= 5
+
+
+def test_the_coarse_cover_finds_an_island_beside_a_large_cross_section():
+    """A 7-cable design of the cable-count study at 2.28 m: a piece of 0.67 m^2 and an
+    island of 0.0024 m^2 about 6 m from it.  The coarse cover of large cross-sections
+    finds the island when the loops leave it out, and nothing when they do not."""
+    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
+    z = 2.2798500597820466
+    frame, test, corners, box = _plane(robot, np.eye(3), z)
+    full = trace_slice(robot, z)
+    rings = _local_rings(full, frame)
+    big, island = np.argsort([-abs(lp.area) for lp in full.loops])
+    assert full.loops[island].area < 0.005 * full.loops[big].area
+    coarse = dict(near=COARSE_NEAR, budget=COARSE_BUDGET)
+    wrong, _ = disagreements(test, corners, box, [rings[big]], **coarse)
+    assert len(wrong)
+    assert wrench_closure(robot, frame.to_world3(wrong), np.eye(3)).all()
+    piece = shapely.polygons(rings[island]).buffer(1e-9)
+    assert shapely.contains_xy(piece, wrong[:, 0], wrong[:, 1]).all()
+    wrong, unresolved = disagreements(test, corners, box, rings, **coarse)
+    assert len(wrong) == 0 and unresolved == 0
+
+
+def test_the_coarse_cover_finds_nothing_on_large_exhaustive_cross_sections():
+    """Large cross-sections of the 200 cases at m <= 10 (the middle of the z-extent,
+    flat faces, changes of type), traced exhaustively."""
+    cases = [c for c in robustness.cases(200, seed=23) if c.robot.m <= 10]
+    checked = 0
+    for c in cases:
+        R = rpy(*c.rpy)
+        full = trace_slice(c.robot, c.z, R)
+        if full.area <= 2e-3 * (full.bounds[1] - full.bounds[0]) * (full.bounds[3] - full.bounds[2]):
+            continue
+        frame, test, corners, box = _plane(c.robot, R, c.z)
+        wrong, _ = disagreements(test, corners, box, _local_rings(full, frame), near=COARSE_NEAR, budget=COARSE_BUDGET)
+        assert len(wrong) == 0, (c.robot.name, c.rpy, c.z)
+        checked += 1
+        if checked == 30:
+            break
+    assert checked == 30
 
 
 @pytest.mark.parametrize("name", list(PLANES))

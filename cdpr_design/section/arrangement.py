@@ -23,8 +23,6 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import connected_components
 
 from . import kernels, poly
 from .intersect import MERGE_TOL, intersect_pairs, merge_points
@@ -180,18 +178,22 @@ def _linked(p: np.ndarray, r: np.ndarray) -> np.ndarray:
     point's component.  Distances are taken CHUNK rows at a time, so memory stays
     O(CHUNK n) for the clusters of tens of thousands of points next to a post."""
     n = len(p)
-    comp = np.arange(n)
+    comp = np.arange(n)  # each point's root, the smallest index of its component so far
     for a in range(0, n, CHUNK):
         rows = slice(a, min(n, a + CHUNK))
         i, j = np.nonzero(_distances(p[rows], p) <= SEPARATION * np.maximum(r[rows, None], r[None, :]) + 1e-12)
-        x, y = comp[i + a], comp[j]
-        if not np.any(x != y):
-            continue
-        graph = csr_matrix((np.ones(len(x), dtype=np.int8), (x, y)), shape=(n, n))
-        group = connected_components(graph, directed=False)[1][comp]
-        first = np.full(n, n)
-        np.minimum.at(first, group, np.arange(n))
-        comp = first[group]
+        i, j = i[i + a != j] + a, j[i + a != j]
+        while True:  # union: the larger root points to the smaller, then pointer jumping
+            ci, cj = comp[i], comp[j]
+            apart = ci != cj
+            if not apart.any():
+                break
+            np.minimum.at(comp, np.maximum(ci[apart], cj[apart]), np.minimum(ci[apart], cj[apart]))
+            while True:
+                up = comp[comp]
+                if np.array_equal(up, comp):
+                    break
+                comp = up
     return comp
 
 

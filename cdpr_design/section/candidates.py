@@ -16,7 +16,7 @@ import numpy as np
 
 from . import poly
 from .arrangement import line_roots, prune_components
-from .cover import disagreements
+from .cover import BUDGET, NEAR, disagreements
 from .loops import RESOLUTION
 
 __all__ = ["candidate_arrangement", "is_small", "SMALL"]
@@ -30,6 +30,10 @@ PRUNE_LINES, PRUNE_LOCAL_LINES = 64, 16
 #: Below this fraction of the box's area, the cross-section is small: once settled, the
 #: cover of the box (:func:`.cover.disagreements`) looks for pieces between the lines.
 SMALL = 2e-3
+#: The cover of a large cross-section (a piece between the lines can lie beside it too):
+#: squares about its boundary and inside it stop at this half-size (local units), and it
+#: evaluates at most this many squares (a small one's: ``.cover.NEAR``, ``.cover.BUDGET``).
+COARSE_NEAR, COARSE_BUDGET = 4e-2, 4_000
 #: The places where the cover finds the loops and the point test disagree are thinned to
 #: one per square of this size (local units) before lines are run through them.
 COVER_SPACING = 1e-2
@@ -66,10 +70,12 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     through its open ends (the missing arc starts there: :func:`_through`), then every
     curve crossing windows of growing size about them (``NEAR_RADII``: next to a post a
     hundred curves meet, and the missing arc may start a little away: :func:`_crossing`).
-    When a small cross-section settles (the ends of a z-extent, where a piece can lie
-    between every line), the cover of the box (:func:`.cover.disagreements`) proves
-    where the loops and the point test agree; lines go through the places where they do
-    not, then the curves crossing growing windows about them.  It is complete when a
+    When the cross-section settles, the cover of the box (:func:`.cover.disagreements`)
+    proves where the loops and the point test agree (a piece can lie between every line:
+    at the ends of a z-extent, or an island beside a large cross-section; the band about
+    a large one's boundary is ``COARSE_NEAR`` wide, a small one's ``.cover.NEAR``);
+    lines go through the places where they do not, then the curves crossing growing
+    windows about them.  It is complete when a
     round adds no candidate, every loop closes and the cover agrees.  Otherwise (a round
     adds nothing while a loop stays open or the cover disagrees, or after
     ``PRUNE_ROUNDS``) it returns ``fallback(keep)``, by default the exhaustive arrangement.
@@ -118,18 +124,21 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             # then every curve that crosses a growing window about them: the missed arc
             # can start at a vertex the open end does not sit on
             more, reach = _grow(more, keep, ends, comps, inside_box, reach)
-        if cover and np.array_equal(more, keep) and not dangling and is_small(result[3], corners):
-            # settled, small (the ends of the z-extent): where the point test and the loops
-            # disagree, a piece lies between every line so far; lines through those places
-            wrong = checks.cover(result[3], lambda rings: disagreements(classify, corners, inside_box, rings)[0])
+        if cover and np.array_equal(more, keep) and not dangling:
+            # settled: where the point test and the loops disagree, a piece lies between
+            # every line so far (the ends of the z-extent, an island beside a large
+            # cross-section); lines through those places
+            near, budget = (NEAR, BUDGET) if is_small(result[3], corners) else (COARSE_NEAR, COARSE_BUDGET)
+            wrong = checks.cover(result[3], lambda rings: disagreements(classify, corners, inside_box, rings,
+                                                                        near=near, budget=budget)[0])
             if len(wrong):
                 wrong = wrong[np.unique(np.round(wrong / COVER_SPACING), axis=0, return_index=True)[1]]
                 more = more | prune_components(comps, degrees, wrong[:, 0], inside_box, classify, v=wrong[:, 1],
                                                inside_points=inside, owners=owners)
                 # a piece whose ends are cut by curves those lines do not cross (a sliver):
                 # every curve crossing growing windows about the places, while they are few
-                # (next to a post, a 1e-3 window holds hundreds, whose arrangement took
-                # 10 GB before clusters were split in chunks, and takes minutes)
+                # (next to a post, a 1e-3 window holds hundreds: their arrangement once
+                # took 10 GB, before clusters were split in chunks)
                 more, reach = _grow(more, keep, wrong, comps, inside_box, reach, cap=COVER_CURVES)
                 if np.array_equal(more, keep) and len(comps) <= COVER_CURVES:
                     break  # the cover disagrees, no candidate is left to add: every curve, while few

@@ -117,13 +117,13 @@ def _one_orientation(C, sign, idx, perm, p, U, reach):
     return inside, np.minimum(r_out, reach), np.minimum(r_in, reach)
 
 
-def disagreements(test, corners, box, rings, *, near: float = NEAR) -> tuple[np.ndarray, int]:
+def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int = BUDGET) -> tuple[np.ndarray, int]:
     """Centres (local (k, 2)) of squares where the traced loops ``rings`` (closed
     polylines, local (n_i, 2): counter-clockwise outer boundaries, clockwise holes) and
     the point test ``test`` disagree, in the box (a :class:`.arrangement.Box` with these
     ``corners``).  Squares are split until certified (:func:`certified_radius`), until
     within two diagonals of the traced boundary or inside the loops once at most
-    ``near`` in half-size, or down to ``FINEST`` (or ``BUDGET`` squares): a square whose centre's answer is not the
+    ``near`` in half-size, or down to ``FINEST`` (or ``budget`` squares): a square whose centre's answer is not the
     loops', farther than a diagonal from their boundary, is returned.  Also returns the
     number of squares left unresolved farther than two diagonals from the boundary (along
     curves where the test's answer changes on a set of zero area: a double line)."""
@@ -142,10 +142,13 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR) -> tuple[np.
             w += sgn * shapely.contains_xy(polygon, q[:, 0], q[:, 1])
         return w > 0
 
-    def distance(q):
-        if boundary is None:
-            return np.full(len(q), np.inf)
-        return shapely.distance(boundary, shapely.points(q))
+    if boundary is not None:
+        shapely.prepare(boundary)  # indexed: dwithin is ~15x faster than distance on long loops
+
+    def beside(q, r):  # within r of the traced boundary
+        if boundary is None or not len(q):
+            return np.zeros(len(q), dtype=bool)
+        return shapely.dwithin(boundary, shapely.points(q), r)
 
     mid = (lo + hi) / 2
     grid = h * (2 * np.arange(CELLS) + 1 - CELLS)
@@ -154,16 +157,17 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR) -> tuple[np.
     while len(q):
         diag = np.sqrt(2) * h
         q = q[box(q, diag)]
-        d = distance(q)
-        far = (h > near) | (d > 2 * diag)  # nearer, the tracer's own checks apply
-        q, d = q[far], d[far]
-        if spent + len(q) > BUDGET or h < FINEST:
-            unresolved = int(np.count_nonzero(d > 2 * diag))
+        band = beside(q, 2 * diag)
+        far = (h > near) | ~band  # nearer, the tracer's own checks apply
+        q, band = q[far], band[far]
+        if spent + len(q) > budget or h < FINEST:
+            unresolved = int(np.count_nonzero(~band))
             break
         spent += len(q)
         inside, r = certified_radius(test, q, reach, extent)
         held = traced(q)
-        wrong = (inside != held) & (d > diag) & box(q, 0.0)  # the test's answer at the centre is exact
+        wrong = (inside != held) & box(q, 0.0)  # the test's answer at the centre is exact
+        wrong[wrong] = ~beside(q[wrong], diag)
         found.append(q[wrong])
         # inside the loops, squares are not split below ``near`` (a hole smaller is not
         # looked for): nearly coincident curves there make valleys of the inside radius
