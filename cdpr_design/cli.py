@@ -556,7 +556,7 @@ def cmd_best(args) -> int:
 def cmd_report(args) -> int:
     from .report.html import write_report
 
-    written = write_report(args.results, args.out, pdf=args.pdf, storage=args.storage)
+    written = write_report(args.results, args.out, pdf=args.pdf, storage=args.storage, seeds=args.seeds)
     for path in written:
         print(f"report written to {path}")
     return 0
@@ -709,6 +709,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="FILE.html", help="report file to write (default: DIR/report.html)")
     p.add_argument("--pdf", action="store_true", help="also print the report to FILE.pdf with headless Chromium")
     p.add_argument("--storage", metavar="URL", help="the study's RDB storage (optimise --storage), if not the folder's journal")
+    p.add_argument("--seeds", nargs="+", metavar="DIR", default=[],
+                   help="results folders of the same study under other seeds (optimise --seed): the best volume "
+                        "per cable count is shown per run, with its median and range")
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("refine", help="polish a study's best trials with the exact volume gradient (L-BFGS-B)")

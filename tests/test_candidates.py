@@ -206,6 +206,30 @@ def test_a_small_11_cable_cross_section_keeps_its_second_piece():
     assert abs(s.area - area) <= error
 
 
+def test_a_large_10_cable_cross_section_keeps_its_island():
+    """A 10-cable design drawn in the cable-count study's space (benchmarks/
+    cable_count_trials.py --m 10, design 3) at 1.698 m: 2.0879 m^2 and an island of
+    1.05e-4 m^2 between every candidate line.  Before large cross-sections were covered
+    the island was missed (and the quadrature bracketed 178 heights, against 109 now).
+    The exhaustive arrangement (210 curves, 30 s) gives 2.0880465100 m^2, the island
+    included; the reference here is the numeric point test on grids zoomed onto each piece."""
+    from pathlib import Path
+
+    from cdpr_design import Robot
+    from cdpr_design.section import trace_slice
+
+    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_sampled_m10_3.toml")
+    z, R = 1.6981627379773347, np.eye(3)
+    s = trace_slice(robot, z, R, prune=True)
+    assert s.dangling == 0 and len(s.loops) == 2 and not any(lp.hole for lp in s.loops)
+    assert min(lp.area for lp in s.loops) > 1e-4
+    for lp in s.loops:
+        lo, hi = lp.points.min(axis=0), lp.points.max(axis=0)
+        pad = 0.05 * float(np.max(hi - lo))
+        area, error = robustness.reference_area(robot, z, R, (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=400)
+        assert abs(lp.area - area) <= error
+
+
 def test_next_to_a_post_the_cover_does_not_arrange_hundreds_of_curves(caplog):
     """An 11-cable design of the cable-count study (trial 34) at 0.68 m, next to a post
     where cable lengths vanish: the cover finds a place of the point test outside the

@@ -154,6 +154,38 @@ def test_cable_count_study_reports_the_best_volume_per_m(study78, tmp_path, caps
         assert table[k + 3] == f"{best:.6g}", (m, table)
 
 
+def test_cable_count_study_reports_the_spread_across_seeds(study78, tmp_path, capsys):
+    """``report DIR --seeds DIR2``: the best volume per m of each run, their median and range."""
+    config = StudyConfig.from_toml(study78 / "study.toml")
+    other = tmp_path / "seed1"
+    run_study(config, other, trials=4, seed=1)
+    out = tmp_path / "r.html"
+    code, _, err = run_cli(capsys, "report", study78, "--seeds", other, "--out", out)
+    assert code == 0, err
+    page = parse(out)
+    assert_self_contained(page)
+    i = page.cells.index("median")
+    assert page.cells[i - 3:i] == ["m", study78.name, other.name]
+    table = page.cells[i + 2:]
+    for m in (7, 8):
+        best = []
+        for folder in (study78, other):
+            rows = log.read_trials(folder)
+            ok = rows[(rows["m"] == m) & rows["feasible"] & (rows["state"] == "COMPLETE")]
+            best.append(ok["volume"].max() if len(ok) else 0.0)
+        k = table.index(str(m))
+        assert table[k + 1:k + 5] == [f"{best[0]:.6g}", f"{best[1]:.6g}", f"{np.median(best):.6g}",
+                                      f"{min(best):.6g} – {max(best):.6g}"], (m, table)
+
+
+def test_seeds_of_another_study_are_a_clear_error(study78, study8, tmp_path, capsys):
+    out = tmp_path / "r.html"
+    _one_line_error(*run_cli(capsys, "report", study78, "--seeds", study8, "--out", out), "not the study of")
+    _one_line_error(*run_cli(capsys, "report", study78, "--seeds", tmp_path, "--out", out),
+                    "not a study results folder")
+    assert not out.exists()
+
+
 # -- progress -------------------------------------------------------------------------
 def test_report_of_an_unfinished_study_says_how_far_it_is(tmp_path, capsys):
     import optuna

@@ -22,7 +22,7 @@ import numpy as np
 from ..errors import CdprError, InputError
 
 __all__ = ["ReportData", "DesignData", "load_report", "slice_areas", "slice_outlines", "best_so_far",
-           "best_per_m", "reason_summary", "trial_health", "study_progress", "journal_states", "param_importances",
+           "best_per_m", "spread_per_m", "reason_summary", "trial_health", "study_progress", "journal_states", "param_importances",
            "pareto_front", "trial_rotations", "Importances", "importances", "open_storage_study"]
 
 #: Fewer complete trials (of one cable count) than this give no parameter importances.
@@ -66,6 +66,8 @@ class ReportData:
     importance_method: str = ""  # "fANOVA" or "PED-ANOVA" (the fallback without scikit-learn), "" if none
     storage: str = ""  # where the trial states come from: the journal file or the RDB URL (password hidden)
     per_m: object = None  # DataFrame (best_per_m) when the study has several cable counts
+    runs: list = field(default_factory=list)  # folder names of this run and the other seeds' (load_report's ``seeds``)
+    spread: object = None  # DataFrame (spread_per_m) over ``runs``, when other seeds' runs are given
     reasons: object = None  # DataFrame (reason_summary)
     health: dict = field(default_factory=dict)  # trial_health
     front: object = None  # DataFrame (pareto_front) of a multi-objective study
@@ -210,6 +212,39 @@ def best_per_m(trials):
                      "best_volume": float(best["volume"]) if best is not None else 0.0,
                      "best_trial": int(best["trial_id"]) if best is not None else None})
     return pd.DataFrame(rows)
+
+
+def spread_per_m(runs):
+    """Per cable count, the best volume [m³] of each run (``runs``: trial logs of one study
+    under different sampler seeds) and the median, least and largest of them: m, runs
+    (those with a feasible trial of m), best (tuple in the runs' order, 0 without one),
+    median, low, high."""
+    import pandas as pd
+
+    best = [best_per_m(t).set_index("m")["best_volume"] for t in runs]
+    rows = []
+    for m in sorted(set().union(*(b.index for b in best))):
+        v = np.array([float(b.get(m, 0.0)) for b in best])
+        rows.append({"m": int(m), "runs": int(np.count_nonzero(v > 0)), "best": tuple(v.tolist()),
+                     "median": float(np.median(v)), "low": float(v.min()), "high": float(v.max())})
+    return pd.DataFrame(rows)
+
+
+def _same_study(a, b) -> bool:
+    """Whether two study files differ at most in the optimiser's seed, hours and trials."""
+    def strip(raw):
+        opt = {k: v for k, v in raw.get("optimiser", {}).items() if k not in ("seed", "hours", "trials")}
+        return {**raw, "optimiser": opt}
+    return strip(a.raw) == strip(b.raw)
+
+
+def _complete_trials(folder: Path, log):
+    """The complete trials of a results folder's log (InputError when it has none)."""
+    logged = log.read_trials(folder)
+    trials = logged[logged["state"] == "COMPLETE"].reset_index(drop=True)
+    if trials.empty:
+        raise InputError(f"{folder}: no complete trial yet; run the study first (cdpr-design optimise)")
+    return logged, trials
 
 
 _NUMBER = re.compile(r"[-+]?\d+(\.\d+)?([eE][-+]?\d+)?")
@@ -414,13 +449,16 @@ def study_progress(config, trials, states: dict | None, pruned: int = 0, source:
 
 
 # -- everything -----------------------------------------------------------------------
-def load_report(results, storage: str | None = None) -> ReportData:
+def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
     """Read a study's results folder into a :class:`ReportData`.
 
     ``storage`` is the optuna RDB URL the study ran on (``optimise --storage``); by
-    default the trial states come from the folder's journal, if any.  Raises
-    :class:`~cdpr_design.errors.InputError` for a folder without ``study.toml`` or without
-    any complete trial, and for a storage that cannot be read or lacks the study.
+    default the trial states come from the folder's journal, if any.  ``seeds`` are
+    results folders of the same study run under other seeds (``optimise --seed``): the
+    best volume per cable count is then given per run with its spread
+    (:func:`spread_per_m`).  Raises :class:`~cdpr_design.errors.InputError` for a folder
+    without ``study.toml`` or without any complete trial, for a seeds folder of another
+    study, and for a storage that cannot be read or lacks the study.
     """
     from ..design import log
     from ..design.best import best_design
@@ -433,10 +471,15 @@ def load_report(results, storage: str | None = None) -> ReportData:
     if not (folder / "study.toml").is_file():
         raise InputError(f"{folder}: not a study results folder (no study.toml)")
     config = StudyConfig.from_toml(folder / "study.toml")
-    logged = log.read_trials(folder)
-    trials = logged[logged["state"] == "COMPLETE"].reset_index(drop=True)
-    if trials.empty:
-        raise InputError(f"{folder}: no complete trial yet; run the study first (cdpr-design optimise)")
+    logged, trials = _complete_trials(folder, log)
+    others = []
+    for other in map(Path, seeds):  # read before any work: a bad folder fails at once
+        if not (other / "study.toml").is_file():
+            raise InputError(f"--seeds {other}: not a study results folder (no study.toml)")
+        if not _same_study(StudyConfig.from_toml(other / "study.toml"), config):
+            raise InputError(f"--seeds {other}/study.toml: not the study of {folder}/study.toml (they may differ "
+                             "only in [optimiser] seed, hours and trials)")
+        others.append(_complete_trials(other, log)[1])
     if storage is not None:
         study, source = open_storage_study(storage, config.name), f"storage {_safe_url(storage)}"
     else:
@@ -466,6 +509,9 @@ def load_report(results, storage: str | None = None) -> ReportData:
         rdb.engine.dispose()
     if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:
         data.per_m = best_per_m(trials)
+    if others:
+        data.runs = [folder.resolve().name] + [Path(o).resolve().name for o in seeds]
+        data.spread = spread_per_m([trials] + others)
     data.reasons = reason_summary(trials)
     data.health = trial_health(trials)
     data.front = pareto_front(config, trials)

@@ -307,10 +307,21 @@ def importance_figure(importances: dict, method: str = "PED-ANOVA"):
     return fig
 
 
-def per_m_figure(per_m, trials):
-    """Best volume per cable count (bars) over every feasible trial's volume (dots)."""
+def per_m_figure(per_m, trials, spread=None, runs=()):
+    """Best volume per cable count (bars) over every feasible trial's volume (dots).
+    With ``spread`` (:func:`.data.spread_per_m` over the folders ``runs``): the bars are
+    the median of the runs' best, the error bars their range, a marker each run's best."""
     fig, ax = _plt().subplots(figsize=(6, 4))
-    ax.bar(per_m["m"], per_m["best_volume"], color="#4c72b0", alpha=0.7, label="best volume")
+    if spread is None:
+        ax.bar(per_m["m"], per_m["best_volume"], color="#4c72b0", alpha=0.7, label="best volume")
+    else:
+        err = np.array([spread["median"] - spread["low"], spread["high"] - spread["median"]])
+        ax.bar(spread["m"], spread["median"], yerr=err, capsize=4, color="#4c72b0", alpha=0.7,
+               label=f"best volume: median and range of {len(runs)} seeds")
+        best = np.array(spread["best"].tolist())  # (m, run)
+        for k, run in enumerate(runs):
+            ax.plot(spread["m"] + 0.25, best[:, k], "^v<>sD"[k % 6], color=_COLOURS[(k + 1) % len(_COLOURS)], ms=5,
+                    label=f"best, {run}")
     ok = trials[trials["feasible"]]
     jitter = np.random.default_rng(0).uniform(-0.15, 0.15, len(ok))
     ax.plot(ok["m"] + jitter, ok["volume"], ".", color="black", ms=4, alpha=0.6, label="feasible trials")

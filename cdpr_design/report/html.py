@@ -313,9 +313,19 @@ def _per_m(d: ReportData, figures) -> str:
         return ""
     rows = [[m, t, f, _num(v, ".6g"), "–" if b is None or b != b else int(b)]
             for m, t, f, v, b in d.per_m.itertuples(index=False)]
-    return ("<h2>Cable counts</h2>" + _table(["m", "trials", "feasible", "best volume [m³]", "best trial"], rows, left=0)
-            + _img(figures.png_bytes(figures.per_m_figure(d.per_m, d.trials)), "best volume per cable count",
-                   "Best workspace volume per cable count (bars) over the volume of every feasible trial (dots)."))
+    html = "<h2>Cable counts</h2>" + _table(["m", "trials", "feasible", "best volume [m³]", "best trial"], rows, left=0)
+    caption = "Best workspace volume per cable count (bars) over the volume of every feasible trial (dots)."
+    if d.spread is not None:
+        html += (f"<p>Best volume [m³] per cable count in {len(d.runs)} runs of this study under different "
+                 "sampler seeds, the first this folder's:</p>"
+                 + _table(["m"] + list(d.runs) + ["median", "range"],
+                          [[m] + [_num(v, ".6g") for v in best] + [_num(med, ".6g"), f"{_num(lo, '.6g')} – {_num(hi, '.6g')}"]
+                           for m, _, best, med, lo, hi in d.spread.itertuples(index=False)], left=0))
+        caption = (f"Best workspace volume per cable count: the median of {len(d.runs)} seeds' best (bars), their "
+                   "range (error bars) and each seed's best (markers), over the volume of every feasible trial of "
+                   "this folder's run (dots).")
+    figure = figures.per_m_figure(d.per_m, d.trials, d.spread, d.runs)
+    return html + _img(figures.png_bytes(figure), "best volume per cable count", caption)
 
 
 def render(d: ReportData) -> str:
@@ -366,11 +376,13 @@ def render(d: ReportData) -> str:
             f"<style>{_CSS}</style></head><body>\n{body}\n</body></html>\n")
 
 
-def write_report(results, out=None, pdf: bool = False, storage: str | None = None) -> list[Path]:
+def write_report(results, out=None, pdf: bool = False, storage: str | None = None, seeds=()) -> list[Path]:
     """Write the report of the results folder ``results``; returns the files written.
 
     ``storage`` is the study's optuna RDB URL when it ran on one (``optimise --storage``):
     trial states (running, failed) and importances come from there instead of the journal.
+    ``seeds`` are results folders of the same study under other seeds: the cable-count
+    section gives the spread of the best volume per m across the runs.
 
     ``out`` is the HTML file (default ``results/report.html``); with ``pdf`` the same report
     is also printed by headless Chromium to the PDF beside it (``out`` may then name the
@@ -388,7 +400,7 @@ def write_report(results, out=None, pdf: bool = False, storage: str | None = Non
         raise InputError(f"--out: expected a {' or '.join(sorted(allowed))} file name, got {str(target)!r}")
     html_path, pdf_path = target.with_suffix(".html"), target.with_suffix(".pdf")
     chromium = pdf_mod.find_chromium() if pdf else None  # fail before any work
-    text = render(load_report(folder, storage=storage))
+    text = render(load_report(folder, storage=storage, seeds=seeds))
     if pdf:
         pdf_mod.print_pdf(text, pdf_path, chromium)
     write_text_atomic(html_path, text)
