@@ -1275,6 +1275,23 @@ def test_three_curves_through_one_corner_make_one_vertex(z):
         assert min(exact_distance_along(robot, R, S, corner, nrm, z, 1e-6) for nrm in ((1.0, 0.0), (0.0, 1.0))) < 1e-11
 
 
+def test_a_10_cable_design_of_the_cable_count_study_closes_its_loops():
+    """Trial 189 of a 1-hour cable-count run under seed 1 (stop 24): the run's only
+    warning, 334 pieces open with every curve arranged (210), after the candidates did not
+    settle (145 s).  A curve's vertical tangent was lost: 2e-5 away from the fold in u,
+    the curve's two roots in v are a complex pair, and only they were tried as the
+    critical point's v (its derivative's root there is simple).  Now 1.7 s; the
+    exhaustive arrangement gives the same two loops (28.870616 and 0.258982 m^2, area
+    equal to 2e-15)."""
+    from pathlib import Path
+
+    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_seed1_trial_189.toml")
+    z, R = 2.712387367426766, np.eye(3)
+    s = trace_slice(robot, z, R, prune=True)
+    assert s.dangling == 0 and len(s.loops) == 2
+    validate(s, robot, z, R, grid=200)
+
+
 def test_two_crossings_at_nearly_one_abscissa_are_both_found():
     """The cable-count study's 7-cable height (above): curves 1-2-3-4-5-7 and 1-2-3-5-6-7
     cross twice 2e-5 apart in u, on two branches.  Their resultant's rounding turns the

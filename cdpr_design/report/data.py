@@ -22,8 +22,8 @@ import numpy as np
 from ..errors import CdprError, InputError
 
 __all__ = ["ReportData", "DesignData", "load_report", "slice_areas", "slice_outlines", "best_so_far",
-           "best_per_m", "spread_per_m", "reason_summary", "trial_health", "study_progress", "journal_states", "param_importances",
-           "pareto_front", "trial_rotations", "Importances", "importances", "open_storage_study"]
+           "best_per_m", "spread_per_m", "reason_summary", "trial_health", "study_progress", "journal_states",
+           "param_importances", "pareto_front", "trial_rotations", "Importances", "importances", "open_storage_study"]
 
 #: Fewer complete trials (of one cable count) than this give no parameter importances.
 MIN_IMPORTANCE_TRIALS = 10
@@ -238,8 +238,10 @@ def _same_study(a, b) -> bool:
     return strip(a.raw) == strip(b.raw)
 
 
-def _complete_trials(folder: Path, log):
-    """The complete trials of a results folder's log (InputError when it has none)."""
+def _complete_trials(folder: Path):
+    """A results folder's trial log and its complete trials (InputError when it has none)."""
+    from ..design import log
+
     logged = log.read_trials(folder)
     trials = logged[logged["state"] == "COMPLETE"].reset_index(drop=True)
     if trials.empty:
@@ -460,7 +462,6 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
     without ``study.toml`` or without any complete trial, for a seeds folder of another
     study, and for a storage that cannot be read or lacks the study.
     """
-    from ..design import log
     from ..design.best import best_design
     from ..design.config import StudyConfig
     from ..orientations import describe
@@ -471,7 +472,7 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
     if not (folder / "study.toml").is_file():
         raise InputError(f"{folder}: not a study results folder (no study.toml)")
     config = StudyConfig.from_toml(folder / "study.toml")
-    logged, trials = _complete_trials(folder, log)
+    logged, trials = _complete_trials(folder)
     others = []
     for other in map(Path, seeds):  # read before any work: a bad folder fails at once
         if not (other / "study.toml").is_file():
@@ -479,7 +480,7 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
         if not _same_study(StudyConfig.from_toml(other / "study.toml"), config):
             raise InputError(f"--seeds {other}/study.toml: not the study of {folder}/study.toml (they may differ "
                              "only in [optimiser] seed, hours and trials)")
-        others.append(_complete_trials(other, log)[1])
+        others.append(_complete_trials(other)[1])
     if storage is not None:
         study, source = open_storage_study(storage, config.name), f"storage {_safe_url(storage)}"
     else:

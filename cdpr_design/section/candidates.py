@@ -75,10 +75,10 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     at the ends of a z-extent, or an island beside a large cross-section; the band about
     a large one's boundary is ``COARSE_NEAR`` wide, a small one's ``.cover.NEAR``);
     lines go through the places where they do not, then the curves crossing growing
-    windows about them.  It is complete when a
-    round adds no candidate, every loop closes and the cover agrees.  Otherwise (a round
-    adds nothing while a loop stays open or the cover disagrees, or after
-    ``PRUNE_ROUNDS``) it returns ``fallback(keep)``, by default the exhaustive arrangement.
+    windows about them.  It is complete when a round adds no candidate, every loop
+    closes and the cover agrees.  Otherwise (a round adds nothing while a loop stays
+    open or the cover disagrees, or after ``PRUNE_ROUNDS``) it returns
+    ``fallback(keep)``, by default the exhaustive arrangement.
     ``owners`` is passed to :func:`~.arrangement.prune_components`; ``first`` (bool per
     component), when given, are candidates from the first round too (a hint); ``cover``
     False skips the cover (a caller that traces small cross-sections another way).

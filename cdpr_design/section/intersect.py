@@ -229,24 +229,28 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
     cp, cu = (np.concatenate(cand_p), np.concatenate(cand_u)) if cand_p else (np.zeros(0, dtype=int), np.zeros(0))
     if cp.size == 0:  # no pair, or no resultant root in the u-range (a box no curve crosses)
         return np.zeros((0, 2)), np.zeros(0, dtype=int), np.zeros(0)
-    # v candidates: real roots of f_i(u, .)
-    pts_p, pts = [], []
-    fi = pairs[cp, 0]
-    for d in np.unique(dvs[fi]):
-        sel = np.flatnonzero(dvs[fi] == d)
-        a = poly.coefficients_rows(Cs[fi[sel]], cu[sel])  # (n, 4)
-        r = poly.roots_from_coefficients(a, int(d))  # (n, d)
-        ok = np.isfinite(r) & (np.abs(r.imag) < 1e-3 * (1 + np.abs(r.real)))
-        rows, cols = np.nonzero(ok)
-        pts_p.append(cp[sel[rows]])
-        pts.append(np.column_stack([cu[sel[rows]], r[rows, cols].real]))
-    pp, pts = np.concatenate(pts_p), np.concatenate(pts)
+    # v candidates: real roots of either polynomial of the pair at u (near a fold of f,
+    # its two roots are a complex pair for a u a little off; f_v's root stays simple)
+    pts_p, pts, from_g = [], [], []
+    for side in (0, 1):
+        fi = pairs[cp, side]
+        for d in np.unique(dvs[fi]):
+            sel = np.flatnonzero(dvs[fi] == d)
+            a = poly.coefficients_rows(Cs[fi[sel]], cu[sel])  # (n, 4)
+            r = poly.roots_from_coefficients(a, int(d))  # (n, d)
+            ok = np.isfinite(r) & (np.abs(r.imag) < 1e-3 * (1 + np.abs(r.real)))
+            rows, cols = np.nonzero(ok)
+            pts_p.append(cp[sel[rows]])
+            pts.append(np.column_stack([cu[sel[rows]], r[rows, cols].real]))
+            from_g.append(np.full(len(rows), side == 1))
+    pp, pts, from_g = np.concatenate(pts_p), np.concatenate(pts), np.concatenate(from_g)
     if len(pts) == 0:
         return pts, pp, np.zeros(0)
     F, G = Cs[pairs[pp, 0]], Cs[pairs[pp, 1]]
-    g = np.abs(poly.evaluate_rows(G, pts[:, 0], pts[:, 1]))
-    gu = poly.evaluate_rows(poly.d_du(G), pts[:, 0], pts[:, 1])
-    gv = poly.evaluate_rows(poly.d_dv(G), pts[:, 0], pts[:, 1])
+    other = np.where(from_g[:, None, None], F, G)  # the polynomial whose roots were not taken
+    g = np.abs(poly.evaluate_rows(other, pts[:, 0], pts[:, 1]))
+    gu = poly.evaluate_rows(poly.d_du(other), pts[:, 0], pts[:, 1])
+    gv = poly.evaluate_rows(poly.d_dv(other), pts[:, 0], pts[:, 1])
     near = g <= 1e-3 * (np.hypot(gu, gv) + 1e-12) + 1e-9
     pp, pts = pp[near], pts[near]
     pts, res = _polish(F[near], G[near], pts)
