@@ -101,7 +101,7 @@ def special_points(comps, degrees, urange, inside_box):
     pairs = np.array(pairs + crit, dtype=int).reshape(-1, 2)
     is_crit = np.zeros(len(pairs), dtype=bool)
     is_crit[len(pairs) - len(crit):] = True
-    pts, owner, residual = intersect_pairs(Cs, dvs, pairs, urange)
+    pts, owner, residual = intersect_pairs(Cs, dvs, pairs, urange, both=is_crit)
     keep = is_crit[owner] | inside_box(pts, 1e-9)
     pts, owner, residual = pts[keep], owner[keep], residual[keep]
     # clusters within the merge tolerance, split where their points are distinct beyond

@@ -193,7 +193,7 @@ def _polish(F, G, pts, iters: int = 10):
     return pts, res
 
 
-def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, vrange=None):
+def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, vrange=None, both=None):
     """Real common points of the pairs of polynomials.
 
     Parameters
@@ -208,6 +208,9 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
         Only points with u in this range are returned.
     vrange : (float, float), optional
         Only points with v in this range (default: any).
+    both : ndarray of bool, shape (P,), optional
+        Pairs whose points are also sought from the second polynomial's roots in v (a
+        component and its derivative f_v: the critical points).
 
     Returns
     -------
@@ -229,13 +232,15 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
     cp, cu = (np.concatenate(cand_p), np.concatenate(cand_u)) if cand_p else (np.zeros(0, dtype=int), np.zeros(0))
     if cp.size == 0:  # no pair, or no resultant root in the u-range (a box no curve crosses)
         return np.zeros((0, 2)), np.zeros(0, dtype=int), np.zeros(0)
-    # v candidates: real roots of either polynomial of the pair at u (near a fold of f,
-    # its two roots are a complex pair for a u a little off; f_v's root stays simple)
+    # v candidates: real roots of the first polynomial at u, and of the second for the
+    # ``both`` pairs (a curve and its f_v: a little off a fold in u, f's two roots are a
+    # complex pair, while f_v's root stays simple)
+    both = np.zeros(len(pairs), dtype=bool) if both is None else np.asarray(both, dtype=bool)
     pts_p, pts, from_g = [], [], []
     for side in (0, 1):
         fi = pairs[cp, side]
         for d in np.unique(dvs[fi]):
-            sel = np.flatnonzero(dvs[fi] == d)
+            sel = np.flatnonzero((dvs[fi] == d) & (both[cp] if side else True))
             a = poly.coefficients_rows(Cs[fi[sel]], cu[sel])  # (n, 4)
             r = poly.roots_from_coefficients(a, int(d))  # (n, d)
             ok = np.isfinite(r) & (np.abs(r.imag) < 1e-3 * (1 + np.abs(r.real)))
