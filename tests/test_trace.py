@@ -1280,7 +1280,7 @@ def test_a_10_cable_design_of_the_cable_count_study_closes_its_loops():
     warning, 334 pieces open with every curve arranged (210), after the candidates did not
     settle (145 s).  A curve's vertical tangent was lost: 2e-5 away from the fold in u,
     the curve's two roots in v are a complex pair, and only they were tried as the
-    critical point's v (its derivative's root there is simple).  Now 1.7 s; the
+    critical point's v (its derivative's root there is simple).  Now ~1 s; the
     exhaustive arrangement gives the same two loops (28.870616 and 0.258982 m^2, area
     equal to 2e-15)."""
     from pathlib import Path
