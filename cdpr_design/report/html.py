@@ -319,7 +319,7 @@ def _per_m(d: ReportData, figures) -> str:
         html += (f"<p>Best volume [m³] per cable count in {len(d.runs)} runs of this study under different "
                  "sampler seeds, the first this folder's:</p>"
                  + _table(["m"] + list(d.runs) + ["median", "range"],
-                          [[m] + [_num(v, ".6g") for v in best] + [_num(med, ".6g"), f"{_num(lo, '.6g')} – {_num(hi, '.6g')}"]
+                          [[m] + [_num(v, ".6g") for v in best + (med,)] + [f"{_num(lo, '.6g')} – {_num(hi, '.6g')}"]
                            for m, _, best, med, lo, hi in d.spread.itertuples(index=False)], left=0))
         caption = (f"Best workspace volume per cable count: the median of {len(d.runs)} seeds' best (bars), their "
                    "range (error bars) and each seed's best (markers), over the volume of every feasible trial of "

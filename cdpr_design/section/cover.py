@@ -123,8 +123,9 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int 
     the point test ``test`` disagree, in the box (a :class:`.arrangement.Box` with these
     ``corners``).  Squares are split until certified (:func:`certified_radius`), until
     within two diagonals of the traced boundary or inside the loops once at most
-    ``near`` in half-size, or down to ``FINEST`` (or ``budget`` squares): a square whose centre's answer is not the
-    loops', farther than a diagonal from their boundary, is returned.  Also returns the
+    ``near`` in half-size, or down to ``FINEST`` (or ``budget`` squares): a square whose
+    centre's answer is not the loops', farther than a diagonal from their boundary, is
+    returned.  Also returns the
     number of squares left unresolved farther than two diagonals from the boundary (along
     curves where the test's answer changes on a set of zero area: a double line)."""
     lo, hi = corners.min(axis=0), corners.max(axis=0)
