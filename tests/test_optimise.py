@@ -435,6 +435,22 @@ def test_more_trials_continue_the_same_study(tmp_path):
     assert assert_log_matches_storage(tmp_path / "res", storage_trials(tmp_path / "res")) == {0, 1, 2}
 
 
+def test_the_results_folder_records_the_seed_it_was_run_with(tmp_path):
+    """``--seed`` is written into the folder's study.toml (the report labels runs by it);
+    a resume under another seed (another machine joining) is accepted and keeps it."""
+    from cdpr_design.design.study import run_study
+
+    data = tiny_study(**{"optimiser.baselines": []})
+    config = StudyConfig.from_toml(write_study(tmp_path, data))
+    run_study(config, tmp_path / "res", trials=1, seed=11)
+    stored = tomllib.loads((tmp_path / "res" / "study.toml").read_text())
+    assert stored["optimiser"]["seed"] == 11 and data["optimiser"]["seed"] == 3
+    assert {**stored, "optimiser": data["optimiser"]} == data
+    summary = run_study(config, tmp_path / "res", trials=2, seed=12)
+    assert summary.completed == 2 and summary.ran == 1
+    assert tomllib.loads((tmp_path / "res" / "study.toml").read_text()) == stored
+
+
 @pytest.mark.parametrize("sampler", ["cmaes", "random", "nsga2"])
 def test_every_sampler_runs_a_study(tmp_path, sampler):
     """Each sampler the study files accept runs (its package is a dependency) and samples

@@ -155,7 +155,8 @@ def test_cable_count_study_reports_the_best_volume_per_m(study78, tmp_path, caps
 
 
 def test_cable_count_study_reports_the_spread_across_seeds(study78, tmp_path, capsys):
-    """``report DIR --seeds DIR2``: the best volume per m of each run, their median and range."""
+    """``report DIR --seeds DIR2``: the best volume per m of each run (labelled by the seed
+    its folder records), their median and range."""
     config = StudyConfig.from_toml(study78 / "study.toml")
     other = tmp_path / "seed1"
     run_study(config, other, trials=4, seed=1)
@@ -165,7 +166,7 @@ def test_cable_count_study_reports_the_spread_across_seeds(study78, tmp_path, ca
     page = parse(out)
     assert_self_contained(page)
     i = page.cells.index("median")
-    assert page.cells[i - 3:i] == ["m", study78.name, other.name]
+    assert page.cells[i - 3:i] == ["m", f"{study78.name} (seed {config.seed})", f"{other.name} (seed 1)"]
     table = page.cells[i + 2:]
     for m in (7, 8):
         best = []

@@ -1359,6 +1359,39 @@ def test_a_cluster_of_thousands_of_intersections_is_split_in_bounded_memory():
     assert peak < len(pts) ** 2 * 8 / 4, f"peak {peak / 1e6:.0f} MB"
 
 
+def test_an_arrangement_too_large_for_one_sweep_is_swept_in_runs(monkeypatch):
+    """All 462 curves of an 11-cable design of the cable-count study (seed 1, trial 286)
+    next to a post (z = 0.985457 m) met at 366,696 special points: the sweep asked for
+    24 GB and was killed.  Swept in runs of slabs it takes 1.5 GB (588 s; area equal to
+    the candidate curves' to 1e-16).  Here a 9-cable library robot, arranged whole in runs
+    of a few slabs (the 11-cable height is too slow for the suite): the runs' cells
+    inherit their chains' classes across runs, the traced boundary passes the independent
+    references, and numpy's peak allocation in the sweep is a fraction of one run's."""
+    import tracemalloc
+    from cdpr_design.section import arrangement, trace
+
+    robot, z, R = library.load("EndlessZ-PaperIAK2013"), 1.8462, np.eye(3)
+    swept = []
+
+    def measured(*args, **kw):
+        tracemalloc.start()
+        sw = arrangement.sweep(*args, **kw)
+        swept.append((sw, tracemalloc.get_traced_memory()[1]))
+        tracemalloc.stop()
+        return sw
+
+    monkeypatch.setattr(trace, "sweep", measured)
+    whole = trace_slice(robot, z, R)
+    monkeypatch.setattr(arrangement, "CHUNK_PIECES", 500)
+    s = trace_slice(robot, z, R)
+    (one, one_peak), (sw, peak) = swept
+    assert one.complete and not sw.complete and sw.n_cells == one.n_cells > 20 * 500  # tens of runs
+    assert np.all(sw.below != sw.above) and len(sw.slab) == np.count_nonzero(one.below != one.above)
+    assert peak < one_peak / 4, f"peak {peak / 1e6:.2f} MB in runs, {one_peak / 1e6:.2f} MB at once"
+    assert s.area == pytest.approx(whole.area, rel=1e-13, abs=0) and len(s.loops) == len(whole.loops) == 1
+    validate(s, robot, z, R, grid=200)
+
+
 def test_a_touching_vertex_split_in_three_by_rounding_is_joined_again():
     """Two loops touching at O (a figure eight), whose two arrivals at O ended on two
     special points 6e-11 apart and whose two departures start from a third (EndlessZ

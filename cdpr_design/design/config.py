@@ -293,6 +293,18 @@ class StudyConfig:
                    log_slices=slices, description=description, raw=data)
 
 
+def same_study(a: dict, b: dict, free=("seed",)) -> bool:
+    """Whether two study files (parsed TOML) are equal but for the ``[optimiser]`` keys ``free``."""
+    def strip(raw):
+        return {**raw, "optimiser": {k: v for k, v in raw.get("optimiser", {}).items() if k not in free}}
+    return strip(a) == strip(b)
+
+
+def with_seed(raw: dict, seed: int) -> dict:
+    """A study file (parsed TOML) with its ``[optimiser] seed`` set to ``seed``."""
+    return {**raw, "optimiser": {**raw.get("optimiser", {}), "seed": int(seed)}}
+
+
 def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
     """The [limits] table, objective.volume and the limits' task-box constraints, checked."""
     volume = ob.get("volume", "wcw")

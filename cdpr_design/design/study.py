@@ -34,7 +34,7 @@ from pathlib import Path
 from .._files import write_text_atomic
 from ..errors import InputError, StudyFileError
 from . import log
-from .config import StudyConfig
+from .config import StudyConfig, same_study, with_seed
 from .objective import Sandbox, evaluate_design
 from .space import fit_to_boxes
 
@@ -145,8 +145,9 @@ def _retry_failed(study, trial) -> None:
     study.enqueue_trial(trial.params, user_attrs={**attrs, "retry_of": trial.number})
 
 
-def _prepare_folder(config: StudyConfig, out: Path) -> None:
-    """Create ``out`` with the study file; refuse a folder made by a different study."""
+def _prepare_folder(config: StudyConfig, out: Path, seed: int) -> None:
+    """Create ``out`` with the study file, its ``[optimiser] seed`` the one the first run
+    samples with; refuse a folder made by a different study (a resume may take another seed)."""
     import tomli_w
 
     out.mkdir(parents=True, exist_ok=True)
@@ -156,11 +157,11 @@ def _prepare_folder(config: StudyConfig, out: Path) -> None:
             previous = tomllib.loads(stored.read_text(encoding="utf-8"))
         except (OSError, tomllib.TOMLDecodeError) as exc:
             raise StudyFileError(f"{stored}: unreadable ({exc}); use another --out") from None
-        if previous != config.raw:
+        if not same_study(previous, config.raw):
             raise StudyFileError(f"{out} holds a different study ({stored} differs from {config.path}); "
                                  "use another --out or the same study file")
     else:
-        write_text_atomic(stored, tomli_w.dumps(config.raw))
+        write_text_atomic(stored, tomli_w.dumps(with_seed(config.raw, seed)))
     spec = config.raw.get("orientations", {"rpy": [[0.0, 0.0, 0.0]]})
     write_text_atomic(out / "orientations.toml", tomli_w.dumps(spec))
 
@@ -490,8 +491,8 @@ def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: flo
     if trials is None and hours is None:
         trials, hours = config.trials, config.hours
     out = Path(out)
-    _prepare_folder(config, out)
     seed = config.seed if seed is None else int(seed)
+    _prepare_folder(config, out, seed)
     study = open_study(config, out, storage, seed)
     failed, requeued = _reap(study, out)
     if failed or requeued:

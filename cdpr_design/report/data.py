@@ -66,7 +66,7 @@ class ReportData:
     importance_method: str = ""  # "fANOVA" or "PED-ANOVA" (the fallback without scikit-learn), "" if none
     storage: str = ""  # where the trial states come from: the journal file or the RDB URL (password hidden)
     per_m: object = None  # DataFrame (best_per_m) when the study has several cable counts
-    runs: list = field(default_factory=list)  # folder names of this run and the other seeds' (load_report's ``seeds``)
+    runs: list = field(default_factory=list)  # "folder (seed n)" of this run and the other seeds' runs
     spread: object = None  # DataFrame (spread_per_m) over ``runs``, when other seeds' runs are given
     reasons: object = None  # DataFrame (reason_summary)
     health: dict = field(default_factory=dict)  # trial_health
@@ -228,14 +228,6 @@ def spread_per_m(runs):
         rows.append({"m": int(m), "runs": int(np.count_nonzero(v > 0)), "best": tuple(v.tolist()),
                      "median": float(np.median(v)), "low": float(v.min()), "high": float(v.max())})
     return pd.DataFrame(rows)
-
-
-def _same_study(a, b) -> bool:
-    """Whether two study files differ at most in the optimiser's seed, hours and trials."""
-    def strip(raw):
-        opt = {k: v for k, v in raw.get("optimiser", {}).items() if k not in ("seed", "hours", "trials")}
-        return {**raw, "optimiser": opt}
-    return strip(a.raw) == strip(b.raw)
 
 
 def _complete_trials(folder: Path):
@@ -463,7 +455,7 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
     study, and for a storage that cannot be read or lacks the study.
     """
     from ..design.best import best_design
-    from ..design.config import StudyConfig
+    from ..design.config import StudyConfig, same_study
     from ..orientations import describe
 
     folder = Path(results)
@@ -477,10 +469,11 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
     for other in map(Path, seeds):  # read before any work: a bad folder fails at once
         if not (other / "study.toml").is_file():
             raise InputError(f"--seeds {other}: not a study results folder (no study.toml)")
-        if not _same_study(StudyConfig.from_toml(other / "study.toml"), config):
+        other_config = StudyConfig.from_toml(other / "study.toml")
+        if not same_study(other_config.raw, config.raw, ("seed", "hours", "trials")):
             raise InputError(f"--seeds {other}/study.toml: not the study of {folder}/study.toml (they may differ "
                              "only in [optimiser] seed, hours and trials)")
-        others.append(_complete_trials(other)[1])
+        others.append((other, other_config.seed, _complete_trials(other)[1]))
     if storage is not None:
         study, source = open_storage_study(storage, config.name), f"storage {_safe_url(storage)}"
     else:
@@ -511,8 +504,8 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
     if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:
         data.per_m = best_per_m(trials)
     if others:
-        data.runs = [folder.resolve().name] + [Path(o).resolve().name for o in seeds]
-        data.spread = spread_per_m([trials] + others)
+        data.runs = [f"{f.resolve().name} (seed {s})" for f, s, _ in [(folder, config.seed, None)] + others]
+        data.spread = spread_per_m([trials] + [t for _, _, t in others])
     data.reasons = reason_summary(trials)
     data.health = trial_health(trials)
     data.front = pareto_front(config, trials)

@@ -74,7 +74,8 @@ class Arrangement:
 
     curves: tuple  # dicts: kind, combinations, coefficients (local)
     intersections: np.ndarray  # (n, 2) world [m]
-    pieces: dict  # arrays over arc pieces: curve, slab, classification ("boundary", "inside", "outside")
+    pieces: dict  # arrays over arc pieces: curve, slab, classification ("boundary", "inside", "outside");
+    # the boundary pieces only in an arrangement of more than arrangement.CHUNK_PIECES pieces
     frame: SliceFrame
     zero_curves: int  # 6-sets whose determinant vanishes identically on the plane
     n_components: int  # curves considered: distinct components, or (pruned) the non-zero curves unfactored
