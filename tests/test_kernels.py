@@ -324,6 +324,59 @@ def test_compiled_line_refinement_equals_numpy(monkeypatch):
     assert fast[2] < 1e-13 and ref[2] < 1e-13
 
 
+def test_compiled_polish_equals_numpy(monkeypatch):
+    """Newton on pairs of random cubics from starts near and far from their common
+    points (some leave the basin, some are singular): the same operations, the same bits;
+    the converged ones lie on both curves."""
+    from cdpr_design.section.intersect import _polish
+
+    rng = np.random.default_rng(5)
+    n = 4000
+    F, G = rng.normal(size=(n, 4, 4)), rng.normal(size=(n, 4, 4))
+    F[:, 3, 1:] = G[:, 3, 1:] = F[:, 2, 2:] = G[:, 2, 2:] = F[:, 1, 3] = G[:, 1, 3] = 0.0  # cubics
+    target = rng.uniform(-1, 1, (n, 2))
+    for P in (F, G):  # through the target point
+        P[:, 0, 0] -= poly.evaluate_rows(P, target[:, 0], target[:, 1])
+    G[:50] = F[:50]  # singular Jacobian all along
+    start = target + rng.normal(size=(n, 2)) * np.logspace(-12, 0, n)[:, None]
+    monkeypatch.setattr(kernels, "COMPILED", True)
+    fast = _polish(F, G, start)
+    monkeypatch.setattr(kernels, "COMPILED", False)
+    ref = _polish(F, G, start)
+    np.testing.assert_array_equal(fast[0], ref[0])
+    np.testing.assert_array_equal(fast[1], ref[1])
+    done = fast[1] < 1e-12
+    assert done.sum() > n / 2
+    for P in (F, G):
+        assert np.all(np.abs(poly.evaluate_rows(P[done], fast[0][done, 0], fast[0][done, 1])) < 1e-12)
+
+
+def test_compiled_cluster_split_equals_numpy(monkeypatch):
+    """Merge clusters of points at 1e-10 to 1e-8 with uncertainties either side of
+    CERTAIN, split by their own uncertainty: the same labels either way; 2,000 points
+    in three chains, linked only within a chain, stay three."""
+    from cdpr_design.section.arrangement import _split_clusters
+
+    rng = np.random.default_rng(6)
+    cases = []
+    for _ in range(400):
+        n = int(rng.integers(1, 60))
+        label = np.unique(rng.integers(0, int(rng.integers(1, 8)), n), return_inverse=True)[1]
+        pts = rng.normal(0, 1e-9, (n, 2)) + rng.integers(0, 3, (n, 1)) * 1e-8
+        radius = np.where(rng.random(n) < 0.6, 10 ** rng.uniform(-11, -10, n), 10 ** rng.uniform(-10, -7, n))
+        cases.append((label, pts, radius))
+    chains = np.concatenate([np.column_stack([x0 + 3e-10 * np.arange(700), np.zeros(700)]) for x0 in (0, 7e-7, 1.4e-6)])
+    cases.append((np.zeros(len(chains), dtype=int), chains, np.full(len(chains), 1e-10)))
+    split = 0
+    for label, pts, radius in cases:
+        monkeypatch.setattr(kernels, "COMPILED", True)
+        fast = _split_clusters(label, pts, radius)
+        monkeypatch.setattr(kernels, "COMPILED", False)
+        np.testing.assert_array_equal(fast, _split_clusters(label, pts, radius))
+        split += fast.max() > label.max()
+    assert split > 300 and fast.max() == 2  # most cases split; the chains are three
+
+
 @pytest.mark.parametrize("name, prune", [("IPAnema 2, tilt:5, z = 2.0", True), ("SEGESTA, identity", True),
                                          ("perturbed m = 12", True), ("EndlessZ, rolled 3°", False)])
 def test_cross_sections_traced_with_either_path_agree(name, prune, monkeypatch):

@@ -93,16 +93,13 @@ def special_points(comps, degrees, urange, inside_box):
             dvs.append(degrees[i] - 1)
             base.append(i)
     Cs, dvs, base = np.array(Cs), np.array(dvs), np.array(base)
-    pairs = []
-    for i in range(n):
-        if dvs[i] < 1:
-            continue
-        for j in range(i + 1, n):
-            if dvs[j] < 1 or (comps[i].bound and comps[j].bound):
-                continue
-            pairs.append((i, j) if dvs[i] >= dvs[j] else (j, i))
-    crit = [(k_base, k) for k, k_base in enumerate(base) if k >= n]
-    pairs = np.array(pairs + crit, dtype=int).reshape(-1, 2)
+    bound = np.array([c.bound for c in comps], dtype=bool)
+    i, j = np.triu_indices(n, 1)  # every pair of components (the higher degree in v first)
+    ok = (dvs[i] >= 1) & (dvs[j] >= 1) & ~(bound[i] & bound[j])
+    i, j = i[ok], j[ok]
+    swap = dvs[i] < dvs[j]
+    crit = np.column_stack([base[n:], np.arange(n, len(base))]).astype(int).reshape(-1, 2)
+    pairs = np.concatenate([np.column_stack([np.where(swap, j, i), np.where(swap, i, j)]).reshape(-1, 2), crit])
     is_crit = np.zeros(len(pairs), dtype=bool)
     is_crit[len(pairs) - len(crit):] = True
     pts, owner, residual = intersect_pairs(Cs, dvs, pairs, urange, both=is_crit)
@@ -113,28 +110,35 @@ def special_points(comps, degrees, urange, inside_box):
     _, label = merge_points(pts, score=residual - is_crit[owner])
     radius = _uncertainty(Cs[pairs[owner, 0]], Cs[pairs[owner, 1]], pts)
     label = _split_clusters(label, pts, radius)
-    chosen = _representatives(label, pts, [(int(base[pairs[p, 0]]), int(base[pairs[p, 1]])) for p in owner],
-                              is_crit[owner], comps)
+    pair_comps = base[pairs[owner]]  # (n, 2): the two components of each point's pair
+    chosen = _representatives(label, pts, pair_comps, is_crit[owner], comps)
     merged = pts[chosen]
     critical = np.zeros(len(merged), dtype=bool)
     critical[label[is_crit[owner]]] = True
-    owners = [set() for _ in range(len(merged))]
-    for lab, p in zip(label, owner):
-        owners[lab].update((int(base[pairs[p, 0]]), int(base[pairs[p, 1]])))
     # the components that truly pass through each point (to its own uncertainty): where
     # arc ends are snapped; the broad owners (every component through a point to the
     # merge tolerance) only stop cells inheriting a class
-    strict = [{int(base[pairs[owner[j], 0]]), int(base[pairs[owner[j], 1]])} for j in chosen]
+    broad = [(np.repeat(label, 2), pair_comps.ravel())]  # (point, component) pairs
+    sure = [(np.repeat(np.arange(len(chosen)), 2), pair_comps[chosen].ravel())]
     C = np.array([c.C for c in comps])
     reach = SEPARATION * radius[chosen] + 1e-12
     step = max(1, CHUNK_PIECES // max(1, n))
     for a in range(0, len(merged), step):  # (components, points) in bounded runs of points
         f, g = _value_and_slope(C, merged[a:a + step, 0], merged[a:a + step, 1])
-        for c, k in zip(*np.nonzero(f <= OWNER_TOL * g + 1e-15)):
-            owners[a + k].add(int(c))
-        for c, k in zip(*np.nonzero(_distance(f, g) <= reach[a:a + step])):
-            strict[a + k].add(int(c))
+        c, k = np.nonzero(f <= OWNER_TOL * g + 1e-15)
+        broad.append((a + k, c))
+        c, k = np.nonzero(_distance(f, g) <= reach[a:a + step])
+        sure.append((a + k, c))
+    owners = _sets(len(merged), *map(np.concatenate, zip(*broad)), n)
+    strict = _sets(len(merged), *map(np.concatenate, zip(*sure)), n)
     return merged, owners, critical, strict
+
+
+def _sets(n_points: int, point, comp, n_comp: int) -> list[set]:
+    """The set of components ``comp`` paired with each of the points 0..n_points-1 in ``point``."""
+    key = np.unique(np.asarray(point, dtype=np.int64) * n_comp + comp)
+    at, c = np.divmod(key, n_comp)
+    return [set(x) for x in np.split(c.tolist(), np.searchsorted(at, np.arange(1, n_points)))] if n_points else []
 
 
 def _value_and_slope(C, u, v) -> tuple[np.ndarray, np.ndarray]:
@@ -219,16 +223,41 @@ def _split_clusters(label, pts, radius) -> np.ndarray:
     Well-conditioned members (transversal intersections, radius <= CERTAIN) are one
     point only when closer than SEPARATION times their uncertainty (plus 1e-12); an
     ill-conditioned member (a tangency) joins the nearest of them within its own reach
-    and never glues two of them together.
+    and never glues two of them together.  A cluster's first point keeps its label, the
+    others take new ones in order (compiled: :func:`.kernels.cluster_keys`).
     """
-    out = label.copy()
-    nxt = label.max() + 1 if len(label) else 0
-    counts = np.bincount(label) if len(label) else np.zeros(0, dtype=int)
-    for k in np.flatnonzero(counts > 1):
-        members = np.flatnonzero(label == k)
-        p, r = pts[members], radius[members]
+    if not len(label):
+        return label.copy()
+    members = np.argsort(label, kind="stable")
+    starts = np.searchsorted(label[members], np.arange(label.max() + 2))
+    if kernels.COMPILED:
+        key = np.empty(len(label), dtype=np.int64)
+        key[members] = kernels.cluster_keys(starts, members, np.ascontiguousarray(pts, dtype=float),
+                                            np.ascontiguousarray(radius, dtype=float), CERTAIN, SEPARATION)
+    else:
+        key = _cluster_keys(starts, members, pts, radius)
+    order = np.lexsort((key, label))
+    lab, ky = label[order], key[order]
+    first = np.r_[True, lab[1:] != lab[:-1]]  # a cluster's first point (sorted by label, key)
+    start = first | np.r_[False, ky[1:] != ky[:-1]]  # a point's first (the cluster's first or a further one)
+    group_label = lab[start]
+    further = ~first[start]
+    group_label[further] = label.max() + 1 + np.arange(np.count_nonzero(further))
+    out = np.empty(len(label), dtype=np.int64)
+    out[order] = group_label[np.cumsum(start) - 1]
+    return np.unique(out, return_inverse=True)[1]
+
+
+def _cluster_keys(starts, members, pts, radius) -> np.ndarray:
+    """Each point's key within its cluster ``members[starts[k]:starts[k + 1]]``: the
+    smallest member position of its point among the well-conditioned ones, or the
+    cluster's size plus that among the rest (the pure-numpy path of the kernel)."""
+    key = np.zeros(len(pts), dtype=np.int64)
+    for k in np.flatnonzero(np.diff(starts) > 1):
+        m = members[starts[k]:starts[k + 1]]
+        p, r = pts[m], radius[m]
         sure = r <= CERTAIN
-        comp = np.full(len(members), -1)
+        comp = np.full(len(m), -1)
         if sure.any():
             s_idx, u_idx = np.flatnonzero(sure), np.flatnonzero(~sure)
             comp[s_idx] = s_idx[_linked(p[s_idx], r[s_idx])]
@@ -237,12 +266,9 @@ def _split_clusters(label, pts, radius) -> np.ndarray:
             comp[u_idx[near]] = comp[s_idx[j[near]]]
         rest = np.flatnonzero(comp < 0)
         if rest.size:
-            comp[rest] = len(members) + rest[_linked(p[rest], r[rest])]
-        for j, c in enumerate(np.unique(comp)):
-            if j:
-                out[members[comp == c]] = nxt
-                nxt += 1
-    return np.unique(out, return_inverse=True)[1]
+            comp[rest] = len(m) + rest[_linked(p[rest], r[rest])]
+        key[m] = comp
+    return key
 
 
 #: Intersections with an uncertainty below this (local units) are well-conditioned.
@@ -266,14 +292,17 @@ def _representatives(label, pts, pair_comps, is_crit, comps) -> np.ndarray:
         return np.zeros(0, dtype=int)
     n = label.max() + 1
     # the distance of every member of a cluster of several to each of the cluster's curves
+    pair_comps = np.asarray(pair_comps, dtype=np.int64).reshape(-1, 2)
     multi = np.flatnonzero(np.bincount(label, minlength=n)[label] > 1)
-    curves = [set() for _ in range(n)]
-    for m in multi:
-        curves[label[m]].update(pair_comps[m])
-    rows = [(m, c) for m in multi for c in sorted(curves[label[m]])]
+    n_comp = len(comps)
+    curves = np.unique(np.repeat(label[multi], 2) * n_comp + pair_comps[multi].ravel())  # (cluster, curve)
+    cluster, curve = np.divmod(curves, n_comp)
+    start = np.searchsorted(cluster, label[multi])
+    count = np.searchsorted(cluster, label[multi], side="right") - start
+    mem = np.repeat(multi, count)
+    cur = curve[np.repeat(start, count) + np.arange(len(mem)) - np.repeat(np.cumsum(count) - count, count)]
     dist = np.zeros(len(label))
-    if rows:
-        mem, cur = np.array(rows).T
+    if len(mem):
         C = np.array([comps[c].C for c in cur])
         u, v = pts[mem, 0], pts[mem, 1]
         f = np.abs(poly.evaluate_rows(C, u, v))
@@ -392,7 +421,9 @@ class Box:
         return -pad * self._length
 
     def __call__(self, pts, pad: float) -> np.ndarray:
-        pts = np.asarray(pts).reshape(-1, 2)
+        pts = np.asarray(pts, dtype=float).reshape(-1, 2)
+        if kernels.COMPILED:
+            return kernels.box_contains(np.ascontiguousarray(pts), self.normals, self.offsets, self.floor(pad))
         return np.all(poly.matvec(pts, self.normals) - self.offsets >= self.floor(pad), axis=1)
 
 
@@ -443,8 +474,7 @@ def sweep(comps, degrees, points, owners, critical, corners_u, inside_box, class
         k = np.clip(np.searchsorted(us, points[:, 0]), 0, len(us) - 1)
         k_left = np.clip(k - 1, 0, len(us) - 1)
         k = np.where(np.abs(us[k_left] - points[:, 0]) < np.abs(us[k] - points[:, 0]), k_left, k)
-        for kk, own in zip(k, owners):
-            involved[kk, list(own)] = True
+        involved[np.repeat(k, [len(own) for own in owners]), [c for own in owners for c in own]] = True
     involved[0] = involved[-1] = True
     C, deg = np.array([comp.C for comp in comps]), np.array(degrees)
     bound = np.array([comp.bound for comp in comps])
@@ -471,18 +501,18 @@ def _pieces(C, deg, bound, mids, a: int, b: int, inside_box) -> tuple:
     v, bound flags) at the slab middles ``mids[a:b]``, batched by degree: slab, component,
     rank, number of real roots and v of each piece, sorted by slab and v."""
     parts = []
-    Um = poly.powers(mids[a:b])  # (S, 4)
     for d in np.unique(deg[deg >= 1]):
         cs = np.flatnonzero(deg == d)
-        coef = np.einsum("cij,si->csj", C[cs], Um)  # (nc, S, 4)
+        coef = poly.coefficients_rows(C[cs], np.broadcast_to(mids[a:b], (len(cs), b - a)))  # (nc, S, 4)
         r = poly.roots_from_coefficients(coef, int(d))  # (nc, S, d)
         roots = np.sort(np.where(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL), r.real, np.nan), axis=-1)
         n_real = np.isfinite(roots).sum(axis=-1)  # (nc, S)
         ci, s_idx, r_idx = np.nonzero(np.isfinite(roots))
         v = roots[ci, s_idx, r_idx]
         is_b = bound[cs[ci]]
-        ok = np.where(is_b, inside_box(np.column_stack([mids[a + s_idx], v]), 1e-9),
-                      inside_box(np.column_stack([mids[a + s_idx], v]), -1e-12))
+        pts = np.column_stack([mids[a + s_idx], v])
+        ok = np.empty(len(v), dtype=bool)
+        ok[is_b], ok[~is_b] = inside_box(pts[is_b], 1e-9), inside_box(pts[~is_b], -1e-12)
         parts.append((a + s_idx[ok], cs[ci[ok]], r_idx[ok], n_real[ci[ok], s_idx[ok]], v[ok]))
     s, c, r, nr, v = (np.concatenate(x) for x in zip(*parts))
     order = np.lexsort((c, v, s))  # ties (never expected) broken by component

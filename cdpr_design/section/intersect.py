@@ -166,9 +166,12 @@ def _resultant_roots(Cs, d1, d2, pi, pj, urange):
 
 
 def _polish(F, G, pts, iters: int = 10):
-    """Newton on (f_n, g_n) = 0 from pts (N, 2) for stacks F, G (N, 4, 4)."""
-    pts = pts.copy()
+    """Newton on (f_n, g_n) = 0 from pts (N, 2) for stacks F, G (N, 4, 4) (compiled:
+    :func:`.kernels.polish`)."""
     Fu, Fv, Gu, Gv = poly.d_du(F), poly.d_dv(F), poly.d_du(G), poly.d_dv(G)
+    if kernels.COMPILED:
+        return kernels.polish(*(np.ascontiguousarray(X, dtype=float) for X in (F, Fu, Fv, G, Gu, Gv, pts)), iters)
+    pts = pts.copy()
     active = np.ones(len(pts), dtype=bool)
     for _ in range(iters):
         if not active.any():
@@ -286,22 +289,18 @@ def merge_points(pts: np.ndarray, tol: float = MERGE_TOL, score=None):
     if n == 0:
         return pts, label
     order = np.argsort(pts[:, 0], kind="stable")
-    starts = np.flatnonzero(np.r_[True, np.diff(pts[order, 0]) > tol])
-    sizes = np.diff(np.r_[starts, n])
-    merged = np.empty((0, 2))
-    out = []
-    single = sizes == 1
-    label[order[starts[single]]] = np.arange(single.sum())
-    out.append(pts[order[starts[single]]])
-    count = int(single.sum())
-    for st, sz in zip(starts[~single], sizes[~single]):
-        # a run of close u: cluster by v (runs are short)
-        g = order[st : st + sz]
-        gg = g[np.argsort(pts[g, 1], kind="stable")]
-        cut = np.flatnonzero(np.diff(pts[gg, 1]) > tol) + 1
-        for block in np.split(gg, cut):
-            label[block] = count
-            out.append(pts[block[np.argmin(score[block])]][None])
-            count += 1
-    merged = np.concatenate(out) if out else merged
+    run = np.cumsum(np.r_[True, np.diff(pts[order, 0]) > tol]) - 1  # runs of close u, in u order
+    single = np.bincount(run)[run] == 1
+    # a run of several: blocks of close v (each in the run's order where v ties)
+    several = order[~single]
+    several = several[np.lexsort((pts[several, 1], run[~single]))]
+    r_sev = np.sort(run[~single])
+    block = np.cumsum(np.r_[True, (np.diff(r_sev) != 0) | (np.diff(pts[several, 1]) > tol)])[:len(several)] - 1
+    n_single = int(single.sum())
+    label[order[single]] = np.arange(n_single)
+    label[several] = n_single + block
+    # each block's member of lowest score, the first in that order on ties
+    best = np.lexsort((np.arange(len(several)), score[several], block))
+    first = best[np.r_[True, np.diff(block[best]) != 0][:len(best)]]
+    merged = np.concatenate([pts[order[single]], pts[several[first]]])
     return merged, label

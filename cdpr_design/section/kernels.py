@@ -17,7 +17,9 @@ The same decision as :func:`.classify.sign_closure` on the signs of
 :func:`refine_line` is the Gauss–Newton refinement of a line factor (:mod:`.curves`),
 :func:`roots` the closed-form roots of :func:`.poly.roots_from_coefficients`, row by row,
 :func:`chebyshev_roots` the Aberth–Ehrlich iteration of the resultants' Chebyshev series,
-:func:`det` the determinants of their Sylvester matrices.
+:func:`det` the determinants of their Sylvester matrices, :func:`polish` the Newton
+polish of intersections, :func:`cluster_keys` the split of merge clusters of
+intersections by their own uncertainty, :func:`box_contains` the traced box's test.
 
 Every operation is in a fixed order, without fast-math (no reassociation, no fused
 multiply-add): the result does not depend on the machine's vector units.
@@ -30,8 +32,8 @@ import os
 import numpy as np
 from numba import njit
 
-__all__ = ["COMPILED", "MONOMIALS", "terms", "closure_points", "closure_lines", "certified_radius", "refine_line", "roots", "line_roots", "chebyshev_roots",
-           "det"]
+__all__ = ["COMPILED", "MONOMIALS", "terms", "closure_points", "closure_lines", "certified_radius", "refine_line", "roots",
+           "line_roots", "chebyshev_roots", "det", "cluster_keys", "polish", "box_contains"]
 
 #: Use these kernels unless ``CDPR_DESIGN_KERNELS=numpy``: then the pure-numpy paths,
 #: which the tests compare the kernels against.
@@ -658,4 +660,122 @@ def det(M):
                 for j in range(k + 1, n):
                     A[i, j] = A[i, j] - f * A[k, j]
         out[q] = acc
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _find(parent, i):
+    """The root of i (path halving); roots are their components' smallest index."""
+    while parent[i] != i:
+        parent[i] = parent[parent[i]]
+        i = parent[i]
+    return i
+
+
+@njit(cache=True, nogil=True)
+def _link(parent, p, r, idx, separation):
+    """Union the points idx of p (., 2) closer than ``separation`` times the larger of
+    their uncertainties r (plus 1e-12), each root the smallest index of its component."""
+    for a in range(len(idx)):
+        i = idx[a]
+        for b in range(a + 1, len(idx)):
+            j = idx[b]
+            if np.hypot(p[i, 0] - p[j, 0], p[i, 1] - p[j, 1]) <= separation * max(r[i], r[j]) + 1e-12:
+                ri, rj = _find(parent, i), _find(parent, j)
+                if ri < rj:
+                    parent[rj] = ri
+                elif rj < ri:
+                    parent[ri] = rj
+
+
+@njit(cache=True, nogil=True)
+def cluster_keys(starts, members, pts, radius, certain, separation):
+    """:func:`.arrangement._cluster_keys` (the same decisions): for the clusters
+    ``members[starts[k]:starts[k + 1]]`` (indices into pts, ascending), each member's
+    point key within its cluster; O(n^2) time and O(n) memory per cluster of n."""
+    key = np.zeros(len(members), dtype=np.int64)
+    for k in range(len(starts) - 1):
+        a, b = starts[k], starts[k + 1]
+        n = b - a
+        if n < 2:
+            continue
+        p, r = pts[members[a:b]], radius[members[a:b]]
+        parent = np.arange(n)
+        sure = np.flatnonzero(r <= certain)
+        comp = np.full(n, -1, dtype=np.int64)
+        if len(sure):
+            _link(parent, p, r, sure, separation)
+            for i in sure:
+                comp[i] = _find(parent, i)
+            for i in range(n):  # an ill-conditioned member joins its nearest sure one, within its reach
+                if r[i] <= certain:
+                    continue
+                best, at = np.inf, -1
+                for j in sure:
+                    d = np.hypot(p[i, 0] - p[j, 0], p[i, 1] - p[j, 1])
+                    if d < best:
+                        best, at = d, j
+                if best <= separation * r[i] + 1e-12:
+                    comp[i] = comp[at]
+        rest = np.flatnonzero(comp < 0)
+        if len(rest):
+            _link(parent, p, r, rest, separation)
+            for i in rest:
+                comp[i] = n + _find(parent, i)
+        key[a:b] = comp
+    return key
+
+
+@njit(cache=True, nogil=True)
+def _horner(C, u, v):
+    """:func:`.poly.evaluate_rows` of one polynomial C (4, 4) at (u, v): the same operations."""
+    a0 = ((C[3, 0] * u + C[2, 0]) * u + C[1, 0]) * u + C[0, 0]
+    a1 = ((C[3, 1] * u + C[2, 1]) * u + C[1, 1]) * u + C[0, 1]
+    a2 = ((C[3, 2] * u + C[2, 2]) * u + C[1, 2]) * u + C[0, 2]
+    a3 = ((C[3, 3] * u + C[2, 3]) * u + C[1, 3]) * u + C[0, 3]
+    return ((a3 * v + a2) * v + a1) * v + a0
+
+
+@njit(cache=True, nogil=True)
+def polish(F, Fu, Fv, G, Gu, Gv, pts, iters):
+    """:func:`.intersect._polish`, point by point (the same operations): Newton on
+    (f_n, g_n) = 0 from pts (N, 2), given the stacks and their u- and v-derivatives
+    (N, 4, 4); returns the polished points and max(|f|, |g|) there."""
+    out = pts.copy()
+    res = np.empty(len(pts))
+    for n in range(len(pts)):
+        u, v = out[n, 0], out[n, 1]
+        for _ in range(iters):
+            f, g = _horner(F[n], u, v), _horner(G[n], u, v)
+            j11, j12 = _horner(Fu[n], u, v), _horner(Fv[n], u, v)
+            j21, j22 = _horner(Gu[n], u, v), _horner(Gv[n], u, v)
+            det = j11 * j22 - j12 * j21
+            ok = abs(det) > 1e-300
+            if not ok:
+                break
+            du, dv = (j22 * f - j12 * g) / det, (j11 * g - j21 * f) / det
+            step = np.hypot(du, dv)
+            if not step < 1e-2:  # a long step left the basin: keep the candidate
+                break
+            u -= du
+            v -= dv
+            if step < 1e-15:
+                break
+        out[n, 0], out[n, 1] = u, v
+        res[n] = max(abs(_horner(F[n], u, v)), abs(_horner(G[n], u, v)))
+    return out, res
+
+
+@njit(cache=True, nogil=True)
+def box_contains(pts, normals, offsets, floors):
+    """:class:`.arrangement.Box` on points (n, 2): ``normals . p - offsets >= floors`` on
+    every edge, the same operations as :func:`.poly.matvec`."""
+    out = np.empty(len(pts), dtype=np.bool_)
+    for n in range(len(pts)):
+        inside = True
+        for k in range(len(offsets)):
+            if not (pts[n, 0] * normals[k, 0] + pts[n, 1] * normals[k, 1]) - offsets[k] >= floors[k]:
+                inside = False
+                break
+        out[n] = inside
     return out
