@@ -84,45 +84,64 @@ def _sign_of(value, sign):
     return np.int8(1) if x > 0 else (np.int8(-1) if x < 0 else np.int8(0))
 
 
+#: Points tested together by :func:`closure_points`: one bit each in a 64-bit word.
+BATCH = 64
+
+
 @njit(cache=True, nogil=True)
 def closure_points(T, sign, code, pts):
     """Inside every orientation's WCW: T (n_o, 10, n_s) from :func:`terms`, sign (n_o, n_s)
     float (0: zero curve), code (n_t, m - 5) int32 from ``classify._hyperplanes`` (the
     6-set index s where the permutation sign is +1, n_s + s where it is -1), pts (n, 2).
 
-    Per point and orientation, every sign is evaluated (one vectorised loop), as two bits
-    per 6-set and its negation (1: positive side, 2: negative side); a hyperplane fails
-    when the OR of its columns' bits is 1 or 2 (every column on one side)."""
+    Per point and orientation, every sign is evaluated (one vectorised loop).  BATCH
+    points are tested together, as bit planes: for each signed 6-set, a word whose bit q
+    says that point q is on the positive side, and one for the negative side.  A
+    hyperplane fails at the points where the OR of its columns' positive words and that
+    of their negative words differ (every column on one side)."""
     n_o, _, n_s = T.shape
     n_t, k_t = code.shape
     out = np.zeros(len(pts), dtype=np.bool_)
     val = np.empty(n_s)
-    bits = np.empty(2 * n_s, dtype=np.uint8)
-    for p in range(len(pts)):
-        u, v = pts[p, 0], pts[p, 1]
-        inside = True
+    pos = np.zeros(2 * n_s, dtype=np.uint64)
+    neg = np.zeros(2 * n_s, dtype=np.uint64)
+    one = np.uint64(1)
+    for p0 in range(0, len(pts), BATCH):
+        nb = min(BATCH, len(pts) - p0)
+        alive = (one << np.uint64(nb)) - one if nb < 64 else ~np.uint64(0)
         for o in range(n_o):
-            _values(T[o], u, v, val)
-            some = np.uint8(0)
-            for s in range(n_s):
-                x = val[s] * sign[o, s]
-                bp, bn = np.uint8(x > 0), np.uint8(x < 0)
-                bits[s] = bp | (bn << 1)
-                bits[n_s + s] = bn | (bp << 1)
-                some |= bp | bn
-            if not some:  # every minor vanishes: rank W < 6
-                inside = False
+            if alive == 0:
                 break
+            pos[:n_s] = 0
+            neg[:n_s] = 0
+            for q in range(nb):
+                shift = np.uint64(q)
+                bit = one << shift
+                if not alive & bit:
+                    continue
+                _values(T[o], pts[p0 + q, 0], pts[p0 + q, 1], val)
+                some = np.uint64(0)
+                for s in range(n_s):  # branch-free: the signs are as good as random
+                    x = val[s] * sign[o, s]
+                    bp, bn = np.uint64(x > 0), np.uint64(x < 0)
+                    pos[s] |= bp << shift
+                    neg[s] |= bn << shift
+                    some |= bp | bn
+                if not some:  # every minor vanishes: rank W < 6
+                    alive &= ~bit
+            pos[n_s:] = neg[:n_s]  # the negated 6-sets
+            neg[n_s:] = pos[:n_s]
             for t in range(n_t):
-                b = np.uint8(0)
-                for k in range(k_t):
-                    b |= bits[code[t, k]]
-                if b == 1 or b == 2:
-                    inside = False
+                if alive == 0:
                     break
-            if not inside:
-                break
-        out[p] = inside
+                any_pos = np.uint64(0)
+                any_neg = np.uint64(0)
+                for k in range(k_t):
+                    any_pos |= pos[code[t, k]]
+                    any_neg |= neg[code[t, k]]
+                alive &= ~(any_pos ^ any_neg)
+        for q in range(nb):
+            out[p0 + q] = (alive >> np.uint64(q)) & one
     return out
 
 

@@ -226,8 +226,10 @@ def vertex_ids(traces, points, point_slab, point_owners=None, tol=SNAP_TOL, gap=
     for item in ends:
         by_slab.setdefault(item[2], []).append(item)
     next_id = len(points)
+    by_point_slab = np.argsort(point_slab, kind="stable")
+    sorted_slab = np.asarray(point_slab)[by_point_slab]
     for slab, items in by_slab.items():
-        sp = np.flatnonzero(point_slab == slab)
+        sp = by_point_slab[np.searchsorted(sorted_slab, slab):np.searchsorted(sorted_slab, slab, side="right")]
         regular = []
         for k, e, _, p in items:
             own = sp if point_owners is None else np.array([j for j in sp if traces[k].comp in point_owners[j]], dtype=int)

@@ -135,17 +135,17 @@ def _rotations(rotation) -> np.ndarray:
     return as_rotation(R)[None]
 
 
-def _vertical_score(curves) -> float:
-    """Smallest |f_d(0, 1)| / max |f_d| over the components (f_d: the top-degree form).
+def _vertical_score(C: np.ndarray, degrees: np.ndarray) -> float:
+    """Smallest |f_d(0, 1)| / max |f_d| over the components (coefficients C (n, 4, 4) of
+    degrees (n,); f_d: the top-degree form).
 
     Near zero, a component has an asymptotic direction (or, for a line, a direction)
     close to the sweep's vertical: its branches run off to |v| >> 1 within the box.
     """
     score = 1.0
-    for c in curves:
-        d = c.degree
-        top = np.array([c.C[d - j, j] for j in range(d + 1)])
-        score = min(score, abs(top[d]) / np.abs(top).max())
+    for d in np.unique(degrees):
+        top = np.abs(np.stack([C[degrees == d][:, d - j, j] for j in range(d + 1)], axis=1))
+        score = min(score, float(np.min(top[:, d] / top.max(axis=1))))
     return score
 
 
@@ -221,20 +221,26 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
         else:  # the same polynomials in the turned frame
             fits = [_turned(fit, angle - first[0].angle) for fit in first[1]]
         if prune:  # candidates are whole curves, factored once kept
-            C = [fit[1] for fit in fits]
-            degrees = [poly.degrees(c, FACTOR_TOL) for c in C]
-            curves = [Component(C=C[j][i], degree=int(degrees[j][i]), sets=[fits[j][0][i]], orientations=[j])
-                      for j, i in _live(fits)]
+            live = np.array(_live(fits), dtype=int).reshape(-1, 2)
+            C = np.stack([fit[1] for fit in fits])[live[:, 0], live[:, 1]]
+            degrees = np.stack([poly.degrees(fit[1], FACTOR_TOL) for fit in fits])[live[:, 0], live[:, 1]]
+            score = _vertical_score(C, degrees) if len(live) else 1.0
+            curves = (live, C, degrees)  # made components below, for the frame kept
         else:
             curves = []
             for j, (S, C, zero, _, _) in enumerate(fits):
                 components(S, C, zero, j, curves)
-        score = _vertical_score(curves)
+            score = _vertical_score(np.array([c.C for c in curves]).reshape(-1, 4, 4),
+                                    np.array([c.degree for c in curves], dtype=int))
         if best is None or score > best[0]:
             best = (score, frame, fits, curves)
         if score >= VERTICAL_MARGIN:
             break
     _, frame, fits, curves = best
+    if prune:
+        live, C, degrees = curves
+        curves = [Component(C=C[k], degree=int(degrees[k]), sets=[fits[j][0][i]], orientations=[j])
+                  for k, (j, i) in enumerate(live.tolist())]
     zero = np.concatenate([f[2] for f in fits])
     residual = np.concatenate([f[3] for f in fits])
     bound_comps, corners, corners_w = _bound_components(frame, box)
