@@ -1392,6 +1392,21 @@ def test_an_arrangement_too_large_for_one_sweep_is_swept_in_runs(monkeypatch):
     validate(s, robot, z, R, grid=200)
 
 
+def test_an_11_cable_height_next_to_a_post_is_traced_from_few_curves():
+    """The 11-cable height above (hundreds of curves through the post's point), traced as
+    the evaluator does: from a dozen candidate curves, closed, and right by the
+    independent references.  All 462 curves arranged (588 s, 1.5 GB) give 0.30455297953342514
+    m^2, equal to 1e-16."""
+    from pathlib import Path
+
+    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_seed1_trial_286.toml")
+    z, R = 0.985457355494035, np.eye(3)
+    s = trace_slice(robot, z, R, prune=True)
+    assert s.dangling == 0 and len(s.loops) == 1 and len(s.arrangement.curves) < 30
+    assert s.area == pytest.approx(0.30455297953342514, rel=1e-12)
+    validate(s, robot, z, R, grid=200)
+
+
 def test_a_touching_vertex_split_in_three_by_rounding_is_joined_again():
     """Two loops touching at O (a figure eight), whose two arrivals at O ended on two
     special points 6e-11 apart and whose two departures start from a third (EndlessZ
