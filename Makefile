@@ -12,6 +12,7 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[test]'
+	OPENBLAS_NUM_THREADS=1 $(PY) -c 'from cdpr_design.design.objective import warm_up; warm_up()'  # numba's cache
 	touch $(STAMP)
 
 run: $(STAMP)

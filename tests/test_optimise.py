@@ -306,6 +306,28 @@ def test_sandbox_kills_an_evaluation_at_its_time_limit():
         sandbox.close(kill=True)
 
 
+def test_a_new_evaluation_process_compiles_the_kernels_outside_the_time_limit():
+    """On a fresh clone the kernels' first compilation took 60 s under load: the quickstart's
+    baseline and three more trials timed out at their 30 s each.  A new sandbox child runs
+    ``warm_up`` first, uncharged (the first evaluation here has 0.5 s; importing the
+    package and tracing two cross-sections take longer), and ``warm_up`` compiles every
+    public kernel (in a fresh process: nothing compiled before)."""
+    sandbox = Sandbox()
+    try:
+        assert sandbox.run(pow, (2, 10), 0.5) == 1024
+    finally:
+        sandbox.close(kill=True)
+    code = ("from numba.core.registry import CPUDispatcher\n"
+            "from cdpr_design.design.objective import warm_up\n"
+            "from cdpr_design.section import kernels\n"
+            "warm_up()\n"
+            "print([n for n in kernels.__all__ if isinstance(getattr(kernels, n), CPUDispatcher)\n"
+            "       and not getattr(kernels, n).signatures])\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]", done.stdout
+
+
 def test_sandbox_survives_an_evaluation_that_runs_out_of_memory_or_dies():
     """A 4 GiB allocation under a 3 GiB cap fails alone, with the limit in its message; a
     child that dies (here by abort: in the 1-hour cable-count run, the system's

@@ -69,12 +69,23 @@ def _limit_memory(limit: int) -> None:
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
 
+def warm_up() -> None:
+    """Compile the tracer's kernels, or load them from numba's cache: two cross-sections,
+    one of every curve and one from candidate curves.  On a fresh machine the first
+    compilation takes 30-60 s, longer than a quickstart evaluation may."""
+    from ..library import load
+    from ..section import trace_slice
+
+    trace_slice(load("IPAnema 2"), 3.0)
+    trace_slice(load("EndlessZ-PaperIAK2013"), 1.8462, prune=True)
+
+
 class Sandbox:
     """Runs evaluations in one child process (forkserver), killed and replaced at a time
     limit, with its memory capped at ``memory_bytes`` (default MEMORY_FRACTION of the
     machine's); a child that dies (the system's out-of-memory killer, a crash in C) is
-    replaced for the next evaluation.  Without a time limit the evaluation runs in this
-    process, uncapped."""
+    replaced for the next evaluation.  A new child runs :func:`warm_up` first, outside
+    the time limit.  Without a time limit the evaluation runs in this process, uncapped."""
 
     def __init__(self, memory_bytes: int | None = None):
         self._pool = None
@@ -86,6 +97,7 @@ class Sandbox:
         if self._pool is None:
             self._pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("forkserver"),
                                              initializer=_limit_memory, initargs=(self.memory_bytes,))
+            self._pool.submit(warm_up).result()  # the kernels' compilation is not the evaluation's time
         future = self._pool.submit(fn, *args)
         try:
             return future.result(timeout=seconds)
