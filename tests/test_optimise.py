@@ -457,6 +457,13 @@ def test_more_trials_continue_the_same_study(tmp_path):
     assert assert_log_matches_storage(tmp_path / "res", storage_trials(tmp_path / "res")) == {0, 1, 2}
 
 
+def test_a_bad_seed_is_refused_before_anything_is_written(tmp_path, capsys):
+    path = write_study(tmp_path, tiny_study())
+    code, _, err = run_cli(capsys, "optimise", path, "--seed", -1, "--out", tmp_path / "res")
+    assert code == 2 and "--seed: expected an integer from 0 to 2**32 - 1, got -1" in err
+    assert "Traceback" not in err and not (tmp_path / "res").exists()
+
+
 def test_the_results_folder_records_the_seed_it_was_run_with(tmp_path):
     """``--seed`` is written into the folder's study.toml (the report labels runs by it);
     a resume under another seed (another machine joining) is accepted and keeps it."""

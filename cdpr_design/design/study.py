@@ -490,6 +490,8 @@ def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: flo
         raise InputError(f"--hours: expected a positive number, got {hours}")
     if trials is None and hours is None:
         trials, hours = config.trials, config.hours
+    if seed is not None and (int(seed) != seed or not 0 <= seed < 2**32):
+        raise InputError(f"--seed: expected an integer from 0 to 2**32 - 1, got {seed}")
     out = Path(out)
     seed = config.seed if seed is None else int(seed)
     _prepare_folder(config, out, seed)
