@@ -496,6 +496,15 @@ def _box_range(x, transpose, normals, offsets, floors, lo, hi):
 
 
 @njit(cache=True, nogil=True)
+def _in_box(pu, pv, normals, offsets, floors):
+    """``normals . (pu, pv) - offsets >= floors`` on every edge (:func:`.poly.matvec`'s order)."""
+    for e in range(len(offsets)):
+        if not (pu * normals[e, 0] + pv * normals[e, 1]) - offsets[e] >= floors[e]:
+            return False
+    return True
+
+
+@njit(cache=True, nogil=True)
 def _root_free(a, lo, hi, reach):
     """True when the cubic sum_j a[j] w**j (a (4,)) certainly has no complex root within
     ``reach`` of the segment [lo, hi]: its Bernstein coefficients there are all of one sign
@@ -573,12 +582,7 @@ def line_roots(C, deg, lines, transpose, normals, offsets, floors, lo, hi, real_
                 if not (w >= lo[s] and w <= hi[s]):
                     continue
                 pu, pv = (w, x) if transpose else (x, w)
-                ok = True
-                for e in range(len(offsets)):
-                    if not (pu * normals[e, 0] + pv * normals[e, 1]) - offsets[e] >= floors[e]:
-                        ok = False
-                        break
-                if ok:
+                if _in_box(pu, pv, normals, offsets, floors):
                     line_w[k] = w
                     line_c[k] = c
                     k += 1
@@ -791,10 +795,5 @@ def box_contains(pts, normals, offsets, floors):
     every edge, the same operations as :func:`.poly.matvec`."""
     out = np.empty(len(pts), dtype=np.bool_)
     for n in range(len(pts)):
-        inside = True
-        for k in range(len(offsets)):
-            if not (pts[n, 0] * normals[k, 0] + pts[n, 1] * normals[k, 1]) - offsets[k] >= floors[k]:
-                inside = False
-                break
-        out[n] = inside
+        out[n] = _in_box(pts[n, 0], pts[n, 1], normals, offsets, floors)
     return out
