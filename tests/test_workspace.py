@@ -628,18 +628,39 @@ def _half_side(robot, z, axis, reach):
     return 0.5 * (lo + hi)
 
 
-def test_flat_faces_are_scanned_and_the_volume_matches_the_closed_form():
-    """IPAnema 2 at identity: four cables horizontal at z = 0.25 and 4.75 (its flat bottom and
-    top faces), which the evaluator scans as events.  The volume equals Gauss–Legendre (48 nodes, exact for the smooth A(z) between the faces)
-    of the bisected rectangles 4 a(z) b(z)."""
+@pytest.fixture(scope="module")
+def ipanema2_closed_form():
+    """IPAnema 2's volume [m³] at identity: Gauss–Legendre (48 nodes, exact for the smooth
+    A(z) between its faces z = 0.25 and 4.75) of the bisected rectangles 4 a(z) b(z)."""
     robot = Robot.named("IPAnema 2")
-    ws = evaluate_workspace(robot, None, tol=1e-6)
-    assert ws.z_range[0] == pytest.approx(0.25, abs=1e-6) and ws.z_range[1] == pytest.approx(4.75, abs=1e-6)
     x, w = np.polynomial.legendre.leggauss(48)
     zs = 2.5 + 2.25 * x
     areas = np.array([4 * _half_side(robot, h, 0, 5.0) * _half_side(robot, h, 1, 4.0) for h in zs])
-    reference = 2.25 * float(w @ areas)
+    return 2.25 * float(w @ areas)
+
+
+def test_flat_faces_are_scanned_and_the_volume_matches_the_closed_form(ipanema2_closed_form):
+    """IPAnema 2 at identity: four cables horizontal at z = 0.25 and 4.75 (its flat bottom and
+    top faces), which the evaluator scans as events.  The volume equals the closed form."""
+    ws = evaluate_workspace(Robot.named("IPAnema 2"), None, tol=1e-6)
+    assert ws.z_range[0] == pytest.approx(0.25, abs=1e-6) and ws.z_range[1] == pytest.approx(4.75, abs=1e-6)
+    reference = ipanema2_closed_form
     assert abs(ws.volume - reference) <= max(ws.volume_error, 1e-6 * reference)
+
+
+@pytest.mark.parametrize("tol", [1e-2, 1e-3])
+def test_a_face_at_an_end_of_the_z_bound_ends_the_z_extent_without_bisection(tol, ipanema2_closed_form):
+    """IPAnema 2's faces are also the ends of its z bound (the anchors' planes), where its
+    WCW stops at full area.  They are scanned as events like the faces inside the bound:
+    the z-extent ends 1e-9 of the height inside them at any tol, with no bisection.  Before,
+    they were left to the bisection on emptiness, which stopped tol/4 of the height inside
+    (5.9 mm at tol 1e-2, 0.7 mm at 1e-3) and took the faces' area times that off the
+    volume: 160.02 m³ at tol 1e-2 (3.4e-3 below the closed form) in 28 cross-sections,
+    160.58 m³ (8e-5) in 22 now."""
+    ws = evaluate_workspace(Robot.named("IPAnema 2"), None, tol=tol, margin_samples=0)
+    assert abs(ws.z_range[0] - 0.25) <= 1e-8 and abs(ws.z_range[1] - 4.75) <= 1e-8
+    reference = ipanema2_closed_form
+    assert abs(ws.volume - reference) <= min(ws.volume_error, 0.1 * tol * reference), (ws.volume, reference)
 
 
 def test_trapezoid_gaps_never_span_a_jump():
@@ -688,3 +709,46 @@ def test_the_quadrature_honours_tol_across_kinks_of_the_second_derivative():
     for tol in (1e-4, 1e-6, 1e-8):
         total, err, _ = simpson(Nothing(), [0], [(0.0, 1.0)], tol, area, kind=lambda z: int(np.sum(z > kinks)))
         assert abs(total[0] - exact) <= err[0] <= 2 * tol * abs(exact), (tol, total[0] - exact, err[0])
+
+
+def test_a_later_quadrature_round_reuses_the_nodes_of_the_pieces_it_keeps():
+    """When a round finds a new change of type, the pieces are cut at its bracket and the
+    quadrature runs again: the segments of the earlier round that lie inside the new
+    pieces keep their nodes (on a 9-cable design, a third of the traced cross-sections
+    were nodes of a round thrown away).  A(z) = sqrt(z) on [0, 0.4] and sqrt(1 - z) + 1
+    on [0.41, 1] (closed forms): the second run over the two pieces, carrying the first
+    run's segments over [0, 1], meets tol with 40 new nodes where a fresh run takes 82
+    (asked: at most 60 %), and the ends of the first run's segments inside the pieces are among its nodes."""
+    from cdpr_design.workspace.quadrature import simpson
+
+    class Count:
+        def __init__(self):
+            self.zs = set()
+
+        def get(self, tasks):
+            self.zs |= {z for _, z in tasks}
+            return []
+
+    def area(z):
+        return np.array([np.sqrt(z) if z <= 0.4 else np.sqrt(max(1 - z, 0.0)) + 1.0])
+
+    pieces = [(0.0, 0.4), (0.41, 1.0)]
+    exact = 2 / 3 * 0.4 ** 1.5 + 2 / 3 * 0.59 ** 1.5 + 0.59
+    tol = 1e-6
+    first, carry = Count(), []
+    simpson(first, [0], [(0.0, 1.0)], tol, area, carry=carry)
+    assert carry and all(len(s) == 4 for s in carry)
+
+    def ends(seg):  # z of a segment's ends: t in [ta, tb] of the map of [a, b]
+        a, b, ta, tb = seg
+        return [a + (b - a) * (1 - np.cos(np.pi * t)) / 2 for t in (ta, tb)]
+    inside = [z for s in carry for z in ends(s) if any(lo <= min(ends(s)) and max(ends(s)) <= hi for lo, hi in pieces)]
+    fresh = Count()
+    total_f, err_f, _ = simpson(fresh, [0], pieces, tol, area)
+    again = Count()
+    total, err, nodes2 = simpson(again, [0], pieces, tol, area, carry=carry)
+    for t, e in ((total_f, err_f), (total, err)):
+        assert abs(t[0] - exact) <= max(e[0], 1e-15) and e[0] <= tol * exact
+    new = again.zs - first.zs
+    assert len(new) <= 0.6 * len(fresh.zs), (len(new), len(fresh.zs))
+    assert len(inside) > 10 and set(inside) <= set(nodes2)

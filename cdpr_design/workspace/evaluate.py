@@ -208,10 +208,12 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
 
         dz = EXTENT_FRACTION * tol * (hi - lo)
         levels = list(np.linspace(lo, hi, SCAN_LEVELS)) if hi > lo else []
-        if levels:  # flat faces are known events: bracket them at once, FACE_BRACKET either side
+        if levels:  # flat faces are known events: bracket them at once, FACE_BRACKET either side (a
+            # face at an end of the z bound, where the WCW of a frame often stops, too: the
+            # z-extent's end is then bracketed without bisection)
             eps = FACE_BRACKET * (hi - lo)
-            faces = {c for R in Rs for c, _ in face_heights(robot, R) if lo + eps < c < hi - eps}
-            levels = sorted(set(levels) | {c + d for c in faces for d in (-eps, 0.0, eps)})
+            faces = {c for R in Rs for c, _ in face_heights(robot, R) if lo <= c <= hi}
+            levels = sorted(set(levels) | {c + d for c in faces for d in (-eps, 0.0, eps) if lo <= c + d <= hi})
         slicer.get([(j, z) for j in ids for z in levels])  # one batch
 
         # the type and area of each traced cross-section (the set has changes of its
@@ -249,6 +251,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         # integrate between the changes of type found so far; the nodes may reveal
         # more (a type that the scan stepped over): bracket them and integrate again
         total, err, nodes, ranges = np.zeros(q + 3), np.zeros(q + 3), [], [[] for _ in probes]
+        segments: list = []  # the quadrature's, carried into the next round (its nodes reused)
         for rounds in range(MAX_ROUNDS + 1):
             changed = [resolve(k, b, probe, dz, jump) for k, b, probe, jump in zip(known, brackets, probes, jumps)]
             if rounds and not any(changed):
@@ -268,7 +271,8 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
                     np.all(np.abs(integrand(b) - integrand(a))[:q] * (b - a) <= jump_of)]
             pieces = [p for p in pieces if p not in flat]
             gaps = join(gaps, flat, lambda z: integrand(z)[:q], jump_of)
-            total, err, nodes = simpson(slicer, ids, pieces, tol, integrand, drive=q, kind=kind) if pieces else \
+            total, err, nodes = simpson(slicer, ids, pieces, tol, integrand, drive=q, kind=kind,
+                                         carry=segments) if pieces else \
                 (np.zeros(q + 3), np.zeros(q + 3), [])
             for a, b in gaps:  # the trapezoid, for each integrand over its own non-empty part
                 for k, (lo_k, hi_k) in _clipped(a, b, ranges, q):

@@ -16,7 +16,8 @@ MAX_LEVEL = 30
 MAX_EVALUATIONS = 4000
 
 
-def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int | None = None, kind=None) -> tuple:
+def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int | None = None, kind=None,
+            carry: list | None = None) -> tuple:
     """Adaptive Simpson with Richardson correction of a vector integrand over z pieces.
 
     Each piece [a, b] is mapped by ``z = a + (b - a)(1 - cos(π t))/2``, t in [0, 1],
@@ -28,44 +29,48 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
     cross-sections' combinatorial type: a segment whose nodes differ in it holds a kink
     of A'' (jumps of A or A' end pieces), where Richardson's 1/15 assumes a smoothness
     that is not there; such a segment counts twice the difference of its two Simpson
-    values as its error and contributes the finer value.  Returns (integral (q,), error
-    estimate (q,), z nodes).
+    values as its error and contributes the finer value.  ``carry``, when given, holds
+    the final segments ``(a, b, ta, tb)`` (t in [ta, tb] of the map of [a, b]) of an
+    earlier call on other pieces: those lying inside one of the new pieces are kept with
+    their nodes (a new bracket splits a piece: only the segments across it and the parts
+    next to it are new), and the list is replaced by this call's final segments.
+    Returns (integral (q,), error estimate (q,), z nodes).
     """
-    def zt(piece, t):
-        a, b = piece
+    def zt(seg, t):
+        a, b = seg[0], seg[1]
         return a + (b - a) * (1 - np.cos(np.pi * t)) / 2
 
-    def jac(piece, t):
-        a, b = piece
+    def jac(seg, t):
+        a, b = seg[0], seg[1]
         return (b - a) * np.pi / 2 * np.sin(np.pi * t)
 
-    cache: dict[tuple, np.ndarray] = {}
+    cache: dict[tuple, np.ndarray] = {}  # (a, b, t) -> integrand times the map's Jacobian
 
     def need(keys):
         keys = [k for k in keys if k not in cache]
-        zs = sorted({zt(pieces[p], t) for p, t in keys})
+        zs = sorted({zt(k, k[2]) for k in keys})
         slicer.get([(j, z) for z in zs for j in ids])  # one batch
-        for p, t in keys:
-            cache[(p, t)] = integrand(zt(pieces[p], t)) * jac(pieces[p], t)
+        for k in keys:
+            cache[k] = integrand(zt(k, k[2])) * jac(k, k[2])
 
-    segs = [(p, 0.0, 1.0) for p in range(len(pieces))]
-    level = {s: 0 for s in segs}
+    segs = _start(pieces, carry or [])
+    level = {s: max(0, round(-np.log2(s[3] - s[2]))) for s in segs}
 
     def points(seg):
-        p, a, b = seg
-        return [(p, a + (b - a) * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
+        a, b, ta, tb = seg
+        return [(a, b, ta + (tb - ta) * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
 
     need([k for s in segs for k in points(s)])
 
     def smooth(seg):
         if kind is None:
             return True
-        kinds = [kind(zt(pieces[p], t)) for p, t in points(seg)]
+        kinds = [kind(zt(k, k[2])) for k in points(seg)]
         return all(k == kinds[0] for k in kinds[1:])
 
     def estimate(seg):
         f0, f1, f2, f3, f4 = (cache[k] for k in points(seg))
-        h = seg[2] - seg[1]
+        h = seg[3] - seg[2]
         s1 = h / 6 * (f0 + 4 * f2 + f4)
         s2 = h / 12 * (f0 + 4 * f1 + 2 * f2 + 4 * f3 + f4)
         if smooth(seg):
@@ -95,19 +100,39 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
             rest = rest - est[s][1][:q]
         if not refine:
             break
-        new = []
-        for p, a, b in refine:
-            m = 0.5 * (a + b)
-            new += points((p, a, m)) + points((p, m, b))
-        need(new)
-        for s in refine:
-            p, a, b = s
-            m = 0.5 * (a + b)
+        halves = {s: ((*s[:3], 0.5 * (s[2] + s[3])), (*s[:2], 0.5 * (s[2] + s[3]), s[3])) for s in refine}
+        need([k for pair in halves.values() for h in pair for k in points(h)])
+        for s, pair in halves.items():
             segs.remove(s)
-            for t in ((p, a, m), (p, m, b)):
-                segs.append(t)
-                level[t] = level[s] + 1
-    nodes = sorted({zt(pieces[p], t) for p, t in cache})
+            for h in pair:
+                segs.append(h)
+                level[h] = level[s] + 1
+    if carry is not None:
+        carry[:] = segs
+    nodes = sorted({zt(k, k[2]) for k in cache})
     return total, err, nodes
+
+
+def _start(pieces: list, carried: list) -> list:
+    """The first segments (a, b, ta, tb) of the pieces (a, b): the carried segments that lie
+    inside a piece, and each piece's parts they leave uncovered, mapped whole (0, 1)."""
+    def ends(seg):
+        a, b, ta, tb = seg
+        return tuple(a + (b - a) * (1 - np.cos(np.pi * t)) / 2 for t in (ta, tb))
+
+    spans = sorted((ends(s), s) for s in carried)
+    out = []
+    for lo, hi in pieces:
+        slack = 1e-12 * (hi - lo)
+        at = lo
+        for (u, v), s in spans:
+            if u >= at - slack and v <= hi + slack:
+                if u - at > slack:
+                    out.append((at, u, 0.0, 1.0))
+                out.append(s)
+                at = v
+        if hi - at > slack or at == lo:
+            out.append((at, hi, 0.0, 1.0))
+    return out
 
 
