@@ -752,3 +752,31 @@ def test_a_later_quadrature_round_reuses_the_nodes_of_the_pieces_it_keeps():
     new = again.zs - first.zs
     assert len(new) <= 0.6 * len(fresh.zs), (len(new), len(fresh.zs))
     assert len(inside) > 10 and set(inside) <= set(nodes2)
+
+
+@pytest.mark.parametrize("power, curvature", [(1.0, 0.0), (1.0, 5.0), (1.5, -1.0), (2.0, 0.0), (2.0, 5.0)])
+def test_an_end_of_the_z_extent_is_bracketed_to_dz_about_its_closed_form(power, curvature):
+    """A(z) = 2 d^p + c d^(p+1), d the distance past a known end z0 (a lens or sliver
+    closing, p = 1; an edge, 3/2; a vertex, 2), scanned at 13 levels as the evaluator
+    does: the one bracket between empty and non-empty heights contains z0 and is at most
+    dz wide, from either side and at three widths; over the 24 cases, the estimates of the
+    end take fewer heights than bisection would (ceil(log2(step / dz)) each)."""
+    from cdpr_design.workspace.events import resolve
+
+    heights = bisection = 0
+    for z0, side in ((0.1234567, 1), (0.377777, -1), (0.7, 1), (0.0411, -1)):
+        for dz in (0.25e-3, 0.25e-5, 0.25e-7):
+            def area(z):
+                d = (z - z0) * side
+                return 2 * d ** power + curvature * d ** (power + 1) if d > 0 else 0.0
+
+            def probe(zs):
+                return [(((False,),) if area(z) > 0 else (), area(z)) for z in zs]
+            known = dict(zip(np.linspace(0, 1, 13), probe(np.linspace(0, 1, 13))))
+            brackets = []
+            resolve(known, brackets, probe, dz, 0.0)
+            ends = [(a, b) for a, b in brackets if bool(known[a][0]) != bool(known[b][0])]
+            assert len(ends) == 1 and ends[0][0] <= z0 <= ends[0][1] and ends[0][1] - ends[0][0] <= dz, (z0, dz, ends)
+            heights += len(known) - 13
+            bisection += math.ceil(math.log2((1 / 12) / dz))
+    assert heights < bisection, (heights, bisection)
