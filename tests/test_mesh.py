@@ -121,9 +121,14 @@ def test_mesh_is_closed_and_holds_the_evaluators_volume(name, rotations, tol, ip
     assert abs(volume - mc) <= 4 * sigma, (volume, mc, sigma)
     assert_on_the_boundary(robot, ws.orientations, mesh.vertices, mesh.faces)
     # the vertices are traced boundary points: the mesh spans the workspace's bounding box, to
-    # the mesh's resolution (RESOLUTION of the largest coordinate: merged points, heights kept apart)
+    # the mesh's resolution (RESOLUTION of the largest coordinate: merged points, heights kept
+    # apart); in z, it reaches at least every cross-section 10 resolutions wide (a sliver
+    # narrower than the resolution at an end of the z-extent, 6e-7 m wide on basic_7_cables,
+    # has no distinct vertices)
     atol = 10 * RESOLUTION * np.abs(ws.bbox).max()
-    assert lo == pytest.approx(ws.bbox[0], abs=atol) and hi == pytest.approx(ws.bbox[1], abs=atol)
+    assert lo[:2] == pytest.approx(ws.bbox[0][:2], abs=atol) and hi[:2] == pytest.approx(ws.bbox[1][:2], abs=atol)
+    wide = [r.z for r in ws.slices if r.area > 0 and min(np.ptp(np.concatenate([p for p, _, _ in r.loops]), axis=0)) > atol]
+    assert ws.bbox[0][2] - atol <= lo[2] <= min(wide) + atol and max(wide) - atol <= hi[2] <= ws.bbox[1][2] + atol
 
 
 def test_mesh_of_an_orientation_set():

@@ -64,8 +64,14 @@ def storage_trials(out: Path, study_name: str = "tiny", url: str | None = None):
     import optuna
     from optuna.storages.journal import JournalFileBackend
 
-    storage = url or optuna.storages.JournalStorage(JournalFileBackend(str(out / "study.journal")))
-    return optuna.load_study(study_name=study_name, storage=storage).get_trials(deepcopy=False)
+    if url is None:
+        storage = optuna.storages.JournalStorage(JournalFileBackend(str(out / "study.journal")))
+        return optuna.load_study(study_name=study_name, storage=storage).get_trials(deepcopy=False)
+    storage = optuna.storages.RDBStorage(url)
+    try:  # the pool's connections closed here, not by the garbage collector in a later test
+        return optuna.load_study(study_name=study_name, storage=storage).get_trials(deepcopy=True)
+    finally:
+        storage.engine.dispose()
 
 
 def assert_log_matches_storage(out: Path, trials) -> set[int]:
@@ -410,7 +416,9 @@ def test_logged_slices_agree_with_the_point_test(finished_study):
         x0, y0, x1, y1 = area.bounds
         pts = rng.uniform([x0 - 0.1, y0 - 0.1], [x1 + 0.1, y1 + 0.1], (400, 2))
         inside = shapely.contains_xy(area, pts[:, 0], pts[:, 1])
-        wc = wrench_closure(robot, np.c_[pts, np.full(len(pts), z)])
+        # tolerance 1e-13: 1e-9 of the height above a face (the cube's floor, scanned as an
+        # event) the margins are ~1e-9, and the default tolerance calls 2/3 of the inside out
+        wc = wrench_closure(robot, np.c_[pts, np.full(len(pts), z)], tol=1e-13)
         near = shapely.distance(area.boundary, shapely.points(pts)) < 1e-3
         assert np.all((inside == wc) | near), f"z = {z}"
         checked += 1
@@ -661,3 +669,30 @@ def test_two_workers_on_postgresql_share_one_study(tmp_path):
             per_worker[t.user_attrs["worker"]] = per_worker.get(t.user_attrs["worker"], 0) + 1
     assert len(per_worker) == 2 and sum(per_worker.values()) == len(complete)
     assert sum(1 for t in trials if t.user_attrs.get("baseline")) == 1  # enqueued once, not per worker
+
+
+@pytest.mark.parametrize("tol", [1e-2, 1e-3])
+def test_a_workspace_that_fills_the_anchors_box_is_not_a_tracer_defect(tol):
+    """A design polished in the shared-study test (tests/data/box_workspace_design.toml):
+    its WCW is the whole box of the anchors, 9.5 x 6.25 x 3.5 m (the point test holds at
+    the box's corners pulled in by 1e-6 m, and fails 1e-6 m outside its faces).  Its
+    volume reads up to its quadrature error above the box's 207.8125 m³ (207.813 at tol
+    1e-3: the cosine map does not integrate a constant area exactly); the study took that
+    for a tracer defect and scored the design 0.  A volume more than its error above the
+    box still is one."""
+    from cdpr_design.design.objective import beyond_the_anchors_box
+
+    robot = Robot.load(Path(__file__).parent / "data" / "box_workspace_design.toml")
+    pts = robot.base - robot.platform
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    box = float(np.prod(hi - lo))
+    assert box == pytest.approx(9.5 * 6.25 * 3.5, rel=1e-12)
+    corners = np.array(np.meshgrid(*zip(lo + 1e-6, hi - 1e-6))).reshape(3, -1).T
+    assert wrench_closure(robot, corners, method="hyperplane", tol=1e-13).all()
+    outside = np.array([[0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), hi[2] + 1e-6],
+                        [hi[0] + 1e-6, 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])]])
+    assert not wrench_closure(robot, outside, method="hyperplane", tol=1e-13).any()
+    ws = evaluate_workspace(robot, None, tol=tol, margin_samples=0)
+    assert abs(ws.volume - box) <= ws.volume_error <= tol * box
+    assert beyond_the_anchors_box(ws.volume, ws.volume_error, box) == ""
+    assert "tracer defect" in beyond_the_anchors_box(box + 2 * ws.volume_error, ws.volume_error, box)

@@ -216,9 +216,8 @@ def _evaluate(config, robot, rotations, mount) -> tuple[dict, object]:
                warnings="; ".join(collect.messages)[:2000])
     if ws.z_range is not None:
         row["z_min"], row["z_max"] = map(float, ws.z_range)
-    bound = _hull_bound(robot, rotations)
-    row["reason"] = (f"evaluation failed: volume {ws.volume:.4g} m³ exceeds the bound {bound:.4g} m³ of the anchors' "
-                     "box (a tracer defect)" if ws.volume > bound else _constraint_violation(config, ws))
+    row["reason"] = beyond_the_anchors_box(ws.volume, ws.volume_error, _hull_bound(robot, rotations)) or \
+        _constraint_violation(config, ws)
     if not row["reason"]:
         fields, row["reason"] = _limits(config, robot, rotations, ws)
         row.update(fields)
@@ -277,6 +276,16 @@ def _limits(config, robot, rotations, ws) -> tuple[dict, str]:
         if not out["task_box_in_wfw"] and not reason:
             reason = "task box not inside the wrench-feasible workspace"
     return out, reason
+
+
+def beyond_the_anchors_box(volume: float, error: float, bound: float) -> str:
+    """Why a volume [m³] cannot be (more than its estimated error above the volume of the
+    anchors' box, which holds the WCW: a tracer defect), or "".  A WCW that fills the box
+    reads up to its quadrature error above it."""
+    if volume - error > bound:
+        return (f"evaluation failed: volume {volume:.6g} m³ (estimated error {error:.2g}) exceeds the bound "
+                f"{bound:.6g} m³ of the anchors' box (a tracer defect)")
+    return ""
 
 
 def _hull_bound(robot, rotations) -> float:

@@ -16,7 +16,8 @@ of each loop) are stacked in z and joined:
   both sides, which leaves out the slab between the two heights (the evaluator brackets
   such changes to ``tol`` times the height, so the slab is thin).  A hole that appears
   or vanishes is capped alone; a face or hole seen at one height only is left out (no
-  volume; its two caps would be one doubled sheet).
+  volume; its two caps would be one doubled sheet), and so is a loop narrower than the
+  resolution (a sliver at the very end of a z-extent): the cap goes on the next one.
 * **Refinement** (with the robot): the mesh's section between two heights interpolates
   the two loops; where its area differs from the traced cross-section's there by more
   than the volume budget allows (screened first on the evaluator's own heights, each
