@@ -72,9 +72,9 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float) -> bool:
     across it times its width is below ``jump`` [m³] (what the trapezoid across it can
     cost); resolved brackets are appended to ``brackets``, and heights later
     found inside one make no new bracket.  A bracket between an empty and a non-empty
-    height (an end of the z-extent, where the area vanishes) is narrowed about estimates
-    of the end from the areas on its non-empty side (:func:`_end_probes`) while they do
-    better than bisection; otherwise bisected.  Returns whether a new change was found.
+    height (an end of the z-extent, where the area vanishes) is closed about an estimate
+    of the end from the areas on its non-empty side once that is near enough
+    (:func:`_end_probes`); otherwise bisected.  Returns whether a new change was found.
     """
     zs = sorted(known)
     todo = [(a, b, 0, True) for a, b in zip(zs[:-1], zs[1:])
@@ -105,23 +105,28 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float) -> bool:
     return found
 
 
-#: The estimate of an end is probed this fraction of its distance from the nearest known
-#: height either side (at least 0.4 dz, and 1/10 of its distance from the secant's).
-SECANT_SPREAD = 0.05
+#: The estimate of an end is tried when it would close its bracket: within this many dz
+#: of the nearest known height either side, and of the secant's estimate.
+SECANT_REACH = 8.0
 
 
 def _end_probes(known: dict, a: float, b: float, dz: float) -> list | None:
-    """Two heights either side of an estimate of where the area vanishes in the bracket
-    (a, b), one side empty; None (bisect) unless the nearest known heights on the other
-    side have its type, areas falling towards the bracket and a spacing within its width,
-    the estimate lies inside it and the probes narrow it more than two bisections would.
-    Near a smooth end A(z) ~ c d^p, d the distance to the end: p = 1 where a lens or a
-    sliver closes, 2 at a vertex, 3/2 along an edge.  The estimate is where A^(1/p)
-    through the two nearest heights meets zero, p fitted to the three nearest (A^(1/p)
-    collinear in z; p = 1, the secant, with two): exact for a power law, and closing in
-    on the end as the heights do (72 synthetic ends of the three kinds, scanned at
-    1/12 of the height: a median 8, 9 and 15 heights where bisection takes 9, 12 and 19
-    to reach 3e-3, 3e-4 and 3e-6 of the step; at worst 13, 17 and 21)."""
+    """Two heights 0.4 dz either side of an estimate of where the area vanishes in the
+    bracket (a, b), one side empty: the bracket closes when the estimate is that good.
+    None (bisect) unless the nearest known heights on the other side have its type,
+    areas falling towards the bracket and a spacing within its width, and the estimate
+    lies inside the bracket, within ``SECANT_REACH`` dz of the nearest height and of the
+    secant's estimate, where two bisections would not close it.  Near a smooth end
+    A(z) ~ c d^p, d the distance to the end: p = 1 where a lens or a sliver closes, 2 at a
+    vertex, 3/2 along an edge.  The estimate is where A^(1/p) through the two nearest
+    heights meets zero, p fitted to the three nearest (A^(1/p) collinear in z; p = 1, the
+    secant, with two): exact for a power law.  On 72 synthetic ends of the three kinds
+    scanned at 1/12 of the height, a median 7, 10 and 17.5 heights (at most 8, 11 and 18)
+    where bisection takes 9, 12 and 19 to reach 3e-3, 3e-4 and 3e-6 of the step; on four
+    sampled cable-count designs at tol 1e-3, 82 heights for their ends against 90; on
+    IPAnema 2 under tilt:5 at 1e-4, 97 cross-sections against 101.  (Trying every estimate,
+    with probes spread by its uncertainty, took 93 there but 100 instead of 90 on the
+    cable-count designs, whose ends are far from a power law at the scan's spacing.)"""
     if bool(known[a][0]) == bool(known[b][0]):
         return None  # not an end: both sides empty or both not
     end_is_b = bool(known[a][0])  # the non-empty side is a: the end lies towards b
@@ -132,18 +137,14 @@ def _end_probes(known: dict, a: float, b: float, dz: float) -> list | None:
     zs, areas = np.array(near), np.array([known[z][1] for z in near])
     if len(zs) < 2 or not (0 < areas[0] < areas[1]) or (len(zs) == 3 and not areas[1] < areas[2]):
         return None
-    if abs(zs[1] - zs[0]) > (b - a) * (1 + 1e-9):
-        return None  # heights far apart for the bracket: the law does not hold that far
+    if abs(zs[1] - zs[0]) > (b - a) * (1 + 1e-9) or b - a <= 2 * dz:
+        return None  # heights far apart for the bracket (the law does not hold that far), or one bisection closes it
     powers = [1.0] + ([_power(zs, areas)] if len(zs) == 3 else [])
     ests = [zs[0] - g[0] * (zs[0] - zs[1]) / (g[0] - g[1]) for g in (areas[:2] ** (1 / p) for p in powers)]
-    ests = [e for e in ests if a < e < b]
-    if not ests:
-        return None
     est = ests[-1]
-    pad = max(0.4 * dz, SECANT_SPREAD * abs(est - zs[0]), 0.1 * abs(ests[0] - est))
-    if 2 * pad >= 0.25 * (b - a):
-        return None  # two bisections narrow it as much
-    lo, hi = max(est - pad, a + 1e-3 * (b - a)), min(est + pad, b - 1e-3 * (b - a))
+    if not (a < est < b and abs(est - zs[0]) <= SECANT_REACH * dz and abs(ests[0] - est) <= SECANT_REACH * dz):
+        return None
+    lo, hi = max(est - 0.4 * dz, a + 1e-3 * (b - a)), min(est + 0.4 * dz, b - 1e-3 * (b - a))
     return [lo, hi] if lo < hi else None
 
 
