@@ -417,9 +417,10 @@ def test_bbox_tilted_crossed_contains_samples_and_is_tight():
     assert np.all(pts >= ws.bbox[0] - tol * size) and np.all(pts <= ws.bbox[1] + tol * size)
     boundary = np.concatenate([np.column_stack([p, np.full(len(p), rec.z)])
                                for rec in ws.slices if rec.area > 0 for p, _, _ in rec.loops])
-    r = 1e-3 * size
-    u = np.linspace(-1.0, 1.0, 9)
-    cube = np.stack(np.meshgrid(u, u, u, indexing="ij"), axis=-1).reshape(-1, 3) * r
+    # 20,000 seeded samples of the cube of half-size 1e-3 size about each extreme: the lower
+    # tip ends in a cross-section of 4e-8 m² (the z-extent's end is closed within 0.8 dz),
+    # which a 9 x 9 x 9 grid of the cube steps over; 1406 of 200,000 samples are inside
+    cube = np.random.default_rng(7).uniform(-1.0, 1.0, (20_000, 3)) * (1e-3 * size)
     for axis in range(3):
         for end, pick in ((0, np.argmin), (1, np.argmax)):
             q = boundary[pick(boundary[:, axis])]

@@ -37,8 +37,7 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
     Returns (integral (q,), error estimate (q,), z nodes).
     """
     def zt(seg, t):
-        a, b = seg[0], seg[1]
-        return a + (b - a) * (1 - np.cos(np.pi * t)) / 2
+        return _z(seg[0], seg[1], t)
 
     def jac(seg, t):
         a, b = seg[0], seg[1]
@@ -116,11 +115,7 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
 def _start(pieces: list, carried: list) -> list:
     """The first segments (a, b, ta, tb) of the pieces (a, b): the carried segments that lie
     inside a piece, and each piece's parts they leave uncovered, mapped whole (0, 1)."""
-    def ends(seg):
-        a, b, ta, tb = seg
-        return tuple(a + (b - a) * (1 - np.cos(np.pi * t)) / 2 for t in (ta, tb))
-
-    spans = sorted((ends(s), s) for s in carried)
+    spans = sorted(((_z(a, b, ta), _z(a, b, tb)), (a, b, ta, tb)) for a, b, ta, tb in carried)
     out = []
     for lo, hi in pieces:
         slack = 1e-12 * (hi - lo)
@@ -136,3 +131,6 @@ def _start(pieces: list, carried: list) -> list:
     return out
 
 
+def _z(a: float, b: float, t: float) -> float:
+    """The height [m] at t in [0, 1] of the map of the piece [a, b]."""
+    return a + (b - a) * (1 - np.cos(np.pi * t)) / 2
