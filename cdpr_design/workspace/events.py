@@ -116,7 +116,7 @@ def _end_probes(known: dict, a: float, b: float, dz: float) -> list | None:
     None (bisect) unless the nearest known heights on the other side have its type,
     areas falling towards the bracket and a spacing within its width, and the estimate
     lies inside the bracket, within ``SECANT_REACH`` dz of the nearest height and of the
-    secant's estimate, where two bisections would not close it.  Near a smooth end
+    secant's estimate, and one bisection would not close it.  Near a smooth end
     A(z) ~ c d^p, d the distance to the end: p = 1 where a lens or a sliver closes, 2 at a
     vertex, 3/2 along an edge.  The estimate is where A^(1/p) through the two nearest
     heights meets zero, p fitted to the three nearest (A^(1/p) collinear in z; p = 1, the
