@@ -239,7 +239,7 @@ def _split_clusters(label, pts, radius) -> np.ndarray:
     order = np.lexsort((key, label))
     lab, ky = label[order], key[order]
     first = np.r_[True, lab[1:] != lab[:-1]]  # a cluster's first point (sorted by label, key)
-    start = first | np.r_[False, ky[1:] != ky[:-1]]  # the first point of each new label
+    start = first | np.r_[False, ky[1:] != ky[:-1]]  # the first point of each (label, key) group
     group_label = lab[start]
     further = ~first[start]
     group_label[further] = label.max() + 1 + np.arange(np.count_nonzero(further))
