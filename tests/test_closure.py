@@ -256,6 +256,67 @@ def test_rank_deficient_margin_is_not_positive():
     assert closure_margin(antipodal_cube(), [0.0, 0.0, 0.0])[0] == pytest.approx(0.0, abs=1e-9)
 
 
+
+def eight_cable_margin(W: np.ndarray) -> np.ndarray:
+    """The LP margin ``m s*`` of 6 x 8 wrench matrices in closed form, no LP solver.
+
+    With unit columns and a null-space basis N (8 x 2, SVD), ``t = N λ`` and
+    ``sum t = 1`` leave one parameter: ``t(u) = a + b u``.  ``min_i t_i(u)`` is concave
+    and piecewise linear, so its maximum is at a crossing of two of the lines (the
+    slopes sum to 0: it is bounded); ``m s*`` is 8 times that maximum.
+    """
+    out = []
+    for Wi in np.asarray(W, dtype=float):
+        Wi = Wi / np.linalg.norm(Wi, axis=0)
+        N = np.linalg.svd(Wi)[2][6:].T
+        c = N.sum(axis=0)
+        a, b = N @ (c / (c @ c)), N @ (np.array([-c[1], c[0]]) / np.linalg.norm(c))
+        i, j = np.triu_indices(8, 1)
+        crossing = b[i] != b[j]
+        u = (a[j] - a[i])[crossing] / (b[i] - b[j])[crossing]
+        out.append(8 * np.max(np.min(a[:, None] + b[:, None] * u, axis=0)))
+    return np.array(out)
+
+
+#: A wrench matrix (unit columns) on which Clarabel 0.11 ends with OPTIMAL_INACCURATE:
+#: quickstart trial 72's design (seed 0) at a margin sample of its lower face scan level,
+#: 1e-9 of the height above the plane of its four lower cables (row 3: their z ~ 1e-9).
+CLARABEL_INACCURATE = np.array(
+    [[0.7714925325235489, -0.08105913295196829, 0.5971740223836484, -0.00524559105223953, 0.8525662934316409, 0.005648232699917598, 0.6826952145018187, 0.0034014602789943227],
+     [0.03893564601680081, 0.7075291762641961, -0.46680922591438795, -0.7091852506636297, 0.040173365354869414, 0.06585673552532914, -0.5363079715030414, -0.6611962169039042],
+     [-4.5551272686172517e-10, -8.277467497913507e-09, -3.52589760599734e-10, -5.356609164322956e-10, 0.5083547424874884, 0.8333527334171265, 0.4070667027763975, 0.5018589657524298],
+     [-0.031871942287893466, -0.5791692543938465, 0.38212070965997275, 0.5805248830143555, 0.05562757205114528, 0.09119102340885708, 0.12337368315068274, 0.15210330052733473],
+     [0.6315283797989909, -0.06635339206667322, 0.48883472867895883, -0.004293936377495273, -0.04393041557451693, 0.5394146751869942, -0.03517742223080698, 0.32484454678752034],
+     [-0.05864616383800258, -0.3911420251342285, -0.20123793101120682, 0.40000148290629167, -0.08982184381274654, -0.043245982496332686, -0.25325715500335033, 0.42694985385281364]]
+)
+
+
+def test_an_lp_clarabel_calls_inaccurate_is_solved_again_without_a_warning(recwarn):
+    margin = lp_margin(CLARABEL_INACCURATE)
+    assert not recwarn.list, [str(w.message) for w in recwarn.list]
+    expected = eight_cable_margin(CLARABEL_INACCURATE[None])
+    assert 0 < expected[0] < 1e-8  # a pose just inside the boundary
+    # The accuracy of Clarabel's accurate answers (~1e-8): here W t = 0 is met to the
+    # solvers' feasibility tolerances, larger than the margin itself.
+    np.testing.assert_allclose(margin, expected, atol=1e-8)
+
+
+@pytest.mark.parametrize("name", ["IPAnema 2", "Example spatial cross_8_cables", "CAROCA"])
+def test_lp_margins_at_face_scan_levels_agree_with_the_closed_form_without_a_warning(name, recwarn):
+    """The evaluator's margin samples include its face scan levels (1e-9 of the height off
+    a plane of 4 horizontal cables), where the LP is nearly degenerate."""
+    robot = library.load(name)
+    lo, hi = robot.base[:, 2].min(), robot.base[:, 2].max()
+    rng = np.random.default_rng(1)
+    xy = rng.uniform(robot.base[:, :2].min(axis=0), robot.base[:, :2].max(axis=0), (200, 2))
+    z = np.where(rng.random(200) < 0.5, lo, hi) + np.where(rng.random(200) < 0.5, 1, -1) * 1e-9 * (hi - lo)
+    W = wrench_matrix(robot, np.column_stack([xy, z]), moment_scale=robot.platform_scale)
+    margin = lp_margin(W)
+    assert not recwarn.list, [str(w.message) for w in recwarn.list]
+    # To the LP's documented accuracy (lp.py: the sign is reliable where |margin| > 1e-6):
+    # the rows of the cables' near-zero z forces are met to an absolute tolerance only.
+    np.testing.assert_allclose(margin, eight_cable_margin(W), rtol=1e-6, atol=1e-6)
+
 def test_lp_margin_of_an_infeasible_lp():
     # W = [I_6 | e_1 | e_2]: every null vector sums to 0, so no t with sum(t) = 1 exists.
     W = np.concatenate([np.eye(6), np.eye(6)[:, :2]], axis=1)

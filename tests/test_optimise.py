@@ -299,6 +299,33 @@ def test_evaluation_error_is_recorded_not_raised(monkeypatch):
     assert outcome.values == [0.0] and outcome.row["reason"] == "evaluation failed: ZeroDivisionError: boom"
 
 
+
+def test_warnings_logged_or_raised_in_an_evaluation_go_to_the_trial_row(monkeypatch, recwarn, caplog):
+    """A library's Python warning (cvxpy's "Solution may be inaccurate" printed once in a
+    quickstart while the row said nothing) is a trial's warning like a logged one."""
+    import logging
+    import warnings
+
+    import cdpr_design.design.objective as objective
+
+    real = objective.evaluate_workspace
+
+    def noisy(*args, **kwargs):
+        logging.getLogger("cdpr_design.section.trace").warning("a logged warning")
+        warnings.warn("Solution may be inaccurate.", UserWarning)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(objective, "evaluate_workspace", noisy)
+    config = config_of()
+    space = config.designs[8]
+    params, _ = space.project(fit_to_boxes(Robot.named(FAST), space.frame, space.platform))
+    outcome = evaluate_design(config, space, params)
+    assert outcome.row["feasible"] and outcome.row["volume"] > 0
+    logged, raised = outcome.row["warnings"].split("; ")
+    assert logged == "a logged warning"
+    assert raised.startswith("UserWarning: Solution may be inaccurate. (test_optimise.py:")
+    assert not recwarn.list and not caplog.records  # nothing reached the terminal
+
 def test_sandbox_kills_an_evaluation_at_its_time_limit():
     sandbox = Sandbox()
     try:

@@ -22,8 +22,10 @@ Rank: ``rank W < 6`` when the smallest singular value of the normalised W is at 
 ``rank_tol`` (default :data:`DEFAULT_RANK_TOL`) times the largest (numpy SVD).
 
 Clarabel's default tolerances (about 1e-8 on the duality gap and residuals) bound the
-margin's accuracy: its sign is reliable where ``|margin| > 1e-6``.  This is the only
-module that imports cvxpy.
+margin's accuracy: its sign is reliable where ``|margin| > 1e-6``.  Where Clarabel calls
+its own answer inaccurate (near-degenerate LPs: poses within ~1e-9 of the boundary), the
+LP is solved again by HiGHS's simplex (bundled with cvxpy), so no inaccurate figure and
+no solver warning comes out.  This is the only module that imports cvxpy.
 
 :func:`lp_tension_margin` is the LP reference of the wrench-feasibility test
 (:mod:`cdpr_design.wfw.capacity`): the largest ``s`` such that every target wrench
@@ -35,6 +37,7 @@ from __future__ import annotations
 
 import logging
 import threading
+import warnings
 
 import cvxpy as cp
 import numpy as np
@@ -66,18 +69,31 @@ def _problem(m: int):
     return cache[m]
 
 
+def _solve_with(problem: cp.Problem, solver: str) -> None:
+    """One solve; cvxpy's "Solution may be inaccurate" warning is not raised (the caller
+    reads the status and re-solves instead)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="Solution may be inaccurate", category=UserWarning)
+        problem.solve(solver=solver)
+
+
 def _solve(problem: cp.Problem, s: cp.Variable) -> float:
-    try:
-        problem.solve(solver=cp.CLARABEL)
-    except cp.error.SolverError as exc:  # pragma: no cover - solver breakdown
-        log.warning("Clarabel failed on the closure LP (%s); margin set to NaN", exc)
-        return float("nan")
-    if problem.status in (cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE):
-        return INFEASIBLE
-    if problem.status in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE) and s.value is not None:
-        return float(s.value)
-    log.warning("closure LP ended with status %r; margin set to NaN", problem.status)  # pragma: no cover
-    return float("nan")  # pragma: no cover
+    """``s*`` of ``problem`` by Clarabel; where Clarabel reports an inaccurate optimum or
+    infeasibility (near-degenerate LPs, e.g. a pose within ~1e-9 of the boundary), by
+    HiGHS's simplex instead, which ends on a vertex; :data:`INFEASIBLE` when infeasible,
+    NaN (logged) if neither solver decides."""
+    for solver in (cp.CLARABEL, cp.HIGHS):
+        try:
+            _solve_with(problem, solver)
+        except cp.error.SolverError as exc:  # pragma: no cover - solver breakdown
+            log.debug("%s failed on the LP (%s)", solver, exc)
+            continue
+        if problem.status == cp.INFEASIBLE:
+            return INFEASIBLE
+        if problem.status == cp.OPTIMAL and s.value is not None:
+            return float(s.value)
+    log.warning("the LP is undecided by Clarabel and HiGHS (last status %r); margin set to NaN", problem.status)
+    return float("nan")
 
 
 def lp_margin(W: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL) -> np.ndarray:
@@ -170,5 +186,5 @@ def lp_tension_margin(W: np.ndarray, t_min, t_max, targets) -> np.ndarray:
     for i in range(n):
         pw.value = W[i]
         value = _solve(problem, s)
-        out[i] = -np.inf if value == INFEASIBLE and problem.status in (cp.INFEASIBLE, cp.INFEASIBLE_INACCURATE) else value
+        out[i] = -np.inf if value == INFEASIBLE and problem.status == cp.INFEASIBLE else value
     return out

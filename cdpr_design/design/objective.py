@@ -7,15 +7,18 @@ that a Pareto front stays well defined.  The workspace is evaluated in a child
 process (started by a fork server) that is killed at the time limit (a C-level call, such as a polygon boolean on a
 pathological slice, cannot be interrupted otherwise) and whose memory is capped (an
 evaluation that needs more fails alone; a child the system kills is replaced); the
-warnings the evaluator logs are kept in the trial row instead of the terminal.
+warnings the evaluator logs, and the Python warnings it or a library raises, are kept
+in the trial row instead of the terminal.
 """
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import multiprocessing as mp
 import os
 import time
+import warnings
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
 from concurrent.futures.process import BrokenProcessPool
@@ -195,25 +198,43 @@ class _Collect(logging.Handler):
         self.messages.append(record.getMessage())
 
 
-def _evaluate(config, robot, rotations, mount) -> tuple[dict, object]:
-    """Row fields from the workspace of ``robot`` at the orientation set ``rotations`` (n, 3, 3)
-    and its slices frame (or None); the tilt capability about the mounting rotation
-    ``mount`` (3, 3) when it is an objective."""
+@contextlib.contextmanager
+def _collected_warnings():
+    """The messages of the warnings logged under ``cdpr_design``, then of the Python
+    warnings raised (by the project or a library it calls), inside the block; none of
+    them reaches the terminal."""
     logger = logging.getLogger("cdpr_design")
     collect, propagate = _Collect(), logger.propagate
     logger.addHandler(collect)
     logger.propagate = False
     try:
-        ws = evaluate_workspace(robot, rotations, tol=config.tol, z_range=config.z_range,
-                                task_box=config.task_box, margin_samples=config.margin_samples,
-                                orientation_volumes=config.orientation_volumes)
+        with warnings.catch_warnings(record=True) as raised:
+            warnings.simplefilter("always")
+            yield collect.messages
     finally:
         logger.removeHandler(collect)
         logger.propagate = propagate
+        collect.messages.extend(f"{w.category.__name__}: {w.message} ({os.path.basename(w.filename)}:{w.lineno})"
+                                for w in raised)
+
+
+def _evaluate(config, robot, rotations, mount) -> tuple[dict, object]:
+    """Row fields from the workspace of ``robot`` at the orientation set ``rotations`` (n, 3, 3)
+    and its slices frame (or None); the tilt capability about the mounting rotation
+    ``mount`` (3, 3) when it is an objective.  Warnings go to the row's ``warnings``."""
+    with _collected_warnings() as messages:
+        row, frame = _evaluate_quietly(config, robot, rotations, mount)
+    row["warnings"] = "; ".join(messages)[:2000]
+    return row, frame
+
+
+def _evaluate_quietly(config, robot, rotations, mount) -> tuple[dict, object]:
+    ws = evaluate_workspace(robot, rotations, tol=config.tol, z_range=config.z_range,
+                            task_box=config.task_box, margin_samples=config.margin_samples,
+                            orientation_volumes=config.orientation_volumes)
     row = dict(volume=float(ws.volume), volume_error=float(ws.volume_error), components=int(ws.components),
                holes=int(ws.holes), mean_margin=ws.mean_margin, task_box_fits=ws.task_box_fits,
-               task_box_scale=ws.task_box_scale, orientation_volumes=[float(v) for v in ws.orientation_volumes],
-               warnings="; ".join(collect.messages)[:2000])
+               task_box_scale=ws.task_box_scale, orientation_volumes=[float(v) for v in ws.orientation_volumes])
     if ws.z_range is not None:
         row["z_min"], row["z_max"] = map(float, ws.z_range)
     row["reason"] = beyond_the_anchors_box(ws.volume, ws.volume_error, _hull_bound(robot, rotations)) or \
