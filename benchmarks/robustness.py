@@ -12,7 +12,8 @@ the ends of the WCW's z-extent (bisected with a grid of the point test) and 1e-9
 of the height inside them, the two ends of brackets around changes of the cross-section's
 type (which 6-sets carry its loops' arcs; bisected with the tracer to ~1e-8 of the scan
 step, as the evaluator brackets them) on a spread subset of the designs, and uniform
-heights in between.
+heights in between.  Each case is traced as the evaluators trace it: from candidate
+curves from ``PRUNE_FROM_M`` cables, with every curve below.
 
 Each case counts as a problem when the tracer raises, emits a warning (logging or
 Python), returns a non-finite area or point, leaves boundary pieces unclosed, or when
@@ -41,6 +42,7 @@ sys.path.insert(0, str(ROOT))
 from cdpr_design import Robot, rpy, trace_slice, wrench_closure  # noqa: E402
 from cdpr_design.library import names as library_names  # noqa: E402
 from cdpr_design.section.minors import face_heights  # noqa: E402
+from cdpr_design.section.trace import PRUNE_FROM_M  # noqa: E402
 
 STUDIES = ("quickstart", "overnight_anchor_layout", "compare_cable_counts")
 #: Offsets [m] from a flat face at which the tracer is probed.
@@ -100,7 +102,7 @@ def _heights(robot: Robot, R: np.ndarray, changes: bool) -> list[tuple[float, st
 def _type(robot, R, z):
     """The cross-section's type: per loop, hole or not and the 6-sets of its arcs."""
     try:
-        s = trace_slice(robot, z, R)
+        s = trace_slice(robot, z, R, prune=robot.m >= PRUNE_FROM_M)
     except Exception:  # noqa: BLE001 - the cases at these heights will report it
         return ("error",)
     return tuple(sorted((lp.hole, tuple(sorted({a.combinations for a in lp.arcs}))) for lp in s.loops))
@@ -230,7 +232,7 @@ def check(case: Case) -> list[str]:
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            s = trace_slice(case.robot, case.z, R)
+            s = trace_slice(case.robot, case.z, R, prune=case.robot.m >= PRUNE_FROM_M)  # as the evaluators trace
     except Exception as exc:  # noqa: BLE001 - every failure is a finding
         return [f"exception: {type(exc).__name__}: {exc}"]
     finally:

@@ -653,7 +653,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--z", type=float, required=True, help="height of the plane [m]")
     p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"), help="platform roll pitch yaw [deg]")
     p.add_argument("--bounds", nargs=4, type=float, metavar=("XMIN", "XMAX", "YMIN", "YMAX"), help="region traced [m]")
-    p.add_argument("--prune", action="store_true", help="prune curves first (faster for m >= 9, see docs)")
+    p.add_argument("--prune", action="store_true", help="prune curves first (faster for m >= 8, see docs)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
     _limits_flags(p)

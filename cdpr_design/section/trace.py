@@ -34,8 +34,10 @@ VERTICAL_MARGIN = 1e-3
 #: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
 AREA_RESOLUTION = 1e-11
 #: Cable counts from which the evaluators trace from candidate curves by default (a
-#: sampled 9-cable volume at tol 1e-3: 59 s against 242 s with every curve).
-PRUNE_FROM_M = 9
+#: sampled 9-cable volume at tol 1e-3: 59 s against 242 s with every curve; 8 cables:
+#: IPAnema 2's volume at tol 1e-6 0.9 s against 2.0 s, a quickstart design's 0.9 s against
+#: 2.5 s; 7 cables: a generic cross-section 31 ms against 20 ms, so every curve there).
+PRUNE_FROM_M = 8
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
 BOUNDS_MARGIN = 0.05
 #: Margin of an orientation's own cross-section's box, as a fraction of its size, when
