@@ -157,11 +157,11 @@ def _overnight_design():
 @pytest.mark.slow
 @pytest.mark.parametrize("case, z", [("overnight", 3.7677), ("ipanema2", 0.72184), ("ipanema2", 4.55063),
                                      ("ipanema2", 4.5507)])
-def test_small_set_sections_traced_one_orientation_at_a_time(case, z):
+def test_small_set_sections_equal_the_exhaustive_arrangement(case, z):
     """Small set cross-sections (the ends of the set's z-extent: two slivers of 0.04 m²
     in all, 1.8e-4 and 4.6e-8 m², and none at 4.5507 m where every orientation's own is
-    7 m² or more) are intersected one orientation at a time, each in the box of the
-    intersection so far.  References: the exhaustive arrangement of the union of every
+    7 m² or more), traced from the union's candidate curves and proved by the cover of
+    the stack's point test.  References: the exhaustive arrangement of the union of every
     orientation's curves in the full bounds (area to 1e-10, same loops; 140 s for the
     overnight design's 196 cubics), and each loop's area inside the bracket of a
     150 x 150 grid about it classified by the AND of the orientations' numeric point

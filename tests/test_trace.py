@@ -1451,3 +1451,22 @@ def test_a_7_cable_design_of_the_cable_count_study_closes_its_loops():
     check_sides(s, robot, z, R, rel_delta=1e-9, ends=1e5)
     assert_grid(s, robot, z, R, n=200)
     assert_row_area(s, robot, z, R)
+
+
+def test_a_thin_window_is_traced_with_every_curve():
+    """IPAnema 2 at z = 0.72184 m under the tilt:10 set's orientation 1, in a window
+    6.2e-5 m wide and 5.6 m long about the set's sliver there: a line cuts 5 % of the
+    window off along its whole length, and the candidate lines missed it (the whole
+    window, 4.9 % too much, up to windows 10x wider).  Bounds thinner than MIN_ASPECT are
+    arranged with every curve.  Reference: a 400 x 400 grid of the numeric point test."""
+    from cdpr_design.orientations import orientation_set
+    from cdpr_design.section.trace import MIN_ASPECT
+
+    robot, R, z = Robot.named("IPAnema 2"), orientation_set("tilt:10")[1], 0.72184
+    window = (-3.093456134892658e-05, 3.093456135571876e-05, -2.817603096730647, 2.8176030967306467)
+    assert (window[1] - window[0]) < MIN_ASPECT * (window[3] - window[2])
+    s = trace_slice(robot, z, R, bounds=window, prune=True)
+    check_loops(s)
+    full = (window[1] - window[0]) * (window[3] - window[2])
+    assert 0.9 * full < s.area < 0.97 * full  # the strip the line cuts off is there
+    assert_grid(s, robot, z, R, n=400)

@@ -55,7 +55,7 @@ VERTEX_DIRECTIONS = 16
 
 
 def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z, fallback=None, owners=None,
-                          first=None, cover=True):
+                          first=None, cover=True, unsettled_fallback=False):
     """The arrangement of the candidate curves only, checked for completeness.
 
     Candidates are the curves that separate inside from outside on lines across the box
@@ -81,7 +81,10 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     ``fallback(keep)``, by default the exhaustive arrangement.
     ``owners`` is passed to :func:`~.arrangement.prune_components`; ``first`` (bool per
     component), when given, are candidates from the first round too (a hint); ``cover``
-    False skips the cover (a caller that traces small cross-sections another way).
+    False skips the cover.  Where the cover still disagrees and no candidate is left to
+    add, the result goes to ``fallback`` while there are at most ``COVER_CURVES`` curves,
+    and is kept as traced (logged) beyond, unless ``unsettled_fallback`` (a fallback
+    that stays cheap with many curves: an orientation set's own boundaries).
     """
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
@@ -140,7 +143,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 # (next to a post, a 1e-3 window holds hundreds: their arrangement once
                 # took 10 GB, before clusters were split in chunks)
                 more, reach = _grow(more, keep, wrong, comps, inside_box, reach, cap=COVER_CURVES)
-                if np.array_equal(more, keep) and len(comps) <= COVER_CURVES:
+                if np.array_equal(more, keep) and (len(comps) <= COVER_CURVES or unsettled_fallback):
                     break  # the cover disagrees, no candidate is left to add: every curve, while few
                 if np.array_equal(more, keep):
                     log.info("trace_slice: the loops leave out %d places of the point test that no candidate "

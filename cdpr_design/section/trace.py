@@ -18,7 +18,7 @@ from ..rotation import as_rotation, matrix_to_rpy
 from . import poly
 from .classify import PointTest
 from .arrangement import Box, boundary_runs, special_points, sweep
-from .candidates import candidate_arrangement, is_small
+from .candidates import candidate_arrangement
 from .curves import FACTOR_TOL, Component, SliceFrame, components, curve_coefficients
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 
@@ -43,6 +43,11 @@ BOUNDS_MARGIN = 0.05
 #: Margin of an orientation's own cross-section's box, as a fraction of its size, when
 #: it bounds the set's.
 OWN_PAD = 0.02
+#: Bounds narrower than this fraction of their length are arranged with every curve:
+#: the candidate lines miss a boundary along a thin window (IPAnema 2 at z = 0.72184
+#: under tilt:10, a line cutting 5 % off a window 6e-5 m wide and 5.6 m long:
+#: tests/test_trace.py); an own box is never made thinner.
+MIN_ASPECT = 0.05
 
 
 @dataclass(frozen=True)
@@ -199,17 +204,12 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
         raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
     hint = None if hint is None else {(int(o), tuple(int(i) for i in S)) for o, S in hint}
-    return _trace(robot, float(z), Rs, bounds, bounds, None, prune, t0, stepwise=len(Rs) > 1 and prune, hint=hint)
+    thin = min(bounds[1] - bounds[0], bounds[3] - bounds[2]) < MIN_ASPECT * max(bounds[1] - bounds[0], bounds[3] - bounds[2])
+    return _trace(robot, float(z), Rs, bounds, prune and not thin, t0, hint=hint)
 
 
-def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwise: bool, hint=None) -> Slice:
-    """trace_slice in ``box`` (inside ``bounds``, which the Slice reports).
-
-    ``own``: None, or curves {(orientation, 0-based 6-set)} known to hold the boundary
-    in that box (the orientations' own boundaries' curves), which alone are then
-    arranged.  With ``stepwise``, a small set cross-section is traced one orientation
-    at a time (:func:`_intersect_own`).
-    """
+def _trace(robot, z: float, Rs, box, prune: bool, t0: float, hint=None) -> Slice:
+    """trace_slice in the bounds ``box``."""
     centre = np.array([(box[0] + box[1]) / 2, (box[2] + box[3]) / 2])
     scale = max(box[1] - box[0], box[3] - box[2]) / 2
 
@@ -279,26 +279,20 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
         degrees = list(poly.degrees_in_v(np.array([c.C for c in candidates]), 1e-12))
 
         def own_boundaries():  # the curves of every orientation's own boundary, which hold the set's
-            held = own if own is not None else _within_own(robot, z, Rs, box)[1]
+            held = _within_own(robot, z, Rs, box)[1]
             return np.array([(c.orientations[0], c.sets[0]) in held for c in curves] + [True] * len(bound_comps))
 
         def with_own(keep):  # the kept curves and the orientations' boundaries; then every curve
             result = arrange_kept(keep | own_boundaries())
             return arrange_kept(np.ones(len(candidates), dtype=bool)) if result[4] else result
 
-        if own is not None:  # a small set cross-section: its orientations' boundaries hold it
-            result = with_own(np.zeros(len(candidates), dtype=bool))
-        else:
-            fallback = with_own if len(Rs) > 1 else lambda keep: arrange_kept(np.ones(len(candidates), dtype=bool))
-            first = None if not hint else np.array([(c.orientations[0], c.sets[0]) in hint for c in curves] +
-                                                   [False] * len(bound_comps))
-            result = candidate_arrangement(candidates, degrees, corners, inside_box, classify, arrange_kept, z, fallback,
-                                           owners, first, cover=len(Rs) == 1)
-            small = is_small(result[3], corners)
-            if small and len(Rs) > 1 and stepwise:  # intersected one orientation at a time
-                return _intersect_own(robot, z, Rs, bounds, box, prune, t0)
-            elif small and len(Rs) > 1:
-                result = with_own(np.zeros(len(candidates), dtype=bool))
+        # a set's fallback, its orientations' own boundaries, is a few dozen curves: it
+        # settles what the cover leaves unsettled, however many curves the union has
+        fallback = with_own if len(Rs) > 1 else lambda keep: arrange_kept(np.ones(len(candidates), dtype=bool))
+        first = None if not hint else np.array([(c.orientations[0], c.sets[0]) in hint for c in curves] +
+                                               [False] * len(bound_comps))
+        result = candidate_arrangement(candidates, degrees, corners, inside_box, classify, arrange_kept, z, fallback,
+                                       owners, first, unsettled_fallback=len(Rs) > 1)
         cs, sw, traces, loops_local, dangling = result
     else:
         cs, sw, traces, loops_local, dangling = arrange(curves + bound_comps)
@@ -332,7 +326,7 @@ def _trace(robot, z: float, Rs, bounds, box, own, prune: bool, t0: float, stepwi
         n_components=n_components,
         fit_residual=float(residual.max()) if len(residual) else 0.0,
     )
-    return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
+    return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=box, area=area, loops=tuple(loops), touches_bounds=touches,
                  arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
 
 
@@ -365,12 +359,17 @@ def _own(robot, z: float, R, j: int, box) -> tuple:
 
 def _box_of(loops, box) -> tuple:
     """The bounding box of ``loops`` (SliceLoop), padded by ``OWN_PAD`` of its size and
-    twice its longest densified chord (an arc never bulges beyond), inside ``box``."""
+    twice its longest densified chord (an arc never bulges beyond), and on its short side
+    to ``2 MIN_ASPECT`` of its long side (a thin box is arranged with every curve), inside
+    ``box``."""
     pts = np.concatenate([lp.points for lp in loops])
     chord = max(float(np.max(np.hypot(*(np.roll(lp.points, -1, axis=0) - lp.points).T))) for lp in loops)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     pad = OWN_PAD * float(np.max(hi - lo)) + 2 * chord
-    return (max(box[0], lo[0] - pad), min(box[1], hi[0] + pad), max(box[2], lo[1] - pad), min(box[3], hi[1] + pad))
+    lo, hi = lo - pad, hi + pad
+    grow = np.maximum(0.0, 2 * MIN_ASPECT * float(np.max(hi - lo)) - (hi - lo)) / 2
+    lo, hi = lo - grow, hi + grow
+    return (max(box[0], lo[0]), min(box[1], hi[0]), max(box[2], lo[1]), min(box[3], hi[1]))
 
 
 def _within_own(robot, z: float, Rs, box) -> tuple:
@@ -385,57 +384,6 @@ def _within_own(robot, z: float, Rs, box) -> tuple:
             return None, set()
         held |= curves
     return box, held
-
-
-def _intersect_own(robot, z: float, Rs, bounds, box, prune: bool, t0: float) -> Slice:
-    """A small set cross-section as S_k = S_(k-1) ∩ (the k-th orientation's own), S_0
-    the first's, the orientations taken farthest first (:func:`_spread_order`: the
-    intersection shrinks fast, and so does the box each next one is traced in): each
-    step arranges only the boundary curves of its two terms (~20, where the union of
-    every orientation's holds ~70), in their common box."""
-    order = _spread_order(Rs)
-    box, held = _own(robot, z, Rs[order[0]], order[0], box)
-    got = None
-    for k in range(1, len(Rs)):
-        own_box, curves = _own(robot, z, Rs[order[k]], order[k], box) if box is not None else (None, set())
-        if own_box is None:
-            return _empty_slice(z, Rs, bounds, t0)
-        sel = sorted(order[:k + 1])  # the stack of this step, in the set's order
-        at = {j: p for p, j in enumerate(sel)}
-        got = _trace(robot, z, Rs[sel], bounds, own_box, {(at[j], S) for j, S in held | curves}, prune, t0,
-                     stepwise=False)
-        if not got.loops:
-            return _empty_slice(z, Rs, bounds, t0)
-        box = _box_of(got.loops, own_box)
-        held = {(sel[p], tuple(i - 1 for i in S)) for lp in got.loops for a in lp.arcs
-                for p, S in zip(a.orientations, a.combinations)}
-    if got.touches_bounds and _reaches(got.loops, own_box, bounds):  # a pad too small: never expected
-        log.info("trace_slice: the set's cross-section reaches its orientations' box (z=%g); traced again", z)
-        return _trace(robot, z, Rs, bounds, bounds, None, prune, t0, stepwise=False)
-    return got
-
-
-def _spread_order(Rs) -> list:
-    """Indices of the rotations (n, 3, 3), farthest first: the pair at the largest angle,
-    then each time the one farthest from those taken (ties: the lowest index)."""
-    cos = np.clip((np.einsum("aij,bij->ab", Rs, Rs) - 1) / 2, -1.0, 1.0)  # cos of the angle between each pair
-    np.fill_diagonal(cos, np.inf)
-    a, b = divmod(int(np.argmin(cos)), len(Rs))
-    order = [min(a, b), max(a, b)]
-    while len(order) < len(Rs):
-        near = cos[:, order].max(axis=1)
-        near[order] = np.inf
-        order.append(int(np.argmin(near)))
-    return order
-
-
-def _reaches(loops, box, bounds) -> bool:
-    """Whether ``loops`` (SliceLoop), traced in ``box``, reach an edge of it that lies
-    inside ``bounds``."""
-    pts = np.concatenate([lp.points for lp in loops])
-    tol = 1e-9 * max(box[1] - box[0], box[3] - box[2])
-    near = [np.abs(pts[:, k // 2] - box[k]) <= tol for k in range(4)]
-    return any(box[k] != bounds[k] and near[k].any() for k in range(4))
 
 
 def _empty_slice(z: float, rotation, bounds, t0: float) -> Slice:
