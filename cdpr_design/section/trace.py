@@ -204,7 +204,8 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
         raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
     hint = None if hint is None else {(int(o), tuple(int(i) for i in S)) for o, S in hint}
-    thin = min(bounds[1] - bounds[0], bounds[3] - bounds[2]) < MIN_ASPECT * max(bounds[1] - bounds[0], bounds[3] - bounds[2])
+    sides = (bounds[1] - bounds[0], bounds[3] - bounds[2])
+    thin = min(sides) < MIN_ASPECT * max(sides)
     return _trace(robot, float(z), Rs, bounds, prune and not thin, t0, hint=hint)
 
 
