@@ -265,3 +265,34 @@ def test_refine_bad_input(tmp_path, capsys):
 
     assert main(["refine", str(tmp_path)]) == 2
     assert "not a study results folder" in capsys.readouterr().err
+
+
+def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
+    """A 15-minute overnight study ran 10 minutes over: its last polish (the exact
+    gradient over 7 orientations) was bounded by 3 x iterations x max_seconds = 3 h only.
+    A polish now stops at the study's deadline, and enqueues nothing."""
+    import optuna
+
+    from cdpr_design.design.objective import Sandbox
+    from cdpr_design.design.study import _polish
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
+    design, prefix = config.designs[8], config.param_prefix(8)
+    dists = {prefix + p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in design.parameters}
+    study = optuna.create_study(direction="maximize")
+    rng = np.random.default_rng(0)
+    for _ in range(config.polish_every):
+        params = {k: float(rng.uniform(d.low, d.high)) for k, d in dists.items()}
+        study.add_trial(optuna.trial.create_trial(params=params, distributions=dists, values=[1.0],
+                                                  user_attrs={"m": 8, "feasible": True}))
+    sandbox = Sandbox()
+    try:
+        sandbox.run(int, ("1",), 60)  # the child and its compiled kernels, before the clock
+        t0 = time.time()
+        _polish(config, study, sandbox, deadline=t0 + 0.5)
+        took = time.time() - t0
+    finally:
+        sandbox.close(kill=True)
+    assert took < 5, f"the polish ran {took:.1f} s past a deadline 0.5 s away"
+    assert "stopped at the study's deadline" in capsys.readouterr().err
+    assert not study.get_trials(states=(optuna.trial.TrialState.WAITING,))

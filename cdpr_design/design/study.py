@@ -398,7 +398,8 @@ def _polish_due(config: StudyConfig, study) -> list:
 def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None) -> None:
     """Polish the trials that are due (:func:`_polish_due`) with the exact volume gradient
     (:func:`~cdpr_design.design.refine.refine_params`, in the sandbox: at most 3 evaluations
-    per iteration, each under ``max_seconds``) and enqueue each result as a trial with
+    per iteration, each under ``max_seconds``, and stopped at the study's ``deadline``
+    [epoch s]) and enqueue each result as a trial with
     ``refined_from``; the next trials asked for, by any worker, run them.  A polish that
     sees nothing better than its start enqueues nothing, and that trial is not polished again."""
     from functools import partial
@@ -406,15 +407,23 @@ def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None
     from .refine import refine_params
 
     for t in _polish_due(config, study):
-        if deadline is not None and time.time() >= deadline:
+        left = None if deadline is None else deadline - time.time()
+        if left is not None and left <= 0:
             return
         m = int(t.user_attrs["m"])
         design, prefix = config.designs[m], config.param_prefix(m)
         params = {k[len(prefix):]: v for k, v in t.params.items()}
         limit = None if config.max_seconds is None else 3 * config.polish_iterations * config.max_seconds
+        by_deadline = left is not None and (limit is None or left < limit)  # the study's end comes first
         try:
             new, _, _ = sandbox.run(partial(refine_params, iterations=config.polish_iterations),
-                                    (config, design, params), limit)
+                                    (config, design, params), left if by_deadline else limit)
+        except TimeoutError:
+            if by_deadline:
+                print(f"polish of trial {t.number} stopped at the study's deadline", file=sys.stderr)
+                return
+            print(f"polish of trial {t.number} skipped: over {limit:g} s", file=sys.stderr)
+            continue
         except Exception as exc:  # noqa: BLE001 - a polish that fails leaves the study as it was
             print(f"polish of trial {t.number} skipped: {type(exc).__name__}: {exc}", file=sys.stderr)
             continue
