@@ -418,13 +418,10 @@ def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None
         try:
             new, _, _ = sandbox.run(partial(refine_params, iterations=config.polish_iterations),
                                     (config, design, params), left if by_deadline else limit)
-        except TimeoutError:
-            if by_deadline:
+        except Exception as exc:  # noqa: BLE001 - a polish that fails leaves the study as it was
+            if by_deadline and isinstance(exc, TimeoutError):
                 print(f"polish of trial {t.number} stopped at the study's deadline", file=sys.stderr)
                 return
-            print(f"polish of trial {t.number} skipped: over {limit:g} s", file=sys.stderr)
-            continue
-        except Exception as exc:  # noqa: BLE001 - a polish that fails leaves the study as it was
             print(f"polish of trial {t.number} skipped: {type(exc).__name__}: {exc}", file=sys.stderr)
             continue
         if new == params:  # no better design seen: nothing to run, and not polished again

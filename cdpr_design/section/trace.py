@@ -209,10 +209,10 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     return _trace(robot, float(z), Rs, bounds, prune and not thin, t0, hint=hint)
 
 
-def _trace(robot, z: float, Rs, box, prune: bool, t0: float, hint=None) -> Slice:
-    """trace_slice in the bounds ``box``."""
-    centre = np.array([(box[0] + box[1]) / 2, (box[2] + box[3]) / 2])
-    scale = max(box[1] - box[0], box[3] - box[2]) / 2
+def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Slice:
+    """trace_slice, its arguments checked."""
+    centre = np.array([(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2])
+    scale = max(bounds[1] - bounds[0], bounds[3] - bounds[2]) / 2
 
     best = None
     first = None
@@ -246,7 +246,7 @@ def _trace(robot, z: float, Rs, box, prune: bool, t0: float, hint=None) -> Slice
                   for k, (j, i) in enumerate(live.tolist())]
     zero = np.concatenate([f[2] for f in fits])
     residual = np.concatenate([f[3] for f in fits])
-    bound_comps, corners, corners_w = _bound_components(frame, box)
+    bound_comps, corners, corners_w = _bound_components(frame, bounds)
     n_components = len(curves)
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     inside_box = Box(corners)
@@ -280,7 +280,7 @@ def _trace(robot, z: float, Rs, box, prune: bool, t0: float, hint=None) -> Slice
         degrees = list(poly.degrees_in_v(np.array([c.C for c in candidates]), 1e-12))
 
         def own_boundaries():  # the curves of every orientation's own boundary, which hold the set's
-            held = _within_own(robot, z, Rs, box)[1]
+            held = _within_own(robot, z, Rs, bounds)[1]
             return np.array([(c.orientations[0], c.sets[0]) in held for c in curves] + [True] * len(bound_comps))
 
         def with_own(keep):  # the kept curves and the orientations' boundaries; then every curve
@@ -327,7 +327,7 @@ def _trace(robot, z: float, Rs, box, prune: bool, t0: float, hint=None) -> Slice
         n_components=n_components,
         fit_residual=float(residual.max()) if len(residual) else 0.0,
     )
-    return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=box, area=area, loops=tuple(loops), touches_bounds=touches,
+    return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
                  arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
 
 
