@@ -17,6 +17,7 @@ import pytest
 import shapely
 
 from cdpr_design import Robot, rpy, trace_slice, wrench_closure
+from cdpr_design.orientations import orientation_set
 from cdpr_design.section import default_bounds
 from cdpr_design.section.arrangement import Box
 from cdpr_design.section.candidates import COARSE_BUDGET, COARSE_NEAR
@@ -166,3 +167,20 @@ def test_the_compiled_radius_equals_the_numpy_path(name):
     (a, ra), (b, rb) = certified_radius(test, p, 0.25, extent), certified_radius(ref, p, 0.25, extent)
     np.testing.assert_array_equal(a, b)
     np.testing.assert_allclose(ra, rb, rtol=1e-9, atol=1e-15)  # the values' sums in another order
+
+
+@pytest.mark.parametrize("z", [0.7225, 2.5, 4.3])
+def test_the_compiled_radius_of_an_orientation_set_equals_the_numpy_path(z):
+    """The AND of IPAnema 2's tilt:10 stack (7 orientations): the compiled kernel computes
+    only the radii the answer needs, the numpy path every orientation's."""
+    robot, Rs = Robot.named("IPAnema 2"), orientation_set("tilt:10")
+    frame, _, corners, _ = _plane(robot, Rs[0], z)
+    fits = [curve_coefficients(robot, R, frame) for R in Rs]
+    C, sign = np.array([f[1] for f in fits]), np.array([f[4] for f in fits])
+    test, ref = PointTest(C, sign, robot.m), PointTest(C, sign, robot.m, compiled=False)
+    p = np.random.default_rng(9).uniform(corners.min(axis=0), corners.max(axis=0), (3000, 2))
+    extent = float(np.max(np.abs(corners))) + 0.5
+    (a, ra), (b, rb) = certified_radius(test, p, 0.25, extent), certified_radius(ref, p, 0.25, extent)
+    assert 0 < np.count_nonzero(a) < len(p)
+    np.testing.assert_array_equal(a, b)
+    np.testing.assert_allclose(ra, rb, rtol=1e-9, atol=1e-15)

@@ -163,77 +163,116 @@ def _sign_radius(c, s, u, v, f, hessian, rounding):
 
 
 @njit(cache=True, nogil=True)
+def _excluded(sg, idx, perm):
+    """True when a hyperplane is one-sided on the signs sg (n_s,): the point is outside."""
+    n_t, k_t = idx.shape
+    for t in range(n_t):  # the test: the first one-sided hyperplane decides
+        pos, neg = False, False
+        for k in range(k_t):
+            side = sg[idx[t, k]] * perm[t, k]
+            pos = pos or side > 0
+            neg = neg or side < 0
+        if (pos or neg) and not (pos and neg):
+            return True
+    return False
+
+
+@njit(cache=True, nogil=True)
+def _outside_radius(c, hessian, idx, perm, u, v, val, sg, r, best, reach, rounding):
+    """The largest of ``best`` and the least radius of each one-sided hyperplane's curves
+    (stops once it reaches ``reach``)."""
+    n_t, k_t = idx.shape
+    for t in range(n_t):
+        pos, neg = False, False
+        for k in range(k_t):
+            side = sg[idx[t, k]] * perm[t, k]
+            pos = pos or side > 0
+            neg = neg or side < 0
+            if pos and neg:
+                break
+        if (pos or neg) and not (pos and neg):  # one-sided: on the disc of its least radius
+            lo = np.inf
+            for k in range(k_t):
+                s = idx[t, k]
+                if r[s] < 0:
+                    r[s] = _sign_radius(c, s, u, v, val[s], hessian[s], rounding)
+                lo = min(lo, r[s])
+                if lo <= best:
+                    break
+            best = max(best, lo)
+            if best >= reach:
+                break
+    return best
+
+
+@njit(cache=True, nogil=True)
+def _inside_radius(c, sign, hessian, idx, perm, u, v, val, sg, r, least, rounding):
+    """The least of ``least`` and, over the hyperplanes with a live curve, the smaller of
+    each side's largest radius (stops at 0)."""
+    n_t, k_t = idx.shape
+    for t in range(n_t):
+        live = False
+        for k in range(k_t):
+            live = live or sign[idx[t, k]] != 0
+        if not live:
+            continue
+        hp, hn = 0.0, 0.0  # a column on each side, on the disc of each side's largest radius
+        for k in range(k_t):
+            s = idx[t, k]
+            side = sg[s] * perm[t, k]
+            if side != 0 and r[s] < 0:
+                r[s] = _sign_radius(c, s, u, v, val[s], hessian[s], rounding)
+            if side > 0:
+                hp = max(hp, r[s])
+            elif side < 0:
+                hn = max(hn, r[s])
+        least = min(least, min(hp, hn))
+        if least <= 0.0:
+            break
+    return least
+
+
+@njit(cache=True, nogil=True)
 def certified_radius(T, sign, hessian, idx, perm, pts, reach, rounding):
     """:func:`.cover.certified_radius` compiled: T (n_o, 10, n_s) from :func:`terms`, sign
     (n_o, n_s) float, hessian (n_o, n_s) bounds, idx and perm (n_t, m - 5) from
     ``classify._hyperplanes``, pts (n, 2).  Returns (inside (n,), radius (n,)), the numpy
-    path's rules; a curve's radius is computed only when a hyperplane needs it."""
+    path's rules.  Every orientation's answer first; then only the radii the answer needs
+    (outside: those of the orientations that exclude the point, until one reaches
+    ``reach``), each curve's computed when a hyperplane asks for it."""
     n_o, _, n_s = T.shape
-    n_t, k_t = idx.shape
     inside = np.ones(len(pts), dtype=np.bool_)
     radius = np.empty(len(pts))
-    val = np.empty(n_s)
+    val = np.empty((n_o, n_s))
+    sg = np.empty((n_o, n_s), dtype=np.int8)
+    out = np.empty(n_o, dtype=np.bool_)
     r = np.empty(n_s)
-    sg = np.empty(n_s, dtype=np.int8)
     for p in range(len(pts)):
         u, v = pts[p, 0], pts[p, 1]
-        r_in, r_out = reach, 0.0
         for o in range(n_o):
-            c = T[o]
-            _values(c, u, v, val)
+            _values(T[o], u, v, val[o])
             rank = False
             for s in range(n_s):
-                x = val[s] * sign[o, s]
-                sg[s] = 1 if x > 0 else (-1 if x < 0 else 0)
-                rank = rank or sg[s] != 0
+                x = val[o, s] * sign[o, s]
+                sg[o, s] = 1 if x > 0 else (-1 if x < 0 else 0)
+                rank = rank or sg[o, s] != 0
+            out[o] = not rank or _excluded(sg[o], idx, perm)
+            inside[p] = inside[p] and not out[o]
+        best = 0.0 if not inside[p] else reach
+        for o in range(n_o):
+            if inside[p] == out[o]:
+                continue  # inside: every orientation's radius; outside: the excluding ones'
+            for s in range(n_s):
                 r[s] = np.inf if sign[o, s] == 0 else -1.0  # -1: not computed yet
-            ins, best_out, least_in = rank, 0.0, np.inf
-            for t in range(n_t):  # the test: the first one-sided hyperplane decides
-                pos, neg = False, False
-                for k in range(k_t):
-                    side = sg[idx[t, k]] * perm[t, k]
-                    pos = pos or side > 0
-                    neg = neg or side < 0
-                if (pos or neg) and not (pos and neg):
-                    ins = False
+            if inside[p]:
+                best = _inside_radius(T[o], sign[o], hessian[o], idx, perm, u, v, val[o], sg[o], r, best, rounding)
+                if best <= 0.0:
                     break
-            for t in range(n_t):
-                pos, neg, live = False, False, False
-                for k in range(k_t):
-                    side = sg[idx[t, k]] * perm[t, k]
-                    pos = pos or side > 0
-                    neg = neg or side < 0
-                    live = live or sign[o, idx[t, k]] != 0
-                    if pos and neg and not ins:
-                        break
-                if not ins and (pos or neg) and not (pos and neg):  # one-sided: on the disc of its least radius
-                    lo = np.inf
-                    for k in range(k_t):
-                        s = idx[t, k]
-                        if r[s] < 0:
-                            r[s] = _sign_radius(c, s, u, v, val[s], hessian[o, s], rounding)
-                        lo = min(lo, r[s])
-                        if lo <= best_out:
-                            break
-                    best_out = max(best_out, lo)
-                elif ins and live:  # a column on each side, on the disc of each side's largest radius
-                    hp, hn = 0.0, 0.0
-                    for k in range(k_t):
-                        s = idx[t, k]
-                        side = sg[s] * perm[t, k]
-                        if side != 0 and r[s] < 0:
-                            r[s] = _sign_radius(c, s, u, v, val[s], hessian[o, s], rounding)
-                        if side > 0:
-                            hp = max(hp, r[s])
-                        elif side < 0:
-                            hn = max(hn, r[s])
-                    least_in = min(least_in, min(hp, hn))
-            if ins:
-                r_in = min(r_in, least_in)
             else:
-                inside[p] = False
-                r_out = max(r_out, best_out)
-        radius[p] = min(r_in if inside[p] else r_out, reach)
+                best = _outside_radius(T[o], hessian[o], idx, perm, u, v, val[o], sg[o], r, best, reach, rounding)
+                if best >= reach:
+                    break
+        radius[p] = min(best, reach)
     return inside, radius
 
 
