@@ -8,7 +8,9 @@ liar for parallel workers), ``cmaes`` (optuna's CmaEsSampler) and ``NAME+polish`
 sampler with ``polish_every`` / ``polish_top``: the exact volume gradient polishes the best
 designs during the run).  Prints a markdown table (median and min-max over seeds of the
 best volume at a quarter, half and all of the time, and the trials completed) and draws
-the median curves with their spread.  Run::
+the median curves with their spread.  ``--without-baselines`` leaves the study's baseline
+trials out of the curves (a polish of a baseline stays in): where no sampler beats the
+baseline, what each finds on its own.  Run::
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/samplers.py studies/quickstart.toml \\
         --minutes 2.5 --seeds 0 1 2 --out results/bench_samplers
@@ -59,12 +61,15 @@ def run(study_path: Path, out: Path, minutes: float, workers: int) -> float:
     return started
 
 
-def best_curve(out: Path, started: float, grid: np.ndarray) -> tuple[np.ndarray, int]:
-    """Best feasible volume so far at each time of ``grid`` [s after start], and the trials done."""
+def best_curve(out: Path, started: float, grid: np.ndarray, baselines: bool = True) -> tuple[np.ndarray, int]:
+    """Best feasible volume so far at each time of ``grid`` [s after start] (without the
+    baseline trials unless ``baselines``), and the trials done."""
     from cdpr_design.design import log
 
     rows = log.read_trials(out)
     rows = rows[rows["state"] == "COMPLETE"]
+    if not baselines:
+        rows = rows[rows["baseline"].isna() | (rows["baseline"] == "")]
     if rows.empty:
         return np.zeros_like(grid), 0
     t = np.array([r.timestamp() - started for r in rows["finished"]])
@@ -84,6 +89,7 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--polish-every", type=int, default=40, help="polish_every of the +polish variants")
     ap.add_argument("--out", type=Path, default=ROOT / "results" / "bench_samplers")
+    ap.add_argument("--without-baselines", action="store_true", help="curves of the sampled (and polished) trials only")
     args = ap.parse_args(argv)
     study = tomllib.loads(args.study.read_text(encoding="utf-8"))
     args.out.mkdir(parents=True, exist_ok=True)
@@ -99,7 +105,7 @@ def main(argv=None) -> int:
             path = args.out / f"{name}.toml"
             path.write_text(tomli_w.dumps(study_variant(study, variant, seed, args.polish_every, args.minutes)))
             started = run(path, args.out / name, args.minutes, args.workers)
-            curve, n = best_curve(args.out / name, started, grid)
+            curve, n = best_curve(args.out / name, started, grid, baselines=not args.without_baselines)
             curves[variant].append(curve)
             trials[variant].append(n)
             print(f"{variant} seed {seed}: best {curve[-1]:.6g} m³ after {n} trials", file=sys.stderr, flush=True)
@@ -111,8 +117,9 @@ def main(argv=None) -> int:
 
 def table(args, grid, curves, trials) -> str:
     head = [f"best at {f:g} × {args.minutes:g} min [m³]" for f in FRACTIONS]
+    left_out = ", baselines left out" if args.without_baselines else ""
     lines = [f"{args.study.name}, {args.workers} workers, seeds {' '.join(map(str, args.seeds))}: "
-             "median (min–max)", "", "| sampler | " + " | ".join(head) + " | trials |",
+             f"median (min–max){left_out}", "", "| sampler | " + " | ".join(head) + " | trials |",
              "|---|" + "---:|" * (len(head) + 1)]
     for v, cs in curves.items():
         c = np.array(cs)

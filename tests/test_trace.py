@@ -1455,10 +1455,12 @@ def test_a_7_cable_design_of_the_cable_count_study_closes_its_loops():
 
 def test_a_thin_window_is_traced_with_every_curve():
     """IPAnema 2 at z = 0.72184 m under the tilt:10 set's orientation 1, in a window
-    6.2e-5 m wide and 5.6 m long about the set's sliver there: a line cuts 5 % of the
-    window off along its whole length, and the candidate lines missed it (the whole
-    window, 4.9 % too much, up to windows 10x wider).  Bounds thinner than MIN_ASPECT are
-    arranged with every curve.  Reference: a 400 x 400 grid of the numeric point test."""
+    6.2e-5 m wide and 5.6 m long about the set's sliver there: a line of the 6-set
+    (3, ..., 8) crosses the window from one long side to the other and cuts off its last
+    4.7 %.  The candidate lines, 1/65 of the window apart, each cross a piece of it as
+    short as its width, and none crossed that line (the whole window, 4.9 % too much, up
+    to windows 10x wider).  Bounds thinner than MIN_ASPECT are arranged with every curve.
+    Reference: a 400 x 400 grid of the numeric point test."""
     from cdpr_design.orientations import orientation_set
     from cdpr_design.section.trace import MIN_ASPECT
 

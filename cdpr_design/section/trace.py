@@ -43,10 +43,13 @@ BOUNDS_MARGIN = 0.05
 #: Margin of an orientation's own cross-section's box, as a fraction of its size, when
 #: it bounds the set's.
 OWN_PAD = 0.02
-#: Bounds narrower than this fraction of their length are arranged with every curve:
-#: the candidate lines miss a boundary along a thin window (IPAnema 2 at z = 0.72184
-#: under tilt:10, a line cutting 5 % off a window 6e-5 m wide and 5.6 m long:
-#: tests/test_trace.py); an own box is never made thinner.
+#: Bounds narrower than this fraction of their length are arranged with every curve.
+#: The candidate lines (u or v constant, 1/65 of the box apart) find an arc they cross;
+#: in a box thinner than their spacing each line crosses only a piece as short as its
+#: width, and a curve that crosses the box from one long side to the other fits between
+#: them (IPAnema 2 at z = 0.72184 under tilt:10: a line across a window 6e-5 m wide and
+#: 5.6 m long cuts off its last 5 %, tests/test_trace.py).  An own box is never made
+#: thinner.
 MIN_ASPECT = 0.05
 
 
