@@ -267,6 +267,16 @@ def test_refine_bad_input(tmp_path, capsys):
     assert "not a study results folder" in capsys.readouterr().err
 
 
+def _sampled_trials(study, dists, values, rng):
+    """Add complete, feasible sampled trials of the given scores to an in-memory study."""
+    import optuna
+
+    for value in values:
+        params = {k: float(rng.uniform(d.low, d.high)) for k, d in dists.items()}
+        study.add_trial(optuna.trial.create_trial(params=params, distributions=dists, values=[float(value)],
+                                                  user_attrs={"m": 8, "feasible": True}))
+
+
 def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
     """A 15-minute overnight study ran 10 minutes over: its last polish (the exact
     gradient over 7 orientations) was bounded by 3 x iterations x max_seconds = 3 h only.
@@ -280,11 +290,7 @@ def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
     design, prefix = config.designs[8], config.param_prefix(8)
     dists = {prefix + p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in design.parameters}
     study = optuna.create_study(direction="maximize")
-    rng = np.random.default_rng(0)
-    for _ in range(config.polish_every):
-        params = {k: float(rng.uniform(d.low, d.high)) for k, d in dists.items()}
-        study.add_trial(optuna.trial.create_trial(params=params, distributions=dists, values=[1.0],
-                                                  user_attrs={"m": 8, "feasible": True}))
+    _sampled_trials(study, dists, [1.0] * config.polish_every, np.random.default_rng(0))
     sandbox = Sandbox()
     try:
         sandbox.run(int, ("1",), 60)  # the child and its compiled kernels, before the clock
@@ -296,3 +302,28 @@ def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
     assert took < 5, f"the polish ran {took:.1f} s past a deadline 0.5 s away"
     assert "stopped at the study's deadline" in capsys.readouterr().err
     assert not study.get_trials(states=(optuna.trial.TrialState.WAITING,))
+    assert study.user_attrs["polish_of_0"] is None  # released: a resumed study polishes trial 0
+
+
+def test_a_polish_under_way_is_not_started_again_by_the_next_round(tmp_path):
+    """The 1-hour overnight study polished its baseline twice, to the same design: the
+    polish took 5 minutes, in which the other worker completed the next ``polish_every``
+    trials and, the baseline not yet marked (its result not enqueued), polished it too.
+    A polish is now claimed when it starts: the next round takes the next best design."""
+    import optuna
+
+    from cdpr_design.design.study import POLISH_OF, _polish_due
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
+    design, prefix = config.designs[8], config.param_prefix(8)
+    dists = {prefix + p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in design.parameters}
+    study = optuna.create_study(direction="maximize")
+    rng = np.random.default_rng(0)
+    _sampled_trials(study, dists, [3.0, 5.0, 4.0], rng)  # round 1: trial 1 is the best
+    assert [t.number for t in _polish_due(config, study)] == [1]
+    assert _polish_due(config, study) == []  # the round is taken
+    _sampled_trials(study, dists, [1.0, 2.0, 0.5], rng)  # round 2, trial 1's polish still running
+    assert [t.number for t in _polish_due(config, study)] == [2]
+    study.set_user_attr(f"{POLISH_OF}2", None)  # released (stopped at a deadline): polished again later
+    _sampled_trials(study, dists, [0.1, 0.2, 0.3], rng)
+    assert [t.number for t in _polish_due(config, study)] == [2]

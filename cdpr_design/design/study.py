@@ -366,17 +366,22 @@ def _polished_waiting(study) -> bool:
     return any("refined_from" in t.user_attrs for t in study.get_trials(deepcopy=False, states=(TrialState.WAITING,)))
 
 
-#: Study attribute NO_GAIN + N: the polish of trial N found nothing better (not polished again).
-NO_GAIN = "polish_gained_nothing_"
+#: Study attribute POLISH_OF + N, the worker's name: trial N's polish is claimed by that worker
+#: (from its start, so that no round polishes N again while it runs, nor after it: a polish
+#: that gains nothing enqueues nothing, and the same start would give the same result).
+#: None: released (the polish stopped at the study's deadline).
+POLISH_OF = "polish_of_"
 
 
 def _polish_due(config: StudyConfig, study) -> list:
     """The trials to polish now: after every ``polish_every`` sampled (not polished)
-    complete trials, the ``polish_top`` best feasible ones not polished yet.
+    complete trials, the ``polish_top`` best feasible ones whose polish no worker has
+    claimed (:data:`POLISH_OF`); they are claimed here.
 
     Each round is claimed by one worker (a study attribute ``polish_round_N`` naming it,
     read back after writing: two workers that write in the same instant may both polish,
-    which costs time, not correctness)."""
+    which costs time, not correctness).  A polish outlasts the round: the other worker
+    may reach the next one meanwhile, and then polishes the next best design instead."""
     from optuna.trial import TrialState
 
     trials = study.get_trials(deepcopy=False)
@@ -388,11 +393,13 @@ def _polish_due(config: StudyConfig, study) -> list:
     study.set_user_attr(key, _worker_name())
     if study.user_attrs.get(key) != _worker_name():
         return []
-    polished = {t.user_attrs.get("refined_from") for t in trials}
-    polished |= {int(k[len(NO_GAIN):]) for k in study.user_attrs if k.startswith(NO_GAIN)}
-    best = sorted((t for t in complete if t.user_attrs.get("feasible") and t.number not in polished),
-                  key=lambda t: (-t.values[0], t.number))
-    return best[:config.polish_top]
+    claimed = {int(k[len(POLISH_OF):]) for k, v in study.user_attrs.items() if k.startswith(POLISH_OF) and v}
+    claimed |= {t.user_attrs.get("refined_from") for t in trials}  # polished by `refine` or before the claims
+    best = sorted((t for t in complete if t.user_attrs.get("feasible") and t.number not in claimed),
+                  key=lambda t: (-t.values[0], t.number))[:config.polish_top]
+    for t in best:
+        study.set_user_attr(f"{POLISH_OF}{t.number}", _worker_name())
+    return best
 
 
 def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None) -> None:
@@ -421,11 +428,11 @@ def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None
         except Exception as exc:  # noqa: BLE001 - a polish that fails leaves the study as it was
             if by_deadline and isinstance(exc, TimeoutError):
                 print(f"polish of trial {t.number} stopped at the study's deadline", file=sys.stderr)
+                study.set_user_attr(f"{POLISH_OF}{t.number}", None)  # released: a resumed study polishes it
                 return
             print(f"polish of trial {t.number} skipped: {type(exc).__name__}: {exc}", file=sys.stderr)
             continue
-        if new == params:  # no better design seen: nothing to run, and not polished again
-            study.set_user_attr(f"{NO_GAIN}{t.number}", _worker_name())
+        if new == params:  # no better design seen: nothing to run (and the claim stays)
             continue
         study.enqueue_trial({prefix + k: v for k, v in new.items()}, user_attrs={"m": m, "refined_from": t.number})
 
