@@ -530,6 +530,34 @@ def test_every_sampler_runs_a_study(tmp_path, sampler):
     assert params[1] != params[0] and params[2] != params[1]
 
 
+@pytest.mark.parametrize("sampler", ["tpe", "cmaes"])
+def test_the_samplers_learn_from_pruned_trials(tmp_path, sampler):
+    """Most trials of a pruned study stop at their coarse step (an 8-minute overnight
+    study under CMA-ES: ~2,800 pruned, 1 sampled design complete besides the baseline), and
+    CMA-ES ignores pruned trials by default: it never left its first distribution.  Two
+    studies whose pruned trials differ in their intermediate values only (after one
+    complete trial, as a baseline) must sample differently."""
+    import optuna
+
+    from cdpr_design.design.study import _sampler
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.sampler": sampler})))
+    dists = {k: optuna.distributions.FloatDistribution(0.0, 1.0) for k in ("x", "y")}
+    nexts = []
+    for score in (lambda p: p["x"], lambda p: -p["x"]):
+        def objective(trial, score=score):
+            value = score({k: trial.suggest_float(k, 0.0, 1.0) for k in dists})
+            if trial.number == 0:
+                return value
+            trial.report(value, step=0)
+            raise optuna.TrialPruned()
+
+        study = optuna.create_study(direction="maximize", sampler=_sampler(config, seed=0))
+        study.optimize(objective, n_trials=30)
+        nexts.append(study.ask(dists).params)
+    assert nexts[0] != nexts[1]
+
+
 def test_cable_counts_take_turns_with_their_own_parameters(tmp_path):
     from cdpr_design.design.study import run_study
 

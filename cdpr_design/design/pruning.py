@@ -12,7 +12,8 @@ value (step 0), with its error estimate as the user attribute ``coarse_error``. 
 
 A stopped trial is logged (state ``PRUNED``, its coarse figures, ``feasible`` false and a
 reason starting with "pruned:"); a trial that goes on is evaluated in full and logged as
-usual.  optuna's samplers learn from pruned trials through their intermediate values.
+usual.  The study's samplers learn from pruned trials through their intermediate values
+(TPE by design, CMA-ES with ``consider_pruned_trials``).
 """
 
 from __future__ import annotations

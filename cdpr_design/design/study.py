@@ -27,6 +27,7 @@ import socket
 import sys
 import time
 import tomllib
+import warnings
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
@@ -118,8 +119,14 @@ def _sampler(config: StudyConfig, seed: int):
 
     if config.sampler == "random":
         return optuna.samplers.RandomSampler(seed=seed)
-    if config.sampler == "cmaes":
-        return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False)
+    if config.sampler == "cmaes":  # pruned trials are most of a pruned study: CMA-ES
+        # ignores them by default and, with fewer complete trials than its population,
+        # never leaves its first distribution (an 8-minute overnight study completed 1
+        # sampled design of ~2,800); the option's "experimental" warning is silenced
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False,
+                                                consider_pruned_trials=True)
     if config.sampler == "nsga2":
         return optuna.samplers.NSGAIISampler(seed=seed)
     # multivariate TPE (one joint density over the parameters) with the constant liar, so
