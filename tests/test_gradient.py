@@ -267,10 +267,12 @@ def test_refine_bad_input(tmp_path, capsys):
     assert "not a study results folder" in capsys.readouterr().err
 
 
-def _sampled_trials(study, dists, values, rng):
-    """Add complete, feasible sampled trials of the given scores to an in-memory study."""
+def _sampled_trials(study, config, values, rng):
+    """Add complete, feasible sampled 8-cable designs of the given scores to an in-memory study."""
     import optuna
 
+    design, prefix = config.designs[8], config.param_prefix(8)
+    dists = {prefix + p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in design.parameters}
     for value in values:
         params = {k: float(rng.uniform(d.low, d.high)) for k, d in dists.items()}
         study.add_trial(optuna.trial.create_trial(params=params, distributions=dists, values=[float(value)],
@@ -287,10 +289,8 @@ def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
     from cdpr_design.design.study import _polish
 
     config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
-    design, prefix = config.designs[8], config.param_prefix(8)
-    dists = {prefix + p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in design.parameters}
     study = optuna.create_study(direction="maximize")
-    _sampled_trials(study, dists, [1.0] * config.polish_every, np.random.default_rng(0))
+    _sampled_trials(study, config, [1.0] * config.polish_every, np.random.default_rng(0))
     sandbox = Sandbox()
     try:
         sandbox.run(int, ("1",), 60)  # the child and its compiled kernels, before the clock
@@ -315,15 +315,13 @@ def test_a_polish_under_way_is_not_started_again_by_the_next_round(tmp_path):
     from cdpr_design.design.study import POLISH_OF, _polish_due
 
     config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
-    design, prefix = config.designs[8], config.param_prefix(8)
-    dists = {prefix + p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in design.parameters}
     study = optuna.create_study(direction="maximize")
     rng = np.random.default_rng(0)
-    _sampled_trials(study, dists, [3.0, 5.0, 4.0], rng)  # round 1: trial 1 is the best
+    _sampled_trials(study, config, [3.0, 5.0, 4.0], rng)  # round 1: trial 1 is the best
     assert [t.number for t in _polish_due(config, study)] == [1]
     assert _polish_due(config, study) == []  # the round is taken
-    _sampled_trials(study, dists, [1.0, 2.0, 0.5], rng)  # round 2, trial 1's polish still running
+    _sampled_trials(study, config, [1.0, 2.0, 0.5], rng)  # round 2, trial 1's polish still running
     assert [t.number for t in _polish_due(config, study)] == [2]
     study.set_user_attr(f"{POLISH_OF}2", None)  # released (stopped at a deadline): polished again later
-    _sampled_trials(study, dists, [0.1, 0.2, 0.3], rng)
+    _sampled_trials(study, config, [0.1, 0.2, 0.3], rng)
     assert [t.number for t in _polish_due(config, study)] == [2]
