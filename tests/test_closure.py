@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from itertools import product
 
+import clarabel
 import numpy as np
 import pytest
 from hypothesis import given
@@ -17,6 +18,7 @@ from hypothesis import strategies as st
 from cdpr_design import InputError, Robot, closure_margin, library, rpy, wrench_closure, wrench_matrix
 from cdpr_design.closure import METHODS
 from cdpr_design.closure.hyperplane import hyperplane_closure
+from cdpr_design.closure import lp as lp_module
 from cdpr_design.closure.lp import INFEASIBLE, lp_margin
 from cdpr_design.closure.nullspace import nullspace_basis, nullspace_closure
 
@@ -278,9 +280,10 @@ def eight_cable_margin(W: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-#: A wrench matrix (unit columns) on which Clarabel 0.11 ends with OPTIMAL_INACCURATE:
-#: quickstart trial 72's design (seed 0) at a margin sample of its lower face scan level,
-#: 1e-9 of the height above the plane of its four lower cables (row 3: their z ~ 1e-9).
+#: A wrench matrix (unit columns) on which Clarabel 0.11 ended with OPTIMAL_INACCURATE
+#: through cvxpy (solved accurately in the direct form lp.py uses now): quickstart trial
+#: 72's design (seed 0) at a margin sample of its lower face scan level, 1e-9 of the
+#: height above the plane of its four lower cables (row 3: their z ~ 1e-9).
 CLARABEL_INACCURATE = np.array(
     [[0.7714925325235489, -0.08105913295196829, 0.5971740223836484, -0.00524559105223953, 0.8525662934316409, 0.005648232699917598, 0.6826952145018187, 0.0034014602789943227],
      [0.03893564601680081, 0.7075291762641961, -0.46680922591438795, -0.7091852506636297, 0.040173365354869414, 0.06585673552532914, -0.5363079715030414, -0.6611962169039042],
@@ -291,7 +294,7 @@ CLARABEL_INACCURATE = np.array(
 )
 
 
-def test_an_lp_clarabel_calls_inaccurate_is_solved_again_without_a_warning(recwarn):
+def test_a_nearly_degenerate_lp_gets_its_margin_without_a_warning(recwarn):
     margin = lp_margin(CLARABEL_INACCURATE)
     assert not recwarn.list, [str(w.message) for w in recwarn.list]
     expected = eight_cable_margin(CLARABEL_INACCURATE[None])
@@ -299,6 +302,32 @@ def test_an_lp_clarabel_calls_inaccurate_is_solved_again_without_a_warning(recwa
     # The accuracy of Clarabel's accurate answers (~1e-8): here W t = 0 is met to the
     # solvers' feasibility tolerances, larger than the margin itself.
     np.testing.assert_allclose(margin, expected, atol=1e-8)
+
+
+class _Inaccurate:
+    """Stands in for clarabel.DefaultSolver: every solve reports an inaccurate optimum."""
+
+    def __init__(self, *args):
+        pass
+
+    def solve(self):
+        from types import SimpleNamespace
+
+        return SimpleNamespace(status=clarabel.SolverStatus.AlmostSolved, x=np.array([np.nan]))
+
+
+@pytest.mark.parametrize("W, expected", [
+    (CLARABEL_INACCURATE, eight_cable_margin(CLARABEL_INACCURATE[None])[0]),
+    (np.concatenate([np.eye(6), np.eye(6)[:, :2]], axis=1), INFEASIBLE),  # no null vector sums to 1
+])
+def test_an_lp_clarabel_calls_inaccurate_is_solved_again_by_the_simplex(monkeypatch, recwarn, W, expected):
+    """Where Clarabel reports an inaccurate optimum (it did through cvxpy on the matrix
+    above; found on none of 8,000 face-level poses of four library robots in the direct
+    form), HiGHS's simplex decides: its margin, infeasibility included, and no warning."""
+    monkeypatch.setattr(lp_module.clarabel, "DefaultSolver", _Inaccurate)
+    margin = lp_margin(W)
+    assert not recwarn.list, [str(w.message) for w in recwarn.list]
+    np.testing.assert_allclose(margin, [expected], atol=1e-8)
 
 
 @pytest.mark.parametrize("name", ["IPAnema 2", "Example spatial cross_8_cables", "CAROCA"])
