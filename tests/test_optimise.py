@@ -673,26 +673,24 @@ def test_the_bound_pruner_stops_designs_that_cannot_reach_the_best(tmp_path):
     assert f"{len(pruned)} more pruned" in load_report(out).progress["text"]
 
 
-def test_the_bound_pruner_bounds_a_set_by_its_first_orientation(tmp_path):
-    """For an orientation set, the coarse step is the volume of the set's first orientation
-    alone (cheaper than the set's): the set's WCW lies in it.  Checked: each pruned trial's
-    logged bound is that orientation's own volume (traced again here at the coarse
-    tolerance), the set's volume never exceeds it, and the set cannot reach the best."""
+def test_the_bound_pruner_bounds_a_set_by_its_own_coarse_volume(tmp_path):
+    """When the study maximises an orientation set's WCW volume, the coarse step is that
+    set's volume at prune_tol (the tight bound).  Checked: each pruned trial's logged bound
+    is the set's volume traced again here at the coarse tolerance, and evaluated in full
+    at the study's tolerance the set does not reach the best."""
     from cdpr_design import evaluate_workspace
 
     config, _, rows, pruned, best = _pruned_study(tmp_path, 5, orientations={"rpy": [[0, 0, 0], [8, 0, 0]]})
     for t in pruned[:3]:
         row = rows[rows["trial_id"] == t.number].iloc[0]
-        assert "the first orientation's volume alone" in row["reason"] and np.isnan(row["volume"])
+        assert "the orientation set's coarse volume" in row["reason"]
         bound = t.user_attrs["coarse_volume"]
-        assert row["orientation_volumes"][0] == bound == t.intermediate_values[0]
-        assert np.isnan(row["orientation_volumes"][1])
+        assert row["volume"] == bound == t.intermediate_values[0]
         if row["robot_toml"]:
             robot = Robot.from_dict(tomllib.loads(row["robot_toml"]))
-            first = evaluate_workspace(robot, config.orientations[0], tol=config.prune_tol, margin_samples=0)
-            assert first.volume == pytest.approx(bound, rel=1e-9)
-            whole = evaluate_workspace(robot, config.orientations, tol=config.tol, margin_samples=0).volume
-            assert whole <= first.volume + 3 * first.volume_error and whole < best
+            coarse = evaluate_workspace(robot, config.orientations, tol=config.prune_tol, margin_samples=0)
+            assert coarse.volume == pytest.approx(bound, rel=1e-9)
+            assert evaluate_workspace(robot, config.orientations, tol=config.tol, margin_samples=0).volume < best
 
 
 def postgres_url() -> str:

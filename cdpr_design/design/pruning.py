@@ -2,8 +2,9 @@
 
 With ``[optimiser] pruner`` set, each trial is first evaluated at ``prune_tol`` (default
 10 × the study's tolerance: fewer cross-sections, a shallower search of the z-extent),
-without the margin samples.  Its volume is reported to optuna as the trial's intermediate
-value (step 0), with its error estimate as the user attribute ``coarse_error``.  Then:
+without the margin samples (for an orientation set, the set's own volume).  Its volume is
+reported to optuna as the trial's intermediate value (step 0), with its error estimate
+as the user attribute ``coarse_error``.  Then:
 
 * ``"bound"`` (:class:`BoundPruner`): the trial stops when even an optimistic reading of
   the coarse volume, ``V + 3 * error + prune_tol * V``, is below the ``prune_top``-th best

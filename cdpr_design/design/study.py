@@ -282,20 +282,16 @@ def _objective(config: StudyConfig, out: Path, sandbox: Sandbox):
 
 def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandbox, trial):
     """The first, coarse evaluation of a trial (:mod:`.pruning`): reported to optuna, and
-    its outcome, marked as pruned, when the pruner stops the trial (else None).  For a set
-    of orientations, the volume of its first orientation alone: the set's WCW lies in it,
-    so it bounds every volume the study may maximise, at a fraction of the set's cost."""
+    its outcome, marked as pruned, when the pruner stops the trial (else None).  For an
+    orientation set, the set's own coarse volume (the tight bound: on 25 sampled overnight
+    designs its optimistic reading at tol 3e-2 was a median 1.09x their volume, against
+    2.59x for their first orientation's volume at 1e-2, which holds ~2.5x the set's WCW)."""
     from dataclasses import replace
 
     from .pruning import kth_best, optimistic
 
-    rotations = design.rotations(params)
-    first_only = len(rotations) > 1
     coarse_config = replace(config, tol=config.prune_tol, margin_samples=0, log_slices="none")
-    if first_only:
-        coarse_config = replace(coarse_config, objective_volume="wcw", task_box_free=False, task_box_in_wfw=False)
-    coarse = evaluate_design(coarse_config, design, params, name=name, sandbox=sandbox,
-                             rotations=rotations[:1] if first_only else rotations)
+    coarse = evaluate_design(coarse_config, design, params, name=name, sandbox=sandbox)
     volume, error = float(coarse.row["volume"]), float(coarse.row["volume_error"])
     trial.set_user_attr("coarse_volume", volume)
     trial.set_user_attr("coarse_error", error)
@@ -303,16 +299,13 @@ def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandb
     if not trial.should_prune():
         return None
     why = coarse.row["reason"]
-    what = "the first orientation's volume alone" if first_only else "coarse volume"
+    what = "the orientation set's coarse volume" if len(coarse.row["orientation_volumes"]) > 1 else "coarse volume"
     if config.pruner == "bound":
         rule = (f"{optimistic(volume, error, config.prune_tol):.6g} m³ at most ({what} {volume:.6g} ± "
                 f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top):.6g} m³, the "
                 f"{_ordinal(config.prune_top)}best score")
     else:
         rule = f"{what} {volume:.6g} m³ at tol {config.prune_tol:g} below the median of the earlier trials"
-    if first_only:  # the set's own figures were not computed
-        coarse.row.update(volume=float("nan"), volume_error=float("nan"),
-                          orientation_volumes=[volume] + [float("nan")] * (len(rotations) - 1))
     coarse.row.update(feasible=False, objective=0.0, reason=f"pruned: {rule}" + (f" ({why})" if why else ""))
     coarse.values = [0.0] * len(coarse.values)
     return coarse
