@@ -267,16 +267,22 @@ def test_refine_bad_input(tmp_path, capsys):
     assert "not a study results folder" in capsys.readouterr().err
 
 
-def _sampled_trials(study, config, values, rng):
-    """Add complete, feasible sampled 8-cable designs of the given scores to an in-memory study."""
+def _sampled_trials(study, config, values, rng, pruned: bool = False):
+    """Add sampled 8-cable designs of the given scores to an in-memory study: complete and
+    feasible, or pruned with the scores as their coarse volumes."""
     import optuna
 
     design, prefix = config.designs[8], config.param_prefix(8)
     dists = {prefix + p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in design.parameters}
     for value in values:
         params = {k: float(rng.uniform(d.low, d.high)) for k, d in dists.items()}
-        study.add_trial(optuna.trial.create_trial(params=params, distributions=dists, values=[float(value)],
-                                                  user_attrs={"m": 8, "feasible": True}))
+        if pruned:
+            trial = optuna.trial.create_trial(params=params, distributions=dists, state=optuna.trial.TrialState.PRUNED,
+                                              intermediate_values={0: float(value)}, user_attrs={"m": 8})
+        else:
+            trial = optuna.trial.create_trial(params=params, distributions=dists, values=[float(value)],
+                                              user_attrs={"m": 8, "feasible": True})
+        study.add_trial(trial)
 
 
 def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
@@ -325,3 +331,22 @@ def test_a_polish_under_way_is_not_started_again_by_the_next_round(tmp_path):
     study.set_user_attr(f"{POLISH_OF}2", None)  # released (stopped at a deadline): polished again later
     _sampled_trials(study, config, [0.1, 0.2, 0.3], rng)
     assert [t.number for t in _polish_due(config, study)] == [2]
+
+
+def test_pruned_trials_count_towards_the_polish_rounds(tmp_path):
+    """``polish_every`` counts sampled trials, pruned ones too: the 15-minute overnight
+    study (bound pruner, 657 trials of which 632 pruned) never reached its first round of 40
+    when only complete trials counted.  The polish still starts from the best complete
+    design, never from a pruned one."""
+    import optuna
+
+    from cdpr_design.design.study import _polish_due
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
+    study = optuna.create_study(direction="maximize")
+    rng = np.random.default_rng(0)
+    _sampled_trials(study, config, [2.0], rng)
+    _sampled_trials(study, config, [9.0], rng, pruned=True)
+    assert _polish_due(config, study) == []  # 2 of 3
+    _sampled_trials(study, config, [8.0], rng, pruned=True)
+    assert [t.number for t in _polish_due(config, study)] == [0]

@@ -375,8 +375,10 @@ POLISH_OF = "polish_of_"
 
 def _polish_due(config: StudyConfig, study) -> list:
     """The trials to polish now: after every ``polish_every`` sampled (not polished)
-    complete trials, the ``polish_top`` best feasible ones whose polish no worker has
-    claimed (:data:`POLISH_OF`); they are claimed here.
+    trials, complete or pruned, the ``polish_top`` best feasible complete ones whose
+    polish no worker has claimed (:data:`POLISH_OF`); they are claimed here.  (Pruned
+    trials count: under the bound pruner nearly every sampled design is pruned, and a
+    count of complete ones alone held the overnight study's first polish past 15 minutes.)
 
     Each round is claimed by one worker (a study attribute ``polish_round_N`` naming it,
     read back after writing: two workers that write in the same instant may both polish,
@@ -386,7 +388,9 @@ def _polish_due(config: StudyConfig, study) -> list:
 
     trials = study.get_trials(deepcopy=False)
     complete = [t for t in trials if t.state == TrialState.COMPLETE]
-    rounds = sum(t.user_attrs.get("refined_from") is None for t in complete) // config.polish_every
+    sampled = [t for t in trials if t.state in (TrialState.COMPLETE, TrialState.PRUNED)
+               and t.user_attrs.get("refined_from") is None]
+    rounds = len(sampled) // config.polish_every
     key = f"polish_round_{rounds}"
     if rounds == 0 or key in study.user_attrs:
         return []
