@@ -705,7 +705,9 @@ def postgres_url() -> str:
 def test_two_workers_on_postgresql_share_one_study(tmp_path):
     url = postgres_url()
     name = f"tiny_pg_{os.getpid()}_{int(time.time())}"
-    path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 8}))
+    # 32 trials (~0.35 s each): the second machine's start (imports, the warm-up: ~3.5 s)
+    # must not outlast the budget (with 8, the first machine once ran them all)
+    path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 32}))
     out = tmp_path / "res"
     first = cli_process("optimise", path, "--out", out, "--storage", url, "--seed", 1, cwd=tmp_path)
     wait_for_rows(out, 1, first)  # the second machine joins a running study
@@ -715,7 +717,7 @@ def test_two_workers_on_postgresql_share_one_study(tmp_path):
         assert p.returncode == 0, err
     trials = storage_trials(out, name, url)
     complete = assert_log_matches_storage(out, trials)
-    assert 8 <= len(complete) <= 9
+    assert 32 <= len(complete) <= 33
     per_worker = {}
     for t in trials:
         if t.state.name == "COMPLETE":
