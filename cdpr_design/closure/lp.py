@@ -120,10 +120,9 @@ def _margin_s(Wn: np.ndarray) -> float:
         return float(solution.x[-1])
     if solution.status == clarabel.SolverStatus.PrimalInfeasible:
         return INFEASIBLE
-    m = Wn.shape[1]
     simplex = linprog(q, A_ub=A[7:], b_ub=b[7:], A_eq=A[:7], b_eq=b[:7], bounds=(None, None), method="highs-ds")
     if simplex.status == 0:
-        return float(simplex.x[m])
+        return float(simplex.x[-1])
     if simplex.status == 2:
         return INFEASIBLE
     log.warning("the LP is undecided by Clarabel (%s) and HiGHS (%s); margin set to NaN", solution.status,

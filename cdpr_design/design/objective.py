@@ -123,17 +123,15 @@ class Sandbox:
             self._pool = None
 
 
-def evaluate_design(config, design, params: dict, *, name: str = "design", sandbox: Sandbox | None = None,
-                    rotations=None) -> Outcome:
+def evaluate_design(config, design, params: dict, *, name: str = "design", sandbox: Sandbox | None = None) -> Outcome:
     """Evaluate ``params`` of ``design`` (a DesignSpace of ``config``); never raises.
 
     With a ``sandbox``, the workspace is evaluated in its child process under
     ``config.max_seconds``.  An unexpected error inside the evaluation (a bug) is
-    recorded as the reason "evaluation failed: ..." with a score of 0.  ``rotations``
-    (n, 3, 3), if given, replaces the design's orientation set.
+    recorded as the reason "evaluation failed: ..." with a score of 0.
     """
     t0 = time.perf_counter()
-    rotations = design.rotations(params) if rotations is None else np.asarray(rotations, dtype=float)
+    rotations = design.rotations(params)
     row = {"m": design.m, "frame_volume": design.frame_volume(params), "reason": "", "feasible": False,
            "volume": 0.0, "volume_error": 0.0, "z_min": None, "z_max": None, "components": 0, "holes": 0,
            "mean_margin": None, "task_box_fits": None, "task_box_scale": None,

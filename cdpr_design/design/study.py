@@ -283,9 +283,9 @@ def _objective(config: StudyConfig, out: Path, sandbox: Sandbox):
 def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandbox, trial):
     """The first, coarse evaluation of a trial (:mod:`.pruning`): reported to optuna, and
     its outcome, marked as pruned, when the pruner stops the trial (else None).  For an
-    orientation set, the set's own coarse volume (the tight bound: on 25 sampled overnight
-    designs its optimistic reading at tol 3e-2 was a median 1.09x their volume, against
-    2.59x for their first orientation's volume at 1e-2, which holds ~2.5x the set's WCW)."""
+    orientation set, the set's own coarse volume: the tight bound (on 71 sampled overnight
+    designs its optimistic reading at tol 3e-2 was a median 1.09x their volume, at least
+    1.05x; their first orientation's volume, which holds the set's WCW, 2.55x at 1e-2)."""
     from dataclasses import replace
 
     from .pruning import kth_best, optimistic
