@@ -621,7 +621,10 @@ def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig
     retries = {t.user_attrs["retry_of"]: t for t in after if "retry_of" in t.user_attrs}
     for t in interrupted:
         assert after[t.number].state.name == "FAIL"
-        assert t.number in retries and retries[t.number].params == t.params  # its work re-done
+        # its work re-done: the failed trial's parameters as stored (the snapshot above can
+        # lack the last ones written before the kill took effect: 6 once, in a full run)
+        assert t.number in retries and retries[t.number].params == after[t.number].params
+        assert t.params.items() <= after[t.number].params.items()
         assert retries[t.number].state.name == "COMPLETE"
 
 
