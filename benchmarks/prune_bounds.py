@@ -38,7 +38,13 @@ def main() -> None:
     ap.add_argument("--tols", default="3e-2,1e-1", help="prune_tol values of the set's coarse step")
     ap.add_argument("--every", type=int, default=5, help="take every N-th complete sampled trial")
     args = ap.parse_args()
-    tols = [float(t) for t in args.tols.split(",")]
+    try:
+        tols = [float(t) for t in args.tols.split(",")]
+    except ValueError:
+        ap.error(f"--tols: expected comma-separated numbers, got {args.tols!r}")
+    for folder in args.studies:
+        if not (folder / "study.toml").is_file() or not (folder / "trials").is_dir():
+            ap.error(f"{folder}: not a study results folder (no study.toml and trials/)")
     warm_up()
     bounds = [("first orientation, tol 0.01", True, 1e-2)] + [(f"set, tol {t:g}", False, t) for t in tols]
     got = {name: ([], [], []) for name, _, _ in bounds}

@@ -1,6 +1,6 @@
 """Orientation capability (the largest tilt with the task box inside) against the point test.
 
-Independent references: the closure LP (cvxpy + Clarabel) at points on and in the task box
+Independent references: the closure LP (Clarabel) at points on and in the task box
 where it must fit, the null-space test on a denser grid where it must not, for every
 orientation of the tilt set built here with scipy's Rotation.
 """

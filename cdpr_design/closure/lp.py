@@ -33,7 +33,7 @@ vertex, so no inaccurate figure and no solver warning comes out.
 (:mod:`cdpr_design.wfw.capacity`): the largest ``s`` such that every target wrench
 ``v_k`` is ``W t_k`` with ``t_min + s <= t_k <= t_max - s``.  One cvxpy problem is built per thread and per m, with a
 ``Parameter`` for W (DPP), and re-solved for each pose.  This is the only module that
-imports cvxpy.
+imports cvxpy, and only there (its import, ~0.5 s, is not the margin's).
 """
 
 from __future__ import annotations
@@ -43,10 +43,8 @@ import threading
 import warnings
 
 import clarabel
-import cvxpy as cp
 import numpy as np
 import scipy.sparse
-from scipy.optimize import linprog
 
 __all__ = ["lp_margin", "lp_tension_margin", "DEFAULT_RANK_TOL", "INFEASIBLE"]
 
@@ -73,6 +71,8 @@ def _solve(problem: cp.Problem, s: cp.Variable) -> float:
     infeasibility (near-degenerate LPs, e.g. a pose within ~1e-9 of the boundary), by
     HiGHS's simplex instead, which ends on a vertex; :data:`INFEASIBLE` when infeasible,
     NaN (logged) if neither solver decides."""
+    import cvxpy as cp
+
     for solver in (cp.CLARABEL, cp.HIGHS):
         try:
             _solve_with(problem, solver)
@@ -120,6 +120,8 @@ def _margin_s(Wn: np.ndarray) -> float:
         return float(solution.x[-1])
     if solution.status == clarabel.SolverStatus.PrimalInfeasible:
         return INFEASIBLE
+    from scipy.optimize import linprog
+
     simplex = linprog(q, A_ub=A[7:], b_ub=b[7:], A_eq=A[:7], b_eq=b[:7], bounds=(None, None), method="highs-ds")
     if simplex.status == 0:
         return float(simplex.x[-1])
@@ -174,6 +176,8 @@ def _tension_problem(m: int, k: int):
     if cache is None:
         cache = _local.tension_problems = {}
     if (m, k) not in cache:
+        import cvxpy as cp
+
         W = cp.Parameter((6, m), name="W")
         V = cp.Parameter((6, k), name="V")
         lo = cp.Parameter(m, name="t_min")
@@ -207,6 +211,8 @@ def lp_tension_margin(W: np.ndarray, t_min, t_max, targets) -> np.ndarray:
     targets : array_like, shape (k, 6)
         Wrenches the cables must produce (same row scaling as W).
     """
+    import cvxpy as cp
+
     W = np.asarray(W, dtype=float)
     if W.ndim == 2:
         W = W[None]
