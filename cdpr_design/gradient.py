@@ -114,61 +114,34 @@ class AreaGradient:
     singular: int  # boundary segments skipped where grad f_S vanishes (double components)
 
 
-def _set_polygon(slices):
-    """Shapely geometry of the intersection of traced cross-sections (the evaluator's own boolean)."""
-    from .workspace.records import geometry as _geometry, record as _record
-
-    geom = None
-    for sl in slices:
-        g = _geometry(_record(0, sl))
-        geom = g if geom is None else geom.intersection(g)
-    return geom
-
-
-def _rings(geom):
-    """Boundary rings of a geometry, oriented with the region on the left: list of (k, 2) closed arrays."""
-    import shapely
-    from shapely.geometry.polygon import orient
-
-    rings = []
-    for poly in shapely.get_parts(geom):
-        if poly.geom_type != "Polygon" or poly.is_empty:
-            continue
-        poly = orient(poly, 1.0)  # exterior counter-clockwise, holes clockwise
-        rings.append(np.asarray(poly.exterior.coords))
-        rings.extend(np.asarray(r.coords) for r in poly.interiors)
-    return rings
-
-
-def area_gradient(robot, z: float, rotations=None, *, slices=None, prune: bool | None = None) -> AreaGradient:
+def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool | None = None) -> AreaGradient:
     """Gradient of the area of the cross-section at height ``z`` [m].
 
     ``rotations``: one rotation or a set (the cross-section of the orientation-set
-    workspace, the intersection over the set).  ``slices``: the traced cross-sections,
-    if already at hand (one per rotation).
+    workspace, whose arcs each belong to one orientation's curve).  ``section``: that
+    cross-section, if already traced (:func:`~cdpr_design.section.trace_slice` at ``z``
+    and ``rotations``).
     """
     Rs = orientation_set(rotations)
-    if slices is None:
+    if section is None:
         prune = robot.m >= PRUNE_FROM_M if prune is None else prune
-        slices = [trace_slice(robot, z, R, prune=prune) for R in Rs]
+        section = trace_slice(robot, z, Rs if len(Rs) > 1 else Rs[0], prune=prune or len(Rs) > 1)
     m = robot.m
     gA, gB = np.zeros((m, 3)), np.zeros((m, 3))
-    geom = _set_polygon(slices) if len(slices) > 1 else None
-    rings = _rings(geom) if geom is not None else [np.vstack([lp.points, lp.points[:1]]) for lp in slices[0].loops]
-    area = float(geom.area) if geom is not None else float(sum(lp.area for lp in slices[0].loops))
+    rings = [np.vstack([lp.points, lp.points[:1]]) for lp in section.loops]
+    area = float(section.area)
     if not rings:
         return AreaGradient(z, 0.0, gA, gB, 0)
     # which arc (of which orientation) carries each boundary segment: the nearest arc segment
     import shapely
 
     pieces, piece_arc, arcs = [], [], []
-    for j, sl in enumerate(slices):
-        for lp in sl.loops:
-            for arc in lp.arcs:
-                pts = arc.points
-                pieces.append(np.stack([pts[:-1], pts[1:]], axis=1))
-                piece_arc.append(np.full(len(pts) - 1, len(arcs)))
-                arcs.append((j, arc))
+    for lp in section.loops:
+        for arc in lp.arcs:
+            pts = arc.points
+            pieces.append(np.stack([pts[:-1], pts[1:]], axis=1))
+            piece_arc.append(np.full(len(pts) - 1, len(arcs)))
+            arcs.append(arc)
     tree = shapely.STRtree(shapely.linestrings(np.concatenate(pieces)))
     piece_arc = np.concatenate(piece_arc)
     mids = np.concatenate([0.5 * (r[1:] + r[:-1]) for r in rings])
@@ -180,11 +153,12 @@ def area_gradient(robot, z: float, rotations=None, *, slices=None, prune: bool |
     # one evaluation per (segment, 6-set of its arc)
     seg_ids, sets, which = [], [], []
     for a in np.unique(seg_arc):
-        j, arc = arcs[a]
+        arc = arcs[a]
         if arc.kind == "bound" or not arc.combinations:
             continue
         segs = np.flatnonzero(seg_arc == a)
         for c, S in enumerate(arc.combinations):
+            j = arc.orientations[c] if arc.orientations else 0
             seg_ids.append(segs)
             sets.append(np.repeat(np.array(S)[None] - 1, len(segs), axis=0))
             which.append(np.column_stack([np.full(len(segs), j), np.full(len(segs), c), np.full(len(segs), a)]))
@@ -208,7 +182,7 @@ def area_gradient(robot, z: float, rotations=None, *, slices=None, prune: bool |
         contrib_B[rows] = dB * w[:, None, None]
     # segments carried by one 6-set add up directly; shared components take the mean of
     # the smallest and largest velocity per coordinate (see the module docstring)
-    arc_ncomb = {a: len(arcs[a][1].combinations) for a in np.unique(which[:, 2])}
+    arc_ncomb = {a: len(arcs[a].combinations) for a in np.unique(which[:, 2])}
     single = np.array([arc_ncomb[a] == 1 for a in which[:, 2]])
     rows = np.flatnonzero(single)
     np.add.at(gA, sets[rows], contrib_A[rows])
@@ -276,10 +250,17 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
     singular = [0]
     ends = {}
 
+    pruned = len(Rs) > 1 or (robot.m >= PRUNE_FROM_M if prune is None else prune)
+    hints: dict[float, frozenset] = {}  # z -> the boundary curves there: the next trace's start
+
     def integrand(t: float) -> np.ndarray:
         if t not in cache:
             z = z0 + (z1 - z0) * (1 - np.cos(np.pi * t)) / 2
-            ag = area_gradient(robot, z, Rs, prune=prune)
+            near = min(hints, key=lambda zz: abs(zz - z)) if hints and pruned else None
+            section = trace_slice(robot, z, Rs if len(Rs) > 1 else Rs[0], prune=pruned,
+                                  hint=None if near is None else hints[near])
+            hints[z] = section.boundary_curves
+            ag = area_gradient(robot, z, Rs, section=section)
             singular[0] += ag.singular
             if t in (0.0, 1.0):
                 ends[t] = ag.area

@@ -157,13 +157,12 @@ def test_a_hint_does_not_change_the_cross_section(k, z, area):
     from 0.02 m above, one from 0.02 m below and one of 40 curves drawn at random give
     the exhaustive arrangement's area (1e-10) and closed loops: the checks decide."""
     from cdpr_design.section import trace_slice
-    from cdpr_design.workspace.evaluate import _boundary_curves
     from test_trace import check_loops
 
     robot = sampled_design(10, k)
     rng = np.random.default_rng(k)
     sets = list(combinations(range(10), 6))
-    hints = [_boundary_curves(trace_slice(robot, z + dz, prune=True)) for dz in (0.02, -0.02)]
+    hints = [trace_slice(robot, z + dz, prune=True).boundary_curves for dz in (0.02, -0.02)]
     hints.append({(0, sets[i]) for i in rng.choice(len(sets), 40, replace=False)})
     for hint in hints:
         s = trace_slice(robot, z, prune=True, hint=hint)

@@ -134,6 +134,29 @@ def test_volume_gradient_matches_finite_differences_of_the_evaluator():
     assert abs(g.platform[i, c] - fd) <= 4 * fd_error + 3e-3 * scale, (g.platform[i, c], fd, fd_error)
 
 
+def test_volume_gradient_of_an_orientation_set_matches_finite_differences_of_the_evaluator():
+    """The set's gradient is integrated on the set's own cross-sections (each arc moved by
+    the orientation whose curve carries it); the reference is the evaluator's set volume,
+    which differentiates nothing, at +-h and +-2h (their difference bounds the truncation)."""
+    from cdpr_design import rpy
+
+    robot = perturbed_robot()
+    Rs = np.stack([rpy(0.0, 0.0, 0.0), rpy(4.0, -3.0, 6.0)])
+    ws = evaluate_workspace(robot, Rs, tol=1e-4, margin_samples=0)
+    g = volume_gradient(robot, Rs, workspace=ws, tol=3e-3)
+    scale = max(np.abs(g.base).max(), np.abs(g.platform).max())
+    assert g.volume == pytest.approx(ws.volume, rel=1e-3)
+    h = 1e-3
+    for part, i, c in [("platform", 3, 1)]:  # (at h = 4e-3 the truncation is 5 %)
+        vols = {k: evaluate_workspace(moved(robot, part, i, c, k * h), Rs, tol=1e-5, margin_samples=0)
+                for k in (-2, -1, 1, 2)}
+        fd = (vols[1].volume - vols[-1].volume) / (2 * h)
+        fd2 = (vols[2].volume - vols[-2].volume) / (4 * h)
+        noise = (vols[1].volume_error + vols[-1].volume_error) / (2 * h)
+        fd_error = abs(fd - fd2) / 3 + noise
+        assert abs(getattr(g, part)[i, c] - fd) <= 4 * fd_error + 1e-3 * scale, (part, i, c, fd, fd_error)
+
+
 def test_refine_improves_the_best_trial_of_a_small_study(tmp_path):
     from cdpr_design.design.refine import refine_study
     from cdpr_design.design.study import run_study
@@ -350,3 +373,33 @@ def test_pruned_trials_count_towards_the_polish_rounds(tmp_path):
     assert _polish_due(config, study) == []  # 2 of 3
     _sampled_trials(study, config, [8.0], rng, pruned=True)
     assert [t.number for t in _polish_due(config, study)] == [0]
+
+
+def test_a_round_polishes_the_best_sampled_design_before_a_polished_one(tmp_path):
+    """The 15-minute overnight runs spent their second polish on the first one's result
+    (a chain that had climbed 71.93 -> 72.35 m³ in an hour) while a polish of a sampled
+    design had given 51.57 -> 79.71 m³: a round takes the best sampled design not yet
+    polished, and a polished design only when no sampled one is left."""
+    import optuna
+
+    from cdpr_design.design.study import _polish_due
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
+    study = optuna.create_study(direction="maximize")
+    rng = np.random.default_rng(0)
+    _sampled_trials(study, config, [3.0, 5.0, 4.0], rng)
+    assert [t.number for t in _polish_due(config, study)] == [1]
+    polished = study.trials[1]  # its polish ran: trial 3, the best design so far
+    study.add_trial(optuna.trial.create_trial(params=polished.params, distributions=polished.distributions,
+                                              values=[9.0], user_attrs={"m": 8, "feasible": True, "refined_from": 1}))
+    _sampled_trials(study, config, [1.0, 2.0, 0.5], rng)  # round 2
+    assert [t.number for t in _polish_due(config, study)] == [2]  # sampled 4.0, not the polished 9.0
+    for t in study.trials:  # every sampled design so far polished (or claimed)
+        if t.user_attrs.get("refined_from") is None:
+            study.set_user_attr(f"polish_of_{t.number}", "done")
+    _sampled_trials(study, config, [1.5, 1.2, 1.1], rng)  # round 3
+    assert [t.number for t in _polish_due(config, study)] == [7]  # sampled 1.5, before the polished 9.0
+    _sampled_trials(study, config, [0.5, 0.5, 0.5], rng)  # round 4
+    for n in range(8, 13):
+        study.set_user_attr(f"polish_of_{n}", "done")
+    assert [t.number for t in _polish_due(config, study)] == [3]  # no sampled design left: the polished one

@@ -376,7 +376,9 @@ POLISH_OF = "polish_of_"
 def _polish_due(config: StudyConfig, study) -> list:
     """The trials to polish now: after every ``polish_every`` sampled (not polished)
     trials, complete or pruned, the ``polish_top`` best feasible complete ones whose
-    polish no worker has claimed (:data:`POLISH_OF`); they are claimed here.  (Pruned
+    polish no worker has claimed (:data:`POLISH_OF`), sampled designs before polished
+    ones (which are polished again only when no sampled design is left); they are
+    claimed here.  (Pruned
     trials count: under the bound pruner nearly every sampled design is pruned, and a
     count of complete ones alone held the overnight study's first polish past 15 minutes.)
 
@@ -399,8 +401,10 @@ def _polish_due(config: StudyConfig, study) -> list:
         return []
     claimed = {int(k[len(POLISH_OF):]) for k, v in study.user_attrs.items() if k.startswith(POLISH_OF) and v}
     claimed |= {t.user_attrs.get("refined_from") for t in trials}  # polished by `refine` or before the claims
+    # sampled designs first: a polished one polished again climbs little (the 1-hour
+    # overnight run's chain 71.93 -> 72.35 m³), a sampled one much (51.57 -> 79.71 m³)
     best = sorted((t for t in complete if t.user_attrs.get("feasible") and t.number not in claimed),
-                  key=lambda t: (-t.values[0], t.number))[:config.polish_top]
+                  key=lambda t: (t.user_attrs.get("refined_from") is not None, -t.values[0], t.number))[:config.polish_top]
     for t in best:
         study.set_user_attr(f"{POLISH_OF}{t.number}", _worker_name())
     return best

@@ -119,6 +119,13 @@ class Slice:
     def n_holes(self) -> int:
         return sum(lp.hole for lp in self.loops)
 
+    @property
+    def boundary_curves(self) -> frozenset:
+        """(orientation index, 0-based 6-set) of every curve carrying a boundary arc: a
+        :func:`trace_slice` ``hint`` for a nearby height."""
+        return frozenset((o, tuple(c - 1 for c in S)) for lp in self.loops for arc in lp.arcs if arc.kind != "bound"
+                         for o, S in zip(arc.orientations or (0,) * len(arc.combinations), arc.combinations))
+
 
 def default_bounds(robot, rotation=None) -> tuple:
     """Bounds containing every cross-section at ``rotation``: xmin, xmax, ymin, ymax [m].
@@ -190,6 +197,13 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         Region traced; defaults to :func:`default_bounds`, which always contains the
         cross-section.  When the cross-section reaches the bounds, the result is its
         part inside them and ``touches_bounds`` is True.
+    prune : bool
+        Arrange the candidate curves only (those that can carry the boundary), with the
+        completeness checks that add what they miss (:mod:`.candidates`); the result is
+        the exhaustive arrangement's.
+    hint : iterable of (orientation index, 0-based 6-set), optional
+        Curves to start the candidates from, e.g. :attr:`Slice.boundary_curves` of a
+        nearby height (only with ``prune``; the checks still decide the result).
 
     Returns
     -------

@@ -72,13 +72,7 @@ SET = -1
 def _trace_task(args):
     robot, z, R, j, prune, hint = args
     sl = trace_slice(robot, z, R, prune=prune, hint=hint)
-    return j, z, record(j, sl), _boundary_curves(sl)
-
-
-def _boundary_curves(sl) -> frozenset:
-    """The (orientation index, 0-based 6-set) of every curve carrying a boundary arc."""
-    return frozenset((o, tuple(c - 1 for c in S)) for lp in sl.loops for arc in lp.arcs if arc.kind != "bound"
-                     for o, S in zip(arc.orientations or (0,) * len(arc.combinations), arc.combinations))
+    return j, z, record(j, sl), sl.boundary_curves
 
 
 class _Slicer:
