@@ -132,6 +132,8 @@ def test_task_box_in_the_wfw():
     ({"objective.volume": "limited", "orientations": {"tilt": 5}}, "one orientation"),
     ({"objective.volume": "length_limited", "limits.lengths": None}, "needs limits.lengths"),
     ({"objective.volume": "wfw", "limits.wrench_set": None}, "needs limits.wrench_set"),
+    ({"objective.volume": "wfw", "optimiser.pruner": "bound"}, "need not hold its wrench-feasible"),
+    ({"objective.volume": "limited_wfw", "optimiser.pruner": "bound"}, "need not hold its wrench-feasible"),
     ({"constraints.task_box_free": True}, "needs constraints.task_box"),
     ({"constraints.task_box_in_wfw": "yes"}, "'constraints.task_box_in_wfw'"),
     ({"limits.lengths": [2, 1]}, "'limits.lengths'"),
@@ -144,6 +146,31 @@ def test_task_box_in_the_wfw():
 ])
 def test_bad_limits_name_the_key(tmp_path, capsys, change, fragment):
     assert_bad_study(tmp_path, capsys, limited_study(**change), fragment)
+
+
+def test_the_median_pruner_compares_the_objective_s_coarse_scores(tmp_path):
+    """The median rule compares trials by the score they are run for: with
+    ``objective.volume = "length_limited"`` each trial reports its coarse length-limited
+    volume (no more than its coarse WCW volume, and below it for these cable lengths),
+    not its WCW volume (which the bound rule uses: it holds every limited volume)."""
+    from cdpr_design.design import log
+    from cdpr_design.design.study import run_study
+
+    from test_optimise import storage_trials
+
+    path = write_study(tmp_path, limited_study(**{"objective.volume": "length_limited", "optimiser.pruner": "median",
+                                                  "optimiser.sampler": "random", "optimiser.trials": 13, "evaluation.tol": 1e-2,
+                                                  "optimiser.baselines": []}))
+    config = StudyConfig.from_toml(path)
+    out = tmp_path / "res"
+    run_study(config, out)
+    rows = log.read_trials(out)
+    pruned = [t for t in storage_trials(out) if t.state.name == "PRUNED"]
+    assert pruned
+    for t in pruned:
+        row = rows[rows["trial_id"] == t.number].iloc[0]
+        assert row["reason"].startswith("pruned: coarse score (length_limited volume)")
+        assert t.intermediate_values[0] == row["length_limited_volume"] < row["volume"] == t.user_attrs["coarse_volume"]
 
 
 def test_limited_study_and_its_report(tmp_path, capsys):

@@ -72,7 +72,8 @@ Layout (every key is checked; an unknown key or a bad value raises
     pruner = "bound"                     # none | bound | median: each trial first evaluated at
     prune_tol = 1e-2                     # prune_tol (default 10 x tol); "bound" stops it when that
     prune_top = 5                        # volume + 3 x its error estimate + prune_tol x volume is
-                                         # below the prune_top-th best score (single objective only)
+                                         # below the prune_top-th best score (single objective,
+                                         # not a WFW one: the bound is the WCW volume)
 
     [log]
     slices = "all"                       # boundary slices per trial: "all" traced ones (each
@@ -259,6 +260,10 @@ class StudyConfig:
         if pruner != "none" and (minimise or maximise):
             raise StudyFileError(f"{where}: 'optimiser.pruner': pruning needs a single objective "
                                  f"(objective.{'minimise' if minimise else 'maximise'} is set)")
+        if pruner == "bound" and limits["objective_volume"] in ("wfw", "limited_wfw"):
+            raise StudyFileError(f"{where}: 'optimiser.pruner': \"bound\" bounds a design by its coarse "
+                                 f"wrench-closure volume, which need not hold its wrench-feasible workspace "
+                                 f"(objective.volume = {limits['objective_volume']!r}); use \"median\" or \"none\"")
         baseline_tilts = op.get("baseline_tilts")
         if baseline_tilts is not None:
             lo, hi = space.tilt_range or (None, None)

@@ -2,14 +2,17 @@
 
 With ``[optimiser] pruner`` set, each trial is first evaluated at ``prune_tol`` (default
 10 × the study's tolerance: fewer cross-sections, a shallower search of the z-extent),
-without the margin samples (for an orientation set, the set's own volume).  Its volume is
-reported to optuna as the trial's intermediate value (step 0), with its error estimate
-as the user attribute ``coarse_error``.  Then:
+without the margin samples (for an orientation set, the set's own volume).  Its volume (the
+bound rule) or score (the median rule) is reported to optuna as the trial's intermediate
+value (step 0), with the volume's error estimate as the user attribute ``coarse_error``.  Then:
 
 * ``"bound"`` (:class:`BoundPruner`): the trial stops when even an optimistic reading of
   the coarse volume, ``V + 3 * error + prune_tol * V``, is below the ``prune_top``-th best
-  score of the complete trials: such a design cannot enter the top ``prune_top``.
-* ``"median"``: optuna's median rule on the coarse volumes of the earlier trials.
+  score of the complete trials: such a design cannot enter the top ``prune_top``.  V is the
+  WCW volume, which holds every limited volume; a WFW need not lie in the WCW, so a WFW
+  objective is refused with this rule.
+* ``"median"``: optuna's median rule on the coarse scores (the objective's volume at
+  ``prune_tol``) of the earlier trials.
 
 A stopped trial is logged (state ``PRUNED``, its coarse figures, ``feasible`` false and a
 reason starting with "pruned:"); a trial that goes on is evaluated in full and logged as

@@ -295,7 +295,10 @@ def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandb
     volume, error = float(coarse.row["volume"]), float(coarse.row["volume_error"])
     trial.set_user_attr("coarse_volume", volume)
     trial.set_user_attr("coarse_error", error)
-    trial.report(volume, step=0)
+    # the bound rule needs a bound of the score: the WCW volume holds every limited volume
+    # (a WFW objective is refused with it); the median rule compares the coarse scores
+    reported = volume if config.pruner == "bound" else float(coarse.values[0])
+    trial.report(reported, step=0)
     if not trial.should_prune():
         return None
     why = coarse.row["reason"]
@@ -305,7 +308,8 @@ def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandb
                 f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top):.6g} m³, the "
                 f"{_ordinal(config.prune_top)}best score")
     else:
-        rule = f"{what} {volume:.6g} m³ at tol {config.prune_tol:g} below the median of the earlier trials"
+        what = f"coarse score ({config.objective_volume} volume)"
+        rule = f"{what} {reported:.6g} m³ at tol {config.prune_tol:g} below the median of the earlier trials"
     coarse.row.update(feasible=False, objective=0.0, reason=f"pruned: {rule}" + (f" ({why})" if why else ""))
     coarse.values = [0.0] * len(coarse.values)
     return coarse
