@@ -696,6 +696,30 @@ def test_the_bound_pruner_bounds_a_set_by_its_own_coarse_volume(tmp_path):
             assert evaluate_workspace(robot, config.orientations, tol=config.tol, margin_samples=0).volume < best
 
 
+def test_the_bound_pruner_compares_a_design_with_the_best_of_its_cable_count():
+    """compare_cable_counts answers with the best design per cable count: a 7-cable design
+    that cannot beat the 12-cable best but can enter the 7-cable top is not pruned."""
+    import optuna
+
+    from cdpr_design.design.pruning import BoundPruner
+
+    study = optuna.create_study(direction="maximize")
+    dist = {"x": optuna.distributions.FloatDistribution(0, 1)}
+    for m, score in [(7, 10.0), (7, 11.0), (12, 50.0), (12, 60.0)]:
+        study.add_trial(optuna.trial.create_trial(params={"x": 0.5}, distributions=dist, values=[score],
+                                                  user_attrs={"m": m}))
+    pruner = BoundPruner(top=2, prune_tol=0.0)
+
+    def coarse(m, volume):
+        return optuna.trial.create_trial(params={"x": 0.5}, distributions=dist, state=optuna.trial.TrialState.PRUNED,
+                                         intermediate_values={0: volume}, user_attrs={"m": m, "coarse_error": 0.0})
+
+    assert not pruner.prune(study, coarse(7, 20.0))  # above the 7-cable 2nd best (10), below the 12-cable one
+    assert pruner.prune(study, coarse(7, 9.0))
+    assert pruner.prune(study, coarse(12, 20.0))
+    assert not pruner.prune(study, coarse(9, 1.0))  # no complete 9-cable trial yet: nothing to compare with
+
+
 def postgres_url() -> str:
     url = os.environ.get("CDPR_TEST_POSTGRES_URL")
     if not url:

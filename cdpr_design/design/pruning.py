@@ -8,9 +8,10 @@ value (step 0), with the volume's error estimate as the user attribute ``coarse_
 
 * ``"bound"`` (:class:`BoundPruner`): the trial stops when even an optimistic reading of
   the coarse volume, ``V + 3 * error + prune_tol * V``, is below the ``prune_top``-th best
-  score of the complete trials: such a design cannot enter the top ``prune_top``.  V is the
-  WCW volume, which holds every limited volume; a WFW need not lie in the WCW, so a WFW
-  objective is refused with this rule.
+  score of the complete trials with its cable count: such a design cannot enter its
+  count's top ``prune_top`` (in a study of several counts, each is compared with its own
+  best).  V is the WCW volume, which holds every limited volume; a WFW need not lie in
+  the WCW, so a WFW objective is refused with this rule.
 * ``"median"``: optuna's median rule on the coarse scores (the objective's volume at
   ``prune_tol``) of the earlier trials.
 
@@ -36,15 +37,17 @@ def optimistic(volume: float, error: float, prune_tol: float) -> float:
     return volume + ERROR_FACTOR * error + prune_tol * volume
 
 
-def kth_best(study, k: int) -> float | None:
-    """The k-th best score of the study's complete trials (None with fewer than k)."""
-    scores = sorted((t.values[0] for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))),
-                    reverse=True)
+def kth_best(study, k: int, m: int | None = None) -> float | None:
+    """The k-th best score of the study's complete trials, of ``m`` cables when given
+    (None with fewer than k)."""
+    scores = sorted((t.values[0] for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+                     if m is None or t.user_attrs.get("m") == m), reverse=True)
     return scores[k - 1] if len(scores) >= k else None
 
 
 class BoundPruner(optuna.pruners.BasePruner):
-    """Prune a trial whose optimistic coarse volume is below the ``top``-th best score."""
+    """Prune a trial whose optimistic coarse volume is below the ``top``-th best score of
+    the trials with its cable count (a study of several compares each count's own best)."""
 
     def __init__(self, top: int, prune_tol: float):
         self.top, self.prune_tol = int(top), float(prune_tol)
@@ -53,7 +56,7 @@ class BoundPruner(optuna.pruners.BasePruner):
         step = trial.last_step
         if step is None:
             return False
-        best = kth_best(study, self.top)
+        best = kth_best(study, self.top, trial.user_attrs.get("m"))
         bound = optimistic(trial.intermediate_values[step], trial.user_attrs.get("coarse_error", 0.0), self.prune_tol)
         return best is not None and bound < best
 

@@ -305,8 +305,8 @@ def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandb
     what = "the orientation set's coarse volume" if len(coarse.row["orientation_volumes"]) > 1 else "coarse volume"
     if config.pruner == "bound":
         rule = (f"{optimistic(volume, error, config.prune_tol):.6g} m³ at most ({what} {volume:.6g} ± "
-                f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top):.6g} m³, the "
-                f"{_ordinal(config.prune_top)}best score")
+                f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top, design.m):.6g} m³, "
+                f"the {_ordinal(config.prune_top)}best score" + (f" of {design.m} cables" if len(config.designs) > 1 else ""))
     else:
         what = f"coarse score ({config.objective_volume} volume)"
         rule = f"{what} {reported:.6g} m³ at tol {config.prune_tol:g} below the median of the earlier trials"
