@@ -1,12 +1,12 @@
 """What a compare_cable_counts trial costs, per cable count, on designs drawn at random.
 
 Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/cable_count_trials.py [--m 10 11 12] [--designs 5]
-[--seed 0] [--limit 300]``
+[--seed 0] [--limit 300] [--tol T]``
 
 Each design is drawn uniformly in every parameter of studies/compare_cable_counts.toml's
 space (those breaking its min_anchor_distance skipped, as a study scores them 0 at once)
 and evaluated as a trial is (:func:`cdpr_design.design.objective.evaluate_design`, the
-study's tolerance), in a child process stopped after ``--limit`` seconds.  Prints one line
+study's tolerance, or ``--tol``: 1e-2 is what a bound pruner's coarse step would take), in a child process stopped after ``--limit`` seconds.  Prints one line
 per trial (seconds, cross-sections, volume, fallbacks to every curve) and the median
 seconds per m.  Exit status 1 when a trial warns, fails or runs out of time.
 """
@@ -60,8 +60,11 @@ class _Fallbacks(logging.Handler):
         self.count += "fallback arrangement" in record.getMessage()
 
 
-def _trial(m: int, params: dict, out) -> None:
+def _trial(m: int, params: dict, out, tol: float | None) -> None:
+    from dataclasses import replace
+
     config = StudyConfig.from_toml(STUDY)
+    config = config if tol is None else replace(config, tol=tol)
     handler = _Fallbacks()
     logger = logging.getLogger("cdpr_design.section.trace")
     logger.addHandler(handler)
@@ -81,13 +84,16 @@ def main(argv=None) -> int:
     ap.add_argument("--designs", type=int, default=5)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--limit", type=float, default=300.0, help="seconds per trial")
+    ap.add_argument("--tol", type=float, help="evaluate at this tolerance (default: the study's)")
     args = ap.parse_args(argv)
+    if args.tol is not None and not 0 < args.tol < 1:
+        ap.error(f"--tol: expected 0 < tol < 1, got {args.tol:g}")
     bad = 0
     for m in args.m:
         seconds = []
         for k, params in enumerate(sampled_params(m, args.designs, args.seed)):
             queue = multiprocessing.Queue()
-            proc = multiprocessing.Process(target=_trial, args=(m, params, queue))
+            proc = multiprocessing.Process(target=_trial, args=(m, params, queue, args.tol))
             t0 = time.perf_counter()
             proc.start()
             proc.join(args.limit)

@@ -39,6 +39,7 @@ ROWS = {
     "tilt10": ("volume, IPAnema 2, tilt:10, tol 1e-4", 5.0),
     "m12-volume": ("volume, perturbed m = 12, tol 1e-4", 10.0),
     "overnight-23": ("23 set cross-sections, a sampled overnight design (7 orientations)", None),
+    "overnight-gradient": ("volume gradient, the same design (the polish's, tol 1e-2)", None),
 }
 
 
@@ -112,6 +113,15 @@ def _measure(row: str) -> dict:
         trace_slice(robot, float((lo + hi) / 2), Rs, prune=True)  # warm-up (the evaluator prunes)
         t = time.perf_counter()
         val = sum(trace_slice(robot, float(z), Rs, prune=True).area for z in np.linspace(lo, hi, 25)[1:-1])
+        sec = time.perf_counter() - t
+    elif row == "overnight-gradient":
+        from cdpr_design.gradient import volume_gradient
+
+        robot, Rs = overnight_design()
+        ws = evaluate_workspace(robot, Rs, tol=1e-3, margin_samples=0)  # as refine_params has it
+        volume_gradient(robot, Rs, workspace=ws, tol=0.5)  # warm-up: the compiled minors
+        t = time.perf_counter()
+        val = volume_gradient(robot, Rs, workspace=ws, tol=1e-2).volume
         sec = time.perf_counter() - t
     elif row == "m12-volume":
         sec, val = volume_row(generic_robot(12), rpy(4.0, -3.0, 8.0), 1e-4)
