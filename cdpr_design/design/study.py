@@ -382,9 +382,9 @@ def _polish_due(config: StudyConfig, study) -> list:
     trials, complete or pruned, the ``polish_top`` best feasible complete ones whose
     polish no worker has claimed (:data:`POLISH_OF`), sampled designs before polished
     ones (which are polished again only when no sampled design is left); they are
-    claimed here.  (Pruned
-    trials count: under the bound pruner nearly every sampled design is pruned, and a
-    count of complete ones alone held the overnight study's first polish past 15 minutes.)
+    claimed here.  (Pruned trials count: under the bound pruner nearly every sampled
+    design is pruned, and a count of complete ones alone held the overnight study's
+    first polish past 15 minutes.)
 
     Each round is claimed by one worker (a study attribute ``polish_round_N`` naming it,
     read back after writing: two workers that write in the same instant may both polish,
