@@ -137,18 +137,20 @@ def test_volume_gradient_matches_finite_differences_of_the_evaluator():
 def test_volume_gradient_of_an_orientation_set_matches_finite_differences_of_the_evaluator():
     """The set's gradient is integrated on the set's own cross-sections (each arc moved by
     the orientation whose curve carries it); the reference is the evaluator's set volume,
-    which differentiates nothing, at +-h and +-2h (their difference bounds the truncation)."""
+    which differentiates nothing, at +-h and +-2h (their difference bounds the truncation).
+    A slab of the workspace (no cable horizontal at its planes, so they do not move) keeps
+    the evaluations fast: the ends of the z-extent cost most of the cross-sections."""
     from cdpr_design import rpy
 
-    robot = perturbed_robot()
+    robot, slab = perturbed_robot(), (0.2, 0.8)
     Rs = np.stack([rpy(0.0, 0.0, 0.0), rpy(4.0, -3.0, 6.0)])
-    ws = evaluate_workspace(robot, Rs, tol=1e-4, margin_samples=0)
-    g = volume_gradient(robot, Rs, workspace=ws, tol=3e-3)
+    ws = evaluate_workspace(robot, Rs, tol=1e-4, margin_samples=0, z_range=slab)
+    g = volume_gradient(robot, Rs, workspace=ws, tol=3e-3, z_range=slab)
     scale = max(np.abs(g.base).max(), np.abs(g.platform).max())
-    assert g.volume == pytest.approx(ws.volume, rel=1e-3)
-    h = 1e-3
-    for part, i, c in [("platform", 3, 1)]:  # (at h = 4e-3 the truncation is 5 %)
-        vols = {k: evaluate_workspace(moved(robot, part, i, c, k * h), Rs, tol=1e-5, margin_samples=0)
+    assert g.volume == pytest.approx(ws.volume, rel=1e-4)
+    h = 1e-3  # (at 4e-3 the truncation is 5 %)
+    for part, i, c in [("platform", 3, 1), ("base", 5, 2)]:
+        vols = {k: evaluate_workspace(moved(robot, part, i, c, k * h), Rs, tol=1e-5, margin_samples=0, z_range=slab)
                 for k in (-2, -1, 1, 2)}
         fd = (vols[1].volume - vols[-1].volume) / (2 * h)
         fd2 = (vols[2].volume - vols[-2].volume) / (4 * h)
