@@ -114,6 +114,15 @@ class AreaGradient:
     singular: int  # boundary segments skipped where grad f_S vanishes (double components)
 
 
+def _trace(robot, z: float, Rs: np.ndarray, prune: bool | None, hint=None):
+    """The cross-section at ``z`` of the stack ``Rs`` (n, 3, 3): from candidate curves for
+    a set and, by default, from ``PRUNE_FROM_M`` cables (as the evaluator traces it)."""
+    if len(Rs) > 1:
+        return trace_slice(robot, z, Rs, prune=True, hint=hint)
+    prune = robot.m >= PRUNE_FROM_M if prune is None else prune
+    return trace_slice(robot, z, Rs[0], prune=prune, hint=hint if prune else None)
+
+
 def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool | None = None) -> AreaGradient:
     """Gradient of the area of the cross-section at height ``z`` [m].
 
@@ -124,8 +133,7 @@ def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool 
     """
     Rs = orientation_set(rotations)
     if section is None:
-        prune = robot.m >= PRUNE_FROM_M if prune is None else prune
-        section = trace_slice(robot, z, Rs if len(Rs) > 1 else Rs[0], prune=prune or len(Rs) > 1)
+        section = _trace(robot, z, Rs, prune)
     m = robot.m
     gA, gB = np.zeros((m, 3)), np.zeros((m, 3))
     rings = [np.vstack([lp.points, lp.points[:1]]) for lp in section.loops]
@@ -250,15 +258,13 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
     singular = [0]
     ends = {}
 
-    pruned = len(Rs) > 1 or (robot.m >= PRUNE_FROM_M if prune is None else prune)
     hints: dict[float, frozenset] = {}  # z -> the boundary curves there: the next trace's start
 
     def integrand(t: float) -> np.ndarray:
         if t not in cache:
             z = z0 + (z1 - z0) * (1 - np.cos(np.pi * t)) / 2
-            near = min(hints, key=lambda zz: abs(zz - z)) if hints and pruned else None
-            section = trace_slice(robot, z, Rs if len(Rs) > 1 else Rs[0], prune=pruned,
-                                  hint=None if near is None else hints[near])
+            near = min(hints, key=lambda zz: abs(zz - z)) if hints else None
+            section = _trace(robot, z, Rs, prune, hint=None if near is None else hints[near])
             hints[z] = section.boundary_curves
             ag = area_gradient(robot, z, Rs, section=section)
             singular[0] += ag.singular
