@@ -712,6 +712,35 @@ def test_the_quadrature_honours_tol_across_kinks_of_the_second_derivative():
         assert abs(total[0] - exact) <= err[0] <= 2 * tol * abs(exact), (tol, total[0] - exact, err[0])
 
 
+@pytest.mark.parametrize("name", ["face", "closing", "vertex"])
+def test_the_quadrature_takes_boole_s_rule_where_the_area_is_smooth(name):
+    """Smooth pieces of A(z) with closed-form integrals, shaped like the workspace's: a
+    flat face at both ends (A > 0 there), a workspace closing at both ends
+    (A ~ sqrt(d), here sqrt(z(1 - z))(1 + z²), on which the cosine map's trapezoid is
+    exact from 5 nodes and Romberg's deepest column must not be trusted), a vertex at
+    one end (A ~ d^1.5, where a segment's Simpson pair once cancelled: estimated 7e-8,
+    off by 1.5e-6).  Named smooth (one ``kind``), at tol 1e-6 to 1e-10 the estimate
+    bounds the true error and meets tol, with at most 40, 80 and 160 nodes (Simpson's
+    rule alone, as without ``kind``: 53-57, 181-193, 585-629)."""
+    from cdpr_design.workspace import quadrature
+
+    area, exact = {
+        "face": (lambda z: 2 + np.cos(3 * z) + z ** 3, 2 + np.sin(3.0) / 3 + 0.25),
+        "closing": (lambda z: np.sqrt(max(z * (1 - z), 0.0)) * (1 + z * z), 21 * np.pi / 128),
+        "vertex": (lambda z: z ** 1.5 * (2 - z), 0.8 - 2 / 7),
+    }[name]
+
+    class Nothing:
+        def get(self, tasks):
+            return []
+
+    for tol, most in ((1e-6, 40), (1e-8, 80), (1e-10, 160)):
+        total, err, nodes = quadrature.simpson(Nothing(), [0], [(0.0, 1.0)], tol, lambda z: np.array([area(z)]),
+                                               kind=lambda z: 0)  # one type throughout: smooth
+        assert abs(total[0] - exact) <= err[0] <= tol * exact, (tol, total[0] - exact, err[0])
+        assert len(nodes) <= most, (tol, len(nodes))
+
+
 def test_a_later_quadrature_round_reuses_the_nodes_of_the_pieces_it_keeps():
     """When a round finds a new change of type, the pieces are cut at its bracket and the
     quadrature runs again: the segments of the earlier round that lie inside the new

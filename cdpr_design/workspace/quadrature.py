@@ -1,4 +1,5 @@
-"""Adaptive Simpson quadrature of A(z) (and its moments) over pieces of one type."""
+"""Adaptive Romberg quadrature (Simpson's and Boole's rules with Richardson correction) of
+A(z) and its moments over pieces of one type."""
 
 from __future__ import annotations
 
@@ -14,22 +15,45 @@ log = logging.getLogger(__name__)
 MAX_LEVEL = 30
 #: The quadrature stops (with a warning) beyond this many nodes per piece set.
 MAX_EVALUATIONS = 4000
+#: A smooth segment is refined in place up to 2**MAX_DEPTH + 1 nodes (Boole's rule with
+#: Richardson correction) before it is halved, when the caller names the cross-sections'
+#: type (``kind``).  On IPAnema 2 at tol 1e-6 that takes 30
+#: cross-sections where Simpson's (depth 2) takes 46, the true error 1e-8 of the volume
+#: against an estimate of 1.8e-7; depth 4 took as many and its estimate fell below the
+#: true error (Romberg's high orders before their asymptotic range).
+MAX_DEPTH = 3
+#: The range of the ratio of the trapezoid's last two differences in which Romberg's
+#: deepest column is trusted (:func:`_romberg`).
+RATIO = (2.0, 128.0)
+#: A halved smooth segment's estimate at depth d, divided by 2**(2d + 1) (how a rule of
+#: that order shrinks on half the width) and by this margin, bounds its halves'
+#: estimates from below: the two rules of a segment can cancel by accident (a vertex's
+#: Simpson pair estimated 7e-8 where the error was 1.5e-6).
+FLOOR = 2.0
 
 
 def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int | None = None, kind=None,
             carry: list | None = None) -> tuple:
-    """Adaptive Simpson with Richardson correction of a vector integrand over z pieces.
+    """Adaptive Simpson and Boole with Richardson correction of a vector integrand over z pieces.
 
     Each piece [a, b] is mapped by ``z = a + (b - a)(1 - cos(π t))/2``, t in [0, 1],
     which smooths the square-root behaviour of A(z) at the ends of a piece (where a
     face appears or the workspace closes).  The cross-sections ``ids`` (orientation
     ids, -1 the set) of each new node are traced in one batch by ``slicer``, then
     ``integrand(z) -> (q,)`` reads them; its first ``drive`` components (default all) drive the refinement, the
-    others (moments) are integrated on the same nodes.  ``kind(z)``, when given, is the
-    cross-sections' combinatorial type: a segment whose nodes differ in it holds a kink
-    of A'' (jumps of A or A' end pieces), where Richardson's 1/15 assumes a smoothness
-    that is not there; such a segment counts twice the difference of its two Simpson
-    values as its error and contributes the finer value.  ``carry``, when given, holds
+    others (moments) are integrated on the same nodes.  A segment starts with 5 nodes
+    (Simpson's rule at two spacings, Richardson-corrected: :func:`_romberg`); one that
+    needs refining first takes the 4 nodes between them (Boole's rule at two spacings,
+    error estimate ~h^6 where Simpson's is ~h^4), and is halved after that: the nodes
+    are those of halving alone, the estimate sharper where A(z) is smooth.  Without
+    ``kind`` nothing says where the integrand is smooth, and segments stay at Simpson's
+    rule (a length-limited WFW volume came out 2 % high with Boole's).  A half's
+    estimate is at least what its smooth parent's predicts for it (``FLOOR``).  ``kind(z)``,
+    when given, is the cross-sections' combinatorial type: a segment whose nodes differ
+    in it holds a kink of A'' (jumps of A or A' end pieces), where Richardson's
+    extrapolation assumes a smoothness that is not there; such a segment counts twice the
+    difference of its two finest Simpson values as its error, contributes the finer one,
+    and is halved.  ``carry``, when given, holds
     the final segments ``(a, b, ta, tb)`` (t in [ta, tb] of the map of [a, b]) of an
     earlier call on other pieces: those lying inside one of the new pieces are kept with
     their nodes (a new bracket splits a piece: only the segments across it and the parts
@@ -54,10 +78,13 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
 
     segs = _start(pieces, carry or [])
     level = {s: max(0, round(-np.log2(s[3] - s[2]))) for s in segs}
+    depth = {s: 2 for s in segs}  # a segment's nodes: 2**depth + 1, evenly spaced in t
+    deepest = MAX_DEPTH if kind is not None else 2  # Boole's rule only where smoothness is known
 
     def points(seg):
         a, b, ta, tb = seg
-        return [(a, b, ta + (tb - ta) * f) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
+        n = 2 ** depth[seg]
+        return [(a, b, ta + (tb - ta) * k / n) for k in range(n + 1)]
 
     need([k for s in segs for k in points(s)])
 
@@ -67,14 +94,19 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
         kinds = [kind(zt(k, k[2])) for k in points(seg)]
         return all(k == kinds[0] for k in kinds[1:])
 
+    # a smooth segment's estimates at each depth it took, and the floors they set its
+    # halves: the error its rule predicts there (an estimate far below that is a
+    # cancellation of the two rules, not accuracy)
+    seen: dict = {}
+    floor: dict = {}
+
     def estimate(seg):
-        f0, f1, f2, f3, f4 = (cache[k] for k in points(seg))
-        h = seg[3] - seg[2]
-        s1 = h / 6 * (f0 + 4 * f2 + f4)
-        s2 = h / 12 * (f0 + 4 * f1 + 2 * f2 + 4 * f3 + f4)
-        if smooth(seg):
-            return s2 + (s2 - s1) / 15, np.abs(s2 - s1) / 15
-        return s2, 2 * np.abs(s2 - s1)
+        d, even = depth[seg], smooth(seg)
+        value, err = _romberg([cache[k] for k in points(seg)], seg[3] - seg[2], even)
+        if even:
+            err = np.maximum(err, floor.get((seg, d), 0.0))
+            seen.setdefault(seg, {})[d] = err
+        return value, err
 
     while True:
         est = {s: estimate(s) for s in segs}
@@ -99,17 +131,57 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
             rest = rest - est[s][1][:q]
         if not refine:
             break
-        halves = {s: ((*s[:3], 0.5 * (s[2] + s[3])), (*s[:2], 0.5 * (s[2] + s[3]), s[3])) for s in refine}
-        need([k for pair in halves.values() for h in pair for k in points(h)])
+        # a smooth segment first takes the nodes between its own (one more Romberg order),
+        # up to MAX_DEPTH; then it, or one where the type changes, is halved
+        deeper = [s for s in refine if depth[s] < deepest and smooth(s)]
+        halves = {s: ((*s[:3], 0.5 * (s[2] + s[3])), (*s[:2], 0.5 * (s[2] + s[3]), s[3])) for s in refine
+                  if s not in deeper}
+        for s in deeper:
+            depth[s] += 1
         for s, pair in halves.items():
             segs.remove(s)
             for h in pair:
                 segs.append(h)
-                level[h] = level[s] + 1
+                level[h], depth[h] = level[s] + 1, max(2, depth[s] - 1)
+                for d, e in (seen.get(s, {}) if smooth(s) else {}).items():
+                    floor[(h, d)] = e / (FLOOR * 2 ** (2 * d + 1))
+        need([k for s in deeper for k in points(s)] + [k for pair in halves.values() for h in pair for k in points(h)])
     if carry is not None:
         carry[:] = segs
     nodes = sorted({zt(k, k[2]) for k in cache})
     return total, err, nodes
+
+
+def _romberg(f: list, h: float, smooth: bool) -> tuple:
+    """The value and error estimate of the integral over width h of values f at 2**k + 1
+    evenly spaced nodes (k >= 2), from their Romberg table R (R[j][0] the trapezoid of
+    spacing h / 2**j, R[j][i] its i-th Richardson extrapolation).  Where the function is
+    smooth: R[k][k] (Simpson's rule with Richardson correction for k = 2, Boole's with
+    one for k = 3) and |R[k][k] - R[k][k - 1]|, the estimated error of R[k][k - 1];
+    across a kink, Simpson's R[k][1] and twice its difference from the coarser one.
+    For k >= 3 the deepest column is taken only while the trapezoid's last two
+    differences shrink as an error expansion in h² has them (by ``RATIO``: 4 where the
+    h² term leads, 16 or 64 where it vanishes); otherwise (a trapezoid that converged
+    at once, as on a trigonometric polynomial, or differences not yet regular) the
+    column before, R[k][k - 1], with its own estimate."""
+    k = len(f).bit_length() - 1
+    R = []
+    for j in range(k + 1):
+        step = 2 ** (k - j)
+        row = [h / 2 ** j * (sum(f[::step]) - 0.5 * (f[0] + f[-1]))]
+        for i in range(1, j + 1):
+            row.append(row[i - 1] + (row[i - 1] - R[j - 1][i - 1]) / (4 ** i - 1))
+        R.append(row)
+    if not smooth:
+        return R[k][1], 2 * np.abs(R[k][1] - R[k - 1][1])
+    value, err = R[k][k], np.abs(R[k][k] - R[k][k - 1])
+    if k >= 3:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.abs(R[k - 1][0] - R[k - 2][0]) / np.abs(R[k][0] - R[k - 1][0])
+        regular = (ratio >= RATIO[0]) & (ratio <= RATIO[1])
+        value = np.where(regular, value, R[k][k - 1])
+        err = np.where(regular, err, np.abs(R[k][k - 1] - R[k][k - 2]))
+    return value, err
 
 
 def _start(pieces: list, carried: list) -> list:
