@@ -13,10 +13,13 @@ Each orientation's own workspace is traced only when its volume is asked for.
   (:mod:`.events`).  Where its topology changes (loops appear, vanish, merge or split,
   a hole opens) A(z) has square-root points or slope jumps, which fool a quadrature's
   error estimate (IPAnema 2 rolled 5° came out 3 % too large): every such change between
-  the scan levels, and later between quadrature nodes, is bracketed by bisection (to
-  ``tol`` times the height, or until the change of area across it times its width is
-  small), and the quadrature does not cross a bracket: it takes the trapezoid across
-  (also across narrow pieces between brackets where the area barely changes).  A change
+  the scan levels, and later between quadrature nodes, is bracketed (to ``tol`` times
+  the height, or until the change of area across it times its width is small): first
+  about the heights where the loops traced at its ends shrink to a point or touch,
+  found in space (:mod:`..section.critical`; the perturbed crossed robot at tol 1e-4:
+  175 cross-sections, 202 by bisection alone), else by bisection.  The quadrature does
+  not cross a bracket: it takes the trapezoid across (also across narrow pieces between
+  brackets where the area barely changes).  A change
   of arcs alone (a curve cuts a corner) only makes A'' jump: the quadrature integrates
   across it, its segments there counted with an error estimate that assumes no
   smoothness.  With many cables the arcs change every few centimetres (a sampled
@@ -33,6 +36,7 @@ from __future__ import annotations
 import logging
 import time
 from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 
 import numpy as np
 
@@ -40,9 +44,11 @@ from ..errors import InputError
 from ..orientations import orientation_set
 from ..section import trace_slice
 from ..section.trace import PRUNE_FROM_M
+from ..section.critical import vanishing_point
 from ..section.minors import face_heights
 from .descriptors import mean_margin, task_box_fit, topology
-from .events import checked_z_range, join, merge, ranges as z_ranges, resolve, signature, topological_type
+from .events import (checked_z_range, critical_points, join, merge, ranges as z_ranges, resolve, signature,
+                     topological_type)
 from .quadrature import simpson
 from .records import SliceRecord, Workspace, geometry, record
 
@@ -90,6 +96,7 @@ class _Slicer:
         self.prune = prune  # (each orientation's cross-sections, the set's)
         self.cache: dict[tuple[int, float], SliceRecord] = {}
         self.curves: dict[tuple[int, float], frozenset] = {}  # the boundary curves of each cached record
+        self.critical: dict[tuple[int, float], list] = {}  # the changes each record predicts (heights [m])
         self.pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
 
     def _hint(self, j: int, z: float):
@@ -113,6 +120,20 @@ class _Slicer:
     def close(self):
         if self.pool:
             self.pool.shutdown()
+
+
+def _predicted(slicer: _Slicer, j: int, a: float, b: float) -> list:
+    """Heights in (a, b) [m] where orientation j's (``SET``: the set's) cross-sections
+    traced at a and b predict a change of topology (:func:`.events.critical_points`,
+    once per cross-section)."""
+    Rs = slicer.R if j == SET else slicer.R[j:j + 1]
+    out = []
+    for z in (a, b):
+        if (j, z) not in slicer.critical:
+            slicer.critical[(j, z)] = [float(p[2]) for p in
+                                       critical_points(slicer.cache[(j, z)], partial(vanishing_point, slicer.robot, Rs))]
+        out += [c for c in slicer.critical[(j, z)] if a < c < b]
+    return sorted(out)
 
 
 def _z_bounds(robot, R) -> tuple[float, float]:
@@ -222,6 +243,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
                 kinds[z] = tuple(signature(r) for r in slicer.get([(j, z) for j in ids]))
             return kinds[z]
         known = [{z: got for z, got in zip(levels, probe(levels)) if got is not None} for probe in probes]
+        predictions = [partial(_predicted, slicer, j) for j in ids]
         brackets = [[] for _ in probes]
         # what a gap may cost: a fraction of tol times the volume the scan sees
         jumps = [JUMP_FRACTION * tol * (hi - lo) / max(len(levels) - 1, 1) * sum(a for _, a in k.values()) for k in known]
@@ -247,7 +269,8 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         total, err, nodes, ranges = np.zeros(q + 3), np.zeros(q + 3), [], [[] for _ in probes]
         segments: list = []  # the quadrature's, carried into the next round (its nodes reused)
         for rounds in range(MAX_ROUNDS + 1):
-            changed = [resolve(k, b, probe, dz, jump) for k, b, probe, jump in zip(known, brackets, probes, jumps)]
+            changed = [resolve(k, b, probe, dz, jump, events) for k, b, probe, jump, events
+                       in zip(known, brackets, probes, jumps, predictions)]
             if rounds and not any(changed):
                 break
             if rounds == MAX_ROUNDS:

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["signature", "topological_type", "loop_type", "resolve", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
+__all__ = ["signature", "topological_type", "loop_type", "resolve", "critical_points", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
 
 #: Where a bracket is split (fractions of it), in turn while the tracer fails there.
 SPLITS = (0.5, 0.381966, 0.618034, 0.25, 0.75)
@@ -61,7 +61,7 @@ def loop_type(hole: bool, combos) -> tuple:
     return bool(hole), tuple(sorted(runs))
 
 
-def resolve(known: dict, brackets: list, probe, dz: float, jump: float) -> bool:
+def resolve(known: dict, brackets: list, probe, dz: float, jump: float, events=None) -> bool:
     """Bracket every change of type between consecutive known heights.
 
     ``known`` maps z [m] to (signature, area [m²]) and gains the search's heights;
@@ -74,7 +74,11 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float) -> bool:
     found inside one make no new bracket.  A bracket between an empty and a non-empty
     height (an end of the z-extent, where the area vanishes) is closed about an estimate
     of the end from the areas on its non-empty side once that is near enough
-    (:func:`_end_probes`); otherwise bisected.  Returns whether a new change was found.
+    (:func:`_end_probes`); otherwise bisected.  ``events(a, b)``, when given, names
+    heights in (a, b) where the cross-sections at a and b predict a change of topology
+    (:func:`critical_points`): probed 0.4 dz either side first (with the bisection's
+    height, unless a prediction is near it), which closes the bracket at once when the
+    prediction holds.  Returns whether a new change was found.
     """
     zs = sorted(known)
     todo = [(a, b, 0, True) for a, b in zip(zs[:-1], zs[1:])
@@ -86,8 +90,8 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float) -> bool:
                 for a, b, try_, _ in todo]
         brackets += [t[:2] for t, d in zip(todo, done) if d]
         wide = [t for t, d in zip(todo, done) if not d]
-        splits = [(_end_probes(known, a, b, dz) if secant else None) or [a + SPLITS[try_] * (b - a)]
-                  for a, b, try_, secant in wide]
+        splits = [(secant and (_event_probes(events, known, a, b, dz, jump) or _end_probes(known, a, b, dz)))
+                  or [a + SPLITS[try_] * (b - a)] for a, b, try_, secant in wide]
         got = iter(probe([m for ms in splits for m in ms]))  # one batch
         todo = []
         for (a, b, try_, _), ms in zip(wide, splits):
@@ -103,6 +107,78 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float) -> bool:
             todo += [(u, v, 0, again and (len(ms) == 1 or v - u <= 0.5 * (b - a))) for u, v in zip(at[:-1], at[1:])
                      if known[u][0] != known[v][0]]
     return found
+
+
+#: Predicted changes probed at once in one bracket, at most.
+EVENT_PROBES = 2
+
+
+def _event_probes(events, known: dict, a: float, b: float, dz: float, jump: float) -> list | None:
+    """Two heights 0.4 dz either side of each of the (at most ``EVENT_PROBES``) predicted
+    changes in (a, b) nearest its middle; None when nothing is predicted there, or when
+    two bisections would close the bracket too (it is narrower than 4 dz, or, between
+    non-empty types, its change of area times its width is below 16 ``jump``: each
+    bisection divides that by about 4): then a wrong prediction would cost more than
+    it can save, and a right one finds changes the bracket may leave inside it."""
+    if events is None or b - a <= 4 * dz:
+        return None
+    if known[a][0] and known[b][0] and abs(known[b][1] - known[a][1]) * (b - a) <= 16 * jump:
+        return None
+    zs = sorted((z for z in events(a, b) if a + 0.4 * dz < z < b - 0.4 * dz), key=lambda z: abs(z - 0.5 * (a + b)))
+    at = []
+    for z in zs:  # one pair of probes per change (symmetric loops predict it several times)
+        if len(at) < EVENT_PROBES and all(abs(z - y) > dz for y in at):
+            at.append(z)
+    if not at:
+        return None
+    mid = 0.5 * (a + b)  # and the bisection's height, unless a prediction is near it
+    return sorted([m for z in at for m in (z - 0.4 * dz, z + 0.4 * dz)] +
+                  ([mid] if all(abs(z - mid) > 0.25 * (b - a) for z in at) else []))
+
+
+def critical_points(rec, solve) -> list:
+    """Points (x, y, z) [m] where a change of topology is predicted from the cross-section
+    ``rec`` (a :class:`~.records.SliceRecord`): where one of its loops shrinks to a point
+    (on the curves of its arcs), or two of its loops touch (on the curves at their nearest
+    points).  ``solve(curves, start)`` is
+    :func:`~cdpr_design.section.critical.vanishing_point` for the robot and orientations
+    (curves: (orientation index, 0-based 6-set) pairs; start (x, y, z) [m])."""
+    if not rec.loops:
+        return []
+    names = {label: _curve(label) for _, _, labels in rec.loops for label in set(labels)}
+    loops = [(pts, [names[label] for label in labels]) for pts, _, labels in rec.loops]
+    starts = [(set(curves), pts.mean(axis=0)) for pts, curves in loops]
+    for (p, c), (q, d) in ((loops[i], loops[k]) for i in range(len(loops)) for k in range(i + 1, len(loops))):
+        u, v = _spread(len(p)), _spread(len(q))  # the nearest points, of at most NEAREST_POINTS per loop
+        dist = np.hypot(*(p[u][:, None, :] - q[v][None, :, :]).transpose(2, 0, 1))
+        i, k = (int(w[x]) for w, x in zip((u, v), np.unravel_index(int(np.argmin(dist)), dist.shape)))
+        starts.append(({c[i], d[k]}, (p[i] + q[k]) / 2))
+    out = []
+    for curves, xy in starts:
+        if None not in curves:  # not an arc of the bounds, nor an unlabelled loop
+            point = solve(sorted(curves), (xy[0], xy[1], rec.z))
+            if point is not None:
+                out.append(point)
+    return out
+
+
+#: Points of a loop compared when looking for the nearest points of two loops.
+NEAREST_POINTS = 400
+
+
+def _spread(n: int) -> np.ndarray:
+    """At most ``NEAREST_POINTS`` indices spread evenly over range(n)."""
+    return np.unique(np.linspace(0, n - 1, min(n, NEAREST_POINTS)).round().astype(int))
+
+
+def _curve(label: str):
+    """(orientation index, 0-based 6-set) of a record's point label ("1-2-3-4-5-7" or
+    "1-2-3-4-5-7@3"); None for "bound" and unlabelled points."""
+    head, _, orientation = label.partition("@")
+    try:
+        return int(orientation or 0), tuple(int(c) - 1 for c in head.split("-"))
+    except ValueError:
+        return None
 
 
 #: The estimate of an end is tried when it would close its bracket: within this many dz

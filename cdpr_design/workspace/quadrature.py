@@ -25,6 +25,10 @@ MAX_DEPTH = 3
 #: The range of the ratio of the trapezoid's last two differences in which Romberg's
 #: deepest column is trusted (:func:`_romberg`).
 RATIO = (2.0, 128.0)
+#: ... and only while the ratio before it is within this factor of it (the differences
+#: shrink steadily: a sampled quickstart design's ratios 8.5 then 2.0 came with an
+#: estimate of 8e-3 m³ for an error of 0.15).
+STEADY = 1.5
 #: A halved smooth segment's estimate at depth d, divided by 2**(2d + 1) (how a rule of
 #: that order shrinks on half the width) and by this margin, bounds its halves'
 #: estimates from below: the two rules of a segment can cancel by accident (a vertex's
@@ -177,8 +181,9 @@ def _romberg(f: list, h: float, smooth: bool) -> tuple:
     value, err = R[k][k], np.abs(R[k][k] - R[k][k - 1])
     if k >= 3:
         with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = np.abs(R[k - 1][0] - R[k - 2][0]) / np.abs(R[k][0] - R[k - 1][0])
-        regular = (ratio >= RATIO[0]) & (ratio <= RATIO[1])
+            d = [R[j][0] - R[j - 1][0] for j in range(k - 2, k + 1)]  # the last three differences
+            ratio, before = d[1] / d[2], d[0] / d[1]
+            regular = (ratio >= RATIO[0]) & (ratio <= RATIO[1]) & (np.abs(np.log(ratio / before)) <= np.log(STEADY))
         value = np.where(regular, value, R[k][k - 1])
         err = np.where(regular, err, np.abs(R[k][k - 1] - R[k][k - 2]))
     return value, err
