@@ -720,8 +720,8 @@ def test_the_quadrature_takes_boole_s_rule_where_the_area_is_smooth(name):
     exact from 5 nodes and Romberg's deepest column must not be trusted), a vertex at
     one end (A ~ d^1.5, where a segment's Simpson pair once cancelled: estimated 7e-8,
     off by 1.5e-6).  Named smooth (one ``kind``), at tol 1e-6 to 1e-10 the estimate
-    bounds the true error and meets tol, with at most 45, 90 and 180 nodes (33-41,
-    65-81, 129-161 measured; Simpson's rule alone, as without ``kind``: 53-57, 181-193,
+    bounds the true error and meets tol, with at most 60, 110 and 230 nodes (33-57,
+    97-105, 201-217 measured; Simpson's rule alone, as without ``kind``: 53-57, 181-193,
     585-629)."""
     from cdpr_design.workspace import quadrature
 
@@ -735,11 +735,38 @@ def test_the_quadrature_takes_boole_s_rule_where_the_area_is_smooth(name):
         def get(self, tasks):
             return []
 
-    for tol, most in ((1e-6, 45), (1e-8, 90), (1e-10, 180)):
+    for tol, most in ((1e-6, 60), (1e-8, 110), (1e-10, 230)):
         total, err, nodes = quadrature.simpson(Nothing(), [0], [(0.0, 1.0)], tol, lambda z: np.array([area(z)]),
                                                kind=lambda z: 0)  # one type throughout: smooth
         assert abs(total[0] - exact) <= err[0] <= tol * exact, (tol, total[0] - exact, err[0])
         assert len(nodes) <= most, (tol, len(nodes))
+
+
+def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
+    """Designs the quickstart study samples (numpy seed 7; the 1st, 2nd, 5th and 6th
+    with a workspace) at its tol 1e-3: each volume lies within its estimated error of
+    the value at tol 1e-8 (Simpson's rule alone, at 9de6cbc: 113-153 cross-sections,
+    estimates ~1e-8).  Boole's plain estimate had been 1.4-3.3 times too small on three
+    of them (one piece of 9 nodes, trapezoid ratios 4.1-4.3)."""
+    from pathlib import Path
+
+    from cdpr_design.design import StudyConfig
+
+    reference = {0: 57.429893609128435, 1: 89.96182325569455, 4: 54.28503994633283, 5: 53.55864228678812}
+    space = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "quickstart.toml").design_for_trial(0)
+    rng = np.random.default_rng(7)
+    found = []
+    while len(found) <= max(reference):
+        params = {p.name: float(rng.uniform(p.low, p.high)) for p in space.parameters}
+        try:
+            robot, rotations = space.robot(params), space.rotations(params)
+        except InputError:
+            continue
+        w = evaluate_workspace(robot, rotations, tol=1e-3, margin_samples=0)
+        if w.volume > 0:
+            found.append(w)
+    for k, volume in reference.items():
+        assert abs(found[k].volume - volume) <= found[k].volume_error <= 1e-3 * volume, (k, found[k].volume - volume)
 
 
 def test_a_later_quadrature_round_reuses_the_nodes_of_the_pieces_it_keeps():

@@ -19,7 +19,7 @@ MAX_EVALUATIONS = 4000
 #: Richardson correction) before it is halved, when the caller names the cross-sections'
 #: type (``kind``).  On IPAnema 2 at tol 1e-6 that takes 30
 #: cross-sections where Simpson's (depth 2) takes 46, the true error 1e-8 of the volume
-#: against an estimate of 1.8e-7; depth 4 took as many and its estimate fell below the
+#: against an estimate of 7e-7; depth 4 took as many and its estimate fell below the
 #: true error (Romberg's high orders before their asymptotic range).
 MAX_DEPTH = 3
 #: The range of the ratio of the trapezoid's last two differences in which Romberg's
@@ -29,6 +29,10 @@ RATIO = (2.0, 128.0)
 #: shrink steadily: a sampled quickstart design's ratios 8.5 then 2.0 came with an
 #: estimate of 8e-3 m³ for an error of 0.15).
 STEADY = 1.5
+#: Boole's estimate |R[3][3] - R[3][2]| is that of the column before; it is taken times
+#: this for R[3][3]'s own: on sampled quickstart designs at tol 1e-3 (one piece, 9 nodes,
+#: ratios 4.2-4.3) the error was up to 3.3 times the plain estimate.
+DEEP_SAFETY = 4.0
 #: A halved smooth segment's estimate at depth d, divided by 2**(2d + 1) (how a rule of
 #: that order shrinks on half the width) and by this margin, bounds its halves'
 #: estimates from below: the two rules of a segment can cancel by accident (a vertex's
@@ -161,7 +165,8 @@ def _romberg(f: list, h: float, smooth: bool) -> tuple:
     evenly spaced nodes (k >= 2), from their Romberg table R (R[j][0] the trapezoid of
     spacing h / 2**j, R[j][i] its i-th Richardson extrapolation).  Where the function is
     smooth: R[k][k] (Simpson's rule with Richardson correction for k = 2, Boole's with
-    one for k = 3) and |R[k][k] - R[k][k - 1]|, the estimated error of R[k][k - 1];
+    one for k = 3) and |R[k][k] - R[k][k - 1]|, the estimated error of R[k][k - 1]
+    (times ``DEEP_SAFETY`` for k >= 3);
     across a kink, Simpson's R[k][1] and twice its difference from the coarser one.
     For k >= 3 the deepest column is taken only while the trapezoid's last two
     differences shrink as an error expansion in h² has them (by ``RATIO``: 4 where the
@@ -185,7 +190,7 @@ def _romberg(f: list, h: float, smooth: bool) -> tuple:
             ratio, before = d[1] / d[2], d[0] / d[1]
             regular = (ratio >= RATIO[0]) & (ratio <= RATIO[1]) & (np.abs(np.log(ratio / before)) <= np.log(STEADY))
         value = np.where(regular, value, R[k][k - 1])
-        err = np.where(regular, err, np.abs(R[k][k - 1] - R[k][k - 2]))
+        err = np.where(regular, DEEP_SAFETY * err, np.abs(R[k][k - 1] - R[k][k - 2]))
     return value, err
 
 
