@@ -31,8 +31,13 @@ RATIO = (2.0, 128.0)
 STEADY = 1.5
 #: Boole's estimate |R[3][3] - R[3][2]| is that of the column before; it is taken times
 #: this for R[3][3]'s own: on sampled quickstart designs at tol 1e-3 (one piece, 9 nodes,
-#: ratios 4.2-4.3) the error was up to 3.3 times the plain estimate.
+#: trapezoid ratios 4.2-4.3) the error was up to 3.3 times the plain estimate.
 DEEP_SAFETY = 4.0
+#: Boole's rule only on segments this many halvings below a whole piece: on a whole
+#: piece of 9 nodes it was still before its asymptotic range (plain estimates 1.4-3.3x
+#: short on 5 of 12 sampled quickstart designs at tol 1e-3; 4x short on none of them
+#: from level 1, and the study's cross-sections as with Simpson's alone).
+MIN_LEVEL = 1
 #: A halved smooth segment's estimate at depth d, divided by 2**(2d + 1) (how a rule of
 #: that order shrinks on half the width) and by this margin, bounds its halves'
 #: estimates from below: the two rules of a segment can cancel by accident (a vertex's
@@ -141,7 +146,7 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
             break
         # a smooth segment first takes the nodes between its own (one more Romberg order),
         # up to MAX_DEPTH; then it, or one where the type changes, is halved
-        deeper = [s for s in refine if depth[s] < deepest and smooth(s)]
+        deeper = [s for s in refine if depth[s] < deepest and smooth(s) and level[s] >= MIN_LEVEL]
         halves = {s: ((*s[:3], 0.5 * (s[2] + s[3])), (*s[:2], 0.5 * (s[2] + s[3]), s[3])) for s in refine
                   if s not in deeper}
         for s in deeper:
