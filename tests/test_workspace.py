@@ -746,8 +746,8 @@ def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
     """Designs the quickstart study samples (numpy seed 7; the 1st, 2nd, 5th and 6th
     with a workspace) at its tol 1e-3: each volume lies within its estimated error of
     the value at tol 1e-8 (Simpson's rule alone, at 9de6cbc: 113-153 cross-sections,
-    estimates ~1e-8).  Boole's plain estimate had been 1.4-3.3 times too small on three
-    of them (one piece of 9 nodes, trapezoid ratios 4.1-4.3)."""
+    estimates ~1e-8).  Boole's rule on a whole piece of 9 nodes (trapezoid ratios
+    4.1-4.3) had estimated 1.4-3.3 times too little on three of them."""
     from pathlib import Path
 
     from cdpr_design.design import StudyConfig
