@@ -34,9 +34,10 @@ STEADY = 1.5
 #: trapezoid ratios 4.2-4.3) the error was up to 3.3 times the plain estimate.
 DEEP_SAFETY = 4.0
 #: Boole's rule only on segments this many halvings below a whole piece: on a whole
-#: piece of 9 nodes it was still before its asymptotic range (plain estimates 1.4-3.3x
-#: short on 5 of 12 sampled quickstart designs at tol 1e-3; 4x short on none of them
-#: from level 1, and the study's cross-sections as with Simpson's alone).
+#: piece of 9 nodes it was still before its asymptotic range (its plain estimate short
+#: of the error on 5 of 12 sampled quickstart designs at tol 1e-3, by up to 6x; on 2 of
+#: them with 4 times it).  From level 1 the study tolerance's cross-sections are those
+#: of Simpson's alone.
 MIN_LEVEL = 1
 #: A halved smooth segment's estimate at depth d, divided by 2**(2d + 1) (how a rule of
 #: that order shrinks on half the width) and by this margin, bounds its halves'
