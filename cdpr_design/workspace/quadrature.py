@@ -19,7 +19,7 @@ MAX_EVALUATIONS = 4000
 #: Richardson correction) before it is halved, when the caller names the cross-sections'
 #: type (``kind``).  On IPAnema 2 at tol 1e-6 that takes 30
 #: cross-sections where Simpson's (depth 2) takes 46, the true error 1e-8 of the volume
-#: against an estimate of 7e-7; depth 4 took as many and its estimate fell below the
+#: against an estimate of 6e-7; depth 4 took as many and its estimate fell below the
 #: true error (Romberg's high orders before their asymptotic range).
 MAX_DEPTH = 3
 #: The range of the ratio of the trapezoid's last two differences in which Romberg's
@@ -56,10 +56,11 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
     ids, -1 the set) of each new node are traced in one batch by ``slicer``, then
     ``integrand(z) -> (q,)`` reads them; its first ``drive`` components (default all) drive the refinement, the
     others (moments) are integrated on the same nodes.  A segment starts with 5 nodes
-    (Simpson's rule at two spacings, Richardson-corrected: :func:`_romberg`); one that
-    needs refining first takes the 4 nodes between them (Boole's rule at two spacings,
-    error estimate ~h^6 where Simpson's is ~h^4), and is halved after that: the nodes
-    are those of halving alone, the estimate sharper where A(z) is smooth.  Without
+    (Simpson's rule at two spacings, Richardson-corrected: :func:`_romberg`); one below
+    a whole piece (``MIN_LEVEL``) that needs refining first takes the 4 nodes between
+    them (Boole's rule at two spacings, error estimate ~h^6 where Simpson's is ~h^4,
+    counted ``DEEP_SAFETY`` times), and is halved after that: the nodes are those of
+    halving alone, the estimate sharper where A(z) is smooth.  Without
     ``kind`` nothing says where the integrand is smooth, and segments stay at Simpson's
     rule (a length-limited WFW volume came out 2 % high with Boole's).  A half's
     estimate is at least what its smooth parent's predicts for it (``FLOOR``).  ``kind(z)``,
