@@ -75,19 +75,15 @@ def _at(stack: np.ndarray, P: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.nd
 
 
 def _solve3(A: np.ndarray, y: np.ndarray) -> np.ndarray | None:
-    """x with A x = y for a 3 x 3 A, by Cramer's rule (no LAPACK); None when singular."""
-    def det(M):
-        return (M[0, 0] * (M[1, 1] * M[2, 2] - M[1, 2] * M[2, 1]) - M[0, 1] * (M[1, 0] * M[2, 2] - M[1, 2] * M[2, 0])
-                + M[0, 2] * (M[1, 0] * M[2, 1] - M[1, 1] * M[2, 0]))
-    d = det(A)
-    if not abs(d) > 1e-300:
-        return None
-    out = np.empty(3)
+    """x with A x = y for a 3 x 3 A, by Cramer's rule on :func:`.poly.det` (no LAPACK);
+    None when singular."""
+    M = np.repeat(A[None], 4, axis=0)
     for c in range(3):
-        M = A.copy()
-        M[:, c] = y
-        out[c] = det(M) / d
-    return out
+        M[c + 1][:, c] = y
+    d = poly.det(M)
+    if not abs(d[0]) > 1e-300:
+        return None
+    return d[1:] / d[0]
 
 
 def _equations(stack: np.ndarray, P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
