@@ -30,6 +30,8 @@ import pytest
 import cdpr_design as cd
 from cdpr_design import Robot, Workspace, evaluate_workspace, rpy, wrench_closure
 from cdpr_design.errors import InputError
+from cdpr_design.workspace.events import loop_type, signature
+from cdpr_design.workspace.records import record
 from cdpr_design.orientations import orientation_set
 
 IDENTITY = (0.0, 0.0, 0.0)
@@ -743,16 +745,23 @@ def test_the_quadrature_takes_boole_s_rule_where_the_area_is_smooth(name):
 
 
 def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
-    """Designs the quickstart study samples (numpy seed 7; the 1st, 2nd, 5th and 6th
+    """Designs the quickstart study samples (numpy seed 7; the 1st, 2nd, 5th, 6th and 7th
     with a workspace) at its tol 1e-3: each volume lies within its estimated error of
     the value at tol 1e-8 (Simpson's rule alone, at 9de6cbc: 113-153 cross-sections,
     estimates ~1e-8).  Boole's rule on a whole piece of 9 nodes (trapezoid ratios
-    4.1-4.3) had estimated 1.4-3.3 times too little on three of them."""
+    4.1-4.3) had estimated 1.4-3.3 times too little on three of them.  The 7th's
+    workspace pinches at z = 1.06035 m: its one loop, four arcs, shrinks almost to a point
+    and grows again with the arcs in reverse order, A(z) a V there.  Its reference is
+    Gauss-Legendre (12 to 32 points agree to 1e-15) on the two sides of the pinch, located
+    by bisecting the arcs' order (no code shared with the quadrature).  When a loop's arcs
+    were compared as a set, the pinch went unseen: off by 1.1e-3 of the volume for an
+    estimate of 4e-4."""
     from pathlib import Path
 
     from cdpr_design.design import StudyConfig
 
-    reference = {0: 57.429893609128435, 1: 89.96182325569455, 4: 54.28503994633283, 5: 53.55864228678812}
+    reference = {0: 57.429893609128435, 1: 89.96182325569455, 4: 54.28503994633283, 5: 53.55864228678812,
+                 6: 29.84848505164}
     space = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "quickstart.toml").design_for_trial(0)
     rng = np.random.default_rng(7)
     found = []
@@ -764,9 +773,15 @@ def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
             continue
         w = evaluate_workspace(robot, rotations, tol=1e-3, margin_samples=0)
         if w.volume > 0:
-            found.append(w)
+            found.append((w, robot, rotations))
     for k, volume in reference.items():
-        assert abs(found[k].volume - volume) <= found[k].volume_error <= 1e-3 * volume, (k, found[k].volume - volume)
+        w = found[k][0]
+        assert abs(w.volume - volume) <= w.volume_error <= 1e-3 * volume, (k, w.volume - volume)
+    _, robot, rotations = found[6]
+    below, above = (record(0, cd.trace_slice(robot, z, rotations[0], prune=True)) for z in (1.0545, 1.0689))
+    assert len(below.loops) == len(above.loops) == 1
+    assert signature(below) != signature(above)  # the arcs' order tells the sides of the pinch apart,
+    assert loop_type(*below.loops[0][1:]) == loop_type(*above.loops[0][1:])  # their set does not
 
 
 def test_a_later_quadrature_round_reuses_the_nodes_of_the_pieces_it_keeps():

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["signature", "topological_type", "loop_type", "resolve", "critical_points", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
+__all__ = ["signature", "topological_type", "loop_type", "loop_cycle", "resolve", "critical_points", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
 
 #: Where a bracket is split (fractions of it), in turn while the tracer fails there.
 SPLITS = (0.5, 0.381966, 0.618034, 0.25, 0.75)
@@ -35,9 +35,11 @@ def signature(rec: SliceRecord) -> tuple:
     """Combinatorial type of a cross-section: per loop, whether a hole and its arcs' 6-sets.
 
     ``()`` when empty.  Between two heights of one type, A(z) is analytic (its corners
-    are intersections of the same curves).
+    are intersections of the same curves, in the same order: a loop that shrinks to a
+    point and grows again with its arcs in reverse order has the same arcs, and A a
+    jump of slope there).
     """
-    return tuple(sorted(loop_type(hole, combos) for _, hole, combos in rec.loops))
+    return tuple(sorted(loop_cycle(hole, combos) for _, hole, combos in rec.loops))
 
 
 def topological_type(rec: SliceRecord) -> tuple:
@@ -46,19 +48,32 @@ def topological_type(rec: SliceRecord) -> tuple:
     Where it changes (loops appear, vanish, merge or split, a hole opens), A(z) has
     square-root points or jumps of slope: the quadrature does not integrate across.
     A change of arcs alone (a curve cuts a corner, an arc shrinks away) cuts or adds a
-    region of area O(dz²): A keeps its slope and only A'' jumps, which the quadrature
-    integrates across with an error estimate that does not assume smoothness
-    (:func:`~.quadrature.simpson`'s ``kind``).
+    region of area O(dz²): A keeps its slope and only A'' jumps; where a loop pinches
+    (shrinks almost to a point and grows again, its arcs in reverse order) A' jumps.
+    The quadrature integrates across both with an error estimate that does not assume
+    smoothness (:func:`~.quadrature.simpson`'s ``kind``, from :func:`signature`).
     """
     return tuple(sorted(hole for _, hole, _ in rec.loops))
 
 
-def loop_type(hole: bool, combos) -> tuple:
-    """(hole, sorted 6-sets of the loop's arcs) from its points' arc labels."""
+def _runs(combos) -> list:
+    """The loop's arcs' 6-sets in travel order, from its points' arc labels."""
     runs = [c for k, c in enumerate(combos) if k == 0 or c != combos[k - 1]]
     if len(runs) > 1 and runs[0] == runs[-1]:
         runs.pop()
-    return bool(hole), tuple(sorted(runs))
+    return runs
+
+
+def loop_type(hole: bool, combos) -> tuple:
+    """(hole, sorted 6-sets of the loop's arcs) from its points' arc labels."""
+    return bool(hole), tuple(sorted(_runs(combos)))
+
+
+def loop_cycle(hole: bool, combos) -> tuple:
+    """(hole, the loop's arcs' 6-sets in travel order from the least rotation): what
+    :func:`loop_type` tells, and the order of the arcs around the loop."""
+    runs = _runs(combos)
+    return bool(hole), min((tuple(runs[k:] + runs[:k]) for k in range(len(runs))), default=())
 
 
 def resolve(known: dict, brackets: list, probe, dz: float, jump: float, events=None) -> bool:
