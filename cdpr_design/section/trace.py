@@ -7,6 +7,7 @@ and area (:mod:`.loops`).
 
 from __future__ import annotations
 
+import itertools
 import logging
 import time
 from dataclasses import dataclass
@@ -288,8 +289,11 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
     if prune:
         def arrange_kept(keep):  # the components of the kept curves, and the bounds
             found: list[Component] = []
-            for c in (c for c, k in zip(curves, keep) if k):
-                components(c.sets, c.C[None], np.zeros(1, dtype=bool), c.orientations[0], found)
+            kept = [c for c, k in zip(curves, keep) if k]
+            for j, group in itertools.groupby(kept, key=lambda c: c.orientations[0]):  # one stack per orientation
+                group = list(group)
+                components([c.sets[0] for c in group], np.stack([c.C for c in group]),
+                           np.zeros(len(group), dtype=bool), j, found)
             return arrange(found + bound_comps)
 
         candidates = curves + bound_comps
