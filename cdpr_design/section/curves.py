@@ -104,16 +104,14 @@ def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame):
     p = frame.to_world3(nodes)  # (k, 3)
     X = (p - mn.centre) / mn.scale
     vals = mn.in_plane(G, X[:, 0], X[:, 1]).T  # (nS, k)
-    _, hadamard = set_values(robot, rotation, p, mn.scale, mn.sets, mn.references, mn.reference_index)  # (nS, k)
+    _, hadamard = set_values(robot, rotation, p, mn.scale, mn.sets, mn.references, mn.reference_index,
+                             values=False)  # (nS, k)
     zero = zero | np.all(np.abs(vals) <= ZERO_CURVE_TOL * hadamard, axis=1)
     C, residual = poly.interpolate_tensor(vals.reshape(len(vals), 4, 4), 2)
-    out = np.zeros_like(C)
-    sign = np.zeros(len(C))
-    for i in np.flatnonzero(~zero):
-        flat = C[i].ravel()
-        lead = flat[np.argmax(np.abs(flat))]
-        out[i] = C[i] / lead
-        sign[i] = np.sign(lead) * face_sign[i]
+    flat = C.reshape(len(C), -1)
+    lead = np.where(zero, 1.0, flat[np.arange(len(C)), np.argmax(np.abs(flat), axis=1)])  # each curve's largest coefficient
+    out = np.where(zero[:, None, None], 0.0, C / lead[:, None, None])
+    sign = np.where(zero, 0.0, np.sign(lead) * face_sign)
     residual = np.maximum(residual, mn.residual)
     return mn.sets, out, zero, residual, sign
 

@@ -87,16 +87,17 @@ def _references(robot, rotation: np.ndarray, sets: list) -> tuple[np.ndarray, np
 
 
 def set_values(robot, rotation: np.ndarray, positions: np.ndarray, scale: float, sets: list,
-               refs: np.ndarray, index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+               refs: np.ndarray, index: np.ndarray, values: bool = True) -> tuple[np.ndarray | None, np.ndarray]:
     """f_S (scaled columns, each set about its own moment reference) and its Hadamard bound
-    at world positions: two arrays (nS, n)."""
+    at world positions: two arrays (nS, n); the first None unless ``values``."""
     S = np.array(sets)
-    dets = np.zeros((len(sets), len(positions)))
-    hadamard = np.zeros_like(dets)
+    hadamard = np.zeros((len(sets), len(positions)))
+    dets = np.zeros_like(hadamard) if values else None
     for k in np.unique(index):
         sel = np.flatnonzero(index == k)
         cols = _columns(robot, rotation, positions, scale, refs[k])
-        dets[sel] = poly.det(np.swapaxes(cols[:, S[sel], :], -1, -2)).T
+        if values:
+            dets[sel] = poly.det(np.swapaxes(cols[:, S[sel], :], -1, -2)).T
         hadamard[sel] = np.prod(np.linalg.norm(cols, axis=2)[:, S[sel]], axis=2).T
     return dets, hadamard
 
