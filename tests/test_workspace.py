@@ -744,6 +744,38 @@ def test_the_quadrature_takes_boole_s_rule_where_the_area_is_smooth(name):
         assert len(nodes) <= most, (tol, len(nodes))
 
 
+@pytest.mark.xfail(strict=True, reason="open (README, Known limits): across a change of arcs two Simpson "
+                   "values can agree by accident; the true error reaches 7x (A'' jump), 1.7x (A' jump) and "
+                   "14x (lens) the estimate at a few of the heights")
+@pytest.mark.parametrize("name", ["curvature jump", "slope jump", "lens"])
+def test_the_estimate_across_a_change_of_arcs_bounds_the_error_wherever_it_lies(name):
+    """Across a change of arcs A(z) is not smooth: A'' jumps (a curve cuts a corner), A'
+    jumps (a loop shrinks to a point and grows again with its arcs in reverse order), or
+    a lens ~d^1.5 opens (a curve crosses an arc it touched).  With the change at any of
+    97 heights of a piece, at tol 1e-3 and 1e-5, the estimate should bound the true
+    error.  It does not: two Simpson values that agree by accident end the refinement
+    (with the change at z = 0.358 the curvature jump is off by 9.2e-4 for an estimate of
+    1.3e-4).  Flooring a half's estimate by its parent's / 8 passes all three, at twice
+    the cross-sections on sampled overnight and 9-cable designs (README, Known limits)."""
+    from cdpr_design.workspace import quadrature
+
+    area, exact = {
+        "curvature jump": (lambda z, c: 1 + z + 3 * max(z - c, 0.0) ** 2, lambda c: 1.5 + (1 - c) ** 3),
+        "slope jump": (lambda z, c: 0.2 + abs(z - c), lambda c: 0.2 + (c * c + (1 - c) ** 2) / 2),
+        "lens": (lambda z, c: 1 + 2 * max(z - c, 0.0) ** 1.5, lambda c: 1 + 0.8 * (1 - c) ** 2.5),
+    }[name]
+
+    class Nothing:
+        def get(self, tasks):
+            return []
+
+    for c in np.linspace(0.013, 0.987, 97):
+        for tol in (1e-3, 1e-5):
+            total, err, _ = quadrature.simpson(Nothing(), [0], [(0.0, 1.0)], tol, lambda z: np.array([area(z, c)]),
+                                               kind=lambda z: z > c)  # the arcs change at c
+            assert abs(total[0] - exact(c)) <= err[0] <= tol * exact(c), (c, tol, total[0] - exact(c), err[0])
+
+
 def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
     """Designs the quickstart study samples (numpy seed 7; the 1st, 2nd, 5th, 6th and 7th
     with a workspace) at its tol 1e-3: each volume lies within its estimated error of
