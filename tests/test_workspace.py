@@ -776,6 +776,22 @@ def test_the_estimate_across_a_change_of_arcs_bounds_the_error_wherever_it_lies(
             assert abs(total[0] - exact(c)) <= err[0] <= tol * exact(c), (c, tol, total[0] - exact(c), err[0])
 
 
+def test_a_loop_s_type_is_its_arcs_around_it_from_any_start_not_their_reverse():
+    """The points' arc labels of one loop, read from another start, give the same cycle;
+    the same arcs in reverse order (a loop that pinched) give another, and their set
+    (``loop_type``) is the same; a hole is not the outer loop of the same arcs."""
+    from cdpr_design.workspace.events import loop_cycle
+
+    labels = ["P", "P", "Q", "Q", "R", "S", "S", "P"]  # the loop closes on P: arcs P, Q, R, S
+    turned = labels[3:] + labels[:3]
+    reverse = ["P", "S", "S", "R", "Q", "Q", "P"]
+    assert loop_cycle(False, labels) == loop_cycle(False, turned) == (False, ("P", "Q", "R", "S"))
+    assert loop_cycle(False, reverse) == (False, ("P", "S", "R", "Q")) != loop_cycle(False, labels)
+    assert loop_type(False, reverse) == loop_type(False, labels)
+    assert loop_cycle(True, labels) != loop_cycle(False, labels)
+    assert loop_cycle(False, ["P", "P"]) == (False, ("P",))
+
+
 def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
     """Designs the quickstart study samples (numpy seed 7; the 1st, 2nd, 5th, 6th and 7th
     with a workspace) at its tol 1e-3: each volume lies within its estimated error of
