@@ -30,7 +30,7 @@ import pytest
 import cdpr_design as cd
 from cdpr_design import Robot, Workspace, evaluate_workspace, rpy, wrench_closure
 from cdpr_design.errors import InputError
-from cdpr_design.workspace.events import loop_type, signature
+from cdpr_design.workspace.events import loop_cycle, loop_type, signature
 from cdpr_design.workspace.records import record
 from cdpr_design.orientations import orientation_set
 
@@ -784,8 +784,6 @@ def test_a_loop_s_type_is_its_arcs_around_it_from_any_start_not_their_reverse():
     """The points' arc labels of one loop, read from another start, give the same cycle;
     the same arcs in reverse order (a loop that pinched) give another, and their set
     (``loop_type``) is the same; a hole is not the outer loop of the same arcs."""
-    from cdpr_design.workspace.events import loop_cycle
-
     labels = ["P", "P", "Q", "Q", "R", "S", "S", "P"]  # the loop closes on P: arcs P, Q, R, S
     turned = labels[3:] + labels[:3]
     reverse = ["P", "S", "S", "R", "Q", "Q", "P"]
