@@ -250,3 +250,31 @@ def test_next_to_a_post_the_cover_does_not_arrange_hundreds_of_curves(caplog):
     assert s.dangling == 0
     assert "kept as traced" in caplog.text and "fallback" not in caplog.text
     assert len(s.arrangement.curves) <= 2 * 160 + 4  # the kept curves (factored) and the bounds
+
+
+@pytest.mark.parametrize("z, near, area", [(3.986697217732, 3.991016868263994, 0.017452978266330195),
+                                           (2.005237640306, 2.01972783181734, 11.077085443764789)])
+def test_an_island_beyond_the_first_arrangement_s_box_is_traced(z, near, area):
+    """Candidate curves are arranged first in a box about the points the lines found
+    inside (``trace._sub_bounds``).  The first 12-cable design drawn in the cable-count
+    study's space has an island between every line, 6 m (at 3.9867 m, 9.1e-4 m^2) and
+    2 m (at 2.0052 m, 2.0e-6 m^2) from its main piece.  From the hint the evaluator gave
+    (the boundary curves of the height ``near``, where the island is not), the cover
+    finds the island but no new curve, and its lines' inside points lie beyond the box:
+    the curves are arranged again in a box that holds them.  Before that the island was
+    lost (and the evaluator's volume at tol 1e-3 took 154 cross-sections instead of
+    139).  Against the area of the exhaustive arrangement (``area``, 924 curves, ~5
+    minutes each, not repeated here) and the numeric point test on a grid zoomed onto
+    each piece."""
+    from cdpr_design.section import trace_slice
+
+    robot = sampled_design(12, 1)
+    s = trace_slice(robot, z, prune=True, hint=trace_slice(robot, near, prune=True).boundary_curves)
+    assert s.dangling == 0 and len(s.loops) == 2 and not any(lp.hole for lp in s.loops)
+    assert s.area == pytest.approx(area, rel=1e-10)
+    for lp in s.loops:
+        lo, hi = lp.points.min(axis=0), lp.points.max(axis=0)
+        pad = 0.05 * float(np.max(hi - lo))
+        area, error = robustness.reference_area(robot, z, np.eye(3), (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad),
+                                                n=400)
+        assert abs(lp.area - area) <= error

@@ -85,6 +85,10 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     add, the result goes to ``fallback`` while there are at most ``COVER_CURVES`` curves,
     and is kept as traced (logged) beyond, unless ``unsettled_fallback`` (a fallback
     that stays cheap with many curves: an orientation set's own boundaries).
+    ``arrange(keep, inside)`` arranges the kept curves, ``inside`` the points found
+    inside so far (local (k, 2)) or None, and returns (components, sweep, traces, loops,
+    dangling, the :class:`~.arrangement.Box` it arranged in): while points found inside
+    lie beyond that box (a piece found by the cover), the round is not the last.
     """
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
@@ -97,10 +101,10 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     reach = 0
     checks = _Checked()  # what earlier rounds checked: the same answers again
     for _ in range(PRUNE_ROUNDS):
-        result = arrange(keep)
+        inside = [np.concatenate(inside)] if inside else []
+        result = arrange(keep, inside[0] if inside else None)
         traces, dangling = result[2], result[4]
         more = keep
-        inside = [np.concatenate(inside)] if inside else []
         pts = np.concatenate([t.points for t in traces] + inside + [np.zeros((0, 2))])
         if len(pts):
             lo, hi = pts.min(axis=0), pts.max(axis=0)
@@ -145,17 +149,24 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 more, reach = _grow(more, keep, wrong, comps, inside_box, reach, cap=COVER_CURVES)
                 if np.array_equal(more, keep) and (len(comps) <= COVER_CURVES or unsettled_fallback):
                     break  # the cover disagrees, no candidate is left to add: every curve, while few
-                if np.array_equal(more, keep):
+                if np.array_equal(more, keep) and not _beyond(result, inside):
                     log.info("trace_slice: the loops leave out %d places of the point test that no candidate "
                              "settles (z=%g); kept as traced", len(wrong), z)
                     return result
-        if np.array_equal(more, keep):
+        if np.array_equal(more, keep) and not _beyond(result, inside):
             if not dangling:
                 return result
             break  # no candidate to add, and a loop stays open
         keep = more
     log.info("trace_slice: candidate curves did not settle (z=%g); fallback arrangement", z)
     return fallback(keep) if fallback is not None else arrange(np.ones(len(comps), dtype=bool))
+
+
+def _beyond(result, inside) -> bool:
+    """Whether points found inside lie outside the box the result was arranged in
+    (``result[5]``): arranged again, in a box that holds them."""
+    pts = np.concatenate(inside) if inside else np.zeros((0, 2))
+    return bool(len(pts)) and not result[5](pts, 1e-12).all()
 
 
 def is_small(loops, corners) -> bool:

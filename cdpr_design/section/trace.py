@@ -52,6 +52,12 @@ OWN_PAD = 0.02
 #: 5.6 m long cuts off its last 5 %, tests/test_trace.py).  An own box is never made
 #: thinner.
 MIN_ASPECT = 0.05
+#: Candidate curves are arranged first in the box about the points the candidate lines
+#: found inside, padded by this fraction of its size and this many local units (the
+#: bounds' half-size is 1): its arcs' intersections outside it are not swept.  When the
+#: traced loops reach one of its sides that is not a side of the bounds, the curves are
+#: arranged in the whole bounds.  Not when it is more than this fraction of the bounds.
+SUB_PAD, SUB_MARGIN, SUB_AREA = 0.1, 0.05, 0.8
 
 
 @dataclass(frozen=True)
@@ -266,14 +272,14 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
     residual = np.concatenate([f[3] for f in fits])
     bound_comps, corners, corners_w = _bound_components(frame, bounds)
     n_components = len(curves)
-    urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     inside_box = Box(corners)
 
     # the point test of every orientation, ANDed: inside the set's cross-section
     classify = PointTest(np.stack([f[1] for f in fits]), np.stack([f[4] for f in fits]), robot.m)
 
-    def arrange(cs):
+    def arrange(cs, corners=corners, inside_box=inside_box):  # in the box of these corners
         ds = list(poly.degrees_in_v(np.array([c.C for c in cs]), 1e-12))
+        urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
         points, owners, critical, strict = special_points(cs, ds, urange, inside_box)
         sw = sweep(cs, ds, points, owners, critical, corners[:, 0], inside_box, classify, strict)
         traces = follow_runs(boundary_runs(sw), cs, ds)
@@ -284,16 +290,23 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
                               f"rpy {rpys[0] if len(rpys) == 1 else rpys} deg, z = {z!r} m")
         loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab, sw.point_owners))
         polish_vertices(loops_local, cs)
-        return cs, sw, traces, loops_local, dangling
+        return cs, sw, traces, loops_local, dangling, inside_box
 
     if prune:
-        def arrange_kept(keep):  # the components of the kept curves, and the bounds
+        def arrange_kept(keep, inside=None):  # the components of the kept curves, and the bounds
             found: list[Component] = []
             kept = [c for c, k in zip(curves, keep) if k]
             for j, group in itertools.groupby(kept, key=lambda c: c.orientations[0]):  # one stack per orientation
                 group = list(group)
                 components([c.sets[0] for c in group], np.stack([c.C for c in group]),
                            np.zeros(len(group), dtype=bool), j, found)
+            sub = _sub_bounds(frame, bounds, inside)
+            if sub is not None:  # first in the box about the points found inside
+                sub_comps, sub_corners, _ = _bound_components(frame, sub)
+                result = arrange(found + sub_comps, sub_corners, Box(sub_corners))
+                cut = [sub[2] > bounds[2], sub[1] < bounds[1], sub[3] < bounds[3], sub[0] > bounds[0]]
+                if not any(cut[t.comp - len(found)] for t in result[2] if t.comp >= len(found)):
+                    return result
             return arrange(found + bound_comps)
 
         candidates = curves + bound_comps
@@ -315,9 +328,9 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
                                                [False] * len(bound_comps))
         result = candidate_arrangement(candidates, degrees, corners, inside_box, classify, arrange_kept, z, fallback,
                                        owners, first, unsettled_fallback=len(Rs) > 1)
-        cs, sw, traces, loops_local, dangling = result
+        cs, sw, traces, loops_local, dangling, _ = result
     else:
-        cs, sw, traces, loops_local, dangling = arrange(curves + bound_comps)
+        cs, sw, traces, loops_local, dangling, _ = arrange(curves + bound_comps)
     comps, points = cs, sw.points
     if dangling:
         log.warning("trace_slice: %d boundary pieces did not close into loops (z=%g)", dangling, z)
@@ -350,6 +363,22 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
     )
     return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
                  arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
+
+
+def _sub_bounds(frame: SliceFrame, bounds, inside) -> tuple | None:
+    """World bounds about the points found inside (local (k, 2)), padded by ``SUB_PAD`` of
+    their extent and ``SUB_MARGIN`` local units, within ``bounds``; None (arrange in the
+    whole bounds) without points or when that box is not much smaller."""
+    if inside is None or not len(inside):
+        return None
+    pts = frame.to_world(inside)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    pad = SUB_PAD * (hi - lo) + SUB_MARGIN * frame.scale
+    sub = (max(bounds[0], lo[0] - pad[0]), min(bounds[1], hi[0] + pad[0]),
+           max(bounds[2], lo[1] - pad[1]), min(bounds[3], hi[1] + pad[1]))
+    if (sub[1] - sub[0]) * (sub[3] - sub[2]) > SUB_AREA * (bounds[1] - bounds[0]) * (bounds[3] - bounds[2]):
+        return None
+    return sub
 
 
 def _turned(fit, delta: float) -> tuple:
