@@ -158,11 +158,10 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int 
     while len(q):
         diag = np.sqrt(2) * h
         q = q[box(q, diag)]
-        band = beside(q, 2 * diag)
-        far = (h > near) | ~band  # nearer, the tracer's own checks apply
-        q, band = q[far], band[far]
+        if h <= near:  # squares about the traced boundary: the tracer's own checks apply
+            q = q[~beside(q, 2 * diag)]
         if spent + len(q) > budget or h < FINEST:
-            unresolved = int(np.count_nonzero(~band))
+            unresolved = int(np.count_nonzero(~beside(q, 2 * diag))) if h > near else len(q)
             break
         spent += len(q)
         inside, r = certified_radius(test, q, reach, extent)
