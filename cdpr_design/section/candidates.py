@@ -142,6 +142,8 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 wrong = wrong[np.unique(np.round(wrong / COVER_SPACING), axis=0, return_index=True)[1]]
                 more = more | prune_components(comps, degrees, wrong[:, 0], inside_box, classify, v=wrong[:, 1],
                                                inside_points=inside, owners=owners)
+                if np.array_equal(more, keep) and _beyond(result, inside):
+                    continue  # a piece beyond the box arranged: the kept curves, in a box that holds it
                 # a piece whose ends are cut by curves those lines do not cross (a sliver):
                 # every curve crossing growing windows about the places, while they are few
                 # (next to a post, a 1e-3 window holds hundreds: their arrangement once
