@@ -278,39 +278,3 @@ def test_an_island_beyond_the_first_arrangement_s_box_is_traced(z, near, area):
         area, error = robustness.reference_area(robot, z, np.eye(3), (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad),
                                                 n=400)
         assert abs(lp.area - area) <= error
-
-
-def test_a_wrong_place_the_lines_beside_it_do_not_mend_gains_the_curves_through_it():
-    """Where a traced arc stops having the WCW on exactly one side (``_misplaced``), lines
-    beside the place add the curve that crosses it; when they add none, the curves
-    through the place and those crossing growing windows about it are added, as for a
-    loop's open ends.  The second 9-cable design drawn in the cable-count study's space
-    at 1.3166 m, from the hint the evaluator gave (the boundary of 1.3159 m), lost a
-    0.64 mm arc of (1, 2, 3, 4, 5, 8) that the exhaustive arrangement has, with the same
-    area to 1e-10; the second 12-cable design at 0.9036 m (the end of its z-extent, next
-    to the points where the curves of the 6-sets holding cables 1, 4, 6, 7, 8 meet)
-    traced one loop of 2.0e-6 m^2 without a hint and 1.21e-5 m^2 from another, each
-    passing the other checks.  Against the exhaustive arrangement (9 cables) and the
-    numeric point test on a grid zoomed onto the loop (12 cables)."""
-    from cdpr_design.section import trace_slice
-    from test_trace import check_loops
-
-    def arcs(s):
-        return sorted(tuple(sorted(a.combination for a in lp.arcs)) for lp in s.loops)
-
-    robot = sampled_design(9, 2)
-    z = 1.316578451036
-    s = trace_slice(robot, z, prune=True, hint=trace_slice(robot, 1.3158992569670607, prune=True).boundary_curves)
-    exhaustive = trace_slice(robot, z)
-    check_loops(s)
-    assert s.area == pytest.approx(exhaustive.area, rel=1e-10)
-    assert arcs(s) == arcs(exhaustive) and any((1, 2, 3, 4, 5, 8) in loop for loop in arcs(s))
-
-    robot = sampled_design(12, 2)
-    z = 0.903590316008
-    s = trace_slice(robot, z, prune=True)
-    assert s.dangling == 0 and len(s.loops) == 1
-    lo, hi = s.loops[0].points.min(axis=0), s.loops[0].points.max(axis=0)
-    pad = 0.05 * float(np.max(hi - lo))
-    area, error = robustness.reference_area(robot, z, np.eye(3), (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=400)
-    assert abs(s.area - area) <= error

@@ -105,7 +105,6 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
         result = arrange(keep, inside[0] if inside else None)
         traces, dangling = result[2], result[4]
         more = keep
-        near = np.zeros((0, 2))  # the vertices and arcs the checks found wrong
         pts = np.concatenate([t.points for t in traces] + inside + [np.zeros((0, 2))])
         if len(pts):
             lo, hi = pts.min(axis=0), pts.max(axis=0)
@@ -132,10 +131,6 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             # then every curve that crosses a growing window about them: the missed arc
             # can start at a vertex the open end does not sit on
             more, reach = _grow(more, keep, ends, comps, inside_box, reach)
-        elif np.array_equal(more, keep) and len(near):  # the lines beside wrong places add nothing:
-            # every curve through them, then those crossing growing windows, while few
-            more = more | _through(near, comps)
-            more, reach = _grow(more, keep, near, comps, inside_box, reach, cap=COVER_CURVES)
         if cover and np.array_equal(more, keep) and not dangling:
             # settled: where the point test and the loops disagree, a piece lies between
             # every line so far (the ends of the z-extent, an island beside a large
