@@ -176,6 +176,8 @@ def _vertical_score(C: np.ndarray, degrees: np.ndarray) -> float:
 
 
 def _bound_components(frame: SliceFrame, bounds) -> tuple[list, np.ndarray, np.ndarray]:
+    """The lines of the sides of ``bounds`` (bottom, right, top, left: counter-clockwise)
+    as components, and the corners (local, world)."""
     xmin, xmax, ymin, ymax = bounds
     corners_w = np.array([[xmin, ymin], [xmax, ymin], [xmax, ymax], [xmin, ymax]])
     corners = frame.to_local(corners_w)
@@ -306,7 +308,7 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
             if sub is not None:  # first in the box about the points found inside
                 sub_comps, sub_corners, _ = _bound_components(frame, sub)
                 result = arrange(found + sub_comps, sub_corners, Box(sub_corners))
-                cut = [sub[2] > bounds[2], sub[1] < bounds[1], sub[3] < bounds[3], sub[0] > bounds[0]]
+                cut = _inner_sides(sub, bounds)
                 if not any(cut[t.comp - len(found)] for t in result[2] if t.comp >= len(found)):
                     return result
             return arrange(found + bound_comps)
@@ -365,6 +367,12 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
     )
     return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
                  arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
+
+
+def _inner_sides(sub, bounds) -> list:
+    """Which sides of ``sub`` (within ``bounds``), in :func:`_bound_components`' order,
+    are not sides of ``bounds``."""
+    return [sub[2] > bounds[2], sub[1] < bounds[1], sub[3] < bounds[3], sub[0] > bounds[0]]
 
 
 def _sub_bounds(frame: SliceFrame, bounds, inside) -> tuple | None:
