@@ -27,19 +27,17 @@ CASES = robustness.cases(200, seed=23)
 #: difference).  All lie within ~1e-6 m of a flat face or at the 1e-9 ends of a z-extent
 #: next to one, where families of nearly coincident curves make sub-millimetre corner
 #: arcs whose presence depends on the arrangement's rounding (README, known limits):
-#: the areas differ by 1e-11 .. 5e-8, not by a missed arc of the cross-section.
+#: the areas differ by 1e-11 .. 3e-9, not by a missed arc of the cross-section.  (Four
+#: more, up to 5e-8, were vertices joined across a gap by ``loops._balance``: mended,
+#: see test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends.)
 KNOWN = {
     ("IPAnema", 1.862645149230957e-09): 2e-09,
-    ("EndlessZ-PaperIAK2013", 2.4999999999999998e-06): 1e-11,
     ("Example spatial basic_8_cables", 0.9499999995054678): 5e-10,
     ("quickstart design 3", 2.946016013753194): 7e-11,
     ("MACARM", 2.3149999977099998): 3e-09,
     ("IPAnema 1", 3.862645149230957e-09): 2e-09,
-    ("EndlessZ-PaperIAK2013", 2.489029617327704): 9e-10,
     ("IPAnema 2 IROS_CASPR_2016", 0.25000000255648047): 1e-11,
-    ("EndlessZ-PaperIAK2013", 2.5e-09): 3e-10,
     ("Example spatial basic_8_cables", 0.949999999): 1e-09,
-    ("IPAnema 2 IROS_CASPR_2016", 4.749999): 5e-08,
     # 4e-10 m below the face at 4.75 m: two arrivals and two departures of one vertex,
     # split by rounding, are joined again (loops._balance); at the joined vertex the
     # nearly coincident arcs leave in directions the clockwise rule cannot tell apart
@@ -278,3 +276,32 @@ def test_an_island_beyond_the_first_arrangement_s_box_is_traced(z, near, area):
         area, error = robustness.reference_area(robot, z, np.eye(3), (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad),
                                                 n=400)
         assert abs(lp.area - area) <= error
+
+
+@pytest.mark.parametrize("m, k, z, area, arcs", [(12, 2, 0.903590316008, 1.2112649460920953e-05, 12),
+                                                 (11, 1, 4.09022582719, 3.3051010926822444e-06, 7)])
+def test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends(m, k, z, area, arcs):
+    """Near the end of a z-extent, arranging too few curves can leave a loop open by a
+    missing arc, and the vertex clustering (``loops._balance``, which joins ends up to
+    ``BALANCE_TOL`` apart on a slab boundary where rounding keeps them from their special
+    point) closed it across the gap: a vertex that is no intersection of its two arcs'
+    curves (the polish leaves it), so the loop passed every check.  The second 12-cable
+    design drawn in the cable-count study's space at 0.9036 m traced one loop of 4 arcs
+    and 2.0e-6 m^2, joined across 1.8 mm; the first 11-cable design at 4.0902 m 2 arcs and
+    6.0e-7 m^2.  Such joins are now open ends: the curves through them, then those crossing
+    growing windows about them, are added.  Against the exhaustive arrangement (``area``
+    and its arc count; 924 curves in 1132 s and 462 in 73 s, run once, not repeated here)
+    and the numeric point test on a grid zoomed onto the loop."""
+    from cdpr_design.section import trace_slice
+    from test_trace import check_loops
+
+    robot = sampled_design(m, k)
+    s = trace_slice(robot, z, prune=True)
+    check_loops(s)  # consecutive arcs meet
+    assert len(s.loops) == 1 and len(s.loops[0].arcs) == arcs
+    assert s.area == pytest.approx(area, rel=1e-9)
+    lo, hi = s.loops[0].points.min(axis=0), s.loops[0].points.max(axis=0)
+    pad = 0.05 * float(np.max(hi - lo))
+    grid, error = robustness.reference_area(robot, z, np.eye(3), (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad),
+                                            n=400)
+    assert abs(s.area - grid) <= error

@@ -125,8 +125,8 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 more = more | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
                                                u_window=windows[0], v_window=windows[1], inside_points=inside,
                                                owners=owners)
-        if np.array_equal(more, keep) and dangling:  # a loop stays open: the curves through its open ends
-            ends = _open_ends(result[3])
+        ends = _open_ends(result[3]) if np.array_equal(more, keep) else np.zeros((0, 2))
+        if len(ends):  # a loop stays open, or a vertex is no intersection: the curves through its ends
             more = more | _through(ends, comps)
             # then every curve that crosses a growing window about them: the missed arc
             # can start at a vertex the open end does not sit on
@@ -227,9 +227,17 @@ THROUGH_TOL = 1e-6
 
 
 def _open_ends(loops) -> np.ndarray:
-    """Where the loops that did not close stop and start (local (k, 2))."""
-    ends = [np.array([lp.traces[-1].points[-1], lp.traces[0].points[0]]) for lp in loops
-            if np.hypot(*(lp.traces[-1].points[-1] - lp.traces[0].points[0])) > RESOLUTION]
+    """Where consecutive traces of a loop do not meet (local (k, 2), both sides of each gap):
+    a loop that did not close, and a vertex that is no intersection of its two arcs' curves
+    (polished onto it, the two ends coincide): ``.loops._balance`` joins ends up to
+    ``BALANCE_TOL`` apart on a slab boundary, where rounding keeps them from their special
+    point, and with too few curves, where the arc between them is missing."""
+    ends = []
+    for lp in loops:
+        last = np.array([t.points[-1] for t in lp.traces])
+        first = np.array([t.points[0] for t in lp.traces[1:] + lp.traces[:1]])
+        gap = np.hypot(*(last - first).T) > RESOLUTION
+        ends += [last[gap], first[gap]]
     return np.concatenate(ends) if ends else np.zeros((0, 2))
 
 
