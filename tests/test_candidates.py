@@ -299,7 +299,7 @@ def test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends(m, k, z,
     s = trace_slice(robot, z, prune=True)
     check_loops(s)  # consecutive arcs meet
     assert len(s.loops) == 1 and len(s.loops[0].arcs) == arcs
-    assert s.area == pytest.approx(area, rel=1e-9)
+    assert s.area == pytest.approx(area, rel=1e-10)
     lo, hi = s.loops[0].points.min(axis=0), s.loops[0].points.max(axis=0)
     pad = 0.05 * float(np.max(hi - lo))
     grid, error = robustness.reference_area(robot, z, np.eye(3), (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad),

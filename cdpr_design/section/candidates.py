@@ -66,8 +66,9 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     traced vertex where the cross-section is not one sector (a missed short arc cuts the
     corner: :func:`_plain_vertices`) and beside the points where a traced arc stops
     having the WCW on exactly one side (a missed curve crosses it there:
-    :func:`_misplaced`); when a loop stays open and the lines add nothing, every curve
-    through its open ends (the missing arc starts there: :func:`_through`), then every
+    :func:`_misplaced`); when a loop stays open, or two of its traces meet across a gap
+    (:func:`_open_ends`), and the lines add nothing, every curve through those ends (the
+    missing arc starts there: :func:`_through`), then every
     curve crossing windows of growing size about them (``NEAR_RADII``: next to a post a
     hundred curves meet, and the missing arc may start a little away: :func:`_crossing`).
     When the cross-section settles, the cover of the box (:func:`.cover.disagreements`)
@@ -228,10 +229,10 @@ THROUGH_TOL = 1e-6
 
 def _open_ends(loops) -> np.ndarray:
     """Where consecutive traces of a loop do not meet (local (k, 2), both sides of each gap):
-    a loop that did not close, and a vertex that is no intersection of its two arcs' curves
-    (polished onto it, the two ends coincide): ``.loops._balance`` joins ends up to
-    ``BALANCE_TOL`` apart on a slab boundary, where rounding keeps them from their special
-    point, and with too few curves, where the arc between them is missing."""
+    a loop that did not close, and a vertex that is no intersection of its two arcs'
+    curves (the polish moves the ends of one that is onto it).  ``.loops._balance`` joins
+    ends up to ``BALANCE_TOL`` apart on a slab boundary, for rounding's sake; with too few
+    curves it also closes a loop whose missing arc would run between them."""
     ends = []
     for lp in loops:
         last = np.array([t.points[-1] for t in lp.traces])
