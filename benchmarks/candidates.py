@@ -43,15 +43,25 @@ import robustness  # noqa: E402
 SHORT = 1e-3
 
 
-def _arcs(s, scale):
-    """(kind, {(orientation, 6-set)}, points) of the arcs longer than SHORT * scale."""
-    out = []
+def summary(s, max_points: int | None = None) -> dict:
+    """What :func:`differences` compares of a cross-section, JSON-ready: area [m^2],
+    unclosed pieces, the loops' holes, the bounds' size [m] and the arcs longer than SHORT
+    of it (kind, [orientation, 6-set] pairs, polyline [m]; for a recorded reference,
+    thinned to about ``max_points`` of its points, which lie on the exact arc, rounded to
+    1e-9 m)."""
+    scale = max(s.bounds[1] - s.bounds[0], s.bounds[3] - s.bounds[2])
+    arcs = []
     for lp in s.loops:
         for a in lp.arcs:
             if np.sum(np.hypot(*np.diff(a.points, axis=0).T)) >= SHORT * scale:
-                sets = set(zip(a.orientations or (0,) * len(a.combinations), a.combinations))
-                out.append((a.kind, sets, a.points))
-    return out
+                pts = a.points
+                if max_points is not None and len(pts) > max_points:
+                    pts = np.round(pts[np.unique(np.linspace(0, len(pts) - 1, max_points).round().astype(int))], 9)
+                sets = sorted([int(o), [int(i) for i in c]]
+                              for o, c in zip(a.orientations or (0,) * len(a.combinations), a.combinations))
+                arcs.append(dict(kind=a.kind, sets=sets, points=np.asarray(pts, dtype=float).tolist()))
+    return dict(area=float(s.area), dangling=int(s.dangling), holes=sorted(bool(lp.hole) for lp in s.loops),
+                scale=float(scale), arcs=arcs)
 
 
 def _distance(p, polyline) -> float:
@@ -65,18 +75,20 @@ def _distance(p, polyline) -> float:
 def differences(pruned, full) -> list[str]:
     """Where the pruned cross-section differs from the exhaustive one (empty: the same):
     the area (1e-10 relative), closure, the loops (count, holes) and their arcs longer
-    than SHORT of the bounds (kind, a shared 6-set, the middle within SHORT of the other arc)."""
+    than SHORT of the bounds (kind, a shared 6-set, the middle within SHORT of the other
+    arc).  Each is a Slice or its :func:`summary` (a recorded exhaustive arrangement)."""
+    pruned, full = (x if isinstance(x, dict) else summary(x) for x in (pruned, full))
     out = []
-    if abs(pruned.area - full.area) > 1e-10 * max(full.area, 1e-300) + 1e-14:
-        out.append(f"area: pruned {pruned.area!r} vs exhaustive {full.area!r}")
-    if pruned.dangling or full.dangling:
-        out.append(f"unclosed: pruned {pruned.dangling}, exhaustive {full.dangling}")
-    holes = lambda s: sorted(lp.hole for lp in s.loops)  # noqa: E731
-    if holes(pruned) != holes(full):
-        out.append(f"loops: pruned {holes(pruned)} vs exhaustive {holes(full)} (holes)")
+    if abs(pruned["area"] - full["area"]) > 1e-10 * max(full["area"], 1e-300) + 1e-14:
+        out.append(f"area: pruned {pruned['area']!r} vs exhaustive {full['area']!r}")
+    if pruned["dangling"] or full["dangling"]:
+        out.append(f"unclosed: pruned {pruned['dangling']}, exhaustive {full['dangling']}")
+    if pruned["holes"] != full["holes"]:
+        out.append(f"loops: pruned {pruned['holes']} vs exhaustive {full['holes']} (holes)")
         return out
-    scale = max(full.bounds[1] - full.bounds[0], full.bounds[3] - full.bounds[2])
-    mine, theirs = _arcs(pruned, scale), _arcs(full, scale)
+    scale = full["scale"]
+    mine, theirs = ([(a["kind"], {(o, tuple(c)) for o, c in a["sets"]}, np.asarray(a["points"])) for a in x["arcs"]]
+                    for x in (pruned, full))
     for these, those, label in ((theirs, mine, "exhaustive"), (mine, theirs, "pruned")):
         for kind, sets, pts in these:
             mid = pts[len(pts) // 2]

@@ -3,10 +3,13 @@
 200 single-orientation cases of the robustness harness (designs of the three studies'
 spaces, every library robot with m <= 9, perturbed robots m = 7..9, at flat faces, the
 ends of the z bound and of the z-extent, and uniform heights): ``prune=True`` must give
-the exhaustive arrangement's area (1e-10 relative) and loops.  Orientation sets:
-tests/test_set_section.py.
+the exhaustive arrangement's area (1e-10 relative) and loops.  Cases with m = 10..12,
+whose exhaustive arrangements take minutes, against their recorded results.
+Orientation sets: tests/test_set_section.py.
 """
 
+import functools
+import json
 import sys
 from itertools import combinations
 from pathlib import Path
@@ -65,6 +68,45 @@ def test_the_cases_cover_m_7_to_9_and_the_probed_heights():
 @pytest.mark.parametrize("case", [_param(c) for c in CASES])
 def test_candidates_equal_the_exhaustive_arrangement(case):
     assert candidates.compare(case.robot, case.z, rpy(*case.rpy)) == []
+
+
+#: benchmarks/candidates.py's first 8 cases with m = 10..12 (SEGESTA and perturbed
+#: IPAnema-like robots, identity and tilted, at heights drawn in the z bound) and the two
+#: z-extent ends of the first, traced once with every curve (``prune=False``, 7 s to
+#: ~30 min each): their ``candidates.summary`` (area, loops, the arcs longer than
+#: ``candidates.SHORT`` of the bounds, each polyline thinned to 33 of its points).
+EXHAUSTIVE_M10_12 = json.loads((Path(__file__).parent / "data" / "exhaustive_m10_12.json").read_text())
+
+
+#: Recorded cases where the candidate curves' arcs differ from the exhaustive ones, and why.
+KNOWN_M10_12 = {
+    # 2.6e-9 m below the top of SEGESTA's z-extent at 1.042 m: the exhaustive arrangement
+    # splits the 0.72 m edges along x = +-0.7025 m into arcs of cubics that cross the
+    # edge's line within rounding (up to 6 mm long), the candidates trace the line; the
+    # areas agree to 2e-12
+    ("ends", 1): "next to the end of a z-extent: cubics within rounding of an edge's line carry 6 arcs of it",
+}
+
+
+@functools.lru_cache(maxsize=None)
+def _large(cases: str) -> list:
+    return candidates.large_cases(8) if cases == "large" else candidates.extent_end_cases(1)
+
+
+@pytest.mark.parametrize("ref", EXHAUSTIVE_M10_12, ids=lambda r: f"{r['robot']}-{r['cases']}-{r['z']:.12g}")
+def test_candidates_equal_the_recorded_exhaustive_arrangement_for_m_10_to_12(ref):
+    from cdpr_design import trace_slice
+
+    _, robot, R, z = _large(ref["cases"])[ref["index"]]
+    assert (robot.name, robot.m, z) == (ref["robot"], ref["m"], ref["z"])
+    assert np.array_equal(R, ref["rotation"])
+    s = trace_slice(robot, z, R, prune=True)
+    assert s.area == pytest.approx(ref["exhaustive"]["area"], rel=1e-10)
+    found = candidates.differences(s, ref["exhaustive"])
+    known = KNOWN_M10_12.get((ref["cases"], ref["index"]))
+    if known and found and all(d.startswith("arc:") for d in found):
+        pytest.xfail(known)  # the area and loops agree; which curve carries an arc does not
+    assert found == []
 
 
 def test_the_known_differences_are_small_and_next_to_faces():
