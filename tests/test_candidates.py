@@ -72,8 +72,8 @@ def test_candidates_equal_the_exhaustive_arrangement(case):
 
 #: benchmarks/candidates.py's first 8 cases with m = 10..12 (SEGESTA and perturbed
 #: IPAnema-like robots, identity and tilted, at heights drawn in the z bound) and the two
-#: z-extent ends of the first, traced once with every curve (``prune=False``, 7 s to
-#: ~30 min each): their ``candidates.summary`` (area, loops, the arcs longer than
+#: z-extent ends of the first, traced once with every curve (``prune=False``, 9 s to
+#: 10 min each): their ``candidates.summary`` (area, loops, the arcs longer than
 #: ``candidates.SHORT`` of the bounds, each polyline thinned to 33 of its points).
 EXHAUSTIVE_M10_12 = json.loads((Path(__file__).parent / "data" / "exhaustive_m10_12.json").read_text())
 
