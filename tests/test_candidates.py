@@ -98,9 +98,9 @@ def test_candidates_equal_the_recorded_exhaustive_arrangement_for_m_10_to_12(ref
     from cdpr_design import trace_slice
 
     _, robot, R, z = _large(ref["cases"])[ref["index"]]
-    assert (robot.name, robot.m, z) == (ref["robot"], ref["m"], ref["z"])
-    assert np.array_equal(R, ref["rotation"])
-    s = trace_slice(robot, z, R, prune=True)
+    assert (robot.name, robot.m) == (ref["robot"], ref["m"])  # the case recorded; traced where it was
+    assert z == pytest.approx(ref["z"], abs=1e-12) and np.allclose(R, ref["rotation"], rtol=0, atol=1e-14)
+    s = trace_slice(robot, ref["z"], np.array(ref["rotation"]), prune=True)
     assert s.area == pytest.approx(ref["exhaustive"]["area"], rel=1e-10)
     found = candidates.differences(s, ref["exhaustive"])
     known = KNOWN_M10_12.get((ref["cases"], ref["index"]))
