@@ -31,8 +31,9 @@ CASES = robustness.cases(200, seed=23)
 #: next to one, where families of nearly coincident curves make sub-millimetre corner
 #: arcs whose presence depends on the arrangement's rounding (README, known limits):
 #: the areas differ by 1e-11 .. 3e-9, not by a missed arc of the cross-section.  (Four
-#: more, up to 5e-8, were vertices joined across a gap by ``loops._balance``: mended,
-#: see test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends.)
+#: more, up to 5e-8, had a loop whose traces meet across a gap, one joined by
+#: ``loops._balance``, three opened by the vertex polish: the curves through the gaps'
+#: ends now make them equal; see test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends.)
 KNOWN = {
     ("IPAnema", 1.862645149230957e-09): 2e-09,
     ("Example spatial basic_8_cables", 0.9499999995054678): 5e-10,
