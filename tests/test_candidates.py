@@ -103,6 +103,13 @@ def test_candidates_equal_the_recorded_exhaustive_arrangement_for_m_10_to_12(ref
     assert z == pytest.approx(ref["z"], abs=1e-12) and np.allclose(R, ref["rotation"], rtol=0, atol=1e-14)
     s = trace_slice(robot, ref["z"], np.array(ref["rotation"]), prune=True)
     assert s.area == pytest.approx(ref["exhaustive"]["area"], rel=1e-10)
+    # and the numeric point test on a grid about the loops, which shares no code with either
+    pts = np.concatenate([lp.points for lp in s.loops])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    pad = 0.05 * float(np.max(hi - lo))
+    grid, error = robustness.reference_area(robot, ref["z"], np.array(ref["rotation"]),
+                                            (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=200)
+    assert abs(s.area - grid) <= error
     found = candidates.differences(s, ref["exhaustive"])
     known = KNOWN_M10_12.get((ref["cases"], ref["index"]))
     if known and found and all(d.startswith("arc:") for d in found):
