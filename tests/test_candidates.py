@@ -71,6 +71,14 @@ def test_candidates_equal_the_exhaustive_arrangement(case):
     assert candidates.compare(case.robot, case.z, rpy(*case.rpy)) == []
 
 
+def _grid_about(robot, z, R, points, n):
+    """The numeric point test's grid area [m^2] and error bound about these points (world
+    (k, 2)), padded by 5 % of their extent (``robustness.reference_area``)."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    pad = 0.05 * float(np.max(hi - lo))
+    return robustness.reference_area(robot, z, R, (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=n)
+
+
 #: benchmarks/candidates.py's first 8 cases with m = 10..12 (SEGESTA and perturbed
 #: IPAnema-like robots, identity and tilted, at heights drawn in the z bound) and the two
 #: z-extent ends of the first, traced once with every curve (``prune=False``, 9 s to
@@ -104,11 +112,8 @@ def test_candidates_equal_the_recorded_exhaustive_arrangement_for_m_10_to_12(ref
     s = trace_slice(robot, ref["z"], np.array(ref["rotation"]), prune=True)
     assert s.area == pytest.approx(ref["exhaustive"]["area"], rel=1e-10)
     # and the numeric point test on a grid about the loops, which shares no code with either
-    pts = np.concatenate([lp.points for lp in s.loops])
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    pad = 0.05 * float(np.max(hi - lo))
-    grid, error = robustness.reference_area(robot, ref["z"], np.array(ref["rotation"]),
-                                            (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=200)
+    loops = np.concatenate([lp.points for lp in s.loops])
+    grid, error = _grid_about(robot, ref["z"], np.array(ref["rotation"]), loops, 200)
     assert abs(s.area - grid) <= error
     found = candidates.differences(s, ref["exhaustive"])
     known = KNOWN_M10_12.get((ref["cases"], ref["index"]))
@@ -245,9 +250,7 @@ def test_a_small_11_cable_cross_section_keeps_its_second_piece():
     s = trace_slice(robot, z, R, prune=True)
     assert s.dangling == 0 and len(s.loops) == 2 and not any(lp.hole for lp in s.loops)
     for lp in s.loops:
-        lo, hi = lp.points.min(axis=0), lp.points.max(axis=0)
-        pad = 0.05 * float(np.max(hi - lo))
-        area, error = robustness.reference_area(robot, z, R, (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=400)
+        area, error = _grid_about(robot, z, R, lp.points, 400)
         assert abs(lp.area - area) <= error
     area, error = robustness.reference_area(robot, z, R, s.bounds, n=600)
     assert abs(s.area - area) <= error
@@ -271,9 +274,7 @@ def test_a_large_10_cable_cross_section_keeps_its_island():
     assert s.dangling == 0 and len(s.loops) == 2 and not any(lp.hole for lp in s.loops)
     assert min(lp.area for lp in s.loops) > 1e-4
     for lp in s.loops:
-        lo, hi = lp.points.min(axis=0), lp.points.max(axis=0)
-        pad = 0.05 * float(np.max(hi - lo))
-        area, error = robustness.reference_area(robot, z, R, (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=400)
+        area, error = _grid_about(robot, z, R, lp.points, 400)
         assert abs(lp.area - area) <= error
 
 
@@ -321,10 +322,7 @@ def test_an_island_beyond_the_first_arrangement_s_box_is_traced(z, near, area):
     assert s.dangling == 0 and len(s.loops) == 2 and not any(lp.hole for lp in s.loops)
     assert s.area == pytest.approx(area, rel=1e-10)
     for lp in s.loops:
-        lo, hi = lp.points.min(axis=0), lp.points.max(axis=0)
-        pad = 0.05 * float(np.max(hi - lo))
-        area, error = robustness.reference_area(robot, z, np.eye(3), (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad),
-                                                n=400)
+        area, error = _grid_about(robot, z, np.eye(3), lp.points, 400)
         assert abs(lp.area - area) <= error
 
 
@@ -350,8 +348,5 @@ def test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends(m, k, z,
     check_loops(s)  # consecutive arcs meet
     assert len(s.loops) == 1 and len(s.loops[0].arcs) == arcs
     assert s.area == pytest.approx(area, rel=1e-10)
-    lo, hi = s.loops[0].points.min(axis=0), s.loops[0].points.max(axis=0)
-    pad = 0.05 * float(np.max(hi - lo))
-    grid, error = robustness.reference_area(robot, z, np.eye(3), (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad),
-                                            n=400)
+    grid, error = _grid_about(robot, z, np.eye(3), s.loops[0].points, 400)
     assert abs(s.area - grid) <= error
