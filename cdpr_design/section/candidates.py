@@ -27,6 +27,10 @@ log = logging.getLogger("cdpr_design.section.trace")
 PRUNE_ROUNDS = 10
 #: Lines per direction across the box (first pass) and across the traced boundary's extent.
 PRUNE_LINES, PRUNE_LOCAL_LINES = 64, 16
+#: The first pass runs ``PRUNE_LINES`` lines for up to this many curves (m = 8's 28), fewer
+#: as 1/sqrt(curves) beyond, down to ``PRUNE_LOCAL_LINES``: a line costs in proportion to
+#: the curves it solves, a candidate it misses one more round's arrangement.
+PRUNE_LINES_CURVES = 32
 #: Below this fraction of the box's area, the cross-section is small: once settled, the
 #: cover of the box (:func:`.cover.disagreements`) looks for pieces between the lines.
 SMALL = 2e-3
@@ -94,8 +98,9 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))
     vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
     inside: list[np.ndarray] = []  # points the point test found inside, on the lines
-    keep = prune_components(comps, degrees, np.linspace(*urange, PRUNE_LINES + 2)[1:-1], inside_box, classify,
-                            v=np.linspace(*vrange, PRUNE_LINES + 2)[1:-1], inside_points=inside, owners=owners)
+    n = first_lines(len(comps))
+    keep = prune_components(comps, degrees, np.linspace(*urange, n + 2)[1:-1], inside_box, classify,
+                            v=np.linspace(*vrange, n + 2)[1:-1], inside_points=inside, owners=owners)
     if first is not None:
         keep = keep | first
     offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
@@ -163,6 +168,12 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
         keep = more
     log.info("trace_slice: candidate curves did not settle (z=%g); fallback arrangement", z)
     return fallback(keep) if fallback is not None else arrange(np.ones(len(comps), dtype=bool))
+
+
+def first_lines(n_curves: int) -> int:
+    """Lines per direction of the first pass across the box for this many curves (bounds included)."""
+    scaled = PRUNE_LINES * np.sqrt(PRUNE_LINES_CURVES / max(n_curves, 1))
+    return int(np.clip(round(scaled), PRUNE_LOCAL_LINES, PRUNE_LINES))
 
 
 def _beyond(result, inside) -> bool:
