@@ -77,6 +77,7 @@ class Trace:
     points: np.ndarray  # (k, 2) local, travel order
     green: float  # contribution to -∮ v du (local units)
     ends: tuple = (-1, -1)  # slab-boundary index of the start and of the end
+    moments: tuple = (0.0, 0.0)  # contributions to -∮ u v du and -∮ v²/2 du: the first moments ∬ u, ∬ v
 
 
 def _nodes(a, b, n: int):
@@ -151,6 +152,7 @@ def follow_runs(runs: dict, comps, degrees) -> list:
         Cp = Call[runs["comp"][pos]]
         rank, n_real, v_ref = runs["rank"][pos], runs["n_real"][pos], runs["v_ref"][pos]
         integral = np.zeros(len(pos))
+        moments = np.zeros((len(pos), 2))  # ∫ u v du and ∫ v²/2 du on the same nodes
         nodes_u = [[] for _ in pos]
         nodes_v = [[] for _ in pos]
         pid = np.arange(len(pos))
@@ -169,6 +171,7 @@ def follow_runs(runs: dict, comps, degrees) -> list:
                             "their noise-level error is accepted", np.count_nonzero(~done), depth)
                 done[:] = True
             np.add.at(integral, pid[done], I2[done])
+            np.add.at(moments, pid[done], np.column_stack([np.sum(W2 * U2 * V2, axis=1), np.sum(W2 * V2 * V2, axis=1) / 2])[done])
             for k in np.flatnonzero(done):
                 nodes_u[pid[k]].append(U2[k])
                 nodes_v[pid[k]].append(V2[k])
@@ -193,9 +196,9 @@ def follow_runs(runs: dict, comps, degrees) -> list:
             comp = int(runs["comp"][pos[k]])
             ka, kb = int(runs["ka"][pos[k]]), int(runs["kb"][pos[k]])
             if runs["above"][pos[k]]:  # WCW above: travel towards +u
-                traces[pos[k]] = Trace(comp, pts, -integral[k], (ka, kb))
+                traces[pos[k]] = Trace(comp, pts, -integral[k], (ka, kb), tuple(-moments[k]))
             else:
-                traces[pos[k]] = Trace(comp, pts[::-1], integral[k], (kb, ka))
+                traces[pos[k]] = Trace(comp, pts[::-1], integral[k], (kb, ka), tuple(moments[k]))
     return traces
 
 
@@ -208,6 +211,11 @@ class Loop:
     @property
     def green(self) -> float:
         return float(sum(t.green for t in self.traces))
+
+    @property
+    def moments(self) -> np.ndarray:
+        """The loop's first moments (∬ u, ∬ v) (local units), signed as :attr:`green`."""
+        return np.sum([t.moments for t in self.traces], axis=0) if self.traces else np.zeros(2)
 
 
 def vertex_ids(traces, points, point_slab, point_owners=None, tol=SNAP_TOL, gap=1e-8) -> np.ndarray:

@@ -85,6 +85,7 @@ class SliceLoop:
     hole: bool
     area: float  # signed area [m^2] (negative for holes)
     arcs: tuple
+    moments: np.ndarray | None = None  # (∬ x dA, ∬ y dA) [m^3] on the exact arcs, signed as area
 
 
 @dataclass(frozen=True)
@@ -127,6 +128,17 @@ class Slice:
     @property
     def n_holes(self) -> int:
         return sum(lp.hole for lp in self.loops)
+
+    @property
+    def moments(self) -> np.ndarray:
+        """First moments (∬ x dA, ∬ y dA) [m^3], integrated on the exact arcs as the area is
+        (the loops' polylines are chords of them: their centroid is off by ~1e-3 of the size)."""
+        return np.sum([lp.moments for lp in self.loops], axis=0) if self.loops else np.zeros(2)
+
+    @property
+    def centroid(self) -> np.ndarray | None:
+        """(x, y) [m] of the cross-section's centroid, from :attr:`moments`; None when empty."""
+        return self.moments / self.area if self.area > 0 else None
 
     @property
     def boundary_curves(self) -> frozenset:
@@ -350,7 +362,10 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
         arcs = _arcs(lp.traces, comps, frame)
         pts = np.concatenate([t.points[:-1] for t in lp.traces])
         signed = lp.green * area2
-        loops.append(SliceLoop(points=frame.to_world(pts), hole=signed < 0, area=signed, arcs=tuple(arcs)))
+        # ∬ p dA in world coordinates, p = centre + scale L(q): area2 (centre A + scale L(∬ q))
+        moments = area2 * (frame.to_world(lp.moments) - frame.centre + lp.green * frame.centre)
+        loops.append(SliceLoop(points=frame.to_world(pts), hole=signed < 0, area=signed, arcs=tuple(arcs),
+                               moments=moments))
     area = max(0.0, float(sum(lp.area for lp in loops)))
     touches = any(comps[t.comp].bound for t in traces)
 

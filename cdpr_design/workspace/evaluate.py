@@ -50,7 +50,7 @@ from .descriptors import mean_margin, task_box_fit, topology
 from .events import (checked_z_range, critical_points, join, merge, ranges as z_ranges, resolve, signature,
                      topological_type)
 from .quadrature import simpson
-from .records import SliceRecord, Workspace, geometry, record
+from .records import SliceRecord, Workspace, geometry, moments, record
 
 __all__ = ["evaluate_workspace"]
 
@@ -255,13 +255,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         def integrand(z):
             if z not in values:
                 recs = slicer.get([(j, z) for j in ids])
-                area = recs[-1].area
-                if area > 0:
-                    c = geometry(recs[-1]).centroid
-                    cx, cy = c.x, c.y
-                else:
-                    cx = cy = 0.0
-                values[z] = np.array([r.area for r in recs] + [area * cx, area * cy, area * z])
+                values[z] = np.array([r.area for r in recs] + list(moments(recs[-1])) + [recs[-1].area * z])
             return values[z].copy()
 
         # integrate between the changes of type found so far; the nodes may reveal
@@ -310,7 +304,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
                     err[[k, q - 1]] += abs(known[k][b][1] - known[k][a][1]) * (b - a)
         records = sorted(slicer.cache.values(), key=lambda r: (r.orientation_id, r.z))
         at_nodes = set(nodes)
-        set_records = [r if r.orientation_id == SET else SliceRecord(SET, r.z, r.area, r.loops)
+        set_records = [r if r.orientation_id == SET else SliceRecord(SET, r.z, r.area, r.loops, moments=r.moments)
                        for r in records if r.orientation_id == set_id and r.z in at_nodes]
         areas = np.full((len(nodes), n), np.nan)
         for j in own:

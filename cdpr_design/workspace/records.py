@@ -28,6 +28,7 @@ class SliceRecord:
     area: float
     loops: tuple
     dangling: int = 0  # boundary pieces the tracer could not close (0 when consistent)
+    moments: tuple | None = None  # (∬ x dA, ∬ y dA) [m^3] on the exact arcs; None: from the loops' polygons
 
 
 def record(j: int, sl) -> SliceRecord:
@@ -42,7 +43,8 @@ def record(j: int, sl) -> SliceRecord:
                 label += f"@{arc.orientations[0]}"
             combos.extend([label] * (len(arc.points) - 1))
         loops.append((np.concatenate(pts), bool(lp.hole), np.array(combos, dtype=object)))
-    return SliceRecord(j, float(sl.z), float(sl.area), tuple(loops), int(sl.dangling))
+    return SliceRecord(j, float(sl.z), float(sl.area), tuple(loops), int(sl.dangling),
+                       tuple(float(x) for x in sl.moments))
 
 
 def geometry(rec: SliceRecord):
@@ -55,6 +57,16 @@ def geometry(rec: SliceRecord):
     if holes:
         g = g.difference(shapely.union_all([shapely.make_valid(h) for h in holes]))
     return g
+
+
+def moments(rec: SliceRecord) -> tuple:
+    """(∬ x dA, ∬ y dA) [m^3] of a slice: the exact ones it carries, else its polygons'."""
+    if rec.moments is not None:
+        return rec.moments
+    if rec.area <= 0:
+        return 0.0, 0.0
+    c = geometry(rec).centroid
+    return rec.area * c.x, rec.area * c.y
 
 
 def geometry_record(z: float, geom) -> SliceRecord:
