@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import shapely
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
@@ -350,3 +351,32 @@ def test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends(m, k, z,
     assert s.area == pytest.approx(area, rel=1e-10)
     grid, error = _grid_about(robot, z, np.eye(3), s.loops[0].points, 400)
     assert abs(s.area - grid) <= error
+
+
+def test_a_sliver_narrower_than_the_cover_s_finest_square_is_traced():
+    """At the top of a perturbed IPAnema 2's z bound (the robustness harness at seed 5,
+    4.764042959684552 m, rpy (-3.10, -0.22, -1.22) deg) the cross-section is a sliver
+    0.32 mm long and 13 um wide, 3.66e-9 m^2: between every line, and narrower than the
+    cover's finest square (``cover.FINEST``), whose squares about it stay unresolved.
+    Lines through those squares now find its curves; before, the candidates traced
+    nothing.  Against the exhaustive arrangement (28 curves, traced here) and the numeric
+    point test at points of the traced sliver (a grid's error bound would exceed its
+    area)."""
+    from cdpr_design import wrench_closure
+    from cdpr_design.section import trace_slice
+
+    case = next(c for c in robustness.cases(300, seed=5) if c.z == 4.764042959684552)
+    assert case.robot.name == "perturbed IPAnema 2 (m=8)"
+    R = rpy(*case.rpy)
+    s, full = trace_slice(case.robot, case.z, R, prune=True), trace_slice(case.robot, case.z, R)
+    assert full.area == pytest.approx(3.6559e-9, rel=1e-4)
+    assert s.area == pytest.approx(full.area, rel=1e-10) and len(s.loops) == 1
+    assert candidates.differences(s, full) == []
+    # the point test agrees inside it: the sliver is there, the candidates see it
+    sliver = shapely.Polygon(s.loops[0].points)
+    lo, hi = s.loops[0].points.min(axis=0), s.loops[0].points.max(axis=0)
+    X, Y = np.meshgrid(np.linspace(lo[0], hi[0], 200), np.linspace(lo[1], hi[1], 200), indexing="ij")
+    inside = shapely.contains_xy(sliver.buffer(-1e-7), X.ravel(), Y.ravel())
+    assert inside.sum() > 1000
+    pts = np.column_stack([X.ravel()[inside], Y.ravel()[inside], np.full(inside.sum(), case.z)])
+    assert wrench_closure(case.robot, pts, R, tol=1e-13).all()

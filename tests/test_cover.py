@@ -135,7 +135,7 @@ def test_the_coarse_cover_finds_an_island_beside_a_large_cross_section():
     piece = shapely.polygons(rings[island]).buffer(1e-9)
     assert shapely.contains_xy(piece, wrong[:, 0], wrong[:, 1]).all()
     wrong, unresolved = disagreements(test, corners, box, rings, **coarse)
-    assert len(wrong) == 0 and unresolved == 0
+    assert len(wrong) == 0 and len(unresolved) == 0
 
 
 def test_the_coarse_cover_finds_nothing_on_large_exhaustive_cross_sections():

@@ -48,6 +48,9 @@ COVER_CURVES = 160
 #: and of the two points either side of each traced arc that the point test checks.
 PRUNE_OFFSETS = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6)
 SIDE_OFFSET = 1e-7
+#: Lines per direction through the squares the cover leaves unresolved (at most; evenly
+#: chosen): a sliver narrower than its finest square leaves ~10-20 of them.
+LOOSE_LINES = 64
 #: Half-length (local units) of the lines beside a vertex or a misplaced point.
 WINDOW = 0.05
 #: Half-sizes (local units) of the windows about a loop's open ends, tried in turn, in
@@ -80,8 +83,10 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     at the ends of a z-extent, or an island beside a large cross-section; the band about
     a large one's boundary is ``COARSE_NEAR`` wide, a small one's ``.cover.NEAR``);
     lines go through the places where they do not, then the curves crossing growing
-    windows about them.  It is complete when a round adds no candidate, every loop
-    closes and the cover agrees.  Otherwise (a round adds nothing while a loop stays
+    windows about them; where it agrees but leaves squares unresolved (a sliver narrower
+    than its finest square, or a double line), lines through up to ``LOOSE_LINES`` of
+    them.  It is complete when a round adds no candidate, every loop closes and the
+    cover agrees.  Otherwise (a round adds nothing while a loop stays
     open or the cover disagrees, or after ``PRUNE_ROUNDS``) it returns
     ``fallback(keep)``, by default the exhaustive arrangement.
     ``owners`` is passed to :func:`~.arrangement.prune_components`; ``first`` (bool per
@@ -142,8 +147,14 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             # every line so far (the ends of the z-extent, an island beside a large
             # cross-section); lines through those places
             near, budget = (NEAR, BUDGET) if is_small(result[3], corners) else (COARSE_NEAR, COARSE_BUDGET)
-            wrong = checks.cover(result[3], lambda rings: disagreements(classify, corners, inside_box, rings,
-                                                                        near=near, budget=budget)[0])
+            wrong, loose = checks.cover(result[3], lambda rings: disagreements(classify, corners, inside_box, rings,
+                                                                               near=near, budget=budget))
+            if not len(wrong) and len(loose):
+                # squares the cover could not settle (a double line, or a sliver narrower than
+                # its finest square): lines through them keep what separates on them
+                loose = loose[np.unique(np.linspace(0, len(loose) - 1, min(len(loose), LOOSE_LINES)).round().astype(int))]
+                more = more | prune_components(comps, degrees, loose[:, 0], inside_box, classify, v=loose[:, 1],
+                                               inside_points=inside, owners=owners)
             if len(wrong):
                 wrong = wrong[np.unique(np.round(wrong / COVER_SPACING), axis=0, return_index=True)[1]]
                 more = more | prune_components(comps, degrees, wrong[:, 0], inside_box, classify, v=wrong[:, 1],

@@ -28,8 +28,8 @@ the test and the loops classify differently is returned: a piece of the cross-se
 (or a hole) that the loops miss lies there.  Nothing is sampled: a square not returned
 is proved to agree, but for the band about the traced boundary, holes smaller than
 ``NEAR`` inside the loops, and the squares left unresolved at ``FINEST`` or by
-``BUDGET`` (valleys where the discs shrink without the answer changing, a double line),
-which are counted.
+``BUDGET`` (valleys where the discs shrink without the answer changing, a double line,
+or a sliver narrower than ``FINEST``), which are returned apart.
 """
 
 from __future__ import annotations
@@ -117,7 +117,7 @@ def _one_orientation(C, sign, idx, perm, p, U, reach):
     return inside, np.minimum(r_out, reach), np.minimum(r_in, reach)
 
 
-def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int = BUDGET) -> tuple[np.ndarray, int]:
+def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int = BUDGET) -> tuple[np.ndarray, np.ndarray]:
     """Centres (local (k, 2)) of squares where the traced loops ``rings`` (closed
     polylines, local (n_i, 2): counter-clockwise outer boundaries, clockwise holes) and
     the point test ``test`` disagree, in the box (a :class:`.arrangement.Box` with these
@@ -125,9 +125,9 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int 
     within two diagonals of the traced boundary or inside the loops once at most
     ``near`` in half-size, or down to ``FINEST`` (or ``budget`` squares): a square whose
     centre's answer is not the loops', farther than a diagonal from their boundary, is
-    returned.  Also returns the
-    number of squares left unresolved farther than two diagonals from the boundary (along
-    curves where the test's answer changes on a set of zero area: a double line)."""
+    returned.  Also returns the centres of the squares left unresolved farther than two
+    diagonals from the boundary (along curves where the test's answer changes on a set of
+    zero area, a double line, or about a sliver narrower than ``FINEST``)."""
     lo, hi = corners.min(axis=0), corners.max(axis=0)
     h = float(np.max(hi - lo)) / (2 * CELLS)
     reach = 2 * np.sqrt(2) * h
@@ -154,14 +154,14 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int 
     mid = (lo + hi) / 2
     grid = h * (2 * np.arange(CELLS) + 1 - CELLS)
     q = mid + np.array(np.meshgrid(grid, grid, indexing="ij")).reshape(2, -1).T
-    found, spent, unresolved = [np.zeros((0, 2))], 0, 0
+    found, spent, unresolved = [np.zeros((0, 2))], 0, np.zeros((0, 2))
     while len(q):
         diag = np.sqrt(2) * h
         q = q[box(q, diag)]
         if h <= near:  # squares about the traced boundary: the tracer's own checks apply
             q = q[~beside(q, 2 * diag)]
         if spent + len(q) > budget or h < FINEST:
-            unresolved = int(np.count_nonzero(~beside(q, 2 * diag))) if h > near else len(q)
+            unresolved = q[~beside(q, 2 * diag)] if h > near else q
             break
         spent += len(q)
         inside, r = certified_radius(test, q, reach, extent)

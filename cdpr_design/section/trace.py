@@ -132,7 +132,7 @@ class Slice:
     @property
     def moments(self) -> np.ndarray:
         """First moments (∬ x dA, ∬ y dA) [m^3], integrated on the exact arcs as the area is
-        (the loops' polylines are chords of them: their centroid is off by ~1e-3 of the size)."""
+        (the loops' polylines are chords of them: their centroid is off by up to ~4e-4 of the size)."""
         return np.sum([lp.moments for lp in self.loops], axis=0) if self.loops else np.zeros(2)
 
     @property
