@@ -75,8 +75,8 @@ def _distance(p, polyline) -> float:
 def differences(pruned, full) -> list[str]:
     """Where the pruned cross-section differs from the exhaustive one (empty: the same):
     the area (1e-10 relative), closure, the loops (count, holes) and their arcs longer
-    than SHORT of the bounds (kind, a shared 6-set, the middle within SHORT of the other
-    arc).  Each is a Slice or its :func:`summary` (a recorded exhaustive arrangement)."""
+    than SHORT of the bounds (kind, the same 6-sets: every curve that contains it, the
+    middle within SHORT of the other arc).  Each is a Slice or its :func:`summary` (a recorded exhaustive arrangement)."""
     pruned, full = (x if isinstance(x, dict) else summary(x) for x in (pruned, full))
     out = []
     if abs(pruned["area"] - full["area"]) > 1e-10 * max(full["area"], 1e-300) + 1e-14:
@@ -92,7 +92,7 @@ def differences(pruned, full) -> list[str]:
     for these, those, label in ((theirs, mine, "exhaustive"), (mine, theirs, "pruned")):
         for kind, sets, pts in these:
             mid = pts[len(pts) // 2]
-            if not any(k == kind and sets & s2 and _distance(mid, p2) <= SHORT * scale for k, s2, p2 in those):
+            if not any(k == kind and sets == s2 and _distance(mid, p2) <= SHORT * scale for k, s2, p2 in those):
                 out.append(f"arc: the {label} {kind} of {sorted(sets)[:2]} at {mid} has no match")
     return out
 

@@ -1472,3 +1472,53 @@ def test_a_thin_window_is_traced_with_every_curve():
     full = (window[1] - window[0]) * (window[3] - window[2])
     assert 0.9 * full < s.area < 0.97 * full  # the strip the line cuts off is there
     assert_grid(s, robot, z, R, n=400)
+
+
+def _hadamard_ratio(robot, R, S, xy, z):
+    """|det| of the 6 columns [l_i ; (R b_i) x l_i], i in S (1-based), over the product of
+    their norms, at plane points (n, 2): 0 on the curve f_S = 0, ~1 far from it."""
+    idx = np.asarray(S) - 1
+    rb = robot.platform[idx] @ np.asarray(R).T
+    p = np.column_stack([xy, np.full(len(xy), float(z))])
+    l = robot.base[idx][None] - p[:, None, :] - rb[None]
+    M = np.concatenate([l, np.cross(rb[None], l)], axis=2)
+    return np.abs(np.linalg.det(M)) / np.prod(np.linalg.norm(M, axis=2), axis=1)
+
+
+@pytest.mark.parametrize("name, z, tilt", [
+    ("SeGeSTA (cdpyr)", 0.0, None), ("IPAnema 1", 1.333, None), ("EndlessZ-PaperIAK2013", 1.0, None),
+    ("Example spatial basic_8_cables", 0.5, None), ("MACARM", 1.0, None),
+    ("SeGeSTA (cdpyr)", 0.1, "tilt:5"), ("EndlessZ-PaperIAK2013", 1.0, "tilt:5")])
+def test_an_arc_lists_every_6_set_whose_curve_carries_it(name, z, tilt):
+    """On symmetric robots one boundary line lies on up to 16 curves, of which the candidate
+    curves keep a few (other ones at other heights).  Every (orientation, 6-set) an arc
+    lists has its determinant, evaluated directly, vanish along the arc (Hadamard ratio
+    <= 1e-12; traced: <= 3e-16), every other one that does not vanish on the whole plane
+    stays away from it somewhere on the arc (>= 1e-8; traced: >= 1.1e-6); and the
+    exhaustive arrangement lists the same.  Before, the candidates' trace listed 3 of 8
+    on SeGeSTA (cdpyr), and labelled the arc by another 6-set than the exhaustive one."""
+    from cdpr_design.orientations import orientation_set
+
+    robot = Robot.named(name)
+    Rs = orientation_set(tilt) if tilt else np.eye(3)[None]
+    sl = trace_slice(robot, z, Rs if tilt else None, prune=True)
+    rng = np.random.default_rng(0)
+    b = sl.bounds
+    plane = np.column_stack([rng.uniform(b[0], b[1], 16), rng.uniform(b[2], b[3], 16)])
+    sets = list(itertools.combinations(range(1, robot.m + 1), 6))
+    arcs = [a for lp in sl.loops for a in lp.arcs if a.kind != "bound"]
+    assert arcs and any(len(a.combinations) > 1 for a in arcs)
+    for a in arcs:
+        pts = a.points[np.linspace(1, len(a.points) - 2, 9).round().astype(int)]
+        listed = set(zip(a.orientations or (0,) * len(a.combinations), a.combinations))
+        for o, R in enumerate(Rs):
+            for S in sets:
+                on_arc = _hadamard_ratio(robot, R, S, pts, z).max()
+                if (o, S) in listed:
+                    assert on_arc <= 1e-12, (a.combination, o, S, on_arc)
+                elif _hadamard_ratio(robot, R, S, plane, z).max() > 1e-12:  # not zero on the plane
+                    assert on_arc >= 1e-8, (a.combination, o, S, on_arc)
+    if not tilt:
+        full = trace_slice(robot, z, prune=False)
+        assert sorted(a.combinations for lp in full.loops for a in lp.arcs) == \
+            sorted(a.combinations for lp in sl.loops for a in lp.arcs)

@@ -23,7 +23,7 @@ import numpy as np
 from . import kernels, poly
 from .minors import ZERO_TOL as ZERO_CURVE_TOL, minors, set_values
 
-__all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box"]
+__all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box", "containing"]
 
 #: Local coordinates of the traced box lie within this of the origin (the box, turned by
 #: the frame's angle, has half-size <= 1): a component with no zero there is dropped.
@@ -32,6 +32,17 @@ BOX_HALF_WIDTH = 2.0 ** 0.5
 FACTOR_TOL = 1e-8
 #: Components whose normalised coefficients differ by less than this are the same.
 SAME_TOL = 1e-7
+#: A curve contains a component of degree d when it passes within ``CONTAIN_TOL`` (local
+#: units) of each of up to ``CONTAIN_POINTS``, at least 3 d + 1, points of it spread
+#: across the box: more than a cubic and the component share without a common component
+#: (Bezout).  ``CONTAIN_LINES`` lines per direction across the box give those points
+#: (the component's real roots on them).
+#: The tolerance is that of merged components (``SAME_TOL`` on normalised coefficients
+#: merged a curve 4e-8 away from a line, which an arrangement of candidates may not hold).
+CONTAIN_TOL, CONTAIN_POINTS, CONTAIN_LINES = 1e-6, 12, 16
+#: The curves checked are those below this (normalised coefficients, gradients below ~10
+#: in the box) at two points of the component's traced arcs, which lie on it to rounding.
+PROBE_TOL = 1e-5
 
 
 @dataclass(frozen=True)
@@ -381,3 +392,59 @@ def components(sets: list, C: np.ndarray, zero: np.ndarray, orientation: int = 0
                 found[match].sets.append(S)
                 found[match].orientations.append(orientation)
     return found
+
+
+def points_on(G: np.ndarray, half_width: float = 1.0, lines: int = CONTAIN_LINES) -> np.ndarray:
+    """Points (k, 2) of the curve G (4, 4) in the square |u|, |v| <= half_width: its
+    simple real roots on ``lines`` lines u = const and as many v = const (those where
+    the curve is tangent to the line are left out: a double root has half the digits)."""
+    at = np.linspace(-half_width, half_width, lines)
+    out = []
+    for F, swap in ((G, False), (G.T, True)):
+        dv = poly.degree_in_v(F, FACTOR_TOL)
+        if dv < 1:
+            continue
+        lead = np.abs(poly.coefficients_in_v(F, at)[dv])
+        ok = lead > FACTOR_TOL * np.abs(F).max()
+        if not ok.any():
+            continue
+        v = poly.roots_in_v(F, at[ok], dv)  # (n, dv)
+        u = np.broadcast_to(at[ok][:, None], v.shape)
+        real = np.isfinite(v) & (np.abs(v.imag) <= 1e-9) & (np.abs(v.real) <= half_width)
+        pts = np.column_stack([u[real], v.real[real]])
+        out.append(pts[:, ::-1] if swap else pts)
+    pts = np.concatenate(out) if out else np.zeros((0, 2))
+    return pts[_distance(G[None], pts)[0] <= 1e-12]
+
+
+def _distance(C: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """|f| / |grad f| (local units; 0 where f vanishes with its gradient) of each curve C
+    (N, 4, 4) at each point (P, 2): (N, P)."""
+    f = np.abs(poly.evaluate_grid(C, pts[:, 0], pts[:, 1]))
+    g = np.hypot(poly.evaluate_grid(poly.d_du(C), pts[:, 0], pts[:, 1]),
+                 poly.evaluate_grid(poly.d_dv(C), pts[:, 0], pts[:, 1]))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(f <= 1e-14, 0.0, f / g)
+
+
+def containing(C: np.ndarray, comps: list, probes: np.ndarray, own: list) -> list[np.ndarray]:
+    """Per component, the indices of the curves C (N, 4, 4, normalised) that contain it
+    besides its ``own`` (indices into C): those within ``CONTAIN_TOL`` of its points in
+    the box (:func:`points_on`), up to ``CONTAIN_POINTS`` of them spread along it.  Only
+    the curves that vanish at its two ``probes`` (K, 2, 2: points known on it, e.g. of
+    its traced arcs) are checked.  Which 6-sets carry an arc is then a property of the
+    plane, not of which curves an arrangement held.  With fewer than 3 d + 1 points in
+    the box, nothing is proven: none."""
+    f = np.abs(poly.evaluate_grid(C, probes[..., 0].ravel(), probes[..., 1].ravel())).reshape(len(C), len(comps), 2)
+    near = f.max(axis=2) <= PROBE_TOL
+    out = []
+    for k, G in enumerate(comps):
+        near[own[k], k] = False
+        rows = np.flatnonzero(near[:, k])
+        pts = points_on(G.C) if len(rows) else np.zeros((0, 2))
+        if len(pts) < 3 * max(G.degree, 1) + 1:
+            out.append(np.zeros(0, dtype=int))
+            continue
+        pts = pts[np.unique(np.linspace(0, len(pts) - 1, min(len(pts), CONTAIN_POINTS)).round().astype(int))]
+        out.append(rows[_distance(C[rows], pts).max(axis=1) <= CONTAIN_TOL])
+    return out

@@ -10,7 +10,7 @@ from __future__ import annotations
 import itertools
 import logging
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -20,7 +20,7 @@ from . import poly
 from .classify import PointTest
 from .arrangement import Box, boundary_runs, special_points, sweep
 from .candidates import candidate_arrangement
-from .curves import FACTOR_TOL, Component, SliceFrame, components, curve_coefficients
+from .curves import FACTOR_TOL, Component, SliceFrame, components, containing, curve_coefficients
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
@@ -67,7 +67,7 @@ class Arc:
     """A boundary arc: consecutive pieces of one component."""
 
     points: np.ndarray  # (k, 2) world [m], travel order (WCW on the left)
-    combinations: tuple  # 6-sets (1-based cable numbers) whose curve carries the arc
+    combinations: tuple  # every 6-set (1-based cable numbers) whose curve contains the arc, in order
     kind: str  # "line", "conic", "cubic" or "bound"
     orientations: tuple = ()  # per 6-set: the index of its orientation in the traced set (0 for one rotation)
 
@@ -357,6 +357,7 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
     # fewer than 3 points (arcs below the resolution: their Green integral is rounding)
     loops_local = [lp for lp in loops_local if abs(lp.green) > AREA_RESOLUTION and
                    sum(len(t.points) - 1 for t in lp.traces) >= 3]
+    comps = _with_every_set(comps, loops_local, fits)
     loops = []
     for lp in loops_local:
         arcs = _arcs(lp.traces, comps, frame)
@@ -382,6 +383,33 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
     )
     return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
                  arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
+
+
+def _with_every_set(comps: list, loops, fits) -> list:
+    """``comps`` with each component that carries a loop's arc given every 6-set whose
+    curve contains it (:func:`~.curves.containing`), in (orientation, 6-set) order: an
+    arc's 6-sets, and its label (the first), are the plane's, not those of the curves an
+    arrangement of candidates happened to keep (on symmetric robots a line lies on up to
+    16 curves, of which the candidates keep a few, other ones at other heights)."""
+    traces = {}  # component -> its longest trace
+    for t in (t for lp in loops for t in lp.traces if not comps[t.comp].bound):
+        if len(t.points) > len(traces.get(t.comp, t.points[:0])):
+            traces[t.comp] = t.points
+    if not traces:
+        return comps
+    traced = sorted(traces)
+    live = _live(fits)
+    index = {(j, tuple(fits[j][0][i])): k for k, (j, i) in enumerate(live)}
+    own = [[index[p] for p in zip(comps[c].orientations or [0] * len(comps[c].sets), comps[c].sets) if p in index]
+           for c in traced]
+    probes = np.stack([traces[c][[len(traces[c]) // 3, 2 * len(traces[c]) // 3]] for c in traced])
+    out = list(comps)
+    C = np.stack([fits[j][1][i] for j, i in live])
+    for c, mine, more in zip(traced, own, containing(C, [comps[c] for c in traced], probes, own)):
+        if len(more):
+            pairs = sorted(live[k] for k in [*mine, *more])
+            out[c] = replace(comps[c], sets=[tuple(fits[j][0][i]) for j, i in pairs], orientations=[j for j, _ in pairs])
+    return out
 
 
 def _inner_sides(sub, bounds) -> list:
