@@ -43,6 +43,10 @@ CONTAIN_TOL, CONTAIN_POINTS, CONTAIN_LINES = 1e-6, 12, 16
 #: The curves checked are those below this (normalised coefficients, gradients below ~10
 #: in the box) at two points of the component's traced arcs, which lie on it to rounding.
 PROBE_TOL = 1e-5
+#: Curves within this (local units) of a component carry it to rounding (the symmetric
+#: robots' shared lines: ~1e-15); those farther, up to ``CONTAIN_TOL``, nearly coincide
+#: with it (next to a flat face, families 1e-9 m apart), which depends on the height.
+EXACT_TOL = 1e-11
 
 
 @dataclass(frozen=True)
@@ -82,6 +86,7 @@ class Component:
     sets: list  # 6-sets (tuples of 0-based cable indices) whose curve contains it
     bound: bool = False  # a side of the bounding box, not a curve
     orientations: list = field(default_factory=list)  # per 6-set: its orientation's index in the set
+    near: int = 0  # how many of the last 6-sets only nearly coincide with it (``EXACT_TOL``)
 
     @property
     def kind(self) -> str:
@@ -427,24 +432,34 @@ def _distance(C: np.ndarray, pts: np.ndarray) -> np.ndarray:
         return np.where(f <= 1e-14, 0.0, f / g)
 
 
-def containing(C: np.ndarray, comps: list, probes: np.ndarray, own: list) -> list[np.ndarray]:
-    """Per component, the indices of the curves C (N, 4, 4, normalised) that contain it
-    besides its ``own`` (indices into C): those within ``CONTAIN_TOL`` of its points in
-    the box (:func:`points_on`), up to ``CONTAIN_POINTS`` of them spread along it.  Only
-    the curves that vanish at its two ``probes`` (K, 2, 2: points known on it, e.g. of
-    its traced arcs) are checked.  Which 6-sets carry an arc is then a property of the
-    plane, not of which curves an arrangement held.  With fewer than 3 d + 1 points in
-    the box, nothing is proven: none."""
-    f = np.abs(poly.evaluate_grid(C, probes[..., 0].ravel(), probes[..., 1].ravel())).reshape(len(C), len(comps), 2)
+def containing(C: np.ndarray, comps: list, probes: np.ndarray, own: list) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per component, the curves C (N, 4, 4, normalised) that contain it, and how far
+    (local units) they pass from it: (indices into C, distances).  Its ``own`` curves
+    (indices) and the others that vanish at its two ``probes`` (K, 2, 2: points known on
+    it, e.g. of its traced arcs) are candidates; an own curve's distance is the larger
+    at the probes, another's at its points in the box (:func:`points_on`, up to
+    ``CONTAIN_POINTS`` of them spread along it), and it is kept within ``CONTAIN_TOL``
+    (with fewer than 3 d + 1 points in the box, nothing is proven: none is kept).
+    Which 6-sets carry an arc is then a property of the plane, not of which curves an
+    arrangement held."""
+    P = probes.reshape(-1, 2)
+    f = np.abs(poly.evaluate_grid(C, P[:, 0], P[:, 1])).reshape(len(C), len(comps), 2)
     near = f.max(axis=2) <= PROBE_TOL
     out = []
     for k, G in enumerate(comps):
-        near[own[k], k] = False
+        mine = np.asarray(own[k], dtype=int)
+        near[mine, k] = False
         rows = np.flatnonzero(near[:, k])
+        if len(mine) + len(rows) <= 1:  # its own curve alone (most components): at distance 0
+            out.append((mine, np.zeros(len(mine))))
+            continue
+        at_probes = _distance(C[mine], probes[k]).max(axis=1)
         pts = points_on(G.C) if len(rows) else np.zeros((0, 2))
         if len(pts) < 3 * max(G.degree, 1) + 1:
-            out.append(np.zeros(0, dtype=int))
+            out.append((mine, at_probes))
             continue
         pts = pts[np.unique(np.linspace(0, len(pts) - 1, min(len(pts), CONTAIN_POINTS)).round().astype(int))]
-        out.append(rows[_distance(C[rows], pts).max(axis=1) <= CONTAIN_TOL])
+        dist = _distance(C[rows], pts).max(axis=1)
+        keep = dist <= CONTAIN_TOL
+        out.append((np.concatenate([mine, rows[keep]]), np.concatenate([at_probes, dist[keep]])))
     return out

@@ -20,7 +20,7 @@ from . import poly
 from .classify import PointTest
 from .arrangement import Box, boundary_runs, special_points, sweep
 from .candidates import candidate_arrangement
-from .curves import FACTOR_TOL, Component, SliceFrame, components, containing, curve_coefficients
+from .curves import EXACT_TOL, FACTOR_TOL, Component, SliceFrame, components, containing, curve_coefficients
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
@@ -67,9 +67,11 @@ class Arc:
     """A boundary arc: consecutive pieces of one component."""
 
     points: np.ndarray  # (k, 2) world [m], travel order (WCW on the left)
-    combinations: tuple  # every 6-set (1-based cable numbers) whose curve contains the arc, in order
+    combinations: tuple  # every 6-set (1-based cable numbers) whose curve contains the arc: those carrying it
+    # to rounding first (the first is the label), then those nearly coinciding with it (curves.EXACT_TOL)
     kind: str  # "line", "conic", "cubic" or "bound"
     orientations: tuple = ()  # per 6-set: the index of its orientation in the traced set (0 for one rotation)
+    near: int = 0  # how many of the last combinations only nearly coincide with the arc
 
     @property
     def combination(self) -> tuple:
@@ -142,10 +144,12 @@ class Slice:
 
     @property
     def boundary_curves(self) -> frozenset:
-        """(orientation index, 0-based 6-set) of every curve carrying a boundary arc: a
-        :func:`trace_slice` ``hint`` for a nearby height."""
+        """(orientation index, 0-based 6-set) of every curve carrying a boundary arc (to
+        rounding: not those that only nearly coincide with it): a :func:`trace_slice`
+        ``hint`` for a nearby height."""
         return frozenset((o, tuple(c - 1 for c in S)) for lp in self.loops for arc in lp.arcs if arc.kind != "bound"
-                         for o, S in zip(arc.orientations or (0,) * len(arc.combinations), arc.combinations))
+                         for o, S in list(zip(arc.orientations or (0,) * len(arc.combinations),
+                                              arc.combinations))[:len(arc.combinations) - arc.near])
 
 
 def default_bounds(robot, rotation=None) -> tuple:
@@ -387,10 +391,13 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
 
 def _with_every_set(comps: list, loops, fits) -> list:
     """``comps`` with each component that carries a loop's arc given every 6-set whose
-    curve contains it (:func:`~.curves.containing`), in (orientation, 6-set) order: an
-    arc's 6-sets, and its label (the first), are the plane's, not those of the curves an
-    arrangement of candidates happened to keep (on symmetric robots a line lies on up to
-    16 curves, of which the candidates keep a few, other ones at other heights)."""
+    curve contains it (:func:`~.curves.containing`): first, in (orientation, 6-set)
+    order, those that carry it to rounding (``EXACT_TOL``: the first is the arc's label),
+    then those that nearly coincide with it.  An arc's 6-sets are then the plane's, not
+    those of the curves an arrangement of candidates happened to keep (on symmetric
+    robots a line lies on up to 16 curves, of which the candidates keep a few, other ones
+    at other heights), and its label does not change as a family of curves closes in on
+    it next to a flat face (which the quadrature would take for a change of arcs)."""
     traces = {}  # component -> its longest trace
     for t in (t for lp in loops for t in lp.traces if not comps[t.comp].bound):
         if len(t.points) > len(traces.get(t.comp, t.points[:0])):
@@ -405,10 +412,12 @@ def _with_every_set(comps: list, loops, fits) -> list:
     probes = np.stack([traces[c][[len(traces[c]) // 3, 2 * len(traces[c]) // 3]] for c in traced])
     out = list(comps)
     C = np.stack([fits[j][1][i] for j, i in live])
-    for c, mine, more in zip(traced, own, containing(C, [comps[c] for c in traced], probes, own)):
-        if len(more):
-            pairs = sorted(live[k] for k in [*mine, *more])
-            out[c] = replace(comps[c], sets=[tuple(fits[j][0][i]) for j, i in pairs], orientations=[j for j, _ in pairs])
+    for c, (rows, dist) in zip(traced, containing(C, [comps[c] for c in traced], probes, own)):
+        if not len(rows):
+            continue
+        pairs = sorted((bool(d > EXACT_TOL), *live[k]) for k, d in zip(rows.tolist(), dist.tolist()))
+        out[c] = replace(comps[c], sets=[tuple(fits[j][0][i]) for _, j, i in pairs], orientations=[j for _, j, _ in pairs],
+                         near=sum(far for far, _, _ in pairs))
     return out
 
 
@@ -523,4 +532,4 @@ def _arcs(traces, comps, frame) -> list:
         c, last = merged.pop()
         merged[0] = (c, np.vstack([last, merged[0][1][1:]]))
     return [Arc(points=frame.to_world(p), combinations=tuple(tuple(i + 1 for i in S) for S in comps[c].sets),
-                kind=comps[c].kind, orientations=tuple(comps[c].orientations)) for c, p in merged]
+                kind=comps[c].kind, orientations=tuple(comps[c].orientations), near=comps[c].near) for c, p in merged]
