@@ -492,6 +492,28 @@ def test_more_trials_continue_the_same_study(tmp_path):
     assert assert_log_matches_storage(tmp_path / "res", storage_trials(tmp_path / "res")) == {0, 1, 2}
 
 
+def test_a_resumed_study_removes_the_files_a_killed_writer_left(tmp_path):
+    """A worker killed while writing a trial's row or slices leaves the atomic write's
+    temporary file (seen once in a fresh clone's run of the kill -9 test above); the next
+    run removes those of finished trials, and leaves those of a trial it does not know
+    (another machine's worker may be writing it)."""
+    from cdpr_design.design.study import run_study
+
+    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.baselines": []})))
+    out = tmp_path / "res"
+    run_study(config, out, trials=2)
+    left = [out / "trials" / ".trial_000001.parquet.k1ll3d.parquet.tmp",
+            out / "slices" / "trial_id=1" / ".part.parquet.k1ll3d.parquet.tmp"]
+    other = out / "trials" / ".trial_000099.parquet.w0rk3r.parquet.tmp"
+    for f in left + [other]:
+        f.parent.mkdir(parents=True, exist_ok=True)
+        f.write_bytes(b"PAR1")
+    run_study(config, out, trials=3)
+    assert not any(f.exists() for f in left) and other.exists()
+    other.unlink()
+    assert assert_log_matches_storage(out, storage_trials(out)) == {0, 1, 2}
+
+
 def test_a_bad_seed_is_refused_before_anything_is_written(tmp_path, capsys):
     path = write_study(tmp_path, tiny_study())
     code, _, err = run_cli(capsys, "optimise", path, "--seed", -1, "--out", tmp_path / "res")
@@ -589,6 +611,15 @@ def wait_for_rows(out: Path, n: int, proc: subprocess.Popen, timeout: float = 24
         time.sleep(0.05)
 
 
+def wait_for_running(out: Path, proc: subprocess.Popen, timeout: float = 60) -> None:
+    """Until the storage shows a trial under way (a RUNNING one that has started)."""
+    t0 = time.time()
+    while not any(t.state.name == "RUNNING" and t.datetime_start for t in storage_trials(out)):
+        assert proc.poll() is None, proc.communicate()
+        assert time.time() - t0 < timeout, "no trial under way"
+        time.sleep(0.01)
+
+
 #: Open defect: under load the SIGINT case sometimes ends with exit code 0 instead of 130
 #: (3 of 5 full runs in stops 19-20, once after workers report Ctrl-C by exit code); the
 #: resume checks below are not reached then.  Not strict: it passes alone and in CI.
@@ -597,11 +628,11 @@ SIGINT_EXIT_RACE = pytest.mark.xfail(strict=False, reason="open defect: Ctrl-C u
 
 @pytest.mark.parametrize("sig", [signal.SIGKILL, pytest.param(signal.SIGINT, marks=SIGINT_EXIT_RACE)])
 def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig):
-    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 6}))
+    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 12}))
     out = tmp_path / "res"
     proc = cli_process("optimise", path, "--out", out, "--workers", 2, cwd=tmp_path)
     wait_for_rows(out, 2, proc)
-    time.sleep(0.3)  # let trials be under way
+    wait_for_running(out, proc)  # a fixed pause let every trial finish first on a fast machine
     os.killpg(proc.pid, sig)
     code = proc.wait(timeout=60)
     if sig == signal.SIGINT:
@@ -616,7 +647,7 @@ def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig
     assert proc.returncode == 0, err
     after = storage_trials(out)
     complete = assert_log_matches_storage(out, after)
-    assert len(complete) == 6 and done_before <= complete
+    assert len(complete) == 12 and done_before <= complete
     assert all(t.state.name in ("COMPLETE", "FAIL") for t in after)
     retries = {t.user_attrs["retry_of"]: t for t in after if "retry_of" in t.user_attrs}
     for t in interrupted:

@@ -127,6 +127,18 @@ def trial_params(row) -> dict:
     return json.loads(row["params_json"])
 
 
+def discard_partial(out, trial_ids) -> None:
+    """Remove the temporary files (``.NAME.*.tmp``, :class:`~cdpr_design._files.atomic_path`)
+    of these trials' rows and slices that a writer killed mid-write left behind."""
+    out, ids = Path(out), {int(t) for t in trial_ids}
+    for tmp in (out / "trials").glob(".trial_*.tmp"):
+        if int(tmp.name.split(".")[1].split("_")[1]) in ids:
+            tmp.unlink(missing_ok=True)
+    for tmp in (out / "slices").glob("trial_id=*/.*.tmp"):
+        if int(tmp.parent.name.split("=")[1]) in ids:
+            tmp.unlink(missing_ok=True)
+
+
 def discard(out, trial_id: int) -> None:
     """Remove a trial's files (its row first, so a half-discarded trial reads as absent)."""
     _trial_file(Path(out), trial_id).unlink(missing_ok=True)

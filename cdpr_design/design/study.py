@@ -196,6 +196,7 @@ def _reap(study, out: Path) -> tuple[int, int]:
     complete = {t.number for t in trials if t.state in (TrialState.COMPLETE, TrialState.PRUNED)}
     for tid in (log.logged_ids(out) & finished) - complete:
         log.discard(out, tid)
+    log.discard_partial(out, finished)  # a worker killed while writing a trial's files
     return failed, requeued
 
 
