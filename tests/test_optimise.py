@@ -496,7 +496,7 @@ def test_a_resumed_study_removes_the_files_a_killed_writer_left(tmp_path):
     """A worker killed while writing a trial's row or slices leaves the atomic write's
     temporary file (seen once in a fresh clone's run of the kill -9 test above); the next
     run removes those of finished trials, and leaves those of a trial it does not know
-    (another machine's worker may be writing it)."""
+    (another machine's worker may be writing it) and files it did not name."""
     from cdpr_design.design.study import run_study
 
     config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.baselines": []})))
@@ -505,12 +505,14 @@ def test_a_resumed_study_removes_the_files_a_killed_writer_left(tmp_path):
     left = [out / "trials" / ".trial_000001.parquet.k1ll3d.parquet.tmp",
             out / "slices" / "trial_id=1" / ".part.parquet.k1ll3d.parquet.tmp"]
     other = out / "trials" / ".trial_000099.parquet.w0rk3r.parquet.tmp"
-    for f in left + [other]:
+    stray = out / "trials" / ".trial_notes.tmp"  # not named as the log names its files
+    for f in left + [other, stray]:
         f.parent.mkdir(parents=True, exist_ok=True)
         f.write_bytes(b"PAR1")
     run_study(config, out, trials=3)
-    assert not any(f.exists() for f in left) and other.exists()
+    assert not any(f.exists() for f in left) and other.exists() and stray.exists()
     other.unlink()
+    stray.unlink()
     assert assert_log_matches_storage(out, storage_trials(out)) == {0, 1, 2}
 
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 from functools import lru_cache
 from pathlib import Path
@@ -131,11 +132,9 @@ def discard_partial(out, trial_ids) -> None:
     """Remove the temporary files (``.NAME.*.tmp``, :class:`~cdpr_design._files.atomic_path`)
     of these trials' rows and slices that a writer killed mid-write left behind."""
     out, ids = Path(out), {int(t) for t in trial_ids}
-    for tmp in (out / "trials").glob(".trial_*.tmp"):
-        if int(tmp.name.split(".")[1].split("_")[1]) in ids:
-            tmp.unlink(missing_ok=True)
-    for tmp in (out / "slices").glob("trial_id=*/.*.tmp"):
-        if int(tmp.parent.name.split("=")[1]) in ids:
+    for tmp in [*(out / "trials").glob(".trial_*.tmp"), *(out / "slices").glob("trial_id=*/.*.tmp")]:
+        tid = re.fullmatch(r"\.trial_(\d+)\..*", tmp.name) or re.fullmatch(r"trial_id=(\d+)", tmp.parent.name)
+        if tid and int(tid.group(1)) in ids:  # files named otherwise are not the log's: left alone
             tmp.unlink(missing_ok=True)
 
 

@@ -411,6 +411,7 @@ class Box:
 
     def __init__(self, corners):
         corners = np.asarray(corners, dtype=float)
+        self.corners = corners
         edges = np.roll(corners, -1, axis=0) - corners
         self.normals = np.ascontiguousarray(np.column_stack([-edges[:, 1], edges[:, 0]]))  # inward (left) normals
         self.offsets = np.einsum("kj,kj->k", self.normals, corners)

@@ -152,7 +152,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             if not len(wrong) and len(loose):
                 # squares the cover could not settle (a double line, or a sliver narrower than
                 # its finest square): lines through them keep what separates on them
-                loose = loose[np.unique(np.linspace(0, len(loose) - 1, min(len(loose), LOOSE_LINES)).round().astype(int))]
+                loose = loose[poly.spread(len(loose), LOOSE_LINES)]
                 more = more | prune_components(comps, degrees, loose[:, 0], inside_box, classify, v=loose[:, 1],
                                                inside_points=inside, owners=owners)
             if len(wrong):

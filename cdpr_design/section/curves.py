@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import kernels, poly
+from .arrangement import line_roots
 from .minors import ZERO_TOL as ZERO_CURVE_TOL, minors, set_values
 
 __all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box", "containing"]
@@ -399,26 +400,17 @@ def components(sets: list, C: np.ndarray, zero: np.ndarray, orientation: int = 0
     return found
 
 
-def points_on(G: np.ndarray, half_width: float = 1.0, lines: int = CONTAIN_LINES) -> np.ndarray:
-    """Points (k, 2) of the curve G (4, 4) in the square |u|, |v| <= half_width: its
-    simple real roots on ``lines`` lines u = const and as many v = const (those where
-    the curve is tangent to the line are left out: a double root has half the digits)."""
-    at = np.linspace(-half_width, half_width, lines)
+def points_on(G: np.ndarray, box, lines: int = CONTAIN_LINES) -> np.ndarray:
+    """Points (k, 2) of the curve G (4, 4) in the :class:`~.arrangement.Box` ``box``: its
+    real roots on ``lines`` lines u = const and as many v = const across it
+    (:func:`~.arrangement.line_roots`), but those a double root leaves off the curve."""
+    lo, hi = box.corners.min(axis=0), box.corners.max(axis=0)
     out = []
-    for F, swap in ((G, False), (G.T, True)):
-        dv = poly.degree_in_v(F, FACTOR_TOL)
-        if dv < 1:
-            continue
-        lead = np.abs(poly.coefficients_in_v(F, at)[dv])
-        ok = lead > FACTOR_TOL * np.abs(F).max()
-        if not ok.any():
-            continue
-        v = poly.roots_in_v(F, at[ok], dv)  # (n, dv)
-        u = np.broadcast_to(at[ok][:, None], v.shape)
-        real = np.isfinite(v) & (np.abs(v.imag) <= 1e-9) & (np.abs(v.real) <= half_width)
-        pts = np.column_stack([u[real], v.real[real]])
-        out.append(pts[:, ::-1] if swap else pts)
-    pts = np.concatenate(out) if out else np.zeros((0, 2))
+    for k in (0, 1):
+        at = np.linspace(lo[k], hi[k], lines + 2)[1:-1]
+        line, _, w = line_roots(G[None], at, bool(k), box)
+        out.append(np.column_stack([w, at[line]] if k else [at[line], w]))
+    pts = np.concatenate(out)
     return pts[_distance(G[None], pts)[0] <= 1e-12]
 
 
@@ -432,12 +424,12 @@ def _distance(C: np.ndarray, pts: np.ndarray) -> np.ndarray:
         return np.where(f <= 1e-14, 0.0, f / g)
 
 
-def containing(C: np.ndarray, comps: list, probes: np.ndarray, own: list) -> list[tuple[np.ndarray, np.ndarray]]:
+def containing(C: np.ndarray, comps: list, probes: np.ndarray, own: list, box) -> list[tuple[np.ndarray, np.ndarray]]:
     """Per component, the curves C (N, 4, 4, normalised) that contain it, and how far
     (local units) they pass from it: (indices into C, distances).  Its ``own`` curves
     (indices) and the others that vanish at its two ``probes`` (K, 2, 2: points known on
     it, e.g. of its traced arcs) are candidates; an own curve's distance is the larger
-    at the probes, another's at its points in the box (:func:`points_on`, up to
+    at the probes, another's at its points in ``box`` (:func:`points_on`, up to
     ``CONTAIN_POINTS`` of them spread along it), and it is kept within ``CONTAIN_TOL``
     (with fewer than 3 d + 1 points in the box, nothing is proven: none is kept).
     Which 6-sets carry an arc is then a property of the plane, not of which curves an
@@ -454,11 +446,11 @@ def containing(C: np.ndarray, comps: list, probes: np.ndarray, own: list) -> lis
             out.append((mine, np.zeros(len(mine))))
             continue
         at_probes = _distance(C[mine], probes[k]).max(axis=1)
-        pts = points_on(G.C) if len(rows) else np.zeros((0, 2))
+        pts = points_on(G.C, box) if len(rows) else np.zeros((0, 2))
         if len(pts) < 3 * max(G.degree, 1) + 1:
             out.append((mine, at_probes))
             continue
-        pts = pts[np.unique(np.linspace(0, len(pts) - 1, min(len(pts), CONTAIN_POINTS)).round().astype(int))]
+        pts = pts[poly.spread(len(pts), CONTAIN_POINTS)]
         dist = _distance(C[rows], pts).max(axis=1)
         keep = dist <= CONTAIN_TOL
         out.append((np.concatenate([mine, rows[keep]]), np.concatenate([at_probes, dist[keep]])))

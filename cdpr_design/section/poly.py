@@ -238,6 +238,11 @@ def roots_in_v(C: np.ndarray, u, dv: int) -> np.ndarray:
     return roots_from_coefficients(a, dv)
 
 
+def spread(n: int, k: int) -> np.ndarray:
+    """At most ``k`` indices spread evenly over range(n), first and last included."""
+    return np.unique(np.linspace(0, n - 1, min(n, k)).round().astype(int))
+
+
 # -- batched helpers: one polynomial per row ------------------------------------------
 _POW = np.arange(4)
 

@@ -74,6 +74,11 @@ class Arc:
     near: int = 0  # how many of the last combinations only nearly coincide with the arc
 
     @property
+    def curves(self) -> tuple:
+        """(orientation index, 6-set) of each of :attr:`combinations`."""
+        return tuple(zip(self.orientations or (0,) * len(self.combinations), self.combinations))
+
+    @property
     def combination(self) -> tuple:
         """The first generating 6-set (1-based cable numbers)."""
         return self.combinations[0] if self.combinations else ()
@@ -148,8 +153,7 @@ class Slice:
         rounding: not those that only nearly coincide with it): a :func:`trace_slice`
         ``hint`` for a nearby height."""
         return frozenset((o, tuple(c - 1 for c in S)) for lp in self.loops for arc in lp.arcs if arc.kind != "bound"
-                         for o, S in list(zip(arc.orientations or (0,) * len(arc.combinations),
-                                              arc.combinations))[:len(arc.combinations) - arc.near])
+                         for o, S in arc.curves[:len(arc.curves) - arc.near])
 
 
 def default_bounds(robot, rotation=None) -> tuple:
@@ -361,7 +365,7 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
     # fewer than 3 points (arcs below the resolution: their Green integral is rounding)
     loops_local = [lp for lp in loops_local if abs(lp.green) > AREA_RESOLUTION and
                    sum(len(t.points) - 1 for t in lp.traces) >= 3]
-    comps = _with_every_set(comps, loops_local, fits)
+    comps = _with_every_set(comps, loops_local, fits, inside_box)
     loops = []
     for lp in loops_local:
         arcs = _arcs(lp.traces, comps, frame)
@@ -389,7 +393,7 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
                  arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
 
 
-def _with_every_set(comps: list, loops, fits) -> list:
+def _with_every_set(comps: list, loops, fits, box) -> list:
     """``comps`` with each component that carries a loop's arc given every 6-set whose
     curve contains it (:func:`~.curves.containing`): first, in (orientation, 6-set)
     order, those that carry it to rounding (``EXACT_TOL``: the first is the arc's label),
@@ -407,12 +411,12 @@ def _with_every_set(comps: list, loops, fits) -> list:
     traced = sorted(traces)
     live = _live(fits)
     index = {(j, tuple(fits[j][0][i])): k for k, (j, i) in enumerate(live)}
-    own = [[index[p] for p in zip(comps[c].orientations or [0] * len(comps[c].sets), comps[c].sets) if p in index]
-           for c in traced]
+    own = [[index[p] for p in zip(comps[c].orientations, comps[c].sets)] for c in traced]
     probes = np.stack([traces[c][[len(traces[c]) // 3, 2 * len(traces[c]) // 3]] for c in traced])
     out = list(comps)
-    C = np.stack([fits[j][1][i] for j, i in live])
-    for c, (rows, dist) in zip(traced, containing(C, [comps[c] for c in traced], probes, own)):
+    at = np.array(live).reshape(-1, 2)
+    C = np.stack([f[1] for f in fits])[at[:, 0], at[:, 1]]
+    for c, (rows, dist) in zip(traced, containing(C, [comps[c] for c in traced], probes, own, box)):
         if not len(rows):
             continue
         pairs = sorted((bool(d > EXACT_TOL), *live[k]) for k, d in zip(rows.tolist(), dist.tolist()))

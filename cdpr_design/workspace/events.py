@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import InputError
+from ..section.poly import spread
 
 __all__ = ["signature", "topological_type", "loop_type", "loop_cycle", "resolve", "critical_points", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
 
@@ -183,7 +184,7 @@ NEAREST_POINTS = 400
 
 def _spread(n: int) -> np.ndarray:
     """At most ``NEAREST_POINTS`` indices spread evenly over range(n)."""
-    return np.unique(np.linspace(0, n - 1, min(n, NEAREST_POINTS)).round().astype(int))
+    return spread(n, NEAREST_POINTS)
 
 
 def _curve(label: str):
