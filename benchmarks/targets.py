@@ -5,17 +5,22 @@ Each row runs in its own process, ``--repeats`` times, alternating between this 
 and the baseline (``--baseline DIR``: a tree with ``cdpr_design/``, e.g. from
 ``git archive <rev> | tar -x -C DIR``), so both see the same machine load.  Prints a
 markdown table of median seconds (what a row measures is timed inside the process:
-imports and the first compilation of the kernels are excluded by a warm-up call).
-Run::
+imports and the first compilation of the kernels are excluded by a warm-up call) and
+writes the rows with a provenance record (machine, Python, numpy and numba versions,
+git commit, date) to ``--json`` (default ``benchmarks/results/targets.json``), from
+which ``benchmarks/render.py`` renders the documentation's benchmarks page and the
+README's figures.  Run::
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/targets.py --baseline /tmp/base [--rows m8,tilt5]
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/targets.py [--baseline /tmp/base] [--rows m8,tilt5]
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime
 import json
 import os
+import platform
 import statistics
 import subprocess
 import sys
@@ -41,6 +46,11 @@ ROWS = {
     "overnight-23": ("23 set cross-sections, a sampled overnight design (7 orientations)", None),
     "overnight-gradient": ("volume gradient, the same design (the polish's, tol 1e-2)", None),
 }
+
+#: name: unit of the row's value (an area, a volume, or a volume whose gradient is timed)
+VALUE_UNITS = {name: ("m²" if name.startswith(("m8", "m10", "m12", "grid")) or name == "overnight-23" else "m³")
+               for name in ROWS}
+JSON_DEFAULT = HERE / "results" / "targets.json"
 
 
 def overnight_design():
@@ -144,37 +154,101 @@ def _run(tree: Path, row: str, timeout: float) -> dict | None:
     return got
 
 
+def _git(*args: str) -> str | None:
+    try:
+        return subprocess.run(["git", "-C", str(ROOT), *args], capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return None
+
+
+def _cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def provenance() -> dict:
+    """Where and on what the rows were measured: machine, versions, commit, date."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    def _version(package):
+        try:
+            return version(package)
+        except PackageNotFoundError:
+            return None
+
+    status = _git("status", "--porcelain", "--untracked-files=no")
+    return {
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "commit": _git("rev-parse", "HEAD"),
+        "modified": None if status is None else bool(status),
+        "machine": {"cpu": _cpu_model(), "cores": os.cpu_count(), "system": platform.system(),
+                    "load_average": [round(x, 2) for x in os.getloadavg()] if hasattr(os, "getloadavg") else None},
+        "python": platform.python_version(),
+        "numpy": _version("numpy"),
+        "numba": _version("numba"),
+        "openblas_num_threads": os.environ.get("OPENBLAS_NUM_THREADS"),
+    }
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--baseline", type=Path, help="a checkout to compare against")
     ap.add_argument("--rows", default=",".join(ROWS))
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--timeout", type=float, default=300.0, help="seconds per run (longer: reported as > timeout)")
+    ap.add_argument("--json", type=Path, default=JSON_DEFAULT, metavar="PATH",
+                    help=f"write the rows and their provenance here (default {JSON_DEFAULT.relative_to(ROOT)})")
+    ap.add_argument("--no-json", action="store_true", help="print the table only")
     ap.add_argument("--child", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
         print(json.dumps(_measure(args.child)))
         return
+    rows = args.rows.split(",")
+    unknown = [r for r in rows if r not in ROWS]
+    if unknown:
+        raise SystemExit(f"unknown row(s) {', '.join(unknown)}; rows: {', '.join(ROWS)}")
+    record = {"provenance": provenance(),
+              "settings": {"repeats": args.repeats, "timeout": args.timeout,
+                           "baseline": None if args.baseline is None else str(args.baseline)},
+              "rows": []}
     trees = [("this checkout", ROOT)] + ([("baseline", args.baseline.resolve())] if args.baseline else [])
     print(f"machine: {os.cpu_count()} cores; {args.repeats} alternating runs per row; medians")
     header = "| what | target | " + " | ".join(f"{n} [s]" for n, _ in trees) + " | value (this checkout) |"
     lines = [header, "|" + "---|" * (header.count("|") - 1)]
-    for row in args.rows.split(","):
+    for row in rows:
         got = {n: [] for n, _ in trees}
         for _ in range(args.repeats):
             for name, tree in trees:
                 got[name].append(_run(tree, row, args.timeout))
-        cells = []
+        cells, seconds = [], {}
         for name, _ in trees:
             ok = [g for g in got[name] if g is not None]
-            cells.append(f"> {args.timeout:.0f}" if not ok else f"{statistics.median(g['seconds'] for g in ok):.4g}")
+            seconds[name] = {"median": statistics.median(g["seconds"] for g in ok) if ok else None,
+                             "runs": [None if g is None else g["seconds"] for g in got[name]]}
+            cells.append(f"> {args.timeout:.0f}" if not ok else f"{seconds[name]['median']:.4g}")
         ok = [g for g in got[trees[0][0]] if g is not None]
         value = f"{ok[-1]['value']:.10g}" if ok else "-"
         what, target = ROWS[row]
         lines.append(f"| {what} | {'-' if target is None else f'<= {target:g}'} | " + " | ".join(cells) + f" | {value} |")
         print(lines[-1], flush=True)
+        record["rows"].append({"row": row, "what": what, "target_seconds": target,
+                               "seconds": seconds["this checkout"]["median"], "runs": seconds["this checkout"]["runs"],
+                               "baseline": seconds.get("baseline"),
+                               "value": ok[-1]["value"] if ok else None, "value_unit": VALUE_UNITS[row]})
     print()
     print("\n".join(lines))
+    if not args.no_json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        tmp = args.json.with_name(args.json.name + ".tmp")
+        tmp.write_text(json.dumps(record, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+        tmp.replace(args.json)
+        print(f"rows written to {args.json}")
 
 
 if __name__ == "__main__":
