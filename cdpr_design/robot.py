@@ -91,6 +91,23 @@ class Robot:
         Platform mass; its weight acts along -z at the reference point P.
     gravity : float, optional [m/s^2]
         Gravitational acceleration of the weight (:data:`GRAVITY` when not given).
+
+    Examples
+    --------
+    >>> from cdpr_design import Robot, library
+    >>> ip2 = library.load("IPAnema 2")
+    >>> robot = Robot(base=ip2.base, platform=ip2.platform, name="my copy")
+    >>> robot.m, robot.frame_size.tolist()
+    (8, [8.0, 6.0, 4.0])
+    >>> robot.replace(name="renamed").name
+    'renamed'
+
+    Bad input is refused with a message that says what must hold:
+
+    >>> Robot(base=ip2.base[:6], platform=ip2.platform[:6])  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    cdpr_design.errors.RobotFileError: <memory>: 6 cables given; ... needs at least 7 cables
     """
 
     base: np.ndarray

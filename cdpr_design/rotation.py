@@ -31,6 +31,11 @@ def rpy(roll, pitch, yaw) -> np.ndarray:
     >>> import numpy as np
     >>> np.allclose(rpy(0, 0, 90) @ [1, 0, 0], [0, 1, 0])
     True
+
+    The angles broadcast, so one call gives a stack of rotations:
+
+    >>> rpy([0, 10, 20], 0, 0).shape
+    (3, 3, 3)
     """
     r, p, y = np.broadcast_arrays(*(np.deg2rad(np.asarray(a, dtype=float)) for a in (roll, pitch, yaw)))
     cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)

@@ -44,6 +44,18 @@ def wrench_closure(robot, positions, rotation=None, *, method: str = "nullspace"
     Returns
     -------
     inside : ndarray of bool, shape (n,)
+
+    Examples
+    --------
+    >>> from cdpr_design import library, rpy, wrench_closure
+    >>> robot = library.load("IPAnema 2")
+    >>> wrench_closure(robot, [[0.0, 0.0, 3.0], [3.9, 2.9, 3.0]], rpy(0, 0, 10))
+    array([ True, False])
+
+    The LP reference gives the same answers:
+
+    >>> wrench_closure(robot, [[0.0, 0.0, 3.0], [3.9, 2.9, 3.0]], rpy(0, 0, 10), method="lp")
+    array([ True, False])
     """
     p = as_positions(positions)
     R = as_rotation(rotation)
@@ -72,6 +84,13 @@ def closure_margin(robot, positions, rotation=None) -> np.ndarray:
     moment rows by the platform scale.  It is 1 when all cables can pull equally,
     positive exactly inside the WCW, and 0 (or negative) outside; a rank-deficient W
     gives at most 0.
+
+    Examples
+    --------
+    >>> from cdpr_design import closure_margin, library, rpy
+    >>> robot = library.load("IPAnema 2")
+    >>> closure_margin(robot, [[0.0, 0.0, 3.0], [3.9, 2.9, 3.0]], rpy(0, 0, 10)).round(3)
+    array([ 0.687, -1.031])
     """
     from .lp import lp_margin
 

@@ -6,7 +6,8 @@ on its polygon): the limited WFW area is the WFW area minus what the limits remo
 that polygon, so the polygon's own discretisation error cancels in the difference.  The
 areas are integrated over the WFW's z-range by the evaluator's adaptive Simpson
 quadrature, the WFW and limited areas driving the refinement; the volume is the WFW
-volume minus the integral of what the limits remove (as :mod:`.volume` does for the WCW).
+volume minus the integral of what the limits remove (as :mod:`~cdpr_design.limits.volume` does
+for the WCW).
 """
 
 from __future__ import annotations

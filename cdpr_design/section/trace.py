@@ -239,6 +239,22 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     Returns
     -------
     Slice
+
+    Examples
+    --------
+    >>> from cdpr_design import library, rpy, trace_slice
+    >>> robot = library.load("IPAnema 2")
+    >>> sl = trace_slice(robot, 3.0, rpy(0, 0, 10))
+    >>> print(f"{sl.area:.6f} m² in {sl.n_components} component(s), {sl.n_holes} hole(s)")
+    23.625830 m² in 1 component(s), 0 hole(s)
+    >>> arc = sl.loops[0].arcs[0]
+    >>> arc.combination, arc.kind
+    ((1, 2, 4, 5, 6, 8), 'conic')
+
+    Above the anchors the cross-section is empty, which is a result, not an error:
+
+    >>> trace_slice(robot, 10.0).empty
+    True
     """
     t0 = time.perf_counter()
     Rs = _rotations(rotation)

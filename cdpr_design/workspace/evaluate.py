@@ -192,6 +192,15 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
     Returns
     -------
     Workspace
+
+    Examples
+    --------
+    >>> from cdpr_design import evaluate_workspace, library
+    >>> ws = evaluate_workspace(library.load("IPAnema 2"), tol=1e-3, margin_samples=0)
+    >>> print(f"{ws.volume:.2f} m³ ± {ws.volume_error:.2f}")
+    160.57 m³ ± 0.02
+    >>> print(f"z from {ws.z_range[0]:.2f} to {ws.z_range[1]:.2f} m")
+    z from 0.25 to 4.75 m
     """
     t0 = time.perf_counter()
     if not (np.isfinite(tol) and 0 < tol < 1):
