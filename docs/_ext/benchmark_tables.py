@@ -1,0 +1,46 @@
+"""Sphinx extension: the benchmarks page's tables, rendered from the benchmark JSON.
+
+At ``builder-inited`` it renders ``benchmarks/results/targets.json`` with
+``benchmarks/render.py`` into ``docs/_generated/targets.md`` (included by
+``benchmarks.md``), and warns (an error under ``-W``) when the README's benchmark block
+is not the one rendered from the same JSON.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+from sphinx.util import logging
+
+logger = logging.getLogger(__name__)
+
+
+def _render_module(root: Path):
+    path = root / "benchmarks" / "render.py"
+    spec = importlib.util.spec_from_file_location("cdpr_benchmarks_render", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _write_if_changed(path: Path, text: str) -> None:
+    if not path.exists() or path.read_text(encoding="utf-8") != text:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+
+
+def render(app) -> None:
+    docs = Path(app.srcdir)
+    root = docs.parent
+    render = _render_module(root)
+    data = render.load(root / "benchmarks" / "results" / "targets.json")
+    _write_if_changed(docs / "_generated" / "targets.md", render.docs_page(data))
+    if not render.readme_in_sync(data, root / "README.md"):
+        logger.warning("README.md: the benchmark block is not the one rendered from benchmarks/results/targets.json; "
+                       "run benchmarks/render.py --readme")
+
+
+def setup(app):
+    app.connect("builder-inited", render)
+    return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}
