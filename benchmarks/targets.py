@@ -47,9 +47,9 @@ ROWS = {
     "overnight-gradient": ("volume gradient, the same design (the polish's, tol 1e-2)", None),
 }
 
-#: name: unit of the row's value (an area, a volume, or a volume whose gradient is timed)
-VALUE_UNITS = {name: ("m²" if name.startswith(("m8", "m10", "m12", "grid")) or name == "overnight-23" else "m³")
-               for name in ROWS}
+#: name: unit of the row's value (an area, or a volume: the gradient row gives its volume)
+AREA_ROWS = ("m8", "m8-pruned", "grid200", "m10", "m12", "overnight-23")
+VALUE_UNITS = {name: "m²" if name in AREA_ROWS else "m³" for name in ROWS}
 JSON_DEFAULT = HERE / "results" / "targets.json"
 
 
