@@ -724,6 +724,9 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+build_parser = _parser  # public: the documentation's CLI reference is generated from it
+
+
 def main(argv=None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
