@@ -34,6 +34,7 @@ extensions = [
     "sphinxarg.ext",
     "benchmark_tables",
     "docstrings",
+    "command_output",
 ]
 
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
