@@ -93,8 +93,9 @@ def readme_block(data: dict) -> str:
     if {"m8-pruned", "grid200"} <= r.keys():
         exact, grid = r["m8-pruned"], r["grid200"]
         off = abs(grid["value"] - exact["value"]) / exact["value"]
-        lines.append(f"- an exact cross-section of a generic 8-cable robot: {_seconds(exact['seconds'])} "
-                     f"(a 200 × 200 grid of point tests takes {_seconds(grid['seconds'])} and is {off:.1e} off in area);")
+        lines.append(f"- an exact cross-section of a generic 8-cable robot (candidate curves): {_seconds(exact['seconds'])}, "
+                     f"where a 200 × 200 grid of point tests takes {_seconds(grid['seconds'])} and is still "
+                     f"{off:.1e} off in area;")
     if "ip2-1e-6" in r:
         v = r["ip2-1e-6"]
         lines.append(f"- the volume of IPAnema 2's WCW to a relative tolerance of 1e-6: {_seconds(v['seconds'])} "
