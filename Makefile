@@ -1,12 +1,14 @@
 # Two entry points, each bootstrapping .venv from pyproject.toml:
 #   make run   — set up and run the main job on the embedded default
-#   make test  — set up and run the test suite (with a throwaway PostgreSQL server)
+#   make test  — set up and run the test suite (with a throwaway PostgreSQL server), the
+#                doctests and the documentation build
+# and make docs — build the documentation alone (docs/_build/html, warnings are errors)
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: run test bench
+.PHONY: run test bench docs
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -23,6 +25,9 @@ run: $(STAMP)
 
 test: $(STAMP)
 	scripts/run_tests.sh $(PY)
+
+docs: $(STAMP)
+	scripts/build_docs.sh $(PY)
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_point_test.py

@@ -2,6 +2,9 @@
 # The test suite with its services: a throwaway PostgreSQL server for the distributed
 # study tests (scripts/test_postgres.sh), stopped again however pytest ends, and headless
 # Chromium for the report's browser test (scripts/install_chromium.sh installs it if missing).
+# Then the doctests of the package's docstrings and the documentation build with warnings
+# as errors, which runs the gallery (scripts/build_docs.sh).  Every part runs; the script
+# fails if any of them fails.
 #   scripts/run_tests.sh PYTHON [pytest args...]
 set -euo pipefail
 py=${1:?usage: run_tests.sh PYTHON [pytest args]}
@@ -13,4 +16,12 @@ pgdir=$(mktemp -d -u /tmp/cdpr-test-pg.XXXXXX)
 trap '"$here/test_postgres.sh" stop "$pgdir"' EXIT
 CDPR_TEST_POSTGRES_URL=$("$here/test_postgres.sh" start "$pgdir")
 export CDPR_TEST_POSTGRES_URL CDPR_REQUIRE_POSTGRES=1
-"$py" -m pytest -q -n 2 --durations=15 "$@"
+failed=()
+"$py" -m pytest -q -n 2 --durations=15 "$@" || failed+=("test suite")
+(cd "$here/.." && OPENBLAS_NUM_THREADS=1 "$py" -m pytest -q -p no:cacheprovider --doctest-modules cdpr_design) \
+    || failed+=("doctests")
+"$here/build_docs.sh" "$py" || failed+=("documentation build")
+if ((${#failed[@]})); then
+    echo "run_tests.sh: failed: ${failed[*]}" >&2
+    exit 1
+fi
