@@ -20,7 +20,7 @@ identity = evaluate_workspace(robot, None, tol=1e-2, margin_samples=0)
 tilted = evaluate_workspace(robot, "tilt:5", tol=1e-2, margin_samples=0)
 for name, ws in (("identity", identity), ("tilt:5", tilted)):
     lo, hi = ws.z_range
-    print(f"{name:9s} volume {ws.volume:9.4f} m³ (estimated error {ws.volume_error:.2g} m³), z {lo:.3f} .. {hi:.3f} m")
+    print(f"{name:9s} {ws.volume:9.4f} m³ (± {ws.volume_error:.2g}), z {lo:.3f} .. {hi:.3f} m")
 
 # %%
 # The area profiles A(z) whose integrals are the volumes.

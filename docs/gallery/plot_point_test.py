@@ -42,5 +42,5 @@ for loop in section.loops:
     pts = np.vstack([loop.points, loop.points[:1]])
     ax.plot(pts[:, 0], pts[:, 1], color="white", lw=2)
 ax.set_aspect("equal")
-ax.set(xlabel="x [m]", ylabel="y [m]", title=f"IPAnema 2, z = 3 m, yaw 10°: area {section.area:.4f} m²")
+ax.set(xlabel="x [m]", ylabel="y [m]", title=f"z = 3 m, yaw 10°: area {section.area:.4f} m²")
 plt.show()
