@@ -8,7 +8,8 @@ py=${1:-.venv/bin/python}
 shift || true
 cd "$(dirname "$0")/.."
 export OPENBLAS_NUM_THREADS=1 MPLBACKEND=Agg
-# generated sources are made again: stale pages of modules that moved would fail the build
+# generated sources are made again (API pages, gallery, benchmark tables): stale pages of
+# modules that moved would fail the build, and every gallery example runs
 rm -rf docs/api/generated docs/_generated docs/auto_examples docs/sg_execution_times.rst
-"$py" -m sphinx -W --keep-going -E -q -b html -D sphinx_gallery_conf.run_stale_examples=True "$@" docs docs/_build/html
+"$py" -m sphinx -W --keep-going -E -q -b html "$@" docs docs/_build/html
 echo "documentation built: $PWD/docs/_build/html/index.html"
