@@ -57,10 +57,10 @@ class CommandOutput(SphinxDirective):
                 code = f"{type(exc).__name__}: {exc}"
             finally:
                 os.chdir(cwd)
+        text = (out.getvalue() + err.getvalue()).replace(tmp + os.sep, "")  # files written: named, not placed
         if code != expected:
             logger.warning(f"cdpr-design {line}: exit {code} (expected {expected}); stderr: {err.getvalue().strip()}",
                            location=self.get_location())
-        text = out.getvalue() + err.getvalue()
         lines = text.rstrip("\n").splitlines()
         if "head" in self.options and len(lines) > self.options["head"]:
             lines = lines[: self.options["head"]] + ["..."]
