@@ -1,0 +1,1 @@
+"""The test suite; ``tests/<package>/`` holds the tests of ``cdpr_design.<package>``."""

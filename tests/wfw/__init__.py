@@ -1,0 +1,1 @@
+"""Tests of :mod:`cdpr_design.wfw`."""
