@@ -12,17 +12,11 @@ to show their agreement with the gradient.  Medians of 3 gradient runs.
 from __future__ import annotations
 
 import statistics
-import sys
 import time
-from pathlib import Path
 
-import numpy as np
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-
-from cdpr_design import Robot, evaluate_workspace  # noqa: E402
-from cdpr_design.gradient import volume_gradient  # noqa: E402
-from test_workspace import perturbed_robot  # noqa: E402
+from cdpr_design import Robot, evaluate_workspace
+from cdpr_design.gradient import volume_gradient
+from cdpr_design.testing.robots import perturbed_robot
 
 
 def timed(fn, n=3):

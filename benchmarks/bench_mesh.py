@@ -4,22 +4,19 @@ the evaluator's, without and with the robot (cross-sections added where needed).
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_mesh.py [--cases 0 1 ...]
 
 The last two cases have holes: IPAnema 2 at an orientation where a cross-section has two
-components and a hole, and the 8-cable box robot of ``tests/test_trace.py::hole_robot``.
+components and a hole, and the 8-cable box robot of :func:`cdpr_design.testing.robots.hole_robot`.
 """
 
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import trimesh
 
 from cdpr_design import Robot, evaluate_workspace, rpy
+from cdpr_design.testing.robots import HOLE_CASE, hole_robot
 from cdpr_design.workspace.mesh import surface_mesh
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 CASES = [  # robot, orientation (None, rpy tuple [deg] or a named set), tol, z_range
     ("IPAnema 2", None, 1e-4),
@@ -31,7 +28,7 @@ CASES = [  # robot, orientation (None, rpy tuple [deg] or a named set), tol, z_r
     ("EndlessZ-PaperIAK2013", None, 1e-3),
     ("SEGESTA", None, 1e-3),
     ("IPAnema 2", (20.370550012418754, 34.89912234561929, -1.7014862139951248), 1e-3),
-    ("hole_robot", (5.770370203099288, -5.22532242705698, 6.802844965305856), 1e-3, (2.6, 3.1)),
+    ("hole_robot", HOLE_CASE[0], 1e-3, (2.6, 3.1)),
 ]
 
 
@@ -43,12 +40,7 @@ def main() -> None:
           "| added | capped | triangles | closed | mesh s |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
     for name, orient, tol, *z_range in [CASES[k] for k in args.cases] if args.cases else CASES:
-        if name == "hole_robot":
-            from test_trace import hole_robot
-
-            robot = hole_robot()
-        else:
-            robot = Robot.load(name)
+        robot = hole_robot() if name == "hole_robot" else Robot.load(name)
         o = rpy(*orient) if isinstance(orient, tuple) else orient
         ws = evaluate_workspace(robot, o, tol=tol, z_range=z_range[0] if z_range else None, margin_samples=0)
         plain = surface_mesh(ws)

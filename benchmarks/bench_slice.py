@@ -13,31 +13,9 @@ import os
 import statistics
 import time
 
-import numpy as np
-
-from cdpr_design import Robot, rpy, trace_slice, wrench_closure
-
-
-def generic_robot(m: int, seed: int = 1) -> Robot:
-    """An IPAnema-2-like robot with m cables (7..12), every point perturbed (seeded).
-
-    The perturbation (5 cm on the anchors, 1 cm on the attachments) breaks the symmetry,
-    so the curves are true cubics.
-    """
-    rng = np.random.default_rng(seed)
-    ip = Robot.named("IPAnema 2")
-    extra_base = np.array([[0.0, 3.0, 5.0], [0.0, -3.0, 1.0], [4.0, 0.0, 5.0], [-4.0, 0.0, 1.0]])
-    extra_plat = np.array([[0.0, 0.125, 0.25], [0.0, -0.1, 0.75], [0.65, 0.0, 0.25], [-0.75, 0.0, 0.75]])
-    if m == 7:
-        base, plat = ip.base[[0, 1, 2, 3, 4, 5, 6]], ip.platform[[0, 1, 2, 3, 4, 5, 6]]
-        base = np.vstack([base[:6], [[-4.0, -3.0, 1.0]]])
-        plat = np.vstack([plat[:6], [[-0.75, -0.1, 0.75]]])
-    else:
-        base = np.vstack([ip.base, extra_base[: m - 8]])
-        plat = np.vstack([ip.platform, extra_plat[: m - 8]])
-    base = base + rng.normal(0, 0.05, base.shape)
-    plat = plat + rng.normal(0, 0.01, plat.shape)
-    return Robot(base=base, platform=plat, name=f"perturbed IPAnema 2, m={m}")
+from cdpr_design import rpy, trace_slice
+from cdpr_design.testing.reference import grid_area
+from cdpr_design.testing.robots import generic_robot
 
 
 def timed(fn, repeats=5):
@@ -47,15 +25,6 @@ def timed(fn, repeats=5):
         out = fn()
         times.append(time.perf_counter() - t)
     return out, statistics.median(times)
-
-
-def grid_area(robot, z, R, bounds, n):
-    xs = np.linspace(bounds[0], bounds[1], n + 1)
-    ys = np.linspace(bounds[2], bounds[3], n + 1)
-    X, Y = np.meshgrid((xs[:-1] + xs[1:]) / 2, (ys[:-1] + ys[1:]) / 2, indexing="ij")
-    P = np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, z)])
-    inside = wrench_closure(robot, P, R)
-    return inside.mean() * (bounds[1] - bounds[0]) * (bounds[3] - bounds[2])
 
 
 def main():

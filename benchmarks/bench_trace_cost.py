@@ -7,10 +7,10 @@ import time
 import numpy as np
 from cdpr_design import Robot, rpy
 from cdpr_design.section import trace_slice
+from cdpr_design.testing.robots import perturbed_robot
+
 ip = Robot.named("IPAnema 2")
-ref = Robot.named("Example spatial cross_8_cables")
-rng = np.random.default_rng(7)
-pert = Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape), platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape), name="p")
+pert = perturbed_robot()
 for name, robot, R, zs in [("IPAnema 2 rpy(10,0,0)", ip, rpy(10, 0, 0), np.linspace(0.5, 4.5, 21)),
                            ("IPAnema 2 rpy(0,5,0)", ip, rpy(0, 5, 0), np.linspace(0.5, 4.5, 21)),
                            ("perturbed cross_8", pert, np.eye(3), np.linspace(-0.8, 0.8, 21))]:

@@ -35,15 +35,7 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 from cdpr_design import Robot, evaluate_workspace, wrench_closure  # noqa: E402
-
-
-def perturbed_robot(seed: int = 7) -> Robot:
-    """The crossed 8-cable example with seeded noise: attachments no longer an affine image of the anchors."""
-    ref = Robot.named("Example spatial cross_8_cables")
-    rng = np.random.default_rng(seed)
-    return Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape),
-                 platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape),
-                 name=f"perturbed cross_8 (seed {seed})")
+from cdpr_design.testing.robots import perturbed_robot  # noqa: E402
 
 
 def timed(fn, repeats: int):

@@ -23,32 +23,11 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+from cdpr_design.design.config import StudyConfig
+from cdpr_design.design.objective import evaluate_design
+from cdpr_design.testing.robots import sampled_params
 
-from cdpr_design.design.config import StudyConfig  # noqa: E402
-from cdpr_design.design.objective import distance_violation, evaluate_design  # noqa: E402
-
-STUDY = ROOT / "studies" / "compare_cable_counts.toml"
-
-
-def sampled_params(m: int, n: int, seed: int = 0) -> list[dict]:
-    """The first ``n`` parameter sets of ``m`` cables drawn uniformly (``default_rng(seed)``)
-    that keep min_anchor_distance."""
-    config = StudyConfig.from_toml(STUDY)
-    design, rng, out = config.designs[m], np.random.default_rng(seed), []
-    while len(out) < n:
-        p = {q.name: int(rng.integers(len(q.choices))) if q.choices else float(rng.uniform(q.low, q.high))
-             for q in design.parameters}
-        if not distance_violation(design.robot(p), config.min_anchor_distance):
-            out.append(p)
-    return out
-
-
-def sampled_designs(m: int, n: int, seed: int = 0) -> list:
-    """The robots of :func:`sampled_params`."""
-    design = StudyConfig.from_toml(STUDY).designs[m]
-    return [design.robot(p, name=f"sampled m={m} #{k + 1}") for k, p in enumerate(sampled_params(m, n, seed))]
+STUDY = Path(__file__).resolve().parents[1] / "studies" / "compare_cable_counts.toml"
 
 
 class _Fallbacks(logging.Handler):

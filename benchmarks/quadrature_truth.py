@@ -3,7 +3,7 @@
 Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/quadrature_truth.py [--designs 8:1 10:2 ...]
 [--tol 1e-3] [--reference 1e-5]``
 
-Each design (``m:k``, the k-th drawn by :func:`cable_count_trials.sampled_designs`) is
+Each design (``m:k``, the k-th drawn by :func:`cdpr_design.testing.robots.sampled_designs`) is
 evaluated as a compare_cable_counts trial is (``evaluate_workspace(robot, tol=tol,
 margin_samples=0)``) and again at the reference tolerance.  Prints one markdown row per
 design: cross-sections, volume, the evaluator's error estimate, the true error (against
@@ -17,15 +17,9 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent))
-sys.path.insert(0, str(HERE))
-
-from cable_count_trials import sampled_designs  # noqa: E402
-
-from cdpr_design import evaluate_workspace  # noqa: E402
+from cdpr_design import evaluate_workspace
+from cdpr_design.testing.robots import sampled_designs
 
 DESIGNS = ("8:1", "8:4", "9:2", "10:2", "11:1", "12:1")
 

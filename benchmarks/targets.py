@@ -62,11 +62,9 @@ def _measure(row: str) -> dict:
     """Run one row in this process: {"seconds": ..., "value": ...}."""
     import numpy as np
 
-    sys.path.insert(0, str(HERE))
-    from bench_slice import generic_robot, grid_area
-    from bench_volume import perturbed_robot
-
     from cdpr_design import Robot, evaluate_workspace, rpy, trace_slice
+    from cdpr_design.testing.reference import grid_area
+    from cdpr_design.testing.robots import generic_robot, perturbed_robot
 
     R, z = rpy(4.0, -3.0, 8.0), 3.0
 

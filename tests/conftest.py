@@ -1,4 +1,9 @@
-"""Shared test configuration: a deterministic hypothesis profile.
+"""Shared test configuration: assertion rewriting for the helper modules, and a
+deterministic hypothesis profile.
+
+The checks of ``cdpr_design.testing`` and the helpers of ``tests/common.py`` are plain
+modules, not test files: registering them has pytest rewrite their asserts (as in test
+files), so that a failure shows the values compared.
 
 ``derandomize=True`` makes every run draw the same examples (like scipy's test
 profile), so a failure reproduces and timings are stable; ``max_examples`` is kept
@@ -10,7 +15,10 @@ from __future__ import annotations
 
 import os
 
+import pytest
 from hypothesis import HealthCheck, settings
+
+pytest.register_assert_rewrite("cdpr_design.testing", "tests.common")
 
 settings.register_profile(
     "deterministic",

@@ -19,9 +19,9 @@ from cdpr_design import Robot, evaluate_workspace
 from cdpr_design.design import DesignSpace, StudyConfig, log
 from cdpr_design.gradient import area_gradient, design_gradient, volume_gradient
 from cdpr_design.section import trace_slice
-
-from test_optimise import assert_log_matches_storage, cli_process, postgres_url, storage_trials, tiny_study, write_study
-from test_workspace import perturbed_robot
+from cdpr_design.testing.robots import perturbed_robot
+from tests.common import (STUDIES, assert_log_matches_storage, cli_process, postgres_url, storage_trials, tiny_study,
+                          write_study)
 
 
 def moved(robot: Robot, part: str, i: int, c: int, h: float) -> Robot:
@@ -184,14 +184,13 @@ def test_the_polish_never_returns_a_design_that_breaks_min_anchor_distance(monke
     (they start 0.2 m apart, ``min_anchor_distance = 0.1``): the unconstrained polish
     would bring them together; the polish keeps them at least 0.1 m apart and still
     gains on the start.  (The overnight run's polish of IPAnema 2 once put them 0.058 m apart.)"""
-    from pathlib import Path
     from types import SimpleNamespace
 
     from cdpr_design.design import refine
     from cdpr_design.design.objective import min_distance
     from cdpr_design.design.space import fit_to_boxes
 
-    config = StudyConfig.from_toml(Path(__file__).parents[1] / "studies" / "overnight_anchor_layout.toml")
+    config = StudyConfig.from_toml(STUDIES / "overnight_anchor_layout.toml")
     design = config.designs[8]
     params, _ = design.project(fit_to_boxes(Robot.load("IPAnema 2"), design.frame, design.platform))
     assert min_distance(design.robot(params).platform) == pytest.approx((0.2, 5, 8))

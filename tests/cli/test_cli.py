@@ -16,34 +16,15 @@ import numpy as np
 import pytest
 
 from cdpr_design import Robot, wrench_closure
-from cdpr_design.cli import main
+from tests.common import SHARED, assert_bad_input
+from tests.common import run_cli as run
 
-SHARED = Path(__file__).resolve().parents[2] / "shared"
 FORMATS = SHARED / "robots" / "formats"
 CASPR_XML = FORMATS / "IPAnema_2_cables.xml"
 WIREX = FORMATS / "Segesta.wcrfx"
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 ROBOT = "IPAnema 2"
 FAST_ROBOT = "Example spatial cross_8_cables"  # cheapest volume: ~40 cross-sections at tol 1e-3
-
-
-def run(capsys, *argv):
-    """(exit code, stdout, stderr); argparse errors exit through SystemExit."""
-    try:
-        code = main([str(a) for a in argv])
-    except SystemExit as exc:
-        code = exc.code
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def assert_bad_input(code, out, err, *fragments):
-    assert code == 2
-    assert "Traceback" not in err and "Traceback" not in out
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1, err
-    for f in fragments:
-        assert f in lines[0], (f, lines[0])
 
 
 def need(path: Path):

@@ -15,8 +15,10 @@ from cdpr_design import Robot, rpy, wrench_closure
 from cdpr_design.limits import length_ok
 from cdpr_design.limits.volume import limited_volumes
 
-from test_cli import assert_bad_input, run
-from test_limits import CROSS, cable_gap
+from cdpr_design.testing.reference import cable_gap
+from tests.common import FAST as CROSS
+from tests.common import assert_bad_input
+from tests.common import run_cli as run
 
 IP2 = Robot.named("IPAnema 2")
 

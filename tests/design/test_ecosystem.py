@@ -28,7 +28,7 @@ from cdpr_design.design import StudyConfig, log
 from cdpr_design.design.study import run_study
 from cdpr_design.report.data import importances, load_report
 
-from test_optimise import postgres_url, run_cli, tiny_study, write_study
+from tests.common import postgres_url, run_cli, tiny_study, write_study
 
 pytest.importorskip("optuna_dashboard")
 

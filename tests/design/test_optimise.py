@@ -25,71 +25,9 @@ from cdpr_design import Robot, evaluate_workspace, wrench_closure
 from cdpr_design.design import DesignSpace, StudyConfig, fit_to_boxes, log
 from cdpr_design.design.best import pareto_mask
 from cdpr_design.design.objective import Sandbox, evaluate_design, min_distance
-from cdpr_design.errors import StudyFileError
 
-from test_cli import run as run_cli
-
-FAST = "Example spatial cross_8_cables"  # a 1 m cube: ~0.3 s per evaluation at tol 1e-2
-REPO = Path(__file__).resolve().parents[1]
-
-
-def tiny_study(**changes) -> dict:
-    data = {
-        "name": "tiny",
-        "design": {"m": 8, "frame_robot": FAST, "base": "posts", "attach": "free", "symmetry": "xy"},
-        "evaluation": {"tol": 1e-2, "margin_samples": 0, "max_seconds": 120},
-        "optimiser": {"sampler": "tpe", "seed": 3, "trials": 4, "baselines": [FAST]},
-    }
-    for key, value in changes.items():
-        table, _, field = key.rpartition(".")
-        target = data.setdefault(table, {}) if table else data
-        if value is None:
-            target.pop(field, None)
-        else:
-            target[field] = value
-    return data
-
-
-def write_study(tmp_path: Path, data: dict, name: str = "study.toml") -> Path:
-    import tomli_w
-
-    path = tmp_path / name
-    path.write_text(tomli_w.dumps(data))
-    return path
-
-
-
-
-def storage_trials(out: Path, study_name: str = "tiny", url: str | None = None):
-    import optuna
-    from optuna.storages.journal import JournalFileBackend
-
-    if url is None:
-        storage = optuna.storages.JournalStorage(JournalFileBackend(str(out / "study.journal")))
-        return optuna.load_study(study_name=study_name, storage=storage).get_trials(deepcopy=False)
-    storage = optuna.storages.RDBStorage(url)
-    try:  # the pool's connections closed here, not by the garbage collector in a later test
-        return optuna.load_study(study_name=study_name, storage=storage).get_trials(deepcopy=True)
-    finally:
-        storage.engine.dispose()
-
-
-def assert_log_matches_storage(out: Path, trials) -> set[int]:
-    """Each complete or pruned trial has exactly one parquet row and nothing else has one;
-    returns the complete ones."""
-    complete = {t.number for t in trials if t.state.name == "COMPLETE"}
-    pruned = {t.number for t in trials if t.state.name == "PRUNED"}
-    rows = log.read_trials(out)
-    assert sorted(rows["trial_id"]) == sorted(complete | pruned)
-    assert set(rows.loc[rows["state"] == "PRUNED", "trial_id"]) == pruned
-    assert rows["trial_id"].is_unique
-    assert not list((out / "trials").glob(".*")), "temporary files left behind"
-    for t in trials:
-        if t.state.name == "COMPLETE":
-            row = rows[rows["trial_id"] == t.number].iloc[0]
-            assert row["objective"] == pytest.approx(t.values[0], rel=0, abs=0)
-            assert json.loads(row["params_json"]) == t.params
-    return complete
+from tests.common import (DATA, FAST, REPO, assert_bad_study, assert_log_matches_storage, cli_process,
+                          postgres_url, run_cli, storage_trials, tiny_study, write_study)
 
 
 # -- study files ------------------------------------------------------------------------
@@ -127,18 +65,6 @@ def assert_log_matches_storage(out: Path, trials) -> set[int]:
 ])
 def test_bad_study_file_names_the_key(tmp_path, capsys, change, fragment):
     assert_bad_study(tmp_path, capsys, tiny_study(**change), fragment)
-
-
-def assert_bad_study(tmp_path, capsys, data: dict, fragment: str) -> None:
-    """The study file of ``data`` is refused naming the file and ``fragment``; ``optimise``
-    says so in one line with exit code 2 and makes no results folder."""
-    path = write_study(tmp_path, data)
-    with pytest.raises(StudyFileError) as info:
-        StudyConfig.from_toml(path)
-    assert fragment in str(info.value) and str(path) in str(info.value)
-    code, out, err = run_cli(capsys, "optimise", path, "--out", tmp_path / "res")
-    assert code == 2 and out == "" and err.count("\n") == 1 and "Traceback" not in err
-    assert not (tmp_path / "res").exists()
 
 
 def test_not_toml_and_missing_file(tmp_path, capsys):
@@ -599,12 +525,6 @@ def test_cable_counts_take_turns_with_their_own_parameters(tmp_path):
 
 
 # -- interruption and resume (real processes) -----------------------------------------
-def cli_process(*argv, cwd) -> subprocess.Popen:
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONUNBUFFERED="1")
-    return subprocess.Popen([sys.executable, "-m", "cdpr_design.cli", *map(str, argv)], cwd=cwd, env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
-
-
 def wait_for_rows(out: Path, n: int, proc: subprocess.Popen, timeout: float = 240) -> None:
     t0 = time.time()
     while len(log.logged_ids(out)) < n:
@@ -753,15 +673,6 @@ def test_the_bound_pruner_compares_a_design_with_the_best_of_its_cable_count():
     assert not pruner.prune(study, coarse(9, 1.0))  # no complete 9-cable trial yet: nothing to compare with
 
 
-def postgres_url() -> str:
-    url = os.environ.get("CDPR_TEST_POSTGRES_URL")
-    if not url:
-        if os.environ.get("CDPR_REQUIRE_POSTGRES"):
-            pytest.fail("CDPR_REQUIRE_POSTGRES is set but no CDPR_TEST_POSTGRES_URL: the server did not start")
-        pytest.skip("no PostgreSQL test server (run `make test`, which starts one)")
-    return url
-
-
 def test_two_workers_on_postgresql_share_one_study(tmp_path):
     url = postgres_url()
     name = f"tiny_pg_{os.getpid()}_{int(time.time())}"
@@ -797,7 +708,7 @@ def test_a_workspace_that_fills_the_anchors_box_is_not_a_tracer_defect(tol):
     box still is one."""
     from cdpr_design.design.objective import beyond_the_anchors_box
 
-    robot = Robot.load(Path(__file__).parent / "data" / "box_workspace_design.toml")
+    robot = Robot.load(DATA / "box_workspace_design.toml")
     pts = robot.base - robot.platform
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     box = float(np.prod(hi - lo))

@@ -19,8 +19,7 @@ from cdpr_design.design import StudyConfig, log
 from cdpr_design.design.objective import evaluate_design
 from cdpr_design.design.orientation_space import OrientationSpace
 
-from test_cli import run as run_cli
-from test_optimise import FAST, assert_bad_study, tiny_study, write_study
+from tests.common import FAST, assert_bad_study, run_cli, tiny_study, write_study
 
 
 Z_BAND = [0.45, 0.6]  # a slab of FAST's 1 m cube keeps the evaluations fast

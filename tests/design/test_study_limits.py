@@ -17,8 +17,7 @@ from cdpr_design.limits.collisions import collides
 from cdpr_design.rotation import rpy
 from cdpr_design.wfw import WrenchSet, wrench_feasible
 
-from test_cli import run as run_cli
-from test_optimise import FAST, assert_bad_study, tiny_study, write_study
+from tests.common import FAST, assert_bad_study, run_cli, storage_trials, tiny_study, write_study
 
 Z_BAND = [0.45, 0.6]  # a slab of FAST's 1 m cube keeps the evaluations fast
 TILT = [10.0, 10.0, 0.0]  # two cable pairs of FAST cross inside its workspace here
@@ -155,8 +154,6 @@ def test_the_median_pruner_compares_the_objective_s_coarse_scores(tmp_path):
     not its WCW volume (which the bound rule uses: it holds every limited volume)."""
     from cdpr_design.design import log
     from cdpr_design.design.study import run_study
-
-    from test_optimise import storage_trials
 
     path = write_study(tmp_path, limited_study(**{"objective.volume": "length_limited", "optimiser.pruner": "median",
                                                   "optimiser.sampler": "random", "optimiser.trials": 13, "evaluation.tol": 1e-2,

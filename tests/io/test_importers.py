@@ -21,8 +21,8 @@ import pytest
 from cdpr_design import InputError, Robot, RobotFileError, library
 from cdpr_design.io import read_caspr_xml, read_wcrfx
 
-REPO = Path(__file__).resolve().parents[1]
-SHARED = Path(__file__).resolve().parents[2] / "shared"
+from tests.common import REPO, SHARED
+
 TSV = SHARED / "robots" / "peer_geometries.tsv"
 FORMATS = SHARED / "robots" / "formats"
 LIBRARY_DIR = Path(library.__file__).resolve().parent

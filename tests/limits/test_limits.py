@@ -1,8 +1,8 @@
 """The limits (issue 14, deliverables 1-3): interference, collisions, cable lengths.
 
 Every set is checked against a computation that shares no code with it: a brute-force
-segment-segment distance written here (endpoint-to-segment distances and the lines'
-interior closest points), an LP for segment-body intersection (scipy's HiGHS), direct
+segment-segment distance (endpoint-to-segment distances and the lines' interior closest
+points, :func:`cdpr_design.testing.reference.segment_distance`), an LP for segment-body intersection (scipy's HiGHS), direct
 distance checks for the annuli, and Monte Carlo or grid flood fills with the
 null-space point test for the areas.
 """
@@ -20,40 +20,11 @@ from cdpr_design.errors import InputError, RobotFileError
 from cdpr_design.limits import (collides, collision_polyhedra, forbidden_polygons, interference_segments,
                                 interference_sets, interference_strips, limit_section, limited_area)
 from cdpr_design.limits.lengths import annuli
+from cdpr_design.testing.reference import cable_gap
 from cdpr_design.workspace.records import geometry, record
 
 CROSS = "Example spatial cross_8_cables"
 TILT = rpy(10, 10, 0)
-
-
-# -- an independent segment-segment distance -------------------------------------------------
-def _point_segment(x, a, b):
-    d = b - a
-    t = np.clip(np.einsum("...k,...k->...", x - a, d) / np.maximum(np.einsum("...k,...k->...", d, d), 1e-300), 0, 1)
-    return np.linalg.norm(x - (a + t[..., None] * d), axis=-1)
-
-
-def brute_distance(p0, p1, q0, q1):
-    """min of the four end-point distances and, where both lines' closest points are interior, theirs."""
-    cands = [_point_segment(p0, q0, q1), _point_segment(p1, q0, q1), _point_segment(q0, p0, p1), _point_segment(q1, p0, p1)]
-    u, v, w = p1 - p0, q1 - q0, p0 - q0
-    a, b, c = (np.einsum("...k,...k->...", x, y) for x, y in ((u, u), (u, v), (v, v)))
-    d, e = np.einsum("...k,...k->...", u, w), np.einsum("...k,...k->...", v, w)
-    den = a * c - b * b
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s, t = (b * e - c * d) / den, (a * e - b * d) / den
-    ok = (den > 1e-14 * a * c) & (s >= 0) & (s <= 1) & (t >= 0) & (t <= 1)
-    gap = np.linalg.norm(w + np.nan_to_num(s)[..., None] * u - np.nan_to_num(t)[..., None] * v, axis=-1)
-    cands.append(np.where(ok, gap, np.inf))
-    return np.min(cands, axis=0)
-
-
-def cable_gap(robot, R, i, j, p):
-    """Brute-force distance between cables i and j at positions p (n, 3)."""
-    p = np.atleast_2d(p)
-    Rb = robot.platform @ R.T
-    A = robot.base
-    return brute_distance(np.broadcast_to(A[i], p.shape), p + Rb[i], np.broadcast_to(A[j], p.shape), p + Rb[j])
 
 
 def _random_robot(seed):

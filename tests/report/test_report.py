@@ -22,7 +22,7 @@ from cdpr_design.design import StudyConfig, log
 from cdpr_design.design.study import run_study
 from cdpr_design.report.data import load_report
 
-from test_optimise import REPO, run_cli, tiny_study, write_study
+from tests.common import REPO, run_cli, tiny_study, write_study
 
 CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
 

@@ -10,22 +10,21 @@ Orientation sets: tests/test_set_section.py.
 
 import functools
 import json
-import sys
 from itertools import combinations
-from pathlib import Path
 
 import numpy as np
 import pytest
 import shapely
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+from cdpr_design import rpy
+from cdpr_design.testing.cases import cases, extent_end_cases, large_cases
+from cdpr_design.testing.checks import assert_grid, check_loops
+from cdpr_design.testing.harness import compare, differences
+from cdpr_design.testing.reference import reference_area
+from cdpr_design.testing.robots import generic_robot, sampled_designs
+from tests.common import DATA
 
-import candidates  # noqa: E402
-import robustness  # noqa: E402
-
-from cdpr_design import rpy  # noqa: E402
-
-CASES = robustness.cases(200, seed=23)
+CASES = cases(200, seed=23)
 
 #: Cases where the candidate curves and the exhaustive arrangement differ (relative area
 #: difference).  All lie within ~1e-6 m of a flat face or at the 1e-9 ends of a z-extent
@@ -69,15 +68,15 @@ def test_the_cases_cover_m_7_to_9_and_the_probed_heights():
 
 @pytest.mark.parametrize("case", [_param(c) for c in CASES])
 def test_candidates_equal_the_exhaustive_arrangement(case):
-    assert candidates.compare(case.robot, case.z, rpy(*case.rpy)) == []
+    assert compare(case.robot, case.z, rpy(*case.rpy)) == []
 
 
 def _grid_about(robot, z, R, points, n):
     """The numeric point test's grid area [m^2] and error bound about these points (world
-    (k, 2)), padded by 5 % of their extent (``robustness.reference_area``)."""
+    (k, 2)), padded by 5 % of their extent (``reference_area``)."""
     lo, hi = points.min(axis=0), points.max(axis=0)
     pad = 0.05 * float(np.max(hi - lo))
-    return robustness.reference_area(robot, z, R, (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=n)
+    return reference_area(robot, z, R, (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=n)
 
 
 #: benchmarks/candidates.py's first 8 cases with m = 10..12 (SEGESTA and perturbed
@@ -85,7 +84,7 @@ def _grid_about(robot, z, R, points, n):
 #: z-extent ends of the first, traced once with every curve (``prune=False``, 9 s to
 #: 10 min each): their ``candidates.summary`` (area, loops, the arcs longer than
 #: ``candidates.SHORT`` of the bounds, each polyline thinned to 33 of its points).
-EXHAUSTIVE_M10_12 = json.loads((Path(__file__).parent / "data" / "exhaustive_m10_12.json").read_text())
+EXHAUSTIVE_M10_12 = json.loads((DATA / "exhaustive_m10_12.json").read_text())
 
 
 #: Recorded cases where the candidate curves' arcs differ from the exhaustive ones, and why.
@@ -99,8 +98,8 @@ KNOWN_M10_12 = {
 
 
 @functools.lru_cache(maxsize=None)
-def _large(cases: str) -> list:
-    return candidates.large_cases(8) if cases == "large" else candidates.extent_end_cases(1)
+def _large(which: str) -> list:
+    return large_cases(8) if which == "large" else extent_end_cases(1)
 
 
 @pytest.mark.parametrize("ref", EXHAUSTIVE_M10_12, ids=lambda r: f"{r['robot']}-{r['cases']}-{r['z']:.12g}")
@@ -116,7 +115,7 @@ def test_candidates_equal_the_recorded_exhaustive_arrangement_for_m_10_to_12(ref
     loops = np.concatenate([lp.points for lp in s.loops])
     grid, error = _grid_about(robot, ref["z"], np.array(ref["rotation"]), loops, 200)
     assert abs(s.area - grid) <= error
-    found = candidates.differences(s, ref["exhaustive"])
+    found = differences(s, ref["exhaustive"])
     known = KNOWN_M10_12.get((ref["cases"], ref["index"]))
     if known and found and all(d.startswith("arc:") for d in found):
         pytest.xfail(known)  # the area and loops agree; which curve carries an arc does not
@@ -140,10 +139,7 @@ def test_an_open_loop_gains_the_curves_through_its_ends(caplog):
     curves took minutes).  Checked against a grid of the numeric point test."""
     import logging
 
-    from bench_slice import generic_robot
-
     from cdpr_design.section import trace_slice
-    from test_trace import assert_grid, check_loops
 
     robot, R, z = generic_robot(12), rpy(4.0, -3.0, 8.0), 4.62708
     with caplog.at_level(logging.INFO, logger="cdpr_design.section.trace"):
@@ -158,8 +154,6 @@ def sampled_design(m: int, k: int):
     uniform in every parameter, those breaking min_anchor_distance skipped) from
     studies/compare_cable_counts.toml's space: posts of IPAnema 2's frame, attachments
     free in its platform box.  benchmarks/cable_count_trials.py draws the same."""
-    from cable_count_trials import sampled_designs
-
     return sampled_designs(m, k, seed=0)[-1]
 
 
@@ -193,7 +187,6 @@ def test_an_open_loop_of_a_sampled_10_cable_design_closes_on_few_curves(k, z, ar
     import logging
 
     from cdpr_design.section import trace_slice
-    from test_trace import assert_grid, check_loops
 
     robot = sampled_design(10, k)
     with caplog.at_level(logging.INFO, logger="cdpr_design.section.trace"):
@@ -211,7 +204,6 @@ def test_a_hint_does_not_change_the_cross_section(k, z, area):
     from 0.02 m above, one from 0.02 m below and one of 40 curves drawn at random give
     the exhaustive arrangement's area (1e-10) and closed loops: the checks decide."""
     from cdpr_design.section import trace_slice
-    from test_trace import check_loops
 
     robot = sampled_design(10, k)
     rng = np.random.default_rng(k)
@@ -227,8 +219,6 @@ def test_a_hint_does_not_change_the_cross_section(k, z, area):
 def test_a_loop_of_fewer_than_three_points_is_not_part_of_the_answer():
     """Perturbed m = 12 at z = 4.81694: a sub-resolution loop of two one-point arcs (whose
     Green integral, 1e-8 m², was rounding) was kept and broke the centroid."""
-    from bench_slice import generic_robot
-
     from cdpr_design.section import trace_slice
     from cdpr_design.workspace.records import geometry, record
 
@@ -246,14 +236,14 @@ def test_a_small_11_cable_cross_section_keeps_its_second_piece():
     grid zoomed onto each piece, and the whole box, which must hold nothing else."""
     from cdpr_design.section import trace_slice
 
-    _, robot, R, _ = candidates.large_cases(8, seed=1)[1]
+    _, robot, R, _ = large_cases(8, seed=1)[1]
     z = 4.736327870254443
     s = trace_slice(robot, z, R, prune=True)
     assert s.dangling == 0 and len(s.loops) == 2 and not any(lp.hole for lp in s.loops)
     for lp in s.loops:
         area, error = _grid_about(robot, z, R, lp.points, 400)
         assert abs(lp.area - area) <= error
-    area, error = robustness.reference_area(robot, z, R, s.bounds, n=600)
+    area, error = reference_area(robot, z, R, s.bounds, n=600)
     assert abs(s.area - area) <= error
 
 
@@ -264,12 +254,10 @@ def test_a_large_10_cable_cross_section_keeps_its_island():
     the island was missed (and the quadrature bracketed 178 heights, against 109 now).
     The exhaustive arrangement (210 curves, 30 s) gives 2.0880465100 m^2, the island
     included; the reference here is the numeric point test on grids zoomed onto each piece."""
-    from pathlib import Path
-
     from cdpr_design import Robot
     from cdpr_design.section import trace_slice
 
-    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_sampled_m10_3.toml")
+    robot = Robot.from_toml(DATA / "cable_count_sampled_m10_3.toml")
     z, R = 1.6981627379773347, np.eye(3)
     s = trace_slice(robot, z, R, prune=True)
     assert s.dangling == 0 and len(s.loops) == 2 and not any(lp.hole for lp in s.loops)
@@ -292,7 +280,7 @@ def test_next_to_a_post_the_cover_does_not_arrange_hundreds_of_curves(caplog):
     from cdpr_design import Robot
     from cdpr_design.section import trace_slice
 
-    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_34.toml")
+    robot = Robot.from_toml(DATA / "cable_count_trial_34.toml")
     t0 = time.perf_counter()
     with caplog.at_level(logging.INFO, logger="cdpr_design.section.trace"):
         s = trace_slice(robot, 0.6800890361581575, prune=True)
@@ -342,7 +330,6 @@ def test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends(m, k, z,
     and its arc count; 924 curves in 1132 s and 462 in 73 s, run once, not repeated here)
     and the numeric point test on a grid zoomed onto the loop."""
     from cdpr_design.section import trace_slice
-    from test_trace import check_loops
 
     robot = sampled_design(m, k)
     s = trace_slice(robot, z, prune=True)
@@ -365,13 +352,13 @@ def test_a_sliver_narrower_than_the_cover_s_finest_square_is_traced():
     from cdpr_design import wrench_closure
     from cdpr_design.section import trace_slice
 
-    case = next(c for c in robustness.cases(300, seed=5) if c.z == 4.764042959684552)
+    case = next(c for c in cases(300, seed=5) if c.z == 4.764042959684552)
     assert case.robot.name == "perturbed IPAnema 2 (m=8)"
     R = rpy(*case.rpy)
     s, full = trace_slice(case.robot, case.z, R, prune=True), trace_slice(case.robot, case.z, R)
     assert full.area == pytest.approx(3.6559e-9, rel=1e-4)
     assert s.area == pytest.approx(full.area, rel=1e-10) and len(s.loops) == 1
-    assert candidates.differences(s, full) == []
+    assert differences(s, full) == []
     # the point test agrees inside it: the sliver is there, the candidates see it
     sliver = shapely.Polygon(s.loops[0].points)
     lo, hi = s.loops[0].points.min(axis=0), s.loops[0].points.max(axis=0)

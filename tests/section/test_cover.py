@@ -9,9 +9,6 @@ CableMasterRobot's), and nothing when the loops are the exhaustive arrangement's
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 import shapely
@@ -24,10 +21,9 @@ from cdpr_design.section.candidates import COARSE_BUDGET, COARSE_NEAR
 from cdpr_design.section.classify import PointTest
 from cdpr_design.section.cover import certified_radius, disagreements
 from cdpr_design.section.curves import SliceFrame, curve_coefficients
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-import robustness  # noqa: E402
-from bench_slice import generic_robot  # noqa: E402
+from cdpr_design.testing.cases import cases as harness_cases
+from cdpr_design.testing.robots import generic_robot
+from tests.common import DATA
 
 
 def _plane(robot, R, z):
@@ -41,8 +37,8 @@ def _plane(robot, R, z):
 
 
 def _case(name: str, z: float):
-    """A case of the robustness harness (tests/test_candidates.py's 200) by robot and height."""
-    found = [c for c in robustness.cases(200, seed=23) if c.robot.name == name and abs(c.z - z) < 1e-6]
+    """A case of the robustness harness (tests/section/test_candidates.py's 200) by robot and height."""
+    found = [c for c in harness_cases(200, seed=23) if c.robot.name == name and abs(c.z - z) < 1e-6]
     assert len(found) == 1
     return found[0].robot, rpy(*found[0].rpy), found[0].z
 
@@ -103,7 +99,7 @@ def test_the_cover_finds_the_piece_the_loops_leave_out(name, z, missed):
 
 def test_the_cover_finds_nothing_on_small_exhaustive_cross_sections():
     """Small cross-sections of the 200 cases (the z-extent ends), traced exhaustively."""
-    cases = [c for c in robustness.cases(200, seed=23) if c.kind in ("extent", "end") and c.robot.m >= 8][:40]
+    cases = [c for c in harness_cases(200, seed=23) if c.kind in ("extent", "end") and c.robot.m >= 8][:40]
     checked = 0
     for c in cases:
         R = rpy(*c.rpy)
@@ -121,7 +117,7 @@ def test_the_coarse_cover_finds_an_island_beside_a_large_cross_section():
     """A 7-cable design of the cable-count study at 2.28 m: a piece of 0.67 m^2 and an
     island of 0.0024 m^2 about 6 m from it.  The coarse cover of large cross-sections
     finds the island when the loops leave it out, and nothing when they do not."""
-    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
+    robot = Robot.from_toml(DATA / "cable_count_trial_234.toml")
     z = 2.2798500597820466
     frame, test, corners, box = _plane(robot, np.eye(3), z)
     full = trace_slice(robot, z)
@@ -141,7 +137,7 @@ def test_the_coarse_cover_finds_an_island_beside_a_large_cross_section():
 def test_the_coarse_cover_finds_nothing_on_large_exhaustive_cross_sections():
     """Large cross-sections of the 200 cases at m <= 10 (the middle of the z-extent,
     flat faces, changes of type), traced exhaustively."""
-    cases = [c for c in robustness.cases(200, seed=23) if c.robot.m <= 10]
+    cases = [c for c in harness_cases(200, seed=23) if c.robot.m <= 10]
     checked = 0
     for c in cases:
         R = rpy(*c.rpy)

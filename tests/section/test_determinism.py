@@ -5,12 +5,7 @@ family, thread count, or numpy without AVX-512 paths; the areas of 30 robustness
 (flat faces, z-extent ends, study designs, library robots) must agree to 1e-12.
 """
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-
-import determinism  # noqa: E402
+from cdpr_design.testing import determinism
 
 
 def test_areas_agree_across_blas_kernels_threads_and_simd():

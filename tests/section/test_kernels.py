@@ -10,9 +10,6 @@ wrench-closure test of :mod:`cdpr_design.closure`, which shares no code with it.
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -21,9 +18,7 @@ from cdpr_design.orientations import orientation_set
 from cdpr_design.section import default_bounds, kernels, poly, trace_slice
 from cdpr_design.section.classify import PointTest
 from cdpr_design.section.curves import SliceFrame, _refine_line, curve_coefficients
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-from bench_slice import generic_robot  # noqa: E402
+from cdpr_design.testing.robots import generic_robot
 
 CASES = {
     "IPAnema 2, tilt:5, z = 2.0": (lambda: Robot.named("IPAnema 2"), lambda: orientation_set("tilt:5"), 2.0),

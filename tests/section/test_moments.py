@@ -9,20 +9,12 @@ of the arcs: their centroid is off by up to ~4e-4 of the size on a sampled 8-cab
 design, beyond this agreement.
 """
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-
-from cable_count_trials import sampled_designs  # noqa: E402
-
-from test_trace import HOLE_CASE, hole_robot  # noqa: E402
-
-from cdpr_design import Robot, rpy, trace_slice, wrench_closure  # noqa: E402
-from cdpr_design.workspace.records import geometry, record  # noqa: E402
+from cdpr_design import Robot, rpy, trace_slice, wrench_closure
+from cdpr_design.testing.robots import HOLE_CASE, hole_robot, sampled_designs
+from cdpr_design.workspace.records import geometry, record
 
 
 def _line_moments(robot, z, R, box, lines=4000, samples=600):

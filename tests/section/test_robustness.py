@@ -6,16 +6,13 @@ each traced cross-section must raise nothing, warn nothing, be finite, close all
 loops and have its area within the error of a point-test grid (no shared code).
 """
 
-import sys
-from pathlib import Path
-
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+from cdpr_design import Robot
+from cdpr_design.testing.cases import Case, cases
+from cdpr_design.testing.harness import check
 
-import robustness  # noqa: E402
-
-CASES = robustness.cases(200, seed=11)
+CASES = cases(200, seed=11)
 
 
 def test_the_subset_covers_the_probed_heights():
@@ -40,7 +37,7 @@ def _param(c):
 
 @pytest.mark.parametrize("case", [_param(c) for c in CASES])
 def test_case(case):
-    assert robustness.check(case) == []
+    assert check(case) == []
 
 
 #: Cases the full run found (5000 cases, seed 0): loops left open by two vertices of one
@@ -52,5 +49,5 @@ FOUND = [("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 0.02604969178863229, "ex
 
 @pytest.mark.parametrize("name, angles, z, kind", FOUND)
 def test_found_by_the_full_run(name, angles, z, kind):
-    case = robustness.Case("library", robustness.Robot.named(name), angles, z, kind)
-    assert robustness.check(case) == []
+    case = Case("library", Robot.named(name), angles, z, kind)
+    assert check(case) == []

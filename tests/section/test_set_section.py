@@ -4,7 +4,7 @@ The set's cross-section (positions in the WCW at every orientation of the stack)
 bounded by arcs of the union of the orientations' curves, classified by the AND of
 their point tests.  References that share no code with the tracer: the row-wise
 bisection and the grid with the AND of the orientations' numeric point tests
-(:mod:`test_trace`), and the exhaustive arrangement of the union against the pruned
+(:mod:`cdpr_design.testing.reference`), and the exhaustive arrangement of the union against the pruned
 one (candidate curves).
 """
 
@@ -16,8 +16,9 @@ import pytest
 from cdpr_design import Robot, rpy
 from cdpr_design.orientations import orientation_set
 from cdpr_design.section import default_bounds, trace_slice
-
-from test_trace import assert_grid, assert_row_area, check_loops, perturbed_ipanema2
+from cdpr_design.testing.checks import assert_grid, assert_row_area, check_loops
+from cdpr_design.testing.robots import perturbed_ipanema2
+from tests.common import STUDIES
 
 
 def _labels(s) -> list:
@@ -108,12 +109,11 @@ def test_a_small_set_section_whose_own_boundaries_leave_a_loop_open(caplog):
     corners.  The arrangement of its orientations' own boundary curves left 7 pieces open
     (a warning and 0.0079 m²); a loop left open now falls back on every curve."""
     import logging
-    from pathlib import Path
 
     from cdpr_design.design import StudyConfig
     from cdpr_design.closure import wrench_closure
 
-    config = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "orientation_front.toml")
+    config = StudyConfig.from_toml(STUDIES / "orientation_front.toml")
     design = config.designs[8]
     params = {"base0_h": 0.7264610225597709, "attach0_x": 0.557364635795037, "attach0_y": 0.7052819393669683,
               "attach0_z": 0.1574255940938909, "base1_h": 0.907250682352516, "attach1_x": 0.15697092320883899,
@@ -142,11 +142,9 @@ def _overnight_design():
     """The sixth design drawn (numpy seed 1) from the overnight study's space: 8 cables on
     IPAnema 2's side faces, free attachments, the +-10 deg set (7 orientations): a design
     the optimiser samples, whose set workspace is ~1 m³ between z = 2.32 and 3.91 m."""
-    from pathlib import Path
-
     from cdpr_design.design import StudyConfig
 
-    config = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "overnight_anchor_layout.toml")
+    config = StudyConfig.from_toml(STUDIES / "overnight_anchor_layout.toml")
     space = config.design_for_trial(0)
     rng = np.random.default_rng(1)
     for _ in range(6):

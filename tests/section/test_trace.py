@@ -1,51 +1,26 @@
-"""Validation of the exact cross-section tracer (GUIDE §4, §6) against computations
-that share no code with it.
+"""Validation of the exact cross-section tracer against computations that share no code with it.
 
-References implemented here, from the point tests and numpy only:
-
-* :func:`row_area`: row-wise bisection.  Rows along a generic direction (so that no flat
-  side of a cross-section is parallel to them); on each row the inside intervals are
-  found by sampling and every in/out transition is bisected to 1e-12 of the frame scale
-  with the point test, giving the exact row length L(v); the area is the adaptive
-  Gauss-Kronrod (7, 15) quadrature of L(v), with error bound ``sum |K15 - G7|`` plus the
-  bisection tolerance.  The traced vertices and tangency points, and the traced arcs,
-  are used only as *hints* (panel edges, extra sample points): every sample is
-  classified by the point test.
-
-  Why not the midpoint rule at N and 2N rows with Richardson extrapolation: L(v) has
-  kinks (at every vertex) and square-root points (where a boundary arc is tangent to
-  the rows), so the midpoint error is not c h^2; measured on the library robots,
-  ``|A_2N - A_N| / 3`` under-estimated the true error of the extrapolated value by
-  factors up to 30 (N = 256).  And a reference without the hints misses the thin
-  slivers next to near-tangent rows (IPAnema 1 IROS at identity: 1.6e-6 m^2, a relative
-  1e-7, while its own error estimate said 3e-11).  With the hints the result does not
-  depend on the row direction to 3e-12 relative (four directions tried).
-* :func:`grid_bracket`: classification of the corners of a fine grid; cells whose four
-  corners are inside give a lower bound, cells with mixed corners the error bar.
-* closed forms: rectangles (IPAnema 2 / WDPSS / MACARM at identity), edges found by
-  bisection along the two axes through the centre with Theorem 1.
-* :func:`determinant`: the 6 x 6 determinants of the unnormalised columns
-  ``[l_i ; (R b_i) x l_i]``, evaluated directly (not from the tracer's coefficients),
-  in floating point and, where the first-order distance |f| / |grad f| is 0 / 0
-  (double components, nodes), in exact rational arithmetic.
+The references (:mod:`cdpr_design.testing.reference`: row-wise bisection with
+Gauss-Kronrod quadrature, grid brackets, determinants evaluated directly and in exact
+rational arithmetic) and the checks built on them (:mod:`cdpr_design.testing.checks`)
+are tested first; then cross-sections of library robots at identity and tilted, closed
+forms (rectangles of IPAnema 2 / WDPSS / MACARM at identity, edges found by bisection
+along the two axes through the centre with Theorem 1), perturbed robots (true cubics),
+7 to 12 cables, empty cross-sections, several components and holes, bounds, a sweep over
+the library, invariance under translation and mirroring, bad input, and regression cases.
 
 The tracer classifies with the "nullspace" test at its default tolerance; the
-references bisect with it at ``REF_TOL``, far below the default (the default tolerance
-moves the decided boundary by about 1e-9 of the frame scale, and by much more next to
-corners where the margin vanishes to second order), and every bracket they find is
-cross-checked with Theorem 1 ("hyperplane", independent code).
+references bisect with it at ``REF_TOL``, far below the default, and every bracket they
+find is cross-checked with Theorem 1 ("hyperplane", independent code).
 
-The two-component and hole cases were found by a seeded offline search over library
-and perturbed robots, orientations and heights (tracer reports >= 2 outer loops or a
-hole), and are confirmed here by connected-component labelling of a grid
-classification.  The same search found the tracer bugs of the last section.
+The two-component and hole cases were found by a seeded search over library and
+perturbed robots, orientations and heights (tracer reports >= 2 outer loops or a hole),
+and are confirmed here by connected-component labelling of a grid classification.
 """
 
 from __future__ import annotations
 
-import math
 import itertools
-from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -55,549 +30,15 @@ import cdpr_design
 from cdpr_design import Robot, library, rpy, wrench_closure
 from cdpr_design.errors import InputError
 from cdpr_design.section import trace_slice
+from cdpr_design.testing.checks import (assert_grid, assert_row_area, check_bound_arcs, check_curves, check_loops,
+                                        check_sides, validate)
+from cdpr_design.testing.reference import (GAUSS_W, KRONROD_W, KRONROD_X, determinant, exact_determinant,
+                                           exact_distance_along, exact_inside, frame_scale, grid_bracket,
+                                           grid_classification, inside, row_area)
+from cdpr_design.testing.robots import HOLE_CASE, hole_robot, perturbed_ipanema2, robot_12
+from tests.common import DATA, STUDIES
 
-#: Decision tolerance of the reference point tests (dimensionless sine/cosine).
-REF_TOL = 1e-13
-#: Row direction of the row-wise reference [rad]: generic, none of the tracer's angles.
-ROW_ANGLE = 0.3719
 TILT = (5.0, -7.0, 12.0)
-
-
-# ----------------------------------------------------------------------------------
-# references
-# ----------------------------------------------------------------------------------
-def _inside(robot, xy, z, R, bounds=None, method="nullspace", tol=REF_TOL):
-    """Point test on plane points (n, 2), restricted to ``bounds`` when given; for a stack
-    of rotations R (n, 3, 3), inside at all of them (the orientation-set workspace)."""
-    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    out = np.zeros(len(xy), dtype=bool)
-    ok = np.ones(len(xy), dtype=bool)
-    if bounds is not None:
-        xmin, xmax, ymin, ymax = bounds
-        ok = (xy[:, 0] >= xmin) & (xy[:, 0] <= xmax) & (xy[:, 1] >= ymin) & (xy[:, 1] <= ymax)
-    if ok.any():
-        p = np.column_stack([xy[ok], np.full(ok.sum(), float(z))])
-        Rs = [R] if R is None or np.ndim(R) == 2 else list(R)  # a stack: inside at every orientation
-        out[ok] = np.all([wrench_closure(robot, p, Rj, method=method, tol=tol) for Rj in Rs], axis=0)
-    return out
-
-
-def _bisect(robot, z, R, bounds, p_in, p_out, eps):
-    """Bisect segments [p_in, p_out] (inside, outside) until shorter than ``eps``."""
-    p_in, p_out = p_in.copy(), p_out.copy()
-    length = np.linalg.norm(p_out - p_in, axis=1).max(initial=0.0)
-    steps = max(0, math.ceil(math.log2(max(length, eps) / eps)))
-    for _ in range(steps):
-        mid = 0.5 * (p_in + p_out)
-        ins = _inside(robot, mid, z, R, bounds)
-        p_in[ins], p_out[~ins] = mid[ins], mid[~ins]
-    return p_in, p_out
-
-
-# Gauss-Kronrod (7, 15) on [-1, 1] (QUADPACK qk15; checked in test_reference_quadrature)
-_XGK = np.array([0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                 0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                 0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                 0.207784955007898467600689403773245, 0.0])
-_WGK = np.array([0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                 0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                 0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                 0.204432940075298892414161999234649, 0.209482141084727828012999174891714])
-KRONROD_X = np.concatenate([-_XGK[:-1], _XGK[::-1]])  # 15 nodes, increasing
-KRONROD_W = np.concatenate([_WGK[:-1], _WGK[::-1]])
-GAUSS_W = np.zeros(15)
-GAUSS_W[1::2] = np.polynomial.legendre.leggauss(7)[1]  # the 7 Gauss nodes are the odd Kronrod ones
-
-
-class RowFrame:
-    """Rows ``v = const`` along the generic direction ``ROW_ANGLE``, covering ``bounds``."""
-
-    def __init__(self, bounds):
-        xmin, xmax, ymin, ymax = bounds
-        self.bounds = bounds
-        self.centre = np.array([(xmin + xmax) / 2, (ymin + ymax) / 2])
-        self.half = 0.5 * math.hypot(xmax - xmin, ymax - ymin) * 1.0001
-        self.scale = max(xmax - xmin, ymax - ymin)
-        self.eu = np.array([math.cos(ROW_ANGLE), math.sin(ROW_ANGLE)])
-        self.ev = np.array([-self.eu[1], self.eu[0]])
-
-    def uv(self, xy):
-        d = np.asarray(xy) - self.centre
-        return d @ self.eu, d @ self.ev
-
-    def xy(self, u, v):
-        return self.centre + np.asarray(u)[..., None] * self.eu + np.asarray(v)[..., None] * self.ev
-
-
-def _crossings(frame, arcs, v, robot, z, R):
-    """u of the crossings of traced arcs with the rows ``v``, moved onto their exact curves.
-
-    ``arcs`` are (points (k, 2) world, 6-set or None) pairs, open polylines.  The chord
-    crossing is refined by Newton's method on the arc's determinant (evaluated here,
-    :func:`determinant`) along the row: densified chords are up to ~1e-4 of the scale
-    off curved arcs, more than the width of thin horns near their tips.
-    """
-    out = [[] for _ in v]
-    h = 1e-7 * frame.scale
-    for pts, S in arcs:
-        uv = np.column_stack(frame.uv(pts))
-        a, b = uv[:-1], uv[1:]
-        lo, hi = np.minimum(a[:, 1], b[:, 1]), np.maximum(a[:, 1], b[:, 1])
-        rows, us = [], []
-        for r, vr in enumerate(v):
-            k = np.flatnonzero((lo <= vr) & (vr < hi))
-            if len(k):
-                t = (vr - a[k, 1]) / (b[k, 1] - a[k, 1])
-                rows += [r] * len(k)
-                us.append(a[k, 0] + t * (b[k, 0] - a[k, 0]))
-        if not rows:
-            continue
-        rows, u0 = np.array(rows), np.concatenate(us)
-        u = u0.copy()
-        if S is not None:
-            vv = v[rows]
-            for _ in range(8):
-                f0 = determinant(robot, R, S, frame.xy(u, vv), z)
-                df = (determinant(robot, R, S, frame.xy(u + h, vv), z) - determinant(robot, R, S, frame.xy(u - h, vv), z)) / (2 * h)
-                step = np.where(df != 0, f0 / np.where(df != 0, df, 1.0), 0.0)
-                u = u - np.clip(step, -1e-3 * frame.scale, 1e-3 * frame.scale)
-            u = np.where(np.abs(u - u0) < 1e-3 * frame.scale, u, u0)  # Newton went elsewhere: keep the chord
-        for r, x in zip(rows, u):
-            out[r].append(x)
-    return out
-
-
-def row_lengths(robot, z, R, frame, v, n_samples=128, hints=(), check=24, special=(), counts=False):
-    """Exact (bisected) length of the inside part of each row ``v`` [m].
-
-    Each row is sampled at ``n_samples`` uniform points, at the abscissae of the
-    ``special`` points (world: traced vertices and tangency points, next to which the
-    thinnest slivers are) and, when ``hints`` (traced arcs: (points, 6-set) pairs) are
-    given, just beside and between their crossings with the row.  Hints only tell the
-    sampler where thin intervals may be: every sample is classified by the point test.
-    Each in/out transition between consecutive samples is bisected to 1e-12 of the
-    frame scale.  With ``counts``, also returns the number of transitions per row.
-    """
-    v = np.asarray(v, dtype=float)
-    u = np.linspace(-frame.half, frame.half, n_samples)
-    if len(special):
-        su, _ = frame.uv(np.asarray(special).reshape(-1, 2))
-        u = np.union1d(u, su[np.abs(su) < frame.half])
-        n_samples = len(u)
-    extra = [[] for _ in v]
-    if hints:
-        eps = 1e-9 * frame.scale
-        for r, c in enumerate(_crossings(frame, hints, v, robot, z, R)):
-            c = np.sort(np.asarray(c))
-            if len(c):
-                mids = 0.5 * (c[1:] + c[:-1])
-                extra[r] = np.concatenate([c - eps, c + eps, mids])
-    width = max((len(e) for e in extra), default=0)
-    U = np.empty((len(v), n_samples + width))
-    U[:, :n_samples] = u
-    U[:, n_samples:] = u[-1]  # padding: duplicates of an outside sample
-    for r, e in enumerate(extra):
-        U[r, n_samples:n_samples + len(e)] = np.clip(e, -frame.half, frame.half)
-    U.sort(axis=1)
-    pts = frame.xy(U, v[:, None])
-    ins = _inside(robot, pts.reshape(-1, 2), z, R, frame.bounds).reshape(U.shape)
-    assert not ins[:, [0, -1]].any(), "row ends must be outside"
-    r, j = np.nonzero(ins[:, 1:] != ins[:, :-1])
-    entering = ~ins[r, j]  # out -> in along +u
-    a, b = pts[r, j], pts[r, j + 1]
-    p_in = np.where(entering[:, None], b, a)
-    p_out = np.where(entering[:, None], a, b)
-    p_in, p_out = _bisect(robot, z, R, frame.bounds, p_in, p_out, 1e-12 * frame.scale)
-    ut, _ = frame.uv(0.5 * (p_in + p_out))
-    if check and len(p_in):
-        # independent confirmation of the brackets with Theorem 1, 1e-7 of the scale
-        # either side of the transition (the decided boundaries of both tests at
-        # REF_TOL are much closer than that), or less where the next transition on the
-        # row is nearer (rows through a corner)
-        order = np.lexsort((ut, r))
-        gap = np.full(len(ut), np.inf)
-        same = r[order][1:] == r[order][:-1]
-        dif = np.where(same, np.diff(ut[order]), np.inf)
-        gap[order[1:]] = np.minimum(gap[order[1:]], dif)
-        gap[order[:-1]] = np.minimum(gap[order[:-1]], dif)
-        offset = np.minimum(1e-7 * frame.scale, 0.25 * gap)
-        ok = np.flatnonzero(offset > 1e-11 * frame.scale)
-        pick = ok[np.unique(np.linspace(0, len(ok) - 1, min(len(ok), check)).astype(int))] if len(ok) else ok
-        d = np.where(entering[pick, None], frame.eu, -frame.eu)  # towards the inside
-        t = 0.5 * (p_in + p_out)[pick]
-        o = offset[pick, None]
-        hin = _inside(robot, t + o * d, z, R, frame.bounds, method="hyperplane")
-        hout = _inside(robot, t - o * d, z, R, frame.bounds, method="hyperplane")
-        bad = np.flatnonzero(~hin | hout)
-        assert not len(bad), f"Theorem 1 disagrees with bisected brackets at {t[bad[:3]].tolist()}"
-    lengths = np.zeros(len(v))
-    np.add.at(lengths, r, np.where(entering, -ut, ut))
-    if counts:
-        return lengths, np.bincount(r, minlength=len(v))
-    return lengths
-
-
-def row_area(robot, z, R=None, bounds=None, *, hints=(), breaks=(), rtol=1e-11, n_panels=16, max_rounds=40,
-             n_samples=128, max_panels=4000):
-    """Area [m^2] by adaptive Gauss-Kronrod (7, 15) quadrature of the row lengths, and its error bound.
-
-    The integrand L(v) (exact row lengths, :func:`row_lengths`) is smooth between the
-    heights of the cross-section's corners and tangencies, where it has kinks and
-    square-root ends: panels are split in halves until ``|K15 - G7|`` (the error
-    estimate of the pair, which sees kinks and jumps) is below their share of
-    ``rtol`` times the area.  ``breaks`` (world points: the traced vertices and the
-    points where traced arcs are tangent to the rows) place initial panel edges, which
-    makes the convergence fast where they are right, and are sampled on every row.
-
-    Adaptive quadrature cannot see a feature narrower than its node spacing, and a
-    sampled row cannot see an interval shorter than its sample spacing: the thinnest
-    slivers of the cross-section are next to the vertices and to the tangency points,
-    which is why those are sampled on every row.
-    """
-    if bounds is None:
-        bounds = cdpr_design.section.default_bounds(robot, R)
-    frame = RowFrame(bounds)
-    xmin, xmax, ymin, ymax = bounds
-    corners = np.array([[xmin, ymin], [xmax, ymin], [xmax, ymax], [xmin, ymax]])  # vertices of any clipped slice
-    breaks = np.concatenate([np.asarray(breaks, dtype=float).reshape(-1, 2), corners])
-    edges = np.linspace(-frame.half, frame.half, n_panels + 1)
-    if len(breaks):
-        _, vb = frame.uv(np.asarray(breaks).reshape(-1, 2))
-        edges = np.union1d(edges, vb[(vb > -frame.half) & (vb < frame.half)])
-        edges = edges[np.concatenate([[True], np.diff(edges) > 1e-9 * frame.scale])]
-    panels = np.column_stack([edges[:-1], edges[1:]])
-    total, error, scale_area = 0.0, 0.0, None
-    for _ in range(max_rounds):
-        mid, hw = panels.mean(axis=1), 0.5 * (panels[:, 1] - panels[:, 0])
-        v = (mid[:, None] + hw[:, None] * KRONROD_X).ravel()
-        L, n = row_lengths(robot, z, R, frame, v, n_samples, hints, special=breaks, counts=True)
-        L, n = L.reshape(-1, 15), n.reshape(-1, 15)
-        k15, g7 = hw * (L @ KRONROD_W), hw * (L @ GAUSS_W)
-        # quadrature error estimate, plus the bisection tolerance of every transition
-        err = np.abs(k15 - g7) + 2 * hw * n.max(axis=1) * 1e-12 * frame.scale
-        if scale_area is None:
-            scale_area = max(float(k15.sum()), 1e-300)
-        share = rtol * scale_area * (2 * hw) / (2 * frame.half) + 2 * hw * n.max(axis=1) * 1e-12 * frame.scale
-        done = (err <= share) | (hw < 1e-9 * frame.scale)
-        total += float(k15[done].sum())
-        error += float(err[done].sum())
-        rest = panels[~done]
-        if not len(rest):
-            break
-        if 2 * len(rest) > max_panels:  # not converging: report what is left as error
-            total += float(k15[~done].sum())
-            error += float(err[~done].sum())
-            break
-        m = rest.mean(axis=1)
-        panels = np.concatenate([np.column_stack([rest[:, 0], m]), np.column_stack([m, rest[:, 1]])])
-    else:
-        error += float(err[~done].sum())
-        total += float(k15[~done].sum())
-    return total, error
-
-
-def tangency_points(s, robot, z, R, frame):
-    """Points where traced arcs are tangent to the rows (f = 0, df/du = 0), refined by Newton."""
-    out = []
-    h = 1e-5 * frame.scale
-    eu, ev = frame.eu, frame.ev
-    for lp in s.loops:
-        for arc in lp.arcs:
-            if arc.kind == "bound" or len(arc.points) < 3:
-                continue
-            _, v = frame.uv(arc.points)
-            dv = np.diff(v)
-            idx = np.flatnonzero(dv[:-1] * dv[1:] <= 0) + 1
-            S = arc.combination
-            Ra = R[arc.orientations[0]] if np.ndim(R) == 3 else R  # an orientation-set slice's arc
-            for i in idx:
-                p = arc.points[i].copy()
-                for _ in range(12):
-                    def f(q):
-                        return determinant(robot, Ra, S, np.atleast_2d(q), z)[0]
-                    fu = (f(p + h * eu) - f(p - h * eu)) / (2 * h)
-                    fv = (f(p + h * ev) - f(p - h * ev)) / (2 * h)
-                    fuu = (f(p + h * eu) - 2 * f(p) + f(p - h * eu)) / h**2
-                    fuv = (f(p + h * (eu + ev)) - f(p + h * (eu - ev)) - f(p - h * (eu - ev)) + f(p - h * (eu + ev))) / (4 * h**2)
-                    J = np.array([[fu, fv], [fuu, fuv]])
-                    try:
-                        du, dvv = np.linalg.solve(J, [f(p), fu])
-                    except np.linalg.LinAlgError:
-                        break
-                    p = p - du * eu - dvv * ev
-                    if math.hypot(du, dvv) < 1e-14 * frame.scale:
-                        break
-                out.append(p if np.linalg.norm(p - arc.points[i]) < 1e-2 * frame.scale else arc.points[i])
-    return np.array(out).reshape(-1, 2)
-
-
-def slice_hints(s):
-    """Traced arcs (as sampler hints) and vertices (as panel edges) of a slice."""
-    hints = [(a.points, a.combination if a.kind != "bound" else None) for lp in s.loops for a in lp.arcs]
-    breaks = [a.points[[0, -1]] for lp in s.loops for a in lp.arcs]
-    return hints, (np.concatenate(breaks) if breaks else np.zeros((0, 2)))
-
-
-def assert_row_area(s, robot, z, R, bounds=None, rel=1e-9, **kw):
-    hints, breaks = slice_hints(s)
-    if np.ndim(R) == 3:  # an orientation-set slice: the vertices and tangency points only
-        hints = ()
-    breaks = np.concatenate([breaks, tangency_points(s, robot, z, R, RowFrame(bounds if bounds is not None else s.bounds))])
-    ref, err = row_area(robot, z, R, bounds if bounds is not None else s.bounds, hints=hints, breaks=breaks, **kw)
-    assert err <= 1e-8 * ref + 1e-15, f"the row-wise reference did not converge: {ref!r} +- {err:.3g}"
-    tol = max(3 * err, rel * max(ref, s.area), 1e-15)
-    assert abs(s.area - ref) <= tol, f"traced {s.area!r} vs row-wise {ref!r} (error bound {err:.3g})"
-    return ref, err
-
-
-def grid_classification(robot, z, R, bounds, n):
-    """Corner classification of an n x n cell grid over ``bounds``: (n+1, n+1) bool, cell area."""
-    xmin, xmax, ymin, ymax = bounds
-    x = np.linspace(xmin, xmax, n + 1)
-    y = np.linspace(ymin, ymax, n + 1)
-    X, Y = np.meshgrid(x, y, indexing="xy")
-    ins = _inside(robot, np.column_stack([X.ravel(), Y.ravel()]), z, R, tol=cdpr_design.closure.DEFAULT_TOL)
-    return ins.reshape(n + 1, n + 1), (x[1] - x[0]) * (y[1] - y[0])
-
-
-def grid_bracket(robot, z, R, bounds, n=200):
-    """(lower, upper) area bounds from the corners of an n x n grid [m^2]."""
-    c, cell = grid_classification(robot, z, R, bounds, n)
-    k = c[:-1, :-1].astype(int) + c[1:, :-1] + c[:-1, 1:] + c[1:, 1:]
-    full, mixed = np.count_nonzero(k == 4), np.count_nonzero((k > 0) & (k < 4))
-    return full * cell, (full + mixed) * cell
-
-
-def assert_grid(s, robot, z, R, n=200, zoom=False):
-    """Traced area inside the corner-classification bracket of an n x n grid over the
-    bounds, or (``zoom``, for tiny cross-sections) over the loops' box grown by half."""
-    bounds = s.bounds
-    if zoom and s.loops:
-        p = np.concatenate([lp.points for lp in s.loops])
-        lo, hi = p.min(axis=0), p.max(axis=0)
-        pad = 0.5 * (hi - lo)
-        bounds = (max(bounds[0], lo[0] - pad[0]), min(bounds[1], hi[0] + pad[0]),
-                  max(bounds[2], lo[1] - pad[1]), min(bounds[3], hi[1] + pad[1]))
-    lo, hi = grid_bracket(robot, z, R, bounds, n)
-    assert lo - 1e-9 <= s.area <= hi + 1e-9, f"traced {s.area!r} outside the grid bracket [{lo!r}, {hi!r}]"
-
-
-def determinant(robot, R, S, xy, z):
-    """det of the 6 columns [l_i ; (R b_i) x l_i], i in S (1-based), at plane points (n, 2)."""
-    idx = np.asarray(S) - 1
-    R = np.eye(3) if R is None else np.asarray(R)
-    rb = robot.platform[idx] @ R.T  # (6, 3)
-    p = np.column_stack([xy, np.full(len(xy), float(z))])  # (n, 3)
-    l = robot.base[idx][None] - p[:, None, :] - rb[None]  # (n, 6, 3)
-    mom = np.cross(rb[None], l)
-    M = np.concatenate([l, mom], axis=2)  # (n, 6 cols, 6 rows)
-    return np.linalg.det(np.swapaxes(M, 1, 2))
-
-
-def curve_distance(robot, R, S, xy, z, h):
-    """First-order distance |f| / |grad f| of plane points to the curve f_S = 0 [m]."""
-    f = determinant(robot, R, S, xy, z)
-    ex, ey = np.array([h, 0.0]), np.array([0.0, h])
-    fx = (determinant(robot, R, S, xy + ex, z) - determinant(robot, R, S, xy - ex, z)) / (2 * h)
-    fy = (determinant(robot, R, S, xy + ey, z) - determinant(robot, R, S, xy - ey, z)) / (2 * h)
-    g = np.hypot(fx, fy)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        d = np.where(g > 0, np.abs(f) / g, np.where(f == 0, 0.0, np.inf))
-    return d, f, g
-
-
-def frame_scale(robot):
-    return float(np.max(robot.frame_size)) if np.max(robot.frame_size) > 0 else 2 * robot.length_scale
-
-
-def _exact_det(M):
-    """Exact determinant of a square matrix of Fractions (Gaussian elimination)."""
-    M = [row[:] for row in M]
-    n, det = len(M), Fraction(1)
-    for k in range(n):
-        piv = next((i for i in range(k, n) if M[i][k] != 0), None)
-        if piv is None:
-            return Fraction(0)
-        if piv != k:
-            M[k], M[piv] = M[piv], M[k]
-            det = -det
-        det *= M[k][k]
-        for i in range(k + 1, n):
-            if M[i][k] != 0:
-                r = M[i][k] / M[k][k]
-                M[i] = [a - r * b for a, b in zip(M[i], M[k])]
-    return det
-
-
-def exact_determinant(robot, R, S, point, z):
-    """f_S at one plane point in exact rational arithmetic (from the float64 data)."""
-    idx = np.asarray(S) - 1
-    R = np.eye(3) if R is None else np.asarray(R)
-    rb = robot.platform[idx] @ R.T
-    p = [Fraction(float(point[0])), Fraction(float(point[1])), Fraction(float(z))]
-    cols = []
-    for i, k in enumerate(idx):
-        b = [Fraction(float(v)) for v in rb[i]]
-        l = [Fraction(float(robot.base[k][j])) - p[j] - b[j] for j in range(3)]
-        m = [b[1] * l[2] - b[2] * l[1], b[2] * l[0] - b[0] * l[2], b[0] * l[1] - b[1] * l[0]]
-        cols.append(l + m)
-    return _exact_det([list(r) for r in zip(*cols)])
-
-
-def exact_distance_along(robot, R, S, point, normal, z, h):
-    """Upper bound on the distance from ``point`` to a zero of f_S on the line along ``normal``.
-
-    f_S restricted to the line ``point + t normal`` (|normal| = 1) is a cubic
-    ``a0 + a1 t + a2 t^2 + a3 t^3``; its coefficients are interpolated exactly (rational
-    arithmetic) from four exact values.  The smallest root modulus is at most
-    ``(C(3, k) |a0 / a_k|)^(1/k)`` for every k (the k smallest roots' product is at most
-    C(3, k) |a0 / a_k|), a rigorous bound that also holds on double components and at
-    singular points, where the first-order estimate |f| / |grad f| is 0 / 0 in floating
-    point.  (A complex pair counts: its modulus bounds how far the point is from where
-    f_S vanishes to second order.)
-    """
-    ts = [Fraction(k) * Fraction(h) for k in (-1, 0, 1, 2)]
-    n = [Fraction(float(normal[0])), Fraction(float(normal[1]))]
-    x0, y0 = Fraction(float(point[0])), Fraction(float(point[1]))
-    vals = [exact_determinant(robot, R, S, (x0 + t * n[0], y0 + t * n[1]), z) for t in ts]
-    if vals[1] == 0:
-        return 0.0
-    # Newton divided differences, then expansion to monomial coefficients (exact)
-    c = list(vals)
-    for j in range(1, 4):
-        for i in range(3, j - 1, -1):
-            c[i] = (c[i] - c[i - 1]) / (ts[i] - ts[i - j])
-    coeffs = [Fraction(0)] * 4
-    basis = [Fraction(1)]  # increasing powers
-    for i in range(4):
-        for k, b in enumerate(basis):
-            coeffs[k] += c[i] * b
-        basis = [Fraction(0)] + basis
-        for k in range(len(basis) - 1):
-            basis[k] -= ts[i] * basis[k + 1]
-    a0 = abs(coeffs[0])
-    bounds = [(math.comb(3, k) * a0 / abs(coeffs[k])) ** (1.0 / k) if coeffs[k] != 0 else math.inf for k in (1, 2, 3)]
-    return float(min(bounds)) * math.hypot(float(normal[0]), float(normal[1]))
-
-
-# ----------------------------------------------------------------------------------
-# per-slice checks
-# ----------------------------------------------------------------------------------
-CURVE_TOL = 1e-9  # [m]
-
-
-def arc_curve_distances(robot, z, R, arc, L):
-    """Distance bound of every point of ``arc`` to the curve of ``arc.combination`` [m]."""
-    pts = arc.points
-    d, _, _ = curve_distance(robot, R, arc.combination, pts, z, 1e-4 * L)
-    bad = np.flatnonzero(~(d < CURVE_TOL))
-    if len(bad):
-        # 0/0 in floating point (double component, singular point, vertex at a node):
-        # exact cubic along the polyline normal
-        tang = np.gradient(pts, axis=0) if len(pts) > 1 else np.array([[1.0, 0.0]])
-        for i in bad:
-            t = tang[i] / np.linalg.norm(tang[i])
-            d[i] = exact_distance_along(robot, R, arc.combination, pts[i], (-t[1], t[0]), z, 1e-3 * L)
-    return d
-
-
-def check_curves(s, robot, z, R):
-    L = frame_scale(robot)
-    for k, lp in enumerate(s.loops):
-        for j, arc in enumerate(lp.arcs):
-            if arc.kind == "bound":
-                continue
-            assert len(arc.combination) == 6 and all(1 <= c <= robot.m for c in arc.combination)
-            d = arc_curve_distances(robot, z, R, arc, L)
-            i = int(np.argmax(d))
-            assert d[i] < CURVE_TOL, (
-                f"loop {k} arc {j} ({arc.kind}, S={arc.combination}): point {i}/{len(d)} "
-                f"{arc.points[i].tolist()} is {d[i]:.3g} m from its curve"
-            )
-
-
-def check_sides(s, robot, z, R, per_arc=12, rel_delta=1e-6, ends=100):
-    """At points away from the arc ends (``ends`` steps of delta), the WCW is on the left
-    (travel order), not the right."""
-    L = frame_scale(robot)
-    delta = rel_delta * L
-    pts_all, normals, where = [], [], []
-    for k, lp in enumerate(s.loops):
-        for j, arc in enumerate(lp.arcs):
-            if arc.kind == "bound" or len(arc.points) < 5:
-                continue
-            p = arc.points
-            seg = np.linalg.norm(np.diff(p, axis=0), axis=1)
-            arclen = np.concatenate([[0.0], np.cumsum(seg)])
-            ok = (arclen > ends * delta) & (arclen < arclen[-1] - ends * delta)
-            idx = np.flatnonzero(ok[1:-1]) + 1
-            if not len(idx):
-                continue
-            idx = idx[np.linspace(0, len(idx) - 1, min(per_arc, len(idx))).astype(int)]
-            t = p[idx + 1] - p[idx - 1]
-            t /= np.linalg.norm(t, axis=1, keepdims=True)
-            pts_all.append(p[idx])
-            normals.append(np.column_stack([-t[:, 1], t[:, 0]]))
-            where += [(k, j, int(i)) for i in idx]
-    if not pts_all:
-        return 0
-    p, n = np.concatenate(pts_all), np.concatenate(normals)
-    # REF_TOL, not the default: where two boundary lines are factors of one curve the
-    # margin is quadratic near their corner, and the default tolerance's undecided zone
-    # (x - a)(b - y) ~ 1e-9 L^2 reaches past delta along the sides
-    left = _inside(robot, p + delta * n, z, R, s.bounds, method="hyperplane")
-    right = _inside(robot, p - delta * n, z, R, s.bounds, method="hyperplane")
-    bad = np.flatnonzero(~left | right)
-    assert not len(bad), (
-        f"{len(bad)}/{len(p)} boundary points without the WCW on exactly their left, e.g. "
-        + "; ".join(f"loop {where[i][0]} arc {where[i][1]} point {where[i][2]} {p[i].tolist()}: "
-                    f"left={left[i]} right={right[i]}" for i in bad[:3])
-    )
-    return len(p)
-
-
-def shoelace(p):
-    x, y = p[:, 0], p[:, 1]
-    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
-
-
-def check_loops(s):
-    assert s.dangling == 0, f"{s.dangling} dangling boundary pieces"
-    total = 0.0
-    for k, lp in enumerate(s.loops):
-        a = shoelace(lp.points)
-        if lp.hole:
-            assert a < 0 and lp.area < 0, f"hole {k} not clockwise (shoelace {a}, area {lp.area})"
-        else:
-            assert a > 0 and lp.area > 0, f"outer loop {k} not counter-clockwise (shoelace {a}, area {lp.area})"
-        assert abs(a - lp.area) <= 1e-3 * abs(lp.area) + 1e-12, f"loop {k}: polyline area {a} vs exact {lp.area}"
-        assert lp.arcs, f"loop {k} has no arcs"
-        # the arcs chain the loop: consecutive arcs share their end points
-        for j, arc in enumerate(lp.arcs):
-            nxt = lp.arcs[(j + 1) % len(lp.arcs)]
-            gap = np.linalg.norm(arc.points[-1] - nxt.points[0])
-            assert gap <= 1e-9 * max(1.0, float(np.abs(lp.points).max())), f"loop {k}: arcs {j} and {j + 1} do not meet ({gap:.3g} m)"
-        total += lp.area
-    assert s.area == pytest.approx(max(total, 0.0), rel=1e-12, abs=1e-15)
-    assert s.empty == (not s.loops)
-    assert s.n_components == sum(not lp.hole for lp in s.loops)
-    assert s.n_holes == sum(lp.hole for lp in s.loops)
-
-
-def check_bound_arcs(s):
-    """'bound' arcs lie on an edge of the bounds box; ``touches_bounds`` iff there is one."""
-    xmin, xmax, ymin, ymax = s.bounds
-    scale = max(xmax - xmin, ymax - ymin)
-    n_bound = 0
-    for lp in s.loops:
-        for arc in lp.arcs:
-            if arc.kind != "bound":
-                continue
-            n_bound += 1
-            p = arc.points
-            d = np.min(np.abs(np.column_stack([p[:, 0] - xmin, p[:, 0] - xmax, p[:, 1] - ymin, p[:, 1] - ymax])), axis=1)
-            assert d.max() <= 1e-9 * scale, f"bound arc off the bounds box by {d.max():.3g} m"
-    assert s.touches_bounds == (n_bound > 0)
 
 
 # ----------------------------------------------------------------------------------
@@ -606,24 +47,6 @@ def check_bound_arcs(s):
 def mid_height(robot):
     box = robot.frame_box
     return float(box[:, 2].mean())
-
-
-def perturbed_ipanema2(seed, base_sigma=0.2, platform_sigma=0.02):
-    """IPAnema 2 with every anchor and attachment moved (seeded): true cubic curves."""
-    rng = np.random.default_rng(seed)
-    ip = Robot.named("IPAnema 2")
-    return Robot(base=ip.base + rng.normal(0, base_sigma, ip.base.shape),
-                 platform=ip.platform + rng.normal(0, platform_sigma, ip.platform.shape),
-                 name=f"IPAnema 2 perturbed (seed {seed})")
-
-
-def robot_12():
-    """A 12-cable IPAnema-like box robot: IPAnema 2 plus 4 mid-height cables, crossed."""
-    ip = Robot.named("IPAnema 2")
-    extra_base = np.array([[-4.0, 3.0, 3.0], [4.0, 3.0, 3.0], [4.0, -3.0, 3.0], [-4.0, -3.0, 3.0]])
-    extra_platform = np.array([[0.7, -0.11, 0.5], [-0.7, -0.11, 0.5], [-0.7, 0.11, 0.5], [0.7, 0.11, 0.5]])
-    return Robot(base=np.vstack([ip.base, extra_base]), platform=np.vstack([ip.platform, extra_platform]),
-                 name="IPAnema-like, 12 cables")
 
 
 def rotation(tilt):
@@ -637,16 +60,6 @@ def _id(name, tilt):
 # library robots, m = 7, 8, 9, at mid-height: identity and rpy TILT
 LIBRARY = ["IPAnema 1 IROS_CASPR_2016", "COPacabana_Handling", "The Cable Robot Simulator", "Sample IPAnema 3",
            "Example spatial cross_8_cables", "EndlessZ-PaperIAK2013"]
-
-
-def validate(s, robot, z, R, grid=300, zoom=False):
-    """Everything checkable on one traced slice, against the independent references."""
-    check_loops(s)
-    check_bound_arcs(s)
-    check_curves(s, robot, z, R)
-    check_sides(s, robot, z, R)
-    assert_grid(s, robot, z, R, n=grid, zoom=zoom)
-    return assert_row_area(s, robot, z, R)
 
 
 # ----------------------------------------------------------------------------------
@@ -741,11 +154,11 @@ def test_library_slice(name, tilt):
 def _edge(robot, z, start, direction, reach):
     """Boundary along a ray from an inside point, by bisection with Theorem 1 [m along the ray]."""
     lo, hi = 0.0, reach
-    assert _inside(robot, start, z, None, method="hyperplane")[0]
-    assert not _inside(robot, start + reach * direction, z, None, method="hyperplane")[0]
+    assert inside(robot, start, z, None, method="hyperplane")[0]
+    assert not inside(robot, start + reach * direction, z, None, method="hyperplane")[0]
     while hi - lo > 1e-14 * reach:
         mid = 0.5 * (lo + hi)
-        if _inside(robot, start + mid * direction, z, None, method="hyperplane")[0]:
+        if inside(robot, start + mid * direction, z, None, method="hyperplane")[0]:
             lo = mid
         else:
             hi = mid
@@ -863,7 +276,7 @@ def grid_topology(robot, z, R, bounds, n):
     xmin, xmax, ymin, ymax = bounds
     x, y = np.linspace(xmin, xmax, n), np.linspace(ymin, ymax, n)
     X, Y = np.meshgrid(x, y)
-    ins = _inside(robot, np.column_stack([X.ravel(), Y.ravel()]), z, R, tol=cdpr_design.closure.DEFAULT_TOL).reshape(n, n)
+    ins = inside(robot, np.column_stack([X.ravel(), Y.ravel()]), z, R, tol=cdpr_design.closure.DEFAULT_TOL).reshape(n, n)
     cell = (x[1] - x[0]) * (y[1] - y[0])
     lab, n_in = ndimage.label(ins)
     out, n_out = ndimage.label(~ins)
@@ -905,30 +318,6 @@ def test_two_components(name, angles, z):
 
 
 
-def hole_robot():
-    """A random 8-cable box robot whose cross-section has a hole (seeded search: m = 8,
-    seed 795006255; anchors on the faces of [-4, 4] x [-3, 3] x [1, 5], attachments in
-    [-0.6, 0.6]^3).  Numbers hard-coded, independent of numpy's generators."""
-    base = [[2.4579427822678523, 3.0, 3.51885116296052],
-            [1.522790648918539, -3.0, 2.366465911836279],
-            [-1.3275827810176288, -3.0, 3.996592607880229],
-            [2.2733186290357548, -3.0, 2.6891347369222207],
-            [0.15670237737890336, 2.309505144562719, 5.0],
-            [3.561583925194819, 1.0513875667198087, 1.0],
-            [-4.0, 2.480513880209048, 3.641915837806755],
-            [3.0002367902853218, -0.781348158180021, 5.0]]
-    platform = [[-0.5749229792821917, -0.13143688917098167, 0.5024729328666669],
-                [-0.17083962339471392, -0.3867041337293817, 0.06825414595408763],
-                [-0.5678741142035645, -0.3073939120120462, 0.5522824812319981],
-                [-0.21284346948557498, -0.5460839962543157, -0.11010719434207716],
-                [0.27806820834012025, -0.09996892390231782, 0.08052888920445977],
-                [0.38774245207712277, -0.43342816738044976, -0.4816073587375651],
-                [-0.31918776280209166, -0.22222557393246656, 0.12842312541322598],
-                [-0.4999926967387415, 0.3651641073957351, -0.5032257455173136]]
-    return Robot(base=base, platform=platform, name="random box robot with a hole")
-
-
-HOLE_CASE = ((5.770370203099288, -5.22532242705698, 6.802844965305856), 2.8702254554291713)
 
 
 def test_hole():
@@ -1163,11 +552,9 @@ QUICKSTART_BLOWUP = {"base0_h": 0.11827442586893322, "attach0_x": 0.639921021327
 
 
 def _quickstart_design():
-    from pathlib import Path
-
     from cdpr_design.design import StudyConfig
 
-    config = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "quickstart.toml")
+    config = StudyConfig.from_toml(STUDIES / "quickstart.toml")
     return config.designs[8].robot(QUICKSTART_BLOWUP)
 
 
@@ -1215,19 +602,6 @@ def test_ipanema2_at_its_flat_faces(z, empty):
     for sign in (1, -1):
         assert exact_inside(robot, (sign * (a - d), 0.0), z) and not exact_inside(robot, (sign * (a + d), 0.0), z)
         assert exact_inside(robot, (0.0, sign * (b - d)), z) and not exact_inside(robot, (0.0, sign * (b + d)), z)
-
-
-def exact_inside(robot, xy, z, R=None) -> bool:
-    """Theorem 1 with exact rational determinants: every hyperplane through five independent
-    columns has a column strictly on each side (and rank W = 6)."""
-    m, full_rank = robot.m, False
-    for T in itertools.combinations(range(1, m + 1), 5):
-        sides = [exact_determinant(robot, R, T + (j,), xy, z) for j in range(1, m + 1) if j not in T]
-        if any(sides):
-            full_rank = True
-            if not (any(x > 0 for x in sides) and any(x < 0 for x in sides)):
-                return False
-    return full_rank
 
 
 def test_endlessz_corner_tip_exact():
@@ -1283,9 +657,7 @@ def test_a_10_cable_design_of_the_cable_count_study_closes_its_loops():
     critical point's v (its derivative's root there is simple).  Now ~1 s; the
     exhaustive arrangement gives the same two loops (28.870616 and 0.258982 m^2, area
     equal to 2e-15)."""
-    from pathlib import Path
-
-    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_seed1_trial_189.toml")
+    robot = Robot.from_toml(DATA / "cable_count_seed1_trial_189.toml")
     z, R = 2.712387367426766, np.eye(3)
     s = trace_slice(robot, z, R, prune=True)
     assert s.dangling == 0 and len(s.loops) == 2
@@ -1297,11 +669,10 @@ def test_two_crossings_at_nearly_one_abscissa_are_both_found():
     cross twice 2e-5 apart in u, on two branches.  Their resultant's rounding turns the
     pair of close roots into a complex pair; both crossings are still tried, and each
     lies on both curves by the exact determinant."""
-    from pathlib import Path
     from cdpr_design.section import poly
     from cdpr_design.section.intersect import intersect_pairs
 
-    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
+    robot = Robot.from_toml(DATA / "cable_count_trial_234.toml")
     z = 2.2798500597820466
     s = trace_slice(robot, z)
     frame = s.arrangement.frame
@@ -1397,9 +768,7 @@ def test_an_11_cable_height_next_to_a_post_is_traced_from_few_curves():
     the evaluator does: from a dozen candidate curves, closed, and right by the
     independent references.  All 462 curves arranged (588 s, 1.5 GB) give 0.30455297953342514
     m^2, equal to 1e-16."""
-    from pathlib import Path
-
-    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_seed1_trial_286.toml")
+    robot = Robot.from_toml(DATA / "cable_count_seed1_trial_286.toml")
     z, R = 0.985457355494035, np.eye(3)
     s = trace_slice(robot, z, R, prune=True)
     assert s.dangling == 0 and len(s.loops) == 1 and len(s.arrangement.curves) < 30
@@ -1435,9 +804,7 @@ def test_a_7_cable_design_of_the_cable_count_study_closes_its_loops():
     resultant's rounding made that pair of close real roots a complex pair (imaginary
     part 1.2e-5 of the half-range, above the old 1e-5 cut), both crossings were lost,
     and 7 pieces dangled."""
-    from pathlib import Path
-
-    robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
+    robot = Robot.from_toml(DATA / "cable_count_trial_234.toml")
     z = 2.2798500597820466
     s = trace_slice(robot, z)
     assert s.dangling == 0

@@ -8,7 +8,6 @@ tracer for the zero-wrench limit, Monte Carlo with its error bar for areas and v
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,9 +18,10 @@ from cdpr_design.errors import WrenchSetFileError
 from cdpr_design.wfw import WrenchSet, feasibility, wrench_feasible, zonotope_margin
 from cdpr_design.wfw.section import trace_wfw_slice
 
-from test_cli import run
+from tests.common import EXAMPLES
+from tests.common import run_cli as run
 
-EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "wrench_set.toml"
+EXAMPLE = EXAMPLES / "wrench_set.toml"
 ROBOTS = ["IPAnema 2", "Example spatial cross_8_cables", "Example spatial basic_7_cables"]
 
 

@@ -17,7 +17,7 @@ from cdpr_design.design.objective import evaluate_design
 from cdpr_design.errors import InputError, StudyFileError
 from cdpr_design.workspace.capability import box_scale, tilt_capability
 
-from test_optimise import FAST, tiny_study
+from tests.common import FAST, tiny_study
 
 BOX = [0.4, 0.6, 0.4, 0.6, 0.45, 0.55]  # in the middle of FAST's 1 m cube
 

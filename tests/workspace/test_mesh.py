@@ -19,7 +19,7 @@ from cdpr_design.orientations import orientation_set
 from cdpr_design.workspace.mesh import RESOLUTION, surface_mesh, write_mesh
 from cdpr_design.workspace.records import SliceRecord, Workspace
 
-from test_cli import run as run_cli
+from tests.common import run_cli
 
 trimesh = pytest.importorskip("trimesh")
 

@@ -33,25 +33,14 @@ from cdpr_design.errors import InputError
 from cdpr_design.workspace.events import loop_cycle, loop_type, signature
 from cdpr_design.workspace.records import record
 from cdpr_design.orientations import orientation_set
+from cdpr_design.testing.robots import perturbed_robot
+from tests.common import STUDIES
 
 IDENTITY = (0.0, 0.0, 0.0)
 TILTED = (5.0, -4.0, 8.0)  # roll, pitch, yaw [deg]: no symmetry left, cubic curves
 
 
 # -- robots ---------------------------------------------------------------------------
-def perturbed_robot(seed: int = 7) -> Robot:
-    """The crossed 8-cable example with seeded noise on every anchor and attachment.
-
-    The attachments are no longer an affine image of the anchors, so the determinants
-    are true cubics (checked in ``test_perturbed_robot_has_cubic_boundary``).
-    """
-    ref = Robot.named("Example spatial cross_8_cables")
-    rng = np.random.default_rng(seed)
-    return Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape),
-                 platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape),
-                 name=f"perturbed cross_8 (seed {seed})")
-
-
 @lru_cache(maxsize=None)
 def robot(name: str) -> Robot:
     return perturbed_robot() if name == "perturbed" else Robot.named(name)
@@ -806,13 +795,11 @@ def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
     by bisecting the arcs' order (no code shared with the quadrature).  When a loop's arcs
     were compared as a set, the pinch went unseen: off by 1.1e-3 of the volume for an
     estimate of 4e-4."""
-    from pathlib import Path
-
     from cdpr_design.design import StudyConfig
 
     reference = {0: 57.429893609128435, 1: 89.96182325569455, 4: 54.28503994633283, 5: 53.55864228678812,
                  6: 29.84848505164}
-    space = StudyConfig.from_toml(Path(__file__).resolve().parents[1] / "studies" / "quickstart.toml").design_for_trial(0)
+    space = StudyConfig.from_toml(STUDIES / "quickstart.toml").design_for_trial(0)
     rng = np.random.default_rng(7)
     found = []
     while len(found) <= max(reference):
