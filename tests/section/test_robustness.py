@@ -36,7 +36,7 @@ def _param(c):
 
 
 @pytest.mark.parametrize("case", [_param(c) for c in CASES])
-def test_case(case):
+def test_a_harness_case_traces_without_a_problem(case):
     assert check(case) == []
 
 
@@ -48,6 +48,6 @@ FOUND = [("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 0.02604969178863229, "ex
 
 
 @pytest.mark.parametrize("name, angles, z, kind", FOUND)
-def test_found_by_the_full_run(name, angles, z, kind):
+def test_vertices_of_one_cluster_closer_than_the_resolution_close_their_loop(name, angles, z, kind):
     case = Case("library", Robot.named(name), angles, z, kind)
     assert check(case) == []

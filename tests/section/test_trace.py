@@ -521,14 +521,14 @@ def test_exported_at_package_level():
     ("Segesta (WireX)", (7.729595251713818, 17.68833070893475, 33.385740923308546), 0.8762117156032526),
     ("CDPR_7c_6Dof (indev)", (-7.334159217295699, 24.0150749980465, 30.656904862133857), 2.313873935596705),
 ])
-def test_search_found_no_real_asymptote(name, angles, z):
+def test_curves_without_a_real_asymptotic_direction_are_traced(name, angles, z):
     robot, R = Robot.named(name), rpy(*angles)
     s = trace_slice(robot, z, R)
     check_loops(s)
     assert_grid(s, robot, z, R, n=200)
 
 
-def test_search_found_broken_loop():
+def test_a_chain_of_cells_is_classified_at_its_widest_cell_not_at_a_sliver():
     """Loop 1 jumped 1.16 m from (0.339, 3.819) (end of arc 2, S=(2,4,5,6,7,8)) to (0.864,
     2.788) (start of arc 3, S=(3,4,5,6,7,8)); area 23.44 m^2 vs grid bracket [26.24, 27.48].
     A chain of inherited cells had been classified in its first cell, a sliver at a point
@@ -560,7 +560,7 @@ def _quickstart_design():
 
 @pytest.mark.parametrize("dz", [0.0, 1e-9, -1e-9, 1e-6, -1e-6, 1e-4,
                                 -1e-4])
-def test_quickstart_design_at_its_face(dz):
+def test_minors_that_vanish_on_a_flat_face_trace_no_far_away_loop(dz):
     robot = _quickstart_design()
     z = 0.7510398584270692 + dz
     s = trace_slice(robot, z)
@@ -649,7 +649,7 @@ def test_three_curves_through_one_corner_make_one_vertex(z):
         assert min(exact_distance_along(robot, R, S, corner, nrm, z, 1e-6) for nrm in ((1.0, 0.0), (0.0, 1.0))) < 1e-11
 
 
-def test_a_10_cable_design_of_the_cable_count_study_closes_its_loops():
+def test_a_vertical_tangent_next_to_a_complex_pair_of_roots_is_found():
     """Trial 189 of a 1-hour cable-count run under seed 1 (stop 24): the run's only
     warning, 334 pieces open with every curve arranged (210), after the candidates did not
     settle (145 s).  A curve's vertical tangent was lost: 2e-5 away from the fold in u,
@@ -798,7 +798,7 @@ def test_a_touching_vertex_split_in_three_by_rounding_is_joined_again():
     assert dangling == 0 and sorted(len(lp.traces) for lp in loops) == [3, 3]
 
 
-def test_a_7_cable_design_of_the_cable_count_study_closes_its_loops():
+def test_loops_close_through_two_crossings_that_rounding_makes_a_complex_pair():
     """Trial 234 of a 1-hour cable-count run (stop 23): the study's only warning.  Two
     curves sharing five cables cross twice 2e-5 apart in u (on different branches); the
     resultant's rounding made that pair of close real roots a complex pair (imaginary
