@@ -358,9 +358,9 @@ def determinant(robot, R, S, xy, z):
     R = np.eye(3) if R is None else np.asarray(R)
     rb = robot.platform[idx] @ R.T  # (6, 3)
     p = np.column_stack([xy, np.full(len(xy), float(z))])  # (n, 3)
-    l = robot.base[idx][None] - p[:, None, :] - rb[None]  # (n, 6, 3)
-    mom = np.cross(rb[None], l)
-    M = np.concatenate([l, mom], axis=2)  # (n, 6 cols, 6 rows)
+    cable = robot.base[idx][None] - p[:, None, :] - rb[None]  # (n, 6, 3)
+    mom = np.cross(rb[None], cable)
+    M = np.concatenate([cable, mom], axis=2)  # (n, 6 cols, 6 rows)
     return np.linalg.det(np.swapaxes(M, 1, 2))
 
 
@@ -408,9 +408,9 @@ def exact_determinant(robot, R, S, point, z):
     cols = []
     for i, k in enumerate(idx):
         b = [Fraction(float(v)) for v in rb[i]]
-        l = [Fraction(float(robot.base[k][j])) - p[j] - b[j] for j in range(3)]
-        m = [b[1] * l[2] - b[2] * l[1], b[2] * l[0] - b[0] * l[2], b[0] * l[1] - b[1] * l[0]]
-        cols.append(l + m)
+        c = [Fraction(float(robot.base[k][j])) - p[j] - b[j] for j in range(3)]
+        m = [b[1] * c[2] - b[2] * c[1], b[2] * c[0] - b[0] * c[2], b[0] * c[1] - b[1] * c[0]]
+        cols.append(c + m)
     return _exact_det([list(r) for r in zip(*cols)])
 
 
