@@ -2,7 +2,7 @@
 
 Prints a markdown table of poses/s for m = 7, 8, 10, 12 for the three methods of
 ``wrench_closure`` (null space, Theorem 1 hyperplanes, LP) with the wrench matrix built
-inside the timing, plus the numpy baseline of GUIDE §6: ``wrench_matrix`` and a batched
+inside the timing, plus a numpy baseline: ``wrench_matrix`` and a batched
 ``np.linalg.svd`` null space (for m = 7 with the sign test on the null vector; for m >= 8
 the SVD alone, without any half-space test, so a lower bound on its cost).
 

@@ -32,7 +32,7 @@ def main():
     z = 3.0
     rows = []
     print(f"machine: {os.cpu_count()} cores; OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}")
-    # m = 12 exhaustive (924 curves, ~426,000 pairs) is left out: it needs several GB and minutes
+    # m = 12 exhaustive (924 curves, ~426,000 pairs) is left out: too large to arrange whole
     for m, prune, reps in ((7, False, 5), (8, False, 5), (10, False, 1), (10, True, 3), (12, True, 1)):
         robot = generic_robot(m)
         sl, sec = timed(lambda: trace_slice(robot, z, R, prune=prune), reps)

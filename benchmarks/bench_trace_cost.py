@@ -1,6 +1,6 @@
 """Per-cross-section cost of the tracer (median of 21 heights, per-orientation setup outside the timing).
 
-Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_trace_cost.py`` (README: cross-section cost table).
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_trace_cost.py``
 """
 import time
 

@@ -1,6 +1,6 @@
 """Candidate curves against the exhaustive arrangement: the same cross-sections.
 
-Run: ``OPENBLAS_NUM_THREADS=1 python benchmarks/candidates.py [--cases 300] [--sets 40] [--large 12] [--ends 4]``
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/candidates.py [--cases 300] [--sets 40] [--large 12] [--ends 4]``
 
 ``trace_slice(..., prune=True)`` arranges only the curves that carry the boundary on test
 lines, checked for completeness (:func:`cdpr_design.section.candidates.candidate_arrangement`); the

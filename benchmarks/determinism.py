@@ -1,6 +1,6 @@
 """Same input, same area: the tracer under different BLAS kernels and thread counts.
 
-Run: ``python benchmarks/determinism.py [--cases 300] [--seed 0]``
+Run: ``.venv/bin/python benchmarks/determinism.py [--cases 300] [--seed 0]``
 
 The robustness harness's cases are traced in a fresh process per configuration of
 :data:`cdpr_design.testing.determinism.CONFIGS` (this machine's default, 2 threads, three

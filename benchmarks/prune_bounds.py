@@ -3,7 +3,7 @@
 For every ``--every``-th complete sampled trial of a study folder (its logged volume, at
 the study's tolerance, is the truth), evaluates the design's orientation set at each
 ``--tols`` (the coarse step at that ``prune_tol``) and, for comparison, its first
-orientation alone at 1e-2 (the coarse step before stop 29), and prints per bound the
+orientation alone at 1e-2 (a cheaper coarse step), and prints per bound the
 median (min–max) of its optimistic reading ``V + 3 error + tol V`` over the truth, of
 its raw error, and of its seconds.  A bound never below 1 prunes no design that could
 have won.  Run::

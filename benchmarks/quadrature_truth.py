@@ -8,8 +8,8 @@ evaluated as a compare_cable_counts trial is (``evaluate_workspace(robot, tol=to
 margin_samples=0)``) and again at the reference tolerance.  Prints one markdown row per
 design: cross-sections, volume, the evaluator's error estimate, the true error (against
 the reference volume) and their ratio.  Exit status 1 when a true error exceeds the
-estimate plus the reference's own estimate (the estimate does not bound it).  At m = 12
-a reference costs ~2-10 minutes.
+estimate plus the reference's own estimate (the estimate does not bound it).  References
+at m = 12 are slow.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Robustness harness for the exact tracer: many (design, orientation, height) cases, each
 traced and checked against a reference that shares no code with the tracer.
 
-Run: ``OPENBLAS_NUM_THREADS=1 python benchmarks/robustness.py [--cases 5000] [--seed 0]``
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/robustness.py [--cases 5000] [--seed 0]``
 
 Cases (:func:`cdpr_design.testing.cases.cases`) are drawn from the three studies' design
 spaces, every library robot and perturbed IPAnema-2-like robots (m = 7..9), at the heights

@@ -183,7 +183,7 @@ def test_the_polish_never_returns_a_design_that_breaks_min_anchor_distance(monke
     """A volume that grows as platform attachments 5 and 8 of the overnight space close in
     (they start 0.2 m apart, ``min_anchor_distance = 0.1``): the unconstrained polish
     would bring them together; the polish keeps them at least 0.1 m apart and still
-    gains on the start.  (The overnight run's polish of IPAnema 2 once put them 0.058 m apart.)"""
+    gains on the start."""
     from types import SimpleNamespace
 
     from cdpr_design.design import refine
@@ -310,9 +310,9 @@ def _sampled_trials(study, config, values, rng, pruned: bool = False):
 
 
 def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
-    """A 15-minute overnight study ran 10 minutes over: its last polish (the exact
-    gradient over 7 orientations) was bounded by 3 x iterations x max_seconds = 3 h only.
-    A polish now stops at the study's deadline, and enqueues nothing."""
+    """A polish (the exact gradient over 7 orientations, bounded otherwise by only
+    3 x iterations x max_seconds) stops at the study's deadline, and enqueues nothing, so
+    that a study ends on time."""
     import optuna
 
     from cdpr_design.design.objective import Sandbox
@@ -336,10 +336,10 @@ def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
 
 
 def test_a_polish_under_way_is_not_started_again_by_the_next_round(tmp_path):
-    """The 1-hour overnight study polished its baseline twice, to the same design: the
-    polish took 5 minutes, in which the other worker completed the next ``polish_every``
-    trials and, the baseline not yet marked (its result not enqueued), polished it too.
-    A polish is now claimed when it starts: the next round takes the next best design."""
+    """A polish is claimed when it starts: while it runs, another worker may complete the
+    next ``polish_every`` trials, and with the design not yet marked (its result not
+    enqueued) it would polish it again, to the same design.  The next round takes the
+    next best design."""
     import optuna
 
     from cdpr_design.design.study import POLISH_OF, _polish_due
@@ -377,10 +377,9 @@ def test_pruned_trials_count_towards_the_polish_rounds(tmp_path):
 
 
 def test_a_round_polishes_the_best_sampled_design_before_a_polished_one(tmp_path):
-    """The 15-minute overnight runs spent their second polish on the first one's result
-    (a chain that had climbed 71.93 -> 72.35 m³ in an hour) while a polish of a sampled
-    design had given 51.57 -> 79.71 m³: a round takes the best sampled design not yet
-    polished, and a polished design only when no sampled one is left."""
+    """A polish of a polished design gains little, while a sampled design's first polish
+    can gain much: a round takes the best sampled design not yet polished, and a
+    polished design only when no sampled one is left."""
     import optuna
 
     from cdpr_design.design.study import _polish_due

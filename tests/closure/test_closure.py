@@ -280,9 +280,9 @@ def eight_cable_margin(W: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-#: A wrench matrix (unit columns) on which Clarabel 0.11 ended with OPTIMAL_INACCURATE
-#: through cvxpy (solved accurately in the direct form lp.py uses now): quickstart trial
-#: 72's design (seed 0) at a margin sample of its lower face scan level, 1e-9 of the
+#: A wrench matrix (unit columns) on which Clarabel 0.11 called through cvxpy ends with
+#: OPTIMAL_INACCURATE (the direct form lp.py uses solves it accurately): a design of the
+#: quickstart study's space at a margin sample of its lower face scan level, 1e-9 of the
 #: height above the plane of its four lower cables (row 3: their z ~ 1e-9).
 CLARABEL_INACCURATE = np.array(
     [[0.7714925325235489, -0.08105913295196829, 0.5971740223836484, -0.00524559105223953, 0.8525662934316409, 0.005648232699917598, 0.6826952145018187, 0.0034014602789943227],

@@ -227,8 +227,8 @@ def test_evaluation_error_is_recorded_not_raised(monkeypatch):
 
 
 def test_warnings_logged_or_raised_in_an_evaluation_go_to_the_trial_row(monkeypatch, recwarn, caplog):
-    """A library's Python warning (cvxpy's "Solution may be inaccurate" printed once in a
-    quickstart while the row said nothing) is a trial's warning like a logged one."""
+    """A library's Python warning (cvxpy's "Solution may be inaccurate", printed while the
+    row would say nothing) is a trial's warning like a logged one."""
     import logging
     import warnings
 
@@ -266,8 +266,8 @@ def test_sandbox_kills_an_evaluation_at_its_time_limit():
 
 
 def test_a_new_evaluation_process_compiles_the_kernels_outside_the_time_limit():
-    """On a fresh clone the kernels' first compilation took 60 s under load: the quickstart's
-    baseline and three more trials timed out at their 30 s each.  A new sandbox child runs
+    """On a fresh clone the kernels' first compilation can outlast a trial's time limit,
+    and charged to the first trials it would time them out.  A new sandbox child runs
     ``warm_up`` first, uncharged (the first evaluation here has 0.5 s; importing the
     package and tracing two cross-sections take longer), and ``warm_up`` compiles every
     public kernel (in a fresh process: nothing compiled before)."""
@@ -289,9 +289,9 @@ def test_a_new_evaluation_process_compiles_the_kernels_outside_the_time_limit():
 
 def test_sandbox_survives_an_evaluation_that_runs_out_of_memory_or_dies():
     """A 4 GiB allocation under a 3 GiB cap fails alone, with the limit in its message; a
-    child that dies (here by abort: in the 1-hour cable-count run, the system's
-    out-of-memory killer on a 17 GB evaluation) is an error for that evaluation only,
-    and the next one gets a fresh child (that run's worker failed 1,068 trials in a row)."""
+    child that dies (here by abort, as the system's out-of-memory killer would end it) is
+    an error for that evaluation only, and the next one gets a fresh child (a dead child
+    reused would fail every later trial of its worker)."""
     sandbox = Sandbox(memory_bytes=3 * 2**30)
     try:
         with pytest.raises(MemoryError, match="memory limit of 3.0 GiB"):
@@ -420,9 +420,9 @@ def test_more_trials_continue_the_same_study(tmp_path):
 
 def test_a_resumed_study_removes_the_files_a_killed_writer_left(tmp_path):
     """A worker killed while writing a trial's row or slices leaves the atomic write's
-    temporary file (seen once in a fresh clone's run of the kill -9 test above); the next
-    run removes those of finished trials, and leaves those of a trial it does not know
-    (another machine's worker may be writing it) and files it did not name."""
+    temporary file (as the kill -9 test above can); the next run removes those of
+    finished trials, and leaves those of a trial it does not know (another machine's
+    worker may be writing it) and files it did not name."""
     from cdpr_design.design.study import run_study
 
     config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.baselines": []})))
@@ -482,9 +482,8 @@ def test_every_sampler_runs_a_study(tmp_path, sampler):
 
 @pytest.mark.parametrize("sampler", ["tpe", "cmaes"])
 def test_the_samplers_learn_from_pruned_trials(tmp_path, sampler):
-    """Most trials of a pruned study stop at their coarse step (an 8-minute overnight
-    study under CMA-ES: ~2,800 pruned, 1 sampled design complete besides the baseline), and
-    CMA-ES ignores pruned trials by default: it never left its first distribution.  Two
+    """Most trials of a pruned study stop at their coarse step, and CMA-ES ignores pruned
+    trials by default: it would never leave its first distribution.  Two
     studies whose pruned trials differ in their intermediate values only (after one
     complete trial, as a baseline) must sample differently."""
     import optuna
@@ -542,9 +541,8 @@ def wait_for_running(out: Path, proc: subprocess.Popen, timeout: float = 60) -> 
         time.sleep(0.01)
 
 
-#: Open defect: under load the SIGINT case sometimes ends with exit code 0 instead of 130
-#: (3 of 5 full runs in stops 19-20, once after workers report Ctrl-C by exit code); the
-#: resume checks below are not reached then.  Not strict: it passes alone and in CI.
+#: Open defect: under load the SIGINT case sometimes ends with exit code 0 instead of 130;
+#: the resume checks below are not reached then.  Not strict: it passes alone and in CI.
 SIGINT_EXIT_RACE = pytest.mark.xfail(strict=False, reason="open defect: Ctrl-C under load may exit 0, not 130")
 
 
@@ -554,7 +552,7 @@ def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig
     out = tmp_path / "res"
     proc = cli_process("optimise", path, "--out", out, "--workers", 2, cwd=tmp_path)
     wait_for_rows(out, 2, proc)
-    wait_for_running(out, proc)  # a fixed pause let every trial finish first on a fast machine
+    wait_for_running(out, proc)  # not a fixed pause: on a fast machine every trial could finish first
     os.killpg(proc.pid, sig)
     code = proc.wait(timeout=60)
     if sig == signal.SIGINT:
@@ -575,7 +573,7 @@ def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig
     for t in interrupted:
         assert after[t.number].state.name == "FAIL"
         # its work re-done: the failed trial's parameters as stored (the snapshot above can
-        # lack the last ones written before the kill took effect: 6 once, in a full run)
+        # lack the last ones written before the kill took effect)
         assert t.number in retries and retries[t.number].params == after[t.number].params
         assert t.params.items() <= after[t.number].params.items()
         assert retries[t.number].state.name == "COMPLETE"
@@ -676,8 +674,8 @@ def test_the_bound_pruner_compares_a_design_with_the_best_of_its_cable_count():
 def test_two_workers_on_postgresql_share_one_study(tmp_path):
     url = postgres_url()
     name = f"tiny_pg_{os.getpid()}_{int(time.time())}"
-    # 32 trials (~0.35 s each): the second machine's start (imports, the warm-up: ~3.5 s)
-    # must not outlast the budget (with 8, the first machine once ran them all)
+    # 32 trials: enough that the second machine's start (imports, the warm-up) does not
+    # outlast the budget, or the first machine runs them all
     path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 32}))
     out = tmp_path / "res"
     first = cli_process("optimise", path, "--out", out, "--storage", url, "--seed", 1, cwd=tmp_path)
@@ -703,9 +701,9 @@ def test_a_workspace_that_fills_the_anchors_box_is_not_a_tracer_defect(tol):
     its WCW is the whole box of the anchors, 9.5 x 6.25 x 3.5 m (the point test holds at
     the box's corners pulled in by 1e-6 m, and fails 1e-6 m outside its faces).  Its
     volume reads up to its quadrature error above the box's 207.8125 m³ (207.813 at tol
-    1e-3: the cosine map does not integrate a constant area exactly); the study took that
-    for a tracer defect and scored the design 0.  A volume more than its error above the
-    box still is one."""
+    1e-3: the cosine map does not integrate a constant area exactly), which is no tracer
+    defect: the design must not score 0.  A volume more than its error above the box
+    still is one."""
     from cdpr_design.design.objective import beyond_the_anchors_box
 
     robot = Robot.load(DATA / "box_workspace_design.toml")

@@ -1,4 +1,4 @@
-"""The limits (issue 14, deliverables 1-3): interference, collisions, cable lengths.
+"""The limits: interference, collisions, cable lengths.
 
 Every set is checked against a computation that shares no code with it: a brute-force
 segment-segment distance (endpoint-to-segment distances and the lines' interior closest

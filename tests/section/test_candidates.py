@@ -4,8 +4,8 @@
 spaces, every library robot with m <= 9, perturbed robots m = 7..9, at flat faces, the
 ends of the z bound and of the z-extent, and uniform heights): ``prune=True`` must give
 the exhaustive arrangement's area (1e-10 relative) and loops.  Cases with m = 10..12,
-whose exhaustive arrangements take minutes, against their recorded results.
-Orientation sets: tests/test_set_section.py.
+whose exhaustive arrangements are too slow for the suite, against their recorded results.
+Orientation sets: tests/section/test_set_section.py.
 """
 
 import functools
@@ -29,11 +29,10 @@ CASES = cases(200, seed=23)
 #: Cases where the candidate curves and the exhaustive arrangement differ (relative area
 #: difference).  All lie within ~1e-6 m of a flat face or at the 1e-9 ends of a z-extent
 #: next to one, where families of nearly coincident curves make sub-millimetre corner
-#: arcs whose presence depends on the arrangement's rounding (README, known limits):
-#: the areas differ by 1e-11 .. 3e-9, not by a missed arc of the cross-section.  (Four
-#: more, up to 5e-8, had a loop whose traces meet across a gap, one joined by
-#: ``loops._balance``, three opened by the vertex polish: the curves through the gaps'
-#: ends now make them equal; see test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends.)
+#: arcs whose presence depends on the arrangement's rounding (a known limitation): the
+#: areas differ by 1e-11 .. 3e-9, not by a missed arc of the cross-section.  A loop whose
+#: traces meet across a gap is no such case: the curves through the gap's ends make the
+#: two equal (test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends).
 KNOWN = {
     ("IPAnema", 1.862645149230957e-09): 2e-09,
     ("Example spatial basic_8_cables", 0.9499999995054678): 5e-10,
@@ -48,7 +47,7 @@ KNOWN = {
     ("IPAnema 2 IROS_CASPR_2016", 4.749999999622814): 3e-11,
     # 1e-9 and 2.4e-9 m below MACARM's face at 2.39 m: the rectangle's bottom edge is
     # carried by curves 1e-9 apart, and which of them the lines see depends on rounding
-    # (they appeared when the line roots' coefficients were summed in a fixed order)
+    # (here, on the order in which the line roots' coefficients are summed)
     ("MACARM (WireX)", 2.3899999989999996): 5e-10,
     ("MACARM (WireX)", 2.3899999976099995): 1.1e-09,
 }
@@ -79,11 +78,11 @@ def _grid_about(robot, z, R, points, n):
     return reference_area(robot, z, R, (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad), n=n)
 
 
-#: benchmarks/candidates.py's first 8 cases with m = 10..12 (SEGESTA and perturbed
-#: IPAnema-like robots, identity and tilted, at heights drawn in the z bound) and the two
-#: z-extent ends of the first, traced once with every curve (``prune=False``, 9 s to
-#: 10 min each): their ``candidates.summary`` (area, loops, the arcs longer than
-#: ``candidates.SHORT`` of the bounds, each polyline thinned to 33 of its points).
+#: The first 8 cases of ``large_cases`` (m = 10..12: SEGESTA and perturbed IPAnema-like
+#: robots, identity and tilted, at heights drawn in the z bound) and the two z-extent ends
+#: of the first, traced once with every curve (``prune=False``, too slow to repeat here):
+#: their ``cdpr_design.testing.harness.summary`` (area, loops, the arcs longer than
+#: ``SHORT`` of the bounds, each polyline thinned to 33 of its points).
 EXHAUSTIVE_M10_12 = json.loads((DATA / "exhaustive_m10_12.json").read_text())
 
 
@@ -135,8 +134,8 @@ def test_the_known_differences_are_small_and_next_to_faces():
 
 def test_an_open_loop_gains_the_curves_through_its_ends(caplog):
     """Perturbed m = 12 at z = 4.62708: the lines' candidates leave six loops open; the
-    curves through their open ends close them (before, the exhaustive arrangement of 924
-    curves took minutes).  Checked against a grid of the numeric point test."""
+    curves through their open ends close them, without arranging all 924 curves.
+    Checked against a grid of the numeric point test."""
     import logging
 
     from cdpr_design.section import trace_slice
@@ -170,20 +169,20 @@ OPEN_LOOPS = [
 
 @pytest.mark.parametrize("k, z, area, why", OPEN_LOOPS)
 def test_an_open_loop_of_a_sampled_10_cable_design_closes_on_few_curves(k, z, area, why, caplog):
-    """Sampled 10-cable designs where the lines miss a short arc and a loop stays open,
-    which until now made every curve (210) be arranged: 30-70 s per cross-section, and
-    in the 11-cable case of the kind (462 curves) more memory than the machine had.
+    """Sampled 10-cable designs where the lines miss a short arc and a loop stays open:
+    the loop closes on a few more curves, without arranging every curve (210; 462 in the
+    11-cable case of the kind, too many to arrange in memory).
 
-    "the open ends were hidden": the vertex polish treated an open loop's last and
-    first pieces as meeting and moved them together, so no open end was left to look
+    "the open ends were hidden": the vertex polish must not treat an open loop's last
+    and first pieces as meeting and move them together, or no open end is left to look
     at.  "window": the loop's ends lie next to a post, where a hundred curves pass
     within 0.1 m (every 6-set holding a cable whose length vanishes there); the curves
     crossing a 1e-3 window about the ends close it.  Against the area of the exhaustive
-    arrangement (``area``, 30-70 s each, not repeated here) and the grid of the numeric
-    point test.  "double root": a curve's vertical tangent sits on a slab boundary,
-    and the roots there (a double root polished off by 2e-3) left the two branch ends
-    apart: 17 pieces dangled, every curve arranged or not
-    (tests/test_kernels.py::test_a_double_root_stays_where_the_closed_form_puts_it)."""
+    arrangement (``area``, too slow to repeat here) and the grid of the numeric point
+    test.  "double root": a curve's vertical tangent sits on a slab boundary, and a double
+    root there polished away from it leaves the two branch ends apart, every curve
+    arranged or not
+    (tests/section/test_kernels.py::test_a_double_root_stays_where_the_closed_form_puts_it)."""
     import logging
 
     from cdpr_design.section import trace_slice
@@ -229,11 +228,11 @@ def test_a_loop_of_fewer_than_three_points_is_not_part_of_the_answer():
 
 def test_a_small_11_cable_cross_section_keeps_its_second_piece():
     """At the top of a perturbed 11-cable robot's z-extent (1e-9 of the z bound below its
-    end) the cross-section is two pieces, 0.0165 and 0.0076 m^2, 0.3 m apart.  Before
-    the cover, the candidate lines (with 256 more per direction on small cross-sections)
-    missed the second piece whole: 31 % of the area.  The exhaustive arrangement (462
-    curves) runs out of 24 GB here, so the reference is the numeric point test on a
-    grid zoomed onto each piece, and the whole box, which must hold nothing else."""
+    end) the cross-section is two pieces, 0.0165 and 0.0076 m^2, 0.3 m apart.  The
+    candidate lines alone miss the second piece whole (31 % of the area); the cover finds
+    it.  The exhaustive arrangement (462 curves) does not fit in memory here, so the
+    reference is the numeric point test on a grid zoomed onto each piece, and the whole
+    box, which must hold nothing else."""
     from cdpr_design.section import trace_slice
 
     _, robot, R, _ = large_cases(8, seed=1)[1]
@@ -250,10 +249,10 @@ def test_a_small_11_cable_cross_section_keeps_its_second_piece():
 def test_a_large_10_cable_cross_section_keeps_its_island():
     """A 10-cable design drawn in the cable-count study's space (benchmarks/
     cable_count_trials.py --m 10, design 3) at 1.698 m: 2.0879 m^2 and an island of
-    1.05e-4 m^2 between every candidate line.  Before large cross-sections were covered
-    the island was missed (and the quadrature bracketed 178 heights, against 109 now).
-    The exhaustive arrangement (210 curves, 30 s) gives 2.0880465100 m^2, the island
-    included; the reference here is the numeric point test on grids zoomed onto each piece."""
+    1.05e-4 m^2 between every candidate line, which only the cover of large
+    cross-sections finds.  The exhaustive arrangement (210 curves) gives 2.0880465100 m^2,
+    the island included; the reference here is the numeric point test on grids zoomed
+    onto each piece."""
     from cdpr_design import Robot
     from cdpr_design.section import trace_slice
 
@@ -268,12 +267,11 @@ def test_a_large_10_cable_cross_section_keeps_its_island():
 
 
 def test_next_to_a_post_the_cover_does_not_arrange_hundreds_of_curves(caplog):
-    """An 11-cable design of the cable-count study (trial 34) at 0.68 m, next to a post
+    """An 11-cable design of the cable-count study's space at 0.68 m, next to a post
     where cable lengths vanish: the cover finds a place of the point test outside the
-    (empty) loops, and the curves crossing a 1e-3 window about it are 253, whose
-    arrangement needed more than 10 GB (the trial failed with MemoryError).  The windows
-    now stop at 160 kept curves and the result is kept, logged; nothing is arranged
-    beyond that (a fraction of a second, not minutes)."""
+    (empty) loops, and the curves crossing a 1e-3 window about it are 253, too many to
+    arrange in memory.  The windows stop at 160 kept curves and the result is kept,
+    logged; nothing is arranged beyond that, so the trace stays quick."""
     import logging
     import time
 
@@ -299,11 +297,9 @@ def test_an_island_beyond_the_first_arrangement_s_box_is_traced(z, near, area):
     2 m (at 2.0052 m, 2.0e-6 m^2) from its main piece.  From the hint the evaluator gave
     (the boundary curves of the height ``near``, where the island is not), the cover
     finds the island but no new curve, and its lines' inside points lie beyond the box:
-    the curves are arranged again in a box that holds them.  Before that the island was
-    lost (and the evaluator's volume at tol 1e-3 took 154 cross-sections instead of
-    139).  Against the area of the exhaustive arrangement (``area``, 924 curves, ~5
-    minutes each, not repeated here) and the numeric point test on a grid zoomed onto
-    each piece."""
+    the curves are arranged again in a box that holds them, or the island is lost.
+    Against the area of the exhaustive arrangement (``area``, 924 curves, too slow to
+    repeat here) and the numeric point test on a grid zoomed onto each piece."""
     from cdpr_design.section import trace_slice
 
     robot = sampled_design(12, 1)
@@ -321,14 +317,14 @@ def test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends(m, k, z,
     """Near the end of a z-extent, arranging too few curves can leave a loop open by a
     missing arc, and the vertex clustering (``loops._balance``, which joins ends up to
     ``BALANCE_TOL`` apart on a slab boundary where rounding keeps them from their special
-    point) closed it across the gap: a vertex that is no intersection of its two arcs'
-    curves (the polish leaves it), so the loop passed every check.  The second 12-cable
-    design drawn in the cable-count study's space at 0.9036 m traced one loop of 4 arcs
-    and 2.0e-6 m^2, joined across 1.8 mm; the first 11-cable design at 4.0902 m 2 arcs and
-    6.0e-7 m^2.  Such joins are now open ends: the curves through them, then those crossing
-    growing windows about them, are added.  Against the exhaustive arrangement (``area``
-    and its arc count; 924 curves in 1132 s and 462 in 73 s, run once, not repeated here)
-    and the numeric point test on a grid zoomed onto the loop."""
+    point) can close it across the gap: a vertex that is no intersection of its two arcs'
+    curves (the polish leaves it), so the loop passes every check.  The second 12-cable
+    design drawn in the cable-count study's space at 0.9036 m, joined so, is one loop of
+    4 arcs and 2.0e-6 m^2 across 1.8 mm; the first 11-cable design at 4.0902 m, 2 arcs
+    and 6.0e-7 m^2.  Such joins are open ends: the curves through them, then those
+    crossing growing windows about them, are added.  Against the exhaustive arrangement
+    (``area`` and its arc count; 924 and 462 curves, too slow to repeat here) and the
+    numeric point test on a grid zoomed onto the loop."""
     from cdpr_design.section import trace_slice
 
     robot = sampled_design(m, k)
@@ -345,7 +341,7 @@ def test_a_sliver_narrower_than_the_cover_s_finest_square_is_traced():
     4.764042959684552 m, rpy (-3.10, -0.22, -1.22) deg) the cross-section is a sliver
     0.32 mm long and 13 um wide, 3.66e-9 m^2: between every line, and narrower than the
     cover's finest square (``cover.FINEST``), whose squares about it stay unresolved.
-    Lines through those squares now find its curves; before, the candidates traced
+    Lines through those squares find its curves; without them, the candidates trace
     nothing.  Against the exhaustive arrangement (28 curves, traced here) and the numeric
     point test at points of the traced sliver (a grid's error bound would exceed its
     area)."""

@@ -61,7 +61,7 @@ def test_two_loops_of_the_crossed_robot_merge_where_they_are_predicted_to_touch(
 def test_predicted_changes_spare_the_evaluator_bisections():
     """The crossed robot at tol 1e-4 brackets its 8 changes of topology (ends of the
     z-extent, loops appearing and merging) by probing either side of the predicted
-    heights: 175 cross-sections where bisection alone took 202.  The volume stays
+    heights, in fewer cross-sections than bisection alone needs.  The volume stays
     within its error estimate of the tol 1e-8 value (0.7367097769 m³, two quadrature
     rules agreeing to 5e-10)."""
     w = evaluate_workspace(perturbed_robot(), tol=1e-4, margin_samples=0)

@@ -211,11 +211,10 @@ def test_compiled_roots_equal_numpy(d, monkeypatch):
 @pytest.mark.parametrize("compiled", [True, False])
 def test_a_double_root_stays_where_the_closed_form_puts_it(compiled, monkeypatch):
     """The cubic of a curve at its vertical tangent (a sampled 10-cable design at
-    z = 3.40496, where 17 boundary pieces dangled even with every curve arranged):
-    Cardano gives the double root to rounding, where f' is rounding too, and a Newton
-    step of f / f' threw it 9e-3 away (the next steps crept back to 2e-3).  A step is
-    now taken only where it lowers |f|.  Against numpy's companion-matrix roots, and
-    random double roots (x - r)^2 (x - s) and (x - r)^2."""
+    z = 3.40496): Cardano gives the double root to rounding, where f' is rounding too, so
+    a Newton step of f / f' can throw it far off and leave boundary pieces dangling, every
+    curve arranged or not.  A step is taken only where it lowers |f|.  Against numpy's
+    companion-matrix roots, and random double roots (x - r)^2 (x - s) and (x - r)^2."""
     monkeypatch.setattr(kernels, "COMPILED", compiled)
     a = np.array([-0.014955441732744948, 0.19540503491970837, 0.9505834396316798, 1.0])
     got = np.sort_complex(poly.roots_from_coefficients(a[None], 3)[0])
@@ -235,10 +234,11 @@ def test_a_double_root_stays_where_the_closed_form_puts_it(compiled, monkeypatch
 def test_a_small_real_root_beside_a_complex_pair_leaves_the_pair_complex(compiled, monkeypatch):
     """SEGESTA's curve 35 on the line u = 0 of a turned box: 0.0385 w^3 + w - 2.3e-17, a
     real root at 2.3e-17 and a pair at +-5.1i.  Dividing by the tiny root (backward
-    deflation) turned the pair into fake real roots at 0.17 and 152; a real root of 0
-    left the quadratic x^2 + b x.  Now the quadratic comes from the top when the real
-    root is the smaller.  Against numpy's companion-matrix roots, with random cubics of
-    a tiny or zero real root and a complex pair, and random cubics with three real roots."""
+    deflation) would turn the pair into fake real roots (at 0.17 and 152), and a real
+    root of 0 would leave the quadratic x^2 + b x: the quadratic comes from the top when
+    the real root is the smaller.  Against numpy's companion-matrix roots, with random
+    cubics of a tiny or zero real root and a complex pair, and random cubics with three
+    real roots."""
     monkeypatch.setattr(kernels, "COMPILED", compiled)
     rng = np.random.default_rng(8)
     n = 3000

@@ -22,10 +22,7 @@ def test_the_subset_covers_the_probed_heights():
     assert {"library", "perturbed", "study"} <= sources
 
 
-#: Open tracer bugs the harness found, (robot name, rpy, z) -> reason: none at present
-#: (EndlessZ tilted at z = 2.48903, traced empty against 1.78 m², was fixed by the
-#: 50-eps zero threshold for minors: cables sharing an attachment point make real
-#: minors ~3e-13 of the Hadamard bound).
+#: Open tracer bugs of the subset, (robot name, rpy, z) -> reason: none at present.
 OPEN: dict = {}
 
 
@@ -40,14 +37,15 @@ def test_a_harness_case_traces_without_a_problem(case):
     assert check(case) == []
 
 
-#: Cases the full run found (5000 cases, seed 0): loops left open by two vertices of one
-#: cluster 3e-11 .. 7e-11 apart (local units), below the tracer's resolution.
-FOUND = [("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 0.02604969178863229, "extent"),
+#: Cases of the full harness (benchmarks/robustness.py, seed 0) where two vertices of one
+#: cluster lie 3e-11 .. 7e-11 apart (local units), below the tracer's resolution: their
+#: loops must still close.
+CLUSTER_CASES = [("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 0.02604969178863229, "extent"),
          ("IPAnema 1 IROS_CASPR_2016", (0.0, 0.0, 0.0), 4.749999999, "face"),
          ("IPAnema 2 IROS_CASPR_2016", (0.0, 0.0, 0.0), 4.749999999, "face")]
 
 
-@pytest.mark.parametrize("name, angles, z, kind", FOUND)
+@pytest.mark.parametrize("name, angles, z, kind", CLUSTER_CASES)
 def test_vertices_of_one_cluster_closer_than_the_resolution_close_their_loop(name, angles, z, kind):
     case = Case("library", Robot.named(name), angles, z, kind)
     assert check(case) == []

@@ -104,10 +104,10 @@ def test_orientations_whose_hulls_do_not_overlap_give_an_empty_section():
 
 
 def test_a_small_set_section_whose_own_boundaries_leave_a_loop_open(caplog):
-    """A design the orientation study produced (studies/orientation_front.toml, trial 328:
-    tilt 21.06°, mounting yaw -17.80°) at z = 3.6479: two slivers of 0.0033 m² at opposite
-    corners.  The arrangement of its orientations' own boundary curves left 7 pieces open
-    (a warning and 0.0079 m²); a loop left open now falls back on every curve."""
+    """A design of the orientation study's space (studies/orientation_front.toml: tilt
+    21.06°, mounting yaw -17.80°) at z = 3.6479: two slivers of 0.0033 m² at opposite
+    corners.  The arrangement of its orientations' own boundary curves leaves pieces
+    open; a loop left open falls back on every curve, without a warning."""
     import logging
 
     from cdpr_design.design import StudyConfig
@@ -160,8 +160,8 @@ def test_small_set_sections_equal_the_exhaustive_arrangement(case, z):
     in all, 1.8e-4 and 4.6e-8 m², and none at 4.5507 m where every orientation's own is
     7 m² or more), traced from the union's candidate curves and proved by the cover of
     the stack's point test.  References: the exhaustive arrangement of the union of every
-    orientation's curves in the full bounds (area to 1e-10, same loops; 140 s for the
-    overnight design's 196 cubics), and each loop's area inside the bracket of a
+    orientation's curves in the full bounds (area to 1e-10, same loops; the overnight
+    design has 196 cubics), and each loop's area inside the bracket of a
     150 x 150 grid about it classified by the AND of the orientations' numeric point
     tests."""
     robot, Rs = _overnight_design() if case == "overnight" else (Robot.named("IPAnema 2"), orientation_set("tilt:10"))

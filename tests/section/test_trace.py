@@ -76,8 +76,8 @@ def test_reference_quadrature_is_exact_on_polynomials():
 
 
 def test_reference_determinant_is_a_cubic_and_exact_agrees():
-    """GUIDE §4: f_S is a polynomial of degree <= 3 along any line; the exact and the float
-    evaluations agree."""
+    """f_S is a polynomial of degree <= 3 along any line (the method's premise); the exact and
+    the float evaluations agree."""
     robot = perturbed_ipanema2(0)
     R = rpy(*TILT)
     rng = np.random.default_rng(1)
@@ -130,8 +130,7 @@ def test_references_detect_small_errors():
 # the triangle's corner (-0.85, -1.732051): on a row 5e-7 m above it the null-space test
 # puts the slanted edge at 6.1e-7 m from the vertical one, exact rational Theorem 1 at
 # 9.0e-7 m, where the traced line is (test_endlessz_corner_tip_exact); the row-wise
-# reference's own Theorem 1 cross-check then fails.  (The old tracer traced a spurious
-# 6e-6 m conic arc there.)
+# reference's own Theorem 1 cross-check then fails.
 ENDLESSZ_REFERENCE = ("reference limit: the float row-wise reference mis-bisects the corner tip (-0.85, -1.732051) "
                       "within 1e-6 m; test_endlessz_corner_tip_exact checks the traced corner exactly")
 
@@ -165,8 +164,8 @@ def _edge(robot, z, start, direction, reach):
     return 0.5 * (lo + hi)
 
 
-# MACARM at 0.84: interior lines through the corners (a chain of cells starting in a
-# corner sliver was once classified there: 4 dangling pieces, area 3.4454 vs 3.6783)
+# MACARM at 0.84: interior lines through the corners, where a chain of cells starts in a
+# corner sliver (classified there, it leaves pieces dangling and the area short)
 @pytest.mark.parametrize("name, z", [("IPAnema 2", 3.0), ("WDPSS", 2.0), ("MACARM", 1.17), ("MACARM", 0.84),
                                      ("IPAnema 2", 4.6)])
 def test_rectangle_closed_form(name, z):
@@ -229,7 +228,7 @@ def test_seven_cables(name, angles, z, zoom):
 
 
 def test_ten_cables_segesta():
-    """m = 10, exhaustive (210 curves, ~15 s) and pruned, against the references."""
+    """m = 10, exhaustive (210 curves) and pruned, against the references."""
     robot = Robot.named("SEGESTA")
     assert robot.m == 10
     z, R = 0.5, rpy(*TILT)
@@ -242,9 +241,9 @@ def test_ten_cables_segesta():
 
 @pytest.mark.slow
 def test_twelve_cables():
-    """m = 12 (924 curves), prune=True: the exhaustive arrangement (~426,000 curve pairs)
-    is left out of benchmarks/bench_slice.py for needing several GB and minutes; the
-    pruned one takes 23 s (idle 2-core machine) to 40 s (loaded), hence ``slow``."""
+    """m = 12 (924 curves), prune=True, against the references.  The exhaustive
+    arrangement (~426,000 curve pairs) is too large to run here, and the pruned one is
+    slow for the suite, hence ``slow``."""
     robot = robot_12()
     z = 3.2
     grid = np.array([[x, y, z] for x in np.linspace(-3, 3, 7) for y in np.linspace(-2, 2, 5)])
@@ -510,11 +509,11 @@ def test_exported_at_package_level():
 
 
 # ----------------------------------------------------------------------------------
-# tracer bugs found by the search (open ones are xfail(strict): remove the mark when fixed)
+# regression cases (open ones are xfail(strict): remove the mark when fixed)
 # ----------------------------------------------------------------------------------
 @pytest.mark.parametrize("name, angles, z", [
-    # raised ValueError in curves._maybe_reducible when no curve of a degree group had a
-    # real asymptotic direction (all 7 conics ellipses); fixed in 12dacfe
+    # no curve of a degree group has a real asymptotic direction (all 7 conics are
+    # ellipses): the reducibility test (curves._maybe_reducible) must not raise
     ("Example spatial basic_7_cables", (5.060242899812053, -3.1295978412690957, -34.37354524504528), 0.515346208925724),
     ("IPAnema 1", (-1.9670022383699504, 2.3480050370388383, -27.643962644836236), 1.2519927758925946),
     ("Example spatial basic_8_cables", (21.469428424653408, -7.36596504662289, -33.95094921371394), 0.9615285408980443),
@@ -529,10 +528,10 @@ def test_curves_without_a_real_asymptotic_direction_are_traced(name, angles, z):
 
 
 def test_a_chain_of_cells_is_classified_at_its_widest_cell_not_at_a_sliver():
-    """Loop 1 jumped 1.16 m from (0.339, 3.819) (end of arc 2, S=(2,4,5,6,7,8)) to (0.864,
-    2.788) (start of arc 3, S=(3,4,5,6,7,8)); area 23.44 m^2 vs grid bracket [26.24, 27.48].
-    A chain of inherited cells had been classified in its first cell, a sliver at a point
-    where several curves meet; fixed by testing each chain at its widest cell."""
+    """A chain of inherited cells whose first cell is a sliver at a point where several
+    curves meet is tested at its widest cell.  Classified in the sliver, loop 1 jumps
+    1.16 m from (0.339, 3.819) (end of arc 2, S=(2,4,5,6,7,8)) to (0.864, 2.788) (start of
+    arc 3, S=(3,4,5,6,7,8)) and the area falls below the grid bracket."""
     robot = Robot.named("Sample IPAnema 3")
     R, z = rpy(-20.435181259506855, 4.182083330287249, -15.422662942825362), -0.08203215679592801
     s = trace_slice(robot, z, R)
@@ -540,12 +539,12 @@ def test_a_chain_of_cells_is_classified_at_its_widest_cell_not_at_a_sliver():
     assert_grid(s, robot, z, R, n=300)
 
 
-# Found by the quickstart study (trial 5 of the first run): a symmetric posts design at
-# the height of its own flat face (four cables horizontal at z = 0.75104).  Two 6-sets
-# with four of those cables vanish identically there; rounding left them as near-constant
-# "lines" whose far-away roots were followed: one 280k-point loop of 6.9e13 m² on some
-# machines.  Fixed by dividing out the face factor (section/minors.py) and dropping
-# components with no zero in the box (a proof, curves.no_zero_in_box).
+# A symmetric posts design of the quickstart study's space at the height of its own flat
+# face (four cables horizontal at z = 0.75104).  Two 6-sets with four of those cables
+# vanish identically there; rounding leaves them as near-constant "lines" whose far-away
+# roots, if followed, make one huge loop.  The face factor is divided out
+# (section/minors.py) and components with no zero in the box are dropped (a proof,
+# curves.no_zero_in_box).
 QUICKSTART_BLOWUP = {"base0_h": 0.11827442586893322, "attach0_x": 0.6399210213275238, "attach0_y": 0.1433532874090464,
                      "attach0_z": 0.9446689170495839, "base1_h": 0.5218483217500717, "attach1_x": 0.4146619399905236,
                      "attach1_y": 0.26455561210462697, "attach1_z": 0.7742336894342167}
@@ -569,7 +568,7 @@ def test_minors_that_vanish_on_a_flat_face_trace_no_far_away_loop(dz):
 
 # IPAnema 2 at identity: four cables horizontal at z = 4.75 (top face) and z = 0.25
 # (bottom face).  Within 1e-9 of a face the numeric point tests' margins vanish with the
-# distance (the null-space test at its default tolerance called z = 4.75 - 1e-9 empty);
+# distance (the null-space test at its default tolerance calls z = 4.75 - 1e-9 empty);
 # the tracer's sign test on the face-divided minors does not.  References: the row-wise
 # bisection with Theorem 1 (validate), and the closed-form rectangle where it applies.
 @pytest.mark.parametrize("z, empty", [
@@ -627,10 +626,10 @@ def test_endlessz_corner_tip_exact():
 # IPAnema 2 pitched 5° (an orientation of 'tilt:5'): every 6-set that contains the
 # 5-set {2, 3, 6, 7, 8} passes through the points where those five columns are
 # dependent, so three curves meet at one corner of the cross-section.  A line factor
-# left after dividing out two far lines was 3e-10 off its curve, its intersection with a
-# curve at 0.0026 rad moved by 4e-7 m, and a sliver arc on 1-2-3-6-7-8 came and went
-# with the height (181 changes of type between 716 heights: the evaluator bracketed
-# each).  The corner is found here by exact rational Newton-free bounds on the curves.
+# left after dividing out two far lines must lie on its curve: a little off it, it moves
+# its intersection with a curve that meets it at a small angle, and a sliver arc on
+# 1-2-3-6-7-8 comes and goes with the height (each change of type costs the evaluator a
+# bracket).  The corner is found here by exact rational Newton-free bounds on the curves.
 PITCHED_HEIGHTS = (4.6608934735565235, 4.663032496964507, 4.670926722473509, 4.68117306793237)
 
 
@@ -650,12 +649,11 @@ def test_three_curves_through_one_corner_make_one_vertex(z):
 
 
 def test_a_vertical_tangent_next_to_a_complex_pair_of_roots_is_found():
-    """Trial 189 of a 1-hour cable-count run under seed 1 (stop 24): the run's only
-    warning, 334 pieces open with every curve arranged (210), after the candidates did not
-    settle (145 s).  A curve's vertical tangent was lost: 2e-5 away from the fold in u,
-    the curve's two roots in v are a complex pair, and only they were tried as the
-    critical point's v (its derivative's root there is simple).  Now ~1 s; the
-    exhaustive arrangement gives the same two loops (28.870616 and 0.258982 m^2, area
+    """A 10-cable design of the cable-count study's space at 2.7124 m: 2e-5 away from a
+    fold in u, a curve's two roots in v are a complex pair, and the critical point's v must
+    also be taken from its derivative's root there (a simple one), or the vertical
+    tangent is lost and hundreds of pieces stay open, with every curve (210) arranged too.
+    The exhaustive arrangement gives the same two loops (28.870616 and 0.258982 m^2, area
     equal to 2e-15)."""
     robot = Robot.from_toml(DATA / "cable_count_seed1_trial_189.toml")
     z, R = 2.712387367426766, np.eye(3)
@@ -665,10 +663,11 @@ def test_a_vertical_tangent_next_to_a_complex_pair_of_roots_is_found():
 
 
 def test_two_crossings_at_nearly_one_abscissa_are_both_found():
-    """The cable-count study's 7-cable height (above): curves 1-2-3-4-5-7 and 1-2-3-5-6-7
-    cross twice 2e-5 apart in u, on two branches.  Their resultant's rounding turns the
-    pair of close roots into a complex pair; both crossings are still tried, and each
-    lies on both curves by the exact determinant."""
+    """The 7-cable height of
+    ``test_loops_close_through_two_crossings_that_rounding_makes_a_complex_pair``: curves
+    1-2-3-4-5-7 and 1-2-3-5-6-7 cross twice 2e-5 apart in u, on two branches.  Their
+    resultant's rounding turns the pair of close roots into a complex pair; both crossings
+    are still tried, and each lies on both curves by the exact determinant."""
     from cdpr_design.section import poly
     from cdpr_design.section.intersect import intersect_pairs
 
@@ -706,10 +705,11 @@ def test_curves_that_do_not_meet_give_no_intersection():
 
 
 def test_a_cluster_of_thousands_of_intersections_is_split_in_bounded_memory():
-    """Next to a post, one merge cluster held 26,425 intersections and its distance matrix
-    needed 10 GB.  Three chains of well-conditioned points (3e-10 apart, uncertainty 1e-10:
-    linked below 4e-10) separated by gaps of 1e-9, and tangential points each 2e-10 off
-    one chain: three points, found with numpy's peak allocation far below one dense matrix."""
+    """Next to a post one merge cluster can hold tens of thousands of intersections, too
+    many for a dense distance matrix.  Three chains of well-conditioned points (3e-10
+    apart, uncertainty 1e-10: linked below 4e-10) separated by gaps of 1e-9, and
+    tangential points each 2e-10 off one chain: three points, found with numpy's peak
+    allocation far below one dense matrix."""
     import tracemalloc
     from cdpr_design.section.arrangement import _split_clusters
 
@@ -731,13 +731,14 @@ def test_a_cluster_of_thousands_of_intersections_is_split_in_bounded_memory():
 
 
 def test_an_arrangement_too_large_for_one_sweep_is_swept_in_runs(monkeypatch):
-    """All 462 curves of an 11-cable design of the cable-count study (seed 1, trial 286)
-    next to a post (z = 0.985457 m) met at 366,696 special points: the sweep asked for
-    24 GB and was killed.  Swept in runs of slabs it takes 1.5 GB (588 s; area equal to
-    the candidate curves' to 1e-16).  Here a 9-cable library robot, arranged whole in runs
-    of a few slabs (the 11-cable height is too slow for the suite): the runs' cells
-    inherit their chains' classes across runs, the traced boundary passes the independent
-    references, and numpy's peak allocation in the sweep is a fraction of one run's."""
+    """All 462 curves of an 11-cable design of the cable-count study's space next to a
+    post (z = 0.985457 m) meet at hundreds of thousands of special points, too many to
+    sweep at once in memory: the arrangement is swept in runs of slabs, with the same
+    area as the candidate curves' to 1e-16.  Here a 9-cable library robot, arranged whole
+    in runs of a few slabs (the 11-cable height is too slow for the suite): the runs'
+    cells inherit their chains' classes across runs, the traced boundary passes the
+    independent references, and numpy's peak allocation in the sweep is a fraction of one
+    run's."""
     import tracemalloc
     from cdpr_design.section import arrangement, trace
 
@@ -766,8 +767,8 @@ def test_an_arrangement_too_large_for_one_sweep_is_swept_in_runs(monkeypatch):
 def test_an_11_cable_height_next_to_a_post_is_traced_from_few_curves():
     """The 11-cable height above (hundreds of curves through the post's point), traced as
     the evaluator does: from a dozen candidate curves, closed, and right by the
-    independent references.  All 462 curves arranged (588 s, 1.5 GB) give 0.30455297953342514
-    m^2, equal to 1e-16."""
+    independent references.  All 462 curves arranged give 0.30455297953342514 m^2, equal
+    to 1e-16."""
     robot = Robot.from_toml(DATA / "cable_count_seed1_trial_286.toml")
     z, R = 0.985457355494035, np.eye(3)
     s = trace_slice(robot, z, R, prune=True)
@@ -799,11 +800,10 @@ def test_a_touching_vertex_split_in_three_by_rounding_is_joined_again():
 
 
 def test_loops_close_through_two_crossings_that_rounding_makes_a_complex_pair():
-    """Trial 234 of a 1-hour cable-count run (stop 23): the study's only warning.  Two
-    curves sharing five cables cross twice 2e-5 apart in u (on different branches); the
-    resultant's rounding made that pair of close real roots a complex pair (imaginary
-    part 1.2e-5 of the half-range, above the old 1e-5 cut), both crossings were lost,
-    and 7 pieces dangled."""
+    """A 7-cable design of the cable-count study's space at 2.27985 m: two curves sharing
+    five cables cross twice 2e-5 apart in u (on different branches), and the resultant's
+    rounding makes that pair of close real roots a complex pair (imaginary part 1.2e-5 of
+    the half-range).  Both crossings are still tried, or pieces dangle."""
     robot = Robot.from_toml(DATA / "cable_count_trial_234.toml")
     z = 2.2798500597820466
     s = trace_slice(robot, z)
@@ -860,10 +860,9 @@ def test_an_arc_lists_every_6_set_whose_curve_carries_it(name, z, tilt):
     """On symmetric robots one boundary line lies on up to 16 curves, of which the candidate
     curves keep a few (other ones at other heights).  Every (orientation, 6-set) an arc
     lists has its determinant, evaluated directly, vanish along the arc (Hadamard ratio
-    <= 1e-12; traced: <= 3e-16), every other one that does not vanish on the whole plane
-    stays away from it somewhere on the arc (>= 1e-8; traced: >= 1.1e-6); and the
-    exhaustive arrangement lists the same.  Before, the candidates' trace listed 3 of 8
-    on SeGeSTA (cdpyr), and labelled the arc by another 6-set than the exhaustive one."""
+    <= 1e-12), every other one that does not vanish on the whole plane stays away from it
+    somewhere on the arc (>= 1e-8); and the exhaustive arrangement lists the same (and so
+    labels each arc by the same 6-set)."""
     from cdpr_design.orientations import orientation_set
 
     robot = Robot.named(name)

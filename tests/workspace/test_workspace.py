@@ -1,7 +1,7 @@
 """evaluate_workspace against references that share no code with the tracer.
 
 Every expected value here comes from the point test (``wrench_closure``, null-space
-form, GUIDE §3) applied to samples, grids or bisections -- never from the evaluator's
+form) applied to samples, grids or bisections -- never from the evaluator's
 or the tracer's own output:
 
 * Monte Carlo: uniform samples in the box of the points ``A_i - R b_i`` (the WCW lies
@@ -13,8 +13,8 @@ or the tracer's own output:
 * task-box scales bisected on "every sampled point of the box's faces is inside";
 * 3-D connected components of a grid (scipy.ndimage.label).
 
-Cost: each cross-section takes 30-150 ms for m = 8, so evaluations are cached per
-module and most run at tol 1e-3 or 1e-4; the whole file takes about three minutes.
+Evaluations are cached per module and most run at tol 1e-3 or 1e-4 to keep the file
+quick.
 """
 
 from __future__ import annotations
@@ -644,11 +644,9 @@ def test_flat_faces_are_scanned_and_the_volume_matches_the_closed_form(ipanema2_
 def test_a_face_at_an_end_of_the_z_bound_ends_the_z_extent_without_bisection(tol, ipanema2_closed_form):
     """IPAnema 2's faces are also the ends of its z bound (the anchors' planes), where its
     WCW stops at full area.  They are scanned as events like the faces inside the bound:
-    the z-extent ends 1e-9 of the height inside them at any tol, with no bisection.  Before,
-    they were left to the bisection on emptiness, which stopped tol/4 of the height inside
-    (5.9 mm at tol 1e-2, 0.7 mm at 1e-3) and took the faces' area times that off the
-    volume: 160.02 m³ at tol 1e-2 (3.4e-3 below the closed form) in 28 cross-sections,
-    160.58 m³ (8e-5) in 22 now."""
+    the z-extent ends 1e-9 of the height inside them at any tol, with no bisection.  Left
+    to the bisection on emptiness, which stops tol/4 of the height inside, they would take
+    the faces' area times that off the volume, beyond the estimate at coarse tol."""
     ws = evaluate_workspace(Robot.named("IPAnema 2"), None, tol=tol, margin_samples=0)
     assert abs(ws.z_range[0] - 0.25) <= 1e-8 and abs(ws.z_range[1] - 4.75) <= 1e-8
     reference = ipanema2_closed_form
@@ -657,9 +655,9 @@ def test_a_face_at_an_end_of_the_z_bound_ends_the_z_extent_without_bisection(tol
 
 def test_trapezoid_gaps_never_span_a_jump():
     """The gaps the quadrature bridges with the trapezoid join only where the chord stays
-    within the jump allowance of every inner value.  The set evaluation of 'tilt:5' once
-    joined 300 narrow gaps of one orientation into one chord from 1.09 m to 4.76 m, across
-    the end of another orientation's z-extent (4.75 m), and lost 40 % of its volume."""
+    within the jump allowance of every inner value: in a set evaluation of 'tilt:5',
+    joining the narrow gaps of one orientation into one chord from 1.09 m to 4.76 m would
+    cross the end of another orientation's z-extent (4.75 m) and lose much of the volume."""
     from cdpr_design.workspace.events import join as _join
 
     def area(z):  # one orientation ends at 4.752 (area 36 below), the other is linear
@@ -709,11 +707,10 @@ def test_the_quadrature_takes_boole_s_rule_where_the_area_is_smooth(name):
     flat face at both ends (A > 0 there), a workspace closing at both ends
     (A ~ sqrt(d), here sqrt(z(1 - z))(1 + z²), on which the cosine map's trapezoid is
     exact from 5 nodes and Romberg's deepest column must not be trusted), a vertex at
-    one end (A ~ d^1.5, where a segment's Simpson pair once cancelled: estimated 7e-8,
-    off by 1.5e-6).  Named smooth (one ``kind``), at tol 1e-6 to 1e-10 the estimate
-    bounds the true error and meets tol, with at most 60, 110 and 230 nodes (33-57,
-    97-105, 201-217 measured; Simpson's rule alone, as without ``kind``: 53-57, 181-193,
-    585-629)."""
+    one end (A ~ d^1.5, where a segment's Simpson pair can cancel and under-estimate the
+    error).  Named smooth (one ``kind``), at tol 1e-6 to 1e-10 the estimate bounds the
+    true error and meets tol, with at most 60, 110 and 230 nodes (Simpson's rule alone,
+    as without ``kind``, needs more)."""
     from cdpr_design.workspace import quadrature
 
     area, exact = {
@@ -740,11 +737,9 @@ def test_the_estimate_across_a_change_of_arcs_holds_at_most_heights_and_within_2
     a lens ~d^1.5 opens (a curve crosses an arc it touched).  With the change at 97
     heights of a piece, at tol 1e-3 and 1e-5 (194 runs), what the estimate promises: it
     bounds the true error on all but at most 10 runs, and is never short by more than 20x
-    (measured: short on 2, 2 and 7 runs, by at most 7.1x, 1.7x and 14x; with the change at
-    z = 0.358 the curvature jump is off by 9.2e-4 for an estimate of 1.3e-4: two Simpson
-    values that agree by accident end the refinement).  Flooring a half's estimate by
-    its parent's / 8 would hold on every run, at twice the cross-sections on sampled
-    overnight and 9-cable designs (README, Known limits)."""
+    (two Simpson values that agree by accident can end the refinement early).  Flooring a
+    half's estimate by its parent's / 8 would hold on every run, at about twice the
+    cross-sections on sampled designs (a known limitation)."""
     from cdpr_design.workspace import quadrature
 
     area, exact = {
@@ -786,15 +781,14 @@ def test_a_loop_s_type_is_its_arcs_around_it_from_any_start_not_their_reverse():
 def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
     """Designs the quickstart study samples (numpy seed 7; the 1st, 2nd, 5th, 6th and 7th
     with a workspace) at its tol 1e-3: each volume lies within its estimated error of
-    the value at tol 1e-8 (Simpson's rule alone, at 9de6cbc: 113-153 cross-sections,
-    estimates ~1e-8).  Boole's rule on a whole piece of 9 nodes (trapezoid ratios
-    4.1-4.3) had estimated 1.4-3.3 times too little on three of them.  The 7th's
+    the value at tol 1e-8 (Boole's rule on a whole piece of 9 nodes would estimate too
+    little on three of them).  The 7th's
     workspace pinches at z = 1.06035 m: its one loop, four arcs, shrinks almost to a point
     and grows again with the arcs in reverse order, A(z) a V there.  Its reference is
     Gauss-Legendre (12 to 32 points agree to 1e-15) on the two sides of the pinch, located
-    by bisecting the arcs' order (no code shared with the quadrature).  When a loop's arcs
-    were compared as a set, the pinch went unseen: off by 1.1e-3 of the volume for an
-    estimate of 4e-4."""
+    by bisecting the arcs' order (no code shared with the quadrature).  Comparing a loop's
+    arcs as a set would not see the pinch, and the volume would be off by more than its
+    estimate."""
     from cdpr_design.design import StudyConfig
 
     reference = {0: 57.429893609128435, 1: 89.96182325569455, 4: 54.28503994633283, 5: 53.55864228678812,
