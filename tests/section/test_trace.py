@@ -1,21 +1,38 @@
-"""Validation of the exact cross-section tracer against computations that share no code with it.
+"""Validation of the exact cross-section tracer against computations
+that share no code with it.
 
-The references (:mod:`cdpr_design.testing.reference`: row-wise bisection with
-Gauss-Kronrod quadrature, grid brackets, determinants evaluated directly and in exact
-rational arithmetic) and the checks built on them (:mod:`cdpr_design.testing.checks`)
-are tested first; then cross-sections of library robots at identity and tilted, closed
-forms (rectangles of IPAnema 2 / WDPSS / MACARM at identity, edges found by bisection
-along the two axes through the centre with Theorem 1), perturbed robots (true cubics),
-7 to 12 cables, empty cross-sections, several components and holes, bounds, a sweep over
-the library, invariance under translation and mirroring, bad input, and regression cases.
+References (:mod:`cdpr_design.testing.reference`), from the point tests and numpy only:
+
+* :func:`row_area`: row-wise bisection.  Rows along a generic direction (so that no flat
+  side of a cross-section is parallel to them); on each row the inside intervals are
+  found by sampling and every in/out transition is bisected to 1e-12 of the frame scale
+  with the point test, giving the exact row length L(v); the area is the adaptive
+  Gauss-Kronrod (7, 15) quadrature of L(v), with error bound ``sum |K15 - G7|`` plus the
+  bisection tolerance.  The traced vertices and tangency points, and the traced arcs,
+  are used only as *hints* (panel edges, extra sample points): every sample is
+  classified by the point test.
+* :func:`grid_bracket`: classification of the corners of a fine grid; cells whose four
+  corners are inside give a lower bound, cells with mixed corners the error bar.
+* closed forms: rectangles (IPAnema 2 / WDPSS / MACARM at identity), edges found by
+  bisection along the two axes through the centre with Theorem 1.
+* :func:`determinant`: the 6 x 6 determinants of the unnormalised columns
+  ``[l_i ; (R b_i) x l_i]``, evaluated directly (not from the tracer's coefficients),
+  in floating point and, where the first-order distance |f| / |grad f| is 0 / 0
+  (double components, nodes), in exact rational arithmetic.
+
+The checks built on them are :mod:`cdpr_design.testing.checks`; the references
+themselves are tested first here.
 
 The tracer classifies with the "nullspace" test at its default tolerance; the
-references bisect with it at ``REF_TOL``, far below the default, and every bracket they
-find is cross-checked with Theorem 1 ("hyperplane", independent code).
+references bisect with it at ``REF_TOL``, far below the default (the default tolerance
+moves the decided boundary by about 1e-9 of the frame scale, and by much more next to
+corners where the margin vanishes to second order), and every bracket they find is
+cross-checked with Theorem 1 ("hyperplane", independent code).
 
-The two-component and hole cases were found by a seeded search over library and
-perturbed robots, orientations and heights (tracer reports >= 2 outer loops or a hole),
-and are confirmed here by connected-component labelling of a grid classification.
+The two-component and hole cases were found by a seeded offline search over library
+and perturbed robots, orientations and heights (tracer reports >= 2 outer loops or a
+hole), and are confirmed here by connected-component labelling of a grid
+classification.
 """
 
 from __future__ import annotations
