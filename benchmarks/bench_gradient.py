@@ -20,7 +20,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from cdpr_design import Robot, evaluate_workspace  # noqa: E402
+from cdpr_design import evaluate_workspace, library  # noqa: E402
 from cdpr_design.gradient import volume_gradient  # noqa: E402
 from test_workspace import perturbed_robot  # noqa: E402
 
@@ -37,7 +37,7 @@ def timed(fn, n=3):
 def main() -> None:
     print("| robot | P | gradient s (nodes) | one evaluation s (tol 1e-5) | 2P evaluations s | ratio | component: gradient / FD |")
     print("|---|---:|---:|---:|---:|---:|---|")
-    for robot in (perturbed_robot(), Robot.named("IPAnema 2")):
+    for robot in (perturbed_robot(), library.load("IPAnema 2")):
         ws = evaluate_workspace(robot, tol=1e-4, margin_samples=0)
         volume_gradient(robot, workspace=ws, tol=3e-3)  # JIT warm-up
         g, tg = timed(lambda: volume_gradient(robot, workspace=ws, tol=3e-3))

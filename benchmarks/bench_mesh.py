@@ -16,7 +16,7 @@ from pathlib import Path
 
 import trimesh
 
-from cdpr_design import Robot, evaluate_workspace, rpy
+from cdpr_design import evaluate_workspace, load_robot, rpy
 from cdpr_design.workspace.mesh import surface_mesh
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
@@ -48,7 +48,7 @@ def main() -> None:
 
             robot = hole_robot()
         else:
-            robot = Robot.load(name)
+            robot = load_robot(name)
         o = rpy(*orient) if isinstance(orient, tuple) else orient
         ws = evaluate_workspace(robot, o, tol=tol, z_range=z_range[0] if z_range else None, margin_samples=0)
         plain = surface_mesh(ws)

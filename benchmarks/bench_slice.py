@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from cdpr_design import Robot, rpy, trace_slice, wrench_closure
+from cdpr_design import Robot, library, rpy, trace_slice, wrench_closure
 
 
 def generic_robot(m: int, seed: int = 1) -> Robot:
@@ -25,7 +25,7 @@ def generic_robot(m: int, seed: int = 1) -> Robot:
     so the curves are true cubics.
     """
     rng = np.random.default_rng(seed)
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     extra_base = np.array([[0.0, 3.0, 5.0], [0.0, -3.0, 1.0], [4.0, 0.0, 5.0], [-4.0, 0.0, 1.0]])
     extra_plat = np.array([[0.0, 0.125, 0.25], [0.0, -0.1, 0.75], [0.65, 0.0, 0.25], [-0.75, 0.0, 0.75]])
     if m == 7:

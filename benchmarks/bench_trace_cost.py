@@ -5,10 +5,10 @@ Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_trace_cost.py`` 
 import time
 
 import numpy as np
-from cdpr_design import Robot, rpy
+from cdpr_design import Robot, library, rpy
 from cdpr_design.section import trace_slice
-ip = Robot.named("IPAnema 2")
-ref = Robot.named("Example spatial cross_8_cables")
+ip = library.load("IPAnema 2")
+ref = library.load("Example spatial cross_8_cables")
 rng = np.random.default_rng(7)
 pert = Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape), platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape), name="p")
 for name, robot, R, zs in [("IPAnema 2 rpy(10,0,0)", ip, rpy(10, 0, 0), np.linspace(0.5, 4.5, 21)),

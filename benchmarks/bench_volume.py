@@ -34,12 +34,12 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from cdpr_design import Robot, evaluate_workspace, wrench_closure  # noqa: E402
+from cdpr_design import Robot, evaluate_workspace, library, wrench_closure  # noqa: E402
 
 
 def perturbed_robot(seed: int = 7) -> Robot:
     """The crossed 8-cable example with seeded noise: attachments no longer an affine image of the anchors."""
-    ref = Robot.named("Example spatial cross_8_cables")
+    ref = library.load("Example spatial cross_8_cables")
     rng = np.random.default_rng(seed)
     return Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape),
                  platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape),
@@ -103,7 +103,7 @@ def bench_robot(robot: Robot, repeats: int) -> list[str]:
 
 
 def bench_set() -> list[str]:
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     rows = ["\n### 'tilt:5' (7 orientations) on IPAnema 2, tol 1e-4, one run each\n",
             "| workers | seconds | set volume [m³] | estimated error (relative) | cross-sections |", "|---:|---:|---:|---:|---:|"]
     vols = []
@@ -123,7 +123,7 @@ def main() -> None:
     repeats = 1 if args.quick else 3
     print(f"# Workspace volume benchmark\n\n{platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"Python {platform.python_version()}, numpy {np.__version__}; median of {repeats} repeat(s)")
-    for robot in (Robot.named("IPAnema 2"), perturbed_robot()):
+    for robot in (library.load("IPAnema 2"), perturbed_robot()):
         print("\n".join(bench_robot(robot, repeats)), flush=True)
     if not args.quick:
         print("\n".join(bench_set()), flush=True)

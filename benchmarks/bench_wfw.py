@@ -9,7 +9,7 @@ import time
 
 import numpy as np
 
-from cdpr_design import Robot, wrench_matrix
+from cdpr_design import library, wrench_matrix
 from cdpr_design.closure.lp import lp_tension_margin
 from cdpr_design.wfw import WrenchSet, zonotope_margin
 from cdpr_design.wfw.capacity import _setup
@@ -26,7 +26,7 @@ def main():
     ws = WrenchSet(force=[[-20, 20]] * 3, moment=[[-2, 2]] * 3)
     print(f"{'robot':<34} {'m':>2} {'compiled/s':>11} {'numpy/s':>9} {'LP/s':>6}")
     for name in ("Example spatial basic_7_cables", "IPAnema 2", "Example spatial cross_8_cables"):
-        robot = Robot.named(name)
+        robot = library.load(name)
         lo, hi = robot.frame_box
         p = lo + (hi - lo) * np.random.default_rng(0).random((20000, 3))
         t_min, t_max, c, h, L = _setup(robot, ws, None, None, None, None)

@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from cdpr_design import Robot, rpy, trace_slice  # noqa: E402
+from cdpr_design import Robot, library, rpy, trace_slice  # noqa: E402
 from cdpr_design.orientations import orientation_set  # noqa: E402
 
 import robustness  # noqa: E402
@@ -105,13 +105,13 @@ def compare(robot, z: float, R) -> list[str]:
 def large_cases(n: int, seed: int = 0) -> list[tuple]:
     """(source, robot, R, z) with m = 10..12: SEGESTA and perturbed IPAnema-like robots."""
     rng = np.random.default_rng(seed)
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     extra_base = np.array([[-4.0, 3.0, 3.0], [4.0, 3.0, 3.0], [4.0, -3.0, 3.0], [-4.0, -3.0, 3.0]])
     extra_plat = np.array([[0.7, -0.11, 0.5], [-0.7, -0.11, 0.5], [-0.7, 0.11, 0.5], [0.7, 0.11, 0.5]])
     out = []
     for k in range(n):
         if k % 4 == 0:
-            robot, source = Robot.named("SEGESTA"), "library"
+            robot, source = library.load("SEGESTA"), "library"
         else:
             m = 10 + k % 3
             base = np.vstack([ip.base, extra_base[:m - 8]]) + rng.normal(0, 0.05, (m, 3))
@@ -143,8 +143,8 @@ def set_cases(n: int, seed: int = 0) -> list[tuple]:
     from cdpr_design.design import StudyConfig
 
     rng = np.random.default_rng(seed)
-    designs = [("library", Robot.named("IPAnema 2"), orientation_set("tilt:5")),
-               ("library", Robot.named("IPAnema 2"), orientation_set("tilt:10"))]
+    designs = [("library", library.load("IPAnema 2"), orientation_set("tilt:5")),
+               ("library", library.load("IPAnema 2"), orientation_set("tilt:10"))]
     config = StudyConfig.from_toml(ROOT / "studies" / "overnight_anchor_layout.toml")
     for k in range(max(1, n // 8)):
         space = config.design_for_trial(k)

@@ -39,7 +39,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from cdpr_design import Robot, rpy, trace_slice, wrench_closure  # noqa: E402
+from cdpr_design import Robot, library, rpy, trace_slice, wrench_closure  # noqa: E402
 from cdpr_design.library import names as library_names  # noqa: E402
 from cdpr_design.section.minors import face_heights  # noqa: E402
 from cdpr_design.section.trace import PRUNE_FROM_M  # noqa: E402
@@ -69,7 +69,7 @@ class Case:
 
 
 def _perturbed(m: int, rng) -> Robot:
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     base, plat = ip.base.copy(), ip.platform.copy()
     if m == 7:
         base, plat = base[:7], plat[:7]
@@ -173,7 +173,7 @@ def cases(n_target: int, seed: int = 0) -> list[Case]:
     rng = np.random.default_rng(seed)
     designs = []
     for name in library_names():
-        robot = Robot.named(name)
+        robot = library.load(name)
         if robot.m <= MAX_M:
             designs += [("library", robot, (0.0, 0.0, 0.0)), ("library", robot, (10.0, -10.0, 10.0))]
     for k in range(12):

@@ -66,7 +66,7 @@ def _measure(row: str) -> dict:
     from bench_slice import generic_robot, grid_area
     from bench_volume import perturbed_robot
 
-    from cdpr_design import Robot, evaluate_workspace, rpy, trace_slice
+    from cdpr_design import evaluate_workspace, library, rpy, trace_slice
 
     R, z = rpy(4.0, -3.0, 8.0), 3.0
 
@@ -100,13 +100,13 @@ def _measure(row: str) -> dict:
     elif row == "m12":
         sec, val = slice_row(12, True, 3)
     elif row == "ip2-1e-6":
-        sec, val = volume_row(Robot.named("IPAnema 2"), None, 1e-6)
+        sec, val = volume_row(library.load("IPAnema 2"), None, 1e-6)
     elif row == "ip2-1e-4":
-        sec, val = volume_row(Robot.named("IPAnema 2"), None, 1e-4)
+        sec, val = volume_row(library.load("IPAnema 2"), None, 1e-4)
     elif row == "cross8-1e-6":
         sec, val = volume_row(perturbed_robot(), None, 1e-6)
     elif row in ("tilt5", "tilt10"):
-        sec, val = volume_row(Robot.named("IPAnema 2"), "tilt:" + row[4:], 1e-4)
+        sec, val = volume_row(library.load("IPAnema 2"), "tilt:" + row[4:], 1e-4)
     elif row == "overnight-23":
         robot, Rs = overnight_design()
         lo, hi = robot.base[:, 2].min(), robot.base[:, 2].max()

@@ -7,6 +7,7 @@ modules that need them.
 
 from .closure import closure_margin, wrench_closure
 from .errors import CdprError, InputError, RobotFileError, StudyFileError
+from .io import load_robot
 from .robot import Robot
 from .rotation import matrix_to_quaternion, matrix_to_rpy, quaternion_to_matrix, rpy
 from .section import Slice, trace_slice
@@ -17,6 +18,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Robot",
+    "load_robot",
     "rpy",
     "matrix_to_rpy",
     "quaternion_to_matrix",

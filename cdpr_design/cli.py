@@ -23,9 +23,9 @@ __all__ = ["main"]
 
 
 def _robot(spec: str):
-    from .robot import Robot
+    from .io import load_robot
 
-    return Robot.load(spec)
+    return load_robot(spec)
 
 
 def _rotation(rpy_deg):

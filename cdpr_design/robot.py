@@ -1,9 +1,10 @@
 """The robot model: an immutable value with base anchors and platform attachments.
 
 A :class:`Robot` holds, per cable i, the base anchor ``A_i`` (world frame) and the
-platform attachment ``b_i`` (platform frame), both in metres (GUIDE §2).  Robots are
-read from and written to TOML files; CASPR XML and WireX ``.wcrfx`` files are imported
-by :mod:`cdpr_design.io`; bundled robots are found by name in :mod:`cdpr_design.library`.
+platform attachment ``b_i`` (platform frame), both in metres.  Robots are read from and
+written to TOML files (the layout below); CASPR XML and WireX ``.wcrfx`` files are
+imported by :mod:`cdpr_design.io`, bundled robots are found by name in
+:mod:`cdpr_design.library`, and :func:`cdpr_design.io.load_robot` takes either.
 
 TOML layout::
 
@@ -42,6 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._files import read_toml, write_text_atomic
 from .errors import RobotFileError
 
 __all__ = ["Robot", "MIN_CABLES", "GRAVITY"]
@@ -223,8 +225,6 @@ class Robot:
     @classmethod
     def from_toml(cls, path) -> "Robot":
         """Read a robot TOML file; raises :class:`RobotFileError` naming file, cable and field."""
-        from ._files import read_toml
-
         return cls.from_dict(read_toml(path, RobotFileError, "robot file"), origin=str(path))
 
     @classmethod
@@ -350,36 +350,8 @@ class Robot:
 
         text = tomli_w.dumps(self.to_dict())
         if path is not None:
-            from ._files import write_text_atomic
-
             write_text_atomic(Path(path), text)
         return text
-
-    @classmethod
-    def named(cls, name: str) -> "Robot":
-        """A bundled library robot by name (case and every non-alphanumeric character ignored)."""
-        from .library import load
-
-        return load(name)
-
-    @classmethod
-    def load(cls, spec) -> "Robot":
-        """A robot from a path (.toml, CASPR .xml, WireX .wcrfx) or a library name."""
-        path = Path(spec)
-        suffix = path.suffix.lower()
-        if suffix in {".toml", ".xml", ".wcrfx"} or path.exists():
-            if not path.exists():
-                raise RobotFileError(f"{path}: no such robot file")
-            if suffix == ".xml":
-                from .io.caspr_xml import read_caspr_xml
-
-                return read_caspr_xml(path)
-            if suffix == ".wcrfx":
-                from .io.wcrfx import read_wcrfx
-
-                return read_wcrfx(path)
-            return cls.from_toml(path)
-        return cls.named(str(spec))
 
 
 def _points(a, field_name: str, where: str) -> np.ndarray:

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from cdpr_design import Robot, wrench_closure
+from cdpr_design import load_robot, wrench_closure
 from cdpr_design.design import StudyConfig
 from cdpr_design.design.objective import evaluate_design
 from cdpr_design.errors import InputError, StudyFileError
@@ -47,7 +47,7 @@ def all_inside(robot, pts, angle, method: str = "lp") -> bool:
 
 
 def test_capability_against_the_closure_lp():
-    robot = Robot.load(FAST)
+    robot = load_robot(FAST)
     angle, tests = tilt_capability(robot, BOX, max_angle=30, step=0.5)
     assert 1 < angle < 30 and tests >= 7
     assert all_inside(robot, box_points(BOX, 5), angle)
@@ -55,21 +55,21 @@ def test_capability_against_the_closure_lp():
 
 
 def test_a_larger_box_has_a_smaller_capability():
-    robot = Robot.load(FAST)
+    robot = load_robot(FAST)
     small, _ = tilt_capability(robot, BOX, max_angle=30, step=1.0)
     large, _ = tilt_capability(robot, [0.3, 0.7, 0.3, 0.7, 0.4, 0.6], max_angle=30, step=1.0)
     assert large < small
 
 
 def test_a_box_outside_the_workspace_has_no_capability():
-    robot = Robot.load(FAST)
+    robot = load_robot(FAST)
     assert tilt_capability(robot, [0.0, 0.2, 0.0, 0.2, 0.45, 0.55], step=1.0) == (-1.0, 1)
     assert box_scale(robot, [0.0, 0.2, 0.0, 0.2, 0.45, 0.55], np.eye(3)) <= 1.0
 
 
 def test_bad_capability_range():
     with pytest.raises(InputError, match="step"):
-        tilt_capability(Robot.load(FAST), BOX, max_angle=10, step=20)
+        tilt_capability(load_robot(FAST), BOX, max_angle=10, step=20)
 
 
 def test_capability_is_the_second_objective():
@@ -77,7 +77,7 @@ def test_capability_is_the_second_objective():
                                                  "objective.capability_max": 16, "objective.capability_step": 2}))
     assert config.directions == ["maximize", "maximize"]
     design = config.designs[8]
-    params, _ = design.project(Robot.load(FAST))
+    params, _ = design.project(load_robot(FAST))
     found = evaluate_design(config, design, params)
     assert found.row["feasible"], found.row["reason"]
     angle = found.values[1]

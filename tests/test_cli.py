@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, wrench_closure
+from cdpr_design import Robot, library, load_robot, wrench_closure
 from cdpr_design.cli import main
 
 SHARED = Path(__file__).resolve().parents[2] / "shared"
@@ -73,7 +73,7 @@ def test_check_one_pose(capsys):
     assert code == 0 and "inside" in out and "outside" not in out
     code, out, _ = run(capsys, "check", ROBOT, "--pose", 0, 0, 2.5, "--rpy", 1, 2, 3, "--json")
     data = json.loads(out)
-    R = Robot.named(ROBOT)
+    R = library.load(ROBOT)
     from cdpr_design import rpy
 
     expected = bool(wrench_closure(R, [0, 0, 2.5], rpy(1, 2, 3))[0])
@@ -87,7 +87,7 @@ def test_check_one_pose(capsys):
 def test_check_inside_pose_of_suspended_robot_does_not_claim_an_empty_workspace(capsys):
     """CoGiRo is marked suspended, yet has a thin WCW layer under its anchors (LP agrees)."""
     pose = (-6.86781132, -5.14427101, 4.813825235393823)
-    assert wrench_closure(Robot.named("CoGiRo"), pose, method="lp")[0]
+    assert wrench_closure(library.load("CoGiRo"), pose, method="lp")[0]
     code, out, _ = run(capsys, "check", "CoGiRo", "--pose", *pose)
     assert code == 0 and "inside" in out
     assert "workspace is empty" not in out, out
@@ -158,7 +158,7 @@ def test_slice_json(capsys):
     R = rpy(0, 0, 3)
     pts = np.array(data["loops"][0]["points"])
     c = pts.mean(axis=0)
-    rob = Robot.named(ROBOT)
+    rob = library.load(ROBOT)
     near = lambda f: np.column_stack([c + f * (pts - c), np.full(len(pts), 2.5)])  # noqa: E731
     assert wrench_closure(rob, near(1 - 1e-4), R).mean() > 0.99
     assert not wrench_closure(rob, near(1 + 1e-4), R).any()
@@ -194,7 +194,7 @@ def test_volume_json(capsys):
     data = json.loads(out)
     assert {"volume", "z_range", "slices", "components", "seconds"} <= set(data)
     # against Monte Carlo (1e5 samples in the hull box of A_i - b_i)
-    rob = Robot.named(FAST_ROBOT)
+    rob = library.load(FAST_ROBOT)
     a = rob.base - rob.platform
     lo, hi = a.min(axis=0), a.max(axis=0)
     p = np.random.default_rng(0).uniform(lo, hi, (100_000, 3))
@@ -281,7 +281,7 @@ def test_bad_flags_exit_2(capsys, argv):
 # -- robot files ---------------------------------------------------------------------------
 def test_robot_as_toml_path(capsys, tmp_path):
     path = tmp_path / "ipa.toml"
-    Robot.named(ROBOT).to_toml(path)
+    library.load(ROBOT).to_toml(path)
     code, out, _ = run(capsys, "check", path, "--pose", 0, 0, 2.5, "--json")
     assert code == 0 and json.loads(out)["wrench_closure"] is True
     code, out, _ = run(capsys, "slice", path, "--z", 2.5, "--json")
@@ -292,7 +292,7 @@ def test_robot_as_toml_path(capsys, tmp_path):
 @pytest.mark.parametrize("path", [CASPR_XML, WIREX], ids=["caspr-xml", "wirex"])
 def test_robot_as_peer_file(capsys, path):
     need(path)
-    rob = Robot.load(path)
+    rob = load_robot(path)
     centre = rob.frame_box.mean(axis=0)
     code, out, err = run(capsys, "check", path, "--pose", *centre, "--json")
     assert code == 0, err
@@ -305,7 +305,7 @@ def test_robot_as_peer_file(capsys, path):
 
 def test_bad_robot_file_exit_2(capsys, tmp_path):
     path = tmp_path / "bad.toml"
-    Robot.named(ROBOT).to_toml(path)
+    library.load(ROBOT).to_toml(path)
     text = path.read_text()
     path.write_text("colour = 'red'\n" + text)
     code, out, err = run(capsys, "check", path, "--pose", 0, 0, 2.5)

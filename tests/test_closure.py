@@ -386,7 +386,7 @@ def frame_centre(robot: Robot) -> np.ndarray:
 
 @pytest.mark.parametrize("name", ["IPAnema 1", "IPAnema 2", "Example spatial cross_8_cables"])
 def test_centre_of_real_robots_is_inside(name, method):
-    robot = Robot.named(name)
+    robot = library.load(name)
     assert wrench_closure(robot, frame_centre(robot), method=method).all()
     assert closure_margin(robot, frame_centre(robot))[0] > 0.1
 
@@ -410,7 +410,7 @@ WITH_WORKSPACE = [e.name for e in library.entries() if not e.suspended]
 
 @pytest.mark.parametrize("name", WITH_WORKSPACE)
 def test_points_beyond_the_anchor_box_are_outside(name):
-    robot = Robot.named(name)
+    robot = library.load(name)
     lo, hi = robot.base.min(axis=0), robot.base.max(axis=0)
     centre, gap = (lo + hi) / 2, 1.5 * robot.platform_scale + 1e-3 * robot.length_scale
     p = np.array([centre] * 6)
@@ -422,7 +422,7 @@ def test_points_beyond_the_anchor_box_are_outside(name):
 
 @pytest.mark.parametrize("name", SUSPENDED)
 def test_suspended_robots_have_no_wrench_closure_pose(name):
-    robot = Robot.named(name)
+    robot = library.load(name)
     p = suspended_grid(robot)
     assert not wrench_closure(robot, p).any()
     assert not wrench_closure(robot, p, method="hyperplane").any()
@@ -432,7 +432,7 @@ def test_caroca_closure_only_in_the_anchor_plane():
     """CAROCA's anchors are coplanar: its frame box is the anchor plane, and there the
     platform's attachments straddle the cables' plane; a thin WCW slab (|dz| < ~1e-4 m)
     exists, nothing below it.  Marked suspended, its WCW is not strictly empty."""
-    robot = Robot.named("CAROCA")
+    robot = library.load("CAROCA")
     z0 = robot.base[0, 2]
     in_plane = np.array([[-1.106, 0.0, z0]])
     assert wrench_closure(robot, in_plane).all()
@@ -471,7 +471,7 @@ def central_grid(robot: Robot) -> np.ndarray:
 
 @pytest.mark.parametrize("name", list(TSV_COUNTS))
 def test_tsv_counts_fast_and_hyperplane(name):
-    robot = Robot.named(name)
+    robot = library.load(name)
     p = central_grid(robot)
     assert wrench_closure(robot, p).sum() == TSV_COUNTS[name]
     assert wrench_closure(robot, p, method="hyperplane").sum() == TSV_COUNTS[name]
@@ -479,6 +479,6 @@ def test_tsv_counts_fast_and_hyperplane(name):
 
 @pytest.mark.parametrize("name", ["Example spatial basic_7_cables", "IPAnema 1 IROS_CASPR_2016", "EndlessZ-PaperIAK2013"])
 def test_tsv_counts_lp(name):
-    robot = Robot.named(name)
+    robot = library.load(name)
     margin = closure_margin(robot, central_grid(robot))
     assert (margin > 0).sum() == TSV_COUNTS[name]

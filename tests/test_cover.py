@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import shapely
 
-from cdpr_design import Robot, rpy, trace_slice, wrench_closure
+from cdpr_design import Robot, library, rpy, trace_slice, wrench_closure
 from cdpr_design.orientations import orientation_set
 from cdpr_design.section import default_bounds
 from cdpr_design.section.arrangement import Box
@@ -48,9 +48,9 @@ def _case(name: str, z: float):
 
 
 PLANES = {
-    "IPAnema 2 (flat faces, lines)": (lambda: (Robot.named("IPAnema 2"), np.eye(3), 2.0)),
-    "SEGESTA (m = 10)": (lambda: (Robot.named("SEGESTA"), rpy(3.0, -2.0, 5.0), 0.6)),
-    "EndlessZ (m = 9), rolled": (lambda: (Robot.named("EndlessZ-PaperIAK2013"), rpy(10.0, -10.0, 10.0), 2.0)),
+    "IPAnema 2 (flat faces, lines)": (lambda: (library.load("IPAnema 2"), np.eye(3), 2.0)),
+    "SEGESTA (m = 10)": (lambda: (library.load("SEGESTA"), rpy(3.0, -2.0, 5.0), 0.6)),
+    "EndlessZ (m = 9), rolled": (lambda: (library.load("EndlessZ-PaperIAK2013"), rpy(10.0, -10.0, 10.0), 2.0)),
     "perturbed m = 12": (lambda: (generic_robot(12), rpy(4.0, -3.0, 8.0), 3.0)),
 }
 
@@ -173,7 +173,7 @@ def test_the_compiled_radius_equals_the_numpy_path(name):
 def test_the_compiled_radius_of_an_orientation_set_equals_the_numpy_path(z):
     """The AND of IPAnema 2's tilt:10 stack (7 orientations): the compiled kernel computes
     only the radii the answer needs, the numpy path every orientation's."""
-    robot, Rs = Robot.named("IPAnema 2"), orientation_set("tilt:10")
+    robot, Rs = library.load("IPAnema 2"), orientation_set("tilt:10")
     frame, _, corners, _ = _plane(robot, Rs[0], z)
     fits = [curve_coefficients(robot, R, frame) for R in Rs]
     C, sign = np.array([f[1] for f in fits]), np.array([f[4] for f in fits])

@@ -15,7 +15,7 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, evaluate_workspace
+from cdpr_design import Robot, evaluate_workspace, library, load_robot
 from cdpr_design.design import DesignSpace, StudyConfig, log
 from cdpr_design.gradient import area_gradient, design_gradient, volume_gradient
 from cdpr_design.section import trace_slice
@@ -70,7 +70,7 @@ def test_area_gradient_of_an_orientation_set_is_limited_by_its_orientations():
 
 @lru_cache(maxsize=None)
 def ipanema_gradient():
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     ws = evaluate_workspace(robot, tol=1e-4, margin_samples=0)
     return robot, ws, volume_gradient(robot, workspace=ws, tol=1e-2)
 
@@ -193,7 +193,7 @@ def test_the_polish_never_returns_a_design_that_breaks_min_anchor_distance(monke
 
     config = StudyConfig.from_toml(Path(__file__).parents[1] / "studies" / "overnight_anchor_layout.toml")
     design = config.designs[8]
-    params, _ = design.project(fit_to_boxes(Robot.load("IPAnema 2"), design.frame, design.platform))
+    params, _ = design.project(fit_to_boxes(load_robot("IPAnema 2"), design.frame, design.platform))
     assert min_distance(design.robot(params).platform) == pytest.approx((0.2, 5, 8))
 
     def gap(robot):

@@ -18,7 +18,7 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 import pytest
 
-from cdpr_design import InputError, Robot, RobotFileError, library
+from cdpr_design import InputError, Robot, RobotFileError, library, load_robot
 from cdpr_design.io import read_caspr_xml, read_wcrfx
 
 REPO = Path(__file__).resolve().parents[1]
@@ -226,8 +226,8 @@ def test_caspr_ipanema_2_file_gives_the_tsv_numbers():
     iros = read_caspr_xml(path, cable_set="IROS_CASPR_2016")
     assert iros.name == "IPAnema 2 IROS_CASPR_2016"
     assert_same_numbers(iros, peer("IPAnema 2", "IROS_CASPR_2016"))
-    # Robot.load dispatches on the suffix; the library's IPAnema 2 has the same numbers
-    assert Robot.load(path) == robot
+    # load_robot dispatches on the suffix; the library's IPAnema 2 has the same numbers
+    assert load_robot(path) == robot
     assert_same_numbers(library.load("IPAnema 2"), peer("IPAnema 2", "original"))
 
 
@@ -241,7 +241,7 @@ def test_wirex_segesta_file_gives_the_tsv_numbers():
     assert robot.name == "SEGESTA" and "Uni. Duisburg" in robot.source
     # several cables share a platform point on this robot, which is valid
     assert len({tuple(b) for b in robot.platform.tolist()}) < robot.m
-    assert Robot.load(path) == robot
+    assert load_robot(path) == robot
     assert_same_numbers(library.load("Segesta (WireX)"), segesta)
 
 
@@ -293,7 +293,7 @@ def test_every_tsv_robot_round_trips_through_both_formats(tmp_path, name, fmt):
     assert_same_numbers(robot, p, tension=tension)
     np.testing.assert_array_equal(robot.base, stored.base)
     np.testing.assert_array_equal(robot.platform, stored.platform)
-    assert Robot.load(path) == robot
+    assert load_robot(path) == robot
 
 
 # -- importer errors: one line naming the file, the cable and the field ---------------------------
@@ -422,7 +422,7 @@ def test_caspr_missing_file(tmp_path):
         read_caspr_xml(path)
     check_message(exc, path, ["cannot read"])
     with pytest.raises(RobotFileError) as exc:
-        Robot.load(path)
+        load_robot(path)
     check_message(exc, path, [])
 
 
@@ -576,7 +576,7 @@ def test_library_robots_load_and_are_named_uniquely():
         assert robot.source and " @ " in robot.source and "peer_geometries.tsv" in robot.source
         assert re.search(r"@ [0-9a-f]{40}", robot.source), robot.source
         assert robot.notes
-        assert Robot.named(name) == robot
+        assert library.load(name) == robot
 
 
 def test_library_files_are_canonical_and_slugged():
@@ -594,7 +594,7 @@ def test_library_lookup_ignores_case_and_separators(spelling):
     assert robot.name == "IPAnema 2"
     assert "darwinlau/CASPR" in robot.source and "IPAnema_2_cables.xml" in robot.source
     assert "'original'" in robot.notes
-    assert Robot.load(spelling) == robot
+    assert load_robot(spelling) == robot
 
 
 def test_library_distinguishes_colliding_names():
@@ -614,7 +614,7 @@ def test_library_unknown_name_suggests_close_matches():
     message = str(exc.value)
     assert "'IPAnema 9'" in message and "did you mean" in message and "'IPAnema 2'" in message
     with pytest.raises(InputError):
-        Robot.named("no such robot at all")
+        library.load("no such robot at all")
 
 
 def test_library_entries():

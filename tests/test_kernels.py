@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, rpy, wrench_closure
+from cdpr_design import library, rpy, wrench_closure
 from cdpr_design.orientations import orientation_set
 from cdpr_design.section import default_bounds, kernels, poly, trace_slice
 from cdpr_design.section.classify import PointTest
@@ -26,9 +26,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from bench_slice import generic_robot  # noqa: E402
 
 CASES = {
-    "IPAnema 2, tilt:5, z = 2.0": (lambda: Robot.named("IPAnema 2"), lambda: orientation_set("tilt:5"), 2.0),
-    "SEGESTA, identity": (lambda: Robot.named("SEGESTA"), lambda: np.eye(3)[None], None),
-    "EndlessZ, rolled 3°": (lambda: Robot.named("EndlessZ-PaperIAK2013"), lambda: rpy(3.0, 0.0, 0.0)[None], None),
+    "IPAnema 2, tilt:5, z = 2.0": (lambda: library.load("IPAnema 2"), lambda: orientation_set("tilt:5"), 2.0),
+    "SEGESTA, identity": (lambda: library.load("SEGESTA"), lambda: np.eye(3)[None], None),
+    "EndlessZ, rolled 3°": (lambda: library.load("EndlessZ-PaperIAK2013"), lambda: rpy(3.0, 0.0, 0.0)[None], None),
     "perturbed m = 12": (lambda: generic_robot(12), lambda: rpy(4.0, -3.0, 8.0)[None], 3.0),
 }
 

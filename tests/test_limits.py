@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import shapely
 
-from cdpr_design import Robot, rpy, trace_slice, wrench_closure
+from cdpr_design import Robot, library, rpy, trace_slice, wrench_closure
 from cdpr_design.errors import InputError, RobotFileError
 from cdpr_design.limits import (collides, collision_polyhedra, forbidden_polygons, interference_segments,
                                 interference_sets, interference_strips, limit_section, limited_area)
@@ -63,7 +63,7 @@ def _random_robot(seed):
     return Robot(base=base, platform=platform, name=f"random {seed}")
 
 
-CASES = [(Robot.named("IPAnema 2"), rpy(5, -3, 10)), (Robot.named(CROSS), TILT), (_random_robot(3), rpy(0, 20, -15))]
+CASES = [(library.load("IPAnema 2"), rpy(5, -3, 10)), (library.load(CROSS), TILT), (_random_robot(3), rpy(0, 20, -15))]
 
 
 # -- the coplanarity plane and the wedges ------------------------------------------------------
@@ -165,7 +165,7 @@ def _robot(base, platform):
     return Robot(base=np.array(base, dtype=float), platform=np.array(platform, dtype=float))
 
 
-IP2 = Robot.named("IPAnema 2")
+IP2 = library.load("IPAnema 2")
 
 
 def test_ipanema2_pairs_and_the_horizontal_plane_at_its_top_face():
@@ -239,7 +239,7 @@ def test_crossed_robot_interferes_and_ipanema2_does_not_inside_its_wcw():
     """The tilted crossed 8-cable robot: cables 4 and 6 cross inside every cross-section of
     its WCW from z = 0 to 1; at z = 0.8 they and cables 2 and 8 split it into 3 regions.
     IPAnema 2 at identity: its crossings (cables sharing a post) lie outside the WCW."""
-    robot = Robot.named(CROSS)
+    robot = library.load(CROSS)
     sl = trace_slice(robot, 0.8, TILT)
     ls = limit_section(robot, sl)
     assert ls.interfering_pairs() == [(2, 8), (4, 6)]
@@ -307,7 +307,7 @@ def _flood_reference(robot, R, z, xs, ys, tol):
 def test_interference_free_area_against_a_grid_flood_fill():
     """z = 0.8: cables 2-8 and 4-6 cut two slivers (~1 mm wide in x) off the top-right corner;
     their area against a 4-connected flood fill (20 µm columns there, 0.2 mm rows)."""
-    robot = Robot.named(CROSS)
+    robot = library.load(CROSS)
     z = 0.8
     sl = trace_slice(robot, z, TILT)
     ls = limit_section(robot, sl)
@@ -333,7 +333,7 @@ def test_interference_free_area_against_a_grid_flood_fill():
 def test_strips_against_brute_force_and_monte_carlo():
     """Radius 1 mm: inside a strip polygon the cables are within 2 r, outside they are not
     (except next to the polygon's boundary); the strip's area against Monte Carlo."""
-    robot = Robot.named(CROSS)
+    robot = library.load(CROSS)
     r, z = 1e-3, 0.8
     sets = interference_sets(robot, TILT)
     chosen = [s for s in sets if s.cables in {(1, 7), (2, 4), (3, 5), (0, 1), (0, 4), (5, 6)}]  # 3 touch, 3 do not
@@ -390,7 +390,7 @@ def _hull_halfspaces(points):
 
 
 COLLISION_CASES = [
-    (IP2, rpy(0, 0, 0)), (IP2, rpy(10, -5, 20)), (Robot.named(CROSS), TILT),
+    (IP2, rpy(0, 0, 0)), (IP2, rpy(10, -5, 20)), (library.load(CROSS), TILT),
     # a box platform body inside the attachments (they are outside it) and a frame body
     (IP2.replace(platform_body=np.array([[-0.5, -0.08, 0.3], [0.5, 0.08, 0.7]]),
                  frame_bodies=np.array([[[-1.0, -1.0, 0.0], [1.0, 1.0, 1.5]], [[3.5, -3.0, 0.0], [4.0, 3.0, 5.0]]])), rpy(0, 5, 0)),
@@ -440,7 +440,7 @@ def test_cable_leaving_along_a_face_is_not_a_collision():
 
 
 def test_flat_platform_has_no_collisions():
-    robot = Robot.named("IPAnema 2").replace(platform=np.array(IP2.platform) * [1, 1, 0])
+    robot = library.load("IPAnema 2").replace(platform=np.array(IP2.platform) * [1, 1, 0])
     assert collision_polyhedra(robot) == []
 
 
@@ -493,7 +493,7 @@ def test_length_limited_area_against_monte_carlo():
 def test_limited_area_of_a_curved_cross_section_against_high_resolution_circles():
     """The tilted crossed robot (cubic arcs) with lengths: the exact-circle area against shapely
     with 2^16-gon circles (their own error ~1e-9 of the area) on the same polygon."""
-    robot = Robot.named(CROSS)
+    robot = library.load(CROSS)
     sl = trace_slice(robot, 0.5, TILT)
     g = geometry(record(0, sl))
     rings = annuli(robot, 0.5, TILT, [0.35, 0.95])
@@ -510,7 +510,7 @@ def test_limited_area_of_a_curved_cross_section_against_high_resolution_circles(
 
 # -- bad input -------------------------------------------------------------------------------
 def _toml(tmp_path, extra_cable="", extra_top="", count=8):
-    robot = Robot.named(CROSS)
+    robot = library.load(CROSS)
     lines = ['name = "t"', extra_top]
     for i in range(robot.m):
         lines += ["[[cable]]", f"base = {robot.base[i].tolist()}", f"platform = {robot.platform[i].tolist()}"]
@@ -543,7 +543,7 @@ def test_robot_file_lengths_and_bodies(tmp_path):
 
 
 def test_api_bad_values():
-    robot = Robot.named(CROSS)
+    robot = library.load(CROSS)
     with pytest.raises(InputError, match="cable radius"):
         interference_strips(robot, 0.5, -1e-3)
     with pytest.raises(InputError, match="expected one \\[L_min, L_max\\] or 8 of them"):

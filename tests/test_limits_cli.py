@@ -11,14 +11,14 @@ from itertools import combinations
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, rpy, wrench_closure
+from cdpr_design import library, rpy, wrench_closure
 from cdpr_design.limits import length_ok
 from cdpr_design.limits.volume import limited_volumes
 
 from test_cli import assert_bad_input, run
 from test_limits import CROSS, cable_gap
 
-IP2 = Robot.named("IPAnema 2")
+IP2 = library.load("IPAnema 2")
 
 
 def test_slice_interference_json_contract(capsys):
@@ -27,7 +27,7 @@ def test_slice_interference_json_contract(capsys):
     d = json.loads(out)
     assert sorted(tuple(s["cables"]) for s in d["interference"]) == [(2, 8), (4, 6)]
     R = rpy(10, 10, 0)
-    robot = Robot.named(CROSS)
+    robot = library.load(CROSS)
     for s in d["interference"]:
         pts = np.array(s["points"])
         assert pts.shape == (2, 2) and "kind" not in s
@@ -45,7 +45,7 @@ def test_slice_interference_json_contract(capsys):
 
 
 def test_slice_with_radius_and_lengths_from_the_robot_file(capsys, tmp_path):
-    data = Robot.named(CROSS).to_dict()
+    data = library.load(CROSS).to_dict()
     for c in data["cable"]:
         c["length"] = [0.3, 1.2]
     path = tmp_path / "cross.toml"
@@ -64,7 +64,7 @@ def test_slice_with_radius_and_lengths_from_the_robot_file(capsys, tmp_path):
 
 def test_check_interference_column_against_brute_force(capsys, tmp_path):
     rng = np.random.default_rng(11)
-    robot = Robot.named(CROSS)
+    robot = library.load(CROSS)
     poses = np.column_stack([rng.uniform(0.2, 0.8, (40, 3)), np.tile([10.0, 10.0, 0.0], (40, 1))])
     path = tmp_path / "poses.csv"
     path.write_text("x,y,z,roll,pitch,yaw\n" + "\n".join(",".join(repr(float(v)) for v in row) for row in poses))
@@ -97,7 +97,7 @@ def test_bad_limits_input_exit_2_without_output(capsys, tmp_path):
     assert_bad_input(*run(capsys, "check", CROSS, "--pose", 0.5, 0.5, 0.5, "--interference", "--cable-radius", -1),
                      "--cable-radius")
     assert_bad_input(*run(capsys, "check", CROSS, "--pose", 0.5, 0.5, 0.5, "--cable-radius", 0.01), "go with --interference")
-    data = Robot.named(CROSS).to_dict()
+    data = library.load(CROSS).to_dict()
     for c in data["cable"]:
         c["length"] = [0.3, 1.2]
     data["cable"][2]["length"] = [1.5, 1.2]

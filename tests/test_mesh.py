@@ -14,7 +14,7 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, evaluate_workspace, wrench_closure
+from cdpr_design import evaluate_workspace, load_robot, wrench_closure
 from cdpr_design.orientations import orientation_set
 from cdpr_design.workspace.mesh import RESOLUTION, surface_mesh, write_mesh
 from cdpr_design.workspace.records import SliceRecord, Workspace
@@ -97,7 +97,7 @@ def monte_carlo_volume(robot, rotations, box: np.ndarray, n: int, seed: int = 0)
 # -- real robots ----------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def ipanema():
-    robot = Robot.load("IPAnema 2")
+    robot = load_robot("IPAnema 2")
     return robot, evaluate_workspace(robot, None, tol=1e-4, margin_samples=0)
 
 
@@ -107,7 +107,7 @@ def ipanema():
     ("Example spatial basic_7_cables", None, 1e-4),
 ])
 def test_mesh_is_closed_and_holds_the_evaluators_volume(name, rotations, tol, ipanema):
-    robot = Robot.load(name)
+    robot = load_robot(name)
     ws = ipanema[1] if name == "IPAnema 2" else evaluate_workspace(robot, rotations, tol=tol, margin_samples=0)
     mesh = surface_mesh(ws, robot)
     assert_closed_and_outward(mesh.vertices, mesh.faces)
@@ -134,7 +134,7 @@ def test_mesh_is_closed_and_holds_the_evaluators_volume(name, rotations, tol, ip
 def test_mesh_of_an_orientation_set():
     """The set's own cross-sections (orientation -1) make the surface; Monte Carlo tests
     each position at every orientation of the set."""
-    robot = Robot.load("Example spatial basic_7_cables")
+    robot = load_robot("Example spatial basic_7_cables")
     ws = evaluate_workspace(robot, np.array([np.eye(3), _rz(5.0)]), tol=1e-3, margin_samples=0)
     mesh = surface_mesh(ws, robot)
     assert_closed_and_outward(mesh.vertices, mesh.faces)

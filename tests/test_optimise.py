@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, evaluate_workspace, wrench_closure
+from cdpr_design import Robot, evaluate_workspace, library, load_robot, wrench_closure
 from cdpr_design.design import DesignSpace, StudyConfig, fit_to_boxes, log
 from cdpr_design.design.best import pareto_mask
 from cdpr_design.design.objective import Sandbox, evaluate_design, min_distance
@@ -222,7 +222,7 @@ def test_frame_scale_scales_x_and_y_about_the_centre():
 @pytest.mark.parametrize("name, base, symmetry", [("IPAnema 2", "posts", "xy"), ("IPAnema 2", "faces", "none"),
                                                   (FAST, "posts", "xy"), ("MACARM", "free", "none")])
 def test_baseline_projection_is_exact_for_robots_of_the_layout(name, base, symmetry):
-    ref = Robot.named(name)
+    ref = library.load(name)
     frame = np.array([ref.base.min(0), ref.base.max(0)])
     plat = np.array([ref.platform.min(0), ref.platform.max(0)])
     space = DesignSpace(ref.m, frame, plat, base=base, symmetry=symmetry)
@@ -235,7 +235,7 @@ def test_baseline_projection_is_exact_for_robots_of_the_layout(name, base, symme
 
 
 def test_fit_to_boxes_maps_the_bounding_boxes():
-    ref = Robot.named("SEGESTA")
+    ref = library.load("SEGESTA")
     frame, plat = np.array([[0, 0, 0], [4, 2, 3.0]]), np.array([[-0.1, -0.1, 0], [0.1, 0.1, 0.2]])
     fitted = fit_to_boxes(ref, frame, plat)
     assert np.allclose([fitted.base.min(0), fitted.base.max(0)], frame)
@@ -277,7 +277,7 @@ def test_anchor_distance_constraint():
 def test_task_box_constraint(box, feasible):
     config = config_of(**{"constraints.task_box": box, "design.symmetry": "none"})
     space = config.designs[8]
-    params, _ = space.project(fit_to_boxes(Robot.named(FAST), space.frame, space.platform))
+    params, _ = space.project(fit_to_boxes(library.load(FAST), space.frame, space.platform))
     outcome = evaluate_design(config, space, params)
     assert outcome.row["feasible"] is feasible
     if not feasible:
@@ -318,7 +318,7 @@ def test_warnings_logged_or_raised_in_an_evaluation_go_to_the_trial_row(monkeypa
     monkeypatch.setattr(objective, "evaluate_workspace", noisy)
     config = config_of()
     space = config.designs[8]
-    params, _ = space.project(fit_to_boxes(Robot.named(FAST), space.frame, space.platform))
+    params, _ = space.project(fit_to_boxes(library.load(FAST), space.frame, space.platform))
     outcome = evaluate_design(config, space, params)
     assert outcome.row["feasible"] and outcome.row["volume"] > 0
     logged, raised = outcome.row["warnings"].split("; ")
@@ -797,7 +797,7 @@ def test_a_workspace_that_fills_the_anchors_box_is_not_a_tracer_defect(tol):
     box still is one."""
     from cdpr_design.design.objective import beyond_the_anchors_box
 
-    robot = Robot.load(Path(__file__).parent / "data" / "box_workspace_design.toml")
+    robot = load_robot(Path(__file__).parent / "data" / "box_workspace_design.toml")
     pts = robot.base - robot.platform
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     box = float(np.prod(hi - lo))

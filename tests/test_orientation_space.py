@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from cdpr_design import Robot, evaluate_workspace
+from cdpr_design import Robot, evaluate_workspace, load_robot
 from cdpr_design.design import StudyConfig, log
 from cdpr_design.design.objective import evaluate_design
 from cdpr_design.design.orientation_space import OrientationSpace
@@ -81,7 +81,7 @@ def test_the_mount_rotates_the_attachments():
     config = StudyConfig.from_dict(tiny_study(orientations={"tilt_range": [0, 10], "mount_yaw": [-30, 30]},
                                               **{"evaluation.z_range": Z_BAND}))
     design = config.designs[8]
-    params, _ = design.project(Robot.load(FAST))
+    params, _ = design.project(load_robot(FAST))
     params.update(tilt=4.0, mount_yaw=6.0)
     found = evaluate_design(config, design, params)
     assert found.row["feasible"], found.row["reason"]
@@ -140,7 +140,7 @@ def test_front_study_logs_volume_and_tilt(front_study):
         assert row.values[1] == params["tilt"]
         assert len(row.orientation_volumes) == (1 if params["tilt"] == 0 else 7)
     # the baseline at tilt 0 is the library robot at the identity (fitted to its own frame: itself)
-    ws = evaluate_workspace(Robot.load(FAST), None, tol=1e-2, z_range=Z_BAND, margin_samples=0)
+    ws = evaluate_workspace(load_robot(FAST), None, tol=1e-2, z_range=Z_BAND, margin_samples=0)
     assert base["volume"].iloc[0] == pytest.approx(ws.volume, rel=1e-9)
     # a larger tilt set holds fewer positions for the same layout
     assert base["volume"].is_monotonic_decreasing and base["volume"].iloc[-1] < base["volume"].iloc[0]

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, RobotFileError
+from cdpr_design import Robot, RobotFileError, load_robot
 from cdpr_design.robot import MIN_CABLES
 
 # An IPAnema-like 8-cable robot [m]; exact binary fractions and awkward decimals alike.
@@ -121,7 +121,7 @@ def test_loaded_file_with_hand_written_toml(tmp_path):
     np.testing.assert_array_equal(robot.tension_limits, [[0.0, 200.0]] * 8)
     assert robot.frame is None
     np.testing.assert_array_equal(robot.frame_box, [[-4, -3, 1], [4, 3, 5]])
-    assert Robot.load(path) == robot
+    assert load_robot(path) == robot
 
 
 def test_name_defaults_to_file_stem(tmp_path):
@@ -361,7 +361,7 @@ def test_not_toml_and_missing_file(tmp_path):
         Robot.from_toml(missing)
     assert str(missing) in str(info.value)
     with pytest.raises(RobotFileError) as info:
-        Robot.load(missing)
+        load_robot(missing)
     assert str(missing) in str(info.value)
 
 

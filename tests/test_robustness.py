@@ -52,5 +52,5 @@ FOUND = [("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 0.02604969178863229, "ex
 
 @pytest.mark.parametrize("name, angles, z, kind", FOUND)
 def test_found_by_the_full_run(name, angles, z, kind):
-    case = robustness.Case("library", robustness.Robot.named(name), angles, z, kind)
+    case = robustness.Case("library", robustness.library.load(name), angles, z, kind)
     assert robustness.check(case) == []

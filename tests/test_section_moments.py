@@ -21,7 +21,7 @@ from cable_count_trials import sampled_designs  # noqa: E402
 
 from test_trace import HOLE_CASE, hole_robot  # noqa: E402
 
-from cdpr_design import Robot, rpy, trace_slice, wrench_closure  # noqa: E402
+from cdpr_design import library, rpy, trace_slice, wrench_closure  # noqa: E402
 from cdpr_design.workspace.records import geometry, record  # noqa: E402
 
 
@@ -54,7 +54,7 @@ def _line_moments(robot, z, R, box, lines=4000, samples=600):
 CASES = [
     # a sampled compare_cable_counts design, where the polylines' centroid is ~0.35 mm off
     pytest.param(lambda: sampled_designs(8, 2)[1], 1.16, np.eye(3), id="sampled-8-cable-2"),
-    pytest.param(lambda: Robot.named("IPAnema 2"), 2.0, rpy(3.0, -2.0, 5.0), id="IPAnema-2-tilted"),
+    pytest.param(lambda: library.load("IPAnema 2"), 2.0, rpy(3.0, -2.0, 5.0), id="IPAnema-2-tilted"),
     # a loop with a hole: the hole's moments count negative
     pytest.param(hole_robot, HOLE_CASE[1], rpy(*HOLE_CASE[0]), id="a-hole"),
 ]

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, rpy
+from cdpr_design import Robot, library, rpy
 from cdpr_design.orientations import orientation_set
 from cdpr_design.section import default_bounds, trace_slice
 
@@ -39,7 +39,7 @@ def test_ipanema2_tilt5_pruned_equals_exhaustive(z):
     196 curves; the boundary uses ~10).  0.494 m are ends of the set's z-extent: a strip
     7.7 mm wide between two parallel lines of a symmetric pair of tilts, closed by caps
     that no line of the first pass crosses."""
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     Rs = orientation_set("tilt:5")
     pruned, full = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs)
     check_loops(pruned)
@@ -54,7 +54,7 @@ def test_ipanema2_tilt5_pruned_equals_exhaustive(z):
 @pytest.mark.parametrize("z", [2.0, 3.5])
 def test_ipanema2_tilt5_against_the_row_wise_and_test(z):
     """Area against the row-wise bisection with the AND of the 7 numeric point tests."""
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     Rs = orientation_set("tilt:5")
     s = trace_slice(robot, z, Rs, prune=True)
     check_loops(s)
@@ -82,7 +82,7 @@ def test_perturbed_robot_three_orientations(seed, z):
 
 def test_a_repeated_orientation_is_the_orientation():
     """A stack of one rotation twice has the curves of one (merged): the same cross-section."""
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     R = rpy(3, -2, 7)
     one = trace_slice(robot, 2.5, R)
     twice = trace_slice(robot, 2.5, np.stack([R, R]))
@@ -93,7 +93,7 @@ def test_a_repeated_orientation_is_the_orientation():
 
 def test_orientations_whose_hulls_do_not_overlap_give_an_empty_section():
     """Bounds are the intersection of the orientations' hull boxes; disjoint boxes: empty."""
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     far = Robot(base=robot.base, platform=robot.platform + [[40.0, 0.0, 0.0]], name="shifted")
     Rs = np.stack([np.eye(3), rpy(0, 0, 180)])
     b = default_bounds(far, Rs)
@@ -166,7 +166,7 @@ def test_small_set_sections_equal_the_exhaustive_arrangement(case, z):
     overnight design's 196 cubics), and each loop's area inside the bracket of a
     150 x 150 grid about it classified by the AND of the orientations' numeric point
     tests."""
-    robot, Rs = _overnight_design() if case == "overnight" else (Robot.named("IPAnema 2"), orientation_set("tilt:10"))
+    robot, Rs = _overnight_design() if case == "overnight" else (library.load("IPAnema 2"), orientation_set("tilt:10"))
     fast, ref = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs, prune=False)
     _same(fast, ref)
     assert fast.area < 0.05 and not fast.dangling and not ref.dangling

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, wrench_closure
+from cdpr_design import load_robot, wrench_closure
 from cdpr_design.design import StudyConfig
 from cdpr_design.design.objective import evaluate_design
 from cdpr_design.limits.collisions import collides
@@ -35,7 +35,7 @@ def limited_study(**changes) -> dict:
 
 def baseline(config):
     design = config.designs[8]
-    params, _ = design.project(Robot.load(FAST))
+    params, _ = design.project(load_robot(FAST))
     return design, params
 
 
@@ -89,7 +89,7 @@ def test_task_box_where_cables_cross_is_not_free():
                          "constraints.task_box": box, "constraints.task_box_free": True})
     config = StudyConfig.from_dict(data)
     design = config.designs[8]
-    params, _ = design.project(Robot.load("IPAnema 2"))
+    params, _ = design.project(load_robot("IPAnema 2"))
     found = evaluate_design(config, design, params)
     assert found.row["task_box_fits"] and not found.row["feasible"] and found.row["task_box_free"] is False
     assert found.row["reason"].startswith("task box not free of the limits: cables 4 and 8 can meet")

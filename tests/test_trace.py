@@ -611,7 +611,7 @@ def mid_height(robot):
 def perturbed_ipanema2(seed, base_sigma=0.2, platform_sigma=0.02):
     """IPAnema 2 with every anchor and attachment moved (seeded): true cubic curves."""
     rng = np.random.default_rng(seed)
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     return Robot(base=ip.base + rng.normal(0, base_sigma, ip.base.shape),
                  platform=ip.platform + rng.normal(0, platform_sigma, ip.platform.shape),
                  name=f"IPAnema 2 perturbed (seed {seed})")
@@ -619,7 +619,7 @@ def perturbed_ipanema2(seed, base_sigma=0.2, platform_sigma=0.02):
 
 def robot_12():
     """A 12-cable IPAnema-like box robot: IPAnema 2 plus 4 mid-height cables, crossed."""
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     extra_base = np.array([[-4.0, 3.0, 3.0], [4.0, 3.0, 3.0], [4.0, -3.0, 3.0], [-4.0, -3.0, 3.0]])
     extra_platform = np.array([[0.7, -0.11, 0.5], [-0.7, -0.11, 0.5], [-0.7, 0.11, 0.5], [0.7, 0.11, 0.5]])
     return Robot(base=np.vstack([ip.base, extra_base]), platform=np.vstack([ip.platform, extra_platform]),
@@ -680,7 +680,7 @@ def test_reference_determinant_is_a_cubic_and_exact_agrees():
 
 def test_reference_row_area_of_a_box():
     """With bounds inside a rectangular cross-section the reference integrates the box."""
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     bounds = (-1.0, 2.0, -1.5, 0.5)
     area, err = row_area(robot, 3.0, None, bounds)
     assert area == pytest.approx(6.0, rel=1e-10) and err < 1e-9
@@ -728,7 +728,7 @@ ENDLESSZ_REFERENCE = ("reference limit: the float row-wise reference mis-bisects
                  marks=[pytest.mark.xfail(strict=False, reason=ENDLESSZ_REFERENCE)] if (n, t) == ("EndlessZ-PaperIAK2013", False) else [])
     for n in LIBRARY for t in (False, True)])
 def test_library_slice(name, tilt):
-    robot, R = Robot.named(name), rotation(tilt)
+    robot, R = library.load(name), rotation(tilt)
     z = mid_height(robot)
     s = trace_slice(robot, z, R)
     assert not s.empty
@@ -758,7 +758,7 @@ def _edge(robot, z, start, direction, reach):
                                      ("IPAnema 2", 4.6)])
 def test_rectangle_closed_form(name, z):
     """IPAnema 2 / WDPSS / MACARM at identity: x = const, y = const sides."""
-    robot = Robot.named(name)
+    robot = library.load(name)
     s = trace_slice(robot, z)
     box = robot.frame_box
     c = box.mean(axis=0)[:2]
@@ -807,7 +807,7 @@ TILT7 = (2.0, -3.0, 4.0)
     ("CableMasterRobot", (1.0, 1.0, 3.0), 0.45, True),  # ~1e-5 m^2
 ])
 def test_seven_cables(name, angles, z, zoom):
-    robot, R = Robot.named(name), (None if angles is None else rpy(*angles))
+    robot, R = library.load(name), (None if angles is None else rpy(*angles))
     assert robot.m == 7
     z = mid_height(robot) if z is None else z
     s = trace_slice(robot, z, R)
@@ -817,7 +817,7 @@ def test_seven_cables(name, angles, z, zoom):
 
 def test_ten_cables_segesta():
     """m = 10, exhaustive (210 curves, ~15 s) and pruned, against the references."""
-    robot = Robot.named("SEGESTA")
+    robot = library.load("SEGESTA")
     assert robot.m == 10
     z, R = 0.5, rpy(*TILT)
     s = trace_slice(robot, z, R)
@@ -846,7 +846,7 @@ def test_twelve_cables():
 @pytest.mark.parametrize("name, z", [("CoGiRo", 2.5), ("HRPCables", 1.5), ("IPAnema 2", 6.0), ("IPAnema 2", 0.0)])
 def test_empty(name, z):
     """A suspended robot below its anchors, and planes above / below a frame."""
-    robot = Robot.named(name)
+    robot = library.load(name)
     s = trace_slice(robot, z)
     assert s.empty and s.area == 0.0 and not s.loops and s.n_components == 0 and s.dangling == 0
     c, _ = grid_classification(robot, z, None, s.bounds, 150)
@@ -884,7 +884,7 @@ TWO_COMPONENTS = [
 
 @pytest.mark.parametrize("name, angles, z", TWO_COMPONENTS)
 def test_two_components(name, angles, z):
-    robot, R = Robot.named(name), rpy(*angles)
+    robot, R = library.load(name), rpy(*angles)
     s = trace_slice(robot, z, R)
     assert s.n_components == 2 and s.n_holes == 0
     comp, holes, lab, X, Y = grid_topology(robot, z, R, s.bounds, 400)
@@ -961,7 +961,7 @@ def test_hole():
 # ----------------------------------------------------------------------------------
 def test_bounds_inside_the_cross_section():
     """Bounds strictly inside IPAnema 2's rectangle: the result is the bounds box."""
-    robot, z = Robot.named("IPAnema 2"), 3.0
+    robot, z = library.load("IPAnema 2"), 3.0
     bounds = (-1.0, 2.0, -1.5, 0.5)
     s = trace_slice(robot, z, None, bounds)
     assert s.touches_bounds and s.bounds == bounds
@@ -973,7 +973,7 @@ def test_bounds_inside_the_cross_section():
 
 def test_bounds_clip_a_rectangle():
     """Bounds across IPAnema 2's rectangle [-3.21, 3.21] x [-2.796875, 2.796875]."""
-    robot, z = Robot.named("IPAnema 2"), 3.0
+    robot, z = library.load("IPAnema 2"), 3.0
     full = trace_slice(robot, z)
     xs = [p for lp in full.loops for p in lp.points[:, 0]]
     ys = [p for lp in full.loops for p in lp.points[:, 1]]
@@ -992,7 +992,7 @@ def test_bounds_clip_a_rectangle():
 @pytest.mark.parametrize("name, tilt, frac", [("COPacabana_Handling", True, 0.6), ("The Cable Robot Simulator", False, 0.5),
                                               ("IPAnema 1 IROS_CASPR_2016", True, 0.45)])
 def test_bounds_clip_a_curved_cross_section(name, tilt, frac):
-    robot, R = Robot.named(name), rotation(tilt)
+    robot, R = library.load(name), rotation(tilt)
     z = mid_height(robot)
     full = trace_slice(robot, z, R)
     pts = np.concatenate([lp.points for lp in full.loops])
@@ -1021,7 +1021,7 @@ def test_library_sweep(name):
     """Every fully-constrained library robot (m <= 9; SEGESTA, m = 10, has its own test),
     2 orientations x 3 heights: no exception, closed loops, area within a 200 x 200 grid
     bracket."""
-    robot = Robot.named(name)
+    robot = library.load(name)
     box = robot.frame_box
     failures = []
     for tilt in (False, True):
@@ -1061,7 +1061,7 @@ INVARIANCE = [pytest.param("COPacabana_Handling", True, id="COPacabana-tilted"),
 
 
 def _robot(name):
-    return perturbed_ipanema2(5) if name == "perturbed" else Robot.named(name)
+    return perturbed_ipanema2(5) if name == "perturbed" else library.load(name)
 
 
 @pytest.mark.parametrize("name, tilt", INVARIANCE)
@@ -1103,7 +1103,7 @@ def test_mirror_invariance(name, tilt):
 @pytest.mark.parametrize("z", [float("nan"), float("inf"), -float("inf")])
 def test_non_finite_z(z):
     with pytest.raises(InputError):
-        trace_slice(Robot.named("IPAnema 2"), z)
+        trace_slice(library.load("IPAnema 2"), z)
 
 
 @pytest.mark.parametrize("bounds", [(1.0, 1.0, -1.0, 1.0), (2.0, 1.0, -1.0, 1.0), (-1.0, 1.0, 1.0, 1.0),
@@ -1111,7 +1111,7 @@ def test_non_finite_z(z):
                                     (-1.0, 1.0, -1.0)])
 def test_bad_bounds(bounds):
     with pytest.raises(InputError):
-        trace_slice(Robot.named("IPAnema 2"), 3.0, None, bounds)
+        trace_slice(library.load("IPAnema 2"), 3.0, None, bounds)
 
 
 def test_exported_at_package_level():
@@ -1133,7 +1133,7 @@ def test_exported_at_package_level():
     ("CDPR_7c_6Dof (indev)", (-7.334159217295699, 24.0150749980465, 30.656904862133857), 2.313873935596705),
 ])
 def test_search_found_no_real_asymptote(name, angles, z):
-    robot, R = Robot.named(name), rpy(*angles)
+    robot, R = library.load(name), rpy(*angles)
     s = trace_slice(robot, z, R)
     check_loops(s)
     assert_grid(s, robot, z, R, n=200)
@@ -1144,7 +1144,7 @@ def test_search_found_broken_loop():
     2.788) (start of arc 3, S=(3,4,5,6,7,8)); area 23.44 m^2 vs grid bracket [26.24, 27.48].
     A chain of inherited cells had been classified in its first cell, a sliver at a point
     where several curves meet; fixed by testing each chain at its widest cell."""
-    robot = Robot.named("Sample IPAnema 3")
+    robot = library.load("Sample IPAnema 3")
     R, z = rpy(-20.435181259506855, 4.182083330287249, -15.422662942825362), -0.08203215679592801
     s = trace_slice(robot, z, R)
     check_loops(s)
@@ -1192,7 +1192,7 @@ def test_quickstart_design_at_its_face(dz):
     (0.25 + 1e-3, False), (0.25 - 1e-9, True),
 ])
 def test_ipanema2_at_its_flat_faces(z, empty):
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     s = trace_slice(robot, z)
     check_loops(s)
     assert s.dangling == 0 and np.isfinite(s.area)
@@ -1233,7 +1233,7 @@ def exact_inside(robot, xy, z, R=None) -> bool:
 def test_endlessz_corner_tip_exact():
     """The traced triangle of EndlessZ at identity, z = 1.5, is right at its corner tip:
     exact rational Theorem 1 across its two sides 5e-7 m from the vertex."""
-    robot = Robot.named("EndlessZ-PaperIAK2013")
+    robot = library.load("EndlessZ-PaperIAK2013")
     s = trace_slice(robot, 1.5)
     check_loops(s)
     assert len(s.loops) == 1 and [a.kind for a in s.loops[0].arcs] == ["line"] * 3
@@ -1262,7 +1262,7 @@ PITCHED_HEIGHTS = (4.6608934735565235, 4.663032496964507, 4.670926722473509, 4.6
 
 @pytest.mark.parametrize("z", PITCHED_HEIGHTS)
 def test_three_curves_through_one_corner_make_one_vertex(z):
-    robot, R = Robot.named("IPAnema 2"), rpy(0.0, 5.0, 0.0)
+    robot, R = library.load("IPAnema 2"), rpy(0.0, 5.0, 0.0)
     s = trace_slice(robot, z, R)
     check_loops(s)
     arcs = [a for lp in s.loops for a in lp.arcs]
@@ -1464,7 +1464,7 @@ def test_a_thin_window_is_traced_with_every_curve():
     from cdpr_design.orientations import orientation_set
     from cdpr_design.section.trace import MIN_ASPECT
 
-    robot, R, z = Robot.named("IPAnema 2"), orientation_set("tilt:10")[1], 0.72184
+    robot, R, z = library.load("IPAnema 2"), orientation_set("tilt:10")[1], 0.72184
     window = (-3.093456134892658e-05, 3.093456135571876e-05, -2.817603096730647, 2.8176030967306467)
     assert (window[1] - window[0]) < MIN_ASPECT * (window[3] - window[2])
     s = trace_slice(robot, z, R, bounds=window, prune=True)
@@ -1499,7 +1499,7 @@ def test_an_arc_lists_every_6_set_whose_curve_carries_it(name, z, tilt):
     on SeGeSTA (cdpyr), and labelled the arc by another 6-set than the exhaustive one."""
     from cdpr_design.orientations import orientation_set
 
-    robot = Robot.named(name)
+    robot = library.load(name)
     Rs = orientation_set(tilt) if tilt else np.eye(3)[None]
     sl = trace_slice(robot, z, Rs if tilt else None, prune=True)
     rng = np.random.default_rng(0)

@@ -7,7 +7,7 @@ closure.hyperplane), not the null-space test the tracer uses for its cells.
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, evaluate_workspace, rpy, wrench_closure
+from cdpr_design import evaluate_workspace, library, rpy, wrench_closure
 
 
 def monte_carlo(robot, rotations, n, seed=0):
@@ -26,7 +26,7 @@ def monte_carlo(robot, rotations, n, seed=0):
 
 @pytest.mark.parametrize("name, angles", [("IPAnema 2", (0, 0, 0)), ("Example spatial cross_8_cables", (5, -4, 8))])
 def test_volume_matches_monte_carlo(name, angles):
-    robot = Robot.named(name)
+    robot = library.load(name)
     R = rpy(*angles)
     ws = evaluate_workspace(robot, R, tol=1e-4, margin_samples=0)
     v_mc, sigma = monte_carlo(robot, [R], 60_000)
@@ -35,7 +35,7 @@ def test_volume_matches_monte_carlo(name, angles):
 
 
 def test_orientation_set_volume_matches_monte_carlo():
-    robot = Robot.named("Example spatial cross_8_cables")
+    robot = library.load("Example spatial cross_8_cables")
     ws = evaluate_workspace(robot, "tilt:5", tol=1e-3, margin_samples=0, orientation_volumes=True)
     Rs = ws.orientations
     assert len(Rs) == 7

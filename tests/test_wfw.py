@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, RobotFileError, trace_slice, wrench_matrix
+from cdpr_design import Robot, RobotFileError, library, trace_slice, wrench_matrix
 from cdpr_design.closure.lp import lp_tension_margin
 from cdpr_design.errors import WrenchSetFileError
 from cdpr_design.wfw import WrenchSet, feasibility, wrench_feasible, zonotope_margin
@@ -40,7 +40,7 @@ def lp_reference(robot, positions, ws, L):
 # -- the point test against the LP ----------------------------------------------------------
 @pytest.mark.parametrize("name", ROBOTS)
 def test_point_test_matches_lp_on_random_and_boundary_poses(name):
-    robot = Robot.named(name)
+    robot = library.load(name)
     scale = robot.length_scale
     ws = box(0.06 * robot.tension_limits[:, 1].max(), 0.006 * robot.tension_limits[:, 1].max() * scale)
     rng = np.random.default_rng(7)
@@ -69,7 +69,7 @@ def test_point_test_matches_lp_on_random_and_boundary_poses(name):
 
 def test_compiled_and_numpy_margins_agree_with_parallel_columns():
     """Duplicate and parallel columns (rank-deficient 5-subsets) against the LP too."""
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     rng = np.random.default_rng(3)
     p = rng.uniform([-2, -1.5, 2], [2, 1.5, 4], (30, 3))
     W = wrench_matrix(robot, p, None, moment_scale=robot.platform_scale)
@@ -104,7 +104,7 @@ def test_payload_on_the_symmetry_axis_matches_the_closed_form(z):
     the wrench (0, 0, 4 t_top u_top,z + 4 t_bot u_bot,z, 0, 0, 0): the largest vertical
     force is F = 4 t_max u_top,z + 4 t_min u_bot,z, so the largest mass held is F / g and,
     with a vertical force range ±f, F - f (and symmetrically the smallest)."""
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     p = np.array([0.0, 0.0, z])
     u = robot.base - p - robot.platform
     uz = u[:, 2] / np.linalg.norm(u, axis=1)
@@ -144,7 +144,7 @@ def monte_carlo_area(robot, z, ws, bounds, n, seed=1, rotation=None, **kw):
 def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, angles, force, moment):
     from cdpr_design import rpy
 
-    robot = Robot.named(name)
+    robot = library.load(name)
     R = rpy(*angles)
     ws = box(force, moment)
     wcw = trace_slice(robot, z, R)
@@ -173,7 +173,7 @@ def test_orientation_set_cross_section_is_the_and_of_its_orientations():
     single-orientation point tests, and inside each orientation's own cross-section."""
     from cdpr_design.orientations import orientation_set
 
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     Rs = orientation_set("tilt:5")
     ws = box(50.0, 5.0)
     sl = trace_wfw_slice(robot, 3.0, Rs, ws, tol=1e-5)
@@ -196,14 +196,14 @@ def test_zero_wrench_with_zero_minimum_tension_is_the_wcw():
     """t_min = 0 and no required wrench: Z contains a ball about 0 exactly inside the WCW,
     so the WFW is the WCW, whose exact area the cubic tracer gives."""
     for name, z in (("IPAnema 2", 3.0), ("Example spatial cross_8_cables", 0.5)):
-        robot = Robot.named(name)
+        robot = library.load(name)
         wcw = trace_slice(robot, z)
         sl = trace_wfw_slice(robot, z, None, WrenchSet(), wcw=wcw, tension=(0.0, 300.0), tol=1e-7)
         assert abs(sl.area - wcw.area) < 1e-6 * wcw.area, (name, sl.area, wcw.area)
 
 
 def test_huge_tension_limit_tends_to_the_wcw_and_boxes_shrink_it():
-    robot = Robot.named("Example spatial cross_8_cables")  # t_min = 5 N
+    robot = library.load("Example spatial cross_8_cables")  # t_min = 5 N
     z = 0.5
     wcw = trace_slice(robot, z)
     areas = [trace_wfw_slice(robot, z, None, WrenchSet(), wcw=wcw, tension=(5.0, t), tol=1e-7).area
@@ -220,7 +220,7 @@ def test_huge_tension_limit_tends_to_the_wcw_and_boxes_shrink_it():
 def test_required_set_beyond_the_weight_is_seeded_from_the_bounds():
     """Only the weight: the WFW can leave the WCW (suspended robots hold a weight); the
     rows then span the bounds rectangle."""
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     sl = trace_wfw_slice(robot, 3.0, None, WrenchSet(), mass=20.0, tol=1e-5)
     assert sl.seed == "bounds" and sl.area > 0
     b = sl.bounds
@@ -249,7 +249,7 @@ def test_wrench_set_file_errors_name_the_file_and_key(tmp_path):
 
 
 def test_robot_mass_and_gravity_round_trip_and_errors(tmp_path):
-    robot = Robot.named("IPAnema 2").replace(mass=12.5, gravity=9.8)
+    robot = library.load("IPAnema 2").replace(mass=12.5, gravity=9.8)
     path = tmp_path / "r.toml"
     robot.to_toml(path)
     again = Robot.from_toml(path)
@@ -299,7 +299,7 @@ def test_cli_volume_json_against_monte_carlo(capsys):
     assert code == 0 and 0 < data["wrench_feasible_volume"] < data["volume"]
     volume, error = data["wrench_feasible_volume"], data["wrench_feasible_volume_error"]
     assert error < 1e-3 * volume
-    robot, ws = Robot.named("IPAnema 2"), WrenchSet.from_toml(EXAMPLE)
+    robot, ws = library.load("IPAnema 2"), WrenchSet.from_toml(EXAMPLE)
     rng = np.random.default_rng(5)
     n = 200_000
     lo, hi = np.array([-2.0, -2.0, 2.9]), np.array([2.0, 2.0, 3.1])
@@ -316,4 +316,4 @@ def test_wfw_volume_rejects_a_bad_z_range(z_range):
     from cdpr_design.wfw import wfw_volume
 
     with pytest.raises(InputError, match="z_range"):
-        wfw_volume(Robot.named("IPAnema 2"), z_range=z_range)
+        wfw_volume(library.load("IPAnema 2"), z_range=z_range)

@@ -28,7 +28,7 @@ import pandas as pd
 import pytest
 
 import cdpr_design as cd
-from cdpr_design import Robot, Workspace, evaluate_workspace, rpy, wrench_closure
+from cdpr_design import Robot, Workspace, evaluate_workspace, library, rpy, wrench_closure
 from cdpr_design.errors import InputError
 from cdpr_design.workspace.events import loop_cycle, loop_type, signature
 from cdpr_design.workspace.records import record
@@ -45,7 +45,7 @@ def perturbed_robot(seed: int = 7) -> Robot:
     The attachments are no longer an affine image of the anchors, so the determinants
     are true cubics (checked in ``test_perturbed_robot_has_cubic_boundary``).
     """
-    ref = Robot.named("Example spatial cross_8_cables")
+    ref = library.load("Example spatial cross_8_cables")
     rng = np.random.default_rng(seed)
     return Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape),
                  platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape),
@@ -54,7 +54,7 @@ def perturbed_robot(seed: int = 7) -> Robot:
 
 @lru_cache(maxsize=None)
 def robot(name: str) -> Robot:
-    return perturbed_robot() if name == "perturbed" else Robot.named(name)
+    return perturbed_robot() if name == "perturbed" else library.load(name)
 
 
 @lru_cache(maxsize=None)
@@ -507,7 +507,7 @@ def flat_robot() -> Robot:
     return Robot(base=a + b, platform=b, name="flat")
 
 
-@pytest.mark.parametrize("make", [point_platform_robot, flat_robot, lambda: Robot.named("Segesta (WireX)")],
+@pytest.mark.parametrize("make", [point_platform_robot, flat_robot, lambda: library.load("Segesta (WireX)")],
                          ids=["point platform", "flat", "Segesta (WireX)"])
 def test_empty_workspace(make):
     rob = make()
@@ -635,7 +635,7 @@ def _half_side(robot, z, axis, reach):
 def ipanema2_closed_form():
     """IPAnema 2's volume [m³] at identity: Gauss–Legendre (48 nodes, exact for the smooth
     A(z) between its faces z = 0.25 and 4.75) of the bisected rectangles 4 a(z) b(z)."""
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     x, w = np.polynomial.legendre.leggauss(48)
     zs = 2.5 + 2.25 * x
     areas = np.array([4 * _half_side(robot, h, 0, 5.0) * _half_side(robot, h, 1, 4.0) for h in zs])
@@ -645,7 +645,7 @@ def ipanema2_closed_form():
 def test_flat_faces_are_scanned_and_the_volume_matches_the_closed_form(ipanema2_closed_form):
     """IPAnema 2 at identity: four cables horizontal at z = 0.25 and 4.75 (its flat bottom and
     top faces), which the evaluator scans as events.  The volume equals the closed form."""
-    ws = evaluate_workspace(Robot.named("IPAnema 2"), None, tol=1e-6)
+    ws = evaluate_workspace(library.load("IPAnema 2"), None, tol=1e-6)
     assert ws.z_range[0] == pytest.approx(0.25, abs=1e-6) and ws.z_range[1] == pytest.approx(4.75, abs=1e-6)
     reference = ipanema2_closed_form
     assert abs(ws.volume - reference) <= max(ws.volume_error, 1e-6 * reference)
@@ -660,7 +660,7 @@ def test_a_face_at_an_end_of_the_z_bound_ends_the_z_extent_without_bisection(tol
     (5.9 mm at tol 1e-2, 0.7 mm at 1e-3) and took the faces' area times that off the
     volume: 160.02 m³ at tol 1e-2 (3.4e-3 below the closed form) in 28 cross-sections,
     160.58 m³ (8e-5) in 22 now."""
-    ws = evaluate_workspace(Robot.named("IPAnema 2"), None, tol=tol, margin_samples=0)
+    ws = evaluate_workspace(library.load("IPAnema 2"), None, tol=tol, margin_samples=0)
     assert abs(ws.z_range[0] - 0.25) <= 1e-8 and abs(ws.z_range[1] - 4.75) <= 1e-8
     reference = ipanema2_closed_form
     assert abs(ws.volume - reference) <= min(ws.volume_error, 0.1 * tol * reference), (ws.volume, reference)

@@ -90,6 +90,7 @@ import numpy as np
 
 from .._files import read_toml
 from ..errors import CdprError, StudyFileError
+from ..io import load_robot
 from .space import DesignSpace, _as_box, _is_numbers
 
 __all__ = ["StudyConfig", "SAMPLERS", "PRUNERS", "SECOND_OBJECTIVES", "MAXIMISED_OBJECTIVES"]
@@ -398,10 +399,8 @@ def _integer(table, key, where, tname, default, lo=None):
 
 
 def _library_robot(spec: str, where: str, key: str):
-    from ..robot import Robot
-
     try:
-        return Robot.load(spec)
+        return load_robot(spec)
     except CdprError as exc:
         raise StudyFileError(f"{where}: '{key}': {exc}") from None
 

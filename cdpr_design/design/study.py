@@ -34,6 +34,7 @@ from pathlib import Path
 
 from .._files import write_text_atomic
 from ..errors import InputError, StudyFileError
+from ..io import load_robot
 from . import log
 from .config import StudyConfig, same_study, with_seed
 from .objective import Sandbox, evaluate_design
@@ -220,11 +221,9 @@ def _alive(pid: int) -> bool:
 def _enqueue_baselines(config: StudyConfig, study) -> None:
     """Enqueue each baseline (fitted to the frame), once; with a variable tilt, once per
     ``baseline_tilts`` angle, labelled "NAME (tilt A°)"."""
-    from ..robot import Robot
-
     have = {t.user_attrs.get("baseline") for t in study.get_trials(deepcopy=False)}
     for spec in config.baselines:
-        robot = Robot.load(spec)
+        robot = load_robot(spec)
         design = config.designs[robot.m]
         fitted = fit_to_boxes(robot, design.frame, design.platform)
         params, residual = design.project(fitted)
