@@ -91,7 +91,10 @@ import numpy as np
 from .._files import read_toml
 from ..errors import CdprError, StudyFileError
 from ..io import load_robot
-from .space import DesignSpace, _as_box, _is_numbers
+from ..wfw import WrenchSet
+from .orientation_space import OrientationSpace
+from .parameter import is_numbers
+from .space import DesignSpace
 
 __all__ = ["StudyConfig", "SAMPLERS", "PRUNERS", "SECOND_OBJECTIVES", "MAXIMISED_OBJECTIVES"]
 
@@ -212,7 +215,7 @@ class StudyConfig:
         ev, ob, co, op = tables["evaluation"], tables["objective"], tables["constraints"], tables["optimiser"]
         tol = _number(ev, "tol", where, "evaluation", 1e-3, lo=0, hi=1)
         z_range = ev.get("z_range")
-        if z_range is not None and (not _is_numbers(z_range, 2) or z_range[0] >= z_range[1]):
+        if z_range is not None and (not is_numbers(z_range, 2) or z_range[0] >= z_range[1]):
             raise StudyFileError(f"{where}: 'evaluation.z_range': expected [zmin, zmax] with zmin < zmax, got {z_range!r}")
         margin_samples = _integer(ev, "margin_samples", where, "evaluation", 32, lo=0)
         orientation_volumes = ev.get("orientation_volumes", False)
@@ -331,7 +334,7 @@ def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
     out["cable_radius"] = _number(li, "cable_radius", where, "limits", 0.0, lo=0, closed=True)
     lengths = li.get("lengths")
     if lengths is not None:
-        if not _is_numbers(lengths, 2) or not 0 <= lengths[0] < lengths[1] or not all(map(np.isfinite, lengths)):
+        if not is_numbers(lengths, 2) or not 0 <= lengths[0] < lengths[1] or not all(map(np.isfinite, lengths)):
             raise StudyFileError(f"{where}: 'limits.lengths': expected [L_min, L_max] in metres with "
                                  f"0 <= L_min < L_max, got {lengths!r}")
         out["lengths"] = tuple(map(float, lengths))
@@ -339,7 +342,7 @@ def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
         raise StudyFileError(f"{where}: 'objective.volume': 'length_limited' needs limits.lengths")
     home = li.get("home")
     if home is not None:
-        if not _is_numbers(home, 2) or not all(map(np.isfinite, home)):
+        if not is_numbers(home, 2) or not all(map(np.isfinite, home)):
             raise StudyFileError(f"{where}: 'limits.home': expected [x, y] in metres, got {home!r}")
         out["home"] = tuple(map(float, home))
     spec = li.get("wrench_set")
@@ -347,8 +350,6 @@ def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
         if not isinstance(spec, dict):
             raise StudyFileError(f"{where}: 'limits.wrench_set': expected a table (force, moment, mass, gravity, "
                                  "tension: the layout of a wrench-set file)")
-        from ..wfw import WrenchSet
-
         try:
             out["wrench_set"] = WrenchSet.from_dict(spec, origin=f"{where}: [limits.wrench_set]")
         except CdprError as exc:
@@ -398,6 +399,15 @@ def _integer(table, key, where, tname, default, lo=None):
     return value
 
 
+def _as_box(value, key: str, where: str) -> np.ndarray:
+    """A study file's box ``[xmin, xmax, ymin, ymax, zmin, zmax]`` [m] as (2, 3) ``[min, max]``."""
+    box = np.asarray(value, dtype=float) if is_numbers(value, 6) else None
+    if box is None or not np.all(np.isfinite(box)) or np.any(box[0::2] >= box[1::2]):
+        raise StudyFileError(f"{where}: '{key}': expected [xmin, xmax, ymin, ymax, zmin, zmax] in metres with min < max, "
+                             f"got {value!r}")
+    return box.reshape(3, 2).T.copy()  # (2, 3): [min, max]
+
+
 def _library_robot(spec: str, where: str, key: str):
     try:
         return load_robot(spec)
@@ -440,8 +450,6 @@ def _designs(d: dict, where: str, orientations) -> dict:
 
 
 def _orientation_space(spec, where: str):
-    from .orientation_space import OrientationSpace
-
     if spec is not None and not isinstance(spec, dict):
         raise StudyFileError(f"{where}: 'orientations' must be a table (tilt = A, [grid] or rpy = [...], "
                              "or tilt_range / mount_* / scale ranges)")

@@ -23,9 +23,9 @@ import math
 import numpy as np
 
 from ..errors import InputError, StudyFileError
-from ..orientations import orientation_set, tilt_set
-from ..rotation import rpy
-from .space import Parameter
+from ..orientations import describe, orientation_set, tilt_set
+from ..rotation import matrix_to_rpy, rpy
+from .parameter import Parameter
 
 __all__ = ["OrientationSpace", "MOUNT_AXES"]
 
@@ -119,8 +119,6 @@ class OrientationSpace:
         if self.tilt_range is not None:
             T = tilt_set(float(params["tilt"]) if tilt is None else float(tilt))
         elif self.scale is not None:
-            from ..rotation import matrix_to_rpy
-
             T = rpy(*(float(params["orientation_scale"]) * matrix_to_rpy(self.base)).T)
         else:
             T = self.base
@@ -144,6 +142,4 @@ class OrientationSpace:
 
     def table(self, params: dict) -> dict:
         """The orientation set of ``params`` as an orientation-file table (``rpy = [...]``) [deg]."""
-        from ..orientations import describe
-
         return {"rpy": describe(self.rotations(params))}

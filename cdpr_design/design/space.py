@@ -28,12 +28,13 @@ corner choices (0..7).  Names: ``base{j}_h``, ``base{j}_s``, ``base{j}_x`` ..., 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import StudyFileError
 from ..robot import MIN_CABLES, Robot
+from .orientation_space import OrientationSpace
+from .parameter import Parameter, is_numbers
 
 __all__ = ["Parameter", "DesignSpace", "fit_to_boxes", "BASE_MODES", "ATTACH_MODES", "SYMMETRIES"]
 
@@ -53,29 +54,6 @@ _POSTS = {"none": ((1, 1), (0, 1), (0, 0), (1, 0)), "x": ((1, 1), (1, 0)), "y": 
 _FACES = {"none": ((0, 1), (1, 1), (0, 0), (1, 0)), "x": ((0, 1), (1, 1), (1, 0)), "y": ((1, 1), (0, 1), (0, 0)),
           "xy": ((0, 1), (1, 1))}
 _CORNERS = np.array([[(c >> 0) & 1, (c >> 1) & 1, (c >> 2) & 1] for c in range(8)], dtype=float)
-
-
-@dataclass(frozen=True)
-class Parameter:
-    """One design parameter: a float in [low, high], or an integer choice in ``choices``."""
-
-    name: str
-    low: float = 0.0
-    high: float = 1.0
-    choices: tuple | None = None
-
-
-def _as_box(value, key: str, where: str) -> np.ndarray:
-    box = np.asarray(value, dtype=float) if _is_numbers(value, 6) else None
-    if box is None or not np.all(np.isfinite(box)) or np.any(box[0::2] >= box[1::2]):
-        raise StudyFileError(f"{where}: '{key}': expected [xmin, xmax, ymin, ymax, zmin, zmax] in metres with min < max, "
-                             f"got {value!r}")
-    return box.reshape(3, 2).T.copy()  # (2, 3): [min, max]
-
-
-def _is_numbers(value, n: int) -> bool:
-    return (isinstance(value, (list, tuple)) and len(value) == n
-            and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value))
 
 
 def _flip(u: np.ndarray, g) -> np.ndarray:
@@ -110,8 +88,6 @@ class DesignSpace:
 
     def __init__(self, m: int, frame, platform, *, base: str = "posts", attach: str = "free", symmetry: str = "none",
                  frame_scale=None, orientations=None, where: str = "design"):
-        from .orientation_space import OrientationSpace
-
         self.where = where
         self.orientations = OrientationSpace(None, where) if orientations is None else orientations
         if isinstance(m, bool) or not isinstance(m, int) or not MIN_CABLES <= m <= 12:
@@ -132,7 +108,7 @@ class DesignSpace:
         self.frame_scale = None
         if frame_scale is not None:
             fs = frame_scale
-            if not _is_numbers(fs, 2) or not 0 < fs[0] < fs[1] or not all(map(math.isfinite, fs)):
+            if not is_numbers(fs, 2) or not 0 < fs[0] < fs[1] or not all(map(math.isfinite, fs)):
                 raise StudyFileError(f"{where}: 'frame_scale': expected [low, high] with 0 < low < high, got {fs!r}")
             self.frame_scale = (float(fs[0]), float(fs[1]))
         self.parameters = self._parameters()
