@@ -317,7 +317,7 @@ def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
     import optuna
 
     from cdpr_design.design.objective import Sandbox
-    from cdpr_design.design.study import _polish
+    from cdpr_design.design.polish import polish_round
 
     config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
     study = optuna.create_study(direction="maximize")
@@ -326,7 +326,7 @@ def test_a_polish_stops_at_the_study_deadline(tmp_path, capsys):
     try:
         sandbox.run(int, ("1",), 60)  # the child and its compiled kernels, before the clock
         t0 = time.time()
-        _polish(config, study, sandbox, deadline=t0 + 0.5)
+        polish_round(config, study, sandbox, deadline=t0 + 0.5)
         took = time.time() - t0
     finally:
         sandbox.close(kill=True)
@@ -343,19 +343,19 @@ def test_a_polish_under_way_is_not_started_again_by_the_next_round(tmp_path):
     A polish is now claimed when it starts: the next round takes the next best design."""
     import optuna
 
-    from cdpr_design.design.study import POLISH_OF, _polish_due
+    from cdpr_design.design.polish import POLISH_OF, polish_due
 
     config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
     study = optuna.create_study(direction="maximize")
     rng = np.random.default_rng(0)
     _sampled_trials(study, config, [3.0, 5.0, 4.0], rng)  # round 1: trial 1 is the best
-    assert [t.number for t in _polish_due(config, study)] == [1]
-    assert _polish_due(config, study) == []  # the round is taken
+    assert [t.number for t in polish_due(config, study)] == [1]
+    assert polish_due(config, study) == []  # the round is taken
     _sampled_trials(study, config, [1.0, 2.0, 0.5], rng)  # round 2, trial 1's polish still running
-    assert [t.number for t in _polish_due(config, study)] == [2]
+    assert [t.number for t in polish_due(config, study)] == [2]
     study.set_user_attr(f"{POLISH_OF}2", None)  # released (stopped at a deadline): polished again later
     _sampled_trials(study, config, [0.1, 0.2, 0.3], rng)
-    assert [t.number for t in _polish_due(config, study)] == [2]
+    assert [t.number for t in polish_due(config, study)] == [2]
 
 
 def test_pruned_trials_count_towards_the_polish_rounds(tmp_path):
@@ -365,16 +365,16 @@ def test_pruned_trials_count_towards_the_polish_rounds(tmp_path):
     design, never from a pruned one."""
     import optuna
 
-    from cdpr_design.design.study import _polish_due
+    from cdpr_design.design.polish import polish_due
 
     config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
     study = optuna.create_study(direction="maximize")
     rng = np.random.default_rng(0)
     _sampled_trials(study, config, [2.0], rng)
     _sampled_trials(study, config, [9.0], rng, pruned=True)
-    assert _polish_due(config, study) == []  # 2 of 3
+    assert polish_due(config, study) == []  # 2 of 3
     _sampled_trials(study, config, [8.0], rng, pruned=True)
-    assert [t.number for t in _polish_due(config, study)] == [0]
+    assert [t.number for t in polish_due(config, study)] == [0]
 
 
 def test_a_round_polishes_the_best_sampled_design_before_a_polished_one(tmp_path):
@@ -384,24 +384,24 @@ def test_a_round_polishes_the_best_sampled_design_before_a_polished_one(tmp_path
     polished, and a polished design only when no sampled one is left."""
     import optuna
 
-    from cdpr_design.design.study import _polish_due
+    from cdpr_design.design.polish import polish_due
 
     config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**POLISH)))
     study = optuna.create_study(direction="maximize")
     rng = np.random.default_rng(0)
     _sampled_trials(study, config, [3.0, 5.0, 4.0], rng)
-    assert [t.number for t in _polish_due(config, study)] == [1]
+    assert [t.number for t in polish_due(config, study)] == [1]
     polished = study.trials[1]  # its polish ran: trial 3, the best design so far
     study.add_trial(optuna.trial.create_trial(params=polished.params, distributions=polished.distributions,
                                               values=[9.0], user_attrs={"m": 8, "feasible": True, "refined_from": 1}))
     _sampled_trials(study, config, [1.0, 2.0, 0.5], rng)  # round 2
-    assert [t.number for t in _polish_due(config, study)] == [2]  # sampled 4.0, not the polished 9.0
+    assert [t.number for t in polish_due(config, study)] == [2]  # sampled 4.0, not the polished 9.0
     for t in study.trials:  # every sampled design so far polished (or claimed)
         if t.user_attrs.get("refined_from") is None:
             study.set_user_attr(f"polish_of_{t.number}", "done")
     _sampled_trials(study, config, [1.5, 1.2, 1.1], rng)  # round 3
-    assert [t.number for t in _polish_due(config, study)] == [7]  # sampled 1.5, before the polished 9.0
+    assert [t.number for t in polish_due(config, study)] == [7]  # sampled 1.5, before the polished 9.0
     _sampled_trials(study, config, [0.5, 0.5, 0.5], rng)  # round 4
     for n in range(8, 13):
         study.set_user_attr(f"polish_of_{n}", "done")
-    assert [t.number for t in _polish_due(config, study)] == [3]  # no sampled design left: the polished one
+    assert [t.number for t in polish_due(config, study)] == [3]  # no sampled design left: the polished one

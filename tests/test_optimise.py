@@ -563,7 +563,7 @@ def test_the_samplers_learn_from_pruned_trials(tmp_path, sampler):
     complete trial, as a baseline) must sample differently."""
     import optuna
 
-    from cdpr_design.design.study import _sampler
+    from cdpr_design.design import storage
 
     config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.sampler": sampler})))
     dists = {k: optuna.distributions.FloatDistribution(0.0, 1.0) for k in ("x", "y")}
@@ -576,7 +576,7 @@ def test_the_samplers_learn_from_pruned_trials(tmp_path, sampler):
             trial.report(value, step=0)
             raise optuna.TrialPruned()
 
-        study = optuna.create_study(direction="maximize", sampler=_sampler(config, seed=0))
+        study = optuna.create_study(direction="maximize", sampler=storage.sampler(config, seed=0))
         study.optimize(objective, n_trials=30)
         nexts.append(study.ask(dists).params)
     assert nexts[0] != nexts[1]

@@ -22,7 +22,9 @@ from ..gradient import design_gradient, volume_gradient
 from ..workspace import evaluate_workspace
 from . import log
 from .config import StudyConfig
-from .objective import distance_violation
+from .objective import Sandbox, distance_violation
+from .storage import open_study
+from .trial import trial_objective
 
 __all__ = ["Refinement", "refine_params", "refine_study"]
 
@@ -94,9 +96,6 @@ def refine_params(config: StudyConfig, design, params: dict, *, iterations: int 
 def refine_study(results, trials: int = 1, *, storage: str | None = None, iterations: int = 8,
                  gradient_tol: float = 1e-2, progress=None) -> list[Refinement]:
     """Refine the ``trials`` best feasible trials of the study in ``results`` and log them as trials."""
-    from .study import _objective, open_study
-    from .objective import Sandbox
-
     folder = Path(results)
     if not (folder / "study.toml").is_file():
         raise InputError(f"{folder}: not a study results folder (no study.toml)")
@@ -109,7 +108,7 @@ def refine_study(results, trials: int = 1, *, storage: str | None = None, iterat
         raise InputError(f"{folder}: no feasible trial to refine")
     study = open_study(config, folder, storage)
     sandbox = Sandbox()
-    objective = _objective(config, folder, sandbox)
+    objective = trial_objective(config, folder, sandbox)
     done = []
     try:
         for _, row in rows.iterrows():

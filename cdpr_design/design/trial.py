@@ -1,0 +1,129 @@
+"""One trial of a study: the objective optuna calls.
+
+:func:`trial_objective` makes it for a study and its results folder.  A trial suggests
+the design's parameters (with the prefix of its cable count), evaluates the design
+(:func:`.objective.evaluate_design`, in the sandbox) and writes its row and slices to the
+trial log (:mod:`.log`).  Under a pruner a sampled trial is first evaluated coarsely
+(:mod:`.pruning`); a trial the pruner stops is logged with those coarse figures.
+optuna is imported only when a trial runs.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import socket
+import time
+from dataclasses import replace
+from datetime import datetime, timezone
+from pathlib import Path
+
+from . import log
+from .config import StudyConfig
+from .objective import Sandbox, evaluate_design
+
+__all__ = ["trial_objective", "worker_name"]
+
+
+def worker_name() -> str:
+    """This process as the studies name their workers: ``host:pid``."""
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def trial_objective(config: StudyConfig, out: Path, sandbox: Sandbox):
+    """The objective optuna calls for each trial of ``config``'s study, logging into ``out``.
+
+    Parameters
+    ----------
+    config : StudyConfig
+    out : Path
+        The study's results folder (its trial log is written there).
+    sandbox : Sandbox
+        Where the designs are evaluated (under ``config.max_seconds``).
+
+    Returns
+    -------
+    callable
+        ``objective(trial)``: the trial's objective values (the volume first); raises
+        :class:`optuna.TrialPruned` when the pruner stops the trial.
+    """
+    import optuna
+
+    def objective(trial):
+        t0 = time.perf_counter()
+        trial.set_user_attr("worker", worker_name())
+        m = trial.user_attrs.get("m")
+        design = config.design_for_trial(trial.number, m)
+        trial.set_user_attr("m", design.m)
+        prefix = config.param_prefix(design.m)
+        params = {}
+        for p in design.parameters:
+            if p.choices:
+                params[p.name] = trial.suggest_categorical(prefix + p.name, list(p.choices))
+            else:
+                params[p.name] = trial.suggest_float(prefix + p.name, p.low, p.high)
+        name = f"{config.name} trial {trial.number}"
+
+        def write(outcome, state):
+            row = outcome.row
+            row.update(trial_id=trial.number, state=state, values=outcome.values, params_json=json.dumps(trial.params),
+                       baseline=trial.user_attrs.get("baseline"), fit_residual=trial.user_attrs.get("fit_residual"),
+                       refined_from=trial.user_attrs.get("refined_from"),
+                       seconds_trial=time.perf_counter() - t0, started=trial.datetime_start,
+                       finished=datetime.now(timezone.utc), worker=worker_name())
+            log.write_trial(out, row, outcome.slices)
+            return row
+
+        if config.pruner != "none" and not trial.user_attrs.get("baseline") and "refined_from" not in trial.user_attrs:
+            coarse = _coarse(config, design, params, name, sandbox, trial)
+            if coarse is not None:
+                write(coarse, "PRUNED")
+                raise optuna.TrialPruned(coarse.row["reason"])
+        outcome = evaluate_design(config, design, params, name=name, sandbox=sandbox)
+        row = write(outcome, "COMPLETE")
+        for key in ("volume", "feasible", "reason", "frame_volume"):
+            trial.set_user_attr(key, row[key])
+        return outcome.values[0] if len(outcome.values) == 1 else tuple(outcome.values)
+
+    return objective
+
+
+def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandbox, trial):
+    """The first, coarse evaluation of a trial (:mod:`.pruning`): reported to optuna, and
+    its outcome, marked as pruned, when the pruner stops the trial (else None).  For an
+    orientation set, the set's own coarse volume: the tight bound (on 71 sampled overnight
+    designs its optimistic reading at tol 3e-2 was a median 1.09x their volume, at least
+    1.05x; their first orientation's volume, which holds the set's WCW, 2.55x at 1e-2)."""
+    from .pruning import kth_best, optimistic  # imports optuna
+
+    coarse_config = replace(config, tol=config.prune_tol, margin_samples=0, log_slices="none")
+    coarse = evaluate_design(coarse_config, design, params, name=name, sandbox=sandbox)
+    volume, error = float(coarse.row["volume"]), float(coarse.row["volume_error"])
+    trial.set_user_attr("coarse_volume", volume)
+    trial.set_user_attr("coarse_error", error)
+    # the bound rule needs a bound of the score: the WCW volume holds every limited volume
+    # (a WFW objective is refused with it); the median rule compares the coarse scores
+    reported = volume if config.pruner == "bound" else float(coarse.values[0])
+    trial.report(reported, step=0)
+    if not trial.should_prune():
+        return None
+    why = coarse.row["reason"]
+    what = "the orientation set's coarse volume" if len(coarse.row["orientation_volumes"]) > 1 else "coarse volume"
+    if config.pruner == "bound":
+        rule = (f"{optimistic(volume, error, config.prune_tol):.6g} m³ at most ({what} {volume:.6g} ± "
+                f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top, design.m):.6g} m³, "
+                f"the {_ordinal(config.prune_top)}best score" + (f" of {design.m} cables" if len(config.designs) > 1 else ""))
+    else:
+        what = f"coarse score ({config.objective_volume} volume)"
+        rule = f"{what} {reported:.6g} m³ at tol {config.prune_tol:g} below the median of the earlier trials"
+    coarse.row.update(feasible=False, objective=0.0, reason=f"pruned: {rule}" + (f" ({why})" if why else ""))
+    coarse.values = [0.0] * len(coarse.values)
+    return coarse
+
+
+def _ordinal(k: int) -> str:
+    """What precedes "best score" for the k-th: nothing for 1, else "2nd ", "3rd ", "4th "..."""
+    if k == 1:
+        return ""
+    suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
+    return f"{k}{suffix} "
