@@ -37,6 +37,7 @@ import numpy as np
 from .orientations import orientation_set
 from .section import trace_slice
 from .section.trace import PRUNE_FROM_M
+from .workspace import evaluate_workspace
 
 __all__ = ["AreaGradient", "VolumeGradient", "area_gradient", "volume_gradient", "design_gradient"]
 
@@ -246,8 +247,6 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
     m = robot.m
     if z_range is None:
         if workspace is None:
-            from .workspace import evaluate_workspace
-
             workspace = evaluate_workspace(robot, Rs, tol=1e-4, margin_samples=0)
         z_range = workspace.z_range
     if z_range is None:

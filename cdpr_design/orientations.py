@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._files import read_toml
 from .errors import InputError
 from .rotation import as_rotation, matrix_to_rpy, rpy
 
@@ -103,8 +104,6 @@ def _numeric(x) -> bool:
 
 def orientation_file(path) -> np.ndarray:
     """Read an orientation set from a TOML file (``tilt = 10``, ``[grid]`` or ``rpy``)."""
-    from ._files import read_toml
-
     return _from_table(read_toml(path, InputError, "orientations file"), str(Path(path)))
 
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["rpy", "matrix_to_rpy", "quaternion_to_matrix", "matrix_to_quaternion", "as_rotation"]
+__all__ = ["rpy", "matrix_to_rpy", "quaternion_to_matrix", "matrix_to_quaternion", "as_rotation", "as_rotation_stack"]
 
 
 def rpy(roll, pitch, yaw) -> np.ndarray:
@@ -126,3 +126,12 @@ def as_rotation(rotation) -> np.ndarray:
     if np.max(np.abs(R @ R.T - np.eye(3))) > 1e-9 or np.linalg.det(R) < 0:
         raise InputError("rotation matrix must be orthonormal with determinant +1 (to 1e-9)")
     return R
+
+
+def as_rotation_stack(rotation) -> np.ndarray:
+    """Validate one rotation (3, 3) or a stack of them (n, 3, 3), n >= 1; ``None`` means
+    the identity.  Returns a stack (n, 3, 3); raises as :func:`as_rotation` does."""
+    R = np.asarray(np.eye(3) if rotation is None else rotation, dtype=float)
+    if R.ndim == 3 and len(R):
+        return np.stack([as_rotation(r) for r in R])
+    return as_rotation(R)[None]

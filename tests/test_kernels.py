@@ -328,7 +328,7 @@ def test_compiled_polish_equals_numpy(monkeypatch):
     """Newton on pairs of random cubics from starts near and far from their common
     points (some leave the basin, some are singular): the same operations, the same bits;
     the converged ones lie on both curves."""
-    from cdpr_design.section.intersect import _polish
+    from cdpr_design.section.intersect import newton_polish
 
     rng = np.random.default_rng(5)
     n = 4000
@@ -340,9 +340,9 @@ def test_compiled_polish_equals_numpy(monkeypatch):
     G[:50] = F[:50]  # singular Jacobian all along
     start = target + rng.normal(size=(n, 2)) * np.logspace(-12, 0, n)[:, None]
     monkeypatch.setattr(kernels, "COMPILED", True)
-    fast = _polish(F, G, start)
+    fast = newton_polish(F, G, start)
     monkeypatch.setattr(kernels, "COMPILED", False)
-    ref = _polish(F, G, start)
+    ref = newton_polish(F, G, start)
     np.testing.assert_array_equal(fast[0], ref[0])
     np.testing.assert_array_equal(fast[1], ref[1])
     done = fast[1] < 1e-12

@@ -14,6 +14,7 @@ import numpy as np
 
 from ..rotation import as_rotation
 from ..wrench import as_positions, wrench_matrix
+from .hyperplane import hyperplane_closure
 from .nullspace import DEFAULT_RANK_TOL, DEFAULT_TOL, nullspace_closure
 
 __all__ = ["wrench_closure", "closure_margin", "METHODS", "DEFAULT_TOL", "DEFAULT_RANK_TOL"]
@@ -58,8 +59,6 @@ def wrench_closure(robot, positions, rotation=None, *, method: str = "nullspace"
 
         return lp_margin(_scaled_wrench(robot, p, R)) > tol
     if method == "hyperplane":
-        from .hyperplane import hyperplane_closure
-
         return hyperplane_closure(_scaled_wrench(robot, p, R), tol=tol)
     raise ValueError(f"method must be one of {METHODS}, got {method!r}")
 

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..errors import InputError
 from . import log
+from .config import StudyConfig
 
 __all__ = ["best_design", "pareto_mask"]
 
@@ -39,8 +40,6 @@ def best_design(results, robot_file=None) -> dict:
     for a varied set, ``ROBOT_orientations.toml`` beside it.
     """
     import tomli_w
-
-    from .config import StudyConfig
 
     folder = Path(results)
     if not (folder / "study.toml").is_file():

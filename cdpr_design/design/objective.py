@@ -26,8 +26,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import library
 from ..errors import CdprError
+from ..limits.feasible import box_in_wfw, limited_wfw_volume
+from ..limits.taskbox import task_box_limits
+from ..limits.volume import limited_volumes
+from ..section import trace_slice
+from ..wfw import wfw_volume
 from ..workspace import evaluate_workspace
+from ..workspace.capability import tilt_capability
 
 __all__ = ["Outcome", "Sandbox", "evaluate_design", "second_objective", "min_distance", "distance_violation"]
 
@@ -76,11 +83,8 @@ def warm_up() -> None:
     """Compile the tracer's kernels, or load them from numba's cache: two cross-sections,
     one of every curve and one from candidate curves.  On a fresh machine the first
     compilation takes 30-60 s, longer than a quickstart evaluation may."""
-    from ..library import load
-    from ..section import trace_slice
-
-    trace_slice(load("IPAnema 2"), 3.0)
-    trace_slice(load("EndlessZ-PaperIAK2013"), 1.8462, prune=True)
+    trace_slice(library.load("IPAnema 2"), 3.0)
+    trace_slice(library.load("EndlessZ-PaperIAK2013"), 1.8462, prune=True)
 
 
 class Sandbox:
@@ -241,8 +245,6 @@ def _evaluate_quietly(config, robot, rotations, mount) -> tuple[dict, object]:
         fields, row["reason"] = _limits(config, robot, rotations, ws)
         row.update(fields)
     if "tilt_capability" in config.maximise and not row["reason"]:
-        from ..workspace.capability import tilt_capability
-
         row["tilt_capability"], _ = tilt_capability(robot, config.task_box, mount=mount, max_angle=config.capability_max,
                                                     step=config.capability_step)
     if config.log_slices == "none":
@@ -260,26 +262,18 @@ def _limits(config, robot, rotations, ws) -> tuple[dict, str]:
     R = rotations[0]
     lim = dict(radius=config.cable_radius, lengths=config.lengths, home=config.home)
     if config.objective_volume in ("interference_free", "collision_free", "length_limited", "limited"):
-        from ..limits.volume import limited_volumes
-
         lv = limited_volumes(robot, R, tol=config.tol, workspace=ws, **lim)
         for key in ("interference_free", "collision_free", "length_limited", "limited"):
             value = lv.volumes[key]
             # no body a cable can cut: nothing is lost to collisions
             out[f"{key}_volume"] = float(ws.volume) if value is None and key == "collision_free" else value
     if config.objective_volume == "wfw":
-        from ..wfw import wfw_volume
-
         out["wfw_volume"] = float(wfw_volume(robot, rotations if len(rotations) > 1 else R, config.wrench_set,
                                              tol=config.tol, z_range=config.z_range).volume)
     if config.objective_volume == "limited_wfw":
-        from ..limits.feasible import limited_wfw_volume
-
         lw = limited_wfw_volume(robot, R, config.wrench_set, tol=config.tol, z_range=config.z_range, **lim)
         out["wfw_volume"], out["limited_wfw_volume"] = lw.wfw, lw.limited
     if config.task_box_free:
-        from ..limits.taskbox import task_box_limits
-
         tb = [task_box_limits(robot, config.task_box, Rk, lengths=config.lengths) for Rk in rotations]
         bad = next((t for t in tb if not t.free), None)
         out["task_box_free"] = bad is None
@@ -289,8 +283,6 @@ def _limits(config, robot, rotations, ws) -> tuple[dict, str]:
                     + [f"cable {c} leaves its length range" for c in bad.lengths])
             reason = "task box not free of the limits: " + "; ".join(what[:4]) + ("; ..." if len(what) > 4 else "")
     if config.task_box_in_wfw:
-        from ..limits.feasible import box_in_wfw
-
         out["task_box_in_wfw"] = all(box_in_wfw(robot, config.task_box, Rk, config.wrench_set) for Rk in rotations)
         if not out["task_box_in_wfw"] and not reason:
             reason = "task box not inside the wrench-feasible workspace"

@@ -31,6 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..rotation import as_rotation
+from ..section.trace import default_bounds
+from .interference import _box, _clip_polygon
 
 __all__ = ["Body", "Polyhedron", "platform_body", "frame_bodies", "cutting_ends", "collision_polyhedra",
            "forbidden_polygons", "collides", "SURFACE_TOL"]
@@ -172,11 +174,7 @@ def forbidden_polygons(robot, z: float, rotation=None, bounds=None, polyhedra=No
     -------
     list of (Polyhedron, (k, 2) convex polygon [m], counter-clockwise), non-empty ones only.
     """
-    from .interference import _box, _clip_polygon
-
     if bounds is None:
-        from ..section.trace import default_bounds
-
         bounds = default_bounds(robot, rotation)
     polyhedra = collision_polyhedra(robot, rotation) if polyhedra is None else polyhedra
     out = []

@@ -18,6 +18,9 @@ import numpy as np
 
 from ..errors import InputError
 from ..rotation import as_rotation
+from ..wfw import trace_wfw_slice, wfw_volume, wrench_feasible
+from ..workspace.quadrature import simpson
+from ..workspace.records import geometry_record
 from .section import limit_section
 from .volume import volume_arguments
 
@@ -49,8 +52,6 @@ class _WfwSlices:
         self.cache = dict(known)
 
     def get(self, tasks):
-        from ..wfw import trace_wfw_slice
-
         for _, z in tasks:
             z = float(z)
             if z not in self.cache:
@@ -77,10 +78,6 @@ def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e
     z_range : (zmin, zmax) [m], optional
         Restrict to these heights.
     """
-    from ..wfw import wfw_volume
-    from ..workspace.quadrature import simpson
-    from ..workspace.records import geometry_record
-
     t0 = time.perf_counter()
     R, r, L = volume_arguments(robot, rotation, tol, radius, lengths)
     wv = wfw_volume(robot, R, wrench_set, tol=tol, z_range=z_range)
@@ -111,8 +108,6 @@ def box_in_wfw(robot, task_box, rotation=None, wrench_set=None, n: int = BOX_GRI
     :func:`~cdpr_design.wfw.feasibility`); a gap narrower than the grid step (1/(n - 1) of
     the box) can be missed.
     """
-    from ..wfw import wrench_feasible
-
     b = np.asarray(task_box, dtype=float)
     if b.shape != (6,) or not np.all(np.isfinite(b)) or np.any(b[0::2] > b[1::2]):
         raise InputError(f"task box: expected (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}")

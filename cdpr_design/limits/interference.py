@@ -50,6 +50,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..rotation import as_rotation
+from ..section.trace import default_bounds
 
 __all__ = [
     "PairSet", "InterferenceSegment", "interference_sets", "interference_segments", "interference_strips",
@@ -261,8 +262,6 @@ def interference_segments(robot, z: float, rotation=None, bounds=None, sets=None
     if not np.isfinite(z):
         raise InputError(f"z must be finite, got {z}")
     if bounds is None:
-        from ..section.trace import default_bounds
-
         bounds = default_bounds(robot, rotation)
     sets = interference_sets(robot, rotation) if sets is None else sets
     ztol = HEIGHT_TOL * robot.length_scale
@@ -396,8 +395,6 @@ def interference_strips(robot, z: float, radius: float, rotation=None, bounds=No
         return []
     R = as_rotation(np.eye(3) if rotation is None else rotation)
     if bounds is None:
-        from ..section.trace import default_bounds
-
         bounds = default_bounds(robot, R)
     sets = interference_sets(robot, R) if sets is None else sets
     A, Rb = robot.base, robot.platform @ R.T

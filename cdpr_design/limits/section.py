@@ -26,6 +26,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..section.trace import default_bounds
+from ..workspace.records import SliceRecord, geometry, record
 from .collisions import collision_polyhedra, forbidden_polygons
 from .interference import check_radius, interference_segments, interference_sets, interference_strips
 from .lengths import annuli, length_limits, limited_area
@@ -109,8 +111,6 @@ class LimitedSection:
 
 def _geometry(section):
     """(shapely geometry, exact area, z, rotations (n, 3, 3)) of a Slice or a SliceRecord."""
-    from ..workspace.records import SliceRecord, geometry, record
-
     if isinstance(section, SliceRecord):
         return geometry(section), float(section.area), float(section.z), None
     rec = record(0, section)
@@ -156,8 +156,6 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
     if bounds is None:
         bounds = getattr(section, "bounds", None)
     if bounds is None:
-        from ..section.trace import default_bounds
-
         bounds = default_bounds(robot, Rs if len(Rs) > 1 else Rs[0])
     L = length_limits(robot, lengths)
     poly_area = float(geom.area)

@@ -27,6 +27,13 @@ import numpy as np
 
 from ..errors import InputError
 from ..rotation import as_rotation
+from ..section import trace_slice
+from ..section.minors import face_heights
+from ..section.trace import PRUNE_FROM_M
+from ..workspace import evaluate_workspace
+from ..workspace.quadrature import simpson
+from ..workspace.records import record
+from .collisions import collision_polyhedra
 from .interference import check_radius
 from .lengths import length_limits
 from .section import limit_section
@@ -71,9 +78,6 @@ class _Tracer:
         self.cache: dict[float, object] = {}
 
     def get(self, tasks):
-        from ..section import trace_slice
-        from ..workspace.records import record
-
         for _, z in tasks:
             z = float(z)
             if z not in self.cache:
@@ -113,15 +117,9 @@ def limited_volumes(robot, rotation=None, *, tol: float = 1e-3, radius: float = 
     -------
     LimitedVolumes
     """
-    from ..section.minors import face_heights
-    from ..section.trace import PRUNE_FROM_M
-    from ..workspace import evaluate_workspace
-    from ..workspace.quadrature import simpson
-
     t0 = time.perf_counter()
     R, r, L = volume_arguments(robot, rotation, tol, radius, lengths)
     ws = evaluate_workspace(robot, R, tol=tol, margin_samples=0) if workspace is None else workspace
-    from .collisions import collision_polyhedra
 
     applies = {"wcw": True, "interference_free": True, "collision_free": bool(collision_polyhedra(robot, R)),
                "length_limited": L is not None, "limited": True}

@@ -19,7 +19,12 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..design import log
+from ..design.best import best_design, pareto_mask
+from ..design.config import StudyConfig, same_study
 from ..errors import CdprError, InputError
+from ..orientations import describe
+from ..robot import Robot
 
 __all__ = ["ReportData", "DesignData", "load_report", "slice_areas", "slice_outlines", "best_so_far",
            "best_per_m", "spread_per_m", "reason_summary", "trial_health", "study_progress", "journal_states",
@@ -122,8 +127,6 @@ def slice_outlines(frame, orientation_id: int) -> list:
 
 def trial_rotations(config, row) -> np.ndarray:
     """The orientation set (n, 3, 3) a trial row was evaluated with."""
-    from ..design import log
-
     if not config.orientation_space.variable:
         return config.orientations
     prefix = config.param_prefix(int(row["m"]))
@@ -135,8 +138,6 @@ def pareto_front(config, trials):
     """Feasible complete trials of a multi-objective study with their objective values and
     ``on_front`` (non-dominated among them); None for a single objective."""
     import pandas as pd
-
-    from ..design.best import pareto_mask
 
     if len(config.directions) == 1:
         return None
@@ -151,9 +152,6 @@ def pareto_front(config, trials):
 
 def _design(folder: Path, row, label: str, rotations=None) -> DesignData:
     import pandas as pd
-
-    from ..design import log
-    from ..robot import Robot
 
     row = row.to_dict()
     robot = Robot.from_dict(tomllib.loads(row["robot_toml"]), label) if row["robot_toml"] else None
@@ -232,8 +230,6 @@ def spread_per_m(runs):
 
 def _complete_trials(folder: Path):
     """A results folder's trial log and its complete trials (InputError when it has none)."""
-    from ..design import log
-
     logged = log.read_trials(folder)
     trials = logged[logged["state"] == "COMPLETE"].reset_index(drop=True)
     if trials.empty:
@@ -454,10 +450,6 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
     without ``study.toml`` or without any complete trial, for a seeds folder of another
     study, and for a storage that cannot be read or lacks the study.
     """
-    from ..design.best import best_design
-    from ..design.config import StudyConfig, same_study
-    from ..orientations import describe
-
     folder = Path(results)
     if not folder.is_dir():
         raise InputError(f"{folder}: no such results folder")

@@ -9,12 +9,17 @@ from pathlib import Path
 
 import numpy as np
 
+from .._files import atomic_path
+from ..design.config import MAXIMISED_OBJECTIVES
+from ..section.draw import curve_polylines
+
 __all__ = ["plot_slice", "draw_slice", "draw_wfw", "plot_workspace", "draw_workspace", "png_bytes", "draw_robot", "robots_figure",
            "workspaces_figure", "slice_figure", "history_figure", "importance_figure", "per_m_figure",
-           "comparison_figure", "trials_figure"]
+           "comparison_figure", "trials_figure", "plane_axes", "pyplot", "save_figure"]
 
 
-def _plt():
+def pyplot():
+    """matplotlib's pyplot, on the non-interactive Agg backend (imported on first use)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -37,8 +42,6 @@ def draw_slice(ax, slice_, title: str | None = None) -> None:
     """Draw Fig. 2 on ``ax``: every curve (thin), intersections (dots), boundary (thick), inside shaded."""
     from matplotlib.patches import PathPatch
     from matplotlib.path import Path as MplPath
-
-    from ..section.draw import curve_polylines
 
     colours = {"line": "#4c72b0", "conic": "#55a868", "cubic": "#c44e52"}
     seen = set()
@@ -68,17 +71,15 @@ def draw_slice(ax, slice_, title: str | None = None) -> None:
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
 
 
-def _save(fig, path) -> None:
+def save_figure(fig, path) -> None:
     """Save and close ``fig`` at ``path`` (format by suffix), atomically."""
-    from .._files import atomic_path
-
     try:
         fig.tight_layout()
         path = Path(path)
         with atomic_path(path) as tmp:
             fig.savefig(tmp, format=path.suffix.lstrip(".") or "png")
     finally:
-        _plt().close(fig)
+        pyplot().close(fig)
 
 
 def draw_wfw(ax, wfw) -> None:
@@ -98,12 +99,12 @@ def draw_wfw(ax, wfw) -> None:
 def plot_slice(slice_, path, title: str | None = None, wfw=None) -> None:
     """Write the Fig. 2 drawing of a slice to ``path`` (PNG/SVG/PDF by suffix), atomically;
     with ``wfw`` (a WFW cross-section at the same height), its boundary drawn over it."""
-    fig, ax = _plt().subplots(figsize=(9, 6), dpi=130)
+    fig, ax = pyplot().subplots(figsize=(9, 6), dpi=130)
     draw_slice(ax, slice_, title)
     if wfw is not None:
         draw_wfw(ax, wfw)
         ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
-    _save(fig, path)
+    save_figure(fig, path)
 
 
 def draw_workspace(fig, ws, title: str | None = None, max_slices: int = 40) -> None:
@@ -145,9 +146,9 @@ def draw_workspace(fig, ws, title: str | None = None, max_slices: int = 40) -> N
 
 def plot_workspace(ws, path, title: str | None = None) -> None:
     """Write the workspace figure to ``path`` (PNG/SVG/PDF by suffix), atomically."""
-    fig = _plt().figure(figsize=(11, 5), dpi=120)
+    fig = pyplot().figure(figsize=(11, 5), dpi=120)
     draw_workspace(fig, ws, title)
-    _save(fig, path)
+    save_figure(fig, path)
 
 
 # -- report figures -------------------------------------------------------------------
@@ -164,7 +165,7 @@ def png_bytes(fig, dpi: int = 100) -> bytes:
         fig.savefig(buf, format="png", dpi=dpi)
         return buf.getvalue()
     finally:
-        _plt().close(fig)
+        pyplot().close(fig)
 
 
 def _box_edges(box: np.ndarray) -> list:
@@ -208,7 +209,7 @@ def draw_robot(ax, robot, frame_box, position, rotation=None, title: str = "") -
 def robots_figure(designs, frame_box, rotation=None):
     """One 3-D panel per design: frame, anchors, cables, platform at its workspace centre
     (at ``rotation``, default the first orientation of each design's set)."""
-    plt = _plt()
+    plt = pyplot()
     fig = plt.figure(figsize=(5.2 * len(designs), 5.0))
     for k, d in enumerate(designs):
         ax = fig.add_subplot(1, len(designs), k + 1, projection="3d")
@@ -233,7 +234,7 @@ def _stacked(ax, outlines, colour, max_slices: int = 40) -> None:
 
 def workspaces_figure(designs, frame_box, orientation_labels):
     """Stacked cross-section outlines in 3-D per design, and the area profiles A(z) of all of them."""
-    plt = _plt()
+    plt = pyplot()
     n = len(designs)
     fig = plt.figure(figsize=(4.6 * n + 5.0, 4.8))
     frame_box = np.asarray(frame_box, dtype=float)
@@ -270,14 +271,14 @@ def workspaces_figure(designs, frame_box, orientation_labels):
 
 def slice_figure(slice_, title: str):
     """The seed paper's Fig. 2 arrangement of one slice."""
-    fig, ax = _plt().subplots(figsize=(8.5, 5.5))
+    fig, ax = pyplot().subplots(figsize=(8.5, 5.5))
     draw_slice(ax, slice_, title)
     return fig
 
 
 def history_figure(history):
     """Every trial's volume and the best so far against the trial number and against time."""
-    fig, axes = _plt().subplots(1, 2, figsize=(11, 4))
+    fig, axes = pyplot().subplots(1, 2, figsize=(11, 4))
     for ax, x, xlabel in ((axes[0], "trial_id", "trial number"), (axes[1], "minutes", "time since the study started [min]")):
         ok, bad = history[history["feasible"]], history[~history["feasible"]]
         ax.plot(ok[x], ok["score"], ".", color="#4c72b0", ms=5, alpha=0.6, label="feasible trial")
@@ -296,7 +297,7 @@ def importance_figure(importances: dict, method: str = "PED-ANOVA"):
     """Horizontal bars of parameter importances, one panel per cable count (``method`` labels the axis)."""
     n = len(importances)
     rows = max(len(v) for v in importances.values())
-    fig, axes = _plt().subplots(1, n, figsize=(5.5 * n, 0.28 * rows + 1.4), squeeze=False)
+    fig, axes = pyplot().subplots(1, n, figsize=(5.5 * n, 0.28 * rows + 1.4), squeeze=False)
     for ax, (m, imp) in zip(axes[0], importances.items()):
         names = list(imp)[::-1]
         ax.barh(names, [imp[k] for k in names], color="#4c72b0")
@@ -311,7 +312,7 @@ def per_m_figure(per_m, trials, spread=None, runs=()):
     """Best volume per cable count (bars) over every feasible trial's volume (dots).
     With ``spread`` (:func:`.data.spread_per_m` over the folders ``runs``): the bars are
     the median of the runs' best, the error bars their range, a marker each run's best."""
-    fig, ax = _plt().subplots(figsize=(6, 4))
+    fig, ax = pyplot().subplots(figsize=(6, 4))
     if spread is None:
         ax.bar(per_m["m"], per_m["best_volume"], color="#4c72b0", alpha=0.7, label="best volume")
     else:
@@ -336,7 +337,7 @@ def per_m_figure(per_m, trials, spread=None, runs=()):
 def comparison_figure(designs, orientation_labels, frame_z, task_box: bool):
     """Baselines against the best: volume per orientation, z-range, closure margin, task-box scale."""
     panels = 4 if task_box else 3
-    fig, axes = _plt().subplots(1, panels, figsize=(3.9 * panels, 3.8))
+    fig, axes = pyplot().subplots(1, panels, figsize=(3.9 * panels, 3.8))
     labels = [d.label for d in designs]
     x = np.arange(len(designs))
     colours = [_COLOURS[k % len(_COLOURS)] for k in range(len(designs))]
@@ -388,10 +389,8 @@ _OBJECTIVE_LABELS = {"frame_volume": "frame volume [m³] (minimised)", "cables":
 def front_figure(front):
     """Volume against each second objective: every feasible trial, the Pareto front
     (a step line through the non-dominated trials) and the baselines."""
-    from ..design.config import MAXIMISED_OBJECTIVES
-
     seconds = [c for c in front.columns if c not in ("trial_id", "volume", "baseline", "on_front")]
-    fig, axes = _plt().subplots(1, len(seconds), figsize=(6.4 * len(seconds), 4.4), squeeze=False)
+    fig, axes = pyplot().subplots(1, len(seconds), figsize=(6.4 * len(seconds), 4.4), squeeze=False)
     on = front[front["on_front"]]
     base = front[front["baseline"].notna()]
     for ax, col in zip(axes[0], seconds):
@@ -413,7 +412,7 @@ def front_figure(front):
 
 def trials_figure(trials):
     """Every feasible trial: volume against mean closure margin, and against z-extent."""
-    fig, axes = _plt().subplots(1, 2, figsize=(10, 3.8))
+    fig, axes = pyplot().subplots(1, 2, figsize=(10, 3.8))
     ok = trials[trials["feasible"]]
     base = ok[ok["baseline"].notna()]
     for ax, col, xlabel in ((axes[0], "mean_margin", "mean closure margin"),

@@ -14,7 +14,15 @@ from pathlib import Path
 
 import numpy as np
 
+from .._files import write_text_atomic
+from ..errors import InputError
+from ..limits.section import limit_section
+from ..section import trace_slice
+from ..section.trace import PRUNE_FROM_M
+from . import figures
+from . import pdf as pdf_mod
 from .data import ReportData, load_report
+from .limits_figure import draw_limited_section
 
 __all__ = ["render", "write_report"]
 
@@ -190,7 +198,7 @@ _IMPORTANCE_TEXT = {
 }
 
 
-def _importances(d: ReportData, figures) -> str:
+def _importances(d: ReportData) -> str:
     out = ""
     if d.importances:
         method = d.importance_method or "PED-ANOVA"
@@ -207,11 +215,8 @@ def _importances(d: ReportData, figures) -> str:
     return out
 
 
-def _fig2(d: ReportData, figures) -> str:
+def _fig2(d: ReportData) -> str:
     """The Fig. 2 arrangement of the best design at mid-height (one exact cross-section, traced now)."""
-    from ..section import trace_slice
-    from ..section.trace import PRUNE_FROM_M
-
     x = d.best
     if x is None or x.robot is None or x.row["z_min"] is None or not np.isfinite(x.row["z_min"]):
         return '<p class="note">No feasible best design: no cross-section to draw.</p>'
@@ -225,7 +230,7 @@ def _fig2(d: ReportData, figures) -> str:
                 "cross-section (shaded).")
 
 
-def _front(d: ReportData, figures) -> str:
+def _front(d: ReportData) -> str:
     """The Pareto front of a multi-objective study: figure and table."""
     f = d.front
     if f is None:
@@ -249,7 +254,7 @@ _LIMITED = (("interference_free_volume", "interference-free"), ("collision_free_
             ("wfw_volume", "wrench-feasible (WFW)"), ("limited_wfw_volume", "WFW within the limits"))
 
 
-def _limits(d: ReportData, figures) -> str:
+def _limits(d: ReportData) -> str:
     """The limited volumes of each design (what each limit costs) and the best design's
     cross-section at mid-height cut by the limits (issue 14)."""
     c = d.config
@@ -276,15 +281,10 @@ def _limits(d: ReportData, figures) -> str:
            + _table(head, rows))
     x = d.best
     if x is not None and x.robot is not None and x.row["z_min"] is not None and np.isfinite(x.row["z_min"]):
-        from ..limits.section import limit_section
-        from ..section import trace_slice
-        from ..section.trace import PRUNE_FROM_M
-        from .limits_figure import draw_limited_section
-
         z = (x.row["z_min"] + x.row["z_max"]) / 2
         sl = trace_slice(x.robot, z, x.rotations[0], prune=x.robot.m >= PRUNE_FROM_M)
         ls = limit_section(x.robot, sl, radius=c.cable_radius, lengths=c.lengths, home=c.home)
-        fig, ax = figures._plt().subplots(figsize=(6.4, 5.6))
+        fig, ax = figures.pyplot().subplots(figsize=(6.4, 5.6))
         draw_limited_section(ax, sl, ls, title=f"best design at z = {z:.4g} m: interference-free area "
                                                f"{ls.interference_free_area:.6g} of {sl.area:.6g} m²")
         out += _img(figures.png_bytes(fig), "cross-section cut by the limits",
@@ -308,7 +308,7 @@ def _reasons(d: ReportData) -> str:
             + _table(["reason", "trials", "example"], [[k, c, e] for k, c, e in r.itertuples(index=False)], left=3))
 
 
-def _per_m(d: ReportData, figures) -> str:
+def _per_m(d: ReportData) -> str:
     if d.per_m is None:
         return ""
     rows = [[m, t, f, _num(v, ".6g"), "–" if b is None or b != b else int(b)]
@@ -330,8 +330,6 @@ def _per_m(d: ReportData, figures) -> str:
 
 def render(d: ReportData) -> str:
     """The report of ``d`` as one HTML document (every figure embedded as a data: URI)."""
-    from . import figures
-
     c = d.config
     frame_box = next(iter(c.designs.values())).frame
     labels = [_rpy_text(r) for r in d.orientations_rpy]
@@ -352,7 +350,7 @@ def render(d: ReportData) -> str:
                   _img(figures.png_bytes(figures.workspaces_figure(designs, frame_box, labels)), "workspaces",
                        "Logged cross-section outlines stacked in 3-D (holes in red) and the area profile A(z) "
                        "computed from the logged loops."),
-                  _fig2(d, figures),
+                  _fig2(d),
                   "<h3>Volume per orientation</h3>", _orientation_volumes(d),
                   "<h2>Baseline against best</h2>",
                   _img(figures.png_bytes(figures.comparison_figure(designs, labels, frame_box[:, 2],
@@ -366,7 +364,7 @@ def render(d: ReportData) -> str:
     parts += ["<h2>Optimisation history</h2>",
               _img(figures.png_bytes(figures.history_figure(d.history)), "optimisation history",
                    "Each complete trial's volume and the best so far, against the trial number and the time."),
-              _front(d, figures), _limits(d, figures), _importances(d, figures), _per_m(d, figures),
+              _front(d), _limits(d), _importances(d), _per_m(d),
               "<h2>Infeasible trials</h2>",
               _reasons(d)]
     body = "\n".join(p for p in parts if p)
@@ -389,10 +387,6 @@ def write_report(results, out=None, pdf: bool = False, storage: str | None = Non
     ``.pdf`` file instead).  Every file is written atomically; nothing is written when
     reading, rendering or printing fails.
     """
-    from .._files import write_text_atomic
-    from ..errors import InputError
-    from . import pdf as pdf_mod
-
     folder = Path(results)
     target = Path(out) if out else folder / "report.html"
     allowed = {".html", ".pdf"} if pdf else {".html"}

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .figures import _plt, _save, plane_axes
+from .figures import draw_wfw, plane_axes, pyplot, save_figure
 
 __all__ = ["draw_limited_section", "plot_limited_section"]
 
@@ -69,11 +69,9 @@ def draw_limited_section(ax, slice_, limited, title: str | None = None) -> None:
 def plot_limited_section(slice_, limited, path, title: str | None = None, wfw=None) -> None:
     """Write :func:`draw_limited_section` to ``path`` (PNG/SVG/PDF by suffix), atomically;
     with ``wfw`` (a WFW cross-section at the same height), its boundary drawn over it."""
-    fig, ax = _plt().subplots(figsize=(9, 6), dpi=130)
+    fig, ax = pyplot().subplots(figsize=(9, 6), dpi=130)
     draw_limited_section(ax, slice_, limited, title)
     if wfw is not None:
-        from .figures import draw_wfw
-
         draw_wfw(ax, wfw)
         ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
-    _save(fig, path)
+    save_figure(fig, path)

@@ -25,14 +25,14 @@ import numpy as np
 from . import poly
 from . import kernels
 
-__all__ = ["sign_closure", "PointTest"]
+__all__ = ["sign_closure", "PointTest", "hyperplanes"]
 
 #: Entries of the (points, hyperplanes, columns) sign array per chunk (int8: 8 MB).
 _ENTRIES = 2**23
 
 
 @lru_cache(maxsize=None)
-def _hyperplanes(m: int) -> tuple[np.ndarray, np.ndarray]:
+def hyperplanes(m: int) -> tuple[np.ndarray, np.ndarray]:
     """For each 5-set T and each j not in T: the index of T ∪ j among the sorted 6-sets
     (lexicographic, as ``itertools.combinations``) and the sign of det[W_T, w_j] / f_{T ∪ j}."""
     index = {S: k for k, S in enumerate(combinations(range(m), 6))}
@@ -49,8 +49,8 @@ def _hyperplanes(m: int) -> tuple[np.ndarray, np.ndarray]:
 
 @lru_cache(maxsize=None)
 def _members(m: int) -> np.ndarray:
-    """For each 6-set s, the 6 (hyperplane, slot) pairs of ``_hyperplanes(m)[0]`` equal to s: (C(m, 6), 6, 2)."""
-    idx = _hyperplanes(m)[0]
+    """For each 6-set s, the 6 (hyperplane, slot) pairs of ``hyperplanes(m)[0]`` equal to s: (C(m, 6), 6, 2)."""
+    idx = hyperplanes(m)[0]
     t, k = np.nonzero(idx >= 0)
     order = np.argsort(idx[t, k], kind="stable")
     out = np.column_stack([t[order], k[order]]).reshape(-1, 6, 2).astype(np.int64)
@@ -71,7 +71,7 @@ class PointTest:
         self.sign = np.ascontiguousarray(np.sign(sign), dtype=np.int8)
         self.m = m
         self.compiled = kernels.COMPILED if compiled is None else compiled
-        self.idx, perm = _hyperplanes(m)
+        self.idx, perm = hyperplanes(m)
         self.perm = perm.astype(np.int8)
         if self.compiled:  # the kernels' layout: one row per monomial, signs as floats, signed 6-set codes
             self.terms = kernels.terms(self.C)
@@ -121,7 +121,7 @@ def sign_closure(signs: np.ndarray, m: int) -> np.ndarray:
     inside : ndarray of bool, shape (n,)
     """
     s = np.asarray(signs, dtype=np.int8)
-    idx, perm = _hyperplanes(m)
+    idx, perm = hyperplanes(m)
     perm = perm.astype(np.int8)
     out = np.zeros(len(s), dtype=bool)
     chunk = max(1, _ENTRIES // idx.size)

@@ -38,7 +38,7 @@ import numpy as np
 import shapely
 
 from . import kernels, poly
-from .classify import _hyperplanes
+from .classify import hyperplanes
 
 __all__ = ["certified_radius", "disagreements", "NEAR", "FINEST"]
 
@@ -78,7 +78,7 @@ def certified_radius(test, pts, reach: float, extent: float) -> tuple[np.ndarray
     inside = np.ones(len(pts), dtype=bool)
     out_r = np.zeros(len(pts))
     in_r = np.full(len(pts), float(reach))
-    idx, perm = _hyperplanes(test.m)
+    idx, perm = hyperplanes(test.m)
     perm = perm.astype(np.int8)
     for a in range(0, len(pts), _CHUNK):
         p = pts[a:a + _CHUNK]

@@ -23,7 +23,7 @@ import numpy as np
 
 from . import kernels, poly
 
-__all__ = ["intersect_pairs", "merge_points"]
+__all__ = ["intersect_pairs", "merge_points", "newton_polish"]
 
 #: Resultant roots with |imag| below this (in [-1, 1] units) are tried (the 2-D polish
 #: and its residual decide): a tangency, or two crossings at nearly one u on different
@@ -165,7 +165,7 @@ def _resultant_roots(Cs, d1, d2, pi, pj, urange):
     return np.concatenate(out_p), np.concatenate(out_u)
 
 
-def _polish(F, G, pts, iters: int = 10):
+def newton_polish(F, G, pts, iters: int = 10):
     """Newton on (f_n, g_n) = 0 from pts (N, 2) for stacks F, G (N, 4, 4) (compiled:
     :func:`.kernels.polish`)."""
     Fu, Fv, Gu, Gv = poly.d_du(F), poly.d_dv(F), poly.d_du(G), poly.d_dv(G)
@@ -261,7 +261,7 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
     gv = poly.evaluate_rows(poly.d_dv(other), pts[:, 0], pts[:, 1])
     near = g <= 1e-3 * (np.hypot(gu, gv) + 1e-12) + 1e-9
     pp, pts = pp[near], pts[near]
-    pts, res = _polish(F[near], G[near], pts)
+    pts, res = newton_polish(F[near], G[near], pts)
     ok = res < RESIDUAL_TOL
     pad = 1e-9
     ok &= (pts[:, 0] >= urange[0] - pad) & (pts[:, 0] <= urange[1] + pad)

@@ -91,7 +91,7 @@ BATCH = 64
 @njit(cache=True, nogil=True)
 def closure_points(T, sign, code, pts):
     """Inside every orientation's WCW: T (n_o, 10, n_s) from :func:`terms`, sign (n_o, n_s)
-    float (0: zero curve), code (n_t, m - 5) int32 from ``classify._hyperplanes`` (the
+    float (0: zero curve), code (n_t, m - 5) int32 from ``classify.hyperplanes`` (the
     6-set index s where the permutation sign is +1, n_s + s where it is -1), pts (n, 2).
 
     Per point and orientation, every sign is evaluated (one vectorised loop).  BATCH
@@ -236,7 +236,7 @@ def _inside_radius(c, sign, hessian, idx, perm, u, v, val, sg, r, least, roundin
 def certified_radius(T, sign, hessian, idx, perm, pts, reach, rounding):
     """:func:`.cover.certified_radius` compiled: T (n_o, 10, n_s) from :func:`terms`, sign
     (n_o, n_s) float, hessian (n_o, n_s) bounds, idx and perm (n_t, m - 5) from
-    ``classify._hyperplanes``, pts (n, 2).  Returns (inside (n,), radius (n,)), the numpy
+    ``classify.hyperplanes``, pts (n, 2).  Returns (inside (n,), radius (n,)), the numpy
     path's rules.  Every orientation's answer first; then only the radii the answer needs
     (outside: those of the orientations that exclude the point, until one reaches
     ``reach``), each curve's computed when a hyperplane asks for it."""
@@ -317,7 +317,7 @@ def closure_lines(T, sign, idx, perm, code, members, pts, first, owner_o, owner_
     pts (n, 2) are the middles in line order; ``first[p]`` starts a line; ``owner_o[p]``,
     ``owner_s[p]`` name the curve (orientation, 6-set index; -1: a bound of the box) whose
     root lies between middles p - 1 and p.  ``idx`` / ``perm`` (n_t, m - 5) are
-    ``classify._hyperplanes``; ``members[s]`` holds the 6 (hyperplane, slot) pairs of
+    ``classify.hyperplanes``; ``members[s]`` holds the 6 (hyperplane, slot) pairs of
     ``idx`` that refer to set s.
     """
     n_o, _, n_s = T.shape
@@ -800,7 +800,7 @@ def _horner(C, u, v):
 
 @njit(cache=True, nogil=True)
 def polish(F, Fu, Fv, G, Gu, Gv, pts, iters):
-    """:func:`.intersect._polish`, point by point (the same operations): Newton on
+    """:func:`.intersect.newton_polish`, point by point (the same operations): Newton on
     (f_n, g_n) = 0 from pts (N, 2), given the stacks and their u- and v-derivatives
     (N, 4, 4); returns the polished points and max(|f|, |g|) there."""
     out = pts.copy()

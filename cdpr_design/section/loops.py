@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import poly
+from .intersect import newton_polish
 
 log = logging.getLogger(__name__)
 
@@ -397,8 +398,6 @@ def polish_vertices(loops: list, comps) -> None:
     the vertex gives their intersection; both ends move there (in place).  The area is
     unchanged to second order: arcs end on slab boundaries.
     """
-    from .intersect import _polish
-
     ends, F, G, through, H = [], [], [], [], []
     for lp in loops:
         n = len(lp.traces)
@@ -418,7 +417,7 @@ def polish_vertices(loops: list, comps) -> None:
     if not ends:
         return
     start = np.array([t.points[-1] for t, _ in ends])
-    pts, res = _polish(np.array(F), np.array(G), start, iters=12)
+    pts, res = newton_polish(np.array(F), np.array(G), start, iters=12)
     moved = np.hypot(*(pts - start).T)
     ok = np.isfinite(moved) & (moved <= POLISH_REACH) & (res < 1e-13)
     for (t, nxt), p, good in zip(ends, pts, ok):

@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import InputError, TracerError
-from ..rotation import as_rotation, matrix_to_rpy
+from ..rotation import as_rotation_stack, matrix_to_rpy
 from . import poly
 from .classify import PointTest
 from .arrangement import Box, boundary_runs, special_points, sweep
@@ -165,20 +165,12 @@ def default_bounds(robot, rotation=None) -> tuple:
     of their boxes (xmin >= xmax or ymin >= ymax when they do not overlap: the
     orientation-set workspace is empty).
     """
-    Rs = _rotations(rotation)
+    Rs = as_rotation_stack(rotation)
     a = np.stack([robot.base - poly.matvec(robot.platform, R) for R in Rs])
     lo, hi = a[..., :2].min(axis=1), a[..., :2].max(axis=1)  # (n, 2)
     pad = BOUNDS_MARGIN * np.maximum(np.max(hi - lo, axis=1), robot.length_scale)
     lo, hi = (lo - pad[:, None]).max(axis=0), (hi + pad[:, None]).min(axis=0)
     return (float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1]))
-
-
-def _rotations(rotation) -> np.ndarray:
-    """One rotation (3, 3) or a stack (n, 3, 3), validated: (n, 3, 3)."""
-    R = np.asarray(np.eye(3) if rotation is None else rotation, dtype=float)
-    if R.ndim == 3 and len(R):
-        return np.stack([as_rotation(r) for r in R])
-    return as_rotation(R)[None]
 
 
 def _vertical_score(C: np.ndarray, degrees: np.ndarray) -> float:
@@ -241,7 +233,7 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     Slice
     """
     t0 = time.perf_counter()
-    Rs = _rotations(rotation)
+    Rs = as_rotation_stack(rotation)
     if not np.isfinite(z):
         raise InputError(f"z must be finite, got {z}")
     if bounds is None:

@@ -53,10 +53,11 @@ import numpy as np
 from ..errors import InputError
 from ..rotation import as_rotation
 from ..wrench import as_positions, wrench_matrix
+from . import kernels
 from .wrench_set import WrenchSet, tension_limits
 
 __all__ = ["capacity_margin", "wrench_feasible", "zonotope_margin", "Feasibility", "feasibility",
-           "DEFAULT_TOL", "DEFAULT_RANK_TOL"]
+           "DEFAULT_TOL", "DEFAULT_RANK_TOL", "margin_inputs"]
 
 #: Relative decision tolerance: feasible iff margin > DEFAULT_TOL * max(t_max).
 DEFAULT_TOL = 1e-9
@@ -112,7 +113,6 @@ def zonotope_margin(W, t_min, t_max, centre, half, rank_tol: float = DEFAULT_RAN
     subset = np.full(n, -1, dtype=np.intp)
     if m < 5 or n == 0:
         return margin, subset
-    from . import kernels
 
     if kernels.COMPILED if compiled is None else compiled:
         kernels.margins(np.ascontiguousarray(W), five, mid, spread, np.ascontiguousarray(q), h, float(rank_tol),
@@ -152,7 +152,11 @@ class Feasibility(NamedTuple):
     threshold: float  # [N]: feasible iff margin > threshold
 
 
-def _setup(robot, wrench_set, tension, mass, gravity, moment_scale):
+def margin_inputs(robot, wrench_set, tension, mass, gravity, moment_scale):
+    """What the capacity margin of ``robot`` needs from its arguments (see :func:`feasibility`),
+    validated: tension limits ``t_min``, ``t_max`` (m,) [N], the centre and half-widths (6,)
+    of the required wrench box with its moments divided by the moment scale, and that scale
+    ``L`` [m] (default: the platform's)."""
     ws = wrench_set if wrench_set is not None else WrenchSet()
     if not isinstance(ws, WrenchSet):
         raise InputError(f"wrench_set must be a WrenchSet, got {type(ws).__name__}")
@@ -188,7 +192,7 @@ def feasibility(robot, positions, rotation=None, wrench_set: WrenchSet | None = 
     """
     p = as_positions(positions)
     R = as_rotation(rotation)
-    t_min, t_max, centre, half, L = _setup(robot, wrench_set, tension, mass, gravity, moment_scale)
+    t_min, t_max, centre, half, L = margin_inputs(robot, wrench_set, tension, mass, gravity, moment_scale)
     W = wrench_matrix(robot, p, R, moment_scale=L)
     margin, best = zonotope_margin(W, t_min, t_max, centre, half, rank_tol)
     threshold = tol * float(max(t_max.max(), 1e-300))

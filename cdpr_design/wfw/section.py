@@ -39,9 +39,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
-from ..section.trace import _rotations
+from ..rotation import as_rotation_stack
+from ..section import trace_slice
+from ..section.trace import default_bounds
+from ..workspace.quadrature import simpson
+from ..workspace.records import geometry, record
 from ..wrench import wrench_matrix
-from .capacity import DEFAULT_RANK_TOL, DEFAULT_TOL, _setup, zonotope_margin
+from .capacity import DEFAULT_RANK_TOL, DEFAULT_TOL, margin_inputs, zonotope_margin
 from .wrench_set import WrenchSet
 
 __all__ = ["WfwSlice", "trace_wfw_slice", "seed_contains_wfw", "DEFAULT_AREA_TOL"]
@@ -335,10 +339,6 @@ def _region(robot, z, Rs, bounds, wcw, seed):
     """(WCW slice or None, seed region (shapely), bounds) for one rotation or a set (n, 3, 3)."""
     import shapely
 
-    from ..section import trace_slice
-    from ..section.trace import default_bounds
-    from ..workspace.records import geometry, record
-
     R = Rs[0] if len(Rs) == 1 else Rs
     if seed == "wcw":
         sl = wcw if wcw is not None else trace_slice(robot, z, R, bounds=bounds, prune=len(Rs) > 1)
@@ -439,8 +439,6 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
     -------
     WfwSlice
     """
-    from ..workspace.quadrature import simpson
-
     t0 = time.perf_counter()
     if not np.isfinite(z):
         raise InputError(f"z must be finite, got {z}")
@@ -448,10 +446,10 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
         raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
     if int(samples) != samples or samples < 3:
         raise InputError(f"samples must be an integer >= 3, got {samples}")
-    Rs = _rotations(rotation)
+    Rs = as_rotation_stack(rotation)
     R = Rs[0] if len(Rs) == 1 else Rs
     ws = wrench_set if wrench_set is not None else WrenchSet()
-    t_min, t_max, centre, half, L = _setup(robot, ws, tension, mass, gravity, moment_scale)
+    t_min, t_max, centre, half, L = margin_inputs(robot, ws, tension, mass, gravity, moment_scale)
     threshold = margin_tol * float(max(t_max.max(), 1e-300))
     seed = "wcw" if seed_contains_wfw(robot, ws, mass=mass, gravity=gravity) else "bounds"
     sl, region, bnds = _region(robot, float(z), Rs, bounds, wcw, seed)

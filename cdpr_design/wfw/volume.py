@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
-from ..section.trace import _rotations
+from ..rotation import as_rotation_stack
 from ..section import trace_slice
 from ..section.minors import face_heights
 from ..workspace.events import checked_z_range, ranges as z_ranges
@@ -108,7 +108,7 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     t0 = time.perf_counter()
     if not (np.isfinite(tol) and 0 < tol < 1):
         raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
-    Rs = _rotations(rotation)
+    Rs = as_rotation_stack(rotation)
     R = Rs[0] if len(Rs) == 1 else Rs
     ws = wrench_set if wrench_set is not None else WrenchSet()
     seed = "wcw" if seed_contains_wfw(robot, ws, mass=slice_options.get("mass"), gravity=slice_options.get("gravity")) else "bounds"

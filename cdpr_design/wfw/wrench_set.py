@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._files import read_toml
 from ..errors import InputError, WrenchSetFileError
 from ..robot import GRAVITY
 
@@ -140,8 +141,6 @@ class WrenchSet:
     @classmethod
     def from_toml(cls, path) -> "WrenchSet":
         """Read a wrench-set TOML file; raises :class:`WrenchSetFileError` naming the file and the key."""
-        from .._files import read_toml
-
         return cls.from_dict(read_toml(path, WrenchSetFileError, "wrench-set file"), origin=str(Path(path)))
 
     def scaled(self, factor: float) -> "WrenchSet":

@@ -21,6 +21,9 @@ import numpy as np
 
 from ..errors import InputError
 from ..rotation import rpy
+from ..section import trace_slice
+from .descriptors import golden_minimum, rect_scale
+from .records import geometry, record
 
 __all__ = ["tilt_capability", "box_scale"]
 
@@ -42,10 +45,6 @@ def box_scale(robot, box, rotation, *, stop_below: float = 1.0) -> float:
     ``box`` is (xmin, xmax, ymin, ymax, zmin, zmax) [m].  Returns as soon as a sampled
     height gives at most ``stop_below`` (that value, an upper bound of the scale).
     """
-    from ..section import trace_slice
-    from .descriptors import golden_minimum, rect_scale
-    from .records import geometry, record
-
     box = np.asarray(box, dtype=float)
     c, h = (box[0::2] + box[1::2]) / 2, np.maximum((box[1::2] - box[0::2]) / 2, 1e-12)
     R = np.asarray(rotation, dtype=float)

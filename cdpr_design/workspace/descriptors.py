@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..closure import closure_margin
 from .events import loop_type
 from .records import geometry
 
@@ -53,8 +54,6 @@ def topology(records, ranges) -> tuple[int, int]:
 def mean_margin(robot, Rs, set_records, samples: int, seed: int) -> float | None:
     """Mean over positions sampled uniformly in the set workspace of min_j margin_j."""
     import shapely
-
-    from ..closure import closure_margin
 
     recs = [r for r in set_records if r.area > 0]
     if not recs:

@@ -37,7 +37,12 @@ from pathlib import Path
 
 import numpy as np
 
+from .._files import atomic_path
 from ..errors import InputError, TracerError
+from ..orientations import orientation_set
+from ..section import trace_slice
+from ..section.trace import PRUNE_FROM_M
+from .records import geometry, record
 
 __all__ = ["SurfaceMesh", "surface_mesh", "write_mesh", "mesh_volume", "MESH_SUFFIXES"]
 
@@ -155,8 +160,6 @@ def _level(rec, eps: float) -> _Level:
     clockwise, each ring cleaned by :func:`_clean`."""
     import shapely
     from shapely.geometry.polygon import orient
-
-    from .records import geometry
 
     faces = []
     for poly in getattr(geometry(rec), "geoms", [geometry(rec)]):
@@ -436,11 +439,6 @@ def _refine(levels: list, robot, workspace, tol: float, eps: float) -> list:
     traced mid-height section kept, until its error is below half of ``tol`` times the
     volume per unit height, or below 1 % of ``tol`` times the volume outright (the thin
     slabs around changes of topology), or :data:`MAX_REFINE` sections were added."""
-    from ..orientations import orientation_set
-    from ..section.trace import PRUNE_FROM_M
-    from ..section import trace_slice
-    from .records import record
-
     Rs = orientation_set(workspace.orientations)
     j = -1 if len(Rs) > 1 else 0
     R = Rs if len(Rs) > 1 else Rs[0]
@@ -545,8 +543,6 @@ def write_mesh(mesh: SurfaceMesh, path) -> None:
     Raises :class:`~cdpr_design.errors.InputError` for another suffix or an empty mesh.
     """
     import trimesh
-
-    from .._files import atomic_path
 
     path = Path(path)
     suffix = path.suffix.lower()

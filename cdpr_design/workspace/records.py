@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._files import atomic_path
 from ..errors import InputError
 from ..orientations import describe
 
@@ -168,8 +169,6 @@ class Workspace:
         """Write the slices frame with the summary in the file's metadata, atomically."""
         import pyarrow as pa
         import pyarrow.parquet as pq
-
-        from .._files import atomic_path
 
         table = pa.Table.from_pandas(self.slices_frame(), preserve_index=False)
         meta = dict(table.schema.metadata or {})
