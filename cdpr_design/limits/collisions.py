@@ -32,7 +32,7 @@ import numpy as np
 
 from ..rotation import as_rotation
 from ..section.trace import default_bounds
-from .interference import _box, _clip_polygon
+from .clipping import bounds_corners, clip_polygon
 
 __all__ = ["Body", "Polyhedron", "platform_body", "frame_bodies", "cutting_ends", "collision_polyhedra",
            "forbidden_polygons", "collides", "SURFACE_TOL"]
@@ -179,13 +179,13 @@ def forbidden_polygons(robot, z: float, rotation=None, bounds=None, polyhedra=No
     polyhedra = collision_polyhedra(robot, rotation) if polyhedra is None else polyhedra
     out = []
     for ph in polyhedra:
-        poly = _box(bounds)
+        poly = bounds_corners(bounds)
         for a, b in zip(ph.H[:, :2], ph.h - ph.H[:, 2] * float(z)):
             if not np.any(a):
                 if b <= 0:
                     poly = np.zeros((0, 2))
                 continue
-            poly = _clip_polygon(poly, a, float(b))
+            poly = clip_polygon(poly, a, float(b))
             if len(poly) < 3:
                 break
         if len(poly) >= 3 and abs(_area(poly)) > 0:

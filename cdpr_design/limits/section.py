@@ -29,9 +29,10 @@ import numpy as np
 from ..section.trace import default_bounds
 from ..workspace.records import SliceRecord, geometry, record
 from .collisions import collision_polyhedra, forbidden_polygons
-from .interference import check_radius, interference_segments, interference_sets, interference_strips
+from .interference import check_radius, interference_segments, interference_sets
 from .lengths import annuli, length_limits, limited_area
 from .regions import pick, split
+from .strips import interference_strips
 
 __all__ = ["LimitedSection", "limit_section"]
 
