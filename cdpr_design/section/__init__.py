@@ -1,5 +1,7 @@
-"""The exact cross-section tracer (GUIDE §4): curves, intersections, arcs, loops."""
+"""The exact cross-section tracer: curves, intersections, arcs, loops (the steps of
+:mod:`.trace`); the values it returns are in :mod:`.types`."""
 
-from .trace import Arc, Arrangement, Slice, SliceLoop, default_bounds, trace_slice
+from .trace import default_bounds, trace_slice
+from .types import Arc, Arrangement, Slice, SliceLoop
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]

@@ -16,13 +16,13 @@ Components shared by several curves are merged: each carries every 6-set it belo
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import kernels, poly
 from .arrangement import line_roots
 from .minors import ZERO_TOL as ZERO_CURVE_TOL, minors, set_values
+from .types import Component, SliceFrame
 
 __all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box", "containing"]
 
@@ -48,52 +48,6 @@ PROBE_TOL = 1e-5
 #: robots' shared lines: ~1e-15); those farther, up to ``CONTAIN_TOL``, nearly coincide
 #: with it (next to a flat face, families 1e-9 m apart), which depends on the height.
 EXACT_TOL = 1e-11
-
-
-@dataclass(frozen=True)
-class SliceFrame:
-    """Local coordinates of a slice: world ``(x, y) = centre + scale * Q (u, v)``."""
-
-    centre: np.ndarray  # (2,) [m]
-    scale: float  # [m]
-    angle: float  # [rad]
-    z: float  # [m]
-
-    @property
-    def Q(self) -> np.ndarray:
-        c, s = np.cos(self.angle), np.sin(self.angle)
-        return np.array([[c, -s], [s, c]])
-
-    def to_world(self, uv) -> np.ndarray:
-        """(..., 2) local -> (..., 2) world [m]."""
-        return self.centre + self.scale * poly.matvec(uv, self.Q)
-
-    def to_local(self, xy) -> np.ndarray:
-        """(..., 2) world [m] -> (..., 2) local."""
-        return poly.matvec(np.asarray(xy) - self.centre, self.Q.T) / self.scale
-
-    def to_world3(self, uv) -> np.ndarray:
-        """(n, 2) local -> (n, 3) world positions on the plane z [m]."""
-        xy = self.to_world(uv).reshape(-1, 2)
-        return np.column_stack([xy, np.full(len(xy), self.z)])
-
-
-@dataclass
-class Component:
-    """An irreducible real component (line, conic or cubic) in local coordinates."""
-
-    C: np.ndarray  # (4, 4), normalised
-    degree: int
-    sets: list  # 6-sets (tuples of 0-based cable indices) whose curve contains it
-    bound: bool = False  # a side of the bounding box, not a curve
-    orientations: list = field(default_factory=list)  # per 6-set: its orientation's index in the set
-    near: int = 0  # how many of the last 6-sets only nearly coincide with it (``EXACT_TOL``)
-
-    @property
-    def kind(self) -> str:
-        if self.bound:
-            return "bound"
-        return {1: "line", 2: "conic", 3: "cubic"}.get(self.degree, "point")
 
 
 def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame):

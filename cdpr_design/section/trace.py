@@ -10,7 +10,7 @@ from __future__ import annotations
 import itertools
 import logging
 import time
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 
@@ -20,8 +20,9 @@ from . import poly
 from .classify import PointTest
 from .arrangement import Box, boundary_runs, special_points, sweep
 from .candidates import candidate_arrangement
-from .curves import EXACT_TOL, FACTOR_TOL, Component, SliceFrame, components, containing, curve_coefficients
+from .curves import EXACT_TOL, FACTOR_TOL, components, containing, curve_coefficients
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
+from .types import Arc, Arrangement, Component, Slice, SliceFrame, SliceLoop
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
 
@@ -60,100 +61,6 @@ MIN_ASPECT = 0.05
 #: Not when it is more than this fraction of the bounds.  (A sampled 12-cable design at
 #: 14 heights: no loop reached it; 0.1 and 0.05 swept 30 % more.)
 SUB_PAD, SUB_MARGIN, SUB_AREA = 0.02, 0.06, 0.8
-
-
-@dataclass(frozen=True)
-class Arc:
-    """A boundary arc: consecutive pieces of one component."""
-
-    points: np.ndarray  # (k, 2) world [m], travel order (WCW on the left)
-    combinations: tuple  # every 6-set (1-based cable numbers) whose curve contains the arc: those carrying it
-    # to rounding first (the first is the label), then those nearly coinciding with it (curves.EXACT_TOL)
-    kind: str  # "line", "conic", "cubic" or "bound"
-    orientations: tuple = ()  # per 6-set: the index of its orientation in the traced set (0 for one rotation)
-    near: int = 0  # how many of the last combinations only nearly coincide with the arc
-
-    @property
-    def curves(self) -> tuple:
-        """(orientation index, 6-set) of each of :attr:`combinations`."""
-        return tuple(zip(self.orientations or (0,) * len(self.combinations), self.combinations))
-
-    @property
-    def combination(self) -> tuple:
-        """The first generating 6-set (1-based cable numbers)."""
-        return self.combinations[0] if self.combinations else ()
-
-
-@dataclass(frozen=True)
-class SliceLoop:
-    """A closed boundary loop: counter-clockwise outer boundary, or clockwise hole."""
-
-    points: np.ndarray  # (k, 2) world [m], densified on the exact curves, closed (first != last)
-    hole: bool
-    area: float  # signed area [m^2] (negative for holes)
-    arcs: tuple
-    moments: np.ndarray | None = None  # (∬ x dA, ∬ y dA) [m^3] on the exact arcs, signed as area
-
-
-@dataclass(frozen=True)
-class Arrangement:
-    """Everything the tracer built: curves, special points, classified arc pieces."""
-
-    curves: tuple  # dicts: kind, combinations, coefficients (local)
-    intersections: np.ndarray  # (n, 2) world [m]
-    pieces: dict  # arrays over arc pieces: curve, slab, classification ("boundary", "inside", "outside");
-    # the boundary pieces only in an arrangement of more than arrangement.CHUNK_PIECES pieces
-    frame: SliceFrame
-    zero_curves: int  # 6-sets whose determinant vanishes identically on the plane
-    n_components: int  # curves considered: distinct components, or (pruned) the non-zero curves unfactored
-    fit_residual: float
-
-
-@dataclass(frozen=True)
-class Slice:
-    """A traced cross-section at height z: of the constant-orientation WCW, or of the
-    orientation-set workspace (positions in the WCW at every orientation of a stack)."""
-
-    z: float
-    rotation: np.ndarray  # (3, 3), or (n, 3, 3) for an orientation-set cross-section
-    bounds: tuple  # (xmin, xmax, ymin, ymax) [m]
-    area: float  # [m^2]
-    loops: tuple
-    touches_bounds: bool
-    arrangement: Arrangement
-    seconds: float
-    dangling: int = 0  # boundary pieces that did not close into a loop (0 when consistent)
-
-    @property
-    def empty(self) -> bool:
-        return not self.loops
-
-    @property
-    def n_components(self) -> int:
-        return sum(not lp.hole for lp in self.loops)
-
-    @property
-    def n_holes(self) -> int:
-        return sum(lp.hole for lp in self.loops)
-
-    @property
-    def moments(self) -> np.ndarray:
-        """First moments (∬ x dA, ∬ y dA) [m^3], integrated on the exact arcs as the area is
-        (the loops' polylines are chords of them: their centroid is off by up to ~4e-4 of the size)."""
-        return np.sum([lp.moments for lp in self.loops], axis=0) if self.loops else np.zeros(2)
-
-    @property
-    def centroid(self) -> np.ndarray | None:
-        """(x, y) [m] of the cross-section's centroid, from :attr:`moments`; None when empty."""
-        return self.moments / self.area if self.area > 0 else None
-
-    @property
-    def boundary_curves(self) -> frozenset:
-        """(orientation index, 0-based 6-set) of every curve carrying a boundary arc (to
-        rounding: not those that only nearly coincide with it): a :func:`trace_slice`
-        ``hint`` for a nearby height."""
-        return frozenset((o, tuple(c - 1 for c in S)) for lp in self.loops for arc in lp.arcs if arc.kind != "bound"
-                         for o, S in arc.curves[:len(arc.curves) - arc.near])
 
 
 def default_bounds(robot, rotation=None) -> tuple:
