@@ -19,7 +19,7 @@ import shapely
 from cdpr_design import Robot, library, rpy, trace_slice, wrench_closure
 from cdpr_design.orientations import orientation_set
 from cdpr_design.section import default_bounds
-from cdpr_design.section.arrangement import Box
+from cdpr_design.section.lines import Box
 from cdpr_design.section.candidates import COARSE_BUDGET, COARSE_NEAR
 from cdpr_design.section.classify import PointTest
 from cdpr_design.section.cover import certified_radius, disagreements

@@ -132,7 +132,7 @@ def test_compiled_line_roots_equal_numpy_and_numpy_roots(name, monkeypatch):
     it proves no root is near) returns what the numpy path returns, and both what
     numpy.roots finds, on a turned box, across it, with windows, and on lines that
     miss it."""
-    from cdpr_design.section.arrangement import Box, line_roots
+    from cdpr_design.section.lines import Box, line_roots
 
     _, _, _, fast, _ = _plane(name)
     C = fast.C[0][fast.sign[0] != 0]
@@ -355,7 +355,7 @@ def test_compiled_cluster_split_equals_numpy(monkeypatch):
     """Merge clusters of points at 1e-10 to 1e-8 with uncertainties either side of
     CERTAIN, split by their own uncertainty: the same labels either way; 2,000 points
     in three chains, linked only within a chain, stay three."""
-    from cdpr_design.section.arrangement import _split_clusters
+    from cdpr_design.section.clusters import split_clusters
 
     rng = np.random.default_rng(6)
     cases = []
@@ -370,9 +370,9 @@ def test_compiled_cluster_split_equals_numpy(monkeypatch):
     split = 0
     for label, pts, radius in cases:
         monkeypatch.setattr(kernels, "COMPILED", True)
-        fast = _split_clusters(label, pts, radius)
+        fast = split_clusters(label, pts, radius)
         monkeypatch.setattr(kernels, "COMPILED", False)
-        np.testing.assert_array_equal(fast, _split_clusters(label, pts, radius))
+        np.testing.assert_array_equal(fast, split_clusters(label, pts, radius))
         split += fast.max() > label.max()
     assert split > 300 and fast.max() == 2  # most cases split; the chains are three
 

@@ -1340,7 +1340,7 @@ def test_a_cluster_of_thousands_of_intersections_is_split_in_bounded_memory():
     linked below 4e-10) separated by gaps of 1e-9, and tangential points each 2e-10 off
     one chain: three points, found with numpy's peak allocation far below one dense matrix."""
     import tracemalloc
-    from cdpr_design.section.arrangement import _split_clusters
+    from cdpr_design.section.clusters import split_clusters
 
     n = 2000  # per chain
     chains = [np.column_stack([x0 + 3e-10 * np.arange(n), np.zeros(n)]) for x0 in (0.0, 7e-7, 1.4e-6)]
@@ -1350,7 +1350,7 @@ def test_a_cluster_of_thousands_of_intersections_is_split_in_bounded_memory():
     radius = np.r_[np.full(len(sure), 1e-10), np.full(len(tangential), 1e-7)]
     order = np.random.default_rng(0).permutation(len(pts))
     tracemalloc.start()
-    label = _split_clusters(np.zeros(len(pts), dtype=int), pts[order], radius[order])
+    label = split_clusters(np.zeros(len(pts), dtype=int), pts[order], radius[order])
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
     chain = np.r_[np.repeat([0, 1, 2], n), np.repeat([0, 1, 2], n // 50)][order]

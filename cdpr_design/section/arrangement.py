@@ -1,6 +1,7 @@
 """Steps 3–4: split the components into arcs and classify them, by a sweep in u.
 
-Between two consecutive special abscissae (intersection points in the box, critical
+Between two consecutive special abscissae (:func:`.clusters.special_points`: intersection
+points in the box, critical
 points of every component, box corners) no two components meet and none has a
 vertical tangent, so over that slab the real points of the arrangement are disjoint
 graphs v = y(u), ordered in v: the arcs.  An arc is the r-th real root in v of its
@@ -8,38 +9,36 @@ component, followed across the slab by root-finding (:mod:`.loops`).
 
 The cells between consecutive arcs are classified with the point test at their middle,
 a point strictly between the two arcs (so nearer to them than to any other curve), and
-an arc is a boundary arc iff the cells on its two sides differ (the COWCW is open;
-GUIDE §4 step 4).  A cell whose two arcs both pass a slab boundary where neither of
+an arc is a boundary arc iff the cells on its two sides differ (the WCW is open, so
+its boundary is where the classes change).  A cell whose two arcs both pass a slab boundary where neither of
 their components has a special point is the continuation of the cell between the
 same arcs in the previous slab.  Such a chain of cells is classified once, at its
 widest cell: a chain often starts in a sliver next to a point where several curves
 meet, where the point test's margin vanishes and its decision is arbitrary.  The test
 runs about once per special point rather than once per cell and slab.
+
+The line primitives (:class:`.lines.Box`, :func:`.lines.line_roots`,
+:func:`.lines.prune_components`) and :func:`.clusters.special_points` lived here
+before and are still importable from this module.
 """
 
 from __future__ import annotations
 
-import logging
 from dataclasses import dataclass
 
 import numpy as np
 
-from . import kernels, poly
-from .intersect import MERGE_TOL, intersect_pairs, merge_points
+from . import poly
+from .clusters import special_points
+from .lines import REAL_TOL, Box, line_roots, prune_components
 
-log = logging.getLogger(__name__)
+__all__ = ["Sweep", "slab_boundaries", "sweep", "boundary_runs", "Box", "line_roots", "prune_components", "special_points"]
 
-__all__ = ["Box", "Sweep", "line_roots", "prune_components", "special_points", "slab_boundaries", "sweep", "boundary_runs"]
-
-#: Roots with |imag| below this (local units) are real at a slab's middle.
-REAL_TOL = 1e-7
 #: Special abscissae closer than this are one slab boundary.
 U_MERGE = 1e-10
-#: Arc pieces swept at once (~150 bytes each); a larger arrangement is swept in runs
-#: (also faster: 11 s instead of 17 s for the sweep of SEGESTA's 214 curves).
+#: Arc pieces swept at once (~150 bytes each); a larger arrangement is swept in runs of
+#: slabs, keeping only their boundary pieces, so that its memory stays bounded.
 CHUNK_PIECES = 200_000
-#: A component within this distance (local units) of a special point passes through it.
-OWNER_TOL = 1e-6
 
 
 @dataclass
@@ -69,363 +68,6 @@ class Sweep:
     @property
     def boundary(self) -> np.ndarray:
         return self.below != self.above
-
-
-def special_points(comps, degrees, urange, inside_box):
-    """Pairwise intersections in the box and all critical points in the u-range.
-
-    Returns
-    -------
-    points : ndarray, shape (n, 2)
-    owners : list of sets of component indices through each point
-    critical : ndarray of bool, shape (n,)
-        The point is a critical point (vertical tangent or singular point).
-    strict : list of sets
-        The components passing through each point to its own uncertainty.
-    """
-    n = len(comps)
-    dvs = list(degrees)
-    Cs = [c.C for c in comps]
-    base = list(range(n))
-    for i in range(n):  # derivative polynomials for the critical points
-        if degrees[i] >= 2:
-            Cs.append(poly.d_dv(comps[i].C))
-            dvs.append(degrees[i] - 1)
-            base.append(i)
-    Cs, dvs, base = np.array(Cs), np.array(dvs), np.array(base)
-    bound = np.array([c.bound for c in comps], dtype=bool)
-    i, j = np.triu_indices(n, 1)  # every pair of components (the higher degree in v first)
-    ok = (dvs[i] >= 1) & (dvs[j] >= 1) & ~(bound[i] & bound[j])
-    i, j = i[ok], j[ok]
-    swap = dvs[i] < dvs[j]
-    crit = np.column_stack([base[n:], np.arange(n, len(base))]).astype(int).reshape(-1, 2)
-    pairs = np.concatenate([np.column_stack([np.where(swap, j, i), np.where(swap, i, j)]).reshape(-1, 2), crit])
-    is_crit = np.zeros(len(pairs), dtype=bool)
-    is_crit[len(pairs) - len(crit):] = True
-    pts, owner, residual = intersect_pairs(Cs, dvs, pairs, urange, both=is_crit)
-    keep = is_crit[owner] | inside_box(pts, 1e-9)
-    pts, owner, residual = pts[keep], owner[keep], residual[keep]
-    # clusters within the merge tolerance, split where their points are distinct beyond
-    # their own uncertainty (families of nearly coincident curves next to a flat face)
-    _, label = merge_points(pts, score=residual - is_crit[owner])
-    radius = _uncertainty(Cs[pairs[owner, 0]], Cs[pairs[owner, 1]], pts)
-    label = _split_clusters(label, pts, radius)
-    pair_comps = base[pairs[owner]]  # (n, 2): the two components of each point's pair
-    chosen = _representatives(label, pts, pair_comps, is_crit[owner], comps)
-    merged = pts[chosen]
-    critical = np.zeros(len(merged), dtype=bool)
-    critical[label[is_crit[owner]]] = True
-    # the components that truly pass through each point (to its own uncertainty): where
-    # arc ends are snapped; the broad owners (every component through a point to the
-    # merge tolerance) only stop cells inheriting a class
-    broad = [(np.repeat(label, 2), pair_comps.ravel())]  # (point, component) pairs
-    sure = [(np.repeat(np.arange(len(chosen)), 2), pair_comps[chosen].ravel())]
-    C = np.array([c.C for c in comps])
-    reach = SEPARATION * radius[chosen] + 1e-12
-    step = max(1, CHUNK_PIECES // max(1, n))
-    for a in range(0, len(merged), step):  # (components, points) in bounded runs of points
-        f, g = _value_and_slope(C, merged[a:a + step, 0], merged[a:a + step, 1])
-        c, k = np.nonzero(f <= OWNER_TOL * g + 1e-15)
-        broad.append((a + k, c))
-        c, k = np.nonzero(_distance(f, g) <= reach[a:a + step])
-        sure.append((a + k, c))
-    owners = _sets(len(merged), *map(np.concatenate, zip(*broad)), n)
-    strict = _sets(len(merged), *map(np.concatenate, zip(*sure)), n)
-    return merged, owners, critical, strict
-
-
-def _sets(n_points: int, point, comp, n_comp: int) -> list[set]:
-    """The set of components ``comp`` paired with each of the points 0..n_points-1 in ``point``."""
-    key = np.unique(np.asarray(point, dtype=np.int64) * n_comp + comp)
-    at, c = np.divmod(key, n_comp)
-    return [set(x) for x in np.split(c.tolist(), np.searchsorted(at, np.arange(1, n_points)))] if n_points else []
-
-
-def _value_and_slope(C, u, v) -> tuple[np.ndarray, np.ndarray]:
-    """|f| and |grad f| of a stack C (N, 4, 4) at points (P,): shapes (N, P)."""
-    f = np.abs(poly.evaluate_grid(C, u, v))
-    g = np.hypot(poly.evaluate_grid(poly.d_du(C), u, v), poly.evaluate_grid(poly.d_dv(C), u, v))
-    return f, g
-
-
-def _distance(f, g) -> np.ndarray:
-    """First-order distance (local units) to a curve from |f| and |grad f|; sqrt(|f|)
-    where the gradient vanishes (a singular point), a safe upper estimate there."""
-    return np.where(g > 1e-6, f / np.where(g > 1e-6, g, 1.0), np.sqrt(f))
-
-
-def _uncertainty(F, G, pts) -> np.ndarray:
-    """Position uncertainty (local units) of polished intersections of F and G (N, 4, 4).
-
-    The polynomials are known to their evaluation's rounding ``e`` (a few eps times the sum
-    of the terms' magnitudes); a transversal intersection moves by ``e / sigma_min(J)``
-    (J the Jacobian of (f, g)), a tangential one by up to ~``sqrt(e)``.
-    """
-    u, v = pts[:, 0], pts[:, 1]
-    PU, PV = poly.powers(u), poly.powers(v)
-    eps = 8 * np.finfo(float).eps
-    e = eps * np.maximum(np.einsum("nij,ni,nj->n", np.abs(F), np.abs(PU), np.abs(PV)),
-                         np.einsum("nij,ni,nj->n", np.abs(G), np.abs(PU), np.abs(PV)))
-    J = np.stack([np.stack([poly.evaluate_rows(poly.d_du(F), u, v), poly.evaluate_rows(poly.d_dv(F), u, v)], -1),
-                  np.stack([poly.evaluate_rows(poly.d_du(G), u, v), poly.evaluate_rows(poly.d_dv(G), u, v)], -1)], -2)
-    fro = np.sum(J * J, axis=(1, 2))  # smallest singular value of each 2 x 2, in closed form
-    dj = J[:, 0, 0] * J[:, 1, 1] - J[:, 0, 1] * J[:, 1, 0]
-    sv = np.sqrt(np.maximum(0.0, 0.5 * (fro - np.sqrt(np.maximum(0.0, fro * fro - 4 * dj * dj)))))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        linear = np.where(sv > 0, e / np.where(sv > 0, sv, 1.0), np.inf)
-    return np.minimum(np.where(linear < 1e-9, linear, np.maximum(linear, np.sqrt(e))), MERGE_TOL)
-
-
-def _distances(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Euclidean distances (len(p), len(q)) between two sets of points (., 2)."""
-    return np.hypot(p[:, None, 0] - q[None, :, 0], p[:, None, 1] - q[None, :, 1])
-
-
-def _linked(p: np.ndarray, r: np.ndarray) -> np.ndarray:
-    """Connected components of points p (n, 2) linked when closer than SEPARATION times
-    the larger of their uncertainties r (plus 1e-12): the smallest member index of each
-    point's component.  Distances are taken CHUNK rows at a time, so memory stays
-    O(CHUNK n) for the clusters of tens of thousands of points next to a post."""
-    n = len(p)
-    comp = np.arange(n)  # each point's root, the smallest index of its component so far
-    for a in range(0, n, CHUNK):
-        rows = slice(a, min(n, a + CHUNK))
-        i, j = np.nonzero(_distances(p[rows], p) <= SEPARATION * np.maximum(r[rows, None], r[None, :]) + 1e-12)
-        i, j = i[i + a != j] + a, j[i + a != j]
-        while True:  # union: the larger root points to the smaller, then pointer jumping
-            ci, cj = comp[i], comp[j]
-            apart = ci != cj
-            if not apart.any():
-                break
-            np.minimum.at(comp, np.maximum(ci[apart], cj[apart]), np.minimum(ci[apart], cj[apart]))
-            while True:
-                up = comp[comp]
-                if np.array_equal(up, comp):
-                    break
-                comp = up
-    return comp
-
-
-def _nearest(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For each point of p, the index of the nearest point of q (the first on ties) and
-    its distance, CHUNK rows at a time."""
-    index, dist = np.zeros(len(p), dtype=int), np.zeros(len(p))
-    for a in range(0, len(p), CHUNK):
-        d = _distances(p[a:a + CHUNK], q)
-        index[a:a + CHUNK] = np.argmin(d, axis=1)
-        dist[a:a + CHUNK] = d[np.arange(len(d)), index[a:a + CHUNK]]
-    return index, dist
-
-
-def _split_clusters(label, pts, radius) -> np.ndarray:
-    """Refine clusters by the points' own uncertainty; relabelled 0..k-1.
-
-    Well-conditioned members (transversal intersections, radius <= CERTAIN) are one
-    point only when closer than SEPARATION times their uncertainty (plus 1e-12); an
-    ill-conditioned member (a tangency) joins the nearest of them within its own reach
-    and never glues two of them together.  A cluster's first point keeps its label, the
-    others take new ones in order (compiled: :func:`.kernels.cluster_keys`).
-    """
-    if not len(label):
-        return label.copy()
-    members = np.argsort(label, kind="stable")
-    starts = np.searchsorted(label[members], np.arange(label.max() + 2))
-    if kernels.COMPILED:
-        key = np.empty(len(label), dtype=np.int64)
-        key[members] = kernels.cluster_keys(starts, members, np.ascontiguousarray(pts, dtype=float),
-                                            np.ascontiguousarray(radius, dtype=float), CERTAIN, SEPARATION)
-    else:
-        key = _cluster_keys(starts, members, pts, radius)
-    order = np.lexsort((key, label))
-    lab, ky = label[order], key[order]
-    first = np.r_[True, lab[1:] != lab[:-1]]  # a cluster's first point (sorted by label, key)
-    start = first | np.r_[False, ky[1:] != ky[:-1]]  # the first point of each (label, key) group
-    group_label = lab[start]
-    further = ~first[start]
-    group_label[further] = label.max() + 1 + np.arange(np.count_nonzero(further))
-    out = np.empty(len(label), dtype=np.int64)
-    out[order] = group_label[np.cumsum(start) - 1]
-    return np.unique(out, return_inverse=True)[1]
-
-
-def _cluster_keys(starts, members, pts, radius) -> np.ndarray:
-    """Each point's key within its cluster ``members[starts[k]:starts[k + 1]]``: the
-    smallest member position of its point among the well-conditioned ones, or the
-    cluster's size plus that among the rest (the pure-numpy path of the kernel)."""
-    key = np.zeros(len(pts), dtype=np.int64)
-    for k in np.flatnonzero(np.diff(starts) > 1):
-        m = members[starts[k]:starts[k + 1]]
-        p, r = pts[m], radius[m]
-        sure = r <= CERTAIN
-        comp = np.full(len(m), -1)
-        if sure.any():
-            s_idx, u_idx = np.flatnonzero(sure), np.flatnonzero(~sure)
-            comp[s_idx] = s_idx[_linked(p[s_idx], r[s_idx])]
-            j, d = _nearest(p[u_idx], p[s_idx])
-            near = d <= SEPARATION * r[u_idx] + 1e-12
-            comp[u_idx[near]] = comp[s_idx[j[near]]]
-        rest = np.flatnonzero(comp < 0)
-        if rest.size:
-            comp[rest] = len(m) + rest[_linked(p[rest], r[rest])]
-        key[m] = comp
-    return key
-
-
-#: Intersections with an uncertainty below this (local units) are well-conditioned.
-CERTAIN = 1e-10
-#: Intersections closer than this many times their uncertainty are the same point.
-SEPARATION = 4.0
-#: Rows of a cluster's distance matrix taken at once (2 MB per 1,000 columns).
-CHUNK = 256
-
-
-def _representatives(label, pts, pair_comps, is_crit, comps) -> np.ndarray:
-    """Index (into ``pts``) of one point per cluster: the member nearest to all the
-    cluster's curves at once.
-
-    Where several curves meet, often tangentially, a pair's own residual is tiny over
-    a stretch of ~1e-8 along the tangent; the distance to the cluster's other curves
-    tells the true meeting point.  Critical members (vertical tangents, whose abscissa
-    must be exact) are preferred unless 10x farther than the best.
-    """
-    if not len(label):
-        return np.zeros(0, dtype=int)
-    n = label.max() + 1
-    # the distance of every member of a cluster of several to each of the cluster's curves
-    pair_comps = np.asarray(pair_comps, dtype=np.int64).reshape(-1, 2)
-    multi = np.flatnonzero(np.bincount(label, minlength=n)[label] > 1)
-    n_comp = len(comps)
-    curves = np.unique(np.repeat(label[multi], 2) * n_comp + pair_comps[multi].ravel())  # (cluster, curve)
-    cluster, curve = np.divmod(curves, n_comp)
-    start = np.searchsorted(cluster, label[multi])
-    count = np.searchsorted(cluster, label[multi], side="right") - start
-    mem = np.repeat(multi, count)
-    cur = curve[np.repeat(start, count) + np.arange(len(mem)) - np.repeat(np.cumsum(count) - count, count)]
-    dist = np.zeros(len(label))
-    if len(mem):
-        C = np.array([comps[c].C for c in cur])
-        u, v = pts[mem, 0], pts[mem, 1]
-        f = np.abs(poly.evaluate_rows(C, u, v))
-        g = np.hypot(poly.evaluate_rows(poly.d_du(C), u, v), poly.evaluate_rows(poly.d_dv(C), u, v))
-        np.maximum.at(dist, mem, _distance(f, g))
-    best = np.full(n, np.inf)
-    np.minimum.at(best, label, dist)
-    eligible = is_crit & (dist <= 10 * best[label] + 1e-14)
-    has_crit = np.zeros(n, dtype=bool)
-    np.logical_or.at(has_crit, label, eligible)
-    rank = np.where(has_crit[label] & ~eligible, 1, 0)  # critical members first, where near
-    order = np.lexsort((np.arange(len(label)), dist, rank, label))
-    first = np.r_[True, np.diff(label[order]) != 0]
-    return order[first]
-
-
-def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=None, v_window=None,
-                     inside_points: list | None = None, owners=None) -> np.ndarray:
-    """Components that carry the boundary on at least one line u = u_k or v = v_k.
-
-    Along each line the arrangement is exact: the real roots of every component in the
-    box (and in the line's window, (k, 2) bounds on v along u = u_k, or on u along
-    v = v_k, when given) split the line into intervals, each classified at its middle.
-    A component is kept when one of its roots separates an inside interval from an
-    outside one.
-    Bounds are always kept.  Lines of both directions are used: an arc nearly parallel
-    to one family still crosses the other.  A boundary arc that no line crosses is
-    missed; ``trace_slice`` adds lines beside the boundary vertices it finds and checks
-    that the loops close, and ``prune=False`` is the exhaustive reference.
-    ``owners`` ((n, 2) int: orientation and 6-set index of each component's one curve,
-    -1 for a bound) lets ``classify.along_lines`` update the signs root by root.
-    """
-    keep = np.array([c.bound for c in comps])
-    Call = np.array([c.C for c in comps])
-    for transpose, lines, window in ((False, np.asarray(u, dtype=float), u_window),
-                                     (True, np.asarray(v, dtype=float), v_window)):
-        if lines.size == 0:
-            continue
-        s, c, w = line_roots(Call, lines, transpose, inside_box, window)
-        if not len(s):
-            continue
-        lo = np.flatnonzero(s[1:] == s[:-1])
-        mw = (w[lo] + w[lo + 1]) / 2
-        mid = np.column_stack([mw, lines[s[lo]]] if transpose else [lines[s[lo]], mw])
-        inside = np.zeros(len(lo), dtype=bool)
-        in_box = inside_box(mid, 0.0)
-        if owners is not None and len(lo):  # neighbouring middles differ by the root between them
-            first = np.r_[True, np.diff(lo) != 1]
-            owner = owners[c[lo]]
-            inside = in_box & classify.along_lines(mid, first, owner[:, 0], owner[:, 1])
-        elif in_box.any():
-            inside[in_box] = classify(mid[in_box])
-        if inside_points is not None:
-            inside_points.append(mid[inside])
-        below = np.zeros(len(w), dtype=bool)
-        above = np.zeros(len(w), dtype=bool)
-        above[lo] = inside
-        below[lo + 1] = inside
-        split = below != above
-        if window is not None:  # a window's end is not outside: its first and last roots tell nothing
-            first = np.r_[True, s[1:] != s[:-1]]
-            split &= ~first & ~np.r_[first[1:], True]
-        keep[np.unique(c[split])] = True
-    return keep
-
-
-def line_roots(C, lines, transpose: bool, inside_box: "Box", window=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The real roots of the components ``C`` (n, 4, 4) on the lines u = lines[k] (v =
-    lines[k] when ``transpose``) in the box (pad 1e-9), and in ``window`` ((k, 2) bounds
-    on the other coordinate) when given: line index, component index and the other
-    coordinate, sorted by line, then by that coordinate (ties by degree, then component)."""
-    C = np.swapaxes(C, 1, 2) if transpose else C  # roots in u at fixed v
-    deg = poly.degrees_in_v(C, 1e-12)
-    lines = np.asarray(lines, dtype=float)
-    if window is None:
-        window = np.tile([-np.inf, np.inf], (len(lines), 1))
-    if kernels.COMPILED:
-        return kernels.line_roots(np.ascontiguousarray(C, dtype=float), deg.astype(np.int64),
-                                  np.ascontiguousarray(lines), bool(transpose),
-                                  inside_box.normals, inside_box.offsets, inside_box.floor(1e-9),
-                                  np.ascontiguousarray(window[:, 0], dtype=float),
-                                  np.ascontiguousarray(window[:, 1], dtype=float), REAL_TOL)
-    x = lines[:, None]
-    parts = []
-    for d in np.unique(deg[deg >= 1]):
-        cs = np.flatnonzero(deg == d)
-        Cd = C[cs][:, None, :, :]  # (nc, 1, 4 [i], 4 [j]); the sum over i in a fixed order
-        coef = Cd[..., 0, :] + Cd[..., 1, :] * x + Cd[..., 2, :] * (x * x) + Cd[..., 3, :] * (x * x * x)
-        r = poly.roots_from_coefficients(coef, int(d))
-        ci, s_idx, r_idx = np.nonzero(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL))
-        w = r[ci, s_idx, r_idx].real
-        pts = np.column_stack([w, lines[s_idx]] if transpose else [lines[s_idx], w])
-        ok = inside_box(pts, 1e-9) & (w >= window[s_idx, 0]) & (w <= window[s_idx, 1])
-        parts.append((s_idx[ok], cs[ci[ok]], w[ok]))
-    if not parts:
-        return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp), np.zeros(0)
-    s, c, w = (np.concatenate(x) for x in zip(*parts))
-    order = np.lexsort((w, s))
-    return s[order], c[order], w[order]
-
-
-class Box:
-    """The traced box in local coordinates, a rectangle given by its corners (4, 2),
-    counter-clockwise: ``box(pts, pad)`` tells which points (n, 2) lie in it grown by
-    ``pad`` (local units; negative shrinks it)."""
-
-    def __init__(self, corners):
-        corners = np.asarray(corners, dtype=float)
-        self.corners = corners
-        edges = np.roll(corners, -1, axis=0) - corners
-        self.normals = np.ascontiguousarray(np.column_stack([-edges[:, 1], edges[:, 0]]))  # inward (left) normals
-        self.offsets = np.einsum("kj,kj->k", self.normals, corners)
-        self._length = np.hypot(self.normals[:, 0], self.normals[:, 1])
-
-    def floor(self, pad: float) -> np.ndarray:
-        """The least ``normals . p - offsets`` of a point in the box grown by ``pad``."""
-        return -pad * self._length
-
-    def __call__(self, pts, pad: float) -> np.ndarray:
-        pts = np.asarray(pts, dtype=float).reshape(-1, 2)
-        if kernels.COMPILED:
-            return kernels.box_contains(np.ascontiguousarray(pts), self.normals, self.offsets, self.floor(pad))
-        return np.all(poly.matvec(pts, self.normals) - self.offsets >= self.floor(pad), axis=1)
 
 
 def slab_boundaries(points_u, critical, corners_u) -> np.ndarray:

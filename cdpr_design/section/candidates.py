@@ -15,7 +15,7 @@ import logging
 import numpy as np
 
 from . import poly
-from .arrangement import line_roots, prune_components
+from .lines import line_roots, prune_components
 from .cover import BUDGET, NEAR, disagreements
 from .loops import RESOLUTION
 
@@ -66,7 +66,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     """The arrangement of the candidate curves only, checked for completeness.
 
     Candidates are the curves that separate inside from outside on lines across the box
-    (:func:`~.arrangement.prune_components`).  Then, round by round, lines are added
+    (:func:`~.lines.prune_components`).  Then, round by round, lines are added
     where a missed arc would show: across the extent of the traced boundary and of every
     point found inside so far (a thin cross-section falls between the first lines, and
     an arrangement of too few curves can miss it whole), and short ones beside every
@@ -89,7 +89,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     cover agrees.  Otherwise (a round adds nothing while a loop stays
     open or the cover disagrees, or after ``PRUNE_ROUNDS``) it returns
     ``fallback(keep)``, by default the exhaustive arrangement.
-    ``owners`` is passed to :func:`~.arrangement.prune_components`; ``first`` (bool per
+    ``owners`` is passed to :func:`~.lines.prune_components`; ``first`` (bool per
     component), when given, are candidates from the first round too (a hint); ``cover``
     False skips the cover.  Where the cover still disagrees and no candidate is left to
     add, the result goes to ``fallback`` while there are at most ``COVER_CURVES`` curves,
@@ -97,7 +97,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     that stays cheap with many curves: an orientation set's own boundaries).
     ``arrange(keep, inside)`` arranges the kept curves, ``inside`` the points found
     inside so far (local (k, 2)) or None, and returns (components, sweep, traces, loops,
-    dangling, the :class:`~.arrangement.Box` it arranged in): while points found inside
+    dangling, the :class:`~.lines.Box` it arranged in): while points found inside
     lie beyond that box (a piece found by the cover), the round is not the last.
     """
     urange = (float(corners[:, 0].min()), float(corners[:, 0].max()))

@@ -120,7 +120,7 @@ def _one_orientation(C, sign, idx, perm, p, U, reach):
 def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int = BUDGET) -> tuple[np.ndarray, np.ndarray]:
     """Centres (local (k, 2)) of squares where the traced loops ``rings`` (closed
     polylines, local (n_i, 2): counter-clockwise outer boundaries, clockwise holes) and
-    the point test ``test`` disagree, in the box (a :class:`.arrangement.Box` with these
+    the point test ``test`` disagree, in the box (a :class:`.lines.Box` with these
     ``corners``).  Squares are split until certified (:func:`certified_radius`), until
     within two diagonals of the traced boundary or inside the loops once at most
     ``near`` in half-size, or down to ``FINEST`` (or ``budget`` squares): a square whose

@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from . import kernels, poly
-from .arrangement import line_roots
+from .lines import line_roots
 from .minors import ZERO_TOL as ZERO_CURVE_TOL, minors, set_values
 from .types import Component, SliceFrame
 
@@ -355,9 +355,9 @@ def components(sets: list, C: np.ndarray, zero: np.ndarray, orientation: int = 0
 
 
 def points_on(G: np.ndarray, box, lines: int = CONTAIN_LINES) -> np.ndarray:
-    """Points (k, 2) of the curve G (4, 4) in the :class:`~.arrangement.Box` ``box``: its
+    """Points (k, 2) of the curve G (4, 4) in the :class:`~.lines.Box` ``box``: its
     real roots on ``lines`` lines u = const and as many v = const across it
-    (:func:`~.arrangement.line_roots`), but those a double root leaves off the curve."""
+    (:func:`~.lines.line_roots`), but those a double root leaves off the curve."""
     lo, hi = box.corners.min(axis=0), box.corners.max(axis=0)
     out = []
     for k in (0, 1):

@@ -575,7 +575,7 @@ def _root_free(a, lo, hi, reach):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def line_roots(C, deg, lines, transpose, normals, offsets, floors, lo, hi, real_tol):
-    """:func:`.arrangement.line_roots` in one pass: the real roots w of every curve C[c]
+    """:func:`.lines.line_roots` in one pass: the real roots w of every curve C[c]
     (n, 4, 4), of degree deg[c] >= 1 in its second variable, on each line (first variable
     = lines[s]), kept in the box (``normals . p - offsets >= floors`` for p = (line, w),
     (w, line) when ``transpose``) and in [lo[s], hi[s]].  Returns (line, curve, w), by
@@ -752,7 +752,7 @@ def _link(parent, p, r, idx, separation):
 
 @njit(cache=True, nogil=True)
 def cluster_keys(starts, members, pts, radius, certain, separation):
-    """:func:`.arrangement._cluster_keys` (the same decisions): for the clusters
+    """:func:`.clusters._cluster_keys` (the same decisions): for the clusters
     ``members[starts[k]:starts[k + 1]]`` (indices into pts, ascending), each member's
     point key within its cluster; O(n^2) time and O(n) memory per cluster of n."""
     key = np.zeros(len(members), dtype=np.int64)
@@ -830,7 +830,7 @@ def polish(F, Fu, Fv, G, Gu, Gv, pts, iters):
 
 @njit(cache=True, nogil=True)
 def box_contains(pts, normals, offsets, floors):
-    """:class:`.arrangement.Box` on points (n, 2): ``normals . p - offsets >= floors`` on
+    """:class:`.lines.Box` on points (n, 2): ``normals . p - offsets >= floors`` on
     every edge, the same operations as :func:`.poly.matvec`."""
     out = np.empty(len(pts), dtype=np.bool_)
     for n in range(len(pts)):

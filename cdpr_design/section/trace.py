@@ -17,10 +17,12 @@ import numpy as np
 from ..errors import InputError, TracerError
 from ..rotation import as_rotation_stack, matrix_to_rpy
 from . import poly
-from .classify import PointTest
-from .arrangement import Box, boundary_runs, special_points, sweep
+from .arrangement import boundary_runs, sweep
 from .candidates import candidate_arrangement
+from .classify import PointTest
+from .clusters import special_points
 from .curves import EXACT_TOL, FACTOR_TOL, components, containing, curve_coefficients
+from .lines import Box
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 from .types import Arc, Arrangement, Component, Slice, SliceFrame, SliceLoop
 
