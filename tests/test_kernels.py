@@ -159,7 +159,7 @@ def test_compiled_line_roots_equal_numpy_and_numpy_roots(name, monkeypatch):
 
 
 def test_a_curve_is_skipped_on_a_segment_only_without_a_root_near_it():
-    """kernels._root_free against numpy.roots on random cubics, many with a root (or a
+    """kernels.real_roots._root_free against numpy.roots on random cubics, many with a root (or a
     complex pair) near the segment's ends: never True with a root within reach."""
     rng = np.random.default_rng(11)
     lo, hi, reach = -0.7, 0.9, 1e-6
@@ -172,7 +172,7 @@ def test_a_curve_is_skipped_on_a_segment_only_without_a_root_near_it():
         if k % 4 == 0:  # a complex pair, some just off the real axis
             roots[1:] = r[1] + np.array([1j, -1j]) * 10.0 ** rng.uniform(-9, 0)
         a = np.real(np.poly(roots))[::-1] * rng.uniform(0.1, 10)
-        free = kernels._root_free(np.ascontiguousarray(a), lo, hi, reach)
+        free = kernels.real_roots._root_free(np.ascontiguousarray(a), lo, hi, reach)
         near = [z for z in roots if abs(z.imag) <= reach and lo - reach <= z.real <= hi + reach]
         assert not (free and near), (a, roots)
         skipped += free
