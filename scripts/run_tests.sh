@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The test suite with its services: a throwaway PostgreSQL server for the distributed
+# The import rules, then the test suite with its services: a throwaway PostgreSQL server for the distributed
 # study tests (scripts/test_postgres.sh), stopped again however pytest ends, and headless
 # Chromium for the report's browser test (scripts/install_chromium.sh installs it if missing).
 #   scripts/run_tests.sh PYTHON [pytest args...]
@@ -7,6 +7,11 @@ set -euo pipefail
 py=${1:?usage: run_tests.sh PYTHON [pytest args]}
 shift
 here=$(cd "$(dirname "$0")" && pwd)
+# the import rules first (pyproject's [tool.importlinter]): a circle, or a heavy
+# dependency imported outside its module, fails the run before the suite starts
+lint=$(dirname "$py")/lint-imports
+[ -x "$lint" ] || lint=lint-imports
+(cd "$here/.." && "$lint" --no-cache --no-logo)
 "$here/install_chromium.sh"
 export CDPR_REQUIRE_BROWSER=1
 pgdir=$(mktemp -d -u /tmp/cdpr-test-pg.XXXXXX)
