@@ -1,7 +1,7 @@
 """Exact gradients of cross-section areas and workspace volumes w.r.t. anchor coordinates.
 
 Each boundary arc of a cross-section lies on ``f_S(x, y; theta) = 0``, the determinant of
-the six unnormalised wrench columns ``[l_i ; (R b_i) x l_i]`` of a 6-set S (GUIDE §4),
+the six unnormalised wrench columns ``[l_i ; (R b_i) x l_i]`` of a 6-set S (:mod:`.section.curves`),
 where theta are the base anchors ``A_i`` and platform attachments ``b_i``.  When theta
 moves, the arc moves along its normal with velocity ``-(df_S/dtheta) / |grad_xy f_S|``,
 so the area changes by the boundary integral (outward normal ``n``, region on the left)::

@@ -1,4 +1,4 @@
-"""Orientation sets (GUIDE §5): finite sets of platform orientations.
+"""Orientation sets: finite sets of platform orientations.
 
 A finite set approximates the total-orientation workspace of a continuous range of
 orientations: a position in the workspace of every orientation of the set may still

@@ -1,6 +1,6 @@
 """Orientations: roll/pitch/yaw in degrees, rotation matrices and quaternions.
 
-Convention (GUIDE §2): ``R = Rz(yaw) @ Ry(pitch) @ Rx(roll)``, rotations about the
+Convention: ``R = Rz(yaw) @ Ry(pitch) @ Rx(roll)``, rotations about the
 fixed x, then y, then z axes — scipy's ``Rotation.from_euler("xyz", ..., degrees=True)``.
 Quaternions are scalar-last ``(x, y, z, w)`` like scipy's.  All functions accept
 stacks over leading axes.

@@ -1,6 +1,9 @@
-"""Wrench-closure tests (GUIDE §3) and the closure margin.
+"""Wrench-closure tests and the closure margin.
 
-Three independent implementations that must agree away from the boundary:
+A pose is in the wrench-closure workspace (WCW) when rank W = 6 and a strictly positive
+tension vector t balances: ``W t = 0``, i.e. the m columns of the wrench matrix
+positively span R^6.  Three independent implementations of that test, which must agree
+away from the boundary:
 
 * :mod:`.nullspace` — fast, batched, numpy only (the default);
 * :mod:`.lp` — the LP reference through cvxpy and Clarabel, which also gives the
@@ -64,7 +67,7 @@ def wrench_closure(robot, positions, rotation=None, *, method: str = "nullspace"
 
 
 def closure_margin(robot, positions, rotation=None) -> np.ndarray:
-    """Continuous closure margin (LP, GUIDE §3 form 3), shape (n,).
+    """Continuous closure margin (the LP form, :mod:`.lp`), shape (n,).
 
     ``m * s*`` where ``s* = max s`` subject to ``W t = 0``, ``t_i >= s``,
     ``sum t = 1``, with W's columns normalised to unit length after dividing the

@@ -1,4 +1,4 @@
-"""Wrench closure by the seed paper's Theorem 1 (GUIDE §3, item 4).
+"""Wrench closure by the seed paper's Theorem 1: every hyperplane of five columns separates.
 
 With rank W = 6, a pose is in the WCW iff every hyperplane of R^6 spanned by five
 linearly independent columns of W is *separating*: some column lies strictly on each

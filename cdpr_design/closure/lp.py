@@ -1,4 +1,4 @@
-"""The LP reference test and the closure margin (GUIDE §3, form 3), by Clarabel.
+"""The LP reference test and the closure margin (the LP form of wrench closure), by Clarabel.
 
 For a wrench matrix W (6 x m) with columns normalised to unit length, solve::
 
@@ -21,9 +21,9 @@ and return the **margin** ``m * s*``:
 Rank: ``rank W < 6`` when the smallest singular value of the normalised W is at most
 ``rank_tol`` (default :data:`DEFAULT_RANK_TOL`) times the largest (numpy SVD).
 
-The margin LP goes to Clarabel directly, in its own standard form (no modelling layer:
-0.27 ms per LP against 1.9 ms through cvxpy, the same margins to 2e-12 on 300 poses of
-IPAnema 2).  Clarabel's default tolerances (about 1e-8 on the duality gap and residuals)
+The margin LP goes to Clarabel directly, in its own standard form: a modelling layer
+between would cost more per pose than the solve of an LP this small, for the same
+margins.  Clarabel's default tolerances (about 1e-8 on the duality gap and residuals)
 bound the margin's accuracy: its sign is reliable where ``|margin| > 1e-6``.  Where
 Clarabel calls its own answer inaccurate (near-degenerate LPs: poses within ~1e-9 of the
 boundary), the LP is solved again by HiGHS's dual simplex (scipy), which ends on a

@@ -1,4 +1,4 @@
-"""Fast batched wrench-closure test in the null space of W (GUIDE §3, form 2).
+"""Fast batched wrench-closure test in the null space of W (the null-space form of wrench closure).
 
 Let the columns of ``N`` (m x k, k = m - 6) span the null space of the 6 x m wrench
 matrix.  A pose is in the WCW iff rank W = 6 and some ``λ`` gives ``N λ > 0``: the m

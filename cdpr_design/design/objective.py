@@ -81,8 +81,9 @@ def _limit_memory(limit: int) -> None:
 
 def warm_up() -> None:
     """Compile the tracer's kernels, or load them from numba's cache: two cross-sections,
-    one of every curve and one from candidate curves.  On a fresh machine the first
-    compilation takes 30-60 s, longer than a quickstart evaluation may."""
+    one of every curve and one from candidate curves.  Without a cache the first
+    compilation takes longer than a study's time limit on one evaluation may allow, so
+    the sandbox's child runs this before its first evaluation."""
     trace_slice(library.load("IPAnema 2"), 3.0)
     trace_slice(library.load("EndlessZ-PaperIAK2013"), 1.8462, prune=True)
 

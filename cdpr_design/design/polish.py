@@ -41,8 +41,8 @@ def polish_due(config: StudyConfig, study) -> list:
     polish no worker has claimed (:data:`POLISH_OF`), sampled designs before polished
     ones (which are polished again only when no sampled design is left); they are
     claimed here.  (Pruned trials count: under the bound pruner nearly every sampled
-    design is pruned, and a count of complete ones alone held the overnight study's
-    first polish past 15 minutes.)
+    design is pruned, and a count of complete ones alone would put the first polish off
+    for most of a study.)
 
     Each round is claimed by one worker (a study attribute ``polish_round_N`` naming it,
     read back after writing: two workers that write in the same instant may both polish,
@@ -63,8 +63,8 @@ def polish_due(config: StudyConfig, study) -> list:
         return []
     claimed = {int(k[len(POLISH_OF):]) for k, v in study.user_attrs.items() if k.startswith(POLISH_OF) and v}
     claimed |= {t.user_attrs.get("refined_from") for t in trials}  # polished by `refine` or before the claims
-    # sampled designs first: a polished one polished again climbs little (the 1-hour
-    # overnight run's chain 71.93 -> 72.35 m³), a sampled one much (51.57 -> 79.71 m³)
+    # sampled designs first: a polished design is already near a local optimum, so
+    # polishing it again climbs little, while a sampled one can climb far
     best = sorted((t for t in complete if t.user_attrs.get("feasible") and t.number not in claimed),
                   key=lambda t: (t.user_attrs.get("refined_from") is not None, -t.values[0], t.number))[:config.polish_top]
     for t in best:

@@ -72,8 +72,8 @@ def sampler(config: StudyConfig, seed: int):
         return optuna.samplers.RandomSampler(seed=seed)
     if config.sampler == "cmaes":  # pruned trials are most of a pruned study: CMA-ES
         # ignores them by default and, with fewer complete trials than its population,
-        # never leaves its first distribution (an 8-minute overnight study completed 1
-        # sampled design of ~2,800); the option's "experimental" warning is silenced
+        # would never leave its first distribution; the option's "experimental" warning
+        # is silenced
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
             return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False,

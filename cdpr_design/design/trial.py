@@ -91,9 +91,9 @@ def trial_objective(config: StudyConfig, out: Path, sandbox: Sandbox):
 def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandbox, trial):
     """The first, coarse evaluation of a trial (:mod:`.pruning`): reported to optuna, and
     its outcome, marked as pruned, when the pruner stops the trial (else None).  For an
-    orientation set, the set's own coarse volume: the tight bound (on 71 sampled overnight
-    designs its optimistic reading at tol 3e-2 was a median 1.09x their volume, at least
-    1.05x; their first orientation's volume, which holds the set's WCW, 2.55x at 1e-2)."""
+    orientation set, the set's own coarse volume: the tight bound (the first orientation's
+    volume also bounds the set's, since the set's WCW lies in it, but far more loosely;
+    ``benchmarks/prune_bounds.py`` compares the two)."""
     from .pruning import kth_best, optimistic  # imports optuna
 
     coarse_config = replace(config, tol=config.prune_tol, margin_samples=0, log_slices="none")

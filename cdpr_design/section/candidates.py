@@ -163,8 +163,8 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                     continue  # a piece beyond the box arranged: the kept curves, in a box that holds it
                 # a piece whose ends are cut by curves those lines do not cross (a sliver):
                 # every curve crossing growing windows about the places, while they are few
-                # (next to a post, a 1e-3 window holds hundreds: their arrangement once
-                # took 10 GB, before clusters were split in chunks)
+                # (next to a post, even a small window holds hundreds of curves, whose
+                # arrangement would be the costliest of the cross-section)
                 more, reach = _grow(more, keep, wrong, comps, inside_box, reach, cap=COVER_CURVES)
                 if np.array_equal(more, keep) and (len(comps) <= COVER_CURVES or unsettled_fallback):
                     break  # the cover disagrees, no candidate is left to add: every curve, while few

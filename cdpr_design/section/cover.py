@@ -144,7 +144,7 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int 
         return w > 0
 
     if boundary is not None:
-        shapely.prepare(boundary)  # indexed: dwithin is ~15x faster than distance on long loops
+        shapely.prepare(boundary)  # indexed: dwithin on a prepared geometry is much faster than distance on long loops
 
     def beside(q, r):  # within r of the traced boundary
         if boundary is None or not len(q):

@@ -1,7 +1,9 @@
 """Step 1: the curves f_S(x, y) = 0 of the 6-sets S, factored into distinct components.
 
 ``f_S`` is the determinant of the six unnormalised columns ``[l_i ; (R b_i) x l_i]``,
-i in S, at ``p = (x, y, z0)``: a polynomial of degree <= 3 (GUIDE §4).  We work in
+i in S, at ``p = (x, y, z0)``: a polynomial of degree <= 3 that vanishes where those
+six columns are linearly dependent.  The boundary of the WCW lies on the union of these
+curves (there a column crosses the hyperplane of five others).  We work in
 local coordinates ``(u, v)``: ``(x, y) = centre + scale * Q(angle) (u, v)`` with the
 frame centred, scaled to ~1 and turned by a generic angle so that no component is
 vertical and distinct special points have distinct u (the arrangement sweeps in u).
@@ -255,8 +257,8 @@ def _factored(C: np.ndarray) -> tuple:
 
 def _polish_line(C: np.ndarray, L: np.ndarray) -> np.ndarray:
     """The line L (a factor of a quotient of C) refined onto C itself: each division
-    loses digits (a line left after dividing out two others was 3e-10 off its curve,
-    which moves its intersection with a curve at a small angle by 1e-7)."""
+    loses digits, and a line a little off its curve moves its intersection with a curve
+    at a small angle by much more."""
     phi0, s00 = math.atan2(L[0, 1], L[1, 0]), float(-L[0, 0] / math.hypot(L[1, 0], L[0, 1]))
     phi, s0, res = _refine_line(C, phi0, s00)
     before = float(np.abs(_line_residual(C, phi0, s00)).max())

@@ -1,7 +1,8 @@
 """The minors f_S(x, y, z) in space, once per orientation, and the flat faces they vanish on.
 
 ``f_S`` is the determinant of the six unnormalised columns ``[l_i ; (R b_i) x l_i]``,
-i in S: a polynomial of degree <= 3 in the position (GUIDE §4).  It is fitted once per
+i in S: a polynomial of degree <= 3 in the position, which vanishes where the six
+columns are linearly dependent.  It is fitted once per
 orientation as a trivariate cubic in normalised coordinates ``X = (p - centre) / scale``
 (exact tensor interpolation on a 4 x 4 x 4 Chebyshev grid, elementwise and so the same on
 every machine; the dropped coefficients of degree > 3 check the degree bound), and every cross-section substitutes its height instead of refitting.

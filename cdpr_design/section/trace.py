@@ -1,8 +1,10 @@
 """trace_slice: the exact boundary of a constant-orientation WCW cross-section.
 
-The seed paper's five steps (GUIDE §4), in order: curves (:mod:`.curves`),
-intersections (:mod:`.intersect`), arcs and their tests (:mod:`.arrangement`), loops
-and area (:mod:`.loops`).
+The seed paper's five steps, in order: the curves f_S = 0 of the 6-sets, on which the
+boundary lies (:mod:`.curves`); their intersections (:mod:`.intersect`,
+:mod:`.clusters`); the arcs between them and the test of each arc
+(:mod:`.arrangement`); the loops the boundary arcs close into, and their area
+(:mod:`.loops`).
 """
 
 from __future__ import annotations
@@ -37,10 +39,9 @@ ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
 VERTICAL_MARGIN = 1e-3
 #: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
 AREA_RESOLUTION = 1e-11
-#: Cable counts from which the evaluators trace from candidate curves by default (a
-#: sampled 9-cable volume at tol 1e-3: 59 s against 242 s with every curve; 8 cables:
-#: IPAnema 2's volume at tol 1e-6 0.9 s against 2.0 s, a quickstart design's 0.9 s against
-#: 2.5 s; 7 cables: a generic cross-section 31 ms against 20 ms, so every curve there).
+#: Cable counts from which the evaluators trace from candidate curves by default: from 8
+#: cables on, pruning the C(m, 6) curves to candidates costs less than arranging them
+#: all; with 7 (seven curves) it costs more, so every curve is arranged.
 PRUNE_FROM_M = 8
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
 BOUNDS_MARGIN = 0.05
@@ -51,17 +52,15 @@ OWN_PAD = 0.02
 #: The candidate lines (u or v constant, 1/65 of the box apart) find an arc they cross;
 #: in a box thinner than their spacing each line crosses only a piece as short as its
 #: width, and a curve that crosses the box from one long side to the other fits between
-#: them (IPAnema 2 at z = 0.72184 under tilt:10: a line across a window 6e-5 m wide and
-#: 5.6 m long cuts off its last 5 %, tests/test_trace.py).  An own box is never made
-#: thinner.
+#: them (tests/test_trace.py traces such a window).  An own box is never made thinner.
 MIN_ASPECT = 0.05
 #: Candidate curves are arranged first in the box about the points the candidate lines
 #: found inside, padded by this fraction of its size and this many local units (the
 #: bounds' half-size is 1; the first lines are 1/65 of the bounds apart): their
 #: intersections outside it are not swept.  When the traced loops reach one of its
 #: sides that is not a side of the bounds, the curves are arranged in the whole bounds.
-#: Not when it is more than this fraction of the bounds.  (A sampled 12-cable design at
-#: 14 heights: no loop reached it; 0.1 and 0.05 swept 30 % more.)
+#: Not when it is more than this fraction of the bounds.  (A larger pad sweeps more
+#: intersections for loops that seldom reach the box's sides.)
 SUB_PAD, SUB_MARGIN, SUB_AREA = 0.02, 0.06, 0.8
 
 

@@ -1,4 +1,5 @@
-"""The wrench-feasible workspace (WFW, GUIDE §7): tension limits and a required wrench set.
+"""The wrench-feasible workspace (WFW): the positions where tensions within their limits
+balance every wrench of a required set.
 
 Modules: :mod:`.wrench_set` (the required box, the weight, tension limits),
 :mod:`.capacity` (the point test by hyperplane shifting and the capacity margin),

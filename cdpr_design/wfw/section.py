@@ -419,7 +419,7 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
     robot : Robot
     z : float [m]
     rotation : array_like, shape (3, 3) or (n, 3, 3), optional
-        Platform orientation, or an orientation set (GUIDE §5): positions feasible at
+        Platform orientation, or an orientation set (:mod:`cdpr_design.orientations`): positions feasible at
         every orientation, seeded by the set's exact WCW cross-section.
     wrench_set : WrenchSet, optional
         Required external wrenches (none by default; the weight counts when the robot

@@ -32,7 +32,8 @@ HEIGHTS = 7
 #: Golden-section steps about the binding height (its bracket shrinks by 0.618 per step).
 GOLDEN_STEPS = 12
 #: Cross-sections are traced in the rectangle scaled by this about its centre only: the
-#: scale found is at most this (enough to decide a fit, and 2-4x cheaper to trace).
+#: scale found is at most this (enough to decide a fit, and much cheaper to trace than
+#: the whole bounds).
 WINDOW = 1.25
 #: The six tilt families: (axis, sign).
 FAMILIES = tuple((axis, sign) for axis in range(3) for sign in (1, -1))

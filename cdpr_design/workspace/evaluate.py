@@ -1,7 +1,8 @@
 """The workspace evaluator: volume and shape of the WCW over an orientation set.
 
-The orientation-set workspace (positions in the WCW at every R_j; GUIDE §5: a finite
-set approximates the total-orientation workspace of a continuous range) is cut into
+The orientation-set workspace (positions in the WCW at every R_j; a finite set
+approximates the total-orientation workspace of a continuous range, see
+:mod:`cdpr_design.orientations`) is cut into
 exact cross-sections (:func:`~cdpr_design.section.trace_slice` of the whole stack: arcs
 of the union of the orientations' curves, classified by the AND of their point tests).
 Each orientation's own workspace is traced only when its volume is asked for.
@@ -12,18 +13,19 @@ Each orientation's own workspace is traced only when its volume is asked for.
 * A(z) is analytic only while the cross-section keeps its combinatorial type
   (:mod:`.events`).  Where its topology changes (loops appear, vanish, merge or split,
   a hole opens) A(z) has square-root points or slope jumps, which fool a quadrature's
-  error estimate (IPAnema 2 rolled 5° came out 3 % too large): every such change between
+  error estimate (it then reports a volume off by far more than it estimates): every
+  such change between
   the scan levels, and later between quadrature nodes, is bracketed (to ``tol`` times
   the height, or until the change of area across it times its width is small): first
   about the heights where the loops traced at its ends shrink to a point or touch,
-  found in space (:mod:`..section.critical`; the perturbed crossed robot at tol 1e-4:
-  175 cross-sections, 202 by bisection alone), else by bisection.  The quadrature does
+  found in space (:mod:`..section.critical`, which closes a bracket in fewer
+  cross-sections than bisection), else by bisection.  The quadrature does
   not cross a bracket: it takes the trapezoid across (also across narrow pieces between
   brackets where the area barely changes).  A change
   of arcs alone (a curve cuts a corner) only makes A'' jump: the quadrature integrates
   across it, its segments there counted with an error estimate that assumes no
-  smoothness.  With many cables the arcs change every few centimetres (a sampled
-  10-cable design: 68 changes, 612 cross-sections when each was bracketed; 178 now).
+  smoothness.  With many cables the arcs change every few centimetres: bracketing
+  each of those changes would cost several times the cross-sections of the volume.
 * The volume is ``∫ A(z) dz`` by adaptive Simpson quadrature with Richardson
   correction (:mod:`.quadrature`) on the pieces between those brackets, refined where
   the error estimate is largest until the estimated error is below ``tol`` times the

@@ -212,13 +212,10 @@ def _end_probes(known: dict, a: float, b: float, dz: float) -> list | None:
     A(z) ~ c d^p, d the distance to the end: p = 1 where a lens or a sliver closes, 2 at a
     vertex, 3/2 along an edge.  The estimate is where A^(1/p) through the two nearest
     heights meets zero, p fitted to the three nearest (A^(1/p) collinear in z; p = 1, the
-    secant, with two): exact for a power law.  On 72 synthetic ends of the three kinds
-    scanned at 1/12 of the height, a median 7, 10 and 17.5 heights (at most 8, 11 and 18)
-    where bisection takes 9, 12 and 19 to reach 3e-3, 3e-4 and 3e-6 of the step; on four
-    sampled cable-count designs at tol 1e-3, 82 heights for their ends against 90; on
-    IPAnema 2 under tilt:5 at 1e-4, 97 cross-sections against 101.  (Trying every estimate,
-    with probes spread by its uncertainty, took 93 there but 100 instead of 90 on the
-    cable-count designs, whose ends are far from a power law at the scan's spacing.)"""
+    secant, with two): exact for a power law, and so fewer heights than bisection where an
+    end is near one (``tests/test_workspace.py`` counts both on power-law ends).  The
+    conditions keep it to such ends: where an end is far from a power law at the scan's
+    spacing, an estimate that misses costs more heights than it saves."""
     if bool(known[a][0]) == bool(known[b][0]):
         return None  # not an end: both sides empty or both not
     end_is_b = bool(known[a][0])  # the non-empty side is a: the end lies towards b

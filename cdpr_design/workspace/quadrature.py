@@ -17,32 +17,30 @@ MAX_LEVEL = 30
 MAX_EVALUATIONS = 4000
 #: A smooth segment is refined in place up to 2**MAX_DEPTH + 1 nodes (Boole's rule with
 #: Richardson correction) before it is halved, when the caller names the cross-sections'
-#: type (``kind``).  On IPAnema 2 at tol 1e-6 that takes 30
-#: cross-sections where Simpson's (depth 2) takes 46, the true error 1e-8 of the volume
-#: against an estimate of 6e-7; depth 4 took as many and its estimate fell below the
-#: true error (Romberg's high orders before their asymptotic range).
+#: type (``kind``): fewer cross-sections than Simpson's rule alone (depth 2) for the same
+#: tolerance.  Deeper rules do not pay: Romberg's high orders are used before their
+#: asymptotic range, and their estimate can fall below the true error.
 MAX_DEPTH = 3
 #: The range of the ratio of the trapezoid's last two differences in which Romberg's
 #: deepest column is trusted (:func:`_romberg`).
 RATIO = (2.0, 128.0)
 #: ... and only while the ratio before it is within this factor of it (the differences
-#: shrink steadily: a sampled quickstart design's ratios 8.5 then 2.0 came with an
-#: estimate of 8e-3 m³ for an error of 0.15).
+#: shrink steadily): a ratio that jumps means the segment is not yet in the asymptotic
+#: range, where the extrapolated estimate can be far below the error.
 STEADY = 1.5
 #: Boole's estimate |R[3][3] - R[3][2]| is that of the column before; it is taken times
-#: this for R[3][3]'s own: on sampled quickstart designs at tol 1e-3 (one piece, 9 nodes,
-#: trapezoid ratios 4.2-4.3) the error was up to 3.3 times the plain estimate.
+#: this for R[3][3]'s own, a safety factor: the plain estimate can fall short of the error
+#: by a few times on a segment of few nodes.
 DEEP_SAFETY = 4.0
 #: Boole's rule only on segments this many halvings below a whole piece: on a whole
-#: piece of 9 nodes it was still before its asymptotic range (its plain estimate short
-#: of the error on 5 of 12 sampled quickstart designs at tol 1e-3, by up to 6x; on 2 of
-#: them with 4 times it).  From level 1 the study tolerance's cross-sections are those
+#: piece of 9 nodes it is often still before its asymptotic range, where its estimate
+#: falls short of the error.  From level 1 the study tolerance's cross-sections are those
 #: of Simpson's alone.
 MIN_LEVEL = 1
 #: A halved smooth segment's estimate at depth d, divided by 2**(2d + 1) (how a rule of
 #: that order shrinks on half the width) and by this margin, bounds its halves'
-#: estimates from below: the two rules of a segment can cancel by accident (a vertex's
-#: Simpson pair estimated 7e-8 where the error was 1.5e-6).
+#: estimates from below: the two rules of a segment can cancel by accident (near a
+#: vertex of A(z), say), and then the pair's difference says nothing of the error.
 FLOOR = 2.0
 
 
@@ -62,7 +60,7 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
     counted ``DEEP_SAFETY`` times), and is halved after that: the nodes are those of
     halving alone, the estimate sharper where A(z) is smooth.  Without
     ``kind`` nothing says where the integrand is smooth, and segments stay at Simpson's
-    rule (a length-limited WFW volume came out 2 % high with Boole's).  A half's
+    rule (a higher-order rule across a kink it does not know of overshoots).  A half's
     estimate is at least what its smooth parent's predicts for it (``FLOOR``).  ``kind(z)``,
     when given, is the cross-sections' combinatorial type: a segment whose nodes differ
     in it holds a kink of A'' (jumps of A or A' end pieces), where Richardson's
