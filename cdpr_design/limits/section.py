@@ -34,7 +34,7 @@ from .lengths import annuli, length_limits, limited_area
 from .regions import pick, split
 from .strips import interference_strips
 
-__all__ = ["LimitedSection", "limit_section"]
+__all__ = ["LimitedSection", "limit_section", "summary_lines"]
 
 
 @dataclass(frozen=True)
@@ -95,19 +95,24 @@ class LimitedSection:
         return out
 
     def lines(self) -> list:
-        """Human-readable lines (``slice --interference``)."""
-        pairs = ", ".join(f"{i}-{j}" for i, j in self.interfering_pairs())
-        region = self.interference_region
-        out = [f"interference: cables {pairs or 'none'} meet inside; interference-free area "
-               f"{self.interference_free_area:.10g} m² ({region.regions} region(s), {region.how})"]
-        if self.collision_free_area is not None:
-            cables = sorted({ph.cable + 1 for ph, _ in self.forbidden})
-            out.append(f"collisions: cables {', '.join(map(str, cables)) or 'none'} can cut a body here; "
-                       f"collision-free area {self.collision_free_area:.10g} m²")
-        if self.length_limited_area is not None:
-            out.append(f"length-limited area {self.length_limited_area:.10g} m²")
-        out.append(f"all limits: {self.limited_area:.10g} m²")
-        return out + list(self.notes)
+        """Human-readable lines (``slice --interference``): :func:`summary_lines` of :meth:`summary`."""
+        return summary_lines(self.summary())
+
+
+def summary_lines(summary: dict) -> list:
+    """Human-readable lines of a :meth:`LimitedSection.summary` (or of a dict holding its keys)."""
+    pairs = ", ".join(f"{i}-{j}" for i, j in sorted({tuple(s["cables"]) for s in summary["interference"]}))
+    out = [f"interference: cables {pairs or 'none'} meet inside; interference-free area "
+           f"{summary['interference_free_area']:.10g} m² ({summary['interference_regions']} region(s), "
+           f"{summary['interference_region']})"]
+    if summary["collision_free_area"] is not None:
+        cables = sorted({c["cable"] for c in summary["collisions"]})
+        out.append(f"collisions: cables {', '.join(map(str, cables)) or 'none'} can cut a body here; "
+                   f"collision-free area {summary['collision_free_area']:.10g} m²")
+    if summary["length_limited_area"] is not None:
+        out.append(f"length-limited area {summary['length_limited_area']:.10g} m²")
+    out.append(f"all limits: {summary['limited_area']:.10g} m²")
+    return out + list(summary.get("limits_notes", []))
 
 
 def _geometry(section):

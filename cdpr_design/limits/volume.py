@@ -64,7 +64,7 @@ class LimitedVolumes:
                "length_limited_volume": self.volumes["length_limited"],
                "limited_volume": self.volumes["limited"],
                "limited_volume_errors": {k: self.errors[k] for k in KEYS if self.volumes[k] is not None},
-               "limited_heights": self.heights}
+               "limited_heights": self.heights, "limited_seconds": self.seconds}
         if self.radius:
             out["cable_radius"] = self.radius
         return out

@@ -1,0 +1,69 @@
+"""Command-line interface: ``cdpr-design COMMAND ...``.
+
+Thin layer: parse arguments, call the library, print.  Each command is a module of this
+package with ``add_arguments(parser)`` and ``run(args) -> int``, listed in
+:data:`COMMANDS`; a command with ``--json`` builds one dict and prints it either as JSON
+or as text.  Bad input (a :class:`~cdpr_design.errors.CdprError`) prints one line on
+stderr and exits with code 2, without a traceback and without writing a partial output
+file.  The command modules import the library only when they run, so that building the
+parser (``cdpr-design --help``) loads none of it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from typing import NamedTuple
+
+from ..errors import CdprError
+
+__all__ = ["main", "build_parser", "COMMANDS", "CommandInfo"]
+
+
+class CommandInfo(NamedTuple):
+    """A command: the module that implements it and its one-line summary."""
+
+    module: str
+    summary: str
+
+
+#: The commands, in the order ``--help`` lists them.
+COMMANDS: dict[str, CommandInfo] = {
+    "robots": CommandInfo(f"{__name__}.robots", "list the bundled robot library"),
+    "check": CommandInfo(f"{__name__}.check", "wrench closure and margin at poses"),
+    "slice": CommandInfo(f"{__name__}.slice", "trace the exact boundary of a cross-section of the WCW"),
+    "volume": CommandInfo(f"{__name__}.volume", "volume and shape of the WCW over an orientation set"),
+    "demo": CommandInfo(f"{__name__}.demo", "closure, an exact cross-section and the workspace of a bundled robot"),
+    "optimise": CommandInfo(f"{__name__}.optimise", "run or resume an anchor-layout study (optuna)"),
+    "best": CommandInfo(f"{__name__}.best", "the best design of a study as a robot file"),
+    "report": CommandInfo(f"{__name__}.report", "a self-contained HTML (or PDF) report of a study's results folder"),
+    "refine": CommandInfo(f"{__name__}.refine",
+                          "polish a study's best trials with the exact volume gradient (L-BFGS-B)"),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``cdpr-design`` argument parser, every command's arguments included."""
+    parser = argparse.ArgumentParser(prog="cdpr-design",
+                                     description="Design cable robots around their exact wrench-closure workspace.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name, info in COMMANDS.items():
+        module = importlib.import_module(info.module)
+        p = sub.add_parser(name, help=info.summary)
+        module.add_arguments(p)
+        p.set_defaults(run=module.run)
+    return parser
+
+
+def main(argv=None) -> int:
+    """Run ``cdpr-design`` with ``argv`` (default: the command line); the exit code."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.run(args) or 0)
+    except CdprError as exc:
+        print(f"cdpr-design: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("cdpr-design: interrupted", file=sys.stderr)
+        return 130
