@@ -1,14 +1,13 @@
 """What the commands share: reading a robot, checking flag values, the limits flags.
 
-Imports of the library stay inside the functions, so that building the parser (and
-``cdpr-design --help``) loads none of it.
+Imports of the library, and of numpy, stay inside the functions, so that building the
+parser (and ``cdpr-design --help``) loads none of them.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
-
-import numpy as np
 
 from ..errors import InputError
 
@@ -28,8 +27,10 @@ def robot(spec: str):
     return load_robot(spec)
 
 
-def rotation(rpy_deg) -> np.ndarray:
+def rotation(rpy_deg):
     """The rotation (3, 3) of an ``--rpy R P Y`` flag [deg] (None: the identity)."""
+    import numpy as np
+
     from ..rotation import rpy
 
     if rpy_deg is None:
@@ -39,7 +40,7 @@ def rotation(rpy_deg) -> np.ndarray:
 
 def finite(values, flag: str):
     """``values`` of ``flag`` (None: not given), if they are all finite."""
-    if values is not None and not all(np.isfinite(values)):
+    if values is not None and not all(map(math.isfinite, values)):
         raise InputError(f"{flag}: expected finite numbers, got {values}")
     return values
 

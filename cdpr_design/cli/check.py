@@ -8,11 +8,13 @@ import json
 import sys
 from itertools import combinations
 from pathlib import Path
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from ..errors import InputError
 from . import _common
+
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = ["add_arguments", "run", "result", "text"]
 
@@ -32,6 +34,8 @@ def add_arguments(p) -> None:
 
 def read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
     """The header, the rows and the poses (n, 6) = x, y, z [m], roll, pitch, yaw [deg] of a CSV file."""
+    import numpy as np
+
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
@@ -72,6 +76,8 @@ def read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
 def check_poses(robot, poses: np.ndarray, wrench_set=None) -> tuple:
     """Closure and margin for poses (n, 6) = x, y, z [m], roll, pitch, yaw [deg]; with a
     wrench set also wrench feasibility and the capacity margin [N] (else None, None)."""
+    import numpy as np
+
     from ..closure import closure_margin, wrench_closure
     from ..rotation import rpy
 
@@ -95,6 +101,8 @@ def check_poses(robot, poses: np.ndarray, wrench_set=None) -> tuple:
 
 def touching_pairs(robot, poses: np.ndarray, args):
     """Per pose, the 1-based cable pairs that touch; None without --interference."""
+    import numpy as np
+
     if not args.interference:
         return None
     from ..limits import interfering_pairs
@@ -115,6 +123,8 @@ def touching_pairs(robot, poses: np.ndarray, args):
 
 def result(robot, args, wset) -> dict:
     """The ``--json`` object of one ``--pose``."""
+    import numpy as np
+
     _common.finite(args.pose, "--pose")
     _common.finite(args.rpy, "--rpy")
     rpy_deg = args.rpy if args.rpy is not None else [0.0, 0.0, 0.0]
@@ -147,6 +157,8 @@ def text(out: dict, args) -> str:
 
 
 def run(args) -> int:
+    import numpy as np
+
     robot = _common.robot(args.robot)
     wset = _common.wrench_set(args.wrench_set)
     _common.limits_args(args)

@@ -5,8 +5,6 @@ from __future__ import annotations
 import json
 import sys
 
-import numpy as np
-
 from ..errors import InputError
 from . import _common
 
@@ -128,6 +126,8 @@ def result(args) -> dict:
 
 def text(s: dict, args) -> str:
     """The lines of :func:`result`."""
+    import numpy as np
+
     lines = [f"{s['robot']}: {len(s['orientations_rpy'])} orientation(s), tol {args.tol:g}"]
     if s["volume"] <= 0:
         lines.append("  empty: no wrench-closure position" + (" (suspended design)" if s["suspended"] else ""))
