@@ -14,7 +14,7 @@ import time
 
 import trimesh
 
-from cdpr_design import Robot, evaluate_workspace, rpy
+from cdpr_design import evaluate_workspace, load_robot, rpy
 from cdpr_design.testing.robots import HOLE_CASE, hole_robot
 from cdpr_design.workspace.mesh import surface_mesh
 
@@ -40,7 +40,7 @@ def main() -> None:
           "| added | capped | triangles | closed | mesh s |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
     for name, orient, tol, *z_range in [CASES[k] for k in args.cases] if args.cases else CASES:
-        robot = hole_robot() if name == "hole_robot" else Robot.load(name)
+        robot = hole_robot() if name == "hole_robot" else load_robot(name)
         o = rpy(*orient) if isinstance(orient, tuple) else orient
         ws = evaluate_workspace(robot, o, tol=tol, z_range=z_range[0] if z_range else None, margin_samples=0)
         plain = surface_mesh(ws)

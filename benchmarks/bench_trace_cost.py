@@ -5,11 +5,11 @@ Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_trace_cost.py``
 import time
 
 import numpy as np
-from cdpr_design import Robot, rpy
+from cdpr_design import library, rpy
 from cdpr_design.section import trace_slice
 from cdpr_design.testing.robots import perturbed_robot
 
-ip = Robot.named("IPAnema 2")
+ip = library.load("IPAnema 2")
 pert = perturbed_robot()
 for name, robot, R, zs in [("IPAnema 2 rpy(10,0,0)", ip, rpy(10, 0, 0), np.linspace(0.5, 4.5, 21)),
                            ("IPAnema 2 rpy(0,5,0)", ip, rpy(0, 5, 0), np.linspace(0.5, 4.5, 21)),

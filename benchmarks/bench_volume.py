@@ -34,7 +34,7 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from cdpr_design import Robot, evaluate_workspace, wrench_closure  # noqa: E402
+from cdpr_design import Robot, evaluate_workspace, library, wrench_closure  # noqa: E402
 from cdpr_design.testing.robots import perturbed_robot  # noqa: E402
 
 
@@ -95,7 +95,7 @@ def bench_robot(robot: Robot, repeats: int) -> list[str]:
 
 
 def bench_set() -> list[str]:
-    robot = Robot.named("IPAnema 2")
+    robot = library.load("IPAnema 2")
     rows = ["\n### 'tilt:5' (7 orientations) on IPAnema 2, tol 1e-4, one run each\n",
             "| workers | seconds | set volume [m³] | estimated error (relative) | cross-sections |", "|---:|---:|---:|---:|---:|"]
     vols = []
@@ -115,7 +115,7 @@ def main() -> None:
     repeats = 1 if args.quick else 3
     print(f"# Workspace volume benchmark\n\n{platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"Python {platform.python_version()}, numpy {np.__version__}; median of {repeats} repeat(s)")
-    for robot in (Robot.named("IPAnema 2"), perturbed_robot()):
+    for robot in (library.load("IPAnema 2"), perturbed_robot()):
         print("\n".join(bench_robot(robot, repeats)), flush=True)
     if not args.quick:
         print("\n".join(bench_set()), flush=True)

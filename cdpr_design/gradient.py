@@ -1,7 +1,7 @@
 """Exact gradients of cross-section areas and workspace volumes w.r.t. anchor coordinates.
 
 Each boundary arc of a cross-section lies on ``f_S(x, y; theta) = 0``, the determinant of
-the six unnormalised wrench columns ``[l_i ; (R b_i) x l_i]`` of a 6-set S (GUIDE §4),
+the six unnormalised wrench columns ``[l_i ; (R b_i) x l_i]`` of a 6-set S (:mod:`.section.curves`),
 where theta are the base anchors ``A_i`` and platform attachments ``b_i``.  When theta
 moves, the arc moves along its normal with velocity ``-(df_S/dtheta) / |grad_xy f_S|``,
 so the area changes by the boundary integral (outward normal ``n``, region on the left)::
@@ -37,6 +37,7 @@ import numpy as np
 from .orientations import orientation_set
 from .section import trace_slice
 from .section.trace import PRUNE_FROM_M
+from .workspace import evaluate_workspace
 
 __all__ = ["AreaGradient", "VolumeGradient", "area_gradient", "volume_gradient", "design_gradient"]
 
@@ -246,8 +247,6 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
     m = robot.m
     if z_range is None:
         if workspace is None:
-            from .workspace import evaluate_workspace
-
             workspace = evaluate_workspace(robot, Rs, tol=1e-4, margin_samples=0)
         z_range = workspace.z_range
     if z_range is None:

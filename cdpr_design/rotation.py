@@ -1,6 +1,6 @@
 """Orientations: roll/pitch/yaw in degrees, rotation matrices and quaternions.
 
-Convention (GUIDE §2): ``R = Rz(yaw) @ Ry(pitch) @ Rx(roll)``, rotations about the
+Convention: ``R = Rz(yaw) @ Ry(pitch) @ Rx(roll)``, rotations about the
 fixed x, then y, then z axes — scipy's ``Rotation.from_euler("xyz", ..., degrees=True)``.
 Quaternions are scalar-last ``(x, y, z, w)`` like scipy's.  All functions accept
 stacks over leading axes.
@@ -12,7 +12,7 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["rpy", "matrix_to_rpy", "quaternion_to_matrix", "matrix_to_quaternion", "as_rotation"]
+__all__ = ["rpy", "matrix_to_rpy", "quaternion_to_matrix", "matrix_to_quaternion", "as_rotation", "as_rotation_stack"]
 
 
 def rpy(roll, pitch, yaw) -> np.ndarray:
@@ -131,3 +131,12 @@ def as_rotation(rotation) -> np.ndarray:
     if np.max(np.abs(R @ R.T - np.eye(3))) > 1e-9 or np.linalg.det(R) < 0:
         raise InputError("rotation matrix must be orthonormal with determinant +1 (to 1e-9)")
     return R
+
+
+def as_rotation_stack(rotation) -> np.ndarray:
+    """Validate one rotation (3, 3) or a stack of them (n, 3, 3), n >= 1; ``None`` means
+    the identity.  Returns a stack (n, 3, 3); raises as :func:`as_rotation` does."""
+    R = np.asarray(np.eye(3) if rotation is None else rotation, dtype=float)
+    if R.ndim == 3 and len(R):
+        return np.stack([as_rotation(r) for r in R])
+    return as_rotation(R)[None]

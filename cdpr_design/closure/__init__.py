@@ -1,6 +1,9 @@
-"""Wrench-closure tests (GUIDE §3) and the closure margin.
+"""Wrench-closure tests and the closure margin.
 
-Three independent implementations that must agree away from the boundary:
+A pose is in the wrench-closure workspace (WCW) when rank W = 6 and a strictly positive
+tension vector t balances: ``W t = 0``, i.e. the m columns of the wrench matrix
+positively span R^6.  Three independent implementations of that test, which must agree
+away from the boundary:
 
 * :mod:`.nullspace` — fast, batched, numpy only (the default);
 * :mod:`.lp` — the LP reference through cvxpy and Clarabel, which also gives the
@@ -14,6 +17,7 @@ import numpy as np
 
 from ..rotation import as_rotation
 from ..wrench import as_positions, wrench_matrix
+from .hyperplane import hyperplane_closure
 from .nullspace import DEFAULT_RANK_TOL, DEFAULT_TOL, nullspace_closure
 
 __all__ = ["wrench_closure", "closure_margin", "METHODS", "DEFAULT_TOL", "DEFAULT_RANK_TOL"]
@@ -70,14 +74,12 @@ def wrench_closure(robot, positions, rotation=None, *, method: str = "nullspace"
 
         return lp_margin(_scaled_wrench(robot, p, R)) > tol
     if method == "hyperplane":
-        from .hyperplane import hyperplane_closure
-
         return hyperplane_closure(_scaled_wrench(robot, p, R), tol=tol)
     raise ValueError(f"method must be one of {METHODS}, got {method!r}")
 
 
 def closure_margin(robot, positions, rotation=None) -> np.ndarray:
-    """Continuous closure margin (LP, GUIDE §3 form 3), shape (n,).
+    """Continuous closure margin (the LP form, :mod:`.lp`), shape (n,).
 
     ``m * s*`` where ``s* = max s`` subject to ``W t = 0``, ``t_i >= s``,
     ``sum t = 1``, with W's columns normalised to unit length after dividing the

@@ -31,6 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..rotation import as_rotation
+from ..section.trace import default_bounds
+from .clipping import bounds_corners, clip_polygon
 
 __all__ = ["Body", "Polyhedron", "platform_body", "frame_bodies", "cutting_ends", "collision_polyhedra",
            "forbidden_polygons", "collides", "SURFACE_TOL"]
@@ -172,22 +174,18 @@ def forbidden_polygons(robot, z: float, rotation=None, bounds=None, polyhedra=No
     -------
     list of (Polyhedron, (k, 2) convex polygon [m], counter-clockwise), non-empty ones only.
     """
-    from .interference import _box, _clip_polygon
-
     if bounds is None:
-        from ..section.trace import default_bounds
-
         bounds = default_bounds(robot, rotation)
     polyhedra = collision_polyhedra(robot, rotation) if polyhedra is None else polyhedra
     out = []
     for ph in polyhedra:
-        poly = _box(bounds)
+        poly = bounds_corners(bounds)
         for a, b in zip(ph.H[:, :2], ph.h - ph.H[:, 2] * float(z)):
             if not np.any(a):
                 if b <= 0:
                     poly = np.zeros((0, 2))
                 continue
-            poly = _clip_polygon(poly, a, float(b))
+            poly = clip_polygon(poly, a, float(b))
             if len(poly) < 3:
                 break
         if len(poly) >= 3 and abs(_area(poly)) > 0:

@@ -38,7 +38,7 @@ import numpy as np
 import shapely
 
 from . import kernels, poly
-from .classify import _hyperplanes
+from .classify import hyperplanes
 
 __all__ = ["certified_radius", "disagreements", "NEAR", "FINEST"]
 
@@ -78,7 +78,7 @@ def certified_radius(test, pts, reach: float, extent: float) -> tuple[np.ndarray
     inside = np.ones(len(pts), dtype=bool)
     out_r = np.zeros(len(pts))
     in_r = np.full(len(pts), float(reach))
-    idx, perm = _hyperplanes(test.m)
+    idx, perm = hyperplanes(test.m)
     perm = perm.astype(np.int8)
     for a in range(0, len(pts), _CHUNK):
         p = pts[a:a + _CHUNK]
@@ -120,7 +120,7 @@ def _one_orientation(C, sign, idx, perm, p, U, reach):
 def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int = BUDGET) -> tuple[np.ndarray, np.ndarray]:
     """Centres (local (k, 2)) of squares where the traced loops ``rings`` (closed
     polylines, local (n_i, 2): counter-clockwise outer boundaries, clockwise holes) and
-    the point test ``test`` disagree, in the box (a :class:`.arrangement.Box` with these
+    the point test ``test`` disagree, in the box (a :class:`.lines.Box` with these
     ``corners``).  Squares are split until certified (:func:`certified_radius`), until
     within two diagonals of the traced boundary or inside the loops once at most
     ``near`` in half-size, or down to ``FINEST`` (or ``budget`` squares): a square whose
@@ -144,7 +144,7 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int 
         return w > 0
 
     if boundary is not None:
-        shapely.prepare(boundary)  # indexed: dwithin is ~15x faster than distance on long loops
+        shapely.prepare(boundary)  # indexed: dwithin on a prepared geometry is much faster than distance on long loops
 
     def beside(q, r):  # within r of the traced boundary
         if boundary is None or not len(q):

@@ -1,7 +1,9 @@
 """Step 1: the curves f_S(x, y) = 0 of the 6-sets S, factored into distinct components.
 
 ``f_S`` is the determinant of the six unnormalised columns ``[l_i ; (R b_i) x l_i]``,
-i in S, at ``p = (x, y, z0)``: a polynomial of degree <= 3 (GUIDE §4).  We work in
+i in S, at ``p = (x, y, z0)``: a polynomial of degree <= 3 that vanishes where those
+six columns are linearly dependent.  The boundary of the WCW lies on the union of these
+curves (there a column crosses the hyperplane of five others).  We work in
 local coordinates ``(u, v)``: ``(x, y) = centre + scale * Q(angle) (u, v)`` with the
 frame centred, scaled to ~1 and turned by a generic angle so that no component is
 vertical and distinct special points have distinct u (the arrangement sweeps in u).
@@ -16,13 +18,13 @@ Components shared by several curves are merged: each carries every 6-set it belo
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import kernels, poly
-from .arrangement import line_roots
+from .lines import line_roots
 from .minors import ZERO_TOL as ZERO_CURVE_TOL, minors, set_values
+from .types import Component, SliceFrame
 
 __all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box", "containing"]
 
@@ -48,52 +50,6 @@ PROBE_TOL = 1e-5
 #: robots' shared lines: ~1e-15); those farther, up to ``CONTAIN_TOL``, nearly coincide
 #: with it (next to a flat face, families 1e-9 m apart), which depends on the height.
 EXACT_TOL = 1e-11
-
-
-@dataclass(frozen=True)
-class SliceFrame:
-    """Local coordinates of a slice: world ``(x, y) = centre + scale * Q (u, v)``."""
-
-    centre: np.ndarray  # (2,) [m]
-    scale: float  # [m]
-    angle: float  # [rad]
-    z: float  # [m]
-
-    @property
-    def Q(self) -> np.ndarray:
-        c, s = np.cos(self.angle), np.sin(self.angle)
-        return np.array([[c, -s], [s, c]])
-
-    def to_world(self, uv) -> np.ndarray:
-        """(..., 2) local -> (..., 2) world [m]."""
-        return self.centre + self.scale * poly.matvec(uv, self.Q)
-
-    def to_local(self, xy) -> np.ndarray:
-        """(..., 2) world [m] -> (..., 2) local."""
-        return poly.matvec(np.asarray(xy) - self.centre, self.Q.T) / self.scale
-
-    def to_world3(self, uv) -> np.ndarray:
-        """(n, 2) local -> (n, 3) world positions on the plane z [m]."""
-        xy = self.to_world(uv).reshape(-1, 2)
-        return np.column_stack([xy, np.full(len(xy), self.z)])
-
-
-@dataclass
-class Component:
-    """An irreducible real component (line, conic or cubic) in local coordinates."""
-
-    C: np.ndarray  # (4, 4), normalised
-    degree: int
-    sets: list  # 6-sets (tuples of 0-based cable indices) whose curve contains it
-    bound: bool = False  # a side of the bounding box, not a curve
-    orientations: list = field(default_factory=list)  # per 6-set: its orientation's index in the set
-    near: int = 0  # how many of the last 6-sets only nearly coincide with it (``EXACT_TOL``)
-
-    @property
-    def kind(self) -> str:
-        if self.bound:
-            return "bound"
-        return {1: "line", 2: "conic", 3: "cubic"}.get(self.degree, "point")
 
 
 def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame):
@@ -301,8 +257,8 @@ def _factored(C: np.ndarray) -> tuple:
 
 def _polish_line(C: np.ndarray, L: np.ndarray) -> np.ndarray:
     """The line L (a factor of a quotient of C) refined onto C itself: each division
-    loses digits (a line left after dividing out two others was 3e-10 off its curve,
-    which moves its intersection with a curve at a small angle by 1e-7)."""
+    loses digits, and a line a little off its curve moves its intersection with a curve
+    at a small angle by much more."""
     phi0, s00 = math.atan2(L[0, 1], L[1, 0]), float(-L[0, 0] / math.hypot(L[1, 0], L[0, 1]))
     phi, s0, res = _refine_line(C, phi0, s00)
     before = float(np.abs(_line_residual(C, phi0, s00)).max())
@@ -401,9 +357,9 @@ def components(sets: list, C: np.ndarray, zero: np.ndarray, orientation: int = 0
 
 
 def points_on(G: np.ndarray, box, lines: int = CONTAIN_LINES) -> np.ndarray:
-    """Points (k, 2) of the curve G (4, 4) in the :class:`~.arrangement.Box` ``box``: its
+    """Points (k, 2) of the curve G (4, 4) in the :class:`~.lines.Box` ``box``: its
     real roots on ``lines`` lines u = const and as many v = const across it
-    (:func:`~.arrangement.line_roots`), but those a double root leaves off the curve."""
+    (:func:`~.lines.line_roots`), but those a double root leaves off the curve."""
     lo, hi = box.corners.min(axis=0), box.corners.max(axis=0)
     out = []
     for k in (0, 1):

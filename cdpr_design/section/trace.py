@@ -1,8 +1,10 @@
 """trace_slice: the exact boundary of a constant-orientation WCW cross-section.
 
-The seed paper's five steps (GUIDE §4), in order: curves (:mod:`.curves`),
-intersections (:mod:`.intersect`), arcs and their tests (:mod:`.arrangement`), loops
-and area (:mod:`.loops`).
+The seed paper's five steps, in order: the curves f_S = 0 of the 6-sets, on which the
+boundary lies (:mod:`.curves`); their intersections (:mod:`.intersect`,
+:mod:`.clusters`); the arcs between them and the test of each arc
+(:mod:`.arrangement`); the loops the boundary arcs close into, and their area
+(:mod:`.loops`).
 """
 
 from __future__ import annotations
@@ -10,18 +12,21 @@ from __future__ import annotations
 import itertools
 import logging
 import time
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 
 from ..errors import InputError, TracerError
-from ..rotation import as_rotation, matrix_to_rpy
+from ..rotation import as_rotation_stack, matrix_to_rpy
 from . import poly
-from .classify import PointTest
-from .arrangement import Box, boundary_runs, special_points, sweep
+from .arrangement import boundary_runs, sweep
 from .candidates import candidate_arrangement
-from .curves import EXACT_TOL, FACTOR_TOL, Component, SliceFrame, components, containing, curve_coefficients
+from .classify import PointTest
+from .clusters import special_points
+from .curves import EXACT_TOL, FACTOR_TOL, components, containing, curve_coefficients
+from .lines import Box
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
+from .types import Arc, Arrangement, Component, Slice, SliceFrame, SliceLoop
 
 __all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
 
@@ -34,10 +39,9 @@ ANGLES = (0.4711, 0.2903, 0.6151, 0.1337, 0.7577)
 VERTICAL_MARGIN = 1e-3
 #: Loops with |area| below this (local units, bounds area ~4) are dropped as rounding slivers.
 AREA_RESOLUTION = 1e-11
-#: Cable counts from which the evaluators trace from candidate curves by default (a
-#: sampled 9-cable volume at tol 1e-3: 59 s against 242 s with every curve; 8 cables:
-#: IPAnema 2's volume at tol 1e-6 0.9 s against 2.0 s, a quickstart design's 0.9 s against
-#: 2.5 s; 7 cables: a generic cross-section 31 ms against 20 ms, so every curve there).
+#: Cable counts from which the evaluators trace from candidate curves by default: from 8
+#: cables on, pruning the C(m, 6) curves to candidates costs less than arranging them
+#: all; with 7 (seven curves) it costs more, so every curve is arranged.
 PRUNE_FROM_M = 8
 #: Default bounds margin, as a fraction of the largest extent of the anchors.
 BOUNDS_MARGIN = 0.05
@@ -48,112 +52,16 @@ OWN_PAD = 0.02
 #: The candidate lines (u or v constant, 1/65 of the box apart) find an arc they cross;
 #: in a box thinner than their spacing each line crosses only a piece as short as its
 #: width, and a curve that crosses the box from one long side to the other fits between
-#: them (IPAnema 2 at z = 0.72184 under tilt:10: a line across a window 6e-5 m wide and
-#: 5.6 m long cuts off its last 5 %, tests/test_trace.py).  An own box is never made
-#: thinner.
+#: them (tests/test_trace.py traces such a window).  An own box is never made thinner.
 MIN_ASPECT = 0.05
 #: Candidate curves are arranged first in the box about the points the candidate lines
 #: found inside, padded by this fraction of its size and this many local units (the
 #: bounds' half-size is 1; the first lines are 1/65 of the bounds apart): their
 #: intersections outside it are not swept.  When the traced loops reach one of its
 #: sides that is not a side of the bounds, the curves are arranged in the whole bounds.
-#: Not when it is more than this fraction of the bounds.  (A sampled 12-cable design at
-#: 14 heights: no loop reached it; 0.1 and 0.05 swept 30 % more.)
+#: Not when it is more than this fraction of the bounds.  (A larger pad sweeps more
+#: intersections for loops that seldom reach the box's sides.)
 SUB_PAD, SUB_MARGIN, SUB_AREA = 0.02, 0.06, 0.8
-
-
-@dataclass(frozen=True)
-class Arc:
-    """A boundary arc: consecutive pieces of one component."""
-
-    points: np.ndarray  # (k, 2) world [m], travel order (WCW on the left)
-    combinations: tuple  # every 6-set (1-based cable numbers) whose curve contains the arc: those carrying it
-    # to rounding first (the first is the label), then those nearly coinciding with it (curves.EXACT_TOL)
-    kind: str  # "line", "conic", "cubic" or "bound"
-    orientations: tuple = ()  # per 6-set: the index of its orientation in the traced set (0 for one rotation)
-    near: int = 0  # how many of the last combinations only nearly coincide with the arc
-
-    @property
-    def curves(self) -> tuple:
-        """(orientation index, 6-set) of each of :attr:`combinations`."""
-        return tuple(zip(self.orientations or (0,) * len(self.combinations), self.combinations))
-
-    @property
-    def combination(self) -> tuple:
-        """The first generating 6-set (1-based cable numbers)."""
-        return self.combinations[0] if self.combinations else ()
-
-
-@dataclass(frozen=True)
-class SliceLoop:
-    """A closed boundary loop: counter-clockwise outer boundary, or clockwise hole."""
-
-    points: np.ndarray  # (k, 2) world [m], densified on the exact curves, closed (first != last)
-    hole: bool
-    area: float  # signed area [m^2] (negative for holes)
-    arcs: tuple
-    moments: np.ndarray | None = None  # (∬ x dA, ∬ y dA) [m^3] on the exact arcs, signed as area
-
-
-@dataclass(frozen=True)
-class Arrangement:
-    """Everything the tracer built: curves, special points, classified arc pieces."""
-
-    curves: tuple  # dicts: kind, combinations, coefficients (local)
-    intersections: np.ndarray  # (n, 2) world [m]
-    pieces: dict  # arrays over arc pieces: curve, slab, classification ("boundary", "inside", "outside");
-    # the boundary pieces only in an arrangement of more than arrangement.CHUNK_PIECES pieces
-    frame: SliceFrame
-    zero_curves: int  # 6-sets whose determinant vanishes identically on the plane
-    n_components: int  # curves considered: distinct components, or (pruned) the non-zero curves unfactored
-    fit_residual: float
-
-
-@dataclass(frozen=True)
-class Slice:
-    """A traced cross-section at height z: of the constant-orientation WCW, or of the
-    orientation-set workspace (positions in the WCW at every orientation of a stack)."""
-
-    z: float
-    rotation: np.ndarray  # (3, 3), or (n, 3, 3) for an orientation-set cross-section
-    bounds: tuple  # (xmin, xmax, ymin, ymax) [m]
-    area: float  # [m^2]
-    loops: tuple
-    touches_bounds: bool
-    arrangement: Arrangement
-    seconds: float
-    dangling: int = 0  # boundary pieces that did not close into a loop (0 when consistent)
-
-    @property
-    def empty(self) -> bool:
-        return not self.loops
-
-    @property
-    def n_components(self) -> int:
-        return sum(not lp.hole for lp in self.loops)
-
-    @property
-    def n_holes(self) -> int:
-        return sum(lp.hole for lp in self.loops)
-
-    @property
-    def moments(self) -> np.ndarray:
-        """First moments (∬ x dA, ∬ y dA) [m^3], integrated on the exact arcs as the area is
-        (the loops' polylines are chords of them: their centroid is off by up to ~4e-4 of the size)."""
-        return np.sum([lp.moments for lp in self.loops], axis=0) if self.loops else np.zeros(2)
-
-    @property
-    def centroid(self) -> np.ndarray | None:
-        """(x, y) [m] of the cross-section's centroid, from :attr:`moments`; None when empty."""
-        return self.moments / self.area if self.area > 0 else None
-
-    @property
-    def boundary_curves(self) -> frozenset:
-        """(orientation index, 0-based 6-set) of every curve carrying a boundary arc (to
-        rounding: not those that only nearly coincide with it): a :func:`trace_slice`
-        ``hint`` for a nearby height."""
-        return frozenset((o, tuple(c - 1 for c in S)) for lp in self.loops for arc in lp.arcs if arc.kind != "bound"
-                         for o, S in arc.curves[:len(arc.curves) - arc.near])
 
 
 def default_bounds(robot, rotation=None) -> tuple:
@@ -165,20 +73,12 @@ def default_bounds(robot, rotation=None) -> tuple:
     of their boxes (xmin >= xmax or ymin >= ymax when they do not overlap: the
     orientation-set workspace is empty).
     """
-    Rs = _rotations(rotation)
+    Rs = as_rotation_stack(rotation)
     a = np.stack([robot.base - poly.matvec(robot.platform, R) for R in Rs])
     lo, hi = a[..., :2].min(axis=1), a[..., :2].max(axis=1)  # (n, 2)
     pad = BOUNDS_MARGIN * np.maximum(np.max(hi - lo, axis=1), robot.length_scale)
     lo, hi = (lo - pad[:, None]).max(axis=0), (hi + pad[:, None]).min(axis=0)
     return (float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1]))
-
-
-def _rotations(rotation) -> np.ndarray:
-    """One rotation (3, 3) or a stack (n, 3, 3), validated: (n, 3, 3)."""
-    R = np.asarray(np.eye(3) if rotation is None else rotation, dtype=float)
-    if R.ndim == 3 and len(R):
-        return np.stack([as_rotation(r) for r in R])
-    return as_rotation(R)[None]
 
 
 def _vertical_score(C: np.ndarray, degrees: np.ndarray) -> float:
@@ -257,7 +157,7 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     True
     """
     t0 = time.perf_counter()
-    Rs = _rotations(rotation)
+    Rs = as_rotation_stack(rotation)
     if not np.isfinite(z):
         raise InputError(f"z must be finite, got {z}")
     if bounds is None:

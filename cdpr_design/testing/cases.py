@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cdpr_design.closure import wrench_closure
+from cdpr_design import library
 from cdpr_design.robot import Robot
 from cdpr_design.rotation import rpy
 
@@ -76,7 +77,7 @@ class Case:
 
 
 def _perturbed(m: int, rng) -> Robot:
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     base, plat = ip.base.copy(), ip.platform.copy()
     if m == 7:
         base, plat = base[:7], plat[:7]
@@ -201,7 +202,7 @@ def cases(n_target: int, seed: int = 0) -> list[Case]:
     rng = np.random.default_rng(seed)
     designs = []
     for name in library_names():
-        robot = Robot.named(name)
+        robot = library.load(name)
         if robot.m <= MAX_M:
             designs += [("library", robot, (0.0, 0.0, 0.0)), ("library", robot, (10.0, -10.0, 10.0))]
     for k in range(12):
@@ -241,13 +242,13 @@ def large_cases(n: int, seed: int = 0) -> list[tuple]:
         (source, robot, rotation, z [m]).
     """
     rng = np.random.default_rng(seed)
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     extra_base = np.array([[-4.0, 3.0, 3.0], [4.0, 3.0, 3.0], [4.0, -3.0, 3.0], [-4.0, -3.0, 3.0]])
     extra_plat = np.array([[0.7, -0.11, 0.5], [-0.7, -0.11, 0.5], [-0.7, 0.11, 0.5], [0.7, 0.11, 0.5]])
     out = []
     for k in range(n):
         if k % 4 == 0:
-            robot, source = Robot.named("SEGESTA"), "library"
+            robot, source = library.load("SEGESTA"), "library"
         else:
             m = 10 + k % 3
             base = np.vstack([ip.base, extra_base[:m - 8]]) + rng.normal(0, 0.05, (m, 3))
@@ -299,8 +300,8 @@ def set_cases(n: int, seed: int = 0) -> list[tuple]:
     from cdpr_design.workspace import evaluate_workspace
 
     rng = np.random.default_rng(seed)
-    designs = [("library", Robot.named("IPAnema 2"), orientation_set("tilt:5")),
-               ("library", Robot.named("IPAnema 2"), orientation_set("tilt:10"))]
+    designs = [("library", library.load("IPAnema 2"), orientation_set("tilt:5")),
+               ("library", library.load("IPAnema 2"), orientation_set("tilt:10"))]
     config = load_study("overnight_anchor_layout")
     for k in range(max(1, n // 8)):
         space = config.design_for_trial(k)

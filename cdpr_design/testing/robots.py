@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cdpr_design import library
 from cdpr_design.robot import Robot
 
 from .studies import load_study
@@ -35,7 +36,7 @@ def perturbed_robot(seed: int = 7) -> Robot:
         "Example spatial cross_8_cables" with normal noise of 3 cm on the anchors and
         1 cm on the attachments.
     """
-    ref = Robot.named("Example spatial cross_8_cables")
+    ref = library.load("Example spatial cross_8_cables")
     rng = np.random.default_rng(seed)
     return Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape),
                  platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape),
@@ -57,7 +58,7 @@ def perturbed_ipanema2(seed: int, base_sigma: float = 0.2, platform_sigma: float
     Robot
     """
     rng = np.random.default_rng(seed)
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     return Robot(base=ip.base + rng.normal(0, base_sigma, ip.base.shape),
                  platform=ip.platform + rng.normal(0, platform_sigma, ip.platform.shape),
                  name=f"IPAnema 2 perturbed (seed {seed})")
@@ -82,7 +83,7 @@ def generic_robot(m: int, seed: int = 1) -> Robot:
     Robot
     """
     rng = np.random.default_rng(seed)
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     extra_base = np.array([[0.0, 3.0, 5.0], [0.0, -3.0, 1.0], [4.0, 0.0, 5.0], [-4.0, 0.0, 1.0]])
     extra_plat = np.array([[0.0, 0.125, 0.25], [0.0, -0.1, 0.75], [0.65, 0.0, 0.25], [-0.75, 0.0, 0.75]])
     if m == 7:
@@ -105,7 +106,7 @@ def robot_12() -> Robot:
     Robot
         Unperturbed: its curves are still degenerate where IPAnema 2's are.
     """
-    ip = Robot.named("IPAnema 2")
+    ip = library.load("IPAnema 2")
     extra_base = np.array([[-4.0, 3.0, 3.0], [4.0, 3.0, 3.0], [4.0, -3.0, 3.0], [-4.0, -3.0, 3.0]])
     extra_platform = np.array([[0.7, -0.11, 0.5], [-0.7, -0.11, 0.5], [-0.7, 0.11, 0.5], [0.7, 0.11, 0.5]])
     return Robot(base=np.vstack([ip.base, extra_base]), platform=np.vstack([ip.platform, extra_platform]),

@@ -21,6 +21,9 @@ import numpy as np
 
 from ..errors import InputError
 from ..rotation import rpy
+from ..section import trace_slice
+from .descriptors import golden_minimum, rect_scale
+from .records import geometry, record
 
 __all__ = ["tilt_capability", "box_scale"]
 
@@ -29,7 +32,8 @@ HEIGHTS = 7
 #: Golden-section steps about the binding height (its bracket shrinks by 0.618 per step).
 GOLDEN_STEPS = 12
 #: Cross-sections are traced in the rectangle scaled by this about its centre only: the
-#: scale found is at most this (enough to decide a fit, and 2-4x cheaper to trace).
+#: scale found is at most this (enough to decide a fit, and much cheaper to trace than
+#: the whole bounds).
 WINDOW = 1.25
 #: The six tilt families: (axis, sign).
 FAMILIES = tuple((axis, sign) for axis in range(3) for sign in (1, -1))
@@ -42,10 +46,6 @@ def box_scale(robot, box, rotation, *, stop_below: float = 1.0) -> float:
     ``box`` is (xmin, xmax, ymin, ymax, zmin, zmax) [m].  Returns as soon as a sampled
     height gives at most ``stop_below`` (that value, an upper bound of the scale).
     """
-    from ..section import trace_slice
-    from .descriptors import golden_minimum, rect_scale
-    from .records import geometry, record
-
     box = np.asarray(box, dtype=float)
     c, h = (box[0::2] + box[1::2]) / 2, np.maximum((box[1::2] - box[0::2]) / 2, 1e-12)
     R = np.asarray(rotation, dtype=float)

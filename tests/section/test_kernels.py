@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdpr_design import Robot, rpy, wrench_closure
+from cdpr_design import library, rpy, wrench_closure
 from cdpr_design.orientations import orientation_set
 from cdpr_design.section import default_bounds, kernels, poly, trace_slice
 from cdpr_design.section.classify import PointTest
@@ -21,9 +21,9 @@ from cdpr_design.section.curves import SliceFrame, _refine_line, curve_coefficie
 from cdpr_design.testing.robots import generic_robot
 
 CASES = {
-    "IPAnema 2, tilt:5, z = 2.0": (lambda: Robot.named("IPAnema 2"), lambda: orientation_set("tilt:5"), 2.0),
-    "SEGESTA, identity": (lambda: Robot.named("SEGESTA"), lambda: np.eye(3)[None], None),
-    "EndlessZ, rolled 3°": (lambda: Robot.named("EndlessZ-PaperIAK2013"), lambda: rpy(3.0, 0.0, 0.0)[None], None),
+    "IPAnema 2, tilt:5, z = 2.0": (lambda: library.load("IPAnema 2"), lambda: orientation_set("tilt:5"), 2.0),
+    "SEGESTA, identity": (lambda: library.load("SEGESTA"), lambda: np.eye(3)[None], None),
+    "EndlessZ, rolled 3°": (lambda: library.load("EndlessZ-PaperIAK2013"), lambda: rpy(3.0, 0.0, 0.0)[None], None),
     "perturbed m = 12": (lambda: generic_robot(12), lambda: rpy(4.0, -3.0, 8.0)[None], 3.0),
 }
 
@@ -127,7 +127,7 @@ def test_compiled_line_roots_equal_numpy_and_numpy_roots(name, monkeypatch):
     it proves no root is near) returns what the numpy path returns, and both what
     numpy.roots finds, on a turned box, across it, with windows, and on lines that
     miss it."""
-    from cdpr_design.section.arrangement import Box, line_roots
+    from cdpr_design.section.lines import Box, line_roots
 
     _, _, _, fast, _ = _plane(name)
     C = fast.C[0][fast.sign[0] != 0]
@@ -154,7 +154,7 @@ def test_compiled_line_roots_equal_numpy_and_numpy_roots(name, monkeypatch):
 
 
 def test_a_curve_is_skipped_on_a_segment_only_without_a_root_near_it():
-    """kernels._root_free against numpy.roots on random cubics, many with a root (or a
+    """kernels.real_roots._root_free against numpy.roots on random cubics, many with a root (or a
     complex pair) near the segment's ends: never True with a root within reach."""
     rng = np.random.default_rng(11)
     lo, hi, reach = -0.7, 0.9, 1e-6
@@ -167,7 +167,7 @@ def test_a_curve_is_skipped_on_a_segment_only_without_a_root_near_it():
         if k % 4 == 0:  # a complex pair, some just off the real axis
             roots[1:] = r[1] + np.array([1j, -1j]) * 10.0 ** rng.uniform(-9, 0)
         a = np.real(np.poly(roots))[::-1] * rng.uniform(0.1, 10)
-        free = kernels._root_free(np.ascontiguousarray(a), lo, hi, reach)
+        free = kernels.real_roots._root_free(np.ascontiguousarray(a), lo, hi, reach)
         near = [z for z in roots if abs(z.imag) <= reach and lo - reach <= z.real <= hi + reach]
         assert not (free and near), (a, roots)
         skipped += free
@@ -323,7 +323,7 @@ def test_compiled_polish_equals_numpy(monkeypatch):
     """Newton on pairs of random cubics from starts near and far from their common
     points (some leave the basin, some are singular): the same operations, the same bits;
     the converged ones lie on both curves."""
-    from cdpr_design.section.intersect import _polish
+    from cdpr_design.section.intersect import newton_polish
 
     rng = np.random.default_rng(5)
     n = 4000
@@ -335,9 +335,9 @@ def test_compiled_polish_equals_numpy(monkeypatch):
     G[:50] = F[:50]  # singular Jacobian all along
     start = target + rng.normal(size=(n, 2)) * np.logspace(-12, 0, n)[:, None]
     monkeypatch.setattr(kernels, "COMPILED", True)
-    fast = _polish(F, G, start)
+    fast = newton_polish(F, G, start)
     monkeypatch.setattr(kernels, "COMPILED", False)
-    ref = _polish(F, G, start)
+    ref = newton_polish(F, G, start)
     np.testing.assert_array_equal(fast[0], ref[0])
     np.testing.assert_array_equal(fast[1], ref[1])
     done = fast[1] < 1e-12
@@ -350,7 +350,7 @@ def test_compiled_cluster_split_equals_numpy(monkeypatch):
     """Merge clusters of points at 1e-10 to 1e-8 with uncertainties either side of
     CERTAIN, split by their own uncertainty: the same labels either way; 2,000 points
     in three chains, linked only within a chain, stay three."""
-    from cdpr_design.section.arrangement import _split_clusters
+    from cdpr_design.section.clusters import split_clusters
 
     rng = np.random.default_rng(6)
     cases = []
@@ -365,9 +365,9 @@ def test_compiled_cluster_split_equals_numpy(monkeypatch):
     split = 0
     for label, pts, radius in cases:
         monkeypatch.setattr(kernels, "COMPILED", True)
-        fast = _split_clusters(label, pts, radius)
+        fast = split_clusters(label, pts, radius)
         monkeypatch.setattr(kernels, "COMPILED", False)
-        np.testing.assert_array_equal(fast, _split_clusters(label, pts, radius))
+        np.testing.assert_array_equal(fast, split_clusters(label, pts, radius))
         split += fast.max() > label.max()
     assert split > 300 and fast.max() == 2  # most cases split; the chains are three
 

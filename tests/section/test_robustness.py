@@ -8,7 +8,7 @@ loops and have its area within the error of a point-test grid (no shared code).
 
 import pytest
 
-from cdpr_design import Robot
+from cdpr_design import library
 from cdpr_design.testing.cases import Case, cases
 from cdpr_design.testing.harness import check
 
@@ -47,5 +47,5 @@ CLUSTER_CASES = [("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 0.02604969178863
 
 @pytest.mark.parametrize("name, angles, z, kind", CLUSTER_CASES)
 def test_vertices_of_one_cluster_closer_than_the_resolution_close_their_loop(name, angles, z, kind):
-    case = Case("library", Robot.named(name), angles, z, kind)
+    case = Case("library", library.load(name), angles, z, kind)
     assert check(case) == []
