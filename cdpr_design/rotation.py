@@ -4,6 +4,30 @@ Convention: ``R = Rz(yaw) @ Ry(pitch) @ Rx(roll)``, rotations about the
 fixed x, then y, then z axes — scipy's ``Rotation.from_euler("xyz", ..., degrees=True)``.
 Quaternions are scalar-last ``(x, y, z, w)`` like scipy's.  All functions accept
 stacks over leading axes.
+
+Angles pasted from other tools follow their own conventions; :func:`euler` and
+:func:`matrix_to_euler` take one of :data:`EULER_CONVENTIONS` by name (``Rx``, ``Ry``,
+``Rz`` are the right-handed rotations about the world axes, angles in degrees):
+
+========== ================================ ==============================================
+name       rotation of angles (a, b, c)     where the angles come from
+========== ================================ ==============================================
+``rpy``    ``Rz(c) · Ry(b) · Rx(a)``        this toolkit: (roll, pitch, yaw); WireX's
+                                            platform transformator (da, db, dc)
+``xyz``    ``Rx(a) · Ry(b) · Rz(c)``        CASPR's SPATIAL_EULER_XYZ joint (its q in
+                                            radians, converted to degrees)
+``zyx``    ``Rz(a) · Ry(b) · Rx(c)``        WireX's ``getMatrixFromXYZ(a, b, c)``: its
+                                            orientation dialog, the pose evaluator's
+                                            Euler_a, Euler_b, Euler_c, the C++ API
+``wirex-py`` ``Rz(c) · Ry(-b) · Rx(a)``     WireX's Python ``setRotationXYZ(x, y, z)``,
+                                            ``setFrameRotationXYZ`` and
+                                            ``getFrameRotationXYZ`` (which pass
+                                            ``(z, -y, x)`` to ``getMatrixFromXYZ``)
+========== ================================ ==============================================
+
+In scipy's terms ``rpy`` is ``from_euler("xyz", (a, b, c))`` (extrinsic), ``xyz`` is
+``from_euler("XYZ", (a, b, c))`` and ``zyx`` is ``from_euler("ZYX", (a, b, c))``
+(intrinsic).  Mind the case: scipy's lower-case ``"xyz"`` is this module's ``rpy``.
 """
 
 from __future__ import annotations
@@ -12,7 +36,16 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["rpy", "matrix_to_rpy", "quaternion_to_matrix", "matrix_to_quaternion", "as_rotation", "as_rotation_stack"]
+__all__ = ["rpy", "matrix_to_rpy", "quaternion_to_matrix", "matrix_to_quaternion", "as_rotation", "as_rotation_stack",
+           "EULER_CONVENTIONS", "euler", "matrix_to_euler", "euler_convention"]
+
+#: The Euler-angle conventions by name: the rotation of the angles (a, b, c), in words.
+EULER_CONVENTIONS = {
+    "rpy": "R = Rz(yaw)·Ry(pitch)·Rx(roll)",
+    "xyz": "R = Rx(a)·Ry(b)·Rz(c)",
+    "zyx": "R = Rz(a)·Ry(b)·Rx(c)",
+    "wirex-py": "R = Rz(c)·Ry(-b)·Rx(a)",
+}
 
 
 def rpy(roll, pitch, yaw) -> np.ndarray:
@@ -135,3 +168,87 @@ def as_rotation_stack(rotation) -> np.ndarray:
     if R.ndim == 3 and len(R):
         return np.stack([as_rotation(r) for r in R])
     return as_rotation(R)[None]
+
+
+def euler_convention(name, where: str = "euler") -> str:
+    """``name`` if it is one of :data:`EULER_CONVENTIONS`; ``where`` prefixes the error.
+
+    Raises
+    ------
+    InputError
+        Naming the conventions, for any other value (names are lower case: scipy's
+        ``"XYZ"`` and ``"xyz"`` mean different rotations).
+    """
+    if isinstance(name, str) and name in EULER_CONVENTIONS:
+        return name
+    names = ", ".join(EULER_CONVENTIONS)
+    raise InputError(f"{where}: expected one of {names} (see the rotation module), got {name!r}")
+
+
+def _axis(axis: int, angle_deg) -> np.ndarray:
+    """Rotations (..., 3, 3) about world axis ``axis`` (0, 1, 2) by ``angle_deg``."""
+    t = np.deg2rad(np.asarray(angle_deg, dtype=float))
+    c, s = np.cos(t), np.sin(t)
+    R = np.zeros(t.shape + (3, 3))
+    i, j = (axis + 1) % 3, (axis + 2) % 3  # cyclic: R[j, i] = sin for every axis
+    R[..., axis, axis] = 1.0
+    R[..., i, i] = c
+    R[..., j, j] = c
+    R[..., j, i] = s
+    R[..., i, j] = -s
+    return R
+
+
+def euler(angles, convention: str = "rpy") -> np.ndarray:
+    """Rotation matrices of Euler angles in a named convention.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3) [deg]
+        The angles (a, b, c) in the order the convention names them (``rpy``: roll,
+        pitch, yaw).
+    convention : str
+        One of :data:`EULER_CONVENTIONS` (see the module docstring).
+
+    Returns
+    -------
+    R : ndarray, shape (..., 3, 3)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.allclose(euler([10, 20, 30], "rpy"), rpy(10, 20, 30))
+    True
+    >>> np.allclose(euler([30, 20, 10], "zyx"), rpy(10, 20, 30))
+    True
+    """
+    convention = euler_convention(convention)
+    a = np.asarray(angles, dtype=float)
+    if a.shape[-1:] != (3,):
+        raise InputError(f"Expected Euler angles of shape (..., 3), got {a.shape}")
+    x, y, z = a[..., 0], a[..., 1], a[..., 2]
+    if convention == "rpy":
+        return rpy(x, y, z)
+    if convention == "xyz":
+        return _axis(0, x) @ _axis(1, y) @ _axis(2, z)
+    if convention == "zyx":
+        return _axis(2, x) @ _axis(1, y) @ _axis(0, z)
+    return _axis(2, z) @ _axis(1, -y) @ _axis(0, x)  # wirex-py
+
+
+def matrix_to_euler(R, convention: str = "rpy") -> np.ndarray:
+    """Euler angles (..., 3) [deg] of rotation matrices (..., 3, 3) in a named convention.
+
+    The middle angle is in [-90, 90]; at gimbal lock (middle angle ±90) one of the
+    outer angles is set to 0.  ``euler(matrix_to_euler(R, c), c)`` is ``R`` for every convention.
+    """
+    convention = euler_convention(convention)
+    R = np.asarray(R, dtype=float)
+    if convention == "rpy":
+        return matrix_to_rpy(R)
+    if convention == "zyx":  # Rz(a)·Ry(b)·Rx(c) = rpy(c, b, a)
+        return matrix_to_rpy(R)[..., ::-1]
+    if convention == "wirex-py":  # Rz(c)·Ry(-b)·Rx(a) = rpy(a, -b, c)
+        return matrix_to_rpy(R) * np.array([1.0, -1.0, 1.0])
+    # xyz: R = Rx(a)·Ry(b)·Rz(c), so R^T = Rz(-c)·Ry(-b)·Rx(-a) = rpy(-a, -b, -c)
+    return -matrix_to_rpy(np.swapaxes(R, -1, -2))

@@ -19,7 +19,9 @@ Layout (every key is checked; an unknown key or a bad value raises
     [orientations]                       # as an orientation file: tilt = A | [grid] | rpy = [...]
     tilt = 10                            # ... or design variables (see .orientation_space):
                                          # tilt_range = [0, 30], mount_roll/pitch/yaw = [lo, hi],
-                                         # scale = [lo, hi] (with a fixed set) [deg]
+                                         # scale = [lo, hi] (with a fixed set) [deg];
+                                         # euler = "xyz": the convention of rpy / [grid]
+                                         # angles (CASPR xyz, WireX zyx or wirex-py)
 
     [evaluation]
     tol = 1e-3                           # relative tolerance of the volume

@@ -9,6 +9,8 @@ A study's ``[orientations]`` table is an orientation file (``tilt = A``, ``[grid
     mount_roll = 5            #   a number fixes that angle)
     scale = [0.5, 1.5]        # with [grid] or rpy: parameter "orientation_scale" multiplies
                               #   every angle of the set
+    euler = "xyz"             # optional: the convention of the rpy / [grid] angles (see
+                              #   cdpr_design.rotation; mount_* angles are always rpy)
 
 The set of a trial is ``{T_k M}``: each orientation ``T_k`` of the extent-scaled set applied
 after the mounting rotation ``M = rpy(mount_roll, mount_pitch, mount_yaw)``, so ``M`` is
@@ -23,8 +25,8 @@ import math
 import numpy as np
 
 from ..errors import InputError, StudyFileError
-from ..orientations import describe, orientation_set, tilt_set
-from ..rotation import matrix_to_rpy, rpy
+from ..orientations import describe, orientation_angles, orientation_set, tilt_set
+from ..rotation import euler, matrix_to_rpy, rpy
 from .parameter import Parameter
 
 __all__ = ["OrientationSpace", "MOUNT_AXES"]
@@ -47,22 +49,25 @@ class OrientationSpace:
     def __init__(self, table: dict | None, where: str = "<study>"):
         table = dict(table or {})
         self.where = where
-        unknown = sorted(set(table) - _RANGE_KEYS - {"tilt", "grid", "rpy"})
+        unknown = sorted(set(table) - _RANGE_KEYS - {"tilt", "grid", "rpy", "euler"})
         if unknown:
             raise StudyFileError(f"{where}: unknown key 'orientations.{unknown[0]}'; expected tilt, grid or rpy "
-                                 f"(a fixed set), or {', '.join(sorted(_RANGE_KEYS))}")
+                                 f"(a fixed set, with optionally euler), or {', '.join(sorted(_RANGE_KEYS))}")
         ranges = {k: table.pop(k) for k in list(table) if k in _RANGE_KEYS}
         self.tilt_range = None
         if "tilt_range" in ranges:
             if table:
                 raise StudyFileError(f"{where}: 'orientations.tilt_range' replaces {sorted(table)[0]!r}: give one of them")
             self.tilt_range = self._range(ranges["tilt_range"], "tilt_range", lo=0.0, hi=90.0)
-            self.base = None
+            self.base, self.angles, self.convention = None, None, "rpy"
         else:
             try:
                 self.base = orientation_set(table) if table else np.eye(3)[None]
+                # the angles the scale multiplies, in the table's convention (tilt: rpy)
+                angles, self.convention = orientation_angles(table, "orientations") if table else (None, "rpy")
             except InputError as exc:
                 raise StudyFileError(f"{where}: {exc}") from None
+            self.angles = matrix_to_rpy(self.base) if angles is None else angles
         self.scale = None
         if "scale" in ranges:
             if self.tilt_range is not None or not table:
@@ -119,7 +124,7 @@ class OrientationSpace:
         if self.tilt_range is not None:
             T = tilt_set(float(params["tilt"]) if tilt is None else float(tilt))
         elif self.scale is not None:
-            T = rpy(*(float(params["orientation_scale"]) * matrix_to_rpy(self.base)).T)
+            T = euler(float(params["orientation_scale"]) * self.angles, self.convention)
         else:
             T = self.base
         R = T @ self.mount(params)
