@@ -46,17 +46,75 @@ import numpy as np
 from ._files import read_toml, write_text_atomic
 from .errors import RobotFileError
 
-__all__ = ["Robot", "MIN_CABLES", "GRAVITY"]
+__all__ = ["Robot", "MIN_CABLES", "GRAVITY", "SUSPENDED_THICKNESS", "anchor_layer", "suspended_layout"]
 
 #: A 6-DOF platform needs at least 7 cables for wrench closure (m >= n + 1 = 7).
 MIN_CABLES = 7
 #: Gravitational acceleration [m/s^2] of the platform's weight when the file gives none.
 GRAVITY = 9.81
+#: A layout is a suspended design when its anchor layer (:func:`anchor_layer`) is thinner
+#: than this fraction of the anchors' extent.
+SUSPENDED_THICKNESS = 0.2
 
 _TOP_KEYS = {"name", "units", "source", "suspended", "notes", "frame", "cable", "platform_body", "frame_body",
              "mass", "gravity"}
 _CABLE_KEYS = {"name", "base", "platform", "tension", "length"}
 _UNITS = {"m": 1.0, "mm": 1e-3}
+
+
+def anchor_layer(base, platform) -> tuple[np.ndarray, float, float]:
+    """The layer across the anchors' flattest direction, where some cable can pull back.
+
+    Along the direction ``n`` in which the anchors are flattest (their smallest
+    principal axis), a platform whose attachments all lie beyond every anchor is pulled
+    towards the anchors by every cable: nothing balances a push away from them, so the
+    wrench-closure workspace (at the reference orientation) lies in the layer where the
+    attachments reach the anchors, of thickness at most the anchors' spread along ``n``
+    plus the attachments'.
+
+    Parameters
+    ----------
+    base, platform : array_like, shape (m, 3) [m]
+        Base anchors (world frame) and platform attachments (platform frame).
+
+    Returns
+    -------
+    normal : ndarray, shape (3,)
+        ``n``, a unit vector.
+    thickness : float [m]
+        The anchors' spread plus the attachments' spread along ``n``.
+    extent : float [m]
+        The anchors' spread along their largest principal axis.
+    """
+    base, platform = np.asarray(base, dtype=float), np.asarray(platform, dtype=float)
+    _, _, axes = np.linalg.svd(base - base.mean(axis=0))
+    n = axes[-1] * (1.0 if axes[-1][np.argmax(np.abs(axes[-1]))] > 0 else -1.0)
+    thickness = float(np.ptp(base @ n) + np.ptp(platform @ n))
+    return n, thickness, float(np.ptp(base @ axes[0]))
+
+
+def suspended_layout(base, platform) -> bool:
+    """Whether a layout is a suspended (planar-anchor) design: one whose wrench-closure
+    workspace is empty but for a thin layer next to the anchors.
+
+    True when :func:`anchor_layer`'s thickness is below :data:`SUSPENDED_THICKNESS` times
+    the anchors' extent: anchors in (or near) one plane, the platform hanging from them.
+    It is how the bundled library's suspended designs are laid out (their ``suspended``
+    flag comes from the peers' own classification, and this rule reproduces it), and what
+    the importers set :attr:`Robot.suspended` from.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> corners = np.array([[x, y, 0.0] for x in (-2, 2) for y in (-2, 2)])
+    >>> platform = 0.1 * corners
+    >>> suspended_layout(corners + [0, 0, 3], platform)  # four anchors on a ceiling
+    True
+    >>> suspended_layout(np.vstack([corners, corners + [0, 0, 3]]), np.vstack([platform, platform]))  # a frame
+    False
+    """
+    _, thickness, extent = anchor_layer(base, platform)
+    return bool(thickness < SUSPENDED_THICKNESS * extent)
 
 
 def _frozen(a) -> np.ndarray:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import csv
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -18,7 +19,8 @@ import pytest
 from cdpr_design import Robot, library, load_robot, wrench_closure
 from cdpr_design.cli import main
 
-SHARED = Path(__file__).resolve().parents[2] / "shared"
+# the peer data folder: CDPR_TEST_SHARED, else ../shared beside the repository
+SHARED = Path(os.environ.get("CDPR_TEST_SHARED") or Path(__file__).resolve().parents[2] / "shared")
 FORMATS = SHARED / "robots" / "formats"
 CASPR_XML = FORMATS / "IPAnema_2_cables.xml"
 WIREX = FORMATS / "Segesta.wcrfx"

@@ -8,6 +8,7 @@ The TSV is parsed here independently of ``scripts/build_library.py``.
 from __future__ import annotations
 
 import csv
+import os
 import re
 import subprocess
 import sys
@@ -22,7 +23,8 @@ from cdpr_design import InputError, Robot, RobotFileError, library, load_robot
 from cdpr_design.io import read_caspr_xml, read_wcrfx
 
 REPO = Path(__file__).resolve().parents[1]
-SHARED = Path(__file__).resolve().parents[2] / "shared"
+# the peer data folder: CDPR_TEST_SHARED, else ../shared beside the repository
+SHARED = Path(os.environ.get("CDPR_TEST_SHARED") or Path(__file__).resolve().parents[2] / "shared")
 TSV = SHARED / "robots" / "peer_geometries.tsv"
 FORMATS = SHARED / "robots" / "formats"
 LIBRARY_DIR = Path(library.__file__).resolve().parent
@@ -287,7 +289,7 @@ def test_every_tsv_robot_round_trips_through_both_formats(tmp_path, name, fmt):
         path = tmp_path / "robot.wcrfx"
         path.write_text(peer_wcrfx(p), encoding="utf-8")
         robot = read_wcrfx(path)
-        assert robot.name == p.robot
+        assert robot.name == f"robot (inner name {p.robot})"  # the file's name, the robot's kept
         tension = p.tension is None or p.uniform_tension
     stored = library.load(name)
     assert_same_numbers(robot, p, tension=tension)
