@@ -31,6 +31,12 @@ Each orientation's own workspace is traced only when its volume is asked for.
   the error estimate is largest until the estimated error is below ``tol`` times the
   volume, for the set and every traced orientation at once; each trapezoid adds its
   change of area times its width to the estimate.
+
+With a ``deadline``, the evaluator checks it before every cross-section it traces; past
+it (or when :class:`~cdpr_design.errors.TimeLimitReached` is raised inside a
+cross-section by someone else's alarm) it stops, and the exception carries a
+:class:`PartialWorkspace`: the heights traced so far and a bound on the volume that
+holds whatever lies between them.
 """
 
 from __future__ import annotations
@@ -39,10 +45,11 @@ import logging
 import time
 from concurrent.futures import ProcessPoolExecutor
 from functools import partial
+from typing import NamedTuple
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, TimeLimitReached, check_deadline
 from ..orientations import orientation_set
 from ..section import trace_slice
 from ..section.trace import PRUNE_FROM_M
@@ -54,7 +61,7 @@ from .events import (checked_z_range, critical_points, join, merge, ranges as z_
 from .quadrature import simpson
 from .records import SliceRecord, Workspace, geometry, moments, record
 
-__all__ = ["evaluate_workspace"]
+__all__ = ["evaluate_workspace", "PartialWorkspace"]
 
 log = logging.getLogger(__name__)
 
@@ -93,8 +100,9 @@ class _Slicer:
     lacks the candidate checks add.  Hints come from earlier batches only, so the result
     does not depend on the number of workers."""
 
-    def __init__(self, robot, rotations, workers: int, progress=None, prune=(False, False)):
+    def __init__(self, robot, rotations, workers: int, progress=None, prune=(False, False), deadline=None):
         self.robot, self.R, self.workers, self.progress = robot, rotations, workers, progress
+        self.deadline = deadline  # time.monotonic() past which no cross-section is started
         self.prune = prune  # (each orientation's cross-sections, the set's)
         self.cache: dict[tuple[int, float], SliceRecord] = {}
         self.curves: dict[tuple[int, float], frozenset] = {}  # the boundary curves of each cached record
@@ -111,17 +119,95 @@ class _Slicer:
         todo = sorted({(j, float(z)) for j, z in tasks if (j, float(z)) not in self.cache})
         args = [(self.robot, z, self.R if j == SET else self.R[j], j, self.prune[j == SET], self._hint(j, z))
                 for j, z in todo]
-        results = self.pool.map(_trace_task, args, chunksize=max(1, len(args) // (4 * self.workers))) if self.pool else map(_trace_task, args)
+        if self.pool:
+            results = self.pool.map(_trace_task, args, chunksize=max(1, len(args) // (4 * self.workers)))
+        else:  # lazily, so that the deadline is checked before each cross-section
+            results = (_trace_task(a) for a in args if check_deadline(self.deadline, "while tracing cross-sections") is None)
         for j, z, rec, curves in results:
             self.cache[(j, z)] = rec
             self.curves[(j, z)] = curves
             if self.progress:
                 self.progress(len(self.cache))
+            if self.pool:  # between the workers' results (the serial path checks before each)
+                check_deadline(self.deadline, "while tracing cross-sections")
         return [self.cache[(j, float(z))] for j, z in tasks]
 
-    def close(self):
+    def close(self, abort: bool = False):
+        """Shut the workers down; ``abort``: at once, terminating the ones still tracing."""
         if self.pool:
-            self.pool.shutdown()
+            if abort:  # the pool's own processes (the executor keeps them in _processes; it
+                # drops the dict on shutdown): a worker in a long cross-section is not waited for
+                workers = list((getattr(self.pool, "_processes", None) or {}).values())
+                self.pool.shutdown(wait=False, cancel_futures=True)
+                for child in workers:
+                    child.terminate()
+                for child in workers:
+                    child.join(timeout=5)
+            else:
+                self.pool.shutdown()
+
+
+class PartialWorkspace(NamedTuple):
+    """What an interrupted evaluation had: the set's cross-sections traced so far.
+
+    ``volume_estimate`` integrates the traced areas by trapezoids (held constant beyond
+    the first and the last height), and ``volume_error`` estimates its error the way the
+    evaluator does for a trapezoid: the change of area across each gap times its width
+    (the area times the width at the ends).  Between two traced heights the area may
+    still do anything between 0 and the area of the box that holds every cross-section
+    (the orientations' hulls of the points ``A_i - R b_i``): ``volume_bounds`` are the
+    bounds that holds whatever lies between them.
+    """
+
+    robot: str
+    orientations: np.ndarray
+    #: The exact bound on the heights [m] (from the anchors), (zmin, zmax).
+    z_bound: tuple
+    #: The set's traced cross-sections: (z [m], area [m²]) by height.
+    heights: tuple
+    #: The area [m²] of the box that holds every cross-section.
+    area_bound: float
+    volume_estimate: float
+    volume_error: float
+    #: (lower, upper) [m³]: 0 and the box area times the untraced heights' extent.
+    volume_bounds: tuple
+    #: Cross-sections traced (orientations' own ones included).
+    evaluations: int
+    seconds: float
+
+    def summary(self) -> dict:
+        """JSON-ready, with ``"complete": false`` (the CLI adds the ``"reason"``)."""
+        from ..orientations import describe
+
+        return {"robot": self.robot, "complete": False, "volume": None,
+                "volume_estimate": self.volume_estimate, "volume_error": self.volume_error,
+                "volume_bounds": list(self.volume_bounds), "z_bound": list(self.z_bound),
+                "heights": [list(h) for h in self.heights], "area_bound": self.area_bound,
+                "orientations_rpy": describe(self.orientations), "evaluations": self.evaluations,
+                "seconds": self.seconds}
+
+
+def _partial(robot, Rs, slicer: _Slicer, set_id: int, lo: float, hi: float, t0: float) -> PartialWorkspace:
+    """The :class:`PartialWorkspace` of the cross-sections the slicer has traced."""
+    heights = tuple(sorted((z, r.area) for (j, z), r in slicer.cache.items() if j == set_id and lo <= z <= hi))
+    a = np.stack([robot.base - robot.platform @ R.T for R in Rs])[..., :2]
+    sides = np.clip(a.max(axis=1).min(axis=0) - a.min(axis=1).max(axis=0), 0.0, None)
+    box = float(sides[0] * sides[1])
+    if hi <= lo:
+        gaps = []
+    elif not heights:
+        gaps = [(lo, hi, 0.0, box * (hi - lo))]
+    else:  # (a, b, trapezoid, its error estimate)
+        z, area = np.array(heights).T
+        gaps = [(lo, z[0], area[0] * (z[0] - lo), area[0] * (z[0] - lo))]
+        gaps += [(z[k], z[k + 1], 0.5 * (area[k] + area[k + 1]) * (z[k + 1] - z[k]),
+                  abs(area[k + 1] - area[k]) * (z[k + 1] - z[k])) for k in range(len(z) - 1)]
+        gaps.append((z[-1], hi, area[-1] * (hi - z[-1]), area[-1] * (hi - z[-1])))
+    estimate = float(sum(g[2] for g in gaps))
+    error = float(sum(g[3] for g in gaps))
+    upper = float(sum(box * (b - a_) for a_, b, _, _ in gaps))
+    return PartialWorkspace(robot.name, Rs, (lo, hi), heights, box, estimate, error, (0.0, upper),
+                            len(slicer.cache), time.perf_counter() - t0)
 
 
 def _predicted(slicer: _Slicer, j: int, a: float, b: float) -> list:
@@ -159,7 +245,7 @@ def _clipped(a: float, b: float, ranges, q: int) -> list:
 
 def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=None, task_box=None, workers: int = 1,
                        margin_samples: int = 64, seed: int = 0, progress=None, prune: bool | None = None,
-                       orientation_volumes: bool = False) -> Workspace:
+                       orientation_volumes: bool = False, deadline: float | None = None) -> Workspace:
     """Volume and shape of the wrench-closure workspace over an orientation set.
 
     Parameters
@@ -190,10 +276,18 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         same tolerance, on the same nodes).  Otherwise ``Workspace.orientation_volumes``
         is NaN for a set of several orientations: the set's volume needs only its own
         cross-sections.
+    deadline : float, optional
+        A ``time.monotonic()`` value: no cross-section is started after it.
 
     Returns
     -------
     Workspace
+
+    Raises
+    ------
+    TimeLimitReached
+        Past ``deadline`` (or raised inside by the caller's alarm), with
+        ``partial``: a :class:`PartialWorkspace` of the cross-sections traced.
     """
     t0 = time.perf_counter()
     if not (np.isfinite(tol) and 0 < tol < 1):
@@ -218,7 +312,8 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
     set_id = SET if n > 1 else 0
     own = list(range(n)) if orientation_volumes or n == 1 else []
     ids = [j for j in own if j != set_id] + [set_id]  # the integrand's order: orientations, then the set
-    slicer = _Slicer(robot, Rs, int(workers), progress, prune)
+    slicer = _Slicer(robot, Rs, int(workers), progress, prune, deadline)
+    aborted = False
     try:
         def set_geometry(z):
             return geometry(slicer.get([(set_id, z)])[0])
@@ -337,5 +432,10 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
             slices=set_records + [r for r in records if r.orientation_id != SET] if n > 1 else records,
             evaluations=len(slicer.cache), seconds=time.perf_counter() - t0,
         )
+    except TimeLimitReached as exc:
+        aborted = True
+        if exc.partial is None:
+            exc.partial = _partial(robot, Rs, slicer, set_id, lo, hi, t0)
+        raise
     finally:
-        slicer.close()
+        slicer.close(abort=aborted)

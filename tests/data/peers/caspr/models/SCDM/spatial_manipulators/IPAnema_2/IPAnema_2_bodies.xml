@@ -1,0 +1,26 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE bodies_system SYSTEM "../../../../templates/bodies.dtd">
+<bodies_system>
+    <links display_range="-5 5 -4 4 -0.5 6" view_angle="-37 32">
+      <link_rigid num="1" name="IPAnema 2 (Fraunhofer IPA)">
+        <joint type="SPATIAL_EULER_XYZ" q_initial="0 0 3.0 0 0 0" q_min="-4.0 -3.5 0.0 -3.1416 -3.1416 -3.1416" q_max="4.0 3.5 5.5 3.1416 3.1416 3.1416"/>
+        <physical>
+          <mass>10.0</mass>
+          <com_location>0.0 0.0 0.5</com_location>
+          <end_location>0.0 0.0 0.0</end_location>
+          <inertia ref="com">
+            <Ixx>1.0</Ixx>
+            <Iyy>1.0</Iyy>
+            <Izz>1.0</Izz>
+            <Ixy>0.0</Ixy>
+            <Ixz>0.0</Ixz>
+            <Iyz>0.0</Iyz>
+          </inertia>
+        </physical>
+        <parent>
+          <num>0</num>
+          <location>0.0 0.0 0.0</location>
+        </parent>
+      </link_rigid>
+    </links>
+</bodies_system>
