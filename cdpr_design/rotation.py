@@ -182,7 +182,9 @@ def euler_convention(name, where: str = "euler") -> str:
     if isinstance(name, str) and name in EULER_CONVENTIONS:
         return name
     names = ", ".join(EULER_CONVENTIONS)
-    raise InputError(f"{where}: expected one of {names} (see the rotation module), got {name!r}")
+    hint = " (names are lower case: scipy's 'XYZ' and 'xyz' are different rotations)" \
+        if isinstance(name, str) and name.lower() in EULER_CONVENTIONS else ""
+    raise InputError(f"{where}: expected one of {names}, got {name!r}{hint}")
 
 
 def _axis(axis: int, angle_deg) -> np.ndarray:

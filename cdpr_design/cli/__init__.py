@@ -5,6 +5,8 @@ package with ``add_arguments(parser)`` and ``run(args) -> int``, listed in
 :data:`COMMANDS`; a command with ``--json`` builds one dict and prints it either as JSON
 or as text.  Bad input (a :class:`~cdpr_design.errors.CdprError`) prints one line on
 stderr and exits with code 2, without a traceback and without writing a partial output
+file.  A command stopped by its ``--time-limit`` exits with code 3: it prints what it had
+(``"complete": false`` in its JSON) and a one-line reason on stderr, and writes no output
 file.  The command modules import the library only when they run, so that building the
 parser (``cdpr-design --help``) loads none of it.
 """
@@ -16,7 +18,7 @@ import importlib
 import sys
 from typing import NamedTuple
 
-from ..errors import CdprError
+from ..errors import CdprError, TimeLimitReached
 
 __all__ = ["main", "build_parser", "COMMANDS", "CommandInfo"]
 
@@ -30,7 +32,7 @@ class CommandInfo(NamedTuple):
 
 #: The commands, in the order ``--help`` lists them.
 COMMANDS: dict[str, CommandInfo] = {
-    "robots": CommandInfo(f"{__name__}.robots", "list the bundled robot library"),
+    "robots": CommandInfo(f"{__name__}.robots", "list the bundled robot library, or a robot file's cable sets"),
     "check": CommandInfo(f"{__name__}.check", "wrench closure and margin at poses"),
     "slice": CommandInfo(f"{__name__}.slice", "trace the exact boundary of a cross-section of the WCW"),
     "volume": CommandInfo(f"{__name__}.volume", "volume and shape of the WCW over an orientation set"),
@@ -64,6 +66,9 @@ def main(argv=None) -> int:
     except CdprError as exc:
         print(f"cdpr-design: error: {exc}", file=sys.stderr)
         return 2
+    except TimeLimitReached as exc:  # a command that has nothing partial to print
+        print(f"cdpr-design: {exc.reason}", file=sys.stderr)
+        return 3
     except KeyboardInterrupt:
         print("cdpr-design: interrupted", file=sys.stderr)
         return 130

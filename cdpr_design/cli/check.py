@@ -10,8 +10,9 @@ from itertools import combinations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from ..errors import InputError
+from ..errors import InputError, TimeLimitReached, check_deadline
 from . import _common
+from ._time import time_limit
 
 if TYPE_CHECKING:
     import numpy as np
@@ -19,27 +20,31 @@ if TYPE_CHECKING:
 __all__ = ["add_arguments", "run", "result", "text"]
 
 POSE_COLUMNS = ("x", "y", "z", "roll", "pitch", "yaw")
+#: Poses checked between two looks at the deadline (the margin solves an LP per pose).
+CHUNK = 256
 
 
 def add_arguments(p) -> None:
-    p.add_argument("robot", metavar="ROBOT", help=_common.ROBOT_HELP)
+    _common.add_robot_arguments(p)
     p.add_argument("--pose", nargs=3, type=float, metavar=("X", "Y", "Z"), help="position [m]")
-    p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"), help="roll pitch yaw [deg]")
-    p.add_argument("--poses", metavar="FILE.csv", help="CSV with columns x,y,z[,roll,pitch,yaw]")
+    _common.add_rotation_flags(p)
+    p.add_argument("--poses", metavar="FILE.csv",
+                   help="CSV with columns x,y,z[,roll,pitch,yaw] (the angles in the --euler convention)")
     p.add_argument("--out", metavar="OUT.csv", help="write the poses with wrench_closure and margin columns")
     p.add_argument("--wrench-set", metavar="FILE.toml", help="required wrench set: adds wrench_feasible, capacity_margin")
     p.add_argument("--json", action="store_true")
+    _common.add_time_limit(p)
     _common.add_limits_flags(p, lengths=False)
 
 
 def read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
-    """The header, the rows and the poses (n, 6) = x, y, z [m], roll, pitch, yaw [deg] of a CSV file."""
+    """The header, the rows and the poses (n, 6) = x, y, z [m], three angles [deg] of a CSV file."""
     import numpy as np
 
     try:
         text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read poses file ({exc.strerror or exc})") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read poses file ({getattr(exc, 'strerror', None) or exc})") from None
     reader = csv.reader(io.StringIO(text))
     try:
         header = [h.strip() for h in next(reader)]
@@ -73,13 +78,14 @@ def read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
     return header, rows, np.array(values, dtype=float).reshape(-1, 6)
 
 
-def check_poses(robot, poses: np.ndarray, wrench_set=None) -> tuple:
-    """Closure and margin for poses (n, 6) = x, y, z [m], roll, pitch, yaw [deg]; with a
-    wrench set also wrench feasibility and the capacity margin [N] (else None, None)."""
+def check_poses(robot, poses: np.ndarray, wrench_set=None, convention: str = "rpy") -> tuple:
+    """Closure and margin for poses (n, 6) = x, y, z [m], three angles [deg] (in
+    ``convention``); with a wrench set also wrench feasibility and the capacity margin
+    [N] (else None, None)."""
     import numpy as np
 
     from ..closure import closure_margin, wrench_closure
-    from ..rotation import rpy
+    from ..rotation import euler
 
     inside = np.zeros(len(poses), dtype=bool)
     margin = np.zeros(len(poses))
@@ -88,7 +94,7 @@ def check_poses(robot, poses: np.ndarray, wrench_set=None) -> tuple:
     angles, group = np.unique(poses[:, 3:], axis=0, return_inverse=True)
     for g, a in enumerate(angles):
         sel = np.flatnonzero(group.ravel() == g)
-        R = rpy(*a)
+        R = euler(a, convention)
         inside[sel] = wrench_closure(robot, poses[sel, :3], R)
         margin[sel] = closure_margin(robot, poses[sel, :3], R)
         if wrench_set is not None:
@@ -99,14 +105,38 @@ def check_poses(robot, poses: np.ndarray, wrench_set=None) -> tuple:
     return inside, margin, feasible, capacity
 
 
-def touching_pairs(robot, poses: np.ndarray, args):
+def check_chunks(robot, poses: np.ndarray, wrench_set, convention: str, deadline) -> tuple:
+    """:func:`check_poses` in chunks of :data:`CHUNK` poses in file order, looking at the
+    deadline before each; (done, (inside, margin, feasible, capacity)) with ``done`` the
+    number of poses checked (all of them unless the time limit stopped it)."""
+    import numpy as np
+
+    parts = []
+    done = 0
+    try:
+        for start in range(0, len(poses), CHUNK):
+            check_deadline(deadline, f"after {start} of {len(poses)} poses")
+            parts.append(check_poses(robot, poses[start:start + CHUNK], wrench_set, convention))
+            done = min(start + CHUNK, len(poses))
+        stopped = None
+    except TimeLimitReached as exc:
+        stopped = exc
+    joined = tuple(None if parts and parts[0][k] is None else
+                   (np.concatenate([p[k] for p in parts]) if parts else np.zeros(0, dtype=bool if k in (0, 2) else float))
+                   for k in range(4))
+    if wrench_set is None:
+        joined = joined[:2] + (None, None)
+    return done, joined, stopped
+
+
+def touching_pairs(robot, poses: np.ndarray, args, convention: str = "rpy"):
     """Per pose, the 1-based cable pairs that touch; None without --interference."""
     import numpy as np
 
     if not args.interference:
         return None
     from ..limits import interfering_pairs
-    from ..rotation import rpy
+    from ..rotation import euler
 
     pairs = list(combinations(range(1, robot.m + 1), 2))
     out = [[] for _ in range(len(poses))]
@@ -115,24 +145,29 @@ def touching_pairs(robot, poses: np.ndarray, args):
     angles, group = np.unique(poses[:, 3:], axis=0, return_inverse=True)
     for g, a in enumerate(angles):
         sel = np.flatnonzero(group.ravel() == g)
-        hit = interfering_pairs(robot, poses[sel, :3], rpy(*a), radius=args.cable_radius)
+        hit = interfering_pairs(robot, poses[sel, :3], euler(a, convention), radius=args.cable_radius)
         for row, k in zip(hit, sel):
             out[k] = [pairs[n] for n in np.flatnonzero(row)]
     return out
 
 
-def result(robot, args, wset) -> dict:
+def result(robot, args, wset, notes=()) -> dict:
     """The ``--json`` object of one ``--pose``."""
     import numpy as np
 
+    from ..rotation import matrix_to_rpy
+
     _common.finite(args.pose, "--pose")
-    _common.finite(args.rpy, "--rpy")
-    rpy_deg = args.rpy if args.rpy is not None else [0.0, 0.0, 0.0]
-    pose = np.array([list(args.pose) + list(rpy_deg)])
-    inside, margin, feasible, capacity = check_poses(robot, pose, wset)
-    pairs = touching_pairs(robot, pose, args)
-    out = {"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg),
-           "wrench_closure": bool(inside[0]), "margin": float(margin[0]), "suspended": robot.suspended}
+    R, desc = _common.orientation(args)
+    pose = np.array([list(args.pose) + desc["angles"]])
+    inside, margin, feasible, capacity = check_poses(robot, pose, wset, desc["euler"])
+    pairs = touching_pairs(robot, pose, args, desc["euler"])
+    rpy_deg = desc["angles"] if desc["euler"] == "rpy" else [float(a) for a in matrix_to_rpy(R)]
+    out = {"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg), "euler": desc["euler"],
+           "angles": desc["angles"], "wrench_closure": bool(inside[0]), "margin": float(margin[0]),
+           "suspended": robot.suspended,
+           "reason": None if inside[0] else _common.reason(robot, R, empty=True, position=args.pose),
+           "notes": list(notes)}
     if wset is not None:
         out.update(wrench_feasible=bool(feasible[0]), capacity_margin=float(capacity[0]))
     if pairs is not None:
@@ -143,38 +178,60 @@ def result(robot, args, wset) -> dict:
 def text(out: dict, args) -> str:
     """The lines of one pose's :func:`result`."""
     state = "inside" if out["wrench_closure"] else "outside"
-    lines = [f"{out['robot']}: pose {tuple(out['pose'])} m, rpy {tuple(out['rpy'])} deg: {state} "
+    words = _common.orientation_words({"euler": out["euler"], "angles": out["angles"]})
+    lines = [f"{out['robot']}: pose {tuple(out['pose'])} m, {words}: {state} "
              f"the wrench-closure workspace (closure margin {out['margin']:.6g})"]
+    if out.get("reason"):
+        lines.append(f"  why: {out['reason']}")
     if "wrench_feasible" in out:
         lines.append(f"  {'inside' if out['wrench_feasible'] else 'outside'} the wrench-feasible workspace of "
                      f"{args.wrench_set} (capacity margin {out['capacity_margin']:.6g} N)")
     if "interference" in out:
         touching = ", ".join(f"{i}-{j}" for i, j in out["interference"])
         lines.append(f"  cables touching (radius {args.cable_radius:g} m): {touching or 'none'}")
-    if out["suspended"]:
+    if out["suspended"] and not out.get("reason"):
         lines.append(_common.empty_note(out["robot"], True))
     return "\n".join(lines)
 
 
 def run(args) -> int:
+    seconds = _common.time_limit_value(args)
+    with time_limit(seconds) as limit:
+        return _run(args, limit)
+
+
+def _run(args, limit) -> int:
     import numpy as np
 
-    robot = _common.robot(args.robot)
+    loaded = _common.load(args)
+    robot = loaded.robot
     wset = _common.wrench_set(args.wrench_set)
     _common.limits_args(args)
     if (args.pose is None) == (args.poses is None):
         raise InputError("check: give exactly one of --pose X Y Z or --poses FILE.csv")
+    convention = _common.euler_flag(args)
     if args.pose is not None:
-        out = result(robot, args, wset)
+        _common.orientation(args)  # checks --rpy and --euler before anything is printed
+        _common.finite(args.pose, "--pose")
+        _common.announce(loaded.notes)
+        out = result(robot, args, wset, loaded.notes)
         print(json.dumps(out) if args.json else text(out, args))
         return 0
     if args.rpy is not None:
         raise InputError("check: --rpy goes with --pose; with --poses the angles are the file's roll,pitch,yaw columns")
     path = Path(args.poses)
     header, rows, poses = read_poses(path)
-    empty = (np.zeros(0, bool), np.zeros(0)) + ((np.zeros(0, bool), np.zeros(0)) if wset is not None else (None, None))
-    inside, margin, feasible, capacity = check_poses(robot, poses, wset) if len(poses) else empty
-    pairs = touching_pairs(robot, poses, args)
+    total = len(rows)
+    _common.announce(loaded.notes)
+    if convention != "rpy":
+        from ..rotation import EULER_CONVENTIONS
+
+        _common.announce([f"the roll,pitch,yaw columns are read as the angles (a, b, c) of --euler {convention}: "
+                          f"{EULER_CONVENTIONS[convention]}"])
+    done, (inside, margin, feasible, capacity), stopped = check_chunks(robot, poses, wset, convention, limit.at)
+    limit.commit()
+    rows, poses = rows[:done], poses[:done]
+    pairs = touching_pairs(robot, poses, args, convention)
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     columns = ("wrench_closure", "margin") + (("wrench_feasible", "capacity_margin") if wset is not None else ()) \
@@ -194,6 +251,18 @@ def run(args) -> int:
             else:
                 row.append(value)
         writer.writerow(row)
+    if stopped is not None:
+        limit_seconds = _common.time_limit_value(args)
+        if args.out:  # no partial output file
+            print(f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)} ({done} of {total} poses checked); "
+                  f"{args.out} not written",
+                  file=sys.stderr)
+        else:
+            sys.stdout.write(out.getvalue())
+            print(f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)}: the rows above are the first {done} "
+                  f"of {total} poses",
+                  file=sys.stderr)
+        return 3
     if args.out:
         from .._files import write_text_atomic
 
@@ -201,6 +270,13 @@ def run(args) -> int:
         print(f"{len(rows)} poses, {int(inside.sum())} inside; written to {args.out}", file=sys.stderr)
     else:
         sys.stdout.write(out.getvalue())
-    if robot.suspended:
+    if len(poses) and not inside.any():
+        from ..rotation import euler
+
+        angles = np.unique(poses[:, 3:], axis=0)[:50]
+        why = _common.reason(robot, euler(angles, convention), empty=True)
+        if why:
+            print(f"cdpr-design: no pose inside: {why}", file=sys.stderr)
+    elif robot.suspended:
         print(_common.empty_note(robot.name, True), file=sys.stderr)
     return 0

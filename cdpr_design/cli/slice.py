@@ -3,20 +3,27 @@
 from __future__ import annotations
 
 import json
+import sys
 
-from ..errors import InputError
+from ..errors import InputError, TimeLimitReached, check_deadline
 from . import _common
+from ._time import time_limit
 
 __all__ = ["add_arguments", "run", "result", "text"]
 
 
 def add_arguments(p) -> None:
-    p.add_argument("robot", metavar="ROBOT", help=_common.ROBOT_HELP)
+    _common.add_robot_arguments(p)
     p.add_argument("--z", type=float, required=True, help="height of the plane [m]")
-    p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"), help="platform roll pitch yaw [deg]")
+    _common.add_rotation_flags(p)
     p.add_argument("--bounds", nargs=4, type=float, metavar=("XMIN", "XMAX", "YMIN", "YMAX"), help="region traced [m]")
-    p.add_argument("--prune", action="store_true", help="prune curves first (faster for m >= 8, see docs)")
+    p.add_argument("--exhaustive", action="store_true",
+                   help="arrange every curve (the C(m, 6) of them) instead of the candidate curves: the same "
+                        "cross-section, much slower from 8 cables")
+    p.add_argument("--prune", action="store_true",
+                   help="arrange the candidate curves only: the default (kept for compatibility)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    _common.add_time_limit(p)
     p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
     _common.add_limits_flags(p)
     p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible area for this required wrench set")
@@ -29,6 +36,7 @@ def slice_summary(robot, sl) -> dict:
 
     return {
         "robot": robot.name,
+        "complete": True,
         "z": sl.z,
         "rpy": [float(a) for a in matrix_to_rpy(sl.rotation)],
         "bounds": list(sl.bounds),
@@ -51,33 +59,52 @@ def slice_summary(robot, sl) -> dict:
     }
 
 
-def result(args) -> dict:
-    """Trace the cross-section the flags ask for (writing ``--plot``); its ``--json`` object."""
-    from ..section import trace_slice
-
-    robot = _common.robot(args.robot)
+def prepare(args):
+    """The robot (with its notes), the rotation and its description, and the wrench set,
+    every flag checked before any work."""
+    loaded = _common.load(args)
     _common.finite([args.z], "--z")
-    _common.finite(args.rpy, "--rpy")
+    R, desc = _common.orientation(args)
     _common.finite(args.bounds, "--bounds")
     if args.bounds is not None and (args.bounds[0] >= args.bounds[1] or args.bounds[2] >= args.bounds[3]):
         raise InputError(f"--bounds: expected XMIN < XMAX and YMIN < YMAX, got {args.bounds}")
+    if args.exhaustive and args.prune:
+        raise InputError("slice: --exhaustive and --prune contradict each other (the candidate curves are the default)")
     _common.check_suffix("--plot", args.plot, _common.FIGURES)
     _common.limits_args(args)
     wset = _common.wrench_set(args.wrench_set)
-    sl = trace_slice(robot, args.z, _common.rotation(args.rpy), bounds=args.bounds, prune=args.prune)
+    return loaded, R, desc, wset
+
+
+def result(args, prepared=None, limit=None) -> dict:
+    """Trace the cross-section the flags ask for (writing ``--plot``); its ``--json`` object.
+
+    The tracer itself is stopped by the alarm of ``--time-limit`` (one cross-section has
+    no safe point to stop at); the deadline is looked at between the tracer, the limits
+    and the wrench-feasible area."""
+    from ..section import trace_slice
+
+    loaded, R, desc, wset = prepared or prepare(args)
+    robot = loaded.robot
+    deadline = limit.at if limit is not None else None
+    sl = trace_slice(robot, args.z, R, bounds=args.bounds, prune=not args.exhaustive)
     limited = None
     if args.interference:
         from ..limits import limit_section
 
+        check_deadline(deadline, "after the cross-section, before the limits")
         limited = limit_section(robot, sl, radius=args.cable_radius, lengths=args.lengths, home=args.home)
     wfw = None
     if wset is not None:
         from ..wfw.section import trace_wfw_slice
 
-        wfw = trace_wfw_slice(robot, args.z, _common.rotation(args.rpy), wset, bounds=args.bounds, wcw=sl,
-                              tol=args.wfw_tol)
+        check_deadline(deadline, "after the cross-section, before the wrench-feasible area")
+        wfw = trace_wfw_slice(robot, args.z, R, wset, bounds=args.bounds, wcw=sl, tol=args.wfw_tol)
+    check_deadline(deadline, "after the computation, before the figure")
+    if limit is not None:
+        limit.commit()
     if args.plot:
-        title = f"{robot.name}, z = {args.z:g} m, rpy = {tuple(args.rpy or (0, 0, 0))}°"
+        title = f"{robot.name}, z = {args.z:g} m, {_common.orientation_words(desc)}"
         if limited is not None:
             from ..report.limits_figure import plot_limited_section
 
@@ -87,6 +114,9 @@ def result(args) -> dict:
 
             plot_slice(sl, args.plot, title=title, wfw=wfw)
     out = slice_summary(robot, sl)
+    out.update(euler=desc["euler"], angles=desc["angles"], candidates=not args.exhaustive,
+               reason=_common.reason(robot, R, empty=sl.empty) if sl.empty or robot.suspended else None,
+               notes=list(loaded.notes))
     if limited is not None:
         out.update(limited.summary())
     if wfw is not None:
@@ -100,7 +130,11 @@ def text(out: dict, args) -> str:
     """The lines of :func:`result`."""
     from ..limits.section import summary_lines
 
-    lines = [f"{out['robot']}: cross-section at z = {args.z:g} m, rpy {tuple(args.rpy or (0.0, 0.0, 0.0))} deg"]
+    words = _common.orientation_words({"euler": out["euler"], "angles": out["angles"]})
+    lines = [f"{out['robot']}: cross-section at z = {args.z:g} m, {words}"]
+    if not out.get("complete", True):
+        lines.append(f"  incomplete: {out['reason']}")
+        return "\n".join(lines)
     if out["empty"]:
         lines.append("  empty: no wrench-closure position in this plane" + (" (suspended design)" if out["suspended"] else ""))
     else:
@@ -108,6 +142,8 @@ def text(out: dict, args) -> str:
         for k, lp in enumerate(out["loops"]):
             combos = ", ".join("".join(str(i) if i < 10 else f"({i})" for i in a["combination"]) for a in lp["arcs"])
             lines.append(f"  loop {k}: {'hole' if lp['hole'] else 'outer'}, {len(lp['arcs'])} arcs on 6-sets {combos}")
+    if out.get("reason"):
+        lines.append(f"  why: {out['reason']}")
     if out["touches_bounds"]:
         lines.append("  the cross-section reaches the bounds: the area is that of its part inside them")
     if "limited_area" in out:
@@ -126,6 +162,21 @@ def text(out: dict, args) -> str:
 
 
 def run(args) -> int:
-    out = result(args)
+    seconds = _common.time_limit_value(args)
+    with time_limit(seconds) as limit:
+        prepared = prepare(args)
+        _common.announce(prepared[0].notes)
+        try:
+            out = result(args, prepared, limit)
+            code = 0
+        except TimeLimitReached as exc:
+            robot, desc = prepared[0].robot, prepared[2]
+            out = {"robot": robot.name, "complete": False, "z": args.z, "euler": desc["euler"],
+                   "angles": desc["angles"], "reason": _common.limit_reason(exc, seconds),
+                   "suspended": robot.suspended, "notes": list(prepared[0].notes)}
+            code = 3
     print(json.dumps(out) if args.json else text(out, args))
-    return 0
+    if code:
+        print(f"cdpr-design: {out['reason']}; cross-section at z = {args.z:g} m not finished, no figure written",
+              file=sys.stderr)
+    return code

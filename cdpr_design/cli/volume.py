@@ -5,8 +5,9 @@ from __future__ import annotations
 import json
 import sys
 
-from ..errors import InputError
+from ..errors import InputError, TimeLimitReached
 from . import _common
+from ._time import time_limit
 
 __all__ = ["add_arguments", "run", "result", "text"]
 
@@ -16,9 +17,10 @@ LIMITED = {"interference_free": "interference-free", "collision_free": "collisio
 
 
 def add_arguments(p) -> None:
-    p.add_argument("robot", metavar="ROBOT", help=_common.ROBOT_HELP)
-    p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"), help="one orientation [deg]")
-    p.add_argument("--orientations", metavar="FILE.toml", help="orientation set: tilt = A, [grid] or rpy = [...]")
+    _common.add_robot_arguments(p)
+    _common.add_rotation_flags(p, "one orientation")
+    p.add_argument("--orientations", metavar="FILE.toml",
+                   help="orientation set: tilt = A, [grid] or rpy = [...] (and euler = CONVENTION for their angles)")
     p.add_argument("--tol", type=float, default=1e-4, help="relative tolerance of the volume (default 1e-4)")
     p.add_argument("--task-box", nargs=6, type=float, metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"))
     p.add_argument("--z-range", nargs=2, type=float, metavar=("ZMIN", "ZMAX"), help="restrict to these heights [m]")
@@ -32,6 +34,7 @@ def add_arguments(p) -> None:
     _common.add_limits_flags(p)
     p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible volume for this required wrench set")
     p.add_argument("--mesh", metavar="FILE.stl", help="closed triangulated surface of the workspace (.stl, .ply or .obj) for CAD")
+    _common.add_time_limit(p)
 
 
 def progress_bar(quiet: bool):
@@ -52,14 +55,15 @@ def progress_bar(quiet: bool):
     return _Bar()
 
 
-def result(args) -> dict:
-    """Evaluate the workspace the flags ask for (writing the files they name); its ``--json`` object."""
-    from ..workspace import evaluate_workspace
-
-    robot = _common.robot(args.robot)
+def prepare(args):
+    """The robot (with its notes), the orientations and their description, and the
+    wrench set, every flag checked before any work."""
+    loaded = _common.load(args)
     if args.rpy is not None and args.orientations is not None:
         raise InputError("volume: give --rpy or --orientations, not both")
-    _common.finite(args.rpy, "--rpy")
+    if args.euler is not None and args.orientations is not None:
+        raise InputError("--euler: goes with --rpy; an orientation file names its convention with euler = NAME")
+    R, desc = _common.orientation(args)
     _common.finite(args.task_box, "--task-box")
     _common.finite(args.z_range, "--z-range")
     if not (0 < args.tol < 1):
@@ -79,22 +83,56 @@ def result(args) -> dict:
 
         orientations = orientation_file(args.orientations)
     else:
-        orientations = _common.rotation(args.rpy)
+        orientations = R
+    return loaded, orientations, desc, wset
+
+
+def result(args, prepared=None, limit=None) -> dict:
+    """Evaluate the workspace the flags ask for (writing the files they name); its ``--json`` object.
+
+    Raises
+    ------
+    TimeLimitReached
+        Past ``deadline`` (checked before every cross-section) or on the alarm of
+        ``--time-limit``, with the evaluator's partial workspace; no file is written.
+    """
+    from ..errors import check_deadline
+    from ..workspace import evaluate_workspace
+
+    loaded, orientations, desc, wset = prepared or prepare(args)
+    robot = loaded.robot
+    deadline = limit.at if limit is not None else None
     bar = progress_bar(args.json)
     try:
         ws = evaluate_workspace(robot, orientations, tol=args.tol, z_range=args.z_range, task_box=args.task_box,
                                 workers=args.workers, orientation_volumes=args.orientation_volumes,
-                                margin_samples=args.margin_samples, progress=bar.update if bar else None)
+                                margin_samples=args.margin_samples, progress=bar.update if bar else None,
+                                deadline=deadline)
     finally:
         if bar:
             bar.close()
+    check_deadline(deadline, "after the workspace")  # nothing more is started past the deadline
+    limited = wfw = None
+    if args.interference:
+        from ..limits.volume import limited_volumes
+
+        limited = limited_volumes(robot, orientations, tol=args.tol, radius=args.cable_radius, lengths=args.lengths,
+                                  home=args.home, workspace=ws)
+    if wset is not None:
+        from ..wfw.volume import wfw_volume
+
+        wfw = wfw_volume(robot, orientations, wset, tol=args.tol, z_range=args.z_range)
     mesh = None
     if args.mesh:  # before any file is written: an empty workspace has no surface
         from ..workspace.mesh import surface_mesh
 
         if ws.empty:
             raise InputError(f"--mesh {args.mesh}: the workspace is empty, there is no surface to write")
+        check_deadline(deadline, "after the workspace, before its surface mesh")
         mesh = surface_mesh(ws, robot)
+    check_deadline(deadline, "after the computation, before the files")
+    if limit is not None:
+        limit.commit()  # all files or none
     if args.slices_out:
         ws.to_parquet(args.slices_out)
     if args.plot:
@@ -106,17 +144,17 @@ def result(args) -> dict:
 
         write_mesh(mesh, args.mesh)
     summary = ws.summary()
+    summary["complete"] = True
     summary["suspended"] = robot.suspended
-    if args.interference:
-        from ..limits.volume import limited_volumes
-
-        limited = limited_volumes(robot, orientations, tol=args.tol, radius=args.cable_radius, lengths=args.lengths,
-                                  home=args.home, workspace=ws)
+    if args.orientations is None:
+        summary.update(euler=desc["euler"], angles=desc["angles"])
+    summary["reason"] = _common.reason(robot, ws.orientations, empty=ws.empty, z_range=ws.z_range) \
+        if ws.empty or robot.suspended else None
+    summary["notes"] = list(loaded.notes)
+    if limited is not None:
         summary.update(limited.summary())
-    if wset is not None:
-        from ..wfw.volume import wfw_volume
-
-        summary.update(wfw_volume(robot, orientations, wset, tol=args.tol, z_range=args.z_range).summary())
+    if wfw is not None:
+        summary.update(wfw.summary())
     if mesh is not None:
         summary["mesh"] = {"file": str(args.mesh), "vertices": int(len(mesh.vertices)), "triangles": int(len(mesh.faces)),
                            "volume": mesh.volume, "levels": int(len(mesh.levels)), "refined": mesh.refined,
@@ -128,7 +166,16 @@ def text(s: dict, args) -> str:
     """The lines of :func:`result`."""
     import numpy as np
 
-    lines = [f"{s['robot']}: {len(s['orientations_rpy'])} orientation(s), tol {args.tol:g}"]
+    n = len(s["orientations_rpy"])
+    which = _common.orientation_words({"euler": s["euler"], "angles": s["angles"]}) if "euler" in s \
+        else f"{n} orientation(s) of {args.orientations}"
+    lines = [f"{s['robot']}: {which}, tol {args.tol:g}"]
+    if not s.get("complete", True):
+        lines.append(f"  incomplete: {s['reason']}")
+        lines.append(f"  {len(s['heights'])} cross-sections of the set traced in {s['seconds']:.2f} s; volume "
+                     f"about {s['volume_estimate']:.6g} m³ (estimated error {s['volume_error']:.2g} m³; between "
+                     f"{s['volume_bounds'][0]:.6g} and {s['volume_bounds'][1]:.6g} m³ whatever lies between them)")
+        return "\n".join(lines)
     if s["volume"] <= 0:
         lines.append("  empty: no wrench-closure position" + (" (suspended design)" if s["suspended"] else ""))
     else:
@@ -144,6 +191,8 @@ def text(s: dict, args) -> str:
     if "task_box" in s:
         lines.append(f"  task box {'fits' if s['task_box_fits'] else 'does not fit'}; largest scale about its centre "
                      f"{s['task_box_scale']:.4g}")
+    if s.get("reason"):
+        lines.append(f"  why: {s['reason']}")
     lines.append(f"  {s['evaluations']} cross-sections traced in {s['seconds']:.2f} s")
     if "limited_volume" in s:
         for key, name in LIMITED.items():
@@ -171,6 +220,28 @@ def text(s: dict, args) -> str:
 
 
 def run(args) -> int:
-    out = result(args)
-    print(json.dumps(out) if args.json else text(out, args))
-    return 0
+    seconds = _common.time_limit_value(args)
+    with time_limit(seconds) as limit:
+        prepared = prepare(args)
+        _common.announce(prepared[0].notes)
+        try:
+            out = result(args, prepared, limit)
+            code = 0
+        except TimeLimitReached as exc:
+            robot, desc = prepared[0].robot, prepared[2]
+            out = exc.partial.summary() if exc.partial is not None else {
+                "robot": robot.name, "complete": False, "volume": None, "heights": [], "volume_estimate": None}
+            out["reason"] = _common.limit_reason(exc, seconds)
+            out["suspended"] = robot.suspended
+            if args.orientations is None:
+                out.update(euler=desc["euler"], angles=desc["angles"])
+            out["notes"] = list(prepared[0].notes)
+            code = 3
+    if code and not args.json and out.get("volume_estimate") is None:
+        print(f"{out['robot']}: incomplete: {out['reason']}")
+    else:
+        print(json.dumps(out) if args.json else text(out, args))
+    if code:
+        print(f"cdpr-design: {out['reason']}: the volume is incomplete ({len(out['heights'])} heights traced); "
+              "no file written", file=sys.stderr)
+    return code
