@@ -66,8 +66,11 @@ def main(argv=None) -> int:
     except CdprError as exc:
         print(f"cdpr-design: error: {exc}", file=sys.stderr)
         return 2
-    except TimeLimitReached as exc:  # a command that has nothing partial to print
-        print(f"cdpr-design: {exc.reason}", file=sys.stderr)
+    except TimeLimitReached as exc:  # stopped where there was nothing partial to print
+        from ._common import limit_reason
+
+        seconds = getattr(args, "time_limit", None)
+        print(f"cdpr-design: {limit_reason(exc, seconds) if seconds else exc.reason}; no output written", file=sys.stderr)
         return 3
     except KeyboardInterrupt:
         print("cdpr-design: interrupted", file=sys.stderr)
