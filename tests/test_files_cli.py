@@ -277,19 +277,40 @@ def test_slice_traces_the_candidate_curves_by_default_and_every_curve_on_request
 # -- time limits ----------------------------------------------------------------------------------
 def test_volume_past_its_time_limit_exits_3_with_the_heights_done_and_no_file(capsys, tmp_path):
     files = [tmp_path / n for n in ("s.parquet", "w.png", "w.stl")]
-    code, out, err = run(capsys, "volume", "IPAnema 2", "--tol", "1e-7", "--time-limit", 1.5, "--json",
-                         "--slices-out", files[0], "--plot", files[1], "--mesh", files[2])
-    assert code == 3, err
+    tilt = tmp_path / "tilt.toml"
+    tilt.write_text("tilt = 10\n", encoding="utf-8")
+    code, out, err = run(capsys, "volume", "IPAnema 2", "--orientations", tilt, "--tol", "1e-7", "--time-limit", 5,
+                         "--json", "--slices-out", files[0], "--plot", files[1], "--mesh", files[2])
+    assert code == 3, err  # 7 orientations at tol 1e-7 take minutes
     data = json.loads(out)
-    assert data["complete"] is False and data["volume"] is None and "time limit of 1.5 s" in data["reason"]
+    assert data["complete"] is False and data["volume"] is None and "time limit of 5 s" in data["reason"]
     assert data["heights"] and all(len(h) == 2 and h[1] >= 0 for h in data["heights"])
     lo, hi = data["volume_bounds"]
     assert lo <= data["volume_estimate"] <= hi and data["volume_error"] >= 0
-    assert data["volume_estimate"] == pytest.approx(160.57, rel=0.05)  # IPAnema 2's volume
-    assert not any(f.exists() for f in files) and list(tmp_path.iterdir()) == []
-    assert err.strip().splitlines()[-1].startswith("cdpr-design: time limit of 1.5 s reached")
-    code, out, err = run(capsys, "volume", "IPAnema 2", "--tol", "1e-7", "--time-limit", 1.0)
+    assert not any(f.exists() for f in files) and sorted(tmp_path.iterdir()) == [tilt]
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("cdpr-design: time limit of 5 s reached")
+    assert f"{len(data['heights'])} heights traced" in lines[0]
+    code, out, err = run(capsys, "volume", "IPAnema 2", "--orientations", tilt, "--tol", "1e-7", "--time-limit", 2)
     assert code == 3 and "incomplete" in out and len(err.strip().splitlines()) == 1
+
+
+def test_past_the_time_limit_after_the_volume_the_volume_is_kept_and_no_file_written(capsys, tmp_path, monkeypatch):
+    """Stopped while the surface mesh is computed: the volume is what the command had."""
+    import cdpr_design.workspace.mesh as mesh
+    from cdpr_design.errors import TimeLimitReached
+
+    def slow_mesh(*args, **kwargs):
+        raise TimeLimitReached("time limit reached inside a computation")
+
+    monkeypatch.setattr(mesh, "surface_mesh", slow_mesh)
+    stl, pq = tmp_path / "w.stl", tmp_path / "s.parquet"
+    code, out, err = run(capsys, "volume", FAST, "--tol", "1e-2", "--time-limit", 60, "--mesh", stl, "--slices-out", pq,
+                         "--json")
+    data = json.loads(out)
+    assert code == 3 and data["complete"] is False and data["volume"] > 0 and "time limit of 60 s" in data["reason"]
+    assert not stl.exists() and not pq.exists()
+    assert "the volume is done" in err and len(err.strip().splitlines()) == 1
 
 
 def test_one_long_cross_section_is_stopped_by_the_alarm(capsys, tmp_path):

@@ -111,26 +111,37 @@ def result(args, prepared=None, limit=None) -> dict:
     finally:
         if bar:
             bar.close()
-    check_deadline(deadline, "after the workspace")  # nothing more is started past the deadline
-    limited = wfw = None
-    if args.interference:
-        from ..limits.volume import limited_volumes
+    summary = ws.summary()
+    summary["complete"] = True
+    summary["suspended"] = robot.suspended
+    if args.orientations is None:
+        summary.update(euler=desc["euler"], angles=desc["angles"])
+    summary["reason"] = _common.reason(robot, ws.orientations, empty=ws.empty, z_range=ws.z_range) \
+        if ws.empty or robot.suspended else None
+    summary["notes"] = list(loaded.notes)
+    limited = wfw = mesh = None
+    try:  # past the deadline now, the workspace is what the command had
+        check_deadline(deadline, "after the workspace")  # nothing more is started past the deadline
+        if args.interference:
+            from ..limits.volume import limited_volumes
 
-        limited = limited_volumes(robot, orientations, tol=args.tol, radius=args.cable_radius, lengths=args.lengths,
-                                  home=args.home, workspace=ws)
-    if wset is not None:
-        from ..wfw.volume import wfw_volume
+            limited = limited_volumes(robot, orientations, tol=args.tol, radius=args.cable_radius,
+                                      lengths=args.lengths, home=args.home, workspace=ws)
+        if wset is not None:
+            from ..wfw.volume import wfw_volume
 
-        wfw = wfw_volume(robot, orientations, wset, tol=args.tol, z_range=args.z_range)
-    mesh = None
-    if args.mesh:  # before any file is written: an empty workspace has no surface
-        from ..workspace.mesh import surface_mesh
+            wfw = wfw_volume(robot, orientations, wset, tol=args.tol, z_range=args.z_range)
+        if args.mesh:  # before any file is written: an empty workspace has no surface
+            from ..workspace.mesh import surface_mesh
 
-        if ws.empty:
-            raise InputError(f"--mesh {args.mesh}: the workspace is empty, there is no surface to write")
-        check_deadline(deadline, "after the workspace, before its surface mesh")
-        mesh = surface_mesh(ws, robot)
-    check_deadline(deadline, "after the computation, before the files")
+            if ws.empty:
+                raise InputError(f"--mesh {args.mesh}: the workspace is empty, there is no surface to write")
+            check_deadline(deadline, "after the workspace, before its surface mesh")
+            mesh = surface_mesh(ws, robot)
+        check_deadline(deadline, "after the computation, before the files")
+    except TimeLimitReached as exc:
+        exc.summary = dict(summary, complete=False)
+        raise
     if limit is not None:
         limit.commit()  # all files or none
     if args.slices_out:
@@ -143,14 +154,6 @@ def result(args, prepared=None, limit=None) -> dict:
         from ..workspace.mesh import write_mesh
 
         write_mesh(mesh, args.mesh)
-    summary = ws.summary()
-    summary["complete"] = True
-    summary["suspended"] = robot.suspended
-    if args.orientations is None:
-        summary.update(euler=desc["euler"], angles=desc["angles"])
-    summary["reason"] = _common.reason(robot, ws.orientations, empty=ws.empty, z_range=ws.z_range) \
-        if ws.empty or robot.suspended else None
-    summary["notes"] = list(loaded.notes)
     if limited is not None:
         summary.update(limited.summary())
     if wfw is not None:
@@ -170,6 +173,10 @@ def text(s: dict, args) -> str:
     which = _common.orientation_words({"euler": s["euler"], "angles": s["angles"]}) if "euler" in s \
         else f"{n} orientation(s) of {args.orientations}"
     lines = [f"{s['robot']}: {which}, tol {args.tol:g}"]
+    if not s.get("complete", True) and s.get("volume") is not None:  # the workspace done, not what follows
+        lines.append(f"  volume {s['volume']:.8g} m³ (estimated error {s['volume_error']:.2g} m³); incomplete after "
+                     f"it: {s['reason']}")
+        return "\n".join(lines)
     if not s.get("complete", True):
         lines.append(f"  incomplete: {s['reason']}")
         lines.append(f"  {len(s['heights'])} cross-sections of the set traced in {s['seconds']:.2f} s; volume "
@@ -229,19 +236,23 @@ def run(args) -> int:
             code = 0
         except TimeLimitReached as exc:
             robot, desc = prepared[0].robot, prepared[2]
-            out = exc.partial.summary() if exc.partial is not None else {
-                "robot": robot.name, "complete": False, "volume": None, "heights": [], "volume_estimate": None}
+            if getattr(exc, "summary", None) is not None:  # the workspace done, what follows it not
+                out = exc.summary
+                done = f"the volume is done ({out['volume']:.8g} m³), what follows it is not"
+            else:
+                out = exc.partial.summary() if exc.partial is not None else {
+                    "robot": robot.name, "complete": False, "volume": None, "heights": [], "volume_estimate": None}
+                done = f"the volume is incomplete ({len(out['heights'])} heights traced)"
             out["reason"] = _common.limit_reason(exc, seconds)
             out["suspended"] = robot.suspended
             if args.orientations is None:
                 out.update(euler=desc["euler"], angles=desc["angles"])
             out["notes"] = list(prepared[0].notes)
             code = 3
-    if code and not args.json and out.get("volume_estimate") is None:
+    if code and not args.json and out.get("volume") is None and out.get("volume_estimate") is None:
         print(f"{out['robot']}: incomplete: {out['reason']}")
     else:
         print(json.dumps(out) if args.json else text(out, args))
     if code:
-        print(f"cdpr-design: {out['reason']}: the volume is incomplete ({len(out['heights'])} heights traced); "
-              "no file written", file=sys.stderr)
+        print(f"cdpr-design: {out['reason']}: {done}; no file written", file=sys.stderr)
     return code
