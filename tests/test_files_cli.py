@@ -331,7 +331,7 @@ def test_one_long_cross_section_is_stopped_by_the_alarm(capsys, tmp_path):
 def test_check_poses_past_its_time_limit_writes_no_file(capsys, tmp_path):
     poses = tmp_path / "poses.csv"
     rng = np.random.default_rng(0)
-    n = 5000
+    n = 40000  # about 30 s of margins: the limit comes first
     poses.write_text("x,y,z\n" + "\n".join(f"{x:.3f},{y:.3f},{z:.3f}" for x, y, z in
                                            rng.uniform([-3, -2, 1], [3, 2, 4], (n, 3))) + "\n", encoding="utf-8")
     out_csv = tmp_path / "out.csv"
