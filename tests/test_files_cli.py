@@ -364,3 +364,24 @@ def test_time_limit_from_a_real_process_exits_3_on_time():
     data = json.loads(p.stdout)
     assert data["complete"] is False and isinstance(data["heights"], list) and "time limit of 4 s" in data["reason"]
     assert p.stderr.strip().splitlines()[-1].startswith("cdpr-design: time limit of 4 s reached")
+
+
+def test_com_referenced_attachments_move_to_the_joint_frame():
+    """Myorob_shoulder gives its attachments from the centre of mass, 0.225 m below the joint."""
+    import xml.etree.ElementTree as ET
+
+    path = CASPR / "models" / "SCDM" / "spherical_manipulators" / "myorob_shoulder" / "Myorob_shoulder_cables.xml"
+    raw = [[float(v) for v in att.findtext("location").split()]
+           for att in ET.parse(path).getroot().iter("attachment") if att.findtext("link").strip() == "1"]
+    loaded = open_robot(path)
+    np.testing.assert_allclose(loaded.robot.platform, np.array(raw) + [0.0, 0.0, -0.225])
+    assert any("S_EULER_XYZ" in n and "6 DOF" in n for n in loaded.notes)
+
+
+def test_screw_driven_pulleys_and_passive_springs_are_stated():
+    screw = open_robot(CASPR / "models" / "HCDM" / "SpiderBot_UR3_Test" / "SpiderBot_UR3_Test_cables.xml")
+    (note,) = [n for n in screw.notes if "screw" in n]
+    assert "constant_winch_point" in note and "0.05 m" in note and "per metre of cable" in note
+    springs = open_robot(CASPR / "models" / "SCDM" / "planar_manipulators" / "Passive_springs_planar"
+                         / "Passive_springs_planar_cables.xml")
+    assert any(n.startswith("cables 5-8 are <cable_passive_linear_spring>") for n in springs.notes)

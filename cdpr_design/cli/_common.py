@@ -13,10 +13,9 @@ from pathlib import Path
 
 from ..errors import InputError
 
-__all__ = ["FIGURES", "ROBOT_HELP", "add_robot_arguments", "robot", "load", "announce", "add_rotation_flags",
-           "rotation", "orientation", "orientation_words", "finite", "wrench_set", "check_suffix", "empty_note",
-           "add_limits_flags", "limits_args", "add_time_limit", "time_limit_value", "limit_reason", "reason",
-           "join_reasons", "euler_flag"]
+__all__ = ["FIGURES", "ROBOT_HELP", "add_robot_arguments", "load", "announce", "add_rotation_flags", "euler_flag",
+           "orientation", "orientation_words", "finite", "wrench_set", "check_suffix", "empty_note",
+           "add_limits_flags", "limits_args", "add_time_limit", "time_limit_value", "limit_reason", "reason"]
 
 #: Figure files the commands write, by suffix.
 FIGURES = {".png", ".svg", ".pdf"}
@@ -50,13 +49,6 @@ def load(args):
         return open_robot(args.robot, cable_set=cable_set)
     except CableSetError as exc:
         raise InputError(exc.message("choose one with --cable-set NAME (or FILE.xml#NAME)")) from None
-
-
-def robot(spec):
-    """A robot from a spec (a file or a bundled robot's name), without the notes."""
-    from ..io import load_robot
-
-    return load_robot(spec)
 
 
 def announce(notes) -> None:
@@ -109,17 +101,6 @@ def orientation_words(desc: dict) -> str:
     name = desc["euler"]
     label = "rpy" if name == "rpy" else f"euler {name}"
     return f"{label} {tuple(desc['angles'])} deg [{EULER_CONVENTIONS[name]}]"
-
-
-def rotation(rpy_deg):
-    """The rotation (3, 3) of an ``--rpy R P Y`` flag [deg] (None: the identity)."""
-    import numpy as np
-
-    from ..rotation import rpy
-
-    if rpy_deg is None:
-        return np.eye(3)
-    return rpy(*rpy_deg)
 
 
 # -- time limit ----------------------------------------------------------------------------
@@ -182,12 +163,6 @@ def suspended_reason(robot, empty: bool, z_range=None) -> str:
     where = f" (z from {z_range[0]:.6g} to {z_range[1]:.6g} m)" if z_range else ""
     return (f"suspended design ({layer}): only the thin layer next to the anchors{where}, where the platform reaches "
             "them, is in the wrench-closure workspace")
-
-
-def join_reasons(*reasons) -> str | None:
-    """The reasons given, joined by "; " (None if none)."""
-    kept = [r for r in reasons if r]
-    return "; ".join(kept) if kept else None
 
 
 def finite(values, flag: str):
