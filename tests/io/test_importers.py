@@ -8,6 +8,7 @@ The TSV is parsed here independently of ``scripts/build_library.py``.
 from __future__ import annotations
 
 import csv
+import os
 import re
 import subprocess
 import sys
@@ -287,7 +288,7 @@ def test_every_tsv_robot_round_trips_through_both_formats(tmp_path, name, fmt):
         path = tmp_path / "robot.wcrfx"
         path.write_text(peer_wcrfx(p), encoding="utf-8")
         robot = read_wcrfx(path)
-        assert robot.name == p.robot
+        assert robot.name == f"robot (inner name {p.robot})"  # the file's name, the robot's kept
         tension = p.tension is None or p.uniform_tension
     stored = library.load(name)
     assert_same_numbers(robot, p, tension=tension)
