@@ -17,7 +17,7 @@ from ._time import time_limit
 if TYPE_CHECKING:
     import numpy as np
 
-__all__ = ["add_arguments", "run", "result", "text"]
+__all__ = ["add_arguments", "run", "result", "text", "box_result", "box_text"]
 
 POSE_COLUMNS = ("x", "y", "z", "roll", "pitch", "yaw")
 #: Poses checked between two looks at the deadline (the margin solves an LP per pose).
@@ -30,6 +30,12 @@ def add_arguments(p) -> None:
     _common.add_rotation_flags(p)
     p.add_argument("--poses", metavar="FILE.csv",
                    help="CSV with columns x,y,z[,roll,pitch,yaw] (the angles in the --euler convention)")
+    p.add_argument("--box", nargs=6, type=float, metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
+                   help="prove the task box [m] inside the wrench-closure workspace, or find a pose of it outside")
+    p.add_argument("--orientations", metavar="FILE.toml",
+                   help="with --box: an orientation set, FILE.toml or tilt:ANGLE (the box must be inside at every one)")
+    p.add_argument("--box-levels", type=int, default=None, metavar="L",
+                   help="with --box: subdivision levels before the answer is left undecided (default 8)")
     p.add_argument("--out", metavar="OUT.csv", help="write the poses with wrench_closure and margin columns")
     p.add_argument("--wrench-set", metavar="FILE.toml", help="required wrench set: adds wrench_feasible, capacity_margin")
     p.add_argument("--json", action="store_true")
@@ -194,6 +200,51 @@ def text(out: dict, args) -> str:
     return "\n".join(lines)
 
 
+def box_result(robot, args, notes=()) -> dict:
+    """The ``--json`` object of ``--box``: the certificate of the task box."""
+    from ..certify import box_in_workspace
+    from ..certify.closure import LEVELS, as_box
+
+    if args.rpy is not None and args.orientations is not None:
+        raise InputError("check: give --rpy or --orientations with --box, not both")
+    if args.euler is not None and args.orientations is not None:
+        raise InputError("--euler: goes with --rpy; an orientation file names its convention with euler = NAME")
+    levels = LEVELS if args.box_levels is None else args.box_levels
+    if levels < 0:
+        raise InputError(f"--box-levels: expected an integer >= 0, got {levels}")
+    box = as_box(args.box, robot, "--box")
+    if args.orientations is not None:
+        from ..orientations import orientation_set
+
+        rotations, desc = orientation_set(args.orientations), {"orientations": str(args.orientations)}
+    else:
+        rotations, desc = _common.orientation(args)
+    cert = box_in_workspace(robot, box, rotations, levels=levels)
+    return {"robot": robot.name, **desc, "box_certificate": cert.summary(), "notes": list(notes)}
+
+
+def box_text(out: dict) -> str:
+    """The lines of :func:`box_result`."""
+    c = out["box_certificate"]
+    where = (f"orientations of {out['orientations']}" if "orientations" in out
+             else _common.orientation_words({"euler": out["euler"], "angles": out["angles"]}))
+    lines = [f"{out['robot']}: task box {tuple(c['box'])} m, {where}:"]
+    work = f"{c['boxes']} box(es), {c['levels']} level(s), {c['seconds']:.3g} s"
+    if c["status"] == "inside":
+        lines.append(f"  proven inside the wrench-closure workspace ({work})")
+    elif c["status"] == "outside":
+        at = "" if "orientations" not in out else f" at orientation {c['witness_orientation'] + 1}"
+        lines.append(f"  not inside: the pose {tuple(round(v, 6) for v in c['witness'])} m{at} is outside "
+                     f"the wrench-closure workspace ({work})")
+    else:
+        lines.append(f"  undecided: {len(c['undecided_boxes'])} sub-box(es) left neither proven inside nor "
+                     f"holding an outside pose ({work}); --box-levels gives more levels")
+    if c["degenerate_subsets"]:
+        lines.append(f"  {c['degenerate_subsets']} five-cable subset(s) span no hyperplane on some box "
+                     "(shared or aligned attachments) and take no part in the proof")
+    return "\n".join(lines)
+
+
 def run(args) -> int:
     seconds = _common.time_limit_value(args)
     with time_limit(seconds) as limit:
@@ -207,9 +258,19 @@ def _run(args, limit) -> int:
     robot = loaded.robot
     wset = _common.wrench_set(args.wrench_set)
     _common.limits_args(args)
-    if (args.pose is None) == (args.poses is None):
-        raise InputError("check: give exactly one of --pose X Y Z or --poses FILE.csv")
+    if sum(a is not None for a in (args.pose, args.poses, args.box)) != 1:
+        raise InputError("check: give exactly one of --pose X Y Z, --poses FILE.csv or --box XMIN XMAX YMIN YMAX ZMIN ZMAX")
+    if args.box is None and (args.orientations is not None or args.box_levels is not None):
+        raise InputError("check: --orientations and --box-levels go with --box")
     convention = _common.euler_flag(args)
+    if args.box is not None:
+        if wset is not None or args.interference:
+            raise InputError("check: --box proves wrench closure; --wrench-set and --interference go with --pose or --poses")
+        _common.finite(args.box, "--box")
+        _common.announce(loaded.notes)
+        out = box_result(robot, args, loaded.notes)
+        print(json.dumps(out) if args.json else box_text(out))
+        return 0
     if args.pose is not None:
         _common.orientation(args)  # checks --rpy and --euler before anything is printed
         _common.finite(args.pose, "--pose")

@@ -45,6 +45,8 @@ def _schema():
         ("interference_free_volume", f64), ("collision_free_volume", f64), ("length_limited_volume", f64),
         ("limited_volume", f64), ("wfw_volume", f64), ("limited_wfw_volume", f64), ("task_box_free", pa.bool_()),
         ("task_box_in_wfw", pa.bool_()), ("tilt_capability", f64),
+        # the task box's certificate: "inside", "outside" or "undecided" (null without a task box)
+        ("task_box_certificate", s),
     ])
 
 

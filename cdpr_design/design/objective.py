@@ -27,7 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import library
-from ..errors import CdprError
+from ..certify import box_in_workspace
+from ..errors import CdprError, InputError
 from ..limits.feasible import box_in_wfw, limited_wfw_volume
 from ..limits.taskbox import task_box_limits
 from ..limits.volume import limited_volumes
@@ -142,7 +143,7 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
            "mean_margin": None, "task_box_fits": None, "task_box_scale": None,
            "orientation_volumes": [0.0] * len(rotations), "robot_toml": "", "seconds_evaluation": 0.0,
            "warnings": "", "tilt_capability": 0.0, **{f"{v}_volume": None for v in LIMITED_VOLUMES},
-           "task_box_free": None, "task_box_in_wfw": None}
+           "task_box_free": None, "task_box_in_wfw": None, "task_box_certificate": None}
     slices = None
     try:
         robot = design.robot(params, name=name)
@@ -242,6 +243,9 @@ def _evaluate_quietly(config, robot, rotations, mount) -> tuple[dict, object]:
         row["z_min"], row["z_max"] = map(float, ws.z_range)
     row["reason"] = beyond_the_anchors_box(ws.volume, ws.volume_error, _hull_bound(robot, rotations)) or \
         _constraint_violation(config, ws)
+    if config.task_box is not None and not ws.empty:
+        row["task_box_fits"], row["task_box_certificate"], why = task_box_certificate(robot, config.task_box, rotations)
+        row["reason"] = row["reason"] or why
     if not row["reason"]:
         fields, row["reason"] = _limits(config, robot, rotations, ws)
         row.update(fields)
@@ -288,6 +292,21 @@ def _limits(config, robot, rotations, ws) -> tuple[dict, str]:
         if not out["task_box_in_wfw"] and not reason:
             reason = "task box not inside the wrench-feasible workspace"
     return out, reason
+
+
+def task_box_certificate(robot, box, rotations) -> tuple[bool, str, str]:
+    """Whether the task box is proven inside the WCW at every orientation of ``rotations``,
+    the certificate's status and, unless proven, why (:func:`cdpr_design.certify.box_in_workspace`)."""
+    try:
+        cert = box_in_workspace(robot, box, rotations)
+    except InputError as exc:  # a design whose frame does not hold the task box
+        return False, "outside", f"task box: {exc}"
+    if cert.inside:
+        return True, cert.status, ""
+    if cert.status == "outside":
+        where = ", ".join(f"{v:.4g}" for v in cert.witness)
+        return False, cert.status, f"task box not inside: the pose ({where}) m is outside the workspace"
+    return False, cert.status, f"task box not proven inside ({len(cert.undecided)} sub-boxes undecided)"
 
 
 def beyond_the_anchors_box(volume: float, error: float, bound: float) -> str:
