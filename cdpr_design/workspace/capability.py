@@ -9,16 +9,18 @@ smallest angle found so far (one test when it fits there), which assumes that th
 out of a family's workspace, stays out as the angle grows.  The result ``a`` fits, and
 ``a + step`` (if within ``max_angle``) does not.
 
-A box fits one orientation when its rectangle lies in the exact cross-section at every
-height of the box: :func:`box_scale` samples the heights, rejects at the first height
-where the rectangle does not fit, and otherwise refines the binding height by a
-golden-section search.
+A box fits one orientation when it is proven inside that orientation's WCW
+(:func:`cdpr_design.certify.box_in_workspace`; an undecided answer does not fit).
+:func:`box_scale` measures the fit on traced cross-sections instead: it samples the
+heights, rejects at the first height where the rectangle does not fit, and otherwise
+refines the binding height by a golden-section search.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..certify import box_in_workspace
 from ..errors import InputError
 from ..rotation import rpy
 from ..section import trace_slice
@@ -98,7 +100,7 @@ def tilt_capability(robot, box, *, mount=None, max_angle: float = 30.0, step: fl
 
     def fits(R) -> bool:
         tests[0] += 1
-        return box_scale(robot, box, R) > 1.0
+        return box_in_workspace(robot, box, R).inside
 
     if not fits(M):
         return -1.0, tests[0]
