@@ -113,6 +113,7 @@ class AreaGradient:
     base: np.ndarray  # (m, 3) [m^2 / m]
     platform: np.ndarray  # (m, 3) [m^2 / m]
     singular: int  # boundary segments skipped where grad f_S vanishes (double components)
+    loss: float = 0.0  # first-order worst-case area lost to the tolerances asked for [m^2]
 
 
 def _trace(robot, z: float, Rs: np.ndarray, prune: bool | None, hint=None):
@@ -124,13 +125,19 @@ def _trace(robot, z: float, Rs: np.ndarray, prune: bool | None, hint=None):
     return trace_slice(robot, z, Rs[0], prune=prune, hint=hint if prune else None)
 
 
-def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool | None = None) -> AreaGradient:
+def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool | None = None,
+                  tolerance: tuple[float, float] | None = None) -> AreaGradient:
     """Gradient of the area of the cross-section at height ``z`` [m].
 
     ``rotations``: one rotation or a set (the cross-section of the orientation-set
     workspace, whose arcs each belong to one orientation's curve).  ``section``: that
     cross-section, if already traced (:func:`~cdpr_design.section.trace_slice` at ``z``
-    and ``rotations``).
+    and ``rotations``).  ``tolerance = (DA, DB)`` [m], each a number or an array (m, 3):
+    every base anchor coordinate may be off by up to DA and every attachment coordinate by
+    up to DB; ``loss`` is then the area
+    that the worst such error removes, to first order: each boundary segment moves inward
+    by ``sum_k |df_S/dtheta_k| D_k / |grad f_S|`` (where several 6-sets carry a segment,
+    the largest of their moves).
     """
     Rs = orientation_set(rotations)
     if section is None:
@@ -189,6 +196,13 @@ def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool 
         w = np.where(ok, -np.sum(g * normals[seg_ids[rows]], axis=1) / np.where(ok, g2, 1.0), 0.0)
         contrib_A[rows] = dA * w[:, None, None]
         contrib_B[rows] = dB * w[:, None, None]
+    loss = 0.0
+    if tolerance is not None:  # worst inward move per (segment, 6-set), the largest per segment
+        TA, TB = (np.broadcast_to(np.asarray(t, dtype=float), (m, 3)) for t in tolerance)
+        move = (np.abs(contrib_A) * TA[sets]).sum(axis=(1, 2)) + (np.abs(contrib_B) * TB[sets]).sum(axis=(1, 2))
+        worst = np.zeros(len(mids))
+        np.maximum.at(worst, seg_ids, move)
+        loss = float(worst.sum())
     # segments carried by one 6-set add up directly; shared components take the mean of
     # the smallest and largest velocity per coordinate (see the module docstring)
     arc_ncomb = {a: len(arcs[a].combinations) for a in np.unique(which[:, 2])}
@@ -207,7 +221,7 @@ def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool 
             rows = np.flatnonzero(segs == s)
             gA += 0.5 * (full_A[rows].min(axis=0) + full_A[rows].max(axis=0))
             gB += 0.5 * (full_B[rows].min(axis=0) + full_B[rows].max(axis=0))
-    return AreaGradient(float(z), area, gA, gB, singular)
+    return AreaGradient(float(z), area, gA, gB, singular, loss)
 
 
 @dataclass(frozen=True)
@@ -222,6 +236,7 @@ class VolumeGradient:
     end_area: tuple  # area at the two ends of the z-range [m²]; 0 when the extent's motion is exact
     singular: int
     seconds: float
+    loss: float = 0.0  # first-order worst-case volume lost to the tolerances asked for [m³]
 
     @property
     def vector(self) -> np.ndarray:
@@ -230,7 +245,8 @@ class VolumeGradient:
 
 
 def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3, max_evaluations: int = 800,
-                    workspace=None, prune: bool | None = None) -> VolumeGradient:
+                    workspace=None, prune: bool | None = None,
+                    tolerance: tuple[float, float] | None = None) -> VolumeGradient:
     """Gradient of the (orientation-set) workspace volume w.r.t. every anchor coordinate.
 
     Adaptive Simpson quadrature (with Richardson correction) of [A, dA/dtheta] in
@@ -239,6 +255,8 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
     [0, 1]); the area profile's steep parts (nearly horizontal faces of the WCW) need it.
     ``z_range`` defaults to the one of ``workspace`` (an evaluate_workspace result for the
     same robot and orientations) or, without one, of a fresh evaluation at tol 1e-4.
+    ``tolerance = (DA, DB)`` [m] adds ``loss``: the integral of each cross-section's
+    worst-case area loss (:func:`area_gradient`), plus a flat end's worst-case motion.
     """
     import time
 
@@ -265,12 +283,12 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
             near = min(hints, key=lambda zz: abs(zz - z)) if hints else None
             section = _trace(robot, z, Rs, prune, hint=None if near is None else hints[near])
             hints[z] = section.boundary_curves
-            ag = area_gradient(robot, z, Rs, section=section)
+            ag = area_gradient(robot, z, Rs, section=section, tolerance=tolerance)
             singular[0] += ag.singular
             if t in (0.0, 1.0):
                 ends[t] = ag.area
             jac = (z1 - z0) * np.pi / 2 * np.sin(np.pi * t)
-            cache[t] = jac * np.concatenate([[ag.area], ag.base.ravel(), ag.platform.ravel()])
+            cache[t] = jac * np.concatenate([[ag.area], ag.base.ravel(), ag.platform.ravel(), [ag.loss]])
         return cache[t]
 
     def simpson(a, b):
@@ -279,7 +297,7 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
     edges = np.linspace(0.0, 1.0, 17)
     panels = [(a, b, simpson(a, b)) for a, b in zip(edges[:-1], edges[1:])]
     scale = max(np.abs(sum(p[2] for p in panels)).max(), 1e-300)
-    total = np.zeros(1 + 6 * m)
+    total = np.zeros(2 + 6 * m)
     while panels:
         a, b, whole = panels.pop()
         mid = (a + b) / 2
@@ -289,15 +307,19 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
             total += left + right + correction
         else:
             panels += [(a, mid, left), (mid, b, right)]
-    gA, gB = total[1:1 + 3 * m].reshape(m, 3), total[1 + 3 * m:].reshape(m, 3)
+    gA, gB = total[1:1 + 3 * m].reshape(m, 3), total[1 + 3 * m:1 + 6 * m].reshape(m, 3)
+    loss = float(total[-1])
     end_area = (ends.get(0.0, 0.0), ends.get(1.0, 0.0))
     for z_end, area, sign in ((z0, end_area[0], -1.0), (z1, end_area[1], 1.0)):
         if area > FLAT_END * total[0] / (z1 - z0):
             dzA, dzB = _flat_end_motion(robot, Rs, z_end, z1 - z0)
             gA = gA + sign * area * dzA
             gB = gB + sign * area * dzB
+            if tolerance is not None:
+                TA, TB = (np.broadcast_to(np.asarray(t, dtype=float), (m, 3)) for t in tolerance)
+                loss += area * float((np.abs(dzA) * TA).sum() + (np.abs(dzB) * TB).sum())
     return VolumeGradient(float(total[0]), gA, gB, (z0, z1), len(cache), end_area, singular[0],
-                          time.perf_counter() - t0)
+                          time.perf_counter() - t0, loss)
 
 
 def _flat_end_motion(robot, Rs, z_end: float, height: float) -> tuple[np.ndarray, np.ndarray]:

@@ -33,6 +33,9 @@ def add_arguments(p) -> None:
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
     _common.add_limits_flags(p)
     p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible volume for this required wrench set")
+    p.add_argument("--tolerance", nargs=2, metavar=("DA", "DB"),
+                   help="mounting tolerances [m]: +-DA per base anchor coordinate, +-DB per attachment coordinate; "
+                        "adds the volume guaranteed for every robot built within them")
     p.add_argument("--mesh", metavar="FILE.stl", help="closed triangulated surface of the workspace (.stl, .ply or .obj) for CAD")
     _common.add_time_limit(p)
 
@@ -78,6 +81,10 @@ def prepare(args):
         from ..workspace.mesh import MESH_SUFFIXES
 
         _common.check_suffix("--mesh", args.mesh, set(MESH_SUFFIXES))
+    if args.tolerance is not None:
+        from ..robust import tolerances
+
+        args.tolerance = tolerances(*args.tolerance, where="--tolerance")
     if args.orientations is not None:
         from ..orientations import orientation_file
 
@@ -119,9 +126,14 @@ def result(args, prepared=None, limit=None) -> dict:
     summary["reason"] = _common.reason(robot, ws.orientations, empty=ws.empty, z_range=ws.z_range) \
         if ws.empty or robot.suspended else None
     summary["notes"] = list(loaded.notes)
-    limited = wfw = mesh = None
+    limited = wfw = mesh = robust = None
     try:  # past the deadline now, the workspace is what the command had
         check_deadline(deadline, "after the workspace")  # nothing more is started past the deadline
+        if args.tolerance is not None:
+            from ..robust import guaranteed_volume
+
+            robust = guaranteed_volume(robot, orientations, anchors=args.tolerance[0], attachments=args.tolerance[1],
+                                       tol=args.tol, workspace=ws)
         if args.interference:
             from ..limits.volume import limited_volumes
 
@@ -154,6 +166,8 @@ def result(args, prepared=None, limit=None) -> dict:
         from ..workspace.mesh import write_mesh
 
         write_mesh(mesh, args.mesh)
+    if robust is not None:
+        summary.update(robust.summary())
     if limited is not None:
         summary.update(limited.summary())
     if wfw is not None:
@@ -195,6 +209,15 @@ def text(s: dict, args) -> str:
     if len(s["orientations_rpy"]) > 1 and args.orientation_volumes:
         for rpy_deg, v in zip(s["orientations_rpy"], s["orientation_volumes"]):
             lines.append(f"    rpy {tuple(round(a, 6) for a in rpy_deg)} deg: {float('nan') if v is None else v:.8g} m³")
+    if "guaranteed_volume" in s:
+        da, db = s["tolerance"]
+        within = f"anchors +-{da:g} m, attachments +-{db:g} m per coordinate"
+        if s["empty_under_tolerance"]:
+            lines.append(f"  guaranteed volume 0 m³: empty under tolerance ({within}; first-order loss "
+                         f"{s['tolerance_loss']:.6g} m³)")
+        else:
+            lines.append(f"  guaranteed volume {s['guaranteed_volume']:.8g} m³ for every robot built within {within} "
+                         f"(first-order worst-case loss {s['tolerance_loss']:.6g} m³, {s['seconds_tolerance']:.2f} s)")
     if "task_box" in s:
         lines.append(f"  task box {'fits' if s['task_box_fits'] else 'does not fit'}; largest scale about its centre "
                      f"{s['task_box_scale']:.4g}")

@@ -1,0 +1,92 @@
+"""Tolerance-robust volumes: the first-order inset against the intersection of the
+extreme robots' exact cross-sections, and the guaranteed volume against robots built
+within the tolerances (Latin hypercube samples and the first-order worst corner).
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import shapely
+
+from cdpr_design import InputError, evaluate_workspace, library, rpy, trace_slice
+from cdpr_design.gradient import area_gradient
+from cdpr_design.robust import guaranteed_volume, perturbed_volumes, tolerances, worst_vertex
+from tests.common import assert_bad_input
+from tests.common import run_cli as run
+
+
+def region(robot, z, R) -> shapely.Geometry:
+    sl = trace_slice(robot, z, R, exhaustive=True) if robot.m < 8 else trace_slice(robot, z, R)
+    polys = [shapely.Polygon(lp.points) for lp in sl.loops]
+    return shapely.union_all([p.buffer(0) for p in polys])
+
+
+@pytest.mark.parametrize("coords", [[(0, 0)], [(2, 1), (5, 2)]])
+def test_inset_area_against_the_extreme_robots_intersection(coords):
+    """With tolerances on a few coordinates only, the positions inside every robot built
+    within them are, to first order, the intersection over the tolerance box's corners."""
+    robot = library.load("IPAnema 2")
+    z, R, d = 2.5, rpy(0, 0, 10), 2e-3
+    TA = np.zeros((robot.m, 3))
+    for i, c in coords:
+        TA[i, c] = d
+    loss = area_gradient(robot, z, R, tolerance=(TA, 0.0)).loss
+    corners = []
+    for signs in np.array(np.meshgrid(*[[-1, 1]] * len(coords))).T.reshape(-1, len(coords)):
+        base = robot.base.copy()
+        for s, (i, c) in zip(signs, coords):
+            base[i, c] += s * d
+        corners.append(region(robot.replace(base=base), z, R))
+    common = shapely.intersection_all(corners)
+    expected = region(robot, z, R).area - common.area
+    assert expected > 0
+    assert loss == pytest.approx(expected, rel=0.05)
+
+
+def test_guaranteed_volume_lies_below_every_robot_built_within_the_tolerances():
+    robot = library.load("IPAnema 2")
+    g = guaranteed_volume(robot, anchors=5e-3, attachments=1e-3, tol=1e-3)
+    sampled = perturbed_volumes(robot, anchors=5e-3, attachments=1e-3, n=8, tol=1e-3, seed=1)
+    corner = evaluate_workspace(worst_vertex(robot, g), tol=1e-4, margin_samples=0).volume
+    worst = min(sampled.min(), corner)
+    assert 0 < g.guaranteed < worst
+    assert corner <= sampled.min() + 1e-3 * g.volume  # the first-order worst corner is the worst robot seen
+    assert g.loss <= 2 * (g.volume - worst)  # within twice the worst loss seen
+    # the first-order worst corner loses sum |dV/dtheta| D
+    linear = np.abs(g.base).sum() * 5e-3 + np.abs(g.platform).sum() * 1e-3
+    assert g.volume - corner == pytest.approx(linear, rel=0.1)
+
+
+def test_tolerances_that_remove_the_workspace_are_an_answer():
+    g = guaranteed_volume(library.load("IPAnema 2"), anchors=0.8, attachments=0.4, tol=1e-3)
+    assert g.empty and g.guaranteed == 0 and g.loss > g.volume
+
+
+@pytest.mark.parametrize("value, fragment", [(-1e-3, ">= 0"), ("x", "number"), (float("nan"), "finite")])
+def test_bad_tolerances(value, fragment):
+    with pytest.raises(InputError, match=fragment):
+        tolerances(value, 1e-3)
+
+
+def test_volume_tolerance_command(capsys):
+    code, out, _ = run(capsys, "volume", "IPAnema-2", "--tol", "1e-3", "--margin-samples", "0",
+                       "--tolerance", "5e-3", "1e-3", "--json")
+    data = json.loads(out)
+    assert code == 0 and 0 < data["guaranteed_volume"] < data["volume"]
+    assert data["tolerance"] == [5e-3, 1e-3] and not data["empty_under_tolerance"]
+    assert np.shape(data["sensitivity_base"]) == (8, 3)
+    code, out, _ = run(capsys, "volume", "IPAnema-2", "--tol", "1e-3", "--margin-samples", "0",
+                       "--tolerance", "0.8", "0.4")
+    assert code == 0 and "empty under tolerance" in out
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["--tolerance", "-1", "1e-3"], "--tolerance: anchors"),
+    (["--tolerance", "1e-3", "abc"], "--tolerance: attachments"),
+])
+def test_volume_tolerance_bad_input(capsys, argv, fragment):
+    code, out, err = run(capsys, "volume", "IPAnema-2", *argv)
+    assert_bad_input(code, out, err, fragment)
