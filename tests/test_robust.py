@@ -90,3 +90,38 @@ def test_volume_tolerance_command(capsys):
 def test_volume_tolerance_bad_input(capsys, argv, fragment):
     code, out, err = run(capsys, "volume", "IPAnema-2", *argv)
     assert_bad_input(code, out, err, fragment)
+
+
+def test_robust_study_maximises_the_guaranteed_volume():
+    from cdpr_design import load_robot
+    from cdpr_design.design import StudyConfig
+    from cdpr_design.design.objective import evaluate_design
+    from tests.common import FAST, tiny_study
+
+    config = StudyConfig.from_dict(tiny_study(**{"objective.robust": {"anchors": 2e-3, "attachments": 5e-4}}))
+    assert config.robust == (2e-3, 5e-4)
+    design = config.designs[8]
+    params, _ = design.project(load_robot(FAST))
+    found = evaluate_design(config, design, params)
+    assert found.row["feasible"], found.row["reason"]
+    row = found.row
+    assert found.values[0] == row["guaranteed_volume"] == pytest.approx(row["volume"] - row["tolerance_loss"])
+    assert 0 < row["tolerance_loss"] < row["volume"]
+    # against one robot built at the tolerance box's first-order worst corner
+    g = guaranteed_volume(design.robot(params), anchors=2e-3, attachments=5e-4, tol=1e-2)
+    corner = evaluate_workspace(worst_vertex(design.robot(params), g), tol=1e-4, margin_samples=0).volume
+    assert row["guaranteed_volume"] < corner
+
+
+@pytest.mark.parametrize("robust, fragment", [
+    ({"anchors": -1, "attachments": 0}, "'objective.robust.anchors'"),
+    ({"anchors": 1e-3}, "'objective.robust'"),
+    ("5mm", "'objective.robust'"),
+])
+def test_bad_robust_objective(robust, fragment):
+    from cdpr_design.design import StudyConfig
+    from cdpr_design.errors import StudyFileError
+    from tests.common import tiny_study
+
+    with pytest.raises(StudyFileError, match=fragment):
+        StudyConfig.from_dict(tiny_study(**{"objective.robust": robust}))

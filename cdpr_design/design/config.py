@@ -40,6 +40,11 @@ Layout (every key is checked; an unknown key or a bad value raises
                                          # tilt half-range, with orientations.tilt_range) and
                                          # tilt_capability [deg]: the largest tilt for which the
                                          # task box fits (bisection, see workspace.capability)
+    robust = {anchors = 0.005, attachments = 0.001}
+                                         # optional: maximise the volume guaranteed when every
+                                         # base anchor coordinate is within +-anchors [m] and
+                                         # every attachment coordinate within +-attachments
+                                         # (the WCW only; see cdpr_design.robust)
     capability_max = 30                  # tilt_capability's range [0, capability_max] [deg]
     capability_step = 0.25               # and resolution [deg]
 
@@ -112,7 +117,7 @@ _KEYS = {
          "log"},
     "design": {"m", "frame", "frame_robot", "platform", "base", "attach", "symmetry", "frame_scale"},
     "evaluation": {"tol", "z_range", "margin_samples", "max_seconds", "orientation_volumes"},
-    "objective": {"volume", "minimise", "maximise", "capability_max", "capability_step"},
+    "objective": {"volume", "minimise", "maximise", "capability_max", "capability_step", "robust"},
     "constraints": {"task_box", "min_anchor_distance", "min_mean_margin", "task_box_free", "task_box_in_wfw"},
     "limits": {"cable_radius", "lengths", "home", "wrench_set"},
     "optimiser": {"sampler", "seed", "trials", "hours", "baselines", "baseline_tilts", "polish_every", "polish_top",
@@ -139,6 +144,7 @@ class StudyConfig:
     maximise: tuple = ()
     capability_max: float = 30.0
     capability_step: float = 0.25
+    robust: tuple | None = None  # (DA, DB) [m]: maximise the guaranteed volume under these tolerances
     task_box: np.ndarray | None = None
     min_anchor_distance: float = 0.0
     min_mean_margin: float | None = None
@@ -241,6 +247,7 @@ class StudyConfig:
         if capability_step > capability_max:
             raise StudyFileError(f"{where}: 'objective.capability_step': expected at most capability_max = "
                                  f"{capability_max:g}, got {capability_step:g}")
+        robust = _robust(ob.get("robust"), where)
         sampler = op.get("sampler", "tpe")
         if sampler not in SAMPLERS:
             raise StudyFileError(f"{where}: 'optimiser.sampler': expected one of {', '.join(SAMPLERS)}, got {sampler!r}")
@@ -260,6 +267,9 @@ class StudyConfig:
                 raise StudyFileError(f"{where}: 'optimiser.baselines': {b!r} has {robot.m} cables, not one of "
                                      f"design.m = {sorted(designs)}")
         limits = _limits(tables["limits"], ob, co, task_box, space, where)
+        if robust is not None and limits["objective_volume"] != "wcw":
+            raise StudyFileError(f"{where}: 'objective.robust': the guaranteed volume is the wrench-closure "
+                                 f"workspace's; objective.volume is {limits['objective_volume']!r}")
         pruner = op.get("pruner", "none")
         if pruner not in PRUNERS:
             raise StudyFileError(f"{where}: 'optimiser.pruner': expected one of {', '.join(PRUNERS)}, got {pruner!r}")
@@ -293,7 +303,7 @@ class StudyConfig:
                    max_seconds=_number(ev, "max_seconds", where, "evaluation", 900.0, lo=0),
                    orientation_volumes=orientation_volumes,
                    minimise=tuple(minimise), maximise=tuple(maximise), capability_max=capability_max,
-                   capability_step=capability_step, task_box=task_box,
+                   capability_step=capability_step, robust=robust, task_box=task_box,
                    min_anchor_distance=_number(co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True),
                    min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None), **limits,
                    sampler=sampler, seed=_integer(op, "seed", where, "optimiser", 0, lo=0), trials=trials, hours=hours,
@@ -360,6 +370,22 @@ def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
         raise StudyFileError(f"{where}: {'objective.volume' if volume in ('wfw', 'limited_wfw') else 'constraints.task_box_in_wfw'}"
                              ": needs limits.wrench_set")
     return out
+
+
+def _robust(table, where: str) -> tuple[float, float] | None:
+    """``objective.robust = {anchors = DA, attachments = DB}`` [m], checked."""
+    if table is None:
+        return None
+    if not isinstance(table, dict) or set(table) != {"anchors", "attachments"}:
+        raise StudyFileError(f"{where}: 'objective.robust': expected {{anchors = DA, attachments = DB}} "
+                             f"(tolerances in metres), got {table!r}")
+    out = []
+    for key in ("anchors", "attachments"):
+        v = table[key]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) or v < 0:
+            raise StudyFileError(f"{where}: 'objective.robust.{key}': expected a number of metres >= 0, got {v!r}")
+        out.append(float(v))
+    return out[0], out[1]
 
 
 def _names(ob: dict, key: str, allowed: tuple, where: str) -> list:

@@ -47,6 +47,8 @@ def _schema():
         ("task_box_in_wfw", pa.bool_()), ("tilt_capability", f64),
         # the task box's certificate: "inside", "outside" or "undecided" (null without a task box)
         ("task_box_certificate", s),
+        # objective.robust: the volume guaranteed under the tolerances and what they may remove [m³]
+        ("guaranteed_volume", f64), ("tolerance_loss", f64),
     ])
 
 

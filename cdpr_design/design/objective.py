@@ -31,6 +31,7 @@ from ..certify import box_in_workspace
 from ..errors import CdprError, InputError
 from ..limits.feasible import box_in_wfw, limited_wfw_volume
 from ..limits.taskbox import task_box_limits
+from ..robust import guaranteed_volume
 from ..limits.volume import limited_volumes
 from ..section import trace_slice
 from ..wfw import wfw_volume
@@ -143,7 +144,8 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
            "mean_margin": None, "task_box_fits": None, "task_box_scale": None,
            "orientation_volumes": [0.0] * len(rotations), "robot_toml": "", "seconds_evaluation": 0.0,
            "warnings": "", "tilt_capability": 0.0, **{f"{v}_volume": None for v in LIMITED_VOLUMES},
-           "task_box_free": None, "task_box_in_wfw": None, "task_box_certificate": None}
+           "task_box_free": None, "task_box_in_wfw": None, "task_box_certificate": None,
+           "guaranteed_volume": None, "tolerance_loss": None}
     slices = None
     try:
         robot = design.robot(params, name=name)
@@ -173,7 +175,10 @@ LIMITED_VOLUMES = ("interference_free", "collision_free", "length_limited", "lim
 
 
 def objective_volume(config, row: dict) -> float:
-    """The volume the study maximises (``objective.volume``) of a trial row [m³]."""
+    """The volume the study maximises (``objective.volume``; with ``objective.robust`` the
+    guaranteed one) of a trial row [m³]."""
+    if config.robust is not None:
+        return float(row["guaranteed_volume"] or 0.0)
     if config.objective_volume == "wcw":
         return float(row["volume"])
     value = row[f"{config.objective_volume}_volume"]
@@ -246,6 +251,10 @@ def _evaluate_quietly(config, robot, rotations, mount) -> tuple[dict, object]:
     if config.task_box is not None and not ws.empty:
         row["task_box_fits"], row["task_box_certificate"], why = task_box_certificate(robot, config.task_box, rotations)
         row["reason"] = row["reason"] or why
+    if config.robust is not None and not row["reason"]:
+        g = guaranteed_volume(robot, rotations, anchors=config.robust[0], attachments=config.robust[1], tol=config.tol,
+                              workspace=ws)
+        row["guaranteed_volume"], row["tolerance_loss"] = g.guaranteed, g.loss
     if not row["reason"]:
         fields, row["reason"] = _limits(config, robot, rotations, ws)
         row.update(fields)

@@ -426,3 +426,30 @@ def trials_figure(trials):
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8, frameon=False)
     return fig
+
+
+def sensitivity_figure(robot, base_gradient: np.ndarray, frame_box):
+    """Top (x-y) and side (x-z) views of the frame with an arrow at every base anchor along
+    dV/dA_i, its length scaled by |dV/dA_i| (the longest a fifth of the frame), numbered."""
+    plt = pyplot()
+    frame_box = np.asarray(frame_box, dtype=float)
+    g = np.asarray(base_gradient, dtype=float)
+    norm = np.linalg.norm(g, axis=1)
+    size = float(np.max(frame_box[1] - frame_box[0]))
+    scale = 0.2 * size / norm.max() if norm.max() > 0 else 0.0
+    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.6))
+    for ax, (i, j), names in zip(axes, ((0, 1), (0, 2)), (("x", "y"), ("x", "z"))):
+        lo, hi = frame_box[0], frame_box[1]
+        ax.add_patch(plt.Rectangle((lo[i], lo[j]), hi[i] - lo[i], hi[j] - lo[j], fill=False, color="#999999", lw=0.8))
+        ax.scatter(robot.base[:, i], robot.base[:, j], s=14, color="black", zorder=3)
+        ax.quiver(robot.base[:, i], robot.base[:, j], scale * g[:, i], scale * g[:, j], angles="xy",
+                  scale_units="xy", scale=1, color="#c44e52", width=0.004, zorder=4)
+        for k, A in enumerate(robot.base):
+            ax.annotate(f"{k + 1}", (A[i], A[j]), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        ax.set_aspect("equal")
+        ax.margins(0.15)
+        ax.set_xlabel(f"{names[0]} [m]")
+        ax.set_ylabel(f"{names[1]} [m]")
+        ax.set_title(f"{'top' if j == 1 else 'side'} view: dV/dA_i", fontsize=10)
+    fig.tight_layout()
+    return fig

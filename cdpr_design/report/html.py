@@ -294,6 +294,44 @@ def _limits(d: ReportData) -> str:
     return out
 
 
+#: Tolerances [m] of the sensitivity table when the study states none (objective.robust).
+REPORT_TOLERANCES = (5e-3, 1e-3)
+
+
+def _sensitivity(d: ReportData) -> str:
+    """The best design's volume sensitivity per anchor and attachment coordinate, what the
+    tolerances may remove, and which anchors deserve precise mounting."""
+    from ..robust import guaranteed_volume
+
+    x = d.best
+    if x is None or x.robot is None or not x.row.get("feasible") or not x.row["volume"]:
+        return ""
+    c = d.config
+    da, db = c.robust or REPORT_TOLERANCES
+    g = guaranteed_volume(x.robot, x.rotations, anchors=da, attachments=db, tol=c.tol)
+    stated = "the study's (objective.robust)" if c.robust else "assumed for this table; a study states its own with objective.robust"
+    lost_a = np.abs(g.base).sum(axis=1) * da  # per anchor: first-order loss of its worst mounting error
+    lost_b = np.abs(g.platform).sum(axis=1) * db
+    order = np.argsort(-lost_a)
+    precise = ", ".join(str(int(i) + 1) for i in order[:min(3, len(order))] if lost_a[i] > 0)
+    rows = [[i + 1, *(_num(v, ".4g") for v in g.base[i]), _num(lost_a[i], ".4g"),
+             *(_num(v, ".4g") for v in g.platform[i]), _num(lost_b[i], ".4g")] for i in range(x.robot.m)]
+    head = ["cable", "dV/dA_x", "dV/dA_y", "dV/dA_z", f"lost at ±{da * 1e3:g} mm [m³]",
+            "dV/db_x", "dV/db_y", "dV/db_z", f"lost at ±{db * 1e3:g} mm [m³]"]
+    fig = figures.sensitivity_figure(x.robot, g.base, next(iter(c.designs.values())).frame)
+    return ("<h2>Sensitivity to mounting tolerances</h2>"
+            f"<p>The best design's volume derivative per base anchor and attachment coordinate [m³/m] "
+            f"(exact shape derivative), and the volume each cable's worst mounting error removes, to first order, "
+            f"at ±{da * 1e3:g} mm per anchor coordinate and ±{db * 1e3:g} mm per attachment coordinate "
+            f"({_e(stated)}). Together these tolerances may remove {_num(g.loss, '.4g')} m³ of "
+            f"{_num(g.volume, '.6g')} m³: the volume guaranteed for every robot built within them is "
+            f"<b>{_num(g.guaranteed, '.6g')} m³</b>. Mount anchors {precise or '–'} most precisely.</p>"
+            + _table(head, rows, left=0)
+            + _img(figures.png_bytes(fig), "volume sensitivity to the anchors",
+                   "Arrows at the base anchors along dV/dA_i, scaled by its magnitude: moving an anchor along its "
+                   "arrow grows the workspace fastest, and a long arrow asks for precise mounting."))
+
+
 def _reasons(d: ReportData) -> str:
     r = d.reasons
     n = len(d.trials)
@@ -364,7 +402,7 @@ def render(d: ReportData) -> str:
     parts += ["<h2>Optimisation history</h2>",
               _img(figures.png_bytes(figures.history_figure(d.history)), "optimisation history",
                    "Each complete trial's volume and the best so far, against the trial number and the time."),
-              _front(d), _limits(d), _importances(d), _per_m(d),
+              _front(d), _limits(d), _sensitivity(d), _importances(d), _per_m(d),
               "<h2>Infeasible trials</h2>",
               _reasons(d)]
     body = "\n".join(p for p in parts if p)

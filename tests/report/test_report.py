@@ -105,7 +105,8 @@ def test_report_holds_the_best_and_baseline_designs(study8, report8):
     assert f"{best['volume']:.6g}" in page.cells and f"{base['volume']:.6g}" in page.cells
     assert f"×{best['volume'] / base['volume']:.3f}" in page.cells  # gain over the baseline
     for heading in ("Key figures", "Study definition", "Designs", "Workspaces", "Volume per orientation",
-                    "Baseline against best", "Optimisation history", "Infeasible trials"):
+                    "Baseline against best", "Optimisation history", "Infeasible trials",
+                    "Sensitivity to mounting tolerances"):
         assert f">{heading}<" in text, heading
     assert "finished: 5 complete trial(s)" in text and "target 5 trials (100% done)" in text
     # anchor tables: the best robot's base anchors, cable by cable, in metres
@@ -278,6 +279,9 @@ def test_report_opens_in_headless_chromium(report8):
             "return Array.from(document.images).map(i => [i.alt, i.complete, i.naturalWidth]);")
         assert len(images) >= 6
         assert all(complete and width > 0 for _, complete, width in images), images
+        assert "volume sensitivity to the anchors" in [alt for alt, _, _ in images]
+        headings = driver.execute_script("return Array.from(document.querySelectorAll('h2')).map(h => h.textContent);")
+        assert "Sensitivity to mounting tolerances" in headings
         assert driver.title.endswith("design report")
         errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
         assert not errors, errors
@@ -300,3 +304,32 @@ def test_trial_health_counts_warnings_failures_and_timeouts():
                            "reason": ["", "evaluation failed: TimeoutError: evaluation exceeded max_seconds = 900 s",
                                       "", "evaluation failed: TracerError: non-finite"]})
     assert trial_health(trials) == {"trials": 4, "warnings": 1, "failed": 2, "timed_out": 1}
+
+
+def test_sensitivity_table_matches_finite_differences_of_the_volume(study8, report8):
+    """The table's dV/dA of the best design's most sensitive anchor coordinate against a
+    central difference of two exact volumes."""
+    import re
+    import tomllib
+
+    from cdpr_design import Robot, evaluate_workspace
+
+    rows = log.read_trials(study8)
+    best = rows[rows["feasible"]].sort_values("volume").iloc[-1]
+    robot = Robot.from_dict(tomllib.loads(best["robot_toml"]))
+    text = report8.read_text(encoding="utf-8")
+    section = text[text.index(">Sensitivity to mounting tolerances<"):]
+    table = section[section.index("<table"):section.index("</table>")]
+    cells = [re.findall(r"<td[^>]*>([^<]*)</td>", r) for r in re.findall(r"<tr>(.*?)</tr>", table, flags=re.S)]
+    cells = [c for c in cells if c]
+    grads = np.array([[float(v.replace("−", "-")) for v in c[1:4]] for c in cells])
+    i, k = np.unravel_index(np.argmax(np.abs(grads)), grads.shape)
+    h = 2e-3
+    vols = []
+    for s in (1, -1):
+        base = robot.base.copy()
+        base[i, k] += s * h
+        vols.append(evaluate_workspace(robot.replace(base=base), tol=1e-7, margin_samples=0).volume)
+    fd = (vols[0] - vols[1]) / (2 * h)
+    assert grads[i, k] == pytest.approx(fd, rel=0.03, abs=1e-3 * abs(fd) + 1e-6)
+    assert "Mount anchors" in section and "guaranteed for every robot built within them" in section
