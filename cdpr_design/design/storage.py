@@ -99,5 +99,5 @@ def open_study(config: StudyConfig, out: Path, storage_url: str | None, seed: in
 
 def retry_failed(study, trial) -> None:
     """Enqueue a failed trial's parameters again, once (marked ``retry_of``)."""
-    attrs = {k: v for k, v in trial.user_attrs.items() if k in ("m", "baseline", "fit_residual", "refined_from")}
+    attrs = {k: v for k, v in trial.user_attrs.items() if k in ("m", "baseline", "fit_residual", "refined_from", "derived_baseline")}
     study.enqueue_trial(trial.params, user_attrs={**attrs, "retry_of": trial.number})

@@ -38,6 +38,7 @@ from .._files import write_text_atomic
 from ..errors import InputError, StudyFileError
 from ..io import load_robot
 from . import log
+from .baselines import study_baselines
 from .config import StudyConfig, same_study, with_seed
 from .objective import Sandbox
 from .polish import polish_round, polished_waiting
@@ -134,22 +135,22 @@ def _alive(pid: int) -> bool:
 
 
 def _enqueue_baselines(config: StudyConfig, study) -> None:
-    """Enqueue each baseline (fitted to the frame), once; with a variable tilt, once per
+    """Enqueue each baseline (fitted to the frame; a derived one for every cable count
+    without a usable baseline, :mod:`.baselines`), once; with a variable tilt, once per
     ``baseline_tilts`` angle, labelled "NAME (tilt A°)"."""
-    have = {t.user_attrs.get("baseline") for t in study.get_trials(deepcopy=False)}
-    for spec in config.baselines:
-        robot = load_robot(spec)
-        design = config.designs[robot.m]
-        fitted = fit_to_boxes(robot, design.frame, design.platform)
-        params, residual = design.project(fitted)
-        prefix = config.param_prefix(robot.m)
-        variants = [(robot.name, {})] if not config.baseline_tilts else \
-            [(f"{robot.name} (tilt {a:g}°)", {"tilt": a}) for a in config.baseline_tilts]
+    trials = study.get_trials(deepcopy=False)
+    have = {t.user_attrs.get("baseline") for t in trials}
+    derived_before = {t.user_attrs.get("m") for t in trials if t.user_attrs.get("derived_baseline")}
+    for b in study_baselines(config, derived_before):
+        prefix = config.param_prefix(b.m)
+        variants = [(b.label, {})] if not config.baseline_tilts else \
+            [(f"{b.label} (tilt {a:g}°)", {"tilt": a}) for a in config.baseline_tilts]
         for label, extra in variants:
             if label in have:
                 continue
-            study.enqueue_trial({prefix + k: v for k, v in {**params, **extra}.items()}, skip_if_exists=True,
-                                user_attrs={"baseline": label, "m": robot.m, "fit_residual": residual})
+            study.enqueue_trial({prefix + k: v for k, v in {**b.params, **extra}.items()}, skip_if_exists=True,
+                                user_attrs={"baseline": label, "m": b.m, "fit_residual": b.residual,
+                                            "derived_baseline": b.derived})
 
 
 # -- running ---------------------------------------------------------------------------
