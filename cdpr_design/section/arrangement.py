@@ -26,6 +26,7 @@ import numpy as np
 
 from . import kernels, poly
 from .intersect import MERGE_TOL, intersect_pairs, merge_points
+from .pencil import PENCIL_TOL, concurrent
 
 log = logging.getLogger(__name__)
 
@@ -107,10 +108,13 @@ def special_points(comps, degrees, urange, inside_box):
     pts, owner, residual = pts[keep], owner[keep], residual[keep]
     # clusters within the merge tolerance, split where their points are distinct beyond
     # their own uncertainty (families of nearly coincident curves next to a flat face)
-    _, label = merge_points(pts, score=residual - is_crit[owner])
+    _, cluster = merge_points(pts, score=residual - is_crit[owner])
     radius = _uncertainty(Cs[pairs[owner, 0]], Cs[pairs[owner, 1]], pts)
-    label = _split_clusters(label, pts, radius)
+    label = _split_clusters(cluster, pts, radius)
     pair_comps = base[pairs[owner]]  # (n, 2): the two components of each point's pair
+    # where three or more curves pass through one point, their pairs' points are that point
+    label, pts, in_pencil = concurrent(cluster, label, pts, pair_comps, is_crit[owner], Cs[:n])
+    radius = np.where(in_pencil, np.maximum(radius, PENCIL_TOL), radius)
     chosen = _representatives(label, pts, pair_comps, is_crit[owner], comps)
     merged = pts[chosen]
     critical = np.zeros(len(merged), dtype=bool)

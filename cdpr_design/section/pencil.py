@@ -1,0 +1,212 @@
+"""Concurrent pencils: several curves through one point, taken as one point.
+
+Where five columns of W are dependent, every curve of a 6-set holding them passes
+through one point (m - 5 curves); where seven columns span only five dimensions, their
+seven 6-sets' curves do; a cable of zero length puts C(m - 1, 5) of them through its
+anchor.  Next to a robot's posts (an upper and a lower anchor at one corner) these
+curves also nearly coincide along the cross-section's sides, so they meet at angles
+down to 1e-7 rad.  The intersection of two of them is then known only to the curves'
+own accuracy over the sine of their angle: the pairwise intersections of one pencil
+scatter over ~1e-8 along the common tangent while every curve passes within ~1e-13 of
+one point (a 12-cable robot with posts, tests/test_pencil.py).  Kept apart, those
+points are slab boundaries 1e-9 apart between which near-tangent curves swap order by
+rounding: slivers, and gaps of a few 1e-9 between consecutive arcs of a loop that the
+candidate checks take for a missed curve (and add every curve crossing windows about
+it, towards the whole arrangement).
+
+:func:`concurrent` finds, in each cluster of intersections (points within
+``intersect.MERGE_TOL``) that the split by uncertainty left in several points, the
+curves that pass through one common point, the least-squares point of the distances
+to them, and makes every point of the cluster whose two curves pass through it, and
+that lies within the uncertainty this implies for their pair, that one point.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import poly
+
+__all__ = ["concurrent", "common_point", "PENCIL_TOL"]
+
+#: A curve passes through a pencil's point when within this (local units; the bounds'
+#: half-size is 1): the curves' coefficients carry ~1e-13 of rounding.
+PENCIL_TOL = 1e-11
+#: A pair's intersection is the pencil's point when within this many times the
+#: uncertainty ``PENCIL_TOL / sin(angle)`` of the pair at the point.
+SEPARATION = 4.0
+#: Gauss-Newton steps towards a pencil's common point.
+STEPS = 6
+#: Pencils looked for per cluster: each pass starts from the best-conditioned pair left.
+PASSES = 3
+
+
+def _slopes(C: np.ndarray, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Signed first-order distances f / |grad f| of the curves C (k, 4, 4) at the points
+    (u_k, v_k), and their unit gradients (k, 2)."""
+    f = poly.evaluate_rows(C, u, v)
+    g = np.column_stack([poly.evaluate_rows(poly.d_du(C), u, v), poly.evaluate_rows(poly.d_dv(C), u, v)])
+    norm = np.maximum(np.hypot(g[:, 0], g[:, 1]), 1e-300)
+    return f / norm, g / norm[:, None]
+
+
+def common_point(C: np.ndarray, group: np.ndarray, start: np.ndarray, tol: float = PENCIL_TOL) -> tuple[np.ndarray, np.ndarray]:
+    """Per group, the point nearest to its curves that pass near its start, and which of
+    them pass within ``tol`` of it.
+
+    Parameters
+    ----------
+    C : ndarray, shape (k, 4, 4)
+        The curves, each in one group.
+    group : ndarray of int, shape (k,)
+        Each curve's group, 0..g-1.
+    start : ndarray, shape (g, 2)
+        Each group's starting point (local).
+
+    Returns
+    -------
+    q : ndarray, shape (g, 2)
+    through : ndarray of bool, shape (k,)
+
+    Gauss-Newton on the distances of the curves within ``tol`` of the start (``STEPS``
+    steps, each taken while it lowers the largest of them; 2 x 2 normal equations in
+    closed form, the pseudo-inverse where the curves are all parallel), then those within
+    ``tol`` of the result.
+    """
+    q = np.asarray(start, dtype=float).copy()
+    d, n = _slopes(C, q[group, 0], q[group, 1])
+    near = np.abs(d) <= tol
+    g = len(q)
+    for _ in range(STEPS):
+        w = near.astype(float)
+        a = np.bincount(group, w * n[:, 0] * n[:, 0], g)
+        b = np.bincount(group, w * n[:, 0] * n[:, 1], g)
+        c = np.bincount(group, w * n[:, 1] * n[:, 1], g)
+        r0 = -np.bincount(group, w * n[:, 0] * d, g)
+        r1 = -np.bincount(group, w * n[:, 1] * d, g)
+        det = a * c - b * b
+        trace = a + c
+        regular = det > 1e-12 * trace * trace
+        safe = np.where(regular, det, 1.0)
+        step = np.column_stack([(c * r0 - b * r1) / safe, (a * r1 - b * r0) / safe])
+        # all normals (nearly) parallel: the step along them, (n . r) n / |n|^2 summed
+        flat = np.where(trace > 0, trace, 1.0)
+        step = np.where(regular[:, None], step, np.column_stack([r0, r1]) / flat[:, None])
+        moved = q + step
+        d_new, n_new = _slopes(C, moved[group, 0], moved[group, 1])
+        worst = np.zeros(g)
+        np.maximum.at(worst, group, np.where(near, np.abs(d), 0.0))
+        worst_new = np.zeros(g)
+        np.maximum.at(worst_new, group, np.where(near, np.abs(d_new), 0.0))
+        better = np.all(np.isfinite(step), axis=1) & (worst_new < worst)
+        if not better.any():
+            break
+        q = np.where(better[:, None], moved, q)
+        d = np.where(better[group], d_new, d)
+        n = np.where(better[group][:, None], n_new, n)
+    return q, np.abs(d) <= tol
+
+
+def concurrent(cluster: np.ndarray, label: np.ndarray, pts: np.ndarray, pair_comps: np.ndarray, is_crit: np.ndarray,
+               C: np.ndarray, tol: float = PENCIL_TOL) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Points of one concurrent pencil made one point.
+
+    Parameters
+    ----------
+    cluster : ndarray of int, shape (n,)
+        Each intersection's cluster within the merge tolerance.
+    label : ndarray of int, shape (n,)
+        Each intersection's point after the split by uncertainty (within its cluster).
+    pts : ndarray, shape (n, 2)
+        The intersections (local).
+    pair_comps : ndarray of int, shape (n, 2)
+        The two components of each intersection's pair (a critical point's twice).
+    is_crit : ndarray of bool, shape (n,)
+        The intersection is a critical point of its component.
+    C : ndarray, shape (N, 4, 4)
+        The components' coefficients.
+
+    Returns
+    -------
+    label : ndarray of int, shape (n,)
+        Relabelled 0..k-1: the points of a pencil share one label.
+    pts : ndarray, shape (n, 2)
+        The points of a pencil moved to its common point.
+    pencil : ndarray of bool, shape (n,)
+        The intersection was made a pencil's point.
+
+    In each cluster that the split left in several points and that holds three curves
+    or more, the point of its best-conditioned pair (the largest angle) starts
+    :func:`common_point` of the cluster's curves; when three or more pass within
+    ``tol`` of the result, the cluster's intersections of two of them within
+    ``SEPARATION`` times ``tol / sin(angle)`` of it (their angle there), and the
+    critical points of one of them within ``SEPARATION tol``, become it.  What is left
+    of the cluster is searched again, up to ``PASSES`` pencils per cluster.
+    """
+    label, pts = np.asarray(label).copy(), np.asarray(pts, dtype=float).copy()
+    pair_comps = np.asarray(pair_comps, dtype=np.int64).reshape(-1, 2)
+    cluster = np.asarray(cluster, dtype=np.int64)
+    pencil = np.zeros(len(label), dtype=bool)
+    if not len(label):
+        return label, pts, pencil
+    open_ = _several_curves(cluster, pair_comps)
+    open_ &= _split(cluster, label, open_)
+    for _ in range(PASSES):
+        todo = np.flatnonzero(open_)
+        if not len(todo):
+            break
+        # the groups (clusters with points left to settle), each started at its
+        # best-conditioned pair, and their curves as (group, curve) keys
+        groups, at = np.unique(cluster[todo], return_inverse=True)
+        sin = np.where(is_crit[todo], -1.0, _sines(C, pts[todo], pair_comps[todo]))
+        best = np.lexsort((-sin, at))
+        start = todo[best[np.r_[True, np.diff(at[best]) != 0]]]  # one per group, in group order
+        key = np.unique(at[:, None] * len(C) + pair_comps[todo])
+        group, curve = np.divmod(key, len(C))
+        q, through = common_point(C[curve], group, pts[start], tol)
+        found = np.bincount(group, through, len(groups)) >= 3
+        # the points of a pencil: both curves through q, within their pair's uncertainty
+        both = through[np.searchsorted(key, at[:, None] * len(C) + pair_comps[todo])].all(axis=1)
+        qt = q[at]
+        reach = np.where(is_crit[todo], SEPARATION * tol,
+                         SEPARATION * tol / np.maximum(_sines(C, qt, pair_comps[todo]), tol))
+        take = found[at] & both & (np.hypot(*(pts[todo] - qt).T) <= reach)
+        take[np.searchsorted(todo, start)] |= found
+        label[todo[take]] = label[start][at[take]]
+        pts[todo[take]] = qt[take]
+        pencil[todo[take]] = True
+        # settled: the points taken, and a start's point that is no pencil's
+        open_[todo[take]] = False
+        open_[todo[~found[at] & (label[todo] == label[start][at])]] = False
+        open_ &= _split(cluster, label, open_)
+    return np.unique(label, return_inverse=True)[1], pts, pencil
+
+
+def _split(cluster: np.ndarray, label: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """Whether each point is in ``mask`` and its cluster holds two labels or more among
+    the points in ``mask``."""
+    out = np.zeros(len(label), dtype=bool)
+    idx = np.flatnonzero(mask)
+    if not len(idx):
+        return out
+    pairs = np.unique(np.column_stack([cluster[idx], label[idx]]), axis=0)
+    clusters, count = np.unique(pairs[:, 0], return_counts=True)
+    out[idx] = count[np.searchsorted(clusters, cluster[idx])] >= 2
+    return out
+
+
+def _several_curves(cluster: np.ndarray, pair_comps: np.ndarray) -> np.ndarray:
+    """Whether each point's cluster holds three curves or more."""
+    n = int(pair_comps.max()) + 1
+    key = np.unique(np.repeat(cluster, 2) * n + pair_comps.ravel())
+    count = np.bincount(key // n, minlength=int(cluster.max()) + 1)
+    return count[cluster] >= 3
+
+
+def _sines(C: np.ndarray, pts: np.ndarray, pair_comps: np.ndarray) -> np.ndarray:
+    """|sin| of the angle between the two curves of each pair (indices (k, 2) into C) at pts (k, 2)."""
+    u, v = pts[:, 0], pts[:, 1]
+    F, G = C[pair_comps[:, 0]], C[pair_comps[:, 1]]
+    fu, fv = poly.evaluate_rows(poly.d_du(F), u, v), poly.evaluate_rows(poly.d_dv(F), u, v)
+    gu, gv = poly.evaluate_rows(poly.d_du(G), u, v), poly.evaluate_rows(poly.d_dv(G), u, v)
+    return np.abs(fu * gv - fv * gu) / np.maximum(np.hypot(fu, fv) * np.hypot(gu, gv), 1e-300)
