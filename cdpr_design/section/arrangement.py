@@ -26,7 +26,7 @@ import numpy as np
 
 from . import kernels, poly
 from .intersect import MERGE_TOL, intersect_pairs, merge_points
-from .pencil import PENCIL_TOL, concurrent
+from .pencil import concurrent
 
 log = logging.getLogger(__name__)
 
@@ -113,8 +113,8 @@ def special_points(comps, degrees, urange, inside_box):
     label = _split_clusters(cluster, pts, radius)
     pair_comps = base[pairs[owner]]  # (n, 2): the two components of each point's pair
     # where three or more curves pass through one point, their pairs' points are that point
-    label, pts, in_pencil = concurrent(cluster, label, pts, pair_comps, is_crit[owner], Cs[:n])
-    radius = np.where(in_pencil, np.maximum(radius, PENCIL_TOL), radius)
+    label, pts, pencil = concurrent(cluster, label, pts, pair_comps, is_crit[owner], Cs[:n])
+    radius = np.maximum(radius, pencil)
     chosen = _representatives(label, pts, pair_comps, is_crit[owner], comps)
     merged = pts[chosen]
     critical = np.zeros(len(merged), dtype=bool)

@@ -1,24 +1,30 @@
-"""Concurrent pencils: several curves through one point, taken as one point.
+"""Concurrent pencils: many curves through one point, taken as one structure.
 
 Where five columns of W are dependent, every curve of a 6-set holding them passes
 through one point (m - 5 curves); where seven columns span only five dimensions, their
-seven 6-sets' curves do; a cable of zero length puts C(m - 1, 5) of them through its
-anchor.  Next to a robot's posts (an upper and a lower anchor at one corner) these
-curves also nearly coincide along the cross-section's sides, so they meet at angles
-down to 1e-7 rad.  The intersection of two of them is then known only to the curves'
-own accuracy over the sine of their angle: the pairwise intersections of one pencil
-scatter over ~1e-8 along the common tangent while every curve passes within ~1e-13 of
-one point (a 12-cable robot with posts, tests/test_pencil.py).  Kept apart, those
-points are slab boundaries 1e-9 apart between which near-tangent curves swap order by
-rounding: slivers, and gaps of a few 1e-9 between consecutive arcs of a loop that the
-candidate checks take for a missed curve (and add every curve crossing windows about
-it, towards the whole arrangement).
+seven 6-sets' curves do; where two columns are parallel, C(m - 2, 4) curves do, and a
+cable of zero length (its attachment on its anchor) puts C(m - 1, 5) through one point.
+Robots with posts (a lower and an upper anchor at each corner of the frame) have them
+all: their cross-sections' sides are families of nearly coincident curves (two cables
+of a side nearly collinear: the curves nearly share a factor), which meet at the
+corners and at points along the sides at angles down to 1e-7 rad, and at the heights
+where the attachments reach their anchors' level hundreds of curves pass through each
+corner.  A plane a little off such a height (the evaluator traces a flat face's height
++- 1e-9 of the z bound) cuts curves that pass within ~1e-10 of one point instead.
 
-:func:`concurrent` finds, in each cluster of intersections (points within
-``intersect.MERGE_TOL``) that the split by uncertainty left in several points, the
-curves that pass through one common point, the least-squares point of the distances
-to them, and makes every point of the cluster whose two curves pass through it, and
-that lies within the uncertainty this implies for their pair, that one point.
+In the arrangement (:func:`concurrent`, called by
+:func:`~.arrangement.special_points`), the intersection of two curves at a small
+angle is known only to the curves' own accuracy over the sine of the angle, so a
+pencil's pairwise intersections scatter (along the common tangent, or over a tiny
+polygon) by more than their computed uncertainty, and the split of clusters by
+uncertainty keeps them apart: slab boundaries 1e-10 to 1e-8 apart, in which the
+curves make a microscopic arrangement of their own (slivers, and gaps between
+consecutive arcs of a loop).  In each cluster of intersections the split left in
+several points, the least-squares point of its curves is the pencil's point when
+three or more pass within ``PENCIL_TOL`` of it (to rounding), or when its
+best-conditioned pair is transversal and three or more pass within ``PENCIL_REACH``
+(below what the candidate checks resolve); every intersection of two of them within
+the uncertainty that implies for their pair becomes that one point.
 """
 
 from __future__ import annotations
@@ -27,13 +33,19 @@ import numpy as np
 
 from . import poly
 
-__all__ = ["concurrent", "common_point", "PENCIL_TOL"]
+__all__ = ["concurrent", "common_point", "PENCIL_TOL", "PENCIL_REACH"]
 
 #: A curve passes through a pencil's point when within this (local units; the bounds'
 #: half-size is 1): the curves' coefficients carry ~1e-13 of rounding.
 PENCIL_TOL = 1e-11
+#: A pencil whose best-conditioned pair is transversal (``TRANSVERSAL``) holds the
+#: curves within this of its point (local units): its own arrangement is smaller than
+#: the vertex checks of :mod:`.candidates` resolve (1e-6), and than ``MERGE_TOL``.
+PENCIL_REACH = 1e-7
+#: Two curves are transversal when the sine of their angle is at least this.
+TRANSVERSAL = 0.1
 #: A pair's intersection is the pencil's point when within this many times the
-#: uncertainty ``PENCIL_TOL / sin(angle)`` of the pair at the point.
+#: uncertainty ``tol / sin(angle)`` of the pair at the point.
 SEPARATION = 4.0
 #: Gauss-Newton steps towards a pencil's common point.
 STEPS = 6
@@ -108,8 +120,9 @@ def common_point(C: np.ndarray, group: np.ndarray, start: np.ndarray, tol: float
 
 
 def concurrent(cluster: np.ndarray, label: np.ndarray, pts: np.ndarray, pair_comps: np.ndarray, is_crit: np.ndarray,
-               C: np.ndarray, tol: float = PENCIL_TOL) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Points of one concurrent pencil made one point.
+               C: np.ndarray, tol: float = PENCIL_TOL, reach: float = PENCIL_REACH
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The intersections of each concurrent pencil made one point.
 
     Parameters
     ----------
@@ -125,6 +138,8 @@ def concurrent(cluster: np.ndarray, label: np.ndarray, pts: np.ndarray, pair_com
         The intersection is a critical point of its component.
     C : ndarray, shape (N, 4, 4)
         The components' coefficients.
+    tol, reach : float
+        ``PENCIL_TOL`` and ``PENCIL_REACH`` (local units).
 
     Returns
     -------
@@ -132,23 +147,28 @@ def concurrent(cluster: np.ndarray, label: np.ndarray, pts: np.ndarray, pair_com
         Relabelled 0..k-1: the points of a pencil share one label.
     pts : ndarray, shape (n, 2)
         The points of a pencil moved to its common point.
-    pencil : ndarray of bool, shape (n,)
-        The intersection was made a pencil's point.
+    radius : ndarray, shape (n,)
+        The distance within which the pencil's curves pass from its point (0 for the
+        intersections made no pencil's point).
 
     In each cluster that the split left in several points and that holds three curves
     or more, the point of its best-conditioned pair (the largest angle) starts
-    :func:`common_point` of the cluster's curves; when three or more pass within
-    ``tol`` of the result, the cluster's intersections of two of them within
-    ``SEPARATION`` times ``tol / sin(angle)`` of it (their angle there), and the
-    critical points of one of them within ``SEPARATION tol``, become it.  What is left
-    of the cluster is searched again, up to ``PASSES`` pencils per cluster.
+    :func:`common_point` of the cluster's curves within ``reach``: a pencil when that
+    pair is transversal (``TRANSVERSAL``) and three or more curves, the pair's among
+    them, pass within ``reach`` of the result; otherwise within ``tol``, a pencil when
+    three or more pass within ``tol`` of the result.  Its radius is the farthest of its
+    curves' distances (at least ``tol``).  The cluster's intersections of two of the
+    pencil's curves within ``SEPARATION`` times ``radius / sin(angle)`` of its point
+    (their angle there), and the critical points of one of them within ``SEPARATION
+    radius``, become it.  What is left of the cluster is searched again, up to
+    ``PASSES`` pencils per cluster.
     """
     label, pts = np.asarray(label).copy(), np.asarray(pts, dtype=float).copy()
     pair_comps = np.asarray(pair_comps, dtype=np.int64).reshape(-1, 2)
     cluster = np.asarray(cluster, dtype=np.int64)
-    pencil = np.zeros(len(label), dtype=bool)
+    radius = np.zeros(len(label))
     if not len(label):
-        return label, pts, pencil
+        return label, pts, radius
     open_ = _several_curves(cluster, pair_comps)
     open_ &= _split(cluster, label, open_)
     for _ in range(PASSES):
@@ -160,26 +180,41 @@ def concurrent(cluster: np.ndarray, label: np.ndarray, pts: np.ndarray, pair_com
         groups, at = np.unique(cluster[todo], return_inverse=True)
         sin = np.where(is_crit[todo], -1.0, _sines(C, pts[todo], pair_comps[todo]))
         best = np.lexsort((-sin, at))
-        start = todo[best[np.r_[True, np.diff(at[best]) != 0]]]  # one per group, in group order
+        first = best[np.r_[True, np.diff(at[best]) != 0]]  # one per group, in group order
+        start = todo[first]
         key = np.unique(at[:, None] * len(C) + pair_comps[todo])
         group, curve = np.divmod(key, len(C))
-        q, through = common_point(C[curve], group, pts[start], tol)
-        found = np.bincount(group, through, len(groups)) >= 3
+        # a transversal pair's point: the curves within reach of it
+        q, through = common_point(C[curve], group, pts[start], reach)
+        d, _ = _slopes(C[curve], q[group, 0], q[group, 1])
+        a, b = (np.searchsorted(key, np.arange(len(groups)) * len(C) + pair_comps[start, k]) for k in (0, 1))
+        found = (sin[first] >= TRANSVERSAL) & through[a] & through[b] & (np.bincount(group, through, len(groups)) >= 3)
+        rho = np.zeros(len(groups))
+        np.maximum.at(rho, group, np.where(through, np.abs(d), 0.0))
+        rho = np.maximum(rho, tol)
+        # else the curves through its point to rounding (meeting at small angles)
+        if not found.all():
+            q1, through1 = common_point(C[curve], group, pts[start], tol)
+            exact = ~found & (np.bincount(group, through1, len(groups)) >= 3)
+            q = np.where(exact[:, None], q1, q)
+            through = np.where(exact[group], through1, through)
+            rho = np.where(exact, tol, rho)
+            found |= exact
         # the points of a pencil: both curves through q, within their pair's uncertainty
         both = through[np.searchsorted(key, at[:, None] * len(C) + pair_comps[todo])].all(axis=1)
-        qt = q[at]
-        reach = np.where(is_crit[todo], SEPARATION * tol,
-                         SEPARATION * tol / np.maximum(_sines(C, qt, pair_comps[todo]), tol))
-        take = found[at] & both & (np.hypot(*(pts[todo] - qt).T) <= reach)
-        take[np.searchsorted(todo, start)] |= found
+        qt, rt = q[at], rho[at]
+        near = np.where(is_crit[todo], SEPARATION * rt,
+                        SEPARATION * rt / np.maximum(_sines(C, qt, pair_comps[todo]), rt))
+        take = found[at] & both & (np.hypot(*(pts[todo] - qt).T) <= near)
+        take[first] |= found
         label[todo[take]] = label[start][at[take]]
         pts[todo[take]] = qt[take]
-        pencil[todo[take]] = True
+        radius[todo[take]] = rt[take]
         # settled: the points taken, and a start's point that is no pencil's
         open_[todo[take]] = False
         open_[todo[~found[at] & (label[todo] == label[start][at])]] = False
         open_ &= _split(cluster, label, open_)
-    return np.unique(label, return_inverse=True)[1], pts, pencil
+    return np.unique(label, return_inverse=True)[1], pts, radius
 
 
 def _split(cluster: np.ndarray, label: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -210,3 +245,4 @@ def _sines(C: np.ndarray, pts: np.ndarray, pair_comps: np.ndarray) -> np.ndarray
     fu, fv = poly.evaluate_rows(poly.d_du(F), u, v), poly.evaluate_rows(poly.d_dv(F), u, v)
     gu, gv = poly.evaluate_rows(poly.d_du(G), u, v), poly.evaluate_rows(poly.d_dv(G), u, v)
     return np.abs(fu * gv - fv * gu) / np.maximum(np.hypot(fu, fv) * np.hypot(gu, gv), 1e-300)
+
