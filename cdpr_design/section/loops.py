@@ -421,6 +421,10 @@ def polish_vertices(loops: list, comps) -> None:
     pts, res = _polish(np.array(F), np.array(G), start, iters=12)
     moved = np.hypot(*(pts - start).T)
     ok = np.isfinite(moved) & (moved <= POLISH_REACH) & (res < 1e-13)
+    # not past the far end of either arc (two curves at a small angle, whose intersection
+    # is ill-conditioned, next to short arcs): that would leave a gap there
+    ok &= np.array([_within(t.points, p, at_end=True) and _within(nxt.points, p, at_end=False)
+                    for (t, nxt), p in zip(ends, pts)], dtype=bool)
     for (t, nxt), p, good in zip(ends, pts, ok):
         if good:
             t.points = _clip(t.points, p, at_end=True)
@@ -441,6 +445,13 @@ def _onto_curves(H: np.ndarray, start: np.ndarray, through: list) -> None:
         if good:
             t.points[-1] = (ui, vi)
             nxt.points[0] = t.points[-1]
+
+
+def _within(pts: np.ndarray, p: np.ndarray, at_end: bool) -> bool:
+    """Whether p lies, in u, short of the far end of a trace's polyline (its start when
+    p replaces its end): :func:`_clip` keeps that end."""
+    direction = np.sign(pts[-1, 0] - pts[0, 0])
+    return bool((p[0] - pts[0, 0]) * direction > 0) if at_end else bool((pts[-1, 0] - p[0]) * direction > 0)
 
 
 def _clip(pts: np.ndarray, p: np.ndarray, at_end: bool) -> np.ndarray:
