@@ -17,7 +17,9 @@ import numpy as np
 from . import poly
 from .arrangement import line_roots, prune_components
 from .cover import BUDGET, NEAR, disagreements
-from .loops import RESOLUTION
+from .intersect import MERGE_TOL
+from .loops import RESOLUTION, Loop, Trace
+from .pencil import PENCIL_CURVES, SQUARE_RADII, separating
 
 __all__ = ["candidate_arrangement", "is_small", "SMALL"]
 
@@ -75,9 +77,14 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     having the WCW on exactly one side (a missed curve crosses it there:
     :func:`_misplaced`); when a loop stays open, or two of its traces meet across a gap
     (:func:`_open_ends`), and the lines add nothing, every curve through those ends (the
-    missing arc starts there: :func:`_through`), then every
-    curve crossing windows of growing size about them (``NEAR_RADII``: next to a post a
-    hundred curves meet, and the missing arc may start a little away: :func:`_crossing`).
+    missing arc starts there: :func:`_through`), then every curve crossing windows of
+    growing size about them (``NEAR_RADII``: the missing arc may start a little away:
+    :func:`_crossing`).  Where more than
+    ``pencil.PENCIL_CURVES`` curves pass through a vertex or an open end (a concurrent
+    pencil: next to a post, hundreds), the candidates there are those that separate on
+    small squares about it (:func:`.pencil.separating`, once per pencil) instead of the
+    lines beside it or every curve through it; a loop left open there by less than
+    ``MERGE_TOL`` (within the pencil's own arrangement) once they are kept is settled.
     When the cross-section settles, the cover of the box (:func:`.cover.disagreements`)
     proves where the loops and the point test agree (a piece can lie between every line:
     at the ends of a z-extent, or an island beside a large cross-section; the band about
@@ -109,6 +116,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     if first is not None:
         keep = keep | first
     offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
+    C_all = np.array([c.C for c in comps])
     reach = 0
     checks = _Checked()  # what earlier rounds checked: the same answers again
     for _ in range(PRUNE_ROUNDS):
@@ -125,6 +133,12 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             ends = np.unique(np.round(np.concatenate([t.points[[0, -1]] for t in traces] + [np.zeros((0, 2))]), 12), axis=0)
             region = lambda q: inside_box(q, 0.0) & classify(q)  # noqa: E731
             near = np.concatenate([ends[~checks.plain(ends, region)], checks.misplaced(traces, result[0], classify)])
+            # where hundreds of curves meet, their own arrangement makes vertices and arcs
+            # below the resolution: one check of the pencil instead (the curves that
+            # separate about it), not lines beside each of them
+            pencil = _at_pencil(near, comps)
+            more = more | checks.pencils(near[pencil], lambda q: separating(q, C_all, inside_box, classify), len(comps))
+            near = near[~pencil]
             for k, rng in enumerate((urange, vrange)):
                 at = (near[:, k:k + 1] + (rng[1] - rng[0]) * offsets).ravel()
                 other = np.repeat(near[:, 1 - k], len(offsets))
@@ -136,13 +150,26 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 more = more | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
                                                u_window=windows[0], v_window=windows[1], inside_points=inside,
                                                owners=owners)
-        ends = _open_ends(result[3]) if np.array_equal(more, keep) else np.zeros((0, 2))
+        ends, gaps = _open_ends(result[3], gaps=True) if np.array_equal(more, keep) else (np.zeros((0, 2)), np.zeros(0))
+        at_pencil = _at_pencil(ends, comps)
         if len(ends):  # a loop stays open, or a vertex is no intersection: the curves through its ends
-            more = more | _through(ends, comps)
+            # (at a pencil of hundreds of curves through one point, those about it that separate)
+            more = more | _through(ends[~at_pencil], comps) | checks.pencils(
+                ends[at_pencil], lambda q: separating(q, C_all, inside_box, classify), len(comps))
+        # open only within a pencil's own arrangement (below the resolution), every curve
+        # that separates about it kept: nothing is missing
+        micro = bool(len(ends)) and np.array_equal(more, keep) and bool(at_pencil.all()) and gaps.max() <= MERGE_TOL
+        if micro:  # the loops closed across those gaps by chords
+            result = _bridged(result)
+            dangling = result[4]
+            log.info("trace_slice: loops closed across gaps of at most %.2g at %d points where more than %d curves "
+                     "meet (their own arrangement, below the resolution; z=%g)", gaps.max(), len(ends), PENCIL_CURVES, z)
+        if len(ends) and not micro:
             # then every curve that crosses a growing window about them: the missed arc
             # can start at a vertex the open end does not sit on
             more, reach = _grow(more, keep, ends, comps, inside_box, reach)
-        if cover and np.array_equal(more, keep) and not dangling:
+        open_loops = dangling and not micro
+        if cover and np.array_equal(more, keep) and not open_loops:
             # settled: where the point test and the loops disagree, a piece lies between
             # every line so far (the ends of the z-extent, an island beside a large
             # cross-section); lines through those places
@@ -173,7 +200,7 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                              "settles (z=%g); kept as traced", len(wrong), z)
                     return result
         if np.array_equal(more, keep) and not _beyond(result, inside):
-            if not dangling:
+            if not open_loops:
                 return result
             break  # no candidate to add, and a loop stays open
         keep = more
@@ -211,6 +238,25 @@ class _Checked:
         self.vertices: dict = {}  # vertex (rounded) -> the cross-section is one sector there
         self.arcs: dict = {}  # (curve, polyline) -> misplaced points
         self.covers: dict = {}  # loops -> the cover's places
+        self.pencil_points = np.zeros((0, 2))  # pencils checked, and the curves that separate about them
+        self.pencil_curves = None
+
+    def pencils(self, points: np.ndarray, check, n: int) -> np.ndarray:
+        """The union of ``check(points)`` (bool per curve, ``n`` curves) over the points
+        checked so far: a point within ``pencil.SQUARE_RADII[0]`` of one checked before
+        (the same pencil) is not checked again."""
+        if self.pencil_curves is None:
+            self.pencil_curves = np.zeros(n, dtype=bool)
+        new = []
+        for p in np.asarray(points, dtype=float).reshape(-1, 2):
+            seen = np.concatenate([self.pencil_points] + [np.array(new).reshape(-1, 2)])
+            if not len(seen) or np.min(np.max(np.abs(seen - p), axis=1)) > SQUARE_RADII[0]:
+                new.append(p)
+        if new:
+            new = np.array(new)
+            self.pencil_points = np.vstack([self.pencil_points, new])
+            self.pencil_curves = self.pencil_curves | check(new)
+        return self.pencil_curves
 
     def cover(self, loops, check) -> np.ndarray:
         """``check(rings)`` of the loops' closed polylines, unless these loops were checked before."""
@@ -249,30 +295,70 @@ class _Checked:
 THROUGH_TOL = 1e-6
 
 
-def _open_ends(loops) -> np.ndarray:
+def _open_ends(loops, gaps: bool = False):
     """Where consecutive traces of a loop do not meet (local (k, 2), both sides of each gap):
     a loop that did not close, and a vertex that is no intersection of its two arcs'
     curves (the polish moves the ends of one that is onto it).  ``.loops._balance`` joins
     ends up to ``BALANCE_TOL`` apart on a slab boundary, for rounding's sake; with too few
     curves it also closes a loop whose missing arc would run between them."""
-    ends = []
+    ends, sizes = [], []
     for lp in loops:
         last = np.array([t.points[-1] for t in lp.traces])
         first = np.array([t.points[0] for t in lp.traces[1:] + lp.traces[:1]])
-        gap = np.hypot(*(last - first).T) > RESOLUTION
+        size = np.hypot(*(last - first).T)
+        gap = size > RESOLUTION
         ends += [last[gap], first[gap]]
-    return np.concatenate(ends) if ends else np.zeros((0, 2))
+        sizes += [size[gap], size[gap]]
+    out = np.concatenate(ends) if ends else np.zeros((0, 2))
+    return (out, np.concatenate(sizes) if sizes else np.zeros(0)) if gaps else out
+
+
+def _bridged(result) -> tuple:
+    """``result`` (:func:`candidate_arrangement`'s) with each gap between consecutive
+    traces of a loop (longer than ``RESOLUTION``) closed by a chord: a trace of the
+    component before it, with its terms of the area and the first moments."""
+    cs, sw, traces, loops, _, box = result
+    out, added = [], []
+    for lp in loops:
+        joined = []
+        for k, t in enumerate(lp.traces):
+            joined.append(t)
+            nxt = lp.traces[(k + 1) % len(lp.traces)]
+            a, b = t.points[-1], nxt.points[0]
+            if np.hypot(*(b - a)) > RESOLUTION:
+                du, dv = b[0] - a[0], b[1] - a[1]
+                green = -du * (a[1] + dv / 2)
+                moments = (-du * (a[0] * a[1] + (a[0] * dv + a[1] * du) / 2 + du * dv / 3),
+                           -du / 2 * (a[1] * a[1] + a[1] * dv + dv * dv / 3))
+                chord = Trace(t.comp, np.array([a, b]), green, (t.ends[1], nxt.ends[0]), moments)
+                joined.append(chord)
+                added.append(chord)
+        out.append(Loop(traces=joined))
+    return cs, sw, list(traces) + added, out, 0, box
+
+
+def _at_pencil(points, comps) -> np.ndarray:
+    """Whether more than ``pencil.PENCIL_CURVES`` components pass within ``THROUGH_TOL``
+    of each point (local (k, 2))."""
+    if not len(points):
+        return np.zeros(0, dtype=bool)
+    return np.count_nonzero(_passing(points, comps), axis=0) > PENCIL_CURVES
 
 
 def _through(points, comps) -> np.ndarray:
     """Which components pass within ``THROUGH_TOL`` of one of the points (|f| / |grad f|)."""
     if not len(points):
         return np.zeros(len(comps), dtype=bool)
+    return np.any(_passing(points, comps), axis=1)
+
+
+def _passing(points, comps) -> np.ndarray:
+    """(components, points) bool: the component passes within ``THROUGH_TOL`` of the point."""
     C = np.array([c.C for c in comps])
     f = poly.evaluate_grid(C, points[:, 0], points[:, 1])
     g = np.hypot(poly.evaluate_grid(poly.d_du(C), points[:, 0], points[:, 1]),
                  poly.evaluate_grid(poly.d_dv(C), points[:, 0], points[:, 1]))
-    return np.any(np.abs(f) <= THROUGH_TOL * np.maximum(g, 1e-300), axis=1)
+    return np.abs(f) <= THROUGH_TOL * np.maximum(g, 1e-300)
 
 
 def _crossing(points, comps, radius: float, inside_box) -> np.ndarray:

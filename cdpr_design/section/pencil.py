@@ -12,19 +12,28 @@ where the attachments reach their anchors' level hundreds of curves pass through
 corner.  A plane a little off such a height (the evaluator traces a flat face's height
 +- 1e-9 of the z bound) cuts curves that pass within ~1e-10 of one point instead.
 
-In the arrangement (:func:`concurrent`, called by
-:func:`~.arrangement.special_points`), the intersection of two curves at a small
-angle is known only to the curves' own accuracy over the sine of the angle, so a
-pencil's pairwise intersections scatter (along the common tangent, or over a tiny
-polygon) by more than their computed uncertainty, and the split of clusters by
-uncertainty keeps them apart: slab boundaries 1e-10 to 1e-8 apart, in which the
-curves make a microscopic arrangement of their own (slivers, and gaps between
-consecutive arcs of a loop).  In each cluster of intersections the split left in
-several points, the least-squares point of its curves is the pencil's point when
-three or more pass within ``PENCIL_TOL`` of it (to rounding), or when its
-best-conditioned pair is transversal and three or more pass within ``PENCIL_REACH``
-(below what the candidate checks resolve); every intersection of two of them within
-the uncertainty that implies for their pair becomes that one point.
+Two places see a pencil as one structure:
+
+* **the arrangement** (:func:`concurrent`, called by
+  :func:`~.arrangement.special_points`): the intersection of two curves at a small
+  angle is known only to the curves' own accuracy over the sine of the angle, so a
+  pencil's pairwise intersections scatter (along the common tangent, or over a tiny
+  polygon) by more than their computed uncertainty, and the split of clusters by
+  uncertainty keeps them apart: slab boundaries 1e-10 to 1e-8 apart, in which the
+  curves make a microscopic arrangement of their own (slivers, and gaps between
+  consecutive arcs of a loop).  In each cluster of intersections the split left in
+  several points, the least-squares point of its curves is the pencil's point when
+  three or more pass within ``PENCIL_TOL`` of it (to rounding), or when its
+  best-conditioned pair is transversal and three or more pass within ``PENCIL_REACH``
+  (below what the candidate checks resolve); every intersection of two of them within
+  the uncertainty that implies for their pair becomes that one point.
+* **the candidate checks** (:func:`separating`, called by
+  :func:`~.candidates.candidate_arrangement`): at a traced vertex or an open end where
+  more than ``PENCIL_CURVES`` curves pass, the candidates are not every curve through
+  it, nor every curve crossing windows about it (towards the whole arrangement), but
+  those that separate inside from outside on small squares about it: the few that
+  carry the boundary there.  One check per pencil, however many vertices its own
+  arrangement makes.
 """
 
 from __future__ import annotations
@@ -33,7 +42,7 @@ import numpy as np
 
 from . import poly
 
-__all__ = ["concurrent", "common_point", "PENCIL_TOL", "PENCIL_REACH"]
+__all__ = ["concurrent", "common_point", "separating", "PENCIL_TOL", "PENCIL_REACH", "PENCIL_CURVES"]
 
 #: A curve passes through a pencil's point when within this (local units; the bounds'
 #: half-size is 1): the curves' coefficients carry ~1e-13 of rounding.
@@ -246,3 +255,82 @@ def _sines(C: np.ndarray, pts: np.ndarray, pair_comps: np.ndarray) -> np.ndarray
     gu, gv = poly.evaluate_rows(poly.d_du(G), u, v), poly.evaluate_rows(poly.d_dv(G), u, v)
     return np.abs(fu * gv - fv * gu) / np.maximum(np.hypot(fu, fv) * np.hypot(gu, gv), 1e-300)
 
+
+# ----------------------------------------------------------------------------------
+# the candidate curves at a pencil
+# ----------------------------------------------------------------------------------
+#: A traced vertex or open end with more curves than this through it (within
+#: ``candidates.THROUGH_TOL``) sits at a pencil: not every curve through it is a
+#: candidate, only those that carry the boundary about it.  At m = 12 a 5-set of rank 4
+#: holds 7 curves, a 4-set of rank 3 28, two parallel columns 210, a zero column 462.
+PENCIL_CURVES = 24
+#: Half-sizes (local units) of the squares about a pencil's point on whose sides the
+#: curves that separate inside from outside are its candidates: larger than its own
+#: arrangement (``PENCIL_REACH``, and ~1e-6 along a family of nearly coincident curves
+#: through it), and than the vertex checks of :mod:`.candidates`.
+SQUARE_RADII = (1e-5, 1e-3)
+
+
+def separating(points: np.ndarray, C: np.ndarray, inside_box, classify, radii=SQUARE_RADII) -> np.ndarray:
+    """Which curves C (N, 4, 4) separate inside from outside on the sides of the squares
+    of half-sizes ``radii`` about the points (local (k, 2)).
+
+    Along each square's perimeter the arrangement is exact: the real roots of every curve
+    on its four sides (:func:`~.arrangement.line_roots`) split it into arcs, each
+    classified at its middle by ``classify`` (in ``inside_box``); a curve separates when
+    one of its crossings lies between arcs of different classes.  A pencil of hundreds
+    of curves through one point is one structure at the square's scale: the sectors
+    about the point, bounded by the few curves that carry the boundary there.
+    """
+    from .arrangement import line_roots
+
+    hit = np.zeros(len(C), dtype=bool)
+    points = np.asarray(points, dtype=float).reshape(-1, 2)
+    if not len(points) or not len(C):
+        return hit
+    P = np.repeat(points, len(radii), axis=0)
+    r = np.tile(np.asarray(radii, dtype=float), len(points))
+    n = len(P)
+    square, comp, s = [], [], []
+    for transpose in (False, True):
+        k = 1 if transpose else 0  # the lines' coordinate: u (right, left sides) or v (bottom, top)
+        lines = np.r_[P[:, k] + r, P[:, k] - r] if not transpose else np.r_[P[:, k] - r, P[:, k] + r]
+        window = np.tile(np.column_stack([P[:, 1 - k] - r, P[:, 1 - k] + r]), (2, 1))
+        line, c, w = line_roots(C, lines, transpose, inside_box, window)
+        sq, second = line % n, line >= n
+        lo = P[sq, 1 - k] - r[sq]
+        if not transpose:  # right side (u = P_u + r): 2r + (v - lo); left: 6r + (P_v + r - v)
+            at = np.where(second, 6 * r[sq] + (lo + 2 * r[sq] - w), 2 * r[sq] + (w - lo))
+        else:  # bottom (v = P_v - r): u - lo; top: 4r + (P_u + r - u)
+            at = np.where(second, 4 * r[sq] + (lo + 2 * r[sq] - w), w - lo)
+        square.append(sq)
+        comp.append(c)
+        s.append(at)
+    square, comp, s = (np.concatenate(x) for x in (square, comp, s))
+    if not len(s):
+        return hit
+    order = np.lexsort((s, square))
+    square, comp, s = square[order], comp[order], s[order]
+    # the arc after each crossing: to the next crossing of its square (the last wraps)
+    first = np.r_[True, square[1:] != square[:-1]]
+    start = np.flatnonzero(first)
+    nxt = np.r_[s[1:], 0.0]
+    last = np.r_[square[1:] != square[:-1], True]
+    nxt[last] = s[start[np.cumsum(first) - 1][last]] + 8 * r[square[last]]
+    mid = _on_perimeter(P[square], r[square], 0.5 * (s + nxt))
+    ins = inside_box(mid, 0.0) & classify(mid)
+    before = np.roll(ins, 1)
+    before[first] = ins[last]  # the arc before a square's first crossing is its last arc
+    hit[np.unique(comp[ins != before])] = True
+    return hit
+
+
+def _on_perimeter(P: np.ndarray, r: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """The point at perimeter coordinate s (counter-clockwise from the bottom-left corner)
+    of the squares of centres P (k, 2) and half-sizes r (k,)."""
+    s = np.mod(s, 8 * r)
+    side = np.minimum(np.floor(s / (2 * r)), 3).astype(int)
+    t = s - 2 * r * side
+    u = np.choose(side, [P[:, 0] - r + t, P[:, 0] + r, P[:, 0] + r - t, P[:, 0] - r])
+    v = np.choose(side, [P[:, 1] - r, P[:, 1] - r + t, P[:, 1] + r, P[:, 1] + r - t])
+    return np.column_stack([u, v])
