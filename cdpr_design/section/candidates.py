@@ -46,6 +46,10 @@ COVER_SPACING = 1e-2
 #: The cover's windows add curves while at most this many are kept; the fallback on
 #: every curve is taken only when there are at most this many (m <= 9).
 COVER_CURVES = 160
+#: The candidate rounds that do not settle fall back on every curve while there are at
+#: most this many (m <= 10; m = 12's 924 would take minutes and gigabytes); beyond, the
+#: last arrangement is kept as traced (logged).
+FALLBACK_CURVES = 210
 #: Offsets (local units, the box's half-size ~1) of the lines beside each traced vertex,
 #: and of the two points either side of each traced arc that the point test checks.
 PRUNE_OFFSETS = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6)
@@ -78,8 +82,8 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     :func:`_misplaced`); when a loop stays open, or two of its traces meet across a gap
     (:func:`_open_ends`), and the lines add nothing, every curve through those ends (the
     missing arc starts there: :func:`_through`), then every curve crossing windows of
-    growing size about them (``NEAR_RADII``: the missing arc may start a little away:
-    :func:`_crossing`).  Where more than
+    growing size about them while at most ``COVER_CURVES`` are kept (``NEAR_RADII``: the
+    missing arc may start a little away: :func:`_crossing`).  Where more than
     ``pencil.PENCIL_CURVES`` curves pass through a vertex or an open end (a concurrent
     pencil: next to a post, hundreds), the candidates there are those that separate on
     small squares about it (:func:`.pencil.separating`, once per pencil) instead of the
@@ -95,7 +99,9 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     them.  It is complete when a round adds no candidate, every loop closes and the
     cover agrees.  Otherwise (a round adds nothing while a loop stays
     open or the cover disagrees, or after ``PRUNE_ROUNDS``) it returns
-    ``fallback(keep)``, by default the exhaustive arrangement.
+    ``fallback(keep)``, by default the exhaustive arrangement, while there are at most
+    ``FALLBACK_CURVES`` curves (or with ``unsettled_fallback``); beyond, the last
+    arrangement as traced (logged).
     ``owners`` is passed to :func:`~.arrangement.prune_components`; ``first`` (bool per
     component), when given, are candidates from the first round too (a hint); ``cover``
     False skips the cover.  Where the cover still disagrees and no candidate is left to
@@ -165,9 +171,9 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             log.info("trace_slice: loops closed across gaps of at most %.2g at %d points where more than %d curves "
                      "meet (their own arrangement, below the resolution; z=%g)", gaps.max(), len(ends), PENCIL_CURVES, z)
         if len(ends) and not micro:
-            # then every curve that crosses a growing window about them: the missed arc
-            # can start at a vertex the open end does not sit on
-            more, reach = _grow(more, keep, ends, comps, inside_box, reach)
+            # then every curve that crosses a growing window about them, while few: the
+            # missed arc can start at a vertex the open end does not sit on
+            more, reach = _grow(more, keep, ends, comps, inside_box, reach, cap=COVER_CURVES)
         open_loops = dangling and not micro
         if cover and np.array_equal(more, keep) and not open_loops:
             # settled: where the point test and the loops disagree, a piece lies between
@@ -204,6 +210,10 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 return result
             break  # no candidate to add, and a loop stays open
         keep = more
+    if len(comps) > FALLBACK_CURVES and not unsettled_fallback:  # every curve would be hundreds
+        log.info("trace_slice: candidate curves did not settle (z=%g, %d of %d curves kept); kept as traced",
+                 z, int(np.count_nonzero(keep)), len(comps))
+        return result
     log.info("trace_slice: candidate curves did not settle (z=%g); fallback arrangement", z)
     return fallback(keep) if fallback is not None else arrange(np.ones(len(comps), dtype=bool))
 

@@ -10,6 +10,8 @@ the quadrature takes by the trapezoid.
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 
 from ..errors import InputError
@@ -17,8 +19,13 @@ from ..section.poly import spread
 
 __all__ = ["signature", "topological_type", "loop_type", "loop_cycle", "resolve", "critical_points", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
 
+log = logging.getLogger(__name__)
+
 #: Where a bracket is split (fractions of it), in turn while the tracer fails there.
 SPLITS = (0.5, 0.381966, 0.618034, 0.25, 0.75)
+#: Batches of heights one search probes at most (bisection to 1e-9 of the height takes
+#: ~30); the brackets still open then are kept as they are, logged.
+MAX_BATCHES = 200
 
 
 def checked_z_range(z_range) -> tuple[float, float]:
@@ -100,7 +107,14 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float, events=N
     todo = [(a, b, 0, True) for a, b in zip(zs[:-1], zs[1:])
             if known[a][0] != known[b][0] and not any(p <= a and b <= q for p, q in brackets)]
     found = bool(todo)
+    batches = 0
     while todo:
+        batches += 1
+        if batches > MAX_BATCHES:
+            log.warning("%d changes of cross-section type still bracketed wider than %.3g m after %d batches of "
+                        "heights; kept as brackets", len(todo), dz, MAX_BATCHES)
+            brackets += [t[:2] for t in todo]
+            break
         done = [b - a <= dz or try_ == len(SPLITS) or
                 (known[a][0] and known[b][0] and abs(known[b][1] - known[a][1]) * (b - a) <= jump)
                 for a, b, try_, _ in todo]
