@@ -71,7 +71,7 @@ def main():
                      len(sl.arrangement.intersections), sl.dangling))
         print(rows[-1], flush=True)
     robot = generic_robot(8)
-    exact = trace_slice(robot, z, R)
+    exact = trace_slice(robot, z, R, prune=False)
     grid_rows = []
     for n in (100, 200, 400):
         area, sec = timed(lambda: grid_area(robot, z, R, exact.bounds, n), 3)

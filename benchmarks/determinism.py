@@ -40,7 +40,7 @@ def areas(path: str) -> list[tuple[float, float]]:
         cases = pickle.load(fh)
     out = []
     for c in cases:
-        s = trace_slice(c.robot, c.z, rpy(*c.rpy))
+        s = trace_slice(c.robot, c.z, rpy(*c.rpy), prune=False)
         b = s.bounds
         out.append((s.area, (b[1] - b[0]) * (b[3] - b[2])))
     return out

@@ -90,7 +90,7 @@ def _measure(row: str) -> dict:
         sec, val = slice_row(8, row == "m8-pruned", 9)
     elif row == "grid200":
         robot = generic_robot(8)
-        bounds = trace_slice(robot, z, R).bounds
+        bounds = trace_slice(robot, z, R, prune=False).bounds
         grid_area(robot, z, R, bounds, 20)
         t = time.perf_counter()
         val = grid_area(robot, z, R, bounds, 200)

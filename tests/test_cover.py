@@ -88,7 +88,7 @@ def _local_rings(sl, frame):
 def test_the_cover_finds_the_piece_the_loops_leave_out(name, z, missed):
     robot, R, z = _case(name, z)
     frame, test, corners, box = _plane(robot, R, z)
-    full = trace_slice(robot, z, R)
+    full = trace_slice(robot, z, R, exhaustive=True)
     rings = _local_rings(full, frame)
     order = np.argsort([abs(lp.area) for lp in full.loops])
     left_out = rings[order[0]]
@@ -107,7 +107,7 @@ def test_the_cover_finds_nothing_on_small_exhaustive_cross_sections():
     checked = 0
     for c in cases:
         R = rpy(*c.rpy)
-        full = trace_slice(c.robot, c.z, R)
+        full = trace_slice(c.robot, c.z, R, exhaustive=True)
         frame, test, corners, box = _plane(c.robot, R, c.z)
         if not full.loops or full.area > 2e-3 * (full.bounds[1] - full.bounds[0]) * (full.bounds[3] - full.bounds[2]):
             continue
@@ -124,7 +124,7 @@ def test_the_coarse_cover_finds_an_island_beside_a_large_cross_section():
     robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
     z = 2.2798500597820466
     frame, test, corners, box = _plane(robot, np.eye(3), z)
-    full = trace_slice(robot, z)
+    full = trace_slice(robot, z, exhaustive=True)
     rings = _local_rings(full, frame)
     big, island = np.argsort([-abs(lp.area) for lp in full.loops])
     assert full.loops[island].area < 0.005 * full.loops[big].area
@@ -145,7 +145,7 @@ def test_the_coarse_cover_finds_nothing_on_large_exhaustive_cross_sections():
     checked = 0
     for c in cases:
         R = rpy(*c.rpy)
-        full = trace_slice(c.robot, c.z, R)
+        full = trace_slice(c.robot, c.z, R, exhaustive=True)
         if full.area <= 2e-3 * (full.bounds[1] - full.bounds[0]) * (full.bounds[3] - full.bounds[2]):
             continue
         frame, test, corners, box = _plane(c.robot, R, c.z)

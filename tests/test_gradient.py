@@ -34,14 +34,15 @@ def moved(robot: Robot, part: str, i: int, c: int, h: float) -> Robot:
 def test_area_gradient_matches_finite_differences(part, i, c):
     robot, z, h = perturbed_robot(), 0.5, 1e-5
     ag = area_gradient(robot, z)
-    fd = (trace_slice(moved(robot, part, i, c, h), z).area - trace_slice(moved(robot, part, i, c, -h), z).area) / (2 * h)
-    fd2 = (trace_slice(moved(robot, part, i, c, 2 * h), z).area
-           - trace_slice(moved(robot, part, i, c, -2 * h), z).area) / (4 * h)
+    fd = (trace_slice(moved(robot, part, i, c, h), z, exhaustive=True).area
+          - trace_slice(moved(robot, part, i, c, -h), z, exhaustive=True).area) / (2 * h)
+    fd2 = (trace_slice(moved(robot, part, i, c, 2 * h), z, exhaustive=True).area
+           - trace_slice(moved(robot, part, i, c, -2 * h), z, exhaustive=True).area) / (4 * h)
     fd_error = abs(fd - fd2) / 3 + 2e-12 / h  # truncation (Richardson) + area rounding
     scale = max(np.abs(ag.base).max(), np.abs(ag.platform).max())
     # the boundary integral is a midpoint rule on the densified arcs: O(h^2) ~ 1e-4 of the scale
     assert abs(getattr(ag, part)[i, c] - fd) <= 4 * fd_error + 2e-4 * scale
-    assert ag.area == pytest.approx(trace_slice(robot, z).area, rel=1e-12)
+    assert ag.area == pytest.approx(trace_slice(robot, z, exhaustive=True).area, rel=1e-12)
 
 
 def test_area_gradient_of_an_orientation_set_is_limited_by_its_orientations():
@@ -56,7 +57,7 @@ def test_area_gradient_of_an_orientation_set_is_limited_by_its_orientations():
 
         g = None
         for R in Rs:
-            sl = trace_slice(r, z, R)
+            sl = trace_slice(r, z, R, exhaustive=True)
             poly = shapely.union_all([shapely.Polygon(lp.points) for lp in sl.loops if not lp.hole])
             g = poly if g is None else g.intersection(poly)
         return g.area

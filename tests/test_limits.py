@@ -240,20 +240,20 @@ def test_crossed_robot_interferes_and_ipanema2_does_not_inside_its_wcw():
     its WCW from z = 0 to 1; at z = 0.8 they and cables 2 and 8 split it into 3 regions.
     IPAnema 2 at identity: its crossings (cables sharing a post) lie outside the WCW."""
     robot = Robot.named(CROSS)
-    sl = trace_slice(robot, 0.8, TILT)
+    sl = trace_slice(robot, 0.8, TILT, exhaustive=True)
     ls = limit_section(robot, sl)
     assert ls.interfering_pairs() == [(2, 8), (4, 6)]
     assert ls.interference_region.regions == 3
     assert 0 < sl.area - ls.interference_free_area < 1e-3
     for z in (1.5, 3.0, 4.5):
-        s2 = trace_slice(IP2, z)
+        s2 = trace_slice(IP2, z, exhaustive=True)
         l2 = limit_section(IP2, s2)
         assert l2.interfering_pairs() == []
         assert l2.interference_free_area == pytest.approx(s2.area, rel=1e-12)
         outside = [g for g, t in zip(l2.segments, l2.touching) if not t and g.kind == "segment"]
         assert {tuple(c + 1 for c in g.cables) for g in outside} >= {(1, 5), (2, 6), (3, 7), (4, 8)}
     # rolled, pitched and yawed by 10 degrees, cables 3-7 and 4-8 cross inside and cut it in 3
-    s3 = trace_slice(IP2, 3.0, rpy(10, -10, 10))
+    s3 = trace_slice(IP2, 3.0, rpy(10, -10, 10), exhaustive=True)
     l3 = limit_section(IP2, s3)
     assert l3.interfering_pairs() == [(3, 7), (4, 8)]
     assert l3.interference_region.regions == 3 and l3.interference_region.how == "home"
@@ -309,7 +309,7 @@ def test_interference_free_area_against_a_grid_flood_fill():
     their area against a 4-connected flood fill (20 µm columns there, 0.2 mm rows)."""
     robot = Robot.named(CROSS)
     z = 0.8
-    sl = trace_slice(robot, z, TILT)
+    sl = trace_slice(robot, z, TILT, exhaustive=True)
     ls = limit_section(robot, sl)
     hx, hy = 2e-5, 2e-4
     xs = np.concatenate([np.arange(0.2, 0.955, 2e-3), np.arange(0.955, 0.975, hx)])
@@ -476,7 +476,7 @@ def test_length_limited_area_against_monte_carlo():
     from cdpr_design.limits import length_ok
 
     lengths = [1.5, 6.5]
-    sl = trace_slice(IP2, 3.0)
+    sl = trace_slice(IP2, 3.0, exhaustive=True)
     ls = limit_section(IP2, sl, lengths=lengths)
     assert 0 < ls.length_limited_area < sl.area
     rng = np.random.default_rng(9)
@@ -494,7 +494,7 @@ def test_limited_area_of_a_curved_cross_section_against_high_resolution_circles(
     """The tilted crossed robot (cubic arcs) with lengths: the exact-circle area against shapely
     with 2^16-gon circles (their own error ~1e-9 of the area) on the same polygon."""
     robot = Robot.named(CROSS)
-    sl = trace_slice(robot, 0.5, TILT)
+    sl = trace_slice(robot, 0.5, TILT, exhaustive=True)
     g = geometry(record(0, sl))
     rings = annuli(robot, 0.5, TILT, [0.35, 0.95])
     ref = g

@@ -41,7 +41,7 @@ def test_ipanema2_tilt5_pruned_equals_exhaustive(z):
     that no line of the first pass crosses."""
     robot = Robot.named("IPAnema 2")
     Rs = orientation_set("tilt:5")
-    pruned, full = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs)
+    pruned, full = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs, exhaustive=True)
     check_loops(pruned)
     assert pruned.dangling == 0 and full.dangling == 0
     _same(pruned, full)
@@ -72,11 +72,11 @@ def test_perturbed_robot_three_orientations(seed, z):
     the grid bracket of the AND test; the set's area is below each orientation's."""
     robot = perturbed_ipanema2(seed)
     Rs = np.stack([rpy(0, 0, 0), rpy(6, -4, 0), rpy(-3, 5, 10)])
-    pruned, full = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs)
+    pruned, full = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs, exhaustive=True)
     check_loops(pruned)
     _same(pruned, full)
     assert_grid(pruned, robot, z, Rs, n=200)
-    singles = [trace_slice(robot, z, R).area for R in Rs]
+    singles = [trace_slice(robot, z, R, exhaustive=True).area for R in Rs]
     assert pruned.area <= min(singles) * (1 + 1e-12)
 
 
@@ -84,8 +84,8 @@ def test_a_repeated_orientation_is_the_orientation():
     """A stack of one rotation twice has the curves of one (merged): the same cross-section."""
     robot = Robot.named("IPAnema 2")
     R = rpy(3, -2, 7)
-    one = trace_slice(robot, 2.5, R)
-    twice = trace_slice(robot, 2.5, np.stack([R, R]))
+    one = trace_slice(robot, 2.5, R, exhaustive=True)
+    twice = trace_slice(robot, 2.5, np.stack([R, R]), exhaustive=True)
     assert twice.area == pytest.approx(one.area, rel=1e-12)
     assert len(twice.arrangement.curves) == len(one.arrangement.curves)
     assert all(set(a.orientations) == {0, 1} for lp in twice.loops for a in lp.arcs if a.kind != "bound")
@@ -98,7 +98,7 @@ def test_orientations_whose_hulls_do_not_overlap_give_an_empty_section():
     Rs = np.stack([np.eye(3), rpy(0, 0, 180)])
     b = default_bounds(far, Rs)
     assert b[0] >= b[1]
-    s = trace_slice(far, 2.0, Rs)
+    s = trace_slice(far, 2.0, Rs, exhaustive=True)
     assert s.empty and s.area == 0.0 and s.rotation.shape == (2, 3, 3)
 
 

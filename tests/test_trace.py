@@ -694,7 +694,7 @@ def test_references_detect_small_errors():
 
     robot, R = perturbed_ipanema2(1), rpy(*TILT)
     z = 3.0
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     with pytest.raises(AssertionError, match="row-wise"):
         assert_row_area(dataclasses.replace(s, area=s.area * (1 + 1e-8)), robot, z, R)
     lp = s.loops[0]
@@ -730,7 +730,7 @@ ENDLESSZ_REFERENCE = ("reference limit: the float row-wise reference mis-bisects
 def test_library_slice(name, tilt):
     robot, R = Robot.named(name), rotation(tilt)
     z = mid_height(robot)
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     assert not s.empty
     validate(s, robot, z, R)
 
@@ -759,7 +759,7 @@ def _edge(robot, z, start, direction, reach):
 def test_rectangle_closed_form(name, z):
     """IPAnema 2 / WDPSS / MACARM at identity: x = const, y = const sides."""
     robot = Robot.named(name)
-    s = trace_slice(robot, z)
+    s = trace_slice(robot, z, exhaustive=True)
     box = robot.frame_box
     c = box.mean(axis=0)[:2]
     reach = float(np.max(box[1] - box[0]))
@@ -785,7 +785,7 @@ def test_rectangle_closed_form(name, z):
 def test_perturbed_ipanema2(seed, tilt):
     robot, R = perturbed_ipanema2(seed), rotation(tilt)
     z = 3.0
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     assert any(arc.kind == "cubic" for lp in s.loops for arc in lp.arcs)
     validate(s, robot, z, R)
 
@@ -810,7 +810,7 @@ def test_seven_cables(name, angles, z, zoom):
     robot, R = Robot.named(name), (None if angles is None else rpy(*angles))
     assert robot.m == 7
     z = mid_height(robot) if z is None else z
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     assert not s.empty
     validate(s, robot, z, R, zoom=zoom)
 
@@ -820,7 +820,7 @@ def test_ten_cables_segesta():
     robot = Robot.named("SEGESTA")
     assert robot.m == 10
     z, R = 0.5, rpy(*TILT)
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     validate(s, robot, z, R, grid=200)
     pruned = trace_slice(robot, z, R, prune=True)
     check_loops(pruned)
@@ -847,7 +847,7 @@ def test_twelve_cables():
 def test_empty(name, z):
     """A suspended robot below its anchors, and planes above / below a frame."""
     robot = Robot.named(name)
-    s = trace_slice(robot, z)
+    s = trace_slice(robot, z, exhaustive=True)
     assert s.empty and s.area == 0.0 and not s.loops and s.n_components == 0 and s.dangling == 0
     c, _ = grid_classification(robot, z, None, s.bounds, 150)
     assert not c.any()
@@ -885,7 +885,7 @@ TWO_COMPONENTS = [
 @pytest.mark.parametrize("name, angles, z", TWO_COMPONENTS)
 def test_two_components(name, angles, z):
     robot, R = Robot.named(name), rpy(*angles)
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     assert s.n_components == 2 and s.n_holes == 0
     comp, holes, lab, X, Y = grid_topology(robot, z, R, s.bounds, 400)
     assert len(comp) == 2 and not holes
@@ -935,7 +935,7 @@ def test_hole():
     """One outer loop (4.667 m^2) with a 0.026 m^2 hole near (1.75, 0.95)."""
     robot = hole_robot()
     R, z = rpy(*HOLE_CASE[0]), HOLE_CASE[1]
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     assert s.n_components == 1 and s.n_holes == 1
     hole = next(lp for lp in s.loops if lp.hole)
     outer = next(lp for lp in s.loops if not lp.hole)
@@ -963,7 +963,7 @@ def test_bounds_inside_the_cross_section():
     """Bounds strictly inside IPAnema 2's rectangle: the result is the bounds box."""
     robot, z = Robot.named("IPAnema 2"), 3.0
     bounds = (-1.0, 2.0, -1.5, 0.5)
-    s = trace_slice(robot, z, None, bounds)
+    s = trace_slice(robot, z, None, bounds, exhaustive=True)
     assert s.touches_bounds and s.bounds == bounds
     assert s.area == pytest.approx(6.0, rel=1e-12)
     assert len(s.loops) == 1 and all(arc.kind == "bound" for arc in s.loops[0].arcs)
@@ -974,12 +974,12 @@ def test_bounds_inside_the_cross_section():
 def test_bounds_clip_a_rectangle():
     """Bounds across IPAnema 2's rectangle [-3.21, 3.21] x [-2.796875, 2.796875]."""
     robot, z = Robot.named("IPAnema 2"), 3.0
-    full = trace_slice(robot, z)
+    full = trace_slice(robot, z, exhaustive=True)
     xs = [p for lp in full.loops for p in lp.points[:, 0]]
     ys = [p for lp in full.loops for p in lp.points[:, 1]]
     xr, yt = max(xs), max(ys)
     bounds = (2.0, 5.0, -1.0, 4.0)
-    s = trace_slice(robot, z, None, bounds)
+    s = trace_slice(robot, z, None, bounds, exhaustive=True)
     assert s.touches_bounds
     assert s.area == pytest.approx((xr - 2.0) * (yt + 1.0), rel=1e-9)
     assert xr == pytest.approx(3.21, abs=1e-12) and yt == pytest.approx(2.796875, abs=1e-12)
@@ -994,12 +994,12 @@ def test_bounds_clip_a_rectangle():
 def test_bounds_clip_a_curved_cross_section(name, tilt, frac):
     robot, R = Robot.named(name), rotation(tilt)
     z = mid_height(robot)
-    full = trace_slice(robot, z, R)
+    full = trace_slice(robot, z, R, exhaustive=True)
     pts = np.concatenate([lp.points for lp in full.loops])
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     c, h = 0.5 * (lo + hi), 0.5 * frac * (hi - lo)
     bounds = (c[0] - h[0], c[0] + h[0] * 1.3, c[1] - h[1] * 0.8, c[1] + h[1])
-    s = trace_slice(robot, z, R, bounds)
+    s = trace_slice(robot, z, R, bounds, exhaustive=True)
     assert s.touches_bounds and 0 < s.area < full.area
     check_loops(s)
     check_bound_arcs(s)
@@ -1029,7 +1029,7 @@ def test_library_sweep(name):
         for f in SWEEP_HEIGHTS:
             z = float(box[0, 2] + f * (box[1, 2] - box[0, 2]))
             try:
-                s = trace_slice(robot, z, R)
+                s = trace_slice(robot, z, R, exhaustive=True)
                 check_loops(s)
                 lo, hi = grid_bracket(robot, z, R, s.bounds, 200)
                 if hi == 0 and s.area > 0:
@@ -1070,8 +1070,8 @@ def test_translation_invariance(name, tilt):
     z = mid_height(robot)
     d = np.array([12.5, -7.25, 3.125])
     moved = Robot(base=robot.base + d, platform=robot.platform)
-    s = trace_slice(robot, z, R)
-    t = trace_slice(moved, z + d[2], R)
+    s = trace_slice(robot, z, R, exhaustive=True)
+    t = trace_slice(moved, z + d[2], R, exhaustive=True)
     assert t.area == pytest.approx(s.area, rel=1e-9)
     assert len(t.loops) == len(s.loops) and t.n_holes == s.n_holes
     L = frame_scale(robot)
@@ -1088,8 +1088,8 @@ def test_mirror_invariance(name, tilt):
     M = np.diag([-1.0, 1.0, 1.0])
     mirrored = Robot(base=robot.base @ M, platform=robot.platform @ M)
     RM = None if R is None else M @ R @ M
-    s = trace_slice(robot, z, R)
-    t = trace_slice(mirrored, z, RM)
+    s = trace_slice(robot, z, R, exhaustive=True)
+    t = trace_slice(mirrored, z, RM, exhaustive=True)
     assert t.area == pytest.approx(s.area, rel=1e-9)
     assert len(t.loops) == len(s.loops)
     L = frame_scale(robot)
@@ -1134,7 +1134,7 @@ def test_exported_at_package_level():
 ])
 def test_search_found_no_real_asymptote(name, angles, z):
     robot, R = Robot.named(name), rpy(*angles)
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     check_loops(s)
     assert_grid(s, robot, z, R, n=200)
 
@@ -1146,7 +1146,7 @@ def test_search_found_broken_loop():
     where several curves meet; fixed by testing each chain at its widest cell."""
     robot = Robot.named("Sample IPAnema 3")
     R, z = rpy(-20.435181259506855, 4.182083330287249, -15.422662942825362), -0.08203215679592801
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     check_loops(s)
     assert_grid(s, robot, z, R, n=300)
 
@@ -1176,7 +1176,7 @@ def _quickstart_design():
 def test_quickstart_design_at_its_face(dz):
     robot = _quickstart_design()
     z = 0.7510398584270692 + dz
-    s = trace_slice(robot, z)
+    s = trace_slice(robot, z, exhaustive=True)
     validate(s, robot, z, None)
 
 
@@ -1193,7 +1193,7 @@ def test_quickstart_design_at_its_face(dz):
 ])
 def test_ipanema2_at_its_flat_faces(z, empty):
     robot = Robot.named("IPAnema 2")
-    s = trace_slice(robot, z)
+    s = trace_slice(robot, z, exhaustive=True)
     check_loops(s)
     assert s.dangling == 0 and np.isfinite(s.area)
     if empty:
@@ -1234,7 +1234,7 @@ def test_endlessz_corner_tip_exact():
     """The traced triangle of EndlessZ at identity, z = 1.5, is right at its corner tip:
     exact rational Theorem 1 across its two sides 5e-7 m from the vertex."""
     robot = Robot.named("EndlessZ-PaperIAK2013")
-    s = trace_slice(robot, 1.5)
+    s = trace_slice(robot, 1.5, exhaustive=True)
     check_loops(s)
     assert len(s.loops) == 1 and [a.kind for a in s.loops[0].arcs] == ["line"] * 3
     pts = s.loops[0].points
@@ -1263,7 +1263,7 @@ PITCHED_HEIGHTS = (4.6608934735565235, 4.663032496964507, 4.670926722473509, 4.6
 @pytest.mark.parametrize("z", PITCHED_HEIGHTS)
 def test_three_curves_through_one_corner_make_one_vertex(z):
     robot, R = Robot.named("IPAnema 2"), rpy(0.0, 5.0, 0.0)
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     check_loops(s)
     arcs = [a for lp in s.loops for a in lp.arcs]
     assert [a.combination for a in arcs].count((1, 2, 3, 6, 7, 8)) == 0  # no sliver
@@ -1303,7 +1303,7 @@ def test_two_crossings_at_nearly_one_abscissa_are_both_found():
 
     robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
     z = 2.2798500597820466
-    s = trace_slice(robot, z)
+    s = trace_slice(robot, z, exhaustive=True)
     frame = s.arrangement.frame
     sets = [(1, 2, 3, 4, 5, 7), (1, 2, 3, 5, 6, 7)]
     C = np.array([next(c["coefficients"] for c in s.arrangement.curves if c["combinations"] == (S,)) for S in sets])
@@ -1381,9 +1381,9 @@ def test_an_arrangement_too_large_for_one_sweep_is_swept_in_runs(monkeypatch):
         return sw
 
     monkeypatch.setattr(trace, "sweep", measured)
-    whole = trace_slice(robot, z, R)
+    whole = trace_slice(robot, z, R, exhaustive=True)
     monkeypatch.setattr(arrangement, "CHUNK_PIECES", 500)
-    s = trace_slice(robot, z, R)
+    s = trace_slice(robot, z, R, exhaustive=True)
     (one, one_peak), (sw, peak) = swept
     assert one.complete and not sw.complete and sw.n_cells == one.n_cells > 20 * 500  # tens of runs
     assert np.all(sw.below != sw.above) and len(sw.slab) == np.count_nonzero(one.below != one.above)
@@ -1439,7 +1439,7 @@ def test_a_7_cable_design_of_the_cable_count_study_closes_its_loops():
 
     robot = Robot.from_toml(Path(__file__).parent / "data" / "cable_count_trial_234.toml")
     z = 2.2798500597820466
-    s = trace_slice(robot, z)
+    s = trace_slice(robot, z, exhaustive=True)
     assert s.dangling == 0
     assert len(s.loops) == 2
     R = np.eye(3)

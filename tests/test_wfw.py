@@ -147,7 +147,7 @@ def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, angl
     robot = Robot.named(name)
     R = rpy(*angles)
     ws = box(force, moment)
-    wcw = trace_slice(robot, z, R)
+    wcw = trace_slice(robot, z, R, exhaustive=True)
     sl = trace_wfw_slice(robot, z, R, ws, wcw=wcw, tol=1e-5)
     assert sl.seed == "wcw" and 0 < sl.area < wcw.area
     assert sl.area_error < 1e-5 * sl.area
@@ -197,7 +197,7 @@ def test_zero_wrench_with_zero_minimum_tension_is_the_wcw():
     so the WFW is the WCW, whose exact area the cubic tracer gives."""
     for name, z in (("IPAnema 2", 3.0), ("Example spatial cross_8_cables", 0.5)):
         robot = Robot.named(name)
-        wcw = trace_slice(robot, z)
+        wcw = trace_slice(robot, z, exhaustive=True)
         sl = trace_wfw_slice(robot, z, None, WrenchSet(), wcw=wcw, tension=(0.0, 300.0), tol=1e-7)
         assert abs(sl.area - wcw.area) < 1e-6 * wcw.area, (name, sl.area, wcw.area)
 
@@ -205,7 +205,7 @@ def test_zero_wrench_with_zero_minimum_tension_is_the_wcw():
 def test_huge_tension_limit_tends_to_the_wcw_and_boxes_shrink_it():
     robot = Robot.named("Example spatial cross_8_cables")  # t_min = 5 N
     z = 0.5
-    wcw = trace_slice(robot, z)
+    wcw = trace_slice(robot, z, exhaustive=True)
     areas = [trace_wfw_slice(robot, z, None, WrenchSet(), wcw=wcw, tension=(5.0, t), tol=1e-7).area
              for t in (300.0, 3e4, 3e7)]
     assert areas[0] < areas[1] < areas[2] <= wcw.area * (1 + 1e-7)

@@ -211,7 +211,7 @@ def test_volume_matches_monte_carlo(name, angles):
 
 
 def test_perturbed_robot_has_cubic_boundary():
-    sl = cd.trace_slice(robot("perturbed"), 0.5)
+    sl = cd.trace_slice(robot("perturbed"), 0.5, exhaustive=True)
     kinds = {a.kind for lp in sl.loops for a in lp.arcs}
     assert kinds == {"cubic"}
 

@@ -79,7 +79,7 @@ def warm_up() -> None:
     from ..library import load
     from ..section import trace_slice
 
-    trace_slice(load("IPAnema 2"), 3.0)
+    trace_slice(load("IPAnema 2"), 3.0, exhaustive=True)
     trace_slice(load("EndlessZ-PaperIAK2013"), 1.8462, prune=True)
 
 

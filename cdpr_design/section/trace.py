@@ -23,7 +23,7 @@ from .candidates import candidate_arrangement
 from .curves import EXACT_TOL, FACTOR_TOL, Component, SliceFrame, components, containing, curve_coefficients
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 
-__all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
+__all__ = ["trace_slice", "default_bounds", "default_prune", "Slice", "SliceLoop", "Arc", "Arrangement"]
 
 log = logging.getLogger(__name__)
 
@@ -173,6 +173,13 @@ def default_bounds(robot, rotation=None) -> tuple:
     return (float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1]))
 
 
+def default_prune(robot, n_rotations: int = 1) -> bool:
+    """Whether :func:`trace_slice` and the evaluators trace from candidate curves by
+    default: from ``PRUNE_FROM_M`` cables, and for a stack of orientations (their union
+    holds n_rotations C(m, 6) curves)."""
+    return robot.m >= PRUNE_FROM_M or n_rotations > 1
+
+
 def _rotations(rotation) -> np.ndarray:
     """One rotation (3, 3) or a stack (n, 3, 3), validated: (n, 3, 3)."""
     R = np.asarray(np.eye(3) if rotation is None else rotation, dtype=float)
@@ -212,7 +219,8 @@ def _bound_components(frame: SliceFrame, bounds) -> tuple[list, np.ndarray, np.n
     return comps, corners, corners_w
 
 
-def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = False, hint=None) -> Slice:
+def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool | None = None, exhaustive: bool = False,
+                hint=None) -> Slice:
     """Trace the exact boundary of the COWCW cross-section at height ``z``.
 
     Parameters
@@ -228,10 +236,15 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         Region traced; defaults to :func:`default_bounds`, which always contains the
         cross-section.  When the cross-section reaches the bounds, the result is its
         part inside them and ``touches_bounds`` is True.
-    prune : bool
+    prune : bool, optional
         Arrange the candidate curves only (those that can carry the boundary), with the
         completeness checks that add what they miss (:mod:`.candidates`); the result is
-        the exhaustive arrangement's.
+        the exhaustive arrangement's.  By default (None) as the evaluators trace
+        (:func:`default_prune`): from ``PRUNE_FROM_M`` cables, and for a stack of
+        orientations.  False arranges every curve, as ``exhaustive`` does.
+    exhaustive : bool
+        Arrange every curve (the reference the candidates are checked against;
+        ``prune=False``).  Not with ``prune=True``.
     hint : iterable of (orientation index, 0-based 6-set), optional
         Curves to start the candidates from, e.g. :attr:`Slice.boundary_curves` of a
         nearby height (only with ``prune``; the checks still decide the result).
@@ -242,6 +255,10 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     """
     t0 = time.perf_counter()
     Rs = _rotations(rotation)
+    if exhaustive and prune:
+        raise InputError("trace_slice: exhaustive=True arranges every curve, prune=True the candidates only; "
+                         f"got both (prune={prune!r}, exhaustive={exhaustive!r})")
+    prune = False if exhaustive else default_prune(robot, len(Rs)) if prune is None else bool(prune)
     if not np.isfinite(z):
         raise InputError(f"z must be finite, got {z}")
     if bounds is None:

@@ -43,7 +43,7 @@ import numpy as np
 from ..errors import InputError
 from ..orientations import orientation_set
 from ..section import trace_slice
-from ..section.trace import PRUNE_FROM_M
+from ..section.trace import default_prune
 from ..section.critical import vanishing_point
 from ..section.minors import face_heights
 from .descriptors import mean_margin, task_box_fit, topology
@@ -211,7 +211,7 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         if box.shape != (6,) or not np.all(np.isfinite(box)) or np.any(box[0::2] > box[1::2]):
             raise InputError(f"task_box must be (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}")
     # candidate curves for many cables, and for the set (the union of the orientations' curves)
-    prune = (robot.m >= PRUNE_FROM_M, True) if prune is None else (bool(prune), bool(prune))
+    prune = (default_prune(robot), True) if prune is None else (bool(prune), bool(prune))
     # what is traced: the set (one orientation: itself) and, when asked, each orientation
     set_id = SET if n > 1 else 0
     own = list(range(n)) if orientation_volumes or n == 1 else []
