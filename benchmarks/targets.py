@@ -38,6 +38,10 @@ ROWS = {
     "tilt5": ("volume, IPAnema 2, tilt:5, tol 1e-4", 5.0),
     "tilt10": ("volume, IPAnema 2, tilt:10, tol 1e-4", 5.0),
     "m12-volume": ("volume, perturbed m = 12, tol 1e-4", 10.0),
+    "xl-0.2": ("cross-section, CASPR XL_Laser darwin_model (m = 12, posts), z = 0.2", None),
+    "xl-1.19": ("cross-section, CASPR XL_Laser darwin_model, z = 1.19", None),
+    "xl-volume-1e-2": ("volume, CASPR XL_Laser darwin_model, tol 1e-2", None),
+    "xl-volume-1e-3": ("volume, CASPR XL_Laser darwin_model, tol 1e-3", 30.0),
     "overnight-23": ("23 set cross-sections, a sampled overnight design (7 orientations)", None),
     "overnight-gradient": ("volume gradient, the same design (the polish's, tol 1e-2)", None),
 }
@@ -123,6 +127,17 @@ def _measure(row: str) -> dict:
         t = time.perf_counter()
         val = volume_gradient(robot, Rs, workspace=ws, tol=1e-2).volume
         sec = time.perf_counter() - t
+    elif row.startswith("xl-"):
+        from cdpr_design.io import read_caspr_xml
+
+        xl = read_caspr_xml(ROOT / "tests" / "data" / "peers" / "caspr" / "XL_Laser_cables.xml", cable_set="darwin_model")
+        if row.startswith("xl-volume"):
+            sec, val = volume_row(xl, None, float(row[len("xl-volume-"):]))
+        else:
+            trace_slice(xl, 1.0, prune=True)  # warm-up
+            t = time.perf_counter()
+            val = trace_slice(xl, float(row[3:]), prune=True).area
+            sec = time.perf_counter() - t
     elif row == "m12-volume":
         sec, val = volume_row(generic_robot(12), rpy(4.0, -3.0, 8.0), 1e-4)
     else:
