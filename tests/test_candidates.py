@@ -28,31 +28,12 @@ from cdpr_design import rpy  # noqa: E402
 CASES = robustness.cases(200, seed=23)
 
 #: Cases where the candidate curves and the exhaustive arrangement differ (relative area
-#: difference).  All lie within ~1e-6 m of a flat face or at the 1e-9 ends of a z-extent
-#: next to one, where families of nearly coincident curves make sub-millimetre corner
-#: arcs whose presence depends on the arrangement's rounding (README, known limits):
-#: the areas differ by 1e-11 .. 3e-9, not by a missed arc of the cross-section.  (Four
-#: more, up to 5e-8, had a loop whose traces meet across a gap, one joined by
-#: ``loops._balance``, three opened by the vertex polish: the curves through the gaps'
-#: ends now make them equal; see test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends.)
-KNOWN = {
-    ("IPAnema", 1.862645149230957e-09): 2e-09,
-    ("Example spatial basic_8_cables", 0.9499999995054678): 5e-10,
-    ("quickstart design 3", 2.946016013753194): 7e-11,
-    ("MACARM", 2.3149999977099998): 3e-09,
-    ("IPAnema 1", 3.862645149230957e-09): 2e-09,
-    ("IPAnema 2 IROS_CASPR_2016", 0.25000000255648047): 1e-11,
-    ("Example spatial basic_8_cables", 0.949999999): 1e-09,
-    # 4e-10 m below the face at 4.75 m: two arrivals and two departures of one vertex,
-    # split by rounding, are joined again (loops._balance); at the joined vertex the
-    # nearly coincident arcs leave in directions the clockwise rule cannot tell apart
-    ("IPAnema 2 IROS_CASPR_2016", 4.749999999622814): 3e-11,
-    # 1e-9 and 2.4e-9 m below MACARM's face at 2.39 m: the rectangle's bottom edge is
-    # carried by curves 1e-9 apart, and which of them the lines see depends on rounding
-    # (they appeared when the line roots' coefficients were summed in a fixed order)
-    ("MACARM (WireX)", 2.3899999989999996): 5e-10,
-    ("MACARM (WireX)", 2.3899999976099995): 1.1e-09,
-}
+#: difference): none.  Ten within ~1e-6 m of a flat face or at the 1e-9 ends of a
+#: z-extent next to one differed by 1e-11 .. 3e-9, where families of nearly coincident
+#: curves meet at small angles and the arrangement's microscopic corner arcs followed
+#: its rounding; with the intersections of a concurrent pencil made one point
+#: (``section.pencil``) both arrangements agree on them.
+KNOWN: dict = {}
 
 
 def _param(c):
