@@ -21,7 +21,8 @@ def add_arguments(p) -> None:
                    help="arrange every curve (the C(m, 6) of them) instead of the candidate curves: the same "
                         "cross-section, much slower from 8 cables")
     p.add_argument("--prune", action="store_true",
-                   help="arrange the candidate curves only: the default (kept for compatibility)")
+                   help="arrange the candidate curves at any cable count (by default from 8 cables, as the "
+                        "evaluators trace)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     _common.add_time_limit(p)
     p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
@@ -69,7 +70,7 @@ def prepare(args):
     if args.bounds is not None and (args.bounds[0] >= args.bounds[1] or args.bounds[2] >= args.bounds[3]):
         raise InputError(f"--bounds: expected XMIN < XMAX and YMIN < YMAX, got {args.bounds}")
     if args.exhaustive and args.prune:
-        raise InputError("slice: --exhaustive and --prune contradict each other (the candidate curves are the default)")
+        raise InputError("slice: --exhaustive arranges every curve, --prune the candidate curves only; got both")
     _common.check_suffix("--plot", args.plot, _common.FIGURES)
     _common.limits_args(args)
     wset = _common.wrench_set(args.wrench_set)
@@ -82,12 +83,12 @@ def result(args, prepared=None, limit=None) -> dict:
     The tracer itself is stopped by the alarm of ``--time-limit`` (one cross-section has
     no safe point to stop at); the deadline is looked at between the tracer, the limits
     and the wrench-feasible area."""
-    from ..section import trace_slice
+    from ..section import default_prune, trace_slice
 
     loaded, R, desc, wset = prepared or prepare(args)
     robot = loaded.robot
     deadline = limit.at if limit is not None else None
-    sl = trace_slice(robot, args.z, R, bounds=args.bounds, prune=not args.exhaustive)
+    sl = trace_slice(robot, args.z, R, bounds=args.bounds, prune=True if args.prune else None, exhaustive=args.exhaustive)
     limited = None
     if args.interference:
         from ..limits import limit_section
@@ -114,7 +115,7 @@ def result(args, prepared=None, limit=None) -> dict:
 
             plot_slice(sl, args.plot, title=title, wfw=wfw)
     out = slice_summary(robot, sl)
-    out.update(euler=desc["euler"], angles=desc["angles"], candidates=not args.exhaustive,
+    out.update(euler=desc["euler"], angles=desc["angles"], candidates=args.prune or (not args.exhaustive and default_prune(robot)),
                reason=_common.reason(robot, R, empty=sl.empty) if sl.empty or robot.suspended else None,
                notes=list(loaded.notes))
     if limited is not None:

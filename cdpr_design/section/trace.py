@@ -28,7 +28,7 @@ from .lines import Box
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 from .types import Arc, Arrangement, Component, Slice, SliceFrame, SliceLoop
 
-__all__ = ["trace_slice", "default_bounds", "Slice", "SliceLoop", "Arc", "Arrangement"]
+__all__ = ["trace_slice", "default_bounds", "default_prune", "Slice", "SliceLoop", "Arc", "Arrangement"]
 
 log = logging.getLogger(__name__)
 
@@ -81,6 +81,13 @@ def default_bounds(robot, rotation=None) -> tuple:
     return (float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1]))
 
 
+def default_prune(robot, n_rotations: int = 1) -> bool:
+    """Whether :func:`trace_slice` and the evaluators trace from candidate curves by
+    default: from ``PRUNE_FROM_M`` cables, and for a stack of orientations (their union
+    holds n_rotations C(m, 6) curves)."""
+    return robot.m >= PRUNE_FROM_M or n_rotations > 1
+
+
 def _vertical_score(C: np.ndarray, degrees: np.ndarray) -> float:
     """Smallest |f_d(0, 1)| / max |f_d| over the components (coefficients C (n, 4, 4) of
     degrees (n,); f_d: the top-degree form).
@@ -112,7 +119,8 @@ def _bound_components(frame: SliceFrame, bounds) -> tuple[list, np.ndarray, np.n
     return comps, corners, corners_w
 
 
-def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = False, hint=None) -> Slice:
+def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool | None = None, exhaustive: bool = False,
+                hint=None) -> Slice:
     """Trace the exact boundary of the COWCW cross-section at height ``z``.
 
     Parameters
@@ -128,10 +136,15 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
         Region traced; defaults to :func:`default_bounds`, which always contains the
         cross-section.  When the cross-section reaches the bounds, the result is its
         part inside them and ``touches_bounds`` is True.
-    prune : bool
+    prune : bool, optional
         Arrange the candidate curves only (those that can carry the boundary), with the
         completeness checks that add what they miss (:mod:`.candidates`); the result is
-        the exhaustive arrangement's.
+        the exhaustive arrangement's.  By default (None) as the evaluators trace
+        (:func:`default_prune`): from ``PRUNE_FROM_M`` cables, and for a stack of
+        orientations.  False arranges every curve, as ``exhaustive`` does.
+    exhaustive : bool
+        Arrange every curve (the reference the candidates are checked against;
+        ``prune=False``).  Not with ``prune=True``.
     hint : iterable of (orientation index, 0-based 6-set), optional
         Curves to start the candidates from, e.g. :attr:`Slice.boundary_curves` of a
         nearby height (only with ``prune``; the checks still decide the result).
@@ -158,6 +171,10 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool = Fa
     """
     t0 = time.perf_counter()
     Rs = as_rotation_stack(rotation)
+    if exhaustive and prune:
+        raise InputError("trace_slice: exhaustive=True arranges every curve, prune=True the candidates only; "
+                         f"got both (prune={prune!r}, exhaustive={exhaustive!r})")
+    prune = False if exhaustive else default_prune(robot, len(Rs)) if prune is None else bool(prune)
     if not np.isfinite(z):
         raise InputError(f"z must be finite, got {z}")
     if bounds is None:
