@@ -47,13 +47,11 @@ def case_id(case) -> str:
         + ("@WireCenter" if "WireCenter" in path.parts else "")
 
 
-#: Cases that cannot finish on this tree within their limit yet (a concurrent pencil of
-#: curves next to the posts, being fixed in the tracer): exit 3 with what they had, or
-#: success.  command -> seconds allowed.
-KNOWN_SLOW = {
-    "XL_Laser#darwin_model": {"volume": 10.0, "slice": 10.0},
-    "CUHK_CUCableRobot#calibration_frame": {"slice": 10.0},
-}
+#: Cases allowed longer than ``LIMIT``, which must still finish: command -> seconds.  The
+#: 12-cable XL_Laser set (hundreds of curves through one point next to its posts) has
+#: its volume's speed target in ``benchmarks/targets.py`` (row xl-volume-1e-3); here the
+#: limit only catches a hang on a loaded machine.
+LONGER = {"XL_Laser#darwin_model": {"volume": 240.0}}
 #: The designs the peers classify as suspended (an empty WCW but for a thin layer next
 #: to the anchors): the library's list (CoGiRo, CAROCA, ACROBOT, HRPCables, Expo*), the
 #: CASPR set its authors named "suspended", and two planar models whose anchors lie in
@@ -112,10 +110,9 @@ def expect(case) -> dict:
             "centre": robot.frame_box.mean(axis=0), "m": robot.m}
 
 
-def limit_for(case, command: str) -> tuple[float, bool]:
-    """(the --time-limit, whether exit 3 is allowed) of a command on a case."""
-    allowed = KNOWN_SLOW.get(case_id(case), {})
-    return (allowed[command], True) if command in allowed else (LIMIT, False)
+def limit_for(case, command: str) -> float:
+    """The --time-limit of a command on a case."""
+    return LONGER.get(case_id(case), {}).get(command, LIMIT)
 
 
 def check_reason(data: dict, want: dict, empty: bool) -> None:
@@ -162,11 +159,7 @@ def test_peer_file_loads_and_checks_with_a_reason_when_degenerate(capsys, case):
                          ids=[case_id(c) for c in CASES if case_id(c) not in REFUSED])
 def test_peer_file_slices_at_mid_height(capsys, case):
     want = expect(case)
-    limit, may_stop = limit_for(case, "slice")
-    code, data, err = run(capsys, "slice", *spec(case), "--z", want["centre"][2], "--time-limit", limit)
-    if may_stop and code == 3:
-        assert data["complete"] is False and "time limit" in data["reason"]
-        return
+    code, data, err = run(capsys, "slice", *spec(case), "--z", want["centre"][2], "--time-limit", limit_for(case, "slice"))
     assert code == 0, err
     assert data["complete"] is True and np.isfinite(data["area"]) and data["area"] >= 0
     if want["rank"] < 6:
@@ -190,18 +183,9 @@ def test_peer_file_volume_at_tol_1e_3(capsys, tmp_path, case):
         code, data, err = run(capsys, "volume", *spec(case), "--tol", "1e-3")
         assert code == 2 and data is None and len(err.strip().splitlines()) == 1 and want["refused"] in err
         return
-    limit, may_stop = limit_for(case, "volume")
     slices = tmp_path / "slices.parquet"
-    code, data, err = run(capsys, "volume", *spec(case), "--tol", "1e-3", "--time-limit", limit,
+    code, data, err = run(capsys, "volume", *spec(case), "--tol", "1e-3", "--time-limit", limit_for(case, "volume"),
                           "--margin-samples", 0, "--slices-out", slices)
-    if may_stop and code == 3:
-        assert data["complete"] is False and "time limit" in data["reason"]
-        assert data["volume"] is None and all(len(h) == 2 for h in data["heights"])
-        lo, hi = data["volume_bounds"]
-        assert 0 <= lo <= hi and np.isfinite(data["volume_estimate"])
-        assert not slices.exists()  # no partial output file
-        assert err.strip().splitlines()[-1].startswith("cdpr-design: time limit")
-        return
     assert code == 0, err
     assert data["complete"] is True and slices.is_file()
     assert np.isfinite(data["volume"]) and data["volume"] >= 0 and np.isfinite(data["volume_error"])

@@ -237,18 +237,22 @@ def test_xl_laser_cross_sections_match_the_row_wise_bisection(xl_laser, z):
 
 @pytest.mark.slow
 def test_xl_laser_volume_finishes_and_agrees_with_monte_carlo(xl_laser):
-    """The volume at tol 1e-2 against 40,000 Monte Carlo samples of the point test in the
-    z bound's box (4 standard errors)."""
-    w = evaluate_workspace(xl_laser, tol=1e-2, margin_samples=0)
+    """The volume at tol 1e-3 against 200,000 Monte Carlo samples of the null-space point
+    test in the z bound's box (4 standard errors plus the tolerance), whose answers the LP
+    test repeats on 2,000 of them."""
+    w = evaluate_workspace(xl_laser, tol=1e-3, margin_samples=0)
+    assert w.volume_error <= 1.5e-3 * w.volume
     rng = np.random.default_rng(11)
     lo = np.r_[xl_laser.base[:, :2].min(axis=0), LOWER_FACE]
     hi = np.r_[xl_laser.base[:, :2].max(axis=0), UPPER_FACE]
-    n = 40_000
+    n = 200_000
     p = lo + (hi - lo) * rng.random((n, 3))
-    frac = wrench_closure(xl_laser, p).mean()
+    inside = wrench_closure(xl_laser, p)
+    assert np.array_equal(wrench_closure(xl_laser, p[:2000], method="lp"), inside[:2000])
+    frac = inside.mean()
     box = float(np.prod(hi - lo))
     mc, err = frac * box, box * math.sqrt(frac * (1 - frac) / n)
-    assert abs(w.volume - mc) <= 4 * err + 2e-2 * w.volume, f"traced {w.volume} vs Monte Carlo {mc} +- {err}"
+    assert abs(w.volume - mc) <= 4 * err + 1e-3 * w.volume, f"traced {w.volume} vs Monte Carlo {mc} +- {err}"
 
 
 # ----------------------------------------------------------------------------------
