@@ -54,7 +54,7 @@ def _run(args, limit) -> int:
     print("\nwrench closure at identity orientation:")
     for p, ins, mar in zip(poses, inside, margin):
         print(f"  p = ({p[0]:7.3f}, {p[1]:7.3f}, {p[2]:7.3f}) m   {'inside ' if ins else 'outside'}   margin {mar:+.4f}")
-    sl = trace_slice(robot, float(centre[2]), prune=True)  # the candidate curves, as the slice command
+    sl = trace_slice(robot, float(centre[2]))  # as the slice command and the evaluators trace
     print(f"\nexact cross-section at z = {centre[2]:g} m: area {sl.area:.10g} m², {len(sl.loops)} loop(s), "
           f"{sl.arrangement.n_components} curves, {sl.seconds * 1e3:.0f} ms")
     for k, lp in enumerate(sl.loops):

@@ -86,7 +86,7 @@ def warm_up() -> None:
     one of every curve and one from candidate curves.  Without a cache the first
     compilation takes longer than a study's time limit on one evaluation may allow, so
     the sandbox's child runs this before its first evaluation."""
-    trace_slice(library.load("IPAnema 2"), 3.0)
+    trace_slice(library.load("IPAnema 2"), 3.0, exhaustive=True)
     trace_slice(library.load("EndlessZ-PaperIAK2013"), 1.8462, prune=True)
 
 

@@ -38,7 +38,7 @@ def areas(path: str) -> list[tuple[float, float]]:
         cases = pickle.load(fh)
     out = []
     for c in cases:
-        s = trace_slice(c.robot, c.z, rpy(*c.rpy))
+        s = trace_slice(c.robot, c.z, rpy(*c.rpy), exhaustive=True)
         b = s.bounds
         out.append((s.area, (b[1] - b[0]) * (b[3] - b[2])))
     return out

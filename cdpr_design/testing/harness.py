@@ -174,4 +174,4 @@ def compare(robot, z: float, R) -> list[str]:
     """Trace with and without candidate selection; the :func:`differences`."""
     from cdpr_design.section.trace import trace_slice
 
-    return differences(trace_slice(robot, z, R, prune=True), trace_slice(robot, z, R))
+    return differences(trace_slice(robot, z, R, prune=True), trace_slice(robot, z, R, exhaustive=True))

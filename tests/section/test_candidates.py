@@ -27,30 +27,12 @@ from tests.common import DATA
 CASES = cases(200, seed=23)
 
 #: Cases where the candidate curves and the exhaustive arrangement differ (relative area
-#: difference).  All lie within ~1e-6 m of a flat face or at the 1e-9 ends of a z-extent
-#: next to one, where families of nearly coincident curves make sub-millimetre corner
-#: arcs whose presence depends on the arrangement's rounding (a known limitation): the
-#: areas differ by 1e-11 .. 3e-9, not by a missed arc of the cross-section.  A loop whose
-#: traces meet across a gap is no such case: the curves through the gap's ends make the
-#: two equal (test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends).
-KNOWN = {
-    ("IPAnema", 1.862645149230957e-09): 2e-09,
-    ("Example spatial basic_8_cables", 0.9499999995054678): 5e-10,
-    ("quickstart design 3", 2.946016013753194): 7e-11,
-    ("MACARM", 2.3149999977099998): 3e-09,
-    ("IPAnema 1", 3.862645149230957e-09): 2e-09,
-    ("IPAnema 2 IROS_CASPR_2016", 0.25000000255648047): 1e-11,
-    ("Example spatial basic_8_cables", 0.949999999): 1e-09,
-    # 4e-10 m below the face at 4.75 m: two arrivals and two departures of one vertex,
-    # split by rounding, are joined again (loops._balance); at the joined vertex the
-    # nearly coincident arcs leave in directions the clockwise rule cannot tell apart
-    ("IPAnema 2 IROS_CASPR_2016", 4.749999999622814): 3e-11,
-    # 1e-9 and 2.4e-9 m below MACARM's face at 2.39 m: the rectangle's bottom edge is
-    # carried by curves 1e-9 apart, and which of them the lines see depends on rounding
-    # (here, on the order in which the line roots' coefficients are summed)
-    ("MACARM (WireX)", 2.3899999989999996): 5e-10,
-    ("MACARM (WireX)", 2.3899999976099995): 1.1e-09,
-}
+#: difference): none.  Ten within ~1e-6 m of a flat face or at the 1e-9 ends of a
+#: z-extent next to one differed by 1e-11 .. 3e-9, where families of nearly coincident
+#: curves meet at small angles and the arrangement's microscopic corner arcs followed
+#: its rounding; with the intersections of a concurrent pencil made one point
+#: (``section.pencil``) both arrangements agree on them.
+KNOWN: dict = {}
 
 
 def _param(c):
@@ -128,7 +110,7 @@ def test_the_known_differences_are_small_and_next_to_faces():
     known = [c for c in CASES if (c.robot.name, c.z) in KNOWN]
     assert len(known) == len(KNOWN)
     for c in known:
-        a, b = trace_slice(c.robot, c.z, rpy(*c.rpy), prune=True), trace_slice(c.robot, c.z, rpy(*c.rpy))
+        a, b = trace_slice(c.robot, c.z, rpy(*c.rpy), prune=True), trace_slice(c.robot, c.z, rpy(*c.rpy), exhaustive=True)
         assert abs(a.area - b.area) <= 1e-7 * b.area
 
 
@@ -351,7 +333,7 @@ def test_a_sliver_narrower_than_the_cover_s_finest_square_is_traced():
     case = next(c for c in cases(300, seed=5) if c.z == 4.764042959684552)
     assert case.robot.name == "perturbed IPAnema 2 (m=8)"
     R = rpy(*case.rpy)
-    s, full = trace_slice(case.robot, case.z, R, prune=True), trace_slice(case.robot, case.z, R)
+    s, full = trace_slice(case.robot, case.z, R, prune=True), trace_slice(case.robot, case.z, R, exhaustive=True)
     assert full.area == pytest.approx(3.6559e-9, rel=1e-4)
     assert s.area == pytest.approx(full.area, rel=1e-10) and len(s.loops) == 1
     assert differences(s, full) == []
