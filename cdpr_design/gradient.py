@@ -106,7 +106,22 @@ def minor_derivatives(robot, sets: np.ndarray, points: np.ndarray, z: float, R: 
 
 @dataclass(frozen=True)
 class AreaGradient:
-    """d(area)/d(base anchors) and d(area)/d(platform attachments) of one cross-section."""
+    """d(area)/d(base anchors) and d(area)/d(platform attachments) of one cross-section.
+
+    Attributes
+    ----------
+    z : float
+    area : float
+        [m^2]
+    base : np.ndarray
+        (m, 3) [m^2 / m]
+    platform : np.ndarray
+        (m, 3) [m^2 / m]
+    singular : int
+        Boundary segments skipped where grad f_S vanishes (double components)
+    loss : float
+        First-order worst-case area lost to the tolerances asked for [m^2]
+    """
 
     z: float
     area: float  # [m^2]
@@ -226,7 +241,26 @@ def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool 
 
 @dataclass(frozen=True)
 class VolumeGradient:
-    """d(volume)/d(base anchors) and d(volume)/d(platform attachments) [m³/m]."""
+    """d(volume)/d(base anchors) and d(volume)/d(platform attachments) [m³/m].
+
+    Attributes
+    ----------
+    volume : float
+        By the gradient's own quadrature [m³] (compare with the evaluator's)
+    base : np.ndarray
+        (m, 3)
+    platform : np.ndarray
+        (m, 3)
+    z_range : tuple | None
+    nodes : int
+        Cross-sections traced
+    end_area : tuple
+        Area at the two ends of the z-range [m²]; 0 when the extent's motion is exact
+    singular : int
+    seconds : float
+    loss : float
+        First-order worst-case volume lost to the tolerances asked for [m³]
+    """
 
     volume: float  # by the gradient's own quadrature [m³] (compare with the evaluator's)
     base: np.ndarray  # (m, 3)

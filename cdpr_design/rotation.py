@@ -9,21 +9,21 @@ Angles pasted from other tools follow their own conventions; :func:`euler` and
 :func:`matrix_to_euler` take one of :data:`EULER_CONVENTIONS` by name (``Rx``, ``Ry``,
 ``Rz`` are the right-handed rotations about the world axes, angles in degrees):
 
-========== ================================ ==============================================
-name       rotation of angles (a, b, c)     where the angles come from
-========== ================================ ==============================================
-``rpy``    ``Rz(c) · Ry(b) · Rx(a)``        this toolkit: (roll, pitch, yaw); WireX's
-                                            platform transformator (da, db, dc)
-``xyz``    ``Rx(a) · Ry(b) · Rz(c)``        CASPR's SPATIAL_EULER_XYZ joint (its q in
-                                            radians, converted to degrees)
-``zyx``    ``Rz(a) · Ry(b) · Rx(c)``        WireX's ``getMatrixFromXYZ(a, b, c)``: its
-                                            orientation dialog, the pose evaluator's
-                                            Euler_a, Euler_b, Euler_c, the C++ API
-``wirex-py`` ``Rz(c) · Ry(-b) · Rx(a)``     WireX's Python ``setRotationXYZ(x, y, z)``,
-                                            ``setFrameRotationXYZ`` and
-                                            ``getFrameRotationXYZ`` (which pass
-                                            ``(z, -y, x)`` to ``getMatrixFromXYZ``)
-========== ================================ ==============================================
+============ ================================== ==============================================
+name         rotation of angles (a, b, c)       where the angles come from
+============ ================================== ==============================================
+``rpy``      ``Rz(c) · Ry(b) · Rx(a)``          this toolkit: (roll, pitch, yaw); WireX's
+                                                platform transformator (da, db, dc)
+``xyz``      ``Rx(a) · Ry(b) · Rz(c)``          CASPR's SPATIAL_EULER_XYZ joint (its q in
+                                                radians, converted to degrees)
+``zyx``      ``Rz(a) · Ry(b) · Rx(c)``          WireX's ``getMatrixFromXYZ(a, b, c)``: its
+                                                orientation dialog, the pose evaluator's
+                                                Euler_a, Euler_b, Euler_c, the C++ API
+``wirex-py`` ``Rz(c) · Ry(-b) · Rx(a)``         WireX's Python ``setRotationXYZ(x, y, z)``,
+                                                ``setFrameRotationXYZ`` and
+                                                ``getFrameRotationXYZ`` (which pass
+                                                ``(z, -y, x)`` to ``getMatrixFromXYZ``)
+============ ================================== ==============================================
 
 In scipy's terms ``rpy`` is ``from_euler("xyz", (a, b, c))`` (extrinsic), ``xyz`` is
 ``from_euler("XYZ", (a, b, c))`` and ``zyx`` is ``from_euler("ZYX", (a, b, c))``

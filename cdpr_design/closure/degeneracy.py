@@ -30,7 +30,22 @@ SAMPLES = 12
 
 
 class Degeneracy(NamedTuple):
-    """A wrench matrix of rank < 6 at every position of some orientations."""
+    """A wrench matrix of rank < 6 at every position of some orientations.
+
+    Attributes
+    ----------
+    rank : int
+         : Why, in words ("" when no simple cause is recognised).
+    cause : str
+         : The indices of the orientations of the set where it holds.
+    orientations : tuple[int, ...]
+         : The number of orientations in the set.
+    n_orientations : int
+         : Roll, pitch, yaw [deg] of the first of them.
+    rpy : tuple[float, float, float]
+         : Whether the cause holds at every orientation (a point mass, collinear attachments).
+    structural : bool
+    """
 
     #: The rank of W at every position (of the orientations below).
     rank: int

@@ -91,6 +91,11 @@ class Imported(NamedTuple):
     ``notes`` are one-line sentences (e.g. that rotating pulleys are taken as fixed
     anchors, with the largest displacement that neglects), for the user to read; the
     numbers of ``robot`` are the file's.
+
+    Attributes
+    ----------
+    robot : Robot
+    notes : tuple[str, ...]
     """
 
     robot: Robot

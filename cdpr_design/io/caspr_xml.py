@@ -59,7 +59,22 @@ _PULLEYS = {"base_rotating_pulley", "screw_base_rotating_pulley"}
 
 
 class CableSet(NamedTuple):
-    """One ``cable_set`` of a CASPR cables file, as ``cdpr-design robots FILE`` lists it."""
+    """One ``cable_set`` of a CASPR cables file, as ``cdpr-design robots FILE`` lists it.
+
+    Attributes
+    ----------
+    id : str
+         : Its number of cables.
+    m : int
+         : Whether it is the file's default set (``default_cable_set``, or the only set).
+    default : bool
+         : How many of its cables leave the frame over rotating pulleys.
+    pulleys : int
+         : The links its cables attach to (0: the base).
+    links : tuple[int, ...]
+         : Why it cannot be read as a 6-DOF cable robot ("" when it can).
+    problem : str
+    """
 
     #: The set's ``id``.
     id: str

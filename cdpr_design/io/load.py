@@ -110,7 +110,18 @@ def load_robot(spec, *, cable_set: str | None = None) -> Robot:
 
 
 class FileContents(NamedTuple):
-    """What a robot file holds: its format and its cable sets or robots."""
+    """What a robot file holds: its format and its cable sets or robots.
+
+    Attributes
+    ----------
+    path : Path
+         : "CASPR cables file", "WireX robot file" or "robot TOML file".
+    kind : str
+         : A CASPR file's cable sets (empty otherwise).
+    cable_sets : tuple[CableSet, ...]
+         : A WireX file's robots, or a TOML file's one robot as a WcrfxRobot-like row.
+    robots : tuple[WcrfxRobot, ...]
+    """
 
     #: The file.
     path: Path

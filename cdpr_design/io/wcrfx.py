@@ -87,7 +87,18 @@ def read_wcrfx(path) -> Robot:
 
 
 class WcrfxRobot(NamedTuple):
-    """One ``robot`` element of a WireX file, as ``cdpr-design robots FILE`` lists it."""
+    """One ``robot`` element of a WireX file, as ``cdpr-design robots FILE`` lists it.
+
+    Attributes
+    ----------
+    name : str
+         : Its ``name`` attribute ("" if absent).
+    inner_name : str
+         : Its number of cables (``chain`` elements).
+    m : int
+         : Its ``motionpattern`` attribute ("" if absent).
+    motion_pattern : str
+    """
 
     #: The name the import gives it (see :func:`read_wcrfx`).
     name: str

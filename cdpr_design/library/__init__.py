@@ -36,7 +36,18 @@ __all__ = ["names", "load", "entries", "Entry"]
 
 
 class Entry(NamedTuple):
-    """One line of the robot listing."""
+    """One line of the robot listing.
+
+    Attributes
+    ----------
+    name : str
+         : Number of cables.
+    m : int
+         : Edge lengths of the frame box, shape (3,) [m].
+    frame_size : np.ndarray
+         : Whether the design is suspended (empty wrench-closure workspace).
+    suspended : bool
+    """
 
     #: Robot name.
     name: str

@@ -43,7 +43,20 @@ SURFACE_TOL = 1e-9
 
 @dataclass(frozen=True)
 class Body:
-    """A convex body ``{x : normals x <= offsets}`` [m] with its vertices (k, 3)."""
+    """A convex body ``{x : normals x <= offsets}`` [m] with its vertices (k, 3).
+
+    Attributes
+    ----------
+    normals : np.ndarray
+        (f, 3), unit
+    offsets : np.ndarray
+        (f,)
+    vertices : np.ndarray
+        (k, 3)
+    name : str
+    flat : bool
+        No interior: never cut
+    """
 
     normals: np.ndarray  # (f, 3), unit
     offsets: np.ndarray  # (f,)
@@ -64,6 +77,18 @@ class Polyhedron:
     """Forbidden positions ``{p : H p < h}`` [m] of one cable against one body.
 
     ``always``: every position (the cable starts inside the body); H has no rows then.
+
+    Attributes
+    ----------
+    cable : int
+        0-based
+    body : str
+        "platform" or "frame 1", "frame 2", ...
+    H : np.ndarray
+        (k, 3)
+    h : np.ndarray
+        (k,)
+    always : bool
     """
 
     cable: int  # 0-based

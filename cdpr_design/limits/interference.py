@@ -73,6 +73,17 @@ class PairSet:
     ``apex + alpha e1 + beta e2`` with alpha, beta >= 0; ``normal`` (3,) and
     ``offset`` [m³]: their plane ``normal . p + offset = 0`` (normal 0 when undetermined).
     ``shared`` names a shared end point ("anchor", "attachment" or "").
+
+    Attributes
+    ----------
+    cables : tuple
+    kind : str
+        "wedges", "rays", "everywhere"
+    normal : np.ndarray
+    offset : float
+    apexes : np.ndarray
+    edges : np.ndarray
+    shared : str
     """
 
     cables: tuple
@@ -91,6 +102,14 @@ class InterferenceSegment:
     ``kind`` "segment" (``points`` its two end points), "point" (two equal points),
     "polygon" (the plane is horizontal at this height: ``points`` its vertices,
     counter-clockwise) or "everywhere" (``points`` the bounds' corners).
+
+    Attributes
+    ----------
+    cables : tuple
+        0-based (i, j), i < j
+    kind : str
+    points : np.ndarray
+        (k, 2) [m]
     """
 
     cables: tuple  # 0-based (i, j), i < j

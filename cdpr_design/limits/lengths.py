@@ -32,6 +32,14 @@ class Annulus:
 
     ``outer`` is NaN when the plane misses the shell (no position is allowed), ``inner``
     0 when the plane misses the inner sphere.
+
+    Attributes
+    ----------
+    cable : int
+        0-based
+    centre : np.ndarray
+    inner : float
+    outer : float
     """
 
     cable: int  # 0-based

@@ -26,6 +26,16 @@ class Region:
     ``how`` says how it was chosen: "home" (it contains the home position), "largest"
     (the home position is outside the cut cross-section or on a cut: the largest
     region), or "empty".
+
+    Attributes
+    ----------
+    geometry : object
+        Shapely Polygon (empty when nothing is left)
+    regions : int
+        Connected regions of the cut cross-section
+    how : str
+    home : tuple | None
+        (x, y) [m] that was looked for
     """
 
     geometry: object  # shapely Polygon (empty when nothing is left)

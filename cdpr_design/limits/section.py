@@ -39,7 +39,36 @@ __all__ = ["LimitedSection", "limit_section", "summary_lines"]
 
 @dataclass(frozen=True)
 class LimitedSection:
-    """One cross-section and its limits (areas [m²], points [m], cables 0-based)."""
+    """One cross-section and its limits (areas [m²], points [m], cables 0-based).
+
+    Attributes
+    ----------
+    z : float
+    wcw_area : float
+    area_error : float
+    segments : list
+        InterferenceSegment, every orientation, clipped to the bounds
+    touching : tuple
+        Per segment: whether it meets the WCW cross-section
+    strips : list
+        (cables, shapely geometry)
+    forbidden : list
+        (Polyhedron, (k, 2) polygon)
+    annuli : list
+        Annulus, every orientation
+    interference_free_area : float
+    interference_region : object
+        Regions.Region
+    collision_free_area : float | None
+        None: no collision bodies (a flat platform, no frame body)
+    length_limited_area : float | None
+        None: no length limits
+    limited_area : float
+        Every limit together
+    limited_region : object
+        Regions.Region before the length cut
+    notes : list
+    """
 
     z: float
     wcw_area: float

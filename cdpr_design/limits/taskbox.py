@@ -31,7 +31,17 @@ __all__ = ["TaskBoxLimits", "task_box_limits"]
 
 @dataclass(frozen=True)
 class TaskBoxLimits:
-    """Which limits a task box violates (cables numbered from 1)."""
+    """Which limits a task box violates (cables numbered from 1).
+
+    Attributes
+    ----------
+    interference : list
+        (i, j) pairs whose cables can meet inside the box
+    collisions : list
+        (cable, body)
+    lengths : list
+        Cables whose length range the box leaves
+    """
 
     interference: list  # (i, j) pairs whose cables can meet inside the box
     collisions: list  # (cable, body)

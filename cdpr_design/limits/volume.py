@@ -48,7 +48,22 @@ FACE_BRACKET = 1e-9
 
 @dataclass(frozen=True)
 class LimitedVolumes:
-    """Volumes [m³] of the WCW and of its limited parts, with the quadrature's error estimates."""
+    """Volumes [m³] of the WCW and of its limited parts, with the quadrature's error estimates.
+
+    Attributes
+    ----------
+    wcw : float
+        The evaluator's volume
+    volumes : dict
+        Key of KEYS -> volume (None where the limit does not apply)
+    errors : dict
+        Key -> error estimate [m³]
+    z_range : tuple | None
+    heights : int
+        Cross-sections integrated
+    radius : float
+    seconds : float
+    """
 
     wcw: float  # the evaluator's volume
     volumes: dict  # key of KEYS -> volume (None where the limit does not apply)

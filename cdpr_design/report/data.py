@@ -38,7 +38,28 @@ IMPORTANCE_QUANTILE = 0.25
 
 @dataclass
 class DesignData:
-    """One design of the report (a baseline or the best): its trial row, robot and logged workspace."""
+    """One design of the report (a baseline or the best): its trial row, robot and logged workspace.
+
+    Attributes
+    ----------
+    label : str
+        "baseline IPAnema 2", "best"
+    trial_id : int
+    row : dict
+        The trial log's row
+    robot : object | None
+        Robot, or None when the trial has no robot (degenerate)
+    areas : object
+        DataFrame orientation_id, z [m], area [m²] of the logged slices
+    outlines : list
+        (z [m], points (k, 2) [m], hole) of the displayed workspace, sorted by z
+    shown_orientation : int
+        Orientation_id of ``outlines``: -1 the orientation set, else one orientation
+    centre : np.ndarray
+        (3,) [m]: a point of the workspace at mid-height (the frame centre if empty)
+    rotations : np.ndarray | None
+        (n, 3, 3): the design's orientation set
+    """
 
     label: str  # "baseline IPAnema 2", "best"
     trial_id: int
@@ -53,7 +74,50 @@ class DesignData:
 
 @dataclass
 class ReportData:
-    """Everything the report shows (see :func:`load_report`)."""
+    """Everything the report shows (see :func:`load_report`).
+
+    Attributes
+    ----------
+    folder : Path
+    config : object
+        StudyConfig
+    study_text : str
+        Study.toml as stored
+    trials : object
+        DataFrame, the trial log
+    progress : dict
+        See study_progress
+    orientations_rpy : list
+        [[roll, pitch, yaw] deg]: the study's set (a varied set: the best design's)
+    baselines : list
+        DesignData
+    best : DesignData | None
+    best_info : dict | None
+        Cdpr_design.design.best.best_design, or None
+    best_note : str
+        Why there is no best design
+    history : object
+        DataFrame (best_so_far)
+    importances : dict
+        m -> {param: importance}
+    importance_note : str
+    importance_method : str
+        "fANOVA" or "PED-ANOVA" (the fallback without scikit-learn), "" if none
+    storage : str
+        Where the trial states come from: the journal file or the RDB URL (password hidden)
+    per_m : object
+        DataFrame (best_per_m) when the study has several cable counts
+    runs : list
+        "folder (seed n)" of this run and the other seeds' runs
+    spread : object
+        DataFrame (spread_per_m) over ``runs``, when other seeds' runs are given
+    reasons : object
+        DataFrame (reason_summary)
+    health : dict
+        Trial_health
+    front : object
+        DataFrame (pareto_front) of a multi-objective study
+    """
 
     folder: Path
     config: object  # StudyConfig
@@ -324,7 +388,14 @@ def journal_states(study) -> dict:
 
 class Importances(NamedTuple):
     """Parameter importances of a study: ``values`` {m: {param: importance}} (each sums to 1),
-    ``note`` (why some cable count has none, or ""), ``method`` ("fANOVA", "PED-ANOVA", or "")."""
+    ``note`` (why some cable count has none, or ""), ``method`` ("fANOVA", "PED-ANOVA", or "").
+
+    Attributes
+    ----------
+    values : dict
+    note : str
+    method : str
+    """
 
     values: dict
     note: str

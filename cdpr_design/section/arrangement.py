@@ -47,6 +47,29 @@ class Sweep:
 
     ``us`` are the slab boundaries (S + 1,); branch arrays (one entry per arc piece):
     ``slab``, ``comp``, ``rank``, ``v_mid``, ``below``/``above`` (WCW on that side).
+
+    Attributes
+    ----------
+    us : np.ndarray
+    slab : np.ndarray
+    comp : np.ndarray
+    rank : np.ndarray
+    n_real : np.ndarray
+    v_mid : np.ndarray
+    below : np.ndarray
+    above : np.ndarray
+    points : np.ndarray
+        (n, 2) special points (local)
+    point_slab : np.ndarray
+        (n,) index into us of each special point's abscissa
+    involved : np.ndarray
+        (S + 1, n_comp): component has a special point at us[k]
+    n_cells : int
+    n_tests : int
+    point_owners : list
+        Components truly through each special point (arc ends snap there)
+    complete : bool
+        Every piece kept (False: the boundary pieces only, see sweep)
     """
 
     us: np.ndarray

@@ -1,7 +1,7 @@
 """Step 2, completed: the special points of an arrangement, from its pairwise intersections.
 
 The intersections of every pair of components and the critical points of each
-(:mod:`.intersect`) are merged into special points: clusters within the merge tolerance,
+(:mod:`~cdpr_design.section.intersect`) are merged into special points: clusters within the merge tolerance,
 split again where their members are distinct beyond their own uncertainty (families of
 nearly coincident curves next to a flat face), each represented by the member nearest
 to all its curves at once.  Each special point also records the components through it:

@@ -72,7 +72,20 @@ SNAP_TOL = 1e-5
 
 @dataclass
 class Trace:
-    """A followed boundary piece: points from start to end (in travel direction)."""
+    """A followed boundary piece: points from start to end (in travel direction).
+
+    Attributes
+    ----------
+    comp : int
+    points : np.ndarray
+        (k, 2) local, travel order
+    green : float
+        Contribution to -∮ v du (local units)
+    ends : tuple
+        Slab-boundary index of the start and of the end
+    moments : tuple
+        Contributions to -∮ u v du and -∮ v²/2 du: the first moments ∬ u, ∬ v
+    """
 
     comp: int
     points: np.ndarray  # (k, 2) local, travel order
@@ -205,7 +218,12 @@ def follow_runs(runs: dict, comps, degrees) -> list:
 
 @dataclass
 class Loop:
-    """A closed boundary loop in local coordinates."""
+    """A closed boundary loop in local coordinates.
+
+    Attributes
+    ----------
+    traces : list
+    """
 
     traces: list = field(default_factory=list)
 

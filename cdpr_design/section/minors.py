@@ -136,6 +136,31 @@ class Minors:
 
     ``quotient[s]`` holds g_S (coefficients (4, 4, 4) of X^i Y^j Z^k, normalised
     coordinates ``X = (p - centre) / scale``) with ``f_S = prod_f (Z - C_f)^power[s, f] g_S``.
+
+    Attributes
+    ----------
+    sets : list
+        C(m, 6) tuples of 0-based cable indices
+    centre : np.ndarray
+        (3,) [m]
+    scale : float
+        [m]
+    quotient : np.ndarray
+        (nS, 4, 4, 4)
+    zero : np.ndarray
+        (nS,) bool: identically zero in space
+    faces : tuple
+        Face heights [m]
+    face_cables : tuple
+        Cables horizontal on each face (0-based)
+    power : np.ndarray
+        (nS, n_faces) int
+    residual : float
+        Largest relative fit residual
+    references : np.ndarray
+        (k, 3) moment reference points [m, world axes]
+    reference_index : np.ndarray
+        (nS,) each set's reference
     """
 
     sets: list  # C(m, 6) tuples of 0-based cable indices

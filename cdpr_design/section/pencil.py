@@ -169,9 +169,9 @@ def concurrent(cluster: np.ndarray, label: np.ndarray, pts: np.ndarray, pair_com
     three or more pass within ``tol`` of the result.  Its radius is the farthest of its
     curves' distances (at least ``tol``).  The cluster's intersections of two of the
     pencil's curves within ``SEPARATION`` times ``radius / sin(angle)`` of its point
-    (their angle there), and the critical points of one of them within ``SEPARATION
-    radius``, become it.  What is left of the cluster is searched again, up to
-    ``PASSES`` pencils per cluster.
+    (their angle there), and the critical points of one of them within
+    ``SEPARATION * radius``, become it.  What is left of the cluster is searched again, up
+    to ``PASSES`` pencils per cluster.
     """
     label, pts = np.asarray(label).copy(), np.asarray(pts, dtype=float).copy()
     pair_comps = np.asarray(pair_comps, dtype=np.int64).reshape(-1, 2)

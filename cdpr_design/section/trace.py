@@ -1,8 +1,8 @@
 """trace_slice: the exact boundary of a constant-orientation WCW cross-section.
 
 The seed paper's five steps, in order: the curves f_S = 0 of the 6-sets, on which the
-boundary lies (:mod:`.curves`); their intersections (:mod:`.intersect`,
-:mod:`.clusters`); the arcs between them and the test of each arc
+boundary lies (:mod:`~cdpr_design.section.curves`); their intersections (:mod:`~cdpr_design.section.intersect`,
+:mod:`~cdpr_design.section.clusters`); the arcs between them and the test of each arc
 (:mod:`.arrangement`); the loops the boundary arcs close into, and their area
 (:mod:`.loops`).
 """

@@ -22,7 +22,19 @@ __all__ = ["SliceFrame", "Component", "Arc", "SliceLoop", "Arrangement", "Slice"
 
 @dataclass(frozen=True)
 class SliceFrame:
-    """Local coordinates of a slice: world ``(x, y) = centre + scale * Q (u, v)``."""
+    """Local coordinates of a slice: world ``(x, y) = centre + scale * Q (u, v)``.
+
+    Attributes
+    ----------
+    centre : np.ndarray
+        (2,) [m]
+    scale : float
+        [m]
+    angle : float
+        [rad]
+    z : float
+        [m]
+    """
 
     centre: np.ndarray  # (2,) [m]
     scale: float  # [m]
@@ -50,7 +62,22 @@ class SliceFrame:
 
 @dataclass
 class Component:
-    """An irreducible real component (line, conic or cubic) in local coordinates."""
+    """An irreducible real component (line, conic or cubic) in local coordinates.
+
+    Attributes
+    ----------
+    C : np.ndarray
+        (4, 4), normalised
+    degree : int
+    sets : list
+        6-sets (tuples of 0-based cable indices) whose curve contains it
+    bound : bool
+        A side of the bounding box, not a curve
+    orientations : list
+        Per 6-set: its orientation's index in the set
+    near : int
+        How many of the last 6-sets only nearly coincide with it (:data:`.curves.EXACT_TOL`)
+    """
 
     C: np.ndarray  # (4, 4), normalised
     degree: int
@@ -68,7 +95,23 @@ class Component:
 
 @dataclass(frozen=True)
 class Arc:
-    """A boundary arc: consecutive pieces of one component."""
+    """A boundary arc: consecutive pieces of one component.
+
+    Attributes
+    ----------
+    points : np.ndarray
+        (k, 2) world [m], travel order (WCW on the left)
+    combinations : tuple
+        Every 6-set (1-based cable numbers) whose curve contains the arc: those carrying it to
+        rounding first (the first is the label), then those nearly coinciding with it
+        (:data:`.curves.EXACT_TOL`)
+    kind : str
+        "line", "conic", "cubic" or "bound"
+    orientations : tuple
+        Per 6-set: the index of its orientation in the traced set (0 for one rotation)
+    near : int
+        How many of the last combinations only nearly coincide with the arc
+    """
 
     points: np.ndarray  # (k, 2) world [m], travel order (WCW on the left)
     combinations: tuple  # every 6-set (1-based cable numbers) whose curve contains the arc: those carrying it
@@ -90,7 +133,19 @@ class Arc:
 
 @dataclass(frozen=True)
 class SliceLoop:
-    """A closed boundary loop: counter-clockwise outer boundary, or clockwise hole."""
+    """A closed boundary loop: counter-clockwise outer boundary, or clockwise hole.
+
+    Attributes
+    ----------
+    points : np.ndarray
+        (k, 2) world [m], densified on the exact curves, closed (first != last)
+    hole : bool
+    area : float
+        Signed area [m^2] (negative for holes)
+    arcs : tuple
+    moments : np.ndarray | None
+        (∬ x dA, ∬ y dA) [m^3] on the exact arcs, signed as area
+    """
 
     points: np.ndarray  # (k, 2) world [m], densified on the exact curves, closed (first != last)
     hole: bool
@@ -101,7 +156,25 @@ class SliceLoop:
 
 @dataclass(frozen=True)
 class Arrangement:
-    """Everything the tracer built: curves, special points, classified arc pieces."""
+    """Everything the tracer built: curves, special points, classified arc pieces.
+
+    Attributes
+    ----------
+    curves : tuple
+        Dicts: kind, combinations, coefficients (local)
+    intersections : np.ndarray
+        (n, 2) world [m]
+    pieces : dict
+        Arrays over arc pieces: curve, slab, classification ("boundary", "inside", "outside");
+        the boundary pieces only in an arrangement of more than arrangement.CHUNK_PIECES
+        pieces
+    frame : SliceFrame
+    zero_curves : int
+        6-sets whose determinant vanishes identically on the plane
+    n_components : int
+        Curves considered: distinct components, or (pruned) the non-zero curves unfactored
+    fit_residual : float
+    """
 
     curves: tuple  # dicts: kind, combinations, coefficients (local)
     intersections: np.ndarray  # (n, 2) world [m]
@@ -116,7 +189,24 @@ class Arrangement:
 @dataclass(frozen=True)
 class Slice:
     """A traced cross-section at height z: of the constant-orientation WCW, or of the
-    orientation-set workspace (positions in the WCW at every orientation of a stack)."""
+    orientation-set workspace (positions in the WCW at every orientation of a stack).
+
+    Attributes
+    ----------
+    z : float
+    rotation : np.ndarray
+        (3, 3), or (n, 3, 3) for an orientation-set cross-section
+    bounds : tuple
+        (xmin, xmax, ymin, ymax) [m]
+    area : float
+        [m^2]
+    loops : tuple
+    touches_bounds : bool
+    arrangement : Arrangement
+    seconds : float
+    dangling : int
+        Boundary pieces that did not close into a loop (0 when consistent)
+    """
 
     z: float
     rotation: np.ndarray  # (3, 3), or (n, 3, 3) for an orientation-set cross-section

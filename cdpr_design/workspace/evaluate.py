@@ -157,6 +157,24 @@ class PartialWorkspace(NamedTuple):
     still do anything between 0 and the area of the box that holds every cross-section
     (the orientations' hulls of the points ``A_i - R b_i``): ``volume_bounds`` are the
     bounds that holds whatever lies between them.
+
+    Attributes
+    ----------
+    robot : str
+    orientations : np.ndarray
+         : The exact bound on the heights [m] (from the anchors), (zmin, zmax).
+    z_bound : tuple
+         : The set's traced cross-sections: (z [m], area [m²]) by height.
+    heights : tuple
+         : The area [m²] of the box that holds every cross-section.
+    area_bound : float
+    volume_estimate : float
+    volume_error : float
+         : (lower, upper) [m³]: 0 and the box area times the untraced heights' extent.
+    volume_bounds : tuple
+         : Cross-sections traced (orientations' own ones included).
+    evaluations : int
+    seconds : float
     """
 
     robot: str

@@ -67,7 +67,19 @@ class SurfaceMesh:
     """A closed triangulated surface: ``vertices`` (n, 3) [m], ``faces`` (k, 3) indices,
     counter-clockwise seen from outside.  ``capped`` lists the pairs of heights [m]
     between which a change of topology was capped on both sides instead of joined;
-    ``levels`` the heights of the stacked cross-sections [m]."""
+    ``levels`` the heights of the stacked cross-sections [m].
+
+    Attributes
+    ----------
+    vertices : np.ndarray
+    faces : np.ndarray
+    levels : np.ndarray
+    capped : tuple
+    refined : int
+        Cross-sections added by the refinement
+    workspace_volume : float
+        The evaluator's volume [m³]
+    """
 
     vertices: np.ndarray
     faces: np.ndarray

@@ -22,6 +22,17 @@ class SliceRecord:
     ``loops`` is a tuple of (points (k, 2) [m], hole, labels (k,) str): each point's
     arc, by its six cables ("1-2-3-4-5-7", "bound"); on an orientation-set
     cross-section followed by the orientation whose curve it is ("1-2-3-4-5-7@3").
+
+    Attributes
+    ----------
+    orientation_id : int
+    z : float
+    area : float
+    loops : tuple
+    dangling : int
+        Boundary pieces the tracer could not close (0 when consistent)
+    moments : tuple | None
+        (∬ x dA, ∬ y dA) [m^3] on the exact arcs; None: from the loops' polygons
     """
 
     orientation_id: int
@@ -86,7 +97,40 @@ def geometry_record(z: float, geom) -> SliceRecord:
 
 @dataclass
 class Workspace:
-    """Result of :func:`evaluate_workspace` (volumes [m³], lengths [m], areas [m²])."""
+    """Result of :func:`evaluate_workspace` (volumes [m³], lengths [m], areas [m²]).
+
+    Attributes
+    ----------
+    robot : str
+    orientations : np.ndarray
+        (n, 3, 3)
+    tol : float
+    volume : float
+        Of the orientation-set workspace
+    volume_error : float
+        Estimate
+    orientation_volumes : np.ndarray
+        (n,); NaN where not computed (``orientation_volumes=False``)
+    z_range : tuple | None
+        Of the set workspace; None when empty
+    orientation_z_ranges : list
+        Per orientation, (zlo, zhi) or None
+    profile : dict
+        "z": (k,), "area": (k,) of the set, "orientation_area": (k, n)
+    centroid : np.ndarray | None
+    bbox : np.ndarray | None
+        (2, 3)
+    components : int
+    holes : int
+    mean_margin : float | None
+    task_box : np.ndarray | None
+    task_box_fits : bool | None
+    task_box_scale : float | None
+    slices : list
+        SliceRecord, sorted by (orientation_id, z)
+    evaluations : int
+    seconds : float
+    """
 
     robot: str
     orientations: np.ndarray  # (n, 3, 3)
