@@ -1,10 +1,13 @@
 """Exceptions raised at the public boundary.
 
 Every error a user can cause with a file or a command-line value derives from
-:class:`CdprError`; the CLI turns it into one line on stderr and exit code 2.
+:class:`CdprError`; the CLI turns it into one line on stderr and exit code 2.  A run
+stopped by a fault outside it (a database that stays down, a full disk) raises a
+:class:`ResumableError`: one line, exit code 75, and the same command resumes the run.
 """
 
-__all__ = ["CdprError", "RobotFileError", "StudyFileError", "WrenchSetFileError", "InputError", "TracerError"]
+__all__ = ["CdprError", "RobotFileError", "StudyFileError", "WrenchSetFileError", "InputError", "TracerError",
+           "ResumableError", "WorkerError"]
 
 
 class CdprError(Exception):
@@ -30,3 +33,12 @@ class WrenchSetFileError(CdprError, ValueError):
 class TracerError(RuntimeError):
     """A bug of the tracer, not of the input (e.g. a non-finite point): names the robot,
     the orientation and the height so that the case can be reproduced."""
+
+
+class ResumableError(RuntimeError):
+    """A run stopped by a fault outside it (its storage unreachable, its disk full): its
+    trials are safe, and running the same command again resumes it."""
+
+
+class WorkerError(RuntimeError):
+    """A worker process of a study ended with an error (its message was printed by it)."""

@@ -5,7 +5,10 @@ package with ``add_arguments(parser)`` and ``run(args) -> int``, listed in
 :data:`COMMANDS`; a command with ``--json`` builds one dict and prints it either as JSON
 or as text.  Bad input (a :class:`~cdpr_design.errors.CdprError`) prints one line on
 stderr and exits with code 2, without a traceback and without writing a partial output
-file.  The command modules import the library only when they run, so that building the
+file; a study stopped by an outside fault (:class:`~cdpr_design.errors.ResumableError`)
+prints one line and exits with code 75 (the same command resumes it), one whose worker
+failed (:class:`~cdpr_design.errors.WorkerError`, its traceback printed by the worker)
+exits with code 1.  The command modules import the library only when they run, so that building the
 parser (``cdpr-design --help``) loads none of it.
 """
 
@@ -16,9 +19,12 @@ import importlib
 import sys
 from typing import NamedTuple
 
-from ..errors import CdprError
+from ..errors import CdprError, ResumableError, WorkerError
 
-__all__ = ["main", "build_parser", "COMMANDS", "CommandInfo"]
+__all__ = ["main", "build_parser", "COMMANDS", "CommandInfo", "RESUMABLE"]
+
+#: Exit code of a run stopped by an outside fault (sysexits' EX_TEMPFAIL): run it again.
+RESUMABLE = 75
 
 
 class CommandInfo(NamedTuple):
@@ -64,6 +70,12 @@ def main(argv=None) -> int:
     except CdprError as exc:
         print(f"cdpr-design: error: {exc}", file=sys.stderr)
         return 2
+    except ResumableError as exc:
+        print(f"cdpr-design: stopped: {exc}", file=sys.stderr)
+        return RESUMABLE
+    except WorkerError as exc:
+        print(f"cdpr-design: error: {exc}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("cdpr-design: interrupted", file=sys.stderr)
         return 130

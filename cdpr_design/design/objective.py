@@ -4,9 +4,10 @@ A degenerate design (two identical cables), an empty workspace, a violated const
 an evaluation that fails or exceeds its time limit scores a volume of 0 with its reason
 recorded; it never raises.  Second objectives are still reported for such designs so
 that a Pareto front stays well defined.  The workspace is evaluated in a child
-process (started by a fork server) that is killed at the time limit (a C-level call, such as a polygon boolean on a
-pathological slice, cannot be interrupted otherwise) and whose memory is capped (an
-evaluation that needs more fails alone; a child the system kills is replaced); the
+process that is killed at the time limit (a C-level call, such as a polygon boolean on a
+pathological slice, cannot be interrupted otherwise), whose memory is capped (an
+evaluation that needs more fails alone; a child the system kills is replaced) and that
+dies with the worker that started it (:func:`.lifetime.die_with_parent`); the
 warnings the evaluator logs, and the Python warnings it or a library raises, are kept
 in the trial row instead of the terminal.
 """
@@ -35,6 +36,7 @@ from ..section import trace_slice
 from ..wfw import wfw_volume
 from ..workspace import evaluate_workspace
 from ..workspace.capability import tilt_capability
+from .lifetime import die_with_parent
 
 __all__ = ["Outcome", "Sandbox", "evaluate_design", "second_objective", "min_distance", "distance_violation"]
 
@@ -71,8 +73,10 @@ def _machine_memory() -> int:
         return 0
 
 
-def _limit_memory(limit: int) -> None:
-    """Child initialiser: cap the address space at ``limit`` bytes (0: no cap)."""
+def _init_child(limit: int, parent_pid: int) -> None:
+    """Child initialiser: die with the worker ``parent_pid``; cap the address space at
+    ``limit`` bytes (0: no cap)."""
+    die_with_parent(parent_pid)
     if limit > 0:
         import resource
 
@@ -89,8 +93,8 @@ def warm_up() -> None:
 
 
 class Sandbox:
-    """Runs evaluations in one child process (forkserver), killed and replaced at a time
-    limit, with its memory capped at ``memory_bytes`` (default MEMORY_FRACTION of the
+    """Runs evaluations in one child process (spawned: its parent is this process, which it
+    dies with), killed and replaced at a time limit, with its memory capped at ``memory_bytes`` (default MEMORY_FRACTION of the
     machine's); a child that dies (the system's out-of-memory killer, a crash in C) is
     replaced for the next evaluation.  A new child runs :func:`warm_up` first, outside
     the time limit.  Without a time limit the evaluation runs in this process, uncapped."""
@@ -103,8 +107,8 @@ class Sandbox:
         if seconds is None:
             return fn(*args)
         if self._pool is None:
-            self._pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("forkserver"),
-                                             initializer=_limit_memory, initargs=(self.memory_bytes,))
+            self._pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("spawn"),
+                                             initializer=_init_child, initargs=(self.memory_bytes, os.getpid()))
             self._pool.submit(warm_up).result()  # the kernels' compilation is not the evaluation's time
         future = self._pool.submit(fn, *args)
         try:

@@ -22,9 +22,10 @@ from ..gradient import design_gradient, volume_gradient
 from ..workspace import evaluate_workspace
 from . import log
 from .config import StudyConfig
+from .lifetime import FolderLock
 from .objective import Sandbox, distance_violation
 from .storage import open_study
-from .trial import trial_objective
+from .trial import run_trial, trial_objective
 
 __all__ = ["Refinement", "refine_params", "refine_study"]
 
@@ -106,6 +107,12 @@ def refine_study(results, trials: int = 1, *, storage: str | None = None, iterat
     rows = rows[rows["feasible"]].sort_values(["objective", "trial_id"], ascending=[False, True]).head(trials)
     if rows.empty:
         raise InputError(f"{folder}: no feasible trial to refine")
+    with FolderLock(folder):  # no run may write the folder meanwhile
+        return _refine_locked(config, folder, rows, storage, iterations, gradient_tol, progress)
+
+
+def _refine_locked(config, folder: Path, rows, storage, iterations: int, gradient_tol: float,
+                   progress) -> list[Refinement]:
     study = open_study(config, folder, storage)
     sandbox = Sandbox()
     objective = trial_objective(config, folder, sandbox)
@@ -121,7 +128,7 @@ def refine_study(results, trials: int = 1, *, storage: str | None = None, iterat
             new, nit, nev = refine_params(config, design, params, iterations=iterations, gradient_tol=gradient_tol)
             study.enqueue_trial({prefix + k: v for k, v in new.items()},
                                 user_attrs={"m": design.m, "refined_from": int(row["trial_id"])})
-            study.optimize(objective, n_trials=1)
+            run_trial(study, objective, folder)
             tid = max(t.number for t in study.get_trials(deepcopy=False)
                       if t.user_attrs.get("refined_from") == int(row["trial_id"]))
             logged = log.read_trials(folder)

@@ -1,18 +1,27 @@
-"""One trial of a study: the objective optuna calls.
+"""One trial of a study: the objective, and the step that asks for a trial, runs it and tells.
 
-:func:`trial_objective` makes it for a study and its results folder.  A trial suggests
-the design's parameters (with the prefix of its cable count), evaluates the design
+:func:`trial_objective` makes the objective for a study and its results folder.  A trial
+suggests the design's parameters (with the prefix of its cable count), evaluates the design
 (:func:`.objective.evaluate_design`, in the sandbox) and writes its row and slices to the
 trial log (:mod:`.log`).  Under a pruner a sampled trial is first evaluated coarsely
 (:mod:`.pruning`); a trial the pruner stops is logged with those coarse figures.
-optuna is imported only when a trial runs.
+
+:func:`run_trial` is optuna's ask-run-tell step, with the faults of a long run handled in
+it: a trial whose log cannot be written (disk full: :class:`TrialLogError`) is failed with
+its reason (user attribute ``fail_reason``) and enqueued again, and the study goes on; a
+trial failed meanwhile by another worker (its heartbeat stopped during a storage outage) is
+left to its retry.  optuna is imported only when a trial runs.
 """
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import json
 import os
 import socket
+import sys
+import threading
 import time
 from dataclasses import replace
 from datetime import datetime, timezone
@@ -22,7 +31,15 @@ from . import log
 from .config import StudyConfig
 from .objective import Sandbox, evaluate_design
 
-__all__ = ["trial_objective", "worker_name"]
+__all__ = ["trial_objective", "worker_name", "run_trial", "TrialLogError"]
+
+
+#: The errors of a file system that cannot take more writes (full, over quota, read-only, failing).
+_UNWRITABLE = (errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EIO)
+
+
+class TrialLogError(OSError):
+    """A trial's row or slices could not be written (the disk is full, the folder is gone)."""
 
 
 def worker_name() -> str:
@@ -51,7 +68,8 @@ def trial_objective(config: StudyConfig, out: Path, sandbox: Sandbox):
 
     def objective(trial):
         t0 = time.perf_counter()
-        trial.set_user_attr("worker", worker_name())
+        if trial.user_attrs.get("worker") != worker_name():  # the study's storages name it at creation
+            trial.set_user_attr("worker", worker_name())
         m = trial.user_attrs.get("m")
         design = config.design_for_trial(trial.number, m)
         trial.set_user_attr("m", design.m)
@@ -71,7 +89,10 @@ def trial_objective(config: StudyConfig, out: Path, sandbox: Sandbox):
                        refined_from=trial.user_attrs.get("refined_from"),
                        seconds_trial=time.perf_counter() - t0, started=trial.datetime_start,
                        finished=datetime.now(timezone.utc), worker=worker_name())
-            log.write_trial(out, row, outcome.slices)
+            try:
+                log.write_trial(out, row, outcome.slices)
+            except OSError as exc:  # written atomically: nothing of it is left behind
+                raise TrialLogError(exc.errno, f"cannot write its log in {out}: {exc.strerror or exc}") from None
             return row
 
         if config.pruner != "none" and not trial.user_attrs.get("baseline") and "refined_from" not in trial.user_attrs:
@@ -127,3 +148,99 @@ def _ordinal(k: int) -> str:
         return ""
     suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
     return f"{k}{suffix} "
+
+
+def run_trial(study, objective, out: Path) -> tuple[object, str]:
+    """Ask for a trial, run ``objective`` on it and tell its state: (the trial, its state's
+    name).
+
+    - A :class:`TrialLogError` fails the trial with its reason (``fail_reason``) and
+      enqueues it again: state "FAIL", the study goes on.
+    - A trial finished meanwhile by another process (failed as stale while the storage was
+      unreachable) is left to its retry: state "LOST", its files discarded.
+    - The storage itself unwritable (the journal on a full disk) raises
+      :class:`~cdpr_design.errors.ResumableError`; the trial stays RUNNING, and the resume
+      fails and retries it.
+    - Ctrl-C, or an error of the objective (a bug), fails the trial and propagates.
+    """
+    import warnings
+
+    import optuna
+    from optuna.trial import TrialState
+
+    from ..errors import ResumableError
+    from .storage import requeue_failed
+
+    try:
+        if getattr(study._storage, "get_heartbeat_interval", lambda: None)():
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+                optuna.storages.fail_stale_trials(study)  # theirs failed and (callback) retried
+        trial = study.ask()
+        state, values, reason = TrialState.COMPLETE, None, ""
+        try:
+            with _Heartbeat(study._storage, trial._trial_id):
+                try:
+                    values = objective(trial)
+                except optuna.TrialPruned:
+                    state = TrialState.PRUNED
+                except TrialLogError as exc:
+                    state, reason = TrialState.FAIL, f"trial {trial.number} failed: {exc.strerror}"
+            if reason:
+                with contextlib.suppress(OSError):
+                    trial.set_user_attr("fail_reason", reason)
+            study.tell(trial, values, state=state)
+        except optuna.exceptions.UpdateFinishedTrialError:
+            print(f"trial {trial.number} was failed meanwhile by another worker (its heartbeat had stopped); "
+                  "its retry runs it again", file=sys.stderr, flush=True)
+            log.discard(out, trial.number)
+            return trial, "LOST"
+        except (OSError, ResumableError):
+            raise
+        except BaseException:  # Ctrl-C, or a bug in the objective: the trial failed
+            with contextlib.suppress(Exception):
+                study.tell(trial, state=TrialState.FAIL)
+            raise
+        if reason:
+            requeue_failed(study, [trial.number])
+            print(f"{reason}; enqueued again", file=sys.stderr, flush=True)
+        return trial, state.name
+    except OSError as exc:  # the storage's own file (the journal) cannot be written
+        if exc.errno not in _UNWRITABLE:
+            raise
+        raise ResumableError(f"cannot write the study's storage in {out}: {exc.strerror or exc}; "
+                             "free space and run the same command to resume") from None
+
+
+class _Heartbeat:
+    """While a trial runs on an RDB storage: its heartbeat every heartbeat interval, from a
+    thread (the storage rides out a lost connection; any other error ends the thread quietly:
+    the trial is then failed as stale and retried)."""
+
+    def __init__(self, storage, trial_id: int):
+        self.interval = getattr(storage, "get_heartbeat_interval", lambda: None)()
+        self.storage, self.trial_id = storage, trial_id
+        self._stop = threading.Event()
+        self._thread = None
+
+    def _beat(self):
+        while True:
+            try:
+                self.storage.record_heartbeat(self.trial_id)
+            except Exception:  # noqa: BLE001 - see the class docstring
+                return
+            if self._stop.wait(self.interval):
+                return
+
+    def __enter__(self):
+        if self.interval:
+            self._thread = threading.Thread(target=self._beat, name=f"heartbeat of trial id {self.trial_id}",
+                                            daemon=True)
+            self._thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        if self._thread is not None:
+            self._stop.set()
+            self._thread.join()
+        return False
