@@ -3,12 +3,14 @@
 Every error a user can cause with a file or a command-line value derives from
 :class:`CdprError`; the CLI turns it into one line on stderr and exit code 2.
 :class:`TimeLimitReached` is not an error but an interruption (exit code 3 in the CLI).
+A run stopped by a fault outside it (a database that stays down, a full disk) raises a
+:class:`ResumableError`: one line, exit code 75, and the same command resumes the run.
 """
 
 import time
 
 __all__ = ["CdprError", "RobotFileError", "StudyFileError", "WrenchSetFileError", "InputError", "TracerError",
-           "TimeLimitReached", "check_deadline"]
+           "TimeLimitReached", "check_deadline", "ResumableError", "WorkerError"]
 
 
 class CdprError(Exception):
@@ -58,3 +60,12 @@ def check_deadline(deadline: float | None, what: str = "") -> None:
     (None: no deadline); ``what`` says what was being done."""
     if deadline is not None and time.monotonic() >= deadline:
         raise TimeLimitReached("time limit reached" + (f" {what}" if what else ""))
+
+
+class ResumableError(RuntimeError):
+    """A run stopped by a fault outside it (its storage unreachable, its disk full): its
+    trials are safe, and running the same command again resumes it."""
+
+
+class WorkerError(RuntimeError):
+    """A worker process of a study ended with an error (its message was printed by it)."""
