@@ -127,16 +127,21 @@ def storage_trials(out: Path, study_name: str = "tiny", url: str | None = None):
         storage.engine.dispose()
 
 
-def assert_log_matches_storage(out: Path, trials) -> set[int]:
-    """Each complete or pruned trial has exactly one parquet row and nothing else has one;
-    returns the complete ones."""
+def assert_log_matches_storage(out, trials) -> set[int]:
+    """Each complete or pruned trial has exactly one parquet row and nothing else has one,
+    in the results folder ``out`` or across the folders ``out`` (a list: the machines of one
+    study); returns the complete ones."""
+    import pandas as pd
+
+    outs = [Path(out)] if isinstance(out, (str, Path)) else [Path(o) for o in out]
     complete = {t.number for t in trials if t.state.name == "COMPLETE"}
     pruned = {t.number for t in trials if t.state.name == "PRUNED"}
-    rows = log.read_trials(out)
+    rows = pd.concat([log.read_trials(o) for o in outs], ignore_index=True)
     assert sorted(rows["trial_id"]) == sorted(complete | pruned)
     assert set(rows.loc[rows["state"] == "PRUNED", "trial_id"]) == pruned
     assert rows["trial_id"].is_unique
-    assert not list((out / "trials").glob(".*")), "temporary files left behind"
+    for o in outs:
+        assert not list((o / "trials").glob(".*")), "temporary files left behind"
     for t in trials:
         if t.state.name == "COMPLETE":
             row = rows[rows["trial_id"] == t.number].iloc[0]
@@ -156,3 +161,89 @@ def postgres_url() -> str:
             pytest.fail("CDPR_REQUIRE_POSTGRES is set but no CDPR_TEST_POSTGRES_URL: the server did not start")
         pytest.skip("no PostgreSQL test server (run `make test`, which starts one)")
     return url
+
+
+# -- faults ----------------------------------------------------------------------------------
+#: How long a fault test waits for a state before it calls the run hung [s]: a guard against
+#: a hang only, never a pause (on a machine loaded 5x, a tiny study's trial takes minutes).
+PATIENCE = 1800.0
+
+
+def wait_until(predicate, what: str, proc: subprocess.Popen | None = None, timeout: float = PATIENCE):
+    """Poll ``predicate()`` until it returns a true value (returned); fails when ``proc``
+    ends first (with its output) or after ``timeout`` seconds (a hang)."""
+    import time
+
+    t0 = time.monotonic()
+    while not (value := predicate()):
+        if proc is not None and proc.poll() is not None:
+            out, err = proc.communicate()
+            pytest.fail(f"the run ended (exit {proc.returncode}) before {what}:\n{out}\n{err}")
+        if time.monotonic() - t0 > timeout:
+            pytest.fail(f"no {what} after {timeout:g} s")
+        time.sleep(0.02)
+    return value
+
+
+def live_processes(pgid: int) -> dict[int, str]:
+    """The processes of process group ``pgid`` that are not zombies: {pid: command line}."""
+    found = {}
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            stat = (entry / "stat").read_text()
+            cmd = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace").strip()
+        except OSError:  # ended meanwhile
+            continue
+        fields = stat.rpartition(")")[2].split()
+        if fields[0] != "Z" and int(fields[2]) == pgid:
+            found[int(entry.name)] = cmd
+    return found
+
+
+class artificial_load:
+    """A process spinning on each core while the block runs (the fault tests'
+    ``--artificial-load``); each spinner also stops by itself when its parent dies."""
+
+    def __enter__(self):
+        spin = "import os\nparent = os.getppid()\nwhile os.getppid() == parent:\n    pass\n"
+        self.procs = [subprocess.Popen([sys.executable, "-c", spin]) for _ in range(os.cpu_count() or 1)]
+        return self
+
+    def __exit__(self, *exc):
+        for p in self.procs:
+            p.kill()
+        for p in self.procs:
+            p.wait()
+        return False
+
+
+class PrivatePostgres:
+    """A PostgreSQL server of one test's own (scripts/test_postgres.sh), which it may stop
+    and start again on the same port without touching the suite's shared server."""
+
+    def __init__(self, folder: Path):
+        self.folder = Path(folder)
+        script = REPO / "scripts" / "test_postgres.sh"
+        self._script = str(script)
+        self.url = subprocess.run([self._script, "start", str(self.folder)], check=True, capture_output=True,
+                                  text=True).stdout.strip()
+
+    def stop(self) -> None:
+        """Stop the server (its data and port kept)."""
+        subprocess.run([self._script, "pause", str(self.folder)], check=True, capture_output=True)
+
+    def start(self) -> None:
+        """Start it again on the same port."""
+        subprocess.run([self._script, "resume", str(self.folder)], check=True, capture_output=True)
+
+    def remove(self) -> None:
+        subprocess.run([self._script, "stop", str(self.folder)], check=False, capture_output=True)
+
+
+def private_postgres(folder: Path) -> PrivatePostgres:
+    """Start a :class:`PrivatePostgres` in ``folder``; skips where the suite has no
+    PostgreSQL (as :func:`postgres_url`)."""
+    postgres_url()
+    return PrivatePostgres(folder)

@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 import multiprocessing as mp
 import os
+import shutil
 import signal
 import socket
 import sys
@@ -46,7 +47,7 @@ from pathlib import Path
 import numpy as np
 
 from .._files import write_text_atomic
-from ..errors import InputError, ResumableError, StudyFileError, WorkerError
+from ..errors import CdprError, InputError, ResumableError, StudyFileError, WorkerError
 from ..io import load_robot
 from . import log
 from .config import StudyConfig, same_study, with_seed
@@ -312,8 +313,16 @@ def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: flo
         raise InputError(f"--seed: expected an integer from 0 to 2**32 - 1, got {seed}")
     out = Path(out)
     seed = config.seed if seed is None else int(seed)
-    with FolderLock(out) as lock:
+    fresh = not out.exists()
+    lock = FolderLock(out).acquire()  # refused here if another run holds the folder
+    try:
         return _run_locked(config, out, lock, trials, hours, storage, workers, seed, progress)
+    except CdprError:  # refused (e.g. an unreachable --storage): no folder of it is left behind
+        if fresh and not log.logged_ids(out):
+            shutil.rmtree(out, ignore_errors=True)
+        raise
+    finally:
+        lock.release()
 
 
 def _run_locked(config, out: Path, lock: FolderLock, trials, hours, storage, workers, seed, progress) -> RunSummary:

@@ -154,8 +154,9 @@ def run_trial(study, objective, out: Path) -> tuple[object, str]:
     """Ask for a trial, run ``objective`` on it and tell its state: (the trial, its state's
     name).
 
-    - A :class:`TrialLogError` fails the trial with its reason (``fail_reason``) and
-      enqueues it again: state "FAIL", the study goes on.
+    - A :class:`TrialLogError` fails the trial with its reason (``fail_reason``), removes
+      what of its log was written (its slices) and enqueues it again: state "FAIL", the
+      study goes on.
     - A trial finished meanwhile by another process (failed as stale while the storage was
       unreachable) is left to its retry: state "LOST", its files discarded.
     - The storage itself unwritable (the journal on a full disk) raises
@@ -176,7 +177,9 @@ def run_trial(study, objective, out: Path) -> tuple[object, str]:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
                 optuna.storages.fail_stale_trials(study)  # theirs failed and (callback) retried
-        trial = study.ask()
+        with warnings.catch_warnings():  # this step is optuna's optimize loop, heartbeat included
+            warnings.filterwarnings("ignore", message="Heartbeat of storage is supposed to be used")
+            trial = study.ask()
         state, values, reason = TrialState.COMPLETE, None, ""
         try:
             with _Heartbeat(study._storage, trial._trial_id):
@@ -187,6 +190,7 @@ def run_trial(study, objective, out: Path) -> tuple[object, str]:
                 except TrialLogError as exc:
                     state, reason = TrialState.FAIL, f"trial {trial.number} failed: {exc.strerror}"
             if reason:
+                log.discard(out, trial.number)  # its slices may have been written before its row failed
                 with contextlib.suppress(OSError):
                     trial.set_user_attr("fail_reason", reason)
             study.tell(trial, values, state=state)

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -26,8 +25,8 @@ from cdpr_design.design import DesignSpace, StudyConfig, fit_to_boxes, log
 from cdpr_design.design.best import pareto_mask
 from cdpr_design.design.objective import Sandbox, evaluate_design, min_distance
 
-from tests.common import (DATA, FAST, REPO, assert_bad_study, assert_log_matches_storage, cli_process,
-                          postgres_url, run_cli, storage_trials, tiny_study, write_study)
+from tests.common import (DATA, FAST, PATIENCE, REPO, assert_bad_study, assert_log_matches_storage, cli_process,
+                          postgres_url, run_cli, storage_trials, tiny_study, wait_until, write_study)
 
 
 # -- study files ------------------------------------------------------------------------
@@ -523,66 +522,15 @@ def test_cable_counts_take_turns_with_their_own_parameters(tmp_path):
         assert Robot.from_dict(tomllib.loads(row["robot_toml"])).m == row["m"] if row["robot_toml"] else True
 
 
-# -- interruption and resume (real processes) -----------------------------------------
-def wait_for_rows(out: Path, n: int, proc: subprocess.Popen, timeout: float = 240) -> None:
-    t0 = time.time()
-    while len(log.logged_ids(out)) < n:
-        assert proc.poll() is None, proc.communicate()
-        assert time.time() - t0 < timeout, "study made no progress"
-        time.sleep(0.05)
-
-
-def wait_for_running(out: Path, proc: subprocess.Popen, timeout: float = 60) -> None:
-    """Until the storage shows a trial under way (a RUNNING one that has started)."""
-    t0 = time.time()
-    while not any(t.state.name == "RUNNING" and t.datetime_start for t in storage_trials(out)):
-        assert proc.poll() is None, proc.communicate()
-        assert time.time() - t0 < timeout, "no trial under way"
-        time.sleep(0.01)
-
-
-#: Open defect: under load the SIGINT case sometimes ends with exit code 0 instead of 130;
-#: the resume checks below are not reached then.  Not strict: it passes alone and in CI.
-SIGINT_EXIT_RACE = pytest.mark.xfail(strict=False, reason="open defect: Ctrl-C under load may exit 0, not 130")
-
-
-@pytest.mark.parametrize("sig", [signal.SIGKILL, pytest.param(signal.SIGINT, marks=SIGINT_EXIT_RACE)])
-def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig):
-    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 12}))
-    out = tmp_path / "res"
-    proc = cli_process("optimise", path, "--out", out, "--workers", 2, cwd=tmp_path)
-    wait_for_rows(out, 2, proc)
-    wait_for_running(out, proc)  # not a fixed pause: on a fast machine every trial could finish first
-    os.killpg(proc.pid, sig)
-    code = proc.wait(timeout=60)
-    if sig == signal.SIGINT:
-        assert code == 130
-    before = storage_trials(out)
-    interrupted = [t for t in before if t.state.name in ("RUNNING", "FAIL")]
-    assert interrupted, "the kill should have caught a trial under way"
-    done_before = {t.number for t in before if t.state.name == "COMPLETE"}
-
-    proc = cli_process("optimise", path, "--out", out, cwd=tmp_path)
-    _, err = proc.communicate(timeout=300)
-    assert proc.returncode == 0, err
-    after = storage_trials(out)
-    complete = assert_log_matches_storage(out, after)
-    assert len(complete) == 12 and done_before <= complete
-    assert all(t.state.name in ("COMPLETE", "FAIL") for t in after)
-    retries = {t.user_attrs["retry_of"]: t for t in after if "retry_of" in t.user_attrs}
-    for t in interrupted:
-        assert after[t.number].state.name == "FAIL"
-        # its work re-done: the failed trial's parameters as stored (the snapshot above can
-        # lack the last ones written before the kill took effect)
-        assert t.number in retries and retries[t.number].params == after[t.number].params
-        assert t.params.items() <= after[t.number].params.items()
-        assert retries[t.number].state.name == "COMPLETE"
+# -- workers (real processes; their faults: test_faults.py) ------------------------------
+def wait_for_rows(out: Path, n: int, proc: subprocess.Popen) -> None:
+    wait_until(lambda: len(log.logged_ids(out)) >= n, f"{n} logged trial(s)", proc)
 
 
 def test_local_workers_share_one_study(tmp_path):
     path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 6, "optimiser.baselines": []}))
     proc = cli_process("optimise", path, "--out", tmp_path / "res", "--workers", 2, cwd=tmp_path)
-    _, err = proc.communicate(timeout=300)
+    _, err = proc.communicate(timeout=PATIENCE)
     assert proc.returncode == 0, err
     trials = storage_trials(tmp_path / "res")
     complete = assert_log_matches_storage(tmp_path / "res", trials)
@@ -672,26 +620,32 @@ def test_the_bound_pruner_compares_a_design_with_the_best_of_its_cable_count():
 
 
 def test_two_workers_on_postgresql_share_one_study(tmp_path):
+    """Two machines on one PostgreSQL study, each with its own results folder (a folder
+    belongs to one run): together they run the budget, each trial logged once in the
+    folder of the machine that ran it."""
     url = postgres_url()
     name = f"tiny_pg_{os.getpid()}_{int(time.time())}"
     # 32 trials: enough that the second machine's start (imports, the warm-up) does not
     # outlast the budget, or the first machine runs them all
     path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 32}))
-    out = tmp_path / "res"
-    first = cli_process("optimise", path, "--out", out, "--storage", url, "--seed", 1, cwd=tmp_path)
-    wait_for_rows(out, 1, first)  # the second machine joins a running study
-    procs = [first, cli_process("optimise", path, "--out", out, "--storage", url, "--seed", 2, cwd=tmp_path)]
+    outs = [tmp_path / "res1", tmp_path / "res2"]
+    first = cli_process("optimise", path, "--out", outs[0], "--storage", url, "--seed", 1, cwd=tmp_path)
+    wait_for_rows(outs[0], 1, first)  # the second machine joins a running study
+    procs = [first, cli_process("optimise", path, "--out", outs[1], "--storage", url, "--seed", 2, cwd=tmp_path)]
     for p in procs:
-        _, err = p.communicate(timeout=300)
+        _, err = p.communicate(timeout=PATIENCE)
         assert p.returncode == 0, err
-    trials = storage_trials(out, name, url)
-    complete = assert_log_matches_storage(out, trials)
+    trials = storage_trials(outs[0], name, url)
+    complete = assert_log_matches_storage(outs, trials)
     assert 32 <= len(complete) <= 33
     per_worker = {}
     for t in trials:
         if t.state.name == "COMPLETE":
             per_worker[t.user_attrs["worker"]] = per_worker.get(t.user_attrs["worker"], 0) + 1
     assert len(per_worker) == 2 and sum(per_worker.values()) == len(complete)
+    for out in outs:  # each machine's trials in its own folder
+        mine = {t.number for t in trials if t.user_attrs.get("results_folder", "").endswith(str(out.resolve()))}
+        assert log.logged_ids(out) <= mine
     assert sum(1 for t in trials if t.user_attrs.get("baseline")) == 1  # enqueued once, not per worker
 
 
