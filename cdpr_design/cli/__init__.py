@@ -64,13 +64,23 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: The characters that end a line (``str.splitlines``), escaped in an error's one line.
+_LINE_ENDS = {c: c.encode("unicode_escape").decode() for c in "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"}
+
+
+def one_line(text: str) -> str:
+    """``text`` on one line: the characters that would end it (from a file's key or value
+    quoted in a message) escaped."""
+    return text.translate(str.maketrans(_LINE_ENDS))
+
+
 def main(argv=None) -> int:
     """Run ``cdpr-design`` with ``argv`` (default: the command line); the exit code."""
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args) or 0)
     except CdprError as exc:
-        print(f"cdpr-design: error: {exc}", file=sys.stderr)
+        print(f"cdpr-design: error: {one_line(str(exc))}", file=sys.stderr)
         return 2
     except TimeLimitReached as exc:  # stopped where there was nothing partial to print
         from ._common import limit_reason
@@ -79,10 +89,10 @@ def main(argv=None) -> int:
         print(f"cdpr-design: {limit_reason(exc, seconds) if seconds else exc.reason}; no output written", file=sys.stderr)
         return 3
     except ResumableError as exc:
-        print(f"cdpr-design: stopped: {exc}", file=sys.stderr)
+        print(f"cdpr-design: stopped: {one_line(str(exc))}", file=sys.stderr)
         return RESUMABLE
     except WorkerError as exc:
-        print(f"cdpr-design: error: {exc}", file=sys.stderr)
+        print(f"cdpr-design: error: {one_line(str(exc))}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print("cdpr-design: interrupted", file=sys.stderr)

@@ -376,7 +376,7 @@ def _check_keys(table: dict, name: str, where: str) -> None:
     unknown = sorted(set(table) - _KEYS[name])
     if unknown:
         prefix = f"{name}." if name else ""
-        raise StudyFileError(f"{where}: unknown key '{prefix}{unknown[0]}'; expected one of "
+        raise StudyFileError(f"{where}: unknown key {prefix + unknown[0]!r}; expected one of "
                              f"{', '.join(sorted(prefix + k for k in _KEYS[name]))}")
 
 

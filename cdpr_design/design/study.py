@@ -91,7 +91,7 @@ def _prepare_folder(config: StudyConfig, out: Path, seed: int) -> None:
     if stored.exists():
         try:
             previous = tomllib.loads(stored.read_text(encoding="utf-8"))
-        except (OSError, tomllib.TOMLDecodeError) as exc:
+        except (OSError, ValueError) as exc:  # not TOML, or not UTF-8
             raise StudyFileError(f"{stored}: unreadable ({exc}); use another --out") from None
         if not same_study(previous, config.raw):
             raise StudyFileError(f"{out} holds a different study ({stored} differs from {config.path}); "

@@ -47,13 +47,19 @@ def _running(out, name, url):
 
 
 def _study_attrs(out: Path, name: str = "tiny", url: str | None = None) -> dict:
-    """The study's user attributes (the polish claims), read from its storage."""
+    """The study's user attributes (the polish claims), read from its storage ({} before
+    the run has made it)."""
     import optuna
     from optuna.storages.journal import JournalFileBackend
 
     if url is None:
+        if not (out / "study.journal").exists():  # (the backend would create it)
+            return {}
         storage = optuna.storages.JournalStorage(JournalFileBackend(str(out / "study.journal")))
-        return dict(optuna.load_study(study_name=name, storage=storage).user_attrs)
+        try:
+            return dict(optuna.load_study(study_name=name, storage=storage).user_attrs)
+        except KeyError:  # the study not written yet
+            return {}
     storage = optuna.storages.RDBStorage(url)
     try:
         return dict(optuna.load_study(study_name=name, storage=storage).user_attrs)
