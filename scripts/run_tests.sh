@@ -2,6 +2,7 @@
 # The import rules, then the test suite with its services: a throwaway PostgreSQL server for the distributed
 # study tests (scripts/test_postgres.sh), stopped again however pytest ends, and headless
 # Chromium for the report's browser test (scripts/install_chromium.sh installs it if missing).
+# The fault tests (marked faults) run apart, under an artificial load (--artificial-load).
 # Then the doctests of the package's docstrings and the documentation build with warnings
 # as errors, which runs the gallery (scripts/build_docs.sh).  Every part runs; the script
 # fails if any of them fails.
@@ -22,7 +23,10 @@ trap '"$here/test_postgres.sh" stop "$pgdir"' EXIT
 CDPR_TEST_POSTGRES_URL=$("$here/test_postgres.sh" start "$pgdir")
 export CDPR_TEST_POSTGRES_URL CDPR_REQUIRE_POSTGRES=1
 failed=()
-"$py" -m pytest -q -n 2 --durations=15 "$@" || failed+=("test suite")
+"$py" -m pytest -q -n 2 --durations=15 -m "not faults" "$@" || failed+=("test suite")
+# the fault tests (killed processes, a restarted server, a full disk) beside a process
+# spinning on each core: they wait on states, never on time, and must pass on a loaded machine
+"$py" -m pytest -q -n 2 --durations=5 -m faults --artificial-load "$@" || failed+=("fault tests under load")
 (cd "$here/.." && OPENBLAS_NUM_THREADS=1 "$py" -m pytest -q -p no:cacheprovider --doctest-modules cdpr_design) \
     || failed+=("doctests")
 "$here/build_docs.sh" "$py" || failed+=("documentation build")

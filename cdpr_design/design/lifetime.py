@@ -1,12 +1,15 @@
 """What a run holds while it lives: the lock of its results folder, and children that die with it.
 
-A results folder belongs to one run at a time.  :class:`FolderLock` is an exclusive
-``flock`` on ``out/.lock``, taken by ``optimise`` (and ``refine``) before anything in the
-folder changes; a second run on the same folder is refused with one line.  Its open file is
-passed on to every worker process the run starts (:meth:`FolderLock.for_child`), so the
-kernel releases the lock only when the run's last worker has exited: a run that holds it
-knows that no process of an earlier run on the folder can still write to it, whatever state
-the earlier run died in.
+A results folder belongs to one run at a time on each machine.  :class:`FolderLock` takes
+two ``flock`` locks before anything in the folder changes: ``out/.lock.HOST``, exclusive
+(this machine's runs), and ``out/.lock``, exclusive for a run on the folder's journal and
+shared for a run on an RDB storage (``--storage``), whose machines may share one folder on
+a shared file system.  A second run on the folder from the same machine, or a journal run
+beside any other, is refused with one line.  The open files are passed on to every worker
+process the run starts (:meth:`FolderLock.for_child`), so the kernel releases the locks
+only when the run's last worker has exited: a run that holds them knows that no process of
+an earlier run of this machine on the folder can still write to it, whatever state the
+earlier run died in.
 
 Every child a run starts (its workers, and each worker's evaluation process) asks the kernel
 to kill it when its parent dies (:func:`die_with_parent`, Linux ``PR_SET_PDEATHSIG``): a
@@ -29,45 +32,63 @@ from ..errors import InputError
 
 __all__ = ["FolderLock", "die_with_parent", "LOCK_NAME"]
 
-#: The lock file of a results folder.
+#: The lock file of a results folder (this machine's: LOCK_NAME + "." + host name).
 LOCK_NAME = ".lock"
 _PR_SET_PDEATHSIG = 1
 
 
 class FolderLock:
-    """The exclusive lock of the results folder ``out`` (``out/.lock``), held by one run.
+    """The locks of the results folder ``out`` held by one run (module docstring);
+    ``shared``: the run's storage is an RDB that other machines' runs on the folder share.
 
     ``acquire`` raises :class:`~cdpr_design.errors.InputError` naming the run that holds
-    it (its pid and host, read from the file) when another run does.  The lock is released
-    when this process and every child given :meth:`for_child` have closed it or exited.
+    the folder (its pid and host, read from the lock file) when another run does.  The locks
+    are released when this process and every child given :meth:`for_child` have closed them
+    or exited.
     """
 
-    def __init__(self, out):
-        self.path = Path(out) / LOCK_NAME
-        self.fd: int | None = None
+    def __init__(self, out, shared: bool = False):
+        self.out = Path(out)
+        self.path = self.out / LOCK_NAME
+        self.host_path = self.out / f"{LOCK_NAME}.{socket.gethostname()}"
+        self.shared = shared
+        self.fds: list[int] = []
 
     def acquire(self) -> "FolderLock":
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        self.out.mkdir(parents=True, exist_ok=True)
         try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            self._take(self.host_path, fcntl.LOCK_EX)
+            self._take(self.path, fcntl.LOCK_SH if self.shared else fcntl.LOCK_EX)
+        except BaseException:
+            self.release()
+            raise
+        holder = f"{os.getpid()} {socket.gethostname()} {time.strftime('%Y-%m-%dT%H:%M:%S')}\n".encode()
+        for fd in self.fds[: 1 if self.shared else 2]:  # a shared lock has no single holder to name
+            os.ftruncate(fd, 0)
+            os.pwrite(fd, holder, 0)
+        return self
+
+    def _take(self, path: Path, how: int) -> None:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        try:
+            fcntl.flock(fd, how | fcntl.LOCK_NB)
         except OSError as exc:
             holder = os.pread(fd, 200, 0).decode("utf-8", "replace").split()
             os.close(fd)
             if exc.errno not in (errno.EWOULDBLOCK, errno.EAGAIN):
-                raise InputError(f"{self.path}: cannot lock the results folder ({exc.strerror})") from None
-            who = f" (pid {holder[0]} on {holder[1]})" if len(holder) >= 2 else ""
-            raise InputError(f"{self.path.parent} is in use by another run{who}; "
-                             "wait for it to end or use another --out") from None
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, f"{os.getpid()} {socket.gethostname()} {time.strftime('%Y-%m-%dT%H:%M:%S')}\n".encode(), 0)
-        self.fd = fd
-        return self
+                raise InputError(f"{path}: cannot lock the results folder ({exc.strerror})") from None
+            # this machine's runs are refused by the host's lock; the folder's refuses another
+            # machine's, and names it only when it holds the lock alone (a journal run)
+            who = "another run" if path == self.host_path else "a run on another machine"
+            if len(holder) >= 2 and (path == self.host_path or how == fcntl.LOCK_SH):
+                who += f" (pid {holder[0]} on {holder[1]})"
+            raise InputError(f"{self.out} is in use by {who}; wait for it to end or use another --out") from None
+        self.fds.append(fd)
 
     def release(self) -> None:
-        if self.fd is not None:
-            os.close(self.fd)
-            self.fd = None
+        for fd in self.fds:
+            os.close(fd)
+        self.fds = []
 
     def __enter__(self) -> "FolderLock":
         return self.acquire()
@@ -75,11 +96,11 @@ class FolderLock:
     def __exit__(self, *exc) -> None:
         self.release()
 
-    def for_child(self) -> "_InheritedFd":
-        """A token to pass in a child process's arguments (``multiprocessing`` spawn): the
-        child receives this lock's open file, and the lock stays held while the child lives."""
-        assert self.fd is not None, "the lock is not held"
-        return _InheritedFd(self.fd)
+    def for_child(self) -> tuple:
+        """Tokens to pass in a child process's arguments (``multiprocessing`` spawn): the
+        child receives this lock's open files, and the locks stay held while the child lives."""
+        assert self.fds, "the lock is not held"
+        return tuple(_InheritedFd(fd) for fd in self.fds)
 
 
 class _InheritedFd:

@@ -107,7 +107,7 @@ def refine_study(results, trials: int = 1, *, storage: str | None = None, iterat
     rows = rows[rows["feasible"]].sort_values(["objective", "trial_id"], ascending=[False, True]).head(trials)
     if rows.empty:
         raise InputError(f"{folder}: no feasible trial to refine")
-    with FolderLock(folder):  # no run may write the folder meanwhile
+    with FolderLock(folder, shared=storage is not None):  # no run of this machine writes the folder meanwhile
         return _refine_locked(config, folder, rows, storage, iterations, gradient_tol, progress)
 
 

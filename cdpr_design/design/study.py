@@ -8,21 +8,23 @@ The study's results folder (``results/NAME`` by default) holds::
     trials/, slices/    the parquet trial log (see :mod:`cdpr_design.design.log`)
 
 ``--storage postgresql://...`` (any optuna RDB URL) shares one study between workers on
-many machines, each with its own results folder; ``workers=K`` runs K local processes.
+many machines, which may share one results folder (on a shared file system) or keep one
+each; ``workers=K`` runs K local processes.
 
-A results folder belongs to one run at a time (:class:`.lifetime.FolderLock`, inherited by
-the run's workers, which die with the run): a second run on it is refused with one line.
-Resume: the same call continues the study.  Holding the lock, a run knows that no process
-of an earlier run on the folder lives, so the trials those left RUNNING are failed: every
-RUNNING trial of a journal (it has no other writers), and on an RDB storage those named with
-this folder (:func:`.storage.results_id`) or with a gone process of this machine; dead
-workers elsewhere are failed by their stopped heartbeat.  Every failed trial is then
-enqueued again exactly once with its parameters (``retry_of``, :func:`.storage.requeue_failed`),
-polish claims of dead workers are released, and parquet files of trials the storage does not
-call complete (or pruned) are discarded, so storage and log agree: each complete or pruned
-trial has exactly one row.  While a run goes on, a local worker that dies (killed by a
-signal) has its trials failed and enqueued again, its claims released, and is replaced; when
-the workers end short of the budget (trials whose workers died), the run reaps and goes on.
+A results folder belongs to one run at a time on each machine, and a journal's folder to
+one run (:class:`.lifetime.FolderLock`, inherited by the run's workers, which die with the
+run): a second run is refused with one line.  Resume: the same call continues the study.
+Holding the lock, a run knows that no process of an earlier run of this machine on the
+folder lives, so the trials those left RUNNING are failed: every RUNNING trial of a journal
+(it has no other writers), and on an RDB storage those named with this machine's folder
+(:func:`.storage.results_id`) or with a gone process of this machine; dead workers
+elsewhere are failed by their stopped heartbeat.  Every failed trial is then enqueued again
+exactly once with its parameters (``retry_of``, :func:`.storage.requeue_failed`), polish
+claims of dead workers are released, and parquet files of trials the storage does not call
+complete (or pruned) are discarded, so storage and log agree: each complete or pruned trial
+has exactly one row.  While a run goes on, a local worker that dies (killed by a signal)
+has its trials failed and enqueued again, its claims released, and is replaced; when the
+workers end short of the budget (trials whose workers died), the run reaps and goes on.
 
 The parts: :mod:`.storage` opens the study, :mod:`.trial` is the objective optuna calls
 (with a pruner, a coarse evaluation first: :mod:`.pruning`), :mod:`.polish` refines the
@@ -314,7 +316,7 @@ def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: flo
     out = Path(out)
     seed = config.seed if seed is None else int(seed)
     fresh = not out.exists()
-    lock = FolderLock(out).acquire()  # refused here if another run holds the folder
+    lock = FolderLock(out, shared=storage is not None).acquire()  # refused here if another run holds the folder
     try:
         return _run_locked(config, out, lock, trials, hours, storage, workers, seed, progress)
     except CdprError:  # refused (e.g. an unreachable --storage): no folder of it is left behind

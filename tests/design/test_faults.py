@@ -190,6 +190,34 @@ def test_a_second_run_on_a_folder_in_use_is_refused(tmp_path, capsys):
     assert code == 0, err
 
 
+def test_the_folder_lock_lets_machines_share_a_folder_on_an_rdb_storage_only(tmp_path, monkeypatch):
+    """Runs of one machine exclude each other; runs of several machines on an RDB storage
+    (--storage) may share a folder, a journal's folder belongs to one run.  Another machine
+    is played by a lock taken under another host name (its own host lock file)."""
+    import socket
+
+    from cdpr_design.design.lifetime import FolderLock
+    from cdpr_design.errors import InputError
+
+    out, here = tmp_path / "res", socket.gethostname()
+    with FolderLock(out, shared=True):
+        for shared in (True, False):  # this machine: refused by its host lock, naming the run
+            with pytest.raises(InputError, match=rf"res is in use by another run \(pid {os.getpid()} on {here}\)"):
+                FolderLock(out, shared=shared).acquire()
+        monkeypatch.setattr(socket, "gethostname", lambda: "elsewhere")
+        with FolderLock(out, shared=True):  # another machine on the RDB storage: welcome
+            pass
+        with pytest.raises(InputError, match=r"res is in use by a run on another machine; wait for it"):
+            FolderLock(out, shared=False).acquire()  # ... on a journal: refused
+    with FolderLock(out, shared=False):  # a journal run elsewhere holds the folder alone
+        monkeypatch.setattr(socket, "gethostname", lambda: here)
+        with pytest.raises(InputError, match=rf"res is in use by a run on another machine \(pid {os.getpid()} on "
+                                             r"elsewhere\)"):
+            FolderLock(out, shared=True).acquire()
+    with FolderLock(out, shared=False):  # all released
+        pass
+
+
 def test_a_refused_storage_leaves_no_results_folder(tmp_path, capsys):
     path = write_study(tmp_path, tiny_study())
     code, out, err = run_cli(capsys, "optimise", path, "--out", tmp_path / "res", "--storage",
