@@ -25,7 +25,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
 from cdpr_design import load_robot
@@ -133,6 +133,7 @@ def _run(*argv) -> tuple[int, str, str]:
 
 def assert_accepted_or_one_line(code, out, err, path: Path) -> None:
     assert "Traceback" not in err and "Traceback" not in out, err
+    event("accepted" if code == 0 else "refused")
     if code == 0:
         return
     assert code == 2, (code, err)
@@ -198,6 +199,7 @@ def test_a_damaged_study_file_is_read_or_refused_in_one_line(folder, text):
     except StudyFileError:
         pass
     else:
+        event("accepted")
         return
     out = folder / f"res_{next(_NAMES)}"
     code, stdout, err = _run("optimise", path, "--out", out)
