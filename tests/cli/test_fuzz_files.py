@@ -22,6 +22,7 @@ import itertools
 import math
 import shutil
 import tempfile
+import warnings
 from pathlib import Path
 
 import pytest
@@ -121,13 +122,18 @@ def damaged(draw, valid: dict) -> bytes:
 
 def _run(*argv) -> tuple[int, str, str]:
     """``cdpr-design ARGV`` in-process: (exit code, stdout, stderr); an exception out of the
-    command propagates (a failure of the property)."""
+    command propagates (a failure of the property).  A refused file's run raises no Python
+    warning either (it would print more lines in a real process)."""
     out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), \
+            warnings.catch_warnings(record=True) as raised:
+        warnings.simplefilter("always")
         try:
             code = main([str(a) for a in argv])
         except SystemExit as exc:  # argparse
             code = exc.code
+    if code != 0:
+        assert not raised, [str(w.message) for w in raised]
     return code, out.getvalue(), err.getvalue()
 
 
