@@ -46,6 +46,18 @@ def _running(out, name, url):
     return any(t.state.name == "RUNNING" and t.params for t in storage_trials(out, name, url))
 
 
+def _frozen_under_way(proc: subprocess.Popen, out: Path, name: str, url) -> None:
+    """Return with the run's process group stopped (SIGSTOP) while its storage shows a trial
+    under way: the run cannot move on (nor end) between the look and what the caller does
+    next; the caller sends SIGCONT."""
+    while True:
+        wait_until(lambda: _running(out, name, url), "a trial under way", proc)
+        os.killpg(proc.pid, signal.SIGSTOP)
+        if _running(out, name, url):
+            return
+        os.killpg(proc.pid, signal.SIGCONT)  # it had ended meanwhile: look again
+
+
 def _study_attrs(out: Path, name: str = "tiny", url: str | None = None) -> dict:
     """The study's user attributes (the polish claims), read from its storage ({} before
     the run has made it)."""
@@ -95,12 +107,13 @@ def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig
     way, a study resumed by the same command fails each interrupted trial and runs it again
     exactly once, whatever state the kill caught it in (created, parameters half drawn,
     evaluating, being written); the log and the storage agree."""
-    path, storage, name, url = _storage(kind, tmp_path, 12)
+    path, storage, name, url = _storage(kind, tmp_path, 40)  # a budget the kill comes long before
     out = tmp_path / "res"
     proc = cli_process("optimise", path, "--out", out, "--workers", 2, *storage, cwd=tmp_path)
     wait_until(lambda: len(log.logged_ids(out)) >= 2, "two logged trials", proc)
-    wait_until(lambda: _running(out, name, url), "a trial under way", proc)
-    os.killpg(proc.pid, sig)
+    _frozen_under_way(proc, out, name, url)
+    os.killpg(proc.pid, sig)  # delivered as the group goes on
+    os.killpg(proc.pid, signal.SIGCONT)
     code = proc.wait(timeout=PATIENCE)
     wait_until(lambda: not live_processes(proc.pid), "end of the killed run's processes")
     if sig == signal.SIGINT:
@@ -111,13 +124,14 @@ def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig
     assert interrupted, "the kill should have caught a trial under way"
     done_before = {t.number for t in before if t.state.name == "COMPLETE"}
 
-    proc = cli_process("optimise", path, "--out", out, *storage, cwd=tmp_path)
+    target = len(done_before) + len(interrupted) + 1  # the retries and one new trial
+    proc = cli_process("optimise", path, "--out", out, "--trials", target, *storage, cwd=tmp_path)
     _, err = proc.communicate(timeout=PATIENCE)
     assert proc.returncode == 0, err
     assert "Traceback" not in err
     after = storage_trials(out, name, url)
     complete = assert_log_matches_storage(out, after)
-    assert len(complete) == 12 and done_before <= complete
+    assert len(complete) == target and done_before <= complete
     retries = assert_every_failed_trial_retried_once(after)
     for t in interrupted:
         assert after[t.number].state.name == "FAIL"
@@ -177,8 +191,10 @@ def test_a_second_run_on_a_folder_in_use_is_refused(tmp_path, capsys):
     out = tmp_path / "res"
     proc = cli_process("optimise", path, "--out", out, cwd=tmp_path)
     wait_until(lambda: _lock_holder(out) == proc.pid and (out / "study.journal").exists(), "the lock held", proc)
+    os.killpg(proc.pid, signal.SIGSTOP)  # alive for sure while the second run tries
     held = [(out / name).read_bytes() for name in (".lock", "study.toml", "orientations.toml")]
     code, stdout, err = run_cli(capsys, "optimise", path, "--out", out, "--trials", 5)
+    os.killpg(proc.pid, signal.SIGCONT)
     assert code == 2 and stdout == "" and "Traceback" not in err
     lines = err.strip().splitlines()
     assert len(lines) == 1 and f"{out} is in use by another run (pid {proc.pid} on " in lines[0], err
@@ -339,7 +355,8 @@ def test_a_worker_killed_during_a_polish(tmp_path):
     """A worker frozen mid-polish (its claim held, read again while it is stopped) and then
     killed: the run says so, releases its claims, replaces it and completes the budget;
     no claim is left naming the dead worker, and no trial is lost."""
-    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 8, "optimiser.polish_every": 2,
+    # a budget that the first polishes come long before: the dead worker is replaced
+    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 16, "optimiser.polish_every": 2,
                                                "optimiser.polish_iterations": 2}))
     out = tmp_path / "res"
     stderr = tmp_path / "stderr.txt"
@@ -372,7 +389,7 @@ def test_a_worker_killed_during_a_polish(tmp_path):
     assert f"(pid {pid}) was killed by SIGKILL" in err and "a new worker takes its place" in err
     assert worker not in _study_attrs(out).values()
     trials = storage_trials(out)
-    assert len(assert_log_matches_storage(out, trials)) >= 8
+    assert len(assert_log_matches_storage(out, trials)) >= 16
     assert_every_failed_trial_retried_once(trials)
 
 
@@ -407,8 +424,9 @@ def test_postgresql_server_restarted_mid_study(tmp_path, own_postgres):
 
     proc = start()
     wait_until(lambda: len(log.logged_ids(out)) >= 2, "two logged trials", proc)
-    wait_until(lambda: _running(out, "tiny", url), "a trial under way", proc)
-    own_postgres.stop()
+    _frozen_under_way(proc, out, "tiny", url)
+    own_postgres.stop()  # with trials under way: their workers must tell them
+    os.killpg(proc.pid, signal.SIGCONT)
     wait_until(lambda: "unreachable" in stderr.read_text(), "a worker noticing the outage", proc)
     own_postgres.start()
     proc.communicate(timeout=PATIENCE)
