@@ -55,7 +55,10 @@ class FolderLock:
         self.fds: list[int] = []
 
     def acquire(self) -> "FolderLock":
-        self.out.mkdir(parents=True, exist_ok=True)
+        try:
+            self.out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise InputError(f"{self.out}: cannot make the results folder ({exc.strerror or exc})") from None
         try:
             self._take(self.host_path, fcntl.LOCK_EX)
             self._take(self.path, fcntl.LOCK_SH if self.shared else fcntl.LOCK_EX)
@@ -69,7 +72,10 @@ class FolderLock:
         return self
 
     def _take(self, path: Path, how: int) -> None:
-        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        try:
+            fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        except OSError as exc:
+            raise InputError(f"{path}: cannot lock the results folder ({exc.strerror or exc})") from None
         try:
             fcntl.flock(fd, how | fcntl.LOCK_NB)
         except OSError as exc:

@@ -234,6 +234,15 @@ def test_the_folder_lock_lets_machines_share_a_folder_on_an_rdb_storage_only(tmp
         pass
 
 
+def test_a_results_folder_that_cannot_be_made_is_refused_in_one_line(tmp_path, capsys):
+    path = write_study(tmp_path, tiny_study())
+    (tmp_path / "file").write_text("not a folder")
+    code, out, err = run_cli(capsys, "optimise", path, "--out", tmp_path / "file")
+    assert code == 2 and out == "" and err.count("\n") == 1 and "Traceback" not in err
+    assert f"{tmp_path / 'file'}: cannot make the results folder (File exists)" in err
+    assert (tmp_path / "file").read_text() == "not a folder"
+
+
 def test_a_refused_storage_leaves_no_results_folder(tmp_path, capsys):
     path = write_study(tmp_path, tiny_study())
     code, out, err = run_cli(capsys, "optimise", path, "--out", tmp_path / "res", "--storage",
