@@ -215,8 +215,12 @@ def test_the_polish_never_returns_a_design_that_breaks_min_anchor_distance(monke
 
 
 def _polished(out):
-    """(refined row, its source row) pairs of a study's log."""
-    rows = log.read_trials(out)
+    """(refined row, its source row) pairs of a study's log (in one results folder, or
+    across the folders of a list)."""
+    import pandas as pd
+
+    outs = [out] if not isinstance(out, list) else out
+    rows = pd.concat([log.read_trials(o) for o in outs], ignore_index=True)
     by_id = rows.set_index("trial_id")
     return [(r, by_id.loc[int(r["refined_from"])]) for _, r in rows[rows["refined_from"].notna()].iterrows()], rows
 
@@ -271,14 +275,15 @@ def test_two_workers_on_postgresql_polish_in_the_shared_study(tmp_path):
     url = postgres_url()
     name = f"polish_pg_{os.getpid()}_{int(time.time())}"
     path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 8}, **POLISH))
-    out = tmp_path / "res"
-    procs = [cli_process("optimise", path, "--out", out, "--storage", url, "--seed", s, cwd=tmp_path) for s in (1, 2)]
+    outs = [tmp_path / "res1", tmp_path / "res2"]  # two machines, a results folder each
+    procs = [cli_process("optimise", path, "--out", out, "--storage", url, "--seed", s, cwd=tmp_path)
+             for s, out in zip((1, 2), outs)]
     for p in procs:
         _, err = p.communicate(timeout=600)
         assert p.returncode == 0, err
-    trials = storage_trials(out, name, url)
-    assert_log_matches_storage(out, trials)
-    pairs, _ = _polished(out)
+    trials = storage_trials(outs[0], name, url)
+    assert_log_matches_storage(outs, trials)
+    pairs, _ = _polished(outs)
     assert pairs
     for new, source in pairs:
         assert new["feasible"] and new["objective"] >= source["objective"] * (1 - 1e-9)
