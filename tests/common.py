@@ -61,11 +61,22 @@ def assert_bad_input(code, out, err, *fragments):
         assert f in lines[0], (f, lines[0])
 
 
-def cli_process(*argv, cwd) -> subprocess.Popen:
-    """``cdpr-design ARGV`` in its own process (and session), single-threaded BLAS, pipes open."""
+def _as_in_a_terminal() -> None:
+    """In the child before it runs: Ctrl-C (SIGINT) acts as in a terminal.  A suite started
+    in the background of a script inherits SIGINT ignored, and Python started so would
+    ignore it too."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+def cli_process(*argv, cwd, **kwargs) -> subprocess.Popen:
+    """``cdpr-design ARGV`` in its own process (and session), single-threaded BLAS, pipes
+    open (``kwargs`` replace Popen's), SIGINT not ignored."""
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONUNBUFFERED="1")
-    return subprocess.Popen([sys.executable, "-m", "cdpr_design.cli", *map(str, argv)], cwd=cwd, env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    options = dict(cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                   start_new_session=True, preexec_fn=_as_in_a_terminal)
+    return subprocess.Popen([sys.executable, "-m", "cdpr_design.cli", *map(str, argv)], **{**options, **kwargs})
 
 
 # -- study files -----------------------------------------------------------------------------

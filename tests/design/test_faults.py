@@ -369,13 +369,8 @@ def test_a_worker_killed_during_a_polish(tmp_path):
                                                "optimiser.polish_iterations": 2}))
     out = tmp_path / "res"
     stderr = tmp_path / "stderr.txt"
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONUNBUFFERED="1")
-    import sys
-
-    with open(stderr, "w") as fh:
-        proc = subprocess.Popen([sys.executable, "-m", "cdpr_design.cli", "optimise", str(path), "--out", str(out),
-                                 "--workers", "2"], cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=fh,
-                                text=True, start_new_session=True)
+    with open(stderr, "w") as fh:  # read as the run goes on
+        proc = cli_process("optimise", path, "--out", out, "--workers", 2, cwd=tmp_path, stderr=fh)
 
     def polishing():  # (claim key, worker pid) of a polish under way
         for key, value in _study_attrs(out).items():
@@ -422,14 +417,11 @@ def test_postgresql_server_restarted_mid_study(tmp_path, own_postgres):
     path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 10}))
     out = tmp_path / "res"
     stderr = tmp_path / "stderr.txt"
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONUNBUFFERED="1")
-    import sys
 
     def start():
-        with open(stderr, "a") as fh:
-            return subprocess.Popen([sys.executable, "-m", "cdpr_design.cli", "optimise", str(path), "--out",
-                                     str(out), "--workers", "2", "--storage", url], cwd=tmp_path, env=env,
-                                    stdout=subprocess.PIPE, stderr=fh, text=True, start_new_session=True)
+        with open(stderr, "a") as fh:  # read as the run goes on
+            return cli_process("optimise", path, "--out", out, "--workers", 2, "--storage", url, cwd=tmp_path,
+                               stderr=fh)
 
     proc = start()
     wait_until(lambda: len(log.logged_ids(out)) >= 2, "two logged trials", proc)
