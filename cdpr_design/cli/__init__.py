@@ -7,7 +7,10 @@ or as text.  Bad input (a :class:`~cdpr_design.errors.CdprError`) prints one lin
 stderr and exits with code 2, without a traceback and without writing a partial output
 file.  A command stopped by its ``--time-limit`` exits with code 3: it prints what it had
 (``"complete": false`` in its JSON) and a one-line reason on stderr, and writes no output
-file.  The command modules import the library only when they run, so that building the
+file.  A study stopped by an outside fault (:class:`~cdpr_design.errors.ResumableError`)
+prints one line and exits with code 75 (the same command resumes it); one whose worker
+failed (:class:`~cdpr_design.errors.WorkerError`, its traceback printed by the worker)
+exits with code 1.  The command modules import the library only when they run, so that building the
 parser (``cdpr-design --help``) loads none of it.
 """
 
@@ -18,9 +21,12 @@ import importlib
 import sys
 from typing import NamedTuple
 
-from ..errors import CdprError, TimeLimitReached
+from ..errors import CdprError, ResumableError, TimeLimitReached, WorkerError
 
-__all__ = ["main", "build_parser", "COMMANDS", "CommandInfo"]
+__all__ = ["main", "build_parser", "COMMANDS", "CommandInfo", "RESUMABLE"]
+
+#: Exit code of a run stopped by an outside fault (sysexits' EX_TEMPFAIL): run it again.
+RESUMABLE = 75
 
 
 class CommandInfo(NamedTuple):
@@ -58,13 +64,23 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: The characters that end a line (``str.splitlines``), escaped in an error's one line.
+_LINE_ENDS = {c: c.encode("unicode_escape").decode() for c in "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"}
+
+
+def one_line(text: str) -> str:
+    """``text`` on one line: the characters that would end it (from a file's key or value
+    quoted in a message) escaped."""
+    return text.translate(str.maketrans(_LINE_ENDS))
+
+
 def main(argv=None) -> int:
     """Run ``cdpr-design`` with ``argv`` (default: the command line); the exit code."""
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args) or 0)
     except CdprError as exc:
-        print(f"cdpr-design: error: {exc}", file=sys.stderr)
+        print(f"cdpr-design: error: {one_line(str(exc))}", file=sys.stderr)
         return 2
     except TimeLimitReached as exc:  # stopped where there was nothing partial to print
         from ._common import limit_reason
@@ -72,6 +88,12 @@ def main(argv=None) -> int:
         seconds = getattr(args, "time_limit", None)
         print(f"cdpr-design: {limit_reason(exc, seconds) if seconds else exc.reason}; no output written", file=sys.stderr)
         return 3
+    except ResumableError as exc:
+        print(f"cdpr-design: stopped: {one_line(str(exc))}", file=sys.stderr)
+        return RESUMABLE
+    except WorkerError as exc:
+        print(f"cdpr-design: error: {one_line(str(exc))}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("cdpr-design: interrupted", file=sys.stderr)
         return 130
