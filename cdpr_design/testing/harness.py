@@ -132,10 +132,16 @@ def _distance(p, polyline) -> float:
     return float(np.min(np.hypot(*(a + t[:, None] * d - p).T)))
 
 
+#: The area's absolute rounding floor, in units of eps times the squared size of the bounds.
+AREA_FLOOR = 4.0
+
+
 def differences(pruned, full) -> list[str]:
     """Where the pruned cross-section differs from the exhaustive one (empty: the same).
 
-    Compared: the area (1e-10 relative), closure, the loops (count, holes) and their arcs
+    Compared: the area (1e-10 relative, above the area's rounding floor ``AREA_FLOOR``
+    times eps times the squared size of the bounds: the Green terms of the arcs are
+    products of coordinates of that size), closure, the loops (count, holes) and their arcs
     longer than :data:`SHORT` of the bounds (kind, the same 6-sets: every curve that
     contains it, the middle within SHORT of the other arc).
 
@@ -152,7 +158,8 @@ def differences(pruned, full) -> list[str]:
     """
     pruned, full = (x if isinstance(x, dict) else summary(x) for x in (pruned, full))
     out = []
-    if abs(pruned["area"] - full["area"]) > 1e-10 * max(full["area"], 1e-300) + 1e-14:
+    floor = AREA_FLOOR * np.finfo(float).eps * full["scale"] ** 2
+    if abs(pruned["area"] - full["area"]) > 1e-10 * max(full["area"], 1e-300) + floor:
         out.append(f"area: pruned {pruned['area']!r} vs exhaustive {full['area']!r}")
     if pruned["dangling"] or full["dangling"]:
         out.append(f"unclosed: pruned {pruned['dangling']}, exhaustive {full['dangling']}")
