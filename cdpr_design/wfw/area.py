@@ -1,0 +1,226 @@
+"""Area and first moments of a traced WFW cross-section: Green's theorem on its smooth pieces (numba).
+
+On a piece (one term, one pattern: a smooth curve between corners and kinks) the traced
+points split it into **sub-pieces** along which the tangent stays within ``MAX_SPREAD`` of
+the chord: each is the graph ``X(t) = P0 + t d + u(t) e`` over its chord (``e`` the unit
+normal of ``d``), ``u`` by Newton on the piece's own function and
+``u' = -(∇F · d) / (∇F · e)`` from its exact gradient.  Gauss–Legendre with 10 and 20
+nodes integrates
+
+    A = ½ ∮ (X dY - Y dX),   ∬ X dA = ½ ∮ X² dY,   ∬ Y dA = -½ ∮ Y² dX
+
+(coordinates relative to a reference point); a sub-piece whose two rules differ by more
+than its share of the tolerance is halved at its middle on the curve.  The 20-node value
+is kept, the differences are the error estimate.  Sides of the bounds are straight:
+their integrals are closed forms.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .follow import evaluate
+
+__all__ = ["piece_integrals", "GL10", "GL20", "MAX_SPREAD"]
+
+#: Largest angle [rad] between a sub-piece's chord and its tangents.
+MAX_SPREAD = 0.7
+#: Halvings of a sub-piece, at most.
+MAX_DEPTH = 40
+
+
+def _gauss(n: int):
+    x, w = np.polynomial.legendre.leggauss(n)
+    return np.ascontiguousarray((x + 1) / 2), np.ascontiguousarray(w / 2)
+
+
+GL10, GL20 = _gauss(10), _gauss(20)
+
+
+@njit(cache=True, nogil=True)
+def _segment(ax, ay, bx, by, out):
+    """Exact integrals along the straight segment a -> b (relative coordinates) added to out."""
+    dx, dy = bx - ax, by - ay
+    out[0] += 0.5 * (ax * dy - ay * dx)
+    # ½ ∫ X² dY and -½ ∫ Y² dX with X, Y linear: ∫_0^1 (a + t d)² dt = a² + a d + d²/3
+    out[1] += 0.5 * dy * (ax * ax + ax * dx + dx * dx / 3.0)
+    out[2] -= 0.5 * dx * (ay * ay + ay * dy + dy * dy / 3.0)
+
+
+@njit(cache=True, nogil=True)
+def _on_curve(P, sc, tid, pat, bx, by, ex, ey, u, pt):
+    """Newton for u with F(b + u e) = 0; pt = (x, y, gx, gy).  False when it fails."""
+    m = P[0].shape[1]
+    g = np.empty(2)
+    kv = np.empty(m + 6)
+    kg = np.empty((m + 6, 2))
+    tol = 1e-15 * sc[3]
+    for it in range(30):
+        x = bx + u * ex
+        y = by + u * ey
+        f = evaluate(P, sc, tid, x, y, pat, True, g, kv, kg)
+        ge = g[0] * ex + g[1] * ey
+        if not np.isfinite(f) or ge == 0.0:
+            return False, u
+        du = -f / ge
+        u += du
+        if abs(du) <= tol:
+            x = bx + u * ex
+            y = by + u * ey
+            evaluate(P, sc, tid, x, y, pat, True, g, kv, kg)
+            pt[0], pt[1], pt[2], pt[3] = x, y, g[0], g[1]
+            return True, u
+    return False, u
+
+
+@njit(cache=True, nogil=True)
+def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
+    """Gauss–Legendre on the sub-piece (x0, y0) -> (x1, y1) with end slopes s0, s1 (du/dt)
+    into out (3,); returns False when a node cannot be put on the curve or the curve is
+    not a graph over the chord there."""
+    dx, dy = x1 - x0, y1 - y0
+    d = math.sqrt(dx * dx + dy * dy)
+    ex, ey = -dy / d, dx / d
+    pt = np.empty(4)
+    out[0] = 0.0
+    out[1] = 0.0
+    out[2] = 0.0
+    for k in range(nodes.shape[0]):
+        t = nodes[k]
+        u0 = s0 * (t * t * t - 2 * t * t + t) + s1 * (t * t * t - t * t)
+        ok, u = _on_curve(P, sc, tid, pat, x0 + t * dx, y0 + t * dy, ex, ey, u0, pt)
+        if not ok:
+            return False
+        gd = pt[2] * dx + pt[3] * dy
+        ge = pt[2] * ex + pt[3] * ey
+        if not abs(ge) * d > 0.2 * abs(gd):  # the tangent is too far from the chord: not a graph
+            return False
+        up = -gd / ge
+        X = pt[0] - rx
+        Y = pt[1] - ry
+        Xp = dx + up * ex
+        Yp = dy + up * ey
+        w = weights[k]
+        out[0] += w * 0.5 * (X * Yp - Y * Xp)
+        out[1] += w * 0.5 * X * X * Yp
+        out[2] -= w * 0.5 * Y * Y * Xp
+    return True
+
+
+@njit(cache=True, nogil=True)
+def _slope(tx, ty, dx, dy):
+    """du/dt of the graph over the chord d where the unit tangent is (tx, ty)."""
+    d = math.sqrt(dx * dx + dy * dy)
+    ex, ey = -dy / d, dx / d
+    along = (tx * dx + ty * dy) / d
+    return d * (tx * ex + ty * ey) / along
+
+
+@njit(cache=True, nogil=True)
+def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20, out):
+    """Integrals (A, ∬ X dA, ∬ Y dA) of the piece through pts (k, 2) with unit tangents
+    tans (k, 2), coordinates relative to (rx, ry), added to out[0:3]; the estimated
+    errors added to out[3:6].  ``tol``: absolute tolerance of the area per unit of chord
+    length.  Returns the number of sub-pieces that failed (0 when all converged)."""
+    K = P[2].shape[0]
+    nf = P[0].shape[0] * K * 2
+    k = pts.shape[0]
+    if tid >= nf:  # a side of the bounds
+        for i in range(k - 1):
+            _segment(pts[i, 0] - rx, pts[i, 1] - ry, pts[i + 1, 0] - rx, pts[i + 1, 1] - ry, out)
+        return 0
+    failed = 0
+    # sub-pieces: greedily the longest runs of points whose tangents stay near the chord
+    stack = np.empty((4 * MAX_DEPTH + 8, 9))
+    r10 = np.empty(3)
+    r20 = np.empty(3)
+    pt = np.empty(4)
+    i0 = 0
+    lim = math.cos(MAX_SPREAD)
+    while i0 < k - 1:
+        i1 = i0 + 1
+        while i1 + 1 < k:
+            dx, dy = pts[i1 + 1, 0] - pts[i0, 0], pts[i1 + 1, 1] - pts[i0, 1]
+            d = math.sqrt(dx * dx + dy * dy)
+            good = d > 0.0
+            if good:
+                for j in range(i0, i1 + 2):
+                    if (tans[j, 0] * dx + tans[j, 1] * dy) / d < lim:
+                        good = False
+                        break
+            if not good:
+                break
+            i1 += 1
+        # adaptive rule on [i0, i1]
+        top = 0
+        stack[0, 0], stack[0, 1] = pts[i0, 0], pts[i0, 1]
+        stack[0, 2], stack[0, 3] = pts[i1, 0], pts[i1, 1]
+        stack[0, 4], stack[0, 5] = tans[i0, 0], tans[i0, 1]
+        stack[0, 6], stack[0, 7] = tans[i1, 0], tans[i1, 1]
+        stack[0, 8] = 0
+        top = 1
+        while top > 0:
+            top -= 1
+            x0, y0, x1, y1 = stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3]
+            t0x, t0y, t1x, t1y = stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7]
+            depth = stack[top, 8]
+            dx, dy = x1 - x0, y1 - y0
+            d = math.sqrt(dx * dx + dy * dy)
+            if d == 0.0:
+                continue
+            a0 = (t0x * dx + t0y * dy) / d
+            a1 = (t1x * dx + t1y * dy) / d
+            ok = a0 > 0.3 and a1 > 0.3
+            if ok:
+                s0 = _slope(t0x, t0y, dx, dy)
+                s1 = _slope(t1x, t1y, dx, dy)
+                ok = _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n10, w10, r10) and \
+                    _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n20, w20, r20)
+            if ok and (abs(r20[0] - r10[0]) <= tol * d or depth >= MAX_DEPTH):
+                for c in range(3):
+                    out[c] += r20[c]
+                    out[3 + c] += abs(r20[c] - r10[c])
+                continue
+            if depth >= MAX_DEPTH or top + 2 > stack.shape[0] or d < 1e-13 * sc[3]:
+                # give up: the chord's trapezoid, counted as error
+                failed += 1 if d >= 1e-13 * sc[3] else 0
+                tmp = np.zeros(3)
+                _segment(x0 - rx, y0 - ry, x1 - rx, y1 - ry, tmp)
+                for c in range(3):
+                    out[c] += tmp[c]
+                    out[3 + c] += abs(tmp[c]) * 0 + d * d * 0.1
+                continue
+            # halve at the middle, on the curve
+            ex, ey = -dy / d, dx / d
+            sm = 0.0
+            if a0 > 0.3 and a1 > 0.3:
+                s0 = _slope(t0x, t0y, dx, dy)
+                s1 = _slope(t1x, t1y, dx, dy)
+                sm = s0 * 0.125 - s1 * 0.125
+            okm, _ = _on_curve(P, sc, tid, pat, x0 + 0.5 * dx, y0 + 0.5 * dy, ex, ey, sm, pt)
+            if not okm:
+                okm, _ = _on_curve(P, sc, tid, pat, x0 + 0.5 * dx, y0 + 0.5 * dy, ex, ey, 0.0, pt)
+            if not okm:
+                failed += 1
+                tmp = np.zeros(3)
+                _segment(x0 - rx, y0 - ry, x1 - rx, y1 - ry, tmp)
+                for c in range(3):
+                    out[c] += tmp[c]
+                out[3] += d * d * 0.1
+                continue
+            gn = math.sqrt(pt[2] * pt[2] + pt[3] * pt[3])
+            tmx, tmy = pt[3] / gn, -pt[2] / gn
+            for half in range(2):
+                if half == 0:
+                    stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = x0, y0, pt[0], pt[1]
+                    stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7] = t0x, t0y, tmx, tmy
+                else:
+                    stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = pt[0], pt[1], x1, y1
+                    stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7] = tmx, tmy, t1x, t1y
+                stack[top, 8] = depth + 1
+                top += 1
+        i0 = i1
+    return failed

@@ -1,0 +1,633 @@
+"""Exact WFW cross-sections: the boundary traced as arcs of the capacity margin's facet terms.
+
+At a fixed orientation (or a finite set of them) and height, the capacity margin minus
+the decision threshold is the least of finitely many facet terms (:mod:`.terms`); the
+cross-section, within the bounds, is where every term (and the bounds' sides) is
+positive.  Its boundary is made of **pieces**: one term with one sign pattern, a smooth
+curve (square roots of cable lengths only).  They are found in four steps:
+
+1. **Seeds.**  The margin on a grid of cell centres over the bounds; where two
+   neighbouring centres disagree in sign the margin's root on the segment between them
+   (regula falsi) is a boundary point.
+2. **Loops.**  From a seed not on a loop already traced, the boundary is followed
+   (:func:`.follow.follow`: predictor along the tangent, Newton corrector to ~1e-14 of
+   the bounds) from event to event: a **corner**, where another term cuts the piece
+   (the two pieces' functions solved by Newton on two equations), or a **kink**, where
+   a sign of the pattern flips (``n · w_j = 0``, a cubic curve of the WCW, or
+   ``n_k = 0``: the term goes on with another smooth function, solved the same way),
+   until the loop returns to its seed.
+3. **Cover.**  Cells are certified one-signed by the margin's Lipschitz bound
+   (:func:`lipschitz`): the margin is ``min over unit n of h_Z(n) - h_C(n)`` where it
+   is >= 0 and has its sign everywhere, ``h_Z(n) = n · W mid + sum_i |n · w_i| dt_i/2``
+   and h_C independent of p, so it changes by at most ``sum_i (|mid_i| + dt_i/2) Lip(w_i)``
+   times the distance, ``Lip(w_i) <= sqrt(1 + |R b_i / L|²) / min |l_i|`` over the cell.
+   A cell whose centre's sign disagrees with the traced loops reveals a missed
+   component or hole: it is seeded and traced.  Cells left undecided near the traced
+   boundary (within two diagonals and twice the distance the margin's slope there
+   explains) are left to the tracer; the others are refined down to ``FINEST`` or the
+   budget and counted as unresolved.
+4. **Area and moments** on the exact pieces (:mod:`.area`: Green's theorem,
+   Gauss–Legendre on sub-pieces along their chords, adaptive).
+
+The loops run counter-clockwise around the cross-section (holes clockwise): inside on
+the left.  Each arc is one piece, labelled with its term: the orientation, the 5-subset
+(1-based cables), the side ±, the vertex of the required box that touches the facet, and
+the signs of ``n · w_j``.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError
+from .area import GL10, GL20, piece_integrals
+from .capacity import _five
+from .follow import (CLOSED, CORNER, KINK, all_values, corner, crossings, evaluate, follow, kink, margins, nearest,
+                     project,
+                     root, winding)
+from .terms import complements, n_facets, wedge_tables
+
+__all__ = ["WfwArc", "WfwLoop", "Plane", "trace_loops", "lipschitz", "COVER_BUDGET", "FINEST"]
+
+log = logging.getLogger(__name__)
+
+#: Cells per side of the seed grid (its longer side), which is the cover's first level.
+GRID = 24
+#: Largest step of the continuation, as a fraction of the bounds' size.
+HMAX = 0.04
+#: First step, as a fraction of the bounds' size.
+H0 = 2e-3
+#: Smallest step: below it the continuation gives up (a loop left open).
+HMIN = 1e-11
+#: Points per call of the continuation (then it is called again from the last one).
+MAXPTS = 4096
+#: Events (corners, kinks) per loop, at most.
+MAX_EVENTS = 20000
+#: A term below -EPS times the largest tension limit is negative (rounding of the terms is ~1e-13 of it).
+EPS = 1e-10
+#: Cells evaluated by the cover, at most (the first grid included).
+COVER_BUDGET = 3000
+#: Half-size (fraction of the bounds' size) below which a cell is not split: unresolved.
+FINEST = 1e-4
+#: Half-size (fraction of the bounds' size) from which a cell next to the traced boundary
+#: is left to the tracer.
+NEAR = 4e-3
+#: Seeds within this fraction of the bounds' size of a traced loop, on its term, are on it.
+ON_LOOP = 1e-3
+#: Absolute area tolerance per unit of chord length (times the bounds' size).
+AREA_TOL = 1e-15
+
+
+@dataclass(frozen=True)
+class WfwArc:
+    """A piece of a WFW cross-section's boundary: one term, one sign pattern."""
+
+    points: np.ndarray  # (k, 2) world [m], travel order (inside on the left); ends are corners or kinks
+    kind: str  # "facet" or "bound"
+    orientation: int = 0  # index of the orientation in the traced set
+    cables: tuple = ()  # the 5-subset, 1-based cable numbers
+    side: int = 0  # +1 or -1: which of the facet's two planes
+    vertex: tuple = ()  # (6,) signs of the required box's vertex on the facet (0: the box is flat there)
+    signs: tuple = ()  # (m,) signs of n · w_j (0 for the cables of the subset and those of fixed tension)
+    term: int = -1  # term id (:mod:`.terms`)
+
+    @property
+    def label(self) -> str:
+        """The term as text: "1-2-3-4-5+" (and "@o" for orientation o > 0), or "bound"."""
+        if self.kind == "bound":
+            return "bound"
+        head = "-".join(str(c) for c in self.cables) + ("+" if self.side > 0 else "-")
+        return head + (f"@{self.orientation}" if self.orientation else "")
+
+    @property
+    def key(self) -> tuple:
+        """(label, vertex, signs): what makes the piece's function."""
+        return (self.label, self.vertex, self.signs)
+
+    def to_dict(self) -> dict:
+        return {"kind": self.kind, "label": self.label, "orientation": self.orientation, "cables": list(self.cables),
+                "side": self.side, "vertex": list(self.vertex), "signs": list(self.signs),
+                "points": np.round(self.points, 12).tolist()}
+
+
+@dataclass(frozen=True)
+class WfwLoop:
+    """A closed boundary loop of a WFW cross-section: counter-clockwise outer boundary, or clockwise hole."""
+
+    points: np.ndarray  # (k, 2) world [m], the arcs' points in travel order (first != last)
+    hole: bool
+    area: float  # signed [m^2] (negative for holes)
+    moments: np.ndarray  # (∬ x dA, ∬ y dA) [m^3], signed as area
+    arcs: tuple
+    area_error: float = 0.0
+    closed: bool = True
+
+    def to_dict(self) -> dict:
+        return {"hole": self.hole, "area": self.area, "points": np.round(self.points, 12).tolist(),
+                "arcs": [a.to_dict() for a in self.arcs]}
+
+
+@dataclass
+class _Piece:
+    tid: int
+    pat: np.ndarray
+    pts: np.ndarray
+    tans: np.ndarray
+
+
+class Plane:
+    """The terms of one cross-section (numba context ``P``, scalars ``sc``; see :mod:`.follow`)."""
+
+    def __init__(self, robot, z: float, Rs, t_min, t_max, centre, half, L: float, threshold: float,
+                 rank_tol: float, bounds):
+        m = robot.m
+        self.m, self.n_o, self.z = m, len(Rs), float(z)
+        Cs = np.ascontiguousarray(np.stack([robot.base - robot.platform @ R.T - np.array([0.0, 0.0, z]) for R in Rs]))
+        Bs = np.ascontiguousarray(np.stack([(robot.platform @ R.T) / L for R in Rs]))
+        self.five = np.ascontiguousarray(_five(m).astype(np.int64))
+        mid, spread = (t_min + t_max) / 2, (t_max - t_min) / 2
+        self.bounds = tuple(float(b) for b in bounds)
+        t2, t3, t4, t5 = wedge_tables(m)
+        self.P = (Cs, Bs, self.five, np.ascontiguousarray(mid, dtype=float), np.ascontiguousarray(spread, dtype=float),
+                  np.ascontiguousarray(centre, dtype=float), np.ascontiguousarray(half, dtype=float), t2, t3, t4, t5,
+                  np.array(self.bounds), complements(m))
+        self.size = max(self.bounds[1] - self.bounds[0], self.bounds[3] - self.bounds[2])
+        t_scale = float(max(np.max(t_max), 1e-300))
+        self.sc = np.array([threshold, rank_tol, t_scale / self.size, self.size, EPS * t_scale])
+        self.nf = n_facets(len(Rs), m)
+        self.K = len(self.five)
+        # the Lipschitz bound's weights (module docstring)
+        self.weights = np.abs(mid) + spread  # (m,)
+        self.lever = np.sqrt(1.0 + np.sum(Bs * Bs, axis=2))  # (n_o, m)
+        self.anchors = Cs  # (n_o, m, 3): A_i - R b_i - (0, 0, z)
+
+    def margin(self, xs, ys) -> tuple[np.ndarray, np.ndarray]:
+        """Least facet term (margin - threshold [N]) and its id at each point."""
+        xs = np.ascontiguousarray(xs, dtype=float).ravel()
+        ys = np.ascontiguousarray(ys, dtype=float).ravel()
+        out = np.empty(len(xs))
+        which = np.empty(len(xs), dtype=np.int64)
+        margins(self.P, self.sc, xs, ys, out, which)
+        return out, which
+
+    def describe(self, tid: int, pat: np.ndarray) -> dict:
+        """The label fields of a term id and pattern."""
+        if tid >= self.nf:
+            return {"kind": "bound", "term": int(tid)}
+        o, S, side = (tid // 2) // self.K, (tid // 2) % self.K, 1 if tid % 2 else -1
+        m = self.m
+        # the box vertex touching the facet of side sigma0: centre + sigma0 sign(n) h
+        rho = tuple(int(side * v) for v in pat[m:m + 6])
+        return {"kind": "facet", "orientation": int(o), "cables": tuple(int(c) + 1 for c in self.five[S]),
+                "side": int(side), "vertex": rho, "signs": tuple(int(v) for v in pat[:m]), "term": int(tid)}
+
+
+def lipschitz(plane: Plane, cx, cy, hx, hy) -> np.ndarray:
+    """Upper bound on the margin's Lipschitz constant [N/m] over each cell (centre, half-sizes)
+    (module docstring), the largest over the orientations."""
+    cx, cy, hx, hy = (np.asarray(a, dtype=float) for a in (cx, cy, hx, hy))
+    A = plane.anchors  # (n_o, m, 3)
+    dx = np.maximum(np.abs(A[None, :, :, 0] - cx[:, None, None]) - hx[:, None, None], 0.0)
+    dy = np.maximum(np.abs(A[None, :, :, 1] - cy[:, None, None]) - hy[:, None, None], 0.0)
+    least = np.sqrt(dx * dx + dy * dy + A[None, :, :, 2] ** 2)  # (n, n_o, m)
+    with np.errstate(divide="ignore"):
+        bound = np.sum(plane.weights * plane.lever[None] / least, axis=2)
+    return bound.max(axis=1)
+
+
+def _start(plane: Plane, point):
+    """(tid, pattern, x, y) of the active term at a boundary point, the point projected onto
+    its zero; None when it cannot be."""
+    x, y = float(point[0]), float(point[1])
+    vals = np.empty(plane.nf + 4)
+    all_values(plane.P, plane.sc, x, y, vals)
+    order = np.argsort(vals)
+    m = plane.m
+    for tid in order[:4]:
+        tid = int(tid)
+        if not np.isfinite(vals[tid]):
+            break
+        pat = np.zeros(m + 6, dtype=np.int8)
+        g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+        evaluate(plane.P, plane.sc, tid, x, y, pat, False, g, kv, kg)
+        res = np.empty(4)
+        if project(plane.P, plane.sc, tid, pat, x, y, res):
+            all_values(plane.P, plane.sc, res[0], res[1], vals)
+            if vals.min() >= -plane.sc[4] * 10 or vals[tid] <= vals.min() + plane.sc[4]:
+                return tid, pat, float(res[0]), float(res[1])
+    return None
+
+
+def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, bool]:
+    """Follow the boundary from (x, y) on (tid, pat) around its loop: (pieces, closed)."""
+    P, sc = plane.P, plane.sc
+    size = plane.size
+    m = plane.m
+    h = H0 * size
+    pieces: list[_Piece] = []
+    sx, sy, stid = x, y, tid
+    pat = pat.copy()
+    pts = np.empty((MAXPTS, 2))
+    tans = np.empty((MAXPTS, 2))
+    ev = np.empty(8)
+    res = np.empty(4)
+    closable = 2
+    cur_pts: list = []
+    cur_tans: list = []
+    g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+
+    def tangent(t, px, py, pp):
+        evaluate(P, sc, t, px, py, pp, True, g, kv, kg)
+        n = math.hypot(g[0], g[1])
+        return np.array([g[1] / n, -g[0] / n])
+
+    def close_piece(end):
+        cur_pts.append(np.asarray(end, dtype=float)[None])
+        cur_tans.append(tangent(tid, end[0], end[1], pat)[None])
+        pieces.append(_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans)))
+        cur_pts.clear()
+        cur_tans.clear()
+
+    cx, cy = x, y
+    for _ in range(MAX_EVENTS):
+        n = follow(P, sc, tid, pat, cx, cy, h, HMIN * size, HMAX * size, sx, sy, stid, closable, pts, tans, ev)
+        code = int(ev[0])
+        h = max(float(ev[6]), 1e-6 * size)
+        cur_pts.append(pts[:n].copy())
+        cur_tans.append(tans[:n].copy())
+        closable = 1
+        if code == CLOSED:
+            close_piece((sx, sy))
+            return pieces, True
+        p, q = (ev[2], ev[3]), (ev[4], ev[5])
+        if code == CORNER:
+            other = int(ev[1])
+            pb = np.zeros(m + 6, dtype=np.int8)
+            ok = corner(P, sc, tid, pat, other, p[0], p[1], q[0], q[1], pb, res)
+            if not ok or not _between(res, p, q, size):
+                ok, pt, pb = _corner_by_bisection(plane, tid, pat, other, p, q)
+                if not ok:
+                    log.debug("WFW trace: corner not found at %s", p)
+                    return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
+                res[:2] = pt
+            close_piece(res[:2].copy())
+            tid, pat = other, pb
+            cx, cy = float(res[0]), float(res[1])
+        elif code == KINK:
+            comp = int(ev[1])
+            ok = kink(P, sc, tid, pat, comp, p[0], p[1], q[0], q[1], res)
+            if not ok or not _between(res, p, q, size):
+                ok, pt = _kink_by_bisection(plane, tid, pat, comp, p, q)
+                if not ok:
+                    return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
+                res[:2] = pt
+            close_piece(res[:2].copy())
+            pat = pat.copy()
+            pat[comp] = -pat[comp]
+            cx, cy = float(res[0]), float(res[1])
+        elif code == 5:  # the buffer is full: go on from its last point
+            cx, cy = float(pts[n - 1, 0]), float(pts[n - 1, 1])
+            cur_pts[-1] = cur_pts[-1][:-1]
+            cur_tans[-1] = cur_tans[-1][:-1]
+        else:
+            log.debug("WFW trace: the continuation failed at %s", p)
+            return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
+    return pieces, False
+
+
+def _between(res, p, q, size) -> bool:
+    """Whether the solved event point lies near the step p -> q."""
+    p, q, r = np.asarray(p), np.asarray(q), np.asarray(res[:2])
+    d = np.hypot(*(q - p))
+    return bool(np.hypot(*(r - p)) <= 1.5 * d + 1e-12 * size and np.hypot(*(r - q)) <= 1.5 * d + 1e-12 * size)
+
+
+def _on_piece(plane, tid, pat, a, b, lam):
+    """The point of the piece (tid, pat) next to a + lam (b - a)."""
+    res = np.empty(4)
+    x = np.asarray(a) + lam * (np.asarray(b) - np.asarray(a))
+    if project(plane.P, plane.sc, tid, pat, x[0], x[1], res):
+        return res[:2].copy()
+    return None
+
+
+def _corner_by_bisection(plane, tid, pat, other, p, q):
+    """The corner by bisection along the piece (when Newton on the two pieces fails: they
+    meet at a small angle): the last point where ``other`` is >= 0."""
+    m = plane.m
+    g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+    lo, hi = 0.0, 1.0
+    best = np.asarray(p, dtype=float)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        pt = _on_piece(plane, tid, pat, p, q, mid)
+        if pt is None:
+            return False, None, None
+        pb = np.zeros(m + 6, dtype=np.int8)
+        f = evaluate(plane.P, plane.sc, other, pt[0], pt[1], pb, False, g, kv, kg)
+        if f >= 0:
+            lo, best = mid, pt
+        else:
+            hi = mid
+        if (hi - lo) * np.hypot(*(np.asarray(q) - np.asarray(p))) < 1e-14 * plane.size:
+            break
+    pb = np.zeros(m + 6, dtype=np.int8)
+    evaluate(plane.P, plane.sc, other, best[0], best[1], pb, False, g, kv, kg)
+    return True, best, pb
+
+
+def _kink_by_bisection(plane, tid, pat, comp, p, q):
+    m = plane.m
+    g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+    lo, hi = 0.0, 1.0
+    best = np.asarray(p, dtype=float)
+    evaluate(plane.P, plane.sc, tid, p[0], p[1], pat, True, g, kv, kg)
+    s0 = np.sign(kv[comp])
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        pt = _on_piece(plane, tid, pat, p, q, mid)
+        if pt is None:
+            return False, None
+        evaluate(plane.P, plane.sc, tid, pt[0], pt[1], pat, True, g, kv, kg)
+        if np.sign(kv[comp]) == s0:
+            lo, best = mid, pt
+        else:
+            hi = mid
+        if (hi - lo) * np.hypot(*(np.asarray(q) - np.asarray(p))) < 1e-14 * plane.size:
+            break
+    return True, best
+
+
+class _Traced:
+    """The loops traced so far, as closed polylines for the seeds' and the cover's tests."""
+
+    def __init__(self, plane: Plane):
+        self.plane = plane
+        self.loops: list = []  # (pieces, closed)
+        self.pts = np.zeros((0, 2))
+        self.tids = np.zeros(0, dtype=np.int64)
+        self.pats: list = []
+        self.offsets = np.zeros(1, dtype=np.int64)  # closed loops' polylines
+        self.open_pts = np.zeros((0, 2))
+
+    def add(self, pieces: list, closed: bool) -> None:
+        self.loops.append((pieces, closed))
+        if not closed:
+            self.open_pts = np.vstack([self.open_pts] + [p.pts for p in pieces])
+            return
+        first = len(self.pats)
+        self.pats += [p.pat for p in pieces]
+        pts = np.concatenate([p.pts[:-1] for p in pieces])
+        tids = np.concatenate([np.full(len(p.pts) - 1, p.tid) for p in pieces])
+        which = np.concatenate([np.full(len(p.pts) - 1, first + k) for k, p in enumerate(pieces)])
+        self.pts = np.ascontiguousarray(np.vstack([self.pts, pts]))
+        self.tids = np.concatenate([self.tids, tids])
+        self.which = np.concatenate([getattr(self, "which", np.zeros(0, dtype=np.int64)), which])
+        self.offsets = np.append(self.offsets, len(self.pts))
+
+    def explained(self, a, b) -> bool:
+        """Whether the traced loops cross the segment a -> b an odd number of times."""
+        n = 0
+        for k in range(len(self.offsets) - 1):
+            n += crossings(a[0], a[1], b[0], b[1], self.pts, self.offsets[k], self.offsets[k + 1])
+        return n % 2 == 1
+
+    def on_loop(self, x: float, y: float) -> bool:
+        """Whether the boundary point (x, y) lies on a traced loop (on the curve of the
+        nearest traced segment's piece, next to it)."""
+        size = self.plane.size
+        if len(self.open_pts) and np.min(np.hypot(*(self.open_pts - [x, y]).T)) <= ON_LOOP * size:
+            return True
+        if len(self.offsets) < 2:
+            return False
+        dist, i = nearest(self.pts, self.offsets, x, y)
+        if dist <= 1e-7 * size:
+            return True
+        if dist > ON_LOOP * size:
+            return False
+        res = np.empty(4)
+        tid, pat = int(self.tids[i]), self.pats[int(self.which[i])]
+        if not project(self.plane.P, self.plane.sc, tid, pat, x, y, res):
+            return False
+        return bool(math.hypot(res[0] - x, res[1] - y) <= 1e-9 * size)
+
+    def inside(self, xs, ys) -> np.ndarray:
+        out = np.zeros(len(xs), dtype=np.int64)
+        if len(self.offsets) > 1:
+            winding(self.pts, self.offsets, np.ascontiguousarray(xs, dtype=float),
+                    np.ascontiguousarray(ys, dtype=float), out)
+        return out > 0
+
+    def distance(self, x: float, y: float) -> float:
+        d = nearest(self.pts, self.offsets, x, y)[0] if len(self.offsets) > 1 else np.inf
+        if len(self.open_pts):
+            d = min(d, float(np.min(np.hypot(*(self.open_pts - [x, y]).T))))
+        return d
+
+
+def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID) -> dict:
+    """Seeds, loops and the cover of one cross-section (module docstring).
+
+    Returns a dict: ``loops`` ((pieces, closed) per loop), ``cover`` (figures: cells
+    evaluated, certified, unresolved, missed and found), ``evaluations``.
+    """
+    b = plane.bounds
+    wx, wy = b[1] - b[0], b[3] - b[2]
+    nx = max(2, int(round(grid * wx / max(wx, wy))))
+    ny = max(2, int(round(grid * wy / max(wx, wy))))
+    hx, hy = wx / (2 * nx), wy / (2 * ny)
+    xs = b[0] + hx * (2 * np.arange(nx) + 1)
+    ys = b[2] + hy * (2 * np.arange(ny) + 1)
+    X, Y = np.meshgrid(xs, ys)
+    F, _ = plane.margin(X, Y)
+    F = F.reshape(ny, nx)
+    tol = 1e-13 * plane.size
+    traced = _Traced(plane)
+    res = np.empty(2)
+
+    def trace_from(pt) -> bool:
+        start = _start(plane, pt)
+        if start is None:
+            return False
+        tid, pat, x, y = start
+        if traced.on_loop(x, y):
+            return False
+        pieces, closed = _trace_loop(plane, tid, pat, x, y)
+        if not pieces:
+            return False
+        traced.add(pieces, closed)
+        return True
+
+    def segment(a, c, fa, fc) -> None:
+        if (fa > 0) == (fc > 0) or traced.explained(a, c):
+            return
+        root(plane.P, plane.sc, a[0], a[1], fa, c[0], c[1], fc, tol, res)
+        trace_from(res.copy())
+
+    for i in range(ny):
+        for j in range(nx):
+            a = (X[i, j], Y[i, j])
+            if j + 1 < nx:
+                segment(a, (X[i, j + 1], Y[i, j + 1]), F[i, j], F[i, j + 1])
+            if i + 1 < ny:
+                segment(a, (X[i + 1, j], Y[i + 1, j]), F[i, j], F[i + 1, j])
+    # the bounds' sides next to positive centres: the cross-section may reach them
+    ring = [(i, j, (b[0] if j == 0 else b[1], Y[i, j])) for i in range(ny) for j in (0, nx - 1)] + \
+           [(i, j, (X[i, j], b[2] if i == 0 else b[3])) for j in range(nx) for i in (0, ny - 1)]
+    for i, j, side in ring:
+        if F[i, j] > 0:
+            f = float(plane.margin([side[0]], [side[1]])[0][0])
+            if f > 0:
+                if not traced.explained((X[i, j], Y[i, j]), side):
+                    trace_from(np.array(side))
+            else:
+                segment((X[i, j], Y[i, j]), side, F[i, j], f)
+
+    cover = _cover(plane, traced, (X.ravel(), Y.ravel(), np.full(X.size, hx), np.full(X.size, hy), F.ravel()),
+                   cover_budget - F.size, trace_from)
+    cover["cells"] += F.size
+    return {"loops": traced.loops, "cover": cover, "evaluations": cover["cells"]}
+
+
+def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from) -> dict:
+    """Certify cells by the Lipschitz bound; trace from cells that disagree with the loops."""
+    cx, cy, hx, hy, F = first
+    size = plane.size
+    found = missed = certified = unresolved = spent = 0
+    certified_area = 0.0
+    while len(cx):
+        L = lipschitz(plane, cx, cy, hx, hy)
+        r = np.hypot(hx, hy)
+        sure = np.abs(F) > L * r
+        inside = traced.inside(cx, cy)
+        wrong = (F > 0) != inside
+        # the centre's sign is exact: a disagreement is a missed piece (or the polygon's chord error)
+        if wrong.any():
+            again = False
+            for k in np.flatnonzero(wrong):
+                if traced.distance(cx[k], cy[k]) <= 1e-6 * size:
+                    continue
+                missed += 1
+                pt = _boundary_near(plane, cx[k], cy[k], F[k], r[k])
+                if pt is not None and trace_from(pt):
+                    found += 1
+                    again = True
+            if again:
+                inside = traced.inside(cx, cy)
+        certified += int(np.sum(sure))
+        certified_area += float(np.sum(4 * hx[sure] * hy[sure]))
+        todo = ~sure
+        if not todo.any():
+            break
+        small = np.maximum(hx, hy) <= NEAR * size
+        for k in np.flatnonzero(todo & small):
+            # within two diagonals of the traced boundary, or as near as the margin's value
+            # explains with a slope of L / 50: left to the tracer
+            if traced.distance(cx[k], cy[k]) <= 4 * r[k] + 100 * abs(F[k]) / L[k]:
+                todo[k] = False
+        finest = np.maximum(hx, hy) <= FINEST * size
+        unresolved += int(np.sum(todo & finest))
+        todo &= ~finest
+        k = np.flatnonzero(todo)
+        if 4 * len(k) > budget - spent:  # the most undecided first
+            keep = max(0, (budget - spent) // 4)
+            ratio = np.abs(F[k]) / (L[k] * r[k])
+            order = np.argsort(ratio, kind="stable")
+            unresolved += len(k) - keep
+            k = k[order[:keep]]
+        if not len(k):
+            break
+        hx2, hy2 = hx[k] / 2, hy[k] / 2
+        ox = np.array([-1, 1, -1, 1])
+        oy = np.array([-1, -1, 1, 1])
+        cx = (cx[k][:, None] + ox * hx2[:, None]).ravel()
+        cy = (cy[k][:, None] + oy * hy2[:, None]).ravel()
+        hx = np.repeat(hx2, 4)
+        hy = np.repeat(hy2, 4)
+        F, _ = plane.margin(cx, cy)
+        spent += len(cx)
+    total = (plane.bounds[1] - plane.bounds[0]) * (plane.bounds[3] - plane.bounds[2])
+    return {"cells": spent, "certified": certified, "certified_fraction": certified_area / total,
+            "unresolved": unresolved, "missed": missed, "found": found}
+
+
+def _boundary_near(plane: Plane, x: float, y: float, f: float, r: float):
+    """A boundary point near (x, y) (margin f there): the root along the first of the
+    four axis directions, at growing distances, where the sign changes."""
+    b = plane.bounds
+    res = np.empty(2)
+    for scale in (1, 2, 4, 8, 16, 64, 256):
+        for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            px = min(max(x + dx * r * scale, b[0]), b[1])
+            py = min(max(y + dy * r * scale, b[2]), b[3])
+            g = float(plane.margin([px], [py])[0][0])
+            if (g > 0) != (f > 0):
+                root(plane.P, plane.sc, x, y, f, px, py, g, 1e-13 * plane.size, res)
+                return res.copy()
+        if f > 0:  # inside up to the bounds: the bounds' side
+            for px, py in ((b[0], y), (b[1], y), (x, b[2]), (x, b[3])):
+                if float(plane.margin([px], [py])[0][0]) > 0:
+                    return np.array([px, py])
+    return None
+
+
+def integrate(plane: Plane, pieces: list, ref) -> tuple[np.ndarray, np.ndarray, int]:
+    """(area, ∬ x, ∬ y) [m², m³] of a loop, their error estimates, and failed sub-pieces."""
+    out = np.zeros(6)
+    failed = 0
+    tol = AREA_TOL * plane.size
+    for p in pieces:
+        if len(p.pts) < 2:
+            continue
+        failed += piece_integrals(plane.P, plane.sc, p.tid, p.pat, np.ascontiguousarray(p.pts),
+                                  np.ascontiguousarray(p.tans), float(ref[0]), float(ref[1]), tol,
+                                  GL10[0], GL10[1], GL20[0], GL20[1], out)
+    area, mx, my = out[:3]
+    # moments about the origin: ∬ x = ∬ X + ref_x A
+    moments = np.array([mx + ref[0] * area, my + ref[1] * area])
+    return np.array([area, *moments]), out[3:], failed
+
+
+def build_loops(plane: Plane, traced: list) -> tuple[list, int, float]:
+    """WfwLoop per closed traced loop (area, moments, arcs); the unclosed loops' count; the
+    summed area error estimate."""
+    ref = (0.5 * (plane.bounds[0] + plane.bounds[1]), 0.5 * (plane.bounds[2] + plane.bounds[3]))
+    out = []
+    unclosed = 0
+    err_total = 0.0
+    for pieces, closed in traced:
+        if not closed:
+            unclosed += 1
+            continue
+        vals, err, failed = integrate(plane, pieces, ref)
+        if failed:
+            log.debug("WFW area: %d sub-pieces fell back to chords", failed)
+        area = float(vals[0])
+        if abs(area) <= 1e-13 * plane.size ** 2:
+            continue
+        err_total += float(err[0])
+        arcs = _arcs(plane, pieces)
+        pts = np.concatenate([p.pts[:-1] for p in pieces])
+        out.append(WfwLoop(points=pts, hole=area < 0, area=area, moments=vals[1:], arcs=tuple(arcs),
+                           area_error=float(err[0])))
+    return out, unclosed, err_total
+
+
+def _arcs(plane: Plane, pieces: list) -> list:
+    """One arc per piece; the seed's piece (split by the start point) joined back.  Pieces
+    shorter than rounding are left out of the list (their points stay in the loop)."""
+    items = [(p.tid, p.pat, p.pts) for p in pieces]
+    if len(items) > 1 and items[0][0] == items[-1][0] and np.array_equal(items[0][1], items[-1][1]):
+        last = items.pop()
+        items[0] = (last[0], last[1], np.vstack([last[2], items[0][2][1:]]))
+    arcs = []
+    for tid, pat, pts in items:
+        if len(pts) < 2 or np.sum(np.hypot(*np.diff(pts, axis=0).T)) < 1e-12 * plane.size:
+            continue
+        arcs.append(WfwArc(points=pts, **plane.describe(tid, pat)))
+    return arcs
