@@ -30,6 +30,8 @@ __all__ = ["piece_integrals", "GL10", "GL20", "MAX_SPREAD"]
 MAX_SPREAD = 0.7
 #: Halvings of a sub-piece, at most.
 MAX_DEPTH = 40
+#: Sub-pieces examined per run of points, at most.
+MAX_WORK = 2000
 
 
 def _gauss(n: int):
@@ -79,8 +81,9 @@ def _on_curve(P, sc, tid, pat, bx, by, ex, ey, u, pt):
 @njit(cache=True, nogil=True)
 def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
     """Gauss–Legendre on the sub-piece (x0, y0) -> (x1, y1) with end slopes s0, s1 (du/dt)
-    into out (3,); returns False when a node cannot be put on the curve or the curve is
-    not a graph over the chord there."""
+    into out (4,): the three integrals and the integrated magnitude of the area's terms;
+    returns False when a node cannot be put on the curve or the curve is not a graph
+    over the chord there."""
     dx, dy = x1 - x0, y1 - y0
     d = math.sqrt(dx * dx + dy * dy)
     ex, ey = -dy / d, dx / d
@@ -88,6 +91,7 @@ def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
     out[0] = 0.0
     out[1] = 0.0
     out[2] = 0.0
+    out[3] = 0.0
     for k in range(nodes.shape[0]):
         t = nodes[k]
         u0 = s0 * (t * t * t - 2 * t * t + t) + s1 * (t * t * t - t * t)
@@ -105,6 +109,7 @@ def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
         Yp = dy + up * ey
         w = weights[k]
         out[0] += w * 0.5 * (X * Yp - Y * Xp)
+        out[3] += w * 0.5 * (abs(X * Yp) + abs(Y * Xp))  # the size of the terms: the rounding floor
         out[1] += w * 0.5 * X * X * Yp
         out[2] -= w * 0.5 * Y * Y * Xp
     return True
@@ -135,8 +140,8 @@ def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20,
     failed = 0
     # sub-pieces: greedily the longest runs of points whose tangents stay near the chord
     stack = np.empty((4 * MAX_DEPTH + 8, 9))
-    r10 = np.empty(3)
-    r20 = np.empty(3)
+    r10 = np.empty(4)
+    r20 = np.empty(4)
     pt = np.empty(4)
     i0 = 0
     lim = math.cos(MAX_SPREAD)
@@ -162,8 +167,10 @@ def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20,
         stack[0, 6], stack[0, 7] = tans[i1, 0], tans[i1, 1]
         stack[0, 8] = 0
         top = 1
+        work = 0
         while top > 0:
             top -= 1
+            work += 1
             x0, y0, x1, y1 = stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3]
             t0x, t0y, t1x, t1y = stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7]
             depth = stack[top, 8]
@@ -179,12 +186,12 @@ def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20,
                 s1 = _slope(t1x, t1y, dx, dy)
                 ok = _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n10, w10, r10) and \
                     _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n20, w20, r20)
-            if ok and (abs(r20[0] - r10[0]) <= tol * d or depth >= MAX_DEPTH):
+            if ok and (abs(r20[0] - r10[0]) <= max(tol * d, 64 * 2.2e-16 * r20[3]) or depth >= MAX_DEPTH):
                 for c in range(3):
                     out[c] += r20[c]
                     out[3 + c] += abs(r20[c] - r10[c])
                 continue
-            if depth >= MAX_DEPTH or top + 2 > stack.shape[0] or d < 1e-13 * sc[3]:
+            if depth >= MAX_DEPTH or top + 2 > stack.shape[0] or d < 1e-13 * sc[3] or work > MAX_WORK:
                 # give up: the chord's trapezoid, counted as error
                 failed += 1 if d >= 1e-13 * sc[3] else 0
                 tmp = np.zeros(3)

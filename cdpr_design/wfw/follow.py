@@ -145,8 +145,11 @@ def follow(P, sc, tid, pat, x0, y0, h0, hmin, hmax, sx, sy, stid, closable, pts,
     """Trace the piece (tid, pat) from (x0, y0) (on it) until an event (module docstring).
 
     pts, tans (maxpts, 2): the accepted points (the first is (x0, y0)) and unit tangents.
-    (sx, sy, stid): the loop's start point and term, which closes it when ``closable`` is 1
-    (or 2, after the first step: the trace starts there).
+    (sx, sy): the loop's start point, which closes it when a step passes over it and
+    ``closable`` is 1 (or 2, after the first step: the trace starts there); on any term:
+    nearly coincident terms (a family of curves closing in on a WCW edge when the
+    margin vanishes outside it) take over from each other along an arc.  ``stid`` is
+    not used.
     ``pat`` gains the signs of entries that were 0 (a piece starting on a kink).
     ev (8,): [code, other term or flipped entry, p (2), q (2), next step, 0].
     Returns the number of points.
@@ -204,7 +207,7 @@ def follow(P, sc, tid, pat, x0, y0, h0, hmin, hmax, sx, sy, stid, closable, pts,
         d = math.sqrt(dx * dx + dy * dy)
         cosang = t[0] * tq[0] + t[1] * tq[1]
         turn = math.acos(min(1.0, max(-1.0, cosang)))
-        if turn > MAX_TURN or dx * t[0] + dy * t[1] <= 0.0 or d > 2.0 * h:
+        if turn > MAX_TURN or dx * t[0] + dy * t[1] <= 0.0 or d > 2.0 * h or d == 0.0:
             h *= 0.5
             continue
         # the pattern at q
@@ -230,7 +233,7 @@ def follow(P, sc, tid, pat, x0, y0, h0, hmin, hmax, sx, sy, stid, closable, pts,
             continue
         # the step passes over the loop's start point
         lam_close = 2.0
-        if closable > 0 and tid == stid and (closable == 1 or travelled > 0.0):
+        if closable > 0 and (closable == 1 or travelled > 0.0) and d > 0.0:
             ex, ey = sx - px, sy - py
             lam = (ex * dx + ey * dy) / (d * d)
             if -1e-9 <= lam <= 1.0 + 1e-9:
@@ -354,7 +357,7 @@ def corner(P, sc, ta, pa, tb, px, py, qx, qy, pb, res):
             pb[c] = act[c]
         if same:
             return True
-    return True
+    return False  # the other term's signs do not settle: a kink at the corner
 
 
 @njit(cache=True, nogil=True)

@@ -67,7 +67,9 @@ HMIN = 1e-11
 #: Points per call of the continuation (then it is called again from the last one).
 MAXPTS = 4096
 #: Events (corners, kinks) per loop, at most.
-MAX_EVENTS = 20000
+MAX_EVENTS = 5000
+#: A loop longer than this many times the bounds' perimeter is given up (left open).
+MAX_LENGTH = 20
 #: A term below -EPS times the largest tension limit is negative (rounding of the terms is ~1e-13 of it).
 EPS = 1e-10
 #: Cells evaluated by the cover, at most (the first grid included).
@@ -254,6 +256,8 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
         cur_tans.clear()
 
     cx, cy = x, y
+    longest = MAX_LENGTH * 2 * (plane.bounds[1] - plane.bounds[0] + plane.bounds[3] - plane.bounds[2])
+    length = 0.0
     for _ in range(MAX_EVENTS):
         n = follow(P, sc, tid, pat, cx, cy, h, HMIN * size, HMAX * size, sx, sy, stid, closable, pts, tans, ev)
         code = int(ev[0])
@@ -261,24 +265,15 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
         cur_pts.append(pts[:n].copy())
         cur_tans.append(tans[:n].copy())
         closable = 1
+        length += float(np.sum(np.hypot(*np.diff(pts[:n], axis=0).T))) if n > 1 else 0.0
+        if length > longest:
+            log.debug("WFW trace: a loop longer than %g m", longest)
+            return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
         if code == CLOSED:
             close_piece((sx, sy))
             return pieces, True
         p, q = (ev[2], ev[3]), (ev[4], ev[5])
-        if code == CORNER:
-            other = int(ev[1])
-            pb = np.zeros(m + 6, dtype=np.int8)
-            ok = corner(P, sc, tid, pat, other, p[0], p[1], q[0], q[1], pb, res)
-            if not ok or not _between(res, p, q, size):
-                ok, pt, pb = _corner_by_bisection(plane, tid, pat, other, p, q)
-                if not ok:
-                    log.debug("WFW trace: corner not found at %s", p)
-                    return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
-                res[:2] = pt
-            close_piece(res[:2].copy())
-            tid, pat = other, pb
-            cx, cy = float(res[0]), float(res[1])
-        elif code == KINK:
+        if code == KINK:
             comp = int(ev[1])
             ok = kink(P, sc, tid, pat, comp, p[0], p[1], q[0], q[1], res)
             if not ok or not _between(res, p, q, size):
@@ -286,9 +281,31 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
                 if not ok:
                     return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
                 res[:2] = pt
+            other = _cutting(plane, tid, -1, res[0], res[1])
+            if other < 0:
+                close_piece(res[:2].copy())
+                pat = pat.copy()
+                pat[comp] = -pat[comp]
+                cx, cy = float(res[0]), float(res[1])
+                continue
+            code, q = CORNER, (float(res[0]), float(res[1]))  # another term cuts the piece before the kink
+        if code == CORNER:
+            other = int(ev[1]) if int(ev[0]) == CORNER else other
+            for _attempt in range(8):  # a third term negative at the corner cuts the piece first
+                pb = np.zeros(m + 6, dtype=np.int8)
+                ok = corner(P, sc, tid, pat, other, p[0], p[1], q[0], q[1], pb, res)
+                if not ok or not _between(res, p, q, size):
+                    ok, pt, pb = _corner_by_bisection(plane, tid, pat, other, p, q)
+                    if not ok:
+                        log.debug("WFW trace: corner not found at %s", p)
+                        return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
+                    res[:2] = pt
+                third = _cutting(plane, tid, other, res[0], res[1])
+                if third < 0:
+                    break
+                other, q = third, (float(res[0]), float(res[1]))
             close_piece(res[:2].copy())
-            pat = pat.copy()
-            pat[comp] = -pat[comp]
+            tid, pat = other, pb
             cx, cy = float(res[0]), float(res[1])
         elif code == 5:  # the buffer is full: go on from its last point
             cx, cy = float(pts[n - 1, 0]), float(pts[n - 1, 1])
@@ -300,11 +317,35 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
     return pieces, False
 
 
+def _sagitta(pts, tans) -> np.ndarray:
+    """Bound on each chord's distance from the curve (length times turn / 8, doubled)."""
+    d = np.hypot(*np.diff(pts, axis=0).T)
+    turn = np.arccos(np.clip(np.einsum("ij,ij->i", tans[:-1], tans[1:]), -1.0, 1.0))
+    return d * turn / 4
+
+
+def _cutting(plane: Plane, tid: int, other: int, x: float, y: float) -> int:
+    """The most negative term at (x, y) other than tid and other, below -eps; -1 if none."""
+    vals = np.empty(plane.nf + 4)
+    all_values(plane.P, plane.sc, x, y, vals)
+    vals[tid] = np.inf
+    if other >= 0:
+        vals[other] = np.inf
+    k = int(np.argmin(vals))
+    return k if vals[k] < -plane.sc[4] else -1
+
+
 def _between(res, p, q, size) -> bool:
     """Whether the solved event point lies near the step p -> q."""
     p, q, r = np.asarray(p), np.asarray(q), np.asarray(res[:2])
-    d = np.hypot(*(q - p))
-    return bool(np.hypot(*(r - p)) <= 1.5 * d + 1e-12 * size and np.hypot(*(r - q)) <= 1.5 * d + 1e-12 * size)
+    d = q - p
+    dd = float(d @ d)
+    if dd <= (1e-13 * size) ** 2:
+        return bool(np.hypot(*(r - p)) <= 1e-12 * size)
+    lam = float((r - p) @ d) / dd
+    off = abs(float(np.cross(d, r - p))) / math.sqrt(dd)
+    slack = 1e-12 * size / math.sqrt(dd)
+    return bool(-slack <= lam <= 1.0 + slack and off <= 0.3 * math.sqrt(dd) + 1e-12 * size)
 
 
 def _on_piece(plane, tid, pat, a, b, lam):
@@ -387,6 +428,7 @@ class _Traced:
         which = np.concatenate([np.full(len(p.pts) - 1, first + k) for k, p in enumerate(pieces)])
         self.pts = np.ascontiguousarray(np.vstack([self.pts, pts]))
         self.tids = np.concatenate([self.tids, tids])
+        self.sag = np.concatenate([getattr(self, "sag", np.zeros(0))] + [_sagitta(p.pts, p.tans) for p in pieces])
         self.which = np.concatenate([getattr(self, "which", np.zeros(0, dtype=np.int64)), which])
         self.offsets = np.append(self.offsets, len(self.pts))
 
@@ -428,6 +470,14 @@ class _Traced:
         if len(self.open_pts):
             d = min(d, float(np.min(np.hypot(*(self.open_pts - [x, y]).T))))
         return d
+
+    def within_chords(self, x: float, y: float) -> bool:
+        """Whether (x, y) is as near to the traced polylines as their chords may be from the
+        curves (where the polygons' inside test is not the loops')."""
+        if len(self.offsets) < 2:
+            return False
+        d, i = nearest(self.pts, self.offsets, x, y)
+        return bool(d <= 2.0 * self.sag[i] + 1e-9 * self.plane.size)
 
 
 def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID) -> dict:
@@ -510,7 +560,7 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from) -> dic
         if wrong.any():
             again = False
             for k in np.flatnonzero(wrong):
-                if traced.distance(cx[k], cy[k]) <= 1e-6 * size:
+                if traced.within_chords(cx[k], cy[k]):
                     continue
                 missed += 1
                 pt = _boundary_near(plane, cx[k], cy[k], F[k], r[k])
@@ -631,3 +681,48 @@ def _arcs(plane: Plane, pieces: list) -> list:
             continue
         arcs.append(WfwArc(points=pts, **plane.describe(tid, pat)))
     return arcs
+
+
+def _geometry(loops):
+    """Shapely geometry of the loops' polygons: outer loops minus holes [m]."""
+    import shapely
+
+    outer = [shapely.Polygon(lp.points) for lp in loops if not lp.hole and len(lp.points) >= 3]
+    holes = [shapely.Polygon(lp.points) for lp in loops if lp.hole and len(lp.points) >= 3]
+    fix = [p if p.is_valid else shapely.make_valid(p) for p in outer]
+    geom = shapely.union_all(fix) if fix else shapely.Polygon()
+    if holes:
+        geom = geom.difference(shapely.union_all([h if h.is_valid else shapely.make_valid(h) for h in holes]))
+    return geom
+
+
+def trace_arcs(robot, z: float, Rs, params, bounds, *, seed: str, wcw=None, cover: int = COVER_BUDGET, t0=None):
+    """The exact WFW cross-section (module docstring) as a :class:`~.section.WfwSlice`.
+
+    ``params`` = (t_min, t_max, centre, half, L, threshold, rank_tol) as for the rows.
+    """
+    from .section import WfwSlice
+
+    t0 = time.perf_counter() if t0 is None else t0
+    t_min, t_max, centre, half, L, threshold, rank_tol = params
+    R = Rs[0] if len(Rs) == 1 else Rs
+    b = tuple(float(v) for v in bounds)
+
+    def result(loops, unclosed, err, cover_figures, evaluations):
+        area = max(0.0, float(sum(lp.area for lp in loops)))
+        pts = np.concatenate([lp.points for lp in loops]) if loops else np.zeros((0, 2))
+        touches = any(a.kind == "bound" for lp in loops for a in lp.arcs)
+        return WfwSlice(z=float(z), rotation=R, area=area, area_error=float(err), geometry=_geometry(loops),
+                        seed=seed, wcw=wcw, bounds=b, y_range=(float(pts[:, 1].min()), float(pts[:, 1].max()))
+                        if len(pts) else None, events=(), rows={}, pieces=(), touches_bounds=touches,
+                        evaluations=int(evaluations), seconds=time.perf_counter() - t0, method="arcs",
+                        loops=tuple(loops), unclosed=int(unclosed), cover=cover_figures)
+
+    if not (b[0] < b[1] and b[2] < b[3]):
+        return result([], 0, 0.0, None, 0)
+    plane = Plane(robot, z, Rs, t_min, t_max, centre, half, L, threshold, rank_tol, b)
+    traced = trace_loops(plane, cover_budget=int(cover))
+    loops, unclosed, err = build_loops(plane, traced["loops"])
+    if unclosed:
+        log.warning("WFW cross-section: %d boundary loops did not close (%s, z=%g)", unclosed, robot.name, z)
+    return result(loops, unclosed, err, traced["cover"], traced["evaluations"])
