@@ -87,10 +87,40 @@ class WfwSlice:
     touches_bounds: bool = False
     evaluations: int = 0  # margin evaluations
     seconds: float = 0.0
+    method: str = "rows"  # "rows" (this module) or "arcs" (the exact boundary, :mod:`.trace`)
+    loops: tuple = ()  # arcs: WfwLoop (counter-clockwise outer boundaries, clockwise holes)
+    unclosed: int = 0  # arcs: boundary loops that did not close (0 when consistent)
+    cover: dict | None = None  # arcs: the certified cover's figures (cells, certified, unresolved, ...)
 
     @property
     def empty(self) -> bool:
         return self.area <= 0
+
+    @property
+    def arcs(self) -> tuple:
+        """Every loop's arcs (arcs method)."""
+        return tuple(a for lp in self.loops for a in lp.arcs)
+
+    @property
+    def moments(self) -> np.ndarray | None:
+        """First moments (∬ x dA, ∬ y dA) [m^3] on the exact arcs (arcs method), else None."""
+        if self.method != "arcs":
+            return None
+        return np.sum([lp.moments for lp in self.loops], axis=0) if self.loops else np.zeros(2)
+
+    @property
+    def centroid(self) -> np.ndarray | None:
+        """(x, y) [m] of the centroid (arcs method, non-empty), else None."""
+        m = self.moments
+        return None if m is None or self.area <= 0 else m / self.area
+
+    @property
+    def n_components(self) -> int:
+        return sum(not lp.hole for lp in self.loops)
+
+    @property
+    def n_holes(self) -> int:
+        return sum(lp.hole for lp in self.loops)
 
     @property
     def wcw_area(self) -> float | None:
@@ -411,8 +441,9 @@ def _polygon(rows, pieces):
 def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None = None, *, tol: float = DEFAULT_AREA_TOL,
                     bounds=None, wcw=None, tension=None, mass: float | None = None, gravity: float | None = None,
                     moment_scale: float | None = None, samples: int = SAMPLES, margin_tol: float = DEFAULT_TOL,
-                    rank_tol: float = DEFAULT_RANK_TOL) -> WfwSlice:
-    """The WFW cross-section at height ``z``: area to ``tol`` relative, and a polygon.
+                    rank_tol: float = DEFAULT_RANK_TOL, method: str = "arcs", cover: int | None = None) -> WfwSlice:
+    """The WFW cross-section at height ``z``: its exact boundary (``method="arcs"``,
+    :mod:`.trace`) or rows (``"rows"``: area to ``tol`` relative, and a polygon).
 
     Parameters
     ----------
@@ -433,7 +464,13 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
     tension, mass, gravity, moment_scale, margin_tol, rank_tol
         As for :func:`~.capacity.feasibility`.
     samples : int
-        Samples per chord of the seed (module docstring).
+        Samples per chord of the seed (module docstring; rows only).
+    method : {"arcs", "rows"}
+        The exact boundary traced as arcs of the margin's facet terms (:mod:`.trace`;
+        ``tol`` does not apply: the area is exact to ~1e-12), or the row-wise reference.
+    cover : int, optional
+        Arcs: cells the certified cover evaluates at most (default
+        :data:`.trace.COVER_BUDGET`; 0 keeps only the seed grid).
 
     Returns
     -------
@@ -448,12 +485,28 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
         raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
     if int(samples) != samples or samples < 3:
         raise InputError(f"samples must be an integer >= 3, got {samples}")
+    if method not in ("arcs", "rows"):
+        raise InputError(f"method must be 'arcs' or 'rows', got {method!r}")
     Rs = _rotations(rotation)
     R = Rs[0] if len(Rs) == 1 else Rs
     ws = wrench_set if wrench_set is not None else WrenchSet()
     t_min, t_max, centre, half, L = _setup(robot, ws, tension, mass, gravity, moment_scale)
     threshold = margin_tol * float(max(t_max.max(), 1e-300))
     seed = "wcw" if seed_contains_wfw(robot, ws, mass=mass, gravity=gravity) else "bounds"
+    if method == "arcs":
+        from ..section.trace import default_bounds
+        from .trace import COVER_BUDGET, trace_arcs
+
+        if bounds is None:
+            bounds = wcw.bounds if wcw is not None else default_bounds(robot, R)
+        else:
+            bounds = tuple(float(v) for v in bounds)
+            if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
+                raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
+        if cover is not None and (int(cover) != cover or cover < 0):
+            raise InputError(f"cover must be an integer >= 0, got {cover}")
+        return trace_arcs(robot, float(z), Rs, (t_min, t_max, centre, half, L, threshold, rank_tol), bounds, seed=seed,
+                          wcw=wcw, cover=COVER_BUDGET if cover is None else int(cover), t0=t0)
     sl, region, bnds = _region(robot, float(z), Rs, bounds, wcw, seed)
     rows = _Rows(robot, z, Rs, region, bnds, (t_min, t_max, centre, half, L, threshold, rank_tol), int(samples))
 
