@@ -480,3 +480,115 @@ def winding(pts, offsets, xs, ys, out):
                 elif qy <= y and (qx - px) * (y - py) - (x - px) * (qy - py) < 0:
                     w -= 1
         out[p] = w
+
+
+@njit(cache=True, nogil=True)
+def _min_norm(G, k, out):
+    """The least-norm point of the convex hull of the k points G[:k] (2-D) into out:
+    the best of the vertices and the edges' nearest points, 0 when the hull holds the origin."""
+    best = np.inf
+    for i in range(k):
+        n = G[i, 0] * G[i, 0] + G[i, 1] * G[i, 1]
+        if n < best:
+            best = n
+            out[0], out[1] = G[i, 0], G[i, 1]
+        for j in range(i + 1, k):
+            ex, ey = G[i, 0] - G[j, 0], G[i, 1] - G[j, 1]
+            ee = ex * ex + ey * ey
+            if ee == 0.0:
+                continue
+            lam = -(G[j, 0] * ex + G[j, 1] * ey) / ee
+            if 0.0 < lam < 1.0:
+                px, py = G[j, 0] + lam * ex, G[j, 1] + lam * ey
+                n = px * px + py * py
+                if n < best:
+                    best = n
+                    out[0], out[1] = px, py
+    # the origin inside a triangle of the points: a maximum of the least term
+    for i in range(k):
+        for j in range(i + 1, k):
+            for l in range(j + 1, k):
+                d1 = G[i, 0] * G[j, 1] - G[i, 1] * G[j, 0]
+                d2 = G[j, 0] * G[l, 1] - G[j, 1] * G[l, 0]
+                d3 = G[l, 0] * G[i, 1] - G[l, 1] * G[i, 0]
+                if (d1 > 0 and d2 > 0 and d3 > 0) or (d1 < 0 and d2 < 0 and d3 < 0):
+                    out[0], out[1] = 0.0, 0.0
+                    return
+
+
+@njit(cache=True, nogil=True)
+def ascend(P, sc, x, y, h, iterations, res):
+    """Steepest ascent of the least term from (x, y), first step h [m]: along the least-norm
+    point of the convex hull of the gradients of the terms within one step's change of the
+    least (the steepest ascent of their minimum), with a step that grows on success and
+    halves on failure.  res = (x, y, value).  Returns True as soon as the value is positive."""
+    m = P[0].shape[1]
+    K = P[2].shape[0]
+    nf = P[0].shape[0] * K * 2
+    vals = np.empty(nf + 4)
+    g = np.empty(2)
+    G = np.empty((6, 2))
+    d = np.empty(2)
+    kv = np.empty(m + 6)
+    kg = np.empty((m + 6, 2))
+    pat = np.zeros(m + 6, dtype=np.int8)
+    order = np.empty(6, dtype=np.int64)
+    all_values(P, sc, x, y, vals)
+    s = np.inf
+    for t in range(nf + 4):
+        if vals[t] < s:
+            s = vals[t]
+    for it in range(iterations):
+        if s > 0.0 or h < 1e-9 * sc[3]:
+            break
+        # the six least terms
+        k = 0
+        for t in range(nf + 4):
+            if not np.isfinite(vals[t]):
+                continue
+            if k < 6:
+                order[k] = t
+                k += 1
+            else:
+                worst = 0
+                for i in range(1, 6):
+                    if vals[order[i]] > vals[order[worst]]:
+                        worst = i
+                if vals[t] < vals[order[worst]]:
+                    order[worst] = t
+        n1 = 0.0
+        used = 0
+        for i in range(k):
+            t = order[i]
+            for c in range(m + 6):
+                pat[c] = 0
+            evaluate(P, sc, t, x, y, pat, False, g, kv, kg)
+            gn = math.sqrt(g[0] * g[0] + g[1] * g[1])
+            if vals[t] == s:
+                n1 = max(n1, gn)
+            if vals[t] - s <= max(n1, gn) * h and np.isfinite(gn):
+                G[used, 0], G[used, 1] = g[0], g[1]
+                used += 1
+        if used == 0:
+            break
+        _min_norm(G, used, d)
+        n = math.sqrt(d[0] * d[0] + d[1] * d[1])
+        if not (n > 0.0) or not np.isfinite(n):
+            h *= 0.5  # a maximum of these terms within a step: look closer
+            continue
+        nx, ny = x + h * d[0] / n, y + h * d[1] / n
+        all_values(P, sc, nx, ny, vals)
+        snew = np.inf
+        for t in range(nf + 4):
+            if vals[t] < snew:
+                snew = vals[t]
+        if snew > s:
+            x, y, s = nx, ny, snew
+            h *= 1.5
+        else:
+            h *= 0.5
+            all_values(P, sc, x, y, vals)
+    res[0] = x
+    res[1] = y
+    res[2] = s
+    return s > 0.0

@@ -47,9 +47,8 @@ import numpy as np
 from ..errors import InputError
 from .area import GL10, GL20, piece_integrals
 from .capacity import _five
-from .follow import (CLOSED, CORNER, KINK, all_values, corner, crossings, evaluate, follow, kink, margins, nearest,
-                     project,
-                     root, winding)
+from .follow import (CLOSED, CORNER, KINK, all_values, ascend, corner, crossings, evaluate, follow, kink, margins,
+                     nearest, project, root, winding)
 from .terms import complements, n_facets, wedge_tables
 
 __all__ = ["WfwArc", "WfwLoop", "Plane", "trace_loops", "lipschitz", "COVER_BUDGET", "FINEST"]
@@ -72,6 +71,8 @@ MAX_EVENTS = 5000
 MAX_LENGTH = 20
 #: A term below -EPS times the largest tension limit is negative (rounding of the terms is ~1e-13 of it).
 EPS = 1e-10
+#: Local maxima of the seed grid climbed, at most.
+CLIMBS = 8
 #: Cells evaluated by the cover, at most (the first grid included).
 COVER_BUDGET = 3000
 #: Half-size (fraction of the bounds' size) below which a cell is not split: unresolved.
@@ -220,8 +221,9 @@ def _start(plane: Plane, point):
         res = np.empty(4)
         if project(plane.P, plane.sc, tid, pat, x, y, res):
             all_values(plane.P, plane.sc, res[0], res[1], vals)
-            if vals.min() >= -plane.sc[4] * 10 or vals[tid] <= vals.min() + plane.sc[4]:
+            if vals.min() >= -plane.sc[4]:  # on the boundary: no term negative there
                 return tid, pat, float(res[0]), float(res[1])
+            all_values(plane.P, plane.sc, x, y, vals)
     return None
 
 
@@ -256,6 +258,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
         cur_tans.clear()
 
     cx, cy = x, y
+    events: list = []  # (x, y, term before, term after, flipped sign) of each event, in order
     longest = MAX_LENGTH * 2 * (plane.bounds[1] - plane.bounds[0] + plane.bounds[3] - plane.bounds[2])
     length = 0.0
     for _ in range(MAX_EVENTS):
@@ -264,8 +267,10 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
         h = max(float(ev[6]), 1e-6 * size)
         cur_pts.append(pts[:n].copy())
         cur_tans.append(tans[:n].copy())
-        closable = 1
         length += float(np.sum(np.hypot(*np.diff(pts[:n], axis=0).T))) if n > 1 else 0.0
+        # the next call may close on its first step once the loop has left its seed (a seed on
+        # a corner is passed again by the first step after it)
+        closable = 1 if length > 1e-6 * size else 2
         if length > longest:
             log.debug("WFW trace: a loop longer than %g m", longest)
             return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
@@ -287,6 +292,10 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
                 pat = pat.copy()
                 pat[comp] = -pat[comp]
                 cx, cy = float(res[0]), float(res[1])
+                again = _returned(events, (cx, cy, tid, tid, comp), size)
+                if again is not None:  # round the loop without passing its seed: close at this event
+                    return pieces[again + 1:], True
+                events.append((cx, cy, tid, tid, comp))
                 continue
             code, q = CORNER, (float(res[0]), float(res[1]))  # another term cuts the piece before the kink
         if code == CORNER:
@@ -305,8 +314,13 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
                     break
                 other, q = third, (float(res[0]), float(res[1]))
             close_piece(res[:2].copy())
+            event = (float(res[0]), float(res[1]), tid, other, -1)
             tid, pat = other, pb
             cx, cy = float(res[0]), float(res[1])
+            again = _returned(events, event, size)
+            if again is not None:
+                return pieces[again + 1:], True
+            events.append(event)
         elif code == 5:  # the buffer is full: go on from its last point
             cx, cy = float(pts[n - 1, 0]), float(pts[n - 1, 1])
             cur_pts[-1] = cur_pts[-1][:-1]
@@ -315,6 +329,14 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
             log.debug("WFW trace: the continuation failed at %s", p)
             return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
     return pieces, False
+
+
+def _returned(events: list, event: tuple, size: float):
+    """Index of an earlier event equal to ``event`` (the same point and terms), or None."""
+    for k, e in enumerate(events):
+        if e[2:] == event[2:] and math.hypot(e[0] - event[0], e[1] - event[1]) <= 1e-9 * size:
+            return k
+    return None
 
 
 def _sagitta(pts, tans) -> np.ndarray:
@@ -538,10 +560,45 @@ def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID
             else:
                 segment((X[i, j], Y[i, j]), side, F[i, j], f)
 
+    # hills of the margin between the grid's centres: a component narrower than a cell shows as a
+    # local maximum of the centres' values; climb it
+    _climb(plane, traced, X, Y, F, hx, hy, trace_from)
+
     cover = _cover(plane, traced, (X.ravel(), Y.ravel(), np.full(X.size, hx), np.full(X.size, hy), F.ravel()),
                    cover_budget - F.size, trace_from)
     cover["cells"] += F.size
     return {"loops": traced.loops, "cover": cover, "evaluations": cover["cells"]}
+
+
+def _climb(plane: Plane, traced: _Traced, X, Y, F, hx: float, hy: float, trace_from) -> int:
+    """Steepest ascent of the margin from the grid's local maxima that are negative, outside
+    the traced loops and not certified negative (:func:`lipschitz`); where it turns positive,
+    a component is traced from there.  Returns how many were found."""
+    ny, nx = F.shape
+    pad = np.pad(F, 1, constant_values=-np.inf)
+    peak = np.ones_like(F, dtype=bool)
+    for di in (-1, 0, 1):
+        for dj in (-1, 0, 1):
+            if di or dj:
+                peak &= F >= pad[1 + di:1 + di + ny, 1 + dj:1 + dj + nx]
+    idx = np.flatnonzero(peak.ravel() & (F.ravel() <= 0))
+    if not len(idx):
+        return 0
+    xs, ys, fs = X.ravel()[idx], Y.ravel()[idx], F.ravel()[idx]
+    L = lipschitz(plane, xs, ys, np.full(len(xs), 2 * hx), np.full(len(xs), 2 * hy))
+    keep = (fs > -L * 2 * math.hypot(hx, hy)) & ~traced.inside(xs, ys)
+    found = 0
+    res = np.empty(3)
+    tol = 1e-13 * plane.size
+    root_at = np.empty(2)
+    for x, y, f in sorted(zip(xs[keep], ys[keep], fs[keep]), key=lambda t: -t[2])[:CLIMBS]:
+        if traced.inside(np.array([x]), np.array([y]))[0]:
+            continue
+        if ascend(plane.P, plane.sc, x, y, 0.5 * min(hx, hy), 200, res):
+            root(plane.P, plane.sc, res[0], res[1], res[2], x, y, f, tol, root_at)
+            if trace_from(root_at.copy()):
+                found += 1
+    return found
 
 
 def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from) -> dict:
