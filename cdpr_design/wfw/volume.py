@@ -54,6 +54,9 @@ class WfwVolume:
     tol: float = 1e-6
     evaluations: int = 0  # cross-sections computed
     seconds: float = 0.0
+    method: str = "rows"  # "arcs" (exact cross-sections, :mod:`.evaluate`) or "rows"
+    centroid: np.ndarray | None = None  # (x, y, z) [m] (arcs), None when empty or rows
+    unclosed: int = 0  # arcs: boundary loops that did not close, over every cross-section
 
     @property
     def empty(self) -> bool:
@@ -64,7 +67,8 @@ class WfwVolume:
         return {"wrench_feasible_volume": self.volume, "wrench_feasible_volume_error": self.volume_error,
                 "wrench_feasible_z_range": list(self.z_range) if self.z_range else None,
                 "wrench_feasible_seed": self.seed, "wrench_feasible_cross_sections": self.evaluations,
-                "wrench_feasible_seconds": self.seconds}
+                "wrench_feasible_seconds": self.seconds, "wrench_feasible_method": self.method,
+                "wrench_feasible_centroid": None if self.centroid is None else [float(c) for c in self.centroid]}
 
 
 #: Pieces lower than this fraction of a cross-section's height do not count in its type
@@ -83,7 +87,7 @@ def signature(sl: WfwSlice) -> tuple:
 
 
 def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol: float = 1e-6, z_range=None,
-               progress=None, **slice_options) -> WfwVolume:
+               progress=None, method: str = "arcs", **slice_options) -> WfwVolume:
     """Volume of the wrench-feasible workspace at one orientation, to ``tol`` relative.
 
     Parameters
@@ -97,9 +101,12 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     z_range : (zmin, zmax) [m], optional
         Restrict to these heights (default: the anchors' z bound).
     progress : callable(n_cross_sections), optional
+    method : {"arcs", "rows"}
+        Integrate the exact cross-sections (:mod:`.evaluate`) or the row-wise ones (this
+        module's quadrature, the reference).
     **slice_options
-        ``tension``, ``mass``, ``gravity``, ``moment_scale``, ``samples``, ``bounds``
-        passed to :func:`~.section.trace_wfw_slice`.
+        ``tension``, ``mass``, ``gravity``, ``moment_scale``, ``samples``, ``bounds``,
+        ``cover`` passed to :func:`~.section.trace_wfw_slice`.
 
     Returns
     -------
@@ -108,10 +115,18 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     t0 = time.perf_counter()
     if not (np.isfinite(tol) and 0 < tol < 1):
         raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
+    if method not in ("arcs", "rows"):
+        raise InputError(f"method must be 'arcs' or 'rows', got {method!r}")
     Rs = _rotations(rotation)
     R = Rs[0] if len(Rs) == 1 else Rs
     ws = wrench_set if wrench_set is not None else WrenchSet()
     seed = "wcw" if seed_contains_wfw(robot, ws, mass=slice_options.get("mass"), gravity=slice_options.get("gravity")) else "bounds"
+    if method == "arcs":
+        from .evaluate import arcs_volume
+
+        return arcs_volume(robot, Rs, ws, tol=tol, z_range=z_range, seed=seed, progress=progress,
+                           slice_options=slice_options)
+    slice_options = {k: v for k, v in slice_options.items() if k != "cover"}
     a = np.stack([robot.base - robot.platform @ Rj.T for Rj in Rs])
     lo, hi = float(a[..., 2].min(axis=1).max()), float(a[..., 2].max(axis=1).min())  # the WCW lies in the hull of A_i - R b_i
     if z_range is not None:
@@ -123,7 +138,7 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     def get(zs):
         for z in sorted({float(z) for z in zs} - set(slices)):
             wcw = trace_slice(robot, z, R, bounds=slice_options.get("bounds"), prune=len(Rs) > 1) if seed == "wcw" else None
-            slices[z] = trace_wfw_slice(robot, z, R, ws, tol=area_tol, wcw=wcw, **slice_options)
+            slices[z] = trace_wfw_slice(robot, z, R, ws, tol=area_tol, wcw=wcw, method="rows", **slice_options)
             if progress:
                 progress(len(slices))
         return [slices[float(z)] for z in zs]
