@@ -289,6 +289,26 @@ def _slice_json(robot, sl) -> dict:
     }
 
 
+def _wfw_json(wfw) -> dict:
+    """The WFW cross-section's figures for ``slice --json``."""
+    out = {"wrench_feasible_area": wfw.area, "wrench_feasible_area_error": wfw.area_error,
+           "wrench_feasible_empty": wfw.empty, "wrench_feasible_seed": wfw.seed,
+           "wrench_feasible_touches_bounds": wfw.touches_bounds, "wrench_feasible_seconds": wfw.seconds,
+           "wrench_feasible_method": wfw.method}
+    if wfw.method == "arcs":
+        c = wfw.centroid
+        out.update(wrench_feasible_components=wfw.n_components, wrench_feasible_holes=wfw.n_holes,
+                   wrench_feasible_centroid=None if c is None else [float(v) for v in c],
+                   wrench_feasible_unclosed=wfw.unclosed, wrench_feasible_cover=wfw.cover,
+                   wrench_feasible_loops=[
+                       {"hole": lp.hole, "area": lp.area, "points": lp.points.tolist(),
+                        "arcs": [{"label": a.label, "kind": a.kind, "orientation": a.orientation, "cables": list(a.cables),
+                                  "side": a.side, "vertex": list(a.vertex), "signs": list(a.signs),
+                                  "points": len(a.points)} for a in lp.arcs]}
+                       for lp in wfw.loops])
+    return out
+
+
 def _rpy_of(R):
     from .rotation import matrix_to_rpy
 
@@ -317,7 +337,8 @@ def cmd_slice(args) -> int:
     if wset is not None:
         from .wfw.section import trace_wfw_slice
 
-        wfw = trace_wfw_slice(robot, args.z, _rotation(args.rpy), wset, bounds=args.bounds, wcw=sl, tol=args.wfw_tol)
+        wfw = trace_wfw_slice(robot, args.z, _rotation(args.rpy), wset, bounds=args.bounds, wcw=sl, tol=args.wfw_tol,
+                              method=args.method)
     if args.plot:
         title = f"{robot.name}, z = {args.z:g} m, rpy = {tuple(args.rpy or (0, 0, 0))}°"
         if limited is not None:
@@ -333,9 +354,7 @@ def cmd_slice(args) -> int:
         if limited is not None:
             out.update(limited.summary())
         if wfw is not None:
-            out.update(wrench_feasible_area=wfw.area, wrench_feasible_area_error=wfw.area_error,
-                       wrench_feasible_seed=wfw.seed, wrench_feasible_touches_bounds=wfw.touches_bounds,
-                       wrench_feasible_seconds=wfw.seconds)
+            out.update(_wfw_json(wfw))
         print(json.dumps(out))
         return 0
     print(f"{robot.name}: cross-section at z = {args.z:g} m, rpy {tuple(args.rpy or (0.0, 0.0, 0.0))} deg")
@@ -352,7 +371,19 @@ def cmd_slice(args) -> int:
         for line in limited.lines():
             print("  " + line)
     print(f"  {sl.arrangement.n_components} distinct curves, {len(sl.arrangement.intersections)} special points, {sl.seconds:.3f} s")
-    if wfw is not None:
+    if wfw is not None and wfw.method == "arcs":
+        if wfw.empty:
+            print(f"  wrench-feasible: empty (no position in this plane holds the required wrenches; {wfw.seconds:.3f} s)")
+        else:
+            print(f"  wrench-feasible area {wfw.area:.12g} m² in {wfw.n_components} component(s), {wfw.n_holes} hole(s), "
+                  f"{len(wfw.arcs)} arcs ({wfw.seconds:.3f} s)" + (" inside the bounds" if wfw.touches_bounds else ""))
+        if wfw.cover is not None:
+            c = wfw.cover
+            print(f"  cover: {c['cells']} cells, {c['certified_fraction']:.0%} of the bounds certified by the margin's "
+                  f"Lipschitz bound, {c['unresolved']} unresolved" + (f", {c['found']} missed piece(s) traced" if c["found"] else ""))
+        if wfw.unclosed:
+            print(f"  warning: {wfw.unclosed} boundary loop(s) did not close")
+    elif wfw is not None:
         print(f"  wrench-feasible area {wfw.area:.10g} m² (estimated error {wfw.area_error:.2g} m², "
               f"{len(wfw.rows)} rows, {wfw.seconds:.2f} s)" + (" inside the bounds" if wfw.touches_bounds else ""))
         if wfw.seed == "bounds":
@@ -428,7 +459,7 @@ def cmd_volume(args) -> int:
     if wset is not None:
         from .wfw.volume import wfw_volume
 
-        wfw = wfw_volume(robot, orientations, wset, tol=args.tol, z_range=args.z_range)
+        wfw = wfw_volume(robot, orientations, wset, tol=args.tol, z_range=args.z_range, method=args.method)
         summary.update(wfw.summary())
     if mesh is not None:
         summary["mesh"] = {"file": str(args.mesh), "vertices": int(len(mesh.vertices)), "triangles": int(len(mesh.faces)),
@@ -461,8 +492,14 @@ def cmd_volume(args) -> int:
                 print(f"  {name} volume {v:.8g} m³ (estimated error {limited.errors[key]:.2g} m³)")
         print(f"  limits integrated on {limited.heights} cross-sections in {limited.seconds:.2f} s")
     if wfw is not None:
-        print(f"  wrench-feasible volume {wfw.volume:.8g} m³ (estimated error {wfw.volume_error:.2g} m³; "
-              f"{wfw.evaluations} cross-sections in {wfw.seconds:.2f} s)")
+        if wfw.empty:
+            print(f"  wrench-feasible: empty (no position holds the required wrenches; {wfw.evaluations} cross-sections "
+                  f"in {wfw.seconds:.2f} s)")
+        else:
+            print(f"  wrench-feasible volume {wfw.volume:.8g} m³ (estimated error {wfw.volume_error:.2g} m³; "
+                  f"{wfw.evaluations} {'exact' if wfw.method == 'arcs' else 'row-wise'} cross-sections in {wfw.seconds:.2f} s)")
+        if wfw.method == "arcs" and wfw.unclosed:
+            print(f"  warning: {wfw.unclosed} boundary loop(s) did not close")
         if wfw.seed == "bounds":
             print("  (the required wrenches do not contain zero: the WFW may leave the WCW; counted within the "
                   "cross-sections' bounds and the anchors' z bound or --z-range only)")
@@ -658,7 +695,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
     _limits_flags(p)
     p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible area for this required wrench set")
-    p.add_argument("--wfw-tol", type=float, default=1e-6, help="relative tolerance of the wrench-feasible area (default 1e-6)")
+    p.add_argument("--wfw-tol", type=float, default=1e-6,
+                   help="relative tolerance of the row-wise wrench-feasible area (--method rows; default 1e-6)")
+    p.add_argument("--method", choices=("arcs", "rows"), default="arcs",
+                   help="wrench-feasible cross-section: its exact arcs (default) or the row-wise reference")
     p.set_defaults(func=cmd_slice)
 
     p = sub.add_parser("volume", help="volume and shape of the WCW over an orientation set")
@@ -677,6 +717,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
     _limits_flags(p)
     p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible volume for this required wrench set")
+    p.add_argument("--method", choices=("arcs", "rows"), default="arcs",
+                   help="wrench-feasible volume on exact cross-sections (default) or row-wise ones")
     p.add_argument("--mesh", metavar="FILE.stl", help="closed triangulated surface of the workspace (.stl, .ply or .obj) for CAD")
     p.set_defaults(func=cmd_volume)
 
