@@ -82,7 +82,22 @@ def _save(fig, path) -> None:
 
 
 def draw_wfw(ax, wfw) -> None:
-    """Draw a WFW cross-section's boundary (:class:`~cdpr_design.wfw.section.WfwSlice`) on ``ax``."""
+    """Draw a WFW cross-section's boundary (:class:`~cdpr_design.wfw.section.WfwSlice`) on ``ax``:
+    its contact arcs (one colour per term, exact cross-sections), or the rows' polygon."""
+    if getattr(wfw, "method", "rows") == "arcs":
+        colours = {}
+        import matplotlib
+
+        palette = matplotlib.colormaps["tab10"]
+        first = True
+        for lp in wfw.loops:
+            for a in lp.arcs:
+                colour = "#8e44ad" if a.kind == "bound" else colours.setdefault(a.label, palette(len(colours) % 10))
+                ax.plot(a.points[:, 0], a.points[:, 1], lw=2.0, color=colour, solid_capstyle="butt",
+                        label="wrench-feasible workspace (arcs by term)" if first else None)
+                ax.plot(a.points[[0, -1], 0], a.points[[0, -1], 1], "o", ms=2.2, color="#222222")
+                first = False
+        return
     geoms = getattr(wfw.geometry, "geoms", [wfw.geometry])
     first = True
     for g in geoms:
