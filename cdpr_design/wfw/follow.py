@@ -238,8 +238,13 @@ def follow(P, sc, tid, pat, x0, y0, h0, hmin, hmax, sx, sy, stid, closable, pts,
             lam = (ex * dx + ey * dy) / (d * d)
             if -1e-9 <= lam <= 1.0 + 1e-9:
                 cx, cy = ex - lam * dx, ey - lam * dy
-                if math.sqrt(cx * cx + cy * cy) <= 0.05 * d + 1e-10 * size:
-                    lam_close = lam
+                # within the chord's sagitta of the curve, and on this piece's curve (or a nearly
+                # coincident one's)
+                if math.sqrt(cx * cx + cy * cy) <= 0.25 * d * turn + 1e-9 * size:
+                    fs = evaluate(P, sc, tid, sx, sy, pat, True, g, kv, kg)
+                    if abs(fs) <= 1e-7 * size * math.sqrt(g[0] * g[0] + g[1] * g[1]):
+                        lam_close = lam
+                    evaluate(P, sc, tid, px, py, pat, True, g, kv, kg)
         # the other terms at q
         all_values(P, sc, qx, qy, vq)
         other = -1

@@ -51,7 +51,8 @@ from .follow import (CLOSED, CORNER, KINK, all_values, ascend, corner, crossings
                      nearest, project, root, winding)
 from .terms import complements, n_facets, wedge_tables
 
-__all__ = ["WfwArc", "WfwLoop", "Plane", "trace_loops", "lipschitz", "COVER_BUDGET", "FINEST"]
+__all__ = ["WfwArc", "WfwLoop", "Plane", "trace_loops", "trace_arcs", "lipschitz", "dense_geometry", "densified",
+           "COVER_BUDGET", "FINEST"]
 
 log = logging.getLogger(__name__)
 
@@ -365,7 +366,7 @@ def _between(res, p, q, size) -> bool:
     if dd <= (1e-13 * size) ** 2:
         return bool(np.hypot(*(r - p)) <= 1e-12 * size)
     lam = float((r - p) @ d) / dd
-    off = abs(float(np.cross(d, r - p))) / math.sqrt(dd)
+    off = abs(float(d[0] * (r - p)[1] - d[1] * (r - p)[0])) / math.sqrt(dd)
     slack = 1e-12 * size / math.sqrt(dd)
     return bool(-slack <= lam <= 1.0 + slack and off <= 0.3 * math.sqrt(dd) + 1e-12 * size)
 
@@ -773,8 +774,9 @@ def trace_arcs(robot, z: float, Rs, params, bounds, *, seed: str, wcw=None, cove
                         seed=seed, wcw=wcw, bounds=b, y_range=(float(pts[:, 1].min()), float(pts[:, 1].max()))
                         if len(pts) else None, events=(), rows={}, pieces=(), touches_bounds=touches,
                         evaluations=int(evaluations), seconds=time.perf_counter() - t0, method="arcs",
-                        loops=tuple(loops), unclosed=int(unclosed), cover=cover_figures)
+                        loops=tuple(loops), unclosed=int(unclosed), cover=cover_figures, context=plane)
 
+    plane = None
     if not (b[0] < b[1] and b[2] < b[3]):
         return result([], 0, 0.0, None, 0)
     plane = Plane(robot, z, Rs, t_min, t_max, centre, half, L, threshold, rank_tol, b)
@@ -783,3 +785,53 @@ def trace_arcs(robot, z: float, Rs, params, bounds, *, seed: str, wcw=None, cove
     if unclosed:
         log.warning("WFW cross-section: %d boundary loops did not close (%s, z=%g)", unclosed, robot.name, z)
     return result(loops, unclosed, err, traced["cover"], traced["evaluations"])
+
+
+def densified(plane: Plane, arc: WfwArc, tol: float) -> np.ndarray:
+    """The arc's points with points of its exact curve added until every chord is within
+    ``tol`` [m] of the curve (its sagitta estimated from the end tangents)."""
+    pts = arc.points
+    if arc.kind == "bound" or len(pts) < 2:
+        return pts
+    m = plane.m
+    pat = np.array(list(arc.signs) + [arc.side * v for v in arc.vertex], dtype=np.int8)
+    g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+    res = np.empty(4)
+
+    def tangent(p):
+        evaluate(plane.P, plane.sc, arc.term, p[0], p[1], pat, True, g, kv, kg)
+        n = math.hypot(g[0], g[1])
+        return np.array([g[1] / n, -g[0] / n])
+
+    out = [pts[0]]
+    for a, b in zip(pts[:-1], pts[1:]):
+        ta, tb = tangent(a), tangent(b)
+        d = float(np.hypot(*(b - a)))
+        turn = math.acos(min(1.0, max(-1.0, float(ta @ tb))))
+        k = max(1, int(math.ceil(math.sqrt(d * turn / 8 / tol)))) if d > 0 else 1
+        for t in np.arange(1, k) / k:
+            x = a + t * (b - a)
+            out.append(res[:2].copy() if project(plane.P, plane.sc, arc.term, pat, x[0], x[1], res) else x)
+        out.append(b)
+    return np.array(out)
+
+
+def dense_geometry(sl, tol: float | None = None):
+    """Shapely geometry of an exact WFW cross-section with every chord within ``tol`` [m]
+    (default 1e-9 of the bounds' size) of its curve."""
+    import shapely
+
+    plane = sl.context
+    if plane is None or not sl.loops:
+        return sl.geometry
+    tol = 1e-9 * plane.size if tol is None else float(tol)
+    rings = []
+    for lp in sl.loops:
+        pts = np.concatenate([densified(plane, a, tol)[:-1] for a in lp.arcs])
+        rings.append((lp.hole, pts))
+    outer = [shapely.Polygon(p) for h, p in rings if not h and len(p) >= 3]
+    holes = [shapely.Polygon(p) for h, p in rings if h and len(p) >= 3]
+    geom = shapely.union_all([p if p.is_valid else shapely.make_valid(p) for p in outer]) if outer else shapely.Polygon()
+    if holes:
+        geom = geom.difference(shapely.union_all([p if p.is_valid else shapely.make_valid(p) for p in holes]))
+    return geom
