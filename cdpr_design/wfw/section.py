@@ -91,6 +91,16 @@ class WfwSlice:
     loops: tuple = ()  # arcs: WfwLoop (counter-clockwise outer boundaries, clockwise holes)
     unclosed: int = 0  # arcs: boundary loops that did not close (0 when consistent)
     cover: dict | None = None  # arcs: the certified cover's figures (cells, certified, unresolved, ...)
+    context: object = field(default=None, repr=False, compare=False)  # arcs: the terms (:class:`.trace.Plane`)
+
+    def dense_geometry(self, tol: float | None = None):
+        """The polygon of an exact cross-section with its chords within ``tol`` [m] of the
+        arcs (default 1e-9 of the bounds' size); for rows, :attr:`geometry`."""
+        if self.method != "arcs":
+            return self.geometry
+        from .trace import dense_geometry
+
+        return dense_geometry(self, tol)
 
     @property
     def empty(self) -> bool:
