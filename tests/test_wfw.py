@@ -148,7 +148,7 @@ def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, angl
     R = rpy(*angles)
     ws = box(force, moment)
     wcw = trace_slice(robot, z, R)
-    sl = trace_wfw_slice(robot, z, R, ws, wcw=wcw, tol=1e-5)
+    sl = trace_wfw_slice(robot, z, R, ws, wcw=wcw, tol=1e-5, method="rows")
     assert sl.seed == "wcw" and 0 < sl.area < wcw.area
     assert sl.area_error < 1e-5 * sl.area
     xs, ys = sl.geometry.bounds[0::2], sl.geometry.bounds[1::2]
@@ -180,7 +180,7 @@ def test_orientation_set_cross_section_is_the_and_of_its_orientations():
     assert sl.seed == "wcw" and sl.area > 0
     own = [trace_wfw_slice(robot, 3.0, R, ws, tol=1e-5) for R in Rs[[0, 1, 3]]]
     for o in own:
-        assert sl.area < o.area and sl.geometry.difference(o.geometry).area < 1e-6 * sl.area
+        assert sl.area < o.area and sl.dense_geometry().difference(o.dense_geometry()).area < 1e-6 * sl.area
     x0, y0, x1, y1 = sl.geometry.bounds
     b = (x0 - 0.05, x1 + 0.05, y0 - 0.05, y1 + 0.05)
     rng = np.random.default_rng(4)
