@@ -1,8 +1,8 @@
 """The limited wrench-feasible workspace: the WFW cut by interference, collisions and lengths.
 
-Each WFW cross-section (:func:`~cdpr_design.wfw.trace_wfw_slice`, whose area is computed to
-its tolerance row by row) is cut like a WCW cross-section (:func:`~.section.limit_section`
-on its polygon): the limited WFW area is the WFW area minus what the limits remove from
+Each WFW cross-section (:func:`~cdpr_design.wfw.trace_wfw_slice`: exact arcs, or rows) is
+cut like a WCW cross-section (:func:`~.section.limit_section` on its polygon, densified on
+the arcs): the limited WFW area is the WFW area minus what the limits remove from
 that polygon, so the polygon's own discretisation error cancels in the difference.  The
 areas are integrated over the WFW's z-range by the evaluator's adaptive Simpson
 quadrature, the WFW and limited areas driving the refinement; the volume is the WFW
@@ -23,6 +23,9 @@ from .volume import volume_arguments
 
 __all__ = ["LimitedWfw", "limited_wfw_volume", "box_in_wfw", "BOX_GRID"]
 
+#: An exact WFW cross-section is cut as its polygon with chords within this fraction of the
+#: robot's size of its arcs (the removed area's error is about that times the cut's length).
+POLYGON_TOL = 1e-7
 #: Points per edge of the grid on each face of a task box (and per axis inside it) that
 #: :func:`box_in_wfw` tests.
 BOX_GRID = 9
@@ -90,10 +93,11 @@ def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e
 
     def integrand(z):
         sl = slices.get([(0, z)])[0]
-        if sl.empty or sl.geometry.is_empty:
+        geom = sl.dense_geometry(POLYGON_TOL * robot.length_scale) if sl.method == "arcs" else sl.geometry
+        if sl.empty or geom.is_empty:
             return np.zeros(3)
-        rec = geometry_record(z, sl.geometry)
-        polygon = float(sl.geometry.area)
+        rec = geometry_record(z, geom)
+        polygon = float(geom.area)
         kept = limit_section(robot, rec, R, radius=r, lengths=L, home=home).limited_area
         return np.array([sl.area, max(sl.area - (polygon - kept), 0.0), polygon - kept])
 
