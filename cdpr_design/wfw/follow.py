@@ -8,6 +8,10 @@ first event:
 * **corner** — another term is negative at the step's end: it cuts the piece;
 * **kink** — a sign of the pattern flips (``n · w_j`` or ``n_k`` changes sign): the term
   goes on with another smooth function;
+* **turned** — every sign flips at once: the term's five columns are dependent at a
+  point of the curve, where its normal turns over (the curve of ``N_S · V``, N_S the
+  unnormalised cross product, goes on smoothly: the same subset's other side, every
+  sign negated);
 * **closed** — the step passes over the loop's start point;
 * **failure** — no step above ``hmin`` converges.
 
@@ -17,9 +21,9 @@ the turn of the tangent; a step next to another term's zero is checked at its mi
 too (a term can cut a short notch between two points).
 
 The context ``P`` is the tuple ``(Cs, Bs, five, mid, spread, q, h, t2, t3, t4, t5,
-bounds, rest)`` (rest: :func:`.terms.complements`) and ``sc`` the scalars ``(thr, rank_tol, slope, size, eps)``: threshold [N],
-rank tolerance, the bounds' slope [N/m], the bounds' size [m] and the value below which
-a term counts as negative [N].
+bounds, rest)`` (rest: :func:`.terms.complements`) and ``sc`` the scalars ``(thr, rank_tol, slope, size, eps, noise)``: threshold [N],
+rank tolerance, the bounds' slope [N/m], the bounds' size [m], the value below which
+a term counts as negative [N] and the terms' rounding [N].
 """
 
 from __future__ import annotations
@@ -29,16 +33,19 @@ import math
 import numpy as np
 from numba import njit
 
-from .terms import bound_term, term, values
+from .terms import _cross5, bound_term, columns, term, values
 
 __all__ = ["evaluate", "all_values", "follow", "corner", "kink", "project", "CORNER", "KINK", "CLOSED", "FAILED",
-           "FULL"]
+           "FULL", "TURNED"]
 
-CORNER, KINK, CLOSED, FAILED, FULL = 1, 2, 3, 4, 5
+CORNER, KINK, CLOSED, FAILED, FULL, TURNED = 1, 2, 3, 4, 5, 6
 #: Largest turn of the tangent over one step [rad], and the turn the step size aims at.
 MAX_TURN, AIM_TURN = 0.25, 0.12
 #: Newton iterations of the corrector, and its tolerance (times the bounds' size).
 NEWTON, STEP_TOL = 12, 1e-14
+#: Newton also stops once the value is within the terms' rounding (``sc[5]``) and its step
+#: below this fraction of the bounds' size.
+NOISE_STEP = 1e-8
 
 
 @njit(cache=True, nogil=True)
@@ -98,7 +105,9 @@ def project(P, sc, tid, pat, x, y, res):
         dy = -f * g[1] / gg
         x += dx
         y += dy
-        if math.sqrt(dx * dx + dy * dy) <= tol:
+        step = math.sqrt(dx * dx + dy * dy)
+        # converged, or at the terms' rounding (a small gradient makes it a wider position)
+        if step <= tol or (abs(f) <= sc[5] and step <= NOISE_STEP * sc[3]):
             evaluate(P, sc, tid, x, y, pat, True, g, kv, kg)
             res[0] = x
             res[1] = y
@@ -212,6 +221,34 @@ def follow(P, sc, tid, pat, x0, y0, h0, hmin, hmax, sx, sy, stid, closable, pts,
             continue
         # the pattern at q
         _patterns(P, sc, tid, pat, qx, qy, act, kvq)
+        # every sign flipped at once: the facet's normal turned over (its five columns
+        # dependent at a point of the curve between p and q)
+        same_n = 0
+        flip_n = 0
+        for c in range(m + 6):
+            if pat[c] != 0 and act[c] != 0:
+                if act[c] == pat[c]:
+                    same_n += 1
+                else:
+                    flip_n += 1
+        if flip_n >= 2 and same_n == 0:
+            # another term may cut the curve before the turning point: a corner first
+            all_values(P, sc, qx, qy, vq)
+            other = -1
+            lam_corner = 2.0
+            for s in range(nf + 4):
+                if s != tid and s != (tid ^ 1) and vq[s] < -eps:
+                    den = vp[s] - vq[s]
+                    lam = vp[s] / den if den > 0.0 else 0.0
+                    if lam < lam_corner:
+                        lam_corner = lam
+                        other = s
+            ev[0] = TURNED if other < 0 else CORNER
+            ev[1] = other
+            ev[2], ev[3] = px, py
+            ev[4], ev[5] = qx, qy
+            ev[6] = h
+            return n
         flip = -1
         lam_flip = 2.0
         adopt = False
@@ -325,7 +362,9 @@ def _newton2(P, sc, ta, pa, tb, pb, comp, x, y, res):
         dy = -(ga[0] * fb - gb[0] * fa) / det
         x += dx
         y += dy
-        if math.sqrt(dx * dx + dy * dy) <= tol:
+        step = math.sqrt(dx * dx + dy * dy)
+        if step <= tol or (abs(fa) <= sc[5] and abs(fb) <= sc[5] * (1.0 if comp < 0 else 1e-3) and
+                           step <= NOISE_STEP * sc[3]):
             res[0] = x
             res[1] = y
             return True
@@ -597,3 +636,89 @@ def ascend(P, sc, x, y, h, iterations, res):
     res[1] = y
     res[2] = s
     return s > 0.0
+
+
+@njit(cache=True, nogil=True)
+def _cross_of(P, tid, x, y, N):
+    """The unnormalised cross product N_S of the term's subset at (x, y) into N (6,)."""
+    Cs, Bs, five = P[0], P[1], P[2]
+    K = five.shape[0]
+    m = Cs.shape[1]
+    o = (tid // 2) // K
+    S = five[(tid // 2) % K]
+    W = np.empty((6, m))
+    Wx = np.empty((6, m))
+    Wy = np.empty((6, m))
+    columns(Cs[o], Bs[o], x, y, W, Wx, Wy)
+    M = np.empty((5, 5))
+    return _cross5(W, S, N, M)
+
+
+@njit(cache=True, nogil=True)
+def dependent_point(P, sc, tid, x, y, res):
+    """Gauss–Newton on N_S(x, y) = 0 (the term's five columns dependent) from (x, y), the
+    Jacobian by central differences: res = (x, y, |N| there).  Returns False when |N| does
+    not fall below 1e-9 of its start."""
+    N = np.empty(6)
+    Np = np.empty(6)
+    Nm = np.empty(6)
+    h = 1e-7 * sc[3]
+    start = _cross_of(P, tid, x, y, N)
+    for it in range(30):
+        nrm = _cross_of(P, tid, x, y, N)
+        J = np.empty((6, 2))
+        _cross_of(P, tid, x + h, y, Np)
+        _cross_of(P, tid, x - h, y, Nm)
+        for k in range(6):
+            J[k, 0] = (Np[k] - Nm[k]) / (2 * h)
+        _cross_of(P, tid, x, y + h, Np)
+        _cross_of(P, tid, x, y - h, Nm)
+        for k in range(6):
+            J[k, 1] = (Np[k] - Nm[k]) / (2 * h)
+        a = b = c = r0 = r1 = 0.0
+        for k in range(6):
+            a += J[k, 0] * J[k, 0]
+            b += J[k, 0] * J[k, 1]
+            c += J[k, 1] * J[k, 1]
+            r0 += J[k, 0] * N[k]
+            r1 += J[k, 1] * N[k]
+        det = a * c - b * b
+        if not det > 0.0:
+            break
+        dx = -(c * r0 - b * r1) / det
+        dy = -(a * r1 - b * r0) / det
+        x += dx
+        y += dy
+        if math.sqrt(dx * dx + dy * dy) <= 1e-14 * sc[3]:
+            break
+    nrm = _cross_of(P, tid, x, y, N)
+    res[0] = x
+    res[1] = y
+    res[2] = nrm
+    return nrm <= 1e-9 * start
+
+
+@njit(cache=True, nogil=True)
+def volume_of(P, tid, x, y):
+    """The 5-volume of the term's unit columns at (x, y) (0 where they are dependent); 1 for
+    a side of the bounds."""
+    Cs, Bs, five = P[0], P[1], P[2]
+    K = five.shape[0]
+    if tid >= Cs.shape[0] * K * 2:
+        return 1.0
+    m = Cs.shape[1]
+    o = (tid // 2) // K
+    S = five[(tid // 2) % K]
+    W = np.empty((6, m))
+    Wx = np.empty((6, m))
+    Wy = np.empty((6, m))
+    columns(Cs[o], Bs[o], x, y, W, Wx, Wy)
+    M = np.empty((5, 5))
+    N = np.empty(6)
+    vol = _cross5(W, S, N, M)
+    for c in range(5):
+        s = 0.0
+        for r in range(6):
+            s += W[r, S[c]] * W[r, S[c]]
+        vol /= math.sqrt(s)
+    return vol

@@ -47,8 +47,8 @@ import numpy as np
 from ..errors import InputError
 from .area import GL10, GL20, piece_integrals
 from .capacity import _five
-from .follow import (CLOSED, CORNER, KINK, all_values, ascend, corner, crossings, evaluate, follow, kink, margins,
-                     nearest, project, root, winding)
+from .follow import (CLOSED, CORNER, KINK, TURNED, all_values, ascend, corner, crossings, dependent_point, evaluate,
+                     follow, kink, margins, nearest, project, root, volume_of, winding)
 from .terms import complements, n_facets, wedge_tables
 
 __all__ = ["WfwArc", "WfwLoop", "Plane", "trace_loops", "trace_arcs", "lipschitz", "dense_geometry", "densified",
@@ -68,10 +68,19 @@ HMIN = 1e-11
 MAXPTS = 4096
 #: Events (corners, kinks) per loop, at most.
 MAX_EVENTS = 5000
+#: An unsolved event's step longer than this fraction of the bounds' size is retried shorter
+#: before the event is bisected along the piece.
+SHORT_STEP = 1e-6
+#: A loop does not start where its term's 5-volume is below this (next to a turning point).
+START_VOLUME = 1e-6
+#: Retries with a shorter step where an event is not solved.
+MAX_RETRIES = 6
 #: A loop longer than this many times the bounds' perimeter is given up (left open).
 MAX_LENGTH = 20
 #: A term below -EPS times the largest tension limit is negative (rounding of the terms is ~1e-13 of it).
 EPS = 1e-10
+#: The terms' rounding, times the largest tension limit (Newton stops there).
+NOISE = 1e-14
 #: Local maxima of the seed grid climbed, at most.
 CLIMBS = 8
 #: Cells evaluated by the cover, at most (the first grid included).
@@ -162,7 +171,7 @@ class Plane:
                   np.array(self.bounds), complements(m))
         self.size = max(self.bounds[1] - self.bounds[0], self.bounds[3] - self.bounds[2])
         t_scale = float(max(np.max(t_max), 1e-300))
-        self.sc = np.array([threshold, rank_tol, t_scale / self.size, self.size, EPS * t_scale])
+        self.sc = np.array([threshold, rank_tol, t_scale / self.size, self.size, EPS * t_scale, NOISE * t_scale])
         self.nf = n_facets(len(Rs), m)
         self.K = len(self.five)
         # the Lipschitz bound's weights (module docstring)
@@ -222,14 +231,18 @@ def _start(plane: Plane, point):
         res = np.empty(4)
         if project(plane.P, plane.sc, tid, pat, x, y, res):
             all_values(plane.P, plane.sc, res[0], res[1], vals)
-            if vals.min() >= -plane.sc[4]:  # on the boundary: no term negative there
+            # on the boundary (no term negative there), and not where the term's columns are
+            # dependent (every curve of that subset passes there: the tangent is undefined)
+            if vals.min() >= -plane.sc[4] and volume_of(plane.P, tid, res[0], res[1]) > START_VOLUME:
                 return tid, pat, float(res[0]), float(res[1])
             all_values(plane.P, plane.sc, x, y, vals)
     return None
 
 
-def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, bool]:
-    """Follow the boundary from (x, y) on (tid, pat) around its loop: (pieces, closed)."""
+def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> tuple[list, bool]:
+    """Follow the boundary from (x, y) on (tid, pat) around its loop: (pieces, closed).
+    ``hops`` (a one-element list) counts the hops across points where no step converged."""
+    hops = [0] if hops is None else hops
     P, sc = plane.P, plane.sc
     size = plane.size
     m = plane.m
@@ -258,6 +271,24 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
         cur_pts.clear()
         cur_tans.clear()
 
+    def unclosed(why, at):
+        log.debug("WFW trace: %s at %s", why, at)
+        return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
+
+    retries = 0
+
+    def retry(p, q) -> bool:
+        """Go on from p with a shorter step (an event the long step bracketed was not solved)."""
+        nonlocal cx, cy, h, retries
+        retries += 1
+        d = math.hypot(q[0] - p[0], q[1] - p[1])
+        if retries > MAX_RETRIES or d < 1e-9 * size:
+            return False
+        h = max(0.125 * d, 4 * HMIN * size)
+        cx, cy = float(p[0]), float(p[1])
+        cur_pts[-1], cur_tans[-1] = cur_pts[-1][:-1], cur_tans[-1][:-1]  # follow starts with p again
+        return True
+
     cx, cy = x, y
     events: list = []  # (x, y, term before, term after, flipped sign) of each event, in order
     longest = MAX_LENGTH * 2 * (plane.bounds[1] - plane.bounds[0] + plane.bounds[3] - plane.bounds[2])
@@ -265,7 +296,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
     for _ in range(MAX_EVENTS):
         n = follow(P, sc, tid, pat, cx, cy, h, HMIN * size, HMAX * size, sx, sy, stid, closable, pts, tans, ev)
         code = int(ev[0])
-        h = max(float(ev[6]), 1e-6 * size)
+        h = max(float(ev[6]), min(1e-6 * size, h))
         cur_pts.append(pts[:n].copy())
         cur_tans.append(tans[:n].copy())
         length += float(np.sum(np.hypot(*np.diff(pts[:n], axis=0).T))) if n > 1 else 0.0
@@ -283,10 +314,11 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
             comp = int(ev[1])
             ok = kink(P, sc, tid, pat, comp, p[0], p[1], q[0], q[1], res)
             if not ok or not _between(res, p, q, size):
+                if math.hypot(q[0] - p[0], q[1] - p[1]) > SHORT_STEP * size and retry(p, q):
+                    continue
                 ok, pt = _kink_by_bisection(plane, tid, pat, comp, p, q)
-                if not ok:
-                    return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
-                res[:2] = pt
+                # a step this short that still does not place the kink: the kink at its start
+                res[:2] = pt if ok else np.asarray(p, dtype=float)
             other = _cutting(plane, tid, -1, res[0], res[1])
             if other < 0:
                 close_piece(res[:2].copy())
@@ -297,27 +329,48 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
                 if again is not None:  # round the loop without passing its seed: close at this event
                     return pieces[again + 1:], True
                 events.append((cx, cy, tid, tid, comp))
+                retries = 0
                 continue
             code, q = CORNER, (float(res[0]), float(res[1]))  # another term cuts the piece before the kink
         if code == CORNER:
             other = int(ev[1]) if int(ev[0]) == CORNER else other
-            for _attempt in range(8):  # a third term negative at the corner cuts the piece first
-                pb = np.zeros(m + 6, dtype=np.int8)
-                ok = corner(P, sc, tid, pat, other, p[0], p[1], q[0], q[1], pb, res)
-                if not ok or not _between(res, p, q, size):
-                    ok, pt, pb = _corner_by_bisection(plane, tid, pat, other, p, q)
-                    if not ok:
-                        log.debug("WFW trace: corner not found at %s", p)
-                        return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
-                    res[:2] = pt
-                third = _cutting(plane, tid, other, res[0], res[1])
-                if third < 0:
-                    break
-                other, q = third, (float(res[0]), float(res[1]))
+            pb = np.zeros(m + 6, dtype=np.int8)
+            ok = corner(P, sc, tid, pat, other, p[0], p[1], q[0], q[1], pb, res)
+            ok = ok and _between(res, p, q, size) and _cutting(plane, tid, other, res[0], res[1]) < 0
+            if not ok:
+                if math.hypot(q[0] - p[0], q[1] - p[1]) > SHORT_STEP * size and retry(p, q):
+                    continue  # a shorter step brackets the first event alone
+                found = _first_cut(plane, tid, pat, p, q)
+                if found is None:
+                    if retry(p, q):
+                        continue
+                    return unclosed("corner not found", p)
+                other, pt, pb = found
+                res[:2] = pt
             close_piece(res[:2].copy())
             event = (float(res[0]), float(res[1]), tid, other, -1)
             tid, pat = other, pb
             cx, cy = float(res[0]), float(res[1])
+            again = _returned(events, event, size)
+            if again is not None:
+                return pieces[again + 1:], True
+            events.append(event)
+        elif code == TURNED:  # the facet's normal turns over at a point d between p and q
+            d = _turning_point(plane, tid, pat, p, q)
+            out = None if d is None else _leave(plane, d, tangent(tid, p[0], p[1], pat))
+            if out is None:
+                if retry(p, q):
+                    continue
+                return unclosed("turning point not resolved", p)
+            t_in = tangent(tid, p[0], p[1], pat)
+            cur_pts.append(d[None])
+            cur_tans.append(t_in[None])
+            pieces.append(_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans)))
+            tid, pat, bx, by = out
+            cur_pts[:] = [d[None]]
+            cur_tans[:] = [tangent(tid, bx, by, pat)[None]]
+            cx, cy = bx, by
+            event = (float(d[0]), float(d[1]), -1, tid, -2)
             again = _returned(events, event, size)
             if again is not None:
                 return pieces[again + 1:], True
@@ -327,9 +380,89 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float) -> tuple[list, 
             cur_pts[-1] = cur_pts[-1][:-1]
             cur_tans[-1] = cur_tans[-1][:-1]
         else:
-            log.debug("WFW trace: the continuation failed at %s", p)
-            return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
-    return pieces, False
+            # no step converges (a cable shorter than the step nearby, or a point where the
+            # terms are singular): hop across on a small circle about p to where the boundary
+            # leaves it, and go on from there along the chord (counted in ``hops``)
+            out = None
+            for r in HOP_RADII:
+                out = _leave(plane, np.asarray(p, dtype=float), tangent(tid, p[0], p[1], pat), radius=r)
+                if out is not None:
+                    break
+            if out is None:
+                return unclosed("the continuation failed", p)
+            hops[0] += 1
+            close_piece(np.asarray(p, dtype=float))
+            tid, pat, bx, by = out
+            cur_pts[:] = [np.asarray(p, dtype=float)[None]]
+            cur_tans[:] = [tangent(tid, bx, by, pat)[None]]
+            cx, cy = bx, by
+            event = (float(p[0]), float(p[1]), -2, tid, -3)
+            again = _returned(events, event, size)
+            if again is not None:
+                return pieces[again + 1:], True
+            events.append(event)
+        retries = 0
+    return unclosed("too many events", (cx, cy))
+
+
+def _turning_point(plane: Plane, tid: int, pat, p, q):
+    """The point near the step p -> q where the term's five columns are dependent (its
+    normal turns over there): bisection of the chord on the sign of the normal's largest
+    component at p, then Gauss–Newton on N_S = 0.  None when not found near the step."""
+    m = plane.m
+    g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+    p, q = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
+    evaluate(plane.P, plane.sc, tid, p[0], p[1], pat, True, g, kv, kg)
+    k = m + int(np.argmax(np.abs(kv[m:])))
+    s0 = np.sign(kv[k])
+    lo, hi = 0.0, 1.0
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        x = p + mid * (q - p)
+        evaluate(plane.P, plane.sc, tid, x[0], x[1], pat, True, g, kv, kg)
+        if np.isfinite(kv[k]) and np.sign(kv[k]) == s0:
+            lo = mid
+        else:
+            hi = mid
+    x = p + 0.5 * (lo + hi) * (q - p)
+    res = np.empty(3)
+    if not dependent_point(plane.P, plane.sc, tid, x[0], x[1], res):
+        return None
+    d = res[:2].copy()
+    if np.hypot(*(d - x)) > 0.5 * np.hypot(*(q - p)) + 1e-9 * plane.size:
+        return None
+    return d
+
+
+#: Radii (fractions of the bounds' size) of the circles on which a continuation that does
+#: not converge hops to where the boundary leaves them, in turn.
+HOP_RADII = (1e-7, 1e-6, 1e-5, 1e-4)
+#: Radius (fraction of the bounds' size) of the circle about a turning point on which the
+#: boundary leaving it is found, and the circle's samples.
+TURN_RADIUS, TURN_SAMPLES = 1e-7, 720
+
+
+def _leave(plane: Plane, d, t_in, radius: float = None):
+    """Where the boundary leaves the point d at which a facet's normal turns over (every
+    term of that subset passes through it: a corner of several of them, often the tip of a
+    horn), arriving along t_in with the inside on its left: sweeping clockwise about d from
+    the arriving arc, the first change from inside to outside on a small circle.
+    Returns the start (tid, pattern, x, y) there, or None."""
+    r = (TURN_RADIUS if radius is None else radius) * plane.size
+    back = math.atan2(-t_in[1], -t_in[0])  # the arriving arc's direction from d
+    th = back - (np.arange(1, TURN_SAMPLES + 1) / TURN_SAMPLES) * 2 * math.pi  # clockwise
+    pts = np.asarray(d)[None] + r * np.column_stack([np.cos(th), np.sin(th)])
+    f, _ = plane.margin(pts[:, 0], pts[:, 1])
+    inside = f > 0
+    k = np.flatnonzero(inside[:-1] & ~inside[1:])
+    first = np.flatnonzero(inside)
+    if not len(k) or not len(first) or k[0] < first[0]:
+        return None
+    i = int(k[0])
+    res = np.empty(2)
+    a, b = pts[i], pts[i + 1]
+    root(plane.P, plane.sc, a[0], a[1], f[i], b[0], b[1], f[i + 1], 1e-15 * plane.size, res)
+    return _start(plane, res.copy())
 
 
 def _returned(events: list, event: tuple, size: float):
@@ -378,6 +511,44 @@ def _on_piece(plane, tid, pat, a, b, lam):
     if project(plane.P, plane.sc, tid, pat, x[0], x[1], res):
         return res[:2].copy()
     return None
+
+
+def _first_cut(plane: Plane, tid: int, pat, p, q):
+    """The first point of the piece between p and q where another term turns negative
+    (bisection on the least other term, the chord's points put on the piece): (the term,
+    the point, its pattern there), or None."""
+    m = plane.m
+    g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+    vals = np.empty(plane.nf + 4)
+    eps = plane.sc[4]
+
+    def least(pt):
+        all_values(plane.P, plane.sc, pt[0], pt[1], vals)
+        vals[tid] = np.inf
+        k = int(np.argmin(vals))
+        return vals[k], k
+
+    if least(np.asarray(p))[0] < -eps:
+        return None
+    lo, hi = 0.0, 1.0
+    best, other = np.asarray(p, dtype=float), -1
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        pt = _on_piece(plane, tid, pat, p, q, mid)
+        if pt is None:
+            return None
+        v, k = least(pt)
+        if v >= -eps:
+            lo, best = mid, pt
+        else:
+            hi, other = mid, k
+        if (hi - lo) * np.hypot(*(np.asarray(q) - np.asarray(p))) < 1e-14 * plane.size:
+            break
+    if other < 0:
+        return None
+    pb = np.zeros(m + 6, dtype=np.int8)
+    evaluate(plane.P, plane.sc, other, best[0], best[1], pb, False, g, kv, kg)
+    return other, best, pb
 
 
 def _corner_by_bisection(plane, tid, pat, other, p, q):
@@ -438,11 +609,13 @@ class _Traced:
         self.pats: list = []
         self.offsets = np.zeros(1, dtype=np.int64)  # closed loops' polylines
         self.open_pts = np.zeros((0, 2))
+        self.open_offsets = np.zeros(1, dtype=np.int64)  # unclosed loops' polylines (as if closed)
 
     def add(self, pieces: list, closed: bool) -> None:
         self.loops.append((pieces, closed))
         if not closed:
-            self.open_pts = np.vstack([self.open_pts] + [p.pts for p in pieces])
+            self.open_pts = np.ascontiguousarray(np.vstack([self.open_pts] + [p.pts for p in pieces]))
+            self.open_offsets = np.append(self.open_offsets, len(self.open_pts))
             return
         first = len(self.pats)
         self.pats += [p.pat for p in pieces]
@@ -466,7 +639,7 @@ class _Traced:
         """Whether the boundary point (x, y) lies on a traced loop (on the curve of the
         nearest traced segment's piece, next to it)."""
         size = self.plane.size
-        if len(self.open_pts) and np.min(np.hypot(*(self.open_pts - [x, y]).T)) <= ON_LOOP * size:
+        if len(self.open_offsets) > 1 and nearest(self.open_pts, self.open_offsets, x, y)[0] <= ON_LOOP * size:
             return True
         if len(self.offsets) < 2:
             return False
@@ -490,8 +663,8 @@ class _Traced:
 
     def distance(self, x: float, y: float) -> float:
         d = nearest(self.pts, self.offsets, x, y)[0] if len(self.offsets) > 1 else np.inf
-        if len(self.open_pts):
-            d = min(d, float(np.min(np.hypot(*(self.open_pts - [x, y]).T))))
+        if len(self.open_offsets) > 1:
+            d = min(d, nearest(self.open_pts, self.open_offsets, x, y)[0])
         return d
 
     def within_chords(self, x: float, y: float) -> bool:
@@ -522,6 +695,7 @@ def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID
     tol = 1e-13 * plane.size
     traced = _Traced(plane)
     res = np.empty(2)
+    hops = [0]
 
     def trace_from(pt) -> bool:
         start = _start(plane, pt)
@@ -530,7 +704,7 @@ def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID
         tid, pat, x, y = start
         if traced.on_loop(x, y):
             return False
-        pieces, closed = _trace_loop(plane, tid, pat, x, y)
+        pieces, closed = _trace_loop(plane, tid, pat, x, y, hops)
         if not pieces:
             return False
         traced.add(pieces, closed)
@@ -568,6 +742,7 @@ def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID
     cover = _cover(plane, traced, (X.ravel(), Y.ravel(), np.full(X.size, hx), np.full(X.size, hy), F.ravel()),
                    cover_budget - F.size, trace_from)
     cover["cells"] += F.size
+    cover["hops"] = hops[0]
     return {"loops": traced.loops, "cover": cover, "evaluations": cover["cells"]}
 
 
