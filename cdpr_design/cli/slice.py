@@ -27,7 +27,10 @@ def add_arguments(p) -> None:
     p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
     _common.add_limits_flags(p)
     p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible area for this required wrench set")
-    p.add_argument("--wfw-tol", type=float, default=1e-6, help="relative tolerance of the wrench-feasible area (default 1e-6)")
+    p.add_argument("--wfw-tol", type=float, default=1e-6,
+                   help="relative tolerance of the row-wise wrench-feasible area (--method rows; default 1e-6)")
+    p.add_argument("--method", choices=("arcs", "rows"), default="arcs",
+                   help="wrench-feasible cross-section: its exact arcs (default) or the row-wise reference")
 
 
 def slice_summary(robot, sl) -> dict:
@@ -57,6 +60,56 @@ def slice_summary(robot, sl) -> dict:
         "suspended": robot.suspended,
         "seconds": sl.seconds,
     }
+
+
+def wfw_summary(wfw) -> dict:
+    """The ``wrench_feasible_*`` keys of ``--json`` for a WFW cross-section ``wfw``."""
+    out = {"wrench_feasible_area": wfw.area, "wrench_feasible_area_error": wfw.area_error,
+           "wrench_feasible_empty": wfw.empty, "wrench_feasible_seed": wfw.seed,
+           "wrench_feasible_touches_bounds": wfw.touches_bounds, "wrench_feasible_seconds": wfw.seconds,
+           "wrench_feasible_method": wfw.method, "wrench_feasible_rows": len(wfw.rows)}
+    if wfw.method == "arcs":
+        c = wfw.centroid
+        out.update(wrench_feasible_components=wfw.n_components, wrench_feasible_holes=wfw.n_holes,
+                   wrench_feasible_centroid=None if c is None else [float(v) for v in c],
+                   wrench_feasible_unclosed=wfw.unclosed, wrench_feasible_cover=wfw.cover,
+                   wrench_feasible_arcs=len(wfw.arcs),
+                   wrench_feasible_loops=[
+                       {"hole": lp.hole, "area": lp.area, "points": lp.points.tolist(),
+                        "arcs": [{"label": a.label, "kind": a.kind, "orientation": a.orientation, "cables": list(a.cables),
+                                  "side": a.side, "vertex": list(a.vertex), "signs": list(a.signs),
+                                  "points": len(a.points)} for a in lp.arcs]}
+                       for lp in wfw.loops])
+    return out
+
+
+def wfw_lines(out: dict) -> list:
+    """The text lines of the ``wrench_feasible_*`` keys of :func:`wfw_summary`."""
+    if out["wrench_feasible_method"] == "arcs":
+        if out["wrench_feasible_empty"]:
+            lines = [f"  wrench-feasible: empty (no position in this plane holds the required wrenches; "
+                     f"{out['wrench_feasible_seconds']:.3f} s)"]
+        else:
+            lines = [f"  wrench-feasible area {out['wrench_feasible_area']:.12g} m² in {out['wrench_feasible_components']} "
+                     f"component(s), {out['wrench_feasible_holes']} hole(s), {out['wrench_feasible_arcs']} arcs "
+                     f"({out['wrench_feasible_seconds']:.3f} s)"
+                     + (" inside the bounds" if out["wrench_feasible_touches_bounds"] else "")]
+        c = out["wrench_feasible_cover"]
+        if c is not None:
+            lines.append(f"  cover: {c['cells']} cells, {c['certified_fraction']:.0%} of the bounds certified by the "
+                         f"margin's Lipschitz bound, {c['unresolved']} unresolved"
+                         + (f", {c['found']} missed piece(s) traced" if c["found"] else ""))
+        if out["wrench_feasible_unclosed"]:
+            lines.append(f"  warning: {out['wrench_feasible_unclosed']} boundary loop(s) did not close")
+    else:
+        lines = [f"  wrench-feasible area {out['wrench_feasible_area']:.10g} m² (estimated error "
+                 f"{out['wrench_feasible_area_error']:.2g} m², {out['wrench_feasible_rows']} rows, "
+                 f"{out['wrench_feasible_seconds']:.2f} s)"
+                 + (" inside the bounds" if out["wrench_feasible_touches_bounds"] else "")]
+    if out["wrench_feasible_seed"] == "bounds":
+        lines.append("  (the required wrenches do not contain zero: the WFW may leave the WCW; "
+                     + ("traced within the bounds)" if out["wrench_feasible_method"] == "arcs" else "rows span the bounds)"))
+    return lines
 
 
 def prepare(args):
@@ -99,7 +152,8 @@ def result(args, prepared=None, limit=None) -> dict:
         from ..wfw.section import trace_wfw_slice
 
         check_deadline(deadline, "after the cross-section, before the wrench-feasible area")
-        wfw = trace_wfw_slice(robot, args.z, R, wset, bounds=args.bounds, wcw=sl, tol=args.wfw_tol)
+        wfw = trace_wfw_slice(robot, args.z, R, wset, bounds=args.bounds, wcw=sl, tol=args.wfw_tol,
+                              method=args.method)
     check_deadline(deadline, "after the computation, before the figure")
     if limit is not None:
         limit.commit()
@@ -120,9 +174,7 @@ def result(args, prepared=None, limit=None) -> dict:
     if limited is not None:
         out.update(limited.summary())
     if wfw is not None:
-        out.update(wrench_feasible_area=wfw.area, wrench_feasible_area_error=wfw.area_error,
-                   wrench_feasible_seed=wfw.seed, wrench_feasible_touches_bounds=wfw.touches_bounds,
-                   wrench_feasible_seconds=wfw.seconds, wrench_feasible_rows=len(wfw.rows))
+        out.update(wfw_summary(wfw))
     return out
 
 
@@ -150,12 +202,7 @@ def text(out: dict, args) -> str:
         lines += ["  " + line for line in summary_lines(out)]
     lines.append(f"  {out['curves_total']} distinct curves, {out['intersections']} special points, {out['seconds']:.3f} s")
     if "wrench_feasible_area" in out:
-        lines.append(f"  wrench-feasible area {out['wrench_feasible_area']:.10g} m² (estimated error "
-                     f"{out['wrench_feasible_area_error']:.2g} m², {out['wrench_feasible_rows']} rows, "
-                     f"{out['wrench_feasible_seconds']:.2f} s)"
-                     + (" inside the bounds" if out["wrench_feasible_touches_bounds"] else ""))
-        if out["wrench_feasible_seed"] == "bounds":
-            lines.append("  (the required wrenches do not contain zero: the WFW may leave the WCW; rows span the bounds)")
+        lines += wfw_lines(out)
     if args.plot:
         lines.append(f"  figure written to {args.plot}")
     return "\n".join(lines)

@@ -33,6 +33,8 @@ def add_arguments(p) -> None:
     p.add_argument("--plot", metavar="FILE.png", help="stacked cross-sections in 3-D beside the area profile")
     _common.add_limits_flags(p)
     p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible volume for this required wrench set")
+    p.add_argument("--method", choices=("arcs", "rows"), default="arcs",
+                   help="wrench-feasible volume on exact cross-sections (default) or row-wise ones")
     p.add_argument("--mesh", metavar="FILE.stl", help="closed triangulated surface of the workspace (.stl, .ply or .obj) for CAD")
     _common.add_time_limit(p)
 
@@ -130,7 +132,7 @@ def result(args, prepared=None, limit=None) -> dict:
         if wset is not None:
             from ..wfw.volume import wfw_volume
 
-            wfw = wfw_volume(robot, orientations, wset, tol=args.tol, z_range=args.z_range)
+            wfw = wfw_volume(robot, orientations, wset, tol=args.tol, z_range=args.z_range, method=args.method)
         if args.mesh:  # before any file is written: an empty workspace has no surface
             from ..workspace.mesh import surface_mesh
 
@@ -208,9 +210,16 @@ def text(s: dict, args) -> str:
                 lines.append(f"  {name} volume {v:.8g} m³ (estimated error {s['limited_volume_errors'][key]:.2g} m³)")
         lines.append(f"  limits integrated on {s['limited_heights']} cross-sections in {s['limited_seconds']:.2f} s")
     if "wrench_feasible_volume" in s:
-        lines.append(f"  wrench-feasible volume {s['wrench_feasible_volume']:.8g} m³ (estimated error "
-                     f"{s['wrench_feasible_volume_error']:.2g} m³; {s['wrench_feasible_cross_sections']} cross-sections "
-                     f"in {s['wrench_feasible_seconds']:.2f} s)")
+        kind = "exact" if s.get("wrench_feasible_method") == "arcs" else "row-wise"
+        if s["wrench_feasible_volume"] <= 0:
+            lines.append(f"  wrench-feasible: empty (no position holds the required wrenches; "
+                         f"{s['wrench_feasible_cross_sections']} cross-sections in {s['wrench_feasible_seconds']:.2f} s)")
+        else:
+            lines.append(f"  wrench-feasible volume {s['wrench_feasible_volume']:.8g} m³ (estimated error "
+                         f"{s['wrench_feasible_volume_error']:.2g} m³; {s['wrench_feasible_cross_sections']} {kind} "
+                         f"cross-sections in {s['wrench_feasible_seconds']:.2f} s)")
+        if s.get("wrench_feasible_unclosed"):
+            lines.append(f"  warning: {s['wrench_feasible_unclosed']} boundary loop(s) did not close")
         if s["wrench_feasible_seed"] == "bounds":
             lines.append("  (the required wrenches do not contain zero: the WFW may leave the WCW; counted within the "
                          "cross-sections' bounds and the anchors' z bound or --z-range only)")
