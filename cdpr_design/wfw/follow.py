@@ -46,6 +46,9 @@ NEWTON, STEP_TOL = 12, 1e-14
 #: Newton also stops once the value is within the terms' rounding (``sc[5]``) and its step
 #: below this fraction of the bounds' size.
 NOISE_STEP = 1e-8
+#: A step that brackets two events (two sign flips, or a flip and another term's zero) is
+#: halved until it is shorter than this fraction of the bounds' size.
+SPLIT_STEP = 1e-9
 
 
 @njit(cache=True, nogil=True)
@@ -252,10 +255,12 @@ def follow(P, sc, tid, pat, x0, y0, h0, hmin, hmax, sx, sy, stid, closable, pts,
         flip = -1
         lam_flip = 2.0
         adopt = False
+        flips = 0
         for c in range(m + 6):
             if pat[c] == 0 and act[c] != 0:
                 adopt = True
             elif pat[c] != 0 and act[c] == -pat[c]:
+                flips += 1
                 den = kv[c] - kvq[c]
                 lam = kv[c] / den if den != 0.0 else 0.5
                 if lam < lam_flip:
@@ -309,6 +314,11 @@ def follow(P, sc, tid, pat, x0, y0, h0, hmin, hmax, sx, sy, stid, closable, pts,
             ev[2], ev[3] = px, py
             ev[6] = h
             return n
+        if (flips > 1 or (other >= 0 and flip >= 0)) and d > SPLIT_STEP * size:
+            # two events in one step: their order by linear estimates is not safe; shorter steps
+            # bring the first alone
+            h *= 0.5
+            continue
         if other >= 0 or flip >= 0:
             corner_first = other >= 0 and (flip < 0 or lam_corner <= lam_flip)
             ev[0] = CORNER if corner_first else KINK
