@@ -1,340 +1,54 @@
-"""Harness for the exact WFW cross-sections (issue 38): many (design, orientation, height,
-required set) cases, each traced as arcs and checked against the row-wise reference.
+"""Harness of the exact WFW cross-sections: many (design, orientation, height, required
+set) cases traced as arcs and checked against the row-wise reference
+(:mod:`cdpr_design.testing.wfw_cases` says which cases and what is checked).
 
-Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw_harness.py [--cases 500] [--seed 0] [--json OUT]``
+Prints the problems as they are found and a JSON summary (cases, problems by kind, the
+largest relative area difference from the rows); writes every case's figures to ``--json``
+(default ``benchmarks/results/wfw_harness.json``).  Exit status 1 when any problem is
+found.  ``--shard K/N`` runs every N-th case from the K-th (two processes on two cores).
+Run::
 
-Designs: every library robot up to ``MAX_M`` cables (identity and a 5° tilt), the
-studies' design spaces (uniform parameters, each study's orientation set), perturbed
-IPAnema-2-like robots (m = 7..9) and WireX's IPAnema 1 design.  Required sets, in turn:
-
-* ``zero``: no wrench, the robot's tensions (t_min = 0: the margin vanishes on the
-  whole outside of the WCW, a flat edge of the margin along the WCW's boundary);
-* ``box``: a box of forces ±5 % and moments ±0.5 % (times the platform scale) of the
-  largest tension;
-* ``weight``: only the weight of a mass holding half the largest tension (the required
-  set misses the origin: the WFW can leave the WCW; seeded from the bounds);
-* ``limit``: the weight of 0.98 times the largest mass the hull's centre at that height
-  can hold (a small cross-section near the capacity limit), with the box's moments.
-
-Heights: the middle of the anchors' z bound, flat faces (>= 4 horizontal cables) and
-1e-9, 1e-6, 1e-3 m either side, the bound's ends moved inwards by 1e-9 .. 1e-2 of its
-height, and uniform ones.
-
-A case is a problem when the arcs raise, warn (logging or Python), return a non-finite
-area or point, leave a loop unclosed, or when its area and the rows' (``method="rows"``
-at ``ROW_TOL``) differ by more than ``SLACK`` times the rows' error estimate plus 1e-9
-of the area.  The row-wise path can miss a pair of roots closer than its sampling (a
-shallow notch: IPAnema 2 at z = 3 under tilt:5, 5e-8 of the area); a disagreement is
-then decided by the numpy point test (``zonotope_margin(..., compiled=False)``) at
-points of the rows' intervals that the arcs leave out and at the arcs' inner points
-offset along their normals (:func:`second_opinion`).  Prints the counts and the first
-problems; writes JSON with ``--json``; exit status 1 when any problem is found.
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw_harness.py [--cases 500] [--seed 0] [--shard 0/2]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import logging
-import math
 import sys
 import time
-import warnings
-from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
+from cdpr_design.testing.wfw_cases import cases, check, summarise
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "benchmarks"))
-
-from cdpr_design import Robot, rpy  # noqa: E402
-from cdpr_design.library import names as library_names  # noqa: E402
-from cdpr_design.section.minors import face_heights  # noqa: E402
-from cdpr_design.wfw import WrenchSet  # noqa: E402
-from cdpr_design.wfw.capacity import DEFAULT_TOL, margin_inputs, zonotope_margin  # noqa: E402
-from cdpr_design.wfw.section import trace_wfw_slice  # noqa: E402
-from cdpr_design.wrench import wrench_matrix  # noqa: E402
-
-WIREX = Path("/work/shared/peers/wirex/ipanema1design.toml")
-STUDIES = ("quickstart", "overnight_anchor_layout", "compare_cable_counts", "interference_free_wfw")
-MAX_M = 9
-SETS = ("zero", "box", "weight", "limit")
-FACE_OFFSETS = (0.0, 1e-9, -1e-9, 1e-6, -1e-6, 1e-3, -1e-3)
-END_OFFSETS = (1e-9, 1e-6, 1e-3, 1e-2)
-#: Tolerance of the row-wise reference, and the agreement's slack on its error estimate.
-ROW_TOL = 1e-7
-SLACK = 20.0
-
-
-@dataclass(frozen=True)
-class Case:
-    source: str
-    robot: Robot
-    rpy: tuple
-    z: float
-    kind: str  # height kind: "middle", "face", "end", "uniform"
-    required: str  # one of SETS
-    tension: tuple | None = None
-    mass: float | None = None
-    wrench: tuple = ((0.0, 0.0),) * 6  # (lo, hi) of fx, fy, fz, mx, my, mz
-
-    @property
-    def wrench_set(self) -> WrenchSet:
-        return WrenchSet(force=[list(r) for r in self.wrench[:3]], moment=[list(r) for r in self.wrench[3:]])
-
-    def options(self) -> dict:
-        out = {}
-        if self.tension is not None:
-            out["tension"] = self.tension
-        if self.mass is not None:
-            out["mass"] = self.mass
-        return out
-
-    def label(self) -> str:
-        return f"{self.source}: {self.robot.name} rpy {self.rpy} z={self.z!r} ({self.kind}) {self.required}"
-
-
-def _perturbed(m: int, rng) -> Robot:
-    ip = Robot.named("IPAnema 2")
-    base, plat = ip.base.copy(), ip.platform.copy()
-    if m == 7:
-        base, plat = base[:7], plat[:7]
-    elif m == 9:
-        base = np.vstack([base, [[0.0, 3.0, 5.0]]])
-        plat = np.vstack([plat, [[0.0, 0.125, 0.25]]])
-    return Robot(base=base + rng.normal(0, 0.05, base.shape), platform=plat + rng.normal(0, 0.01, plat.shape),
-                 name=f"perturbed IPAnema 2 (m={m})", tension_limits=np.tile([0.0, 1500.0], (len(base), 1)))
-
-
-def _study_robots(rng, per_study: int):
-    from cdpr_design.design import StudyConfig
-    from cdpr_design.rotation import matrix_to_rpy
-
-    for name in STUDIES:
-        config = StudyConfig.from_toml(ROOT / "studies" / f"{name}.toml")
-        for k in range(per_study):
-            space = config.design_for_trial(k)
-            if space.m > MAX_M:
-                continue
-            params = {p.name: (int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high)))
-                      for p in space.parameters}
-            robot = space.robot(params, name=f"{name} design {k}")
-            R = config.orientations[k % len(config.orientations)]
-            yield f"study {name}", robot, tuple(float(x) for x in matrix_to_rpy(R))
-
-
-def _z_bound(robot, R) -> tuple[float, float]:
-    a = robot.base - robot.platform @ R.T
-    return float(a[:, 2].min()), float(a[:, 2].max())
-
-
-def _heights(robot, R, rng, n_uniform: int) -> list:
-    lo, hi = _z_bound(robot, R)
-    out = [(0.5 * (lo + hi), "middle")]
-    for c, _ in face_heights(robot, R):
-        out += [(c + d, "face") for d in FACE_OFFSETS[:: 2 if rng.random() < 0.5 else 1]]
-    for f in END_OFFSETS:
-        out += [(lo + f * (hi - lo), "end"), (hi - f * (hi - lo), "end")]
-    out += [(float(z), "uniform") for z in rng.uniform(lo, hi, n_uniform)]
-    return out
-
-
-def _limit_mass(robot, R, z, tension, moment) -> float | None:
-    """0.98 times the largest mass the best point of a 7 x 7 grid over the hull at height z
-    holds with the box of moments (bisection on the numpy point test), None when it holds none."""
-    a = robot.base - robot.platform @ R.T
-    lo, hi = a[:, :2].min(axis=0), a[:, :2].max(axis=0)
-    gx, gy = np.meshgrid(np.linspace(lo[0], hi[0], 9)[1:-1], np.linspace(lo[1], hi[1], 9)[1:-1])
-    grid = np.column_stack([gx.ravel(), gy.ravel(), np.full(gx.size, z)])
-    ws = WrenchSet(moment=[[-moment, moment]] * 3)
-
-    def margin(mass, pts):
-        t_min, t_max, c, h, L = margin_inputs(robot, ws, tension, mass, 9.81, None)
-        W = wrench_matrix(robot, pts, R, moment_scale=L)
-        return zonotope_margin(W, t_min, t_max, c, h, compiled=False)[0] - DEFAULT_TOL * t_max.max()
-
-    p = grid[[int(np.argmax(margin(0.0, grid)))]]
-
-    def holds(mass):
-        return margin(mass, p)[0] > 0
-
-    if not holds(0.0):
-        return None
-    lo, hi = 0.0, 1.0
-    while holds(hi) and hi < 1e7:
-        lo, hi = hi, 2 * hi
-    for _ in range(40):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if holds(mid) else (lo, mid)
-    return 0.98 * lo
-
-
-def cases(n_target: int, seed: int = 0) -> list[Case]:
-    """About ``n_target`` cases, deterministic for a seed (module docstring)."""
-    rng = np.random.default_rng(seed)
-    designs = []
-    for name in library_names():
-        robot = Robot.named(name)
-        if robot.m <= MAX_M:
-            designs += [("library", robot, (0.0, 0.0, 0.0)), ("library", robot, (5.0, -5.0, 5.0))]
-    for k in range(9):
-        designs.append(("perturbed", _perturbed(7 + k % 3, rng), tuple(float(x) for x in rng.uniform(-6, 6, 3))))
-    if WIREX.exists():
-        designs.append(("wirex", Robot.from_toml(WIREX), (0.0, 0.0, 0.0)))
-    designs += list(_study_robots(rng, max(2, n_target // 150)))
-    n_uniform = max(1, n_target // max(1, len(designs)) - 4)
-    out = []
-    for k, (source, robot, angles) in enumerate(designs):
-        R = rpy(*angles)
-        tension = None if robot.tension_limits is not None else (0.0, 1000.0)
-        t_max = float(robot.tension_limits[:, 1].max()) if robot.tension_limits is not None else 1000.0
-        L = robot.platform_scale
-        for j, (z, kind) in enumerate(_heights(robot, R, rng, n_uniform)):
-            required = SETS[(k + j) % len(SETS)]
-            if source == "wirex":
-                required = "zero"
-            mass, wrench = None, ((0.0, 0.0),) * 6
-            if required == "box":
-                f, m = 0.05 * t_max, 0.005 * t_max * L
-                wrench = ((-f, f),) * 3 + ((-m, m),) * 3
-            elif required == "weight":
-                mass = 0.5 * t_max / 9.81
-            elif required == "limit":
-                m = 0.005 * t_max * L
-                mass = _limit_mass(robot, R, z, tension, m)
-                if mass is None:
-                    required, mass = "weight", 0.5 * t_max / 9.81
-                else:
-                    wrench = ((0.0, 0.0),) * 3 + ((-m, m),) * 3
-            out.append(Case(source, robot, angles, float(z), kind, required, tension, mass, wrench))
-    order = rng.permutation(len(out))
-    return [out[i] for i in order[:n_target]] if len(out) > n_target else out
-
-
-class _Count(logging.Handler):
-    def __init__(self):
-        super().__init__(logging.WARNING)
-        self.messages = []
-
-    def emit(self, record):
-        self.messages.append(record.getMessage())
-
-
-def _margin(case: Case, pts) -> np.ndarray:
-    """The numpy point test's margin minus the threshold at points (k, 2) of the case's plane."""
-    R = rpy(*case.rpy)
-    ws = case.wrench_set
-    t_min, t_max, c, h, L = margin_inputs(case.robot, ws, case.tension, case.mass, None, None)
-    W = wrench_matrix(case.robot, np.column_stack([pts, np.full(len(pts), case.z)]), R, moment_scale=L)
-    return zonotope_margin(W, t_min, t_max, c, h, compiled=False)[0] - DEFAULT_TOL * t_max.max()
-
-
-def second_opinion(case: Case, arcs, rows) -> str | None:
-    """Decide a disagreement with the numpy point test: points of the rows' intervals
-    outside the arcs' polygon (densified on the curves) and the arcs' inner points offset
-    ±1e-7 of the bounds along their normals (central differences of the numpy margin).
-    Returns "arcs" or "rows" for the side the points support, None when undecided."""
-    import shapely
-
-    size = max(arcs.bounds[1] - arcs.bounds[0], arcs.bounds[3] - arcs.bounds[2])
-    poly = arcs.dense_geometry()
-    pts = []
-    for y, iv in rows.rows.items():
-        for a, b in iv:
-            xs = np.linspace(a, b, 41)[1:-1]
-            inside = shapely.contains_xy(poly, xs, np.full(len(xs), y))
-            pts += [(x, y) for x in xs[~inside]]
-    if pts:
-        pts = np.array(pts)
-        far = np.array([poly.exterior.distance(shapely.Point(p)) if poly.geom_type == "Polygon" else
-                        poly.boundary.distance(shapely.Point(p)) for p in pts]) > 1e-8 * size
-        pts = pts[far]
-    if len(pts):
-        return "rows" if np.any(_margin(case, pts) > 0) else "arcs"
-    # the arcs' region is larger: its points near the arcs, offset inwards
-    bad = 0
-    for lp in arcs.loops:
-        for a in lp.arcs:
-            q = a.points[1:-1]
-            if a.kind == "bound" or not len(q):
-                continue
-            hh = 1e-7 * size
-            gx = _margin(case, q + [hh, 0]) - _margin(case, q - [hh, 0])
-            gy = _margin(case, q + [0, hh]) - _margin(case, q - [0, hh])
-            g = np.column_stack([gx, gy])
-            g /= np.maximum(np.hypot(*g.T), 1e-300)[:, None]
-            bad += int(np.sum(_margin(case, q + 1e-7 * size * g) <= 0) + np.sum(_margin(case, q - 1e-7 * size * g) > 0))
-    return "rows" if bad else None
-
-
-def check(case: Case, reference: bool = True) -> dict:
-    """Problems and figures of one case."""
-    R = rpy(*case.rpy)
-    handler = _Count()
-    logger = logging.getLogger("cdpr_design")
-    logger.addHandler(handler)
-    out = {"case": case.label(), "problems": []}
-    try:
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            t = time.perf_counter()
-            s = trace_wfw_slice(case.robot, case.z, R, case.wrench_set, **case.options())
-            out["seconds"] = time.perf_counter() - t
-    except Exception as exc:  # noqa: BLE001 - every failure is a finding
-        out["problems"].append(f"exception: {type(exc).__name__}: {exc}")
-        return out
-    finally:
-        logger.removeHandler(handler)
-    if handler.messages or caught:
-        out["problems"].append("warning: " + "; ".join(handler.messages + [str(w.message) for w in caught])[:200])
-    if not np.isfinite(s.area) or any(not np.all(np.isfinite(lp.points)) for lp in s.loops):
-        out["problems"].append("nan")
-    if s.unclosed:
-        out["problems"].append(f"unclosed: {s.unclosed} loops")
-    out.update(area=s.area, components=s.n_components, holes=s.n_holes, arcs=len(s.arcs),
-               unresolved=s.cover["unresolved"] if s.cover else 0)
-    if not reference:
-        return out
-    t = time.perf_counter()
-    r = trace_wfw_slice(case.robot, case.z, R, case.wrench_set, method="rows", tol=ROW_TOL, **case.options())
-    out.update(rows_area=r.area, rows_error=r.area_error, rows_seconds=time.perf_counter() - t)
-    if np.isfinite(s.area) and abs(s.area - r.area) > SLACK * r.area_error + 1e-9 * max(s.area, r.area) + 1e-14:
-        verdict = second_opinion(case, s, r)
-        out["verdict"] = verdict
-        if verdict != "arcs":
-            out["problems"].append(f"area: arcs {s.area:.12g} vs rows {r.area:.12g} ± {r.area_error:.3g}"
-                                   f" (point test: {verdict or 'undecided'})")
-    return out
+JSON_DEFAULT = Path(__file__).resolve().parent / "results" / "wfw_harness.json"
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cases", type=int, default=500)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--json", metavar="OUT.json")
+    parser.add_argument("--shard", default="0/1", metavar="K/N", help="run cases K, K + N, K + 2N, ...")
+    parser.add_argument("--json", type=Path, metavar="OUT.json",
+                        help="default benchmarks/results/wfw_harness.json (wfw_harness.K-of-N.json for a shard)")
     parser.add_argument("--no-reference", action="store_true", help="skip the row-wise reference")
     args = parser.parse_args(argv)
+    k0, n = (int(v) for v in args.shard.split("/"))
+    if args.json is None:
+        args.json = JSON_DEFAULT if n == 1 else JSON_DEFAULT.with_name(f"wfw_harness.{k0}-of-{n}.json")
     t0 = time.perf_counter()
     todo = cases(args.cases, args.seed)
     results = []
-    for k, case in enumerate(todo):
-        results.append(check(case, not args.no_reference))
+    for k in range(k0, len(todo), n):
+        results.append(check(todo[k], not args.no_reference))
+        results[-1]["index"] = k
         if results[-1]["problems"]:
-            print(f"[{k}] {case.label()}: {results[-1]['problems']}", flush=True)
-    kinds = {}
-    for r in results:
-        for p in r["problems"]:
-            kinds[p.split(":")[0]] = kinds.get(p.split(":")[0], 0) + 1
-    decided = sum(r.get("verdict") == "arcs" for r in results)
-    summary = {"cases": len(results), "problems": sum(bool(r["problems"]) for r in results), "by_kind": kinds,
-               "rows_wrong_by_point_test": decided, "nonempty": sum(r.get("area", 0) > 0 for r in results),
-               "median_seconds": float(np.median([r.get("seconds", np.nan) for r in results])),
-               "seconds": time.perf_counter() - t0}
+            print(f"[{k}] {todo[k].label()}: {results[-1]['problems']}", flush=True)
+    summary = summarise(results, time.perf_counter() - t0)
+    summary.update(seed=args.seed, shard=args.shard, cases_asked=args.cases)
     print(json.dumps(summary, indent=1))
-    if args.json:
-        Path(args.json).write_text(json.dumps({"summary": summary, "results": results}, indent=1, default=float))
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps({"summary": summary, "results": results}, indent=1, default=float) + "\n")
     return 1 if summary["problems"] else 0
 
 

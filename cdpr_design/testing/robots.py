@@ -16,7 +16,7 @@ from cdpr_design.robot import Robot
 from .studies import load_study
 
 __all__ = ["perturbed_robot", "perturbed_ipanema2", "generic_robot", "robot_12", "hole_robot", "HOLE_CASE",
-           "sampled_params", "sampled_designs"]
+           "sampled_params", "sampled_designs", "wirex_ipanema1"]
 
 
 def perturbed_robot(seed: int = 7) -> Robot:
@@ -41,6 +41,25 @@ def perturbed_robot(seed: int = 7) -> Robot:
     return Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape),
                  platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape),
                  name=f"perturbed cross_8 (seed {seed})")
+
+
+def wirex_ipanema1() -> Robot:
+    """WireX's built-in IPAnema 1 design with WireLib's default tension limits.
+
+    The geometry of WireX's ``CIPAnema1Design::setGeometry`` (WireLib, GeometryGenerator.cpp):
+    a 4 x 3 x 2 m frame with anchors at (±2, ±1.5, 2) and the same four corners at z = 0;
+    platform attachments (±0.06, ±0.06, 0), cables i and i + 4 sharing one.  Tensions in
+    [1, 10] N (WireLib's ``CRobotData`` defaults); WireLib's workspace test applies no
+    external wrench and no weight, i.e. ``WrenchSet()`` with ``mass=0``.
+
+    Returns
+    -------
+    Robot
+    """
+    corners = np.array([[-1.0, 1.0], [1.0, 1.0], [1.0, -1.0], [-1.0, -1.0]])
+    base = np.vstack([np.column_stack([corners * [2.0, 1.5], np.full(4, z)]) for z in (2.0, 0.0)])
+    platform = np.vstack([np.column_stack([corners * 0.06, np.zeros(4)])] * 2)
+    return Robot(base=base, platform=platform, name="WireX IPAnema1Design", tension_limits=np.tile([1.0, 10.0], (8, 1)))
 
 
 def perturbed_ipanema2(seed: int, base_sigma: float = 0.2, platform_sigma: float = 0.02) -> Robot:
