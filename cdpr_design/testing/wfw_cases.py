@@ -19,14 +19,14 @@ Heights: the middle of the anchors' z bound, flat faces (>= 4 horizontal cables)
 1e-9, 1e-6, 1e-3 m either side, the bound's ends moved inwards by 1e-9 .. 1e-2 of its
 height, and uniform ones.
 
-:func:`check` traces a case as arcs and reports a problem when the arcs raise, warn
+:func:`check` traces a case as arcs (given the WCW cross-section when it holds the WFW, as
+``slice --wrench-set`` does) and reports a problem when the arcs raise, warn
 (logging or Python), return a non-finite area or point, leave a loop unclosed, or when
 its area and the rows' (``method="rows"`` at :data:`ROW_TOL`) differ by more than
 :data:`SLACK` times the rows' error estimate plus 1e-9 of the area.  The row-wise path can
-miss a pair of roots closer than its sampling (a shallow notch); a disagreement is then
-decided by the numpy point test (``zonotope_margin(..., compiled=False)``) at points of
-the rows' intervals that the arcs leave out and at the arcs' inner points offset along
-their normals (:func:`second_opinion`).
+miss a pair of roots closer than its sampling (a shallow notch, a small component between
+its rows); a disagreement is then decided by an LP at random points of the two regions'
+differences (:func:`second_opinion`).
 """
 
 from __future__ import annotations
@@ -44,13 +44,14 @@ from cdpr_design.rotation import rpy
 from cdpr_design.section.minors import face_heights
 from cdpr_design.wfw import WrenchSet
 from cdpr_design.wfw.capacity import DEFAULT_TOL, margin_inputs, zonotope_margin
-from cdpr_design.wfw.section import trace_wfw_slice
+from cdpr_design.section import trace_slice
+from cdpr_design.wfw.section import seed_contains_wfw, trace_wfw_slice
 from cdpr_design.wrench import wrench_matrix
 
 from .robots import wirex_ipanema1
 from .studies import load_study
 
-__all__ = ["Case", "cases", "check", "second_opinion", "summarise", "SETS", "ROW_TOL", "SLACK", "MAX_M"]
+__all__ = ["Case", "cases", "check", "second_opinion", "lp_margin", "summarise", "SETS", "ROW_TOL", "SLACK", "MAX_M"]
 
 #: Studies whose design spaces :func:`cases` draws from.
 STUDIES = ("quickstart", "overnight_anchor_layout", "compare_cable_counts", "interference_free_wfw")
@@ -219,51 +220,72 @@ class _Count(logging.Handler):
         self.messages.append(record.getMessage())
 
 
-def _margin(case: Case, pts) -> np.ndarray:
-    """The numpy point test's margin minus the threshold at points (k, 2) of the case's plane."""
+def lp_margin(case: Case, pts) -> np.ndarray:
+    """The LP's tension slack [N] (:func:`~cdpr_design.closure.lp.lp_tension_margin`, cvxpy)
+    at points (k, 2) of the case's plane for the vertices of its required box: > 0 where
+    wrench-feasible.  Shares no code with the margin's terms."""
+    from cdpr_design.closure.lp import lp_tension_margin
+
     R = rpy(*case.rpy)
-    ws = case.wrench_set
-    t_min, t_max, c, h, L = margin_inputs(case.robot, ws, case.tension, case.mass, None, None)
+    t_min, t_max, c, h, L = margin_inputs(case.robot, case.wrench_set, case.tension, case.mass, None, None)
     W = wrench_matrix(case.robot, np.column_stack([pts, np.full(len(pts), case.z)]), R, moment_scale=L)
-    return zonotope_margin(W, t_min, t_max, c, h, compiled=False)[0] - DEFAULT_TOL * t_max.max()
+    signs = np.array(np.meshgrid(*[[-1.0, 1.0]] * 6)).reshape(6, -1).T
+    return lp_tension_margin(W, t_min, t_max, np.unique(c + h * signs, axis=0))
+
+
+#: Points of each difference between the arcs' and the rows' regions tested by the LP.
+OPINION_POINTS = 24
+
+
+def _points_in(geom, n: int, clear: float, rng) -> np.ndarray:
+    """Up to n random points of geom at least ``clear`` [m] from its boundary: a few in each of
+    its largest parts (a difference of two regions is many slivers and a few real pieces)."""
+    import shapely
+
+    if geom.is_empty or geom.area <= 0:
+        return np.zeros((0, 2))
+    parts = sorted(getattr(geom, "geoms", [geom]), key=lambda g: -g.area)[:max(1, n // 4)]
+    out = []
+    for part in parts:
+        if part.area <= 0:
+            continue
+        x0, y0, x1, y1 = part.bounds
+        got = []
+        for _ in range(10):
+            p = rng.uniform([x0, y0], [x1, y1], (2000, 2))
+            p = p[shapely.contains_xy(part, p[:, 0], p[:, 1])]
+            if len(p):
+                p = p[shapely.distance(part.boundary, shapely.points(p)) > clear]
+            got += list(p[:4 - len(got)])
+            if len(got) >= 4:
+                break
+        out += got
+    return np.array(out[:n]).reshape(-1, 2)
 
 
 def second_opinion(case: Case, arcs, rows) -> str | None:
-    """Decide a disagreement with the numpy point test: points of the rows' intervals
-    outside the arcs' polygon (densified on the curves) and the arcs' inner points offset
-    ±1e-7 of the bounds along their normals (central differences of the numpy margin).
-    Returns "arcs" or "rows" for the side the points support, None when undecided."""
-    import shapely
-
+    """Decide a disagreement with the LP (:func:`lp_margin`): random points of the arcs'
+    region (densified on the curves) outside the rows' polygon, and of the rows' outside
+    the arcs', at least 1e-9 of the bounds' size from the difference's boundary.  Returns
+    "arcs" when every decided point agrees with the arcs, "rows" when one agrees with the
+    rows only, None when no point is decided (|slack| > 1e-6 of the tension range)."""
     size = max(arcs.bounds[1] - arcs.bounds[0], arcs.bounds[3] - arcs.bounds[2])
-    poly = arcs.dense_geometry()
-    pts = []
-    for y, iv in rows.rows.items():
-        for a, b in iv:
-            xs = np.linspace(a, b, 41)[1:-1]
-            inside = shapely.contains_xy(poly, xs, np.full(len(xs), y))
-            pts += [(x, y) for x in xs[~inside]]
-    if pts:
-        pts = np.array(pts)
-        far = np.array([poly.exterior.distance(shapely.Point(p)) if poly.geom_type == "Polygon" else
-                        poly.boundary.distance(shapely.Point(p)) for p in pts]) > 1e-8 * size
-        pts = pts[far]
-    if len(pts):
-        return "rows" if np.any(_margin(case, pts) > 0) else "arcs"
-    # the arcs' region is larger: its points near the arcs, offset inwards
-    bad = 0
-    for lp in arcs.loops:
-        for a in lp.arcs:
-            q = a.points[1:-1]
-            if a.kind == "bound" or not len(q):
-                continue
-            hh = 1e-7 * size
-            gx = _margin(case, q + [hh, 0]) - _margin(case, q - [hh, 0])
-            gy = _margin(case, q + [0, hh]) - _margin(case, q - [0, hh])
-            g = np.column_stack([gx, gy])
-            g /= np.maximum(np.hypot(*g.T), 1e-300)[:, None]
-            bad += int(np.sum(_margin(case, q + 1e-7 * size * g) <= 0) + np.sum(_margin(case, q - 1e-7 * size * g) > 0))
-    return "rows" if bad else None
+    rng = np.random.default_rng(0)
+    dense = arcs.dense_geometry()
+    t_min, t_max, *_ = margin_inputs(case.robot, case.wrench_set, case.tension, case.mass, None, None)
+    decided = 1e-6 * float(np.max(t_max - t_min))
+    votes = {"arcs": 0, "rows": 0}
+    for region, feasible_means in ((dense.difference(rows.geometry), "arcs"), (rows.geometry.difference(dense), "rows")):
+        pts = _points_in(region, OPINION_POINTS, 1e-9 * size, rng)
+        if not len(pts):
+            continue
+        s = lp_margin(case, pts)
+        other = "rows" if feasible_means == "arcs" else "arcs"
+        votes[feasible_means] += int(np.sum(s > decided))
+        votes[other] += int(np.sum(s < -decided))
+    if votes["rows"]:
+        return "rows"
+    return "arcs" if votes["arcs"] else None
 
 
 def check(case: Case, reference: bool = True) -> dict:
@@ -277,7 +299,10 @@ def check(case: Case, reference: bool = True) -> dict:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             t = time.perf_counter()
-            s = trace_wfw_slice(case.robot, case.z, R, case.wrench_set, **case.options())
+            # as ``slice --wrench-set`` runs it: the WCW cross-section first when it holds the WFW
+            wcw = trace_slice(case.robot, case.z, R) if seed_contains_wfw(case.robot, case.wrench_set,
+                                                                          mass=case.mass) else None
+            s = trace_wfw_slice(case.robot, case.z, R, case.wrench_set, wcw=wcw, **case.options())
             out["seconds"] = time.perf_counter() - t
     except Exception as exc:  # noqa: BLE001 - every failure is a finding
         out["problems"].append(f"exception: {type(exc).__name__}: {exc}")
@@ -302,13 +327,13 @@ def check(case: Case, reference: bool = True) -> dict:
         out["verdict"] = verdict
         if verdict != "arcs":
             out["problems"].append(f"area: arcs {s.area:.12g} vs rows {r.area:.12g} ± {r.area_error:.3g}"
-                                   f" (point test: {verdict or 'undecided'})")
+                                   f" (LP: {verdict or 'undecided'})")
     return out
 
 
 def summarise(results: list, seconds: float) -> dict:
     """Counts over the results of :func:`check`: cases, problems by kind, the rows found wrong
-    by the point test, and the largest relative area difference from the rows."""
+    by the LP, and the largest relative area difference from the rows."""
     kinds: dict = {}
     for r in results:
         for p in r["problems"]:
@@ -316,7 +341,7 @@ def summarise(results: list, seconds: float) -> dict:
     rel = [abs(r["area"] - r["rows_area"]) / r["rows_area"] for r in results
            if "rows_area" in r and r.get("rows_area", 0) > 0 and r.get("verdict") != "arcs"]
     return {"cases": len(results), "problems": sum(bool(r["problems"]) for r in results), "by_kind": kinds,
-            "rows_wrong_by_point_test": sum(r.get("verdict") == "arcs" for r in results),
+            "rows_wrong_by_lp": sum(r.get("verdict") == "arcs" for r in results),
             "nonempty": sum(r.get("area", 0) > 0 for r in results),
             "max_rel_area_difference": max(rel) if rel else None,
             "median_rel_area_difference": float(np.median(rel)) if rel else None,

@@ -28,6 +28,10 @@ __all__ = ["piece_integrals", "GL10", "GL20", "MAX_SPREAD"]
 
 #: Largest angle [rad] between a sub-piece's chord and its tangents.
 MAX_SPREAD = 0.7
+#: Largest distance of a node from the cubic (Hermite) guess through the sub-piece's ends and
+#: their tangents, times the chord's length: a node placed farther is on another branch of the
+#: term's zero set (a term nearly flat beside its curve), and the sub-piece is halved.
+MAX_OFFSET = 0.1
 #: Halvings of a sub-piece, at most.
 MAX_DEPTH = 40
 #: Sub-pieces examined per run of points, at most.
@@ -81,7 +85,8 @@ def _on_curve(P, sc, tid, pat, bx, by, ex, ey, u, pt):
 @njit(cache=True, nogil=True)
 def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
     """Gauss–Legendre on the sub-piece (x0, y0) -> (x1, y1) with end slopes s0, s1 (du/dt)
-    into out (4,): the three integrals and the integrated magnitude of the area's terms;
+    into out (5,): the three integrals, the integrated magnitude of the area's terms and the
+    nodes' largest position error from the terms' rounding [m];
     returns False when a node cannot be put on the curve or the curve is not a graph
     over the chord there."""
     dx, dy = x1 - x0, y1 - y0
@@ -92,11 +97,12 @@ def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
     out[1] = 0.0
     out[2] = 0.0
     out[3] = 0.0
+    out[4] = 0.0
     for k in range(nodes.shape[0]):
         t = nodes[k]
         u0 = s0 * (t * t * t - 2 * t * t + t) + s1 * (t * t * t - t * t)
         ok, u = _on_curve(P, sc, tid, pat, x0 + t * dx, y0 + t * dy, ex, ey, u0, pt)
-        if not ok:
+        if not ok or abs(u - u0) > MAX_OFFSET * d:  # no root, or another branch of the term's zero set
             return False
         gd = pt[2] * dx + pt[3] * dy
         ge = pt[2] * ex + pt[3] * ey
@@ -108,6 +114,8 @@ def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
         Xp = dx + up * ex
         Yp = dy + up * ey
         w = weights[k]
+        gn = math.sqrt(pt[2] * pt[2] + pt[3] * pt[3])
+        out[4] = max(out[4], sc[5] / gn)  # the node's position is known to the terms' rounding over the slope
         out[0] += w * 0.5 * (X * Yp - Y * Xp)
         out[3] += w * 0.5 * (abs(X * Yp) + abs(Y * Xp))  # the size of the terms: the rounding floor
         out[1] += w * 0.5 * X * X * Yp
@@ -125,6 +133,91 @@ def _slope(tx, ty, dx, dy):
 
 
 @njit(cache=True, nogil=True)
+def _run(P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, out):
+    """The adaptive rule on the sub-piece pts[i0] -> pts[i1] (added to out); returns the
+    number of its parts that fell back to their chords."""
+    failed = 0
+    stack = np.empty((4 * MAX_DEPTH + 8, 9))
+    r10 = np.empty(5)
+    r20 = np.empty(5)
+    pt = np.empty(4)
+    # adaptive rule on [i0, i1]
+    top = 0
+    stack[0, 0], stack[0, 1] = pts[i0, 0], pts[i0, 1]
+    stack[0, 2], stack[0, 3] = pts[i1, 0], pts[i1, 1]
+    stack[0, 4], stack[0, 5] = tans[i0, 0], tans[i0, 1]
+    stack[0, 6], stack[0, 7] = tans[i1, 0], tans[i1, 1]
+    stack[0, 8] = 0
+    top = 1
+    work = 0
+    while top > 0:
+        top -= 1
+        work += 1
+        x0, y0, x1, y1 = stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3]
+        t0x, t0y, t1x, t1y = stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7]
+        depth = stack[top, 8]
+        dx, dy = x1 - x0, y1 - y0
+        d = math.sqrt(dx * dx + dy * dy)
+        if d == 0.0:
+            continue
+        a0 = (t0x * dx + t0y * dy) / d
+        a1 = (t1x * dx + t1y * dy) / d
+        ok = a0 > 0.3 and a1 > 0.3
+        if ok:
+            s0 = _slope(t0x, t0y, dx, dy)
+            s1 = _slope(t1x, t1y, dx, dy)
+            ok = _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n10, w10, r10) and \
+                _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n20, w20, r20)
+        floor = max(tol * d, 64 * 2.2e-16 * r20[3], 4.0 * max(r10[4], r20[4]) * d) if ok else 0.0
+        if ok and (abs(r20[0] - r10[0]) <= floor or depth >= MAX_DEPTH):
+            for c in range(3):
+                out[c] += r20[c]
+                out[3 + c] += abs(r20[c] - r10[c])
+            continue
+        if depth >= MAX_DEPTH or top + 2 > stack.shape[0] or d < 1e-13 * sc[3] or work > MAX_WORK:
+            # give up: the chord's trapezoid, counted as error
+            failed += 1 if d >= 1e-13 * sc[3] else 0
+            tmp = np.zeros(3)
+            _segment(x0 - rx, y0 - ry, x1 - rx, y1 - ry, tmp)
+            for c in range(3):
+                out[c] += tmp[c]
+                out[3 + c] += abs(tmp[c]) * 0 + d * d * 0.1
+            continue
+        # halve at the middle, on the curve
+        ex, ey = -dy / d, dx / d
+        sm = 0.0
+        if a0 > 0.3 and a1 > 0.3:
+            s0 = _slope(t0x, t0y, dx, dy)
+            s1 = _slope(t1x, t1y, dx, dy)
+            sm = s0 * 0.125 - s1 * 0.125
+        okm, um = _on_curve(P, sc, tid, pat, x0 + 0.5 * dx, y0 + 0.5 * dy, ex, ey, sm, pt)
+        okm = okm and abs(um - sm) <= MAX_OFFSET * d
+        if not okm:
+            okm, um = _on_curve(P, sc, tid, pat, x0 + 0.5 * dx, y0 + 0.5 * dy, ex, ey, 0.0, pt)
+            okm = okm and abs(um - sm) <= MAX_OFFSET * d
+        if not okm:
+            failed += 1
+            tmp = np.zeros(3)
+            _segment(x0 - rx, y0 - ry, x1 - rx, y1 - ry, tmp)
+            for c in range(3):
+                out[c] += tmp[c]
+            out[3] += d * d * 0.1
+            continue
+        gn = math.sqrt(pt[2] * pt[2] + pt[3] * pt[3])
+        tmx, tmy = pt[3] / gn, -pt[2] / gn
+        for half in range(2):
+            if half == 0:
+                stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = x0, y0, pt[0], pt[1]
+                stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7] = t0x, t0y, tmx, tmy
+            else:
+                stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = pt[0], pt[1], x1, y1
+                stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7] = tmx, tmy, t1x, t1y
+            stack[top, 8] = depth + 1
+            top += 1
+    return failed
+
+
+@njit(cache=True, nogil=True)
 def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20, out):
     """Integrals (A, ∬ X dA, ∬ Y dA) of the piece through pts (k, 2) with unit tangents
     tans (k, 2), coordinates relative to (rx, ry), added to out[0:3]; the estimated
@@ -138,11 +231,10 @@ def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20,
             _segment(pts[i, 0] - rx, pts[i, 1] - ry, pts[i + 1, 0] - rx, pts[i + 1, 1] - ry, out)
         return 0
     failed = 0
-    # sub-pieces: greedily the longest runs of points whose tangents stay near the chord
-    stack = np.empty((4 * MAX_DEPTH + 8, 9))
-    r10 = np.empty(4)
-    r20 = np.empty(4)
-    pt = np.empty(4)
+    # sub-pieces: greedily the longest runs of points whose tangents stay near the chord; a run
+    # with a part that falls back to its chord is done again point to point (a long chord is
+    # no fallback: next to a singular end the run's budget can run out)
+    acc = np.empty(6)
     i0 = 0
     lim = math.cos(MAX_SPREAD)
     while i0 < k - 1:
@@ -159,75 +251,15 @@ def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20,
             if not good:
                 break
             i1 += 1
-        # adaptive rule on [i0, i1]
-        top = 0
-        stack[0, 0], stack[0, 1] = pts[i0, 0], pts[i0, 1]
-        stack[0, 2], stack[0, 3] = pts[i1, 0], pts[i1, 1]
-        stack[0, 4], stack[0, 5] = tans[i0, 0], tans[i0, 1]
-        stack[0, 6], stack[0, 7] = tans[i1, 0], tans[i1, 1]
-        stack[0, 8] = 0
-        top = 1
-        work = 0
-        while top > 0:
-            top -= 1
-            work += 1
-            x0, y0, x1, y1 = stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3]
-            t0x, t0y, t1x, t1y = stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7]
-            depth = stack[top, 8]
-            dx, dy = x1 - x0, y1 - y0
-            d = math.sqrt(dx * dx + dy * dy)
-            if d == 0.0:
-                continue
-            a0 = (t0x * dx + t0y * dy) / d
-            a1 = (t1x * dx + t1y * dy) / d
-            ok = a0 > 0.3 and a1 > 0.3
-            if ok:
-                s0 = _slope(t0x, t0y, dx, dy)
-                s1 = _slope(t1x, t1y, dx, dy)
-                ok = _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n10, w10, r10) and \
-                    _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n20, w20, r20)
-            if ok and (abs(r20[0] - r10[0]) <= max(tol * d, 64 * 2.2e-16 * r20[3]) or depth >= MAX_DEPTH):
-                for c in range(3):
-                    out[c] += r20[c]
-                    out[3 + c] += abs(r20[c] - r10[c])
-                continue
-            if depth >= MAX_DEPTH or top + 2 > stack.shape[0] or d < 1e-13 * sc[3] or work > MAX_WORK:
-                # give up: the chord's trapezoid, counted as error
-                failed += 1 if d >= 1e-13 * sc[3] else 0
-                tmp = np.zeros(3)
-                _segment(x0 - rx, y0 - ry, x1 - rx, y1 - ry, tmp)
-                for c in range(3):
-                    out[c] += tmp[c]
-                    out[3 + c] += abs(tmp[c]) * 0 + d * d * 0.1
-                continue
-            # halve at the middle, on the curve
-            ex, ey = -dy / d, dx / d
-            sm = 0.0
-            if a0 > 0.3 and a1 > 0.3:
-                s0 = _slope(t0x, t0y, dx, dy)
-                s1 = _slope(t1x, t1y, dx, dy)
-                sm = s0 * 0.125 - s1 * 0.125
-            okm, _ = _on_curve(P, sc, tid, pat, x0 + 0.5 * dx, y0 + 0.5 * dy, ex, ey, sm, pt)
-            if not okm:
-                okm, _ = _on_curve(P, sc, tid, pat, x0 + 0.5 * dx, y0 + 0.5 * dy, ex, ey, 0.0, pt)
-            if not okm:
-                failed += 1
-                tmp = np.zeros(3)
-                _segment(x0 - rx, y0 - ry, x1 - rx, y1 - ry, tmp)
-                for c in range(3):
-                    out[c] += tmp[c]
-                out[3] += d * d * 0.1
-                continue
-            gn = math.sqrt(pt[2] * pt[2] + pt[3] * pt[3])
-            tmx, tmy = pt[3] / gn, -pt[2] / gn
-            for half in range(2):
-                if half == 0:
-                    stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = x0, y0, pt[0], pt[1]
-                    stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7] = t0x, t0y, tmx, tmy
-                else:
-                    stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = pt[0], pt[1], x1, y1
-                    stack[top, 4], stack[top, 5], stack[top, 6], stack[top, 7] = tmx, tmy, t1x, t1y
-                stack[top, 8] = depth + 1
-                top += 1
+        acc[:] = 0.0
+        f = _run(P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, acc)
+        if f and i1 > i0 + 1:
+            acc[:] = 0.0
+            f = 0
+            for j in range(i0, i1):
+                f += _run(P, sc, tid, pat, pts, tans, j, j + 1, rx, ry, tol, n10, w10, n20, w20, acc)
+        for c in range(6):
+            out[c] += acc[c]
+        failed += f
         i0 = i1
     return failed

@@ -47,7 +47,7 @@ import numpy as np
 from ..errors import InputError
 from .area import GL10, GL20, piece_integrals
 from .capacity import _five
-from .follow import (CLOSED, CORNER, KINK, TURNED, all_values, ascend, corner, crossings, dependent_point, evaluate,
+from .follow import (CLOSED, CORNER, FAILED, KINK, TURNED, all_values, ascend, corner, crossings, dependent_point, evaluate,
                      follow, kink, margins, nearest, project, root, volume_of, winding)
 from .terms import complements, n_facets, wedge_tables
 from .types import WfwArc, WfwLoop, WfwSlice
@@ -300,9 +300,12 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 if found is None:
                     if retry(p, q):
                         continue
-                    return unclosed("corner not found", p)
-                other, pt, pb = found
-                res[:2] = pt
+                    # next to a point where the terms are singular (a cable of length ~0): hop
+                    code = FAILED
+                else:
+                    other, pt, pb = found
+                    res[:2] = pt
+        if code == CORNER:
             close_piece(res[:2].copy())
             event = (float(res[0]), float(res[1]), tid, other, -1)
             tid, pat = other, pb
@@ -632,8 +635,12 @@ class _Traced:
         return bool(d <= 2.0 * self.sag[i] + 1e-9 * self.plane.size)
 
 
-def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID) -> dict:
+def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID, probes=()) -> dict:
     """Seeds, loops and the cover of one cross-section (module docstring).
+
+    ``probes``: (x, y, r) points [m] inside the components of a region known to hold the
+    cross-section (the WCW's), each with its component's size r: a component of the
+    cross-section smaller than the grid's cells is found by ascent from them.
 
     Returns a dict: ``loops`` ((pieces, closed) per loop), ``cover`` (figures: cells
     evaluated, certified, unresolved, missed and found), ``evaluations``.
@@ -691,6 +698,8 @@ def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID
             else:
                 segment((X[i, j], Y[i, j]), side, F[i, j], f)
 
+    for px, py, r in probes:
+        _probe(plane, traced, float(px), float(py), float(r), trace_from)
     # hills of the margin between the grid's centres: a component narrower than a cell shows as a
     # local maximum of the centres' values; climb it
     _climb(plane, traced, X, Y, F, hx, hy, trace_from)
@@ -731,6 +740,24 @@ def _climb(plane: Plane, traced: _Traced, X, Y, F, hx: float, hy: float, trace_f
             if trace_from(root_at.copy()):
                 found += 1
     return found
+
+
+def _probe(plane: Plane, traced: _Traced, x: float, y: float, r: float, trace_from) -> bool:
+    """From a point (x, y) of a component of size r [m] that holds part of the cross-section
+    (a WCW component): steepest ascent to a positive margin outside the traced loops, and a
+    loop traced from the boundary next to it.  Returns whether one was traced."""
+    if traced.inside(np.array([x]), np.array([y]))[0]:
+        return False
+    f = float(plane.margin([x], [y])[0][0])
+    if f <= 0:
+        res = np.empty(3)
+        if not ascend(plane.P, plane.sc, x, y, 0.25 * r, 200, res):
+            return False
+        x, y, f = float(res[0]), float(res[1]), float(res[2])
+        if traced.inside(np.array([x]), np.array([y]))[0]:
+            return False
+    pt = _boundary_near(plane, x, y, f, r / 64)
+    return pt is not None and trace_from(pt)
 
 
 def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from) -> dict:
@@ -885,6 +912,27 @@ def _geometry(loops):
     return geom
 
 
+def _wcw_probes(wcw) -> list:
+    """(x, y, r) [m] per component of the WCW cross-section ``wcw``: a point inside it and its
+    size (the WFW lies in the WCW when the required set holds the origin)."""
+    import shapely
+
+    if wcw is None or wcw.empty:
+        return []
+    out = []
+    for lp in wcw.loops:
+        if lp.hole or len(lp.points) < 3:
+            continue
+        poly = shapely.Polygon(lp.points)
+        poly = poly if poly.is_valid else shapely.make_valid(poly)
+        if poly.is_empty or poly.area <= 0:
+            continue
+        p = poly.representative_point()
+        x0, y0, x1, y1 = poly.bounds
+        out.append((p.x, p.y, max(x1 - x0, y1 - y0)))
+    return out
+
+
 def trace_arcs(robot, z: float, Rs, params, bounds, *, seed: str, wcw=None, cover: int = COVER_BUDGET, t0=None):
     """The exact WFW cross-section (module docstring) as a :class:`~.section.WfwSlice`.
 
@@ -909,7 +957,7 @@ def trace_arcs(robot, z: float, Rs, params, bounds, *, seed: str, wcw=None, cove
     if not (b[0] < b[1] and b[2] < b[3]):
         return result([], 0, 0.0, None, 0)
     plane = Plane(robot, z, Rs, t_min, t_max, centre, half, L, threshold, rank_tol, b)
-    traced = trace_loops(plane, cover_budget=int(cover))
+    traced = trace_loops(plane, cover_budget=int(cover), probes=_wcw_probes(wcw) if seed == "wcw" else ())
     loops, unclosed, err = build_loops(plane, traced["loops"])
     if unclosed:
         log.warning("WFW cross-section: %d boundary loops did not close (%s, z=%g)", unclosed, robot.name, z)
