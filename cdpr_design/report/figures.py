@@ -84,17 +84,23 @@ def save_figure(fig, path) -> None:
 
 def draw_wfw(ax, wfw) -> None:
     """Draw a WFW cross-section's boundary (:class:`~cdpr_design.wfw.section.WfwSlice`) on ``ax``:
-    its contact arcs (one colour per term, exact cross-sections), or the rows' polygon."""
+    its contact arcs (one colour per term, drawn on their exact curves; exact cross-sections),
+    or the rows' polygon."""
     if getattr(wfw, "method", "rows") == "arcs":
         colours = {}
         import matplotlib
 
+        from ..wfw.trace import densified
+
         palette = matplotlib.colormaps["tab10"]
         first = True
+        size = max(wfw.bounds[1] - wfw.bounds[0], wfw.bounds[3] - wfw.bounds[2])
         for lp in wfw.loops:
             for a in lp.arcs:
                 colour = "#8e44ad" if a.kind == "bound" else colours.setdefault(a.label, palette(len(colours) % 10))
-                ax.plot(a.points[:, 0], a.points[:, 1], lw=2.0, color=colour, solid_capstyle="butt",
+                # the arc's exact curve, its chords within 1e-4 of the bounds' size (a line width)
+                xy = a.points if wfw.context is None else densified(wfw.context, a, 1e-4 * size)
+                ax.plot(xy[:, 0], xy[:, 1], lw=2.0, color=colour, solid_capstyle="butt",
                         label="wrench-feasible workspace (arcs by term)" if first else None)
                 ax.plot(a.points[[0, -1], 0], a.points[[0, -1], 1], "o", ms=2.2, color="#222222")
                 first = False

@@ -16,6 +16,8 @@ the other (and nothing puts a folder on ``sys.path``):
   candidate-curve harnesses (designs, orientations and the heights where the tracer is
   probed);
 * :mod:`~cdpr_design.testing.harness`: what the harnesses check on one case;
+* :mod:`~cdpr_design.testing.wfw_cases`: the WFW harness's cases and checks (exact
+  cross-sections against the row-wise reference, disagreements decided by an LP);
 * :mod:`~cdpr_design.testing.determinism`: the same cases traced in fresh processes
   under other BLAS kernels, thread counts and SIMD paths;
 * :mod:`~cdpr_design.testing.studies`: the study files of a source checkout, which the

@@ -51,7 +51,7 @@ from cdpr_design.wrench import wrench_matrix
 from .robots import wirex_ipanema1
 from .studies import load_study
 
-__all__ = ["Case", "cases", "check", "second_opinion", "lp_margin", "summarise", "SETS", "ROW_TOL", "SLACK", "MAX_M"]
+__all__ = ["Case", "cases", "check", "second_opinion", "lp_margin", "lp_slack", "summarise", "SETS", "ROW_TOL", "SLACK", "MAX_M"]
 
 #: Studies whose design spaces :func:`cases` draws from.
 STUDIES = ("quickstart", "overnight_anchor_layout", "compare_cable_counts", "interference_free_wfw")
@@ -220,17 +220,22 @@ class _Count(logging.Handler):
         self.messages.append(record.getMessage())
 
 
-def lp_margin(case: Case, pts) -> np.ndarray:
+def lp_slack(robot, wrench_set, z: float, R, pts, *, tension=None, mass=None) -> np.ndarray:
     """The LP's tension slack [N] (:func:`~cdpr_design.closure.lp.lp_tension_margin`, cvxpy)
-    at points (k, 2) of the case's plane for the vertices of its required box: > 0 where
-    wrench-feasible.  Shares no code with the margin's terms."""
+    at points (k, 2) [m] of the plane at height z for the vertices of the required box plus
+    the weight: > 0 where wrench-feasible.  Shares no code with the margin's terms."""
     from cdpr_design.closure.lp import lp_tension_margin
 
-    R = rpy(*case.rpy)
-    t_min, t_max, c, h, L = margin_inputs(case.robot, case.wrench_set, case.tension, case.mass, None, None)
-    W = wrench_matrix(case.robot, np.column_stack([pts, np.full(len(pts), case.z)]), R, moment_scale=L)
+    t_min, t_max, c, h, L = margin_inputs(robot, wrench_set, tension, mass, None, None)
+    pts = np.asarray(pts, dtype=float).reshape(-1, 2)
+    W = wrench_matrix(robot, np.column_stack([pts, np.full(len(pts), z)]), R, moment_scale=L)
     signs = np.array(np.meshgrid(*[[-1.0, 1.0]] * 6)).reshape(6, -1).T
     return lp_tension_margin(W, t_min, t_max, np.unique(c + h * signs, axis=0))
+
+
+def lp_margin(case: Case, pts) -> np.ndarray:
+    """:func:`lp_slack` at points (k, 2) of the case's plane."""
+    return lp_slack(case.robot, case.wrench_set, case.z, rpy(*case.rpy), pts, tension=case.tension, mass=case.mass)
 
 
 #: Points of each difference between the arcs' and the rows' regions tested by the LP.

@@ -73,7 +73,7 @@ def _on_curve(P, sc, tid, pat, bx, by, ex, ey, u, pt):
             return False, u
         du = -f / ge
         u += du
-        if abs(du) <= tol or (abs(f) <= sc[5] and abs(du) <= 1e-8 * sc[3]):
+        if abs(du) <= tol or abs(f) <= sc[5]:
             x = bx + u * ex
             y = by + u * ey
             evaluate(P, sc, tid, x, y, pat, True, g, kv, kg)

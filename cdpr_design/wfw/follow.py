@@ -43,9 +43,7 @@ CORNER, KINK, CLOSED, FAILED, FULL, TURNED = 1, 2, 3, 4, 5, 6
 MAX_TURN, AIM_TURN = 0.25, 0.12
 #: Newton iterations of the corrector, and its tolerance (times the bounds' size).
 NEWTON, STEP_TOL = 12, 1e-14
-#: Newton also stops once the value is within the terms' rounding (``sc[5]``) and its step
-#: below this fraction of the bounds' size.
-NOISE_STEP = 1e-8
+#: Newton also stops once the value is within the terms' rounding (``sc[5]``).
 #: A step that brackets two events (two sign flips, or a flip and another term's zero) is
 #: halved until it is shorter than this fraction of the bounds' size.
 SPLIT_STEP = 1e-9
@@ -109,8 +107,9 @@ def project(P, sc, tid, pat, x, y, res):
         x += dx
         y += dy
         step = math.sqrt(dx * dx + dy * dy)
-        # converged, or at the terms' rounding (a small gradient makes it a wider position)
-        if step <= tol or (abs(f) <= sc[5] and step <= NOISE_STEP * sc[3]):
+        # converged, or at the terms' rounding (a small gradient makes it a wider position: a
+        # term within its rounding of zero is on its curve as far as it can tell)
+        if step <= tol or abs(f) <= sc[5]:
             evaluate(P, sc, tid, x, y, pat, True, g, kv, kg)
             res[0] = x
             res[1] = y
@@ -373,8 +372,7 @@ def _newton2(P, sc, ta, pa, tb, pb, comp, x, y, res):
         x += dx
         y += dy
         step = math.sqrt(dx * dx + dy * dy)
-        if step <= tol or (abs(fa) <= sc[5] and abs(fb) <= sc[5] * (1.0 if comp < 0 else 1e-3) and
-                           step <= NOISE_STEP * sc[3]):
+        if step <= tol or (abs(fa) <= sc[5] and abs(fb) <= sc[5] * (1.0 if comp < 0 else 1e-3)):
             res[0] = x
             res[1] = y
             return True

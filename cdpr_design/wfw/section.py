@@ -1,8 +1,11 @@
-"""Cross-sections of the wrench-feasible workspace: row-wise bisection and adaptive quadrature.
+"""Cross-sections of the wrench-feasible workspace: exact arcs, or rows as the reference.
 
 The WFW's boundary is made of pieces of the surfaces ``capacity margin = 0``, which
-carry square roots (unit columns) and are not the cubic curves of the WCW.  Its
-cross-section at height z is computed row by row:
+carry square roots (unit columns) and are not the cubic curves of the WCW.
+:func:`trace_wfw_slice` traces them exactly by default (``method="arcs"``,
+:mod:`.trace`: loops of arcs labelled with their facet terms).  With ``method="rows"``
+the cross-section at height z is computed row by row, the reference the tests and the
+harness compare the arcs with:
 
 1. **Seed.**  When the required box of cable wrenches contains the origin (the
    external box reaches the weight's opposite in every direction, e.g. no weight),
@@ -401,7 +404,9 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
     bounds : (xmin, xmax, ymin, ymax) [m], optional
         As for :func:`~cdpr_design.section.trace_slice`.
     wcw : Slice, optional
-        The WCW cross-section at (z, rotation), when already traced.
+        The WCW cross-section at (z, rotation), when already traced.  Arcs: when it holds
+        the WFW, its components are also probed for WFW components smaller than the
+        seed grid's cells.
     tension, mass, gravity, moment_scale, margin_tol, rank_tol
         As for :func:`~.capacity.feasibility`.
     samples : int

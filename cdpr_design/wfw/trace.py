@@ -79,7 +79,7 @@ MAX_RETRIES = 6
 #: A loop longer than this many times the bounds' perimeter is given up (left open).
 MAX_LENGTH = 20
 #: A term below -EPS times the largest tension limit is negative (rounding of the terms is ~1e-13 of it).
-EPS = 1e-10
+EPS = 1e-12
 #: The terms' rounding, times the largest tension limit (Newton stops there).
 NOISE = 1e-14
 #: Local maxima of the seed grid climbed, at most.
