@@ -4,7 +4,7 @@ set) cases traced as arcs and checked against the row-wise reference
 
 Prints the problems as they are found and a JSON summary (cases, problems by kind, the
 largest relative area difference from the rows); writes every case's figures to ``--json``
-(default ``benchmarks/results/wfw_harness.json``).  Exit status 1 when any problem is
+(default ``benchmarks/results/wfw_harness.json``), every 10 cases and at the end.  Exit status 1 when any problem is
 found.  ``--shard K/N`` runs every N-th case from the K-th (two processes on two cores).
 Run::
 
@@ -39,16 +39,23 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     todo = cases(args.cases, args.seed)
     results = []
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+
+    def write(done: bool) -> dict:
+        summary = summarise(results, time.perf_counter() - t0)
+        summary.update(seed=args.seed, shard=args.shard, cases_asked=args.cases, finished=done)
+        args.json.write_text(json.dumps({"summary": summary, "results": results}, indent=1, default=float) + "\n")
+        return summary
+
     for k in range(k0, len(todo), n):
         results.append(check(todo[k], not args.no_reference))
         results[-1]["index"] = k
         if results[-1]["problems"]:
             print(f"[{k}] {todo[k].label()}: {results[-1]['problems']}", flush=True)
-    summary = summarise(results, time.perf_counter() - t0)
-    summary.update(seed=args.seed, shard=args.shard, cases_asked=args.cases)
+        if len(results) % 10 == 0:
+            write(False)  # the figures so far, should the run be stopped
+    summary = write(True)
     print(json.dumps(summary, indent=1))
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps({"summary": summary, "results": results}, indent=1, default=float) + "\n")
     return 1 if summary["problems"] else 0
 
 
