@@ -3,14 +3,19 @@ balance every wrench of a required set.
 
 Modules: :mod:`.wrench_set` (the required box, the weight, tension limits),
 :mod:`.capacity` (the point test by hyperplane shifting and the capacity margin),
-:mod:`.section` (cross-sections: row-wise bisection and adaptive quadrature inside the
-exact WCW cross-section), :mod:`.volume` (volume over z).
+:mod:`.terms` (the margin's facet terms and their gradients), :mod:`.follow`
+(continuation along a term), :mod:`.area` (Green's theorem on the pieces),
+:mod:`.trace` (exact cross-sections: loops of arcs), :mod:`.section` (cross-sections,
+exact by default, row-wise as the reference), :mod:`.evaluate` (the volume on exact
+cross-sections), :mod:`.volume` (volume over z), :mod:`.types` (the values returned).
 """
 
 from .capacity import Feasibility, capacity_margin, feasibility, wrench_feasible, zonotope_margin
-from .section import WfwSlice, trace_wfw_slice
-from .volume import WfwVolume, wfw_volume
+from .section import trace_wfw_slice
+from .types import WfwArc, WfwLoop, WfwSlice, WfwVolume
+from .volume import wfw_volume
 from .wrench_set import DEFAULT_TENSION, WrenchSet, tension_limits, weight
 
 __all__ = ["WrenchSet", "DEFAULT_TENSION", "tension_limits", "weight", "capacity_margin", "wrench_feasible",
-           "feasibility", "Feasibility", "zonotope_margin", "trace_wfw_slice", "WfwSlice", "wfw_volume", "WfwVolume"]
+           "feasibility", "Feasibility", "zonotope_margin", "trace_wfw_slice", "WfwSlice", "wfw_volume", "WfwVolume",
+           "WfwArc", "WfwLoop"]

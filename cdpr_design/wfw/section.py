@@ -1,8 +1,11 @@
-"""Cross-sections of the wrench-feasible workspace: row-wise bisection and adaptive quadrature.
+"""Cross-sections of the wrench-feasible workspace: exact arcs, or rows as the reference.
 
 The WFW's boundary is made of pieces of the surfaces ``capacity margin = 0``, which
-carry square roots (unit columns) and are not the cubic curves of the WCW.  Its
-cross-section at height z is computed row by row:
+carry square roots (unit columns) and are not the cubic curves of the WCW.
+:func:`trace_wfw_slice` traces them exactly by default (``method="arcs"``,
+:mod:`.trace`: loops of arcs labelled with their facet terms).  With ``method="rows"``
+the cross-section at height z is computed row by row, the reference the tests and the
+harness compare the arcs with:
 
 1. **Seed.**  When the required box of cable wrenches contains the origin (the
    external box reaches the weight's opposite in every direction, e.g. no weight),
@@ -34,7 +37,6 @@ can be missed; the sampling is dense enough for the library robots (tests).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -46,6 +48,7 @@ from ..workspace.quadrature import simpson
 from ..workspace.records import geometry, record
 from ..wrench import wrench_matrix
 from .capacity import DEFAULT_RANK_TOL, DEFAULT_TOL, margin_inputs, zonotope_margin
+from .types import WfwSlice
 from .wrench_set import WrenchSet
 
 __all__ = ["WfwSlice", "trace_wfw_slice", "seed_contains_wfw", "DEFAULT_AREA_TOL"]
@@ -70,35 +73,6 @@ MIN_WIDTH = 1e-9
 CLUSTER = 1e-7
 #: Rounds of quadrature, each followed by a search for events between its nodes.
 MAX_ROUNDS = 5
-
-
-@dataclass(frozen=True)
-class WfwSlice:
-    """A WFW cross-section at height z (one orientation)."""
-
-    z: float  # [m]
-    rotation: np.ndarray  # (3, 3), or (n, 3, 3) for an orientation set
-    area: float  # [m^2]
-    area_error: float  # estimated absolute error [m^2]
-    geometry: object  # shapely (Multi)Polygon through the computed rows, for drawing [m]
-    seed: str  # "wcw" (inside the exact WCW cross-section) or "bounds"
-    wcw: object  # the WCW Slice (seed "wcw"), else None
-    bounds: tuple  # (xmin, xmax, ymin, ymax) [m]
-    y_range: tuple | None  # (ymin, ymax) of the WFW [m], None when empty
-    events: tuple  # heights y [m] where the number of intervals per row changes
-    rows: dict = field(repr=False)  # y -> (k, 2) intervals [m]
-    pieces: tuple = ()  # (ylo, yhi, intervals per row) between events [m]
-    touches_bounds: bool = False
-    evaluations: int = 0  # margin evaluations
-    seconds: float = 0.0
-
-    @property
-    def empty(self) -> bool:
-        return self.area <= 0
-
-    @property
-    def wcw_area(self) -> float | None:
-        return None if self.wcw is None else float(self.wcw.area)
 
 
 def seed_contains_wfw(robot, wrench_set=None, *, mass=None, gravity=None) -> bool:
@@ -411,8 +385,9 @@ def _polygon(rows, pieces):
 def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None = None, *, tol: float = DEFAULT_AREA_TOL,
                     bounds=None, wcw=None, tension=None, mass: float | None = None, gravity: float | None = None,
                     moment_scale: float | None = None, samples: int = SAMPLES, margin_tol: float = DEFAULT_TOL,
-                    rank_tol: float = DEFAULT_RANK_TOL) -> WfwSlice:
-    """The WFW cross-section at height ``z``: area to ``tol`` relative, and a polygon.
+                    rank_tol: float = DEFAULT_RANK_TOL, method: str = "arcs", cover: int | None = None) -> WfwSlice:
+    """The WFW cross-section at height ``z``: its exact boundary (``method="arcs"``,
+    :mod:`.trace`) or rows (``"rows"``: area to ``tol`` relative, and a polygon).
 
     Parameters
     ----------
@@ -429,11 +404,19 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
     bounds : (xmin, xmax, ymin, ymax) [m], optional
         As for :func:`~cdpr_design.section.trace_slice`.
     wcw : Slice, optional
-        The WCW cross-section at (z, rotation), when already traced.
+        The WCW cross-section at (z, rotation), when already traced.  Arcs: when it holds
+        the WFW, its components are also probed for WFW components smaller than the
+        seed grid's cells.
     tension, mass, gravity, moment_scale, margin_tol, rank_tol
         As for :func:`~.capacity.feasibility`.
     samples : int
-        Samples per chord of the seed (module docstring).
+        Samples per chord of the seed (module docstring; rows only).
+    method : {"arcs", "rows"}
+        The exact boundary traced as arcs of the margin's facet terms (:mod:`.trace`;
+        ``tol`` does not apply: the area is exact to ~1e-12), or the row-wise reference.
+    cover : int, optional
+        Arcs: cells the certified cover evaluates at most (default
+        :data:`.trace.COVER_BUDGET`; 0 keeps only the seed grid).
 
     Returns
     -------
@@ -446,12 +429,27 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
         raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
     if int(samples) != samples or samples < 3:
         raise InputError(f"samples must be an integer >= 3, got {samples}")
+    if method not in ("arcs", "rows"):
+        raise InputError(f"method must be 'arcs' or 'rows', got {method!r}")
     Rs = as_rotation_stack(rotation)
     R = Rs[0] if len(Rs) == 1 else Rs
     ws = wrench_set if wrench_set is not None else WrenchSet()
     t_min, t_max, centre, half, L = margin_inputs(robot, ws, tension, mass, gravity, moment_scale)
     threshold = margin_tol * float(max(t_max.max(), 1e-300))
     seed = "wcw" if seed_contains_wfw(robot, ws, mass=mass, gravity=gravity) else "bounds"
+    if method == "arcs":
+        from .trace import COVER_BUDGET, trace_arcs
+
+        if bounds is None:
+            bounds = wcw.bounds if wcw is not None else default_bounds(robot, R)
+        else:
+            bounds = tuple(float(v) for v in bounds)
+            if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
+                raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
+        if cover is not None and (int(cover) != cover or cover < 0):
+            raise InputError(f"cover must be an integer >= 0, got {cover}")
+        return trace_arcs(robot, float(z), Rs, (t_min, t_max, centre, half, L, threshold, rank_tol), bounds, seed=seed,
+                          wcw=wcw, cover=COVER_BUDGET if cover is None else int(cover), t0=t0)
     sl, region, bnds = _region(robot, float(z), Rs, bounds, wcw, seed)
     rows = _Rows(robot, z, Rs, region, bnds, (t_min, t_max, centre, half, L, threshold, rank_tol), int(samples))
 

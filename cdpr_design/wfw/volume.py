@@ -19,7 +19,6 @@ The same tolerance logic as the WCW evaluator (:mod:`cdpr_design.workspace.evalu
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -30,41 +29,17 @@ from ..section.minors import face_heights
 from ..workspace.events import checked_z_range, ranges as z_ranges
 from ..workspace.events import resolve
 from ..workspace.quadrature import simpson
-from .section import WfwSlice, seed_contains_wfw, trace_wfw_slice
+from .evaluate import arcs_volume
+from .section import seed_contains_wfw, trace_wfw_slice
+from .types import WfwSlice, WfwVolume
 from .wrench_set import WrenchSet
 
-__all__ = ["WfwVolume", "wfw_volume"]
+__all__ = ["WfwVolume", "wfw_volume"]  # WfwVolume: from .types
 
 #: Levels of the first scan in z.
 SCAN_LEVELS = 13
 #: Flat faces are scanned at their height and this fraction of the z bound either side.
 FACE_BRACKET = 1e-9
-
-
-@dataclass(frozen=True)
-class WfwVolume:
-    """Volume and profile of the WFW at one orientation or over an orientation set."""
-
-    volume: float  # [m^3]
-    volume_error: float  # estimated absolute error [m^3]
-    z_range: tuple | None  # (zmin, zmax) of the non-empty cross-sections [m]
-    profile: dict = field(repr=False)  # "z" (k,), "area" (k,), "wcw_area" (k,) at the quadrature's nodes
-    slices: dict = field(repr=False)  # z -> WfwSlice
-    seed: str = "wcw"
-    tol: float = 1e-6
-    evaluations: int = 0  # cross-sections computed
-    seconds: float = 0.0
-
-    @property
-    def empty(self) -> bool:
-        return self.volume <= 0
-
-    def summary(self) -> dict:
-        """JSON-ready figures."""
-        return {"wrench_feasible_volume": self.volume, "wrench_feasible_volume_error": self.volume_error,
-                "wrench_feasible_z_range": list(self.z_range) if self.z_range else None,
-                "wrench_feasible_seed": self.seed, "wrench_feasible_cross_sections": self.evaluations,
-                "wrench_feasible_seconds": self.seconds}
 
 
 #: Pieces lower than this fraction of a cross-section's height do not count in its type
@@ -83,7 +58,7 @@ def signature(sl: WfwSlice) -> tuple:
 
 
 def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol: float = 1e-6, z_range=None,
-               progress=None, **slice_options) -> WfwVolume:
+               progress=None, method: str = "arcs", **slice_options) -> WfwVolume:
     """Volume of the wrench-feasible workspace at one orientation, to ``tol`` relative.
 
     Parameters
@@ -97,9 +72,12 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     z_range : (zmin, zmax) [m], optional
         Restrict to these heights (default: the anchors' z bound).
     progress : callable(n_cross_sections), optional
+    method : {"arcs", "rows"}
+        Integrate the exact cross-sections (:mod:`.evaluate`) or the row-wise ones (this
+        module's quadrature, the reference).
     **slice_options
-        ``tension``, ``mass``, ``gravity``, ``moment_scale``, ``samples``, ``bounds``
-        passed to :func:`~.section.trace_wfw_slice`.
+        ``tension``, ``mass``, ``gravity``, ``moment_scale``, ``samples``, ``bounds``,
+        ``cover`` passed to :func:`~.section.trace_wfw_slice`.
 
     Returns
     -------
@@ -108,10 +86,16 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     t0 = time.perf_counter()
     if not (np.isfinite(tol) and 0 < tol < 1):
         raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
+    if method not in ("arcs", "rows"):
+        raise InputError(f"method must be 'arcs' or 'rows', got {method!r}")
     Rs = as_rotation_stack(rotation)
     R = Rs[0] if len(Rs) == 1 else Rs
     ws = wrench_set if wrench_set is not None else WrenchSet()
     seed = "wcw" if seed_contains_wfw(robot, ws, mass=slice_options.get("mass"), gravity=slice_options.get("gravity")) else "bounds"
+    if method == "arcs":
+        return arcs_volume(robot, Rs, ws, tol=tol, z_range=z_range, seed=seed, progress=progress,
+                           slice_options=slice_options)
+    slice_options = {k: v for k, v in slice_options.items() if k != "cover"}
     a = np.stack([robot.base - robot.platform @ Rj.T for Rj in Rs])
     lo, hi = float(a[..., 2].min(axis=1).max()), float(a[..., 2].max(axis=1).min())  # the WCW lies in the hull of A_i - R b_i
     if z_range is not None:
@@ -123,7 +107,7 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     def get(zs):
         for z in sorted({float(z) for z in zs} - set(slices)):
             wcw = trace_slice(robot, z, R, bounds=slice_options.get("bounds"), prune=len(Rs) > 1) if seed == "wcw" else None
-            slices[z] = trace_wfw_slice(robot, z, R, ws, tol=area_tol, wcw=wcw, **slice_options)
+            slices[z] = trace_wfw_slice(robot, z, R, ws, tol=area_tol, wcw=wcw, method="rows", **slice_options)
             if progress:
                 progress(len(slices))
         return [slices[float(z)] for z in zs]
