@@ -5,6 +5,7 @@ Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_trace_cost.py``
 import time
 
 import numpy as np
+
 from cdpr_design import library, rpy
 from cdpr_design.section import trace_slice
 from cdpr_design.testing.robots import perturbed_robot
@@ -17,5 +18,7 @@ for name, robot, R, zs in [("IPAnema 2 rpy(10,0,0)", ip, rpy(10, 0, 0), np.linsp
     trace_slice(robot, float(zs[0]) + 1e-3, R, prune=False)  # per-orientation setup outside the timing
     ts = []
     for z in zs:
-        t0 = time.perf_counter(); trace_slice(robot, float(z), R, prune=False); ts.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        trace_slice(robot, float(z), R, prune=False)
+        ts.append(time.perf_counter() - t0)
     print(f"{name}: median {np.median(ts)*1e3:.1f} ms, min {np.min(ts)*1e3:.1f}, max {np.max(ts)*1e3:.1f}")

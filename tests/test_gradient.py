@@ -20,8 +20,15 @@ from cdpr_design.design import DesignSpace, StudyConfig, log
 from cdpr_design.gradient import area_gradient, design_gradient, volume_gradient
 from cdpr_design.section import trace_slice
 from cdpr_design.testing.robots import perturbed_robot
-from tests.common import (STUDIES, assert_log_matches_storage, cli_process, postgres_url, storage_trials, tiny_study,
-                          write_study)
+from tests.common import (
+    STUDIES,
+    assert_log_matches_storage,
+    cli_process,
+    postgres_url,
+    storage_trials,
+    tiny_study,
+    write_study,
+)
 
 
 def moved(robot: Robot, part: str, i: int, c: int, h: float) -> Robot:

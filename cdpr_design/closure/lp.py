@@ -41,10 +41,14 @@ from __future__ import annotations
 import logging
 import threading
 import warnings
+from typing import TYPE_CHECKING
 
 import clarabel
 import numpy as np
 import scipy.sparse
+
+if TYPE_CHECKING:
+    import cvxpy as cp
 
 __all__ = ["lp_margin", "lp_tension_margin", "DEFAULT_RANK_TOL", "INFEASIBLE"]
 

@@ -32,8 +32,8 @@ from ..certify import box_in_workspace
 from ..errors import CdprError, InputError
 from ..limits.feasible import box_in_wfw, limited_wfw_volume
 from ..limits.taskbox import task_box_limits
-from ..robust import guaranteed_volume
 from ..limits.volume import limited_volumes
+from ..robust import guaranteed_volume
 from ..section import trace_slice
 from ..wfw import wfw_volume
 from ..workspace import evaluate_workspace

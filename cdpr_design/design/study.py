@@ -50,14 +50,12 @@ import numpy as np
 
 from .._files import write_text_atomic
 from ..errors import CdprError, InputError, ResumableError, StudyFileError, WorkerError
-from ..io import load_robot
 from . import log
 from .baselines import study_baselines
 from .config import StudyConfig, same_study, with_seed
 from .lifetime import FolderLock, die_with_parent
 from .objective import Sandbox
 from .polish import polish_round, polished_waiting, release_claims
-from .space import fit_to_boxes
 from .storage import fail_trial, open_study, requeue_failed, results_id
 from .trial import run_trial, trial_objective, worker_name
 

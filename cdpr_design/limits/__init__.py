@@ -14,7 +14,12 @@ interference and unilateral forces (the WCW).  One module per concept:
 """
 
 from .collisions import collides, collision_polyhedra, forbidden_polygons
-from .interference import interference_segments, interference_sets, interfering_pairs, pair_distance
+from .interference import (
+    interference_segments,
+    interference_sets,
+    interfering_pairs,
+    pair_distance,
+)
 from .lengths import annuli, cable_lengths, length_ok, limited_area
 from .section import LimitedSection, limit_section
 from .strips import interference_strips

@@ -14,7 +14,13 @@ import numpy as np
 from ..rotation import as_rotation
 from ..section.trace import default_bounds
 from .clipping import bounds_corners
-from .interference import PARALLEL_TOL, check_radius, interference_sets, segment_distance, wedge_section
+from .interference import (
+    PARALLEL_TOL,
+    check_radius,
+    interference_sets,
+    segment_distance,
+    wedge_section,
+)
 
 __all__ = ["interference_strips", "STRIP_STEPS_PER_RADIUS", "STRIP_BISECTIONS", "STRIP_MAX_POINTS"]
 

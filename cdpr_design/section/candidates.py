@@ -15,9 +15,9 @@ import logging
 import numpy as np
 
 from . import poly
-from .lines import line_roots, prune_components
 from .cover import BUDGET, NEAR, disagreements
 from .intersect import MERGE_TOL
+from .lines import line_roots, prune_components
 from .loops import RESOLUTION, Loop, Trace
 from .pencil import PENCIL_CURVES, SQUARE_RADII, separating
 

@@ -22,8 +22,7 @@ from itertools import combinations
 
 import numpy as np
 
-from . import poly
-from . import kernels
+from . import kernels, poly
 
 __all__ = ["sign_closure", "PointTest", "hyperplanes"]
 

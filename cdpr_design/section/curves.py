@@ -23,7 +23,8 @@ import numpy as np
 
 from . import kernels, poly
 from .lines import line_roots
-from .minors import ZERO_TOL as ZERO_CURVE_TOL, minors, set_values
+from .minors import ZERO_TOL as ZERO_CURVE_TOL
+from .minors import minors, set_values
 from .types import Component, SliceFrame
 
 __all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box", "containing"]

@@ -27,8 +27,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cdpr_design.closure import wrench_closure
 from cdpr_design import library
+from cdpr_design.closure import wrench_closure
 from cdpr_design.robot import Robot
 from cdpr_design.rotation import rpy
 

@@ -12,8 +12,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from .reference import (RowFrame, curve_distance, exact_distance_along, frame_scale, grid_bracket, inside, row_area,
-                        slice_hints, tangency_points)
+from .reference import (
+    RowFrame,
+    curve_distance,
+    exact_distance_along,
+    frame_scale,
+    grid_bracket,
+    inside,
+    row_area,
+    slice_hints,
+    tangency_points,
+)
 
 __all__ = ["CURVE_TOL", "arc_curve_distances", "check_curves", "check_sides", "shoelace", "check_loops",
            "check_bound_arcs", "assert_row_area", "assert_grid", "validate"]

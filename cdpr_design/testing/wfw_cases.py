@@ -41,10 +41,10 @@ import numpy as np
 from cdpr_design import library
 from cdpr_design.robot import Robot
 from cdpr_design.rotation import rpy
+from cdpr_design.section import trace_slice
 from cdpr_design.section.minors import face_heights
 from cdpr_design.wfw import WrenchSet
 from cdpr_design.wfw.capacity import DEFAULT_TOL, margin_inputs, zonotope_margin
-from cdpr_design.section import trace_slice
 from cdpr_design.wfw.section import seed_contains_wfw, trace_wfw_slice
 from cdpr_design.wrench import wrench_matrix
 

@@ -31,7 +31,8 @@ import time
 import numpy as np
 
 from ..section.minors import face_heights
-from ..workspace.events import checked_z_range, join, merge, ranges as z_ranges, resolve
+from ..workspace.events import checked_z_range, join, merge, resolve
+from ..workspace.events import ranges as z_ranges
 from ..workspace.quadrature import simpson
 from .section import trace_wfw_slice
 from .types import WfwVolume

@@ -464,7 +464,6 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
     if region.is_empty or region.area <= 0:
         return done(0.0, 0.0, None, [], [])
     _, y0, _, y1 = region.bounds
-    height = y1 - y0
     y_tol = max(Y_TOL, 1e-3 * tol) * (bnds[3] - bnds[2])
     cluster = CLUSTER * (bnds[3] - bnds[2])
     ys = list(np.linspace(y0, y1, SCAN_ROWS))

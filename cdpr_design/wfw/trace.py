@@ -44,11 +44,29 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError
 from .area import GL10, GL20, piece_integrals
 from .capacity import _five
-from .follow import (CLOSED, CORNER, FAILED, KINK, TURNED, all_values, ascend, corner, crossings, dependent_point, evaluate,
-                     follow, kink, margins, nearest, project, root, volume_of, winding)
+from .follow import (
+    CLOSED,
+    CORNER,
+    FAILED,
+    KINK,
+    TURNED,
+    all_values,
+    ascend,
+    corner,
+    crossings,
+    dependent_point,
+    evaluate,
+    follow,
+    kink,
+    margins,
+    nearest,
+    project,
+    root,
+    volume_of,
+    winding,
+)
 from .terms import complements, n_facets, wedge_tables
 from .types import WfwArc, WfwLoop, WfwSlice
 

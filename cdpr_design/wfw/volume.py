@@ -26,8 +26,8 @@ from ..errors import InputError
 from ..rotation import as_rotation_stack
 from ..section import trace_slice
 from ..section.minors import face_heights
-from ..workspace.events import checked_z_range, ranges as z_ranges
-from ..workspace.events import resolve
+from ..workspace.events import checked_z_range, resolve
+from ..workspace.events import ranges as z_ranges
 from ..workspace.quadrature import simpson
 from .evaluate import arcs_volume
 from .section import seed_contains_wfw, trace_wfw_slice

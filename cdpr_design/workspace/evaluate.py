@@ -52,12 +52,20 @@ import numpy as np
 from ..errors import InputError, TimeLimitReached, check_deadline
 from ..orientations import orientation_set
 from ..section import trace_slice
-from ..section.trace import default_prune
 from ..section.critical import vanishing_point
 from ..section.minors import face_heights
+from ..section.trace import default_prune
 from .descriptors import mean_margin, task_box_fit, topology
-from .events import (checked_z_range, critical_points, join, merge, ranges as z_ranges, resolve, signature,
-                     topological_type)
+from .events import (
+    checked_z_range,
+    critical_points,
+    join,
+    merge,
+    resolve,
+    signature,
+    topological_type,
+)
+from .events import ranges as z_ranges
 from .quadrature import simpson
 from .records import SliceRecord, Workspace, geometry, moments, record
 

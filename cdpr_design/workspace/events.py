@@ -11,11 +11,15 @@ the quadrature takes by the trapezoid.
 from __future__ import annotations
 
 import logging
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..errors import InputError
 from ..section.poly import spread
+
+if TYPE_CHECKING:
+    from .records import SliceRecord
 
 __all__ = ["signature", "topological_type", "loop_type", "loop_cycle", "resolve", "critical_points", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
 

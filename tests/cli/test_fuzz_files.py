@@ -33,7 +33,6 @@ from cdpr_design import load_robot
 from cdpr_design.cli import main
 from cdpr_design.design import StudyConfig
 from cdpr_design.errors import StudyFileError
-
 from tests.common import EXAMPLES, FAST, tiny_study
 
 _NAMES = itertools.count()

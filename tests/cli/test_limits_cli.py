@@ -14,7 +14,6 @@ import pytest
 from cdpr_design import library, rpy, wrench_closure
 from cdpr_design.limits import length_ok
 from cdpr_design.limits.volume import limited_volumes
-
 from cdpr_design.testing.reference import cable_gap
 from tests.common import FAST as CROSS
 from tests.common import assert_bad_input

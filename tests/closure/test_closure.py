@@ -15,10 +15,18 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cdpr_design import InputError, Robot, closure_margin, library, rpy, wrench_closure, wrench_matrix
+from cdpr_design import (
+    InputError,
+    Robot,
+    closure_margin,
+    library,
+    rpy,
+    wrench_closure,
+    wrench_matrix,
+)
 from cdpr_design.closure import METHODS
-from cdpr_design.closure.hyperplane import hyperplane_closure
 from cdpr_design.closure import lp as lp_module
+from cdpr_design.closure.hyperplane import hyperplane_closure
 from cdpr_design.closure.lp import INFEASIBLE, lp_margin
 from cdpr_design.closure.nullspace import nullspace_basis, nullspace_closure
 

@@ -27,7 +27,6 @@ import pytest
 from cdpr_design.design import StudyConfig, log
 from cdpr_design.design.study import run_study
 from cdpr_design.report.data import importances, load_report
-
 from tests.common import postgres_url, run_cli, tiny_study, write_study
 
 pytest.importorskip("optuna_dashboard")

@@ -22,9 +22,19 @@ from pathlib import Path
 import pytest
 
 from cdpr_design.design import StudyConfig, log
-
-from tests.common import (PATIENCE, assert_log_matches_storage, cli_process, live_processes, postgres_url,
-                          private_postgres, run_cli, storage_trials, tiny_study, wait_until, write_study)
+from tests.common import (
+    PATIENCE,
+    assert_log_matches_storage,
+    cli_process,
+    live_processes,
+    postgres_url,
+    private_postgres,
+    run_cli,
+    storage_trials,
+    tiny_study,
+    wait_until,
+    write_study,
+)
 
 pytestmark = pytest.mark.faults
 

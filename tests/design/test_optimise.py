@@ -24,9 +24,21 @@ from cdpr_design import Robot, evaluate_workspace, library, load_robot, wrench_c
 from cdpr_design.design import DesignSpace, StudyConfig, fit_to_boxes, log
 from cdpr_design.design.best import pareto_mask
 from cdpr_design.design.objective import Sandbox, evaluate_design, min_distance
-
-from tests.common import (DATA, FAST, PATIENCE, REPO, assert_bad_study, assert_log_matches_storage, cli_process,
-                          postgres_url, run_cli, storage_trials, tiny_study, wait_until, write_study)
+from tests.common import (
+    DATA,
+    FAST,
+    PATIENCE,
+    REPO,
+    assert_bad_study,
+    assert_log_matches_storage,
+    cli_process,
+    postgres_url,
+    run_cli,
+    storage_trials,
+    tiny_study,
+    wait_until,
+    write_study,
+)
 
 
 # -- study files ------------------------------------------------------------------------

@@ -18,9 +18,7 @@ from cdpr_design import Robot, evaluate_workspace, load_robot
 from cdpr_design.design import StudyConfig, log
 from cdpr_design.design.objective import evaluate_design
 from cdpr_design.design.orientation_space import OrientationSpace
-
 from tests.common import FAST, assert_bad_study, run_cli, tiny_study, write_study
-
 
 Z_BAND = [0.45, 0.6]  # a slab of FAST's 1 m cube keeps the evaluations fast
 

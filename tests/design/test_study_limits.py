@@ -16,7 +16,6 @@ from cdpr_design.design.objective import evaluate_design
 from cdpr_design.limits.collisions import collides
 from cdpr_design.rotation import rpy
 from cdpr_design.wfw import WrenchSet, wrench_feasible
-
 from tests.common import FAST, assert_bad_study, run_cli, storage_trials, tiny_study, write_study
 
 Z_BAND = [0.45, 0.6]  # a slab of FAST's 1 m cube keeps the evaluations fast

@@ -8,7 +8,6 @@ The TSV is parsed here independently of ``scripts/build_library.py``.
 from __future__ import annotations
 
 import csv
-import os
 import re
 import subprocess
 import sys
@@ -21,7 +20,6 @@ import pytest
 
 from cdpr_design import InputError, Robot, RobotFileError, library, load_robot
 from cdpr_design.io import read_caspr_xml, read_wcrfx
-
 from tests.common import REPO, SHARED
 
 TSV = SHARED / "robots" / "peer_geometries.tsv"

@@ -16,7 +16,6 @@ WireX), the others are marked ``slow``.  ``benchmarks/peer_files.py`` times them
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -17,8 +17,16 @@ import shapely
 
 from cdpr_design import Robot, library, rpy, trace_slice, wrench_closure
 from cdpr_design.errors import InputError, RobotFileError
-from cdpr_design.limits import (collides, collision_polyhedra, forbidden_polygons, interference_segments,
-                                interference_sets, interference_strips, limit_section, limited_area)
+from cdpr_design.limits import (
+    collides,
+    collision_polyhedra,
+    forbidden_polygons,
+    interference_segments,
+    interference_sets,
+    interference_strips,
+    limit_section,
+    limited_area,
+)
 from cdpr_design.limits.lengths import annuli
 from cdpr_design.testing.reference import cable_gap
 from cdpr_design.workspace.records import geometry, record

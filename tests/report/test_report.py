@@ -21,7 +21,6 @@ import pytest
 from cdpr_design.design import StudyConfig, log
 from cdpr_design.design.study import run_study
 from cdpr_design.report.data import load_report
-
 from tests.common import REPO, run_cli, tiny_study, write_study
 
 CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"

@@ -16,11 +16,11 @@ import shapely
 from cdpr_design import Robot, library, rpy, trace_slice, wrench_closure
 from cdpr_design.orientations import orientation_set
 from cdpr_design.section import default_bounds
-from cdpr_design.section.lines import Box
 from cdpr_design.section.candidates import COARSE_BUDGET, COARSE_NEAR
 from cdpr_design.section.classify import PointTest
 from cdpr_design.section.cover import certified_radius, disagreements
 from cdpr_design.section.curves import SliceFrame, curve_coefficients
+from cdpr_design.section.lines import Box
 from cdpr_design.testing.cases import cases as harness_cases
 from cdpr_design.testing.robots import generic_robot
 from tests.common import DATA

@@ -11,8 +11,8 @@ import numpy as np
 
 from cdpr_design import evaluate_workspace, trace_slice, wrench_closure
 from cdpr_design.section.critical import vanishing_point
-from cdpr_design.workspace.events import critical_points
 from cdpr_design.testing.robots import perturbed_robot
+from cdpr_design.workspace.events import critical_points
 from cdpr_design.workspace.records import record
 
 IDENTITY = np.eye(3)[None]

@@ -110,8 +110,8 @@ def test_a_small_set_section_whose_own_boundaries_leave_a_loop_open(caplog):
     open; a loop left open falls back on every curve, without a warning."""
     import logging
 
-    from cdpr_design.design import StudyConfig
     from cdpr_design.closure import wrench_closure
+    from cdpr_design.design import StudyConfig
 
     config = StudyConfig.from_toml(STUDIES / "orientation_front.toml")
     design = config.designs[8]

@@ -47,11 +47,29 @@ import cdpr_design
 from cdpr_design import Robot, library, rpy, wrench_closure
 from cdpr_design.errors import InputError
 from cdpr_design.section import trace_slice
-from cdpr_design.testing.checks import (assert_grid, assert_row_area, check_bound_arcs, check_curves, check_loops,
-                                        check_sides, validate)
-from cdpr_design.testing.reference import (GAUSS_W, KRONROD_W, KRONROD_X, determinant, exact_determinant,
-                                           exact_distance_along, exact_inside, frame_scale, grid_bracket,
-                                           grid_classification, inside, row_area)
+from cdpr_design.testing.checks import (
+    assert_grid,
+    assert_row_area,
+    check_bound_arcs,
+    check_curves,
+    check_loops,
+    check_sides,
+    validate,
+)
+from cdpr_design.testing.reference import (
+    GAUSS_W,
+    KRONROD_W,
+    KRONROD_X,
+    determinant,
+    exact_determinant,
+    exact_distance_along,
+    exact_inside,
+    frame_scale,
+    grid_bracket,
+    grid_classification,
+    inside,
+    row_area,
+)
 from cdpr_design.testing.robots import HOLE_CASE, hole_robot, perturbed_ipanema2, robot_12
 from tests.common import DATA, STUDIES
 
@@ -728,6 +746,7 @@ def test_a_cluster_of_thousands_of_intersections_is_split_in_bounded_memory():
     tangential points each 2e-10 off one chain: three points, found with numpy's peak
     allocation far below one dense matrix."""
     import tracemalloc
+
     from cdpr_design.section.clusters import split_clusters
 
     n = 2000  # per chain
@@ -757,6 +776,7 @@ def test_an_arrangement_too_large_for_one_sweep_is_swept_in_runs(monkeypatch):
     independent references, and numpy's peak allocation in the sweep is a fraction of one
     run's."""
     import tracemalloc
+
     from cdpr_design.section import arrangement, trace
 
     robot, z, R = library.load("EndlessZ-PaperIAK2013"), 1.8462, np.eye(3)

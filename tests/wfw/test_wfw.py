@@ -17,7 +17,6 @@ from cdpr_design.closure.lp import lp_tension_margin
 from cdpr_design.errors import WrenchSetFileError
 from cdpr_design.wfw import WrenchSet, feasibility, wrench_feasible, zonotope_margin
 from cdpr_design.wfw.section import trace_wfw_slice
-
 from tests.common import EXAMPLES
 from tests.common import run_cli as run
 

@@ -16,7 +16,6 @@ from cdpr_design.design import StudyConfig
 from cdpr_design.design.objective import evaluate_design
 from cdpr_design.errors import InputError, StudyFileError
 from cdpr_design.workspace.capability import box_scale, tilt_capability
-
 from tests.common import FAST, tiny_study
 
 BOX = [0.4, 0.6, 0.4, 0.6, 0.45, 0.55]  # in the middle of FAST's 1 m cube

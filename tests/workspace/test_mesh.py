@@ -18,7 +18,6 @@ from cdpr_design import evaluate_workspace, load_robot, wrench_closure
 from cdpr_design.orientations import orientation_set
 from cdpr_design.workspace.mesh import RESOLUTION, surface_mesh, write_mesh
 from cdpr_design.workspace.records import SliceRecord, Workspace
-
 from tests.common import run_cli
 
 trimesh = pytest.importorskip("trimesh")

@@ -30,10 +30,10 @@ import pytest
 import cdpr_design as cd
 from cdpr_design import Robot, Workspace, evaluate_workspace, library, rpy, wrench_closure
 from cdpr_design.errors import InputError
-from cdpr_design.workspace.events import loop_cycle, loop_type, signature
-from cdpr_design.workspace.records import record
 from cdpr_design.orientations import orientation_set
 from cdpr_design.testing.robots import perturbed_robot
+from cdpr_design.workspace.events import loop_cycle, loop_type, signature
+from cdpr_design.workspace.records import record
 from tests.common import STUDIES
 
 IDENTITY = (0.0, 0.0, 0.0)
