@@ -5,9 +5,12 @@
    ``check --poses`` before every chunk of poses) and raises
    :class:`~cdpr_design.errors.TimeLimitReached` with what it had done.
 2. **Alarm** (one long computation, e.g. a single cross-section): ``SIGALRM`` a little
-   after the deadline raises the same exception in the main thread, wherever the
-   computation is (Python code runs a signal handler between bytecodes); the evaluator
-   still attaches the heights it had finished.
+   after the deadline raises the same exception in the main thread (Python runs a signal
+   handler between bytecodes); the evaluator still attaches the heights it had finished.
+   It raises only when the interrupted line is the toolkit's own code: inside a
+   compiler's or a library's Python code (numba loading or dispatching a kernel) an
+   exception can leave native state half updated, so there the alarm comes back every
+   :data:`RETRY` seconds until the computation is back in the toolkit's code.
 3. **Watchdog** (the last resort, if neither got through, e.g. a native call that does
    not return): a daemon thread ends the process with exit code 3 and a one-line reason
    a few seconds later.
@@ -23,16 +26,20 @@ import sys
 import threading
 import time
 from contextlib import contextmanager
+from pathlib import Path
 
 from ..errors import TimeLimitReached
 
-__all__ = ["time_limit", "Limit", "GRACE", "WATCHDOG"]
+__all__ = ["time_limit", "Limit", "GRACE", "WATCHDOG", "RETRY"]
 
 #: The alarm fires this fraction of the limit (at most 1 s) after the deadline, so that a
 #: cooperative stop, which keeps the work done cleanly, comes first.
 GRACE = 0.1
 #: Seconds after the alarm when the watchdog ends the process.
 WATCHDOG = 5.0
+#: Seconds between alarms while the computation is outside the toolkit's code.
+RETRY = 0.02
+_PACKAGE = str(Path(__file__).resolve().parents[1])
 
 
 class Limit:
@@ -61,7 +68,9 @@ def time_limit(seconds: float | None):
     alarm_at = seconds + min(1.0, GRACE * seconds)
 
     def on_alarm(signum, frame):
-        raise TimeLimitReached("time limit reached inside a computation")
+        if frame is not None and frame.f_code.co_filename.startswith(_PACKAGE):
+            raise TimeLimitReached("time limit reached inside a computation")
+        signal.setitimer(signal.ITIMER_REAL, RETRY)  # not here: in a library's code
 
     def watchdog():
         sys.stderr.write(f"cdpr-design: time limit of {seconds:g} s reached and the computation did not stop; "
