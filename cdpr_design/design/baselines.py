@@ -128,21 +128,13 @@ def with_fewer_cables(robot: Robot, m: int) -> Robot:
                      f"{robot.name} without cable{'s' if len(removed) > 1 else ''} {label}")
 
 
-def _usable(config, robot: Robot) -> tuple[dict, float] | None:
-    """The fitted robot's parameters and residual in its cable count's design space, or
-    None when it breaks ``min_anchor_distance`` or is degenerate there."""
-    design = config.designs.get(robot.m)
-    if design is None:
-        return None
-    fitted = fit_to_boxes(robot, design.frame, design.platform)
-    params, residual = design.project(fitted)
+def _keeps_constraints(config, design, params: dict) -> bool:
+    """Whether the design of ``params`` is a robot (no two identical cables) that keeps
+    ``min_anchor_distance``."""
     try:
-        projected = design.robot(params)
+        return not distance_violation(design.robot(params), config.min_anchor_distance)
     except CdprError:
-        return None
-    if distance_violation(projected, config.min_anchor_distance):
-        return None
-    return params, residual
+        return False
 
 
 def study_baselines(config, derived_before=()) -> list[Baseline]:
@@ -155,7 +147,7 @@ def study_baselines(config, derived_before=()) -> list[Baseline]:
         design = config.designs[robot.m]
         params, residual = design.project(fit_to_boxes(robot, design.frame, design.platform))
         out.append(Baseline(robot.name, robot.m, params, residual))
-        if _usable(config, robot) is not None:
+        if _keeps_constraints(config, design, params):
             usable.setdefault(robot.m, robot)
     if not usable:
         return out
@@ -177,10 +169,6 @@ def _derived(config, source: Robot, m: int) -> Baseline | None:
     fitted = fit_to_boxes(source, home.frame, home.platform)
     robot = with_more_cables(fitted, m, design) if m > source.m else with_fewer_cables(fitted, m)
     params, residual = design.project(robot)
-    try:
-        projected = design.robot(params)
-    except CdprError:
-        return None
-    if distance_violation(projected, config.min_anchor_distance):
+    if not _keeps_constraints(config, design, params):
         return None
     return Baseline(robot.name, m, params, residual, derived=True)
