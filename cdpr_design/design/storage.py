@@ -183,25 +183,27 @@ def _journal_classes():
 
 # -- RDB storages -----------------------------------------------------------------------
 def _transient(exc: BaseException) -> bool:
-    """Whether ``exc`` is a lost or refused database connection (worth retrying)."""
+    """Whether ``exc`` is a lost or refused database connection (worth retrying), or the
+    session's transaction that such a loss left invalid (retried after a rollback)."""
     import optuna
     from sqlalchemy import exc as sa
 
     cause = exc.__cause__ if isinstance(exc, optuna.exceptions.StorageInternalError) else exc
-    return isinstance(cause, (sa.OperationalError, sa.InterfaceError)) or \
+    return isinstance(cause, (sa.OperationalError, sa.InterfaceError, sa.PendingRollbackError)) or \
         (isinstance(cause, sa.DBAPIError) and cause.connection_invalidated)
 
 
 _patience = threading.local()
 
 
-def _patiently(fn, *args, what: str = "the storage", recover=None, **kwargs):
+def _patiently(fn, *args, what: str = "the storage", recover=None, reset=None, **kwargs):
     """``fn(*args, **kwargs)``, retried while the database connection is lost, for at most
     :data:`OUTAGE_SECONDS` (one line on stderr when it is lost, one when it is back).
 
     ``recover(exc)``, after a lost connection, tells whether the lost attempt took effect
     after all: it is called before each new attempt (``exc`` None) and when a new attempt
     fails otherwise (``exc`` that error); a value other than None is the call's result.
+    ``reset()``, after each lost attempt, discards the session the loss left invalid.
     Nested calls are retried by the outermost one only."""
     if getattr(_patience, "active", False):
         return fn(*args, **kwargs)
@@ -223,6 +225,9 @@ def _patiently(fn, *args, what: str = "the storage", recover=None, **kwargs):
             except Exception as exc:  # only a lost connection is retried
                 if not _transient(exc):
                     raise
+                if reset is not None:
+                    with contextlib.suppress(Exception):
+                        reset()
                 now = time.monotonic()
                 if lost is None:
                     lost = now
@@ -363,7 +368,7 @@ def _rdb_class():
     for name in _PATIENT:
         method = getattr(RDBStorage, name)
         setattr(Patient, name, functools.wraps(method)(
-            lambda self, *a, _m=method, **k: _patiently(_m, self, *a, **k)))
+            lambda self, *a, _m=method, **k: _patiently(_m, self, *a, reset=self.scoped_session.remove, **k)))
     return Patient
 
 

@@ -3,7 +3,7 @@
 The WFW's boundary is made of pieces of the surfaces ``capacity margin = 0``, which
 carry square roots (unit columns) and are not the cubic curves of the WCW.
 :func:`trace_wfw_slice` traces them exactly by default (``method="arcs"``,
-:mod:`.trace`: loops of arcs labelled with their facet terms).  With ``method="rows"``
+:mod:`~cdpr_design.wfw.trace`: loops of arcs labelled with their facet terms).  With ``method="rows"``
 the cross-section at height z is computed row by row, the reference the tests and the
 harness compare the arcs with:
 
@@ -387,7 +387,7 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
                     moment_scale: float | None = None, samples: int = SAMPLES, margin_tol: float = DEFAULT_TOL,
                     rank_tol: float = DEFAULT_RANK_TOL, method: str = "arcs", cover: int | None = None) -> WfwSlice:
     """The WFW cross-section at height ``z``: its exact boundary (``method="arcs"``,
-    :mod:`.trace`) or rows (``"rows"``: area to ``tol`` relative, and a polygon).
+    :mod:`~cdpr_design.wfw.trace`) or rows (``"rows"``: area to ``tol`` relative, and a polygon).
 
     Parameters
     ----------
@@ -412,7 +412,7 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
     samples : int
         Samples per chord of the seed (module docstring; rows only).
     method : {"arcs", "rows"}
-        The exact boundary traced as arcs of the margin's facet terms (:mod:`.trace`;
+        The exact boundary traced as arcs of the margin's facet terms (:mod:`~cdpr_design.wfw.trace`;
         ``tol`` does not apply: the area is exact to ~1e-12), or the row-wise reference.
     cover : int, optional
         Arcs: cells the certified cover evaluates at most (default

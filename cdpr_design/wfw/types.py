@@ -85,7 +85,7 @@ class WfwSlice:
     touches_bounds: bool = False
     evaluations: int = 0  # margin evaluations
     seconds: float = 0.0
-    method: str = "rows"  # "rows" (this module) or "arcs" (the exact boundary, :mod:`.trace`)
+    method: str = "rows"  # "rows" (this module) or "arcs" (the exact boundary, :mod:`~cdpr_design.wfw.trace`)
     loops: tuple = ()  # arcs: WfwLoop (counter-clockwise outer boundaries, clockwise holes)
     unclosed: int = 0  # arcs: boundary loops that did not close (0 when consistent)
     cover: dict | None = None  # arcs: the certified cover's figures (cells, certified, unresolved, ...)
