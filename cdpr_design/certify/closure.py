@@ -231,10 +231,11 @@ def _certify_one(robot, box: np.ndarray, R: np.ndarray, levels: int, max_boxes: 
     sixes = plan[0]
     lo, hi = box[0::2].copy(), box[1::2].copy()
     nodes = bernstein.grid(lo, hi).reshape(-1, 3)
-    corners = np.array([[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])])
-    k = _outside(robot, np.vstack([(lo + hi) / 2, corners]), R)
+    probes = np.array([(lo + hi) / 2] + [[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1])
+                                         for c in (lo[2], hi[2])])  # the centre and the corners
+    k = _outside(robot, probes, R)
     if k is not None:
-        return "outside", np.vstack([(lo + hi) / 2, corners])[k], np.empty((0, 6)), 1, 0, 0
+        return "outside", probes[k], np.empty((0, 6)), 1, 0, 0
     values, hadamard = _minors(robot, nodes, R, sixes)
     root = bernstein.from_values(values.T.reshape(len(sixes), 4, 4, 4))
     floor = _FLOOR * np.finfo(float).eps * bernstein.AMPLIFICATION * hadamard.max(axis=0)
