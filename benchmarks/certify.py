@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import statistics
 import time
 
@@ -27,17 +26,9 @@ import numpy as np
 
 from cdpr_design import Robot, evaluate_workspace, library, trace_slice, wrench_closure
 from cdpr_design.certify import box_in_workspace, largest_certified_scale
+from cdpr_design.testing.timing import machine_label, median_time
 
 TASK_BOX = [-1.0, 1.0, -0.8, 0.8, 1.5, 3.0]
-
-
-def timed(fn, repeats: int):
-    times, out = [], None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), out
 
 
 def perturbed(name: str, seed: int) -> Robot:
@@ -76,7 +67,7 @@ def main() -> None:
     box_in_workspace(robot, TASK_BOX)  # first call: numpy's and the LP's imports
     rows = []
     for label, R in (("one orientation", None), ("tilt:10", "tilt:10")):
-        seconds, cert = timed(lambda: box_in_workspace(robot, TASK_BOX, R), args.repeats)
+        seconds, cert = median_time(lambda: box_in_workspace(robot, TASK_BOX, R), args.repeats)
         rows.append({"case": f"IPAnema 2, study task box, {label}", "status": cert.status, "seconds": seconds,
                      "boxes": cert.boxes, "target_seconds": 0.5 if R is None else 3.0})
     ws = evaluate_workspace(robot, tol=1e-4, task_box=TASK_BOX, margin_samples=0)
@@ -100,7 +91,7 @@ def main() -> None:
                 unsound += int(not wrench_closure(r, p, method="hyperplane").all())
         harness.append({"robot": r.name, **counts, "unsound": unsound, "undecided_share": counts["undecided"] / args.boxes,
                         "median_seconds": statistics.median(times), "max_seconds": max(times)})
-    out = {"machine": f"{platform.node()} {platform.processor() or platform.machine()}, Python {platform.python_version()}",
+    out = {"machine": machine_label(),
            "answers": rows, "largest_scale": scale_row, "boundary_boxes": harness, "levels": args.levels}
     print(f"machine: {out['machine']}\n")
     print("| case | answer | median s | target s | boxes |\n|---|---|---|---|---|")

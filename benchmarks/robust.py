@@ -15,22 +15,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
-import statistics
-import time
 
 from cdpr_design import evaluate_workspace, library
 from cdpr_design.robust import guaranteed_volume, perturbed_volumes, worst_vertex
 from cdpr_design.testing.robots import sampled_designs
-
-
-def median_time(fn, repeats: int):
-    times, out = [], None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), out
+from cdpr_design.testing.timing import machine_label, median_time
 
 
 def overnight_design():
@@ -63,7 +52,7 @@ def main() -> None:
                      "guaranteed": g.guaranteed, "loss": g.loss, "sampled_min": float(sampled.min()),
                      "worst_corner": corner, "below_every_robot": bool(g.guaranteed < worst),
                      "loss_over_worst_loss": g.loss / (ws.volume - worst) if ws.volume > worst else None})
-    out = {"machine": f"{platform.node()} {platform.processor() or platform.machine()}, Python {platform.python_version()}",
+    out = {"machine": machine_label(),
            "anchors": args.anchors, "attachments": args.attachments, "tol": args.tol, "robots": args.robots,
            "rows": rows}
     print(f"machine: {out['machine']}; tolerances +-{args.anchors:g} m anchors, +-{args.attachments:g} m attachments, "

@@ -21,7 +21,8 @@ the other (and nothing puts a folder on ``sys.path``):
 * :mod:`~cdpr_design.testing.determinism`: the same cases traced in fresh processes
   under other BLAS kernels, thread counts and SIMD paths;
 * :mod:`~cdpr_design.testing.studies`: the study files of a source checkout, which the
-  generators draw designs from.
+  generators draw designs from;
+* :mod:`~cdpr_design.testing.timing`: the benchmarks' medians over repeats and machine label.
 
 The checks raise :class:`AssertionError` with a message saying what failed; they are
 written for a test runner (under ``python -O`` the ``assert`` statements vanish).
