@@ -29,7 +29,9 @@ def timed(fn, n=3):
 
 
 def main() -> None:
-    print("| robot | P | gradient s (nodes) | one evaluation s (tol 1e-5) | 2P evaluations s | ratio | component: gradient / FD |")
+    print(
+        "| robot | P | gradient s (nodes) | one evaluation s (tol 1e-5) | 2P evaluations s | ratio | component: gradient / FD |"
+    )
     print("|---|---:|---:|---:|---:|---:|---|")
     for robot in (perturbed_robot(), library.load("IPAnema 2")):
         ws = evaluate_workspace(robot, tol=1e-4, margin_samples=0)
@@ -44,10 +46,19 @@ def main() -> None:
             for s in (1, -1):
                 arr = getattr(robot, part).copy()
                 arr[i, c] += s * h
-                vals.append(evaluate_workspace(robot.replace(**{part: arr}), tol=1e-5, margin_samples=0).volume)
-            checks.append(f"{part}[{i},{c}] {getattr(g, part)[i, c]:.5g} / {(vals[0] - vals[1]) / (2 * h):.5g}")
-        print(f"| {robot.name} | {P} | {tg:.1f} ({g.nodes}) | {te:.1f} | {2 * P * te:.0f} | {2 * P * te / tg:.0f}x | "
-              f"{'; '.join(checks)} |", flush=True)
+                vals.append(
+                    evaluate_workspace(
+                        robot.replace(**{part: arr}), tol=1e-5, margin_samples=0
+                    ).volume
+                )
+            checks.append(
+                f"{part}[{i},{c}] {getattr(g, part)[i, c]:.5g} / {(vals[0] - vals[1]) / (2 * h):.5g}"
+            )
+        print(
+            f"| {robot.name} | {P} | {tg:.1f} ({g.nodes}) | {te:.1f} | {2 * P * te:.0f} | {2 * P * te / tg:.0f}x | "
+            f"{'; '.join(checks)} |",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -36,27 +36,41 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--cases", type=int, nargs="*", help="indices into CASES (default: all)")
     args = ap.parse_args()
-    print("| robot | orientations | tol | components / hole loops | V evaluator m³ | ± rel | mesh/V - 1 (stacked) | mesh/V - 1 (refined) "
-          "| added | capped | triangles | closed | mesh s |")
+    print(
+        "| robot | orientations | tol | components / hole loops | V evaluator m³ | ± rel | mesh/V - 1 (stacked) | mesh/V - 1 (refined) "
+        "| added | capped | triangles | closed | mesh s |"
+    )
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
     for name, orient, tol, *z_range in [CASES[k] for k in args.cases] if args.cases else CASES:
         robot = hole_robot() if name == "hole_robot" else load_robot(name)
         o = rpy(*orient) if isinstance(orient, tuple) else orient
-        ws = evaluate_workspace(robot, o, tol=tol, z_range=z_range[0] if z_range else None, margin_samples=0)
+        ws = evaluate_workspace(
+            robot, o, tol=tol, z_range=z_range[0] if z_range else None, margin_samples=0
+        )
         plain = surface_mesh(ws)
         t0 = time.perf_counter()
         mesh = surface_mesh(ws, robot)
         seconds = time.perf_counter() - t0
         tm = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=False)
         closed = tm.is_watertight and tm.is_winding_consistent and tm.volume > 0
-        label = "identity" if orient is None else (orient if isinstance(orient, str) else
-                                                   "rpy (" + ", ".join(f"{a:.3g}" for a in orient) + ")°")
+        label = (
+            "identity"
+            if orient is None
+            else (
+                orient
+                if isinstance(orient, str)
+                else "rpy (" + ", ".join(f"{a:.3g}" for a in orient) + ")°"
+            )
+        )
         if z_range:
             label += f", z {z_range[0][0]:g}..{z_range[0][1]:g} m"
         holes = sum(h for r in ws.slices for _, h, _ in r.loops)
-        print(f"| {robot.name} | {label} | {tol:g} | {ws.components} / {holes} | {ws.volume:.6f} | {ws.volume_error / ws.volume:.1e} "
-              f"| {plain.volume / ws.volume - 1:+.1e} | {tm.volume / ws.volume - 1:+.1e} | {mesh.refined} "
-              f"| {len(mesh.capped)} | {len(mesh.faces)} | {'yes' if closed else 'NO'} | {seconds:.1f} |", flush=True)
+        print(
+            f"| {robot.name} | {label} | {tol:g} | {ws.components} / {holes} | {ws.volume:.6f} | {ws.volume_error / ws.volume:.1e} "
+            f"| {plain.volume / ws.volume - 1:+.1e} | {tm.volume / ws.volume - 1:+.1e} | {mesh.refined} "
+            f"| {len(mesh.capped)} | {len(mesh.faces)} | {'yes' if closed else 'NO'} | {seconds:.1f} |",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -40,8 +40,12 @@ def robot(m: int) -> Robot:
         rng = np.random.default_rng(seed)
         base = rng.uniform(0.0, 1.0, (m, 3))
         k = min(m, 8)
-        base[:k] = np.clip(CORNERS[rng.permutation(8)[:k]] + rng.uniform(-0.1, 0.1, (k, 3)), 0.0, 1.0)
-        r = Robot(base=base, platform=rng.uniform(-0.2, 0.2, (m, 3)), name=f"bench m={m} seed={seed}")
+        base[:k] = np.clip(
+            CORNERS[rng.permutation(8)[:k]] + rng.uniform(-0.1, 0.1, (k, 3)), 0.0, 1.0
+        )
+        r = Robot(
+            base=base, platform=rng.uniform(-0.2, 0.2, (m, 3)), name=f"bench m={m} seed={seed}"
+        )
         if 0.25 <= wrench_closure(r, probe).mean() <= 0.75:
             return r
     raise RuntimeError(f"no benchmark robot found for m={m}")
@@ -86,7 +90,11 @@ def main() -> None:
         p_all = rng.uniform(0.25, 0.75, (args.poses, 3))
         inside.append(wrench_closure(r, p_all).mean())
         for method in ("nullspace", "hyperplane", "lp"):
-            n = min(sizes[method], args.poses) if method != "hyperplane" else max(500, sizes[method] // (m - 6) ** 2)
+            n = (
+                min(sizes[method], args.poses)
+                if method != "hyperplane"
+                else max(500, sizes[method] // (m - 6) ** 2)
+            )
             p = p_all[:n]
             reps = args.repeats if method != "lp" else 3
             rows[method].append(rate(lambda: wrench_closure(r, p, method=method), n, reps))
@@ -94,13 +102,17 @@ def main() -> None:
         rows["svd"].append(rate(lambda: svd_baseline(r, p), len(p), args.repeats))
 
     labels = {
-        "nullspace": "null space (`method=\"nullspace\"`)",
-        "hyperplane": "Theorem 1 hyperplanes (`\"hyperplane\"`)",
-        "lp": "LP, cvxpy + Clarabel (`\"lp\"`)",
+        "nullspace": 'null space (`method="nullspace"`)',
+        "hyperplane": 'Theorem 1 hyperplanes (`"hyperplane"`)',
+        "lp": 'LP, cvxpy + Clarabel (`"lp"`)',
         "svd": "numpy batched SVD null space (baseline)",
     }
-    print(f"Point test, poses/s on one core (W built inside the timing), median of {args.repeats} repeats")
-    print(f"python {platform.python_version()}, numpy {np.__version__}, {platform.processor() or platform.machine()}")
+    print(
+        f"Point test, poses/s on one core (W built inside the timing), median of {args.repeats} repeats"
+    )
+    print(
+        f"python {platform.python_version()}, numpy {np.__version__}, {platform.processor() or platform.machine()}"
+    )
     print()
     print("| method | " + " | ".join(f"m = {m}" for m in args.cables) + " |")
     print("|---|" + "---:|" * len(args.cables))

@@ -31,13 +31,29 @@ def main():
     R = rpy(4.0, -3.0, 8.0)
     z = 3.0
     rows = []
-    print(f"machine: {os.cpu_count()} cores; OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}")
+    print(
+        f"machine: {os.cpu_count()} cores; OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}"
+    )
     # m = 12 exhaustive (924 curves, ~426,000 pairs) is left out: too large to arrange whole
-    for m, prune, reps in ((7, False, 5), (8, False, 5), (10, False, 1), (10, True, 3), (12, True, 1)):
+    for m, prune, reps in (
+        (7, False, 5),
+        (8, False, 5),
+        (10, False, 1),
+        (10, True, 3),
+        (12, True, 1),
+    ):
         robot = generic_robot(m)
         sl, sec = timed(lambda: trace_slice(robot, z, R, prune=prune), reps)
-        rows.append((f"exact tracer, m = {m}" + (" (pruned)" if prune else ""), sec, sl.area, sl.arrangement.n_components,
-                     len(sl.arrangement.intersections), sl.dangling))
+        rows.append(
+            (
+                f"exact tracer, m = {m}" + (" (pruned)" if prune else ""),
+                sec,
+                sl.area,
+                sl.arrangement.n_components,
+                len(sl.arrangement.intersections),
+                sl.dangling,
+            )
+        )
         print(rows[-1], flush=True)
     robot = generic_robot(8)
     exact = trace_slice(robot, z, R, prune=False)

@@ -67,7 +67,10 @@ def grid(robot: Robot, n: int) -> float:
     axes = [lo[k] + h[k] * (np.arange(n) + 0.5) for k in range(3)]
     X, Y = np.meshgrid(axes[0], axes[1], indexing="ij")
     xy = np.column_stack([X.ravel(), Y.ravel()])
-    count = sum(int(wrench_closure(robot, np.column_stack([xy, np.full(len(xy), z)])).sum()) for z in axes[2])
+    count = sum(
+        int(wrench_closure(robot, np.column_stack([xy, np.full(len(xy), z)])).sum())
+        for z in axes[2]
+    )
     return count * float(np.prod(h))
 
 
@@ -76,33 +79,51 @@ def bench_robot(robot: Robot, repeats: int) -> list[str]:
     ref = evaluate_workspace(robot, tol=1e-8, margin_samples=0)
     t_ref = time.perf_counter() - t_ref
     v_ref = ref.volume
-    rows = [f"\n### {robot.name}: V_ref = {v_ref:.10g} m³ (tol 1e-8 run: {t_ref:.1f} s, "
-            f"{ref.evaluations} cross-sections, estimated error {ref.volume_error / v_ref:.1e})\n",
-            "| method | setting | seconds | relative error vs V_ref | error estimate (relative) | cross-sections / samples |",
-            "|---|---|---:|---:|---:|---:|"]
+    rows = [
+        f"\n### {robot.name}: V_ref = {v_ref:.10g} m³ (tol 1e-8 run: {t_ref:.1f} s, "
+        f"{ref.evaluations} cross-sections, estimated error {ref.volume_error / v_ref:.1e})\n",
+        "| method | setting | seconds | relative error vs V_ref | error estimate (relative) | cross-sections / samples |",
+        "|---|---|---:|---:|---:|---:|",
+    ]
     for tol in (1e-4, 1e-6):
         sec, ws = timed(lambda: evaluate_workspace(robot, tol=tol, margin_samples=0), repeats)
-        rows.append(f"| exact (evaluate_workspace) | tol {tol:g} | {sec:.2f} | {abs(ws.volume - v_ref) / v_ref:.1e} | "
-                    f"{ws.volume_error / ws.volume:.1e} | {ws.evaluations} |")
+        rows.append(
+            f"| exact (evaluate_workspace) | tol {tol:g} | {sec:.2f} | {abs(ws.volume - v_ref) / v_ref:.1e} | "
+            f"{ws.volume_error / ws.volume:.1e} | {ws.evaluations} |"
+        )
     for n in (10**4, 10**5, 10**6):
         sec, (v, sigma) = timed(lambda: monte_carlo(robot, n), repeats)
-        rows.append(f"| Monte Carlo | {n:.0e} samples | {sec:.2f} | {abs(v - v_ref) / v_ref:.1e} | "
-                    f"σ = {sigma / v_ref:.1e} | {n} |")
+        rows.append(
+            f"| Monte Carlo | {n:.0e} samples | {sec:.2f} | {abs(v - v_ref) / v_ref:.1e} | "
+            f"σ = {sigma / v_ref:.1e} | {n} |"
+        )
     for n in (25, 50, 100):
         sec, v = timed(lambda: grid(robot, n), repeats)
-        rows.append(f"| 3-D grid | {n}³ cells | {sec:.2f} | {abs(v - v_ref) / v_ref:.1e} | — | {n ** 3} |")
+        rows.append(
+            f"| 3-D grid | {n}³ cells | {sec:.2f} | {abs(v - v_ref) / v_ref:.1e} | — | {n**3} |"
+        )
     return rows
 
 
 def bench_set() -> list[str]:
     robot = library.load("IPAnema 2")
-    rows = ["\n### 'tilt:5' (7 orientations) on IPAnema 2, tol 1e-4, one run each\n",
-            "| workers | seconds | set volume [m³] | estimated error (relative) | cross-sections |", "|---:|---:|---:|---:|---:|"]
+    rows = [
+        "\n### 'tilt:5' (7 orientations) on IPAnema 2, tol 1e-4, one run each\n",
+        "| workers | seconds | set volume [m³] | estimated error (relative) | cross-sections |",
+        "|---:|---:|---:|---:|---:|",
+    ]
     vols = []
     for workers in (1, 2):
-        sec, ws = timed(lambda: evaluate_workspace(robot, "tilt:5", tol=1e-4, margin_samples=0, workers=workers), 1)
+        sec, ws = timed(
+            lambda: evaluate_workspace(
+                robot, "tilt:5", tol=1e-4, margin_samples=0, workers=workers
+            ),
+            1,
+        )
         vols.append(ws.volume)
-        rows.append(f"| {workers} | {sec:.1f} | {ws.volume:.8g} | {ws.volume_error / ws.volume:.1e} | {ws.evaluations} |")
+        rows.append(
+            f"| {workers} | {sec:.1f} | {ws.volume:.8g} | {ws.volume_error / ws.volume:.1e} | {ws.evaluations} |"
+        )
     rows.append(f"\nworkers=2 volume identical to workers=1: {vols[0] == vols[1]}")
     return rows
 
@@ -113,8 +134,10 @@ def main() -> None:
     args = parser.parse_args()
     logging.basicConfig(level=logging.ERROR)
     repeats = 1 if args.quick else 3
-    print(f"# Workspace volume benchmark\n\n{platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}, numpy {np.__version__}; median of {repeats} repeat(s)")
+    print(
+        f"# Workspace volume benchmark\n\n{platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"Python {platform.python_version()}, numpy {np.__version__}; median of {repeats} repeat(s)"
+    )
     for robot in (library.load("IPAnema 2"), perturbed_robot()):
         print("\n".join(bench_robot(robot, repeats)), flush=True)
     if not args.quick:

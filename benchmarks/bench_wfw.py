@@ -1,6 +1,6 @@
 """WFW point test: poses/s of the compiled and numpy capacity margins and of the LP reference.
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_wfw.py
+OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_wfw.py
 """
 
 from __future__ import annotations

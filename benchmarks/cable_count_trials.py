@@ -51,15 +51,27 @@ def _trial(m: int, params: dict, out, tol: float | None) -> None:
     t0 = time.perf_counter()
     outcome = evaluate_design(config, config.designs[m], params)
     row = outcome.row
-    out.put(dict(seconds=time.perf_counter() - t0, volume=row["volume"], reason=row["reason"],
-                 warnings=row["warnings"], fallbacks=handler.count,
-                 slices=0 if outcome.slices is None else int(outcome.slices["z"].nunique())))
+    out.put(
+        dict(
+            seconds=time.perf_counter() - t0,
+            volume=row["volume"],
+            reason=row["reason"],
+            warnings=row["warnings"],
+            fallbacks=handler.count,
+            slices=0 if outcome.slices is None else int(outcome.slices["z"].nunique()),
+        )
+    )
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--m", type=int, nargs="+", default=[10, 11, 12],
-                    choices=StudyConfig.from_toml(STUDY).cable_counts)
+    ap.add_argument(
+        "--m",
+        type=int,
+        nargs="+",
+        default=[10, 11, 12],
+        choices=StudyConfig.from_toml(STUDY).cable_counts,
+    )
     ap.add_argument("--designs", type=int, default=5)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--limit", type=float, default=300.0, help="seconds per trial")
@@ -79,16 +91,39 @@ def main(argv=None) -> int:
             if proc.is_alive():
                 proc.kill()
                 proc.join()
-                got = dict(seconds=time.perf_counter() - t0, reason=f"not done after {args.limit:g} s")
+                got = dict(
+                    seconds=time.perf_counter() - t0, reason=f"not done after {args.limit:g} s"
+                )
             else:
-                got = queue.get() if not queue.empty() else dict(seconds=time.perf_counter() - t0,
-                                                                   reason=f"exit code {proc.exitcode}")
+                got = (
+                    queue.get()
+                    if not queue.empty()
+                    else dict(
+                        seconds=time.perf_counter() - t0, reason=f"exit code {proc.exitcode}"
+                    )
+                )
             seconds.append(got["seconds"])
-            bad += bool(got.get("warnings")) or got["reason"].startswith(("evaluation failed", "not done", "exit"))
-            print(json.dumps(dict(m=m, design=k + 1, **{key: (round(v, 3) if isinstance(v, float) else v)
-                                                         for key, v in got.items()})), flush=True)
-        print(f"m = {m}: median {np.median(seconds):.2f} s per trial over {len(seconds)} designs "
-              f"(min {min(seconds):.2f}, max {max(seconds):.2f})", flush=True)
+            bad += bool(got.get("warnings")) or got["reason"].startswith(
+                ("evaluation failed", "not done", "exit")
+            )
+            print(
+                json.dumps(
+                    dict(
+                        m=m,
+                        design=k + 1,
+                        **{
+                            key: (round(v, 3) if isinstance(v, float) else v)
+                            for key, v in got.items()
+                        },
+                    )
+                ),
+                flush=True,
+            )
+        print(
+            f"m = {m}: median {np.median(seconds):.2f} s per trial over {len(seconds)} designs "
+            f"(min {min(seconds):.2f}, max {max(seconds):.2f})",
+            flush=True,
+        )
     return 1 if bad else 0
 
 

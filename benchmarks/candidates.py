@@ -41,8 +41,11 @@ def run(cases, verbose: bool = True) -> tuple[int, list]:
         if problems:
             failures.append((source, robot.name, z, problems))
             if verbose:
-                print(f"  {source} {robot.name!r} z={z!r} m={robot.m} orientations={np.shape(R)[0] if np.ndim(R) == 3 else 1}:"
-                      f" {problems[:3]}", flush=True)
+                print(
+                    f"  {source} {robot.name!r} z={z!r} m={robot.m} orientations={np.shape(R)[0] if np.ndim(R) == 3 else 1}:"
+                    f" {problems[:3]}",
+                    flush=True,
+                )
     return len(cases), failures
 
 
@@ -50,16 +53,28 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cases", type=int, default=300, help="single-orientation cases with m <= 9")
     ap.add_argument("--large", type=int, default=12, help="cases with m = 10..12")
-    ap.add_argument("--ends", type=int, default=4,
-                    help="m = 10..12 robots whose z-extent ends (small cross-sections, 1e-9 inside) are cases")
+    ap.add_argument(
+        "--ends",
+        type=int,
+        default=4,
+        help="m = 10..12 robots whose z-extent ends (small cross-sections, 1e-9 inside) are cases",
+    )
     ap.add_argument("--sets", type=int, default=40, help="orientation-set cases")
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args(argv)
     rows = []
-    for label, make in (("m <= 9", lambda: [(c.source, c.robot, rpy(*c.rpy), c.z) for c in robustness_cases(args.cases, args.seed)]),
-                        ("m = 10..12", lambda: large_cases(args.large, args.seed)),
-                        ("m = 10..12, z-extent ends", lambda: extent_end_cases(args.ends, args.seed)),
-                        ("orientation sets", lambda: set_cases(args.sets, args.seed))):
+    for label, make in (
+        (
+            "m <= 9",
+            lambda: [
+                (c.source, c.robot, rpy(*c.rpy), c.z)
+                for c in robustness_cases(args.cases, args.seed)
+            ],
+        ),
+        ("m = 10..12", lambda: large_cases(args.large, args.seed)),
+        ("m = 10..12, z-extent ends", lambda: extent_end_cases(args.ends, args.seed)),
+        ("orientation sets", lambda: set_cases(args.sets, args.seed)),
+    ):
         t0 = time.perf_counter()
         n, failures = run(make())
         rows.append((label, n, len(failures), time.perf_counter() - t0))

@@ -24,8 +24,10 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args(argv)
     worst, bad = compare(args.cases, args.seed)
-    print(f"{args.cases} cases x {len(CONFIGS)} configurations {CONFIGS}: largest relative area difference "
-          f"{worst:.3g}; {len(bad)} beyond {REL:g}")
+    print(
+        f"{args.cases} cases x {len(CONFIGS)} configurations {CONFIGS}: largest relative area difference "
+        f"{worst:.3g}; {len(bad)} beyond {REL:g}"
+    )
     for k, vals in bad[:10]:
         print(f"  case {k}: {vals}")
     return 1 if bad else 0

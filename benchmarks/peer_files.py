@@ -43,8 +43,21 @@ def cli(*argv, limit: float) -> tuple[int, dict | None, str, float]:
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONPATH=str(ROOT))
     t0 = time.perf_counter()
     try:  # the command's own --time-limit stops it; this timeout only catches a hang past it
-        p = subprocess.run([sys.executable, "-m", "cdpr_design.cli", *map(str, argv), "--json",
-                            "--time-limit", str(limit)], capture_output=True, text=True, env=env, timeout=limit + 60)
+        p = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "cdpr_design.cli",
+                *map(str, argv),
+                "--json",
+                "--time-limit",
+                str(limit),
+            ],
+            capture_output=True,
+            text=True,
+            env=env,
+            timeout=limit + 60,
+        )
         code, out, err = p.returncode, p.stdout, p.stderr
     except subprocess.TimeoutExpired as exc:
         code, out, err = -9, "", f"hung past the time limit ({exc})"
@@ -69,13 +82,20 @@ def measure(path: Path, cable_set: str | None, limit: float) -> dict:
         row.update(load_s=time.perf_counter() - t0, m=None, load_error=str(exc), reason=str(exc))
         return row
     robot = loaded.robot
-    row.update(load_s=time.perf_counter() - t0, m=robot.m, name=robot.name, suspended=robot.suspended,
-               notes=list(loaded.notes))
+    row.update(
+        load_s=time.perf_counter() - t0,
+        m=robot.m,
+        name=robot.name,
+        suspended=robot.suspended,
+        notes=list(loaded.notes),
+    )
     spec = [path] + (["--cable-set", cable_set] if cable_set else [])
     centre = robot.frame_box.mean(axis=0)
-    for name, argv in (("check", ["check", *spec, "--pose", *centre]),
-                       ("slice", ["slice", *spec, "--z", centre[2]]),
-                       ("volume", ["volume", *spec, "--tol", "1e-3"])):
+    for name, argv in (
+        ("check", ["check", *spec, "--pose", *centre]),
+        ("slice", ["slice", *spec, "--z", centre[2]]),
+        ("volume", ["volume", *spec, "--tol", "1e-3"]),
+    ):
         code, data, err, seconds = cli(*argv, limit=limit)
         row[f"{name}_s"], row[f"{name}_exit"] = seconds, code
         row[f"{name}_reason"] = (data or {}).get("reason")
@@ -86,19 +106,31 @@ def measure(path: Path, cable_set: str | None, limit: float) -> dict:
         if name == "slice" and data:
             row["area"] = data.get("area")
         if name == "volume" and data:
-            row.update(volume=data.get("volume"), volume_error=data.get("volume_error"),
-                       volume_estimate=data.get("volume_estimate"), complete=data.get("complete"))
+            row.update(
+                volume=data.get("volume"),
+                volume_error=data.get("volume_error"),
+                volume_estimate=data.get("volume_estimate"),
+                complete=data.get("complete"),
+            )
     row["reason"] = row.get("volume_reason") or row.get("slice_reason") or row.get("check_reason")
     return row
 
 
 def provenance() -> dict:
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+    commit = subprocess.run(
+        ["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True
+    ).stdout.strip()
     import numpy
 
-    return {"machine": platform.node(), "cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(),
-            "python": platform.python_version(), "numpy": numpy.__version__, "commit": commit,
-            "date": time.strftime("%Y-%m-%d %H:%M:%S")}
+    return {
+        "machine": platform.node(),
+        "cpu": platform.processor() or platform.machine(),
+        "cores": os.cpu_count(),
+        "python": platform.python_version(),
+        "numpy": numpy.__version__,
+        "commit": commit,
+        "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+    }
 
 
 def table(rows: list[dict]) -> str:
@@ -109,20 +141,35 @@ def table(rows: list[dict]) -> str:
         code = r.get(f"{k}_exit")
         return s(r.get(f"{k}_s")) + ("" if code in (0, None) else f" (exit {code})")
 
-    lines = ["| file | set | m | load s | check s | slice s | volume s | volume m³ | reason |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---|"]
+    lines = [
+        "| file | set | m | load s | check s | slice s | volume s | volume m³ | reason |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---|",
+    ]
     for r in rows:
         vol = r.get("volume")
-        vol = f"{vol:.6g}" if vol is not None else ("incomplete" if r.get("complete") is False else "")
-        lines.append(f"| {r['file']} | {r['set'] or ''} | {r['m'] or ''} | {r['load_s']:.3f} | {status(r, 'check')} | "
-                     f"{status(r, 'slice')} | {status(r, 'volume')} | {vol} | {r.get('reason') or ''} |")
+        vol = (
+            f"{vol:.6g}"
+            if vol is not None
+            else ("incomplete" if r.get("complete") is False else "")
+        )
+        lines.append(
+            f"| {r['file']} | {r['set'] or ''} | {r['m'] or ''} | {r['load_s']:.3f} | {status(r, 'check')} | "
+            f"{status(r, 'slice')} | {status(r, 'volume')} | {vol} | {r.get('reason') or ''} |"
+        )
     return "\n".join(lines)
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", type=Path, default=DEFAULT_OUT, help=f"JSON file (default {DEFAULT_OUT.relative_to(ROOT)})")
-    ap.add_argument("--time-limit", type=float, default=30.0, help="seconds per command (default 30)")
+    ap.add_argument(
+        "--out",
+        type=Path,
+        default=DEFAULT_OUT,
+        help=f"JSON file (default {DEFAULT_OUT.relative_to(ROOT)})",
+    )
+    ap.add_argument(
+        "--time-limit", type=float, default=30.0, help="seconds per command (default 30)"
+    )
     ap.add_argument("--only", help="only the files whose path contains this text")
     args = ap.parse_args(argv)
     sys.path.insert(0, str(ROOT))
@@ -132,12 +179,23 @@ def main(argv=None) -> int:
             continue
         rows.append(measure(path, cable_set, args.time_limit))
         r = rows[-1]
-        print(f"{r['file']} {r['set'] or ''}: " + ", ".join(f"{k} {r[k + '_s']:.1f} s" for k in ("check", "slice", "volume")
-                                                            if k + "_s" in r), file=sys.stderr, flush=True)
+        print(
+            f"{r['file']} {r['set'] or ''}: "
+            + ", ".join(
+                f"{k} {r[k + '_s']:.1f} s" for k in ("check", "slice", "volume") if k + "_s" in r
+            ),
+            file=sys.stderr,
+            flush=True,
+        )
     from cdpr_design._files import write_text_atomic
 
-    write_text_atomic(args.out, json.dumps({"provenance": provenance(), "time_limit": args.time_limit, "rows": rows},
-                                           indent=1) + "\n")
+    write_text_atomic(
+        args.out,
+        json.dumps(
+            {"provenance": provenance(), "time_limit": args.time_limit, "rows": rows}, indent=1
+        )
+        + "\n",
+    )
     print(table(rows))
     return 0
 

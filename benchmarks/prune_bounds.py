@@ -34,8 +34,12 @@ def _spread(x) -> str:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("studies", nargs="+", type=Path, help="study result folders (with study.toml and trials/)")
-    ap.add_argument("--tols", default="3e-2,1e-1", help="prune_tol values of the set's coarse step")
+    ap.add_argument(
+        "studies", nargs="+", type=Path, help="study result folders (with study.toml and trials/)"
+    )
+    ap.add_argument(
+        "--tols", default="3e-2,1e-1", help="prune_tol values of the set's coarse step"
+    )
     ap.add_argument("--every", type=int, default=5, help="take every N-th complete sampled trial")
     args = ap.parse_args()
     try:
@@ -46,22 +50,30 @@ def main() -> None:
         if not (folder / "study.toml").is_file() or not (folder / "trials").is_dir():
             ap.error(f"{folder}: not a study results folder (no study.toml and trials/)")
     warm_up()
-    bounds = [("first orientation, tol 0.01", True, 1e-2)] + [(f"set, tol {t:g}", False, t) for t in tols]
+    bounds = [("first orientation, tol 0.01", True, 1e-2)] + [
+        (f"set, tol {t:g}", False, t) for t in tols
+    ]
     got = {name: ([], [], []) for name, _, _ in bounds}
     for folder in args.studies:
         config = StudyConfig.from_toml(folder / "study.toml")
         rows = read_trials(folder)
-        done = rows[(rows["state"] == "COMPLETE") & rows["baseline"].isna() & rows["refined_from"].isna()
-                    & (rows["volume"] > 0)].sort_values("trial_id")
-        for _, row in done.iloc[::args.every].iterrows():
+        done = rows[
+            (rows["state"] == "COMPLETE")
+            & rows["baseline"].isna()
+            & rows["refined_from"].isna()
+            & (rows["volume"] > 0)
+        ].sort_values("trial_id")
+        for _, row in done.iloc[:: args.every].iterrows():
             params = json.loads(row["params_json"])
             design = config.design_for_trial(int(row["trial_id"]), int(row["m"]))
             prefix = config.param_prefix(design.m)
-            params = {k[len(prefix):]: v for k, v in params.items()}
+            params = {k[len(prefix) :]: v for k, v in params.items()}
             robot, rotations = design.robot(params), design.rotations(params)
             for name, first, tol in bounds:
                 t0 = time.perf_counter()
-                ws = evaluate_workspace(robot, rotations[:1] if first else rotations, tol=tol, margin_samples=0)
+                ws = evaluate_workspace(
+                    robot, rotations[:1] if first else rotations, tol=tol, margin_samples=0
+                )
                 ratio, error, seconds = got[name]
                 ratio.append(optimistic(ws.volume, ws.volume_error, tol) / row["volume"])
                 error.append(ws.volume / row["volume"] - 1)

@@ -28,7 +28,9 @@ def _design(text: str):
     try:
         m, k = (int(x) for x in text.split(":"))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected m:k (cable count, design number), got {text!r}") from None
+        raise argparse.ArgumentTypeError(
+            f"expected m:k (cable count, design number), got {text!r}"
+        ) from None
     if not 7 <= m <= 12 or k < 1:
         raise argparse.ArgumentTypeError(f"expected 7 <= m <= 12 and k >= 1, got {text!r}")
     return m, k
@@ -42,8 +44,10 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if not 0 < args.reference < args.tol < 1:
         ap.error(f"expected 0 < --reference < --tol < 1, got {args.reference:g} and {args.tol:g}")
-    print(f"| design | cross-sections | volume [m³] at tol {args.tol:g} | estimate [m³] | true error [m³] "
-          f"| estimate / true | reference [m³] at {args.reference:g} | seconds |")
+    print(
+        f"| design | cross-sections | volume [m³] at tol {args.tol:g} | estimate [m³] | true error [m³] "
+        f"| estimate / true | reference [m³] at {args.reference:g} | seconds |"
+    )
     print("|---|---:|---:|---:|---:|---:|---:|---:|")
     short = 0
     for m, k in args.designs:
@@ -55,8 +59,11 @@ def main(argv=None) -> int:
         true = abs(w.volume - ref.volume)
         short += true > w.volume_error + ref.volume_error
         ratio = w.volume_error / true if true > 0 else float("inf")
-        print(f"| {m} cables #{k} | {w.evaluations} | {w.volume:.10g} | {w.volume_error:.3g} | {true:.3g} "
-              f"| {ratio:.3g} | {ref.volume:.10g} ± {ref.volume_error:.2g} | {seconds:.2f} |", flush=True)
+        print(
+            f"| {m} cables #{k} | {w.evaluations} | {w.volume:.10g} | {w.volume_error:.3g} | {true:.3g} "
+            f"| {ratio:.3g} | {ref.volume:.10g} ± {ref.volume_error:.2g} | {seconds:.2f} |",
+            flush=True,
+        )
     return 1 if short else 0
 
 

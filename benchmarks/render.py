@@ -60,9 +60,11 @@ def provenance_line(data: dict) -> str:
     p, s = data["provenance"], data["settings"]
     commit = (p["commit"] or "unknown")[:10] + (" with local changes" if p.get("modified") else "")
     runs = s["repeats"]
-    return (f"Measured on {machine_line(data)}; Python {p['python']}, numpy {p['numpy']}, numba {p['numba']}; "
-            f"commit {commit}; {runs} run{'s' if runs != 1 else ''} per row in a fresh process each "
-            f"(median), `OPENBLAS_NUM_THREADS={p.get('openblas_num_threads') or 'unset'}`.")
+    return (
+        f"Measured on {machine_line(data)}; Python {p['python']}, numpy {p['numpy']}, numba {p['numba']}; "
+        f"commit {commit}; {runs} run{'s' if runs != 1 else ''} per row in a fresh process each "
+        f"(median), `OPENBLAS_NUM_THREADS={p.get('openblas_num_threads') or 'unset'}`."
+    )
 
 
 def targets_table(data: dict) -> str:
@@ -72,8 +74,16 @@ def targets_table(data: dict) -> str:
     lines = [head, "|---|---:|---:|" + ("---:|" if baseline else "") + ":---:|---:|"]
     for r in data["rows"]:
         target = r["target_seconds"]
-        met = "–" if target is None or r["seconds"] is None else ("yes" if r["seconds"] <= target else "no")
-        cells = [r["what"], "–" if target is None else f"≤ {_seconds(target)}", _seconds(r["seconds"])]
+        met = (
+            "–"
+            if target is None or r["seconds"] is None
+            else ("yes" if r["seconds"] <= target else "no")
+        )
+        cells = [
+            r["what"],
+            "–" if target is None else f"≤ {_seconds(target)}",
+            _seconds(r["seconds"]),
+        ]
         if baseline:
             cells.append(_seconds((r.get("baseline") or {}).get("median")))
         cells += [met, _value(r)]
@@ -93,20 +103,28 @@ def readme_block(data: dict) -> str:
     if {"m8-pruned", "grid200"} <= r.keys():
         exact, grid = r["m8-pruned"], r["grid200"]
         off = abs(grid["value"] - exact["value"]) / exact["value"]
-        lines.append(f"- an exact cross-section of a generic 8-cable robot (candidate curves): {_seconds(exact['seconds'])}, "
-                     f"where a 200 × 200 grid of point tests takes {_seconds(grid['seconds'])} and is still "
-                     f"{off:.1e} off in area;")
+        lines.append(
+            f"- an exact cross-section of a generic 8-cable robot (candidate curves): {_seconds(exact['seconds'])}, "
+            f"where a 200 × 200 grid of point tests takes {_seconds(grid['seconds'])} and is still "
+            f"{off:.1e} off in area;"
+        )
     if "ip2-1e-6" in r:
         v = r["ip2-1e-6"]
-        lines.append(f"- the volume of IPAnema 2's WCW to a relative tolerance of 1e-6: {_seconds(v['seconds'])} "
-                     f"({v['value']:.7g} m³);")
+        lines.append(
+            f"- the volume of IPAnema 2's WCW to a relative tolerance of 1e-6: {_seconds(v['seconds'])} "
+            f"({v['value']:.7g} m³);"
+        )
     if "tilt5" in r:
         v = r["tilt5"]
-        lines.append(f"- the volume of the workspace that holds for 7 orientations (identity and ±5° about x, y, z), "
-                     f"tol 1e-4: {_seconds(v['seconds'])}.")
+        lines.append(
+            f"- the volume of the workspace that holds for 7 orientations (identity and ±5° about x, y, z), "
+            f"tol 1e-4: {_seconds(v['seconds'])}."
+        )
     lines.append("")
-    lines.append(f"*{machine_line(data)}; one process per figure. All rows and their provenance: "
-                 "the documentation's benchmarks page.*")
+    lines.append(
+        f"*{machine_line(data)}; one process per figure. All rows and their provenance: "
+        "the documentation's benchmarks page.*"
+    )
     lines.append(END)
     return "\n".join(lines)
 
@@ -116,7 +134,7 @@ def readme_with_block(text: str, data: dict) -> str:
     start, stop = text.find(BEGIN), text.find(END)
     if start < 0 or stop < start:
         raise ValueError(f"README has no block between {BEGIN!r} and {END!r}")
-    return text[:start] + readme_block(data) + text[stop + len(END):]
+    return text[:start] + readme_block(data) + text[stop + len(END) :]
 
 
 def readme_in_sync(data: dict, readme: Path = README) -> bool:
@@ -132,16 +150,23 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", type=Path, default=JSON_DEFAULT, metavar="PATH")
     ap.add_argument("--readme", action="store_true", help="rewrite the README's benchmark block")
-    ap.add_argument("--check", action="store_true", help="exit 1 if the README's block is out of date")
+    ap.add_argument(
+        "--check", action="store_true", help="exit 1 if the README's block is out of date"
+    )
     args = ap.parse_args(argv)
     data = load(args.json)
     if args.check:
         if readme_in_sync(data):
             return 0
-        print(f"{README.name}: the benchmark block is out of date; run benchmarks/render.py --readme", file=sys.stderr)
+        print(
+            f"{README.name}: the benchmark block is out of date; run benchmarks/render.py --readme",
+            file=sys.stderr,
+        )
         return 1
     if args.readme:
-        README.write_text(readme_with_block(README.read_text(encoding="utf-8"), data), encoding="utf-8")
+        README.write_text(
+            readme_with_block(README.read_text(encoding="utf-8"), data), encoding="utf-8"
+        )
         print(f"{README.name}: benchmark block rendered from {args.json}")
         return 0
     print(docs_page(data))

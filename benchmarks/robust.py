@@ -42,27 +42,54 @@ def main() -> None:
     rows = []
     for robot in (library.load("IPAnema 2"), overnight_design()):
         guaranteed_volume(robot, tol=args.tol, **tol_kw)  # compiles the derivatives
-        t_volume, ws = median_time(lambda: evaluate_workspace(robot, tol=args.tol, margin_samples=0), args.repeats)
-        t_guaranteed, g = median_time(lambda: guaranteed_volume(robot, tol=args.tol, **tol_kw), args.repeats)
+        t_volume, ws = median_time(
+            lambda: evaluate_workspace(robot, tol=args.tol, margin_samples=0), args.repeats
+        )
+        t_guaranteed, g = median_time(
+            lambda: guaranteed_volume(robot, tol=args.tol, **tol_kw), args.repeats
+        )
         sampled = perturbed_volumes(robot, n=args.robots, tol=args.tol, seed=0, **tol_kw)
         corner = evaluate_workspace(worst_vertex(robot, g), tol=args.tol, margin_samples=0).volume
         worst = min(float(sampled.min()), corner)
-        rows.append({"robot": robot.name, "volume": ws.volume, "seconds_volume": t_volume,
-                     "seconds_guaranteed": t_guaranteed, "time_ratio": t_guaranteed / t_volume,
-                     "guaranteed": g.guaranteed, "loss": g.loss, "sampled_min": float(sampled.min()),
-                     "worst_corner": corner, "below_every_robot": bool(g.guaranteed < worst),
-                     "loss_over_worst_loss": g.loss / (ws.volume - worst) if ws.volume > worst else None})
-    out = {"machine": machine_label(),
-           "anchors": args.anchors, "attachments": args.attachments, "tol": args.tol, "robots": args.robots,
-           "rows": rows}
-    print(f"machine: {out['machine']}; tolerances +-{args.anchors:g} m anchors, +-{args.attachments:g} m attachments, "
-          f"{args.robots} sampled robots, tol {args.tol:g}\n")
-    print("| robot | volume m³ | guaranteed m³ | sampled min m³ | worst corner m³ | loss / worst loss | "
-          "volume s | guaranteed s | ratio |\n|---|---|---|---|---|---|---|---|---|")
+        rows.append(
+            {
+                "robot": robot.name,
+                "volume": ws.volume,
+                "seconds_volume": t_volume,
+                "seconds_guaranteed": t_guaranteed,
+                "time_ratio": t_guaranteed / t_volume,
+                "guaranteed": g.guaranteed,
+                "loss": g.loss,
+                "sampled_min": float(sampled.min()),
+                "worst_corner": corner,
+                "below_every_robot": bool(g.guaranteed < worst),
+                "loss_over_worst_loss": g.loss / (ws.volume - worst)
+                if ws.volume > worst
+                else None,
+            }
+        )
+    out = {
+        "machine": machine_label(),
+        "anchors": args.anchors,
+        "attachments": args.attachments,
+        "tol": args.tol,
+        "robots": args.robots,
+        "rows": rows,
+    }
+    print(
+        f"machine: {out['machine']}; tolerances +-{args.anchors:g} m anchors, +-{args.attachments:g} m attachments, "
+        f"{args.robots} sampled robots, tol {args.tol:g}\n"
+    )
+    print(
+        "| robot | volume m³ | guaranteed m³ | sampled min m³ | worst corner m³ | loss / worst loss | "
+        "volume s | guaranteed s | ratio |\n|---|---|---|---|---|---|---|---|---|"
+    )
     for r in rows:
-        print(f"| {r['robot']} | {r['volume']:.4f} | {r['guaranteed']:.4f} | {r['sampled_min']:.4f} | "
-              f"{r['worst_corner']:.4f} | {r['loss_over_worst_loss']:.2f} | {r['seconds_volume']:.2f} | "
-              f"{r['seconds_guaranteed']:.2f} | {r['time_ratio']:.1f} |")
+        print(
+            f"| {r['robot']} | {r['volume']:.4f} | {r['guaranteed']:.4f} | {r['sampled_min']:.4f} | "
+            f"{r['worst_corner']:.4f} | {r['loss_over_worst_loss']:.2f} | {r['seconds_volume']:.2f} | "
+            f"{r['seconds_guaranteed']:.2f} | {r['time_ratio']:.1f} |"
+        )
     if args.json:
         with open(args.json, "w") as f:
             json.dump(out, f, indent=1)

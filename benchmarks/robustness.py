@@ -37,7 +37,9 @@ def run(all_cases, verbose: bool = True) -> dict:
             failures.append((case, problems))
     if verbose:
         for case, problems in failures[:20]:
-            print(f"  {case.source} {case.robot.name!r} rpy={case.rpy} z={case.z!r} ({case.kind}): {problems}")
+            print(
+                f"  {case.source} {case.robot.name!r} rpy={case.rpy} z={case.z!r} ({case.kind}): {problems}"
+            )
     counts["failing cases"] = len(failures)
     return counts
 
@@ -49,7 +51,10 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     all_cases = cases(args.cases, args.seed)
-    kinds = {k: sum(c.kind == k for c in all_cases) for k in ("face", "end", "extent", "change", "uniform")}
+    kinds = {
+        k: sum(c.kind == k for c in all_cases)
+        for k in ("face", "end", "extent", "change", "uniform")
+    }
     sources = {}
     for c in all_cases:
         sources[c.source] = sources.get(c.source, 0) + 1
@@ -57,7 +62,9 @@ def main(argv=None) -> int:
     counts = run(all_cases)
     print("| " + " | ".join(counts) + " | seconds |")
     print("|" + "---:|" * (len(counts) + 1))
-    print("| " + " | ".join(str(v) for v in counts.values()) + f" | {time.perf_counter() - t0:.0f} |")
+    print(
+        "| " + " | ".join(str(v) for v in counts.values()) + f" | {time.perf_counter() - t0:.0f} |"
+    )
     return 1 if counts["failing cases"] else 0
 
 

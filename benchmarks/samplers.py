@@ -55,13 +55,32 @@ def run(study_path: Path, out: Path, minutes: float, workers: int) -> float:
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
     started = time.time()
     with open(out.with_suffix(".log"), "w") as log:
-        subprocess.run([sys.executable, "-m", "cdpr_design.cli", "optimise", str(study_path), "--hours",
-                        repr(minutes / 60), "--workers", str(workers), "--out", str(out)], check=True, env=env, cwd=ROOT,
-                       stdout=log, stderr=subprocess.STDOUT)
+        subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "cdpr_design.cli",
+                "optimise",
+                str(study_path),
+                "--hours",
+                repr(minutes / 60),
+                "--workers",
+                str(workers),
+                "--out",
+                str(out),
+            ],
+            check=True,
+            env=env,
+            cwd=ROOT,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+        )
     return started
 
 
-def best_curve(out: Path, started: float, grid: np.ndarray, baselines: bool = True) -> tuple[np.ndarray, int]:
+def best_curve(
+    out: Path, started: float, grid: np.ndarray, baselines: bool = True
+) -> tuple[np.ndarray, int]:
     """Best feasible volume so far at each time of ``grid`` [s after start] (without the
     baseline trials unless ``baselines``), and the trials done."""
     from cdpr_design.design import log
@@ -87,9 +106,15 @@ def main(argv=None) -> int:
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     ap.add_argument("--variants", nargs="+", default=list(VARIANTS))
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--polish-every", type=int, default=40, help="polish_every of the +polish variants")
+    ap.add_argument(
+        "--polish-every", type=int, default=40, help="polish_every of the +polish variants"
+    )
     ap.add_argument("--out", type=Path, default=ROOT / "results" / "bench_samplers")
-    ap.add_argument("--without-baselines", action="store_true", help="curves of the sampled (and polished) trials only")
+    ap.add_argument(
+        "--without-baselines",
+        action="store_true",
+        help="curves of the sampled (and polished) trials only",
+    )
     args = ap.parse_args(argv)
     study = tomllib.loads(args.study.read_text(encoding="utf-8"))
     args.out.mkdir(parents=True, exist_ok=True)
@@ -97,18 +122,26 @@ def main(argv=None) -> int:
     curves = {v: [] for v in args.variants}
     trials = {v: [] for v in args.variants}
     for k, seed in enumerate(args.seeds):
-        order = args.variants[k % len(args.variants):] + args.variants[:k % len(args.variants)]
+        order = args.variants[k % len(args.variants) :] + args.variants[: k % len(args.variants)]
         for variant in order:
             import tomli_w
 
             name = f"{variant.replace('+', '_')}_seed{seed}"
             path = args.out / f"{name}.toml"
-            path.write_text(tomli_w.dumps(study_variant(study, variant, seed, args.polish_every, args.minutes)))
+            path.write_text(
+                tomli_w.dumps(study_variant(study, variant, seed, args.polish_every, args.minutes))
+            )
             started = run(path, args.out / name, args.minutes, args.workers)
-            curve, n = best_curve(args.out / name, started, grid, baselines=not args.without_baselines)
+            curve, n = best_curve(
+                args.out / name, started, grid, baselines=not args.without_baselines
+            )
             curves[variant].append(curve)
             trials[variant].append(n)
-            print(f"{variant} seed {seed}: best {curve[-1]:.6g} m³ after {n} trials", file=sys.stderr, flush=True)
+            print(
+                f"{variant} seed {seed}: best {curve[-1]:.6g} m³ after {n} trials",
+                file=sys.stderr,
+                flush=True,
+            )
     np.savez(args.out / "curves.npz", grid=grid, **{v: np.array(c) for v, c in curves.items()})
     print(table(args, grid, curves, trials))
     figure(args, grid, curves)
@@ -118,9 +151,13 @@ def main(argv=None) -> int:
 def table(args, grid, curves, trials) -> str:
     head = [f"best at {f:g} × {args.minutes:g} min [m³]" for f in FRACTIONS]
     left_out = ", baselines left out" if args.without_baselines else ""
-    lines = [f"{args.study.name}, {args.workers} workers, seeds {' '.join(map(str, args.seeds))}: "
-             f"median (min–max){left_out}", "", "| sampler | " + " | ".join(head) + " | trials |",
-             "|---|" + "---:|" * (len(head) + 1)]
+    lines = [
+        f"{args.study.name}, {args.workers} workers, seeds {' '.join(map(str, args.seeds))}: "
+        f"median (min–max){left_out}",
+        "",
+        "| sampler | " + " | ".join(head) + " | trials |",
+        "|---|" + "---:|" * (len(head) + 1),
+    ]
     for v, cs in curves.items():
         c = np.array(cs)
         cells = []
@@ -142,14 +179,18 @@ def figure(args, grid, curves) -> None:
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for v, cs in curves.items():
         c = np.array(cs)
-        line, = ax.plot(grid / 60, np.median(c, axis=0), lw=1.8, label=v)
-        ax.fill_between(grid / 60, c.min(axis=0), c.max(axis=0), color=line.get_color(), alpha=0.15)
+        (line,) = ax.plot(grid / 60, np.median(c, axis=0), lw=1.8, label=v)
+        ax.fill_between(
+            grid / 60, c.min(axis=0), c.max(axis=0), color=line.get_color(), alpha=0.15
+        )
     finals = [np.array(c)[:, -1].min() for c in curves.values() if len(c)]
     if finals and min(finals) > 0:  # from just below the worst final best: the gains are a few %
         ax.set_ylim(bottom=0.97 * min(finals))
     ax.set_xlabel("wall time [min]")
     ax.set_ylabel("best volume so far [m³]")
-    ax.set_title(f"{args.study.name}: median and min–max over {len(args.seeds)} seeds", fontsize=10)
+    ax.set_title(
+        f"{args.study.name}: median and min–max over {len(args.seeds)} seeds", fontsize=10
+    )
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, frameon=False)
     fig.tight_layout()

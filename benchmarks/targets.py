@@ -124,7 +124,10 @@ def _measure(row: str) -> dict:
         lo, hi = robot.base[:, 2].min(), robot.base[:, 2].max()
         trace_slice(robot, float((lo + hi) / 2), Rs, prune=True)  # warm-up (the evaluator prunes)
         t = time.perf_counter()
-        val = sum(trace_slice(robot, float(z), Rs, prune=True).area for z in np.linspace(lo, hi, 25)[1:-1])
+        val = sum(
+            trace_slice(robot, float(z), Rs, prune=True).area
+            for z in np.linspace(lo, hi, 25)[1:-1]
+        )
         sec = time.perf_counter() - t
     elif row == "overnight-gradient":
         from cdpr_design.gradient import volume_gradient
@@ -138,9 +141,21 @@ def _measure(row: str) -> dict:
     elif row.startswith("xl-"):
         from cdpr_design.io import read_caspr_xml
 
-        xl = read_caspr_xml(ROOT / "tests" / "data" / "peers" / "caspr" / "indev_models" / "CUHK" / "PoCaBot_family" / "XL_Laser" / "XL_Laser_cables.xml", cable_set="darwin_model")
+        xl = read_caspr_xml(
+            ROOT
+            / "tests"
+            / "data"
+            / "peers"
+            / "caspr"
+            / "indev_models"
+            / "CUHK"
+            / "PoCaBot_family"
+            / "XL_Laser"
+            / "XL_Laser_cables.xml",
+            cable_set="darwin_model",
+        )
         if row.startswith("xl-volume"):
-            sec, val = volume_row(xl, None, float(row[len("xl-volume-"):]))
+            sec, val = volume_row(xl, None, float(row[len("xl-volume-") :]))
         else:
             trace_slice(xl, 1.0, prune=True)  # warm-up
             t = time.perf_counter()
@@ -151,14 +166,22 @@ def _measure(row: str) -> dict:
     else:
         raise SystemExit(f"unknown row {row!r}; rows: {', '.join(ROWS)}")
     import cdpr_design
+
     return {"seconds": sec, "value": float(val), "code": cdpr_design.__file__}
 
 
 def _run(tree: Path, row: str, timeout: float) -> dict | None:
     env = dict(os.environ, PYTHONPATH=str(tree), OPENBLAS_NUM_THREADS="1")
     try:
-        out = subprocess.run([sys.executable, str(Path(__file__)), "--child", row], env=env, cwd=tree, capture_output=True,
-                             text=True, timeout=timeout, check=True)
+        out = subprocess.run(
+            [sys.executable, str(Path(__file__)), "--child", row],
+            env=env,
+            cwd=tree,
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+            check=True,
+        )
     except subprocess.TimeoutExpired:
         return None
     got = json.loads(out.stdout.strip().splitlines()[-1])
@@ -169,7 +192,9 @@ def _run(tree: Path, row: str, timeout: float) -> dict | None:
 
 def _git(*args: str) -> str | None:
     try:
-        return subprocess.run(["git", "-C", str(ROOT), *args], capture_output=True, text=True, check=True).stdout.strip()
+        return subprocess.run(
+            ["git", "-C", str(ROOT), *args], capture_output=True, text=True, check=True
+        ).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return None
 
@@ -199,8 +224,14 @@ def provenance() -> dict:
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "commit": _git("rev-parse", "HEAD"),
         "modified": None if status is None else bool(status),
-        "machine": {"cpu": _cpu_model(), "cores": os.cpu_count(), "system": platform.system(),
-                    "load_average": [round(x, 2) for x in os.getloadavg()] if hasattr(os, "getloadavg") else None},
+        "machine": {
+            "cpu": _cpu_model(),
+            "cores": os.cpu_count(),
+            "system": platform.system(),
+            "load_average": [round(x, 2) for x in os.getloadavg()]
+            if hasattr(os, "getloadavg")
+            else None,
+        },
         "python": platform.python_version(),
         "numpy": _version("numpy"),
         "numba": _version("numba"),
@@ -213,9 +244,19 @@ def main() -> None:
     ap.add_argument("--baseline", type=Path, help="a checkout to compare against")
     ap.add_argument("--rows", default=",".join(ROWS))
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--timeout", type=float, default=300.0, help="seconds per run (longer: reported as > timeout)")
-    ap.add_argument("--json", type=Path, default=JSON_DEFAULT, metavar="PATH",
-                    help=f"write the rows and their provenance here (default {JSON_DEFAULT.relative_to(ROOT)})")
+    ap.add_argument(
+        "--timeout",
+        type=float,
+        default=300.0,
+        help="seconds per run (longer: reported as > timeout)",
+    )
+    ap.add_argument(
+        "--json",
+        type=Path,
+        default=JSON_DEFAULT,
+        metavar="PATH",
+        help=f"write the rows and their provenance here (default {JSON_DEFAULT.relative_to(ROOT)})",
+    )
     ap.add_argument("--no-json", action="store_true", help="print the table only")
     ap.add_argument("--child", help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -226,13 +267,24 @@ def main() -> None:
     unknown = [r for r in rows if r not in ROWS]
     if unknown:
         raise SystemExit(f"unknown row(s) {', '.join(unknown)}; rows: {', '.join(ROWS)}")
-    record = {"provenance": provenance(),
-              "settings": {"repeats": args.repeats, "timeout": args.timeout,
-                           "baseline": None if args.baseline is None else str(args.baseline)},
-              "rows": []}
-    trees = [("this checkout", ROOT)] + ([("baseline", args.baseline.resolve())] if args.baseline else [])
+    record = {
+        "provenance": provenance(),
+        "settings": {
+            "repeats": args.repeats,
+            "timeout": args.timeout,
+            "baseline": None if args.baseline is None else str(args.baseline),
+        },
+        "rows": [],
+    }
+    trees = [("this checkout", ROOT)] + (
+        [("baseline", args.baseline.resolve())] if args.baseline else []
+    )
     print(f"machine: {os.cpu_count()} cores; {args.repeats} alternating runs per row; medians")
-    header = "| what | target | " + " | ".join(f"{n} [s]" for n, _ in trees) + " | value (this checkout) |"
+    header = (
+        "| what | target | "
+        + " | ".join(f"{n} [s]" for n, _ in trees)
+        + " | value (this checkout) |"
+    )
     lines = [header, "|" + "---|" * (header.count("|") - 1)]
     for row in rows:
         got = {n: [] for n, _ in trees}
@@ -242,18 +294,32 @@ def main() -> None:
         cells, seconds = [], {}
         for name, _ in trees:
             ok = [g for g in got[name] if g is not None]
-            seconds[name] = {"median": statistics.median(g["seconds"] for g in ok) if ok else None,
-                             "runs": [None if g is None else g["seconds"] for g in got[name]]}
+            seconds[name] = {
+                "median": statistics.median(g["seconds"] for g in ok) if ok else None,
+                "runs": [None if g is None else g["seconds"] for g in got[name]],
+            }
             cells.append(f"> {args.timeout:.0f}" if not ok else f"{seconds[name]['median']:.4g}")
         ok = [g for g in got[trees[0][0]] if g is not None]
         value = f"{ok[-1]['value']:.10g}" if ok else "-"
         what, target = ROWS[row]
-        lines.append(f"| {what} | {'-' if target is None else f'<= {target:g}'} | " + " | ".join(cells) + f" | {value} |")
+        lines.append(
+            f"| {what} | {'-' if target is None else f'<= {target:g}'} | "
+            + " | ".join(cells)
+            + f" | {value} |"
+        )
         print(lines[-1], flush=True)
-        record["rows"].append({"row": row, "what": what, "target_seconds": target,
-                               "seconds": seconds["this checkout"]["median"], "runs": seconds["this checkout"]["runs"],
-                               "baseline": seconds.get("baseline"),
-                               "value": ok[-1]["value"] if ok else None, "value_unit": VALUE_UNITS[row]})
+        record["rows"].append(
+            {
+                "row": row,
+                "what": what,
+                "target_seconds": target,
+                "seconds": seconds["this checkout"]["median"],
+                "runs": seconds["this checkout"]["runs"],
+                "baseline": seconds.get("baseline"),
+                "value": ok[-1]["value"] if ok else None,
+                "value_unit": VALUE_UNITS[row],
+            }
+        )
     print()
     print("\n".join(lines))
     if not args.no_json:

@@ -65,27 +65,59 @@ def _section_row(name, robot, z, R, ws, repeats) -> dict:
     wcw_s, wcw_runs, wcw = _timed(lambda: trace_slice(robot, z, R), repeats)
     wfw_s, wfw_runs, wfw = _timed(lambda: trace_wfw_slice(robot, z, R, ws, wcw=wcw), repeats)
     rows = trace_wfw_slice(robot, z, R, ws, wcw=wcw, method="rows", tol=1e-10)
-    return {"row": name, "what": f"WFW cross-section, {robot.name}, z = {z:g} m", "target": "<= 3x the WCW's",
-            "wfw_seconds": wfw_s, "wfw_runs": wfw_runs, "wcw_seconds": wcw_s, "wcw_runs": wcw_runs,
-            "ratio": wfw_s / wcw_s, "met": wfw_s <= 3 * wcw_s, "wfw_area": wfw.area, "wcw_area": wcw.area,
-            "arcs": len(wfw.arcs), "unclosed": wfw.unclosed, "rows_area": rows.area, "rows_area_error": rows.area_error,
-            "rel_difference_from_rows": abs(wfw.area - rows.area) / rows.area if rows.area > 0 else None}
+    return {
+        "row": name,
+        "what": f"WFW cross-section, {robot.name}, z = {z:g} m",
+        "target": "<= 3x the WCW's",
+        "wfw_seconds": wfw_s,
+        "wfw_runs": wfw_runs,
+        "wcw_seconds": wcw_s,
+        "wcw_runs": wcw_runs,
+        "ratio": wfw_s / wcw_s,
+        "met": wfw_s <= 3 * wcw_s,
+        "wfw_area": wfw.area,
+        "wcw_area": wcw.area,
+        "arcs": len(wfw.arcs),
+        "unclosed": wfw.unclosed,
+        "rows_area": rows.area,
+        "rows_area_error": rows.area_error,
+        "rel_difference_from_rows": abs(wfw.area - rows.area) / rows.area
+        if rows.area > 0
+        else None,
+    }
 
 
-def _volume_row(name, robot, orientations, ws, tols, target, repeats, label=None, **options) -> dict:
+def _volume_row(
+    name, robot, orientations, ws, tols, target, repeats, label=None, **options
+) -> dict:
     from cdpr_design import evaluate_workspace
     from cdpr_design.wfw import wfw_volume
 
     wfw_volume(robot, orientations, ws, tol=1e-2, **options)  # warm-up
-    out = {"row": name, "what": f"WFW volume, {robot.name}" + (f", {label}" if label else ""),
-           "target": f"<= {target:g} s at tol {tols[0]:g}", "tols": {}}
+    out = {
+        "row": name,
+        "what": f"WFW volume, {robot.name}" + (f", {label}" if label else ""),
+        "target": f"<= {target:g} s at tol {tols[0]:g}",
+        "tols": {},
+    }
     for tol in tols:
-        wfw_s, wfw_runs, w = _timed(lambda: wfw_volume(robot, orientations, ws, tol=tol, **options), repeats)
-        wcw_s, wcw_runs, v = _timed(lambda: evaluate_workspace(robot, orientations, tol=tol, margin_samples=0), repeats)
-        out["tols"][f"{tol:g}"] = {"wfw_seconds": wfw_s, "wfw_runs": wfw_runs, "wfw_volume": w.volume,
-                                   "wfw_volume_error": w.volume_error, "cross_sections": w.evaluations,
-                                   "unclosed": w.unclosed, "wcw_seconds": wcw_s, "wcw_runs": wcw_runs,
-                                   "wcw_volume": v.volume}
+        wfw_s, wfw_runs, w = _timed(
+            lambda: wfw_volume(robot, orientations, ws, tol=tol, **options), repeats
+        )
+        wcw_s, wcw_runs, v = _timed(
+            lambda: evaluate_workspace(robot, orientations, tol=tol, margin_samples=0), repeats
+        )
+        out["tols"][f"{tol:g}"] = {
+            "wfw_seconds": wfw_s,
+            "wfw_runs": wfw_runs,
+            "wfw_volume": w.volume,
+            "wfw_volume_error": w.volume_error,
+            "cross_sections": w.evaluations,
+            "unclosed": w.unclosed,
+            "wcw_seconds": wcw_s,
+            "wcw_runs": wcw_runs,
+            "wcw_volume": v.volume,
+        }
     first = out["tols"][f"{tols[0]:g}"]
     out.update(wfw_seconds=first["wfw_seconds"], met=first["wfw_seconds"] <= target)
     return out
@@ -97,12 +129,23 @@ def _wirex_row(repeats) -> dict:
 
     robot = wirex_ipanema1()
     wfw_volume(robot, None, WrenchSet(), tol=1e-2, mass=0.0)  # warm-up
-    cpu, runs, w = _timed(lambda: wfw_volume(robot, None, WrenchSet(), tol=1e-4, mass=0.0), repeats, cpu=True)
+    cpu, runs, w = _timed(
+        lambda: wfw_volume(robot, None, WrenchSet(), tol=1e-4, mass=0.0), repeats, cpu=True
+    )
     inside = WIREX_BRACKET[0] <= w.volume <= WIREX_BRACKET[1]
-    return {"row": "wirex", "what": "WFW volume, WireX IPAnema 1 design, [1, 10] N, tol 1e-4",
-            "target": "<= 5 CPU s, inside 9.773-9.781 m³", "cpu_seconds": cpu, "cpu_runs": runs, "volume": w.volume,
-            "volume_error": w.volume_error, "cross_sections": w.evaluations, "unclosed": w.unclosed,
-            "inside_bracket": inside, "met": cpu <= 5.0 and inside}
+    return {
+        "row": "wirex",
+        "what": "WFW volume, WireX IPAnema 1 design, [1, 10] N, tol 1e-4",
+        "target": "<= 5 CPU s, inside 9.773-9.781 m³",
+        "cpu_seconds": cpu,
+        "cpu_runs": runs,
+        "volume": w.volume,
+        "volume_error": w.volume_error,
+        "cross_sections": w.evaluations,
+        "unclosed": w.unclosed,
+        "inside_bracket": inside,
+        "met": cpu <= 5.0 and inside,
+    }
 
 
 def _limits_row(repeats) -> dict:
@@ -116,11 +159,22 @@ def _limits_row(repeats) -> dict:
     design = config.designs[robot.m]
     params, _ = design.project(fit_to_boxes(robot, design.frame, design.platform))
     evaluate_design(replace(config, tol=1e-2), design, params)  # warm-up
-    sec, runs, outcome = _timed(lambda: evaluate_design(config, design, params, name="IPAnema 2"), repeats)
+    sec, runs, outcome = _timed(
+        lambda: evaluate_design(config, design, params, name="IPAnema 2"), repeats
+    )
     row = outcome.row
-    return {"row": "limits", "what": "limits study baseline trial (limited WFW), tol 1e-3", "target": "<= 3 s",
-            "seconds": sec, "runs": runs, "objective": outcome.values[0], "wfw_volume": row.get("wfw_volume"),
-            "limited_wfw_volume": row.get("limited_wfw_volume"), "reason": row.get("reason"), "met": sec <= 3.0}
+    return {
+        "row": "limits",
+        "what": "limits study baseline trial (limited WFW), tol 1e-3",
+        "target": "<= 3 s",
+        "seconds": sec,
+        "runs": runs,
+        "objective": outcome.values[0],
+        "wfw_volume": row.get("wfw_volume"),
+        "limited_wfw_volume": row.get("limited_wfw_volume"),
+        "reason": row.get("reason"),
+        "met": sec <= 3.0,
+    }
 
 
 def measure(row: str, repeats: int) -> dict:
@@ -141,12 +195,22 @@ def measure(row: str, repeats: int) -> dict:
         ws = WrenchSet(force=[[-f, f]] * 3, moment=[[-m, m]] * 3)
         return _section_row(row, robot, z, R, ws, repeats)
     if row == "volume-ip2":
-        return _volume_row(row, library.load("IPAnema 2"), None, example, (1e-6, 1e-4), 2.0, repeats)
+        return _volume_row(
+            row, library.load("IPAnema 2"), None, example, (1e-6, 1e-4), 2.0, repeats
+        )
     if row == "tilt10":
         from cdpr_design.orientations import orientation_set
 
-        return _volume_row(row, library.load("IPAnema 2"), orientation_set("tilt:10"), example, (1e-4,), 10.0, repeats,
-                           label="tilt:10 (7 orientations)")
+        return _volume_row(
+            row,
+            library.load("IPAnema 2"),
+            orientation_set("tilt:10"),
+            example,
+            (1e-4,),
+            10.0,
+            repeats,
+            label="tilt:10 (7 orientations)",
+        )
     if row == "wirex":
         return _wirex_row(repeats)
     if row == "limits":
@@ -156,7 +220,9 @@ def measure(row: str, repeats: int) -> dict:
 
 def _git(*args: str) -> str | None:
     try:
-        return subprocess.run(["git", "-C", str(ROOT), *args], capture_output=True, text=True, check=True).stdout.strip()
+        return subprocess.run(
+            ["git", "-C", str(ROOT), *args], capture_output=True, text=True, check=True
+        ).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return None
 
@@ -166,26 +232,42 @@ def provenance() -> dict:
     from importlib.metadata import version
 
     status = _git("status", "--porcelain", "--untracked-files=no")
-    return {"date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-            "commit": _git("rev-parse", "HEAD"), "modified": None if status is None else bool(status),
-            "machine": {"cores": os.cpu_count(), "system": platform.system(), "processor": platform.processor(),
-                        "load_average": [round(x, 2) for x in os.getloadavg()]},
-            "python": platform.python_version(), "numpy": version("numpy"), "numba": version("numba"),
-            "openblas_num_threads": os.environ.get("OPENBLAS_NUM_THREADS")}
+    return {
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "commit": _git("rev-parse", "HEAD"),
+        "modified": None if status is None else bool(status),
+        "machine": {
+            "cores": os.cpu_count(),
+            "system": platform.system(),
+            "processor": platform.processor(),
+            "load_average": [round(x, 2) for x in os.getloadavg()],
+        },
+        "python": platform.python_version(),
+        "numpy": version("numpy"),
+        "numba": version("numba"),
+        "openblas_num_threads": os.environ.get("OPENBLAS_NUM_THREADS"),
+    }
 
 
 def line(r: dict) -> str:
     """One markdown row of a measured row."""
     if "ratio" in r:
-        fig = (f"WFW {r['wfw_seconds'] * 1e3:.3g} ms, WCW {r['wcw_seconds'] * 1e3:.3g} ms ({r['ratio']:.2f}x); "
-               f"area {r['wfw_area']:.10g} m², {r['rel_difference_from_rows']:.1e} rel. from rows")
+        fig = (
+            f"WFW {r['wfw_seconds'] * 1e3:.3g} ms, WCW {r['wcw_seconds'] * 1e3:.3g} ms ({r['ratio']:.2f}x); "
+            f"area {r['wfw_area']:.10g} m², {r['rel_difference_from_rows']:.1e} rel. from rows"
+        )
     elif "tols" in r:
-        fig = "; ".join(f"tol {k}: WFW {v['wfw_seconds']:.3g} s ({v['wfw_volume']:.10g} m³, {v['cross_sections']} "
-                        f"cross-sections), WCW {v['wcw_seconds']:.3g} s" for k, v in r["tols"].items())
+        fig = "; ".join(
+            f"tol {k}: WFW {v['wfw_seconds']:.3g} s ({v['wfw_volume']:.10g} m³, {v['cross_sections']} "
+            f"cross-sections), WCW {v['wcw_seconds']:.3g} s"
+            for k, v in r["tols"].items()
+        )
     elif "cpu_seconds" in r:
         fig = f"{r['cpu_seconds']:.3g} CPU s, {r['volume']:.8g} m³ ({'inside' if r['inside_bracket'] else 'outside'} the bracket)"
     else:
-        fig = f"{r['seconds']:.3g} s, objective {r['objective']:.8g} m³" + (f" ({r['reason']})" if r["reason"] else "")
+        fig = f"{r['seconds']:.3g} s, objective {r['objective']:.8g} m³" + (
+            f" ({r['reason']})" if r["reason"] else ""
+        )
     return f"| {r['what']} | {r['target']} | {fig} | {'yes' if r['met'] else 'no'} |"
 
 
@@ -207,7 +289,9 @@ def main(argv=None) -> None:
         print(line(record["rows"][-1]), flush=True)
     args.json.parent.mkdir(parents=True, exist_ok=True)
     tmp = args.json.with_name(args.json.name + ".tmp")
-    tmp.write_text(json.dumps(record, indent=1, ensure_ascii=False, default=float) + "\n", encoding="utf-8")
+    tmp.write_text(
+        json.dumps(record, indent=1, ensure_ascii=False, default=float) + "\n", encoding="utf-8"
+    )
     tmp.replace(args.json)
     print(f"rows written to {args.json}")
 

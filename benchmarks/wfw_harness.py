@@ -28,14 +28,22 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cases", type=int, default=500)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--shard", default="0/1", metavar="K/N", help="run cases K, K + N, K + 2N, ...")
-    parser.add_argument("--json", type=Path, metavar="OUT.json",
-                        help="default benchmarks/results/wfw_harness.json (wfw_harness.K-of-N.json for a shard)")
+    parser.add_argument(
+        "--shard", default="0/1", metavar="K/N", help="run cases K, K + N, K + 2N, ..."
+    )
+    parser.add_argument(
+        "--json",
+        type=Path,
+        metavar="OUT.json",
+        help="default benchmarks/results/wfw_harness.json (wfw_harness.K-of-N.json for a shard)",
+    )
     parser.add_argument("--no-reference", action="store_true", help="skip the row-wise reference")
     args = parser.parse_args(argv)
     k0, n = (int(v) for v in args.shard.split("/"))
     if args.json is None:
-        args.json = JSON_DEFAULT if n == 1 else JSON_DEFAULT.with_name(f"wfw_harness.{k0}-of-{n}.json")
+        args.json = (
+            JSON_DEFAULT if n == 1 else JSON_DEFAULT.with_name(f"wfw_harness.{k0}-of-{n}.json")
+        )
     t0 = time.perf_counter()
     todo = cases(args.cases, args.seed)
     results = []
@@ -44,7 +52,9 @@ def main(argv=None) -> int:
     def write(done: bool) -> dict:
         summary = summarise(results, time.perf_counter() - t0)
         summary.update(seed=args.seed, shard=args.shard, cases_asked=args.cases, finished=done)
-        args.json.write_text(json.dumps({"summary": summary, "results": results}, indent=1, default=float) + "\n")
+        args.json.write_text(
+            json.dumps({"summary": summary, "results": results}, indent=1, default=float) + "\n"
+        )
         return summary
 
     for k in range(k0, len(todo), n):

@@ -40,14 +40,25 @@ def cases():
     example = WrenchSet.from_toml(ROOT / "examples" / "wrench_set.toml")
     a = ip2.base - ip2.platform
     lo, hi = float(a[:, 2].min()), float(a[:, 2].max())
-    zs = [3.0, lo + 1e-9 * (hi - lo), lo + 1e-3 * (hi - lo), hi - 1e-3 * (hi - lo), hi - 1e-9 * (hi - lo)]
+    zs = [
+        3.0,
+        lo + 1e-9 * (hi - lo),
+        lo + 1e-3 * (hi - lo),
+        hi - 1e-3 * (hi - lo),
+        hi - 1e-9 * (hi - lo),
+    ]
     for c, _ in face_heights(ip2, rpy(0, 0, 0)):
         zs += [c, c - 1e-9, c + 1e-9]
     out = [(f"IPAnema 2, z = {z:.12g}", ip2, (0.0, 0.0, 0.0), float(z), example, {}) for z in zs]
-    out += [(f"IPAnema 2 rpy (5, -5, 5), z = {z:g}", ip2, (5.0, -5.0, 5.0), z, example, {}) for z in (1.5, 3.0)]
+    out += [
+        (f"IPAnema 2 rpy (5, -5, 5), z = {z:g}", ip2, (5.0, -5.0, 5.0), z, example, {})
+        for z in (1.5, 3.0)
+    ]
     wx = wirex_ipanema1()
-    out += [(f"WireX IPAnema 1, z = {z:g}", wx, (0.0, 0.0, 0.0), z, WrenchSet(), {"mass": 0.0})
-            for z in (0.05, 0.5, 1.0, 1.5, 1.95)]
+    out += [
+        (f"WireX IPAnema 1, z = {z:g}", wx, (0.0, 0.0, 0.0), z, WrenchSet(), {"mass": 0.0})
+        for z in (0.05, 0.5, 1.0, 1.5, 1.95)
+    ]
     return out
 
 
@@ -60,7 +71,11 @@ def measure(label, robot, angles, z, ws, options, samples: int, rng) -> dict:
     from cdpr_design.wfw.section import seed_contains_wfw, trace_wfw_slice
 
     R = rpy(*angles)
-    wcw = trace_slice(robot, z, R) if seed_contains_wfw(robot, ws, mass=options.get("mass")) else None
+    wcw = (
+        trace_slice(robot, z, R)
+        if seed_contains_wfw(robot, ws, mass=options.get("mass"))
+        else None
+    )
     t = time.perf_counter()
     s = trace_wfw_slice(robot, z, R, ws, wcw=wcw, **options)
     seconds = time.perf_counter() - t
@@ -74,12 +89,25 @@ def measure(label, robot, angles, z, ws, options, samples: int, rng) -> dict:
     box = (b[1] - b[0]) * (b[3] - b[2])
     p = float(np.mean(slack > 0))
     mc, mc_err = p * box, float(np.sqrt(p * (1 - p) / samples)) * box
-    return {"case": label, "z": z, "arcs_area": s.area, "arcs_seconds": seconds, "unclosed": s.unclosed,
-            "arcs": len(s.arcs), "rows_area": r.area, "rows_area_error": r.area_error,
-            "rel_difference_from_rows": abs(s.area - r.area) / r.area if r.area > 0 else abs(s.area - r.area),
-            "mc_area": mc, "mc_standard_error": mc_err, "mc_sigmas": abs(s.area - mc) / mc_err if mc_err > 0 else None,
-            "samples": samples, "undecided_by_lp": int(np.sum(~decided)),
-            "misclassified": int(np.sum(decided & ((slack > 0) != inside)))}
+    return {
+        "case": label,
+        "z": z,
+        "arcs_area": s.area,
+        "arcs_seconds": seconds,
+        "unclosed": s.unclosed,
+        "arcs": len(s.arcs),
+        "rows_area": r.area,
+        "rows_area_error": r.area_error,
+        "rel_difference_from_rows": abs(s.area - r.area) / r.area
+        if r.area > 0
+        else abs(s.area - r.area),
+        "mc_area": mc,
+        "mc_standard_error": mc_err,
+        "mc_sigmas": abs(s.area - mc) / mc_err if mc_err > 0 else None,
+        "samples": samples,
+        "undecided_by_lp": int(np.sum(~decided)),
+        "misclassified": int(np.sum(decided & ((slack > 0) != inside))),
+    }
 
 
 def main(argv=None) -> int:
@@ -89,21 +117,30 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     rng = np.random.default_rng(0)
     rows = []
-    print("| case | arcs m² | rows rel. diff | Monte Carlo m² (σ) | misclassified |\n|---|---|---|---|---|")
+    print(
+        "| case | arcs m² | rows rel. diff | Monte Carlo m² (σ) | misclassified |\n|---|---|---|---|---|"
+    )
     for c in cases():
         rows.append(measure(*c, args.samples, rng))
         q = rows[-1]
-        print(f"| {q['case']} | {q['arcs_area']:.12g} | {q['rel_difference_from_rows']:.2e} | {q['mc_area']:.5g} "
-              f"({q['mc_standard_error']:.2g}) | {q['misclassified']} of {q['samples'] - q['undecided_by_lp']} |",
-              flush=True)
-    summary = {"cases": len(rows), "unclosed": sum(q["unclosed"] for q in rows),
-               "max_rel_difference_from_rows": max(q["rel_difference_from_rows"] for q in rows),
-               "max_mc_sigmas": max(q["mc_sigmas"] or 0.0 for q in rows),
-               "misclassified": sum(q["misclassified"] for q in rows),
-               "samples_decided": sum(q["samples"] - q["undecided_by_lp"] for q in rows)}
+        print(
+            f"| {q['case']} | {q['arcs_area']:.12g} | {q['rel_difference_from_rows']:.2e} | {q['mc_area']:.5g} "
+            f"({q['mc_standard_error']:.2g}) | {q['misclassified']} of {q['samples'] - q['undecided_by_lp']} |",
+            flush=True,
+        )
+    summary = {
+        "cases": len(rows),
+        "unclosed": sum(q["unclosed"] for q in rows),
+        "max_rel_difference_from_rows": max(q["rel_difference_from_rows"] for q in rows),
+        "max_mc_sigmas": max(q["mc_sigmas"] or 0.0 for q in rows),
+        "misclassified": sum(q["misclassified"] for q in rows),
+        "samples_decided": sum(q["samples"] - q["undecided_by_lp"] for q in rows),
+    }
     print(json.dumps(summary, indent=1))
     args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps({"summary": summary, "rows": rows}, indent=1, default=float) + "\n")
+    args.json.write_text(
+        json.dumps({"summary": summary, "rows": rows}, indent=1, default=float) + "\n"
+    )
     return 1 if summary["misclassified"] or summary["unclosed"] else 0
 
 

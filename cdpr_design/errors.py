@@ -9,8 +9,18 @@ A run stopped by a fault outside it (a database that stays down, a full disk) ra
 
 import time
 
-__all__ = ["CdprError", "RobotFileError", "StudyFileError", "WrenchSetFileError", "InputError", "TracerError",
-           "TimeLimitReached", "check_deadline", "ResumableError", "WorkerError"]
+__all__ = [
+    "CdprError",
+    "RobotFileError",
+    "StudyFileError",
+    "WrenchSetFileError",
+    "InputError",
+    "TracerError",
+    "TimeLimitReached",
+    "check_deadline",
+    "ResumableError",
+    "WorkerError",
+]
 
 
 class CdprError(Exception):

@@ -62,7 +62,12 @@ def _minor_function(jit: bool):
         l = A[:, i] - p - rb
         columns.append(ca.vertcat(l, ca.cross(rb, l)))
     f = ca.det(ca.horzcat(*columns))
-    outputs = [f, ca.gradient(f, ca.vertcat(x, y)), ca.gradient(f, ca.vec(A)), ca.gradient(f, ca.vec(B))]
+    outputs = [
+        f,
+        ca.gradient(f, ca.vertcat(x, y)),
+        ca.gradient(f, ca.vec(A)),
+        ca.gradient(f, ca.vec(B)),
+    ]
     opts = {}
     if jit:  # casadi writes (and removes) its C file and shared object in a temporary folder, not the cwd
         import os
@@ -70,8 +75,12 @@ def _minor_function(jit: bool):
 
         folder = os.path.join(tempfile.gettempdir(), f"cdpr-design-jit-{os.getuid()}")
         os.makedirs(folder, exist_ok=True)
-        opts = {"jit": True, "compiler": "shell", "jit_name": "minor",
-                "jit_options": {"flags": ["-O1"], "verbose": False, "directory": folder + "/"}}
+        opts = {
+            "jit": True,
+            "compiler": "shell",
+            "jit_name": "minor",
+            "jit_options": {"flags": ["-O1"], "verbose": False, "directory": folder + "/"},
+        }
     return ca.Function("minor", [x, y, z, R, A, B], outputs, opts).map(_CHUNK)
 
 
@@ -91,15 +100,19 @@ def minor_derivatives(robot, sets: np.ndarray, points: np.ndarray, z: float, R: 
         e = min(s + _CHUNK, k)
         n = e - s
         pad = _CHUNK - n
-        S = np.concatenate([sets[s:e], np.repeat(sets[s:s + 1], pad, axis=0)])
-        P = np.concatenate([points[s:e], np.repeat(points[s:s + 1], pad, axis=0)])
-        A = robot.base[S].transpose(2, 0, 1).reshape(3, -1)  # (3, 6 * CHUNK): point-major blocks of 6 columns
+        S = np.concatenate([sets[s:e], np.repeat(sets[s : s + 1], pad, axis=0)])
+        P = np.concatenate([points[s:e], np.repeat(points[s : s + 1], pad, axis=0)])
+        A = (
+            robot.base[S].transpose(2, 0, 1).reshape(3, -1)
+        )  # (3, 6 * CHUNK): point-major blocks of 6 columns
         Bm = robot.platform[S].transpose(2, 0, 1).reshape(3, -1)
         Rm = np.tile(np.asarray(R, dtype=float), (1, _CHUNK))
         f, g, dA, dB = fn(P[:, 0][None], P[:, 1][None], np.full((1, _CHUNK), z), Rm, A, Bm)
         out[0][s:e] = np.asarray(f).ravel()[:n]
         out[1][s:e] = np.asarray(g).T[:n]
-        out[2][s:e] = np.asarray(dA).T[:n].reshape(n, 6, 3)  # vec(A) is column-major: cable-major blocks of 3
+        out[2][s:e] = (
+            np.asarray(dA).T[:n].reshape(n, 6, 3)
+        )  # vec(A) is column-major: cable-major blocks of 3
         out[3][s:e] = np.asarray(dB).T[:n].reshape(n, 6, 3)
     return tuple(out)
 
@@ -140,8 +153,15 @@ def _trace(robot, z: float, Rs: np.ndarray, prune: bool | None, hint=None):
     return trace_slice(robot, z, Rs[0], prune=prune, hint=hint if prune else None)
 
 
-def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool | None = None,
-                  tolerance: tuple[float, float] | None = None) -> AreaGradient:
+def area_gradient(
+    robot,
+    z: float,
+    rotations=None,
+    *,
+    section=None,
+    prune: bool | None = None,
+    tolerance: tuple[float, float] | None = None,
+) -> AreaGradient:
     """Gradient of the area of the cross-section at height ``z`` [m].
 
     ``rotations``: one rotation or a set (the cross-section of the orientation-set
@@ -176,7 +196,9 @@ def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool 
     tree = shapely.STRtree(shapely.linestrings(np.concatenate(pieces)))
     piece_arc = np.concatenate(piece_arc)
     mids = np.concatenate([0.5 * (r[1:] + r[:-1]) for r in rings])
-    normals = np.concatenate([np.c_[r[1:, 1] - r[:-1, 1], r[:-1, 0] - r[1:, 0]] for r in rings])  # n ds, outward
+    normals = np.concatenate(
+        [np.c_[r[1:, 1] - r[:-1, 1], r[:-1, 0] - r[1:, 0]] for r in rings]
+    )  # n ds, outward
     pairs = tree.query_nearest(shapely.points(mids), all_matches=False)
     nearest = np.empty(len(mids), dtype=int)
     nearest[pairs[0]] = pairs[1]
@@ -192,14 +214,20 @@ def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool 
             j = arc.orientations[c] if arc.orientations else 0
             seg_ids.append(segs)
             sets.append(np.repeat(np.array(S)[None] - 1, len(segs), axis=0))
-            which.append(np.column_stack([np.full(len(segs), j), np.full(len(segs), c), np.full(len(segs), a)]))
+            which.append(
+                np.column_stack(
+                    [np.full(len(segs), j), np.full(len(segs), c), np.full(len(segs), a)]
+                )
+            )
     if not seg_ids:
         return AreaGradient(z, area, gA, gB, 0)
     seg_ids = np.concatenate(seg_ids)
     sets = np.concatenate(sets)
     which = np.concatenate(which)
     singular = 0
-    contrib_A = np.zeros((len(seg_ids), 6, 3))  # per (segment, 6-set): d(area)/d(A_S), d(area)/d(b_S)
+    contrib_A = np.zeros(
+        (len(seg_ids), 6, 3)
+    )  # per (segment, 6-set): d(area)/d(A_S), d(area)/d(b_S)
     contrib_B = np.zeros((len(seg_ids), 6, 3))
     for j in np.unique(which[:, 0]):
         rows = np.flatnonzero(which[:, 0] == j)
@@ -214,7 +242,9 @@ def area_gradient(robot, z: float, rotations=None, *, section=None, prune: bool 
     loss = 0.0
     if tolerance is not None:  # worst inward move per (segment, 6-set), the largest per segment
         TA, TB = (np.broadcast_to(np.asarray(t, dtype=float), (m, 3)) for t in tolerance)
-        move = (np.abs(contrib_A) * TA[sets]).sum(axis=(1, 2)) + (np.abs(contrib_B) * TB[sets]).sum(axis=(1, 2))
+        move = (np.abs(contrib_A) * TA[sets]).sum(axis=(1, 2)) + (
+            np.abs(contrib_B) * TB[sets]
+        ).sum(axis=(1, 2))
         worst = np.zeros(len(mids))
         np.maximum.at(worst, seg_ids, move)
         loss = float(worst.sum())
@@ -267,7 +297,9 @@ class VolumeGradient:
     platform: np.ndarray  # (m, 3)
     z_range: tuple | None
     nodes: int  # cross-sections traced
-    end_area: tuple  # area at the two ends of the z-range [m²]; 0 when the extent's motion is exact
+    end_area: (
+        tuple  # area at the two ends of the z-range [m²]; 0 when the extent's motion is exact
+    )
     singular: int
     seconds: float
     loss: float = 0.0  # first-order worst-case volume lost to the tolerances asked for [m³]
@@ -278,9 +310,17 @@ class VolumeGradient:
         return np.concatenate([self.base.ravel(), self.platform.ravel()])
 
 
-def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3, max_evaluations: int = 800,
-                    workspace=None, prune: bool | None = None,
-                    tolerance: tuple[float, float] | None = None) -> VolumeGradient:
+def volume_gradient(
+    robot,
+    orientations=None,
+    *,
+    z_range=None,
+    tol: float = 3e-3,
+    max_evaluations: int = 800,
+    workspace=None,
+    prune: bool | None = None,
+    tolerance: tuple[float, float] | None = None,
+) -> VolumeGradient:
     """Gradient of the (orientation-set) workspace volume w.r.t. every anchor coordinate.
 
     Adaptive Simpson quadrature (with Richardson correction) of [A, dA/dtheta] in
@@ -302,8 +342,16 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
             workspace = evaluate_workspace(robot, Rs, tol=1e-4, margin_samples=0)
         z_range = workspace.z_range
     if z_range is None:
-        return VolumeGradient(0.0, np.zeros((m, 3)), np.zeros((m, 3)), None, 0, (0.0, 0.0), 0,
-                              time.perf_counter() - t0)
+        return VolumeGradient(
+            0.0,
+            np.zeros((m, 3)),
+            np.zeros((m, 3)),
+            None,
+            0,
+            (0.0, 0.0),
+            0,
+            time.perf_counter() - t0,
+        )
     z0, z1 = map(float, z_range)
     cache: dict[float, np.ndarray] = {}
     singular = [0]
@@ -322,7 +370,9 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
             if t in (0.0, 1.0):
                 ends[t] = ag.area
             jac = (z1 - z0) * np.pi / 2 * np.sin(np.pi * t)
-            cache[t] = jac * np.concatenate([[ag.area], ag.base.ravel(), ag.platform.ravel(), [ag.loss]])
+            cache[t] = jac * np.concatenate(
+                [[ag.area], ag.base.ravel(), ag.platform.ravel(), [ag.loss]]
+            )
         return cache[t]
 
     def simpson(a, b):
@@ -337,11 +387,15 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
         mid = (a + b) / 2
         left, right = simpson(a, mid), simpson(mid, b)
         correction = (left + right - whole) / 15
-        if np.abs(correction).max() <= tol * scale * (b - a) or b - a < 2.0 ** -16 or len(cache) >= max_evaluations:
+        if (
+            np.abs(correction).max() <= tol * scale * (b - a)
+            or b - a < 2.0**-16
+            or len(cache) >= max_evaluations
+        ):
             total += left + right + correction
         else:
             panels += [(a, mid, left), (mid, b, right)]
-    gA, gB = total[1:1 + 3 * m].reshape(m, 3), total[1 + 3 * m:1 + 6 * m].reshape(m, 3)
+    gA, gB = total[1 : 1 + 3 * m].reshape(m, 3), total[1 + 3 * m : 1 + 6 * m].reshape(m, 3)
     loss = float(total[-1])
     end_area = (ends.get(0.0, 0.0), ends.get(1.0, 0.0))
     for z_end, area, sign in ((z0, end_area[0], -1.0), (z1, end_area[1], 1.0)):
@@ -352,8 +406,17 @@ def volume_gradient(robot, orientations=None, *, z_range=None, tol: float = 3e-3
             if tolerance is not None:
                 TA, TB = (np.broadcast_to(np.asarray(t, dtype=float), (m, 3)) for t in tolerance)
                 loss += area * float((np.abs(dzA) * TA).sum() + (np.abs(dzB) * TB).sum())
-    return VolumeGradient(float(total[0]), gA, gB, (z0, z1), len(cache), end_area, singular[0],
-                          time.perf_counter() - t0, loss)
+    return VolumeGradient(
+        float(total[0]),
+        gA,
+        gB,
+        (z0, z1),
+        len(cache),
+        end_area,
+        singular[0],
+        time.perf_counter() - t0,
+        loss,
+    )
 
 
 def _flat_end_motion(robot, Rs, z_end: float, height: float) -> tuple[np.ndarray, np.ndarray]:
@@ -367,7 +430,9 @@ def _flat_end_motion(robot, Rs, z_end: float, height: float) -> tuple[np.ndarray
     m = robot.m
     best = None
     for R in Rs:
-        heights = robot.base[:, 2] - robot.platform @ R[2]  # the platform z that makes cable i horizontal
+        heights = (
+            robot.base[:, 2] - robot.platform @ R[2]
+        )  # the platform z that makes cable i horizontal
         near = np.flatnonzero(np.abs(heights - z_end) < FLAT_END_CABLES * height)
         if len(near) >= 3 and (best is None or len(near) > len(best[1])):
             best = (R, near)
@@ -395,5 +460,7 @@ def design_gradient(space, params: dict, grad: VolumeGradient, step: float = 1.0
         lo[p.name] = params[p.name] - step
         bh, ph, _ = space.points(hi)
         bl, pl, _ = space.points(lo)
-        out[p.name] = float(np.sum(grad.base * (bh - bl)) + np.sum(grad.platform * (ph - pl))) / (2 * step)
+        out[p.name] = float(np.sum(grad.base * (bh - bl)) + np.sum(grad.platform * (ph - pl))) / (
+            2 * step
+        )
     return out

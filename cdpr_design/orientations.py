@@ -33,7 +33,14 @@ from ._files import read_toml
 from .errors import InputError
 from .rotation import as_rotation, euler, euler_convention, matrix_to_rpy, rpy
 
-__all__ = ["orientation_set", "tilt_set", "rpy_grid", "orientation_file", "orientation_angles", "describe"]
+__all__ = [
+    "orientation_set",
+    "tilt_set",
+    "rpy_grid",
+    "orientation_file",
+    "orientation_angles",
+    "describe",
+]
 
 
 def tilt_set(angle: float = 10.0) -> np.ndarray:
@@ -52,8 +59,15 @@ def _grid_angles(specs) -> np.ndarray:
     """All combinations (N, 3) of three ``(name, [lo, hi, n])`` linspace grids [deg]."""
     axes = []
     for name, spec in specs:
-        if len(spec) != 3 or int(spec[2]) != spec[2] or spec[2] < 1 or not np.all(np.isfinite(spec[:2])):
-            raise InputError(f"grid {name}: expected [lo, hi, n] with finite lo, hi and integer n >= 1, got {list(spec)}")
+        if (
+            len(spec) != 3
+            or int(spec[2]) != spec[2]
+            or spec[2] < 1
+            or not np.all(np.isfinite(spec[:2]))
+        ):
+            raise InputError(
+                f"grid {name}: expected [lo, hi, n] with finite lo, hi and integer n >= 1, got {list(spec)}"
+            )
         axes.append(np.linspace(spec[0], spec[1], int(spec[2])))
     return np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
 
@@ -81,7 +95,9 @@ def orientation_set(spec=None) -> np.ndarray:
         return as_rotation(R)[None]
     if R.ndim == 3 and R.shape[1:] == (3, 3) and len(R) >= 1:
         return np.stack([as_rotation(r) for r in R])
-    raise InputError(f"orientations: expected a rotation (3, 3), a stack (n, 3, 3) or a named set, got shape {R.shape}")
+    raise InputError(
+        f"orientations: expected a rotation (3, 3), a stack (n, 3, 3) or a named set, got shape {R.shape}"
+    )
 
 
 def _from_table(data: dict, where: str) -> np.ndarray:
@@ -120,13 +136,17 @@ def orientation_angles(data: dict, where: str = "orientations") -> tuple:
     keys = set(data) - {"euler"}
     allowed = {"tilt", "grid", "rpy"}
     if not keys or keys - allowed or len(keys) > 1:
-        raise InputError(f"{where}: expected exactly one of 'tilt', 'grid' or 'rpy' (and optionally 'euler'), "
-                         f"got {sorted(data)}")
+        raise InputError(
+            f"{where}: expected exactly one of 'tilt', 'grid' or 'rpy' (and optionally 'euler'), "
+            f"got {sorted(data)}"
+        )
     convention = euler_convention(data.get("euler", "rpy"), f"{where}: 'euler'")
     if "tilt" in data:
         if "euler" in data:
-            raise InputError(f"{where}: 'euler' goes with 'rpy' or 'grid' angles; a 'tilt' set is the same in every "
-                             "convention")
+            raise InputError(
+                f"{where}: 'euler' goes with 'rpy' or 'grid' angles; a 'tilt' set is the same in every "
+                "convention"
+            )
         a = data["tilt"]
         if isinstance(a, bool) or not isinstance(a, (int, float)) or not np.isfinite(a):
             raise InputError(f"{where}: 'tilt': expected an angle in degrees, got {a!r}")
@@ -135,8 +155,10 @@ def orientation_angles(data: dict, where: str = "orientations") -> tuple:
         names = _GRID_KEYS.get(convention, ("a", "b", "c"))
         g = data["grid"]
         if not isinstance(g, dict) or set(g) - set(names):
-            raise InputError(f"{where}: 'grid': expected a table with {'/'.join(names)} = [lo, hi, n]"
-                             + (f" (the angles of convention {convention!r})" if convention != "rpy" else ""))
+            raise InputError(
+                f"{where}: 'grid': expected a table with {'/'.join(names)} = [lo, hi, n]"
+                + (f" (the angles of convention {convention!r})" if convention != "rpy" else "")
+            )
         specs = []
         for name in names:
             spec = g.get(name, [0, 0, 1])
@@ -145,8 +167,18 @@ def orientation_angles(data: dict, where: str = "orientations") -> tuple:
             specs.append((name, tuple(spec)))
         return _grid_angles(specs), convention
     triples = np.asarray(data["rpy"], dtype=float) if _numeric(data["rpy"]) else None
-    if triples is None or triples.ndim != 2 or triples.shape[1] != 3 or len(triples) == 0 or not np.all(np.isfinite(triples)):
-        what = "[roll, pitch, yaw]" if convention == "rpy" else f"[a, b, c] (convention {convention!r})"
+    if (
+        triples is None
+        or triples.ndim != 2
+        or triples.shape[1] != 3
+        or len(triples) == 0
+        or not np.all(np.isfinite(triples))
+    ):
+        what = (
+            "[roll, pitch, yaw]"
+            if convention == "rpy"
+            else f"[a, b, c] (convention {convention!r})"
+        )
         raise InputError(f"{where}: 'rpy': expected a list of {what} triples in degrees")
     return triples, convention
 

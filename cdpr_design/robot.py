@@ -46,7 +46,14 @@ import numpy as np
 from ._files import read_toml, write_text_atomic
 from .errors import RobotFileError
 
-__all__ = ["Robot", "MIN_CABLES", "GRAVITY", "SUSPENDED_THICKNESS", "anchor_layer", "suspended_layout"]
+__all__ = [
+    "Robot",
+    "MIN_CABLES",
+    "GRAVITY",
+    "SUSPENDED_THICKNESS",
+    "anchor_layer",
+    "suspended_layout",
+]
 
 #: A 6-DOF platform needs at least 7 cables for wrench closure (m >= n + 1 = 7).
 MIN_CABLES = 7
@@ -56,8 +63,19 @@ GRAVITY = 9.81
 #: than this fraction of the anchors' extent.
 SUSPENDED_THICKNESS = 0.2
 
-_TOP_KEYS = {"name", "units", "source", "suspended", "notes", "frame", "cable", "platform_body", "frame_body",
-             "mass", "gravity"}
+_TOP_KEYS = {
+    "name",
+    "units",
+    "source",
+    "suspended",
+    "notes",
+    "frame",
+    "cable",
+    "platform_body",
+    "frame_body",
+    "mass",
+    "gravity",
+}
 _CABLE_KEYS = {"name", "base", "platform", "tension", "length"}
 _UNITS = {"m": 1.0, "mm": 1e-3}
 
@@ -188,9 +206,14 @@ class Robot:
 
     def __post_init__(self):
         where = self.origin
-        base, platform = _points(self.base, "base", where), _points(self.platform, "platform", where)
+        base, platform = (
+            _points(self.base, "base", where),
+            _points(self.platform, "platform", where),
+        )
         if base.shape != platform.shape:
-            raise RobotFileError(f"{where}: 'base' has {len(base)} cables but 'platform' has {len(platform)}")
+            raise RobotFileError(
+                f"{where}: 'base' has {len(base)} cables but 'platform' has {len(platform)}"
+            )
         m = len(base)
         if m < MIN_CABLES:
             raise RobotFileError(
@@ -214,19 +237,35 @@ class Robot:
             object.__setattr__(self, "cable_names", names)
         if self.tension_limits is not None:
             t = np.asarray(self.tension_limits, dtype=float)
-            if t.shape != (m, 2) or not np.all(np.isfinite(t)) or np.any(t[:, 0] > t[:, 1]) or np.any(t < 0):
-                raise RobotFileError(f"{where}: tension limits must be (m, 2) finite [min, max] with 0 <= min <= max")
+            if (
+                t.shape != (m, 2)
+                or not np.all(np.isfinite(t))
+                or np.any(t[:, 0] > t[:, 1])
+                or np.any(t < 0)
+            ):
+                raise RobotFileError(
+                    f"{where}: tension limits must be (m, 2) finite [min, max] with 0 <= min <= max"
+                )
             object.__setattr__(self, "tension_limits", _frozen(t))
         for key in ("mass", "gravity"):
             value = getattr(self, key)
             if value is not None:
-                if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
-                    raise RobotFileError(f"{where}: field {key!r}: expected a finite number >= 0, got {value!r}")
+                if (
+                    isinstance(value, bool)
+                    or not isinstance(value, (int, float))
+                    or not math.isfinite(value)
+                    or value < 0
+                ):
+                    raise RobotFileError(
+                        f"{where}: field {key!r}: expected a finite number >= 0, got {value!r}"
+                    )
                 object.__setattr__(self, key, float(value))
         if self.frame is not None:
             f = np.asarray(self.frame, dtype=float)
             if f.shape != (2, 3) or not np.all(np.isfinite(f)) or np.any(f[0] > f[1]):
-                raise RobotFileError(f"{where}: field 'frame': expected min and max of 3 finite numbers with min <= max")
+                raise RobotFileError(
+                    f"{where}: field 'frame': expected min and max of 3 finite numbers with min <= max"
+                )
             object.__setattr__(self, "frame", _frozen(f))
         _check_limits(self, m, where)
 
@@ -264,18 +303,27 @@ class Robot:
     def __eq__(self, other):
         if not isinstance(other, Robot):
             return NotImplemented
+
         def same(a, b):
             if a is None or b is None:
                 return a is b
             return np.array_equal(a, b)
+
         return (
-            self.name == other.name and self.source == other.source and self.notes == other.notes
-            and self.cable_names == other.cable_names and self.suspended == other.suspended
-            and np.array_equal(self.base, other.base) and np.array_equal(self.platform, other.platform)
-            and same(self.tension_limits, other.tension_limits) and same(self.frame, other.frame)
-            and same(self.cable_lengths, other.cable_lengths) and same(self.platform_body, other.platform_body)
+            self.name == other.name
+            and self.source == other.source
+            and self.notes == other.notes
+            and self.cable_names == other.cable_names
+            and self.suspended == other.suspended
+            and np.array_equal(self.base, other.base)
+            and np.array_equal(self.platform, other.platform)
+            and same(self.tension_limits, other.tension_limits)
+            and same(self.frame, other.frame)
+            and same(self.cable_lengths, other.cable_lengths)
+            and same(self.platform_body, other.platform_body)
             and same(self.frame_bodies, other.frame_bodies)
-            and self.mass == other.mass and self.gravity == other.gravity
+            and self.mass == other.mass
+            and self.gravity == other.gravity
         )
 
     def __hash__(self):
@@ -288,10 +336,20 @@ class Robot:
     def replace(self, **changes) -> "Robot":
         """A copy with some fields changed (validated again)."""
         fields = dict(
-            base=self.base, platform=self.platform, name=self.name, source=self.source, notes=self.notes,
-            cable_names=self.cable_names, tension_limits=self.tension_limits, frame=self.frame,
-            suspended=self.suspended, cable_lengths=self.cable_lengths, platform_body=self.platform_body,
-            frame_bodies=self.frame_bodies, mass=self.mass, gravity=self.gravity,
+            base=self.base,
+            platform=self.platform,
+            name=self.name,
+            source=self.source,
+            notes=self.notes,
+            cable_names=self.cable_names,
+            tension_limits=self.tension_limits,
+            frame=self.frame,
+            suspended=self.suspended,
+            cable_lengths=self.cable_lengths,
+            platform_body=self.platform_body,
+            frame_bodies=self.frame_bodies,
+            mass=self.mass,
+            gravity=self.gravity,
         )
         fields.update(changes)
         return Robot(**fields)
@@ -307,14 +365,18 @@ class Robot:
         """Build a robot from the parsed TOML layout (see the module docstring)."""
         unknown = sorted(set(data) - _TOP_KEYS)
         if unknown:
-            raise RobotFileError(f"{origin}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(_TOP_KEYS))})")
+            raise RobotFileError(
+                f"{origin}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(_TOP_KEYS))})"
+            )
         units = data.get("units", "m")
         if not isinstance(units, str) or units not in _UNITS:
             raise RobotFileError(f"{origin}: field 'units': expected 'm' or 'mm', got {units!r}")
         scale = _UNITS[units]
         for key in ("name", "source", "notes"):
             if key in data and not isinstance(data[key], str):
-                raise RobotFileError(f"{origin}: field {key!r}: expected a string, got {type(data[key]).__name__}")
+                raise RobotFileError(
+                    f"{origin}: field {key!r}: expected a string, got {type(data[key]).__name__}"
+                )
         if "suspended" in data and not isinstance(data["suspended"], bool):
             raise RobotFileError(f"{origin}: field 'suspended': expected true or false")
         cables = data.get("cable")
@@ -329,22 +391,30 @@ class Robot:
         for i, cable in enumerate(cables, start=1):
             unknown = sorted(set(cable) - _CABLE_KEYS)
             if unknown:
-                raise RobotFileError(f"{origin}: cable {i}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(_CABLE_KEYS))})")
+                raise RobotFileError(
+                    f"{origin}: cable {i}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(_CABLE_KEYS))})"
+                )
             for key in ("base", "platform"):
                 if key not in cable:
                     raise RobotFileError(f"{origin}: cable {i}: missing field {key!r}")
             base.append(_vector(cable["base"], f"{origin}: cable {i}: field 'base'", 3))
-            platform.append(_vector(cable["platform"], f"{origin}: cable {i}: field 'platform'", 3))
+            platform.append(
+                _vector(cable["platform"], f"{origin}: cable {i}: field 'platform'", 3)
+            )
             names.append(cable.get("name"))
             if "tension" in cable:
                 t = _vector(cable["tension"], f"{origin}: cable {i}: field 'tension'", 2)
                 if t[0] < 0 or t[0] > t[1]:
-                    raise RobotFileError(f"{origin}: cable {i}: field 'tension': expected 0 <= min <= max, got {t.tolist()}")
+                    raise RobotFileError(
+                        f"{origin}: cable {i}: field 'tension': expected 0 <= min <= max, got {t.tolist()}"
+                    )
                 tension.append(t)
             if "length" in cable:
                 ell = _vector(cable["length"], f"{origin}: cable {i}: field 'length'", 2)
                 if ell[0] < 0 or ell[0] > ell[1]:
-                    raise RobotFileError(f"{origin}: cable {i}: field 'length': expected 0 <= L_min <= L_max [{units}], got {ell.tolist()}")
+                    raise RobotFileError(
+                        f"{origin}: cable {i}: field 'length': expected 0 <= L_min <= L_max [{units}], got {ell.tolist()}"
+                    )
                 length.append(ell)
             for n in names[-1:]:
                 if n is not None and not isinstance(n, str):
@@ -352,24 +422,48 @@ class Robot:
         if any(n is None for n in names) and not all(n is None for n in names):
             raise RobotFileError(f"{origin}: field 'name': give a name to every cable or to none")
         if tension and len(tension) != len(cables):
-            raise RobotFileError(f"{origin}: field 'tension': give limits for every cable or for none")
+            raise RobotFileError(
+                f"{origin}: field 'tension': give limits for every cable or for none"
+            )
         if length and len(length) != len(cables):
-            raise RobotFileError(f"{origin}: field 'length': give [L_min, L_max] for every cable or for none "
-                                 f"({len(length)} of {len(cables)} cables have one)")
-        platform_body = _box_table(data["platform_body"], f"{origin}: field 'platform_body'") * scale if "platform_body" in data else None
+            raise RobotFileError(
+                f"{origin}: field 'length': give [L_min, L_max] for every cable or for none "
+                f"({len(length)} of {len(cables)} cables have one)"
+            )
+        platform_body = (
+            _box_table(data["platform_body"], f"{origin}: field 'platform_body'") * scale
+            if "platform_body" in data
+            else None
+        )
         frame_bodies = None
         if "frame_body" in data:
             fb = data["frame_body"]
             if not isinstance(fb, list) or not fb:
-                raise RobotFileError(f"{origin}: field 'frame_body': expected [[frame_body]] tables with 'min' and 'max'")
-            frame_bodies = np.stack([_box_table(b, f"{origin}: frame_body {k}") for k, b in enumerate(fb, start=1)]) * scale
+                raise RobotFileError(
+                    f"{origin}: field 'frame_body': expected [[frame_body]] tables with 'min' and 'max'"
+                )
+            frame_bodies = (
+                np.stack(
+                    [_box_table(b, f"{origin}: frame_body {k}") for k, b in enumerate(fb, start=1)]
+                )
+                * scale
+            )
         frame = None
         if "frame" in data:
             f = data["frame"]
             if not isinstance(f, dict) or set(f) != {"min", "max"}:
-                raise RobotFileError(f"{origin}: field 'frame': expected a table with exactly 'min' and 'max'")
-            frame = np.stack([_vector(f["min"], f"{origin}: field 'frame.min'", 3),
-                              _vector(f["max"], f"{origin}: field 'frame.max'", 3)]) * scale
+                raise RobotFileError(
+                    f"{origin}: field 'frame': expected a table with exactly 'min' and 'max'"
+                )
+            frame = (
+                np.stack(
+                    [
+                        _vector(f["min"], f"{origin}: field 'frame.min'", 3),
+                        _vector(f["max"], f"{origin}: field 'frame.max'", 3),
+                    ]
+                )
+                * scale
+            )
         return cls(
             base=np.array(base) * scale,
             platform=np.array(platform) * scale,
@@ -401,9 +495,14 @@ class Robot:
         if self.frame is not None:
             data["frame"] = {"min": self.frame[0].tolist(), "max": self.frame[1].tolist()}
         if self.platform_body is not None:
-            data["platform_body"] = {"min": self.platform_body[0].tolist(), "max": self.platform_body[1].tolist()}
+            data["platform_body"] = {
+                "min": self.platform_body[0].tolist(),
+                "max": self.platform_body[1].tolist(),
+            }
         if self.frame_bodies is not None:
-            data["frame_body"] = [{"min": b[0].tolist(), "max": b[1].tolist()} for b in self.frame_bodies]
+            data["frame_body"] = [
+                {"min": b[0].tolist(), "max": b[1].tolist()} for b in self.frame_bodies
+            ]
         cables = []
         for i in range(self.m):
             c: dict = {}
@@ -435,10 +534,14 @@ def _points(a, field_name: str, where: str) -> np.ndarray:
     except (TypeError, ValueError):
         raise RobotFileError(f"{where}: field {field_name!r}: expected numbers") from None
     if arr.ndim != 2 or arr.shape[1] != 3:
-        raise RobotFileError(f"{where}: field {field_name!r}: expected shape (m, 3), got {arr.shape}")
+        raise RobotFileError(
+            f"{where}: field {field_name!r}: expected shape (m, 3), got {arr.shape}"
+        )
     bad = np.flatnonzero(~np.all(np.isfinite(arr), axis=1))
     if bad.size:
-        raise RobotFileError(f"{where}: cable {bad[0] + 1}: field {field_name!r}: expected finite numbers, got {arr[bad[0]].tolist()}")
+        raise RobotFileError(
+            f"{where}: cable {bad[0] + 1}: field {field_name!r}: expected finite numbers, got {arr[bad[0]].tolist()}"
+        )
     return arr
 
 
@@ -457,9 +560,13 @@ def _vector(value, what: str, n: int) -> np.ndarray:
 def _box_table(table, what: str) -> np.ndarray:
     if not isinstance(table, dict) or set(table) != {"min", "max"}:
         raise RobotFileError(f"{what}: expected a table with exactly 'min' and 'max'")
-    box = np.stack([_vector(table["min"], f"{what}.min", 3), _vector(table["max"], f"{what}.max", 3)])
+    box = np.stack(
+        [_vector(table["min"], f"{what}.min", 3), _vector(table["max"], f"{what}.max", 3)]
+    )
     if np.any(box[0] >= box[1]):
-        raise RobotFileError(f"{what}: expected min < max in x, y and z, got min {box[0].tolist()}, max {box[1].tolist()}")
+        raise RobotFileError(
+            f"{what}: expected min < max in x, y and z, got min {box[0].tolist()}, max {box[1].tolist()}"
+        )
     return box
 
 
@@ -468,19 +575,34 @@ def _check_limits(robot: "Robot", m: int, where: str) -> None:
     if robot.cable_lengths is not None:
         ell = np.asarray(robot.cable_lengths, dtype=float)
         if ell.shape != (m, 2):
-            raise RobotFileError(f"{where}: field 'length': expected {m} [L_min, L_max] pairs (one per cable), got shape {ell.shape}")
-        bad = np.flatnonzero(~np.all(np.isfinite(ell), axis=1) | (ell[:, 0] < 0) | (ell[:, 0] > ell[:, 1]))
+            raise RobotFileError(
+                f"{where}: field 'length': expected {m} [L_min, L_max] pairs (one per cable), got shape {ell.shape}"
+            )
+        bad = np.flatnonzero(
+            ~np.all(np.isfinite(ell), axis=1) | (ell[:, 0] < 0) | (ell[:, 0] > ell[:, 1])
+        )
         if bad.size:
-            raise RobotFileError(f"{where}: cable {bad[0] + 1}: field 'length': expected finite 0 <= L_min <= L_max, "
-                                 f"got {ell[bad[0]].tolist()}")
+            raise RobotFileError(
+                f"{where}: cable {bad[0] + 1}: field 'length': expected finite 0 <= L_min <= L_max, "
+                f"got {ell[bad[0]].tolist()}"
+            )
         object.__setattr__(robot, "cable_lengths", _frozen(ell))
     if robot.platform_body is not None:
         b = np.asarray(robot.platform_body, dtype=float)
         if b.shape != (2, 3) or not np.all(np.isfinite(b)) or np.any(b[0] >= b[1]):
-            raise RobotFileError(f"{where}: field 'platform_body': expected min and max of 3 finite numbers with min < max")
+            raise RobotFileError(
+                f"{where}: field 'platform_body': expected min and max of 3 finite numbers with min < max"
+            )
         object.__setattr__(robot, "platform_body", _frozen(b))
     if robot.frame_bodies is not None:
         b = np.asarray(robot.frame_bodies, dtype=float)
-        if b.ndim != 3 or b.shape[1:] != (2, 3) or not np.all(np.isfinite(b)) or np.any(b[:, 0] >= b[:, 1]):
-            raise RobotFileError(f"{where}: field 'frame_body': expected boxes of min and max, 3 finite numbers each, min < max")
+        if (
+            b.ndim != 3
+            or b.shape[1:] != (2, 3)
+            or not np.all(np.isfinite(b))
+            or np.any(b[:, 0] >= b[:, 1])
+        ):
+            raise RobotFileError(
+                f"{where}: field 'frame_body': expected boxes of min and max, 3 finite numbers each, min < max"
+            )
         object.__setattr__(robot, "frame_bodies", _frozen(b))

@@ -30,7 +30,13 @@ from .gradient import volume_gradient
 from .orientations import orientation_set
 from .workspace import evaluate_workspace
 
-__all__ = ["GuaranteedVolume", "guaranteed_volume", "perturbed_volumes", "worst_vertex", "tolerances"]
+__all__ = [
+    "GuaranteedVolume",
+    "guaranteed_volume",
+    "perturbed_volumes",
+    "worst_vertex",
+    "tolerances",
+]
 
 
 @dataclass(frozen=True)
@@ -69,11 +75,15 @@ class GuaranteedVolume:
 
     def summary(self) -> dict:
         """A JSON-ready dict."""
-        return {"tolerance_loss": self.loss,
-                "guaranteed_volume": self.guaranteed, "tolerance": [self.anchors, self.attachments],
-                "empty_under_tolerance": self.empty,
-                "sensitivity_base": self.base.tolist(), "sensitivity_platform": self.platform.tolist(),
-                "seconds_tolerance": self.seconds}
+        return {
+            "tolerance_loss": self.loss,
+            "guaranteed_volume": self.guaranteed,
+            "tolerance": [self.anchors, self.attachments],
+            "empty_under_tolerance": self.empty,
+            "sensitivity_base": self.base.tolist(),
+            "sensitivity_platform": self.platform.tolist(),
+            "seconds_tolerance": self.seconds,
+        }
 
 
 def tolerances(anchors, attachments, where: str = "tolerance") -> tuple[float, float]:
@@ -83,15 +93,26 @@ def tolerances(anchors, attachments, where: str = "tolerance") -> tuple[float, f
         try:
             v = float(value)
         except (TypeError, ValueError):
-            raise InputError(f"{where}: {name} must be a number of metres >= 0, got {value!r}") from None
+            raise InputError(
+                f"{where}: {name} must be a number of metres >= 0, got {value!r}"
+            ) from None
         if not np.isfinite(v) or v < 0:
-            raise InputError(f"{where}: {name} must be a finite number of metres >= 0, got {value!r}")
+            raise InputError(
+                f"{where}: {name} must be a finite number of metres >= 0, got {value!r}"
+            )
         out.append(v)
     return out[0], out[1]
 
 
-def guaranteed_volume(robot, orientations=None, *, anchors: float, attachments: float, tol: float = 1e-4,
-                      workspace=None) -> GuaranteedVolume:
+def guaranteed_volume(
+    robot,
+    orientations=None,
+    *,
+    anchors: float,
+    attachments: float,
+    tol: float = 1e-4,
+    workspace=None,
+) -> GuaranteedVolume:
     """The volume [m³] that every robot built within the tolerances keeps, to first order.
 
     Parameters
@@ -113,27 +134,59 @@ def guaranteed_volume(robot, orientations=None, *, anchors: float, attachments: 
     t0 = time.perf_counter()
     da, db = tolerances(anchors, attachments)
     Rs = orientation_set(orientations)
-    ws = workspace if workspace is not None else evaluate_workspace(robot, Rs, tol=tol, margin_samples=0)
+    ws = (
+        workspace
+        if workspace is not None
+        else evaluate_workspace(robot, Rs, tol=tol, margin_samples=0)
+    )
     m = robot.m
     if ws.z_range is None or ws.volume <= 0:
         zero = np.zeros((m, 3))
-        return GuaranteedVolume(float(ws.volume), float(ws.volume_error), 0.0, 0.0, da, db, zero, zero,
-                                time.perf_counter() - t0)
+        return GuaranteedVolume(
+            float(ws.volume),
+            float(ws.volume_error),
+            0.0,
+            0.0,
+            da,
+            db,
+            zero,
+            zero,
+            time.perf_counter() - t0,
+        )
     grad = volume_gradient(robot, Rs, tol=30 * tol, workspace=ws, tolerance=(da, db))
     guaranteed = max(float(ws.volume) - grad.loss, 0.0)
-    return GuaranteedVolume(float(ws.volume), float(ws.volume_error), grad.loss, guaranteed, da, db,
-                            grad.base, grad.platform, time.perf_counter() - t0)
+    return GuaranteedVolume(
+        float(ws.volume),
+        float(ws.volume_error),
+        grad.loss,
+        guaranteed,
+        da,
+        db,
+        grad.base,
+        grad.platform,
+        time.perf_counter() - t0,
+    )
 
 
 def worst_vertex(robot, result: GuaranteedVolume):
     """The robot built at the corner of the tolerance box that loses most volume to first
     order: every coordinate moved by its tolerance against the sign of its dV/dtheta."""
-    return robot.replace(base=robot.base - result.anchors * np.sign(result.base),
-                         platform=robot.platform - result.attachments * np.sign(result.platform))
+    return robot.replace(
+        base=robot.base - result.anchors * np.sign(result.base),
+        platform=robot.platform - result.attachments * np.sign(result.platform),
+    )
 
 
-def perturbed_volumes(robot, orientations=None, *, anchors: float, attachments: float, n: int = 200,
-                      tol: float = 1e-4, seed: int = 0) -> np.ndarray:
+def perturbed_volumes(
+    robot,
+    orientations=None,
+    *,
+    anchors: float,
+    attachments: float,
+    n: int = 200,
+    tol: float = 1e-4,
+    seed: int = 0,
+) -> np.ndarray:
     """Volumes [m³] of ``n`` robots built within the tolerances, drawn by Latin hypercube
     sampling of the 6m coordinates' errors (each stratum of each coordinate drawn once)."""
     da, db = tolerances(anchors, attachments)
@@ -144,7 +197,9 @@ def perturbed_volumes(robot, orientations=None, *, anchors: float, attachments: 
     Rs = orientation_set(orientations)
     out = np.empty(n)
     for k in range(n):
-        r = robot.replace(base=robot.base + da * u[k, :3 * m].reshape(m, 3),
-                          platform=robot.platform + db * u[k, 3 * m:].reshape(m, 3))
+        r = robot.replace(
+            base=robot.base + da * u[k, : 3 * m].reshape(m, 3),
+            platform=robot.platform + db * u[k, 3 * m :].reshape(m, 3),
+        )
         out[k] = evaluate_workspace(r, Rs, tol=tol, margin_samples=0).volume
     return out

@@ -36,8 +36,18 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["rpy", "matrix_to_rpy", "quaternion_to_matrix", "matrix_to_quaternion", "as_rotation", "as_rotation_stack",
-           "EULER_CONVENTIONS", "euler", "matrix_to_euler", "euler_convention"]
+__all__ = [
+    "rpy",
+    "matrix_to_rpy",
+    "quaternion_to_matrix",
+    "matrix_to_quaternion",
+    "as_rotation",
+    "as_rotation_stack",
+    "EULER_CONVENTIONS",
+    "euler",
+    "matrix_to_euler",
+    "euler_convention",
+]
 
 #: The Euler-angle conventions by name: the rotation of the angles (a, b, c), in words.
 EULER_CONVENTIONS = {
@@ -70,7 +80,9 @@ def rpy(roll, pitch, yaw) -> np.ndarray:
     >>> rpy([0, 10, 20], 0, 0).shape
     (3, 3, 3)
     """
-    r, p, y = np.broadcast_arrays(*(np.deg2rad(np.asarray(a, dtype=float)) for a in (roll, pitch, yaw)))
+    r, p, y = np.broadcast_arrays(
+        *(np.deg2rad(np.asarray(a, dtype=float)) for a in (roll, pitch, yaw))
+    )
     cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
     R = np.empty(r.shape + (3, 3))
     R[..., 0, 0] = cy * cp
@@ -94,7 +106,9 @@ def matrix_to_rpy(R) -> np.ndarray:
     pitch = np.arcsin(np.clip(-R[..., 2, 0], -1.0, 1.0))
     lock = np.abs(R[..., 2, 0]) > 1.0 - 1e-12
     roll = np.where(lock, 0.0, np.arctan2(R[..., 2, 1], R[..., 2, 2]))
-    yaw = np.where(lock, np.arctan2(-R[..., 0, 1], R[..., 1, 1]), np.arctan2(R[..., 1, 0], R[..., 0, 0]))
+    yaw = np.where(
+        lock, np.arctan2(-R[..., 0, 1], R[..., 1, 1]), np.arctan2(R[..., 1, 0], R[..., 0, 0])
+    )
     return np.rad2deg(np.stack([roll, pitch, yaw], axis=-1))
 
 
@@ -126,7 +140,9 @@ def matrix_to_quaternion(R) -> np.ndarray:
     m = R.reshape(-1, 3, 3)
     tr = np.trace(m, axis1=1, axis2=2)
     # Candidates 4x^2, 4y^2, 4z^2, 4w^2; take the largest for stability (Shepperd's method).
-    d = np.stack([1 + 2 * m[:, 0, 0] - tr, 1 + 2 * m[:, 1, 1] - tr, 1 + 2 * m[:, 2, 2] - tr, 1 + tr], axis=1)
+    d = np.stack(
+        [1 + 2 * m[:, 0, 0] - tr, 1 + 2 * m[:, 1, 1] - tr, 1 + 2 * m[:, 2, 2] - tr, 1 + tr], axis=1
+    )
     k = np.argmax(d, axis=1)
     q = np.empty((len(m), 4))
     s = np.sqrt(np.maximum(d[np.arange(len(m)), k], 1e-300))
@@ -136,13 +152,45 @@ def matrix_to_quaternion(R) -> np.ndarray:
             continue
         a, ss = m[sel], s[sel]
         if idx == 0:
-            q[sel] = np.stack([ss, (a[:, 0, 1] + a[:, 1, 0]) / ss, (a[:, 0, 2] + a[:, 2, 0]) / ss, (a[:, 2, 1] - a[:, 1, 2]) / ss], 1)
+            q[sel] = np.stack(
+                [
+                    ss,
+                    (a[:, 0, 1] + a[:, 1, 0]) / ss,
+                    (a[:, 0, 2] + a[:, 2, 0]) / ss,
+                    (a[:, 2, 1] - a[:, 1, 2]) / ss,
+                ],
+                1,
+            )
         elif idx == 1:
-            q[sel] = np.stack([(a[:, 0, 1] + a[:, 1, 0]) / ss, ss, (a[:, 1, 2] + a[:, 2, 1]) / ss, (a[:, 0, 2] - a[:, 2, 0]) / ss], 1)
+            q[sel] = np.stack(
+                [
+                    (a[:, 0, 1] + a[:, 1, 0]) / ss,
+                    ss,
+                    (a[:, 1, 2] + a[:, 2, 1]) / ss,
+                    (a[:, 0, 2] - a[:, 2, 0]) / ss,
+                ],
+                1,
+            )
         elif idx == 2:
-            q[sel] = np.stack([(a[:, 0, 2] + a[:, 2, 0]) / ss, (a[:, 1, 2] + a[:, 2, 1]) / ss, ss, (a[:, 1, 0] - a[:, 0, 1]) / ss], 1)
+            q[sel] = np.stack(
+                [
+                    (a[:, 0, 2] + a[:, 2, 0]) / ss,
+                    (a[:, 1, 2] + a[:, 2, 1]) / ss,
+                    ss,
+                    (a[:, 1, 0] - a[:, 0, 1]) / ss,
+                ],
+                1,
+            )
         else:
-            q[sel] = np.stack([(a[:, 2, 1] - a[:, 1, 2]) / ss, (a[:, 0, 2] - a[:, 2, 0]) / ss, (a[:, 1, 0] - a[:, 0, 1]) / ss, ss], 1)
+            q[sel] = np.stack(
+                [
+                    (a[:, 2, 1] - a[:, 1, 2]) / ss,
+                    (a[:, 0, 2] - a[:, 2, 0]) / ss,
+                    (a[:, 1, 0] - a[:, 0, 1]) / ss,
+                    ss,
+                ],
+                1,
+            )
     q /= np.linalg.norm(q, axis=1, keepdims=True)
     q *= np.where(q[:, 3:] < 0, -1.0, 1.0)
     return q.reshape(R.shape[:-2] + (4,))
@@ -187,8 +235,11 @@ def euler_convention(name, where: str = "euler") -> str:
     if isinstance(name, str) and name in EULER_CONVENTIONS:
         return name
     names = ", ".join(EULER_CONVENTIONS)
-    hint = " (names are lower case: scipy's 'XYZ' and 'xyz' are different rotations)" \
-        if isinstance(name, str) and name.lower() in EULER_CONVENTIONS else ""
+    hint = (
+        " (names are lower case: scipy's 'XYZ' and 'xyz' are different rotations)"
+        if isinstance(name, str) and name.lower() in EULER_CONVENTIONS
+        else ""
+    )
     raise InputError(f"{where}: expected one of {names}, got {name!r}{hint}")
 
 

@@ -50,9 +50,20 @@ myst_heading_anchors = 3
 # public name is documented once, on the page of the package that exports it (listed in
 # api/index.md); a module page leaves out what its package re-exports and links there.
 PUBLIC_PACKAGES = [
-    "cdpr_design.robot", "cdpr_design.rotation", "cdpr_design.wrench", "cdpr_design.orientations",
-    "cdpr_design.errors", "cdpr_design.closure", "cdpr_design.section", "cdpr_design.workspace", "cdpr_design.wfw",
-    "cdpr_design.limits", "cdpr_design.gradient", "cdpr_design.design", "cdpr_design.io", "cdpr_design.library",
+    "cdpr_design.robot",
+    "cdpr_design.rotation",
+    "cdpr_design.wrench",
+    "cdpr_design.orientations",
+    "cdpr_design.errors",
+    "cdpr_design.closure",
+    "cdpr_design.section",
+    "cdpr_design.workspace",
+    "cdpr_design.wfw",
+    "cdpr_design.limits",
+    "cdpr_design.gradient",
+    "cdpr_design.design",
+    "cdpr_design.io",
+    "cdpr_design.library",
     "cdpr_design.report",
 ]
 
@@ -67,7 +78,11 @@ def _api_context() -> dict:
     top = []
     for name in cdpr_design.__all__:
         obj = getattr(cdpr_design, name)
-        home = next(p for p, mod in packages.items() if getattr(mod, name, None) is obj and name in getattr(mod, "__all__", ()))
+        home = next(
+            p
+            for p, mod in packages.items()
+            if getattr(mod, name, None) is obj and name in getattr(mod, "__all__", ())
+        )
         top.append(f"{home}.{name}")
     exclude = {}
     for pname, pkg in packages.items():
@@ -76,8 +91,13 @@ def _api_context() -> dict:
         for info in pkgutil.walk_packages(pkg.__path__, pname + "."):
             mod = importlib.import_module(info.name)
             parent = importlib.import_module(info.name.rsplit(".", 1)[0])
-            shared = [n for n in getattr(mod, "__all__", ()) if n in getattr(parent, "__all__", ())
-                      and getattr(parent, n, None) is getattr(mod, n, None) and callable(getattr(mod, n))]
+            shared = [
+                n
+                for n in getattr(mod, "__all__", ())
+                if n in getattr(parent, "__all__", ())
+                and getattr(parent, n, None) is getattr(mod, n, None)
+                and callable(getattr(mod, n))
+            ]
             if shared:
                 exclude[info.name] = (parent.__name__, shared)
     return {"api_top": top, "api_exclude": exclude}
@@ -123,8 +143,13 @@ html_last_updated_fmt = None
 nitpicky = True  # a reference that resolves to nothing is an error under -W
 nitpick_ignore_regex = [
     # the standard library, numpy and the other dependencies are not cross-linked (no intersphinx: builds offline)
-    (r"py:(class|obj|exc|func|meth|mod|data|attr)",
-     r"(typing|collections|dataclasses|enum|abc|pathlib|numpy|np|pandas|pd|shapely|optuna|numba|argparse)(\..*)?"),
-    (r"py:(class|obj|exc)", r"(Exception|ValueError|RuntimeError|TypeError|KeyError|NamedTuple|tuple|float|int|str|"
-                            r"bool|dict|list|object|None)"),
+    (
+        r"py:(class|obj|exc|func|meth|mod|data|attr)",
+        r"(typing|collections|dataclasses|enum|abc|pathlib|numpy|np|pandas|pd|shapely|optuna|numba|argparse)(\..*)?",
+    ),
+    (
+        r"py:(class|obj|exc)",
+        r"(Exception|ValueError|RuntimeError|TypeError|KeyError|NamedTuple|tuple|float|int|str|"
+        r"bool|dict|list|object|None)",
+    ),
 ]

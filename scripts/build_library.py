@@ -39,13 +39,32 @@ if str(REPO) not in sys.path:
 from cdpr_design.robot import Robot  # noqa: E402
 
 COLUMNS = [
-    "robot", "variant", "n_cables", "cable", "Ax", "Ay", "Az", "Bx", "By", "Bz",
-    "units", "B_ref", "fmin", "fmax", "source_repo", "source_path", "commit",
+    "robot",
+    "variant",
+    "n_cables",
+    "cable",
+    "Ax",
+    "Ay",
+    "Az",
+    "Bx",
+    "By",
+    "Bz",
+    "units",
+    "B_ref",
+    "fmin",
+    "fmax",
+    "source_repo",
+    "source_path",
+    "commit",
 ]
 UNITS = {"m": 1.0, "mm": 1e-3}
 CASPR = "darwinlau/CASPR"
 #: Name suffix for the non-CASPR copy of a robot whose name collides with another one.
-SUFFIX = {"gldkhoward/WireX": "WireX", "cable-robots/cdpyr": "cdpyr", "aadithyaram1997/my_projects": "WiPy3"}
+SUFFIX = {
+    "gldkhoward/WireX": "WireX",
+    "cable-robots/cdpyr": "cdpyr",
+    "aadithyaram1997/my_projects": "WiPy3",
+}
 TSV_REF = "shared/robots/peer_geometries.tsv"
 
 # '# <robot:26> <variant:30> m= 8 zspread=  2.00 xy=  4.00 WC 729/729 (0.66 ms/pose)'
@@ -97,19 +116,29 @@ def read_tsv(path: Path) -> tuple[list[Variant], list[str]]:
     variants: dict[tuple[str, str], Variant] = {}
     for lineno, values in enumerate(reader, start=2):
         if len(values) != len(COLUMNS):
-            raise ValueError(f"{path}: data row {lineno}: {len(values)} columns, expected {len(COLUMNS)}")
+            raise ValueError(
+                f"{path}: data row {lineno}: {len(values)} columns, expected {len(COLUMNS)}"
+            )
         row = dict(zip(COLUMNS, values))
         key = (row["robot"], row["variant"])
         if key not in variants:
-            variants[key] = Variant(row["robot"], row["variant"], row["source_repo"], row["source_path"], row["commit"])
+            variants[key] = Variant(
+                row["robot"], row["variant"], row["source_repo"], row["source_path"], row["commit"]
+            )
         v = variants[key]
         if (row["source_repo"], row["source_path"], row["commit"]) != (v.repo, v.path, v.commit):
-            raise ValueError(f"{path}: {key}: cable {row['cable']} cites another source than cable 1")
+            raise ValueError(
+                f"{path}: {key}: cable {row['cable']} cites another source than cable 1"
+            )
         v.rows.append(row)
     for v in variants.values():
         m = len(v.rows)
-        if [r["cable"] for r in v.rows] != [str(i) for i in range(1, m + 1)] or any(int(r["n_cables"]) != m for r in v.rows):
-            raise ValueError(f"{path}: {v.robot!r} {v.variant!r}: cables must be numbered 1..n_cables in order")
+        if [r["cable"] for r in v.rows] != [str(i) for i in range(1, m + 1)] or any(
+            int(r["n_cables"]) != m for r in v.rows
+        ):
+            raise ValueError(
+                f"{path}: {v.robot!r} {v.variant!r}: cables must be numbered 1..n_cables in order"
+            )
     return list(variants.values()), comments
 
 
@@ -131,13 +160,18 @@ def read_checks(comments: list[str], variants: list[Variant]) -> dict[int, Check
             return full == cut or (len(cut) == width and full.startswith(cut))
 
         found = [
-            i for i, v in enumerate(variants)
-            if len(v.rows) == m and same(v.robot, robot, _ROBOT_W) and same(v.variant, variant, _VARIANT_W)
+            i
+            for i, v in enumerate(variants)
+            if len(v.rows) == m
+            and same(v.robot, robot, _ROBOT_W)
+            and same(v.variant, variant, _VARIANT_W)
         ]
         if len(found) != 1:
             raise ValueError(f"spot-check line matches {len(found)} variants: {line!r}")
         if found[0] in checks:
-            raise ValueError(f"two spot-check lines for {variants[found[0]].robot!r} {variants[found[0]].variant!r}")
+            raise ValueError(
+                f"two spot-check lines for {variants[found[0]].robot!r} {variants[found[0]].variant!r}"
+            )
         checks[found[0]] = Check(robot, variant, m, int(match["wc"]), int(match["n"]))
     missing = [f"{v.robot} | {v.variant}" for i, v in enumerate(variants) if i not in checks]
     if missing:
@@ -151,7 +185,9 @@ def suspended_patterns(comments: list[str]) -> list[str]:
         match = _SUSPENDED.search(line)
         if match:
             return [p.strip() for p in match["names"].split(",") if p.strip()]
-    raise ValueError("the TSV does not name its suspended designs ('Suspended/planar-anchor designs (...)')")
+    raise ValueError(
+        "the TSV does not name its suspended designs ('Suspended/planar-anchor designs (...)')"
+    )
 
 
 def is_suspended(robot: str, patterns: list[str]) -> bool:
@@ -201,7 +237,9 @@ def assign_names(variants: list[Variant]) -> list[str]:
         for i in members:
             if i != plain:
                 if variants[i].repo not in SUFFIX:
-                    raise ValueError(f"no name suffix for repository {variants[i].repo!r} ({names[i]!r})")
+                    raise ValueError(
+                        f"no name suffix for repository {variants[i].repo!r} ({names[i]!r})"
+                    )
                 names[i] = f"{names[i]} ({SUFFIX[variants[i].repo]})"
     for what, fn in (("lookup key", key), ("file name", slug)):
         seen: dict[str, str] = {}
@@ -217,23 +255,30 @@ def notes_for(v: Variant, check: Check, suspended: bool) -> str:
     parts = [f"From {TSV_REF}: robot {v.robot!r}, variant {v.variant!r}."]
     refs = {r["B_ref"] for r in v.rows}
     if refs == {"com"}:
-        parts.append("Platform points are given relative to the centre of mass, which the source file puts at 0 0 0 "
-                     "(the platform reference point).")
+        parts.append(
+            "Platform points are given relative to the centre of mass, which the source file puts at 0 0 0 "
+            "(the platform reference point)."
+        )
     elif refs == {"joint"}:
         parts.append("Platform points are given relative to the platform joint (reference point).")
     if "(pulley)" in v.variant:
         parts.append("Base anchors are the fixed_location of CASPR base_rotating_pulley elements.")
     parts.append(
         "Wrench-closure spot check in the TSV (LP W t = 0, t >= 1, rank W = 6; identity orientation; 9x9x9 grid over "
-        "the central 60% of the anchor bounding box" + (", placed below the anchors" if suspended else "")
+        "the central 60% of the anchor bounding box"
+        + (", placed below the anchors" if suspended else "")
         + f"): wrench closure at {check.wc}/{check.n} poses."
     )
     if suspended:
-        parts.append("Suspended design: its wrench-closure workspace is empty by construction; "
-                     "do not use it as a wrench-closure workspace fixture.")
+        parts.append(
+            "Suspended design: its wrench-closure workspace is empty by construction; "
+            "do not use it as a wrench-closure workspace fixture."
+        )
     elif check.wc == 0:
-        parts.append("The spot check found no wrench-closure pose: this design may have an empty "
-                     "wrench-closure workspace (not a suspended design).")
+        parts.append(
+            "The spot check found no wrench-closure pose: this design may have an empty "
+            "wrench-closure workspace (not a suspended design)."
+        )
     return " ".join(parts)
 
 
@@ -241,7 +286,9 @@ def build_robot(v: Variant, name: str, check: Check, suspended: bool) -> Robot:
     """The :class:`Robot` of one TSV variant."""
     units = {r["units"] for r in v.rows}
     if len(units) != 1 or next(iter(units)) not in UNITS:
-        raise ValueError(f"{v.robot!r} {v.variant!r}: units {sorted(units)}; expected one of {sorted(UNITS)}")
+        raise ValueError(
+            f"{v.robot!r} {v.variant!r}: units {sorted(units)}; expected one of {sorted(UNITS)}"
+        )
     scale = UNITS[units.pop()]
     base = [[float(r[c]) * scale for c in ("Ax", "Ay", "Az")] for r in v.rows]
     platform = [[float(r[c]) * scale for c in ("Bx", "By", "Bz")] for r in v.rows]
@@ -275,8 +322,12 @@ def build(tsv: Path) -> list[tuple[str, Robot]]:
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("tsv", nargs="?", type=Path, default=DEFAULT_TSV, help=f"peer TSV (default {DEFAULT_TSV})")
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})")
+    parser.add_argument(
+        "tsv", nargs="?", type=Path, default=DEFAULT_TSV, help=f"peer TSV (default {DEFAULT_TSV})"
+    )
+    parser.add_argument(
+        "--out", type=Path, default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})"
+    )
     args = parser.parse_args(argv)
     try:
         robots = build(args.tsv)

@@ -74,9 +74,18 @@ def cli_process(*argv, cwd, **kwargs) -> subprocess.Popen:
     """``cdpr-design ARGV`` in its own process (and session), single-threaded BLAS, pipes
     open (``kwargs`` replace Popen's), SIGINT not ignored."""
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONUNBUFFERED="1")
-    options = dict(cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                   start_new_session=True, preexec_fn=_as_in_a_terminal)
-    return subprocess.Popen([sys.executable, "-m", "cdpr_design.cli", *map(str, argv)], **{**options, **kwargs})
+    options = dict(
+        cwd=cwd,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+        preexec_fn=_as_in_a_terminal,
+    )
+    return subprocess.Popen(
+        [sys.executable, "-m", "cdpr_design.cli", *map(str, argv)], **{**options, **kwargs}
+    )
 
 
 # -- study files -----------------------------------------------------------------------------
@@ -87,7 +96,13 @@ def tiny_study(**changes) -> dict:
     """
     data = {
         "name": "tiny",
-        "design": {"m": 8, "frame_robot": FAST, "base": "posts", "attach": "free", "symmetry": "xy"},
+        "design": {
+            "m": 8,
+            "frame_robot": FAST,
+            "base": "posts",
+            "attach": "free",
+            "symmetry": "xy",
+        },
         "evaluation": {"tol": 1e-2, "margin_samples": 0, "max_seconds": 120},
         "optimiser": {"sampler": "tpe", "seed": 3, "trials": 4, "baselines": [FAST]},
     }
@@ -169,7 +184,9 @@ def postgres_url() -> str:
     url = os.environ.get("CDPR_TEST_POSTGRES_URL")
     if not url:
         if os.environ.get("CDPR_REQUIRE_POSTGRES"):
-            pytest.fail("CDPR_REQUIRE_POSTGRES is set but no CDPR_TEST_POSTGRES_URL: the server did not start")
+            pytest.fail(
+                "CDPR_REQUIRE_POSTGRES is set but no CDPR_TEST_POSTGRES_URL: the server did not start"
+            )
         pytest.skip("no PostgreSQL test server (run `make test`, which starts one)")
     return url
 
@@ -180,7 +197,9 @@ def postgres_url() -> str:
 PATIENCE = 1800.0
 
 
-def wait_until(predicate, what: str, proc: subprocess.Popen | None = None, timeout: float = PATIENCE):
+def wait_until(
+    predicate, what: str, proc: subprocess.Popen | None = None, timeout: float = PATIENCE
+):
     """Poll ``predicate()`` until it returns a true value (returned); fails when ``proc``
     ends first (with its output) or after ``timeout`` seconds (a hang)."""
     import time
@@ -204,7 +223,13 @@ def live_processes(pgid: int) -> dict[int, str]:
             continue
         try:
             stat = (entry / "stat").read_text()
-            cmd = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace").strip()
+            cmd = (
+                (entry / "cmdline")
+                .read_bytes()
+                .replace(b"\0", b" ")
+                .decode(errors="replace")
+                .strip()
+            )
         except OSError:  # ended meanwhile
             continue
         fields = stat.rpartition(")")[2].split()
@@ -219,7 +244,9 @@ class artificial_load:
 
     def __enter__(self):
         spin = "import os\nparent = os.getppid()\nwhile os.getppid() == parent:\n    pass\n"
-        self.procs = [subprocess.Popen([sys.executable, "-c", spin]) for _ in range(os.cpu_count() or 1)]
+        self.procs = [
+            subprocess.Popen([sys.executable, "-c", spin]) for _ in range(os.cpu_count() or 1)
+        ]
         return self
 
     def __exit__(self, *exc):
@@ -238,8 +265,9 @@ class PrivatePostgres:
         self.folder = Path(folder)
         script = REPO / "scripts" / "test_postgres.sh"
         self._script = str(script)
-        self.url = subprocess.run([self._script, "start", str(self.folder)], check=True, capture_output=True,
-                                  text=True).stdout.strip()
+        self.url = subprocess.run(
+            [self._script, "start", str(self.folder)], check=True, capture_output=True, text=True
+        ).stdout.strip()
 
     def stop(self) -> None:
         """Stop the server (its data and port kept)."""

@@ -34,20 +34,31 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow],
 )
 settings.register_profile("thorough", max_examples=500, deadline=None)
-settings.register_profile("fuzz", max_examples=10_000, deadline=None, print_blob=True,
-                          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+settings.register_profile(
+    "fuzz",
+    max_examples=10_000,
+    deadline=None,
+    print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "deterministic"))
 
 
 def pytest_addoption(parser):
-    parser.addoption("--artificial-load", action="store_true", default=bool(os.environ.get("CDPR_TEST_LOAD")),
-                     help="run the tests marked 'faults' beside a process spinning on each core")
+    parser.addoption(
+        "--artificial-load",
+        action="store_true",
+        default=bool(os.environ.get("CDPR_TEST_LOAD")),
+        help="run the tests marked 'faults' beside a process spinning on each core",
+    )
 
 
 @pytest.fixture(autouse=True)
 def _fault_load(request):
     """A spinning process per core around each test marked ``faults``, with --artificial-load."""
-    if request.node.get_closest_marker("faults") is None or not request.config.getoption("--artificial-load"):
+    if request.node.get_closest_marker("faults") is None or not request.config.getoption(
+        "--artificial-load"
+    ):
         yield
         return
     from tests.common import artificial_load

@@ -37,14 +37,20 @@ def moved(robot: Robot, part: str, i: int, c: int, h: float) -> Robot:
     return robot.replace(**{part: arr})
 
 
-@pytest.mark.parametrize("part, i, c", [("base", 0, 0), ("base", 3, 1), ("platform", 0, 0), ("platform", 5, 2)])
+@pytest.mark.parametrize(
+    "part, i, c", [("base", 0, 0), ("base", 3, 1), ("platform", 0, 0), ("platform", 5, 2)]
+)
 def test_area_gradient_matches_finite_differences(part, i, c):
     robot, z, h = perturbed_robot(), 0.5, 1e-5
     ag = area_gradient(robot, z)
-    fd = (trace_slice(moved(robot, part, i, c, h), z, exhaustive=True).area
-          - trace_slice(moved(robot, part, i, c, -h), z, exhaustive=True).area) / (2 * h)
-    fd2 = (trace_slice(moved(robot, part, i, c, 2 * h), z, exhaustive=True).area
-           - trace_slice(moved(robot, part, i, c, -2 * h), z, exhaustive=True).area) / (4 * h)
+    fd = (
+        trace_slice(moved(robot, part, i, c, h), z, exhaustive=True).area
+        - trace_slice(moved(robot, part, i, c, -h), z, exhaustive=True).area
+    ) / (2 * h)
+    fd2 = (
+        trace_slice(moved(robot, part, i, c, 2 * h), z, exhaustive=True).area
+        - trace_slice(moved(robot, part, i, c, -2 * h), z, exhaustive=True).area
+    ) / (4 * h)
     fd_error = abs(fd - fd2) / 3 + 2e-12 / h  # truncation (Richardson) + area rounding
     scale = max(np.abs(ag.base).max(), np.abs(ag.platform).max())
     # the boundary integral is a midpoint rule on the densified arcs: O(h^2) ~ 1e-4 of the scale
@@ -55,7 +61,11 @@ def test_area_gradient_matches_finite_differences(part, i, c):
 def test_area_gradient_of_an_orientation_set_is_limited_by_its_orientations():
     from cdpr_design.orientations import orientation_set
 
-    robot, z, h = perturbed_robot(), 0.5, 1e-4  # densified polygons: too small an h sees their rounding
+    robot, z, h = (
+        perturbed_robot(),
+        0.5,
+        1e-4,
+    )  # densified polygons: too small an h sees their rounding
     Rs = orientation_set("tilt:5")
     ag = area_gradient(robot, z, Rs)
 
@@ -65,13 +75,17 @@ def test_area_gradient_of_an_orientation_set_is_limited_by_its_orientations():
         g = None
         for R in Rs:
             sl = trace_slice(r, z, R, exhaustive=True)
-            poly = shapely.union_all([shapely.Polygon(lp.points) for lp in sl.loops if not lp.hole])
+            poly = shapely.union_all(
+                [shapely.Polygon(lp.points) for lp in sl.loops if not lp.hole]
+            )
             g = poly if g is None else g.intersection(poly)
         return g.area
 
     # (platform 0 x is a kink: two orientations limit the set along nearly the same curve)
     for part, i, c in [("base", 3, 1), ("platform", 5, 2)]:
-        fd = (set_area(moved(robot, part, i, c, h)) - set_area(moved(robot, part, i, c, -h))) / (2 * h)
+        fd = (set_area(moved(robot, part, i, c, h)) - set_area(moved(robot, part, i, c, -h))) / (
+            2 * h
+        )
         scale = max(np.abs(ag.base).max(), np.abs(ag.platform).max())
         assert abs(getattr(ag, part)[i, c] - fd) <= 1e-3 * scale
 
@@ -90,8 +104,12 @@ def test_symmetric_robot_has_a_symmetric_gradient():
         flip = np.ones(3)
         flip[axis] = -1
         for i in range(robot.m):  # the mirror image of cable i is a cable j of the robot
-            j = int(np.argmin(np.linalg.norm(robot.base - robot.base[i] * flip, axis=1)
-                              + np.linalg.norm(robot.platform - robot.platform[i] * flip, axis=1)))
+            j = int(
+                np.argmin(
+                    np.linalg.norm(robot.base - robot.base[i] * flip, axis=1)
+                    + np.linalg.norm(robot.platform - robot.platform[i] * flip, axis=1)
+                )
+            )
             assert np.allclose(robot.base[j], robot.base[i] * flip) and j != i
             assert np.allclose(g.base[j], g.base[i] * flip, atol=2e-3 * scale)
             assert np.allclose(g.platform[j], g.platform[i] * flip, atol=2e-3 * scale)
@@ -112,16 +130,26 @@ def test_design_gradient_is_the_chain_rule_over_each_orbit():
     space = DesignSpace(8, frame, plat, base="posts", symmetry="xy")
     params, _ = space.project(robot)
     placed = space.robot(params)  # the same cables as IPAnema 2, in the design's order
-    order = [int(np.argmin(np.linalg.norm(robot.base - a, axis=1) + np.linalg.norm(robot.platform - b, axis=1)))
-             for a, b in zip(placed.base, placed.platform)]
+    order = [
+        int(
+            np.argmin(
+                np.linalg.norm(robot.base - a, axis=1) + np.linalg.norm(robot.platform - b, axis=1)
+            )
+        )
+        for a, b in zip(placed.base, placed.platform)
+    ]
     g = replace(g, base=g.base[order], platform=g.platform[order])
     grad = design_gradient(space, params, g)
     height = frame[1, 2] - frame[0, 2]
-    for j in range(space.n_orbits):  # orbit j: cables 4j..4j+3; base{j}_h moves their z by the frame height
-        assert grad[f"base{j}_h"] == pytest.approx(np.sum(g.base[4 * j:4 * j + 4, 2]) * height, rel=1e-9)
+    for j in range(
+        space.n_orbits
+    ):  # orbit j: cables 4j..4j+3; base{j}_h moves their z by the frame height
+        assert grad[f"base{j}_h"] == pytest.approx(
+            np.sum(g.base[4 * j : 4 * j + 4, 2]) * height, rel=1e-9
+        )
         # attach{j}_x moves x by +-(platform width), the sign of each mirror image
-        signs = np.sign(placed.platform[4 * j:4 * j + 4, 0])
-        expected = np.sum(g.platform[4 * j:4 * j + 4, 0] * signs) * (plat[1, 0] - plat[0, 0])
+        signs = np.sign(placed.platform[4 * j : 4 * j + 4, 0])
+        expected = np.sum(g.platform[4 * j : 4 * j + 4, 0] * signs) * (plat[1, 0] - plat[0, 0])
         assert grad[f"attach{j}_x"] == pytest.approx(expected, rel=1e-9)
 
 
@@ -139,7 +167,11 @@ def test_volume_gradient_matches_finite_differences_of_the_evaluator():
     fd2 = (vols[2][0] - vols[-2][0]) / (4 * h)
     noise = (vols[1][1] + vols[-1][1]) / (2 * h)
     fd_error = abs(fd - fd2) / 3 + noise
-    assert abs(g.platform[i, c] - fd) <= 4 * fd_error + 3e-3 * scale, (g.platform[i, c], fd, fd_error)
+    assert abs(g.platform[i, c] - fd) <= 4 * fd_error + 3e-3 * scale, (
+        g.platform[i, c],
+        fd,
+        fd_error,
+    )
 
 
 def test_volume_gradient_of_an_orientation_set_matches_finite_differences_of_the_evaluator():
@@ -158,13 +190,23 @@ def test_volume_gradient_of_an_orientation_set_matches_finite_differences_of_the
     assert g.volume == pytest.approx(ws.volume, rel=1e-4)
     h = 1e-3  # (at 4e-3 the truncation is 5 %)
     for part, i, c in [("platform", 3, 1), ("base", 5, 2)]:
-        vols = {k: evaluate_workspace(moved(robot, part, i, c, k * h), Rs, tol=1e-5, margin_samples=0, z_range=slab)
-                for k in (-2, -1, 1, 2)}
+        vols = {
+            k: evaluate_workspace(
+                moved(robot, part, i, c, k * h), Rs, tol=1e-5, margin_samples=0, z_range=slab
+            )
+            for k in (-2, -1, 1, 2)
+        }
         fd = (vols[1].volume - vols[-1].volume) / (2 * h)
         fd2 = (vols[2].volume - vols[-2].volume) / (4 * h)
         noise = (vols[1].volume_error + vols[-1].volume_error) / (2 * h)
         fd_error = abs(fd - fd2) / 3 + noise
-        assert abs(getattr(g, part)[i, c] - fd) <= 4 * fd_error + 1e-3 * scale, (part, i, c, fd, fd_error)
+        assert abs(getattr(g, part)[i, c] - fd) <= 4 * fd_error + 1e-3 * scale, (
+            part,
+            i,
+            c,
+            fd,
+            fd_error,
+        )
 
 
 def test_refine_improves_the_best_trial_of_a_small_study(tmp_path):
@@ -172,8 +214,14 @@ def test_refine_improves_the_best_trial_of_a_small_study(tmp_path):
     from cdpr_design.design.study import run_study
 
     # the quickstart's design space (IPAnema 2's frame, posts, x-y symmetry) at a coarse tolerance
-    data = tiny_study(**{"optimiser.trials": 4, "optimiser.baselines": [], "design.symmetry": "xy",
-                         "design.frame_robot": "IPAnema 2"})
+    data = tiny_study(
+        **{
+            "optimiser.trials": 4,
+            "optimiser.baselines": [],
+            "design.symmetry": "xy",
+            "design.frame_robot": "IPAnema 2",
+        }
+    )
     config = StudyConfig.from_toml(write_study(tmp_path, data))
     out = tmp_path / "res"
     run_study(config, out)
@@ -183,7 +231,10 @@ def test_refine_improves_the_best_trial_of_a_small_study(tmp_path):
     assert len(after) == len(before) + 1
     new = after[after["refined_from"].notna()].iloc[0]
     best = before.loc[before["objective"].idxmax()]
-    assert int(new["refined_from"]) == int(best["trial_id"]) == done.from_trial and int(new["trial_id"]) == done.trial_id
+    assert (
+        int(new["refined_from"]) == int(best["trial_id"]) == done.from_trial
+        and int(new["trial_id"]) == done.trial_id
+    )
     assert new["feasible"] and new["objective"] > best["objective"] and done.gain > 1
 
 
@@ -200,7 +251,9 @@ def test_the_polish_never_returns_a_design_that_breaks_min_anchor_distance(monke
 
     config = StudyConfig.from_toml(STUDIES / "overnight_anchor_layout.toml")
     design = config.designs[8]
-    params, _ = design.project(fit_to_boxes(load_robot("IPAnema 2"), design.frame, design.platform))
+    params, _ = design.project(
+        fit_to_boxes(load_robot("IPAnema 2"), design.frame, design.platform)
+    )
     assert min_distance(design.robot(params).platform) == pytest.approx((0.2, 5, 8))
 
     def gap(robot):
@@ -230,11 +283,20 @@ def _polished(out):
     outs = [out] if not isinstance(out, list) else out
     rows = pd.concat([log.read_trials(o) for o in outs], ignore_index=True)
     by_id = rows.set_index("trial_id")
-    return [(r, by_id.loc[int(r["refined_from"])]) for _, r in rows[rows["refined_from"].notna()].iterrows()], rows
+    return [
+        (r, by_id.loc[int(r["refined_from"])])
+        for _, r in rows[rows["refined_from"].notna()].iterrows()
+    ], rows
 
 
-POLISH = {"optimiser.polish_every": 3, "optimiser.polish_top": 1, "optimiser.polish_iterations": 2,
-          "optimiser.baselines": [], "design.symmetry": "xy", "design.frame_robot": "IPAnema 2"}
+POLISH = {
+    "optimiser.polish_every": 3,
+    "optimiser.polish_top": 1,
+    "optimiser.polish_iterations": 2,
+    "optimiser.baselines": [],
+    "design.symmetry": "xy",
+    "design.frame_robot": "IPAnema 2",
+}
 
 
 def test_the_study_polishes_its_best_designs_as_it_runs(tmp_path):
@@ -243,7 +305,9 @@ def test_the_study_polishes_its_best_designs_as_it_runs(tmp_path):
     it started from (the polish keeps the best design it evaluated, the start included)."""
     from cdpr_design.design.study import run_study
 
-    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.trials": 5}, **POLISH)))
+    config = StudyConfig.from_toml(
+        write_study(tmp_path, tiny_study(**{"optimiser.trials": 5}, **POLISH))
+    )
     out = tmp_path / "res"
     run_study(config, out)
     pairs, rows = _polished(out)
@@ -263,7 +327,9 @@ def test_a_polished_design_enqueued_before_the_budget_was_met_still_runs(tmp_pat
 
     from cdpr_design.design.study import open_study, run_study
 
-    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.trials": 3}, **POLISH)))
+    config = StudyConfig.from_toml(
+        write_study(tmp_path, tiny_study(**{"optimiser.trials": 3}, **POLISH))
+    )
     out = tmp_path / "res"
     run_study(config, out)
     rows = log.read_trials(out)
@@ -275,7 +341,9 @@ def test_a_polished_design_enqueued_before_the_budget_was_met_still_runs(tmp_pat
     after = log.read_trials(out)
     assert summary.completed == 4 and len(after) == 4
     new = after[after["trial_id"] == after["trial_id"].max()].iloc[0]
-    assert int(new["refined_from"]) == int(best["trial_id"]) and new["objective"] == pytest.approx(best["objective"])
+    assert int(new["refined_from"]) == int(best["trial_id"]) and new["objective"] == pytest.approx(
+        best["objective"]
+    )
     assert run_study(config, out).completed == 4  # nothing waits: nothing more runs
 
 
@@ -284,8 +352,10 @@ def test_two_workers_on_postgresql_polish_in_the_shared_study(tmp_path):
     name = f"polish_pg_{os.getpid()}_{int(time.time())}"
     path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 8}, **POLISH))
     outs = [tmp_path / "res1", tmp_path / "res2"]  # two machines, a results folder each
-    procs = [cli_process("optimise", path, "--out", out, "--storage", url, "--seed", s, cwd=tmp_path)
-             for s, out in zip((1, 2), outs)]
+    procs = [
+        cli_process("optimise", path, "--out", out, "--storage", url, "--seed", s, cwd=tmp_path)
+        for s, out in zip((1, 2), outs)
+    ]
     for p in procs:
         _, err = p.communicate(timeout=600)
         assert p.returncode == 0, err
@@ -310,15 +380,27 @@ def _sampled_trials(study, config, values, rng, pruned: bool = False):
     import optuna
 
     design, prefix = config.designs[8], config.param_prefix(8)
-    dists = {prefix + p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in design.parameters}
+    dists = {
+        prefix + p.name: optuna.distributions.FloatDistribution(p.low, p.high)
+        for p in design.parameters
+    }
     for value in values:
         params = {k: float(rng.uniform(d.low, d.high)) for k, d in dists.items()}
         if pruned:
-            trial = optuna.trial.create_trial(params=params, distributions=dists, state=optuna.trial.TrialState.PRUNED,
-                                              intermediate_values={0: float(value)}, user_attrs={"m": 8})
+            trial = optuna.trial.create_trial(
+                params=params,
+                distributions=dists,
+                state=optuna.trial.TrialState.PRUNED,
+                intermediate_values={0: float(value)},
+                user_attrs={"m": 8},
+            )
         else:
-            trial = optuna.trial.create_trial(params=params, distributions=dists, values=[float(value)],
-                                              user_attrs={"m": 8, "feasible": True})
+            trial = optuna.trial.create_trial(
+                params=params,
+                distributions=dists,
+                values=[float(value)],
+                user_attrs={"m": 8, "feasible": True},
+            )
         study.add_trial(trial)
 
 
@@ -365,7 +447,9 @@ def test_a_polish_under_way_is_not_started_again_by_the_next_round(tmp_path):
     assert polish_due(config, study) == []  # the round is taken
     _sampled_trials(study, config, [1.0, 2.0, 0.5], rng)  # round 2, trial 1's polish still running
     assert [t.number for t in polish_due(config, study)] == [2]
-    study.set_user_attr(f"{POLISH_OF}2", None)  # released (stopped at a deadline): polished again later
+    study.set_user_attr(
+        f"{POLISH_OF}2", None
+    )  # released (stopped at a deadline): polished again later
     _sampled_trials(study, config, [0.1, 0.2, 0.3], rng)
     assert [t.number for t in polish_due(config, study)] == [2]
 
@@ -403,16 +487,28 @@ def test_a_round_polishes_the_best_sampled_design_before_a_polished_one(tmp_path
     _sampled_trials(study, config, [3.0, 5.0, 4.0], rng)
     assert [t.number for t in polish_due(config, study)] == [1]
     polished = study.trials[1]  # its polish ran: trial 3, the best design so far
-    study.add_trial(optuna.trial.create_trial(params=polished.params, distributions=polished.distributions,
-                                              values=[9.0], user_attrs={"m": 8, "feasible": True, "refined_from": 1}))
+    study.add_trial(
+        optuna.trial.create_trial(
+            params=polished.params,
+            distributions=polished.distributions,
+            values=[9.0],
+            user_attrs={"m": 8, "feasible": True, "refined_from": 1},
+        )
+    )
     _sampled_trials(study, config, [1.0, 2.0, 0.5], rng)  # round 2
-    assert [t.number for t in polish_due(config, study)] == [2]  # sampled 4.0, not the polished 9.0
+    assert [t.number for t in polish_due(config, study)] == [
+        2
+    ]  # sampled 4.0, not the polished 9.0
     for t in study.trials:  # every sampled design so far polished (or claimed)
         if t.user_attrs.get("refined_from") is None:
             study.set_user_attr(f"polish_of_{t.number}", "done")
     _sampled_trials(study, config, [1.5, 1.2, 1.1], rng)  # round 3
-    assert [t.number for t in polish_due(config, study)] == [7]  # sampled 1.5, before the polished 9.0
+    assert [t.number for t in polish_due(config, study)] == [
+        7
+    ]  # sampled 1.5, before the polished 9.0
     _sampled_trials(study, config, [0.5, 0.5, 0.5], rng)  # round 4
     for n in range(8, 13):
         study.set_user_attr(f"polish_of_{n}", "done")
-    assert [t.number for t in polish_due(config, study)] == [3]  # no sampled design left: the polished one
+    assert [t.number for t in polish_due(config, study)] == [
+        3
+    ]  # no sampled design left: the polished one

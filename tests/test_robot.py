@@ -13,12 +13,24 @@ from cdpr_design.robot import MIN_CABLES
 
 # An IPAnema-like 8-cable robot [m]; exact binary fractions and awkward decimals alike.
 BASE = [
-    [-4.0, 3.0, 5.0], [4.0, 3.0, 5.0], [4.0, -3.0, 5.0], [-4.0, -3.0, 5.0],
-    [-4.0, 3.0, 1.0], [4.0, 3.0, 1.0], [4.0, -3.0, 1.0], [-4.0, -3.0, 1.0],
+    [-4.0, 3.0, 5.0],
+    [4.0, 3.0, 5.0],
+    [4.0, -3.0, 5.0],
+    [-4.0, -3.0, 5.0],
+    [-4.0, 3.0, 1.0],
+    [4.0, 3.0, 1.0],
+    [4.0, -3.0, 1.0],
+    [-4.0, -3.0, 1.0],
 ]
 PLATFORM = [
-    [-0.65, 0.125, 0.25], [0.65, 0.125, 0.25], [0.65, -0.125, 0.25], [-0.65, -0.125, 0.25],
-    [-0.75, 0.1, 0.75], [0.75, 0.1, 0.75], [0.75, -0.1, 0.75], [-0.75, -0.1, 0.75],
+    [-0.65, 0.125, 0.25],
+    [0.65, 0.125, 0.25],
+    [0.65, -0.125, 0.25],
+    [-0.65, -0.125, 0.25],
+    [-0.75, 0.1, 0.75],
+    [0.75, 0.1, 0.75],
+    [0.75, -0.1, 0.75],
+    [-0.75, -0.1, 0.75],
 ]
 
 
@@ -31,7 +43,9 @@ def _fmt(v) -> str:
     return str(v)
 
 
-def toml_text(cables: list[dict], top: str = 'name = "test robot"\nunits = "m"\nsource = "unit test"\n') -> str:
+def toml_text(
+    cables: list[dict], top: str = 'name = "test robot"\nunits = "m"\nsource = "unit test"\n'
+) -> str:
     """TOML text of a robot, written by hand so that any value can be injected.
 
     Each cable is a dict of key -> value; string values are inserted verbatim
@@ -47,16 +61,26 @@ def toml_text(cables: list[dict], top: str = 'name = "test robot"\nunits = "m"\n
 
 def good_cables(m: int = 8) -> list[dict]:
     return [
-        {"name": f'"c{i + 1}"', "base": list(BASE[i]), "platform": list(PLATFORM[i]), "tension": [0.0, 200.0]}
+        {
+            "name": f'"c{i + 1}"',
+            "base": list(BASE[i]),
+            "platform": list(PLATFORM[i]),
+            "tension": [0.0, 200.0],
+        }
         for i in range(m)
     ]
 
 
 def make_robot(**changes) -> Robot:
     fields = dict(
-        base=BASE, platform=PLATFORM, name="IPAnema-like", source="unit test",
-        notes="line one\nline \"two\" with unicode: µ ±", cable_names=tuple(f"c{i}" for i in range(1, 9)),
-        tension_limits=[[0.0, 200.0]] * 7 + [[1.5, 1e9]], frame=[[-4.5, -3.5, 0.0], [4.5, 3.5, 5.5]],
+        base=BASE,
+        platform=PLATFORM,
+        name="IPAnema-like",
+        source="unit test",
+        notes='line one\nline "two" with unicode: µ ±',
+        cable_names=tuple(f"c{i}" for i in range(1, 9)),
+        tension_limits=[[0.0, 200.0]] * 7 + [[1.5, 1e9]],
+        frame=[[-4.5, -3.5, 0.0], [4.5, 3.5, 5.5]],
         suspended=False,
     )
     fields.update(changes)
@@ -64,6 +88,7 @@ def make_robot(**changes) -> Robot:
 
 
 # -- round trip ------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize(
     "robot",
@@ -132,6 +157,7 @@ def test_name_defaults_to_file_stem(tmp_path):
 
 # -- immutability ------------------------------------------------------------------------
 
+
 def test_arrays_are_read_only_and_copied():
     base = np.array(BASE)
     robot = make_robot(base=base)
@@ -144,8 +170,20 @@ def test_arrays_are_read_only_and_copied():
     assert not robot.frame_box.flags.writeable
 
 
-@pytest.mark.parametrize("attr", ["base", "platform", "name", "source", "notes", "cable_names",
-                                  "tension_limits", "frame", "suspended"])
+@pytest.mark.parametrize(
+    "attr",
+    [
+        "base",
+        "platform",
+        "name",
+        "source",
+        "notes",
+        "cable_names",
+        "tension_limits",
+        "frame",
+        "suspended",
+    ],
+)
 def test_attributes_are_frozen(attr):
     robot = make_robot()
     with pytest.raises(dataclasses.FrozenInstanceError):
@@ -166,6 +204,7 @@ def test_hash_is_usable():
 
 
 # -- valid edge cases --------------------------------------------------------------------
+
 
 def test_shared_points_are_valid(tmp_path):
     """Several cables on one platform point (and on one base point) are a real design."""
@@ -278,9 +317,15 @@ TOP_ERRORS = {
     "source-list": ('source = ["a"]\n', ["'source'", "string"]),
     "notes-number": ("notes = 1\n", ["'notes'", "string"]),
     "suspended-string": ('suspended = "yes"\n', ["'suspended'"]),
-    "frame-min-above-max": (TOP + "[frame]\nmin = [0.0, 0.0, 10.0]\nmax = [1.0, 1.0, 1.0]\n", ["'frame'", "min <= max"]),
+    "frame-min-above-max": (
+        TOP + "[frame]\nmin = [0.0, 0.0, 10.0]\nmax = [1.0, 1.0, 1.0]\n",
+        ["'frame'", "min <= max"],
+    ),
     "frame-missing-max": (TOP + "[frame]\nmin = [0.0, 0.0, 0.0]\n", ["'frame'"]),
-    "frame-nan": (TOP + "[frame]\nmin = [nan, 0.0, 0.0]\nmax = [1.0, 1.0, 1.0]\n", ["'frame.min'", "finite"]),
+    "frame-nan": (
+        TOP + "[frame]\nmin = [nan, 0.0, 0.0]\nmax = [1.0, 1.0, 1.0]\n",
+        ["'frame.min'", "finite"],
+    ),
     "frame-short": (TOP + "[frame]\nmin = [0.0, 0.0]\nmax = [1.0, 1.0, 1.0]\n", ["'frame.min'"]),
 }
 

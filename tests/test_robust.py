@@ -53,7 +53,9 @@ def test_guaranteed_volume_lies_below_every_robot_built_within_the_tolerances():
     corner = evaluate_workspace(worst_vertex(robot, g), tol=1e-4, margin_samples=0).volume
     worst = min(sampled.min(), corner)
     assert 0 < g.guaranteed < worst
-    assert corner <= sampled.min() + 1e-3 * g.volume  # the first-order worst corner is the worst robot seen
+    assert (
+        corner <= sampled.min() + 1e-3 * g.volume
+    )  # the first-order worst corner is the worst robot seen
     assert g.loss <= 2 * (g.volume - worst)  # within twice the worst loss seen
     # the first-order worst corner loses sum |dV/dtheta| D
     linear = np.abs(g.base).sum() * 5e-3 + np.abs(g.platform).sum() * 1e-3
@@ -65,28 +67,54 @@ def test_tolerances_that_remove_the_workspace_are_an_answer():
     assert g.empty and g.guaranteed == 0 and g.loss > g.volume
 
 
-@pytest.mark.parametrize("value, fragment", [(-1e-3, ">= 0"), ("x", "number"), (float("nan"), "finite")])
+@pytest.mark.parametrize(
+    "value, fragment", [(-1e-3, ">= 0"), ("x", "number"), (float("nan"), "finite")]
+)
 def test_bad_tolerances(value, fragment):
     with pytest.raises(InputError, match=fragment):
         tolerances(value, 1e-3)
 
 
 def test_volume_tolerance_command(capsys):
-    code, out, _ = run(capsys, "volume", "IPAnema-2", "--tol", "1e-3", "--margin-samples", "0",
-                       "--tolerance", "5e-3", "1e-3", "--json")
+    code, out, _ = run(
+        capsys,
+        "volume",
+        "IPAnema-2",
+        "--tol",
+        "1e-3",
+        "--margin-samples",
+        "0",
+        "--tolerance",
+        "5e-3",
+        "1e-3",
+        "--json",
+    )
     data = json.loads(out)
     assert code == 0 and 0 < data["guaranteed_volume"] < data["volume"]
     assert data["tolerance"] == [5e-3, 1e-3] and not data["empty_under_tolerance"]
     assert np.shape(data["sensitivity_base"]) == (8, 3)
-    code, out, _ = run(capsys, "volume", "IPAnema-2", "--tol", "1e-3", "--margin-samples", "0",
-                       "--tolerance", "0.8", "0.4")
+    code, out, _ = run(
+        capsys,
+        "volume",
+        "IPAnema-2",
+        "--tol",
+        "1e-3",
+        "--margin-samples",
+        "0",
+        "--tolerance",
+        "0.8",
+        "0.4",
+    )
     assert code == 0 and "empty under tolerance" in out
 
 
-@pytest.mark.parametrize("argv, fragment", [
-    (["--tolerance", "-1", "1e-3"], "--tolerance: anchors"),
-    (["--tolerance", "1e-3", "abc"], "--tolerance: attachments"),
-])
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["--tolerance", "-1", "1e-3"], "--tolerance: anchors"),
+        (["--tolerance", "1e-3", "abc"], "--tolerance: attachments"),
+    ],
+)
 def test_volume_tolerance_bad_input(capsys, argv, fragment):
     code, out, err = run(capsys, "volume", "IPAnema-2", *argv)
     assert_bad_input(code, out, err, fragment)
@@ -98,26 +126,37 @@ def test_robust_study_maximises_the_guaranteed_volume():
     from cdpr_design.design.objective import evaluate_design
     from tests.common import FAST, tiny_study
 
-    config = StudyConfig.from_dict(tiny_study(**{"objective.robust": {"anchors": 2e-3, "attachments": 5e-4}}))
+    config = StudyConfig.from_dict(
+        tiny_study(**{"objective.robust": {"anchors": 2e-3, "attachments": 5e-4}})
+    )
     assert config.robust == (2e-3, 5e-4)
     design = config.designs[8]
     params, _ = design.project(load_robot(FAST))
     found = evaluate_design(config, design, params)
     assert found.row["feasible"], found.row["reason"]
     row = found.row
-    assert found.values[0] == row["guaranteed_volume"] == pytest.approx(row["volume"] - row["tolerance_loss"])
+    assert (
+        found.values[0]
+        == row["guaranteed_volume"]
+        == pytest.approx(row["volume"] - row["tolerance_loss"])
+    )
     assert 0 < row["tolerance_loss"] < row["volume"]
     # against one robot built at the tolerance box's first-order worst corner
     g = guaranteed_volume(design.robot(params), anchors=2e-3, attachments=5e-4, tol=1e-2)
-    corner = evaluate_workspace(worst_vertex(design.robot(params), g), tol=1e-4, margin_samples=0).volume
+    corner = evaluate_workspace(
+        worst_vertex(design.robot(params), g), tol=1e-4, margin_samples=0
+    ).volume
     assert row["guaranteed_volume"] < corner
 
 
-@pytest.mark.parametrize("robust, fragment", [
-    ({"anchors": -1, "attachments": 0}, "'objective.robust.anchors'"),
-    ({"anchors": 1e-3}, "'objective.robust'"),
-    ("5mm", "'objective.robust'"),
-])
+@pytest.mark.parametrize(
+    "robust, fragment",
+    [
+        ({"anchors": -1, "attachments": 0}, "'objective.robust.anchors'"),
+        ({"anchors": 1e-3}, "'objective.robust'"),
+        ("5mm", "'objective.robust'"),
+    ],
+)
 def test_bad_robust_objective(robust, fragment):
     from cdpr_design.design import StudyConfig
     from cdpr_design.errors import StudyFileError

@@ -19,7 +19,9 @@ __all__ = ["DEGREE", "grid", "from_values", "split", "bounds", "AMPLIFICATION"]
 DEGREE = 3
 _T = np.arange(DEGREE + 1) / DEGREE
 #: Collocation matrix: the Bernstein basis polynomials (columns) at the grid nodes (rows).
-_COLLOCATION = np.array([[comb(DEGREE, k) * t**k * (1 - t) ** (DEGREE - k) for k in range(DEGREE + 1)] for t in _T])
+_COLLOCATION = np.array(
+    [[comb(DEGREE, k) * t**k * (1 - t) ** (DEGREE - k) for k in range(DEGREE + 1)] for t in _T]
+)
 _TO_BERNSTEIN = np.linalg.inv(_COLLOCATION)
 #: How much an error in the grid values can grow in the coefficients (the inverse's
 #: infinity norm, per coordinate, cubed).
@@ -38,7 +40,9 @@ def grid(lo, hi) -> np.ndarray:
 
 def from_values(values: np.ndarray) -> np.ndarray:
     """Bernstein coefficients (..., 4, 4, 4) from values (..., 4, 4, 4) on :func:`grid`'s nodes."""
-    return np.einsum("ai,bj,ck,...ijk->...abc", _TO_BERNSTEIN, _TO_BERNSTEIN, _TO_BERNSTEIN, values)
+    return np.einsum(
+        "ai,bj,ck,...ijk->...abc", _TO_BERNSTEIN, _TO_BERNSTEIN, _TO_BERNSTEIN, values
+    )
 
 
 def split(coefficients: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:

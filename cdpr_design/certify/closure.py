@@ -36,7 +36,15 @@ from ..rotation import as_rotation_stack
 from ..wrench import cable_vectors
 from . import bernstein
 
-__all__ = ["BoxCertificate", "box_in_workspace", "largest_certified_scale", "LEVELS", "MAX_BOXES", "as_box", "reach"]
+__all__ = [
+    "BoxCertificate",
+    "box_in_workspace",
+    "largest_certified_scale",
+    "LEVELS",
+    "MAX_BOXES",
+    "as_box",
+    "reach",
+]
 
 #: Default subdivision levels (each halves the box's sides).
 LEVELS = 8
@@ -94,12 +102,17 @@ class BoxCertificate:
 
     def summary(self) -> dict:
         """A JSON-ready dict of the certificate."""
-        return {"status": self.status, "box": [float(v) for v in self.box],
-                "witness": None if self.witness is None else [float(v) for v in self.witness],
-                "witness_orientation": self.witness_orientation,
-                "undecided_boxes": [[float(v) for v in b] for b in self.undecided],
-                "boxes": self.boxes, "levels": self.levels, "degenerate_subsets": self.degenerate_subsets,
-                "seconds": self.seconds}
+        return {
+            "status": self.status,
+            "box": [float(v) for v in self.box],
+            "witness": None if self.witness is None else [float(v) for v in self.witness],
+            "witness_orientation": self.witness_orientation,
+            "undecided_boxes": [[float(v) for v in b] for b in self.undecided],
+            "boxes": self.boxes,
+            "levels": self.levels,
+            "degenerate_subsets": self.degenerate_subsets,
+            "seconds": self.seconds,
+        }
 
 
 def reach(robot) -> np.ndarray:
@@ -115,9 +128,13 @@ def as_box(box, robot=None, where: str = "box") -> np.ndarray:
     try:
         b = np.asarray(box, dtype=float).reshape(-1)
     except (TypeError, ValueError):
-        raise InputError(f"{where}: expected six numbers XMIN XMAX YMIN YMAX ZMIN ZMAX [m], got {box!r}") from None
+        raise InputError(
+            f"{where}: expected six numbers XMIN XMAX YMIN YMAX ZMIN ZMAX [m], got {box!r}"
+        ) from None
     if b.shape != (6,) or not np.all(np.isfinite(b)):
-        raise InputError(f"{where}: expected six finite numbers XMIN XMAX YMIN YMAX ZMIN ZMAX [m], got {box!r}")
+        raise InputError(
+            f"{where}: expected six finite numbers XMIN XMAX YMIN YMAX ZMIN ZMAX [m], got {box!r}"
+        )
     for k, axis in enumerate("xyz"):
         if b[2 * k] > b[2 * k + 1]:
             raise InputError(f"{where}: {axis}min {b[2 * k]:g} > {axis}max {b[2 * k + 1]:g}")
@@ -125,8 +142,12 @@ def as_box(box, robot=None, where: str = "box") -> np.ndarray:
         room = reach(robot)
         slack = 1e-9 * max(1.0, float(np.abs(room).max()))
         if np.any(b[0::2] < room[0] - slack) or np.any(b[1::2] > room[1] + slack):
-            f = ", ".join(f"{axis} {room[0][k]:.6g}..{room[1][k]:.6g}" for k, axis in enumerate("xyz"))
-            raise InputError(f"{where}: the box leaves the robot's frame, grown by the platform's radius ({f} m)")
+            f = ", ".join(
+                f"{axis} {room[0][k]:.6g}..{room[1][k]:.6g}" for k, axis in enumerate("xyz")
+            )
+            raise InputError(
+                f"{where}: the box leaves the robot's frame, grown by the platform's radius ({f} m)"
+            )
     return b
 
 
@@ -160,11 +181,15 @@ def _plan(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.nd
     return np.array(sixes), idx, sign, alt, drop
 
 
-def _minors(robot, positions: np.ndarray, R: np.ndarray, sixes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _minors(
+    robot, positions: np.ndarray, R: np.ndarray, sixes: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Minors of the unnormalised wrench matrix at ``positions`` (n, 3): values (n, n6)
     and their Hadamard bounds (n, n6)."""
     l, rb = cable_vectors(robot, positions, R)
-    W = np.concatenate([l, np.cross(rb, l) / robot.platform_scale], axis=2)  # (n, m, 6): columns as rows
+    W = np.concatenate(
+        [l, np.cross(rb, l) / robot.platform_scale], axis=2
+    )  # (n, m, 6): columns as rows
     sub = W[:, sixes]  # (n, n6, 6, 6)
     return np.linalg.det(sub), np.prod(np.linalg.norm(sub, axis=-1), axis=-1)
 
@@ -183,7 +208,9 @@ def _proven(coefficients: np.ndarray, floor: np.ndarray, plan) -> tuple[np.ndarr
     lo, hi = bernstein.bounds(coefficients)
     positive, negative = lo > floor, hi < -floor
     negligible = np.maximum(-lo, hi) <= floor
-    plus = np.where(sign > 0, positive[:, idx], negative[:, idx])  # (k, n5, m - 5): column j above S
+    plus = np.where(
+        sign > 0, positive[:, idx], negative[:, idx]
+    )  # (k, n5, m - 5): column j above S
     minus = np.where(sign > 0, negative[:, idx], positive[:, idx])
     separated = plus.any(axis=-1) & minus.any(axis=-1)
     degenerate = negligible[:, idx].all(axis=-1)
@@ -231,8 +258,10 @@ def _certify_one(robot, box: np.ndarray, R: np.ndarray, levels: int, max_boxes: 
     sixes = plan[0]
     lo, hi = box[0::2].copy(), box[1::2].copy()
     nodes = bernstein.grid(lo, hi).reshape(-1, 3)
-    probes = np.array([(lo + hi) / 2] + [[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1])
-                                         for c in (lo[2], hi[2])])  # the centre and the corners
+    probes = np.array(
+        [(lo + hi) / 2]
+        + [[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])]
+    )  # the centre and the corners
     k = _outside(robot, probes, R)
     if k is not None:
         return "outside", probes[k], np.empty((0, 6)), 1, 0, 0
@@ -243,7 +272,7 @@ def _certify_one(robot, box: np.ndarray, R: np.ndarray, levels: int, max_boxes: 
     for depth in range(levels + 1):
         left = []
         for start in range(0, len(level), _CHUNK):
-            chunk = level[start:start + _CHUNK]
+            chunk = level[start : start + _CHUNK]
             proven, n_degenerate = _proven(np.stack([c for _, _, c in chunk]), floor, plan)
             examined += len(chunk)
             degenerate = max(degenerate, int(n_degenerate.max()))
@@ -261,7 +290,9 @@ def _certify_one(robot, box: np.ndarray, R: np.ndarray, levels: int, max_boxes: 
     raise AssertionError("unreachable")
 
 
-def box_in_workspace(robot, box, rotations=None, *, levels: int = LEVELS, max_boxes: int = MAX_BOXES) -> BoxCertificate:
+def box_in_workspace(
+    robot, box, rotations=None, *, levels: int = LEVELS, max_boxes: int = MAX_BOXES
+) -> BoxCertificate:
     """Prove that a task box lies in the wrench-closure workspace, or that it does not.
 
     Parameters
@@ -302,18 +333,41 @@ def box_in_workspace(robot, box, rotations=None, *, levels: int = LEVELS, max_bo
         status, witness, left, n, d, g = _certify_one(robot, b, R, int(levels), int(max_boxes))
         examined, depth, degenerate = examined + n, max(depth, d), max(degenerate, g)
         if status == "outside":
-            return BoxCertificate("outside", b, witness, k, boxes=examined, levels=depth,
-                                  degenerate_subsets=degenerate, seconds=time.perf_counter() - t0)
+            return BoxCertificate(
+                "outside",
+                b,
+                witness,
+                k,
+                boxes=examined,
+                levels=depth,
+                degenerate_subsets=degenerate,
+                seconds=time.perf_counter() - t0,
+            )
         if status == "undecided":
             undecided.append(left)
     status = "undecided" if undecided else "inside"
     left = np.unique(np.vstack(undecided), axis=0) if undecided else np.empty((0, 6))
-    return BoxCertificate(status, b, undecided=left, boxes=examined, levels=depth,
-                          degenerate_subsets=degenerate, seconds=time.perf_counter() - t0)
+    return BoxCertificate(
+        status,
+        b,
+        undecided=left,
+        boxes=examined,
+        levels=depth,
+        degenerate_subsets=degenerate,
+        seconds=time.perf_counter() - t0,
+    )
 
 
-def largest_certified_scale(robot, box, rotations=None, *, step: float = 1e-3, upper: float | None = None,
-                            levels: int = LEVELS, max_boxes: int = MAX_BOXES) -> tuple[float, BoxCertificate | None]:
+def largest_certified_scale(
+    robot,
+    box,
+    rotations=None,
+    *,
+    step: float = 1e-3,
+    upper: float | None = None,
+    levels: int = LEVELS,
+    max_boxes: int = MAX_BOXES,
+) -> tuple[float, BoxCertificate | None]:
     """The largest scale s, to ``step``, for which the box scaled by s about its centre is
     proven inside (bisection on certified answers: an undecided answer counts as not proven).
 

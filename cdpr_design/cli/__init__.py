@@ -38,23 +38,39 @@ class CommandInfo(NamedTuple):
 
 #: The commands, in the order ``--help`` lists them.
 COMMANDS: dict[str, CommandInfo] = {
-    "robots": CommandInfo(f"{__name__}.robots", "list the bundled robot library, or a robot file's cable sets"),
+    "robots": CommandInfo(
+        f"{__name__}.robots", "list the bundled robot library, or a robot file's cable sets"
+    ),
     "check": CommandInfo(f"{__name__}.check", "wrench closure and margin at poses"),
-    "slice": CommandInfo(f"{__name__}.slice", "trace the exact boundary of a cross-section of the WCW"),
-    "volume": CommandInfo(f"{__name__}.volume", "volume and shape of the WCW over an orientation set"),
-    "demo": CommandInfo(f"{__name__}.demo", "closure, an exact cross-section and the workspace of a bundled robot"),
-    "optimise": CommandInfo(f"{__name__}.optimise", "run or resume an anchor-layout study (optuna)"),
+    "slice": CommandInfo(
+        f"{__name__}.slice", "trace the exact boundary of a cross-section of the WCW"
+    ),
+    "volume": CommandInfo(
+        f"{__name__}.volume", "volume and shape of the WCW over an orientation set"
+    ),
+    "demo": CommandInfo(
+        f"{__name__}.demo", "closure, an exact cross-section and the workspace of a bundled robot"
+    ),
+    "optimise": CommandInfo(
+        f"{__name__}.optimise", "run or resume an anchor-layout study (optuna)"
+    ),
     "best": CommandInfo(f"{__name__}.best", "the best design of a study as a robot file"),
-    "report": CommandInfo(f"{__name__}.report", "a self-contained HTML (or PDF) report of a study's results folder"),
-    "refine": CommandInfo(f"{__name__}.refine",
-                          "polish a study's best trials with the exact volume gradient (L-BFGS-B)"),
+    "report": CommandInfo(
+        f"{__name__}.report", "a self-contained HTML (or PDF) report of a study's results folder"
+    ),
+    "refine": CommandInfo(
+        f"{__name__}.refine",
+        "polish a study's best trials with the exact volume gradient (L-BFGS-B)",
+    ),
 }
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``cdpr-design`` argument parser, every command's arguments included."""
-    parser = argparse.ArgumentParser(prog="cdpr-design",
-                                     description="Design cable robots around their exact wrench-closure workspace.")
+    parser = argparse.ArgumentParser(
+        prog="cdpr-design",
+        description="Design cable robots around their exact wrench-closure workspace.",
+    )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name, info in COMMANDS.items():
         module = importlib.import_module(info.module)
@@ -65,7 +81,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 #: The characters that end a line (``str.splitlines``), escaped in an error's one line.
-_LINE_ENDS = {c: c.encode("unicode_escape").decode() for c in "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"}
+_LINE_ENDS = {
+    c: c.encode("unicode_escape").decode() for c in "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"
+}
 
 
 def one_line(text: str) -> str:
@@ -86,7 +104,10 @@ def main(argv=None) -> int:
         from ._common import limit_reason
 
         seconds = getattr(args, "time_limit", None)
-        print(f"cdpr-design: {limit_reason(exc, seconds) if seconds else exc.reason}; no output written", file=sys.stderr)
+        print(
+            f"cdpr-design: {limit_reason(exc, seconds) if seconds else exc.reason}; no output written",
+            file=sys.stderr,
+        )
         return 3
     except ResumableError as exc:
         print(f"cdpr-design: stopped: {one_line(str(exc))}", file=sys.stderr)

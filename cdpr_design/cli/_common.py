@@ -13,28 +13,53 @@ from pathlib import Path
 
 from ..errors import InputError
 
-__all__ = ["FIGURES", "ROBOT_HELP", "add_robot_arguments", "load", "announce", "add_rotation_flags", "euler_flag",
-           "orientation", "orientation_words", "finite", "wrench_set", "check_suffix", "empty_note",
-           "add_limits_flags", "limits_args", "add_time_limit", "time_limit_value", "limit_reason", "reason"]
+__all__ = [
+    "FIGURES",
+    "ROBOT_HELP",
+    "add_robot_arguments",
+    "load",
+    "announce",
+    "add_rotation_flags",
+    "euler_flag",
+    "orientation",
+    "orientation_words",
+    "finite",
+    "wrench_set",
+    "check_suffix",
+    "empty_note",
+    "add_limits_flags",
+    "limits_args",
+    "add_time_limit",
+    "time_limit_value",
+    "limit_reason",
+    "reason",
+]
 
 #: Figure files the commands write, by suffix.
 FIGURES = {".png", ".svg", ".pdf"}
 #: The ROBOT argument's help.
-ROBOT_HELP = ("robot file (.toml, CASPR .xml, WireX .wcrfx), CASPR FILE.xml#SET, or library name "
-              "(`cdpr-design robots FILE` lists a file's cable sets)")
+ROBOT_HELP = (
+    "robot file (.toml, CASPR .xml, WireX .wcrfx), CASPR FILE.xml#SET, or library name "
+    "(`cdpr-design robots FILE` lists a file's cable sets)"
+)
 #: The --euler flag's help: the conventions and where their angles come from.
-EULER_HELP = ("convention of the --rpy angles (a, b, c) [deg]: rpy (default) R = Rz(c)·Ry(b)·Rx(a), roll pitch yaw; "
-              "xyz R = Rx(a)·Ry(b)·Rz(c), CASPR's SPATIAL_EULER_XYZ; zyx R = Rz(a)·Ry(b)·Rx(c), WireX's "
-              "getMatrixFromXYZ (its orientation dialog, Euler_a..c); wirex-py R = Rz(c)·Ry(-b)·Rx(a), WireX's "
-              "Python setRotationXYZ(x, y, z)")
+EULER_HELP = (
+    "convention of the --rpy angles (a, b, c) [deg]: rpy (default) R = Rz(c)·Ry(b)·Rx(a), roll pitch yaw; "
+    "xyz R = Rx(a)·Ry(b)·Rz(c), CASPR's SPATIAL_EULER_XYZ; zyx R = Rz(a)·Ry(b)·Rx(c), WireX's "
+    "getMatrixFromXYZ (its orientation dialog, Euler_a..c); wirex-py R = Rz(c)·Ry(-b)·Rx(a), WireX's "
+    "Python setRotationXYZ(x, y, z)"
+)
 
 
 # -- the robot -----------------------------------------------------------------------------
 def add_robot_arguments(p, **kwargs) -> None:
     """The ROBOT argument and ``--cable-set``."""
     p.add_argument("robot", metavar="ROBOT", help=ROBOT_HELP, **kwargs)
-    p.add_argument("--cable-set", metavar="NAME",
-                   help="the CASPR cable set to read (default: the file's default_cable_set; also FILE.xml#NAME)")
+    p.add_argument(
+        "--cable-set",
+        metavar="NAME",
+        help="the CASPR cable set to read (default: the file's default_cable_set; also FILE.xml#NAME)",
+    )
 
 
 def load(args):
@@ -48,7 +73,9 @@ def load(args):
     try:
         return open_robot(args.robot, cable_set=cable_set)
     except CableSetError as exc:
-        raise InputError(exc.message("choose one with --cable-set NAME (or FILE.xml#NAME)")) from None
+        raise InputError(
+            exc.message("choose one with --cable-set NAME (or FILE.xml#NAME)")
+        ) from None
 
 
 def announce(notes) -> None:
@@ -61,8 +88,13 @@ def announce(notes) -> None:
 # -- orientations --------------------------------------------------------------------------
 def add_rotation_flags(p, what: str = "platform orientation") -> None:
     """``--rpy A B C`` and ``--euler CONVENTION``."""
-    p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"),
-                   help=f"{what}: three angles [deg], roll pitch yaw unless --euler says otherwise")
+    p.add_argument(
+        "--rpy",
+        nargs=3,
+        type=float,
+        metavar=("R", "P", "Y"),
+        help=f"{what}: three angles [deg], roll pitch yaw unless --euler says otherwise",
+    )
     p.add_argument("--euler", metavar="CONVENTION", help=EULER_HELP)
 
 
@@ -106,8 +138,12 @@ def orientation_words(desc: dict) -> str:
 # -- time limit ----------------------------------------------------------------------------
 def add_time_limit(p) -> None:
     """``--time-limit S``."""
-    p.add_argument("--time-limit", type=float, metavar="S",
-                   help="stop after S seconds with exit code 3, printing what was done (no output file is written)")
+    p.add_argument(
+        "--time-limit",
+        type=float,
+        metavar="S",
+        help="stop after S seconds with exit code 3, printing what was done (no output file is written)",
+    )
 
 
 def time_limit_value(args) -> float | None:
@@ -156,13 +192,19 @@ def suspended_reason(robot, empty: bool, z_range=None) -> str:
     from ..robot import anchor_layer
 
     _, thickness, extent = anchor_layer(robot.base, robot.platform)
-    layer = f"its anchors and attachments span a layer {thickness:.3g} m thick across {extent:.3g} m"
+    layer = (
+        f"its anchors and attachments span a layer {thickness:.3g} m thick across {extent:.3g} m"
+    )
     if empty:
-        return (f"suspended design ({layer}): away from the anchors every cable pulls towards them, so there is no "
-                "wrench-closure pose here")
+        return (
+            f"suspended design ({layer}): away from the anchors every cable pulls towards them, so there is no "
+            "wrench-closure pose here"
+        )
     where = f" (z from {z_range[0]:.6g} to {z_range[1]:.6g} m)" if z_range else ""
-    return (f"suspended design ({layer}): only the thin layer next to the anchors{where}, where the platform reaches "
-            "them, is in the wrench-closure workspace")
+    return (
+        f"suspended design ({layer}): only the thin layer next to the anchors{where}, where the platform reaches "
+        "them, is in the wrench-closure workspace"
+    )
 
 
 def finite(values, flag: str):
@@ -184,29 +226,52 @@ def wrench_set(path):
 def check_suffix(flag: str, value, suffixes) -> None:
     """Reject an output file name with the wrong suffix before any work is done."""
     if value and Path(value).suffix.lower() not in suffixes:
-        raise InputError(f"{flag}: expected a {' or '.join(sorted(suffixes))} file name, got {value!r}")
+        raise InputError(
+            f"{flag}: expected a {' or '.join(sorted(suffixes))} file name, got {value!r}"
+        )
 
 
 def empty_note(name: str, suspended: bool) -> str:
     """The note printed for a robot marked as a suspended design ("" otherwise)."""
     if not suspended:
         return ""
-    return (f"{name} is marked as a suspended design: it has no wrench-closure pose below its anchors "
-            "(a thin layer next to the anchor plane can still be in the WCW)")
+    return (
+        f"{name} is marked as a suspended design: it has no wrench-closure pose below its anchors "
+        "(a thin layer next to the anchor plane can still be in the WCW)"
+    )
 
 
 # -- limits (interference, collisions, lengths) ----------------------------------------
 def add_limits_flags(p, lengths: bool = True) -> None:
     """``--interference`` and ``--cable-radius``; with ``lengths`` also ``--lengths`` and ``--home``."""
-    p.add_argument("--interference", action="store_true",
-                   help="cable-cable interference" + (", cable-body collisions and cable lengths" if lengths else ""))
-    p.add_argument("--cable-radius", type=float, default=0.0, metavar="R",
-                   help="cable radius [m]: cables interfere closer than 2 R (default 0)")
+    p.add_argument(
+        "--interference",
+        action="store_true",
+        help="cable-cable interference"
+        + (", cable-body collisions and cable lengths" if lengths else ""),
+    )
+    p.add_argument(
+        "--cable-radius",
+        type=float,
+        default=0.0,
+        metavar="R",
+        help="cable radius [m]: cables interfere closer than 2 R (default 0)",
+    )
     if lengths:
-        p.add_argument("--lengths", nargs=2, type=float, metavar=("LMIN", "LMAX"),
-                       help="cable length range [m] for every cable (default: the robot file's 'length')")
-        p.add_argument("--home", nargs=2, type=float, metavar=("X", "Y"),
-                       help="home position of the interference-free region (default: the cross-section's centroid)")
+        p.add_argument(
+            "--lengths",
+            nargs=2,
+            type=float,
+            metavar=("LMIN", "LMAX"),
+            help="cable length range [m] for every cable (default: the robot file's 'length')",
+        )
+        p.add_argument(
+            "--home",
+            nargs=2,
+            type=float,
+            metavar=("X", "Y"),
+            help="home position of the interference-free region (default: the cross-section's centroid)",
+        )
 
 
 def limits_args(args) -> None:

@@ -73,8 +73,10 @@ def time_limit(seconds: float | None):
         signal.setitimer(signal.ITIMER_REAL, RETRY)  # not here: in a library's code
 
     def watchdog():
-        sys.stderr.write(f"cdpr-design: time limit of {seconds:g} s reached and the computation did not stop; "
-                         "exiting\n")
+        sys.stderr.write(
+            f"cdpr-design: time limit of {seconds:g} s reached and the computation did not stop; "
+            "exiting\n"
+        )
         sys.stderr.flush()
         os._exit(3)
 

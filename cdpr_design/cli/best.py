@@ -12,7 +12,9 @@ __all__ = ["add_arguments", "run", "result", "text"]
 
 def add_arguments(p) -> None:
     p.add_argument("results", metavar="DIR", help="a study's results folder")
-    p.add_argument("--out", metavar="FILE.toml", help="robot file to write (default: DIR/best.toml)")
+    p.add_argument(
+        "--out", metavar="FILE.toml", help="robot file to write (default: DIR/best.toml)"
+    )
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -36,12 +38,18 @@ def result(args) -> dict:
 
 def text(info: dict) -> str:
     """The lines of :func:`result`."""
-    lines = [f"trial {info['trial_id']}: volume {info['volume']:.8g} m³ ({info['m']} cables)"
-             + (f", baseline {info['baseline']}" if info["baseline"] else "")]
+    lines = [
+        f"trial {info['trial_id']}: volume {info['volume']:.8g} m³ ({info['m']} cables)"
+        + (f", baseline {info['baseline']}" if info["baseline"] else "")
+    ]
     if info["pareto_size"] > 1:
-        lines.append(f"  one of {info['pareto_size']} designs on the Pareto front (the one of largest volume)")
-    lines.append(f"  written to {info['robot_file']}"
-                 + (f" and {info['orientations_file']}" if info["orientations_written"] else ""))
+        lines.append(
+            f"  one of {info['pareto_size']} designs on the Pareto front (the one of largest volume)"
+        )
+    lines.append(
+        f"  written to {info['robot_file']}"
+        + (f" and {info['orientations_file']}" if info["orientations_written"] else "")
+    )
     lines.append(f"  reproduce: {info['reproduce']}")
     return "\n".join(lines)
 

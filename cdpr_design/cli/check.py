@@ -28,16 +28,38 @@ def add_arguments(p) -> None:
     _common.add_robot_arguments(p)
     p.add_argument("--pose", nargs=3, type=float, metavar=("X", "Y", "Z"), help="position [m]")
     _common.add_rotation_flags(p)
-    p.add_argument("--poses", metavar="FILE.csv",
-                   help="CSV with columns x,y,z[,roll,pitch,yaw] (the angles in the --euler convention)")
-    p.add_argument("--box", nargs=6, type=float, metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
-                   help="prove the task box [m] inside the wrench-closure workspace, or find a pose of it outside")
-    p.add_argument("--orientations", metavar="FILE.toml",
-                   help="with --box: an orientation set, FILE.toml or tilt:ANGLE (the box must be inside at every one)")
-    p.add_argument("--box-levels", type=int, default=None, metavar="L",
-                   help="with --box: subdivision levels before the answer is left undecided (default 8)")
-    p.add_argument("--out", metavar="OUT.csv", help="write the poses with wrench_closure and margin columns")
-    p.add_argument("--wrench-set", metavar="FILE.toml", help="required wrench set: adds wrench_feasible, capacity_margin")
+    p.add_argument(
+        "--poses",
+        metavar="FILE.csv",
+        help="CSV with columns x,y,z[,roll,pitch,yaw] (the angles in the --euler convention)",
+    )
+    p.add_argument(
+        "--box",
+        nargs=6,
+        type=float,
+        metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
+        help="prove the task box [m] inside the wrench-closure workspace, or find a pose of it outside",
+    )
+    p.add_argument(
+        "--orientations",
+        metavar="FILE.toml",
+        help="with --box: an orientation set, FILE.toml or tilt:ANGLE (the box must be inside at every one)",
+    )
+    p.add_argument(
+        "--box-levels",
+        type=int,
+        default=None,
+        metavar="L",
+        help="with --box: subdivision levels before the answer is left undecided (default 8)",
+    )
+    p.add_argument(
+        "--out", metavar="OUT.csv", help="write the poses with wrench_closure and margin columns"
+    )
+    p.add_argument(
+        "--wrench-set",
+        metavar="FILE.toml",
+        help="required wrench set: adds wrench_feasible, capacity_margin",
+    )
     p.add_argument("--json", action="store_true")
     _common.add_time_limit(p)
     _common.add_limits_flags(p, lengths=False)
@@ -50,22 +72,30 @@ def read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read poses file ({getattr(exc, 'strerror', None) or exc})") from None
+        raise InputError(
+            f"{path}: cannot read poses file ({getattr(exc, 'strerror', None) or exc})"
+        ) from None
     reader = csv.reader(io.StringIO(text))
     try:
         header = [h.strip() for h in next(reader)]
     except StopIteration:
-        raise InputError(f"{path}: empty file; expected a header with columns x,y,z[,roll,pitch,yaw]") from None
+        raise InputError(
+            f"{path}: empty file; expected a header with columns x,y,z[,roll,pitch,yaw]"
+        ) from None
     missing = [c for c in ("x", "y", "z") if c not in header]
     if missing:
-        raise InputError(f"{path}: missing column {missing[0]!r}; expected columns x,y,z,roll,pitch,yaw (angles in degrees, optional)")
+        raise InputError(
+            f"{path}: missing column {missing[0]!r}; expected columns x,y,z,roll,pitch,yaw (angles in degrees, optional)"
+        )
     cols = {c: header.index(c) for c in POSE_COLUMNS if c in header}
     rows, values = [], []
     for lineno, row in enumerate(reader, start=2):
         if not row or all(not v.strip() for v in row):
             continue
         if len(row) != len(header):
-            raise InputError(f"{path}: line {lineno}: expected {len(header)} fields, got {len(row)}")
+            raise InputError(
+                f"{path}: line {lineno}: expected {len(header)} fields, got {len(row)}"
+            )
         pose = []
         for c in POSE_COLUMNS:
             if c not in cols:
@@ -75,9 +105,13 @@ def read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
             try:
                 v = float(raw)
             except ValueError:
-                raise InputError(f"{path}: line {lineno}: column {c!r}: expected a number, got {raw!r}") from None
+                raise InputError(
+                    f"{path}: line {lineno}: column {c!r}: expected a number, got {raw!r}"
+                ) from None
             if not np.isfinite(v):
-                raise InputError(f"{path}: line {lineno}: column {c!r}: expected a finite number, got {raw!r}")
+                raise InputError(
+                    f"{path}: line {lineno}: column {c!r}: expected a finite number, got {raw!r}"
+                )
             pose.append(v)
         rows.append(row)
         values.append(pose)
@@ -122,14 +156,21 @@ def check_chunks(robot, poses: np.ndarray, wrench_set, convention: str, deadline
     try:
         for start in range(0, len(poses), CHUNK):
             check_deadline(deadline, f"after {start} of {len(poses)} poses")
-            parts.append(check_poses(robot, poses[start:start + CHUNK], wrench_set, convention))
+            parts.append(check_poses(robot, poses[start : start + CHUNK], wrench_set, convention))
             done = min(start + CHUNK, len(poses))
         stopped = None
     except TimeLimitReached as exc:
         stopped = exc
-    joined = tuple(None if parts and parts[0][k] is None else
-                   (np.concatenate([p[k] for p in parts]) if parts else np.zeros(0, dtype=bool if k in (0, 2) else float))
-                   for k in range(4))
+    joined = tuple(
+        None
+        if parts and parts[0][k] is None
+        else (
+            np.concatenate([p[k] for p in parts])
+            if parts
+            else np.zeros(0, dtype=bool if k in (0, 2) else float)
+        )
+        for k in range(4)
+    )
     if wrench_set is None:
         joined = joined[:2] + (None, None)
     return done, joined, stopped
@@ -151,7 +192,9 @@ def touching_pairs(robot, poses: np.ndarray, args, convention: str = "rpy"):
     angles, group = np.unique(poses[:, 3:], axis=0, return_inverse=True)
     for g, a in enumerate(angles):
         sel = np.flatnonzero(group.ravel() == g)
-        hit = interfering_pairs(robot, poses[sel, :3], euler(a, convention), radius=args.cable_radius)
+        hit = interfering_pairs(
+            robot, poses[sel, :3], euler(a, convention), radius=args.cable_radius
+        )
         for row, k in zip(hit, sel):
             out[k] = [pairs[n] for n in np.flatnonzero(row)]
     return out
@@ -169,11 +212,18 @@ def result(robot, args, wset, notes=()) -> dict:
     inside, margin, feasible, capacity = check_poses(robot, pose, wset, desc["euler"])
     pairs = touching_pairs(robot, pose, args, desc["euler"])
     rpy_deg = desc["angles"] if desc["euler"] == "rpy" else [float(a) for a in matrix_to_rpy(R)]
-    out = {"robot": robot.name, "pose": list(args.pose), "rpy": list(rpy_deg), "euler": desc["euler"],
-           "angles": desc["angles"], "wrench_closure": bool(inside[0]), "margin": float(margin[0]),
-           "suspended": robot.suspended,
-           "reason": None if inside[0] else _common.reason(robot, R, empty=True, position=args.pose),
-           "notes": list(notes)}
+    out = {
+        "robot": robot.name,
+        "pose": list(args.pose),
+        "rpy": list(rpy_deg),
+        "euler": desc["euler"],
+        "angles": desc["angles"],
+        "wrench_closure": bool(inside[0]),
+        "margin": float(margin[0]),
+        "suspended": robot.suspended,
+        "reason": None if inside[0] else _common.reason(robot, R, empty=True, position=args.pose),
+        "notes": list(notes),
+    }
     if wset is not None:
         out.update(wrench_feasible=bool(feasible[0]), capacity_margin=float(capacity[0]))
     if pairs is not None:
@@ -185,13 +235,17 @@ def text(out: dict, args) -> str:
     """The lines of one pose's :func:`result`."""
     state = "inside" if out["wrench_closure"] else "outside"
     words = _common.orientation_words({"euler": out["euler"], "angles": out["angles"]})
-    lines = [f"{out['robot']}: pose {tuple(out['pose'])} m, {words}: {state} "
-             f"the wrench-closure workspace (closure margin {out['margin']:.6g})"]
+    lines = [
+        f"{out['robot']}: pose {tuple(out['pose'])} m, {words}: {state} "
+        f"the wrench-closure workspace (closure margin {out['margin']:.6g})"
+    ]
     if out.get("reason"):
         lines.append(f"  why: {out['reason']}")
     if "wrench_feasible" in out:
-        lines.append(f"  {'inside' if out['wrench_feasible'] else 'outside'} the wrench-feasible workspace of "
-                     f"{args.wrench_set} (capacity margin {out['capacity_margin']:.6g} N)")
+        lines.append(
+            f"  {'inside' if out['wrench_feasible'] else 'outside'} the wrench-feasible workspace of "
+            f"{args.wrench_set} (capacity margin {out['capacity_margin']:.6g} N)"
+        )
     if "interference" in out:
         touching = ", ".join(f"{i}-{j}" for i, j in out["interference"])
         lines.append(f"  cables touching (radius {args.cable_radius:g} m): {touching or 'none'}")
@@ -208,7 +262,9 @@ def box_result(robot, args, notes=()) -> dict:
     if args.rpy is not None and args.orientations is not None:
         raise InputError("check: give --rpy or --orientations with --box, not both")
     if args.euler is not None and args.orientations is not None:
-        raise InputError("--euler: goes with --rpy; an orientation file names its convention with euler = NAME")
+        raise InputError(
+            "--euler: goes with --rpy; an orientation file names its convention with euler = NAME"
+        )
     levels = LEVELS if args.box_levels is None else args.box_levels
     if levels < 0:
         raise InputError(f"--box-levels: expected an integer >= 0, got {levels}")
@@ -216,7 +272,10 @@ def box_result(robot, args, notes=()) -> dict:
     if args.orientations is not None:
         from ..orientations import orientation_set
 
-        rotations, desc = orientation_set(args.orientations), {"orientations": str(args.orientations)}
+        rotations, desc = (
+            orientation_set(args.orientations),
+            {"orientations": str(args.orientations)},
+        )
     else:
         rotations, desc = _common.orientation(args)
     cert = box_in_workspace(robot, box, rotations, levels=levels)
@@ -226,22 +285,31 @@ def box_result(robot, args, notes=()) -> dict:
 def box_text(out: dict) -> str:
     """The lines of :func:`box_result`."""
     c = out["box_certificate"]
-    where = (f"orientations of {out['orientations']}" if "orientations" in out
-             else _common.orientation_words({"euler": out["euler"], "angles": out["angles"]}))
+    where = (
+        f"orientations of {out['orientations']}"
+        if "orientations" in out
+        else _common.orientation_words({"euler": out["euler"], "angles": out["angles"]})
+    )
     lines = [f"{out['robot']}: task box {tuple(c['box'])} m, {where}:"]
     work = f"{c['boxes']} box(es), {c['levels']} level(s), {c['seconds']:.3g} s"
     if c["status"] == "inside":
         lines.append(f"  proven inside the wrench-closure workspace ({work})")
     elif c["status"] == "outside":
         at = "" if "orientations" not in out else f" at orientation {c['witness_orientation'] + 1}"
-        lines.append(f"  not inside: the pose {tuple(round(v, 6) for v in c['witness'])} m{at} is outside "
-                     f"the wrench-closure workspace ({work})")
+        lines.append(
+            f"  not inside: the pose {tuple(round(v, 6) for v in c['witness'])} m{at} is outside "
+            f"the wrench-closure workspace ({work})"
+        )
     else:
-        lines.append(f"  undecided: {len(c['undecided_boxes'])} sub-box(es) left neither proven inside nor "
-                     f"holding an outside pose ({work}); --box-levels gives more levels")
+        lines.append(
+            f"  undecided: {len(c['undecided_boxes'])} sub-box(es) left neither proven inside nor "
+            f"holding an outside pose ({work}); --box-levels gives more levels"
+        )
     if c["degenerate_subsets"]:
-        lines.append(f"  {c['degenerate_subsets']} five-cable subset(s) span no hyperplane on some box "
-                     "(shared or aligned attachments) and take no part in the proof")
+        lines.append(
+            f"  {c['degenerate_subsets']} five-cable subset(s) span no hyperplane on some box "
+            "(shared or aligned attachments) and take no part in the proof"
+        )
     return "\n".join(lines)
 
 
@@ -259,13 +327,17 @@ def _run(args, limit) -> int:
     wset = _common.wrench_set(args.wrench_set)
     _common.limits_args(args)
     if sum(a is not None for a in (args.pose, args.poses, args.box)) != 1:
-        raise InputError("check: give exactly one of --pose X Y Z, --poses FILE.csv or --box XMIN XMAX YMIN YMAX ZMIN ZMAX")
+        raise InputError(
+            "check: give exactly one of --pose X Y Z, --poses FILE.csv or --box XMIN XMAX YMIN YMAX ZMIN ZMAX"
+        )
     if args.box is None and (args.orientations is not None or args.box_levels is not None):
         raise InputError("check: --orientations and --box-levels go with --box")
     convention = _common.euler_flag(args)
     if args.box is not None:
         if wset is not None or args.interference:
-            raise InputError("check: --box proves wrench closure; --wrench-set and --interference go with --pose or --poses")
+            raise InputError(
+                "check: --box proves wrench closure; --wrench-set and --interference go with --pose or --poses"
+            )
         _common.finite(args.box, "--box")
         _common.announce(loaded.notes)
         out = box_result(robot, args, loaded.notes)
@@ -279,7 +351,9 @@ def _run(args, limit) -> int:
         print(json.dumps(out) if args.json else text(out, args))
         return 0
     if args.rpy is not None:
-        raise InputError("check: --rpy goes with --pose; with --poses the angles are the file's roll,pitch,yaw columns")
+        raise InputError(
+            "check: --rpy goes with --pose; with --poses the angles are the file's roll,pitch,yaw columns"
+        )
     path = Path(args.poses)
     header, rows, poses = read_poses(path)
     total = len(rows)
@@ -287,23 +361,35 @@ def _run(args, limit) -> int:
     if convention != "rpy":
         from ..rotation import EULER_CONVENTIONS
 
-        _common.announce([f"the roll,pitch,yaw columns are read as the angles (a, b, c) of --euler {convention}: "
-                          f"{EULER_CONVENTIONS[convention]}"])
-    done, (inside, margin, feasible, capacity), stopped = check_chunks(robot, poses, wset, convention, limit.at)
+        _common.announce(
+            [
+                f"the roll,pitch,yaw columns are read as the angles (a, b, c) of --euler {convention}: "
+                f"{EULER_CONVENTIONS[convention]}"
+            ]
+        )
+    done, (inside, margin, feasible, capacity), stopped = check_chunks(
+        robot, poses, wset, convention, limit.at
+    )
     limit.commit()
     rows, poses = rows[:done], poses[:done]
     pairs = touching_pairs(robot, poses, args, convention)
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    columns = ("wrench_closure", "margin") + (("wrench_feasible", "capacity_margin") if wset is not None else ()) \
+    columns = (
+        ("wrench_closure", "margin")
+        + (("wrench_feasible", "capacity_margin") if wset is not None else ())
         + (("interference",) if pairs is not None else ())
+    )
     extra = [c for c in columns if c not in header]
     writer.writerow(header + extra)
     for k, (row, ins, mar) in enumerate(zip(rows, inside, margin)):
         row = list(row)
         values = [("wrench_closure", str(bool(ins)).lower()), ("margin", repr(float(mar)))]
         if wset is not None:
-            values += [("wrench_feasible", str(bool(feasible[k])).lower()), ("capacity_margin", repr(float(capacity[k])))]
+            values += [
+                ("wrench_feasible", str(bool(feasible[k])).lower()),
+                ("capacity_margin", repr(float(capacity[k]))),
+            ]
         if pairs is not None:  # the touching pairs, e.g. "4-6;2-8" (empty: none)
             values.append(("interference", ";".join(f"{i}-{j}" for i, j in pairs[k])))
         for name, value in values:
@@ -315,20 +401,27 @@ def _run(args, limit) -> int:
     if stopped is not None:
         limit_seconds = _common.time_limit_value(args)
         if args.out:  # no partial output file
-            print(f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)} ({done} of {total} poses checked); "
-                  f"{args.out} not written",
-                  file=sys.stderr)
+            print(
+                f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)} ({done} of {total} poses checked); "
+                f"{args.out} not written",
+                file=sys.stderr,
+            )
         else:
             sys.stdout.write(out.getvalue())
-            print(f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)}: the rows above are the first {done} "
-                  f"of {total} poses",
-                  file=sys.stderr)
+            print(
+                f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)}: the rows above are the first {done} "
+                f"of {total} poses",
+                file=sys.stderr,
+            )
         return 3
     if args.out:
         from .._files import write_text_atomic
 
         write_text_atomic(Path(args.out), out.getvalue())
-        print(f"{len(rows)} poses, {int(inside.sum())} inside; written to {args.out}", file=sys.stderr)
+        print(
+            f"{len(rows)} poses, {int(inside.sum())} inside; written to {args.out}",
+            file=sys.stderr,
+        )
     else:
         sys.stdout.write(out.getvalue())
     if len(poses) and not inside.any():

@@ -16,22 +16,48 @@ def add_arguments(p) -> None:
     _common.add_robot_arguments(p)
     p.add_argument("--z", type=float, required=True, help="height of the plane [m]")
     _common.add_rotation_flags(p)
-    p.add_argument("--bounds", nargs=4, type=float, metavar=("XMIN", "XMAX", "YMIN", "YMAX"), help="region traced [m]")
-    p.add_argument("--exhaustive", action="store_true",
-                   help="arrange every curve (the C(m, 6) of them) instead of the candidate curves: the same "
-                        "cross-section, much slower from 8 cables")
-    p.add_argument("--prune", action="store_true",
-                   help="arrange the candidate curves at any cable count (by default from 8 cables, as the "
-                        "evaluators trace)")
+    p.add_argument(
+        "--bounds",
+        nargs=4,
+        type=float,
+        metavar=("XMIN", "XMAX", "YMIN", "YMAX"),
+        help="region traced [m]",
+    )
+    p.add_argument(
+        "--exhaustive",
+        action="store_true",
+        help="arrange every curve (the C(m, 6) of them) instead of the candidate curves: the same "
+        "cross-section, much slower from 8 cables",
+    )
+    p.add_argument(
+        "--prune",
+        action="store_true",
+        help="arrange the candidate curves at any cable count (by default from 8 cables, as the "
+        "evaluators trace)",
+    )
     p.add_argument("--json", action="store_true", help="print one JSON object")
     _common.add_time_limit(p)
-    p.add_argument("--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)")
+    p.add_argument(
+        "--plot", metavar="FILE.png", help="draw the arrangement (the seed paper's Fig. 2)"
+    )
     _common.add_limits_flags(p)
-    p.add_argument("--wrench-set", metavar="FILE.toml", help="also the wrench-feasible area for this required wrench set")
-    p.add_argument("--wfw-tol", type=float, default=1e-6,
-                   help="relative tolerance of the row-wise wrench-feasible area (--method rows; default 1e-6)")
-    p.add_argument("--method", choices=("arcs", "rows"), default="arcs",
-                   help="wrench-feasible cross-section: its exact arcs (default) or the row-wise reference")
+    p.add_argument(
+        "--wrench-set",
+        metavar="FILE.toml",
+        help="also the wrench-feasible area for this required wrench set",
+    )
+    p.add_argument(
+        "--wfw-tol",
+        type=float,
+        default=1e-6,
+        help="relative tolerance of the row-wise wrench-feasible area (--method rows; default 1e-6)",
+    )
+    p.add_argument(
+        "--method",
+        choices=("arcs", "rows"),
+        default="arcs",
+        help="wrench-feasible cross-section: its exact arcs (default) or the row-wise reference",
+    )
 
 
 def slice_summary(robot, sl) -> dict:
@@ -50,8 +76,15 @@ def slice_summary(robot, sl) -> dict:
         "components": sl.n_components,
         "holes": sl.n_holes,
         "loops": [
-            {"hole": lp.hole, "area": lp.area, "points": lp.points.tolist(),
-             "arcs": [{"combination": list(a.combination), "kind": a.kind, "points": len(a.points)} for a in lp.arcs]}
+            {
+                "hole": lp.hole,
+                "area": lp.area,
+                "points": lp.points.tolist(),
+                "arcs": [
+                    {"combination": list(a.combination), "kind": a.kind, "points": len(a.points)}
+                    for a in lp.arcs
+                ],
+            }
             for lp in sl.loops
         ],
         "curves": len([c for c in sl.arrangement.curves if c["kind"] != "bound"]),
@@ -65,22 +98,47 @@ def slice_summary(robot, sl) -> dict:
 
 def wfw_summary(wfw) -> dict:
     """The ``wrench_feasible_*`` keys of ``--json`` for a WFW cross-section ``wfw``."""
-    out = {"wrench_feasible_area": wfw.area, "wrench_feasible_area_error": wfw.area_error,
-           "wrench_feasible_empty": wfw.empty, "wrench_feasible_seed": wfw.seed,
-           "wrench_feasible_touches_bounds": wfw.touches_bounds, "wrench_feasible_seconds": wfw.seconds,
-           "wrench_feasible_method": wfw.method, "wrench_feasible_rows": len(wfw.rows)}
+    out = {
+        "wrench_feasible_area": wfw.area,
+        "wrench_feasible_area_error": wfw.area_error,
+        "wrench_feasible_empty": wfw.empty,
+        "wrench_feasible_seed": wfw.seed,
+        "wrench_feasible_touches_bounds": wfw.touches_bounds,
+        "wrench_feasible_seconds": wfw.seconds,
+        "wrench_feasible_method": wfw.method,
+        "wrench_feasible_rows": len(wfw.rows),
+    }
     if wfw.method == "arcs":
         c = wfw.centroid
-        out.update(wrench_feasible_components=wfw.n_components, wrench_feasible_holes=wfw.n_holes,
-                   wrench_feasible_centroid=None if c is None else [float(v) for v in c],
-                   wrench_feasible_unclosed=wfw.unclosed, wrench_feasible_cover=wfw.cover,
-                   wrench_feasible_arcs=len(wfw.arcs),
-                   wrench_feasible_loops=[
-                       {"hole": lp.hole, "area": lp.area, "points": lp.points.tolist(),
-                        "arcs": [{"label": a.label, "kind": a.kind, "orientation": a.orientation, "cables": list(a.cables),
-                                  "side": a.side, "vertex": list(a.vertex), "signs": list(a.signs),
-                                  "points": len(a.points)} for a in lp.arcs]}
-                       for lp in wfw.loops])
+        out.update(
+            wrench_feasible_components=wfw.n_components,
+            wrench_feasible_holes=wfw.n_holes,
+            wrench_feasible_centroid=None if c is None else [float(v) for v in c],
+            wrench_feasible_unclosed=wfw.unclosed,
+            wrench_feasible_cover=wfw.cover,
+            wrench_feasible_arcs=len(wfw.arcs),
+            wrench_feasible_loops=[
+                {
+                    "hole": lp.hole,
+                    "area": lp.area,
+                    "points": lp.points.tolist(),
+                    "arcs": [
+                        {
+                            "label": a.label,
+                            "kind": a.kind,
+                            "orientation": a.orientation,
+                            "cables": list(a.cables),
+                            "side": a.side,
+                            "vertex": list(a.vertex),
+                            "signs": list(a.signs),
+                            "points": len(a.points),
+                        }
+                        for a in lp.arcs
+                    ],
+                }
+                for lp in wfw.loops
+            ],
+        )
     return out
 
 
@@ -88,28 +146,44 @@ def wfw_lines(out: dict) -> list:
     """The text lines of the ``wrench_feasible_*`` keys of :func:`wfw_summary`."""
     if out["wrench_feasible_method"] == "arcs":
         if out["wrench_feasible_empty"]:
-            lines = [f"  wrench-feasible: empty (no position in this plane holds the required wrenches; "
-                     f"{out['wrench_feasible_seconds']:.3f} s)"]
+            lines = [
+                f"  wrench-feasible: empty (no position in this plane holds the required wrenches; "
+                f"{out['wrench_feasible_seconds']:.3f} s)"
+            ]
         else:
-            lines = [f"  wrench-feasible area {out['wrench_feasible_area']:.12g} m² in {out['wrench_feasible_components']} "
-                     f"component(s), {out['wrench_feasible_holes']} hole(s), {out['wrench_feasible_arcs']} arcs "
-                     f"({out['wrench_feasible_seconds']:.3f} s)"
-                     + (" inside the bounds" if out["wrench_feasible_touches_bounds"] else "")]
+            lines = [
+                f"  wrench-feasible area {out['wrench_feasible_area']:.12g} m² in {out['wrench_feasible_components']} "
+                f"component(s), {out['wrench_feasible_holes']} hole(s), {out['wrench_feasible_arcs']} arcs "
+                f"({out['wrench_feasible_seconds']:.3f} s)"
+                + (" inside the bounds" if out["wrench_feasible_touches_bounds"] else "")
+            ]
         c = out["wrench_feasible_cover"]
         if c is not None:
-            lines.append(f"  cover: {c['cells']} cells, {c['certified_fraction']:.0%} of the bounds certified by the "
-                         f"margin's Lipschitz bound, {c['unresolved']} unresolved"
-                         + (f", {c['found']} missed piece(s) traced" if c["found"] else ""))
+            lines.append(
+                f"  cover: {c['cells']} cells, {c['certified_fraction']:.0%} of the bounds certified by the "
+                f"margin's Lipschitz bound, {c['unresolved']} unresolved"
+                + (f", {c['found']} missed piece(s) traced" if c["found"] else "")
+            )
         if out["wrench_feasible_unclosed"]:
-            lines.append(f"  warning: {out['wrench_feasible_unclosed']} boundary loop(s) did not close")
+            lines.append(
+                f"  warning: {out['wrench_feasible_unclosed']} boundary loop(s) did not close"
+            )
     else:
-        lines = [f"  wrench-feasible area {out['wrench_feasible_area']:.10g} m² (estimated error "
-                 f"{out['wrench_feasible_area_error']:.2g} m², {out['wrench_feasible_rows']} rows, "
-                 f"{out['wrench_feasible_seconds']:.2f} s)"
-                 + (" inside the bounds" if out["wrench_feasible_touches_bounds"] else "")]
+        lines = [
+            f"  wrench-feasible area {out['wrench_feasible_area']:.10g} m² (estimated error "
+            f"{out['wrench_feasible_area_error']:.2g} m², {out['wrench_feasible_rows']} rows, "
+            f"{out['wrench_feasible_seconds']:.2f} s)"
+            + (" inside the bounds" if out["wrench_feasible_touches_bounds"] else "")
+        ]
     if out["wrench_feasible_seed"] == "bounds":
-        lines.append("  (the required wrenches do not contain zero: the WFW may leave the WCW; "
-                     + ("traced within the bounds)" if out["wrench_feasible_method"] == "arcs" else "rows span the bounds)"))
+        lines.append(
+            "  (the required wrenches do not contain zero: the WFW may leave the WCW; "
+            + (
+                "traced within the bounds)"
+                if out["wrench_feasible_method"] == "arcs"
+                else "rows span the bounds)"
+            )
+        )
     return lines
 
 
@@ -120,10 +194,14 @@ def prepare(args):
     _common.finite([args.z], "--z")
     R, desc = _common.orientation(args)
     _common.finite(args.bounds, "--bounds")
-    if args.bounds is not None and (args.bounds[0] >= args.bounds[1] or args.bounds[2] >= args.bounds[3]):
+    if args.bounds is not None and (
+        args.bounds[0] >= args.bounds[1] or args.bounds[2] >= args.bounds[3]
+    ):
         raise InputError(f"--bounds: expected XMIN < XMAX and YMIN < YMAX, got {args.bounds}")
     if args.exhaustive and args.prune:
-        raise InputError("slice: --exhaustive arranges every curve, --prune the candidate curves only; got both")
+        raise InputError(
+            "slice: --exhaustive arranges every curve, --prune the candidate curves only; got both"
+        )
     _common.check_suffix("--plot", args.plot, _common.FIGURES)
     _common.limits_args(args)
     wset = _common.wrench_set(args.wrench_set)
@@ -141,20 +219,37 @@ def result(args, prepared=None, limit=None) -> dict:
     loaded, R, desc, wset = prepared or prepare(args)
     robot = loaded.robot
     deadline = limit.at if limit is not None else None
-    sl = trace_slice(robot, args.z, R, bounds=args.bounds, prune=True if args.prune else None, exhaustive=args.exhaustive)
+    sl = trace_slice(
+        robot,
+        args.z,
+        R,
+        bounds=args.bounds,
+        prune=True if args.prune else None,
+        exhaustive=args.exhaustive,
+    )
     limited = None
     if args.interference:
         from ..limits import limit_section
 
         check_deadline(deadline, "after the cross-section, before the limits")
-        limited = limit_section(robot, sl, radius=args.cable_radius, lengths=args.lengths, home=args.home)
+        limited = limit_section(
+            robot, sl, radius=args.cable_radius, lengths=args.lengths, home=args.home
+        )
     wfw = None
     if wset is not None:
         from ..wfw.section import trace_wfw_slice
 
         check_deadline(deadline, "after the cross-section, before the wrench-feasible area")
-        wfw = trace_wfw_slice(robot, args.z, R, wset, bounds=args.bounds, wcw=sl, tol=args.wfw_tol,
-                              method=args.method)
+        wfw = trace_wfw_slice(
+            robot,
+            args.z,
+            R,
+            wset,
+            bounds=args.bounds,
+            wcw=sl,
+            tol=args.wfw_tol,
+            method=args.method,
+        )
     check_deadline(deadline, "after the computation, before the figure")
     if limit is not None:
         limit.commit()
@@ -169,9 +264,13 @@ def result(args, prepared=None, limit=None) -> dict:
 
             plot_slice(sl, args.plot, title=title, wfw=wfw)
     out = slice_summary(robot, sl)
-    out.update(euler=desc["euler"], angles=desc["angles"], candidates=args.prune or (not args.exhaustive and default_prune(robot)),
-               reason=_common.reason(robot, R, empty=sl.empty) if sl.empty or robot.suspended else None,
-               notes=list(loaded.notes))
+    out.update(
+        euler=desc["euler"],
+        angles=desc["angles"],
+        candidates=args.prune or (not args.exhaustive and default_prune(robot)),
+        reason=_common.reason(robot, R, empty=sl.empty) if sl.empty or robot.suspended else None,
+        notes=list(loaded.notes),
+    )
     if limited is not None:
         out.update(limited.summary())
     if wfw is not None:
@@ -189,19 +288,33 @@ def text(out: dict, args) -> str:
         lines.append(f"  incomplete: {out['reason']}")
         return "\n".join(lines)
     if out["empty"]:
-        lines.append("  empty: no wrench-closure position in this plane" + (" (suspended design)" if out["suspended"] else ""))
+        lines.append(
+            "  empty: no wrench-closure position in this plane"
+            + (" (suspended design)" if out["suspended"] else "")
+        )
     else:
-        lines.append(f"  area {out['area']:.10g} m² in {out['components']} component(s), {out['holes']} hole(s)")
+        lines.append(
+            f"  area {out['area']:.10g} m² in {out['components']} component(s), {out['holes']} hole(s)"
+        )
         for k, lp in enumerate(out["loops"]):
-            combos = ", ".join("".join(str(i) if i < 10 else f"({i})" for i in a["combination"]) for a in lp["arcs"])
-            lines.append(f"  loop {k}: {'hole' if lp['hole'] else 'outer'}, {len(lp['arcs'])} arcs on 6-sets {combos}")
+            combos = ", ".join(
+                "".join(str(i) if i < 10 else f"({i})" for i in a["combination"])
+                for a in lp["arcs"]
+            )
+            lines.append(
+                f"  loop {k}: {'hole' if lp['hole'] else 'outer'}, {len(lp['arcs'])} arcs on 6-sets {combos}"
+            )
     if out.get("reason"):
         lines.append(f"  why: {out['reason']}")
     if out["touches_bounds"]:
-        lines.append("  the cross-section reaches the bounds: the area is that of its part inside them")
+        lines.append(
+            "  the cross-section reaches the bounds: the area is that of its part inside them"
+        )
     if "limited_area" in out:
         lines += ["  " + line for line in summary_lines(out)]
-    lines.append(f"  {out['curves_total']} distinct curves, {out['intersections']} special points, {out['seconds']:.3f} s")
+    lines.append(
+        f"  {out['curves_total']} distinct curves, {out['intersections']} special points, {out['seconds']:.3f} s"
+    )
     if "wrench_feasible_area" in out:
         lines += wfw_lines(out)
     if args.plot:
@@ -219,12 +332,21 @@ def run(args) -> int:
             code = 0
         except TimeLimitReached as exc:
             robot, desc = prepared[0].robot, prepared[2]
-            out = {"robot": robot.name, "complete": False, "z": args.z, "euler": desc["euler"],
-                   "angles": desc["angles"], "reason": _common.limit_reason(exc, seconds),
-                   "suspended": robot.suspended, "notes": list(prepared[0].notes)}
+            out = {
+                "robot": robot.name,
+                "complete": False,
+                "z": args.z,
+                "euler": desc["euler"],
+                "angles": desc["angles"],
+                "reason": _common.limit_reason(exc, seconds),
+                "suspended": robot.suspended,
+                "notes": list(prepared[0].notes),
+            }
             code = 3
     print(json.dumps(out) if args.json else text(out, args))
     if code:
-        print(f"cdpr-design: {out['reason']}; cross-section at z = {args.z:g} m not finished, no figure written",
-              file=sys.stderr)
+        print(
+            f"cdpr-design: {out['reason']}; cross-section at z = {args.z:g} m not finished, no figure written",
+            file=sys.stderr,
+        )
     return code

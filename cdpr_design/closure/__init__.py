@@ -31,7 +31,9 @@ def _scaled_wrench(robot, positions, rotation):
     return wrench_matrix(robot, positions, rotation, moment_scale=robot.platform_scale)
 
 
-def wrench_closure(robot, positions, rotation=None, *, method: str = "nullspace", tol: float = DEFAULT_TOL) -> np.ndarray:
+def wrench_closure(
+    robot, positions, rotation=None, *, method: str = "nullspace", tol: float = DEFAULT_TOL
+) -> np.ndarray:
     """Whether each position is in the wrench-closure workspace at ``rotation``.
 
     Parameters

@@ -67,11 +67,15 @@ class Degeneracy(NamedTuple):
         if self.structural:
             where = "every pose"
         elif self.n_orientations > 1:
-            where = (f"every position of orientation {self.orientations[0] + 1} of the set "
-                     f"(rpy {tuple(round(a, 6) for a in self.rpy)} deg)")
+            where = (
+                f"every position of orientation {self.orientations[0] + 1} of the set "
+                f"(rpy {tuple(round(a, 6) for a in self.rpy)} deg)"
+            )
         else:
             where = "every position of this orientation"
-        return f"the wrench matrix has rank {self.rank} at {where}" + (f": {self.cause}" if self.cause else "")
+        return f"the wrench matrix has rank {self.rank} at {where}" + (
+            f": {self.cause}" if self.cause else ""
+        )
 
 
 def _rank(W: np.ndarray) -> np.ndarray:
@@ -89,12 +93,18 @@ def _samples(robot, n: int, seed: int) -> np.ndarray:
 def pose_rank(robot, position, rotation=None) -> int:
     """The rank of the wrench matrix at one pose (singular values below :data:`RANK_TOL`
     times the largest count as zero; moment rows scaled by the platform scale)."""
-    W = wrench_matrix(robot, np.asarray(position, dtype=float).reshape(1, 3), as_rotation(rotation),
-                      moment_scale=robot.platform_scale)
+    W = wrench_matrix(
+        robot,
+        np.asarray(position, dtype=float).reshape(1, 3),
+        as_rotation(rotation),
+        moment_scale=robot.platform_scale,
+    )
     return int(_rank(W)[0])
 
 
-def degeneracy(robot, rotations=None, *, samples: int = SAMPLES, seed: int = 0) -> Degeneracy | None:
+def degeneracy(
+    robot, rotations=None, *, samples: int = SAMPLES, seed: int = 0
+) -> Degeneracy | None:
     """Whether (and why) the wrench matrix has rank < 6 at every position.
 
     Parameters
@@ -128,10 +138,22 @@ def degeneracy(robot, rotations=None, *, samples: int = SAMPLES, seed: int = 0) 
     ranks = []
     for R in Rs:
         try:
-            ranks.append(int(_rank(wrench_matrix(robot, p, R, moment_scale=robot.platform_scale)).max()))
+            ranks.append(
+                int(_rank(wrench_matrix(robot, p, R, moment_scale=robot.platform_scale)).max())
+            )
         except ValueError:  # a sample on an anchor (zero cable length): resample
-            ranks.append(int(_rank(wrench_matrix(robot, _samples(robot, samples, seed + 1), R,
-                                                 moment_scale=robot.platform_scale)).max()))
+            ranks.append(
+                int(
+                    _rank(
+                        wrench_matrix(
+                            robot,
+                            _samples(robot, samples, seed + 1),
+                            R,
+                            moment_scale=robot.platform_scale,
+                        )
+                    ).max()
+                )
+            )
     ranks = np.array(ranks)
     if ranks.min() >= 6:
         return None
@@ -139,7 +161,9 @@ def degeneracy(robot, rotations=None, *, samples: int = SAMPLES, seed: int = 0) 
     which = tuple(int(j) for j in np.flatnonzero(ranks == low))
     R = Rs[which[0]]
     cause, structural = _cause(robot, R, p)
-    return Degeneracy(low, cause, which, len(Rs), tuple(float(a) for a in matrix_to_rpy(R)), structural)
+    return Degeneracy(
+        low, cause, which, len(Rs), tuple(float(a) for a in matrix_to_rpy(R)), structural
+    )
 
 
 def _cause(robot, R: np.ndarray, positions: np.ndarray) -> tuple[str, bool]:
@@ -149,17 +173,25 @@ def _cause(robot, R: np.ndarray, positions: np.ndarray) -> tuple[str, bool]:
     b = robot.platform
     spread = np.linalg.svd(b - b.mean(axis=0), compute_uv=False)
     if spread[0] <= 1e-9 * scale:
-        return "all cables attach at one platform point (a point mass): no moment can be balanced", True
+        return (
+            "all cables attach at one platform point (a point mass): no moment can be balanced",
+            True,
+        )
     if spread[1] <= 1e-9 * scale:
-        return "the platform attachments lie on one line: no moment about that line can be balanced", True
+        return (
+            "the platform attachments lie on one line: no moment about that line can be balanced",
+            True,
+        )
     rb = b @ R.T
     # anchors a scaled copy of the rotated attachments, A = k R b + c: every cable line
     # passes through one point, whatever the position
     X = np.column_stack([rb.ravel(), np.tile(np.eye(3), (robot.m, 1))])
     fit, *_ = np.linalg.lstsq(X, robot.base.ravel(), rcond=None)
     if np.abs(X @ fit - robot.base.ravel()).max() <= 1e-9 * scale:
-        return (f"the anchors are a scaled copy of the attachments at this orientation (A = {fit[0]:.6g} R b + c), so "
-                "all cables meet in one point at every position"), False
+        return (
+            f"the anchors are a scaled copy of the attachments at this orientation (A = {fit[0]:.6g} R b + c), so "
+            "all cables meet in one point at every position"
+        ), False
     if all(_concurrent(robot, rb, p, scale) for p in positions):
         return "all cables meet in one point at every position", False
     return "", False

@@ -51,7 +51,9 @@ def _subsets(m: int) -> tuple[np.ndarray, np.ndarray]:
     return five, rest
 
 
-_MINOR_ROWS = np.array([[i for i in range(6) if i != j] for j in range(6)], dtype=np.intp)  # (6, 5)
+_MINOR_ROWS = np.array(
+    [[i for i in range(6) if i != j] for j in range(6)], dtype=np.intp
+)  # (6, 5)
 _SIGNS = np.array([(-1.0) ** j for j in range(6)])
 
 
@@ -75,7 +77,9 @@ def _chunk_closure(W: np.ndarray, tol: float, rank_tol: float) -> np.ndarray:
     return full_rank & np.all(separating | ~independent, axis=1)
 
 
-def hyperplane_closure(W: np.ndarray, tol: float = DEFAULT_TOL, rank_tol: float = DEFAULT_RANK_TOL) -> np.ndarray:
+def hyperplane_closure(
+    W: np.ndarray, tol: float = DEFAULT_TOL, rank_tol: float = DEFAULT_RANK_TOL
+) -> np.ndarray:
     """Wrench closure of a stack of wrench matrices by Theorem 1.
 
     Parameters

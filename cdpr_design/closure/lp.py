@@ -66,7 +66,9 @@ def _solve_with(problem: cp.Problem, solver: str) -> None:
     """One solve; cvxpy's "Solution may be inaccurate" warning is not raised (the caller
     reads the status and re-solves instead)."""
     with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", message="Solution may be inaccurate", category=UserWarning)
+        warnings.filterwarnings(
+            "ignore", message="Solution may be inaccurate", category=UserWarning
+        )
         problem.solve(solver=solver)
 
 
@@ -87,7 +89,10 @@ def _solve(problem: cp.Problem, s: cp.Variable) -> float:
             return INFEASIBLE
         if problem.status == cp.OPTIMAL and s.value is not None:
             return float(s.value)
-    log.warning("the LP is undecided by Clarabel and HiGHS (last status %r); margin set to NaN", problem.status)
+    log.warning(
+        "the LP is undecided by Clarabel and HiGHS (last status %r); margin set to NaN",
+        problem.status,
+    )
     return float("nan")
 
 
@@ -118,21 +123,27 @@ def _margin_s(Wn: np.ndarray) -> float:
     when infeasible, NaN (logged) if neither solver decides."""
     q, A, b, cones = _margin_lp(Wn)
     n = len(q)
-    solution = clarabel.DefaultSolver(scipy.sparse.csc_matrix((n, n)), q, scipy.sparse.csc_matrix(A), b, cones,
-                                      _SETTINGS).solve()
+    solution = clarabel.DefaultSolver(
+        scipy.sparse.csc_matrix((n, n)), q, scipy.sparse.csc_matrix(A), b, cones, _SETTINGS
+    ).solve()
     if solution.status == clarabel.SolverStatus.Solved:
         return float(solution.x[-1])
     if solution.status == clarabel.SolverStatus.PrimalInfeasible:
         return INFEASIBLE
     from scipy.optimize import linprog
 
-    simplex = linprog(q, A_ub=A[7:], b_ub=b[7:], A_eq=A[:7], b_eq=b[:7], bounds=(None, None), method="highs-ds")
+    simplex = linprog(
+        q, A_ub=A[7:], b_ub=b[7:], A_eq=A[:7], b_eq=b[:7], bounds=(None, None), method="highs-ds"
+    )
     if simplex.status == 0:
         return float(simplex.x[-1])
     if simplex.status == 2:
         return INFEASIBLE
-    log.warning("the LP is undecided by Clarabel (%s) and HiGHS (%s); margin set to NaN", solution.status,
-                simplex.message)
+    log.warning(
+        "the LP is undecided by Clarabel (%s) and HiGHS (%s); margin set to NaN",
+        solution.status,
+        simplex.message,
+    )
     return float("nan")
 
 
@@ -223,7 +234,11 @@ def lp_tension_margin(W: np.ndarray, t_min, t_max, targets) -> np.ndarray:
     V = np.asarray(targets, dtype=float).T
     n, _, m = W.shape
     problem, pw, pv, plo, phi, s = _tension_problem(m, V.shape[1])
-    pv.value, plo.value, phi.value = V, np.asarray(t_min, dtype=float), np.asarray(t_max, dtype=float)
+    pv.value, plo.value, phi.value = (
+        V,
+        np.asarray(t_min, dtype=float),
+        np.asarray(t_max, dtype=float),
+    )
     out = np.empty(n)
     for i in range(n):
         pw.value = W[i]

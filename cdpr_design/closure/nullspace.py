@@ -88,7 +88,9 @@ def _soa(W: np.ndarray, scratch: _Scratch) -> np.ndarray:
     return A
 
 
-def _eliminate(A: np.ndarray, rank_tol: float, scratch: _Scratch) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _eliminate(
+    A: np.ndarray, rank_tol: float, scratch: _Scratch
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Gaussian elimination with complete pivoting on a stack (6, m, n), in place.
 
     Returns
@@ -354,7 +356,9 @@ def _positive_cone(Y: np.ndarray, tol: float, scratch: _Scratch) -> np.ndarray:
 
 
 # -- public -------------------------------------------------------------------------
-def nullspace_basis(W: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL) -> tuple[np.ndarray, np.ndarray]:
+def nullspace_basis(
+    W: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL
+) -> tuple[np.ndarray, np.ndarray]:
     """Null-space bases of a stack of 6 x m matrices by elimination with complete pivoting.
 
     Parameters
@@ -391,7 +395,10 @@ _CONE_ENTRIES = 2**18
 
 
 def nullspace_closure(
-    W: np.ndarray, tol: float = DEFAULT_TOL, rank_tol: float = DEFAULT_RANK_TOL, chunk: int = _CHUNK_SMALL
+    W: np.ndarray,
+    tol: float = DEFAULT_TOL,
+    rank_tol: float = DEFAULT_RANK_TOL,
+    chunk: int = _CHUNK_SMALL,
 ) -> np.ndarray:
     """Wrench closure of a stack of wrench matrices by the null-space test.
 

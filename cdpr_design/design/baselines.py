@@ -70,8 +70,12 @@ def _candidates(design, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
     rng = np.random.default_rng(seed)
     base, platform = [], []
     while sum(len(b) for b in base) < CANDIDATES:
-        p = {q.name: int(rng.integers(len(q.choices))) if q.choices else float(rng.uniform(q.low, q.high))
-             for q in design.parameters}
+        p = {
+            q.name: int(rng.integers(len(q.choices)))
+            if q.choices
+            else float(rng.uniform(q.low, q.high))
+            for q in design.parameters
+        }
         b, v, _ = design.points(p)
         base.append(b)
         platform.append(v)
@@ -112,7 +116,7 @@ def with_fewer_cables(robot: Robot, m: int) -> Robot:
     while len(keep) > m:
         best = None
         for i in range(len(keep)):
-            rest = keep[:i] + keep[i + 1:]
+            rest = keep[:i] + keep[i + 1 :]
             try:
                 r = _geometry(robot, robot.base[rest], robot.platform[rest], robot.name)
                 v = evaluate_workspace(r, tol=REMOVAL_TOL, margin_samples=0).volume
@@ -124,8 +128,12 @@ def with_fewer_cables(robot: Robot, m: int) -> Robot:
             raise CdprError(f"{robot.name}: no cable can be removed without a degenerate robot")
         removed.append(keep.pop(best[1]) + 1)
     label = ", ".join(map(str, removed))
-    return _geometry(robot, robot.base[keep], robot.platform[keep],
-                     f"{robot.name} without cable{'s' if len(removed) > 1 else ''} {label}")
+    return _geometry(
+        robot,
+        robot.base[keep],
+        robot.platform[keep],
+        f"{robot.name} without cable{'s' if len(removed) > 1 else ''} {label}",
+    )
 
 
 def _keeps_constraints(config, design, params: dict) -> bool:

@@ -58,16 +58,30 @@ def best_design(results, robot_file=None) -> dict:
     orientations_file, orientations_toml = folder / "orientations.toml", None
     if config.orientation_space.variable:
         prefix = config.param_prefix(int(pick["m"]))
-        params = {k[len(prefix):]: v for k, v in log.trial_params(pick).items()}
+        params = {k[len(prefix) :]: v for k, v in log.trial_params(pick).items()}
         orientations_toml = tomli_w.dumps(config.orientation_space.table(params))
         orientations_file = robot_file.with_name(robot_file.stem + "_orientations.toml")
-    cmd = ["cdpr-design", "volume", str(robot_file), "--orientations", str(orientations_file),
-           "--tol", repr(ev.get("tol", 1e-3))]
+    cmd = [
+        "cdpr-design",
+        "volume",
+        str(robot_file),
+        "--orientations",
+        str(orientations_file),
+        "--tol",
+        repr(ev.get("tol", 1e-3)),
+    ]
     if "z_range" in ev:
         cmd += ["--z-range", *map(repr, ev["z_range"])]
-    return {"trial_id": int(pick["trial_id"]), "volume": float(pick["volume"]), "objective": float(pick["objective"]),
-            "m": int(pick["m"]),
-            "baseline": pick["baseline"] if isinstance(pick["baseline"], str) else None,
-            "values": [float(x) for x in pick["values"]], "pareto_size": int(front.sum()),
-            "robot_toml": pick["robot_toml"], "orientations_toml": orientations_toml,
-            "orientations_file": str(orientations_file), "reproduce": shlex.join(cmd)}
+    return {
+        "trial_id": int(pick["trial_id"]),
+        "volume": float(pick["volume"]),
+        "objective": float(pick["objective"]),
+        "m": int(pick["m"]),
+        "baseline": pick["baseline"] if isinstance(pick["baseline"], str) else None,
+        "values": [float(x) for x in pick["values"]],
+        "pareto_size": int(front.sum()),
+        "robot_toml": pick["robot_toml"],
+        "orientations_toml": orientations_toml,
+        "orientations_file": str(orientations_file),
+        "reproduce": shlex.join(cmd),
+    }

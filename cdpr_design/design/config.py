@@ -111,17 +111,62 @@ SECOND_OBJECTIVES = ("frame_volume", "cables")
 MAXIMISED_OBJECTIVES = ("tilt", "tilt_capability")
 LOG_SLICES = ("all", "set", "none")
 #: The volumes a study may maximise (``objective.volume``), see the module docstring.
-VOLUMES = ("wcw", "interference_free", "collision_free", "length_limited", "limited", "wfw", "limited_wfw")
+VOLUMES = (
+    "wcw",
+    "interference_free",
+    "collision_free",
+    "length_limited",
+    "limited",
+    "wfw",
+    "limited_wfw",
+)
 _KEYS = {
-    "": {"name", "description", "design", "orientations", "evaluation", "objective", "constraints", "limits", "optimiser",
-         "log"},
-    "design": {"m", "frame", "frame_robot", "platform", "base", "attach", "symmetry", "frame_scale"},
+    "": {
+        "name",
+        "description",
+        "design",
+        "orientations",
+        "evaluation",
+        "objective",
+        "constraints",
+        "limits",
+        "optimiser",
+        "log",
+    },
+    "design": {
+        "m",
+        "frame",
+        "frame_robot",
+        "platform",
+        "base",
+        "attach",
+        "symmetry",
+        "frame_scale",
+    },
     "evaluation": {"tol", "z_range", "margin_samples", "max_seconds", "orientation_volumes"},
     "objective": {"volume", "minimise", "maximise", "capability_max", "capability_step", "robust"},
-    "constraints": {"task_box", "min_anchor_distance", "min_mean_margin", "task_box_free", "task_box_in_wfw"},
+    "constraints": {
+        "task_box",
+        "min_anchor_distance",
+        "min_mean_margin",
+        "task_box_free",
+        "task_box_in_wfw",
+    },
     "limits": {"cable_radius", "lengths", "home", "wrench_set"},
-    "optimiser": {"sampler", "seed", "trials", "hours", "baselines", "baseline_tilts", "polish_every", "polish_top",
-                  "polish_iterations", "pruner", "prune_tol", "prune_top"},
+    "optimiser": {
+        "sampler",
+        "seed",
+        "trials",
+        "hours",
+        "baselines",
+        "baseline_tilts",
+        "polish_every",
+        "polish_top",
+        "polish_iterations",
+        "pruner",
+        "prune_tol",
+        "prune_top",
+    },
     "log": {"slices"},
 }
 
@@ -144,7 +189,9 @@ class StudyConfig:
     maximise: tuple = ()
     capability_max: float = 30.0
     capability_step: float = 0.25
-    robust: tuple | None = None  # (DA, DB) [m]: maximise the guaranteed volume under these tolerances
+    robust: tuple | None = (
+        None  # (DA, DB) [m]: maximise the guaranteed volume under these tolerances
+    )
     task_box: np.ndarray | None = None
     min_anchor_distance: float = 0.0
     min_mean_margin: float | None = None
@@ -183,8 +230,13 @@ class StudyConfig:
     @property
     def limited(self) -> bool:
         """Whether trials compute the limited volumes (interference, collisions, lengths)."""
-        return self.objective_volume in ("interference_free", "collision_free", "length_limited", "limited",
-                                         "limited_wfw")
+        return self.objective_volume in (
+            "interference_free",
+            "collision_free",
+            "length_limited",
+            "limited",
+            "limited_wfw",
+        )
 
     @property
     def second_objectives(self) -> tuple[str, ...]:
@@ -216,108 +268,187 @@ class StudyConfig:
             tables[t] = value
         name = data.get("name")
         if not isinstance(name, str) or not name or "/" in name or name.startswith("."):
-            raise StudyFileError(f"{where}: 'name': expected a non-empty folder name, got {name!r}")
+            raise StudyFileError(
+                f"{where}: 'name': expected a non-empty folder name, got {name!r}"
+            )
         space = _orientation_space(data.get("orientations"), where)
         designs = _designs(tables["design"], where, space)
         orientations = space.rotations(space.nominal())
-        ev, ob, co, op = tables["evaluation"], tables["objective"], tables["constraints"], tables["optimiser"]
+        ev, ob, co, op = (
+            tables["evaluation"],
+            tables["objective"],
+            tables["constraints"],
+            tables["optimiser"],
+        )
         tol = _number(ev, "tol", where, "evaluation", 1e-3, lo=0, hi=1)
         z_range = ev.get("z_range")
         if z_range is not None and (not is_numbers(z_range, 2) or z_range[0] >= z_range[1]):
-            raise StudyFileError(f"{where}: 'evaluation.z_range': expected [zmin, zmax] with zmin < zmax, got {z_range!r}")
+            raise StudyFileError(
+                f"{where}: 'evaluation.z_range': expected [zmin, zmax] with zmin < zmax, got {z_range!r}"
+            )
         margin_samples = _integer(ev, "margin_samples", where, "evaluation", 32, lo=0)
         orientation_volumes = ev.get("orientation_volumes", False)
         if not isinstance(orientation_volumes, bool):
-            raise StudyFileError(f"{where}: 'evaluation.orientation_volumes': expected true or false, "
-                                 f"got {orientation_volumes!r}")
+            raise StudyFileError(
+                f"{where}: 'evaluation.orientation_volumes': expected true or false, "
+                f"got {orientation_volumes!r}"
+            )
         minimise = _names(ob, "minimise", SECOND_OBJECTIVES, where)
         if "cables" in minimise and len(designs) < 2:
-            raise StudyFileError(f"{where}: 'objective.minimise': 'cables' needs several cable counts in 'design.m'")
+            raise StudyFileError(
+                f"{where}: 'objective.minimise': 'cables' needs several cable counts in 'design.m'"
+            )
         maximise = _names(ob, "maximise", MAXIMISED_OBJECTIVES, where)
         if "tilt" in maximise and space.tilt_range is None:
-            raise StudyFileError(f"{where}: 'objective.maximise': 'tilt' needs a variable tilt "
-                                 "(orientations.tilt_range = [low, high])")
+            raise StudyFileError(
+                f"{where}: 'objective.maximise': 'tilt' needs a variable tilt "
+                "(orientations.tilt_range = [low, high])"
+            )
         task_box = co.get("task_box")
         if task_box is not None:
             task_box = _as_box(task_box, "constraints.task_box", where).T.reshape(-1)
         if "tilt_capability" in maximise and task_box is None:
-            raise StudyFileError(f"{where}: 'objective.maximise': 'tilt_capability' needs constraints.task_box")
-        capability_max = _number(ob, "capability_max", where, "objective", 30.0, lo=0, hi=90.000001)
+            raise StudyFileError(
+                f"{where}: 'objective.maximise': 'tilt_capability' needs constraints.task_box"
+            )
+        capability_max = _number(
+            ob, "capability_max", where, "objective", 30.0, lo=0, hi=90.000001
+        )
         capability_step = _number(ob, "capability_step", where, "objective", 0.25, lo=0)
         if capability_step > capability_max:
-            raise StudyFileError(f"{where}: 'objective.capability_step': expected at most capability_max = "
-                                 f"{capability_max:g}, got {capability_step:g}")
+            raise StudyFileError(
+                f"{where}: 'objective.capability_step': expected at most capability_max = "
+                f"{capability_max:g}, got {capability_step:g}"
+            )
         robust = _robust(ob.get("robust"), where)
         sampler = op.get("sampler", "tpe")
         if sampler not in SAMPLERS:
-            raise StudyFileError(f"{where}: 'optimiser.sampler': expected one of {', '.join(SAMPLERS)}, got {sampler!r}")
+            raise StudyFileError(
+                f"{where}: 'optimiser.sampler': expected one of {', '.join(SAMPLERS)}, got {sampler!r}"
+            )
         if sampler == "cmaes" and any(p.choices for d in designs.values() for p in d.parameters):
-            raise StudyFileError(f"{where}: 'optimiser.sampler': 'cmaes' handles float parameters only "
-                                 "(design.attach = 'corners' makes categorical ones)")
+            raise StudyFileError(
+                f"{where}: 'optimiser.sampler': 'cmaes' handles float parameters only "
+                "(design.attach = 'corners' makes categorical ones)"
+            )
         trials = _integer(op, "trials", where, "optimiser", None, lo=1)
         hours = _number(op, "hours", where, "optimiser", None, lo=0)
         if trials is None and hours is None:
-            raise StudyFileError(f"{where}: 'optimiser': give 'trials' or 'hours' (or pass --trials / --hours)")
+            raise StudyFileError(
+                f"{where}: 'optimiser': give 'trials' or 'hours' (or pass --trials / --hours)"
+            )
         baselines = op.get("baselines", [])
         if not isinstance(baselines, list) or not all(isinstance(b, str) for b in baselines):
-            raise StudyFileError(f"{where}: 'optimiser.baselines': expected a list of library robot names or files")
+            raise StudyFileError(
+                f"{where}: 'optimiser.baselines': expected a list of library robot names or files"
+            )
         for b in baselines:
             robot = _library_robot(b, where, "optimiser.baselines")
             if robot.m not in designs:
-                raise StudyFileError(f"{where}: 'optimiser.baselines': {b!r} has {robot.m} cables, not one of "
-                                     f"design.m = {sorted(designs)}")
+                raise StudyFileError(
+                    f"{where}: 'optimiser.baselines': {b!r} has {robot.m} cables, not one of "
+                    f"design.m = {sorted(designs)}"
+                )
         limits = _limits(tables["limits"], ob, co, task_box, space, where)
         if robust is not None and limits["objective_volume"] != "wcw":
-            raise StudyFileError(f"{where}: 'objective.robust': the guaranteed volume is the wrench-closure "
-                                 f"workspace's; objective.volume is {limits['objective_volume']!r}")
+            raise StudyFileError(
+                f"{where}: 'objective.robust': the guaranteed volume is the wrench-closure "
+                f"workspace's; objective.volume is {limits['objective_volume']!r}"
+            )
         pruner = op.get("pruner", "none")
         if pruner not in PRUNERS:
-            raise StudyFileError(f"{where}: 'optimiser.pruner': expected one of {', '.join(PRUNERS)}, got {pruner!r}")
+            raise StudyFileError(
+                f"{where}: 'optimiser.pruner': expected one of {', '.join(PRUNERS)}, got {pruner!r}"
+            )
         if pruner != "none" and (minimise or maximise):
-            raise StudyFileError(f"{where}: 'optimiser.pruner': pruning needs a single objective "
-                                 f"(objective.{'minimise' if minimise else 'maximise'} is set)")
+            raise StudyFileError(
+                f"{where}: 'optimiser.pruner': pruning needs a single objective "
+                f"(objective.{'minimise' if minimise else 'maximise'} is set)"
+            )
         if pruner == "bound" and limits["objective_volume"] in ("wfw", "limited_wfw"):
-            raise StudyFileError(f"{where}: 'optimiser.pruner': \"bound\" bounds a design by its coarse "
-                                 f"wrench-closure volume, which need not hold its wrench-feasible workspace "
-                                 f"(objective.volume = {limits['objective_volume']!r}); use \"median\" or \"none\"")
+            raise StudyFileError(
+                f"{where}: 'optimiser.pruner': \"bound\" bounds a design by its coarse "
+                f"wrench-closure volume, which need not hold its wrench-feasible workspace "
+                f'(objective.volume = {limits["objective_volume"]!r}); use "median" or "none"'
+            )
         baseline_tilts = op.get("baseline_tilts")
         if baseline_tilts is not None:
             lo, hi = space.tilt_range or (None, None)
-            if lo is None or not isinstance(baseline_tilts, list) or not baseline_tilts or not all(
-                    isinstance(a, (int, float)) and not isinstance(a, bool) and lo <= a <= hi for a in baseline_tilts):
-                raise StudyFileError(f"{where}: 'optimiser.baseline_tilts': expected a list of angles within "
-                                     f"orientations.tilt_range, got {baseline_tilts!r}"
-                                     + ("" if lo is not None else " (no orientations.tilt_range)"))
+            if (
+                lo is None
+                or not isinstance(baseline_tilts, list)
+                or not baseline_tilts
+                or not all(
+                    isinstance(a, (int, float)) and not isinstance(a, bool) and lo <= a <= hi
+                    for a in baseline_tilts
+                )
+            ):
+                raise StudyFileError(
+                    f"{where}: 'optimiser.baseline_tilts': expected a list of angles within "
+                    f"orientations.tilt_range, got {baseline_tilts!r}"
+                    + ("" if lo is not None else " (no orientations.tilt_range)")
+                )
         elif space.tilt_range is not None:
             baseline_tilts = np.linspace(*space.tilt_range, 5).tolist()
         baseline_tilts = tuple(float(a) for a in baseline_tilts or ())
         prune_tol = _number(op, "prune_tol", where, "optimiser", min(10 * tol, 0.05), lo=0, hi=1)
         slices = tables["log"].get("slices", "all")
         if slices not in LOG_SLICES:
-            raise StudyFileError(f"{where}: 'log.slices': expected one of {', '.join(LOG_SLICES)}, got {slices!r}")
+            raise StudyFileError(
+                f"{where}: 'log.slices': expected one of {', '.join(LOG_SLICES)}, got {slices!r}"
+            )
         description = data.get("description", "")
         if not isinstance(description, str):
             raise StudyFileError(f"{where}: 'description': expected a string")
-        return cls(name=name, path=where, designs=designs, orientations=orientations, orientation_space=space, tol=tol,
-                   z_range=tuple(map(float, z_range)) if z_range else None, margin_samples=margin_samples,
-                   max_seconds=_number(ev, "max_seconds", where, "evaluation", 900.0, lo=0),
-                   orientation_volumes=orientation_volumes,
-                   minimise=tuple(minimise), maximise=tuple(maximise), capability_max=capability_max,
-                   capability_step=capability_step, robust=robust, task_box=task_box,
-                   min_anchor_distance=_number(co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True),
-                   min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None), **limits,
-                   sampler=sampler, seed=_integer(op, "seed", where, "optimiser", 0, lo=0), trials=trials, hours=hours,
-                   baselines=tuple(baselines), baseline_tilts=baseline_tilts, polish_every=_integer(op, "polish_every", where, "optimiser", None, lo=1),
-                   polish_top=_integer(op, "polish_top", where, "optimiser", 1, lo=1),
-                   polish_iterations=_integer(op, "polish_iterations", where, "optimiser", 4, lo=1),
-                   pruner=pruner, prune_tol=prune_tol, prune_top=_integer(op, "prune_top", where, "optimiser", 5, lo=1),
-                   log_slices=slices, description=description, raw=data)
+        return cls(
+            name=name,
+            path=where,
+            designs=designs,
+            orientations=orientations,
+            orientation_space=space,
+            tol=tol,
+            z_range=tuple(map(float, z_range)) if z_range else None,
+            margin_samples=margin_samples,
+            max_seconds=_number(ev, "max_seconds", where, "evaluation", 900.0, lo=0),
+            orientation_volumes=orientation_volumes,
+            minimise=tuple(minimise),
+            maximise=tuple(maximise),
+            capability_max=capability_max,
+            capability_step=capability_step,
+            robust=robust,
+            task_box=task_box,
+            min_anchor_distance=_number(
+                co, "min_anchor_distance", where, "constraints", 0.0, lo=0, closed=True
+            ),
+            min_mean_margin=_number(co, "min_mean_margin", where, "constraints", None),
+            **limits,
+            sampler=sampler,
+            seed=_integer(op, "seed", where, "optimiser", 0, lo=0),
+            trials=trials,
+            hours=hours,
+            baselines=tuple(baselines),
+            baseline_tilts=baseline_tilts,
+            polish_every=_integer(op, "polish_every", where, "optimiser", None, lo=1),
+            polish_top=_integer(op, "polish_top", where, "optimiser", 1, lo=1),
+            polish_iterations=_integer(op, "polish_iterations", where, "optimiser", 4, lo=1),
+            pruner=pruner,
+            prune_tol=prune_tol,
+            prune_top=_integer(op, "prune_top", where, "optimiser", 5, lo=1),
+            log_slices=slices,
+            description=description,
+            raw=data,
+        )
 
 
 def same_study(a: dict, b: dict, free=("seed",)) -> bool:
     """Whether two study files (parsed TOML) are equal but for the ``[optimiser]`` keys ``free``."""
+
     def strip(raw):
-        return {**raw, "optimiser": {k: v for k, v in raw.get("optimiser", {}).items() if k not in free}}
+        return {
+            **raw,
+            "optimiser": {k: v for k, v in raw.get("optimiser", {}).items() if k not in free},
+        }
+
     return strip(a) == strip(b)
 
 
@@ -330,45 +461,68 @@ def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
     """The [limits] table, objective.volume and the limits' task-box constraints, checked."""
     volume = ob.get("volume", "wcw")
     if volume not in VOLUMES:
-        raise StudyFileError(f"{where}: 'objective.volume': expected one of {', '.join(VOLUMES)}, got {volume!r}")
-    if volume != "wcw" and (space.tilt_range is not None or space.scale is not None or len(space.rotations(
-            space.nominal())) != 1):
-        raise StudyFileError(f"{where}: 'objective.volume': {volume!r} is computed for one orientation; the study's "
-                             "[orientations] give several")
+        raise StudyFileError(
+            f"{where}: 'objective.volume': expected one of {', '.join(VOLUMES)}, got {volume!r}"
+        )
+    if volume != "wcw" and (
+        space.tilt_range is not None
+        or space.scale is not None
+        or len(space.rotations(space.nominal())) != 1
+    ):
+        raise StudyFileError(
+            f"{where}: 'objective.volume': {volume!r} is computed for one orientation; the study's "
+            "[orientations] give several"
+        )
     out = {"objective_volume": volume}
     for key in ("task_box_free", "task_box_in_wfw"):
         value = co.get(key, False)
         if not isinstance(value, bool):
-            raise StudyFileError(f"{where}: 'constraints.{key}': expected true or false, got {value!r}")
+            raise StudyFileError(
+                f"{where}: 'constraints.{key}': expected true or false, got {value!r}"
+            )
         if value and task_box is None:
             raise StudyFileError(f"{where}: 'constraints.{key}': needs constraints.task_box")
         out[key] = value
     out["cable_radius"] = _number(li, "cable_radius", where, "limits", 0.0, lo=0, closed=True)
     lengths = li.get("lengths")
     if lengths is not None:
-        if not is_numbers(lengths, 2) or not 0 <= lengths[0] < lengths[1] or not all(map(np.isfinite, lengths)):
-            raise StudyFileError(f"{where}: 'limits.lengths': expected [L_min, L_max] in metres with "
-                                 f"0 <= L_min < L_max, got {lengths!r}")
+        if (
+            not is_numbers(lengths, 2)
+            or not 0 <= lengths[0] < lengths[1]
+            or not all(map(np.isfinite, lengths))
+        ):
+            raise StudyFileError(
+                f"{where}: 'limits.lengths': expected [L_min, L_max] in metres with "
+                f"0 <= L_min < L_max, got {lengths!r}"
+            )
         out["lengths"] = tuple(map(float, lengths))
     elif volume in ("length_limited",):
         raise StudyFileError(f"{where}: 'objective.volume': 'length_limited' needs limits.lengths")
     home = li.get("home")
     if home is not None:
         if not is_numbers(home, 2) or not all(map(np.isfinite, home)):
-            raise StudyFileError(f"{where}: 'limits.home': expected [x, y] in metres, got {home!r}")
+            raise StudyFileError(
+                f"{where}: 'limits.home': expected [x, y] in metres, got {home!r}"
+            )
         out["home"] = tuple(map(float, home))
     spec = li.get("wrench_set")
-    if spec is not None:  # inline, so that the study file (copied to its results folder) stays complete
+    if (
+        spec is not None
+    ):  # inline, so that the study file (copied to its results folder) stays complete
         if not isinstance(spec, dict):
-            raise StudyFileError(f"{where}: 'limits.wrench_set': expected a table (force, moment, mass, gravity, "
-                                 "tension: the layout of a wrench-set file)")
+            raise StudyFileError(
+                f"{where}: 'limits.wrench_set': expected a table (force, moment, mass, gravity, "
+                "tension: the layout of a wrench-set file)"
+            )
         try:
             out["wrench_set"] = WrenchSet.from_dict(spec, origin=f"{where}: [limits.wrench_set]")
         except CdprError as exc:
             raise StudyFileError(str(exc)) from None
     elif volume in ("wfw", "limited_wfw") or out["task_box_in_wfw"]:
-        raise StudyFileError(f"{where}: {'objective.volume' if volume in ('wfw', 'limited_wfw') else 'constraints.task_box_in_wfw'}"
-                             ": needs limits.wrench_set")
+        raise StudyFileError(
+            f"{where}: {'objective.volume' if volume in ('wfw', 'limited_wfw') else 'constraints.task_box_in_wfw'}"
+            ": needs limits.wrench_set"
+        )
     return out
 
 
@@ -377,13 +531,17 @@ def _robust(table, where: str) -> tuple[float, float] | None:
     if table is None:
         return None
     if not isinstance(table, dict) or set(table) != {"anchors", "attachments"}:
-        raise StudyFileError(f"{where}: 'objective.robust': expected {{anchors = DA, attachments = DB}} "
-                             f"(tolerances in metres), got {table!r}")
+        raise StudyFileError(
+            f"{where}: 'objective.robust': expected {{anchors = DA, attachments = DB}} "
+            f"(tolerances in metres), got {table!r}"
+        )
     out = []
     for key in ("anchors", "attachments"):
         v = table[key]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) or v < 0:
-            raise StudyFileError(f"{where}: 'objective.robust.{key}': expected a number of metres >= 0, got {v!r}")
+            raise StudyFileError(
+                f"{where}: 'objective.robust.{key}': expected a number of metres >= 0, got {v!r}"
+            )
         out.append(float(v))
     return out[0], out[1]
 
@@ -392,9 +550,15 @@ def _names(ob: dict, key: str, allowed: tuple, where: str) -> list:
     """``objective.KEY``: a name or a list of distinct names from ``allowed``."""
     names = ob.get(key, [])
     names = [names] if isinstance(names, str) else names
-    if not isinstance(names, list) or any(o not in allowed for o in names) or len(set(names)) != len(names):
-        raise StudyFileError(f"{where}: 'objective.{key}': expected a list of distinct names from "
-                             f"{', '.join(allowed)}, got {ob.get(key)!r}")
+    if (
+        not isinstance(names, list)
+        or any(o not in allowed for o in names)
+        or len(set(names)) != len(names)
+    ):
+        raise StudyFileError(
+            f"{where}: 'objective.{key}': expected a list of distinct names from "
+            f"{', '.join(allowed)}, got {ob.get(key)!r}"
+        )
     return names
 
 
@@ -402,8 +566,10 @@ def _check_keys(table: dict, name: str, where: str) -> None:
     unknown = sorted(set(table) - _KEYS[name])
     if unknown:
         prefix = f"{name}." if name else ""
-        raise StudyFileError(f"{where}: unknown key {prefix + unknown[0]!r}; expected one of "
-                             f"{', '.join(sorted(prefix + k for k in _KEYS[name]))}")
+        raise StudyFileError(
+            f"{where}: unknown key {prefix + unknown[0]!r}; expected one of "
+            f"{', '.join(sorted(prefix + k for k in _KEYS[name]))}"
+        )
 
 
 def _number(table, key, where, tname, default, lo=None, hi=None, closed=False):
@@ -411,9 +577,18 @@ def _number(table, key, where, tname, default, lo=None, hi=None, closed=False):
     value = table.get(key, default)
     if value is None:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value) \
-            or (lo is not None and (value < lo if closed else value <= lo)) or (hi is not None and value >= hi):
-        bounds = f" in ({lo}, {hi})" if hi is not None else (f" {'>=' if closed else '>'} {lo}" if lo is not None else "")
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, float))
+        or not np.isfinite(value)
+        or (lo is not None and (value < lo if closed else value <= lo))
+        or (hi is not None and value >= hi)
+    ):
+        bounds = (
+            f" in ({lo}, {hi})"
+            if hi is not None
+            else (f" {'>=' if closed else '>'} {lo}" if lo is not None else "")
+        )
         raise StudyFileError(f"{where}: '{tname}.{key}': expected a number{bounds}, got {value!r}")
     return float(value)
 
@@ -423,7 +598,9 @@ def _integer(table, key, where, tname, default, lo=None):
     if value is None:
         return None
     if isinstance(value, bool) or not isinstance(value, int) or (lo is not None and value < lo):
-        raise StudyFileError(f"{where}: '{tname}.{key}': expected an integer >= {lo}, got {value!r}")
+        raise StudyFileError(
+            f"{where}: '{tname}.{key}': expected an integer >= {lo}, got {value!r}"
+        )
     return value
 
 
@@ -431,8 +608,10 @@ def _as_box(value, key: str, where: str) -> np.ndarray:
     """A study file's box ``[xmin, xmax, ymin, ymax, zmin, zmax]`` [m] as (2, 3) ``[min, max]``."""
     box = np.asarray(value, dtype=float) if is_numbers(value, 6) else None
     if box is None or not np.all(np.isfinite(box)) or np.any(box[0::2] >= box[1::2]):
-        raise StudyFileError(f"{where}: '{key}': expected [xmin, xmax, ymin, ymax, zmin, zmax] in metres with min < max, "
-                             f"got {value!r}")
+        raise StudyFileError(
+            f"{where}: '{key}': expected [xmin, xmax, ymin, ymax, zmin, zmax] in metres with min < max, "
+            f"got {value!r}"
+        )
     return box.reshape(3, 2).T.copy()  # (2, 3): [min, max]
 
 
@@ -448,8 +627,10 @@ def _designs(d: dict, where: str, orientations) -> dict:
     ms = d.get("m")
     ms = [ms] if isinstance(ms, int) and not isinstance(ms, bool) else ms
     if not isinstance(ms, list) or not ms or len(set(map(repr, ms))) != len(ms):
-        raise StudyFileError(f"{where}: 'design.m': expected a cable count 7..12 or a list of distinct ones, "
-                             f"got {d.get('m')!r}")
+        raise StudyFileError(
+            f"{where}: 'design.m': expected a cable count 7..12 or a list of distinct ones, "
+            f"got {d.get('m')!r}"
+        )
     if "frame" in d and "frame_robot" in d:
         raise StudyFileError(f"{where}: 'design': give 'frame' or 'frame_robot', not both")
     if "frame" in d:
@@ -458,27 +639,39 @@ def _designs(d: dict, where: str, orientations) -> dict:
             raise StudyFileError(f"{where}: 'design.platform': required with 'design.frame'")
     elif "frame_robot" in d:
         if not isinstance(d["frame_robot"], str):
-            raise StudyFileError(f"{where}: 'design.frame_robot': expected a library robot name or file")
+            raise StudyFileError(
+                f"{where}: 'design.frame_robot': expected a library robot name or file"
+            )
         ref = _library_robot(d["frame_robot"], where, "design.frame_robot")
         frame = np.array([ref.base.min(axis=0), ref.base.max(axis=0)])
         if np.any(frame[1] - frame[0] <= 0):
-            raise StudyFileError(f"{where}: 'design.frame_robot': the anchors of {ref.name!r} span no box")
+            raise StudyFileError(
+                f"{where}: 'design.frame_robot': the anchors of {ref.name!r} span no box"
+            )
     else:
-        raise StudyFileError(f"{where}: 'design': give 'frame' (a box) or 'frame_robot' (a library robot)")
+        raise StudyFileError(
+            f"{where}: 'design': give 'frame' (a box) or 'frame_robot' (a library robot)"
+        )
     if "platform" in d:
         platform = _as_box(d["platform"], "design.platform", where)
     else:
         platform = np.array([ref.platform.min(axis=0), ref.platform.max(axis=0)])
-        platform[1] = np.maximum(platform[1], platform[0] + 1e-3)  # a flat platform keeps a thin box
+        platform[1] = np.maximum(
+            platform[1], platform[0] + 1e-3
+        )  # a flat platform keeps a thin box
     opts = {k: d[k] for k in ("base", "attach", "symmetry", "frame_scale") if k in d}
     for k in ("base", "attach", "symmetry"):
         if k in opts and not isinstance(opts[k], str):
             raise StudyFileError(f"{where}: 'design.{k}': expected a string, got {opts[k]!r}")
-    return {m: DesignSpace(m, frame, platform, orientations=orientations, where=tw, **opts) for m in ms}
+    return {
+        m: DesignSpace(m, frame, platform, orientations=orientations, where=tw, **opts) for m in ms
+    }
 
 
 def _orientation_space(spec, where: str):
     if spec is not None and not isinstance(spec, dict):
-        raise StudyFileError(f"{where}: 'orientations' must be a table (tilt = A, [grid] or rpy = [...], "
-                             "or tilt_range / mount_* / scale ranges)")
+        raise StudyFileError(
+            f"{where}: 'orientations' must be a table (tilt = A, [grid] or rpy = [...], "
+            "or tilt_range / mount_* / scale ranges)"
+        )
     return OrientationSpace(spec, where)

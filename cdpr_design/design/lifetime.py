@@ -58,15 +58,21 @@ class FolderLock:
         try:
             self.out.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
-            raise InputError(f"{self.out}: cannot make the results folder ({exc.strerror or exc})") from None
+            raise InputError(
+                f"{self.out}: cannot make the results folder ({exc.strerror or exc})"
+            ) from None
         try:
             self._take(self.host_path, fcntl.LOCK_EX)
             self._take(self.path, fcntl.LOCK_SH if self.shared else fcntl.LOCK_EX)
         except BaseException:
             self.release()
             raise
-        holder = f"{os.getpid()} {socket.gethostname()} {time.strftime('%Y-%m-%dT%H:%M:%S')}\n".encode()
-        for fd in self.fds[: 1 if self.shared else 2]:  # a shared lock has no single holder to name
+        holder = (
+            f"{os.getpid()} {socket.gethostname()} {time.strftime('%Y-%m-%dT%H:%M:%S')}\n".encode()
+        )
+        for fd in self.fds[
+            : 1 if self.shared else 2
+        ]:  # a shared lock has no single holder to name
             os.ftruncate(fd, 0)
             os.pwrite(fd, holder, 0)
         return self
@@ -75,20 +81,26 @@ class FolderLock:
         try:
             fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
         except OSError as exc:
-            raise InputError(f"{path}: cannot lock the results folder ({exc.strerror or exc})") from None
+            raise InputError(
+                f"{path}: cannot lock the results folder ({exc.strerror or exc})"
+            ) from None
         try:
             fcntl.flock(fd, how | fcntl.LOCK_NB)
         except OSError as exc:
             holder = os.pread(fd, 200, 0).decode("utf-8", "replace").split()
             os.close(fd)
             if exc.errno not in (errno.EWOULDBLOCK, errno.EAGAIN):
-                raise InputError(f"{path}: cannot lock the results folder ({exc.strerror})") from None
+                raise InputError(
+                    f"{path}: cannot lock the results folder ({exc.strerror})"
+                ) from None
             # this machine's runs are refused by the host's lock; the folder's refuses another
             # machine's, and names it only when it holds the lock alone (a journal run)
             who = "another run" if path == self.host_path else "a run on another machine"
             if len(holder) >= 2 and (path == self.host_path or how == fcntl.LOCK_SH):
                 who += f" (pid {holder[0]} on {holder[1]})"
-            raise InputError(f"{self.out} is in use by {who}; wait for it to end or use another --out") from None
+            raise InputError(
+                f"{self.out} is in use by {who}; wait for it to end or use another --out"
+            ) from None
         self.fds.append(fd)
 
     def release(self) -> None:

@@ -25,7 +25,15 @@ import numpy as np
 
 from .._files import atomic_path
 
-__all__ = ["trial_schema", "write_trial", "read_trials", "read_slices", "logged_ids", "discard", "trial_params"]
+__all__ = [
+    "trial_schema",
+    "write_trial",
+    "read_trials",
+    "read_slices",
+    "logged_ids",
+    "discard",
+    "trial_params",
+]
 
 
 def _schema():
@@ -33,23 +41,54 @@ def _schema():
     import pyarrow as pa
 
     f64, i64, s = pa.float64(), pa.int64(), pa.string()
-    return pa.schema([
-        ("trial_id", i64), ("state", s), ("values", pa.list_(f64)), ("objective", f64), ("params_json", s),
-        ("m", i64), ("baseline", s), ("fit_residual", f64), ("volume", f64), ("volume_error", f64),
-        ("frame_volume", f64), ("z_min", f64), ("z_max", f64), ("components", i64), ("holes", i64),
-        ("mean_margin", f64), ("task_box_fits", pa.bool_()), ("task_box_scale", f64),
-        ("orientation_volumes", pa.list_(f64)), ("feasible", pa.bool_()), ("reason", s), ("robot_toml", s),
-        ("seconds_evaluation", f64), ("seconds_trial", f64), ("started", pa.timestamp("us", tz="UTC")),
-        ("finished", pa.timestamp("us", tz="UTC")), ("worker", s), ("warnings", s), ("refined_from", i64),
-        # the limits (issue 14) and the orientation capability; null in logs written before them
-        ("interference_free_volume", f64), ("collision_free_volume", f64), ("length_limited_volume", f64),
-        ("limited_volume", f64), ("wfw_volume", f64), ("limited_wfw_volume", f64), ("task_box_free", pa.bool_()),
-        ("task_box_in_wfw", pa.bool_()), ("tilt_capability", f64),
-        # the task box's certificate: "inside", "outside" or "undecided" (null without a task box)
-        ("task_box_certificate", s),
-        # objective.robust: the volume guaranteed under the tolerances and what they may remove [m³]
-        ("guaranteed_volume", f64), ("tolerance_loss", f64),
-    ])
+    return pa.schema(
+        [
+            ("trial_id", i64),
+            ("state", s),
+            ("values", pa.list_(f64)),
+            ("objective", f64),
+            ("params_json", s),
+            ("m", i64),
+            ("baseline", s),
+            ("fit_residual", f64),
+            ("volume", f64),
+            ("volume_error", f64),
+            ("frame_volume", f64),
+            ("z_min", f64),
+            ("z_max", f64),
+            ("components", i64),
+            ("holes", i64),
+            ("mean_margin", f64),
+            ("task_box_fits", pa.bool_()),
+            ("task_box_scale", f64),
+            ("orientation_volumes", pa.list_(f64)),
+            ("feasible", pa.bool_()),
+            ("reason", s),
+            ("robot_toml", s),
+            ("seconds_evaluation", f64),
+            ("seconds_trial", f64),
+            ("started", pa.timestamp("us", tz="UTC")),
+            ("finished", pa.timestamp("us", tz="UTC")),
+            ("worker", s),
+            ("warnings", s),
+            ("refined_from", i64),
+            # the limits (issue 14) and the orientation capability; null in logs written before them
+            ("interference_free_volume", f64),
+            ("collision_free_volume", f64),
+            ("length_limited_volume", f64),
+            ("limited_volume", f64),
+            ("wfw_volume", f64),
+            ("limited_wfw_volume", f64),
+            ("task_box_free", pa.bool_()),
+            ("task_box_in_wfw", pa.bool_()),
+            ("tilt_capability", f64),
+            # the task box's certificate: "inside", "outside" or "undecided" (null without a task box)
+            ("task_box_certificate", s),
+            # objective.robust: the volume guaranteed under the tolerances and what they may remove [m³]
+            ("guaranteed_volume", f64),
+            ("tolerance_loss", f64),
+        ]
+    )
 
 
 @lru_cache(maxsize=1)
@@ -85,12 +124,18 @@ def write_trial(out, row: dict, slices=None) -> None:
     out = Path(out)
     tid = int(row["trial_id"])
     if slices is not None:
-        _write_table(pa.Table.from_pandas(slices, preserve_index=False), _slices_dir(out, tid) / "part.parquet")
+        _write_table(
+            pa.Table.from_pandas(slices, preserve_index=False),
+            _slices_dir(out, tid) / "part.parquet",
+        )
     schema = trial_schema()
     missing = [f.name for f in schema if f.name not in row]
     if missing:
         raise KeyError(f"trial row lacks columns {missing}")
-    _write_table(pa.Table.from_pylist([{f.name: row[f.name] for f in schema}], schema=schema), _trial_file(out, tid))
+    _write_table(
+        pa.Table.from_pylist([{f.name: row[f.name] for f in schema}], schema=schema),
+        _trial_file(out, tid),
+    )
 
 
 def logged_ids(out) -> set[int]:
@@ -136,8 +181,13 @@ def discard_partial(out, trial_ids) -> None:
     """Remove the temporary files (``.NAME.*.tmp``, :class:`~cdpr_design._files.atomic_path`)
     of these trials' rows and slices that a writer killed mid-write left behind."""
     out, ids = Path(out), {int(t) for t in trial_ids}
-    for tmp in [*(out / "trials").glob(".trial_*.tmp"), *(out / "slices").glob("trial_id=*/.*.tmp")]:
-        tid = re.fullmatch(r"\.trial_(\d+)\..*", tmp.name) or re.fullmatch(r"trial_id=(\d+)", tmp.parent.name)
+    for tmp in [
+        *(out / "trials").glob(".trial_*.tmp"),
+        *(out / "slices").glob("trial_id=*/.*.tmp"),
+    ]:
+        tid = re.fullmatch(r"\.trial_(\d+)\..*", tmp.name) or re.fullmatch(
+            r"trial_id=(\d+)", tmp.parent.name
+        )
         if tid and int(tid.group(1)) in ids:  # files named otherwise are not the log's: left alone
             tmp.unlink(missing_ok=True)
 

@@ -40,7 +40,14 @@ from ..workspace import evaluate_workspace
 from ..workspace.capability import tilt_capability
 from .lifetime import die_with_parent
 
-__all__ = ["Outcome", "Sandbox", "evaluate_design", "second_objective", "min_distance", "distance_violation"]
+__all__ = [
+    "Outcome",
+    "Sandbox",
+    "evaluate_design",
+    "second_objective",
+    "min_distance",
+    "distance_violation",
+]
 
 
 @dataclass
@@ -103,15 +110,23 @@ class Sandbox:
 
     def __init__(self, memory_bytes: int | None = None):
         self._pool = None
-        self.memory_bytes = int(MEMORY_FRACTION * _machine_memory()) if memory_bytes is None else int(memory_bytes)
+        self.memory_bytes = (
+            int(MEMORY_FRACTION * _machine_memory()) if memory_bytes is None else int(memory_bytes)
+        )
 
     def run(self, fn, args: tuple, seconds: float | None):
         if seconds is None:
             return fn(*args)
         if self._pool is None:
-            self._pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("spawn"),
-                                             initializer=_init_child, initargs=(self.memory_bytes, os.getpid()))
-            self._pool.submit(warm_up).result()  # the kernels' compilation is not the evaluation's time
+            self._pool = ProcessPoolExecutor(
+                max_workers=1,
+                mp_context=mp.get_context("spawn"),
+                initializer=_init_child,
+                initargs=(self.memory_bytes, os.getpid()),
+            )
+            self._pool.submit(
+                warm_up
+            ).result()  # the kernels' compilation is not the evaluation's time
         future = self._pool.submit(fn, *args)
         try:
             return future.result(timeout=seconds)
@@ -120,10 +135,14 @@ class Sandbox:
             raise TimeoutError(f"evaluation exceeded max_seconds = {seconds:g} s") from None
         except MemoryError:
             self.close(kill=True)  # what it had allocated goes with it
-            raise MemoryError(f"evaluation exceeded its memory limit of {self.memory_bytes / 2**30:.1f} GiB") from None
+            raise MemoryError(
+                f"evaluation exceeded its memory limit of {self.memory_bytes / 2**30:.1f} GiB"
+            ) from None
         except BrokenProcessPool:
             self.close(kill=True)
-            raise RuntimeError("the evaluation's process died (killed by the system: out of memory?)") from None
+            raise RuntimeError(
+                "the evaluation's process died (killed by the system: out of memory?)"
+            ) from None
 
     def close(self, kill: bool = False) -> None:
         if self._pool is not None:
@@ -134,7 +153,9 @@ class Sandbox:
             self._pool = None
 
 
-def evaluate_design(config, design, params: dict, *, name: str = "design", sandbox: Sandbox | None = None) -> Outcome:
+def evaluate_design(
+    config, design, params: dict, *, name: str = "design", sandbox: Sandbox | None = None
+) -> Outcome:
     """Evaluate ``params`` of ``design`` (a DesignSpace of ``config``); never raises.
 
     With a ``sandbox``, the workspace is evaluated in its child process under
@@ -143,13 +164,32 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
     """
     t0 = time.perf_counter()
     rotations = design.rotations(params)
-    row = {"m": design.m, "frame_volume": design.frame_volume(params), "reason": "", "feasible": False,
-           "volume": 0.0, "volume_error": 0.0, "z_min": None, "z_max": None, "components": 0, "holes": 0,
-           "mean_margin": None, "task_box_fits": None, "task_box_scale": None,
-           "orientation_volumes": [0.0] * len(rotations), "robot_toml": "", "seconds_evaluation": 0.0,
-           "warnings": "", "tilt_capability": 0.0, **{f"{v}_volume": None for v in LIMITED_VOLUMES},
-           "task_box_free": None, "task_box_in_wfw": None, "task_box_certificate": None,
-           "guaranteed_volume": None, "tolerance_loss": None}
+    row = {
+        "m": design.m,
+        "frame_volume": design.frame_volume(params),
+        "reason": "",
+        "feasible": False,
+        "volume": 0.0,
+        "volume_error": 0.0,
+        "z_min": None,
+        "z_max": None,
+        "components": 0,
+        "holes": 0,
+        "mean_margin": None,
+        "task_box_fits": None,
+        "task_box_scale": None,
+        "orientation_volumes": [0.0] * len(rotations),
+        "robot_toml": "",
+        "seconds_evaluation": 0.0,
+        "warnings": "",
+        "tilt_capability": 0.0,
+        **{f"{v}_volume": None for v in LIMITED_VOLUMES},
+        "task_box_free": None,
+        "task_box_in_wfw": None,
+        "task_box_certificate": None,
+        "guaranteed_volume": None,
+        "tolerance_loss": None,
+    }
     slices = None
     try:
         robot = design.robot(params, name=name)
@@ -160,7 +200,9 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
             if sandbox is None:
                 found, slices = _evaluate(config, robot, rotations, mount)
             else:
-                found, slices = sandbox.run(_evaluate, (config, robot, rotations, mount), config.max_seconds)
+                found, slices = sandbox.run(
+                    _evaluate, (config, robot, rotations, mount), config.max_seconds
+                )
             row.update(found)
     except CdprError as exc:
         row["reason"] = f"degenerate design: {exc}"
@@ -175,7 +217,14 @@ def evaluate_design(config, design, params: dict, *, name: str = "design", sandb
 
 
 #: The volumes besides the WCW's a trial may compute (``objective.volume``), row keys NAME_volume.
-LIMITED_VOLUMES = ("interference_free", "collision_free", "length_limited", "limited", "wfw", "limited_wfw")
+LIMITED_VOLUMES = (
+    "interference_free",
+    "collision_free",
+    "length_limited",
+    "limited",
+    "wfw",
+    "limited_wfw",
+)
 
 
 def objective_volume(config, row: dict) -> float:
@@ -227,8 +276,10 @@ def _collected_warnings():
     finally:
         logger.removeHandler(collect)
         logger.propagate = propagate
-        collect.messages.extend(f"{w.category.__name__}: {w.message} ({os.path.basename(w.filename)}:{w.lineno})"
-                                for w in raised)
+        collect.messages.extend(
+            f"{w.category.__name__}: {w.message} ({os.path.basename(w.filename)}:{w.lineno})"
+            for w in raised
+        )
 
 
 def _evaluate(config, robot, rotations, mount) -> tuple[dict, object]:
@@ -242,29 +293,56 @@ def _evaluate(config, robot, rotations, mount) -> tuple[dict, object]:
 
 
 def _evaluate_quietly(config, robot, rotations, mount) -> tuple[dict, object]:
-    ws = evaluate_workspace(robot, rotations, tol=config.tol, z_range=config.z_range,
-                            task_box=config.task_box, margin_samples=config.margin_samples,
-                            orientation_volumes=config.orientation_volumes)
-    row = dict(volume=float(ws.volume), volume_error=float(ws.volume_error), components=int(ws.components),
-               holes=int(ws.holes), mean_margin=ws.mean_margin, task_box_fits=ws.task_box_fits,
-               task_box_scale=ws.task_box_scale, orientation_volumes=[float(v) for v in ws.orientation_volumes])
+    ws = evaluate_workspace(
+        robot,
+        rotations,
+        tol=config.tol,
+        z_range=config.z_range,
+        task_box=config.task_box,
+        margin_samples=config.margin_samples,
+        orientation_volumes=config.orientation_volumes,
+    )
+    row = dict(
+        volume=float(ws.volume),
+        volume_error=float(ws.volume_error),
+        components=int(ws.components),
+        holes=int(ws.holes),
+        mean_margin=ws.mean_margin,
+        task_box_fits=ws.task_box_fits,
+        task_box_scale=ws.task_box_scale,
+        orientation_volumes=[float(v) for v in ws.orientation_volumes],
+    )
     if ws.z_range is not None:
         row["z_min"], row["z_max"] = map(float, ws.z_range)
-    row["reason"] = beyond_the_anchors_box(ws.volume, ws.volume_error, _hull_bound(robot, rotations)) or \
-        _constraint_violation(config, ws)
+    row["reason"] = beyond_the_anchors_box(
+        ws.volume, ws.volume_error, _hull_bound(robot, rotations)
+    ) or _constraint_violation(config, ws)
     if config.task_box is not None and not ws.empty:
-        row["task_box_fits"], row["task_box_certificate"], why = task_box_certificate(robot, config.task_box, rotations)
+        row["task_box_fits"], row["task_box_certificate"], why = task_box_certificate(
+            robot, config.task_box, rotations
+        )
         row["reason"] = row["reason"] or why
     if config.robust is not None and not row["reason"]:
-        g = guaranteed_volume(robot, rotations, anchors=config.robust[0], attachments=config.robust[1], tol=config.tol,
-                              workspace=ws)
+        g = guaranteed_volume(
+            robot,
+            rotations,
+            anchors=config.robust[0],
+            attachments=config.robust[1],
+            tol=config.tol,
+            workspace=ws,
+        )
         row["guaranteed_volume"], row["tolerance_loss"] = g.guaranteed, g.loss
     if not row["reason"]:
         fields, row["reason"] = _limits(config, robot, rotations, ws)
         row.update(fields)
     if "tilt_capability" in config.maximise and not row["reason"]:
-        row["tilt_capability"], _ = tilt_capability(robot, config.task_box, mount=mount, max_angle=config.capability_max,
-                                                    step=config.capability_step)
+        row["tilt_capability"], _ = tilt_capability(
+            robot,
+            config.task_box,
+            mount=mount,
+            max_angle=config.capability_max,
+            step=config.capability_step,
+        )
     if config.log_slices == "none":
         return row, None
     frame = ws.slices_frame()
@@ -279,29 +357,55 @@ def _limits(config, robot, rotations, ws) -> tuple[dict, str]:
     out, reason = {}, ""
     R = rotations[0]
     lim = dict(radius=config.cable_radius, lengths=config.lengths, home=config.home)
-    if config.objective_volume in ("interference_free", "collision_free", "length_limited", "limited"):
+    if config.objective_volume in (
+        "interference_free",
+        "collision_free",
+        "length_limited",
+        "limited",
+    ):
         lv = limited_volumes(robot, R, tol=config.tol, workspace=ws, **lim)
         for key in ("interference_free", "collision_free", "length_limited", "limited"):
             value = lv.volumes[key]
             # no body a cable can cut: nothing is lost to collisions
-            out[f"{key}_volume"] = float(ws.volume) if value is None and key == "collision_free" else value
+            out[f"{key}_volume"] = (
+                float(ws.volume) if value is None and key == "collision_free" else value
+            )
     if config.objective_volume == "wfw":
-        out["wfw_volume"] = float(wfw_volume(robot, rotations if len(rotations) > 1 else R, config.wrench_set,
-                                             tol=config.tol, z_range=config.z_range).volume)
+        out["wfw_volume"] = float(
+            wfw_volume(
+                robot,
+                rotations if len(rotations) > 1 else R,
+                config.wrench_set,
+                tol=config.tol,
+                z_range=config.z_range,
+            ).volume
+        )
     if config.objective_volume == "limited_wfw":
-        lw = limited_wfw_volume(robot, R, config.wrench_set, tol=config.tol, z_range=config.z_range, **lim)
+        lw = limited_wfw_volume(
+            robot, R, config.wrench_set, tol=config.tol, z_range=config.z_range, **lim
+        )
         out["wfw_volume"], out["limited_wfw_volume"] = lw.wfw, lw.limited
     if config.task_box_free:
-        tb = [task_box_limits(robot, config.task_box, Rk, lengths=config.lengths) for Rk in rotations]
+        tb = [
+            task_box_limits(robot, config.task_box, Rk, lengths=config.lengths) for Rk in rotations
+        ]
         bad = next((t for t in tb if not t.free), None)
         out["task_box_free"] = bad is None
         if bad is not None:
-            what = ([f"cables {i} and {j} can meet" for i, j in bad.interference]
-                    + [f"cable {c} cuts the {body}" for c, body in bad.collisions]
-                    + [f"cable {c} leaves its length range" for c in bad.lengths])
-            reason = "task box not free of the limits: " + "; ".join(what[:4]) + ("; ..." if len(what) > 4 else "")
+            what = (
+                [f"cables {i} and {j} can meet" for i, j in bad.interference]
+                + [f"cable {c} cuts the {body}" for c, body in bad.collisions]
+                + [f"cable {c} leaves its length range" for c in bad.lengths]
+            )
+            reason = (
+                "task box not free of the limits: "
+                + "; ".join(what[:4])
+                + ("; ..." if len(what) > 4 else "")
+            )
     if config.task_box_in_wfw:
-        out["task_box_in_wfw"] = all(box_in_wfw(robot, config.task_box, Rk, config.wrench_set) for Rk in rotations)
+        out["task_box_in_wfw"] = all(
+            box_in_wfw(robot, config.task_box, Rk, config.wrench_set) for Rk in rotations
+        )
         if not out["task_box_in_wfw"] and not reason:
             reason = "task box not inside the wrench-feasible workspace"
     return out, reason
@@ -318,8 +422,16 @@ def task_box_certificate(robot, box, rotations) -> tuple[bool, str, str]:
         return True, cert.status, ""
     if cert.status == "outside":
         where = ", ".join(f"{v:.4g}" for v in cert.witness)
-        return False, cert.status, f"task box not inside: the pose ({where}) m is outside the workspace"
-    return False, cert.status, f"task box not proven inside ({len(cert.undecided)} sub-boxes undecided)"
+        return (
+            False,
+            cert.status,
+            f"task box not inside: the pose ({where}) m is outside the workspace",
+        )
+    return (
+        False,
+        cert.status,
+        f"task box not proven inside ({len(cert.undecided)} sub-boxes undecided)",
+    )
 
 
 def beyond_the_anchors_box(volume: float, error: float, bound: float) -> str:
@@ -327,8 +439,10 @@ def beyond_the_anchors_box(volume: float, error: float, bound: float) -> str:
     anchors' box, which holds the WCW: a tracer defect), or "".  A WCW that fills the box
     reads up to its quadrature error above it."""
     if volume - error > bound:
-        return (f"evaluation failed: volume {volume:.6g} m³ (estimated error {error:.2g}) exceeds the bound "
-                f"{bound:.6g} m³ of the anchors' box (a tracer defect)")
+        return (
+            f"evaluation failed: volume {volume:.6g} m³ (estimated error {error:.2g}) exceeds the bound "
+            f"{bound:.6g} m³ of the anchors' box (a tracer defect)"
+        )
     return ""
 
 
@@ -354,6 +468,10 @@ def _constraint_violation(config, ws) -> str:
         return "empty workspace"
     if config.task_box is not None and not ws.task_box_fits:
         return f"task box does not fit (largest scale {ws.task_box_scale:.4g})"
-    if config.min_mean_margin is not None and (ws.mean_margin is None or ws.mean_margin < config.min_mean_margin):
-        return f"mean closure margin {ws.mean_margin} < min_mean_margin = {config.min_mean_margin:g}"
+    if config.min_mean_margin is not None and (
+        ws.mean_margin is None or ws.mean_margin < config.min_mean_margin
+    ):
+        return (
+            f"mean closure margin {ws.mean_margin} < min_mean_margin = {config.min_mean_margin:g}"
+        )
     return ""

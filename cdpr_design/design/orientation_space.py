@@ -51,43 +51,63 @@ class OrientationSpace:
         self.where = where
         unknown = sorted(set(table) - _RANGE_KEYS - {"tilt", "grid", "rpy", "euler"})
         if unknown:
-            raise StudyFileError(f"{where}: unknown key 'orientations.{unknown[0]}'; expected tilt, grid or rpy "
-                                 f"(a fixed set, with optionally euler), or {', '.join(sorted(_RANGE_KEYS))}")
+            raise StudyFileError(
+                f"{where}: unknown key 'orientations.{unknown[0]}'; expected tilt, grid or rpy "
+                f"(a fixed set, with optionally euler), or {', '.join(sorted(_RANGE_KEYS))}"
+            )
         ranges = {k: table.pop(k) for k in list(table) if k in _RANGE_KEYS}
         self.tilt_range = None
         if "tilt_range" in ranges:
             if table:
-                raise StudyFileError(f"{where}: 'orientations.tilt_range' replaces {sorted(table)[0]!r}: give one of them")
+                raise StudyFileError(
+                    f"{where}: 'orientations.tilt_range' replaces {sorted(table)[0]!r}: give one of them"
+                )
             self.tilt_range = self._range(ranges["tilt_range"], "tilt_range", lo=0.0, hi=90.0)
             self.base, self.angles, self.convention = None, None, "rpy"
         else:
             try:
                 self.base = orientation_set(table) if table else np.eye(3)[None]
                 # the angles the scale multiplies, in the table's convention (tilt: rpy)
-                angles, self.convention = orientation_angles(table, "orientations") if table else (None, "rpy")
+                angles, self.convention = (
+                    orientation_angles(table, "orientations") if table else (None, "rpy")
+                )
             except InputError as exc:
                 raise StudyFileError(f"{where}: {exc}") from None
             self.angles = matrix_to_rpy(self.base) if angles is None else angles
         self.scale = None
         if "scale" in ranges:
             if self.tilt_range is not None or not table:
-                raise StudyFileError(f"{where}: 'orientations.scale': needs a fixed set to scale ([grid], rpy or tilt)")
+                raise StudyFileError(
+                    f"{where}: 'orientations.scale': needs a fixed set to scale ([grid], rpy or tilt)"
+                )
             self.scale = self._range(ranges["scale"], "scale", lo=0.0, hi=math.inf)
         self.mount_spec = {}  # axis -> fixed angle or (lo, hi)
         for a in MOUNT_AXES:
             value = ranges.get(f"mount_{a}", 0.0)
-            if isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value):
+            if (
+                isinstance(value, (int, float))
+                and not isinstance(value, bool)
+                and math.isfinite(value)
+            ):
                 self.mount_spec[a] = float(value)
             else:
                 self.mount_spec[a] = self._range(value, f"mount_{a}", lo=-180.0, hi=180.0)
         self.parameters = self._parameters()
 
     def _range(self, value, key: str, lo: float, hi: float) -> tuple[float, float]:
-        ok = (isinstance(value, list) and len(value) == 2
-              and all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value))
+        ok = (
+            isinstance(value, list)
+            and len(value) == 2
+            and all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+                for v in value
+            )
+        )
         if not ok or not lo <= value[0] < value[1] <= hi:
-            raise StudyFileError(f"{self.where}: 'orientations.{key}': expected [low, high] with "
-                                 f"{lo:g} <= low < high <= {hi:g}, got {value!r}")
+            raise StudyFileError(
+                f"{self.where}: 'orientations.{key}': expected [low, high] with "
+                f"{lo:g} <= low < high <= {hi:g}, got {value!r}"
+            )
         return float(value[0]), float(value[1])
 
     def _parameters(self) -> tuple[Parameter, ...]:
@@ -96,7 +116,11 @@ class OrientationSpace:
             out.append(Parameter("tilt", *self.tilt_range))
         if self.scale is not None:
             out.append(Parameter("orientation_scale", *self.scale))
-        out += [Parameter(f"mount_{a}", *self.mount_spec[a]) for a in MOUNT_AXES if isinstance(self.mount_spec[a], tuple)]
+        out += [
+            Parameter(f"mount_{a}", *self.mount_spec[a])
+            for a in MOUNT_AXES
+            if isinstance(self.mount_spec[a], tuple)
+        ]
         return tuple(out)
 
     @property
@@ -110,8 +134,12 @@ class OrientationSpace:
 
     def mount_angles(self, params: dict) -> tuple[float, float, float]:
         """Roll, pitch, yaw [deg] of the mounting rotation of ``params``."""
-        return tuple(float(params[f"mount_{a}"]) if isinstance(self.mount_spec[a], tuple) else self.mount_spec[a]
-                     for a in MOUNT_AXES)
+        return tuple(
+            float(params[f"mount_{a}"])
+            if isinstance(self.mount_spec[a], tuple)
+            else self.mount_spec[a]
+            for a in MOUNT_AXES
+        )
 
     def mount(self, params: dict | None = None) -> np.ndarray:
         """The mounting rotation M (3, 3) of ``params``."""

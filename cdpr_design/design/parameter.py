@@ -24,5 +24,8 @@ class Parameter:
 
 def is_numbers(value, n: int) -> bool:
     """Whether a study-file value is a list of ``n`` numbers (booleans are not numbers)."""
-    return (isinstance(value, (list, tuple)) and len(value) == n
-            and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value))
+    return (
+        isinstance(value, (list, tuple))
+        and len(value) == n
+        and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+    )

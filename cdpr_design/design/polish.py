@@ -21,15 +21,25 @@ from .objective import Sandbox
 from .refine import refine_params
 from .trial import worker_name
 
-__all__ = ["polish_due", "polish_round", "polished_waiting", "release_claims", "POLISH_OF", "POLISH_ROUND",
-           "DONE"]
+__all__ = [
+    "polish_due",
+    "polish_round",
+    "polished_waiting",
+    "release_claims",
+    "POLISH_OF",
+    "POLISH_ROUND",
+    "DONE",
+]
 
 
 def polished_waiting(study) -> bool:
     """Whether a polished design waits in the queue (enqueued, not yet asked for)."""
     from optuna.trial import TrialState
 
-    return any("refined_from" in t.user_attrs for t in study.get_trials(deepcopy=False, states=(TrialState.WAITING,)))
+    return any(
+        "refined_from" in t.user_attrs
+        for t in study.get_trials(deepcopy=False, states=(TrialState.WAITING,))
+    )
 
 
 #: Study attribute POLISH_OF + N, the worker's name: trial N's polish is claimed by that worker
@@ -61,8 +71,12 @@ def polish_due(config: StudyConfig, study) -> list:
 
     trials = study.get_trials(deepcopy=False)
     complete = [t for t in trials if t.state == TrialState.COMPLETE]
-    sampled = [t for t in trials if t.state in (TrialState.COMPLETE, TrialState.PRUNED)
-               and t.user_attrs.get("refined_from") is None]
+    sampled = [
+        t
+        for t in trials
+        if t.state in (TrialState.COMPLETE, TrialState.PRUNED)
+        and t.user_attrs.get("refined_from") is None
+    ]
     rounds = len(sampled) // config.polish_every
     key = f"{POLISH_ROUND}{rounds}"
     if rounds == 0 or study.user_attrs.get(key) is not None:
@@ -70,12 +84,20 @@ def polish_due(config: StudyConfig, study) -> list:
     study.set_user_attr(key, worker_name())
     if study.user_attrs.get(key) != worker_name():
         return []
-    claimed = {int(k[len(POLISH_OF):]) for k, v in study.user_attrs.items() if k.startswith(POLISH_OF) and v}
-    claimed |= {t.user_attrs.get("refined_from") for t in trials}  # polished by `refine` or before the claims
+    claimed = {
+        int(k[len(POLISH_OF) :])
+        for k, v in study.user_attrs.items()
+        if k.startswith(POLISH_OF) and v
+    }
+    claimed |= {
+        t.user_attrs.get("refined_from") for t in trials
+    }  # polished by `refine` or before the claims
     # sampled designs first: a polished design is already near a local optimum, so
     # polishing it again climbs little, while a sampled one can climb far
-    best = sorted((t for t in complete if t.user_attrs.get("feasible") and t.number not in claimed),
-                  key=lambda t: (t.user_attrs.get("refined_from") is not None, -t.values[0], t.number))[:config.polish_top]
+    best = sorted(
+        (t for t in complete if t.user_attrs.get("feasible") and t.number not in claimed),
+        key=lambda t: (t.user_attrs.get("refined_from") is not None, -t.values[0], t.number),
+    )[: config.polish_top]
     for t in best:
         study.set_user_attr(f"{POLISH_OF}{t.number}", worker_name())
     return best
@@ -87,11 +109,15 @@ def release_claims(study, dead) -> list[int]:
     claims were released."""
     released = []
     for key, value in study.user_attrs.items():
-        if not key.startswith((POLISH_OF, POLISH_ROUND)) or value in (None, DONE) or not dead(value):
+        if (
+            not key.startswith((POLISH_OF, POLISH_ROUND))
+            or value in (None, DONE)
+            or not dead(value)
+        ):
             continue
         study.set_user_attr(key, None)
         if key.startswith(POLISH_OF):
-            released.append(int(key[len(POLISH_OF):]))
+            released.append(int(key[len(POLISH_OF) :]))
     return sorted(released)
 
 
@@ -113,7 +139,9 @@ def _end_round(study) -> None:
             study.set_user_attr(key, DONE)
 
 
-def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None, due: list) -> None:
+def _polish(
+    config: StudyConfig, study, sandbox: Sandbox, deadline: float | None, due: list
+) -> None:
     for k, t in enumerate(due):
         left = None if deadline is None else deadline - time.time()
         if left is not None and left <= 0:
@@ -122,21 +150,37 @@ def _polish(config: StudyConfig, study, sandbox: Sandbox, deadline: float | None
             return
         m = int(t.user_attrs["m"])
         design, prefix = config.designs[m], config.param_prefix(m)
-        params = {k[len(prefix):]: v for k, v in t.params.items()}
-        limit = None if config.max_seconds is None else 3 * config.polish_iterations * config.max_seconds
-        by_deadline = left is not None and (limit is None or left < limit)  # the study's end comes first
+        params = {k[len(prefix) :]: v for k, v in t.params.items()}
+        limit = (
+            None
+            if config.max_seconds is None
+            else 3 * config.polish_iterations * config.max_seconds
+        )
+        by_deadline = left is not None and (
+            limit is None or left < limit
+        )  # the study's end comes first
         try:
-            new, _, _ = sandbox.run(partial(refine_params, iterations=config.polish_iterations),
-                                    (config, design, params), left if by_deadline else limit)
+            new, _, _ = sandbox.run(
+                partial(refine_params, iterations=config.polish_iterations),
+                (config, design, params),
+                left if by_deadline else limit,
+            )
         except Exception as exc:  # noqa: BLE001 - a polish that fails leaves the study as it was
             if by_deadline and isinstance(exc, TimeoutError):
-                print(f"polish of trial {t.number} stopped at the study's deadline", file=sys.stderr)
+                print(
+                    f"polish of trial {t.number} stopped at the study's deadline", file=sys.stderr
+                )
                 for rest in due[k:]:  # released: a resumed study polishes them
                     study.set_user_attr(f"{POLISH_OF}{rest.number}", None)
                 return
-            print(f"polish of trial {t.number} skipped: {type(exc).__name__}: {exc}", file=sys.stderr)
+            print(
+                f"polish of trial {t.number} skipped: {type(exc).__name__}: {exc}", file=sys.stderr
+            )
             study.set_user_attr(f"{POLISH_OF}{t.number}", DONE)
             continue
         if new != params:  # else no better design seen: nothing to run
-            study.enqueue_trial({prefix + k: v for k, v in new.items()}, user_attrs={"m": m, "refined_from": t.number})
+            study.enqueue_trial(
+                {prefix + k: v for k, v in new.items()},
+                user_attrs={"m": m, "refined_from": t.number},
+            )
         study.set_user_attr(f"{POLISH_OF}{t.number}", DONE)

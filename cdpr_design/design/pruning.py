@@ -40,8 +40,14 @@ def optimistic(volume: float, error: float, prune_tol: float) -> float:
 def kth_best(study, k: int, m: int | None = None) -> float | None:
     """The k-th best score of the study's complete trials, of ``m`` cables when given
     (None with fewer than k)."""
-    scores = sorted((t.values[0] for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-                     if m is None or t.user_attrs.get("m") == m), reverse=True)
+    scores = sorted(
+        (
+            t.values[0]
+            for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+            if m is None or t.user_attrs.get("m") == m
+        ),
+        reverse=True,
+    )
     return scores[k - 1] if len(scores) >= k else None
 
 
@@ -57,7 +63,11 @@ class BoundPruner(optuna.pruners.BasePruner):
         if step is None:
             return False
         best = kth_best(study, self.top, trial.user_attrs.get("m"))
-        bound = optimistic(trial.intermediate_values[step], trial.user_attrs.get("coarse_error", 0.0), self.prune_tol)
+        bound = optimistic(
+            trial.intermediate_values[step],
+            trial.user_attrs.get("coarse_error", 0.0),
+            self.prune_tol,
+        )
         return best is not None and bound < best
 
 

@@ -48,8 +48,9 @@ class Refinement:
         return self.volume_after / self.volume_before if self.volume_before > 0 else float("nan")
 
 
-def refine_params(config: StudyConfig, design, params: dict, *, iterations: int = 8,
-                  gradient_tol: float = 1e-2) -> tuple[dict, int, int]:
+def refine_params(
+    config: StudyConfig, design, params: dict, *, iterations: int = 8, gradient_tol: float = 1e-2
+) -> tuple[dict, int, int]:
     """L-BFGS-B from ``params`` (unprefixed); returns (best params seen, iterations, evaluations).
 
     A point that violates ``min_anchor_distance`` scores no volume and no direction, so
@@ -58,7 +59,9 @@ def refine_params(config: StudyConfig, design, params: dict, *, iterations: int 
     """
     from scipy.optimize import minimize
 
-    free = [p for p in design.parameters if not p.choices and p.name not in design.orientation_names]
+    free = [
+        p for p in design.parameters if not p.choices and p.name not in design.orientation_names
+    ]
     names = [p.name for p in free]
     x0 = np.array([params[n] for n in names], dtype=float)
     bounds = [(p.low, p.high) for p in free]
@@ -78,9 +81,13 @@ def refine_params(config: StudyConfig, design, params: dict, *, iterations: int 
             robot = design.robot(p)
         except Exception:  # a degenerate point: no volume, no direction
             return 0.0, np.zeros_like(x)
-        if distance_violation(robot, config.min_anchor_distance):  # infeasible: the line search steps back
+        if distance_violation(
+            robot, config.min_anchor_distance
+        ):  # infeasible: the line search steps back
             return 0.0, np.zeros_like(x)
-        ws = evaluate_workspace(robot, rotations, tol=config.tol, z_range=config.z_range, margin_samples=0)
+        ws = evaluate_workspace(
+            robot, rotations, tol=config.tol, z_range=config.z_range, margin_samples=0
+        )
         if ws.volume > best["volume"]:
             best.update(volume=ws.volume, params=p)
         if ws.empty:
@@ -89,13 +96,26 @@ def refine_params(config: StudyConfig, design, params: dict, *, iterations: int 
         dp = design_gradient(design, p, g)
         return -ws.volume, -np.array([dp[n] for n in names])
 
-    res = minimize(f_and_grad, x0, jac=True, method="L-BFGS-B", bounds=bounds,
-                   options={"maxiter": iterations, "maxfun": 3 * iterations})
+    res = minimize(
+        f_and_grad,
+        x0,
+        jac=True,
+        method="L-BFGS-B",
+        bounds=bounds,
+        options={"maxiter": iterations, "maxfun": 3 * iterations},
+    )
     return best["params"], int(res.nit), count[0]
 
 
-def refine_study(results, trials: int = 1, *, storage: str | None = None, iterations: int = 8,
-                 gradient_tol: float = 1e-2, progress=None) -> list[Refinement]:
+def refine_study(
+    results,
+    trials: int = 1,
+    *,
+    storage: str | None = None,
+    iterations: int = 8,
+    gradient_tol: float = 1e-2,
+    progress=None,
+) -> list[Refinement]:
     """Refine the ``trials`` best feasible trials of the study in ``results`` and log them as trials."""
     folder = Path(results)
     if not (folder / "study.toml").is_file():
@@ -104,15 +124,22 @@ def refine_study(results, trials: int = 1, *, storage: str | None = None, iterat
         raise InputError(f"--trials: expected an integer >= 1, got {trials}")
     config = StudyConfig.from_toml(folder / "study.toml")
     rows = log.read_trials(folder)
-    rows = rows[rows["feasible"]].sort_values(["objective", "trial_id"], ascending=[False, True]).head(trials)
+    rows = (
+        rows[rows["feasible"]]
+        .sort_values(["objective", "trial_id"], ascending=[False, True])
+        .head(trials)
+    )
     if rows.empty:
         raise InputError(f"{folder}: no feasible trial to refine")
-    with FolderLock(folder, shared=storage is not None):  # no run of this machine writes the folder meanwhile
+    with FolderLock(
+        folder, shared=storage is not None
+    ):  # no run of this machine writes the folder meanwhile
         return _refine_locked(config, folder, rows, storage, iterations, gradient_tol, progress)
 
 
-def _refine_locked(config, folder: Path, rows, storage, iterations: int, gradient_tol: float,
-                   progress) -> list[Refinement]:
+def _refine_locked(
+    config, folder: Path, rows, storage, iterations: int, gradient_tol: float, progress
+) -> list[Refinement]:
     study = open_study(config, folder, storage)
     sandbox = Sandbox()
     objective = trial_objective(config, folder, sandbox)
@@ -122,19 +149,36 @@ def _refine_locked(config, folder: Path, rows, storage, iterations: int, gradien
             t0 = time.perf_counter()
             design = config.designs[int(row["m"])]
             prefix = config.param_prefix(design.m)
-            params = {k[len(prefix):]: v for k, v in json.loads(row["params_json"]).items()}
+            params = {k[len(prefix) :]: v for k, v in json.loads(row["params_json"]).items()}
             if progress:
                 progress(f"refining trial {int(row['trial_id'])} (volume {row['volume']:.6g} m³)")
-            new, nit, nev = refine_params(config, design, params, iterations=iterations, gradient_tol=gradient_tol)
-            study.enqueue_trial({prefix + k: v for k, v in new.items()},
-                                user_attrs={"m": design.m, "refined_from": int(row["trial_id"])})
+            new, nit, nev = refine_params(
+                config, design, params, iterations=iterations, gradient_tol=gradient_tol
+            )
+            study.enqueue_trial(
+                {prefix + k: v for k, v in new.items()},
+                user_attrs={"m": design.m, "refined_from": int(row["trial_id"])},
+            )
             run_trial(study, objective, folder)
-            tid = max(t.number for t in study.get_trials(deepcopy=False)
-                      if t.user_attrs.get("refined_from") == int(row["trial_id"]))
+            tid = max(
+                t.number
+                for t in study.get_trials(deepcopy=False)
+                if t.user_attrs.get("refined_from") == int(row["trial_id"])
+            )
             logged = log.read_trials(folder)
             after = logged[logged["trial_id"] == tid].iloc[0]
-            done.append(Refinement(int(row["trial_id"]), tid, float(row["volume"]), float(after["objective"]), nit,
-                                   nev, time.perf_counter() - t0, after["reason"]))
+            done.append(
+                Refinement(
+                    int(row["trial_id"]),
+                    tid,
+                    float(row["volume"]),
+                    float(after["objective"]),
+                    nit,
+                    nev,
+                    time.perf_counter() - t0,
+                    after["reason"],
+                )
+            )
     finally:
         sandbox.close(kill=True)
     return done

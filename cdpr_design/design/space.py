@@ -49,10 +49,19 @@ SYMMETRIES = {
 }
 #: posts (u_x, u_y) in the order generators take them, per symmetry (only the half
 #: or quadrant the symmetry leaves to generators).
-_POSTS = {"none": ((1, 1), (0, 1), (0, 0), (1, 0)), "x": ((1, 1), (1, 0)), "y": ((1, 1), (0, 1)), "xy": ((1, 1),)}
+_POSTS = {
+    "none": ((1, 1), (0, 1), (0, 0), (1, 0)),
+    "x": ((1, 1), (1, 0)),
+    "y": ((1, 1), (0, 1)),
+    "xy": ((1, 1),),
+}
 #: side faces (axis fixed, value) in the order generators take them.
-_FACES = {"none": ((0, 1), (1, 1), (0, 0), (1, 0)), "x": ((0, 1), (1, 1), (1, 0)), "y": ((1, 1), (0, 1), (0, 0)),
-          "xy": ((0, 1), (1, 1))}
+_FACES = {
+    "none": ((0, 1), (1, 1), (0, 0), (1, 0)),
+    "x": ((0, 1), (1, 1), (1, 0)),
+    "y": ((1, 1), (0, 1), (0, 0)),
+    "xy": ((0, 1), (1, 1)),
+}
 _CORNERS = np.array([[(c >> 0) & 1, (c >> 1) & 1, (c >> 2) & 1] for c in range(8)], dtype=float)
 
 
@@ -86,20 +95,40 @@ class DesignSpace:
         Names the study file and table in error messages.
     """
 
-    def __init__(self, m: int, frame, platform, *, base: str = "posts", attach: str = "free", symmetry: str = "none",
-                 frame_scale=None, orientations=None, where: str = "design"):
+    def __init__(
+        self,
+        m: int,
+        frame,
+        platform,
+        *,
+        base: str = "posts",
+        attach: str = "free",
+        symmetry: str = "none",
+        frame_scale=None,
+        orientations=None,
+        where: str = "design",
+    ):
         self.where = where
         self.orientations = OrientationSpace(None, where) if orientations is None else orientations
         if isinstance(m, bool) or not isinstance(m, int) or not MIN_CABLES <= m <= 12:
-            raise StudyFileError(f"{where}: 'm': expected a cable count from {MIN_CABLES} to 12, got {m!r}")
-        for key, value, allowed in (("base", base, BASE_MODES), ("attach", attach, ATTACH_MODES),
-                                    ("symmetry", symmetry, tuple(SYMMETRIES))):
+            raise StudyFileError(
+                f"{where}: 'm': expected a cable count from {MIN_CABLES} to 12, got {m!r}"
+            )
+        for key, value, allowed in (
+            ("base", base, BASE_MODES),
+            ("attach", attach, ATTACH_MODES),
+            ("symmetry", symmetry, tuple(SYMMETRIES)),
+        ):
             if value not in allowed:
-                raise StudyFileError(f"{where}: '{key}': expected one of {', '.join(allowed)}, got {value!r}")
+                raise StudyFileError(
+                    f"{where}: '{key}': expected one of {', '.join(allowed)}, got {value!r}"
+                )
         group = SYMMETRIES[symmetry]
         if m % len(group):
-            raise StudyFileError(f"{where}: 'symmetry': {symmetry!r} ties cables in groups of {len(group)}, "
-                                 f"but m = {m} is not a multiple of {len(group)}")
+            raise StudyFileError(
+                f"{where}: 'symmetry': {symmetry!r} ties cables in groups of {len(group)}, "
+                f"but m = {m} is not a multiple of {len(group)}"
+            )
         self.m, self.base_mode, self.attach_mode, self.symmetry = m, base, attach, symmetry
         self.frame = np.asarray(frame, dtype=float)
         self.platform = np.asarray(platform, dtype=float)
@@ -109,7 +138,9 @@ class DesignSpace:
         if frame_scale is not None:
             fs = frame_scale
             if not is_numbers(fs, 2) or not 0 < fs[0] < fs[1] or not all(map(math.isfinite, fs)):
-                raise StudyFileError(f"{where}: 'frame_scale': expected [low, high] with 0 < low < high, got {fs!r}")
+                raise StudyFileError(
+                    f"{where}: 'frame_scale': expected [low, high] with 0 < low < high, got {fs!r}"
+                )
             self.frame_scale = (float(fs[0]), float(fs[1]))
         self.parameters = self._parameters()
 
@@ -130,7 +161,11 @@ class DesignSpace:
                 along = 1 - axis  # the horizontal coordinate free on the face
                 out += [Parameter(f"base{j}_s", (lx, ly)[along]), Parameter(f"base{j}_h")]
             else:
-                out += [Parameter(f"base{j}_x", lx), Parameter(f"base{j}_y", ly), Parameter(f"base{j}_z")]
+                out += [
+                    Parameter(f"base{j}_x", lx),
+                    Parameter(f"base{j}_y", ly),
+                    Parameter(f"base{j}_z"),
+                ]
             if self.attach_mode == "free":
                 out += [Parameter(f"attach{j}_{c}") for c in "xyz"]
             else:
@@ -159,9 +194,15 @@ class DesignSpace:
             raise StudyFileError(f"{self.where}: missing parameters {missing}")
         for p in self.parameters:
             v = params[p.name]
-            ok = v in p.choices if p.choices else (isinstance(v, (int, float)) and p.low <= v <= p.high)
+            ok = (
+                v in p.choices
+                if p.choices
+                else (isinstance(v, (int, float)) and p.low <= v <= p.high)
+            )
             if not ok:
-                raise StudyFileError(f"{self.where}: parameter {p.name!r} = {v!r} outside its bounds")
+                raise StudyFileError(
+                    f"{self.where}: parameter {p.name!r} = {v!r} outside its bounds"
+                )
 
     # -- parameters -> robot --------------------------------------------------------------
     def generators(self, params: dict) -> tuple[np.ndarray, np.ndarray]:
@@ -174,7 +215,11 @@ class DesignSpace:
                 ub[j] = (px, py, params[f"base{j}_h"])
             elif self.base_mode == "faces":
                 axis, side = _FACES[self.symmetry][j % len(_FACES[self.symmetry])]
-                ub[j, axis], ub[j, 1 - axis], ub[j, 2] = side, params[f"base{j}_s"], params[f"base{j}_h"]
+                ub[j, axis], ub[j, 1 - axis], ub[j, 2] = (
+                    side,
+                    params[f"base{j}_s"],
+                    params[f"base{j}_h"],
+                )
             else:
                 ub[j] = [params[f"base{j}_{c}"] for c in "xyz"]
             if self.attach_mode == "free":
@@ -198,7 +243,11 @@ class DesignSpace:
         frame = self.frame_box(params)
         u = np.stack([_flip(ub, g) for g in self.group], axis=1).reshape(-1, 3)
         v = np.stack([_flip(vb, g) for g in self.group], axis=1).reshape(-1, 3)
-        return frame[0] + u * (frame[1] - frame[0]), self.platform[0] + v * (self.platform[1] - self.platform[0]), frame
+        return (
+            frame[0] + u * (frame[1] - frame[0]),
+            self.platform[0] + v * (self.platform[1] - self.platform[0]),
+            frame,
+        )
 
     def robot(self, params: dict, name: str = "design") -> Robot:
         """The robot of ``params``; cables ordered orbit by orbit, generator first [m].
@@ -207,7 +256,9 @@ class DesignSpace:
         (two identical cables).
         """
         base, plat, frame = self.points(params)
-        return Robot(base=base, platform=plat, name=name, frame=frame, origin=f"{self.where} ({name})")
+        return Robot(
+            base=base, platform=plat, name=name, frame=frame, origin=f"{self.where} ({name})"
+        )
 
     def frame_volume(self, params: dict) -> float:
         """Volume of the frame box [m³]."""
@@ -229,28 +280,39 @@ class DesignSpace:
         from scipy.optimize import linear_sum_assignment
 
         if robot.m != self.m:
-            raise StudyFileError(f"{self.where}: baseline {robot.name!r} has {robot.m} cables, the design {self.m}")
+            raise StudyFileError(
+                f"{self.where}: baseline {robot.name!r} has {robot.m} cables, the design {self.m}"
+            )
         frame = self.frame_box({"frame_scale": 1.0}) if self.frame_scale else self.frame
         scale = np.concatenate([frame[1] - frame[0], self.platform[1] - self.platform[0]])
-        uv = np.concatenate([(robot.base - frame[0]) / (frame[1] - frame[0]),
-                             (robot.platform - self.platform[0]) / (self.platform[1] - self.platform[0])], axis=1)
+        uv = np.concatenate(
+            [
+                (robot.base - frame[0]) / (frame[1] - frame[0]),
+                (robot.platform - self.platform[0]) / (self.platform[1] - self.platform[0]),
+            ],
+            axis=1,
+        )
         cost = np.zeros((self.m, self.n_orbits))
         fits = {}
         for j in range(self.n_orbits):
             for i in range(self.m):
                 fits[i, j] = p = self._nearest(j, uv[i, :3], uv[i, 3:])
                 gen = np.concatenate(self.generators_of(j, p))
-                images = [np.concatenate([_flip(gen[:3], g), _flip(gen[3:], g)]) for g in self.group]
-                cost[i, j] = sum(np.min(np.sum(((uv - im) * scale) ** 2, axis=1)) for im in images[1:]) \
-                    + np.sum(((uv[i] - gen) * scale) ** 2)
+                images = [
+                    np.concatenate([_flip(gen[:3], g), _flip(gen[3:], g)]) for g in self.group
+                ]
+                cost[i, j] = sum(
+                    np.min(np.sum(((uv - im) * scale) ** 2, axis=1)) for im in images[1:]
+                ) + np.sum(((uv[i] - gen) * scale) ** 2)
         rows, cols = linear_sum_assignment(cost)
         params = {key: value for i, j in zip(rows, cols) for key, value in fits[i, j].items()}
         params.update(self.orientations.nominal())
         if self.frame_scale is not None:
             params["frame_scale"] = float(np.clip(1.0, *self.frame_scale))
         base, plat, _ = self.points(params)
-        d2 = np.sum((base[:, None] - robot.base[None]) ** 2, axis=-1) \
-            + np.sum((plat[:, None] - robot.platform[None]) ** 2, axis=-1)
+        d2 = np.sum((base[:, None] - robot.base[None]) ** 2, axis=-1) + np.sum(
+            (plat[:, None] - robot.platform[None]) ** 2, axis=-1
+        )
         r, c = linear_sum_assignment(d2)
         return params, float(np.sqrt(np.mean(d2[r, c])))
 
@@ -289,6 +351,7 @@ def fit_to_boxes(robot: Robot, frame, platform) -> Robot:
     An axis along which the robot's points are all equal keeps their value relative to the
     box centre unchanged.  Used for baselines: a library robot fitted to a study's frame.
     """
+
     def fit(points, box):
         lo, hi = points.min(axis=0), points.max(axis=0)
         span = hi - lo
@@ -296,5 +359,11 @@ def fit_to_boxes(robot: Robot, frame, platform) -> Robot:
         scale = np.where(span > 1e-12, (box[1] - box[0]) / np.where(span > 1e-12, span, 1.0), 1.0)
         return c_box + (points - c_pts) * scale
 
-    return Robot(base=fit(robot.base, np.asarray(frame)), platform=fit(robot.platform, np.asarray(platform)),
-                 name=f"{robot.name} (fitted)", source=robot.source, frame=np.asarray(frame), origin=robot.origin)
+    return Robot(
+        base=fit(robot.base, np.asarray(frame)),
+        platform=fit(robot.platform, np.asarray(platform)),
+        name=f"{robot.name} (fitted)",
+        source=robot.source,
+        frame=np.asarray(frame),
+        origin=robot.origin,
+    )

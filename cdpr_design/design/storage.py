@@ -42,8 +42,20 @@ from pathlib import Path
 from ..errors import InputError, ResumableError
 from .config import StudyConfig
 
-__all__ = ["open_study", "storage", "sampler", "retry_failed", "requeue_failed", "fail_trial", "results_id",
-           "StorageOutage", "HEARTBEAT_SECONDS", "STORAGE_ATTEMPTS", "OUTAGE_SECONDS", "JOURNAL_LOCK"]
+__all__ = [
+    "open_study",
+    "storage",
+    "sampler",
+    "retry_failed",
+    "requeue_failed",
+    "fail_trial",
+    "results_id",
+    "StorageOutage",
+    "HEARTBEAT_SECONDS",
+    "STORAGE_ATTEMPTS",
+    "OUTAGE_SECONDS",
+    "JOURNAL_LOCK",
+]
 
 HEARTBEAT_SECONDS = 20  # RDB storages: a trial without a heartbeat for 3x this is failed
 STORAGE_ATTEMPTS = 3  # opening a new RDB storage (its tables are created by the first worker)
@@ -79,9 +91,20 @@ def _running_template(results: str):
     """The template of a trial created for a worker: RUNNING, its owner named."""
     from optuna.trial import FrozenTrial, TrialState
 
-    return FrozenTrial(number=-1, state=TrialState.RUNNING, value=None, values=None, datetime_start=datetime.now(),
-                       datetime_complete=None, params={}, distributions={}, user_attrs=_owner_attrs(results),
-                       system_attrs={}, intermediate_values={}, trial_id=-1)
+    return FrozenTrial(
+        number=-1,
+        state=TrialState.RUNNING,
+        value=None,
+        values=None,
+        datetime_start=datetime.now(),
+        datetime_complete=None,
+        params={},
+        distributions={},
+        user_attrs=_owner_attrs(results),
+        system_attrs={},
+        intermediate_values={},
+        trial_id=-1,
+    )
 
 
 # -- the journal ------------------------------------------------------------------------
@@ -142,7 +165,9 @@ def _journal_classes():
                         os.fsync(fh.fileno())
                 except OSError:
                     with contextlib.suppress(OSError):
-                        os.truncate(self._file_path, size)  # a half-written record would end the journal
+                        os.truncate(
+                            self._file_path, size
+                        )  # a half-written record would end the journal
                     raise
 
         @contextlib.contextmanager
@@ -161,11 +186,15 @@ def _journal_classes():
             self._results = results
 
         def create_new_trial(self, study_id, template_trial=None):
-            return super().create_new_trial(study_id, template_trial or _running_template(self._results))
+            return super().create_new_trial(
+                study_id, template_trial or _running_template(self._results)
+            )
 
         def set_trial_state_values(self, trial_id, state, values=None):
             taken = super().set_trial_state_values(trial_id, state, values)
-            if taken and state == TrialState.RUNNING:  # taken from the queue: name the owner at once
+            if (
+                taken and state == TrialState.RUNNING
+            ):  # taken from the queue: name the owner at once
                 for key, value in _owner_attrs(self._results).items():
                     self.set_trial_user_attr(trial_id, key, value)
             return taken
@@ -189,8 +218,9 @@ def _transient(exc: BaseException) -> bool:
     from sqlalchemy import exc as sa
 
     cause = exc.__cause__ if isinstance(exc, optuna.exceptions.StorageInternalError) else exc
-    return isinstance(cause, (sa.OperationalError, sa.InterfaceError, sa.PendingRollbackError)) or \
-        (isinstance(cause, sa.DBAPIError) and cause.connection_invalidated)
+    return isinstance(
+        cause, (sa.OperationalError, sa.InterfaceError, sa.PendingRollbackError)
+    ) or (isinstance(cause, sa.DBAPIError) and cause.connection_invalidated)
 
 
 _patience = threading.local()
@@ -212,13 +242,22 @@ def _patiently(fn, *args, what: str = "the storage", recover=None, reset=None, *
         lost, delay = None, 0.25
         while True:
             try:
-                if lost is not None and recover is not None and (found := recover(None)) is not None:
+                if (
+                    lost is not None
+                    and recover is not None
+                    and (found := recover(None)) is not None
+                ):
                     result = found
                     break
                 try:
                     result = fn(*args, **kwargs)
                 except Exception as exc:
-                    if lost is None or recover is None or _transient(exc) or (found := recover(exc)) is None:
+                    if (
+                        lost is None
+                        or recover is None
+                        or _transient(exc)
+                        or (found := recover(exc)) is None
+                    ):
                         raise
                     result = found
                 break
@@ -231,15 +270,24 @@ def _patiently(fn, *args, what: str = "the storage", recover=None, reset=None, *
                 now = time.monotonic()
                 if lost is None:
                     lost = now
-                    print(f"{what} unreachable ({_first_line(exc)}); retrying for up to {OUTAGE_SECONDS:g} s",
-                          file=sys.stderr, flush=True)
+                    print(
+                        f"{what} unreachable ({_first_line(exc)}); retrying for up to {OUTAGE_SECONDS:g} s",
+                        file=sys.stderr,
+                        flush=True,
+                    )
                 elif now - lost > OUTAGE_SECONDS:
-                    raise StorageOutage(f"{what} unreachable for {OUTAGE_SECONDS:g} s ({_first_line(exc)}); "
-                                        "run the same command to resume") from None
+                    raise StorageOutage(
+                        f"{what} unreachable for {OUTAGE_SECONDS:g} s ({_first_line(exc)}); "
+                        "run the same command to resume"
+                    ) from None
                 time.sleep(delay)
                 delay = min(2 * delay, 5.0)
         if lost is not None:
-            print(f"{what} reachable again after {time.monotonic() - lost:.1f} s", file=sys.stderr, flush=True)
+            print(
+                f"{what} reachable again after {time.monotonic() - lost:.1f} s",
+                file=sys.stderr,
+                flush=True,
+            )
         return result
     finally:
         _patience.active = False
@@ -253,13 +301,33 @@ def _first_line(exc: BaseException) -> str:
 
 #: RDBStorage methods retried while the connection is lost (public, and those the
 #: cached storage optuna wraps it in calls).
-_PATIENT = ("create_new_study", "delete_study", "set_study_user_attr", "set_study_system_attr",
-            "get_study_id_from_name", "get_study_name_from_id", "get_study_directions", "get_study_user_attrs",
-            "get_study_system_attrs", "get_all_studies", "set_trial_param", "_set_trial_param",
-            "get_trial_id_from_study_id_trial_number", "get_trial_number_from_id", "get_trial_param",
-            "set_trial_intermediate_value", "set_trial_user_attr", "set_trial_system_attr", "get_trial",
-            "get_all_trials", "_get_trials", "get_n_trials", "get_best_trial", "_get_best_trial_id",
-            "record_heartbeat")
+_PATIENT = (
+    "create_new_study",
+    "delete_study",
+    "set_study_user_attr",
+    "set_study_system_attr",
+    "get_study_id_from_name",
+    "get_study_name_from_id",
+    "get_study_directions",
+    "get_study_user_attrs",
+    "get_study_system_attrs",
+    "get_all_studies",
+    "set_trial_param",
+    "_set_trial_param",
+    "get_trial_id_from_study_id_trial_number",
+    "get_trial_number_from_id",
+    "get_trial_param",
+    "set_trial_intermediate_value",
+    "set_trial_user_attr",
+    "set_trial_system_attr",
+    "get_trial",
+    "get_all_trials",
+    "_get_trials",
+    "get_n_trials",
+    "get_best_trial",
+    "_get_best_trial_id",
+    "record_heartbeat",
+)
 
 
 def _rdb_class():
@@ -286,8 +354,11 @@ def _rdb_class():
             self._silent_since = {}
 
         def _create_new_trial(self, study_id, template_trial=None):
-            template = copy.deepcopy(template_trial) if template_trial is not None else \
-                _running_template(self._results)
+            template = (
+                copy.deepcopy(template_trial)
+                if template_trial is not None
+                else _running_template(self._results)
+            )
             token = uuid.uuid4().hex
             template.system_attrs = {**template.system_attrs, _TOKEN: token}
 
@@ -305,8 +376,12 @@ def _rdb_class():
                     return None
                 return True if RDBStorage.get_trial(self, trial_id).state == state else None
 
-            taken = _patiently(super().set_trial_state_values, trial_id, state, values, recover=done_before)
-            if taken and state == TrialState.RUNNING:  # taken from the queue: name the owner at once
+            taken = _patiently(
+                super().set_trial_state_values, trial_id, state, values, recover=done_before
+            )
+            if (
+                taken and state == TrialState.RUNNING
+            ):  # taken from the queue: name the owner at once
                 for key, value in _owner_attrs(self._results).items():
                     self.set_trial_user_attr(trial_id, key, value)
             return taken
@@ -329,13 +404,19 @@ def _rdb_class():
             from optuna.storages._rdb import models
 
             with self.scoped_session() as session:
-                rows = (session.query(models.TrialModel.trial_id)
-                        .outerjoin(models.TrialHeartbeatModel,
-                                   models.TrialHeartbeatModel.trial_id == models.TrialModel.trial_id)
-                        .filter(models.TrialModel.study_id == study_id,
-                                models.TrialModel.state == TrialState.RUNNING,
-                                models.TrialHeartbeatModel.trial_heartbeat_id.is_(None))
-                        .all())
+                rows = (
+                    session.query(models.TrialModel.trial_id)
+                    .outerjoin(
+                        models.TrialHeartbeatModel,
+                        models.TrialHeartbeatModel.trial_id == models.TrialModel.trial_id,
+                    )
+                    .filter(
+                        models.TrialModel.study_id == study_id,
+                        models.TrialModel.state == TrialState.RUNNING,
+                        models.TrialHeartbeatModel.trial_heartbeat_id.is_(None),
+                    )
+                    .all()
+                )
                 session.commit()
             return [r[0] for r in rows]
 
@@ -351,7 +432,9 @@ def _rdb_class():
             def lock():
                 conn = self.engine.connect()
                 try:
-                    conn.execute(text("SELECT pg_advisory_lock(:a, :b)"), dict(zip("ab", _ADVISORY_KEY)))
+                    conn.execute(
+                        text("SELECT pg_advisory_lock(:a, :b)"), dict(zip("ab", _ADVISORY_KEY))
+                    )
                 except BaseException:
                     conn.close()
                     raise
@@ -362,13 +445,22 @@ def _rdb_class():
                 yield
             finally:
                 with contextlib.suppress(Exception):  # a lost connection released it anyway
-                    conn.execute(text("SELECT pg_advisory_unlock(:a, :b)"), dict(zip("ab", _ADVISORY_KEY)))
+                    conn.execute(
+                        text("SELECT pg_advisory_unlock(:a, :b)"), dict(zip("ab", _ADVISORY_KEY))
+                    )
                 conn.close()
 
     for name in _PATIENT:
         method = getattr(RDBStorage, name)
-        setattr(Patient, name, functools.wraps(method)(
-            lambda self, *a, _m=method, **k: _patiently(_m, self, *a, reset=self.scoped_session.remove, **k)))
+        setattr(
+            Patient,
+            name,
+            functools.wraps(method)(
+                lambda self, *a, _m=method, **k: _patiently(
+                    _m, self, *a, reset=self.scoped_session.remove, **k
+                )
+            ),
+        )
     return Patient
 
 
@@ -394,26 +486,41 @@ def storage(url: str | None, out: Path, *, patient: bool = False):
         _repair_journal(path)
         return journal(backend(str(path), lock_obj=flock(str(Path(out) / JOURNAL_LOCK))), results)
     if not url.startswith(("postgresql", "mysql", "sqlite")):
-        raise InputError(f"--storage: expected an RDB URL (postgresql://..., mysql://..., sqlite:///...), got {url!r}")
+        raise InputError(
+            f"--storage: expected an RDB URL (postgresql://..., mysql://..., sqlite:///...), got {url!r}"
+        )
     from sqlalchemy.exc import IntegrityError
 
     def open_rdb():
-        with warnings.catch_warnings():  # heartbeats are "experimental" in optuna, and we rely on them
+        with (
+            warnings.catch_warnings()
+        ):  # heartbeats are "experimental" in optuna, and we rely on them
             warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-            return rdb(url, results, heartbeat_interval=HEARTBEAT_SECONDS, grace_period=3 * HEARTBEAT_SECONDS,
-                       heartbeat_stale_trial_callback=retry_failed)
+            return rdb(
+                url,
+                results,
+                heartbeat_interval=HEARTBEAT_SECONDS,
+                grace_period=3 * HEARTBEAT_SECONDS,
+                heartbeat_stale_trial_callback=retry_failed,
+            )
 
     for attempt in range(STORAGE_ATTEMPTS):
         try:
             return _patiently(open_rdb, what=f"--storage {url}") if patient else open_rdb()
         except StorageOutage:
             raise
-        except Exception as exc:  # sqlalchemy raises many types for a bad URL or a refused connection
+        except (
+            Exception
+        ) as exc:  # sqlalchemy raises many types for a bad URL or a refused connection
             if isinstance(exc, IntegrityError) and attempt + 1 < STORAGE_ATTEMPTS:
-                time.sleep(1.0 + attempt)  # workers creating a new database's tables at the same instant
+                time.sleep(
+                    1.0 + attempt
+                )  # workers creating a new database's tables at the same instant
                 continue
-            raise InputError(f"--storage {url}: cannot open the storage ({type(exc).__name__}: "
-                             f"{str(exc).splitlines()[0] if str(exc) else ''})") from None
+            raise InputError(
+                f"--storage {url}: cannot open the storage ({type(exc).__name__}: "
+                f"{str(exc).splitlines()[0] if str(exc) else ''})"
+            ) from None
 
 
 def _repair_journal(path: Path) -> None:
@@ -426,7 +533,10 @@ def _repair_journal(path: Path) -> None:
             return
         cut = data.rfind(b"\n") + 1
         fh.truncate(cut)
-    print(f"warning: {path}: removed an unfinished last record ({len(data) - cut} bytes)", file=sys.stderr)
+    print(
+        f"warning: {path}: removed an unfinished last record ({len(data) - cut} bytes)",
+        file=sys.stderr,
+    )
 
 
 def sampler(config: StudyConfig, seed: int):
@@ -440,26 +550,40 @@ def sampler(config: StudyConfig, seed: int):
         # is silenced
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-            return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False,
-                                                consider_pruned_trials=True)
+            return optuna.samplers.CmaEsSampler(
+                seed=seed, warn_independent_sampling=False, consider_pruned_trials=True
+            )
     if config.sampler == "nsga2":
         return optuna.samplers.NSGAIISampler(seed=seed)
     # multivariate TPE (one joint density over the parameters) with the constant liar, so
     # parallel workers do not sample next to each other's running trials
-    return optuna.samplers.TPESampler(seed=seed, n_startup_trials=10, multivariate=True, constant_liar=True)
+    return optuna.samplers.TPESampler(
+        seed=seed, n_startup_trials=10, multivariate=True, constant_liar=True
+    )
 
 
-def open_study(config: StudyConfig, out: Path, storage_url: str | None, seed: int | None = None, *,
-               patient: bool = False):
+def open_study(
+    config: StudyConfig,
+    out: Path,
+    storage_url: str | None,
+    seed: int | None = None,
+    *,
+    patient: bool = False,
+):
     """The optuna study of ``config`` in ``storage_url`` (default: the journal file in ``out``)."""
     import optuna
 
     from .pruning import make_pruner  # imports optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    return optuna.create_study(study_name=config.name, storage=storage(storage_url, out, patient=patient),
-                               sampler=sampler(config, config.seed if seed is None else seed),
-                               pruner=make_pruner(config), directions=config.directions, load_if_exists=True)
+    return optuna.create_study(
+        study_name=config.name,
+        storage=storage(storage_url, out, patient=patient),
+        sampler=sampler(config, config.seed if seed is None else seed),
+        pruner=make_pruner(config),
+        directions=config.directions,
+        load_if_exists=True,
+    )
 
 
 def _backend(study):
@@ -495,8 +619,11 @@ def requeue_failed(study, numbers=None) -> list[int]:
         done = []
         for t in wanted:
             if t.state == TrialState.FAIL and t.number not in retried:
-                attrs = {k: v for k, v in t.user_attrs.items() if k in ("m", "baseline", "fit_residual", "refined_from",
-                                                                     "derived_baseline")}
+                attrs = {
+                    k: v
+                    for k, v in t.user_attrs.items()
+                    if k in ("m", "baseline", "fit_residual", "refined_from", "derived_baseline")
+                }
                 study.enqueue_trial(t.params, user_attrs={**attrs, "retry_of": t.number})
                 retried.add(t.number)
                 done.append(t.number)

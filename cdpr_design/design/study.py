@@ -61,6 +61,7 @@ from .trial import run_trial, trial_objective, worker_name
 
 __all__ = ["run_study", "open_study", "study_status", "format_status", "RunSummary"]
 
+
 @dataclass
 class RunSummary:
     """What a call of :func:`run_study` did and where the study stands."""
@@ -95,8 +96,10 @@ def _prepare_folder(config: StudyConfig, out: Path, seed: int) -> None:
         except (OSError, ValueError) as exc:  # not TOML, or not UTF-8
             raise StudyFileError(f"{stored}: unreadable ({exc}); use another --out") from None
         if not same_study(previous, config.raw):
-            raise StudyFileError(f"{out} holds a different study ({stored} differs from {config.path}); "
-                                 "use another --out or the same study file")
+            raise StudyFileError(
+                f"{out} holds a different study ({stored} differs from {config.path}); "
+                "use another --out or the same study file"
+            )
     else:
         write_text_atomic(stored, tomli_w.dumps(with_seed(config.raw, seed)))
     spec = config.raw.get("orientations", {"rpy": [[0.0, 0.0, 0.0]]})
@@ -118,7 +121,11 @@ def _reap(study, out: Path, journal: bool) -> tuple[int, int]:
 
     failed = 0
     for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
-        if journal or t.user_attrs.get("results_folder") == mine or dead(t.user_attrs.get("worker")):
+        if (
+            journal
+            or t.user_attrs.get("results_folder") == mine
+            or dead(t.user_attrs.get("worker"))
+        ):
             failed += fail_trial(study, t)
     requeued = len(requeue_failed(study))  # on trials read after the above
     release_claims(study, lambda worker: journal or dead(worker))
@@ -136,8 +143,11 @@ def _bury(study, out: Path, worker: str) -> list[int]:
     again, release its polish claims; the trials failed."""
     from optuna.trial import TrialState
 
-    lost = [t.number for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,))
-            if t.user_attrs.get("worker") == worker and fail_trial(study, t)]
+    lost = [
+        t.number
+        for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,))
+        if t.user_attrs.get("worker") == worker and fail_trial(study, t)
+    ]
     requeue_failed(study, lost)
     release_claims(study, lambda name: name == worker)
     for tid in lost:
@@ -168,17 +178,29 @@ def _enqueue_baselines(config: StudyConfig, study) -> None:
     ``baseline_tilts`` angle, labelled "NAME (tilt A°)"."""
     trials = study.get_trials(deepcopy=False)
     have = {t.user_attrs.get("baseline") for t in trials}
-    derived_before = {t.user_attrs.get("m") for t in trials if t.user_attrs.get("derived_baseline")}
+    derived_before = {
+        t.user_attrs.get("m") for t in trials if t.user_attrs.get("derived_baseline")
+    }
     for b in study_baselines(config, derived_before):
         prefix = config.param_prefix(b.m)
-        variants = [(b.label, {})] if not config.baseline_tilts else \
-            [(f"{b.label} (tilt {a:g}°)", {"tilt": a}) for a in config.baseline_tilts]
+        variants = (
+            [(b.label, {})]
+            if not config.baseline_tilts
+            else [(f"{b.label} (tilt {a:g}°)", {"tilt": a}) for a in config.baseline_tilts]
+        )
         for label, extra in variants:
             if label in have:
                 continue
-            study.enqueue_trial({prefix + k: v for k, v in {**b.params, **extra}.items()}, skip_if_exists=True,
-                                user_attrs={"baseline": label, "m": b.m, "fit_residual": b.residual,
-                                            "derived_baseline": b.derived})
+            study.enqueue_trial(
+                {prefix + k: v for k, v in {**b.params, **extra}.items()},
+                skip_if_exists=True,
+                user_attrs={
+                    "baseline": label,
+                    "m": b.m,
+                    "fit_residual": b.residual,
+                    "derived_baseline": b.derived,
+                },
+            )
 
 
 # -- running ---------------------------------------------------------------------------
@@ -186,7 +208,10 @@ def _counts(study) -> tuple[int, int]:
     """(complete, running) trials of the study."""
     from optuna.trial import TrialState
 
-    states = [t.state for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.RUNNING))]
+    states = [
+        t.state
+        for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.RUNNING))
+    ]
     return states.count(TrialState.COMPLETE), states.count(TrialState.RUNNING)
 
 
@@ -195,8 +220,16 @@ def _counts(study) -> tuple[int, int]:
 UNWRITABLE_TRIALS = 3
 
 
-def _work(config: StudyConfig, out: Path, storage_url, seed: int, target: int | None, deadline: float | None,
-          on_trial=None, patient: bool = False) -> None:
+def _work(
+    config: StudyConfig,
+    out: Path,
+    storage_url,
+    seed: int,
+    target: int | None,
+    deadline: float | None,
+    on_trial=None,
+    patient: bool = False,
+) -> None:
     """One worker: run trials until the study has ``target`` complete ones or ``deadline`` passes.
 
     Each trial starts only while complete + running trials stay below ``target``, so K
@@ -220,9 +253,11 @@ def _work(config: StudyConfig, out: Path, storage_url, seed: int, target: int | 
             trial, state = run_trial(study, objective, out)
             unwritable = unwritable + 1 if state == "FAIL" else 0
             if unwritable >= UNWRITABLE_TRIALS:
-                raise ResumableError(f"{unwritable} trials in a row could not write their log in {out} "
-                                     f"({trial.user_attrs.get('fail_reason', 'see above')}); "
-                                     "free space and run the same command to resume")
+                raise ResumableError(
+                    f"{unwritable} trials in a row could not write their log in {out} "
+                    f"({trial.user_attrs.get('fail_reason', 'see above')}); "
+                    "free space and run the same command to resume"
+                )
             if on_trial is not None:
                 on_trial()
             if config.polish_every and not _budget_met(study, target):
@@ -242,7 +277,9 @@ INTERRUPTED = 130
 RESUMABLE = 75
 
 
-def _worker_main(study_path: str, out: str, storage_url, seed: int, target, deadline, parent: int, lock) -> None:
+def _worker_main(
+    study_path: str, out: str, storage_url, seed: int, target, deadline, parent: int, lock
+) -> None:
     """Entry point of a worker process (spawned): it dies with its parent ``parent`` and
     holds the run's folder lock (``lock``, the inherited descriptor) while it lives; quiet
     on Ctrl-C and on a fault outside it, which it reports to the parent by its exit code
@@ -273,19 +310,36 @@ def study_status(study, started: float, ran_from: int, target, deadline) -> dict
         left = max(target - done, 0) / rate * 60
     else:
         left = math.nan
-    return {"done": done, "target": target, "best_volume": best, "per_minute": rate, "seconds_left": left}
+    return {
+        "done": done,
+        "target": target,
+        "best_volume": best,
+        "per_minute": rate,
+        "seconds_left": left,
+    }
 
 
 def format_status(s: dict) -> str:
     left = s["seconds_left"]
     left_txt = "?" if math.isnan(left) else time.strftime("%H:%M:%S", time.gmtime(left))
     target = f"/{s['target']}" if s["target"] is not None else ""
-    return (f"trials {s['done']}{target}  best volume {s['best_volume']:.6g} m³  "
-            f"{s['per_minute']:.2f} trials/min  left {left_txt}")
+    return (
+        f"trials {s['done']}{target}  best volume {s['best_volume']:.6g} m³  "
+        f"{s['per_minute']:.2f} trials/min  left {left_txt}"
+    )
 
 
-def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: float | None = None,
-              storage: str | None = None, workers: int = 1, seed: int | None = None, progress=None) -> RunSummary:
+def run_study(
+    config: StudyConfig,
+    out,
+    *,
+    trials: int | None = None,
+    hours: float | None = None,
+    storage: str | None = None,
+    workers: int = 1,
+    seed: int | None = None,
+    progress=None,
+) -> RunSummary:
     """Run (or resume) the study of ``config`` until it has ``trials`` complete trials or ``hours`` pass.
 
     Parameters
@@ -315,7 +369,9 @@ def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: flo
     out = Path(out)
     seed = config.seed if seed is None else int(seed)
     fresh = not out.exists()
-    lock = FolderLock(out, shared=storage is not None).acquire()  # refused here if another run holds the folder
+    lock = FolderLock(
+        out, shared=storage is not None
+    ).acquire()  # refused here if another run holds the folder
     try:
         return _run_locked(config, out, lock, trials, hours, storage, workers, seed, progress)
     except CdprError:  # refused (e.g. an unreachable --storage): no folder of it is left behind
@@ -326,13 +382,18 @@ def run_study(config: StudyConfig, out, *, trials: int | None = None, hours: flo
         lock.release()
 
 
-def _run_locked(config, out: Path, lock: FolderLock, trials, hours, storage, workers, seed, progress) -> RunSummary:
+def _run_locked(
+    config, out: Path, lock: FolderLock, trials, hours, storage, workers, seed, progress
+) -> RunSummary:
     """:func:`run_study` in the folder ``out`` whose lock this process holds."""
     _prepare_folder(config, out, seed)
     study = open_study(config, out, storage, seed)
     failed, requeued = _reap(study, out, journal=storage is None)
     if failed or requeued:
-        print(f"resuming: {failed} interrupted trial(s) marked failed, {requeued} re-enqueued", file=sys.stderr)
+        print(
+            f"resuming: {failed} interrupted trial(s) marked failed, {requeued} re-enqueued",
+            file=sys.stderr,
+        )
     _enqueue_baselines(config, study)
     started = time.time()
     deadline = started + hours * 3600 if hours is not None else None
@@ -347,17 +408,36 @@ def _run_locked(config, out: Path, lock: FolderLock, trials, hours, storage, wor
         for rounds in range(_ROUNDS):
             n_trials = len(study.get_trials(deepcopy=False))
             if workers == 1:
-                _work(config, out, storage, _worker_seed(seed, 0, n_trials), trials, deadline, on_trial=report)
+                _work(
+                    config,
+                    out,
+                    storage,
+                    _worker_seed(seed, 0, n_trials),
+                    trials,
+                    deadline,
+                    on_trial=report,
+                )
             else:
-                _spawn(config, out, storage, study, lock, [_worker_seed(seed, k, n_trials) for k in range(workers)],
-                       trials, deadline, report)
+                _spawn(
+                    config,
+                    out,
+                    storage,
+                    study,
+                    lock,
+                    [_worker_seed(seed, k, n_trials) for k in range(workers)],
+                    trials,
+                    deadline,
+                    report,
+                )
             if not _short(study, trials, deadline, journal=storage is None):
                 break
             # the workers ended short of the budget: trials of dead workers still RUNNING
             failed, requeued = _reap(study, out, journal=storage is None)
             if failed or requeued:
-                print(f"going on: {failed} interrupted trial(s) marked failed, {requeued} re-enqueued",
-                      file=sys.stderr)
+                print(
+                    f"going on: {failed} interrupted trial(s) marked failed, {requeued} re-enqueued",
+                    file=sys.stderr,
+                )
     except KeyboardInterrupt:
         interrupted = True
     return _summary(study, out, storage, ran_from, interrupted)
@@ -399,7 +479,9 @@ def _worker_seed(seed: int, k: int, n_trials: int) -> int:
 REPLACEMENTS = 3
 
 
-def _spawn(config, out: Path, storage, study, lock: FolderLock, seeds, target, deadline, report) -> None:
+def _spawn(
+    config, out: Path, storage, study, lock: FolderLock, seeds, target, deadline, report
+) -> None:
     """Run the workers (one process per seed, spawned) until they end.  A worker killed by
     a signal has its trials failed and enqueued again and its polish claims released
     (:func:`_bury`), and is replaced; one that stops on an outside fault (exit code 75)
@@ -411,8 +493,11 @@ def _spawn(config, out: Path, storage, study, lock: FolderLock, seeds, target, d
     parent = os.getpid()
 
     def start(k: int, seed: int):
-        p = ctx.Process(target=_worker_main, name=f"cdpr-design worker {k}",
-                        args=(stored, str(out), storage, seed, target, deadline, parent, lock.for_child()))
+        p = ctx.Process(
+            target=_worker_main,
+            name=f"cdpr-design worker {k}",
+            args=(stored, str(out), storage, seed, target, deadline, parent, lock.for_child()),
+        )
         p.start()
         return p
 
@@ -432,11 +517,20 @@ def _spawn(config, out: Path, storage, study, lock: FolderLock, seeds, target, d
                 lost = _bury(study, out, name)
                 what = f"worker {k} (pid {p.pid}) was killed by {signal.Signals(-p.exitcode).name}"
                 if lost:
-                    what += f"; trial(s) {', '.join(map(str, lost))} marked failed and enqueued again"
-                if replaced < REPLACEMENTS * len(seeds) and (not _budget_met(study, target) or polished_waiting(study)):
+                    what += (
+                        f"; trial(s) {', '.join(map(str, lost))} marked failed and enqueued again"
+                    )
+                if replaced < REPLACEMENTS * len(seeds) and (
+                    not _budget_met(study, target) or polished_waiting(study)
+                ):
                     replaced += 1
                     ended.pop()
-                    procs[k] = start(k, _worker_seed(seeds[k], 1000 + replaced, len(study.get_trials(deepcopy=False))))
+                    procs[k] = start(
+                        k,
+                        _worker_seed(
+                            seeds[k], 1000 + replaced, len(study.get_trials(deepcopy=False))
+                        ),
+                    )
                     what += "; a new worker takes its place"
                 print(what, file=sys.stderr, flush=True)
             report()
@@ -452,12 +546,16 @@ def _spawn(config, out: Path, storage, study, lock: FolderLock, seeds, target, d
     if INTERRUPTED in ended:
         raise KeyboardInterrupt
     if RESUMABLE in ended:
-        raise ResumableError(f"{ended.count(RESUMABLE)} worker(s) stopped (their reason above); "
-                             "run the same command to resume")
+        raise ResumableError(
+            f"{ended.count(RESUMABLE)} worker(s) stopped (their reason above); "
+            "run the same command to resume"
+        )
     bad = [code for code in ended if code not in (0, RESUMABLE)]
     if bad:
-        raise WorkerError(f"{len(bad)} worker(s) ended with exit codes {bad} (their messages above); "
-                          "run the same command to resume")
+        raise WorkerError(
+            f"{len(bad)} worker(s) ended with exit codes {bad} (their messages above); "
+            "run the same command to resume"
+        )
 
 
 def _summary(study, out: Path, storage, ran_from: int, interrupted: bool) -> RunSummary:
@@ -466,7 +564,13 @@ def _summary(study, out: Path, storage, ran_from: int, interrupted: bool) -> Run
     trials = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     best = max(trials, key=lambda t: t.values[0], default=None)
     base = [t.values[0] for t in trials if t.user_attrs.get("baseline")]
-    return RunSummary(out=str(out), storage=storage or str(out / "study.journal"), completed=len(trials),
-                      ran=len(trials) - ran_from, best_volume=best.values[0] if best else 0.0,
-                      best_trial=best.number if best else None, baseline_volume=max(base) if base else None,
-                      interrupted=interrupted)
+    return RunSummary(
+        out=str(out),
+        storage=storage or str(out / "study.journal"),
+        completed=len(trials),
+        ran=len(trials) - ran_from,
+        best_volume=best.values[0] if best else 0.0,
+        best_trial=best.number if best else None,
+        baseline_volume=max(base) if base else None,
+        interrupted=interrupted,
+    )

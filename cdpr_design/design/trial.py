@@ -68,7 +68,9 @@ def trial_objective(config: StudyConfig, out: Path, sandbox: Sandbox):
 
     def objective(trial):
         t0 = time.perf_counter()
-        if trial.user_attrs.get("worker") != worker_name():  # the study's storages name it at creation
+        if (
+            trial.user_attrs.get("worker") != worker_name()
+        ):  # the study's storages name it at creation
             trial.set_user_attr("worker", worker_name())
         m = trial.user_attrs.get("m")
         design = config.design_for_trial(trial.number, m)
@@ -84,18 +86,32 @@ def trial_objective(config: StudyConfig, out: Path, sandbox: Sandbox):
 
         def write(outcome, state):
             row = outcome.row
-            row.update(trial_id=trial.number, state=state, values=outcome.values, params_json=json.dumps(trial.params),
-                       baseline=trial.user_attrs.get("baseline"), fit_residual=trial.user_attrs.get("fit_residual"),
-                       refined_from=trial.user_attrs.get("refined_from"),
-                       seconds_trial=time.perf_counter() - t0, started=trial.datetime_start,
-                       finished=datetime.now(timezone.utc), worker=worker_name())
+            row.update(
+                trial_id=trial.number,
+                state=state,
+                values=outcome.values,
+                params_json=json.dumps(trial.params),
+                baseline=trial.user_attrs.get("baseline"),
+                fit_residual=trial.user_attrs.get("fit_residual"),
+                refined_from=trial.user_attrs.get("refined_from"),
+                seconds_trial=time.perf_counter() - t0,
+                started=trial.datetime_start,
+                finished=datetime.now(timezone.utc),
+                worker=worker_name(),
+            )
             try:
                 log.write_trial(out, row, outcome.slices)
             except OSError as exc:  # written atomically: nothing of it is left behind
-                raise TrialLogError(exc.errno, f"cannot write its log in {out}: {exc.strerror or exc}") from None
+                raise TrialLogError(
+                    exc.errno, f"cannot write its log in {out}: {exc.strerror or exc}"
+                ) from None
             return row
 
-        if config.pruner != "none" and not trial.user_attrs.get("baseline") and "refined_from" not in trial.user_attrs:
+        if (
+            config.pruner != "none"
+            and not trial.user_attrs.get("baseline")
+            and "refined_from" not in trial.user_attrs
+        ):
             coarse = _coarse(config, design, params, name, sandbox, trial)
             if coarse is not None:
                 write(coarse, "PRUNED")
@@ -129,15 +145,24 @@ def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandb
     if not trial.should_prune():
         return None
     why = coarse.row["reason"]
-    what = "the orientation set's coarse volume" if len(coarse.row["orientation_volumes"]) > 1 else "coarse volume"
+    what = (
+        "the orientation set's coarse volume"
+        if len(coarse.row["orientation_volumes"]) > 1
+        else "coarse volume"
+    )
     if config.pruner == "bound":
-        rule = (f"{optimistic(volume, error, config.prune_tol):.6g} m³ at most ({what} {volume:.6g} ± "
-                f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top, design.m):.6g} m³, "
-                f"the {_ordinal(config.prune_top)}best score" + (f" of {design.m} cables" if len(config.designs) > 1 else ""))
+        rule = (
+            f"{optimistic(volume, error, config.prune_tol):.6g} m³ at most ({what} {volume:.6g} ± "
+            f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top, design.m):.6g} m³, "
+            f"the {_ordinal(config.prune_top)}best score"
+            + (f" of {design.m} cables" if len(config.designs) > 1 else "")
+        )
     else:
         what = f"coarse score ({config.objective_volume} volume)"
         rule = f"{what} {reported:.6g} m³ at tol {config.prune_tol:g} below the median of the earlier trials"
-    coarse.row.update(feasible=False, objective=0.0, reason=f"pruned: {rule}" + (f" ({why})" if why else ""))
+    coarse.row.update(
+        feasible=False, objective=0.0, reason=f"pruned: {rule}" + (f" ({why})" if why else "")
+    )
     coarse.values = [0.0] * len(coarse.values)
     return coarse
 
@@ -178,7 +203,9 @@ def run_trial(study, objective, out: Path) -> tuple[object, str]:
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
                 optuna.storages.fail_stale_trials(study)  # theirs failed and (callback) retried
         with warnings.catch_warnings():  # this step is optuna's optimize loop, heartbeat included
-            warnings.filterwarnings("ignore", message="Heartbeat of storage is supposed to be used")
+            warnings.filterwarnings(
+                "ignore", message="Heartbeat of storage is supposed to be used"
+            )
             trial = study.ask()
         state, values, reason = TrialState.COMPLETE, None, ""
         try:
@@ -190,13 +217,19 @@ def run_trial(study, objective, out: Path) -> tuple[object, str]:
                 except TrialLogError as exc:
                     state, reason = TrialState.FAIL, f"trial {trial.number} failed: {exc.strerror}"
             if reason:
-                log.discard(out, trial.number)  # its slices may have been written before its row failed
+                log.discard(
+                    out, trial.number
+                )  # its slices may have been written before its row failed
                 with contextlib.suppress(OSError):
                     trial.set_user_attr("fail_reason", reason)
             study.tell(trial, values, state=state)
         except optuna.exceptions.UpdateFinishedTrialError:
-            print(f"trial {trial.number} was failed meanwhile by another worker (its heartbeat had stopped); "
-                  "its retry runs it again", file=sys.stderr, flush=True)
+            print(
+                f"trial {trial.number} was failed meanwhile by another worker (its heartbeat had stopped); "
+                "its retry runs it again",
+                file=sys.stderr,
+                flush=True,
+            )
             log.discard(out, trial.number)
             return trial, "LOST"
         except (OSError, ResumableError):
@@ -212,8 +245,10 @@ def run_trial(study, objective, out: Path) -> tuple[object, str]:
     except OSError as exc:  # the storage's own file (the journal) cannot be written
         if exc.errno not in _UNWRITABLE:
             raise
-        raise ResumableError(f"cannot write the study's storage in {out}: {exc.strerror or exc}; "
-                             "free space and run the same command to resume") from None
+        raise ResumableError(
+            f"cannot write the study's storage in {out}: {exc.strerror or exc}; "
+            "free space and run the same command to resume"
+        ) from None
 
 
 class _Heartbeat:
@@ -238,8 +273,9 @@ class _Heartbeat:
 
     def __enter__(self):
         if self.interval:
-            self._thread = threading.Thread(target=self._beat, name=f"heartbeat of trial id {self.trial_id}",
-                                            daemon=True)
+            self._thread = threading.Thread(
+                target=self._beat, name=f"heartbeat of trial id {self.trial_id}", daemon=True
+            )
             self._thread.start()
         return self
 

@@ -15,6 +15,18 @@ from .caspr_xml import CableSetError, caspr_cable_sets, import_caspr_xml, read_c
 from .load import FileContents, Imported, load_robot, open_robot, robot_file_contents, split_spec
 from .wcrfx import import_wcrfx, read_wcrfx, wcrfx_robots
 
-__all__ = ["load_robot", "open_robot", "robot_file_contents", "split_spec", "FileContents", "Imported",
-           "read_caspr_xml", "import_caspr_xml", "caspr_cable_sets", "CableSetError",
-           "read_wcrfx", "import_wcrfx", "wcrfx_robots"]
+__all__ = [
+    "load_robot",
+    "open_robot",
+    "robot_file_contents",
+    "split_spec",
+    "FileContents",
+    "Imported",
+    "read_caspr_xml",
+    "import_caspr_xml",
+    "caspr_cable_sets",
+    "CableSetError",
+    "read_wcrfx",
+    "import_wcrfx",
+    "wcrfx_robots",
+]

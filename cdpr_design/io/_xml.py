@@ -11,7 +11,15 @@ from typing import NamedTuple
 from ..errors import RobotFileError
 from ..robot import Robot
 
-__all__ = ["parse_xml", "finite_number", "finite_numbers", "Imported", "ranges", "cables_phrase", "metres"]
+__all__ = [
+    "parse_xml",
+    "finite_number",
+    "finite_numbers",
+    "Imported",
+    "ranges",
+    "cables_phrase",
+    "metres",
+]
 
 
 def parse_xml(path: Path, kind: str) -> ET.Element:
@@ -72,13 +80,17 @@ def finite_numbers(text: str | None, n: int, what: str) -> list[float]:
     """
     parts = (text or "").split()
     if len(parts) != n:
-        raise RobotFileError(f"{what}: expected {n} numbers separated by spaces, got {(text or '').strip()!r}")
+        raise RobotFileError(
+            f"{what}: expected {n} numbers separated by spaces, got {(text or '').strip()!r}"
+        )
     values = []
     for part in parts:
         try:
             value = float(part)
         except ValueError:
-            raise RobotFileError(f"{what}: expected {n} numbers, got {text.strip()!r} ({part!r} is not a number)") from None
+            raise RobotFileError(
+                f"{what}: expected {n} numbers, got {text.strip()!r} ({part!r} is not a number)"
+            ) from None
         if not math.isfinite(value):
             raise RobotFileError(f"{what}: expected {n} finite numbers, got {text.strip()!r}")
         values.append(value)

@@ -180,7 +180,9 @@ def import_caspr_xml(path, cable_set: str | None = None) -> Imported:
 
     cables = _cables(chosen)
     if not cables:
-        raise RobotFileError(f"{where}: no cables (no <cable_ideal> or other <cable_*> element with <attachments>)")
+        raise RobotFileError(
+            f"{where}: no cables (no <cable_ideal> or other <cable_*> element with <attachments>)"
+        )
     bodies = _bodies(path)
 
     base, platform, names, limits, pulleys, kinds = [], [], [], [], [], {}
@@ -188,7 +190,11 @@ def import_caspr_xml(path, cable_set: str | None = None) -> Imported:
         label = el.get("name")
         what = f"{where}, cable {i}" + (f" ({label!r})" if label else "")
         a, b, pulley = _attachments(el, what)
-        if el.get("attachment_reference") == "com" and bodies is not None and bodies.com is not None:
+        if (
+            el.get("attachment_reference") == "com"
+            and bodies is not None
+            and bodies.com is not None
+        ):
             b = list(np.add(b, bodies.com))  # to the joint frame: positions are the joint's
         base.append(a)
         platform.append(b)
@@ -202,7 +208,11 @@ def import_caspr_xml(path, cable_set: str | None = None) -> Imported:
     tension = np.array(limits) if all(t is not None for t in limits) else None
     default = root.get("default_cable_set")
     stem = path.stem.removesuffix("_cables").replace("_", " ").strip() or path.stem
-    name = stem if set_id == default or (default is None and len(root.findall("cable_set")) == 1) else f"{stem} {set_id}"
+    name = (
+        stem
+        if set_id == default or (default is None and len(root.findall("cable_set")) == 1)
+        else f"{stem} {set_id}"
+    )
     robot = Robot(
         base=np.array(base),
         platform=np.array(platform),
@@ -215,8 +225,11 @@ def import_caspr_xml(path, cable_set: str | None = None) -> Imported:
     )
     m = len(cables)
     notes = _pulley_notes(pulleys, m)
-    notes += [f"{cables_phrase(idx, m)} {'is a' if len(idx) in (1, m) else 'are'} <{tag}> element{'' if len(idx) in (1, m) else 's'}, "
-              "counted as cables that pull (their elastic properties are ignored)" for tag, idx in kinds.items()]
+    notes += [
+        f"{cables_phrase(idx, m)} {'is a' if len(idx) in (1, m) else 'are'} <{tag}> element{'' if len(idx) in (1, m) else 's'}, "
+        "counted as cables that pull (their elastic properties are ignored)"
+        for tag, idx in kinds.items()
+    ]
     if bodies is not None:
         notes += bodies.notes()
     return Imported(robot, tuple(notes))
@@ -226,14 +239,21 @@ def import_caspr_xml(path, cable_set: str | None = None) -> Imported:
 def _root(path: Path) -> ET.Element:
     root = parse_xml(path, _KIND)
     if root.tag != "cables":
-        raise RobotFileError(f"{path}: expected a {_KIND} with root element <cables>, got <{root.tag}>")
+        raise RobotFileError(
+            f"{path}: expected a {_KIND} with root element <cables>, got <{root.tag}>"
+        )
     return root
 
 
 def _cables(set_el: ET.Element) -> list[ET.Element]:
     """The cable elements of a set: ``cable_ideal`` and the other ``cable_*`` kinds with attachments."""
-    return [el for el in set_el if isinstance(el.tag, str) and el.tag.startswith("cable")
-            and (el.tag == "cable_ideal" or el.find("attachments") is not None)]
+    return [
+        el
+        for el in set_el
+        if isinstance(el.tag, str)
+        and el.tag.startswith("cable")
+        and (el.tag == "cable_ideal" or el.find("attachments") is not None)
+    ]
 
 
 def _sets(root: ET.Element, path: Path) -> list[CableSet]:
@@ -256,10 +276,20 @@ def _sets(root: ET.Element, path: Path) -> list[CableSet]:
         if len(cables) < MIN_CABLES:
             problem = f"fewer than {MIN_CABLES} cables"
         elif not links <= {0, 1}:
-            problem = f"cables on links {', '.join(map(str, sorted(links)))}: not a single platform"
+            problem = (
+                f"cables on links {', '.join(map(str, sorted(links)))}: not a single platform"
+            )
         sid = s.get("id", "")
-        out.append(CableSet(sid, len(cables), sid == default or (default is None and len(sets) == 1), pulleys,
-                            tuple(sorted(links)), problem))
+        out.append(
+            CableSet(
+                sid,
+                len(cables),
+                sid == default or (default is None and len(sets) == 1),
+                pulleys,
+                tuple(sorted(links)),
+                problem,
+            )
+        )
     return out
 
 
@@ -276,7 +306,9 @@ def _choose_set(root: ET.Element, path: Path, cable_set: str | None) -> ET.Eleme
         if wanted is None:
             if len(sets) == 1:
                 return sets[0]
-            raise CableSetError(path, "several cable sets and no default_cable_set", _sets(root, path))
+            raise CableSetError(
+                path, "several cable sets and no default_cable_set", _sets(root, path)
+            )
     for s in sets:
         if s.get("id") == wanted:
             return s
@@ -314,21 +346,39 @@ def _attachments(el: ET.Element, what: str) -> tuple[list[float], list[float], t
                     f"{at}: field 'link': expected 0 (base) or 1 (platform) for a single-platform robot, got {link_text!r}"
                 )
             link = int(link_text)
-            points[link].append(finite_numbers(_child_text(att, "location", at), 3, f"{at}: field 'location'"))
+            points[link].append(
+                finite_numbers(_child_text(att, "location", at), 3, f"{at}: field 'location'")
+            )
         elif att.tag == "base_rotating_pulley":
             at = f"{at} (base_rotating_pulley)"
-            points[0].append(finite_numbers(_child_text(att, "fixed_location", at), 3, f"{at}: field 'fixed_location'"))
+            points[0].append(
+                finite_numbers(
+                    _child_text(att, "fixed_location", at), 3, f"{at}: field 'fixed_location'"
+                )
+            )
             pulley = (att.tag, _optional_number(att, "pulley_radius", at), None)
         elif att.tag == "screw_base_rotating_pulley":
             at = f"{at} (screw_base_rotating_pulley)"
-            points[0].append(finite_numbers(_child_text(att, "constant_winch_point", at), 3,
-                                            f"{at}: field 'constant_winch_point'"))
-            groove, drum = _optional_number(att, "winch_groove_width", at), _optional_number(att, "winch_radius", at)
-            travel = groove / (2 * np.pi * drum) if groove is not None and drum else None  # per metre wound
+            points[0].append(
+                finite_numbers(
+                    _child_text(att, "constant_winch_point", at),
+                    3,
+                    f"{at}: field 'constant_winch_point'",
+                )
+            )
+            groove, drum = (
+                _optional_number(att, "winch_groove_width", at),
+                _optional_number(att, "winch_radius", at),
+            )
+            travel = (
+                groove / (2 * np.pi * drum) if groove is not None and drum else None
+            )  # per metre wound
             pulley = (att.tag, _optional_number(att, "pulley_radius", at), travel)
         else:
-            raise RobotFileError(f"{at}: unsupported attachment element <{att.tag}> (expected <attachment>, "
-                                 "<base_rotating_pulley> or <screw_base_rotating_pulley>)")
+            raise RobotFileError(
+                f"{at}: unsupported attachment element <{att.tag}> (expected <attachment>, "
+                "<base_rotating_pulley> or <screw_base_rotating_pulley>)"
+            )
     if len(points[0]) != 1 or len(points[1]) != 1:
         raise RobotFileError(
             f"{what}: field 'attachments': expected one attachment on link 0 (base) and one on link 1 (platform), "
@@ -340,22 +390,31 @@ def _attachments(el: ET.Element, what: str) -> tuple[list[float], list[float], t
 def _pulley_notes(pulleys: list, m: int) -> list[str]:
     """One line per kind of rotating pulley: taken as a fixed anchor, and how far off that is."""
     notes = []
-    for kind, anchor in (("base_rotating_pulley", "fixed_location"), ("screw_base_rotating_pulley", "constant_winch_point")):
+    for kind, anchor in (
+        ("base_rotating_pulley", "fixed_location"),
+        ("screw_base_rotating_pulley", "constant_winch_point"),
+    ):
         found = [(i, r, t) for i, (k, r, t) in pulleys if k == kind]
         if not found:
             continue
         idx = [i for i, _, _ in found]
         radii = [r for _, r, _ in found if r is not None]
-        text = (f"{cables_phrase(idx, m)} leave{'s' if len(idx) in (1, m) else ''} the frame over "
-                f"{'screw-driven ' if kind.startswith('screw') else ''}rotating pulleys (<{kind}>), modelled as fixed "
-                f"anchors at their {anchor}")
+        text = (
+            f"{cables_phrase(idx, m)} leave{'s' if len(idx) in (1, m) else ''} the frame over "
+            f"{'screw-driven ' if kind.startswith('screw') else ''}rotating pulleys (<{kind}>), modelled as fixed "
+            f"anchors at their {anchor}"
+        )
         if radii:
-            text += (f": the cable leaves the pulley (radius {metres(radii)}) up to {2 * max(radii):.4g} m "
-                     "(twice the radius) from it, depending on the cable's direction")
+            text += (
+                f": the cable leaves the pulley (radius {metres(radii)}) up to {2 * max(radii):.4g} m "
+                "(twice the radius) from it, depending on the cable's direction"
+            )
         travels = [t for _, _, t in found if t is not None]
         if travels:
-            text += (f", and the pulley travels along its winch by {max(travels):.3g} m per metre of cable wound "
-                     "(from its winch_groove_width and winch_radius)")
+            text += (
+                f", and the pulley travels along its winch by {max(travels):.3g} m per metre of cable wound "
+                "(from its winch_groove_width and winch_radius)"
+            )
         notes.append(text)
     return notes
 
@@ -370,15 +429,21 @@ class _Bodies(NamedTuple):
     def notes(self) -> list[str]:
         out = []
         if len(self.links) > 1:
-            others = ", ".join(f"{n!r}" if n else f"link {k}" for k, n, _ in self.links[1:4]) \
-                + (", ..." if len(self.links) > 4 else "")
+            others = ", ".join(f"{n!r}" if n else f"link {k}" for k, n, _ in self.links[1:4]) + (
+                ", ..." if len(self.links) > 4 else ""
+            )
             first = self.links[0][1]
-            out.append(f"the CASPR model has {len(self.links)} moving links: only the cable platform (link 1"
-                       + (f", {first!r}" if first else "") + f") is modelled, not the links it carries ({others})")
+            out.append(
+                f"the CASPR model has {len(self.links)} moving links: only the cable platform (link 1"
+                + (f", {first!r}" if first else "")
+                + f") is modelled, not the links it carries ({others})"
+            )
         joint = self.links[0][2] if self.links else ""
         if joint and not joint.upper().startswith("SPATIAL"):
-            out.append(f"link 1's joint in the CASPR model is {joint} (fewer than 6 DOF); the platform is modelled as "
-                       "free in 6 DOF")
+            out.append(
+                f"link 1's joint in the CASPR model is {joint} (fewer than 6 DOF); the platform is modelled as "
+                "free in 6 DOF"
+            )
         return out
 
 
@@ -387,7 +452,9 @@ def _bodies(cables_path: Path) -> _Bodies | None:
     when there is none or it cannot be read (it only adds notes)."""
     if not cables_path.stem.endswith("_cables"):
         return None
-    path = cables_path.with_name(cables_path.stem.removesuffix("_cables") + "_bodies" + cables_path.suffix)
+    path = cables_path.with_name(
+        cables_path.stem.removesuffix("_cables") + "_bodies" + cables_path.suffix
+    )
     try:
         root = ET.fromstring(path.read_bytes())
     except (OSError, ET.ParseError):
@@ -401,7 +468,13 @@ def _bodies(cables_path: Path) -> _Bodies | None:
         if not (isinstance(el.tag, str) and el.tag.startswith("link")):
             continue
         joint = el.find("joint")
-        links.append((el.get("num", ""), el.get("name", ""), joint.get("type", "") if joint is not None else ""))
+        links.append(
+            (
+                el.get("num", ""),
+                el.get("name", ""),
+                joint.get("type", "") if joint is not None else "",
+            )
+        )
         if len(links) == 1:
             text = el.findtext("physical/com_location")
             try:
@@ -422,5 +495,7 @@ def _force_limits(el: ET.Element, what: str) -> list[float] | None:
     fmin = finite_number(lo.text, f"{what}: field 'force_min'")
     fmax = finite_number(hi.text, f"{what}: field 'force_max'")
     if not 0 <= fmin <= fmax:
-        raise RobotFileError(f"{what}: fields 'force_min', 'force_max': 0 <= force_min <= force_max must hold, got {fmin:g}, {fmax:g}")
+        raise RobotFileError(
+            f"{what}: fields 'force_min', 'force_max': 0 <= force_min <= force_max must hold, got {fmin:g}, {fmax:g}"
+        )
     return [fmin, fmax]

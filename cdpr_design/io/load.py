@@ -25,7 +25,14 @@ from ._xml import Imported
 from .caspr_xml import CableSet, caspr_cable_sets, import_caspr_xml
 from .wcrfx import WcrfxRobot, import_wcrfx, wcrfx_robots
 
-__all__ = ["load_robot", "open_robot", "split_spec", "robot_file_contents", "FileContents", "Imported"]
+__all__ = [
+    "load_robot",
+    "open_robot",
+    "split_spec",
+    "robot_file_contents",
+    "FileContents",
+    "Imported",
+]
 
 #: The file formats by suffix: what the format is called.
 _FORMATS = {".toml": "robot TOML file", ".xml": "CASPR cables file", ".wcrfx": "WireX robot file"}
@@ -46,7 +53,9 @@ def split_spec(spec, cable_set: str | None = None) -> tuple[Path, str | None]:
     if "#" in text and not path.exists():
         head, _, tail = text.rpartition("#")
         if tail and cable_set is not None and tail != cable_set:
-            raise RobotFileError(f"{head}: two cable sets named: {tail!r} after '#' and {cable_set!r}")
+            raise RobotFileError(
+                f"{head}: two cable sets named: {tail!r} after '#' and {cable_set!r}"
+            )
         return Path(head), (tail or None) if cable_set is None else cable_set
     return path, cable_set
 
@@ -87,13 +96,17 @@ def open_robot(spec, *, cable_set: str | None = None) -> Imported:
         if suffix == ".xml":
             return import_caspr_xml(path, cable_set)
         if cable_set is not None:
-            raise RobotFileError(f"{path}: cable set {cable_set!r} named, but a {_FORMATS.get(suffix, 'robot TOML file')} "
-                                 "has no cable sets (only CASPR cables files do)")
+            raise RobotFileError(
+                f"{path}: cable set {cable_set!r} named, but a {_FORMATS.get(suffix, 'robot TOML file')} "
+                "has no cable sets (only CASPR cables files do)"
+            )
         if suffix == ".wcrfx":
             return import_wcrfx(path)
         return Imported(Robot.from_toml(path))
     if cable_set is not None:
-        raise RobotFileError(f"{spec}: cable set {cable_set!r} named, but this is not a CASPR cables file (.xml)")
+        raise RobotFileError(
+            f"{spec}: cable set {cable_set!r} named, but this is not a CASPR cables file (.xml)"
+        )
     return Imported(library.load(str(spec)))
 
 
@@ -150,4 +163,6 @@ def robot_file_contents(path) -> FileContents:
     if suffix == ".wcrfx":
         return FileContents(path, _FORMATS[".wcrfx"], robots=tuple(wcrfx_robots(path)))
     robot = Robot.from_toml(path)
-    return FileContents(path, _FORMATS[".toml"], robots=(WcrfxRobot(robot.name, robot.name, robot.m, ""),))
+    return FileContents(
+        path, _FORMATS[".toml"], robots=(WcrfxRobot(robot.name, robot.name, robot.m, ""),)
+    )

@@ -139,8 +139,15 @@ def wcrfx_robots(path) -> list[WcrfxRobot]:
         If the file cannot be read or holds no ``robot`` element.
     """
     path = Path(path)
-    return [WcrfxRobot(_name(el.get("name") or "", path), el.get("name") or "", len(list(el.iter("chain"))),
-                       el.get("motionpattern") or "") for el in _robot_elements(path)]
+    return [
+        WcrfxRobot(
+            _name(el.get("name") or "", path),
+            el.get("name") or "",
+            len(list(el.iter("chain"))),
+            el.get("motionpattern") or "",
+        )
+        for el in _robot_elements(path)
+    ]
 
 
 def import_wcrfx(path) -> Imported:
@@ -181,7 +188,9 @@ def import_wcrfx(path) -> Imported:
         base=np.array(base),
         platform=np.array(platform),
         name=_name(inner, path),
-        source=f"{_KIND} {path.name}" + (f", robot {inner!r}" if inner else "") + (f" (author: {author})" if author else ""),
+        source=f"{_KIND} {path.name}"
+        + (f", robot {inner!r}" if inner else "")
+        + (f" (author: {author})" if author else ""),
         cable_names=tuple(names),
         tension_limits=_loads(robot_el, path, len(chains)),
         suspended=suspended_layout(base, platform),
@@ -189,15 +198,21 @@ def import_wcrfx(path) -> Imported:
     )
     m, notes = len(chains), []
     if radii:
-        notes.append(f"{cables_phrase(radii, m).replace('cable', 'chain')} leave{'s' if len(radii) in (1, m) else ''} "
-                     f"the frame over pulleys (<base radius> {metres(radii.values())}), modelled as fixed anchors at the "
-                     "base points, as WireX's default kinematics does: with its pulley kinematics the cable leaves up to "
-                     f"{2 * max(radii.values()):.4g} m (twice the radius) from them")
+        notes.append(
+            f"{cables_phrase(radii, m).replace('cable', 'chain')} leave{'s' if len(radii) in (1, m) else ''} "
+            f"the frame over pulleys (<base radius> {metres(radii.values())}), modelled as fixed anchors at the "
+            "base points, as WireX's default kinematics does: with its pulley kinematics the cable leaves up to "
+            f"{2 * max(radii.values()):.4g} m (twice the radius) from them"
+        )
     pattern = robot_el.get("motionpattern")
     if pattern and pattern != "3R3T":
-        notes.append(f"the robot's motion pattern is {pattern}; it is modelled as a 6-DOF (3R3T) platform")
+        notes.append(
+            f"the robot's motion pattern is {pattern}; it is modelled as a 6-DOF (3R3T) platform"
+        )
     if len(robots) > 1:
-        notes.append(f"the file holds {len(robots)} robots; the first is read (`cdpr-design robots {path}` lists them)")
+        notes.append(
+            f"the file holds {len(robots)} robots; the first is read (`cdpr-design robots {path}` lists them)"
+        )
     return Imported(robot, tuple(notes))
 
 
@@ -220,8 +235,12 @@ def _loads(robot_el: ET.Element, path: Path, m: int) -> np.ndarray | None:
     app = robot_el.find("application")
     if app is None or app.get("min_cable_load") is None or app.get("max_cable_load") is None:
         return None
-    lo = finite_number(app.get("min_cable_load"), f"{path}: <application>: attribute 'min_cable_load'")
-    hi = finite_number(app.get("max_cable_load"), f"{path}: <application>: attribute 'max_cable_load'")
+    lo = finite_number(
+        app.get("min_cable_load"), f"{path}: <application>: attribute 'min_cable_load'"
+    )
+    hi = finite_number(
+        app.get("max_cable_load"), f"{path}: <application>: attribute 'max_cable_load'"
+    )
     if not 0 <= lo <= hi:
         raise RobotFileError(
             f"{path}: <application>: 0 <= min_cable_load <= max_cable_load must hold, got {lo:g}, {hi:g}"

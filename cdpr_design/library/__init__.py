@@ -118,7 +118,9 @@ def load(name: str) -> Robot:
         return _load_file(index[key][1])
     close = difflib.get_close_matches(key, list(index), n=5, cutoff=0.5)
     hint = f"; did you mean {', '.join(repr(index[k][0]) for k in close)}?" if close else ""
-    raise InputError(f"unknown robot {name!r}{hint} (`cdpr-design robots` lists the {len(index)} bundled robots)")
+    raise InputError(
+        f"unknown robot {name!r}{hint} (`cdpr-design robots` lists the {len(index)} bundled robots)"
+    )
 
 
 def entries() -> list[Entry]:

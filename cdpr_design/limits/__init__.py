@@ -26,8 +26,20 @@ from .strips import interference_strips
 from .taskbox import TaskBoxLimits, task_box_limits
 
 __all__ = [
-    "interference_sets", "interference_segments", "interference_strips", "interfering_pairs", "pair_distance",
-    "collision_polyhedra", "forbidden_polygons", "collides",
-    "annuli", "cable_lengths", "length_ok", "limited_area",
-    "limit_section", "LimitedSection", "task_box_limits", "TaskBoxLimits",
+    "interference_sets",
+    "interference_segments",
+    "interference_strips",
+    "interfering_pairs",
+    "pair_distance",
+    "collision_polyhedra",
+    "forbidden_polygons",
+    "collides",
+    "annuli",
+    "cable_lengths",
+    "length_ok",
+    "limited_area",
+    "limit_section",
+    "LimitedSection",
+    "task_box_limits",
+    "TaskBoxLimits",
 ]

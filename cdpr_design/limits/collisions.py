@@ -34,8 +34,17 @@ from ..rotation import as_rotation
 from ..section.trace import default_bounds
 from .clipping import bounds_corners, clip_polygon
 
-__all__ = ["Body", "Polyhedron", "platform_body", "frame_bodies", "cutting_ends", "collision_polyhedra",
-           "forbidden_polygons", "collides", "SURFACE_TOL"]
+__all__ = [
+    "Body",
+    "Polyhedron",
+    "platform_body",
+    "frame_bodies",
+    "cutting_ends",
+    "collision_polyhedra",
+    "forbidden_polygons",
+    "collides",
+    "SURFACE_TOL",
+]
 
 #: A point is on a face when |N_k x - c_k| <= SURFACE_TOL times the body's size.
 SURFACE_TOL = 1e-9
@@ -102,7 +111,9 @@ def _box_body(box: np.ndarray, name: str) -> Body:
     lo, hi = np.asarray(box[0], dtype=float), np.asarray(box[1], dtype=float)
     N = np.vstack([np.eye(3), -np.eye(3)])
     c = np.concatenate([hi, -lo])
-    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    corners = np.array(
+        [[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
+    )
     return Body(N, c, corners, name)
 
 
@@ -117,7 +128,9 @@ def _hull_body(points: np.ndarray, name: str) -> Body:
         return Body(np.zeros((0, 3)), np.zeros(0), pts, name, flat=True)
     hull = ConvexHull(pts)
     eq = hull.equations  # n . x + off <= 0 inside, unit n
-    keys = np.round(np.column_stack([eq[:, :3], eq[:, 3] / max(size, 1e-300)]) * 1e9)  # merge coplanar triangles
+    keys = np.round(
+        np.column_stack([eq[:, :3], eq[:, 3] / max(size, 1e-300)]) * 1e9
+    )  # merge coplanar triangles
     _, first = np.unique(keys, axis=0, return_index=True)
     eq = eq[np.sort(first)]
     return Body(eq[:, :3], -eq[:, 3], pts[hull.vertices], name)
@@ -133,7 +146,9 @@ def platform_body(robot) -> Body:
 def frame_bodies(robot) -> list[Body]:
     """The robot file's frame boxes (world frame), named "frame 1", "frame 2", ..."""
     boxes = getattr(robot, "frame_bodies", None)
-    return [] if boxes is None else [_box_body(b, f"frame {k}") for k, b in enumerate(boxes, start=1)]
+    return (
+        [] if boxes is None else [_box_body(b, f"frame {k}") for k, b in enumerate(boxes, start=1)]
+    )
 
 
 def cutting_ends(origin: np.ndarray, body: Body) -> tuple[np.ndarray, np.ndarray] | str:
@@ -185,7 +200,9 @@ def collision_polyhedra(robot, rotation=None) -> list[Polyhedron]:
             cut = cutting_ends(A[i], frame)  # e = p + R b_i:  G p < g - G R b_i
             if isinstance(cut, str):
                 if cut == "always":
-                    out.append(Polyhedron(i, frame.name, np.zeros((0, 3)), np.zeros(0), always=True))
+                    out.append(
+                        Polyhedron(i, frame.name, np.zeros((0, 3)), np.zeros(0), always=True)
+                    )
                 continue
             G, g = cut
             out.append(Polyhedron(i, frame.name, G, g - G @ Rb[i]))

@@ -59,12 +59,23 @@ class _WfwSlices:
         for _, z in tasks:
             z = float(z)
             if z not in self.cache:
-                self.cache[z] = trace_wfw_slice(self.robot, z, self.R, self.wrench_set, tol=self.area_tol)
+                self.cache[z] = trace_wfw_slice(
+                    self.robot, z, self.R, self.wrench_set, tol=self.area_tol
+                )
         return [self.cache[float(z)] for _, z in tasks]
 
 
-def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e-3, radius: float = 0.0, lengths=None,
-                       home=None, z_range=None) -> LimitedWfw:
+def limited_wfw_volume(
+    robot,
+    rotation=None,
+    wrench_set=None,
+    *,
+    tol: float = 1e-3,
+    radius: float = 0.0,
+    lengths=None,
+    home=None,
+    z_range=None,
+) -> LimitedWfw:
     """Volume of the WFW at one orientation and of its part free of every limit (module docstring).
 
     Parameters
@@ -91,7 +102,11 @@ def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e
 
     def integrand(z):
         sl = slices.get([(0, z)])[0]
-        geom = sl.dense_geometry(POLYGON_TOL * robot.length_scale) if sl.method == "arcs" else sl.geometry
+        geom = (
+            sl.dense_geometry(POLYGON_TOL * robot.length_scale)
+            if sl.method == "arcs"
+            else sl.geometry
+        )
         if sl.empty or geom.is_empty:
             return np.zeros(3)
         rec = geometry_record(z, geom)
@@ -101,8 +116,15 @@ def limited_wfw_volume(robot, rotation=None, wrench_set=None, *, tol: float = 1e
 
     total, err, nodes = simpson(slices, [0], [wv.z_range], tol, integrand, drive=2)
     limited = max(float(wv.volume - total[2]), 0.0)
-    return LimitedWfw(float(wv.volume), float(wv.volume_error), limited, float(wv.volume_error + err[2]),
-                      tuple(wv.z_range), len(nodes), time.perf_counter() - t0)
+    return LimitedWfw(
+        float(wv.volume),
+        float(wv.volume_error),
+        limited,
+        float(wv.volume_error + err[2]),
+        tuple(wv.z_range),
+        len(nodes),
+        time.perf_counter() - t0,
+    )
 
 
 def box_in_wfw(robot, task_box, rotation=None, wrench_set=None, n: int = BOX_GRID) -> bool:
@@ -115,7 +137,9 @@ def box_in_wfw(robot, task_box, rotation=None, wrench_set=None, n: int = BOX_GRI
     """
     b = np.asarray(task_box, dtype=float)
     if b.shape != (6,) or not np.all(np.isfinite(b)) or np.any(b[0::2] > b[1::2]):
-        raise InputError(f"task box: expected (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}")
+        raise InputError(
+            f"task box: expected (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}"
+        )
     axes = [np.linspace(b[2 * k], b[2 * k + 1], n) for k in range(3)]
     pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
     R = as_rotation(np.eye(3) if rotation is None else rotation)

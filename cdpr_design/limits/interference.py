@@ -54,8 +54,17 @@ from ..section.trace import default_bounds
 from .clipping import bounds_corners, clip_polygon, clip_segment
 
 __all__ = [
-    "PairSet", "InterferenceSegment", "interference_sets", "interference_segments", "wedge_section",
-    "segment_distance", "pair_distance", "interfering_pairs", "check_radius", "PARALLEL_TOL", "HEIGHT_TOL",
+    "PairSet",
+    "InterferenceSegment",
+    "interference_sets",
+    "interference_segments",
+    "wedge_section",
+    "segment_distance",
+    "pair_distance",
+    "interfering_pairs",
+    "check_radius",
+    "PARALLEL_TOL",
+    "HEIGHT_TOL",
 ]
 
 #: Two edge directions are parallel when |e1 x e2| <= PARALLEL_TOL |e1| |e2|.
@@ -145,7 +154,13 @@ def interference_sets(robot, rotation=None) -> list[PairSet]:
         normal = np.cross(e, d)
         offset = float(d @ np.cross(u, v))
         nd, ne = _unit_scale(d), _unit_scale(e)
-        shared = "anchor" if nd <= PARALLEL_TOL * scale else "attachment" if ne <= PARALLEL_TOL * scale else ""
+        shared = (
+            "anchor"
+            if nd <= PARALLEL_TOL * scale
+            else "attachment"
+            if ne <= PARALLEL_TOL * scale
+            else ""
+        )
         apexes = np.array([A[j] - Rb[i], A[i] - Rb[j]])
         edges = np.array([[d, e], [-d, -e]])
         parallel = shared or _unit_scale(normal) <= PARALLEL_TOL * nd * ne
@@ -158,8 +173,17 @@ def interference_sets(robot, rotation=None) -> list[PairSet]:
         if parallel:
             normal = np.zeros(3)
             offset = 0.0
-        out.append(PairSet(cables=(i, j), kind=kind, normal=normal, offset=offset, apexes=apexes, edges=edges,
-                           shared=shared))
+        out.append(
+            PairSet(
+                cables=(i, j),
+                kind=kind,
+                normal=normal,
+                offset=offset,
+                apexes=apexes,
+                edges=edges,
+                shared=shared,
+            )
+        )
     return out
 
 
@@ -215,7 +239,11 @@ def wedge_section(apex, e1, e2, z: float, bounds, ztol: float) -> InterferenceSe
 def _ray(p0, v, t0, t1, bounds) -> InterferenceSegment | None:
     if not np.any(v):
         t = clip_segment(p0, np.zeros(2), 0.0, 0.0, bounds)
-        return None if t is None else InterferenceSegment((), "point", np.array([p0, p0], dtype=float))
+        return (
+            None
+            if t is None
+            else InterferenceSegment((), "point", np.array([p0, p0], dtype=float))
+        )
     t = clip_segment(p0, v, t0, t1, bounds)
     if t is None:
         return None
@@ -223,7 +251,9 @@ def _ray(p0, v, t0, t1, bounds) -> InterferenceSegment | None:
     return InterferenceSegment((), "point" if t[0] == t[1] else "segment", pts)
 
 
-def interference_segments(robot, z: float, rotation=None, bounds=None, sets=None) -> list[InterferenceSegment]:
+def interference_segments(
+    robot, z: float, rotation=None, bounds=None, sets=None
+) -> list[InterferenceSegment]:
     """The cross-section at height ``z`` [m] of every pair's touching set, clipped to ``bounds``.
 
     Parameters
@@ -276,10 +306,18 @@ def segment_distance(p0, p1, q0, q1) -> np.ndarray:
     tiny = 1e-300
     denom = a * e - b * b
     with np.errstate(divide="ignore", invalid="ignore"):
-        s = np.where(denom > 1e-14 * a * e, np.clip((b * f - c * e) / np.maximum(denom, tiny), 0.0, 1.0), 0.0)
+        s = np.where(
+            denom > 1e-14 * a * e,
+            np.clip((b * f - c * e) / np.maximum(denom, tiny), 0.0, 1.0),
+            0.0,
+        )
         t = np.where(e > tiny, (b * s + f) / np.maximum(e, tiny), 0.0)
         low, high = t < 0.0, t > 1.0
-        s = np.where(low, np.clip(-c / np.maximum(a, tiny), 0.0, 1.0), np.where(high, np.clip((b - c) / np.maximum(a, tiny), 0.0, 1.0), s))
+        s = np.where(
+            low,
+            np.clip(-c / np.maximum(a, tiny), 0.0, 1.0),
+            np.where(high, np.clip((b - c) / np.maximum(a, tiny), 0.0, 1.0), s),
+        )
         s = np.where(a > tiny, s, 0.0)
         t = np.clip(t, 0.0, 1.0)
     gap = r + s[..., None] * d1 - t[..., None] * d2
@@ -301,7 +339,9 @@ def pair_distance(robot, positions, rotation=None) -> np.ndarray:
     dist = segment_distance(A[I][None], q[:, I], A[J][None], q[:, J])
     scale = PARALLEL_TOL * robot.length_scale
     for k, (i, j) in enumerate(pairs):
-        if np.linalg.norm(A[i] - A[j]) <= scale:  # shared anchor: from A, how far apart the cables run
+        if (
+            np.linalg.norm(A[i] - A[j]) <= scale
+        ):  # shared anchor: from A, how far apart the cables run
             dist[:, k] = _overlap_gap(q[:, i] - A[i], q[:, j] - A[j])
         elif np.linalg.norm(robot.platform[i] - robot.platform[j]) <= scale:  # shared attachment
             dist[:, k] = _overlap_gap(A[i] - q[:, i], A[j] - q[:, j])
@@ -327,7 +367,9 @@ def check_radius(radius) -> float:
     return r
 
 
-def interfering_pairs(robot, positions, rotation=None, radius: float = 0.0, tol: float = 1e-9) -> np.ndarray:
+def interfering_pairs(
+    robot, positions, rotation=None, radius: float = 0.0, tol: float = 1e-9
+) -> np.ndarray:
     """Which cable pairs touch at each position: (n, P) bool, pairs in :func:`interference_sets` order.
 
     Touching means a distance between the cables of at most ``2 radius + tol L`` (L the

@@ -23,7 +23,15 @@ import numpy as np
 from ..errors import InputError
 from ..rotation import as_rotation
 
-__all__ = ["check_lengths", "cable_lengths", "length_ok", "annuli", "Annulus", "limited_area", "length_limits"]
+__all__ = [
+    "check_lengths",
+    "cable_lengths",
+    "length_ok",
+    "annuli",
+    "Annulus",
+    "limited_area",
+    "length_limits",
+]
 
 
 @dataclass(frozen=True)
@@ -56,14 +64,20 @@ def check_lengths(lengths, m: int, where: str = "cable lengths") -> np.ndarray:
     try:
         arr = np.asarray(lengths, dtype=float)
     except (TypeError, ValueError):
-        raise InputError(f"{where}: expected [L_min, L_max] numbers [m], got {lengths!r}") from None
+        raise InputError(
+            f"{where}: expected [L_min, L_max] numbers [m], got {lengths!r}"
+        ) from None
     if arr.shape == (2,):
         arr = np.tile(arr, (m, 1))
     if arr.shape != (m, 2):
-        raise InputError(f"{where}: expected one [L_min, L_max] or {m} of them (one per cable), got shape {arr.shape}")
+        raise InputError(
+            f"{where}: expected one [L_min, L_max] or {m} of them (one per cable), got shape {arr.shape}"
+        )
     for i, (lo, hi) in enumerate(arr, start=1):
         if not (np.isfinite(lo) and np.isfinite(hi)) or lo < 0 or lo > hi:
-            raise InputError(f"{where}: cable {i}: expected finite 0 <= L_min <= L_max [m], got [{lo:g}, {hi:g}]")
+            raise InputError(
+                f"{where}: cable {i}: expected finite 0 <= L_min <= L_max [m], got [{lo:g}, {hi:g}]"
+            )
     return arr
 
 
@@ -168,7 +182,10 @@ def _arc_integral(cx: float, rho: float, x0: float, x1: float) -> float:
         u = min(max(u, -rho), rho)
         if rho - abs(u) <= snap:
             u = float(np.copysign(rho, u))
-        return 0.5 * (u * np.sqrt(max((rho - u) * (rho + u), 0.0)) + rho * rho * np.arcsin(u / rho))
+        return 0.5 * (
+            u * np.sqrt(max((rho - u) * (rho + u), 0.0)) + rho * rho * np.arcsin(u / rho)
+        )
+
     return G(x1 - cx) - G(x0 - cx)
 
 
@@ -203,7 +220,7 @@ def limited_area(rings, disks=(), holes=()) -> float:
     for k, (c, r) in enumerate(circles):
         xs.append(np.array([c[0] - r, c[0] + r]))
         xs.append(_edge_circle_x(edges, c, r))
-        for c2, r2 in circles[k + 1:]:
+        for c2, r2 in circles[k + 1 :]:
             xs.append(np.array(_circle_circle_x(c, r, c2, r2)))
     xs = np.unique(np.clip(np.concatenate(xs), lo, hi))
     xs = xs[(xs >= lo) & (xs <= hi)]
@@ -222,12 +239,17 @@ def limited_area(rings, disks=(), holes=()) -> float:
         order = np.argsort(y, kind="stable")
         ys, src = y[order], active[order]
         # intervals as (y_lo, src_lo, y_hi, src_hi); a source is ("e", edge) or ("c", k, sign)
-        ivs = [(ys[k], ("e", int(src[k])), ys[k + 1], ("e", int(src[k + 1]))) for k in range(0, len(ys) - 1, 2)]
+        ivs = [
+            (ys[k], ("e", int(src[k])), ys[k + 1], ("e", int(src[k + 1])))
+            for k in range(0, len(ys) - 1, 2)
+        ]
         for k, (c, r) in enumerate(disks):
             h = np.sqrt(max(r * r - (xm - c[0]) ** 2, 0.0))
             blo, bhi = (c[1] - h, ("c", k, -1.0)), (c[1] + h, ("c", k, 1.0))
-            ivs = [(max((a, sa), blo, key=lambda t: t[0]) + min((b, sb), bhi, key=lambda t: t[0]))
-                   for a, sa, b, sb in ivs]
+            ivs = [
+                (max((a, sa), blo, key=lambda t: t[0]) + min((b, sb), bhi, key=lambda t: t[0]))
+                for a, sa, b, sb in ivs
+            ]
             ivs = [iv for iv in ivs if iv[2] > iv[0]]
         for k, (c, r) in enumerate(holes, start=len(disks)):
             if abs(xm - c[0]) >= r:
@@ -242,7 +264,9 @@ def limited_area(rings, disks=(), holes=()) -> float:
                     new.append((max(a, cut_hi), sa if a >= cut_hi else ("c", k, 1.0), b, sb))
             ivs = [iv for iv in new if iv[2] > iv[0]]
         for _, s_lo, _, s_hi in ivs:
-            total += _integral(s_hi, x0, x1, p, slope, circles) - _integral(s_lo, x0, x1, p, slope, circles)
+            total += _integral(s_hi, x0, x1, p, slope, circles) - _integral(
+                s_lo, x0, x1, p, slope, circles
+            )
     return float(total)
 
 

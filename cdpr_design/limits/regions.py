@@ -60,7 +60,11 @@ def split(geometry, cuts=(), removed=None) -> list:
     if g.is_empty:
         return []
     parts = [p for p in getattr(g, "geoms", [g]) if p.geom_type == "Polygon" and not p.is_empty]
-    lines = [shapely.LineString(c) for c in cuts if len(c) >= 2 and np.ptp(np.asarray(c), axis=0).max() > 0]
+    lines = [
+        shapely.LineString(c)
+        for c in cuts
+        if len(c) >= 2 and np.ptp(np.asarray(c), axis=0).max() > 0
+    ]
     if not lines:
         return parts
     out = []
@@ -92,6 +96,10 @@ def pick(geometry, regions: list, home=None) -> Region:
     bounds = geometry.bounds
     tol = HOME_TOL * max(bounds[2] - bounds[0], bounds[3] - bounds[1], 1e-300)
     for r in regions:
-        if r.contains(pt) and r.exterior.distance(pt) > tol and all(shapely.LinearRing(h).distance(pt) > tol for h in r.interiors):
+        if (
+            r.contains(pt)
+            and r.exterior.distance(pt) > tol
+            and all(shapely.LinearRing(h).distance(pt) > tol for h in r.interiors)
+        ):
             return Region(r, len(regions), "home", tuple(home))
     return Region(max(regions, key=lambda r: r.area), len(regions), "largest", tuple(home))

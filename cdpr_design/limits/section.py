@@ -97,8 +97,12 @@ class LimitedSection:
 
     def summary(self) -> dict:
         """JSON-ready keys (``slice --interference --json``; cables numbered from 1)."""
+
         def seg(s):
-            d = {"cables": [s.cables[0] + 1, s.cables[1] + 1], "points": np.round(s.points, 12).tolist()}
+            d = {
+                "cables": [s.cables[0] + 1, s.cables[1] + 1],
+                "points": np.round(s.points, 12).tolist(),
+            }
             if s.kind != "segment":
                 d["kind"] = s.kind
             return d
@@ -110,15 +114,19 @@ class LimitedSection:
             "interference_regions": region.regions,
             "interference_region": region.how,
             "interference_home": list(region.home) if region.home else None,
-            "collisions": [{"cable": ph.cable + 1, "body": ph.body, "points": np.round(poly, 12).tolist()}
-                           for ph, poly in self.forbidden],
+            "collisions": [
+                {"cable": ph.cable + 1, "body": ph.body, "points": np.round(poly, 12).tolist()}
+                for ph, poly in self.forbidden
+            ],
             "collision_free_area": self.collision_free_area,
             "length_limited_area": self.length_limited_area,
             "limited_area": self.limited_area,
             "limits_area_error": self.area_error,
         }
         if self.strips:
-            out["interference_strips"] = [{"cables": [i + 1, j + 1], "area": g.area} for (i, j), g in self.strips]
+            out["interference_strips"] = [
+                {"cables": [i + 1, j + 1], "area": g.area} for (i, j), g in self.strips
+            ]
         if self.notes:
             out["limits_notes"] = list(self.notes)
         return out
@@ -130,14 +138,20 @@ class LimitedSection:
 
 def summary_lines(summary: dict) -> list:
     """Human-readable lines of a :meth:`LimitedSection.summary` (or of a dict holding its keys)."""
-    pairs = ", ".join(f"{i}-{j}" for i, j in sorted({tuple(s["cables"]) for s in summary["interference"]}))
-    out = [f"interference: cables {pairs or 'none'} meet inside; interference-free area "
-           f"{summary['interference_free_area']:.10g} m² ({summary['interference_regions']} region(s), "
-           f"{summary['interference_region']})"]
+    pairs = ", ".join(
+        f"{i}-{j}" for i, j in sorted({tuple(s["cables"]) for s in summary["interference"]})
+    )
+    out = [
+        f"interference: cables {pairs or 'none'} meet inside; interference-free area "
+        f"{summary['interference_free_area']:.10g} m² ({summary['interference_regions']} region(s), "
+        f"{summary['interference_region']})"
+    ]
     if summary["collision_free_area"] is not None:
         cables = sorted({c["cable"] for c in summary["collisions"]})
-        out.append(f"collisions: cables {', '.join(map(str, cables)) or 'none'} can cut a body here; "
-                   f"collision-free area {summary['collision_free_area']:.10g} m²")
+        out.append(
+            f"collisions: cables {', '.join(map(str, cables)) or 'none'} can cut a body here; "
+            f"collision-free area {summary['collision_free_area']:.10g} m²"
+        )
     if summary["length_limited_area"] is not None:
         out.append(f"length-limited area {summary['length_limited_area']:.10g} m²")
     out.append(f"all limits: {summary['limited_area']:.10g} m²")
@@ -153,8 +167,18 @@ def _geometry(section):
     return geometry(rec), float(section.area), float(section.z), R.reshape(-1, 3, 3)
 
 
-def limit_section(robot, section, rotation=None, *, interference: bool = True, radius: float = 0.0,
-                  collisions: bool = True, lengths=None, home=None, bounds=None) -> LimitedSection:
+def limit_section(
+    robot,
+    section,
+    rotation=None,
+    *,
+    interference: bool = True,
+    radius: float = 0.0,
+    collisions: bool = True,
+    lengths=None,
+    home=None,
+    bounds=None,
+) -> LimitedSection:
     """Cut a traced cross-section by the limits.
 
     Parameters
@@ -205,10 +229,16 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
         if interference:
             sets = interference_sets(robot, R)
             segments += interference_segments(robot, z, R, bounds, sets)
-            if r > 0 and not geom.is_empty:  # only where the WCW is: its bounding box, grown by 4 r
+            if (
+                r > 0 and not geom.is_empty
+            ):  # only where the WCW is: its bounding box, grown by 4 r
                 gx0, gy0, gx1, gy1 = geom.bounds
-                box = (max(bounds[0], gx0 - 4 * r), min(bounds[1], gx1 + 4 * r),
-                       max(bounds[2], gy0 - 4 * r), min(bounds[3], gy1 + 4 * r))
+                box = (
+                    max(bounds[0], gx0 - 4 * r),
+                    min(bounds[1], gx1 + 4 * r),
+                    max(bounds[2], gy0 - 4 * r),
+                    min(bounds[3], gy1 + 4 * r),
+                )
                 strips += interference_strips(robot, z, r, R, box, sets, within=geom)
         if collisions:
             polyhedra = collision_polyhedra(robot, R)
@@ -216,11 +246,16 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
             forbidden += forbidden_polygons(robot, z, R, bounds, polyhedra)
         if L is not None:
             rings += annuli(robot, z, R, L)
-    touching = tuple(bool(s.kind == "everywhere" or (not geom.is_empty and _shape(s).intersects(geom))) for s in segments)
+    touching = tuple(
+        bool(s.kind == "everywhere" or (not geom.is_empty and _shape(s).intersects(geom)))
+        for s in segments
+    )
     everywhere = [s for s in segments if s.kind == "everywhere"]
     cuts = [s.points for s in segments if s.kind in ("segment",)]
     flat = [shapely.Polygon(s.points) for s in segments if s.kind == "polygon"]
-    removed_interference = shapely.union_all([g for _, g in strips] + flat) if (strips or flat) else None
+    removed_interference = (
+        shapely.union_all([g for _, g in strips] + flat) if (strips or flat) else None
+    )
     if everywhere:
         removed_interference = shapely.box(bounds[0], bounds[2], bounds[1], bounds[3])
     home_xy = None if home is None else tuple(float(v) for v in home)
@@ -229,7 +264,9 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
         home_xy = (c.x, c.y)
     region = pick(geom, split(geom, cuts, removed_interference), home_xy)
     free_area = corrected(region.geometry.area) if not region.geometry.is_empty else 0.0
-    removed_bodies = shapely.union_all([shapely.Polygon(p) for _, p in forbidden]) if forbidden else None
+    removed_bodies = (
+        shapely.union_all([shapely.Polygon(p) for _, p in forbidden]) if forbidden else None
+    )
     coll_area = None
     if has_bodies:
         creg = pick(geom, split(geom, (), removed_bodies), home_xy)
@@ -247,9 +284,13 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
 
     length_area = None
     if L is not None:
-        length_area = corrected(limited_area(rings_of(geom), disks, holes)) if not geom.is_empty else 0.0
+        length_area = (
+            corrected(limited_area(rings_of(geom), disks, holes)) if not geom.is_empty else 0.0
+        )
     removed_all = [g for g in (removed_interference, removed_bodies) if g is not None]
-    all_region = pick(geom, split(geom, cuts, shapely.union_all(removed_all) if removed_all else None), home_xy)
+    all_region = pick(
+        geom, split(geom, cuts, shapely.union_all(removed_all) if removed_all else None), home_xy
+    )
     if all_region.geometry.is_empty:
         all_area = 0.0
     elif L is not None:
@@ -259,13 +300,29 @@ def limit_section(robot, section, rotation=None, *, interference: bool = True, r
     notes = []
     if everywhere:
         pairs = ", ".join(f"{i + 1}-{j + 1}" for i, j in sorted({s.cables for s in everywhere}))
-        notes.append(f"cables {pairs} cross at every position (antiparallel attachment and anchor offsets)")
+        notes.append(
+            f"cables {pairs} cross at every position (antiparallel attachment and anchor offsets)"
+        )
     if region.how == "largest" and not region.geometry.is_empty:
-        notes.append("the home position is outside the cut cross-section or on a cut: the largest region is reported")
+        notes.append(
+            "the home position is outside the cut cross-section or on a cut: the largest region is reported"
+        )
     return LimitedSection(
-        z=z, wcw_area=exact, area_error=err, segments=segments, touching=touching, strips=strips, forbidden=forbidden, annuli=rings,
-        interference_free_area=free_area, interference_region=region, collision_free_area=coll_area,
-        length_limited_area=length_area, limited_area=all_area, limited_region=all_region, notes=notes,
+        z=z,
+        wcw_area=exact,
+        area_error=err,
+        segments=segments,
+        touching=touching,
+        strips=strips,
+        forbidden=forbidden,
+        annuli=rings,
+        interference_free_area=free_area,
+        interference_region=region,
+        collision_free_area=coll_area,
+        length_limited_area=length_area,
+        limited_area=all_area,
+        limited_region=all_region,
+        notes=notes,
     )
 
 

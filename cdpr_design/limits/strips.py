@@ -33,7 +33,9 @@ STRIP_BISECTIONS = 40
 STRIP_MAX_POINTS = 400_000
 
 
-def interference_strips(robot, z: float, radius: float, rotation=None, bounds=None, sets=None, within=None) -> list:
+def interference_strips(
+    robot, z: float, radius: float, rotation=None, bounds=None, sets=None, within=None
+) -> list:
     """Cross-sections at height ``z`` of every pair's thickened touching set
     ``{p : dist(cable_i, cable_j) <= 2 radius}``, as shapely polygons clipped to ``bounds``.
 
@@ -96,28 +98,60 @@ def interference_strips(robot, z: float, radius: float, rotation=None, bounds=No
                 if within is not None:  # only the part of the band that meets the region
                     t = (bounds_corners(bounds) - origin) @ along
                     ends = [origin + t.min() * along, origin + t.max() * along]
-                    strip = shapely.Polygon([ends[0] - half * across, ends[1] - half * across,
-                                             ends[1] + half * across, ends[0] + half * across])
+                    strip = shapely.Polygon(
+                        [
+                            ends[0] - half * across,
+                            ends[1] - half * across,
+                            ends[1] + half * across,
+                            ends[0] + half * across,
+                        ]
+                    )
                     part = strip.intersection(within)
                     if part.is_empty or part.area == 0:
                         continue
-                    xy = np.concatenate([np.asarray(g.exterior.coords) for g in getattr(part, "geoms", [part])
-                                         if g.geom_type == "Polygon"])
-                    extent = (float(((xy - origin) @ along).min()), float(((xy - origin) @ along).max()),
-                              max(-half, float(((xy - origin) @ across).min())), min(half, float(((xy - origin) @ across).max())))
+                    xy = np.concatenate(
+                        [
+                            np.asarray(g.exterior.coords)
+                            for g in getattr(part, "geoms", [part])
+                            if g.geom_type == "Polygon"
+                        ]
+                    )
+                    extent = (
+                        float(((xy - origin) @ along).min()),
+                        float(((xy - origin) @ along).max()),
+                        max(-half, float(((xy - origin) @ across).min())),
+                        min(half, float(((xy - origin) @ across).max())),
+                    )
         else:  # rays: a window about where they cross this plane, grown until its border is clear
             window = _ray_window(s, A[i], Rb[i], A[j], Rb[j], float(z), r, bounds)
-            if window is None or (within is not None and not shapely.box(window[0], window[2], window[1], window[3]).intersects(within)):
+            if window is None or (
+                within is not None
+                and not shapely.box(window[0], window[2], window[1], window[3]).intersects(within)
+            ):
                 continue
-            geom = _strip_grid(robot, A[i], Rb[i], A[j], Rb[j], float(z), r, window, None, None, None, None)
+            geom = _strip_grid(
+                robot, A[i], Rb[i], A[j], Rb[j], float(z), r, window, None, None, None, None
+            )
             if geom is not None and not geom.is_empty:
                 geom = geom.intersection(box)
                 if not geom.is_empty and geom.area > 0:
                     out.append(((i, j), geom))
             continue
-        geom = _strip_grid(robot, A[i], Rb[i], A[j], Rb[j], float(z), r, bounds, origin,
-                           None if origin is None else along, None if origin is None else across,
-                           None if origin is None else half, extent)
+        geom = _strip_grid(
+            robot,
+            A[i],
+            Rb[i],
+            A[j],
+            Rb[j],
+            float(z),
+            r,
+            bounds,
+            origin,
+            None if origin is None else along,
+            None if origin is None else across,
+            None if origin is None else half,
+            extent,
+        )
         if geom is not None and not geom.is_empty:
             geom = geom.intersection(box)
             if not geom.is_empty and geom.area > 0:
@@ -146,15 +180,28 @@ def _ray_window(s, Ai, Rbi, Aj, Rbj, z, r, bounds):
     w = 16 * r
     reach = 2 * max(xmax - xmin, ymax - ymin) + float(np.max(np.abs(pts - [xmin, ymin])))
     while True:
-        win = (max(xmin, lo[0] - w), min(xmax, hi[0] + w), max(ymin, lo[1] - w), min(ymax, hi[1] + w))
+        win = (
+            max(xmin, lo[0] - w),
+            min(xmax, hi[0] + w),
+            max(ymin, lo[1] - w),
+            min(ymax, hi[1] + w),
+        )
         if win[0] >= win[1] or win[2] >= win[3]:
             if w > reach:
                 return None
             w *= 2
             continue
         t = np.linspace(0, 1, 257)
-        border = np.concatenate([np.column_stack([win[0] + t * (win[1] - win[0]), np.full_like(t, y)]) for y in win[2:]] +
-                                [np.column_stack([np.full_like(t, x), win[2] + t * (win[3] - win[2])]) for x in win[:2]])
+        border = np.concatenate(
+            [
+                np.column_stack([win[0] + t * (win[1] - win[0]), np.full_like(t, y)])
+                for y in win[2:]
+            ]
+            + [
+                np.column_stack([np.full_like(t, x), win[2] + t * (win[3] - win[2])])
+                for x in win[:2]
+            ]
+        )
         p = np.column_stack([border, np.full(len(border), z)])
         clear = np.all(segment_distance(Ai, p + Rbi, Aj, p + Rbj) > 2 * r)
         if clear or win == bounds:
@@ -220,7 +267,7 @@ def _strip_grid(robot, Ai, Rbi, Aj, Rbj, z, r, bounds, origin, along, across, ha
     dt, ds = ts[1] - ts[0], ss[1] - ss[0]
     for pts, offs in zip(points, offsets):
         pts = _snap(pts, ts, ss, dt, ds, excess)
-        rings = [pts[offs[k]:offs[k + 1]] for k in range(len(offs) - 1)]
+        rings = [pts[offs[k] : offs[k + 1]] for k in range(len(offs) - 1)]
         world = [origin + rg[:, :1] * along + rg[:, 1:] * across for rg in rings]
         polys.append(shapely.make_valid(shapely.Polygon(world[0], world[1:])))
     return shapely.union_all(polys)

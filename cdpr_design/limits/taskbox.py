@@ -55,7 +55,9 @@ class TaskBoxLimits:
 def _box(task_box) -> np.ndarray:
     b = np.asarray(task_box, dtype=float)
     if b.shape != (6,) or not np.all(np.isfinite(b)) or np.any(b[0::2] > b[1::2]):
-        raise InputError(f"task box: expected (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}")
+        raise InputError(
+            f"task box: expected (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}"
+        )
     return b.reshape(3, 2).T  # (2, 3): min, max
 
 
@@ -74,13 +76,25 @@ def _polyhedron_meets(H, h, lo, hi, tol) -> bool:
 
     # max s subject to H p + s <= h, lo <= p <= hi
     A = np.column_stack([H, np.ones(len(H))])
-    res = linprog(np.array([0, 0, 0, -1.0]), A_ub=A, b_ub=h, bounds=[(l, u) for l, u in zip(lo, hi)] + [(None, 1.0)],
-                  method="highs")
+    res = linprog(
+        np.array([0, 0, 0, -1.0]),
+        A_ub=A,
+        b_ub=h,
+        bounds=[(l, u) for l, u in zip(lo, hi)] + [(None, 1.0)],
+        method="highs",
+    )
     return res.status == 0 and -res.fun > tol
 
 
-def task_box_limits(robot, task_box, rotation=None, *, interference: bool = True, collisions: bool = True,
-                    lengths=None) -> TaskBoxLimits:
+def task_box_limits(
+    robot,
+    task_box,
+    rotation=None,
+    *,
+    interference: bool = True,
+    collisions: bool = True,
+    lengths=None,
+) -> TaskBoxLimits:
     """The limits a task box violates at ``rotation`` (see the module docstring).
 
     Parameters
@@ -101,7 +115,9 @@ def task_box_limits(robot, task_box, rotation=None, *, interference: bool = True
     pairs = []
     if interference:
         for s in interference_sets(robot, R):
-            if s.kind == "everywhere" or any(_wedge_meets(a, e1, e2, lo, hi) for a, (e1, e2) in zip(s.apexes, s.edges)):
+            if s.kind == "everywhere" or any(
+                _wedge_meets(a, e1, e2, lo, hi) for a, (e1, e2) in zip(s.apexes, s.edges)
+            ):
                 pairs.append((s.cables[0] + 1, s.cables[1] + 1))
     hits = []
     if collisions:
@@ -112,7 +128,9 @@ def task_box_limits(robot, task_box, rotation=None, *, interference: bool = True
     short = []
     if L is not None:
         a = robot.base - robot.platform @ R.T
-        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+        corners = np.array(
+            [[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
+        )
         for i in range(robot.m):
             far = float(np.linalg.norm(corners - a[i], axis=1).max())
             near = float(np.linalg.norm(np.clip(a[i], lo, hi) - a[i]))

@@ -74,12 +74,17 @@ class LimitedVolumes:
     seconds: float
 
     def summary(self) -> dict:
-        out = {"interference_free_volume": self.volumes["interference_free"],
-               "collision_free_volume": self.volumes["collision_free"],
-               "length_limited_volume": self.volumes["length_limited"],
-               "limited_volume": self.volumes["limited"],
-               "limited_volume_errors": {k: self.errors[k] for k in KEYS if self.volumes[k] is not None},
-               "limited_heights": self.heights, "limited_seconds": self.seconds}
+        out = {
+            "interference_free_volume": self.volumes["interference_free"],
+            "collision_free_volume": self.volumes["collision_free"],
+            "length_limited_volume": self.volumes["length_limited"],
+            "limited_volume": self.volumes["limited"],
+            "limited_volume_errors": {
+                k: self.errors[k] for k in KEYS if self.volumes[k] is not None
+            },
+            "limited_heights": self.heights,
+            "limited_seconds": self.seconds,
+        }
         if self.radius:
             out["cable_radius"] = self.radius
         return out
@@ -105,11 +110,23 @@ def volume_arguments(robot, rotation, tol: float, radius: float, lengths) -> tup
     length ranges ((m, 2) [m] or None); raises InputError for a bad ``tol``."""
     if not (np.isfinite(tol) and 0 < tol < 1):
         raise InputError(f"tol must satisfy 0 < tol < 1, got {tol}")
-    return as_rotation(np.eye(3) if rotation is None else rotation), check_radius(radius), length_limits(robot, lengths)
+    return (
+        as_rotation(np.eye(3) if rotation is None else rotation),
+        check_radius(radius),
+        length_limits(robot, lengths),
+    )
 
 
-def limited_volumes(robot, rotation=None, *, tol: float = 1e-3, radius: float = 0.0, lengths=None, home=None,
-                    workspace=None) -> LimitedVolumes:
+def limited_volumes(
+    robot,
+    rotation=None,
+    *,
+    tol: float = 1e-3,
+    radius: float = 0.0,
+    lengths=None,
+    home=None,
+    workspace=None,
+) -> LimitedVolumes:
     """Volumes of the interference-free, collision-free, length-limited and all-limits workspaces.
 
     Parameters
@@ -134,13 +151,22 @@ def limited_volumes(robot, rotation=None, *, tol: float = 1e-3, radius: float = 
     """
     t0 = time.perf_counter()
     R, r, L = volume_arguments(robot, rotation, tol, radius, lengths)
-    ws = evaluate_workspace(robot, R, tol=tol, margin_samples=0) if workspace is None else workspace
+    ws = (
+        evaluate_workspace(robot, R, tol=tol, margin_samples=0) if workspace is None else workspace
+    )
 
-    applies = {"wcw": True, "interference_free": True, "collision_free": bool(collision_polyhedra(robot, R)),
-               "length_limited": L is not None, "limited": True}
+    applies = {
+        "wcw": True,
+        "interference_free": True,
+        "collision_free": bool(collision_polyhedra(robot, R)),
+        "length_limited": L is not None,
+        "limited": True,
+    }
     if ws.empty or ws.z_range is None:
         vols = {k: (0.0 if applies[k] else None) for k in KEYS}
-        return LimitedVolumes(0.0, vols, {k: 0.0 for k in KEYS}, None, 0, r, time.perf_counter() - t0)
+        return LimitedVolumes(
+            0.0, vols, {k: 0.0 for k in KEYS}, None, 0, r, time.perf_counter() - t0
+        )
     lo, hi = ws.z_range
     eps = FACE_BRACKET * (hi - lo)
     cuts = sorted(c for c, _ in face_heights(robot, R) if lo + eps < c < hi - eps)
@@ -160,11 +186,18 @@ def limited_volumes(robot, rotation=None, *, tol: float = 1e-3, radius: float = 
             else:
                 ls = limit_section(robot, rec, R, radius=r, lengths=L, home=home)
                 a = rec.area
-                kept = np.array([a, ls.interference_free_area,
-                                 a if ls.collision_free_area is None else ls.collision_free_area,
-                                 a if ls.length_limited_area is None else ls.length_limited_area,
-                                 ls.limited_area])
-                values[z] = np.concatenate([kept, a - kept[1:]])  # areas, then what each limit removes
+                kept = np.array(
+                    [
+                        a,
+                        ls.interference_free_area,
+                        a if ls.collision_free_area is None else ls.collision_free_area,
+                        a if ls.length_limited_area is None else ls.length_limited_area,
+                        ls.limited_area,
+                    ]
+                )
+                values[z] = np.concatenate(
+                    [kept, a - kept[1:]]
+                )  # areas, then what each limit removes
         return values[z].copy()
 
     # the areas drive the refinement (each to tol of its own volume); what each limit
@@ -176,4 +209,6 @@ def limited_volumes(robot, rotation=None, *, tol: float = 1e-3, radius: float = 
     for k, key in enumerate(KEYS[1:], start=len(KEYS)):
         vols[key] = max(float(ws.volume - total[k]), 0.0) if applies[key] else None
         errs[key] = float(ws.volume_error + err[k])
-    return LimitedVolumes(float(ws.volume), vols, errs, (lo, hi), len(nodes), r, time.perf_counter() - t0)
+    return LimitedVolumes(
+        float(ws.volume), vols, errs, (lo, hi), len(nodes), r, time.perf_counter() - t0
+    )

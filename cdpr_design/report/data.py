@@ -26,9 +26,26 @@ from ..errors import CdprError, InputError
 from ..orientations import describe
 from ..robot import Robot
 
-__all__ = ["ReportData", "DesignData", "load_report", "slice_areas", "slice_outlines", "best_so_far",
-           "best_per_m", "spread_per_m", "reason_summary", "trial_health", "study_progress", "journal_states",
-           "param_importances", "pareto_front", "trial_rotations", "Importances", "importances", "open_storage_study"]
+__all__ = [
+    "ReportData",
+    "DesignData",
+    "load_report",
+    "slice_areas",
+    "slice_outlines",
+    "best_so_far",
+    "best_per_m",
+    "spread_per_m",
+    "reason_summary",
+    "trial_health",
+    "study_progress",
+    "journal_states",
+    "param_importances",
+    "pareto_front",
+    "trial_rotations",
+    "Importances",
+    "importances",
+    "open_storage_study",
+]
 
 #: Fewer complete trials (of one cable count) than this give no parameter importances.
 MIN_IMPORTANCE_TRIALS = 10
@@ -67,8 +84,12 @@ class DesignData:
     robot: object | None  # Robot, or None when the trial has no robot (degenerate)
     areas: object  # DataFrame orientation_id, z [m], area [m²] of the logged slices
     outlines: list  # (z [m], points (k, 2) [m], hole) of the displayed workspace, sorted by z
-    shown_orientation: int  # orientation_id of ``outlines``: -1 the orientation set, else one orientation
-    centre: np.ndarray  # (3,) [m]: a point of the workspace at mid-height (the frame centre if empty)
+    shown_orientation: (
+        int  # orientation_id of ``outlines``: -1 the orientation set, else one orientation
+    )
+    centre: (
+        np.ndarray
+    )  # (3,) [m]: a point of the workspace at mid-height (the frame centre if empty)
     rotations: np.ndarray | None = None  # (n, 3, 3): the design's orientation set
 
 
@@ -124,7 +145,9 @@ class ReportData:
     study_text: str  # study.toml as stored
     trials: object  # DataFrame, the trial log
     progress: dict  # see study_progress
-    orientations_rpy: list  # [[roll, pitch, yaw] deg]: the study's set (a varied set: the best design's)
+    orientations_rpy: (
+        list  # [[roll, pitch, yaw] deg]: the study's set (a varied set: the best design's)
+    )
     baselines: list = field(default_factory=list)  # DesignData
     best: DesignData | None = None
     best_info: dict | None = None  # cdpr_design.design.best.best_design, or None
@@ -132,11 +155,19 @@ class ReportData:
     history: object = None  # DataFrame (best_so_far)
     importances: dict = field(default_factory=dict)  # m -> {param: importance}
     importance_note: str = ""
-    importance_method: str = ""  # "fANOVA" or "PED-ANOVA" (the fallback without scikit-learn), "" if none
-    storage: str = ""  # where the trial states come from: the journal file or the RDB URL (password hidden)
+    importance_method: str = (
+        ""  # "fANOVA" or "PED-ANOVA" (the fallback without scikit-learn), "" if none
+    )
+    storage: str = (
+        ""  # where the trial states come from: the journal file or the RDB URL (password hidden)
+    )
     per_m: object = None  # DataFrame (best_per_m) when the study has several cable counts
-    runs: list = field(default_factory=list)  # "folder (seed n)" of this run and the other seeds' runs
-    spread: object = None  # DataFrame (spread_per_m) over ``runs``, when other seeds' runs are given
+    runs: list = field(
+        default_factory=list
+    )  # "folder (seed n)" of this run and the other seeds' runs
+    spread: object = (
+        None  # DataFrame (spread_per_m) over ``runs``, when other seeds' runs are given
+    )
     reasons: object = None  # DataFrame (reason_summary)
     health: dict = field(default_factory=dict)  # trial_health
     front: object = None  # DataFrame (pareto_front) of a multi-objective study
@@ -184,7 +215,9 @@ def slice_outlines(frame, orientation_id: int) -> list:
     """Loops of one orientation (or -1: the set) as (z [m], points (k, 2) [m], hole), sorted by z."""
     sel = frame[frame["orientation_id"] == orientation_id]
     out = []
-    for (z, _), lp in sel.sort_values(["z", "loop_id", "point_index"]).groupby(["z", "loop_id"], sort=True):
+    for (z, _), lp in sel.sort_values(["z", "loop_id", "point_index"]).groupby(
+        ["z", "loop_id"], sort=True
+    ):
         out.append((float(z), lp[["x", "y"]].to_numpy(), bool(lp["hole"].iloc[0])))
     return out
 
@@ -194,7 +227,7 @@ def trial_rotations(config, row) -> np.ndarray:
     if not config.orientation_space.variable:
         return config.orientations
     prefix = config.param_prefix(int(row["m"]))
-    params = {k[len(prefix):]: v for k, v in log.trial_params(row).items()}
+    params = {k[len(prefix) :]: v for k, v in log.trial_params(row).items()}
     return config.orientation_space.rotations(params)
 
 
@@ -210,7 +243,9 @@ def pareto_front(config, trials):
     front = pd.DataFrame(values, columns=["volume", *config.second_objectives])
     front.insert(0, "trial_id", ok["trial_id"].to_numpy())
     front["baseline"] = ok["baseline"].to_numpy()
-    front["on_front"] = pareto_mask(values, config.directions) if len(ok) else np.zeros(0, dtype=bool)
+    front["on_front"] = (
+        pareto_mask(values, config.directions) if len(ok) else np.zeros(0, dtype=bool)
+    )
     return front
 
 
@@ -223,12 +258,23 @@ def _design(folder: Path, row, label: str, rotations=None) -> DesignData:
     if (slices_dir / "part.parquet").is_file():
         frame = log.read_slices(folder, int(row["trial_id"]))
     else:
-        frame = pd.DataFrame(columns=["orientation_id", "z", "loop_id", "hole", "point_index", "x", "y"])
+        frame = pd.DataFrame(
+            columns=["orientation_id", "z", "loop_id", "hole", "point_index", "x", "y"]
+        )
     ids = set(frame["orientation_id"].astype(int))
     shown = -1 if -1 in ids else 0
     outlines = slice_outlines(frame, shown)
-    return DesignData(label=label, trial_id=int(row["trial_id"]), row=row, robot=robot, areas=slice_areas(frame),
-                      outlines=outlines, shown_orientation=shown, centre=_centre(outlines, robot), rotations=rotations)
+    return DesignData(
+        label=label,
+        trial_id=int(row["trial_id"]),
+        row=row,
+        robot=robot,
+        areas=slice_areas(frame),
+        outlines=outlines,
+        shown_orientation=shown,
+        centre=_centre(outlines, robot),
+        rotations=rotations,
+    )
 
 
 def _centre(outlines: list, robot) -> np.ndarray:
@@ -240,7 +286,9 @@ def _centre(outlines: list, robot) -> np.ndarray:
         return robot.frame_box.mean(axis=0) if robot is not None else np.zeros(3)
     zs = np.array([z for z, _ in outer])
     z = zs[np.argmin(abs(zs - (zs.min() + zs.max()) / 2))]
-    c = shapely.union_all([shapely.make_valid(shapely.Polygon(p)) for zz, p in outer if zz == z]).centroid
+    c = shapely.union_all(
+        [shapely.make_valid(shapely.Polygon(p)) for zz, p in outer if zz == z]
+    ).centroid
     return np.array([c.x, c.y, z])
 
 
@@ -254,12 +302,15 @@ def best_so_far(trials):
     if t.empty:
         return pd.DataFrame(columns=["trial_id", "score", "best", "minutes", "feasible"])
     start = trials["started"].min()
-    return pd.DataFrame({
-        "trial_id": t["trial_id"].to_numpy(), "score": t["objective"].to_numpy(),
-        "best": np.maximum.accumulate(t["objective"].to_numpy()),
-        "minutes": ((t["finished"] - start).dt.total_seconds() / 60).to_numpy(),
-        "feasible": t["feasible"].to_numpy(),
-    })
+    return pd.DataFrame(
+        {
+            "trial_id": t["trial_id"].to_numpy(),
+            "score": t["objective"].to_numpy(),
+            "best": np.maximum.accumulate(t["objective"].to_numpy()),
+            "minutes": ((t["finished"] - start).dt.total_seconds() / 60).to_numpy(),
+            "feasible": t["feasible"].to_numpy(),
+        }
+    )
 
 
 def best_per_m(trials):
@@ -270,9 +321,15 @@ def best_per_m(trials):
     for m, g in trials.groupby("m", sort=True):
         ok = g[g["feasible"]]
         best = ok.loc[ok["volume"].idxmax()] if len(ok) else None
-        rows.append({"m": int(m), "trials": len(g), "feasible": len(ok),
-                     "best_volume": float(best["volume"]) if best is not None else 0.0,
-                     "best_trial": int(best["trial_id"]) if best is not None else None})
+        rows.append(
+            {
+                "m": int(m),
+                "trials": len(g),
+                "feasible": len(ok),
+                "best_volume": float(best["volume"]) if best is not None else 0.0,
+                "best_trial": int(best["trial_id"]) if best is not None else None,
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -287,8 +344,16 @@ def spread_per_m(runs):
     rows = []
     for m in sorted(set().union(*(b.index for b in best))):
         v = np.array([float(b.get(m, 0.0)) for b in best])
-        rows.append({"m": int(m), "runs": int(np.count_nonzero(v > 0)), "best": tuple(v.tolist()),
-                     "median": float(np.median(v)), "low": float(v.min()), "high": float(v.max())})
+        rows.append(
+            {
+                "m": int(m),
+                "runs": int(np.count_nonzero(v > 0)),
+                "best": tuple(v.tolist()),
+                "median": float(np.median(v)),
+                "low": float(v.min()),
+                "high": float(v.max()),
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -297,7 +362,9 @@ def _complete_trials(folder: Path):
     logged = log.read_trials(folder)
     trials = logged[logged["state"] == "COMPLETE"].reset_index(drop=True)
     if trials.empty:
-        raise InputError(f"{folder}: no complete trial yet; run the study first (cdpr-design optimise)")
+        raise InputError(
+            f"{folder}: no complete trial yet; run the study first (cdpr-design optimise)"
+        )
     return logged, trials
 
 
@@ -312,8 +379,10 @@ def reason_summary(trials):
     if bad.empty:
         return pd.DataFrame(columns=["reason", "trials", "example"])
     kinds = bad["reason"].fillna("").map(lambda r: _NUMBER.sub("#", r) or "(no reason recorded)")
-    rows = [{"reason": k, "trials": len(g), "example": g["reason"].iloc[0]}
-            for k, g in bad.groupby(kinds, sort=False)]
+    rows = [
+        {"reason": k, "trials": len(g), "example": g["reason"].iloc[0]}
+        for k, g in bad.groupby(kinds, sort=False)
+    ]
     return pd.DataFrame(rows).sort_values("trials", ascending=False, ignore_index=True)
 
 
@@ -321,10 +390,12 @@ def trial_health(trials) -> dict:
     """Counts of complete trials whose evaluation logged warnings, failed (the reason
     "evaluation failed: ..."), or ran out of time: all 0 on a clean run."""
     reason = trials["reason"].fillna("")
-    return {"trials": len(trials),
-            "warnings": int((trials["warnings"].fillna("") != "").sum()),
-            "failed": int(reason.str.startswith("evaluation failed").sum()),
-            "timed_out": int(reason.str.contains("exceeded max_seconds").sum())}
+    return {
+        "trials": len(trials),
+        "warnings": int((trials["warnings"].fillna("") != "").sum()),
+        "failed": int(reason.str.startswith("evaluation failed").sum()),
+        "timed_out": int(reason.str.contains("exceeded max_seconds").sum()),
+    }
 
 
 # -- the optuna storage ---------------------------------------------------------------
@@ -337,7 +408,9 @@ def _journal_study(folder: Path, name: str):
     from optuna.storages.journal import JournalFileBackend, JournalFileOpenLock
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    storage = optuna.storages.JournalStorage(JournalFileBackend(str(path), lock_obj=JournalFileOpenLock(str(path))))
+    storage = optuna.storages.JournalStorage(
+        JournalFileBackend(str(path), lock_obj=JournalFileOpenLock(str(path)))
+    )
     try:
         return optuna.load_study(study_name=name, storage=storage)
     except KeyError:
@@ -361,20 +434,30 @@ def open_storage_study(url: str, name: str):
     an RDB URL, the database cannot be opened, or it holds no study of that name.
     """
     if not isinstance(url, str) or not url.startswith(("postgresql", "mysql", "sqlite")):
-        raise InputError(f"--storage: expected an RDB URL (postgresql://..., mysql://..., sqlite:///...), got {url!r}")
+        raise InputError(
+            f"--storage: expected an RDB URL (postgresql://..., mysql://..., sqlite:///...), got {url!r}"
+        )
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     shown = _safe_url(url)
     try:
-        storage = optuna.storages.RDBStorage(url, skip_table_creation=True, skip_compatibility_check=True)
+        storage = optuna.storages.RDBStorage(
+            url, skip_table_creation=True, skip_compatibility_check=True
+        )
         names = [s.study_name for s in storage.get_all_studies()]
-    except Exception as exc:  # sqlalchemy raises many types for a bad URL, a refused connection, no tables
+    except (
+        Exception
+    ) as exc:  # sqlalchemy raises many types for a bad URL, a refused connection, no tables
         first = str(exc).splitlines()[0] if str(exc) else ""
-        raise InputError(f"--storage {shown}: cannot read the storage ({type(exc).__name__}: {first})") from None
+        raise InputError(
+            f"--storage {shown}: cannot read the storage ({type(exc).__name__}: {first})"
+        ) from None
     if name not in names:
-        raise InputError(f"--storage {shown}: no study named {name!r} (the results folder's study.toml); "
-                         f"the storage holds {sorted(names) or 'no study'}")
+        raise InputError(
+            f"--storage {shown}: no study named {name!r} (the results folder's study.toml); "
+            f"the storage holds {sorted(names) or 'no study'}"
+        )
     return optuna.load_study(study_name=name, storage=storage)
 
 
@@ -415,16 +498,22 @@ def _evaluator(method: str):
     import optuna
 
     if method not in ("auto", "fanova", "ped-anova"):
-        raise InputError(f"importance method: expected 'auto', 'fanova' or 'ped-anova', got {method!r}")
+        raise InputError(
+            f"importance method: expected 'auto', 'fanova' or 'ped-anova', got {method!r}"
+        )
     if method in ("auto", "fanova"):
         try:
             import sklearn.ensemble  # noqa: F401 - fANOVA's forest
         except ImportError:
             if method == "fanova":
-                raise InputError("importance method 'fanova' needs scikit-learn (pip install scikit-learn)") from None
+                raise InputError(
+                    "importance method 'fanova' needs scikit-learn (pip install scikit-learn)"
+                ) from None
         else:
             return optuna.importance.FanovaImportanceEvaluator(seed=FANOVA_SEED), "fANOVA"
-    return optuna.importance.PedAnovaImportanceEvaluator(target_quantile=IMPORTANCE_QUANTILE), "PED-ANOVA"
+    return optuna.importance.PedAnovaImportanceEvaluator(
+        target_quantile=IMPORTANCE_QUANTILE
+    ), "PED-ANOVA"
 
 
 def importances(study, config, method: str = "auto") -> Importances:
@@ -440,8 +529,12 @@ def importances(study, config, method: str = "auto") -> Importances:
     :data:`MIN_IMPORTANCE_TRIALS` complete trials gets none; the note says why.
     """
     if study is None:
-        return Importances({}, "no optuna journal in the results folder (the study used another storage: "
-                               "give it with --storage URL): importances need the study's parameter distributions", "")
+        return Importances(
+            {},
+            "no optuna journal in the results folder (the study used another storage: "
+            "give it with --storage URL): importances need the study's parameter distributions",
+            "",
+        )
     import optuna
     from optuna.trial import TrialState
 
@@ -451,7 +544,9 @@ def importances(study, config, method: str = "auto") -> Importances:
         prefix = config.param_prefix(m)
         mine = [t for t in complete if t.user_attrs.get("m") == m]
         if len(mine) < MIN_IMPORTANCE_TRIALS:
-            notes.append(f"m = {m}: {len(mine)} complete trial(s), importances need at least {MIN_IMPORTANCE_TRIALS}")
+            notes.append(
+                f"m = {m}: {len(mine)} complete trial(s), importances need at least {MIN_IMPORTANCE_TRIALS}"
+            )
             continue
         params = sorted(set.intersection(*(set(t.params) for t in mine)))
         if len({round(t.values[0], 12) for t in mine}) < 2:
@@ -462,8 +557,10 @@ def importances(study, config, method: str = "auto") -> Importances:
         target = (lambda t: t.values[0]) if used == "fANOVA" else (lambda t: -t.values[0])
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
-            imp = optuna.importance.get_param_importances(study, evaluator=evaluator, params=params, target=target)
-        out[m] = {k[len(prefix):]: float(v) for k, v in imp.items()}
+            imp = optuna.importance.get_param_importances(
+                study, evaluator=evaluator, params=params, target=target
+            )
+        out[m] = {k[len(prefix) :]: float(v) for k, v in imp.items()}
     return Importances(out, "; ".join(notes), used)
 
 
@@ -473,7 +570,9 @@ def param_importances(study, config) -> tuple[dict, str]:
     return got.values, got.note
 
 
-def study_progress(config, trials, states: dict | None, pruned: int = 0, source: str = "journal") -> dict:
+def study_progress(
+    config, trials, states: dict | None, pruned: int = 0, source: str = "journal"
+) -> dict:
     """How far the study is: complete trials against the study file's target (trials or hours).
 
     ``states`` are the storage's trial counts (:func:`journal_states`) and ``source`` names
@@ -495,8 +594,10 @@ def study_progress(config, trials, states: dict | None, pruned: int = 0, source:
     states = states or {}
     running, failed, waiting = (states.get(s, 0) for s in ("RUNNING", "FAIL", "WAITING"))
     finished = fraction >= 1.0 and running == 0
-    text = (f"{complete} complete trial(s) in {hours * 60:.1f} min; target {target} "
-            f"({fraction:.0%} done)")
+    text = (
+        f"{complete} complete trial(s) in {hours * 60:.1f} min; target {target} "
+        f"({fraction:.0%} done)"
+    )
     if pruned:
         text += f"; {pruned} more pruned after their coarse evaluation (logged with its figures)"
     if states:
@@ -504,9 +605,19 @@ def study_progress(config, trials, states: dict | None, pruned: int = 0, source:
     else:
         text += "; no optuna journal here (a study on PostgreSQL: --storage URL), running and failed trials unknown"
     text = ("finished: " if finished else "in progress: ") + text
-    return {"complete": complete, "target_trials": config.trials, "target_hours": config.hours, "hours": hours,
-            "fraction": fraction, "running": running, "failed": failed, "waiting": waiting, "pruned": pruned,
-            "finished": finished, "text": text}
+    return {
+        "complete": complete,
+        "target_trials": config.trials,
+        "target_hours": config.hours,
+        "hours": hours,
+        "fraction": fraction,
+        "running": running,
+        "failed": failed,
+        "waiting": waiting,
+        "pruned": pruned,
+        "finished": finished,
+        "text": text,
+    }
 
 
 # -- everything -----------------------------------------------------------------------
@@ -534,28 +645,49 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
             raise InputError(f"--seeds {other}: not a study results folder (no study.toml)")
         other_config = StudyConfig.from_toml(other / "study.toml")
         if not same_study(other_config.raw, config.raw, ("seed", "hours", "trials")):
-            raise InputError(f"--seeds {other}/study.toml: not the study of {folder}/study.toml (they may differ "
-                             "only in [optimiser] seed, hours and trials)")
+            raise InputError(
+                f"--seeds {other}/study.toml: not the study of {folder}/study.toml (they may differ "
+                "only in [optimiser] seed, hours and trials)"
+            )
         others.append((other, other_config.seed, _complete_trials(other)[1]))
     if storage is not None:
         study, source = open_storage_study(storage, config.name), f"storage {_safe_url(storage)}"
     else:
         study, source = _journal_study(folder, config.name), "journal"
-    data = ReportData(folder=folder, config=config, study_text=(folder / "study.toml").read_text(encoding="utf-8"),
-                      trials=trials, progress=study_progress(config, trials, journal_states(study) if study else None,
-                                                        int((logged["state"] == "PRUNED").sum()), source),
-                      orientations_rpy=describe(config.orientations),
-                      storage=(_safe_url(storage) if storage is not None else
-                               str(folder / "study.journal") if study is not None else ""))
+    data = ReportData(
+        folder=folder,
+        config=config,
+        study_text=(folder / "study.toml").read_text(encoding="utf-8"),
+        trials=trials,
+        progress=study_progress(
+            config,
+            trials,
+            journal_states(study) if study else None,
+            int((logged["state"] == "PRUNED").sum()),
+            source,
+        ),
+        orientations_rpy=describe(config.orientations),
+        storage=(
+            _safe_url(storage)
+            if storage is not None
+            else str(folder / "study.journal")
+            if study is not None
+            else ""
+        ),
+    )
     for _, row in trials[trials["baseline"].notna()].iterrows():
-        data.baselines.append(_design(folder, row, f"baseline {row['baseline']}", trial_rotations(config, row)))
+        data.baselines.append(
+            _design(folder, row, f"baseline {row['baseline']}", trial_rotations(config, row))
+        )
     try:
         data.best_info = best_design(folder)
     except CdprError as exc:
         data.best_note = str(exc)
     else:
         row = trials[trials["trial_id"] == data.best_info["trial_id"]].iloc[0]
-        label = f"best = baseline {row['baseline']}" if isinstance(row["baseline"], str) else "best"
+        label = (
+            f"best = baseline {row['baseline']}" if isinstance(row["baseline"], str) else "best"
+        )
         data.best = _design(folder, row, label, trial_rotations(config, row))
         data.orientations_rpy = describe(data.best.rotations)
     data.history = best_so_far(trials)
@@ -567,7 +699,9 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
     if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:
         data.per_m = best_per_m(trials)
     if others:
-        data.runs = [f"{f.resolve().name} (seed {s})" for f, s, _ in [(folder, config.seed, None)] + others]
+        data.runs = [
+            f"{f.resolve().name} (seed {s})" for f, s, _ in [(folder, config.seed, None)] + others
+        ]
         data.spread = spread_per_m([trials] + [t for _, _, t in others])
     data.reasons = reason_summary(trials)
     data.health = trial_health(trials)

@@ -58,8 +58,11 @@ def _num(x, fmt: str = ".6g", none: str = "–") -> str:
 
 def _table(header: list, rows: list, left: int = 1) -> str:
     """An HTML table; the first ``left`` columns left-aligned (text)."""
+
     def cells(tag, values):
-        return "".join(f"<{tag}{' class=l' if k < left else ''}>{_e(v)}</{tag}>" for k, v in enumerate(values))
+        return "".join(
+            f"<{tag}{' class=l' if k < left else ''}>{_e(v)}</{tag}>" for k, v in enumerate(values)
+        )
 
     body = "".join(f"<tr>{cells('td', r)}</tr>" for r in rows)
     return f"<table><tr>{cells('th', header)}</tr>{body}</table>"
@@ -88,25 +91,61 @@ def _key_figures(d: ReportData) -> str:
     rows = []
     for x in d.designs:
         r = x.row
-        z = (f"{r['z_min']:.4g} .. {r['z_max']:.4g}" if r["z_min"] is not None and np.isfinite(r["z_min"]) else "–")
+        z = (
+            f"{r['z_min']:.4g} .. {r['z_max']:.4g}"
+            if r["z_min"] is not None and np.isfinite(r["z_min"])
+            else "–"
+        )
         height = r["z_max"] - r["z_min"] if z != "–" else None
         if r["task_box_fits"] is None:
             task = "no task box"
         else:
             task = f"{'fits' if r['task_box_fits'] else 'does not fit'} (scale {_num(r['task_box_scale'], '.3g')})"
-        rows.append([x.label, x.trial_id, r["m"], _num(r["volume"], ".6g"), _num(r["volume_error"], ".2g"), _gain(d, r),
-                     z, _num(height, ".4g"), f"{r['components']} / {r['holes']}", _num(r["mean_margin"], ".3g"), task,
-                     _num(r["frame_volume"], ".4g"), "yes" if r["feasible"] else f"no: {r['reason']}"])
-    head = ["design", "trial", "m", "volume [m³]", "± [m³]", "gain over baseline", "z-range [m]", "height [m]",
-            "components / holes", "mean closure margin", "task box", "frame volume [m³]", "feasible"]
+        rows.append(
+            [
+                x.label,
+                x.trial_id,
+                r["m"],
+                _num(r["volume"], ".6g"),
+                _num(r["volume_error"], ".2g"),
+                _gain(d, r),
+                z,
+                _num(height, ".4g"),
+                f"{r['components']} / {r['holes']}",
+                _num(r["mean_margin"], ".3g"),
+                task,
+                _num(r["frame_volume"], ".4g"),
+                "yes" if r["feasible"] else f"no: {r['reason']}",
+            ]
+        )
+    head = [
+        "design",
+        "trial",
+        "m",
+        "volume [m³]",
+        "± [m³]",
+        "gain over baseline",
+        "z-range [m]",
+        "height [m]",
+        "components / holes",
+        "mean closure margin",
+        "task box",
+        "frame volume [m³]",
+        "feasible",
+    ]
     out = _table(head, rows)
     if d.best_info:
         b = d.best_info
-        out += (f"<p>Best design: trial {b['trial_id']}"
-                + (f", one of {b['pareto_size']} designs on the Pareto front (the one of largest volume)"
-                   if b["pareto_size"] > 1 else "")
-                + f". Write it as a robot file with <code>cdpr-design best {_e(d.folder)}</code>, then recompute "
-                f"its volume with <code>{_e(b['reproduce'])}</code>.</p>")
+        out += (
+            f"<p>Best design: trial {b['trial_id']}"
+            + (
+                f", one of {b['pareto_size']} designs on the Pareto front (the one of largest volume)"
+                if b["pareto_size"] > 1
+                else ""
+            )
+            + f". Write it as a robot file with <code>cdpr-design best {_e(d.folder)}</code>, then recompute "
+            f"its volume with <code>{_e(b['reproduce'])}</code>.</p>"
+        )
     else:
         out += f"<p><b>No best design yet:</b> {_e(d.best_note)}.</p>"
     if not d.baselines:
@@ -118,26 +157,59 @@ def _definition(d: ReportData) -> str:
     c = d.config
     rows = []
     for m, sp in c.designs.items():
-        rows.append(["design space", f"m = {m}: base anchors '{sp.base_mode}', attachments '{sp.attach_mode}', "
-                     f"symmetry '{sp.symmetry}', {len(sp.parameters)} parameters"
-                     + (f", frame scale {sp.frame_scale}" if sp.frame_scale else "")])
+        rows.append(
+            [
+                "design space",
+                f"m = {m}: base anchors '{sp.base_mode}', attachments '{sp.attach_mode}', "
+                f"symmetry '{sp.symmetry}', {len(sp.parameters)} parameters"
+                + (f", frame scale {sp.frame_scale}" if sp.frame_scale else ""),
+            ]
+        )
     fb = next(iter(c.designs.values()))
     rows.append(["frame box [m]", _box_text(fb.frame)])
     rows.append(["platform box [m]", _box_text(fb.platform)])
     if c.orientation_space.variable:
-        rows.append(["orientations", "design variables: " + ", ".join(
-            f"{p.name} in [{p.low:g}, {p.high:g}]°" if p.name != "orientation_scale" else
-            f"{p.name} in [{p.low:g}, {p.high:g}]" for p in c.orientation_space.parameters)
-            + "; the set is {T_k M}: the base set T_k after the mounting rotation M"])
-        rows.append(["best design's orientations (roll, pitch, yaw) [deg]",
-                     "; ".join(_rpy_text(r) for r in d.orientations_rpy)])
+        rows.append(
+            [
+                "orientations",
+                "design variables: "
+                + ", ".join(
+                    f"{p.name} in [{p.low:g}, {p.high:g}]°"
+                    if p.name != "orientation_scale"
+                    else f"{p.name} in [{p.low:g}, {p.high:g}]"
+                    for p in c.orientation_space.parameters
+                )
+                + "; the set is {T_k M}: the base set T_k after the mounting rotation M",
+            ]
+        )
+        rows.append(
+            [
+                "best design's orientations (roll, pitch, yaw) [deg]",
+                "; ".join(_rpy_text(r) for r in d.orientations_rpy),
+            ]
+        )
     else:
-        rows.append(["orientations (roll, pitch, yaw) [deg]", "; ".join(_rpy_text(r) for r in d.orientations_rpy)])
-    rows.append(["evaluation", f"tol {c.tol:g} (relative volume), z-range {c.z_range or 'whole frame'}, "
-                 f"{c.margin_samples} margin samples, time limit {_num(c.max_seconds, 'g')} s"])
-    rows.append(["objective", "maximise the orientation-set workspace volume"
-                 + (f"; minimise {', '.join(c.minimise)}" if c.minimise else "")
-                 + (f"; maximise {', '.join(c.maximise)}" if c.maximise else "")])
+        rows.append(
+            [
+                "orientations (roll, pitch, yaw) [deg]",
+                "; ".join(_rpy_text(r) for r in d.orientations_rpy),
+            ]
+        )
+    rows.append(
+        [
+            "evaluation",
+            f"tol {c.tol:g} (relative volume), z-range {c.z_range or 'whole frame'}, "
+            f"{c.margin_samples} margin samples, time limit {_num(c.max_seconds, 'g')} s",
+        ]
+    )
+    rows.append(
+        [
+            "objective",
+            "maximise the orientation-set workspace volume"
+            + (f"; minimise {', '.join(c.minimise)}" if c.minimise else "")
+            + (f"; maximise {', '.join(c.maximise)}" if c.maximise else ""),
+        ]
+    )
     cons = []
     if c.task_box is not None:
         cons.append(f"task box {_box_text(np.asarray(c.task_box).reshape(3, 2).T)} must fit")
@@ -147,9 +219,16 @@ def _definition(d: ReportData) -> str:
         cons.append(f"mean closure margin ≥ {c.min_mean_margin:g}")
     rows.append(["constraints", "; ".join(cons) or "none"])
     target = f"{c.trials} trials" if c.trials is not None else f"{c.hours:g} h"
-    rows.append(["optimiser", f"{c.sampler}, seed {c.seed}, target {target}; baselines: {', '.join(c.baselines) or 'none'}"])
-    return (_table(["what", "setting"], rows, left=2)
-            + f"<details><summary>study.toml as stored in the results folder</summary><pre>{_e(d.study_text)}</pre></details>")
+    rows.append(
+        [
+            "optimiser",
+            f"{c.sampler}, seed {c.seed}, target {target}; baselines: {', '.join(c.baselines) or 'none'}",
+        ]
+    )
+    return (
+        _table(["what", "setting"], rows, left=2)
+        + f"<details><summary>study.toml as stored in the results folder</summary><pre>{_e(d.study_text)}</pre></details>"
+    )
 
 
 def _box_text(box) -> str:
@@ -166,35 +245,68 @@ def _anchor_tables(d: ReportData) -> str:
     for x in d.designs:
         if x.robot is None:
             continue
-        rows = [[i + 1, *(f"{v:.4f}" for v in A), *(f"{v:.4f}" for v in b)]
-                for i, (A, b) in enumerate(zip(x.robot.base, x.robot.platform))]
-        out.append(f"<h3>{_e(x.label)} (trial {x.trial_id})</h3>"
-                   + _table(["cable", "A x", "A y", "A z", "b x", "b y", "b z"], rows))
-    return ("<p>Base anchors A<sub>i</sub> in the world frame and platform attachments b<sub>i</sub> in the "
-            "platform frame, metres.</p>" + "".join(out))
+        rows = [
+            [i + 1, *(f"{v:.4f}" for v in A), *(f"{v:.4f}" for v in b)]
+            for i, (A, b) in enumerate(zip(x.robot.base, x.robot.platform))
+        ]
+        out.append(
+            f"<h3>{_e(x.label)} (trial {x.trial_id})</h3>"
+            + _table(["cable", "A x", "A y", "A z", "b x", "b y", "b z"], rows)
+        )
+    return (
+        "<p>Base anchors A<sub>i</sub> in the world frame and platform attachments b<sub>i</sub> in the "
+        "platform frame, metres.</p>" + "".join(out)
+    )
 
 
 def _orientation_volumes(d: ReportData) -> str:
     labels = [_rpy_text(r) for r in d.orientations_rpy]
     rows = []
     for k, label in enumerate(labels):
-        rows.append([label] + [_num(x.row["orientation_volumes"][k], ".6g") if x.row["orientation_volumes"] is not None
-                               else "–" for x in d.designs])
-    note = ("<p>The study varies the orientation set: each design has its own, and row k is the k-th orientation "
-            "of each design's set (the labels are the best design's).</p>") if d.config.orientation_space.variable else ""
+        rows.append(
+            [label]
+            + [
+                _num(x.row["orientation_volumes"][k], ".6g")
+                if x.row["orientation_volumes"] is not None
+                else "–"
+                for x in d.designs
+            ]
+        )
+    note = (
+        (
+            "<p>The study varies the orientation set: each design has its own, and row k is the k-th orientation "
+            "of each design's set (the labels are the best design's).</p>"
+        )
+        if d.config.orientation_space.variable
+        else ""
+    )
     if len(labels) > 1:
-        rows.append(["orientation set (all at once)"] + [_num(x.row["volume"], ".6g") for x in d.designs])
-        if not any(v is not None and np.isfinite(v) for x in d.designs for v in (x.row["orientation_volumes"] or [])):
-            note += ("<p>Each orientation's own volume is traced only with <code>[evaluation] orientation_volumes = "
-                    "true</code>: the set's volume is integrated from its own exact cross-sections.</p>")
-    return note + _table(["orientation (roll, pitch, yaw) [deg]"] + [f"{x.label} [m³]" for x in d.designs], rows)
+        rows.append(
+            ["orientation set (all at once)"] + [_num(x.row["volume"], ".6g") for x in d.designs]
+        )
+        if not any(
+            v is not None and np.isfinite(v)
+            for x in d.designs
+            for v in (x.row["orientation_volumes"] or [])
+        ):
+            note += (
+                "<p>Each orientation's own volume is traced only with <code>[evaluation] orientation_volumes = "
+                "true</code>: the set's volume is integrated from its own exact cross-sections.</p>"
+            )
+    return note + _table(
+        ["orientation (roll, pitch, yaw) [deg]"] + [f"{x.label} [m³]" for x in d.designs], rows
+    )
 
 
 _IMPORTANCE_TEXT = {
-    "fANOVA": ("optuna's fANOVA evaluator: the fraction of the volume's variance over the design space that each "
-               "parameter explains, from a random forest (scikit-learn) fitted to the complete trials"),
-    "PED-ANOVA": ("optuna's PED-ANOVA evaluator, the fallback without scikit-learn: how much each parameter decides "
-                  "whether a trial reaches the top quarter of volumes"),
+    "fANOVA": (
+        "optuna's fANOVA evaluator: the fraction of the volume's variance over the design space that each "
+        "parameter explains, from a random forest (scikit-learn) fitted to the complete trials"
+    ),
+    "PED-ANOVA": (
+        "optuna's PED-ANOVA evaluator, the fallback without scikit-learn: how much each parameter decides "
+        "whether a trial reaches the top quarter of volumes"
+    ),
 }
 
 
@@ -203,13 +315,19 @@ def _importances(d: ReportData) -> str:
     if d.importances:
         method = d.importance_method or "PED-ANOVA"
         out += f"<p>Parameter importances by <b>{_e(method)}</b> ({_e(_IMPORTANCE_TEXT.get(method, method))}).</p>"
-        out += _img(figures.png_bytes(figures.importance_figure(d.importances, method)), "parameter importances",
-                    f"Importance of each design parameter for the workspace volume ({method}). Parameters belong "
-                    "to the generator cable j of each symmetry orbit: base{j}_h is its anchor's height along its "
-                    "post, base{j}_s its position along its face, attach{j}_x/y/z its attachment in the platform "
-                    "box, all normalised to [0, 1] in their box.")
+        out += _img(
+            figures.png_bytes(figures.importance_figure(d.importances, method)),
+            "parameter importances",
+            f"Importance of each design parameter for the workspace volume ({method}). Parameters belong "
+            "to the generator cable j of each symmetry orbit: base{j}_h is its anchor's height along its "
+            "post, base{j}_s its position along its face, attach{j}_x/y/z its attachment in the platform "
+            "box, all normalised to [0, 1] in their box.",
+        )
         for m, imp in d.importances.items():
-            out += _table([f"parameter (m = {m})", f"importance ({method})"], [[k, f"{v:.3f}"] for k, v in imp.items()])
+            out += _table(
+                [f"parameter (m = {m})", f"importance ({method})"],
+                [[k, f"{v:.3f}"] for k, v in imp.items()],
+            )
     if d.importance_note:
         out += f'<p class="note">Parameter importances: {_e(d.importance_note)}.</p>'
     return out
@@ -224,10 +342,13 @@ def _fig2(d: ReportData) -> str:
     R = x.rotations[0]
     sl = trace_slice(x.robot, z, R, prune=x.robot.m >= PRUNE_FROM_M)
     title = f"best design, z = {z:.4g} m, orientation {_rpy_text(d.orientations_rpy[0])}°: area {sl.area:.6g} m²"
-    return _img(figures.png_bytes(figures.slice_figure(sl, title)), "cross-section arrangement",
-                "The seed paper's Fig. 2 for the best design at mid-height: every curve det W_S = 0 of six cables "
-                "(thin), their intersection points (dots), the exact boundary (thick) and the wrench-closure "
-                "cross-section (shaded).")
+    return _img(
+        figures.png_bytes(figures.slice_figure(sl, title)),
+        "cross-section arrangement",
+        "The seed paper's Fig. 2 for the best design at mid-height: every curve det W_S = 0 of six cables "
+        "(thin), their intersection points (dots), the exact boundary (thick) and the wrench-closure "
+        "cross-section (shaded).",
+    )
 
 
 def _front(d: ReportData) -> str:
@@ -239,19 +360,36 @@ def _front(d: ReportData) -> str:
         return "<h2>Pareto front</h2><p>No feasible trial yet.</p>"
     seconds = list(d.config.second_objectives)
     on = f[f["on_front"]].sort_values(seconds[0])
-    rows = [[int(r.trial_id), _num(r.volume, ".6g"), *(_num(getattr(r, c), ".4g") for c in seconds),
-             r.baseline if isinstance(r.baseline, str) else ""] for r in on.itertuples()]
-    return ("<h2>Pareto front</h2>"
-            + _img(figures.png_bytes(figures.front_figure(f)), "Pareto front",
-                   f"Volume against {', '.join(seconds)} for every feasible trial; the non-dominated ones (circles) "
-                   "form the front, the baselines (squares) are the reference designs.")
-            + _table(["trial", "volume [m³]", *seconds, "baseline"], rows, left=0))
+    rows = [
+        [
+            int(r.trial_id),
+            _num(r.volume, ".6g"),
+            *(_num(getattr(r, c), ".4g") for c in seconds),
+            r.baseline if isinstance(r.baseline, str) else "",
+        ]
+        for r in on.itertuples()
+    ]
+    return (
+        "<h2>Pareto front</h2>"
+        + _img(
+            figures.png_bytes(figures.front_figure(f)),
+            "Pareto front",
+            f"Volume against {', '.join(seconds)} for every feasible trial; the non-dominated ones (circles) "
+            "form the front, the baselines (squares) are the reference designs.",
+        )
+        + _table(["trial", "volume [m³]", *seconds, "baseline"], rows, left=0)
+    )
 
 
 #: Row keys of the limited volumes and their labels.
-_LIMITED = (("interference_free_volume", "interference-free"), ("collision_free_volume", "collision-free"),
-            ("length_limited_volume", "length-limited"), ("limited_volume", "all three limits"),
-            ("wfw_volume", "wrench-feasible (WFW)"), ("limited_wfw_volume", "WFW within the limits"))
+_LIMITED = (
+    ("interference_free_volume", "interference-free"),
+    ("collision_free_volume", "collision-free"),
+    ("length_limited_volume", "length-limited"),
+    ("limited_volume", "all three limits"),
+    ("wfw_volume", "wrench-feasible (WFW)"),
+    ("limited_wfw_volume", "WFW within the limits"),
+)
 
 
 def _limits(d: ReportData) -> str:
@@ -260,8 +398,11 @@ def _limits(d: ReportData) -> str:
     c = d.config
     if c.objective_volume == "wcw" and not (c.task_box_free or c.task_box_in_wfw):
         return ""
-    keys = [(k, label) for k, label in _LIMITED if any(x.row.get(k) is not None and np.isfinite(x.row[k])
-                                                       for x in d.designs)]
+    keys = [
+        (k, label)
+        for k, label in _LIMITED
+        if any(x.row.get(k) is not None and np.isfinite(x.row[k]) for x in d.designs)
+    ]
     rows = []
     for x in d.designs:
         wcw = x.row["volume"]
@@ -270,27 +411,52 @@ def _limits(d: ReportData) -> str:
             v = x.row.get(k)
             ok = v is not None and np.isfinite(v)
             cells.append(f"{_num(v, '.6g')} (−{_num(wcw - v, '.4g')})" if ok else "–")
-        cells += [{True: "yes", False: "no", None: "–"}[x.row.get("task_box_free")] if c.task_box_free else "",
-                  {True: "yes", False: "no", None: "–"}[x.row.get("task_box_in_wfw")] if c.task_box_in_wfw else ""]
+        cells += [
+            {True: "yes", False: "no", None: "–"}[x.row.get("task_box_free")]
+            if c.task_box_free
+            else "",
+            {True: "yes", False: "no", None: "–"}[x.row.get("task_box_in_wfw")]
+            if c.task_box_in_wfw
+            else "",
+        ]
         rows.append(cells)
-    head = ["design", "WCW volume [m³]"] + [f"{label} [m³] (lost)" for _, label in keys] \
+    head = (
+        ["design", "WCW volume [m³]"]
+        + [f"{label} [m³] (lost)" for _, label in keys]
         + ["task box free of the limits", "task box in the WFW"]
-    out = (f"<h2>Limits</h2><p>The study maximises the <b>{_e(c.objective_volume)}</b> volume"
-           + (f" (cable radius {c.cable_radius:g} m)" if c.cable_radius else "")
-           + (f", cable lengths {c.lengths[0]:g}–{c.lengths[1]:g} m" if c.lengths else "") + ".</p>"
-           + _table(head, rows))
+    )
+    out = (
+        f"<h2>Limits</h2><p>The study maximises the <b>{_e(c.objective_volume)}</b> volume"
+        + (f" (cable radius {c.cable_radius:g} m)" if c.cable_radius else "")
+        + (f", cable lengths {c.lengths[0]:g}–{c.lengths[1]:g} m" if c.lengths else "")
+        + ".</p>"
+        + _table(head, rows)
+    )
     x = d.best
-    if x is not None and x.robot is not None and x.row["z_min"] is not None and np.isfinite(x.row["z_min"]):
+    if (
+        x is not None
+        and x.robot is not None
+        and x.row["z_min"] is not None
+        and np.isfinite(x.row["z_min"])
+    ):
         z = (x.row["z_min"] + x.row["z_max"]) / 2
         sl = trace_slice(x.robot, z, x.rotations[0], prune=x.robot.m >= PRUNE_FROM_M)
         ls = limit_section(x.robot, sl, radius=c.cable_radius, lengths=c.lengths, home=c.home)
         fig, ax = figures.pyplot().subplots(figsize=(6.4, 5.6))
-        draw_limited_section(ax, sl, ls, title=f"best design at z = {z:.4g} m: interference-free area "
-                                               f"{ls.interference_free_area:.6g} of {sl.area:.6g} m²")
-        out += _img(figures.png_bytes(fig), "cross-section cut by the limits",
-                    "The best design's exact cross-section at mid-height with the interference segments of every cable "
-                    "pair, the forbidden collision polygons and the length circles; the shaded blue region is the "
-                    "interference-free region kept.")
+        draw_limited_section(
+            ax,
+            sl,
+            ls,
+            title=f"best design at z = {z:.4g} m: interference-free area "
+            f"{ls.interference_free_area:.6g} of {sl.area:.6g} m²",
+        )
+        out += _img(
+            figures.png_bytes(fig),
+            "cross-section cut by the limits",
+            "The best design's exact cross-section at mid-height with the interference segments of every cable "
+            "pair, the forbidden collision polygons and the length circles; the shaded blue region is the "
+            "interference-free region kept.",
+        )
     return out
 
 
@@ -309,59 +475,115 @@ def _sensitivity(d: ReportData) -> str:
     c = d.config
     da, db = c.robust or REPORT_TOLERANCES
     g = guaranteed_volume(x.robot, x.rotations, anchors=da, attachments=db, tol=c.tol)
-    stated = "the study's (objective.robust)" if c.robust else "assumed for this table; a study states its own with objective.robust"
-    lost_a = np.abs(g.base).sum(axis=1) * da  # per anchor: first-order loss of its worst mounting error
+    stated = (
+        "the study's (objective.robust)"
+        if c.robust
+        else "assumed for this table; a study states its own with objective.robust"
+    )
+    lost_a = (
+        np.abs(g.base).sum(axis=1) * da
+    )  # per anchor: first-order loss of its worst mounting error
     lost_b = np.abs(g.platform).sum(axis=1) * db
     order = np.argsort(-lost_a)
-    precise = ", ".join(str(int(i) + 1) for i in order[:min(3, len(order))] if lost_a[i] > 0)
-    rows = [[i + 1, *(_num(v, ".4g") for v in g.base[i]), _num(lost_a[i], ".4g"),
-             *(_num(v, ".4g") for v in g.platform[i]), _num(lost_b[i], ".4g")] for i in range(x.robot.m)]
-    head = ["cable", "dV/dA_x", "dV/dA_y", "dV/dA_z", f"lost at ±{da * 1e3:g} mm [m³]",
-            "dV/db_x", "dV/db_y", "dV/db_z", f"lost at ±{db * 1e3:g} mm [m³]"]
+    precise = ", ".join(str(int(i) + 1) for i in order[: min(3, len(order))] if lost_a[i] > 0)
+    rows = [
+        [
+            i + 1,
+            *(_num(v, ".4g") for v in g.base[i]),
+            _num(lost_a[i], ".4g"),
+            *(_num(v, ".4g") for v in g.platform[i]),
+            _num(lost_b[i], ".4g"),
+        ]
+        for i in range(x.robot.m)
+    ]
+    head = [
+        "cable",
+        "dV/dA_x",
+        "dV/dA_y",
+        "dV/dA_z",
+        f"lost at ±{da * 1e3:g} mm [m³]",
+        "dV/db_x",
+        "dV/db_y",
+        "dV/db_z",
+        f"lost at ±{db * 1e3:g} mm [m³]",
+    ]
     fig = figures.sensitivity_figure(x.robot, g.base, next(iter(c.designs.values())).frame)
-    return ("<h2>Sensitivity to mounting tolerances</h2>"
-            f"<p>The best design's volume derivative per base anchor and attachment coordinate [m³/m] "
-            f"(exact shape derivative), and the volume each cable's worst mounting error removes, to first order, "
-            f"at ±{da * 1e3:g} mm per anchor coordinate and ±{db * 1e3:g} mm per attachment coordinate "
-            f"({_e(stated)}). Together these tolerances may remove {_num(g.loss, '.4g')} m³ of "
-            f"{_num(g.volume, '.6g')} m³: the volume guaranteed for every robot built within them is "
-            f"<b>{_num(g.guaranteed, '.6g')} m³</b>. Mount anchors {precise or '–'} most precisely.</p>"
-            + _table(head, rows, left=0)
-            + _img(figures.png_bytes(fig), "volume sensitivity to the anchors",
-                   "Arrows at the base anchors along dV/dA_i, scaled by its magnitude: moving an anchor along its "
-                   "arrow grows the workspace fastest, and a long arrow asks for precise mounting."))
+    return (
+        "<h2>Sensitivity to mounting tolerances</h2>"
+        f"<p>The best design's volume derivative per base anchor and attachment coordinate [m³/m] "
+        f"(exact shape derivative), and the volume each cable's worst mounting error removes, to first order, "
+        f"at ±{da * 1e3:g} mm per anchor coordinate and ±{db * 1e3:g} mm per attachment coordinate "
+        f"({_e(stated)}). Together these tolerances may remove {_num(g.loss, '.4g')} m³ of "
+        f"{_num(g.volume, '.6g')} m³: the volume guaranteed for every robot built within them is "
+        f"<b>{_num(g.guaranteed, '.6g')} m³</b>. Mount anchors {precise or '–'} most precisely.</p>"
+        + _table(head, rows, left=0)
+        + _img(
+            figures.png_bytes(fig),
+            "volume sensitivity to the anchors",
+            "Arrows at the base anchors along dV/dA_i, scaled by its magnitude: moving an anchor along its "
+            "arrow grows the workspace fastest, and a long arrow asks for precise mounting.",
+        )
+    )
 
 
 def _reasons(d: ReportData) -> str:
     r = d.reasons
     n = len(d.trials)
     h = d.health
-    health = (f"<p>Evaluations: {h['warnings']} of {n} trials logged warnings, {h['failed']} failed, "
-              f"{h['timed_out']} of them out of time.</p>") if h else ""
+    health = (
+        (
+            f"<p>Evaluations: {h['warnings']} of {n} trials logged warnings, {h['failed']} failed, "
+            f"{h['timed_out']} of them out of time.</p>"
+        )
+        if h
+        else ""
+    )
     if r is None or r.empty:
         return health + f"<p>All {n} complete trials are feasible.</p>"
     bad = int(r["trials"].sum())
-    return (health + f"<p>{bad} of {n} complete trials are infeasible and score a volume of 0. Their reasons, with the "
-            "numbers replaced by #:</p>"
-            + _table(["reason", "trials", "example"], [[k, c, e] for k, c, e in r.itertuples(index=False)], left=3))
+    return (
+        health
+        + f"<p>{bad} of {n} complete trials are infeasible and score a volume of 0. Their reasons, with the "
+        "numbers replaced by #:</p>"
+        + _table(
+            ["reason", "trials", "example"],
+            [[k, c, e] for k, c, e in r.itertuples(index=False)],
+            left=3,
+        )
+    )
 
 
 def _per_m(d: ReportData) -> str:
     if d.per_m is None:
         return ""
-    rows = [[m, t, f, _num(v, ".6g"), "–" if b is None or b != b else int(b)]
-            for m, t, f, v, b in d.per_m.itertuples(index=False)]
-    html = "<h2>Cable counts</h2>" + _table(["m", "trials", "feasible", "best volume [m³]", "best trial"], rows, left=0)
+    rows = [
+        [m, t, f, _num(v, ".6g"), "–" if b is None or b != b else int(b)]
+        for m, t, f, v, b in d.per_m.itertuples(index=False)
+    ]
+    html = "<h2>Cable counts</h2>" + _table(
+        ["m", "trials", "feasible", "best volume [m³]", "best trial"], rows, left=0
+    )
     caption = "Best workspace volume per cable count (bars) over the volume of every feasible trial (dots)."
     if d.spread is not None:
-        html += (f"<p>Best volume [m³] per cable count in {len(d.runs)} runs of this study under different "
-                 "sampler seeds, the first this folder's:</p>"
-                 + _table(["m"] + list(d.runs) + ["median", "range"],
-                          [[m] + [_num(v, ".6g") for v in best + (med,)] + [f"{_num(lo, '.6g')} – {_num(hi, '.6g')}"]
-                           for m, _, best, med, lo, hi in d.spread.itertuples(index=False)], left=0))
-        caption = (f"Best workspace volume per cable count: the median of {len(d.runs)} seeds' best (bars), their "
-                   "range (error bars) and each seed's best (markers), over the volume of every feasible trial of "
-                   "this folder's run (dots).")
+        html += (
+            f"<p>Best volume [m³] per cable count in {len(d.runs)} runs of this study under different "
+            "sampler seeds, the first this folder's:</p>"
+            + _table(
+                ["m"] + list(d.runs) + ["median", "range"],
+                [
+                    [m]
+                    + [_num(v, ".6g") for v in best + (med,)]
+                    + [f"{_num(lo, '.6g')} – {_num(hi, '.6g')}"]
+                    for m, _, best, med, lo, hi in d.spread.itertuples(index=False)
+                ],
+                left=0,
+            )
+        )
+        caption = (
+            f"Best workspace volume per cable count: the median of {len(d.runs)} seeds' best (bars), their "
+            "range (error bars) and each seed's best (markers), over the volume of every feasible trial of "
+            "this folder's run (dots)."
+        )
     figure = figures.per_m_figure(d.per_m, d.trials, d.spread, d.runs)
     return html + _img(figures.png_bytes(figure), "best volume per cable count", caption)
 
@@ -372,47 +594,87 @@ def render(d: ReportData) -> str:
     frame_box = next(iter(c.designs.values())).frame
     labels = [_rpy_text(r) for r in d.orientations_rpy]
     designs = d.designs
-    parts = [f"<h1>Design report: {_e(c.name)}</h1>",
-             f"<p>{_e(c.description)}</p>" if c.description else "",
-             f'<p class="note">Results folder <code>{_e(d.folder)}</code>; report written '
-             f'{datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC by cdpr-design. Lengths in metres, areas in m², '
-             f"volumes in m³; the workspace is the wrench-closure workspace (WCW) traced exactly.</p>",
-             _status(d), "<h2>Key figures</h2>", _key_figures(d), "<h2>Study definition</h2>", _definition(d)]
+    parts = [
+        f"<h1>Design report: {_e(c.name)}</h1>",
+        f"<p>{_e(c.description)}</p>" if c.description else "",
+        f'<p class="note">Results folder <code>{_e(d.folder)}</code>; report written '
+        f"{datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC by cdpr-design. Lengths in metres, areas in m², "
+        f"volumes in m³; the workspace is the wrench-closure workspace (WCW) traced exactly.</p>",
+        _status(d),
+        "<h2>Key figures</h2>",
+        _key_figures(d),
+        "<h2>Study definition</h2>",
+        _definition(d),
+    ]
     if designs:
-        parts += ["<h2>Designs</h2>",
-                  _img(figures.png_bytes(figures.robots_figure(designs, frame_box)), "designs in 3-D",
-                       "Frame box (grey), base anchors (black, numbered), cables (blue) and the platform (red box of "
-                       "its attachments) placed at the workspace centre, first orientation of the set."),
-                  _anchor_tables(d),
-                  "<h2>Workspaces</h2>",
-                  _img(figures.png_bytes(figures.workspaces_figure(designs, frame_box, labels)), "workspaces",
-                       "Logged cross-section outlines stacked in 3-D (holes in red) and the area profile A(z) "
-                       "computed from the logged loops."),
-                  _fig2(d),
-                  "<h3>Volume per orientation</h3>", _orientation_volumes(d),
-                  "<h2>Baseline against best</h2>",
-                  _img(figures.png_bytes(figures.comparison_figure(designs, labels, frame_box[:, 2],
-                                                                   c.task_box is not None)),
-                       "baseline against best", "Volume, z-range, mean closure margin"
-                       + (" and task-box scale" if c.task_box is not None else "") + " of each design.")]
+        parts += [
+            "<h2>Designs</h2>",
+            _img(
+                figures.png_bytes(figures.robots_figure(designs, frame_box)),
+                "designs in 3-D",
+                "Frame box (grey), base anchors (black, numbered), cables (blue) and the platform (red box of "
+                "its attachments) placed at the workspace centre, first orientation of the set.",
+            ),
+            _anchor_tables(d),
+            "<h2>Workspaces</h2>",
+            _img(
+                figures.png_bytes(figures.workspaces_figure(designs, frame_box, labels)),
+                "workspaces",
+                "Logged cross-section outlines stacked in 3-D (holes in red) and the area profile A(z) "
+                "computed from the logged loops.",
+            ),
+            _fig2(d),
+            "<h3>Volume per orientation</h3>",
+            _orientation_volumes(d),
+            "<h2>Baseline against best</h2>",
+            _img(
+                figures.png_bytes(
+                    figures.comparison_figure(
+                        designs, labels, frame_box[:, 2], c.task_box is not None
+                    )
+                ),
+                "baseline against best",
+                "Volume, z-range, mean closure margin"
+                + (" and task-box scale" if c.task_box is not None else "")
+                + " of each design.",
+            ),
+        ]
     if d.trials["feasible"].any():
-        parts.append(_img(figures.png_bytes(figures.trials_figure(d.trials)), "trials",
-                          "Every feasible trial: volume against the mean closure margin (how deep inside the "
-                          "workspace the cables stay balanced) and against the height of the workspace."))
-    parts += ["<h2>Optimisation history</h2>",
-              _img(figures.png_bytes(figures.history_figure(d.history)), "optimisation history",
-                   "Each complete trial's volume and the best so far, against the trial number and the time."),
-              _front(d), _limits(d), _sensitivity(d), _importances(d), _per_m(d),
-              "<h2>Infeasible trials</h2>",
-              _reasons(d)]
+        parts.append(
+            _img(
+                figures.png_bytes(figures.trials_figure(d.trials)),
+                "trials",
+                "Every feasible trial: volume against the mean closure margin (how deep inside the "
+                "workspace the cables stay balanced) and against the height of the workspace.",
+            )
+        )
+    parts += [
+        "<h2>Optimisation history</h2>",
+        _img(
+            figures.png_bytes(figures.history_figure(d.history)),
+            "optimisation history",
+            "Each complete trial's volume and the best so far, against the trial number and the time.",
+        ),
+        _front(d),
+        _limits(d),
+        _sensitivity(d),
+        _importances(d),
+        _per_m(d),
+        "<h2>Infeasible trials</h2>",
+        _reasons(d),
+    ]
     body = "\n".join(p for p in parts if p)
-    return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
-            f'<meta name="viewport" content="width=device-width, initial-scale=1">'
-            f'<link rel="icon" href="data:,"><title>{_e(c.name)}: design report</title>'
-            f"<style>{_CSS}</style></head><body>\n{body}\n</body></html>\n")
+    return (
+        f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f'<meta name="viewport" content="width=device-width, initial-scale=1">'
+        f'<link rel="icon" href="data:,"><title>{_e(c.name)}: design report</title>'
+        f"<style>{_CSS}</style></head><body>\n{body}\n</body></html>\n"
+    )
 
 
-def write_report(results, out=None, pdf: bool = False, storage: str | None = None, seeds=()) -> list[Path]:
+def write_report(
+    results, out=None, pdf: bool = False, storage: str | None = None, seeds=()
+) -> list[Path]:
     """Write the report of the results folder ``results``; returns the files written.
 
     ``storage`` is the study's optuna RDB URL when it ran on one (``optimise --storage``):
@@ -429,7 +691,9 @@ def write_report(results, out=None, pdf: bool = False, storage: str | None = Non
     target = Path(out) if out else folder / "report.html"
     allowed = {".html", ".pdf"} if pdf else {".html"}
     if target.suffix.lower() not in allowed:
-        raise InputError(f"--out: expected a {' or '.join(sorted(allowed))} file name, got {str(target)!r}")
+        raise InputError(
+            f"--out: expected a {' or '.join(sorted(allowed))} file name, got {str(target)!r}"
+        )
     html_path, pdf_path = target.with_suffix(".html"), target.with_suffix(".pdf")
     chromium = pdf_mod.find_chromium() if pdf else None  # fail before any work
     text = render(load_report(folder, storage=storage, seeds=seeds))

@@ -19,9 +19,17 @@ from ..errors import InputError
 __all__ = ["find_chromium", "print_pdf", "CHROMIUM_FLAGS"]
 
 #: Flags for a headless, offline, throwaway Chromium (a fresh --user-data-dir is added).
-CHROMIUM_FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                  "--disable-dev-shm-usage")
+CHROMIUM_FLAGS = (
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-dev-shm-usage",
+)
 PRINT_SECONDS = 120
 
 
@@ -33,10 +41,15 @@ def find_chromium() -> str:
         found = shutil.which(name)
         if found:
             return found
-    raise InputError("--pdf: needs Chromium to print the report, but "
-                     + (f"CDPR_CHROMIUM={env!r} is not an executable" if env else
-                        "none was found (chromium, chromium-browser, google-chrome)")
-                     + "; install it (Debian: apt-get install chromium) or leave out --pdf")
+    raise InputError(
+        "--pdf: needs Chromium to print the report, but "
+        + (
+            f"CDPR_CHROMIUM={env!r} is not an executable"
+            if env
+            else "none was found (chromium, chromium-browser, google-chrome)"
+        )
+        + "; install it (Debian: apt-get install chromium) or leave out --pdf"
+    )
 
 
 def print_pdf(html_text: str, path, chromium: str) -> None:
@@ -46,12 +59,22 @@ def print_pdf(html_text: str, path, chromium: str) -> None:
         page = Path(tmp) / "report.html"
         page.write_text(html_text, encoding="utf-8")
         with atomic_path(path) as pdf_tmp:
-            cmd = [chromium, *CHROMIUM_FLAGS, f"--user-data-dir={tmp}/profile", "--no-pdf-header-footer",
-                   f"--print-to-pdf={pdf_tmp}", page.as_uri()]
+            cmd = [
+                chromium,
+                *CHROMIUM_FLAGS,
+                f"--user-data-dir={tmp}/profile",
+                "--no-pdf-header-footer",
+                f"--print-to-pdf={pdf_tmp}",
+                page.as_uri(),
+            ]
             try:
                 run = subprocess.run(cmd, capture_output=True, text=True, timeout=PRINT_SECONDS)
             except subprocess.TimeoutExpired:
-                raise InputError(f"--pdf: Chromium did not print the report within {PRINT_SECONDS} s") from None
+                raise InputError(
+                    f"--pdf: Chromium did not print the report within {PRINT_SECONDS} s"
+                ) from None
             if run.returncode != 0 or pdf_tmp.stat().st_size == 0:
                 last = (run.stderr.strip().splitlines() or ["no message"])[-1]
-                raise InputError(f"--pdf: Chromium failed to print the report (exit {run.returncode}: {last})")
+                raise InputError(
+                    f"--pdf: Chromium failed to print the report (exit {run.returncode}: {last})"
+                )

@@ -4,4 +4,12 @@
 from .trace import default_bounds, default_prune, trace_slice
 from .types import Arc, Arrangement, Slice, SliceLoop
 
-__all__ = ["trace_slice", "default_bounds", "default_prune", "Slice", "SliceLoop", "Arc", "Arrangement"]
+__all__ = [
+    "trace_slice",
+    "default_bounds",
+    "default_prune",
+    "Slice",
+    "SliceLoop",
+    "Arc",
+    "Arrangement",
+]

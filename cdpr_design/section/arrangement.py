@@ -32,7 +32,16 @@ from . import poly
 from .clusters import special_points
 from .lines import REAL_TOL, Box, line_roots, prune_components
 
-__all__ = ["Sweep", "slab_boundaries", "sweep", "boundary_runs", "Box", "line_roots", "prune_components", "special_points"]
+__all__ = [
+    "Sweep",
+    "slab_boundaries",
+    "sweep",
+    "boundary_runs",
+    "Box",
+    "line_roots",
+    "prune_components",
+    "special_points",
+]
 
 #: Special abscissae closer than this are one slab boundary.
 U_MERGE = 1e-10
@@ -113,7 +122,9 @@ def slab_boundaries(points_u, critical, corners_u) -> np.ndarray:
     return out
 
 
-def sweep(comps, degrees, points, owners, critical, corners_u, inside_box, classify, strict=None) -> Sweep:
+def sweep(
+    comps, degrees, points, owners, critical, corners_u, inside_box, classify, strict=None
+) -> Sweep:
     """Sweep the arrangement: slabs, arcs, cell classification (see the module docstring).
 
     Parameters
@@ -140,7 +151,9 @@ def sweep(comps, degrees, points, owners, critical, corners_u, inside_box, class
         k = np.clip(np.searchsorted(us, points[:, 0]), 0, len(us) - 1)
         k_left = np.clip(k - 1, 0, len(us) - 1)
         k = np.where(np.abs(us[k_left] - points[:, 0]) < np.abs(us[k] - points[:, 0]), k_left, k)
-        involved[np.repeat(k, [len(own) for own in owners]), [c for own in owners for c in own]] = True
+        involved[
+            np.repeat(k, [len(own) for own in owners]), [c for own in owners for c in own]
+        ] = True
     involved[0] = involved[-1] = True
     C, deg = np.array([comp.C for comp in comps]), np.array(degrees)
     bound = np.array([comp.bound for comp in comps])
@@ -151,15 +164,30 @@ def sweep(comps, degrees, points, owners, critical, corners_u, inside_box, class
     for a in range(0, len(mids), step):
         b = min(a + step, len(mids))
         s, c, r, nr, v = _pieces(C, deg, bound, mids, a, b, inside_box)
-        below, above, carry, cells, tests = _classify_cells(s, c, r, v, mids, involved, inside_box, classify,
-                                                            carry, a, b, 4 * n_comp)
+        below, above, carry, cells, tests = _classify_cells(
+            s, c, r, v, mids, involved, inside_box, classify, carry, a, b, 4 * n_comp
+        )
         keep = below != above if chunked else slice(None)
         parts.append((s[keep], c[keep], r[keep], nr[keep], v[keep], below[keep], above[keep]))
         n_cells, n_tests = n_cells + cells, n_tests + tests
     s, c, r, nr, v, below, above = (np.concatenate(x) for x in zip(*parts))
-    return Sweep(us=us, slab=s, comp=c, rank=r, n_real=nr, v_mid=v, below=below, above=above,
-                 points=points, point_slab=k, involved=involved, n_cells=n_cells, n_tests=n_tests,
-                 point_owners=strict if strict is not None else owners, complete=not chunked)
+    return Sweep(
+        us=us,
+        slab=s,
+        comp=c,
+        rank=r,
+        n_real=nr,
+        v_mid=v,
+        below=below,
+        above=above,
+        points=points,
+        point_slab=k,
+        involved=involved,
+        n_cells=n_cells,
+        n_tests=n_tests,
+        point_owners=strict if strict is not None else owners,
+        complete=not chunked,
+    )
 
 
 def _pieces(C, deg, bound, mids, a: int, b: int, inside_box) -> tuple:
@@ -169,9 +197,13 @@ def _pieces(C, deg, bound, mids, a: int, b: int, inside_box) -> tuple:
     parts = []
     for d in np.unique(deg[deg >= 1]):
         cs = np.flatnonzero(deg == d)
-        coef = poly.coefficients_rows(C[cs], np.broadcast_to(mids[a:b], (len(cs), b - a)))  # (nc, S, 4)
+        coef = poly.coefficients_rows(
+            C[cs], np.broadcast_to(mids[a:b], (len(cs), b - a))
+        )  # (nc, S, 4)
         r = poly.roots_from_coefficients(coef, int(d))  # (nc, S, d)
-        roots = np.sort(np.where(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL), r.real, np.nan), axis=-1)
+        roots = np.sort(
+            np.where(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL), r.real, np.nan), axis=-1
+        )
         n_real = np.isfinite(roots).sum(axis=-1)  # (nc, S)
         ci, s_idx, r_idx = np.nonzero(np.isfinite(roots))
         v = roots[ci, s_idx, r_idx]
@@ -185,7 +217,9 @@ def _pieces(C, deg, bound, mids, a: int, b: int, inside_box) -> tuple:
     return s[order], c[order], r[order], nr[order], v[order]
 
 
-def _classify_cells(s, c, r, v, mids, involved, inside_box, classify, carry, a: int, b: int, kb: int) -> tuple:
+def _classify_cells(
+    s, c, r, v, mids, involved, inside_box, classify, carry, a: int, b: int, kb: int
+) -> tuple:
     """Classify the cells between consecutive arcs of the slabs ``a`` to ``b - 1`` (pieces
     sorted by slab and v); ``kb`` numbers the branches (component, rank).
 
@@ -254,7 +288,9 @@ def boundary_runs(sw: Sweep) -> dict:
     idx = np.flatnonzero(sw.boundary)
     if idx.size == 0:
         empty = np.zeros(0, dtype=int)
-        return {k: empty for k in ("comp", "rank", "n_real", "v_ref", "above", "a", "b", "ka", "kb")}
+        return {
+            k: empty for k in ("comp", "rank", "n_real", "v_ref", "above", "a", "b", "ka", "kb")
+        }
     order = np.lexsort((sw.slab[idx], sw.above[idx], sw.rank[idx], sw.comp[idx]))
     idx = idx[order]
     c, r, s, up = sw.comp[idx], sw.rank[idx], sw.slab[idx], sw.above[idx]
@@ -267,8 +303,13 @@ def boundary_runs(sw: Sweep) -> dict:
     end = np.r_[start[1:], len(idx)].astype(int) - 1
     first, last = idx[start], idx[end]
     return {
-        "comp": sw.comp[first], "rank": sw.rank[first], "n_real": sw.n_real[first],
-        "v_ref": sw.v_mid[first], "above": sw.above[first],
-        "a": sw.us[sw.slab[first]], "b": sw.us[sw.slab[last] + 1],
-        "ka": sw.slab[first], "kb": sw.slab[last] + 1,
+        "comp": sw.comp[first],
+        "rank": sw.rank[first],
+        "n_real": sw.n_real[first],
+        "v_ref": sw.v_mid[first],
+        "above": sw.above[first],
+        "a": sw.us[sw.slab[first]],
+        "b": sw.us[sw.slab[last] + 1],
+        "ka": sw.slab[first],
+        "kb": sw.slab[last] + 1,
     }

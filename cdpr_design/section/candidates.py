@@ -67,8 +67,20 @@ VERTEX_RADII = (1e-6, 1e-4)
 VERTEX_DIRECTIONS = 16
 
 
-def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange, z, fallback=None, owners=None,
-                          first=None, cover=True, unsettled_fallback=False):
+def candidate_arrangement(
+    comps,
+    degrees,
+    corners,
+    inside_box,
+    classify,
+    arrange,
+    z,
+    fallback=None,
+    owners=None,
+    first=None,
+    cover=True,
+    unsettled_fallback=False,
+):
     """The arrangement of the candidate curves only, checked for completeness.
 
     Candidates are the curves that separate inside from outside on lines across the box
@@ -117,8 +129,16 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
     vrange = (float(corners[:, 1].min()), float(corners[:, 1].max()))
     inside: list[np.ndarray] = []  # points the point test found inside, on the lines
     n = first_lines(len(comps))
-    keep = prune_components(comps, degrees, np.linspace(*urange, n + 2)[1:-1], inside_box, classify,
-                            v=np.linspace(*vrange, n + 2)[1:-1], inside_points=inside, owners=owners)
+    keep = prune_components(
+        comps,
+        degrees,
+        np.linspace(*urange, n + 2)[1:-1],
+        inside_box,
+        classify,
+        v=np.linspace(*vrange, n + 2)[1:-1],
+        inside_points=inside,
+        owners=owners,
+    )
     if first is not None:
         keep = keep | first
     offsets = np.array([-d for d in PRUNE_OFFSETS] + list(PRUNE_OFFSETS))
@@ -134,42 +154,91 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
         if len(pts):
             lo, hi = pts.min(axis=0), pts.max(axis=0)
             pad = 0.1 * (hi - lo) + 1e-6
-            lines = [np.linspace(lo[k] - pad[k], hi[k] + pad[k], PRUNE_LOCAL_LINES) for k in (0, 1)]
-            windows = [np.tile([lo[1 - k] - pad[1 - k], hi[1 - k] + pad[1 - k]], (PRUNE_LOCAL_LINES, 1)) for k in (0, 1)]
-            ends = np.unique(np.round(np.concatenate([t.points[[0, -1]] for t in traces] + [np.zeros((0, 2))]), 12), axis=0)
+            lines = [
+                np.linspace(lo[k] - pad[k], hi[k] + pad[k], PRUNE_LOCAL_LINES) for k in (0, 1)
+            ]
+            windows = [
+                np.tile([lo[1 - k] - pad[1 - k], hi[1 - k] + pad[1 - k]], (PRUNE_LOCAL_LINES, 1))
+                for k in (0, 1)
+            ]
+            ends = np.unique(
+                np.round(
+                    np.concatenate([t.points[[0, -1]] for t in traces] + [np.zeros((0, 2))]), 12
+                ),
+                axis=0,
+            )
             region = lambda q: inside_box(q, 0.0) & classify(q)  # noqa: E731
-            near = np.concatenate([ends[~checks.plain(ends, region)], checks.misplaced(traces, result[0], classify)])
+            near = np.concatenate(
+                [ends[~checks.plain(ends, region)], checks.misplaced(traces, result[0], classify)]
+            )
             # where hundreds of curves meet, their own arrangement makes vertices and arcs
             # below the resolution: one check of the pencil instead (the curves that
             # separate about it), not lines beside each of them
             pencil = _at_pencil(near, comps)
-            more = more | checks.pencils(near[pencil], lambda q: separating(q, C_all, inside_box, classify), len(comps))
+            more = more | checks.pencils(
+                near[pencil], lambda q: separating(q, C_all, inside_box, classify), len(comps)
+            )
             near = near[~pencil]
             for k, rng in enumerate((urange, vrange)):
-                at = (near[:, k:k + 1] + (rng[1] - rng[0]) * offsets).ravel()
+                at = (near[:, k : k + 1] + (rng[1] - rng[0]) * offsets).ravel()
                 other = np.repeat(near[:, 1 - k], len(offsets))
                 ok = (at > rng[0]) & (at < rng[1])
                 lines[k] = np.r_[lines[k], at[ok]]
-                windows[k] = np.vstack([windows[k], np.column_stack([other - WINDOW, other + WINDOW])[ok]])
+                windows[k] = np.vstack(
+                    [windows[k], np.column_stack([other - WINDOW, other + WINDOW])[ok]]
+                )
                 lines[k], windows[k] = checks.new_lines(k, lines[k], windows[k])
             if len(lines[0]) or len(lines[1]):
-                more = more | prune_components(comps, degrees, lines[0], inside_box, classify, v=lines[1],
-                                               u_window=windows[0], v_window=windows[1], inside_points=inside,
-                                               owners=owners)
-        ends, gaps = _open_ends(result[3], gaps=True) if np.array_equal(more, keep) else (np.zeros((0, 2)), np.zeros(0))
+                more = more | prune_components(
+                    comps,
+                    degrees,
+                    lines[0],
+                    inside_box,
+                    classify,
+                    v=lines[1],
+                    u_window=windows[0],
+                    v_window=windows[1],
+                    inside_points=inside,
+                    owners=owners,
+                )
+        ends, gaps = (
+            _open_ends(result[3], gaps=True)
+            if np.array_equal(more, keep)
+            else (np.zeros((0, 2)), np.zeros(0))
+        )
         at_pencil = _at_pencil(ends, comps)
-        if len(ends):  # a loop stays open, or a vertex is no intersection: the curves through its ends
+        if len(
+            ends
+        ):  # a loop stays open, or a vertex is no intersection: the curves through its ends
             # (at a pencil of hundreds of curves through one point, those about it that separate)
-            more = more | _through(ends[~at_pencil], comps) | checks.pencils(
-                ends[at_pencil], lambda q: separating(q, C_all, inside_box, classify), len(comps))
+            more = (
+                more
+                | _through(ends[~at_pencil], comps)
+                | checks.pencils(
+                    ends[at_pencil],
+                    lambda q: separating(q, C_all, inside_box, classify),
+                    len(comps),
+                )
+            )
         # open only within a pencil's own arrangement (below the resolution), every curve
         # that separates about it kept: nothing is missing
-        micro = bool(len(ends)) and np.array_equal(more, keep) and bool(at_pencil.all()) and gaps.max() <= MERGE_TOL
+        micro = (
+            bool(len(ends))
+            and np.array_equal(more, keep)
+            and bool(at_pencil.all())
+            and gaps.max() <= MERGE_TOL
+        )
         if micro:  # the loops closed across those gaps by chords
             result = _bridged(result)
             dangling = result[4]
-            log.info("trace_slice: loops closed across gaps of at most %.2g at %d points where more than %d curves "
-                     "meet (their own arrangement, below the resolution; z=%g)", gaps.max(), len(ends), PENCIL_CURVES, z)
+            log.info(
+                "trace_slice: loops closed across gaps of at most %.2g at %d points where more than %d curves "
+                "meet (their own arrangement, below the resolution; z=%g)",
+                gaps.max(),
+                len(ends),
+                PENCIL_CURVES,
+                z,
+            )
         if len(ends) and not micro:
             # then every curve that crosses a growing window about them, while few: the
             # missed arc can start at a vertex the open end does not sit on
@@ -179,19 +248,43 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             # settled: where the point test and the loops disagree, a piece lies between
             # every line so far (the ends of the z-extent, an island beside a large
             # cross-section); lines through those places
-            near, budget = (NEAR, BUDGET) if is_small(result[3], corners) else (COARSE_NEAR, COARSE_BUDGET)
-            wrong, loose = checks.cover(result[3], lambda rings: disagreements(classify, corners, inside_box, rings,
-                                                                               near=near, budget=budget))
+            near, budget = (
+                (NEAR, BUDGET) if is_small(result[3], corners) else (COARSE_NEAR, COARSE_BUDGET)
+            )
+            wrong, loose = checks.cover(
+                result[3],
+                lambda rings: disagreements(
+                    classify, corners, inside_box, rings, near=near, budget=budget
+                ),
+            )
             if not len(wrong) and len(loose):
                 # squares the cover could not settle (a double line, or a sliver narrower than
                 # its finest square): lines through them keep what separates on them
                 loose = loose[poly.spread(len(loose), LOOSE_LINES)]
-                more = more | prune_components(comps, degrees, loose[:, 0], inside_box, classify, v=loose[:, 1],
-                                               inside_points=inside, owners=owners)
+                more = more | prune_components(
+                    comps,
+                    degrees,
+                    loose[:, 0],
+                    inside_box,
+                    classify,
+                    v=loose[:, 1],
+                    inside_points=inside,
+                    owners=owners,
+                )
             if len(wrong):
-                wrong = wrong[np.unique(np.round(wrong / COVER_SPACING), axis=0, return_index=True)[1]]
-                more = more | prune_components(comps, degrees, wrong[:, 0], inside_box, classify, v=wrong[:, 1],
-                                               inside_points=inside, owners=owners)
+                wrong = wrong[
+                    np.unique(np.round(wrong / COVER_SPACING), axis=0, return_index=True)[1]
+                ]
+                more = more | prune_components(
+                    comps,
+                    degrees,
+                    wrong[:, 0],
+                    inside_box,
+                    classify,
+                    v=wrong[:, 1],
+                    inside_points=inside,
+                    owners=owners,
+                )
                 if np.array_equal(more, keep) and _beyond(result, inside):
                     continue  # a piece beyond the box arranged: the kept curves, in a box that holds it
                 # a piece whose ends are cut by curves those lines do not cross (a sliver):
@@ -199,11 +292,17 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
                 # (next to a post, even a small window holds hundreds of curves, whose
                 # arrangement would be the costliest of the cross-section)
                 more, reach = _grow(more, keep, wrong, comps, inside_box, reach, cap=COVER_CURVES)
-                if np.array_equal(more, keep) and (len(comps) <= COVER_CURVES or unsettled_fallback):
+                if np.array_equal(more, keep) and (
+                    len(comps) <= COVER_CURVES or unsettled_fallback
+                ):
                     break  # the cover disagrees, no candidate is left to add: every curve, while few
                 if np.array_equal(more, keep) and not _beyond(result, inside):
-                    log.info("trace_slice: the loops leave out %d places of the point test that no candidate "
-                             "settles (z=%g); kept as traced", len(wrong), z)
+                    log.info(
+                        "trace_slice: the loops leave out %d places of the point test that no candidate "
+                        "settles (z=%g); kept as traced",
+                        len(wrong),
+                        z,
+                    )
                     return result
         if np.array_equal(more, keep) and not _beyond(result, inside):
             if not open_loops:
@@ -211,8 +310,12 @@ def candidate_arrangement(comps, degrees, corners, inside_box, classify, arrange
             break  # no candidate to add, and a loop stays open
         keep = more
     if len(comps) > FALLBACK_CURVES and not unsettled_fallback:  # every curve would be hundreds
-        log.info("trace_slice: candidate curves did not settle (z=%g, %d of %d curves kept); kept as traced",
-                 z, int(np.count_nonzero(keep)), len(comps))
+        log.info(
+            "trace_slice: candidate curves did not settle (z=%g, %d of %d curves kept); kept as traced",
+            z,
+            int(np.count_nonzero(keep)),
+            len(comps),
+        )
         return result
     log.info("trace_slice: candidate curves did not settle (z=%g); fallback arrangement", z)
     return fallback(keep) if fallback is not None else arrange(np.ones(len(comps), dtype=bool))
@@ -248,7 +351,9 @@ class _Checked:
         self.vertices: dict = {}  # vertex (rounded) -> the cross-section is one sector there
         self.arcs: dict = {}  # (curve, polyline) -> misplaced points
         self.covers: dict = {}  # loops -> the cover's places
-        self.pencil_points = np.zeros((0, 2))  # pencils checked, and the curves that separate about them
+        self.pencil_points = np.zeros(
+            (0, 2)
+        )  # pencils checked, and the curves that separate about them
         self.pencil_curves = None
 
     def pencils(self, points: np.ndarray, check, n: int) -> np.ndarray:
@@ -276,7 +381,9 @@ class _Checked:
             self.covers[key] = check(rings)
         return self.covers[key]
 
-    def new_lines(self, k: int, lines: np.ndarray, windows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def new_lines(
+        self, k: int, lines: np.ndarray, windows: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
         """The lines of direction k (and their windows) not run before, now marked run."""
         keys = [(a, b, c) for a, (b, c) in zip(lines.tolist(), windows.tolist())]
         fresh = np.array([key not in self.lines[k] for key in keys], dtype=bool)
@@ -338,8 +445,10 @@ def _bridged(result) -> tuple:
             if np.hypot(*(b - a)) > RESOLUTION:
                 du, dv = b[0] - a[0], b[1] - a[1]
                 green = -du * (a[1] + dv / 2)
-                moments = (-du * (a[0] * a[1] + (a[0] * dv + a[1] * du) / 2 + du * dv / 3),
-                           -du / 2 * (a[1] * a[1] + a[1] * dv + dv * dv / 3))
+                moments = (
+                    -du * (a[0] * a[1] + (a[0] * dv + a[1] * du) / 2 + du * dv / 3),
+                    -du / 2 * (a[1] * a[1] + a[1] * dv + dv * dv / 3),
+                )
                 chord = Trace(t.comp, np.array([a, b]), green, (t.ends[1], nxt.ends[0]), moments)
                 joined.append(chord)
                 added.append(chord)
@@ -366,8 +475,10 @@ def _passing(points, comps) -> np.ndarray:
     """(components, points) bool: the component passes within ``THROUGH_TOL`` of the point."""
     C = np.array([c.C for c in comps])
     f = poly.evaluate_grid(C, points[:, 0], points[:, 1])
-    g = np.hypot(poly.evaluate_grid(poly.d_du(C), points[:, 0], points[:, 1]),
-                 poly.evaluate_grid(poly.d_dv(C), points[:, 0], points[:, 1]))
+    g = np.hypot(
+        poly.evaluate_grid(poly.d_du(C), points[:, 0], points[:, 1]),
+        poly.evaluate_grid(poly.d_dv(C), points[:, 0], points[:, 1]),
+    )
     return np.abs(f) <= THROUGH_TOL * np.maximum(g, 1e-300)
 
 
@@ -380,9 +491,11 @@ def _crossing(points, comps, radius: float, inside_box) -> np.ndarray:
     C = np.array([c.C for c in comps])
     t = np.linspace(-radius, radius, NEAR_LINES)
     for k in (0, 1):
-        lines = (points[:, k:k + 1] + t).ravel()
+        lines = (points[:, k : k + 1] + t).ravel()
         centre = np.repeat(points[:, 1 - k], NEAR_LINES)
-        _, c, _ = line_roots(C, lines, k == 1, inside_box, np.column_stack([centre - radius, centre + radius]))
+        _, c, _ = line_roots(
+            C, lines, k == 1, inside_box, np.column_stack([centre - radius, centre + radius])
+        )
         hit[c] = True
     return hit
 
@@ -432,29 +545,39 @@ def _misplaced(traces, comps, classify) -> list[np.ndarray]:
         return out
 
     def one_side(pts, C):
-        d = np.column_stack([poly.evaluate_rows(poly.d_du(C), pts[:, 0], pts[:, 1]),
-                             poly.evaluate_rows(poly.d_dv(C), pts[:, 0], pts[:, 1])])
+        d = np.column_stack(
+            [
+                poly.evaluate_rows(poly.d_du(C), pts[:, 0], pts[:, 1]),
+                poly.evaluate_rows(poly.d_dv(C), pts[:, 0], pts[:, 1]),
+            ]
+        )
         n = d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-300)[:, None]
         return classify(pts + SIDE_OFFSET * n) != classify(pts - SIDE_OFFSET * n)
 
     def project(pts, C, steps=3):
         for _ in range(steps):
             f = poly.evaluate_rows(C, pts[:, 0], pts[:, 1])
-            g = np.column_stack([poly.evaluate_rows(poly.d_du(C), pts[:, 0], pts[:, 1]),
-                                 poly.evaluate_rows(poly.d_dv(C), pts[:, 0], pts[:, 1])])
+            g = np.column_stack(
+                [
+                    poly.evaluate_rows(poly.d_du(C), pts[:, 0], pts[:, 1]),
+                    poly.evaluate_rows(poly.d_dv(C), pts[:, 0], pts[:, 1]),
+                ]
+            )
             pts = pts - (f / np.maximum(np.sum(g * g, axis=1), 1e-300))[:, None] * g
         return pts
 
     at = np.concatenate([traces[i].points[1:-1] for i in rows])
-    C = np.concatenate([np.repeat(comps[traces[i].comp].C[None], len(traces[i].points) - 2, axis=0) for i in rows])
+    C = np.concatenate(
+        [np.repeat(comps[traces[i].comp].C[None], len(traces[i].points) - 2, axis=0) for i in rows]
+    )
     ok = one_side(at, C)
     lo, hi, Cs, good, owner, start = [], [], [], [], [], 0
     for i in rows:
         t = traces[i]
-        k, q = ok[start:start + len(t.points) - 2], at[start:start + len(t.points) - 2]
+        k, q = ok[start : start + len(t.points) - 2], at[start : start + len(t.points) - 2]
         start += len(t.points) - 2
         if not k.any():
-            out[i] = q[len(q) // 2:len(q) // 2 + 1]
+            out[i] = q[len(q) // 2 : len(q) // 2 + 1]
         elif not k.all():
             switch = np.flatnonzero(k[1:] != k[:-1])
             lo.append(q[switch])

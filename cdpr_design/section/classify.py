@@ -72,10 +72,14 @@ class PointTest:
         self.compiled = kernels.COMPILED if compiled is None else compiled
         self.idx, perm = hyperplanes(m)
         self.perm = perm.astype(np.int8)
-        if self.compiled:  # the kernels' layout: one row per monomial, signs as floats, signed 6-set codes
+        if (
+            self.compiled
+        ):  # the kernels' layout: one row per monomial, signs as floats, signed 6-set codes
             self.terms = kernels.terms(self.C)
             self.fsign = self.sign.astype(float)
-            self.code = np.where(self.perm > 0, self.idx, self.idx + self.C.shape[1]).astype(np.int32)
+            self.code = np.where(self.perm > 0, self.idx, self.idx + self.C.shape[1]).astype(
+                np.int32
+            )
 
     def __call__(self, pts) -> np.ndarray:
         pts = np.ascontiguousarray(np.asarray(pts, dtype=float).reshape(-1, 2))
@@ -89,7 +93,9 @@ class PointTest:
                 break
             signs = np.zeros((todo.size, C.shape[0]), dtype=np.int8)
             if live.size:
-                vals = np.einsum("sij,ni,nj->ns", C[live], poly.powers(pts[todo, 0]), poly.powers(pts[todo, 1]))
+                vals = np.einsum(
+                    "sij,ni,nj->ns", C[live], poly.powers(pts[todo, 0]), poly.powers(pts[todo, 1])
+                )
                 signs[:, live] = np.sign(vals) * sign[live]
             inside[todo] = sign_closure(signs, self.m)
         return inside
@@ -101,9 +107,18 @@ class PointTest:
         test; compiled, each interval costs O(1) (:func:`.kernels.closure_lines`)."""
         if not self.compiled:
             return self(pts)
-        return kernels.closure_lines(self.terms, self.fsign, self.idx, self.perm, self.code, _members(self.m),
-                             np.ascontiguousarray(pts, dtype=float), np.asarray(first, dtype=np.bool_),
-                             np.asarray(owner_o, dtype=np.int64), np.asarray(owner_s, dtype=np.int64))
+        return kernels.closure_lines(
+            self.terms,
+            self.fsign,
+            self.idx,
+            self.perm,
+            self.code,
+            _members(self.m),
+            np.ascontiguousarray(pts, dtype=float),
+            np.asarray(first, dtype=np.bool_),
+            np.asarray(owner_o, dtype=np.int64),
+            np.asarray(owner_s, dtype=np.int64),
+        )
 
 
 def sign_closure(signs: np.ndarray, m: int) -> np.ndarray:

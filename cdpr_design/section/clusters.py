@@ -18,7 +18,14 @@ from . import kernels, poly
 from .intersect import MERGE_TOL, intersect_pairs, merge_points
 from .pencil import concurrent
 
-__all__ = ["special_points", "split_clusters", "representatives", "CERTAIN", "SEPARATION", "OWNER_TOL"]
+__all__ = [
+    "special_points",
+    "split_clusters",
+    "representatives",
+    "CERTAIN",
+    "SEPARATION",
+    "OWNER_TOL",
+]
 
 #: (component, special point) pairs evaluated at once when the components through the
 #: points are found (~100 bytes each).
@@ -67,9 +74,11 @@ def special_points(comps, degrees, urange, inside_box):
     i, j = i[ok], j[ok]
     swap = dvs[i] < dvs[j]
     crit = np.column_stack([base[n:], np.arange(n, len(base))]).astype(int).reshape(-1, 2)
-    pairs = np.concatenate([np.column_stack([np.where(swap, j, i), np.where(swap, i, j)]).reshape(-1, 2), crit])
+    pairs = np.concatenate(
+        [np.column_stack([np.where(swap, j, i), np.where(swap, i, j)]).reshape(-1, 2), crit]
+    )
     is_crit = np.zeros(len(pairs), dtype=bool)
-    is_crit[len(pairs) - len(crit):] = True
+    is_crit[len(pairs) - len(crit) :] = True
     pts, owner, residual = intersect_pairs(Cs, dvs, pairs, urange, both=is_crit)
     keep = is_crit[owner] | inside_box(pts, 1e-9)
     pts, owner, residual = pts[keep], owner[keep], residual[keep]
@@ -95,10 +104,10 @@ def special_points(comps, degrees, urange, inside_box):
     reach = SEPARATION * radius[chosen] + 1e-12
     step = max(1, CHUNK_PAIRS // max(1, n))
     for a in range(0, len(merged), step):  # (components, points) in bounded runs of points
-        f, g = _value_and_slope(C, merged[a:a + step, 0], merged[a:a + step, 1])
+        f, g = _value_and_slope(C, merged[a : a + step, 0], merged[a : a + step, 1])
         c, k = np.nonzero(f <= OWNER_TOL * g + 1e-15)
         broad.append((a + k, c))
-        c, k = np.nonzero(_distance(f, g) <= reach[a:a + step])
+        c, k = np.nonzero(_distance(f, g) <= reach[a : a + step])
         sure.append((a + k, c))
     owners = _sets(len(merged), *map(np.concatenate, zip(*broad)), n)
     strict = _sets(len(merged), *map(np.concatenate, zip(*sure)), n)
@@ -109,7 +118,11 @@ def _sets(n_points: int, point, comp, n_comp: int) -> list[set]:
     """The set of components ``comp`` paired with each of the points 0..n_points-1 in ``point``."""
     key = np.unique(np.asarray(point, dtype=np.int64) * n_comp + comp)
     at, c = np.divmod(key, n_comp)
-    return [set(x) for x in np.split(c.tolist(), np.searchsorted(at, np.arange(1, n_points)))] if n_points else []
+    return (
+        [set(x) for x in np.split(c.tolist(), np.searchsorted(at, np.arange(1, n_points)))]
+        if n_points
+        else []
+    )
 
 
 def _value_and_slope(C, u, v) -> tuple[np.ndarray, np.ndarray]:
@@ -135,10 +148,23 @@ def _uncertainty(F, G, pts) -> np.ndarray:
     u, v = pts[:, 0], pts[:, 1]
     PU, PV = poly.powers(u), poly.powers(v)
     eps = 8 * np.finfo(float).eps
-    e = eps * np.maximum(np.einsum("nij,ni,nj->n", np.abs(F), np.abs(PU), np.abs(PV)),
-                         np.einsum("nij,ni,nj->n", np.abs(G), np.abs(PU), np.abs(PV)))
-    J = np.stack([np.stack([poly.evaluate_rows(poly.d_du(F), u, v), poly.evaluate_rows(poly.d_dv(F), u, v)], -1),
-                  np.stack([poly.evaluate_rows(poly.d_du(G), u, v), poly.evaluate_rows(poly.d_dv(G), u, v)], -1)], -2)
+    e = eps * np.maximum(
+        np.einsum("nij,ni,nj->n", np.abs(F), np.abs(PU), np.abs(PV)),
+        np.einsum("nij,ni,nj->n", np.abs(G), np.abs(PU), np.abs(PV)),
+    )
+    J = np.stack(
+        [
+            np.stack(
+                [poly.evaluate_rows(poly.d_du(F), u, v), poly.evaluate_rows(poly.d_dv(F), u, v)],
+                -1,
+            ),
+            np.stack(
+                [poly.evaluate_rows(poly.d_du(G), u, v), poly.evaluate_rows(poly.d_dv(G), u, v)],
+                -1,
+            ),
+        ],
+        -2,
+    )
     fro = np.sum(J * J, axis=(1, 2))  # smallest singular value of each 2 x 2, in closed form
     dj = J[:, 0, 0] * J[:, 1, 1] - J[:, 0, 1] * J[:, 1, 0]
     sv = np.sqrt(np.maximum(0.0, 0.5 * (fro - np.sqrt(np.maximum(0.0, fro * fro - 4 * dj * dj)))))
@@ -161,7 +187,9 @@ def _linked(p: np.ndarray, r: np.ndarray) -> np.ndarray:
     comp = np.arange(n)  # each point's root, the smallest index of its component so far
     for a in range(0, n, CHUNK):
         rows = slice(a, min(n, a + CHUNK))
-        i, j = np.nonzero(_distances(p[rows], p) <= SEPARATION * np.maximum(r[rows, None], r[None, :]) + 1e-12)
+        i, j = np.nonzero(
+            _distances(p[rows], p) <= SEPARATION * np.maximum(r[rows, None], r[None, :]) + 1e-12
+        )
         i, j = i[i + a != j] + a, j[i + a != j]
         while True:  # union: the larger root points to the smaller, then pointer jumping
             ci, cj = comp[i], comp[j]
@@ -182,9 +210,9 @@ def _nearest(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     its distance, CHUNK rows at a time."""
     index, dist = np.zeros(len(p), dtype=int), np.zeros(len(p))
     for a in range(0, len(p), CHUNK):
-        d = _distances(p[a:a + CHUNK], q)
-        index[a:a + CHUNK] = np.argmin(d, axis=1)
-        dist[a:a + CHUNK] = d[np.arange(len(d)), index[a:a + CHUNK]]
+        d = _distances(p[a : a + CHUNK], q)
+        index[a : a + CHUNK] = np.argmin(d, axis=1)
+        dist[a : a + CHUNK] = d[np.arange(len(d)), index[a : a + CHUNK]]
     return index, dist
 
 
@@ -203,8 +231,14 @@ def split_clusters(label, pts, radius) -> np.ndarray:
     starts = np.searchsorted(label[members], np.arange(label.max() + 2))
     if kernels.COMPILED:
         key = np.empty(len(label), dtype=np.int64)
-        key[members] = kernels.cluster_keys(starts, members, np.ascontiguousarray(pts, dtype=float),
-                                            np.ascontiguousarray(radius, dtype=float), CERTAIN, SEPARATION)
+        key[members] = kernels.cluster_keys(
+            starts,
+            members,
+            np.ascontiguousarray(pts, dtype=float),
+            np.ascontiguousarray(radius, dtype=float),
+            CERTAIN,
+            SEPARATION,
+        )
     else:
         key = _cluster_keys(starts, members, pts, radius)
     order = np.lexsort((key, label))
@@ -225,7 +259,7 @@ def _cluster_keys(starts, members, pts, radius) -> np.ndarray:
     cluster's size plus that among the rest (the pure-numpy path of the kernel)."""
     key = np.zeros(len(pts), dtype=np.int64)
     for k in np.flatnonzero(np.diff(starts) > 1):
-        m = members[starts[k]:starts[k + 1]]
+        m = members[starts[k] : starts[k + 1]]
         p, r = pts[m], radius[m]
         sure = r <= CERTAIN
         comp = np.full(len(m), -1)
@@ -258,18 +292,24 @@ def representatives(label, pts, pair_comps, is_crit, comps) -> np.ndarray:
     pair_comps = np.asarray(pair_comps, dtype=np.int64).reshape(-1, 2)
     multi = np.flatnonzero(np.bincount(label, minlength=n)[label] > 1)
     n_comp = len(comps)
-    curves = np.unique(np.repeat(label[multi], 2) * n_comp + pair_comps[multi].ravel())  # (cluster, curve)
+    curves = np.unique(
+        np.repeat(label[multi], 2) * n_comp + pair_comps[multi].ravel()
+    )  # (cluster, curve)
     cluster, curve = np.divmod(curves, n_comp)
     start = np.searchsorted(cluster, label[multi])
     count = np.searchsorted(cluster, label[multi], side="right") - start
     mem = np.repeat(multi, count)
-    cur = curve[np.repeat(start, count) + np.arange(len(mem)) - np.repeat(np.cumsum(count) - count, count)]
+    cur = curve[
+        np.repeat(start, count) + np.arange(len(mem)) - np.repeat(np.cumsum(count) - count, count)
+    ]
     dist = np.zeros(len(label))
     if len(mem):
         C = np.array([comps[c].C for c in cur])
         u, v = pts[mem, 0], pts[mem, 1]
         f = np.abs(poly.evaluate_rows(C, u, v))
-        g = np.hypot(poly.evaluate_rows(poly.d_du(C), u, v), poly.evaluate_rows(poly.d_dv(C), u, v))
+        g = np.hypot(
+            poly.evaluate_rows(poly.d_du(C), u, v), poly.evaluate_rows(poly.d_dv(C), u, v)
+        )
         np.maximum.at(dist, mem, _distance(f, g))
     best = np.full(n, np.inf)
     np.minimum.at(best, label, dist)

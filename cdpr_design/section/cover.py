@@ -73,15 +73,23 @@ def certified_radius(test, pts, reach: float, extent: float) -> tuple[np.ndarray
     Returns (inside bool (n,), radius (n,) local units)."""
     pts = np.ascontiguousarray(np.asarray(pts, dtype=float).reshape(-1, 2))
     if test.compiled:
-        return kernels.certified_radius(test.terms, test.fsign, _hessian_bound(test.C, extent), test.idx,
-                                        test.perm, pts, float(reach), ROUNDING)
+        return kernels.certified_radius(
+            test.terms,
+            test.fsign,
+            _hessian_bound(test.C, extent),
+            test.idx,
+            test.perm,
+            pts,
+            float(reach),
+            ROUNDING,
+        )
     inside = np.ones(len(pts), dtype=bool)
     out_r = np.zeros(len(pts))
     in_r = np.full(len(pts), float(reach))
     idx, perm = hyperplanes(test.m)
     perm = perm.astype(np.int8)
     for a in range(0, len(pts), _CHUNK):
-        p = pts[a:a + _CHUNK]
+        p = pts[a : a + _CHUNK]
         for C, sign in zip(test.C, test.sign):
             ins, r_out, r_in = _one_orientation(C, sign, idx, perm, p, extent, reach)
             sl = slice(a, a + len(p))
@@ -110,14 +118,20 @@ def _one_orientation(C, sign, idx, perm, p, U, reach):
     one_sided = ~(pos.any(axis=2) & neg.any(axis=2)) & (pos | neg).any(axis=2)
     rank = (s != 0).any(axis=1)
     inside = rank & ~one_sided.any(axis=1)
-    r_out = np.max(np.where(one_sided, np.min(np.where(live[idx], rj, np.inf), axis=2), 0.0), axis=1)
-    both = np.minimum(np.max(np.where(pos, rj, 0.0), axis=2), np.max(np.where(neg, rj, 0.0), axis=2))
+    r_out = np.max(
+        np.where(one_sided, np.min(np.where(live[idx], rj, np.inf), axis=2), 0.0), axis=1
+    )
+    both = np.minimum(
+        np.max(np.where(pos, rj, 0.0), axis=2), np.max(np.where(neg, rj, 0.0), axis=2)
+    )
     dependent = ~live[idx].any(axis=1)  # hyperplanes whose curves all vanish: Theorem 1 skips them
     r_in = np.min(np.where(dependent[None, :], np.inf, both), axis=1)
     return inside, np.minimum(r_out, reach), np.minimum(r_in, reach)
 
 
-def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int = BUDGET) -> tuple[np.ndarray, np.ndarray]:
+def disagreements(
+    test, corners, box, rings, *, near: float = NEAR, budget: int = BUDGET
+) -> tuple[np.ndarray, np.ndarray]:
     """Centres (local (k, 2)) of squares where the traced loops ``rings`` (closed
     polylines, local (n_i, 2): counter-clockwise outer boundaries, clockwise holes) and
     the point test ``test`` disagree, in the box (a :class:`.lines.Box` with these
@@ -144,7 +158,9 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int 
         return w > 0
 
     if boundary is not None:
-        shapely.prepare(boundary)  # indexed: dwithin on a prepared geometry is much faster than distance on long loops
+        shapely.prepare(
+            boundary
+        )  # indexed: dwithin on a prepared geometry is much faster than distance on long loops
 
     def beside(q, r):  # within r of the traced boundary
         if boundary is None or not len(q):
@@ -175,4 +191,3 @@ def disagreements(test, corners, box, rings, *, near: float = NEAR, budget: int 
         h /= 2
         q = (q[:, None, :] + h * np.array([[-1, -1], [-1, 1], [1, -1], [1, 1]])).reshape(-1, 2)
     return np.concatenate(found), unresolved
-

@@ -126,7 +126,10 @@ def vanishing_point(robot, rotations: np.ndarray, curves, start) -> np.ndarray |
             return None
         cubics.append(fits[o].quotient[s])
     stack = _stack(np.array(cubics))
-    centre, scale = fits[curves[0][0]].centre, fits[curves[0][0]].scale  # the same for every orientation
+    centre, scale = (
+        fits[curves[0][0]].centre,
+        fits[curves[0][0]].scale,
+    )  # the same for every orientation
     P = (np.asarray(start, dtype=float) - centre) / scale
     for _ in range(ITERATIONS):
         r, J = _equations(stack, P)

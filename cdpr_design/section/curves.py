@@ -27,11 +27,19 @@ from .minors import ZERO_TOL as ZERO_CURVE_TOL
 from .minors import minors, set_values
 from .types import Component, SliceFrame
 
-__all__ = ["SliceFrame", "Component", "curve_coefficients", "factor", "components", "no_zero_in_box", "containing"]
+__all__ = [
+    "SliceFrame",
+    "Component",
+    "curve_coefficients",
+    "factor",
+    "components",
+    "no_zero_in_box",
+    "containing",
+]
 
 #: Local coordinates of the traced box lie within this of the origin (the box, turned by
 #: the frame's angle, has half-size <= 1): a component with no zero there is dropped.
-BOX_HALF_WIDTH = 2.0 ** 0.5
+BOX_HALF_WIDTH = 2.0**0.5
 #: A restriction g_j(s0) below this (coefficients normalised to max 1) vanishes.
 FACTOR_TOL = 1e-8
 #: Components whose normalised coefficients differ by less than this are the same.
@@ -78,12 +86,15 @@ def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame):
     p = frame.to_world3(nodes)  # (k, 3)
     X = (p - mn.centre) / mn.scale
     vals = mn.in_plane(G, X[:, 0], X[:, 1]).T  # (nS, k)
-    _, hadamard = set_values(robot, rotation, p, mn.scale, mn.sets, mn.references, mn.reference_index,
-                             values=False)  # (nS, k)
+    _, hadamard = set_values(
+        robot, rotation, p, mn.scale, mn.sets, mn.references, mn.reference_index, values=False
+    )  # (nS, k)
     zero = zero | np.all(np.abs(vals) <= ZERO_CURVE_TOL * hadamard, axis=1)
     C, residual = poly.interpolate_tensor(vals.reshape(len(vals), 4, 4), 2)
     flat = C.reshape(len(C), -1)
-    lead = np.where(zero, 1.0, flat[np.arange(len(C)), np.argmax(np.abs(flat), axis=1)])  # each curve's largest coefficient
+    lead = np.where(
+        zero, 1.0, flat[np.arange(len(C)), np.argmax(np.abs(flat), axis=1)]
+    )  # each curve's largest coefficient
     out = np.where(zero[:, None, None], 0.0, C / lead[:, None, None])
     sign = np.where(zero, 0.0, np.sign(lead) * face_sign)
     residual = np.maximum(residual, mn.residual)
@@ -128,21 +139,31 @@ def _line_residual(C: np.ndarray, phi: float, s0: float) -> np.ndarray:
     return poly.evaluate(C, pts[:, 0], pts[:, 1])
 
 
-def _refine_line(C: np.ndarray, phi: float, s0: float, iters: int = 8) -> tuple[float, float, float]:
+def _refine_line(
+    C: np.ndarray, phi: float, s0: float, iters: int = 8
+) -> tuple[float, float, float]:
     """Gauss–Newton on (phi, s0) so that the line lies on the curve; returns residual too
     (compiled: :func:`.kernels.refine_line`)."""
     if kernels.COMPILED:
-        phi, s0, res = kernels.refine_line(np.ascontiguousarray(C, dtype=float), float(phi), float(s0), iters)
+        phi, s0, res = kernels.refine_line(
+            np.ascontiguousarray(C, dtype=float), float(phi), float(s0), iters
+        )
         return phi, s0, float(res)
     h = 1e-7
     for _ in range(iters):
         r = _line_residual(C, phi, s0)
-        J = np.column_stack([(_line_residual(C, phi + h, s0) - r) / h, (_line_residual(C, phi, s0 + h) - r) / h])
+        J = np.column_stack(
+            [(_line_residual(C, phi + h, s0) - r) / h, (_line_residual(C, phi, s0 + h) - r) / h]
+        )
         # least squares by the 2 x 2 normal equations in closed form (no LAPACK)
         a, b, d = np.sum(J[:, 0] * J[:, 0]), np.sum(J[:, 0] * J[:, 1]), np.sum(J[:, 1] * J[:, 1])
         g0, g1 = -np.sum(J[:, 0] * r), -np.sum(J[:, 1] * r)
         den = a * d - b * b
-        step = np.array([(d * g0 - b * g1) / den, (a * g1 - b * g0) / den]) if den != 0 else np.full(2, np.nan)
+        step = (
+            np.array([(d * g0 - b * g1) / den, (a * g1 - b * g0) / den])
+            if den != 0
+            else np.full(2, np.nan)
+        )
         if not np.all(np.isfinite(step)) or np.abs(step).max() > 0.1:
             break
         phi, s0 = phi + step[0], s0 + step[1]
@@ -309,8 +330,11 @@ def _maybe_reducible(C: np.ndarray) -> np.ndarray:
         n = np.column_stack([-dirs[:, 1], dirs[:, 0]])
         nodes = poly.sample_nodes(1.0)
         pts = nodes[None, :, :1] * n[:, None, :] + nodes[None, :, 1:] * dirs[:, None, :]
-        G, _ = poly.interpolate_tensor(poly.evaluate_rows(C[owner], pts[..., 0], pts[..., 1]).reshape(len(owner), 4, 4),
-                                       2, half_width=1.0)  # (k, 4, 4)
+        G, _ = poly.interpolate_tensor(
+            poly.evaluate_rows(C[owner], pts[..., 0], pts[..., 1]).reshape(len(owner), 4, 4),
+            2,
+            half_width=1.0,
+        )  # (k, 4, 4)
         G = G / np.abs(G).reshape(len(G), -1).max(axis=1)[:, None, None]
         g = G[:, :2, d - 1]  # g_{d-1}(s) = g[0] + g[1] s
         linear = np.abs(g[:, 1]) >= FACTOR_TOL
@@ -322,7 +346,9 @@ def _maybe_reducible(C: np.ndarray) -> np.ndarray:
     return flag
 
 
-def components(sets: list, C: np.ndarray, zero: np.ndarray, orientation: int = 0, found: list | None = None) -> list[Component]:
+def components(
+    sets: list, C: np.ndarray, zero: np.ndarray, orientation: int = 0, found: list | None = None
+) -> list[Component]:
     """Distinct irreducible components of all non-zero curves, with their 6-sets.
 
     ``found`` (components of other orientations' curves on the same plane and frame)
@@ -349,8 +375,14 @@ def components(sets: list, C: np.ndarray, zero: np.ndarray, orientation: int = 0
                     match = j
             if match is None:
                 keys.append(key)
-                found.append(Component(C=poly.normalise(F), degree=poly.degree(F, FACTOR_TOL), sets=[S],
-                                       orientations=[orientation]))
+                found.append(
+                    Component(
+                        C=poly.normalise(F),
+                        degree=poly.degree(F, FACTOR_TOL),
+                        sets=[S],
+                        orientations=[orientation],
+                    )
+                )
             elif (orientation, S) not in zip(found[match].orientations, found[match].sets):
                 found[match].sets.append(S)
                 found[match].orientations.append(orientation)
@@ -375,13 +407,17 @@ def _distance(C: np.ndarray, pts: np.ndarray) -> np.ndarray:
     """|f| / |grad f| (local units; 0 where f vanishes with its gradient) of each curve C
     (N, 4, 4) at each point (P, 2): (N, P)."""
     f = np.abs(poly.evaluate_grid(C, pts[:, 0], pts[:, 1]))
-    g = np.hypot(poly.evaluate_grid(poly.d_du(C), pts[:, 0], pts[:, 1]),
-                 poly.evaluate_grid(poly.d_dv(C), pts[:, 0], pts[:, 1]))
+    g = np.hypot(
+        poly.evaluate_grid(poly.d_du(C), pts[:, 0], pts[:, 1]),
+        poly.evaluate_grid(poly.d_dv(C), pts[:, 0], pts[:, 1]),
+    )
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(f <= 1e-14, 0.0, f / g)
 
 
-def containing(C: np.ndarray, comps: list, probes: np.ndarray, own: list, box) -> list[tuple[np.ndarray, np.ndarray]]:
+def containing(
+    C: np.ndarray, comps: list, probes: np.ndarray, own: list, box
+) -> list[tuple[np.ndarray, np.ndarray]]:
     """Per component, the curves C (N, 4, 4, normalised) that contain it, and how far
     (local units) they pass from it: (indices into C, distances).  Its ``own`` curves
     (indices) and the others that vanish at its two ``probes`` (K, 2, 2: points known on

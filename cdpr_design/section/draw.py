@@ -39,7 +39,13 @@ def curve_polylines(slice_, samples: int = 800) -> list[tuple[str, list[np.ndarr
         for r in range(d):
             v = real[:, r]
             xy = frame.to_world(np.column_stack([u, v]))
-            ok = np.isfinite(v) & (xy[:, 0] >= xmin) & (xy[:, 0] <= xmax) & (xy[:, 1] >= ymin) & (xy[:, 1] <= ymax)
+            ok = (
+                np.isfinite(v)
+                & (xy[:, 0] >= xmin)
+                & (xy[:, 0] <= xmax)
+                & (xy[:, 1] >= ymin)
+                & (xy[:, 1] <= ymax)
+            )
             # split where the branch leaves the box or jumps
             breaks = np.flatnonzero(~ok)
             for seg in np.split(np.arange(len(u)), breaks):

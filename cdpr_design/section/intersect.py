@@ -57,7 +57,7 @@ def _clenshaw(c: np.ndarray, x: np.ndarray) -> np.ndarray:
     b1 = np.zeros(x.shape, dtype=complex)
     b2 = np.zeros(x.shape, dtype=complex)
     for j in range(c.shape[1] - 1, 0, -1):
-        b1, b2 = 2 * x * b1 - b2 + c[:, j:j + 1], b1
+        b1, b2 = 2 * x * b1 - b2 + c[:, j : j + 1], b1
     return x * b1 - b2 + c[:, :1]
 
 
@@ -112,7 +112,7 @@ def _chebyshev_roots(c: np.ndarray, iterations: int = 500) -> np.ndarray:
         rho = r + np.sqrt(r * r + 1)
         terms = np.zeros(rho.shape)
         for j in range(n, -1, -1):  # Horner on |c_j| rho^j: elementwise, a fixed order
-            terms = terms * rho + np.abs(c[a, j:j + 1])
+            terms = terms * rho + np.abs(c[a, j : j + 1])
         with np.errstate(divide="ignore", invalid="ignore"):
             w = p / dp
             diff = za[:, :, None] - za[:, None, :]
@@ -170,7 +170,9 @@ def newton_polish(F, G, pts, iters: int = 10):
     :func:`.kernels.polish`)."""
     Fu, Fv, Gu, Gv = poly.d_du(F), poly.d_dv(F), poly.d_du(G), poly.d_dv(G)
     if kernels.COMPILED:
-        return kernels.polish(*(np.ascontiguousarray(X, dtype=float) for X in (F, Fu, Fv, G, Gu, Gv, pts)), iters)
+        return kernels.polish(
+            *(np.ascontiguousarray(X, dtype=float) for X in (F, Fu, Fv, G, Gu, Gv, pts)), iters
+        )
     pts = pts.copy()
     active = np.ones(len(pts), dtype=bool)
     for _ in range(iters):
@@ -196,7 +198,9 @@ def newton_polish(F, G, pts, iters: int = 10):
     return pts, res
 
 
-def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, vrange=None, both=None):
+def intersect_pairs(
+    Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, vrange=None, both=None
+):
     """Real common points of the pairs of polynomials.
 
     Parameters
@@ -232,7 +236,11 @@ def intersect_pairs(Cs: np.ndarray, dvs: np.ndarray, pairs: np.ndarray, urange, 
             p, u = _resultant_roots(Cs, int(d1), int(d2), pairs[sel, 0], pairs[sel, 1], urange)
             cand_p.append(sel[p])
             cand_u.append(u)
-    cp, cu = (np.concatenate(cand_p), np.concatenate(cand_u)) if cand_p else (np.zeros(0, dtype=int), np.zeros(0))
+    cp, cu = (
+        (np.concatenate(cand_p), np.concatenate(cand_u))
+        if cand_p
+        else (np.zeros(0, dtype=int), np.zeros(0))
+    )
     if cp.size == 0:  # no pair, or no resultant root in the u-range (a box no curve crosses)
         return np.zeros((0, 2)), np.zeros(0, dtype=int), np.zeros(0)
     # v candidates: real roots of the first polynomial at u, and of the second for the
@@ -295,12 +303,17 @@ def merge_points(pts: np.ndarray, tol: float = MERGE_TOL, score=None):
     several = order[~single]
     several = several[np.lexsort((pts[several, 1], run[~single]))]
     r_sev = np.sort(run[~single])
-    block = np.cumsum(np.r_[True, (np.diff(r_sev) != 0) | (np.diff(pts[several, 1]) > tol)])[:len(several)] - 1
+    block = (
+        np.cumsum(np.r_[True, (np.diff(r_sev) != 0) | (np.diff(pts[several, 1]) > tol)])[
+            : len(several)
+        ]
+        - 1
+    )
     n_single = int(single.sum())
     label[order[single]] = np.arange(n_single)
     label[several] = n_single + block
     # each block's member of lowest score, the first in that order on ties
     best = np.lexsort((np.arange(len(several)), score[several], block))
-    first = best[np.r_[True, np.diff(block[best]) != 0][:len(best)]]
+    first = best[np.r_[True, np.diff(block[best]) != 0][: len(best)]]
     merged = np.concatenate([pts[order[single]], pts[several[first]]])
     return merged, label

@@ -19,8 +19,18 @@ __all__ = ["Box", "line_roots", "prune_components", "REAL_TOL"]
 REAL_TOL = 1e-7
 
 
-def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=None, v_window=None,
-                     inside_points: list | None = None, owners=None) -> np.ndarray:
+def prune_components(
+    comps,
+    degrees,
+    u,
+    inside_box,
+    classify,
+    v=(),
+    u_window=None,
+    v_window=None,
+    inside_points: list | None = None,
+    owners=None,
+) -> np.ndarray:
     """Components that carry the boundary on at least one line u = u_k or v = v_k.
 
     Along each line the arrangement is exact: the real roots of every component in the
@@ -37,8 +47,10 @@ def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=Non
     """
     keep = np.array([c.bound for c in comps])
     Call = np.array([c.C for c in comps])
-    for transpose, lines, window in ((False, np.asarray(u, dtype=float), u_window),
-                                     (True, np.asarray(v, dtype=float), v_window)):
+    for transpose, lines, window in (
+        (False, np.asarray(u, dtype=float), u_window),
+        (True, np.asarray(v, dtype=float), v_window),
+    ):
         if lines.size == 0:
             continue
         s, c, w = line_roots(Call, lines, transpose, inside_box, window)
@@ -62,14 +74,18 @@ def prune_components(comps, degrees, u, inside_box, classify, v=(), u_window=Non
         above[lo] = inside
         below[lo + 1] = inside
         split = below != above
-        if window is not None:  # a window's end is not outside: its first and last roots tell nothing
+        if (
+            window is not None
+        ):  # a window's end is not outside: its first and last roots tell nothing
             first = np.r_[True, s[1:] != s[:-1]]
             split &= ~first & ~np.r_[first[1:], True]
         keep[np.unique(c[split])] = True
     return keep
 
 
-def line_roots(C, lines, transpose: bool, inside_box: "Box", window=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def line_roots(
+    C, lines, transpose: bool, inside_box: "Box", window=None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The real roots of the components ``C`` (n, 4, 4) on the lines u = lines[k] (v =
     lines[k] when ``transpose``) in the box (pad 1e-9), and in ``window`` ((k, 2) bounds
     on the other coordinate) when given: line index, component index and the other
@@ -80,17 +96,29 @@ def line_roots(C, lines, transpose: bool, inside_box: "Box", window=None) -> tup
     if window is None:
         window = np.tile([-np.inf, np.inf], (len(lines), 1))
     if kernels.COMPILED:
-        return kernels.line_roots(np.ascontiguousarray(C, dtype=float), deg.astype(np.int64),
-                                  np.ascontiguousarray(lines), bool(transpose),
-                                  inside_box.normals, inside_box.offsets, inside_box.floor(1e-9),
-                                  np.ascontiguousarray(window[:, 0], dtype=float),
-                                  np.ascontiguousarray(window[:, 1], dtype=float), REAL_TOL)
+        return kernels.line_roots(
+            np.ascontiguousarray(C, dtype=float),
+            deg.astype(np.int64),
+            np.ascontiguousarray(lines),
+            bool(transpose),
+            inside_box.normals,
+            inside_box.offsets,
+            inside_box.floor(1e-9),
+            np.ascontiguousarray(window[:, 0], dtype=float),
+            np.ascontiguousarray(window[:, 1], dtype=float),
+            REAL_TOL,
+        )
     x = lines[:, None]
     parts = []
     for d in np.unique(deg[deg >= 1]):
         cs = np.flatnonzero(deg == d)
         Cd = C[cs][:, None, :, :]  # (nc, 1, 4 [i], 4 [j]); the sum over i in a fixed order
-        coef = Cd[..., 0, :] + Cd[..., 1, :] * x + Cd[..., 2, :] * (x * x) + Cd[..., 3, :] * (x * x * x)
+        coef = (
+            Cd[..., 0, :]
+            + Cd[..., 1, :] * x
+            + Cd[..., 2, :] * (x * x)
+            + Cd[..., 3, :] * (x * x * x)
+        )
         r = poly.roots_from_coefficients(coef, int(d))
         ci, s_idx, r_idx = np.nonzero(np.isfinite(r) & (np.abs(r.imag) < REAL_TOL))
         w = r[ci, s_idx, r_idx].real
@@ -113,7 +141,9 @@ class Box:
         corners = np.asarray(corners, dtype=float)
         self.corners = corners
         edges = np.roll(corners, -1, axis=0) - corners
-        self.normals = np.ascontiguousarray(np.column_stack([-edges[:, 1], edges[:, 0]]))  # inward (left) normals
+        self.normals = np.ascontiguousarray(
+            np.column_stack([-edges[:, 1], edges[:, 0]])
+        )  # inward (left) normals
         self.offsets = np.einsum("kj,kj->k", self.normals, corners)
         self._length = np.hypot(self.normals[:, 0], self.normals[:, 1])
 
@@ -124,5 +154,7 @@ class Box:
     def __call__(self, pts, pad: float) -> np.ndarray:
         pts = np.asarray(pts, dtype=float).reshape(-1, 2)
         if kernels.COMPILED:
-            return kernels.box_contains(np.ascontiguousarray(pts), self.normals, self.offsets, self.floor(pad))
+            return kernels.box_contains(
+                np.ascontiguousarray(pts), self.normals, self.offsets, self.floor(pad)
+            )
         return np.all(poly.matvec(pts, self.normals) - self.offsets >= self.floor(pad), axis=1)

@@ -25,7 +25,15 @@ from .intersect import newton_polish
 
 log = logging.getLogger(__name__)
 
-__all__ = ["Trace", "Loop", "follow_runs", "vertex_ids", "chain_loops", "polish_vertices", "RESOLUTION"]
+__all__ = [
+    "Trace",
+    "Loop",
+    "follow_runs",
+    "vertex_ids",
+    "chain_loops",
+    "polish_vertices",
+    "RESOLUTION",
+]
 
 #: Lengths below this (local units, the bounds' half-size is 1) are below the tracer's
 #: resolution.  Where three or more curves meet at one point (all 6-sets sharing a
@@ -91,7 +99,10 @@ class Trace:
     points: np.ndarray  # (k, 2) local, travel order
     green: float  # contribution to -∮ v du (local units)
     ends: tuple = (-1, -1)  # slab-boundary index of the start and of the end
-    moments: tuple = (0.0, 0.0)  # contributions to -∮ u v du and -∮ v²/2 du: the first moments ∬ u, ∬ v
+    moments: tuple = (
+        0.0,
+        0.0,
+    )  # contributions to -∮ u v du and -∮ v²/2 du: the first moments ∬ u, ∬ v
 
 
 def _nodes(a, b, n: int):
@@ -106,7 +117,9 @@ def _nodes(a, b, n: int):
 
 def _nearest_root(roots, ref):
     re = np.where(np.isfinite(roots), roots.real, np.inf)
-    return np.take_along_axis(re, np.argmin(np.abs(re - ref[..., None]), axis=-1)[..., None], axis=-1)[..., 0]
+    return np.take_along_axis(
+        re, np.argmin(np.abs(re - ref[..., None]), axis=-1)[..., None], axis=-1
+    )[..., 0]
 
 
 def _track(Cp, d, rank, n_real, U, v_ref):
@@ -120,7 +133,9 @@ def _track(Cp, d, rank, n_real, U, v_ref):
     real = np.isfinite(roots) & (np.abs(roots.imag) < 1e-7)
     vals = np.sort(np.where(real, roots.real, np.inf), axis=-1)
     valid = real.sum(axis=-1) == n_real[:, None]
-    out = np.take_along_axis(vals, np.minimum(rank, d - 1)[:, None, None].repeat(U.shape[1], 1), axis=-1)[..., 0]
+    out = np.take_along_axis(
+        vals, np.minimum(rank, d - 1)[:, None, None].repeat(U.shape[1], 1), axis=-1
+    )[..., 0]
     valid &= np.isfinite(out)
     if not valid.all():
         K = U.shape[1]
@@ -131,7 +146,11 @@ def _track(Cp, d, rank, n_real, U, v_ref):
         dr = np.where(right < K, right - idx, K + 1)
         src = np.where(dl <= dr, left, right)
         has = (dl <= K) | (dr <= K)
-        ref = np.where(has, np.take_along_axis(np.where(valid, out, 0.0), np.clip(src, 0, K - 1), axis=1), v_ref[:, None])
+        ref = np.where(
+            has,
+            np.take_along_axis(np.where(valid, out, 0.0), np.clip(src, 0, K - 1), axis=1),
+            v_ref[:, None],
+        )
         near = _nearest_root(roots, ref)
         out = np.where(valid, out, near)
     return out
@@ -179,13 +198,27 @@ def follow_runs(runs: dict, comps, degrees) -> list:
             V2 = _track(Cp[pid], int(d), rank[pid], n_real[pid], U2, v_ref[pid])
             I1, I2 = np.sum(W1 * V1, axis=1), np.sum(W2 * V2, axis=1)
             noise = np.sum(np.abs(W2) * _root_noise(Cp[pid], U2, V2), axis=1)
-            done = (np.abs(I1 - I2) <= np.maximum(PIECE_TOL * np.maximum(b - a, 1e-2), 4 * noise)) | (depth >= MAX_DEPTH) | (b - a < 1e-13)
+            done = (
+                (np.abs(I1 - I2) <= np.maximum(PIECE_TOL * np.maximum(b - a, 1e-2), 4 * noise))
+                | (depth >= MAX_DEPTH)
+                | (b - a < 1e-13)
+            )
             if 2 * np.count_nonzero(~done) > MAX_PENDING:
-                log.warning("%d arc pieces did not reach the quadrature tolerance by depth %d (near-degenerate curves); "
-                            "their noise-level error is accepted", np.count_nonzero(~done), depth)
+                log.warning(
+                    "%d arc pieces did not reach the quadrature tolerance by depth %d (near-degenerate curves); "
+                    "their noise-level error is accepted",
+                    np.count_nonzero(~done),
+                    depth,
+                )
                 done[:] = True
             np.add.at(integral, pid[done], I2[done])
-            np.add.at(moments, pid[done], np.column_stack([np.sum(W2 * U2 * V2, axis=1), np.sum(W2 * V2 * V2, axis=1) / 2])[done])
+            np.add.at(
+                moments,
+                pid[done],
+                np.column_stack([np.sum(W2 * U2 * V2, axis=1), np.sum(W2 * V2 * V2, axis=1) / 2])[
+                    done
+                ],
+            )
             for k in np.flatnonzero(done):
                 nodes_u[pid[k]].append(U2[k])
                 nodes_v[pid[k]].append(V2[k])
@@ -237,7 +270,9 @@ class Loop:
         return np.sum([t.moments for t in self.traces], axis=0) if self.traces else np.zeros(2)
 
 
-def vertex_ids(traces, points, point_slab, point_owners=None, tol=SNAP_TOL, gap=1e-8) -> np.ndarray:
+def vertex_ids(
+    traces, points, point_slab, point_owners=None, tol=SNAP_TOL, gap=1e-8
+) -> np.ndarray:
     """Vertex id of each trace's start and end, shape (n, 2); ends snapped in place.
 
     Ends lie on slab boundaries, so vertices are found one boundary at a time, in v:
@@ -248,7 +283,11 @@ def vertex_ids(traces, points, point_slab, point_owners=None, tol=SNAP_TOL, gap=
     """
     n = len(traces)
     ids = -np.ones((n, 2), dtype=int)
-    ends = [(k, e, t.ends[e], t.points[0 if e == 0 else -1]) for k, t in enumerate(traces) for e in (0, 1)]
+    ends = [
+        (k, e, t.ends[e], t.points[0 if e == 0 else -1])
+        for k, t in enumerate(traces)
+        for e in (0, 1)
+    ]
     by_slab: dict[int, list] = {}
     for item in ends:
         by_slab.setdefault(item[2], []).append(item)
@@ -256,10 +295,16 @@ def vertex_ids(traces, points, point_slab, point_owners=None, tol=SNAP_TOL, gap=
     by_point_slab = np.argsort(point_slab, kind="stable")
     sorted_slab = np.asarray(point_slab)[by_point_slab]
     for slab, items in by_slab.items():
-        sp = by_point_slab[np.searchsorted(sorted_slab, slab):np.searchsorted(sorted_slab, slab, side="right")]
+        sp = by_point_slab[
+            np.searchsorted(sorted_slab, slab) : np.searchsorted(sorted_slab, slab, side="right")
+        ]
         regular = []
         for k, e, _, p in items:
-            own = sp if point_owners is None else np.array([j for j in sp if traces[k].comp in point_owners[j]], dtype=int)
+            own = (
+                sp
+                if point_owners is None
+                else np.array([j for j in sp if traces[k].comp in point_owners[j]], dtype=int)
+            )
             if own.size:
                 dv = np.abs(points[own, 1] - p[1])
                 j = int(np.argmin(dv))
@@ -420,7 +465,9 @@ def polish_vertices(loops: list, comps) -> None:
     for lp in loops:
         n = len(lp.traces)
         closed = np.hypot(*(lp.traces[-1].points[-1] - lp.traces[0].points[0])) <= RESOLUTION
-        for i, t in enumerate(lp.traces[:n if closed else n - 1]):  # an open loop's ends are no vertex
+        for i, t in enumerate(
+            lp.traces[: n if closed else n - 1]
+        ):  # an open loop's ends are no vertex
             nxt = lp.traces[(i + 1) % n]
             if nxt.comp != t.comp:
                 ends.append((t, nxt))
@@ -440,8 +487,13 @@ def polish_vertices(loops: list, comps) -> None:
     ok = np.isfinite(moved) & (moved <= POLISH_REACH) & (res < 1e-13)
     # not past the far end of either arc (two curves at a small angle, whose intersection
     # is ill-conditioned, next to short arcs): that would leave a gap there
-    ok &= np.array([_within(t.points, p, at_end=True) and _within(nxt.points, p, at_end=False)
-                    for (t, nxt), p in zip(ends, pts)], dtype=bool)
+    ok &= np.array(
+        [
+            _within(t.points, p, at_end=True) and _within(nxt.points, p, at_end=False)
+            for (t, nxt), p in zip(ends, pts)
+        ],
+        dtype=bool,
+    )
     for (t, nxt), p, good in zip(ends, pts, ok):
         if good:
             t.points = _clip(t.points, p, at_end=True)
@@ -468,7 +520,11 @@ def _within(pts: np.ndarray, p: np.ndarray, at_end: bool) -> bool:
     """Whether p lies, in u, short of the far end of a trace's polyline (its start when
     p replaces its end): :func:`_clip` keeps that end."""
     direction = np.sign(pts[-1, 0] - pts[0, 0])
-    return bool((p[0] - pts[0, 0]) * direction > 0) if at_end else bool((pts[-1, 0] - p[0]) * direction > 0)
+    return (
+        bool((p[0] - pts[0, 0]) * direction > 0)
+        if at_end
+        else bool((pts[-1, 0] - p[0]) * direction > 0)
+    )
 
 
 def _clip(pts: np.ndarray, p: np.ndarray, at_end: bool) -> np.ndarray:

@@ -39,6 +39,7 @@ ZERO_TOL = 1e-14
 #: Cables horizontal at heights closer than this fraction of the frame scale share a plane.
 FACE_TOL = 1e-12
 
+
 @lru_cache(maxsize=1)
 def _nodes3() -> np.ndarray:
     t = poly.chebyshev_points(1.25)
@@ -47,7 +48,9 @@ def _nodes3() -> np.ndarray:
     return g
 
 
-def _columns(robot, rotation: np.ndarray, positions: np.ndarray, scale: float, reference=None) -> np.ndarray:
+def _columns(
+    robot, rotation: np.ndarray, positions: np.ndarray, scale: float, reference=None
+) -> np.ndarray:
     """Unnormalised, scaled columns [l / s ; (R b - r) x l / (s lp)] at world positions, (n, m, 6).
 
     Moments are taken about ``P + r`` (``r`` in world axes, default 0): moving the
@@ -87,8 +90,16 @@ def _references(robot, rotation: np.ndarray, sets: list) -> tuple[np.ndarray, np
     return np.array(refs), np.array(index, dtype=int)
 
 
-def set_values(robot, rotation: np.ndarray, positions: np.ndarray, scale: float, sets: list,
-               refs: np.ndarray, index: np.ndarray, values: bool = True) -> tuple[np.ndarray | None, np.ndarray]:
+def set_values(
+    robot,
+    rotation: np.ndarray,
+    positions: np.ndarray,
+    scale: float,
+    sets: list,
+    refs: np.ndarray,
+    index: np.ndarray,
+    values: bool = True,
+) -> tuple[np.ndarray | None, np.ndarray]:
     """f_S (scaled columns, each set about its own moment reference) and its Hadamard bound
     at world positions: two arrays (nS, n); the first None unless ``values``."""
     S = np.array(sets)
@@ -127,7 +138,9 @@ def face_heights(robot, rotation: np.ndarray) -> list[tuple[float, tuple]]:
             groups.append(cur)
             cur = [i]
     groups.append(cur)
-    return [(float(np.mean(h[g])), tuple(sorted(int(i) for i in g))) for g in groups if len(g) >= 4]
+    return [
+        (float(np.mean(h[g])), tuple(sorted(int(i) for i in g))) for g in groups if len(g) >= 4
+    ]
 
 
 @dataclass(frozen=True)
@@ -180,7 +193,12 @@ class Minors:
         of f_S / g_S there (nS,), and which f_S vanish identically on the plane (nS,)."""
         Z = (z - self.centre[2]) / self.scale
         zp = (1.0, Z, Z * Z, Z * Z * Z)
-        G = self.quotient[..., 0] + self.quotient[..., 1] * zp[1] + self.quotient[..., 2] * zp[2] + self.quotient[..., 3] * zp[3]
+        G = (
+            self.quotient[..., 0]
+            + self.quotient[..., 1] * zp[1]
+            + self.quotient[..., 2] * zp[2]
+            + self.quotient[..., 3] * zp[3]
+        )
         sign = np.ones(len(self.sets))
         on_face = np.zeros(len(self.sets), dtype=bool)
         for f, c in enumerate(self.faces):
@@ -202,7 +220,11 @@ class Minors:
 
 
 def _key(robot, R):
-    return robot.base.tobytes(), robot.platform.tobytes(), np.ascontiguousarray(R, dtype=float).tobytes()
+    return (
+        robot.base.tobytes(),
+        robot.platform.tobytes(),
+        np.ascontiguousarray(R, dtype=float).tobytes(),
+    )
 
 
 _CACHE: dict = {}
@@ -229,7 +251,9 @@ def _fit_minors(robot, R: np.ndarray) -> Minors:
     nodes = _nodes3()
     sets = list(combinations(range(robot.m), 6))
     refs, index = _references(robot, R, sets)
-    dets, hadamard = set_values(robot, R, centre + scale * nodes, scale, sets, refs, index)  # (nS, 64)
+    dets, hadamard = set_values(
+        robot, R, centre + scale * nodes, scale, sets, refs, index
+    )  # (nS, 64)
     zero = np.all(np.abs(dets) <= ZERO_TOL * hadamard, axis=1)
     Q, residual = poly.interpolate_tensor(dets.reshape(len(sets), 4, 4, 4), 3)
     residual = np.where(zero, 0.0, residual)
@@ -250,6 +274,16 @@ def _fit_minors(robot, R: np.ndarray) -> Minors:
                 break
             Q[vanish] = q[vanish]
             power[vanish, f] += 1
-    return Minors(sets=sets, centre=centre, scale=float(scale), quotient=Q, zero=zero,
-                  faces=tuple(c for c, _ in faces), face_cables=tuple(g for _, g in faces), power=power,
-                  residual=float(residual.max()) if len(residual) else 0.0, references=refs, reference_index=index)
+    return Minors(
+        sets=sets,
+        centre=centre,
+        scale=float(scale),
+        quotient=Q,
+        zero=zero,
+        faces=tuple(c for c, _ in faces),
+        face_cables=tuple(g for _, g in faces),
+        power=power,
+        residual=float(residual.max()) if len(residual) else 0.0,
+        references=refs,
+        reference_index=index,
+    )

@@ -43,7 +43,14 @@ import numpy as np
 from . import poly
 from .lines import line_roots
 
-__all__ = ["concurrent", "common_point", "separating", "PENCIL_TOL", "PENCIL_REACH", "PENCIL_CURVES"]
+__all__ = [
+    "concurrent",
+    "common_point",
+    "separating",
+    "PENCIL_TOL",
+    "PENCIL_REACH",
+    "PENCIL_CURVES",
+]
 
 #: A curve passes through a pencil's point when within this (local units; the bounds'
 #: half-size is 1): the curves' coefficients carry ~1e-13 of rounding.
@@ -67,12 +74,16 @@ def _slopes(C: np.ndarray, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np
     """Signed first-order distances f / |grad f| of the curves C (k, 4, 4) at the points
     (u_k, v_k), and their unit gradients (k, 2)."""
     f = poly.evaluate_rows(C, u, v)
-    g = np.column_stack([poly.evaluate_rows(poly.d_du(C), u, v), poly.evaluate_rows(poly.d_dv(C), u, v)])
+    g = np.column_stack(
+        [poly.evaluate_rows(poly.d_du(C), u, v), poly.evaluate_rows(poly.d_dv(C), u, v)]
+    )
     norm = np.maximum(np.hypot(g[:, 0], g[:, 1]), 1e-300)
     return f / norm, g / norm[:, None]
 
 
-def common_point(C: np.ndarray, group: np.ndarray, start: np.ndarray, tol: float = PENCIL_TOL) -> tuple[np.ndarray, np.ndarray]:
+def common_point(
+    C: np.ndarray, group: np.ndarray, start: np.ndarray, tol: float = PENCIL_TOL
+) -> tuple[np.ndarray, np.ndarray]:
     """Per group, the point nearest to its curves that pass near its start, and which of
     them pass within ``tol`` of it.
 
@@ -129,9 +140,16 @@ def common_point(C: np.ndarray, group: np.ndarray, start: np.ndarray, tol: float
     return q, np.abs(d) <= tol
 
 
-def concurrent(cluster: np.ndarray, label: np.ndarray, pts: np.ndarray, pair_comps: np.ndarray, is_crit: np.ndarray,
-               C: np.ndarray, tol: float = PENCIL_TOL, reach: float = PENCIL_REACH
-               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def concurrent(
+    cluster: np.ndarray,
+    label: np.ndarray,
+    pts: np.ndarray,
+    pair_comps: np.ndarray,
+    is_crit: np.ndarray,
+    C: np.ndarray,
+    tol: float = PENCIL_TOL,
+    reach: float = PENCIL_REACH,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The intersections of each concurrent pencil made one point.
 
     Parameters
@@ -197,8 +215,16 @@ def concurrent(cluster: np.ndarray, label: np.ndarray, pts: np.ndarray, pair_com
         # a transversal pair's point: the curves within reach of it
         q, through = common_point(C[curve], group, pts[start], reach)
         d, _ = _slopes(C[curve], q[group, 0], q[group, 1])
-        a, b = (np.searchsorted(key, np.arange(len(groups)) * len(C) + pair_comps[start, k]) for k in (0, 1))
-        found = (sin[first] >= TRANSVERSAL) & through[a] & through[b] & (np.bincount(group, through, len(groups)) >= 3)
+        a, b = (
+            np.searchsorted(key, np.arange(len(groups)) * len(C) + pair_comps[start, k])
+            for k in (0, 1)
+        )
+        found = (
+            (sin[first] >= TRANSVERSAL)
+            & through[a]
+            & through[b]
+            & (np.bincount(group, through, len(groups)) >= 3)
+        )
         rho = np.zeros(len(groups))
         np.maximum.at(rho, group, np.where(through, np.abs(d), 0.0))
         rho = np.maximum(rho, tol)
@@ -213,8 +239,11 @@ def concurrent(cluster: np.ndarray, label: np.ndarray, pts: np.ndarray, pair_com
         # the points of a pencil: both curves through q, within their pair's uncertainty
         both = through[np.searchsorted(key, at[:, None] * len(C) + pair_comps[todo])].all(axis=1)
         qt, rt = q[at], rho[at]
-        near = np.where(is_crit[todo], SEPARATION * rt,
-                        SEPARATION * rt / np.maximum(_sines(C, qt, pair_comps[todo]), rt))
+        near = np.where(
+            is_crit[todo],
+            SEPARATION * rt,
+            SEPARATION * rt / np.maximum(_sines(C, qt, pair_comps[todo]), rt),
+        )
         take = found[at] & both & (np.hypot(*(pts[todo] - qt).T) <= near)
         take[first] |= found
         label[todo[take]] = label[start][at[take]]
@@ -272,7 +301,9 @@ PENCIL_CURVES = 24
 SQUARE_RADII = (1e-5, 1e-3)
 
 
-def separating(points: np.ndarray, C: np.ndarray, inside_box, classify, radii=SQUARE_RADII) -> np.ndarray:
+def separating(
+    points: np.ndarray, C: np.ndarray, inside_box, classify, radii=SQUARE_RADII
+) -> np.ndarray:
     """Which curves C (N, 4, 4) separate inside from outside on the sides of the squares
     of half-sizes ``radii`` about the points (local (k, 2)).
 
@@ -292,8 +323,12 @@ def separating(points: np.ndarray, C: np.ndarray, inside_box, classify, radii=SQ
     n = len(P)
     square, comp, s = [], [], []
     for transpose in (False, True):
-        k = 1 if transpose else 0  # the lines' coordinate: u (right, left sides) or v (bottom, top)
-        lines = np.r_[P[:, k] + r, P[:, k] - r] if not transpose else np.r_[P[:, k] - r, P[:, k] + r]
+        k = (
+            1 if transpose else 0
+        )  # the lines' coordinate: u (right, left sides) or v (bottom, top)
+        lines = (
+            np.r_[P[:, k] + r, P[:, k] - r] if not transpose else np.r_[P[:, k] - r, P[:, k] + r]
+        )
         window = np.tile(np.column_stack([P[:, 1 - k] - r, P[:, 1 - k] + r]), (2, 1))
         line, c, w = line_roots(C, lines, transpose, inside_box, window)
         sq, second = line % n, line >= n

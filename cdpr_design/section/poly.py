@@ -22,8 +22,19 @@ from numpy.polynomial import polynomial as P
 from . import kernels
 
 __all__ = [
-    "EXPONENTS", "interpolate_tensor", "chebyshev_points", "det", "matvec", "evaluate", "degree", "degree_in_v", "degrees_in_v", "normalise",
-    "coefficients_in_v", "roots_in_v", "sample_nodes",
+    "EXPONENTS",
+    "interpolate_tensor",
+    "chebyshev_points",
+    "det",
+    "matvec",
+    "evaluate",
+    "degree",
+    "degree_in_v",
+    "degrees_in_v",
+    "normalise",
+    "coefficients_in_v",
+    "roots_in_v",
+    "sample_nodes",
 ]
 
 #: Monomials (i, j) of total degree <= 3: u**i v**j.
@@ -58,7 +69,10 @@ def interpolation_matrix(half_width: float = 1.25) -> np.ndarray:
     Chebyshev points; inverted in exact rational arithmetic from the float points, so
     the constant is the same on every machine."""
     t = [Fraction(float(x)) for x in chebyshev_points(half_width)]
-    M = [[ti ** j for j in range(4)] + [Fraction(int(i == k)) for k in range(4)] for i, ti in enumerate(t)]
+    M = [
+        [ti**j for j in range(4)] + [Fraction(int(i == k)) for k in range(4)]
+        for i, ti in enumerate(t)
+    ]
     for c in range(4):  # Gauss-Jordan
         piv = next(r for r in range(c, 4) if M[r][c] != 0)
         M[c], M[piv] = M[piv], M[c]
@@ -77,11 +91,13 @@ def _contract(A: np.ndarray, Y: np.ndarray, axis: int) -> np.ndarray:
     Y = np.moveaxis(Y, axis, -1)
     out = A[:, 0] * Y[..., 0:1]
     for k in range(1, A.shape[1]):
-        out = out + A[:, k] * Y[..., k:k + 1]
+        out = out + A[:, k] * Y[..., k : k + 1]
     return np.moveaxis(out, -1, axis)
 
 
-def interpolate_tensor(values: np.ndarray, dims: int, half_width: float = 1.25) -> tuple[np.ndarray, np.ndarray]:
+def interpolate_tensor(
+    values: np.ndarray, dims: int, half_width: float = 1.25
+) -> tuple[np.ndarray, np.ndarray]:
     """Exact tensor-product interpolation on the 4^dims Chebyshev grid.
 
     Parameters
@@ -105,7 +121,7 @@ def interpolate_tensor(values: np.ndarray, dims: int, half_width: float = 1.25) 
         C = _contract(A, C, ax)
     idx = np.indices((4,) * dims).sum(axis=0)
     high = idx > 3
-    lead = C.shape[:C.ndim - dims]
+    lead = C.shape[: C.ndim - dims]
     flat = C.reshape(lead + (-1,))
     big = np.abs(flat[..., ~high.ravel()]).max(axis=-1, initial=0.0)
     small = np.abs(flat[..., high.ravel()]).max(axis=-1, initial=0.0)
@@ -135,8 +151,10 @@ def det(M: np.ndarray) -> np.ndarray:
         out = out * piv
         safe = np.where(piv != 0, piv, 1.0)
         if k + 1 < n:
-            f = M[..., k + 1:, k] / safe[..., None]
-            M[..., k + 1:, k + 1:] = M[..., k + 1:, k + 1:] - f[..., None] * M[..., k, None, k + 1:]
+            f = M[..., k + 1 :, k] / safe[..., None]
+            M[..., k + 1 :, k + 1 :] = (
+                M[..., k + 1 :, k + 1 :] - f[..., None] * M[..., k, None, k + 1 :]
+            )
     return out
 
 
@@ -145,7 +163,7 @@ def matvec(points: np.ndarray, M: np.ndarray) -> np.ndarray:
     points = np.asarray(points, dtype=float)
     out = points[..., 0:1] * M[:, 0]
     for j in range(1, M.shape[1]):
-        out = out + points[..., j:j + 1] * M[:, j]
+        out = out + points[..., j : j + 1] * M[:, j]
     return out
 
 
@@ -211,7 +229,9 @@ def degrees(C: np.ndarray, tol: float = 1e-11) -> np.ndarray:
 def degrees_in_v(C: np.ndarray, tol: float = 1e-11) -> np.ndarray:
     """:func:`degree_in_v` of a stack (n, 4, 4): (n,) int."""
     C = np.abs(np.asarray(C, dtype=float)).reshape(-1, 4, 4)
-    big = (C > tol * C.max(axis=(1, 2))[:, None, None]).any(axis=1)  # (n, 4): some u^i v^j with this j
+    big = (C > tol * C.max(axis=(1, 2))[:, None, None]).any(
+        axis=1
+    )  # (n, 4): some u^i v^j with this j
     return np.where(big.any(axis=1), 3 - np.argmax(big[:, ::-1], axis=1), -1)
 
 
@@ -343,13 +363,17 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
             realish = np.abs(r3.imag) <= 1e-6 * (1 + np.abs(r3.real))
             pick = np.argmax(np.where(realish, np.abs(r3.real), -1.0), axis=-1)
             x = np.take_along_axis(r3.real, pick[..., None], axis=-1)[..., 0]
-            for _ in range(3):  # a step is taken only where it lowers |f|: at a double root f' is rounding
+            for _ in range(
+                3
+            ):  # a step is taken only where it lowers |f|: at a double root f' is rounding
                 f = ((x + b) * x + c) * x + e
                 df = (3 * x + 2 * b) * x + c
                 step = np.where(df != 0, f / np.where(df != 0, df, 1), 0.0)
                 y = x - step
                 better = np.abs(((y + b) * y + c) * y + e) < np.abs(f)
-                x = np.where(np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(x))) & better, y, x)
+                x = np.where(
+                    np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(x))) & better, y, x
+                )
             # the quadratic x^2 + pp x + qq left: backward deflation (from the constant term)
             # when x is the largest root, forward (from the top) when it is smaller than
             # the other two, where dividing by it would amplify rounding
@@ -361,7 +385,9 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
             dq = np.sqrt((pp * pp - 4 * qq).astype(complex))
             sgn = np.where(pp >= 0, 1.0, -1.0)
             t = -(pp + sgn * dq) / 2
-            r = np.stack([x.astype(complex), t, np.where(t != 0, qq / np.where(t != 0, t, 1), 0.0)], axis=-1)
+            r = np.stack(
+                [x.astype(complex), t, np.where(t != 0, qq / np.where(t != 0, t, 1), 0.0)], axis=-1
+            )
             return r
         else:
             raise ValueError(f"degree {d} > 3")
@@ -377,6 +403,10 @@ def roots_from_coefficients(a: np.ndarray, d: int) -> np.ndarray:
             after = np.zeros_like(r)
             for j in range(d, -1, -1):
                 after = after * x + (1.0 if j == d else monic[..., j][..., None])
-            ok = np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(r))) & (np.abs(after) < np.abs(val))
+            ok = (
+                np.isfinite(step)
+                & (np.abs(step) < 1e-2 * (1 + np.abs(r)))
+                & (np.abs(after) < np.abs(val))
+            )
             r = np.where(ok, x, r)
     return r

@@ -28,7 +28,15 @@ from .lines import Box
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 from .types import Arc, Arrangement, Component, Slice, SliceFrame, SliceLoop
 
-__all__ = ["trace_slice", "default_bounds", "default_prune", "Slice", "SliceLoop", "Arc", "Arrangement"]
+__all__ = [
+    "trace_slice",
+    "default_bounds",
+    "default_prune",
+    "Slice",
+    "SliceLoop",
+    "Arc",
+    "Arrangement",
+]
 
 log = logging.getLogger(__name__)
 
@@ -119,8 +127,16 @@ def _bound_components(frame: SliceFrame, bounds) -> tuple[list, np.ndarray, np.n
     return comps, corners, corners_w
 
 
-def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool | None = None, exhaustive: bool = False,
-                hint=None) -> Slice:
+def trace_slice(
+    robot,
+    z: float,
+    rotation=None,
+    bounds=None,
+    *,
+    prune: bool | None = None,
+    exhaustive: bool = False,
+    hint=None,
+) -> Slice:
     """Trace the exact boundary of the COWCW cross-section at height ``z``.
 
     Parameters
@@ -172,18 +188,31 @@ def trace_slice(robot, z: float, rotation=None, bounds=None, *, prune: bool | No
     t0 = time.perf_counter()
     Rs = as_rotation_stack(rotation)
     if exhaustive and prune:
-        raise InputError("trace_slice: exhaustive=True arranges every curve, prune=True the candidates only; "
-                         f"got both (prune={prune!r}, exhaustive={exhaustive!r})")
-    prune = False if exhaustive else default_prune(robot, len(Rs)) if prune is None else bool(prune)
+        raise InputError(
+            "trace_slice: exhaustive=True arranges every curve, prune=True the candidates only; "
+            f"got both (prune={prune!r}, exhaustive={exhaustive!r})"
+        )
+    prune = (
+        False if exhaustive else default_prune(robot, len(Rs)) if prune is None else bool(prune)
+    )
     if not np.isfinite(z):
         raise InputError(f"z must be finite, got {z}")
     if bounds is None:
         bounds = default_bounds(robot, Rs)
-        if bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:  # the orientations' hulls do not overlap
+        if (
+            bounds[0] >= bounds[1] or bounds[2] >= bounds[3]
+        ):  # the orientations' hulls do not overlap
             return _empty_slice(float(z), Rs if len(Rs) > 1 else Rs[0], bounds, t0)
     bounds = tuple(float(b) for b in bounds)
-    if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
-        raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
+    if (
+        len(bounds) != 4
+        or not all(np.isfinite(bounds))
+        or bounds[0] >= bounds[1]
+        or bounds[2] >= bounds[3]
+    ):
+        raise InputError(
+            f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}"
+        )
     hint = None if hint is None else {(int(o), tuple(int(i) for i in S)) for o, S in hint}
     sides = (bounds[1] - bounds[0], bounds[3] - bounds[2])
     thin = min(sides) < MIN_ASPECT * max(sides)
@@ -207,15 +236,19 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
         if prune:  # candidates are whole curves, factored once kept
             live = np.array(_live(fits), dtype=int).reshape(-1, 2)
             C = np.stack([fit[1] for fit in fits])[live[:, 0], live[:, 1]]
-            degrees = np.stack([poly.degrees(fit[1], FACTOR_TOL) for fit in fits])[live[:, 0], live[:, 1]]
+            degrees = np.stack([poly.degrees(fit[1], FACTOR_TOL) for fit in fits])[
+                live[:, 0], live[:, 1]
+            ]
             score = _vertical_score(C, degrees) if len(live) else 1.0
             curves = (live, C, degrees)  # made components below, for the frame kept
         else:
             curves = []
             for j, (S, C, zero, _, _) in enumerate(fits):
                 components(S, C, zero, j, curves)
-            score = _vertical_score(np.array([c.C for c in curves]).reshape(-1, 4, 4),
-                                    np.array([c.degree for c in curves], dtype=int))
+            score = _vertical_score(
+                np.array([c.C for c in curves]).reshape(-1, 4, 4),
+                np.array([c.degree for c in curves], dtype=int),
+            )
         if best is None or score > best[0]:
             best = (score, frame, fits, curves)
         if score >= VERTICAL_MARGIN:
@@ -223,8 +256,10 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
     _, frame, fits, curves = best
     if prune:
         live, C, degrees = curves
-        curves = [Component(C=C[k], degree=int(degrees[k]), sets=[fits[j][0][i]], orientations=[j])
-                  for k, (j, i) in enumerate(live.tolist())]
+        curves = [
+            Component(C=C[k], degree=int(degrees[k]), sets=[fits[j][0][i]], orientations=[j])
+            for k, (j, i) in enumerate(live.tolist())
+        ]
     zero = np.concatenate([f[2] for f in fits])
     residual = np.concatenate([f[3] for f in fits])
     bound_comps, corners, corners_w = _bound_components(frame, bounds)
@@ -243,20 +278,32 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
         bad = [t for t in traces if not (np.all(np.isfinite(t.points)) and np.isfinite(t.green))]
         if bad:
             rpys = [np.round(matrix_to_rpy(R), 12).tolist() for R in Rs]
-            raise TracerError(f"trace_slice: {len(bad)} non-finite boundary pieces for {robot.name!r} at "
-                              f"rpy {rpys[0] if len(rpys) == 1 else rpys} deg, z = {z!r} m")
-        loops_local, dangling = chain_loops(traces, vertex_ids(traces, sw.points, sw.point_slab, sw.point_owners))
+            raise TracerError(
+                f"trace_slice: {len(bad)} non-finite boundary pieces for {robot.name!r} at "
+                f"rpy {rpys[0] if len(rpys) == 1 else rpys} deg, z = {z!r} m"
+            )
+        loops_local, dangling = chain_loops(
+            traces, vertex_ids(traces, sw.points, sw.point_slab, sw.point_owners)
+        )
         polish_vertices(loops_local, cs)
         return cs, sw, traces, loops_local, dangling, inside_box
 
     if prune:
+
         def arrange_kept(keep, inside=None):  # the components of the kept curves, and the bounds
             found: list[Component] = []
             kept = [c for c, k in zip(curves, keep) if k]
-            for j, group in itertools.groupby(kept, key=lambda c: c.orientations[0]):  # one stack per orientation
+            for j, group in itertools.groupby(
+                kept, key=lambda c: c.orientations[0]
+            ):  # one stack per orientation
                 group = list(group)
-                components([c.sets[0] for c in group], np.stack([c.C for c in group]),
-                           np.zeros(len(group), dtype=bool), j, found)
+                components(
+                    [c.sets[0] for c in group],
+                    np.stack([c.C for c in group]),
+                    np.zeros(len(group), dtype=bool),
+                    j,
+                    found,
+                )
             sub = _sub_bounds(frame, bounds, inside)
             if sub is not None:  # first in the box about the points found inside
                 sub_comps, sub_corners, _ = _bound_components(frame, sub)
@@ -267,12 +314,17 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
             return arrange(found + bound_comps)
 
         candidates = curves + bound_comps
-        owners = np.array(_live(fits) + [(-1, -1)] * len(bound_comps), dtype=np.int64).reshape(-1, 2)
+        owners = np.array(_live(fits) + [(-1, -1)] * len(bound_comps), dtype=np.int64).reshape(
+            -1, 2
+        )
         degrees = list(poly.degrees_in_v(np.array([c.C for c in candidates]), 1e-12))
 
         def own_boundaries():  # the curves of every orientation's own boundary, which hold the set's
             held = _within_own(robot, z, Rs, bounds)[1]
-            return np.array([(c.orientations[0], c.sets[0]) in held for c in curves] + [True] * len(bound_comps))
+            return np.array(
+                [(c.orientations[0], c.sets[0]) in held for c in curves]
+                + [True] * len(bound_comps)
+            )
 
         def with_own(keep):  # the kept curves and the orientations' boundaries; then every curve
             result = arrange_kept(keep | own_boundaries())
@@ -280,11 +332,32 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
 
         # a set's fallback, its orientations' own boundaries, is a few dozen curves: it
         # settles what the cover leaves unsettled, however many curves the union has
-        fallback = with_own if len(Rs) > 1 else lambda keep: arrange_kept(np.ones(len(candidates), dtype=bool))
-        first = None if not hint else np.array([(c.orientations[0], c.sets[0]) in hint for c in curves] +
-                                               [False] * len(bound_comps))
-        result = candidate_arrangement(candidates, degrees, corners, inside_box, classify, arrange_kept, z, fallback,
-                                       owners, first, unsettled_fallback=len(Rs) > 1)
+        fallback = (
+            with_own
+            if len(Rs) > 1
+            else lambda keep: arrange_kept(np.ones(len(candidates), dtype=bool))
+        )
+        first = (
+            None
+            if not hint
+            else np.array(
+                [(c.orientations[0], c.sets[0]) in hint for c in curves]
+                + [False] * len(bound_comps)
+            )
+        )
+        result = candidate_arrangement(
+            candidates,
+            degrees,
+            corners,
+            inside_box,
+            classify,
+            arrange_kept,
+            z,
+            fallback,
+            owners,
+            first,
+            unsettled_fallback=len(Rs) > 1,
+        )
         cs, sw, traces, loops_local, dangling, _ = result
     else:
         cs, sw, traces, loops_local, dangling, _ = arrange(curves + bound_comps)
@@ -296,8 +369,11 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
     # loops below the area resolution (slivers left by rounding where curves are nearly
     # degenerate, ~1e-13 of the bounds) are not part of the answer, nor are loops of
     # fewer than 3 points (arcs below the resolution: their Green integral is rounding)
-    loops_local = [lp for lp in loops_local if abs(lp.green) > AREA_RESOLUTION and
-                   sum(len(t.points) - 1 for t in lp.traces) >= 3]
+    loops_local = [
+        lp
+        for lp in loops_local
+        if abs(lp.green) > AREA_RESOLUTION and sum(len(t.points) - 1 for t in lp.traces) >= 3
+    ]
     comps = _with_every_set(comps, loops_local, fits, inside_box)
     loops = []
     for lp in loops_local:
@@ -306,24 +382,52 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
         signed = lp.green * area2
         # ∬ p dA in world coordinates, p = centre + scale L(q): area2 (centre A + scale L(∬ q))
         moments = area2 * (frame.to_world(lp.moments) - frame.centre + lp.green * frame.centre)
-        loops.append(SliceLoop(points=frame.to_world(pts), hole=signed < 0, area=signed, arcs=tuple(arcs),
-                               moments=moments))
+        loops.append(
+            SliceLoop(
+                points=frame.to_world(pts),
+                hole=signed < 0,
+                area=signed,
+                arcs=tuple(arcs),
+                moments=moments,
+            )
+        )
     area = max(0.0, float(sum(lp.area for lp in loops)))
     touches = any(comps[t.comp].bound for t in traces)
 
     arrangement = Arrangement(
-        curves=tuple({"kind": c.kind, "combinations": tuple(tuple(i + 1 for i in S) for S in c.sets),
-                      "orientations": tuple(c.orientations), "coefficients": c.C} for c in comps),
+        curves=tuple(
+            {
+                "kind": c.kind,
+                "combinations": tuple(tuple(i + 1 for i in S) for S in c.sets),
+                "orientations": tuple(c.orientations),
+                "coefficients": c.C,
+            }
+            for c in comps
+        ),
         intersections=frame.to_world(points) if len(points) else np.zeros((0, 2)),
-        pieces={"curve": sw.comp, "slab": sw.slab, "classification": np.where(
-            sw.below != sw.above, "boundary", np.where(sw.above, "inside", "outside"))},
+        pieces={
+            "curve": sw.comp,
+            "slab": sw.slab,
+            "classification": np.where(
+                sw.below != sw.above, "boundary", np.where(sw.above, "inside", "outside")
+            ),
+        },
         frame=frame,
         zero_curves=int(zero.sum()),
         n_components=n_components,
         fit_residual=float(residual.max()) if len(residual) else 0.0,
     )
-    return Slice(z=float(z), rotation=Rs if len(Rs) > 1 else Rs[0], bounds=bounds, area=area, loops=tuple(loops), touches_bounds=touches,
-                 arrangement=arrangement, seconds=time.perf_counter() - t0, dangling=dangling)
+    return Slice(
+        z=float(z),
+        rotation=Rs if len(Rs) > 1 else Rs[0],
+        bounds=bounds,
+        area=area,
+        loops=tuple(loops),
+        touches_bounds=touches,
+        arrangement=arrangement,
+        seconds=time.perf_counter() - t0,
+        dangling=dangling,
+    )
 
 
 def _with_every_set(comps: list, loops, fits, box) -> list:
@@ -349,12 +453,20 @@ def _with_every_set(comps: list, loops, fits, box) -> list:
     out = list(comps)
     at = np.array(live).reshape(-1, 2)
     C = np.stack([f[1] for f in fits])[at[:, 0], at[:, 1]]
-    for c, (rows, dist) in zip(traced, containing(C, [comps[c] for c in traced], probes, own, box)):
+    for c, (rows, dist) in zip(
+        traced, containing(C, [comps[c] for c in traced], probes, own, box)
+    ):
         if not len(rows):
             continue
-        pairs = sorted((bool(d > EXACT_TOL), *live[k]) for k, d in zip(rows.tolist(), dist.tolist()))
-        out[c] = replace(comps[c], sets=[tuple(fits[j][0][i]) for _, j, i in pairs], orientations=[j for _, j, _ in pairs],
-                         near=sum(far for far, _, _ in pairs))
+        pairs = sorted(
+            (bool(d > EXACT_TOL), *live[k]) for k, d in zip(rows.tolist(), dist.tolist())
+        )
+        out[c] = replace(
+            comps[c],
+            sets=[tuple(fits[j][0][i]) for _, j, i in pairs],
+            orientations=[j for _, j, _ in pairs],
+            near=sum(far for far, _, _ in pairs),
+        )
     return out
 
 
@@ -373,9 +485,15 @@ def _sub_bounds(frame: SliceFrame, bounds, inside) -> tuple | None:
     pts = frame.to_world(inside)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     pad = SUB_PAD * (hi - lo) + SUB_MARGIN * frame.scale
-    sub = (max(bounds[0], lo[0] - pad[0]), min(bounds[1], hi[0] + pad[0]),
-           max(bounds[2], lo[1] - pad[1]), min(bounds[3], hi[1] + pad[1]))
-    if (sub[1] - sub[0]) * (sub[3] - sub[2]) > SUB_AREA * (bounds[1] - bounds[0]) * (bounds[3] - bounds[2]):
+    sub = (
+        max(bounds[0], lo[0] - pad[0]),
+        min(bounds[1], hi[0] + pad[0]),
+        max(bounds[2], lo[1] - pad[1]),
+        min(bounds[3], hi[1] + pad[1]),
+    )
+    if (sub[1] - sub[0]) * (sub[3] - sub[2]) > SUB_AREA * (bounds[1] - bounds[0]) * (
+        bounds[3] - bounds[2]
+    ):
         return None
     return sub
 
@@ -404,7 +522,9 @@ def _own(robot, z: float, R, j: int, box) -> tuple:
     loops = trace_slice(robot, z, R, box, prune=robot.m >= PRUNE_FROM_M).loops
     if not loops:
         return None, set()
-    return _box_of(loops, box), {(j, tuple(i - 1 for i in S)) for lp in loops for a in lp.arcs for S in a.combinations}
+    return _box_of(loops, box), {
+        (j, tuple(i - 1 for i in S)) for lp in loops for a in lp.arcs for S in a.combinations
+    }
 
 
 def _box_of(loops, box) -> tuple:
@@ -413,7 +533,9 @@ def _box_of(loops, box) -> tuple:
     to ``2 MIN_ASPECT`` of its long side (a thin box is arranged with every curve), inside
     ``box``."""
     pts = np.concatenate([lp.points for lp in loops])
-    chord = max(float(np.max(np.hypot(*(np.roll(lp.points, -1, axis=0) - lp.points).T))) for lp in loops)
+    chord = max(
+        float(np.max(np.hypot(*(np.roll(lp.points, -1, axis=0) - lp.points).T))) for lp in loops
+    )
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     pad = OWN_PAD * float(np.max(hi - lo)) + 2 * chord
     lo, hi = lo - pad, hi + pad
@@ -440,11 +562,25 @@ def _empty_slice(z: float, rotation, bounds, t0: float) -> Slice:
     """An empty cross-section (the orientations' bounds do not overlap, or one of them has none)."""
     frame = SliceFrame(centre=np.zeros(2), scale=1.0, angle=ANGLES[0], z=z)
     nothing = np.zeros(0, dtype=int)
-    arrangement = Arrangement(curves=(), intersections=np.zeros((0, 2)), frame=frame, zero_curves=0, n_components=0,
-                              pieces={"curve": nothing, "slab": nothing, "classification": np.zeros(0, dtype="<U8")},
-                              fit_residual=0.0)
-    return Slice(z=z, rotation=rotation, bounds=tuple(float(b) for b in bounds), area=0.0, loops=(),
-                 touches_bounds=False, arrangement=arrangement, seconds=time.perf_counter() - t0)
+    arrangement = Arrangement(
+        curves=(),
+        intersections=np.zeros((0, 2)),
+        frame=frame,
+        zero_curves=0,
+        n_components=0,
+        pieces={"curve": nothing, "slab": nothing, "classification": np.zeros(0, dtype="<U8")},
+        fit_residual=0.0,
+    )
+    return Slice(
+        z=z,
+        rotation=rotation,
+        bounds=tuple(float(b) for b in bounds),
+        area=0.0,
+        loops=(),
+        touches_bounds=False,
+        arrangement=arrangement,
+        seconds=time.perf_counter() - t0,
+    )
 
 
 def _arcs(traces, comps, frame) -> list:
@@ -468,5 +604,13 @@ def _arcs(traces, comps, frame) -> list:
     if len(merged) > 1 and merged[0][0] == merged[-1][0]:  # the loop started inside an arc
         c, last = merged.pop()
         merged[0] = (c, np.vstack([last, merged[0][1][1:]]))
-    return [Arc(points=frame.to_world(p), combinations=tuple(tuple(i + 1 for i in S) for S in comps[c].sets),
-                kind=comps[c].kind, orientations=tuple(comps[c].orientations), near=comps[c].near) for c, p in merged]
+    return [
+        Arc(
+            points=frame.to_world(p),
+            combinations=tuple(tuple(i + 1 for i in S) for S in comps[c].sets),
+            kind=comps[c].kind,
+            orientations=tuple(comps[c].orientations),
+            near=comps[c].near,
+        )
+        for c, p in merged
+    ]

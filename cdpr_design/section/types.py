@@ -83,8 +83,12 @@ class Component:
     degree: int
     sets: list  # 6-sets (tuples of 0-based cable indices) whose curve contains it
     bound: bool = False  # a side of the bounding box, not a curve
-    orientations: list = field(default_factory=list)  # per 6-set: its orientation's index in the set
-    near: int = 0  # how many of the last 6-sets only nearly coincide with it (:data:`.curves.EXACT_TOL`)
+    orientations: list = field(
+        default_factory=list
+    )  # per 6-set: its orientation's index in the set
+    near: int = (
+        0  # how many of the last 6-sets only nearly coincide with it (:data:`.curves.EXACT_TOL`)
+    )
 
     @property
     def kind(self) -> str:
@@ -182,7 +186,9 @@ class Arrangement:
     # the boundary pieces only in an arrangement of more than arrangement.CHUNK_PIECES pieces
     frame: SliceFrame
     zero_curves: int  # 6-sets whose determinant vanishes identically on the plane
-    n_components: int  # curves considered: distinct components, or (pruned) the non-zero curves unfactored
+    n_components: (
+        int  # curves considered: distinct components, or (pruned) the non-zero curves unfactored
+    )
     fit_residual: float
 
 
@@ -246,5 +252,10 @@ class Slice:
         """(orientation index, 0-based 6-set) of every curve carrying a boundary arc (to
         rounding: not those that only nearly coincide with it): a :func:`trace_slice`
         ``hint`` for a nearby height."""
-        return frozenset((o, tuple(c - 1 for c in S)) for lp in self.loops for arc in lp.arcs if arc.kind != "bound"
-                         for o, S in arc.curves[:len(arc.curves) - arc.near])
+        return frozenset(
+            (o, tuple(c - 1 for c in S))
+            for lp in self.loops
+            for arc in lp.arcs
+            if arc.kind != "bound"
+            for o, S in arc.curves[: len(arc.curves) - arc.near]
+        )

@@ -34,8 +34,19 @@ from cdpr_design.rotation import rpy
 
 from .studies import load_study
 
-__all__ = ["Case", "STUDY_NAMES", "FACE_OFFSETS", "END_OFFSETS", "MAX_M", "cases", "z_bound", "z_extent",
-           "large_cases", "extent_end_cases", "set_cases"]
+__all__ = [
+    "Case",
+    "STUDY_NAMES",
+    "FACE_OFFSETS",
+    "END_OFFSETS",
+    "MAX_M",
+    "cases",
+    "z_bound",
+    "z_extent",
+    "large_cases",
+    "extent_end_cases",
+    "set_cases",
+]
 
 #: Studies whose design spaces :func:`cases` draws from.
 STUDY_NAMES = ("quickstart", "overnight_anchor_layout", "compare_cable_counts")
@@ -84,8 +95,11 @@ def _perturbed(m: int, rng) -> Robot:
     elif m == 9:
         base = np.vstack([base, [[0.0, 3.0, 5.0]]])
         plat = np.vstack([plat, [[0.0, 0.125, 0.25]]])
-    return Robot(base=base + rng.normal(0, 0.05, base.shape), platform=plat + rng.normal(0, 0.01, plat.shape),
-                 name=f"perturbed IPAnema 2 (m={m})")
+    return Robot(
+        base=base + rng.normal(0, 0.05, base.shape),
+        platform=plat + rng.normal(0, 0.01, plat.shape),
+        name=f"perturbed IPAnema 2 (m={m})",
+    )
 
 
 def z_bound(robot: Robot, R: np.ndarray) -> tuple[float, float]:
@@ -99,8 +113,12 @@ def _heights(robot: Robot, R: np.ndarray, changes: bool) -> list[tuple[float, st
     from cdpr_design.section.minors import face_heights
 
     lo, hi = z_bound(robot, R)
-    out = [(c + d, "face") for c, _ in face_heights(robot, R) for d in FACE_OFFSETS if lo < c + d < hi]
-    out += [(lo + f * (hi - lo), "end") for f in END_OFFSETS] + [(hi - f * (hi - lo), "end") for f in END_OFFSETS]
+    out = [
+        (c + d, "face") for c, _ in face_heights(robot, R) for d in FACE_OFFSETS if lo < c + d < hi
+    ]
+    out += [(lo + f * (hi - lo), "end") for f in END_OFFSETS] + [
+        (hi - f * (hi - lo), "end") for f in END_OFFSETS
+    ]
     extent = z_extent(robot, R, lo, hi)
     if extent is not None:
         for end, inward in zip(extent, (1.0, -1.0)):
@@ -118,7 +136,9 @@ def _type(robot, R, z):
         s = trace_slice(robot, z, R, prune=robot.m >= PRUNE_FROM_M)
     except Exception:  # noqa: BLE001 - the cases at these heights will report it
         return ("error",)
-    return tuple(sorted((lp.hole, tuple(sorted({a.combinations for a in lp.arcs}))) for lp in s.loops))
+    return tuple(
+        sorted((lp.hole, tuple(sorted({a.combinations for a in lp.arcs}))) for lp in s.loops)
+    )
 
 
 def _type_changes(robot, R, lo, hi) -> list[tuple[float, float]]:
@@ -152,7 +172,9 @@ def z_extent(robot, R, lo, hi, n=24, steps=32):
     X, Y = np.meshgrid(x, y)
 
     def occupied(z):
-        return bool(wrench_closure(robot, np.c_[X.ravel(), Y.ravel(), np.full(X.size, z)], R).any())
+        return bool(
+            wrench_closure(robot, np.c_[X.ravel(), Y.ravel(), np.full(X.size, z)], R).any()
+        )
 
     zs = np.linspace(lo, hi, 26)[1:-1]
     full = [z for z in zs if occupied(z)]
@@ -176,8 +198,12 @@ def _study_robots(rng, per_study: int):
             space = config.design_for_trial(k)
             if space.m > MAX_M:
                 continue
-            params = {p.name: (int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high)))
-                      for p in space.parameters}
+            params = {
+                p.name: (
+                    int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high))
+                )
+                for p in space.parameters
+            }
             robot = space.robot(params, name=f"{name} design {k}")
             R = config.orientations[k % len(config.orientations)]
             yield f"study {name}", robot, tuple(float(x) for x in matrix_to_rpy(R))
@@ -204,9 +230,18 @@ def cases(n_target: int, seed: int = 0) -> list[Case]:
     for name in library_names():
         robot = library.load(name)
         if robot.m <= MAX_M:
-            designs += [("library", robot, (0.0, 0.0, 0.0)), ("library", robot, (10.0, -10.0, 10.0))]
+            designs += [
+                ("library", robot, (0.0, 0.0, 0.0)),
+                ("library", robot, (10.0, -10.0, 10.0)),
+            ]
     for k in range(12):
-        designs.append(("perturbed", _perturbed(7 + k % 3, rng), tuple(float(x) for x in rng.uniform(-8, 8, 3))))
+        designs.append(
+            (
+                "perturbed",
+                _perturbed(7 + k % 3, rng),
+                tuple(float(x) for x in rng.uniform(-8, 8, 3)),
+            )
+        )
     per_study = max(4, n_target // 60)
     designs += list(_study_robots(rng, per_study))
     n_scanned = int(CHANGE_DESIGNS * n_target / 100) if n_target >= 1000 else 0
@@ -244,19 +279,26 @@ def large_cases(n: int, seed: int = 0) -> list[tuple]:
     rng = np.random.default_rng(seed)
     ip = library.load("IPAnema 2")
     extra_base = np.array([[-4.0, 3.0, 3.0], [4.0, 3.0, 3.0], [4.0, -3.0, 3.0], [-4.0, -3.0, 3.0]])
-    extra_plat = np.array([[0.7, -0.11, 0.5], [-0.7, -0.11, 0.5], [-0.7, 0.11, 0.5], [0.7, 0.11, 0.5]])
+    extra_plat = np.array(
+        [[0.7, -0.11, 0.5], [-0.7, -0.11, 0.5], [-0.7, 0.11, 0.5], [0.7, 0.11, 0.5]]
+    )
     out = []
     for k in range(n):
         if k % 4 == 0:
             robot, source = library.load("SEGESTA"), "library"
         else:
             m = 10 + k % 3
-            base = np.vstack([ip.base, extra_base[:m - 8]]) + rng.normal(0, 0.05, (m, 3))
-            plat = np.vstack([ip.platform, extra_plat[:m - 8]]) + rng.normal(0, 0.01, (m, 3))
-            robot, source = Robot(base=base, platform=plat, name=f"perturbed IPAnema-like (m={m})"), "perturbed"
+            base = np.vstack([ip.base, extra_base[: m - 8]]) + rng.normal(0, 0.05, (m, 3))
+            plat = np.vstack([ip.platform, extra_plat[: m - 8]]) + rng.normal(0, 0.01, (m, 3))
+            robot, source = (
+                Robot(base=base, platform=plat, name=f"perturbed IPAnema-like (m={m})"),
+                "perturbed",
+            )
         R = rpy(*rng.uniform(-8, 8, 3)) if k % 2 else np.eye(3)
         lo, hi = z_bound(robot, R)
-        out.append((source, robot, R, float(rng.uniform(lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo)))))
+        out.append(
+            (source, robot, R, float(rng.uniform(lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo))))
+        )
     return out
 
 
@@ -276,7 +318,10 @@ def extent_end_cases(n: int, seed: int = 0) -> list[tuple]:
         lo, hi = z_bound(robot, R)
         extent = z_extent(robot, R, lo, hi)
         if extent is not None:
-            out += [(source, robot, R, float(end + inward * 1e-9 * (hi - lo))) for end, inward in zip(extent, (1.0, -1.0))]
+            out += [
+                (source, robot, R, float(end + inward * 1e-9 * (hi - lo)))
+                for end, inward in zip(extent, (1.0, -1.0))
+            ]
     return out
 
 
@@ -300,15 +345,26 @@ def set_cases(n: int, seed: int = 0) -> list[tuple]:
     from cdpr_design.workspace import evaluate_workspace
 
     rng = np.random.default_rng(seed)
-    designs = [("library", library.load("IPAnema 2"), orientation_set("tilt:5")),
-               ("library", library.load("IPAnema 2"), orientation_set("tilt:10"))]
+    designs = [
+        ("library", library.load("IPAnema 2"), orientation_set("tilt:5")),
+        ("library", library.load("IPAnema 2"), orientation_set("tilt:10")),
+    ]
     config = load_study("overnight_anchor_layout")
     for k in range(max(1, n // 8)):
         space = config.design_for_trial(k)
-        params = {p.name: (int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high)))
-                  for p in space.parameters}
-        designs.append(("study overnight_anchor_layout", space.robot(params, name=f"overnight design {k}"),
-                        config.orientations))
+        params = {
+            p.name: (
+                int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high))
+            )
+            for p in space.parameters
+        }
+        designs.append(
+            (
+                "study overnight_anchor_layout",
+                space.robot(params, name=f"overnight design {k}"),
+                config.orientations,
+            )
+        )
     out = []
     for source, robot, Rs in designs:
         ws = evaluate_workspace(robot, Rs, tol=1e-3, margin_samples=0)

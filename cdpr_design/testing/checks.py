@@ -24,8 +24,18 @@ from .reference import (
     tangency_points,
 )
 
-__all__ = ["CURVE_TOL", "arc_curve_distances", "check_curves", "check_sides", "shoelace", "check_loops",
-           "check_bound_arcs", "assert_row_area", "assert_grid", "validate"]
+__all__ = [
+    "CURVE_TOL",
+    "arc_curve_distances",
+    "check_curves",
+    "check_sides",
+    "shoelace",
+    "check_loops",
+    "check_bound_arcs",
+    "assert_row_area",
+    "assert_grid",
+    "validate",
+]
 
 #: Largest distance [m] of a traced arc point from its curve.
 CURVE_TOL = 1e-9
@@ -42,7 +52,9 @@ def arc_curve_distances(robot, z, R, arc, L):
         tang = np.gradient(pts, axis=0) if len(pts) > 1 else np.array([[1.0, 0.0]])
         for i in bad:
             t = tang[i] / np.linalg.norm(tang[i])
-            d[i] = exact_distance_along(robot, R, arc.combination, pts[i], (-t[1], t[0]), z, 1e-3 * L)
+            d[i] = exact_distance_along(
+                robot, R, arc.combination, pts[i], (-t[1], t[0]), z, 1e-3 * L
+            )
     return d
 
 
@@ -96,8 +108,11 @@ def check_sides(s, robot, z, R, per_arc=12, rel_delta=1e-6, ends=100):
     bad = np.flatnonzero(~left | right)
     assert not len(bad), (
         f"{len(bad)}/{len(p)} boundary points without the WCW on exactly their left, e.g. "
-        + "; ".join(f"loop {where[i][0]} arc {where[i][1]} point {where[i][2]} {p[i].tolist()}: "
-                    f"left={left[i]} right={right[i]}" for i in bad[:3])
+        + "; ".join(
+            f"loop {where[i][0]} arc {where[i][1]} point {where[i][2]} {p[i].tolist()}: "
+            f"left={left[i]} right={right[i]}"
+            for i in bad[:3]
+        )
     )
     return len(p)
 
@@ -118,17 +133,25 @@ def check_loops(s):
         if lp.hole:
             assert a < 0 and lp.area < 0, f"hole {k} not clockwise (shoelace {a}, area {lp.area})"
         else:
-            assert a > 0 and lp.area > 0, f"outer loop {k} not counter-clockwise (shoelace {a}, area {lp.area})"
-        assert abs(a - lp.area) <= 1e-3 * abs(lp.area) + 1e-12, f"loop {k}: polyline area {a} vs exact {lp.area}"
+            assert a > 0 and lp.area > 0, (
+                f"outer loop {k} not counter-clockwise (shoelace {a}, area {lp.area})"
+            )
+        assert abs(a - lp.area) <= 1e-3 * abs(lp.area) + 1e-12, (
+            f"loop {k}: polyline area {a} vs exact {lp.area}"
+        )
         assert lp.arcs, f"loop {k} has no arcs"
         # the arcs chain the loop: consecutive arcs share their end points
         for j, arc in enumerate(lp.arcs):
             nxt = lp.arcs[(j + 1) % len(lp.arcs)]
             gap = np.linalg.norm(arc.points[-1] - nxt.points[0])
-            assert gap <= 1e-9 * max(1.0, float(np.abs(lp.points).max())), f"loop {k}: arcs {j} and {j + 1} do not meet ({gap:.3g} m)"
+            assert gap <= 1e-9 * max(1.0, float(np.abs(lp.points).max())), (
+                f"loop {k}: arcs {j} and {j + 1} do not meet ({gap:.3g} m)"
+            )
         total += lp.area
     expected = max(total, 0.0)
-    assert abs(s.area - expected) <= max(1e-12 * expected, 1e-15), f"area {s.area!r} vs its loops' {expected!r}"
+    assert abs(s.area - expected) <= max(1e-12 * expected, 1e-15), (
+        f"area {s.area!r} vs its loops' {expected!r}"
+    )
     assert s.empty == (not s.loops)
     assert s.n_components == sum(not lp.hole for lp in s.loops)
     assert s.n_holes == sum(lp.hole for lp in s.loops)
@@ -145,7 +168,14 @@ def check_bound_arcs(s):
                 continue
             n_bound += 1
             p = arc.points
-            d = np.min(np.abs(np.column_stack([p[:, 0] - xmin, p[:, 0] - xmax, p[:, 1] - ymin, p[:, 1] - ymax])), axis=1)
+            d = np.min(
+                np.abs(
+                    np.column_stack(
+                        [p[:, 0] - xmin, p[:, 0] - xmax, p[:, 1] - ymin, p[:, 1] - ymax]
+                    )
+                ),
+                axis=1,
+            )
             assert d.max() <= 1e-9 * scale, f"bound arc off the bounds box by {d.max():.3g} m"
     assert s.touches_bounds == (n_bound > 0)
 
@@ -159,11 +189,22 @@ def assert_row_area(s, robot, z, R, bounds=None, rel=1e-9, **kw):
     hints, breaks = slice_hints(s)
     if np.ndim(R) == 3:  # an orientation-set slice: the vertices and tangency points only
         hints = ()
-    breaks = np.concatenate([breaks, tangency_points(s, robot, z, R, RowFrame(bounds if bounds is not None else s.bounds))])
-    ref, err = row_area(robot, z, R, bounds if bounds is not None else s.bounds, hints=hints, breaks=breaks, **kw)
-    assert err <= 1e-8 * ref + 1e-15, f"the row-wise reference did not converge: {ref!r} +- {err:.3g}"
+    breaks = np.concatenate(
+        [
+            breaks,
+            tangency_points(s, robot, z, R, RowFrame(bounds if bounds is not None else s.bounds)),
+        ]
+    )
+    ref, err = row_area(
+        robot, z, R, bounds if bounds is not None else s.bounds, hints=hints, breaks=breaks, **kw
+    )
+    assert err <= 1e-8 * ref + 1e-15, (
+        f"the row-wise reference did not converge: {ref!r} +- {err:.3g}"
+    )
     tol = max(3 * err, rel * max(ref, s.area), 1e-15)
-    assert abs(s.area - ref) <= tol, f"traced {s.area!r} vs row-wise {ref!r} (error bound {err:.3g})"
+    assert abs(s.area - ref) <= tol, (
+        f"traced {s.area!r} vs row-wise {ref!r} (error bound {err:.3g})"
+    )
     return ref, err
 
 
@@ -175,10 +216,16 @@ def assert_grid(s, robot, z, R, n=200, zoom=False):
         p = np.concatenate([lp.points for lp in s.loops])
         lo, hi = p.min(axis=0), p.max(axis=0)
         pad = 0.5 * (hi - lo)
-        bounds = (max(bounds[0], lo[0] - pad[0]), min(bounds[1], hi[0] + pad[0]),
-                  max(bounds[2], lo[1] - pad[1]), min(bounds[3], hi[1] + pad[1]))
+        bounds = (
+            max(bounds[0], lo[0] - pad[0]),
+            min(bounds[1], hi[0] + pad[0]),
+            max(bounds[2], lo[1] - pad[1]),
+            min(bounds[3], hi[1] + pad[1]),
+        )
     lo, hi = grid_bracket(robot, z, R, bounds, n)
-    assert lo - 1e-9 <= s.area <= hi + 1e-9, f"traced {s.area!r} outside the grid bracket [{lo!r}, {hi!r}]"
+    assert lo - 1e-9 <= s.area <= hi + 1e-9, (
+        f"traced {s.area!r} outside the grid bracket [{lo!r}, {hi!r}]"
+    )
 
 
 def validate(s, robot, z, R, grid=300, zoom=False):

@@ -23,8 +23,14 @@ __all__ = ["CONFIGS", "REL", "areas", "run_config", "compare"]
 
 #: (threads, OpenBLAS core type, numpy SIMD features disabled): this machine's default,
 #: 2 threads, three older BLAS kernel families, and numpy without AVX-512 (an AVX2 CPU).
-CONFIGS = (("1", None, None), ("2", None, None), ("1", "Haswell", None), ("1", "Sandybridge", None),
-           ("1", "Nehalem", None), ("1", None, "X86_V4 AVX512_ICL AVX512_SPR"))
+CONFIGS = (
+    ("1", None, None),
+    ("2", None, None),
+    ("1", "Haswell", None),
+    ("1", "Sandybridge", None),
+    ("1", "Nehalem", None),
+    ("1", None, "X86_V4 AVX512_ICL AVX512_SPR"),
+)
 #: Largest relative area difference between configurations (of the bounds' area for empty
 #: or tiny cross-sections).
 REL = 1e-12

@@ -65,13 +65,17 @@ def check(case) -> list[str]:
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            s = trace_slice(case.robot, case.z, R, prune=case.robot.m >= PRUNE_FROM_M)  # as the evaluators trace
+            s = trace_slice(
+                case.robot, case.z, R, prune=case.robot.m >= PRUNE_FROM_M
+            )  # as the evaluators trace
     except Exception as exc:  # noqa: BLE001 - every failure is a finding
         return [f"exception: {type(exc).__name__}: {exc}"]
     finally:
         logger.removeHandler(handler)
     if handler.messages or caught:
-        problems.append("warning: " + "; ".join(handler.messages + [str(w.message) for w in caught])[:200])
+        problems.append(
+            "warning: " + "; ".join(handler.messages + [str(w.message) for w in caught])[:200]
+        )
     if not np.isfinite(s.area) or any(not np.all(np.isfinite(lp.points)) for lp in s.loops):
         problems.append("nan")
     if s.dangling:
@@ -116,19 +120,35 @@ def summary(s, max_points: int | None = None) -> dict:
             if np.sum(np.hypot(*np.diff(a.points, axis=0).T)) >= SHORT * scale:
                 pts = a.points
                 if max_points is not None and len(pts) > max_points:
-                    pts = np.round(pts[np.unique(np.linspace(0, len(pts) - 1, max_points).round().astype(int))], 9)
-                sets = sorted([int(o), [int(i) for i in c]]
-                              for o, c in zip(a.orientations or (0,) * len(a.combinations), a.combinations))
-                arcs.append(dict(kind=a.kind, sets=sets, points=np.asarray(pts, dtype=float).tolist()))
-    return dict(area=float(s.area), dangling=int(s.dangling), holes=sorted(bool(lp.hole) for lp in s.loops),
-                scale=float(scale), arcs=arcs)
+                    pts = np.round(
+                        pts[
+                            np.unique(np.linspace(0, len(pts) - 1, max_points).round().astype(int))
+                        ],
+                        9,
+                    )
+                sets = sorted(
+                    [int(o), [int(i) for i in c]]
+                    for o, c in zip(a.orientations or (0,) * len(a.combinations), a.combinations)
+                )
+                arcs.append(
+                    dict(kind=a.kind, sets=sets, points=np.asarray(pts, dtype=float).tolist())
+                )
+    return dict(
+        area=float(s.area),
+        dangling=int(s.dangling),
+        holes=sorted(bool(lp.hole) for lp in s.loops),
+        scale=float(scale),
+        arcs=arcs,
+    )
 
 
 def _distance(p, polyline) -> float:
     """Distance [m] from a point to a polyline (k, 2)."""
     a, b = polyline[:-1], polyline[1:]
     d = b - a
-    t = np.clip(np.einsum("ij,ij->i", p - a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-300), 0.0, 1.0)
+    t = np.clip(
+        np.einsum("ij,ij->i", p - a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-300), 0.0, 1.0
+    )
     return float(np.min(np.hypot(*(a + t[:, None] * d - p).T)))
 
 
@@ -167,12 +187,20 @@ def differences(pruned, full) -> list[str]:
         out.append(f"loops: pruned {pruned['holes']} vs exhaustive {full['holes']} (holes)")
         return out
     scale = full["scale"]
-    mine, theirs = ([(a["kind"], {(o, tuple(c)) for o, c in a["sets"]}, np.asarray(a["points"])) for a in x["arcs"]]
-                    for x in (pruned, full))
+    mine, theirs = (
+        [
+            (a["kind"], {(o, tuple(c)) for o, c in a["sets"]}, np.asarray(a["points"]))
+            for a in x["arcs"]
+        ]
+        for x in (pruned, full)
+    )
     for these, those, label in ((theirs, mine, "exhaustive"), (mine, theirs, "pruned")):
         for kind, sets, pts in these:
             mid = pts[len(pts) // 2]
-            if not any(k == kind and sets == s2 and _distance(mid, p2) <= SHORT * scale for k, s2, p2 in those):
+            if not any(
+                k == kind and sets == s2 and _distance(mid, p2) <= SHORT * scale
+                for k, s2, p2 in those
+            ):
                 out.append(f"arc: the {label} {kind} of {sorted(sets)[:2]} at {mid} has no match")
     return out
 
@@ -181,4 +209,6 @@ def compare(robot, z: float, R) -> list[str]:
     """Trace with and without candidate selection; the :func:`differences`."""
     from cdpr_design.section.trace import trace_slice
 
-    return differences(trace_slice(robot, z, R, prune=True), trace_slice(robot, z, R, exhaustive=True))
+    return differences(
+        trace_slice(robot, z, R, prune=True), trace_slice(robot, z, R, exhaustive=True)
+    )

@@ -51,10 +51,32 @@ import cdpr_design.closure
 import cdpr_design.section
 from cdpr_design.closure import wrench_closure
 
-__all__ = ["REF_TOL", "ROW_ANGLE", "inside", "bisect", "KRONROD_X", "KRONROD_W", "GAUSS_W", "RowFrame",
-           "row_lengths", "row_area", "tangency_points", "slice_hints", "grid_classification", "grid_bracket",
-           "reference_area", "grid_area", "determinant", "curve_distance", "frame_scale", "exact_determinant",
-           "exact_distance_along", "exact_inside", "segment_distance", "cable_gap"]
+__all__ = [
+    "REF_TOL",
+    "ROW_ANGLE",
+    "inside",
+    "bisect",
+    "KRONROD_X",
+    "KRONROD_W",
+    "GAUSS_W",
+    "RowFrame",
+    "row_lengths",
+    "row_area",
+    "tangency_points",
+    "slice_hints",
+    "grid_classification",
+    "grid_bracket",
+    "reference_area",
+    "grid_area",
+    "determinant",
+    "curve_distance",
+    "frame_scale",
+    "exact_determinant",
+    "exact_distance_along",
+    "exact_inside",
+    "segment_distance",
+    "cable_gap",
+]
 
 #: Decision tolerance of the reference point tests (dimensionless sine/cosine).
 REF_TOL = 1e-13
@@ -73,8 +95,12 @@ def inside(robot, xy, z, R, bounds=None, method="nullspace", tol=REF_TOL):
         ok = (xy[:, 0] >= xmin) & (xy[:, 0] <= xmax) & (xy[:, 1] >= ymin) & (xy[:, 1] <= ymax)
     if ok.any():
         p = np.column_stack([xy[ok], np.full(ok.sum(), float(z))])
-        Rs = [R] if R is None or np.ndim(R) == 2 else list(R)  # a stack: inside at every orientation
-        out[ok] = np.all([wrench_closure(robot, p, Rj, method=method, tol=tol) for Rj in Rs], axis=0)
+        Rs = (
+            [R] if R is None or np.ndim(R) == 2 else list(R)
+        )  # a stack: inside at every orientation
+        out[ok] = np.all(
+            [wrench_closure(robot, p, Rj, method=method, tol=tol) for Rj in Rs], axis=0
+        )
     return out
 
 
@@ -91,14 +117,30 @@ def bisect(robot, z, R, bounds, p_in, p_out, eps):
 
 
 # Gauss-Kronrod (7, 15) on [-1, 1] (QUADPACK qk15; checked in test_reference_quadrature)
-_XGK = np.array([0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                 0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                 0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                 0.207784955007898467600689403773245, 0.0])
-_WGK = np.array([0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                 0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                 0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                 0.204432940075298892414161999234649, 0.209482141084727828012999174891714])
+_XGK = np.array(
+    [
+        0.991455371120812639206854697526329,
+        0.949107912342758524526189684047851,
+        0.864864423359769072789712788640926,
+        0.741531185599394439863864773280788,
+        0.586087235467691130294144845693013,
+        0.405845151377397166906606412076961,
+        0.207784955007898467600689403773245,
+        0.0,
+    ]
+)
+_WGK = np.array(
+    [
+        0.022935322010529224963732008058970,
+        0.063092092629978553290700663189204,
+        0.104790010322250183839876322541518,
+        0.140653259715525918745189590510238,
+        0.169004726639267902826583426598550,
+        0.190350578064785409913256402421014,
+        0.204432940075298892414161999234649,
+        0.209482141084727828012999174891714,
+    ]
+)
 KRONROD_X = np.concatenate([-_XGK[:-1], _XGK[::-1]])  # 15 nodes, increasing
 KRONROD_W = np.concatenate([_WGK[:-1], _WGK[::-1]])
 GAUSS_W = np.zeros(15)
@@ -122,7 +164,9 @@ class RowFrame:
         return d @ self.eu, d @ self.ev
 
     def xy(self, u, v):
-        return self.centre + np.asarray(u)[..., None] * self.eu + np.asarray(v)[..., None] * self.ev
+        return (
+            self.centre + np.asarray(u)[..., None] * self.eu + np.asarray(v)[..., None] * self.ev
+        )
 
 
 def _crossings(frame, arcs, v, robot, z, R):
@@ -154,16 +198,23 @@ def _crossings(frame, arcs, v, robot, z, R):
             vv = v[rows]
             for _ in range(8):
                 f0 = determinant(robot, R, S, frame.xy(u, vv), z)
-                df = (determinant(robot, R, S, frame.xy(u + h, vv), z) - determinant(robot, R, S, frame.xy(u - h, vv), z)) / (2 * h)
+                df = (
+                    determinant(robot, R, S, frame.xy(u + h, vv), z)
+                    - determinant(robot, R, S, frame.xy(u - h, vv), z)
+                ) / (2 * h)
                 step = np.where(df != 0, f0 / np.where(df != 0, df, 1.0), 0.0)
                 u = u - np.clip(step, -1e-3 * frame.scale, 1e-3 * frame.scale)
-            u = np.where(np.abs(u - u0) < 1e-3 * frame.scale, u, u0)  # Newton went elsewhere: keep the chord
+            u = np.where(
+                np.abs(u - u0) < 1e-3 * frame.scale, u, u0
+            )  # Newton went elsewhere: keep the chord
         for r, x in zip(rows, u):
             out[r].append(x)
     return out
 
 
-def row_lengths(robot, z, R, frame, v, n_samples=128, hints=(), check=24, special=(), counts=False):
+def row_lengths(
+    robot, z, R, frame, v, n_samples=128, hints=(), check=24, special=(), counts=False
+):
     """Exact (bisected) length of the inside part of each row ``v`` [m].
 
     Each row is sampled at ``n_samples`` uniform points, at the abscissae of the
@@ -193,7 +244,7 @@ def row_lengths(robot, z, R, frame, v, n_samples=128, hints=(), check=24, specia
     U[:, :n_samples] = u
     U[:, n_samples:] = u[-1]  # padding: duplicates of an outside sample
     for r, e in enumerate(extra):
-        U[r, n_samples:n_samples + len(e)] = np.clip(e, -frame.half, frame.half)
+        U[r, n_samples : n_samples + len(e)] = np.clip(e, -frame.half, frame.half)
     U.sort(axis=1)
     pts = frame.xy(U, v[:, None])
     ins = inside(robot, pts.reshape(-1, 2), z, R, frame.bounds).reshape(U.shape)
@@ -218,7 +269,11 @@ def row_lengths(robot, z, R, frame, v, n_samples=128, hints=(), check=24, specia
         gap[order[:-1]] = np.minimum(gap[order[:-1]], dif)
         offset = np.minimum(1e-7 * frame.scale, 0.25 * gap)
         ok = np.flatnonzero(offset > 1e-11 * frame.scale)
-        pick = ok[np.unique(np.linspace(0, len(ok) - 1, min(len(ok), check)).astype(int))] if len(ok) else ok
+        pick = (
+            ok[np.unique(np.linspace(0, len(ok) - 1, min(len(ok), check)).astype(int))]
+            if len(ok)
+            else ok
+        )
         d = np.where(entering[pick, None], frame.eu, -frame.eu)  # towards the inside
         t = 0.5 * (p_in + p_out)[pick]
         o = offset[pick, None]
@@ -233,8 +288,20 @@ def row_lengths(robot, z, R, frame, v, n_samples=128, hints=(), check=24, specia
     return lengths
 
 
-def row_area(robot, z, R=None, bounds=None, *, hints=(), breaks=(), rtol=1e-11, n_panels=16, max_rounds=40,
-             n_samples=128, max_panels=4000):
+def row_area(
+    robot,
+    z,
+    R=None,
+    bounds=None,
+    *,
+    hints=(),
+    breaks=(),
+    rtol=1e-11,
+    n_panels=16,
+    max_rounds=40,
+    n_samples=128,
+    max_panels=4000,
+):
     """Area [m^2] by adaptive Gauss-Kronrod (7, 15) quadrature of the row lengths, and its error bound.
 
     The integrand L(v) (exact row lengths, :func:`row_lengths`) is smooth between the
@@ -254,7 +321,9 @@ def row_area(robot, z, R=None, bounds=None, *, hints=(), breaks=(), rtol=1e-11, 
         bounds = cdpr_design.section.default_bounds(robot, R)
     frame = RowFrame(bounds)
     xmin, xmax, ymin, ymax = bounds
-    corners = np.array([[xmin, ymin], [xmax, ymin], [xmax, ymax], [xmin, ymax]])  # vertices of any clipped slice
+    corners = np.array(
+        [[xmin, ymin], [xmax, ymin], [xmax, ymax], [xmin, ymax]]
+    )  # vertices of any clipped slice
     breaks = np.concatenate([np.asarray(breaks, dtype=float).reshape(-1, 2), corners])
     edges = np.linspace(-frame.half, frame.half, n_panels + 1)
     if len(breaks):
@@ -273,7 +342,10 @@ def row_area(robot, z, R=None, bounds=None, *, hints=(), breaks=(), rtol=1e-11, 
         err = np.abs(k15 - g7) + 2 * hw * n.max(axis=1) * 1e-12 * frame.scale
         if scale_area is None:
             scale_area = max(float(k15.sum()), 1e-300)
-        share = rtol * scale_area * (2 * hw) / (2 * frame.half) + 2 * hw * n.max(axis=1) * 1e-12 * frame.scale
+        share = (
+            rtol * scale_area * (2 * hw) / (2 * frame.half)
+            + 2 * hw * n.max(axis=1) * 1e-12 * frame.scale
+        )
         done = (err <= share) | (hw < 1e-9 * frame.scale)
         total += float(k15[done].sum())
         error += float(err[done].sum())
@@ -285,7 +357,9 @@ def row_area(robot, z, R=None, bounds=None, *, hints=(), breaks=(), rtol=1e-11, 
             error += float(err[~done].sum())
             break
         m = rest.mean(axis=1)
-        panels = np.concatenate([np.column_stack([rest[:, 0], m]), np.column_stack([m, rest[:, 1]])])
+        panels = np.concatenate(
+            [np.column_stack([rest[:, 0], m]), np.column_stack([m, rest[:, 1]])]
+        )
     else:
         error += float(err[~done].sum())
         total += float(k15[~done].sum())
@@ -309,12 +383,19 @@ def tangency_points(s, robot, z, R, frame):
             for i in idx:
                 p = arc.points[i].copy()
                 for _ in range(12):
+
                     def f(q):
                         return determinant(robot, Ra, S, np.atleast_2d(q), z)[0]
+
                     fu = (f(p + h * eu) - f(p - h * eu)) / (2 * h)
                     fv = (f(p + h * ev) - f(p - h * ev)) / (2 * h)
                     fuu = (f(p + h * eu) - 2 * f(p) + f(p - h * eu)) / h**2
-                    fuv = (f(p + h * (eu + ev)) - f(p + h * (eu - ev)) - f(p - h * (eu - ev)) + f(p - h * (eu + ev))) / (4 * h**2)
+                    fuv = (
+                        f(p + h * (eu + ev))
+                        - f(p + h * (eu - ev))
+                        - f(p - h * (eu - ev))
+                        + f(p - h * (eu + ev))
+                    ) / (4 * h**2)
                     J = np.array([[fu, fv], [fuu, fuv]])
                     try:
                         du, dvv = np.linalg.solve(J, [f(p), fu])
@@ -323,13 +404,17 @@ def tangency_points(s, robot, z, R, frame):
                     p = p - du * eu - dvv * ev
                     if math.hypot(du, dvv) < 1e-14 * frame.scale:
                         break
-                out.append(p if np.linalg.norm(p - arc.points[i]) < 1e-2 * frame.scale else arc.points[i])
+                out.append(
+                    p if np.linalg.norm(p - arc.points[i]) < 1e-2 * frame.scale else arc.points[i]
+                )
     return np.array(out).reshape(-1, 2)
 
 
 def slice_hints(s):
     """Traced arcs (as sampler hints) and vertices (as panel edges) of a slice."""
-    hints = [(a.points, a.combination if a.kind != "bound" else None) for lp in s.loops for a in lp.arcs]
+    hints = [
+        (a.points, a.combination if a.kind != "bound" else None) for lp in s.loops for a in lp.arcs
+    ]
     breaks = [a.points[[0, -1]] for lp in s.loops for a in lp.arcs]
     return hints, (np.concatenate(breaks) if breaks else np.zeros((0, 2)))
 
@@ -340,7 +425,9 @@ def grid_classification(robot, z, R, bounds, n):
     x = np.linspace(xmin, xmax, n + 1)
     y = np.linspace(ymin, ymax, n + 1)
     X, Y = np.meshgrid(x, y, indexing="xy")
-    ins = inside(robot, np.column_stack([X.ravel(), Y.ravel()]), z, R, tol=cdpr_design.closure.DEFAULT_TOL)
+    ins = inside(
+        robot, np.column_stack([X.ravel(), Y.ravel()]), z, R, tol=cdpr_design.closure.DEFAULT_TOL
+    )
     return ins.reshape(n + 1, n + 1), (x[1] - x[0]) * (y[1] - y[0])
 
 
@@ -377,7 +464,9 @@ def curve_distance(robot, R, S, xy, z, h):
 
 
 def frame_scale(robot):
-    return float(np.max(robot.frame_size)) if np.max(robot.frame_size) > 0 else 2 * robot.length_scale
+    return (
+        float(np.max(robot.frame_size)) if np.max(robot.frame_size) > 0 else 2 * robot.length_scale
+    )
 
 
 def _exact_det(M):
@@ -446,10 +535,11 @@ def exact_distance_along(robot, R, S, point, normal, z, h):
         for k in range(len(basis) - 1):
             basis[k] -= ts[i] * basis[k + 1]
     a0 = abs(coeffs[0])
-    bounds = [(math.comb(3, k) * a0 / abs(coeffs[k])) ** (1.0 / k) if coeffs[k] != 0 else math.inf for k in (1, 2, 3)]
+    bounds = [
+        (math.comb(3, k) * a0 / abs(coeffs[k])) ** (1.0 / k) if coeffs[k] != 0 else math.inf
+        for k in (1, 2, 3)
+    ]
     return float(min(bounds)) * math.hypot(float(normal[0]), float(normal[1]))
-
-
 
 
 def exact_inside(robot, xy, z, R=None) -> bool:
@@ -457,7 +547,9 @@ def exact_inside(robot, xy, z, R=None) -> bool:
     columns has a column strictly on each side (and rank W = 6)."""
     m, full_rank = robot.m, False
     for T in itertools.combinations(range(1, m + 1), 5):
-        sides = [exact_determinant(robot, R, T + (j,), xy, z) for j in range(1, m + 1) if j not in T]
+        sides = [
+            exact_determinant(robot, R, T + (j,), xy, z) for j in range(1, m + 1) if j not in T
+        ]
         if any(sides):
             full_rank = True
             if not (any(x > 0 for x in sides) and any(x < 0 for x in sides)):
@@ -479,7 +571,9 @@ def reference_area(robot, z, R, bounds, n=120, mask=None, tol=REF_TOL) -> tuple[
     x = xmin + hx * (np.arange(n) + 0.5)
     y = ymin + hy * (np.arange(n) + 0.5)
     X, Y = np.meshgrid(x, y, indexing="ij")
-    ins = wrench_closure(robot, np.c_[X.ravel(), Y.ravel(), np.full(X.size, z)], R, tol=tol).reshape(n, n)
+    ins = wrench_closure(
+        robot, np.c_[X.ravel(), Y.ravel(), np.full(X.size, z)], R, tol=tol
+    ).reshape(n, n)
     if mask is not None:
         ins &= (X >= mask[0]) & (X <= mask[1]) & (Y >= mask[2]) & (Y <= mask[3])
     edge = np.zeros_like(ins)
@@ -506,7 +600,12 @@ def grid_area(robot, z, R, bounds, n) -> float:
 
 def _point_segment(x, a, b):
     d = b - a
-    t = np.clip(np.einsum("...k,...k->...", x - a, d) / np.maximum(np.einsum("...k,...k->...", d, d), 1e-300), 0, 1)
+    t = np.clip(
+        np.einsum("...k,...k->...", x - a, d)
+        / np.maximum(np.einsum("...k,...k->...", d, d), 1e-300),
+        0,
+        1,
+    )
     return np.linalg.norm(x - (a + t[..., None] * d), axis=-1)
 
 
@@ -516,7 +615,12 @@ def segment_distance(p0, p1, q0, q1):
     The minimum of the four end-point distances and, where both lines' closest points are
     interior, theirs.
     """
-    cands = [_point_segment(p0, q0, q1), _point_segment(p1, q0, q1), _point_segment(q0, p0, p1), _point_segment(q1, p0, p1)]
+    cands = [
+        _point_segment(p0, q0, q1),
+        _point_segment(p1, q0, q1),
+        _point_segment(q0, p0, p1),
+        _point_segment(q1, p0, p1),
+    ]
     u, v, w = p1 - p0, q1 - q0, p0 - q0
     a, b, c = (np.einsum("...k,...k->...", x, y) for x, y in ((u, u), (u, v), (v, v)))
     d, e = np.einsum("...k,...k->...", u, w), np.einsum("...k,...k->...", v, w)
@@ -524,7 +628,9 @@ def segment_distance(p0, p1, q0, q1):
     with np.errstate(divide="ignore", invalid="ignore"):
         s, t = (b * e - c * d) / den, (a * e - b * d) / den
     ok = (den > 1e-14 * a * c) & (s >= 0) & (s <= 1) & (t >= 0) & (t <= 1)
-    gap = np.linalg.norm(w + np.nan_to_num(s)[..., None] * u - np.nan_to_num(t)[..., None] * v, axis=-1)
+    gap = np.linalg.norm(
+        w + np.nan_to_num(s)[..., None] * u - np.nan_to_num(t)[..., None] * v, axis=-1
+    )
     cands.append(np.where(ok, gap, np.inf))
     return np.min(cands, axis=0)
 
@@ -534,4 +640,6 @@ def cable_gap(robot, R, i, j, p):
     p = np.atleast_2d(p)
     Rb = robot.platform @ R.T
     A = robot.base
-    return segment_distance(np.broadcast_to(A[i], p.shape), p + Rb[i], np.broadcast_to(A[j], p.shape), p + Rb[j])
+    return segment_distance(
+        np.broadcast_to(A[i], p.shape), p + Rb[i], np.broadcast_to(A[j], p.shape), p + Rb[j]
+    )

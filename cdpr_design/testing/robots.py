@@ -15,8 +15,17 @@ from cdpr_design.robot import Robot
 
 from .studies import load_study
 
-__all__ = ["perturbed_robot", "perturbed_ipanema2", "generic_robot", "robot_12", "hole_robot", "HOLE_CASE",
-           "sampled_params", "sampled_designs", "wirex_ipanema1"]
+__all__ = [
+    "perturbed_robot",
+    "perturbed_ipanema2",
+    "generic_robot",
+    "robot_12",
+    "hole_robot",
+    "HOLE_CASE",
+    "sampled_params",
+    "sampled_designs",
+    "wirex_ipanema1",
+]
 
 
 def perturbed_robot(seed: int = 7) -> Robot:
@@ -38,9 +47,11 @@ def perturbed_robot(seed: int = 7) -> Robot:
     """
     ref = library.load("Example spatial cross_8_cables")
     rng = np.random.default_rng(seed)
-    return Robot(base=ref.base + rng.normal(0.0, 0.03, ref.base.shape),
-                 platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape),
-                 name=f"perturbed cross_8 (seed {seed})")
+    return Robot(
+        base=ref.base + rng.normal(0.0, 0.03, ref.base.shape),
+        platform=ref.platform + rng.normal(0.0, 0.01, ref.platform.shape),
+        name=f"perturbed cross_8 (seed {seed})",
+    )
 
 
 def wirex_ipanema1() -> Robot:
@@ -59,7 +70,12 @@ def wirex_ipanema1() -> Robot:
     corners = np.array([[-1.0, 1.0], [1.0, 1.0], [1.0, -1.0], [-1.0, -1.0]])
     base = np.vstack([np.column_stack([corners * [2.0, 1.5], np.full(4, z)]) for z in (2.0, 0.0)])
     platform = np.vstack([np.column_stack([corners * 0.06, np.zeros(4)])] * 2)
-    return Robot(base=base, platform=platform, name="WireX IPAnema1Design", tension_limits=np.tile([1.0, 10.0], (8, 1)))
+    return Robot(
+        base=base,
+        platform=platform,
+        name="WireX IPAnema1Design",
+        tension_limits=np.tile([1.0, 10.0], (8, 1)),
+    )
 
 
 def perturbed_ipanema2(seed: int, base_sigma: float = 0.2, platform_sigma: float = 0.02) -> Robot:
@@ -78,9 +94,11 @@ def perturbed_ipanema2(seed: int, base_sigma: float = 0.2, platform_sigma: float
     """
     rng = np.random.default_rng(seed)
     ip = library.load("IPAnema 2")
-    return Robot(base=ip.base + rng.normal(0, base_sigma, ip.base.shape),
-                 platform=ip.platform + rng.normal(0, platform_sigma, ip.platform.shape),
-                 name=f"IPAnema 2 perturbed (seed {seed})")
+    return Robot(
+        base=ip.base + rng.normal(0, base_sigma, ip.base.shape),
+        platform=ip.platform + rng.normal(0, platform_sigma, ip.platform.shape),
+        name=f"IPAnema 2 perturbed (seed {seed})",
+    )
 
 
 def generic_robot(m: int, seed: int = 1) -> Robot:
@@ -104,7 +122,9 @@ def generic_robot(m: int, seed: int = 1) -> Robot:
     rng = np.random.default_rng(seed)
     ip = library.load("IPAnema 2")
     extra_base = np.array([[0.0, 3.0, 5.0], [0.0, -3.0, 1.0], [4.0, 0.0, 5.0], [-4.0, 0.0, 1.0]])
-    extra_plat = np.array([[0.0, 0.125, 0.25], [0.0, -0.1, 0.75], [0.65, 0.0, 0.25], [-0.75, 0.0, 0.75]])
+    extra_plat = np.array(
+        [[0.0, 0.125, 0.25], [0.0, -0.1, 0.75], [0.65, 0.0, 0.25], [-0.75, 0.0, 0.75]]
+    )
     if m == 7:
         base, plat = ip.base[[0, 1, 2, 3, 4, 5, 6]], ip.platform[[0, 1, 2, 3, 4, 5, 6]]
         base = np.vstack([base[:6], [[-4.0, -3.0, 1.0]]])
@@ -127,9 +147,14 @@ def robot_12() -> Robot:
     """
     ip = library.load("IPAnema 2")
     extra_base = np.array([[-4.0, 3.0, 3.0], [4.0, 3.0, 3.0], [4.0, -3.0, 3.0], [-4.0, -3.0, 3.0]])
-    extra_platform = np.array([[0.7, -0.11, 0.5], [-0.7, -0.11, 0.5], [-0.7, 0.11, 0.5], [0.7, 0.11, 0.5]])
-    return Robot(base=np.vstack([ip.base, extra_base]), platform=np.vstack([ip.platform, extra_platform]),
-                 name="IPAnema-like, 12 cables")
+    extra_platform = np.array(
+        [[0.7, -0.11, 0.5], [-0.7, -0.11, 0.5], [-0.7, 0.11, 0.5], [0.7, 0.11, 0.5]]
+    )
+    return Robot(
+        base=np.vstack([ip.base, extra_base]),
+        platform=np.vstack([ip.platform, extra_platform]),
+        name="IPAnema-like, 12 cables",
+    )
 
 
 def hole_robot() -> Robot:
@@ -142,22 +167,26 @@ def hole_robot() -> Robot:
     -------
     Robot
     """
-    base = [[2.4579427822678523, 3.0, 3.51885116296052],
-            [1.522790648918539, -3.0, 2.366465911836279],
-            [-1.3275827810176288, -3.0, 3.996592607880229],
-            [2.2733186290357548, -3.0, 2.6891347369222207],
-            [0.15670237737890336, 2.309505144562719, 5.0],
-            [3.561583925194819, 1.0513875667198087, 1.0],
-            [-4.0, 2.480513880209048, 3.641915837806755],
-            [3.0002367902853218, -0.781348158180021, 5.0]]
-    platform = [[-0.5749229792821917, -0.13143688917098167, 0.5024729328666669],
-                [-0.17083962339471392, -0.3867041337293817, 0.06825414595408763],
-                [-0.5678741142035645, -0.3073939120120462, 0.5522824812319981],
-                [-0.21284346948557498, -0.5460839962543157, -0.11010719434207716],
-                [0.27806820834012025, -0.09996892390231782, 0.08052888920445977],
-                [0.38774245207712277, -0.43342816738044976, -0.4816073587375651],
-                [-0.31918776280209166, -0.22222557393246656, 0.12842312541322598],
-                [-0.4999926967387415, 0.3651641073957351, -0.5032257455173136]]
+    base = [
+        [2.4579427822678523, 3.0, 3.51885116296052],
+        [1.522790648918539, -3.0, 2.366465911836279],
+        [-1.3275827810176288, -3.0, 3.996592607880229],
+        [2.2733186290357548, -3.0, 2.6891347369222207],
+        [0.15670237737890336, 2.309505144562719, 5.0],
+        [3.561583925194819, 1.0513875667198087, 1.0],
+        [-4.0, 2.480513880209048, 3.641915837806755],
+        [3.0002367902853218, -0.781348158180021, 5.0],
+    ]
+    platform = [
+        [-0.5749229792821917, -0.13143688917098167, 0.5024729328666669],
+        [-0.17083962339471392, -0.3867041337293817, 0.06825414595408763],
+        [-0.5678741142035645, -0.3073939120120462, 0.5522824812319981],
+        [-0.21284346948557498, -0.5460839962543157, -0.11010719434207716],
+        [0.27806820834012025, -0.09996892390231782, 0.08052888920445977],
+        [0.38774245207712277, -0.43342816738044976, -0.4816073587375651],
+        [-0.31918776280209166, -0.22222557393246656, 0.12842312541322598],
+        [-0.4999926967387415, 0.3651641073957351, -0.5032257455173136],
+    ]
     return Robot(base=base, platform=platform, name="random box robot with a hole")
 
 
@@ -166,7 +195,9 @@ def hole_robot() -> Robot:
 HOLE_CASE = ((5.770370203099288, -5.22532242705698, 6.802844965305856), 2.8702254554291713)
 
 
-def sampled_params(m: int, n: int, seed: int = 0, study: str = "compare_cable_counts") -> list[dict]:
+def sampled_params(
+    m: int, n: int, seed: int = 0, study: str = "compare_cable_counts"
+) -> list[dict]:
     """The first ``n`` parameter sets of ``m`` cables drawn uniformly from a study's space.
 
     Every parameter is drawn uniformly (``default_rng(seed)``: a choice index, or a value
@@ -194,14 +225,20 @@ def sampled_params(m: int, n: int, seed: int = 0, study: str = "compare_cable_co
     config = load_study(study)
     design, rng, out = config.designs[m], np.random.default_rng(seed), []
     while len(out) < n:
-        p = {q.name: int(rng.integers(len(q.choices))) if q.choices else float(rng.uniform(q.low, q.high))
-             for q in design.parameters}
+        p = {
+            q.name: int(rng.integers(len(q.choices)))
+            if q.choices
+            else float(rng.uniform(q.low, q.high))
+            for q in design.parameters
+        }
         if not distance_violation(design.robot(p), config.min_anchor_distance):
             out.append(p)
     return out
 
 
-def sampled_designs(m: int, n: int, seed: int = 0, study: str = "compare_cable_counts") -> list[Robot]:
+def sampled_designs(
+    m: int, n: int, seed: int = 0, study: str = "compare_cable_counts"
+) -> list[Robot]:
     """The robots of :func:`sampled_params`, named ``"sampled m=M #K"`` (K from 1).
 
     Parameters
@@ -214,4 +251,7 @@ def sampled_designs(m: int, n: int, seed: int = 0, study: str = "compare_cable_c
     list of Robot
     """
     design = load_study(study).designs[m]
-    return [design.robot(p, name=f"sampled m={m} #{k + 1}") for k, p in enumerate(sampled_params(m, n, seed, study))]
+    return [
+        design.robot(p, name=f"sampled m={m} #{k + 1}")
+        for k, p in enumerate(sampled_params(m, n, seed, study))
+    ]

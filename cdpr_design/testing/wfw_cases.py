@@ -51,10 +51,27 @@ from cdpr_design.wrench import wrench_matrix
 from .robots import wirex_ipanema1
 from .studies import load_study
 
-__all__ = ["Case", "cases", "check", "second_opinion", "lp_margin", "lp_slack", "summarise", "SETS", "ROW_TOL", "SLACK", "MAX_M"]
+__all__ = [
+    "Case",
+    "cases",
+    "check",
+    "second_opinion",
+    "lp_margin",
+    "lp_slack",
+    "summarise",
+    "SETS",
+    "ROW_TOL",
+    "SLACK",
+    "MAX_M",
+]
 
 #: Studies whose design spaces :func:`cases` draws from.
-STUDIES = ("quickstart", "overnight_anchor_layout", "compare_cable_counts", "interference_free_wfw")
+STUDIES = (
+    "quickstart",
+    "overnight_anchor_layout",
+    "compare_cable_counts",
+    "interference_free_wfw",
+)
 #: Cables above which a design is skipped.
 MAX_M = 9
 #: The required sets (module docstring), assigned in turn.
@@ -82,7 +99,9 @@ class Case:
 
     @property
     def wrench_set(self) -> WrenchSet:
-        return WrenchSet(force=[list(r) for r in self.wrench[:3]], moment=[list(r) for r in self.wrench[3:]])
+        return WrenchSet(
+            force=[list(r) for r in self.wrench[:3]], moment=[list(r) for r in self.wrench[3:]]
+        )
 
     def options(self) -> dict:
         out = {}
@@ -104,8 +123,12 @@ def _perturbed(m: int, rng) -> Robot:
     elif m == 9:
         base = np.vstack([base, [[0.0, 3.0, 5.0]]])
         plat = np.vstack([plat, [[0.0, 0.125, 0.25]]])
-    return Robot(base=base + rng.normal(0, 0.05, base.shape), platform=plat + rng.normal(0, 0.01, plat.shape),
-                 name=f"perturbed IPAnema 2 (m={m})", tension_limits=np.tile([0.0, 1500.0], (len(base), 1)))
+    return Robot(
+        base=base + rng.normal(0, 0.05, base.shape),
+        platform=plat + rng.normal(0, 0.01, plat.shape),
+        name=f"perturbed IPAnema 2 (m={m})",
+        tension_limits=np.tile([0.0, 1500.0], (len(base), 1)),
+    )
 
 
 def _study_robots(rng, per_study: int):
@@ -117,8 +140,12 @@ def _study_robots(rng, per_study: int):
             space = config.design_for_trial(k)
             if space.m > MAX_M:
                 continue
-            params = {p.name: (int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high)))
-                      for p in space.parameters}
+            params = {
+                p.name: (
+                    int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high))
+                )
+                for p in space.parameters
+            }
             robot = space.robot(params, name=f"{name} design {k}")
             R = config.orientations[k % len(config.orientations)]
             yield f"study {name}", robot, tuple(float(x) for x in matrix_to_rpy(R))
@@ -152,7 +179,9 @@ def _limit_mass(robot, R, z, tension, moment) -> float | None:
     def margin(mass, pts):
         t_min, t_max, c, h, L = margin_inputs(robot, ws, tension, mass, 9.81, None)
         W = wrench_matrix(robot, pts, R, moment_scale=L)
-        return zonotope_margin(W, t_min, t_max, c, h, compiled=False)[0] - DEFAULT_TOL * t_max.max()
+        return (
+            zonotope_margin(W, t_min, t_max, c, h, compiled=False)[0] - DEFAULT_TOL * t_max.max()
+        )
 
     p = grid[[int(np.argmax(margin(0.0, grid)))]]
 
@@ -179,7 +208,13 @@ def cases(n_target: int, seed: int = 0) -> list[Case]:
         if robot.m <= MAX_M:
             designs += [("library", robot, (0.0, 0.0, 0.0)), ("library", robot, (5.0, -5.0, 5.0))]
     for k in range(9):
-        designs.append(("perturbed", _perturbed(7 + k % 3, rng), tuple(float(x) for x in rng.uniform(-6, 6, 3))))
+        designs.append(
+            (
+                "perturbed",
+                _perturbed(7 + k % 3, rng),
+                tuple(float(x) for x in rng.uniform(-6, 6, 3)),
+            )
+        )
     designs.append(("wirex", wirex_ipanema1(), (0.0, 0.0, 0.0)))
     designs += list(_study_robots(rng, max(2, n_target // 150)))
     n_uniform = max(1, n_target // max(1, len(designs)) - 4)
@@ -187,7 +222,9 @@ def cases(n_target: int, seed: int = 0) -> list[Case]:
     for k, (source, robot, angles) in enumerate(designs):
         R = rpy(*angles)
         tension = None if robot.tension_limits is not None else (0.0, 1000.0)
-        t_max = float(robot.tension_limits[:, 1].max()) if robot.tension_limits is not None else 1000.0
+        t_max = (
+            float(robot.tension_limits[:, 1].max()) if robot.tension_limits is not None else 1000.0
+        )
         L = robot.platform_scale
         for j, (z, kind) in enumerate(_heights(robot, R, rng, n_uniform)):
             required = SETS[(k + j) % len(SETS)]
@@ -206,7 +243,9 @@ def cases(n_target: int, seed: int = 0) -> list[Case]:
                     required, mass = "weight", 0.5 * t_max / 9.81
                 else:
                     wrench = ((0.0, 0.0),) * 3 + ((-m, m),) * 3
-            out.append(Case(source, robot, angles, float(z), kind, required, tension, mass, wrench))
+            out.append(
+                Case(source, robot, angles, float(z), kind, required, tension, mass, wrench)
+            )
     order = rng.permutation(len(out))
     return [out[i] for i in order[:n_target]] if len(out) > n_target else out
 
@@ -235,7 +274,15 @@ def lp_slack(robot, wrench_set, z: float, R, pts, *, tension=None, mass=None) ->
 
 def lp_margin(case: Case, pts) -> np.ndarray:
     """:func:`lp_slack` at points (k, 2) of the case's plane."""
-    return lp_slack(case.robot, case.wrench_set, case.z, rpy(*case.rpy), pts, tension=case.tension, mass=case.mass)
+    return lp_slack(
+        case.robot,
+        case.wrench_set,
+        case.z,
+        rpy(*case.rpy),
+        pts,
+        tension=case.tension,
+        mass=case.mass,
+    )
 
 
 #: Points of each difference between the arcs' and the rows' regions tested by the LP.
@@ -249,7 +296,7 @@ def _points_in(geom, n: int, clear: float, rng) -> np.ndarray:
 
     if geom.is_empty or geom.area <= 0:
         return np.zeros((0, 2))
-    parts = sorted(getattr(geom, "geoms", [geom]), key=lambda g: -g.area)[:max(1, n // 4)]
+    parts = sorted(getattr(geom, "geoms", [geom]), key=lambda g: -g.area)[: max(1, n // 4)]
     out = []
     for part in parts:
         if part.area <= 0:
@@ -261,7 +308,7 @@ def _points_in(geom, n: int, clear: float, rng) -> np.ndarray:
             p = p[shapely.contains_xy(part, p[:, 0], p[:, 1])]
             if len(p):
                 p = p[shapely.distance(part.boundary, shapely.points(p)) > clear]
-            got += list(p[:4 - len(got)])
+            got += list(p[: 4 - len(got)])
             if len(got) >= 4:
                 break
         out += got
@@ -277,10 +324,15 @@ def second_opinion(case: Case, arcs, rows) -> str | None:
     size = max(arcs.bounds[1] - arcs.bounds[0], arcs.bounds[3] - arcs.bounds[2])
     rng = np.random.default_rng(0)
     dense = arcs.dense_geometry()
-    t_min, t_max, *_ = margin_inputs(case.robot, case.wrench_set, case.tension, case.mass, None, None)
+    t_min, t_max, *_ = margin_inputs(
+        case.robot, case.wrench_set, case.tension, case.mass, None, None
+    )
     decided = 1e-6 * float(np.max(t_max - t_min))
     votes = {"arcs": 0, "rows": 0}
-    for region, feasible_means in ((dense.difference(rows.geometry), "arcs"), (rows.geometry.difference(dense), "rows")):
+    for region, feasible_means in (
+        (dense.difference(rows.geometry), "arcs"),
+        (rows.geometry.difference(dense), "rows"),
+    ):
         pts = _points_in(region, OPINION_POINTS, 1e-9 * size, rng)
         if not len(pts):
             continue
@@ -305,8 +357,11 @@ def check(case: Case, reference: bool = True) -> dict:
             warnings.simplefilter("always")
             t = time.perf_counter()
             # as ``slice --wrench-set`` runs it: the WCW cross-section first when it holds the WFW
-            wcw = trace_slice(case.robot, case.z, R) if seed_contains_wfw(case.robot, case.wrench_set,
-                                                                          mass=case.mass) else None
+            wcw = (
+                trace_slice(case.robot, case.z, R)
+                if seed_contains_wfw(case.robot, case.wrench_set, mass=case.mass)
+                else None
+            )
             s = trace_wfw_slice(case.robot, case.z, R, case.wrench_set, wcw=wcw, **case.options())
             out["seconds"] = time.perf_counter() - t
     except Exception as exc:  # noqa: BLE001 - every failure is a finding
@@ -315,24 +370,38 @@ def check(case: Case, reference: bool = True) -> dict:
     finally:
         logger.removeHandler(handler)
     if handler.messages or caught:
-        out["problems"].append("warning: " + "; ".join(handler.messages + [str(w.message) for w in caught])[:200])
+        out["problems"].append(
+            "warning: " + "; ".join(handler.messages + [str(w.message) for w in caught])[:200]
+        )
     if not np.isfinite(s.area) or any(not np.all(np.isfinite(lp.points)) for lp in s.loops):
         out["problems"].append("nan")
     if s.unclosed:
         out["problems"].append(f"unclosed: {s.unclosed} loops")
-    out.update(area=s.area, components=s.n_components, holes=s.n_holes, arcs=len(s.arcs),
-               unresolved=s.cover["unresolved"] if s.cover else 0)
+    out.update(
+        area=s.area,
+        components=s.n_components,
+        holes=s.n_holes,
+        arcs=len(s.arcs),
+        unresolved=s.cover["unresolved"] if s.cover else 0,
+    )
     if not reference:
         return out
     t = time.perf_counter()
-    r = trace_wfw_slice(case.robot, case.z, R, case.wrench_set, method="rows", tol=ROW_TOL, **case.options())
+    r = trace_wfw_slice(
+        case.robot, case.z, R, case.wrench_set, method="rows", tol=ROW_TOL, **case.options()
+    )
     out.update(rows_area=r.area, rows_error=r.area_error, rows_seconds=time.perf_counter() - t)
-    if np.isfinite(s.area) and abs(s.area - r.area) > SLACK * r.area_error + 1e-9 * max(s.area, r.area) + 1e-14:
+    if (
+        np.isfinite(s.area)
+        and abs(s.area - r.area) > SLACK * r.area_error + 1e-9 * max(s.area, r.area) + 1e-14
+    ):
         verdict = second_opinion(case, s, r)
         out["verdict"] = verdict
         if verdict != "arcs":
-            out["problems"].append(f"area: arcs {s.area:.12g} vs rows {r.area:.12g} ± {r.area_error:.3g}"
-                                   f" (LP: {verdict or 'undecided'})")
+            out["problems"].append(
+                f"area: arcs {s.area:.12g} vs rows {r.area:.12g} ± {r.area_error:.3g}"
+                f" (LP: {verdict or 'undecided'})"
+            )
     return out
 
 
@@ -343,14 +412,26 @@ def summarise(results: list, seconds: float) -> dict:
     for r in results:
         for p in r["problems"]:
             kinds[p.split(":")[0]] = kinds.get(p.split(":")[0], 0) + 1
-    rel = [abs(r["area"] - r["rows_area"]) / r["rows_area"] for r in results
-           if "rows_area" in r and r.get("rows_area", 0) > 0 and r.get("verdict") != "arcs"]
-    return {"cases": len(results), "problems": sum(bool(r["problems"]) for r in results), "by_kind": kinds,
-            "rows_wrong_by_lp": sum(r.get("verdict") == "arcs" for r in results),
-            "nonempty": sum(r.get("area", 0) > 0 for r in results),
-            "max_rel_area_difference": max(rel) if rel else None,
-            "median_rel_area_difference": float(np.median(rel)) if rel else None,
-            "median_seconds": float(np.median([r.get("seconds", np.nan) for r in results])) if results else None,
-            "median_rows_seconds": float(np.median([r["rows_seconds"] for r in results if "rows_seconds" in r]))
-            if any("rows_seconds" in r for r in results) else None,
-            "seconds": seconds}
+    rel = [
+        abs(r["area"] - r["rows_area"]) / r["rows_area"]
+        for r in results
+        if "rows_area" in r and r.get("rows_area", 0) > 0 and r.get("verdict") != "arcs"
+    ]
+    return {
+        "cases": len(results),
+        "problems": sum(bool(r["problems"]) for r in results),
+        "by_kind": kinds,
+        "rows_wrong_by_lp": sum(r.get("verdict") == "arcs" for r in results),
+        "nonempty": sum(r.get("area", 0) > 0 for r in results),
+        "max_rel_area_difference": max(rel) if rel else None,
+        "median_rel_area_difference": float(np.median(rel)) if rel else None,
+        "median_seconds": float(np.median([r.get("seconds", np.nan) for r in results]))
+        if results
+        else None,
+        "median_rows_seconds": float(
+            np.median([r["rows_seconds"] for r in results if "rows_seconds" in r])
+        )
+        if any("rows_seconds" in r for r in results)
+        else None,
+        "seconds": seconds,
+    }

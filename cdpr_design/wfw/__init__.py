@@ -16,6 +16,20 @@ from .types import WfwArc, WfwLoop, WfwSlice, WfwVolume
 from .volume import wfw_volume
 from .wrench_set import DEFAULT_TENSION, WrenchSet, tension_limits, weight
 
-__all__ = ["WrenchSet", "DEFAULT_TENSION", "tension_limits", "weight", "capacity_margin", "wrench_feasible",
-           "feasibility", "Feasibility", "zonotope_margin", "trace_wfw_slice", "WfwSlice", "wfw_volume", "WfwVolume",
-           "WfwArc", "WfwLoop"]
+__all__ = [
+    "WrenchSet",
+    "DEFAULT_TENSION",
+    "tension_limits",
+    "weight",
+    "capacity_margin",
+    "wrench_feasible",
+    "feasibility",
+    "Feasibility",
+    "zonotope_margin",
+    "trace_wfw_slice",
+    "WfwSlice",
+    "wfw_volume",
+    "WfwVolume",
+    "WfwArc",
+    "WfwLoop",
+]

@@ -102,7 +102,9 @@ def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
         t = nodes[k]
         u0 = s0 * (t * t * t - 2 * t * t + t) + s1 * (t * t * t - t * t)
         ok, u = _on_curve(P, sc, tid, pat, x0 + t * dx, y0 + t * dy, ex, ey, u0, pt)
-        if not ok or abs(u - u0) > MAX_OFFSET * d:  # no root, or another branch of the term's zero set
+        if (
+            not ok or abs(u - u0) > MAX_OFFSET * d
+        ):  # no root, or another branch of the term's zero set
             return False
         gd = pt[2] * dx + pt[3] * dy
         ge = pt[2] * ex + pt[3] * ey
@@ -115,9 +117,13 @@ def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
         Yp = dy + up * ey
         w = weights[k]
         gn = math.sqrt(pt[2] * pt[2] + pt[3] * pt[3])
-        out[4] = max(out[4], sc[5] / gn)  # the node's position is known to the terms' rounding over the slope
+        out[4] = max(
+            out[4], sc[5] / gn
+        )  # the node's position is known to the terms' rounding over the slope
         out[0] += w * 0.5 * (X * Yp - Y * Xp)
-        out[3] += w * 0.5 * (abs(X * Yp) + abs(Y * Xp))  # the size of the terms: the rounding floor
+        out[3] += (
+            w * 0.5 * (abs(X * Yp) + abs(Y * Xp))
+        )  # the size of the terms: the rounding floor
         out[1] += w * 0.5 * X * X * Yp
         out[2] -= w * 0.5 * Y * Y * Xp
     return True
@@ -166,8 +172,9 @@ def _run(P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, ou
         if ok:
             s0 = _slope(t0x, t0y, dx, dy)
             s1 = _slope(t1x, t1y, dx, dy)
-            ok = _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n10, w10, r10) and \
-                _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n20, w20, r20)
+            ok = _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n10, w10, r10) and _rule(
+                P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n20, w20, r20
+            )
         floor = max(tol * d, 64 * 2.2e-16 * r20[3], 4.0 * max(r10[4], r20[4]) * d) if ok else 0.0
         if ok and (abs(r20[0] - r10[0]) <= floor or depth >= MAX_DEPTH):
             for c in range(3):
@@ -257,7 +264,9 @@ def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20,
             acc[:] = 0.0
             f = 0
             for j in range(i0, i1):
-                f += _run(P, sc, tid, pat, pts, tans, j, j + 1, rx, ry, tol, n10, w10, n20, w20, acc)
+                f += _run(
+                    P, sc, tid, pat, pts, tans, j, j + 1, rx, ry, tol, n10, w10, n20, w20, acc
+                )
         for c in range(6):
             out[c] += acc[c]
         failed += f

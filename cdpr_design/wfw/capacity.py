@@ -56,8 +56,16 @@ from ..wrench import as_positions, wrench_matrix
 from . import kernels
 from .wrench_set import WrenchSet, tension_limits
 
-__all__ = ["capacity_margin", "wrench_feasible", "zonotope_margin", "Feasibility", "feasibility",
-           "DEFAULT_TOL", "DEFAULT_RANK_TOL", "margin_inputs"]
+__all__ = [
+    "capacity_margin",
+    "wrench_feasible",
+    "zonotope_margin",
+    "Feasibility",
+    "feasibility",
+    "DEFAULT_TOL",
+    "DEFAULT_RANK_TOL",
+    "margin_inputs",
+]
 
 #: Relative decision tolerance: feasible iff margin > DEFAULT_TOL * max(t_max).
 DEFAULT_TOL = 1e-9
@@ -74,8 +82,9 @@ def _five(m: int) -> np.ndarray:
     return five
 
 
-def zonotope_margin(W, t_min, t_max, centre, half, rank_tol: float = DEFAULT_RANK_TOL,
-                    compiled: bool | None = None) -> tuple[np.ndarray, np.ndarray]:
+def zonotope_margin(
+    W, t_min, t_max, centre, half, rank_tol: float = DEFAULT_RANK_TOL, compiled: bool | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Capacity margins of a stack of wrench matrices (hyperplane shifting; module docstring).
 
     Parameters
@@ -115,8 +124,17 @@ def zonotope_margin(W, t_min, t_max, centre, half, rank_tol: float = DEFAULT_RAN
         return margin, subset
 
     if kernels.COMPILED if compiled is None else compiled:
-        kernels.margins(np.ascontiguousarray(W), five, mid, spread, np.ascontiguousarray(q), h, float(rank_tol),
-                        margin, subset)
+        kernels.margins(
+            np.ascontiguousarray(W),
+            five,
+            mid,
+            spread,
+            np.ascontiguousarray(q),
+            h,
+            float(rank_tol),
+            margin,
+            subset,
+        )
         return margin, subset
     step = max(1, _BATCH // len(five))
     for start in range(0, n, step):
@@ -169,9 +187,19 @@ def margin_inputs(robot, wrench_set, tension, mass, gravity, moment_scale):
     return t_min, t_max, centre * scale, half * scale, L
 
 
-def feasibility(robot, positions, rotation=None, wrench_set: WrenchSet | None = None, *, tension=None,
-                mass: float | None = None, gravity: float | None = None, moment_scale: float | None = None,
-                tol: float = DEFAULT_TOL, rank_tol: float = DEFAULT_RANK_TOL) -> Feasibility:
+def feasibility(
+    robot,
+    positions,
+    rotation=None,
+    wrench_set: WrenchSet | None = None,
+    *,
+    tension=None,
+    mass: float | None = None,
+    gravity: float | None = None,
+    moment_scale: float | None = None,
+    tol: float = DEFAULT_TOL,
+    rank_tol: float = DEFAULT_RANK_TOL,
+) -> Feasibility:
     """Wrench feasibility, capacity margin and binding 5-subset at ``positions``.
 
     Parameters
@@ -192,7 +220,9 @@ def feasibility(robot, positions, rotation=None, wrench_set: WrenchSet | None = 
     """
     p = as_positions(positions)
     R = as_rotation(rotation)
-    t_min, t_max, centre, half, L = margin_inputs(robot, wrench_set, tension, mass, gravity, moment_scale)
+    t_min, t_max, centre, half, L = margin_inputs(
+        robot, wrench_set, tension, mass, gravity, moment_scale
+    )
     W = wrench_matrix(robot, p, R, moment_scale=L)
     margin, best = zonotope_margin(W, t_min, t_max, centre, half, rank_tol)
     threshold = tol * float(max(t_max.max(), 1e-300))
@@ -201,11 +231,15 @@ def feasibility(robot, positions, rotation=None, wrench_set: WrenchSet | None = 
     return Feasibility(margin > threshold, margin, sets, L, threshold)
 
 
-def capacity_margin(robot, positions, rotation=None, wrench_set: WrenchSet | None = None, **kwargs) -> np.ndarray:
+def capacity_margin(
+    robot, positions, rotation=None, wrench_set: WrenchSet | None = None, **kwargs
+) -> np.ndarray:
     """Capacity margin [N], shape (n,): > 0 inside the wrench-feasible workspace (see :func:`feasibility`)."""
     return feasibility(robot, positions, rotation, wrench_set, **kwargs).margin
 
 
-def wrench_feasible(robot, positions, rotation=None, wrench_set: WrenchSet | None = None, **kwargs) -> np.ndarray:
+def wrench_feasible(
+    robot, positions, rotation=None, wrench_set: WrenchSet | None = None, **kwargs
+) -> np.ndarray:
     """Whether each position is wrench-feasible, shape (n,) bool (see :func:`feasibility`)."""
     return feasibility(robot, positions, rotation, wrench_set, **kwargs).feasible

@@ -74,7 +74,9 @@ def arc_type(sl) -> tuple:
     return tuple(sorted((bool(lp.hole), _cycle([a.key for a in lp.arcs])) for lp in sl.loops))
 
 
-def arcs_volume(robot, Rs, ws, *, tol: float, z_range, seed: str, progress=None, slice_options=None):
+def arcs_volume(
+    robot, Rs, ws, *, tol: float, z_range, seed: str, progress=None, slice_options=None
+):
     """The WFW volume on exact cross-sections (module docstring): a :class:`~.volume.WfwVolume`."""
     t0 = time.perf_counter()
     opts = dict(slice_options or {})
@@ -102,7 +104,18 @@ def arcs_volume(robot, Rs, ws, *, tol: float, z_range, seed: str, progress=None,
 
     empty_profile = {"z": np.zeros(0), "area": np.zeros(0), "wcw_area": np.zeros(0)}
     if not hi > lo:
-        return WfwVolume(0.0, 0.0, None, empty_profile, {}, seed, tol, 0, time.perf_counter() - t0, method="arcs")
+        return WfwVolume(
+            0.0,
+            0.0,
+            None,
+            empty_profile,
+            {},
+            seed,
+            tol,
+            0,
+            time.perf_counter() - t0,
+            method="arcs",
+        )
 
     def probe(zs):
         return [None if s.unclosed else (topology(s), s.area) for s in get(zs)]
@@ -125,8 +138,10 @@ def arcs_volume(robot, Rs, ws, *, tol: float, z_range, seed: str, progress=None,
 
     eps = FACE_BRACKET * (hi - lo)
     faces = {c for Rj in Rs for c, _ in face_heights(robot, Rj) if lo <= c <= hi}
-    levels = sorted(set(np.linspace(lo, hi, SCAN_LEVELS)) | {c + d for c in faces for d in (-eps, 0.0, eps)
-                                                                if lo <= c + d <= hi})
+    levels = sorted(
+        set(np.linspace(lo, hi, SCAN_LEVELS))
+        | {c + d for c in faces for d in (-eps, 0.0, eps) if lo <= c + d <= hi}
+    )
     known = {z: g for z, g in zip(levels, probe(levels)) if g is not None}
     brackets: list = []
     dz = EXTENT_FRACTION * tol * (hi - lo)
@@ -140,20 +155,32 @@ def arcs_volume(robot, Rs, ws, *, tol: float, z_range, seed: str, progress=None,
         if rounds and not changed:
             break
         if rounds == MAX_ROUNDS:
-            log.warning("WFW volume: changes of cross-section topology still found after %d rounds", rounds)
+            log.warning(
+                "WFW volume: changes of cross-section topology still found after %d rounds", rounds
+            )
             break
         rng, gaps = z_ranges(known, brackets)
         gaps = merge(sorted(gaps))
         breaks = sorted({z for r in rng for z in r} | {z for g in gaps for z in g})
-        pieces = [(u, v) for u, v in zip(breaks[:-1], breaks[1:]) if v > u
-                  and not any(g[0] <= 0.5 * (u + v) <= g[1] for g in gaps)
-                  and any(r[0] <= 0.5 * (u + v) <= r[1] for r in rng)]
-        flat = [(u, v) for u, v in pieces if v - u <= NARROW * (hi - lo)
-                and abs(integrand(v)[0] - integrand(u)[0]) * (v - u) <= jump]
+        pieces = [
+            (u, v)
+            for u, v in zip(breaks[:-1], breaks[1:])
+            if v > u
+            and not any(g[0] <= 0.5 * (u + v) <= g[1] for g in gaps)
+            and any(r[0] <= 0.5 * (u + v) <= r[1] for r in rng)
+        ]
+        flat = [
+            (u, v)
+            for u, v in pieces
+            if v - u <= NARROW * (hi - lo)
+            and abs(integrand(v)[0] - integrand(u)[0]) * (v - u) <= jump
+        ]
         pieces = [p for p in pieces if p not in flat]
         gaps = join(gaps, flat, lambda z: integrand(z)[:1], np.array([jump]))
         if pieces:
-            total, err, nodes = simpson(_Slicer, [0], pieces, tol, integrand, drive=1, kind=kind, carry=segments)
+            total, err, nodes = simpson(
+                _Slicer, [0], pieces, tol, integrand, drive=1, kind=kind, carry=segments
+            )
         else:
             total, err, nodes = np.zeros(4), np.zeros(4), []
         for u, v in gaps:  # the trapezoid across each gap, inside the non-empty ranges
@@ -175,13 +202,31 @@ def arcs_volume(robot, Rs, ws, *, tol: float, z_range, seed: str, progress=None,
     err[0] += sum(slices[z].area_error for z in nodes) * (hi - lo) / max(len(nodes), 1)
     unclosed = sum(s.unclosed for s in slices.values())
     if unclosed:
-        log.warning("WFW volume: %d boundary loops did not close in %d cross-sections", unclosed, len(slices))
+        log.warning(
+            "WFW volume: %d boundary loops did not close in %d cross-sections",
+            unclosed,
+            len(slices),
+        )
     nonempty = [z for z, s in slices.items() if s.area > 0]
     volume = max(float(total[0]), 0.0)
     zs = np.array(nodes)
-    profile = {"z": zs, "area": np.array([slices[z].area for z in nodes]), "wcw_area": np.full(len(nodes), np.nan)}
+    profile = {
+        "z": zs,
+        "area": np.array([slices[z].area for z in nodes]),
+        "wcw_area": np.full(len(nodes), np.nan),
+    }
     centroid = np.array([total[1], total[2], total[3]]) / volume if volume > 0 else None
-    return WfwVolume(volume=volume, volume_error=float(err[0]),
-                     z_range=(min(nonempty), max(nonempty)) if nonempty else None, profile=profile, slices=slices,
-                     seed=seed, tol=tol, evaluations=len(slices), seconds=time.perf_counter() - t0, method="arcs",
-                     centroid=centroid, unclosed=int(unclosed))
+    return WfwVolume(
+        volume=volume,
+        volume_error=float(err[0]),
+        z_range=(min(nonempty), max(nonempty)) if nonempty else None,
+        profile=profile,
+        slices=slices,
+        seed=seed,
+        tol=tol,
+        evaluations=len(slices),
+        seconds=time.perf_counter() - t0,
+        method="arcs",
+        centroid=centroid,
+        unclosed=int(unclosed),
+    )

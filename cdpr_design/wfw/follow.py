@@ -35,8 +35,20 @@ from numba import njit
 
 from .terms import _cross5, bound_term, columns, term, values
 
-__all__ = ["evaluate", "all_values", "follow", "corner", "kink", "project", "CORNER", "KINK", "CLOSED", "FAILED",
-           "FULL", "TURNED"]
+__all__ = [
+    "evaluate",
+    "all_values",
+    "follow",
+    "corner",
+    "kink",
+    "project",
+    "CORNER",
+    "KINK",
+    "CLOSED",
+    "FAILED",
+    "FULL",
+    "TURNED",
+]
 
 CORNER, KINK, CLOSED, FAILED, FULL, TURNED = 1, 2, 3, 4, 5, 6
 #: Largest turn of the tangent over one step [rad], and the turn the step size aims at.
@@ -60,14 +72,51 @@ def evaluate(P, sc, tid, x, y, pat, fixed, grad, kv, kg):
     o = (tid // 2) // K
     S = five[(tid // 2) % K]
     sigma0 = 1.0 if tid % 2 == 1 else -1.0
-    return term(Cs[o], Bs[o], S, sigma0, P[3], P[4], P[5], P[6], sc[0], sc[1], x, y, pat, fixed, grad, kv, kg)
+    return term(
+        Cs[o],
+        Bs[o],
+        S,
+        sigma0,
+        P[3],
+        P[4],
+        P[5],
+        P[6],
+        sc[0],
+        sc[1],
+        x,
+        y,
+        pat,
+        fixed,
+        grad,
+        kv,
+        kg,
+    )
 
 
 @njit(cache=True, nogil=True)
 def all_values(P, sc, x, y, out):
     """Every term at (x, y) into out (inf for subsets spanning no hyperplane)."""
-    return values(P[0], P[1], P[2], P[12], P[3], P[4], P[5], P[6], sc[0], sc[1], P[7], P[8], P[9], P[10], P[11], sc[2],
-                  x, y, out)
+    return values(
+        P[0],
+        P[1],
+        P[2],
+        P[12],
+        P[3],
+        P[4],
+        P[5],
+        P[6],
+        sc[0],
+        sc[1],
+        P[7],
+        P[8],
+        P[9],
+        P[10],
+        P[11],
+        sc[2],
+        x,
+        y,
+        out,
+    )
 
 
 @njit(cache=True, nogil=True)

@@ -90,7 +90,9 @@ class _Rows:
 
     def __init__(self, robot, z, R, region, bounds, params, samples):
         self.robot, self.z, self.R, self.region, self.bounds = robot, float(z), R, region, bounds
-        self.t_min, self.t_max, self.centre, self.half, self.L, self.threshold, self.rank_tol = params
+        self.t_min, self.t_max, self.centre, self.half, self.L, self.threshold, self.rank_tol = (
+            params
+        )
         self.samples = samples
         self.span = bounds[1] - bounds[0]
         self.cache: dict[float, np.ndarray] = {}
@@ -107,7 +109,9 @@ class _Rows:
         m = None
         for R in self.R:  # an orientation set: feasible at every orientation
             W = wrench_matrix(self.robot, p, R, moment_scale=self.L)
-            mj, _ = zonotope_margin(W, self.t_min, self.t_max, self.centre, self.half, self.rank_tol)
+            mj, _ = zonotope_margin(
+                W, self.t_min, self.t_max, self.centre, self.half, self.rank_tol
+            )
             m = mj if m is None else np.minimum(m, mj)
         self.evaluations += len(p) * len(self.R)
         return (m - self.threshold).reshape(shape)
@@ -217,7 +221,9 @@ class _Rows:
         xs = np.empty((len(a), K + extra))
         base = np.linspace(0.0, 1.0, K)
         for c in range(len(a)):
-            pts = np.concatenate([a[c] + (b[c] - a[c]) * base, hints[c], np.full(extra - len(hints[c]), b[c])])
+            pts = np.concatenate(
+                [a[c] + (b[c] - a[c]) * base, hints[c], np.full(extra - len(hints[c]), b[c])]
+            )
             xs[c] = np.sort(pts)
         return xs
 
@@ -275,8 +281,13 @@ class _Rows:
         ci, cj, x_best, f_best = ci[hit], cj[hit], x_best[hit], f_best[hit]
         x0, x2 = xs[ci, cj], xs[ci, cj + 2]
         f0, f2 = f[ci, cj], f[ci, cj + 2]
-        return (np.concatenate([ci, ci]), np.concatenate([x0, x_best]), np.concatenate([x_best, x2]),
-                np.concatenate([f0, f_best]), np.concatenate([f_best, f2]))
+        return (
+            np.concatenate([ci, ci]),
+            np.concatenate([x0, x_best]),
+            np.concatenate([x_best, x2]),
+            np.concatenate([f0, f_best]),
+            np.concatenate([f_best, f2]),
+        )
 
     def _illinois(self, lo, hi, flo, fhi, y):
         """Roots of margin - threshold in the brackets (sign change), vectorised: regula
@@ -291,14 +302,18 @@ class _Rows:
             idx = np.flatnonzero(active)
             a, b, fa, fb = lo[idx], hi[idx], flo[idx], fhi[idx]
             denom = fb - fa
-            x = np.where(denom != 0, b - fb * (b - a) / np.where(denom != 0, denom, 1.0), 0.5 * (a + b))
+            x = np.where(
+                denom != 0, b - fb * (b - a) / np.where(denom != 0, denom, 1.0), 0.5 * (a + b)
+            )
             x = np.where((np.abs(stall[idx]) >= 3) | ~((x > a) & (x < b)), 0.5 * (a + b), x)
             # keep each new point at least a tolerance inside the bracket, so that both sides move
             x = np.clip(x, a + 0.5 * tol, b - 0.5 * tol)
             fx = self.margin(x, y[idx])
             left = (fx > 0) == (fa > 0)  # the root lies in [x, b]
             # Anderson-Björck: the side that stays has its value scaled
-            ratio = np.where(left, 1 - fx / np.where(fa != 0, fa, 1.0), 1 - fx / np.where(fb != 0, fb, 1.0))
+            ratio = np.where(
+                left, 1 - fx / np.where(fa != 0, fa, 1.0), 1 - fx / np.where(fb != 0, fb, 1.0)
+            )
             ratio = np.where(ratio > 0, ratio, 0.5)
             new_fa = np.where(left, fx, fa * ratio)
             new_fb = np.where(left, fb * ratio, fx)
@@ -338,8 +353,12 @@ def _events(rows, ys: list, y_tol: float, cluster: float) -> list:
         rows.get([(0, m) for m in mids])
         nxt = []
         for (a, b), m in zip(pending, mids):
-            halves = [(lo, hi) for lo, hi in ((a, m), (m, b)) if _count(rows, lo) != _count(rows, hi)]
-            if len(halves) == 2 and b - a <= cluster:  # a cluster of changes: keep the whole bracket
+            halves = [
+                (lo, hi) for lo, hi in ((a, m), (m, b)) if _count(rows, lo) != _count(rows, hi)
+            ]
+            if (
+                len(halves) == 2 and b - a <= cluster
+            ):  # a cluster of changes: keep the whole bracket
                 done.append((a, b))
                 continue
             for lo, hi in halves:
@@ -382,10 +401,25 @@ def _polygon(rows, pieces):
     return shapely.union_all(polys) if polys else shapely.Polygon()
 
 
-def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None = None, *, tol: float = DEFAULT_AREA_TOL,
-                    bounds=None, wcw=None, tension=None, mass: float | None = None, gravity: float | None = None,
-                    moment_scale: float | None = None, samples: int = SAMPLES, margin_tol: float = DEFAULT_TOL,
-                    rank_tol: float = DEFAULT_RANK_TOL, method: str = "arcs", cover: int | None = None) -> WfwSlice:
+def trace_wfw_slice(
+    robot,
+    z: float,
+    rotation=None,
+    wrench_set: WrenchSet | None = None,
+    *,
+    tol: float = DEFAULT_AREA_TOL,
+    bounds=None,
+    wcw=None,
+    tension=None,
+    mass: float | None = None,
+    gravity: float | None = None,
+    moment_scale: float | None = None,
+    samples: int = SAMPLES,
+    margin_tol: float = DEFAULT_TOL,
+    rank_tol: float = DEFAULT_RANK_TOL,
+    method: str = "arcs",
+    cover: int | None = None,
+) -> WfwSlice:
     """The WFW cross-section at height ``z``: its exact boundary (``method="arcs"``,
     :mod:`~cdpr_design.wfw.trace`) or rows (``"rows"``: area to ``tol`` relative, and a polygon).
 
@@ -444,22 +478,58 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
             bounds = wcw.bounds if wcw is not None else default_bounds(robot, R)
         else:
             bounds = tuple(float(v) for v in bounds)
-            if len(bounds) != 4 or not all(np.isfinite(bounds)) or bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
-                raise InputError(f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}")
+            if (
+                len(bounds) != 4
+                or not all(np.isfinite(bounds))
+                or bounds[0] >= bounds[1]
+                or bounds[2] >= bounds[3]
+            ):
+                raise InputError(
+                    f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}"
+                )
         if cover is not None and (int(cover) != cover or cover < 0):
             raise InputError(f"cover must be an integer >= 0, got {cover}")
-        return trace_arcs(robot, float(z), Rs, (t_min, t_max, centre, half, L, threshold, rank_tol), bounds, seed=seed,
-                          wcw=wcw, cover=COVER_BUDGET if cover is None else int(cover), t0=t0)
+        return trace_arcs(
+            robot,
+            float(z),
+            Rs,
+            (t_min, t_max, centre, half, L, threshold, rank_tol),
+            bounds,
+            seed=seed,
+            wcw=wcw,
+            cover=COVER_BUDGET if cover is None else int(cover),
+            t0=t0,
+        )
     sl, region, bnds = _region(robot, float(z), Rs, bounds, wcw, seed)
-    rows = _Rows(robot, z, Rs, region, bnds, (t_min, t_max, centre, half, L, threshold, rank_tol), int(samples))
+    rows = _Rows(
+        robot,
+        z,
+        Rs,
+        region,
+        bnds,
+        (t_min, t_max, centre, half, L, threshold, rank_tol),
+        int(samples),
+    )
 
     def done(area, err, y_range, events, pieces):
         geom = _polygon(rows, pieces) if area > 0 else region.__class__()
-        return WfwSlice(z=float(z), rotation=R, area=float(area), area_error=float(err), geometry=geom, seed=seed,
-                        wcw=sl, bounds=bnds, y_range=y_range, events=tuple(events), rows=dict(rows.cache),
-                        pieces=tuple((a, b, _count(rows, 0.5 * (a + b))) for a, b in pieces),
-                        touches_bounds=rows.touches or (seed == "wcw" and bool(sl.touches_bounds)),
-                        evaluations=rows.evaluations, seconds=time.perf_counter() - t0)
+        return WfwSlice(
+            z=float(z),
+            rotation=R,
+            area=float(area),
+            area_error=float(err),
+            geometry=geom,
+            seed=seed,
+            wcw=sl,
+            bounds=bnds,
+            y_range=y_range,
+            events=tuple(events),
+            rows=dict(rows.cache),
+            pieces=tuple((a, b, _count(rows, 0.5 * (a + b))) for a, b in pieces),
+            touches_bounds=rows.touches or (seed == "wcw" and bool(sl.touches_bounds)),
+            evaluations=rows.evaluations,
+            seconds=time.perf_counter() - t0,
+        )
 
     if region.is_empty or region.area <= 0:
         return done(0.0, 0.0, None, [], [])
@@ -473,7 +543,11 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
     pieces: list = []
     for _ in range(MAX_ROUNDS):
         cuts = [y0] + [v for br in brackets for v in br] + [y1]
-        pieces = [(a, b) for a, b in zip(cuts[0::2], cuts[1::2]) if b > a and _count(rows, 0.5 * (a + b)) > 0]
+        pieces = [
+            (a, b)
+            for a, b in zip(cuts[0::2], cuts[1::2])
+            if b > a and _count(rows, 0.5 * (a + b)) > 0
+        ]
         if not pieces:
             return done(0.0, 0.0, None, [], [])
         total, e, nodes = simpson(rows, [0], pieces, tol / 4, lambda y: np.array([rows.width(y)]))
@@ -482,8 +556,12 @@ def trace_wfw_slice(robot, z: float, rotation=None, wrench_set: WrenchSet | None
             wl, wh = rows.width(lo), rows.width(hi)
             total += 0.5 * (hi - lo) * (wl + wh)
             err += abs(wh - wl) * (hi - lo)
-        new = _events(rows, sorted(set(nodes) | {v for br in brackets for v in br} | set(ys)), y_tol, cluster)
-        new = [br for br in new if not any(lo <= 0.5 * (br[0] + br[1]) <= hi for lo, hi in brackets)]
+        new = _events(
+            rows, sorted(set(nodes) | {v for br in brackets for v in br} | set(ys)), y_tol, cluster
+        )
+        new = [
+            br for br in new if not any(lo <= 0.5 * (br[0] + br[1]) <= hi for lo, hi in brackets)
+        ]
         if not new:
             break
         brackets = _merge(brackets + new, cluster)

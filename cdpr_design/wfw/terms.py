@@ -65,7 +65,7 @@ def wedge_tables(m: int) -> tuple:
         t = np.empty((len(levels[k]), k, 2), dtype=np.int64)
         for i, T in enumerate(levels[k]):
             for p, c in enumerate(T):
-                t[i, p, 0] = index[k - 1][T[:p] + T[p + 1:]]
+                t[i, p, 0] = index[k - 1][T[:p] + T[p + 1 :]]
                 t[i, p, 1] = c
         t.setflags(write=False)
         out.append(t)
@@ -360,20 +360,33 @@ def _wedge(prev, row, tab, out):
     n = tab.shape[0]
     if k == 2:
         for i in range(n):
-            out[i] = row[tab[i, 1, 1]] * prev[tab[i, 1, 0]] - row[tab[i, 0, 1]] * prev[tab[i, 0, 0]]
+            out[i] = (
+                row[tab[i, 1, 1]] * prev[tab[i, 1, 0]] - row[tab[i, 0, 1]] * prev[tab[i, 0, 0]]
+            )
     elif k == 3:
         for i in range(n):
-            out[i] = (row[tab[i, 0, 1]] * prev[tab[i, 0, 0]] - row[tab[i, 1, 1]] * prev[tab[i, 1, 0]]
-                      + row[tab[i, 2, 1]] * prev[tab[i, 2, 0]])
+            out[i] = (
+                row[tab[i, 0, 1]] * prev[tab[i, 0, 0]]
+                - row[tab[i, 1, 1]] * prev[tab[i, 1, 0]]
+                + row[tab[i, 2, 1]] * prev[tab[i, 2, 0]]
+            )
     elif k == 4:
         for i in range(n):
-            out[i] = (row[tab[i, 1, 1]] * prev[tab[i, 1, 0]] - row[tab[i, 0, 1]] * prev[tab[i, 0, 0]]
-                      + row[tab[i, 3, 1]] * prev[tab[i, 3, 0]] - row[tab[i, 2, 1]] * prev[tab[i, 2, 0]])
+            out[i] = (
+                row[tab[i, 1, 1]] * prev[tab[i, 1, 0]]
+                - row[tab[i, 0, 1]] * prev[tab[i, 0, 0]]
+                + row[tab[i, 3, 1]] * prev[tab[i, 3, 0]]
+                - row[tab[i, 2, 1]] * prev[tab[i, 2, 0]]
+            )
     else:
         for i in range(n):
-            out[i] = (row[tab[i, 0, 1]] * prev[tab[i, 0, 0]] - row[tab[i, 1, 1]] * prev[tab[i, 1, 0]]
-                      + row[tab[i, 2, 1]] * prev[tab[i, 2, 0]] - row[tab[i, 3, 1]] * prev[tab[i, 3, 0]]
-                      + row[tab[i, 4, 1]] * prev[tab[i, 4, 0]])
+            out[i] = (
+                row[tab[i, 0, 1]] * prev[tab[i, 0, 0]]
+                - row[tab[i, 1, 1]] * prev[tab[i, 1, 0]]
+                + row[tab[i, 2, 1]] * prev[tab[i, 2, 0]]
+                - row[tab[i, 3, 1]] * prev[tab[i, 3, 0]]
+                + row[tab[i, 4, 1]] * prev[tab[i, 4, 0]]
+            )
 
 
 @njit(cache=True, nogil=True)
@@ -441,14 +454,17 @@ def _columns0(C, B, x, y, W, norms):
 @lru_cache(maxsize=None)
 def complements(m: int) -> np.ndarray:
     """(C(m, 5), m - 5): the columns not in each 5-subset (combinations order)."""
-    out = np.array([[j for j in range(m) if j not in S] for S in combinations(range(m), 5)],
-                   dtype=np.int64).reshape(-1, m - 5)
+    out = np.array(
+        [[j for j in range(m) if j not in S] for S in combinations(range(m), 5)], dtype=np.int64
+    ).reshape(-1, m - 5)
     out.setflags(write=False)
     return out
 
 
 @njit(cache=True, nogil=True)
-def values(Cs, Bs, five, rest, mid, spread, q, h, thr, rank_tol, t2, t3, t4, t5, bounds, slope, x, y, out):
+def values(
+    Cs, Bs, five, rest, mid, spread, q, h, thr, rank_tol, t2, t3, t4, t5, bounds, slope, x, y, out
+):
     """Every term at (x, y) into out (n_facets + 4,) (inf where S spans no hyperplane),
     over the orientations Cs, Bs (n_o, m, 3).  The columns of S are orthogonal to n: only
     the others count.  Returns the least cable length."""
@@ -469,7 +485,13 @@ def values(Cs, Bs, five, rest, mid, spread, q, h, thr, rank_tol, t2, t3, t4, t5,
             for k in range(6):
                 nn += D[k, c] * D[k, c]
             nrm = math.sqrt(nn)
-            prod = norms[five[c, 0]] * norms[five[c, 1]] * norms[five[c, 2]] * norms[five[c, 3]] * norms[five[c, 4]]
+            prod = (
+                norms[five[c, 0]]
+                * norms[five[c, 1]]
+                * norms[five[c, 2]]
+                * norms[five[c, 3]]
+                * norms[five[c, 4]]
+            )
             base = (o * K + c) * 2
             if not nrm > rank_tol * prod:  # the 5-volume of the unit columns
                 out[base] = np.inf
@@ -485,7 +507,14 @@ def values(Cs, Bs, five, rest, mid, spread, q, h, thr, rank_tol, t2, t3, t4, t5,
                 centre -= nk * q[k]
             for a in range(rest.shape[1]):
                 j = rest[c, a]
-                d = n[0] * W[0, j] + n[1] * W[1, j] + n[2] * W[2, j] + n[3] * W[3, j] + n[4] * W[4, j] + n[5] * W[5, j]
+                d = (
+                    n[0] * W[0, j]
+                    + n[1] * W[1, j]
+                    + n[2] * W[2, j]
+                    + n[3] * W[3, j]
+                    + n[4] * W[4, j]
+                    + n[5] * W[5, j]
+                )
                 reach += abs(d) * spread[j]
                 centre += d * mid[j]
             out[base] = reach + centre - thr  # sigma0 = -1

@@ -70,8 +70,16 @@ from .follow import (
 from .terms import complements, n_facets, wedge_tables
 from .types import WfwArc, WfwLoop, WfwSlice
 
-__all__ = ["Plane", "trace_loops", "trace_arcs", "lipschitz", "dense_geometry", "densified",
-           "COVER_BUDGET", "FINEST"]
+__all__ = [
+    "Plane",
+    "trace_loops",
+    "trace_arcs",
+    "lipschitz",
+    "dense_geometry",
+    "densified",
+    "COVER_BUDGET",
+    "FINEST",
+]
 
 log = logging.getLogger(__name__)
 
@@ -126,22 +134,50 @@ class _Piece:
 class Plane:
     """The terms of one cross-section (numba context ``P``, scalars ``sc``; see :mod:`.follow`)."""
 
-    def __init__(self, robot, z: float, Rs, t_min, t_max, centre, half, L: float, threshold: float,
-                 rank_tol: float, bounds):
+    def __init__(
+        self,
+        robot,
+        z: float,
+        Rs,
+        t_min,
+        t_max,
+        centre,
+        half,
+        L: float,
+        threshold: float,
+        rank_tol: float,
+        bounds,
+    ):
         m = robot.m
         self.m, self.n_o, self.z = m, len(Rs), float(z)
-        Cs = np.ascontiguousarray(np.stack([robot.base - robot.platform @ R.T - np.array([0.0, 0.0, z]) for R in Rs]))
+        Cs = np.ascontiguousarray(
+            np.stack([robot.base - robot.platform @ R.T - np.array([0.0, 0.0, z]) for R in Rs])
+        )
         Bs = np.ascontiguousarray(np.stack([(robot.platform @ R.T) / L for R in Rs]))
         self.five = np.ascontiguousarray(_five(m).astype(np.int64))
         mid, spread = (t_min + t_max) / 2, (t_max - t_min) / 2
         self.bounds = tuple(float(b) for b in bounds)
         t2, t3, t4, t5 = wedge_tables(m)
-        self.P = (Cs, Bs, self.five, np.ascontiguousarray(mid, dtype=float), np.ascontiguousarray(spread, dtype=float),
-                  np.ascontiguousarray(centre, dtype=float), np.ascontiguousarray(half, dtype=float), t2, t3, t4, t5,
-                  np.array(self.bounds), complements(m))
+        self.P = (
+            Cs,
+            Bs,
+            self.five,
+            np.ascontiguousarray(mid, dtype=float),
+            np.ascontiguousarray(spread, dtype=float),
+            np.ascontiguousarray(centre, dtype=float),
+            np.ascontiguousarray(half, dtype=float),
+            t2,
+            t3,
+            t4,
+            t5,
+            np.array(self.bounds),
+            complements(m),
+        )
         self.size = max(self.bounds[1] - self.bounds[0], self.bounds[3] - self.bounds[2])
         t_scale = float(max(np.max(t_max), 1e-300))
-        self.sc = np.array([threshold, rank_tol, t_scale / self.size, self.size, EPS * t_scale, NOISE * t_scale])
+        self.sc = np.array(
+            [threshold, rank_tol, t_scale / self.size, self.size, EPS * t_scale, NOISE * t_scale]
+        )
         self.nf = n_facets(len(Rs), m)
         self.K = len(self.five)
         # the Lipschitz bound's weights (module docstring)
@@ -169,9 +205,16 @@ class Plane:
         o, S, side = (tid // 2) // self.K, (tid // 2) % self.K, 1 if tid % 2 else -1
         m = self.m
         # the box vertex touching the facet of side sigma0: centre + sigma0 sign(n) h
-        rho = tuple(int(side * v) for v in pat[m:m + 6])
-        return {"kind": "facet", "orientation": int(o), "cables": tuple(int(c) + 1 for c in self.five[S]),
-                "side": int(side), "vertex": rho, "signs": tuple(int(v) for v in pat[:m]), "term": int(tid)}
+        rho = tuple(int(side * v) for v in pat[m : m + 6])
+        return {
+            "kind": "facet",
+            "orientation": int(o),
+            "cables": tuple(int(c) + 1 for c in self.five[S]),
+            "side": int(side),
+            "vertex": rho,
+            "signs": tuple(int(v) for v in pat[:m]),
+            "term": int(tid),
+        }
 
 
 def lipschitz(plane: Plane, cx, cy, hx, hy) -> np.ndarray:
@@ -207,7 +250,10 @@ def _start(plane: Plane, point):
             all_values(plane.P, plane.sc, res[0], res[1], vals)
             # on the boundary (no term negative there), and not where the term's columns are
             # dependent (every curve of that subset passes there: the tangent is undefined)
-            if vals.min() >= -plane.sc[4] and volume_of(plane.P, tid, res[0], res[1]) > START_VOLUME:
+            if (
+                vals.min() >= -plane.sc[4]
+                and volume_of(plane.P, tid, res[0], res[1]) > START_VOLUME
+            ):
                 return tid, pat, float(res[0]), float(res[1])
             all_values(plane.P, plane.sc, x, y, vals)
     return None
@@ -247,7 +293,9 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
 
     def unclosed(why, at):
         log.debug("WFW trace: %s at %s", why, at)
-        return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
+        return pieces + [
+            _Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))
+        ], False
 
     retries = 0
 
@@ -260,15 +308,37 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
             return False
         h = max(0.125 * d, 4 * HMIN * size)
         cx, cy = float(p[0]), float(p[1])
-        cur_pts[-1], cur_tans[-1] = cur_pts[-1][:-1], cur_tans[-1][:-1]  # follow starts with p again
+        cur_pts[-1], cur_tans[-1] = (
+            cur_pts[-1][:-1],
+            cur_tans[-1][:-1],
+        )  # follow starts with p again
         return True
 
     cx, cy = x, y
     events: list = []  # (x, y, term before, term after, flipped sign) of each event, in order
-    longest = MAX_LENGTH * 2 * (plane.bounds[1] - plane.bounds[0] + plane.bounds[3] - plane.bounds[2])
+    longest = (
+        MAX_LENGTH * 2 * (plane.bounds[1] - plane.bounds[0] + plane.bounds[3] - plane.bounds[2])
+    )
     length = 0.0
     for _ in range(MAX_EVENTS):
-        n = follow(P, sc, tid, pat, cx, cy, h, HMIN * size, HMAX * size, sx, sy, stid, closable, pts, tans, ev)
+        n = follow(
+            P,
+            sc,
+            tid,
+            pat,
+            cx,
+            cy,
+            h,
+            HMIN * size,
+            HMAX * size,
+            sx,
+            sy,
+            stid,
+            closable,
+            pts,
+            tans,
+            ev,
+        )
         code = int(ev[0])
         h = max(float(ev[6]), min(1e-6 * size, h))
         cur_pts.append(pts[:n].copy())
@@ -279,7 +349,9 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
         closable = 1 if length > 1e-6 * size else 2
         if length > longest:
             log.debug("WFW trace: a loop longer than %g m", longest)
-            return pieces + [_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))], False
+            return pieces + [
+                _Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))
+            ], False
         if code == CLOSED:
             close_piece((sx, sy))
             return pieces, True
@@ -300,17 +372,26 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 pat[comp] = -pat[comp]
                 cx, cy = float(res[0]), float(res[1])
                 again = _returned(events, (cx, cy, tid, tid, comp), size)
-                if again is not None:  # round the loop without passing its seed: close at this event
-                    return pieces[again + 1:], True
+                if (
+                    again is not None
+                ):  # round the loop without passing its seed: close at this event
+                    return pieces[again + 1 :], True
                 events.append((cx, cy, tid, tid, comp))
                 retries = 0
                 continue
-            code, q = CORNER, (float(res[0]), float(res[1]))  # another term cuts the piece before the kink
+            code, q = (
+                CORNER,
+                (float(res[0]), float(res[1])),
+            )  # another term cuts the piece before the kink
         if code == CORNER:
             other = int(ev[1]) if int(ev[0]) == CORNER else other
             pb = np.zeros(m + 6, dtype=np.int8)
             ok = corner(P, sc, tid, pat, other, p[0], p[1], q[0], q[1], pb, res)
-            ok = ok and _between(res, p, q, size) and _cutting(plane, tid, other, res[0], res[1]) < 0
+            ok = (
+                ok
+                and _between(res, p, q, size)
+                and _cutting(plane, tid, other, res[0], res[1]) < 0
+            )
             if not ok:
                 if math.hypot(q[0] - p[0], q[1] - p[1]) > SHORT_STEP * size and retry(p, q):
                     continue  # a shorter step brackets the first event alone
@@ -330,7 +411,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
             cx, cy = float(res[0]), float(res[1])
             again = _returned(events, event, size)
             if again is not None:
-                return pieces[again + 1:], True
+                return pieces[again + 1 :], True
             events.append(event)
         elif code == TURNED:  # the facet's normal turns over at a point d between p and q
             d = _turning_point(plane, tid, pat, p, q)
@@ -342,7 +423,9 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
             t_in = tangent(tid, p[0], p[1], pat)
             cur_pts.append(d[None])
             cur_tans.append(t_in[None])
-            pieces.append(_Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans)))
+            pieces.append(
+                _Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))
+            )
             tid, pat, bx, by = out
             cur_pts[:] = [d[None]]
             cur_tans[:] = [tangent(tid, bx, by, pat)[None]]
@@ -350,7 +433,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
             event = (float(d[0]), float(d[1]), -1, tid, -2)
             again = _returned(events, event, size)
             if again is not None:
-                return pieces[again + 1:], True
+                return pieces[again + 1 :], True
             events.append(event)
         elif code == 5:  # the buffer is full: go on from its last point
             cx, cy = float(pts[n - 1, 0]), float(pts[n - 1, 1])
@@ -362,7 +445,9 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
             # leaves it, and go on from there along the chord (counted in ``hops``)
             out = None
             for r in HOP_RADII:
-                out = _leave(plane, np.asarray(p, dtype=float), tangent(tid, p[0], p[1], pat), radius=r)
+                out = _leave(
+                    plane, np.asarray(p, dtype=float), tangent(tid, p[0], p[1], pat), radius=r
+                )
                 if out is not None:
                     break
             if out is None:
@@ -376,7 +461,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
             event = (float(p[0]), float(p[1]), -2, tid, -3)
             again = _returned(events, event, size)
             if again is not None:
-                return pieces[again + 1:], True
+                return pieces[again + 1 :], True
             events.append(event)
         retries = 0
     return unclosed("too many events", (cx, cy))
@@ -591,7 +676,9 @@ class _Traced:
     def add(self, pieces: list, closed: bool) -> None:
         self.loops.append((pieces, closed))
         if not closed:
-            self.open_pts = np.ascontiguousarray(np.vstack([self.open_pts] + [p.pts for p in pieces]))
+            self.open_pts = np.ascontiguousarray(
+                np.vstack([self.open_pts] + [p.pts for p in pieces])
+            )
             self.open_offsets = np.append(self.open_offsets, len(self.open_pts))
             return
         first = len(self.pats)
@@ -601,7 +688,9 @@ class _Traced:
         which = np.concatenate([np.full(len(p.pts) - 1, first + k) for k, p in enumerate(pieces)])
         self.pts = np.ascontiguousarray(np.vstack([self.pts, pts]))
         self.tids = np.concatenate([self.tids, tids])
-        self.sag = np.concatenate([getattr(self, "sag", np.zeros(0))] + [_sagitta(p.pts, p.tans) for p in pieces])
+        self.sag = np.concatenate(
+            [getattr(self, "sag", np.zeros(0))] + [_sagitta(p.pts, p.tans) for p in pieces]
+        )
         self.which = np.concatenate([getattr(self, "which", np.zeros(0, dtype=np.int64)), which])
         self.offsets = np.append(self.offsets, len(self.pts))
 
@@ -616,7 +705,10 @@ class _Traced:
         """Whether the boundary point (x, y) lies on a traced loop (on the curve of the
         nearest traced segment's piece, next to it)."""
         size = self.plane.size
-        if len(self.open_offsets) > 1 and nearest(self.open_pts, self.open_offsets, x, y)[0] <= ON_LOOP * size:
+        if (
+            len(self.open_offsets) > 1
+            and nearest(self.open_pts, self.open_offsets, x, y)[0] <= ON_LOOP * size
+        ):
             return True
         if len(self.offsets) < 2:
             return False
@@ -634,8 +726,13 @@ class _Traced:
     def inside(self, xs, ys) -> np.ndarray:
         out = np.zeros(len(xs), dtype=np.int64)
         if len(self.offsets) > 1:
-            winding(self.pts, self.offsets, np.ascontiguousarray(xs, dtype=float),
-                    np.ascontiguousarray(ys, dtype=float), out)
+            winding(
+                self.pts,
+                self.offsets,
+                np.ascontiguousarray(xs, dtype=float),
+                np.ascontiguousarray(ys, dtype=float),
+                out,
+            )
         return out > 0
 
     def distance(self, x: float, y: float) -> float:
@@ -653,7 +750,9 @@ class _Traced:
         return bool(d <= 2.0 * self.sag[i] + 1e-9 * self.plane.size)
 
 
-def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID, probes=()) -> dict:
+def trace_loops(
+    plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID, probes=()
+) -> dict:
     """Seeds, loops and the cover of one cross-section (module docstring).
 
     ``probes``: (x, y, r) points [m] inside the components of a region known to hold the
@@ -705,8 +804,9 @@ def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID
             if i + 1 < ny:
                 segment(a, (X[i + 1, j], Y[i + 1, j]), F[i, j], F[i + 1, j])
     # the bounds' sides next to positive centres: the cross-section may reach them
-    ring = [(i, j, (b[0] if j == 0 else b[1], Y[i, j])) for i in range(ny) for j in (0, nx - 1)] + \
-           [(i, j, (X[i, j], b[2] if i == 0 else b[3])) for j in range(nx) for i in (0, ny - 1)]
+    ring = [
+        (i, j, (b[0] if j == 0 else b[1], Y[i, j])) for i in range(ny) for j in (0, nx - 1)
+    ] + [(i, j, (X[i, j], b[2] if i == 0 else b[3])) for j in range(nx) for i in (0, ny - 1)]
     for i, j, side in ring:
         if F[i, j] > 0:
             f = float(plane.margin([side[0]], [side[1]])[0][0])
@@ -722,8 +822,13 @@ def trace_loops(plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID
     # local maximum of the centres' values; climb it
     _climb(plane, traced, X, Y, F, hx, hy, trace_from)
 
-    cover = _cover(plane, traced, (X.ravel(), Y.ravel(), np.full(X.size, hx), np.full(X.size, hy), F.ravel()),
-                   cover_budget - F.size, trace_from)
+    cover = _cover(
+        plane,
+        traced,
+        (X.ravel(), Y.ravel(), np.full(X.size, hx), np.full(X.size, hy), F.ravel()),
+        cover_budget - F.size,
+        trace_from,
+    )
     cover["cells"] += F.size
     cover["hops"] = hops[0]
     return {"loops": traced.loops, "cover": cover, "evaluations": cover["cells"]}
@@ -739,7 +844,7 @@ def _climb(plane: Plane, traced: _Traced, X, Y, F, hx: float, hy: float, trace_f
     for di in (-1, 0, 1):
         for dj in (-1, 0, 1):
             if di or dj:
-                peak &= F >= pad[1 + di:1 + di + ny, 1 + dj:1 + dj + nx]
+                peak &= F >= pad[1 + di : 1 + di + ny, 1 + dj : 1 + dj + nx]
     idx = np.flatnonzero(peak.ravel() & (F.ravel() <= 0))
     if not len(idx):
         return 0
@@ -836,8 +941,14 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from) -> dic
         F, _ = plane.margin(cx, cy)
         spent += len(cx)
     total = (plane.bounds[1] - plane.bounds[0]) * (plane.bounds[3] - plane.bounds[2])
-    return {"cells": spent, "certified": certified, "certified_fraction": certified_area / total,
-            "unresolved": unresolved, "missed": missed, "found": found}
+    return {
+        "cells": spent,
+        "certified": certified,
+        "certified_fraction": certified_area / total,
+        "unresolved": unresolved,
+        "missed": missed,
+        "found": found,
+    }
 
 
 def _boundary_near(plane: Plane, x: float, y: float, f: float, r: float):
@@ -868,9 +979,22 @@ def integrate(plane: Plane, pieces: list, ref) -> tuple[np.ndarray, np.ndarray, 
     for p in pieces:
         if len(p.pts) < 2:
             continue
-        failed += piece_integrals(plane.P, plane.sc, p.tid, p.pat, np.ascontiguousarray(p.pts),
-                                  np.ascontiguousarray(p.tans), float(ref[0]), float(ref[1]), tol,
-                                  GL10[0], GL10[1], GL20[0], GL20[1], out)
+        failed += piece_integrals(
+            plane.P,
+            plane.sc,
+            p.tid,
+            p.pat,
+            np.ascontiguousarray(p.pts),
+            np.ascontiguousarray(p.tans),
+            float(ref[0]),
+            float(ref[1]),
+            tol,
+            GL10[0],
+            GL10[1],
+            GL20[0],
+            GL20[1],
+            out,
+        )
     area, mx, my = out[:3]
     # moments about the origin: ∬ x = ∬ X + ref_x A
     moments = np.array([mx + ref[0] * area, my + ref[1] * area])
@@ -892,13 +1016,21 @@ def build_loops(plane: Plane, traced: list) -> tuple[list, int, float]:
         if failed:
             log.debug("WFW area: %d sub-pieces fell back to chords", failed)
         area = float(vals[0])
-        if abs(area) <= 1e-13 * plane.size ** 2:
+        if abs(area) <= 1e-13 * plane.size**2:
             continue
         err_total += float(err[0])
         arcs = _arcs(plane, pieces)
         pts = np.concatenate([p.pts[:-1] for p in pieces])
-        out.append(WfwLoop(points=pts, hole=area < 0, area=area, moments=vals[1:], arcs=tuple(arcs),
-                           area_error=float(err[0])))
+        out.append(
+            WfwLoop(
+                points=pts,
+                hole=area < 0,
+                area=area,
+                moments=vals[1:],
+                arcs=tuple(arcs),
+                area_error=float(err[0]),
+            )
+        )
     return out, unclosed, err_total
 
 
@@ -906,7 +1038,11 @@ def _arcs(plane: Plane, pieces: list) -> list:
     """One arc per piece; the seed's piece (split by the start point) joined back.  Pieces
     shorter than rounding are left out of the list (their points stay in the loop)."""
     items = [(p.tid, p.pat, p.pts) for p in pieces]
-    if len(items) > 1 and items[0][0] == items[-1][0] and np.array_equal(items[0][1], items[-1][1]):
+    if (
+        len(items) > 1
+        and items[0][0] == items[-1][0]
+        and np.array_equal(items[0][1], items[-1][1])
+    ):
         last = items.pop()
         items[0] = (last[0], last[1], np.vstack([last[2], items[0][2][1:]]))
     arcs = []
@@ -926,7 +1062,9 @@ def _geometry(loops):
     fix = [p if p.is_valid else shapely.make_valid(p) for p in outer]
     geom = shapely.union_all(fix) if fix else shapely.Polygon()
     if holes:
-        geom = geom.difference(shapely.union_all([h if h.is_valid else shapely.make_valid(h) for h in holes]))
+        geom = geom.difference(
+            shapely.union_all([h if h.is_valid else shapely.make_valid(h) for h in holes])
+        )
     return geom
 
 
@@ -951,7 +1089,9 @@ def _wcw_probes(wcw) -> list:
     return out
 
 
-def trace_arcs(robot, z: float, Rs, params, bounds, *, seed: str, wcw=None, cover: int = COVER_BUDGET, t0=None):
+def trace_arcs(
+    robot, z: float, Rs, params, bounds, *, seed: str, wcw=None, cover: int = COVER_BUDGET, t0=None
+):
     """The exact WFW cross-section (module docstring) as a :class:`~.section.WfwSlice`.
 
     ``params`` = (t_min, t_max, centre, half, L, threshold, rank_tol) as for the rows.
@@ -965,20 +1105,44 @@ def trace_arcs(robot, z: float, Rs, params, bounds, *, seed: str, wcw=None, cove
         area = max(0.0, float(sum(lp.area for lp in loops)))
         pts = np.concatenate([lp.points for lp in loops]) if loops else np.zeros((0, 2))
         touches = any(a.kind == "bound" for lp in loops for a in lp.arcs)
-        return WfwSlice(z=float(z), rotation=R, area=area, area_error=float(err), geometry=_geometry(loops),
-                        seed=seed, wcw=wcw, bounds=b, y_range=(float(pts[:, 1].min()), float(pts[:, 1].max()))
-                        if len(pts) else None, events=(), rows={}, pieces=(), touches_bounds=touches,
-                        evaluations=int(evaluations), seconds=time.perf_counter() - t0, method="arcs",
-                        loops=tuple(loops), unclosed=int(unclosed), cover=cover_figures, context=plane)
+        return WfwSlice(
+            z=float(z),
+            rotation=R,
+            area=area,
+            area_error=float(err),
+            geometry=_geometry(loops),
+            seed=seed,
+            wcw=wcw,
+            bounds=b,
+            y_range=(float(pts[:, 1].min()), float(pts[:, 1].max())) if len(pts) else None,
+            events=(),
+            rows={},
+            pieces=(),
+            touches_bounds=touches,
+            evaluations=int(evaluations),
+            seconds=time.perf_counter() - t0,
+            method="arcs",
+            loops=tuple(loops),
+            unclosed=int(unclosed),
+            cover=cover_figures,
+            context=plane,
+        )
 
     plane = None
     if not (b[0] < b[1] and b[2] < b[3]):
         return result([], 0, 0.0, None, 0)
     plane = Plane(robot, z, Rs, t_min, t_max, centre, half, L, threshold, rank_tol, b)
-    traced = trace_loops(plane, cover_budget=int(cover), probes=_wcw_probes(wcw) if seed == "wcw" else ())
+    traced = trace_loops(
+        plane, cover_budget=int(cover), probes=_wcw_probes(wcw) if seed == "wcw" else ()
+    )
     loops, unclosed, err = build_loops(plane, traced["loops"])
     if unclosed:
-        log.warning("WFW cross-section: %d boundary loops did not close (%s, z=%g)", unclosed, robot.name, z)
+        log.warning(
+            "WFW cross-section: %d boundary loops did not close (%s, z=%g)",
+            unclosed,
+            robot.name,
+            z,
+        )
     return result(loops, unclosed, err, traced["cover"], traced["evaluations"])
 
 
@@ -1006,7 +1170,9 @@ def densified(plane: Plane, arc: WfwArc, tol: float) -> np.ndarray:
         k = max(1, int(math.ceil(math.sqrt(d * turn / 8 / tol)))) if d > 0 else 1
         for t in np.arange(1, k) / k:
             x = a + t * (b - a)
-            out.append(res[:2].copy() if project(plane.P, plane.sc, arc.term, pat, x[0], x[1], res) else x)
+            out.append(
+                res[:2].copy() if project(plane.P, plane.sc, arc.term, pat, x[0], x[1], res) else x
+            )
         out.append(b)
     return np.array(out)
 
@@ -1026,7 +1192,13 @@ def dense_geometry(sl, tol: float | None = None):
         rings.append((lp.hole, pts))
     outer = [shapely.Polygon(p) for h, p in rings if not h and len(p) >= 3]
     holes = [shapely.Polygon(p) for h, p in rings if h and len(p) >= 3]
-    geom = shapely.union_all([p if p.is_valid else shapely.make_valid(p) for p in outer]) if outer else shapely.Polygon()
+    geom = (
+        shapely.union_all([p if p.is_valid else shapely.make_valid(p) for p in outer])
+        if outer
+        else shapely.Polygon()
+    )
     if holes:
-        geom = geom.difference(shapely.union_all([p if p.is_valid else shapely.make_valid(p) for p in holes]))
+        geom = geom.difference(
+            shapely.union_all([p if p.is_valid else shapely.make_valid(p) for p in holes])
+        )
     return geom

@@ -21,7 +21,9 @@ __all__ = ["WfwArc", "WfwLoop", "WfwSlice", "WfwVolume"]
 class WfwArc:
     """A piece of a WFW cross-section's boundary: one term, one sign pattern."""
 
-    points: np.ndarray  # (k, 2) world [m], travel order (inside on the left); ends are corners or kinks
+    points: (
+        np.ndarray
+    )  # (k, 2) world [m], travel order (inside on the left); ends are corners or kinks
     kind: str  # "facet" or "bound"
     orientation: int = 0  # index of the orientation in the traced set
     cables: tuple = ()  # the 5-subset, 1-based cable numbers
@@ -44,9 +46,16 @@ class WfwArc:
         return (self.label, self.vertex, self.signs)
 
     def to_dict(self) -> dict:
-        return {"kind": self.kind, "label": self.label, "orientation": self.orientation, "cables": list(self.cables),
-                "side": self.side, "vertex": list(self.vertex), "signs": list(self.signs),
-                "points": np.round(self.points, 12).tolist()}
+        return {
+            "kind": self.kind,
+            "label": self.label,
+            "orientation": self.orientation,
+            "cables": list(self.cables),
+            "side": self.side,
+            "vertex": list(self.vertex),
+            "signs": list(self.signs),
+            "points": np.round(self.points, 12).tolist(),
+        }
 
 
 @dataclass(frozen=True)
@@ -62,8 +71,12 @@ class WfwLoop:
     closed: bool = True
 
     def to_dict(self) -> dict:
-        return {"hole": self.hole, "area": self.area, "points": np.round(self.points, 12).tolist(),
-                "arcs": [a.to_dict() for a in self.arcs]}
+        return {
+            "hole": self.hole,
+            "area": self.area,
+            "points": np.round(self.points, 12).tolist(),
+            "arcs": [a.to_dict() for a in self.arcs],
+        }
 
 
 @dataclass(frozen=True)
@@ -88,8 +101,12 @@ class WfwSlice:
     method: str = "rows"  # "rows" (this module) or "arcs" (the exact boundary, :mod:`~cdpr_design.wfw.trace`)
     loops: tuple = ()  # arcs: WfwLoop (counter-clockwise outer boundaries, clockwise holes)
     unclosed: int = 0  # arcs: boundary loops that did not close (0 when consistent)
-    cover: dict | None = None  # arcs: the certified cover's figures (cells, certified, unresolved, ...)
-    context: object = field(default=None, repr=False, compare=False)  # arcs: the terms (:class:`.trace.Plane`)
+    cover: dict | None = (
+        None  # arcs: the certified cover's figures (cells, certified, unresolved, ...)
+    )
+    context: object = field(
+        default=None, repr=False, compare=False
+    )  # arcs: the terms (:class:`.trace.Plane`)
 
     def dense_geometry(self, tol: float | None = None):
         """The polygon of an exact cross-section with its chords within ``tol`` [m] of the
@@ -140,7 +157,9 @@ class WfwVolume:
     volume: float  # [m^3]
     volume_error: float  # estimated absolute error [m^3]
     z_range: tuple | None  # (zmin, zmax) of the non-empty cross-sections [m]
-    profile: dict = field(repr=False)  # "z" (k,), "area" (k,), "wcw_area" (k,) at the quadrature's nodes
+    profile: dict = field(
+        repr=False
+    )  # "z" (k,), "area" (k,), "wcw_area" (k,) at the quadrature's nodes
     slices: dict = field(repr=False)  # z -> WfwSlice
     seed: str = "wcw"
     tol: float = 1e-6
@@ -156,9 +175,16 @@ class WfwVolume:
 
     def summary(self) -> dict:
         """JSON-ready figures."""
-        return {"wrench_feasible_volume": self.volume, "wrench_feasible_volume_error": self.volume_error,
-                "wrench_feasible_z_range": list(self.z_range) if self.z_range else None,
-                "wrench_feasible_seed": self.seed, "wrench_feasible_cross_sections": self.evaluations,
-                "wrench_feasible_seconds": self.seconds, "wrench_feasible_method": self.method,
-                "wrench_feasible_centroid": None if self.centroid is None else [float(c) for c in self.centroid],
-                "wrench_feasible_unclosed": self.unclosed}
+        return {
+            "wrench_feasible_volume": self.volume,
+            "wrench_feasible_volume_error": self.volume_error,
+            "wrench_feasible_z_range": list(self.z_range) if self.z_range else None,
+            "wrench_feasible_seed": self.seed,
+            "wrench_feasible_cross_sections": self.evaluations,
+            "wrench_feasible_seconds": self.seconds,
+            "wrench_feasible_method": self.method,
+            "wrench_feasible_centroid": None
+            if self.centroid is None
+            else [float(c) for c in self.centroid],
+            "wrench_feasible_unclosed": self.unclosed,
+        }

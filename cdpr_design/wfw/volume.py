@@ -57,8 +57,17 @@ def signature(sl: WfwSlice) -> tuple:
     return tuple(c for k, c in enumerate(counts) if k == 0 or c != counts[k - 1])
 
 
-def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol: float = 1e-6, z_range=None,
-               progress=None, method: str = "arcs", **slice_options) -> WfwVolume:
+def wfw_volume(
+    robot,
+    rotation=None,
+    wrench_set: WrenchSet | None = None,
+    *,
+    tol: float = 1e-6,
+    z_range=None,
+    progress=None,
+    method: str = "arcs",
+    **slice_options,
+) -> WfwVolume:
     """Volume of the wrench-feasible workspace at one orientation, to ``tol`` relative.
 
     Parameters
@@ -91,13 +100,30 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     Rs = as_rotation_stack(rotation)
     R = Rs[0] if len(Rs) == 1 else Rs
     ws = wrench_set if wrench_set is not None else WrenchSet()
-    seed = "wcw" if seed_contains_wfw(robot, ws, mass=slice_options.get("mass"), gravity=slice_options.get("gravity")) else "bounds"
+    seed = (
+        "wcw"
+        if seed_contains_wfw(
+            robot, ws, mass=slice_options.get("mass"), gravity=slice_options.get("gravity")
+        )
+        else "bounds"
+    )
     if method == "arcs":
-        return arcs_volume(robot, Rs, ws, tol=tol, z_range=z_range, seed=seed, progress=progress,
-                           slice_options=slice_options)
+        return arcs_volume(
+            robot,
+            Rs,
+            ws,
+            tol=tol,
+            z_range=z_range,
+            seed=seed,
+            progress=progress,
+            slice_options=slice_options,
+        )
     slice_options = {k: v for k, v in slice_options.items() if k != "cover"}
     a = np.stack([robot.base - robot.platform @ Rj.T for Rj in Rs])
-    lo, hi = float(a[..., 2].min(axis=1).max()), float(a[..., 2].max(axis=1).min())  # the WCW lies in the hull of A_i - R b_i
+    lo, hi = (
+        float(a[..., 2].min(axis=1).max()),
+        float(a[..., 2].max(axis=1).min()),
+    )  # the WCW lies in the hull of A_i - R b_i
     if z_range is not None:
         zr = checked_z_range(z_range)
         lo, hi = (max(lo, zr[0]), min(hi, zr[1])) if seed == "wcw" else zr
@@ -106,8 +132,14 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
 
     def get(zs):
         for z in sorted({float(z) for z in zs} - set(slices)):
-            wcw = trace_slice(robot, z, R, bounds=slice_options.get("bounds"), prune=len(Rs) > 1) if seed == "wcw" else None
-            slices[z] = trace_wfw_slice(robot, z, R, ws, tol=area_tol, wcw=wcw, method="rows", **slice_options)
+            wcw = (
+                trace_slice(robot, z, R, bounds=slice_options.get("bounds"), prune=len(Rs) > 1)
+                if seed == "wcw"
+                else None
+            )
+            slices[z] = trace_wfw_slice(
+                robot, z, R, ws, tol=area_tol, wcw=wcw, method="rows", **slice_options
+            )
             if progress:
                 progress(len(slices))
         return [slices[float(z)] for z in zs]
@@ -118,11 +150,22 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
             return get([z for _, z in tasks])
 
     if not hi > lo:
-        return WfwVolume(0.0, 0.0, None, {"z": np.zeros(0), "area": np.zeros(0), "wcw_area": np.zeros(0)}, {}, seed, tol,
-                         0, time.perf_counter() - t0)
+        return WfwVolume(
+            0.0,
+            0.0,
+            None,
+            {"z": np.zeros(0), "area": np.zeros(0), "wcw_area": np.zeros(0)},
+            {},
+            seed,
+            tol,
+            0,
+            time.perf_counter() - t0,
+        )
     eps = FACE_BRACKET * (hi - lo)
     faces = {c for Rj in Rs for c, _ in face_heights(robot, Rj) if lo + eps < c < hi - eps}
-    levels = sorted(set(np.linspace(lo, hi, SCAN_LEVELS)) | {c + d for c in faces for d in (-eps, 0.0, eps)})
+    levels = sorted(
+        set(np.linspace(lo, hi, SCAN_LEVELS)) | {c + d for c in faces for d in (-eps, 0.0, eps)}
+    )
     probe = lambda zs: [(signature(s), s.area) for s in get(zs)]  # noqa: E731
     known = dict(zip(levels, probe(levels)))
     brackets: list = []
@@ -137,11 +180,17 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
             break
         rng, gaps = z_ranges(known, brackets)
         breaks = sorted({z for r in rng for z in r} | {z for g in gaps for z in g})
-        pieces = [(a, b) for a, b in zip(breaks[:-1], breaks[1:]) if b > a
-                  and not any(g[0] <= 0.5 * (a + b) <= g[1] for g in gaps)
-                  and any(r[0] <= 0.5 * (a + b) <= r[1] for r in rng)]
+        pieces = [
+            (a, b)
+            for a, b in zip(breaks[:-1], breaks[1:])
+            if b > a
+            and not any(g[0] <= 0.5 * (a + b) <= g[1] for g in gaps)
+            and any(r[0] <= 0.5 * (a + b) <= r[1] for r in rng)
+        ]
         if pieces:
-            tot, e, nodes = simpson(_Slicer, [0], pieces, tol / 2, lambda z: np.array([get([z])[0].area]))
+            tot, e, nodes = simpson(
+                _Slicer, [0], pieces, tol / 2, lambda z: np.array([get([z])[0].area])
+            )
             total, err = float(tot[0]), float(e[0])
         else:
             total, err, nodes = 0.0, 0.0, []
@@ -159,8 +208,21 @@ def wfw_volume(robot, rotation=None, wrench_set: WrenchSet | None = None, *, tol
     err += sum(slices[z].area_error for z in nodes) * (hi - lo) / max(len(nodes), 1)
     nonempty = [z for z, s in slices.items() if s.area > 0]
     zs = np.array(nodes)
-    profile = {"z": zs, "area": np.array([slices[z].area for z in nodes]),
-               "wcw_area": np.array([np.nan if slices[z].wcw is None else slices[z].wcw_area for z in nodes])}
-    return WfwVolume(volume=max(total, 0.0), volume_error=err,
-                     z_range=(min(nonempty), max(nonempty)) if nonempty else None, profile=profile, slices=slices,
-                     seed=seed, tol=tol, evaluations=len(slices), seconds=time.perf_counter() - t0)
+    profile = {
+        "z": zs,
+        "area": np.array([slices[z].area for z in nodes]),
+        "wcw_area": np.array(
+            [np.nan if slices[z].wcw is None else slices[z].wcw_area for z in nodes]
+        ),
+    }
+    return WfwVolume(
+        volume=max(total, 0.0),
+        volume_error=err,
+        z_range=(min(nonempty), max(nonempty)) if nonempty else None,
+        profile=profile,
+        slices=slices,
+        seed=seed,
+        tol=tol,
+        evaluations=len(slices),
+        seconds=time.perf_counter() - t0,
+    )

@@ -50,8 +50,15 @@ def _box(value, what: str, error=InputError) -> np.ndarray:
     rows = []
     if ok:
         for row in value:
-            if not (isinstance(row, (list, tuple, np.ndarray)) and len(row) == 2
-                    and all(isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool) for v in row)):
+            if not (
+                isinstance(row, (list, tuple, np.ndarray))
+                and len(row) == 2
+                and all(
+                    isinstance(v, (int, float, np.floating, np.integer))
+                    and not isinstance(v, bool)
+                    for v in row
+                )
+            ):
                 ok = False
                 break
             rows.append([float(v) for v in row])
@@ -62,19 +69,32 @@ def _box(value, what: str, error=InputError) -> np.ndarray:
         raise error(f"{what}: expected finite numbers, got {box.tolist()}")
     bad = np.flatnonzero(box[:, 0] > box[:, 1])
     if bad.size:
-        raise error(f"{what}: range {'xyz'[bad[0]]} must satisfy lo <= hi, got {box[bad[0]].tolist()}")
+        raise error(
+            f"{what}: range {'xyz'[bad[0]]} must satisfy lo <= hi, got {box[bad[0]].tolist()}"
+        )
     return box
 
 
 def _number(value, what: str, error=InputError) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, float))
+        or not math.isfinite(value)
+        or value < 0
+    ):
         raise error(f"{what}: expected a finite number >= 0, got {value!r}")
     return float(value)
 
 
 def _tension(value, what: str, error=InputError) -> np.ndarray:
-    if not (isinstance(value, (list, tuple, np.ndarray)) and len(value) == 2
-            and all(isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool) for v in value)):
+    if not (
+        isinstance(value, (list, tuple, np.ndarray))
+        and len(value) == 2
+        and all(
+            isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool)
+            for v in value
+        )
+    ):
         raise error(f"{what}: expected [t_min, t_max] in N, got {value!r}")
     t = np.array([float(v) for v in value])
     if not np.all(np.isfinite(t)) or t[0] < 0 or t[0] > t[1]:
@@ -114,7 +134,9 @@ class WrenchSet:
             if getattr(self, key) is not None:
                 object.__setattr__(self, key, _number(getattr(self, key), f"{where}: key {key!r}"))
         if self.tension is not None:
-            object.__setattr__(self, "tension", tuple(_tension(self.tension, f"{where}: key 'tension'")))
+            object.__setattr__(
+                self, "tension", tuple(_tension(self.tension, f"{where}: key 'tension'"))
+            )
 
     @classmethod
     def zero(cls) -> "WrenchSet":
@@ -131,23 +153,40 @@ class WrenchSet:
         zeros = np.zeros((3, 2))
         return cls(
             force=_box(data["force"], f"{origin}: key 'force'", err) if "force" in data else zeros,
-            moment=_box(data["moment"], f"{origin}: key 'moment'", err) if "moment" in data else zeros,
+            moment=_box(data["moment"], f"{origin}: key 'moment'", err)
+            if "moment" in data
+            else zeros,
             mass=_number(data["mass"], f"{origin}: key 'mass'", err) if "mass" in data else None,
-            gravity=_number(data["gravity"], f"{origin}: key 'gravity'", err) if "gravity" in data else None,
-            tension=tuple(_tension(data["tension"], f"{origin}: key 'tension'", err)) if "tension" in data else None,
+            gravity=_number(data["gravity"], f"{origin}: key 'gravity'", err)
+            if "gravity" in data
+            else None,
+            tension=tuple(_tension(data["tension"], f"{origin}: key 'tension'", err))
+            if "tension" in data
+            else None,
             origin=origin,
         )
 
     @classmethod
     def from_toml(cls, path) -> "WrenchSet":
         """Read a wrench-set TOML file; raises :class:`WrenchSetFileError` naming the file and the key."""
-        return cls.from_dict(read_toml(path, WrenchSetFileError, "wrench-set file"), origin=str(Path(path)))
+        return cls.from_dict(
+            read_toml(path, WrenchSetFileError, "wrench-set file"), origin=str(Path(path))
+        )
 
     def scaled(self, factor: float) -> "WrenchSet":
         """The same set with the force and moment boxes scaled by ``factor`` about zero."""
-        return WrenchSet(self.force * factor, self.moment * factor, self.mass, self.gravity, self.tension, self.origin)
+        return WrenchSet(
+            self.force * factor,
+            self.moment * factor,
+            self.mass,
+            self.gravity,
+            self.tension,
+            self.origin,
+        )
 
-    def cable_box(self, robot, mass: float | None = None, gravity: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def cable_box(
+        self, robot, mass: float | None = None, gravity: float | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """The box of wrenches the cables must produce: centre (6,), half-widths (6,) [N, N m].
 
         ``-(w + w_g)`` over the external box ``w``; ``w_g`` is the weight of
@@ -159,17 +198,28 @@ class WrenchSet:
         centre = centre - weight(robot, self, mass, gravity)
         return centre, half
 
-    def vertices(self, robot, mass: float | None = None, gravity: float | None = None) -> np.ndarray:
+    def vertices(
+        self, robot, mass: float | None = None, gravity: float | None = None
+    ) -> np.ndarray:
         """The box's distinct vertices as cable wrenches, shape (k, 6), k <= 64 [N, N m]."""
         centre, half = self.cable_box(robot, mass, gravity)
         axes = np.flatnonzero(half > 0)
-        signs = np.array(np.meshgrid(*[[-1.0, 1.0]] * len(axes), indexing="ij")).reshape(len(axes), -1).T
+        signs = (
+            np.array(np.meshgrid(*[[-1.0, 1.0]] * len(axes), indexing="ij"))
+            .reshape(len(axes), -1)
+            .T
+        )
         out = np.tile(centre, (len(signs), 1))
         out[:, axes] += signs * half[axes]
         return out
 
 
-def weight(robot, wrench_set: WrenchSet | None = None, mass: float | None = None, gravity: float | None = None) -> np.ndarray:
+def weight(
+    robot,
+    wrench_set: WrenchSet | None = None,
+    mass: float | None = None,
+    gravity: float | None = None,
+) -> np.ndarray:
     """The platform's weight as a wrench about P, shape (6,) [N, N m]: (0, 0, -m g, 0, 0, 0)."""
     ws = wrench_set or WrenchSet()
     m = next((v for v in (mass, robot.mass, ws.mass) if v is not None), 0.0)
@@ -179,15 +229,24 @@ def weight(robot, wrench_set: WrenchSet | None = None, mass: float | None = None
     return np.array([0.0, 0.0, -m * g, 0.0, 0.0, 0.0])
 
 
-def tension_limits(robot, wrench_set: WrenchSet | None = None, limits=None) -> tuple[np.ndarray, np.ndarray]:
+def tension_limits(
+    robot, wrench_set: WrenchSet | None = None, limits=None
+) -> tuple[np.ndarray, np.ndarray]:
     """Per-cable tension limits (t_min (m,), t_max (m,)) [N]: ``limits`` (an (m, 2) array or
     one (2,) pair), else the robot's, else the wrench set's, else :data:`DEFAULT_TENSION`."""
     if limits is not None:
         t = np.asarray(limits, dtype=float)
         if t.shape == (2,):
             t = np.tile(t, (robot.m, 1))
-        if t.shape != (robot.m, 2) or not np.all(np.isfinite(t)) or np.any(t[:, 0] < 0) or np.any(t[:, 0] > t[:, 1]):
-            raise InputError(f"tension limits must be ({robot.m}, 2) or (2,) finite [t_min, t_max] with 0 <= t_min <= t_max, got {limits!r}")
+        if (
+            t.shape != (robot.m, 2)
+            or not np.all(np.isfinite(t))
+            or np.any(t[:, 0] < 0)
+            or np.any(t[:, 0] > t[:, 1])
+        ):
+            raise InputError(
+                f"tension limits must be ({robot.m}, 2) or (2,) finite [t_min, t_max] with 0 <= t_min <= t_max, got {limits!r}"
+            )
     elif robot.tension_limits is not None:
         t = robot.tension_limits
     elif wrench_set is not None and wrench_set.tension is not None:

@@ -10,4 +10,11 @@ from .evaluate import evaluate_workspace
 from .mesh import SurfaceMesh, surface_mesh, write_mesh
 from .records import SliceRecord, Workspace
 
-__all__ = ["evaluate_workspace", "Workspace", "SliceRecord", "SurfaceMesh", "surface_mesh", "write_mesh"]
+__all__ = [
+    "evaluate_workspace",
+    "Workspace",
+    "SliceRecord",
+    "SurfaceMesh",
+    "surface_mesh",
+    "write_mesh",
+]

@@ -51,7 +51,12 @@ def box_scale(robot, box, rotation, *, stop_below: float = 1.0) -> float:
     box = np.asarray(box, dtype=float)
     c, h = (box[0::2] + box[1::2]) / 2, np.maximum((box[1::2] - box[0::2]) / 2, 1e-12)
     R = np.asarray(rotation, dtype=float)
-    window = (c[0] - WINDOW * h[0], c[0] + WINDOW * h[0], c[1] - WINDOW * h[1], c[1] + WINDOW * h[1])
+    window = (
+        c[0] - WINDOW * h[0],
+        c[0] + WINDOW * h[0],
+        c[1] - WINDOW * h[1],
+        c[1] + WINDOW * h[1],
+    )
 
     def scale(z: float) -> float:
         sl = trace_slice(robot, z, R, bounds=window, prune=True)
@@ -66,8 +71,12 @@ def box_scale(robot, box, rotation, *, stop_below: float = 1.0) -> float:
     if len(zs) == 1:
         return vals[0]
     k = int(np.argmin(vals))
-    return min(vals[k], golden_minimum(scale, zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)], GOLDEN_STEPS,
-                                       stop_below))
+    return min(
+        vals[k],
+        golden_minimum(
+            scale, zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)], GOLDEN_STEPS, stop_below
+        ),
+    )
 
 
 def _tilt(axis: int, sign: int, angle: float) -> np.ndarray:
@@ -76,7 +85,9 @@ def _tilt(axis: int, sign: int, angle: float) -> np.ndarray:
     return rpy(*rpy_deg)
 
 
-def tilt_capability(robot, box, *, mount=None, max_angle: float = 30.0, step: float = 0.25) -> tuple[float, int]:
+def tilt_capability(
+    robot, box, *, mount=None, max_angle: float = 30.0, step: float = 0.25
+) -> tuple[float, int]:
     """Largest tilt [deg] in [0, max_angle], to ``step``, for which ``box`` fits (module docstring).
 
     Parameters
@@ -92,9 +103,16 @@ def tilt_capability(robot, box, *, mount=None, max_angle: float = 30.0, step: fl
     (angle, tests): the angle [deg] (-1 when the box does not fit even at ``M`` itself) and
     the number of single-orientation box tests made.
     """
-    if not (np.isfinite(max_angle) and 0 < max_angle <= 90 and np.isfinite(step) and 0 < step <= max_angle):
-        raise InputError(f"tilt capability: expected 0 < step <= max_angle <= 90 deg, got step {step}, "
-                         f"max_angle {max_angle}")
+    if not (
+        np.isfinite(max_angle)
+        and 0 < max_angle <= 90
+        and np.isfinite(step)
+        and 0 < step <= max_angle
+    ):
+        raise InputError(
+            f"tilt capability: expected 0 < step <= max_angle <= 90 deg, got step {step}, "
+            f"max_angle {max_angle}"
+        )
     M = np.eye(3) if mount is None else np.asarray(mount, dtype=float)
     tests = [0]
 

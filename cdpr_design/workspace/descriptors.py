@@ -34,15 +34,20 @@ def topology(records, ranges) -> tuple[int, int]:
         parent.clear()
         prev, z_prev = [], None
         for k, rec in enumerate(sorted(records, key=lambda r: r.z)):
-            polys = [(k, i, shapely.Polygon(p), loop_type(hole, c)) for i, (p, hole, c) in enumerate(rec.loops)
-                     if hole == want_hole and len(p) >= 3]
+            polys = [
+                (k, i, shapely.Polygon(p), loop_type(hole, c))
+                for i, (p, hole, c) in enumerate(rec.loops)
+                if hole == want_hole and len(p) >= 3
+            ]
             for key in polys:
                 parent[key[:2]] = key[:2]
             kinds = [a[3] for a in polys + prev]
             along = z_prev is not None and any(lo <= z_prev and rec.z <= hi for lo, hi in ranges)
             for a in polys:
                 for b in prev:
-                    if a[2].intersects(b[2]) or (along and a[3] == b[3] and kinds.count(a[3]) == 2):
+                    if a[2].intersects(b[2]) or (
+                        along and a[3] == b[3] and kinds.count(a[3]) == 2
+                    ):
                         ra, rb = find(a[:2]), find(b[:2])
                         if ra != rb:
                             parent[ra] = rb
@@ -64,7 +69,11 @@ def mean_margin(robot, Rs, set_records, samples: int, seed: int) -> float | None
     pts = []
     for k in picks:
         g = geometry(recs[k]) if recs[k].orientation_id == -1 else None
-        g = g if g is not None and not g.is_empty else shapely.MultiPolygon([shapely.Polygon(p) for p, h, _ in recs[k].loops if not h])
+        g = (
+            g
+            if g is not None and not g.is_empty
+            else shapely.MultiPolygon([shapely.Polygon(p) for p, h, _ in recs[k].loops if not h])
+        )
         x0, y0, x1, y1 = g.bounds
         for _ in range(1000):
             x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
@@ -89,14 +98,24 @@ def rect_scale(geom, c: np.ndarray, h: np.ndarray) -> float:
 
     if geom.is_empty or not geom.contains(shapely.Point(*c)):
         return 0.0
-    rings = [r for poly in getattr(geom, "geoms", [geom]) if poly.geom_type == "Polygon"
-             for r in (poly.exterior, *poly.interiors)]
+    rings = [
+        r
+        for poly in getattr(geom, "geoms", [geom])
+        if poly.geom_type == "Polygon"
+        for r in (poly.exterior, *poly.interiors)
+    ]
     q = [(np.asarray(r.coords) - c) / h for r in rings]
     p0 = np.concatenate([x[:-1] for x in q])
     d = np.concatenate([np.diff(x, axis=0) for x in q])
     with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.column_stack([np.zeros(len(d)), np.ones(len(d)),
-                             (p0[:, 1] - p0[:, 0]) / (d[:, 0] - d[:, 1]), (-p0[:, 1] - p0[:, 0]) / (d[:, 0] + d[:, 1])])
+        t = np.column_stack(
+            [
+                np.zeros(len(d)),
+                np.ones(len(d)),
+                (p0[:, 1] - p0[:, 0]) / (d[:, 0] - d[:, 1]),
+                (-p0[:, 1] - p0[:, 0]) / (d[:, 0] + d[:, 1]),
+            ]
+        )
     t = np.clip(np.nan_to_num(t, nan=0.0, posinf=0.0, neginf=0.0), 0.0, 1.0)
     pts = p0[:, None, :] + t[..., None] * d[:, None, :]
     return float(np.abs(pts).max(axis=-1).min())
@@ -131,7 +150,11 @@ def task_box_fit(box: np.ndarray, geometry, heights, ranges) -> tuple[bool, floa
     zs = sorted({lo, hi, *(z for z in heights if lo <= z <= hi)})
     vals = [psi(z) for z in zs]
     k = int(np.argmin(vals))
-    scale = min(best, vals[k], golden_minimum(psi, zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)], GOLDEN_STEPS))
+    scale = min(
+        best,
+        vals[k],
+        golden_minimum(psi, zs[max(k - 1, 0)], zs[min(k + 1, len(zs) - 1)], GOLDEN_STEPS),
+    )
     return bool(scale > 1), float(scale)
 
 

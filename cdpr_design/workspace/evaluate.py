@@ -108,13 +108,19 @@ class _Slicer:
     lacks the candidate checks add.  Hints come from earlier batches only, so the result
     does not depend on the number of workers."""
 
-    def __init__(self, robot, rotations, workers: int, progress=None, prune=(False, False), deadline=None):
+    def __init__(
+        self, robot, rotations, workers: int, progress=None, prune=(False, False), deadline=None
+    ):
         self.robot, self.R, self.workers, self.progress = robot, rotations, workers, progress
         self.deadline = deadline  # time.monotonic() past which no cross-section is started
         self.prune = prune  # (each orientation's cross-sections, the set's)
         self.cache: dict[tuple[int, float], SliceRecord] = {}
-        self.curves: dict[tuple[int, float], frozenset] = {}  # the boundary curves of each cached record
-        self.critical: dict[tuple[int, float], list] = {}  # the changes each record predicts (heights [m])
+        self.curves: dict[
+            tuple[int, float], frozenset
+        ] = {}  # the boundary curves of each cached record
+        self.critical: dict[
+            tuple[int, float], list
+        ] = {}  # the changes each record predicts (heights [m])
         self.pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
 
     def _hint(self, j: int, z: float):
@@ -125,12 +131,27 @@ class _Slicer:
     def get(self, tasks):
         """Records for (orientation_id, z) pairs, tracing those not cached."""
         todo = sorted({(j, float(z)) for j, z in tasks if (j, float(z)) not in self.cache})
-        args = [(self.robot, z, self.R if j == SET else self.R[j], j, self.prune[j == SET], self._hint(j, z))
-                for j, z in todo]
+        args = [
+            (
+                self.robot,
+                z,
+                self.R if j == SET else self.R[j],
+                j,
+                self.prune[j == SET],
+                self._hint(j, z),
+            )
+            for j, z in todo
+        ]
         if self.pool:
-            results = self.pool.map(_trace_task, args, chunksize=max(1, len(args) // (4 * self.workers)))
+            results = self.pool.map(
+                _trace_task, args, chunksize=max(1, len(args) // (4 * self.workers))
+            )
         else:  # lazily, so that the deadline is checked before each cross-section
-            results = (_trace_task(a) for a in args if check_deadline(self.deadline, "while tracing cross-sections") is None)
+            results = (
+                _trace_task(a)
+                for a in args
+                if check_deadline(self.deadline, "while tracing cross-sections") is None
+            )
         for j, z, rec, curves in results:
             self.cache[(j, z)] = rec
             self.curves[(j, z)] = curves
@@ -205,17 +226,29 @@ class PartialWorkspace(NamedTuple):
         """JSON-ready, with ``"complete": false`` (the CLI adds the ``"reason"``)."""
         from ..orientations import describe
 
-        return {"robot": self.robot, "complete": False, "volume": None,
-                "volume_estimate": self.volume_estimate, "volume_error": self.volume_error,
-                "volume_bounds": list(self.volume_bounds), "z_bound": list(self.z_bound),
-                "heights": [list(h) for h in self.heights], "area_bound": self.area_bound,
-                "orientations_rpy": describe(self.orientations), "evaluations": self.evaluations,
-                "seconds": self.seconds}
+        return {
+            "robot": self.robot,
+            "complete": False,
+            "volume": None,
+            "volume_estimate": self.volume_estimate,
+            "volume_error": self.volume_error,
+            "volume_bounds": list(self.volume_bounds),
+            "z_bound": list(self.z_bound),
+            "heights": [list(h) for h in self.heights],
+            "area_bound": self.area_bound,
+            "orientations_rpy": describe(self.orientations),
+            "evaluations": self.evaluations,
+            "seconds": self.seconds,
+        }
 
 
-def _partial(robot, Rs, slicer: _Slicer, set_id: int, lo: float, hi: float, t0: float) -> PartialWorkspace:
+def _partial(
+    robot, Rs, slicer: _Slicer, set_id: int, lo: float, hi: float, t0: float
+) -> PartialWorkspace:
     """The :class:`PartialWorkspace` of the cross-sections the slicer has traced."""
-    heights = tuple(sorted((z, r.area) for (j, z), r in slicer.cache.items() if j == set_id and lo <= z <= hi))
+    heights = tuple(
+        sorted((z, r.area) for (j, z), r in slicer.cache.items() if j == set_id and lo <= z <= hi)
+    )
     a = np.stack([robot.base - robot.platform @ R.T for R in Rs])[..., :2]
     sides = np.clip(a.max(axis=1).min(axis=0) - a.min(axis=1).max(axis=0), 0.0, None)
     box = float(sides[0] * sides[1])
@@ -226,26 +259,47 @@ def _partial(robot, Rs, slicer: _Slicer, set_id: int, lo: float, hi: float, t0: 
     else:  # (a, b, trapezoid, its error estimate)
         z, area = np.array(heights).T
         gaps = [(lo, z[0], area[0] * (z[0] - lo), area[0] * (z[0] - lo))]
-        gaps += [(z[k], z[k + 1], 0.5 * (area[k] + area[k + 1]) * (z[k + 1] - z[k]),
-                  abs(area[k + 1] - area[k]) * (z[k + 1] - z[k])) for k in range(len(z) - 1)]
+        gaps += [
+            (
+                z[k],
+                z[k + 1],
+                0.5 * (area[k] + area[k + 1]) * (z[k + 1] - z[k]),
+                abs(area[k + 1] - area[k]) * (z[k + 1] - z[k]),
+            )
+            for k in range(len(z) - 1)
+        ]
         gaps.append((z[-1], hi, area[-1] * (hi - z[-1]), area[-1] * (hi - z[-1])))
     estimate = float(sum(g[2] for g in gaps))
     error = float(sum(g[3] for g in gaps))
     upper = float(sum(box * (b - a_) for a_, b, _, _ in gaps))
-    return PartialWorkspace(robot.name, Rs, (lo, hi), heights, box, estimate, error, (0.0, upper),
-                            len(slicer.cache), time.perf_counter() - t0)
+    return PartialWorkspace(
+        robot.name,
+        Rs,
+        (lo, hi),
+        heights,
+        box,
+        estimate,
+        error,
+        (0.0, upper),
+        len(slicer.cache),
+        time.perf_counter() - t0,
+    )
 
 
 def _predicted(slicer: _Slicer, j: int, a: float, b: float) -> list:
     """Heights in (a, b) [m] where orientation j's (``SET``: the set's) cross-sections
     traced at a and b predict a change of topology (:func:`.events.critical_points`,
     once per cross-section)."""
-    Rs = slicer.R if j == SET else slicer.R[j:j + 1]
+    Rs = slicer.R if j == SET else slicer.R[j : j + 1]
     out = []
     for z in (a, b):
         if (j, z) not in slicer.critical:
-            slicer.critical[(j, z)] = [float(p[2]) for p in
-                                       critical_points(slicer.cache[(j, z)], partial(vanishing_point, slicer.robot, Rs))]
+            slicer.critical[(j, z)] = [
+                float(p[2])
+                for p in critical_points(
+                    slicer.cache[(j, z)], partial(vanishing_point, slicer.robot, Rs)
+                )
+            ]
         out += [c for c in slicer.critical[(j, z)] if a < c < b]
     return sorted(out)
 
@@ -269,9 +323,21 @@ def _clipped(a: float, b: float, ranges, q: int) -> list:
     return out
 
 
-def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=None, task_box=None, workers: int = 1,
-                       margin_samples: int = 64, seed: int = 0, progress=None, prune: bool | None = None,
-                       orientation_volumes: bool = False, deadline: float | None = None) -> Workspace:
+def evaluate_workspace(
+    robot,
+    orientations=None,
+    *,
+    tol: float = 1e-4,
+    z_range=None,
+    task_box=None,
+    workers: int = 1,
+    margin_samples: int = 64,
+    seed: int = 0,
+    progress=None,
+    prune: bool | None = None,
+    orientation_volumes: bool = False,
+    deadline: float | None = None,
+) -> Workspace:
     """Volume and shape of the wrench-closure workspace over an orientation set.
 
     Parameters
@@ -340,33 +406,47 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
     if task_box is not None:
         box = np.asarray(task_box, dtype=float)
         if box.shape != (6,) or not np.all(np.isfinite(box)) or np.any(box[0::2] > box[1::2]):
-            raise InputError(f"task_box must be (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}")
+            raise InputError(
+                f"task_box must be (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}"
+            )
     # candidate curves for many cables, and for the set (the union of the orientations' curves)
     prune = (default_prune(robot), True) if prune is None else (bool(prune), bool(prune))
     # what is traced: the set (one orientation: itself) and, when asked, each orientation
     set_id = SET if n > 1 else 0
     own = list(range(n)) if orientation_volumes or n == 1 else []
-    ids = [j for j in own if j != set_id] + [set_id]  # the integrand's order: orientations, then the set
+    ids = [j for j in own if j != set_id] + [
+        set_id
+    ]  # the integrand's order: orientations, then the set
     slicer = _Slicer(robot, Rs, int(workers), progress, prune, deadline)
     aborted = False
     try:
+
         def set_geometry(z):
             return geometry(slicer.get([(set_id, z)])[0])
 
         dz = EXTENT_FRACTION * tol * (hi - lo)
         levels = list(np.linspace(lo, hi, SCAN_LEVELS)) if hi > lo else []
-        if levels:  # flat faces are known events: bracket them at once, FACE_BRACKET either side (a
+        if (
+            levels
+        ):  # flat faces are known events: bracket them at once, FACE_BRACKET either side (a
             # face at an end of the z bound, where the WCW of a frame often stops, too: the
             # z-extent's end is then bracketed without bisection)
             eps = FACE_BRACKET * (hi - lo)
             faces = {c for R in Rs for c, _ in face_heights(robot, R) if lo <= c <= hi}
-            levels = sorted(set(levels) | {c + d for c in faces for d in (-eps, 0.0, eps) if lo <= c + d <= hi})
+            levels = sorted(
+                set(levels) | {c + d for c in faces for d in (-eps, 0.0, eps) if lo <= c + d <= hi}
+            )
         slicer.get([(j, z) for j in ids for z in levels])  # one batch
 
         # the type and area of each traced cross-section (the set has changes of its
         # own: it can be empty where no orientation is, and its arcs change owner)
-        probes = [lambda zs, j=j: [None if r.dangling else (topological_type(r), r.area)
-                                   for r in slicer.get([(j, z) for z in zs])] for j in ids]
+        probes = [
+            lambda zs, j=j: [
+                None if r.dangling else (topological_type(r), r.area)
+                for r in slicer.get([(j, z) for z in zs])
+            ]
+            for j in ids
+        ]
 
         kinds: dict[float, tuple] = {}
 
@@ -374,11 +454,22 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
             if z not in kinds:
                 kinds[z] = tuple(signature(r) for r in slicer.get([(j, z) for j in ids]))
             return kinds[z]
-        known = [{z: got for z, got in zip(levels, probe(levels)) if got is not None} for probe in probes]
+
+        known = [
+            {z: got for z, got in zip(levels, probe(levels)) if got is not None}
+            for probe in probes
+        ]
         predictions = [partial(_predicted, slicer, j) for j in ids]
         brackets = [[] for _ in probes]
         # what a gap may cost: a fraction of tol times the volume the scan sees
-        jumps = [JUMP_FRACTION * tol * (hi - lo) / max(len(levels) - 1, 1) * sum(a for _, a in k.values()) for k in known]
+        jumps = [
+            JUMP_FRACTION
+            * tol
+            * (hi - lo)
+            / max(len(levels) - 1, 1)
+            * sum(a for _, a in k.values())
+            for k in known
+        ]
         jump_of = np.array(jumps)  # of each driving integrand: orientations, set
         q = len(ids)  # driving components; the set's moments follow
 
@@ -387,7 +478,9 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         def integrand(z):
             if z not in values:
                 recs = slicer.get([(j, z) for j in ids])
-                values[z] = np.array([r.area for r in recs] + list(moments(recs[-1])) + [recs[-1].area * z])
+                values[z] = np.array(
+                    [r.area for r in recs] + list(moments(recs[-1])) + [recs[-1].area * z]
+                )
             return values[z].copy()
 
         # integrate between the changes of type found so far; the nodes may reveal
@@ -395,28 +488,47 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
         total, err, nodes, ranges = np.zeros(q + 3), np.zeros(q + 3), [], [[] for _ in probes]
         segments: list = []  # the quadrature's, carried into the next round (its nodes reused)
         for rounds in range(MAX_ROUNDS + 1):
-            changed = [resolve(k, b, probe, dz, jump, events) for k, b, probe, jump, events
-                       in zip(known, brackets, probes, jumps, predictions)]
+            changed = [
+                resolve(k, b, probe, dz, jump, events)
+                for k, b, probe, jump, events in zip(known, brackets, probes, jumps, predictions)
+            ]
             if rounds and not any(changed):
                 break
             if rounds == MAX_ROUNDS:
-                log.warning("volume quadrature: changes of cross-section type still found after %d rounds", rounds)
+                log.warning(
+                    "volume quadrature: changes of cross-section type still found after %d rounds",
+                    rounds,
+                )
                 break
-            ranges, gaps = zip(*[z_ranges(k, b) for k, b in zip(known, brackets)]) if levels else (ranges, [])
+            ranges, gaps = (
+                zip(*[z_ranges(k, b) for k, b in zip(known, brackets)]) if levels else (ranges, [])
+            )
             gaps = merge(sorted(g for gs in gaps for g in gs))
-            breaks = sorted({z for rs in ranges for r in rs for z in r} | {z for g in gaps for z in g})
-            pieces = [(a, b) for a, b in zip(breaks[:-1], breaks[1:]) if b > a and
-                      not any(g[0] <= 0.5 * (a + b) <= g[1] for g in gaps) and
-                      any(any(r[0] <= 0.5 * (a + b) <= r[1] for r in rs) for rs in ranges)]
+            breaks = sorted(
+                {z for rs in ranges for r in rs for z in r} | {z for g in gaps for z in g}
+            )
+            pieces = [
+                (a, b)
+                for a, b in zip(breaks[:-1], breaks[1:])
+                if b > a
+                and not any(g[0] <= 0.5 * (a + b) <= g[1] for g in gaps)
+                and any(any(r[0] <= 0.5 * (a + b) <= r[1] for r in rs) for rs in ranges)
+            ]
             # narrow pieces across which the areas barely change join the gaps (clusters of
             # changes next to degenerate heights): the trapezoid across the whole cluster
-            flat = [(a, b) for a, b in pieces if b - a <= NARROW * (hi - lo) and
-                    np.all(np.abs(integrand(b) - integrand(a))[:q] * (b - a) <= jump_of)]
+            flat = [
+                (a, b)
+                for a, b in pieces
+                if b - a <= NARROW * (hi - lo)
+                and np.all(np.abs(integrand(b) - integrand(a))[:q] * (b - a) <= jump_of)
+            ]
             pieces = [p for p in pieces if p not in flat]
             gaps = join(gaps, flat, lambda z: integrand(z)[:q], jump_of)
-            total, err, nodes = simpson(slicer, ids, pieces, tol, integrand, drive=q, kind=kind,
-                                         carry=segments) if pieces else \
-                (np.zeros(q + 3), np.zeros(q + 3), [])
+            total, err, nodes = (
+                simpson(slicer, ids, pieces, tol, integrand, drive=q, kind=kind, carry=segments)
+                if pieces
+                else (np.zeros(q + 3), np.zeros(q + 3), [])
+            )
             for a, b in gaps:  # the trapezoid, for each integrand over its own non-empty part
                 for k, (lo_k, hi_k) in _clipped(a, b, ranges, q):
                     ends = integrand(lo_k), integrand(hi_k)
@@ -425,7 +537,9 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
             nodes = sorted(set(nodes) | {z for g in gaps for z in g})
             for z in nodes:
                 for k in range(len(probes)):
-                    got = probes[k]([z])[0] if z not in known[k] else None  # traced by the quadrature
+                    got = (
+                        probes[k]([z])[0] if z not in known[k] else None
+                    )  # traced by the quadrature
                     if got is not None:
                         known[k][z] = got
         volume = float(total[q - 1])
@@ -436,36 +550,67 @@ def evaluate_workspace(robot, orientations=None, *, tol: float = 1e-4, z_range=N
                     err[[k, q - 1]] += abs(known[k][b][1] - known[k][a][1]) * (b - a)
         records = sorted(slicer.cache.values(), key=lambda r: (r.orientation_id, r.z))
         at_nodes = set(nodes)
-        set_records = [r if r.orientation_id == SET else SliceRecord(SET, r.z, r.area, r.loops, moments=r.moments)
-                       for r in records if r.orientation_id == set_id and r.z in at_nodes]
+        set_records = [
+            r
+            if r.orientation_id == SET
+            else SliceRecord(SET, r.z, r.area, r.loops, moments=r.moments)
+            for r in records
+            if r.orientation_id == set_id and r.z in at_nodes
+        ]
         areas = np.full((len(nodes), n), np.nan)
         for j in own:
             areas[:, j] = [slicer.cache[(j, z)].area for z in nodes]
         vols, z_own = np.full(n, np.nan), [None] * n
-        for k, j in enumerate(ids[:q - 1] if n > 1 else ids):
+        for k, j in enumerate(ids[: q - 1] if n > 1 else ids):
             vols[j] = max(float(total[k]), 0.0)
-            z_own[j] = (min(r[0] for r in ranges[k]), max(r[1] for r in ranges[k])) if ranges[k] else None
+            z_own[j] = (
+                (min(r[0] for r in ranges[k]), max(r[1] for r in ranges[k])) if ranges[k] else None
+            )
         set_area = np.array([r.area for r in set_records])
         nonempty = [r for r in set_records if r.area > 0]
         z_set = (min(r.z for r in nonempty), max(r.z for r in nonempty)) if nonempty else None
-        centroid = (total[q:q + 3] / volume) if volume > 0 else None
+        centroid = (total[q : q + 3] / volume) if volume > 0 else None
         bbox = None
         if nonempty:
             pts = np.concatenate([p for r in nonempty for p, _, _ in r.loops])
-            bbox = np.array([[pts[:, 0].min(), pts[:, 1].min(), z_set[0]], [pts[:, 0].max(), pts[:, 1].max(), z_set[1]]])
+            bbox = np.array(
+                [
+                    [pts[:, 0].min(), pts[:, 1].min(), z_set[0]],
+                    [pts[:, 0].max(), pts[:, 1].max(), z_set[1]],
+                ]
+            )
         components, holes = topology(set_records, ranges[-1])
-        margin = mean_margin(robot, Rs, set_records, margin_samples, seed) if margin_samples and nonempty else None
+        margin = (
+            mean_margin(robot, Rs, set_records, margin_samples, seed)
+            if margin_samples and nonempty
+            else None
+        )
         fits = scale = None
         if box is not None:
             fits, scale = task_box_fit(box, set_geometry, nodes, ranges[-1])
         return Workspace(
-            robot=robot.name, orientations=Rs, tol=tol, volume=max(volume, 0.0), volume_error=float(err[q - 1]),
-            orientation_volumes=vols, z_range=z_set, orientation_z_ranges=z_own,
+            robot=robot.name,
+            orientations=Rs,
+            tol=tol,
+            volume=max(volume, 0.0),
+            volume_error=float(err[q - 1]),
+            orientation_volumes=vols,
+            z_range=z_set,
+            orientation_z_ranges=z_own,
             profile={"z": np.array(nodes), "area": set_area, "orientation_area": areas},
-            centroid=centroid, bbox=bbox, components=components, holes=holes, mean_margin=margin,
-            task_box=box, task_box_fits=fits, task_box_scale=scale,
-            slices=set_records + [r for r in records if r.orientation_id != SET] if n > 1 else records,
-            evaluations=len(slicer.cache), seconds=time.perf_counter() - t0,
+            centroid=centroid,
+            bbox=bbox,
+            components=components,
+            holes=holes,
+            mean_margin=margin,
+            task_box=box,
+            task_box_fits=fits,
+            task_box_scale=scale,
+            slices=set_records + [r for r in records if r.orientation_id != SET]
+            if n > 1
+            else records,
+            evaluations=len(slicer.cache),
+            seconds=time.perf_counter() - t0,
         )
     except TimeLimitReached as exc:
         aborted = True

@@ -21,7 +21,19 @@ from ..section.poly import spread
 if TYPE_CHECKING:
     from .records import SliceRecord
 
-__all__ = ["signature", "topological_type", "loop_type", "loop_cycle", "resolve", "critical_points", "ranges", "merge", "join", "checked_z_range", "SPLITS"]
+__all__ = [
+    "signature",
+    "topological_type",
+    "loop_type",
+    "loop_cycle",
+    "resolve",
+    "critical_points",
+    "ranges",
+    "merge",
+    "join",
+    "checked_z_range",
+    "SPLITS",
+]
 
 log = logging.getLogger(__name__)
 
@@ -108,24 +120,41 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float, events=N
     prediction holds.  Returns whether a new change was found.
     """
     zs = sorted(known)
-    todo = [(a, b, 0, True) for a, b in zip(zs[:-1], zs[1:])
-            if known[a][0] != known[b][0] and not any(p <= a and b <= q for p, q in brackets)]
+    todo = [
+        (a, b, 0, True)
+        for a, b in zip(zs[:-1], zs[1:])
+        if known[a][0] != known[b][0] and not any(p <= a and b <= q for p, q in brackets)
+    ]
     found = bool(todo)
     batches = 0
     while todo:
         batches += 1
         if batches > MAX_BATCHES:
-            log.warning("%d changes of cross-section type still bracketed wider than %.3g m after %d batches of "
-                        "heights; kept as brackets", len(todo), dz, MAX_BATCHES)
+            log.warning(
+                "%d changes of cross-section type still bracketed wider than %.3g m after %d batches of "
+                "heights; kept as brackets",
+                len(todo),
+                dz,
+                MAX_BATCHES,
+            )
             brackets += [t[:2] for t in todo]
             break
-        done = [b - a <= dz or try_ == len(SPLITS) or
-                (known[a][0] and known[b][0] and abs(known[b][1] - known[a][1]) * (b - a) <= jump)
-                for a, b, try_, _ in todo]
+        done = [
+            b - a <= dz
+            or try_ == len(SPLITS)
+            or (known[a][0] and known[b][0] and abs(known[b][1] - known[a][1]) * (b - a) <= jump)
+            for a, b, try_, _ in todo
+        ]
         brackets += [t[:2] for t, d in zip(todo, done) if d]
         wide = [t for t, d in zip(todo, done) if not d]
-        splits = [(secant and (_event_probes(events, known, a, b, dz, jump) or _end_probes(known, a, b, dz)))
-                  or [a + SPLITS[try_] * (b - a)] for a, b, try_, secant in wide]
+        splits = [
+            (
+                secant
+                and (_event_probes(events, known, a, b, dz, jump) or _end_probes(known, a, b, dz))
+            )
+            or [a + SPLITS[try_] * (b - a)]
+            for a, b, try_, secant in wide
+        ]
         got = iter(probe([m for ms in splits for m in ms]))  # one batch
         todo = []
         for (a, b, try_, _), ms in zip(wide, splits):
@@ -138,8 +167,11 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float, events=N
             # a height of the non-empty side and more than halved the bracket
             again = len(ms) == 1 or any(g[0] for _, g in new)
             at = [a] + [m for m, _ in new] + [b]
-            todo += [(u, v, 0, again and (len(ms) == 1 or v - u <= 0.5 * (b - a))) for u, v in zip(at[:-1], at[1:])
-                     if known[u][0] != known[v][0]]
+            todo += [
+                (u, v, 0, again and (len(ms) == 1 or v - u <= 0.5 * (b - a)))
+                for u, v in zip(at[:-1], at[1:])
+                if known[u][0] != known[v][0]
+            ]
     return found
 
 
@@ -158,7 +190,10 @@ def _event_probes(events, known: dict, a: float, b: float, dz: float, jump: floa
         return None
     if known[a][0] and known[b][0] and abs(known[b][1] - known[a][1]) * (b - a) <= 16 * jump:
         return None
-    zs = sorted((z for z in events(a, b) if a + 0.4 * dz < z < b - 0.4 * dz), key=lambda z: abs(z - 0.5 * (a + b)))
+    zs = sorted(
+        (z for z in events(a, b) if a + 0.4 * dz < z < b - 0.4 * dz),
+        key=lambda z: abs(z - 0.5 * (a + b)),
+    )
     at = []
     for z in zs:  # one pair of probes per change (symmetric loops predict it several times)
         if len(at) < EVENT_PROBES and all(abs(z - y) > dz for y in at):
@@ -166,8 +201,10 @@ def _event_probes(events, known: dict, a: float, b: float, dz: float, jump: floa
     if not at:
         return None
     mid = 0.5 * (a + b)  # and the bisection's height, unless a prediction is near it
-    return sorted([m for z in at for m in (z - 0.4 * dz, z + 0.4 * dz)] +
-                  ([mid] if all(abs(z - mid) > 0.25 * (b - a) for z in at) else []))
+    return sorted(
+        [m for z in at for m in (z - 0.4 * dz, z + 0.4 * dz)]
+        + ([mid] if all(abs(z - mid) > 0.25 * (b - a) for z in at) else [])
+    )
 
 
 def critical_points(rec, solve) -> list:
@@ -182,10 +219,17 @@ def critical_points(rec, solve) -> list:
     names = {label: _curve(label) for _, _, labels in rec.loops for label in set(labels)}
     loops = [(pts, [names[label] for label in labels]) for pts, _, labels in rec.loops]
     starts = [(set(curves), pts.mean(axis=0)) for pts, curves in loops]
-    for (p, c), (q, d) in ((loops[i], loops[k]) for i in range(len(loops)) for k in range(i + 1, len(loops))):
-        u, v = _spread(len(p)), _spread(len(q))  # the nearest points, of at most NEAREST_POINTS per loop
+    for (p, c), (q, d) in (
+        (loops[i], loops[k]) for i in range(len(loops)) for k in range(i + 1, len(loops))
+    ):
+        u, v = (
+            _spread(len(p)),
+            _spread(len(q)),
+        )  # the nearest points, of at most NEAREST_POINTS per loop
         dist = np.hypot(*(p[u][:, None, :] - q[v][None, :, :]).transpose(2, 0, 1))
-        i, k = (int(w[x]) for w, x in zip((u, v), np.unravel_index(int(np.argmin(dist)), dist.shape)))
+        i, k = (
+            int(w[x]) for w, x in zip((u, v), np.unravel_index(int(np.argmin(dist)), dist.shape))
+        )
         starts.append(({c[i], d[k]}, (p[i] + q[k]) / 2))
     out = []
     for curves, xy in starts:
@@ -240,16 +284,23 @@ def _end_probes(known: dict, a: float, b: float, dz: float) -> list | None:
     side = sorted(z for z in known if (z <= a if end_is_b else z >= b))
     near = side[::-1][:3] if end_is_b else side[:3]
     kind = known[near[0]][0] if near else None
-    near = [z for k, z in enumerate(near) if all(known[y][0] == kind for y in near[:k + 1])]
+    near = [z for k, z in enumerate(near) if all(known[y][0] == kind for y in near[: k + 1])]
     zs, areas = np.array(near), np.array([known[z][1] for z in near])
     if len(zs) < 2 or not (0 < areas[0] < areas[1]) or (len(zs) == 3 and not areas[1] < areas[2]):
         return None
     if abs(zs[1] - zs[0]) > (b - a) * (1 + 1e-9) or b - a <= 2 * dz:
         return None  # heights far apart for the bracket (the law does not hold that far), or one bisection closes it
     powers = [1.0] + ([_power(zs, areas)] if len(zs) == 3 else [])
-    ests = [zs[0] - g[0] * (zs[0] - zs[1]) / (g[0] - g[1]) for g in (areas[:2] ** (1 / p) for p in powers)]
+    ests = [
+        zs[0] - g[0] * (zs[0] - zs[1]) / (g[0] - g[1])
+        for g in (areas[:2] ** (1 / p) for p in powers)
+    ]
     est = ests[-1]
-    if not (a < est < b and abs(est - zs[0]) <= SECANT_REACH * dz and abs(ests[0] - est) <= SECANT_REACH * dz):
+    if not (
+        a < est < b
+        and abs(est - zs[0]) <= SECANT_REACH * dz
+        and abs(ests[0] - est) <= SECANT_REACH * dz
+    ):
         return None
     lo, hi = max(est - 0.4 * dz, a + 1e-3 * (b - a)), min(est + 0.4 * dz, b - 1e-3 * (b - a))
     return [lo, hi] if lo < hi else None
@@ -258,6 +309,7 @@ def _end_probes(known: dict, a: float, b: float, dz: float) -> list | None:
 def _power(zs: np.ndarray, areas: np.ndarray) -> float:
     """p in [1/2, 4] for which A^(1/p) is collinear in z at three heights (by bisection;
     1 when none is)."""
+
     def bend(p):  # difference of the two slopes of A^(1/p)
         g = areas ** (1 / p)
         return (g[0] - g[1]) / (zs[0] - zs[1]) - (g[1] - g[2]) / (zs[1] - zs[2])
@@ -328,17 +380,18 @@ def join(gaps: list, flat: list, value, jump: np.ndarray) -> list:
         a, b = run[0][0], run[-1][1]
         if len(run) > 1:
             fa, fb = value(a), value(b)
-            cost = [np.abs(value(q) - fa - (fb - fa) * (q - a) / (b - a)) * (b - a) for _, q in run[:-1]]
+            cost = [
+                np.abs(value(q) - fa - (fb - fa) * (q - a) / (b - a)) * (b - a)
+                for _, q in run[:-1]
+            ]
             miss = [np.max(np.where(c > jump, c / np.maximum(jump, 1e-300), 0.0)) for c in cost]
             k = int(np.argmax(miss))
             if miss[k] > 0:
-                take(run[:k + 1])
-                take(run[k + 1:])
+                take(run[: k + 1])
+                take(run[k + 1 :])
                 return
         out.append((a, b))
 
     for run in runs:
         take(run)
     return sorted(out)
-
-

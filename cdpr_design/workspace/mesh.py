@@ -156,9 +156,9 @@ def _clean(points: np.ndarray, eps: float) -> list:
             length = np.linalg.norm(np.diff(loop, axis=0), axis=1).sum() if len(loop) > 1 else 0.0
             if length > 100 * eps and len(loop) >= 3:
                 rings.append(loop)
-            for r in out[k + 1:]:
+            for r in out[k + 1 :]:
                 seen.pop(tuple(np.round(r / eps).astype(np.int64)), None)
-            del out[k + 1:]
+            del out[k + 1 :]
             continue
         seen[key] = len(out)
         out.append(q)
@@ -265,8 +265,10 @@ def _cap(face: _Face, holes: list, up: bool, with_outer: bool = True) -> np.ndar
         try:
             ids = [index[tuple(xy)] for xy in c]
         except KeyError:
-            raise TracerError(f"cap at a loop of {len(face.outer.points)} points: the triangulation added a vertex "
-                              f"{c.tolist()}") from None
+            raise TracerError(
+                f"cap at a loop of {len(face.outer.points)} points: the triangulation added a vertex "
+                f"{c.tolist()}"
+            ) from None
         if len(set(ids)) < 3:
             continue
         out.append(ids)
@@ -283,7 +285,9 @@ def _cap(face: _Face, holes: list, up: bool, with_outer: bool = True) -> np.ndar
         return pts[offsets[k] + ids - starts[k]]
 
     a, b, c = (xy(out[:, k]) for k in range(3))
-    total = np.sum((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1]))
+    total = np.sum(
+        (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
+    )
     return out if (total > 0) == up else out[:, ::-1]
 
 
@@ -344,9 +348,14 @@ def _prune(levels: list, joins: list) -> None:
     for k in range(n - 1):
         lo, hi = levels[k], levels[k + 1]
         faces, holes, changed = joins[k]
-        joins[k] = ({lo.fmap[i]: hi.fmap[j] for i, j in faces.items()},
-                    {lo.fmap[i]: {lo.hmaps[i][a]: hi.hmaps[faces[i]][b] for a, b in hs.items()}
-                     for i, hs in holes.items()}, changed)
+        joins[k] = (
+            {lo.fmap[i]: hi.fmap[j] for i, j in faces.items()},
+            {
+                lo.fmap[i]: {lo.hmaps[i][a]: hi.hmaps[faces[i]][b] for a, b in hs.items()}
+                for i, hs in holes.items()
+            },
+            changed,
+        )
     for lv in levels:
         lv.faces = [lv.faces[i] for i in lv.keep]
         for f in lv.faces:
@@ -391,9 +400,11 @@ def _check_closed(faces: np.ndarray, levels) -> None:
     rev = e[:, 1] * n + e[:, 0]
     unpaired = keys[np.minimum(np.searchsorted(keys, rev), len(keys) - 1)] != rev
     if repeated or unpaired.any():
-        raise TracerError(f"workspace mesh not closed ({repeated} repeated edges, {int(unpaired.sum())} unpaired, "
-                          f"e.g. {e[np.flatnonzero(unpaired)[:1]].tolist()}) between heights {float(levels[0]):.6g} "
-                          f"and {float(levels[-1]):.6g} m")
+        raise TracerError(
+            f"workspace mesh not closed ({repeated} repeated edges, {int(unpaired.sum())} unpaired, "
+            f"e.g. {e[np.flatnonzero(unpaired)[:1]].tolist()}) between heights {float(levels[0]):.6g} "
+            f"and {float(levels[-1]):.6g} m"
+        )
 
 
 # -- the mesh --------------------------------------------------------------------------
@@ -401,8 +412,14 @@ def _levels_of(workspace):
     """The cross-sections that make the workspace's surface: the set's (orientation -1) for
     several orientations, else orientation 0's; non-empty, sorted by z, one per height."""
     want = -1 if len(workspace.orientations) > 1 else 0
-    recs = sorted((r for r in workspace.slices if r.orientation_id == want and r.area > 0 and r.loops
-                   and not r.dangling), key=lambda r: r.z)  # a cross-section left open is not stacked
+    recs = sorted(
+        (
+            r
+            for r in workspace.slices
+            if r.orientation_id == want and r.area > 0 and r.loops and not r.dangling
+        ),
+        key=lambda r: r.z,
+    )  # a cross-section left open is not stacked
     if not recs:
         return []
     height = max(recs[-1].z - recs[0].z, 1e-300)
@@ -437,7 +454,10 @@ def _loft_area(lo: _Level, hi: _Level, w: float = 0.5) -> float:
 
 
 def _level_area(lv: _Level) -> float:
-    return sum(abs(_signed_area(f.outer.points)) - sum(abs(_signed_area(h.points)) for h in f.holes) for f in lv.faces)
+    return sum(
+        abs(_signed_area(f.outer.points)) - sum(abs(_signed_area(h.points)) for h in f.holes)
+        for f in lv.faces
+    )
 
 
 def _refine(levels: list, robot, workspace, tol: float, eps: float) -> list:
@@ -515,21 +535,34 @@ def surface_mesh(workspace, robot=None, *, tol: float | None = None) -> SurfaceM
     """
     recs = _levels_of(workspace)
     if not recs:
-        return SurfaceMesh(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), np.zeros(0), (), 0, workspace.volume)
+        return SurfaceMesh(
+            np.zeros((0, 3)),
+            np.zeros((0, 3), dtype=np.int64),
+            np.zeros(0),
+            (),
+            0,
+            workspace.volume,
+        )
     xy = np.concatenate([p for r in recs for p, _, _ in r.loops])
-    scale = max(float(np.abs(xy).max()), abs(recs[0].z), abs(recs[-1].z), recs[-1].z - recs[0].z, 1e-300)
+    scale = max(
+        float(np.abs(xy).max()), abs(recs[0].z), abs(recs[-1].z), recs[-1].z - recs[0].z, 1e-300
+    )
     eps = RESOLUTION * scale
     levels = [_level(r, eps) for r in recs]
     levels = [lv for lv in levels if lv.faces]
     refined = 0
     if robot is not None and len(levels) > 1:
-        refined_levels = _refine(levels, robot, workspace, workspace.tol if tol is None else tol, eps)
+        refined_levels = _refine(
+            levels, robot, workspace, workspace.tol if tol is None else tol, eps
+        )
         refined, levels = len(refined_levels) - len(levels), refined_levels
     levels = [lv for lv in levels if lv.faces]
     for lo, hi in zip(levels[:-1], levels[1:]):  # heights at least eps apart (float32 files)
         hi.z = max(hi.z, lo.z + eps)
     joins = [_matches(levels[k], levels[k + 1]) for k in range(len(levels) - 1)]
-    capped = tuple((levels[k].z, levels[k + 1].z) for k, (_, _, changed) in enumerate(joins) if changed)
+    capped = tuple(
+        (levels[k].z, levels[k + 1].z) for k, (_, _, changed) in enumerate(joins) if changed
+    )
     _prune(levels, joins)
     # vertices: every ring of every level
     verts, start = [], 0
@@ -542,11 +575,19 @@ def surface_mesh(workspace, robot=None, *, tol: float | None = None) -> SurfaceM
     tris = [t for t in _triangles(levels, joins) if len(t)]
     heights = np.array([lv.z for lv in levels if lv.faces])
     if not tris:
-        return SurfaceMesh(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), heights, capped, refined,
-                           float(workspace.volume))
+        return SurfaceMesh(
+            np.zeros((0, 3)),
+            np.zeros((0, 3), dtype=np.int64),
+            heights,
+            capped,
+            refined,
+            float(workspace.volume),
+        )
     faces = np.concatenate(tris).astype(np.int64)
     _check_closed(faces, heights)
-    return SurfaceMesh(np.concatenate(verts), faces, heights, capped, refined, float(workspace.volume))
+    return SurfaceMesh(
+        np.concatenate(verts), faces, heights, capped, refined, float(workspace.volume)
+    )
 
 
 def write_mesh(mesh: SurfaceMesh, path) -> None:
@@ -559,7 +600,9 @@ def write_mesh(mesh: SurfaceMesh, path) -> None:
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in MESH_SUFFIXES:
-        raise InputError(f"--mesh: expected a {' or '.join(MESH_SUFFIXES)} file name, got {str(path)!r}")
+        raise InputError(
+            f"--mesh: expected a {' or '.join(MESH_SUFFIXES)} file name, got {str(path)!r}"
+        )
     if len(mesh.faces) == 0:
         raise InputError(f"--mesh {path}: the workspace is empty, there is no surface to write")
     tm = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=False, validate=False)

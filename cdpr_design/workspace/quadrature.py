@@ -44,8 +44,16 @@ MIN_LEVEL = 1
 FLOOR = 2.0
 
 
-def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int | None = None, kind=None,
-            carry: list | None = None) -> tuple:
+def simpson(
+    slicer,
+    ids: list,
+    pieces: list,
+    tol: float,
+    integrand,
+    drive: int | None = None,
+    kind=None,
+    carry: list | None = None,
+) -> tuple:
     """Adaptive Simpson and Boole with Richardson correction of a vector integrand over z pieces.
 
     Each piece [a, b] is mapped by ``z = a + (b - a)(1 - cos(π t))/2``, t in [0, 1],
@@ -73,6 +81,7 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
     next to it are new), and the list is replaced by this call's final segments.
     Returns (integral (q,), error estimate (q,), z nodes).
     """
+
     def zt(seg, t):
         return _z(seg[0], seg[1], t)
 
@@ -130,8 +139,12 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
         if np.all(err[:q] <= goal):
             break
         if len(cache) > MAX_EVALUATIONS:
-            log.warning("volume quadrature stopped at %d nodes (estimated relative error %.2g > tol %.2g)",
-                        len(cache), float(np.max(err[:q] / np.maximum(np.abs(total[:q]), 1e-300))), tol)
+            log.warning(
+                "volume quadrature stopped at %d nodes (estimated relative error %.2g > tol %.2g)",
+                len(cache),
+                float(np.max(err[:q] / np.maximum(np.abs(total[:q]), 1e-300))),
+                tol,
+            )
             break
         # refine the segments carrying the largest errors, until the rest fits the goal
         order = sorted(segs, key=lambda s: -float(np.max(est[s][1][:q] / goal)))
@@ -147,8 +160,11 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
         # a smooth segment first takes the nodes between its own (one more Romberg order),
         # up to MAX_DEPTH; then it, or one where the type changes, is halved
         deeper = [s for s in refine if depth[s] < deepest and smooth(s) and level[s] >= MIN_LEVEL]
-        halves = {s: ((*s[:3], 0.5 * (s[2] + s[3])), (*s[:2], 0.5 * (s[2] + s[3]), s[3])) for s in refine
-                  if s not in deeper}
+        halves = {
+            s: ((*s[:3], 0.5 * (s[2] + s[3])), (*s[:2], 0.5 * (s[2] + s[3]), s[3]))
+            for s in refine
+            if s not in deeper
+        }
         for s in deeper:
             depth[s] += 1
         for s, pair in halves.items():
@@ -158,7 +174,10 @@ def simpson(slicer, ids: list, pieces: list, tol: float, integrand, drive: int |
                 level[h], depth[h] = level[s] + 1, max(2, depth[s] - 1)
                 for d, e in (seen.get(s, {}) if smooth(s) else {}).items():
                     floor[(h, d)] = e / (FLOOR * 2 ** (2 * d + 1))
-        need([k for s in deeper for k in points(s)] + [k for pair in halves.values() for h in pair for k in points(h)])
+        need(
+            [k for s in deeper for k in points(s)]
+            + [k for pair in halves.values() for h in pair for k in points(h)]
+        )
     if carry is not None:
         carry[:] = segs
     nodes = sorted({zt(k, k[2]) for k in cache})
@@ -182,9 +201,9 @@ def _romberg(f: list, h: float, smooth: bool) -> tuple:
     R = []
     for j in range(k + 1):
         step = 2 ** (k - j)
-        row = [h / 2 ** j * (sum(f[::step]) - 0.5 * (f[0] + f[-1]))]
+        row = [h / 2**j * (sum(f[::step]) - 0.5 * (f[0] + f[-1]))]
         for i in range(1, j + 1):
-            row.append(row[i - 1] + (row[i - 1] - R[j - 1][i - 1]) / (4 ** i - 1))
+            row.append(row[i - 1] + (row[i - 1] - R[j - 1][i - 1]) / (4**i - 1))
         R.append(row)
     if not smooth:
         return R[k][1], 2 * np.abs(R[k][1] - R[k - 1][1])
@@ -193,7 +212,11 @@ def _romberg(f: list, h: float, smooth: bool) -> tuple:
         with np.errstate(divide="ignore", invalid="ignore"):
             d = [R[j][0] - R[j - 1][0] for j in range(k - 2, k + 1)]  # the last three differences
             ratio, before = d[1] / d[2], d[0] / d[1]
-            regular = (ratio >= RATIO[0]) & (ratio <= RATIO[1]) & (np.abs(np.log(ratio / before)) <= np.log(STEADY))
+            regular = (
+                (ratio >= RATIO[0])
+                & (ratio <= RATIO[1])
+                & (np.abs(np.log(ratio / before)) <= np.log(STEADY))
+            )
         value = np.where(regular, value, R[k][k - 1])
         err = np.where(regular, DEEP_SAFETY * err, np.abs(R[k][k - 1] - R[k][k - 2]))
     return value, err

@@ -40,7 +40,9 @@ class SliceRecord:
     area: float
     loops: tuple
     dangling: int = 0  # boundary pieces the tracer could not close (0 when consistent)
-    moments: tuple | None = None  # (∬ x dA, ∬ y dA) [m^3] on the exact arcs; None: from the loops' polygons
+    moments: tuple | None = (
+        None  # (∬ x dA, ∬ y dA) [m^3] on the exact arcs; None: from the loops' polygons
+    )
 
 
 def record(j: int, sl) -> SliceRecord:
@@ -55,8 +57,14 @@ def record(j: int, sl) -> SliceRecord:
                 label += f"@{arc.orientations[0]}"
             combos.extend([label] * (len(arc.points) - 1))
         loops.append((np.concatenate(pts), bool(lp.hole), np.array(combos, dtype=object)))
-    return SliceRecord(j, float(sl.z), float(sl.area), tuple(loops), int(sl.dangling),
-                       tuple(float(x) for x in sl.moments))
+    return SliceRecord(
+        j,
+        float(sl.z),
+        float(sl.area),
+        tuple(loops),
+        int(sl.dangling),
+        tuple(float(x) for x in sl.moments),
+    )
 
 
 def geometry(rec: SliceRecord):
@@ -89,9 +97,21 @@ def geometry_record(z: float, geom) -> SliceRecord:
         if poly.is_empty or poly.geom_type != "Polygon":
             continue
         ext = shapely.geometry.polygon.orient(poly, 1.0)
-        loops.append((np.asarray(ext.exterior.coords)[:-1], False, np.array(["set"] * (len(ext.exterior.coords) - 1), dtype=object)))
+        loops.append(
+            (
+                np.asarray(ext.exterior.coords)[:-1],
+                False,
+                np.array(["set"] * (len(ext.exterior.coords) - 1), dtype=object),
+            )
+        )
         for ring in ext.interiors:
-            loops.append((np.asarray(ring.coords)[:-1], True, np.array(["set"] * (len(ring.coords) - 1), dtype=object)))
+            loops.append(
+                (
+                    np.asarray(ring.coords)[:-1],
+                    True,
+                    np.array(["set"] * (len(ring.coords) - 1), dtype=object),
+                )
+            )
     return SliceRecord(-1, float(z), float(geom.area), tuple(loops))
 
 
@@ -172,13 +192,19 @@ class Workspace:
             "bbox": None if self.bbox is None else self.bbox.tolist(),
             "mean_margin": self.mean_margin,
             "orientations_rpy": describe(self.orientations),
-            "orientation_volumes": [v if np.isfinite(v) else None for v in self.orientation_volumes.tolist()],
+            "orientation_volumes": [
+                v if np.isfinite(v) else None for v in self.orientation_volumes.tolist()
+            ],
             "orientation_z_ranges": [list(r) if r else None for r in self.orientation_z_ranges],
             "tol": self.tol,
             "seconds": self.seconds,
         }
         if self.task_box is not None:
-            out.update(task_box=self.task_box.tolist(), task_box_fits=self.task_box_fits, task_box_scale=self.task_box_scale)
+            out.update(
+                task_box=self.task_box.tolist(),
+                task_box_fits=self.task_box_fits,
+                task_box_scale=self.task_box_scale,
+            )
         return out
 
     def slices_frame(self):
@@ -190,7 +216,19 @@ class Workspace:
         """
         import pandas as pd
 
-        cols = {k: [] for k in ("orientation_id", "z", "loop_id", "hole", "point_index", "x", "y", "combination")}
+        cols = {
+            k: []
+            for k in (
+                "orientation_id",
+                "z",
+                "loop_id",
+                "hole",
+                "point_index",
+                "x",
+                "y",
+                "combination",
+            )
+        }
         for rec in self.slices:
             for lid, (pts, hole, combos) in enumerate(rec.loops):
                 k = len(pts)
@@ -202,9 +240,19 @@ class Workspace:
                 cols["x"].append(pts[:, 0])
                 cols["y"].append(pts[:, 1])
                 cols["combination"].append(np.asarray(combos, dtype=object))
-        dtypes = {"orientation_id": np.int32, "z": float, "loop_id": np.int32, "hole": bool, "point_index": np.int32,
-                  "x": float, "y": float, "combination": object}
-        data = {k: (np.concatenate(v) if v else np.zeros(0, dtype=dtypes[k])) for k, v in cols.items()}
+        dtypes = {
+            "orientation_id": np.int32,
+            "z": float,
+            "loop_id": np.int32,
+            "hole": bool,
+            "point_index": np.int32,
+            "x": float,
+            "y": float,
+            "combination": object,
+        }
+        data = {
+            k: (np.concatenate(v) if v else np.zeros(0, dtype=dtypes[k])) for k, v in cols.items()
+        }
         frame = pd.DataFrame(data)
         frame["combination"] = frame["combination"].astype("string")
         return frame
@@ -232,33 +280,52 @@ class Workspace:
         table = pq.read_table(path)
         raw = (table.schema.metadata or {}).get(b"cdpr_design.workspace")
         if raw is None:
-            raise InputError(f"{path}: not a cdpr_design workspace file (no 'cdpr_design.workspace' metadata)")
+            raise InputError(
+                f"{path}: not a cdpr_design workspace file (no 'cdpr_design.workspace' metadata)"
+            )
         s = json.loads(raw)
         frame = table.to_pandas()
         areas = {(int(j), float(z)): a for j, z, a in s["slice_areas"]}
         slices = []
         for (j, z), group in frame.groupby(["orientation_id", "z"], sort=True):
             loops = tuple(
-                (g[["x", "y"]].to_numpy(), bool(g["hole"].iloc[0]), g["combination"].to_numpy(dtype=object))
-                for _, g in group.sort_values(["loop_id", "point_index"]).groupby("loop_id", sort=True)
+                (
+                    g[["x", "y"]].to_numpy(),
+                    bool(g["hole"].iloc[0]),
+                    g["combination"].to_numpy(dtype=object),
+                )
+                for _, g in group.sort_values(["loop_id", "point_index"]).groupby(
+                    "loop_id", sort=True
+                )
             )
-            slices.append(SliceRecord(int(j), float(z), areas.get((int(j), float(z)), float("nan")), loops))
+            slices.append(
+                SliceRecord(int(j), float(z), areas.get((int(j), float(z)), float("nan")), loops)
+            )
         for (j, z), a in areas.items():  # empty slices have no rows
             if a == 0 and not any(r.orientation_id == j and r.z == z for r in slices):
                 slices.append(SliceRecord(j, z, 0.0, ()))
         slices.sort(key=lambda r: (r.orientation_id, r.z))
         return cls(
-            robot=s["robot"], orientations=np.array(s["orientations"]), tol=s["tol"], volume=s["volume"],
-            volume_error=s["volume_error"], orientation_volumes=np.array([np.nan if v is None else v for v in s["orientation_volumes"]], dtype=float),
+            robot=s["robot"],
+            orientations=np.array(s["orientations"]),
+            tol=s["tol"],
+            volume=s["volume"],
+            volume_error=s["volume_error"],
+            orientation_volumes=np.array(
+                [np.nan if v is None else v for v in s["orientation_volumes"]], dtype=float
+            ),
             z_range=tuple(s["z_range"]) if s["z_range"] else None,
             orientation_z_ranges=[tuple(r) if r else None for r in s["orientation_z_ranges"]],
             profile={k: np.array(v) for k, v in s["profile"].items()},
             centroid=None if s["centroid"] is None else np.array(s["centroid"]),
             bbox=None if s["bbox"] is None else np.array(s["bbox"]),
-            components=s["components"], holes=s["holes"], mean_margin=s["mean_margin"],
+            components=s["components"],
+            holes=s["holes"],
+            mean_margin=s["mean_margin"],
             task_box=None if s.get("task_box") is None else np.array(s["task_box"]),
-            task_box_fits=s.get("task_box_fits"), task_box_scale=s.get("task_box_scale"),
-            slices=slices, evaluations=s["evaluations"], seconds=s["seconds"],
+            task_box_fits=s.get("task_box_fits"),
+            task_box_scale=s.get("task_box_scale"),
+            slices=slices,
+            evaluations=s["evaluations"],
+            seconds=s["seconds"],
         )
-
-

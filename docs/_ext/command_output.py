@@ -57,10 +57,14 @@ class CommandOutput(SphinxDirective):
                 code = f"{type(exc).__name__}: {exc}"
             finally:
                 os.chdir(cwd)
-        text = (out.getvalue() + err.getvalue()).replace(tmp + os.sep, "")  # files written: named, not placed
+        text = (out.getvalue() + err.getvalue()).replace(
+            tmp + os.sep, ""
+        )  # files written: named, not placed
         if code != expected:
-            logger.warning(f"cdpr-design {line}: exit {code} (expected {expected}); stderr: {err.getvalue().strip()}",
-                           location=self.get_location())
+            logger.warning(
+                f"cdpr-design {line}: exit {code} (expected {expected}); stderr: {err.getvalue().strip()}",
+                location=self.get_location(),
+            )
         lines = text.rstrip("\n").splitlines()
         if "head" in self.options and len(lines) > self.options["head"]:
             lines = lines[: self.options["head"]] + ["..."]

@@ -29,6 +29,7 @@ logger = logging.getLogger(__name__)
 
 # -- bars -----------------------------------------------------------------------------------
 
+
 def _escape_bars(line: str) -> str:
     out, i = [], 0
     while i < len(line):
@@ -76,6 +77,7 @@ def escape_bars(app, what, name, obj, options, lines) -> None:
 
 # -- short references -----------------------------------------------------------------------
 
+
 def _common(a: str, b: str) -> int:
     """Number of leading dotted components ``a`` and ``b`` share."""
     n = 0
@@ -99,8 +101,9 @@ def _nearest(names, here: str):
 def _by_suffix(domain, target: str, here: str, classes_only: bool = False):
     entries = {}
     for name, entry in domain.objects.items():
-        if (name == target or name.endswith("." + target)) and (not classes_only or entry.objtype in ("class",
-                                                                                                       "exception")):
+        if (name == target or name.endswith("." + target)) and (
+            not classes_only or entry.objtype in ("class", "exception")
+        ):
             entries[name] = (entry.docname, entry.node_id)
     if not classes_only:
         for name, entry in domain.modules.items():
@@ -182,7 +185,9 @@ def resolve_short(app, env, node, contnode):
             if isinstance(_import_path(owner), type):
                 found = _by_suffix(domain, owner, here, classes_only=True)
     if found is None:
-        return contnode if code is not None else None  # in the code, not in the documented API: shown as code
+        return (
+            contnode if code is not None else None
+        )  # in the code, not in the documented API: shown as code
     name, docname, node_id = found
     return make_refnode(app.builder, node["refdoc"], docname, node_id, contnode, name)
 

@@ -20,7 +20,16 @@ from cdpr_design.orientations import orientation_set
 from tests.common import DATA, assert_bad_input
 from tests.common import run_cli as run
 
-XL_LASER = DATA / "peers" / "caspr" / "indev_models" / "CUHK" / "PoCaBot_family" / "XL_Laser" / "XL_Laser_cables.xml"
+XL_LASER = (
+    DATA
+    / "peers"
+    / "caspr"
+    / "indev_models"
+    / "CUHK"
+    / "PoCaBot_family"
+    / "XL_Laser"
+    / "XL_Laser_cables.xml"
+)
 TASK_BOX = [-1.0, 1.0, -0.8, 0.8, 1.5, 3.0]  # studies/interference_free_wfw.toml's
 
 
@@ -28,7 +37,9 @@ def wirex_ipanema_1() -> Robot:
     """WireX's IPAnema 1 design: frame 4 x 3 x 2 m, cables i and i + 4 share an attachment.
     Its WCW is the box of the points A_i - b_i: x in +-1.94, y in +-1.44, z in [0, 2]."""
     corners = np.array([[-2, 1.5], [2, 1.5], [2, -1.5], [-2, -1.5]])
-    base = np.vstack([np.column_stack([corners, np.full(4, 2.0)]), np.column_stack([corners, np.zeros(4)])])
+    base = np.vstack(
+        [np.column_stack([corners, np.full(4, 2.0)]), np.column_stack([corners, np.zeros(4)])]
+    )
     attach = np.array([[-0.06, 0.06, 0], [0.06, 0.06, 0], [0.06, -0.06, 0], [-0.06, -0.06, 0]] * 2)
     return Robot(base=base, platform=attach, name="IPAnema 1 (WireX)")
 
@@ -36,23 +47,32 @@ def wirex_ipanema_1() -> Robot:
 def perturbed(name: str, seed: int, size: float = 0.05) -> Robot:
     r = library.load(name)
     rng = np.random.default_rng(seed)
-    return Robot(base=r.base + rng.uniform(-size, size, r.base.shape),
-                 platform=r.platform + rng.uniform(-size / 5, size / 5, r.platform.shape), name=f"{r.name} perturbed")
+    return Robot(
+        base=r.base + rng.uniform(-size, size, r.base.shape),
+        platform=r.platform + rng.uniform(-size / 5, size / 5, r.platform.shape),
+        name=f"{r.name} perturbed",
+    )
 
 
 # -- Bernstein arithmetic ---------------------------------------------------------------------
+
 
 def _cubic(rng):
     """A random polynomial of total degree 3 in (x, y, z), as a function."""
     terms = [(i, j, k) for i in range(4) for j in range(4) for k in range(4) if i + j + k <= 3]
     c = rng.normal(size=len(terms))
-    return lambda p: sum(ck * p[..., 0] ** i * p[..., 1] ** j * p[..., 2] ** k for ck, (i, j, k) in zip(c, terms))
+    return lambda p: sum(
+        ck * p[..., 0] ** i * p[..., 1] ** j * p[..., 2] ** k for ck, (i, j, k) in zip(c, terms)
+    )
 
 
 def _bernstein_value(coefficients, lo, hi, p):
     """The Bernstein form at p, summed from the basis written out here."""
     t = (p - lo) / (hi - lo)
-    basis = [np.array([comb(3, k) * t[..., a] ** k * (1 - t[..., a]) ** (3 - k) for k in range(4)]) for a in range(3)]
+    basis = [
+        np.array([comb(3, k) * t[..., a] ** k * (1 - t[..., a]) ** (3 - k) for k in range(4)])
+        for a in range(3)
+    ]
     return np.einsum("ijk,i...,j...,k...->...", coefficients, *basis)
 
 
@@ -62,7 +82,9 @@ def test_bernstein_form_reproduces_the_cubic_and_bounds_it():
     lo, hi = np.array([-1.0, 0.5, 2.0]), np.array([0.5, 2.0, 2.25])
     coefficients = bernstein.from_values(f(bernstein.grid(lo, hi)))
     p = rng.uniform(lo, hi, size=(2000, 3))
-    np.testing.assert_allclose(_bernstein_value(coefficients, lo, hi, p), f(p), rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(
+        _bernstein_value(coefficients, lo, hi, p), f(p), rtol=1e-10, atol=1e-10
+    )
     low, high = bernstein.bounds(coefficients)
     assert low <= f(p).min() and f(p).max() <= high
 
@@ -76,21 +98,30 @@ def test_split_gives_the_coefficients_of_each_half(axis):
     lower, upper = bernstein.split(bernstein.from_values(f(bernstein.grid(lo, hi))), axis)
     hi_low, lo_up = hi.copy(), lo.copy()
     hi_low[axis], lo_up[axis] = mid[axis], mid[axis]
-    np.testing.assert_allclose(lower, bernstein.from_values(f(bernstein.grid(lo, hi_low))), atol=1e-9)
-    np.testing.assert_allclose(upper, bernstein.from_values(f(bernstein.grid(lo_up, hi))), atol=1e-9)
+    np.testing.assert_allclose(
+        lower, bernstein.from_values(f(bernstein.grid(lo, hi_low))), atol=1e-9
+    )
+    np.testing.assert_allclose(
+        upper, bernstein.from_values(f(bernstein.grid(lo_up, hi))), atol=1e-9
+    )
 
 
 # -- proofs and witnesses ---------------------------------------------------------------------
 
+
 def _assert_sound(robot, box, R, cert, rng, n=2000):
     if cert.status == "inside":
         lo, hi = np.asarray(box)[0::2], np.asarray(box)[1::2]
-        corners = np.array([[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])])
+        corners = np.array(
+            [[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])]
+        )
         p = np.vstack([rng.uniform(lo, hi, size=(n, 3)), corners])
         assert wrench_closure(robot, p, R, method="hyperplane").all(), (robot.name, box)
     elif cert.status == "outside":
         w = cert.witness
-        assert np.all(w >= np.asarray(box)[0::2] - 1e-12) and np.all(w <= np.asarray(box)[1::2] + 1e-12)
+        assert np.all(w >= np.asarray(box)[0::2] - 1e-12) and np.all(
+            w <= np.asarray(box)[1::2] + 1e-12
+        )
         assert not wrench_closure(robot, w, R, method="lp")[0]
 
 
@@ -112,7 +143,9 @@ def test_random_boxes_proofs_hold_and_witnesses_are_outside(name):
     for k in range(24):
         c = rng.uniform(frame[0], frame[1])
         h = rng.uniform(0.02, 0.25, 3) * (frame[1] - frame[0])
-        box = np.column_stack([np.maximum(c - h, frame[0]), np.minimum(c + h, frame[1])]).reshape(-1)
+        box = np.column_stack([np.maximum(c - h, frame[0]), np.minimum(c + h, frame[1])]).reshape(
+            -1
+        )
         R = rpy(*rng.uniform(-8, 8, 3)) if k % 2 else np.eye(3)
         cert = box_in_workspace(robot, box, R)
         seen[cert.status] += 1
@@ -150,17 +183,23 @@ def test_largest_certified_scale_agrees_with_the_sampled_one():
     assert scale <= ws.task_box_scale * (1 + 1e-9) + 1e-9
     assert ws.task_box_scale - scale <= 2 * step * max(1.0, ws.task_box_scale)
     # just past the proven scale, a pose of the box is outside (checked by the LP test)
-    c, h = np.array(TASK_BOX[0::2]) / 2 + np.array(TASK_BOX[1::2]) / 2, (np.array(TASK_BOX[1::2]) - TASK_BOX[0::2]) / 2
+    c, h = (
+        np.array(TASK_BOX[0::2]) / 2 + np.array(TASK_BOX[1::2]) / 2,
+        (np.array(TASK_BOX[1::2]) - TASK_BOX[0::2]) / 2,
+    )
     beyond = np.column_stack([c - (scale + 3 * step) * h, c + (scale + 3 * step) * h]).reshape(-1)
     assert box_in_workspace(robot, beyond).status == "outside"
 
 
-@pytest.mark.parametrize("box, fragment", [
-    ([1, -1, 0, 1, 2, 3], "xmin 1 > xmax -1"),
-    ([-1, 1, -1, 1, 2, 9], "leaves the robot's frame, grown by the platform's radius"),
-    ([-1, 1, -1, 1, 2], "six"),
-    ([-1, 1, -1, 1, 2, float("nan")], "finite"),
-])
+@pytest.mark.parametrize(
+    "box, fragment",
+    [
+        ([1, -1, 0, 1, 2, 3], "xmin 1 > xmax -1"),
+        ([-1, 1, -1, 1, 2, 9], "leaves the robot's frame, grown by the platform's radius"),
+        ([-1, 1, -1, 1, 2], "six"),
+        ([-1, 1, -1, 1, 2, float("nan")], "finite"),
+    ],
+)
 def test_bad_boxes_are_refused(box, fragment):
     with pytest.raises(InputError, match=fragment):
         box_in_workspace(library.load("IPAnema 2"), box)
@@ -168,24 +207,32 @@ def test_bad_boxes_are_refused(box, fragment):
 
 # -- command line -----------------------------------------------------------------------------
 
+
 def test_check_box_command(capsys):
     code, out, _ = run(capsys, "check", "IPAnema-2", "--box", *TASK_BOX, "--rpy", "0", "0", "10")
     assert code == 0 and "proven inside" in out
-    code, out, _ = run(capsys, "check", "IPAnema-2", "--box", -3.9, 3.9, -0.8, 0.8, 1.5, 3, "--json")
+    code, out, _ = run(
+        capsys, "check", "IPAnema-2", "--box", -3.9, 3.9, -0.8, 0.8, 1.5, 3, "--json"
+    )
     data = json.loads(out)["box_certificate"]
     assert code == 0 and data["status"] == "outside" and len(data["witness"]) == 3
     assert not wrench_closure(library.load("IPAnema 2"), data["witness"], method="lp")[0]
-    code, out, _ = run(capsys, "check", "IPAnema-2", "--box", *TASK_BOX, "--orientations", "tilt:10", "--json")
+    code, out, _ = run(
+        capsys, "check", "IPAnema-2", "--box", *TASK_BOX, "--orientations", "tilt:10", "--json"
+    )
     assert code == 0 and json.loads(out)["box_certificate"]["status"] == "inside"
 
 
-@pytest.mark.parametrize("argv, fragment", [
-    (["--box", 1, -1, -1, 1, 2, 3], "--box: xmin 1 > xmax -1"),
-    (["--box", -1, 1, -1, 1, 2, 9], "--box: the box leaves the robot's frame"),
-    (["--box", -1, 1, -1, 1, 2, 3, "--pose", 0, 0, 3], "exactly one of"),
-    (["--box", -1, 1, -1, 1, 2, 3, "--box-levels", -1], "--box-levels"),
-    (["--pose", 0, 0, 3, "--box-levels", 2], "go with --box"),
-])
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["--box", 1, -1, -1, 1, 2, 3], "--box: xmin 1 > xmax -1"),
+        (["--box", -1, 1, -1, 1, 2, 9], "--box: the box leaves the robot's frame"),
+        (["--box", -1, 1, -1, 1, 2, 3, "--pose", 0, 0, 3], "exactly one of"),
+        (["--box", -1, 1, -1, 1, 2, 3, "--box-levels", -1], "--box-levels"),
+        (["--pose", 0, 0, 3, "--box-levels", 2], "go with --box"),
+    ],
+)
 def test_check_box_bad_input(capsys, argv, fragment):
     code, out, err = run(capsys, "check", "IPAnema-2", *argv)
     assert_bad_input(code, out, err, fragment)

@@ -80,7 +80,10 @@ def write_csv(path: Path, text: str) -> Path:
 
 
 def test_check_poses_file(capsys, tmp_path):
-    poses = write_csv(tmp_path / "poses.csv", "x,y,z,roll,pitch,yaw,label\n0,0,2.5,0,0,0,a\n0,0,9,0,0,0,b\n1,1,3,5,0,0,c\n")
+    poses = write_csv(
+        tmp_path / "poses.csv",
+        "x,y,z,roll,pitch,yaw,label\n0,0,2.5,0,0,0,a\n0,0,9,0,0,0,b\n1,1,3,5,0,0,c\n",
+    )
     out_csv = tmp_path / "out.csv"
     code, out, err = run(capsys, "check", ROBOT, "--poses", poses, "--out", out_csv)
     assert code == 0 and "Traceback" not in err
@@ -93,13 +96,16 @@ def test_check_poses_file(capsys, tmp_path):
     assert code == 0 and out == out_csv.read_text()
 
 
-@pytest.mark.parametrize("text, fragments", [
-    ("x,y,roll\n0,0,0\n", ["'z'"]),  # missing column
-    ("x,y,z\n0,0,2.5\n0,abc,2.5\n", ["line 3", "'y'", "'abc'"]),  # non-numeric value
-    ("x,y,z\n0,0,2.5\n0,0,nan\n", ["line 3", "'z'"]),  # not finite
-    ("x,y,z\n0,0,2.5\n0,0\n", ["line 3"]),  # ragged row
-    ("", ["empty"]),
-])
+@pytest.mark.parametrize(
+    "text, fragments",
+    [
+        ("x,y,roll\n0,0,0\n", ["'z'"]),  # missing column
+        ("x,y,z\n0,0,2.5\n0,abc,2.5\n", ["line 3", "'y'", "'abc'"]),  # non-numeric value
+        ("x,y,z\n0,0,2.5\n0,0,nan\n", ["line 3", "'z'"]),  # not finite
+        ("x,y,z\n0,0,2.5\n0,0\n", ["line 3"]),  # ragged row
+        ("", ["empty"]),
+    ],
+)
 def test_check_bad_csv(capsys, tmp_path, text, fragments):
     poses = write_csv(tmp_path / "bad.csv", text)
     out_csv = tmp_path / "out.csv"
@@ -144,8 +150,12 @@ def test_slice_json(capsys):
     assert wrench_closure(rob, near(1 - 1e-4), R).mean() > 0.99
     assert not wrench_closure(rob, near(1 + 1e-4), R).any()
     # area against a shoelace of the loops
-    shoelace = sum((-1 if lp["hole"] else 1) * abs(0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
-                   for lp in data["loops"] for p in [np.array(lp["points"])])
+    shoelace = sum(
+        (-1 if lp["hole"] else 1)
+        * abs(0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+        for lp in data["loops"]
+        for p in [np.array(lp["points"])]
+    )
     assert shoelace == pytest.approx(data["area"], rel=1e-4)
 
 
@@ -181,17 +191,40 @@ def test_volume_json(capsys):
     p = np.random.default_rng(0).uniform(lo, hi, (100_000, 3))
     frac = wrench_closure(rob, p).mean()
     box = np.prod(hi - lo)
-    assert abs(data["volume"] - frac * box) <= 4 * box * np.sqrt(frac * (1 - frac) / len(p)) + 1e-3 * data["volume"]
+    assert (
+        abs(data["volume"] - frac * box)
+        <= 4 * box * np.sqrt(frac * (1 - frac) / len(p)) + 1e-3 * data["volume"]
+    )
     assert len(data["z_range"]) == 2 and data["z_range"][0] < data["z_range"][1]
     assert data["components"] == 1 and data["seconds"] > 0
-    assert data["slices"] > 0, "summary 'slices' counts orientation_id -1 records only: 0 for one orientation"
+    assert data["slices"] > 0, (
+        "summary 'slices' counts orientation_id -1 records only: 0 for one orientation"
+    )
 
 
 def test_volume_orientations_file_and_task_box(capsys, tmp_path):
     toml = tmp_path / "o.toml"
     toml.write_text("rpy = [[0, 0, 0], [0, 0, 2]]\n")
-    code, out, err = run(capsys, "volume", FAST_ROBOT, "--tol", 1e-3, "--json", "--orientations", toml,
-                         "--task-box", 0.4, 0.6, 0.4, 0.6, 0.4, 0.6, "--margin-samples", 0, "--orientation-volumes")
+    code, out, err = run(
+        capsys,
+        "volume",
+        FAST_ROBOT,
+        "--tol",
+        1e-3,
+        "--json",
+        "--orientations",
+        toml,
+        "--task-box",
+        0.4,
+        0.6,
+        0.4,
+        0.6,
+        0.4,
+        0.6,
+        "--margin-samples",
+        0,
+        "--orientation-volumes",
+    )
     assert code == 0, err
     data = json.loads(out)
     vols = data["orientation_volumes"]
@@ -199,11 +232,24 @@ def test_volume_orientations_file_and_task_box(capsys, tmp_path):
     assert data["volume"] <= min(vols) * (1 + 1e-3)
     assert data["task_box_fits"] is True and data["task_box_scale"] > 1
     # without the flag only the set is traced: the same volume, no per-orientation figures
-    code, out, err = run(capsys, "volume", FAST_ROBOT, "--tol", 1e-3, "--json", "--orientations", toml,
-                         "--margin-samples", 0)
+    code, out, err = run(
+        capsys,
+        "volume",
+        FAST_ROBOT,
+        "--tol",
+        1e-3,
+        "--json",
+        "--orientations",
+        toml,
+        "--margin-samples",
+        0,
+    )
     assert code == 0, err
     alone = json.loads(out)
-    assert alone["orientation_volumes"] == [None, None] and alone["orientation_z_ranges"] == [None, None]
+    assert alone["orientation_volumes"] == [None, None] and alone["orientation_z_ranges"] == [
+        None,
+        None,
+    ]
     assert alone["volume"] == pytest.approx(data["volume"], rel=2e-3)
 
 
@@ -214,34 +260,57 @@ def test_volume_slices_out_and_plot(capsys, tmp_path):
 
     pq = tmp_path / "s.parquet"
     png = tmp_path / "v.png"
-    code, out, err = run(capsys, "volume", FAST_ROBOT, "--tol", 1e-3, "--slices-out", pq, "--plot", png,
-                         "--margin-samples", 0)
+    code, out, err = run(
+        capsys,
+        "volume",
+        FAST_ROBOT,
+        "--tol",
+        1e-3,
+        "--slices-out",
+        pq,
+        "--plot",
+        png,
+        "--margin-samples",
+        0,
+    )
     assert code == 0, err
     assert "volume" in out
     assert png.read_bytes()[:8] == PNG_MAGIC
     frame = pd.read_parquet(pq)
-    assert list(frame.columns) == ["orientation_id", "z", "loop_id", "hole", "point_index", "x", "y", "combination"]
+    assert list(frame.columns) == [
+        "orientation_id",
+        "z",
+        "loop_id",
+        "hole",
+        "point_index",
+        "x",
+        "y",
+        "combination",
+    ]
     ws = Workspace.from_parquet(pq)
     assert ws.volume > 0 and f"{ws.volume:.8g}" in out
 
 
-@pytest.mark.parametrize("argv, fragments", [
-    (["volume", ROBOT, "--tol", "0"], ["--tol"]),
-    (["volume", ROBOT, "--tol", "1.5"], ["--tol"]),
-    (["volume", ROBOT, "--workers", "0"], ["workers"]),
-    (["volume", ROBOT, "--slices-out", "x.csv"], ["--slices-out"]),
-    (["volume", ROBOT, "--plot", "x.txt"], ["--plot"]),
-    (["volume", ROBOT, "--rpy", "0", "0", "0", "--orientations", "o.toml"], ["--rpy"]),
-    (["volume", ROBOT, "--task-box", "1", "0", "0", "1", "0", "1"], ["task_box"]),
-    (["volume", ROBOT, "--orientations", "missing.toml"], ["missing.toml"]),
-    (["slice", ROBOT, "--z", "nan"], ["--z"]),
-    (["slice", ROBOT, "--z", "1", "--bounds", "1", "0", "0", "1"], ["--bounds"]),
-    (["slice", ROBOT, "--z", "1", "--plot", "x.txt"], ["--plot"]),
-    (["check", ROBOT], ["--pose"]),
-    (["check", ROBOT, "--pose", "0", "0", "inf"], ["--pose"]),
-    (["check", "No Such Robot", "--pose", "0", "0", "1"], ["No Such Robot"]),
-    (["check", "missing.toml", "--pose", "0", "0", "1"], ["missing.toml"]),
-])
+@pytest.mark.parametrize(
+    "argv, fragments",
+    [
+        (["volume", ROBOT, "--tol", "0"], ["--tol"]),
+        (["volume", ROBOT, "--tol", "1.5"], ["--tol"]),
+        (["volume", ROBOT, "--workers", "0"], ["workers"]),
+        (["volume", ROBOT, "--slices-out", "x.csv"], ["--slices-out"]),
+        (["volume", ROBOT, "--plot", "x.txt"], ["--plot"]),
+        (["volume", ROBOT, "--rpy", "0", "0", "0", "--orientations", "o.toml"], ["--rpy"]),
+        (["volume", ROBOT, "--task-box", "1", "0", "0", "1", "0", "1"], ["task_box"]),
+        (["volume", ROBOT, "--orientations", "missing.toml"], ["missing.toml"]),
+        (["slice", ROBOT, "--z", "nan"], ["--z"]),
+        (["slice", ROBOT, "--z", "1", "--bounds", "1", "0", "0", "1"], ["--bounds"]),
+        (["slice", ROBOT, "--z", "1", "--plot", "x.txt"], ["--plot"]),
+        (["check", ROBOT], ["--pose"]),
+        (["check", ROBOT, "--pose", "0", "0", "inf"], ["--pose"]),
+        (["check", "No Such Robot", "--pose", "0", "0", "1"], ["No Such Robot"]),
+        (["check", "missing.toml", "--pose", "0", "0", "1"], ["missing.toml"]),
+    ],
+)
 def test_bad_values_exit_2(capsys, tmp_path, monkeypatch, argv, fragments):
     monkeypatch.chdir(tmp_path)
     code, out, err = run(capsys, *argv)
@@ -249,10 +318,18 @@ def test_bad_values_exit_2(capsys, tmp_path, monkeypatch, argv, fragments):
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.parametrize("argv", [
-    [], ["frobnicate"], ["volume"], ["volume", ROBOT, "--tol", "abc"], ["slice", ROBOT],
-    ["check", ROBOT, "--pose", "0", "0"], ["robots", "--bogus"],
-])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        [],
+        ["frobnicate"],
+        ["volume"],
+        ["volume", ROBOT, "--tol", "abc"],
+        ["slice", ROBOT],
+        ["check", ROBOT, "--pose", "0", "0"],
+        ["robots", "--bogus"],
+    ],
+)
 def test_bad_flags_exit_2(capsys, argv):
     code, out, err = run(capsys, *argv)
     assert code == 2
@@ -300,7 +377,9 @@ def test_bad_robot_file_exit_2(capsys, tmp_path):
 
 # -- import weight -------------------------------------------------------------------------
 def test_import_is_light():
-    code = ("import sys, cdpr_design; "
-            "print(','.join(m for m in ('cvxpy', 'optuna', 'casadi', 'matplotlib') if m in sys.modules))")
+    code = (
+        "import sys, cdpr_design; "
+        "print(','.join(m for m in ('cvxpy', 'optuna', 'casadi', 'matplotlib') if m in sys.modules))"
+    )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert res.stdout.strip() == ""

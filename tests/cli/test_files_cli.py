@@ -30,7 +30,9 @@ CASPR = PEERS / "caspr"
 WIREX = PEERS / "wirex" / "config" / "robots"
 XL = CASPR / "indev_models" / "CUHK" / "PoCaBot_family" / "XL_Laser" / "XL_Laser_cables.xml"
 CAROCA = CASPR / "models" / "SCDM" / "spatial_manipulators" / "CAROCA" / "CAROCA_cables.xml"
-IPANEMA2 = CASPR / "models" / "SCDM" / "spatial_manipulators" / "IPAnema_2" / "IPAnema_2_cables.xml"
+IPANEMA2 = (
+    CASPR / "models" / "SCDM" / "spatial_manipulators" / "IPAnema_2" / "IPAnema_2_cables.xml"
+)
 X52 = CASPR / "models" / "HCDM" / "SpiderBot_X52" / "SpiderBot_X52_cables.xml"
 SCDM = CASPR / "test_models" / "SCDM" / "test_SCDM_cables.xml"
 FAST = "Example spatial cross_8_cables"
@@ -58,14 +60,20 @@ def assert_one_line_error(code, out, err, *fragments):
 def several_sets_without_default(tmp_path) -> Path:
     """A copy of XL_Laser's cables file without its default_cable_set."""
     path = tmp_path / "XL_Laser_cables.xml"
-    path.write_text(XL.read_text(encoding="utf-8").replace(' default_cable_set="box_endeffector_frame4by4by23_improvedjoint_middle"', ""),
-                    encoding="utf-8")
+    path.write_text(
+        XL.read_text(encoding="utf-8").replace(
+            ' default_cable_set="box_endeffector_frame4by4by23_improvedjoint_middle"', ""
+        ),
+        encoding="utf-8",
+    )
     return path
 
 
 # -- cable sets ------------------------------------------------------------------------------
 def test_cable_set_flag_and_hash_spec_read_the_same_set(capsys):
-    code, out, _ = run(capsys, "check", XL, "--cable-set", "darwin_model", "--pose", 2, 2, 1.2, "--json")
+    code, out, _ = run(
+        capsys, "check", XL, "--cable-set", "darwin_model", "--pose", 2, 2, 1.2, "--json"
+    )
     a = json.loads(out)
     code2, out2, _ = run(capsys, "check", f"{XL}#darwin_model", "--pose", 2, 2, 1.2, "--json")
     assert code == code2 == 0 and json.loads(out2) == a
@@ -75,25 +83,54 @@ def test_cable_set_flag_and_hash_spec_read_the_same_set(capsys):
 
 def test_a_file_of_several_sets_without_default_lists_them_with_cable_counts(capsys, tmp_path):
     path = several_sets_without_default(tmp_path)
-    for command in (["check", path, "--pose", 0, 0, 1], ["slice", path, "--z", 1], ["volume", path]):
+    for command in (
+        ["check", path, "--pose", 0, 0, 1],
+        ["slice", path, "--z", 1],
+        ["volume", path],
+    ):
         code, out, err = run(capsys, *command)
-        assert_one_line_error(code, out, err, str(path), "--cable-set", "'darwin_model' (12 cables)",
-                              "'point_mass' (8 cables)")
+        assert_one_line_error(
+            code,
+            out,
+            err,
+            str(path),
+            "--cable-set",
+            "'darwin_model' (12 cables)",
+            "'point_mass' (8 cables)",
+        )
         assert "cable_set=" not in err
 
 
-@pytest.mark.parametrize("argv, fragments", [
-    (["check", XL, "--cable-set", "nope", "--pose", 0, 0, 1], ["'nope'", "'darwin_model' (12 cables)"]),
-    (["check", f"{XL}#nope", "--pose", 0, 0, 1], ["'nope'", "'expo_model' (8 cables)"]),
-    (["check", f"{XL}#expo_model", "--cable-set", "point_mass", "--pose", 0, 0, 1], ["'expo_model'", "'point_mass'"]),
-    (["check", XL, "--cable-set", "", "--pose", 0, 0, 1], ["--cable-set"]),
-    (["check", "IPAnema 2", "--cable-set", "original", "--pose", 0, 0, 1], ["IPAnema 2", "cable set"]),
-    (["check", WIREX / "WDPSS.wcrfx", "--cable-set", "x", "--pose", 0, 0, 1], ["WDPSS.wcrfx", "no cable sets"]),
-    (["slice", XL, "--cable-set", "nope", "--z", 1], ["'nope'"]),
-    (["volume", XL, "--cable-set", "nope"], ["'nope'"]),
-    (["demo", XL, "--cable-set", "nope"], ["'nope'"]),
-    (["check", WIREX / "2DIPAnema2.wcrfx", "--pose", 0, 0, 1], ["2DIPAnema2.wcrfx", "4 cables"]),
-])
+@pytest.mark.parametrize(
+    "argv, fragments",
+    [
+        (
+            ["check", XL, "--cable-set", "nope", "--pose", 0, 0, 1],
+            ["'nope'", "'darwin_model' (12 cables)"],
+        ),
+        (["check", f"{XL}#nope", "--pose", 0, 0, 1], ["'nope'", "'expo_model' (8 cables)"]),
+        (
+            ["check", f"{XL}#expo_model", "--cable-set", "point_mass", "--pose", 0, 0, 1],
+            ["'expo_model'", "'point_mass'"],
+        ),
+        (["check", XL, "--cable-set", "", "--pose", 0, 0, 1], ["--cable-set"]),
+        (
+            ["check", "IPAnema 2", "--cable-set", "original", "--pose", 0, 0, 1],
+            ["IPAnema 2", "cable set"],
+        ),
+        (
+            ["check", WIREX / "WDPSS.wcrfx", "--cable-set", "x", "--pose", 0, 0, 1],
+            ["WDPSS.wcrfx", "no cable sets"],
+        ),
+        (["slice", XL, "--cable-set", "nope", "--z", 1], ["'nope'"]),
+        (["volume", XL, "--cable-set", "nope"], ["'nope'"]),
+        (["demo", XL, "--cable-set", "nope"], ["'nope'"]),
+        (
+            ["check", WIREX / "2DIPAnema2.wcrfx", "--pose", 0, 0, 1],
+            ["2DIPAnema2.wcrfx", "4 cables"],
+        ),
+    ],
+)
 def test_bad_cable_sets_exit_2_with_one_line(capsys, tmp_path, monkeypatch, argv, fragments):
     monkeypatch.chdir(tmp_path)
     code, out, err = run(capsys, *argv)
@@ -110,11 +147,15 @@ def test_robots_file_lists_cable_sets_and_their_cable_counts(capsys):
     assert "default" in next(ln for ln in out.splitlines() if "box_endeffector" in ln)
     code, out, _ = run(capsys, "robots", XL, "--json")
     sets = {s["name"]: s for s in json.loads(out)["cable_sets"]}
-    assert sets["darwin_model"]["m"] == 12 and sets["box_endeffector_frame4by4by23_improvedjoint_middle"]["default"]
+    assert (
+        sets["darwin_model"]["m"] == 12
+        and sets["box_endeffector_frame4by4by23_improvedjoint_middle"]["default"]
+    )
     code, out, _ = run(capsys, "robots", CAROCA, "--json")
-    assert {s["name"]: s["pulleys"] for s in json.loads(out)["cable_sets"]}["with_rotating_pulleys"] == 8
-    multi = CASPR / "models" / "HCDM" / "SpiderBot_UR3_Test" \
-        / "SpiderBot_UR3_Test_cables.xml"
+    assert {s["name"]: s["pulleys"] for s in json.loads(out)["cable_sets"]}[
+        "with_rotating_pulleys"
+    ] == 8
+    multi = CASPR / "models" / "HCDM" / "SpiderBot_UR3_Test" / "SpiderBot_UR3_Test_cables.xml"
     code, out, _ = run(capsys, "robots", multi, "--json")
     problems = {s["name"]: s["problem"] for s in json.loads(out)["cable_sets"]}
     assert problems["CUcablerobot"] is None and "fewer than 7" in problems["singleCableTest"]
@@ -123,34 +164,58 @@ def test_robots_file_lists_cable_sets_and_their_cable_counts(capsys):
 def test_robots_file_lists_a_wirex_files_robots(capsys):
     code, out, _ = run(capsys, "robots", WIREX / "WDPSS.wcrfx", "--json")
     (robot,) = json.loads(out)["robots"]
-    assert code == 0 and robot == {"name": "WDPSS (inner name IPAnema 2)", "inner_name": "IPAnema 2", "m": 8,
-                                   "motion_pattern": "3R3T", "usable": True}
+    assert code == 0 and robot == {
+        "name": "WDPSS (inner name IPAnema 2)",
+        "inner_name": "IPAnema 2",
+        "m": 8,
+        "motion_pattern": "3R3T",
+        "usable": True,
+    }
     code, out, err = run(capsys, "robots", WIREX / "missing.wcrfx")
     assert_one_line_error(code, out, err, "missing.wcrfx")
 
 
 # -- names, notes, classification -------------------------------------------------------------
-@pytest.mark.parametrize("stem, name", [
-    ("COPacabana_Handling", "COPacabana_Handling (inner name IPAnema)"),
-    ("COPacabana_Inspection", "COPacabana_Inspection (inner name IPAnema)"),
-    ("IPAnema", "IPAnema"),
-    ("WDPSS", "WDPSS (inner name IPAnema 2)"),
-    ("IPAnema2", "IPAnema2"),
-    ("Segesta", "SEGESTA"),
-    ("CableMasterRobot", "Cable master robot"),
-])
+@pytest.mark.parametrize(
+    "stem, name",
+    [
+        ("COPacabana_Handling", "COPacabana_Handling (inner name IPAnema)"),
+        ("COPacabana_Inspection", "COPacabana_Inspection (inner name IPAnema)"),
+        ("IPAnema", "IPAnema"),
+        ("WDPSS", "WDPSS (inner name IPAnema 2)"),
+        ("IPAnema2", "IPAnema2"),
+        ("Segesta", "SEGESTA"),
+        ("CableMasterRobot", "Cable master robot"),
+    ],
+)
 def test_wirex_robots_are_named_after_their_file_when_the_inner_name_is_another(stem, name):
     assert load_robot(WIREX / f"{stem}.wcrfx").name == name
 
 
 def test_rotating_pulleys_are_stated_with_the_displacement_they_neglect(capsys):
-    code, out, err = run(capsys, "check", CAROCA, "--cable-set", "with_rotating_pulleys", "--pose", 0, 0, 3.1, "--json")
+    code, out, err = run(
+        capsys,
+        "check",
+        CAROCA,
+        "--cable-set",
+        "with_rotating_pulleys",
+        "--pose",
+        0,
+        0,
+        3.1,
+        "--json",
+    )
     notes = [ln for ln in err.splitlines() if ln.startswith("note: ")]
     assert code == 0 and len(notes) == 1
     assert "rotating pulleys" in notes[0] and "fixed anchors" in notes[0] and "0.09 m" in notes[0]
     assert json.loads(out)["notes"] == [notes[0].removeprefix("note: ")]
-    code, out, err = run(capsys, "check", CAROCA, "--pose", 0, 0, 3.1, "--json")  # the set without pulleys
-    assert not [ln for ln in err.splitlines() if ln.startswith("note: ")] and json.loads(out)["notes"] == []
+    code, out, err = run(
+        capsys, "check", CAROCA, "--pose", 0, 0, 3.1, "--json"
+    )  # the set without pulleys
+    assert (
+        not [ln for ln in err.splitlines() if ln.startswith("note: ")]
+        and json.loads(out)["notes"] == []
+    )
     wirex = open_robot(WIREX / "IPAnema.wcrfx")
     assert len(wirex.notes) == 1 and "pulleys" in wirex.notes[0] and "0.2 m" in wirex.notes[0]
 
@@ -173,8 +238,13 @@ def test_the_suspended_rule_reproduces_the_library_and_classifies_imports():
     for name in library.names():
         robot = library.load(name)
         assert suspended_layout(robot.base, robot.platform) is robot.suspended, name
-    for path, cable_set in [(CAROCA, None), (CAROCA, "with_rotating_pulleys"), (WIREX / "CoGiRo.wcrfx", None),
-                            (WIREX / "HRPCables.wcrfx", None), (WIREX / "ExpoLeft.wcrfx", None)]:
+    for path, cable_set in [
+        (CAROCA, None),
+        (CAROCA, "with_rotating_pulleys"),
+        (WIREX / "CoGiRo.wcrfx", None),
+        (WIREX / "HRPCables.wcrfx", None),
+        (WIREX / "ExpoLeft.wcrfx", None),
+    ]:
         assert load_robot(path, cable_set=cable_set).suspended is True
     for path in (IPANEMA2, WIREX / "IPAnema2.wcrfx", WIREX / "Segesta.wcrfx"):
         assert load_robot(path).suspended is False
@@ -207,16 +277,34 @@ def test_a_suspended_designs_layer_says_so(capsys):
 def test_euler_flag_gives_the_rotation_of_its_convention(capsys, convention):
     angles = [12.0, -8.0, 25.0]
     rpy_deg = matrix_to_euler(euler(angles, convention), "rpy")
-    code, out, _ = run(capsys, "check", "IPAnema 2", "--pose", 0.5, 0.2, 2.5, "--rpy", *angles, "--euler", convention,
-                       "--json")
+    code, out, _ = run(
+        capsys,
+        "check",
+        "IPAnema 2",
+        "--pose",
+        0.5,
+        0.2,
+        2.5,
+        "--rpy",
+        *angles,
+        "--euler",
+        convention,
+        "--json",
+    )
     a = json.loads(out)
-    code2, out2, _ = run(capsys, "check", "IPAnema 2", "--pose", 0.5, 0.2, 2.5, "--rpy", *rpy_deg, "--json")
+    code2, out2, _ = run(
+        capsys, "check", "IPAnema 2", "--pose", 0.5, 0.2, 2.5, "--rpy", *rpy_deg, "--json"
+    )
     b = json.loads(out2)
     assert code == code2 == 0
     assert a["euler"] == convention and a["angles"] == angles
     np.testing.assert_allclose(a["rpy"], rpy_deg, atol=1e-9)
-    assert a["wrench_closure"] == b["wrench_closure"] and a["margin"] == pytest.approx(b["margin"], abs=1e-7)
-    code, out, _ = run(capsys, "slice", FAST, "--z", 0.5, "--rpy", *angles, "--euler", convention, "--json")
+    assert a["wrench_closure"] == b["wrench_closure"] and a["margin"] == pytest.approx(
+        b["margin"], abs=1e-7
+    )
+    code, out, _ = run(
+        capsys, "slice", FAST, "--z", 0.5, "--rpy", *angles, "--euler", convention, "--json"
+    )
     code2, out2, _ = run(capsys, "slice", FAST, "--z", 0.5, "--rpy", *rpy_deg, "--json")
     assert json.loads(out)["area"] == pytest.approx(json.loads(out2)["area"], rel=1e-9)
     code, out, _ = run(capsys, "slice", FAST, "--z", 0.5, "--rpy", *angles, "--euler", convention)
@@ -229,7 +317,9 @@ def test_euler_flag_reads_the_angle_columns_of_a_poses_file(capsys, tmp_path):
     code, out, err = run(capsys, "check", "IPAnema 2", "--poses", poses, "--euler", "xyz")
     margin = float(next(iter(__import__("csv").DictReader(out.splitlines())))["margin"])
     rpy_deg = matrix_to_euler(euler([12, -8, 25], "xyz"), "rpy")
-    code2, out2, _ = run(capsys, "check", "IPAnema 2", "--pose", 0.5, 0.2, 2.5, "--rpy", *rpy_deg, "--json")
+    code2, out2, _ = run(
+        capsys, "check", "IPAnema 2", "--pose", 0.5, 0.2, 2.5, "--rpy", *rpy_deg, "--json"
+    )
     assert code == code2 == 0 and "--euler xyz" in err
     assert margin == pytest.approx(json.loads(out2)["margin"], abs=1e-7)
 
@@ -237,24 +327,52 @@ def test_euler_flag_reads_the_angle_columns_of_a_poses_file(capsys, tmp_path):
 def test_an_orientation_file_names_its_convention(capsys, tmp_path):
     f = tmp_path / "o.toml"
     f.write_text('euler = "xyz"\nrpy = [[10, -10, 10]]\n', encoding="utf-8")
-    code, out, err = run(capsys, "volume", FAST, "--orientations", f, "--tol", "1e-2", "--margin-samples", 0, "--json")
+    code, out, err = run(
+        capsys,
+        "volume",
+        FAST,
+        "--orientations",
+        f,
+        "--tol",
+        "1e-2",
+        "--margin-samples",
+        0,
+        "--json",
+    )
     rpy_deg = matrix_to_euler(euler([10, -10, 10], "xyz"), "rpy")
-    code2, out2, _ = run(capsys, "volume", FAST, "--rpy", *rpy_deg, "--tol", "1e-2", "--margin-samples", 0, "--json")
+    code2, out2, _ = run(
+        capsys, "volume", FAST, "--rpy", *rpy_deg, "--tol", "1e-2", "--margin-samples", 0, "--json"
+    )
     assert code == code2 == 0, err
     assert json.loads(out)["volume"] == pytest.approx(json.loads(out2)["volume"], rel=1e-9)
 
 
-@pytest.mark.parametrize("argv, fragments", [
-    (["check", "IPAnema 2", "--pose", 0, 0, 2.5, "--rpy", 1, 2, 3, "--euler", "XYZ"], ["--euler", "'XYZ'", "lower case"]),
-    (["check", "IPAnema 2", "--pose", 0, 0, 2.5, "--euler", "xyz"], ["--euler", "--rpy"]),
-    (["slice", "IPAnema 2", "--z", 2.5, "--rpy", 1, 2, 3, "--euler", "caspr"], ["--euler", "rpy, xyz, zyx, wirex-py"]),
-    (["volume", "IPAnema 2", "--euler", "xyz", "--orientations", "o.toml"], ["--euler", "euler = NAME"]),
-    (["slice", "IPAnema 2", "--z", 2.5, "--exhaustive", "--prune"], ["--exhaustive", "--prune"]),
-    (["slice", "IPAnema 2", "--z", 2.5, "--time-limit", 0], ["--time-limit", "> 0"]),
-    (["volume", "IPAnema 2", "--time-limit", -3], ["--time-limit"]),
-    (["check", "IPAnema 2", "--pose", 0, 0, 2.5, "--time-limit", "nan"], ["--time-limit"]),
-    (["demo", "IPAnema 2", "--time-limit", "inf"], ["--time-limit"]),
-])
+@pytest.mark.parametrize(
+    "argv, fragments",
+    [
+        (
+            ["check", "IPAnema 2", "--pose", 0, 0, 2.5, "--rpy", 1, 2, 3, "--euler", "XYZ"],
+            ["--euler", "'XYZ'", "lower case"],
+        ),
+        (["check", "IPAnema 2", "--pose", 0, 0, 2.5, "--euler", "xyz"], ["--euler", "--rpy"]),
+        (
+            ["slice", "IPAnema 2", "--z", 2.5, "--rpy", 1, 2, 3, "--euler", "caspr"],
+            ["--euler", "rpy, xyz, zyx, wirex-py"],
+        ),
+        (
+            ["volume", "IPAnema 2", "--euler", "xyz", "--orientations", "o.toml"],
+            ["--euler", "euler = NAME"],
+        ),
+        (
+            ["slice", "IPAnema 2", "--z", 2.5, "--exhaustive", "--prune"],
+            ["--exhaustive", "--prune"],
+        ),
+        (["slice", "IPAnema 2", "--z", 2.5, "--time-limit", 0], ["--time-limit", "> 0"]),
+        (["volume", "IPAnema 2", "--time-limit", -3], ["--time-limit"]),
+        (["check", "IPAnema 2", "--pose", 0, 0, 2.5, "--time-limit", "nan"], ["--time-limit"]),
+        (["demo", "IPAnema 2", "--time-limit", "inf"], ["--time-limit"]),
+    ],
+)
 def test_bad_new_flags_exit_2_with_one_line(capsys, tmp_path, monkeypatch, argv, fragments):
     monkeypatch.chdir(tmp_path)
     code, out, err = run(capsys, *argv)
@@ -266,11 +384,19 @@ def test_bad_new_flags_exit_2_with_one_line(capsys, tmp_path, monkeypatch, argv,
 def test_slice_traces_the_candidate_curves_by_default_and_every_curve_on_request(capsys):
     code, out, _ = run(capsys, "slice", "IPAnema 2", "--z", 2.5, "--rpy", 0, 0, 3, "--json")
     default = json.loads(out)
-    code2, out2, _ = run(capsys, "slice", "IPAnema 2", "--z", 2.5, "--rpy", 0, 0, 3, "--exhaustive", "--json")
+    code2, out2, _ = run(
+        capsys, "slice", "IPAnema 2", "--z", 2.5, "--rpy", 0, 0, 3, "--exhaustive", "--json"
+    )
     exhaustive = json.loads(out2)
-    code3, out3, _ = run(capsys, "slice", "IPAnema 2", "--z", 2.5, "--rpy", 0, 0, 3, "--prune", "--json")
+    code3, out3, _ = run(
+        capsys, "slice", "IPAnema 2", "--z", 2.5, "--rpy", 0, 0, 3, "--prune", "--json"
+    )
     assert code == code2 == code3 == 0
-    assert default["candidates"] is True and exhaustive["candidates"] is False and json.loads(out3)["candidates"]
+    assert (
+        default["candidates"] is True
+        and exhaustive["candidates"] is False
+        and json.loads(out3)["candidates"]
+    )
     assert default["area"] == pytest.approx(exhaustive["area"], rel=1e-9)
     assert default["curves"] <= exhaustive["curves"]
 
@@ -280,11 +406,31 @@ def test_volume_past_its_time_limit_exits_3_with_the_heights_done_and_no_file(ca
     files = [tmp_path / n for n in ("s.parquet", "w.png", "w.stl")]
     tilt = tmp_path / "tilt.toml"
     tilt.write_text("tilt = 10\n", encoding="utf-8")
-    code, out, err = run(capsys, "volume", "IPAnema 2", "--orientations", tilt, "--tol", "1e-7", "--time-limit", 5,
-                         "--json", "--slices-out", files[0], "--plot", files[1], "--mesh", files[2])
+    code, out, err = run(
+        capsys,
+        "volume",
+        "IPAnema 2",
+        "--orientations",
+        tilt,
+        "--tol",
+        "1e-7",
+        "--time-limit",
+        5,
+        "--json",
+        "--slices-out",
+        files[0],
+        "--plot",
+        files[1],
+        "--mesh",
+        files[2],
+    )
     assert code == 3, err  # 7 orientations at tol 1e-7 take minutes
     data = json.loads(out)
-    assert data["complete"] is False and data["volume"] is None and "time limit of 5 s" in data["reason"]
+    assert (
+        data["complete"] is False
+        and data["volume"] is None
+        and "time limit of 5 s" in data["reason"]
+    )
     assert data["heights"] and all(len(h) == 2 and h[1] >= 0 for h in data["heights"])
     lo, hi = data["volume_bounds"]
     assert lo <= data["volume_estimate"] <= hi and data["volume_error"] >= 0
@@ -292,11 +438,15 @@ def test_volume_past_its_time_limit_exits_3_with_the_heights_done_and_no_file(ca
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("cdpr-design: time limit of 5 s reached")
     assert f"{len(data['heights'])} heights traced" in lines[0]
-    code, out, err = run(capsys, "volume", "IPAnema 2", "--orientations", tilt, "--tol", "1e-7", "--time-limit", 2)
+    code, out, err = run(
+        capsys, "volume", "IPAnema 2", "--orientations", tilt, "--tol", "1e-7", "--time-limit", 2
+    )
     assert code == 3 and "incomplete" in out and len(err.strip().splitlines()) == 1
 
 
-def test_past_the_time_limit_after_the_volume_the_volume_is_kept_and_no_file_written(capsys, tmp_path, monkeypatch):
+def test_past_the_time_limit_after_the_volume_the_volume_is_kept_and_no_file_written(
+    capsys, tmp_path, monkeypatch
+):
     """Stopped while the surface mesh is computed: the volume is what the command had."""
     import cdpr_design.workspace.mesh as mesh
     from cdpr_design.errors import TimeLimitReached
@@ -306,10 +456,27 @@ def test_past_the_time_limit_after_the_volume_the_volume_is_kept_and_no_file_wri
 
     monkeypatch.setattr(mesh, "surface_mesh", slow_mesh)
     stl, pq = tmp_path / "w.stl", tmp_path / "s.parquet"
-    code, out, err = run(capsys, "volume", FAST, "--tol", "1e-2", "--time-limit", 60, "--mesh", stl, "--slices-out", pq,
-                         "--json")
+    code, out, err = run(
+        capsys,
+        "volume",
+        FAST,
+        "--tol",
+        "1e-2",
+        "--time-limit",
+        60,
+        "--mesh",
+        stl,
+        "--slices-out",
+        pq,
+        "--json",
+    )
     data = json.loads(out)
-    assert code == 3 and data["complete"] is False and data["volume"] > 0 and "time limit of 60 s" in data["reason"]
+    assert (
+        code == 3
+        and data["complete"] is False
+        and data["volume"] > 0
+        and "time limit of 60 s" in data["reason"]
+    )
     assert not stl.exists() and not pq.exists()
     assert "the volume is done" in err and len(err.strip().splitlines()) == 1
 
@@ -318,7 +485,18 @@ def test_one_long_cross_section_is_stopped_by_the_alarm(capsys, tmp_path):
     """XL_Laser's darwin_model next to its posts (a concurrent pencil of curves)."""
     png = tmp_path / "s.png"
     t0 = time.monotonic()
-    code, out, err = run(capsys, "slice", f"{XL}#darwin_model", "--z", 0.2, "--time-limit", 2, "--plot", png, "--json")
+    code, out, err = run(
+        capsys,
+        "slice",
+        f"{XL}#darwin_model",
+        "--z",
+        0.2,
+        "--time-limit",
+        2,
+        "--plot",
+        png,
+        "--json",
+    )
     elapsed = time.monotonic() - t0
     if code == 0:  # the tracer got faster than the limit: nothing to stop
         return
@@ -333,10 +511,18 @@ def test_check_poses_past_its_time_limit_writes_no_file(capsys, tmp_path):
     poses = tmp_path / "poses.csv"
     rng = np.random.default_rng(0)
     n = 40000  # about 30 s of margins: the limit comes first
-    poses.write_text("x,y,z\n" + "\n".join(f"{x:.3f},{y:.3f},{z:.3f}" for x, y, z in
-                                           rng.uniform([-3, -2, 1], [3, 2, 4], (n, 3))) + "\n", encoding="utf-8")
+    poses.write_text(
+        "x,y,z\n"
+        + "\n".join(
+            f"{x:.3f},{y:.3f},{z:.3f}" for x, y, z in rng.uniform([-3, -2, 1], [3, 2, 4], (n, 3))
+        )
+        + "\n",
+        encoding="utf-8",
+    )
     out_csv = tmp_path / "out.csv"
-    code, out, err = run(capsys, "check", "IPAnema 2", "--poses", poses, "--out", out_csv, "--time-limit", 1.5)
+    code, out, err = run(
+        capsys, "check", "IPAnema 2", "--poses", poses, "--out", out_csv, "--time-limit", 1.5
+    )
     assert code == 3 and not out_csv.exists() and not out
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("cdpr-design: time limit of 1.5 s reached")
@@ -354,8 +540,24 @@ def test_time_limit_from_a_real_process_exits_3_on_time():
     """The console command as a user runs it: the 12-cable volume stopped at its limit."""
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONPATH=str(REPO))
     t0 = time.monotonic()
-    p = subprocess.run([sys.executable, "-m", "cdpr_design.cli", "volume", f"{XL}#darwin_model", "--tol", "1e-3",
-                        "--time-limit", "4", "--json"], capture_output=True, text=True, env=env, timeout=120)
+    p = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "cdpr_design.cli",
+            "volume",
+            f"{XL}#darwin_model",
+            "--tol",
+            "1e-3",
+            "--time-limit",
+            "4",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
     elapsed = time.monotonic() - t0
     if p.returncode == 0:  # finished within the limit
         assert json.loads(p.stdout)["complete"] is True
@@ -363,7 +565,11 @@ def test_time_limit_from_a_real_process_exits_3_on_time():
     assert p.returncode == 3, p.stderr
     assert elapsed < 4 + 0.4 + 15  # the limit, the alarm's grace, the interpreter's start
     data = json.loads(p.stdout)
-    assert data["complete"] is False and isinstance(data["heights"], list) and "time limit of 4 s" in data["reason"]
+    assert (
+        data["complete"] is False
+        and isinstance(data["heights"], list)
+        and "time limit of 4 s" in data["reason"]
+    )
     assert p.stderr.strip().splitlines()[-1].startswith("cdpr-design: time limit of 4 s reached")
 
 
@@ -371,18 +577,36 @@ def test_com_referenced_attachments_move_to_the_joint_frame():
     """Myorob_shoulder gives its attachments from the centre of mass, 0.225 m below the joint."""
     import xml.etree.ElementTree as ET
 
-    path = CASPR / "models" / "SCDM" / "spherical_manipulators" / "myorob_shoulder" / "Myorob_shoulder_cables.xml"
-    raw = [[float(v) for v in att.findtext("location").split()]
-           for att in ET.parse(path).getroot().iter("attachment") if att.findtext("link").strip() == "1"]
+    path = (
+        CASPR
+        / "models"
+        / "SCDM"
+        / "spherical_manipulators"
+        / "myorob_shoulder"
+        / "Myorob_shoulder_cables.xml"
+    )
+    raw = [
+        [float(v) for v in att.findtext("location").split()]
+        for att in ET.parse(path).getroot().iter("attachment")
+        if att.findtext("link").strip() == "1"
+    ]
     loaded = open_robot(path)
     np.testing.assert_allclose(loaded.robot.platform, np.array(raw) + [0.0, 0.0, -0.225])
     assert any("S_EULER_XYZ" in n and "6 DOF" in n for n in loaded.notes)
 
 
 def test_screw_driven_pulleys_and_passive_springs_are_stated():
-    screw = open_robot(CASPR / "models" / "HCDM" / "SpiderBot_UR3_Test" / "SpiderBot_UR3_Test_cables.xml")
+    screw = open_robot(
+        CASPR / "models" / "HCDM" / "SpiderBot_UR3_Test" / "SpiderBot_UR3_Test_cables.xml"
+    )
     (note,) = [n for n in screw.notes if "screw" in n]
     assert "constant_winch_point" in note and "0.05 m" in note and "per metre of cable" in note
-    springs = open_robot(CASPR / "models" / "SCDM" / "planar_manipulators" / "Passive_springs_planar"
-                         / "Passive_springs_planar_cables.xml")
+    springs = open_robot(
+        CASPR
+        / "models"
+        / "SCDM"
+        / "planar_manipulators"
+        / "Passive_springs_planar"
+        / "Passive_springs_planar_cables.xml"
+    )
     assert any(n.startswith("cables 5-8 are <cable_passive_linear_spring>") for n in springs.notes)

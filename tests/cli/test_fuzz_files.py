@@ -40,18 +40,23 @@ _NAMES = itertools.count()
 # -- any TOML value ---------------------------------------------------------------------
 _KEY = st.text(st.characters(codec="utf-8", exclude_categories=("Cs",)), min_size=1, max_size=8)
 _SCALAR = st.one_of(
-    st.integers(-2**63, 2**63 - 1),
+    st.integers(-(2**63), 2**63 - 1),
     st.sampled_from([0, 1, -1, 2, 3, 6, 7, 8, 12, 1000, 10**9]),
     st.floats(allow_nan=True, allow_infinity=True),
     st.sampled_from([0.0, -0.0, 1e-300, 1e300, math.inf, -math.inf, math.nan, 0.5, -1.0]),
     st.text(max_size=12),
-    st.sampled_from(["", "m", "mm", "none", "posts", "free", "tpe", FAST, "IPAnema 2", "x", "xy", "bound"]),
+    st.sampled_from(
+        ["", "m", "mm", "none", "posts", "free", "tpe", FAST, "IPAnema 2", "x", "xy", "bound"]
+    ),
     st.booleans(),
     st.datetimes(),
     st.dates(),
 )
-_VALUE = st.recursive(_SCALAR, lambda inner: st.lists(inner, max_size=6) | st.dictionaries(_KEY, inner, max_size=4),
-                      max_leaves=10)
+_VALUE = st.recursive(
+    _SCALAR,
+    lambda inner: st.lists(inner, max_size=6) | st.dictionaries(_KEY, inner, max_size=4),
+    max_leaves=10,
+)
 
 
 def _paths(tree, prefix=()):
@@ -94,7 +99,7 @@ def damaged(draw, valid: dict) -> bytes:
         elif op == "add" and isinstance(node, dict):
             node[draw(_KEY)] = draw(_VALUE)
         elif op == "cut" and isinstance(node, list) and node:
-            del node[draw(st.integers(0, len(node) - 1)):]
+            del node[draw(st.integers(0, len(node) - 1)) :]
         elif op == "grow" and isinstance(node, list):
             node.append(copy.deepcopy(node[0]) if node and draw(st.booleans()) else draw(_VALUE))
         elif op == "wrap":
@@ -113,7 +118,7 @@ def damaged(draw, valid: dict) -> bytes:
         elif op == "splice":
             text = text[:cut] + draw(st.text(max_size=8)).encode() + text[cut:]
         elif op == "delete":
-            text = text[:cut] + text[cut + draw(st.integers(1, 8)):]
+            text = text[:cut] + text[cut + draw(st.integers(1, 8)) :]
         else:
             text = text[:cut] + draw(st.binary(min_size=1, max_size=4)) + text[cut:]
     return text
@@ -124,8 +129,11 @@ def _run(*argv) -> tuple[int, str, str]:
     command propagates (a failure of the property).  A refused file's run raises no Python
     warning either (it would print more lines in a real process)."""
     out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), \
-            warnings.catch_warnings(record=True) as raised:
+    with (
+        contextlib.redirect_stdout(out),
+        contextlib.redirect_stderr(err),
+        warnings.catch_warnings(record=True) as raised,
+    ):
         warnings.simplefilter("always")
         try:
             code = main([str(a) for a in argv])
@@ -154,16 +162,26 @@ def folder():
     shutil.rmtree(path, ignore_errors=True)
 
 
-_FUZZ = settings(suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,
-                                        HealthCheck.filter_too_much, HealthCheck.data_too_large])
+_FUZZ = settings(
+    suppress_health_check=[
+        HealthCheck.function_scoped_fixture,
+        HealthCheck.too_slow,
+        HealthCheck.filter_too_much,
+        HealthCheck.data_too_large,
+    ]
+)
 
 
 def _robot() -> dict:
     """The example robot with every optional key a robot file may have."""
     data = load_robot(FAST).to_dict()
-    data.update(mass=0.5, gravity=9.81, frame={"min": [0.0, 0.0, 0.0], "max": [1.0, 1.0, 1.0]},
-                platform_body={"min": [-0.05, -0.05, -0.05], "max": [0.05, 0.05, 0.05]},
-                frame_body=[{"min": [0.4, 0.4, 0.0], "max": [0.6, 0.6, 0.1]}])
+    data.update(
+        mass=0.5,
+        gravity=9.81,
+        frame={"min": [0.0, 0.0, 0.0], "max": [1.0, 1.0, 1.0]},
+        platform_body={"min": [-0.05, -0.05, -0.05], "max": [0.05, 0.05, 0.05]},
+        frame_body=[{"min": [0.4, 0.4, 0.0], "max": [0.6, 0.6, 0.1]}],
+    )
     for k, cable in enumerate(data["cable"]):
         cable.setdefault("name", f"c{k}")
         cable.setdefault("tension", [1.0, 1000.0])
@@ -189,7 +207,9 @@ def _wrench_set() -> dict:
 def test_a_damaged_wrench_set_file_is_read_or_refused_in_one_line(folder, text):
     path = folder / f"wrench_{next(_NAMES)}.toml"
     path.write_bytes(text)
-    assert_accepted_or_one_line(*_run("check", FAST, "--pose", 0.1, 0.2, 0.3, "--wrench-set", path), path)
+    assert_accepted_or_one_line(
+        *_run("check", FAST, "--pose", 0.1, 0.2, 0.3, "--wrench-set", path), path
+    )
 
 
 @_FUZZ

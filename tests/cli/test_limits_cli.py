@@ -23,7 +23,9 @@ IP2 = library.load("IPAnema 2")
 
 
 def test_slice_interference_json_contract(capsys):
-    code, out, err = run(capsys, "slice", CROSS, "--z", 0.8, "--rpy", 10, 10, 0, "--interference", "--json")
+    code, out, err = run(
+        capsys, "slice", CROSS, "--z", 0.8, "--rpy", 10, 10, 0, "--interference", "--json"
+    )
     assert code == 0, err
     d = json.loads(out)
     assert sorted(tuple(s["cables"]) for s in d["interference"]) == [(2, 8), (4, 6)]
@@ -42,7 +44,9 @@ def test_slice_interference_json_contract(capsys):
     # without a crossing inside, the interference-free area is the area
     code, out, err = run(capsys, "slice", "IPAnema 2", "--z", 3, "--interference", "--json")
     d = json.loads(out)
-    assert d["interference"] == [] and d["interference_free_area"] == pytest.approx(d["area"], rel=1e-12)
+    assert d["interference"] == [] and d["interference_free_area"] == pytest.approx(
+        d["area"], rel=1e-12
+    )
 
 
 def test_slice_with_radius_and_lengths_from_the_robot_file(capsys, tmp_path):
@@ -53,8 +57,23 @@ def test_slice_with_radius_and_lengths_from_the_robot_file(capsys, tmp_path):
     import tomli_w
 
     path.write_text(tomli_w.dumps(data))
-    code, out, err = run(capsys, "slice", path, "--z", 0.8, "--rpy", 10, 10, 0, "--interference", "--cable-radius", 2e-3,
-                         "--json", "--plot", tmp_path / "f.png")
+    code, out, err = run(
+        capsys,
+        "slice",
+        path,
+        "--z",
+        0.8,
+        "--rpy",
+        10,
+        10,
+        0,
+        "--interference",
+        "--cable-radius",
+        2e-3,
+        "--json",
+        "--plot",
+        tmp_path / "f.png",
+    )
     assert code == 0, err
     d = json.loads(out)
     assert 0 < d["length_limited_area"] < d["area"]
@@ -68,36 +87,91 @@ def test_check_interference_column_against_brute_force(capsys, tmp_path):
     robot = library.load(CROSS)
     poses = np.column_stack([rng.uniform(0.2, 0.8, (40, 3)), np.tile([10.0, 10.0, 0.0], (40, 1))])
     path = tmp_path / "poses.csv"
-    path.write_text("x,y,z,roll,pitch,yaw\n" + "\n".join(",".join(repr(float(v)) for v in row) for row in poses))
+    path.write_text(
+        "x,y,z,roll,pitch,yaw\n"
+        + "\n".join(",".join(repr(float(v)) for v in row) for row in poses)
+    )
     radius = 2e-3
-    code, out, err = run(capsys, "check", CROSS, "--poses", path, "--interference", "--cable-radius", radius)
+    code, out, err = run(
+        capsys, "check", CROSS, "--poses", path, "--interference", "--cable-radius", radius
+    )
     assert code == 0, err
     rows = list(csv.DictReader(io.StringIO(out)))
     R = rpy(10, 10, 0)
     pairs = list(combinations(range(robot.m), 2))
     seen = 0
     for row, pose in zip(rows, poses):
-        want = [f"{i + 1}-{j + 1}" for i, j in pairs if cable_gap(robot, R, i, j, pose[None, :3])[0] <= 2 * radius]
+        want = [
+            f"{i + 1}-{j + 1}"
+            for i, j in pairs
+            if cable_gap(robot, R, i, j, pose[None, :3])[0] <= 2 * radius
+        ]
         got = [s for s in row["interference"].split(";") if s]
         assert got == want
         seen += bool(want)
     assert seen  # cables 3 and 5 run within 4 mm of each other
-    code, out, err = run(capsys, "check", CROSS, "--pose", 0.5, 0.5, 0.5, "--rpy", 10, 10, 0, "--interference",
-                         "--cable-radius", radius, "--json")
+    code, out, err = run(
+        capsys,
+        "check",
+        CROSS,
+        "--pose",
+        0.5,
+        0.5,
+        0.5,
+        "--rpy",
+        10,
+        10,
+        0,
+        "--interference",
+        "--cable-radius",
+        radius,
+        "--json",
+    )
     assert json.loads(out)["interference"] == [[3, 5]]
 
 
 def test_bad_limits_input_exit_2_without_output(capsys, tmp_path):
     png = tmp_path / "out.png"
-    assert_bad_input(*run(capsys, "slice", CROSS, "--z", 0.5, "--interference", "--cable-radius", -0.001, "--plot", png),
-                     "--cable-radius", ">= 0")
+    assert_bad_input(
+        *run(
+            capsys,
+            "slice",
+            CROSS,
+            "--z",
+            0.5,
+            "--interference",
+            "--cable-radius",
+            -0.001,
+            "--plot",
+            png,
+        ),
+        "--cable-radius",
+        ">= 0",
+    )
     assert not png.exists()
-    assert_bad_input(*run(capsys, "volume", CROSS, "--interference", "--cable-radius", "nan"), "--cable-radius", "finite")
-    assert_bad_input(*run(capsys, "slice", CROSS, "--z", 0.5, "--interference", "--lengths", 2, 1), "--lengths", "LMIN <= LMAX")
-    assert_bad_input(*run(capsys, "slice", CROSS, "--z", 0.5, "--cable-radius", 0.01), "go with --interference")
-    assert_bad_input(*run(capsys, "check", CROSS, "--pose", 0.5, 0.5, 0.5, "--interference", "--cable-radius", -1),
-                     "--cable-radius")
-    assert_bad_input(*run(capsys, "check", CROSS, "--pose", 0.5, 0.5, 0.5, "--cable-radius", 0.01), "go with --interference")
+    assert_bad_input(
+        *run(capsys, "volume", CROSS, "--interference", "--cable-radius", "nan"),
+        "--cable-radius",
+        "finite",
+    )
+    assert_bad_input(
+        *run(capsys, "slice", CROSS, "--z", 0.5, "--interference", "--lengths", 2, 1),
+        "--lengths",
+        "LMIN <= LMAX",
+    )
+    assert_bad_input(
+        *run(capsys, "slice", CROSS, "--z", 0.5, "--cable-radius", 0.01), "go with --interference"
+    )
+    assert_bad_input(
+        *run(
+            capsys, "check", CROSS, "--pose", 0.5, 0.5, 0.5, "--interference", "--cable-radius", -1
+        ),
+        "--cable-radius",
+    )
+    assert_bad_input(
+        *run(capsys, "check", CROSS, "--pose", 0.5, 0.5, 0.5, "--cable-radius", 0.01),
+        "go with --interference",
+    )
     data = library.load(CROSS).to_dict()
     for c in data["cable"]:
         c["length"] = [0.3, 1.2]
@@ -106,10 +180,22 @@ def test_bad_limits_input_exit_2_without_output(capsys, tmp_path):
 
     bad = tmp_path / "bad.toml"
     bad.write_text(tomli_w.dumps(data))
-    assert_bad_input(*run(capsys, "slice", bad, "--z", 0.5, "--interference"), str(bad), "cable 3", "'length'", "L_min <= L_max")
+    assert_bad_input(
+        *run(capsys, "slice", bad, "--z", 0.5, "--interference"),
+        str(bad),
+        "cable 3",
+        "'length'",
+        "L_min <= L_max",
+    )
     del data["cable"][2]["length"]
     bad.write_text(tomli_w.dumps(data))
-    assert_bad_input(*run(capsys, "slice", bad, "--z", 0.5), str(bad), "'length'", "every cable or for none", "7 of 8")
+    assert_bad_input(
+        *run(capsys, "slice", bad, "--z", 0.5),
+        str(bad),
+        "'length'",
+        "every cable or for none",
+        "7 of 8",
+    )
 
 
 def test_volumes_against_monte_carlo(capsys):
@@ -129,8 +215,21 @@ def test_volumes_against_monte_carlo(capsys):
     sigma = box * np.sqrt(frac * (1 - frac) / n)
     assert abs(v.volumes["length_limited"] - frac * box) < 4 * sigma + v.errors["length_limited"]
     assert v.volumes["limited"] == pytest.approx(v.volumes["length_limited"], rel=1e-12)
-    code, out, err = run(capsys, "volume", "IPAnema 2", "--tol", 1e-2, "--interference", "--lengths", *lengths, "--json")
+    code, out, err = run(
+        capsys,
+        "volume",
+        "IPAnema 2",
+        "--tol",
+        1e-2,
+        "--interference",
+        "--lengths",
+        *lengths,
+        "--json",
+    )
     d = json.loads(out)
     assert code == 0 and d["interference_free_volume"] == d["volume"]
     assert d["length_limited_volume"] == v.volumes["length_limited"]  # the same computation
-    assert_bad_input(*run(capsys, "volume", "IPAnema 2", "--interference", "--orientations", "x.toml"), "one orientation")
+    assert_bad_input(
+        *run(capsys, "volume", "IPAnema 2", "--interference", "--orientations", "x.toml"),
+        "one orientation",
+    )

@@ -139,7 +139,13 @@ class TestContract:
 
     @pytest.mark.parametrize(
         "positions",
-        [np.zeros((4, 2)), np.zeros((2, 3, 1)), [[np.nan, 0.0, 0.0]], [[0.0, np.inf, 0.0]], np.zeros(4)],
+        [
+            np.zeros((4, 2)),
+            np.zeros((2, 3, 1)),
+            [[np.nan, 0.0, 0.0]],
+            [[0.0, np.inf, 0.0]],
+            np.zeros(4),
+        ],
         ids=["n-by-2", "3-d", "nan", "inf", "length-4"],
     )
     def test_bad_positions(self, method, positions):
@@ -266,7 +272,6 @@ def test_rank_deficient_margin_is_not_positive():
     assert closure_margin(antipodal_cube(), [0.0, 0.0, 0.0])[0] == pytest.approx(0.0, abs=1e-9)
 
 
-
 def eight_cable_margin(W: np.ndarray) -> np.ndarray:
     """The LP margin ``m s*`` of 6 x 8 wrench matrices in closed form, no LP solver.
 
@@ -293,12 +298,68 @@ def eight_cable_margin(W: np.ndarray) -> np.ndarray:
 #: quickstart study's space at a margin sample of its lower face scan level, 1e-9 of the
 #: height above the plane of its four lower cables (row 3: their z ~ 1e-9).
 CLARABEL_INACCURATE = np.array(
-    [[0.7714925325235489, -0.08105913295196829, 0.5971740223836484, -0.00524559105223953, 0.8525662934316409, 0.005648232699917598, 0.6826952145018187, 0.0034014602789943227],
-     [0.03893564601680081, 0.7075291762641961, -0.46680922591438795, -0.7091852506636297, 0.040173365354869414, 0.06585673552532914, -0.5363079715030414, -0.6611962169039042],
-     [-4.5551272686172517e-10, -8.277467497913507e-09, -3.52589760599734e-10, -5.356609164322956e-10, 0.5083547424874884, 0.8333527334171265, 0.4070667027763975, 0.5018589657524298],
-     [-0.031871942287893466, -0.5791692543938465, 0.38212070965997275, 0.5805248830143555, 0.05562757205114528, 0.09119102340885708, 0.12337368315068274, 0.15210330052733473],
-     [0.6315283797989909, -0.06635339206667322, 0.48883472867895883, -0.004293936377495273, -0.04393041557451693, 0.5394146751869942, -0.03517742223080698, 0.32484454678752034],
-     [-0.05864616383800258, -0.3911420251342285, -0.20123793101120682, 0.40000148290629167, -0.08982184381274654, -0.043245982496332686, -0.25325715500335033, 0.42694985385281364]]
+    [
+        [
+            0.7714925325235489,
+            -0.08105913295196829,
+            0.5971740223836484,
+            -0.00524559105223953,
+            0.8525662934316409,
+            0.005648232699917598,
+            0.6826952145018187,
+            0.0034014602789943227,
+        ],
+        [
+            0.03893564601680081,
+            0.7075291762641961,
+            -0.46680922591438795,
+            -0.7091852506636297,
+            0.040173365354869414,
+            0.06585673552532914,
+            -0.5363079715030414,
+            -0.6611962169039042,
+        ],
+        [
+            -4.5551272686172517e-10,
+            -8.277467497913507e-09,
+            -3.52589760599734e-10,
+            -5.356609164322956e-10,
+            0.5083547424874884,
+            0.8333527334171265,
+            0.4070667027763975,
+            0.5018589657524298,
+        ],
+        [
+            -0.031871942287893466,
+            -0.5791692543938465,
+            0.38212070965997275,
+            0.5805248830143555,
+            0.05562757205114528,
+            0.09119102340885708,
+            0.12337368315068274,
+            0.15210330052733473,
+        ],
+        [
+            0.6315283797989909,
+            -0.06635339206667322,
+            0.48883472867895883,
+            -0.004293936377495273,
+            -0.04393041557451693,
+            0.5394146751869942,
+            -0.03517742223080698,
+            0.32484454678752034,
+        ],
+        [
+            -0.05864616383800258,
+            -0.3911420251342285,
+            -0.20123793101120682,
+            0.40000148290629167,
+            -0.08982184381274654,
+            -0.043245982496332686,
+            -0.25325715500335033,
+            0.42694985385281364,
+        ],
+    ]
 )
 
 
@@ -324,11 +385,19 @@ class _Inaccurate:
         return SimpleNamespace(status=clarabel.SolverStatus.AlmostSolved, x=np.array([np.nan]))
 
 
-@pytest.mark.parametrize("W, expected", [
-    (CLARABEL_INACCURATE, eight_cable_margin(CLARABEL_INACCURATE[None])[0]),
-    (np.concatenate([np.eye(6), np.eye(6)[:, :2]], axis=1), INFEASIBLE),  # no null vector sums to 1
-])
-def test_an_lp_clarabel_calls_inaccurate_is_solved_again_by_the_simplex(monkeypatch, recwarn, W, expected):
+@pytest.mark.parametrize(
+    "W, expected",
+    [
+        (CLARABEL_INACCURATE, eight_cable_margin(CLARABEL_INACCURATE[None])[0]),
+        (
+            np.concatenate([np.eye(6), np.eye(6)[:, :2]], axis=1),
+            INFEASIBLE,
+        ),  # no null vector sums to 1
+    ],
+)
+def test_an_lp_clarabel_calls_inaccurate_is_solved_again_by_the_simplex(
+    monkeypatch, recwarn, W, expected
+):
     """Where Clarabel reports an inaccurate optimum (it did through cvxpy on the matrix
     above; found on none of 8,000 face-level poses of four library robots in the direct
     form), HiGHS's simplex decides: its margin, infeasibility included, and no warning."""
@@ -339,20 +408,25 @@ def test_an_lp_clarabel_calls_inaccurate_is_solved_again_by_the_simplex(monkeypa
 
 
 @pytest.mark.parametrize("name", ["IPAnema 2", "Example spatial cross_8_cables", "CAROCA"])
-def test_lp_margins_at_face_scan_levels_agree_with_the_closed_form_without_a_warning(name, recwarn):
+def test_lp_margins_at_face_scan_levels_agree_with_the_closed_form_without_a_warning(
+    name, recwarn
+):
     """The evaluator's margin samples include its face scan levels (1e-9 of the height off
     a plane of 4 horizontal cables), where the LP is nearly degenerate."""
     robot = library.load(name)
     lo, hi = robot.base[:, 2].min(), robot.base[:, 2].max()
     rng = np.random.default_rng(1)
     xy = rng.uniform(robot.base[:, :2].min(axis=0), robot.base[:, :2].max(axis=0), (200, 2))
-    z = np.where(rng.random(200) < 0.5, lo, hi) + np.where(rng.random(200) < 0.5, 1, -1) * 1e-9 * (hi - lo)
+    z = np.where(rng.random(200) < 0.5, lo, hi) + np.where(rng.random(200) < 0.5, 1, -1) * 1e-9 * (
+        hi - lo
+    )
     W = wrench_matrix(robot, np.column_stack([xy, z]), moment_scale=robot.platform_scale)
     margin = lp_margin(W)
     assert not recwarn.list, [str(w.message) for w in recwarn.list]
     # To the LP's documented accuracy (lp.py: the sign is reliable where |margin| > 1e-6):
     # the rows of the cables' near-zero z forces are met to an absolute tolerance only.
     np.testing.assert_allclose(margin, eight_cable_margin(W), rtol=1e-6, atol=1e-6)
+
 
 def test_lp_margin_of_an_infeasible_lp():
     # W = [I_6 | e_1 | e_2]: every null vector sums to 0, so no t with sum(t) = 1 exists.
@@ -485,7 +559,10 @@ def test_tsv_counts_fast_and_hyperplane(name):
     assert wrench_closure(robot, p, method="hyperplane").sum() == TSV_COUNTS[name]
 
 
-@pytest.mark.parametrize("name", ["Example spatial basic_7_cables", "IPAnema 1 IROS_CASPR_2016", "EndlessZ-PaperIAK2013"])
+@pytest.mark.parametrize(
+    "name",
+    ["Example spatial basic_7_cables", "IPAnema 1 IROS_CASPR_2016", "EndlessZ-PaperIAK2013"],
+)
 def test_tsv_counts_lp(name):
     robot = library.load(name)
     margin = closure_margin(robot, central_grid(robot))

@@ -16,7 +16,11 @@ def test_more_cables_keep_every_pose_of_the_baseline():
     config = StudyConfig.from_toml(STUDIES / "compare_cable_counts.toml")
     robot = library.load("IPAnema 2")
     bigger = with_more_cables(robot, 11, config.designs[11])
-    assert bigger.m == 11 and np.array_equal(bigger.base[:8], robot.base) and "+ 3 cables" in bigger.name
+    assert (
+        bigger.m == 11
+        and np.array_equal(bigger.base[:8], robot.base)
+        and "+ 3 cables" in bigger.name
+    )
     rng = np.random.default_rng(0)
     p = rng.uniform([-4, -3, 0.5], [4, 3, 5], size=(4000, 3))
     inside = wrench_closure(robot, p, method="hyperplane")
@@ -50,7 +54,9 @@ def test_compare_cable_counts_has_a_feasible_baseline_for_every_count():
         if distance_violation(robot, config.min_anchor_distance):
             assert not b.derived, b.label
             continue
-        best[b.m] = max(best.get(b.m, 0.0), evaluate_workspace(robot, tol=1e-2, margin_samples=0).volume)
+        best[b.m] = max(
+            best.get(b.m, 0.0), evaluate_workspace(robot, tol=1e-2, margin_samples=0).volume
+        )
     assert sorted(best) == [7, 8, 9, 10, 11, 12]
     assert all(v > 1.0 for v in best.values()), best
     derived = {b.m for b in baselines if b.derived}

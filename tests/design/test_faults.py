@@ -95,8 +95,9 @@ def assert_every_failed_trial_retried_once(trials) -> dict:
     sampler draws the rest) and completed or failed in turn (then it has its own retry);
     nothing is left RUNNING or WAITING, and no other trial has a retry.  The retries by
     failed trial."""
-    assert all(t.state.name in ("COMPLETE", "PRUNED", "FAIL") for t in trials), \
-        [(t.number, t.state.name) for t in trials]
+    assert all(t.state.name in ("COMPLETE", "PRUNED", "FAIL") for t in trials), [
+        (t.number, t.state.name) for t in trials
+    ]
     retries: dict[int, list] = {}
     for t in trials:
         if "retry_of" in t.user_attrs:
@@ -181,7 +182,10 @@ def test_every_running_trial_of_a_dead_run_is_retried_exactly_once(tmp_path, kin
     retries = {t.user_attrs["retry_of"]: t for t in trials if "retry_of" in t.user_attrs}
     assert sorted(retries) == [0, 1, 2, 3] and len(trials) == 9
     for n in range(4):
-        assert retries[n].state.name == "WAITING" and retries[n].system_attrs["fixed_params"] == trials[n].params
+        assert (
+            retries[n].state.name == "WAITING"
+            and retries[n].system_attrs["fixed_params"] == trials[n].params
+        )
     assert [len(trials[n].params) for n in range(3)] == list(plan.values())
 
 
@@ -200,15 +204,23 @@ def test_a_second_run_on_a_folder_in_use_is_refused(tmp_path, capsys):
     path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 4}))
     out = tmp_path / "res"
     proc = cli_process("optimise", path, "--out", out, cwd=tmp_path)
-    wait_until(lambda: _lock_holder(out) == proc.pid and (out / "study.journal").exists(), "the lock held", proc)
+    wait_until(
+        lambda: _lock_holder(out) == proc.pid and (out / "study.journal").exists(),
+        "the lock held",
+        proc,
+    )
     os.killpg(proc.pid, signal.SIGSTOP)  # alive for sure while the second run tries
     held = [(out / name).read_bytes() for name in (".lock", "study.toml", "orientations.toml")]
     code, stdout, err = run_cli(capsys, "optimise", path, "--out", out, "--trials", 5)
     os.killpg(proc.pid, signal.SIGCONT)
     assert code == 2 and stdout == "" and "Traceback" not in err
     lines = err.strip().splitlines()
-    assert len(lines) == 1 and f"{out} is in use by another run (pid {proc.pid} on " in lines[0], err
-    assert [(out / name).read_bytes() for name in (".lock", "study.toml", "orientations.toml")] == held
+    assert len(lines) == 1 and f"{out} is in use by another run (pid {proc.pid} on " in lines[0], (
+        err
+    )
+    assert [
+        (out / name).read_bytes() for name in (".lock", "study.toml", "orientations.toml")
+    ] == held
     _, err = proc.communicate(timeout=PATIENCE)
     assert proc.returncode == 0, err
     assert len(assert_log_matches_storage(out, storage_trials(out))) == 4
@@ -216,7 +228,9 @@ def test_a_second_run_on_a_folder_in_use_is_refused(tmp_path, capsys):
     assert code == 0, err
 
 
-def test_the_folder_lock_lets_machines_share_a_folder_on_an_rdb_storage_only(tmp_path, monkeypatch):
+def test_the_folder_lock_lets_machines_share_a_folder_on_an_rdb_storage_only(
+    tmp_path, monkeypatch
+):
     """Runs of one machine exclude each other; runs of several machines on an RDB storage
     (--storage) may share a folder, a journal's folder belongs to one run.  Another machine
     is played by a lock taken under another host name (its own host lock file)."""
@@ -228,17 +242,24 @@ def test_the_folder_lock_lets_machines_share_a_folder_on_an_rdb_storage_only(tmp
     out, here = tmp_path / "res", socket.gethostname()
     with FolderLock(out, shared=True):
         for shared in (True, False):  # this machine: refused by its host lock, naming the run
-            with pytest.raises(InputError, match=rf"res is in use by another run \(pid {os.getpid()} on {here}\)"):
+            with pytest.raises(
+                InputError, match=rf"res is in use by another run \(pid {os.getpid()} on {here}\)"
+            ):
                 FolderLock(out, shared=shared).acquire()
         monkeypatch.setattr(socket, "gethostname", lambda: "elsewhere")
         with FolderLock(out, shared=True):  # another machine on the RDB storage: welcome
             pass
-        with pytest.raises(InputError, match=r"res is in use by a run on another machine; wait for it"):
+        with pytest.raises(
+            InputError, match=r"res is in use by a run on another machine; wait for it"
+        ):
             FolderLock(out, shared=False).acquire()  # ... on a journal: refused
     with FolderLock(out, shared=False):  # a journal run elsewhere holds the folder alone
         monkeypatch.setattr(socket, "gethostname", lambda: here)
-        with pytest.raises(InputError, match=rf"res is in use by a run on another machine \(pid {os.getpid()} on "
-                                             r"elsewhere\)"):
+        with pytest.raises(
+            InputError,
+            match=rf"res is in use by a run on another machine \(pid {os.getpid()} on "
+            r"elsewhere\)",
+        ):
             FolderLock(out, shared=True).acquire()
     with FolderLock(out, shared=False):  # all released
         pass
@@ -255,8 +276,15 @@ def test_a_results_folder_that_cannot_be_made_is_refused_in_one_line(tmp_path, c
 
 def test_a_refused_storage_leaves_no_results_folder(tmp_path, capsys):
     path = write_study(tmp_path, tiny_study())
-    code, out, err = run_cli(capsys, "optimise", path, "--out", tmp_path / "res", "--storage",
-                             "postgresql://nobody@127.0.0.1:1/none")
+    code, out, err = run_cli(
+        capsys,
+        "optimise",
+        path,
+        "--out",
+        tmp_path / "res",
+        "--storage",
+        "postgresql://nobody@127.0.0.1:1/none",
+    )
     assert code == 2 and out == "" and err.count("\n") == 1 and "cannot open the storage" in err
     assert not (tmp_path / "res").exists()
 
@@ -275,12 +303,25 @@ def test_kill_9_of_optimise_alone_leaves_no_process_of_the_study(tmp_path, worke
         parents = {}
         for pid in procs:
             try:
-                parents[pid] = int(Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[1])
+                parents[pid] = int(
+                    Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[1]
+                )
             except OSError:
                 return None
-        workers_ = [pid for pid, ppid in parents.items() if ppid == proc.pid and "spawn_main" in procs[pid]
-                    and "resource_tracker" not in procs[pid]] if workers > 1 else [proc.pid]
-        children = [pid for pid, ppid in parents.items() if ppid in workers_ and "spawn_main" in procs[pid]]
+        workers_ = (
+            [
+                pid
+                for pid, ppid in parents.items()
+                if ppid == proc.pid
+                and "spawn_main" in procs[pid]
+                and "resource_tracker" not in procs[pid]
+            ]
+            if workers > 1
+            else [proc.pid]
+        )
+        children = [
+            pid for pid, ppid in parents.items() if ppid in workers_ and "spawn_main" in procs[pid]
+        ]
         return procs if len(workers_) == workers and len(children) >= workers else None
 
     before = wait_until(evaluating, "every worker evaluating", proc)
@@ -290,7 +331,9 @@ def test_kill_9_of_optimise_alone_leaves_no_process_of_the_study(tmp_path, worke
     # the kernel kills them as their parents die: a guard of minutes, not a pause
     wait_until(lambda: not live_processes(proc.pid), "end of the study's processes", timeout=300)
     # and the folder is free: the same command resumes it
-    proc = cli_process("optimise", path, "--out", out, "--trials", len(log.logged_ids(out)) + 1, cwd=tmp_path)
+    proc = cli_process(
+        "optimise", path, "--out", out, "--trials", len(log.logged_ids(out)) + 1, cwd=tmp_path
+    )
     _, err = proc.communicate(timeout=PATIENCE)
     assert proc.returncode == 0 and "Traceback" not in err, err
 
@@ -333,11 +376,17 @@ def test_a_full_disk_fails_the_trial_cleanly_and_the_study_goes_on(tmp_path, cap
     code, stdout, err = run_cli(capsys, "optimise", path, "--out", out)
     assert code == 0 and "Traceback" not in err, err
     assert len(refused) == 1
-    assert "trial 1 failed: cannot write its log in" in err and "No space left on device; enqueued again" in err
+    assert (
+        "trial 1 failed: cannot write its log in" in err
+        and "No space left on device; enqueued again" in err
+    )
     trials = storage_trials(out)
     assert trials[1].state.name == "FAIL"
     assert "No space left on device" in trials[1].user_attrs["fail_reason"]
-    assert not (out / "slices" / "trial_id=1").exists() and not (out / "trials" / "trial_000001.parquet").exists()
+    assert (
+        not (out / "slices" / "trial_id=1").exists()
+        and not (out / "trials" / "trial_000001.parquet").exists()
+    )
     assert not [p for p in out.rglob("*.tmp")]
     complete = assert_log_matches_storage(out, trials)
     assert len(complete) == 4
@@ -375,8 +424,16 @@ def test_a_worker_killed_during_a_polish(tmp_path):
     killed: the run says so, releases its claims, replaces it and completes the budget;
     no claim is left naming the dead worker, and no trial is lost."""
     # a budget that the first polishes come long before: the dead worker is replaced
-    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 16, "optimiser.polish_every": 2,
-                                               "optimiser.polish_iterations": 2}))
+    path = write_study(
+        tmp_path,
+        tiny_study(
+            **{
+                "optimiser.trials": 16,
+                "optimiser.polish_every": 2,
+                "optimiser.polish_iterations": 2,
+            }
+        ),
+    )
     out = tmp_path / "res"
     stderr = tmp_path / "stderr.txt"
     with open(stderr, "w") as fh:  # read as the run goes on
@@ -396,7 +453,9 @@ def test_a_worker_killed_during_a_polish(tmp_path):
             break
         os.kill(pid, signal.SIGCONT)  # it had finished that polish meanwhile: the next one
     os.kill(pid, signal.SIGKILL)
-    wait_until(lambda: _study_attrs(out).get(key) != worker, "the dead worker's claim released", proc)
+    wait_until(
+        lambda: _study_attrs(out).get(key) != worker, "the dead worker's claim released", proc
+    )
     stdout, _ = proc.communicate(timeout=PATIENCE)
     err = stderr.read_text()
     assert proc.returncode == 0 and "Traceback" not in err, err
@@ -430,8 +489,18 @@ def test_postgresql_server_restarted_mid_study(tmp_path, own_postgres):
 
     def start():
         with open(stderr, "a") as fh:  # read as the run goes on
-            return cli_process("optimise", path, "--out", out, "--workers", 2, "--storage", url, cwd=tmp_path,
-                               stderr=fh)
+            return cli_process(
+                "optimise",
+                path,
+                "--out",
+                out,
+                "--workers",
+                2,
+                "--storage",
+                url,
+                cwd=tmp_path,
+                stderr=fh,
+            )
 
     proc = start()
     wait_until(lambda: len(log.logged_ids(out)) >= 2, "two logged trials", proc)

@@ -42,38 +42,50 @@ from tests.common import (
 
 
 # -- study files ------------------------------------------------------------------------
-@pytest.mark.parametrize("change, fragment", [
-    ({"colour": "red"}, "unknown key 'colour'"),
-    ({"design.anchors": 3}, "unknown key 'design.anchors'"),
-    ({"optimiser.sampler": "annealing"}, "'optimiser.sampler'"),
-    ({"design.m": 6}, "'m'"),
-    ({"design.m": [8, 8]}, "'design.m'"),
-    ({"design.m": 9}, "'symmetry'"),  # xy ties cables in fours
-    ({"design.base": "ceiling"}, "'base'"),
-    ({"design.frame_robot": None}, "'frame'"),
-    ({"design.frame": [0, 1, 0, 1, 0, 1]}, "not both"),
-    ({"design.frame_robot": None, "design.frame": [0, 1, 0, 1, 1, 0], "design.platform": [0, 1, 0, 1, 0, 1]},
-     "'design.frame'"),
-    ({"design.frame_robot": None, "design.frame": [0, 1, 0, 1, 0, 1]}, "'design.platform'"),
-    ({"evaluation.tol": 2}, "'evaluation.tol'"),
-    ({"evaluation.max_seconds": -1}, "'evaluation.max_seconds'"),
-    ({"evaluation.orientation_volumes": "yes"}, "'evaluation.orientation_volumes'"),
-    ({"constraints.task_box": [0, 1]}, "'constraints.task_box'"),
-    ({"objective.minimise": ["cost"]}, "'objective.minimise'"),
-    ({"objective.minimise": ["cables"]}, "'cables' needs several"),
-    ({"optimiser.baselines": ["SEGESTA"]}, "has 10 cables"),
-    ({"optimiser.baselines": ["No Such Robot"]}, "'optimiser.baselines'"),
-    ({"optimiser.trials": 0}, "'optimiser.trials'"),
-    ({"optimiser.trials": None}, "'trials' or 'hours'"),
-    ({"optimiser.polish_every": 0}, "'optimiser.polish_every'"),
-    ({"optimiser.pruner": "sometimes"}, "'optimiser.pruner'"),
-    ({"optimiser.pruner": "bound", "objective.minimise": ["frame_volume"]}, "single objective"),
-    ({"optimiser.prune_tol": 0}, "'optimiser.prune_tol'"),
-    ({"optimiser.polish_top": 1.5}, "'optimiser.polish_top'"),
-    ({"design.attach": "corners", "optimiser.sampler": "cmaes"}, "'cmaes'"),
-    ({"log.slices": "some"}, "'log.slices'"),
-    ({"name": "../x"}, "'name'"),
-])
+@pytest.mark.parametrize(
+    "change, fragment",
+    [
+        ({"colour": "red"}, "unknown key 'colour'"),
+        ({"design.anchors": 3}, "unknown key 'design.anchors'"),
+        ({"optimiser.sampler": "annealing"}, "'optimiser.sampler'"),
+        ({"design.m": 6}, "'m'"),
+        ({"design.m": [8, 8]}, "'design.m'"),
+        ({"design.m": 9}, "'symmetry'"),  # xy ties cables in fours
+        ({"design.base": "ceiling"}, "'base'"),
+        ({"design.frame_robot": None}, "'frame'"),
+        ({"design.frame": [0, 1, 0, 1, 0, 1]}, "not both"),
+        (
+            {
+                "design.frame_robot": None,
+                "design.frame": [0, 1, 0, 1, 1, 0],
+                "design.platform": [0, 1, 0, 1, 0, 1],
+            },
+            "'design.frame'",
+        ),
+        ({"design.frame_robot": None, "design.frame": [0, 1, 0, 1, 0, 1]}, "'design.platform'"),
+        ({"evaluation.tol": 2}, "'evaluation.tol'"),
+        ({"evaluation.max_seconds": -1}, "'evaluation.max_seconds'"),
+        ({"evaluation.orientation_volumes": "yes"}, "'evaluation.orientation_volumes'"),
+        ({"constraints.task_box": [0, 1]}, "'constraints.task_box'"),
+        ({"objective.minimise": ["cost"]}, "'objective.minimise'"),
+        ({"objective.minimise": ["cables"]}, "'cables' needs several"),
+        ({"optimiser.baselines": ["SEGESTA"]}, "has 10 cables"),
+        ({"optimiser.baselines": ["No Such Robot"]}, "'optimiser.baselines'"),
+        ({"optimiser.trials": 0}, "'optimiser.trials'"),
+        ({"optimiser.trials": None}, "'trials' or 'hours'"),
+        ({"optimiser.polish_every": 0}, "'optimiser.polish_every'"),
+        ({"optimiser.pruner": "sometimes"}, "'optimiser.pruner'"),
+        (
+            {"optimiser.pruner": "bound", "objective.minimise": ["frame_volume"]},
+            "single objective",
+        ),
+        ({"optimiser.prune_tol": 0}, "'optimiser.prune_tol'"),
+        ({"optimiser.polish_top": 1.5}, "'optimiser.polish_top'"),
+        ({"design.attach": "corners", "optimiser.sampler": "cmaes"}, "'cmaes'"),
+        ({"log.slices": "some"}, "'log.slices'"),
+        ({"name": "../x"}, "'name'"),
+    ],
+)
 def test_bad_study_file_names_the_key(tmp_path, capsys, change, fragment):
     assert_bad_study(tmp_path, capsys, tiny_study(**change), fragment)
 
@@ -102,8 +114,10 @@ PLATFORM = np.array([[-0.2, -0.1, -0.05], [0.2, 0.1, 0.05]])
 
 
 def random_params(space: DesignSpace, rng) -> dict:
-    return {p.name: (int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high)))
-            for p in space.parameters}
+    return {
+        p.name: (int(rng.choice(p.choices)) if p.choices else float(rng.uniform(p.low, p.high)))
+        for p in space.parameters
+    }
 
 
 def mirror(points: np.ndarray, box: np.ndarray, axis: int) -> np.ndarray:
@@ -138,14 +152,21 @@ def test_anchors_lie_where_the_layout_says(m, base):
 
 
 @pytest.mark.parametrize("symmetry, axes", [("x", [0]), ("y", [1]), ("xy", [0, 1])])
-@pytest.mark.parametrize("base, attach", [("posts", "free"), ("faces", "free"), ("free", "corners")])
+@pytest.mark.parametrize(
+    "base, attach", [("posts", "free"), ("faces", "free"), ("free", "corners")]
+)
 def test_mirror_symmetry_maps_the_robot_onto_itself(symmetry, axes, base, attach):
     space = DesignSpace(8, FRAME, PLATFORM, base=base, attach=attach, symmetry=symmetry)
-    assert len(space.parameters) < len(DesignSpace(8, FRAME, PLATFORM, base=base, attach=attach).parameters)
+    assert len(space.parameters) < len(
+        DesignSpace(8, FRAME, PLATFORM, base=base, attach=attach).parameters
+    )
     robot = space.robot(random_params(space, np.random.default_rng(1)))
     cables = cable_set(robot.base, robot.platform)
     for axis in axes:
-        assert cable_set(mirror(robot.base, FRAME, axis), mirror(robot.platform, PLATFORM, axis)) == cables
+        assert (
+            cable_set(mirror(robot.base, FRAME, axis), mirror(robot.platform, PLATFORM, axis))
+            == cables
+        )
 
 
 def test_frame_scale_scales_x_and_y_about_the_centre():
@@ -156,15 +177,24 @@ def test_frame_scale_scales_x_and_y_about_the_centre():
     assert space.frame_volume(params) == pytest.approx(2.0 * 1.5 * 3.0)
 
 
-@pytest.mark.parametrize("name, base, symmetry", [("IPAnema 2", "posts", "xy"), ("IPAnema 2", "faces", "none"),
-                                                  (FAST, "posts", "xy"), ("MACARM", "free", "none")])
+@pytest.mark.parametrize(
+    "name, base, symmetry",
+    [
+        ("IPAnema 2", "posts", "xy"),
+        ("IPAnema 2", "faces", "none"),
+        (FAST, "posts", "xy"),
+        ("MACARM", "free", "none"),
+    ],
+)
 def test_baseline_projection_is_exact_for_robots_of_the_layout(name, base, symmetry):
     ref = library.load(name)
     frame = np.array([ref.base.min(0), ref.base.max(0)])
     plat = np.array([ref.platform.min(0), ref.platform.max(0)])
     space = DesignSpace(ref.m, frame, plat, base=base, symmetry=symmetry)
     fitted = fit_to_boxes(ref, frame, plat)
-    assert cable_set(fitted.base, fitted.platform) == cable_set(ref.base, ref.platform)  # already fills its boxes
+    assert cable_set(fitted.base, fitted.platform) == cable_set(
+        ref.base, ref.platform
+    )  # already fills its boxes
     params, rms = space.project(fitted)
     assert rms < 1e-9
     robot = space.robot(params)
@@ -193,7 +223,10 @@ def test_degenerate_design_scores_zero_with_its_reason():
         params[f"attach4_{c}"] = params[f"attach0_{c}"]
     outcome = evaluate_design(config, space, params)
     assert outcome.values == [0.0] and not outcome.row["feasible"]
-    assert outcome.row["reason"].startswith("degenerate design") and "identical" in outcome.row["reason"]
+    assert (
+        outcome.row["reason"].startswith("degenerate design")
+        and "identical" in outcome.row["reason"]
+    )
 
 
 def test_anchor_distance_constraint():
@@ -209,8 +242,10 @@ def test_anchor_distance_constraint():
     assert dist == pytest.approx(np.min(d[d > 0]))
 
 
-@pytest.mark.parametrize("box, feasible", [([0.45, 0.55, 0.45, 0.55, 0.45, 0.55], True),
-                                           ([-0.1, 1.1, -0.1, 1.1, 0.0, 1.0], False)])
+@pytest.mark.parametrize(
+    "box, feasible",
+    [([0.45, 0.55, 0.45, 0.55, 0.45, 0.55], True), ([-0.1, 1.1, -0.1, 1.1, 0.0, 1.0], False)],
+)
 def test_task_box_constraint(box, feasible):
     config = config_of(**{"constraints.task_box": box, "design.symmetry": "none"})
     space = config.designs[8]
@@ -220,7 +255,9 @@ def test_task_box_constraint(box, feasible):
     if not feasible:
         assert "task box" in outcome.row["reason"] and outcome.values[0] == 0.0
     centre = np.array([[np.mean(box[0:2]), np.mean(box[2:4]), np.mean(box[4:6])]])
-    assert bool(wrench_closure(space.robot(params), centre)[0]) is True  # the box centre is inside either way
+    assert (
+        bool(wrench_closure(space.robot(params), centre)[0]) is True
+    )  # the box centre is inside either way
 
 
 def test_evaluation_error_is_recorded_not_raised(monkeypatch):
@@ -233,11 +270,15 @@ def test_evaluation_error_is_recorded_not_raised(monkeypatch):
     config = config_of()
     space = config.designs[8]
     outcome = evaluate_design(config, space, random_params(space, np.random.default_rng(4)))
-    assert outcome.values == [0.0] and outcome.row["reason"] == "evaluation failed: ZeroDivisionError: boom"
+    assert (
+        outcome.values == [0.0]
+        and outcome.row["reason"] == "evaluation failed: ZeroDivisionError: boom"
+    )
 
 
-
-def test_warnings_logged_or_raised_in_an_evaluation_go_to_the_trial_row(monkeypatch, recwarn, caplog):
+def test_warnings_logged_or_raised_in_an_evaluation_go_to_the_trial_row(
+    monkeypatch, recwarn, caplog
+):
     """A library's Python warning (cvxpy's "Solution may be inaccurate", printed while the
     row would say nothing) is a trial's warning like a logged one."""
     import logging
@@ -263,6 +304,7 @@ def test_warnings_logged_or_raised_in_an_evaluation_go_to_the_trial_row(monkeypa
     assert raised.startswith("UserWarning: Solution may be inaccurate. (test_optimise.py:")
     assert not recwarn.list and not caplog.records  # nothing reached the terminal
 
+
 def test_sandbox_kills_an_evaluation_at_its_time_limit():
     sandbox = Sandbox()
     try:
@@ -287,13 +329,17 @@ def test_a_new_evaluation_process_compiles_the_kernels_outside_the_time_limit():
         assert sandbox.run(pow, (2, 10), 0.5) == 1024
     finally:
         sandbox.close(kill=True)
-    code = ("from numba.core.registry import CPUDispatcher\n"
-            "from cdpr_design.design.objective import warm_up\n"
-            "from cdpr_design.section import kernels\n"
-            "warm_up()\n"
-            "print([n for n in kernels.__all__ if isinstance(getattr(kernels, n), CPUDispatcher)\n"
-            "       and not getattr(kernels, n).signatures])\n")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    code = (
+        "from numba.core.registry import CPUDispatcher\n"
+        "from cdpr_design.design.objective import warm_up\n"
+        "from cdpr_design.section import kernels\n"
+        "warm_up()\n"
+        "print([n for n in kernels.__all__ if isinstance(getattr(kernels, n), CPUDispatcher)\n"
+        "       and not getattr(kernels, n).signatures])\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=600
+    )
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == "[]", done.stdout
 
@@ -353,12 +399,17 @@ def test_logged_volume_agrees_with_monte_carlo(finished_study):
     row = rows.loc[rows["volume"].idxmax()]
     robot = Robot.from_dict(tomllib.loads(row["robot_toml"]))
     rng = np.random.default_rng(11)
-    lo, hi = robot.base.min(0) - 0.1, robot.base.max(0) + 0.1  # identity: the WCW lies in the anchors' hull
+    lo, hi = (
+        robot.base.min(0) - 0.1,
+        robot.base.max(0) + 0.1,
+    )  # identity: the WCW lies in the anchors' hull
     n = 60_000
     inside = wrench_closure(robot, rng.uniform(lo, hi, (n, 3)))
     p, vbox = inside.mean(), np.prod(hi - lo)
     sigma = vbox * np.sqrt(p * (1 - p) / n)
-    assert abs(row["volume"] - p * vbox) < 4 * sigma + 2e-2 * row["volume"]  # MC error + the study's tol
+    assert (
+        abs(row["volume"] - p * vbox) < 4 * sigma + 2e-2 * row["volume"]
+    )  # MC error + the study's tol
 
 
 def test_logged_slices_agree_with_the_point_test(finished_study):
@@ -396,12 +447,24 @@ def test_best_writes_a_robot_that_reproduces_the_logged_volume(finished_study, t
     assert code == 0, err
     best = json.loads(stdout)
     rows = log.read_trials(out)
-    assert best["volume"] == rows["objective"].max() and best["trial_id"] == int(rows.loc[rows["objective"].idxmax(), "trial_id"])
+    assert best["volume"] == rows["objective"].max() and best["trial_id"] == int(
+        rows.loc[rows["objective"].idxmax(), "trial_id"]
+    )
     robot = Robot.from_toml(target)
     ws = evaluate_workspace(robot, None, tol=1e-2, margin_samples=0)
     assert ws.volume == pytest.approx(best["volume"], rel=1e-12)
-    code, stdout, _ = run_cli(capsys, "volume", target, "--orientations", out / "orientations.toml", "--tol", "0.01",
-                              "--json", "--margin-samples", "0")
+    code, stdout, _ = run_cli(
+        capsys,
+        "volume",
+        target,
+        "--orientations",
+        out / "orientations.toml",
+        "--tol",
+        "0.01",
+        "--json",
+        "--margin-samples",
+        "0",
+    )
     assert code == 0 and json.loads(stdout)["volume"] == pytest.approx(best["volume"], rel=1e-12)
 
 
@@ -422,11 +485,17 @@ def test_resume_with_a_different_study_is_refused(finished_study, tmp_path, caps
 def test_more_trials_continue_the_same_study(tmp_path):
     from cdpr_design.design.study import run_study
 
-    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.baselines": []})))
+    config = StudyConfig.from_toml(
+        write_study(tmp_path, tiny_study(**{"optimiser.baselines": []}))
+    )
     run_study(config, tmp_path / "res", trials=2)
     summary = run_study(config, tmp_path / "res", trials=3)
     assert summary.completed == 3 and summary.ran == 1
-    assert assert_log_matches_storage(tmp_path / "res", storage_trials(tmp_path / "res")) == {0, 1, 2}
+    assert assert_log_matches_storage(tmp_path / "res", storage_trials(tmp_path / "res")) == {
+        0,
+        1,
+        2,
+    }
 
 
 def test_a_resumed_study_removes_the_files_a_killed_writer_left(tmp_path):
@@ -436,11 +505,15 @@ def test_a_resumed_study_removes_the_files_a_killed_writer_left(tmp_path):
     worker may be writing it) and files it did not name."""
     from cdpr_design.design.study import run_study
 
-    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.baselines": []})))
+    config = StudyConfig.from_toml(
+        write_study(tmp_path, tiny_study(**{"optimiser.baselines": []}))
+    )
     out = tmp_path / "res"
     run_study(config, out, trials=2)
-    left = [out / "trials" / ".trial_000001.parquet.k1ll3d.parquet.tmp",
-            out / "slices" / "trial_id=1" / ".part.parquet.k1ll3d.parquet.tmp"]
+    left = [
+        out / "trials" / ".trial_000001.parquet.k1ll3d.parquet.tmp",
+        out / "slices" / "trial_id=1" / ".part.parquet.k1ll3d.parquet.tmp",
+    ]
     other = out / "trials" / ".trial_000099.parquet.w0rk3r.parquet.tmp"
     stray = out / "trials" / ".trial_notes.tmp"  # not named as the log names its files
     for f in left + [other, stray]:
@@ -482,8 +555,9 @@ def test_every_sampler_runs_a_study(tmp_path, sampler):
     the design space: trials after the baseline differ from it."""
     from cdpr_design.design.study import run_study
 
-    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.sampler": sampler,
-                                                                       "optimiser.trials": 3})))
+    config = StudyConfig.from_toml(
+        write_study(tmp_path, tiny_study(**{"optimiser.sampler": sampler, "optimiser.trials": 3}))
+    )
     summary = run_study(config, tmp_path / "res")
     assert summary.completed == 3
     rows = log.read_trials(tmp_path / "res")
@@ -501,10 +575,13 @@ def test_the_samplers_learn_from_pruned_trials(tmp_path, sampler):
 
     from cdpr_design.design import storage
 
-    config = StudyConfig.from_toml(write_study(tmp_path, tiny_study(**{"optimiser.sampler": sampler})))
+    config = StudyConfig.from_toml(
+        write_study(tmp_path, tiny_study(**{"optimiser.sampler": sampler}))
+    )
     dists = {k: optuna.distributions.FloatDistribution(0.0, 1.0) for k in ("x", "y")}
     nexts = []
     for score in (lambda p: p["x"], lambda p: -p["x"]):
+
         def objective(trial, score=score):
             value = score({k: trial.suggest_float(k, 0.0, 1.0) for k in dists})
             if trial.number == 0:
@@ -521,8 +598,16 @@ def test_the_samplers_learn_from_pruned_trials(tmp_path, sampler):
 def test_cable_counts_take_turns_with_their_own_parameters(tmp_path):
     from cdpr_design.design.study import run_study
 
-    data = tiny_study(**{"design.m": [7, 8], "design.symmetry": "none", "optimiser.baselines": [],
-                         "optimiser.trials": 4, "objective.minimise": ["cables"], "optimiser.sampler": "nsga2"})
+    data = tiny_study(
+        **{
+            "design.m": [7, 8],
+            "design.symmetry": "none",
+            "optimiser.baselines": [],
+            "optimiser.trials": 4,
+            "objective.minimise": ["cables"],
+            "optimiser.sampler": "nsga2",
+        }
+    )
     config = StudyConfig.from_toml(write_study(tmp_path, data))
     run_study(config, tmp_path / "res")
     rows = log.read_trials(tmp_path / "res")
@@ -530,8 +615,16 @@ def test_cable_counts_take_turns_with_their_own_parameters(tmp_path):
     for _, row in rows.iterrows():
         params = json.loads(row["params_json"])
         assert all(k.startswith(f"m{row['m']}_") for k in params)
-        assert len(params) == 4 * row["m"] and len(row["values"]) == 2 and row["values"][1] == row["m"]
-        assert Robot.from_dict(tomllib.loads(row["robot_toml"])).m == row["m"] if row["robot_toml"] else True
+        assert (
+            len(params) == 4 * row["m"]
+            and len(row["values"]) == 2
+            and row["values"][1] == row["m"]
+        )
+        assert (
+            Robot.from_dict(tomllib.loads(row["robot_toml"])).m == row["m"]
+            if row["robot_toml"]
+            else True
+        )
 
 
 # -- workers (real processes; their faults: test_faults.py) ------------------------------
@@ -556,8 +649,18 @@ def _pruned_study(tmp_path, trials: int, **changes):
     folder, log rows, pruned trials and best complete score."""
     from cdpr_design.design.study import run_study
 
-    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": trials, "optimiser.pruner": "bound",
-                                               "optimiser.prune_top": 2, "optimiser.sampler": "random", **changes}))
+    path = write_study(
+        tmp_path,
+        tiny_study(
+            **{
+                "optimiser.trials": trials,
+                "optimiser.pruner": "bound",
+                "optimiser.prune_top": 2,
+                "optimiser.sampler": "random",
+                **changes,
+            }
+        ),
+    )
     config = StudyConfig.from_toml(path)
     out = tmp_path / "res"
     run_study(config, out)
@@ -579,11 +682,18 @@ def test_the_bound_pruner_stops_designs_that_cannot_reach_the_best(tmp_path):
     config, out, rows, pruned, best = _pruned_study(tmp_path, 4)
     for t in pruned:
         row = rows[rows["trial_id"] == t.number].iloc[0]
-        assert not row["feasible"] and row["objective"] == 0 and row["reason"].startswith("pruned: ")
+        assert (
+            not row["feasible"] and row["objective"] == 0 and row["reason"].startswith("pruned: ")
+        )
         assert row["volume"] == t.user_attrs["coarse_volume"] == t.intermediate_values[0]
         if row["robot_toml"]:
             robot = Robot.from_dict(tomllib.loads(row["robot_toml"]))
-            assert evaluate_workspace(robot, config.orientations, tol=config.tol, margin_samples=0).volume < best
+            assert (
+                evaluate_workspace(
+                    robot, config.orientations, tol=config.tol, margin_samples=0
+                ).volume
+                < best
+            )
     assert f"{len(pruned)} more pruned" in load_report(out).progress["text"]
 
 
@@ -594,7 +704,9 @@ def test_the_bound_pruner_bounds_a_set_by_its_own_coarse_volume(tmp_path):
     at the study's tolerance the set does not reach the best."""
     from cdpr_design import evaluate_workspace
 
-    config, _, rows, pruned, best = _pruned_study(tmp_path, 5, orientations={"rpy": [[0, 0, 0], [8, 0, 0]]})
+    config, _, rows, pruned, best = _pruned_study(
+        tmp_path, 5, orientations={"rpy": [[0, 0, 0], [8, 0, 0]]}
+    )
     for t in pruned[:3]:
         row = rows[rows["trial_id"] == t.number].iloc[0]
         assert "the orientation set's coarse volume" in row["reason"]
@@ -602,9 +714,16 @@ def test_the_bound_pruner_bounds_a_set_by_its_own_coarse_volume(tmp_path):
         assert row["volume"] == bound == t.intermediate_values[0]
         if row["robot_toml"]:
             robot = Robot.from_dict(tomllib.loads(row["robot_toml"]))
-            coarse = evaluate_workspace(robot, config.orientations, tol=config.prune_tol, margin_samples=0)
+            coarse = evaluate_workspace(
+                robot, config.orientations, tol=config.prune_tol, margin_samples=0
+            )
             assert coarse.volume == pytest.approx(bound, rel=1e-9)
-            assert evaluate_workspace(robot, config.orientations, tol=config.tol, margin_samples=0).volume < best
+            assert (
+                evaluate_workspace(
+                    robot, config.orientations, tol=config.tol, margin_samples=0
+                ).volume
+                < best
+            )
 
 
 def test_the_bound_pruner_compares_a_design_with_the_best_of_its_cable_count():
@@ -617,18 +736,30 @@ def test_the_bound_pruner_compares_a_design_with_the_best_of_its_cable_count():
     study = optuna.create_study(direction="maximize")
     dist = {"x": optuna.distributions.FloatDistribution(0, 1)}
     for m, score in [(7, 10.0), (7, 11.0), (12, 50.0), (12, 60.0)]:
-        study.add_trial(optuna.trial.create_trial(params={"x": 0.5}, distributions=dist, values=[score],
-                                                  user_attrs={"m": m}))
+        study.add_trial(
+            optuna.trial.create_trial(
+                params={"x": 0.5}, distributions=dist, values=[score], user_attrs={"m": m}
+            )
+        )
     pruner = BoundPruner(top=2, prune_tol=0.0)
 
     def coarse(m, volume):
-        return optuna.trial.create_trial(params={"x": 0.5}, distributions=dist, state=optuna.trial.TrialState.PRUNED,
-                                         intermediate_values={0: volume}, user_attrs={"m": m, "coarse_error": 0.0})
+        return optuna.trial.create_trial(
+            params={"x": 0.5},
+            distributions=dist,
+            state=optuna.trial.TrialState.PRUNED,
+            intermediate_values={0: volume},
+            user_attrs={"m": m, "coarse_error": 0.0},
+        )
 
-    assert not pruner.prune(study, coarse(7, 20.0))  # above the 7-cable 2nd best (10), below the 12-cable one
+    assert not pruner.prune(
+        study, coarse(7, 20.0)
+    )  # above the 7-cable 2nd best (10), below the 12-cable one
     assert pruner.prune(study, coarse(7, 9.0))
     assert pruner.prune(study, coarse(12, 20.0))
-    assert not pruner.prune(study, coarse(9, 1.0))  # no complete 9-cable trial yet: nothing to compare with
+    assert not pruner.prune(
+        study, coarse(9, 1.0)
+    )  # no complete 9-cable trial yet: nothing to compare with
 
 
 def test_two_workers_on_postgresql_share_one_study(tmp_path):
@@ -641,9 +772,16 @@ def test_two_workers_on_postgresql_share_one_study(tmp_path):
     # outlast the budget, or the first machine runs them all
     path = write_study(tmp_path, tiny_study(name=name, **{"optimiser.trials": 32}))
     outs = [tmp_path / "res1", tmp_path / "res2"]
-    first = cli_process("optimise", path, "--out", outs[0], "--storage", url, "--seed", 1, cwd=tmp_path)
+    first = cli_process(
+        "optimise", path, "--out", outs[0], "--storage", url, "--seed", 1, cwd=tmp_path
+    )
     wait_for_rows(outs[0], 1, first)  # the second machine joins a running study
-    procs = [first, cli_process("optimise", path, "--out", outs[1], "--storage", url, "--seed", 2, cwd=tmp_path)]
+    procs = [
+        first,
+        cli_process(
+            "optimise", path, "--out", outs[1], "--storage", url, "--seed", 2, cwd=tmp_path
+        ),
+    ]
     for p in procs:
         _, err = p.communicate(timeout=PATIENCE)
         assert p.returncode == 0, err
@@ -656,9 +794,15 @@ def test_two_workers_on_postgresql_share_one_study(tmp_path):
             per_worker[t.user_attrs["worker"]] = per_worker.get(t.user_attrs["worker"], 0) + 1
     assert len(per_worker) == 2 and sum(per_worker.values()) == len(complete)
     for out in outs:  # each machine's trials in its own folder
-        mine = {t.number for t in trials if t.user_attrs.get("results_folder", "").endswith(str(out.resolve()))}
+        mine = {
+            t.number
+            for t in trials
+            if t.user_attrs.get("results_folder", "").endswith(str(out.resolve()))
+        }
         assert log.logged_ids(out) <= mine
-    assert sum(1 for t in trials if t.user_attrs.get("baseline")) == 1  # enqueued once, not per worker
+    assert (
+        sum(1 for t in trials if t.user_attrs.get("baseline")) == 1
+    )  # enqueued once, not per worker
 
 
 @pytest.mark.parametrize("tol", [1e-2, 1e-3])
@@ -679,10 +823,16 @@ def test_a_workspace_that_fills_the_anchors_box_is_not_a_tracer_defect(tol):
     assert box == pytest.approx(9.5 * 6.25 * 3.5, rel=1e-12)
     corners = np.array(np.meshgrid(*zip(lo + 1e-6, hi - 1e-6))).reshape(3, -1).T
     assert wrench_closure(robot, corners, method="hyperplane", tol=1e-13).all()
-    outside = np.array([[0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), hi[2] + 1e-6],
-                        [hi[0] + 1e-6, 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])]])
+    outside = np.array(
+        [
+            [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), hi[2] + 1e-6],
+            [hi[0] + 1e-6, 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])],
+        ]
+    )
     assert not wrench_closure(robot, outside, method="hyperplane", tol=1e-13).any()
     ws = evaluate_workspace(robot, None, tol=tol, margin_samples=0)
     assert abs(ws.volume - box) <= ws.volume_error <= tol * box
     assert beyond_the_anchors_box(ws.volume, ws.volume_error, box) == ""
-    assert "tracer defect" in beyond_the_anchors_box(box + 2 * ws.volume_error, ws.volume_error, box)
+    assert "tracer defect" in beyond_the_anchors_box(
+        box + 2 * ws.volume_error, ws.volume_error, box
+    )

@@ -28,10 +28,16 @@ LIBRARY_DIR = Path(library.__file__).resolve().parent
 
 needs_shared = pytest.mark.skipif(not TSV.is_file(), reason=f"peer data not found at {SHARED}")
 
-CASPR, WIREX, CDPYR, WIPY3 = "darwinlau/CASPR", "gldkhoward/WireX", "cable-robots/cdpyr", "aadithyaram1997/my_projects"
+CASPR, WIREX, CDPYR, WIPY3 = (
+    "darwinlau/CASPR",
+    "gldkhoward/WireX",
+    "cable-robots/cdpyr",
+    "aadithyaram1997/my_projects",
+)
 
 
 # -- an independent reading of the peer TSV --------------------------------------------------
+
 
 @dataclass(frozen=True)
 class Peer:
@@ -72,7 +78,11 @@ def read_peers(path: Path) -> tuple[list[Peer], list[str]]:
     with open(path, encoding="utf-8", newline="") as fh:
         lines = fh.read().splitlines()
     comments = [line for line in lines if line.startswith("#")]
-    rows = list(csv.DictReader((line for line in lines if line and not line.startswith("#")), delimiter="\t"))
+    rows = list(
+        csv.DictReader(
+            (line for line in lines if line and not line.startswith("#")), delimiter="\t"
+        )
+    )
     groups: dict[tuple[str, str], list[dict]] = {}
     for row in rows:
         assert row["units"] == "m", f"the TSV rows are in metres: {row}"
@@ -81,7 +91,16 @@ def read_peers(path: Path) -> tuple[list[Peer], list[str]]:
     for (robot, variant), group in groups.items():
         first = group[0]
         assert all(int(r["n_cables"]) == len(group) for r in group)
-        peers.append(Peer(robot, variant, first["source_repo"], first["source_path"], first["commit"], tuple(group)))
+        peers.append(
+            Peer(
+                robot,
+                variant,
+                first["source_repo"],
+                first["source_path"],
+                first["commit"],
+                tuple(group),
+            )
+        )
     return peers, comments
 
 
@@ -97,8 +116,12 @@ def expected_names(peers: list[Peer]) -> dict[str, Peer]:
     """The library name of every TSV variant, by the naming rule of the library issue."""
     names = []
     for p in peers:
-        plain = (p.variant == "original" or p.variant.startswith("wcrfx")
-                 or (p.repo == CDPYR and p.variant.startswith("sample.")) or p.repo == WIPY3)
+        plain = (
+            p.variant == "original"
+            or p.variant.startswith("wcrfx")
+            or (p.repo == CDPYR and p.variant.startswith("sample."))
+            or p.repo == WIPY3
+        )
         names.append(p.robot if plain else f"{p.robot} {p.variant}")
     suffix = {WIREX: " (WireX)", CDPYR: " (cdpyr)", WIPY3: " (WiPy3)"}
     clashes: dict[str, list[int]] = {}
@@ -116,9 +139,18 @@ def expected_names(peers: list[Peer]) -> dict[str, Peer]:
 EXPECTED = expected_names(PEERS) if PEERS else {}
 
 SUSPENDED = {
-    "CoGiRo", "CoGiRo (WireX)", "CoGiRo (cdpyr)", "CAROCA", "CAROCA gazebo_sim",
-    "CAROCA with_rotating_pulleys (pulley)", "ACROBOT", "HRPCables", "ExpoLeft", "ExpoRight",
-    "EXPO2015_Lucia", "EXPO2015_Roberto",
+    "CoGiRo",
+    "CoGiRo (WireX)",
+    "CoGiRo (cdpyr)",
+    "CAROCA",
+    "CAROCA gazebo_sim",
+    "CAROCA with_rotating_pulleys (pulley)",
+    "ACROBOT",
+    "HRPCables",
+    "ExpoLeft",
+    "ExpoRight",
+    "EXPO2015_Lucia",
+    "EXPO2015_Roberto",
 }
 NO_WC_NOT_SUSPENDED = {"CableMasterRobot", "Sample 3R3T robot", "Segesta (WireX)"}
 
@@ -130,10 +162,13 @@ def assert_same_numbers(robot: Robot, peer: Peer, tension: bool = True) -> None:
         if peer.tension is None:
             assert robot.tension_limits is None, peer.label
         else:
-            np.testing.assert_array_equal(robot.tension_limits, peer.tension, err_msg=f"{peer.label}: tension")
+            np.testing.assert_array_equal(
+                robot.tension_limits, peer.tension, err_msg=f"{peer.label}: tension"
+            )
 
 
 # -- writers of CASPR and WireX files from TSV rows -------------------------------------------
+
 
 def caspr_cable(row: dict, pulley: bool = False, kind: str = "cable_ideal") -> str:
     props = ""
@@ -145,13 +180,15 @@ def caspr_cable(row: dict, pulley: bool = False, kind: str = "cable_ideal") -> s
     a = f"{row['Ax']} {row['Ay']} {row['Az']}"
     b = f"{row['Bx']} {row['By']} {row['Bz']}"
     if pulley:
-        base = (f"        <base_rotating_pulley>\n          <fixed_location>{a}</fixed_location>\n"
-                "          <pulley_radius>0.045</pulley_radius>\n          <cable_entry_vector>0 0 1</cable_entry_vector>\n"
-                "        </base_rotating_pulley>\n")
+        base = (
+            f"        <base_rotating_pulley>\n          <fixed_location>{a}</fixed_location>\n"
+            "          <pulley_radius>0.045</pulley_radius>\n          <cable_entry_vector>0 0 1</cable_entry_vector>\n"
+            "        </base_rotating_pulley>\n"
+        )
     else:
         base = f"        <attachment>\n          <link>0</link>\n          <location>{a}</location>\n        </attachment>\n"
     return (
-        f'    <{kind} name={quoteattr("cable " + row["cable"])} attachment_reference={quoteattr(row.get("B_ref", "joint"))}>\n'
+        f"    <{kind} name={quoteattr('cable ' + row['cable'])} attachment_reference={quoteattr(row.get('B_ref', 'joint'))}>\n"
         f"{props}      <attachments>\n{base}"
         f"        <attachment>\n          <link>1</link>\n          <location>{b}</location>\n        </attachment>\n"
         f"      </attachments>\n    </{kind}>\n"
@@ -161,9 +198,14 @@ def caspr_cable(row: dict, pulley: bool = False, kind: str = "cable_ideal") -> s
 def caspr_file(sets: dict[str, list[str]], default: str | None) -> str:
     """A cables file; ``sets`` maps a set id to its cable element texts."""
     attr = f" default_cable_set={quoteattr(default)}" if default is not None else ""
-    body = "".join(f"  <cable_set id={quoteattr(sid)}>\n{''.join(cables)}  </cable_set>\n" for sid, cables in sets.items())
-    return ('<?xml version="1.0" encoding="utf-8"?>\n<!DOCTYPE cables SYSTEM "../../../../templates/cables.dtd">\n'
-            f"<cables{attr}>\n{body}</cables>\n")
+    body = "".join(
+        f"  <cable_set id={quoteattr(sid)}>\n{''.join(cables)}  </cable_set>\n"
+        for sid, cables in sets.items()
+    )
+    return (
+        '<?xml version="1.0" encoding="utf-8"?>\n<!DOCTYPE cables SYSTEM "../../../../templates/cables.dtd">\n'
+        f"<cables{attr}>\n{body}</cables>\n"
+    )
 
 
 def set_id(peer: Peer) -> str:
@@ -171,8 +213,10 @@ def set_id(peer: Peer) -> str:
 
 
 def wcrfx_chain(i: int, base: tuple[str, str, str], platform: tuple[str, str, str]) -> str:
-    rot = ('a11="1.000000" a21="0.000000" a31="0.000000" a12="0.000000" a22="1.000000" a32="0.000000" '
-           'a13="0.000000" a23="0.000000" a33="1.000000"')
+    rot = (
+        'a11="1.000000" a21="0.000000" a31="0.000000" a12="0.000000" a22="1.000000" a32="0.000000" '
+        'a13="0.000000" a23="0.000000" a33="1.000000"'
+    )
     return (
         f'            <chain id="{i}" winchtype="Winde">\n'
         f'                <base x="{base[0]}" y="{base[1]}" z="{base[2]}" {rot} radius="0.025000" />\n'
@@ -181,13 +225,20 @@ def wcrfx_chain(i: int, base: tuple[str, str, str], platform: tuple[str, str, st
     )
 
 
-def wcrfx_file(chains: list[str], name: str = "robot", author: str = "tests",
-               loads: tuple[str, str] | None = None) -> str:
-    app = (f'        <application name="app" id="1" min_cable_load="{loads[0]}" max_cable_load="{loads[1]}" />\n'
-           if loads else "")
+def wcrfx_file(
+    chains: list[str],
+    name: str = "robot",
+    author: str = "tests",
+    loads: tuple[str, str] | None = None,
+) -> str:
+    app = (
+        f'        <application name="app" id="1" min_cable_load="{loads[0]}" max_cable_load="{loads[1]}" />\n'
+        if loads
+        else ""
+    )
     return (
         '<models version="0.31">\n'
-        f"    <robot name={quoteattr(name)} id=\"1.0\" author={quoteattr(author)} motionpattern=\"3R3T\">\n"
+        f'    <robot name={quoteattr(name)} id="1.0" author={quoteattr(author)} motionpattern="3R3T">\n'
         f"        <geometry>\n{''.join(chains)}        </geometry>\n"
         '        <platform name="p" mass="25.000000">\n'
         '            <centerofgravity x="0.000000" y="1.000000" z="0.200000" />\n'
@@ -200,13 +251,17 @@ def wcrfx_file(chains: list[str], name: str = "robot", author: str = "tests",
 
 
 def peer_wcrfx(peer: Peer) -> str:
-    chains = [wcrfx_chain(int(r["cable"]), (r["Ax"], r["Ay"], r["Az"]), (r["Bx"], r["By"], r["Bz"])) for r in peer.rows]
+    chains = [
+        wcrfx_chain(int(r["cable"]), (r["Ax"], r["Ay"], r["Az"]), (r["Bx"], r["By"], r["Bz"]))
+        for r in peer.rows
+    ]
     loads = (peer.rows[0]["fmin"], peer.rows[0]["fmax"]) if peer.uniform_tension else None
     author = peer.variant.split("author=", 1)[1] if "author=" in peer.variant else "tests"
     return wcrfx_file(chains, name=peer.robot, author=author, loads=loads)
 
 
 # -- the two real files ------------------------------------------------------------------------
+
 
 def peer(robot: str, variant_prefix: str) -> Peer:
     found = [p for p in PEERS if p.robot == robot and p.variant.startswith(variant_prefix)]
@@ -255,7 +310,9 @@ def test_caspr_file_with_all_cable_sets_round_trips(tmp_path, source_path):
     """Each CASPR source file rebuilt from the TSV, with all its cable sets."""
     by_name = {id(p): n for n, p in EXPECTED.items()}
     peers = [p for p in PEERS if p.path == source_path]
-    sets = {set_id(p): [caspr_cable(r, pulley="(pulley)" in p.variant) for r in p.rows] for p in peers}
+    sets = {
+        set_id(p): [caspr_cable(r, pulley="(pulley)" in p.variant) for r in p.rows] for p in peers
+    }
     default = "original" if "original" in sets else next(iter(sets))
     path = tmp_path / Path(source_path).name
     path.write_text(caspr_file(sets, default), encoding="utf-8")
@@ -278,7 +335,9 @@ def test_every_tsv_robot_round_trips_through_both_formats(tmp_path, name, fmt):
     p = EXPECTED[name]
     if fmt == "caspr":
         path = tmp_path / "robot_cables.xml"
-        path.write_text(caspr_file({"only": [caspr_cable(r) for r in p.rows]}, None), encoding="utf-8")
+        path.write_text(
+            caspr_file({"only": [caspr_cable(r) for r in p.rows]}, None), encoding="utf-8"
+        )
         robot = read_caspr_xml(path)
         assert robot.name == "robot"
         tension = True
@@ -297,16 +356,42 @@ def test_every_tsv_robot_round_trips_through_both_formats(tmp_path, name, fmt):
 
 # -- importer errors: one line naming the file, the cable and the field ---------------------------
 
-BASE = [("-4.0", "3.0", "5.0"), ("4.0", "3.0", "5.0"), ("4.0", "-3.0", "5.0"), ("-4.0", "-3.0", "5.0"),
-        ("-4.0", "3.0", "1.0"), ("4.0", "3.0", "1.0"), ("4.0", "-3.0", "1.0"), ("-4.0", "-3.0", "1.0")]
-PLAT = [("-0.65", "0.125", "0.25"), ("0.65", "0.125", "0.25"), ("0.65", "-0.125", "0.25"), ("-0.65", "-0.125", "0.25"),
-        ("-0.75", "0.1", "0.75"), ("0.75", "0.1", "0.75"), ("0.75", "-0.1", "0.75"), ("-0.75", "-0.1", "0.75")]
+BASE = [
+    ("-4.0", "3.0", "5.0"),
+    ("4.0", "3.0", "5.0"),
+    ("4.0", "-3.0", "5.0"),
+    ("-4.0", "-3.0", "5.0"),
+    ("-4.0", "3.0", "1.0"),
+    ("4.0", "3.0", "1.0"),
+    ("4.0", "-3.0", "1.0"),
+    ("-4.0", "-3.0", "1.0"),
+]
+PLAT = [
+    ("-0.65", "0.125", "0.25"),
+    ("0.65", "0.125", "0.25"),
+    ("0.65", "-0.125", "0.25"),
+    ("-0.65", "-0.125", "0.25"),
+    ("-0.75", "0.1", "0.75"),
+    ("0.75", "0.1", "0.75"),
+    ("0.75", "-0.1", "0.75"),
+    ("-0.75", "-0.1", "0.75"),
+]
 
 
 def rows(m: int = 8) -> list[dict]:
     return [
-        {"cable": str(i + 1), "Ax": BASE[i][0], "Ay": BASE[i][1], "Az": BASE[i][2],
-         "Bx": PLAT[i][0], "By": PLAT[i][1], "Bz": PLAT[i][2], "fmin": "0.0", "fmax": "200", "B_ref": "joint"}
+        {
+            "cable": str(i + 1),
+            "Ax": BASE[i][0],
+            "Ay": BASE[i][1],
+            "Az": BASE[i][2],
+            "Bx": PLAT[i][0],
+            "By": PLAT[i][1],
+            "Bz": PLAT[i][2],
+            "fmin": "0.0",
+            "fmax": "200",
+            "B_ref": "joint",
+        }
         for i in range(m)
     ]
 
@@ -318,8 +403,10 @@ def caspr_with_cable3(tmp_path, old: str | None = None, new: str = "", m: int = 
         assert old in cables[2], old
         cables[2] = cables[2].replace(old, new, 1)
     path = tmp_path / "Test_cables.xml"
-    path.write_text(caspr_file({"original": cables, "other": [caspr_cable(r) for r in rows()]}, "original"),
-                    encoding="utf-8")
+    path.write_text(
+        caspr_file({"original": cables, "other": [caspr_cable(r) for r in rows()]}, "original"),
+        encoding="utf-8",
+    )
     return path
 
 
@@ -333,9 +420,15 @@ def check_message(exc: pytest.ExceptionInfo, path: Path, words: list[str]) -> No
 
 BASE3 = "<location>4.0 -3.0 5.0</location>"
 PLAT3 = "<location>0.65 -0.125 0.25</location>"
-PLAT3_BLOCK = f"        <attachment>\n          <link>1</link>\n          {PLAT3}\n        </attachment>\n"
+PLAT3_BLOCK = (
+    f"        <attachment>\n          <link>1</link>\n          {PLAT3}\n        </attachment>\n"
+)
 CASPR_CABLE_ERRORS = {
-    "location-not-a-number": (PLAT3, "<location>0.65 abc 0.25</location>", ["'location'", "'abc'"]),
+    "location-not-a-number": (
+        PLAT3,
+        "<location>0.65 abc 0.25</location>",
+        ["'location'", "'abc'"],
+    ),
     "location-nan": (PLAT3, "<location>nan 0 0</location>", ["'location'", "finite"]),
     "location-inf": (BASE3, "<location>4.0 inf 5.0</location>", ["'location'", "finite"]),
     "location-two-numbers": (BASE3, "<location>4.0 -3.0</location>", ["'location'", "3 numbers"]),
@@ -344,18 +437,44 @@ CASPR_CABLE_ERRORS = {
     "link-missing": ("<link>0</link>", "", ["'link'", "missing"]),
     "link-two": ("<link>1</link>", "<link>2</link>", ["'link'", "'2'"]),
     "link-word": ("<link>0</link>", "<link>base</link>", ["'link'", "'base'"]),
-    "two-base-attachments": ("<link>1</link>", "<link>0</link>", ["'attachments'", "2 on the base"]),
+    "two-base-attachments": (
+        "<link>1</link>",
+        "<link>0</link>",
+        ["'attachments'", "2 on the base"],
+    ),
     "no-platform-attachment": (PLAT3_BLOCK, "", ["'attachments'", "0 on the platform"]),
     "unknown-attachment": (PLAT3_BLOCK, "        <via_point/>\n", ["<via_point>", "unsupported"]),
-    "no-attachments": ("<attachments>", "<attachments_gone/><attachments>", ["'attachments'", "missing"]),
-    "force-min-word": ("<force_min>0.0</force_min>", "<force_min>zero</force_min>", ["'force_min'", "'zero'"]),
-    "force-max-nan": ("<force_max>200</force_max>", "<force_max>NaN</force_max>", ["'force_max'", "finite"]),
-    "force-min-above-max": ("<force_min>0.0</force_min>", "<force_min>500</force_min>", ["'force_min'", "force_max"]),
-    "force-min-negative": ("<force_min>0.0</force_min>", "<force_min>-1</force_min>", ["'force_min'", "0 <="]),
+    "no-attachments": (
+        "<attachments>",
+        "<attachments_gone/><attachments>",
+        ["'attachments'", "missing"],
+    ),
+    "force-min-word": (
+        "<force_min>0.0</force_min>",
+        "<force_min>zero</force_min>",
+        ["'force_min'", "'zero'"],
+    ),
+    "force-max-nan": (
+        "<force_max>200</force_max>",
+        "<force_max>NaN</force_max>",
+        ["'force_max'", "finite"],
+    ),
+    "force-min-above-max": (
+        "<force_min>0.0</force_min>",
+        "<force_min>500</force_min>",
+        ["'force_min'", "force_max"],
+    ),
+    "force-min-negative": (
+        "<force_min>0.0</force_min>",
+        "<force_min>-1</force_min>",
+        ["'force_min'", "0 <="],
+    ),
 }
 
 
-@pytest.mark.parametrize("old,new,words", CASPR_CABLE_ERRORS.values(), ids=CASPR_CABLE_ERRORS.keys())
+@pytest.mark.parametrize(
+    "old,new,words", CASPR_CABLE_ERRORS.values(), ids=CASPR_CABLE_ERRORS.keys()
+)
 def test_caspr_bad_cable_names_file_cable_and_field(tmp_path, old, new, words):
     path = caspr_with_cable3(tmp_path, old, new)
     if old == "<attachments>":  # the cable_ideal keeps no <attachments> element at all
@@ -444,13 +563,18 @@ def test_caspr_identical_cables(tmp_path):
 
 def test_caspr_other_cable_kinds_shared_points_and_partial_limits(tmp_path):
     r = rows()
-    r[1] = dict(r[1], Bx=r[0]["Bx"], By=r[0]["By"], Bz=r[0]["Bz"])  # cables 1 and 2 share a platform point
+    r[1] = dict(
+        r[1], Bx=r[0]["Bx"], By=r[0]["By"], Bz=r[0]["Bz"]
+    )  # cables 1 and 2 share a platform point
     r[6] = dict(r[6], fmax="")  # cable 7 states no upper limit: no tension limits at all
     cables = [caspr_cable(x) for x in r]
     cables[3] = caspr_cable(r[3], kind="cable_linear_spring")
     path = tmp_path / "Mixed_cables.xml"
     text = caspr_file({"original": cables}, "original")
-    text = text.replace("  </cable_set>", "    <cable_note>no attachments: not a cable</cable_note>\n  </cable_set>")
+    text = text.replace(
+        "  </cable_set>",
+        "    <cable_note>no attachments: not a cable</cable_note>\n  </cable_set>",
+    )
     path.write_text(text, encoding="utf-8")
     robot = read_caspr_xml(path)
     assert robot.m == 8 and robot.tension_limits is None
@@ -467,15 +591,22 @@ def test_caspr_pulley_anchor_and_escaped_names(tmp_path):
     robot = read_caspr_xml(path)
     np.testing.assert_array_equal(robot.base, [[float(v) for v in b] for b in BASE])
     assert robot.cable_names[0] == odd_name
-    bad = path.read_text(encoding="utf-8").replace("<fixed_location>4.0 -3.0 5.0", "<fixed_location>4.0 x 5.0", 1)
+    bad = path.read_text(encoding="utf-8").replace(
+        "<fixed_location>4.0 -3.0 5.0", "<fixed_location>4.0 x 5.0", 1
+    )
     path.write_text(bad, encoding="utf-8")
     with pytest.raises(RobotFileError) as exc:
         read_caspr_xml(path)
     check_message(exc, path, ["cable 3", "'fixed_location'", "'x'"])
 
 
-def wcrfx_with_chain3(tmp_path, old: str | None = None, new: str = "", m: int = 8,
-                      loads: tuple[str, str] | None = ("40.000000", "1000.000000")) -> Path:
+def wcrfx_with_chain3(
+    tmp_path,
+    old: str | None = None,
+    new: str = "",
+    m: int = 8,
+    loads: tuple[str, str] | None = ("40.000000", "1000.000000"),
+) -> Path:
     chains = [wcrfx_chain(i + 1, BASE[i], PLAT[i]) for i in range(m)]
     if old is not None:
         assert old in chains[2], old
@@ -496,7 +627,9 @@ WCRFX_CHAIN_ERRORS = {
 }
 
 
-@pytest.mark.parametrize("old,new,words", WCRFX_CHAIN_ERRORS.values(), ids=WCRFX_CHAIN_ERRORS.keys())
+@pytest.mark.parametrize(
+    "old,new,words", WCRFX_CHAIN_ERRORS.values(), ids=WCRFX_CHAIN_ERRORS.keys()
+)
 def test_wcrfx_bad_chain_names_file_chain_and_field(tmp_path, old, new, words):
     path = wcrfx_with_chain3(tmp_path, old, new)
     with pytest.raises(RobotFileError) as exc:
@@ -506,8 +639,12 @@ def test_wcrfx_bad_chain_names_file_chain_and_field(tmp_path, old, new, words):
 
 @pytest.mark.parametrize(
     "loads,words",
-    [(("abc", "1000"), ["'min_cable_load'", "'abc'"]), (("40", "nan"), ["'max_cable_load'", "finite"]),
-     (("500", "100"), ["min_cable_load <= max_cable_load"]), (("-1", "100"), ["0 <="])],
+    [
+        (("abc", "1000"), ["'min_cable_load'", "'abc'"]),
+        (("40", "nan"), ["'max_cable_load'", "finite"]),
+        (("500", "100"), ["min_cable_load <= max_cable_load"]),
+        (("-1", "100"), ["0 <="]),
+    ],
     ids=["min-word", "max-nan", "min-above-max", "negative"],
 )
 def test_wcrfx_bad_cable_loads(tmp_path, loads, words):
@@ -526,8 +663,12 @@ def test_wcrfx_valid_file_details(tmp_path):
     no_loads = read_wcrfx(wcrfx_with_chain3(tmp_path, loads=None))
     assert no_loads.tension_limits is None
     path = tmp_path / "Stem.wcrfx"
-    path.write_text(wcrfx_file([wcrfx_chain(i + 1, BASE[i], PLAT[i]) for i in range(8)]).replace(' name="robot"', ""),
-                    encoding="utf-8")
+    path.write_text(
+        wcrfx_file([wcrfx_chain(i + 1, BASE[i], PLAT[i]) for i in range(8)]).replace(
+            ' name="robot"', ""
+        ),
+        encoding="utf-8",
+    )
     assert read_wcrfx(path).name == "Stem"
 
 
@@ -563,6 +704,7 @@ def test_wcrfx_fewer_than_seven_and_identical_chains(tmp_path):
 
 # -- the bundled library -----------------------------------------------------------------------
 
+
 def test_library_robots_load_and_are_named_uniquely():
     names = library.names()
     assert len(names) == 40
@@ -583,11 +725,15 @@ def test_library_files_are_canonical_and_slugged():
     assert len(files) == 40
     for path in files:
         robot = Robot.from_toml(path)
-        assert path.read_text(encoding="utf-8") == robot.to_toml(), f"{path.name} is not what to_toml writes"
+        assert path.read_text(encoding="utf-8") == robot.to_toml(), (
+            f"{path.name} is not what to_toml writes"
+        )
         assert path.stem == re.sub(r"[^0-9a-z]+", "-", robot.name.lower()).strip("-")
 
 
-@pytest.mark.parametrize("spelling", ["IPAnema 2", "IPAnema-2", "ipanema_2", "IPANEMA 2", " ipanema (2) ", "ipanema-2"])
+@pytest.mark.parametrize(
+    "spelling", ["IPAnema 2", "IPAnema-2", "ipanema_2", "IPANEMA 2", " ipanema (2) ", "ipanema-2"]
+)
 def test_library_lookup_ignores_case_and_separators(spelling):
     robot = library.load(spelling)
     assert robot.name == "IPAnema 2"
@@ -642,8 +788,10 @@ def test_library_suspended_and_no_closure_notes():
 
 
 def test_library_is_not_read_at_import():
-    code = ("import cdpr_design, cdpr_design.library as lib; "
-            "assert lib._index.cache_info().currsize == 0; assert lib._load_file.cache_info().currsize == 0")
+    code = (
+        "import cdpr_design, cdpr_design.library as lib; "
+        "assert lib._index.cache_info().currsize == 0; assert lib._load_file.cache_info().currsize == 0"
+    )
     subprocess.run([sys.executable, "-c", code], check=True, cwd=REPO)
 
 
@@ -672,7 +820,10 @@ def test_library_notes_quote_the_tsv_spot_check():
     assert len(checks) == len(PEERS)
     names = {id(p): n for n, p in EXPECTED.items()}
     for (robot_col, variant_col, m, wc, n), p in zip(checks, PEERS):  # same order as the data
-        assert p.robot.startswith(robot_col.rstrip()) and int(m) == len(p.rows), (robot_col, p.label)
+        assert p.robot.startswith(robot_col.rstrip()) and int(m) == len(p.rows), (
+            robot_col,
+            p.label,
+        )
         assert p.variant.startswith(variant_col.rstrip()), (variant_col, p.label)
         notes = library.load(names[id(p)]).notes
         assert f"wrench closure at {wc}/{n} poses" in notes, (p.label, notes)
@@ -681,12 +832,22 @@ def test_library_notes_quote_the_tsv_spot_check():
 @needs_shared
 def test_build_script_reproduces_the_library(tmp_path):
     result = subprocess.run(
-        [sys.executable, str(REPO / "scripts" / "build_library.py"), str(TSV), "--out", str(tmp_path)],
-        capture_output=True, text=True, cwd=REPO,
+        [
+            sys.executable,
+            str(REPO / "scripts" / "build_library.py"),
+            str(TSV),
+            "--out",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
     )
     assert result.returncode == 0, result.stderr
     built = {p.name: p.read_text(encoding="utf-8") for p in tmp_path.glob("*.toml")}
     bundled = {p.name: p.read_text(encoding="utf-8") for p in LIBRARY_DIR.glob("*.toml")}
     assert built.keys() == bundled.keys()
     for file_name, text in built.items():
-        assert text == bundled[file_name], f"{file_name} differs from a fresh build: run scripts/build_library.py"
+        assert text == bundled[file_name], (
+            f"{file_name} differs from a fresh build: run scripts/build_library.py"
+        )

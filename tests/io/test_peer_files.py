@@ -42,8 +42,11 @@ CASES = _cases()
 
 def case_id(case) -> str:
     path, cable_set = case
-    return path.stem.removesuffix("_cables") + (f"#{cable_set}" if cable_set else "") \
+    return (
+        path.stem.removesuffix("_cables")
+        + (f"#{cable_set}" if cable_set else "")
         + ("@WireCenter" if "WireCenter" in path.parts else "")
+    )
 
 
 #: Cases allowed longer than ``LIMIT``, which must still finish: command -> seconds.  The
@@ -55,16 +58,39 @@ LONGER = {"XL_Laser#darwin_model": {"volume": 240.0}}
 #: to the anchors): the library's list (CoGiRo, CAROCA, ACROBOT, HRPCables, Expo*), the
 #: CASPR set its authors named "suspended", and two planar models whose anchors lie in
 #: one plane (the same geometry, on its side).
-SUSPENDED = {"ACROBOT#original", "CAROCA#original", "CAROCA#with_rotating_pulleys", "CAROCA#gazebo_sim",
-             "CoGiRo#original", "Swinburne#suspended", "Passive_springs_planar#four_springs",
-             "test_active_passive#four_springs",
-             "CoGiRo", "EXPO2015_Lucia", "EXPO2015_Roberto", "ExpoLeft", "ExpoRight", "HRPCables"}
+SUSPENDED = {
+    "ACROBOT#original",
+    "CAROCA#original",
+    "CAROCA#with_rotating_pulleys",
+    "CAROCA#gazebo_sim",
+    "CoGiRo#original",
+    "Swinburne#suspended",
+    "Passive_springs_planar#four_springs",
+    "test_active_passive#four_springs",
+    "CoGiRo",
+    "EXPO2015_Lucia",
+    "EXPO2015_Roberto",
+    "ExpoLeft",
+    "ExpoRight",
+    "HRPCables",
+}
 #: Files that are not 6-DOF cable robots: the error they must give (exit 2, one line).
 REFUSED = {"2DIPAnema2": "4 cables"}
 #: The cases whose volume the default run traces (one or more of each kind).
-VOLUME_BY_DEFAULT = {"IPAnema_2#original", "Example_spatial#cross_8_cables", "XL_Laser#point_mass",
-                     "test_SCDM#basic", "DrainageServiceBot#ds_labtest", "Swinburne#suspended", "XL_Laser#darwin_model",
-                     "SpiderBot_X52#original", "CAROCA#with_rotating_pulleys", "WDPSS", "MACARM", "2DIPAnema2"}
+VOLUME_BY_DEFAULT = {
+    "IPAnema_2#original",
+    "Example_spatial#cross_8_cables",
+    "XL_Laser#point_mass",
+    "test_SCDM#basic",
+    "DrainageServiceBot#ds_labtest",
+    "Swinburne#suspended",
+    "XL_Laser#darwin_model",
+    "SpiderBot_X52#original",
+    "CAROCA#with_rotating_pulleys",
+    "WDPSS",
+    "MACARM",
+    "2DIPAnema2",
+}
 
 
 def run(capsys, *argv):
@@ -105,8 +131,12 @@ def expect(case) -> dict:
     if key in REFUSED:
         return {"refused": REFUSED[key]}
     robot = open_robot(case[0], cable_set=case[1]).robot
-    return {"rank": generic_rank(robot), "suspended": key in SUSPENDED or key.removesuffix("@WireCenter") in SUSPENDED,
-            "centre": robot.frame_box.mean(axis=0), "m": robot.m}
+    return {
+        "rank": generic_rank(robot),
+        "suspended": key in SUSPENDED or key.removesuffix("@WireCenter") in SUSPENDED,
+        "centre": robot.frame_box.mean(axis=0),
+        "m": robot.m,
+    }
 
 
 def limit_for(case, command: str) -> float:
@@ -139,26 +169,46 @@ def test_the_regression_set_is_every_peer_file():
 def test_peer_file_loads_and_checks_with_a_reason_when_degenerate(capsys, case):
     """check at the frame's centre: an answer, the classification, a reason where degenerate."""
     want = expect(case)
-    code, data, err = run(capsys, "check", *spec(case), "--pose", 1.0, 1.0, 1.0, "--time-limit", LIMIT) \
-        if "refused" in want else run(capsys, "check", *spec(case), "--pose", *want["centre"], "--time-limit", LIMIT)
+    code, data, err = (
+        run(capsys, "check", *spec(case), "--pose", 1.0, 1.0, 1.0, "--time-limit", LIMIT)
+        if "refused" in want
+        else run(capsys, "check", *spec(case), "--pose", *want["centre"], "--time-limit", LIMIT)
+    )
     if "refused" in want:
         assert code == 2 and data is None and "Traceback" not in err
         assert len(err.strip().splitlines()) == 1 and want["refused"] in err
         return
     assert code == 0, err
     assert np.isfinite(data["margin"]) and data["suspended"] is want["suspended"]
-    assert data["notes"] == [ln.removeprefix("note: ") for ln in err.splitlines() if ln.startswith("note: ")]
+    assert data["notes"] == [
+        ln.removeprefix("note: ") for ln in err.splitlines() if ln.startswith("note: ")
+    ]
     if want["rank"] < 6:
-        assert data["wrench_closure"] is False and data["reason"] and f"rank {want['rank']}" in data["reason"]
+        assert (
+            data["wrench_closure"] is False
+            and data["reason"]
+            and f"rank {want['rank']}" in data["reason"]
+        )
     elif data["wrench_closure"]:
         assert data["reason"] is None
 
 
-@pytest.mark.parametrize("case", [c for c in CASES if case_id(c) not in REFUSED],
-                         ids=[case_id(c) for c in CASES if case_id(c) not in REFUSED])
+@pytest.mark.parametrize(
+    "case",
+    [c for c in CASES if case_id(c) not in REFUSED],
+    ids=[case_id(c) for c in CASES if case_id(c) not in REFUSED],
+)
 def test_peer_file_slices_at_mid_height(capsys, case):
     want = expect(case)
-    code, data, err = run(capsys, "slice", *spec(case), "--z", want["centre"][2], "--time-limit", limit_for(case, "slice"))
+    code, data, err = run(
+        capsys,
+        "slice",
+        *spec(case),
+        "--z",
+        want["centre"][2],
+        "--time-limit",
+        limit_for(case, "slice"),
+    )
     assert code == 0, err
     assert data["complete"] is True and np.isfinite(data["area"]) and data["area"] >= 0
     if want["rank"] < 6:
@@ -180,14 +230,32 @@ def test_peer_file_volume_at_tol_1e_3(capsys, tmp_path, case):
     want = expect(case)
     if "refused" in want:
         code, data, err = run(capsys, "volume", *spec(case), "--tol", "1e-3")
-        assert code == 2 and data is None and len(err.strip().splitlines()) == 1 and want["refused"] in err
+        assert (
+            code == 2
+            and data is None
+            and len(err.strip().splitlines()) == 1
+            and want["refused"] in err
+        )
         return
     slices = tmp_path / "slices.parquet"
-    code, data, err = run(capsys, "volume", *spec(case), "--tol", "1e-3", "--time-limit", limit_for(case, "volume"),
-                          "--margin-samples", 0, "--slices-out", slices)
+    code, data, err = run(
+        capsys,
+        "volume",
+        *spec(case),
+        "--tol",
+        "1e-3",
+        "--time-limit",
+        limit_for(case, "volume"),
+        "--margin-samples",
+        0,
+        "--slices-out",
+        slices,
+    )
     assert code == 0, err
     assert data["complete"] is True and slices.is_file()
-    assert np.isfinite(data["volume"]) and data["volume"] >= 0 and np.isfinite(data["volume_error"])
+    assert (
+        np.isfinite(data["volume"]) and data["volume"] >= 0 and np.isfinite(data["volume_error"])
+    )
     if data["volume"] > 0 and not want["suspended"]:  # a suspended design's thin layer next to the
         # anchors' face is the evaluator's hard case: its error estimate may exceed the tolerance,
         # and it says so (the estimate is what is reported)

@@ -42,7 +42,11 @@ def _random_robot(seed):
     return Robot(base=base, platform=platform, name=f"random {seed}")
 
 
-CASES = [(library.load("IPAnema 2"), rpy(5, -3, 10)), (library.load(CROSS), TILT), (_random_robot(3), rpy(0, 20, -15))]
+CASES = [
+    (library.load("IPAnema 2"), rpy(5, -3, 10)),
+    (library.load(CROSS), TILT),
+    (_random_robot(3), rpy(0, 20, -15)),
+]
 
 
 # -- the coplanarity plane and the wedges ------------------------------------------------------
@@ -56,8 +60,12 @@ def test_coplanarity_is_the_linear_plane(robot, R):
         if s.kind != "wedges":
             continue
         i, j = s.cables
-        M = np.stack([np.broadcast_to(A[j] - A[i], p.shape), p + Rb[i] - A[i], p + Rb[j] - A[i]], axis=-1)
-        np.testing.assert_allclose(np.linalg.det(M), p @ s.normal + s.offset, atol=1e-10 * np.abs(s.normal).sum() * 10)
+        M = np.stack(
+            [np.broadcast_to(A[j] - A[i], p.shape), p + Rb[i] - A[i], p + Rb[j] - A[i]], axis=-1
+        )
+        np.testing.assert_allclose(
+            np.linalg.det(M), p @ s.normal + s.offset, atol=1e-10 * np.abs(s.normal).sum() * 10
+        )
 
 
 @pytest.mark.parametrize("robot,R", CASES, ids=["ipanema2", "cross8", "random"])
@@ -104,7 +112,12 @@ def test_segments_against_a_scan_of_the_line(robot, R):
             foot = -(n[2] * z + s.offset) / (n[0] ** 2 + n[1] ** 2) * n[:2]
             t = np.linspace(-30, 30, 60001) * robot.length_scale
             xy = foot + t[:, None] * along
-            keep = (xy[:, 0] >= bounds[0]) & (xy[:, 0] <= bounds[1]) & (xy[:, 1] >= bounds[2]) & (xy[:, 1] <= bounds[3])
+            keep = (
+                (xy[:, 0] >= bounds[0])
+                & (xy[:, 0] <= bounds[1])
+                & (xy[:, 1] >= bounds[2])
+                & (xy[:, 1] <= bounds[3])
+            )
             xy = xy[keep]
             if not len(xy):
                 continue
@@ -119,8 +132,11 @@ def test_segments_against_a_scan_of_the_line(robot, R):
                 covered |= shapely.distance(ln, shapely.points(xy)) <= 1e-9 * robot.length_scale
             # the scan's points that meet are on a segment, and vice versa (except within a step of an end)
             ends = np.array([pt for g in mine for pt in g.points]).reshape(-1, 2)
-            near_end = np.zeros(len(xy), dtype=bool) if not len(ends) else \
-                np.min(np.linalg.norm(xy[:, None] - ends[None], axis=-1), axis=1) <= 2 * step
+            near_end = (
+                np.zeros(len(xy), dtype=bool)
+                if not len(ends)
+                else np.min(np.linalg.norm(xy[:, None] - ends[None], axis=-1), axis=1) <= 2 * step
+            )
             assert np.all((meet == covered) | near_end), (i, j, z)
             checked += int(covered.sum())
     assert checked > 0
@@ -156,7 +172,11 @@ def test_ipanema2_pairs_and_the_horizontal_plane_at_its_top_face():
     assert kinds[(0, 1)] == "rays"  # A_2 - A_1 = (8, 0, 0), b_2 - b_1 = (1.3, 0, 0): same sense
     assert kinds[(0, 2)] == "wedges"
     assert not [g for g in interference_segments(IP2, 4.75) if g.kind == "polygon"]
-    flat = [g for g in interference_segments(IP2, 4.75, bounds=(-10, 10, -10, 10)) if g.kind == "polygon"]
+    flat = [
+        g
+        for g in interference_segments(IP2, 4.75, bounds=(-10, 10, -10, 10))
+        if g.kind == "polygon"
+    ]
     assert {g.cables for g in flat} == {(0, 2), (1, 3)}
     for g in flat:
         i, j = g.cables
@@ -169,12 +189,25 @@ def test_ipanema2_pairs_and_the_horizontal_plane_at_its_top_face():
         assert np.all(gap[inside] <= 1e-9 * IP2.length_scale)
         far = shapely.distance(poly.boundary, shapely.points(xy)) > 1e-6
         assert np.all(gap[~inside & far] > 0)
-    assert not [g for g in interference_segments(IP2, 4.75 + 1e-6, bounds=(-10, 10, -10, 10)) if g.kind == "polygon"]
+    assert not [
+        g
+        for g in interference_segments(IP2, 4.75 + 1e-6, bounds=(-10, 10, -10, 10))
+        if g.kind == "polygon"
+    ]
 
 
 def test_shared_anchor_parallel_and_antiparallel_pairs():
     base = [[0, 0, 2], [0, 0, 2], [2, 0, 2], [0, 2, 0], [2, 2, 0], [2, 0, 0], [0, 0, 0], [1, 1, 3]]
-    plat = [[-.1, 0, 0], [.1, 0, 0], [.3, 0, 0], [0, .1, 0], [0, -.1, .1], [.1, .1, -.1], [-.1, -.1, -.1], [0, 0, .2]]
+    plat = [
+        [-0.1, 0, 0],
+        [0.1, 0, 0],
+        [0.3, 0, 0],
+        [0, 0.1, 0],
+        [0, -0.1, 0.1],
+        [0.1, 0.1, -0.1],
+        [-0.1, -0.1, -0.1],
+        [0, 0, 0.2],
+    ]
     robot = _robot(base, plat)
     sets = {s.cables: s for s in interference_sets(robot)}
     assert sets[(0, 1)].kind == "rays" and sets[(0, 1)].shared == "anchor"
@@ -196,7 +229,7 @@ def test_shared_anchor_parallel_and_antiparallel_pairs():
     assert np.all(pair_distance(robot, on)[:, order.index((0, 1))] <= 1e-12)
     # antiparallel offsets: diagonals of a trapezoid, crossed everywhere
     base2 = [[0, 0, 2], [2, 0, 2]] + base[2:]
-    plat2 = [[.1, 0, 0], [-.1, 0, 0]] + plat[2:]
+    plat2 = [[0.1, 0, 0], [-0.1, 0, 0]] + plat[2:]
     r2 = _robot(base2, plat2)
     s2 = {s.cables: s for s in interference_sets(r2)}[(0, 1)]
     assert s2.kind == "everywhere"
@@ -207,7 +240,14 @@ def test_shared_anchor_parallel_and_antiparallel_pairs():
 
 def test_coinciding_attachments_are_rays():
     base = [[0, 0, 2], [2, 0, 2], [2, 2, 2], [0, 2, 2], [0, 0, 0], [2, 0, 0], [2, 2, 0], [0, 2, 0]]
-    plat = [[0, 0, .1]] * 2 + [[.1, .1, .1], [-.1, .1, .1], [-.1, -.1, -.1], [.1, -.1, -.1], [.1, .1, -.1], [-.1, .1, -.1]]
+    plat = [[0, 0, 0.1]] * 2 + [
+        [0.1, 0.1, 0.1],
+        [-0.1, 0.1, 0.1],
+        [-0.1, -0.1, -0.1],
+        [0.1, -0.1, -0.1],
+        [0.1, 0.1, -0.1],
+        [-0.1, 0.1, -0.1],
+    ]
     robot = _robot(base, plat)
     s = {s.cables: s for s in interference_sets(robot)}[(0, 1)]
     assert s.kind == "rays" and s.shared == "attachment"
@@ -230,7 +270,12 @@ def test_crossed_robot_interferes_and_ipanema2_does_not_inside_its_wcw():
         assert l2.interfering_pairs() == []
         assert l2.interference_free_area == pytest.approx(s2.area, rel=1e-12)
         outside = [g for g, t in zip(l2.segments, l2.touching) if not t and g.kind == "segment"]
-        assert {tuple(c + 1 for c in g.cables) for g in outside} >= {(1, 5), (2, 6), (3, 7), (4, 8)}
+        assert {tuple(c + 1 for c in g.cables) for g in outside} >= {
+            (1, 5),
+            (2, 6),
+            (3, 7),
+            (4, 8),
+        }
     # rolled, pitched and yawed by 10 degrees, cables 3-7 and 4-8 cross inside and cut it in 3
     s3 = trace_slice(IP2, 3.0, rpy(10, -10, 10), exhaustive=True)
     l3 = limit_section(IP2, s3)
@@ -247,10 +292,15 @@ def _flood_reference(robot, R, z, xs, ys, tol):
     P = np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, z)])
     inside = wrench_closure(robot, P, R).reshape(X.shape)
     Rb, A = robot.platform @ R.T, robot.base
-    blocked = {0: np.zeros((len(xs) - 1, len(ys)), bool), 1: np.zeros((len(xs), len(ys) - 1), bool)}
+    blocked = {
+        0: np.zeros((len(xs) - 1, len(ys)), bool),
+        1: np.zeros((len(xs), len(ys) - 1), bool),
+    }
     for i, j in combinations(range(robot.m), 2):
+
         def det(p):  # the triple product of the four end points, expanded here
             return np.einsum("k,nk->n", A[j] - A[i], np.cross(p + Rb[i] - A[i], p + Rb[j] - A[i]))
+
         D = det(P).reshape(X.shape)
         for axis in (0, 1):
             a = D[:-1] if axis == 0 else D[:, :-1]
@@ -259,8 +309,12 @@ def _flood_reference(robot, R, z, xs, ys, tol):
             if not len(cross):
                 continue
             lam = (a.ravel()[cross] / (a.ravel()[cross] - b.ravel()[cross]))[:, None]
-            Pa = (P.reshape(X.shape + (3,))[:-1] if axis == 0 else P.reshape(X.shape + (3,))[:, :-1]).reshape(-1, 3)[cross]
-            Pb = (P.reshape(X.shape + (3,))[1:] if axis == 0 else P.reshape(X.shape + (3,))[:, 1:]).reshape(-1, 3)[cross]
+            Pa = (
+                P.reshape(X.shape + (3,))[:-1] if axis == 0 else P.reshape(X.shape + (3,))[:, :-1]
+            ).reshape(-1, 3)[cross]
+            Pb = (
+                P.reshape(X.shape + (3,))[1:] if axis == 0 else P.reshape(X.shape + (3,))[:, 1:]
+            ).reshape(-1, 3)[cross]
             gap = cable_gap(robot, R, i, j, Pa + lam * (Pb - Pa))
             flat = blocked[axis].ravel()
             flat[cross[gap <= tol]] = True
@@ -278,7 +332,10 @@ def _flood_reference(robot, R, z, xs, ys, tol):
         ok = ia & ib & ~blocked[axis]
         rows.append(a[ok])
         cols.append(b[ok])
-    g = coo_matrix((np.ones(sum(len(r) for r in rows)), (np.concatenate(rows), np.concatenate(cols))), shape=(X.size, X.size))
+    g = coo_matrix(
+        (np.ones(sum(len(r) for r in rows)), (np.concatenate(rows), np.concatenate(cols))),
+        shape=(X.size, X.size),
+    )
     _, labels = connected_components(g, directed=False)
     return X, Y, inside, labels.reshape(X.shape)
 
@@ -296,7 +353,9 @@ def test_interference_free_area_against_a_grid_flood_fill():
     X, Y, inside, labels = _flood_reference(robot, TILT, z, xs, ys, 1e-9 * robot.length_scale)
     wx = np.gradient(xs)
     cell = wx[:, None] * hy * np.ones_like(X)
-    k = np.unravel_index(np.argmin((X - 0.5) ** 2 + (Y - 0.87) ** 2), X.shape)  # in the main region
+    k = np.unravel_index(
+        np.argmin((X - 0.5) ** 2 + (Y - 0.87) ** 2), X.shape
+    )  # in the main region
     assert inside[k]
     fine = X > 0.956
     lost_ref = (cell * (inside & (labels != labels[k]) & fine)).sum()
@@ -304,8 +363,10 @@ def test_interference_free_area_against_a_grid_flood_fill():
     slivers = geometry(record(0, sl)).difference(ls.interference_region.geometry)
     assert slivers.bounds[0] > 0.956 and slivers.bounds[2] < 0.975 and slivers.bounds[1] > 0.86
     # the grid errs by about half a cell across the slivers' boundary: long sides in x, ends in y
-    bar = sum(max(hx * abs(b[3] - b[1]), 0) + hy * abs(b[2] - b[0]) for b in
-              (p.bounds for p in getattr(slivers, "geoms", [slivers])))
+    bar = sum(
+        max(hx * abs(b[3] - b[1]), 0) + hy * abs(b[2] - b[0])
+        for b in (p.bounds for p in getattr(slivers, "geoms", [slivers]))
+    )
     assert lost_ref > 0 and abs(lost - lost_ref) < bar, (lost, lost_ref, bar)
 
 
@@ -315,7 +376,9 @@ def test_strips_against_brute_force_and_monte_carlo():
     robot = library.load(CROSS)
     r, z = 1e-3, 0.8
     sets = interference_sets(robot, TILT)
-    chosen = [s for s in sets if s.cables in {(1, 7), (2, 4), (3, 5), (0, 1), (0, 4), (5, 6)}]  # 3 touch, 3 do not
+    chosen = [
+        s for s in sets if s.cables in {(1, 7), (2, 4), (3, 5), (0, 1), (0, 4), (5, 6)}
+    ]  # 3 touch, 3 do not
     strips = interference_strips(robot, z, r, TILT, sets=chosen)
     assert {c for c, _ in strips} == {(1, 7), (2, 4), (3, 5)}
     from cdpr_design.section.trace import default_bounds
@@ -352,8 +415,13 @@ def _lp_cuts(o, e, N, c):
     from scipy.optimize import linprog
 
     d = e - o
-    res = linprog([0, -1], A_ub=np.column_stack([N @ d, np.ones(len(N))]), b_ub=c - N @ o,
-                  bounds=[(1e-9, 1), (None, 1)], method="highs")
+    res = linprog(
+        [0, -1],
+        A_ub=np.column_stack([N @ d, np.ones(len(N))]),
+        b_ub=c - N @ o,
+        bounds=[(1e-9, 1), (None, 1)],
+        method="highs",
+    )
     return res.status == 0 and -res.fun > 1e-9
 
 
@@ -369,14 +437,25 @@ def _hull_halfspaces(points):
 
 
 COLLISION_CASES = [
-    (IP2, rpy(0, 0, 0)), (IP2, rpy(10, -5, 20)), (library.load(CROSS), TILT),
+    (IP2, rpy(0, 0, 0)),
+    (IP2, rpy(10, -5, 20)),
+    (library.load(CROSS), TILT),
     # a box platform body inside the attachments (they are outside it) and a frame body
-    (IP2.replace(platform_body=np.array([[-0.5, -0.08, 0.3], [0.5, 0.08, 0.7]]),
-                 frame_bodies=np.array([[[-1.0, -1.0, 0.0], [1.0, 1.0, 1.5]], [[3.5, -3.0, 0.0], [4.0, 3.0, 5.0]]])), rpy(0, 5, 0)),
+    (
+        IP2.replace(
+            platform_body=np.array([[-0.5, -0.08, 0.3], [0.5, 0.08, 0.7]]),
+            frame_bodies=np.array(
+                [[[-1.0, -1.0, 0.0], [1.0, 1.0, 1.5]], [[3.5, -3.0, 0.0], [4.0, 3.0, 5.0]]]
+            ),
+        ),
+        rpy(0, 5, 0),
+    ),
 ]
 
 
-@pytest.mark.parametrize("robot,R", COLLISION_CASES, ids=["ipanema2", "ipanema2-tilted", "cross8", "boxes"])
+@pytest.mark.parametrize(
+    "robot,R", COLLISION_CASES, ids=["ipanema2", "ipanema2-tilted", "cross8", "boxes"]
+)
 def test_collision_polyhedra_against_an_lp(robot, R):
     rng = np.random.default_rng(7)
     box = robot.frame_box
@@ -385,7 +464,9 @@ def test_collision_polyhedra_against_an_lp(robot, R):
     # also positions inside and next to the forbidden polygons of a few cross-sections
     for z in np.linspace(box[0][2], box[1][2], 4)[1:-1]:
         found = forbidden_polygons(robot, z, R, polyhedra=polys)
-        for ph, poly in [found[k] for k in rng.choice(len(found), min(4, len(found)), replace=False)]:
+        for ph, poly in [
+            found[k] for k in rng.choice(len(found), min(4, len(found)), replace=False)
+        ]:
             c = poly.mean(axis=0)
             for f in (0.5, 0.99, 1.01, 1.5):
                 v = poly[rng.integers(len(poly))]
@@ -398,7 +479,7 @@ def test_collision_polyhedra_against_an_lp(robot, R):
         N, c = _hull_halfspaces(robot.platform)
     N = N @ R.T
     ref = np.array([[_lp_cuts(Rb[i], A[i] - p, N, c) for i in range(robot.m)] for p in P])
-    for fb in (robot.frame_bodies if robot.frame_bodies is not None else []):
+    for fb in robot.frame_bodies if robot.frame_bodies is not None else []:
         Nf, cf = _box_halfspaces(fb)
         ref |= np.array([[_lp_cuts(A[i], p + Rb[i], Nf, cf) for i in range(robot.m)] for p in P])
     assert ref.sum() > 5
@@ -436,7 +517,10 @@ def test_annuli_against_direct_distances():
     for a in rings:
         rad = np.linalg.norm(xy - a.centre, axis=1)
         inside = (rad >= a.inner) & (rad <= a.outer)
-        assert np.array_equal(inside, (ell[:, a.cable] >= lengths[a.cable, 0]) & (ell[:, a.cable] <= lengths[a.cable, 1]))
+        assert np.array_equal(
+            inside,
+            (ell[:, a.cable] >= lengths[a.cable, 0]) & (ell[:, a.cable] <= lengths[a.cable, 1]),
+        )
 
 
 def test_limited_area_closed_forms():
@@ -444,7 +528,9 @@ def test_limited_area_closed_forms():
     assert limited_area([sq], [((0, 0), 1.0)]) == pytest.approx(np.pi / 4, abs=1e-14)
     assert limited_area([sq], [], [((1, 1), 0.5)]) == pytest.approx(4 - np.pi / 4, abs=1e-14)
     lens = 2 * np.arccos(0.5) - 0.5 * np.sqrt(3)  # two unit disks 1 apart
-    assert limited_area([sq * 3 - 3], [((0, 0), 1.0), ((1, 0), 1.0)]) == pytest.approx(lens, abs=1e-14)
+    assert limited_area([sq * 3 - 3], [((0, 0), 1.0), ((1, 0), 1.0)]) == pytest.approx(
+        lens, abs=1e-14
+    )
     ring = [((1, 1), 0.9)], [((1, 1), 0.4)]
     assert limited_area([sq], *ring) == pytest.approx(np.pi * (0.81 - 0.16), abs=1e-14)
 
@@ -478,11 +564,15 @@ def test_limited_area_of_a_curved_cross_section_against_high_resolution_circles(
     rings = annuli(robot, 0.5, TILT, [0.35, 0.95])
     ref = g
     for a in rings:
-        ref = ref.intersection(shapely.Point(*a.centre).buffer(a.outer, quad_segs=2 ** 14))
+        ref = ref.intersection(shapely.Point(*a.centre).buffer(a.outer, quad_segs=2**14))
         if a.inner > 0:
-            ref = ref.difference(shapely.Point(*a.centre).buffer(a.inner, quad_segs=2 ** 14))
+            ref = ref.difference(shapely.Point(*a.centre).buffer(a.inner, quad_segs=2**14))
     rings_xy = [np.asarray(g.exterior.coords)] + [np.asarray(h.coords) for h in g.interiors]
-    mine = limited_area(rings_xy, [(a.centre, a.outer) for a in rings], [(a.centre, a.inner) for a in rings if a.inner])
+    mine = limited_area(
+        rings_xy,
+        [(a.centre, a.outer) for a in rings],
+        [(a.centre, a.inner) for a in rings if a.inner],
+    )
     assert 0 < mine < g.area
     assert mine == pytest.approx(ref.area, rel=1e-7)
 
@@ -492,7 +582,11 @@ def _toml(tmp_path, extra_cable="", extra_top="", count=8):
     robot = library.load(CROSS)
     lines = ['name = "t"', extra_top]
     for i in range(robot.m):
-        lines += ["[[cable]]", f"base = {robot.base[i].tolist()}", f"platform = {robot.platform[i].tolist()}"]
+        lines += [
+            "[[cable]]",
+            f"base = {robot.base[i].tolist()}",
+            f"platform = {robot.platform[i].tolist()}",
+        ]
         if i < count and extra_cable:
             lines.append(extra_cable)
     path = tmp_path / "robot.toml"
@@ -504,19 +598,26 @@ def test_robot_file_lengths_and_bodies(tmp_path):
     r = Robot.from_toml(_toml(tmp_path, "length = [0.1, 1.5]"))
     assert r.cable_lengths.shape == (8, 2)
     assert Robot.from_dict(r.to_dict()) == r
-    with pytest.raises(RobotFileError, match=r"robot.toml: cable 1: field 'length': expected 0 <= L_min <= L_max"):
+    with pytest.raises(
+        RobotFileError, match=r"robot.toml: cable 1: field 'length': expected 0 <= L_min <= L_max"
+    ):
         Robot.from_toml(_toml(tmp_path, "length = [2.0, 1.5]"))
-    with pytest.raises(RobotFileError, match=r"field 'length': give \[L_min, L_max\] for every cable or for none \(7 of 8"):
+    with pytest.raises(
+        RobotFileError,
+        match=r"field 'length': give \[L_min, L_max\] for every cable or for none \(7 of 8",
+    ):
         Robot.from_toml(_toml(tmp_path, "length = [0.1, 1.5]", count=7))
-    with pytest.raises(RobotFileError, match=r"cable 1: field 'length': expected a list of 2 numbers"):
+    with pytest.raises(
+        RobotFileError, match=r"cable 1: field 'length': expected a list of 2 numbers"
+    ):
         Robot.from_toml(_toml(tmp_path, "length = [0.1]"))
-    top = '[platform_body]\nmin = [0.1, 0, 0]\nmax = [0, 1, 1]'
+    top = "[platform_body]\nmin = [0.1, 0, 0]\nmax = [0, 1, 1]"
     with pytest.raises(RobotFileError, match=r"field 'platform_body': expected min < max"):
         Robot.from_toml(_toml(tmp_path, extra_top=top))
-    top = '[[frame_body]]\nmin = [0, 0, 0]\nmax = [1, 1]'
+    top = "[[frame_body]]\nmin = [0, 0, 0]\nmax = [1, 1]"
     with pytest.raises(RobotFileError, match=r"frame_body 1.max: expected a list of 3 numbers"):
         Robot.from_toml(_toml(tmp_path, extra_top=top))
-    top = '[[frame_body]]\nmin = [0, 0, 0]\nmax = [1, 1, 0.2]'
+    top = "[[frame_body]]\nmin = [0, 0, 0]\nmax = [1, 1, 0.2]"
     r = Robot.from_toml(_toml(tmp_path, extra_top=top))
     assert r.frame_bodies.shape == (1, 2, 3) and Robot.from_dict(r.to_dict()) == r
 
@@ -541,8 +642,12 @@ def test_task_box_limits_against_sampling():
 
     R = rpy(10, -10, 10)
     rng = np.random.default_rng(13)
-    for box in ([-0.5, 0.5, -0.5, 0.5, 2.5, 3.5], [1.5, 3.0, -1.0, 0.5, 2.0, 3.0], [-3.0, -2.0, 1.5, 2.5, 1.0, 2.0],
-                [-3.6, -2.8, -3.2, -2.4, 2.8, 3.2]):
+    for box in (
+        [-0.5, 0.5, -0.5, 0.5, 2.5, 3.5],
+        [1.5, 3.0, -1.0, 0.5, 2.0, 3.0],
+        [-3.0, -2.0, 1.5, 2.5, 1.0, 2.0],
+        [-3.6, -2.8, -3.2, -2.4, 2.8, 3.2],
+    ):
         lo, hi = np.array(box[0::2]), np.array(box[1::2])
         got = task_box_limits(IP2, box, R, lengths=[1.5, 6.5])
         # the cross-section method at 41 heights through the box, each hit confirmed by the
@@ -557,12 +662,26 @@ def test_task_box_limits_against_sampling():
                 if piece.is_empty or piece.length == 0:
                     continue
                 c = np.array(piece.interpolate(0.5, normalized=True).coords[0])
-                assert cable_gap(IP2, R, *g.cables, np.array([[*c, z]]))[0] < 1e-9 * IP2.length_scale
+                assert (
+                    cable_gap(IP2, R, *g.cables, np.array([[*c, z]]))[0] < 1e-9 * IP2.length_scale
+                )
                 want.add((g.cables[0] + 1, g.cables[1] + 1))
         assert set(got.interference) == want, (box, got.interference, want)
         p = rng.uniform(lo, hi, (20000, 3))
-        p = np.vstack([p, [[x, y, z] for x in lo[:1].tolist() + hi[:1].tolist() for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]])
-        bad_len = sorted(set(np.flatnonzero(~np.all(length_ok(IP2, p, R, [1.5, 6.5]), axis=0)) + 1))
+        p = np.vstack(
+            [
+                p,
+                [
+                    [x, y, z]
+                    for x in lo[:1].tolist() + hi[:1].tolist()
+                    for y in (lo[1], hi[1])
+                    for z in (lo[2], hi[2])
+                ],
+            ]
+        )
+        bad_len = sorted(
+            set(np.flatnonzero(~np.all(length_ok(IP2, p, R, [1.5, 6.5]), axis=0)) + 1)
+        )
         assert got.lengths == bad_len
         cut = sorted(set(np.flatnonzero(collides(IP2, p, R).any(axis=0)) + 1))
         assert sorted({c for c, _ in got.collisions}) == cut

@@ -72,8 +72,15 @@ def study8(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def study78(tmp_path_factory):
-    return make_study(tmp_path_factory.mktemp("report78"), **{
-        "design.m": [7, 8], "design.symmetry": "none", "optimiser.baselines": [], "optimiser.trials": 4})
+    return make_study(
+        tmp_path_factory.mktemp("report78"),
+        **{
+            "design.m": [7, 8],
+            "design.symmetry": "none",
+            "optimiser.baselines": [],
+            "optimiser.trials": 4,
+        },
+    )
 
 
 @pytest.fixture(scope="module")
@@ -90,7 +97,9 @@ def assert_self_contained(page: _Page) -> None:
     for src in page.imgs:
         assert src.startswith("data:image/png;base64,"), src[:60]
         assert base64.b64decode(src.split(",", 1)[1])[:8] == b"\x89PNG\r\n\x1a\n"
-    assert all(u.startswith("data:") or u.startswith("#") for u in page.urls), [u[:40] for u in page.urls]
+    assert all(u.startswith("data:") or u.startswith("#") for u in page.urls), [
+        u[:40] for u in page.urls
+    ]
 
 
 # -- content ----------------------------------------------------------------------------
@@ -103,9 +112,17 @@ def test_report_holds_the_best_and_baseline_designs(study8, report8):
     base = rows[rows["baseline"].notna()].iloc[0]
     assert f"{best['volume']:.6g}" in page.cells and f"{base['volume']:.6g}" in page.cells
     assert f"×{best['volume'] / base['volume']:.3f}" in page.cells  # gain over the baseline
-    for heading in ("Key figures", "Study definition", "Designs", "Workspaces", "Volume per orientation",
-                    "Baseline against best", "Optimisation history", "Infeasible trials",
-                    "Sensitivity to mounting tolerances"):
+    for heading in (
+        "Key figures",
+        "Study definition",
+        "Designs",
+        "Workspaces",
+        "Volume per orientation",
+        "Baseline against best",
+        "Optimisation history",
+        "Infeasible trials",
+        "Sensitivity to mounting tolerances",
+    ):
         assert f">{heading}<" in text, heading
     assert "finished: 5 complete trial(s)" in text and "target 5 trials (100% done)" in text
     # anchor tables: the best robot's base anchors, cable by cable, in metres
@@ -114,13 +131,18 @@ def test_report_holds_the_best_and_baseline_designs(study8, report8):
     from cdpr_design import Robot
 
     robot = Robot.from_dict(tomllib.loads(best["robot_toml"]))
-    assert f"best{' = baseline ' + best['baseline'] if best['trial_id'] == base['trial_id'] else ''} (trial {best['trial_id']})" in text
+    assert (
+        f"best{' = baseline ' + best['baseline'] if best['trial_id'] == base['trial_id'] else ''} (trial {best['trial_id']})"
+        in text
+    )
     for k, A in enumerate(robot.base):
         assert all(f"{v:.4f}" in page.cells for v in A), k
     assert "importances need at least 10" in text  # 5 trials: too few, and the report says so
     n_warned = int((rows["warnings"].fillna("") != "").sum())
     n_failed = int(rows["reason"].fillna("").str.startswith("evaluation failed").sum())
-    assert f"Evaluations: {n_warned} of {len(rows)} trials logged warnings, {n_failed} failed" in text
+    assert (
+        f"Evaluations: {n_warned} of {len(rows)} trials logged warnings, {n_failed} failed" in text
+    )
     assert "Cable counts" not in text  # one cable count
 
 
@@ -132,7 +154,9 @@ def test_area_profile_from_the_logged_loops_integrates_to_the_logged_volume(stud
             # the logged nodes are the quadrature's: the trapezoid rule on them is close to the volume
             assert np.trapezoid(a["area"], a["z"]) == pytest.approx(d.row["volume"], rel=3e-2)
     h = data.history
-    assert np.all(np.diff(h["best"]) >= 0) and h["best"].iloc[-1] == pytest.approx(data.best.row["volume"])
+    assert np.all(np.diff(h["best"]) >= 0) and h["best"].iloc[-1] == pytest.approx(
+        data.best.row["volume"]
+    )
 
 
 def test_cable_count_study_reports_the_best_volume_per_m(study78, tmp_path, capsys):
@@ -146,7 +170,7 @@ def test_cable_count_study_reports_the_best_volume_per_m(study78, tmp_path, caps
     assert ">Cable counts<" in text and "no baseline trial" in text
     rows = log.read_trials(study78)
     i = page.cells.index("best volume [m³]")
-    table = page.cells[i + 2:i + 2 + 5 * rows["m"].nunique()]  # after the "best trial" header
+    table = page.cells[i + 2 : i + 2 + 5 * rows["m"].nunique()]  # after the "best trial" header
     for m, g in rows.groupby("m"):
         ok = g[g["feasible"]]
         best = ok["volume"].max() if len(ok) else 0.0
@@ -166,8 +190,12 @@ def test_cable_count_study_reports_the_spread_across_seeds(study78, tmp_path, ca
     page = parse(out)
     assert_self_contained(page)
     i = page.cells.index("median")
-    assert page.cells[i - 3:i] == ["m", f"{study78.name} (seed {config.seed})", f"{other.name} (seed 1)"]
-    table = page.cells[i + 2:]
+    assert page.cells[i - 3 : i] == [
+        "m",
+        f"{study78.name} (seed {config.seed})",
+        f"{other.name} (seed 1)",
+    ]
+    table = page.cells[i + 2 :]
     for m in (7, 8):
         best = []
         for folder in (study78, other):
@@ -175,15 +203,23 @@ def test_cable_count_study_reports_the_spread_across_seeds(study78, tmp_path, ca
             ok = rows[(rows["m"] == m) & rows["feasible"] & (rows["state"] == "COMPLETE")]
             best.append(ok["volume"].max() if len(ok) else 0.0)
         k = table.index(str(m))
-        assert table[k + 1:k + 5] == [f"{best[0]:.6g}", f"{best[1]:.6g}", f"{np.median(best):.6g}",
-                                      f"{min(best):.6g} – {max(best):.6g}"], (m, table)
+        assert table[k + 1 : k + 5] == [
+            f"{best[0]:.6g}",
+            f"{best[1]:.6g}",
+            f"{np.median(best):.6g}",
+            f"{min(best):.6g} – {max(best):.6g}",
+        ], (m, table)
 
 
 def test_seeds_of_another_study_are_a_clear_error(study78, study8, tmp_path, capsys):
     out = tmp_path / "r.html"
-    _one_line_error(*run_cli(capsys, "report", study78, "--seeds", study8, "--out", out), "not the study of")
-    _one_line_error(*run_cli(capsys, "report", study78, "--seeds", tmp_path, "--out", out),
-                    "not a study results folder")
+    _one_line_error(
+        *run_cli(capsys, "report", study78, "--seeds", study8, "--out", out), "not the study of"
+    )
+    _one_line_error(
+        *run_cli(capsys, "report", study78, "--seeds", tmp_path, "--out", out),
+        "not a study results folder",
+    )
     assert not out.exists()
 
 
@@ -222,11 +258,14 @@ def test_empty_study(tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["study.toml"]
 
 
-@pytest.mark.parametrize("argv, fragment", [
-    (["--out", "r.txt"], "expected a .html file name"),
-    (["--out", "r.pdf"], "expected a .html file name"),
-    (["--out", "r.png", "--pdf"], "expected a .html or .pdf file name"),
-])
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["--out", "r.txt"], "expected a .html file name"),
+        (["--out", "r.pdf"], "expected a .html file name"),
+        (["--out", "r.png", "--pdf"], "expected a .html or .pdf file name"),
+    ],
+)
 def test_wrong_output_suffix(study8, tmp_path, capsys, argv, fragment):
     argv = [a if a.startswith("--") else str(tmp_path / a) for a in argv]
     _one_line_error(*run_cli(capsys, "report", study8, *argv), fragment)
@@ -235,7 +274,9 @@ def test_wrong_output_suffix(study8, tmp_path, capsys, argv, fragment):
 
 def test_pdf_without_chromium_is_a_clear_error(study8, tmp_path, capsys, monkeypatch):
     monkeypatch.setenv("CDPR_CHROMIUM", str(tmp_path / "no-chromium"))
-    _one_line_error(*run_cli(capsys, "report", study8, "--out", tmp_path / "r.html", "--pdf"), "needs Chromium")
+    _one_line_error(
+        *run_cli(capsys, "report", study8, "--out", tmp_path / "r.html", "--pdf"), "needs Chromium"
+    )
     assert not list(tmp_path.iterdir())
 
 
@@ -265,9 +306,19 @@ def test_report_opens_in_headless_chromium(report8):
     profile = tempfile.mkdtemp(prefix="cdpr-chromium-")
     options = webdriver.ChromeOptions()
     options.binary_location = CHROMIUM
-    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                 "--disable-dev-shm-usage", f"--user-data-dir={profile}", "--window-size=1200,900"):
+    for flag in (
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--disable-dev-shm-usage",
+        f"--user-data-dir={profile}",
+        "--window-size=1200,900",
+    ):
         options.add_argument(flag)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
@@ -275,11 +326,14 @@ def test_report_opens_in_headless_chromium(report8):
         driver.set_page_load_timeout(30)
         driver.get(report8.as_uri())
         images = driver.execute_script(
-            "return Array.from(document.images).map(i => [i.alt, i.complete, i.naturalWidth]);")
+            "return Array.from(document.images).map(i => [i.alt, i.complete, i.naturalWidth]);"
+        )
         assert len(images) >= 6
         assert all(complete and width > 0 for _, complete, width in images), images
         assert "volume sensitivity to the anchors" in [alt for alt, _, _ in images]
-        headings = driver.execute_script("return Array.from(document.querySelectorAll('h2')).map(h => h.textContent);")
+        headings = driver.execute_script(
+            "return Array.from(document.querySelectorAll('h2')).map(h => h.textContent);"
+        )
         assert "Sensitivity to mounting tolerances" in headings
         assert driver.title.endswith("design report")
         errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
@@ -299,9 +353,17 @@ def test_trial_health_counts_warnings_failures_and_timeouts():
 
     from cdpr_design.report.data import trial_health
 
-    trials = pd.DataFrame({"warnings": ["", None, "trace_slice: 1 boundary pieces did not close", ""],
-                           "reason": ["", "evaluation failed: TimeoutError: evaluation exceeded max_seconds = 900 s",
-                                      "", "evaluation failed: TracerError: non-finite"]})
+    trials = pd.DataFrame(
+        {
+            "warnings": ["", None, "trace_slice: 1 boundary pieces did not close", ""],
+            "reason": [
+                "",
+                "evaluation failed: TimeoutError: evaluation exceeded max_seconds = 900 s",
+                "",
+                "evaluation failed: TracerError: non-finite",
+            ],
+        }
+    )
     assert trial_health(trials) == {"trials": 4, "warnings": 1, "failed": 2, "timed_out": 1}
 
 
@@ -317,9 +379,12 @@ def test_sensitivity_table_matches_finite_differences_of_the_volume(study8, repo
     best = rows[rows["feasible"]].sort_values("volume").iloc[-1]
     robot = Robot.from_dict(tomllib.loads(best["robot_toml"]))
     text = report8.read_text(encoding="utf-8")
-    section = text[text.index(">Sensitivity to mounting tolerances<"):]
-    table = section[section.index("<table"):section.index("</table>")]
-    cells = [re.findall(r"<td[^>]*>([^<]*)</td>", r) for r in re.findall(r"<tr>(.*?)</tr>", table, flags=re.S)]
+    section = text[text.index(">Sensitivity to mounting tolerances<") :]
+    table = section[section.index("<table") : section.index("</table>")]
+    cells = [
+        re.findall(r"<td[^>]*>([^<]*)</td>", r)
+        for r in re.findall(r"<tr>(.*?)</tr>", table, flags=re.S)
+    ]
     cells = [c for c in cells if c]
     grads = np.array([[float(v.replace("−", "-")) for v in c[1:4]] for c in cells])
     i, k = np.unravel_index(np.argmax(np.abs(grads)), grads.shape)
@@ -328,7 +393,9 @@ def test_sensitivity_table_matches_finite_differences_of_the_volume(study8, repo
     for s in (1, -1):
         base = robot.base.copy()
         base[i, k] += s * h
-        vols.append(evaluate_workspace(robot.replace(base=base), tol=1e-7, margin_samples=0).volume)
+        vols.append(
+            evaluate_workspace(robot.replace(base=base), tol=1e-7, margin_samples=0).volume
+        )
     fd = (vols[0] - vols[1]) / (2 * h)
     assert grads[i, k] == pytest.approx(fd, rel=0.03, abs=1e-3 * abs(fd) + 1e-6)
     assert "Mount anchors" in section and "guaranteed for every robot built within them" in section

@@ -55,7 +55,11 @@ KNOWN = {
 
 def _param(c):
     known = KNOWN.get((c.robot.name, c.z))
-    marks = [pytest.mark.xfail(strict=False, reason=f"next to a flat face: areas differ by {known:g}")] if known else []
+    marks = (
+        [pytest.mark.xfail(strict=False, reason=f"next to a flat face: areas differ by {known:g}")]
+        if known
+        else []
+    )
     return pytest.param(c, id=f"{c.robot.name}-{c.kind}-{c.z:.12g}", marks=marks)
 
 
@@ -92,7 +96,10 @@ KNOWN_M10_12 = {
     # splits the 0.72 m edges along x = +-0.7025 m into arcs of cubics that cross the
     # edge's line within rounding (up to 6 mm long), the candidates trace the line; the
     # areas agree to 2e-12
-    ("ends", 1): "next to the end of a z-extent: cubics within rounding of an edge's line carry 6 arcs of it",
+    (
+        "ends",
+        1,
+    ): "next to the end of a z-extent: cubics within rounding of an edge's line carry 6 arcs of it",
 }
 
 
@@ -101,13 +108,20 @@ def _large(which: str) -> list:
     return large_cases(8) if which == "large" else extent_end_cases(1)
 
 
-@pytest.mark.parametrize("ref", EXHAUSTIVE_M10_12, ids=lambda r: f"{r['robot']}-{r['cases']}-{r['z']:.12g}")
+@pytest.mark.parametrize(
+    "ref", EXHAUSTIVE_M10_12, ids=lambda r: f"{r['robot']}-{r['cases']}-{r['z']:.12g}"
+)
 def test_candidates_equal_the_recorded_exhaustive_arrangement_for_m_10_to_12(ref):
     from cdpr_design import trace_slice
 
     _, robot, R, z = _large(ref["cases"])[ref["index"]]
-    assert (robot.name, robot.m) == (ref["robot"], ref["m"])  # the case recorded; traced where it was
-    assert z == pytest.approx(ref["z"], abs=1e-12) and np.allclose(R, ref["rotation"], rtol=0, atol=1e-14)
+    assert (robot.name, robot.m) == (
+        ref["robot"],
+        ref["m"],
+    )  # the case recorded; traced where it was
+    assert z == pytest.approx(ref["z"], abs=1e-12) and np.allclose(
+        R, ref["rotation"], rtol=0, atol=1e-14
+    )
     s = trace_slice(robot, ref["z"], np.array(ref["rotation"]), prune=True)
     assert s.area == pytest.approx(ref["exhaustive"]["area"], rel=1e-10)
     # and the numeric point test on a grid about the loops, which shares no code with either
@@ -128,7 +142,10 @@ def test_the_known_differences_are_small_and_next_to_faces():
     known = [c for c in CASES if (c.robot.name, c.z) in KNOWN]
     assert len(known) == len(KNOWN)
     for c in known:
-        a, b = trace_slice(c.robot, c.z, rpy(*c.rpy), prune=True), trace_slice(c.robot, c.z, rpy(*c.rpy), exhaustive=True)
+        a, b = (
+            trace_slice(c.robot, c.z, rpy(*c.rpy), prune=True),
+            trace_slice(c.robot, c.z, rpy(*c.rpy), exhaustive=True),
+        )
         assert abs(a.area - b.area) <= 1e-7 * b.area
 
 
@@ -288,8 +305,13 @@ def test_next_to_a_post_the_cover_does_not_arrange_hundreds_of_curves(caplog):
     assert len(s.arrangement.curves) <= 2 * 160 + 4  # the kept curves (factored) and the bounds
 
 
-@pytest.mark.parametrize("z, near, area", [(3.986697217732, 3.991016868263994, 0.017452978266330195),
-                                           (2.005237640306, 2.01972783181734, 11.077085443764789)])
+@pytest.mark.parametrize(
+    "z, near, area",
+    [
+        (3.986697217732, 3.991016868263994, 0.017452978266330195),
+        (2.005237640306, 2.01972783181734, 11.077085443764789),
+    ],
+)
 def test_an_island_beyond_the_first_arrangement_s_box_is_traced(z, near, area):
     """Candidate curves are arranged first in a box about the points the lines found
     inside (``trace._sub_bounds``).  The first 12-cable design drawn in the cable-count
@@ -303,7 +325,9 @@ def test_an_island_beyond_the_first_arrangement_s_box_is_traced(z, near, area):
     from cdpr_design.section import trace_slice
 
     robot = sampled_design(12, 1)
-    s = trace_slice(robot, z, prune=True, hint=trace_slice(robot, near, prune=True).boundary_curves)
+    s = trace_slice(
+        robot, z, prune=True, hint=trace_slice(robot, near, prune=True).boundary_curves
+    )
     assert s.dangling == 0 and len(s.loops) == 2 and not any(lp.hole for lp in s.loops)
     assert s.area == pytest.approx(area, rel=1e-10)
     for lp in s.loops:
@@ -311,8 +335,13 @@ def test_an_island_beyond_the_first_arrangement_s_box_is_traced(z, near, area):
         assert abs(lp.area - area) <= error
 
 
-@pytest.mark.parametrize("m, k, z, area, arcs", [(12, 2, 0.903590316008, 1.2112649460920953e-05, 12),
-                                                 (11, 1, 4.09022582719, 3.3051010926822444e-06, 7)])
+@pytest.mark.parametrize(
+    "m, k, z, area, arcs",
+    [
+        (12, 2, 0.903590316008, 1.2112649460920953e-05, 12),
+        (11, 1, 4.09022582719, 3.3051010926822444e-06, 7),
+    ],
+)
 def test_a_vertex_joined_across_a_gap_gains_the_curves_through_its_ends(m, k, z, area, arcs):
     """Near the end of a z-extent, arranging too few curves can leave a loop open by a
     missing arc, and the vertex clustering (``loops._balance``, which joins ends up to
@@ -351,14 +380,19 @@ def test_a_sliver_narrower_than_the_cover_s_finest_square_is_traced():
     case = next(c for c in cases(300, seed=5) if c.z == 4.764042959684552)
     assert case.robot.name == "perturbed IPAnema 2 (m=8)"
     R = rpy(*case.rpy)
-    s, full = trace_slice(case.robot, case.z, R, prune=True), trace_slice(case.robot, case.z, R, exhaustive=True)
+    s, full = (
+        trace_slice(case.robot, case.z, R, prune=True),
+        trace_slice(case.robot, case.z, R, exhaustive=True),
+    )
     assert full.area == pytest.approx(3.6559e-9, rel=1e-4)
     assert s.area == pytest.approx(full.area, rel=1e-10) and len(s.loops) == 1
     assert differences(s, full) == []
     # the point test agrees inside it: the sliver is there, the candidates see it
     sliver = shapely.Polygon(s.loops[0].points)
     lo, hi = s.loops[0].points.min(axis=0), s.loops[0].points.max(axis=0)
-    X, Y = np.meshgrid(np.linspace(lo[0], hi[0], 200), np.linspace(lo[1], hi[1], 200), indexing="ij")
+    X, Y = np.meshgrid(
+        np.linspace(lo[0], hi[0], 200), np.linspace(lo[1], hi[1], 200), indexing="ij"
+    )
     inside = shapely.contains_xy(sliver.buffer(-1e-7), X.ravel(), Y.ravel())
     assert inside.sum() > 1000
     pts = np.column_stack([X.ravel()[inside], Y.ravel()[inside], np.full(inside.sum(), case.z)])

@@ -29,8 +29,12 @@ from tests.common import DATA
 def _plane(robot, R, z):
     """(frame, PointTest, corners, Box) of the plane z in the default bounds, as trace_slice sets it up."""
     b = default_bounds(robot, R)
-    frame = SliceFrame(centre=np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2]),
-                       scale=max(b[1] - b[0], b[3] - b[2]) / 2, angle=0.4711, z=z)
+    frame = SliceFrame(
+        centre=np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2]),
+        scale=max(b[1] - b[0], b[3] - b[2]) / 2,
+        angle=0.4711,
+        z=z,
+    )
     _, C, _, _, sign = curve_coefficients(robot, R, frame)
     corners = frame.to_local(np.array([[b[0], b[2]], [b[1], b[2]], [b[1], b[3]], [b[0], b[3]]]))
     return frame, PointTest(C[None], sign[None], robot.m), corners, Box(corners)
@@ -38,7 +42,9 @@ def _plane(robot, R, z):
 
 def _case(name: str, z: float):
     """A case of the robustness harness (tests/section/test_candidates.py's 200) by robot and height."""
-    found = [c for c in harness_cases(200, seed=23) if c.robot.name == name and abs(c.z - z) < 1e-6]
+    found = [
+        c for c in harness_cases(200, seed=23) if c.robot.name == name and abs(c.z - z) < 1e-6
+    ]
     assert len(found) == 1
     return found[0].robot, rpy(*found[0].rpy), found[0].z
 
@@ -46,7 +52,9 @@ def _case(name: str, z: float):
 PLANES = {
     "IPAnema 2 (flat faces, lines)": (lambda: (library.load("IPAnema 2"), np.eye(3), 2.0)),
     "SEGESTA (m = 10)": (lambda: (library.load("SEGESTA"), rpy(3.0, -2.0, 5.0), 0.6)),
-    "EndlessZ (m = 9), rolled": (lambda: (library.load("EndlessZ-PaperIAK2013"), rpy(10.0, -10.0, 10.0), 2.0)),
+    "EndlessZ (m = 9), rolled": (
+        lambda: (library.load("EndlessZ-PaperIAK2013"), rpy(10.0, -10.0, 10.0), 2.0)
+    ),
     "perturbed m = 12": (lambda: (generic_robot(12), rpy(4.0, -3.0, 8.0), 3.0)),
 }
 
@@ -75,12 +83,15 @@ def _local_rings(sl, frame):
     return [frame.to_local(lp.points) for lp in sl.loops]
 
 
-@pytest.mark.parametrize("name, z, missed", [
-    # an island of 2.8e-4 m^2, 0.3 m from the main piece, between every candidate line
-    ("perturbed IPAnema 2 (m=9)", 4.744080242387653, "the smaller"),
-    # a sliver 0.13 m long and 1e-5 m wide: the whole cross-section
-    ("CableMasterRobot", 1.2929549999999999, "the only"),
-])
+@pytest.mark.parametrize(
+    "name, z, missed",
+    [
+        # an island of 2.8e-4 m^2, 0.3 m from the main piece, between every candidate line
+        ("perturbed IPAnema 2 (m=9)", 4.744080242387653, "the smaller"),
+        # a sliver 0.13 m long and 1e-5 m wide: the whole cross-section
+        ("CableMasterRobot", 1.2929549999999999, "the only"),
+    ],
+)
 def test_the_cover_finds_the_piece_the_loops_leave_out(name, z, missed):
     robot, R, z = _case(name, z)
     frame, test, corners, box = _plane(robot, R, z)
@@ -99,13 +110,17 @@ def test_the_cover_finds_the_piece_the_loops_leave_out(name, z, missed):
 
 def test_the_cover_finds_nothing_on_small_exhaustive_cross_sections():
     """Small cross-sections of the 200 cases (the z-extent ends), traced exhaustively."""
-    cases = [c for c in harness_cases(200, seed=23) if c.kind in ("extent", "end") and c.robot.m >= 8][:40]
+    cases = [
+        c for c in harness_cases(200, seed=23) if c.kind in ("extent", "end") and c.robot.m >= 8
+    ][:40]
     checked = 0
     for c in cases:
         R = rpy(*c.rpy)
         full = trace_slice(c.robot, c.z, R, exhaustive=True)
         frame, test, corners, box = _plane(c.robot, R, c.z)
-        if not full.loops or full.area > 2e-3 * (full.bounds[1] - full.bounds[0]) * (full.bounds[3] - full.bounds[2]):
+        if not full.loops or full.area > 2e-3 * (full.bounds[1] - full.bounds[0]) * (
+            full.bounds[3] - full.bounds[2]
+        ):
             continue
         wrong, _ = disagreements(test, corners, box, _local_rings(full, frame))
         assert len(wrong) == 0, (c.robot.name, c.z)
@@ -142,10 +157,14 @@ def test_the_coarse_cover_finds_nothing_on_large_exhaustive_cross_sections():
     for c in cases:
         R = rpy(*c.rpy)
         full = trace_slice(c.robot, c.z, R, exhaustive=True)
-        if full.area <= 2e-3 * (full.bounds[1] - full.bounds[0]) * (full.bounds[3] - full.bounds[2]):
+        if full.area <= 2e-3 * (full.bounds[1] - full.bounds[0]) * (
+            full.bounds[3] - full.bounds[2]
+        ):
             continue
         frame, test, corners, box = _plane(c.robot, R, c.z)
-        wrong, _ = disagreements(test, corners, box, _local_rings(full, frame), near=COARSE_NEAR, budget=COARSE_BUDGET)
+        wrong, _ = disagreements(
+            test, corners, box, _local_rings(full, frame), near=COARSE_NEAR, budget=COARSE_BUDGET
+        )
         assert len(wrong) == 0, (c.robot.name, c.rpy, c.z)
         checked += 1
         if checked == 30:
@@ -160,7 +179,10 @@ def test_the_compiled_radius_equals_the_numpy_path(name):
     ref = PointTest(test.C, test.sign, robot.m, compiled=False)
     p = np.random.default_rng(8).uniform(corners.min(axis=0), corners.max(axis=0), (3000, 2))
     extent = float(np.max(np.abs(corners))) + 0.5
-    (a, ra), (b, rb) = certified_radius(test, p, 0.25, extent), certified_radius(ref, p, 0.25, extent)
+    (a, ra), (b, rb) = (
+        certified_radius(test, p, 0.25, extent),
+        certified_radius(ref, p, 0.25, extent),
+    )
     np.testing.assert_array_equal(a, b)
     np.testing.assert_allclose(ra, rb, rtol=1e-9, atol=1e-15)  # the values' sums in another order
 
@@ -176,7 +198,10 @@ def test_the_compiled_radius_of_an_orientation_set_equals_the_numpy_path(z):
     test, ref = PointTest(C, sign, robot.m), PointTest(C, sign, robot.m, compiled=False)
     p = np.random.default_rng(9).uniform(corners.min(axis=0), corners.max(axis=0), (3000, 2))
     extent = float(np.max(np.abs(corners))) + 0.5
-    (a, ra), (b, rb) = certified_radius(test, p, 0.25, extent), certified_radius(ref, p, 0.25, extent)
+    (a, ra), (b, rb) = (
+        certified_radius(test, p, 0.25, extent),
+        certified_radius(ref, p, 0.25, extent),
+    )
     assert 0 < np.count_nonzero(a) < len(p)
     np.testing.assert_array_equal(a, b)
     np.testing.assert_allclose(ra, rb, rtol=1e-9, atol=1e-15)

@@ -19,7 +19,9 @@ IDENTITY = np.eye(3)[None]
 
 
 def predicted(robot, z: float) -> list:
-    return critical_points(record(0, trace_slice(robot, z, prune=True)), partial(vanishing_point, robot, IDENTITY))
+    return critical_points(
+        record(0, trace_slice(robot, z, prune=True)), partial(vanishing_point, robot, IDENTITY)
+    )
 
 
 def inside_near(robot, p, dz: float, half: float, n: int = 201) -> int:
@@ -27,7 +29,11 @@ def inside_near(robot, p, dz: float, half: float, n: int = 201) -> int:
     inside the WCW."""
     g = np.linspace(-half, half, n)
     X, Y = np.meshgrid(p[0] + g, p[1] + g)
-    return int(wrench_closure(robot, np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, p[2] + dz)])).sum())
+    return int(
+        wrench_closure(
+            robot, np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, p[2] + dz)])
+        ).sum()
+    )
 
 
 def test_the_crossed_robot_s_workspace_begins_at_the_vertex_its_lowest_loop_predicts():
@@ -54,7 +60,9 @@ def test_two_loops_of_the_crossed_robot_merge_where_they_are_predicted_to_touch(
     points = [p for p in predicted(robot, -0.0415) if -0.0415 < p[2] < -0.0157]
     assert points
     p = min(points, key=lambda p: p[2])
-    below, above = (wrench_closure(robot, np.array([[p[0], p[1], p[2] + d]]))[0] for d in (-1e-6, 1e-6))
+    below, above = (
+        wrench_closure(robot, np.array([[p[0], p[1], p[2] + d]]))[0] for d in (-1e-6, 1e-6)
+    )
     assert not below and above, (p, below, above)
 
 

@@ -9,6 +9,10 @@ from cdpr_design.testing import determinism
 
 
 def test_areas_agree_across_blas_kernels_threads_and_simd():
-    configs = (("1", None, None), ("2", "Sandybridge", None), ("1", "Nehalem", "X86_V4 AVX512_ICL AVX512_SPR"))
+    configs = (
+        ("1", None, None),
+        ("2", "Sandybridge", None),
+        ("1", "Nehalem", "X86_V4 AVX512_ICL AVX512_SPR"),
+    )
     worst, bad = determinism.compare(30, seed=5, configs=configs)
     assert not bad, f"largest relative difference {worst:.3g}: {bad[:3]}"

@@ -21,9 +21,17 @@ from cdpr_design.section.curves import SliceFrame, _refine_line, curve_coefficie
 from cdpr_design.testing.robots import generic_robot
 
 CASES = {
-    "IPAnema 2, tilt:5, z = 2.0": (lambda: library.load("IPAnema 2"), lambda: orientation_set("tilt:5"), 2.0),
+    "IPAnema 2, tilt:5, z = 2.0": (
+        lambda: library.load("IPAnema 2"),
+        lambda: orientation_set("tilt:5"),
+        2.0,
+    ),
     "SEGESTA, identity": (lambda: library.load("SEGESTA"), lambda: np.eye(3)[None], None),
-    "EndlessZ, rolled 3°": (lambda: library.load("EndlessZ-PaperIAK2013"), lambda: rpy(3.0, 0.0, 0.0)[None], None),
+    "EndlessZ, rolled 3°": (
+        lambda: library.load("EndlessZ-PaperIAK2013"),
+        lambda: rpy(3.0, 0.0, 0.0)[None],
+        None,
+    ),
     "perturbed m = 12": (lambda: generic_robot(12), lambda: rpy(4.0, -3.0, 8.0)[None], 3.0),
 }
 
@@ -35,11 +43,21 @@ def _plane(name):
     if z is None:  # the middle of the anchors' heights
         z = float(np.mean(robot.base[:, 2]))
     b = default_bounds(robot, Rs)
-    frame = SliceFrame(centre=np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2]),
-                       scale=max(b[1] - b[0], b[3] - b[2]) / 2, angle=0.4711, z=z)
+    frame = SliceFrame(
+        centre=np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2]),
+        scale=max(b[1] - b[0], b[3] - b[2]) / 2,
+        angle=0.4711,
+        z=z,
+    )
     fits = [curve_coefficients(robot, R, frame) for R in Rs]
     C, sign = np.stack([f[1] for f in fits]), np.stack([f[4] for f in fits])
-    return robot, Rs, frame, PointTest(C, sign, robot.m, compiled=True), PointTest(C, sign, robot.m, compiled=False)
+    return (
+        robot,
+        Rs,
+        frame,
+        PointTest(C, sign, robot.m, compiled=True),
+        PointTest(C, sign, robot.m, compiled=False),
+    )
 
 
 @pytest.mark.parametrize("name", list(CASES))
@@ -56,7 +74,9 @@ def test_compiled_point_test_agrees_with_the_numeric_closure_test(name):
     """Away from the curves (where the numeric test's margin is decided by rounding)."""
     robot, Rs, frame, fast, _ = _plane(name)
     pts = np.random.default_rng(5).uniform(-1.0, 1.0, (3000, 2))
-    clear = np.abs(np.einsum("osij,ni,nj->nos", fast.C, poly.powers(pts[:, 0]), poly.powers(pts[:, 1])))
+    clear = np.abs(
+        np.einsum("osij,ni,nj->nos", fast.C, poly.powers(pts[:, 0]), poly.powers(pts[:, 1]))
+    )
     clear = np.where(fast.sign[None] != 0, clear, np.inf).min(axis=(1, 2)) > 1e-6
     want = wrench_closure(robot, frame.to_world3(pts[clear]), Rs[0])
     np.testing.assert_array_equal(fast(pts[clear]), want)
@@ -116,7 +136,11 @@ def _numpy_roots_on_lines(C, lines, transpose, box, window):
                 continue
             for r in np.roots(a[: nz.max() + 1][::-1]):
                 p = np.array([[r.real, x]] if transpose else [[x, r.real]])
-                if abs(r.imag) < 1e-7 and box(p, 1e-9)[0] and window[k, 0] <= r.real <= window[k, 1]:
+                if (
+                    abs(r.imag) < 1e-7
+                    and box(p, 1e-9)[0]
+                    and window[k, 0] <= r.real <= window[k, 1]
+                ):
                     out.append((k, c, r.real))
     return sorted(out)
 
@@ -145,7 +169,9 @@ def test_compiled_line_roots_equal_numpy_and_numpy_roots(name, monkeypatch):
                 np.testing.assert_array_equal(a, b)
             np.testing.assert_allclose(got[True][2], got[False][2], rtol=0, atol=1e-12)
             s, c, w = got[True]
-            assert np.all(np.diff(s) >= 0) and np.all(np.diff(w)[np.diff(s) == 0] >= 0)  # by line, then w
+            assert np.all(np.diff(s) >= 0) and np.all(
+                np.diff(w)[np.diff(s) == 0] >= 0
+            )  # by line, then w
             full = np.tile([-np.inf, np.inf], (len(lines), 1)) if window is None else window
             want = _numpy_roots_on_lines(C[:60], lines, transpose, box, full)
             mine = sorted((k, j, x) for k, j, x in zip(s, c, w) if j < 60)
@@ -205,7 +231,9 @@ def test_compiled_roots_equal_numpy(d, monkeypatch):
     np.testing.assert_array_equal(np.isfinite(got), np.isfinite(want))
     ok = np.isfinite(want)
     assert (~ok).sum() == 50 * d
-    np.testing.assert_allclose(got[ok], want[ok], rtol=0, atol=1e-11 * (1 + np.abs(want[ok])).max())
+    np.testing.assert_allclose(
+        got[ok], want[ok], rtol=0, atol=1e-11 * (1 + np.abs(want[ok])).max()
+    )
 
 
 @pytest.mark.parametrize("compiled", [True, False])
@@ -224,7 +252,10 @@ def test_a_double_root_stays_where_the_closed_form_puts_it(compiled, monkeypatch
     r, t = rng.uniform(-1, 1, size=(2, 2000))
     cubic = np.column_stack([-r * r * t, r * r + 2 * r * t, -(2 * r + t), np.ones_like(r)])
     quadratic = np.column_stack([r * r, -2 * r, np.ones_like(r)])
-    for coeffs, d, roots in ((cubic, 3, np.column_stack([r, r, t])), (quadratic, 2, np.column_stack([r, r]))):
+    for coeffs, d, roots in (
+        (cubic, 3, np.column_stack([r, r, t])),
+        (quadratic, 2, np.column_stack([r, r])),
+    ):
         got = np.sort(poly.roots_from_coefficients(coeffs, d).real, axis=1)
         # a double root is known to sqrt(rounding): 1e-7 of the coefficients' size
         np.testing.assert_allclose(got, np.sort(roots, axis=1), atol=1e-7)
@@ -244,15 +275,19 @@ def test_a_small_real_root_beside_a_complex_pair_leaves_the_pair_complex(compile
     n = 3000
     small = rng.choice([0.0, 1.0], n) * 10.0 ** rng.uniform(-18, -3, n) * rng.choice([-1, 1], n)
     centre, spread = rng.uniform(-2, 2, n), 10.0 ** rng.uniform(-2, 1, n)
-    cases = [np.column_stack([small, centre + 1j * spread, centre - 1j * spread]),
-             rng.uniform(-3, 3, (n, 3)).astype(complex)]
+    cases = [
+        np.column_stack([small, centre + 1j * spread, centre - 1j * spread]),
+        rng.uniform(-3, 3, (n, 3)).astype(complex),
+    ]
     for roots in cases:
         a = np.array([np.real(np.poly(r))[::-1] for r in roots]) * rng.uniform(0.01, 30, (n, 1))
         got = np.sort_complex(poly.roots_from_coefficients(a, 3))
         want = np.sort_complex(np.array([np.roots(row[::-1]) for row in a]))
         scale = 1 + np.abs(roots).max(axis=1, keepdims=True)
         np.testing.assert_allclose(got.real, want.real, atol=1e-9 * scale.max(), rtol=0)
-        np.testing.assert_allclose(np.abs(got.imag), np.abs(want.imag), atol=1e-9 * scale.max(), rtol=0)
+        np.testing.assert_allclose(
+            np.abs(got.imag), np.abs(want.imag), atol=1e-9 * scale.max(), rtol=0
+        )
     a = np.array([[-2.32854224e-17, 1.0, 0.0, 3.84588827e-02]])
     r = poly.roots_from_coefficients(a, 3)[0]
     assert np.sum(np.abs(r.imag) < 1e-7) == 1
@@ -282,7 +317,9 @@ def test_compiled_chebyshev_roots_equal_numpy(n, monkeypatch):
         far = np.abs(roots[50:, :, None] - companion[:, None, :]).min(axis=2)
         assert far.max() < 1e-9 * (1 + np.abs(companion).max())
         assert np.sort(np.abs(roots[:50] - 0.3), axis=1)[:, :2].max() < (1e-5 if n == 9 else 2e-7)
-    np.testing.assert_allclose(np.abs(got[:, :, None] - want[:, None, :]).min(axis=2)[50:], 0, atol=1e-12)
+    np.testing.assert_allclose(
+        np.abs(got[:, :, None] - want[:, None, :]).min(axis=2)[50:], 0, atol=1e-12
+    )
 
 
 @pytest.mark.parametrize("n", [2, 4, 6])
@@ -343,7 +380,9 @@ def test_compiled_polish_equals_numpy(monkeypatch):
     done = fast[1] < 1e-12
     assert done.sum() > n / 2
     for P in (F, G):
-        assert np.all(np.abs(poly.evaluate_rows(P[done], fast[0][done, 0], fast[0][done, 1])) < 1e-12)
+        assert np.all(
+            np.abs(poly.evaluate_rows(P[done], fast[0][done, 0], fast[0][done, 1])) < 1e-12
+        )
 
 
 def test_compiled_cluster_split_equals_numpy(monkeypatch):
@@ -358,9 +397,13 @@ def test_compiled_cluster_split_equals_numpy(monkeypatch):
         n = int(rng.integers(1, 60))
         label = np.unique(rng.integers(0, int(rng.integers(1, 8)), n), return_inverse=True)[1]
         pts = rng.normal(0, 1e-9, (n, 2)) + rng.integers(0, 3, (n, 1)) * 1e-8
-        radius = np.where(rng.random(n) < 0.6, 10 ** rng.uniform(-11, -10, n), 10 ** rng.uniform(-10, -7, n))
+        radius = np.where(
+            rng.random(n) < 0.6, 10 ** rng.uniform(-11, -10, n), 10 ** rng.uniform(-10, -7, n)
+        )
         cases.append((label, pts, radius))
-    chains = np.concatenate([np.column_stack([x0 + 3e-10 * np.arange(700), np.zeros(700)]) for x0 in (0, 7e-7, 1.4e-6)])
+    chains = np.concatenate(
+        [np.column_stack([x0 + 3e-10 * np.arange(700), np.zeros(700)]) for x0 in (0, 7e-7, 1.4e-6)]
+    )
     cases.append((np.zeros(len(chains), dtype=int), chains, np.full(len(chains), 1e-10)))
     split = 0
     for label, pts, radius in cases:
@@ -372,8 +415,15 @@ def test_compiled_cluster_split_equals_numpy(monkeypatch):
     assert split > 300 and fast.max() == 2  # most cases split; the chains are three
 
 
-@pytest.mark.parametrize("name, prune", [("IPAnema 2, tilt:5, z = 2.0", True), ("SEGESTA, identity", True),
-                                         ("perturbed m = 12", True), ("EndlessZ, rolled 3°", False)])
+@pytest.mark.parametrize(
+    "name, prune",
+    [
+        ("IPAnema 2, tilt:5, z = 2.0", True),
+        ("SEGESTA, identity", True),
+        ("perturbed m = 12", True),
+        ("EndlessZ, rolled 3°", False),
+    ],
+)
 def test_cross_sections_traced_with_either_path_agree(name, prune, monkeypatch):
     make_robot, make_R, z = CASES[name]
     robot, Rs = make_robot(), make_R()

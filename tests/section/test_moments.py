@@ -46,7 +46,9 @@ def _line_moments(robot, z, R, box, lines=4000, samples=600):
 CASES = [
     # a sampled compare_cable_counts design, where the polylines' centroid is ~0.35 mm off
     pytest.param(lambda: sampled_designs(8, 2)[1], 1.16, np.eye(3), id="sampled-8-cable-2"),
-    pytest.param(lambda: library.load("IPAnema 2"), 2.0, rpy(3.0, -2.0, 5.0), id="IPAnema-2-tilted"),
+    pytest.param(
+        lambda: library.load("IPAnema 2"), 2.0, rpy(3.0, -2.0, 5.0), id="IPAnema-2-tilted"
+    ),
     # a loop with a hole: the hole's moments count negative
     pytest.param(hole_robot, HOLE_CASE[1], rpy(*HOLE_CASE[0]), id="a-hole"),
 ]
@@ -61,12 +63,18 @@ def test_the_centroid_is_the_point_test_s(make, z, R):
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     size = float(np.max(hi - lo))
     pad = 0.02 * (hi - lo) + 1e-3
-    area, moments = _line_moments(robot, z, R, (lo[0] - pad[0], hi[0] + pad[0], lo[1] - pad[1], hi[1] + pad[1]))
+    area, moments = _line_moments(
+        robot, z, R, (lo[0] - pad[0], hi[0] + pad[0], lo[1] - pad[1], hi[1] + pad[1])
+    )
     centroid = np.array(moments) / area
-    assert s.area == pytest.approx(area, rel=2e-5)  # the reference's own limit: narrow tips between samples
+    assert s.area == pytest.approx(
+        area, rel=2e-5
+    )  # the reference's own limit: narrow tips between samples
     assert np.max(np.abs(s.centroid - centroid)) <= 5e-6 * size, (s.centroid, centroid)
     # what the evaluator integrates: the record carries the exact moments
     rec = record(0, s)
     assert rec.moments == tuple(s.moments)
     poly = geometry(rec).centroid
-    assert np.hypot(poly.x - centroid[0], poly.y - centroid[1]) > np.max(np.abs(s.centroid - centroid))
+    assert np.hypot(poly.x - centroid[0], poly.y - centroid[1]) > np.max(
+        np.abs(s.centroid - centroid)
+    )

@@ -39,7 +39,16 @@ from cdpr_design.testing.reference import exact_inside
 from cdpr_design.wrench import wrench_matrix
 from tests.common import DATA
 
-XL_LASER = DATA / "peers" / "caspr" / "indev_models" / "CUHK" / "PoCaBot_family" / "XL_Laser" / "XL_Laser_cables.xml"
+XL_LASER = (
+    DATA
+    / "peers"
+    / "caspr"
+    / "indev_models"
+    / "CUHK"
+    / "PoCaBot_family"
+    / "XL_Laser"
+    / "XL_Laser_cables.xml"
+)
 #: The heights where the lower (upper) attachments reach their anchors' level [m]: the
 #: anchors' z minus (plus) the attachments' 0.0655 m.
 LOWER_FACE, UPPER_FACE = 0.08 - 0.0655, 2.3 + 0.0655
@@ -95,7 +104,10 @@ def test_lines_meeting_at_small_angles_in_one_point_give_one_special_point():
 def test_curves_passing_near_one_point_across_each_other_give_one_special_point():
     """Three lines at 60 degrees to each other that miss a common point by 3e-9 (a
     triangle of that size, a pencil cut a little off its height) give one point."""
-    lines = [_line(t, o) for t, o in ((0.1, 0.0), (0.1 + math.pi / 3, 3e-9), (0.1 + 2 * math.pi / 3, -2e-9))]
+    lines = [
+        _line(t, o)
+        for t, o in ((0.1, 0.0), (0.1 + math.pi / 3, 3e-9), (0.1 + 2 * math.pi / 3, -2e-9))
+    ]
     pts, _, strict = _special_points(lines)
     assert len(pts) == 1 and strict[0] == {0, 1, 2}
 
@@ -103,7 +115,10 @@ def test_curves_passing_near_one_point_across_each_other_give_one_special_point(
 def test_a_triangle_beyond_the_pencil_reach_keeps_its_three_corners():
     """The same three lines 3e-7 off one point (one cluster of intersections, beyond
     ``PENCIL_REACH``): a real, small triangle."""
-    lines = [_line(t, o) for t, o in ((0.1, 0.0), (0.1 + math.pi / 3, 3e-7), (0.1 + 2 * math.pi / 3, -3e-7))]
+    lines = [
+        _line(t, o)
+        for t, o in ((0.1, 0.0), (0.1 + math.pi / 3, 3e-7), (0.1 + 2 * math.pi / 3, -3e-7))
+    ]
     pts, _, _ = _special_points(lines)
     assert len(pts) == 3
 
@@ -118,27 +133,39 @@ def test_the_seven_curves_of_a_rank_five_seven_set_meet_in_one_traced_point(xl_l
     sets = list(itertools.combinations(U, 6))
 
     def dets(xy):
-        W = wrench_matrix(robot, np.array([[xy[0], xy[1], z]]), np.eye(3), moment_scale=robot.platform_scale)[0]
+        W = wrench_matrix(
+            robot, np.array([[xy[0], xy[1], z]]), np.eye(3), moment_scale=robot.platform_scale
+        )[0]
         W = W / np.linalg.norm(W, axis=0)
         return [np.linalg.det(W[:, list(S)]) for S in sets]
 
     point = least_squares(dets, [3.838, 3.365], xtol=1e-15, ftol=1e-15, gtol=1e-15).x
-    W = wrench_matrix(robot, np.array([[*point, z]]), np.eye(3), moment_scale=robot.platform_scale)[0]
+    W = wrench_matrix(
+        robot, np.array([[*point, z]]), np.eye(3), moment_scale=robot.platform_scale
+    )[0]
     sv = np.linalg.svd(W[:, U] / np.linalg.norm(W[:, U], axis=0), compute_uv=False)
     assert sv[5] < 1e-12 * sv[0] and sv[4] > 1e-2 * sv[0]  # rank 5
 
     frame = SliceFrame(centre=np.array([2.001, 2.0]), scale=2.06745, angle=0.6151, z=z)
     all_sets, C, zero, _, _ = curve_coefficients(robot, np.eye(3), frame)
     rows = [all_sets.index(S) for S in sets]
-    comps = [Component(C=C[k], degree=int(poly.degree(C[k], 1e-8)), sets=[all_sets[k]]) for k in rows]
+    comps = [
+        Component(C=C[k], degree=int(poly.degree(C[k], 1e-8)), sets=[all_sets[k]]) for k in rows
+    ]
     local = frame.to_local(point)
-    g = np.column_stack([poly.evaluate_grid(poly.d_du(C[rows]), local[:1], local[1:])[:, 0],
-                         poly.evaluate_grid(poly.d_dv(C[rows]), local[:1], local[1:])[:, 0]])
+    g = np.column_stack(
+        [
+            poly.evaluate_grid(poly.d_du(C[rows]), local[:1], local[1:])[:, 0],
+            poly.evaluate_grid(poly.d_dv(C[rows]), local[:1], local[1:])[:, 0],
+        ]
+    )
     angles = np.sort(np.arctan2(g[:, 1], g[:, 0]) % np.pi)
     assert np.min(np.diff(angles)) < 1e-6  # some of them nearly tangent
     box = Box(frame.to_local(np.array([[3.7, 3.2], [3.95, 3.2], [3.95, 3.5], [3.7, 3.5]])))
     degrees = list(poly.degrees_in_v(np.array([c.C for c in comps]), 1e-12))
-    pts, _, _, strict = special_points(comps, degrees, (float(box.corners[:, 0].min()), float(box.corners[:, 0].max())), box)
+    pts, _, _, strict = special_points(
+        comps, degrees, (float(box.corners[:, 0].min()), float(box.corners[:, 0].max())), box
+    )
     near = np.flatnonzero(np.hypot(*(pts - local).T) < 1e-6)
     assert len(near) == 1, f"{len(near)} points within 1e-6 of the pencil's point"
     assert strict[near[0]] == set(range(7))
@@ -207,7 +234,9 @@ def test_xl_laser_at_its_lower_face_agrees_with_exact_theorem_1_beside_its_arcs(
     z = s.z
     arcs = s.loops[0].arcs
     length = [float(np.sum(np.hypot(*np.diff(a.points, axis=0).T))) for a in arcs]
-    probes = [_beside(arcs[k], len(arcs[k].points) // 2, 1e-6) for k in np.argsort(length)[::-1][:3]]
+    probes = [
+        _beside(arcs[k], len(arcs[k].points) // 2, 1e-6) for k in np.argsort(length)[::-1][:3]
+    ]
     for i in (1, 3, 5, 7):  # the lower cables (0-based)
         point = robot.base[i, :2] - robot.platform[i, :2]
         for a in arcs:
@@ -216,7 +245,9 @@ def test_xl_laser_at_its_lower_face_agrees_with_exact_theorem_1_beside_its_arcs(
                     far = np.cumsum(np.hypot(*np.diff(a.points[::step], axis=0).T))
                     if far[-1] > 2e-4:
                         at = int(np.searchsorted(far, 1e-4)) + 1
-                        probes.append(_beside(a, at if step == 1 else len(a.points) - 1 - at, 1e-6))
+                        probes.append(
+                            _beside(a, at if step == 1 else len(a.points) - 1 - at, 1e-6)
+                        )
     assert len(probes) >= 5
     for inside, outside in probes:
         assert exact_inside(robot, inside, z) and not exact_inside(robot, outside, z)
@@ -252,13 +283,17 @@ def test_xl_laser_volume_finishes_and_agrees_with_monte_carlo(xl_laser):
     frac = inside.mean()
     box = float(np.prod(hi - lo))
     mc, err = frac * box, box * math.sqrt(frac * (1 - frac) / n)
-    assert abs(w.volume - mc) <= 4 * err + 1e-3 * w.volume, f"traced {w.volume} vs Monte Carlo {mc} +- {err}"
+    assert abs(w.volume - mc) <= 4 * err + 1e-3 * w.volume, (
+        f"traced {w.volume} vs Monte Carlo {mc} +- {err}"
+    )
 
 
 # ----------------------------------------------------------------------------------
 # bounds: no round goes on towards the full arrangement
 # ----------------------------------------------------------------------------------
-def test_candidate_rounds_that_do_not_settle_keep_their_arrangement_at_twelve_cables(xl_laser, monkeypatch, caplog):
+def test_candidate_rounds_that_do_not_settle_keep_their_arrangement_at_twelve_cables(
+    xl_laser, monkeypatch, caplog
+):
     """With one round allowed, the 12-cable cross-section does not settle; it is kept as
     traced (logged) instead of arranging all 924 curves."""
     from cdpr_design.section import trace as trace_module
@@ -290,13 +325,18 @@ def test_trace_slice_defaults_to_the_evaluators_candidate_curves():
     seven = library.load("Example spatial basic_7_cables")
     assert default_prune(robot) and not default_prune(seven) and default_prune(seven, 2)
     default, pruned = trace_slice(robot, z, R), trace_slice(robot, z, R, prune=True)
-    full, unpruned = trace_slice(robot, z, R, exhaustive=True), trace_slice(robot, z, R, prune=False)
+    full, unpruned = (
+        trace_slice(robot, z, R, exhaustive=True),
+        trace_slice(robot, z, R, prune=False),
+    )
     # the candidates' arrangement holds a few of the 28 curves, the exhaustive one all (and the bounds)
     assert len(default.arrangement.curves) == len(pruned.arrangement.curves) < 28
     assert len(full.arrangement.curves) == len(unpruned.arrangement.curves) == 28 + 4
     assert default.area == pruned.area and full.area == unpruned.area
     assert default.area == pytest.approx(full.area, rel=1e-10)
-    assert len(trace_slice(seven, 0.5).arrangement.curves) == len(trace_slice(seven, 0.5, exhaustive=True).arrangement.curves)
+    assert len(trace_slice(seven, 0.5).arrangement.curves) == len(
+        trace_slice(seven, 0.5, exhaustive=True).arrangement.curves
+    )
 
 
 def test_exhaustive_and_prune_together_is_an_input_error():

@@ -40,12 +40,16 @@ def test_a_harness_case_traces_without_a_problem(case):
 #: Cases of the full harness (benchmarks/robustness.py, seed 0) where two vertices of one
 #: cluster lie 3e-11 .. 7e-11 apart (local units), below the tracer's resolution: their
 #: loops must still close.
-CLUSTER_CASES = [("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 0.02604969178863229, "extent"),
-         ("IPAnema 1 IROS_CASPR_2016", (0.0, 0.0, 0.0), 4.749999999, "face"),
-         ("IPAnema 2 IROS_CASPR_2016", (0.0, 0.0, 0.0), 4.749999999, "face")]
+CLUSTER_CASES = [
+    ("EndlessZ-PaperIAK2013", (10.0, -10.0, 10.0), 0.02604969178863229, "extent"),
+    ("IPAnema 1 IROS_CASPR_2016", (0.0, 0.0, 0.0), 4.749999999, "face"),
+    ("IPAnema 2 IROS_CASPR_2016", (0.0, 0.0, 0.0), 4.749999999, "face"),
+]
 
 
 @pytest.mark.parametrize("name, angles, z, kind", CLUSTER_CASES)
-def test_vertices_of_one_cluster_closer_than_the_resolution_close_their_loop(name, angles, z, kind):
+def test_vertices_of_one_cluster_closer_than_the_resolution_close_their_loop(
+    name, angles, z, kind
+):
     case = Case("library", library.load(name), angles, z, kind)
     assert check(case) == []

@@ -23,8 +23,10 @@ from tests.common import STUDIES
 
 def _labels(s) -> list:
     """Per loop: whether a hole and its arcs' (orientation, 6-set) labels, as a sorted tuple."""
-    return sorted((lp.hole, tuple(sorted((a.kind, a.orientations[:1], a.combinations[:1]) for a in lp.arcs)))
-                  for lp in s.loops)
+    return sorted(
+        (lp.hole, tuple(sorted((a.kind, a.orientations[:1], a.combinations[:1]) for a in lp.arcs)))
+        for lp in s.loops
+    )
 
 
 def _same(a, b):
@@ -42,7 +44,10 @@ def test_ipanema2_tilt5_pruned_equals_exhaustive(z):
     that no line of the first pass crosses."""
     robot = library.load("IPAnema 2")
     Rs = orientation_set("tilt:5")
-    pruned, full = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs, exhaustive=True)
+    pruned, full = (
+        trace_slice(robot, z, Rs, prune=True),
+        trace_slice(robot, z, Rs, exhaustive=True),
+    )
     check_loops(pruned)
     assert pruned.dangling == 0 and full.dangling == 0
     _same(pruned, full)
@@ -64,7 +69,9 @@ def test_ipanema2_tilt5_against_the_row_wise_and_test(z):
     # every arc names an orientation of the set and one of its 6-sets
     for lp in s.loops:
         for a in lp.arcs:
-            assert a.kind == "bound" or (len(a.orientations) == len(a.combinations) and 0 <= a.orientations[0] < 7)
+            assert a.kind == "bound" or (
+                len(a.orientations) == len(a.combinations) and 0 <= a.orientations[0] < 7
+            )
 
 
 @pytest.mark.parametrize("seed, z", [(0, 2.3), (1, 3.1), (2, 1.2)])
@@ -73,7 +80,10 @@ def test_perturbed_robot_three_orientations(seed, z):
     the grid bracket of the AND test; the set's area is below each orientation's."""
     robot = perturbed_ipanema2(seed)
     Rs = np.stack([rpy(0, 0, 0), rpy(6, -4, 0), rpy(-3, 5, 10)])
-    pruned, full = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs, exhaustive=True)
+    pruned, full = (
+        trace_slice(robot, z, Rs, prune=True),
+        trace_slice(robot, z, Rs, exhaustive=True),
+    )
     check_loops(pruned)
     _same(pruned, full)
     assert_grid(pruned, robot, z, Rs, n=200)
@@ -89,7 +99,9 @@ def test_a_repeated_orientation_is_the_orientation():
     twice = trace_slice(robot, 2.5, np.stack([R, R]), exhaustive=True)
     assert twice.area == pytest.approx(one.area, rel=1e-12)
     assert len(twice.arrangement.curves) == len(one.arrangement.curves)
-    assert all(set(a.orientations) == {0, 1} for lp in twice.loops for a in lp.arcs if a.kind != "bound")
+    assert all(
+        set(a.orientations) == {0, 1} for lp in twice.loops for a in lp.arcs if a.kind != "bound"
+    )
 
 
 def test_orientations_whose_hulls_do_not_overlap_give_an_empty_section():
@@ -115,10 +127,18 @@ def test_a_small_set_section_whose_own_boundaries_leave_a_loop_open(caplog):
 
     config = StudyConfig.from_toml(STUDIES / "orientation_front.toml")
     design = config.designs[8]
-    params = {"base0_h": 0.7264610225597709, "attach0_x": 0.557364635795037, "attach0_y": 0.7052819393669683,
-              "attach0_z": 0.1574255940938909, "base1_h": 0.907250682352516, "attach1_x": 0.15697092320883899,
-              "attach1_y": 0.6445241865422617, "attach1_z": 0.599197651374689, "tilt": 21.062728153086088,
-              "mount_yaw": -17.796167398916037}
+    params = {
+        "base0_h": 0.7264610225597709,
+        "attach0_x": 0.557364635795037,
+        "attach0_y": 0.7052819393669683,
+        "attach0_z": 0.1574255940938909,
+        "base1_h": 0.907250682352516,
+        "attach1_x": 0.15697092320883899,
+        "attach1_y": 0.6445241865422617,
+        "attach1_z": 0.599197651374689,
+        "tilt": 21.062728153086088,
+        "mount_yaw": -17.796167398916037,
+    }
     robot, Rs, z = design.robot(params), design.rotations(params), 3.6479043256756745
     with caplog.at_level(logging.WARNING, logger="cdpr_design"):
         sl = trace_slice(robot, z, Rs, prune=True)
@@ -153,8 +173,10 @@ def _overnight_design():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("case, z", [("overnight", 3.7677), ("ipanema2", 0.72184), ("ipanema2", 4.55063),
-                                     ("ipanema2", 4.5507)])
+@pytest.mark.parametrize(
+    "case, z",
+    [("overnight", 3.7677), ("ipanema2", 0.72184), ("ipanema2", 4.55063), ("ipanema2", 4.5507)],
+)
 def test_small_set_sections_equal_the_exhaustive_arrangement(case, z):
     """Small set cross-sections (the ends of the set's z-extent: two slivers of 0.04 m²
     in all, 1.8e-4 and 4.6e-8 m², and none at 4.5507 m where every orientation's own is
@@ -164,7 +186,11 @@ def test_small_set_sections_equal_the_exhaustive_arrangement(case, z):
     design has 196 cubics), and each loop's area inside the bracket of a
     150 x 150 grid about it classified by the AND of the orientations' numeric point
     tests."""
-    robot, Rs = _overnight_design() if case == "overnight" else (library.load("IPAnema 2"), orientation_set("tilt:10"))
+    robot, Rs = (
+        _overnight_design()
+        if case == "overnight"
+        else (library.load("IPAnema 2"), orientation_set("tilt:10"))
+    )
     fast, ref = trace_slice(robot, z, Rs, prune=True), trace_slice(robot, z, Rs, prune=False)
     _same(fast, ref)
     assert fast.area < 0.05 and not fast.dangling and not ref.dangling

@@ -93,8 +93,14 @@ def _id(name, tilt):
 
 
 # library robots, m = 7, 8, 9, at mid-height: identity and rpy TILT
-LIBRARY = ["IPAnema 1 IROS_CASPR_2016", "COPacabana_Handling", "The Cable Robot Simulator", "Sample IPAnema 3",
-           "Example spatial cross_8_cables", "EndlessZ-PaperIAK2013"]
+LIBRARY = [
+    "IPAnema 1 IROS_CASPR_2016",
+    "COPacabana_Handling",
+    "The Cable Robot Simulator",
+    "Sample IPAnema 3",
+    "Example spatial cross_8_cables",
+    "EndlessZ-PaperIAK2013",
+]
 
 
 # ----------------------------------------------------------------------------------
@@ -134,7 +140,6 @@ def test_reference_row_area_of_a_box():
     assert area == pytest.approx(6.0, rel=1e-10) and err < 1e-9
 
 
-
 def test_references_detect_small_errors():
     """The checks bite: a 1e-8 relative area error, a boundary point 1e-8 m off its curve
     and a reversed loop are all caught."""
@@ -166,14 +171,27 @@ def test_references_detect_small_errors():
 # puts the slanted edge at 6.1e-7 m from the vertical one, exact rational Theorem 1 at
 # 9.0e-7 m, where the traced line is (test_endlessz_corner_tip_exact); the row-wise
 # reference's own Theorem 1 cross-check then fails.
-ENDLESSZ_REFERENCE = ("reference limit: the float row-wise reference mis-bisects the corner tip (-0.85, -1.732051) "
-                      "within 1e-6 m; test_endlessz_corner_tip_exact checks the traced corner exactly")
+ENDLESSZ_REFERENCE = (
+    "reference limit: the float row-wise reference mis-bisects the corner tip (-0.85, -1.732051) "
+    "within 1e-6 m; test_endlessz_corner_tip_exact checks the traced corner exactly"
+)
 
 
-@pytest.mark.parametrize("name, tilt", [
-    pytest.param(n, t, id=_id(n, t),
-                 marks=[pytest.mark.xfail(strict=False, reason=ENDLESSZ_REFERENCE)] if (n, t) == ("EndlessZ-PaperIAK2013", False) else [])
-    for n in LIBRARY for t in (False, True)])
+@pytest.mark.parametrize(
+    "name, tilt",
+    [
+        pytest.param(
+            n,
+            t,
+            id=_id(n, t),
+            marks=[pytest.mark.xfail(strict=False, reason=ENDLESSZ_REFERENCE)]
+            if (n, t) == ("EndlessZ-PaperIAK2013", False)
+            else [],
+        )
+        for n in LIBRARY
+        for t in (False, True)
+    ],
+)
 def test_library_slice(name, tilt):
     robot, R = library.load(name), rotation(tilt)
     z = mid_height(robot)
@@ -201,8 +219,10 @@ def _edge(robot, z, start, direction, reach):
 
 # MACARM at 0.84: interior lines through the corners, where a chain of cells starts in a
 # corner sliver (classified there, it leaves pieces dangling and the area short)
-@pytest.mark.parametrize("name, z", [("IPAnema 2", 3.0), ("WDPSS", 2.0), ("MACARM", 1.17), ("MACARM", 0.84),
-                                     ("IPAnema 2", 4.6)])
+@pytest.mark.parametrize(
+    "name, z",
+    [("IPAnema 2", 3.0), ("WDPSS", 2.0), ("MACARM", 1.17), ("MACARM", 0.84), ("IPAnema 2", 4.6)],
+)
 def test_rectangle_closed_form(name, z):
     """IPAnema 2 / WDPSS / MACARM at identity: x = const, y = const sides."""
     robot = library.load(name)
@@ -217,7 +237,9 @@ def test_rectangle_closed_form(name, z):
     assert s.area == pytest.approx((xr - xl) * (yt - yb), rel=1e-9)
     assert len(s.loops) == 1 and not s.loops[0].hole
     p = s.loops[0].points
-    on_side = np.min(np.abs(np.column_stack([p[:, 0] - xl, p[:, 0] - xr, p[:, 1] - yb, p[:, 1] - yt])), axis=1)
+    on_side = np.min(
+        np.abs(np.column_stack([p[:, 0] - xl, p[:, 0] - xr, p[:, 1] - yb, p[:, 1] - yt])), axis=1
+    )
     assert on_side.max() <= 1e-9 * reach
     assert all(arc.kind == "line" for arc in s.loops[0].arcs)
     check_loops(s)
@@ -245,14 +267,17 @@ def test_perturbed_ipanema2(seed, tilt):
 TILT7 = (2.0, -3.0, 4.0)
 
 
-@pytest.mark.parametrize("name, angles, z, zoom", [
-    ("Example spatial basic_7_cables", None, 0.5, False),
-    ("spatial7cable (indev)", TILT7, 0.35, False),
-    ("Example spatial alternative_7_cables", TILT7, 0.8, False),
-    ("CDPR_7c_6Dof (indev)", TILT7, 2.0, False),
-    ("CableMasterRobot", None, None, True),  # tiny (5.7e-5 m^2) cross-section with a sharp tip
-    ("CableMasterRobot", (1.0, 1.0, 3.0), 0.45, True),  # ~1e-5 m^2
-])
+@pytest.mark.parametrize(
+    "name, angles, z, zoom",
+    [
+        ("Example spatial basic_7_cables", None, 0.5, False),
+        ("spatial7cable (indev)", TILT7, 0.35, False),
+        ("Example spatial alternative_7_cables", TILT7, 0.8, False),
+        ("CDPR_7c_6Dof (indev)", TILT7, 2.0, False),
+        ("CableMasterRobot", None, None, True),  # tiny (5.7e-5 m^2) cross-section with a sharp tip
+        ("CableMasterRobot", (1.0, 1.0, 3.0), 0.45, True),  # ~1e-5 m^2
+    ],
+)
 def test_seven_cables(name, angles, z, zoom):
     robot, R = library.load(name), (None if angles is None else rpy(*angles))
     assert robot.m == 7
@@ -282,7 +307,9 @@ def test_twelve_cables():
     robot = robot_12()
     z = 3.2
     grid = np.array([[x, y, z] for x in np.linspace(-3, 3, 7) for y in np.linspace(-2, 2, 5)])
-    assert wrench_closure(robot, grid, None, method="hyperplane").any(), "the 12-cable robot must have a WCW"
+    assert wrench_closure(robot, grid, None, method="hyperplane").any(), (
+        "the 12-cable robot must have a WCW"
+    )
     s = trace_slice(robot, z, None, prune=True)
     validate(s, robot, z, None, grid=200)
 
@@ -290,7 +317,9 @@ def test_twelve_cables():
 # ----------------------------------------------------------------------------------
 # empty cross-sections
 # ----------------------------------------------------------------------------------
-@pytest.mark.parametrize("name, z", [("CoGiRo", 2.5), ("HRPCables", 1.5), ("IPAnema 2", 6.0), ("IPAnema 2", 0.0)])
+@pytest.mark.parametrize(
+    "name, z", [("CoGiRo", 2.5), ("HRPCables", 1.5), ("IPAnema 2", 6.0), ("IPAnema 2", 0.0)]
+)
 def test_empty(name, z):
     """A suspended robot below its anchors, and planes above / below a frame."""
     robot = library.load(name)
@@ -310,22 +339,36 @@ def grid_topology(robot, z, R, bounds, n):
     xmin, xmax, ymin, ymax = bounds
     x, y = np.linspace(xmin, xmax, n), np.linspace(ymin, ymax, n)
     X, Y = np.meshgrid(x, y)
-    ins = inside(robot, np.column_stack([X.ravel(), Y.ravel()]), z, R, tol=cdpr_design.closure.DEFAULT_TOL).reshape(n, n)
+    ins = inside(
+        robot, np.column_stack([X.ravel(), Y.ravel()]), z, R, tol=cdpr_design.closure.DEFAULT_TOL
+    ).reshape(n, n)
     cell = (x[1] - x[0]) * (y[1] - y[0])
     lab, n_in = ndimage.label(ins)
     out, n_out = ndimage.label(~ins)
     border = set(np.unique(np.concatenate([out[0], out[-1], out[:, 0], out[:, -1]]))) - {0}
     comp = ndimage.sum(np.ones_like(ins), lab, range(1, n_in + 1)) * cell
-    holes = [a * cell for i, a in enumerate(ndimage.sum(np.ones_like(ins), out, range(1, n_out + 1)), 1) if i not in border]
+    holes = [
+        a * cell
+        for i, a in enumerate(ndimage.sum(np.ones_like(ins), out, range(1, n_out + 1)), 1)
+        if i not in border
+    ]
     return sorted(comp, reverse=True), sorted(holes, reverse=True), lab, X, Y
 
 
 TWO_COMPONENTS = [
     # (robot, rpy [deg], z [m])
-    pytest.param("IPAnema 2", (20.370550012418754, 34.89912234561929, -1.7014862139951248), 3.2544114621350206,
-                 id="IPAnema2-rpy(20.4,34.9,-1.7)"),
-    pytest.param("Sample IPAnema 3", (22.065525180424018, 16.099247430144544, -27.07565332323439), 2.4900184229315725,
-                 id="SampleIPAnema3-rpy(22.1,16.1,-27.1)"),
+    pytest.param(
+        "IPAnema 2",
+        (20.370550012418754, 34.89912234561929, -1.7014862139951248),
+        3.2544114621350206,
+        id="IPAnema2-rpy(20.4,34.9,-1.7)",
+    ),
+    pytest.param(
+        "Sample IPAnema 3",
+        (22.065525180424018, 16.099247430144544, -27.07565332323439),
+        2.4900184229315725,
+        id="SampleIPAnema3-rpy(22.1,16.1,-27.1)",
+    ),
 ]
 
 
@@ -349,9 +392,6 @@ def test_two_components(name, angles, z):
     assert len(set(owners)) == 2
     assert sorted((lp.area for lp in s.loops), reverse=True) == pytest.approx(comp, rel=2e-2)
     validate(s, robot, z, R)
-
-
-
 
 
 def test_hole():
@@ -412,8 +452,14 @@ def test_bounds_clip_a_rectangle():
     assert_row_area(s, robot, z, None)
 
 
-@pytest.mark.parametrize("name, tilt, frac", [("COPacabana_Handling", True, 0.6), ("The Cable Robot Simulator", False, 0.5),
-                                              ("IPAnema 1 IROS_CASPR_2016", True, 0.45)])
+@pytest.mark.parametrize(
+    "name, tilt, frac",
+    [
+        ("COPacabana_Handling", True, 0.6),
+        ("The Cable Robot Simulator", False, 0.5),
+        ("IPAnema 1 IROS_CASPR_2016", True, 0.45),
+    ],
+)
 def test_bounds_clip_a_curved_cross_section(name, tilt, frac):
     robot, R = library.load(name), rotation(tilt)
     z = mid_height(robot)
@@ -459,9 +505,13 @@ def test_library_sweep(name):
                     # smaller than the grid's cells: zoom on it (an independent grid still)
                     assert_grid(s, robot, z, R, n=200, zoom=True)
                 else:
-                    assert lo - 1e-9 <= s.area <= hi + 1e-9, f"traced {s.area!r} outside the grid bracket [{lo!r}, {hi!r}]"
+                    assert lo - 1e-9 <= s.area <= hi + 1e-9, (
+                        f"traced {s.area!r} outside the grid bracket [{lo!r}, {hi!r}]"
+                    )
             except Exception as e:  # collect every failing slice of this robot
-                failures.append(f"z={z!r}, rotation={'rpy' + str(TILT) if tilt else 'identity'}: {type(e).__name__}: {e}")
+                failures.append(
+                    f"z={z!r}, rotation={'rpy' + str(TILT) if tilt else 'identity'}: {type(e).__name__}: {e}"
+                )
     assert not failures, "\n".join(failures)
 
 
@@ -477,10 +527,12 @@ def _same_vertices(a, b, tol):
     return max(d.min(axis=1).max(), d.min(axis=0).max()) <= tol
 
 
-INVARIANCE = [pytest.param("COPacabana_Handling", True, id="COPacabana-tilted"),
-              pytest.param("COPacabana_Handling", False, id="COPacabana-identity"),
-              pytest.param("IPAnema 1 IROS_CASPR_2016", False, id="IPAnema1IROS-identity"),
-              pytest.param("perturbed", True, id="perturbed-tilted")]
+INVARIANCE = [
+    pytest.param("COPacabana_Handling", True, id="COPacabana-tilted"),
+    pytest.param("COPacabana_Handling", False, id="COPacabana-identity"),
+    pytest.param("IPAnema 1 IROS_CASPR_2016", False, id="IPAnema1IROS-identity"),
+    pytest.param("perturbed", True, id="perturbed-tilted"),
+]
 
 
 def _robot(name):
@@ -529,9 +581,18 @@ def test_non_finite_z(z):
         trace_slice(library.load("IPAnema 2"), z)
 
 
-@pytest.mark.parametrize("bounds", [(1.0, 1.0, -1.0, 1.0), (2.0, 1.0, -1.0, 1.0), (-1.0, 1.0, 1.0, 1.0),
-                                    (-1.0, 1.0, 2.0, -2.0), (-1.0, float("nan"), -1.0, 1.0), (-1.0, 1.0, -1.0, float("inf")),
-                                    (-1.0, 1.0, -1.0)])
+@pytest.mark.parametrize(
+    "bounds",
+    [
+        (1.0, 1.0, -1.0, 1.0),
+        (2.0, 1.0, -1.0, 1.0),
+        (-1.0, 1.0, 1.0, 1.0),
+        (-1.0, 1.0, 2.0, -2.0),
+        (-1.0, float("nan"), -1.0, 1.0),
+        (-1.0, 1.0, -1.0, float("inf")),
+        (-1.0, 1.0, -1.0),
+    ],
+)
 def test_bad_bounds(bounds):
     with pytest.raises(InputError):
         trace_slice(library.load("IPAnema 2"), 3.0, None, bounds)
@@ -542,19 +603,41 @@ def test_exported_at_package_level():
         assert cdpr_design.trace_slice is trace_slice
 
 
-
 # ----------------------------------------------------------------------------------
 # regression cases (open ones are xfail(strict): remove the mark when fixed)
 # ----------------------------------------------------------------------------------
-@pytest.mark.parametrize("name, angles, z", [
-    # no curve of a degree group has a real asymptotic direction (all 7 conics are
-    # ellipses): the reducibility test (curves._maybe_reducible) must not raise
-    ("Example spatial basic_7_cables", (5.060242899812053, -3.1295978412690957, -34.37354524504528), 0.515346208925724),
-    ("IPAnema 1", (-1.9670022383699504, 2.3480050370388383, -27.643962644836236), 1.2519927758925946),
-    ("Example spatial basic_8_cables", (21.469428424653408, -7.36596504662289, -33.95094921371394), 0.9615285408980443),
-    ("Segesta (WireX)", (7.729595251713818, 17.68833070893475, 33.385740923308546), 0.8762117156032526),
-    ("CDPR_7c_6Dof (indev)", (-7.334159217295699, 24.0150749980465, 30.656904862133857), 2.313873935596705),
-])
+@pytest.mark.parametrize(
+    "name, angles, z",
+    [
+        # no curve of a degree group has a real asymptotic direction (all 7 conics are
+        # ellipses): the reducibility test (curves._maybe_reducible) must not raise
+        (
+            "Example spatial basic_7_cables",
+            (5.060242899812053, -3.1295978412690957, -34.37354524504528),
+            0.515346208925724,
+        ),
+        (
+            "IPAnema 1",
+            (-1.9670022383699504, 2.3480050370388383, -27.643962644836236),
+            1.2519927758925946,
+        ),
+        (
+            "Example spatial basic_8_cables",
+            (21.469428424653408, -7.36596504662289, -33.95094921371394),
+            0.9615285408980443,
+        ),
+        (
+            "Segesta (WireX)",
+            (7.729595251713818, 17.68833070893475, 33.385740923308546),
+            0.8762117156032526,
+        ),
+        (
+            "CDPR_7c_6Dof (indev)",
+            (-7.334159217295699, 24.0150749980465, 30.656904862133857),
+            2.313873935596705,
+        ),
+    ],
+)
 def test_curves_without_a_real_asymptotic_direction_are_traced(name, angles, z):
     robot, R = library.load(name), rpy(*angles)
     s = trace_slice(robot, z, R, exhaustive=True)
@@ -580,9 +663,16 @@ def test_a_chain_of_cells_is_classified_at_its_widest_cell_not_at_a_sliver():
 # roots, if followed, make one huge loop.  The face factor is divided out
 # (section/minors.py) and components with no zero in the box are dropped (a proof,
 # curves.no_zero_in_box).
-QUICKSTART_BLOWUP = {"base0_h": 0.11827442586893322, "attach0_x": 0.6399210213275238, "attach0_y": 0.1433532874090464,
-                     "attach0_z": 0.9446689170495839, "base1_h": 0.5218483217500717, "attach1_x": 0.4146619399905236,
-                     "attach1_y": 0.26455561210462697, "attach1_z": 0.7742336894342167}
+QUICKSTART_BLOWUP = {
+    "base0_h": 0.11827442586893322,
+    "attach0_x": 0.6399210213275238,
+    "attach0_y": 0.1433532874090464,
+    "attach0_z": 0.9446689170495839,
+    "base1_h": 0.5218483217500717,
+    "attach1_x": 0.4146619399905236,
+    "attach1_y": 0.26455561210462697,
+    "attach1_z": 0.7742336894342167,
+}
 
 
 def _quickstart_design():
@@ -592,8 +682,7 @@ def _quickstart_design():
     return config.designs[8].robot(QUICKSTART_BLOWUP)
 
 
-@pytest.mark.parametrize("dz", [0.0, 1e-9, -1e-9, 1e-6, -1e-6, 1e-4,
-                                -1e-4])
+@pytest.mark.parametrize("dz", [0.0, 1e-9, -1e-9, 1e-6, -1e-6, 1e-4, -1e-4])
 def test_minors_that_vanish_on_a_flat_face_trace_no_far_away_loop(dz):
     robot = _quickstart_design()
     z = 0.7510398584270692 + dz
@@ -606,12 +695,23 @@ def test_minors_that_vanish_on_a_flat_face_trace_no_far_away_loop(dz):
 # distance (the null-space test at its default tolerance calls z = 4.75 - 1e-9 empty);
 # the tracer's sign test on the face-divided minors does not.  References: the row-wise
 # bisection with Theorem 1 (validate), and the closed-form rectangle where it applies.
-@pytest.mark.parametrize("z, empty", [
-    (4.75, True), (4.75 - 1e-9, False), (4.75 - 1e-6, False), (4.74999, False),
-    (4.75 - 1e-3, False), (4.75 + 1e-9, True), (0.25, True), (0.25 + 1e-9, False),
-    (0.25 + 1e-6, False), (0.25 + 1e-5, False),
-    (0.25 + 1e-3, False), (0.25 - 1e-9, True),
-])
+@pytest.mark.parametrize(
+    "z, empty",
+    [
+        (4.75, True),
+        (4.75 - 1e-9, False),
+        (4.75 - 1e-6, False),
+        (4.74999, False),
+        (4.75 - 1e-3, False),
+        (4.75 + 1e-9, True),
+        (0.25, True),
+        (0.25 + 1e-9, False),
+        (0.25 + 1e-6, False),
+        (0.25 + 1e-5, False),
+        (0.25 + 1e-3, False),
+        (0.25 - 1e-9, True),
+    ],
+)
 def test_ipanema2_at_its_flat_faces(z, empty):
     robot = library.load("IPAnema 2")
     s = trace_slice(robot, z, exhaustive=True)
@@ -621,7 +721,9 @@ def test_ipanema2_at_its_flat_faces(z, empty):
         assert s.empty and s.area == 0.0
         side = 1e-4 if z > 1 else -1e-4  # far enough from the face for the point test to decide
         x, y = np.meshgrid(np.linspace(-3.5, 3.5, 41), np.linspace(-2.5, 2.5, 31))
-        assert not wrench_closure(robot, np.c_[x.ravel(), y.ravel(), np.full(x.size, z + side)]).any()
+        assert not wrench_closure(
+            robot, np.c_[x.ravel(), y.ravel(), np.full(x.size, z + side)]
+        ).any()
         return
     # closed form: a rectangle about the centre.  The numeric point tests' margins vanish
     # with the distance to the face, so its sides are checked with Theorem 1 in exact
@@ -634,8 +736,12 @@ def test_ipanema2_at_its_flat_faces(z, empty):
     assert s.area == pytest.approx(4 * a * b, rel=1e-10)
     d = 1e-9 * frame_scale(robot)
     for sign in (1, -1):
-        assert exact_inside(robot, (sign * (a - d), 0.0), z) and not exact_inside(robot, (sign * (a + d), 0.0), z)
-        assert exact_inside(robot, (0.0, sign * (b - d)), z) and not exact_inside(robot, (0.0, sign * (b + d)), z)
+        assert exact_inside(robot, (sign * (a - d), 0.0), z) and not exact_inside(
+            robot, (sign * (a + d), 0.0), z
+        )
+        assert exact_inside(robot, (0.0, sign * (b - d)), z) and not exact_inside(
+            robot, (0.0, sign * (b + d)), z
+        )
 
 
 def test_endlessz_corner_tip_exact():
@@ -680,7 +786,13 @@ def test_three_curves_through_one_corner_make_one_vertex(z):
     assert arcs[(k + 1) % len(arcs)].combination == (2, 3, 5, 6, 7, 8)
     corner = arcs[k].points[-1]
     for S in [(2, 3, 4, 6, 7, 8), (1, 2, 3, 6, 7, 8), (2, 3, 5, 6, 7, 8)]:
-        assert min(exact_distance_along(robot, R, S, corner, nrm, z, 1e-6) for nrm in ((1.0, 0.0), (0.0, 1.0))) < 1e-11
+        assert (
+            min(
+                exact_distance_along(robot, R, S, corner, nrm, z, 1e-6)
+                for nrm in ((1.0, 0.0), (0.0, 1.0))
+            )
+            < 1e-11
+        )
 
 
 def test_a_vertical_tangent_next_to_a_complex_pair_of_roots_is_found():
@@ -711,8 +823,15 @@ def test_two_crossings_at_nearly_one_abscissa_are_both_found():
     s = trace_slice(robot, z, exhaustive=True)
     frame = s.arrangement.frame
     sets = [(1, 2, 3, 4, 5, 7), (1, 2, 3, 5, 6, 7)]
-    C = np.array([next(c["coefficients"] for c in s.arrangement.curves if c["combinations"] == (S,)) for S in sets])
-    corners = frame.to_local(np.array([[s.bounds[i], s.bounds[j]] for i in (0, 1) for j in (2, 3)]))
+    C = np.array(
+        [
+            next(c["coefficients"] for c in s.arrangement.curves if c["combinations"] == (S,))
+            for S in sets
+        ]
+    )
+    corners = frame.to_local(
+        np.array([[s.bounds[i], s.bounds[j]] for i in (0, 1) for j in (2, 3)])
+    )
     urange = (corners[:, 0].min(), corners[:, 0].max())
     pts, _, _ = intersect_pairs(C, poly.degrees_in_v(C, 1e-12), np.array([[0, 1]]), urange)
     close = pts[np.abs(pts[:, 0] - 0.63334) < 1e-4]
@@ -721,7 +840,13 @@ def test_two_crossings_at_nearly_one_abscissa_are_both_found():
     assert len(close) == 2 and abs(close[0, 1] - close[1, 1]) > 0.1
     for p in frame.to_world(close):
         for S in sets:
-            assert min(exact_distance_along(robot, None, S, p, nrm, z, 1e-6) for nrm in ((1.0, 0.0), (0.0, 1.0))) < 1e-10
+            assert (
+                min(
+                    exact_distance_along(robot, None, S, p, nrm, z, 1e-6)
+                    for nrm in ((1.0, 0.0), (0.0, 1.0))
+                )
+                < 1e-10
+            )
 
 
 def test_curves_that_do_not_meet_give_no_intersection():
@@ -735,7 +860,9 @@ def test_curves_that_do_not_meet_give_no_intersection():
     C[0, 0, 0], C[0, 0, 1] = -0.5, 1.0  # v = 0.5
     C[1, 0, 0], C[1, 0, 1] = 0.5, 1.0  # v = -0.5
     C[2, 0, 0], C[2, 2, 0], C[2, 0, 2] = -0.01, 1.0, 1.0  # u² + v² = 0.01
-    pts, owner, residual = intersect_pairs(C, np.array([1, 1, 2]), np.array([[0, 1], [2, 0]]), (-1.0, 1.0))
+    pts, owner, residual = intersect_pairs(
+        C, np.array([1, 1, 2]), np.array([[0, 1], [2, 0]]), (-1.0, 1.0)
+    )
     assert pts.shape == (0, 2) and owner.shape == (0,) and residual.shape == (0,)
 
 
@@ -750,7 +877,9 @@ def test_a_cluster_of_thousands_of_intersections_is_split_in_bounded_memory():
     from cdpr_design.section.clusters import split_clusters
 
     n = 2000  # per chain
-    chains = [np.column_stack([x0 + 3e-10 * np.arange(n), np.zeros(n)]) for x0 in (0.0, 7e-7, 1.4e-6)]
+    chains = [
+        np.column_stack([x0 + 3e-10 * np.arange(n), np.zeros(n)]) for x0 in (0.0, 7e-7, 1.4e-6)
+    ]
     sure = np.concatenate(chains)
     tangential = sure[::50] + [0.0, 2e-10]
     pts = np.concatenate([sure, tangential])
@@ -794,10 +923,19 @@ def test_an_arrangement_too_large_for_one_sweep_is_swept_in_runs(monkeypatch):
     monkeypatch.setattr(arrangement, "CHUNK_PIECES", 500)
     s = trace_slice(robot, z, R, exhaustive=True)
     (one, one_peak), (sw, peak) = swept
-    assert one.complete and not sw.complete and sw.n_cells == one.n_cells > 20 * 500  # tens of runs
-    assert np.all(sw.below != sw.above) and len(sw.slab) == np.count_nonzero(one.below != one.above)
-    assert peak < one_peak / 4, f"peak {peak / 1e6:.2f} MB in runs, {one_peak / 1e6:.2f} MB at once"
-    assert s.area == pytest.approx(whole.area, rel=1e-13, abs=0) and len(s.loops) == len(whole.loops) == 1
+    assert (
+        one.complete and not sw.complete and sw.n_cells == one.n_cells > 20 * 500
+    )  # tens of runs
+    assert np.all(sw.below != sw.above) and len(sw.slab) == np.count_nonzero(
+        one.below != one.above
+    )
+    assert peak < one_peak / 4, (
+        f"peak {peak / 1e6:.2f} MB in runs, {one_peak / 1e6:.2f} MB at once"
+    )
+    assert (
+        s.area == pytest.approx(whole.area, rel=1e-13, abs=0)
+        and len(s.loops) == len(whole.loops) == 1
+    )
     validate(s, robot, z, R, grid=200)
 
 
@@ -821,13 +959,25 @@ def test_a_touching_vertex_split_in_three_by_rounding_is_joined_again():
     short takes both arrivals, and both loops close."""
     from cdpr_design.section.loops import Trace, _balance, chain_loops
 
-    O, P1, P2, Q1, Q2 = (0.0, 0.0), (0.2, 0.0), (0.1, 0.2), (-0.2, 0.0), (-0.1, -0.2)  # lobes counter-clockwise
+    O, P1, P2, Q1, Q2 = (
+        (0.0, 0.0),
+        (0.2, 0.0),
+        (0.1, 0.2),
+        (-0.2, 0.0),
+        (-0.1, -0.2),
+    )  # lobes counter-clockwise
 
     def piece(a, b, ends):
         return Trace(0, np.array([a, b]), 0.0, ends)
 
-    traces = [piece(P1, P2, (7, 9)), piece(P2, (0.0, 6e-11), (9, 5)), piece(O, P1, (5, 7)),
-              piece(Q1, Q2, (3, 1)), piece(Q2, (0.0, -4e-11), (1, 5)), piece(O, Q1, (5, 3))]
+    traces = [
+        piece(P1, P2, (7, 9)),
+        piece(P2, (0.0, 6e-11), (9, 5)),
+        piece(O, P1, (5, 7)),
+        piece(Q1, Q2, (3, 1)),
+        piece(Q2, (0.0, -4e-11), (1, 5)),
+        piece(O, Q1, (5, 3)),
+    ]
     ids = np.array([[1, 2], [2, 11], [10, 1], [3, 4], [4, 12], [10, 3]])
     assert chain_loops(traces, ids)[1] > 0  # as split, pieces dangle
     joined = _balance(traces, ids)
@@ -869,7 +1019,12 @@ def test_a_thin_window_is_traced_with_every_curve():
     from cdpr_design.section.trace import MIN_ASPECT
 
     robot, R, z = library.load("IPAnema 2"), orientation_set("tilt:10")[1], 0.72184
-    window = (-3.093456134892658e-05, 3.093456135571876e-05, -2.817603096730647, 2.8176030967306467)
+    window = (
+        -3.093456134892658e-05,
+        3.093456135571876e-05,
+        -2.817603096730647,
+        2.8176030967306467,
+    )
     assert (window[1] - window[0]) < MIN_ASPECT * (window[3] - window[2])
     s = trace_slice(robot, z, R, bounds=window, prune=True)
     check_loops(s)
@@ -889,10 +1044,18 @@ def _hadamard_ratio(robot, R, S, xy, z):
     return np.abs(np.linalg.det(M)) / np.prod(np.linalg.norm(M, axis=2), axis=1)
 
 
-@pytest.mark.parametrize("name, z, tilt", [
-    ("SeGeSTA (cdpyr)", 0.0, None), ("IPAnema 1", 1.333, None), ("EndlessZ-PaperIAK2013", 1.0, None),
-    ("Example spatial basic_8_cables", 0.5, None), ("MACARM", 1.0, None),
-    ("SeGeSTA (cdpyr)", 0.1, "tilt:5"), ("EndlessZ-PaperIAK2013", 1.0, "tilt:5")])
+@pytest.mark.parametrize(
+    "name, z, tilt",
+    [
+        ("SeGeSTA (cdpyr)", 0.0, None),
+        ("IPAnema 1", 1.333, None),
+        ("EndlessZ-PaperIAK2013", 1.0, None),
+        ("Example spatial basic_8_cables", 0.5, None),
+        ("MACARM", 1.0, None),
+        ("SeGeSTA (cdpyr)", 0.1, "tilt:5"),
+        ("EndlessZ-PaperIAK2013", 1.0, "tilt:5"),
+    ],
+)
 def test_an_arc_lists_every_6_set_whose_curve_carries_it(name, z, tilt):
     """On symmetric robots one boundary line lies on up to 16 curves, of which the candidate
     curves keep a few (other ones at other heights).  Every (orientation, 6-set) an arc
@@ -923,5 +1086,6 @@ def test_an_arc_lists_every_6_set_whose_curve_carries_it(name, z, tilt):
                     assert on_arc >= 1e-8, (a.combination, o, S, on_arc)
     if not tilt:
         full = trace_slice(robot, z, prune=False)
-        assert sorted(a.combinations for lp in full.loops for a in lp.arcs) == \
-            sorted(a.combinations for lp in sl.loops for a in lp.arcs)
+        assert sorted(a.combinations for lp in full.loops for a in lp.arcs) == sorted(
+            a.combinations for lp in sl.loops for a in lp.arcs
+        )

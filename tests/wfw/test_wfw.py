@@ -41,7 +41,9 @@ def lp_reference(robot, positions, ws, L):
 def test_point_test_matches_lp_on_random_and_boundary_poses(name):
     robot = library.load(name)
     scale = robot.length_scale
-    ws = box(0.06 * robot.tension_limits[:, 1].max(), 0.006 * robot.tension_limits[:, 1].max() * scale)
+    ws = box(
+        0.06 * robot.tension_limits[:, 1].max(), 0.006 * robot.tension_limits[:, 1].max() * scale
+    )
     rng = np.random.default_rng(7)
     lo, hi = robot.frame_box
     p = lo + (hi - lo) * (0.1 + 0.8 * rng.random((40, 3)))
@@ -72,7 +74,9 @@ def test_compiled_and_numpy_margins_agree_with_parallel_columns():
     rng = np.random.default_rng(3)
     p = rng.uniform([-2, -1.5, 2], [2, 1.5, 4], (30, 3))
     W = wrench_matrix(robot, p, None, moment_scale=robot.platform_scale)
-    W = np.concatenate([W, W[:, :, :1], 0.5 * W[:, :, 1:2]], axis=2)  # cable 1 twice, cable 2 halved
+    W = np.concatenate(
+        [W, W[:, :, :1], 0.5 * W[:, :, 1:2]], axis=2
+    )  # cable 1 twice, cable 2 halved
     t_min, t_max = np.zeros(10), np.full(10, 200.0)
     centre, half = np.array([0, 0, 50.0, 0, 0, 0]), np.array([20, 20, 20, 2, 2, 2.0])
     a, sa = zonotope_margin(W, t_min, t_max, centre, half, compiled=True)
@@ -113,7 +117,9 @@ def test_payload_on_the_symmetry_axis_matches_the_closed_form(z):
     for f in (0.0, 30.0):
         ws = WrenchSet(force=[[0, 0], [0, 0], [-f, f]])
         m_star = (F - f) / g
-        hold = [wrench_feasible(robot, p, None, ws, mass=m_star * k)[0] for k in (1 - 1e-6, 1 + 1e-6)]
+        hold = [
+            wrench_feasible(robot, p, None, ws, mass=m_star * k)[0] for k in (1 - 1e-6, 1 + 1e-6)
+        ]
         assert hold == [True, False]
     F_min = 4 * t_min * uz[0] + 4 * t_max * uz[4]  # < 0: the most the cables can pull down
     ws = WrenchSet(force=[[0, 0], [0, 0], [0, -F_min * (1 - 1e-6)]])  # an upward external force
@@ -133,13 +139,16 @@ def monte_carlo_area(robot, z, ws, bounds, n, seed=1, rotation=None, **kw):
     return frac * cell, np.sqrt(frac * (1 - frac) / n) * cell
 
 
-@pytest.mark.parametrize("name, z, angles, force, moment", [
-    ("IPAnema 2", 3.0, (0, 0, 0), 50.0, 5.0),
-    ("IPAnema 2", 3.0, (0, 0, 10), 50.0, 5.0),
-    ("Example spatial cross_8_cables", 0.5, (0, 0, 0), 5.0, 0.2),
-    ("Example spatial cross_8_cables", 0.5, (10, 10, 0), 5.0, 0.2),
-    ("Example spatial basic_7_cables", 0.5, (0, 0, 0), 2.0, 0.1),
-])
+@pytest.mark.parametrize(
+    "name, z, angles, force, moment",
+    [
+        ("IPAnema 2", 3.0, (0, 0, 0), 50.0, 5.0),
+        ("IPAnema 2", 3.0, (0, 0, 10), 50.0, 5.0),
+        ("Example spatial cross_8_cables", 0.5, (0, 0, 0), 5.0, 0.2),
+        ("Example spatial cross_8_cables", 0.5, (10, 10, 0), 5.0, 0.2),
+        ("Example spatial basic_7_cables", 0.5, (0, 0, 0), 2.0, 0.1),
+    ],
+)
 def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, angles, force, moment):
     from cdpr_design import rpy
 
@@ -163,7 +172,12 @@ def test_cross_section_area_against_monte_carlo_and_inside_the_wcw(name, z, angl
     y = sorted(sl.rows)[len(sl.rows) // 2]
     iv = sl.rows[y]
     eps = 1e-7 * robot.length_scale
-    pts = [[iv[0, 0] + eps, y, z], [iv[-1, 1] - eps, y, z], [iv[0, 0] - eps, y, z], [iv[-1, 1] + eps, y, z]]
+    pts = [
+        [iv[0, 0] + eps, y, z],
+        [iv[-1, 1] - eps, y, z],
+        [iv[0, 0] - eps, y, z],
+        [iv[-1, 1] + eps, y, z],
+    ]
     assert wrench_feasible(robot, pts, R, ws).tolist() == [True, True, False, False]
 
 
@@ -179,7 +193,10 @@ def test_orientation_set_cross_section_is_the_and_of_its_orientations():
     assert sl.seed == "wcw" and sl.area > 0
     own = [trace_wfw_slice(robot, 3.0, R, ws, tol=1e-5) for R in Rs[[0, 1, 3]]]
     for o in own:
-        assert sl.area < o.area and sl.dense_geometry().difference(o.dense_geometry()).area < 1e-6 * sl.area
+        assert (
+            sl.area < o.area
+            and sl.dense_geometry().difference(o.dense_geometry()).area < 1e-6 * sl.area
+        )
     x0, y0, x1, y1 = sl.geometry.bounds
     b = (x0 - 0.05, x1 + 0.05, y0 - 0.05, y1 + 0.05)
     rng = np.random.default_rng(4)
@@ -205,12 +222,17 @@ def test_huge_tension_limit_tends_to_the_wcw_and_boxes_shrink_it():
     robot = library.load("Example spatial cross_8_cables")  # t_min = 5 N
     z = 0.5
     wcw = trace_slice(robot, z, exhaustive=True)
-    areas = [trace_wfw_slice(robot, z, None, WrenchSet(), wcw=wcw, tension=(5.0, t), tol=1e-7).area
-             for t in (300.0, 3e4, 3e7)]
+    areas = [
+        trace_wfw_slice(robot, z, None, WrenchSet(), wcw=wcw, tension=(5.0, t), tol=1e-7).area
+        for t in (300.0, 3e4, 3e7)
+    ]
     assert areas[0] < areas[1] < areas[2] <= wcw.area * (1 + 1e-7)
     assert wcw.area - areas[2] < 1e-5 * wcw.area
     # a growing box: the cross-sections shrink and nest
-    slices = [trace_wfw_slice(robot, z, None, box(k * 5.0, k * 0.2), wcw=wcw, tol=1e-6) for k in (0.5, 1.0, 2.0)]
+    slices = [
+        trace_wfw_slice(robot, z, None, box(k * 5.0, k * 0.2), wcw=wcw, tol=1e-6)
+        for k in (0.5, 1.0, 2.0)
+    ]
     assert slices[0].area > slices[1].area > slices[2].area > 0
     for big, small in zip(slices[:-1], slices[1:]):
         assert small.geometry.difference(big.geometry).area < 1e-6 * small.area
@@ -265,7 +287,9 @@ def test_robot_mass_and_gravity_round_trip_and_errors(tmp_path):
 
 # -- CLI -------------------------------------------------------------------------------------
 def test_cli_check_slice_and_bad_files(capsys, tmp_path):
-    code, out, _ = run(capsys, "check", "IPAnema-2", "--pose", 0, 0, 3, "--wrench-set", EXAMPLE, "--json")
+    code, out, _ = run(
+        capsys, "check", "IPAnema-2", "--pose", 0, 0, 3, "--wrench-set", EXAMPLE, "--json"
+    )
     data = json.loads(out)
     assert code == 0 and data["wrench_feasible"] is True and data["capacity_margin"] > 0
     poses = tmp_path / "p.csv"
@@ -275,14 +299,32 @@ def test_cli_check_slice_and_bad_files(capsys, tmp_path):
     assert lines[0] == "x,y,z,wrench_closure,margin,wrench_feasible,capacity_margin"
     assert lines[1].split(",")[5] == "true" and lines[2].split(",")[5] == "false"
     png = tmp_path / "s.png"
-    code, out, _ = run(capsys, "slice", "Example spatial cross_8_cables", "--z", 0.5, "--wrench-set", EXAMPLE,
-                       "--json", "--plot", png, "--wfw-tol", 1e-4)
+    code, out, _ = run(
+        capsys,
+        "slice",
+        "Example spatial cross_8_cables",
+        "--z",
+        0.5,
+        "--wrench-set",
+        EXAMPLE,
+        "--json",
+        "--plot",
+        png,
+        "--wfw-tol",
+        1e-4,
+    )
     data = json.loads(out)
-    assert code == 0 and 0 < data["wrench_feasible_area"] < data["area"] and png.read_bytes()[:4] == b"\x89PNG"
+    assert (
+        code == 0
+        and 0 < data["wrench_feasible_area"] < data["area"]
+        and png.read_bytes()[:4] == b"\x89PNG"
+    )
     bad = tmp_path / "bad.toml"
     bad.write_text("moment = 3")
     out_png = tmp_path / "never.png"
-    code, out, err = run(capsys, "slice", "IPAnema-2", "--z", 3, "--wrench-set", bad, "--plot", out_png)
+    code, out, err = run(
+        capsys, "slice", "IPAnema-2", "--z", 3, "--wrench-set", bad, "--plot", out_png
+    )
     assert code == 2 and "Traceback" not in err and str(bad) in err and "key 'moment'" in err
     assert not out_png.exists()
     code, _, err = run(capsys, "volume", "IPAnema-2", "--wrench-set", tmp_path / "missing.toml")
@@ -292,8 +334,21 @@ def test_cli_check_slice_and_bad_files(capsys, tmp_path):
 def test_cli_volume_json_against_monte_carlo(capsys):
     """`volume --wrench-set --json`: the WFW volume of IPAnema 2 between two heights, against
     Monte Carlo with its error bar."""
-    code, out, _ = run(capsys, "volume", "IPAnema-2", "--tol", 1e-3, "--z-range", 2.9, 3.1, "--wrench-set", EXAMPLE,
-                       "--json", "--margin-samples", 0)
+    code, out, _ = run(
+        capsys,
+        "volume",
+        "IPAnema-2",
+        "--tol",
+        1e-3,
+        "--z-range",
+        2.9,
+        3.1,
+        "--wrench-set",
+        EXAMPLE,
+        "--json",
+        "--margin-samples",
+        0,
+    )
     data = json.loads(out)
     assert code == 0 and 0 < data["wrench_feasible_volume"] < data["volume"]
     volume, error = data["wrench_feasible_volume"], data["wrench_feasible_volume_error"]

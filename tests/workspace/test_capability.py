@@ -38,7 +38,11 @@ def box_points(box, n: int) -> np.ndarray:
 
 
 def tilt_rotations(angle: float) -> list:
-    return [np.eye(3)] + [Rotation.from_rotvec(np.deg2rad(s * angle) * e).as_matrix() for e in np.eye(3) for s in (1, -1)]
+    return [np.eye(3)] + [
+        Rotation.from_rotvec(np.deg2rad(s * angle) * e).as_matrix()
+        for e in np.eye(3)
+        for s in (1, -1)
+    ]
 
 
 def all_inside(robot, pts, angle, method: str = "lp") -> bool:
@@ -72,8 +76,16 @@ def test_bad_capability_range():
 
 
 def test_capability_is_the_second_objective():
-    config = StudyConfig.from_dict(tiny_study(**{"objective.maximise": ["tilt_capability"], "constraints.task_box": BOX,
-                                                 "objective.capability_max": 16, "objective.capability_step": 2}))
+    config = StudyConfig.from_dict(
+        tiny_study(
+            **{
+                "objective.maximise": ["tilt_capability"],
+                "constraints.task_box": BOX,
+                "objective.capability_max": 16,
+                "objective.capability_step": 2,
+            }
+        )
+    )
     assert config.directions == ["maximize", "maximize"]
     design = config.designs[8]
     params, _ = design.project(load_robot(FAST))
@@ -86,11 +98,17 @@ def test_capability_is_the_second_objective():
     assert not all_inside(robot, box_points(BOX, 15), angle + 2 + 1.5, "nullspace")
 
 
-@pytest.mark.parametrize("change, fragment", [
-    ({"objective.maximise": ["tilt_capability"]}, "needs constraints.task_box"),
-    ({"objective.capability_max": 120}, "'objective.capability_max'"),
-    ({"objective.capability_max": 5, "objective.capability_step": 10}, "'objective.capability_step'"),
-])
+@pytest.mark.parametrize(
+    "change, fragment",
+    [
+        ({"objective.maximise": ["tilt_capability"]}, "needs constraints.task_box"),
+        ({"objective.capability_max": 120}, "'objective.capability_max'"),
+        (
+            {"objective.capability_max": 5, "objective.capability_step": 10},
+            "'objective.capability_step'",
+        ),
+    ],
+)
 def test_bad_capability_settings(change, fragment):
     with pytest.raises(StudyFileError, match=fragment):
         StudyConfig.from_dict(tiny_study(**change))

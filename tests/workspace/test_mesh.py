@@ -29,7 +29,9 @@ def assert_closed_and_outward(vertices: np.ndarray, faces: np.ndarray) -> None:
     for a, b, c in faces.tolist():
         edges.update([(a, b), (b, c), (c, a)])
     assert max(edges.values()) == 1, "an edge is used twice in the same direction"
-    assert all((b, a) in edges for a, b in edges), "an edge without its opposite: the surface is open"
+    assert all((b, a) in edges for a, b in edges), (
+        "an edge without its opposite: the surface is open"
+    )
     tm = trimesh.Trimesh(vertices=vertices, faces=faces, process=False)
     assert tm.is_watertight and tm.is_winding_consistent
     assert tm.volume > 0  # consistent and positive: the normals point outwards
@@ -54,7 +56,9 @@ def flat_faces(robot, rotations) -> np.ndarray:
     return np.array(out)
 
 
-def assert_on_the_boundary(robot, rotations, vertices, faces, n: int = 2000, step: float = 1e-4) -> None:
+def assert_on_the_boundary(
+    robot, rotations, vertices, faces, n: int = 2000, step: float = 1e-4
+) -> None:
     """The surface is the WCW's boundary, with outward normals (the point test, away from
     flat faces and the z-extent's ends, where the float test's margin vanishes): within
     ``step`` (of the mesh's size) of every sampled vertex, along the axes and its normal
@@ -64,9 +68,13 @@ def assert_on_the_boundary(robot, rotations, vertices, faces, n: int = 2000, ste
     again at ``step / 100``."""
     tm = trimesh.Trimesh(vertices=vertices, faces=faces, process=False)
     d = step * float(np.ptp(vertices, axis=0).max())
-    ends = np.concatenate([flat_faces(robot, rotations), [vertices[:, 2].min(), vertices[:, 2].max()]])
+    ends = np.concatenate(
+        [flat_faces(robot, rotations), [vertices[:, 2].min(), vertices[:, 2].max()]]
+    )
     away = np.all(abs(vertices[:, 2, None] - ends[None, :]) > 2 * d, axis=1)
-    k = np.random.default_rng(2).choice(np.flatnonzero(away), size=min(n, int(away.sum())), replace=False)
+    k = np.random.default_rng(2).choice(
+        np.flatnonzero(away), size=min(n, int(away.sum())), replace=False
+    )
     assert len(k) >= min(n, len(vertices) // 4)
     v, nrm = vertices[k], tm.vertex_normals[k]
     moves = [nrm, -nrm] + [np.eye(3)[a] * sign for a in range(3) for sign in (1, -1)]
@@ -78,10 +86,14 @@ def assert_on_the_boundary(robot, rotations, vertices, faces, n: int = 2000, ste
     on_boundary, inside = mixed(d)
     assert (~inside[0]).mean() >= 0.99, f"{inside[0].sum()} of {len(k)} normals point inwards"
     on_boundary |= mixed(d / 100)[0]  # the tips of cusps, thinner than d
-    assert on_boundary.mean() >= 0.995, f"{(~on_boundary).sum()} of {len(k)} vertices not on the boundary"
+    assert on_boundary.mean() >= 0.995, (
+        f"{(~on_boundary).sum()} of {len(k)} vertices not on the boundary"
+    )
 
 
-def monte_carlo_volume(robot, rotations, box: np.ndarray, n: int, seed: int = 0) -> tuple[float, float]:
+def monte_carlo_volume(
+    robot, rotations, box: np.ndarray, n: int, seed: int = 0
+) -> tuple[float, float]:
     """Volume [m³] of the positions in the WCW at every rotation, inside ``box`` (2, 3), ± 1 sigma."""
     rng = np.random.default_rng(seed)
     p = rng.uniform(box[0], box[1], size=(n, 3))
@@ -100,14 +112,21 @@ def ipanema():
     return robot, evaluate_workspace(robot, None, tol=1e-4, margin_samples=0)
 
 
-@pytest.mark.parametrize("name, rotations, tol", [
-    ("IPAnema 2", None, 1e-4),
-    ("Example spatial cross_8_cables", None, 1e-4),
-    ("Example spatial basic_7_cables", None, 1e-4),
-])
+@pytest.mark.parametrize(
+    "name, rotations, tol",
+    [
+        ("IPAnema 2", None, 1e-4),
+        ("Example spatial cross_8_cables", None, 1e-4),
+        ("Example spatial basic_7_cables", None, 1e-4),
+    ],
+)
 def test_mesh_is_closed_and_holds_the_evaluators_volume(name, rotations, tol, ipanema):
     robot = load_robot(name)
-    ws = ipanema[1] if name == "IPAnema 2" else evaluate_workspace(robot, rotations, tol=tol, margin_samples=0)
+    ws = (
+        ipanema[1]
+        if name == "IPAnema 2"
+        else evaluate_workspace(robot, rotations, tol=tol, margin_samples=0)
+    )
     mesh = surface_mesh(ws, robot)
     assert_closed_and_outward(mesh.vertices, mesh.faces)
     volume = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=False).volume
@@ -125,9 +144,18 @@ def test_mesh_is_closed_and_holds_the_evaluators_volume(name, rotations, tol, ip
     # narrower than the resolution at an end of the z-extent, 6e-7 m wide on basic_7_cables,
     # has no distinct vertices)
     atol = 10 * RESOLUTION * np.abs(ws.bbox).max()
-    assert lo[:2] == pytest.approx(ws.bbox[0][:2], abs=atol) and hi[:2] == pytest.approx(ws.bbox[1][:2], abs=atol)
-    wide = [r.z for r in ws.slices if r.area > 0 and min(np.ptp(np.concatenate([p for p, _, _ in r.loops]), axis=0)) > atol]
-    assert ws.bbox[0][2] - atol <= lo[2] <= min(wide) + atol and max(wide) - atol <= hi[2] <= ws.bbox[1][2] + atol
+    assert lo[:2] == pytest.approx(ws.bbox[0][:2], abs=atol) and hi[:2] == pytest.approx(
+        ws.bbox[1][:2], abs=atol
+    )
+    wide = [
+        r.z
+        for r in ws.slices
+        if r.area > 0 and min(np.ptp(np.concatenate([p for p, _, _ in r.loops]), axis=0)) > atol
+    ]
+    assert (
+        ws.bbox[0][2] - atol <= lo[2] <= min(wide) + atol
+        and max(wide) - atol <= hi[2] <= ws.bbox[1][2] + atol
+    )
 
 
 def test_mesh_of_an_orientation_set():
@@ -139,8 +167,13 @@ def test_mesh_of_an_orientation_set():
     assert_closed_and_outward(mesh.vertices, mesh.faces)
     assert abs(mesh.volume - ws.volume) <= 1e-3 * ws.volume
     lo, hi = mesh.vertices.min(axis=0), mesh.vertices.max(axis=0)
-    mc, sigma = monte_carlo_volume(robot, ws.orientations, np.array([lo - 0.02 * (hi - lo), hi + 0.02 * (hi - lo)]),
-                                   200_000, seed=1)
+    mc, sigma = monte_carlo_volume(
+        robot,
+        ws.orientations,
+        np.array([lo - 0.02 * (hi - lo), hi + 0.02 * (hi - lo)]),
+        200_000,
+        seed=1,
+    )
     assert abs(mesh.volume - mc) <= 4 * sigma, (mesh.volume, mc, sigma)
     assert_on_the_boundary(robot, ws.orientations, mesh.vertices, mesh.faces)
 
@@ -155,10 +188,14 @@ def _square(x0, x1, y0, y1, per_side: int, hole: bool = False) -> np.ndarray:
     """A rectangle's boundary from its lower-left corner, ``per_side`` points per side,
     counter-clockwise (clockwise for a hole)."""
     t = np.arange(per_side) / per_side
-    pts = np.concatenate([np.column_stack([x0 + (x1 - x0) * t, np.full(per_side, y0)]),
-                          np.column_stack([np.full(per_side, x1), y0 + (y1 - y0) * t]),
-                          np.column_stack([x1 - (x1 - x0) * t, np.full(per_side, y1)]),
-                          np.column_stack([np.full(per_side, x0), y1 - (y1 - y0) * t])])
+    pts = np.concatenate(
+        [
+            np.column_stack([x0 + (x1 - x0) * t, np.full(per_side, y0)]),
+            np.column_stack([np.full(per_side, x1), y0 + (y1 - y0) * t]),
+            np.column_stack([x1 - (x1 - x0) * t, np.full(per_side, y1)]),
+            np.column_stack([np.full(per_side, x0), y1 - (y1 - y0) * t]),
+        ]
+    )
     return pts[::-1] if hole else pts
 
 
@@ -169,12 +206,31 @@ def _workspace(levels) -> Workspace:
     slices = []
     for z, loops in levels:
         area = sum(shapely.Polygon(p).area * (-1 if h else 1) for p, h in loops)
-        slices.append(SliceRecord(0, float(z), float(area), tuple((p, h, np.array(["x"] * len(p), dtype=object))
-                                                                  for p, h in loops)))
-    return Workspace(robot="stack", orientations=np.eye(3)[None], tol=1e-4, volume=1.0, volume_error=0.0,
-                     orientation_volumes=np.array([1.0]), z_range=(levels[0][0], levels[-1][0]),
-                     orientation_z_ranges=[None], profile={}, centroid=None, bbox=None, components=1, holes=0,
-                     mean_margin=None, slices=slices)
+        slices.append(
+            SliceRecord(
+                0,
+                float(z),
+                float(area),
+                tuple((p, h, np.array(["x"] * len(p), dtype=object)) for p, h in loops),
+            )
+        )
+    return Workspace(
+        robot="stack",
+        orientations=np.eye(3)[None],
+        tol=1e-4,
+        volume=1.0,
+        volume_error=0.0,
+        orientation_volumes=np.array([1.0]),
+        z_range=(levels[0][0], levels[-1][0]),
+        orientation_z_ranges=[None],
+        profile={},
+        centroid=None,
+        bbox=None,
+        components=1,
+        holes=0,
+        mean_margin=None,
+        slices=slices,
+    )
 
 
 def test_hole_appearing_and_vanishing_with_point_counts_that_differ_between_heights():
@@ -203,12 +259,17 @@ def test_a_loop_splitting_in_two_is_capped_on_both_sides(flip):
         if z <= 0.5:
             loops = [(_square(-1, 1, -0.5, 0.5, 4), False)]
         else:
-            loops = [(_square(-1, -0.1, -0.5, 0.5, 3), False), (_square(0.1, 1, -0.5, 0.5, 5), False)]
+            loops = [
+                (_square(-1, -0.1, -0.5, 0.5, 3), False),
+                (_square(0.1, 1, -0.5, 0.5, 5), False),
+            ]
         levels.append((1 - z if flip else z, loops))
     mesh = surface_mesh(_workspace(sorted(levels, key=lambda lv: lv[0])))
     assert_closed_and_outward(mesh.vertices, mesh.faces)
     assert mesh.volume == pytest.approx(2 * 0.5 + 2 * 0.9 * 0.49, rel=1e-12)
-    assert len(mesh.capped) == 1 and sorted(mesh.capped[0]) == pytest.approx(sorted([1 - 0.5, 1 - 0.51] if flip else [0.5, 0.51]))
+    assert len(mesh.capped) == 1 and sorted(mesh.capped[0]) == pytest.approx(
+        sorted([1 - 0.5, 1 - 0.51] if flip else [0.5, 0.51])
+    )
 
 
 def test_a_component_appearing_and_a_loop_seen_at_one_height_only():
@@ -231,13 +292,19 @@ def test_a_component_appearing_and_a_loop_seen_at_one_height_only():
 def test_circles_with_different_point_counts_are_joined_between_their_polygons():
     """A cylinder whose circle has 40 points at the bottom and 160 at the top: the mesh's
     volume lies between the two polygons' prisms, and is close to π r² h."""
+
     def circle(n, phase):
         t = 2 * np.pi * (np.arange(n) / n + phase)
         return np.column_stack([np.cos(t), np.sin(t)])
 
-    mesh = surface_mesh(_workspace([(0.0, [(circle(40, 0.0), False)]), (1.0, [(circle(160, 0.3), False)])]))
+    mesh = surface_mesh(
+        _workspace([(0.0, [(circle(40, 0.0), False)]), (1.0, [(circle(160, 0.3), False)])])
+    )
     assert_closed_and_outward(mesh.vertices, mesh.faces)
-    a40, a160 = 20 * np.sin(2 * np.pi / 40), 80 * np.sin(2 * np.pi / 160)  # polygon areas n/2 sin(2π/n)
+    a40, a160 = (
+        20 * np.sin(2 * np.pi / 40),
+        80 * np.sin(2 * np.pi / 160),
+    )  # polygon areas n/2 sin(2π/n)
     assert a40 < mesh.volume < a160
     assert mesh.volume == pytest.approx(np.pi, rel=3e-3)
 
@@ -250,8 +317,16 @@ def test_volume_mesh_writes_a_closed_surface(tmp_path, capsys, suffix):
     import json
 
     out = tmp_path / f"ws{suffix}"
-    code, stdout, err = run_cli(capsys, "volume", "Example spatial cross_8_cables", "--tol", "1e-3", "--mesh", out,
-                                "--json")
+    code, stdout, err = run_cli(
+        capsys,
+        "volume",
+        "Example spatial cross_8_cables",
+        "--tol",
+        "1e-3",
+        "--mesh",
+        out,
+        "--json",
+    )
     assert code == 0, err
     summary = json.loads(stdout)
     assert summary["mesh"]["file"] == str(out) and summary["mesh"]["triangles"] > 0
@@ -260,24 +335,37 @@ def test_volume_mesh_writes_a_closed_surface(tmp_path, capsys, suffix):
     assert loaded.is_watertight and loaded.is_winding_consistent
     assert len(loaded.faces) == summary["mesh"]["triangles"]
     assert loaded.volume == pytest.approx(summary["volume"], rel=1e-3)
-    assert loaded.volume == pytest.approx(summary["mesh"]["volume"], rel=1e-6)  # float32 in STL and PLY
+    assert loaded.volume == pytest.approx(
+        summary["mesh"]["volume"], rel=1e-6
+    )  # float32 in STL and PLY
 
 
 def test_volume_mesh_prints_what_it_wrote(tmp_path, capsys):
     out = tmp_path / "ws.stl"
-    code, stdout, err = run_cli(capsys, "volume", "Example spatial cross_8_cables", "--tol", "1e-2", "--mesh", out)
+    code, stdout, err = run_cli(
+        capsys, "volume", "Example spatial cross_8_cables", "--tol", "1e-2", "--mesh", out
+    )
     assert code == 0, err
     assert f"mesh written to {out}: " in stdout and "relative to the evaluator's" in stdout
 
 
-@pytest.mark.parametrize("argv, fragment", [
-    (["IPAnema 2", "--mesh", "ws.step"], "--mesh: expected a .obj or .ply or .stl file name"),
-    (["IPAnema 2", "--z-range", "20", "21", "--mesh", "ws.stl"], "the workspace is empty"),
-])
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["IPAnema 2", "--mesh", "ws.step"], "--mesh: expected a .obj or .ply or .stl file name"),
+        (["IPAnema 2", "--z-range", "20", "21", "--mesh", "ws.stl"], "the workspace is empty"),
+    ],
+)
 def test_volume_mesh_bad_input(tmp_path, capsys, argv, fragment):
     argv = [str(tmp_path / a) if a.startswith("ws.") else a for a in argv]
     code, out, err = run_cli(capsys, "volume", *argv, "--slices-out", str(tmp_path / "s.parquet"))
-    assert code == 2 and not out and err.count("\n") == 1 and "Traceback" not in err and fragment in err, err
+    assert (
+        code == 2
+        and not out
+        and err.count("\n") == 1
+        and "Traceback" not in err
+        and fragment in err
+    ), err
     assert not list(tmp_path.iterdir())  # no file at all, not even the slices
 
 

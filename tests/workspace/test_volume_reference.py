@@ -24,7 +24,9 @@ def monte_carlo(robot, rotations, n, seed=0):
     return frac * box, box * np.sqrt(frac * (1 - frac) / n)
 
 
-@pytest.mark.parametrize("name, angles", [("IPAnema 2", (0, 0, 0)), ("Example spatial cross_8_cables", (5, -4, 8))])
+@pytest.mark.parametrize(
+    "name, angles", [("IPAnema 2", (0, 0, 0)), ("Example spatial cross_8_cables", (5, -4, 8))]
+)
 def test_volume_matches_monte_carlo(name, angles):
     robot = library.load(name)
     R = rpy(*angles)

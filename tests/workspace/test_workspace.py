@@ -92,7 +92,10 @@ def midpoint_grid(rob: Robot, R: np.ndarray, n: int):
     axes = [lo[k] + h[k] * (np.arange(n) + 0.5) for k in range(3)]
     X, Y = np.meshgrid(axes[0], axes[1], indexing="ij")
     xy = np.column_stack([X.ravel(), Y.ravel()])
-    planes = [wrench_closure(rob, np.column_stack([xy, np.full(len(xy), z)]), R).reshape(n, n) for z in axes[2]]
+    planes = [
+        wrench_closure(rob, np.column_stack([xy, np.full(len(xy), z)]), R).reshape(n, n)
+        for z in axes[2]
+    ]
     return np.stack(planes, axis=2), h, axes
 
 
@@ -102,10 +105,14 @@ def plane_nonempty(rob: Robot, R: np.ndarray, z: float, n: int = 100) -> bool:
     x = lo[0] + (hi[0] - lo[0]) / n * (np.arange(n) + 0.5)
     y = lo[1] + (hi[1] - lo[1]) / n * (np.arange(n) + 0.5)
     X, Y = np.meshgrid(x, y, indexing="ij")
-    return bool(wrench_closure(rob, np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, z)]), R).any())
+    return bool(
+        wrench_closure(rob, np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, z)]), R).any()
+    )
 
 
-def grid_z_extent(rob: Robot, R: np.ndarray, n: int = 100, dz: float = 1e-7) -> tuple[float, float]:
+def grid_z_extent(
+    rob: Robot, R: np.ndarray, n: int = 100, dz: float = 1e-7
+) -> tuple[float, float]:
     """Lowest and highest non-empty heights (2-D grid test), bisected to dz from a 21-level scan."""
     lo, hi = hull_box(rob, [R])
     levels = np.linspace(lo[2], hi[2], 21)
@@ -139,7 +146,9 @@ def box_faces(centre, half, scale: float, k: int = 15) -> np.ndarray:
     return np.asarray(centre) + scale * np.asarray(half) * np.vstack(faces)
 
 
-def task_box_scale_bisected(rob: Robot, R: np.ndarray, box, k: int = 15, eps: float = 1e-6) -> float:
+def task_box_scale_bisected(
+    rob: Robot, R: np.ndarray, box, k: int = 15, eps: float = 1e-6
+) -> float:
     """Largest scale about the box's centre with every sampled face point inside."""
     box = np.asarray(box, dtype=float)
     centre, half = (box[0::2] + box[1::2]) / 2, (box[1::2] - box[0::2]) / 2
@@ -156,14 +165,23 @@ def task_box_scale_bisected(rob: Robot, R: np.ndarray, box, k: int = 15, eps: fl
     return a
 
 
-def bisect_axis(rob: Robot, R, centre: np.ndarray, axis: int, sign: float, reach: float, eps: float,
-                tol: float = 1e-13) -> float:
+def bisect_axis(
+    rob: Robot,
+    R,
+    centre: np.ndarray,
+    axis: int,
+    sign: float,
+    reach: float,
+    eps: float,
+    tol: float = 1e-13,
+) -> float:
     """Coordinate where the ray from the (inside) centre along ±axis leaves the WCW.
 
     The point test decides at ``tol``, far below its default (1e-9), which moves the
     decided boundary inwards by about 1e-9 of the frame scale: on MACARM's box that
     shrinks the area by 3.3e-9 relative (3.3e-13 at tol 1e-13).
     """
+
     def inside(t):
         p = centre.copy()
         p[axis] += sign * t
@@ -221,7 +239,12 @@ def test_volume_matches_richardson_grid():
     v_h, v_h2 = vols
     v_rich = (4 * v_h2 - v_h) / 3
     ws = workspace("perturbed", IDENTITY, 1e-4)
-    assert abs(ws.volume - v_rich) <= abs(v_h2 - v_h) + 1e-4 * ws.volume, (ws.volume, v_h, v_h2, v_rich)
+    assert abs(ws.volume - v_rich) <= abs(v_h2 - v_h) + 1e-4 * ws.volume, (
+        ws.volume,
+        v_h,
+        v_h2,
+        v_rich,
+    )
 
 
 # -- 3. closed form: a box ------------------------------------------------------------------
@@ -272,22 +295,30 @@ def test_box_workspace_monte_carlo_is_the_box(macarm_box):
 
 
 # -- 4. tol honoured ---------------------------------------------------------------------
-@pytest.mark.parametrize("name, angles", [
-    ("IPAnema 2", IDENTITY),
-    ("Example spatial cross_8_cables", TILTED),
-])
+@pytest.mark.parametrize(
+    "name, angles",
+    [
+        ("IPAnema 2", IDENTITY),
+        ("Example spatial cross_8_cables", TILTED),
+    ],
+)
 def test_tolerance_is_honoured(name, angles):
     coarse, fine = workspace(name, angles, 1e-3), workspace(name, angles, 1e-6)
     # slack: the 1e-6 run's own error, at most 2e-6 V (asserted next)
     assert abs(coarse.volume - fine.volume) <= coarse.volume_error + 2e-6 * fine.volume, (
-        coarse.volume, coarse.volume_error, fine.volume)
+        coarse.volume,
+        coarse.volume_error,
+        fine.volume,
+    )
     # the estimate includes the area at each end times the z-bisection step: factor 2
     assert fine.volume_error <= 2 * 1e-6 * fine.volume
     assert coarse.volume_error <= 2 * 1e-3 * coarse.volume
 
 
 # -- 5. z-extent --------------------------------------------------------------------------
-@pytest.mark.parametrize("name, angles", [("IPAnema 2", IDENTITY), ("Example spatial cross_8_cables", IDENTITY)])
+@pytest.mark.parametrize(
+    "name, angles", [("IPAnema 2", IDENTITY), ("Example spatial cross_8_cables", IDENTITY)]
+)
 def test_z_range_matches_grid_bisection_flat_ends(name, angles):
     """Flat top and bottom faces: the 2-D grid sees the face at once, so both agree to tol x height."""
     tol = 1e-4
@@ -349,7 +380,11 @@ def test_orientation_set_volumes_match_single_evaluations(tilt_set_ws):
     for j, R in enumerate(Rs):
         single = evaluate_workspace(robot("IPAnema 2"), R, tol=1e-3, margin_samples=0)
         # both are within tol x V of the true volume
-        assert abs(ws.orientation_volumes[j] - single.volume) <= 2e-3 * single.volume, (j, ws.orientation_volumes[j], single.volume)
+        assert abs(ws.orientation_volumes[j] - single.volume) <= 2e-3 * single.volume, (
+            j,
+            ws.orientation_volumes[j],
+            single.volume,
+        )
         assert ws.orientation_z_ranges[j] == pytest.approx(single.z_range, abs=1e-3 * 4.5)
 
 
@@ -393,7 +428,12 @@ def test_bbox_contains_samples_and_grid_and_is_tight():
     g_lo = np.array([axes[k][idx[:, k].min()] for k in range(3)])
     g_hi = np.array([axes[k][idx[:, k].max()] for k in range(3)])
     assert np.all(g_lo >= ws.bbox[0] - slack) and np.all(g_hi <= ws.bbox[1] + slack)
-    assert np.all(ws.bbox[0] >= g_lo - 2 * h) and np.all(ws.bbox[1] <= g_hi + 2 * h), (ws.bbox, g_lo, g_hi, h)
+    assert np.all(ws.bbox[0] >= g_lo - 2 * h) and np.all(ws.bbox[1] <= g_hi + 2 * h), (
+        ws.bbox,
+        g_lo,
+        g_hi,
+        h,
+    )
 
 
 def test_bbox_tilted_crossed_contains_samples_and_is_tight():
@@ -406,8 +446,14 @@ def test_bbox_tilted_crossed_contains_samples_and_is_tight():
     _, _, pts, _ = monte_carlo(name, angles)
     size = ws.bbox[1] - ws.bbox[0]
     assert np.all(pts >= ws.bbox[0] - tol * size) and np.all(pts <= ws.bbox[1] + tol * size)
-    boundary = np.concatenate([np.column_stack([p, np.full(len(p), rec.z)])
-                               for rec in ws.slices if rec.area > 0 for p, _, _ in rec.loops])
+    boundary = np.concatenate(
+        [
+            np.column_stack([p, np.full(len(p), rec.z)])
+            for rec in ws.slices
+            if rec.area > 0
+            for p, _, _ in rec.loops
+        ]
+    )
     # 20,000 seeded samples of the cube of half-size 1e-3 size about each extreme: the lower
     # tip ends in a cross-section of 4e-8 m² (the z-extent's end is closed within 0.8 dz),
     # which a 9 x 9 x 9 grid of the cube steps over; 1406 of 200,000 samples are inside
@@ -443,11 +489,14 @@ OUTER_BOX = (2.0, 4.0, -1.0, 1.0, 2.0, 3.0)  # x up to 4 m; the workspace ends n
 LARGE_BOX = (-3.0, 3.0, -2.5, 2.5, 0.5, 4.5)
 
 
-@pytest.mark.parametrize("box, fits", [
-    (INNER_BOX, True),
-    (OUTER_BOX, False),
-    (LARGE_BOX, True),
-])
+@pytest.mark.parametrize(
+    "box, fits",
+    [
+        (INNER_BOX, True),
+        (OUTER_BOX, False),
+        (LARGE_BOX, True),
+    ],
+)
 def test_task_box_scale_matches_face_bisection(box, fits):
     """Scale compared with a bisection on 15 x 15 points per face (41 x 41 gives the same on
     this robot, whose cross-sections are convex quadrilaterals).  Relative 1e-2."""
@@ -484,7 +533,11 @@ def test_suspended_robot_matches_monte_carlo(name):
 
 def point_platform_robot() -> Robot:
     """All attachments at the platform's origin: rank W <= 3 everywhere, no WCW."""
-    return Robot(base=robot("Example spatial cross_8_cables").base, platform=np.zeros((8, 3)), name="point platform")
+    return Robot(
+        base=robot("Example spatial cross_8_cables").base,
+        platform=np.zeros((8, 3)),
+        name="point platform",
+    )
 
 
 def flat_robot() -> Robot:
@@ -496,14 +549,19 @@ def flat_robot() -> Robot:
     return Robot(base=a + b, platform=b, name="flat")
 
 
-@pytest.mark.parametrize("make", [point_platform_robot, flat_robot, lambda: library.load("Segesta (WireX)")],
-                         ids=["point platform", "flat", "Segesta (WireX)"])
+@pytest.mark.parametrize(
+    "make",
+    [point_platform_robot, flat_robot, lambda: library.load("Segesta (WireX)")],
+    ids=["point platform", "flat", "Segesta (WireX)"],
+)
 def test_empty_workspace(make):
     rob = make()
     lo, hi = hull_box(rob, [np.eye(3)])
     if np.all(hi > lo):
         p = np.random.default_rng(0).uniform(lo, hi, (300_000, 3))
-        assert not wrench_closure(rob, p).any(), "Monte Carlo finds inside samples: not an empty workspace"
+        assert not wrench_closure(rob, p).any(), (
+            "Monte Carlo finds inside samples: not an empty workspace"
+        )
     ws = evaluate_workspace(rob, tol=1e-3)
     assert ws.volume == 0 and ws.empty
     assert ws.z_range is None and ws.centroid is None and ws.bbox is None
@@ -512,8 +570,16 @@ def test_empty_workspace(make):
 
 
 # -- 9. parquet round trip ----------------------------------------------------------------
-COLUMNS = {"orientation_id": "int32", "z": "float64", "loop_id": "int32", "hole": "bool", "point_index": "int32",
-           "x": "float64", "y": "float64", "combination": "string"}
+COLUMNS = {
+    "orientation_id": "int32",
+    "z": "float64",
+    "loop_id": "int32",
+    "hole": "bool",
+    "point_index": "int32",
+    "x": "float64",
+    "y": "float64",
+    "combination": "string",
+}
 
 
 @pytest.mark.parametrize("which", ["single", "set"])
@@ -527,15 +593,19 @@ def test_parquet_round_trip(which, tmp_path, tilt_set_ws):
         assert set(frame["orientation_id"]) == {-1, *range(7)}
         # the set's arcs: six cables and the orientation whose curve carries them, e.g. "1-2-3-4-5-7@3"
         labels = set(frame.loc[frame["orientation_id"] == -1, "combination"])
-        assert labels and all(c == "bound" or re.fullmatch(r"\d+(-\d+){5}@[0-6]", c) for c in labels), labels
+        assert labels and all(
+            c == "bound" or re.fullmatch(r"\d+(-\d+){5}@[0-6]", c) for c in labels
+        ), labels
     path = tmp_path / "ws.parquet"
     ws.to_parquet(path)
     pd.testing.assert_frame_equal(pd.read_parquet(path), frame)
     back = Workspace.from_parquet(path)
     # no loss; the row order follows the slice order (see test_slices_sorted_as_documented)
     keys = ["orientation_id", "z", "loop_id", "point_index"]
-    pd.testing.assert_frame_equal(back.slices_frame().sort_values(keys, ignore_index=True),
-                                  frame.sort_values(keys, ignore_index=True))
+    pd.testing.assert_frame_equal(
+        back.slices_frame().sort_values(keys, ignore_index=True),
+        frame.sort_values(keys, ignore_index=True),
+    )
     assert back.volume == ws.volume and back.volume_error == ws.volume_error
     assert back.z_range == ws.z_range
     np.testing.assert_array_equal(back.orientation_volumes, ws.orientation_volumes)
@@ -545,7 +615,9 @@ def test_parquet_round_trip(which, tmp_path, tilt_set_ws):
     np.testing.assert_array_equal(back.bbox, ws.bbox)
     assert (back.components, back.holes) == (ws.components, ws.holes)
     key = lambda r: (r.orientation_id, r.z)  # noqa: E731
-    assert sorted((r.orientation_id, r.z, r.area) for r in back.slices) == sorted((r.orientation_id, r.z, r.area) for r in ws.slices)
+    assert sorted((r.orientation_id, r.z, r.area) for r in back.slices) == sorted(
+        (r.orientation_id, r.z, r.area) for r in ws.slices
+    )
     assert back.summary() == ws.summary()
     assert [key(r) for r in back.slices] == sorted(key(r) for r in back.slices)
 
@@ -585,15 +657,32 @@ def test_summary_counts_slices_for_one_orientation():
 
 
 # -- 11. bad input -----------------------------------------------------------------------
-@pytest.mark.parametrize("kwargs", [
-    {"tol": 0.0}, {"tol": -1e-3}, {"tol": 1.0}, {"tol": 2.0}, {"tol": float("nan")},
-    {"workers": 0}, {"workers": -1}, {"workers": 1.5},
-    {"task_box": (0, 1, 0, 1, 0)}, {"task_box": (1, 0, 0, 1, 0, 1)}, {"task_box": (0, 1, 0, 1, 0, float("nan"))},
-    {"z_range": (2.0, 1.0)}, {"z_range": (0.0,)}, {"z_range": (0.0, float("inf"))}, {"z_range": 3.0},
-    {"z_range": ("low", 1.0)},
-    {"orientations": "wobble:5"}, {"orientations": "tilt:abc"}, {"orientations": {"spin": 3}},
-    {"orientations": {"rpy": [[1, 2]]}}, {"orientations": np.ones((2, 2))},
-])
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"tol": 0.0},
+        {"tol": -1e-3},
+        {"tol": 1.0},
+        {"tol": 2.0},
+        {"tol": float("nan")},
+        {"workers": 0},
+        {"workers": -1},
+        {"workers": 1.5},
+        {"task_box": (0, 1, 0, 1, 0)},
+        {"task_box": (1, 0, 0, 1, 0, 1)},
+        {"task_box": (0, 1, 0, 1, 0, float("nan"))},
+        {"z_range": (2.0, 1.0)},
+        {"z_range": (0.0,)},
+        {"z_range": (0.0, float("inf"))},
+        {"z_range": 3.0},
+        {"z_range": ("low", 1.0)},
+        {"orientations": "wobble:5"},
+        {"orientations": "tilt:abc"},
+        {"orientations": {"spin": 3}},
+        {"orientations": {"rpy": [[1, 2]]}},
+        {"orientations": np.ones((2, 2))},
+    ],
+)
 def test_bad_input_raises_input_error(kwargs):
     with pytest.raises(InputError):
         evaluate_workspace(robot("IPAnema 2"), **kwargs)
@@ -616,7 +705,11 @@ def _half_side(robot, z, axis, reach):
     while hi - lo > 1e-13 * reach:
         mid = 0.5 * (lo + hi)
         p = np.array([0.0, 0.0, z]) + mid * d
-        lo, hi = (mid, hi) if wrench_closure(robot, p[None], method="hyperplane", tol=1e-13)[0] else (lo, mid)
+        lo, hi = (
+            (mid, hi)
+            if wrench_closure(robot, p[None], method="hyperplane", tol=1e-13)[0]
+            else (lo, mid)
+        )
     return 0.5 * (lo + hi)
 
 
@@ -635,13 +728,17 @@ def test_flat_faces_are_scanned_and_the_volume_matches_the_closed_form(ipanema2_
     """IPAnema 2 at identity: four cables horizontal at z = 0.25 and 4.75 (its flat bottom and
     top faces), which the evaluator scans as events.  The volume equals the closed form."""
     ws = evaluate_workspace(library.load("IPAnema 2"), None, tol=1e-6)
-    assert ws.z_range[0] == pytest.approx(0.25, abs=1e-6) and ws.z_range[1] == pytest.approx(4.75, abs=1e-6)
+    assert ws.z_range[0] == pytest.approx(0.25, abs=1e-6) and ws.z_range[1] == pytest.approx(
+        4.75, abs=1e-6
+    )
     reference = ipanema2_closed_form
     assert abs(ws.volume - reference) <= max(ws.volume_error, 1e-6 * reference)
 
 
 @pytest.mark.parametrize("tol", [1e-2, 1e-3])
-def test_a_face_at_an_end_of_the_z_bound_ends_the_z_extent_without_bisection(tol, ipanema2_closed_form):
+def test_a_face_at_an_end_of_the_z_bound_ends_the_z_extent_without_bisection(
+    tol, ipanema2_closed_form
+):
     """IPAnema 2's faces are also the ends of its z bound (the anchors' planes), where its
     WCW stops at full area.  They are scanned as events like the faces inside the bound:
     the z-extent ends 1e-9 of the height inside them at any tol, with no bisection.  Left
@@ -650,7 +747,10 @@ def test_a_face_at_an_end_of_the_z_bound_ends_the_z_extent_without_bisection(tol
     ws = evaluate_workspace(library.load("IPAnema 2"), None, tol=tol, margin_samples=0)
     assert abs(ws.z_range[0] - 0.25) <= 1e-8 and abs(ws.z_range[1] - 4.75) <= 1e-8
     reference = ipanema2_closed_form
-    assert abs(ws.volume - reference) <= min(ws.volume_error, 0.1 * tol * reference), (ws.volume, reference)
+    assert abs(ws.volume - reference) <= min(ws.volume_error, 0.1 * tol * reference), (
+        ws.volume,
+        reference,
+    )
 
 
 def test_trapezoid_gaps_never_span_a_jump():
@@ -669,7 +769,11 @@ def test_trapezoid_gaps_never_span_a_jump():
     out = _join(gaps, flat, area, np.array([1e-3, 1e-3]))
     assert out[0][0] == 4.70 and out[-1][1] == pytest.approx(4.80)
     # the part with the end stays alone, one chord either side (the areas are linear there)
-    assert [(round(a, 9), round(b, 9)) for a, b in out] == [(4.70, 4.75), (4.75, 4.755), (4.755, 4.80)]
+    assert [(round(a, 9), round(b, 9)) for a, b in out] == [
+        (4.70, 4.75),
+        (4.75, 4.755),
+        (4.755, 4.80),
+    ]
     for a, b in out:  # each chord within the allowance of the values it skips
         for z in edges[(edges > a) & (edges < b)]:
             chord = area(a) + (area(b) - area(a)) * (z - a) / (b - a)
@@ -697,8 +801,14 @@ def test_the_quadrature_honours_tol_across_kinks_of_the_second_derivative():
         return np.array([1.0 + float(np.sum(c * np.maximum(0.0, z - kinks) ** 2))])
 
     for tol in (1e-4, 1e-6, 1e-8):
-        total, err, _ = simpson(Nothing(), [0], [(0.0, 1.0)], tol, area, kind=lambda z: int(np.sum(z > kinks)))
-        assert abs(total[0] - exact) <= err[0] <= 2 * tol * abs(exact), (tol, total[0] - exact, err[0])
+        total, err, _ = simpson(
+            Nothing(), [0], [(0.0, 1.0)], tol, area, kind=lambda z: int(np.sum(z > kinks))
+        )
+        assert abs(total[0] - exact) <= err[0] <= 2 * tol * abs(exact), (
+            tol,
+            total[0] - exact,
+            err[0],
+        )
 
 
 @pytest.mark.parametrize("name", ["face", "closing", "vertex"])
@@ -714,9 +824,9 @@ def test_the_quadrature_takes_boole_s_rule_where_the_area_is_smooth(name):
     from cdpr_design.workspace import quadrature
 
     area, exact = {
-        "face": (lambda z: 2 + np.cos(3 * z) + z ** 3, 2 + np.sin(3.0) / 3 + 0.25),
+        "face": (lambda z: 2 + np.cos(3 * z) + z**3, 2 + np.sin(3.0) / 3 + 0.25),
         "closing": (lambda z: np.sqrt(max(z * (1 - z), 0.0)) * (1 + z * z), 21 * np.pi / 128),
-        "vertex": (lambda z: z ** 1.5 * (2 - z), 0.8 - 2 / 7),
+        "vertex": (lambda z: z**1.5 * (2 - z), 0.8 - 2 / 7),
     }[name]
 
     class Nothing:
@@ -724,8 +834,9 @@ def test_the_quadrature_takes_boole_s_rule_where_the_area_is_smooth(name):
             return []
 
     for tol, most in ((1e-6, 60), (1e-8, 110), (1e-10, 230)):
-        total, err, nodes = quadrature.simpson(Nothing(), [0], [(0.0, 1.0)], tol, lambda z: np.array([area(z)]),
-                                               kind=lambda z: 0)  # one type throughout: smooth
+        total, err, nodes = quadrature.simpson(
+            Nothing(), [0], [(0.0, 1.0)], tol, lambda z: np.array([area(z)]), kind=lambda z: 0
+        )  # one type throughout: smooth
         assert abs(total[0] - exact) <= err[0] <= tol * exact, (tol, total[0] - exact, err[0])
         assert len(nodes) <= most, (tol, len(nodes))
 
@@ -743,7 +854,10 @@ def test_the_estimate_across_a_change_of_arcs_holds_at_most_heights_and_within_2
     from cdpr_design.workspace import quadrature
 
     area, exact = {
-        "curvature jump": (lambda z, c: 1 + z + 3 * max(z - c, 0.0) ** 2, lambda c: 1.5 + (1 - c) ** 3),
+        "curvature jump": (
+            lambda z, c: 1 + z + 3 * max(z - c, 0.0) ** 2,
+            lambda c: 1.5 + (1 - c) ** 3,
+        ),
         "slope jump": (lambda z, c: 0.2 + abs(z - c), lambda c: 0.2 + (c * c + (1 - c) ** 2) / 2),
         "lens": (lambda z, c: 1 + 2 * max(z - c, 0.0) ** 1.5, lambda c: 1 + 0.8 * (1 - c) ** 2.5),
     }[name]
@@ -755,8 +869,14 @@ def test_the_estimate_across_a_change_of_arcs_holds_at_most_heights_and_within_2
     ratios = []
     for c in np.linspace(0.013, 0.987, 97):
         for tol in (1e-3, 1e-5):
-            total, err, _ = quadrature.simpson(Nothing(), [0], [(0.0, 1.0)], tol, lambda z: np.array([area(z, c)]),
-                                               kind=lambda z: z > c)  # the arcs change at c
+            total, err, _ = quadrature.simpson(
+                Nothing(),
+                [0],
+                [(0.0, 1.0)],
+                tol,
+                lambda z: np.array([area(z, c)]),
+                kind=lambda z: z > c,
+            )  # the arcs change at c
             assert err[0] <= tol * exact(c), (c, tol, err[0])
             ratios.append(abs(total[0] - exact(c)) / err[0])
     ratios = np.array(ratios)
@@ -791,8 +911,13 @@ def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
     estimate."""
     from cdpr_design.design import StudyConfig
 
-    reference = {0: 57.429893609128435, 1: 89.96182325569455, 4: 54.28503994633283, 5: 53.55864228678812,
-                 6: 29.84848505164}
+    reference = {
+        0: 57.429893609128435,
+        1: 89.96182325569455,
+        4: 54.28503994633283,
+        5: 53.55864228678812,
+        6: 29.84848505164,
+    }
     space = StudyConfig.from_toml(STUDIES / "quickstart.toml").design_for_trial(0)
     rng = np.random.default_rng(7)
     found = []
@@ -809,9 +934,13 @@ def test_the_volume_error_estimate_holds_on_sampled_quickstart_designs():
         w = found[k][0]
         assert abs(w.volume - volume) <= w.volume_error <= 1e-3 * volume, (k, w.volume - volume)
     _, robot, rotations = found[6]
-    below, above = (record(0, cd.trace_slice(robot, z, rotations[0], prune=True)) for z in (1.0545, 1.0689))
+    below, above = (
+        record(0, cd.trace_slice(robot, z, rotations[0], prune=True)) for z in (1.0545, 1.0689)
+    )
     assert len(below.loops) == len(above.loops) == 1
-    assert signature(below) != signature(above)  # the arcs' order tells the sides of the pinch apart,
+    assert signature(below) != signature(
+        above
+    )  # the arcs' order tells the sides of the pinch apart,
     assert loop_type(*below.loops[0][1:]) == loop_type(*above.loops[0][1:])  # their set does not
 
 
@@ -837,7 +966,7 @@ def test_a_later_quadrature_round_reuses_the_nodes_of_the_pieces_it_keeps():
         return np.array([np.sqrt(z) if z <= 0.4 else np.sqrt(max(1 - z, 0.0)) + 1.0])
 
     pieces = [(0.0, 0.4), (0.41, 1.0)]
-    exact = 2 / 3 * 0.4 ** 1.5 + 2 / 3 * 0.59 ** 1.5 + 0.59
+    exact = 2 / 3 * 0.4**1.5 + 2 / 3 * 0.59**1.5 + 0.59
     tol = 1e-6
     first, carry = Count(), []
     simpson(first, [0], [(0.0, 1.0)], tol, area, carry=carry)
@@ -846,7 +975,13 @@ def test_a_later_quadrature_round_reuses_the_nodes_of_the_pieces_it_keeps():
     def ends(seg):  # z of a segment's ends: t in [ta, tb] of the map of [a, b]
         a, b, ta, tb = seg
         return [a + (b - a) * (1 - np.cos(np.pi * t)) / 2 for t in (ta, tb)]
-    inside = [z for s in carry for z in ends(s) if any(lo <= min(ends(s)) and max(ends(s)) <= hi for lo, hi in pieces)]
+
+    inside = [
+        z
+        for s in carry
+        for z in ends(s)
+        if any(lo <= min(ends(s)) and max(ends(s)) <= hi for lo, hi in pieces)
+    ]
     fresh = Count()
     total_f, err_f, _ = simpson(fresh, [0], pieces, tol, area)
     again = Count()
@@ -858,7 +993,9 @@ def test_a_later_quadrature_round_reuses_the_nodes_of_the_pieces_it_keeps():
     assert len(inside) > 10 and set(inside) <= set(nodes2)
 
 
-@pytest.mark.parametrize("power, curvature", [(1.0, 0.0), (1.0, 5.0), (1.5, -1.0), (2.0, 0.0), (2.0, 5.0)])
+@pytest.mark.parametrize(
+    "power, curvature", [(1.0, 0.0), (1.0, 5.0), (1.5, -1.0), (2.0, 0.0), (2.0, 5.0)]
+)
 def test_an_end_of_the_z_extent_is_bracketed_to_dz_about_its_closed_form(power, curvature):
     """A(z) = 2 d^p + c d^(p+1), d the distance past a known end z0 (a lens or sliver
     closing, p = 1; an edge, 3/2; a vertex, 2), scanned at 13 levels as the evaluator
@@ -870,17 +1007,21 @@ def test_an_end_of_the_z_extent_is_bracketed_to_dz_about_its_closed_form(power, 
     heights = bisection = 0
     for z0, side in ((0.1234567, 1), (0.377777, -1), (0.7, 1), (0.0411, -1)):
         for dz in (0.25e-3, 0.25e-5, 0.25e-7):
+
             def area(z):
                 d = (z - z0) * side
-                return 2 * d ** power + curvature * d ** (power + 1) if d > 0 else 0.0
+                return 2 * d**power + curvature * d ** (power + 1) if d > 0 else 0.0
 
             def probe(zs):
                 return [(((False,),) if area(z) > 0 else (), area(z)) for z in zs]
+
             known = dict(zip(np.linspace(0, 1, 13), probe(np.linspace(0, 1, 13))))
             brackets = []
             resolve(known, brackets, probe, dz, 0.0)
             ends = [(a, b) for a, b in brackets if bool(known[a][0]) != bool(known[b][0])]
-            assert len(ends) == 1 and ends[0][0] <= z0 <= ends[0][1] and ends[0][1] - ends[0][0] <= dz, (z0, dz, ends)
+            assert (
+                len(ends) == 1 and ends[0][0] <= z0 <= ends[0][1] and ends[0][1] - ends[0][0] <= dz
+            ), (z0, dz, ends)
             heights += len(known) - 13
             bisection += math.ceil(math.log2((1 / 12) / dz))
     assert heights < bisection, (heights, bisection)

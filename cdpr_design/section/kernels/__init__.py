@@ -33,5 +33,19 @@ from .signs import MONOMIALS, certified_radius, closure_lines, closure_points, t
 #: which the tests compare the kernels against.  The callers read it at each call.
 COMPILED = os.environ.get("CDPR_DESIGN_KERNELS", "compiled") != "numpy"
 
-__all__ = ["COMPILED", "MONOMIALS", "terms", "closure_points", "closure_lines", "certified_radius", "refine_line", "roots",
-           "line_roots", "chebyshev_roots", "det", "cluster_keys", "polish", "box_contains"]
+__all__ = [
+    "COMPILED",
+    "MONOMIALS",
+    "terms",
+    "closure_points",
+    "closure_lines",
+    "certified_radius",
+    "refine_line",
+    "roots",
+    "line_roots",
+    "chebyshev_roots",
+    "det",
+    "cluster_keys",
+    "polish",
+    "box_contains",
+]

@@ -27,7 +27,10 @@ def _link(parent, p, r, idx, separation):
         i = idx[a]
         for b in range(a + 1, len(idx)):
             j = idx[b]
-            if np.hypot(p[i, 0] - p[j, 0], p[i, 1] - p[j, 1]) <= separation * max(r[i], r[j]) + 1e-12:
+            if (
+                np.hypot(p[i, 0] - p[j, 0], p[i, 1] - p[j, 1])
+                <= separation * max(r[i], r[j]) + 1e-12
+            ):
                 ri, rj = _find(parent, i), _find(parent, j)
                 if ri < rj:
                     parent[rj] = ri
@@ -54,7 +57,9 @@ def cluster_keys(starts, members, pts, radius, certain, separation):
             _link(parent, p, r, sure, separation)
             for i in sure:
                 comp[i] = _find(parent, i)
-            for i in range(n):  # an ill-conditioned member joins its nearest sure one, within its reach
+            for i in range(
+                n
+            ):  # an ill-conditioned member joins its nearest sure one, within its reach
                 if r[i] <= certain:
                     continue
                 best, at = np.inf, -1

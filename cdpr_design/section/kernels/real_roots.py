@@ -197,14 +197,20 @@ def line_roots(C, deg, lines, transpose, normals, offsets, floors, lo, hi, real_
         k = 0
         w_lo, w_hi = _box_range(x, transpose, normals, offsets, floors, lo[s], hi[s])
         w_lo, w_hi = w_lo - ROOT_FREE_PAD, w_hi + ROOT_FREE_PAD
-        if not w_lo <= w_hi:  # the line misses the box (or the window), by 2 ROOT_FREE_PAD at least
+        if (
+            not w_lo <= w_hi
+        ):  # the line misses the box (or the window), by 2 ROOT_FREE_PAD at least
             continue
         for c in order:
             d = deg[c]
             if d < 1:
                 continue
             for j in range(4):
-                a[j] = C[c, 0, j] + C[c, 1, j] * x + C[c, 2, j] * x2 + C[c, 3, j] * x3 if j <= d else 0.0
+                a[j] = (
+                    C[c, 0, j] + C[c, 1, j] * x + C[c, 2, j] * x2 + C[c, 3, j] * x3
+                    if j <= d
+                    else 0.0
+                )
             if _root_free(a, w_lo, w_hi, ROOT_FREE_IMAG):
                 continue
             _roots_into(a, d, monic, r)
@@ -221,7 +227,11 @@ def line_roots(C, deg, lines, transpose, normals, offsets, floors, lo, hi, real_
                     k += 1
         if n + k > cap:
             cap = 2 * (n + k)
-            S2, K2, W2 = np.empty(cap, dtype=np.int64), np.empty(cap, dtype=np.int64), np.empty(cap)
+            S2, K2, W2 = (
+                np.empty(cap, dtype=np.int64),
+                np.empty(cap, dtype=np.int64),
+                np.empty(cap),
+            )
             S2[:n], K2[:n], W2[:n] = S[:n], K[:n], W[:n]
             S, K, W = S2, K2, W2
         by_w = np.argsort(line_w[:k], kind="mergesort")

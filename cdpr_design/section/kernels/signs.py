@@ -138,11 +138,29 @@ def _sign_radius(c, s, u, v, f, hessian, rounding):
     terms' magnitudes) and the bound ``hessian`` on its second derivatives
     (:func:`.cover.certified_radius`)."""
     au, av = abs(u), abs(v)
-    gu = c[4, s] + c[5, s] * v + c[6, s] * (v * v) + 2 * c[7, s] * u + 2 * c[8, s] * (u * v) + 3 * c[9, s] * (u * u)
-    gv = c[1, s] + 2 * c[2, s] * v + 3 * c[3, s] * (v * v) + c[5, s] * u + 2 * c[6, s] * (u * v) + c[8, s] * (u * u)
-    size = abs(c[0, s]) + abs(c[1, s]) * av + abs(c[2, s]) * (av * av) + abs(c[3, s]) * (av * av * av)
+    gu = (
+        c[4, s]
+        + c[5, s] * v
+        + c[6, s] * (v * v)
+        + 2 * c[7, s] * u
+        + 2 * c[8, s] * (u * v)
+        + 3 * c[9, s] * (u * u)
+    )
+    gv = (
+        c[1, s]
+        + 2 * c[2, s] * v
+        + 3 * c[3, s] * (v * v)
+        + c[5, s] * u
+        + 2 * c[6, s] * (u * v)
+        + c[8, s] * (u * u)
+    )
+    size = (
+        abs(c[0, s]) + abs(c[1, s]) * av + abs(c[2, s]) * (av * av) + abs(c[3, s]) * (av * av * av)
+    )
     size += abs(c[4, s]) * au + abs(c[5, s]) * (au * av) + abs(c[6, s]) * (au * av * av)
-    size += abs(c[7, s]) * (au * au) + abs(c[8, s]) * (au * au * av) + abs(c[9, s]) * (au * au * au)
+    size += (
+        abs(c[7, s]) * (au * au) + abs(c[8, s]) * (au * au * av) + abs(c[9, s]) * (au * au * au)
+    )
     a = max(abs(f) - rounding * size, 0.0)
     g = np.sqrt(gu * gu + gv * gv)
     return 2 * a / max(g + np.sqrt(g * g + 2 * hessian * a), 1e-300)
@@ -251,11 +269,15 @@ def certified_radius(T, sign, hessian, idx, perm, pts, reach, rounding):
             for s in range(n_s):
                 r[s] = np.inf if sign[o, s] == 0 else -1.0  # -1: not computed yet
             if inside[p]:
-                best = _inside_radius(T[o], sign[o], hessian[o], idx, perm, u, v, val[o], sg[o], r, best, rounding)
+                best = _inside_radius(
+                    T[o], sign[o], hessian[o], idx, perm, u, v, val[o], sg[o], r, best, rounding
+                )
                 if best <= 0.0:
                     break
             else:
-                best = _outside_radius(T[o], hessian[o], idx, perm, u, v, val[o], sg[o], r, best, reach, rounding)
+                best = _outside_radius(
+                    T[o], hessian[o], idx, perm, u, v, val[o], sg[o], r, best, reach, rounding
+                )
                 if best >= reach:
                     break
         radius[p] = min(best, reach)
@@ -354,5 +376,5 @@ def closure_lines(T, sign, idx, perm, code, members, pts, first, owner_o, owner_
                     if _sign_of(val[s], sign[o, s]) != sg[o, s]:
                         consistent = False
             if not consistent:
-                out[start:p + 1] = closure_points(T, sign, code, pts[start:p + 1])
+                out[start : p + 1] = closure_points(T, sign, code, pts[start : p + 1])
     return out
