@@ -7,10 +7,12 @@ Modules: :mod:`.wrench_set` (the required box, the weight, tension limits),
 (continuation along a term), :mod:`.area` (Green's theorem on the pieces),
 :mod:`~cdpr_design.wfw.trace` (exact cross-sections: loops of arcs), :mod:`.section` (cross-sections,
 exact by default, row-wise as the reference), :mod:`.evaluate` (the volume on exact
-cross-sections), :mod:`.volume` (volume over z), :mod:`~cdpr_design.wfw.types` (the values returned).
+cross-sections), :mod:`.volume` (volume over z), :mod:`.certificate` (task boxes proven inside),
+:mod:`~cdpr_design.wfw.types` (the values returned).
 """
 
 from .capacity import Feasibility, capacity_margin, feasibility, wrench_feasible, zonotope_margin
+from .certificate import box_in_wfw
 from .section import trace_wfw_slice
 from .types import WfwArc, WfwLoop, WfwSlice, WfwVolume
 from .volume import wfw_volume
@@ -32,4 +34,5 @@ __all__ = [
     "WfwVolume",
     "WfwArc",
     "WfwLoop",
+    "box_in_wfw",
 ]

@@ -8,6 +8,7 @@ tracer for the zero-wrench limit, Monte Carlo with its error bar for areas and v
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,7 +18,7 @@ from cdpr_design.closure.lp import lp_tension_margin
 from cdpr_design.errors import WrenchSetFileError
 from cdpr_design.wfw import WrenchSet, feasibility, wrench_feasible, zonotope_margin
 from cdpr_design.wfw.section import trace_wfw_slice
-from tests.common import EXAMPLES
+from tests.common import EXAMPLES, assert_bad_input
 from tests.common import run_cli as run
 
 EXAMPLE = EXAMPLES / "wrench_set.toml"
@@ -371,3 +372,78 @@ def test_wfw_volume_rejects_a_bad_z_range(z_range):
 
     with pytest.raises(InputError, match="z_range"):
         wfw_volume(library.load("IPAnema 2"), z_range=z_range)
+
+
+# -- bad input and degenerate cables ---------------------------------------------------------
+BAD_WRENCH_SETS = {
+    "tension = [10.0, 5.0]": "key 'tension'",
+    "mass = -3.0": "key 'mass'",
+    "force = [[1.0, -1.0], [0.0, 0.0], [0.0, 0.0]]": "key 'force'",
+    "torque = [[0.0, 1.0], [0.0, 1.0], [0.0, 1.0]]": "unknown key 'torque'",
+}
+
+
+@pytest.mark.parametrize("text", BAD_WRENCH_SETS)
+def test_cli_bad_wrench_set_exits_2_with_one_line_and_writes_nothing(capsys, tmp_path, text):
+    """t_min > t_max, a negative mass, a box with lo > hi, a key that does not exist: one
+    line naming the file and the key, exit 2, no plot and no pose file written."""
+    bad = tmp_path / "set.toml"
+    bad.write_text(text + "\n")
+    png, out_csv = tmp_path / "never.png", tmp_path / "never.csv"
+    poses = tmp_path / "poses.csv"
+    poses.write_text("x,y,z\n0,0,3\n")
+    for argv in (
+        ("slice", "IPAnema-2", "--z", 3, "--plot", png),
+        ("volume", "IPAnema-2", "--tol", 1e-2, "--json"),
+        ("check", "IPAnema-2", "--poses", poses, "--out", out_csv),
+    ):
+        code, out, err = run(capsys, *argv, "--wrench-set", bad)
+        assert_bad_input(code, out, err, str(bad), BAD_WRENCH_SETS[text])
+        assert out == ""
+    assert not png.exists() and not out_csv.exists()
+
+
+@pytest.mark.parametrize("text", list(BAD_WRENCH_SETS)[:3])
+def test_study_with_a_bad_wrench_set_exits_2_and_writes_nothing(capsys, tmp_path, text):
+    """The same keys in a study's [limits.wrench_set]: exit 2 before any trial, naming the
+    study file and the table, and no results folder."""
+    study = tmp_path / "study.toml"
+    source = (Path(__file__).parents[2] / "studies" / "interference_free_wfw.toml").read_text()
+    head, _, _ = source.partition("[limits.wrench_set]")
+    tail = source.partition("[optimiser]")[2]
+    study.write_text(f"{head}[limits.wrench_set]\n{text}\n\n[optimiser]{tail}")
+    out_dir = tmp_path / "out"
+    code, out, err = run(capsys, "optimise", study, "--trials", 1, "--out", out_dir)
+    assert_bad_input(code, out, err, str(study), "limits.wrench_set")
+    assert not out_dir.exists()
+
+
+def test_duplicated_cable_is_one_cable_with_doubled_limits():
+    """Two identical cables pull as one cable whose tension range is [2 t_min, 2 t_max].  The
+    robot refuses an exact duplicate; a copy moved by 1 nm (every 5-subset holding both is
+    rank-deficient to rounding) traces the WFW cross-section of IPAnema 2 with cable 1's
+    limits doubled, computed row-wise."""
+    robot = library.load("IPAnema 2")
+    limits = np.tile([10.0, 1500.0], (robot.m, 1))
+    doubled = robot.replace(
+        base=np.vstack([robot.base, robot.base[:1] + [1e-9, 0.0, 0.0]]),
+        platform=np.vstack([robot.platform, robot.platform[:1] + [1e-9, 0.0, 0.0]]),
+        cable_names=None,
+        tension_limits=np.vstack([limits, limits[:1]]),
+    )
+    limits_one = limits.copy()
+    limits_one[0] *= 2.0
+    single = robot.replace(tension_limits=limits_one)
+    ws = WrenchSet.from_toml(EXAMPLE)
+    arcs = trace_wfw_slice(doubled, 3.0, None, ws)
+    rows = trace_wfw_slice(single, 3.0, None, ws, method="rows", tol=1e-9)
+    assert arcs.unclosed == 0 and arcs.area > 0
+    with pytest.raises(RobotFileError, match="cable 9 is identical to cable 1"):
+        doubled.replace(
+            base=np.vstack([robot.base, robot.base[:1]]),
+            platform=np.vstack([robot.platform, robot.platform[:1]]),
+        )
+    assert abs(arcs.area - rows.area) < 1e-7 * rows.area + rows.area_error, (
+        arcs.area,
+        rows.area,
+    )
