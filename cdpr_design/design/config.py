@@ -54,7 +54,7 @@ Layout (every key is checked; an unknown key or a bad value raises
     min_mean_margin = 0.05               # mean closure margin over the workspace
     task_box_free = true                 # no cable pair meets, no cable cuts a body, every length
                                          # in range anywhere in the task box ([limits])
-    task_box_in_wfw = true               # the task box lies in the WFW ([limits] wrench_set)
+    task_box_in_wfw = true               # the task box is proven inside the WFW ([limits] wrench_set)
 
     [limits]                             # what the limited volumes and constraints use
     cable_radius = 0.005                 # [m]: cables touching within 2 r interfere

@@ -84,6 +84,8 @@ def _schema():
             ("tilt_capability", f64),
             # the task box's certificate: "inside", "outside" or "undecided" (null without a task box)
             ("task_box_certificate", s),
+            # the task box's certificate in the WFW (constraints.task_box_in_wfw), as above
+            ("task_box_wfw_certificate", s),
             # objective.robust: the volume guaranteed under the tolerances and what they may remove [m³]
             ("guaranteed_volume", f64),
             ("tolerance_loss", f64),

@@ -30,12 +30,12 @@ import numpy as np
 from .. import library
 from ..certify import box_in_workspace
 from ..errors import CdprError, InputError
-from ..limits.feasible import box_in_wfw, limited_wfw_volume
+from ..limits.feasible import limited_wfw_volume
 from ..limits.taskbox import task_box_limits
 from ..limits.volume import limited_volumes
 from ..robust import guaranteed_volume
 from ..section import trace_slice
-from ..wfw import wfw_volume
+from ..wfw import box_in_wfw, wfw_volume
 from ..workspace import evaluate_workspace
 from ..workspace.capability import tilt_capability
 from .lifetime import die_with_parent
@@ -187,6 +187,7 @@ def evaluate_design(
         "task_box_free": None,
         "task_box_in_wfw": None,
         "task_box_certificate": None,
+        "task_box_wfw_certificate": None,
         "guaranteed_volume": None,
         "tolerance_loss": None,
     }
@@ -403,19 +404,24 @@ def _limits(config, robot, rotations, ws) -> tuple[dict, str]:
                 + ("; ..." if len(what) > 4 else "")
             )
     if config.task_box_in_wfw:
-        out["task_box_in_wfw"] = all(
-            box_in_wfw(robot, config.task_box, Rk, config.wrench_set) for Rk in rotations
+        ok, out["task_box_wfw_certificate"], why = task_box_certificate(
+            robot, config.task_box, rotations, config.wrench_set
         )
-        if not out["task_box_in_wfw"] and not reason:
-            reason = "task box not inside the wrench-feasible workspace"
+        out["task_box_in_wfw"] = ok
+        reason = reason or why
     return out, reason
 
 
-def task_box_certificate(robot, box, rotations) -> tuple[bool, str, str]:
-    """Whether the task box is proven inside the WCW at every orientation of ``rotations``,
-    the certificate's status and, unless proven, why (:func:`cdpr_design.certify.box_in_workspace`)."""
+def task_box_certificate(robot, box, rotations, wrench_set=None) -> tuple[bool, str, str]:
+    """Whether the task box is proven inside the WCW (with ``wrench_set``: the WFW) at every
+    orientation of ``rotations``, the certificate's status and, unless proven, why
+    (:func:`cdpr_design.certify.box_in_workspace`, :func:`cdpr_design.wfw.box_in_wfw`)."""
+    space = "workspace" if wrench_set is None else "wrench-feasible workspace"
     try:
-        cert = box_in_workspace(robot, box, rotations)
+        if wrench_set is None:
+            cert = box_in_workspace(robot, box, rotations)
+        else:
+            cert = box_in_wfw(robot, box, rotations, wrench_set)
     except InputError as exc:  # a design whose frame does not hold the task box
         return False, "outside", f"task box: {exc}"
     if cert.inside:
@@ -425,12 +431,12 @@ def task_box_certificate(robot, box, rotations) -> tuple[bool, str, str]:
         return (
             False,
             cert.status,
-            f"task box not inside: the pose ({where}) m is outside the workspace",
+            f"task box not inside: the pose ({where}) m is outside the {space}",
         )
     return (
         False,
         cert.status,
-        f"task box not proven inside ({len(cert.undecided)} sub-boxes undecided)",
+        f"task box not proven inside the {space} ({len(cert.undecided)} sub-boxes undecided)",
     )
 
 

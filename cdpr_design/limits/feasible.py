@@ -17,22 +17,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError
-from ..rotation import as_rotation
-from ..wfw import trace_wfw_slice, wfw_volume, wrench_feasible
+from ..wfw import trace_wfw_slice, wfw_volume
 from ..workspace.quadrature import simpson
 from ..workspace.records import geometry_record
 from .section import limit_section
 from .volume import volume_arguments
 
-__all__ = ["LimitedWfw", "limited_wfw_volume", "box_in_wfw", "BOX_GRID"]
+__all__ = ["LimitedWfw", "limited_wfw_volume"]
 
 #: An exact WFW cross-section is cut as its polygon with chords within this fraction of the
 #: robot's size of its arcs (the removed area's error is about that times the cut's length).
 POLYGON_TOL = 1e-7
-#: Points per edge of the grid on each face of a task box (and per axis inside it) that
-#: :func:`box_in_wfw` tests.
-BOX_GRID = 9
 
 
 @dataclass(frozen=True)
@@ -125,22 +120,3 @@ def limited_wfw_volume(
         len(nodes),
         time.perf_counter() - t0,
     )
-
-
-def box_in_wfw(robot, task_box, rotation=None, wrench_set=None, n: int = BOX_GRID) -> bool:
-    """Whether the task box (xmin, xmax, ymin, ymax, zmin, zmax) [m] lies in the WFW.
-
-    Sampled, not exact (the WFW's boundary is not algebraic): every point of an n x n x n
-    grid of the box, its faces included, must be wrench-feasible (capacity margin > 0,
-    :func:`~cdpr_design.wfw.feasibility`); a gap narrower than the grid step (1/(n - 1) of
-    the box) can be missed.
-    """
-    b = np.asarray(task_box, dtype=float)
-    if b.shape != (6,) or not np.all(np.isfinite(b)) or np.any(b[0::2] > b[1::2]):
-        raise InputError(
-            f"task box: expected (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}"
-        )
-    axes = [np.linspace(b[2 * k], b[2 * k + 1], n) for k in range(3)]
-    pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-    R = as_rotation(np.eye(3) if rotation is None else rotation)
-    return bool(np.all(wrench_feasible(robot, pts, R, wrench_set)))

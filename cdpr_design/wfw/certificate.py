@@ -17,7 +17,7 @@ where d_i is the distance from the point A_i - R b_i to the box (the cable's len
 least d_i there, and the unit vector u_i moves by at most |p - p'| / d_i), and L the moment
 scale of the margin. A box of half-diagonal rho whose centre c has
 ``s(c) - K rho > threshold`` therefore holds only wrench-feasible poses. Boxes that this
-does not prove are split in eight, down to ``levels`` times; a centre or corner whose
+does not prove are halved along their long sides, down to ``levels`` times; a centre or corner whose
 margin is not above the threshold, confirmed by the LP test, is a witness that the box is
 not inside.
 
@@ -76,11 +76,17 @@ def lipschitz_constants(lo, hi, anchors, weights) -> np.ndarray:
 
 
 def _split(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The eight half-size children (8k, 3) of each box [lo, hi] (k, 3)."""
+    """The children of each box [lo, hi] (k, 3): halved along every side at least half as
+    long as its longest one (a flat box is not split across its zero width).  The boxes of
+    one level share their shape, so they share the sides split."""
+    width = hi[0] - lo[0]
+    axes = np.flatnonzero((width > 0) & (width >= width.max() / 2))
+    bits = ((np.arange(2 ** len(axes))[:, None] >> np.arange(len(axes))) & 1).astype(bool)
+    upper = np.zeros((len(bits), 3), dtype=bool)
+    upper[:, axes] = bits
     mid = (lo + hi) / 2
-    bits = ((np.arange(8)[:, None] >> np.arange(3)) & 1).astype(bool)  # (8, 3)
-    child_lo = np.where(bits[None], mid[:, None], lo[:, None]).reshape(-1, 3)
-    child_hi = np.where(bits[None], hi[:, None], mid[:, None]).reshape(-1, 3)
+    child_lo = np.where(upper[None], mid[:, None], lo[:, None]).reshape(-1, 3)
+    child_hi = np.where(upper[None], hi[:, None], mid[:, None]).reshape(-1, 3)
     return child_lo, child_hi
 
 
@@ -181,7 +187,7 @@ def box_in_wfw(
         Required external wrenches (none by default; the weight counts when the robot or
         ``mass`` gives one).
     levels : int
-        Subdivision levels (each halves the sides of the boxes left).
+        Subdivision levels (each halves the long sides of the boxes left).
     max_boxes : int
         Boxes examined per orientation before the answer is left undecided.
     tension, mass, gravity, moment_scale

@@ -153,6 +153,7 @@ def test_task_box_in_the_wfw():
     found = evaluate_design(config, design, params)
     assert found.row["feasible"], found.row["reason"]
     assert found.row["task_box_in_wfw"] is True
+    assert found.row["task_box_wfw_certificate"] == "inside"
     # a box inside the WCW (scale ~1.08) that leaves the WFW (scale ~0.96 at z = 0.5)
     c, h = 0.537, 0.38
     big = StudyConfig.from_dict(
@@ -165,11 +166,17 @@ def test_task_box_in_the_wfw():
     )
     found = evaluate_design(big, design, params)
     assert found.row["task_box_fits"] and found.row["task_box_in_wfw"] is False
-    assert found.row["reason"] == "task box not inside the wrench-feasible workspace"
+    assert found.row["task_box_wfw_certificate"] == "outside"
+    reason = found.row["reason"]
+    assert reason.startswith("task box not inside: the pose (") and reason.endswith(
+        ") m is outside the wrench-feasible workspace"
+    ), reason
+    witness = np.array([float(v) for v in reason.split("(")[1].split(")")[0].split(",")])
+    assert np.all(np.abs(witness[:2] - c) <= h + 1e-3) and 0.49 - 1e-3 <= witness[2] <= 0.51 + 1e-3
     pts = np.array([[c + sx * h, c + sy * h, 0.5] for sx in (-1, 0, 1) for sy in (-1, 0, 1)])
-    assert not wrench_feasible(
-        design.robot(params), pts, rpy(*TILT), WrenchSet.from_dict(WRENCH)
-    ).all()
+    robot, ws = design.robot(params), WrenchSet.from_dict(WRENCH)
+    assert not wrench_feasible(robot, pts, rpy(*TILT), ws).all()
+    assert not wrench_feasible(robot, witness, rpy(*TILT), ws)[0]
 
 
 @pytest.mark.parametrize(
