@@ -15,6 +15,13 @@ box is split in eight (de Casteljau's rule gives the children's coefficients wit
 determinants), down to ``levels`` times; the centres of the boxes left are tested, and an
 outside centre confirmed by the LP test is a witness that the box is not inside.
 
+A continuous range of orientations ``Rot(e, theta) R0``, theta in [theta_0, theta_1], is
+certified the same way with tau = tan(theta / 2) as a fourth coordinate. Multiplied by
+``1 + tau^2`` (a positive scaling of each column), the rotation's entries are polynomials
+of degree 2 in tau, the columns ``((1 + tau^2)(A_i - p) - R~ b_i, R~ b_i x (A_i - p))`` with
+``R~ = (1 + tau^2) Rot`` too, and every minor has degree at most 12 in tau: its Bernstein
+coefficients on a box of (p, tau) bound it for every pose and every orientation of the range.
+
 5-subsets whose minors all vanish on a box to rounding (shared attachments, coplanar
 cables: columns that never span a hyperplane there) take no part in the test; the
 certificate counts them. A rounding floor per minor, from the determinants' Hadamard
@@ -50,8 +57,11 @@ __all__ = [
 LEVELS = 8
 #: Boxes examined per orientation before the answer is left undecided.
 MAX_BOXES = 20_000
-#: Boxes whose coefficients are held at once (memory: boxes x C(m, 6) x 64 floats).
+#: Boxes whose coefficients are tested at once (memory: boxes x C(m, 6) x 64 floats).
 _CHUNK = 64
+#: Coefficients one level of boxes may hold (8 bytes each) before the answer is left
+#: undecided: a tilt range holds 13 times as many per box as one orientation.
+MAX_COEFFICIENTS = 300_000_000
 #: Rounding floor of a minor's coefficients, in units of eps x its Hadamard bound x the
 #: coefficients' error amplification.
 _FLOOR = 1e3
@@ -73,6 +83,8 @@ class BoxCertificate:
         A position of the box outside the WCW at orientation ``witness_orientation``.
     witness_orientation : int or None
         Index of that orientation in the stack.
+    witness_angle : float or None
+        With a tilt range: the angle [deg] about its axis of the witness's orientation.
     undecided : ndarray, shape (k, 6) [m]
         The sub-boxes left undecided (empty unless ``status`` is ``undecided``).
     boxes : int
@@ -94,6 +106,7 @@ class BoxCertificate:
     levels: int = 0
     degenerate_subsets: int = 0
     seconds: float = 0.0
+    witness_angle: float | None = None
 
     @property
     def inside(self) -> bool:
@@ -107,6 +120,7 @@ class BoxCertificate:
             "box": [float(v) for v in self.box],
             "witness": None if self.witness is None else [float(v) for v in self.witness],
             "witness_orientation": self.witness_orientation,
+            "witness_angle": self.witness_angle,
             "undecided_boxes": [[float(v) for v in b] for b in self.undecided],
             "boxes": self.boxes,
             "levels": self.levels,
@@ -181,21 +195,9 @@ def _plan(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.nd
     return np.array(sixes), idx, sign, alt, drop
 
 
-def _minors(
-    robot, positions: np.ndarray, R: np.ndarray, sixes: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Minors of the unnormalised wrench matrix at ``positions`` (n, 3): values (n, n6)
-    and their Hadamard bounds (n, n6)."""
-    l, rb = cable_vectors(robot, positions, R)
-    W = np.concatenate(
-        [l, np.cross(rb, l) / robot.platform_scale], axis=2
-    )  # (n, m, 6): columns as rows
-    sub = W[:, sixes]  # (n, n6, 6, 6)
-    return np.linalg.det(sub), np.prod(np.linalg.norm(sub, axis=-1), axis=-1)
-
-
 def _proven(coefficients: np.ndarray, floor: np.ndarray, plan) -> tuple[np.ndarray, np.ndarray]:
-    """Per box (a stack (k, n6, 4, 4, 4)): proven inside, and the number of degenerate 5-subsets.
+    """Per box (a stack (k, n6, 4, 4, 4), or (k, n6, 4, 4, 4, 13) over a tilt range): proven
+    inside, and the number of degenerate 5-subsets.
 
     A 5-subset S passes on a box when one column is proven on each side of its hyperplane.
     Near poses where S's columns span only a 4-space (all its minors vanish there, so no
@@ -205,7 +207,7 @@ def _proven(coefficients: np.ndarray, floor: np.ndarray, plan) -> tuple[np.ndarr
     that plane, the one through w_s's projection included, has columns on both sides.
     """
     _, idx, sign, alt, drop = plan
-    lo, hi = bernstein.bounds(coefficients)
+    lo, hi = bernstein.bounds(coefficients, coefficients.ndim - 2)
     positive, negative = lo > floor, hi < -floor
     negligible = np.maximum(-lo, hi) <= floor
     plus = np.where(
@@ -225,14 +227,14 @@ def _proven(coefficients: np.ndarray, floor: np.ndarray, plan) -> tuple[np.ndarr
     return (separated | degenerate).all(axis=-1) & separated.any(axis=-1), degenerate.sum(axis=-1)
 
 
-def _children(lo: np.ndarray, hi: np.ndarray, coefficients: np.ndarray):
-    """The eight half-size boxes of [lo, hi] with their coefficients."""
+def _children(lo: np.ndarray, hi: np.ndarray, coefficients: np.ndarray, axes):
+    """The half-size boxes of [lo, hi], halved along each of ``axes``, with their coefficients."""
     mid = (lo + hi) / 2
     parts = [(lo.copy(), hi.copy(), coefficients)]
-    for axis in range(3):
+    for axis in axes:
         nxt = []
         for a, b, c in parts:
-            lower, upper = bernstein.split(c, axis)
+            lower, upper = bernstein.split(c, axis, len(lo))
             b_low, a_up = b.copy(), a.copy()
             b_low[axis], a_up[axis] = mid[axis], mid[axis]
             nxt += [(a, b_low, lower), (a_up, b, upper)]
@@ -252,22 +254,87 @@ def _outside(robot, points: np.ndarray, R: np.ndarray) -> int | None:
     return None
 
 
-def _certify_one(robot, box: np.ndarray, R: np.ndarray, levels: int, max_boxes: int):
-    """(status, witness, undecided boxes, boxes examined, deepest level, degenerate subsets) at one orientation."""
+class _Tilt:
+    """A continuous range of orientations Rot(e, theta) R0, theta in [lo, hi] [deg], in the
+    coordinate tau = tan(theta / 2) (module docstring)."""
+
+    DEGREE = 12
+
+    def __init__(self, axis, lo_deg: float, hi_deg: float, R0: np.ndarray, robot):
+        e = np.asarray(axis, dtype=float)
+        self.K = np.array([[0.0, -e[2], e[1]], [e[2], 0.0, -e[0]], [-e[1], e[0], 0.0]])
+        self.R0 = R0
+        self.tau = (np.tan(np.radians(lo_deg) / 2), np.tan(np.radians(hi_deg) / 2))
+        #: metres of attachment travel per unit of tau (d theta <= 2 d tau)
+        self.reach = 2.0 * float(np.linalg.norm(robot.platform, axis=1).max())
+
+    def scaled(self, tau: np.ndarray) -> np.ndarray:
+        """(1 + tau^2) Rot(e, theta) R0, shape (n, 3, 3): polynomial of degree 2 in tau."""
+        t = tau[:, None, None]
+        K = self.K
+        return ((1 + t * t) * np.eye(3) + 2 * t * K + 2 * t * t * (K @ K)) @ self.R0
+
+    def rotation(self, tau: float) -> np.ndarray:
+        return self.scaled(np.array([tau]))[0] / (1 + tau * tau)
+
+    def angle(self, tau: float) -> float:
+        return float(np.degrees(2 * np.arctan(tau)))
+
+
+def _minors(
+    robot, positions: np.ndarray, R: np.ndarray, sixes: np.ndarray, tilt: _Tilt | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Minors of the unnormalised wrench matrix at ``positions`` (n, 3), or at nodes (n, 4)
+    of (position, tau) over a tilt range: values (n, n6) and their Hadamard bounds (n, n6)."""
+    if tilt is None:
+        l, rb = cable_vectors(robot, positions, R)
+        moment = np.cross(rb, l)
+    else:
+        tau = positions[:, 3]
+        rb = np.einsum("njk,mk->nmj", tilt.scaled(tau), robot.platform)
+        arm = robot.base[None] - positions[:, None, :3]
+        l, moment = (1 + tau * tau)[:, None, None] * arm - rb, np.cross(rb, arm)
+    W = np.concatenate([l, moment / robot.platform_scale], axis=2)  # (n, m, 6): columns as rows
+    sub = W[:, sixes]  # (n, n6, 6, 6)
+    return np.linalg.det(sub), np.prod(np.linalg.norm(sub, axis=-1), axis=-1)
+
+
+def _outside_tilted(robot, nodes: np.ndarray, tilt: _Tilt) -> int | None:
+    """:func:`_outside` at nodes (n, 4) of (position, tau), each at its own orientation."""
+    for k, node in enumerate(nodes):
+        if _outside(robot, node[None, :3], tilt.rotation(node[3])) is not None:
+            return k
+    return None
+
+
+def _certify_one(
+    robot, box: np.ndarray, R: np.ndarray, levels: int, max_boxes: int, tilt=None
+) -> tuple:
+    """(status, witness, undecided boxes, boxes examined, deepest level, degenerate subsets)
+    at one orientation, or over the range ``tilt`` (a :class:`_Tilt`; the witness is then
+    (x, y, z, tau))."""
     plan = _plan(robot.m)
     sixes = plan[0]
     lo, hi = box[0::2].copy(), box[1::2].copy()
-    nodes = bernstein.grid(lo, hi).reshape(-1, 3)
+    if tilt is None:
+        degrees, outside = bernstein.CUBIC, lambda pts: _outside(robot, pts, R)
+    else:
+        lo, hi = np.append(lo, min(tilt.tau)), np.append(hi, max(tilt.tau))
+        degrees, outside = (
+            bernstein.CUBIC + (tilt.DEGREE,),
+            lambda pts: _outside_tilted(robot, pts, tilt),
+        )
+    dims = len(lo)
     probes = np.array(
-        [(lo + hi) / 2]
-        + [[a, b, c] for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])]
+        [(lo + hi) / 2] + [np.where(corner, hi, lo) for corner in np.ndindex(*(2,) * dims)]
     )  # the centre and the corners
-    k = _outside(robot, probes, R)
+    k = outside(probes)
     if k is not None:
         return "outside", probes[k], np.empty((0, 6)), 1, 0, 0
-    values, hadamard = _minors(robot, nodes, R, sixes)
-    root = bernstein.from_values(values.T.reshape(len(sixes), 4, 4, 4))
-    floor = _FLOOR * np.finfo(float).eps * bernstein.AMPLIFICATION * hadamard.max(axis=0)
+    nodes = bernstein.grid(lo, hi, degrees).reshape(-1, dims)
+    values, hadamard = _minors(robot, nodes, R, sixes, tilt)
+    root = bernstein.from_values(values.T.reshape(len(sixes), *(n + 1 for n in degrees)), degrees)
+    floor = _FLOOR * np.finfo(float).eps * bernstein.amplification(degrees) * hadamard.max(axis=0)
     level, examined, degenerate = [(lo, hi, root)], 0, 0
     for depth in range(levels + 1):
         left = []
@@ -280,18 +347,66 @@ def _certify_one(robot, box: np.ndarray, R: np.ndarray, levels: int, max_boxes: 
         if not left:
             return "inside", None, np.empty((0, 6)), examined, depth, degenerate
         centres = np.array([(a + b) / 2 for a, b, _ in left])
-        k = _outside(robot, centres, R)
+        k = outside(centres)
         if k is not None:
             return "outside", centres[k], np.empty((0, 6)), examined, depth, degenerate
-        if depth == levels or examined + 8 * len(left) > max_boxes:
-            undecided = np.array([np.column_stack([a, b]).reshape(-1) for a, b, _ in left])
+        children = 2**dims * len(left)
+        if (
+            depth == levels
+            or examined + children > max_boxes
+            or children * root.size > MAX_COEFFICIENTS
+        ):
+            undecided = np.array([np.column_stack([a[:3], b[:3]]).reshape(-1) for a, b, _ in left])
             return "undecided", None, undecided, examined, depth, degenerate
-        level = [child for a, b, c in left for child in _children(a, b, c)]
+        level = [
+            child for a, b, c in left for child in _children(a, b, c, _long_sides(a, b, tilt))
+        ]
     raise AssertionError("unreachable")
 
 
+def _long_sides(lo: np.ndarray, hi: np.ndarray, tilt) -> tuple[int, ...]:
+    """The axes to halve: all three of a position box; over a tilt range, the sides at least
+    half as long as the longest, tau's counted as the attachments' travel [m]."""
+    if tilt is None:
+        return (0, 1, 2)
+    size = (hi - lo) * np.array([1.0, 1.0, 1.0, tilt.reach])
+    return tuple(int(a) for a in np.flatnonzero((size > 0) & (size >= size.max() / 2)))
+
+
+def _as_tilt(tilt, robot, R0) -> _Tilt | None:
+    """Validate ``tilt`` = (axis, lo, hi): axis "x", "y", "z" or a nonzero 3-vector, angles
+    [deg] with -90 <= lo <= hi <= 90."""
+    if tilt is None:
+        return None
+    try:
+        axis, lo, hi = tilt
+        lo, hi = float(lo), float(hi)
+    except (TypeError, ValueError):
+        raise InputError(
+            f"tilt: expected (axis, lo, hi) with angles in degrees, got {tilt!r}"
+        ) from None
+    if isinstance(axis, str):
+        if axis.lower() not in ("x", "y", "z"):
+            raise InputError(f"tilt: axis must be x, y, z or a 3-vector, got {axis!r}")
+        e = np.eye(3)["xyz".index(axis.lower())]
+    else:
+        e = np.asarray(axis, dtype=float).reshape(-1)
+        if e.shape != (3,) or not np.all(np.isfinite(e)) or not np.linalg.norm(e) > 0:
+            raise InputError(f"tilt: axis must be x, y, z or a nonzero 3-vector, got {axis!r}")
+        e = e / np.linalg.norm(e)
+    if not (np.isfinite(lo) and np.isfinite(hi) and -90 <= lo <= hi <= 90):
+        raise InputError(f"tilt: expected angles -90 <= lo <= hi <= 90 [deg], got {lo:g}, {hi:g}")
+    return _Tilt(e, lo, hi, R0, robot)
+
+
 def box_in_workspace(
-    robot, box, rotations=None, *, levels: int = LEVELS, max_boxes: int = MAX_BOXES
+    robot,
+    box,
+    rotations=None,
+    *,
+    tilt=None,
+    levels: int = LEVELS,
+    max_boxes: int = MAX_BOXES,
 ) -> BoxCertificate:
     """Prove that a task box lies in the wrench-closure workspace, or that it does not.
 
@@ -303,6 +418,10 @@ def box_in_workspace(
     rotations : array_like, shape (3, 3) or (n, 3, 3), or str, optional
         The orientation, or an orientation set (the box must be inside at every one; a
         spec such as ``"tilt:10"`` or an orientation file); identity by default.
+    tilt : (axis, lo, hi), optional
+        A continuous range of orientations instead: ``Rot(axis, theta) R`` for every theta
+        in [lo, hi] [deg] (-90 <= lo <= hi <= 90) and every R of ``rotations``; ``axis``
+        is "x", "y", "z" or a 3-vector.
     levels : int
         Subdivision levels (each halves the sides of the boxes left).
     max_boxes : int
@@ -322,6 +441,8 @@ def box_in_workspace(
     >>> cert = box_in_workspace(robot, [-3.9, 3.9, -2.9, 2.9, 2, 3])
     >>> cert.status, bool(cert.witness is not None)
     ('outside', True)
+    >>> box_in_workspace(robot, [-1, 1, -1, 1, 2, 3], tilt=("x", -10, 10)).status
+    'inside'
     """
     t0 = time.perf_counter()
     b = as_box(box, robot)
@@ -330,18 +451,22 @@ def box_in_workspace(
     Rs = orientation_set(rotations) if isinstance(rotations, str) else as_rotation_stack(rotations)
     examined, depth, degenerate, undecided = 0, 0, 0, []
     for k, R in enumerate(Rs):
-        status, witness, left, n, d, g = _certify_one(robot, b, R, int(levels), int(max_boxes))
+        span = _as_tilt(tilt, robot, R)
+        status, witness, left, n, d, g = _certify_one(
+            robot, b, R, int(levels), int(max_boxes), span
+        )
         examined, depth, degenerate = examined + n, max(depth, d), max(degenerate, g)
         if status == "outside":
             return BoxCertificate(
                 "outside",
                 b,
-                witness,
+                witness[:3],
                 k,
                 boxes=examined,
                 levels=depth,
                 degenerate_subsets=degenerate,
                 seconds=time.perf_counter() - t0,
+                witness_angle=None if span is None else span.angle(witness[3]),
             )
         if status == "undecided":
             undecided.append(left)
@@ -365,6 +490,7 @@ def largest_certified_scale(
     *,
     step: float = 1e-3,
     upper: float | None = None,
+    tilt=None,
     levels: int = LEVELS,
     max_boxes: int = MAX_BOXES,
 ) -> tuple[float, BoxCertificate | None]:
@@ -372,8 +498,9 @@ def largest_certified_scale(
     proven inside (bisection on certified answers: an undecided answer counts as not proven).
 
     ``upper`` bounds the search (default: the largest scale that keeps the box in the
-    robot's :func:`reach`). Returns (s, the certificate at s); (0, None) when the centre itself is
-    not proven inside at the smallest scale tried.
+    robot's :func:`reach`); ``tilt`` as for :func:`box_in_workspace`. Returns (s, the
+    certificate at s); (0, None) when the centre itself is not proven inside at the smallest
+    scale tried.
     """
     b = as_box(box, robot)
     c, h = (b[0::2] + b[1::2]) / 2, (b[1::2] - b[0::2]) / 2
@@ -388,12 +515,16 @@ def largest_certified_scale(
         return np.column_stack([c - s * h, c + s * h]).reshape(-1)
 
     lo, hi, best = 0.0, top, None
-    cert = box_in_workspace(robot, scaled(hi), rotations, levels=levels, max_boxes=max_boxes)
+    cert = box_in_workspace(
+        robot, scaled(hi), rotations, tilt=tilt, levels=levels, max_boxes=max_boxes
+    )
     if cert.inside:
         return hi, cert
     while hi - lo > step:
         mid = (lo + hi) / 2
-        cert = box_in_workspace(robot, scaled(mid), rotations, levels=levels, max_boxes=max_boxes)
+        cert = box_in_workspace(
+            robot, scaled(mid), rotations, tilt=tilt, levels=levels, max_boxes=max_boxes
+        )
         if cert.inside:
             lo, best = mid, cert
         else:

@@ -1,16 +1,14 @@
 """Orientation capability: the largest tilt for which a task box stays in the workspace.
 
-The task box lies in the workspace of an orientation set exactly when it lies in the
-workspace of each orientation.  The set ``tilt_set(a) M`` (the identity and +-a about x,
-y and z, after the mounting rotation ``M``) is six one-parameter families ``Rot(e, +-a) M``
-besides ``M`` itself, so the capability is the smallest over the families of the largest
-angle at which the box fits that family's orientation.  Each family is bisected below the
-smallest angle found so far (one test when it fits there), which assumes that the box, once
-out of a family's workspace, stays out as the angle grows.  The result ``a`` fits, and
-``a + step`` (if within ``max_angle``) does not.
+The capability is the largest angle ``a`` such that the task box lies in the workspace of
+every orientation ``Rot(e, theta) M`` with ``e`` the x, y or z axis, ``|theta| <= a`` and
+``M`` the mounting rotation: six one-parameter families ``Rot(e, +-theta) M``. Each family
+is proven on the whole range [0, a] at once (:func:`cdpr_design.certify.box_in_workspace`
+with a tilt range; an undecided answer does not fit), so a proof at ``a`` holds at every
+smaller angle and the bisection below the smallest angle found so far is exact: no
+orientation between sampled ones is assumed. The result ``a`` fits, and ``a + step``
+(if within ``max_angle``) does not.
 
-A box fits one orientation when it is proven inside that orientation's WCW
-(:func:`cdpr_design.certify.box_in_workspace`; an undecided answer does not fit).
 :func:`box_scale` measures the fit on traced cross-sections instead: it samples the
 heights, rejects at the first height where the rectangle does not fit, and otherwise
 refines the binding height by a golden-section search.
@@ -22,7 +20,6 @@ import numpy as np
 
 from ..certify import box_in_workspace
 from ..errors import InputError
-from ..rotation import rpy
 from ..section import trace_slice
 from .descriptors import golden_minimum, rect_scale
 from .records import geometry, record
@@ -79,12 +76,6 @@ def box_scale(robot, box, rotation, *, stop_below: float = 1.0) -> float:
     )
 
 
-def _tilt(axis: int, sign: int, angle: float) -> np.ndarray:
-    rpy_deg = [0.0, 0.0, 0.0]
-    rpy_deg[axis] = sign * angle
-    return rpy(*rpy_deg)
-
-
 def tilt_capability(
     robot, box, *, mount=None, max_angle: float = 30.0, step: float = 0.25
 ) -> tuple[float, int]:
@@ -101,7 +92,7 @@ def tilt_capability(
     Returns
     -------
     (angle, tests): the angle [deg] (-1 when the box does not fit even at ``M`` itself) and
-    the number of single-orientation box tests made.
+    the number of certificates made (one per orientation range, and one for ``M``).
     """
     if not (
         np.isfinite(max_angle)
@@ -116,20 +107,23 @@ def tilt_capability(
     M = np.eye(3) if mount is None else np.asarray(mount, dtype=float)
     tests = [0]
 
-    def fits(R) -> bool:
+    def fits(axis: int, sign: int, angle: float) -> bool:
+        """The box proven inside for every tilt in [0, angle] of the family."""
         tests[0] += 1
-        return box_in_workspace(robot, box, R).inside
+        span = (0.0, angle) if sign > 0 else (-angle, 0.0)
+        return box_in_workspace(robot, box, M, tilt=("xyz"[axis], *span)).inside
 
-    if not fits(M):
+    tests[0] += 1
+    if not box_in_workspace(robot, box, M).inside:
         return -1.0, tests[0]
     cap = float(max_angle)
     for axis, sign in FAMILIES:
-        if fits(_tilt(axis, sign, cap) @ M):
+        if fits(axis, sign, cap):
             continue
         lo, hi = 0.0, cap  # fits at lo (M itself), not at hi
         while hi - lo > step:
             mid = 0.5 * (lo + hi)
-            if fits(_tilt(axis, sign, mid) @ M):
+            if fits(axis, sign, mid):
                 lo = mid
             else:
                 hi = mid

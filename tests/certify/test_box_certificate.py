@@ -236,3 +236,101 @@ def test_check_box_command(capsys):
 def test_check_box_bad_input(capsys, argv, fragment):
     code, out, err = run(capsys, "check", "IPAnema-2", *argv)
     assert_bad_input(code, out, err, fragment)
+
+
+# -- continuous tilt ranges -------------------------------------------------------------------
+def _rotation(axis, angle_deg):
+    """Rot(axis, angle) by Rodrigues' formula, written out here."""
+    e = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    K = np.array([[0, -e[2], e[1]], [e[2], 0, -e[0]], [-e[1], e[0], 0]])
+    t = np.radians(angle_deg)
+    return np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
+
+
+def test_tilted_minors_are_polynomials_of_degree_12_in_tau():
+    """Scaled by (1 + tau^2) per column, the minors over a tilt range are (1 + tau^2)^6 times
+    the plain ones at Rot(e, 2 atan tau) R0, and the Bernstein form of degrees (3, 3, 3, 12)
+    built from the grid reproduces them anywhere in the (position, tau) box."""
+    from cdpr_design.certify.closure import _as_tilt, _minors, _plan
+
+    robot = perturbed("IPAnema 2", 4)
+    R0 = rpy(3, -4, 5)
+    tilt = _as_tilt(([0.3, 0.5, 0.8], -25, 35), robot, R0)
+    sixes = _plan(robot.m)[0]
+    lo, hi = np.array([-0.5, -0.4, 2.0, tilt.tau[0]]), np.array([0.6, 0.3, 3.0, tilt.tau[1]])
+    degrees = (3, 3, 3, 12)
+    values, _ = _minors(robot, bernstein.grid(lo, hi, degrees).reshape(-1, 4), R0, sixes, tilt)
+    coefficients = bernstein.from_values(values.T.reshape(len(sixes), 4, 4, 4, 13), degrees)
+    rng = np.random.default_rng(3)
+    for node in rng.uniform(lo, hi, size=(5, 4)):
+        R = _rotation([0.3, 0.5, 0.8], np.degrees(2 * np.arctan(node[3]))) @ R0
+        l = robot.base - node[:3] - robot.platform @ R.T
+        W = np.hstack([l, np.cross(robot.platform @ R.T, l) / robot.platform_scale])
+        plain = np.linalg.det(W[sixes]) * (1 + node[3] ** 2) ** 6
+        t = (node - lo) / (hi - lo)
+        basis = [
+            np.array([comb(n, k) * t[a] ** k * (1 - t[a]) ** (n - k) for k in range(n + 1)])
+            for a, n in enumerate(degrees)
+        ]
+        form = np.einsum("sijkl,i,j,k,l->s", coefficients, *basis)
+        np.testing.assert_allclose(form, plain, rtol=1e-7, atol=1e-9 * np.abs(plain).max())
+
+
+TILT_ROBOTS = {
+    "IPAnema 2 perturbed": lambda: perturbed("IPAnema 2", 3),
+    "SEGESTA": lambda: library.load("SEGESTA"),
+}
+
+
+@pytest.mark.parametrize("name", TILT_ROBOTS)
+def test_tilt_range_proofs_hold_and_witnesses_are_outside(name):
+    """Random boxes and ranges: a proof holds at random (position, angle) pairs of the box
+    and the range (hyperplane test); a witness is outside by the LP at its own angle."""
+    robot = TILT_ROBOTS[name]()
+    rng, check = np.random.default_rng(5), np.random.default_rng(6)
+    frame = robot.frame_box
+    seen = {"inside": 0, "outside": 0, "undecided": 0}
+    width = frame[1] - frame[0]
+    for k in range(10):
+        c = rng.uniform(frame[0] + 0.3 * width, frame[1] - 0.3 * width)
+        h = rng.uniform(0.02, 0.15, 3) * width
+        box = np.column_stack([np.maximum(c - h, frame[0]), np.minimum(c + h, frame[1])])
+        box = box.reshape(-1)
+        axis = rng.normal(size=3)
+        lo = rng.uniform(-25, 10)
+        span = (axis, lo, lo + rng.uniform(2, 25))
+        cert = box_in_workspace(robot, box, tilt=span)
+        seen[cert.status] += 1
+        if cert.status == "inside":
+            for angle in check.uniform(span[1], span[2], 12):
+                p = check.uniform(box[0::2], box[1::2], size=(200, 3))
+                R = _rotation(axis, angle)
+                assert wrench_closure(robot, p, R, method="hyperplane").all(), (box, angle)
+        elif cert.status == "outside":
+            assert span[1] - 1e-9 <= cert.witness_angle <= span[2] + 1e-9
+            R = _rotation(axis, cert.witness_angle)
+            assert not wrench_closure(robot, cert.witness, R, method="lp")[0]
+    assert seen["inside"] and seen["outside"], seen
+
+
+def test_a_range_of_one_angle_is_that_orientation():
+    robot = library.load("IPAnema 2")
+    for box in (TASK_BOX, [-3.0, 3.0, -2.5, 2.5, 1.0, 4.0]):
+        one = box_in_workspace(robot, box, _rotation([1, 0, 0], 12.0))
+        span = box_in_workspace(robot, box, tilt=("x", 12.0, 12.0))
+        assert one.status == span.status
+
+
+@pytest.mark.parametrize(
+    "tilt, fragment",
+    [
+        (("w", 0, 10), "axis must be x, y, z"),
+        (([0, 0, 0], 0, 10), "nonzero 3-vector"),
+        (("x", 10, 0), "-90 <= lo <= hi <= 90"),
+        (("x", 0, 120), "-90 <= lo <= hi <= 90"),
+        (("x", 0), "expected \\(axis, lo, hi\\)"),
+    ],
+)
+def test_bad_tilt_ranges_are_refused(tilt, fragment):
+    with pytest.raises(InputError, match=fragment):
+        box_in_workspace(library.load("IPAnema 2"), TASK_BOX, tilt=tilt)

@@ -55,6 +55,9 @@ def test_capability_against_the_closure_lp():
     assert 1 < angle < 30 and tests >= 7
     assert all_inside(robot, box_points(BOX, 5), angle)
     assert not all_inside(robot, box_points(BOX, 15), angle + 1.5, "nullspace")
+    # proven on whole ranges: every tilt between 0 and the capability fits too
+    for a in np.linspace(0, angle, 9)[1:-1]:
+        assert all_inside(robot, box_points(BOX, 9), a, "hyperplane"), a
 
 
 def test_a_larger_box_has_a_smaller_capability():
