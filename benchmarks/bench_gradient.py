@@ -30,7 +30,8 @@ def timed(fn, n=3):
 
 def main() -> None:
     print(
-        "| robot | P | gradient s (nodes) | one evaluation s (tol 1e-5) | 2P evaluations s | ratio | component: gradient / FD |"
+        "| robot | P | gradient s (nodes) | one evaluation s (tol 1e-5) | 2P evaluations s "
+        "| ratio | component: gradient / FD |"
     )
     print("|---|---:|---:|---:|---:|---:|---|")
     for robot in (perturbed_robot(), library.load("IPAnema 2")):
@@ -52,11 +53,12 @@ def main() -> None:
                     ).volume
                 )
             checks.append(
-                f"{part}[{i},{c}] {getattr(g, part)[i, c]:.5g} / {(vals[0] - vals[1]) / (2 * h):.5g}"
+                f"{part}[{i},{c}] {getattr(g, part)[i, c]:.5g} / "
+                f"{(vals[0] - vals[1]) / (2 * h):.5g}"
             )
         print(
-            f"| {robot.name} | {P} | {tg:.1f} ({g.nodes}) | {te:.1f} | {2 * P * te:.0f} | {2 * P * te / tg:.0f}x | "
-            f"{'; '.join(checks)} |",
+            f"| {robot.name} | {P} | {tg:.1f} ({g.nodes}) | {te:.1f} | {2 * P * te:.0f} | "
+            f"{2 * P * te / tg:.0f}x | {'; '.join(checks)} |",
             flush=True,
         )
 

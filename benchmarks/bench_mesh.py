@@ -37,8 +37,9 @@ def main() -> None:
     ap.add_argument("--cases", type=int, nargs="*", help="indices into CASES (default: all)")
     args = ap.parse_args()
     print(
-        "| robot | orientations | tol | components / hole loops | V evaluator m³ | ± rel | mesh/V - 1 (stacked) | mesh/V - 1 (refined) "
-        "| added | capped | triangles | closed | mesh s |"
+        "| robot | orientations | tol | components / hole loops | V evaluator m³ | ± rel | "
+        "mesh/V - 1 (stacked) | mesh/V - 1 (refined) | added | capped | triangles | closed "
+        "| mesh s |"
     )
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
     for name, orient, tol, *z_range in [CASES[k] for k in args.cases] if args.cases else CASES:
@@ -66,9 +67,10 @@ def main() -> None:
             label += f", z {z_range[0][0]:g}..{z_range[0][1]:g} m"
         holes = sum(h for r in ws.slices for _, h, _ in r.loops)
         print(
-            f"| {robot.name} | {label} | {tol:g} | {ws.components} / {holes} | {ws.volume:.6f} | {ws.volume_error / ws.volume:.1e} "
-            f"| {plain.volume / ws.volume - 1:+.1e} | {tm.volume / ws.volume - 1:+.1e} | {mesh.refined} "
-            f"| {len(mesh.capped)} | {len(mesh.faces)} | {'yes' if closed else 'NO'} | {seconds:.1f} |",
+            f"| {robot.name} | {label} | {tol:g} | {ws.components} / {holes} | {ws.volume:.6f} | "
+            f"{ws.volume_error / ws.volume:.1e} | {plain.volume / ws.volume - 1:+.1e} | "
+            f"{tm.volume / ws.volume - 1:+.1e} | {mesh.refined} | {len(mesh.capped)} | "
+            f"{len(mesh.faces)} | {'yes' if closed else 'NO'} | {seconds:.1f} |",
             flush=True,
         )
 

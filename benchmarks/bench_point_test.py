@@ -108,10 +108,12 @@ def main() -> None:
         "svd": "numpy batched SVD null space (baseline)",
     }
     print(
-        f"Point test, poses/s on one core (W built inside the timing), median of {args.repeats} repeats"
+        "Point test, poses/s on one core (W built inside the timing), median of "
+        f"{args.repeats} repeats"
     )
     print(
-        f"python {platform.python_version()}, numpy {np.__version__}, {platform.processor() or platform.machine()}"
+        f"python {platform.python_version()}, numpy {np.__version__}, "
+        f"{platform.processor() or platform.machine()}"
     )
     print()
     print("| method | " + " | ".join(f"m = {m}" for m in args.cables) + " |")

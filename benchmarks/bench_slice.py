@@ -32,7 +32,8 @@ def main():
     z = 3.0
     rows = []
     print(
-        f"machine: {os.cpu_count()} cores; OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}"
+        f"machine: {os.cpu_count()} cores; "
+        f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}"
     )
     # m = 12 exhaustive (924 curves, ~426,000 pairs) is left out: too large to arrange whole
     for m, prune, reps in (

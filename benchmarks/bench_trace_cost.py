@@ -1,4 +1,5 @@
-"""Per-cross-section cost of the tracer (median of 21 heights, per-orientation setup outside the timing).
+"""Per-cross-section cost of the tracer (median of 21 heights, per-orientation setup outside the
+timing).
 
 Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_trace_cost.py``
 """
@@ -27,5 +28,6 @@ for name, robot, R, zs in [
         trace_slice(robot, float(z), R, prune=False)
         ts.append(time.perf_counter() - t0)
     print(
-        f"{name}: median {np.median(ts) * 1e3:.1f} ms, min {np.min(ts) * 1e3:.1f}, max {np.max(ts) * 1e3:.1f}"
+        f"{name}: median {np.median(ts) * 1e3:.1f} ms, min {np.min(ts) * 1e3:.1f}, max "
+        f"{np.max(ts) * 1e3:.1f}"
     )

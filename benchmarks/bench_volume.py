@@ -82,14 +82,16 @@ def bench_robot(robot: Robot, repeats: int) -> list[str]:
     rows = [
         f"\n### {robot.name}: V_ref = {v_ref:.10g} m³ (tol 1e-8 run: {t_ref:.1f} s, "
         f"{ref.evaluations} cross-sections, estimated error {ref.volume_error / v_ref:.1e})\n",
-        "| method | setting | seconds | relative error vs V_ref | error estimate (relative) | cross-sections / samples |",
+        "| method | setting | seconds | relative error vs V_ref | error estimate (relative) "
+        "| cross-sections / samples |",
         "|---|---|---:|---:|---:|---:|",
     ]
     for tol in (1e-4, 1e-6):
         sec, ws = timed(lambda: evaluate_workspace(robot, tol=tol, margin_samples=0), repeats)
         rows.append(
-            f"| exact (evaluate_workspace) | tol {tol:g} | {sec:.2f} | {abs(ws.volume - v_ref) / v_ref:.1e} | "
-            f"{ws.volume_error / ws.volume:.1e} | {ws.evaluations} |"
+            f"| exact (evaluate_workspace) | tol {tol:g} | {sec:.2f} | "
+            f"{abs(ws.volume - v_ref) / v_ref:.1e} | {ws.volume_error / ws.volume:.1e} | "
+            f"{ws.evaluations} |"
         )
     for n in (10**4, 10**5, 10**6):
         sec, (v, sigma) = timed(lambda: monte_carlo(robot, n), repeats)
@@ -122,7 +124,8 @@ def bench_set() -> list[str]:
         )
         vols.append(ws.volume)
         rows.append(
-            f"| {workers} | {sec:.1f} | {ws.volume:.8g} | {ws.volume_error / ws.volume:.1e} | {ws.evaluations} |"
+            f"| {workers} | {sec:.1f} | {ws.volume:.8g} | {ws.volume_error / ws.volume:.1e} "
+            f"| {ws.evaluations} |"
         )
     rows.append(f"\nworkers=2 volume identical to workers=1: {vols[0] == vols[1]}")
     return rows
@@ -135,8 +138,9 @@ def main() -> None:
     logging.basicConfig(level=logging.ERROR)
     repeats = 1 if args.quick else 3
     print(
-        f"# Workspace volume benchmark\n\n{platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-        f"Python {platform.python_version()}, numpy {np.__version__}; median of {repeats} repeat(s)"
+        f"# Workspace volume benchmark\n\n{platform.processor() or platform.machine()}, "
+        f"{os.cpu_count()} cores, Python {platform.python_version()}, numpy {np.__version__}; "
+        f"median of {repeats} repeat(s)"
     )
     for robot in (library.load("IPAnema 2"), perturbed_robot()):
         print("\n".join(bench_robot(robot, repeats)), flush=True)

@@ -1,14 +1,15 @@
 """What a compare_cable_counts trial costs, per cable count, on designs drawn at random.
 
-Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/cable_count_trials.py [--m 10 11 12] [--designs 5]
-[--seed 0] [--limit 300] [--tol T]``
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/cable_count_trials.py [--m 10 11 12]
+[--designs 5] [--seed 0] [--limit 300] [--tol T]``
 
 Each design is drawn uniformly in every parameter of studies/compare_cable_counts.toml's
 space (those breaking its min_anchor_distance skipped, as a study scores them 0 at once)
 and evaluated as a trial is (:func:`cdpr_design.design.objective.evaluate_design`, the
-study's tolerance, or ``--tol``: 1e-2 is what a bound pruner's coarse step would take), in a child process stopped after ``--limit`` seconds.  Prints one line
-per trial (seconds, cross-sections, volume, fallbacks to every curve) and the median
-seconds per m.  Exit status 1 when a trial warns, fails or runs out of time.
+study's tolerance, or ``--tol``: 1e-2 is what a bound pruner's coarse step would take), in a child
+process stopped after ``--limit`` seconds.  Prints one line per trial (seconds, cross-sections,
+volume, fallbacks to every curve) and the median seconds per m.  Exit status 1 when a trial warns,
+fails or runs out of time.
 """
 
 from __future__ import annotations

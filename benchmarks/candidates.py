@@ -1,6 +1,7 @@
 """Candidate curves against the exhaustive arrangement: the same cross-sections.
 
-Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/candidates.py [--cases 300] [--sets 40] [--large 12] [--ends 4]``
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/candidates.py
+[--cases 300] [--sets 40] [--large 12] [--ends 4]``
 
 ``trace_slice(..., prune=True)`` arranges only the curves that carry the boundary on test
 lines, checked for completeness (:func:`cdpr_design.section.candidates.candidate_arrangement`); the
@@ -42,8 +43,8 @@ def run(cases, verbose: bool = True) -> tuple[int, list]:
             failures.append((source, robot.name, z, problems))
             if verbose:
                 print(
-                    f"  {source} {robot.name!r} z={z!r} m={robot.m} orientations={np.shape(R)[0] if np.ndim(R) == 3 else 1}:"
-                    f" {problems[:3]}",
+                    f"  {source} {robot.name!r} z={z!r} m={robot.m} "
+                    f"orientations={np.shape(R)[0] if np.ndim(R) == 3 else 1}: {problems[:3]}",
                     flush=True,
                 )
     return len(cases), failures

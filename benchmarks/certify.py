@@ -5,10 +5,10 @@
    overnight study's set), median over ``--repeats``; the proven largest scale beside the
    sampled one (``evaluate_workspace(task_box=...)``) at tol 1e-4.
 2. ``--boxes`` random boxes about the WCW boundary of two perturbed robots (centres on
-   the exact cross-sections' loops, moved by up to twice the half-sizes of 1 to 30 cm): the answers' counts, the
-   undecided share at ``--levels`` levels, and every proof checked by ``--points`` random
-   poses of its box with the hyperplane point test (a proof with an outside pose is
-   unsound: the count must be 0).
+   the exact cross-sections' loops, moved by up to twice the half-sizes of 1 to 30 cm): the
+   answers' counts, the undecided share at ``--levels`` levels, and every proof checked by
+   ``--points`` random poses of its box with the hyperplane point test (a proof with an outside
+   pose is unsound: the count must be 0).
 
 Prints a markdown table; ``--json FILE`` writes the figures.
 
@@ -132,19 +132,21 @@ def main() -> None:
     print("| case | answer | median s | target s | boxes |\n|---|---|---|---|---|")
     for r in rows:
         print(
-            f"| {r['case']} | {r['status']} | {r['seconds']:.4f} | {r['target_seconds']} | {r['boxes']} |"
+            f"| {r['case']} | {r['status']} | {r['seconds']:.4f} | {r['target_seconds']} | "
+            f"{r['boxes']} |"
         )
     print(
         f"\nlargest scale: certified {scale:.4f}, sampled {ws.task_box_scale:.4f} (step {step}), "
         f"{scale_row['seconds']:.2f} s\n"
     )
     print(
-        "| robot | inside | outside | undecided | unsound | median s | max s |\n|---|---|---|---|---|---|---|"
+        "| robot | inside | outside | undecided | unsound | median s | max s "
+        "|\n|---|---|---|---|---|---|---|"
     )
     for h in harness:
         print(
-            f"| {h['robot']} | {h['inside']} | {h['outside']} | {h['undecided']} | {h['unsound']} | "
-            f"{h['median_seconds']:.4f} | {h['max_seconds']:.3f} |"
+            f"| {h['robot']} | {h['inside']} | {h['outside']} | {h['undecided']} | "
+            f"{h['unsound']} | {h['median_seconds']:.4f} | {h['max_seconds']:.3f} |"
         )
     if args.json:
         with open(args.json, "w") as f:

@@ -12,7 +12,8 @@
 
 Prints a markdown table; ``--json FILE`` writes the figures.
 
-    OPENBLAS_NUM_THREADS=1 python benchmarks/certify_wfw.py --json benchmarks/results/certify_wfw.json
+    OPENBLAS_NUM_THREADS=1 python benchmarks/certify_wfw.py \\
+        --json benchmarks/results/certify_wfw.json
 """
 
 from __future__ import annotations

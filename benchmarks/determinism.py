@@ -25,8 +25,8 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     worst, bad = compare(args.cases, args.seed)
     print(
-        f"{args.cases} cases x {len(CONFIGS)} configurations {CONFIGS}: largest relative area difference "
-        f"{worst:.3g}; {len(bad)} beyond {REL:g}"
+        f"{args.cases} cases x {len(CONFIGS)} configurations {CONFIGS}: largest relative area "
+        f"difference {worst:.3g}; {len(bad)} beyond {REL:g}"
     )
     for k, vals in bad[:10]:
         print(f"  case {k}: {vals}")

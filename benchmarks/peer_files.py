@@ -8,7 +8,8 @@ For each (file, cable set): the import in-process (its seconds, cables, notes), 
 time, the interpreter's start included, as a user sees them).  Writes JSON (one row per
 case, and the machine, versions and commit) and prints a markdown table::
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/peer_files.py [--out FILE.json] [--time-limit 30] [--only NAME]
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/peer_files.py \\
+        [--out FILE.json] [--time-limit 30] [--only NAME]
 """
 
 from __future__ import annotations
@@ -28,7 +29,8 @@ DEFAULT_OUT = ROOT / "benchmarks" / "results" / "peer_files.json"
 
 
 def cases() -> list[tuple[Path, str | None]]:
-    """(file, cable set or None) of every CASPR set a 6-DOF platform can read, and every WireX file."""
+    """(file, cable set or None) of every CASPR set a
+    6-DOF platform can read, and every WireX file."""
     from cdpr_design.io import robot_file_contents
 
     out = []
@@ -153,8 +155,9 @@ def table(rows: list[dict]) -> str:
             else ("incomplete" if r.get("complete") is False else "")
         )
         lines.append(
-            f"| {r['file']} | {r['set'] or ''} | {r['m'] or ''} | {r['load_s']:.3f} | {status(r, 'check')} | "
-            f"{status(r, 'slice')} | {status(r, 'volume')} | {vol} | {r.get('reason') or ''} |"
+            f"| {r['file']} | {r['set'] or ''} | {r['m'] or ''} | {r['load_s']:.3f} | "
+            f"{status(r, 'check')} | {status(r, 'slice')} | {status(r, 'volume')} | {vol} | "
+            f"{r.get('reason') or ''} |"
         )
     return "\n".join(lines)
 

@@ -8,7 +8,8 @@ median (min–max) of its optimistic reading ``V + 3 error + tol V`` over the tr
 its raw error, and of its seconds.  A bound never below 1 prunes no design that could
 have won.  Run::
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/prune_bounds.py STUDY_DIR [STUDY_DIR ...] --every 5
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/prune_bounds.py \\
+        STUDY_DIR [STUDY_DIR ...] --every 5
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """The volume's error estimate against its true error, on designs the cable-count study draws.
 
-Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/quadrature_truth.py [--designs 8:1 10:2 ...]
-[--tol 1e-3] [--reference 1e-5]``
+Run: ``OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/quadrature_truth.py [--designs 8:1 10:2
+...] [--tol 1e-3] [--reference 1e-5]``
 
 Each design (``m:k``, the k-th drawn by :func:`cdpr_design.testing.robots.sampled_designs`) is
 evaluated as a compare_cable_counts trial is (``evaluate_workspace(robot, tol=tol,
@@ -45,8 +45,8 @@ def main(argv=None) -> int:
     if not 0 < args.reference < args.tol < 1:
         ap.error(f"expected 0 < --reference < --tol < 1, got {args.reference:g} and {args.tol:g}")
     print(
-        f"| design | cross-sections | volume [m³] at tol {args.tol:g} | estimate [m³] | true error [m³] "
-        f"| estimate / true | reference [m³] at {args.reference:g} | seconds |"
+        f"| design | cross-sections | volume [m³] at tol {args.tol:g} | estimate [m³] | true "
+        f"error [m³] | estimate / true | reference [m³] at {args.reference:g} | seconds |"
     )
     print("|---|---:|---:|---:|---:|---:|---:|---:|")
     short = 0
@@ -60,8 +60,9 @@ def main(argv=None) -> int:
         short += true > w.volume_error + ref.volume_error
         ratio = w.volume_error / true if true > 0 else float("inf")
         print(
-            f"| {m} cables #{k} | {w.evaluations} | {w.volume:.10g} | {w.volume_error:.3g} | {true:.3g} "
-            f"| {ratio:.3g} | {ref.volume:.10g} ± {ref.volume_error:.2g} | {seconds:.2f} |",
+            f"| {m} cables #{k} | {w.evaluations} | {w.volume:.10g} | {w.volume_error:.3g} | "
+            f"{true:.3g} | {ratio:.3g} | {ref.volume:.10g} ± {ref.volume_error:.2g} | "
+            f"{seconds:.2f} |",
             flush=True,
         )
     return 1 if short else 0

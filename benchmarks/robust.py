@@ -77,18 +77,19 @@ def main() -> None:
         "rows": rows,
     }
     print(
-        f"machine: {out['machine']}; tolerances +-{args.anchors:g} m anchors, +-{args.attachments:g} m attachments, "
-        f"{args.robots} sampled robots, tol {args.tol:g}\n"
+        f"machine: {out['machine']}; tolerances +-{args.anchors:g} m anchors, "
+        f"+-{args.attachments:g} m attachments, {args.robots} sampled robots, tol {args.tol:g}\n"
     )
     print(
-        "| robot | volume m³ | guaranteed m³ | sampled min m³ | worst corner m³ | loss / worst loss | "
-        "volume s | guaranteed s | ratio |\n|---|---|---|---|---|---|---|---|---|"
+        "| robot | volume m³ | guaranteed m³ | sampled min m³ | worst corner m³ | loss / worst "
+        "loss | volume s | guaranteed s | ratio |\n|---|---|---|---|---|---|---|---|---|"
     )
     for r in rows:
         print(
-            f"| {r['robot']} | {r['volume']:.4f} | {r['guaranteed']:.4f} | {r['sampled_min']:.4f} | "
-            f"{r['worst_corner']:.4f} | {r['loss_over_worst_loss']:.2f} | {r['seconds_volume']:.2f} | "
-            f"{r['seconds_guaranteed']:.2f} | {r['time_ratio']:.1f} |"
+            f"| {r['robot']} | {r['volume']:.4f} | {r['guaranteed']:.4f} | "
+            f"{r['sampled_min']:.4f} | {r['worst_corner']:.4f} | {r['loss_over_worst_loss']:.2f} "
+            f"| {r['seconds_volume']:.2f} | {r['seconds_guaranteed']:.2f} | "
+            f"{r['time_ratio']:.1f} |"
         )
     if args.json:
         with open(args.json, "w") as f:

@@ -38,7 +38,8 @@ def run(all_cases, verbose: bool = True) -> dict:
     if verbose:
         for case, problems in failures[:20]:
             print(
-                f"  {case.source} {case.robot.name!r} rpy={case.rpy} z={case.z!r} ({case.kind}): {problems}"
+                f"  {case.source} {case.robot.name!r} rpy={case.rpy} z={case.z!r} "
+                f"({case.kind}): {problems}"
             )
     counts["failing cases"] = len(failures)
     return counts

@@ -51,7 +51,8 @@ def study_variant(study: dict, variant: str, seed: int, polish_every: int, minut
 
 
 def run(study_path: Path, out: Path, minutes: float, workers: int) -> float:
-    """Run one study for ``minutes`` (its output in ``out``.log); returns the UNIX time it started."""
+    """Run one study for ``minutes`` (its output in
+    ``out``.log); returns the UNIX time it started."""
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
     started = time.time()
     with open(out.with_suffix(".log"), "w") as log:

@@ -11,7 +11,8 @@ git commit, date) to ``--json`` (default ``benchmarks/results/targets.json``), f
 which ``benchmarks/render.py`` renders the documentation's benchmarks page and the
 README's figures.  Run::
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/targets.py [--baseline /tmp/base] [--rows m8,tilt5]
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/targets.py \\
+        [--baseline /tmp/base] [--rows m8,tilt5]
 """
 
 from __future__ import annotations
@@ -255,7 +256,8 @@ def main() -> None:
         type=Path,
         default=JSON_DEFAULT,
         metavar="PATH",
-        help=f"write the rows and their provenance here (default {JSON_DEFAULT.relative_to(ROOT)})",
+        help="write the rows and their provenance here "
+        f"(default {JSON_DEFAULT.relative_to(ROOT)})",
     )
     ap.add_argument("--no-json", action="store_true", help="print the table only")
     ap.add_argument("--child", help=argparse.SUPPRESS)

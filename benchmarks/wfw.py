@@ -22,7 +22,8 @@ seconds of this process for the WireX row):
 Writes the rows with a provenance record to ``--json`` (default
 ``benchmarks/results/wfw.json``).  Run::
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw.py [--rows section-ip2,wirex] [--repeats 3]
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw.py \\
+        [--rows section-ip2,wirex] [--repeats 3]
 """
 
 from __future__ import annotations
@@ -253,17 +254,21 @@ def line(r: dict) -> str:
     """One markdown row of a measured row."""
     if "ratio" in r:
         fig = (
-            f"WFW {r['wfw_seconds'] * 1e3:.3g} ms, WCW {r['wcw_seconds'] * 1e3:.3g} ms ({r['ratio']:.2f}x); "
-            f"area {r['wfw_area']:.10g} m², {r['rel_difference_from_rows']:.1e} rel. from rows"
+            f"WFW {r['wfw_seconds'] * 1e3:.3g} ms, WCW {r['wcw_seconds'] * 1e3:.3g} ms "
+            f"({r['ratio']:.2f}x); area {r['wfw_area']:.10g} m², "
+            f"{r['rel_difference_from_rows']:.1e} rel. from rows"
         )
     elif "tols" in r:
         fig = "; ".join(
-            f"tol {k}: WFW {v['wfw_seconds']:.3g} s ({v['wfw_volume']:.10g} m³, {v['cross_sections']} "
-            f"cross-sections), WCW {v['wcw_seconds']:.3g} s"
+            f"tol {k}: WFW {v['wfw_seconds']:.3g} s ({v['wfw_volume']:.10g} m³, "
+            f"{v['cross_sections']} cross-sections), WCW {v['wcw_seconds']:.3g} s"
             for k, v in r["tols"].items()
         )
     elif "cpu_seconds" in r:
-        fig = f"{r['cpu_seconds']:.3g} CPU s, {r['volume']:.8g} m³ ({'inside' if r['inside_bracket'] else 'outside'} the bracket)"
+        fig = (
+            f"{r['cpu_seconds']:.3g} CPU s, {r['volume']:.8g} m³ "
+            f"({'inside' if r['inside_bracket'] else 'outside'} the bracket)"
+        )
     else:
         fig = f"{r['seconds']:.3g} s, objective {r['objective']:.8g} m³" + (
             f" ({r['reason']})" if r["reason"] else ""

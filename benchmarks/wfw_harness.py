@@ -4,11 +4,12 @@ set) cases traced as arcs and checked against the row-wise reference
 
 Prints the problems as they are found and a JSON summary (cases, problems by kind, the
 largest relative area difference from the rows); writes every case's figures to ``--json``
-(default ``benchmarks/results/wfw_harness.json``), every 10 cases and at the end.  Exit status 1 when any problem is
-found.  ``--shard K/N`` runs every N-th case from the K-th (two processes on two cores).
-Run::
+(default ``benchmarks/results/wfw_harness.json``), every 10 cases and at the end.  Exit status 1
+when any problem is found.  ``--shard K/N`` runs every N-th case from the K-th (two processes on
+two cores). Run::
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw_harness.py [--cases 500] [--seed 0] [--shard 0/2]
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw_harness.py \\
+        [--cases 500] [--seed 0] [--shard 0/2]
 """
 
 from __future__ import annotations

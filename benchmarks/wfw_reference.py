@@ -118,14 +118,16 @@ def main(argv=None) -> int:
     rng = np.random.default_rng(0)
     rows = []
     print(
-        "| case | arcs m² | rows rel. diff | Monte Carlo m² (σ) | misclassified |\n|---|---|---|---|---|"
+        "| case | arcs m² | rows rel. diff | Monte Carlo m² (σ) | misclassified "
+        "|\n|---|---|---|---|---|"
     )
     for c in cases():
         rows.append(measure(*c, args.samples, rng))
         q = rows[-1]
         print(
-            f"| {q['case']} | {q['arcs_area']:.12g} | {q['rel_difference_from_rows']:.2e} | {q['mc_area']:.5g} "
-            f"({q['mc_standard_error']:.2g}) | {q['misclassified']} of {q['samples'] - q['undecided_by_lp']} |",
+            f"| {q['case']} | {q['arcs_area']:.12g} | {q['rel_difference_from_rows']:.2e} | "
+            f"{q['mc_area']:.5g} ({q['mc_standard_error']:.2g}) | {q['misclassified']} of "
+            f"{q['samples'] - q['undecided_by_lp']} |",
             flush=True,
         )
     summary = {

@@ -55,7 +55,8 @@ def write_text_atomic(path, text: str) -> None:
 
 
 def read_toml(path, error: type, what: str) -> dict:
-    """Parse a TOML file; a missing or invalid file raises ``error`` naming the file ("cannot read WHAT")."""
+    """Parse a TOML file; a missing or invalid file raises
+    ``error`` naming the file ("cannot read WHAT")."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")

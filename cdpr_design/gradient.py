@@ -1,10 +1,11 @@
 """Exact gradients of cross-section areas and workspace volumes w.r.t. anchor coordinates.
 
 Each boundary arc of a cross-section lies on ``f_S(x, y; theta) = 0``, the determinant of
-the six unnormalised wrench columns ``[l_i ; (R b_i) x l_i]`` of a 6-set S (:mod:`.section.curves`),
-where theta are the base anchors ``A_i`` and platform attachments ``b_i``.  When theta
-moves, the arc moves along its normal with velocity ``-(df_S/dtheta) / |grad_xy f_S|``,
-so the area changes by the boundary integral (outward normal ``n``, region on the left)::
+the six unnormalised wrench columns ``[l_i ; (R b_i) x l_i]`` of a 6-set S
+(:mod:`.section.curves`), where theta are the base anchors ``A_i`` and platform attachments
+``b_i``.  When theta moves, the arc moves along its normal with velocity
+``-(df_S/dtheta) / |grad_xy f_S|``, so the area changes by the boundary integral (outward
+normal ``n``, region on the left)::
 
     dA/dtheta = - \u222e (df_S/dtheta) (grad_xy f_S . n) / |grad_xy f_S|^2 ds
 
@@ -50,7 +51,8 @@ FLAT_END_CABLES = 1e-3
 
 @lru_cache(maxsize=2)
 def _minor_function(jit: bool):
-    """casadi Function (x, y, z, R, A_S, B_S) -> f, grad_xy f, df/dA_S, df/dB_S, mapped over _CHUNK points."""
+    """casadi Function (x, y, z, R, A_S, B_S) -> f, grad_xy
+    f, df/dA_S, df/dB_S, mapped over _CHUNK points."""
     import casadi as ca
 
     x, y, z = ca.SX.sym("x"), ca.SX.sym("y"), ca.SX.sym("z")
@@ -69,7 +71,8 @@ def _minor_function(jit: bool):
         ca.gradient(f, ca.vec(B)),
     ]
     opts = {}
-    if jit:  # casadi writes (and removes) its C file and shared object in a temporary folder, not the cwd
+    # casadi writes (and removes) its C file and shared object in a temporary folder, not the cwd
+    if jit:
         import os
         import tempfile
 

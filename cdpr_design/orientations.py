@@ -66,7 +66,8 @@ def _grid_angles(specs) -> np.ndarray:
             or not np.all(np.isfinite(spec[:2]))
         ):
             raise InputError(
-                f"grid {name}: expected [lo, hi, n] with finite lo, hi and integer n >= 1, got {list(spec)}"
+                f"grid {name}: expected [lo, hi, n] with finite lo, hi and integer n >= 1, "
+                f"got {list(spec)}"
             )
         axes.append(np.linspace(spec[0], spec[1], int(spec[2])))
     return np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
@@ -96,7 +97,8 @@ def orientation_set(spec=None) -> np.ndarray:
     if R.ndim == 3 and R.shape[1:] == (3, 3) and len(R) >= 1:
         return np.stack([as_rotation(r) for r in R])
     raise InputError(
-        f"orientations: expected a rotation (3, 3), a stack (n, 3, 3) or a named set, got shape {R.shape}"
+        "orientations: expected a rotation (3, 3), a stack (n, 3, 3) or a named set, got "
+        f"shape {R.shape}"
     )
 
 
@@ -144,8 +146,8 @@ def orientation_angles(data: dict, where: str = "orientations") -> tuple:
     if "tilt" in data:
         if "euler" in data:
             raise InputError(
-                f"{where}: 'euler' goes with 'rpy' or 'grid' angles; a 'tilt' set is the same in every "
-                "convention"
+                f"{where}: 'euler' goes with 'rpy' or 'grid' angles; a 'tilt' set is the same in "
+                "every convention"
             )
         a = data["tilt"]
         if isinstance(a, bool) or not isinstance(a, (int, float)) or not np.isfinite(a):

@@ -30,8 +30,8 @@ Optional bodies for the collision limits (:mod:`cdpr_design.limits.collisions`):
     [platform_body]                  # box in the platform frame [m]; default: the
     min = [-0.7, -0.15, 0.2]         # convex hull of the attachments
     max = [0.7, 0.15, 0.8]
-    [[frame_body]]                   # boxes fixed in the world frame [m] (frame members, obstacles)
-    min = [-4.0, -3.0, 0.0]
+    [[frame_body]]                   # boxes fixed in the world frame [m] (frame
+    min = [-4.0, -3.0, 0.0]          # members, obstacles)
     max = [4.0, -2.8, 0.5]
 """
 
@@ -128,7 +128,9 @@ def suspended_layout(base, platform) -> bool:
     >>> platform = 0.1 * corners
     >>> suspended_layout(corners + [0, 0, 3], platform)  # four anchors on a ceiling
     True
-    >>> suspended_layout(np.vstack([corners, corners + [0, 0, 3]]), np.vstack([platform, platform]))  # a frame
+    >>> suspended_layout(  # a frame
+    ...     np.vstack([corners, corners + [0, 0, 3]]), np.vstack([platform, platform])
+    ... )
     False
     """
     _, thickness, extent = anchor_layer(base, platform)
@@ -244,7 +246,8 @@ class Robot:
                 or np.any(t < 0)
             ):
                 raise RobotFileError(
-                    f"{where}: tension limits must be (m, 2) finite [min, max] with 0 <= min <= max"
+                    f"{where}: tension limits must be (m, 2) finite [min, max] with 0 <= "
+                    "min <= max"
                 )
             object.__setattr__(self, "tension_limits", _frozen(t))
         for key in ("mass", "gravity"):
@@ -264,7 +267,8 @@ class Robot:
             f = np.asarray(self.frame, dtype=float)
             if f.shape != (2, 3) or not np.all(np.isfinite(f)) or np.any(f[0] > f[1]):
                 raise RobotFileError(
-                    f"{where}: field 'frame': expected min and max of 3 finite numbers with min <= max"
+                    f"{where}: field 'frame': expected min and max of 3 finite numbers with "
+                    "min <= max"
                 )
             object.__setattr__(self, "frame", _frozen(f))
         _check_limits(self, m, where)
@@ -331,7 +335,10 @@ class Robot:
 
     def __repr__(self):
         size = " x ".join(f"{s:g}" for s in self.frame_size)
-        return f"Robot({self.name!r}, m={self.m}, frame {size} m{', suspended' if self.suspended else ''})"
+        return (
+            f"Robot({self.name!r}, m={self.m}, frame {size} "
+            f"m{', suspended' if self.suspended else ''})"
+        )
 
     def replace(self, **changes) -> "Robot":
         """A copy with some fields changed (validated again)."""
@@ -392,7 +399,8 @@ class Robot:
             unknown = sorted(set(cable) - _CABLE_KEYS)
             if unknown:
                 raise RobotFileError(
-                    f"{origin}: cable {i}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(_CABLE_KEYS))})"
+                    f"{origin}: cable {i}: unknown key {unknown[0]!r} (allowed: "
+                    f"{', '.join(sorted(_CABLE_KEYS))})"
                 )
             for key in ("base", "platform"):
                 if key not in cable:
@@ -406,14 +414,16 @@ class Robot:
                 t = _vector(cable["tension"], f"{origin}: cable {i}: field 'tension'", 2)
                 if t[0] < 0 or t[0] > t[1]:
                     raise RobotFileError(
-                        f"{origin}: cable {i}: field 'tension': expected 0 <= min <= max, got {t.tolist()}"
+                        f"{origin}: cable {i}: field 'tension': expected 0 <= min <= max, "
+                        f"got {t.tolist()}"
                     )
                 tension.append(t)
             if "length" in cable:
                 ell = _vector(cable["length"], f"{origin}: cable {i}: field 'length'", 2)
                 if ell[0] < 0 or ell[0] > ell[1]:
                     raise RobotFileError(
-                        f"{origin}: cable {i}: field 'length': expected 0 <= L_min <= L_max [{units}], got {ell.tolist()}"
+                        f"{origin}: cable {i}: field 'length': expected 0 <= L_min <= L_max "
+                        f"[{units}], got {ell.tolist()}"
                     )
                 length.append(ell)
             for n in names[-1:]:
@@ -440,7 +450,8 @@ class Robot:
             fb = data["frame_body"]
             if not isinstance(fb, list) or not fb:
                 raise RobotFileError(
-                    f"{origin}: field 'frame_body': expected [[frame_body]] tables with 'min' and 'max'"
+                    f"{origin}: field 'frame_body': expected [[frame_body]] tables with "
+                    "'min' and 'max'"
                 )
             frame_bodies = (
                 np.stack(
@@ -540,7 +551,8 @@ def _points(a, field_name: str, where: str) -> np.ndarray:
     bad = np.flatnonzero(~np.all(np.isfinite(arr), axis=1))
     if bad.size:
         raise RobotFileError(
-            f"{where}: cable {bad[0] + 1}: field {field_name!r}: expected finite numbers, got {arr[bad[0]].tolist()}"
+            f"{where}: cable {bad[0] + 1}: field {field_name!r}: expected finite numbers, "
+            f"got {arr[bad[0]].tolist()}"
         )
     return arr
 
@@ -565,7 +577,8 @@ def _box_table(table, what: str) -> np.ndarray:
     )
     if np.any(box[0] >= box[1]):
         raise RobotFileError(
-            f"{what}: expected min < max in x, y and z, got min {box[0].tolist()}, max {box[1].tolist()}"
+            f"{what}: expected min < max in x, y and z, got min {box[0].tolist()}, max "
+            f"{box[1].tolist()}"
         )
     return box
 
@@ -576,22 +589,24 @@ def _check_limits(robot: "Robot", m: int, where: str) -> None:
         ell = np.asarray(robot.cable_lengths, dtype=float)
         if ell.shape != (m, 2):
             raise RobotFileError(
-                f"{where}: field 'length': expected {m} [L_min, L_max] pairs (one per cable), got shape {ell.shape}"
+                f"{where}: field 'length': expected {m} [L_min, L_max] pairs (one per "
+                f"cable), got shape {ell.shape}"
             )
         bad = np.flatnonzero(
             ~np.all(np.isfinite(ell), axis=1) | (ell[:, 0] < 0) | (ell[:, 0] > ell[:, 1])
         )
         if bad.size:
             raise RobotFileError(
-                f"{where}: cable {bad[0] + 1}: field 'length': expected finite 0 <= L_min <= L_max, "
-                f"got {ell[bad[0]].tolist()}"
+                f"{where}: cable {bad[0] + 1}: field 'length': expected finite 0 <= L_min <= "
+                f"L_max, got {ell[bad[0]].tolist()}"
             )
         object.__setattr__(robot, "cable_lengths", _frozen(ell))
     if robot.platform_body is not None:
         b = np.asarray(robot.platform_body, dtype=float)
         if b.shape != (2, 3) or not np.all(np.isfinite(b)) or np.any(b[0] >= b[1]):
             raise RobotFileError(
-                f"{where}: field 'platform_body': expected min and max of 3 finite numbers with min < max"
+                f"{where}: field 'platform_body': expected min and max of 3 finite numbers "
+                "with min < max"
             )
         object.__setattr__(robot, "platform_body", _frozen(b))
     if robot.frame_bodies is not None:
@@ -603,6 +618,7 @@ def _check_limits(robot: "Robot", m: int, where: str) -> None:
             or np.any(b[:, 0] >= b[:, 1])
         ):
             raise RobotFileError(
-                f"{where}: field 'frame_body': expected boxes of min and max, 3 finite numbers each, min < max"
+                f"{where}: field 'frame_body': expected boxes of min and max, 3 finite "
+                "numbers each, min < max"
             )
         object.__setattr__(robot, "frame_bodies", _frozen(b))

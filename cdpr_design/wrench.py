@@ -1,8 +1,9 @@
 """Cable vectors and the wrench matrix, batched over poses.
 
 With base anchors ``A_i`` (world frame), platform attachments ``b_i`` (platform frame) and
-the pose (p, R) of the platform's reference point P: ``l_i = A_i - p - R b_i``, ``u_i = l_i / |l_i|`` and the wrench matrix column
-``w_i = [u_i ; (R b_i) x u_i]``: the force and the moment about P of a unit tension.
+the pose (p, R) of the platform's reference point P: ``l_i = A_i - p - R b_i``,
+``u_i = l_i / |l_i|`` and the wrench matrix column ``w_i = [u_i ; (R b_i) x u_i]``: the force
+and the moment about P of a unit tension.
 """
 
 from __future__ import annotations

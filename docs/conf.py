@@ -142,7 +142,8 @@ html_last_updated_fmt = None
 
 nitpicky = True  # a reference that resolves to nothing is an error under -W
 nitpick_ignore_regex = [
-    # the standard library, numpy and the other dependencies are not cross-linked (no intersphinx: builds offline)
+    # the standard library, numpy and the other dependencies
+    # are not cross-linked (no intersphinx: builds offline)
     (
         r"py:(class|obj|exc|func|meth|mod|data|attr)",
         r"(typing|collections|dataclasses|enum|abc|pathlib|numpy|np|pandas|pd|shapely|optuna|numba|argparse)(\..*)?",

@@ -170,7 +170,8 @@ def read_checks(comments: list[str], variants: list[Variant]) -> dict[int, Check
             raise ValueError(f"spot-check line matches {len(found)} variants: {line!r}")
         if found[0] in checks:
             raise ValueError(
-                f"two spot-check lines for {variants[found[0]].robot!r} {variants[found[0]].variant!r}"
+                f"two spot-check lines for {variants[found[0]].robot!r} "
+                f"{variants[found[0]].variant!r}"
             )
         checks[found[0]] = Check(robot, variant, m, int(match["wc"]), int(match["n"]))
     missing = [f"{v.robot} | {v.variant}" for i, v in enumerate(variants) if i not in checks]
@@ -256,16 +257,16 @@ def notes_for(v: Variant, check: Check, suspended: bool) -> str:
     refs = {r["B_ref"] for r in v.rows}
     if refs == {"com"}:
         parts.append(
-            "Platform points are given relative to the centre of mass, which the source file puts at 0 0 0 "
-            "(the platform reference point)."
+            "Platform points are given relative to the centre of mass, which the source file "
+            "puts at 0 0 0 (the platform reference point)."
         )
     elif refs == {"joint"}:
         parts.append("Platform points are given relative to the platform joint (reference point).")
     if "(pulley)" in v.variant:
         parts.append("Base anchors are the fixed_location of CASPR base_rotating_pulley elements.")
     parts.append(
-        "Wrench-closure spot check in the TSV (LP W t = 0, t >= 1, rank W = 6; identity orientation; 9x9x9 grid over "
-        "the central 60% of the anchor bounding box"
+        "Wrench-closure spot check in the TSV (LP W t = 0, t >= 1, rank W = 6; identity "
+        "orientation; 9x9x9 grid over the central 60% of the anchor bounding box"
         + (", placed below the anchors" if suspended else "")
         + f"): wrench closure at {check.wc}/{check.n} poses."
     )

@@ -177,7 +177,8 @@ def assert_log_matches_storage(out, trials) -> set[int]:
 
 
 def postgres_url() -> str:
-    """The URL of the test PostgreSQL server that ``make test`` starts (``CDPR_TEST_POSTGRES_URL``).
+    """The URL of the test PostgreSQL server that ``make test`` starts
+    (``CDPR_TEST_POSTGRES_URL``).
 
     Skips without it, or fails when ``CDPR_REQUIRE_POSTGRES`` says it must be there.
     """
@@ -185,7 +186,8 @@ def postgres_url() -> str:
     if not url:
         if os.environ.get("CDPR_REQUIRE_POSTGRES"):
             pytest.fail(
-                "CDPR_REQUIRE_POSTGRES is set but no CDPR_TEST_POSTGRES_URL: the server did not start"
+                "CDPR_REQUIRE_POSTGRES is set but no CDPR_TEST_POSTGRES_URL: the server did "
+                "not start"
             )
         pytest.skip("no PostgreSQL test server (run `make test`, which starts one)")
     return url

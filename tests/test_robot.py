@@ -239,7 +239,10 @@ def test_millimetres_are_converted_to_metres(tmp_path):
     for c in cables:
         c["base"] = [v * 1000 for v in c["base"]]
         c["platform"] = [v * 1000 for v in c["platform"]]
-    top = 'name = "mm robot"\nunits = "mm"\nsource = "unit test"\n[frame]\nmin = [-4500, -3500, 0]\nmax = [4500, 3500, 5500]\n'
+    top = (
+        'name = "mm robot"\nunits = "mm"\nsource = "unit test"\n[frame]\nmin = [-4500, -3500, '
+        "0]\nmax = [4500, 3500, 5500]\n"
+    )
     path = tmp_path / "mm.toml"
     path.write_text(toml_text(cables, top=top), encoding="utf-8")
     robot = Robot.from_toml(path)

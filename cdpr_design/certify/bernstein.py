@@ -32,7 +32,8 @@ _UPPER = _LOWER[::-1, ::-1]
 
 
 def grid(lo, hi) -> np.ndarray:
-    """The 4 x 4 x 4 nodes of the box [lo, hi] (each (3,) [m]): shape (4, 4, 4, 3), indexed (x, y, z)."""
+    """The 4 x 4 x 4 nodes of the box [lo, hi] (each
+    (3,) [m]): shape (4, 4, 4, 3), indexed (x, y, z)."""
     lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
     axes = [lo[k] + _T * (hi[k] - lo[k]) for k in range(3)]
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
@@ -46,7 +47,8 @@ def from_values(values: np.ndarray) -> np.ndarray:
 
 
 def split(coefficients: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
-    """The coefficients on the lower and the upper half of the box along ``axis`` (0, 1, 2 = x, y, z)."""
+    """The coefficients on the lower and the upper half
+    of the box along ``axis`` (0, 1, 2 = x, y, z)."""
     ax = coefficients.ndim - 3 + axis
     lower = np.moveaxis(np.tensordot(_LOWER, coefficients, axes=([1], [ax])), 0, ax)
     upper = np.moveaxis(np.tensordot(_UPPER, coefficients, axes=([1], [ax])), 0, ax)

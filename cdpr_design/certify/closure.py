@@ -146,7 +146,8 @@ def as_box(box, robot=None, where: str = "box") -> np.ndarray:
                 f"{axis} {room[0][k]:.6g}..{room[1][k]:.6g}" for k, axis in enumerate("xyz")
             )
             raise InputError(
-                f"{where}: the box leaves the robot's frame, grown by the platform's radius ({f} m)"
+                f"{where}: the box leaves the robot's frame, grown by the platform's radius "
+                f"({f} m)"
             )
     return b
 
@@ -253,7 +254,8 @@ def _outside(robot, points: np.ndarray, R: np.ndarray) -> int | None:
 
 
 def _certify_one(robot, box: np.ndarray, R: np.ndarray, levels: int, max_boxes: int):
-    """(status, witness, undecided boxes, boxes examined, deepest level, degenerate subsets) at one orientation."""
+    """(status, witness, undecided boxes, boxes examined,
+    deepest level, degenerate subsets) at one orientation."""
     plan = _plan(robot.m)
     sixes = plan[0]
     lo, hi = box[0::2].copy(), box[1::2].copy()

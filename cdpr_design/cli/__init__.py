@@ -105,7 +105,8 @@ def main(argv=None) -> int:
 
         seconds = getattr(args, "time_limit", None)
         print(
-            f"cdpr-design: {limit_reason(exc, seconds) if seconds else exc.reason}; no output written",
+            f"cdpr-design: {limit_reason(exc, seconds) if seconds else exc.reason}; no "
+            "output written",
             file=sys.stderr,
         )
         return 3

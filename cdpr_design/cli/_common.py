@@ -44,10 +44,10 @@ ROBOT_HELP = (
 )
 #: The --euler flag's help: the conventions and where their angles come from.
 EULER_HELP = (
-    "convention of the --rpy angles (a, b, c) [deg]: rpy (default) R = Rz(c)·Ry(b)·Rx(a), roll pitch yaw; "
-    "xyz R = Rx(a)·Ry(b)·Rz(c), CASPR's SPATIAL_EULER_XYZ; zyx R = Rz(a)·Ry(b)·Rx(c), WireX's "
-    "getMatrixFromXYZ (its orientation dialog, Euler_a..c); wirex-py R = Rz(c)·Ry(-b)·Rx(a), WireX's "
-    "Python setRotationXYZ(x, y, z)"
+    "convention of the --rpy angles (a, b, c) [deg]: rpy (default) R = Rz(c)·Ry(b)·Rx(a), roll "
+    "pitch yaw; xyz R = Rx(a)·Ry(b)·Rz(c), CASPR's SPATIAL_EULER_XYZ; zyx R = Rz(a)·Ry(b)·Rx(c), "
+    "WireX's getMatrixFromXYZ (its orientation dialog, Euler_a..c); wirex-py R = "
+    "Rz(c)·Ry(-b)·Rx(a), WireX's Python setRotationXYZ(x, y, z)"
 )
 
 
@@ -58,7 +58,8 @@ def add_robot_arguments(p, **kwargs) -> None:
     p.add_argument(
         "--cable-set",
         metavar="NAME",
-        help="the CASPR cable set to read (default: the file's default_cable_set; also FILE.xml#NAME)",
+        help="the CASPR cable set to read (default: the file's default_cable_set; also "
+        "FILE.xml#NAME)",
     )
 
 
@@ -142,7 +143,8 @@ def add_time_limit(p) -> None:
         "--time-limit",
         type=float,
         metavar="S",
-        help="stop after S seconds with exit code 3, printing what was done (no output file is written)",
+        help="stop after S seconds with exit code 3, printing what was done (no output file is "
+        "written)",
     )
 
 
@@ -181,7 +183,10 @@ def reason(robot, rotations, *, empty: bool, position=None, z_range=None) -> str
         except InputError:
             return "the position is on a cable anchor (a cable of zero length)"
         if r < 6:
-            return f"the wrench matrix has rank {r} at this pose: a singular pose (rank 6 at poses nearby)"
+            return (
+                f"the wrench matrix has rank {r} at this pose: a singular pose (rank 6 at poses "
+                "nearby)"
+            )
     if robot.suspended:
         return suspended_reason(robot, empty, z_range)
     return None
@@ -197,13 +202,13 @@ def suspended_reason(robot, empty: bool, z_range=None) -> str:
     )
     if empty:
         return (
-            f"suspended design ({layer}): away from the anchors every cable pulls towards them, so there is no "
-            "wrench-closure pose here"
+            f"suspended design ({layer}): away from the anchors every cable pulls towards them, "
+            "so there is no wrench-closure pose here"
         )
     where = f" (z from {z_range[0]:.6g} to {z_range[1]:.6g} m)" if z_range else ""
     return (
-        f"suspended design ({layer}): only the thin layer next to the anchors{where}, where the platform reaches "
-        "them, is in the wrench-closure workspace"
+        f"suspended design ({layer}): only the thin layer next to the anchors{where}, where the "
+        "platform reaches them, is in the wrench-closure workspace"
     )
 
 
@@ -243,7 +248,8 @@ def empty_note(name: str, suspended: bool) -> str:
 
 # -- limits (interference, collisions, lengths) ----------------------------------------
 def add_limits_flags(p, lengths: bool = True) -> None:
-    """``--interference`` and ``--cable-radius``; with ``lengths`` also ``--lengths`` and ``--home``."""
+    """``--interference`` and ``--cable-radius``; with
+    ``lengths`` also ``--lengths`` and ``--home``."""
     p.add_argument(
         "--interference",
         action="store_true",
@@ -270,7 +276,8 @@ def add_limits_flags(p, lengths: bool = True) -> None:
             nargs=2,
             type=float,
             metavar=("X", "Y"),
-            help="home position of the interference-free region (default: the cross-section's centroid)",
+            help="home position of the interference-free region (default: the cross-section's "
+            "centroid)",
         )
 
 

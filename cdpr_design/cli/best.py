@@ -44,7 +44,8 @@ def text(info: dict) -> str:
     ]
     if info["pareto_size"] > 1:
         lines.append(
-            f"  one of {info['pareto_size']} designs on the Pareto front (the one of largest volume)"
+            f"  one of {info['pareto_size']} designs on the Pareto front (the one of "
+            "largest volume)"
         )
     lines.append(
         f"  written to {info['robot_file']}"

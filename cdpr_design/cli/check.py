@@ -1,4 +1,5 @@
-"""``cdpr-design check``: wrench closure and its margin at one pose or at the poses of a CSV file."""
+"""``cdpr-design check``: wrench closure and its
+margin at one pose or at the poses of a CSV file."""
 
 from __future__ import annotations
 
@@ -38,12 +39,14 @@ def add_arguments(p) -> None:
         nargs=6,
         type=float,
         metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
-        help="prove the task box [m] inside the wrench-closure workspace, or find a pose of it outside",
+        help="prove the task box [m] inside the wrench-closure workspace, or find a pose of it "
+        "outside",
     )
     p.add_argument(
         "--orientations",
         metavar="FILE.toml",
-        help="with --box: an orientation set, FILE.toml or tilt:ANGLE (the box must be inside at every one)",
+        help="with --box: an orientation set, FILE.toml or tilt:ANGLE (the box must be inside at "
+        "every one)",
     )
     p.add_argument(
         "--box-levels",
@@ -66,7 +69,8 @@ def add_arguments(p) -> None:
 
 
 def read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
-    """The header, the rows and the poses (n, 6) = x, y, z [m], three angles [deg] of a CSV file."""
+    """The header, the rows and the poses (n, 6) =
+    x, y, z [m], three angles [deg] of a CSV file."""
     import numpy as np
 
     try:
@@ -85,7 +89,8 @@ def read_poses(path: Path) -> tuple[list[str], list[list[str]], np.ndarray]:
     missing = [c for c in ("x", "y", "z") if c not in header]
     if missing:
         raise InputError(
-            f"{path}: missing column {missing[0]!r}; expected columns x,y,z,roll,pitch,yaw (angles in degrees, optional)"
+            f"{path}: missing column {missing[0]!r}; expected columns x,y,z,roll,pitch,yaw "
+            "(angles in degrees, optional)"
         )
     cols = {c: header.index(c) for c in POSE_COLUMNS if c in header}
     rows, values = [], []
@@ -243,8 +248,8 @@ def text(out: dict, args) -> str:
         lines.append(f"  why: {out['reason']}")
     if "wrench_feasible" in out:
         lines.append(
-            f"  {'inside' if out['wrench_feasible'] else 'outside'} the wrench-feasible workspace of "
-            f"{args.wrench_set} (capacity margin {out['capacity_margin']:.6g} N)"
+            f"  {'inside' if out['wrench_feasible'] else 'outside'} the wrench-feasible "
+            f"workspace of {args.wrench_set} (capacity margin {out['capacity_margin']:.6g} N)"
         )
     if "interference" in out:
         touching = ", ".join(f"{i}-{j}" for i, j in out["interference"])
@@ -328,7 +333,8 @@ def _run(args, limit) -> int:
     _common.limits_args(args)
     if sum(a is not None for a in (args.pose, args.poses, args.box)) != 1:
         raise InputError(
-            "check: give exactly one of --pose X Y Z, --poses FILE.csv or --box XMIN XMAX YMIN YMAX ZMIN ZMAX"
+            "check: give exactly one of --pose X Y Z, --poses FILE.csv or --box XMIN XMAX "
+            "YMIN YMAX ZMIN ZMAX"
         )
     if args.box is None and (args.orientations is not None or args.box_levels is not None):
         raise InputError("check: --orientations and --box-levels go with --box")
@@ -336,7 +342,8 @@ def _run(args, limit) -> int:
     if args.box is not None:
         if wset is not None or args.interference:
             raise InputError(
-                "check: --box proves wrench closure; --wrench-set and --interference go with --pose or --poses"
+                "check: --box proves wrench closure; --wrench-set and --interference go "
+                "with --pose or --poses"
             )
         _common.finite(args.box, "--box")
         _common.announce(loaded.notes)
@@ -352,7 +359,8 @@ def _run(args, limit) -> int:
         return 0
     if args.rpy is not None:
         raise InputError(
-            "check: --rpy goes with --pose; with --poses the angles are the file's roll,pitch,yaw columns"
+            "check: --rpy goes with --pose; with --poses the angles are the file's "
+            "roll,pitch,yaw columns"
         )
     path = Path(args.poses)
     header, rows, poses = read_poses(path)
@@ -363,8 +371,8 @@ def _run(args, limit) -> int:
 
         _common.announce(
             [
-                f"the roll,pitch,yaw columns are read as the angles (a, b, c) of --euler {convention}: "
-                f"{EULER_CONVENTIONS[convention]}"
+                "the roll,pitch,yaw columns are read as the angles (a, b, c) of --euler "
+                f"{convention}: {EULER_CONVENTIONS[convention]}"
             ]
         )
     done, (inside, margin, feasible, capacity), stopped = check_chunks(
@@ -402,15 +410,15 @@ def _run(args, limit) -> int:
         limit_seconds = _common.time_limit_value(args)
         if args.out:  # no partial output file
             print(
-                f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)} ({done} of {total} poses checked); "
-                f"{args.out} not written",
+                f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)} ({done} of {total} "
+                f"poses checked); {args.out} not written",
                 file=sys.stderr,
             )
         else:
             sys.stdout.write(out.getvalue())
             print(
-                f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)}: the rows above are the first {done} "
-                f"of {total} poses",
+                f"cdpr-design: {_common.limit_reason(stopped, limit_seconds)}: the rows above "
+                f"are the first {done} of {total} poses",
                 file=sys.stderr,
             )
         return 3

@@ -61,12 +61,13 @@ def _run(args, limit) -> int:
     print("\nwrench closure at identity orientation:")
     for p, ins, mar in zip(poses, inside, margin):
         print(
-            f"  p = ({p[0]:7.3f}, {p[1]:7.3f}, {p[2]:7.3f}) m   {'inside ' if ins else 'outside'}   margin {mar:+.4f}"
+            f"  p = ({p[0]:7.3f}, {p[1]:7.3f}, {p[2]:7.3f}) m   "
+            f"{'inside ' if ins else 'outside'}   margin {mar:+.4f}"
         )
     sl = trace_slice(robot, float(centre[2]))  # as the slice command and the evaluators trace
     print(
-        f"\nexact cross-section at z = {centre[2]:g} m: area {sl.area:.10g} m², {len(sl.loops)} loop(s), "
-        f"{sl.arrangement.n_components} curves, {sl.seconds * 1e3:.0f} ms"
+        f"\nexact cross-section at z = {centre[2]:g} m: area {sl.area:.10g} m², {len(sl.loops)} "
+        f"loop(s), {sl.arrangement.n_components} curves, {sl.seconds * 1e3:.0f} ms"
     )
     for k, lp in enumerate(sl.loops):
         print(
@@ -86,8 +87,9 @@ def _run(args, limit) -> int:
         print(
             f"\nworkspace at identity orientation (tol {args.tol:g}): volume {ws.volume:.6g} m³ "
             f"± {ws.volume_error:.1g}, z {ws.z_range[0]:.4g} .. {ws.z_range[1]:.4g} m, "
-            f"bounding box x {ws.bbox[0, 0]:.3f} .. {ws.bbox[1, 0]:.3f}, y {ws.bbox[0, 1]:.3f} .. {ws.bbox[1, 1]:.3f} m, "
-            f"mean closure margin {ws.mean_margin:.3f}; {ws.evaluations} cross-sections in {ws.seconds:.1f} s"
+            f"bounding box x {ws.bbox[0, 0]:.3f} .. {ws.bbox[1, 0]:.3f}, y {ws.bbox[0, 1]:.3f} "
+            f".. {ws.bbox[1, 1]:.3f} m, mean closure margin {ws.mean_margin:.3f}; "
+            f"{ws.evaluations} cross-sections in {ws.seconds:.1f} s"
         )
     limit.commit()
     plot_slice(

@@ -59,7 +59,8 @@ def run(args) -> int:
     if tty:
         print(file=sys.stderr)
     print(
-        f"{config.name}: {summary.completed} complete trials ({summary.ran} in this run), storage {summary.storage}"
+        f"{config.name}: {summary.completed} complete trials ({summary.ran} in this run), "
+        f"storage {summary.storage}"
     )
     if summary.best_trial is not None:
         print(f"  best volume {summary.best_volume:.6g} m³ (trial {summary.best_trial})")
@@ -67,7 +68,8 @@ def run(args) -> int:
         gain = f"; gain x{summary.gain:.3f}" if summary.gain else ""
         print(f"  best baseline volume {summary.baseline_volume:.6g} m³{gain}")
     print(
-        f"  trial log: {out / 'trials'}, slices: {out / 'slices'}; best design: cdpr-design best {out}"
+        f"  trial log: {out / 'trials'}, slices: {out / 'slices'}; best design: cdpr-design "
+        f"best {out}"
     )
     if summary.interrupted:
         print("interrupted: run the same command to resume", file=sys.stderr)

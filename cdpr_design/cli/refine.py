@@ -1,4 +1,5 @@
-"""``cdpr-design refine``: polish a study's best trials with the exact volume gradient (L-BFGS-B)."""
+"""``cdpr-design refine``: polish a study's best
+trials with the exact volume gradient (L-BFGS-B)."""
 
 from __future__ import annotations
 
@@ -37,7 +38,8 @@ def run(args) -> int:
     for r in done:
         status = f"gain x{r.gain:.4f}" if not r.reason else f"infeasible: {r.reason}"
         print(
-            f"trial {r.from_trial} -> trial {r.trial_id}: volume {r.volume_before:.6g} -> {r.volume_after:.6g} m³ "
-            f"({status}; {r.iterations} iterations, {r.evaluations} evaluations, {r.seconds:.0f} s)"
+            f"trial {r.from_trial} -> trial {r.trial_id}: volume {r.volume_before:.6g} -> "
+            f"{r.volume_after:.6g} m³ ({status}; {r.iterations} iterations, {r.evaluations} "
+            f"evaluations, {r.seconds:.0f} s)"
         )
     return 0

@@ -25,8 +25,8 @@ def add_arguments(p) -> None:
         nargs="+",
         metavar="DIR",
         default=[],
-        help="results folders of the same study under other seeds (optimise --seed): the best volume "
-        "per cable count is shown per run, with its median and range",
+        help="results folders of the same study under other seeds (optimise --seed): the best "
+        "volume per cable count is shown per run, with its median and range",
     )
 
 

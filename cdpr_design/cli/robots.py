@@ -13,7 +13,8 @@ def add_arguments(p) -> None:
         "file",
         nargs="?",
         metavar="FILE",
-        help="a robot file: list its cable sets (CASPR .xml) or robots (WireX .wcrfx) instead of the library",
+        help="a robot file: list its cable sets (CASPR .xml) or robots (WireX .wcrfx) instead of "
+        "the library",
     )
     p.add_argument("--json", action="store_true")
 
@@ -35,7 +36,8 @@ def text(robots: list[dict]) -> str:
     for r in robots:
         dims = " × ".join(f"{s:.3g}" for s in r["frame_size"])
         lines.append(
-            f"{r['name']:<{width}}  {r['m']:>2}  {dims:<22} {'suspended: empty WCW' if r['suspended'] else ''}"
+            f"{r['name']:<{width}}  {r['m']:>2}  {dims:<22} "
+            f"{'suspended: empty WCW' if r['suspended'] else ''}"
         )
     return "\n".join(lines)
 
@@ -79,8 +81,8 @@ def file_text(out: dict) -> str:
         sets = out["cable_sets"]
         width = max(4, *(len(s["name"]) for s in sets))
         lines = [
-            f"{out['file']}: {out['kind']}, {len(sets)} cable set(s); choose one with --cable-set NAME "
-            "or FILE.xml#NAME",
+            f"{out['file']}: {out['kind']}, {len(sets)} cable set(s); choose one with "
+            "--cable-set NAME or FILE.xml#NAME",
             f"  {'set':<{width}}  {'m':>3}  note",
         ]
         for s in sets:

@@ -50,7 +50,8 @@ def add_arguments(p) -> None:
         "--wfw-tol",
         type=float,
         default=1e-6,
-        help="relative tolerance of the row-wise wrench-feasible area (--method rows; default 1e-6)",
+        help="relative tolerance of the row-wise wrench-feasible area (--method rows; default "
+        "1e-6)",
     )
     p.add_argument(
         "--method",
@@ -147,21 +148,22 @@ def wfw_lines(out: dict) -> list:
     if out["wrench_feasible_method"] == "arcs":
         if out["wrench_feasible_empty"]:
             lines = [
-                f"  wrench-feasible: empty (no position in this plane holds the required wrenches; "
-                f"{out['wrench_feasible_seconds']:.3f} s)"
+                "  wrench-feasible: empty (no position in this plane holds the required "
+                f"wrenches; {out['wrench_feasible_seconds']:.3f} s)"
             ]
         else:
             lines = [
-                f"  wrench-feasible area {out['wrench_feasible_area']:.12g} m² in {out['wrench_feasible_components']} "
-                f"component(s), {out['wrench_feasible_holes']} hole(s), {out['wrench_feasible_arcs']} arcs "
-                f"({out['wrench_feasible_seconds']:.3f} s)"
+                f"  wrench-feasible area {out['wrench_feasible_area']:.12g} m² in "
+                f"{out['wrench_feasible_components']} component(s), "
+                f"{out['wrench_feasible_holes']} hole(s), {out['wrench_feasible_arcs']} "
+                f"arcs ({out['wrench_feasible_seconds']:.3f} s)"
                 + (" inside the bounds" if out["wrench_feasible_touches_bounds"] else "")
             ]
         c = out["wrench_feasible_cover"]
         if c is not None:
             lines.append(
-                f"  cover: {c['cells']} cells, {c['certified_fraction']:.0%} of the bounds certified by the "
-                f"margin's Lipschitz bound, {c['unresolved']} unresolved"
+                f"  cover: {c['cells']} cells, {c['certified_fraction']:.0%} of the bounds "
+                f"certified by the margin's Lipschitz bound, {c['unresolved']} unresolved"
                 + (f", {c['found']} missed piece(s) traced" if c["found"] else "")
             )
         if out["wrench_feasible_unclosed"]:
@@ -294,7 +296,8 @@ def text(out: dict, args) -> str:
         )
     else:
         lines.append(
-            f"  area {out['area']:.10g} m² in {out['components']} component(s), {out['holes']} hole(s)"
+            f"  area {out['area']:.10g} m² in {out['components']} component(s), "
+            f"{out['holes']} hole(s)"
         )
         for k, lp in enumerate(out["loops"]):
             combos = ", ".join(
@@ -302,7 +305,8 @@ def text(out: dict, args) -> str:
                 for a in lp["arcs"]
             )
             lines.append(
-                f"  loop {k}: {'hole' if lp['hole'] else 'outer'}, {len(lp['arcs'])} arcs on 6-sets {combos}"
+                f"  loop {k}: {'hole' if lp['hole'] else 'outer'}, {len(lp['arcs'])} arcs "
+                f"on 6-sets {combos}"
             )
     if out.get("reason"):
         lines.append(f"  why: {out['reason']}")
@@ -313,7 +317,8 @@ def text(out: dict, args) -> str:
     if "limited_area" in out:
         lines += ["  " + line for line in summary_lines(out)]
     lines.append(
-        f"  {out['curves_total']} distinct curves, {out['intersections']} special points, {out['seconds']:.3f} s"
+        f"  {out['curves_total']} distinct curves, {out['intersections']} special points, "
+        f"{out['seconds']:.3f} s"
     )
     if "wrench_feasible_area" in out:
         lines += wfw_lines(out)
@@ -346,7 +351,8 @@ def run(args) -> int:
     print(json.dumps(out) if args.json else text(out, args))
     if code:
         print(
-            f"cdpr-design: {out['reason']}; cross-section at z = {args.z:g} m not finished, no figure written",
+            f"cdpr-design: {out['reason']}; cross-section at z = {args.z:g} m not finished, "
+            "no figure written",
             file=sys.stderr,
         )
     return code

@@ -26,7 +26,8 @@ def add_arguments(p) -> None:
     p.add_argument(
         "--orientations",
         metavar="FILE.toml",
-        help="orientation set: tilt = A, [grid] or rpy = [...] (and euler = CONVENTION for their angles)",
+        help="orientation set: tilt = A, [grid] or rpy = [...] (and euler = CONVENTION for their "
+        "angles)",
     )
     p.add_argument(
         "--tol", type=float, default=1e-4, help="relative tolerance of the volume (default 1e-4)"
@@ -51,7 +52,8 @@ def add_arguments(p) -> None:
     p.add_argument(
         "--orientation-volumes",
         action="store_true",
-        help="also each orientation's own volume (traces every orientation; the set's volume does not need them)",
+        help="also each orientation's own volume (traces every orientation; the set's volume "
+        "does not need them)",
     )
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument(
@@ -70,8 +72,8 @@ def add_arguments(p) -> None:
         "--tolerance",
         nargs=2,
         metavar=("DA", "DB"),
-        help="mounting tolerances [m]: +-DA per base anchor coordinate, +-DB per attachment coordinate; "
-        "adds the volume guaranteed for every robot built within them",
+        help="mounting tolerances [m]: +-DA per base anchor coordinate, +-DB per attachment "
+        "coordinate; adds the volume guaranteed for every robot built within them",
     )
     p.add_argument(
         "--method",
@@ -88,7 +90,8 @@ def add_arguments(p) -> None:
 
 
 def progress_bar(quiet: bool):
-    """A progress bar of the cross-sections on a terminal's stderr (None when ``quiet`` or not a terminal)."""
+    """A progress bar of the cross-sections on a terminal's
+    stderr (None when ``quiet`` or not a terminal)."""
     if quiet or not sys.stderr.isatty():
         return None
     from tqdm import tqdm
@@ -146,7 +149,8 @@ def prepare(args):
 
 
 def result(args, prepared=None, limit=None) -> dict:
-    """Evaluate the workspace the flags ask for (writing the files they name); its ``--json`` object.
+    """Evaluate the workspace the flags ask for (writing the files they name); its ``--json``
+    object.
 
     Raises
     ------
@@ -281,16 +285,17 @@ def text(s: dict, args) -> str:
         not s.get("complete", True) and s.get("volume") is not None
     ):  # the workspace done, not what follows
         lines.append(
-            f"  volume {s['volume']:.8g} m³ (estimated error {s['volume_error']:.2g} m³); incomplete after "
-            f"it: {s['reason']}"
+            f"  volume {s['volume']:.8g} m³ (estimated error {s['volume_error']:.2g} m³); "
+            f"incomplete after it: {s['reason']}"
         )
         return "\n".join(lines)
     if not s.get("complete", True):
         lines.append(f"  incomplete: {s['reason']}")
         lines.append(
-            f"  {len(s['heights'])} cross-sections of the set traced in {s['seconds']:.2f} s; volume "
-            f"about {s['volume_estimate']:.6g} m³ (estimated error {s['volume_error']:.2g} m³; between "
-            f"{s['volume_bounds'][0]:.6g} and {s['volume_bounds'][1]:.6g} m³ whatever lies between them)"
+            f"  {len(s['heights'])} cross-sections of the set traced in {s['seconds']:.2f} s; "
+            f"volume about {s['volume_estimate']:.6g} m³ (estimated error "
+            f"{s['volume_error']:.2g} m³; between {s['volume_bounds'][0]:.6g} and "
+            f"{s['volume_bounds'][1]:.6g} m³ whatever lies between them)"
         )
         return "\n".join(lines)
     if s["volume"] <= 0:
@@ -301,18 +306,20 @@ def text(s: dict, args) -> str:
     else:
         lines.append(f"  volume {s['volume']:.8g} m³ (estimated error {s['volume_error']:.2g} m³)")
         lines.append(
-            f"  z from {s['z_range'][0]:.6g} to {s['z_range'][1]:.6g} m; {s['components']} component(s), "
-            f"{s['holes']} hole(s)"
+            f"  z from {s['z_range'][0]:.6g} to {s['z_range'][1]:.6g} m; {s['components']} "
+            f"component(s), {s['holes']} hole(s)"
         )
         lines.append(
-            f"  centroid {np.round(s['centroid'], 6).tolist()} m; bounding box {np.round(s['bbox'], 6).tolist()} m"
+            f"  centroid {np.round(s['centroid'], 6).tolist()} m; bounding box "
+            f"{np.round(s['bbox'], 6).tolist()} m"
         )
         if s["mean_margin"] is not None:
             lines.append(f"  mean closure margin {s['mean_margin']:.4g}")
     if len(s["orientations_rpy"]) > 1 and args.orientation_volumes:
         for rpy_deg, v in zip(s["orientations_rpy"], s["orientation_volumes"]):
             lines.append(
-                f"    rpy {tuple(round(a, 6) for a in rpy_deg)} deg: {float('nan') if v is None else v:.8g} m³"
+                f"    rpy {tuple(round(a, 6) for a in rpy_deg)} deg: "
+                f"{float('nan') if v is None else v:.8g} m³"
             )
     if "guaranteed_volume" in s:
         da, db = s["tolerance"]
@@ -324,13 +331,14 @@ def text(s: dict, args) -> str:
             )
         else:
             lines.append(
-                f"  guaranteed volume {s['guaranteed_volume']:.8g} m³ for every robot built within {within} "
-                f"(first-order worst-case loss {s['tolerance_loss']:.6g} m³, {s['seconds_tolerance']:.2f} s)"
+                f"  guaranteed volume {s['guaranteed_volume']:.8g} m³ for every robot built "
+                f"within {within} (first-order worst-case loss {s['tolerance_loss']:.6g} m³, "
+                f"{s['seconds_tolerance']:.2f} s)"
             )
     if "task_box" in s:
         lines.append(
-            f"  task box {'fits' if s['task_box_fits'] else 'does not fit'}; largest scale about its centre "
-            f"{s['task_box_scale']:.4g}"
+            f"  task box {'fits' if s['task_box_fits'] else 'does not fit'}; largest scale about "
+            f"its centre {s['task_box_scale']:.4g}"
         )
     if s.get("reason"):
         lines.append(f"  why: {s['reason']}")
@@ -340,23 +348,27 @@ def text(s: dict, args) -> str:
             v = s[f"{key}_volume"]
             if v is not None:
                 lines.append(
-                    f"  {name} volume {v:.8g} m³ (estimated error {s['limited_volume_errors'][key]:.2g} m³)"
+                    f"  {name} volume {v:.8g} m³ (estimated error "
+                    f"{s['limited_volume_errors'][key]:.2g} m³)"
                 )
         lines.append(
-            f"  limits integrated on {s['limited_heights']} cross-sections in {s['limited_seconds']:.2f} s"
+            f"  limits integrated on {s['limited_heights']} cross-sections in "
+            f"{s['limited_seconds']:.2f} s"
         )
     if "wrench_feasible_volume" in s:
         kind = "exact" if s.get("wrench_feasible_method") == "arcs" else "row-wise"
         if s["wrench_feasible_volume"] <= 0:
             lines.append(
                 f"  wrench-feasible: empty (no position holds the required wrenches; "
-                f"{s['wrench_feasible_cross_sections']} cross-sections in {s['wrench_feasible_seconds']:.2f} s)"
+                f"{s['wrench_feasible_cross_sections']} cross-sections in "
+                f"{s['wrench_feasible_seconds']:.2f} s)"
             )
         else:
             lines.append(
                 f"  wrench-feasible volume {s['wrench_feasible_volume']:.8g} m³ (estimated error "
-                f"{s['wrench_feasible_volume_error']:.2g} m³; {s['wrench_feasible_cross_sections']} {kind} "
-                f"cross-sections in {s['wrench_feasible_seconds']:.2f} s)"
+                f"{s['wrench_feasible_volume_error']:.2g} m³; "
+                f"{s['wrench_feasible_cross_sections']} {kind} cross-sections in "
+                f"{s['wrench_feasible_seconds']:.2f} s)"
             )
         if s.get("wrench_feasible_unclosed"):
             lines.append(
@@ -364,8 +376,9 @@ def text(s: dict, args) -> str:
             )
         if s["wrench_feasible_seed"] == "bounds":
             lines.append(
-                "  (the required wrenches do not contain zero: the WFW may leave the WCW; counted within the "
-                "cross-sections' bounds and the anchors' z bound or --z-range only)"
+                "  (the required wrenches do not contain zero: the WFW may leave the WCW; "
+                "counted within the cross-sections' bounds and the anchors' z bound or "
+                "--z-range only)"
             )
     for flag, value in (("slices", args.slices_out), ("figure", args.plot)):
         if value:
@@ -373,8 +386,8 @@ def text(s: dict, args) -> str:
     if "mesh" in s:
         mesh = s["mesh"]
         lines.append(
-            f"  mesh written to {args.mesh}: {mesh['triangles']} triangles, {mesh['levels']} cross-sections "
-            f"({mesh['refined']} added), volume {mesh['volume']:.8g} m³ "
+            f"  mesh written to {args.mesh}: {mesh['triangles']} triangles, {mesh['levels']} "
+            f"cross-sections ({mesh['refined']} added), volume {mesh['volume']:.8g} m³ "
             f"({(mesh['volume'] / s['volume'] - 1):+.2g} relative to the evaluator's)"
             + (f"; {len(mesh['capped'])} change(s) of topology capped" if mesh["capped"] else "")
         )

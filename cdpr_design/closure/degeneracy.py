@@ -130,8 +130,10 @@ def degeneracy(
     >>> robot = library.load("IPAnema 2")
     >>> degeneracy(robot) is None
     True
-    >>> degeneracy(robot.replace(platform=np.zeros((8, 3)))).reason
-    'the wrench matrix has rank 3 at every pose: all cables attach at one platform point (a point mass): no moment can be balanced'
+    >>> print(degeneracy(robot.replace(platform=np.zeros((8, 3)))).reason)
+    ... # doctest: +NORMALIZE_WHITESPACE
+    the wrench matrix has rank 3 at every pose: all cables attach at one platform point
+    (a point mass): no moment can be balanced
     """
     Rs = as_rotation_stack(rotations)
     p = _samples(robot, samples, seed)
@@ -189,8 +191,8 @@ def _cause(robot, R: np.ndarray, positions: np.ndarray) -> tuple[str, bool]:
     fit, *_ = np.linalg.lstsq(X, robot.base.ravel(), rcond=None)
     if np.abs(X @ fit - robot.base.ravel()).max() <= 1e-9 * scale:
         return (
-            f"the anchors are a scaled copy of the attachments at this orientation (A = {fit[0]:.6g} R b + c), so "
-            "all cables meet in one point at every position"
+            "the anchors are a scaled copy of the attachments at this orientation (A = "
+            f"{fit[0]:.6g} R b + c), so all cables meet in one point at every position"
         ), False
     if all(_concurrent(robot, rb, p, scale) for p in positions):
         return "all cables meet in one point at every position", False

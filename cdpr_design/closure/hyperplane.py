@@ -7,8 +7,8 @@ side of it.  There are C(m, 5) candidate hyperplanes (21 for m = 7, 56 for m = 8
 Written independently of :mod:`.nullspace` (no shared code).  The rows of W are first
 scaled to unit length (closure does not change under a positive scaling of the rows,
 so the tolerances below do not depend on the units of the moments), then the columns
-are normalised to unit length.  The normal of the hyperplane through the 5-subset S is the vector of
-signed 5 x 5 cofactors ``n_j = (-1)^j det(W_S without row j)`` (``np.linalg.det``),
+are normalised to unit length.  The normal of the hyperplane through the 5-subset S is the vector
+of signed 5 x 5 cofactors ``n_j = (-1)^j det(W_S without row j)`` (``np.linalg.det``),
 so ``n · w = det[W_S, w]`` for every column w.  All poses and all subsets are done at
 once.
 

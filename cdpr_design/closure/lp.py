@@ -31,9 +31,9 @@ vertex, so no inaccurate figure and no solver warning comes out.
 
 :func:`lp_tension_margin` is the LP reference of the wrench-feasibility test
 (:mod:`cdpr_design.wfw.capacity`): the largest ``s`` such that every target wrench
-``v_k`` is ``W t_k`` with ``t_min + s <= t_k <= t_max - s``.  One cvxpy problem is built per thread and per m, with a
-``Parameter`` for W (DPP), and re-solved for each pose.  This is the only module that
-imports cvxpy, and only there (its import, ~0.5 s, is not the margin's).
+``v_k`` is ``W t_k`` with ``t_min + s <= t_k <= t_max - s``.  One cvxpy problem is built per thread
+and per m, with a ``Parameter`` for W (DPP), and re-solved for each pose.  This is the only module
+that imports cvxpy, and only there (its import, ~0.5 s, is not the margin's).
 """
 
 from __future__ import annotations

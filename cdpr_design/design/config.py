@@ -54,7 +54,8 @@ Layout (every key is checked; an unknown key or a bad value raises
     min_mean_margin = 0.05               # mean closure margin over the workspace
     task_box_free = true                 # no cable pair meets, no cable cuts a body, every length
                                          # in range anywhere in the task box ([limits])
-    task_box_in_wfw = true               # the task box is proven inside the WFW ([limits] wrench_set)
+    task_box_in_wfw = true               # the task box is proven inside the WFW ([limits]
+                                         # wrench_set)
 
     [limits]                             # what the limited volumes and constraints use
     cable_radius = 0.005                 # [m]: cables touching within 2 r interfere
@@ -284,7 +285,8 @@ class StudyConfig:
         z_range = ev.get("z_range")
         if z_range is not None and (not is_numbers(z_range, 2) or z_range[0] >= z_range[1]):
             raise StudyFileError(
-                f"{where}: 'evaluation.z_range': expected [zmin, zmax] with zmin < zmax, got {z_range!r}"
+                f"{where}: 'evaluation.z_range': expected [zmin, zmax] with zmin < zmax, "
+                f"got {z_range!r}"
             )
         margin_samples = _integer(ev, "margin_samples", where, "evaluation", 32, lo=0)
         orientation_volumes = ev.get("orientation_volumes", False)
@@ -324,7 +326,8 @@ class StudyConfig:
         sampler = op.get("sampler", "tpe")
         if sampler not in SAMPLERS:
             raise StudyFileError(
-                f"{where}: 'optimiser.sampler': expected one of {', '.join(SAMPLERS)}, got {sampler!r}"
+                f"{where}: 'optimiser.sampler': expected one of {', '.join(SAMPLERS)}, got "
+                f"{sampler!r}"
             )
         if sampler == "cmaes" and any(p.choices for d in designs.values() for p in d.parameters):
             raise StudyFileError(
@@ -358,7 +361,8 @@ class StudyConfig:
         pruner = op.get("pruner", "none")
         if pruner not in PRUNERS:
             raise StudyFileError(
-                f"{where}: 'optimiser.pruner': expected one of {', '.join(PRUNERS)}, got {pruner!r}"
+                f"{where}: 'optimiser.pruner': expected one of {', '.join(PRUNERS)}, got "
+                f"{pruner!r}"
             )
         if pruner != "none" and (minimise or maximise):
             raise StudyFileError(
@@ -441,7 +445,8 @@ class StudyConfig:
 
 
 def same_study(a: dict, b: dict, free=("seed",)) -> bool:
-    """Whether two study files (parsed TOML) are equal but for the ``[optimiser]`` keys ``free``."""
+    """Whether two study files (parsed TOML) are equal
+    but for the ``[optimiser]`` keys ``free``."""
 
     def strip(raw):
         return {
@@ -470,8 +475,8 @@ def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
         or len(space.rotations(space.nominal())) != 1
     ):
         raise StudyFileError(
-            f"{where}: 'objective.volume': {volume!r} is computed for one orientation; the study's "
-            "[orientations] give several"
+            f"{where}: 'objective.volume': {volume!r} is computed for one orientation; the "
+            "study's [orientations] give several"
         )
     out = {"objective_volume": volume}
     for key in ("task_box_free", "task_box_in_wfw"):
@@ -519,10 +524,9 @@ def _limits(li: dict, ob: dict, co: dict, task_box, space, where: str) -> dict:
         except CdprError as exc:
             raise StudyFileError(str(exc)) from None
     elif volume in ("wfw", "limited_wfw") or out["task_box_in_wfw"]:
-        raise StudyFileError(
-            f"{where}: {'objective.volume' if volume in ('wfw', 'limited_wfw') else 'constraints.task_box_in_wfw'}"
-            ": needs limits.wrench_set"
-        )
+        wfw_volume = volume in ("wfw", "limited_wfw")
+        asked = "objective.volume" if wfw_volume else "constraints.task_box_in_wfw"
+        raise StudyFileError(f"{where}: {asked}: needs limits.wrench_set")
     return out
 
 
@@ -609,8 +613,8 @@ def _as_box(value, key: str, where: str) -> np.ndarray:
     box = np.asarray(value, dtype=float) if is_numbers(value, 6) else None
     if box is None or not np.all(np.isfinite(box)) or np.any(box[0::2] >= box[1::2]):
         raise StudyFileError(
-            f"{where}: '{key}': expected [xmin, xmax, ymin, ymax, zmin, zmax] in metres with min < max, "
-            f"got {value!r}"
+            f"{where}: '{key}': expected [xmin, xmax, ymin, ymax, zmin, zmax] in metres with min "
+            f"< max, got {value!r}"
         )
     return box.reshape(3, 2).T.copy()  # (2, 3): [min, max]
 

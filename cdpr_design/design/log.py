@@ -2,7 +2,8 @@
 
 ::
 
-    results/NAME/trials/trial_000012.parquet      one row per complete or pruned trial (trial_schema())
+    results/NAME/trials/trial_000012.parquet      one row per complete or pruned trial
+                                                  (trial_schema())
     results/NAME/slices/trial_id=12/part.parquet  the trial's boundary slices (hive partition)
 
 Every file is written atomically (temporary file, fsync, rename).  A trial's slices are
@@ -72,7 +73,8 @@ def _schema():
             ("worker", s),
             ("warnings", s),
             ("refined_from", i64),
-            # the limits (issue 14) and the orientation capability; null in logs written before them
+            # the limits (issue 14) and the orientation
+            # capability; null in logs written before them
             ("interference_free_volume", f64),
             ("collision_free_volume", f64),
             ("length_limited_volume", f64),
@@ -82,11 +84,13 @@ def _schema():
             ("task_box_free", pa.bool_()),
             ("task_box_in_wfw", pa.bool_()),
             ("tilt_capability", f64),
-            # the task box's certificate: "inside", "outside" or "undecided" (null without a task box)
+            # the task box's certificate: "inside", "outside"
+            # or "undecided" (null without a task box)
             ("task_box_certificate", s),
             # the task box's certificate in the WFW (constraints.task_box_in_wfw), as above
             ("task_box_wfw_certificate", s),
-            # objective.robust: the volume guaranteed under the tolerances and what they may remove [m³]
+            # objective.robust: the volume guaranteed under
+            # the tolerances and what they may remove [m³]
             ("guaranteed_volume", f64),
             ("tolerance_loss", f64),
         ]
@@ -120,7 +124,8 @@ def _write_table(table, path: Path) -> None:
 
 
 def write_trial(out, row: dict, slices=None) -> None:
-    """Write one trial: its slices frame (if any), then its row (a dict of :func:`trial_schema`'s columns)."""
+    """Write one trial: its slices frame (if any), then
+    its row (a dict of :func:`trial_schema`'s columns)."""
     import pyarrow as pa
 
     out = Path(out)

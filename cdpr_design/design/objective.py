@@ -103,10 +103,11 @@ def warm_up() -> None:
 
 class Sandbox:
     """Runs evaluations in one child process (spawned: its parent is this process, which it
-    dies with), killed and replaced at a time limit, with its memory capped at ``memory_bytes`` (default MEMORY_FRACTION of the
-    machine's); a child that dies (the system's out-of-memory killer, a crash in C) is
-    replaced for the next evaluation.  A new child runs :func:`warm_up` first, outside
-    the time limit.  Without a time limit the evaluation runs in this process, uncapped."""
+    dies with), killed and replaced at a time limit, with its memory capped at ``memory_bytes``
+    (default MEMORY_FRACTION of the machine's); a child that dies (the system's out-of-memory
+    killer, a crash in C) is replaced for the next evaluation.  A new child runs :func:`warm_up`
+    first, outside the time limit.  Without a time limit the evaluation runs in this process,
+    uncapped."""
 
     def __init__(self, memory_bytes: int | None = None):
         self._pool = None
@@ -446,8 +447,8 @@ def beyond_the_anchors_box(volume: float, error: float, bound: float) -> str:
     reads up to its quadrature error above it."""
     if volume - error > bound:
         return (
-            f"evaluation failed: volume {volume:.6g} m³ (estimated error {error:.2g}) exceeds the bound "
-            f"{bound:.6g} m³ of the anchors' box (a tracer defect)"
+            f"evaluation failed: volume {volume:.6g} m³ (estimated error {error:.2g}) exceeds "
+            f"the bound {bound:.6g} m³ of the anchors' box (a tracer defect)"
         )
     return ""
 

@@ -60,7 +60,8 @@ class OrientationSpace:
         if "tilt_range" in ranges:
             if table:
                 raise StudyFileError(
-                    f"{where}: 'orientations.tilt_range' replaces {sorted(table)[0]!r}: give one of them"
+                    f"{where}: 'orientations.tilt_range' replaces {sorted(table)[0]!r}: "
+                    "give one of them"
                 )
             self.tilt_range = self._range(ranges["tilt_range"], "tilt_range", lo=0.0, hi=90.0)
             self.base, self.angles, self.convention = None, None, "rpy"
@@ -78,7 +79,8 @@ class OrientationSpace:
         if "scale" in ranges:
             if self.tilt_range is not None or not table:
                 raise StudyFileError(
-                    f"{where}: 'orientations.scale': needs a fixed set to scale ([grid], rpy or tilt)"
+                    f"{where}: 'orientations.scale': needs a fixed set to scale ([grid], "
+                    "rpy or tilt)"
                 )
             self.scale = self._range(ranges["scale"], "scale", lo=0.0, hi=math.inf)
         self.mount_spec = {}  # axis -> fixed angle or (lo, hi)
@@ -174,5 +176,6 @@ class OrientationSpace:
         return out
 
     def table(self, params: dict) -> dict:
-        """The orientation set of ``params`` as an orientation-file table (``rpy = [...]``) [deg]."""
+        """The orientation set of ``params`` as an
+        orientation-file table (``rpy = [...]``) [deg]."""
         return {"rpy": describe(self.rotations(params))}

@@ -48,7 +48,8 @@ def polished_waiting(study) -> bool:
 #: same start would give the same result).  None: released (the polish stopped at the
 #: study's deadline, or its worker died), a later round polishes it.
 POLISH_OF = "polish_of_"
-#: Study attribute POLISH_ROUND + R: the worker running round R, :data:`DONE` after it, None released.
+#: Study attribute POLISH_ROUND + R: the worker running
+#: round R, :data:`DONE` after it, None released.
 POLISH_ROUND = "polish_round_"
 #: The value of a claim whose polish (or round) has ended.
 DONE = "done"

@@ -116,7 +116,8 @@ def refine_study(
     gradient_tol: float = 1e-2,
     progress=None,
 ) -> list[Refinement]:
-    """Refine the ``trials`` best feasible trials of the study in ``results`` and log them as trials."""
+    """Refine the ``trials`` best feasible trials of
+    the study in ``results`` and log them as trials."""
     folder = Path(results)
     if not (folder / "study.toml").is_file():
         raise InputError(f"{folder}: not a study results folder (no study.toml)")

@@ -10,7 +10,8 @@ its first cable (the generator):
 base anchors (``base``)
     ``"posts"``  on the four vertical edges of the frame, the height ``h`` along the edge;
     ``"faces"``  on the four side faces, the position ``s`` along the face and the height ``h``;
-    ``"free"``   anywhere in the frame box, ``x, y, z`` (in the symmetric half for mirrored orbits).
+    ``"free"``   anywhere in the frame box, ``x, y, z`` (in the symmetric half for mirrored
+    orbits).
 platform attachments (``attach``)
     ``"free"``   anywhere in the platform box, ``x, y, z``;
     ``"corners"`` one of the eight corners of the platform box (a categorical parameter).
@@ -238,7 +239,8 @@ class DesignSpace:
         return box
 
     def points(self, params: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Base anchors (m, 3), platform attachments (m, 3) and frame box (2, 3) of ``params`` [m]."""
+        """Base anchors (m, 3), platform attachments (m,
+        3) and frame box (2, 3) of ``params`` [m]."""
         ub, vb = self.generators(params)
         frame = self.frame_box(params)
         u = np.stack([_flip(ub, g) for g in self.group], axis=1).reshape(-1, 3)
@@ -346,7 +348,8 @@ class DesignSpace:
 
 
 def fit_to_boxes(robot: Robot, frame, platform) -> Robot:
-    """``robot`` mapped axis by axis so its anchors' and attachments' boxes fill ``frame`` and ``platform``.
+    """``robot`` mapped axis by axis so its anchors' and attachments' boxes fill ``frame`` and
+    ``platform``.
 
     An axis along which the robot's points are all equal keeps their value relative to the
     box centre unchanged.  Used for baselines: a library robot fitted to a study's frame.

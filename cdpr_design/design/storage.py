@@ -271,7 +271,8 @@ def _patiently(fn, *args, what: str = "the storage", recover=None, reset=None, *
                 if lost is None:
                     lost = now
                     print(
-                        f"{what} unreachable ({_first_line(exc)}); retrying for up to {OUTAGE_SECONDS:g} s",
+                        f"{what} unreachable ({_first_line(exc)}); retrying for up to "
+                        f"{OUTAGE_SECONDS:g} s",
                         file=sys.stderr,
                         flush=True,
                     )
@@ -487,7 +488,8 @@ def storage(url: str | None, out: Path, *, patient: bool = False):
         return journal(backend(str(path), lock_obj=flock(str(Path(out) / JOURNAL_LOCK))), results)
     if not url.startswith(("postgresql", "mysql", "sqlite")):
         raise InputError(
-            f"--storage: expected an RDB URL (postgresql://..., mysql://..., sqlite:///...), got {url!r}"
+            "--storage: expected an RDB URL (postgresql://..., mysql://..., "
+            f"sqlite:///...), got {url!r}"
         )
     from sqlalchemy.exc import IntegrityError
 

@@ -340,7 +340,8 @@ def run_study(
     seed: int | None = None,
     progress=None,
 ) -> RunSummary:
-    """Run (or resume) the study of ``config`` until it has ``trials`` complete trials or ``hours`` pass.
+    """Run (or resume) the study of ``config`` until it has ``trials`` complete trials or ``hours``
+    pass.
 
     Parameters
     ----------
@@ -435,7 +436,8 @@ def _run_locked(
             failed, requeued = _reap(study, out, journal=storage is None)
             if failed or requeued:
                 print(
-                    f"going on: {failed} interrupted trial(s) marked failed, {requeued} re-enqueued",
+                    f"going on: {failed} interrupted trial(s) marked failed, {requeued} "
+                    "re-enqueued",
                     file=sys.stderr,
                 )
     except KeyboardInterrupt:

@@ -153,13 +153,17 @@ def _coarse(config: StudyConfig, design, params: dict, name: str, sandbox: Sandb
     if config.pruner == "bound":
         rule = (
             f"{optimistic(volume, error, config.prune_tol):.6g} m³ at most ({what} {volume:.6g} ± "
-            f"{error:.2g} m³ at tol {config.prune_tol:g}) < {kth_best(trial.study, config.prune_top, design.m):.6g} m³, "
-            f"the {_ordinal(config.prune_top)}best score"
+            f"{error:.2g} m³ at tol {config.prune_tol:g}) < "
+            f"{kth_best(trial.study, config.prune_top, design.m):.6g} m³, the "
+            f"{_ordinal(config.prune_top)}best score"
             + (f" of {design.m} cables" if len(config.designs) > 1 else "")
         )
     else:
         what = f"coarse score ({config.objective_volume} volume)"
-        rule = f"{what} {reported:.6g} m³ at tol {config.prune_tol:g} below the median of the earlier trials"
+        rule = (
+            f"{what} {reported:.6g} m³ at tol {config.prune_tol:g} below the median of the "
+            "earlier trials"
+        )
     coarse.row.update(
         feasible=False, objective=0.0, reason=f"pruned: {rule}" + (f" ({why})" if why else "")
     )
@@ -225,8 +229,8 @@ def run_trial(study, objective, out: Path) -> tuple[object, str]:
             study.tell(trial, values, state=state)
         except optuna.exceptions.UpdateFinishedTrialError:
             print(
-                f"trial {trial.number} was failed meanwhile by another worker (its heartbeat had stopped); "
-                "its retry runs it again",
+                f"trial {trial.number} was failed meanwhile by another worker (its heartbeat had "
+                "stopped); its retry runs it again",
                 file=sys.stderr,
                 flush=True,
             )

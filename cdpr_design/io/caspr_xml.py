@@ -226,8 +226,9 @@ def import_caspr_xml(path, cable_set: str | None = None) -> Imported:
     m = len(cables)
     notes = _pulley_notes(pulleys, m)
     notes += [
-        f"{cables_phrase(idx, m)} {'is a' if len(idx) in (1, m) else 'are'} <{tag}> element{'' if len(idx) in (1, m) else 's'}, "
-        "counted as cables that pull (their elastic properties are ignored)"
+        f"{cables_phrase(idx, m)} {'is a' if len(idx) in (1, m) else 'are'} <{tag}> "
+        f"element{'' if len(idx) in (1, m) else 's'}, counted as cables that pull (their "
+        "elastic properties are ignored)"
         for tag, idx in kinds.items()
     ]
     if bodies is not None:
@@ -246,7 +247,8 @@ def _root(path: Path) -> ET.Element:
 
 
 def _cables(set_el: ET.Element) -> list[ET.Element]:
-    """The cable elements of a set: ``cable_ideal`` and the other ``cable_*`` kinds with attachments."""
+    """The cable elements of a set: ``cable_ideal`` and
+    the other ``cable_*`` kinds with attachments."""
     return [
         el
         for el in set_el
@@ -343,7 +345,8 @@ def _attachments(el: ET.Element, what: str) -> tuple[list[float], list[float], t
             link_text = _child_text(att, "link", at).strip()
             if link_text not in ("0", "1"):
                 raise RobotFileError(
-                    f"{at}: field 'link': expected 0 (base) or 1 (platform) for a single-platform robot, got {link_text!r}"
+                    f"{at}: field 'link': expected 0 (base) or 1 (platform) for a "
+                    f"single-platform robot, got {link_text!r}"
                 )
             link = int(link_text)
             points[link].append(
@@ -381,8 +384,9 @@ def _attachments(el: ET.Element, what: str) -> tuple[list[float], list[float], t
             )
     if len(points[0]) != 1 or len(points[1]) != 1:
         raise RobotFileError(
-            f"{what}: field 'attachments': expected one attachment on link 0 (base) and one on link 1 (platform), "
-            f"got {len(points[0])} on the base and {len(points[1])} on the platform"
+            f"{what}: field 'attachments': expected one attachment on link 0 (base) and one on "
+            f"link 1 (platform), got {len(points[0])} on the base and {len(points[1])} on "
+            "the platform"
         )
     return points[0][0], points[1][0], pulley
 
@@ -401,19 +405,20 @@ def _pulley_notes(pulleys: list, m: int) -> list[str]:
         radii = [r for _, r, _ in found if r is not None]
         text = (
             f"{cables_phrase(idx, m)} leave{'s' if len(idx) in (1, m) else ''} the frame over "
-            f"{'screw-driven ' if kind.startswith('screw') else ''}rotating pulleys (<{kind}>), modelled as fixed "
-            f"anchors at their {anchor}"
+            f"{'screw-driven ' if kind.startswith('screw') else ''}rotating pulleys (<{kind}>), "
+            f"modelled as fixed anchors at their {anchor}"
         )
         if radii:
             text += (
-                f": the cable leaves the pulley (radius {metres(radii)}) up to {2 * max(radii):.4g} m "
-                "(twice the radius) from it, depending on the cable's direction"
+                f": the cable leaves the pulley (radius {metres(radii)}) up to "
+                f"{2 * max(radii):.4g} m (twice the radius) from it, depending on the "
+                "cable's direction"
             )
         travels = [t for _, _, t in found if t is not None]
         if travels:
             text += (
-                f", and the pulley travels along its winch by {max(travels):.3g} m per metre of cable wound "
-                "(from its winch_groove_width and winch_radius)"
+                f", and the pulley travels along its winch by {max(travels):.3g} m per metre of "
+                "cable wound (from its winch_groove_width and winch_radius)"
             )
         notes.append(text)
     return notes
@@ -434,15 +439,16 @@ class _Bodies(NamedTuple):
             )
             first = self.links[0][1]
             out.append(
-                f"the CASPR model has {len(self.links)} moving links: only the cable platform (link 1"
+                f"the CASPR model has {len(self.links)} moving links: only the cable "
+                "platform (link 1"
                 + (f", {first!r}" if first else "")
                 + f") is modelled, not the links it carries ({others})"
             )
         joint = self.links[0][2] if self.links else ""
         if joint and not joint.upper().startswith("SPATIAL"):
             out.append(
-                f"link 1's joint in the CASPR model is {joint} (fewer than 6 DOF); the platform is modelled as "
-                "free in 6 DOF"
+                f"link 1's joint in the CASPR model is {joint} (fewer than 6 DOF); the platform "
+                "is modelled as free in 6 DOF"
             )
         return out
 
@@ -496,6 +502,7 @@ def _force_limits(el: ET.Element, what: str) -> list[float] | None:
     fmax = finite_number(hi.text, f"{what}: field 'force_max'")
     if not 0 <= fmin <= fmax:
         raise RobotFileError(
-            f"{what}: fields 'force_min', 'force_max': 0 <= force_min <= force_max must hold, got {fmin:g}, {fmax:g}"
+            f"{what}: fields 'force_min', 'force_max': 0 <= force_min <= force_max must "
+            f"hold, got {fmin:g}, {fmax:g}"
         )
     return [fmin, fmax]

@@ -97,8 +97,9 @@ def open_robot(spec, *, cable_set: str | None = None) -> Imported:
             return import_caspr_xml(path, cable_set)
         if cable_set is not None:
             raise RobotFileError(
-                f"{path}: cable set {cable_set!r} named, but a {_FORMATS.get(suffix, 'robot TOML file')} "
-                "has no cable sets (only CASPR cables files do)"
+                f"{path}: cable set {cable_set!r} named, but a "
+                f"{_FORMATS.get(suffix, 'robot TOML file')} has no cable sets (only CASPR "
+                "cables files do)"
             )
         if suffix == ".wcrfx":
             return import_wcrfx(path)

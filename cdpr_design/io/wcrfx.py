@@ -199,9 +199,10 @@ def import_wcrfx(path) -> Imported:
     m, notes = len(chains), []
     if radii:
         notes.append(
-            f"{cables_phrase(radii, m).replace('cable', 'chain')} leave{'s' if len(radii) in (1, m) else ''} "
-            f"the frame over pulleys (<base radius> {metres(radii.values())}), modelled as fixed anchors at the "
-            "base points, as WireX's default kinematics does: with its pulley kinematics the cable leaves up to "
+            f"{cables_phrase(radii, m).replace('cable', 'chain')} "
+            f"leave{'s' if len(radii) in (1, m) else ''} the frame over pulleys (<base radius> "
+            f"{metres(radii.values())}), modelled as fixed anchors at the base points, as "
+            "WireX's default kinematics does: with its pulley kinematics the cable leaves up to "
             f"{2 * max(radii.values()):.4g} m (twice the radius) from them"
         )
     pattern = robot_el.get("motionpattern")
@@ -211,7 +212,8 @@ def import_wcrfx(path) -> Imported:
         )
     if len(robots) > 1:
         notes.append(
-            f"the file holds {len(robots)} robots; the first is read (`cdpr-design robots {path}` lists them)"
+            f"the file holds {len(robots)} robots; the first is read (`cdpr-design robots "
+            f"{path}` lists them)"
         )
     return Imported(robot, tuple(notes))
 
@@ -243,6 +245,7 @@ def _loads(robot_el: ET.Element, path: Path, m: int) -> np.ndarray | None:
     )
     if not 0 <= lo <= hi:
         raise RobotFileError(
-            f"{path}: <application>: 0 <= min_cable_load <= max_cable_load must hold, got {lo:g}, {hi:g}"
+            f"{path}: <application>: 0 <= min_cable_load <= max_cable_load must hold, got "
+            f"{lo:g}, {hi:g}"
         )
     return np.tile([lo, hi], (m, 1))

@@ -119,7 +119,8 @@ def load(name: str) -> Robot:
     close = difflib.get_close_matches(key, list(index), n=5, cutoff=0.5)
     hint = f"; did you mean {', '.join(repr(index[k][0]) for k in close)}?" if close else ""
     raise InputError(
-        f"unknown robot {name!r}{hint} (`cdpr-design robots` lists the {len(index)} bundled robots)"
+        f"unknown robot {name!r}{hint} (`cdpr-design robots` lists the {len(index)} bundled "
+        "robots)"
     )
 
 

@@ -137,7 +137,8 @@ def _hull_body(points: np.ndarray, name: str) -> Body:
 
 
 def platform_body(robot) -> Body:
-    """The platform's body in the platform frame: the robot file's box, else the attachments' hull."""
+    """The platform's body in the platform frame: the
+    robot file's box, else the attachments' hull."""
     if getattr(robot, "platform_body", None) is not None:
         return _box_body(robot.platform_body, "platform")
     return _hull_body(robot.platform, "platform")

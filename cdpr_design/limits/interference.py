@@ -188,7 +188,8 @@ def interference_sets(robot, rotation=None) -> list[PairSet]:
 
 
 def _wedge_polygon(apex: np.ndarray, e1: np.ndarray, e2: np.ndarray, bounds) -> np.ndarray:
-    """A horizontal wedge apex + alpha e1 + beta e2 (alpha, beta >= 0) clipped to the bounds (2-D)."""
+    """A horizontal wedge apex + alpha e1 + beta e2
+    (alpha, beta >= 0) clipped to the bounds (2-D)."""
     poly = bounds_corners(bounds)
     c, a1, a2 = apex[:2], e1[:2], e2[:2]
     cross = a1[0] * a2[1] - a1[1] * a2[0]
@@ -370,7 +371,8 @@ def check_radius(radius) -> float:
 def interfering_pairs(
     robot, positions, rotation=None, radius: float = 0.0, tol: float = 1e-9
 ) -> np.ndarray:
-    """Which cable pairs touch at each position: (n, P) bool, pairs in :func:`interference_sets` order.
+    """Which cable pairs touch at each position: (n, P) bool, pairs in :func:`interference_sets`
+    order.
 
     Touching means a distance between the cables of at most ``2 radius + tol L`` (L the
     robot's length scale, ``tol`` dimensionless).

@@ -71,12 +71,14 @@ def check_lengths(lengths, m: int, where: str = "cable lengths") -> np.ndarray:
         arr = np.tile(arr, (m, 1))
     if arr.shape != (m, 2):
         raise InputError(
-            f"{where}: expected one [L_min, L_max] or {m} of them (one per cable), got shape {arr.shape}"
+            f"{where}: expected one [L_min, L_max] or {m} of them (one per cable), got "
+            f"shape {arr.shape}"
         )
     for i, (lo, hi) in enumerate(arr, start=1):
         if not (np.isfinite(lo) and np.isfinite(hi)) or lo < 0 or lo > hi:
             raise InputError(
-                f"{where}: cable {i}: expected finite 0 <= L_min <= L_max [m], got [{lo:g}, {hi:g}]"
+                f"{where}: cable {i}: expected finite 0 <= L_min <= L_max [m], got [{lo:g}, "
+                f"{hi:g}]"
             )
     return arr
 

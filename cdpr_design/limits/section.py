@@ -88,7 +88,8 @@ class LimitedSection:
 
     @property
     def inside_segments(self) -> list:
-        """The interference segments that meet the WCW cross-section (the others lie outside it)."""
+        """The interference segments that meet the WCW
+        cross-section (the others lie outside it)."""
         return [s for s, t in zip(self.segments, self.touching) if t]
 
     def interfering_pairs(self) -> list:
@@ -132,7 +133,8 @@ class LimitedSection:
         return out
 
     def lines(self) -> list:
-        """Human-readable lines (``slice --interference``): :func:`summary_lines` of :meth:`summary`."""
+        """Human-readable lines (``slice --interference``):
+        :func:`summary_lines` of :meth:`summary`."""
         return summary_lines(self.summary())
 
 
@@ -143,8 +145,8 @@ def summary_lines(summary: dict) -> list:
     )
     out = [
         f"interference: cables {pairs or 'none'} meet inside; interference-free area "
-        f"{summary['interference_free_area']:.10g} m² ({summary['interference_regions']} region(s), "
-        f"{summary['interference_region']})"
+        f"{summary['interference_free_area']:.10g} m² ({summary['interference_regions']} "
+        f"region(s), {summary['interference_region']})"
     ]
     if summary["collision_free_area"] is not None:
         cables = sorted({c["cable"] for c in summary["collisions"]})
@@ -305,7 +307,8 @@ def limit_section(
         )
     if region.how == "largest" and not region.geometry.is_empty:
         notes.append(
-            "the home position is outside the cut cross-section or on a cut: the largest region is reported"
+            "the home position is outside the cut cross-section or on a cut: the largest "
+            "region is reported"
         )
     return LimitedSection(
         z=z,

@@ -39,8 +39,8 @@ def interference_strips(
     """Cross-sections at height ``z`` of every pair's thickened touching set
     ``{p : dist(cable_i, cable_j) <= 2 radius}``, as shapely polygons clipped to ``bounds``.
 
-    How exact: the distance is exact (:func:`.interference.segment_distance`); the region is found in an
-    exact band (``|n . p + c| <= 2 r max |(p - a_i) x (p - a_j)|`` over the bounds, a
+    How exact: the distance is exact (:func:`.interference.segment_distance`); the region is found
+    in an exact band (``|n . p + c| <= 2 r max |(p - a_i) x (p - a_j)|`` over the bounds, a
     lower bound of the line distance), on a grid aligned with the plane's trace with
     ``STRIP_STEPS_PER_RADIUS`` steps per radius across it, contoured (contourpy) and each
     vertex bisected onto dist = 2 r along its grid edge to 2**-40 of a step.  Between
@@ -239,8 +239,8 @@ def _strip_grid(robot, Ai, Rbi, Aj, Rbj, z, r, bounds, origin, along, across, ha
     offset = float((Aj - Ai) @ np.cross(Rbi - Ai, Rbj - Ai))
 
     def excess(t, s):
-        """dist - 2 r where the lines' distance (a lower bound) allows a touch, else that bound - 2 r
-        (same sign, cheaper)."""
+        """dist - 2 r where the lines' distance (a lower bound) allows a touch, else that bound - 2
+        r (same sign, cheaper)."""
         xy = origin + t[..., None] * along + s[..., None] * across
         p = np.concatenate([xy, np.full(xy.shape[:-1] + (1,), z)], axis=-1).reshape(-1, 3)
         u, v = p - ai, p - aj

@@ -56,7 +56,8 @@ def _box(task_box) -> np.ndarray:
     b = np.asarray(task_box, dtype=float)
     if b.shape != (6,) or not np.all(np.isfinite(b)) or np.any(b[0::2] > b[1::2]):
         raise InputError(
-            f"task box: expected (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}"
+            "task box: expected (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got "
+            f"{task_box}"
         )
     return b.reshape(3, 2).T  # (2, 3): min, max
 

@@ -1,4 +1,5 @@
-"""Volumes of the limited workspaces: the integrals over z of :func:`~.section.limit_section`'s areas.
+"""Volumes of the limited workspaces: the integrals over z of :func:`~.section.limit_section`'s
+areas.
 
 The evaluator (:func:`~cdpr_design.workspace.evaluate_workspace`) finds the WCW's
 z-extent and volume; the limited areas are then integrated over that extent by the

@@ -55,7 +55,8 @@ IMPORTANCE_QUANTILE = 0.25
 
 @dataclass
 class DesignData:
-    """One design of the report (a baseline or the best): its trial row, robot and logged workspace.
+    """One design of the report (a baseline or the best): its trial row, robot and logged
+    workspace.
 
     Attributes
     ----------
@@ -212,7 +213,8 @@ def slice_areas(frame):
 
 
 def slice_outlines(frame, orientation_id: int) -> list:
-    """Loops of one orientation (or -1: the set) as (z [m], points (k, 2) [m], hole), sorted by z."""
+    """Loops of one orientation (or -1: the set) as
+    (z [m], points (k, 2) [m], hole), sorted by z."""
     sel = frame[frame["orientation_id"] == orientation_id]
     out = []
     for (z, _), lp in sel.sort_values(["z", "loop_id", "point_index"]).groupby(
@@ -372,7 +374,8 @@ _NUMBER = re.compile(r"[-+]?\d+(\.\d+)?([eE][-+]?\d+)?")
 
 
 def reason_summary(trials):
-    """Infeasible trials grouped by their reason with the numbers blanked: reason, trials, example."""
+    """Infeasible trials grouped by their reason with
+    the numbers blanked: reason, trials, example."""
     import pandas as pd
 
     bad = trials[~trials["feasible"]]
@@ -435,7 +438,8 @@ def open_storage_study(url: str, name: str):
     """
     if not isinstance(url, str) or not url.startswith(("postgresql", "mysql", "sqlite")):
         raise InputError(
-            f"--storage: expected an RDB URL (postgresql://..., mysql://..., sqlite:///...), got {url!r}"
+            "--storage: expected an RDB URL (postgresql://..., mysql://..., "
+            f"sqlite:///...), got {url!r}"
         )
     import optuna
 
@@ -545,7 +549,8 @@ def importances(study, config, method: str = "auto") -> Importances:
         mine = [t for t in complete if t.user_attrs.get("m") == m]
         if len(mine) < MIN_IMPORTANCE_TRIALS:
             notes.append(
-                f"m = {m}: {len(mine)} complete trial(s), importances need at least {MIN_IMPORTANCE_TRIALS}"
+                f"m = {m}: {len(mine)} complete trial(s), importances need at least "
+                f"{MIN_IMPORTANCE_TRIALS}"
             )
             continue
         params = sorted(set.intersection(*(set(t.params) for t in mine)))
@@ -553,7 +558,8 @@ def importances(study, config, method: str = "auto") -> Importances:
             notes.append(f"m = {m}: every trial scored the same volume, no parameter matters yet")
             continue
         evaluator, used = _evaluator(method)
-        # PED-ANOVA warns that low targets are good: hence -volume (fANOVA explains variance: sign-free)
+        # PED-ANOVA warns that low targets are good: hence
+        # -volume (fANOVA explains variance: sign-free)
         target = (lambda t: t.values[0]) if used == "fANOVA" else (lambda t: -t.values[0])
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
@@ -565,7 +571,8 @@ def importances(study, config, method: str = "auto") -> Importances:
 
 
 def param_importances(study, config) -> tuple[dict, str]:
-    """``(values, note)`` of :func:`importances` with its default method (fANOVA, else PED-ANOVA)."""
+    """``(values, note)`` of :func:`importances` with
+    its default method (fANOVA, else PED-ANOVA)."""
     got = importances(study, config)
     return got.values, got.note
 
@@ -603,7 +610,10 @@ def study_progress(
     if states:
         text += f"; {source}: {running} running, {failed} failed, {waiting} waiting"
     else:
-        text += "; no optuna journal here (a study on PostgreSQL: --storage URL), running and failed trials unknown"
+        text += (
+            "; no optuna journal here (a study on PostgreSQL: --storage URL), running and "
+            "failed trials unknown"
+        )
     text = ("finished: " if finished else "in progress: ") + text
     return {
         "complete": complete,
@@ -646,8 +656,8 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
         other_config = StudyConfig.from_toml(other / "study.toml")
         if not same_study(other_config.raw, config.raw, ("seed", "hours", "trials")):
             raise InputError(
-                f"--seeds {other}/study.toml: not the study of {folder}/study.toml (they may differ "
-                "only in [optimiser] seed, hours and trials)"
+                f"--seeds {other}/study.toml: not the study of {folder}/study.toml (they may "
+                "differ only in [optimiser] seed, hours and trials)"
             )
         others.append((other, other_config.seed, _complete_trials(other)[1]))
     if storage is not None:

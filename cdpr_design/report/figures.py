@@ -56,7 +56,8 @@ def plane_axes(ax, bounds) -> None:
 
 
 def draw_slice(ax, slice_, title: str | None = None) -> None:
-    """Draw Fig. 2 on ``ax``: every curve (thin), intersections (dots), boundary (thick), inside shaded."""
+    """Draw Fig. 2 on ``ax``: every curve (thin),
+    intersections (dots), boundary (thick), inside shaded."""
     from matplotlib.patches import PathPatch
     from matplotlib.path import Path as MplPath
 
@@ -287,7 +288,8 @@ def _equal_3d(ax, box: np.ndarray) -> None:
 
 
 def draw_robot(ax, robot, frame_box, position, rotation=None, title: str = "") -> None:
-    """Frame box (grey), base anchors A_i (dots, numbered), cables and the platform at ``position`` [m]."""
+    """Frame box (grey), base anchors A_i (dots, numbered),
+    cables and the platform at ``position`` [m]."""
     R = np.eye(3) if rotation is None else np.asarray(rotation)
     frame_box = np.asarray(frame_box, dtype=float)
     for a, b in _box_edges(frame_box):
@@ -350,7 +352,8 @@ def _stacked(ax, outlines, colour, max_slices: int = 40) -> None:
 
 
 def workspaces_figure(designs, frame_box, orientation_labels):
-    """Stacked cross-section outlines in 3-D per design, and the area profiles A(z) of all of them."""
+    """Stacked cross-section outlines in 3-D per design,
+    and the area profiles A(z) of all of them."""
     plt = pyplot()
     n = len(designs)
     fig = plt.figure(figsize=(4.6 * n + 5.0, 4.8))
@@ -442,7 +445,8 @@ def history_figure(history):
 
 
 def importance_figure(importances: dict, method: str = "PED-ANOVA"):
-    """Horizontal bars of parameter importances, one panel per cable count (``method`` labels the axis)."""
+    """Horizontal bars of parameter importances, one
+    panel per cable count (``method`` labels the axis)."""
     n = len(importances)
     rows = max(len(v) for v in importances.values())
     fig, axes = pyplot().subplots(1, n, figsize=(5.5 * n, 0.28 * rows + 1.4), squeeze=False)
@@ -504,7 +508,8 @@ def per_m_figure(per_m, trials, spread=None, runs=()):
 
 
 def comparison_figure(designs, orientation_labels, frame_z, task_box: bool):
-    """Baselines against the best: volume per orientation, z-range, closure margin, task-box scale."""
+    """Baselines against the best: volume per orientation,
+    z-range, closure margin, task-box scale."""
     panels = 4 if task_box else 3
     fig, axes = pyplot().subplots(1, panels, figsize=(3.9 * panels, 3.8))
     labels = [d.label for d in designs]

@@ -27,7 +27,8 @@ from .limits_figure import draw_limited_section
 __all__ = ["render", "write_report"]
 
 _CSS = """
-body { font-family: system-ui, -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; margin: 2em auto;
+body { font-family: system-ui, -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; margin: \
+2em auto;
        max-width: 1150px; color: #222; line-height: 1.45; padding: 0 1em; }
 h1 { margin-bottom: 0.1em; } h2 { border-bottom: 1px solid #ccc; margin-top: 2em; }
 table { border-collapse: collapse; margin: 0.6em 0; font-size: 0.9em; }
@@ -38,11 +39,13 @@ pre { background: #f7f7f7; padding: 0.8em; overflow-x: auto; font-size: 0.85em; 
 .status { padding: 0.6em 1em; border-radius: 4px; background: #eef5ee; border: 1px solid #9c9; }
 .status.running { background: #fff6e0; border-color: #e0b050; }
 .note { color: #555; font-size: 0.9em; }
-.bar { background: #ddd; height: 8px; width: 300px; border-radius: 4px; display: inline-block; vertical-align: middle; }
+.bar { background: #ddd; height: 8px; width: 300px; border-radius: 4px; display: inline-block; \
+vertical-align: middle; }
 .bar span { background: #4c72b0; height: 8px; display: block; border-radius: 4px; }
 figure { margin: 0; page-break-inside: avoid; break-inside: avoid; }
 figcaption { color: #555; font-size: 0.85em; }
-@media print { body { max-width: none; margin: 0; } h2 { page-break-after: avoid; } table { page-break-inside: avoid; } }
+@media print { body { max-width: none; margin: 0; } h2 { page-break-after: avoid; } \
+table { page-break-inside: avoid; } }
 """
 
 
@@ -100,7 +103,10 @@ def _key_figures(d: ReportData) -> str:
         if r["task_box_fits"] is None:
             task = "no task box"
         else:
-            task = f"{'fits' if r['task_box_fits'] else 'does not fit'} (scale {_num(r['task_box_scale'], '.3g')})"
+            task = (
+                f"{'fits' if r['task_box_fits'] else 'does not fit'} (scale "
+                f"{_num(r['task_box_scale'], '.3g')})"
+            )
         rows.append(
             [
                 x.label,
@@ -139,17 +145,21 @@ def _key_figures(d: ReportData) -> str:
         out += (
             f"<p>Best design: trial {b['trial_id']}"
             + (
-                f", one of {b['pareto_size']} designs on the Pareto front (the one of largest volume)"
+                f", one of {b['pareto_size']} designs on the Pareto front (the one of "
+                "largest volume)"
                 if b["pareto_size"] > 1
                 else ""
             )
-            + f". Write it as a robot file with <code>cdpr-design best {_e(d.folder)}</code>, then recompute "
-            f"its volume with <code>{_e(b['reproduce'])}</code>.</p>"
+            + f". Write it as a robot file with <code>cdpr-design best {_e(d.folder)}</code>, "
+            f"then recompute its volume with <code>{_e(b['reproduce'])}</code>.</p>"
         )
     else:
         out += f"<p><b>No best design yet:</b> {_e(d.best_note)}.</p>"
     if not d.baselines:
-        out += '<p class="note">The study has no baseline trial (optimiser.baselines), so no gain is given.</p>'
+        out += (
+            '<p class="note">The study has no baseline trial (optimiser.baselines), so no gain '
+            "is given.</p>"
+        )
     return out
 
 
@@ -222,12 +232,14 @@ def _definition(d: ReportData) -> str:
     rows.append(
         [
             "optimiser",
-            f"{c.sampler}, seed {c.seed}, target {target}; baselines: {', '.join(c.baselines) or 'none'}",
+            f"{c.sampler}, seed {c.seed}, target {target}; baselines: "
+            f"{', '.join(c.baselines) or 'none'}",
         ]
     )
     return (
         _table(["what", "setting"], rows, left=2)
-        + f"<details><summary>study.toml as stored in the results folder</summary><pre>{_e(d.study_text)}</pre></details>"
+        + "<details><summary>study.toml as stored in the results "
+        f"folder</summary><pre>{_e(d.study_text)}</pre></details>"
     )
 
 
@@ -254,8 +266,8 @@ def _anchor_tables(d: ReportData) -> str:
             + _table(["cable", "A x", "A y", "A z", "b x", "b y", "b z"], rows)
         )
     return (
-        "<p>Base anchors A<sub>i</sub> in the world frame and platform attachments b<sub>i</sub> in the "
-        "platform frame, metres.</p>" + "".join(out)
+        "<p>Base anchors A<sub>i</sub> in the world frame and platform attachments b<sub>i</sub> "
+        "in the platform frame, metres.</p>" + "".join(out)
     )
 
 
@@ -274,8 +286,8 @@ def _orientation_volumes(d: ReportData) -> str:
         )
     note = (
         (
-            "<p>The study varies the orientation set: each design has its own, and row k is the k-th orientation "
-            "of each design's set (the labels are the best design's).</p>"
+            "<p>The study varies the orientation set: each design has its own, and row k is the "
+            "k-th orientation of each design's set (the labels are the best design's).</p>"
         )
         if d.config.orientation_space.variable
         else ""
@@ -290,8 +302,9 @@ def _orientation_volumes(d: ReportData) -> str:
             for v in (x.row["orientation_volumes"] or [])
         ):
             note += (
-                "<p>Each orientation's own volume is traced only with <code>[evaluation] orientation_volumes = "
-                "true</code>: the set's volume is integrated from its own exact cross-sections.</p>"
+                "<p>Each orientation's own volume is traced only with <code>[evaluation] "
+                "orientation_volumes = true</code>: the set's volume is integrated from its own "
+                "exact cross-sections.</p>"
             )
     return note + _table(
         ["orientation (roll, pitch, yaw) [deg]"] + [f"{x.label} [m³]" for x in d.designs], rows
@@ -300,12 +313,13 @@ def _orientation_volumes(d: ReportData) -> str:
 
 _IMPORTANCE_TEXT = {
     "fANOVA": (
-        "optuna's fANOVA evaluator: the fraction of the volume's variance over the design space that each "
-        "parameter explains, from a random forest (scikit-learn) fitted to the complete trials"
+        "optuna's fANOVA evaluator: the fraction of the volume's variance over the design space "
+        "that each parameter explains, from a random forest (scikit-learn) fitted to the "
+        "complete trials"
     ),
     "PED-ANOVA": (
-        "optuna's PED-ANOVA evaluator, the fallback without scikit-learn: how much each parameter decides "
-        "whether a trial reaches the top quarter of volumes"
+        "optuna's PED-ANOVA evaluator, the fallback without scikit-learn: how much each "
+        "parameter decides whether a trial reaches the top quarter of volumes"
     ),
 }
 
@@ -314,14 +328,18 @@ def _importances(d: ReportData) -> str:
     out = ""
     if d.importances:
         method = d.importance_method or "PED-ANOVA"
-        out += f"<p>Parameter importances by <b>{_e(method)}</b> ({_e(_IMPORTANCE_TEXT.get(method, method))}).</p>"
+        out += (
+            f"<p>Parameter importances by <b>{_e(method)}</b> "
+            f"({_e(_IMPORTANCE_TEXT.get(method, method))}).</p>"
+        )
         out += _img(
             figures.png_bytes(figures.importance_figure(d.importances, method)),
             "parameter importances",
-            f"Importance of each design parameter for the workspace volume ({method}). Parameters belong "
-            "to the generator cable j of each symmetry orbit: base{j}_h is its anchor's height along its "
-            "post, base{j}_s its position along its face, attach{j}_x/y/z its attachment in the platform "
-            "box, all normalised to [0, 1] in their box.",
+            f"Importance of each design parameter for the workspace volume ({method}). "
+            "Parameters belong to the generator cable j of each symmetry orbit: base{j}_h is "
+            "its anchor's height along its post, base{j}_s its position along its face, "
+            "attach{j}_x/y/z its attachment in the platform box, all normalised to [0, "
+            "1] in their box.",
         )
         for m, imp in d.importances.items():
             out += _table(
@@ -334,20 +352,24 @@ def _importances(d: ReportData) -> str:
 
 
 def _fig2(d: ReportData) -> str:
-    """The Fig. 2 arrangement of the best design at mid-height (one exact cross-section, traced now)."""
+    """The Fig. 2 arrangement of the best design at
+    mid-height (one exact cross-section, traced now)."""
     x = d.best
     if x is None or x.robot is None or x.row["z_min"] is None or not np.isfinite(x.row["z_min"]):
         return '<p class="note">No feasible best design: no cross-section to draw.</p>'
     z = (x.row["z_min"] + x.row["z_max"]) / 2
     R = x.rotations[0]
     sl = trace_slice(x.robot, z, R, prune=x.robot.m >= PRUNE_FROM_M)
-    title = f"best design, z = {z:.4g} m, orientation {_rpy_text(d.orientations_rpy[0])}°: area {sl.area:.6g} m²"
+    title = (
+        f"best design, z = {z:.4g} m, orientation {_rpy_text(d.orientations_rpy[0])}°: area "
+        f"{sl.area:.6g} m²"
+    )
     return _img(
         figures.png_bytes(figures.slice_figure(sl, title)),
         "cross-section arrangement",
-        "The seed paper's Fig. 2 for the best design at mid-height: every curve det W_S = 0 of six cables "
-        "(thin), their intersection points (dots), the exact boundary (thick) and the wrench-closure "
-        "cross-section (shaded).",
+        "The seed paper's Fig. 2 for the best design at mid-height: every curve det W_S = 0 of "
+        "six cables (thin), their intersection points (dots), the exact boundary (thick) and the "
+        "wrench-closure cross-section (shaded).",
     )
 
 
@@ -374,8 +396,8 @@ def _front(d: ReportData) -> str:
         + _img(
             figures.png_bytes(figures.front_figure(f)),
             "Pareto front",
-            f"Volume against {', '.join(seconds)} for every feasible trial; the non-dominated ones (circles) "
-            "form the front, the baselines (squares) are the reference designs.",
+            f"Volume against {', '.join(seconds)} for every feasible trial; the non-dominated "
+            "ones (circles) form the front, the baselines (squares) are the reference designs.",
         )
         + _table(["trial", "volume [m³]", *seconds, "baseline"], rows, left=0)
     )
@@ -453,9 +475,9 @@ def _limits(d: ReportData) -> str:
         out += _img(
             figures.png_bytes(fig),
             "cross-section cut by the limits",
-            "The best design's exact cross-section at mid-height with the interference segments of every cable "
-            "pair, the forbidden collision polygons and the length circles; the shaded blue region is the "
-            "interference-free region kept.",
+            "The best design's exact cross-section at mid-height with the interference segments "
+            "of every cable pair, the forbidden collision polygons and the length circles; the "
+            "shaded blue region is the interference-free region kept.",
         )
     return out
 
@@ -511,17 +533,19 @@ def _sensitivity(d: ReportData) -> str:
     return (
         "<h2>Sensitivity to mounting tolerances</h2>"
         f"<p>The best design's volume derivative per base anchor and attachment coordinate [m³/m] "
-        f"(exact shape derivative), and the volume each cable's worst mounting error removes, to first order, "
-        f"at ±{da * 1e3:g} mm per anchor coordinate and ±{db * 1e3:g} mm per attachment coordinate "
-        f"({_e(stated)}). Together these tolerances may remove {_num(g.loss, '.4g')} m³ of "
-        f"{_num(g.volume, '.6g')} m³: the volume guaranteed for every robot built within them is "
-        f"<b>{_num(g.guaranteed, '.6g')} m³</b>. Mount anchors {precise or '–'} most precisely.</p>"
+        "(exact shape derivative), and the volume each cable's worst mounting error removes, to "
+        f"first order, at ±{da * 1e3:g} mm per anchor coordinate and ±{db * 1e3:g} mm per "
+        f"attachment coordinate ({_e(stated)}). Together these tolerances may remove "
+        f"{_num(g.loss, '.4g')} m³ of {_num(g.volume, '.6g')} m³: the volume guaranteed for "
+        f"every robot built within them is <b>{_num(g.guaranteed, '.6g')} m³</b>. Mount anchors "
+        f"{precise or '–'} most precisely.</p>"
         + _table(head, rows, left=0)
         + _img(
             figures.png_bytes(fig),
             "volume sensitivity to the anchors",
-            "Arrows at the base anchors along dV/dA_i, scaled by its magnitude: moving an anchor along its "
-            "arrow grows the workspace fastest, and a long arrow asks for precise mounting.",
+            "Arrows at the base anchors along dV/dA_i, scaled by its magnitude: moving an anchor "
+            "along its arrow grows the workspace fastest, and a long arrow asks for precise "
+            "mounting.",
         )
     )
 
@@ -532,8 +556,8 @@ def _reasons(d: ReportData) -> str:
     h = d.health
     health = (
         (
-            f"<p>Evaluations: {h['warnings']} of {n} trials logged warnings, {h['failed']} failed, "
-            f"{h['timed_out']} of them out of time.</p>"
+            f"<p>Evaluations: {h['warnings']} of {n} trials logged warnings, {h['failed']} "
+            f"failed, {h['timed_out']} of them out of time.</p>"
         )
         if h
         else ""
@@ -542,9 +566,8 @@ def _reasons(d: ReportData) -> str:
         return health + f"<p>All {n} complete trials are feasible.</p>"
     bad = int(r["trials"].sum())
     return (
-        health
-        + f"<p>{bad} of {n} complete trials are infeasible and score a volume of 0. Their reasons, with the "
-        "numbers replaced by #:</p>"
+        health + f"<p>{bad} of {n} complete trials are infeasible and score a volume of 0. Their "
+        "reasons, with the numbers replaced by #:</p>"
         + _table(
             ["reason", "trials", "example"],
             [[k, c, e] for k, c, e in r.itertuples(index=False)],
@@ -563,11 +586,14 @@ def _per_m(d: ReportData) -> str:
     html = "<h2>Cable counts</h2>" + _table(
         ["m", "trials", "feasible", "best volume [m³]", "best trial"], rows, left=0
     )
-    caption = "Best workspace volume per cable count (bars) over the volume of every feasible trial (dots)."
+    caption = (
+        "Best workspace volume per cable count (bars) over the volume of every feasible trial "
+        "(dots)."
+    )
     if d.spread is not None:
         html += (
-            f"<p>Best volume [m³] per cable count in {len(d.runs)} runs of this study under different "
-            "sampler seeds, the first this folder's:</p>"
+            f"<p>Best volume [m³] per cable count in {len(d.runs)} runs of this study under "
+            "different sampler seeds, the first this folder's:</p>"
             + _table(
                 ["m"] + list(d.runs) + ["median", "range"],
                 [
@@ -580,9 +606,9 @@ def _per_m(d: ReportData) -> str:
             )
         )
         caption = (
-            f"Best workspace volume per cable count: the median of {len(d.runs)} seeds' best (bars), their "
-            "range (error bars) and each seed's best (markers), over the volume of every feasible trial of "
-            "this folder's run (dots)."
+            f"Best workspace volume per cable count: the median of {len(d.runs)} seeds' best "
+            "(bars), their range (error bars) and each seed's best (markers), over the volume "
+            "of every feasible trial of this folder's run (dots)."
         )
     figure = figures.per_m_figure(d.per_m, d.trials, d.spread, d.runs)
     return html + _img(figures.png_bytes(figure), "best volume per cable count", caption)
@@ -598,8 +624,9 @@ def render(d: ReportData) -> str:
         f"<h1>Design report: {_e(c.name)}</h1>",
         f"<p>{_e(c.description)}</p>" if c.description else "",
         f'<p class="note">Results folder <code>{_e(d.folder)}</code>; report written '
-        f"{datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC by cdpr-design. Lengths in metres, areas in m², "
-        f"volumes in m³; the workspace is the wrench-closure workspace (WCW) traced exactly.</p>",
+        f"{datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC by cdpr-design. Lengths in metres, "
+        "areas in m², volumes in m³; the workspace is the wrench-closure workspace (WCW) "
+        "traced exactly.</p>",
         _status(d),
         "<h2>Key figures</h2>",
         _key_figures(d),
@@ -612,16 +639,17 @@ def render(d: ReportData) -> str:
             _img(
                 figures.png_bytes(figures.robots_figure(designs, frame_box)),
                 "designs in 3-D",
-                "Frame box (grey), base anchors (black, numbered), cables (blue) and the platform (red box of "
-                "its attachments) placed at the workspace centre, first orientation of the set.",
+                "Frame box (grey), base anchors (black, numbered), cables (blue) and the "
+                "platform (red box of its attachments) placed at the workspace centre, "
+                "first orientation of the set.",
             ),
             _anchor_tables(d),
             "<h2>Workspaces</h2>",
             _img(
                 figures.png_bytes(figures.workspaces_figure(designs, frame_box, labels)),
                 "workspaces",
-                "Logged cross-section outlines stacked in 3-D (holes in red) and the area profile A(z) "
-                "computed from the logged loops.",
+                "Logged cross-section outlines stacked in 3-D (holes in red) and the area "
+                "profile A(z) computed from the logged loops.",
             ),
             _fig2(d),
             "<h3>Volume per orientation</h3>",
@@ -644,8 +672,8 @@ def render(d: ReportData) -> str:
             _img(
                 figures.png_bytes(figures.trials_figure(d.trials)),
                 "trials",
-                "Every feasible trial: volume against the mean closure margin (how deep inside the "
-                "workspace the cables stay balanced) and against the height of the workspace.",
+                "Every feasible trial: volume against the mean closure margin (how deep inside "
+                "the workspace the cables stay balanced) and against the height of the workspace.",
             )
         )
     parts += [
@@ -653,7 +681,8 @@ def render(d: ReportData) -> str:
         _img(
             figures.png_bytes(figures.history_figure(d.history)),
             "optimisation history",
-            "Each complete trial's volume and the best so far, against the trial number and the time.",
+            "Each complete trial's volume and the best so far, against the trial number and "
+            "the time.",
         ),
         _front(d),
         _limits(d),

@@ -1,4 +1,5 @@
-"""Figure of a cross-section cut by the limits (a renderer of :class:`~cdpr_design.limits.LimitedSection`).
+"""Figure of a cross-section cut by the limits (a renderer of
+:class:`~cdpr_design.limits.LimitedSection`).
 
 The WCW cross-section shaded, the home region outlined, interference segments (red where
 they meet the WCW), strips, forbidden collision polygons and the length annuli's circles.

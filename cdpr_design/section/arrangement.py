@@ -10,8 +10,8 @@ component, followed across the slab by root-finding (:mod:`.loops`).
 The cells between consecutive arcs are classified with the point test at their middle,
 a point strictly between the two arcs (so nearer to them than to any other curve), and
 an arc is a boundary arc iff the cells on its two sides differ (the WCW is open, so
-its boundary is where the classes change).  A cell whose two arcs both pass a slab boundary where neither of
-their components has a special point is the continuation of the cell between the
+its boundary is where the classes change).  A cell whose two arcs both pass a slab boundary where
+neither of their components has a special point is the continuation of the cell between the
 same arcs in the previous slab.  Such a chain of cells is classified once, at its
 widest cell: a chain often starts in a sliver next to a point where several curves
 meet, where the point test's margin vanishes and its decision is arbitrary.  The test

@@ -232,8 +232,8 @@ def candidate_arrangement(
             result = _bridged(result)
             dangling = result[4]
             log.info(
-                "trace_slice: loops closed across gaps of at most %.2g at %d points where more than %d curves "
-                "meet (their own arrangement, below the resolution; z=%g)",
+                "trace_slice: loops closed across gaps of at most %.2g at %d points where more "
+                "than %d curves meet (their own arrangement, below the resolution; z=%g)",
                 gaps.max(),
                 len(ends),
                 PENCIL_CURVES,
@@ -286,7 +286,8 @@ def candidate_arrangement(
                     owners=owners,
                 )
                 if np.array_equal(more, keep) and _beyond(result, inside):
-                    continue  # a piece beyond the box arranged: the kept curves, in a box that holds it
+                    # a piece beyond the box arranged: the kept curves, in a box that holds it
+                    continue
                 # a piece whose ends are cut by curves those lines do not cross (a sliver):
                 # every curve crossing growing windows about the places, while they are few
                 # (next to a post, even a small window holds hundreds of curves, whose
@@ -295,11 +296,12 @@ def candidate_arrangement(
                 if np.array_equal(more, keep) and (
                     len(comps) <= COVER_CURVES or unsettled_fallback
                 ):
-                    break  # the cover disagrees, no candidate is left to add: every curve, while few
+                    # the cover disagrees, no candidate is left to add: every curve, while few
+                    break
                 if np.array_equal(more, keep) and not _beyond(result, inside):
                     log.info(
-                        "trace_slice: the loops leave out %d places of the point test that no candidate "
-                        "settles (z=%g); kept as traced",
+                        "trace_slice: the loops leave out %d places of the point test that no "
+                        "candidate settles (z=%g); kept as traced",
                         len(wrong),
                         z,
                     )
@@ -311,7 +313,8 @@ def candidate_arrangement(
         keep = more
     if len(comps) > FALLBACK_CURVES and not unsettled_fallback:  # every curve would be hundreds
         log.info(
-            "trace_slice: candidate curves did not settle (z=%g, %d of %d curves kept); kept as traced",
+            "trace_slice: candidate curves did not settle (z=%g, %d of %d curves kept); "
+            "kept as traced",
             z,
             int(np.count_nonzero(keep)),
             len(comps),
@@ -322,7 +325,8 @@ def candidate_arrangement(
 
 
 def first_lines(n_curves: int) -> int:
-    """Lines per direction of the first pass across the box for this many curves (bounds included)."""
+    """Lines per direction of the first pass across
+    the box for this many curves (bounds included)."""
     scaled = PRUNE_LINES * np.sqrt(PRUNE_LINES_CURVES / max(n_curves, 1))
     return int(np.clip(round(scaled), PRUNE_LOCAL_LINES, PRUNE_LINES))
 
@@ -374,7 +378,8 @@ class _Checked:
         return self.pencil_curves
 
     def cover(self, loops, check) -> np.ndarray:
-        """``check(rings)`` of the loops' closed polylines, unless these loops were checked before."""
+        """``check(rings)`` of the loops' closed polylines,
+        unless these loops were checked before."""
         rings = [np.concatenate([t.points[:-1] for t in lp.traces]) for lp in loops]
         key = tuple(r.tobytes() for r in rings)
         if key not in self.covers:

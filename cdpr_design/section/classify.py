@@ -48,7 +48,8 @@ def hyperplanes(m: int) -> tuple[np.ndarray, np.ndarray]:
 
 @lru_cache(maxsize=None)
 def _members(m: int) -> np.ndarray:
-    """For each 6-set s, the 6 (hyperplane, slot) pairs of ``hyperplanes(m)[0]`` equal to s: (C(m, 6), 6, 2)."""
+    """For each 6-set s, the 6 (hyperplane, slot) pairs of
+    ``hyperplanes(m)[0]`` equal to s: (C(m, 6), 6, 2)."""
     idx = hyperplanes(m)[0]
     t, k = np.nonzero(idx >= 0)
     order = np.argsort(idx[t, k], kind="stable")

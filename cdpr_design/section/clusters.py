@@ -1,12 +1,12 @@
 """Step 2, completed: the special points of an arrangement, from its pairwise intersections.
 
 The intersections of every pair of components and the critical points of each
-(:mod:`~cdpr_design.section.intersect`) are merged into special points: clusters within the merge tolerance,
-split again where their members are distinct beyond their own uncertainty (families of
+(:mod:`~cdpr_design.section.intersect`) are merged into special points: clusters within the merge
+tolerance, split again where their members are distinct beyond their own uncertainty (families of
 nearly coincident curves next to a flat face), where three or more curves pass through
 one point made that point again (:func:`.pencil.concurrent`), each represented by the
-member nearest to all its curves at once.  Each special point also records the components through it:
-every one within the merge tolerance (which stops a cell inheriting its class across
+member nearest to all its curves at once.  Each special point also records the components through
+it: every one within the merge tolerance (which stops a cell inheriting its class across
 it), and those through it to its own uncertainty (where arc ends are snapped).
 """
 

@@ -37,7 +37,8 @@ RESIDUAL_TOL = 1e-9
 
 
 def _derivative(c: np.ndarray, axis: int) -> np.ndarray:
-    """Coefficients (..., 4, 4, 4) of the derivative along ``axis`` (0, 1, 2) of trivariate cubics."""
+    """Coefficients (..., 4, 4, 4) of the derivative
+    along ``axis`` (0, 1, 2) of trivariate cubics."""
     c = np.moveaxis(c, c.ndim - 3 + axis, 0)
     d = np.zeros_like(c)
     d[:3] = c[1:] * np.arange(1, 4).reshape((3,) + (1,) * (c.ndim - 1))

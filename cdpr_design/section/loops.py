@@ -205,8 +205,8 @@ def follow_runs(runs: dict, comps, degrees) -> list:
             )
             if 2 * np.count_nonzero(~done) > MAX_PENDING:
                 log.warning(
-                    "%d arc pieces did not reach the quadrature tolerance by depth %d (near-degenerate curves); "
-                    "their noise-level error is accepted",
+                    "%d arc pieces did not reach the quadrature tolerance by depth %d "
+                    "(near-degenerate curves); their noise-level error is accepted",
                     np.count_nonzero(~done),
                     depth,
                 )

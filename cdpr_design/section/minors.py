@@ -5,7 +5,8 @@ i in S: a polynomial of degree <= 3 in the position, which vanishes where the si
 columns are linearly dependent.  It is fitted once per
 orientation as a trivariate cubic in normalised coordinates ``X = (p - centre) / scale``
 (exact tensor interpolation on a 4 x 4 x 4 Chebyshev grid, elementwise and so the same on
-every machine; the dropped coefficients of degree > 3 check the degree bound), and every cross-section substitutes its height instead of refitting.
+every machine; the dropped coefficients of degree > 3 check the degree bound), and every
+cross-section substitutes its height instead of refitting.
 
 **Flat faces.**  Where k >= 4 cables are horizontal in one plane z = c (cable i is
 horizontal at ``c = A_iz - (R b_i)_z``), their four coplanar lines are linearly
@@ -115,7 +116,8 @@ def set_values(
 
 
 def _divide_z(c: np.ndarray, root: float) -> tuple[np.ndarray, np.ndarray]:
-    """Divide c[..., i, j, k] (coefficient of X^i Y^j Z^k) by (Z - root): quotient, remainder (..., 4, 4)."""
+    """Divide c[..., i, j, k] (coefficient of X^i Y^j Z^k)
+    by (Z - root): quotient, remainder (..., 4, 4)."""
     q = np.zeros_like(c)
     acc = np.zeros(c.shape[:-1])
     for k in range(3, -1, -1):  # Horner from the top power of Z

@@ -278,7 +278,8 @@ def _several_curves(cluster: np.ndarray, pair_comps: np.ndarray) -> np.ndarray:
 
 
 def _sines(C: np.ndarray, pts: np.ndarray, pair_comps: np.ndarray) -> np.ndarray:
-    """|sin| of the angle between the two curves of each pair (indices (k, 2) into C) at pts (k, 2)."""
+    """|sin| of the angle between the two curves of
+    each pair (indices (k, 2) into C) at pts (k, 2)."""
     u, v = pts[:, 0], pts[:, 1]
     F, G = C[pair_comps[:, 0]], C[pair_comps[:, 1]]
     fu, fv = poly.evaluate_rows(poly.d_du(F), u, v), poly.evaluate_rows(poly.d_dv(F), u, v)

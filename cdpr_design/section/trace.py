@@ -1,7 +1,8 @@
 """trace_slice: the exact boundary of a constant-orientation WCW cross-section.
 
 The seed paper's five steps, in order: the curves f_S = 0 of the 6-sets, on which the
-boundary lies (:mod:`~cdpr_design.section.curves`); their intersections (:mod:`~cdpr_design.section.intersect`,
+boundary lies (:mod:`~cdpr_design.section.curves`); their intersections
+(:mod:`~cdpr_design.section.intersect`,
 :mod:`~cdpr_design.section.clusters`); the arcs between them and the test of each arc
 (:mod:`.arrangement`); the loops the boundary arcs close into, and their area
 (:mod:`.loops`).
@@ -211,7 +212,8 @@ def trace_slice(
         or bounds[2] >= bounds[3]
     ):
         raise InputError(
-            f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}"
+            "bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < "
+            f"ymax, got {bounds}"
         )
     hint = None if hint is None else {(int(o), tuple(int(i) for i in S)) for o, S in hint}
     sides = (bounds[1] - bounds[0], bounds[3] - bounds[2])
@@ -319,7 +321,8 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
         )
         degrees = list(poly.degrees_in_v(np.array([c.C for c in candidates]), 1e-12))
 
-        def own_boundaries():  # the curves of every orientation's own boundary, which hold the set's
+        # the curves of every orientation's own boundary, which hold the set's
+        def own_boundaries():
             held = _within_own(robot, z, Rs, bounds)[1]
             return np.array(
                 [(c.orientations[0], c.sets[0]) in held for c in curves]
@@ -559,7 +562,8 @@ def _within_own(robot, z: float, Rs, box) -> tuple:
 
 
 def _empty_slice(z: float, rotation, bounds, t0: float) -> Slice:
-    """An empty cross-section (the orientations' bounds do not overlap, or one of them has none)."""
+    """An empty cross-section (the orientations'
+    bounds do not overlap, or one of them has none)."""
     frame = SliceFrame(centre=np.zeros(2), scale=1.0, angle=ANGLES[0], z=z)
     nothing = np.zeros(0, dtype=int)
     arrangement = Arrangement(

@@ -118,10 +118,12 @@ class Arc:
     """
 
     points: np.ndarray  # (k, 2) world [m], travel order (WCW on the left)
-    combinations: tuple  # every 6-set (1-based cable numbers) whose curve contains the arc: those carrying it
-    # to rounding first (the first is the label), then those nearly coinciding with it (:data:`.curves.EXACT_TOL`)
+    combinations: tuple  # every 6-set (1-based cable numbers) whose curve contains the arc: those
+    # carrying it to rounding first (the first is the label), then those nearly coinciding with it
+    # (:data:`.curves.EXACT_TOL`)
     kind: str  # "line", "conic", "cubic" or "bound"
-    orientations: tuple = ()  # per 6-set: the index of its orientation in the traced set (0 for one rotation)
+    # per 6-set: the index of its orientation in the traced set (0 for one rotation)
+    orientations: tuple = ()
     near: int = 0  # how many of the last combinations only nearly coincide with the arc
 
     @property
@@ -182,8 +184,9 @@ class Arrangement:
 
     curves: tuple  # dicts: kind, combinations, coefficients (local)
     intersections: np.ndarray  # (n, 2) world [m]
-    pieces: dict  # arrays over arc pieces: curve, slab, classification ("boundary", "inside", "outside");
-    # the boundary pieces only in an arrangement of more than arrangement.CHUNK_PIECES pieces
+    pieces: dict  # arrays over arc pieces: curve, slab, classification ("boundary", "inside",
+    # "outside"); the boundary pieces only in an arrangement of more than arrangement.CHUNK_PIECES
+    # pieces
     frame: SliceFrame
     zero_curves: int  # 6-sets whose determinant vanishes identically on the plane
     n_components: (
@@ -239,7 +242,8 @@ class Slice:
     @property
     def moments(self) -> np.ndarray:
         """First moments (∬ x dA, ∬ y dA) [m^3], integrated on the exact arcs as the area is
-        (the loops' polylines are chords of them: their centroid is off by up to ~4e-4 of the size)."""
+        (the loops' polylines are chords of them: their centroid is off by up to ~4e-4 of the
+        size)."""
         return np.sum([lp.moments for lp in self.loops], axis=0) if self.loops else np.zeros(2)
 
     @property

@@ -103,7 +103,8 @@ def _perturbed(m: int, rng) -> Robot:
 
 
 def z_bound(robot: Robot, R: np.ndarray) -> tuple[float, float]:
-    """Lowest and highest height [m] of the points ``A_i - R b_i``, which bound the workspace in z."""
+    """Lowest and highest height [m] of the points
+    ``A_i - R b_i``, which bound the workspace in z."""
     a = robot.base - robot.platform @ R.T
     return float(a[:, 2].min()), float(a[:, 2].max())
 

@@ -181,7 +181,8 @@ def check_bound_arcs(s):
 
 
 def assert_row_area(s, robot, z, R, bounds=None, rel=1e-9, **kw):
-    """The traced area agrees with :func:`~cdpr_design.testing.reference.row_area`, which must converge.
+    """The traced area agrees with :func:`~cdpr_design.testing.reference.row_area`, which must
+    converge.
 
     Agreement within 3 times the reference's error bound or ``rel`` of the area, whichever
     is larger; ``kw`` go to ``row_area``.  Returns the reference area [m^2] and its error bound.

@@ -51,7 +51,8 @@ def areas(path: str) -> list[tuple[float, float]]:
 
 
 def run_config(config, path: str) -> list:
-    """:func:`areas` of the pickled cases in a fresh process under ``config`` (see :data:`CONFIGS`)."""
+    """:func:`areas` of the pickled cases in a fresh
+    process under ``config`` (see :data:`CONFIGS`)."""
     threads, core, disabled = config
     env = dict(os.environ, OPENBLAS_NUM_THREADS=threads, OMP_NUM_THREADS=threads)
     for key, value in (("OPENBLAS_CORETYPE", core), ("NPY_DISABLE_CPU_FEATURES", disabled)):

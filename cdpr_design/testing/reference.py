@@ -302,7 +302,8 @@ def row_area(
     n_samples=128,
     max_panels=4000,
 ):
-    """Area [m^2] by adaptive Gauss-Kronrod (7, 15) quadrature of the row lengths, and its error bound.
+    """Area [m^2] by adaptive Gauss-Kronrod (7, 15) quadrature of the row lengths, and its error
+    bound.
 
     The integrand L(v) (exact row lengths, :func:`row_lengths`) is smooth between the
     heights of the cross-section's corners and tangencies, where it has kinks and

@@ -21,4 +21,7 @@ def median_time(fn, repeats: int):
 
 def machine_label() -> str:
     """Host, processor and Python version, for a benchmark's output."""
-    return f"{platform.node()} {platform.processor() or platform.machine()}, Python {platform.python_version()}"
+    return (
+        f"{platform.node()} {platform.processor() or platform.machine()}, Python "
+        f"{platform.python_version()}"
+    )

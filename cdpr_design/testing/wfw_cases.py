@@ -112,7 +112,10 @@ class Case:
         return out
 
     def label(self) -> str:
-        return f"{self.source}: {self.robot.name} rpy {self.rpy} z={self.z!r} ({self.kind}) {self.required}"
+        return (
+            f"{self.source}: {self.robot.name} rpy {self.rpy} z={self.z!r} ({self.kind}) "
+            f"{self.required}"
+        )
 
 
 def _perturbed(m: int, rng) -> Robot:

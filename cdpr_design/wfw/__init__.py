@@ -5,10 +5,10 @@ Modules: :mod:`.wrench_set` (the required box, the weight, tension limits),
 :mod:`.capacity` (the point test by hyperplane shifting and the capacity margin),
 :mod:`.terms` (the margin's facet terms and their gradients), :mod:`.follow`
 (continuation along a term), :mod:`.area` (Green's theorem on the pieces),
-:mod:`~cdpr_design.wfw.trace` (exact cross-sections: loops of arcs), :mod:`.section` (cross-sections,
-exact by default, row-wise as the reference), :mod:`.evaluate` (the volume on exact
-cross-sections), :mod:`.volume` (volume over z), :mod:`.certificate` (task boxes proven inside),
-:mod:`~cdpr_design.wfw.types` (the values returned).
+:mod:`~cdpr_design.wfw.trace` (exact cross-sections: loops of arcs), :mod:`.section`
+(cross-sections, exact by default, row-wise as the reference), :mod:`.evaluate` (the volume
+on exact cross-sections), :mod:`.volume` (volume over z), :mod:`.certificate` (task boxes
+proven inside), :mod:`~cdpr_design.wfw.types` (the values returned).
 """
 
 from .capacity import Feasibility, capacity_margin, feasibility, wrench_feasible, zonotope_margin

@@ -1,4 +1,5 @@
-"""Area and first moments of a traced WFW cross-section: Green's theorem on its smooth pieces (numba).
+"""Area and first moments of a traced WFW cross-section: Green's theorem on its smooth pieces
+(numba).
 
 On a piece (one term, one pattern: a smooth curve between corners and kinks) the traced
 points split it into **sub-pieces** along which the tangent stays within ``MAX_SPREAD`` of

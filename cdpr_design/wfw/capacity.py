@@ -234,7 +234,8 @@ def feasibility(
 def capacity_margin(
     robot, positions, rotation=None, wrench_set: WrenchSet | None = None, **kwargs
 ) -> np.ndarray:
-    """Capacity margin [N], shape (n,): > 0 inside the wrench-feasible workspace (see :func:`feasibility`)."""
+    """Capacity margin [N], shape (n,): > 0 inside the
+    wrench-feasible workspace (see :func:`feasibility`)."""
     return feasibility(robot, positions, rotation, wrench_set, **kwargs).margin
 
 

@@ -17,8 +17,8 @@ where d_i is the distance from the point A_i - R b_i to the box (the cable's len
 least d_i there, and the unit vector u_i moves by at most |p - p'| / d_i), and L the moment
 scale of the margin. A box of half-diagonal rho whose centre c has
 ``s(c) - K rho > threshold`` therefore holds only wrench-feasible poses. Boxes that this
-does not prove are halved along their long sides, down to ``levels`` times; a centre or corner whose
-margin is not above the threshold, confirmed by the LP test, is a witness that the box is
+does not prove are halved along their long sides, down to ``levels`` times; a centre or corner
+whose margin is not above the threshold, confirmed by the LP test, is a witness that the box is
 not inside.
 
 The bound holds for any geometry (parallel cables, rank-deficient 5-subsets, flat

@@ -1,4 +1,5 @@
-"""Volume of the wrench-feasible workspace on its exact cross-sections (the arcs of :mod:`~cdpr_design.wfw.trace`).
+"""Volume of the wrench-feasible workspace on its exact cross-sections (the arcs of
+:mod:`~cdpr_design.wfw.trace`).
 
 The WCW evaluator's quadrature (:mod:`cdpr_design.workspace.evaluate`) on the WFW's own
 cross-sections, for one orientation or an orientation set (the exact AND of the

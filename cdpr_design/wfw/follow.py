@@ -21,9 +21,9 @@ the turn of the tangent; a step next to another term's zero is checked at its mi
 too (a term can cut a short notch between two points).
 
 The context ``P`` is the tuple ``(Cs, Bs, five, mid, spread, q, h, t2, t3, t4, t5,
-bounds, rest)`` (rest: :func:`.terms.complements`) and ``sc`` the scalars ``(thr, rank_tol, slope, size, eps, noise)``: threshold [N],
-rank tolerance, the bounds' slope [N/m], the bounds' size [m], the value below which
-a term counts as negative [N] and the terms' rounding [N].
+bounds, rest)`` (rest: :func:`.terms.complements`) and ``sc`` the scalars ``(thr, rank_tol, slope,
+size, eps, noise)``: threshold [N], rank tolerance, the bounds' slope [N/m], the bounds' size [m],
+the value below which a term counts as negative [N] and the terms' rounding [N].
 """
 
 from __future__ import annotations
@@ -121,7 +121,8 @@ def all_values(P, sc, x, y, out):
 
 @njit(cache=True, nogil=True)
 def margins(P, sc, xs, ys, out, which):
-    """The least term at each point (xs, ys) into out, its id into which (the bounds' sides not counted)."""
+    """The least term at each point (xs, ys) into out,
+    its id into which (the bounds' sides not counted)."""
     K = P[2].shape[0]
     nf = P[0].shape[0] * K * 2
     buf = np.empty(nf + 4)
@@ -347,7 +348,8 @@ def follow(P, sc, tid, pat, x0, y0, h0, hmin, hmax, sx, sy, stid, closable, pts,
                     lam_corner = lam
                     other = s
         if other < 0:
-            # a short notch between p and q: look at the middle when another term is near zero at both ends
+            # a short notch between p and q: look at the middle
+            # when another term is near zero at both ends
             lp, _ = _least_other(vp, tid, nf)
             lq, _ = _least_other(vq, tid, nf)
             if lp < gnorm * d and lq < gnorm * d and d > 1e-9 * size:
@@ -463,7 +465,8 @@ def corner(P, sc, ta, pa, tb, px, py, qx, qy, pb, res):
 
 @njit(cache=True, nogil=True)
 def kink(P, sc, ta, pa, comp, px, py, qx, qy, res):
-    """The point between p and q where the sign ``comp`` of the piece (ta, pa) flips: res = (x, y)."""
+    """The point between p and q where the sign ``comp``
+    of the piece (ta, pa) flips: res = (x, y)."""
     m = P[0].shape[1]
     kv = np.empty(m + 6)
     g = np.empty(2)

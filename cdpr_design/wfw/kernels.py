@@ -76,7 +76,8 @@ def _normal(W, cols, A, v, normal):
 
 @njit(cache=True, nogil=True)
 def margins(W, five, mid, spread, q, half, rank_tol, margin, subset):
-    """Capacity margins of W (n, 6, m) into ``margin`` (n,), binding subsets into ``subset`` (n,)."""
+    """Capacity margins of W (n, 6, m) into ``margin``
+    (n,), binding subsets into ``subset`` (n,)."""
     n, _, m = W.shape
     A = np.empty((6, 5))
     v = np.empty((5, 6))

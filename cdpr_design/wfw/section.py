@@ -3,9 +3,9 @@
 The WFW's boundary is made of pieces of the surfaces ``capacity margin = 0``, which
 carry square roots (unit columns) and are not the cubic curves of the WCW.
 :func:`trace_wfw_slice` traces them exactly by default (``method="arcs"``,
-:mod:`~cdpr_design.wfw.trace`: loops of arcs labelled with their facet terms).  With ``method="rows"``
-the cross-section at height z is computed row by row, the reference the tests and the
-harness compare the arcs with:
+:mod:`~cdpr_design.wfw.trace`: loops of arcs labelled with their facet terms).  With
+``method="rows"`` the cross-section at height z is computed row by row, the reference the
+tests and the harness compare the arcs with:
 
 1. **Seed.**  When the required box of cable wrenches contains the origin (the
    external box reaches the weight's opposite in every direction, e.g. no weight),
@@ -22,7 +22,8 @@ harness compare the arcs with:
    still holds (the seed's polygon lies inside the exact boundary) is pushed outwards.
 3. **Events.**  Heights where the number of intervals on a row changes (a component
    begins or ends, two merge, a hole opens) are bracketed by bisection to
-   ``max(1e-11, 1e-3 tol)`` of the bounds' height (brackets within 1e-7 of it are one); there the width w(y) has square-root ends or jumps.
+   ``max(1e-11, 1e-3 tol)`` of the bounds' height (brackets within 1e-7 of it are one); there the
+   width w(y) has square-root ends or jumps.
 4. **Area.**  ``A = ∫ w(y) dy`` by adaptive Simpson with Richardson correction in a
    cos-substituted variable on each piece between events
    (:func:`cdpr_design.workspace.quadrature.simpson`, the WCW evaluator's quadrature),
@@ -64,7 +65,8 @@ X_TOL = 1e-12
 #: Events are bracketed to this fraction of the bounds' height, or to 1e-3 tol of it if
 #: wider (the trapezoid across a bracket costs at most its width times the row width).
 Y_TOL = 1e-11
-#: Golden-section steps deciding whether a sampled extremum hides two roots (0.618^40 ~ 4e-9 of two samples' spacing).
+#: Golden-section steps deciding whether a sampled extremum
+#: hides two roots (0.618^40 ~ 4e-9 of two samples' spacing).
 GOLDEN_STEPS = 40
 #: Intervals narrower than this fraction of the bounds' width are dropped (root pairs at
 #: rounding level where the margin touches the threshold).
@@ -86,7 +88,8 @@ def seed_contains_wfw(robot, wrench_set=None, *, mass=None, gravity=None) -> boo
 
 
 class _Rows:
-    """Computes and caches the WFW intervals of rows y = const (the ``slicer`` of :func:`simpson`)."""
+    """Computes and caches the WFW intervals of rows
+    y = const (the ``slicer`` of :func:`simpson`)."""
 
     def __init__(self, robot, z, R, region, bounds, params, samples):
         self.robot, self.z, self.R, self.region, self.bounds = robot, float(z), R, region, bounds
@@ -428,8 +431,8 @@ def trace_wfw_slice(
     robot : Robot
     z : float [m]
     rotation : array_like, shape (3, 3) or (n, 3, 3), optional
-        Platform orientation, or an orientation set (:mod:`cdpr_design.orientations`): positions feasible at
-        every orientation, seeded by the set's exact WCW cross-section.
+        Platform orientation, or an orientation set (:mod:`cdpr_design.orientations`): positions
+        feasible at every orientation, seeded by the set's exact WCW cross-section.
     wrench_set : WrenchSet, optional
         Required external wrenches (none by default; the weight counts when the robot
         or the set gives a mass).
@@ -446,8 +449,9 @@ def trace_wfw_slice(
     samples : int
         Samples per chord of the seed (module docstring; rows only).
     method : {"arcs", "rows"}
-        The exact boundary traced as arcs of the margin's facet terms (:mod:`~cdpr_design.wfw.trace`;
-        ``tol`` does not apply: the area is exact to ~1e-12), or the row-wise reference.
+        The exact boundary traced as arcs of the margin's facet terms
+        (:mod:`~cdpr_design.wfw.trace`; ``tol`` does not apply: the area is exact to ~1e-12), or
+        the row-wise reference.
     cover : int, optional
         Arcs: cells the certified cover evaluates at most (default
         :data:`.trace.COVER_BUDGET`; 0 keeps only the seed grid).
@@ -485,7 +489,8 @@ def trace_wfw_slice(
                 or bounds[2] >= bounds[3]
             ):
                 raise InputError(
-                    f"bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and ymin < ymax, got {bounds}"
+                    "bounds must be finite (xmin, xmax, ymin, ymax) with xmin < xmax and "
+                    f"ymin < ymax, got {bounds}"
                 )
         if cover is not None and (int(cover) != cover or cover < 0):
             raise InputError(f"cover must be an integer >= 0, got {cover}")

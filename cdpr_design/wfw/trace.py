@@ -104,7 +104,8 @@ START_VOLUME = 1e-6
 MAX_RETRIES = 6
 #: A loop longer than this many times the bounds' perimeter is given up (left open).
 MAX_LENGTH = 20
-#: A term below -EPS times the largest tension limit is negative (rounding of the terms is ~1e-13 of it).
+#: A term below -EPS times the largest tension limit
+#: is negative (rounding of the terms is ~1e-13 of it).
 EPS = 1e-12
 #: The terms' rounding, times the largest tension limit (Newton stops there).
 NOISE = 1e-14
@@ -895,7 +896,8 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from) -> dic
         sure = np.abs(F) > L * r
         inside = traced.inside(cx, cy)
         wrong = (F > 0) != inside
-        # the centre's sign is exact: a disagreement is a missed piece (or the polygon's chord error)
+        # the centre's sign is exact: a disagreement is
+        # a missed piece (or the polygon's chord error)
         if wrong.any():
             again = False
             for k in np.flatnonzero(wrong):

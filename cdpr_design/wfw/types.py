@@ -28,8 +28,9 @@ class WfwArc:
     orientation: int = 0  # index of the orientation in the traced set
     cables: tuple = ()  # the 5-subset, 1-based cable numbers
     side: int = 0  # +1 or -1: which of the facet's two planes
-    vertex: tuple = ()  # (6,) signs of the required box's vertex on the facet (0: the box is flat there)
-    signs: tuple = ()  # (m,) signs of n · w_j (0 for the cables of the subset and those of fixed tension)
+    vertex: tuple = ()  # (6,) signs of the required box's vertex on the facet (0: the box is flat
+    # there) (m,) signs of n · w_j (0 for the cables of the subset and those of fixed tension)
+    signs: tuple = ()
     term: int = -1  # term id (:mod:`.terms`)
 
     @property
@@ -60,7 +61,8 @@ class WfwArc:
 
 @dataclass(frozen=True)
 class WfwLoop:
-    """A closed boundary loop of a WFW cross-section: counter-clockwise outer boundary, or clockwise hole."""
+    """A closed boundary loop of a WFW cross-section:
+    counter-clockwise outer boundary, or clockwise hole."""
 
     points: np.ndarray  # (k, 2) world [m], the arcs' points in travel order (first != last)
     hole: bool
@@ -98,7 +100,8 @@ class WfwSlice:
     touches_bounds: bool = False
     evaluations: int = 0  # margin evaluations
     seconds: float = 0.0
-    method: str = "rows"  # "rows" (this module) or "arcs" (the exact boundary, :mod:`~cdpr_design.wfw.trace`)
+    # "rows" (this module) or "arcs" (the exact boundary, :mod:`~cdpr_design.wfw.trace`)
+    method: str = "rows"
     loops: tuple = ()  # arcs: WfwLoop (counter-clockwise outer boundaries, clockwise holes)
     unclosed: int = 0  # arcs: boundary loops that did not close (0 when consistent)
     cover: dict | None = (

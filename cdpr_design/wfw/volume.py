@@ -6,8 +6,8 @@ The same tolerance logic as the WCW evaluator (:mod:`cdpr_design.workspace.evalu
   the WCW; with the seed "bounds" the WFW can reach beyond it: give ``z_range``) and
   bisection on emptiness to ``tol / 4`` times that height;
 * every change of the cross-section's type (the sequence of interval counts per row
-  between its events, :func:`signature`: components appearing, merging, holes) is bracketed by bisection
-  (:func:`cdpr_design.workspace.events.resolve`), and so are the WCW's flat faces
+  between its events, :func:`signature`: components appearing, merging, holes) is bracketed by
+  bisection (:func:`cdpr_design.workspace.events.resolve`), and so are the WCW's flat faces
   (planes of >= 4 horizontal cables: with a small required set the WFW's area jumps
   there too), at and 1e-9 of the height either side;
 * ``V = ∫ A(z) dz`` by adaptive Simpson with Richardson correction on a

@@ -168,7 +168,8 @@ class WrenchSet:
 
     @classmethod
     def from_toml(cls, path) -> "WrenchSet":
-        """Read a wrench-set TOML file; raises :class:`WrenchSetFileError` naming the file and the key."""
+        """Read a wrench-set TOML file; raises
+        :class:`WrenchSetFileError` naming the file and the key."""
         return cls.from_dict(
             read_toml(path, WrenchSetFileError, "wrench-set file"), origin=str(Path(path))
         )
@@ -245,7 +246,8 @@ def tension_limits(
             or np.any(t[:, 0] > t[:, 1])
         ):
             raise InputError(
-                f"tension limits must be ({robot.m}, 2) or (2,) finite [t_min, t_max] with 0 <= t_min <= t_max, got {limits!r}"
+                f"tension limits must be ({robot.m}, 2) or (2,) finite [t_min, t_max] with "
+                f"0 <= t_min <= t_max, got {limits!r}"
             )
     elif robot.tension_limits is not None:
         t = robot.tension_limits

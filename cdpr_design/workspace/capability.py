@@ -88,7 +88,8 @@ def _tilt(axis: int, sign: int, angle: float) -> np.ndarray:
 def tilt_capability(
     robot, box, *, mount=None, max_angle: float = 30.0, step: float = 0.25
 ) -> tuple[float, int]:
-    """Largest tilt [deg] in [0, max_angle], to ``step``, for which ``box`` fits (module docstring).
+    """Largest tilt [deg] in [0, max_angle], to ``step``, for which ``box`` fits (module
+    docstring).
 
     Parameters
     ----------

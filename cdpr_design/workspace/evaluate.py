@@ -124,7 +124,8 @@ class _Slicer:
         self.pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
 
     def _hint(self, j: int, z: float):
-        """The boundary curves of orientation j's cached cross-section nearest to z (None if none)."""
+        """The boundary curves of orientation j's cached
+        cross-section nearest to z (None if none)."""
         near = [(abs(zz - z), zz) for jj, zz in self.curves if jj == j]
         return self.curves[(j, min(near)[1])] if near and self.prune[j == SET] else None
 
@@ -407,7 +408,8 @@ def evaluate_workspace(
         box = np.asarray(task_box, dtype=float)
         if box.shape != (6,) or not np.all(np.isfinite(box)) or np.any(box[0::2] > box[1::2]):
             raise InputError(
-                f"task_box must be (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, got {task_box}"
+                "task_box must be (xmin, xmax, ymin, ymax, zmin, zmax) with min <= max, "
+                f"got {task_box}"
             )
     # candidate curves for many cables, and for the set (the union of the orientations' curves)
     prune = (default_prune(robot), True) if prune is None else (bool(prune), bool(prune))

@@ -106,8 +106,8 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float, events=N
     ``known`` maps z [m] to (signature, area [m²]) and gains the search's heights;
     ``probe(zs)`` gives those of a batch, None where the tracer could not close a
     cross-section (near degenerate heights, erratically): the bracket is then split
-    at the next of ``SPLITS``, and kept as it is when none works.  A bracket (z_a, z_b) is resolved when
-    narrower than ``dz`` [m] or, between two non-empty types, when the change of area
+    at the next of ``SPLITS``, and kept as it is when none works.  A bracket (z_a, z_b) is resolved
+    when narrower than ``dz`` [m] or, between two non-empty types, when the change of area
     across it times its width is below ``jump`` [m³] (what the trapezoid across it can
     cost); resolved brackets are appended to ``brackets``, and heights later
     found inside one make no new bracket.  A bracket between an empty and a non-empty
@@ -131,8 +131,8 @@ def resolve(known: dict, brackets: list, probe, dz: float, jump: float, events=N
         batches += 1
         if batches > MAX_BATCHES:
             log.warning(
-                "%d changes of cross-section type still bracketed wider than %.3g m after %d batches of "
-                "heights; kept as brackets",
+                "%d changes of cross-section type still bracketed wider than %.3g m after %d "
+                "batches of heights; kept as brackets",
                 len(todo),
                 dz,
                 MAX_BATCHES,
@@ -289,7 +289,9 @@ def _end_probes(known: dict, a: float, b: float, dz: float) -> list | None:
     if len(zs) < 2 or not (0 < areas[0] < areas[1]) or (len(zs) == 3 and not areas[1] < areas[2]):
         return None
     if abs(zs[1] - zs[0]) > (b - a) * (1 + 1e-9) or b - a <= 2 * dz:
-        return None  # heights far apart for the bracket (the law does not hold that far), or one bisection closes it
+        # heights far apart for the bracket (the law does not hold that far), or one bisection
+        # closes it
+        return None
     powers = [1.0] + ([_power(zs, areas)] if len(zs) == 3 else [])
     ests = [
         zs[0] - g[0] * (zs[0] - zs[1]) / (g[0] - g[1])

@@ -229,7 +229,8 @@ def _band(lo: _Ring, hi: _Ring) -> np.ndarray:
     j0 = int(np.argmin(tb))
     order_b = (j0 + np.arange(m)) % m  # b's vertices from the one nearest a's start
     tb = tb[order_b]
-    # the walk: n steps along a (params ta[1..n], ta[n] = 1) and m along b (tb[1..m], tb[m] = 1 + tb[0])
+    # the walk: n steps along a (params ta[1..n], ta[n]
+    # = 1) and m along b (tb[1..m], tb[m] = 1 + tb[0])
     keys = np.concatenate([np.append(ta[1:], 1.0), np.append(tb[1:], 1.0 + tb[0])])
     is_b = np.concatenate([np.zeros(n, dtype=bool), np.ones(m, dtype=bool)])
     steps = is_b[np.argsort(keys, kind="stable")]
@@ -266,8 +267,8 @@ def _cap(face: _Face, holes: list, up: bool, with_outer: bool = True) -> np.ndar
             ids = [index[tuple(xy)] for xy in c]
         except KeyError:
             raise TracerError(
-                f"cap at a loop of {len(face.outer.points)} points: the triangulation added a vertex "
-                f"{c.tolist()}"
+                f"cap at a loop of {len(face.outer.points)} points: the triangulation added a "
+                f"vertex {c.tolist()}"
             ) from None
         if len(set(ids)) < 3:
             continue
@@ -401,9 +402,9 @@ def _check_closed(faces: np.ndarray, levels) -> None:
     unpaired = keys[np.minimum(np.searchsorted(keys, rev), len(keys) - 1)] != rev
     if repeated or unpaired.any():
         raise TracerError(
-            f"workspace mesh not closed ({repeated} repeated edges, {int(unpaired.sum())} unpaired, "
-            f"e.g. {e[np.flatnonzero(unpaired)[:1]].tolist()}) between heights {float(levels[0]):.6g} "
-            f"and {float(levels[-1]):.6g} m"
+            f"workspace mesh not closed ({repeated} repeated edges, {int(unpaired.sum())} "
+            f"unpaired, e.g. {e[np.flatnonzero(unpaired)[:1]].tolist()}) between heights "
+            f"{float(levels[0]):.6g} and {float(levels[-1]):.6g} m"
         )
 
 

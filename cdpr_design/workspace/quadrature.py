@@ -60,9 +60,9 @@ def simpson(
     which smooths the square-root behaviour of A(z) at the ends of a piece (where a
     face appears or the workspace closes).  The cross-sections ``ids`` (orientation
     ids, -1 the set) of each new node are traced in one batch by ``slicer``, then
-    ``integrand(z) -> (q,)`` reads them; its first ``drive`` components (default all) drive the refinement, the
-    others (moments) are integrated on the same nodes.  A segment starts with 5 nodes
-    (Simpson's rule at two spacings, Richardson-corrected: :func:`_romberg`); one below
+    ``integrand(z) -> (q,)`` reads them; its first ``drive`` components (default all) drive the
+    refinement, the others (moments) are integrated on the same nodes.  A segment starts with 5
+    nodes (Simpson's rule at two spacings, Richardson-corrected: :func:`_romberg`); one below
     a whole piece (``MIN_LEVEL``) that needs refining first takes the 4 nodes between
     them (Boole's rule at two spacings, error estimate ~h^6 where Simpson's is ~h^4,
     counted ``DEEP_SAFETY`` times), and is halved after that: the nodes are those of

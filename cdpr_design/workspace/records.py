@@ -208,7 +208,8 @@ class Workspace:
         return out
 
     def slices_frame(self):
-        """One row per boundary point: orientation_id, z, loop_id, hole, point_index, x, y, combination.
+        """One row per boundary point: orientation_id, z, loop_id, hole, point_index, x, y,
+        combination.
 
         ``orientation_id`` -1 is the orientation-set workspace; ``combination`` is the
         arc's six cables, e.g. "1-2-3-4-5-7", or "bound", on the set's cross-sections

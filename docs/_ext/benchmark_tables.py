@@ -38,8 +38,8 @@ def render(app) -> None:
     _write_if_changed(docs / "_generated" / "targets.md", render.docs_page(data))
     if not render.readme_in_sync(data, root / "README.md"):
         logger.warning(
-            "README.md: the benchmark block is not the one rendered from benchmarks/results/targets.json; "
-            "run benchmarks/render.py --readme"
+            "README.md: the benchmark block is not the one rendered from "
+            "benchmarks/results/targets.json; run benchmarks/render.py --readme"
         )
 
 

@@ -62,7 +62,8 @@ class CommandOutput(SphinxDirective):
         )  # files written: named, not placed
         if code != expected:
             logger.warning(
-                f"cdpr-design {line}: exit {code} (expected {expected}); stderr: {err.getvalue().strip()}",
+                f"cdpr-design {line}: exit {code} (expected {expected}); stderr: "
+                f"{err.getvalue().strip()}",
                 location=self.get_location(),
             )
         lines = text.rstrip("\n").splitlines()

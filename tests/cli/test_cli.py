@@ -379,7 +379,8 @@ def test_bad_robot_file_exit_2(capsys, tmp_path):
 def test_import_is_light():
     code = (
         "import sys, cdpr_design; "
-        "print(','.join(m for m in ('cvxpy', 'optuna', 'casadi', 'matplotlib') if m in sys.modules))"
+        "print(','.join(m for m in ('cvxpy', 'optuna', 'casadi', 'matplotlib') if m in "
+        "sys.modules))"
     )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert res.stdout.strip() == ""

@@ -380,7 +380,8 @@ def test_bad_new_flags_exit_2_with_one_line(capsys, tmp_path, monkeypatch, argv,
     assert list(tmp_path.iterdir()) == []
 
 
-# -- one default path ------------------------------------------------------------------------------
+# -- one default path
+# ------------------------------------------------------------------------------
 def test_slice_traces_the_candidate_curves_by_default_and_every_curve_on_request(capsys):
     code, out, _ = run(capsys, "slice", "IPAnema 2", "--z", 2.5, "--rpy", 0, 0, 3, "--json")
     default = json.loads(out)

@@ -10,7 +10,8 @@ the command.  A refused study leaves no results folder.
 In the suite the deterministic profile draws a few dozen cases per file kind; the closing
 run draws 10,000 each::
 
-    pytest tests/cli/test_fuzz_files.py -p no:cacheprovider --hypothesis-profile fuzz --hypothesis-show-statistics
+    pytest tests/cli/test_fuzz_files.py -p no:cacheprovider \\
+        --hypothesis-profile fuzz --hypothesis-show-statistics
 """
 
 from __future__ import annotations

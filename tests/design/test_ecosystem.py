@@ -265,7 +265,8 @@ def test_report_storage_bad_input(tmp_path, capsys):
 
 # -- importances ----------------------------------------------------------------------
 def _synthetic_study(config, f, n: int = 200, seed: int = 0):
-    """An in-memory study over ``config``'s m = 8 parameters, uniformly sampled, scored ``f(x)``."""
+    """An in-memory study over ``config``'s m = 8
+    parameters, uniformly sampled, scored ``f(x)``."""
     import optuna
 
     space = config.designs[8]

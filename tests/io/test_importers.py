@@ -182,16 +182,19 @@ def caspr_cable(row: dict, pulley: bool = False, kind: str = "cable_ideal") -> s
     if pulley:
         base = (
             f"        <base_rotating_pulley>\n          <fixed_location>{a}</fixed_location>\n"
-            "          <pulley_radius>0.045</pulley_radius>\n          <cable_entry_vector>0 0 1</cable_entry_vector>\n"
-            "        </base_rotating_pulley>\n"
+            "          <pulley_radius>0.045</pulley_radius>\n          <cable_entry_vector>0 0 "
+            "1</cable_entry_vector>\n        </base_rotating_pulley>\n"
         )
     else:
-        base = f"        <attachment>\n          <link>0</link>\n          <location>{a}</location>\n        </attachment>\n"
+        base = (
+            "        <attachment>\n          <link>0</link>\n          "
+            f"<location>{a}</location>\n        </attachment>\n"
+        )
     return (
-        f"    <{kind} name={quoteattr('cable ' + row['cable'])} attachment_reference={quoteattr(row.get('B_ref', 'joint'))}>\n"
-        f"{props}      <attachments>\n{base}"
-        f"        <attachment>\n          <link>1</link>\n          <location>{b}</location>\n        </attachment>\n"
-        f"      </attachments>\n    </{kind}>\n"
+        f"    <{kind} name={quoteattr('cable ' + row['cable'])} "
+        f"attachment_reference={quoteattr(row.get('B_ref', 'joint'))}>\n{props}      "
+        f"<attachments>\n{base}        <attachment>\n          <link>1</link>\n          "
+        f"<location>{b}</location>\n        </attachment>\n      </attachments>\n    </{kind}>\n"
     )
 
 
@@ -203,7 +206,8 @@ def caspr_file(sets: dict[str, list[str]], default: str | None) -> str:
         for sid, cables in sets.items()
     )
     return (
-        '<?xml version="1.0" encoding="utf-8"?>\n<!DOCTYPE cables SYSTEM "../../../../templates/cables.dtd">\n'
+        '<?xml version="1.0" encoding="utf-8"?>\n<!DOCTYPE cables SYSTEM '
+        '"../../../../templates/cables.dtd">\n'
         f"<cables{attr}>\n{body}</cables>\n"
     )
 
@@ -214,13 +218,15 @@ def set_id(peer: Peer) -> str:
 
 def wcrfx_chain(i: int, base: tuple[str, str, str], platform: tuple[str, str, str]) -> str:
     rot = (
-        'a11="1.000000" a21="0.000000" a31="0.000000" a12="0.000000" a22="1.000000" a32="0.000000" '
-        'a13="0.000000" a23="0.000000" a33="1.000000"'
+        'a11="1.000000" a21="0.000000" a31="0.000000" a12="0.000000" a22="1.000000" '
+        'a32="0.000000" a13="0.000000" a23="0.000000" a33="1.000000"'
     )
     return (
         f'            <chain id="{i}" winchtype="Winde">\n'
-        f'                <base x="{base[0]}" y="{base[1]}" z="{base[2]}" {rot} radius="0.025000" />\n'
-        f'                <platform x="{platform[0]}" y="{platform[1]}" z="{platform[2]}" {rot} />\n'
+        f'                <base x="{base[0]}" y="{base[1]}" z="{base[2]}" {rot} '
+        f'radius="0.025000" />\n                <platform x="{platform[0]}" '
+        f'y="{platform[1]}" z="{platform[2]}" '
+        f"{rot} />\n"
         "            </chain>\n"
     )
 
@@ -232,13 +238,15 @@ def wcrfx_file(
     loads: tuple[str, str] | None = None,
 ) -> str:
     app = (
-        f'        <application name="app" id="1" min_cable_load="{loads[0]}" max_cable_load="{loads[1]}" />\n'
+        f'        <application name="app" id="1" min_cable_load="{loads[0]}" '
+        f'max_cable_load="{loads[1]}" />\n'
         if loads
         else ""
     )
     return (
         '<models version="0.31">\n'
-        f'    <robot name={quoteattr(name)} id="1.0" author={quoteattr(author)} motionpattern="3R3T">\n'
+        f'    <robot name={quoteattr(name)} id="1.0" author={quoteattr(author)} '
+        'motionpattern="3R3T">\n'
         f"        <geometry>\n{''.join(chains)}        </geometry>\n"
         '        <platform name="p" mass="25.000000">\n'
         '            <centerofgravity x="0.000000" y="1.000000" z="0.200000" />\n'
@@ -790,7 +798,8 @@ def test_library_suspended_and_no_closure_notes():
 def test_library_is_not_read_at_import():
     code = (
         "import cdpr_design, cdpr_design.library as lib; "
-        "assert lib._index.cache_info().currsize == 0; assert lib._load_file.cache_info().currsize == 0"
+        "assert lib._index.cache_info().currsize == 0; assert "
+        "lib._load_file.cache_info().currsize == 0"
     )
     subprocess.run([sys.executable, "-c", code], check=True, cwd=REPO)
 

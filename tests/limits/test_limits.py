@@ -2,9 +2,9 @@
 
 Every set is checked against a computation that shares no code with it: a brute-force
 segment-segment distance (endpoint-to-segment distances and the lines' interior closest
-points, :func:`cdpr_design.testing.reference.segment_distance`), an LP for segment-body intersection (scipy's HiGHS), direct
-distance checks for the annuli, and Monte Carlo or grid flood fills with the
-null-space point test for the areas.
+points, :func:`cdpr_design.testing.reference.segment_distance`), an LP for segment-body
+intersection (scipy's HiGHS), direct distance checks for the annuli, and Monte Carlo or grid flood
+fills with the null-space point test for the areas.
 """
 
 from __future__ import annotations
@@ -70,7 +70,8 @@ def test_coplanarity_is_the_linear_plane(robot, R):
 
 @pytest.mark.parametrize("robot,R", CASES, ids=["ipanema2", "cross8", "random"])
 def test_wedges_against_brute_force(robot, R):
-    """On a wedge the cables meet (to 1e-9 L); just off it, in and out of its plane, they do not."""
+    """On a wedge the cables meet (to 1e-9 L); just
+    off it, in and out of its plane, they do not."""
     rng = np.random.default_rng(1)
     L = robot.length_scale
     for s in interference_sets(robot, R):
@@ -130,7 +131,8 @@ def test_segments_against_a_scan_of_the_line(robot, R):
                 a, b = g.points
                 ln = shapely.LineString([a, b]) if g.kind == "segment" else shapely.Point(a)
                 covered |= shapely.distance(ln, shapely.points(xy)) <= 1e-9 * robot.length_scale
-            # the scan's points that meet are on a segment, and vice versa (except within a step of an end)
+            # the scan's points that meet are on a segment,
+            # and vice versa (except within a step of an end)
             ends = np.array([pt for g in mine for pt in g.points]).reshape(-1, 2)
             near_end = (
                 np.zeros(len(xy), dtype=bool)
@@ -411,7 +413,8 @@ def test_strips_against_brute_force_and_monte_carlo():
 
 # -- collisions ------------------------------------------------------------------------------
 def _lp_cuts(o, e, N, c):
-    """Does the segment (o, e] meet the interior of {N x <= c}? max slack s over t in (0, 1] (HiGHS)."""
+    """Does the segment (o, e] meet the interior of {N
+    x <= c}? max slack s over t in (0, 1] (HiGHS)."""
     from scipy.optimize import linprog
 
     d = e - o

@@ -1,4 +1,5 @@
-"""Design reports: content read back from the HTML, bad input, partial studies, and the page in a browser.
+"""Design reports: content read back from the HTML, bad input, partial studies, and the page in a
+browser.
 
 The browser test drives Debian's headless Chromium through its own chromedriver
 (``/usr/bin/chromium``, ``/usr/bin/chromedriver``; scripts/install_chromium.sh installs
@@ -131,10 +132,8 @@ def test_report_holds_the_best_and_baseline_designs(study8, report8):
     from cdpr_design import Robot
 
     robot = Robot.from_dict(tomllib.loads(best["robot_toml"]))
-    assert (
-        f"best{' = baseline ' + best['baseline'] if best['trial_id'] == base['trial_id'] else ''} (trial {best['trial_id']})"
-        in text
-    )
+    label = " = baseline " + best["baseline"] if best["trial_id"] == base["trial_id"] else ""
+    assert f"best{label} (trial {best['trial_id']})" in text
     for k, A in enumerate(robot.base):
         assert all(f"{v:.4f}" in page.cells for v in A), k
     assert "importances need at least 10" in text  # 5 trials: too few, and the report says so
@@ -151,7 +150,8 @@ def test_area_profile_from_the_logged_loops_integrates_to_the_logged_volume(stud
     for d in data.designs:
         a = d.areas[d.areas["orientation_id"] == d.shown_orientation].sort_values("z")
         if d.row["volume"] > 0:
-            # the logged nodes are the quadrature's: the trapezoid rule on them is close to the volume
+            # the logged nodes are the quadrature's: the
+            # trapezoid rule on them is close to the volume
             assert np.trapezoid(a["area"], a["z"]) == pytest.approx(d.row["volume"], rel=3e-2)
     h = data.history
     assert np.all(np.diff(h["best"]) >= 0) and h["best"].iloc[-1] == pytest.approx(

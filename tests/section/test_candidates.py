@@ -99,7 +99,10 @@ KNOWN_M10_12 = {
     (
         "ends",
         1,
-    ): "next to the end of a z-extent: cubics within rounding of an edge's line carry 6 arcs of it",
+    ): (
+        "next to the end of a z-extent: cubics within rounding of an edge's line carry 6 "
+        "arcs of it"
+    ),
 }
 
 

@@ -27,7 +27,8 @@ from tests.common import DATA
 
 
 def _plane(robot, R, z):
-    """(frame, PointTest, corners, Box) of the plane z in the default bounds, as trace_slice sets it up."""
+    """(frame, PointTest, corners, Box) of the plane z
+    in the default bounds, as trace_slice sets it up."""
     b = default_bounds(robot, R)
     frame = SliceFrame(
         centre=np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2]),
@@ -41,7 +42,8 @@ def _plane(robot, R, z):
 
 
 def _case(name: str, z: float):
-    """A case of the robustness harness (tests/section/test_candidates.py's 200) by robot and height."""
+    """A case of the robustness harness
+    (tests/section/test_candidates.py's 200) by robot and height."""
     found = [
         c for c in harness_cases(200, seed=23) if c.robot.name == name and abs(c.z - z) < 1e-6
     ]

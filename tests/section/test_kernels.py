@@ -4,8 +4,9 @@ Point tests on real robots (IPAnema 2 under a tilt set, SEGESTA with 10 cables,
 EndlessZ with 9) and a perturbed 12-cable robot, the incremental line test against the
 test at every middle (with a root left out and one counted twice, which it must
 detect), the closed-form roots, the resultants' Aberth roots and Sylvester
-determinants and the line refinement; then whole cross-sections traced both ways.  The compiled point test is also checked against the numeric
-wrench-closure test of :mod:`cdpr_design.closure`, which shares no code with it.
+determinants and the line refinement; then whole cross-sections traced both ways.  The compiled
+point test is also checked against the numeric wrench-closure test of :mod:`cdpr_design.closure`,
+which shares no code with it.
 """
 
 from __future__ import annotations
@@ -124,8 +125,9 @@ def test_incremental_line_test_equals_the_test_at_every_middle(name, edit):
 
 
 def _numpy_roots_on_lines(C, lines, transpose, box, window):
-    """(line, curve, w) of every real root (|imag| < 1e-7) in the box (pad 1e-9) and window, by numpy.roots
-    on each line's restriction evaluated with numpy.polyval (no code of the tracer's)."""
+    """(line, curve, w) of every real root (|imag| < 1e-7) in the box (pad 1e-9) and window, by
+    numpy.roots on each line's restriction evaluated with numpy.polyval (no code of the
+    tracer's)."""
     out = []
     for k, x in enumerate(lines):
         for c in range(len(C)):

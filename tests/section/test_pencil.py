@@ -329,7 +329,8 @@ def test_trace_slice_defaults_to_the_evaluators_candidate_curves():
         trace_slice(robot, z, R, exhaustive=True),
         trace_slice(robot, z, R, prune=False),
     )
-    # the candidates' arrangement holds a few of the 28 curves, the exhaustive one all (and the bounds)
+    # the candidates' arrangement holds a few of the 28
+    # curves, the exhaustive one all (and the bounds)
     assert len(default.arrangement.curves) == len(pruned.arrangement.curves) < 28
     assert len(full.arrangement.curves) == len(unpruned.arrangement.curves) == 28 + 4
     assert default.area == pruned.area and full.area == unpruned.area

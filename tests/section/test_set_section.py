@@ -4,8 +4,8 @@ The set's cross-section (positions in the WCW at every orientation of the stack)
 bounded by arcs of the union of the orientations' curves, classified by the AND of
 their point tests.  References that share no code with the tracer: the row-wise
 bisection and the grid with the AND of the orientations' numeric point tests
-(:mod:`cdpr_design.testing.reference`), and the exhaustive arrangement of the union against the pruned
-one (candidate curves).
+(:mod:`cdpr_design.testing.reference`), and the exhaustive arrangement of the union against the
+pruned one (candidate curves).
 """
 
 from __future__ import annotations

@@ -510,7 +510,8 @@ def test_library_sweep(name):
                     )
             except Exception as e:  # collect every failing slice of this robot
                 failures.append(
-                    f"z={z!r}, rotation={'rpy' + str(TILT) if tilt else 'identity'}: {type(e).__name__}: {e}"
+                    f"z={z!r}, rotation={'rpy' + str(TILT) if tilt else 'identity'}: "
+                    f"{type(e).__name__}: {e}"
                 )
     assert not failures, "\n".join(failures)
 

@@ -94,7 +94,8 @@ def assert_on_the_boundary(
 def monte_carlo_volume(
     robot, rotations, box: np.ndarray, n: int, seed: int = 0
 ) -> tuple[float, float]:
-    """Volume [m³] of the positions in the WCW at every rotation, inside ``box`` (2, 3), ± 1 sigma."""
+    """Volume [m³] of the positions in the WCW at every
+    rotation, inside ``box`` (2, 3), ± 1 sigma."""
     rng = np.random.default_rng(seed)
     p = rng.uniform(box[0], box[1], size=(n, 3))
     inside = np.ones(n, dtype=bool)
@@ -200,7 +201,8 @@ def _square(x0, x1, y0, y1, per_side: int, hole: bool = False) -> np.ndarray:
 
 
 def _workspace(levels) -> Workspace:
-    """A Workspace of one orientation whose cross-sections are ``levels``: [(z, [(points, hole)])]."""
+    """A Workspace of one orientation whose cross-sections
+    are ``levels``: [(z, [(points, hole)])]."""
     import shapely
 
     slices = []

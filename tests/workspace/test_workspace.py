@@ -86,7 +86,8 @@ def monte_carlo(name: str, angles=IDENTITY, n: int = 1_000_000, seed: int = 1, o
 
 
 def midpoint_grid(rob: Robot, R: np.ndarray, n: int):
-    """Inside flags (n, n, n) of the cell centres of an n^3 grid over the hull box, and the cell (3,)."""
+    """Inside flags (n, n, n) of the cell centres of an
+    n^3 grid over the hull box, and the cell (3,)."""
     lo, hi = hull_box(rob, [R])
     h = (hi - lo) / n
     axes = [lo[k] + h[k] * (np.arange(n) + 0.5) for k in range(3)]
@@ -113,7 +114,8 @@ def plane_nonempty(rob: Robot, R: np.ndarray, z: float, n: int = 100) -> bool:
 def grid_z_extent(
     rob: Robot, R: np.ndarray, n: int = 100, dz: float = 1e-7
 ) -> tuple[float, float]:
-    """Lowest and highest non-empty heights (2-D grid test), bisected to dz from a 21-level scan."""
+    """Lowest and highest non-empty heights (2-D grid
+    test), bisected to dz from a 21-level scan."""
     lo, hi = hull_box(rob, [R])
     levels = np.linspace(lo[2], hi[2], 21)
     full = np.flatnonzero([plane_nonempty(rob, R, z, n) for z in levels])
@@ -320,7 +322,8 @@ def test_tolerance_is_honoured(name, angles):
     "name, angles", [("IPAnema 2", IDENTITY), ("Example spatial cross_8_cables", IDENTITY)]
 )
 def test_z_range_matches_grid_bisection_flat_ends(name, angles):
-    """Flat top and bottom faces: the 2-D grid sees the face at once, so both agree to tol x height."""
+    """Flat top and bottom faces: the 2-D grid sees
+    the face at once, so both agree to tol x height."""
     tol = 1e-4
     ws = workspace(name, angles, tol)
     rob, R = robot(name), rpy(*angles)
@@ -357,7 +360,8 @@ TILT = "tilt:5"
 
 @pytest.fixture(scope="module")
 def tilt_set_ws():
-    """'tilt:5' on IPAnema 2 at tol 1e-3 with each orientation's own volume too (two worker processes)."""
+    """'tilt:5' on IPAnema 2 at tol 1e-3 with each
+    orientation's own volume too (two worker processes)."""
     return workspace("IPAnema 2", tol=1e-3, orientations=TILT, workers=2, orientation_volumes=True)
 
 
@@ -591,7 +595,8 @@ def test_parquet_round_trip(which, tmp_path, tilt_set_ws):
     assert len(frame) > 0
     if which == "set":
         assert set(frame["orientation_id"]) == {-1, *range(7)}
-        # the set's arcs: six cables and the orientation whose curve carries them, e.g. "1-2-3-4-5-7@3"
+        # the set's arcs: six cables and the orientation
+        # whose curve carries them, e.g. "1-2-3-4-5-7@3"
         labels = set(frame.loc[frame["orientation_id"] == -1, "combination"])
         assert labels and all(
             c == "bound" or re.fullmatch(r"\d+(-\d+){5}@[0-6]", c) for c in labels
@@ -623,7 +628,8 @@ def test_parquet_round_trip(which, tmp_path, tilt_set_ws):
 
 
 def test_slices_sorted_as_documented(tilt_set_ws):
-    """Workspace.slices: 'SliceRecord, sorted by (orientation_id, z)' -- as from_parquet gives them."""
+    """Workspace.slices: 'SliceRecord, sorted by
+    (orientation_id, z)' -- as from_parquet gives them."""
     keys = [(r.orientation_id, r.z) for r in tilt_set_ws.slices]
     assert keys == sorted(keys)
 
@@ -951,7 +957,8 @@ def test_a_later_quadrature_round_reuses_the_nodes_of_the_pieces_it_keeps():
     were nodes of a round thrown away).  A(z) = sqrt(z) on [0, 0.4] and sqrt(1 - z) + 1
     on [0.41, 1] (closed forms): the second run over the two pieces, carrying the first
     run's segments over [0, 1], meets tol with 40 new nodes where a fresh run takes 82
-    (asked: at most 60 %), and the ends of the first run's segments inside the pieces are among its nodes."""
+    (asked: at most 60 %), and the ends of the first run's segments inside the pieces are among its
+    nodes."""
     from cdpr_design.workspace.quadrature import simpson
 
     class Count:

@@ -1,4 +1,5 @@
-"""The Gauss–Newton refinement of a line factor of a curve (:mod:`~cdpr_design.section.curves`), compiled."""
+"""The Gauss–Newton refinement of a line factor of a
+curve (:mod:`~cdpr_design.section.curves`), compiled."""
 
 from __future__ import annotations
 
