@@ -16,10 +16,12 @@ here=$(cd "$(dirname "$0")" && pwd)
 lint=$(dirname "$py")/lint-imports
 [ -x "$lint" ] || lint=lint-imports
 (cd "$here/.." && "$lint" --no-cache --no-logo)
-# the lint rules (pyproject's [tool.ruff]): unused or undefined names, import order
+# the lint rules (pyproject's [tool.ruff]): unused or undefined names, import order, line
+# length; then the formatting (ruff format, line length 99), checked without rewriting
 ruff=$(dirname "$py")/ruff
 [ -x "$ruff" ] || ruff=ruff
 (cd "$here/.." && "$ruff" check --no-cache cdpr_design tests benchmarks docs scripts)
+(cd "$here/.." && "$ruff" format --check --no-cache cdpr_design tests benchmarks docs scripts)
 "$here/install_chromium.sh"
 export CDPR_REQUIRE_BROWSER=1
 pgdir=$(mktemp -d -u /tmp/cdpr-test-pg.XXXXXX)
