@@ -160,7 +160,8 @@ def as_box(box, robot=None, where: str = "box") -> np.ndarray:
                 f"{axis} {room[0][k]:.6g}..{room[1][k]:.6g}" for k, axis in enumerate("xyz")
             )
             raise InputError(
-                f"{where}: the box leaves the robot's frame, grown by the platform's radius ({f} m)"
+                f"{where}: the box leaves the robot's frame, grown by the platform's radius "
+                f"({f} m)"
             )
     return b
 

@@ -79,7 +79,8 @@ def box_scale(robot, box, rotation, *, stop_below: float = 1.0) -> float:
 def tilt_capability(
     robot, box, *, mount=None, max_angle: float = 30.0, step: float = 0.25
 ) -> tuple[float, int]:
-    """Largest tilt [deg] in [0, max_angle], to ``step``, for which ``box`` fits (module docstring).
+    """Largest tilt [deg] in [0, max_angle], to ``step``, for which ``box`` fits (module
+    docstring).
 
     Parameters
     ----------
