@@ -97,6 +97,11 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args) or 0)
+    except BrokenPipeError:  # the reader stopped early (| head): no traceback on the way out
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     except CdprError as exc:
         print(f"cdpr-design: error: {one_line(str(exc))}", file=sys.stderr)
         return 2

@@ -49,6 +49,13 @@ def add_arguments(p) -> None:
         "every one)",
     )
     p.add_argument(
+        "--tilt-range",
+        nargs=3,
+        metavar=("AXIS", "LO", "HI"),
+        help="with --box: every tilt in [LO, HI] [deg] about AXIS (x, y or z) after the "
+        "orientation, proven as a continuous range",
+    )
+    p.add_argument(
         "--box-levels",
         type=int,
         default=None,
@@ -61,7 +68,8 @@ def add_arguments(p) -> None:
     p.add_argument(
         "--wrench-set",
         metavar="FILE.toml",
-        help="required wrench set: adds wrench_feasible, capacity_margin",
+        help="required wrench set: adds wrench_feasible, capacity_margin (with --box: the "
+        "box is proven inside the wrench-feasible workspace)",
     )
     p.add_argument("--json", action="store_true")
     _common.add_time_limit(p)
@@ -259,8 +267,30 @@ def text(out: dict, args) -> str:
     return "\n".join(lines)
 
 
-def box_result(robot, args, notes=()) -> dict:
-    """The ``--json`` object of ``--box``: the certificate of the task box."""
+#: The ``certificate`` values of ``check --box --json``, by certificate status.
+CERTIFICATE = {"inside": "inside", "outside": "not_inside", "undecided": "undecided"}
+
+
+def _tilt_range(args):
+    """``--tilt-range AXIS LO HI`` as (axis, lo, hi), or None."""
+    if args.tilt_range is None:
+        return None
+    axis, lo, hi = args.tilt_range
+    if axis.lower() not in ("x", "y", "z"):
+        raise InputError(f"--tilt-range: AXIS must be x, y or z, got {axis!r}")
+    try:
+        lo, hi = float(lo), float(hi)
+    except ValueError:
+        given = " ".join(args.tilt_range)
+        raise InputError(
+            f"--tilt-range: expected AXIS LO HI with angles in degrees, got {given}"
+        ) from None
+    return axis, lo, hi
+
+
+def box_result(robot, args, wrench_set=None, notes=()) -> dict:
+    """The ``--json`` object of ``--box``: the certificate of the task box, in the WCW, or
+    in the WFW of ``wrench_set``."""
     from ..certify import box_in_workspace
     from ..certify.closure import LEVELS, as_box
 
@@ -274,6 +304,7 @@ def box_result(robot, args, notes=()) -> dict:
     if levels < 0:
         raise InputError(f"--box-levels: expected an integer >= 0, got {levels}")
     box = as_box(args.box, robot, "--box")
+    tilt = _tilt_range(args)
     if args.orientations is not None:
         from ..orientations import orientation_set
 
@@ -283,8 +314,31 @@ def box_result(robot, args, notes=()) -> dict:
         )
     else:
         rotations, desc = _common.orientation(args)
-    cert = box_in_workspace(robot, box, rotations, levels=levels)
-    return {"robot": robot.name, **desc, "box_certificate": cert.summary(), "notes": list(notes)}
+    if wrench_set is None:
+        cert = box_in_workspace(robot, box, rotations, tilt=tilt, levels=levels)
+    else:
+        from ..wfw import box_in_wfw
+
+        if tilt is not None:
+            raise InputError(
+                "check: --tilt-range goes with a wrench-closure proof, not --wrench-set"
+            )
+        cert = box_in_wfw(robot, box, rotations, wrench_set, levels=levels)
+    c = cert.summary()
+    return {
+        "robot": robot.name,
+        **desc,
+        "certificate": CERTIFICATE[cert.status],
+        "witness": c["witness"],
+        "undecided_boxes": c["undecided_boxes"],
+        "sub_boxes": cert.boxes,
+        "seconds": cert.seconds,
+        "workspace": "wrench-closure" if wrench_set is None else "wrench-feasible",
+        "wrench_set": None if wrench_set is None else str(args.wrench_set),
+        "tilt_range": None if tilt is None else [tilt[0], tilt[1], tilt[2]],
+        "box_certificate": c,
+        "notes": list(notes),
+    }
 
 
 def box_text(out: dict) -> str:
@@ -295,15 +349,23 @@ def box_text(out: dict) -> str:
         if "orientations" in out
         else _common.orientation_words({"euler": out["euler"], "angles": out["angles"]})
     )
+    if out["tilt_range"] is not None:
+        axis, lo, hi = out["tilt_range"]
+        where += f", tilted by {lo:g}..{hi:g} deg about {axis}"
+    space = f"the {out['workspace']} workspace" + (
+        f" of {out['wrench_set']}" if out["wrench_set"] else ""
+    )
     lines = [f"{out['robot']}: task box {tuple(c['box'])} m, {where}:"]
     work = f"{c['boxes']} box(es), {c['levels']} level(s), {c['seconds']:.3g} s"
     if c["status"] == "inside":
-        lines.append(f"  proven inside the wrench-closure workspace ({work})")
+        lines.append(f"  proven inside {space} ({work})")
     elif c["status"] == "outside":
         at = "" if "orientations" not in out else f" at orientation {c['witness_orientation'] + 1}"
+        if c["witness_angle"] is not None:
+            at += f" tilted by {c['witness_angle']:.6g} deg"
         lines.append(
             f"  not inside: the pose {tuple(round(v, 6) for v in c['witness'])} m{at} is outside "
-            f"the wrench-closure workspace ({work})"
+            f"{space} ({work})"
         )
     else:
         lines.append(
@@ -336,18 +398,17 @@ def _run(args, limit) -> int:
             "check: give exactly one of --pose X Y Z, --poses FILE.csv or --box XMIN XMAX "
             "YMIN YMAX ZMIN ZMAX"
         )
-    if args.box is None and (args.orientations is not None or args.box_levels is not None):
-        raise InputError("check: --orientations and --box-levels go with --box")
+    if args.box is None and (
+        args.orientations is not None or args.box_levels is not None or args.tilt_range
+    ):
+        raise InputError("check: --orientations, --tilt-range and --box-levels go with --box")
     convention = _common.euler_flag(args)
     if args.box is not None:
-        if wset is not None or args.interference:
-            raise InputError(
-                "check: --box proves wrench closure; --wrench-set and --interference go "
-                "with --pose or --poses"
-            )
+        if args.interference:
+            raise InputError("check: --interference goes with --pose or --poses")
         _common.finite(args.box, "--box")
         _common.announce(loaded.notes)
-        out = box_result(robot, args, loaded.notes)
+        out = box_result(robot, args, wset, loaded.notes)
         print(json.dumps(out) if args.json else box_text(out))
         return 0
     if args.pose is not None:

@@ -17,7 +17,7 @@ from cdpr_design import InputError, Robot, evaluate_workspace, library, rpy, wre
 from cdpr_design.certify import bernstein, box_in_workspace, largest_certified_scale
 from cdpr_design.io import load_robot
 from cdpr_design.orientations import orientation_set
-from tests.common import DATA, assert_bad_input
+from tests.common import DATA, EXAMPLES, assert_bad_input
 from tests.common import run_cli as run
 
 XL_LASER = (
@@ -223,10 +223,49 @@ def test_check_box_command(capsys):
     assert code == 0 and json.loads(out)["box_certificate"]["status"] == "inside"
 
 
+def test_check_box_json_contract_and_ranges(capsys):
+    """`check --box --json` prints certificate ("inside", "not_inside", "undecided"), witness,
+    undecided_boxes, sub_boxes and seconds at the top level; --tilt-range proves a range and
+    --wrench-set the WFW, each witness confirmed by the LP."""
+    robot = library.load("IPAnema 2")
+    code, out, _ = run(
+        capsys, "check", "IPAnema-2", "--box", -3.9, 3.9, -0.8, 0.8, 1.5, 3, "--json"
+    )
+    data = json.loads(out)
+    assert code == 0 and data["certificate"] == "not_inside" and data["undecided_boxes"] == []
+    assert data["witness"] == data["box_certificate"]["witness"] and data["sub_boxes"] >= 1
+    assert data["seconds"] > 0 and data["workspace"] == "wrench-closure"
+    code, out, _ = run(
+        capsys, "check", "IPAnema-2", "--box", -2.5, 2.5, -2, 2, 1, 4, "--tilt-range", "y", 0, 45,
+        "--json",
+    )  # fmt: skip
+    data = json.loads(out)
+    angle = data["box_certificate"]["witness_angle"]
+    assert data["certificate"] == "not_inside" and 0 <= angle <= 45
+    R = _rotation([0, 1, 0], angle)
+    assert not wrench_closure(robot, data["witness"], R, method="lp")[0]
+    code, out, _ = run(
+        capsys, "check", "IPAnema-2", "--box", *TASK_BOX, "--tilt-range", "x", -10, 10
+    )
+    assert code == 0 and "proven inside the wrench-closure workspace" in out
+    assert "tilted by -10..10 deg about x" in out
+    wrenches = EXAMPLES / "wrench_set.toml"
+    code, out, _ = run(
+        capsys, "check", "IPAnema-2", "--box", -0.5, 0.5, -0.4, 0.4, 2, 2.75, "--wrench-set",
+        wrenches, "--json",
+    )  # fmt: skip
+    data = json.loads(out)
+    assert code == 0 and data["certificate"] == "inside" and data["workspace"] == "wrench-feasible"
+
+
 @pytest.mark.parametrize(
     "argv, fragment",
     [
         (["--box", 1, -1, -1, 1, 2, 3], "--box: xmin 1 > xmax -1"),
+        (["--box", -1, 1, -1, 1, 2, 3, "--tilt-range", "w", 0, 3], "--tilt-range: AXIS"),
+        (["--box", -1, 1, -1, 1, 2, 3, "--tilt-range", "x", "a", 3], "--tilt-range: expected"),
+        (["--box", -1, 1, -1, 1, 2, 3, "--tilt-range", "x", 5, 3], "-90 <= lo <= hi <= 90"),
+        (["--pose", 0, 0, 3, "--tilt-range", "x", 0, 3], "go with --box"),
         (["--box", -1, 1, -1, 1, 2, 9], "--box: the box leaves the robot's frame"),
         (["--box", -1, 1, -1, 1, 2, 3, "--pose", 0, 0, 3], "exactly one of"),
         (["--box", -1, 1, -1, 1, 2, 3, "--box-levels", -1], "--box-levels"),
