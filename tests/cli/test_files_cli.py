@@ -511,7 +511,7 @@ def test_one_long_cross_section_is_stopped_by_the_alarm(capsys, tmp_path):
 def test_check_poses_past_its_time_limit_writes_no_file(capsys, tmp_path):
     poses = tmp_path / "poses.csv"
     rng = np.random.default_rng(0)
-    n = 40000  # about 30 s of margins: the limit comes first
+    n = 40000  # reading them alone takes far longer than the limit, on any machine
     poses.write_text(
         "x,y,z\n"
         + "\n".join(
@@ -522,12 +522,12 @@ def test_check_poses_past_its_time_limit_writes_no_file(capsys, tmp_path):
     )
     out_csv = tmp_path / "out.csv"
     code, out, err = run(
-        capsys, "check", "IPAnema 2", "--poses", poses, "--out", out_csv, "--time-limit", 1.5
+        capsys, "check", "IPAnema 2", "--poses", poses, "--out", out_csv, "--time-limit", 0.01
     )
     assert code == 3 and not out_csv.exists() and not out
     lines = err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("cdpr-design: time limit of 1.5 s reached")
-    code, out, err = run(capsys, "check", "IPAnema 2", "--poses", poses, "--time-limit", 1.5)
+    assert len(lines) == 1 and lines[0].startswith("cdpr-design: time limit of 0.01 s reached")
+    code, out, err = run(capsys, "check", "IPAnema 2", "--poses", poses, "--time-limit", 0.01)
     assert code == 3
     if "the rows above" in err:  # stopped between chunks: the first rows, complete
         rows = out.splitlines()
