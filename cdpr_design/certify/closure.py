@@ -50,6 +50,7 @@ __all__ = [
     "LEVELS",
     "MAX_BOXES",
     "as_box",
+    "as_tilt_range",
     "reach",
 ]
 
@@ -374,11 +375,9 @@ def _long_sides(lo: np.ndarray, hi: np.ndarray, tilt) -> tuple[int, ...]:
     return tuple(int(a) for a in np.flatnonzero((size > 0) & (size >= size.max() / 2)))
 
 
-def _as_tilt(tilt, robot, R0) -> _Tilt | None:
-    """Validate ``tilt`` = (axis, lo, hi): axis "x", "y", "z" or a nonzero 3-vector, angles
-    [deg] with -90 <= lo <= hi <= 90."""
-    if tilt is None:
-        return None
+def as_tilt_range(tilt) -> tuple[np.ndarray, float, float]:
+    """Validate a tilt range (axis, lo, hi): axis "x", "y", "z" or a nonzero 3-vector,
+    angles [deg] with -90 <= lo <= hi <= 90. Returns (unit axis (3,), lo, hi)."""
     try:
         axis, lo, hi = tilt
         lo, hi = float(lo), float(hi)
@@ -397,7 +396,12 @@ def _as_tilt(tilt, robot, R0) -> _Tilt | None:
         e = e / np.linalg.norm(e)
     if not (np.isfinite(lo) and np.isfinite(hi) and -90 <= lo <= hi <= 90):
         raise InputError(f"tilt: expected angles -90 <= lo <= hi <= 90 [deg], got {lo:g}, {hi:g}")
-    return _Tilt(e, lo, hi, R0, robot)
+    return e, lo, hi
+
+
+def _as_tilt(tilt, robot, R0) -> _Tilt | None:
+    """:func:`as_tilt_range` as a :class:`_Tilt` about the orientation R0, or None."""
+    return None if tilt is None else _Tilt(*as_tilt_range(tilt), R0, robot)
 
 
 def box_in_workspace(

@@ -319,11 +319,7 @@ def box_result(robot, args, wrench_set=None, notes=()) -> dict:
     else:
         from ..wfw import box_in_wfw
 
-        if tilt is not None:
-            raise InputError(
-                "check: --tilt-range goes with a wrench-closure proof, not --wrench-set"
-            )
-        cert = box_in_wfw(robot, box, rotations, wrench_set, levels=levels)
+        cert = box_in_wfw(robot, box, rotations, wrench_set, tilt=tilt, levels=levels)
     c = cert.summary()
     return {
         "robot": robot.name,

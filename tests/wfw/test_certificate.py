@@ -111,6 +111,44 @@ def test_orientation_set_needs_every_orientation():
         ).all()
 
 
+def _rotation(axis, angle_deg):
+    """Rot(axis, angle) by Rodrigues' formula, written out here."""
+    e = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    K = np.array([[0, -e[2], e[1]], [e[2], 0, -e[0]], [-e[1], e[0], 0]])
+    t = np.radians(angle_deg)
+    return np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
+
+
+@pytest.mark.parametrize("name", list(ROBOTS)[:2])
+def test_tilt_range_proofs_hold_and_witnesses_are_outside(name):
+    """Over continuous tilt ranges: a proof holds at random (position, angle) pairs by the
+    LP, and a witness is outside at its own angle."""
+    robot = ROBOTS[name]()
+    rng, check = np.random.default_rng(3), np.random.default_rng(4)
+    frame = robot.frame_box
+    width = frame[1] - frame[0]
+    seen = {"inside": 0, "outside": 0, "undecided": 0}
+    for _ in range(8):
+        c = rng.uniform(frame[0] + 0.3 * width, frame[1] - 0.3 * width)
+        h = rng.uniform(0.01, 0.12, 3) * width
+        box = np.column_stack([c - h, c + h]).reshape(-1)
+        axis = rng.normal(size=3)
+        lo = rng.uniform(-20, 5)
+        span = (axis, lo, lo + rng.uniform(2, 20))
+        cert = box_in_wfw(robot, box, None, WRENCHES, tilt=span, max_boxes=60_000)
+        seen[cert.status] += 1
+        if cert.status == "inside":
+            for angle in check.uniform(span[1], span[2], 4):
+                p = check.uniform(box[0::2], box[1::2], size=(10, 3))
+                slack = lp_slack(robot, p, _rotation(axis, angle), WRENCHES)
+                assert (slack > 0).all(), (box, angle)
+        elif cert.status == "outside":
+            assert span[1] - 1e-9 <= cert.witness_angle <= span[2] + 1e-9
+            R = _rotation(axis, cert.witness_angle)
+            assert lp_slack(robot, cert.witness[None], R, WRENCHES)[0] <= 1e-6 * 200
+    assert seen["inside"] and seen["outside"], seen
+
+
 @pytest.mark.parametrize(
     "box, kwargs, fragment",
     [
