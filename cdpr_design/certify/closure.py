@@ -109,6 +109,22 @@ class BoxCertificate:
     seconds: float = 0.0
     witness_angle: float | None = None
 
+    @classmethod
+    def proven(cls, box, undecided: list, boxes: int, levels: int, t0: float, degenerate=0):
+        """The certificate once no witness was found: ``inside``, or ``undecided`` with the
+        sub-boxes left (a list of (k, 6) arrays, one per orientation); ``t0`` the start
+        (:func:`time.perf_counter`)."""
+        left = np.unique(np.vstack(undecided), axis=0) if undecided else np.empty((0, 6))
+        return cls(
+            "undecided" if undecided else "inside",
+            box,
+            undecided=left,
+            boxes=boxes,
+            levels=levels,
+            degenerate_subsets=degenerate,
+            seconds=time.perf_counter() - t0,
+        )
+
     @property
     def inside(self) -> bool:
         """True when the box is proven inside."""
@@ -475,17 +491,7 @@ def box_in_workspace(
             )
         if status == "undecided":
             undecided.append(left)
-    status = "undecided" if undecided else "inside"
-    left = np.unique(np.vstack(undecided), axis=0) if undecided else np.empty((0, 6))
-    return BoxCertificate(
-        status,
-        b,
-        undecided=left,
-        boxes=examined,
-        levels=depth,
-        degenerate_subsets=degenerate,
-        seconds=time.perf_counter() - t0,
-    )
+    return BoxCertificate.proven(b, undecided, examined, depth, t0, degenerate)
 
 
 def largest_certified_scale(

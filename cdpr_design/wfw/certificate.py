@@ -284,13 +284,4 @@ def box_in_wfw(
             )
         if status == "undecided":
             undecided.append(left)
-    status = "undecided" if undecided else "inside"
-    left = np.unique(np.vstack(undecided), axis=0) if undecided else np.empty((0, 6))
-    return BoxCertificate(
-        status,
-        b[:6],
-        undecided=left,
-        boxes=examined,
-        levels=depth,
-        seconds=time.perf_counter() - t0,
-    )
+    return BoxCertificate.proven(b[:6], undecided, examined, depth, t0)
