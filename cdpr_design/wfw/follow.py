@@ -21,7 +21,7 @@ the turn of the tangent; a step next to another term's zero is checked at its mi
 too (a term can cut a short notch between two points).
 
 The context ``P`` is the tuple ``(Cs, Bs, five, mid, spread, q, h, t2, t3, t4, t5,
-bounds, rest)`` (rest: :func:`.terms.complements`) and ``sc`` the scalars ``(thr, rank_tol, slope, size, eps, noise)``: threshold [N],
+bounds, rest, basis)`` (rest: :func:`.terms.complements`, basis: :func:`.terms.basis_tables`) and ``sc`` the scalars ``(thr, rank_tol, slope, size, eps, noise)``: threshold [N],
 rank tolerance, the bounds' slope [N/m], the bounds' size [m], the value below which
 a term counts as negative [N] and the terms' rounding [N].
 """
@@ -116,6 +116,7 @@ def all_values(P, sc, x, y, out):
         x,
         y,
         out,
+        P[13],
     )
 
 

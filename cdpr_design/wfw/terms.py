@@ -47,7 +47,16 @@ from itertools import combinations
 import numpy as np
 from numba import njit
 
-__all__ = ["wedge_tables", "complements", "KINK_TOL", "columns", "term", "values", "n_facets"]
+__all__ = [
+    "wedge_tables",
+    "basis_tables",
+    "complements",
+    "KINK_TOL",
+    "columns",
+    "term",
+    "values",
+    "n_facets",
+]
 
 #: |n · w_j| or |n_k| below this is sign 0 in a pattern (unit normal, columns of norm ~1).
 KINK_TOL = 1e-12
@@ -451,6 +460,191 @@ def _columns0(C, B, x, y, W, norms):
     return least
 
 
+#: Largest m with the basis tables (:func:`basis_tables`): a 5-subset holds at most
+#: m - 6 <= 2 columns outside a basis, so its normal is a cross product of at most three.
+BASIS_MAX_M = 8
+#: The basis path is used where the least pivot of the columns' complete-pivoting
+#: elimination is at least this fraction of the largest (condition ~ its inverse): the
+#: normals then carry the minors' rounding to ~1e-13; elsewhere the minors are used.
+BASIS_PIVOT = 1e-3
+
+
+@lru_cache(maxsize=None)
+def basis_tables(m: int) -> tuple:
+    """Tables of the 5-subsets' normals in the coordinates of a basis of 6 columns.
+
+    For a basis B (a 6-subset, sorted) of the columns and Λ = W_B^-1 W, the column j of
+    B is a unit vector of Λ, so the generalized cross product of a 5-subset S has
+    ``det[W_S | x] = det(W_B) sign_S det[Λ_F[R] | y_R]`` with ``y = W_B^-1 x``, F the
+    columns of S outside B and R the rows of Λ that S's basis columns leave (|R| = |F| + 1):
+    ``N_S = det(W_B) sign_S W_B^-T c``, c on R the cross product of Λ_F[R].
+
+    Returns (lookup (2^m,) the basis index of a column mask or -1, sign (nB, K), dim (nB,
+    K) = |R|, rows (nB, K, 3), extra (nB, K, 2) the columns F), all empty unless
+    6 <= m <= :data:`BASIS_MAX_M`.
+    """
+    if not 6 <= m <= BASIS_MAX_M:
+        return (
+            np.full(1, -1, dtype=np.int64),
+            np.zeros((0, 0)),
+            np.zeros((0, 0), dtype=np.int64),
+            np.zeros((0, 0, 3), dtype=np.int64),
+            np.zeros((0, 0, 2), dtype=np.int64),
+        )
+    bases = list(combinations(range(m), 6))
+    fives = list(combinations(range(m), 5))
+    lookup = np.full(2**m, -1, dtype=np.int64)
+    sign = np.zeros((len(bases), len(fives)))
+    dim = np.zeros((len(bases), len(fives)), dtype=np.int64)
+    rows = np.full((len(bases), len(fives), 3), -1, dtype=np.int64)
+    extra = np.full((len(bases), len(fives), 2), -1, dtype=np.int64)
+    for b, B in enumerate(bases):
+        lookup[sum(1 << j for j in B)] = b
+        pos = {j: i for i, j in enumerate(B)}
+        for c, S in enumerate(fives):
+            unit_rows = {pos[j] for j in S if j in pos}
+            R = [r for r in range(6) if r not in unit_rows]
+            F = [j for j in S if j not in pos]
+            # the bijection columns -> rows of [Λ_S | y]: a basis column to its unit row,
+            # the others (F in S order, then y) to R in order
+            rest = iter(R)
+            sigma = [pos[j] if j in pos else next(rest) for j in S] + [next(rest)]
+            inversions = sum(1 for i in range(6) for k in range(i + 1, 6) if sigma[i] > sigma[k])
+            sign[b, c] = -1.0 if inversions % 2 else 1.0
+            dim[b, c] = len(R)
+            rows[b, c, : len(R)] = R
+            extra[b, c, : len(F)] = F
+    for t in (lookup, sign, dim, rows, extra):
+        t.setflags(write=False)
+    return lookup, sign, dim, rows, extra
+
+
+@njit(cache=True, nogil=True)
+def _basis_minors(W, lookup, sign, dim, rows, extra, D):
+    """D (6, C(m, 5)) as :func:`_minors` computes it, through a well-conditioned basis of
+    6 columns (:func:`basis_tables`).  Returns False (D untouched) where no basis passes
+    :data:`BASIS_PIVOT` or the tables are empty."""
+    m = W.shape[1]
+    if sign.shape[0] == 0:
+        return False
+    # the basis: complete pivoting on a copy of W
+    A = W.copy()
+    used = np.zeros(m, dtype=np.bool_)
+    first = 0.0
+    for k in range(6):
+        best = -1.0
+        bi = -1
+        bj = -1
+        for i in range(k, 6):
+            for j in range(m):
+                if not used[j] and abs(A[i, j]) > best:
+                    best = abs(A[i, j])
+                    bi = i
+                    bj = j
+        if k == 0:
+            first = best
+        if not best > BASIS_PIVOT * first:
+            return False
+        if bi != k:
+            for j in range(m):
+                t = A[k, j]
+                A[k, j] = A[bi, j]
+                A[bi, j] = t
+        used[bj] = True
+        for i in range(k + 1, 6):
+            f = A[i, bj] / A[k, bj]
+            if f != 0.0:
+                for j in range(m):
+                    A[i, j] -= f * A[k, j]
+    mask = 0
+    cols = np.empty(6, dtype=np.int64)
+    r = 0
+    for j in range(m):
+        if used[j]:
+            mask += 1 << j
+            cols[r] = j
+            r += 1
+    b = lookup[mask]
+    # W_B^-1 and det(W_B): LU with partial pivoting of W_B (columns in ascending order)
+    M = np.empty((6, 6))
+    for i in range(6):
+        for c in range(6):
+            M[i, c] = W[i, cols[c]]
+    inv = np.zeros((6, 6))
+    for i in range(6):
+        inv[i, i] = 1.0
+    det = 1.0
+    for k in range(6):
+        p = k
+        best = abs(M[k, k])
+        for i in range(k + 1, 6):
+            if abs(M[i, k]) > best:
+                best = abs(M[i, k])
+                p = i
+        if best == 0.0:
+            return False
+        if p != k:
+            for c in range(6):
+                t = M[k, c]
+                M[k, c] = M[p, c]
+                M[p, c] = t
+                t = inv[k, c]
+                inv[k, c] = inv[p, c]
+                inv[p, c] = t
+            det = -det
+        piv = M[k, k]
+        det *= piv
+        for i in range(k + 1, 6):
+            f = M[i, k] / piv
+            if f != 0.0:
+                for c in range(k + 1, 6):
+                    M[i, c] -= f * M[k, c]
+                for c in range(6):
+                    inv[i, c] -= f * inv[k, c]
+    for k in range(5, -1, -1):
+        for c in range(6):
+            s = inv[k, c]
+            for i in range(k + 1, 6):
+                s -= M[k, i] * inv[i, c]
+            inv[k, c] = s / M[k, k]
+    # Λ's columns outside the basis
+    lam = np.zeros((6, m))
+    for j in range(m):
+        if not used[j]:
+            for i in range(6):
+                s = 0.0
+                for c in range(6):
+                    s += inv[i, c] * W[c, j]
+                lam[i, j] = s
+    cvec = np.empty(3)
+    K = sign.shape[1]
+    for c in range(K):
+        d = dim[b, c]
+        R0, R1, R2 = rows[b, c, 0], rows[b, c, 1], rows[b, c, 2]
+        if d == 1:
+            cvec[0] = 1.0
+        elif d == 2:
+            j = extra[b, c, 0]
+            cvec[0] = -lam[R1, j]
+            cvec[1] = lam[R0, j]
+        else:
+            u = extra[b, c, 0]
+            v = extra[b, c, 1]
+            cvec[0] = lam[R1, u] * lam[R2, v] - lam[R2, u] * lam[R1, v]
+            cvec[1] = lam[R2, u] * lam[R0, v] - lam[R0, u] * lam[R2, v]
+            cvec[2] = lam[R0, u] * lam[R1, v] - lam[R1, u] * lam[R0, v]
+        f = det * sign[b, c]
+        for k in range(6):
+            s = cvec[0] * inv[R0, k]
+            if d > 1:
+                s += cvec[1] * inv[R1, k]
+            if d > 2:
+                s += cvec[2] * inv[R2, k]
+            N = f * s
+            D[k, c] = N if k % 2 == 1 else -N  # N_k = (-1)^(k + 1) D[k] (module docstring)
+    return True
+
+
 @lru_cache(maxsize=None)
 def complements(m: int) -> np.ndarray:
     """(C(m, 5), m - 5): the columns not in each 5-subset (combinations order)."""
@@ -463,11 +657,31 @@ def complements(m: int) -> np.ndarray:
 
 @njit(cache=True, nogil=True)
 def values(
-    Cs, Bs, five, rest, mid, spread, q, h, thr, rank_tol, t2, t3, t4, t5, bounds, slope, x, y, out
+    Cs,
+    Bs,
+    five,
+    rest,
+    mid,
+    spread,
+    q,
+    h,
+    thr,
+    rank_tol,
+    t2,
+    t3,
+    t4,
+    t5,
+    bounds,
+    slope,
+    x,
+    y,
+    out,
+    basis=None,
 ):
     """Every term at (x, y) into out (n_facets + 4,) (inf where S spans no hyperplane),
     over the orientations Cs, Bs (n_o, m, 3).  The columns of S are orthogonal to n: only
-    the others count.  Returns the least cable length."""
+    the others count.  ``basis``: :func:`basis_tables` (the normals through a basis of
+    columns where it is well conditioned, else the minors).  Returns the least cable length."""
     n_o, m, _ = Cs.shape
     K = five.shape[0]
     W = np.empty((6, m))
@@ -479,7 +693,10 @@ def values(
         r = _columns0(Cs[o], Bs[o], x, y, W, norms)
         if r < least:
             least = r
-        _minors(W, t2, t3, t4, t5, D)
+        if basis is None or not _basis_minors(
+            W, basis[0], basis[1], basis[2], basis[3], basis[4], D
+        ):
+            _minors(W, t2, t3, t4, t5, D)
         for c in range(K):
             nn = 0.0
             for k in range(6):

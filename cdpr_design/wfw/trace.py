@@ -67,7 +67,7 @@ from .follow import (
     volume_of,
     winding,
 )
-from .terms import complements, n_facets, wedge_tables
+from .terms import basis_tables, complements, n_facets, wedge_tables
 from .types import WfwArc, WfwLoop, WfwSlice
 
 __all__ = [
@@ -172,6 +172,7 @@ class Plane:
             t5,
             np.array(self.bounds),
             complements(m),
+            basis_tables(m),
         )
         self.size = max(self.bounds[1] - self.bounds[0], self.bounds[3] - self.bounds[2])
         t_scale = float(max(np.max(t_max), 1e-300))
@@ -796,13 +797,19 @@ def trace_loops(
         root(plane.P, plane.sc, a[0], a[1], fa, c[0], c[1], fc, tol, res)
         trace_from(res.copy())
 
-    for i in range(ny):
-        for j in range(nx):
-            a = (X[i, j], Y[i, j])
-            if j + 1 < nx:
-                segment(a, (X[i, j + 1], Y[i, j + 1]), F[i, j], F[i, j + 1])
-            if i + 1 < ny:
-                segment(a, (X[i + 1, j], Y[i + 1, j]), F[i, j], F[i + 1, j])
+    # the grid's edges whose ends differ in sign, in row order (each cell's edge to the right,
+    # then the one above): only those can hold a seed
+    pos = F > 0
+    across = np.zeros((ny, nx), dtype=bool)
+    up = np.zeros((ny, nx), dtype=bool)
+    across[:, :-1] = pos[:, 1:] != pos[:, :-1]
+    up[:-1, :] = pos[1:, :] != pos[:-1, :]
+    for i, j in zip(*np.nonzero(across | up)):
+        a = (X[i, j], Y[i, j])
+        if across[i, j]:
+            segment(a, (X[i, j + 1], Y[i, j + 1]), F[i, j], F[i, j + 1])
+        if up[i, j]:
+            segment(a, (X[i + 1, j], Y[i + 1, j]), F[i, j], F[i + 1, j])
     # the bounds' sides next to positive centres: the cross-section may reach them
     ring = [
         (i, j, (b[0] if j == 0 else b[1], Y[i, j])) for i in range(ny) for j in (0, nx - 1)
