@@ -35,6 +35,7 @@ from ..workspace.events import checked_z_range, join, merge, resolve
 from ..workspace.events import ranges as z_ranges
 from ..workspace.quadrature import simpson
 from .section import trace_wfw_slice
+from .trace import CoverMemo
 from .types import WfwVolume
 
 __all__ = ["arcs_volume", "topology", "arc_type"]
@@ -89,10 +90,11 @@ def arcs_volume(
         zr = checked_z_range(z_range)
         lo, hi = (max(lo, zr[0]), min(hi, zr[1])) if seed == "wcw" else zr
     slices: dict = {}
+    memo = CoverMemo()  # the cover's evaluations, reused between nearby heights
 
     def get(zs):
         for z in sorted({float(z) for z in zs} - set(slices)):
-            slices[z] = trace_wfw_slice(robot, z, R, ws, **opts)
+            slices[z] = trace_wfw_slice(robot, z, R, ws, memo=memo, **opts)
             if progress:
                 progress(len(slices))
         return [slices[float(z)] for z in zs]

@@ -419,6 +419,7 @@ def trace_wfw_slice(
     rank_tol: float = DEFAULT_RANK_TOL,
     method: str = "arcs",
     cover: int | None = None,
+    memo=None,
 ) -> WfwSlice:
     """The WFW cross-section at height ``z``: its exact boundary (``method="arcs"``,
     :mod:`~cdpr_design.wfw.trace`) or rows (``"rows"``: area to ``tol`` relative, and a polygon).
@@ -451,6 +452,9 @@ def trace_wfw_slice(
     cover : int, optional
         Arcs: cells the certified cover evaluates at most (default
         :data:`.trace.COVER_BUDGET`; 0 keeps only the seed grid).
+    memo : :class:`~cdpr_design.wfw.trace.CoverMemo`, optional
+        Arcs: the cover's evaluations at other heights of the same volume, reused where
+        the margin's Lipschitz bound in z decides a cell from them (the volume passes one).
 
     Returns
     -------
@@ -499,6 +503,7 @@ def trace_wfw_slice(
             wcw=wcw,
             cover=COVER_BUDGET if cover is None else int(cover),
             t0=t0,
+            memo=memo,
         )
     sl, region, bnds = _region(robot, float(z), Rs, bounds, wcw, seed)
     rows = _Rows(

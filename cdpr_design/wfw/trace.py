@@ -79,6 +79,7 @@ __all__ = [
     "densified",
     "COVER_BUDGET",
     "FINEST",
+    "CoverMemo",
 ]
 
 log = logging.getLogger(__name__)
@@ -119,6 +120,9 @@ FINEST = 1e-4
 NEAR = 4e-3
 #: Seeds within this fraction of the bounds' size of a traced loop, on its term, are on it.
 ON_LOOP = 1e-3
+#: Heights either side whose cover evaluations a cross-section of a volume looks up
+#: (:class:`CoverMemo`).
+MEMO_HEIGHTS = 3
 #: Absolute area tolerance per unit of chord length (times the bounds' size).
 AREA_TOL = 1e-15
 
@@ -218,14 +222,17 @@ class Plane:
         }
 
 
-def lipschitz(plane: Plane, cx, cy, hx, hy) -> np.ndarray:
+def lipschitz(plane: Plane, cx, cy, hx, hy, dz=0.0) -> np.ndarray:
     """Upper bound on the margin's Lipschitz constant [N/m] over each cell (centre, half-sizes)
-    (module docstring), the largest over the orientations."""
+    (module docstring), the largest over the orientations; with ``dz`` [m], over the cell
+    at every height within dz of the plane's (the bound holds for displacements in 3-D)."""
     cx, cy, hx, hy = (np.asarray(a, dtype=float) for a in (cx, cy, hx, hy))
+    dz = np.broadcast_to(np.abs(np.asarray(dz, dtype=float)), cx.shape)
     A = plane.anchors  # (n_o, m, 3)
     dx = np.maximum(np.abs(A[None, :, :, 0] - cx[:, None, None]) - hx[:, None, None], 0.0)
     dy = np.maximum(np.abs(A[None, :, :, 1] - cy[:, None, None]) - hy[:, None, None], 0.0)
-    least = np.sqrt(dx * dx + dy * dy + A[None, :, :, 2] ** 2)  # (n, n_o, m)
+    dh = np.maximum(np.abs(A[None, :, :, 2]) - dz[:, None, None], 0.0)
+    least = np.sqrt(dx * dx + dy * dy + dh * dh)  # (n, n_o, m)
     with np.errstate(divide="ignore"):
         bound = np.sum(plane.weights * plane.lever[None] / least, axis=2)
     return bound.max(axis=1)
@@ -752,7 +759,7 @@ class _Traced:
 
 
 def trace_loops(
-    plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID, probes=()
+    plane: Plane, cover_budget: int = COVER_BUDGET, grid: int = GRID, probes=(), memo=None
 ) -> dict:
     """Seeds, loops and the cover of one cross-section (module docstring).
 
@@ -760,8 +767,11 @@ def trace_loops(
     cross-section (the WCW's), each with its component's size r: a component of the
     cross-section smaller than the grid's cells is found by ascent from them.
 
+    ``memo``: a :class:`CoverMemo` shared by the cross-sections of one volume.
+
     Returns a dict: ``loops`` ((pieces, closed) per loop), ``cover`` (figures: cells
-    evaluated, certified, unresolved, missed and found), ``evaluations``.
+    considered, evaluated (the others' values reused from the memo), certified,
+    unresolved, missed and found), ``evaluations``.
     """
     b = plane.bounds
     wx, wy = b[1] - b[0], b[3] - b[2]
@@ -835,10 +845,12 @@ def trace_loops(
         (X.ravel(), Y.ravel(), np.full(X.size, hx), np.full(X.size, hy), F.ravel()),
         cover_budget - F.size,
         trace_from,
+        memo,
     )
     cover["cells"] += F.size
+    cover["evaluated"] += F.size
     cover["hops"] = hops[0]
-    return {"loops": traced.loops, "cover": cover, "evaluations": cover["cells"]}
+    return {"loops": traced.loops, "cover": cover, "evaluations": cover["evaluated"]}
 
 
 def _climb(plane: Plane, traced: _Traced, X, Y, F, hx: float, hy: float, trace_from) -> int:
@@ -890,16 +902,91 @@ def _probe(plane: Plane, traced: _Traced, x: float, y: float, r: float, trace_fr
     return pt is not None and trace_from(pt)
 
 
-def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from) -> dict:
-    """Certify cells by the Lipschitz bound; trace from cells that disagree with the loops."""
+class CoverMemo:
+    """The cover's evaluations at earlier heights of one volume (same robot, orientations,
+    wrench set and bounds), reused at other heights through the margin's Lipschitz bound
+    in 3-D (:func:`lipschitz` with ``dz``).
+
+    A refined cell's centre value F_e at height z_e (the nearest of the
+    :data:`MEMO_HEIGHTS` evaluated heights either side that holds it) stands for the cell
+    at height z where it fixes the centre's sign (``|F_e| > L |z - z_e|``); the cell is
+    certified there when ``|F_e| > L sqrt(r² + (z - z_e)²)`` (r its half-diagonal).
+    Elsewhere the cell is evaluated again.  The cover considers the same cells either way
+    (its budget counts them all); only its evaluations are fewer.
+    """
+
+    def __init__(self):
+        self.key = None
+        self.heights: dict = {}  # z -> (sorted cell keys (int64), F)
+        self.reused = 0
+
+    def check(self, plane: Plane, hx0: float, hy0: float) -> None:
+        """Forget the evaluations unless they were made on the same terms, bounds and grid."""
+        key = (plane.bounds, plane.P[0].shape, plane.sc[0], plane.sc[1], hx0, hy0)
+        if key != self.key:
+            self.key, self.heights = key, {}
+
+    def _cells(self, cx, cy, hx) -> np.ndarray:
+        """Integer keys of cells (level of refinement, column, row)."""
+        b, hx0, hy0 = self.key[0], self.key[4], self.key[5]
+        level = np.rint(np.log2(hx0 / hx)).astype(np.int64)
+        sx, sy = hx0 / 2.0**level, hy0 / 2.0**level
+        i = np.rint(((cx - b[0]) / sx - 1) / 2).astype(np.int64)
+        j = np.rint(((cy - b[2]) / sy - 1) / 2).astype(np.int64)
+        return (level << 42) | (i << 21) | j
+
+    def values(self, plane: Plane, cx, cy, hx, hy) -> tuple[np.ndarray, np.ndarray]:
+        """(F, dz) per cell: a reused value and its height offset, or a new one (dz 0)."""
+        n = len(cx)
+        keys = self._cells(cx, cy, hx)
+        z = plane.z
+        below = sorted((h for h in self.heights if h < z), reverse=True)[:MEMO_HEIGHTS]
+        above = sorted(h for h in self.heights if h > z)[:MEMO_HEIGHTS]
+        F = np.zeros(n)
+        ze = np.full(n, np.nan)
+        for h in sorted(below + above, key=lambda h: abs(h - z)):  # nearest first
+            todo = np.flatnonzero(np.isnan(ze))
+            if not len(todo):
+                break
+            stored, fs = self.heights[h]
+            at = np.minimum(np.searchsorted(stored, keys[todo]), len(stored) - 1)
+            hit = stored[at] == keys[todo]
+            F[todo[hit]], ze[todo[hit]] = fs[at[hit]], h
+        dz = np.where(np.isnan(ze), 0.0, z - np.nan_to_num(ze, nan=z))
+        fresh = np.isnan(ze)
+        k = np.flatnonzero(~fresh)
+        if len(k):
+            L = lipschitz(plane, cx[k], cy[k], hx[k], hy[k], dz[k])
+            fresh[k[~(np.abs(F[k]) > L * np.abs(dz[k]))]] = True
+        k = np.flatnonzero(fresh)
+        if len(k):
+            F[k] = plane.margin(cx[k], cy[k])[0]
+            dz[k] = 0.0
+            new_keys, new_f = keys[k], F[k]
+            if z in self.heights:
+                new_keys = np.concatenate([self.heights[z][0], new_keys])
+                new_f = np.concatenate([self.heights[z][1], new_f])
+            order = np.argsort(new_keys, kind="stable")
+            self.heights[z] = (new_keys[order], new_f[order])
+        self.reused += n - len(k)
+        return F, dz
+
+
+def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from, memo=None) -> dict:
+    """Certify cells by the Lipschitz bound; trace from cells that disagree with the loops.
+    ``memo``: a :class:`CoverMemo` (refined cells' values reused from other heights)."""
     cx, cy, hx, hy, F = first
+    dz = np.zeros(len(cx))
     size = plane.size
-    found = missed = certified = unresolved = spent = 0
+    found = missed = certified = unresolved = spent = evaluated = 0
     certified_area = 0.0
+    if memo is not None and len(hx):
+        memo.check(plane, float(hx[0]), float(hy[0]))
     while len(cx):
-        L = lipschitz(plane, cx, cy, hx, hy)
+        L = lipschitz(plane, cx, cy, hx, hy, dz)
         r = np.hypot(hx, hy)
-        sure = np.abs(F) > L * r
+        reach = L * np.hypot(r, dz)  # how far F can be from the centre's value over the cell
+        sure = np.abs(F) > reach
         inside = traced.inside(cx, cy)
         wrong = (F > 0) != inside
         # the centre's sign is exact: a disagreement is a missed piece (or the polygon's chord error)
@@ -932,7 +1019,7 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from) -> dic
         k = np.flatnonzero(todo)
         if 4 * len(k) > budget - spent:  # the most undecided first
             keep = max(0, (budget - spent) // 4)
-            ratio = np.abs(F[k]) / (L[k] * r[k])
+            ratio = np.abs(F[k]) / reach[k]
             order = np.argsort(ratio, kind="stable")
             unresolved += len(k) - keep
             k = k[order[:keep]]
@@ -945,11 +1032,19 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from) -> dic
         cy = (cy[k][:, None] + oy * hy2[:, None]).ravel()
         hx = np.repeat(hx2, 4)
         hy = np.repeat(hy2, 4)
-        F, _ = plane.margin(cx, cy)
+        if memo is None:
+            F, _ = plane.margin(cx, cy)
+            dz = np.zeros(len(cx))
+            evaluated += len(cx)
+        else:
+            before = memo.reused
+            F, dz = memo.values(plane, cx, cy, hx, hy)
+            evaluated += len(cx) - (memo.reused - before)
         spent += len(cx)
     total = (plane.bounds[1] - plane.bounds[0]) * (plane.bounds[3] - plane.bounds[2])
     return {
         "cells": spent,
+        "evaluated": evaluated,
         "certified": certified,
         "certified_fraction": certified_area / total,
         "unresolved": unresolved,
@@ -1097,7 +1192,17 @@ def _wcw_probes(wcw) -> list:
 
 
 def trace_arcs(
-    robot, z: float, Rs, params, bounds, *, seed: str, wcw=None, cover: int = COVER_BUDGET, t0=None
+    robot,
+    z: float,
+    Rs,
+    params,
+    bounds,
+    *,
+    seed: str,
+    wcw=None,
+    cover: int = COVER_BUDGET,
+    t0=None,
+    memo=None,
 ):
     """The exact WFW cross-section (module docstring) as a :class:`~.section.WfwSlice`.
 
@@ -1140,7 +1245,10 @@ def trace_arcs(
         return result([], 0, 0.0, None, 0)
     plane = Plane(robot, z, Rs, t_min, t_max, centre, half, L, threshold, rank_tol, b)
     traced = trace_loops(
-        plane, cover_budget=int(cover), probes=_wcw_probes(wcw) if seed == "wcw" else ()
+        plane,
+        cover_budget=int(cover),
+        probes=_wcw_probes(wcw) if seed == "wcw" else (),
+        memo=memo,
     )
     loops, unclosed, err = build_loops(plane, traced["loops"])
     if unclosed:
