@@ -20,7 +20,11 @@ seconds of this process for the WireX row):
   fitted to the study's space, the limited WFW objective) at tol 1e-3 (target 3 s).
 
 Writes the rows with a provenance record to ``--json`` (default
-``benchmarks/results/wfw.json``).  Run::
+``benchmarks/results/wfw.json``).  ``--baseline PATH`` names the JSON of a run of this
+script on another tree (e.g. a worktree of the main branch, run just before on the same
+machine): its provenance and rows are kept under ``"baseline"``, and each row gains
+``baseline_seconds`` and ``speedup`` (its primary figure: the WFW's seconds, per tolerance
+for the volumes; CPU seconds for WireX).  Run::
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw.py [--rows section-ip2,wirex] [--repeats 3]
 """
@@ -271,12 +275,45 @@ def line(r: dict) -> str:
     return f"| {r['what']} | {r['target']} | {fig} | {'yes' if r['met'] else 'no'} |"
 
 
+def primary(r: dict) -> float:
+    """The row's primary figure [s]."""
+    for key in ("wfw_seconds", "cpu_seconds", "seconds"):
+        if key in r:
+            return r[key]
+    raise KeyError(r["row"])
+
+
+def compare(rows: list, baseline: dict) -> None:
+    """Add ``baseline_seconds`` and ``speedup`` to the rows measured in ``baseline`` too."""
+    old = {r["row"]: r for r in baseline["rows"]}
+    for r in rows:
+        b = old.get(r["row"])
+        if b is None:
+            continue
+        r["baseline_seconds"] = primary(b)
+        r["speedup"] = primary(b) / primary(r)
+        for tol, v in r.get("tols", {}).items():
+            if tol in b.get("tols", {}):
+                v["baseline_seconds"] = b["tols"][tol]["wfw_seconds"]
+                v["speedup"] = v["baseline_seconds"] / v["wfw_seconds"]
+                v["baseline_volume"] = b["tols"][tol]["wfw_volume"]
+                v["baseline_cross_sections"] = b["tols"][tol]["cross_sections"]
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rows", default=",".join(ROWS))
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--json", type=Path, default=JSON_DEFAULT, metavar="PATH")
+    ap.add_argument("--baseline", type=Path, default=None, metavar="PATH")
     args = ap.parse_args(argv)
+    baseline = None
+    if args.baseline is not None:
+        try:
+            baseline = json.loads(args.baseline.read_text(encoding="utf-8"))
+            baseline["rows"] = list(baseline["rows"])
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise SystemExit(f"{args.baseline}: not a JSON of benchmarks/wfw.py ({exc})")
     rows = args.rows.split(",")
     unknown = [r for r in rows if r not in ROWS]
     if unknown:
@@ -287,6 +324,12 @@ def main(argv=None) -> None:
     for row in rows:
         record["rows"].append(measure(row, args.repeats))
         print(line(record["rows"][-1]), flush=True)
+    if baseline is not None:
+        compare(record["rows"], baseline)
+        record["baseline"] = baseline
+        for r in record["rows"]:
+            if "speedup" in r:
+                print(f"{r['row']}: {r['speedup']:.2f}x the baseline's speed")
     args.json.parent.mkdir(parents=True, exist_ok=True)
     tmp = args.json.with_name(args.json.name + ".tmp")
     tmp.write_text(

@@ -20,6 +20,7 @@ import numpy as np
 from ..errors import InputError
 from ..rotation import as_rotation
 from ..wfw import trace_wfw_slice, wfw_volume, wrench_feasible
+from ..wfw.trace import CoverMemo
 from ..workspace.quadrature import simpson
 from ..workspace.records import geometry_record
 from .section import limit_section
@@ -54,13 +55,14 @@ class _WfwSlices:
     def __init__(self, robot, R, wrench_set, area_tol, known):
         self.robot, self.R, self.wrench_set, self.area_tol = robot, R, wrench_set, area_tol
         self.cache = dict(known)
+        self.memo = CoverMemo()  # the cover's values, reused between nearby heights
 
     def get(self, tasks):
         for _, z in tasks:
             z = float(z)
             if z not in self.cache:
                 self.cache[z] = trace_wfw_slice(
-                    self.robot, z, self.R, self.wrench_set, tol=self.area_tol
+                    self.robot, z, self.R, self.wrench_set, tol=self.area_tol, memo=self.memo
                 )
         return [self.cache[float(z)] for _, z in tasks]
 

@@ -43,6 +43,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from .area import GL10, GL20, piece_integrals
 from .capacity import _five
@@ -226,16 +227,41 @@ def lipschitz(plane: Plane, cx, cy, hx, hy, dz=0.0) -> np.ndarray:
     """Upper bound on the margin's Lipschitz constant [N/m] over each cell (centre, half-sizes)
     (module docstring), the largest over the orientations; with ``dz`` [m], over the cell
     at every height within dz of the plane's (the bound holds for displacements in 3-D)."""
-    cx, cy, hx, hy = (np.asarray(a, dtype=float) for a in (cx, cy, hx, hy))
-    dz = np.broadcast_to(np.abs(np.asarray(dz, dtype=float)), cx.shape)
-    A = plane.anchors  # (n_o, m, 3)
-    dx = np.maximum(np.abs(A[None, :, :, 0] - cx[:, None, None]) - hx[:, None, None], 0.0)
-    dy = np.maximum(np.abs(A[None, :, :, 1] - cy[:, None, None]) - hy[:, None, None], 0.0)
-    dh = np.maximum(np.abs(A[None, :, :, 2]) - dz[:, None, None], 0.0)
-    least = np.sqrt(dx * dx + dy * dy + dh * dh)  # (n, n_o, m)
-    with np.errstate(divide="ignore"):
-        bound = np.sum(plane.weights * plane.lever[None] / least, axis=2)
-    return bound.max(axis=1)
+    cx, cy, hx, hy = (np.atleast_1d(np.asarray(a, dtype=float)) for a in (cx, cy, hx, hy))
+    n = cx.shape[0]
+    dz = np.ascontiguousarray(np.broadcast_to(np.abs(np.asarray(dz, dtype=float)), (n,)))
+    out = np.empty(n)
+    _lipschitz(
+        plane.anchors,
+        np.ascontiguousarray(plane.weights * plane.lever),
+        np.ascontiguousarray(cx),
+        np.ascontiguousarray(np.broadcast_to(cy, (n,))),
+        np.ascontiguousarray(np.broadcast_to(hx, (n,))),
+        np.ascontiguousarray(np.broadcast_to(hy, (n,))),
+        dz,
+        out,
+    )
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _lipschitz(A, wl, cx, cy, hx, hy, dz, out):
+    """:func:`lipschitz` per cell into out: A (n_o, m, 3) the anchors' offsets, wl (n_o, m)
+    the cables' weights times their levers."""
+    n_o, m = wl.shape
+    for k in range(cx.shape[0]):
+        best = 0.0
+        for o in range(n_o):
+            s = 0.0
+            for i in range(m):
+                dx = max(abs(A[o, i, 0] - cx[k]) - hx[k], 0.0)
+                dy = max(abs(A[o, i, 1] - cy[k]) - hy[k], 0.0)
+                dh = max(abs(A[o, i, 2]) - dz[k], 0.0)
+                least = math.sqrt(dx * dx + dy * dy + dh * dh)
+                s += wl[o, i] / least if least > 0.0 else np.inf
+            if s > best:
+                best = s
+        out[k] = best
 
 
 def _start(plane: Plane, point):
