@@ -173,7 +173,7 @@ def box_in_wfw(
     robot : Robot
     box : array_like, shape (6,) [m]
         (xmin, xmax, ymin, ymax, zmin, zmax), inside the robot's
-        :func:`~cdpr_design.certify.reach`.
+        :func:`~cdpr_design.certify.closure.reach`.
     rotations : array_like, shape (3, 3) or (n, 3, 3), or str, optional
         The orientation, or an orientation set (the box must be inside at every one; a
         spec such as ``"tilt:10"`` or an orientation file); identity by default.
