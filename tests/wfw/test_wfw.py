@@ -447,3 +447,38 @@ def test_duplicated_cable_is_one_cable_with_doubled_limits():
         arcs.area,
         rows.area,
     )
+
+
+def test_arcs_where_the_rows_miss_slivers_parallel_to_them():
+    """IPAnema 2 at z = 3.25 m: boundary stretches at nearly constant y, which the rows
+    resolve only to their spacing.  Where the two regions differ, the LP (no shared code
+    with either) sides with the arcs: feasible in what only the arcs hold, not feasible in
+    what only the rows hold."""
+    from cdpr_design.testing.wfw_cases import lp_slack
+
+    robot, ws = library.load("IPAnema 2"), WrenchSet.from_toml(EXAMPLE)
+    arcs = trace_wfw_slice(robot, 3.25, None, ws)
+    rows = trace_wfw_slice(robot, 3.25, None, ws, method="rows", tol=1e-9)
+    exact = arcs.dense_geometry(1e-9 * robot.length_scale)
+    rng = np.random.default_rng(0)
+    for region, feasible in ((exact.difference(rows.geometry), True),
+                             (rows.geometry.difference(exact), False)):  # fmt: skip
+        parts = sorted(getattr(region, "geoms", [region]), key=lambda g: -g.area)[:2]
+        assert parts and parts[0].area > 1e-8
+        for part in parts:
+            points = _points_in(part, 6, rng)
+            slack = lp_slack(robot, ws, 3.25, np.eye(3), points)
+            assert ((slack > 0) if feasible else (slack < 0)).all(), (feasible, slack)
+
+
+def _points_in(polygon, n: int, rng) -> np.ndarray:
+    """n random points (n, 2) inside a shapely polygon, by rejection from its bounds."""
+    import shapely
+
+    x0, y0, x1, y1 = polygon.bounds
+    points = []
+    while len(points) < n:
+        p = rng.uniform([x0, y0], [x1, y1])
+        if polygon.contains(shapely.Point(*p)):
+            points.append(p)
+    return np.array(points)
