@@ -383,3 +383,35 @@ def test_import_is_light():
     )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert res.stdout.strip() == ""
+
+
+_HEAVY = ("cvxpy", "casadi", "matplotlib", "pandas", "optuna", "numba", "shapely", "scipy")
+
+
+def _loaded_after(code: str) -> set[str]:
+    """The heavy modules a fresh interpreter has loaded after running ``code``."""
+    script = f"import sys\n{code}\nprint(','.join(m for m in {_HEAVY!r} if m in sys.modules))"
+    res = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, check=True
+    )
+    return set(filter(None, res.stdout.strip().split(",")))
+
+
+def test_the_parser_loads_no_command_dependency():
+    """``cdpr-design --help`` builds every command's parser: none of the heavy modules."""
+    assert _loaded_after("from cdpr_design.cli import build_parser; build_parser()") == set()
+
+
+def test_a_volume_loads_only_what_it_uses():
+    """A volume loads neither the LP modelling, the gradient, the plots nor the study
+    machinery; nor numba when the kernels are compiled ahead."""
+    from cdpr_design.section import kernels
+
+    code = (
+        "import contextlib, io\nfrom cdpr_design.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    assert main(['volume', 'IPAnema-2', '--tol', '1e-2', '--json']) == 0"
+    )
+    loaded = _loaded_after(code)
+    assert not loaded & {"cvxpy", "casadi", "matplotlib", "pandas", "optuna"}
+    assert ("numba" in loaded) == (not kernels.AHEAD)

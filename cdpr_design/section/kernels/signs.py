@@ -23,19 +23,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .layout import MONOMIALS, terms
+
 __all__ = ["MONOMIALS", "terms", "BATCH", "closure_points", "certified_radius", "closure_lines"]
-
-
-#: The ten monomials u^i v^j of a cubic, (i, j), in the order of :func:`terms`' rows.
-MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
-
-
-def terms(C: np.ndarray) -> np.ndarray:
-    """The point tests' layout of curve coefficients C (n_o, n_s, 4, 4): (n_o, 10, n_s),
-    one row per monomial (:data:`MONOMIALS`), so that a point's n_s values are one
-    vectorised loop."""
-    i, j = np.array(MONOMIALS).T
-    return np.ascontiguousarray(np.moveaxis(np.asarray(C, dtype=float)[:, :, i, j], 2, 1))
 
 
 @njit(cache=True, nogil=True)
