@@ -1,8 +1,9 @@
 """Render the benchmark JSON (``benchmarks/targets.py --json``) as markdown.
 
 The documentation's benchmarks page and the README's performance figures are rendered
-from ``benchmarks/results/targets.json`` by the functions here, so no number is copied
-by hand.  The docs build (``docs/_ext/benchmark_tables.py``) calls them at build time
+from ``benchmarks/results/targets.json`` (and the page's cold-start table from
+``benchmarks/results/cold_start.json``, :func:`cold_start_page`) by the functions here,
+so no number is copied by hand.  The docs build (``docs/_ext/benchmark_tables.py``) calls them at build time
 and fails when the README's block is out of date.  Run::
 
     .venv/bin/python benchmarks/render.py               # print the docs' tables
@@ -96,6 +97,48 @@ def docs_page(data: dict) -> str:
     return f"{provenance_line(data)}\n\n{targets_table(data)}\n"
 
 
+COLD_START_JSON = HERE / "results" / "cold_start.json"
+
+
+def cold_start_page(data: dict) -> str:
+    """The cold-start table (``benchmarks/cold_start.py``): medians per tree, the targets met."""
+    p, t = data["provenance"], data["targets"]
+    load = p.get("load_average")
+    busy = f", load average {load[0]:.1f} at the start" if load else ""
+    lines = [
+        f"Measured on {p['machine']}, {p['cores']} cores{busy}; {p['date'][:10]}; "
+        f"{p['repeats']} fresh processes per figure and tree, alternating (median). "
+        f"Volume: `{p['command']}`.",
+        "",
+        "| tree | `--help` | volume, wall | volume in process | wall − in process "
+        "| kernels | numba loaded | targets met |",
+        "|---|---:|---:|---:|---:|---|:---:|:---:|",
+    ]
+    names = {"this": "this tree", "baseline": "baseline"}
+    for name, tree in data["trees"].items():
+        med = tree["median"]
+        met = (
+            f"help {'yes' if tree['help_met'] else 'no'}, "
+            f"volume {'yes' if tree['volume_met'] else 'no'}"
+        )
+        lines.append(
+            f"| {names.get(name, name)} | {_seconds(med['help'])} | {_seconds(med['volume'])} "
+            f"| {_seconds(med['in_process'])} | {_seconds(tree['excess'])} "
+            f"| {'ahead of time' if tree['ahead'] else 'just in time'} "
+            f"| {'yes' if tree['numba_imported'] else 'no'} | {met} |"
+        )
+    lines.append("")
+    lines.append(
+        f"Targets: `--help` ≤ {_seconds(t['help_seconds'])}; the volume's wall time ≤ its "
+        f"in-process time + {_seconds(t['volume_excess_seconds'])}."
+    )
+    if "volume_relative_difference" in data:
+        lines.append(
+            f"The two trees' volumes differ by {data['volume_relative_difference']:.1e} (relative)."
+        )
+    return "\n".join(lines) + "\n"
+
+
 def readme_block(data: dict) -> str:
     """The README's three performance figures, between its markers."""
     r = _rows(data)
@@ -153,6 +196,9 @@ def main(argv=None) -> int:
     ap.add_argument(
         "--check", action="store_true", help="exit 1 if the README's block is out of date"
     )
+    ap.add_argument(
+        "--cold-start", action="store_true", help="print the cold-start table instead"
+    )
     args = ap.parse_args(argv)
     data = load(args.json)
     if args.check:
@@ -163,6 +209,9 @@ def main(argv=None) -> int:
             file=sys.stderr,
         )
         return 1
+    if args.cold_start:
+        print(cold_start_page(load(COLD_START_JSON)), end="")
+        return 0
     if args.readme:
         README.write_text(
             readme_with_block(README.read_text(encoding="utf-8"), data), encoding="utf-8"

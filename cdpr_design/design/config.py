@@ -81,6 +81,12 @@ Layout (every key is checked; an unknown key or a bad value raises
     prune_top = 5                        # volume + 3 x its error estimate + prune_tol x volume is
                                          # below the prune_top-th best score (single objective,
                                          # not a WFW one: the bound is the WCW volume)
+    allocation = "halving"               # turns | halving: several cable counts in equal turns
+                                         # (default), or by successive halving
+                                         # (cdpr_design.design.halving):
+    halving_tols = [1e-2, 3e-3]          # the coarse rungs' tolerances, decreasing, > tol
+                                         # (default [min(10 x tol, 0.05)]); the last rung is at tol
+    halving_trials = 12                  # trials per count in rung 0, doubled in each next rung
 
     [log]
     slices = "all"                       # boundary slices per trial: "all" traced ones (each
@@ -99,6 +105,7 @@ from .._files import read_toml
 from ..errors import CdprError, StudyFileError
 from ..io import load_robot
 from ..wfw import WrenchSet
+from .halving import ALLOCATIONS
 from .orientation_space import OrientationSpace
 from .parameter import is_numbers
 from .space import DesignSpace
@@ -166,6 +173,9 @@ _KEYS = {
         "pruner",
         "prune_tol",
         "prune_top",
+        "allocation",
+        "halving_tols",
+        "halving_trials",
     },
     "log": {"slices"},
 }
@@ -214,6 +224,9 @@ class StudyConfig:
     pruner: str = "none"
     prune_tol: float = 1e-2
     prune_top: int = 5
+    allocation: str = "turns"
+    halving_tols: tuple = ()
+    halving_trials: int = 12
     log_slices: str = "all"
     description: str = ""
     raw: dict = field(default_factory=dict, repr=False)
@@ -244,7 +257,8 @@ class StudyConfig:
         return self.minimise + self.maximise
 
     def design_for_trial(self, number: int, m: int | None = None) -> DesignSpace:
-        """The branch of trial ``number``: cable counts taken in turn (or ``m`` if given)."""
+        """The branch of trial ``number``: cable counts taken in turn (or ``m`` if given;
+        under successive halving the trial's :mod:`.halving` rung gives it)."""
         ms = self.cable_counts
         return self.designs[ms[number % len(ms)] if m is None else m]
 
@@ -392,6 +406,7 @@ class StudyConfig:
             baseline_tilts = np.linspace(*space.tilt_range, 5).tolist()
         baseline_tilts = tuple(float(a) for a in baseline_tilts or ())
         prune_tol = _number(op, "prune_tol", where, "optimiser", min(10 * tol, 0.05), lo=0, hi=1)
+        allocation, halving_tols = _allocation(op, where, tol)
         slices = tables["log"].get("slices", "all")
         if slices not in LOG_SLICES:
             raise StudyFileError(
@@ -434,6 +449,9 @@ class StudyConfig:
             pruner=pruner,
             prune_tol=prune_tol,
             prune_top=_integer(op, "prune_top", where, "optimiser", 5, lo=1),
+            allocation=allocation,
+            halving_tols=halving_tols,
+            halving_trials=_integer(op, "halving_trials", where, "optimiser", 12, lo=1),
             log_slices=slices,
             description=description,
             raw=data,
@@ -591,6 +609,35 @@ def _number(table, key, where, tname, default, lo=None, hi=None, closed=False):
         )
         raise StudyFileError(f"{where}: '{tname}.{key}': expected a number{bounds}, got {value!r}")
     return float(value)
+
+
+def _allocation(op: dict, where: str, tol: float) -> tuple[str, tuple]:
+    """``[optimiser] allocation`` and the halving's coarse tolerances (none for turns)."""
+    allocation = op.get("allocation", "turns")
+    if allocation not in ALLOCATIONS:
+        raise StudyFileError(
+            f"{where}: 'optimiser.allocation': expected one of {', '.join(ALLOCATIONS)}, "
+            f"got {allocation!r}"
+        )
+    if allocation != "halving":
+        if "halving_tols" in op or "halving_trials" in op:
+            raise StudyFileError(
+                f"{where}: 'optimiser.halving_tols', 'halving_trials': need allocation = \"halving\""
+            )
+        return allocation, ()
+    tols = op.get("halving_tols", [min(10 * tol, 0.05)])
+    if (
+        not isinstance(tols, list)
+        or not tols
+        or not all(isinstance(t, (int, float)) and not isinstance(t, bool) for t in tols)
+        or not all(tol < t < 1 for t in tols)
+        or any(a <= b for a, b in zip(tols, tols[1:]))
+    ):
+        raise StudyFileError(
+            f"{where}: 'optimiser.halving_tols': expected a non-empty decreasing list of "
+            f"tolerances in ({tol:g}, 1) (above evaluation.tol), got {tols!r}"
+        )
+    return allocation, tuple(float(t) for t in tols)
 
 
 def _integer(table, key, where, tname, default, lo=None):

@@ -87,6 +87,10 @@ def _schema():
             # objective.robust: the volume guaranteed under the tolerances and what they may remove [m³]
             ("guaranteed_volume", f64),
             ("tolerance_loss", f64),
+            # the trial's tolerance and its successive-halving rung (null in turns); null in
+            # logs written before them
+            ("rung", i64),
+            ("tol", f64),
         ]
     )
 

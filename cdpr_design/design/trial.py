@@ -1,7 +1,8 @@
 """One trial of a study: the objective, and the step that asks for a trial, runs it and tells.
 
 :func:`trial_objective` makes the objective for a study and its results folder.  A trial
-suggests the design's parameters (with the prefix of its cable count), evaluates the design
+suggests the design's parameters (with the prefix of its cable count; under successive
+halving its count and tolerance are its rung's, :mod:`.halving`), evaluates the design
 (:func:`.objective.evaluate_design`, in the sandbox) and writes its row and slices to the
 trial log (:mod:`.log`).  Under a pruner a sampled trial is first evaluated coarsely
 (:mod:`.pruning`); a trial the pruner stops is logged with those coarse figures.
@@ -29,6 +30,7 @@ from pathlib import Path
 
 from . import log
 from .config import StudyConfig
+from .halving import trial_rung
 from .objective import Sandbox, evaluate_design
 
 __all__ = ["trial_objective", "worker_name", "run_trial", "TrialLogError"]
@@ -73,6 +75,13 @@ def trial_objective(config: StudyConfig, out: Path, sandbox: Sandbox):
         ):  # the study's storages name it at creation
             trial.set_user_attr("worker", worker_name())
         m = trial.user_attrs.get("m")
+        evaluated, rung = config, None
+        if config.allocation == "halving":  # may wait for an earlier rung's trials
+            rung = trial_rung(config, trial.study, trial.number)
+            m = rung.count_of(trial.number) if m is None else m
+            evaluated = replace(config, tol=rung.tol)
+            trial.set_user_attr("rung", rung.index)
+            trial.set_user_attr("rung_tol", rung.tol)
         design = config.design_for_trial(trial.number, m)
         trial.set_user_attr("m", design.m)
         prefix = config.param_prefix(design.m)
@@ -98,6 +107,8 @@ def trial_objective(config: StudyConfig, out: Path, sandbox: Sandbox):
                 started=trial.datetime_start,
                 finished=datetime.now(timezone.utc),
                 worker=worker_name(),
+                rung=None if rung is None else rung.index,
+                tol=evaluated.tol,
             )
             try:
                 log.write_trial(out, row, outcome.slices)
@@ -112,11 +123,11 @@ def trial_objective(config: StudyConfig, out: Path, sandbox: Sandbox):
             and not trial.user_attrs.get("baseline")
             and "refined_from" not in trial.user_attrs
         ):
-            coarse = _coarse(config, design, params, name, sandbox, trial)
+            coarse = _coarse(evaluated, design, params, name, sandbox, trial)
             if coarse is not None:
                 write(coarse, "PRUNED")
                 raise optuna.TrialPruned(coarse.row["reason"])
-        outcome = evaluate_design(config, design, params, name=name, sandbox=sandbox)
+        outcome = evaluate_design(evaluated, design, params, name=name, sandbox=sandbox)
         row = write(outcome, "COMPLETE")
         for key in ("volume", "feasible", "reason", "frame_volume"):
             trial.set_user_attr(key, row[key])

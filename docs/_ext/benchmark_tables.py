@@ -1,8 +1,9 @@
 """Sphinx extension: the benchmarks page's tables, rendered from the benchmark JSON.
 
 At ``builder-inited`` it renders ``benchmarks/results/targets.json`` with
-``benchmarks/render.py`` into ``docs/_generated/targets.md`` (included by
-``benchmarks.md``), and warns (an error under ``-W``) when the README's benchmark block
+``benchmarks/render.py`` into ``docs/_generated/targets.md``, and
+``benchmarks/results/cold_start.json`` into ``docs/_generated/cold_start.md`` (both
+included by ``benchmarks.md``), and warns (an error under ``-W``) when the README's benchmark block
 is not the one rendered from the same JSON.
 """
 
@@ -36,6 +37,8 @@ def render(app) -> None:
     render = _render_module(root)
     data = render.load(root / "benchmarks" / "results" / "targets.json")
     _write_if_changed(docs / "_generated" / "targets.md", render.docs_page(data))
+    cold = render.load(render.COLD_START_JSON)
+    _write_if_changed(docs / "_generated" / "cold_start.md", render.cold_start_page(cold))
     if not render.readme_in_sync(data, root / "README.md"):
         logger.warning(
             "README.md: the benchmark block is not the one rendered from benchmarks/results/targets.json; "
