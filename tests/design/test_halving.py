@@ -102,10 +102,12 @@ def _run(tmp_path, name):
         **{
             "design.m": [7, 8],
             "design.symmetry": "none",
-            "optimiser.trials": 6,
+            "optimiser.trials": 5,
             "optimiser.allocation": "halving",
-            "optimiser.halving_tols": [5e-2],
+            "optimiser.halving_tols": [0.1],
             "optimiser.halving_trials": 2,
+            "optimiser.baselines": [],
+            "evaluation.tol": 3e-2,
         }
     )
     config = StudyConfig.from_toml(write_study(tmp_path, data, f"{name}.toml"))
@@ -116,10 +118,11 @@ def _run(tmp_path, name):
 def test_a_halving_study_logs_its_rungs_and_is_the_same_for_its_seed(tmp_path):
     rows = _run(tmp_path, "a")
     complete = rows[rows.state == "COMPLETE"]
-    assert list(complete.trial_id) == list(range(6))
+    assert list(complete.trial_id) == list(range(5))
     first, last = complete[complete.trial_id < 4], complete[complete.trial_id >= 4]
-    assert set(first.rung) == {0} and set(first.tol) == {5e-2}
-    assert set(last.rung) == {1} and set(last.tol) == {1e-2}
+    assert set(first.rung) == {0} and set(first.tol) == {0.1}
+    assert set(last.rung) == {1} and set(last.tol) == {3e-2}
+    assert set(first.m) == {7, 8}
     best = first.sort_values(["objective", "m"], ascending=[False, True]).iloc[0]
     assert set(last.m) == {best.m}
     again = _run(tmp_path, "b")
