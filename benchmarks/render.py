@@ -196,9 +196,7 @@ def main(argv=None) -> int:
     ap.add_argument(
         "--check", action="store_true", help="exit 1 if the README's block is out of date"
     )
-    ap.add_argument(
-        "--cold-start", action="store_true", help="print the cold-start table instead"
-    )
+    ap.add_argument("--cold-start", action="store_true", help="print the cold-start table instead")
     args = ap.parse_args(argv)
     data = load(args.json)
     if args.check:

@@ -92,6 +92,11 @@ Layout (every key is checked; an unknown key or a bad value raises
     slices = "all"                       # boundary slices per trial: "all" traced ones (each
                                          # orientation's with orientation_volumes), "set" (the
                                          # orientation-set workspace only) or "none"
+
+    [cost]                               # optional: the report's cable-count section then adds
+    cable = 120.0                        # m x (cable + motor) to each count's m cables and
+    motor = 900.0                        # m motors (prices of one of each, default 0)
+    unit = "EUR"
 """
 
 from __future__ import annotations
@@ -139,6 +144,7 @@ _KEYS = {
         "limits",
         "optimiser",
         "log",
+        "cost",
     },
     "design": {
         "m",
@@ -178,6 +184,7 @@ _KEYS = {
         "halving_trials",
     },
     "log": {"slices"},
+    "cost": {"cable", "motor", "unit"},
 }
 
 
@@ -228,6 +235,7 @@ class StudyConfig:
     halving_tols: tuple = ()
     halving_trials: int = 12
     log_slices: str = "all"
+    cost: dict | None = None  # {"cable", "motor", "unit"}: the price of one cable and one motor
     description: str = ""
     raw: dict = field(default_factory=dict, repr=False)
 
@@ -412,6 +420,7 @@ class StudyConfig:
             raise StudyFileError(
                 f"{where}: 'log.slices': expected one of {', '.join(LOG_SLICES)}, got {slices!r}"
             )
+        cost = _cost(tables["cost"], where)
         description = data.get("description", "")
         if not isinstance(description, str):
             raise StudyFileError(f"{where}: 'description': expected a string")
@@ -453,6 +462,7 @@ class StudyConfig:
             halving_tols=halving_tols,
             halving_trials=_integer(op, "halving_trials", where, "optimiser", 12, lo=1),
             log_slices=slices,
+            cost=cost,
             description=description,
             raw=data,
         )
@@ -609,6 +619,20 @@ def _number(table, key, where, tname, default, lo=None, hi=None, closed=False):
         )
         raise StudyFileError(f"{where}: '{tname}.{key}': expected a number{bounds}, got {value!r}")
     return float(value)
+
+
+def _cost(table: dict, where: str) -> dict | None:
+    """``[cost]``: the price of one cable and of one motor (default 0) and their unit."""
+    if not table:
+        return None
+    unit = table.get("unit", "")
+    if not isinstance(unit, str):
+        raise StudyFileError(f"{where}: 'cost.unit': expected a string, got {unit!r}")
+    return {
+        "cable": _number(table, "cable", where, "cost", 0.0, lo=0, closed=True),
+        "motor": _number(table, "motor", where, "cost", 0.0, lo=0, closed=True),
+        "unit": unit,
+    }
 
 
 def _allocation(op: dict, where: str, tol: float) -> tuple[str, tuple]:

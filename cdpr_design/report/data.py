@@ -128,6 +128,8 @@ class ReportData:
         Where the trial states come from: the journal file or the RDB URL (password hidden)
     per_m : object
         DataFrame (best_per_m) when the study has several cable counts
+    per_m_designs : list
+        DesignData of each cable count's best feasible trial, in increasing m
     runs : list
         "folder (seed n)" of this run and the other seeds' runs
     spread : object
@@ -162,6 +164,7 @@ class ReportData:
         ""  # where the trial states come from: the journal file or the RDB URL (password hidden)
     )
     per_m: object = None  # DataFrame (best_per_m) when the study has several cable counts
+    per_m_designs: list = field(default_factory=list)  # DesignData of each m's best
     runs: list = field(
         default_factory=list
     )  # "folder (seed n)" of this run and the other seeds' runs
@@ -314,13 +317,16 @@ def best_so_far(trials):
 
 
 def best_per_m(trials):
-    """Per cable count: trials, feasible trials, best volume [m³] and its trial."""
+    """Per cable count: trials, feasible trials, best volume [m³] and its trial, the
+    tolerance the best trial ran at (None in logs without one), and the trials per
+    tolerance (``{tol: n}``, decreasing tol: the rungs of successive halving)."""
     import pandas as pd
 
     rows = []
     for m, g in trials.groupby("m", sort=True):
         ok = g[g["feasible"]]
         best = ok.loc[ok["volume"].idxmax()] if len(ok) else None
+        tols = g["tol"].dropna() if "tol" in g else g["m"].iloc[:0]
         rows.append(
             {
                 "m": int(m),
@@ -328,9 +334,28 @@ def best_per_m(trials):
                 "feasible": len(ok),
                 "best_volume": float(best["volume"]) if best is not None else 0.0,
                 "best_trial": int(best["trial_id"]) if best is not None else None,
+                "best_tol": (
+                    float(best["tol"])
+                    if best is not None and "tol" in best and best["tol"] == best["tol"]
+                    else None
+                ),
+                "per_tol": {
+                    float(t): int(n)
+                    for t, n in tols.value_counts().sort_index(ascending=False).items()
+                },
             }
         )
     return pd.DataFrame(rows)
+
+
+def held_equal(config) -> dict:
+    """Whether every cable count of ``config`` has the same frame and platform boxes:
+    ``{"frame": bool, "platform": bool}``."""
+    spaces = list(config.designs.values())
+    return {
+        key: all(np.array_equal(getattr(s, key), getattr(spaces[0], key)) for s in spaces)
+        for key in ("frame", "platform")
+    }
 
 
 def spread_per_m(runs):
@@ -698,6 +723,13 @@ def load_report(results, storage: str | None = None, seeds=()) -> ReportData:
         rdb.engine.dispose()
     if trials["m"].nunique() > 1 or len(config.cable_counts) > 1:
         data.per_m = best_per_m(trials)
+        for m, trial_id in zip(data.per_m["m"], data.per_m["best_trial"]):
+            if trial_id is None or trial_id != trial_id:
+                continue
+            row = trials[trials["trial_id"] == int(trial_id)].iloc[0]
+            data.per_m_designs.append(
+                _design(folder, row, f"best of {int(m)} cables", trial_rotations(config, row))
+            )
     if others:
         data.runs = [
             f"{f.resolve().name} (seed {s})" for f, s, _ in [(folder, config.seed, None)] + others

@@ -21,7 +21,7 @@ from ..section import trace_slice
 from ..section.trace import PRUNE_FROM_M
 from . import figures
 from . import pdf as pdf_mod
-from .data import ReportData, load_report
+from .data import ReportData, held_equal, load_report
 from .limits_figure import draw_limited_section
 
 __all__ = ["render", "write_report"]
@@ -556,13 +556,50 @@ def _reasons(d: ReportData) -> str:
 def _per_m(d: ReportData) -> str:
     if d.per_m is None:
         return ""
-    rows = [
-        [m, t, f, _num(v, ".6g"), "–" if b is None or b != b else int(b)]
-        for m, t, f, v, b in d.per_m.itertuples(index=False)
-    ]
-    html = "<h2>Cable counts</h2>" + _table(
-        ["m", "trials", "feasible", "best volume [m³]", "best trial"], rows, left=0
+    cost = d.config.cost
+    header = ["m", "trials", "feasible", "best volume [m³]", "best trial", "its tol"]
+    header += ["trials per tol", "cables", "motors"]
+    if cost:
+        header.append(f"cables and motors [{cost['unit']}]" if cost["unit"] else "cost")
+    rows = []
+    for r in d.per_m.itertuples(index=False):
+        row = [r.m, r.trials, r.feasible, _num(r.best_volume, ".6g")]
+        row.append(
+            "–" if r.best_trial is None or r.best_trial != r.best_trial else int(r.best_trial)
+        )
+        row.append(_num(r.best_tol, "g"))
+        row.append(", ".join(f"{n} at {t:g}" for t, n in r.per_tol.items()) or "–")
+        row += [r.m, r.m]
+        if cost:
+            row.append(_num(r.m * (cost["cable"] + cost["motor"]), ".6g"))
+        rows.append(row)
+    same = held_equal(d.config)
+    held = " and ".join(k for k in ("frame", "platform") if same[k])
+    varies = " and ".join(k for k in ("frame", "platform") if not same[k])
+    held_text = (
+        [f"Every cable count is designed in the same {held} box{'es' if ' and ' in held else ''}"]
+        if held
+        else []
     )
+    if varies:
+        held_text.append(
+            f"the {varies} box{'es' if ' and ' in varies else ''} differ between counts"
+        )
+    html = "<h2>Cable counts</h2>"
+    html += (
+        "<p>"
+        + "; ".join(held_text).capitalize()
+        + ". A count costs m cables and m motors"
+        + (
+            f" ({_num(cost['cable'], 'g')} and {_num(cost['motor'], 'g')} {_e(cost['unit'])} "
+            "each, as the study file states)"
+            if cost
+            else " (the study file states no prices: [cost] cable, motor)"
+        )
+        + ". Under successive halving a count's trials ran at the tolerances of the rungs it "
+        "reached (trials per tol).</p>"
+    )
+    html += _table(header, rows, left=0)
     caption = "Best workspace volume per cable count (bars) over the volume of every feasible trial (dots)."
     if d.spread is not None:
         html += (
@@ -585,7 +622,16 @@ def _per_m(d: ReportData) -> str:
             "this folder's run (dots)."
         )
     figure = figures.per_m_figure(d.per_m, d.trials, d.spread, d.runs)
-    return html + _img(figures.png_bytes(figure), "best volume per cable count", caption)
+    html += _img(figures.png_bytes(figure), "best volume per cable count", caption)
+    if d.per_m_designs:
+        frame_box = next(iter(d.config.designs.values())).frame
+        html += _img(
+            figures.png_bytes(figures.robots_figure(d.per_m_designs, frame_box)),
+            "winning design of each cable count",
+            "The best feasible design of each cable count, side by side, in the frame: "
+            "anchors, cables and the platform at its workspace's centre.",
+        )
+    return html
 
 
 def render(d: ReportData) -> str:

@@ -79,8 +79,23 @@ def study78(tmp_path_factory):
             "design.symmetry": "none",
             "optimiser.baselines": [],
             "optimiser.trials": 4,
+            "optimiser.allocation": "halving",
+            "optimiser.halving_tols": [5e-2],
+            "optimiser.halving_trials": 1,
+            "cost.cable": 100.0,
+            "cost.motor": 900.0,
+            "cost.unit": "EUR",
         },
     )
+
+
+@pytest.fixture(scope="module")
+def report78(study78, tmp_path_factory):
+    from cdpr_design.cli import main
+
+    out = tmp_path_factory.mktemp("html78") / "report.html"
+    assert main(["report", str(study78), "--out", str(out)]) == 0
+    return out
 
 
 @pytest.fixture(scope="module")
@@ -168,14 +183,42 @@ def test_cable_count_study_reports_the_best_volume_per_m(study78, tmp_path, caps
     assert_self_contained(page)
     text = out.read_text(encoding="utf-8")
     assert ">Cable counts<" in text and "no baseline trial" in text
+    assert "same frame and platform boxes" in text
     rows = log.read_trials(study78)
-    i = page.cells.index("best volume [m³]")
-    table = page.cells[i + 2 : i + 2 + 5 * rows["m"].nunique()]  # after the "best trial" header
+    rows = rows[rows["state"] == "COMPLETE"]
+    i = page.cells.index("cables and motors [EUR]")  # the last header
+    assert page.cells[i - 9 : i] == [
+        "m",
+        "trials",
+        "feasible",
+        "best volume [m³]",
+        "best trial",
+        "its tol",
+        "trials per tol",
+        "cables",
+        "motors",
+    ]
+    table = page.cells[i + 1 : i + 1 + 10 * rows["m"].nunique()]
+    assert set(rows["m"]) == {7, 8} and set(rows["tol"]) <= {5e-2, 1e-2}
     for m, g in rows.groupby("m"):
         ok = g[g["feasible"]]
-        best = ok["volume"].max() if len(ok) else 0.0
+        best = ok.loc[ok["volume"].idxmax()] if len(ok) else None
         k = table.index(str(m))
-        assert table[k + 3] == f"{best:.6g}", (m, table)
+        per_tol = [
+            f"{(g['tol'] == t).sum()} at {t:g}" for t in (5e-2, 1e-2) if (g["tol"] == t).any()
+        ]
+        assert table[k : k + 10] == [
+            str(m),
+            str(len(g)),
+            str(len(ok)),
+            f"{best['volume'] if best is not None else 0.0:.6g}",
+            str(int(best["trial_id"])) if best is not None else "–",
+            f"{best['tol']:g}" if best is not None else "–",
+            ", ".join(per_tol),
+            str(m),
+            str(m),
+            f"{1000 * m:.6g}",
+        ], (m, table)
 
 
 def test_cable_count_study_reports_the_spread_across_seeds(study78, tmp_path, capsys):
@@ -298,8 +341,10 @@ def test_pdf_report(study8, tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.html", "r.pdf"]
 
 
-def test_report_opens_in_headless_chromium(report8):
+@pytest.mark.parametrize("which", ["report8", "report78"])
+def test_report_opens_in_headless_chromium(which, request):
     need_browser()
+    report = request.getfixturevalue(which)
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
 
@@ -324,23 +369,31 @@ def test_report_opens_in_headless_chromium(report8):
     driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
     try:
         driver.set_page_load_timeout(30)
-        driver.get(report8.as_uri())
+        driver.get(report.as_uri())
         images = driver.execute_script(
             "return Array.from(document.images).map(i => [i.alt, i.complete, i.naturalWidth]);"
         )
         assert len(images) >= 6
         assert all(complete and width > 0 for _, complete, width in images), images
-        assert "volume sensitivity to the anchors" in [alt for alt, _, _ in images]
+        alts = [alt for alt, _, _ in images]
         headings = driver.execute_script(
             "return Array.from(document.querySelectorAll('h2')).map(h => h.textContent);"
         )
-        assert "Sensitivity to mounting tolerances" in headings
+        if which == "report8":
+            assert "volume sensitivity to the anchors" in alts
+            assert "Sensitivity to mounting tolerances" in headings
+            assert "Cable counts" not in headings
+        else:  # the cable-count section: its plot and the winning designs side by side
+            assert "Cable counts" in headings
+            assert "best volume per cable count" in alts
+            assert "winning design of each cable count" in alts
         assert driver.title.endswith("design report")
         errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
         assert not errors, errors
         height = driver.execute_script("return document.documentElement.scrollHeight;")
         driver.set_window_size(1200, min(int(height) + 100, 12000))
-        shot = REPO / "results" / "report_screenshot.png"
+        name = "report_screenshot.png" if which == "report8" else "report78_screenshot.png"
+        shot = REPO / "results" / name
         shot.parent.mkdir(exist_ok=True)
         assert driver.save_screenshot(str(shot)) and shot.stat().st_size > 10_000
     finally:
