@@ -4,7 +4,8 @@ The schedule against the rule written out by hand (block sizes, the better half 
 score, ties to the fewer cables, a count without a score last); the same schedule read
 from an optuna study's finished trials; the study file's checks; and a small two-count
 study run twice with one seed: every trial logged with its rung and tolerance, the last
-rung holding only the count that scored best in the first, the same allocation both times.
+rung holding only the count that scored best in the first, the same allocation both times;
+and the study file's [cost] table (the report's prices of a cable and a motor).
 """
 
 from __future__ import annotations
@@ -94,6 +95,19 @@ def test_an_optuna_study_gives_its_finished_trials_scores():
     ],
 )
 def test_bad_halving_settings_are_refused(tmp_path, capsys, changes, fragment):
+    assert_bad_study(tmp_path, capsys, tiny_study(**changes), fragment)
+
+
+@pytest.mark.parametrize(
+    "changes, fragment",
+    [
+        ({"cost.cable": -1.0}, "cost.cable"),
+        ({"cost.motor": "cheap"}, "cost.motor"),
+        ({"cost.unit": 3}, "cost.unit"),
+        ({"cost.price": 3}, "price"),
+    ],
+)
+def test_bad_cost_tables_are_refused(tmp_path, capsys, changes, fragment):
     assert_bad_study(tmp_path, capsys, tiny_study(**changes), fragment)
 
 
