@@ -43,7 +43,7 @@ _MODULES = ("signs", "real_roots", "intersect", "clusters", "curves")
 
 
 def _kernels() -> tuple[dict, bool]:
-    ahead = aot.load() if MODE == "compiled" else None
+    ahead = aot.load() if MODE != "jit" else None
     if ahead is not None:
         return ahead, True
     found = {}
@@ -52,8 +52,8 @@ def _kernels() -> tuple[dict, bool]:
     return found, False
 
 
+#: The kernels by name, and whether they are the ahead-of-time compiled ones.
 _KERNELS, AHEAD = _kernels()
-AHEAD: bool  #: whether the kernels are the ahead-of-time compiled ones
 
 closure_points = _KERNELS["closure_points"]
 closure_lines = _KERNELS["closure_lines"]
