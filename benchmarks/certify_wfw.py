@@ -66,6 +66,7 @@ def boundary_boxes(robot: Robot, n: int, rng) -> list[np.ndarray]:
             continue
         h = rng.uniform(0.01, 0.3, 3)
         c = np.append(pts[rng.integers(len(pts))], sl.z) + rng.uniform(-2, 2, 3) * h
+        c = np.clip(c, room[0], room[1])
         boxes.append(
             np.column_stack([np.maximum(c - h, room[0]), np.minimum(c + h, room[1])]).reshape(-1)
         )

@@ -6,7 +6,7 @@ For each (file, cable set): the import in-process (its seconds, cables, notes), 
 ``cdpr-design check`` at the frame's centre, ``slice`` at the frame's mid-height and
 ``volume --tol 1e-3``, each as its own process with ``--time-limit`` (seconds are wall
 time, the interpreter's start included, as a user sees them).  Writes JSON (one row per
-case, and the machine, versions and commit) and prints a markdown table::
+case, and the machine, versions and measured tree) and prints a markdown table::
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/peer_files.py \\
         [--out FILE.json] [--time-limit 30] [--only NAME]
@@ -119,9 +119,9 @@ def measure(path: Path, cable_set: str | None, limit: float) -> dict:
 
 
 def provenance() -> dict:
-    commit = subprocess.run(
-        ["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True
-    ).stdout.strip()
+    tree = subprocess.run(
+        ["git", "-C", str(ROOT), "log", "-1", "--format=%cI %s"], capture_output=True, text=True
+    ).stdout.strip()  # the measured tree: its commit's date and subject
     import numpy
 
     return {
@@ -130,7 +130,7 @@ def provenance() -> dict:
         "cores": os.cpu_count(),
         "python": platform.python_version(),
         "numpy": numpy.__version__,
-        "commit": commit,
+        "tree": tree,
         "date": time.strftime("%Y-%m-%d %H:%M:%S"),
     }
 

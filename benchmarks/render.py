@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import subprocess
 import sys
 from pathlib import Path
 
@@ -56,17 +57,37 @@ def machine_line(data: dict) -> str:
     m = p["machine"]
     load = m.get("load_average")
     busy = f", load average {load[0]:.1f} at the start" if load else ""
-    return f"{m['cpu']}, {m['cores']} cores{busy}; {p['date'][:10]}"
+    cpu = m.get("cpu") or m.get("processor") or m.get("system") or "unknown CPU"
+    return f"{cpu}, {m['cores']} cores{busy}; {p['date'][:10]}"
 
 
-def provenance_line(data: dict) -> str:
+def committed_in(path: Path | str) -> str:
+    """The commit (short hash) that last changed the results file ``path``, from git: the
+    figures are committed beside the tree they measure, so no file records its own commit.
+    "unknown" outside a git checkout."""
+    try:
+        out = subprocess.run(
+            ["git", "log", "-1", "--format=%h", "--", str(path)],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            timeout=30,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        out = ""
+    return out or "unknown"
+
+
+def provenance_line(data: dict, path: Path | str = JSON_DEFAULT) -> str:
     """One line: machine, versions, commit, date and how the rows were run."""
     p, s = data["provenance"], data["settings"]
-    commit = (p["commit"] or "unknown")[:10] + (" with local changes" if p.get("modified") else "")
+    commit = f"results committed in {committed_in(path)}" + (
+        " (measured with local changes)" if p.get("modified") else ""
+    )
     runs = s["repeats"]
     return (
         f"Measured on {machine_line(data)}; Python {p['python']}, numpy {p['numpy']}, numba "
-        f"{p['numba']}; commit {commit}; {runs} run{'s' if runs != 1 else ''} per row in a fresh "
+        f"{p['numba']}; {commit}; {runs} run{'s' if runs != 1 else ''} per row in a fresh "
         "process each (median), "
         f"`OPENBLAS_NUM_THREADS={p.get('openblas_num_threads') or 'unset'}`."
     )
@@ -102,6 +123,9 @@ def docs_page(data: dict) -> str:
 
 
 COLD_START_JSON = HERE / "results" / "cold_start.json"
+WFW_JSON = HERE / "results" / "wfw.json"
+CERTIFY_JSON = HERE / "results" / "certify.json"
+CERTIFY_WFW_JSON = HERE / "results" / "certify_wfw.json"
 
 
 def cold_start_page(data: dict) -> str:
@@ -140,6 +164,79 @@ def cold_start_page(data: dict) -> str:
         difference = data["volume_relative_difference"]
         lines.append(f"The two trees' volumes differ by {difference:.1e} (relative).")
     return "\n".join(lines) + "\n"
+
+
+# -- the other benchmark scripts' JSON -------------------------------------------------------
+def _table(head: list[str], rows: list[list[str]]) -> str:
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def _yes(flag) -> str:
+    return "–" if flag is None else ("yes" if flag else "no")
+
+
+def wfw_page(data: dict) -> str:
+    """``benchmarks/wfw.py``'s rows: the exact WFW against the WCW and its targets."""
+    rows = []
+    for r in data["rows"]:
+        seconds = r.get("wfw_seconds", r.get("seconds", r.get("cpu_seconds")))
+        before = r.get("baseline_seconds")
+        rows.append(
+            [
+                r["what"],
+                r["target"],
+                _seconds(seconds) + (" CPU" if "cpu_seconds" in r else ""),
+                "–" if before is None else _seconds(before),
+                _yes(r.get("met")),
+            ]
+        )
+    head = ["what", "target", "time", "baseline (other tree)", "met"]
+    return f"{provenance_line(data, WFW_JSON)}\n\n{_table(head, rows)}\n"
+
+
+def certify_page(data: dict) -> str:
+    """``benchmarks/certify.py``: certified task boxes in the WCW."""
+    answers = [
+        [a["case"], a["status"], _seconds(a["seconds"]), f"≤ {_seconds(a['target_seconds'])}",
+         str(a["boxes"])]
+        for a in data["answers"]
+    ]  # fmt: skip
+    s = data["largest_scale"]
+    harness = [
+        [h["robot"], str(h["inside"]), str(h["outside"]), str(h["undecided"]), str(h["unsound"]),
+         _seconds(h["median_seconds"])]
+        for h in data["boundary_boxes"]
+    ]  # fmt: skip
+    return (
+        f"Measured on {data['machine']}.\n\n"
+        + _table(["task box", "answer", "time", "target", "boxes"], answers)
+        + f"\n\nLargest certified scale {s['certified_scale']:.6g} against the sampled "
+        f"{s['sampled_scale']:.6g} (step {s['step']:g}, within it: {_yes(s['within_step'])}).\n\n"
+        + _table(["robot", "inside", "outside", "undecided", "unsound", "median time"], harness)
+        + "\n"
+    )
+
+
+def certify_wfw_page(data: dict) -> str:
+    """``benchmarks/certify_wfw.py``: certified task boxes in the WFW."""
+    s = data["study_box"]
+    harness = [
+        [h["robot"], str(h["inside"]), str(h["outside"]), str(h["undecided"]), str(h["unsound"]),
+         _seconds(h["median_seconds"]), _seconds(h["max_seconds"])]
+        for h in data["boundary_boxes"]
+    ]  # fmt: skip
+    return (
+        f"Measured on {data['machine']}.\n\n"
+        f"{s['case']}: {s['status']} in {_seconds(s['seconds'])} ({s['boxes']} boxes); the "
+        f"9 × 9 × 9 grid of point tests it replaces answers {_yes(s['grid_answer'])} in "
+        f"{_seconds(s['grid_seconds'])}.\n\n"
+        + _table(
+            ["robot", "inside", "outside", "undecided", "unsound", "median time", "max time"],
+            harness,
+        )
+        + "\n"
+    )
 
 
 def readme_block(data: dict) -> str:

@@ -7,7 +7,7 @@ and the baseline (``--baseline DIR``: a tree with ``cdpr_design/``, e.g. from
 markdown table of median seconds (what a row measures is timed inside the process:
 imports and the first compilation of the kernels are excluded by a warm-up call) and
 writes the rows with a provenance record (machine, Python, numpy and numba versions,
-git commit, date) to ``--json`` (default ``benchmarks/results/targets.json``), from
+the measured tree, date) to ``--json`` (default ``benchmarks/results/targets.json``), from
 which ``benchmarks/render.py`` renders the documentation's benchmarks page and the
 README's figures.  Run::
 
@@ -211,7 +211,8 @@ def _cpu_model() -> str:
 
 
 def provenance() -> dict:
-    """Where and on what the rows were measured: machine, versions, commit, date."""
+    """Where and on what the rows were measured: machine, versions, the tree (its commit's date
+    and subject), date."""
     from importlib.metadata import PackageNotFoundError, version
 
     def _version(package):
@@ -223,7 +224,7 @@ def provenance() -> dict:
     status = _git("status", "--porcelain", "--untracked-files=no")
     return {
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "commit": _git("rev-parse", "HEAD"),
+        "tree": _git("log", "-1", "--format=%cI %s"),  # the measured tree: its date, subject
         "modified": None if status is None else bool(status),
         "machine": {
             "cpu": _cpu_model(),

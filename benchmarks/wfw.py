@@ -233,13 +233,13 @@ def _git(*args: str) -> str | None:
 
 
 def provenance() -> dict:
-    """Machine, versions, commit and date of the run."""
+    """Machine, versions, the measured tree (its commit's date and subject) and date of the run."""
     from importlib.metadata import version
 
     status = _git("status", "--porcelain", "--untracked-files=no")
     return {
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "commit": _git("rev-parse", "HEAD"),
+        "tree": _git("log", "-1", "--format=%cI %s"),  # the measured tree: its date, subject
         "modified": None if status is None else bool(status),
         "machine": {
             "cores": os.cpu_count(),

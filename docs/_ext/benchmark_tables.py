@@ -39,6 +39,18 @@ def render(app) -> None:
     _write_if_changed(docs / "_generated" / "targets.md", render.docs_page(data))
     cold = render.load(render.COLD_START_JSON)
     _write_if_changed(docs / "_generated" / "cold_start.md", render.cold_start_page(cold))
+    for name, page in (
+        ("wfw", render.wfw_page),
+        ("certify", render.certify_page),
+        ("certify_wfw", render.certify_wfw_page),
+    ):
+        data_file = root / "benchmarks" / "results" / f"{name}.json"
+        text = (
+            page(render.load(data_file))
+            if data_file.exists()
+            else f"Not measured in this tree: `benchmarks/{name}.py --json {data_file.name}`.\n"
+        )
+        _write_if_changed(docs / "_generated" / f"{name}.md", text)
     if not render.readme_in_sync(data, root / "README.md"):
         logger.warning(
             "README.md: the benchmark block is not the one rendered from "
