@@ -1,10 +1,10 @@
 """Sphinx extension: the benchmarks page's tables, rendered from the benchmark JSON.
 
-At ``builder-inited`` it renders ``benchmarks/results/targets.json`` with
-``benchmarks/render.py`` into ``docs/_generated/targets.md``, and
-``benchmarks/results/cold_start.json`` into ``docs/_generated/cold_start.md`` (both
-included by ``benchmarks.md``), and warns (an error under ``-W``) when the README's benchmark block
-is not the one rendered from the same JSON.
+At ``builder-inited`` it renders ``benchmarks/results/targets.json``, ``cold_start.json``,
+``wfw.json``, ``certify.json`` and ``certify_wfw.json`` with ``benchmarks/render.py`` into
+``docs/_generated/`` (included by ``benchmarks.md``; a missing file is said so), and warns
+(an error under ``-W``) when the README's benchmark block is not the one rendered from the
+same JSON.
 """
 
 from __future__ import annotations
