@@ -35,6 +35,7 @@ __all__ = [
     "components",
     "no_zero_in_box",
     "containing",
+    "few_components",
 ]
 
 #: Local coordinates of the traced box lie within this of the origin (the box, turned by
@@ -59,6 +60,15 @@ PROBE_TOL = 1e-5
 #: robots' shared lines: ~1e-15); those farther, up to ``CONTAIN_TOL``, nearly coincide
 #: with it (next to a flat face, families 1e-9 m apart), which depends on the height.
 EXACT_TOL = 1e-11
+#: A single orientation's plane whose curves factor into at most this many distinct
+#: components is arranged with every curve by default (:func:`few_components`): a generic
+#: m = 8 plane has 28 components, where pruning to candidates costs half the exhaustive
+#: arrangement; at 16 or fewer (symmetric robots, shared attachments, flat platforms) the
+#: exhaustive arrangement costs less.
+FEW_COMPONENTS = 16
+#: ... for planes of at most this many curves (m <= 9): with C(10, 6) = 210 curves and
+#: more, the screen alone costs a tenth of a generic cross-section.
+FEW_CURVES = 84
 
 
 def curve_coefficients(robot, rotation: np.ndarray, frame: SliceFrame):
@@ -387,6 +397,48 @@ def components(
                 found[match].sets.append(S)
                 found[match].orientations.append(orientation)
     return found
+
+
+def few_components(sets: list, C: np.ndarray, zero: np.ndarray) -> bool:
+    """Whether the plane's curves factor into at most ``FEW_COMPONENTS`` distinct
+    components: then arranging every one costs less than pruning them to candidates.
+
+    Symmetric robots, shared attachments and flat platforms make the C(m, 6) curves
+    vanish, split into lines and coincide (the 28 curves of an 8-cable SeGeSTA plane
+    are 8 components).  The candidate checks then meet pencils of coincident curves at every
+    vertex, while the exhaustive arrangement of those few components is a handful of
+    intersections.  The rule depends on the curves only (never on timing), in three
+    parts: at most ``FEW_CURVES`` curves (m <= 9), at least half of the C(m, 6) curves vanish identically or may have a real line
+    factor (the vectorised screen that sends a curve to :func:`factor`; on generic
+    designs few do, and nothing is factored), and the non-zero curves factor into at
+    most ``FEW_COMPONENTS`` distinct components (counted by :func:`components`, whose
+    factors are cached for the arrangement; the curves without a line factor are counted
+    first, and the count stops past the threshold).
+
+    Parameters
+    ----------
+    sets, C, zero : a :func:`curve_coefficients` result's 6-sets, coefficients (n, 4, 4)
+        and zero flags.
+
+    Returns
+    -------
+    bool
+    """
+    if len(C) > FEW_CURVES:
+        return False
+    live = np.flatnonzero(~zero)
+    if not live.size:
+        return True
+    flagged = _maybe_reducible(C[live])
+    if 2 * (np.count_nonzero(flagged) + len(C) - live.size) < len(C):
+        return False
+    # the curves without a line factor first: each is one component, none is factored
+    found = components(sets, C, zero | np.isin(np.arange(len(C)), live[flagged]))
+    for i in live[flagged]:  # then the others, one by one, until past the threshold
+        if len(found) > FEW_COMPONENTS:
+            return False
+        components([sets[i]], C[i : i + 1], zero[i : i + 1], 0, found)
+    return len(found) <= FEW_COMPONENTS
 
 
 def points_on(G: np.ndarray, box, lines: int = CONTAIN_LINES) -> np.ndarray:

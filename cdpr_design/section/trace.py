@@ -24,7 +24,14 @@ from .arrangement import boundary_runs, sweep
 from .candidates import candidate_arrangement
 from .classify import PointTest
 from .clusters import special_points
-from .curves import EXACT_TOL, FACTOR_TOL, components, containing, curve_coefficients
+from .curves import (
+    EXACT_TOL,
+    FACTOR_TOL,
+    components,
+    containing,
+    curve_coefficients,
+    few_components,
+)
 from .lines import Box
 from .loops import RESOLUTION, chain_loops, follow_runs, polish_vertices, vertex_ids
 from .types import Arc, Arrangement, Component, Slice, SliceFrame, SliceLoop
@@ -158,7 +165,11 @@ def trace_slice(
         completeness checks that add what they miss (:mod:`.candidates`); the result is
         the exhaustive arrangement's.  By default (None) as the evaluators trace
         (:func:`default_prune`): from ``PRUNE_FROM_M`` cables, and for a stack of
-        orientations.  False arranges every curve, as ``exhaustive`` does.
+        orientations; but a single orientation's plane whose curves factor into few
+        components (:func:`~.curves.few_components`: symmetric robots, shared
+        attachments, flat platforms) is arranged with every curve, which costs less
+        there.  True prunes whatever the curves; False arranges every curve, as
+        ``exhaustive`` does.
     exhaustive : bool
         Arrange every curve (the reference the candidates are checked against;
         ``prune=False``).  Not with ``prune=True``.
@@ -193,6 +204,7 @@ def trace_slice(
             "trace_slice: exhaustive=True arranges every curve, prune=True the candidates only; "
             f"got both (prune={prune!r}, exhaustive={exhaustive!r})"
         )
+    auto = prune is None and not exhaustive and len(Rs) == 1
     prune = (
         False if exhaustive else default_prune(robot, len(Rs)) if prune is None else bool(prune)
     )
@@ -218,11 +230,15 @@ def trace_slice(
     hint = None if hint is None else {(int(o), tuple(int(i) for i in S)) for o, S in hint}
     sides = (bounds[1] - bounds[0], bounds[3] - bounds[2])
     thin = min(sides) < MIN_ASPECT * max(sides)
-    return _trace(robot, float(z), Rs, bounds, prune and not thin, t0, hint=hint)
+    return _trace(robot, float(z), Rs, bounds, prune and not thin, t0, hint=hint, auto=auto)
 
 
-def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Slice:
-    """trace_slice, its arguments checked."""
+def _trace(
+    robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None, auto: bool = False
+) -> Slice:
+    """trace_slice, its arguments checked; ``auto``: ``prune`` is the default, which a
+    single orientation's plane of few components (:func:`~.curves.few_components`)
+    turns off."""
     centre = np.array([(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2])
     scale = max(bounds[1] - bounds[0], bounds[3] - bounds[2]) / 2
 
@@ -233,6 +249,8 @@ def _trace(robot, z: float, Rs, bounds, prune: bool, t0: float, hint=None) -> Sl
         if first is None:  # per orientation: sets, C, zero, residual, sign
             first = frame, [curve_coefficients(robot, R, frame) for R in Rs]
             fits = first[1]
+            if prune and auto and few_components(*fits[0][:3]):
+                prune = False  # few components: every curve costs less than the candidates
         else:  # the same polynomials in the turned frame
             fits = [_turned(fit, angle - first[0].angle) for fit in first[1]]
         if prune:  # candidates are whole curves, factored once kept
@@ -519,10 +537,10 @@ def _live(fits) -> list:
 
 
 def _own(robot, z: float, R, j: int, box) -> tuple:
-    """Orientation ``j``'s own cross-section at ``R``, traced in ``box`` (from candidate
-    curves from ``PRUNE_FROM_M`` cables, as the evaluators trace): the box of it
-    (:func:`_box_of`, None when empty) and its boundary's curves {(j, 0-based 6-set)}."""
-    loops = trace_slice(robot, z, R, box, prune=robot.m >= PRUNE_FROM_M).loops
+    """Orientation ``j``'s own cross-section at ``R``, traced in ``box`` (by default, as
+    the evaluators trace: :func:`default_prune`): the box of it (:func:`_box_of`, None
+    when empty) and its boundary's curves {(j, 0-based 6-set)}."""
+    loops = trace_slice(robot, z, R, box).loops
     if not loops:
         return None, set()
     return _box_of(loops, box), {

@@ -109,11 +109,19 @@ class _Slicer:
     does not depend on the number of workers."""
 
     def __init__(
-        self, robot, rotations, workers: int, progress=None, prune=(False, False), deadline=None
+        self,
+        robot,
+        rotations,
+        workers: int,
+        progress=None,
+        prune=(False, False),
+        deadline=None,
+        auto=False,
     ):
         self.robot, self.R, self.workers, self.progress = robot, rotations, workers, progress
         self.deadline = deadline  # time.monotonic() past which no cross-section is started
         self.prune = prune  # (each orientation's cross-sections, the set's)
+        self.auto = auto  # prune left to trace_slice's default (which it equals for the set)
         self.cache: dict[tuple[int, float], SliceRecord] = {}
         self.curves: dict[
             tuple[int, float], frozenset
@@ -138,7 +146,7 @@ class _Slicer:
                 z,
                 self.R if j == SET else self.R[j],
                 j,
-                self.prune[j == SET],
+                None if self.auto else self.prune[j == SET],
                 self._hint(j, z),
             )
             for j, z in todo
@@ -361,9 +369,10 @@ def evaluate_workspace(
         Positions sampled (seeded) for the mean closure margin; 0 skips it.
     progress : callable(n_traced), optional
     prune : bool, optional
-        Passed to :func:`~cdpr_design.section.trace_slice`; by default True from
-        ``PRUNE_FROM_M`` cables, and always for the set's cross-sections (the union of
-        the orientations' curves: hundreds, of which the boundary uses ~10).
+        Passed to :func:`~cdpr_design.section.trace_slice`; by default (None) its
+        default: candidates from ``PRUNE_FROM_M`` cables (but every curve on a plane whose
+        curves factor into few components), and always for the set's cross-sections (the
+        union of the orientations' curves: hundreds, of which the boundary uses ~10).
     orientation_volumes : bool
         Also trace each orientation's own workspace and integrate its volume (to the
         same tolerance, on the same nodes).  Otherwise ``Workspace.orientation_volumes``
@@ -412,14 +421,15 @@ def evaluate_workspace(
                 f"got {task_box}"
             )
     # candidate curves for many cables, and for the set (the union of the orientations' curves)
-    prune = (default_prune(robot), True) if prune is None else (bool(prune), bool(prune))
+    auto = prune is None  # trace_slice's default: its rule for planes of few components
+    prune = (default_prune(robot), True) if auto else (bool(prune), bool(prune))
     # what is traced: the set (one orientation: itself) and, when asked, each orientation
     set_id = SET if n > 1 else 0
     own = list(range(n)) if orientation_volumes or n == 1 else []
     ids = [j for j in own if j != set_id] + [
         set_id
     ]  # the integrand's order: orientations, then the set
-    slicer = _Slicer(robot, Rs, int(workers), progress, prune, deadline)
+    slicer = _Slicer(robot, Rs, int(workers), progress, prune, deadline, auto)
     aborted = False
     try:
 
