@@ -399,21 +399,21 @@ def components(
     return found
 
 
-def few_components(sets: list, C: np.ndarray, zero: np.ndarray) -> bool:
-    """Whether the plane's curves factor into at most ``FEW_COMPONENTS`` distinct
-    components: then arranging every one costs less than pruning them to candidates.
+def few_components(sets: list, C: np.ndarray, zero: np.ndarray) -> list | None:
+    """The plane's components (:func:`components` of every curve) when they are at most
+    ``FEW_COMPONENTS``: then arranging every one costs less than pruning the curves to
+    candidates; else None.
 
     Symmetric robots, shared attachments and flat platforms make the C(m, 6) curves
     vanish, split into lines and coincide (the 28 curves of an 8-cable SeGeSTA plane
-    are 8 components).  The candidate checks then meet pencils of coincident curves at every
-    vertex, while the exhaustive arrangement of those few components is a handful of
-    intersections.  The rule depends on the curves only (never on timing), in three
-    parts: at most ``FEW_CURVES`` curves (m <= 9), at least half of the C(m, 6) curves vanish identically or may have a real line
-    factor (the vectorised screen that sends a curve to :func:`factor`; on generic
-    designs few do, and nothing is factored), and the non-zero curves factor into at
-    most ``FEW_COMPONENTS`` distinct components (counted by :func:`components`, whose
-    factors are cached for the arrangement; the curves without a line factor are counted
-    first, and the count stops past the threshold).
+    are 8 components).  The candidate checks then meet pencils of coincident curves at
+    every vertex, while the exhaustive arrangement of those few components is a handful
+    of intersections.  The rule depends on the curves only (never on timing), in three
+    parts: at most ``FEW_CURVES`` curves (m <= 9); at least half of them vanish
+    identically or may have a real line factor (the vectorised screen that sends a curve
+    to :func:`factor`: on generic designs few do, and nothing is factored); and the
+    non-zero curves factor into at most ``FEW_COMPONENTS`` distinct components.  Those
+    without a line factor are counted first (each is one component, none is factored).
 
     Parameters
     ----------
@@ -422,23 +422,18 @@ def few_components(sets: list, C: np.ndarray, zero: np.ndarray) -> bool:
 
     Returns
     -------
-    bool
+    list of Component or None
     """
     if len(C) > FEW_CURVES:
-        return False
+        return None
     live = np.flatnonzero(~zero)
-    if not live.size:
-        return True
-    flagged = _maybe_reducible(C[live])
+    flagged = _maybe_reducible(C[live]) if live.size else np.zeros(0, dtype=bool)
     if 2 * (np.count_nonzero(flagged) + len(C) - live.size) < len(C):
-        return False
-    # the curves without a line factor first: each is one component, none is factored
-    found = components(sets, C, zero | np.isin(np.arange(len(C)), live[flagged]))
-    for i in live[flagged]:  # then the others, one by one, until past the threshold
-        if len(found) > FEW_COMPONENTS:
-            return False
-        components([sets[i]], C[i : i + 1], zero[i : i + 1], 0, found)
-    return len(found) <= FEW_COMPONENTS
+        return None
+    if len(components(sets, C, zero | np.isin(np.arange(len(C)), live[flagged]))) > FEW_COMPONENTS:
+        return None
+    found = components(sets, C, zero)
+    return found if len(found) <= FEW_COMPONENTS else None
 
 
 def points_on(G: np.ndarray, box, lines: int = CONTAIN_LINES) -> np.ndarray:

@@ -243,14 +243,15 @@ def _trace(
     scale = max(bounds[1] - bounds[0], bounds[3] - bounds[2]) / 2
 
     best = None
-    first = None
+    first = few = None
     for angle in ANGLES:
         frame = SliceFrame(centre=centre, scale=scale, angle=angle, z=float(z))
         if first is None:  # per orientation: sets, C, zero, residual, sign
             first = frame, [curve_coefficients(robot, R, frame) for R in Rs]
             fits = first[1]
-            if prune and auto and few_components(*fits[0][:3]):
-                prune = False  # few components: every curve costs less than the candidates
+            few = few_components(*fits[0][:3]) if prune and auto else None
+            if few is not None:  # few components: every curve costs less than the candidates
+                prune = False
         else:  # the same polynomials in the turned frame
             fits = [_turned(fit, angle - first[0].angle) for fit in first[1]]
         if prune:  # candidates are whole curves, factored once kept
@@ -262,8 +263,8 @@ def _trace(
             score = _vertical_score(C, degrees) if len(live) else 1.0
             curves = (live, C, degrees)  # made components below, for the frame kept
         else:
-            curves = []
-            for j, (S, C, zero, _, _) in enumerate(fits):
+            curves = few if few is not None and angle == ANGLES[0] else []  # one orientation's
+            for j, (S, C, zero, _, _) in enumerate(fits if not curves else ()):
                 components(S, C, zero, j, curves)
             score = _vertical_score(
                 np.array([c.C for c in curves]).reshape(-1, 4, 4),
