@@ -63,9 +63,10 @@ EXACT_TOL = 1e-11
 #: A single orientation's plane whose curves factor into at most this many distinct
 #: components is arranged with every curve by default (:func:`few_components`): a generic
 #: m = 8 plane has 28 components, where pruning to candidates costs half the exhaustive
-#: arrangement; at 16 or fewer (symmetric robots, shared attachments, flat platforms) the
-#: exhaustive arrangement costs less.
-FEW_COMPONENTS = 16
+#: arrangement; at half as many or fewer (symmetric robots, shared attachments, flat
+#: platforms) the exhaustive arrangement costs less.  (Next to a flat face, a generic
+#: plane's families of nearly coincident curves count 16.)
+FEW_COMPONENTS = 14
 #: ... for planes of at most this many curves (m <= 9): with C(10, 6) = 210 curves and
 #: more, the screen alone costs a tenth of a generic cross-section.
 FEW_CURVES = 84
