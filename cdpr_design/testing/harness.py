@@ -1,7 +1,8 @@
 """What the robustness and candidate-curve harnesses check on one case.
 
 :func:`check` traces a :class:`~cdpr_design.testing.cases.Case` as the evaluators trace it
-(from candidate curves from ``PRUNE_FROM_M`` cables, with every curve below) and lists its
+(``trace_slice``'s default: candidate curves from ``PRUNE_FROM_M`` cables, but every curve
+on a plane of few components and below) and lists its
 problems: the tracer raises, emits a warning (logging or Python), returns a non-finite
 area or point, leaves boundary pieces unclosed, or its area lies outside the error of
 :func:`~cdpr_design.testing.reference.reference_area`, a grid of the null-space point test
@@ -55,7 +56,7 @@ def check(case) -> list[str]:
         Each starts with its category (``"exception"``, ``"warning"``, ``"nan"``,
         ``"unclosed"`` or ``"area"``) and a colon.
     """
-    from cdpr_design.section.trace import PRUNE_FROM_M, trace_slice
+    from cdpr_design.section.trace import trace_slice
 
     R = rpy(*case.rpy)
     handler = _Count()
@@ -65,9 +66,7 @@ def check(case) -> list[str]:
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            s = trace_slice(
-                case.robot, case.z, R, prune=case.robot.m >= PRUNE_FROM_M
-            )  # as the evaluators trace
+            s = trace_slice(case.robot, case.z, R)  # as the evaluators trace: the default
     except Exception as exc:  # noqa: BLE001 - every failure is a finding
         return [f"exception: {type(exc).__name__}: {exc}"]
     finally:
