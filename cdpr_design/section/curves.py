@@ -409,8 +409,10 @@ def few_components(sets: list, C: np.ndarray, zero: np.ndarray) -> list | None:
     vanish, split into lines and coincide (the 28 curves of an 8-cable SeGeSTA plane
     are 8 components).  The candidate checks then meet pencils of coincident curves at
     every vertex, while the exhaustive arrangement of those few components is a handful
-    of intersections.  The rule depends on the curves only (never on timing), in three
-    parts: at most ``FEW_CURVES`` curves (m <= 9); at least half of them vanish
+    of intersections.  The rule depends on the curves only (never on timing), in four
+    parts: at most ``FEW_CURVES`` curves (m <= 9); some curve vanishes identically or
+    two coincide (normalised coefficients equal to 1e-7: generic planes stop here, at
+    the cost of a sort); at least half of them vanish
     identically or may have a real line factor (the vectorised screen that sends a curve
     to :func:`factor`: on generic designs few do, and nothing is factored); and the
     non-zero curves factor into at most ``FEW_COMPONENTS`` distinct components.  Those
@@ -425,9 +427,12 @@ def few_components(sets: list, C: np.ndarray, zero: np.ndarray) -> list | None:
     -------
     list of Component or None
     """
-    if len(C) > FEW_CURVES:
-        return None
     live = np.flatnonzero(~zero)
+    if len(C) > FEW_CURVES or (
+        live.size == len(C)
+        and len(np.unique(np.round(C.reshape(len(C), -1), 7), axis=0)) == len(C)
+    ):
+        return None  # many curves, or none vanishes and no two coincide: a generic plane
     flagged = _maybe_reducible(C[live]) if live.size else np.zeros(0, dtype=bool)
     if 2 * (np.count_nonzero(flagged) + len(C) - live.size) < len(C):
         return None
