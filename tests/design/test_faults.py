@@ -150,6 +150,11 @@ def test_killed_study_resumes_without_losing_or_duplicating_trials(tmp_path, sig
         assert retries[t.number].state.name == "COMPLETE"
 
 
+# the test leaves trials RUNNING by asking for them itself (as a killed worker leaves them);
+# optuna warns that its heartbeat storage expects Study.optimize, which the workers use
+@pytest.mark.filterwarnings(
+    "ignore:Heartbeat of storage is supposed to be used with Study.optimize"
+)
 @pytest.mark.parametrize("kind", ["journal", "postgresql"])
 def test_every_running_trial_of_a_dead_run_is_retried_exactly_once(tmp_path, kind):
     """The resume's reaping, on trials left in every state a kill can leave them in (RUNNING
