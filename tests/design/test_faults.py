@@ -423,6 +423,74 @@ def test_a_disk_that_stays_full_stops_the_run_resumably(tmp_path, capsys, monkey
     assert_every_failed_trial_retried_once(trials)
 
 
+def _full_journal(monkeypatch, fails) -> list:
+    """Make the journal's writes fail like a full disk: an append whose records ``fails``
+    accepts, and every append after it, writes half of its text and raises ENOSPC.  The
+    records refused."""
+    import io
+    import json
+
+    from cdpr_design.design import storage
+
+    refused: list = []
+
+    class Full(io.FileIO):
+        def write(self, data):
+            records = [json.loads(line) for line in bytes(data).decode().splitlines()]
+            if refused or fails(records):
+                refused.extend(records)
+                super().write(bytes(data)[: len(data) // 2])
+                raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+            return super().write(data)
+
+    def journal_open(path, mode="r", *args, **kwargs):
+        if Path(path).name == "study.journal" and mode == "ab":
+            return Full(path, "ab")
+        return open(path, mode, *args, **kwargs)
+
+    monkeypatch.setattr(storage, "open", journal_open, raising=False)
+    return refused
+
+
+def test_a_full_disk_under_the_journal_stops_the_run_resumably(tmp_path, capsys, monkeypatch):
+    """The disk full from the instant trial 1 is told complete: the half-written record is
+    cut off at once (the journal ends on a whole record), the run stops with one line and
+    exit code 75, and the same command, once space is back, fails and retries the trial
+    left running and completes the budget."""
+    from optuna.storages.journal._storage import JournalOperation
+    from optuna.trial import TrialState
+
+    path = write_study(tmp_path, tiny_study(**{"optimiser.trials": 4}))
+    out = tmp_path / "res"
+
+    def completes_trial_1(records) -> bool:
+        return any(
+            r.get("op_code") == JournalOperation.SET_TRIAL_STATE_VALUES
+            and r.get("trial_id") == 1
+            and r.get("state") == TrialState.COMPLETE
+            for r in records
+        )
+
+    with monkeypatch.context() as m:
+        refused = _full_journal(m, completes_trial_1)
+        code, stdout, err = run_cli(capsys, "optimise", path, "--out", out)
+    assert refused and code == 75 and "Traceback" not in err, err
+    stopped = [ln for ln in err.splitlines() if ln.startswith("cdpr-design: stopped:")]
+    assert len(stopped) == 1, err
+    assert "cannot write the study's storage" in stopped[0]
+    assert "No space left on device" in stopped[0] and "run the same command" in stopped[0]
+    assert (out / "study.journal").read_bytes().endswith(b"\n")
+    trials = storage_trials(out)
+    assert trials[0].state.name == "COMPLETE" and trials[1].state.name == "RUNNING"
+    code, stdout, err = run_cli(capsys, "optimise", path, "--out", out)
+    assert code == 0 and "Traceback" not in err and "unfinished last record" not in err, err
+    trials = storage_trials(out)
+    assert trials[1].state.name == "FAIL"
+    assert len(assert_log_matches_storage(out, trials)) == 4
+    retries = assert_every_failed_trial_retried_once(trials)
+    assert retries[1].params == trials[1].params
+
+
 # -- a worker killed during a polish ------------------------------------------------------
 def test_a_worker_killed_during_a_polish(tmp_path):
     """A worker frozen mid-polish (its claim held, read again while it is stopped) and then
