@@ -65,7 +65,9 @@ Layout (every key is checked; an unknown key or a bad value raises
     [limits.wrench_set]                  # the WFW's required wrench set (a wrench-set file's keys)
     force = [[-50, 50], [-50, 50], [-100, 100]]   # [N]
     moment = [[-5, 5], [-5, 5], [-5, 5]]          # [N m]
-    mass = 5.0                           # [kg]; tension = [t_min, t_max] [N] per cable
+    mass = 5.0                           # [kg]; tension = [t_min, t_max] [N] per cable:
+                                         # every design's, not its frame robot's (default
+                                         # [0, 1000])
 
     [optimiser]
     sampler = "tpe"                      # tpe | cmaes | nsga2 | random

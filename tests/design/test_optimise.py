@@ -106,6 +106,16 @@ def test_shipped_studies_parse():
     assert cmp.cable_counts == (7, 8, 9, 10, 11, 12)
     night = StudyConfig.from_toml(REPO / "studies" / "overnight_anchor_layout.toml")
     assert len(night.orientations) == 7 and night.cable_counts == (8,)
+    # the WFW study's wrench set is the example file's on IPAnema 2's own cables: a design
+    # takes the study's tensions, not its frame robot's, so they must be written out
+    from cdpr_design.wfw import WrenchSet
+
+    wfw = StudyConfig.from_toml(REPO / "studies" / "overnight_wfw.toml").wrench_set
+    example = WrenchSet.from_toml(REPO / "examples" / "wrench_set.toml")
+    assert np.array_equal(wfw.force, example.force) and wfw.mass == example.mass
+    assert np.array_equal(wfw.moment, example.moment)
+    limits = load_robot("IPAnema 2").tension_limits
+    assert np.all(limits == np.array(wfw.tension))
 
 
 # -- design spaces --------------------------------------------------------------------
