@@ -8,6 +8,14 @@ the derivatives), the guaranteed volume beside the minimum over ``--robots`` Lat
 hypercube samples and the first-order worst corner, and how the guaranteed loss compares
 with the worst loss seen (target: the guarantee below every robot, its loss within 2x).
 
+The guarantee is the volume of the positions inside every robot's workspace, which is less
+than the least robot's volume.  So the script also estimates that common volume by Monte
+Carlo over the same robots (``--points`` uniform positions in the nominal workspace's
+bounding box, each kept while the null-space point test finds it inside every sampled
+robot and the worst corner: no tracing), and compares the guaranteed loss with the common
+volume's loss (an upper bound of the true common volume, so the ratio bounds how
+pessimistic the first-order inset is).
+
     OPENBLAS_NUM_THREADS=1 python benchmarks/robust.py --json benchmarks/results/robust.json
 """
 
@@ -16,8 +24,10 @@ from __future__ import annotations
 import argparse
 import json
 
-from cdpr_design import evaluate_workspace, library
-from cdpr_design.robust import guaranteed_volume, perturbed_volumes, worst_vertex
+import numpy as np
+
+from cdpr_design import evaluate_workspace, library, wrench_closure
+from cdpr_design.robust import guaranteed_volume, perturbed_robots, worst_vertex
 from cdpr_design.testing.robots import sampled_designs
 from cdpr_design.testing.timing import machine_label, median_time
 
@@ -29,6 +39,22 @@ def overnight_design():
     raise RuntimeError("no sampled overnight design with a workspace above 1 m³ in 40 draws")
 
 
+def common_loss(nominal, robots, bbox, points: int, seed: int = 0) -> tuple[float, float, float]:
+    """Monte Carlo over ``points`` uniform positions in ``bbox`` ((2, 3) [m]): the nominal
+    volume, the volume lost by keeping only the positions inside every one of ``robots``
+    too, and that loss's standard error [m³]."""
+    rng = np.random.default_rng(seed)
+    lo, hi = np.asarray(bbox, dtype=float)
+    p = lo + (hi - lo) * rng.uniform(size=(points, 3))
+    box = float(np.prod(hi - lo))
+    inside = wrench_closure(nominal, p)
+    common = inside.copy()
+    for robot in robots:
+        common[common] = wrench_closure(robot, p[common])
+    lost = float(np.mean(inside & ~common))
+    return box * float(inside.mean()), box * lost, box * np.sqrt(lost * (1 - lost) / points)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--anchors", type=float, default=5e-3)
@@ -36,6 +62,7 @@ def main() -> None:
     ap.add_argument("--tol", type=float, default=1e-4)
     ap.add_argument("--robots", type=int, default=200)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--points", type=int, default=200_000)
     ap.add_argument("--json", metavar="FILE")
     args = ap.parse_args()
     tol_kw = dict(anchors=args.anchors, attachments=args.attachments)
@@ -48,9 +75,14 @@ def main() -> None:
         t_guaranteed, g = median_time(
             lambda: guaranteed_volume(robot, tol=args.tol, **tol_kw), args.repeats
         )
-        sampled = perturbed_volumes(robot, n=args.robots, tol=args.tol, seed=0, **tol_kw)
-        corner = evaluate_workspace(worst_vertex(robot, g), tol=args.tol, margin_samples=0).volume
+        robots = perturbed_robots(robot, n=args.robots, seed=0, **tol_kw)
+        sampled = np.array(
+            [evaluate_workspace(r, tol=args.tol, margin_samples=0).volume for r in robots]
+        )
+        vertex = worst_vertex(robot, g)
+        corner = evaluate_workspace(vertex, tol=args.tol, margin_samples=0).volume
         worst = min(float(sampled.min()), corner)
+        mc_volume, mc_loss, mc_error = common_loss(robot, [*robots, vertex], ws.bbox, args.points)
         rows.append(
             {
                 "robot": robot.name,
@@ -66,6 +98,11 @@ def main() -> None:
                 "loss_over_worst_loss": g.loss / (ws.volume - worst)
                 if ws.volume > worst
                 else None,
+                "monte_carlo_volume": mc_volume,
+                "common_loss": mc_loss,
+                "common_loss_error": mc_error,
+                "below_common_volume": bool(g.loss > mc_loss - 3 * mc_error),
+                "loss_over_common_loss": g.loss / mc_loss if mc_loss > 0 else None,
             }
         )
     out = {
@@ -74,6 +111,7 @@ def main() -> None:
         "attachments": args.attachments,
         "tol": args.tol,
         "robots": args.robots,
+        "points": args.points,
         "rows": rows,
     }
     print(
@@ -82,14 +120,16 @@ def main() -> None:
     )
     print(
         "| robot | volume m³ | guaranteed m³ | sampled min m³ | worst corner m³ | loss / worst "
-        "loss | volume s | guaranteed s | ratio |\n|---|---|---|---|---|---|---|---|---|"
+        "loss | common loss m³ | loss / common loss | volume s | guaranteed s | ratio |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|"
     )
     for r in rows:
         print(
             f"| {r['robot']} | {r['volume']:.4f} | {r['guaranteed']:.4f} | "
             f"{r['sampled_min']:.4f} | {r['worst_corner']:.4f} | {r['loss_over_worst_loss']:.2f} "
-            f"| {r['seconds_volume']:.2f} | {r['seconds_guaranteed']:.2f} | "
-            f"{r['time_ratio']:.1f} |"
+            f"| {r['common_loss']:.4f} ± {r['common_loss_error']:.4f} | "
+            f"{r['loss_over_common_loss']:.2f} | {r['seconds_volume']:.2f} | "
+            f"{r['seconds_guaranteed']:.2f} | {r['time_ratio']:.1f} |"
         )
     if args.json:
         with open(args.json, "w") as f:

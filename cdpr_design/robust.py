@@ -9,13 +9,13 @@ inward by ``sum_k |df_S/dtheta_k| D_k / |grad f_S|`` (the exact shape derivative
 inset is ``loss``; :func:`guaranteed_volume` reports the nominal volume minus it.
 
 The guarantee is first order: the neglected term is of second order in the tolerances
-(the arcs' curvature and the change of the derivatives). :func:`perturbed_volumes`
-measures how close it comes to robots built within the tolerances (Latin hypercube
-samples), and :func:`worst_vertex` builds the one robot that loses most to first order
-(``sum_k |dV/dtheta_k| D_k``). The inset takes every coordinate's worst case at every point
-of the boundary, which no single robot reaches, so the guaranteed volume lies below that
-robot's volume: it is the volume of the positions in the workspace of every robot built
-within the tolerances.
+(the arcs' curvature and the change of the derivatives). :func:`perturbed_robots` draws
+robots built within the tolerances (Latin hypercube samples), :func:`perturbed_volumes`
+measures their volumes, and :func:`worst_vertex` builds the one robot that loses most to
+first order (``sum_k |dV/dtheta_k| D_k``). The inset takes every coordinate's worst case
+at every point of the boundary, which no single robot reaches, so the guaranteed volume
+lies below that robot's volume: it is the volume of the positions in the workspace of
+every robot built within the tolerances.
 """
 
 from __future__ import annotations
@@ -33,6 +33,7 @@ from .workspace import evaluate_workspace
 __all__ = [
     "GuaranteedVolume",
     "guaranteed_volume",
+    "perturbed_robots",
     "perturbed_volumes",
     "worst_vertex",
     "tolerances",
@@ -177,6 +178,25 @@ def worst_vertex(robot, result: GuaranteedVolume):
     )
 
 
+def perturbed_robots(
+    robot, *, anchors: float, attachments: float, n: int = 200, seed: int = 0
+) -> list:
+    """``n`` robots built within the tolerances, drawn by Latin hypercube sampling of the
+    6m coordinates' errors (each stratum of each coordinate drawn once)."""
+    da, db = tolerances(anchors, attachments)
+    rng = np.random.default_rng(seed)
+    m = robot.m
+    strata = np.stack([rng.permutation(n) for _ in range(6 * m)], axis=1)
+    u = (strata + rng.uniform(size=(n, 6 * m))) / n * 2 - 1  # in [-1, 1]
+    return [
+        robot.replace(
+            base=robot.base + da * u[k, : 3 * m].reshape(m, 3),
+            platform=robot.platform + db * u[k, 3 * m :].reshape(m, 3),
+        )
+        for k in range(n)
+    ]
+
+
 def perturbed_volumes(
     robot,
     orientations=None,
@@ -187,19 +207,7 @@ def perturbed_volumes(
     tol: float = 1e-4,
     seed: int = 0,
 ) -> np.ndarray:
-    """Volumes [m³] of ``n`` robots built within the tolerances, drawn by Latin hypercube
-    sampling of the 6m coordinates' errors (each stratum of each coordinate drawn once)."""
-    da, db = tolerances(anchors, attachments)
-    rng = np.random.default_rng(seed)
-    m = robot.m
-    strata = np.stack([rng.permutation(n) for _ in range(6 * m)], axis=1)
-    u = (strata + rng.uniform(size=(n, 6 * m))) / n * 2 - 1  # in [-1, 1]
+    """Volumes [m³] of the ``n`` robots of :func:`perturbed_robots`."""
     Rs = orientation_set(orientations)
-    out = np.empty(n)
-    for k in range(n):
-        r = robot.replace(
-            base=robot.base + da * u[k, : 3 * m].reshape(m, 3),
-            platform=robot.platform + db * u[k, 3 * m :].reshape(m, 3),
-        )
-        out[k] = evaluate_workspace(r, Rs, tol=tol, margin_samples=0).volume
-    return out
+    robots = perturbed_robots(robot, anchors=anchors, attachments=attachments, n=n, seed=seed)
+    return np.array([evaluate_workspace(r, Rs, tol=tol, margin_samples=0).volume for r in robots])
