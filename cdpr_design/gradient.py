@@ -37,7 +37,6 @@ import numpy as np
 
 from .orientations import orientation_set
 from .section import trace_slice
-from .section.trace import PRUNE_FROM_M
 from .workspace import evaluate_workspace
 
 __all__ = ["AreaGradient", "VolumeGradient", "area_gradient", "volume_gradient", "design_gradient"]
@@ -149,11 +148,8 @@ class AreaGradient:
 
 def _trace(robot, z: float, Rs: np.ndarray, prune: bool | None, hint=None):
     """The cross-section at ``z`` of the stack ``Rs`` (n, 3, 3): from candidate curves for
-    a set and, by default, from ``PRUNE_FROM_M`` cables (as the evaluator traces it)."""
-    if len(Rs) > 1:
-        return trace_slice(robot, z, Rs, prune=True, hint=hint)
-    prune = robot.m >= PRUNE_FROM_M if prune is None else prune
-    return trace_slice(robot, z, Rs[0], prune=prune, hint=hint if prune else None)
+    a set and, by default, as the evaluator traces it (:func:`.trace_slice`'s default)."""
+    return trace_slice(robot, z, Rs if len(Rs) > 1 else Rs[0], prune=prune, hint=hint)
 
 
 def area_gradient(

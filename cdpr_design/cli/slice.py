@@ -216,7 +216,7 @@ def result(args, prepared=None, limit=None) -> dict:
     The tracer itself is stopped by the alarm of ``--time-limit`` (one cross-section has
     no safe point to stop at); the deadline is looked at between the tracer, the limits
     and the wrench-feasible area."""
-    from ..section import default_prune, trace_slice
+    from ..section import trace_slice
 
     loaded, R, desc, wset = prepared or prepare(args)
     robot = loaded.robot
@@ -269,7 +269,7 @@ def result(args, prepared=None, limit=None) -> dict:
     out.update(
         euler=desc["euler"],
         angles=desc["angles"],
-        candidates=args.prune or (not args.exhaustive and default_prune(robot)),
+        candidates=sl.arrangement.pruned,
         reason=_common.reason(robot, R, empty=sl.empty) if sl.empty or robot.suspended else None,
         notes=list(loaded.notes),
     )

@@ -30,7 +30,6 @@ from ..errors import InputError
 from ..rotation import as_rotation
 from ..section import trace_slice
 from ..section.minors import face_heights
-from ..section.trace import PRUNE_FROM_M
 from ..workspace import evaluate_workspace
 from ..workspace.quadrature import simpson
 from ..workspace.records import record
@@ -94,15 +93,15 @@ class LimitedVolumes:
 class _Tracer:
     """Cached exact cross-sections of one orientation (the ``slicer`` the quadrature asks)."""
 
-    def __init__(self, robot, R, prune):
-        self.robot, self.R, self.prune = robot, R, prune
+    def __init__(self, robot, R):
+        self.robot, self.R = robot, R
         self.cache: dict[float, object] = {}
 
     def get(self, tasks):
         for _, z in tasks:
             z = float(z)
             if z not in self.cache:
-                self.cache[z] = record(0, trace_slice(self.robot, z, self.R, prune=self.prune))
+                self.cache[z] = record(0, trace_slice(self.robot, z, self.R))
         return [self.cache[float(z)] for _, z in tasks]
 
 
@@ -173,7 +172,7 @@ def limited_volumes(
     cuts = sorted(c for c, _ in face_heights(robot, R) if lo + eps < c < hi - eps)
     edges = [lo] + [v for c in cuts for v in (c - eps, c + eps)] + [hi]
     pieces = [(a, b) for a, b in zip(edges[0::2], edges[1::2]) if b > a]
-    tracer = _Tracer(robot, R, robot.m >= PRUNE_FROM_M)
+    tracer = _Tracer(robot, R)
     for rec in ws.slices:
         if rec.orientation_id == 0:
             tracer.cache.setdefault(float(rec.z), rec)

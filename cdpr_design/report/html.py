@@ -18,7 +18,6 @@ from .._files import write_text_atomic
 from ..errors import InputError
 from ..limits.section import limit_section
 from ..section import trace_slice
-from ..section.trace import PRUNE_FROM_M
 from . import figures
 from . import pdf as pdf_mod
 from .data import ReportData, held_equal, load_report
@@ -359,7 +358,7 @@ def _fig2(d: ReportData) -> str:
         return '<p class="note">No feasible best design: no cross-section to draw.</p>'
     z = (x.row["z_min"] + x.row["z_max"]) / 2
     R = x.rotations[0]
-    sl = trace_slice(x.robot, z, R, prune=x.robot.m >= PRUNE_FROM_M)
+    sl = trace_slice(x.robot, z, R)
     title = (
         f"best design, z = {z:.4g} m, orientation {_rpy_text(d.orientations_rpy[0])}°: area "
         f"{sl.area:.6g} m²"
@@ -462,7 +461,7 @@ def _limits(d: ReportData) -> str:
         and np.isfinite(x.row["z_min"])
     ):
         z = (x.row["z_min"] + x.row["z_max"]) / 2
-        sl = trace_slice(x.robot, z, x.rotations[0], prune=x.robot.m >= PRUNE_FROM_M)
+        sl = trace_slice(x.robot, z, x.rotations[0])
         ls = limit_section(x.robot, sl, radius=c.cable_radius, lengths=c.lengths, home=c.home)
         fig, ax = figures.pyplot().subplots(figsize=(6.4, 5.6))
         draw_limited_section(

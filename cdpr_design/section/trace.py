@@ -438,6 +438,7 @@ def _trace(
         zero_curves=int(zero.sum()),
         n_components=n_components,
         fit_residual=float(residual.max()) if len(residual) else 0.0,
+        pruned=prune,
     )
     return Slice(
         z=float(z),

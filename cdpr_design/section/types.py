@@ -180,6 +180,8 @@ class Arrangement:
     n_components : int
         Curves considered: distinct components, or (pruned) the non-zero curves unfactored
     fit_residual : float
+    pruned : bool
+        Arranged from the candidate curves (with the completeness checks), not every curve
     """
 
     curves: tuple  # dicts: kind, combinations, coefficients (local)
@@ -193,6 +195,7 @@ class Arrangement:
         int  # curves considered: distinct components, or (pruned) the non-zero curves unfactored
     )
     fit_residual: float
+    pruned: bool = False  # arranged from the candidate curves, not every curve
 
 
 @dataclass(frozen=True)

@@ -131,10 +131,10 @@ def _heights(robot: Robot, R: np.ndarray, changes: bool) -> list[tuple[float, st
 
 def _type(robot, R, z):
     """The cross-section's type: per loop, hole or not and the 6-sets of its arcs."""
-    from cdpr_design.section.trace import PRUNE_FROM_M, trace_slice
+    from cdpr_design.section.trace import trace_slice
 
     try:
-        s = trace_slice(robot, z, R, prune=robot.m >= PRUNE_FROM_M)
+        s = trace_slice(robot, z, R)
     except Exception:  # noqa: BLE001 - the cases at these heights will report it
         return ("error",)
     return tuple(

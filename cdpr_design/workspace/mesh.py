@@ -41,7 +41,6 @@ from .._files import atomic_path
 from ..errors import InputError, TracerError
 from ..orientations import orientation_set
 from ..section import trace_slice
-from ..section.trace import PRUNE_FROM_M
 from .records import geometry, record
 
 __all__ = ["SurfaceMesh", "surface_mesh", "write_mesh", "mesh_volume", "MESH_SUFFIXES"]
@@ -475,7 +474,6 @@ def _refine(levels: list, robot, workspace, tol: float, eps: float) -> list:
     Rs = orientation_set(workspace.orientations)
     j = -1 if len(Rs) > 1 else 0
     R = Rs if len(Rs) > 1 else Rs[0]
-    prune = True if len(Rs) > 1 else robot.m >= PRUNE_FROM_M
     volume = max(workspace.volume, 1e-300)
     height = max(levels[-1].z - levels[0].z, 1e-300)
 
@@ -499,7 +497,7 @@ def _refine(levels: list, robot, workspace, tol: float, eps: float) -> list:
         dz = hi.z - lo.z
         if added[0] >= MAX_REFINE or dz <= 4 * eps:
             return []
-        rec = record(j, trace_slice(robot, 0.5 * (lo.z + hi.z), R, prune=prune))
+        rec = record(j, trace_slice(robot, 0.5 * (lo.z + hi.z), R))
         mid = _level(rec, eps)
         added[0] += 1
         if not bad(abs(_loft_area(lo, hi) - _level_area(mid)) * dz * 2 / 3, dz):

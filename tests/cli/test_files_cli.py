@@ -400,6 +400,11 @@ def test_slice_traces_the_candidate_curves_by_default_and_every_curve_on_request
     )
     assert default["area"] == pytest.approx(exhaustive["area"], rel=1e-9)
     assert default["curves"] <= exhaustive["curves"]
+    # a plane whose curves factor into few components is arranged with every curve by
+    # default, and the output says so
+    code, out, _ = run(capsys, "slice", "SeGeSTA (cdpyr)", "--z", 0.5, "--json")
+    few = json.loads(out)
+    assert code == 0 and few["candidates"] is False
 
 
 # -- time limits ----------------------------------------------------------------------------------
