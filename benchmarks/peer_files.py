@@ -5,7 +5,8 @@ every cable set of >= 7 cables on a single platform, and every WireX ``.wcrfx`` 
 For each (file, cable set): the import in-process (its seconds, cables, notes), then
 ``cdpr-design check`` at the frame's centre, ``slice`` at the frame's mid-height and
 ``volume --tol 1e-3``, each as its own process with ``--time-limit`` (seconds are wall
-time, the interpreter's start included, as a user sees them).  Writes JSON (one row per
+time, the interpreter's start included, as a user sees them; the processes' CPU seconds
+are recorded beside them, which a loaded machine inflates less).  Writes JSON (one row per
 case, and the machine, versions and measured tree) and prints a markdown table::
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/peer_files.py \\
@@ -18,6 +19,7 @@ import argparse
 import json
 import os
 import platform
+import resource
 import subprocess
 import sys
 import time
@@ -40,10 +42,16 @@ def cases() -> list[tuple[Path, str | None]]:
     return out
 
 
-def cli(*argv, limit: float) -> tuple[int, dict | None, str, float]:
-    """(exit code, the JSON printed, stderr, wall seconds) of one ``cdpr-design`` run."""
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def cli(*argv, limit: float) -> tuple[int, dict | None, str, float, float]:
+    """(exit code, the JSON printed, stderr, wall seconds, CPU seconds) of one
+    ``cdpr-design`` run."""
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", PYTHONPATH=str(ROOT))
-    t0 = time.perf_counter()
+    t0, cpu0 = time.perf_counter(), _children_cpu()
     try:  # the command's own --time-limit stops it; this timeout only catches a hang past it
         p = subprocess.run(
             [
@@ -63,12 +71,12 @@ def cli(*argv, limit: float) -> tuple[int, dict | None, str, float]:
         code, out, err = p.returncode, p.stdout, p.stderr
     except subprocess.TimeoutExpired as exc:
         code, out, err = -9, "", f"hung past the time limit ({exc})"
-    seconds = time.perf_counter() - t0
+    seconds, cpu = time.perf_counter() - t0, _children_cpu() - cpu0
     try:
         data = json.loads(out) if out.strip() else None
     except json.JSONDecodeError:
         data = None
-    return code, data, err.strip(), seconds
+    return code, data, err.strip(), seconds, cpu
 
 
 def measure(path: Path, cable_set: str | None, limit: float) -> dict:
@@ -98,8 +106,8 @@ def measure(path: Path, cable_set: str | None, limit: float) -> dict:
         ("slice", ["slice", *spec, "--z", centre[2]]),
         ("volume", ["volume", *spec, "--tol", "1e-3"]),
     ):
-        code, data, err, seconds = cli(*argv, limit=limit)
-        row[f"{name}_s"], row[f"{name}_exit"] = seconds, code
+        code, data, err, seconds, cpu = cli(*argv, limit=limit)
+        row[f"{name}_s"], row[f"{name}_cpu_s"], row[f"{name}_exit"] = seconds, cpu, code
         row[f"{name}_reason"] = (data or {}).get("reason")
         if code not in (0, 3):
             row[f"{name}_error"] = err.splitlines()[-1] if err else ""
@@ -132,6 +140,7 @@ def provenance() -> dict:
         "numpy": numpy.__version__,
         "tree": tree,
         "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+        "load_average": os.getloadavg(),
     }
 
 
@@ -144,8 +153,9 @@ def table(rows: list[dict]) -> str:
         return s(r.get(f"{k}_s")) + ("" if code in (0, None) else f" (exit {code})")
 
     lines = [
-        "| file | set | m | load s | check s | slice s | volume s | volume m³ | reason |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---|",
+        "| file | set | m | load s | check s | slice s | volume s | volume CPU s | volume m³ "
+        "| reason |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in rows:
         vol = r.get("volume")
@@ -156,7 +166,8 @@ def table(rows: list[dict]) -> str:
         )
         lines.append(
             f"| {r['file']} | {r['set'] or ''} | {r['m'] or ''} | {r['load_s']:.3f} | "
-            f"{status(r, 'check')} | {status(r, 'slice')} | {status(r, 'volume')} | {vol} | "
+            f"{status(r, 'check')} | {status(r, 'slice')} | {status(r, 'volume')} | "
+            f"{s(r.get('volume_cpu_s'))} | {vol} | "
             f"{r.get('reason') or ''} |"
         )
     return "\n".join(lines)
