@@ -7,11 +7,10 @@ height z is the annulus of centre ``a_i``'s (x, y) and radii
 ``|z - a_iz| > L_max``).
 
 :func:`limited_area` computes the area of a polygonal region intersected with disks
-and minus disks **exactly** (closed forms, no polygonised circles): a sweep in x between
-every abscissa where the combinatorics can change (polygon vertices, circle extremes,
-edge-circle and circle-circle intersections); in each piece every interval of the
-vertical line through the region is bounded by one polygon edge (linear: trapezoid) or
-one circle arc (``∫ sqrt(ρ² - u²) du`` in closed form) above and below.
+and minus disks **exactly** (closed forms, no polygonised circles): Green's theorem on the
+region's boundary, the polygon's edges and the circles split where they meet, each piece
+kept by a test of its middle and integrated in closed form (a segment's shoelace term, an
+arc's ``½ ∫ (x dy - y dx)``), all edges at once (numpy).
 """
 
 from __future__ import annotations
@@ -130,74 +129,86 @@ def annuli(robot, z: float, rotation=None, lengths=None) -> list[Annulus]:
 
 
 # -- exact area of a polygon cut by circles ---------------------------------------------------
-def _edges(rings) -> np.ndarray:
-    """(E, 2, 2) edges of closed rings (first point not repeated), vertical ones dropped."""
-    edges = []
-    for ring in rings:
-        ring = np.asarray(ring, dtype=float)
-        if len(ring) and np.array_equal(ring[0], ring[-1]):
-            ring = ring[:-1]
-        if len(ring) < 3:
-            continue
-        edges.append(np.stack([ring, np.roll(ring, -1, axis=0)], axis=1))
-    if not edges:
+def _oriented_edges(rings) -> np.ndarray:
+    """(E, 2, 2) edges of closed rings (first point not repeated), each ring turned so that the
+    region (even-odd rule) lies on its left: counter-clockwise at even nesting depth."""
+    rings = [np.asarray(r, dtype=float) for r in rings]
+    rings = [r[:-1] if len(r) and np.array_equal(r[0], r[-1]) else r for r in rings]
+    rings = [r for r in rings if len(r) >= 3]
+    if not rings:
         return np.zeros((0, 2, 2))
-    e = np.concatenate(edges)
-    return e[e[:, 0, 0] != e[:, 1, 0]]
-
-
-def _edge_circle_x(edges: np.ndarray, c: np.ndarray, rho: float) -> np.ndarray:
-    """Abscissae where the edges cross the circle |p - c| = rho."""
-    p, q = edges[:, 0], edges[:, 1]
-    d = q - p
-    f = p - c
-    a = np.einsum("ek,ek->e", d, d)
-    b = 2 * np.einsum("ek,ek->e", f, d)
-    cc = np.einsum("ek,ek->e", f, f) - rho * rho
-    disc = b * b - 4 * a * cc
-    ok = disc >= 0
-    root = np.sqrt(np.where(ok, disc, 0.0))
+    edges = [np.stack([r, np.roll(r, -1, axis=0)], axis=1) for r in rings]
     out = []
-    for sgn in (-1.0, 1.0):
-        t = (-b + sgn * root) / (2 * a)
-        sel = ok & (t >= 0) & (t <= 1)
-        out.append(p[sel, 0] + t[sel] * d[sel, 0])
+    for k, (r, e) in enumerate(zip(rings, edges)):
+        others = [edges[j] for j in range(len(rings)) if j != k]
+        depth = int(_inside(np.concatenate(others), r[:1])[0]) if others else 0
+        signed = 0.5 * float(np.sum(e[:, 0, 0] * e[:, 1, 1] - e[:, 1, 0] * e[:, 0, 1]))
+        out.append(e if (signed > 0) == (depth == 0) else e[::-1, ::-1])
     return np.concatenate(out)
 
 
-def _circle_circle_x(c1, r1, c2, r2) -> list:
-    d = float(np.hypot(*(c2 - c1)))
+def _inside(edges: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """Even-odd point-in-polygon (crossings of a ray towards +x): (n,) bool."""
+    p, q = edges[None, :, 0], edges[None, :, 1]
+    x, y = pts[:, None, 0], pts[:, None, 1]
+    spans = (p[..., 1] > y) != (q[..., 1] > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xc = p[..., 0] + (y - p[..., 1]) * (q[..., 0] - p[..., 0]) / (q[..., 1] - p[..., 1])
+    return (np.count_nonzero(spans & (x < xc), axis=1) % 2).astype(bool)
+
+
+def _edge_roots(edges: np.ndarray, c: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Parameters t in [0, 1] (E, C, 2) where edge p + t (q - p) meets circle |x - c| = r
+    (NaN: no meeting)."""
+    p, d = edges[:, None, 0], edges[:, None, 1] - edges[:, None, 0]
+    f = p - c[None]
+    a = np.einsum("eck,eck->ec", d, d)
+    b = np.einsum("eck,eck->ec", f, d)
+    cc = np.einsum("eck,eck->ec", f, f) - r[None] ** 2
+    disc = b * b - a * cc
+    root = np.sqrt(np.where(disc >= 0, disc, np.nan))
+    t = np.stack([(-b - root) / a, (-b + root) / a], axis=-1)
+    return np.where((t >= 0) & (t <= 1), t, np.nan)
+
+
+def _circle_meets(c1, r1, c2, r2) -> np.ndarray:
+    """The (0 or 2, 2) points where two circles meet."""
+    v = c2 - c1
+    d = float(np.hypot(*v))
     if d == 0 or d > r1 + r2 or d < abs(r1 - r2):
-        return []
+        return np.zeros((0, 2))
     a = (r1 * r1 - r2 * r2 + d * d) / (2 * d)
     h = np.sqrt(max(r1 * r1 - a * a, 0.0))
-    m = c1 + a * (c2 - c1) / d
-    off = h * np.array([-(c2 - c1)[1], (c2 - c1)[0]]) / d
-    return [float((m + off)[0]), float((m - off)[0])]
+    m = c1 + a * v / d
+    off = h * np.array([-v[1], v[0]]) / d
+    return np.array([m + off, m - off])
 
 
-def _arc_integral(cx: float, rho: float, x0: float, x1: float) -> float:
-    """∫_{x0}^{x1} sqrt(rho² - (x - cx)²) dx, the abscissae clipped to the circle."""
-    snap = 8 * np.finfo(float).eps * (abs(cx) + rho)  # an extreme c ± rho, rounded, is the extreme
-
-    def G(u):
-        u = min(max(u, -rho), rho)
-        if rho - abs(u) <= snap:
-            u = float(np.copysign(rho, u))
-        return 0.5 * (
-            u * np.sqrt(max((rho - u) * (rho + u), 0.0)) + rho * rho * np.arcsin(u / rho)
-        )
-
-    return G(x1 - cx) - G(x0 - cx)
+def _kept(pts: np.ndarray, c: np.ndarray, r: np.ndarray, sign: np.ndarray, skip=None):
+    """Whether points (n, 2) lie in every disk (sign +1) and outside every hole (sign -1)."""
+    if not len(c):
+        return np.ones(len(pts), dtype=bool)
+    d = np.hypot(pts[:, None, 0] - c[None, :, 0], pts[:, None, 1] - c[None, :, 1])
+    ok = np.where(sign[None] > 0, d < r[None], d > r[None])
+    if skip is not None:
+        ok[:, skip] = True
+    return np.all(ok, axis=1)
 
 
 def limited_area(rings, disks=(), holes=()) -> float:
     """Exact area [m²] of ``polygon ∩ every disk ∖ every hole disk``.
 
+    Green's theorem on the region's boundary, ``A = ½ ∮ (x dy - y dx)``: the polygon's edges
+    split where they meet the circles, the circles split where they meet the edges and each
+    other; a piece counts when its middle lies in every disk, outside every hole and (a
+    circle's) in the polygon, a segment by its closed form, an arc by
+    ``½ [r² Δθ + r (cx Δsin θ - cy Δcos θ)]`` (reversed on holes), in coordinates about the
+    polygon's first vertex.
+
     Parameters
     ----------
     rings : list of (k, 2) arrays [m]
-        The polygon's rings (outer boundaries and holes; even-odd rule).
+        The polygon's rings (outer boundaries and holes, not crossing; even-odd rule).
     disks, holes : sequences of (centre (2,), radius) [m]
         Disks the region must lie in, and disks it must avoid.
 
@@ -205,79 +216,69 @@ def limited_area(rings, disks=(), holes=()) -> float:
     -------
     float, to rounding: every piece integrated in closed form.
     """
-    edges = _edges(rings)
+    edges = _oriented_edges(rings)
     if not len(edges):
         return 0.0
     disks = [(np.asarray(c, dtype=float), float(r)) for c, r in disks]
-    holes = [(np.asarray(c, dtype=float), float(r)) for c, r in holes if r > 0]
     if any(not np.isfinite(r) or r <= 0 for _, r in disks):
         return 0.0
-    lo, hi = float(edges[..., 0].min()), float(edges[..., 0].max())
-    for c, r in disks:
-        lo, hi = max(lo, c[0] - r), min(hi, c[0] + r)
-    if hi <= lo:
-        return 0.0
-    xs = [edges[:, 0, 0]]
-    circles = disks + holes
-    for k, (c, r) in enumerate(circles):
-        xs.append(np.array([c[0] - r, c[0] + r]))
-        xs.append(_edge_circle_x(edges, c, r))
-        for c2, r2 in circles[k + 1 :]:
-            xs.append(np.array(_circle_circle_x(c, r, c2, r2)))
-    xs = np.unique(np.clip(np.concatenate(xs), lo, hi))
-    xs = xs[(xs >= lo) & (xs <= hi)]
-    xs = np.unique(np.concatenate([[lo, hi], xs]))
-    p, q = edges[:, 0], edges[:, 1]
-    slope = (q[:, 1] - p[:, 1]) / (q[:, 0] - p[:, 0])
+    holes = [(np.asarray(c, dtype=float), float(r)) for c, r in holes if r > 0]
+    if any(np.array_equal(c, ch) and rh >= r for c, r in disks for ch, rh in holes):
+        return 0.0  # a hole covering a disk about the same centre
+    ref = edges[0, 0].copy()
+    edges = edges - ref
+    # one copy of each circle (a repeated disk or hole cuts nothing more)
+    circles = list(dict.fromkeys((tuple(c - ref), r, 1.0) for c, r in disks))
+    circles += list(dict.fromkeys((tuple(c - ref), r, -1.0) for c, r in holes))
+    C = np.array([c for c, _, _ in circles]).reshape(-1, 2)
+    Rad = np.array([r for _, r, _ in circles])
+    S = np.array([s for _, _, s in circles])
     total = 0.0
-    for x0, x1 in zip(xs[:-1], xs[1:]):
-        if x1 <= x0:
+    # polygon edges
+    p, d = edges[:, 0], edges[:, 1] - edges[:, 0]
+    T = _edge_roots(edges, C, Rad).reshape(len(edges), -1) if len(C) else np.zeros((len(edges), 0))
+    cut = np.any(np.isfinite(T), axis=1)
+    whole = ~cut
+    if np.any(whole):
+        mid = p[whole] + 0.5 * d[whole]
+        keep = _kept(mid, C, Rad, S)
+        e = edges[whole][keep]
+        total += 0.5 * float(np.sum(e[:, 0, 0] * e[:, 1, 1] - e[:, 1, 0] * e[:, 0, 1]))
+    if np.any(cut):
+        n_cut = int(cut.sum())
+        Tc = np.sort(np.concatenate([np.zeros((n_cut, 1)), T[cut], np.ones((n_cut, 1))], 1))
+        t0, t1 = Tc[:, :-1], Tc[:, 1:]
+        ok = np.isfinite(t1) & (t1 > t0)
+        pc, dc = p[cut][:, None], d[cut][:, None]
+        a, b = pc + t0[..., None] * dc, pc + t1[..., None] * dc
+        mid = 0.5 * (a + b)
+        keep = ok & _kept(mid.reshape(-1, 2), C, Rad, S).reshape(ok.shape)
+        total += 0.5 * float(np.sum((a[..., 0] * b[..., 1] - b[..., 0] * a[..., 1])[keep]))
+    # circle arcs
+    for k in range(len(C)):
+        c, r, s = C[k], Rad[k], S[k]
+        tk = T[:, 2 * k : 2 * k + 2]
+        sel = np.isfinite(tk)
+        e_idx = np.nonzero(sel)[0]
+        pts = [p[e_idx] + tk[sel][:, None] * d[e_idx]]
+        for j in range(len(C)):
+            if j != k:
+                pts.append(_circle_meets(c, r, C[j], Rad[j]))
+        pts = np.concatenate(pts)
+        if len(pts):
+            th = np.sort(np.arctan2(pts[:, 1] - c[1], pts[:, 0] - c[0]))
+            th0, th1 = th, np.append(th[1:], th[0] + 2 * np.pi)
+        else:
+            th0, th1 = np.array([0.0]), np.array([2 * np.pi])
+        ok = th1 > th0
+        tm = 0.5 * (th0 + th1)
+        mid = c + r * np.column_stack([np.cos(tm), np.sin(tm)])
+        keep = ok & _kept(mid, C, Rad, S, skip=k) & _inside(edges, mid)
+        if not np.any(keep):
             continue
-        xm = 0.5 * (x0 + x1)
-        active = np.flatnonzero((p[:, 0] - xm) * (q[:, 0] - xm) < 0)
-        if not len(active):
-            continue
-        y = p[active, 1] + slope[active] * (xm - p[active, 0])
-        order = np.argsort(y, kind="stable")
-        ys, src = y[order], active[order]
-        # intervals as (y_lo, src_lo, y_hi, src_hi); a source is ("e", edge) or ("c", k, sign)
-        ivs = [
-            (ys[k], ("e", int(src[k])), ys[k + 1], ("e", int(src[k + 1])))
-            for k in range(0, len(ys) - 1, 2)
-        ]
-        for k, (c, r) in enumerate(disks):
-            h = np.sqrt(max(r * r - (xm - c[0]) ** 2, 0.0))
-            blo, bhi = (c[1] - h, ("c", k, -1.0)), (c[1] + h, ("c", k, 1.0))
-            ivs = [
-                (max((a, sa), blo, key=lambda t: t[0]) + min((b, sb), bhi, key=lambda t: t[0]))
-                for a, sa, b, sb in ivs
-            ]
-            ivs = [iv for iv in ivs if iv[2] > iv[0]]
-        for k, (c, r) in enumerate(holes, start=len(disks)):
-            if abs(xm - c[0]) >= r:
-                continue
-            h = np.sqrt(r * r - (xm - c[0]) ** 2)
-            cut_lo, cut_hi = c[1] - h, c[1] + h
-            new = []
-            for a, sa, b, sb in ivs:
-                if cut_lo > a:
-                    new.append((a, sa, min(b, cut_lo), sb if b <= cut_lo else ("c", k, -1.0)))
-                if cut_hi < b:
-                    new.append((max(a, cut_hi), sa if a >= cut_hi else ("c", k, 1.0), b, sb))
-            ivs = [iv for iv in new if iv[2] > iv[0]]
-        for _, s_lo, _, s_hi in ivs:
-            total += _integral(s_hi, x0, x1, p, slope, circles) - _integral(
-                s_lo, x0, x1, p, slope, circles
-            )
+        a0, a1 = th0[keep], th1[keep]
+        arc = r * r * (a1 - a0) + r * (
+            c[0] * (np.sin(a1) - np.sin(a0)) - c[1] * (np.cos(a1) - np.cos(a0))
+        )
+        total += 0.5 * s * float(np.sum(arc))
     return float(total)
-
-
-def _integral(src, x0: float, x1: float, p, slope, circles) -> float:
-    """∫ of a boundary's y(x) over [x0, x1]: an edge's line or a circle's upper/lower arc."""
-    if src[0] == "e":
-        e = src[1]
-        xm = 0.5 * (x0 + x1)
-        return (p[e, 1] + slope[e] * (xm - p[e, 0])) * (x1 - x0)
-    _, k, sign = src
-    c, r = circles[k]
-    return c[1] * (x1 - x0) + sign * _arc_integral(c[0], r, x0, x1)
