@@ -1,9 +1,10 @@
 """The limited wrench-feasible workspace: the WFW cut by interference, collisions and lengths.
 
 Each WFW cross-section (:func:`~cdpr_design.wfw.trace_wfw_slice`: exact arcs, or rows) is
-cut like a WCW cross-section (:func:`~.section.limit_section` on its polygon, densified on
-the arcs): the limited WFW area is the WFW area minus what the limits remove from
-that polygon, so the polygon's own discretisation error cancels in the difference.  The
+cut like a WCW cross-section (:func:`~.section.limit_section`): on the exact arcs (the
+WFW's own terms, :mod:`.arcs`), so the limited WFW area is exact to rounding; a row-wise
+cross-section on its polygon, the limited area the WFW area minus what the limits remove
+from that polygon.  The
 areas are integrated over the WFW's z-range by the evaluator's adaptive Simpson
 quadrature, the WFW and limited areas driving the refinement; the volume is the WFW
 volume minus the integral of what the limits remove (as :mod:`~cdpr_design.limits.volume` does
@@ -20,15 +21,10 @@ import numpy as np
 from ..wfw import trace_wfw_slice, wfw_volume
 from ..wfw.trace import CoverMemo
 from ..workspace.quadrature import simpson
-from ..workspace.records import geometry_record
 from .section import limit_section
 from .volume import volume_arguments
 
 __all__ = ["LimitedWfw", "limited_wfw_volume"]
-
-#: An exact WFW cross-section is cut as its polygon with chords within this fraction of the
-#: robot's size of its arcs (the removed area's error is about that times the cut's length).
-POLYGON_TOL = 1e-7
 
 
 @dataclass(frozen=True)
@@ -99,17 +95,10 @@ def limited_wfw_volume(
 
     def integrand(z):
         sl = slices.get([(0, z)])[0]
-        geom = (
-            sl.dense_geometry(POLYGON_TOL * robot.length_scale)
-            if sl.method == "arcs"
-            else sl.geometry
-        )
-        if sl.empty or geom.is_empty:
+        if sl.empty or sl.geometry is None or sl.geometry.is_empty:
             return np.zeros(3)
-        rec = geometry_record(z, geom)
-        polygon = float(geom.area)
-        kept = limit_section(robot, rec, R, radius=r, lengths=L, home=home).limited_area
-        return np.array([sl.area, max(sl.area - (polygon - kept), 0.0), polygon - kept])
+        kept = limit_section(robot, sl, R, radius=r, lengths=L, home=home).limited_area
+        return np.array([sl.area, kept, sl.area - kept])
 
     total, err, nodes = simpson(slices, [0], [wv.z_range], tol, integrand, drive=2)
     limited = max(float(wv.volume - total[2]), 0.0)

@@ -14,10 +14,14 @@ into a shapely polygon (as the evaluator does) and cuts it:
 * **all limits**: the home region of the WCW minus strips and forbidden polygons, split
   by the segments, then intersected with the annuli exactly.
 
-Areas are the traced (exact) area minus what the limit removes, the removed part
-measured on the polygon of the densified loops; ``area_error`` is the difference
-between the exact and the polygon area, an estimate of the error that attributing the
-chords can leave (0 on polygonal cross-sections, ~1e-5 relative on curved ones).
+Areas are exact to rounding: the traced (exact) area minus what the limit removes from the
+polygon of the loops, minus the lenses between the removed chords and their exact arcs
+(:mod:`.arcs`: chords near a limit's boundary are first halved on their arcs until their
+lenses are below rounding).  ``area_error`` bounds what that attribution can leave: the
+summed lenses of the chords still near a limit (~0).  A WFW cross-section
+(:class:`~cdpr_design.wfw.WfwSlice`, arcs) is cut the same way, on its own terms.  Without
+the arcs (a record of a polygon) the removed part is measured on the polygon and
+``area_error`` is the difference between the exact and the polygon area, an estimate.
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ import numpy as np
 
 from ..section.trace import default_bounds
 from ..workspace.records import SliceRecord, geometry, record
+from .arcs import refine, removed_lens, wcw_rings, wfw_rings
 from .collisions import collision_polyhedra, forbidden_polygons
 from .interference import check_radius, interference_segments, interference_sets
 from .lengths import annuli, length_limits, limited_area
@@ -160,13 +165,26 @@ def summary_lines(summary: dict) -> list:
     return out + list(summary.get("limits_notes", []))
 
 
-def _geometry(section):
-    """(shapely geometry, exact area, z, rotations (n, 3, 3)) of a Slice or a SliceRecord."""
+def _geometry(robot, section, rotation):
+    """(shapely geometry, exact area, z, rotations (n, 3, 3) or None, ArcRings or None) of a
+    Slice, a SliceRecord or a WfwSlice."""
+    if getattr(section, "method", None) in ("arcs", "rows"):  # a WFW cross-section
+        R = np.asarray(section.rotation, dtype=float).reshape(-1, 3, 3)
+        if section.method == "arcs" and section.context is not None and section.loops:
+            ar = wfw_rings(section)
+            return geometry(ar.record(section.z)), float(section.area), float(section.z), R, ar
+        return section.geometry, float(section.area), float(section.z), R, None
     if isinstance(section, SliceRecord):
-        return geometry(section), float(section.area), float(section.z), None
+        R = np.eye(3) if rotation is None else rotation
+        Rs = np.asarray(R, dtype=float).reshape(-1, 3, 3)
+        arcs = any(str(lb) not in ("set", "bound") for _, _, lbs in section.loops for lb in lbs)
+        ar = wcw_rings(robot, section, Rs) if arcs else None
+        return geometry(section), float(section.area), float(section.z), Rs, ar
     rec = record(0, section)
-    R = np.asarray(section.rotation, dtype=float)
-    return geometry(rec), float(section.area), float(section.z), R.reshape(-1, 3, 3)
+    R = np.asarray(section.rotation, dtype=float).reshape(-1, 3, 3)
+    if len(R) > 1:
+        rec = record(-1, section)
+    return geometry(rec), float(section.area), float(section.z), R, wcw_rings(robot, rec, R)
 
 
 def limit_section(
@@ -186,9 +204,9 @@ def limit_section(
     Parameters
     ----------
     robot : Robot
-    section : Slice or SliceRecord
+    section : Slice, SliceRecord or WfwSlice
         The exact WCW cross-section (one orientation, or an orientation set: the limits
-        of every orientation apply).
+        of every orientation apply), or a WFW cross-section.
     rotation : array_like, shape (3, 3) or (n, 3, 3), optional
         Needed with a SliceRecord (a Slice knows its own).
     interference : bool
@@ -211,7 +229,7 @@ def limit_section(
     import shapely
 
     r = check_radius(radius)
-    geom, exact, z, Rs = _geometry(section)
+    geom, exact, z, Rs, arcs = _geometry(robot, section, rotation)
     if Rs is None:
         Rs = np.asarray(np.eye(3) if rotation is None else rotation, dtype=float).reshape(-1, 3, 3)
     if bounds is None:
@@ -219,11 +237,6 @@ def limit_section(
     if bounds is None:
         bounds = default_bounds(robot, Rs if len(Rs) > 1 else Rs[0])
     L = length_limits(robot, lengths)
-    poly_area = float(geom.area)
-    err = abs(exact - poly_area)
-
-    def corrected(kept_poly_area):
-        return max(0.0, exact - (poly_area - kept_poly_area))
 
     segments, strips, forbidden, rings = [], [], [], []
     has_bodies = False
@@ -264,17 +277,45 @@ def limit_section(
     if home_xy is None and not geom.is_empty:
         c = geom.centroid
         home_xy = (c.x, c.y)
-    region = pick(geom, split(geom, cuts, removed_interference), home_xy)
-    free_area = corrected(region.geometry.area) if not region.geometry.is_empty else 0.0
     removed_bodies = (
         shapely.union_all([shapely.Polygon(p) for _, p in forbidden]) if forbidden else None
     )
+    disks = [(a.centre, a.outer) for a in rings]
+    holes = [(a.centre, a.inner) for a in rings if a.inner > 0]
+    if arcs is not None and not geom.is_empty:  # the chords near a limit halved on their arcs
+        edges = [g.boundary for g in (removed_interference, removed_bodies) if g is not None]
+        edges += [shapely.LineString(c) for c in cuts if len(c) >= 2]
+        arcs, left = refine(
+            arcs, _near(disks + holes, shapely.union_all(edges) if edges else None)
+        )
+        geom = geometry(arcs.record(z))
+        poly_area = float(geom.area)
+        err = left
+    else:
+        poly_area = float(geom.area)
+        err = abs(exact - poly_area)
+
+    def corrected(kept, extra=None):
+        """The exact area of the part ``kept`` (shapely, or (rings' area, their region)) of
+        the polygon: what the limits remove from the polygon, and the removed lenses."""
+        area, where = (float(kept.area), kept) if not isinstance(kept, tuple) else kept
+        lens = removed_lens(arcs, where, extra) if arcs is not None else 0.0
+        return max(0.0, exact - (poly_area - area) - lens)
+
+    def in_annuli(pts):
+        ok = np.ones(len(pts), dtype=bool)
+        for c, rad in disks:
+            ok &= np.hypot(*(pts - c).T) < rad
+        for c, rad in holes:
+            ok &= np.hypot(*(pts - c).T) > rad
+        return ok
+
+    region = pick(geom, split(geom, cuts, removed_interference), home_xy)
+    free_area = corrected(region.geometry) if not region.geometry.is_empty else 0.0
     coll_area = None
     if has_bodies:
         creg = pick(geom, split(geom, (), removed_bodies), home_xy)
-        coll_area = corrected(creg.geometry.area) if not creg.geometry.is_empty else 0.0
-    disks = [(a.centre, a.outer) for a in rings]
-    holes = [(a.centre, a.inner) for a in rings if a.inner > 0]
+        coll_area = corrected(creg.geometry) if not creg.geometry.is_empty else 0.0
 
     def rings_of(g):
         out = []
@@ -287,7 +328,9 @@ def limit_section(
     length_area = None
     if L is not None:
         length_area = (
-            corrected(limited_area(rings_of(geom), disks, holes)) if not geom.is_empty else 0.0
+            corrected((limited_area(rings_of(geom), disks, holes), geom), in_annuli)
+            if not geom.is_empty
+            else 0.0
         )
     removed_all = [g for g in (removed_interference, removed_bodies) if g is not None]
     all_region = pick(
@@ -296,9 +339,10 @@ def limit_section(
     if all_region.geometry.is_empty:
         all_area = 0.0
     elif L is not None:
-        all_area = corrected(limited_area(rings_of(all_region.geometry), disks, holes))
+        kept = limited_area(rings_of(all_region.geometry), disks, holes)
+        all_area = corrected((kept, all_region.geometry), in_annuli)
     else:
-        all_area = corrected(all_region.geometry.area)
+        all_area = corrected(all_region.geometry)
     notes = []
     if everywhere:
         pairs = ", ".join(f"{i + 1}-{j + 1}" for i, j in sorted({s.cables for s in everywhere}))
@@ -327,6 +371,26 @@ def limit_section(
         limited_region=all_region,
         notes=notes,
     )
+
+
+def _near(circles, edges):
+    """``near(middles (n, 2), lengths (n,))``: whether a chord's lens can meet a limit's
+    boundary (circles (centre, radius), shapely lines): within twice its length."""
+    import shapely
+
+    C = np.array([c for c, r in circles if np.isfinite(r)]).reshape(-1, 2)
+    rad = np.array([r for _, r in circles if np.isfinite(r)])
+
+    def near(mid, h):
+        out = np.zeros(len(mid), dtype=bool)
+        if len(C):
+            d = np.abs(np.hypot(mid[:, None, 0] - C[:, 0], mid[:, None, 1] - C[:, 1]) - rad)
+            out |= d.min(axis=1) <= 2 * h
+        if edges is not None and not edges.is_empty:
+            out |= shapely.distance(edges, shapely.points(mid)) <= 2 * h
+        return out
+
+    return near
 
 
 def _shape(segment):

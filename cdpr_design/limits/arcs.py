@@ -1,0 +1,340 @@
+"""The exact arcs under a cross-section's polygon: each chord's lens, refined where a limit
+passes.
+
+A traced cross-section (WCW or WFW) is bounded by exact arcs; the limits cut its polygon
+(the arcs' points joined by chords).  Between chord ``a -> b`` and its arc lies a **lens**:
+the arc's ``½ ∫ (x dy - y dx)`` minus the chord's, ``-|b - a| ∫_0^1 u(t) dt`` with the arc
+the graph ``a + t (b - a) + u(t) e`` over its chord (``e`` the chord's left normal: the
+region is on the left), by Gauss–Legendre on 20 nodes.  A chord near which no limit
+passes (farther than its length from every limit's boundary) has its whole lens on one
+side of every limit: the one of its inner side.  The chords near a limit are halved on
+their arc until their lenses are below rounding; then the exact area of any part the
+limits keep is
+
+    exact - (polygon - kept polygon) - Σ lens of the chords whose inner side is removed.
+
+WCW arcs lie on ``det [l_i ; (R b_i) x l_i] = 0`` for their 6-set: restricted to a line
+it is a cubic, fitted on four points and solved by Newton.  WFW arcs are followed on
+their term by :func:`~cdpr_design.wfw.follow.project` and integrated by
+:func:`~cdpr_design.wfw.area.piece_integrals`, as the WFW's area is.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..section.poly import det
+from ..wfw.area import GL10, GL20, piece_integrals
+from ..wfw.follow import evaluate, project
+from ..wfw.trace import AREA_TOL
+from ..workspace.records import SliceRecord
+
+__all__ = ["ArcRings", "wcw_rings", "wfw_rings", "refine", "removed_lens", "MAX_HALVINGS"]
+
+#: Halvings of a chord near a limit, at most.
+MAX_HALVINGS = 60
+#: A lens below this fraction of the cross-section's (size²) counts as rounding.
+LENS_EPS = 1e-17
+#: The inner side of a chord is tested this fraction of its length inside.
+INNER_STEP = 1e-6
+#: Chebyshev abscissae on [-1, 1] where a 6-set's determinant is sampled along a line.
+_CHEB = np.cos((2 * np.arange(4) + 1) * np.pi / 8)
+_VANDER_INV = np.linalg.inv(np.vander(_CHEB, 4, increasing=True))
+
+
+@dataclass
+class ArcRings:
+    """A cross-section's loops as chords over exact arcs.
+
+    Attributes
+    ----------
+    rings : list of (k, 2) arrays [m]
+        Closed implicitly (chord j from point j to point j + 1), region on the left.
+    holes : list of bool
+    keys : list of (k,) object arrays
+        Per chord: the arc's curve (None for a straight one).
+    lens : list of (k,) arrays [m²]
+        Per chord: its lens (NaN until asked for: :meth:`lenses`).
+    exact : float
+        The traced area [m²].
+    size : float
+        The cross-section's size [m] (the rounding scale).
+    curve : object
+        ``lens(key, a, b)`` and ``middle(key, a, b)`` of chords a -> b (n, 2) on one curve.
+    """
+
+    rings: list
+    holes: list
+    keys: list
+    lens: list
+    exact: float
+    size: float
+    curve: object
+
+    def record(self, z: float) -> SliceRecord:
+        """A record of the rings (for :func:`~cdpr_design.workspace.records.geometry`)."""
+        loops = tuple(
+            (p, h, np.array(["chord"] * len(p), dtype=object))
+            for p, h in zip(self.rings, self.holes)
+        )
+        return SliceRecord(0, float(z), self.exact, loops)
+
+    def lenses(self, i: int, idx: np.ndarray) -> np.ndarray:
+        """The lenses [m²] of chords ``idx`` of ring i (computed once)."""
+        v = self.lens[i]
+        todo = idx[np.isnan(v[idx])]
+        if len(todo):
+            p = self.rings[i]
+            q = np.roll(p, -1, axis=0)
+            v[todo] = _lenses(self.curve, list(self.keys[i][todo]), p[todo], q[todo])
+        return v[idx]
+
+
+def _lenses(curve, keys, a, b) -> np.ndarray:
+    out = np.zeros(len(a))
+    for k in {x for x in keys if x is not None}:
+        sel = np.array([x == k for x in keys], dtype=bool)
+        out[sel] = curve.lens(k, a[sel], b[sel])
+    return out
+
+
+def _build(rings, holes, keys, exact, size, curve) -> ArcRings:
+    lens = [np.where([x is None for x in k], 0.0, np.nan) for k in keys]
+    return ArcRings(list(rings), list(holes), list(keys), lens, float(exact), float(size), curve)
+
+
+# -- WCW: the 6-sets' determinants --------------------------------------------------------------
+class _WcwCurves:
+    """The curves ``det [l_i ; (R b_i) x l_i] = 0`` at height z; a key is (orientation, 6-set)."""
+
+    def __init__(self, robot, z: float, Rs):
+        self.robot, self.z, self.Rs = robot, float(z), np.asarray(Rs, dtype=float)
+
+    def values(self, key, pts: np.ndarray) -> np.ndarray:
+        o, S = key
+        R = self.Rs[o]
+        idx = np.array(S) - 1
+        rb = self.robot.platform[idx] @ R.T
+        p = np.concatenate([pts, np.full(pts.shape[:-1] + (1,), self.z)], axis=-1)
+        l = self.robot.base[idx] - rb - p[..., None, :]  # (..., 6, 3)
+        M = np.concatenate([l, np.cross(rb, l)], axis=-1)  # rows: columns of W
+        return det(M)
+
+    def _on_normal(self, key, base: np.ndarray, e: np.ndarray, w: np.ndarray, u0):
+        """u with f(base + u e) = 0 nearest u0: the cubic through four points, Newton."""
+        s = w[..., None] * _CHEB  # (..., 4)
+        pts = base[..., None, :] + s[..., None] * e[..., None, :]
+        f = self.values(key, pts)
+        c = np.einsum("ij,...j->...i", _VANDER_INV, f)  # coefficients in s / w
+        u = np.asarray(u0, dtype=float) / w
+        for _ in range(40):
+            val = c[..., 0] + u * (c[..., 1] + u * (c[..., 2] + u * c[..., 3]))
+            der = c[..., 1] + u * (2 * c[..., 2] + 3 * u * c[..., 3])
+            step = np.where(der != 0, val / np.where(der != 0, der, 1.0), 0.0)
+            u = u - step
+            if np.all(np.abs(step) <= 1e-15):
+                break
+        return u * w
+
+    def lens(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        d = b - a
+        h = np.hypot(d[:, 0], d[:, 1])
+        e = np.column_stack([-d[:, 1], d[:, 0]]) / np.where(h > 0, h, 1.0)[:, None]
+        t, wts = GL20
+        base = a[:, None, :] + t[None, :, None] * d[:, None, :]
+        u = self._on_normal(
+            key,
+            base,
+            np.broadcast_to(e[:, None, :], base.shape),
+            np.broadcast_to(0.5 * h[:, None], base.shape[:-1]),
+            0.0,
+        )
+        return np.where(h > 0, -h * (u @ wts), 0.0)
+
+    def middle(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        d = b - a
+        h = np.hypot(d[:, 0], d[:, 1])
+        e = np.column_stack([-d[:, 1], d[:, 0]]) / np.where(h > 0, h, 1.0)[:, None]
+        mid = 0.5 * (a + b)
+        u = self._on_normal(key, mid, e, 0.5 * h, 0.0)
+        return mid + u[:, None] * e
+
+
+def _wcw_key(label: str, n_rot: int):
+    if label in ("bound", "chord", "set") or not label:
+        return None
+    six, _, o = label.partition("@")
+    return (int(o) if o else 0, tuple(int(c) for c in six.split("-")))
+
+
+def wcw_rings(robot, section, Rs) -> ArcRings:
+    """The chords of a WCW cross-section (a :class:`~cdpr_design.section.Slice` or its record)
+    over its arcs; ``Rs`` (n, 3, 3) the orientations its labels number."""
+    from ..workspace.records import record
+
+    rec = (
+        section if isinstance(section, SliceRecord) else record(0 if len(Rs) == 1 else -1, section)
+    )
+    rings, holes, keys = [], [], []
+    for pts, hole, labels in rec.loops:
+        if len(pts) < 3:
+            continue
+        rings.append(np.asarray(pts, dtype=float))
+        holes.append(bool(hole))
+        k = np.empty(len(labels), dtype=object)
+        k[:] = [_wcw_key(str(x), len(Rs)) for x in labels]
+        keys.append(k)
+    allp = np.concatenate(rings) if rings else np.zeros((1, 2))
+    size = float(np.ptp(allp, axis=0).max()) or 1.0
+    return _build(rings, holes, keys, rec.area, size, _WcwCurves(robot, rec.z, Rs))
+
+
+# -- WFW: the terms ----------------------------------------------------------------------------
+class _WfwCurves:
+    """The terms of a WFW cross-section; a key is (term, pattern bytes)."""
+
+    def __init__(self, plane):
+        self.plane = plane
+        m = plane.m
+        self.g, self.kv, self.kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+
+    def _tangent(self, tid, pat, p) -> np.ndarray:
+        P = self.plane
+        evaluate(P.P, P.sc, tid, p[0], p[1], pat, True, self.g, self.kv, self.kg)
+        n = math.hypot(self.g[0], self.g[1])
+        return np.array([self.g[1] / n, -self.g[0] / n])
+
+    def lens(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        tid, pat = key[0], np.frombuffer(key[1], dtype=np.int8).copy()
+        P = self.plane
+        out = np.zeros(len(a))
+        acc = np.zeros(6)
+        for k in range(len(a)):
+            pts = np.ascontiguousarray(np.stack([a[k], b[k]]))
+            tans = np.ascontiguousarray(np.stack([self._tangent(tid, pat, p) for p in pts]))
+            acc[:] = 0.0
+            piece_integrals(
+                P.P,
+                P.sc,
+                tid,
+                pat,
+                pts,
+                tans,
+                float(a[k, 0]),
+                float(a[k, 1]),
+                AREA_TOL * P.size,
+                GL10[0],
+                GL10[1],
+                GL20[0],
+                GL20[1],
+                acc,
+            )
+            out[k] = acc[0]  # the chord's own term is 0 about its start
+        return out
+
+    def middle(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        tid, pat = key[0], np.frombuffer(key[1], dtype=np.int8).copy()
+        P = self.plane
+        res = np.empty(4)
+        out = 0.5 * (a + b)
+        for k in range(len(a)):
+            if project(P.P, P.sc, tid, pat, out[k, 0], out[k, 1], res):
+                out[k] = res[:2]
+        return out
+
+
+def wfw_rings(sl) -> ArcRings:
+    """The chords of an exact WFW cross-section (``method="arcs"``) over its arcs."""
+    plane = sl.context
+    rings, holes, keys = [], [], []
+    for lp in sl.loops:
+        pts, ks = [], []
+        for arc in lp.arcs:
+            pts.append(arc.points[:-1])
+            if arc.kind == "bound":
+                key = None
+            else:
+                pat = np.array(list(arc.signs) + [arc.side * v for v in arc.vertex], np.int8)
+                key = (int(arc.term), pat.tobytes())
+            ks += [key] * (len(arc.points) - 1)
+        p = np.concatenate(pts) if pts else np.zeros((0, 2))
+        if len(p) < 3:
+            continue
+        rings.append(p)
+        holes.append(bool(lp.hole))
+        k = np.empty(len(ks), dtype=object)
+        k[:] = ks
+        keys.append(k)
+    return _build(rings, holes, keys, sl.area, plane.size, _WfwCurves(plane))
+
+
+# -- refinement and attribution -----------------------------------------------------------------
+def _chords(ar: ArcRings, i: int):
+    p = ar.rings[i]
+    return p, np.roll(p, -1, axis=0)
+
+
+def refine(ar: ArcRings, near) -> tuple[ArcRings, float]:
+    """Halve the chords for which ``near(middles (n, 2), lengths (n,))`` holds on their arcs
+    until their lenses are below rounding (``LENS_EPS`` of the size squared, estimated by the
+    parabola through the arc's middle, ``-2/3 h u_mid``: such a chord keeps that estimate as
+    its lens); returns the refined rings and the summed magnitude of the lenses of the chords
+    near a limit [m²] (what attributing them can leave)."""
+    eps = LENS_EPS * ar.size * ar.size
+    out = ArcRings(
+        list(ar.rings), list(ar.holes), list(ar.keys), list(ar.lens), ar.exact, ar.size, ar.curve
+    )
+    rings, keys, lens = out.rings, out.keys, out.lens
+    left = 0.0
+    for i in range(len(rings)):
+        for it in range(MAX_HALVINGS + 1):
+            p = rings[i]
+            q = np.roll(p, -1, axis=0)
+            h = np.hypot(*(q - p).T)
+            idx = np.flatnonzero(np.isnan(lens[i]))
+            idx = idx[near(0.5 * (p[idx] + q[idx]), h[idx])]
+            if not len(idx):
+                break
+            mids = np.empty((len(idx), 2))
+            for k in {keys[i][j] for j in idx}:
+                sel = np.array([keys[i][j] == k for j in idx])
+                mids[sel] = ar.curve.middle(k, p[idx[sel]], q[idx[sel]])
+            d = q[idx] - p[idx]
+            u = np.einsum(
+                "nk,nk->n", mids - 0.5 * (p[idx] + q[idx]), np.column_stack([-d[:, 1], d[:, 0]])
+            )
+            est = -2.0 / 3.0 * u  # -2/3 h u_mid, u scaled by h above
+            small = (np.abs(est) <= eps) | (it == MAX_HALVINGS)
+            lens[i][idx[small]] = est[small]
+            left += float(np.sum(np.abs(est[small])))
+            big = idx[~small]
+            if not len(big):
+                break
+            rings[i] = np.insert(p, big + 1, mids[~small], axis=0)
+            keys[i] = np.insert(keys[i], big + 1, keys[i][big])
+            lens[i] = np.insert(lens[i], big + 1, np.nan)
+    return out, left
+
+
+def removed_lens(ar: ArcRings, kept, extra=None) -> float:
+    """Σ lens [m²] of the chords whose inner side is not in the shapely geometry ``kept`` (or
+    fails ``extra(points (n, 2)) -> bool``)."""
+    import shapely
+
+    total = 0.0
+    for i, p in enumerate(ar.rings):
+        q = np.roll(p, -1, axis=0)
+        d = q - p
+        inner = 0.5 * (p + q) + INNER_STEP * np.column_stack([-d[:, 1], d[:, 0]])
+        ok = (
+            shapely.contains_xy(kept, inner[:, 0], inner[:, 1])
+            if not kept.is_empty
+            else np.zeros(len(p), dtype=bool)
+        )
+        if extra is not None:
+            ok &= extra(inner)
+        total += float(np.sum(ar.lenses(i, np.flatnonzero(~ok))))
+    return total
