@@ -38,6 +38,11 @@ __all__ = ["ArcRings", "wcw_rings", "wfw_rings", "refine", "removed_lens", "MAX_
 MAX_HALVINGS = 60
 #: A lens below this fraction of the cross-section's (size²) counts as rounding.
 LENS_EPS = 1e-17
+#: A run of chords within this fraction of the size of its ends' line is straight.
+STRAIGHT_TOL = 1e-12
+#: Points a refinement may add to a ring, at most (beyond: the chords left near a limit
+#: count in the error bound).
+MAX_ADDED = 20_000
 #: The inner side of a chord is tested this fraction of its length inside.
 INNER_STEP = 1e-6
 #: Chebyshev abscissae on [-1, 1] where a 6-set's determinant is sampled along a line.
@@ -178,18 +183,40 @@ def wcw_rings(robot, section, Rs) -> ArcRings:
     rec = (
         section if isinstance(section, SliceRecord) else record(0 if len(Rs) == 1 else -1, section)
     )
+    allp = np.concatenate([p for p, _, _ in rec.loops if len(p)] or [np.zeros((1, 2))])
+    size = float(np.ptp(allp, axis=0).max()) or 1.0
     rings, holes, keys = [], [], []
     for pts, hole, labels in rec.loops:
         if len(pts) < 3:
             continue
-        rings.append(np.asarray(pts, dtype=float))
-        holes.append(bool(hole))
+        pts = np.asarray(pts, dtype=float)
         k = np.empty(len(labels), dtype=object)
         k[:] = [_wcw_key(str(x), len(Rs)) for x in labels]
+        _straight_runs(pts, k, STRAIGHT_TOL * size)
+        rings.append(pts)
+        holes.append(bool(hole))
         keys.append(k)
-    allp = np.concatenate(rings) if rings else np.zeros((1, 2))
-    size = float(np.ptp(allp, axis=0).max()) or 1.0
     return _build(rings, holes, keys, rec.area, size, _WcwCurves(robot, rec.z, Rs))
+
+
+def _straight_runs(pts: np.ndarray, keys: np.ndarray, tol: float) -> None:
+    """Mark straight the runs of chords on one curve whose points lie within ``tol`` [m] of
+    the line through the run's ends (a line component: its lens is 0, and its 6-set's
+    determinant can vanish there to second order, where Newton is inaccurate)."""
+    n = len(keys)
+    start = 0
+    while start < n:
+        end = start
+        while end + 1 < n and keys[end + 1] == keys[start]:
+            end += 1
+        if keys[start] is not None:
+            run = pts[np.arange(start, end + 2) % len(pts)]
+            d = run[-1] - run[0]
+            h = float(np.hypot(*d))
+            off = np.abs((run - run[0]) @ np.array([-d[1], d[0]])) / h if h > 0 else [np.inf]
+            if np.max(off) <= tol:
+                keys[start : end + 1] = None
+        start = end + 1
 
 
 # -- WFW: the terms ----------------------------------------------------------------------------
@@ -307,7 +334,21 @@ def refine(ar: ArcRings, near) -> tuple[ArcRings, float]:
                 "nk,nk->n", mids - 0.5 * (p[idx] + q[idx]), np.column_stack([-d[:, 1], d[:, 0]])
             )
             est = -2.0 / 3.0 * u  # -2/3 h u_mid, u scaled by h above
-            small = (np.abs(est) <= eps) | (it == MAX_HALVINGS)
+            added = len(rings[i]) - len(ar.rings[i])
+            # settled: below rounding, out of halvings or points, or no point of the arc near
+            # the chord's middle (|u| beyond half the chord)
+            failed = ~(np.abs(u) <= 0.5 * h[idx] ** 2)
+            small = (
+                (np.abs(est) <= eps)
+                | (it == MAX_HALVINGS)
+                | (added + len(idx) > MAX_ADDED)
+                | failed
+            )
+            if np.any(failed):  # its lens on the arc if it can be had, else the triangle bound
+                j = idx[failed]
+                v = _lenses(ar.curve, list(keys[i][j]), p[j], q[j])
+                est[failed] = np.where(np.isfinite(v), v, 0.0)
+                left += float(np.sum(np.where(np.isfinite(v), 0.0, 0.25 * h[j] ** 2)))
             lens[i][idx[small]] = est[small]
             left += float(np.sum(np.abs(est[small])))
             big = idx[~small]

@@ -73,6 +73,9 @@ class LimitedSection:
     limited_region : object
         Regions.Region before the length cut
     notes : list
+    polygon : object
+        The shapely polygon the limits cut (the loops' chords, halved on their arcs near a
+        limit); the regions are parts of it
     """
 
     z: float
@@ -90,6 +93,7 @@ class LimitedSection:
     limited_area: float  # every limit together
     limited_region: object  # regions.Region before the length cut
     notes: list = field(default_factory=list)
+    polygon: object = None
 
     @property
     def inside_segments(self) -> list:
@@ -370,6 +374,7 @@ def limit_section(
         limited_area=all_area,
         limited_region=all_region,
         notes=notes,
+        polygon=geom,
     )
 
 

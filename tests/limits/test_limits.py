@@ -362,7 +362,7 @@ def test_interference_free_area_against_a_grid_flood_fill():
     fine = X > 0.956
     lost_ref = (cell * (inside & (labels != labels[k]) & fine)).sum()
     lost = ls.wcw_area - ls.interference_free_area
-    slivers = geometry(record(0, sl)).difference(ls.interference_region.geometry)
+    slivers = ls.polygon.difference(ls.interference_region.geometry)
     assert slivers.bounds[0] > 0.956 and slivers.bounds[2] < 0.975 and slivers.bounds[1] > 0.86
     # the grid errs by about half a cell across the slivers' boundary: long sides in x, ends in y
     bar = sum(
