@@ -18,6 +18,10 @@ seconds of this process for the WireX row):
   9.773–9.781 m³).
 * ``limits``: the baseline trial of ``studies/interference_free_wfw.toml`` (IPAnema 2
   fitted to the study's space, the limited WFW objective) at tol 1e-3 (target 3 s).
+* ``limits-exact``: IPAnema 2's WFW cross-sections (``examples/wrench_set.toml``) cut by
+  length limits on the exact arcs, against the polygon path on chords within 1e-10 of
+  the arcs (the reference) and within 1e-7 (as the limited WFW was cut before the arcs):
+  the largest differences from the reference and ``limits_area_error`` (untimed).
 
 Writes the rows with a provenance record to ``--json`` (default
 ``benchmarks/results/wfw.json``).  ``--baseline PATH`` names the JSON of a run of this
@@ -46,7 +50,15 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 JSON_DEFAULT = HERE / "results" / "wfw.json"
-ROWS = ("section-ip2", "section-cross8", "volume-ip2", "tilt10", "wirex", "limits")
+ROWS = (
+    "section-ip2",
+    "section-cross8",
+    "volume-ip2",
+    "tilt10",
+    "wirex",
+    "limits",
+    "limits-exact",
+)
 #: WireX's converged bracket for its IPAnema 1 design [m³].
 WIREX_BRACKET = (9.773, 9.781)
 
@@ -182,6 +194,60 @@ def _limits_row(repeats) -> dict:
     }
 
 
+def _limits_exact_row() -> dict:
+    import numpy as np
+
+    from cdpr_design import library
+    from cdpr_design.limits import limit_section
+    from cdpr_design.wfw import WrenchSet, trace_wfw_slice
+    from cdpr_design.wfw.trace import dense_geometry
+    from cdpr_design.workspace.records import geometry_record
+
+    keys = ("interference_free_area", "collision_free_area", "length_limited_area")
+    robot = library.load("IPAnema 2")
+    example = WrenchSet.from_toml(ROOT / "examples" / "wrench_set.toml")
+    cases = []
+    for z, lengths in ((1.5, [2.0, 6.0]), (3.0, [1.5, 6.5]), (2.0, [0.3, 9.0])):
+        sl = trace_wfw_slice(robot, z, None, example)
+
+        def areas(ls):
+            return np.array([getattr(ls, k) for k in keys], dtype=float)
+
+        def polygon(tol):
+            g = dense_geometry(sl, tol * sl.context.size)
+            ls = limit_section(robot, geometry_record(z, g), np.eye(3), lengths=lengths)
+            return sl.area - (g.area - areas(ls))
+
+        arcs = limit_section(robot, sl, np.eye(3), lengths=lengths)
+        ref, old = polygon(1e-10), polygon(1e-7)
+        cases.append(
+            {
+                "z": z,
+                "lengths": lengths,
+                "wfw_area": sl.area,
+                "length_limited_area": arcs.length_limited_area,
+                "arcs_minus_reference": float(np.max(np.abs(areas(arcs) - ref))),
+                "polygon_1e-7_minus_reference": float(np.max(np.abs(old - ref))),
+                "limits_area_error": arcs.area_error,
+            }
+        )
+    worst = max(c["arcs_minus_reference"] for c in cases)
+    return {
+        "row": "limits-exact",
+        "what": "limited WFW areas on the arcs vs a 1e-10 polygon",
+        "target": "limits_area_error ~0",
+        "cases": cases,
+        "seconds": 0.0,
+        "worst_arcs_minus_reference": worst,
+        "worst_polygon_1e-7_minus_reference": max(
+            c["polygon_1e-7_minus_reference"] for c in cases
+        ),
+        "objective": worst,
+        "reason": "",
+        "met": max(c["limits_area_error"] for c in cases) < 1e-12 * robot.length_scale**2,
+    }
+
+
 def measure(row: str, repeats: int) -> dict:
     from cdpr_design import library, rpy
     from cdpr_design.testing.robots import perturbed_robot
@@ -220,6 +286,8 @@ def measure(row: str, repeats: int) -> dict:
         return _wirex_row(repeats)
     if row == "limits":
         return _limits_row(repeats)
+    if row == "limits-exact":
+        return _limits_exact_row()
     raise SystemExit(f"unknown row {row!r}; rows: {', '.join(ROWS)}")
 
 
@@ -256,7 +324,13 @@ def provenance() -> dict:
 
 def line(r: dict) -> str:
     """One markdown row of a measured row."""
-    if "ratio" in r:
+    if "cases" in r:
+        fig = (
+            f"arcs within {r['worst_arcs_minus_reference']:.1e} m² of the 1e-10 polygon, "
+            f"the 1e-7 polygon within {r['worst_polygon_1e-7_minus_reference']:.1e} m²; "
+            f"limits_area_error <= {max(c['limits_area_error'] for c in r['cases']):.1e} m²"
+        )
+    elif "ratio" in r:
         fig = (
             f"WFW {r['wfw_seconds'] * 1e3:.3g} ms, WCW {r['wcw_seconds'] * 1e3:.3g} ms "
             f"({r['ratio']:.2f}x); area {r['wfw_area']:.10g} m², "
@@ -293,7 +367,7 @@ def compare(rows: list, baseline: dict) -> None:
     old = {r["row"]: r for r in baseline["rows"]}
     for r in rows:
         b = old.get(r["row"])
-        if b is None:
+        if b is None or not primary(r):  # not in the baseline, or an untimed row
             continue
         r["baseline_seconds"] = primary(b)
         r["speedup"] = primary(b) / primary(r)
