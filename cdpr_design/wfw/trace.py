@@ -350,6 +350,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
         return True
 
     cx, cy = x, y
+    came_from = -1  # the term of the piece before, when this one starts at their corner
     events: list = []  # (x, y, term before, term after, flipped sign) of each event, in order
     longest = (
         MAX_LENGTH * 2 * (plane.bounds[1] - plane.bounds[0] + plane.bounds[3] - plane.bounds[2])
@@ -405,7 +406,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 close_piece(res[:2].copy())
                 pat = pat.copy()
                 pat[comp] = -pat[comp]
-                cx, cy = float(res[0]), float(res[1])
+                cx, cy, came_from = float(res[0]), float(res[1]), -1
                 again = _returned(events, (cx, cy, tid, tid, comp), size)
                 if (
                     again is not None
@@ -426,6 +427,13 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 ok
                 and _between(res, p, q, size)
                 and _cutting(plane, tid, other, res[0], res[1]) < 0
+                # not the corner this piece starts at: two curves crossing at a small angle
+                # cross again nearby, and a first step past that second crossing brackets both
+                and not (
+                    n == 1
+                    and other == came_from
+                    and math.hypot(res[0] - cx, res[1] - cy) <= 1e-9 * size
+                )
             )
             if not ok:
                 if math.hypot(q[0] - p[0], q[1] - p[1]) > SHORT_STEP * size and retry(p, q):
@@ -442,7 +450,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
         if code == CORNER:
             close_piece(res[:2].copy())
             event = (float(res[0]), float(res[1]), tid, other, -1)
-            tid, pat = other, pb
+            came_from, tid, pat = tid, other, pb
             cx, cy = float(res[0]), float(res[1])
             again = _returned(events, event, size)
             if again is not None:
@@ -462,6 +470,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 _Piece(tid, pat.copy(), np.concatenate(cur_pts), np.concatenate(cur_tans))
             )
             tid, pat, bx, by = out
+            came_from = -1
             cur_pts[:] = [d[None]]
             cur_tans[:] = [tangent(tid, bx, by, pat)[None]]
             cx, cy = bx, by
@@ -490,6 +499,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
             hops[0] += 1
             close_piece(np.asarray(p, dtype=float))
             tid, pat, bx, by = out
+            came_from = -1
             cur_pts[:] = [np.asarray(p, dtype=float)[None]]
             cur_tans[:] = [tangent(tid, bx, by, pat)[None]]
             cx, cy = bx, by

@@ -482,3 +482,17 @@ def _points_in(polygon, n: int, rng) -> np.ndarray:
         if polygon.contains(shapely.Point(*p)):
             points.append(p)
     return np.array(points)
+
+
+@pytest.mark.parametrize("z", [3.3253, 3.32536])
+def test_facet_curves_crossing_twice_at_a_small_angle(z):
+    """IPAnema 2 just below z = 3.3254, where two facet curves of the boundary cross at
+    0.6 degrees and cross again a few centimetres on (the sliver between them vanishes at
+    the type change).  A first step from the corner past the second crossing brackets
+    both; the corner the piece starts at is not taken again, so the loop is traced (it was
+    missed whole: area 0).  Checked against the row-wise path."""
+    robot, ws = library.load("IPAnema 2"), WrenchSet.from_toml(EXAMPLE)
+    arcs = trace_wfw_slice(robot, z, None, ws)
+    rows = trace_wfw_slice(robot, z, None, ws, method="rows", tol=1e-9)
+    assert rows.area > 1.4 and arcs.unclosed == 0
+    assert arcs.area == pytest.approx(rows.area, rel=1e-8)
