@@ -35,12 +35,22 @@ from functools import lru_cache
 
 import numpy as np
 
+from .errors import InputError
 from .orientations import orientation_set
 from .section import trace_slice
 from .section.trace import PRUNE_FROM_M
 from .workspace import evaluate_workspace
 
-__all__ = ["AreaGradient", "VolumeGradient", "area_gradient", "volume_gradient", "design_gradient"]
+__all__ = [
+    "AreaGradient",
+    "VolumeGradient",
+    "area_gradient",
+    "volume_gradient",
+    "design_gradient",
+    "wfw_area_gradient",
+    "wfw_volume_gradient",
+    "facet_derivatives",
+]
 
 _CHUNK = 512  # points per call of the mapped casadi function
 #: An end cross-section with area above this fraction of the mean area is a flat end.
@@ -356,19 +366,62 @@ def volume_gradient(
             time.perf_counter() - t0,
         )
     z0, z1 = map(float, z_range)
+    hints: dict[float, frozenset] = {}  # z -> the boundary curves there: the next trace's start
+
+    def section_gradient(z: float) -> AreaGradient:
+        near = min(hints, key=lambda zz: abs(zz - z)) if hints else None
+        section = _trace(robot, z, Rs, prune, hint=None if near is None else hints[near])
+        hints[z] = section.boundary_curves
+        return area_gradient(robot, z, Rs, section=section, tolerance=tolerance)
+
+    total, nodes, ends, singular = _z_quadrature(section_gradient, z0, z1, m, tol, max_evaluations)
+    return _volume_result(robot, Rs, total, (z0, z1), nodes, ends, singular, t0, tolerance)
+
+
+def _volume_result(robot, Rs, total, z_range, nodes, ends, singular, t0, tolerance=None):
+    """The :class:`VolumeGradient` of the integral ``total`` (:func:`_z_quadrature`), with a
+    flat end's motion (:func:`_flat_end_motion`) added."""
+    import time
+
+    m = robot.m
+    z0, z1 = z_range
+    gA, gB = total[1 : 1 + 3 * m].reshape(m, 3), total[1 + 3 * m : 1 + 6 * m].reshape(m, 3)
+    loss = float(total[-1])
+    end_area = (ends.get(0.0, 0.0), ends.get(1.0, 0.0))
+    for z_end, area, sign in ((z0, end_area[0], -1.0), (z1, end_area[1], 1.0)):
+        if area > FLAT_END * total[0] / (z1 - z0):
+            dzA, dzB = _flat_end_motion(robot, Rs, z_end, z1 - z0)
+            gA = gA + sign * area * dzA
+            gB = gB + sign * area * dzB
+            if tolerance is not None:
+                TA, TB = (np.broadcast_to(np.asarray(t, dtype=float), (m, 3)) for t in tolerance)
+                loss += area * float((np.abs(dzA) * TA).sum() + (np.abs(dzB) * TB).sum())
+    return VolumeGradient(
+        float(total[0]),
+        gA,
+        gB,
+        (z0, z1),
+        nodes,
+        end_area,
+        singular,
+        time.perf_counter() - t0,
+        loss,
+    )
+
+
+def _z_quadrature(section_gradient, z0: float, z1: float, m: int, tol: float, max_evaluations):
+    """Adaptive Simpson (Richardson-corrected) of [A, dA/dA_i, dA/db_i, loss] over
+    ``z = z0 + (z1 - z0)(1 - cos(pi t))/2`` (:func:`volume_gradient`), ``section_gradient(z)``
+    an :class:`AreaGradient`.  Returns (the integral (2 + 6m,), cross-sections, their
+    areas at t = 0 and 1, singular segments)."""
     cache: dict[float, np.ndarray] = {}
     singular = [0]
     ends = {}
 
-    hints: dict[float, frozenset] = {}  # z -> the boundary curves there: the next trace's start
-
     def integrand(t: float) -> np.ndarray:
         if t not in cache:
             z = z0 + (z1 - z0) * (1 - np.cos(np.pi * t)) / 2
-            near = min(hints, key=lambda zz: abs(zz - z)) if hints else None
-            section = _trace(robot, z, Rs, prune, hint=None if near is None else hints[near])
-            hints[z] = section.boundary_curves
-            ag = area_gradient(robot, z, Rs, section=section, tolerance=tolerance)
+            ag = section_gradient(z)
             singular[0] += ag.singular
             if t in (0.0, 1.0):
                 ends[t] = ag.area
@@ -398,28 +451,7 @@ def volume_gradient(
             total += left + right + correction
         else:
             panels += [(a, mid, left), (mid, b, right)]
-    gA, gB = total[1 : 1 + 3 * m].reshape(m, 3), total[1 + 3 * m : 1 + 6 * m].reshape(m, 3)
-    loss = float(total[-1])
-    end_area = (ends.get(0.0, 0.0), ends.get(1.0, 0.0))
-    for z_end, area, sign in ((z0, end_area[0], -1.0), (z1, end_area[1], 1.0)):
-        if area > FLAT_END * total[0] / (z1 - z0):
-            dzA, dzB = _flat_end_motion(robot, Rs, z_end, z1 - z0)
-            gA = gA + sign * area * dzA
-            gB = gB + sign * area * dzB
-            if tolerance is not None:
-                TA, TB = (np.broadcast_to(np.asarray(t, dtype=float), (m, 3)) for t in tolerance)
-                loss += area * float((np.abs(dzA) * TA).sum() + (np.abs(dzB) * TB).sum())
-    return VolumeGradient(
-        float(total[0]),
-        gA,
-        gB,
-        (z0, z1),
-        len(cache),
-        end_area,
-        singular[0],
-        time.perf_counter() - t0,
-        loss,
-    )
+    return total, len(cache), ends, singular[0]
 
 
 def _flat_end_motion(robot, Rs, z_end: float, height: float) -> tuple[np.ndarray, np.ndarray]:
@@ -467,3 +499,200 @@ def design_gradient(space, params: dict, grad: VolumeGradient, step: float = 1.0
             2 * step
         )
     return out
+
+
+# -- the wrench-feasible workspace ------------------------------------------------------------
+
+
+def facet_derivatives(plane, arc, xy: np.ndarray):
+    """A WFW facet term ``F`` (:mod:`~cdpr_design.wfw.terms`), ``grad_xy F`` (k, 2),
+    ``dF/dA_i`` and ``dF/db_i`` (k, m, 3) at k points ``xy`` (k, 2) [m] of ``arc`` (a facet
+    :class:`~cdpr_design.wfw.WfwArc` of a cross-section traced on ``plane``), in closed form.
+
+    On the arc's piece ``F = n · V - threshold`` with ``V = sum_{j not in S} a_j w_j + c``
+    (``a_j`` from the arc's signs and tension limits, ``c`` from its side and box vertex) and
+    ``n`` the unit normal of the five columns S.  A column ``w_i`` enters ``F`` through
+    ``V`` (i not in S, coefficient ``a_i``) or through ``n`` (``dn = -W_S (W_S^T W_S)^-1
+    dW_S^T n``: coefficient ``-alpha_c``, ``alpha`` the least-squares coefficients of V on
+    W_S), so ``dF = beta_i n · dw_i``; with ``w_i = [u_i ; B_i x u_i]``, ``B_i = R b_i / L``
+    and ``g_i = n_f + n_m x B_i``::
+
+        dF/dA_i = beta_i (I - u_i u_i^T) g_i / |l_i|,
+        dF/db_i = R^T (-dF/dA_i + beta_i (u_i x n_m) / L),   grad_xy F = -sum_i dF/dA_i.
+
+    ``L`` (the moment scale) is held fixed: the term's zero set does not depend on it.
+    """
+    m = plane.m
+    o = arc.orientation
+    C = plane.anchors[o]  # A_i - R b_i - (0, 0, z)
+    Bv = plane.P[1][o]  # R b_i / L
+    mid, spread, q, h = plane.P[3], plane.P[4], plane.P[5], plane.P[6]
+    threshold = float(plane.sc[0])
+    R, L = plane.rotations[o], plane.moment_scale
+    S = np.array(arc.cables) - 1
+    sigma0 = float(arc.side)
+    pat = np.array(list(arc.signs) + [arc.side * v for v in arc.vertex], dtype=float)
+    k = len(xy)
+    lvec = C[None] - np.column_stack([xy, np.zeros(k)])[:, None, :]  # (k, m, 3)
+    r = np.linalg.norm(lvec, axis=2)
+    u = lvec / r[..., None]
+    W = np.concatenate([u, np.cross(Bv[None], u)], axis=2).transpose(0, 2, 1)  # (k, 6, m)
+    WS = W[:, :, S]
+    N = np.stack(
+        [
+            (1.0 if row % 2 else -1.0) * np.linalg.det(np.delete(WS, row, axis=1))
+            for row in range(6)
+        ],
+        axis=1,
+    )  # generalized cross product, the sign convention of the terms
+    n = N / np.linalg.norm(N, axis=1, keepdims=True)
+    a = pat[:m] * spread - sigma0 * mid
+    a[S] = 0.0
+    c = sigma0 * q - pat[m:] * h
+    V = W @ a + c  # (k, 6)
+    F = np.sum(n * V, axis=1) - threshold
+    G = np.einsum("krc,krd->kcd", WS, WS)
+    alpha = np.linalg.solve(G, np.einsum("krc,kr->kc", WS, V)[..., None])[..., 0]
+    beta = np.broadcast_to(a, (k, m)).copy()
+    beta[:, S] = -alpha
+    nf, nm = n[:, :3], n[:, 3:]
+    g = nf[:, None, :] + np.cross(nm[:, None, :], Bv[None])  # (k, m, 3)
+    Pg = g - u * np.sum(u * g, axis=2, keepdims=True)
+    dA = beta[..., None] * Pg / r[..., None]
+    dB = (-dA + beta[..., None] * np.cross(u, nm[:, None, :]) / L) @ R
+    grad = -dA[:, :, :2].sum(axis=1)
+    return F, grad, dA, dB
+
+
+def _arc_nodes(plane, arc) -> np.ndarray:
+    """The area's Gauss–Legendre nodes on a facet arc (:func:`~cdpr_design.wfw.area.piece_nodes`):
+    (n, 6) (x, y, X'(t), Y'(t), weight, on-curve flag)."""
+    from .wfw.area import GL10, GL20, piece_nodes
+    from .wfw.follow import evaluate
+    from .wfw.trace import AREA_TOL
+
+    m = plane.m
+    pts = np.ascontiguousarray(arc.points, dtype=float)
+    pat = np.array(list(arc.signs) + [arc.side * v for v in arc.vertex], dtype=np.int8)
+    g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+    tans = np.empty_like(pts)
+    for i, p in enumerate(pts):
+        evaluate(plane.P, plane.sc, arc.term, p[0], p[1], pat, True, g, kv, kg)
+        tans[i] = np.array([g[1], -g[0]]) / np.hypot(g[0], g[1])
+    ref = (0.5 * (plane.bounds[0] + plane.bounds[1]), 0.5 * (plane.bounds[2] + plane.bounds[3]))
+    size = 40 * 20 * len(pts)
+    while True:
+        rec, nrec, out = np.empty((size, 6)), np.zeros(1, dtype=np.int64), np.zeros(6)
+        piece_nodes(
+            plane.P,
+            plane.sc,
+            arc.term,
+            pat,
+            pts,
+            tans,
+            float(ref[0]),
+            float(ref[1]),
+            AREA_TOL * plane.size,
+            GL10[0],
+            GL10[1],
+            GL20[0],
+            GL20[1],
+            out,
+            rec,
+            nrec,
+        )
+        if nrec[0] <= size:
+            return rec[: nrec[0]]
+        size = int(nrec[0])
+
+
+def wfw_area_gradient(
+    robot, z: float, rotations=None, wrench_set=None, *, section=None, **slice_options
+) -> AreaGradient:
+    """Gradient of the area of the WFW cross-section at height ``z`` [m] w.r.t. every anchor.
+
+    Each facet arc of the exact cross-section (:mod:`~cdpr_design.wfw.trace`) moves along
+    its normal with velocity ``-(dF/dtheta) / |grad_xy F|`` (:func:`facet_derivatives`), so
+    ``dA/dtheta = - \u222e (dF/dtheta) (grad_xy F . n) / |grad_xy F|^2 ds``, integrated on the
+    Gauss–Legendre nodes of the area's own quadrature (:mod:`~cdpr_design.wfw.area`).  The
+    sides of the bounds do not move.  ``section``: that cross-section if already traced
+    (:func:`~cdpr_design.wfw.trace_wfw_slice` at ``z``, ``rotations``, ``wrench_set`` and
+    ``slice_options``, method "arcs").  ``singular`` counts the nodes skipped (a sub-piece
+    that fell back to its chord, or ``grad F`` = 0).
+    """
+    from .wfw import trace_wfw_slice
+
+    Rs = orientation_set(rotations)
+    if section is None:
+        R = Rs[0] if len(Rs) == 1 else Rs
+        section = trace_wfw_slice(robot, z, R, wrench_set, method="arcs", **slice_options)
+    m = robot.m
+    gA, gB = np.zeros((m, 3)), np.zeros((m, 3))
+    if section.method != "arcs":
+        raise InputError("wfw_area_gradient: the cross-section must be traced as arcs")
+    plane = section.context
+    singular = 0
+    for arc in section.arcs:
+        if arc.kind == "bound":
+            continue
+        nodes = _arc_nodes(plane, arc)
+        if not len(nodes):
+            continue
+        _, grad, dA, dB = facet_derivatives(plane, arc, nodes[:, :2])
+        g2 = np.sum(grad * grad, axis=1)
+        ok = (nodes[:, 5] > 0) & (g2 > 0)
+        singular += int(np.sum(~ok))
+        normal = np.column_stack([nodes[:, 3], -nodes[:, 2]])  # outward n |X'(t)|
+        w = np.where(ok, -nodes[:, 4] * np.sum(grad * normal, axis=1) / np.where(ok, g2, 1.0), 0)
+        gA += np.einsum("k,kmc->mc", w, dA)
+        gB += np.einsum("k,kmc->mc", w, dB)
+    return AreaGradient(float(z), float(section.area), gA, gB, singular)
+
+
+def wfw_volume_gradient(
+    robot,
+    orientations=None,
+    wrench_set=None,
+    *,
+    z_range=None,
+    tol: float = 3e-3,
+    max_evaluations: int = 800,
+    workspace=None,
+    **slice_options,
+) -> VolumeGradient:
+    """Gradient of the WFW volume (one orientation or an orientation set) w.r.t. every anchor.
+
+    The quadrature of :func:`volume_gradient` (adaptive Simpson in the cos-substituted
+    height, flat ends' motion) on :func:`wfw_area_gradient`.  ``z_range`` defaults to the
+    one of ``workspace`` (a :func:`~cdpr_design.wfw.wfw_volume` result for the same robot,
+    orientations, wrench set and options) or, without one, of a fresh one at tol 1e-4.
+    ``slice_options``: ``tension``, ``mass``, ``gravity``, ``moment_scale``, ``bounds``,
+    ``cover`` as for :func:`~cdpr_design.wfw.trace_wfw_slice`.
+    """
+    import time
+
+    from .wfw import trace_wfw_slice, wfw_volume
+    from .wfw.trace import CoverMemo
+
+    t0 = time.perf_counter()
+    Rs = orientation_set(orientations)
+    R = Rs[0] if len(Rs) == 1 else Rs
+    m = robot.m
+    if z_range is None:
+        if workspace is None:
+            workspace = wfw_volume(robot, R, wrench_set, tol=1e-4, **slice_options)
+        z_range = workspace.z_range
+    if z_range is None:
+        zero = np.zeros((m, 3))
+        return VolumeGradient(0.0, zero, zero, None, 0, (0.0, 0.0), 0, time.perf_counter() - t0)
+    z0, z1 = map(float, z_range)
+    memo = CoverMemo()
+
+    def section_gradient(z: float) -> AreaGradient:
+        section = trace_wfw_slice(
+            robot, z, R, wrench_set, method="arcs", memo=memo, **slice_options
+        )
+        return wfw_area_gradient(robot, z, Rs, wrench_set, section=section)
+
+    total, nodes, ends, singular = _z_quadrature(section_gradient, z0, z1, m, tol, max_evaluations)
+    return _volume_result(robot, Rs, total, (z0, z1), nodes, ends, singular, t0)

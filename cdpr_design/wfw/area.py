@@ -25,7 +25,7 @@ from numba import njit
 
 from .follow import evaluate
 
-__all__ = ["piece_integrals", "GL10", "GL20", "MAX_SPREAD"]
+__all__ = ["piece_integrals", "piece_nodes", "GL10", "GL20", "MAX_SPREAD"]
 
 #: Largest angle [rad] between a sub-piece's chord and its tangents.
 MAX_SPREAD = 0.7
@@ -84,10 +84,11 @@ def _on_curve(P, sc, tid, pat, bx, by, ex, ey, u, pt):
 
 
 @njit(cache=True, nogil=True)
-def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
+def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out, at):
     """Gauss–Legendre on the sub-piece (x0, y0) -> (x1, y1) with end slopes s0, s1 (du/dt)
     into out (5,): the three integrals, the integrated magnitude of the area's terms and the
-    nodes' largest position error from the terms' rounding [m];
+    nodes' largest position error from the terms' rounding [m]; the nodes into ``at``
+    (n, 6): (x, y, X'(t), Y'(t), weight, 1) [m, m, m, m, -, -];
     returns False when a node cannot be put on the curve or the curve is not a graph
     over the chord there."""
     dx, dy = x1 - x0, y1 - y0
@@ -117,6 +118,7 @@ def _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, nodes, weights, out):
         Xp = dx + up * ex
         Yp = dy + up * ey
         w = weights[k]
+        at[k, 0], at[k, 1], at[k, 2], at[k, 3], at[k, 4], at[k, 5] = pt[0], pt[1], Xp, Yp, w, 1.0
         gn = math.sqrt(pt[2] * pt[2] + pt[3] * pt[3])
         out[4] = max(
             out[4], sc[5] / gn
@@ -140,10 +142,40 @@ def _slope(tx, ty, dx, dy):
 
 
 @njit(cache=True, nogil=True)
-def _run(P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, out):
+def _record(rec, nrec, nodes):
+    """The nodes (n, 6) of an accepted rule appended to ``rec`` while it has room;
+    ``nrec[0]`` counts them all."""
+    for k in range(nodes.shape[0]):
+        j = nrec[0] + k
+        if j < rec.shape[0]:
+            for c in range(6):
+                rec[j, c] = nodes[k, c]
+    nrec[0] += nodes.shape[0]
+
+
+@njit(cache=True, nogil=True)
+def _record_chord(rec, nrec, x0, y0, x1, y1, n20, w20):
+    """The 20-node rule on the chord (x0, y0) -> (x1, y1) (flag 0) appended as :func:`_record`."""
+    nodes = np.empty((n20.shape[0], 6))
+    for k in range(n20.shape[0]):
+        t = n20[k]
+        nodes[k, 0] = x0 + t * (x1 - x0)
+        nodes[k, 1] = y0 + t * (y1 - y0)
+        nodes[k, 2] = x1 - x0
+        nodes[k, 3] = y1 - y0
+        nodes[k, 4] = w20[k]
+        nodes[k, 5] = 0.0
+    _record(rec, nrec, nodes)
+
+
+@njit(cache=True, nogil=True)
+def _run(P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, out, rec, nrec):
     """The adaptive rule on the sub-piece pts[i0] -> pts[i1] (added to out); returns the
-    number of its parts that fell back to their chords."""
+    number of its parts that fell back to their chords.  The nodes of the accepted rules
+    go to ``rec`` (:func:`_record`)."""
     failed = 0
+    a10 = np.empty((n10.shape[0], 6))
+    a20 = np.empty((n20.shape[0], 6))
     stack = np.empty((4 * MAX_DEPTH + 8, 9))
     r10 = np.empty(5)
     r20 = np.empty(5)
@@ -173,14 +205,15 @@ def _run(P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, ou
         if ok:
             s0 = _slope(t0x, t0y, dx, dy)
             s1 = _slope(t1x, t1y, dx, dy)
-            ok = _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n10, w10, r10) and _rule(
-                P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n20, w20, r20
-            )
+            ok = _rule(
+                P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n10, w10, r10, a10
+            ) and _rule(P, sc, tid, pat, x0, y0, x1, y1, s0, s1, rx, ry, n20, w20, r20, a20)
         floor = max(tol * d, 64 * 2.2e-16 * r20[3], 4.0 * max(r10[4], r20[4]) * d) if ok else 0.0
         if ok and (abs(r20[0] - r10[0]) <= floor or depth >= MAX_DEPTH):
             for c in range(3):
                 out[c] += r20[c]
                 out[3 + c] += abs(r20[c] - r10[c])
+            _record(rec, nrec, a20)
             continue
         if depth >= MAX_DEPTH or top + 2 > stack.shape[0] or d < 1e-13 * sc[3] or work > MAX_WORK:
             # give up: the chord's trapezoid, counted as error
@@ -190,6 +223,7 @@ def _run(P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, ou
             for c in range(3):
                 out[c] += tmp[c]
                 out[3 + c] += abs(tmp[c]) * 0 + d * d * 0.1
+            _record_chord(rec, nrec, x0, y0, x1, y1, n20, w20)
             continue
         # halve at the middle, on the curve
         ex, ey = -dy / d, dx / d
@@ -210,6 +244,7 @@ def _run(P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, ou
             for c in range(3):
                 out[c] += tmp[c]
             out[3] += d * d * 0.1
+            _record_chord(rec, nrec, x0, y0, x1, y1, n20, w20)
             continue
         gn = math.sqrt(pt[2] * pt[2] + pt[3] * pt[3])
         tmx, tmy = pt[3] / gn, -pt[2] / gn
@@ -231,6 +266,18 @@ def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20,
     tans (k, 2), coordinates relative to (rx, ry), added to out[0:3]; the estimated
     errors added to out[3:6].  ``tol``: absolute tolerance of the area per unit of chord
     length.  Returns the number of sub-pieces that failed (0 when all converged)."""
+    rec = np.empty((0, 6))
+    nrec = np.zeros(1, dtype=np.int64)
+    return piece_nodes(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20, out, rec, nrec)
+
+
+@njit(cache=True, nogil=True)
+def piece_nodes(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20, out, rec, nrec):
+    """:func:`piece_integrals`, with the nodes of the rules it keeps into ``rec`` (n, 6):
+    (x, y, X'(t), Y'(t), weight, on-curve flag) [m, m, m, m, -, -], so that
+    ``sum w g(X) |X'|`` is the line integral of g along the piece (flag 0: a sub-piece that
+    fell back to its chord); ``nrec[0]`` counts the nodes, also beyond ``rec``'s room
+    (then give a larger ``rec``).  Sides of the bounds give no nodes."""
     K = P[2].shape[0]
     nf = P[0].shape[0] * K * 2
     k = pts.shape[0]
@@ -260,13 +307,34 @@ def piece_integrals(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20,
                 break
             i1 += 1
         acc[:] = 0.0
-        f = _run(P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, acc)
+        start = nrec[0]
+        f = _run(
+            P, sc, tid, pat, pts, tans, i0, i1, rx, ry, tol, n10, w10, n20, w20, acc, rec, nrec
+        )
         if f and i1 > i0 + 1:
             acc[:] = 0.0
             f = 0
+            nrec[0] = start
             for j in range(i0, i1):
                 f += _run(
-                    P, sc, tid, pat, pts, tans, j, j + 1, rx, ry, tol, n10, w10, n20, w20, acc
+                    P,
+                    sc,
+                    tid,
+                    pat,
+                    pts,
+                    tans,
+                    j,
+                    j + 1,
+                    rx,
+                    ry,
+                    tol,
+                    n10,
+                    w10,
+                    n20,
+                    w20,
+                    acc,
+                    rec,
+                    nrec,
                 )
         for c in range(6):
             out[c] += acc[c]

@@ -191,6 +191,8 @@ class Plane:
         self.weights = np.abs(mid) + spread  # (m,)
         self.lever = np.sqrt(1.0 + np.sum(Bs * Bs, axis=2))  # (n_o, m)
         self.anchors = Cs  # (n_o, m, 3): A_i - R b_i - (0, 0, z)
+        self.rotations = np.stack([np.asarray(R, dtype=float) for R in Rs])  # (n_o, 3, 3)
+        self.moment_scale = float(L)  # [m]
 
     def margin(self, xs, ys) -> tuple[np.ndarray, np.ndarray]:
         """Least facet term (margin - threshold [N]) and its id at each point."""
