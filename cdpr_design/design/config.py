@@ -397,6 +397,12 @@ class StudyConfig:
                 f"wrench-closure volume, which need not hold its wrench-feasible workspace "
                 f'(objective.volume = {limits["objective_volume"]!r}); use "median" or "none"'
             )
+        if op.get("polish_every") is not None and limits["objective_volume"] == "limited_wfw":
+            raise StudyFileError(
+                f"{where}: 'optimiser.polish_every': the polish follows the exact volume "
+                "gradient, and the limited WFW volume has none (the limits' own motion is not "
+                'differentiated); use objective.volume = "wfw" or leave polish_every out'
+            )
         baseline_tilts = op.get("baseline_tilts")
         if baseline_tilts is not None:
             lo, hi = space.tilt_range or (None, None)

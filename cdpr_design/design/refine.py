@@ -3,9 +3,14 @@
 Each of the K best feasible trials is refined within its design space's bounds
 (categorical parameters stay fixed): the objective is the evaluator's volume at the
 study's tolerance and orientation set, its gradient :func:`~cdpr_design.gradient.volume_gradient`
-chained through the design space.  The refined parameters are then run as a new trial of
-the study (enqueued with ``refined_from``), so they are evaluated, constrained and logged
-to parquet exactly like every other trial; the gain is measured on those logged volumes.
+chained through the design space; with ``objective.volume = "wfw"`` the WFW volume
+(:func:`~cdpr_design.wfw.wfw_volume`, the study's wrench set) and its gradient
+:func:`~cdpr_design.gradient.wfw_volume_gradient`.  The limited WFW volume has no gradient
+(the limits' own motion is not differentiated): its refinement is refused.
+
+The refined parameters are then run as a new trial of the study (enqueued with
+``refined_from``), so they are evaluated, constrained and logged to parquet exactly like
+every other trial; the gain is measured on those logged volumes.
 """
 
 from __future__ import annotations
@@ -18,7 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..gradient import design_gradient, volume_gradient
+from ..gradient import design_gradient, volume_gradient, wfw_volume_gradient
+from ..wfw import wfw_volume
 from ..workspace import evaluate_workspace
 from . import log
 from .config import StudyConfig
@@ -27,7 +33,13 @@ from .objective import Sandbox, distance_violation
 from .storage import open_study
 from .trial import run_trial, trial_objective
 
-__all__ = ["Refinement", "refine_params", "refine_study"]
+__all__ = ["Refinement", "refine_params", "refine_study", "NO_LIMITED_WFW_GRADIENT"]
+
+#: Why a study whose objective is the limited WFW volume is not refined.
+NO_LIMITED_WFW_GRADIENT = (
+    'objective.volume = "limited_wfw": the polish follows the exact volume gradient, and the '
+    "limited WFW volume has none (the limits' own motion is not differentiated)"
+)
 
 
 @dataclass
@@ -59,6 +71,8 @@ def refine_params(
     """
     from scipy.optimize import minimize
 
+    if config.objective_volume == "limited_wfw":
+        raise InputError(NO_LIMITED_WFW_GRADIENT)
     free = [
         p for p in design.parameters if not p.choices and p.name not in design.orientation_names
     ]
@@ -85,14 +99,28 @@ def refine_params(
             robot, config.min_anchor_distance
         ):  # infeasible: the line search steps back
             return 0.0, np.zeros_like(x)
-        ws = evaluate_workspace(
-            robot, rotations, tol=config.tol, z_range=config.z_range, margin_samples=0
-        )
+        if config.objective_volume == "wfw":
+            ws = wfw_volume(
+                robot,
+                rotations if len(rotations) > 1 else rotations[0],
+                config.wrench_set,
+                tol=config.tol,
+                z_range=config.z_range,
+            )
+        else:
+            ws = evaluate_workspace(
+                robot, rotations, tol=config.tol, z_range=config.z_range, margin_samples=0
+            )
         if ws.volume > best["volume"]:
             best.update(volume=ws.volume, params=p)
         if ws.empty:
             return 0.0, np.zeros_like(x)
-        g = volume_gradient(robot, rotations, workspace=ws, tol=gradient_tol)
+        if config.objective_volume == "wfw":
+            g = wfw_volume_gradient(
+                robot, rotations, config.wrench_set, workspace=ws, tol=gradient_tol
+            )
+        else:
+            g = volume_gradient(robot, rotations, workspace=ws, tol=gradient_tol)
         dp = design_gradient(design, p, g)
         return -ws.volume, -np.array([dp[n] for n in names])
 
@@ -124,6 +152,8 @@ def refine_study(
     if int(trials) != trials or trials < 1:
         raise InputError(f"--trials: expected an integer >= 1, got {trials}")
     config = StudyConfig.from_toml(folder / "study.toml")
+    if config.objective_volume == "limited_wfw":
+        raise InputError(f"{folder}: {NO_LIMITED_WFW_GRADIENT}")
     rows = log.read_trials(folder)
     rows = (
         rows[rows["feasible"]]
