@@ -731,6 +731,14 @@ class _Traced:
         self.which = np.concatenate([getattr(self, "which", np.zeros(0, dtype=np.int64)), which])
         self.offsets = np.append(self.offsets, len(self.pts))
 
+    def repeats(self, pieces: list) -> bool:
+        """Whether the closed loop of ``pieces`` is one traced already: every point of it
+        within the chords of the traced loops (a seed that :meth:`on_loop` did not place on
+        its loop, e.g. next to a corner, retraces it)."""
+        if len(self.offsets) < 2:
+            return False
+        return all(self.within_chords(x, y) for p in pieces for x, y in p.pts)
+
     def explained(self, a, b) -> bool:
         """Whether the traced loops cross the segment a -> b an odd number of times."""
         n = 0
@@ -825,7 +833,7 @@ def trace_loops(
         if traced.on_loop(x, y):
             return False
         pieces, closed = _trace_loop(plane, tid, pat, x, y, hops)
-        if not pieces:
+        if not pieces or (closed and traced.repeats(pieces)):
             return False
         traced.add(pieces, closed)
         return True

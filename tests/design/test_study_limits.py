@@ -194,6 +194,14 @@ def test_task_box_in_the_wfw():
             {"objective.volume": "limited_wfw", "optimiser.pruner": "bound"},
             "need not hold its wrench-feasible",
         ),
+        (
+            {
+                "objective.volume": "limited_wfw",
+                "optimiser.pruner": "median",
+                "optimiser.polish_every": 4,
+            },
+            "limited WFW volume has none",
+        ),
         ({"constraints.task_box_free": True}, "needs constraints.task_box"),
         ({"constraints.task_box_in_wfw": "yes"}, "'constraints.task_box_in_wfw'"),
         ({"limits.lengths": [2, 1]}, "'limits.lengths'"),
@@ -267,3 +275,35 @@ def test_limited_study_and_its_report(tmp_path, capsys):
     assert code == 0, err
     html = (tmp_path / "res" / "report.html").read_text()
     assert "<h2>Limits</h2>" in html and "all three limits [m³] (lost)" in html
+
+
+def test_the_polish_follows_the_wfw_volume_gradient(tmp_path):
+    """With objective.volume = "wfw" the refinement climbs the WFW volume (measured apart by
+    wfw_volume at the study's tolerance); with "limited_wfw" it is refused."""
+    from cdpr_design.design.refine import refine_params
+    from cdpr_design.errors import InputError
+    from cdpr_design.wfw import wfw_volume
+
+    config = StudyConfig.from_toml(
+        write_study(
+            tmp_path, limited_study(**{"objective.volume": "wfw", "optimiser.pruner": "median"})
+        )
+    )
+    design, params = baseline(config)
+    new, _, evaluations = refine_params(config, design, params, iterations=2)
+    R = design.rotations(params)[0]
+
+    def volume(p):
+        return wfw_volume(
+            design.robot(p), R, config.wrench_set, tol=config.tol, z_range=config.z_range
+        ).volume
+
+    assert evaluations >= 2 and volume(new) > volume(params) * (1 + 10 * config.tol)
+    limited = StudyConfig.from_toml(
+        write_study(
+            tmp_path,
+            limited_study(**{"objective.volume": "limited_wfw", "optimiser.pruner": "median"}),
+        )
+    )
+    with pytest.raises(InputError, match="limited WFW volume has none"):
+        refine_params(limited, design, params)
