@@ -126,6 +126,7 @@ COLD_START_JSON = HERE / "results" / "cold_start.json"
 WFW_JSON = HERE / "results" / "wfw.json"
 CERTIFY_JSON = HERE / "results" / "certify.json"
 CERTIFY_WFW_JSON = HERE / "results" / "certify_wfw.json"
+WFW_GRADIENT_JSON = HERE / "results" / "wfw_gradient.json"
 
 
 def cold_start_page(data: dict) -> str:
@@ -237,6 +238,36 @@ def certify_wfw_page(data: dict) -> str:
         )
         + "\n"
     )
+
+
+def wfw_gradient_page(data: dict) -> str:
+    """``benchmarks/wfw_gradient.py``: the WFW volume gradient against central differences."""
+    robots = [
+        [r["robot"], f"{r['agreement']:.2g}", str(len(r["checks"])), str(r["gradient_nodes"]),
+         _seconds(r["seconds_gradient"]), _seconds(r["seconds_volume"]),
+         f"{r['ratio_gradient_to_volume']:.3g}"]
+        for r in data["robots"]
+    ]  # fmt: skip
+    checks = [
+        [r["robot"], c["coordinate"], f"{c['gradient']:.8g}", f"{c['central_difference']:.8g}",
+         f"{c['difference_over_scale']:.2g}"]
+        for r in data["robots"]
+        for c in r["checks"]
+    ]  # fmt: skip
+    return (
+        f"Measured on {data['machine']}; wrench set `{data['wrench_set']}`, central "
+        f"differences of WFW volumes at tol {data['fd_tol']:g} with step {data['step']:g} m, "
+        f"the gradient's z quadrature at tol {data['grad_tol']:g}.\n\n"
+        + _table(
+            ["robot", "largest difference / largest component", "coordinates", "cross-sections",
+             "gradient", "one volume (tol 1e-6)", "ratio"],
+            robots,
+        )
+        + "\n\n"
+        + _table(["robot", "coordinate", "gradient", "central difference", "difference / scale"],
+                 checks)
+        + "\n"
+    )  # fmt: skip
 
 
 def readme_block(data: dict) -> str:

@@ -1,6 +1,6 @@
 """The exact WFW volume gradient against converged central differences of WFW volumes.
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw_gradient.py [--quick]
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw_gradient.py [--quick] [--json PATH]
 
 Robots: IPAnema 2 and IPAnema 2 with seeded noise on every anchor (5 cm) and attachment
 (1 cm), both with ``examples/wrench_set.toml`` (its mass and required box).  For each, the
@@ -53,6 +53,7 @@ def main() -> None:
     ap.add_argument("--fd-tol", type=float, default=1e-8)
     ap.add_argument("--grad-tol", type=float, default=1e-6)
     ap.add_argument("--step", type=float, default=2e-3)
+    ap.add_argument("--json", type=Path, default=OUT, metavar="PATH", help="output file")
     args = ap.parse_args()
     ws = WrenchSet.from_toml(ROOT / "examples" / "wrench_set.toml")
     repeats = args.repeats
@@ -106,8 +107,8 @@ def main() -> None:
         "step": args.step,
         "robots": rows,
     }
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(out, indent=2) + "\n")
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps(out, indent=2) + "\n")
     print(json.dumps(out, indent=2))
 
 

@@ -25,6 +25,13 @@ set, each piece of the set's boundary belongs to the orientation whose cross-sec
 limits it there.  Where the area vanishes at the ends of the z-range, their motion adds
 nothing; a flat end (area > 0, the plane of k >= 3 horizontal coplanar cables) adds
 ``A(z_end) dz_end/dtheta`` (see :func:`_flat_end_motion`).
+
+The wrench-feasible workspace (:func:`wfw_area_gradient`, :func:`wfw_volume_gradient`):
+each facet arc of an exact WFW cross-section lies on its term ``F(x, y; theta) = 0``
+(:mod:`.wfw.terms`), with ``F > 0`` inside; the same boundary integral holds with
+``dF/dtheta`` and ``grad_xy F`` in closed form (:func:`facet_derivatives`), on the
+Gauss–Legendre nodes of the area's own quadrature (:mod:`.wfw.area`) instead of a
+midpoint rule, and the same z quadrature gives the volume gradient.
 """
 
 from __future__ import annotations

@@ -43,6 +43,7 @@ def render(app) -> None:
         ("wfw", render.wfw_page),
         ("certify", render.certify_page),
         ("certify_wfw", render.certify_wfw_page),
+        ("wfw_gradient", render.wfw_gradient_page),
     ):
         data_file = root / "benchmarks" / "results" / f"{name}.json"
         text = (
