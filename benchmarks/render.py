@@ -243,29 +243,36 @@ def certify_wfw_page(data: dict) -> str:
 def wfw_gradient_page(data: dict) -> str:
     """``benchmarks/wfw_gradient.py``: the WFW volume gradient against central differences."""
     robots = [
-        [r["robot"], f"{r['agreement']:.2g}", str(len(r["checks"])), str(r["gradient_nodes"]),
-         _seconds(r["seconds_gradient"]), _seconds(r["seconds_volume"]),
-         f"{r['ratio_gradient_to_volume']:.3g}"]
+        [r["robot"], f"{r['agreement']:.2g}",
+         f"{max(c['evaluator_difference_over_scale'] for c in r['checks']):.2g}",
+         str(r["gradient_nodes"]), _seconds(r["seconds_gradient"]),
+         _seconds(r["seconds_volume"]), f"{r['ratio_gradient_to_volume']:.3g}"]
         for r in data["robots"]
     ]  # fmt: skip
     checks = [
         [r["robot"], c["coordinate"], f"{c['gradient']:.8g}", f"{c['central_difference']:.8g}",
-         f"{c['difference_over_scale']:.2g}"]
+         f"{c['difference_over_scale']:.2g}", f"{c['evaluator_central_difference']:.8g}",
+         f"{c['evaluator_difference_over_scale']:.2g}"]
         for r in data["robots"]
         for c in r["checks"]
     ]  # fmt: skip
     return (
-        f"Measured on {data['machine']}; wrench set `{data['wrench_set']}`, central "
-        f"differences of WFW volumes at tol {data['fd_tol']:g} with step {data['step']:g} m, "
-        f"the gradient's z quadrature at tol {data['grad_tol']:g}.\n\n"
+        f"Measured on {data['machine']}; wrench set `{data['wrench_set']}`; central "
+        f"differences with step {data['step']:g} m of converged volumes (tol "
+        f"{data['volume_tol']:g}) and of the evaluator's (tol {data['fd_tol']:g}); the "
+        f"gradient's z quadrature at tol {data['grad_tol']:g}. Differences are over the "
+        "gradient's largest component.\n\n"
         + _table(
-            ["robot", "largest difference / largest component", "coordinates", "cross-sections",
+            ["robot", "difference (converged)", "difference (evaluator)", "cross-sections",
              "gradient", "one volume (tol 1e-6)", "ratio"],
             robots,
         )
         + "\n\n"
-        + _table(["robot", "coordinate", "gradient", "central difference", "difference / scale"],
-                 checks)
+        + _table(
+            ["robot", "coordinate", "gradient", "converged CD", "difference", "evaluator CD",
+             "difference"],
+            checks,
+        )
         + "\n"
     )  # fmt: skip
 

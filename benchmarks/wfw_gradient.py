@@ -1,15 +1,21 @@
 """The exact WFW volume gradient against converged central differences of WFW volumes.
 
-    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw_gradient.py [--quick] [--json PATH]
+    OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw_gradient.py [--json PATH]
 
 Robots: IPAnema 2 and IPAnema 2 with seeded noise on every anchor (5 cm) and attachment
 (1 cm), both with ``examples/wrench_set.toml`` (its mass and required box).  For each, the
-gradient (:func:`~cdpr_design.gradient.wfw_volume_gradient`, z quadrature tol 1e-6) is
-compared with central differences of :func:`~cdpr_design.wfw.wfw_volume` at tol 1e-8 with
-step h = 2e-3 m on a few coordinates, the difference taken relative to the gradient's
-largest component (``agreement``) and to the component itself.  Also the time of the
-gradient against one volume at tol 1e-6 (medians of ``--repeats`` runs, default 3).
-Writes ``benchmarks/results/wfw_gradient.json``.
+gradient (:func:`~cdpr_design.gradient.wfw_volume_gradient`, z quadrature ``--grad-tol``)
+is compared on a few coordinates with central differences (step ``--step``) of two
+volumes of the moved robots:
+
+* ``converged``: the z quadrature of the traced areas at ``--volume-tol`` (the gradient's
+  quadrature with the kinks of the area profile made panel edges, its volume output; the
+  derivative code takes no part), on each moved robot's own z-range;
+* ``evaluator``: :func:`~cdpr_design.wfw.wfw_volume` at ``--fd-tol``.
+
+``agreement`` is the largest difference from the converged central differences over the
+gradient's largest component.  Also the time of the gradient beside one volume at tol
+1e-6 (medians of ``--repeats`` runs).  Writes ``benchmarks/results/wfw_gradient.json``.
 """
 
 from __future__ import annotations
@@ -27,7 +33,7 @@ from cdpr_design.wfw import WrenchSet, wfw_volume
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "results" / "wfw_gradient.json"
-COORDS = (("base", 0, 0), ("base", 5, 2), ("platform", 1, 1), ("platform", 6, 0))
+COORDS = (("base", 5, 2), ("platform", 1, 1), ("base", 0, 0), ("platform", 6, 0))
 
 
 def perturbed_ipanema(seed: int = 7):
@@ -48,39 +54,47 @@ def moved(robot, part, i, c, h):
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="two coordinates per robot")
+    ap.add_argument("--coordinates", type=int, default=2, help="coordinates per robot (<= 4)")
     ap.add_argument("--repeats", type=int, default=3, help="timed runs (median)")
-    ap.add_argument("--fd-tol", type=float, default=1e-8)
+    ap.add_argument("--fd-tol", type=float, default=1e-8, help="the evaluator's tolerance")
+    ap.add_argument("--volume-tol", type=float, default=1e-8, help="the converged volumes'")
     ap.add_argument("--grad-tol", type=float, default=1e-6)
-    ap.add_argument("--step", type=float, default=2e-3)
+    ap.add_argument("--step", type=float, default=1e-3, help="[m]")
     ap.add_argument("--json", type=Path, default=OUT, metavar="PATH", help="output file")
     args = ap.parse_args()
     ws = WrenchSet.from_toml(ROOT / "examples" / "wrench_set.toml")
-    repeats = args.repeats
-    coords = COORDS[:2] if args.quick else COORDS
+    h = args.step
+
+    def converged(robot) -> float:
+        return wfw_volume_gradient(
+            robot, None, ws, workspace=wfw_volume(robot, None, ws, tol=1e-6), tol=args.volume_tol
+        ).volume
+
     rows = []
     for robot in (library.load("IPAnema 2"), perturbed_ipanema()):
-        t_vol, vol = median_time(lambda: wfw_volume(robot, None, ws, tol=1e-6), repeats)
+        t_vol, vol = median_time(lambda: wfw_volume(robot, None, ws, tol=1e-6), args.repeats)
         t_grad, g = median_time(
             lambda: wfw_volume_gradient(robot, None, ws, workspace=vol, tol=args.grad_tol),
-            repeats,
+            args.repeats,
         )
         scale = float(max(np.abs(g.base).max(), np.abs(g.platform).max()))
         checks = []
-        for part, i, c in coords:
-            h = args.step
-            vp = wfw_volume(moved(robot, part, i, c, h), None, ws, tol=args.fd_tol)
-            vm = wfw_volume(moved(robot, part, i, c, -h), None, ws, tol=args.fd_tol)
-            fd = (vp.volume - vm.volume) / (2 * h)
+        for part, i, c in COORDS[: args.coordinates]:
+            plus, minus = moved(robot, part, i, c, h), moved(robot, part, i, c, -h)
+            fd = (converged(plus) - converged(minus)) / (2 * h)
+            ep = wfw_volume(plus, None, ws, tol=args.fd_tol)
+            em = wfw_volume(minus, None, ws, tol=args.fd_tol)
+            fd_eval = (ep.volume - em.volume) / (2 * h)
             value = float(getattr(g, part)[i, c])
             checks.append(
                 {
                     "coordinate": f"{part}[{i},{c}]",
                     "gradient": value,
                     "central_difference": fd,
-                    "fd_noise": (vp.volume_error + vm.volume_error) / (2 * h),
                     "difference_over_scale": abs(value - fd) / scale,
-                    "difference_over_component": abs(value - fd) / max(abs(fd), 1e-300),
+                    "evaluator_central_difference": fd_eval,
+                    "evaluator_noise": (ep.volume_error + em.volume_error) / (2 * h),
+                    "evaluator_difference_over_scale": abs(value - fd_eval) / scale,
                 }
             )
             print(robot.name, checks[-1], flush=True)
@@ -103,8 +117,9 @@ def main() -> None:
         "machine": machine_label(),
         "wrench_set": "examples/wrench_set.toml",
         "fd_tol": args.fd_tol,
+        "volume_tol": args.volume_tol,
         "grad_tol": args.grad_tol,
-        "step": args.step,
+        "step": h,
         "robots": rows,
     }
     args.json.parent.mkdir(parents=True, exist_ok=True)

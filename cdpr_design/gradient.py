@@ -64,6 +64,12 @@ _CHUNK = 512  # points per call of the mapped casadi function
 FLAT_END = 1e-3
 #: Cables horizontal within this fraction of the height at a flat end form its plane.
 FLAT_END_CABLES = 1e-3
+#: WFW: the changes of the cross-section's type (kinks of dA/dtheta in z) are bisected to
+#: this fraction of the z-range and made edges of the quadrature's panels (a kink that far
+#: from an edge costs Simpson ~ its slope jump times that width squared).
+BREAK_WIDTH = 1e-6
+#: WFW without a volume's cross-sections: heights scanned for those changes.
+SCAN_LEVELS = 17
 
 
 @lru_cache(maxsize=2)
@@ -416,11 +422,14 @@ def _volume_result(robot, Rs, total, z_range, nodes, ends, singular, t0, toleran
     )
 
 
-def _z_quadrature(section_gradient, z0: float, z1: float, m: int, tol: float, max_evaluations):
+def _z_quadrature(
+    section_gradient, z0: float, z1: float, m: int, tol: float, max_evaluations, breaks=()
+):
     """Adaptive Simpson (Richardson-corrected) of [A, dA/dA_i, dA/db_i, loss] over
     ``z = z0 + (z1 - z0)(1 - cos(pi t))/2`` (:func:`volume_gradient`), ``section_gradient(z)``
-    an :class:`AreaGradient`.  Returns (the integral (2 + 6m,), cross-sections, their
-    areas at t = 0 and 1, singular segments)."""
+    an :class:`AreaGradient`; ``breaks``: heights [m] where the integrand has kinks, made
+    panel edges.  Returns (the integral (2 + 6m,), cross-sections, their areas at t = 0
+    and 1, singular segments)."""
     cache: dict[float, np.ndarray] = {}
     singular = [0]
     ends = {}
@@ -442,6 +451,11 @@ def _z_quadrature(section_gradient, z0: float, z1: float, m: int, tol: float, ma
         return (b - a) / 6 * (integrand(a) + 4 * integrand((a + b) / 2) + integrand(b))
 
     edges = np.linspace(0.0, 1.0, 17)
+    if len(breaks):
+        u = np.clip(1 - 2 * (np.asarray(breaks, dtype=float) - z0) / (z1 - z0), -1.0, 1.0)
+        extra = np.arccos(u) / np.pi
+        near = np.min(np.abs(extra[:, None] - edges[None]), axis=1)
+        edges = np.union1d(edges, extra[near > 2.0**-20])
     panels = [(a, b, simpson(a, b)) for a, b in zip(edges[:-1], edges[1:])]
     scale = max(np.abs(sum(p[2] for p in panels)).max(), 1e-300)
     total = np.zeros(2 + 6 * m)
@@ -695,11 +709,41 @@ def wfw_volume_gradient(
     z0, z1 = map(float, z_range)
     memo = CoverMemo()
 
-    def section_gradient(z: float) -> AreaGradient:
-        section = trace_wfw_slice(
-            robot, z, R, wrench_set, method="arcs", memo=memo, **slice_options
-        )
-        return wfw_area_gradient(robot, z, Rs, wrench_set, section=section)
+    def trace(z: float):
+        return trace_wfw_slice(robot, z, R, wrench_set, method="arcs", memo=memo, **slice_options)
 
-    total, nodes, ends, singular = _z_quadrature(section_gradient, z0, z1, m, tol, max_evaluations)
+    def section_gradient(z: float) -> AreaGradient:
+        return wfw_area_gradient(robot, z, Rs, wrench_set, section=trace(z))
+
+    known = dict(workspace.slices) if workspace is not None and workspace.method == "arcs" else {}
+    if len(known) < 2:
+        known = {float(z): trace(float(z)) for z in np.linspace(z0, z1, SCAN_LEVELS)}
+    breaks = _type_changes(trace, known, z0, z1, BREAK_WIDTH * (z1 - z0))
+    total, nodes, ends, singular = _z_quadrature(
+        section_gradient, z0, z1, m, tol, max_evaluations, breaks
+    )
     return _volume_result(robot, Rs, total, (z0, z1), nodes, ends, singular, t0)
+
+
+def _type_changes(trace, slices: dict, z0: float, z1: float, width: float) -> list:
+    """Heights [m] in (z0, z1) where the WFW cross-section's type (its loops' pieces,
+    :func:`~cdpr_design.wfw.evaluate.arc_type`) changes between neighbouring heights of
+    ``slices`` (z -> traced cross-section), each bisected with ``trace(z)`` to ``width``:
+    there ``dA/dtheta`` has kinks."""
+    from .wfw.evaluate import arc_type
+
+    zs = sorted(z for z in slices if z0 <= z <= z1)
+    kinds = {z: arc_type(slices[z]) for z in zs}
+    out = []
+    for a, b in zip(zs[:-1], zs[1:]):
+        ka = kinds[a]
+        if ka == kinds[b]:
+            continue
+        while b - a > width:  # (the change next to a when the bracket holds several)
+            mid = 0.5 * (a + b)
+            if arc_type(trace(mid)) == ka:
+                a = mid
+            else:
+                b = mid
+        out.append(0.5 * (a + b))
+    return out

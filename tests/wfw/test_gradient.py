@@ -99,19 +99,23 @@ def test_wfw_area_gradient_matches_central_differences_of_areas(which):
 
 @pytest.mark.parametrize("which", [0, 1])
 def test_wfw_volume_gradient_of_a_slab_matches_central_differences_of_volumes(which):
+    """On a slab of one cross-section type the area is smooth in z: Gauss–Legendre on 12
+    traced areas is its volume (checked against the evaluator's), and its central
+    differences are the reference."""
     robot = robots()[which]
-    slab = (1.8, 1.9)  # one cross-section type throughout: a short, smooth profile
-    g = wfw_volume_gradient(robot, None, WRENCH, z_range=slab, tol=1e-7)
-    v = wfw_volume(robot, None, WRENCH, tol=1e-9, z_range=slab)
-    assert g.volume == pytest.approx(v.volume, rel=1e-7)
+    slab = (1.8, 1.9)
+    x, w = np.polynomial.legendre.leggauss(12)
+    zs, ws = slab[0] + (x + 1) / 2 * (slab[1] - slab[0]), w / 2 * (slab[1] - slab[0])
+
+    def volume(r):
+        return float(sum(wk * trace_wfw_slice(r, z, None, WRENCH).area for z, wk in zip(zs, ws)))
+
+    assert volume(robot) == pytest.approx(
+        wfw_volume(robot, None, WRENCH, tol=1e-9, z_range=slab).volume, rel=1e-9
+    )
+    g = wfw_volume_gradient(robot, None, WRENCH, z_range=slab, tol=1e-8)
+    assert g.volume == pytest.approx(volume(robot), rel=1e-9)
     scale = max(np.abs(g.base).max(), np.abs(g.platform).max())
     for part, i, c in (("base", 5, 2), ("platform", 1, 1)):
-        fd, err = central(
-            lambda h: (
-                wfw_volume(
-                    moved(robot, part, i, c, h), None, WRENCH, tol=1e-9, z_range=slab
-                ).volume
-            ),
-            1e-3,
-        )
-        assert abs(getattr(g, part)[i, c] - fd) <= 4 * err + 1e-5 * scale, (part, i, c)
+        fd, err = central(lambda h: volume(moved(robot, part, i, c, h)), 1e-4)
+        assert abs(getattr(g, part)[i, c] - fd) <= 4 * err + 1e-6 * scale, (part, i, c)
