@@ -31,7 +31,8 @@ each facet arc of an exact WFW cross-section lies on its term ``F(x, y; theta) =
 (:mod:`.wfw.terms`), with ``F > 0`` inside; the same boundary integral holds with
 ``dF/dtheta`` and ``grad_xy F`` in closed form (:func:`facet_derivatives`), on the
 Gauss–Legendre nodes of the area's own quadrature (:mod:`.wfw.area`) instead of a
-midpoint rule, and the same z quadrature gives the volume gradient.
+midpoint rule, and the same z quadrature gives the volume gradient, with the heights
+where the cross-section's type changes (kinks of ``dA/dtheta`` in z) as panel edges.
 """
 
 from __future__ import annotations
