@@ -244,33 +244,33 @@ def wfw_gradient_page(data: dict) -> str:
     """``benchmarks/wfw_gradient.py``: the WFW volume gradient against central differences."""
     robots = [
         [r["robot"], f"{r['agreement']:.2g}",
-         f"{max(c['evaluator_difference_over_scale'] for c in r['checks']):.2g}",
-         str(r["gradient_nodes"]), _seconds(r["seconds_gradient"]),
-         _seconds(r["seconds_volume"]), f"{r['ratio_gradient_to_volume']:.3g}"]
+         f"{max(c['fd_spread'] for c in r['checks']):.2g}", str(r["gradient_nodes"]),
+         _seconds(r["seconds_gradient"]), _seconds(r["seconds_volume"]),
+         f"{r['ratio_gradient_to_volume']:.3g}"]
         for r in data["robots"]
     ]  # fmt: skip
     checks = [
-        [r["robot"], c["coordinate"], f"{c['gradient']:.8g}", f"{c['central_difference']:.8g}",
-         f"{c['difference_over_scale']:.2g}", f"{c['evaluator_central_difference']:.8g}",
-         f"{c['evaluator_difference_over_scale']:.2g}"]
+        [r["robot"], c["coordinate"], f"{c['gradient']:.8g}", f"{c['central_difference_h']:.8g}",
+         f"{c['central_difference_2h']:.8g}", f"{c['central_difference']:.8g}",
+         f"{c['difference_over_scale']:.2g}"]
         for r in data["robots"]
         for c in r["checks"]
     ]  # fmt: skip
+    h = data["step"]
     return (
         f"Measured on {data['machine']}; wrench set `{data['wrench_set']}`; central "
-        f"differences with step {data['step']:g} m of converged volumes (tol "
-        f"{data['volume_tol']:g}) and of the evaluator's (tol {data['fd_tol']:g}); the "
-        f"gradient's z quadrature at tol {data['grad_tol']:g}. Differences are over the "
-        "gradient's largest component.\n\n"
+        f"differences D of WFW volumes at tol {data['fd_tol']:g} with steps h = {h:g} m and "
+        f"2h, extrapolated; the gradient's z quadrature at tol {data['grad_tol']:g}. "
+        "Differences are over the gradient's largest component; the spread is "
+        "|D(h) - D(2h)| over it.\n\n"
         + _table(
-            ["robot", "difference (converged)", "difference (evaluator)", "cross-sections",
-             "gradient", "one volume (tol 1e-6)", "ratio"],
+            ["robot", "difference", "spread of the differences", "cross-sections", "gradient",
+             "one volume (tol 1e-6)", "ratio"],
             robots,
         )
         + "\n\n"
         + _table(
-            ["robot", "coordinate", "gradient", "converged CD", "difference", "evaluator CD",
-             "difference"],
+            ["robot", "coordinate", "gradient", "D(h)", "D(2h)", "extrapolated", "difference"],
             checks,
         )
         + "\n"

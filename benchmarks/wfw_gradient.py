@@ -1,21 +1,17 @@
-"""The exact WFW volume gradient against converged central differences of WFW volumes.
+"""The exact WFW volume gradient against central differences of WFW volumes.
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/wfw_gradient.py [--json PATH]
 
 Robots: IPAnema 2 and IPAnema 2 with seeded noise on every anchor (5 cm) and attachment
 (1 cm), both with ``examples/wrench_set.toml`` (its mass and required box).  For each, the
 gradient (:func:`~cdpr_design.gradient.wfw_volume_gradient`, z quadrature ``--grad-tol``)
-is compared on a few coordinates with central differences (step ``--step``) of two
-volumes of the moved robots:
-
-* ``converged``: the z quadrature of the traced areas at ``--volume-tol`` (the gradient's
-  quadrature with the kinks of the area profile made panel edges, its volume output; the
-  derivative code takes no part), on each moved robot's own z-range;
-* ``evaluator``: :func:`~cdpr_design.wfw.wfw_volume` at ``--fd-tol``.
-
-``agreement`` is the largest difference from the converged central differences over the
-gradient's largest component.  Also the time of the gradient beside one volume at tol
-1e-6 (medians of ``--repeats`` runs).  Writes ``benchmarks/results/wfw_gradient.json``.
+is compared on a few coordinates with central differences of
+:func:`~cdpr_design.wfw.wfw_volume` at ``--fd-tol`` with steps h and 2h, extrapolated
+(Richardson: ``(4 D(h) - D(2h)) / 3``); ``agreement`` is the largest difference from the
+extrapolation over the gradient's largest component, ``fd_spread`` the same for
+``|D(h) - D(2h)|`` (how far the differences themselves are converged).  Also the time of
+the gradient beside one volume at tol 1e-6 (medians of ``--repeats`` runs).  Writes
+``benchmarks/results/wfw_gradient.json``.
 """
 
 from __future__ import annotations
@@ -33,7 +29,7 @@ from cdpr_design.wfw import WrenchSet, wfw_volume
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "results" / "wfw_gradient.json"
-COORDS = (("base", 5, 2), ("platform", 1, 1), ("base", 0, 0), ("platform", 6, 0))
+COORDS = (("platform", 1, 1), ("base", 5, 2), ("base", 0, 0), ("platform", 6, 0))
 
 
 def perturbed_ipanema(seed: int = 7):
@@ -56,19 +52,16 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--coordinates", type=int, default=2, help="coordinates per robot (<= 4)")
     ap.add_argument("--repeats", type=int, default=3, help="timed runs (median)")
-    ap.add_argument("--fd-tol", type=float, default=1e-8, help="the evaluator's tolerance")
-    ap.add_argument("--volume-tol", type=float, default=1e-8, help="the converged volumes'")
+    ap.add_argument("--fd-tol", type=float, default=1e-8, help="the volumes' tolerance")
     ap.add_argument("--grad-tol", type=float, default=1e-6)
-    ap.add_argument("--step", type=float, default=1e-3, help="[m]")
+    ap.add_argument("--step", type=float, default=1e-2, help="h [m]")
     ap.add_argument("--json", type=Path, default=OUT, metavar="PATH", help="output file")
     args = ap.parse_args()
     ws = WrenchSet.from_toml(ROOT / "examples" / "wrench_set.toml")
     h = args.step
 
-    def converged(robot) -> float:
-        return wfw_volume_gradient(
-            robot, None, ws, workspace=wfw_volume(robot, None, ws, tol=1e-6), tol=args.volume_tol
-        ).volume
+    def volume(robot):
+        return wfw_volume(robot, None, ws, tol=args.fd_tol)
 
     rows = []
     for robot in (library.load("IPAnema 2"), perturbed_ipanema()):
@@ -80,21 +73,21 @@ def main() -> None:
         scale = float(max(np.abs(g.base).max(), np.abs(g.platform).max()))
         checks = []
         for part, i, c in COORDS[: args.coordinates]:
-            plus, minus = moved(robot, part, i, c, h), moved(robot, part, i, c, -h)
-            fd = (converged(plus) - converged(minus)) / (2 * h)
-            ep = wfw_volume(plus, None, ws, tol=args.fd_tol)
-            em = wfw_volume(minus, None, ws, tol=args.fd_tol)
-            fd_eval = (ep.volume - em.volume) / (2 * h)
+            v = {k: volume(moved(robot, part, i, c, k * h)) for k in (1, -1, 2, -2)}
+            d1 = (v[1].volume - v[-1].volume) / (2 * h)
+            d2 = (v[2].volume - v[-2].volume) / (4 * h)
+            fd = (4 * d1 - d2) / 3
             value = float(getattr(g, part)[i, c])
             checks.append(
                 {
                     "coordinate": f"{part}[{i},{c}]",
                     "gradient": value,
+                    "central_difference_h": d1,
+                    "central_difference_2h": d2,
                     "central_difference": fd,
+                    "fd_noise": sum(x.volume_error for x in v.values()) / (2 * h),
+                    "fd_spread": abs(d1 - d2) / scale,
                     "difference_over_scale": abs(value - fd) / scale,
-                    "evaluator_central_difference": fd_eval,
-                    "evaluator_noise": (ep.volume_error + em.volume_error) / (2 * h),
-                    "evaluator_difference_over_scale": abs(value - fd_eval) / scale,
                 }
             )
             print(robot.name, checks[-1], flush=True)
@@ -117,7 +110,6 @@ def main() -> None:
         "machine": machine_label(),
         "wrench_set": "examples/wrench_set.toml",
         "fd_tol": args.fd_tol,
-        "volume_tol": args.volume_tol,
         "grad_tol": args.grad_tol,
         "step": h,
         "robots": rows,
