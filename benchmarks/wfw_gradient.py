@@ -54,7 +54,7 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3, help="timed runs (median)")
     ap.add_argument("--fd-tol", type=float, default=1e-8, help="the volumes' tolerance")
     ap.add_argument("--grad-tol", type=float, default=1e-6)
-    ap.add_argument("--step", type=float, default=1e-2, help="h [m]")
+    ap.add_argument("--step", type=float, default=1e-3, help="h [m]")
     ap.add_argument("--json", type=Path, default=OUT, metavar="PATH", help="output file")
     args = ap.parse_args()
     ws = WrenchSet.from_toml(ROOT / "examples" / "wrench_set.toml")
