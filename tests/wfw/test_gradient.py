@@ -22,6 +22,7 @@ from cdpr_design.gradient import (
     wfw_volume_gradient,
 )
 from cdpr_design.wfw import WrenchSet, capacity_margin, trace_wfw_slice, wfw_volume
+from cdpr_design.wfw.evaluate import arc_type
 from tests.common import EXAMPLES
 
 WRENCH = WrenchSet.from_toml(EXAMPLES / "wrench_set.toml")
@@ -103,9 +104,11 @@ def test_wfw_volume_gradient_of_a_slab_matches_central_differences_of_volumes(wh
     traced areas is its volume (checked against the evaluator's), and its central
     differences are the reference."""
     robot = robots()[which]
-    slab = (1.8, 1.9)
+    slab = (1.5, 1.6)
     x, w = np.polynomial.legendre.leggauss(12)
     zs, ws = slab[0] + (x + 1) / 2 * (slab[1] - slab[0]), w / 2 * (slab[1] - slab[0])
+    types = {arc_type(trace_wfw_slice(robot, z, None, WRENCH)) for z in (*slab, *zs)}
+    assert len(types) == 1  # the premise: no kink of A(z) in the slab
 
     def volume(r):
         return float(sum(wk * trace_wfw_slice(r, z, None, WRENCH).area for z, wk in zip(zs, ws)))
