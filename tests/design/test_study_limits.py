@@ -277,9 +277,11 @@ def test_limited_study_and_its_report(tmp_path, capsys):
     assert "<h2>Limits</h2>" in html and "all three limits [m³] (lost)" in html
 
 
+@pytest.mark.slow
 def test_the_polish_follows_the_wfw_volume_gradient(tmp_path):
     """With objective.volume = "wfw" the refinement climbs the WFW volume (measured apart by
-    wfw_volume at the study's tolerance); with "limited_wfw" it is refused."""
+    wfw_volume at the study's tolerance); with "limited_wfw" it is refused.  (Slow: ~9
+    minutes on two shared cores, two L-BFGS-B iterations of WFW volumes and gradients.)"""
     from cdpr_design.design.refine import refine_params
     from cdpr_design.errors import InputError
     from cdpr_design.wfw import wfw_volume
