@@ -449,16 +449,20 @@ def test_duplicated_cable_is_one_cable_with_doubled_limits():
     )
 
 
-def test_arcs_where_the_rows_miss_slivers_parallel_to_them():
-    """IPAnema 2 at z = 3.25 m: boundary stretches at nearly constant y, which the rows
-    resolve only to their spacing.  Where the two regions differ, the LP (no shared code
-    with either) sides with the arcs: feasible in what only the arcs hold, not feasible in
-    what only the rows hold."""
+@pytest.mark.parametrize("z", [3.25, 1.2027])
+def test_arcs_where_the_rows_miss_slivers_parallel_to_them(z):
+    """IPAnema 2 at z = 3.25 and 1.2027 m: boundary stretches at nearly constant y, which
+    the rows resolve only to their spacing (the areas differ by ~1e-6).  Where the two
+    regions differ, the LP (no shared code with either) sides with the arcs: feasible in
+    what only the arcs hold, not feasible in what only the rows hold.  At 1.2027 seeds
+    next to a fast-moving kink used to trace the one loop three times (3x the area)."""
     from cdpr_design.testing.wfw_cases import lp_slack
 
     robot, ws = library.load("IPAnema 2"), WrenchSet.from_toml(EXAMPLE)
-    arcs = trace_wfw_slice(robot, 3.25, None, ws)
-    rows = trace_wfw_slice(robot, 3.25, None, ws, method="rows", tol=1e-9)
+    arcs = trace_wfw_slice(robot, z, None, ws)
+    rows = trace_wfw_slice(robot, z, None, ws, method="rows", tol=1e-9)
+    assert len(arcs.loops) == 1 and arcs.unclosed == 0
+    assert arcs.area == pytest.approx(rows.area, rel=1e-5)
     exact = arcs.dense_geometry(1e-9 * robot.length_scale)
     rng = np.random.default_rng(0)
     for region, feasible in ((exact.difference(rows.geometry), True),
@@ -467,7 +471,7 @@ def test_arcs_where_the_rows_miss_slivers_parallel_to_them():
         assert parts and parts[0].area > 1e-8
         for part in parts:
             points = _points_in(part, 6, rng)
-            slack = lp_slack(robot, ws, 3.25, np.eye(3), points)
+            slack = lp_slack(robot, ws, z, np.eye(3), points)
             assert ((slack > 0) if feasible else (slack < 0)).all(), (feasible, slack)
 
 
