@@ -27,9 +27,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..section.poly import det
-from ..wfw.area import GL10, GL20, piece_integrals
-from ..wfw.follow import evaluate, project
-from ..wfw.trace import AREA_TOL
 from ..workspace.records import SliceRecord
 
 __all__ = ["ArcRings", "wcw_rings", "wfw_rings", "refine", "removed_lens", "MAX_HALVINGS"]
@@ -48,6 +45,10 @@ INNER_STEP = 1e-6
 #: Chebyshev abscissae on [-1, 1] where a 6-set's determinant is sampled along a line.
 _CHEB = np.cos((2 * np.arange(4) + 1) * np.pi / 8)
 _VANDER_INV = np.linalg.inv(np.vander(_CHEB, 4, increasing=True))
+# Gauss–Legendre on [0, 1], 20 nodes: the WFW area's own (wfw.area.GL20), computed here
+# because the WFW modules (numba kernels) are imported only for a WFW cross-section
+_X20, _W20 = np.polynomial.legendre.leggauss(20)
+_GL20 = ((_X20 + 1) / 2, _W20 / 2)
 
 
 @dataclass
@@ -148,7 +149,7 @@ class _WcwCurves:
         d = b - a
         h = np.hypot(d[:, 0], d[:, 1])
         e = np.column_stack([-d[:, 1], d[:, 0]]) / np.where(h > 0, h, 1.0)[:, None]
-        t, wts = GL20
+        t, wts = _GL20
         base = a[:, None, :] + t[None, :, None] * d[:, None, :]
         u = self._on_normal(
             key,
@@ -229,12 +230,17 @@ class _WfwCurves:
         self.g, self.kv, self.kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
 
     def _tangent(self, tid, pat, p) -> np.ndarray:
+        from ..wfw.follow import evaluate
+
         P = self.plane
         evaluate(P.P, P.sc, tid, p[0], p[1], pat, True, self.g, self.kv, self.kg)
         n = math.hypot(self.g[0], self.g[1])
         return np.array([self.g[1] / n, -self.g[0] / n])
 
     def lens(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        from ..wfw.area import GL10, GL20, piece_integrals
+        from ..wfw.trace import AREA_TOL
+
         tid, pat = key[0], np.frombuffer(key[1], dtype=np.int8).copy()
         P = self.plane
         out = np.zeros(len(a))
@@ -263,6 +269,8 @@ class _WfwCurves:
         return out
 
     def middle(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        from ..wfw.follow import project
+
         tid, pat = key[0], np.frombuffer(key[1], dtype=np.int8).copy()
         P = self.plane
         res = np.empty(4)
