@@ -352,7 +352,8 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
         return True
 
     cx, cy = x, y
-    came_from = -1  # the term of the piece before, when this one starts at their corner
+    # the term of the piece before and their corner, when this piece starts at one
+    came_from, corner_at = -1, (math.nan, math.nan)
     events: list = []  # (x, y, term before, term after, flipped sign) of each event, in order
     longest = (
         MAX_LENGTH * 2 * (plane.bounds[1] - plane.bounds[0] + plane.bounds[3] - plane.bounds[2])
@@ -432,9 +433,8 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 # not the corner this piece starts at: two curves crossing at a small angle
                 # cross again nearby, and a first step past that second crossing brackets both
                 and not (
-                    n == 1
-                    and other == came_from
-                    and math.hypot(res[0] - cx, res[1] - cy) <= 1e-9 * size
+                    other == came_from
+                    and math.hypot(res[0] - corner_at[0], res[1] - corner_at[1]) <= 1e-9 * size
                 )
             )
             if not ok:
@@ -452,7 +452,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
         if code == CORNER:
             close_piece(res[:2].copy())
             event = (float(res[0]), float(res[1]), tid, other, -1)
-            came_from, tid, pat = tid, other, pb
+            came_from, corner_at, tid, pat = tid, (float(res[0]), float(res[1])), other, pb
             cx, cy = float(res[0]), float(res[1])
             again = _returned(events, event, size)
             if again is not None:
