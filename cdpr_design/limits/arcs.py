@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..gauss_legendre import gauss_legendre
 from ..section.poly import det
 from ..workspace.records import SliceRecord
 
@@ -45,10 +46,8 @@ INNER_STEP = 1e-6
 #: Chebyshev abscissae on [-1, 1] where a 6-set's determinant is sampled along a line.
 _CHEB = np.cos((2 * np.arange(4) + 1) * np.pi / 8)
 _VANDER_INV = np.linalg.inv(np.vander(_CHEB, 4, increasing=True))
-# Gauss–Legendre on [0, 1], 20 nodes: the WFW area's own (wfw.area.GL20), computed here
-# because the WFW modules (numba kernels) are imported only for a WFW cross-section
-_X20, _W20 = np.polynomial.legendre.leggauss(20)
-_GL20 = ((_X20 + 1) / 2, _W20 / 2)
+#: Gauss–Legendre on [0, 1], 20 nodes: the WFW area's own rule (``wfw.area.GL20``).
+_GL20 = gauss_legendre(20, (0.0, 1.0))
 
 
 @dataclass

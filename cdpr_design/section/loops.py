@@ -15,11 +15,11 @@ one clockwise from the reversed incoming direction, which keeps touching loops a
 from __future__ import annotations
 
 import logging
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..gauss_legendre import gauss_legendre
 from . import poly
 from .intersect import newton_polish
 
@@ -45,28 +45,7 @@ __all__ = [
 RESOLUTION = 1e-9
 
 
-def _gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Gauss–Legendre nodes and weights by Newton on P_n (elementwise: no LAPACK, the same
-    bits on every machine, unlike numpy's eigenvalue-based leggauss)."""
-    x = np.array([math.cos(math.pi * (i + 0.75) / (n + 0.5)) for i in range(n)])
-    for _ in range(100):
-        p0, p1 = np.ones_like(x), x.copy()
-        for k in range(2, n + 1):
-            p0, p1 = p1, ((2 * k - 1) * x * p1 - (k - 1) * p0) / k
-        dp = n * (x * p1 - p0) / (x * x - 1)
-        step = p1 / dp
-        x = x - step
-        if np.abs(step).max() < 1e-16:
-            break
-    p0, p1 = np.ones_like(x), x.copy()
-    for k in range(2, n + 1):
-        p0, p1 = p1, ((2 * k - 1) * x * p1 - (k - 1) * p0) / k
-    dp = n * (x * p1 - p0) / (x * x - 1)
-    w = 2 / ((1 - x * x) * dp * dp)
-    return x[::-1].copy(), w[::-1].copy()
-
-
-_GL = {n: _gauss_legendre(n) for n in (12, 24)}
+_GL = {n: gauss_legendre(n) for n in (12, 24)}
 #: Tolerance on each piece's integral, per unit of its length in u (local units; the
 #: bounds' area is ~4, so the area's relative accuracy is ~1e-13).
 PIECE_TOL = 1e-13

@@ -11,28 +11,45 @@ on exact cross-sections), :mod:`.volume` (volume over z), :mod:`.certificate` (t
 proven inside), :mod:`~cdpr_design.wfw.types` (the values returned).
 """
 
-from .capacity import Feasibility, capacity_margin, feasibility, wrench_feasible, zonotope_margin
-from .certificate import box_in_wfw
-from .section import trace_wfw_slice
-from .types import WfwArc, WfwLoop, WfwSlice, WfwVolume
-from .volume import wfw_volume
-from .wrench_set import DEFAULT_TENSION, WrenchSet, tension_limits, weight
+from importlib import import_module
 
-__all__ = [
-    "WrenchSet",
-    "DEFAULT_TENSION",
-    "tension_limits",
-    "weight",
-    "capacity_margin",
-    "wrench_feasible",
-    "feasibility",
-    "Feasibility",
-    "zonotope_margin",
-    "trace_wfw_slice",
-    "WfwSlice",
-    "wfw_volume",
-    "WfwVolume",
-    "WfwArc",
-    "WfwLoop",
-    "box_in_wfw",
-]
+#: Where each public name lives.  The names load on first use (PEP 562): importing a light
+#: submodule (:mod:`.wrench_set`, :mod:`.types`) loads none of the numba kernels.
+_HOMES = {
+    "WrenchSet": "wrench_set",
+    "DEFAULT_TENSION": "wrench_set",
+    "tension_limits": "wrench_set",
+    "weight": "wrench_set",
+    "capacity_margin": "capacity",
+    "wrench_feasible": "capacity",
+    "feasibility": "capacity",
+    "Feasibility": "capacity",
+    "zonotope_margin": "capacity",
+    "trace_wfw_slice": "section",
+    "WfwSlice": "types",
+    "wfw_volume": "volume",
+    "WfwVolume": "types",
+    "WfwArc": "types",
+    "WfwLoop": "types",
+    "box_in_wfw": "certificate",
+}
+
+__all__ = list(_HOMES)
+
+
+def __getattr__(name: str):
+    home = _HOMES.get(name)
+    if home is None:
+        try:  # a submodule: cdpr_design.wfw.area ...
+            return import_module(f"{__name__}.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"{__name__}.{name}":
+                raise
+            raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    value = getattr(import_module(f"{__name__}.{home}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

@@ -23,6 +23,7 @@ import math
 import numpy as np
 from numba import njit
 
+from ..gauss_legendre import gauss_legendre
 from .follow import evaluate
 
 __all__ = ["piece_integrals", "piece_nodes", "GL10", "GL20", "MAX_SPREAD"]
@@ -39,12 +40,8 @@ MAX_DEPTH = 40
 MAX_WORK = 2000
 
 
-def _gauss(n: int):
-    x, w = np.polynomial.legendre.leggauss(n)
-    return np.ascontiguousarray((x + 1) / 2), np.ascontiguousarray(w / 2)
-
-
-GL10, GL20 = _gauss(10), _gauss(20)
+#: The Gauss–Legendre rules on [0, 1]: (nodes, weights) of 10 and 20 nodes.
+GL10, GL20 = gauss_legendre(10, (0.0, 1.0)), gauss_legendre(20, (0.0, 1.0))
 
 
 @njit(cache=True, nogil=True)

@@ -416,3 +416,29 @@ def test_a_volume_loads_only_what_it_uses():
     loaded = _loaded_after(code)
     assert not loaded & {"cvxpy", "casadi", "matplotlib", "pandas", "optuna"}
     assert ("numba" in loaded) == (not kernels.AHEAD)
+
+
+def test_the_limits_and_the_wrench_set_load_no_wfw_kernel():
+    """``cdpr_design.limits`` and the WFW package's light modules load none of the WFW's
+    numba kernels (the package's names load on first use); nor numba at all when the
+    tracer's kernels are compiled ahead, which ``cdpr_design.limits`` imports."""
+    from cdpr_design.section import kernels
+
+    report = (
+        "import json\nprint(json.dumps([sorted(m for m in sys.modules "
+        "if m.startswith('cdpr_design.wfw.')), 'numba' in sys.modules]))"
+    )
+    for code, numba in (
+        ("import cdpr_design.limits", not kernels.AHEAD),
+        ("import cdpr_design.wfw.wrench_set, cdpr_design.wfw.types", False),
+        ("from cdpr_design.wfw import WrenchSet, WfwSlice", False),
+    ):
+        res = subprocess.run(
+            [sys.executable, "-c", f"import sys\n{code}\n{report}"],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        modules, loaded = json.loads(res.stdout)
+        assert set(modules) <= {"cdpr_design.wfw.wrench_set", "cdpr_design.wfw.types"}, code
+        assert loaded == numba, code
