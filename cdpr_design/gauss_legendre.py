@@ -5,8 +5,8 @@ Tricomi's estimate ``cos(π (i + 3/4) / (n + 1/2))``, with ``P_n`` and ``P_n'`` 
 three-term recurrence; the weights are ``2 / ((1 - x²) P_n'(x)²)``.  Only elementwise
 numpy arithmetic: no LAPACK, unlike :func:`numpy.polynomial.legendre.leggauss` (the
 eigenvalues of the Jacobi matrix), whose bits can depend on the machine's LAPACK.  The
-nodes agree with leggauss to one rounding; the weights are closer to the exact ones
-(within ~1e-14 relative up to 24 nodes, leggauss's are off by up to ~1e-13 from 20 nodes).
+nodes agree with leggauss's to one rounding, the weights to leggauss's own error: nearer
+the exact ones than leggauss's (~1e-14 against ~1e-13 relative at 20 to 24 nodes).
 
 numpy only: every floor of the package can use it (the exact tracer's loops, the WFW's
 area, the limits' lenses).

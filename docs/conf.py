@@ -55,6 +55,7 @@ PUBLIC_PACKAGES = [
     "cdpr_design.wrench",
     "cdpr_design.orientations",
     "cdpr_design.errors",
+    "cdpr_design.gauss_legendre",
     "cdpr_design.closure",
     "cdpr_design.section",
     "cdpr_design.workspace",
