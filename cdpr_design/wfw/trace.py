@@ -113,6 +113,8 @@ EPS = 1e-12
 NOISE = 1e-14
 #: Local maxima of the seed grid climbed, at most.
 CLIMBS = 8
+#: Event code of a corner already placed (found while placing a kink).
+SOLVED = 7
 #: Cells evaluated by the cover, at most (the first grid included).
 COVER_BUDGET = 3000
 #: Half-size (fraction of the bounds' size) below which a cell is not split: unresolved.
@@ -405,7 +407,14 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 # a step this short that still does not place the kink: the kink at its start
                 res[:2] = pt if ok else np.asarray(p, dtype=float)
             other = _cutting(plane, tid, -1, res[0], res[1])
-            if other < 0:
+            before = _cut_before(plane, tid, pat, -1, res) if other < 0 else None
+            found = None if before is None else _first_cut(plane, tid, pat, p, before)
+            if found is not None:
+                # a third term through the kink, negative just before it, cut the piece first
+                other, pt, pb = found
+                res[:2] = pt
+                code = SOLVED
+            elif other < 0:
                 close_piece(res[:2].copy())
                 pat = pat.copy()
                 pat[comp] = -pat[comp]
@@ -418,10 +427,11 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 events.append((cx, cy, tid, tid, comp))
                 retries = 0
                 continue
-            code, q = (
-                CORNER,
-                (float(res[0]), float(res[1])),
-            )  # another term cuts the piece before the kink
+            else:
+                code, q = (
+                    CORNER,
+                    (float(res[0]), float(res[1])),
+                )  # another term cuts the piece before the kink
         if code == CORNER:
             other = int(ev[1]) if int(ev[0]) == CORNER else other
             pb = np.zeros(m + 6, dtype=np.int8)
@@ -437,7 +447,14 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                     and math.hypot(res[0] - corner_at[0], res[1] - corner_at[1]) <= 1e-9 * size
                 )
             )
-            if not ok:
+            # a third term through the corner, negative just before it, cut the piece first
+            before = _cut_before(plane, tid, pat, other, res) if ok else None
+            if before is not None:
+                found = _first_cut(plane, tid, pat, p, before)
+                if found is not None:
+                    other, pt, pb = found
+                    res[:2] = pt
+            elif not ok:
                 if math.hypot(q[0] - p[0], q[1] - p[1]) > SHORT_STEP * size and retry(p, q):
                     continue  # a shorter step brackets the first event alone
                 found = _first_cut(plane, tid, pat, p, q)
@@ -449,7 +466,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 else:
                     other, pt, pb = found
                     res[:2] = pt
-        if code == CORNER:
+        if code in (CORNER, SOLVED):
             close_piece(res[:2].copy())
             event = (float(res[0]), float(res[1]), tid, other, -1)
             came_from, corner_at, tid, pat = tid, (float(res[0]), float(res[1])), other, pb
@@ -598,6 +615,32 @@ def _cutting(plane: Plane, tid: int, other: int, x: float, y: float) -> int:
         vals[other] = np.inf
     k = int(np.argmin(vals))
     return k if vals[k] < -plane.sc[4] else -1
+
+
+def _cut_before(plane: Plane, tid: int, pat, other: int, c):
+    """A point of the piece (tid, pat) just before its corner c with other where a third
+    term is negative: one that vanishes at c too (within 1e-9 of the bounds' size times
+    tid's slope) and decreases backwards along the piece, so it cut the piece first.
+    None when there is none (a corner of two terms, or the others turn away)."""
+    m = plane.m
+    g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+    vals = np.empty(plane.nf + 4)
+    all_values(plane.P, plane.sc, c[0], c[1], vals)
+    evaluate(plane.P, plane.sc, tid, c[0], c[1], pat, True, g, kv, kg)
+    slope = math.hypot(g[0], g[1])
+    t_in = np.array([g[1], -g[0]]) / slope
+    vals[tid] = np.inf
+    if other >= 0:
+        vals[other] = np.inf
+    for s in np.flatnonzero(np.abs(vals) <= 1e-9 * plane.size * slope):
+        ps = np.zeros(m + 6, dtype=np.int8)
+        evaluate(plane.P, plane.sc, int(s), c[0], c[1], ps, False, g, kv, kg)
+        if g[0] * t_in[0] + g[1] * t_in[1] > 1e-6 * math.hypot(g[0], g[1]):
+            for back in (1e-9, 1e-8, 1e-7):
+                pt = _on_piece(plane, tid, pat, c[:2], c[:2] - back * plane.size * t_in, 1.0)
+                if pt is not None and _cutting(plane, tid, -1, pt[0], pt[1]) >= 0:
+                    return pt
+    return None
 
 
 def _between(res, p, q, size) -> bool:

@@ -500,3 +500,27 @@ def test_facet_curves_crossing_twice_at_a_small_angle(z):
     rows = trace_wfw_slice(robot, z, None, ws, method="rows", tol=1e-9)
     assert rows.area > 1.4 and arcs.unclosed == 0
     assert arcs.area == pytest.approx(rows.area, rel=1e-8)
+
+
+def test_a_third_term_through_a_kink_that_cuts_the_piece_before_it():
+    """CAROCA tilted by (5, -5, 5) degrees near the top of its z bound, holding 51 kg: six
+    terms pass through one point of the boundary, and one of them is negative along the
+    last centimetre of the piece that reaches it there (a kink).  The piece is cut where
+    that term turns negative, not at the point.  Where the arcs and the rows differ, the LP
+    sides with the arcs (it sided with the rows in the notch the arcs took in)."""
+    from cdpr_design.rotation import rpy
+    from cdpr_design.testing.wfw_cases import ROW_TOL, Case, second_opinion
+
+    robot = library.load("CAROCA")
+    case = Case(
+        "library", robot, (5.0, -5.0, 5.0), 3.0933379857960968, "end", "weight",
+        mass=0.5 * float(robot.tension_limits[:, 1].max()) / 9.81,
+    )  # fmt: skip
+    R = rpy(*case.rpy)
+    arcs = trace_wfw_slice(robot, case.z, R, case.wrench_set, **case.options())
+    rows = trace_wfw_slice(
+        robot, case.z, R, case.wrench_set, method="rows", tol=ROW_TOL, **case.options()
+    )
+    assert arcs.unclosed == 0
+    assert arcs.area == pytest.approx(rows.area, rel=1e-5)
+    assert second_opinion(case, arcs, rows) == "arcs"
