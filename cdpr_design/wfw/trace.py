@@ -468,9 +468,25 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                     res[:2] = pt
         if code in (CORNER, SOLVED):
             close_piece(res[:2].copy())
-            event = (float(res[0]), float(res[1]), tid, other, -1)
-            came_from, corner_at, tid, pat = tid, (float(res[0]), float(res[1])), other, pb
-            cx, cy = float(res[0]), float(res[1])
+            at = res[:2].copy()
+            event = (float(at[0]), float(at[1]), tid, other, -1)
+            # more terms through the corner, one negative just after it along other: which
+            # one leaves the corner is read off a small circle about it
+            out = (
+                _leave(plane, at, tangent(tid, at[0], at[1], pat))
+                if _third_term(plane, other, pb, tid, at, False) >= 0
+                else None
+            )
+            if out is not None:
+                tid, pat, bx, by = out
+                came_from, corner_at = -1, (math.nan, math.nan)
+                cur_pts[:] = [at[None]]
+                cur_tans[:] = [tangent(tid, bx, by, pat)[None]]
+                cx, cy = bx, by
+                event = (float(at[0]), float(at[1]), event[2], tid, -1)
+            else:
+                came_from, corner_at, tid, pat = tid, (float(at[0]), float(at[1])), other, pb
+                cx, cy = float(at[0]), float(at[1])
             again = _returned(events, event, size)
             if again is not None:
                 return pieces[again + 1 :], True
@@ -617,29 +633,42 @@ def _cutting(plane: Plane, tid: int, other: int, x: float, y: float) -> int:
     return k if vals[k] < -plane.sc[4] else -1
 
 
-def _cut_before(plane: Plane, tid: int, pat, other: int, c):
-    """A point of the piece (tid, pat) just before its corner c with other where a third
-    term is negative: one that vanishes at c too (within 1e-9 of the bounds' size times
-    tid's slope) and decreases backwards along the piece, so it cut the piece first.
-    None when there is none (a corner of two terms, or the others turn away)."""
+def _third_term(plane: Plane, tid: int, pat, other: int, c, backwards: bool) -> int:
+    """A term other than tid and other that vanishes at the point c of the piece (tid, pat)
+    too (within 1e-9 of the bounds' size times tid's slope) and is negative just before c
+    along the piece (``backwards``) or just after it; -1 if none."""
     m = plane.m
     g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
     vals = np.empty(plane.nf + 4)
     all_values(plane.P, plane.sc, c[0], c[1], vals)
     evaluate(plane.P, plane.sc, tid, c[0], c[1], pat, True, g, kv, kg)
     slope = math.hypot(g[0], g[1])
-    t_in = np.array([g[1], -g[0]]) / slope
+    t = np.array([g[1], -g[0]]) / slope
     vals[tid] = np.inf
     if other >= 0:
         vals[other] = np.inf
     for s in np.flatnonzero(np.abs(vals) <= 1e-9 * plane.size * slope):
         ps = np.zeros(m + 6, dtype=np.int8)
         evaluate(plane.P, plane.sc, int(s), c[0], c[1], ps, False, g, kv, kg)
-        if g[0] * t_in[0] + g[1] * t_in[1] > 1e-6 * math.hypot(g[0], g[1]):
-            for back in (1e-9, 1e-8, 1e-7):
-                pt = _on_piece(plane, tid, pat, c[:2], c[:2] - back * plane.size * t_in, 1.0)
-                if pt is not None and _cutting(plane, tid, -1, pt[0], pt[1]) >= 0:
-                    return pt
+        rate = (g[0] * t[0] + g[1] * t[1]) / math.hypot(g[0], g[1])
+        if (rate > 1e-6) if backwards else (rate < -1e-6):
+            return int(s)
+    return -1
+
+
+def _cut_before(plane: Plane, tid: int, pat, other: int, c):
+    """A point of the piece (tid, pat) just before its corner c with other where a third
+    term through c is negative (:func:`_third_term`: it cut the piece first), or None."""
+    if _third_term(plane, tid, pat, other, c, True) < 0:
+        return None
+    slope = np.empty(2)
+    evaluate(plane.P, plane.sc, tid, c[0], c[1], pat, True, slope, np.empty(plane.m + 6),
+             np.empty((plane.m + 6, 2)))  # fmt: skip
+    t_in = np.array([slope[1], -slope[0]]) / math.hypot(slope[0], slope[1])
+    for back in (1e-9, 1e-8, 1e-7):
+        pt = _on_piece(plane, tid, pat, c[:2], c[:2] - back * plane.size * t_in, 1.0)
+        if pt is not None and _cutting(plane, tid, -1, pt[0], pt[1]) >= 0:
+            return pt
     return None
 
 

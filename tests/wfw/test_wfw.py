@@ -502,20 +502,46 @@ def test_facet_curves_crossing_twice_at_a_small_angle(z):
     assert arcs.area == pytest.approx(rows.area, rel=1e-8)
 
 
-def test_a_third_term_through_a_kink_that_cuts_the_piece_before_it():
-    """CAROCA tilted by (5, -5, 5) degrees near the top of its z bound, holding 51 kg: six
-    terms pass through one point of the boundary, and one of them is negative along the
-    last centimetre of the piece that reaches it there (a kink).  The piece is cut where
-    that term turns negative, not at the point.  Where the arcs and the rows differ, the LP
-    sides with the arcs (it sided with the rows in the notch the arcs took in)."""
+#: A 7-cable design of the cable-count study (sampled in its design space): base anchors
+#: and platform attachments [m].
+STUDY_7 = (
+    [[4.0, 3.0, 2.683513620781393], [-4.0, 3.0, 3.4944689744933695],
+     [-4.0, -3.0, 1.5753010890836938], [4.0, -3.0, 1.5470691392708522],
+     [4.0, 3.0, 3.7572069477207366], [-4.0, 3.0, 2.0949246809335853],
+     [-4.0, -3.0, 1.96761188458854]],
+    [[-0.18244592938701798, -0.0952587093963706, 0.4634788020199437],
+     [-0.18380485270134894, 0.05212487082167727, 0.3654610476891385],
+     [0.3733497667327297, 0.04218203244051372, 0.46468534664738126],
+     [0.24552560899346576, 0.06248893748155357, 0.331971326603913],
+     [-0.2165443704273211, 0.10377965372242076, 0.6257698438041956],
+     [0.657039479456706, -0.11869181097384138, 0.3424120072391991],
+     [0.3481201250548265, 0.00654200762540538, 0.48218770394703314]],
+)  # fmt: skip
+
+
+@pytest.mark.parametrize("which", ["CAROCA tilted", "study design"])
+def test_terms_through_one_point_that_cut_the_pieces_next_to_it(which):
+    """Six terms through one point of the boundary, each case near the top or bottom of its
+    z bound holding 51 kg.  CAROCA tilted by (5, -5, 5) degrees: one of them is negative
+    along the last centimetre of the piece that reaches the point (a kink there), so it cut
+    that piece first.  A 7-cable design of the cable-count study: one is negative just
+    after the point along the piece the corner's two terms give, so another piece leaves
+    it (read off a small circle).  The arcs took in the notches between, where the LP sided
+    with the rows; now, where arcs and rows differ, it sides with the arcs."""
     from cdpr_design.rotation import rpy
     from cdpr_design.testing.wfw_cases import ROW_TOL, Case, second_opinion
 
-    robot = library.load("CAROCA")
-    case = Case(
-        "library", robot, (5.0, -5.0, 5.0), 3.0933379857960968, "end", "weight",
-        mass=0.5 * float(robot.tension_limits[:, 1].max()) / 9.81,
-    )  # fmt: skip
+    if which == "CAROCA tilted":
+        robot, angles, z, tension = (
+            library.load("CAROCA"),
+            (5.0, -5.0, 5.0),
+            3.0933379857960968,
+            None,
+        )
+    else:
+        robot = Robot(base=STUDY_7[0], platform=STUDY_7[1], name="study design")
+        angles, z, tension = (0.0, 0.0, 0.0), 1.1106157444571338, (0.0, 1000.0)
+    case = Case("test", robot, angles, z, "end", "weight", tension, 0.5 * 1000.0 / 9.81)
     R = rpy(*case.rpy)
     arcs = trace_wfw_slice(robot, case.z, R, case.wrench_set, **case.options())
     rows = trace_wfw_slice(
