@@ -115,6 +115,8 @@ NOISE = 1e-14
 CLIMBS = 8
 #: Event code of a corner already placed (found while placing a kink).
 SOLVED = 7
+#: Climbs at most from the cells the cover's budget leaves undecided.
+LEFT_CLIMBS = 16
 #: Cells evaluated by the cover, at most (the first grid included).
 COVER_BUDGET = 3000
 #: Half-size (fraction of the bounds' size) below which a cell is not split: unresolved.
@@ -988,15 +990,25 @@ def _climb(plane: Plane, traced: _Traced, X, Y, F, hx: float, hy: float, trace_f
         return 0
     xs, ys, fs = X.ravel()[idx], Y.ravel()[idx], F.ravel()[idx]
     L = lipschitz(plane, xs, ys, np.full(len(xs), 2 * hx), np.full(len(xs), 2 * hy))
-    keep = (fs > -L * 2 * math.hypot(hx, hy)) & ~traced.inside(xs, ys)
+    keep = fs > -L * 2 * math.hypot(hx, hy)
+    return _ascend_from(
+        plane, traced, xs[keep], ys[keep], fs[keep], 0.5 * min(hx, hy), trace_from, CLIMBS
+    )
+
+
+def _ascend_from(plane: Plane, traced: _Traced, xs, ys, fs, h: float, trace_from, limit: int):
+    """Steepest ascent (first step h [m]) from the ``limit`` points (x, y) of margin fs <= 0
+    nearest to positive that lie outside the traced loops; where the margin turns positive,
+    a component is traced from the boundary there.  Returns how many were found."""
+    out = ~traced.inside(xs, ys)
     found = 0
     res = np.empty(3)
     tol = 1e-13 * plane.size
     root_at = np.empty(2)
-    for x, y, f in sorted(zip(xs[keep], ys[keep], fs[keep]), key=lambda t: -t[2])[:CLIMBS]:
+    for x, y, f in sorted(zip(xs[out], ys[out], fs[out]), key=lambda t: -t[2])[:limit]:
         if traced.inside(np.array([x]), np.array([y]))[0]:
             continue
-        if ascend(plane.P, plane.sc, x, y, 0.5 * min(hx, hy), 200, res):
+        if ascend(plane.P, plane.sc, x, y, h, 200, res):
             root(plane.P, plane.sc, res[0], res[1], res[2], x, y, f, tol, root_at)
             if trace_from(root_at.copy()):
                 found += 1
@@ -1099,6 +1111,7 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from, memo=N
     size = plane.size
     found = missed = certified = unresolved = spent = evaluated = 0
     certified_area = 0.0
+    dropped = []  # (cx, cy, h, F) of the cells the budget left undecided
     if memo is not None and len(hx):
         memo.check(plane, float(hx[0]), float(hy[0]))
     while len(cx):
@@ -1142,6 +1155,8 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from, memo=N
             ratio = np.abs(F[k]) / reach[k]
             order = np.argsort(ratio, kind="stable")
             unresolved += len(k) - keep
+            rest = k[order[keep:]]
+            dropped.append((cx[rest], cy[rest], np.minimum(hx[rest], hy[rest]), F[rest]))
             k = k[order[:keep]]
         if not len(k):
             break
@@ -1161,6 +1176,16 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from, memo=N
             F, dz = memo.values(plane, cx, cy, hx, hy)
             evaluated += len(cx) - (memo.reused - before)
         spent += len(cx)
+    if dropped and traced.loops:
+        # a component beside the traced ones, between the centres of cells the budget left
+        # undecided: climb from the ones nearest to positive within eight half-sizes of them
+        xs, ys, h, fs = (np.concatenate(a) for a in zip(*dropped))
+        k = np.flatnonzero(fs <= 0)
+        near = np.array([traced.distance(xs[i], ys[i]) for i in k]) <= 8 * h[k]
+        k = k[near]
+        found += _ascend_from(
+            plane, traced, xs[k], ys[k], fs[k], 0.5 * float(h.min()), trace_from, LEFT_CLIMBS
+        )
     total = (plane.bounds[1] - plane.bounds[0]) * (plane.bounds[3] - plane.bounds[2])
     return {
         "cells": spent,

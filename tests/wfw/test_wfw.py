@@ -550,3 +550,27 @@ def test_terms_through_one_point_that_cut_the_pieces_next_to_it(which):
     assert arcs.unclosed == 0
     assert arcs.area == pytest.approx(rows.area, rel=1e-5)
     assert second_opinion(case, arcs, rows) == "arcs"
+
+
+def test_components_beside_traced_ones_where_the_cover_runs_out():
+    """ExpoRight near the top of its z bound, holding a mass of 51 kg: two small components
+    (about 5 and 1 cm across) lie a few centimetres from the two traced ones, between the
+    centres of cells the cover's budget leaves undecided.  They are found by climbing from
+    those cells near the traced boundary.  Each component holds points the LP finds
+    feasible, and the area holds the row-wise one's (whose rows step over the smallest
+    component)."""
+    from cdpr_design.testing.wfw_cases import lp_slack
+
+    robot, z = library.load("ExpoRight"), 5.858425239999999
+    ws, options = WrenchSet(), {"tension": (0.0, 1000.0), "mass": 0.5 * 1000.0 / 9.81}
+    arcs = trace_wfw_slice(robot, z, None, ws, **options)
+    assert len(arcs.loops) == 4 and arcs.unclosed == 0 and not any(lp.hole for lp in arcs.loops)
+    rng = np.random.default_rng(0)
+    exact = arcs.dense_geometry(1e-9 * robot.length_scale)
+    for part in getattr(exact, "geoms", [exact]):
+        slack = lp_slack(robot, ws, z, np.eye(3), _points_in(part, 3, rng), **options)
+        assert (slack > 0).all(), (part.bounds, slack)
+    rows = trace_wfw_slice(robot, z, None, ws, method="rows", tol=1e-8, **options)
+    smallest = min(lp.area for lp in arcs.loops)
+    assert 1e-5 < smallest < 1e-4
+    assert arcs.area == pytest.approx(rows.area + smallest, rel=1e-6)
