@@ -113,6 +113,10 @@ EPS = 1e-12
 NOISE = 1e-14
 #: Local maxima of the seed grid climbed, at most.
 CLIMBS = 8
+#: Event code of a corner already placed (found while placing a kink).
+SOLVED = 7
+#: Climbs at most from the cells the cover's budget leaves undecided.
+LEFT_CLIMBS = 16
 #: Cells evaluated by the cover, at most (the first grid included).
 COVER_BUDGET = 3000
 #: Half-size (fraction of the bounds' size) below which a cell is not split: unresolved.
@@ -405,7 +409,14 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 # a step this short that still does not place the kink: the kink at its start
                 res[:2] = pt if ok else np.asarray(p, dtype=float)
             other = _cutting(plane, tid, -1, res[0], res[1])
-            if other < 0:
+            before = _cut_before(plane, tid, pat, -1, res) if other < 0 else None
+            found = None if before is None else _first_cut(plane, tid, pat, p, before)
+            if found is not None:
+                # a third term through the kink, negative just before it, cut the piece first
+                other, pt, pb = found
+                res[:2] = pt
+                code = SOLVED
+            elif other < 0:
                 close_piece(res[:2].copy())
                 pat = pat.copy()
                 pat[comp] = -pat[comp]
@@ -418,10 +429,11 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 events.append((cx, cy, tid, tid, comp))
                 retries = 0
                 continue
-            code, q = (
-                CORNER,
-                (float(res[0]), float(res[1])),
-            )  # another term cuts the piece before the kink
+            else:
+                code, q = (
+                    CORNER,
+                    (float(res[0]), float(res[1])),
+                )  # another term cuts the piece before the kink
         if code == CORNER:
             other = int(ev[1]) if int(ev[0]) == CORNER else other
             pb = np.zeros(m + 6, dtype=np.int8)
@@ -437,7 +449,14 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                     and math.hypot(res[0] - corner_at[0], res[1] - corner_at[1]) <= 1e-9 * size
                 )
             )
-            if not ok:
+            # a third term through the corner, negative just before it, cut the piece first
+            before = _cut_before(plane, tid, pat, other, res) if ok else None
+            if before is not None:
+                found = _first_cut(plane, tid, pat, p, before)
+                if found is not None:
+                    other, pt, pb = found
+                    res[:2] = pt
+            elif not ok:
                 if math.hypot(q[0] - p[0], q[1] - p[1]) > SHORT_STEP * size and retry(p, q):
                     continue  # a shorter step brackets the first event alone
                 found = _first_cut(plane, tid, pat, p, q)
@@ -449,11 +468,27 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
                 else:
                     other, pt, pb = found
                     res[:2] = pt
-        if code == CORNER:
+        if code in (CORNER, SOLVED):
             close_piece(res[:2].copy())
-            event = (float(res[0]), float(res[1]), tid, other, -1)
-            came_from, corner_at, tid, pat = tid, (float(res[0]), float(res[1])), other, pb
-            cx, cy = float(res[0]), float(res[1])
+            at = res[:2].copy()
+            event = (float(at[0]), float(at[1]), tid, other, -1)
+            # more terms through the corner, one negative just after it along other: which
+            # one leaves the corner is read off a small circle about it
+            out = (
+                _leave(plane, at, tangent(tid, at[0], at[1], pat))
+                if _third_term(plane, other, pb, tid, at, False) >= 0
+                else None
+            )
+            if out is not None:
+                tid, pat, bx, by = out
+                came_from, corner_at = -1, (math.nan, math.nan)
+                cur_pts[:] = [at[None]]
+                cur_tans[:] = [tangent(tid, bx, by, pat)[None]]
+                cx, cy = bx, by
+                event = (float(at[0]), float(at[1]), event[2], tid, -1)
+            else:
+                came_from, corner_at, tid, pat = tid, (float(at[0]), float(at[1])), other, pb
+                cx, cy = float(at[0]), float(at[1])
             again = _returned(events, event, size)
             if again is not None:
                 return pieces[again + 1 :], True
@@ -598,6 +633,45 @@ def _cutting(plane: Plane, tid: int, other: int, x: float, y: float) -> int:
         vals[other] = np.inf
     k = int(np.argmin(vals))
     return k if vals[k] < -plane.sc[4] else -1
+
+
+def _third_term(plane: Plane, tid: int, pat, other: int, c, backwards: bool) -> int:
+    """A term other than tid and other that vanishes at the point c of the piece (tid, pat)
+    too (within 1e-9 of the bounds' size times tid's slope) and is negative just before c
+    along the piece (``backwards``) or just after it; -1 if none."""
+    m = plane.m
+    g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
+    vals = np.empty(plane.nf + 4)
+    all_values(plane.P, plane.sc, c[0], c[1], vals)
+    evaluate(plane.P, plane.sc, tid, c[0], c[1], pat, True, g, kv, kg)
+    slope = math.hypot(g[0], g[1])
+    t = np.array([g[1], -g[0]]) / slope
+    vals[tid] = np.inf
+    if other >= 0:
+        vals[other] = np.inf
+    for s in np.flatnonzero(np.abs(vals) <= 1e-9 * plane.size * slope):
+        ps = np.zeros(m + 6, dtype=np.int8)
+        evaluate(plane.P, plane.sc, int(s), c[0], c[1], ps, False, g, kv, kg)
+        rate = (g[0] * t[0] + g[1] * t[1]) / math.hypot(g[0], g[1])
+        if (rate > 1e-6) if backwards else (rate < -1e-6):
+            return int(s)
+    return -1
+
+
+def _cut_before(plane: Plane, tid: int, pat, other: int, c):
+    """A point of the piece (tid, pat) just before its corner c with other where a third
+    term through c is negative (:func:`_third_term`: it cut the piece first), or None."""
+    if _third_term(plane, tid, pat, other, c, True) < 0:
+        return None
+    slope = np.empty(2)
+    evaluate(plane.P, plane.sc, tid, c[0], c[1], pat, True, slope, np.empty(plane.m + 6),
+             np.empty((plane.m + 6, 2)))  # fmt: skip
+    t_in = np.array([slope[1], -slope[0]]) / math.hypot(slope[0], slope[1])
+    for back in (1e-9, 1e-8, 1e-7):
+        pt = _on_piece(plane, tid, pat, c[:2], c[:2] - back * plane.size * t_in, 1.0)
+        if pt is not None and _cutting(plane, tid, -1, pt[0], pt[1]) >= 0:
+            return pt
+    return None
 
 
 def _between(res, p, q, size) -> bool:
@@ -916,15 +990,25 @@ def _climb(plane: Plane, traced: _Traced, X, Y, F, hx: float, hy: float, trace_f
         return 0
     xs, ys, fs = X.ravel()[idx], Y.ravel()[idx], F.ravel()[idx]
     L = lipschitz(plane, xs, ys, np.full(len(xs), 2 * hx), np.full(len(xs), 2 * hy))
-    keep = (fs > -L * 2 * math.hypot(hx, hy)) & ~traced.inside(xs, ys)
+    keep = fs > -L * 2 * math.hypot(hx, hy)
+    return _ascend_from(
+        plane, traced, xs[keep], ys[keep], fs[keep], 0.5 * min(hx, hy), trace_from, CLIMBS
+    )
+
+
+def _ascend_from(plane: Plane, traced: _Traced, xs, ys, fs, h: float, trace_from, limit: int):
+    """Steepest ascent (first step h [m]) from the ``limit`` points (x, y) of margin fs <= 0
+    nearest to positive that lie outside the traced loops; where the margin turns positive,
+    a component is traced from the boundary there.  Returns how many were found."""
+    out = ~traced.inside(xs, ys)
     found = 0
     res = np.empty(3)
     tol = 1e-13 * plane.size
     root_at = np.empty(2)
-    for x, y, f in sorted(zip(xs[keep], ys[keep], fs[keep]), key=lambda t: -t[2])[:CLIMBS]:
+    for x, y, f in sorted(zip(xs[out], ys[out], fs[out]), key=lambda t: -t[2])[:limit]:
         if traced.inside(np.array([x]), np.array([y]))[0]:
             continue
-        if ascend(plane.P, plane.sc, x, y, 0.5 * min(hx, hy), 200, res):
+        if ascend(plane.P, plane.sc, x, y, h, 200, res):
             root(plane.P, plane.sc, res[0], res[1], res[2], x, y, f, tol, root_at)
             if trace_from(root_at.copy()):
                 found += 1
@@ -1027,6 +1111,7 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from, memo=N
     size = plane.size
     found = missed = certified = unresolved = spent = evaluated = 0
     certified_area = 0.0
+    dropped = []  # (cx, cy, h, F) of the cells the budget left undecided
     if memo is not None and len(hx):
         memo.check(plane, float(hx[0]), float(hy[0]))
     while len(cx):
@@ -1070,6 +1155,8 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from, memo=N
             ratio = np.abs(F[k]) / reach[k]
             order = np.argsort(ratio, kind="stable")
             unresolved += len(k) - keep
+            rest = k[order[keep:]]
+            dropped.append((cx[rest], cy[rest], np.minimum(hx[rest], hy[rest]), F[rest]))
             k = k[order[:keep]]
         if not len(k):
             break
@@ -1089,6 +1176,16 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from, memo=N
             F, dz = memo.values(plane, cx, cy, hx, hy)
             evaluated += len(cx) - (memo.reused - before)
         spent += len(cx)
+    if dropped and traced.loops:
+        # a component beside the traced ones, between the centres of cells the budget left
+        # undecided: climb from the ones nearest to positive within eight half-sizes of them
+        xs, ys, h, fs = (np.concatenate(a) for a in zip(*dropped))
+        k = np.flatnonzero(fs <= 0)
+        near = np.array([traced.distance(xs[i], ys[i]) for i in k]) <= 8 * h[k]
+        k = k[near]
+        found += _ascend_from(
+            plane, traced, xs[k], ys[k], fs[k], 0.5 * float(h.min()), trace_from, LEFT_CLIMBS
+        )
     total = (plane.bounds[1] - plane.bounds[0]) * (plane.bounds[3] - plane.bounds[2])
     return {
         "cells": spent,
