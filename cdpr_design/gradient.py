@@ -24,7 +24,9 @@ The volume gradient integrates ``dA/dtheta`` over z by adaptive Simpson quadratu
 set, each piece of the set's boundary belongs to the orientation whose cross-section
 limits it there.  Where the area vanishes at the ends of the z-range, their motion adds
 nothing; a flat end (area > 0, the plane of k >= 3 horizontal coplanar cables) adds
-``A(z_end) dz_end/dtheta`` (see :func:`_flat_end_motion`).
+``A(z_end) dz_end/dtheta`` (see :func:`_flat_end_motion`).  :func:`workspace_gradient`
+instead takes the integrals of [dA/dtheta, loss] that the workspace evaluator made on
+the volume's own nodes (:class:`SectionTerms`): no cross-section is traced again.
 
 The wrench-feasible workspace (:func:`wfw_area_gradient`, :func:`wfw_volume_gradient`):
 each facet arc of an exact WFW cross-section lies on its term ``F(x, y; theta) = 0``
@@ -38,7 +40,7 @@ where the cross-section's type changes (kinks of ``dA/dtheta`` in z) as panel ed
 from __future__ import annotations
 
 import shutil
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
@@ -51,8 +53,10 @@ from .workspace import evaluate_workspace
 __all__ = [
     "AreaGradient",
     "VolumeGradient",
+    "SectionTerms",
     "area_gradient",
     "volume_gradient",
+    "workspace_gradient",
     "design_gradient",
     "wfw_area_gradient",
     "wfw_volume_gradient",
@@ -313,6 +317,8 @@ class VolumeGradient:
     seconds : float
     loss : float
         First-order worst-case volume lost to the tolerances asked for [m³]
+    loss_error : float
+        The quadrature's error estimate of ``loss`` [m³]
     """
 
     volume: float  # by the gradient's own quadrature [m³] (compare with the evaluator's)
@@ -326,6 +332,7 @@ class VolumeGradient:
     singular: int
     seconds: float
     loss: float = 0.0  # first-order worst-case volume lost to the tolerances asked for [m³]
+    loss_error: float = 0.0  # the quadrature's error estimate of loss [m³]
 
     @property
     def vector(self) -> np.ndarray:
@@ -384,13 +391,97 @@ def volume_gradient(
         hints[z] = section.boundary_curves
         return area_gradient(robot, z, Rs, section=section, tolerance=tolerance)
 
-    total, nodes, ends, singular = _z_quadrature(section_gradient, z0, z1, m, tol, max_evaluations)
-    return _volume_result(robot, Rs, total, (z0, z1), nodes, ends, singular, t0, tolerance)
+    total, err, nodes, ends, singular = _z_quadrature(
+        section_gradient, z0, z1, m, tol, max_evaluations
+    )
+    return _volume_result(
+        robot, Rs, total, (z0, z1), nodes, ends, singular, t0, tolerance, float(err[-1])
+    )
 
 
-def _volume_result(robot, Rs, total, z_range, nodes, ends, singular, t0, tolerance=None):
-    """The :class:`VolumeGradient` of the integral ``total`` (:func:`_z_quadrature`), with a
-    flat end's motion (:func:`_flat_end_motion`) added."""
+@dataclass(frozen=True, eq=False)
+class SectionTerms:
+    """The volume gradient's integrand at a traced cross-section, as
+    :func:`~cdpr_design.workspace.evaluate_workspace` integrates it beside the area
+    (``section_terms``): ``[dA/dA_i, dA/db_i (row-major, 6m), loss]`` of
+    :func:`area_gradient` (``loss`` 0 without a ``tolerance``).
+
+    Attributes
+    ----------
+    robot : Robot
+    rotations : np.ndarray
+        (n, 3, 3), the evaluator's orientation set
+    tolerance : tuple | None
+        (DA, DB) [m], as for :func:`area_gradient`
+    singular : dict
+        z [m] -> boundary segments skipped there (filled as the cross-sections come)
+    """
+
+    robot: object
+    rotations: np.ndarray
+    tolerance: tuple | None = None
+    singular: dict = field(default_factory=dict)
+
+    def __call__(self, section) -> np.ndarray:
+        ag = area_gradient(
+            self.robot, section.z, self.rotations, section=section, tolerance=self.tolerance
+        )
+        self.singular[float(section.z)] = ag.singular
+        return np.concatenate([ag.base.ravel(), ag.platform.ravel(), [ag.loss]])
+
+
+def workspace_gradient(workspace) -> VolumeGradient:
+    """The volume gradient (and tolerance loss) of a workspace evaluated with
+    ``section_terms=SectionTerms(robot, rotations, tolerance)``.
+
+    The evaluator integrated the terms on its own nodes, with its rules and error
+    estimates (:func:`~cdpr_design.workspace.evaluate_workspace`), so no cross-section is
+    traced here; a flat end's motion (:func:`_flat_end_motion`) is added as in
+    :func:`volume_gradient`.  ``volume`` is the workspace's, ``nodes`` its quadrature's
+    heights, ``loss_error`` the estimate of the loss's integral, ``seconds`` this
+    function's own time (the terms' is in the evaluation's).
+    """
+    import time
+
+    t0 = time.perf_counter()
+    terms = workspace.section_terms
+    if not isinstance(terms, SectionTerms) or workspace.section_integrals is None:
+        raise InputError(
+            "workspace_gradient: the workspace must be evaluated with "
+            "section_terms=SectionTerms(robot, rotations, tolerance)"
+        )
+    robot, Rs = terms.robot, orientation_set(terms.rotations)
+    m = robot.m
+    z, area = np.asarray(workspace.profile["z"]), np.asarray(workspace.profile["area"])
+    if workspace.z_range is None:
+        zero = np.zeros((m, 3))
+        return VolumeGradient(
+            0.0, zero, zero, None, len(z), (0.0, 0.0), 0, time.perf_counter() - t0
+        )
+    z0, z1 = map(float, workspace.z_range)
+    ends = {0.0: float(area[z == z0][0]), 1.0: float(area[z == z1][0])}
+    total = np.concatenate([[workspace.volume], workspace.section_integrals])
+    singular = sum(terms.singular.get(float(h), 0) for h in z)
+    return _volume_result(
+        robot,
+        Rs,
+        total,
+        (z0, z1),
+        len(z),
+        ends,
+        singular,
+        t0,
+        terms.tolerance,
+        float(workspace.section_errors[-1]),
+    )
+
+
+def _volume_result(
+    robot, Rs, total, z_range, nodes, ends, singular, t0, tolerance=None, loss_error=0.0
+):
+    """The :class:`VolumeGradient` of the integral ``total`` ([V, dV/dA_i, dV/db_i, loss]),
+    with a flat end's motion (:func:`_flat_end_motion`) added; ``loss_error`` the
+    quadrature's estimate for the loss."""
     import time
 
     m = robot.m
@@ -416,6 +507,7 @@ def _volume_result(robot, Rs, total, z_range, nodes, ends, singular, t0, toleran
         singular,
         time.perf_counter() - t0,
         loss,
+        loss_error,
     )
 
 
@@ -425,8 +517,9 @@ def _z_quadrature(
     """Adaptive Simpson (Richardson-corrected) of [A, dA/dA_i, dA/db_i, loss] over
     ``z = z0 + (z1 - z0)(1 - cos(pi t))/2`` (:func:`volume_gradient`), ``section_gradient(z)``
     an :class:`AreaGradient`; ``breaks``: heights [m] where the integrand has kinks, made
-    panel edges.  Returns (the integral (2 + 6m,), cross-sections, their areas at t = 0
-    and 1, singular segments)."""
+    panel edges.  Returns (the integral (2 + 6m,), its error estimate (the panels'
+    Richardson corrections' magnitudes, 2 + 6m), cross-sections, their areas at t = 0 and
+    1, singular segments)."""
     cache: dict[float, np.ndarray] = {}
     singular = [0]
     ends = {}
@@ -455,7 +548,7 @@ def _z_quadrature(
         edges = np.union1d(edges, extra[near > 2.0**-20])
     panels = [(a, b, simpson(a, b)) for a, b in zip(edges[:-1], edges[1:])]
     scale = max(np.abs(sum(p[2] for p in panels)).max(), 1e-300)
-    total = np.zeros(2 + 6 * m)
+    total, err = np.zeros(2 + 6 * m), np.zeros(2 + 6 * m)
     while panels:
         a, b, whole = panels.pop()
         mid = (a + b) / 2
@@ -467,9 +560,10 @@ def _z_quadrature(
             or len(cache) >= max_evaluations
         ):
             total += left + right + correction
+            err += np.abs(correction)
         else:
             panels += [(a, mid, left), (mid, b, right)]
-    return total, len(cache), ends, singular[0]
+    return total, err, len(cache), ends, singular[0]
 
 
 def _flat_end_motion(robot, Rs, z_end: float, height: float) -> tuple[np.ndarray, np.ndarray]:
@@ -716,7 +810,7 @@ def wfw_volume_gradient(
     if len(known) < 2:
         known = {float(z): trace(float(z)) for z in np.linspace(z0, z1, SCAN_LEVELS)}
     breaks = _type_changes(trace, known, z0, z1, BREAK_WIDTH * (z1 - z0))
-    total, nodes, ends, singular = _z_quadrature(
+    total, _, nodes, ends, singular = _z_quadrature(
         section_gradient, z0, z1, m, tol, max_evaluations, breaks
     )
     return _volume_result(robot, Rs, total, (z0, z1), nodes, ends, singular, t0)

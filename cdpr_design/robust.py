@@ -6,7 +6,11 @@ anchor coordinate within +-DA of its design value and every attachment coordinat
 normal by ``-(sum_k df_S/dtheta_k dtheta_k) / |grad f_S|`` to first order, and at worst
 inward by ``sum_k |df_S/dtheta_k| D_k / |grad f_S|`` (the exact shape derivative of
 :mod:`cdpr_design.gradient`). Integrated over the boundary and over z, that worst-case
-inset is ``loss``; :func:`guaranteed_volume` reports the nominal volume minus it.
+inset is ``loss``; :func:`guaranteed_volume` reports the nominal volume minus it.  The
+inset is integrated over z on the nominal volume's own cross-sections, nodes and rules
+(:class:`~cdpr_design.gradient.SectionTerms`, which the evaluator integrates beside the
+area), so it costs no cross-section of its own and comes with the quadrature's error
+estimate.
 
 The guarantee is first order: the neglected term is of second order in the tolerances
 (the arcs' curvature and the change of the derivatives). :func:`perturbed_robots` draws
@@ -26,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import InputError
-from .gradient import volume_gradient
+from .gradient import SectionTerms, workspace_gradient
 from .orientations import orientation_set
 from .workspace import evaluate_workspace
 
@@ -37,6 +41,7 @@ __all__ = [
     "perturbed_volumes",
     "worst_vertex",
     "tolerances",
+    "tolerance_terms",
 ]
 
 
@@ -50,6 +55,8 @@ class GuaranteedVolume:
         The nominal volume and its estimated error (the evaluator's).
     loss : float [m³]
         First-order worst-case volume lost to the tolerances.
+    loss_error : float [m³]
+        The estimated error of ``loss``'s quadrature over z (on the volume's nodes).
     guaranteed : float [m³]
         ``max(volume - loss, 0)``; 0 is "empty under tolerance".
     anchors, attachments : float [m]
@@ -62,6 +69,7 @@ class GuaranteedVolume:
     volume: float
     volume_error: float
     loss: float
+    loss_error: float
     guaranteed: float
     anchors: float
     attachments: float
@@ -78,6 +86,7 @@ class GuaranteedVolume:
         """A JSON-ready dict."""
         return {
             "tolerance_loss": self.loss,
+            "tolerance_loss_error": self.loss_error,
             "guaranteed_volume": self.guaranteed,
             "tolerance": [self.anchors, self.attachments],
             "empty_under_tolerance": self.empty,
@@ -105,6 +114,32 @@ def tolerances(anchors, attachments, where: str = "tolerance") -> tuple[float, f
     return out[0], out[1]
 
 
+def tolerance_terms(robot, orientations=None, *, anchors: float, attachments: float):
+    """What :func:`~cdpr_design.workspace.evaluate_workspace` integrates beside the area
+    (``section_terms``) so that :func:`guaranteed_volume` can reuse its workspace: the
+    volume gradient's integrand and the worst-case inset's at the tolerances [m]."""
+    da, db = tolerances(anchors, attachments)
+    return SectionTerms(robot, orientation_set(orientations), (da, db))
+
+
+def _carries(ws, robot, Rs, da: float, db: float) -> bool:
+    """Whether ``ws`` was evaluated with :func:`tolerance_terms` of these arguments."""
+    t = ws.section_terms
+    return (
+        isinstance(t, SectionTerms)
+        and ws.section_integrals is not None
+        and t.tolerance == (da, db)
+        and (
+            t.robot is robot
+            or (
+                np.array_equal(t.robot.base, robot.base)
+                and np.array_equal(t.robot.platform, robot.platform)
+            )
+        )
+        and np.array_equal(orientation_set(t.rotations), Rs)
+    )
+
+
 def guaranteed_volume(
     robot,
     orientations=None,
@@ -124,9 +159,12 @@ def guaranteed_volume(
     anchors, attachments : float [m]
         +- tolerance of every base anchor and every attachment coordinate.
     tol : float
-        The nominal volume's relative tolerance (the loss's quadrature uses 30 times it).
+        The nominal volume's relative tolerance, when it is evaluated here.
     workspace : Workspace, optional
-        The nominal workspace, if already evaluated (same robot and orientations).
+        The nominal workspace, if already evaluated (same robot and orientations).  One
+        evaluated with ``section_terms=tolerance_terms(robot, orientations, anchors=...,
+        attachments=...)`` costs nothing more; another is evaluated again with them
+        (its tolerance, on its z-range) for the loss.
 
     Returns
     -------
@@ -135,10 +173,11 @@ def guaranteed_volume(
     t0 = time.perf_counter()
     da, db = tolerances(anchors, attachments)
     Rs = orientation_set(orientations)
+    terms = SectionTerms(robot, Rs, (da, db))
     ws = (
         workspace
         if workspace is not None
-        else evaluate_workspace(robot, Rs, tol=tol, margin_samples=0)
+        else evaluate_workspace(robot, Rs, tol=tol, margin_samples=0, section_terms=terms)
     )
     m = robot.m
     if ws.z_range is None or ws.volume <= 0:
@@ -148,18 +187,27 @@ def guaranteed_volume(
             float(ws.volume_error),
             0.0,
             0.0,
+            0.0,
             da,
             db,
             zero,
             zero,
             time.perf_counter() - t0,
         )
-    grad = volume_gradient(robot, Rs, tol=30 * tol, workspace=ws, tolerance=(da, db))
+    carrier = (
+        ws
+        if _carries(ws, robot, Rs, da, db)
+        else evaluate_workspace(
+            robot, Rs, tol=ws.tol, z_range=ws.z_range, margin_samples=0, section_terms=terms
+        )
+    )
+    grad = workspace_gradient(carrier)
     guaranteed = max(float(ws.volume) - grad.loss, 0.0)
     return GuaranteedVolume(
         float(ws.volume),
         float(ws.volume_error),
         grad.loss,
+        grad.loss_error,
         guaranteed,
         da,
         db,

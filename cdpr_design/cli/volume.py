@@ -165,6 +165,13 @@ def result(args, prepared=None, limit=None) -> dict:
     robot = loaded.robot
     deadline = limit.at if limit is not None else None
     bar = progress_bar(args.json)
+    terms = None
+    if args.tolerance is not None:  # the guaranteed volume's inset, on the volume's own nodes
+        from ..robust import tolerance_terms
+
+        terms = tolerance_terms(
+            robot, orientations, anchors=args.tolerance[0], attachments=args.tolerance[1]
+        )
     try:
         ws = evaluate_workspace(
             robot,
@@ -177,6 +184,7 @@ def result(args, prepared=None, limit=None) -> dict:
             margin_samples=args.margin_samples,
             progress=bar.update if bar else None,
             deadline=deadline,
+            section_terms=terms,
         )
     finally:
         if bar:

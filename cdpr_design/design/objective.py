@@ -33,7 +33,7 @@ from ..errors import CdprError, InputError
 from ..limits.feasible import limited_wfw_volume
 from ..limits.taskbox import task_box_limits
 from ..limits.volume import limited_volumes
-from ..robust import guaranteed_volume
+from ..robust import guaranteed_volume, tolerance_terms
 from ..section import trace_slice
 from ..wfw import box_in_wfw, wfw_volume
 from ..workspace import evaluate_workspace
@@ -303,6 +303,11 @@ def _evaluate_quietly(config, robot, rotations, mount) -> tuple[dict, object]:
         task_box=config.task_box,
         margin_samples=config.margin_samples,
         orientation_volumes=config.orientation_volumes,
+        section_terms=None
+        if config.robust is None
+        else tolerance_terms(
+            robot, rotations, anchors=config.robust[0], attachments=config.robust[1]
+        ),  # the guaranteed volume's inset, on the volume's own nodes
     )
     row = dict(
         volume=float(ws.volume),

@@ -41,6 +41,7 @@ holds whatever lies between them.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -93,9 +94,11 @@ SET = -1
 
 
 def _trace_task(args):
-    robot, z, R, j, prune, hint = args
+    robot, z, R, j, prune, hint, keep = args
     sl = trace_slice(robot, z, R, prune=prune, hint=hint)
-    return j, z, record(j, sl), sl.boundary_curves
+    # a kept cross-section without its arrangement: its loops and arcs are what is read
+    kept = dataclasses.replace(sl, arrangement=None) if keep else None
+    return j, z, record(j, sl), sl.boundary_curves, kept
 
 
 class _Slicer:
@@ -106,7 +109,8 @@ class _Slicer:
     boundary of the nearest height traced before its batch (``trace_slice``'s ``hint``):
     along z the boundary keeps its curves between changes of arcs, and what the hint
     lacks the candidate checks add.  Hints come from earlier batches only, so the result
-    does not depend on the number of workers."""
+    does not depend on the number of workers.  The traced cross-sections of orientation
+    ``keep`` (None: none) are kept whole in ``sections`` (without their arrangements)."""
 
     def __init__(
         self,
@@ -117,6 +121,7 @@ class _Slicer:
         prune=(False, False),
         deadline=None,
         auto=False,
+        keep=None,
     ):
         self.robot, self.R, self.workers, self.progress = robot, rotations, workers, progress
         self.deadline = deadline  # time.monotonic() past which no cross-section is started
@@ -129,6 +134,8 @@ class _Slicer:
         self.critical: dict[
             tuple[int, float], list
         ] = {}  # the changes each record predicts (heights [m])
+        self.keep = keep
+        self.sections: dict[tuple[int, float], object] = {}  # (keep, z) -> Slice
         self.pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
 
     def _hint(self, j: int, z: float):
@@ -148,6 +155,7 @@ class _Slicer:
                 j,
                 None if self.auto else self.prune[j == SET],
                 self._hint(j, z),
+                j == self.keep,
             )
             for j, z in todo
         ]
@@ -161,9 +169,11 @@ class _Slicer:
                 for a in args
                 if check_deadline(self.deadline, "while tracing cross-sections") is None
             )
-        for j, z, rec, curves in results:
+        for j, z, rec, curves, kept in results:
             self.cache[(j, z)] = rec
             self.curves[(j, z)] = curves
+            if kept is not None:
+                self.sections[(j, z)] = kept
             if self.progress:
                 self.progress(len(self.cache))
             if self.pool:  # between the workers' results (the serial path checks before each)
@@ -318,13 +328,14 @@ def _z_bounds(robot, R) -> tuple[float, float]:
     return float(a[:, 2].min()), float(a[:, 2].max())
 
 
-def _clipped(a: float, b: float, ranges, q: int) -> list:
+def _clipped(a: float, b: float, ranges, q: int, width: int) -> list:
     """(component, (lo, hi)) for the parts of the gap [a, b] inside each integrand's
     non-empty z-ranges: a gap found by one cross-section can cross where another's area
     jumps to zero (an orientation's face).  Components 0..q-1 follow their own probe's
-    ranges; the set's moments (q..q+2) follow the set's (the last probe)."""
+    ranges; the set's moments and section terms (q..width-1) follow the set's (the last
+    probe)."""
     out = []
-    for k in range(q + 3):
+    for k in range(width):
         for lo, hi in ranges[min(k, q - 1)]:
             lo, hi = max(a, lo), min(b, hi)
             if hi > lo:
@@ -346,6 +357,7 @@ def evaluate_workspace(
     prune: bool | None = None,
     orientation_volumes: bool = False,
     deadline: float | None = None,
+    section_terms=None,
 ) -> Workspace:
     """Volume and shape of the wrench-closure workspace over an orientation set.
 
@@ -380,6 +392,14 @@ def evaluate_workspace(
         cross-sections.
     deadline : float, optional
         A ``time.monotonic()`` value: no cross-section is started after it.
+    section_terms : callable, optional
+        ``section_terms(section) -> (k,)`` array of a traced cross-section of the set
+        (a :class:`~cdpr_design.section.Slice` without its arrangement), e.g. the volume
+        gradient's integrand (:class:`~cdpr_design.gradient.SectionTerms`): integrated
+        over z beside the area, on the volume's own nodes and with the same rules
+        (trapezoids across the brackets included), without driving the refinement;
+        ``Workspace.section_integrals`` and ``section_errors`` hold the integrals and
+        their error estimates.  It is called once per quadrature node, in this process.
 
     Returns
     -------
@@ -429,7 +449,16 @@ def evaluate_workspace(
     ids = [j for j in own if j != set_id] + [
         set_id
     ]  # the integrand's order: orientations, then the set
-    slicer = _Slicer(robot, Rs, int(workers), progress, prune, deadline, auto)
+    slicer = _Slicer(
+        robot,
+        Rs,
+        int(workers),
+        progress,
+        prune,
+        deadline,
+        auto,
+        keep=set_id if section_terms is not None else None,
+    )
     aborted = False
     try:
 
@@ -449,6 +478,18 @@ def evaluate_workspace(
                 set(levels) | {c + d for c in faces for d in (-eps, 0.0, eps) if lo <= c + d <= hi}
             )
         slicer.get([(j, z) for j in ids for z in levels])  # one batch
+
+        terms: dict[float, np.ndarray] = {}  # z -> section_terms of the set's cross-section
+
+        def terms_at(z):
+            if z not in terms:
+                terms[z] = np.atleast_1d(
+                    np.asarray(section_terms(slicer.sections[(set_id, z)]), dtype=float)
+                )
+            return terms[z]
+
+        n_terms = len(terms_at(levels[0])) if section_terms is not None and levels else 0
+        width = len(ids) + 3 + n_terms  # the integrand's components
 
         # the type and area of each traced cross-section (the set has changes of its
         # own: it can be empty where no orientation is, and its arcs change owner)
@@ -490,14 +531,17 @@ def evaluate_workspace(
         def integrand(z):
             if z not in values:
                 recs = slicer.get([(j, z) for j in ids])
-                values[z] = np.array(
-                    [r.area for r in recs] + list(moments(recs[-1])) + [recs[-1].area * z]
+                values[z] = np.concatenate(
+                    [
+                        [r.area for r in recs] + list(moments(recs[-1])) + [recs[-1].area * z],
+                        terms_at(z) if n_terms else [],
+                    ]
                 )
             return values[z].copy()
 
         # integrate between the changes of type found so far; the nodes may reveal
         # more (a type that the scan stepped over): bracket them and integrate again
-        total, err, nodes, ranges = np.zeros(q + 3), np.zeros(q + 3), [], [[] for _ in probes]
+        total, err, nodes, ranges = np.zeros(width), np.zeros(width), [], [[] for _ in probes]
         segments: list = []  # the quadrature's, carried into the next round (its nodes reused)
         for rounds in range(MAX_ROUNDS + 1):
             changed = [
@@ -539,10 +583,10 @@ def evaluate_workspace(
             total, err, nodes = (
                 simpson(slicer, ids, pieces, tol, integrand, drive=q, kind=kind, carry=segments)
                 if pieces
-                else (np.zeros(q + 3), np.zeros(q + 3), [])
+                else (np.zeros(width), np.zeros(width), [])
             )
             for a, b in gaps:  # the trapezoid, for each integrand over its own non-empty part
-                for k, (lo_k, hi_k) in _clipped(a, b, ranges, q):
+                for k, (lo_k, hi_k) in _clipped(a, b, ranges, q, width):
                     ends = integrand(lo_k), integrand(hi_k)
                     total[k] += 0.5 * (hi_k - lo_k) * (ends[0][k] + ends[1][k])
                     err[k] += abs(ends[1][k] - ends[0][k]) * (hi_k - lo_k)
@@ -560,6 +604,8 @@ def evaluate_workspace(
             for a, b in brs:
                 if not (known[k][a][0] and known[k][b][0]):
                     err[[k, q - 1]] += abs(known[k][b][1] - known[k][a][1]) * (b - a)
+                    if n_terms and k == q - 1:  # the set's terms, likewise
+                        err[q + 3 :] += np.abs(terms_at(a if known[k][a][0] else b)) * (b - a)
         records = sorted(slicer.cache.values(), key=lambda r: (r.orientation_id, r.z))
         at_nodes = set(nodes)
         set_records = [
@@ -623,6 +669,9 @@ def evaluate_workspace(
             else records,
             evaluations=len(slicer.cache),
             seconds=time.perf_counter() - t0,
+            section_terms=section_terms,
+            section_integrals=total[q + 3 :].copy() if section_terms is not None else None,
+            section_errors=err[q + 3 :].copy() if section_terms is not None else None,
         )
     except TimeLimitReached as exc:
         aborted = True

@@ -150,6 +150,10 @@ class Workspace:
         SliceRecord, sorted by (orientation_id, z)
     evaluations : int
     seconds : float
+    section_terms : callable | None
+        The ``section_terms`` asked of the evaluator (not written to files)
+    section_integrals, section_errors : np.ndarray | None
+        (k,): their integrals over z and error estimates; None when not asked
     """
 
     robot: str
@@ -172,6 +176,9 @@ class Workspace:
     slices: list = field(default_factory=list)  # SliceRecord, sorted by (orientation_id, z)
     evaluations: int = 0
     seconds: float = 0.0
+    section_terms: object = None  # the evaluator's section_terms (not written to files)
+    section_integrals: np.ndarray | None = None  # (k,) their integrals over z
+    section_errors: np.ndarray | None = None  # (k,) their error estimates
 
     @property
     def empty(self) -> bool:
