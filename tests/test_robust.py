@@ -12,8 +12,15 @@ import pytest
 import shapely
 
 from cdpr_design import InputError, evaluate_workspace, library, rpy, trace_slice
-from cdpr_design.gradient import area_gradient
-from cdpr_design.robust import guaranteed_volume, perturbed_volumes, tolerances, worst_vertex
+from cdpr_design.gradient import area_gradient, volume_gradient, workspace_gradient
+from cdpr_design.robust import (
+    guaranteed_volume,
+    perturbed_volumes,
+    tolerance_terms,
+    tolerances,
+    worst_vertex,
+)
+from cdpr_design.testing.robots import perturbed_robot
 from tests.common import assert_bad_input
 from tests.common import run_cli as run
 
@@ -60,6 +67,46 @@ def test_guaranteed_volume_lies_below_every_robot_built_within_the_tolerances():
     # the first-order worst corner loses sum |dV/dtheta| D
     linear = np.abs(g.base).sum() * 5e-3 + np.abs(g.platform).sum() * 1e-3
     assert g.volume - corner == pytest.approx(linear, rel=0.1)
+
+
+def test_the_inset_integrated_on_the_volumes_nodes_matches_a_quadrature_of_its_own():
+    """The evaluator integrates the inset and the gradient beside the area (section_terms)
+    without changing the volume; against volume_gradient's adaptive quadrature on
+    cross-sections of its own, they agree within the error estimates.  A slab of the
+    workspace of an orientation set: no flat end, where the inset grows as 1/distance."""
+    robot, slab = perturbed_robot(), (0.2, 0.8)
+    Rs = np.stack([rpy(0.0, 0.0, 0.0), rpy(4.0, -3.0, 6.0)])
+    da, db = 5e-3, 1e-3
+    terms = tolerance_terms(robot, Rs, anchors=da, attachments=db)
+    ws = evaluate_workspace(
+        robot, Rs, tol=1e-3, margin_samples=0, z_range=slab, section_terms=terms
+    )
+    plain = evaluate_workspace(robot, Rs, tol=1e-3, margin_samples=0, z_range=slab)
+    assert (ws.volume, ws.volume_error) == (plain.volume, plain.volume_error)
+    assert np.array_equal(ws.profile["z"], plain.profile["z"])
+    g = workspace_gradient(ws)
+    ref = volume_gradient(robot, Rs, workspace=ws, tol=3e-3, z_range=slab, tolerance=(da, db))
+    assert 0 < g.loss_error < 0.01 * g.loss
+    assert abs(g.loss - ref.loss) <= g.loss_error + ref.loss_error
+    scale = max(np.abs(ref.base).max(), np.abs(ref.platform).max())
+    assert np.abs(g.vector - ref.vector).max() <= 3e-3 * scale
+    got = guaranteed_volume(robot, Rs, anchors=da, attachments=db, workspace=ws)
+    assert (got.loss, got.loss_error) == (g.loss, g.loss_error)
+    assert got.guaranteed == ws.volume - g.loss
+    # a workspace evaluated without the terms: they are integrated on its z-range
+    again = guaranteed_volume(robot, Rs, anchors=da, attachments=db, workspace=plain)
+    assert abs(again.loss - g.loss) <= again.loss_error + g.loss_error
+
+
+def test_the_inset_does_not_depend_on_the_number_of_workers():
+    robot = library.load("IPAnema 2")
+    terms = tolerance_terms(robot, anchors=5e-3, attachments=1e-3)
+    one, two = (
+        evaluate_workspace(robot, tol=1e-3, margin_samples=0, workers=w, section_terms=terms)
+        for w in (1, 2)
+    )
+    assert np.array_equal(one.section_integrals, two.section_integrals)
+    assert np.array_equal(one.section_errors, two.section_errors)
 
 
 def test_tolerances_that_remove_the_workspace_are_an_answer():
