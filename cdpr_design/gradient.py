@@ -74,6 +74,9 @@ FLAT_END_CABLES = 1e-3
 BREAK_WIDTH = 1e-6
 #: WFW without a volume's cross-sections: heights scanned for those changes.
 SCAN_LEVELS = 17
+#: The loss density's 1/distance term at a face is measured at this fraction of the z
+#: bound's height from the face, and at twice it (the density's constant term eliminated).
+FACE_PROBE = 1e-5
 
 
 @lru_cache(maxsize=2)
@@ -404,7 +407,15 @@ class SectionTerms:
     """The volume gradient's integrand at a traced cross-section, as
     :func:`~cdpr_design.workspace.evaluate_workspace` integrates it beside the area
     (``section_terms``): ``[dA/dA_i, dA/db_i (row-major, 6m), loss]`` of
-    :func:`area_gradient` (``loss`` 0 without a ``tolerance``).
+    :func:`area_gradient` (``loss`` 0 without a ``tolerance``), less the loss's
+    ``c / |z - z_f|`` term next to each face (``faces``).
+
+    Next to a face (the plane z_f of >= 4 horizontal cables), moving one of its cables
+    breaks their coplanarity, and the arcs there move by ~ 1/|z - z_f|: the worst-case
+    loss density grows as ``c / |z - z_f|``, whose integral diverges.  The first-order
+    inset cannot remove more than the cross-section, so :func:`workspace_gradient` takes
+    ``min(c / |z - z_f|, A_f)`` in closed form (``A_f`` the area next to the face) and the
+    quadrature integrates the rest, which is smooth.
 
     Attributes
     ----------
@@ -415,19 +426,79 @@ class SectionTerms:
         (DA, DB) [m], as for :func:`area_gradient`
     singular : dict
         z [m] -> boundary segments skipped there (filled as the cross-sections come)
+    faces : tuple
+        (z_f [m], side +-1, c [m³], A_f [m²]) of each face with a non-empty side
+        (:func:`_face_terms`; none without a tolerance)
     """
 
     robot: object
     rotations: np.ndarray
     tolerance: tuple | None = None
     singular: dict = field(default_factory=dict)
+    faces: tuple = field(init=False, default=())
+
+    def __post_init__(self):
+        Rs = orientation_set(self.rotations)
+        object.__setattr__(self, "rotations", Rs)
+        if self.tolerance is not None:
+            object.__setattr__(self, "faces", _face_terms(self.robot, Rs, self.tolerance))
 
     def __call__(self, section) -> np.ndarray:
         ag = area_gradient(
             self.robot, section.z, self.rotations, section=section, tolerance=self.tolerance
         )
         self.singular[float(section.z)] = ag.singular
-        return np.concatenate([ag.base.ravel(), ag.platform.ravel(), [ag.loss]])
+        z = float(section.z)
+        loss = ag.loss - sum(
+            c / abs(z - zf) for zf, side, c, _ in self.faces if side * (z - zf) > 0
+        )
+        return np.concatenate([ag.base.ravel(), ag.platform.ravel(), [loss]])
+
+
+def _face_terms(robot, Rs: np.ndarray, tolerance) -> tuple:
+    """(z_f, side, c, A_f) of :class:`SectionTerms`: for each face of an orientation of
+    ``Rs`` inside the z bound and each side where the cross-section is not empty, ``c``
+    from the loss density l at distances d (``FACE_PROBE`` times the height) and 2 d
+    (``d l(d) = c + b d``: ``c = 2 d l(d) - 2 d l(2 d)``), and ``A_f`` the area at d."""
+    from .section.minors import face_heights
+
+    zb = np.array(
+        [
+            [
+                (robot.base - robot.platform @ R.T)[:, 2].min(),
+                (robot.base - robot.platform @ R.T)[:, 2].max(),
+            ]
+            for R in Rs
+        ]
+    )
+    lo, hi = float(zb[:, 0].min()), float(zb[:, 1].max())
+    d = FACE_PROBE * (hi - lo)
+    out = []
+    for zf in sorted({c for R in Rs for c, _ in face_heights(robot, R)}):
+        for side in (-1.0, 1.0):
+            z = zf + side * d
+            if not lo <= z <= hi:
+                continue
+            ag = area_gradient(robot, z, Rs, tolerance=tolerance)
+            if ag.area > 0:  # d l(d) = c + b d: c by Richardson from d and 2 d
+                twice = area_gradient(robot, zf + 2 * side * d, Rs, tolerance=tolerance)
+                c = 2 * d * ag.loss - 2 * d * twice.loss
+                out.append((float(zf), side, c, ag.area))
+    return tuple(out)
+
+
+def _face_loss(faces, z0: float, z1: float) -> float:
+    """The integral over [z0, z1] [m] of ``min(c / |z - z_f|, A_f)`` on each face's side
+    (:class:`SectionTerms`) [m³]."""
+    total = 0.0
+    for zf, side, c, area in faces:
+        a, b = sorted((side * (z0 - zf), side * (z1 - zf)))
+        a, b = max(a, 0.0), max(b, 0.0)  # distances from the face on its side
+        if b <= a or c <= 0:
+            continue
+        knee = c / area  # where c / d meets the area
+        total += area * max(min(knee, b) - a, 0.0) + c * np.log(b / max(a, knee)) * (b > knee)
+    return float(total)
 
 
 def workspace_gradient(workspace) -> VolumeGradient:
@@ -461,6 +532,7 @@ def workspace_gradient(workspace) -> VolumeGradient:
     z0, z1 = map(float, workspace.z_range)
     ends = {0.0: float(area[z == z0][0]), 1.0: float(area[z == z1][0])}
     total = np.concatenate([[workspace.volume], workspace.section_integrals])
+    total[-1] += _face_loss(terms.faces, z0, z1)
     singular = sum(terms.singular.get(float(h), 0) for h in z)
     return _volume_result(
         robot,

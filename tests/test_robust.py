@@ -98,6 +98,47 @@ def test_the_inset_integrated_on_the_volumes_nodes_matches_a_quadrature_of_its_o
     assert abs(again.loss - g.loss) <= again.loss_error + g.loss_error
 
 
+def test_the_inset_next_to_a_face_does_not_depend_on_the_quadratures_nodes():
+    """IPAnema 2's workspace ends at two faces (4 horizontal cables each), where the
+    loss density grows as c / distance: less that term, what is left stays bounded from 1 cm
+    to 0.1 mm of the faces, and the loss, its closed form next to the faces included,
+    agrees on the nodes of two tolerances within their error estimates."""
+    robot = library.load("IPAnema 2")
+    terms = tolerance_terms(robot, anchors=5e-3, attachments=1e-3)
+    assert [(zf, side) for zf, side, _, _ in terms.faces] == [(0.25, 1.0), (4.75, -1.0)]
+    for zf, side, c, _ in terms.faces:
+        rest = [
+            area_gradient(robot, zf + side * d, None, tolerance=(5e-3, 1e-3)).loss - c / d
+            for d in (1e-4, 1e-3, 1e-2)
+        ]  # [m²], beside c / d = 300 to 3 m² (c to 2.5e-4: the density to 1e-4 of itself)
+        assert max(rest) - min(rest) < 0.1 and max(np.abs(rest)) < 1.0, rest
+    coarse, fine = (
+        guaranteed_volume(robot, anchors=5e-3, attachments=1e-3, tol=t) for t in (1e-3, 1e-4)
+    )
+    assert abs(coarse.loss - fine.loss) <= coarse.loss_error + fine.loss_error
+    assert coarse.loss_error < 1e-3 * coarse.loss
+
+
+def test_the_face_term_in_closed_form():
+    from scipy.integrate import quad
+
+    from cdpr_design.gradient import _face_loss
+
+    faces = ((0.25, 1.0, 0.04, 34.0), (4.75, -1.0, 0.03, 36.0))
+    for z0, z1 in ((0.25, 4.75), (0.25 + 1e-9, 4.75 - 1e-9), (0.2501, 2.0), (1.0, 4.7)):
+        expected = sum(
+            quad(
+                lambda z: min(c / abs(z - zf), a) if side * (z - zf) > 0 else 0.0,
+                z0,
+                z1,
+                points=[zf + side * c / a],
+                limit=200,
+            )[0]
+            for zf, side, c, a in faces
+        )
+        assert _face_loss(faces, z0, z1) == pytest.approx(expected, rel=1e-7)
+
+
 def test_the_inset_does_not_depend_on_the_number_of_workers():
     robot = library.load("IPAnema 2")
     terms = tolerance_terms(robot, anchors=5e-3, attachments=1e-3)
