@@ -428,7 +428,7 @@ class SectionTerms:
         z [m] -> boundary segments skipped there (filled as the cross-sections come)
     faces : tuple
         (z_f [m], side +-1, c [m³], A_f [m²]) of each face with a non-empty side
-        (:func:`_face_terms`; none without a tolerance)
+        (measured next to the face; none without a tolerance)
     """
 
     robot: object
@@ -507,7 +507,7 @@ def workspace_gradient(workspace) -> VolumeGradient:
 
     The evaluator integrated the terms on its own nodes, with its rules and error
     estimates (:func:`~cdpr_design.workspace.evaluate_workspace`), so no cross-section is
-    traced here; a flat end's motion (:func:`_flat_end_motion`) is added as in
+    traced here; a flat end's motion is added as in
     :func:`volume_gradient`.  ``volume`` is the workspace's, ``nodes`` its quadrature's
     heights, ``loss_error`` the estimate of the loss's integral, ``seconds`` this
     function's own time (the terms' is in the evaluation's).

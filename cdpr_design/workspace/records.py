@@ -150,7 +150,7 @@ class Workspace:
         SliceRecord, sorted by (orientation_id, z)
     evaluations : int
     seconds : float
-    section_terms : callable | None
+    section_terms : object
         The ``section_terms`` asked of the evaluator (not written to files)
     section_integrals, section_errors : np.ndarray | None
         (k,): their integrals over z and error estimates; None when not asked
