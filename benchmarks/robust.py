@@ -92,6 +92,7 @@ def main() -> None:
                 "time_ratio": t_guaranteed / t_volume,
                 "guaranteed": g.guaranteed,
                 "loss": g.loss,
+                "loss_error": g.loss_error,
                 "sampled_min": float(sampled.min()),
                 "worst_corner": corner,
                 "below_every_robot": bool(g.guaranteed < worst),

@@ -321,7 +321,10 @@ class VolumeGradient:
     loss : float
         First-order worst-case volume lost to the tolerances asked for [m³]
     loss_error : float
-        The quadrature's error estimate of ``loss`` [m³]
+        The quadrature's error estimate of ``loss`` [m³]: on a workspace's nodes
+        (:func:`workspace_gradient`), the evaluator's; of :func:`volume_gradient`, the sum
+        of its panels' Richardson corrections, which the integrand's kinks (changes of
+        arcs) can exceed by ten times
     """
 
     volume: float  # by the gradient's own quadrature [m³] (compare with the evaluator's)
@@ -335,7 +338,7 @@ class VolumeGradient:
     singular: int
     seconds: float
     loss: float = 0.0  # first-order worst-case volume lost to the tolerances asked for [m³]
-    loss_error: float = 0.0  # the quadrature's error estimate of loss [m³]
+    loss_error: float = 0.0  # the quadrature's error estimate of loss [m³] (see above)
 
     @property
     def vector(self) -> np.ndarray:

@@ -399,7 +399,8 @@ def evaluate_workspace(
         over z beside the area, on the volume's own nodes and with the same rules
         (trapezoids across the brackets included), without driving the refinement;
         ``Workspace.section_integrals`` and ``section_errors`` hold the integrals and
-        their error estimates.  It is called once per quadrature node, in this process.
+        their error estimates.  It is called once per height integrated at (and at the
+        lowest scan level, for its length), in this process.
 
     Returns
     -------
