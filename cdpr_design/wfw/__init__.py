@@ -11,7 +11,7 @@ on exact cross-sections), :mod:`.volume` (volume over z), :mod:`.certificate` (t
 proven inside), :mod:`~cdpr_design.wfw.types` (the values returned).
 """
 
-from importlib import import_module
+from .._lazy import lazy_names
 
 #: Where each public name lives.  The names load on first use (PEP 562): importing a light
 #: submodule (:mod:`.wrench_set`, :mod:`.types`) loads none of the numba kernels.
@@ -37,19 +37,4 @@ _HOMES = {
 __all__ = list(_HOMES)
 
 
-def __getattr__(name: str):
-    home = _HOMES.get(name)
-    if home is None:
-        try:  # a submodule: cdpr_design.wfw.area ...
-            return import_module(f"{__name__}.{name}")
-        except ModuleNotFoundError as exc:
-            if exc.name != f"{__name__}.{name}":
-                raise
-            raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    value = getattr(import_module(f"{__name__}.{home}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = lazy_names(__name__, _HOMES, globals())
