@@ -24,6 +24,7 @@ every robot built within the tolerances.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 
@@ -40,6 +41,7 @@ __all__ = [
     "perturbed_robots",
     "perturbed_volumes",
     "worst_vertex",
+    "second_order_term",
     "tolerances",
     "tolerance_terms",
 ]
@@ -64,6 +66,9 @@ class GuaranteedVolume:
     base, platform : ndarray, shape (m, 3) [m³/m]
         dV/dA_i and dV/db_i, the sensitivity of the nominal volume.
     seconds : float
+    second_order : float or None [m³]
+        The neglected second-order term, estimated along the worst corner of the tolerance
+        box (:func:`second_order_term`); None when not computed.
     """
 
     volume: float
@@ -76,6 +81,15 @@ class GuaranteedVolume:
     base: np.ndarray
     platform: np.ndarray
     seconds: float
+    second_order: float | None = None
+
+    @property
+    def error(self) -> float | None:
+        """Estimated error of ``guaranteed`` [m³]: the nominal volume's, the loss's
+        quadrature and the second-order term; None without the second-order term."""
+        if self.second_order is None:
+            return None
+        return self.volume_error + self.loss_error + abs(self.second_order)
 
     @property
     def empty(self) -> bool:
@@ -88,6 +102,8 @@ class GuaranteedVolume:
             "tolerance_loss": self.loss,
             "tolerance_loss_error": self.loss_error,
             "guaranteed_volume": self.guaranteed,
+            "guaranteed_volume_error": self.error,
+            "tolerance_second_order": self.second_order,
             "tolerance": [self.anchors, self.attachments],
             "empty_under_tolerance": self.empty,
             "sensitivity_base": self.base.tolist(),
@@ -223,6 +239,29 @@ def worst_vertex(robot, result: GuaranteedVolume):
     return robot.replace(
         base=robot.base - result.anchors * np.sign(result.base),
         platform=robot.platform - result.attachments * np.sign(result.platform),
+    )
+
+
+def second_order_term(robot, result: GuaranteedVolume, orientations=None, *, tol: float = 1e-4):
+    """``result`` with its second-order term [m³]: the volume of :func:`worst_vertex`
+    minus its first-order prediction, ``volume - sum_k |dV/dtheta_k| D_k``.  It measures
+    the curvature of the volume along the direction that loses most; the guarantee's
+    neglected term is of that order (:attr:`GuaranteedVolume.error`).  Costs one more
+    volume (relative tolerance ``tol``)."""
+    t0 = time.perf_counter()
+    if result.volume <= 0:
+        return dataclasses.replace(result, second_order=0.0)
+    corner = evaluate_workspace(
+        worst_vertex(robot, result), orientation_set(orientations), tol=tol, margin_samples=0
+    ).volume
+    first = (
+        result.anchors * np.abs(result.base).sum()
+        + result.attachments * np.abs(result.platform).sum()
+    )
+    return dataclasses.replace(
+        result,
+        second_order=float(corner - (result.volume - first)),
+        seconds=result.seconds + time.perf_counter() - t0,
     )
 
 

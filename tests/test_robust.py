@@ -16,6 +16,7 @@ from cdpr_design.gradient import area_gradient, volume_gradient, workspace_gradi
 from cdpr_design.robust import (
     guaranteed_volume,
     perturbed_volumes,
+    second_order_term,
     tolerance_terms,
     tolerances,
     worst_vertex,
@@ -181,6 +182,8 @@ def test_volume_tolerance_command(capsys):
     assert code == 0 and 0 < data["guaranteed_volume"] < data["volume"]
     assert data["tolerance"] == [5e-3, 1e-3] and not data["empty_under_tolerance"]
     assert np.shape(data["sensitivity_base"]) == (8, 3)
+    second = data["tolerance_second_order"]
+    assert data["guaranteed_volume_error"] >= abs(second) > 0
     code, out, _ = run(
         capsys,
         "volume",
@@ -194,6 +197,19 @@ def test_volume_tolerance_command(capsys):
         "0.4",
     )
     assert code == 0 and "empty under tolerance" in out
+
+
+def test_the_second_order_term_is_of_second_order():
+    """IPAnema 2: the worst corner's volume against its first-order prediction quarters
+    when the tolerances halve (volumes to 1e-7, far below the term)."""
+    robot = library.load("IPAnema 2")
+    terms = []
+    for scale in (1.0, 0.5):
+        g = guaranteed_volume(robot, anchors=5e-3 * scale, attachments=1e-3 * scale, tol=1e-7)
+        g = second_order_term(robot, g, tol=1e-7)
+        assert g.error == pytest.approx(g.volume_error + g.loss_error + abs(g.second_order))
+        terms.append(g.second_order)
+    assert terms[1] > 0 and terms[0] / terms[1] == pytest.approx(4.0, rel=0.05)
 
 
 @pytest.mark.parametrize(

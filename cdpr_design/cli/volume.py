@@ -206,7 +206,7 @@ def result(args, prepared=None, limit=None) -> dict:
             deadline, "after the workspace"
         )  # nothing more is started past the deadline
         if args.tolerance is not None:
-            from ..robust import guaranteed_volume
+            from ..robust import guaranteed_volume, second_order_term
 
             robust = guaranteed_volume(
                 robot,
@@ -216,6 +216,7 @@ def result(args, prepared=None, limit=None) -> dict:
                 tol=args.tol,
                 workspace=ws,
             )
+            robust = second_order_term(robot, robust, orientations, tol=args.tol)
         if args.interference:
             from ..limits.volume import limited_volumes
 
@@ -339,8 +340,10 @@ def text(s: dict, args) -> str:
             )
         else:
             lines.append(
-                f"  guaranteed volume {s['guaranteed_volume']:.8g} m³ for every robot built "
-                f"within {within} (first-order worst-case loss {s['tolerance_loss']:.6g} m³, "
+                f"  guaranteed volume {s['guaranteed_volume']:.8g} ± "
+                f"{s['guaranteed_volume_error']:.2g} m³ for every robot built within {within} "
+                f"(first-order worst-case loss {s['tolerance_loss']:.6g} m³, second-order term "
+                f"{s['tolerance_second_order']:.2g} m³ at the worst corner, "
                 f"{s['seconds_tolerance']:.2f} s)"
             )
     if "task_box" in s:
