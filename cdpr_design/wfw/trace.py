@@ -1008,7 +1008,10 @@ def _ascend_from(plane: Plane, traced: _Traced, xs, ys, fs, h: float, trace_from
     for x, y, f in sorted(zip(xs[out], ys[out], fs[out]), key=lambda t: -t[2])[:limit]:
         if traced.inside(np.array([x]), np.array([y]))[0]:
             continue
-        if ascend(plane.P, plane.sc, x, y, h, 200, res):
+        if (
+            ascend(plane.P, plane.sc, x, y, h, 200, res)
+            and not traced.inside(res[:1], res[1:2])[0]
+        ):  # climbed into a component not traced yet
             root(plane.P, plane.sc, res[0], res[1], res[2], x, y, f, tol, root_at)
             if trace_from(root_at.copy()):
                 found += 1
@@ -1181,8 +1184,13 @@ def _cover(plane: Plane, traced: _Traced, first, budget: int, trace_from, memo=N
         # undecided: climb from the ones nearest to positive within eight half-sizes of them
         xs, ys, h, fs = (np.concatenate(a) for a in zip(*dropped))
         k = np.flatnonzero(fs <= 0)
-        near = np.array([traced.distance(xs[i], ys[i]) for i in k]) <= 8 * h[k]
-        k = k[near]
+        k = k[~traced.inside(xs[k], ys[k])]
+        near = [
+            i
+            for i in k[np.argsort(-fs[k], kind="stable")][: 8 * LEFT_CLIMBS]
+            if traced.distance(xs[i], ys[i]) <= 8 * h[i]
+        ][:LEFT_CLIMBS]
+        k = np.array(near, dtype=np.int64)
         found += _ascend_from(
             plane, traced, xs[k], ys[k], fs[k], 0.5 * float(h.min()), trace_from, LEFT_CLIMBS
         )
