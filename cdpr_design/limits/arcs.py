@@ -3,26 +3,28 @@ passes.
 
 A traced cross-section (WCW or WFW) is bounded by exact arcs; the limits cut its polygon
 (the arcs' points joined by chords).  Between chord ``a -> b`` and its arc lies a **lens**:
-the arc's ``½ ∫ (x dy - y dx)`` minus the chord's, ``-|b - a| ∫_0^1 u(t) dt`` with the arc
-the graph ``a + t (b - a) + u(t) e`` over its chord (``e`` the chord's left normal: the
-region is on the left), by Gauss–Legendre on 20 nodes.  A chord near which no limit
-passes (farther than its length from every limit's boundary) has its whole lens on one
-side of every limit: the one of its inner side.  The chords near a limit are halved on
-their arc until their lenses are below rounding; then the exact area of any part the
-limits keep is
+the arc's ``½ ∫ (x dy - y dx)`` minus the chord's.  A chord near which no limit passes
+(farther than its length from every limit's boundary) has its whole lens on one side of
+every limit: the one of its inner side.  The chords near a limit are halved on their arc
+until their lenses are below rounding; then the exact area of any part the limits keep is
 
     exact - (polygon - kept polygon) - Σ lens of the chords whose inner side is removed.
 
+The removed chords' lenses are summed by runs: consecutive chords on one arc, their lenses
+together the arc's integral over the run minus its polyline's.
+
 WCW arcs lie on ``det [l_i ; (R b_i) x l_i] = 0`` for their 6-set: restricted to a line
-it is a cubic, fitted on four points and solved by Newton.  WFW arcs are followed on
-their term by :func:`~cdpr_design.wfw.follow.project` and integrated by
-:func:`~cdpr_design.wfw.area.piece_integrals`, as the WFW's area is.
+it is a cubic, fitted on four points and solved by Newton; each chord's lens is
+``-|b - a| ∫_0^1 u(t) dt`` with the arc the graph ``a + t (b - a) + u(t) e`` over it
+(``e`` the chord's left normal: the region is on the left), by Gauss–Legendre on 20
+nodes.  WFW arcs are followed on their term by :func:`~cdpr_design.wfw.follow.project`
+and a run is integrated by :func:`~cdpr_design.wfw.area.piece_integrals`, as the WFW's
+area is (:func:`~cdpr_design.wfw.area.arc_lenses`, all the runs on one arc at once).
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -63,13 +65,18 @@ class ArcRings:
     keys : list of (k,) object arrays
         Per chord: the arc's curve (None for a straight one).
     lens : list of (k,) arrays [m²]
-        Per chord: its lens (NaN until asked for: :meth:`lenses`).
+        Per chord: its lens where known (0 on a straight chord, the estimate of a chord
+        settled by :func:`refine`), NaN elsewhere (summed by runs: :meth:`lens_sum`).
     exact : float
         The traced area [m²].
     size : float
         The cross-section's size [m] (the rounding scale).
     curve : object
-        ``lens(key, a, b)`` and ``middle(key, a, b)`` of chords a -> b (n, 2) on one curve.
+        ``lens(key, pts, offsets)``: the summed lenses (r,) of runs of chords on one arc,
+        run k the polyline ``pts[offsets[k]:offsets[k + 1]]``; ``middle(key, a, b)``: the
+        points of the arc over chords a -> b (n, 2).
+    runs : dict
+        The runs' summed lenses computed so far, by (ring, first chord, chords).
     """
 
     rings: list
@@ -79,6 +86,7 @@ class ArcRings:
     exact: float
     size: float
     curve: object
+    runs: dict = field(default_factory=dict)
 
     def record(self, z: float) -> SliceRecord:
         """A record of the rings (for :func:`~cdpr_design.workspace.records.geometry`)."""
@@ -88,22 +96,50 @@ class ArcRings:
         )
         return SliceRecord(0, float(z), self.exact, loops)
 
-    def lenses(self, i: int, idx: np.ndarray) -> np.ndarray:
-        """The lenses [m²] of chords ``idx`` of ring i (computed once)."""
-        v = self.lens[i]
-        todo = idx[np.isnan(v[idx])]
-        if len(todo):
-            p = self.rings[i]
-            q = np.roll(p, -1, axis=0)
-            v[todo] = _lenses(self.curve, list(self.keys[i][todo]), p[todo], q[todo])
-        return v[idx]
+    def lens_sum(self, i: int, chosen: np.ndarray) -> float:
+        """Σ lens [m²] of the chords ``chosen`` (bool (k,)) of ring i: the known ones, and
+        the others by runs (each run computed once)."""
+        v, keys, p = self.lens[i], self.keys[i], self.rings[i]
+        known = chosen & ~np.isnan(v)
+        total = float(np.sum(v[known]))
+        runs = [(i, s, n) for s, n in _runs(chosen & np.isnan(v), keys)]
+        todo: dict = {}
+        for r in runs:
+            if r not in self.runs:
+                todo.setdefault(keys[r[1]], []).append(r)
+        for key, group in todo.items():
+            k = len(p)
+            pts = np.concatenate([p[(s + np.arange(n + 1)) % k] for _, s, n in group])
+            offsets = np.cumsum([0] + [n + 1 for _, _, n in group])
+            self.runs.update(zip(group, self.curve.lens(key, pts, offsets)))
+        return total + float(sum(self.runs[r] for r in runs))
+
+
+def _runs(todo: np.ndarray, keys: np.ndarray) -> list:
+    """The maximal runs (first chord, chords) of consecutive chords ``todo`` (bool (k,)) on
+    one curve ``keys`` (k,) of a closed ring."""
+    k = len(todo)
+    if not todo.any():
+        return []
+    same = np.array([keys[j] == keys[j - 1] for j in range(k)], dtype=bool)
+    prev = np.roll(todo, 1)
+    cont = todo & prev & same  # the chord goes on from the previous one
+    starts = np.flatnonzero(todo & ~cont)
+    if not len(starts):  # the whole ring, one curve
+        return [(0, k)]
+    ends = np.flatnonzero(todo & ~np.roll(cont, -1))  # the last chord of each run
+    if ends[0] < starts[0]:  # the last run goes on past the ring's first point
+        ends = np.roll(ends, -1)
+    return [(int(s), int((e - s) % k) + 1) for s, e in zip(starts, ends)]
 
 
 def _lenses(curve, keys, a, b) -> np.ndarray:
+    """The lenses [m²] of the chords a -> b (n, 2) on ``keys`` (n,) (0 on a straight one)."""
     out = np.zeros(len(a))
     for k in {x for x in keys if x is not None}:
-        sel = np.array([x == k for x in keys], dtype=bool)
-        out[sel] = curve.lens(k, a[sel], b[sel])
+        sel = np.flatnonzero([x == k for x in keys])
+        pts = np.stack([a[sel], b[sel]], axis=1).reshape(-1, 2)
+        out[sel] = curve.lens(k, pts, 2 * np.arange(len(sel) + 1))
     return out
 
 
@@ -145,7 +181,9 @@ class _WcwCurves:
                 break
         return u * w
 
-    def lens(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    def lens(self, key, pts: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+        j = np.concatenate([np.arange(u, v - 1) for u, v in zip(offsets[:-1], offsets[1:])])
+        a, b = pts[j], pts[j + 1]
         d = b - a
         h = np.hypot(d[:, 0], d[:, 1])
         e = np.column_stack([-d[:, 1], d[:, 0]]) / np.where(h > 0, h, 1.0)[:, None]
@@ -158,7 +196,8 @@ class _WcwCurves:
             np.broadcast_to(0.5 * h[:, None], base.shape[:-1]),
             0.0,
         )
-        return np.where(h > 0, -h * (u @ wts), 0.0)
+        chords = np.where(h > 0, -h * (u @ wts), 0.0)
+        return np.add.reduceat(chords, offsets[:-1] - np.arange(len(offsets) - 1))
 
     def middle(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         d = b - a
@@ -222,62 +261,48 @@ def _straight_runs(pts: np.ndarray, keys: np.ndarray, tol: float) -> None:
 
 # -- WFW: the terms ----------------------------------------------------------------------------
 class _WfwCurves:
-    """The terms of a WFW cross-section; a key is (term, pattern bytes)."""
+    """The terms of a WFW cross-section; a key is (term, pattern bytes, loop, arc): the
+    numbers keep a run on one traced arc."""
 
     def __init__(self, plane):
         self.plane = plane
-        m = plane.m
-        self.g, self.kv, self.kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
 
-    def _tangent(self, tid, pat, p) -> np.ndarray:
-        from ..wfw.follow import evaluate
-
-        P = self.plane
-        evaluate(P.P, P.sc, tid, p[0], p[1], pat, True, self.g, self.kv, self.kg)
-        n = math.hypot(self.g[0], self.g[1])
-        return np.array([self.g[1] / n, -self.g[0] / n])
-
-    def lens(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        from ..wfw.area import GL10, GL20, piece_integrals
+    def lens(self, key, pts: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+        from ..wfw.area import GL10, GL20, arc_lenses
         from ..wfw.trace import AREA_TOL
 
-        tid, pat = key[0], np.frombuffer(key[1], dtype=np.int8).copy()
         P = self.plane
-        out = np.zeros(len(a))
-        acc = np.zeros(6)
-        for k in range(len(a)):
-            pts = np.ascontiguousarray(np.stack([a[k], b[k]]))
-            tans = np.ascontiguousarray(np.stack([self._tangent(tid, pat, p) for p in pts]))
-            acc[:] = 0.0
-            piece_integrals(
-                P.P,
-                P.sc,
-                tid,
-                pat,
-                pts,
-                tans,
-                float(a[k, 0]),
-                float(a[k, 1]),
-                AREA_TOL * P.size,
-                GL10[0],
-                GL10[1],
-                GL20[0],
-                GL20[1],
-                acc,
-            )
-            out[k] = acc[0]  # the chord's own term is 0 about its start
+        out = np.empty(len(offsets) - 1)
+        arc_lenses(
+            P.P,
+            P.sc,
+            key[0],
+            np.frombuffer(key[1], dtype=np.int8).copy(),
+            np.ascontiguousarray(pts, dtype=float),
+            np.ascontiguousarray(offsets, dtype=np.int64),
+            AREA_TOL * P.size,
+            GL10[0],
+            GL10[1],
+            GL20[0],
+            GL20[1],
+            out,
+        )
         return out
 
     def middle(self, key, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        from ..wfw.follow import project
+        from ..wfw.follow import project_middles
 
-        tid, pat = key[0], np.frombuffer(key[1], dtype=np.int8).copy()
         P = self.plane
-        res = np.empty(4)
-        out = 0.5 * (a + b)
-        for k in range(len(a)):
-            if project(P.P, P.sc, tid, pat, out[k, 0], out[k, 1], res):
-                out[k] = res[:2]
+        out = np.empty((len(a), 2))
+        project_middles(
+            P.P,
+            P.sc,
+            key[0],
+            np.frombuffer(key[1], dtype=np.int8).copy(),
+            np.ascontiguousarray(a, dtype=float),
+            np.ascontiguousarray(b, dtype=float),
+            out,
+        )
         return out
 
 
@@ -287,13 +312,13 @@ def wfw_rings(sl) -> ArcRings:
     rings, holes, keys = [], [], []
     for lp in sl.loops:
         pts, ks = [], []
-        for arc in lp.arcs:
+        for n, arc in enumerate(lp.arcs):
             pts.append(arc.points[:-1])
             if arc.kind == "bound":
                 key = None
             else:
                 pat = np.array(list(arc.signs) + [arc.side * v for v in arc.vertex], np.int8)
-                key = (int(arc.term), pat.tobytes())
+                key = (int(arc.term), pat.tobytes(), len(keys), n)
             ks += [key] * (len(arc.points) - 1)
         p = np.concatenate(pts) if pts else np.zeros((0, 2))
         if len(p) < 3:
@@ -320,7 +345,13 @@ def refine(ar: ArcRings, near) -> tuple[ArcRings, float]:
     near a limit [m²] (what attributing them can leave)."""
     eps = LENS_EPS * ar.size * ar.size
     out = ArcRings(
-        list(ar.rings), list(ar.holes), list(ar.keys), list(ar.lens), ar.exact, ar.size, ar.curve
+        list(ar.rings),
+        list(ar.holes),
+        list(ar.keys),
+        [v.copy() for v in ar.lens],
+        ar.exact,
+        ar.size,
+        ar.curve,
     )
     rings, keys, lens = out.rings, out.keys, out.lens
     left = 0.0
@@ -385,5 +416,5 @@ def removed_lens(ar: ArcRings, kept, extra=None) -> float:
         )
         if extra is not None:
             ok &= extra(inner)
-        total += float(np.sum(ar.lenses(i, np.flatnonzero(~ok))))
+        total += ar.lens_sum(i, ~ok)
     return total

@@ -25,7 +25,7 @@ from numba import njit
 
 from .follow import evaluate
 
-__all__ = ["piece_integrals", "piece_nodes", "GL10", "GL20", "MAX_SPREAD"]
+__all__ = ["piece_integrals", "piece_nodes", "arc_lenses", "GL10", "GL20", "MAX_SPREAD"]
 
 #: Largest angle [rad] between a sub-piece's chord and its tangents.
 MAX_SPREAD = 0.7
@@ -341,3 +341,34 @@ def piece_nodes(P, sc, tid, pat, pts, tans, rx, ry, tol, n10, w10, n20, w20, out
         failed += f
         i0 = i1
     return failed
+
+
+@njit(cache=True, nogil=True)
+def arc_lenses(P, sc, tid, pat, pts, offsets, tol, n10, w10, n20, w20, out):
+    """The summed lenses [m²] of runs of chords over their arcs on the piece (tid, pat) into
+    out (r,): run k is the polyline ``pts[offsets[k]:offsets[k + 1]]`` (points on the
+    curve, travelled with the region on the left), its lens the arc's ``½ ∫ (X dY - Y dX)``
+    minus the polyline's, about the run's first point, the arc's by :func:`piece_integrals`
+    (tangents from the piece's gradient).  ``tol`` as for :func:`piece_integrals`."""
+    m = P[0].shape[1]
+    g = np.empty(2)
+    kv = np.empty(m + 6)
+    kg = np.empty((m + 6, 2))
+    acc = np.empty(6)
+    chords = np.empty(3)
+    for r in range(offsets.shape[0] - 1):
+        run = np.ascontiguousarray(pts[offsets[r] : offsets[r + 1]])
+        tans = np.empty((run.shape[0], 2))
+        for j in range(run.shape[0]):  # the unit tangent, inside on the left
+            evaluate(P, sc, tid, run[j, 0], run[j, 1], pat, True, g, kv, kg)
+            n = math.hypot(g[0], g[1])
+            tans[j, 0], tans[j, 1] = g[1] / n, -g[0] / n
+        rx, ry = run[0, 0], run[0, 1]
+        acc[:] = 0.0
+        piece_integrals(P, sc, tid, pat, run, tans, rx, ry, tol, n10, w10, n20, w20, acc)
+        chords[:] = 0.0
+        for j in range(run.shape[0] - 1):
+            _segment(
+                run[j, 0] - rx, run[j, 1] - ry, run[j + 1, 0] - rx, run[j + 1, 1] - ry, chords
+            )
+        out[r] = acc[0] - chords[0]

@@ -43,6 +43,7 @@ __all__ = [
     "corner",
     "kink",
     "project",
+    "project_middles",
     "CORNER",
     "KINK",
     "CLOSED",
@@ -169,6 +170,18 @@ def project(P, sc, tid, pat, x, y, res):
             res[3] = g[1]
             return True
     return False
+
+
+@njit(cache=True, nogil=True)
+def project_middles(P, sc, tid, pat, a, b, out):
+    """The middles of the chords ``a[k] -> b[k]`` (n, 2) projected by :func:`project` onto
+    the piece (tid, pat) into out (n, 2) (a middle where it does not converge stays)."""
+    res = np.empty(4)
+    for k in range(a.shape[0]):
+        out[k, 0] = 0.5 * (a[k, 0] + b[k, 0])
+        out[k, 1] = 0.5 * (a[k, 1] + b[k, 1])
+        if project(P, sc, tid, pat, out[k, 0], out[k, 1], res):
+            out[k, 0], out[k, 1] = res[0], res[1]
 
 
 @njit(cache=True, nogil=True)
