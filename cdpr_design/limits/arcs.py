@@ -133,11 +133,19 @@ def _runs(todo: np.ndarray, keys: np.ndarray) -> list:
     return [(int(s), int((e - s) % k) + 1) for s, e in zip(starts, ends)]
 
 
+def _groups(keys) -> dict:
+    """The positions (int arrays) of each curve in ``keys`` (None left out)."""
+    out: dict = {}
+    for j, k in enumerate(keys):
+        if k is not None:
+            out.setdefault(k, []).append(j)
+    return {k: np.array(v) for k, v in out.items()}
+
+
 def _lenses(curve, keys, a, b) -> np.ndarray:
     """The lenses [m²] of the chords a -> b (n, 2) on ``keys`` (n,) (0 on a straight one)."""
     out = np.zeros(len(a))
-    for k in {x for x in keys if x is not None}:
-        sel = np.flatnonzero([x == k for x in keys])
+    for k, sel in _groups(keys).items():
         pts = np.stack([a[sel], b[sel]], axis=1).reshape(-1, 2)
         out[sel] = curve.lens(k, pts, 2 * np.arange(len(sel) + 1))
     return out
@@ -365,8 +373,7 @@ def refine(ar: ArcRings, near) -> tuple[ArcRings, float]:
             if not len(idx):
                 break
             mids = np.empty((len(idx), 2))
-            for k in {keys[i][j] for j in idx}:
-                sel = np.array([keys[i][j] == k for j in idx])
+            for k, sel in _groups(keys[i][idx]).items():
                 mids[sel] = ar.curve.middle(k, p[idx[sel]], q[idx[sel]])
             d = q[idx] - p[idx]
             u = np.einsum(

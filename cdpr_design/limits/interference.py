@@ -126,10 +126,6 @@ class InterferenceSegment:
     points: np.ndarray  # (k, 2) [m]
 
 
-def _unit_scale(v: np.ndarray) -> float:
-    return float(np.linalg.norm(v))
-
-
 def interference_sets(robot, rotation=None) -> list[PairSet]:
     """The touching set of every cable pair at ``rotation`` (identity by default).
 
@@ -146,41 +142,44 @@ def interference_sets(robot, rotation=None) -> list[PairSet]:
     A = robot.base
     Rb = robot.platform @ R.T
     scale = robot.length_scale
+    pairs = list(combinations(range(robot.m), 2))
+    if not pairs:
+        return []
+    I, J = np.array(pairs).T
+    d = A[J] - A[I]
+    e = Rb[J] - Rb[I]
+    u, v = Rb[I] - A[I], Rb[J] - A[I]
+    normals = np.cross(e, d)
+    offsets = np.einsum("pk,pk->p", d, np.cross(u, v))
+    nd, ne = np.linalg.norm(d, axis=1), np.linalg.norm(e, axis=1)
+    nn = np.linalg.norm(normals, axis=1)
+    de = np.einsum("pk,pk->p", d, e)
+    apexes = np.stack([A[J] - Rb[I], A[I] - Rb[J]], axis=1)  # (P, 2, 3)
+    edges = np.stack([np.stack([d, e], axis=1), np.stack([-d, -e], axis=1)], axis=1)
     out = []
-    for i, j in combinations(range(robot.m), 2):
-        d = A[j] - A[i]
-        e = Rb[j] - Rb[i]
-        u, v = Rb[i] - A[i], Rb[j] - A[i]
-        normal = np.cross(e, d)
-        offset = float(d @ np.cross(u, v))
-        nd, ne = _unit_scale(d), _unit_scale(e)
+    for k, (i, j) in enumerate(pairs):
         shared = (
             "anchor"
-            if nd <= PARALLEL_TOL * scale
+            if nd[k] <= PARALLEL_TOL * scale
             else "attachment"
-            if ne <= PARALLEL_TOL * scale
+            if ne[k] <= PARALLEL_TOL * scale
             else ""
         )
-        apexes = np.array([A[j] - Rb[i], A[i] - Rb[j]])
-        edges = np.array([[d, e], [-d, -e]])
-        parallel = shared or _unit_scale(normal) <= PARALLEL_TOL * nd * ne
+        parallel = shared or nn[k] <= PARALLEL_TOL * nd[k] * ne[k]
         if not parallel:
             kind = "wedges"
-        elif not shared and float(d @ e) < 0:
+        elif not shared and de[k] < 0:
             kind = "everywhere"
         else:
             kind = "rays"
-        if parallel:
-            normal = np.zeros(3)
-            offset = 0.0
         out.append(
             PairSet(
                 cables=(i, j),
                 kind=kind,
-                normal=normal,
-                offset=offset,
-                apexes=apexes,
-                edges=edges,
+                normal=np.zeros(3) if parallel else normals[k],
+                offset=0.0 if parallel else float(offsets[k]),
+                apexes=apexes[k],
+                edges=edges[k],
                 shared=shared,
             )
         )

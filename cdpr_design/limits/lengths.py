@@ -171,17 +171,20 @@ def _edge_roots(edges: np.ndarray, c: np.ndarray, r: np.ndarray) -> np.ndarray:
     return np.where((t >= 0) & (t <= 1), t, np.nan)
 
 
-def _circle_meets(c1, r1, c2, r2) -> np.ndarray:
-    """The (0 or 2, 2) points where two circles meet."""
-    v = c2 - c1
-    d = float(np.hypot(*v))
-    if d == 0 or d > r1 + r2 or d < abs(r1 - r2):
-        return np.zeros((0, 2))
-    a = (r1 * r1 - r2 * r2 + d * d) / (2 * d)
-    h = np.sqrt(max(r1 * r1 - a * a, 0.0))
-    m = c1 + a * v / d
-    off = h * np.array([-v[1], v[0]]) / d
-    return np.array([m + off, m - off])
+def _circle_meets(C: np.ndarray, r: np.ndarray) -> list:
+    """Per circle k of ``|x - C[k]| = r[k]`` (n, 2), (n,): the (2 p, 2) points where it meets
+    the others, two per circle it meets, the others in order."""
+    v = C[None, :] - C[:, None]  # (k, j): C[j] - C[k]
+    d = np.hypot(v[..., 0], v[..., 1])
+    r1, r2 = r[:, None], r[None, :]
+    meet = (d != 0) & ~(d > r1 + r2) & ~(d < np.abs(r1 - r2))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a = (r1 * r1 - r2 * r2 + d * d) / (2 * d)
+        h = np.sqrt(np.maximum(r1 * r1 - a * a, 0.0))
+        m = C[:, None] + a[..., None] * v / d[..., None]
+        off = h[..., None] * np.stack([-v[..., 1], v[..., 0]], axis=-1) / d[..., None]
+    pts = np.stack([m + off, m - off], axis=2)  # (k, j, 2, 2)
+    return [pts[k][meet[k]].reshape(-1, 2) for k in range(len(C))]
 
 
 def _kept(pts: np.ndarray, c: np.ndarray, r: np.ndarray, sign: np.ndarray, skip=None):
@@ -255,16 +258,13 @@ def limited_area(rings, disks=(), holes=()) -> float:
         keep = ok & _kept(mid.reshape(-1, 2), C, Rad, S).reshape(ok.shape)
         total += 0.5 * float(np.sum((a[..., 0] * b[..., 1] - b[..., 0] * a[..., 1])[keep]))
     # circle arcs
+    meets = _circle_meets(C, Rad)
     for k in range(len(C)):
         c, r, s = C[k], Rad[k], S[k]
         tk = T[:, 2 * k : 2 * k + 2]
         sel = np.isfinite(tk)
         e_idx = np.nonzero(sel)[0]
-        pts = [p[e_idx] + tk[sel][:, None] * d[e_idx]]
-        for j in range(len(C)):
-            if j != k:
-                pts.append(_circle_meets(c, r, C[j], Rad[j]))
-        pts = np.concatenate(pts)
+        pts = np.concatenate([p[e_idx] + tk[sel][:, None] * d[e_idx], meets[k]])
         if len(pts):
             th = np.sort(np.arctan2(pts[:, 1] - c[1], pts[:, 0] - c[0]))
             th0, th1 = th, np.append(th[1:], th[0] + 2 * np.pi)
