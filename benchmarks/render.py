@@ -78,18 +78,19 @@ def committed_in(path: Path | str) -> str:
     return out or "unknown"
 
 
-def provenance_line(data: dict, path: Path | str = JSON_DEFAULT) -> str:
-    """One line: machine, versions, commit, date and how the rows were run."""
+def provenance_line(data: dict, path: Path | str = JSON_DEFAULT, fresh: bool = True) -> str:
+    """One line: machine, versions, commit, date and how the rows were run (``fresh``: each
+    run in a fresh process, as ``targets.py`` does; else in one process after a warm-up)."""
     p, s = data["provenance"], data["settings"]
     commit = f"results committed in {committed_in(path)}" + (
         " (measured with local changes)" if p.get("modified") else ""
     )
     runs = s["repeats"]
+    how = "in a fresh process each" if fresh else "in one process after a warm-up call"
     return (
         f"Measured on {machine_line(data)}; Python {p['python']}, numpy {p['numpy']}, numba "
-        f"{p['numba']}; {commit}; {runs} run{'s' if runs != 1 else ''} per row in a fresh "
-        "process each (median), "
-        f"`OPENBLAS_NUM_THREADS={p.get('openblas_num_threads') or 'unset'}`."
+        f"{p['numba']}; {commit}; {runs} run{'s' if runs != 1 else ''} per row {how} "
+        f"(median), `OPENBLAS_NUM_THREADS={p.get('openblas_num_threads') or 'unset'}`."
     )
 
 
@@ -127,6 +128,7 @@ WFW_JSON = HERE / "results" / "wfw.json"
 CERTIFY_JSON = HERE / "results" / "certify.json"
 CERTIFY_WFW_JSON = HERE / "results" / "certify_wfw.json"
 WFW_GRADIENT_JSON = HERE / "results" / "wfw_gradient.json"
+WFW_LIMITS_JSON = HERE / "results" / "wfw_limits.json"
 
 
 def cold_start_page(data: dict) -> str:
@@ -193,7 +195,56 @@ def wfw_page(data: dict) -> str:
             ]
         )
     head = ["what", "target", "time", "baseline (other tree)", "met"]
-    return f"{provenance_line(data, WFW_JSON)}\n\n{_table(head, rows)}\n"
+    return f"{provenance_line(data, WFW_JSON, fresh=False)}\n\n{_table(head, rows)}\n"
+
+
+def wfw_limits_page(data: dict) -> str:
+    """``benchmarks/wfw.py --rows limits,limits-exact``: the limits study's baseline trial
+    beside another tree's, and the limited WFW areas on the exact arcs."""
+    rows = {r["row"]: r for r in data["rows"]}
+    parts = [provenance_line(data, WFW_LIMITS_JSON, fresh=False)]
+    base = data.get("baseline")
+    if base is not None:
+        parts.append(
+            f"Baseline: the tree of {base['provenance']['tree'] or 'unknown'} "
+            f"({base['settings']['repeats']} runs, median), run just before on the same machine."
+        )
+    trial = rows.get("limits")
+    if trial is not None:
+        before = trial.get("baseline_seconds")
+        parts.append(
+            _table(
+                ["what", "target", "time", "baseline (other tree)", "speed-up", "objective",
+                 "met"],
+                [[trial["what"], trial["target"], _seconds(trial["seconds"]),
+                  "–" if before is None else _seconds(before),
+                  "–" if before is None else f"{trial['speedup']:.2f}x",
+                  f"{trial['objective']:.10g} m³", _yes(trial.get("met"))]],
+            )
+        )  # fmt: skip
+    exact = rows.get("limits-exact")
+    if exact is not None:
+        cases = [
+            [f"{c['z']:g}", f"[{c['lengths'][0]:g}, {c['lengths'][1]:g}]",
+             f"{c['wfw_area']:.10g}", f"{c['length_limited_area']:.10g}",
+             f"{c['arcs_minus_reference']:.1e}", f"{c['polygon_1e-7_minus_reference']:.1e}",
+             f"{c['limits_area_error']:.1e}"]
+            for c in exact["cases"]
+        ]  # fmt: skip
+        parts.append(
+            "IPAnema 2's WFW cross-sections (`examples/wrench_set.toml`) cut by length limits "
+            "on the exact arcs, against the polygon path on chords within 1e-10 of the arcs "
+            "(the reference) and within 1e-7; largest differences over the four limited "
+            "areas [m²]:"
+        )
+        parts.append(
+            _table(
+                ["z [m]", "lengths [m]", "WFW area [m²]", "length-limited area [m²]",
+                 "arcs − reference", "1e-7 polygon − reference", "limits_area_error"],
+                cases,
+            )
+        )  # fmt: skip
+    return "\n\n".join(parts) + "\n"
 
 
 def certify_page(data: dict) -> str:

@@ -1,7 +1,8 @@
 """Sphinx extension: the benchmarks page's tables, rendered from the benchmark JSON.
 
 At ``builder-inited`` it renders ``benchmarks/results/targets.json``, ``cold_start.json``,
-``wfw.json``, ``certify.json`` and ``certify_wfw.json`` with ``benchmarks/render.py`` into
+``wfw.json``, ``wfw_limits.json``, ``wfw_gradient.json``, ``certify.json`` and
+``certify_wfw.json`` with ``benchmarks/render.py`` into
 ``docs/_generated/`` (included by ``benchmarks.md``; a missing file is said so), and warns
 (an error under ``-W``) when the README's benchmark block is not the one rendered from the
 same JSON.
@@ -39,17 +40,18 @@ def render(app) -> None:
     _write_if_changed(docs / "_generated" / "targets.md", render.docs_page(data))
     cold = render.load(render.COLD_START_JSON)
     _write_if_changed(docs / "_generated" / "cold_start.md", render.cold_start_page(cold))
-    for name, page in (
-        ("wfw", render.wfw_page),
-        ("certify", render.certify_page),
-        ("certify_wfw", render.certify_wfw_page),
-        ("wfw_gradient", render.wfw_gradient_page),
+    for name, page, script in (
+        ("wfw", render.wfw_page, "wfw.py"),
+        ("certify", render.certify_page, "certify.py"),
+        ("certify_wfw", render.certify_wfw_page, "certify_wfw.py"),
+        ("wfw_gradient", render.wfw_gradient_page, "wfw_gradient.py"),
+        ("wfw_limits", render.wfw_limits_page, "wfw.py --rows limits,limits-exact"),
     ):
         data_file = root / "benchmarks" / "results" / f"{name}.json"
         text = (
             page(render.load(data_file))
             if data_file.exists()
-            else f"Not measured in this tree: `benchmarks/{name}.py --json {data_file.name}`.\n"
+            else f"Not measured in this tree: `benchmarks/{script} --json {data_file.name}`.\n"
         )
         _write_if_changed(docs / "_generated" / f"{name}.md", text)
     if not render.readme_in_sync(data, root / "README.md"):

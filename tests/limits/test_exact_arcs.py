@@ -121,3 +121,56 @@ def test_limited_area_against_shapely_circles_on_random_polygons():
             ref = ref.difference(shapely.Point(*c).buffer(r, quad_segs=2**14))
         # shapely's circles lose about 2 pi^3 r^2 / (3 n^2) each (n = 4 * 2^14 sides)
         assert limited_area([outer, hole], disks, holes) == pytest.approx(ref.area, abs=1e-8)
+
+
+def test_runs_of_chords_on_one_curve_around_a_closed_ring():
+    from cdpr_design.limits.arcs import _runs
+
+    keys = np.array(["a", "a", "b", "b", "a"], dtype=object)
+    assert _runs(np.ones(5, dtype=bool), keys) == [(2, 2), (4, 3)]  # the a-run goes past 0
+    assert _runs(np.array([1, 0, 1, 1, 1], dtype=bool), keys) == [(2, 2), (4, 2)]
+    assert _runs(np.array([1, 1, 0, 1, 0], dtype=bool), keys) == [(0, 2), (3, 1)]
+    assert _runs(np.ones(3, dtype=bool), np.array(["a"] * 3, dtype=object)) == [(0, 3)]
+    assert _runs(np.zeros(5, dtype=bool), keys) == []
+
+
+def _wcw_and_wfw_rings():
+    from cdpr_design.limits.arcs import wcw_rings, wfw_rings
+
+    robot = library.load("IPAnema 2")
+    R = rpy(5, -3, 10)
+    wcw = trace_slice(robot, 3.0, R)
+    wfw = trace_wfw_slice(robot, 1.5, None, WrenchSet.from_toml(EXAMPLES / "wrench_set.toml"))
+    return [
+        (wcw_rings(robot, wcw, R.reshape(1, 3, 3)), wcw.z),
+        (wfw_rings(wfw), wfw.z),
+    ]
+
+
+def test_every_chords_lens_sums_to_the_exact_minus_the_polygon_area():
+    """All chords removed: their lenses, summed by runs, are what the tracer's own area
+    (its quadrature, WCW; its pieces about the bounds' centre, WFW) exceeds the polygon by."""
+    import shapely
+
+    from cdpr_design.limits.arcs import removed_lens
+
+    for ar, z in _wcw_and_wfw_rings():
+        gap = ar.exact - geometry(ar.record(z)).area
+        assert abs(gap) > 1e-6 * ar.exact  # the tracer's polygon is coarse: a real check
+        assert removed_lens(ar, shapely.Polygon()) == pytest.approx(gap, abs=1e-13 * ar.exact)
+
+
+def test_run_sums_are_the_chords_lenses_one_by_one():
+    """Runs that go past a ring's first point and stop at gaps: the same sum as each chord's
+    lens on its own."""
+    from cdpr_design.limits.arcs import _lenses
+
+    for ar, _ in _wcw_and_wfw_rings():
+        p = ar.rings[0]
+        n = len(p)
+        chosen = np.arange(n) % 7 != 3
+        assert chosen[0] and chosen[-1]
+        q = np.roll(p, -1, axis=0)
+        one_by_one = _lenses(ar.curve, list(ar.keys[0]), p, q)[chosen].sum()
+        assert ar.lens_sum(0, chosen) == pytest.approx(one_by_one, abs=1e-14 * ar.exact)
+        assert ar.runs  # computed by runs, kept
