@@ -364,12 +364,15 @@ def refine(ar: ArcRings, near) -> tuple[ArcRings, float]:
     rings, keys, lens = out.rings, out.keys, out.lens
     left = 0.0
     for i in range(len(rings)):
+        # the chords to test: at first every one of unknown lens, then the halves of those
+        # just halved (the others are as they were: no nearer a limit than they were)
+        cand = np.flatnonzero(np.isnan(lens[i]))
         for it in range(MAX_HALVINGS + 1):
             p = rings[i]
             q = np.roll(p, -1, axis=0)
-            h = np.hypot(*(q - p).T)
-            idx = np.flatnonzero(np.isnan(lens[i]))
-            idx = idx[near(0.5 * (p[idx] + q[idx]), h[idx])]
+            h = np.zeros(len(p))
+            h[cand] = np.hypot(*(q[cand] - p[cand]).T)
+            idx = cand[near(0.5 * (p[cand] + q[cand]), h[cand])]
             if not len(idx):
                 break
             mids = np.empty((len(idx), 2))
@@ -403,6 +406,8 @@ def refine(ar: ArcRings, near) -> tuple[ArcRings, float]:
             rings[i] = np.insert(p, big + 1, mids[~small], axis=0)
             keys[i] = np.insert(keys[i], big + 1, keys[i][big])
             lens[i] = np.insert(lens[i], big + 1, np.nan)
+            first = big + np.arange(len(big))  # where each halved chord's first half now is
+            cand = np.stack([first, first + 1], axis=1).ravel()
     return out, left
 
 
