@@ -214,9 +214,10 @@ def wfw_limits_page(data: dict) -> str:
         before = trial.get("baseline_seconds")
         parts.append(
             _table(
-                ["what", "target", "time", "baseline (other tree)", "speed-up", "objective",
-                 "met"],
+                ["what", "target", "time", "CPU time", "baseline (other tree)", "speed-up",
+                 "objective", "met"],
                 [[trial["what"], trial["target"], _seconds(trial["seconds"]),
+                  "–" if "process_seconds" not in trial else _seconds(trial["process_seconds"]),
                   "–" if before is None else _seconds(before),
                   "–" if before is None else f"{trial['speedup']:.2f}x",
                   f"{trial['objective']:.10g} m³", _yes(trial.get("met"))]],

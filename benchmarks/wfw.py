@@ -17,7 +17,8 @@ seconds of this process for the WireX row):
   1e-4: CPU seconds (target 5) and the volume (WireX's Dykstra hull converges to
   9.773–9.781 m³).
 * ``limits``: the baseline trial of ``studies/interference_free_wfw.toml`` (IPAnema 2
-  fitted to the study's space, the limited WFW objective) at tol 1e-3 (target 3 s).
+  fitted to the study's space, the limited WFW objective) at tol 1e-3 (target 3 s); its
+  CPU seconds too (``process_seconds``: what a loaded machine stretches less).
 * ``limits-exact``: IPAnema 2's WFW cross-sections (``examples/wrench_set.toml``) cut by
   length limits on the exact arcs, against the polygon path on chords within 1e-10 of
   the arcs (the reference) and within 1e-7 (as the limited WFW was cut before the arcs):
@@ -176,9 +177,13 @@ def _limits_row(repeats) -> dict:
     design = config.designs[robot.m]
     params, _ = design.project(fit_to_boxes(robot, design.frame, design.platform))
     evaluate_design(replace(config, tol=1e-2), design, params)  # warm-up
-    sec, runs, outcome = _timed(
-        lambda: evaluate_design(config, design, params, name="IPAnema 2"), repeats
-    )
+    runs, cpu_runs = [], []
+    for _ in range(repeats):  # wall and CPU seconds of each run (the CPU's: under load too)
+        t, c = time.perf_counter(), time.process_time()
+        outcome = evaluate_design(config, design, params, name="IPAnema 2")
+        runs.append(time.perf_counter() - t)
+        cpu_runs.append(time.process_time() - c)
+    sec = statistics.median(runs)
     row = outcome.row
     return {
         "row": "limits",
@@ -186,6 +191,8 @@ def _limits_row(repeats) -> dict:
         "target": "<= 3 s",
         "seconds": sec,
         "runs": runs,
+        "process_seconds": statistics.median(cpu_runs),
+        "process_runs": cpu_runs,
         "objective": outcome.values[0],
         "wfw_volume": row.get("wfw_volume"),
         "limited_wfw_volume": row.get("limited_wfw_volume"),
