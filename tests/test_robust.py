@@ -201,12 +201,12 @@ def test_volume_tolerance_command(capsys):
 
 def test_the_second_order_term_is_of_second_order():
     """IPAnema 2: the worst corner's volume against its first-order prediction quarters
-    when the tolerances halve (volumes to 1e-7, far below the term)."""
+    when the tolerances halve (volumes to 3e-7, far below the term)."""
     robot = library.load("IPAnema 2")
     terms = []
     for scale in (1.0, 0.5):
-        g = guaranteed_volume(robot, anchors=5e-3 * scale, attachments=1e-3 * scale, tol=1e-7)
-        g = second_order_term(robot, g, tol=1e-7)
+        g = guaranteed_volume(robot, anchors=5e-3 * scale, attachments=1e-3 * scale, tol=3e-7)
+        g = second_order_term(robot, g, tol=3e-7)
         assert g.error == pytest.approx(g.volume_error + g.loss_error + abs(g.second_order))
         terms.append(g.second_order)
     assert terms[1] > 0 and terms[0] / terms[1] == pytest.approx(4.0, rel=0.05)
