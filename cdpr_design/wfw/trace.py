@@ -476,7 +476,7 @@ def _trace_loop(plane: Plane, tid: int, pat, x: float, y: float, hops=None) -> t
             # one leaves the corner is read off a small circle about it
             out = (
                 _leave(plane, at, tangent(tid, at[0], at[1], pat))
-                if _third_term(plane, other, pb, tid, at, False) >= 0
+                if _third_term(plane, other, pb, tid, at, False)[0] >= 0
                 else None
             )
             if out is not None:
@@ -635,10 +635,11 @@ def _cutting(plane: Plane, tid: int, other: int, x: float, y: float) -> int:
     return k if vals[k] < -plane.sc[4] else -1
 
 
-def _third_term(plane: Plane, tid: int, pat, other: int, c, backwards: bool) -> int:
-    """A term other than tid and other that vanishes at the point c of the piece (tid, pat)
-    too (within 1e-9 of the bounds' size times tid's slope) and is negative just before c
-    along the piece (``backwards``) or just after it; -1 if none."""
+def _third_term(plane: Plane, tid: int, pat, other: int, c, backwards: bool):
+    """(s, t): a term s other than tid and other that vanishes at the point c of the piece
+    (tid, pat) too (within 1e-9 of the bounds' size times tid's slope) and is negative just
+    before c along the piece (``backwards``) or just after it, -1 if none; and the piece's
+    unit tangent t at c."""
     m = plane.m
     g, kv, kg = np.empty(2), np.empty(m + 6), np.empty((m + 6, 2))
     vals = np.empty(plane.nf + 4)
@@ -654,19 +655,16 @@ def _third_term(plane: Plane, tid: int, pat, other: int, c, backwards: bool) -> 
         evaluate(plane.P, plane.sc, int(s), c[0], c[1], ps, False, g, kv, kg)
         rate = (g[0] * t[0] + g[1] * t[1]) / math.hypot(g[0], g[1])
         if (rate > 1e-6) if backwards else (rate < -1e-6):
-            return int(s)
-    return -1
+            return int(s), t
+    return -1, t
 
 
 def _cut_before(plane: Plane, tid: int, pat, other: int, c):
     """A point of the piece (tid, pat) just before its corner c with other where a third
     term through c is negative (:func:`_third_term`: it cut the piece first), or None."""
-    if _third_term(plane, tid, pat, other, c, True) < 0:
+    s, t_in = _third_term(plane, tid, pat, other, c, True)
+    if s < 0:
         return None
-    slope = np.empty(2)
-    evaluate(plane.P, plane.sc, tid, c[0], c[1], pat, True, slope, np.empty(plane.m + 6),
-             np.empty((plane.m + 6, 2)))  # fmt: skip
-    t_in = np.array([slope[1], -slope[0]]) / math.hypot(slope[0], slope[1])
     for back in (1e-9, 1e-8, 1e-7):
         pt = _on_piece(plane, tid, pat, c[:2], c[:2] - back * plane.size * t_in, 1.0)
         if pt is not None and _cutting(plane, tid, -1, pt[0], pt[1]) >= 0:
