@@ -49,6 +49,8 @@ def main(argv=None) -> int:
         help="a case still running after S seconds is stopped and counted as a hang (600)",
     )
     args = parser.parse_args(argv)
+    if not args.case_timeout > 0:
+        parser.error(f"--case-timeout: expected seconds > 0, got {args.case_timeout:g}")
     k0, n = (int(v) for v in args.shard.split("/"))
     if args.json is None:
         args.json = (
